@@ -1,0 +1,1 @@
+//! NPS AUV II equations.

@@ -1,0 +1,1 @@
+//! AuvPlant FMU.

@@ -1,0 +1,334 @@
+//! The 6-DOF right-hand side of the NPS AUV II: ẋ = f(x, u).
+//!
+//! This is the one file that holds the plant's equations. The structure is
+//! Boncal's DTNSRDC-2510 form (seed 000, Appendix A) in the notation of
+//! Fossen's MSS `npsauv.m`: M ν̇ = τ_control + τ_hydrodynamic + τ_crossflow
+//! + τ_hydrostatic, η̇ = J(η) ν, and first-order actuators.
+//!
+//! State (17): `u v w p q r` (BODY velocities, m/s and rad/s), `x y z`
+//! (NED position, m), `φ θ ψ` (zyx Euler angles, rad), and the actuator
+//! positions `δr δs δbp δbs` (rad) and propeller speed `n` (rpm).
+
+use crate::scalar::{sign, Real};
+use crate::vehicle::{invert6, Crossflow, RigidBodySigns, Vehicle};
+
+/// Number of continuous states.
+pub const N_STATES: usize = 17;
+
+/// Index of each state in the state vector.
+pub mod ix {
+    pub const U: usize = 0;
+    pub const V: usize = 1;
+    pub const W: usize = 2;
+    pub const P: usize = 3;
+    pub const Q: usize = 4;
+    pub const R: usize = 5;
+    pub const X: usize = 6;
+    pub const Y: usize = 7;
+    pub const Z: usize = 8;
+    pub const PHI: usize = 9;
+    pub const THETA: usize = 10;
+    pub const PSI: usize = 11;
+    pub const DELTA_R: usize = 12;
+    pub const DELTA_S: usize = 13;
+    pub const DELTA_BP: usize = 14;
+    pub const DELTA_BS: usize = 15;
+    pub const N: usize = 16;
+}
+
+/// Actuator stops and lag.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Actuators {
+    /// Stops of δr, δs, δbp, δbs [rad] and of n [rpm].
+    pub limits: [f64; 5],
+    /// First-order lag time constant [s], the same for every actuator.
+    pub time_constant: f64,
+}
+
+impl Default for Actuators {
+    /// MSS: ±20° on every plane, ±1500 rpm, T = 0.1 s.
+    fn default() -> Self {
+        let d = 20f64.to_radians();
+        Actuators {
+            limits: [d, d, d, d, 1500.0],
+            time_constant: 0.1,
+        }
+    }
+}
+
+/// Everything outside the vehicle that drives it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs<S> {
+    /// Commanded δr, δs, δbp, δbs [rad] and n [rpm].
+    pub command: [S; 5],
+    /// Horizontal current speed [m/s] and the direction it flows to [rad, NED].
+    pub current_speed: S,
+    pub current_direction: S,
+    /// Vertical current [m/s, positive down].
+    pub current_w: S,
+    /// Added buoyancy δB [N]; positive makes the vehicle lighter.
+    pub buoyancy_change: S,
+}
+
+impl<S: Real> Inputs<S> {
+    /// Commands only: still water, neutral buoyancy.
+    pub fn commands(command: [S; 5]) -> Self {
+        Inputs {
+            command,
+            current_speed: S::cst(0.0),
+            current_direction: S::cst(0.0),
+            current_w: S::cst(0.0),
+            buoyancy_change: S::cst(0.0),
+        }
+    }
+}
+
+/// A vehicle ready to evaluate: constants plus the inverted mass matrix.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    pub vehicle: Vehicle,
+    pub actuators: Actuators,
+    m_inv: [[f64; 6]; 6],
+}
+
+/// Small numbers MSS adds to keep the propeller and crossflow terms finite
+/// as u → 0 or the crossflow speed → 0; kept so results agree with MSS.
+const EPS_PROP: f64 = 1e-10;
+const EPS_DRAG: f64 = 1e-6;
+
+impl Plant {
+    /// Prepare a vehicle; fails if its mass matrix is singular.
+    pub fn new(vehicle: Vehicle, actuators: Actuators) -> Result<Self, String> {
+        let m_inv = invert6(&vehicle.mass_matrix())
+            .ok_or_else(|| "the vehicle's mass matrix is singular".to_string())?;
+        Ok(Plant {
+            vehicle,
+            actuators,
+            m_inv,
+        })
+    }
+
+    /// ẋ = f(x, u) for the 17-state vector.
+    pub fn derivatives<S: Real>(&self, x: &[S; N_STATES], inp: &Inputs<S>) -> [S; N_STATES] {
+        let veh = &self.vehicle;
+        let c = &veh.hydro;
+        let (u, v, w) = (x[ix::U], x[ix::V], x[ix::W]);
+        let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
+        let (phi, theta, psi) = (x[ix::PHI], x[ix::THETA], x[ix::PSI]);
+
+        // Ocean current, flowing towards `current_direction`, seen in BODY.
+        let beta = inp.current_direction - psi;
+        let u_c = inp.current_speed * beta.cos();
+        let v_c = inp.current_speed * beta.sin();
+        let w_c = inp.current_w;
+        let (ur, vr, wr) = (u - u_c, v - v_c, w - w_c);
+
+        // Actuators: first-order lag towards the saturated command; the
+        // position used by the hydrodynamics is saturated too.
+        let lim = &self.actuators.limits;
+        let mut xdot = [S::cst(0.0); N_STATES];
+        for k in 0..5 {
+            let cmd = inp.command[k].saturate(lim[k]);
+            xdot[ix::DELTA_R + k] = (cmd - x[ix::DELTA_R + k]) / self.actuators.time_constant;
+        }
+        let dr = x[ix::DELTA_R].saturate(lim[0]);
+        let ds = x[ix::DELTA_S].saturate(lim[1]);
+        let dbp = x[ix::DELTA_BP].saturate(lim[2]);
+        let dbs = x[ix::DELTA_BS].saturate(lim[3]);
+        let n = x[ix::N].saturate(lim[4]) * (2.0 * std::f64::consts::PI / 60.0);
+
+        let l = veh.length;
+        let (r2, r3, r4, r5) = (veh.scale(2), veh.scale(3), veh.scale(4), veh.scale(5));
+        let mass = veh.mass();
+        let m = mass / r3; // nondimensional mass
+        let [xg, yg, zg] = veh.r_g;
+
+        // Propulsion (MSS form): η = 0.012 n / u, thrust and slipstream ε(η).
+        let eta = n * 0.012 / (u + EPS_PROP);
+        let x_prop = (eta.abs() * eta - 1.0) * 0.00385;
+        let ct = eta.abs() * eta * (0.008 * l * l / 2.0);
+        let ct1 = 0.008 * l * l / 2.0;
+        let eps = ((ct + 1.0).sqrt() - 1.0) * (sign(n.value()) / sign(u.value() + EPS_PROP))
+            / ((ct1 + 1.0).sqrt() - 1.0 + EPS_PROP)
+            - 1.0;
+
+        // Control forces and moments.
+        let tau_x = (ur * r * dr * c.xrdr + (ds * c.xqds + dbp * c.xqdb2 + dbs * c.xqdb2) * ur * q)
+            * r3
+            + (ur * vr * dr * c.xvdr
+                + (ds * c.xwds + dbs * c.xwdb2 + dbp * c.xwdb2) * ur * wr
+                + (ds * ds * c.xdsds + dr * dr * c.xdrdr) * ur * ur)
+                * r2
+            + ur * q * ds * eps * (r3 * c.xqdsn)
+            + (ur * wr * ds * c.xwdsn + ur * ur * ds * ds * c.xdsdsn) * eps * r2
+            + ur * ur * x_prop * r2;
+        let tau_y = ur * ur * dr * (r2 * c.ydr);
+        let tau_z = ur * ur * (ds * c.zds + dbs * c.zdb2 + dbp * c.zdb2) * r2
+            + ur * q * eps * (r3 * c.zqn)
+            + (ur * wr * c.zwn + ur * ur * ds * c.zdsn) * eps * r2;
+        let tau_k = ur * p * eps * (r4 * c.kpn)
+            + ur * ur * ur * (r3 * c.kprop)
+            + ur * ur * (dbp * c.kdb2 + dbs * c.kdb2) * r3;
+        let tau_m = ur * q * eps * (r4 * c.mqn)
+            + (wr * ur * c.mwn + ur * ur * ds * c.mdsn) * eps * r3
+            + ur * ur * (ds * c.mds + dbp * c.mdb2 + dbs * c.mdb2) * r3;
+        let tau_n = ur * ur * (r3 * c.nprop) + ur * ur * dr * (r3 * c.ndr);
+
+        // Viscous crossflow: strip integral over the hull.
+        let (cy, cz, cm, cn) = self.crossflow(vr, wr, q, r);
+        let half_rho = 0.5 * veh.rho;
+
+        // Restoring forces, τ_hs = -g(η); buoyancy_change adds to B.
+        let wgt = veh.weight;
+        let b = inp.buoyancy_change + veh.buoyancy;
+        let [xb, yb, zb] = veh.r_b;
+        let (sphi, cphi) = (phi.sin(), phi.cos());
+        let (sth, cth) = (theta.sin(), theta.cos());
+        let w_b = -b + wgt;
+        let g = [
+            w_b * sth,
+            -(w_b * cth * sphi),
+            -(w_b * cth * cphi),
+            -((-b * yb + wgt * yg) * cth * cphi) + (-b * zb + wgt * zg) * cth * sphi,
+            (-b * zb + wgt * zg) * sth + (-b * xb + wgt * xg) * cth * cphi,
+            -((-b * xb + wgt * xg) * cth * sphi) - (-b * yb + wgt * yg) * sth,
+        ];
+
+        // MSS `npsauv.m` (2024) flips two rigid-body terms with respect to the
+        // DTNSRDC equations: the heave Coriolis bracket and (Iz - Ix)·p·r.
+        let (z_sign, m_sign) = match veh.rigid_body {
+            RigidBodySigns::Mss => (1.0, -1.0),
+            RigidBodySigns::Dtnsrdc => (-1.0, 1.0),
+        };
+        let (ix_, iy, iz) = (veh.ix, veh.iy, veh.iz);
+        let (ixy, iyz, ixz) = (veh.ixy, veh.iyz, veh.ixz);
+
+        // Hydrodynamic and rigid-body Coriolis terms.
+        let x_h = (vr * vr * c.xvv + wr * wr * c.xww) * r2
+            + (vr * r * (m + c.xvr) + wr * q * (c.xwq - m) + vr * p * c.xvp) * r3
+            + (q * q * (m * xg / l + c.xqq) + r * r * (m * xg / l + c.xrr) - p * q * (m * yg / l)
+                + p * r * (c.xpr - m * zg / l)
+                + p * p * c.xpp)
+                * r4;
+        let y_h = (ur * vr * c.yv + vr * wr * c.yvw) * r2
+            + (ur * p * c.yp + ur * r * c.yr + vr * q * c.yvq + wr * p * c.ywp + wr * r * c.ywr)
+                * r3
+            + (p * q * c.ypq + q * r * c.yqr) * r4
+            - (ur * r - wr * p + p * q * xg - (p * p + r * r) * yg + q * r * zg) * mass;
+        let z_h = (wr * ur * c.zw + vr * vr * c.zvv) * r2
+            + (ur * q * c.zq + vr * p * c.zvp + vr * r * c.zvr) * r3
+            + (p * p * c.zpp + p * r * c.zpr + r * r * c.zrr) * r4
+            + (vr * p - ur * q + p * r * xg + q * r * yg - (p * p + q * q) * zg) * (z_sign * mass);
+        let k_h = (ur * vr * c.kv + vr * wr * c.kvw) * r3
+            + (ur * p * c.kp + ur * r * c.kr + vr * q * c.kvq + wr * p * c.kwp + wr * r * c.kwr)
+                * r4
+            + (p * q * c.kpq + q * r * c.kqr) * r5
+            + q * r * (iy - iz)
+            - p * r * ixy
+            - (r * r - q * q) * iyz
+            + p * q * ixz
+            - ((vr * p - ur * q) * yg - (ur * r - wr * p) * zg) * mass;
+        let m_h = (ur * wr * c.muw + vr * vr * c.mvv) * r3
+            + (ur * q * c.muq + vr * p * c.mvp + vr * r * c.mvr) * r4
+            + (p * p * c.mpp + p * r * c.mpr + r * r * c.mrr) * r5
+            + p * r * (m_sign * (iz - ix_))
+            + q * r * ixy
+            - p * q * iyz
+            - (p * p - r * r) * ixz
+            + ((vr * p - ur * q) * xg - (wr * q - vr * r) * zg) * mass;
+        let n_h = (ur * vr * c.nv + vr * wr * c.nvw) * r3
+            + (ur * p * c.np + ur * r * c.nr + vr * q * c.nvq + wr * p * c.nwp + wr * r * c.nwr)
+                * r4
+            + (p * q * c.npq + q * r * c.nqr) * r5
+            + p * q * (ix_ - iy)
+            + (p * p - q * q) * ixy
+            + p * r * iyz
+            - q * r * ixz
+            - ((ur * r - wr * p) * xg - (wr * q - vr * r) * yg) * mass;
+
+        let tau = [
+            tau_x + x_h - g[0],
+            tau_y + y_h - cy * half_rho - g[1],
+            tau_z + z_h - cz * half_rho - g[2],
+            tau_k + k_h - g[3],
+            tau_m + m_h - cm * half_rho - g[4],
+            tau_n + n_h - cn * half_rho - g[5],
+        ];
+
+        // ν̇ = ν̇_c + M⁻¹ τ, with ν̇_c = (v_c r, -u_c r, 0, 0, 0, 0).
+        for i in 0..6 {
+            let mut acc = tau[0] * self.m_inv[i][0];
+            for j in 1..6 {
+                acc = acc + tau[j] * self.m_inv[i][j];
+            }
+            xdot[i] = acc;
+        }
+        xdot[ix::U] = xdot[ix::U] + v_c * r;
+        xdot[ix::V] = xdot[ix::V] - u_c * r;
+
+        // Kinematics η̇ = J(η) ν (zyx Euler angles), on the absolute velocity.
+        let (spsi, cpsi) = (psi.sin(), psi.cos());
+        let tth = theta.tan();
+        xdot[ix::X] = u * cpsi * cth
+            + v * (cpsi * sth * sphi - spsi * cphi)
+            + w * (spsi * sphi + cpsi * cphi * sth);
+        xdot[ix::Y] = u * spsi * cth
+            + v * (cphi * cpsi + sphi * sth * spsi)
+            + w * (cphi * sth * spsi - cpsi * sphi);
+        xdot[ix::Z] = -(u * sth) + v * cth * sphi + w * cphi * cth;
+        xdot[ix::PHI] = p + q * sphi * tth + r * cphi * tth;
+        xdot[ix::THETA] = q * cphi - r * sphi;
+        xdot[ix::PSI] = q * sphi / cth + r * cphi / cth;
+        xdot
+    }
+
+    /// The crossflow integrals (Cy, Cz, Cm, Cn) such that the forces are
+    /// -(ρ/2)·(0, Cy, Cz, 0, Cm, Cn).
+    fn crossflow<S: Real>(&self, v: S, w: S, q: S, r: S) -> (S, S, S, S) {
+        let veh = &self.vehicle;
+        let l = veh.length;
+        let (hx, bx) = (veh.section_height, veh.section_breadth);
+        let zero = S::cst(0.0);
+        let (mut cy, mut cz, mut cm, mut cn) = (zero, zero, zero, zero);
+        let mut strip = |x_l: f64, dx: f64, pitch_sign: f64| {
+            let vl = v + r * x_l;
+            let wl = w - q * x_l;
+            let ucf = (vl * vl + wl * wl).sqrt() + EPS_DRAG;
+            let drag = vl * vl * (veh.cdy * hx) + wl * wl * (veh.cdz * bx);
+            cy = cy + drag * vl / ucf * dx;
+            cz = cz + drag * wl / ucf * dx;
+            // MSS writes (w + x q) here; the consistent strip moment of the
+            // heave force -(ρ/2)·drag·(w - x q)/Ucf about y is +x times it.
+            let wm = w + q * (pitch_sign * x_l);
+            cm = cm + drag * wm / ucf * (pitch_sign * x_l * dx);
+            cn = cn + drag * vl / ucf * (x_l * dx);
+        };
+        match veh.crossflow {
+            Crossflow::Mss => {
+                let dx = l / 10.0;
+                for k in 0..=10 {
+                    strip(-l / 2.0 + k as f64 * dx, dx, 1.0);
+                }
+            }
+            Crossflow::Gauss => {
+                // 4-point Gauss–Legendre on [0, 1] (Boncal's G4, GK4).
+                const NODES: [f64; 4] = [
+                    0.069431844202974,
+                    0.330009478207572,
+                    0.669990521792428,
+                    0.930568155797026,
+                ];
+                const WEIGHTS: [f64; 4] = [
+                    0.173927422568727,
+                    0.326072577431273,
+                    0.326072577431273,
+                    0.173927422568727,
+                ];
+                for (xi, wk) in NODES.iter().zip(WEIGHTS) {
+                    strip((xi - 0.5) * l, wk * l, -1.0);
+                }
+            }
+        }
+        (cy, cz, cm, cn)
+    }
+}

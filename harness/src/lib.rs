@@ -1,0 +1,19 @@
+//! `auv-harness`: an FMI 2.0 co-simulation master for the AUV FMUs (and anyone else's).
+//!
+//! Data flow: a [`scenario`] file names FMUs and how to wire them; [`package`] builds the
+//! project's own FMUs on demand; the [`importer`] loads each `.fmu` through the C ABI (with the
+//! C [`logger`] shim for FMU messages); the [`master`] steps the instances and feeds every
+//! communication point to the recorders ([`recording`] for Rerun `.rrd`, [`csv`]).
+//! [`cli`] is the `auv-cosim` command line.
+
+
+
+
+pub mod importer;
+pub mod logger;
+
+
+pub mod model_description;
+
+
+pub mod scenario;

@@ -1,0 +1,459 @@
+//! Scenario files: what to simulate, written by users in TOML.
+//!
+//! The file is deserialized with serde into structs that keep the source span of every name a
+//! user can get wrong (instance and variable names, connection strings), so that the master,
+//! which checks them against the model descriptions, can report `file:line:col: message`
+//! pointing at the offending text. Syntax errors come from the toml crate with its own span.
+//!
+//! ```toml
+//! start_time = 0.0          # optional, default 0
+//! stop_time = 60.0
+//! step = 0.01               # base communication step h [s]
+//! connections = ["autopilot.delta_s -> plant.delta_s_cmd"]
+//!
+//! [instances.plant]
+//! fmu = "AuvPlant"          # project FMU (model identifier) or a path to an .fmu
+//! decimation = 1            # steps every k base steps with step k*h
+//! record = ["@outputs", "@inputs", "some_local"]   # default ["@outputs"]
+//! [instances.plant.parameters]  # parameters / input start values, set before initialization
+//! n_cmd = 1500.0
+//!
+//! [[events]]                # set an input or tunable parameter at a time
+//! time = 5.0
+//! set = "plant.delta_s_cmd"
+//! value = 0.0872665
+//!
+//! [[probes]]                # derived signal: linear combination of variables
+//! name = "depth_error"
+//! expr = "plant.depth_meas - plant.z"
+//!
+//! [[metrics]]               # step-response figures printed at the end
+//! signal = "plant.theta"    # a variable or a probe name
+//! step_time = 5.0
+//! ```
+
+use anyhow::{bail, Context, Result};
+use serde::Deserialize;
+use serde_spanned::Spanned;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+/// A scenario error located in the file: `path:line:col: message`.
+#[derive(Debug, Clone)]
+pub struct ScenarioError {
+    pub file: PathBuf,
+    pub line: usize,
+    pub column: usize,
+    pub message: String,
+}
+
+impl fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}:{}:{}: {}",
+            self.file.display(),
+            self.line,
+            self.column,
+            self.message
+        )
+    }
+}
+
+impl std::error::Error for ScenarioError {}
+
+/// A number, boolean or string from the file (checked against the variable's type later).
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum Value {
+    Bool(bool),
+    Int(i64),
+    Float(f64),
+    Str(String),
+}
+
+impl Value {
+    /// The value as f64 for Real/Integer/Boolean variables, or a description of why not.
+    pub fn as_f64(&self) -> Option<f64> {
+        match self {
+            Value::Bool(b) => Some(*b as i32 as f64),
+            Value::Int(i) => Some(*i as f64),
+            Value::Float(f) => Some(*f),
+            Value::Str(_) => None,
+        }
+    }
+
+    /// Short type name for error messages.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Value::Bool(_) => "a boolean",
+            Value::Int(_) => "an integer",
+            Value::Float(_) => "a float",
+            Value::Str(_) => "a string",
+        }
+    }
+}
+
+/// How an instance names its FMU.
+#[derive(Debug, Clone)]
+pub enum FmuRef {
+    /// One of this workspace's FMUs, by model identifier (packaged on demand).
+    Project(String),
+    /// A path to an `.fmu`, already made absolute relative to the scenario file.
+    Path(PathBuf),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InstanceSpec {
+    pub fmu: Spanned<String>,
+    #[serde(default = "one")]
+    pub decimation: Spanned<u32>,
+    #[serde(default)]
+    pub parameters: BTreeMap<Spanned<String>, Spanned<Value>>,
+    pub record: Option<Vec<Spanned<String>>>,
+    #[serde(default)]
+    pub debug_logging: bool,
+}
+
+fn one() -> Spanned<u32> {
+    Spanned::new(0..0, 1)
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventSpec {
+    pub time: Spanned<f64>,
+    pub set: Spanned<String>,
+    pub value: Spanned<Value>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeSpec {
+    pub name: Spanned<String>,
+    pub expr: Spanned<String>,
+}
+
+/// A step response to characterise: rise time (10-90 %), settling time (band, default 2 %) and
+/// overshoot of `signal` after `step_time`, relative to its value at `step_time` and its final
+/// value (or `target` when given).
+#[derive(Debug, Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct MetricSpec {
+    pub signal: Spanned<String>,
+    pub step_time: f64,
+    pub target: Option<f64>,
+    #[serde(default = "default_band")]
+    pub band: f64,
+}
+
+fn default_band() -> f64 {
+    0.02
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScenario {
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(default)]
+    description: Option<String>,
+    #[serde(default)]
+    start_time: f64,
+    stop_time: Spanned<f64>,
+    step: Spanned<f64>,
+    #[serde(default)]
+    connections: Vec<Spanned<String>>,
+    instances: BTreeMap<Spanned<String>, InstanceSpec>,
+    #[serde(default)]
+    events: Vec<EventSpec>,
+    #[serde(default)]
+    probes: Vec<ProbeSpec>,
+    #[serde(default)]
+    metrics: Vec<MetricSpec>,
+}
+
+/// A connection `from.var -> to.var`, split and located.
+#[derive(Debug, Clone)]
+pub struct ConnectionSpec {
+    pub from: VarRef,
+    pub to: VarRef,
+    pub span: Range<usize>,
+}
+
+/// `instance.variable` (the variable part may itself contain dots, e.g. `a.b.c` → `a`, `b.c`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct VarRef {
+    pub instance: String,
+    pub variable: String,
+}
+
+impl fmt::Display for VarRef {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}.{}", self.instance, self.variable)
+    }
+}
+
+impl VarRef {
+    /// Split `inst.var` at the first dot.
+    pub fn parse(s: &str) -> Option<Self> {
+        let (i, v) = s.trim().split_once('.')?;
+        if i.is_empty() || v.is_empty() {
+            return None;
+        }
+        Some(Self {
+            instance: i.trim().to_string(),
+            variable: v.trim().to_string(),
+        })
+    }
+}
+
+/// A parsed scenario; keeps its text so later checks can point into it.
+#[derive(Debug)]
+pub struct Scenario {
+    pub path: PathBuf,
+    source: String,
+    pub name: String,
+    pub description: Option<String>,
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step: f64,
+    pub connections: Vec<ConnectionSpec>,
+    /// Instance name (with span) → spec, in name order.
+    pub instances: Vec<(Spanned<String>, InstanceSpec)>,
+    pub events: Vec<EventSpec>,
+    pub probes: Vec<ProbeSpec>,
+    pub metrics: Vec<MetricSpec>,
+}
+
+impl Scenario {
+    /// Read and parse a scenario file.
+    pub fn load(path: &Path) -> Result<Self> {
+        let source = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read scenario {}", path.display()))?;
+        Ok(Self::parse(path, source)?)
+    }
+
+    /// Parse scenario text (`path` is used for messages and relative FMU paths).
+    pub fn parse(path: &Path, source: String) -> Result<Self, ScenarioError> {
+        let raw: RawScenario = match toml::from_str(&source) {
+            Ok(r) => r,
+            Err(e) => {
+                let span = e.span().unwrap_or(0..0);
+                let msg = e.message().trim().to_string();
+                return Err(locate(path, &source, span, msg));
+            }
+        };
+        let mut s = Self {
+            path: path.to_path_buf(),
+            name: raw.name.unwrap_or_else(|| {
+                path.file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| "scenario".into())
+            }),
+            description: raw.description,
+            start_time: raw.start_time,
+            stop_time: *raw.stop_time.get_ref(),
+            step: *raw.step.get_ref(),
+            connections: Vec::new(),
+            instances: raw.instances.into_iter().collect(),
+            events: raw.events,
+            probes: raw.probes,
+            metrics: raw.metrics,
+            source,
+        };
+        if !(s.step > 0.0 && s.step.is_finite()) {
+            return Err(s.error(raw.step.span(), "step must be a positive number of seconds"));
+        }
+        if !(s.stop_time > s.start_time) {
+            return Err(s.error(
+                raw.stop_time.span(),
+                format!("stop_time must be after start_time ({})", s.start_time),
+            ));
+        }
+        if s.instances.is_empty() {
+            return Err(s.error(0..0, "no [instances.<name>] table"));
+        }
+        for (name, spec) in &s.instances {
+            if name.get_ref().is_empty() || name.get_ref().contains('.') {
+                return Err(s.error(name.span(), "instance names must be non-empty and contain no '.'"));
+            }
+            if *spec.decimation.get_ref() == 0 {
+                return Err(s.error(spec.decimation.span(), "decimation must be at least 1"));
+            }
+        }
+        for c in raw.connections {
+            let (from, to) = c.get_ref().split_once("->").ok_or_else(|| {
+                s.error(c.span(), format!("connection '{}' is not 'instance.output -> instance.input'", c.get_ref()))
+            })?;
+            let parse = |t: &str| {
+                VarRef::parse(t).ok_or_else(|| {
+                    s.error(c.span(), format!("'{}' in connection '{}' is not 'instance.variable'", t.trim(), c.get_ref()))
+                })
+            };
+            let conn = ConnectionSpec {
+                from: parse(from)?,
+                to: parse(to)?,
+                span: c.span(),
+            };
+            s.connections.push(conn);
+        }
+        Ok(s)
+    }
+
+    /// An error pointing at `span` of this file.
+    pub fn error(&self, span: Range<usize>, message: impl Into<String>) -> ScenarioError {
+        locate(&self.path, &self.source, span, message.into())
+    }
+
+    /// Resolve an instance's `fmu = "..."`: a name without '/' or ".fmu" is a project FMU.
+    pub fn fmu_ref(&self, spec: &InstanceSpec) -> FmuRef {
+        let s = spec.fmu.get_ref();
+        if s.ends_with(".fmu") || s.contains('/') {
+            let p = Path::new(s);
+            let base = self.path.parent().unwrap_or(Path::new("."));
+            FmuRef::Path(if p.is_absolute() {
+                p.to_path_buf()
+            } else {
+                base.join(p)
+            })
+        } else {
+            FmuRef::Project(s.clone())
+        }
+    }
+
+    /// Look up an instance spec by name.
+    pub fn instance(&self, name: &str) -> Option<&InstanceSpec> {
+        self.instances
+            .iter()
+            .find(|(n, _)| n.get_ref() == name)
+            .map(|(_, s)| s)
+    }
+}
+
+fn locate(path: &Path, source: &str, span: Range<usize>, message: String) -> ScenarioError {
+    let start = span.start.min(source.len());
+    let before = &source[..start];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rfind('\n').map(|i| start - i).unwrap_or(start + 1);
+    ScenarioError {
+        file: path.to_path_buf(),
+        line,
+        column,
+        message,
+    }
+}
+
+/// A parsed probe expression: `c0 + Σ cᵢ·varᵢ`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearExpr {
+    pub constant: f64,
+    pub terms: Vec<(f64, VarRef)>,
+}
+
+/// Parse `a.x - b.y`, `plant.psi - 0.5`, `2*a.x + 0.5*b.y`: a sum of terms, each a number, a
+/// variable, or `number * variable`. Deliberately small: probes are differences and scalings.
+pub fn parse_linear(expr: &str) -> Result<LinearExpr> {
+    let mut constant = 0.0;
+    let mut terms = Vec::new();
+    let mut rest = expr.trim();
+    if rest.is_empty() {
+        bail!("empty expression");
+    }
+    let mut sign = 1.0;
+    if let Some(r) = rest.strip_prefix('-') {
+        sign = -1.0;
+        rest = r.trim_start();
+    } else if let Some(r) = rest.strip_prefix('+') {
+        rest = r.trim_start();
+    }
+    loop {
+        // Take the term up to the next + or - that is not part of a number's exponent.
+        let bytes = rest.as_bytes();
+        let mut end = rest.len();
+        for i in 1..bytes.len() {
+            if (bytes[i] == b'+' || bytes[i] == b'-')
+                && !(matches!(bytes[i - 1], b'e' | b'E')
+                    && i >= 2
+                    && (bytes[i - 2].is_ascii_digit() || bytes[i - 2] == b'.'))
+            {
+                end = i;
+                break;
+            }
+        }
+        let term = rest[..end].trim();
+        let (coef, var) = match term.split_once('*') {
+            Some((a, b)) => {
+                let (a, b) = (a.trim(), b.trim());
+                if let Ok(c) = a.parse::<f64>() {
+                    (c, Some(b))
+                } else if let Ok(c) = b.parse::<f64>() {
+                    (c, Some(a))
+                } else {
+                    bail!("'{term}': a product needs a number on one side");
+                }
+            }
+            None => match term.parse::<f64>() {
+                Ok(c) => (c, None),
+                Err(_) => (1.0, Some(term)),
+            },
+        };
+        match var {
+            None => constant += sign * coef,
+            Some(v) => {
+                let r = VarRef::parse(v)
+                    .with_context(|| format!("'{v}' is not a number or 'instance.variable'"))?;
+                terms.push((sign * coef, r));
+            }
+        }
+        if end == rest.len() {
+            break;
+        }
+        sign = if bytes[end] == b'-' { -1.0 } else { 1.0 };
+        rest = rest[end + 1..].trim_start();
+        if rest.is_empty() {
+            bail!("expression ends with an operator");
+        }
+    }
+    Ok(LinearExpr { constant, terms })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn linear_expressions() {
+        let e = parse_linear("a.x - b.y").unwrap();
+        assert_eq!(e.terms.len(), 2);
+        assert_eq!(e.terms[1].0, -1.0);
+        let e = parse_linear("2*a.x + 1e-3 - b.y*0.5").unwrap();
+        assert_eq!(e.constant, 1e-3);
+        assert_eq!(e.terms[0].0, 2.0);
+        assert_eq!(e.terms[1], (-0.5, VarRef::parse("b.y").unwrap()));
+        assert!(parse_linear("a.x -").is_err());
+        assert!(parse_linear("a.x * b.y").is_err());
+    }
+
+    #[test]
+    fn syntax_error_has_line() {
+        let e = Scenario::parse(Path::new("s.toml"), "stop_time = 1\nstep = = 2\n".into()).unwrap_err();
+        assert_eq!(e.line, 2, "{e}");
+    }
+
+    #[test]
+    fn spans_point_at_names() {
+        let src = "stop_time = 1.0\nstep = 0.1\nconnections = [\"a.y -> b\"]\n[instances.a]\nfmu = \"x.fmu\"\n";
+        let e = Scenario::parse(Path::new("s.toml"), src.into()).unwrap_err();
+        assert_eq!(e.line, 3, "{e}");
+        assert!(e.message.contains("'b'"), "{e}");
+        let src = "stop_time = 1.0\nstep = 0.1\n[instances.a]\nfmu = \"x.fmu\"\n[instances.a.parameters]\nk = 2\n";
+        let s = Scenario::parse(Path::new("s.toml"), src.into()).unwrap();
+        let (k, v) = s.instances[0].1.parameters.iter().next().unwrap();
+        assert_eq!(s.error(k.span(), "x").line, 6);
+        assert_eq!(v.get_ref(), &Value::Int(2));
+    }
+}

@@ -1,1 +1,40 @@
-//! Control design.
+//! Control design for the AUV co-simulation: the linear-systems mathematics the autopilot FMUs and
+//! the harness use to compute their gains from the plant the user actually runs.
+//!
+//! Everything here is plain functions over plain data (`nalgebra::DMatrix<f64>`), so a design can
+//! be reproduced line by line against the seeds' own listings (Matrix-x `DISCRETIZE`,
+//! `POLEPLACE`, MATLAB `tf`, `stepinfo`, ...):
+//!
+//! * [`zoh`] — zero-order-hold discretization through the block matrix exponential;
+//! * [`riccati`] — continuous and discrete algebraic Riccati equations, `lqr` and `dlqr`, robust for
+//!   the model-following composite systems of seed 000 (uncontrollable modes at zero);
+//! * [`place`] — SISO pole placement, observers by duality, the setpoint gain N and the
+//!   disturbance-augmented observer of seed 001 ch. IV;
+//! * [`tf`] — state space to transfer function and polynomial helpers;
+//! * [`ss`] — a small state-space container with series / feedback interconnections;
+//! * [`pid`] — the parallel PID with derivative filter of seed 002 and its loops;
+//! * [`metrics`] — step responses and rise / settling / overshoot metrics;
+//! * [`eig`] — eigenvalues for reporting (closed-loop poles).
+//! * [`linearize`] — reserved for the linearization of the nonlinear plant (written by the lead).
+
+pub mod eig;
+pub mod linalg;
+pub mod linearize;
+pub mod metrics;
+pub mod pid;
+pub mod place;
+pub mod riccati;
+pub mod ss;
+pub mod tf;
+pub mod zoh;
+
+pub use nalgebra::{Complex, DMatrix, DVector};
+
+pub use eig::{closed_loop_poles, eigenvalues};
+pub use place::{
+    disturbance_observer, place, place_observer, setpoint_gain, setpoint_gain_continuous,
+    DisturbanceObserver, PlaceError,
+};
+pub use riccati::{care, care_residual, dare, dare_residual, dlqr, lqr, Lqr, RiccatiError};
+pub use tf::{ss2tf, TransferFunction};
+pub use zoh::{expm, zoh};

@@ -1,0 +1,653 @@
+//! Continuous (CARE) and discrete (DARE) algebraic Riccati equations and LQR gains.
+//!
+//! # Method, and why
+//!
+//! The model-following composite systems of seed 000 (eq. 4.26: plant, reference model and
+//! constant model commands in one state vector) have *exactly uncontrollable* modes — the whole
+//! reference model and the command states, which include repeated eigenvalues at zero. Their
+//! Hamiltonian (or symplectic pencil) then has eigenvalues on the imaginary axis (unit circle), so
+//! the n-dimensional stable invariant subspace that the eigenvector method of seed 000 eq. 4.7
+//! needs does not exist; seed 000 ch. V.C perturbed the zeros to `-λᵢ` to get distinct
+//! eigenvalues, which makes the problem solvable but extremely ill-conditioned (the cost of the
+//! command states grows like `1/λ`) and changes the answer by `O(λ)`.
+//!
+//! Here the uncontrollable part is removed *exactly* instead:
+//!
+//! 1. An orthogonal controllability staircase ([`crate::linalg::controllability_staircase`])
+//!    gives `Uᵀ A U = [[Ac, A12], [0, Au]]`, `Uᵀ B = [Bc; 0]` with `(Ac, Bc)` controllable.
+//!    Structural zeros stay exact zeros, so the composite's model and command states are
+//!    deflated without any tolerance games.
+//! 2. The Riccati equation of the controllable part `(Ac, Bc, Qcc, R)` is solved with the
+//!    structure-preserving doubling algorithm (SDA; Chu, Fan, Lin 2005 for the continuous case via
+//!    a Cayley transform, and the classic doubling for the discrete case). SDA only needs LU
+//!    solves, preserves the Hamiltonian/symplectic structure, converges quadratically, and still
+//!    converges (linearly) in the critical case of unobservable modes on the stability boundary.
+//!    One or two Newton–Kleinman (continuous) / Hewer (discrete) steps then polish the solution,
+//!    accepted only if they lower the residual.
+//! 3. The gain columns of the uncontrollable coordinates follow from a *linear* equation: the
+//!    cross block `Pcu` solves the Sylvester equation `Fᵀ Pcu + Pcu Au = −(Pcc A12 + Qcu)`
+//!    (discrete: the Stein equation `Pcu − Fᵀ Pcu Au = Fᵀ Pcc A12 + Qcu`), `F` the stable
+//!    closed-loop matrix of the controllable part. It is uniquely solvable whenever the
+//!    uncontrollable modes are not mirror images of closed-loop poles — in particular for modes
+//!    at zero (on the unit circle), which is exactly the seed 000 situation.
+//! 4. The uncontrollable block `Puu` solves a Lyapunov (Stein) equation that is singular for
+//!    modes at zero. If it is consistent (the modes are weighted zero) the minimum-norm solution
+//!    is taken and `P` is a genuine solution; otherwise the optimal cost of those modes is
+//!    infinite, no finite `P` exists, but the optimal gain still does: [`lqr`]/[`dlqr`] return it
+//!    with [`Lqr::complete`] `= false`, while [`care`]/[`dare`] report
+//!    [`RiccatiError::NoFiniteSolution`].
+//!
+//! Every result is checked: the relative residual (see [`care_residual`], [`dare_residual`]) of
+//! the equations that determine `K` (all of the Riccati equation when `P` is complete) must be
+//! below [`ACCEPT_RESIDUAL`], else an error is returned.
+
+use std::fmt;
+
+use nalgebra::{Complex, DMatrix};
+
+use crate::eig::eigenvalues;
+use crate::linalg::{controllability_staircase, fro, stein, sylvester, symmetrize};
+
+/// Relative residual above which a solution is rejected.
+pub const ACCEPT_RESIDUAL: f64 = 1e-8;
+/// Relative rank tolerance of the controllability staircase.
+pub const STAIRCASE_TOL: f64 = 1e-11;
+const MAX_DOUBLING: usize = 120;
+
+/// Why a Riccati equation or LQR problem could not be solved.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RiccatiError {
+    /// Matrix sizes do not agree; the message names the offending matrix.
+    Dimensions(String),
+    /// `Q` or `R` is not symmetric.
+    NotSymmetric(&'static str),
+    /// `R` is not positive definite (Cholesky failed).
+    RNotPositiveDefinite,
+    /// The doubling iteration did not converge (or produced non-finite numbers).
+    NotConverged {
+        /// Iterations performed.
+        iterations: usize,
+    },
+    /// The controllable part has no stabilizing solution (an unstable closed-loop pole remained:
+    /// typically an unobservable unstable mode, or a numerically uncontrollable one).
+    NoStabilizingSolution {
+        /// Largest closed-loop real part (continuous) or modulus (discrete).
+        worst_pole: f64,
+    },
+    /// The cross block `Pcu` (which the gain needs) has no solution: an uncontrollable mode is
+    /// the mirror image of a closed-loop pole (λ = −μ, or λμ = 1 in discrete time).
+    SingularCoupling,
+    /// No finite `P` exists (uncontrollable modes on the stability boundary carry a nonzero
+    /// weight: the optimal cost is infinite). The LQR gain still exists: use [`lqr`]/[`dlqr`].
+    NoFiniteSolution {
+        /// Relative residual of the best (least-squares) uncontrollable block.
+        residual: f64,
+    },
+    /// The final relative residual exceeded [`ACCEPT_RESIDUAL`].
+    Inaccurate {
+        /// The relative residual obtained.
+        relative_residual: f64,
+    },
+}
+
+impl fmt::Display for RiccatiError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RiccatiError::Dimensions(m) => write!(f, "Riccati: inconsistent dimensions: {m}"),
+            RiccatiError::NotSymmetric(w) => write!(f, "Riccati: {w} is not symmetric"),
+            RiccatiError::RNotPositiveDefinite => write!(f, "Riccati: R is not positive definite"),
+            RiccatiError::NotConverged { iterations } => write!(
+                f,
+                "Riccati: doubling iteration did not converge in {iterations} steps"
+            ),
+            RiccatiError::NoStabilizingSolution { worst_pole } => write!(
+                f,
+                "Riccati: no stabilizing solution (worst closed-loop pole {worst_pole:.3e}); \
+                 is (A, Q) detectable on the controllable subspace?"
+            ),
+            RiccatiError::SingularCoupling => write!(
+                f,
+                "Riccati: the Sylvester equation coupling uncontrollable modes is singular \
+                 (an uncontrollable mode mirrors a closed-loop pole)"
+            ),
+            RiccatiError::NoFiniteSolution { residual } => write!(
+                f,
+                "Riccati: no finite solution: weighted uncontrollable modes on the stability \
+                 boundary (least-squares residual {residual:.3e}); the LQR gain exists, use lqr/dlqr"
+            ),
+            RiccatiError::Inaccurate { relative_residual } => write!(
+                f,
+                "Riccati: relative residual {relative_residual:.3e} exceeds {ACCEPT_RESIDUAL:.0e}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for RiccatiError {}
+
+/// An LQR design: `u = −K x` minimizing `∫ xᵀQx + uᵀRu` (continuous) or `Σ xᵀQx + uᵀRu`
+/// (discrete).
+#[derive(Debug, Clone)]
+pub struct Lqr {
+    /// The gain, `m × n`.
+    pub k: DMatrix<f64>,
+    /// The Riccati solution. When [`Lqr::complete`] is false, its part on the uncontrollable
+    /// subspace is only a least-squares value (no finite solution exists there); `K` does not
+    /// depend on it.
+    pub p: DMatrix<f64>,
+    /// Whether `p` solves the whole Riccati equation.
+    pub complete: bool,
+    /// Relative residual of the equations that determine `K` (the whole equation if complete).
+    pub residual: f64,
+    /// Dimension of the exactly uncontrollable subspace that was deflated.
+    pub uncontrollable: usize,
+    /// Eigenvalues of `A − B K`, sorted.
+    pub poles: Vec<Complex<f64>>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Time {
+    Continuous,
+    Discrete,
+}
+
+fn check_inputs(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), RiccatiError> {
+    let n = a.nrows();
+    let m = b.ncols();
+    if a.ncols() != n {
+        return Err(RiccatiError::Dimensions(format!(
+            "A is {}×{}",
+            n,
+            a.ncols()
+        )));
+    }
+    if b.nrows() != n {
+        return Err(RiccatiError::Dimensions(format!(
+            "B has {} rows, A has {n}",
+            b.nrows()
+        )));
+    }
+    if q.nrows() != n || q.ncols() != n {
+        return Err(RiccatiError::Dimensions(format!(
+            "Q is {}×{}, expected {n}×{n}",
+            q.nrows(),
+            q.ncols()
+        )));
+    }
+    if r.nrows() != m || r.ncols() != m {
+        return Err(RiccatiError::Dimensions(format!(
+            "R is {}×{}, expected {m}×{m}",
+            r.nrows(),
+            r.ncols()
+        )));
+    }
+    let asym = |x: &DMatrix<f64>| fro(&(x - x.transpose())) > 1e-10 * fro(x).max(1e-300);
+    if asym(q) {
+        return Err(RiccatiError::NotSymmetric("Q"));
+    }
+    if asym(r) {
+        return Err(RiccatiError::NotSymmetric("R"));
+    }
+    let r = symmetrize(r);
+    if m > 0 && r.clone().cholesky().is_none() {
+        return Err(RiccatiError::RNotPositiveDefinite);
+    }
+    Ok((symmetrize(q), r))
+}
+
+fn r_inv_times(r: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
+    r.clone()
+        .cholesky()
+        .expect("R checked positive definite")
+        .solve(x)
+}
+
+/// `Aᵀ P + P A − P B R⁻¹ Bᵀ P + Q`.
+pub fn care_residual_matrix(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> DMatrix<f64> {
+    let g = b * r_inv_times(r, &b.transpose());
+    a.transpose() * p + p * a - p * &g * p + q
+}
+
+fn care_scale(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> f64 {
+    let g = b * r_inv_times(r, &b.transpose());
+    let np = fro(p);
+    (fro(q) + 2.0 * fro(a) * np + fro(&g) * np * np).max(f64::MIN_POSITIVE)
+}
+
+/// Relative CARE residual
+/// `‖Aᵀ P + P A − P G P + Q‖_F / (‖Q‖_F + 2‖A‖_F‖P‖_F + ‖G‖_F‖P‖_F²)`, `G = B R⁻¹ Bᵀ`:
+/// the residual measured against the size of the terms that cancel in it, so it is ~ machine
+/// precision for a backward-stable solution regardless of the scaling of the problem.
+pub fn care_residual(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> f64 {
+    fro(&care_residual_matrix(a, b, q, r, p)) / care_scale(a, b, q, r, p)
+}
+
+/// `Aᵀ P A − P − Aᵀ P B (R + Bᵀ P B)⁻¹ Bᵀ P A + Q`.
+pub fn dare_residual_matrix(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> DMatrix<f64> {
+    let s = r + b.transpose() * p * b;
+    let bpa = b.transpose() * p * a;
+    let corr = bpa.transpose()
+        * s.lu()
+            .solve(&bpa)
+            .unwrap_or_else(|| DMatrix::from_element(bpa.nrows(), bpa.ncols(), f64::NAN));
+    a.transpose() * p * a - p - corr + q
+}
+
+fn dare_scale(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> f64 {
+    let s = r + b.transpose() * p * b;
+    let bpa = b.transpose() * p * a;
+    let corr = bpa.transpose()
+        * s.lu()
+            .solve(&bpa)
+            .unwrap_or_else(|| DMatrix::from_element(bpa.nrows(), bpa.ncols(), f64::NAN));
+    let na = fro(a);
+    (fro(q) + fro(p) + na * na * fro(p) + fro(&corr)).max(f64::MIN_POSITIVE)
+}
+
+/// Relative DARE residual
+/// `‖AᵀPA − P − AᵀPB(R+BᵀPB)⁻¹BᵀPA + Q‖_F / (‖Q‖_F + ‖P‖_F + ‖A‖_F²‖P‖_F + ‖AᵀPB(R+BᵀPB)⁻¹BᵀPA‖_F)`.
+pub fn dare_residual(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> f64 {
+    fro(&dare_residual_matrix(a, b, q, r, p)) / dare_scale(a, b, q, r, p)
+}
+
+/// The doubling iteration on a pencil in standard symplectic form
+/// `M = [[A, 0], [−H, I]]`, `L = [[I, G], [0, Aᵀ]]`; `H_k` converges to the stabilizing
+/// solution. Returns `(H_∞, iterations)`.
+fn doubling(
+    mut a: DMatrix<f64>,
+    mut g: DMatrix<f64>,
+    mut h: DMatrix<f64>,
+) -> Result<DMatrix<f64>, RiccatiError> {
+    let n = a.nrows();
+    let id = DMatrix::<f64>::identity(n, n);
+    for it in 0..MAX_DOUBLING {
+        let w = &id + &g * &h;
+        let lu = w.lu();
+        let (wa, wg) = match (lu.solve(&a), lu.solve(&g)) {
+            (Some(x), Some(y)) => (x, y),
+            _ => return Err(RiccatiError::NotConverged { iterations: it }),
+        };
+        let at = a.transpose();
+        let a1 = &a * &wa;
+        let g1 = &g + &a * wg * &at;
+        let dh = &at * &h * &wa;
+        let h1 = &h + &dh;
+        a = a1;
+        g = symmetrize(&g1);
+        h = symmetrize(&h1);
+        if !h.iter().all(|x| x.is_finite()) || !a.iter().all(|x| x.is_finite()) {
+            return Err(RiccatiError::NotConverged { iterations: it + 1 });
+        }
+        if fro(&dh) <= 1e-15 * fro(&h) || fro(&dh) == 0.0 {
+            return Ok(h);
+        }
+    }
+    Err(RiccatiError::NotConverged {
+        iterations: MAX_DOUBLING,
+    })
+}
+
+/// SDA for `Aᵀ X + X A − X G X + H = 0` (Chu, Fan & Lin 2005): the Cayley transform
+/// `(ℋ + γI)(ℋ − γI)⁻¹` of the Hamiltonian maps the open left half plane into the unit disk and
+/// is brought to standard symplectic form with
+/// `Aγ = A − γI`, `Kγ = Aγ + G Aγ⁻ᵀ H`,
+/// `A₀ = I + 2γ Kγ⁻¹`, `G₀ = 2γ Aγ⁻¹ G Kγ⁻ᵀ`, `H₀ = 2γ Kγ⁻ᵀ H Aγ⁻¹`.
+/// `γ = 1.01 (‖A‖_F + √(‖G‖_F‖H‖_F))` exceeds the spectral radius of ℋ, so `ℋ − γI`
+/// (hence `Aγ` and `Kγ`) is nonsingular.
+fn sda_care(
+    a: &DMatrix<f64>,
+    g: &DMatrix<f64>,
+    h: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, RiccatiError> {
+    let n = a.nrows();
+    let id = DMatrix::<f64>::identity(n, n);
+    let mut gamma = 1.01 * (fro(a) + (fro(g) * fro(h)).sqrt());
+    if gamma <= 0.0 || !gamma.is_finite() {
+        gamma = 1.0;
+    }
+    let a_g = a - &id * gamma;
+    let a_g_inv = a_g
+        .clone()
+        .lu()
+        .try_inverse()
+        .ok_or(RiccatiError::NotConverged { iterations: 0 })?;
+    let k_g = &a_g + g * a_g_inv.transpose() * h;
+    let k_g_inv = k_g
+        .lu()
+        .try_inverse()
+        .ok_or(RiccatiError::NotConverged { iterations: 0 })?;
+    let a0 = &id + &k_g_inv * (2.0 * gamma);
+    let g0 = symmetrize(&(&a_g_inv * g * k_g_inv.transpose() * (2.0 * gamma)));
+    let h0 = symmetrize(&(k_g_inv.transpose() * h * &a_g_inv * (2.0 * gamma)));
+    doubling(a0, g0, h0)
+}
+
+fn gain(
+    t: Time,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> DMatrix<f64> {
+    match t {
+        Time::Continuous => r_inv_times(r, &(b.transpose() * p)),
+        Time::Discrete => {
+            let s = symmetrize(&(r + b.transpose() * p * b));
+            s.cholesky()
+                .map(|c| c.solve(&(b.transpose() * p * a)))
+                .unwrap_or_else(|| DMatrix::from_element(b.ncols(), a.ncols(), f64::NAN))
+        }
+    }
+}
+
+fn residual_rel(
+    t: Time,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> f64 {
+    match t {
+        Time::Continuous => care_residual(a, b, q, r, p),
+        Time::Discrete => dare_residual(a, b, q, r, p),
+    }
+}
+
+/// Worst closed-loop pole: max real part (continuous) or max modulus (discrete).
+fn worst_pole(t: Time, f: &DMatrix<f64>) -> f64 {
+    let ev = eigenvalues(f).unwrap_or_default();
+    match t {
+        Time::Continuous => ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max),
+        Time::Discrete => ev
+            .iter()
+            .map(|z| z.norm())
+            .fold(f64::NEG_INFINITY, f64::max),
+    }
+}
+
+/// Stabilizing solution of the Riccati equation of a controllable `(a, b)`, SDA + Newton polish.
+fn solve_controllable(
+    t: Time,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, RiccatiError> {
+    let g = symmetrize(&(b * r_inv_times(r, &b.transpose())));
+    let mut p = match t {
+        Time::Continuous => sda_care(a, &g, q)?,
+        Time::Discrete => doubling(a.clone(), g.clone(), q.clone())?,
+    };
+    let mut res = residual_rel(t, a, b, q, r, &p);
+    // Newton–Kleinman / Hewer polish: one Lyapunov (Stein) solve with the current closed loop.
+    for _ in 0..2 {
+        if res < 1e-15 {
+            break;
+        }
+        let k = gain(t, a, b, r, &p);
+        let f = a - b * &k;
+        let strict = match t {
+            Time::Continuous => worst_pole(t, &f) < 0.0,
+            Time::Discrete => worst_pole(t, &f) < 1.0,
+        };
+        if !strict {
+            break;
+        }
+        let rhs = q + k.transpose() * r * &k;
+        let (p1, s) = match t {
+            Time::Continuous => sylvester(&f.transpose(), &f, &(-rhs)),
+            Time::Discrete => stein(&f.transpose(), &f, &rhs),
+        };
+        if s.singular {
+            break;
+        }
+        let p1 = symmetrize(&p1);
+        let res1 = residual_rel(t, a, b, q, r, &p1);
+        if res1 < res {
+            p = p1;
+            res = res1;
+        } else {
+            break;
+        }
+    }
+    Ok(p)
+}
+
+fn solve(
+    t: Time,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<Lqr, RiccatiError> {
+    let (q, r) = check_inputs(a, b, q, r)?;
+    let n = a.nrows();
+    let m = b.ncols();
+    let (u, nc) = controllability_staircase(a, b, STAIRCASE_TOL);
+    let nu = n - nc;
+    let ut = u.transpose();
+    let at = &ut * a * &u;
+    let bt = &ut * b;
+    let qt = symmetrize(&(&ut * &q * &u));
+    let ac = at.view((0, 0), (nc, nc)).into_owned();
+    let a12 = at.view((0, nc), (nc, nu)).into_owned();
+    let au = at.view((nc, nc), (nu, nu)).into_owned();
+    let bc = bt.view((0, 0), (nc, m)).into_owned();
+    let qcc = qt.view((0, 0), (nc, nc)).into_owned();
+    let qcu = qt.view((0, nc), (nc, nu)).into_owned();
+    let quu = qt.view((nc, nc), (nu, nu)).into_owned();
+
+    // 1. Controllable part.
+    let pcc = if nc > 0 {
+        solve_controllable(t, &ac, &bc, &qcc, &r)?
+    } else {
+        DMatrix::zeros(0, 0)
+    };
+    let kc = gain(t, &ac, &bc, &r, &pcc);
+    let f = &ac - &bc * &kc;
+    if nc > 0 {
+        let w = worst_pole(t, &f);
+        let limit = match t {
+            Time::Continuous => 1e-8 * (1.0 + fro(&ac)),
+            Time::Discrete => 1.0 + 1e-8,
+        };
+        if w.is_nan() || w > limit {
+            return Err(RiccatiError::NoStabilizingSolution { worst_pole: w });
+        }
+    }
+
+    // 2. Cross block and the gain on the uncontrollable coordinates.
+    let g = symmetrize(&(&bc * r_inv_times(&r, &bc.transpose())));
+    let (pcu, ku) = if nu > 0 && nc > 0 {
+        let (pcu, s) = match t {
+            Time::Continuous => sylvester(&f.transpose(), &au, &(-(&pcc * &a12 + &qcu))),
+            Time::Discrete => stein(&f.transpose(), &au, &(f.transpose() * &pcc * &a12 + &qcu)),
+        };
+        if s.singular && s.residual > 1e-10 {
+            return Err(RiccatiError::SingularCoupling);
+        }
+        let ku = match t {
+            Time::Continuous => r_inv_times(&r, &(bc.transpose() * &pcu)),
+            Time::Discrete => {
+                let sm = symmetrize(&(&r + bc.transpose() * &pcc * &bc));
+                sm.cholesky()
+                    .ok_or(RiccatiError::RNotPositiveDefinite)?
+                    .solve(&(bc.transpose() * (&pcc * &a12 + &pcu * &au)))
+            }
+        };
+        (pcu, ku)
+    } else {
+        (DMatrix::zeros(nc, nu), DMatrix::zeros(m, nu))
+    };
+
+    // 3. Uncontrollable block (does not influence K).
+    let (puu, complete, uu_res) = if nu > 0 {
+        let (x, s) = match t {
+            Time::Continuous => {
+                let rhs = &quu + a12.transpose() * &pcu + pcu.transpose() * &a12
+                    - pcu.transpose() * &g * &pcu;
+                sylvester(&au.transpose(), &au, &(-rhs))
+            }
+            Time::Discrete => {
+                let mm = &a12 - &bc * &ku;
+                let rhs = mm.transpose() * &pcc * &mm
+                    + au.transpose() * pcu.transpose() * &mm
+                    + mm.transpose() * &pcu * &au
+                    + ku.transpose() * &r * &ku
+                    + &quu;
+                stein(&au.transpose(), &au, &rhs)
+            }
+        };
+        let ok = !s.singular || s.residual <= 1e-10;
+        (symmetrize(&x), ok, s.residual)
+    } else {
+        (DMatrix::zeros(0, 0), true, 0.0)
+    };
+
+    let mut pt = DMatrix::<f64>::zeros(n, n);
+    pt.view_mut((0, 0), (nc, nc)).copy_from(&pcc);
+    pt.view_mut((0, nc), (nc, nu)).copy_from(&pcu);
+    pt.view_mut((nc, 0), (nu, nc)).copy_from(&pcu.transpose());
+    pt.view_mut((nc, nc), (nu, nu)).copy_from(&puu);
+    let p = symmetrize(&(&u * pt * &ut));
+    let mut kt = DMatrix::<f64>::zeros(m, n);
+    kt.view_mut((0, 0), (m, nc)).copy_from(&kc);
+    kt.view_mut((0, nc), (m, nu)).copy_from(&ku);
+    let k = kt * &ut;
+
+    let res_m = match t {
+        Time::Continuous => care_residual_matrix(a, b, &q, &r, &p),
+        Time::Discrete => dare_residual_matrix(a, b, &q, &r, &p),
+    };
+    let scale = match t {
+        Time::Continuous => care_scale(a, b, &q, &r, &p),
+        Time::Discrete => dare_scale(a, b, &q, &r, &p),
+    };
+    let residual = if complete {
+        fro(&res_m) / scale
+    } else {
+        let rt = &ut * res_m * &u;
+        fro(&rt.rows(0, nc).into_owned()) / scale
+    };
+    if residual.is_nan() || residual > ACCEPT_RESIDUAL {
+        return Err(RiccatiError::Inaccurate {
+            relative_residual: residual,
+        });
+    }
+    let _ = uu_res;
+    let poles = eigenvalues(&(a - b * &k)).unwrap_or_default();
+    Ok(Lqr {
+        k,
+        p,
+        complete,
+        residual,
+        uncontrollable: nu,
+        poles,
+    })
+}
+
+/// Continuous LQR: `u = −K x`, `K = R⁻¹ Bᵀ P`, `P` from the CARE
+/// `Aᵀ P + P A − P B R⁻¹ Bᵀ P + Q = 0`. Exactly uncontrollable modes (also on the imaginary
+/// axis) are deflated first; see the module documentation.
+pub fn lqr(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<Lqr, RiccatiError> {
+    solve(Time::Continuous, a, b, q, r)
+}
+
+/// Discrete LQR: `u_k = −K x_k`, `K = (R + Bᵀ P B)⁻¹ Bᵀ P A`, `P` from the DARE
+/// `P = Aᵀ P A − Aᵀ P B (R + Bᵀ P B)⁻¹ Bᵀ P A + Q` (MATLAB `dlqr`, Matrix-x `DREGULATOR`).
+pub fn dlqr(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<Lqr, RiccatiError> {
+    solve(Time::Discrete, a, b, q, r)
+}
+
+/// Solution `P` of the CARE (symmetric, stabilizing on the controllable subspace). Fails with
+/// [`RiccatiError::NoFiniteSolution`] when weighted uncontrollable modes on the imaginary axis
+/// make the cost infinite.
+pub fn care(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, RiccatiError> {
+    let s = lqr(a, b, q, r)?;
+    finish(s, Time::Continuous, a, b, q, r)
+}
+
+/// Solution `P` of the DARE; see [`care`].
+pub fn dare(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, RiccatiError> {
+    let s = dlqr(a, b, q, r)?;
+    finish(s, Time::Discrete, a, b, q, r)
+}
+
+fn finish(
+    s: Lqr,
+    t: Time,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, RiccatiError> {
+    if s.complete {
+        Ok(s.p)
+    } else {
+        Err(RiccatiError::NoFiniteSolution {
+            residual: residual_rel(t, a, b, q, r, &s.p),
+        })
+    }
+}

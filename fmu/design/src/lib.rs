@@ -31,10 +31,13 @@ pub mod zoh;
 pub use nalgebra::{Complex, DMatrix, DVector};
 
 pub use eig::{closed_loop_poles, eigenvalues};
+pub use metrics::{dc_gain, dstep, step_metrics, step_response, StepMetrics};
+pub use pid::{depth_cascade, pid, Pid};
 pub use place::{
     disturbance_observer, place, place_observer, setpoint_gain, setpoint_gain_continuous,
     DisturbanceObserver, PlaceError,
 };
 pub use riccati::{care, care_residual, dare, dare_residual, dlqr, lqr, Lqr, RiccatiError};
+pub use ss::StateSpace;
 pub use tf::{ss2tf, TransferFunction};
 pub use zoh::{expm, zoh};

@@ -74,6 +74,13 @@ pub enum RiccatiError {
         /// Largest closed-loop real part (continuous) or modulus (discrete).
         worst_pole: f64,
     },
+    /// An exactly uncontrollable mode is strictly unstable (outside the closed left half plane /
+    /// unit disk): no gain can stabilize it. Modes *on* the boundary (the integrators and
+    /// constant commands of model-following composites) are accepted.
+    NotStabilizable {
+        /// Worst uncontrollable pole: real part (continuous) or modulus (discrete).
+        worst_pole: f64,
+    },
     /// The cross block `Pcu` (which the gain needs) has no solution: an uncontrollable mode is
     /// the mirror image of a closed-loop pole (λ = −μ, or λμ = 1 in discrete time).
     SingularCoupling,
@@ -104,6 +111,11 @@ impl fmt::Display for RiccatiError {
                 f,
                 "Riccati: no stabilizing solution (worst closed-loop pole {worst_pole:.3e}); \
                  is (A, Q) detectable on the controllable subspace?"
+            ),
+            RiccatiError::NotStabilizable { worst_pole } => write!(
+                f,
+                "Riccati: (A, B) is not stabilizable: an uncontrollable mode is unstable \
+                 ({worst_pole:.3e})"
             ),
             RiccatiError::SingularCoupling => write!(
                 f,
@@ -479,6 +491,17 @@ fn solve(
     let qcu = qt.view((0, nc), (nc, nu)).into_owned();
     let quu = qt.view((nc, nc), (nu, nu)).into_owned();
 
+    if nu > 0 {
+        let w = worst_pole(t, &au);
+        let limit = match t {
+            Time::Continuous => 1e-8 * (1.0 + fro(&au)),
+            Time::Discrete => 1.0 + 1e-8,
+        };
+        if w.is_nan() || w > limit {
+            return Err(RiccatiError::NotStabilizable { worst_pole: w });
+        }
+    }
+
     // 1. Controllable part.
     let pcc = if nc > 0 {
         solve_controllable(t, &ac, &bc, &qcc, &r)?
@@ -523,7 +546,7 @@ fn solve(
     };
 
     // 3. Uncontrollable block (does not influence K).
-    let (puu, complete, uu_res) = if nu > 0 {
+    let (puu, complete) = if nu > 0 {
         let (x, s) = match t {
             Time::Continuous => {
                 let rhs = &quu + a12.transpose() * &pcu + pcu.transpose() * &a12
@@ -541,9 +564,9 @@ fn solve(
             }
         };
         let ok = !s.singular || s.residual <= 1e-10;
-        (symmetrize(&x), ok, s.residual)
+        (symmetrize(&x), ok)
     } else {
-        (DMatrix::zeros(0, 0), true, 0.0)
+        (DMatrix::zeros(0, 0), true)
     };
 
     let mut pt = DMatrix::<f64>::zeros(n, n);
@@ -576,7 +599,6 @@ fn solve(
             relative_residual: residual,
         });
     }
-    let _ = uu_res;
     let poles = eigenvalues(&(a - b * &k)).unwrap_or_default();
     Ok(Lqr {
         k,

@@ -3,17 +3,17 @@
 //! Data flow: a [`scenario`] file names FMUs and how to wire them; [`package`] builds the
 //! project's own FMUs on demand; the [`importer`] loads each `.fmu` through the C ABI (with the
 //! C [`logger`] shim for FMU messages); the [`master`] steps the instances and feeds every
-//! communication point to the recorders ([`recording`] for Rerun `.rrd`, [`csv`]).
+//! communication point to the sinks ([`recording`] for Rerun `.rrd`, [`csv`], [`metrics`]).
 //! [`cli`] is the `auv-cosim` command line.
 
-
-
-
+pub mod cli;
+pub mod csv;
+pub mod docs;
 pub mod importer;
 pub mod logger;
-
-
+pub mod master;
+pub mod metrics;
 pub mod model_description;
-
-
+pub mod package;
+pub mod recording;
 pub mod scenario;

@@ -1,1 +1,4 @@
-fn main(){}
+//! `auv-cosim`: see `auv_harness::cli` for the commands.
+fn main() -> std::process::ExitCode {
+    auv_harness::cli::main()
+}

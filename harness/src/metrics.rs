@@ -1,0 +1,123 @@
+//! Step-response figures (`[[metrics]]` in a scenario): 10-90 % rise time, settling time into a
+//! band (default 2 %) around the final value, and overshoot in percent of the step. Computed in
+//! the harness from the recorded series so closed-loop scenarios can be judged from the summary.
+
+use crate::master::{Layout, Row, Sink};
+use crate::scenario::MetricSpec;
+use anyhow::Result;
+
+/// Results for one signal; `None` where the signal never reached the level.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepMetrics {
+    pub rise: Option<f64>,
+    pub settling: Option<f64>,
+    pub overshoot_percent: f64,
+    pub initial: f64,
+    pub final_value: f64,
+}
+
+/// Compute the figures for samples `(t, y)` of a step applied at `step_time`.
+pub fn step_metrics(t: &[f64], y: &[f64], step_time: f64, target: Option<f64>, band: f64) -> Option<StepMetrics> {
+    let i0 = t.iter().rposition(|&x| x <= step_time + 1e-12)?;
+    let y0 = y[i0];
+    let yf = target.unwrap_or(*y.last()?);
+    let dy = yf - y0;
+    if dy == 0.0 {
+        return None;
+    }
+    let frac = |v: f64| (v - y0) / dy;
+    let cross = |level: f64| (i0..t.len()).find(|&i| frac(y[i]) >= level).map(|i| t[i]);
+    let rise = match (cross(0.1), cross(0.9)) {
+        (Some(a), Some(b)) => Some(b - a),
+        _ => None,
+    };
+    let last_out = (i0..t.len()).rev().find(|&i| (y[i] - yf).abs() > band * dy.abs());
+    let settling = match last_out {
+        None => Some(0.0),
+        Some(i) if i + 1 < t.len() => Some(t[i + 1] - step_time),
+        Some(_) => None,
+    };
+    let peak = (i0..t.len()).map(|i| frac(y[i])).fold(f64::NEG_INFINITY, f64::max);
+    Some(StepMetrics {
+        rise,
+        settling,
+        overshoot_percent: ((peak - 1.0) * 100.0).max(0.0),
+        initial: y0,
+        final_value: yf,
+    })
+}
+
+/// Collects the series the scenario's `[[metrics]]` ask for, and formats the report lines.
+pub struct MetricsCollector {
+    specs: Vec<(MetricSpec, usize)>,
+    t: Vec<f64>,
+    y: Vec<Vec<f64>>,
+}
+
+impl MetricsCollector {
+    pub fn new(specs: &[MetricSpec], layout: &Layout) -> Self {
+        let specs: Vec<(MetricSpec, usize)> = specs
+            .iter()
+            .filter_map(|m| layout.column(m.signal.get_ref()).map(|c| (m.clone(), c)))
+            .collect();
+        let y = vec![Vec::new(); specs.len()];
+        Self { specs, t: Vec::new(), y }
+    }
+
+    /// `metrics <signal>: rise=<s> settling=<s> overshoot=<%>` for each requested signal.
+    pub fn report(&self) -> Vec<String> {
+        let f = |x: Option<f64>| x.map(|v| format!("{v:.3}")).unwrap_or_else(|| "n/a".into());
+        self.specs
+            .iter()
+            .zip(&self.y)
+            .map(|((m, _), y)| {
+                match step_metrics(&self.t, y, m.step_time, m.target, m.band) {
+                    Some(s) => format!(
+                        "metrics {}: rise={} settling={} overshoot={:.2}% (from {:.6} to {:.6})",
+                        m.signal.get_ref(),
+                        f(s.rise),
+                        f(s.settling),
+                        s.overshoot_percent,
+                        s.initial,
+                        s.final_value
+                    ),
+                    None => format!("metrics {}: no step after t = {}", m.signal.get_ref(), m.step_time),
+                }
+            })
+            .collect()
+    }
+}
+
+impl Sink for MetricsCollector {
+    fn row(&mut self, row: &Row) -> Result<()> {
+        if self.specs.is_empty() {
+            return Ok(());
+        }
+        self.t.push(row.time);
+        for ((_, c), y) in self.specs.iter().zip(self.y.iter_mut()) {
+            y.push(row.values[*c]);
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_order_step() {
+        // y = 1 - exp(-(t-1)/tau) after t = 1: rise = tau ln 9, 2 % settling = tau ln 50.
+        let tau = 0.5;
+        let t: Vec<f64> = (0..=20000).map(|i| i as f64 * 1e-3).collect();
+        let y: Vec<f64> = t.iter().map(|&t| if t <= 1.0 { 0.0 } else { 1.0 - (-(t - 1.0) / tau).exp() }).collect();
+        let m = step_metrics(&t, &y, 1.0, Some(1.0), 0.02).unwrap();
+        assert!((m.rise.unwrap() - tau * 9f64.ln()).abs() < 2e-3, "{m:?}");
+        assert!((m.settling.unwrap() - tau * 50f64.ln()).abs() < 2e-3, "{m:?}");
+        assert_eq!(m.overshoot_percent, 0.0);
+    }
+}

@@ -1,0 +1,227 @@
+//! `auv-cosim package`: build the workspace's FMU crates and zip them into `.fmu` archives.
+//!
+//! An FMU crate is any workspace package with `[package.metadata.fmu] model-identifier = "Id"`
+//! (found with `cargo metadata`, so adding an FMU needs no change here). Each is built with
+//! `cargo build --release -p <crate>` and packed as `<workspace>/target/fmu/<Id>.fmu` with the
+//! checked-in `modelDescription/<Id>.xml` (the FMU crates generate and test that file), the
+//! renamed `binaries/linux64/<Id>.so` and a generated `documentation/index.html`. The cargo target
+//! directory comes from `cargo metadata` (it honours `CARGO_TARGET_DIR`, which CI points outside
+//! the clone), but the archives always go to the workspace's own `target/fmu/`.
+
+use crate::model_description::ModelDescription;
+use anyhow::{bail, Context, Result};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::SystemTime;
+
+/// The workspace root, fixed at compile time (harness/..).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("harness has a parent directory")
+        .to_path_buf()
+}
+
+/// Where `package` writes archives.
+pub fn fmu_dir() -> PathBuf {
+    workspace_root().join("target").join("fmu")
+}
+
+/// One FMU crate of the workspace.
+#[derive(Debug, Clone)]
+pub struct FmuCrate {
+    pub package: String,
+    pub model_identifier: String,
+    /// Directory of the crate's Cargo.toml.
+    pub dir: PathBuf,
+    /// Directories of its workspace path dependencies (their sources make the FMU stale too).
+    pub path_deps: Vec<PathBuf>,
+    /// The `.so` cargo builds: `<target>/release/lib<crate_with_underscores>.so`.
+    pub library: PathBuf,
+}
+
+impl FmuCrate {
+    /// `target/fmu/<Id>.fmu`.
+    pub fn archive(&self) -> PathBuf {
+        fmu_dir().join(format!("{}.fmu", self.model_identifier))
+    }
+
+    /// `modelDescription/<Id>.xml`.
+    pub fn model_description(&self) -> PathBuf {
+        workspace_root()
+            .join("modelDescription")
+            .join(format!("{}.xml", self.model_identifier))
+    }
+
+    /// Is the archive missing or older than the library, the XML or any source it is built from?
+    pub fn is_stale(&self) -> bool {
+        let Some(archive) = mtime(&self.archive()) else {
+            return true;
+        };
+        let mut newest = mtime(&self.model_description()).unwrap_or(SystemTime::UNIX_EPOCH);
+        if let Some(t) = mtime(&self.library) {
+            newest = newest.max(t);
+        }
+        for d in std::iter::once(&self.dir).chain(&self.path_deps) {
+            newest = newest.max(newest_in(&d.join("src"))).max(mtime(&d.join("Cargo.toml")).unwrap_or(SystemTime::UNIX_EPOCH));
+        }
+        newest > archive
+    }
+}
+
+fn mtime(p: &Path) -> Option<SystemTime> {
+    std::fs::metadata(p).and_then(|m| m.modified()).ok()
+}
+
+fn newest_in(dir: &Path) -> SystemTime {
+    let mut t = SystemTime::UNIX_EPOCH;
+    if let Ok(rd) = std::fs::read_dir(dir) {
+        for e in rd.flatten() {
+            let p = e.path();
+            t = t.max(if p.is_dir() { newest_in(&p) } else { mtime(&p).unwrap_or(t) });
+        }
+    }
+    t
+}
+
+fn cargo() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
+}
+
+/// The workspace's FMU crates, from `cargo metadata`.
+pub fn fmu_crates() -> Result<Vec<FmuCrate>> {
+    let root = workspace_root();
+    let out = Command::new(cargo())
+        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .current_dir(&root)
+        .output()
+        .context("cannot run cargo metadata")?;
+    if !out.status.success() {
+        bail!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let meta: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+    let target = PathBuf::from(
+        meta["target_directory"]
+            .as_str()
+            .context("cargo metadata has no target_directory")?,
+    );
+    let packages = meta["packages"].as_array().cloned().unwrap_or_default();
+    let dir_of = |name: &str| -> Option<PathBuf> {
+        packages
+            .iter()
+            .find(|p| p["name"] == name)
+            .and_then(|p| p["manifest_path"].as_str())
+            .and_then(|m| Path::new(m).parent().map(Path::to_path_buf))
+    };
+    let mut crates = Vec::new();
+    for p in &packages {
+        let Some(id) = p["metadata"]["fmu"]["model-identifier"].as_str() else {
+            continue;
+        };
+        let name = p["name"].as_str().unwrap_or_default().to_string();
+        let path_deps = p["dependencies"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter(|d| d["path"].is_string())
+            .filter_map(|d| d["name"].as_str().and_then(dir_of))
+            .collect();
+        crates.push(FmuCrate {
+            library: target
+                .join("release")
+                .join(format!("lib{}.so", name.replace('-', "_"))),
+            dir: dir_of(&name).unwrap_or_default(),
+            package: name,
+            model_identifier: id.to_string(),
+            path_deps,
+        });
+    }
+    Ok(crates)
+}
+
+/// Build and package `crates` (all of them in one cargo invocation).
+pub fn package(crates: &[FmuCrate]) -> Result<Vec<PathBuf>> {
+    if crates.is_empty() {
+        return Ok(vec![]);
+    }
+    let mut cmd = Command::new(cargo());
+    cmd.args(["build", "--release"]).current_dir(workspace_root());
+    for c in crates {
+        cmd.args(["-p", &c.package]);
+    }
+    eprintln!(
+        "building FMU crates: {}",
+        crates.iter().map(|c| c.package.as_str()).collect::<Vec<_>>().join(", ")
+    );
+    let status = cmd.status().context("cannot run cargo build")?;
+    if !status.success() {
+        bail!("cargo build --release of the FMU crates failed ({status})");
+    }
+    std::fs::create_dir_all(fmu_dir())?;
+    crates.iter().map(write_archive).collect()
+}
+
+/// Zip one built crate into its archive (written to a temp name, then renamed into place).
+pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
+    let xml_path = c.model_description();
+    let xml = std::fs::read_to_string(&xml_path).with_context(|| {
+        format!(
+            "{} is missing: the {} crate must check in its model description",
+            xml_path.display(),
+            c.package
+        )
+    })?;
+    let md = ModelDescription::parse(&xml).with_context(|| format!("parsing {}", xml_path.display()))?;
+    if md.co_simulation.model_identifier != c.model_identifier {
+        bail!(
+            "{}: modelIdentifier is '{}' but {} declares '{}'",
+            xml_path.display(),
+            md.co_simulation.model_identifier,
+            c.package,
+            c.model_identifier
+        );
+    }
+    let so = std::fs::read(&c.library)
+        .with_context(|| format!("cannot read {}", c.library.display()))?;
+    let html = crate::docs::index_html(&md);
+    let archive = c.archive();
+    let tmp = archive.with_extension("fmu.part");
+    {
+        let f = std::fs::File::create(&tmp)?;
+        let mut z = zip::ZipWriter::new(f);
+        let opt = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .unix_permissions(0o644);
+        z.start_file("modelDescription.xml", opt)?;
+        z.write_all(xml.as_bytes())?;
+        z.add_directory("binaries/", opt)?;
+        z.add_directory("binaries/linux64/", opt)?;
+        z.start_file(format!("binaries/linux64/{}.so", c.model_identifier), opt.unix_permissions(0o755))?;
+        z.write_all(&so)?;
+        z.add_directory("documentation/", opt)?;
+        z.start_file("documentation/index.html", opt)?;
+        z.write_all(html.as_bytes())?;
+        z.finish()?;
+    }
+    std::fs::rename(&tmp, &archive)?;
+    Ok(archive)
+}
+
+/// Path of project FMU `id`, building and packaging it first if it is missing or stale.
+pub fn ensure_project_fmu(id: &str) -> Result<PathBuf> {
+    let crates = fmu_crates()?;
+    let Some(c) = crates.iter().find(|c| c.model_identifier == id) else {
+        bail!(
+            "no workspace crate declares [package.metadata.fmu] model-identifier = \"{id}\" (known: {})",
+            crates.iter().map(|c| c.model_identifier.as_str()).collect::<Vec<_>>().join(", ")
+        );
+    };
+    if c.is_stale() {
+        package(std::slice::from_ref(c))?;
+    }
+    Ok(c.archive())
+}

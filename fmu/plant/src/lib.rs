@@ -1,1 +1,236 @@
-//! AuvPlant FMU.
+//! The `AuvPlant` FMU: the NPS AUV II equations of [`npsauv`] with actuator
+//! lags, ocean current, buoyancy change and sensors, integrated by a
+//! fixed-step RK4 inside each communication step.
+//!
+//! This file is glue between the variable table ([`variables`]) and the
+//! equations; it holds no physics of its own beyond the sensor model.
+
+pub mod variables;
+
+use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use npsauv::{ix, Actuators, Crossflow, Dual, Inputs, Real, RigidBodySigns, Vehicle, N_STATES};
+use variables::*;
+
+/// One plant instance's private state beyond the store.
+#[derive(Clone)]
+pub struct AuvPlant {
+    plant: npsauv::Plant,
+    /// Sensor-noise generator state (SplitMix64).
+    rng: u64,
+}
+
+/// Pitch beyond which zyx Euler angles are too close to their singularity.
+const PITCH_LIMIT: f64 = 85.0 * std::f64::consts::PI / 180.0;
+
+fn positive(store: &Store, vr: Vr) -> Result<f64, String> {
+    let x = store.real(vr);
+    if x > 0.0 && x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("parameter {} = {x} must be positive", VARIABLES[vr as usize].name))
+    }
+}
+
+/// The equations as parameterized by the store.
+fn build(store: &Store) -> Result<npsauv::Plant, String> {
+    let mut vehicle = Vehicle::nps_auv_ii();
+    vehicle.rho = positive(store, RHO)?;
+    vehicle.crossflow = match store.integer(CROSSFLOW) {
+        1 => Crossflow::Mss,
+        2 => Crossflow::Gauss,
+        k => return Err(format!("parameter crossflow = {k} must be 1 (MSS) or 2 (Gauss)")),
+    };
+    vehicle.rigid_body = match store.integer(RIGID_BODY_SIGNS) {
+        1 => RigidBodySigns::Mss,
+        2 => RigidBodySigns::Dtnsrdc,
+        k => return Err(format!("parameter rigid_body_signs = {k} must be 1 (MSS) or 2 (DTNSRDC)")),
+    };
+    let plane = positive(store, DELTA_B_MAX)?;
+    let actuators = Actuators {
+        limits: [positive(store, DELTA_R_MAX)?, positive(store, DELTA_S_MAX)?, plane, plane, positive(store, N_MAX)?],
+        time_constant: positive(store, ACTUATOR_TIME_CONSTANT)?,
+    };
+    npsauv::Plant::new(vehicle, actuators)
+}
+
+fn states(store: &Store) -> [f64; N_STATES] {
+    std::array::from_fn(|i| store.real(U + i as Vr))
+}
+
+fn inputs(store: &Store) -> Inputs<f64> {
+    let at = |k: Vr| store.real(DELTA_R_CMD + k);
+    Inputs {
+        command: [at(0), at(1), at(2), at(3), at(4)],
+        buoyancy_change: at(5),
+        current_speed: at(6),
+        current_direction: at(7),
+        current_w: at(8),
+    }
+}
+
+/// Standard normal deviate from SplitMix64 and Box–Muller.
+fn gaussian(state: &mut u64) -> f64 {
+    let mut next = || {
+        *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = *state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^= z >> 31;
+        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let (a, b) = (next(), next());
+    (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+}
+
+impl AuvPlant {
+    /// One RK4 step of length `dt` with inputs held.
+    fn rk4(&self, x: &[f64; N_STATES], u: &Inputs<f64>, dt: f64) -> [f64; N_STATES] {
+        let f = |x: &[f64; N_STATES]| self.plant.derivatives(x, u);
+        let add = |x: &[f64; N_STATES], k: &[f64; N_STATES], s: f64| std::array::from_fn(|i| x[i] + s * k[i]);
+        let k1 = f(x);
+        let k2 = f(&add(x, &k1, dt / 2.0));
+        let k3 = f(&add(x, &k2, dt / 2.0));
+        let k4 = f(&add(x, &k3, dt));
+        std::array::from_fn(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+    }
+
+    /// Write the states and everything computed from them.
+    fn publish(&mut self, store: &mut Store, x: &[f64; N_STATES]) {
+        for (i, &xi) in x.iter().enumerate() {
+            store.set_real(U + i as Vr, xi);
+        }
+        let xdot = self.plant.derivatives(x, &inputs(store));
+        for (i, &d) in xdot.iter().enumerate() {
+            store.set_real(DER_U + i as Vr, d);
+        }
+        store.set_real(SPEED, (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt());
+        for (k, &state) in SENSOR_STATES.iter().enumerate() {
+            let bias = store.real(DEPTH_BIAS + 2 * k as Vr);
+            let sigma = store.real(DEPTH_BIAS + 2 * k as Vr + 1);
+            let noise = if sigma > 0.0 { sigma * gaussian(&mut self.rng) } else { 0.0 };
+            store.set_real(DEPTH_MEAS + k as Vr, x[state] + bias + noise);
+        }
+    }
+}
+
+impl Model for AuvPlant {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "AuvPlant",
+        model_identifier: "AuvPlant",
+        description: "NPS AUV II nonlinear 6-DOF plant (Healey & Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units",
+        default_experiment: Experiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
+        can_handle_variable_communication_step_size: true,
+        provides_directional_derivative: true,
+    };
+    const VARIABLES: &'static [Variable] = VARIABLES;
+
+    fn new(store: &Store) -> Self {
+        let plant = build(store)
+            .or_else(|_| npsauv::Plant::new(Vehicle::nps_auv_ii(), Actuators::default()))
+            .expect("NPS AUV II mass matrix is invertible");
+        AuvPlant { plant, rng: 0 }
+    }
+
+    fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
+        self.plant = build(store)?;
+        positive(store, INTERNAL_STEP)?;
+        self.rng = store.integer(NOISE_SEED) as u32 as u64;
+        let mut x = [0.0; N_STATES];
+        for (vr, i) in STARTS {
+            x[i] = store.real(vr);
+        }
+        if x[ix::THETA].abs() >= PITCH_LIMIT {
+            return Err(format!("parameter theta_start = {} is beyond ±85°", x[ix::THETA]));
+        }
+        // Actuators start where they are commanded: no start-up transient.
+        let cmd = inputs(store).command;
+        for k in 0..5 {
+            x[ix::DELTA_R + k] = cmd[k].clamp(-self.plant.actuators.limits[k], self.plant.actuators.limits[k]);
+        }
+        self.publish(store, &x);
+        log.event(&format!("AuvPlant initialized: u = {} m/s, z = {} m, n = {} rpm", x[ix::U], x[ix::Z], x[ix::N]));
+        Ok(())
+    }
+
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _log: &Logger) -> Result<Step, String> {
+        let max_dt = store.real(INTERNAL_STEP);
+        let n = ((h / max_dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let dt = h / n as f64;
+        let u = inputs(store);
+        let mut x = states(store);
+        for k in 0..n {
+            let next = self.rk4(&x, &u, dt);
+            let reached = t + k as f64 * dt;
+            if let Some(i) = next.iter().position(|v| !v.is_finite()) {
+                self.publish(store, &x);
+                return Ok(Step::Discard {
+                    reached,
+                    reason: format!("state {} became non-finite at t = {}", VARIABLES[U as usize + i].name, reached + dt),
+                });
+            }
+            if next[ix::THETA].abs() >= PITCH_LIMIT {
+                self.publish(store, &x);
+                return Ok(Step::Discard {
+                    reached,
+                    reason: format!("pitch reached {:.1}° (Euler singularity at ±90°) at t = {}", next[ix::THETA].to_degrees(), reached + dt),
+                });
+            }
+            x = next;
+        }
+        self.publish(store, &x);
+        Ok(Step::Done)
+    }
+
+    fn directional_derivative(
+        &self,
+        store: &Store,
+        unknowns: &[Vr],
+        knowns: &[Vr],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let mut x: [Dual; N_STATES] = states(store).map(|v| Dual::new(v, 0.0));
+        let u = inputs(store);
+        let mut ud = [
+            u.command[0], u.command[1], u.command[2], u.command[3], u.command[4],
+            u.buoyancy_change, u.current_speed, u.current_direction, u.current_w,
+        ]
+        .map(|v| Dual::new(v, 0.0));
+        for (&k, &s) in knowns.iter().zip(seed) {
+            let k = k as usize;
+            if (U as usize..U as usize + N_STATES).contains(&k) {
+                x[k - U as usize].d += s;
+            } else {
+                ud[k - DELTA_R_CMD as usize].d += s;
+            }
+        }
+        let inp = Inputs {
+            command: [ud[0], ud[1], ud[2], ud[3], ud[4]],
+            buoyancy_change: ud[5],
+            current_speed: ud[6],
+            current_direction: ud[7],
+            current_w: ud[8],
+        };
+        let xdot = self.plant.derivatives(&x, &inp);
+        for (o, &k) in out.iter_mut().zip(unknowns) {
+            *o = match k {
+                k if (DER_U..DER_U + N_STATES as Vr).contains(&k) => xdot[(k - DER_U) as usize].d,
+                k if (U..U + N_STATES as Vr).contains(&k) => x[(k - U) as usize].d,
+                SPEED => (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt().d,
+                k => x[SENSOR_STATES[(k - DEPTH_MEAS) as usize]].d,
+            };
+        }
+        Ok(())
+    }
+
+    fn save(&self, out: &mut Writer) {
+        out.u64(self.rng);
+    }
+
+    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+        self.rng = input.u64()?;
+        Ok(())
+    }
+}
+
+fmi2::export_fmu!(AuvPlant);

@@ -1,0 +1,663 @@
+//! The C ABI: every `fmi2*` function as a generic Rust function over the
+//! model type. [`export_fmu!`](crate::export_fmu) instantiates them as
+//! unmangled `extern "C"` symbols in a model's `cdylib`.
+//!
+//! Each entry point checks its pointers, runs under `catch_unwind` (a panic
+//! becomes fmi2Fatal and a log line, never an unwind into the host) and logs
+//! the reason of any status worse than fmi2OK.
+
+use crate::instance::{Core, Fault, Instance, Result, INIT, INSTANTIATED, STATEFUL, STEP_COMPLETE};
+use crate::instance::{ERROR, STEP_FAILED, TERMINATED};
+use crate::logger::Logger;
+use crate::model::Model;
+use crate::types::*;
+use crate::variables::{Kind, Value, Vr};
+use std::ffi::{c_char, c_int, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+fn category(status: Status) -> &'static str {
+    match status {
+        Status::Warning => "logStatusWarning",
+        Status::Discard => "logStatusDiscard",
+        Status::Fatal => "logStatusFatal",
+        _ => "logStatusError",
+    }
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Run `f` on the instance behind `c`, turning faults and panics into a status.
+unsafe fn guard<M: Model>(c: Component, function: &str, f: impl FnOnce(&mut Instance<M>) -> Result<()>) -> Status {
+    if c.is_null() {
+        return Status::Error;
+    }
+    // SAFETY: a non-null component is one we returned from fmi2Instantiate.
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(Ok(())) => Status::Ok,
+        Ok(Err(fault)) => {
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(fault.status, category(fault.status), &fault.message)));
+            fault.status
+        }
+        Err(p) => {
+            inst.set_fatal();
+            let msg = format!("{function}: internal error: {}", panic_text(&*p));
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(Status::Fatal, "logStatusFatal", &msg)));
+            Status::Fatal
+        }
+    }
+}
+
+/// A C array as a slice; `None` for a null pointer with a nonzero length.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: the caller promises `n` elements at `p`.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: the caller promises `n` writable elements at `p`.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+fn null(function: &str, what: &str) -> Fault {
+    Fault::error(format!("{function}: {what} is a null pointer"))
+}
+
+unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: the caller passes a NUL-terminated string.
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
+    }
+}
+
+pub fn types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model>(
+    name: CString,
+    fmu_type: c_int,
+    guid: CString,
+    _resource_location: CString,
+    functions: *const CallbackFunctions,
+    _visible: Boolean,
+    logging_on: Boolean,
+) -> Component {
+    let run = || {
+        // SAFETY: pointers come from the importer, checked for null.
+        let (callback, env) = match unsafe { functions.as_ref() } {
+            Some(f) => (f.logger, f.component_environment),
+            None => (None, std::ptr::null_mut()),
+        };
+        let name = unsafe { c_str(name) }?;
+        let logger = Logger::new(callback, env, name, logging_on != 0);
+        let Some(guid) = (unsafe { c_str(guid) }) else {
+            logger.error("fmi2Instantiate: fmuGUID is missing");
+            return None;
+        };
+        match Instance::<M>::new(logger, fmu_type, guid) {
+            Ok(inst) => Some(Box::into_raw(Box::new(inst)) as Component),
+            Err(_) => {
+                // `new` consumed the logger; report through a fresh one.
+                let logger = Logger::new(callback, env, name, true);
+                logger.error(&format!(
+                    "fmi2Instantiate: GUID {guid:?} or fmuType {fmu_type} does not match {} (GUID {}, co-simulation)",
+                    M::INFO.model_identifier,
+                    crate::description::guid(&M::INFO, M::VARIABLES)
+                ));
+                None
+            }
+        }
+    };
+    catch_unwind(AssertUnwindSafe(run)).ok().flatten().unwrap_or(std::ptr::null_mut())
+}
+
+pub unsafe fn free_instance<M: Model>(c: Component) {
+    if !c.is_null() {
+        // SAFETY: we created it with Box::into_raw in `instantiate`.
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) })));
+    }
+}
+
+pub unsafe fn set_debug_logging<M: Model>(c: Component, on: Boolean, n: usize, categories: *const CString) -> Status {
+    const F: &str = "fmi2SetDebugLogging";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STATEFUL)?;
+            let cats = slice(categories, n).ok_or_else(|| null(F, "categories"))?;
+            let names: Option<Vec<String>> = cats.iter().map(|&p| c_str(p).map(str::to_string)).collect();
+            let names = names.ok_or_else(|| null(F, "a category name"))?;
+            inst.logger.set_debug_logging(on != 0, &names).map_err(|e| Fault::error(format!("{F}: {e}")))
+        })
+    }
+}
+
+pub unsafe fn setup_experiment<M: Model>(
+    c: Component,
+    _tolerance_defined: Boolean,
+    _tolerance: Real,
+    start: Real,
+    stop_defined: Boolean,
+    stop: Real,
+) -> Status {
+    unsafe { guard::<M>(c, "fmi2SetupExperiment", |i| i.setup_experiment(start, (stop_defined != 0).then_some(stop))) }
+}
+
+pub unsafe fn enter_initialization_mode<M: Model>(c: Component) -> Status {
+    unsafe { guard::<M>(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
+}
+
+pub unsafe fn exit_initialization_mode<M: Model>(c: Component) -> Status {
+    unsafe { guard::<M>(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
+}
+
+pub unsafe fn terminate<M: Model>(c: Component) -> Status {
+    unsafe { guard::<M>(c, "fmi2Terminate", |i| i.terminate()) }
+}
+
+pub unsafe fn reset<M: Model>(c: Component) -> Status {
+    unsafe { guard::<M>(c, "fmi2Reset", |i| i.reset()) }
+}
+
+/// Shared body of the four fmi2Get* functions.
+unsafe fn get<M: Model, T>(
+    c: Component,
+    function: &str,
+    kind: Kind,
+    vr: *const ValueReference,
+    n: usize,
+    out: *mut T,
+    convert: impl Fn(&Value) -> T,
+) -> Status {
+    unsafe {
+        guard::<M>(c, function, |inst| {
+            let vrs = slice(vr, n).ok_or_else(|| null(function, "vr"))?;
+            let out = slice_mut(out, n).ok_or_else(|| null(function, "value"))?;
+            inst.get(function, kind, vrs, &mut |i, v| out[i] = convert(v))
+        })
+    }
+}
+
+/// Shared body of the four fmi2Set* functions.
+unsafe fn set<M: Model, T>(
+    c: Component,
+    function: &str,
+    kind: Kind,
+    vr: *const ValueReference,
+    n: usize,
+    values: *const T,
+    convert: impl Fn(&T) -> Result<Value>,
+) -> Status {
+    unsafe {
+        guard::<M>(c, function, |inst| {
+            let vrs = slice(vr, n).ok_or_else(|| null(function, "vr"))?;
+            let vals = slice(values, n).ok_or_else(|| null(function, "value"))?;
+            let vals: Vec<Value> = vals.iter().map(convert).collect::<Result<_>>()?;
+            inst.set(function, kind, vrs, &vals)
+        })
+    }
+}
+
+pub unsafe fn get_real<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut Real) -> Status {
+    unsafe {
+        get::<M, Real>(c, "fmi2GetReal", Kind::Real, vr, n, v, |x| match x {
+            Value::Real(x) => *x,
+            _ => f64::NAN,
+        })
+    }
+}
+
+pub unsafe fn get_integer<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut Integer) -> Status {
+    unsafe {
+        get::<M, Integer>(c, "fmi2GetInteger", Kind::Integer, vr, n, v, |x| match x {
+            Value::Integer(x) => *x,
+            _ => 0,
+        })
+    }
+}
+
+pub unsafe fn get_boolean<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut Boolean) -> Status {
+    unsafe {
+        get::<M, Boolean>(c, "fmi2GetBoolean", Kind::Boolean, vr, n, v, |x| match x {
+            Value::Boolean(x) => *x as Boolean,
+            _ => 0,
+        })
+    }
+}
+
+pub unsafe fn get_string<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut CString) -> Status {
+    const F: &str = "fmi2GetString";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            let vrs = slice(vr, n).ok_or_else(|| null(F, "vr"))?;
+            let out = slice_mut(v, n).ok_or_else(|| null(F, "value"))?;
+            let mut texts = Vec::with_capacity(n);
+            inst.get(F, Kind::String, vrs, &mut |_, x| {
+                if let Value::String(s) = x {
+                    texts.push(std::ffi::CString::new(s.replace('\0', "")).unwrap_or_default());
+                }
+            })?;
+            // The strings stay valid until the next fmi2GetString call.
+            inst.strings_out = texts;
+            for (slot, s) in out.iter_mut().zip(&inst.strings_out) {
+                *slot = s.as_ptr();
+            }
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn set_real<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const Real) -> Status {
+    unsafe { set::<M, Real>(c, "fmi2SetReal", Kind::Real, vr, n, v, |x| Ok(Value::Real(*x))) }
+}
+
+pub unsafe fn set_integer<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const Integer) -> Status {
+    unsafe { set::<M, Integer>(c, "fmi2SetInteger", Kind::Integer, vr, n, v, |x| Ok(Value::Integer(*x))) }
+}
+
+pub unsafe fn set_boolean<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const Boolean) -> Status {
+    unsafe { set::<M, Boolean>(c, "fmi2SetBoolean", Kind::Boolean, vr, n, v, |x| Ok(Value::Boolean(*x != 0))) }
+}
+
+pub unsafe fn set_string<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const CString) -> Status {
+    unsafe {
+        set::<M, CString>(c, "fmi2SetString", Kind::String, vr, n, v, |&p| {
+            c_str(p)
+                .map(|s| Value::String(s.to_string()))
+                .ok_or_else(|| null("fmi2SetString", "a string (or it is not UTF-8)"))
+        })
+    }
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: Component, state: *mut FmuStatePtr) -> Status {
+    const F: &str = "fmi2GetFMUstate";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
+            let core = inst.get_state()?;
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(core)) as FmuStatePtr;
+            } else {
+                // Reuse the caller's earlier state, as the standard allows.
+                *(*slot as *mut Core<M>) = core;
+            }
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn set_fmu_state<M: Model>(c: Component, state: FmuStatePtr) -> Status {
+    const F: &str = "fmi2SetFMUstate";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            let core = (state as *const Core<M>).as_ref().ok_or_else(|| null(F, "FMUstate"))?;
+            inst.set_state(core)
+        })
+    }
+}
+
+pub unsafe fn free_fmu_state<M: Model>(c: Component, state: *mut FmuStatePtr) -> Status {
+    const F: &str = "fmi2FreeFMUstate";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STATEFUL)?;
+            let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
+            if !slot.is_null() {
+                drop(Box::from_raw(*slot as *mut Core<M>));
+                *slot = std::ptr::null_mut();
+            }
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: Component, state: FmuStatePtr, size: *mut usize) -> Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STATEFUL)?;
+            let core = (state as *const Core<M>).as_ref().ok_or_else(|| null(F, "FMUstate"))?;
+            let size = size.as_mut().ok_or_else(|| null(F, "size"))?;
+            *size = inst.serialize(core).len();
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(c: Component, state: FmuStatePtr, bytes: *mut Byte, size: usize) -> Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STATEFUL)?;
+            let core = (state as *const Core<M>).as_ref().ok_or_else(|| null(F, "FMUstate"))?;
+            let data = inst.serialize(core);
+            if size < data.len() {
+                return Err(Fault::error(format!("{F}: buffer of {size} bytes is smaller than the {} needed", data.len())));
+            }
+            let out = slice_mut(bytes as *mut u8, data.len()).ok_or_else(|| null(F, "serializedState"))?;
+            out.copy_from_slice(&data);
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn deserialize_fmu_state<M: Model>(c: Component, bytes: *const Byte, size: usize, state: *mut FmuStatePtr) -> Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STATEFUL)?;
+            let data = slice(bytes as *const u8, size).ok_or_else(|| null(F, "serializedState"))?;
+            let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
+            let core = inst.deserialize(data).map_err(|e| Fault::error(format!("{F}: {e}")))?;
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(core)) as FmuStatePtr;
+            } else {
+                *(*slot as *mut Core<M>) = core;
+            }
+            Ok(())
+        })
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: Component,
+    unknown: *const ValueReference,
+    n_unknown: usize,
+    known: *const ValueReference,
+    n_known: usize,
+    dv_known: *const Real,
+    dv_unknown: *mut Real,
+) -> Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            let unknowns: &[Vr] = slice(unknown, n_unknown).ok_or_else(|| null(F, "vUnknown_ref"))?;
+            let knowns: &[Vr] = slice(known, n_known).ok_or_else(|| null(F, "vKnown_ref"))?;
+            let seed = slice(dv_known, n_known).ok_or_else(|| null(F, "dvKnown"))?;
+            let out = slice_mut(dv_unknown, n_unknown).ok_or_else(|| null(F, "dvUnknown"))?;
+            inst.directional_derivative(unknowns, knowns, seed, out)
+        })
+    }
+}
+
+pub unsafe fn set_real_input_derivatives<M: Model>(c: Component) -> Status {
+    const F: &str = "fmi2SetRealInputDerivatives";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, INSTANTIATED | INIT | STEP_COMPLETE)?;
+            Err(Fault::error(format!("{F}: canInterpolateInputs is false")))
+        })
+    }
+}
+
+pub unsafe fn get_real_output_derivatives<M: Model>(c: Component) -> Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR)?;
+            Err(Fault::error(format!("{F}: maxOutputDerivativeOrder is 0")))
+        })
+    }
+}
+
+pub unsafe fn do_step<M: Model>(c: Component, t: Real, h: Real, _no_prior: Boolean) -> Status {
+    unsafe { guard::<M>(c, "fmi2DoStep", |i| i.do_step(t, h)) }
+}
+
+/// Steps are synchronous: there is never a step to cancel.
+pub unsafe fn cancel_step<M: Model>(c: Component) -> Status {
+    unsafe { guard::<M>(c, "fmi2CancelStep", |i| i.require("fmi2CancelStep", 0)) }
+}
+
+const STATUS_STATES: u8 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
+
+/// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: nothing to report
+/// for a synchronous FMU.
+pub unsafe fn get_unsupported_status<M: Model>(c: Component, function: &str, out: *mut c_void) -> Status {
+    unsafe {
+        guard::<M>(c, function, |inst| {
+            inst.require(function, STATUS_STATES)?;
+            if out.is_null() {
+                return Err(null(function, "value"));
+            }
+            Err(Fault::error(format!("{function}: steps are synchronous, no such status")))
+        })
+    }
+}
+
+pub unsafe fn get_real_status<M: Model>(c: Component, kind: c_int, value: *mut Real) -> Status {
+    const F: &str = "fmi2GetRealStatus";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STATUS_STATES)?;
+            let out = value.as_mut().ok_or_else(|| null(F, "value"))?;
+            if kind != LAST_SUCCESSFUL_TIME {
+                return Err(Fault::error(format!("{F}: status kind {kind} is not fmi2LastSuccessfulTime")));
+            }
+            *out = inst.last_successful_time();
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn get_boolean_status<M: Model>(c: Component, kind: c_int, value: *mut Boolean) -> Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require(F, STATUS_STATES)?;
+            let out = value.as_mut().ok_or_else(|| null(F, "value"))?;
+            if kind != crate::types::TERMINATED {
+                return Err(Fault::error(format!("{F}: status kind {kind} is not fmi2Terminated")));
+            }
+            *out = inst.terminate_requested() as Boolean;
+            Ok(())
+        })
+    }
+}
+
+/// Export the 34 FMI 2.0 co-simulation functions for `$model`, unprefixed.
+/// Put exactly one `export_fmu!` in a model's `cdylib` crate.
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        /// The model type the exported FMI functions run.
+        type Fmi2ExportedModel = $model;
+        mod fmi2_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use std::ffi::{c_char, c_int, c_void};
+            use $crate::abi;
+            use $crate::types::*;
+            type M = super::Fmi2ExportedModel;
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                abi::types_platform()
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                abi::version()
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(c: Component, on: Boolean, n: usize, cats: *const CString) -> Status {
+                unsafe { abi::set_debug_logging::<M>(c, on, n, cats) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: CString,
+                ty: c_int,
+                guid: CString,
+                res: CString,
+                f: *const CallbackFunctions,
+                visible: Boolean,
+                logging: Boolean,
+            ) -> Component {
+                unsafe { abi::instantiate::<M>(name, ty, guid, res, f, visible, logging) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
+                unsafe { abi::free_instance::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(c: Component, td: Boolean, tol: Real, t0: Real, sd: Boolean, t1: Real) -> Status {
+                unsafe { abi::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> Status {
+                unsafe { abi::enter_initialization_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> Status {
+                unsafe { abi::exit_initialization_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: Component) -> Status {
+                unsafe { abi::terminate::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: Component) -> Status {
+                unsafe { abi::reset::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(c: Component, vr: *const ValueReference, n: usize, v: *mut Real) -> Status {
+                unsafe { abi::get_real::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(c: Component, vr: *const ValueReference, n: usize, v: *mut Integer) -> Status {
+                unsafe { abi::get_integer::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(c: Component, vr: *const ValueReference, n: usize, v: *mut Boolean) -> Status {
+                unsafe { abi::get_boolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(c: Component, vr: *const ValueReference, n: usize, v: *mut CString) -> Status {
+                unsafe { abi::get_string::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(c: Component, vr: *const ValueReference, n: usize, v: *const Real) -> Status {
+                unsafe { abi::set_real::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(c: Component, vr: *const ValueReference, n: usize, v: *const Integer) -> Status {
+                unsafe { abi::set_integer::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(c: Component, vr: *const ValueReference, n: usize, v: *const Boolean) -> Status {
+                unsafe { abi::set_boolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(c: Component, vr: *const ValueReference, n: usize, v: *const CString) -> Status {
+                unsafe { abi::set_string::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, s: *mut FmuStatePtr) -> Status {
+                unsafe { abi::get_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, s: FmuStatePtr) -> Status {
+                unsafe { abi::set_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, s: *mut FmuStatePtr) -> Status {
+                unsafe { abi::free_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Component, s: FmuStatePtr, size: *mut usize) -> Status {
+                unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Component, s: FmuStatePtr, b: *mut Byte, size: usize) -> Status {
+                unsafe { abi::serialize_fmu_state::<M>(c, s, b, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Component, b: *const Byte, size: usize, s: *mut FmuStatePtr) -> Status {
+                unsafe { abi::deserialize_fmu_state::<M>(c, b, size, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: Component,
+                u: *const ValueReference,
+                nu: usize,
+                k: *const ValueReference,
+                nk: usize,
+                dk: *const Real,
+                du: *mut Real,
+            ) -> Status {
+                unsafe { abi::get_directional_derivative::<M>(c, u, nu, k, nk, dk, du) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: Component,
+                _vr: *const ValueReference,
+                _n: usize,
+                _order: *const Integer,
+                _v: *const Real,
+            ) -> Status {
+                unsafe { abi::set_real_input_derivatives::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: Component,
+                _vr: *const ValueReference,
+                _n: usize,
+                _order: *const Integer,
+                _v: *mut Real,
+            ) -> Status {
+                unsafe { abi::get_real_output_derivatives::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(c: Component, t: Real, h: Real, no_prior: Boolean) -> Status {
+                unsafe { abi::do_step::<M>(c, t, h, no_prior) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> Status {
+                unsafe { abi::cancel_step::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(c: Component, _k: c_int, v: *mut Status) -> Status {
+                unsafe { abi::get_unsupported_status::<M>(c, "fmi2GetStatus", v as *mut c_void) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(c: Component, k: c_int, v: *mut Real) -> Status {
+                unsafe { abi::get_real_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Component, _k: c_int, v: *mut Integer) -> Status {
+                unsafe { abi::get_unsupported_status::<M>(c, "fmi2GetIntegerStatus", v as *mut c_void) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Component, k: c_int, v: *mut Boolean) -> Status {
+                unsafe { abi::get_boolean_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(c: Component, _k: c_int, v: *mut CString) -> Status {
+                unsafe { abi::get_unsupported_status::<M>(c, "fmi2GetStringStatus", v as *mut c_void) }
+            }
+        }
+    };
+}

@@ -1,0 +1,294 @@
+//! `modelDescription.xml`, generated from the model's [`ModelInfo`] and its
+//! variable table, and the GUID that ties a binary to that text.
+
+use crate::variables::{Causality, Initial, Kind, Start, Variability, Variable};
+use std::fmt::Write;
+
+/// What a model says about itself besides its variables.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub default_experiment: Experiment,
+    pub can_handle_variable_communication_step_size: bool,
+    pub provides_directional_derivative: bool,
+}
+
+/// `DefaultExperiment`.
+#[derive(Clone, Copy, Debug)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// The log categories every FMU of the layer declares, in XML order.
+pub const LOG_CATEGORIES: [(&str, &str); 6] = [
+    ("logEvents", "Initialization, parameter checks, maneuver and mode changes"),
+    ("logStatusWarning", "Calls that return fmi2Warning"),
+    ("logStatusDiscard", "Steps the model could not complete (fmi2Discard)"),
+    ("logStatusError", "Calls that return fmi2Error, including illegal call sequences"),
+    ("logStatusFatal", "Calls that return fmi2Fatal"),
+    ("logAll", "Everything above"),
+];
+
+/// SI units the layer knows, as FMI `BaseUnit` exponents and factor.
+/// (name, kg, m, s, rad, factor)
+const UNITS: [(&str, i32, i32, i32, i32, f64); 14] = [
+    ("s", 0, 0, 1, 0, 1.0),
+    ("m", 0, 1, 0, 0, 1.0),
+    ("m/s", 0, 1, -1, 0, 1.0),
+    ("m/s2", 0, 1, -2, 0, 1.0),
+    ("rad", 0, 0, 0, 1, 1.0),
+    ("rad/s", 0, 0, -1, 1, 1.0),
+    ("rad/s2", 0, 0, -2, 1, 1.0),
+    ("rpm", 0, 0, -1, 1, std::f64::consts::PI / 30.0),
+    ("rpm/s", 0, 0, -2, 1, std::f64::consts::PI / 30.0),
+    ("N", 1, 1, -2, 0, 1.0),
+    ("N.m", 1, 2, -2, 0, 1.0),
+    ("kg/m3", 1, -3, 0, 0, 1.0),
+    ("1/s", 0, 0, -1, 0, 1.0),
+    ("kg.m2", 1, 2, 0, 0, 1.0),
+];
+
+/// Whether the layer can define `unit` in `UnitDefinitions`.
+pub fn is_known_unit(unit: &str) -> bool {
+    UNITS.iter().any(|u| u.0 == unit)
+}
+
+fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+fn b(x: bool) -> &'static str {
+    if x {
+        "true"
+    } else {
+        "false"
+    }
+}
+
+/// 1-based index of the variable called `name` (ModelStructure uses these).
+fn index_of(table: &[Variable], name: &str) -> usize {
+    table
+        .iter()
+        .position(|v| v.name == name)
+        .unwrap_or_else(|| panic!("variable table refers to unknown variable {name:?}"))
+        + 1
+}
+
+/// The XML text with the given GUID.
+fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
+    let mut x = String::new();
+    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" generationTool="auv-cosim fmi2 {}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+        esc(info.model_name),
+        guid,
+        esc(info.description),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="{}" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="{}"/>"#,
+        esc(info.model_identifier),
+        b(info.can_handle_variable_communication_step_size),
+        b(info.provides_directional_derivative),
+    );
+    let mut used: Vec<&str> = table.iter().filter_map(|v| v.unit).collect();
+    used.sort_unstable();
+    used.dedup();
+    if !used.is_empty() {
+        x.push_str("  <UnitDefinitions>\n");
+        for name in used {
+            match UNITS.iter().find(|u| u.0 == name) {
+                Some(&(_, kg, m, s, rad, factor)) => {
+                    let mut attrs = String::new();
+                    for (k, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
+                        if e != 0 {
+                            let _ = write!(attrs, r#" {k}="{e}""#);
+                        }
+                    }
+                    if factor != 1.0 {
+                        let _ = write!(attrs, r#" factor="{factor:?}""#);
+                    }
+                    let _ = writeln!(x, r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#, esc(name));
+                }
+                None => {
+                    let _ = writeln!(x, r#"    <Unit name="{}"/>"#, esc(name));
+                }
+            }
+        }
+        x.push_str("  </UnitDefinitions>\n");
+    }
+    x.push_str("  <LogCategories>\n");
+    for (name, desc) in LOG_CATEGORIES {
+        let _ = writeln!(x, r#"    <Category name="{name}" description="{}"/>"#, esc(desc));
+    }
+    x.push_str("  </LogCategories>\n");
+    let e = info.default_experiment;
+    let _ = writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="{:?}" stopTime="{:?}" stepSize="{:?}"/>"#,
+        e.start_time, e.stop_time, e.step_size
+    );
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in table.iter().enumerate() {
+        let causality = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        };
+        let variability = match v.variability {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        };
+        let initial = match v.initial {
+            Some(Initial::Exact) => r#" initial="exact""#,
+            Some(Initial::Calculated) => r#" initial="calculated""#,
+            None => "",
+        };
+        let _ = writeln!(
+            x,
+            r#"    <!-- index {} -->
+    <ScalarVariable name="{}" valueReference="{i}" description="{}" causality="{causality}" variability="{variability}"{initial}>"#,
+            i + 1,
+            esc(v.name),
+            esc(v.description),
+        );
+        let mut attrs = String::new();
+        if let Some(u) = v.unit {
+            let _ = write!(attrs, r#" unit="{}""#, esc(u));
+        }
+        match v.start {
+            Start::None => {}
+            Start::Real(s) => {
+                let _ = write!(attrs, r#" start="{s:?}""#);
+            }
+            Start::Integer(s) => {
+                let _ = write!(attrs, r#" start="{s}""#);
+            }
+            Start::Boolean(s) => {
+                let _ = write!(attrs, r#" start="{}""#, b(s));
+            }
+            Start::String(s) => {
+                let _ = write!(attrs, r#" start="{}""#, esc(s));
+            }
+        }
+        if let Some(m) = v.min {
+            let _ = write!(attrs, r#" min="{m:?}""#);
+        }
+        if let Some(m) = v.max {
+            let _ = write!(attrs, r#" max="{m:?}""#);
+        }
+        if let Some(of) = v.derivative_of {
+            let _ = write!(attrs, r#" derivative="{}""#, index_of(table, of));
+        }
+        let tag = match v.kind {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+            Kind::String => "String",
+        };
+        let _ = writeln!(x, "      <{tag}{attrs}/>\n    </ScalarVariable>");
+    }
+    x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
+    let outputs: Vec<(usize, &Variable)> = table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| (i + 1, v))
+        .collect();
+    if !outputs.is_empty() {
+        x.push_str("    <Outputs>\n");
+        for (index, v) in &outputs {
+            match v.dependencies {
+                Some(deps) => {
+                    let list: Vec<String> = deps.iter().map(|d| index_of(table, d).to_string()).collect();
+                    let _ = writeln!(x, r#"      <Unknown index="{index}" dependencies="{}"/>"#, list.join(" "));
+                }
+                None => {
+                    let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
+                }
+            }
+        }
+        x.push_str("    </Outputs>\n");
+    }
+    let derivatives: Vec<usize> = table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.derivative_of.is_some())
+        .map(|(i, _)| i + 1)
+        .collect();
+    if !derivatives.is_empty() {
+        x.push_str("    <Derivatives>\n");
+        for index in &derivatives {
+            let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
+        }
+        x.push_str("    </Derivatives>\n");
+    }
+    // Exactly the calculated outputs, calculated parameters and derivatives.
+    let initial_unknowns: Vec<usize> = table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            v.initial == Some(Initial::Calculated)
+                && (matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+                    || v.derivative_of.is_some())
+        })
+        .map(|(i, _)| i + 1)
+        .collect();
+    if !initial_unknowns.is_empty() {
+        x.push_str("    <InitialUnknowns>\n");
+        for index in &initial_unknowns {
+            let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
+        }
+        x.push_str("    </InitialUnknowns>\n");
+    }
+    x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
+    x
+}
+
+/// FNV-1a, 64 bit, from a chosen offset basis.
+fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
+    bytes.iter().fold(basis, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// The GUID: a hash of the description itself, so any change to the table
+/// (and so to the binary's behaviour at its interface) changes it, and an
+/// archive that pairs a stale binary with a new XML is refused.
+pub fn guid(info: &ModelInfo, table: &[Variable]) -> String {
+    let text = render(info, table, "");
+    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+/// The complete `modelDescription.xml`.
+pub fn model_description(info: &ModelInfo, table: &[Variable]) -> String {
+    render(info, table, &guid(info, table))
+}

@@ -1,0 +1,437 @@
+//! One FMU instance: the FMI 2.0 co-simulation state machine around a model.
+//!
+//! Everything here is safe Rust; [`crate::abi`] turns C calls into calls on
+//! an `Instance`. A refused call (wrong state, bad value reference, non-finite
+//! value) returns [`Fault`] with fmi2Error and leaves the instance as it was;
+//! a model error during a step moves it to the error state.
+
+use crate::description::guid;
+use crate::logger::Logger;
+use crate::model::{Model, Step};
+use crate::snapshot::{open, seal, Reader, Writer};
+use crate::types::Status;
+use crate::variables::{Causality, Kind, Store, Value, Vr};
+
+/// The states of the FMI 2.0 co-simulation state machine (section 4.2.4),
+/// as bits so a function can name the set it is allowed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Machine {
+    Instantiated = 1,
+    InitializationMode = 2,
+    StepComplete = 4,
+    StepFailed = 8,
+    Terminated = 16,
+    Error = 32,
+    Fatal = 64,
+}
+
+pub const INSTANTIATED: u8 = Machine::Instantiated as u8;
+pub const INIT: u8 = Machine::InitializationMode as u8;
+pub const STEP_COMPLETE: u8 = Machine::StepComplete as u8;
+pub const STEP_FAILED: u8 = Machine::StepFailed as u8;
+pub const TERMINATED: u8 = Machine::Terminated as u8;
+pub const ERROR: u8 = Machine::Error as u8;
+/// Where values can be read: after initialization has begun, not fatal.
+pub const READABLE: u8 = INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+/// Where the FMU state can be taken or restored.
+pub const STATEFUL: u8 = INSTANTIATED | READABLE;
+
+impl Machine {
+    fn from_u8(x: u8) -> std::result::Result<Self, String> {
+        Ok(match x {
+            1 => Machine::Instantiated,
+            2 => Machine::InitializationMode,
+            4 => Machine::StepComplete,
+            8 => Machine::StepFailed,
+            16 => Machine::Terminated,
+            32 => Machine::Error,
+            64 => Machine::Fatal,
+            _ => return Err(format!("FMU state has an unknown machine state {x}")),
+        })
+    }
+}
+
+/// Why a call did not return fmi2OK.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fault {
+    pub status: Status,
+    pub message: String,
+}
+
+impl Fault {
+    pub fn error(message: impl Into<String>) -> Self {
+        Fault { status: Status::Error, message: message.into() }
+    }
+    fn discard(message: impl Into<String>) -> Self {
+        Fault { status: Status::Discard, message: message.into() }
+    }
+}
+
+pub type Result<T> = std::result::Result<T, Fault>;
+
+/// Communication time kept as `start + n·h` within runs of equal steps, so
+/// thousands of steps do not accumulate round-off.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Clock {
+    start: f64,
+    step: f64,
+    n: u64,
+}
+
+impl Clock {
+    fn at(t: f64) -> Self {
+        Clock { start: t, step: 0.0, n: 0 }
+    }
+    fn now(&self) -> f64 {
+        self.start + self.n as f64 * self.step
+    }
+    fn after(&self, h: f64) -> Self {
+        if h == self.step {
+            Clock { n: self.n + 1, ..*self }
+        } else {
+            Clock { start: self.now(), step: h, n: 1 }
+        }
+    }
+}
+
+/// Everything an FMU state (fmi2GetFMUstate) captures.
+#[derive(Clone)]
+pub struct Core<M> {
+    machine: Machine,
+    store: Store,
+    model: M,
+    clock: Clock,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    terminate_requested: bool,
+}
+
+pub struct Instance<M: Model> {
+    pub logger: Logger,
+    guid: String,
+    core: Core<M>,
+    /// What the last fmi2GetString handed out; valid until the next call.
+    pub(crate) strings_out: Vec<std::ffi::CString>,
+}
+
+fn fresh<M: Model>() -> Core<M> {
+    let store = Store::from_table(M::VARIABLES);
+    let model = M::new(&store);
+    Core {
+        machine: Machine::Instantiated,
+        store,
+        model,
+        clock: Clock::at(0.0),
+        stop_time: None,
+        last_successful_time: 0.0,
+        terminate_requested: false,
+    }
+}
+
+/// Two times agree when they differ by round-off of the larger one.
+fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+impl<M: Model> Instance<M> {
+    /// fmi2Instantiate, after the ABI has read its arguments.
+    pub fn new(logger: Logger, fmu_type: i32, requested_guid: &str) -> Result<Self> {
+        if fmu_type != crate::types::CO_SIMULATION {
+            return Err(Fault::error(format!(
+                "fmi2Instantiate: {} supports co-simulation only (fmuType {fmu_type})",
+                M::INFO.model_identifier
+            )));
+        }
+        let guid = guid(&M::INFO, M::VARIABLES);
+        if requested_guid != guid {
+            return Err(Fault::error(format!(
+                "fmi2Instantiate: GUID {requested_guid:?} does not match this binary's {guid:?} (stale FMU?)"
+            )));
+        }
+        Ok(Instance { logger, guid, core: fresh::<M>(), strings_out: Vec::new() })
+    }
+
+    pub fn machine(&self) -> Machine {
+        self.core.machine
+    }
+
+    /// Refuse a call outside its allowed states.
+    pub fn require(&self, function: &str, allowed: u8) -> Result<()> {
+        if self.core.machine as u8 & allowed == 0 {
+            Err(Fault::error(format!("{function}: Illegal call sequence (in state {:?}).", self.core.machine)))
+        } else {
+            Ok(())
+        }
+    }
+
+    pub fn set_fatal(&mut self) {
+        self.core.machine = Machine::Fatal;
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
+        self.require("fmi2SetupExperiment", INSTANTIATED)?;
+        if !start.is_finite() || stop.is_some_and(|s| !(s >= start)) {
+            return Err(Fault::error(format!(
+                "fmi2SetupExperiment: startTime {start} and stopTime {stop:?} are not a valid interval"
+            )));
+        }
+        self.core.clock = Clock::at(start);
+        self.core.last_successful_time = start;
+        self.core.stop_time = stop;
+        Ok(())
+    }
+
+    fn initialize_model(&mut self, function: &str) -> Result<()> {
+        let core = &mut self.core;
+        core.model
+            .initialize(&mut core.store, &self.logger)
+            .map_err(|e| Fault::error(format!("{function}: {e}")))
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<()> {
+        self.require("fmi2EnterInitializationMode", INSTANTIATED)?;
+        self.core.machine = Machine::InitializationMode;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        self.require("fmi2ExitInitializationMode", INIT)?;
+        self.initialize_model("fmi2ExitInitializationMode")?;
+        self.core.machine = Machine::StepComplete;
+        self.logger.event(&format!("initialized at t = {}", self.core.clock.now()));
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<()> {
+        self.require("fmi2Terminate", STEP_COMPLETE | STEP_FAILED | ERROR)?;
+        self.core.machine = Machine::Terminated;
+        Ok(())
+    }
+
+    /// Back to a freshly instantiated FMU: start values, time zero.
+    pub fn reset(&mut self) -> Result<()> {
+        self.require("fmi2Reset", STATEFUL)?;
+        self.core = fresh::<M>();
+        Ok(())
+    }
+
+    fn variable(&self, function: &str, vr: Vr, kind: Kind) -> Result<&'static crate::Variable> {
+        let v = M::VARIABLES
+            .get(vr as usize)
+            .ok_or_else(|| Fault::error(format!("{function}: unknown value reference {vr}")))?;
+        if v.kind != kind {
+            return Err(Fault::error(format!(
+                "{function}: value reference {vr} ({}) is a {:?}, not a {kind:?}",
+                v.name, v.kind
+            )));
+        }
+        Ok(v)
+    }
+
+    /// Read values; during initialization the model first recomputes what
+    /// depends on values set since it last ran.
+    pub fn get(&mut self, function: &str, kind: Kind, vrs: &[Vr], out: &mut dyn FnMut(usize, &Value)) -> Result<()> {
+        self.require(function, READABLE)?;
+        for &vr in vrs {
+            self.variable(function, vr, kind)?;
+        }
+        if self.core.machine == Machine::InitializationMode {
+            self.initialize_model(function)?;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            out(i, &self.core.store.values()[vr as usize]);
+        }
+        Ok(())
+    }
+
+    /// Write values, all or none: every reference and value is checked first.
+    pub fn set(&mut self, function: &str, kind: Kind, vrs: &[Vr], values: &[Value]) -> Result<()> {
+        self.require(function, INSTANTIATED | INIT | STEP_COMPLETE)?;
+        let between_steps = self.core.machine == Machine::StepComplete;
+        for (&vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(function, vr, kind)?;
+            let allowed = if between_steps { v.settable_between_steps() } else { v.settable_at_init() };
+            if !allowed {
+                let what = match v.causality {
+                    Causality::Parameter => "a fixed parameter after initialization",
+                    Causality::CalculatedParameter => "a calculated parameter",
+                    Causality::Output => "an output",
+                    Causality::Local => "a local variable",
+                    Causality::Input => "an input",
+                };
+                return Err(Fault::error(format!("{function}: cannot set {} ({what})", v.name)));
+            }
+            if let Value::Real(x) = value {
+                if !x.is_finite() {
+                    return Err(Fault::error(format!("{function}: {} = {x} is not a finite number", v.name)));
+                }
+                let below = v.min.is_some_and(|m| *x < m);
+                let above = v.max.is_some_and(|m| *x > m);
+                if below || above {
+                    return Err(Fault::error(format!(
+                        "{function}: {} = {x} is outside [{}, {}]",
+                        v.name,
+                        v.min.unwrap_or(f64::NEG_INFINITY),
+                        v.max.unwrap_or(f64::INFINITY)
+                    )));
+                }
+            }
+        }
+        let store = self.core.store.values_mut();
+        for (&vr, value) in vrs.iter().zip(values) {
+            store[vr as usize] = value.clone();
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> Result<()> {
+        self.require("fmi2DoStep", STEP_COMPLETE)?;
+        let now = self.core.clock.now();
+        if !(h > 0.0) || !h.is_finite() {
+            return Err(Fault::error(format!("fmi2DoStep: communicationStepSize {h} must be > 0")));
+        }
+        if !same_time(current, now) {
+            return Err(Fault::error(format!(
+                "fmi2DoStep: currentCommunicationPoint {current} is not the current time {now}"
+            )));
+        }
+        let next = self.core.clock.after(h);
+        if let Some(stop) = self.core.stop_time {
+            if next.now() > stop && !same_time(next.now(), stop) {
+                return Err(Fault::error(format!(
+                    "fmi2DoStep: a step to t = {} passes the stopTime {stop}",
+                    next.now()
+                )));
+            }
+        }
+        let core = &mut self.core;
+        match core.model.do_step(&mut core.store, now, next.now() - now, &self.logger) {
+            Ok(Step::Done) => {
+                core.clock = next;
+                core.last_successful_time = next.now();
+                Ok(())
+            }
+            Ok(Step::Discard { reached, reason }) => {
+                core.machine = Machine::StepFailed;
+                core.last_successful_time = reached;
+                core.terminate_requested = true;
+                Err(Fault::discard(format!("fmi2DoStep: {reason}")))
+            }
+            Err(e) => {
+                core.machine = Machine::Error;
+                Err(Fault::error(format!("fmi2DoStep at t = {now}: {e}")))
+            }
+        }
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.core.last_successful_time
+    }
+
+    pub fn terminate_requested(&self) -> bool {
+        self.core.terminate_requested
+    }
+
+    pub fn get_state(&self) -> Result<Core<M>> {
+        self.require("fmi2GetFMUstate", STATEFUL)?;
+        Ok(self.core.clone())
+    }
+
+    pub fn set_state(&mut self, state: &Core<M>) -> Result<()> {
+        self.require("fmi2SetFMUstate", STATEFUL)?;
+        self.core = state.clone();
+        Ok(())
+    }
+
+    pub fn serialize(&self, state: &Core<M>) -> Vec<u8> {
+        let mut w = Writer::default();
+        w.u8(state.machine as u8);
+        w.f64(state.clock.start);
+        w.f64(state.clock.step);
+        w.u64(state.clock.n);
+        w.u8(state.stop_time.is_some() as u8);
+        w.f64(state.stop_time.unwrap_or(0.0));
+        w.f64(state.last_successful_time);
+        w.u8(state.terminate_requested as u8);
+        w.u32(state.store.values().len() as u32);
+        for v in state.store.values() {
+            w.value(v);
+        }
+        let mut m = Writer::default();
+        state.model.save(&mut m);
+        w.bytes(&m.into_bytes());
+        seal(&self.guid, &w.into_bytes())
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> std::result::Result<Core<M>, String> {
+        let mut r = Reader::new(open(&self.guid, bytes)?);
+        let machine = Machine::from_u8(r.u8()?)?;
+        let clock = Clock { start: r.f64()?, step: r.f64()?, n: r.u64()? };
+        let has_stop = r.u8()? != 0;
+        let stop = r.f64()?;
+        let last_successful_time = r.f64()?;
+        let terminate_requested = r.u8()? != 0;
+        let n = r.u32()? as usize;
+        let mut store = Store::from_table(M::VARIABLES);
+        if n != store.values().len() {
+            return Err(format!("FMU state has {n} variables, this FMU {}", store.values().len()));
+        }
+        for slot in store.values_mut() {
+            let v = r.value()?;
+            if std::mem::discriminant(&v) != std::mem::discriminant(slot) {
+                return Err("FMU state has a value of the wrong type".into());
+            }
+            *slot = v;
+        }
+        let mut model = M::new(&store);
+        let mut mr = Reader::new(r.bytes()?);
+        model.restore(&mut mr)?;
+        if !mr.finished() || !r.finished() {
+            return Err("FMU state has trailing bytes".into());
+        }
+        Ok(Core {
+            machine,
+            store,
+            model,
+            clock,
+            stop_time: has_stop.then_some(stop),
+            last_successful_time,
+            terminate_requested,
+        })
+    }
+
+    /// fmi2GetDirectionalDerivative: unknowns are outputs or state
+    /// derivatives, knowns are inputs or states.
+    pub fn directional_derivative(&mut self, unknowns: &[Vr], knowns: &[Vr], seed: &[f64], out: &mut [f64]) -> Result<()> {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        self.require(F, READABLE)?;
+        if !M::INFO.provides_directional_derivative {
+            return Err(Fault::error(format!("{F}: this FMU does not provide directional derivatives")));
+        }
+        let table = M::VARIABLES;
+        let is_state = |name: &str| table.iter().any(|d| d.derivative_of == Some(name));
+        for &vr in unknowns {
+            let v = self.variable(F, vr, Kind::Real)?;
+            if v.causality != Causality::Output && v.derivative_of.is_none() {
+                return Err(Fault::error(format!("{F}: {} is neither an output nor a state derivative", v.name)));
+            }
+        }
+        for (&vr, s) in knowns.iter().zip(seed) {
+            let v = self.variable(F, vr, Kind::Real)?;
+            if v.causality != Causality::Input && !is_state(v.name) {
+                return Err(Fault::error(format!("{F}: {} is neither an input nor a state", v.name)));
+            }
+            if !s.is_finite() {
+                return Err(Fault::error(format!("{F}: seed for {} is not finite", v.name)));
+            }
+        }
+        if self.core.machine == Machine::InitializationMode {
+            self.initialize_model(F)?;
+        }
+        self.core
+            .model
+            .directional_derivative(&self.core.store, unknowns, knowns, seed, out)
+            .map_err(|e| Fault::error(format!("{F}: {e}")))
+    }
+}

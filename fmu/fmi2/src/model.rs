@@ -1,0 +1,59 @@
+//! What a model provides: equations only. The layer does everything else.
+
+use crate::description::ModelInfo;
+use crate::logger::Logger;
+use crate::snapshot::{Reader, Writer};
+use crate::variables::{Store, Variable, Vr};
+
+/// How a step ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Step {
+    /// Reached t + h.
+    Done,
+    /// Could not go on (fmi2Discard): the store holds the last good values,
+    /// reached at `reached`; `reason` is logged.
+    Discard { reached: f64, reason: String },
+}
+
+/// A model: its table, its start state, initialization and one step.
+///
+/// The model reads inputs and parameters from the [`Store`] and writes its
+/// outputs there; anything else it keeps (random generator state, sample
+/// counters) lives in `Self`, which must round-trip through `save`/`restore`
+/// for FMU state serialization.
+pub trait Model: Clone + Send + 'static {
+    const INFO: ModelInfo;
+    const VARIABLES: &'static [Variable];
+
+    /// The model as instantiated, with the store at its start values.
+    fn new(store: &Store) -> Self;
+
+    /// Check parameters and compute the initial outputs and calculated
+    /// parameters. Called whenever a value is read during initialization
+    /// and on leaving it, so it must be a pure function of the store. An `Err` names the bad parameter.
+    fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String>;
+
+    /// Advance from `t` to `t + h`. An `Err` is fmi2Error.
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<Step, String>;
+
+    /// J·v: derivatives of `unknowns` (outputs, state derivatives) along the
+    /// direction `seed` in `knowns` (inputs, states), written to `out`.
+    fn directional_derivative(
+        &self,
+        _store: &Store,
+        _unknowns: &[Vr],
+        _knowns: &[Vr],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this FMU does not provide directional derivatives".into())
+    }
+
+    /// Write the internal state that is not in the store.
+    fn save(&self, _out: &mut Writer) {}
+
+    /// Read what `save` wrote.
+    fn restore(&mut self, _input: &mut Reader) -> Result<(), String> {
+        Ok(())
+    }
+}

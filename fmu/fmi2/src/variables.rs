@@ -1,0 +1,289 @@
+//! The declarative variable table a model hands to the layer.
+//!
+//! One `const` slice of [`Variable`] per model is the single source of truth:
+//! value references are positions in it, the `modelDescription.xml` is
+//! generated from it, and the layer checks every get/set against it.
+
+/// `valueReference`: the position of the variable in the model's table.
+pub type Vr = u32;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+}
+
+/// A start value, typed like its variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One scalar variable. Build with the `const fn` constructors and modifiers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub kind: Kind,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub start: Start,
+    pub unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    /// For a state derivative: the name of its state.
+    pub derivative_of: Option<&'static str>,
+    /// For an output: the knowns it depends on directly (`Some(&[])` = none).
+    pub dependencies: Option<&'static [&'static str]>,
+}
+
+const fn base(name: &'static str, kind: Kind, causality: Causality, variability: Variability) -> Variable {
+    Variable {
+        name,
+        kind,
+        causality,
+        variability,
+        initial: None,
+        start: Start::None,
+        unit: None,
+        min: None,
+        max: None,
+        description: "",
+        derivative_of: None,
+        dependencies: None,
+    }
+}
+
+impl Variable {
+    /// A continuous real input.
+    pub const fn input(name: &'static str, start: f64) -> Self {
+        let mut v = base(name, Kind::Real, Causality::Input, Variability::Continuous);
+        v.start = Start::Real(start);
+        v
+    }
+    /// A discrete integer input (e.g. a selector or a trigger counter).
+    pub const fn input_integer(name: &'static str, start: i32) -> Self {
+        let mut v = base(name, Kind::Integer, Causality::Input, Variability::Discrete);
+        v.start = Start::Integer(start);
+        v
+    }
+    /// A discrete boolean input.
+    pub const fn input_boolean(name: &'static str, start: bool) -> Self {
+        let mut v = base(name, Kind::Boolean, Causality::Input, Variability::Discrete);
+        v.start = Start::Boolean(start);
+        v
+    }
+    /// A fixed real parameter.
+    pub const fn parameter(name: &'static str, start: f64) -> Self {
+        let mut v = base(name, Kind::Real, Causality::Parameter, Variability::Fixed);
+        v.initial = Some(Initial::Exact);
+        v.start = Start::Real(start);
+        v
+    }
+    /// A fixed integer parameter.
+    pub const fn parameter_integer(name: &'static str, start: i32) -> Self {
+        let mut v = base(name, Kind::Integer, Causality::Parameter, Variability::Fixed);
+        v.initial = Some(Initial::Exact);
+        v.start = Start::Integer(start);
+        v
+    }
+    /// A fixed boolean parameter.
+    pub const fn parameter_boolean(name: &'static str, start: bool) -> Self {
+        let mut v = base(name, Kind::Boolean, Causality::Parameter, Variability::Fixed);
+        v.initial = Some(Initial::Exact);
+        v.start = Start::Boolean(start);
+        v
+    }
+    /// A real parameter computed at initialization (e.g. a designed gain).
+    pub const fn calculated_parameter(name: &'static str) -> Self {
+        let mut v = base(name, Kind::Real, Causality::CalculatedParameter, Variability::Fixed);
+        v.initial = Some(Initial::Calculated);
+        v
+    }
+    /// A continuous state exposed as an output; no direct feedthrough.
+    pub const fn state(name: &'static str) -> Self {
+        let mut v = base(name, Kind::Real, Causality::Output, Variability::Continuous);
+        v.initial = Some(Initial::Calculated);
+        v.dependencies = Some(&[]);
+        v
+    }
+    /// A real output computed by the model; declare its `dependencies`.
+    pub const fn output(name: &'static str, dependencies: &'static [&'static str]) -> Self {
+        let mut v = base(name, Kind::Real, Causality::Output, Variability::Continuous);
+        v.initial = Some(Initial::Calculated);
+        v.dependencies = Some(dependencies);
+        v
+    }
+    /// The time derivative of the state `of`, exposed for linearization.
+    pub const fn derivative(name: &'static str, of: &'static str) -> Self {
+        let mut v = base(name, Kind::Real, Causality::Local, Variability::Continuous);
+        v.initial = Some(Initial::Calculated);
+        v.derivative_of = Some(of);
+        v
+    }
+    /// Parameters: may also change between steps.
+    pub const fn tunable(mut self) -> Self {
+        self.variability = Variability::Tunable;
+        self
+    }
+    /// Outputs computed only at communication points (sampled controllers).
+    pub const fn discrete(mut self) -> Self {
+        self.variability = Variability::Discrete;
+        self
+    }
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+    pub const fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+    pub const fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+    pub const fn describe(mut self, description: &'static str) -> Self {
+        self.description = description;
+        self
+    }
+
+    /// Whether `fmi2Set*` may write it before and during initialization.
+    pub fn settable_at_init(&self) -> bool {
+        matches!(self.causality, Causality::Input | Causality::Parameter)
+    }
+
+    /// Whether `fmi2Set*` may write it between steps.
+    pub fn settable_between_steps(&self) -> bool {
+        self.causality == Causality::Input
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+}
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The value reference of `name` in `table`, at compile time: a misspelt
+/// name is a build error, not a wrong value at run time.
+pub const fn vr(table: &[Variable], name: &str) -> Vr {
+    let mut i = 0;
+    while i < table.len() {
+        if str_eq(table[i].name, name) {
+            return i as Vr;
+        }
+        i += 1;
+    }
+    panic!("no variable of that name in the table");
+}
+
+/// A variable's current value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// The values of all variables of one instance, indexed by value reference.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Store {
+    values: Vec<Value>,
+}
+
+impl Store {
+    /// Every variable at its start value (zero / false / empty without one).
+    pub fn from_table(table: &[Variable]) -> Self {
+        let values = table
+            .iter()
+            .map(|v| match (v.kind, v.start) {
+                (Kind::Real, Start::Real(x)) => Value::Real(x),
+                (Kind::Real, _) => Value::Real(0.0),
+                (Kind::Integer, Start::Integer(x)) => Value::Integer(x),
+                (Kind::Integer, _) => Value::Integer(0),
+                (Kind::Boolean, Start::Boolean(x)) => Value::Boolean(x),
+                (Kind::Boolean, _) => Value::Boolean(false),
+                (Kind::String, Start::String(s)) => Value::String(s.to_string()),
+                (Kind::String, _) => Value::String(String::new()),
+            })
+            .collect();
+        Store { values }
+    }
+
+    pub fn values(&self) -> &[Value] {
+        &self.values
+    }
+
+    pub(crate) fn values_mut(&mut self) -> &mut [Value] {
+        &mut self.values
+    }
+
+    /// The real at `vr`. The table fixes the kinds, so a mismatch is a bug in
+    /// the model (and is caught at the ABI as fmi2Fatal).
+    pub fn real(&self, vr: Vr) -> f64 {
+        match self.values[vr as usize] {
+            Value::Real(x) => x,
+            ref other => panic!("value reference {vr} is not a Real: {other:?}"),
+        }
+    }
+    pub fn set_real(&mut self, vr: Vr, x: f64) {
+        match &mut self.values[vr as usize] {
+            Value::Real(slot) => *slot = x,
+            other => panic!("value reference {vr} is not a Real: {other:?}"),
+        }
+    }
+    pub fn integer(&self, vr: Vr) -> i32 {
+        match self.values[vr as usize] {
+            Value::Integer(x) => x,
+            ref other => panic!("value reference {vr} is not an Integer: {other:?}"),
+        }
+    }
+    pub fn boolean(&self, vr: Vr) -> bool {
+        match self.values[vr as usize] {
+            Value::Boolean(x) => x,
+            ref other => panic!("value reference {vr} is not a Boolean: {other:?}"),
+        }
+    }
+}

@@ -31,10 +31,11 @@
 //!    uncontrollable modes are not mirror images of closed-loop poles — in particular for modes
 //!    at zero (on the unit circle), which is exactly the seed 000 situation.
 //! 4. The uncontrollable block `Puu` solves a Lyapunov (Stein) equation that is singular for
-//!    modes at zero. If it is consistent (the modes are weighted zero) the minimum-norm solution
-//!    is taken and `P` is a genuine solution; otherwise the optimal cost of those modes is
-//!    infinite, no finite `P` exists, but the optimal gain still does: [`lqr`]/[`dlqr`] return it
-//!    with [`Lqr::complete`] `= false`, while [`care`]/[`dare`] report
+//!    modes at zero (on the unit circle). Its minimum-norm least-squares solution is taken; if
+//!    the whole Riccati equation is then satisfied (e.g. the modes are weighted zero) `P` is a
+//!    genuine solution ([`Lqr::complete`]; for marginal modes it need not be their cost, which
+//!    may be infinite). Otherwise no finite `P` exists, but the optimal gain still does:
+//!    [`lqr`]/[`dlqr`] return it with `complete = false`, while [`care`]/[`dare`] report
 //!    [`RiccatiError::NoFiniteSolution`].
 //!
 //! Every result is checked: the relative residual (see [`care_residual`], [`dare_residual`]) of
@@ -545,9 +546,13 @@ fn solve(
         (DMatrix::zeros(nc, nu), DMatrix::zeros(m, nu))
     };
 
-    // 3. Uncontrollable block (does not influence K).
-    let (puu, complete) = if nu > 0 {
-        let (x, s) = match t {
+    // 3. Uncontrollable block (does not influence K). Its Lyapunov/Stein equation is singular
+    //    for modes at zero (on the unit circle); the minimum-norm least-squares solution is
+    //    taken, and whether it is a genuine solution is decided below on the residual of the
+    //    whole Riccati equation (a relative test on this sub-equation alone would misjudge
+    //    round-off-sized right-hand sides).
+    let puu = if nu > 0 {
+        let (x, _) = match t {
             Time::Continuous => {
                 let rhs = &quu + a12.transpose() * &pcu + pcu.transpose() * &a12
                     - pcu.transpose() * &g * &pcu;
@@ -563,10 +568,9 @@ fn solve(
                 stein(&au.transpose(), &au, &rhs)
             }
         };
-        let ok = !s.singular || s.residual <= 1e-10;
-        (symmetrize(&x), ok)
+        symmetrize(&x)
     } else {
-        (DMatrix::zeros(0, 0), true)
+        DMatrix::zeros(0, 0)
     };
 
     let mut pt = DMatrix::<f64>::zeros(n, n);
@@ -588,8 +592,10 @@ fn solve(
         Time::Continuous => care_scale(a, b, &q, &r, &p),
         Time::Discrete => dare_scale(a, b, &q, &r, &p),
     };
+    let full = fro(&res_m) / scale;
+    let complete = full <= ACCEPT_RESIDUAL;
     let residual = if complete {
-        fro(&res_m) / scale
+        full
     } else {
         let rt = &ut * res_m * &u;
         fro(&rt.rows(0, nc).into_owned()) / scale

@@ -118,7 +118,7 @@ pub fn faddeev_leverrier(a: &DMatrix<f64>) -> (Vec<f64>, Vec<DMatrix<f64>>) {
     for k in 1..=n {
         let an = a * &nk;
         let ck = -an.trace() / k as f64;
-        coeffs.push(ck);
+        coeffs.push(ck + 0.0); // `+ 0.0` turns a -0.0 into 0.0 for printing
         adj.push(nk);
         nk = an + &id * ck;
     }

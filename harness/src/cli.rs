@@ -23,7 +23,11 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 #[derive(Parser)]
-#[command(name = "auv-cosim", version, about = "FMI 2.0 co-simulation master for the AUV FMUs")]
+#[command(
+    name = "auv-cosim",
+    version,
+    about = "FMI 2.0 co-simulation master for the AUV FMUs"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -152,8 +156,10 @@ pub fn run_with_sinks(
 
     let bar = indicatif::ProgressBar::new(layout.steps);
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {elapsed} (eta {eta})")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} steps  {elapsed} (eta {eta})",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     if layout.steps < 20_000 {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());

@@ -242,7 +242,9 @@ impl Fmu {
             let msg = if err.is_null() {
                 "unknown error".to_string()
             } else {
-                unsafe { CStr::from_ptr(err) }.to_string_lossy().into_owned()
+                unsafe { CStr::from_ptr(err) }
+                    .to_string_lossy()
+                    .into_owned()
             };
             bail!("{}: dlopen failed: {msg}", path.display());
         }
@@ -402,7 +404,9 @@ impl Instance {
 
     /// `fmi2SetDebugLogging` for all categories.
     pub fn set_debug_logging(&mut self, on: bool) -> Result<Status, FmiError> {
-        let r = unsafe { (self.lib.functions.set_debug_logging)(self.comp, on as c_int, 0, std::ptr::null()) };
+        let r = unsafe {
+            (self.lib.functions.set_debug_logging)(self.comp, on as c_int, 0, std::ptr::null())
+        };
         self.check("fmi2SetDebugLogging", r)
     }
 
@@ -469,7 +473,9 @@ impl Instance {
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe { (self.lib.functions.get_real)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        let r = unsafe {
+            (self.lib.functions.get_real)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        };
         self.check("fmi2GetReal", r)
     }
 
@@ -479,7 +485,9 @@ impl Instance {
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe { (self.lib.functions.get_integer)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        let r = unsafe {
+            (self.lib.functions.get_integer)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        };
         self.check("fmi2GetInteger", r)
     }
 
@@ -489,7 +497,9 @@ impl Instance {
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe { (self.lib.functions.get_boolean)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        let r = unsafe {
+            (self.lib.functions.get_boolean)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        };
         self.check("fmi2GetBoolean", r)
     }
 
@@ -511,7 +521,8 @@ impl Instance {
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe { (self.lib.functions.set_real)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        let r =
+            unsafe { (self.lib.functions.set_real)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr()) };
         self.check("fmi2SetReal", r)
     }
 
@@ -521,7 +532,9 @@ impl Instance {
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe { (self.lib.functions.set_integer)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        let r = unsafe {
+            (self.lib.functions.set_integer)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr())
+        };
         self.check("fmi2SetInteger", r)
     }
 
@@ -531,7 +544,9 @@ impl Instance {
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe { (self.lib.functions.set_boolean)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        let r = unsafe {
+            (self.lib.functions.set_boolean)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr())
+        };
         self.check("fmi2SetBoolean", r)
     }
 
@@ -598,6 +613,8 @@ pub fn parse_start(s: &str) -> Result<f64> {
     match s.trim() {
         "true" => Ok(1.0),
         "false" => Ok(0.0),
-        t => t.parse::<f64>().map_err(|_| anyhow!("bad start value '{t}'")),
+        t => t
+            .parse::<f64>()
+            .map_err(|_| anyhow!("bad start value '{t}'")),
     }
 }

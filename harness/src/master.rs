@@ -20,7 +20,7 @@
 //! before the failure has already been handed to the sinks, and [`Master::run`] calls
 //! [`Sink::finish`] on every path, so recordings stay valid up to the failure.
 
-use crate::importer::{parse_start, Fmu, FmiError, Instance, Status};
+use crate::importer::{parse_start, FmiError, Fmu, Instance, Status};
 use crate::model_description::{Causality, ModelDescription, VarType, Variability, Variable};
 use crate::scenario::{parse_linear, FmuRef, Scenario, Value, VarRef};
 use anyhow::{anyhow, bail, Context, Result};
@@ -255,7 +255,10 @@ fn value_for(
         (VarType::Real, Value::Float(_) | Value::Int(_)) => Ok((value.as_f64().unwrap(), None)),
         (VarType::Integer | VarType::Enumeration, Value::Int(i)) => {
             if *i < i32::MIN as i64 || *i > i32::MAX as i64 {
-                return Err(err(span, format!("{what}: {i} does not fit a 32-bit Integer")));
+                return Err(err(
+                    span,
+                    format!("{what}: {i} does not fit a 32-bit Integer"),
+                ));
             }
             Ok((*i as f64, None))
         }
@@ -279,9 +282,8 @@ impl Master {
         for (name, spec) in &sc.instances {
             let path = match sc.fmu_ref(spec) {
                 FmuRef::Path(p) => p,
-                FmuRef::Project(id) => resolve(&id).map_err(|e| {
-                    err(spec.fmu.span(), format!("project FMU '{id}': {e:#}"))
-                })?,
+                FmuRef::Project(id) => resolve(&id)
+                    .map_err(|e| err(spec.fmu.span(), format!("project FMU '{id}': {e:#}")))?,
             };
             let key = path.canonicalize().unwrap_or(path.clone());
             let fmu = match loaded.get(&key) {
@@ -334,7 +336,11 @@ impl Master {
                     span,
                     format!(
                         "unknown instance '{name}' (instances: {})",
-                        plans.iter().map(|p| p.name.as_str()).collect::<Vec<_>>().join(", ")
+                        plans
+                            .iter()
+                            .map(|p| p.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
                     ),
                 )
             })
@@ -343,20 +349,41 @@ impl Master {
         for c in &sc.connections {
             let fi = inst_index(&c.from.instance, c.span.clone())?;
             let ti = inst_index(&c.to.instance, c.span.clone())?;
-            connections.push((fi, c.from.variable.clone(), ti, c.to.variable.clone(), c.span.clone()));
+            connections.push((
+                fi,
+                c.from.variable.clone(),
+                ti,
+                c.to.variable.clone(),
+                c.span.clone(),
+            ));
         }
         let mut events = Vec::new();
         for e in &sc.events {
             let r = VarRef::parse(e.set.get_ref()).ok_or_else(|| {
-                err(e.set.span(), format!("'{}' is not 'instance.variable'", e.set.get_ref()))
+                err(
+                    e.set.span(),
+                    format!("'{}' is not 'instance.variable'", e.set.get_ref()),
+                )
             })?;
             let i = inst_index(&r.instance, e.set.span())?;
-            events.push((*e.time.get_ref(), e.time.span(), i, r.variable, e.set.span(), e.value.get_ref().clone(), e.value.span()));
+            events.push((
+                *e.time.get_ref(),
+                e.time.span(),
+                i,
+                r.variable,
+                e.set.span(),
+                e.value.get_ref().clone(),
+                e.value.span(),
+            ));
         }
         let mut probes = Vec::new();
         for p in &sc.probes {
-            let lin = parse_linear(p.expr.get_ref())
-                .map_err(|e| err(p.expr.span(), format!("probe '{}': {e:#}", p.name.get_ref())))?;
+            let lin = parse_linear(p.expr.get_ref()).map_err(|e| {
+                err(
+                    p.expr.span(),
+                    format!("probe '{}': {e:#}", p.name.get_ref()),
+                )
+            })?;
             let mut terms = Vec::new();
             for (c, r) in lin.terms {
                 let i = inst_index(&r.instance, p.expr.span())?;
@@ -366,11 +393,21 @@ impl Master {
         }
         let mut extra_records = Vec::new();
         for m in &sc.metrics {
-            if sc.probes.iter().any(|p| p.name.get_ref() == m.signal.get_ref()) {
+            if sc
+                .probes
+                .iter()
+                .any(|p| p.name.get_ref() == m.signal.get_ref())
+            {
                 continue;
             }
             let r = VarRef::parse(m.signal.get_ref()).ok_or_else(|| {
-                err(m.signal.span(), format!("metric signal '{}' is neither a probe nor 'instance.variable'", m.signal.get_ref()))
+                err(
+                    m.signal.span(),
+                    format!(
+                        "metric signal '{}' is neither a probe nor 'instance.variable'",
+                        m.signal.get_ref()
+                    ),
+                )
             })?;
             let i = inst_index(&r.instance, m.signal.span())?;
             extra_records.push((i, r.variable, m.signal.span()));
@@ -420,14 +457,32 @@ impl Master {
             _p: Default::default(),
         };
         let err: ErrAt = &|_, msg| anyhow!(msg);
-        Self::build(vec![plan], vec![], vec![], vec![], start, stop, step, de.tolerance, err)
+        Self::build(
+            vec![plan],
+            vec![],
+            vec![],
+            vec![],
+            start,
+            stop,
+            step,
+            de.tolerance,
+            err,
+        )
     }
 
     #[allow(clippy::too_many_arguments, clippy::type_complexity)]
     fn build(
         plans: Vec<InstancePlan>,
         connections: Vec<(usize, String, usize, String, Range<usize>)>,
-        events: Vec<(f64, Range<usize>, usize, String, Range<usize>, Value, Range<usize>)>,
+        events: Vec<(
+            f64,
+            Range<usize>,
+            usize,
+            String,
+            Range<usize>,
+            Value,
+            Range<usize>,
+        )>,
         probes: Vec<(String, Range<usize>, f64, Vec<(f64, usize, String)>)>,
         t0: f64,
         stop: f64,
@@ -435,7 +490,7 @@ impl Master {
         tolerance: Option<f64>,
         err: ErrAt,
     ) -> Result<Self> {
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             bail!("step must be positive");
         }
         let n_stop = ((stop - t0) / h + 1e-6).floor() as u64;
@@ -448,7 +503,12 @@ impl Master {
             *slot_of
                 .entry((i, v.value_reference, v.var_type.wire_type()))
                 .or_insert_with(|| {
-                    store.push(v.start.as_deref().and_then(|s| parse_start(s).ok()).unwrap_or(0.0));
+                    store.push(
+                        v.start
+                            .as_deref()
+                            .and_then(|s| parse_start(s).ok())
+                            .unwrap_or(0.0),
+                    );
                     store.len() - 1
                 })
         };
@@ -468,13 +528,21 @@ impl Master {
             if from.causality != Causality::Output {
                 return Err(err(
                     span.clone(),
-                    format!("connection {cname}: source {}.{fv} is an {} (must be an output)", fp.name, from.causality.as_str()),
+                    format!(
+                        "connection {cname}: source {}.{fv} is an {} (must be an output)",
+                        fp.name,
+                        from.causality.as_str()
+                    ),
                 ));
             }
             if to.causality != Causality::Input {
                 return Err(err(
                     span.clone(),
-                    format!("connection {cname}: destination {}.{tv} is an {} (must be an input)", tp.name, to.causality.as_str()),
+                    format!(
+                        "connection {cname}: destination {}.{tv} is an {} (must be an input)",
+                        tp.name,
+                        to.causality.as_str()
+                    ),
                 ));
             }
             if from.var_type.wire_type() != to.var_type.wire_type() {
@@ -488,7 +556,10 @@ impl Master {
                 ));
             }
             if from.var_type == VarType::String {
-                return Err(err(span.clone(), format!("connection {cname}: String connections are not supported")));
+                return Err(err(
+                    span.clone(),
+                    format!("connection {cname}: String connections are not supported"),
+                ));
             }
             if from.unit != to.unit {
                 return Err(err(
@@ -503,7 +574,10 @@ impl Master {
             let fidx = fp.fmu.md.index_of(fv).unwrap();
             let tidx = tp.fmu.md.index_of(tv).unwrap();
             if let Some(prev) = driven.insert((*ti, tidx), cname.clone()) {
-                return Err(err(span.clone(), format!("{}.{tv} is driven twice ({prev}; {cname})", tp.name)));
+                return Err(err(
+                    span.clone(),
+                    format!("{}.{tv} is driven twice ({prev}; {cname})", tp.name),
+                ));
             }
             conns.push(Conn {
                 from: (*fi, fidx),
@@ -633,8 +707,15 @@ impl Master {
                         ),
                     ));
                 }
-                let (x, s) = value_for(v, value, &format!("{}.{name}", p.name), vspan.clone(), err)?;
-                set_value(&mut instance, v.var_type, v.value_reference, x, s.as_deref())?;
+                let (x, s) =
+                    value_for(v, value, &format!("{}.{name}", p.name), vspan.clone(), err)?;
+                set_value(
+                    &mut instance,
+                    v.var_type,
+                    v.value_reference,
+                    x,
+                    s.as_deref(),
+                )?;
                 if v.var_type != VarType::String {
                     let sl = slot(i, v, &mut store);
                     store[sl] = x;
@@ -657,7 +738,13 @@ impl Master {
                     name => {
                         let v = find_var(md, &p.name, name, span.clone(), err)?;
                         if v.var_type == VarType::String {
-                            return Err(err(span.clone(), format!("{}.{name} is a String: only numbers can be recorded", p.name)));
+                            return Err(err(
+                                span.clone(),
+                                format!(
+                                    "{}.{name} is a String: only numbers can be recorded",
+                                    p.name
+                                ),
+                            ));
                         }
                         let ix = md.index_of(name).unwrap();
                         if !rec.contains(&ix) {
@@ -713,7 +800,10 @@ impl Master {
                 let p = &plans[*i];
                 let v = find_var(&p.fmu.md, &p.name, var, span.clone(), err)?;
                 if v.var_type == VarType::String {
-                    return Err(err(span.clone(), format!("probe '{name}': {}.{var} is a String", p.name)));
+                    return Err(err(
+                        span.clone(),
+                        format!("probe '{name}': {}.{var} is a String", p.name),
+                    ));
                 }
                 let sl = slot(*i, v, &mut store);
                 if !insts[*i].reads.real.slots.contains(&sl)
@@ -751,13 +841,18 @@ impl Master {
                 });
             }
             let op = ops.last_mut().unwrap();
-            op.transfer.push(variable.var_type, variable.value_reference, sl);
+            op.transfer
+                .push(variable.var_type, variable.value_reference, sl);
         }
         // For writes: the source slot of each destination, in the transfer's (per type) order.
         for op in &mut ops {
             if let OpKind::Write = op.kind {
                 let mut srcs = Vec::new();
-                for b in [&op.transfer.real, &op.transfer.integer, &op.transfer.boolean] {
+                for b in [
+                    &op.transfer.real,
+                    &op.transfer.integer,
+                    &op.transfer.boolean,
+                ] {
                     for &dst in &b.slots {
                         srcs.push(dst);
                     }
@@ -800,11 +895,20 @@ impl Master {
             }
             let ix = p.fmu.md.index_of(&var).unwrap();
             if let Some(c) = driven.get(&(i, ix)) {
-                return Err(err(vspan_name, format!("event sets {}.{var}, which is driven by connection {c}", p.name)));
+                return Err(err(
+                    vspan_name,
+                    format!(
+                        "event sets {}.{var}, which is driven by connection {c}",
+                        p.name
+                    ),
+                ));
             }
             let (x, s) = value_for(v, &value, &format!("{}.{var}", p.name), vspan, err)?;
             if time < t0 {
-                return Err(err(tspan, format!("event time {time} is before the start time {t0}")));
+                return Err(err(
+                    tspan,
+                    format!("event time {time} is before the start time {t0}"),
+                ));
             }
             let n = ((time - t0) / h - 1e-9).ceil().max(0.0) as u64;
             if n > n_stop {
@@ -898,8 +1002,14 @@ impl Master {
             while next_event < self.events.len() && self.events[next_event].n == n {
                 let e = &self.events[next_event];
                 let inst = &mut self.insts[e.inst];
-                set_value(&mut inst.instance, e.var_type, e.vr, e.value, e.string.as_deref())
-                    .map_err(|x| at_time_any(x, t))?;
+                set_value(
+                    &mut inst.instance,
+                    e.var_type,
+                    e.vr,
+                    e.value,
+                    e.string.as_deref(),
+                )
+                .map_err(|x| at_time_any(x, t))?;
                 next_event += 1;
             }
             for op in &self.ops {
@@ -917,15 +1027,25 @@ impl Master {
                     )
                     .map_err(|e| at_time(e, t))?,
                     OpKind::Write => {
-                        for (d, s) in [&op.transfer.real, &op.transfer.integer, &op.transfer.boolean]
-                            .into_iter()
-                            .flat_map(|b| b.slots.iter())
-                            .zip(op.sources.iter())
+                        for (d, s) in [
+                            &op.transfer.real,
+                            &op.transfer.integer,
+                            &op.transfer.boolean,
+                        ]
+                        .into_iter()
+                        .flat_map(|b| b.slots.iter())
+                        .zip(op.sources.iter())
                         {
                             self.store[*d] = self.store[*s];
                         }
-                        write(&mut inst.instance, &op.transfer, &self.store, &mut self.scratch_f, &mut self.scratch_i)
-                            .map_err(|e| at_time(e, t))?
+                        write(
+                            &mut inst.instance,
+                            &op.transfer,
+                            &self.store,
+                            &mut self.scratch_f,
+                            &mut self.scratch_i,
+                        )
+                        .map_err(|e| at_time(e, t))?
                     }
                 }
             }

@@ -17,7 +17,13 @@ pub struct StepMetrics {
 }
 
 /// Compute the figures for samples `(t, y)` of a step applied at `step_time`.
-pub fn step_metrics(t: &[f64], y: &[f64], step_time: f64, target: Option<f64>, band: f64) -> Option<StepMetrics> {
+pub fn step_metrics(
+    t: &[f64],
+    y: &[f64],
+    step_time: f64,
+    target: Option<f64>,
+    band: f64,
+) -> Option<StepMetrics> {
     let i0 = t.iter().rposition(|&x| x <= step_time + 1e-12)?;
     let y0 = y[i0];
     let yf = target.unwrap_or(*y.last()?);
@@ -31,13 +37,17 @@ pub fn step_metrics(t: &[f64], y: &[f64], step_time: f64, target: Option<f64>, b
         (Some(a), Some(b)) => Some(b - a),
         _ => None,
     };
-    let last_out = (i0..t.len()).rev().find(|&i| (y[i] - yf).abs() > band * dy.abs());
+    let last_out = (i0..t.len())
+        .rev()
+        .find(|&i| (y[i] - yf).abs() > band * dy.abs());
     let settling = match last_out {
         None => Some(0.0),
         Some(i) if i + 1 < t.len() => Some(t[i + 1] - step_time),
         Some(_) => None,
     };
-    let peak = (i0..t.len()).map(|i| frac(y[i])).fold(f64::NEG_INFINITY, f64::max);
+    let peak = (i0..t.len())
+        .map(|i| frac(y[i]))
+        .fold(f64::NEG_INFINITY, f64::max);
     Some(StepMetrics {
         rise,
         settling,
@@ -61,7 +71,11 @@ impl MetricsCollector {
             .filter_map(|m| layout.column(m.signal.get_ref()).map(|c| (m.clone(), c)))
             .collect();
         let y = vec![Vec::new(); specs.len()];
-        Self { specs, t: Vec::new(), y }
+        Self {
+            specs,
+            t: Vec::new(),
+            y,
+        }
     }
 
     /// `metrics <signal>: rise=<s> settling=<s> overshoot=<%>` for each requested signal.
@@ -70,8 +84,8 @@ impl MetricsCollector {
         self.specs
             .iter()
             .zip(&self.y)
-            .map(|((m, _), y)| {
-                match step_metrics(&self.t, y, m.step_time, m.target, m.band) {
+            .map(
+                |((m, _), y)| match step_metrics(&self.t, y, m.step_time, m.target, m.band) {
                     Some(s) => format!(
                         "metrics {}: rise={} settling={} overshoot={:.2}% (from {:.6} to {:.6})",
                         m.signal.get_ref(),
@@ -81,9 +95,13 @@ impl MetricsCollector {
                         s.initial,
                         s.final_value
                     ),
-                    None => format!("metrics {}: no step after t = {}", m.signal.get_ref(), m.step_time),
-                }
-            })
+                    None => format!(
+                        "metrics {}: no step after t = {}",
+                        m.signal.get_ref(),
+                        m.step_time
+                    ),
+                },
+            )
             .collect()
     }
 }
@@ -114,10 +132,22 @@ mod tests {
         // y = 1 - exp(-(t-1)/tau) after t = 1: rise = tau ln 9, 2 % settling = tau ln 50.
         let tau = 0.5;
         let t: Vec<f64> = (0..=20000).map(|i| i as f64 * 1e-3).collect();
-        let y: Vec<f64> = t.iter().map(|&t| if t <= 1.0 { 0.0 } else { 1.0 - (-(t - 1.0) / tau).exp() }).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| {
+                if t <= 1.0 {
+                    0.0
+                } else {
+                    1.0 - (-(t - 1.0) / tau).exp()
+                }
+            })
+            .collect();
         let m = step_metrics(&t, &y, 1.0, Some(1.0), 0.02).unwrap();
         assert!((m.rise.unwrap() - tau * 9f64.ln()).abs() < 2e-3, "{m:?}");
-        assert!((m.settling.unwrap() - tau * 50f64.ln()).abs() < 2e-3, "{m:?}");
+        assert!(
+            (m.settling.unwrap() - tau * 50f64.ln()).abs() < 2e-3,
+            "{m:?}"
+        );
         assert_eq!(m.overshoot_percent, 0.0);
     }
 }

@@ -165,12 +165,18 @@ impl CoSimulation {
                 "canHandleVariableCommunicationStepSize",
                 self.can_handle_variable_communication_step_size.to_string(),
             ),
-            ("canInterpolateInputs", self.can_interpolate_inputs.to_string()),
+            (
+                "canInterpolateInputs",
+                self.can_interpolate_inputs.to_string(),
+            ),
             (
                 "maxOutputDerivativeOrder",
                 self.max_output_derivative_order.to_string(),
             ),
-            ("canRunAsynchronuously", self.can_run_asynchronuously.to_string()),
+            (
+                "canRunAsynchronuously",
+                self.can_run_asynchronuously.to_string(),
+            ),
             (
                 "canBeInstantiatedOnlyOncePerProcess",
                 self.can_be_instantiated_only_once_per_process.to_string(),
@@ -179,8 +185,14 @@ impl CoSimulation {
                 "canNotUseMemoryManagementFunctions",
                 self.can_not_use_memory_management_functions.to_string(),
             ),
-            ("canGetAndSetFMUstate", self.can_get_and_set_fmu_state.to_string()),
-            ("canSerializeFMUstate", self.can_serialize_fmu_state.to_string()),
+            (
+                "canGetAndSetFMUstate",
+                self.can_get_and_set_fmu_state.to_string(),
+            ),
+            (
+                "canSerializeFMUstate",
+                self.can_serialize_fmu_state.to_string(),
+            ),
             (
                 "providesDirectionalDerivative",
                 self.provides_directional_derivative.to_string(),
@@ -227,8 +239,8 @@ pub struct ModelDescription {
 impl ModelDescription {
     /// Parse the XML text of a `modelDescription.xml`.
     pub fn parse(xml: &str) -> Result<Self> {
-        let raw: RawModelDescription =
-            quick_xml::de::from_str(xml).context("modelDescription.xml is not valid FMI 2.0 XML")?;
+        let raw: RawModelDescription = quick_xml::de::from_str(xml)
+            .context("modelDescription.xml is not valid FMI 2.0 XML")?;
         Self::from_raw(raw)
     }
 
@@ -266,7 +278,10 @@ impl ModelDescription {
 
     fn from_raw(raw: RawModelDescription) -> Result<Self> {
         if raw.fmi_version != "2.0" {
-            bail!("fmiVersion is '{}', only FMI 2.0 is supported", raw.fmi_version);
+            bail!(
+                "fmiVersion is '{}', only FMI 2.0 is supported",
+                raw.fmi_version
+            );
         }
         let cs = raw.co_simulation.ok_or_else(|| {
             anyhow!("the FMU has no <CoSimulation> element (model exchange only FMUs are not supported)")
@@ -316,17 +331,19 @@ impl ModelDescription {
             } else {
                 bail!("{} has no type element (Real, Integer, ...)", ctx());
             };
-            let causality = Causality::parse(v.causality.as_deref().unwrap_or("local"))
-                .with_context(ctx)?;
+            let causality =
+                Causality::parse(v.causality.as_deref().unwrap_or("local")).with_context(ctx)?;
             let variability = match v.variability.as_deref() {
                 Some(s) => Variability::parse(s).with_context(ctx)?,
                 // FMI 2.0 default is continuous, which is only legal for Real.
                 None if var_type == VarType::Real => Variability::Continuous,
                 None => Variability::Discrete,
             };
-            let unit = attrs
-                .unit
-                .or_else(|| attrs.declared_type.and_then(|t| type_units.get(&t).cloned()));
+            let unit = attrs.unit.or_else(|| {
+                attrs
+                    .declared_type
+                    .and_then(|t| type_units.get(&t).cloned())
+            });
             if by_name.insert(v.name.clone(), i).is_some() {
                 bail!("duplicate variable name '{}'", v.name);
             }

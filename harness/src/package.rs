@@ -64,7 +64,9 @@ impl FmuCrate {
             newest = newest.max(t);
         }
         for d in std::iter::once(&self.dir).chain(&self.path_deps) {
-            newest = newest.max(newest_in(&d.join("src"))).max(mtime(&d.join("Cargo.toml")).unwrap_or(SystemTime::UNIX_EPOCH));
+            newest = newest
+                .max(newest_in(&d.join("src")))
+                .max(mtime(&d.join("Cargo.toml")).unwrap_or(SystemTime::UNIX_EPOCH));
         }
         newest > archive
     }
@@ -79,7 +81,11 @@ fn newest_in(dir: &Path) -> SystemTime {
     if let Ok(rd) = std::fs::read_dir(dir) {
         for e in rd.flatten() {
             let p = e.path();
-            t = t.max(if p.is_dir() { newest_in(&p) } else { mtime(&p).unwrap_or(t) });
+            t = t.max(if p.is_dir() {
+                newest_in(&p)
+            } else {
+                mtime(&p).unwrap_or(t)
+            });
         }
     }
     t
@@ -93,7 +99,13 @@ fn cargo() -> String {
 pub fn fmu_crates() -> Result<Vec<FmuCrate>> {
     let root = workspace_root();
     let out = Command::new(cargo())
-        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--offline",
+        ])
         .current_dir(&root)
         .output()
         .context("cannot run cargo metadata")?;
@@ -149,13 +161,18 @@ pub fn package(crates: &[FmuCrate]) -> Result<Vec<PathBuf>> {
         return Ok(vec![]);
     }
     let mut cmd = Command::new(cargo());
-    cmd.args(["build", "--release"]).current_dir(workspace_root());
+    cmd.args(["build", "--release"])
+        .current_dir(workspace_root());
     for c in crates {
         cmd.args(["-p", &c.package]);
     }
     eprintln!(
         "building FMU crates: {}",
-        crates.iter().map(|c| c.package.as_str()).collect::<Vec<_>>().join(", ")
+        crates
+            .iter()
+            .map(|c| c.package.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     let status = cmd.status().context("cannot run cargo build")?;
     if !status.success() {
@@ -175,7 +192,8 @@ pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
             c.package
         )
     })?;
-    let md = ModelDescription::parse(&xml).with_context(|| format!("parsing {}", xml_path.display()))?;
+    let md =
+        ModelDescription::parse(&xml).with_context(|| format!("parsing {}", xml_path.display()))?;
     if md.co_simulation.model_identifier != c.model_identifier {
         bail!(
             "{}: modelIdentifier is '{}' but {} declares '{}'",
@@ -200,7 +218,10 @@ pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
         z.write_all(xml.as_bytes())?;
         z.add_directory("binaries/", opt)?;
         z.add_directory("binaries/linux64/", opt)?;
-        z.start_file(format!("binaries/linux64/{}.so", c.model_identifier), opt.unix_permissions(0o755))?;
+        z.start_file(
+            format!("binaries/linux64/{}.so", c.model_identifier),
+            opt.unix_permissions(0o755),
+        )?;
         z.write_all(&so)?;
         z.add_directory("documentation/", opt)?;
         z.start_file("documentation/index.html", opt)?;

@@ -133,9 +133,8 @@ impl RerunRecorder {
         let mut poses = Vec::new();
         for (i, inst) in layout.instances.iter().enumerate() {
             let col = |v: &str| {
-                (0..layout.channels.len()).find(|&c| {
-                    layout.channels[c].instance == i && layout.channels[c].variable == v
-                })
+                (0..layout.channels.len())
+                    .find(|&c| layout.channels[c].instance == i && layout.channels[c].variable == v)
             };
             let cols: Option<Vec<usize>> = ["x", "y", "z", "phi", "theta", "psi"]
                 .iter()
@@ -196,7 +195,8 @@ impl RerunRecorder {
             }
             let n = s.times.len();
             let times = TimeColumn::new_duration_secs("sim_time", s.times.drain(..));
-            let cols = rerun::Scalars::new(s.values.drain(..)).columns(std::iter::repeat_n(1, n))?;
+            let cols =
+                rerun::Scalars::new(s.values.drain(..)).columns(std::iter::repeat_n(1, n))?;
             rec.send_columns(s.entity.as_str(), [times], cols)?;
         }
         for p in &mut self.poses {
@@ -227,7 +227,9 @@ impl RerunRecorder {
 }
 
 fn blueprint(layout: &Layout, series: &[Series], poses: &[Pose]) -> rerun::blueprint::Blueprint {
-    use rerun::blueprint::{Blueprint, ContainerLike, Horizontal, Spatial3DView, TimeSeriesView, Vertical};
+    use rerun::blueprint::{
+        Blueprint, ContainerLike, Horizontal, Spatial3DView, TimeSeriesView, Vertical,
+    };
     // One plot per (instance, causality, quantity) group, preferring outputs; at most 6.
     let mut groups: Vec<String> = Vec::new();
     for s in series {
@@ -244,7 +246,11 @@ fn blueprint(layout: &Layout, series: &[Series], poses: &[Pose]) -> rerun::bluep
         .iter()
         .filter(|g| !g.starts_with("/probes"))
         .take(6)
-        .map(|g| TimeSeriesView::new(g.trim_start_matches('/')).with_origin(g.as_str()).into())
+        .map(|g| {
+            TimeSeriesView::new(g.trim_start_matches('/'))
+                .with_origin(g.as_str())
+                .into()
+        })
         .collect();
     if !layout.probes.is_empty() {
         plots.push(TimeSeriesView::new("probes").with_origin("/probes").into());
@@ -254,7 +260,9 @@ fn blueprint(layout: &Layout, series: &[Series], poses: &[Pose]) -> rerun::bluep
         plots
     } else {
         Horizontal::new([
-            Spatial3DView::new("vehicle (NED)").with_origin("/world").into(),
+            Spatial3DView::new("vehicle (NED)")
+                .with_origin("/world")
+                .into(),
             plots,
         ])
         .into()

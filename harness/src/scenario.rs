@@ -268,7 +268,7 @@ impl Scenario {
         if !(s.step > 0.0 && s.step.is_finite()) {
             return Err(s.error(raw.step.span(), "step must be a positive number of seconds"));
         }
-        if !(s.stop_time > s.start_time) {
+        if s.stop_time.is_nan() || s.stop_time <= s.start_time {
             return Err(s.error(
                 raw.stop_time.span(),
                 format!("stop_time must be after start_time ({})", s.start_time),
@@ -279,7 +279,10 @@ impl Scenario {
         }
         for (name, spec) in &s.instances {
             if name.get_ref().is_empty() || name.get_ref().contains('.') {
-                return Err(s.error(name.span(), "instance names must be non-empty and contain no '.'"));
+                return Err(s.error(
+                    name.span(),
+                    "instance names must be non-empty and contain no '.'",
+                ));
             }
             if *spec.decimation.get_ref() == 0 {
                 return Err(s.error(spec.decimation.span(), "decimation must be at least 1"));
@@ -287,11 +290,24 @@ impl Scenario {
         }
         for c in raw.connections {
             let (from, to) = c.get_ref().split_once("->").ok_or_else(|| {
-                s.error(c.span(), format!("connection '{}' is not 'instance.output -> instance.input'", c.get_ref()))
+                s.error(
+                    c.span(),
+                    format!(
+                        "connection '{}' is not 'instance.output -> instance.input'",
+                        c.get_ref()
+                    ),
+                )
             })?;
             let parse = |t: &str| {
                 VarRef::parse(t).ok_or_else(|| {
-                    s.error(c.span(), format!("'{}' in connection '{}' is not 'instance.variable'", t.trim(), c.get_ref()))
+                    s.error(
+                        c.span(),
+                        format!(
+                            "'{}' in connection '{}' is not 'instance.variable'",
+                            t.trim(),
+                            c.get_ref()
+                        ),
+                    )
                 })
             };
             let conn = ConnectionSpec {
@@ -440,7 +456,8 @@ mod tests {
 
     #[test]
     fn syntax_error_has_line() {
-        let e = Scenario::parse(Path::new("s.toml"), "stop_time = 1\nstep = = 2\n".into()).unwrap_err();
+        let e =
+            Scenario::parse(Path::new("s.toml"), "stop_time = 1\nstep = = 2\n".into()).unwrap_err();
         assert_eq!(e.line, 2, "{e}");
     }
 

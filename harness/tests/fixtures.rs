@@ -58,10 +58,17 @@ fn importer_resolves_everything_and_instantiates() {
         assert!(e.contains("expected t = 0.5"), "{e}");
         // Unknown value reference.
         let e = i.get_real(&[42], &mut y).unwrap_err().to_string();
-        assert!(e.contains("fmi2GetReal") && e.contains("unknown value reference 42"), "{e}");
+        assert!(
+            e.contains("fmi2GetReal") && e.contains("unknown value reference 42"),
+            "{e}"
+        );
     }
     drop(fmu);
-    assert!(!dir.exists(), "temporary directory {} was not removed", dir.display());
+    assert!(
+        !dir.exists(),
+        "temporary directory {} was not removed",
+        dir.display()
+    );
 }
 
 #[test]
@@ -72,7 +79,10 @@ fn wrong_guid_is_refused_by_the_fmu() {
     std::fs::create_dir_all(&dir).unwrap();
     let xml = std::fs::read_to_string(fixtures_dir().join("gain/modelDescription.xml"))
         .unwrap()
-        .replace("{5f0a9c1e-2b7d-4f7e-9a8e-3a1c2b0d9001}", "{00000000-0000-0000-0000-000000000000}");
+        .replace(
+            "{5f0a9c1e-2b7d-4f7e-9a8e-3a1c2b0d9001}",
+            "{00000000-0000-0000-0000-000000000000}",
+        );
     let so = std::fs::read(fmu.directory().join("binaries/linux64/gain.so")).unwrap();
     let p = dir.join("gain.fmu");
     {
@@ -87,7 +97,10 @@ fn wrong_guid_is_refused_by_the_fmu() {
     }
     let bad = Fmu::load(&p).unwrap();
     let e = bad.instantiate("g", false).err().unwrap().to_string();
-    assert!(e.contains("fmi2Instantiate") && e.contains("bad GUID"), "{e}");
+    assert!(
+        e.contains("fmi2Instantiate") && e.contains("bad GUID"),
+        "{e}"
+    );
 }
 
 const LAG_STEP: &str = r#"
@@ -114,7 +127,10 @@ step_time = 0.3
 fn event_steps_the_lag_input_and_the_response_is_exact() {
     let (h, rows) = run_csv("lag_step.toml", LAG_STEP);
     assert_eq!(h[0], "time");
-    assert!(h.contains(&"lag.y".to_string()) && h.contains(&"error".to_string()), "{h:?}");
+    assert!(
+        h.contains(&"lag.y".to_string()) && h.contains(&"error".to_string()),
+        "{h:?}"
+    );
     assert_eq!(rows.len(), 11, "one row per base step including t0");
     let t = column(&h, &rows, "time");
     let y = column(&h, &rows, "lag.y");
@@ -122,8 +138,18 @@ fn event_steps_the_lag_input_and_the_response_is_exact() {
     let e = column(&h, &rows, "error");
     for k in 0..rows.len() {
         assert_eq!(t[k], k as f64 * 0.1, "time is t0 + n*h");
-        let expect = if k <= 3 { 0.0 } else { 1.0 - (-(t[k] - 0.3) / 0.5).exp() };
-        assert!((y[k] - expect).abs() < 1e-12, "t={} y={} expected {}", t[k], y[k], expect);
+        let expect = if k <= 3 {
+            0.0
+        } else {
+            1.0 - (-(t[k] - 0.3) / 0.5).exp()
+        };
+        assert!(
+            (y[k] - expect).abs() < 1e-12,
+            "t={} y={} expected {}",
+            t[k],
+            y[k],
+            expect
+        );
         assert_eq!(u[k], if k >= 3 { 1.0 } else { 0.0 });
         assert!((e[k] - (u[k] - y[k])).abs() < 1e-15);
     }
@@ -155,13 +181,19 @@ fmu = "{gain}"
     for n in 0..rows.len() {
         let done = n.div_ceil(3) as f64; // steps taken by base step n (held between)
         let held = (n / 3) as f64;
-        assert_eq!(steps[n], held, "n={n}: outputs only refresh at the lag's own points");
+        assert_eq!(
+            steps[n], held,
+            "n={n}: outputs only refresh at the lag's own points"
+        );
         if n >= 3 {
             assert!((last_h[n] - 0.3).abs() < 1e-15, "lag steps with k*h = 0.3");
         }
         let expect = 1.0 - (-(held * 0.3) / 0.2).exp();
         assert!((ly[n] - expect).abs() < 1e-12, "n={n}");
-        assert!((gy[n] - 2.0 * ly[n]).abs() < 1e-15, "gain sees the held lag output");
+        assert!(
+            (gy[n] - 2.0 * ly[n]).abs() < 1e-15,
+            "gain sees the held lag output"
+        );
         let _ = done;
     }
 }
@@ -196,7 +228,10 @@ value = -1.0
     let gy = column(&h, &rows, "gain.y");
     for n in 0..rows.len() {
         let k = if n >= 5 { -1.0 } else { 0.5 };
-        assert!((gy[n] - k * ly[n]).abs() < 1e-15, "n={n}: gain.y = k*lag.y at the same point");
+        assert!(
+            (gy[n] - k * ly[n]).abs() < 1e-15,
+            "n={n}: gain.y = k*lag.y at the same point"
+        );
     }
 }
 
@@ -244,7 +279,11 @@ fail_at = 0.5
     let (_, rows) = read_csv(&csv);
     assert_eq!(rows.len(), 6, "rows t = 0 .. 0.5 were written");
     let counts = rrd_sample_counts(&rrd);
-    assert_eq!(counts.get("/lag/outputs/length_m/y"), Some(&6), "{counts:?}");
+    assert_eq!(
+        counts.get("/lag/outputs/length_m/y"),
+        Some(&6),
+        "{counts:?}"
+    );
     if let Some(ok) = rerun_verify(&rrd) {
         assert!(ok, "rerun rrd verify rejected the partial recording");
     }
@@ -270,7 +309,11 @@ expr = "gain.y - lag.y"
     run_with_sinks(&mut m, Some(&rrd), None, &sc.metrics).unwrap();
     let c = rrd_sample_counts(&rrd);
     assert_eq!(c.get("/gain/outputs/length_m/y"), Some(&13), "{c:?}");
-    assert_eq!(c.get("/lag/outputs/length_m/y"), Some(&5), "slow instance: its own points only: {c:?}");
+    assert_eq!(
+        c.get("/lag/outputs/length_m/y"),
+        Some(&5),
+        "slow instance: its own points only: {c:?}"
+    );
     assert_eq!(c.get("/probes/diff"), Some(&13), "{c:?}");
     if let Some(ok) = rerun_verify(&rrd) {
         assert!(ok);
@@ -307,14 +350,23 @@ const BASE: &str = "stop_time = 1.0\nstep = 0.1\n";
 
 #[test]
 fn unknown_instance() {
-    let t = format!("{BASE}connections = [\"nope.y -> gain.u\"]\n[instances.gain]\nfmu = \"{{gain}}\"\n");
+    let t = format!(
+        "{BASE}connections = [\"nope.y -> gain.u\"]\n[instances.gain]\nfmu = \"{{gain}}\"\n"
+    );
     expect_error("bad_inst.toml", &t, 3, &["unknown instance 'nope'"]);
 }
 
 #[test]
 fn unknown_variable() {
-    let t = format!("{BASE}[instances.gain]\nfmu = \"{{gain}}\"\n[instances.gain.parameters]\nkk = 1.0\n");
-    expect_error("bad_var.toml", &t, 6, &["unknown variable 'kk'", "instance 'gain'"]);
+    let t = format!(
+        "{BASE}[instances.gain]\nfmu = \"{{gain}}\"\n[instances.gain.parameters]\nkk = 1.0\n"
+    );
+    expect_error(
+        "bad_var.toml",
+        &t,
+        6,
+        &["unknown variable 'kk'", "instance 'gain'"],
+    );
     let t = format!("{BASE}connections = [\"lag.y -> gain.uu\"]\n[instances.gain]\nfmu = \"{{gain}}\"\n[instances.lag]\nfmu = \"{{lag}}\"\n");
     expect_error("bad_var2.toml", &t, 3, &["unknown variable 'uu'"]);
 }
@@ -322,15 +374,27 @@ fn unknown_variable() {
 #[test]
 fn output_to_output() {
     let t = format!("{BASE}connections = [\"lag.y -> gain.y\"]\n[instances.gain]\nfmu = \"{{gain}}\"\n[instances.lag]\nfmu = \"{{lag}}\"\n");
-    expect_error("out_out.toml", &t, 3, &["gain.y is an output (must be an input)"]);
+    expect_error(
+        "out_out.toml",
+        &t,
+        3,
+        &["gain.y is an output (must be an input)"],
+    );
 }
 
 #[test]
 fn type_mismatch() {
     let t = format!("{BASE}connections = [\"lag.y -> gain.mode\"]\n[instances.gain]\nfmu = \"{{gain}}\"\n[instances.lag]\nfmu = \"{{lag}}\"\n");
     expect_error("types.toml", &t, 3, &["type mismatch (Real -> Integer)"]);
-    let t = format!("{BASE}[instances.gain]\nfmu = \"{{gain}}\"\n[instances.gain.parameters]\nmode = 1.5\n");
-    expect_error("types2.toml", &t, 6, &["gain.mode is Integer but the value is a float"]);
+    let t = format!(
+        "{BASE}[instances.gain]\nfmu = \"{{gain}}\"\n[instances.gain.parameters]\nmode = 1.5\n"
+    );
+    expect_error(
+        "types2.toml",
+        &t,
+        6,
+        &["gain.mode is Integer but the value is a float"],
+    );
 }
 
 #[test]

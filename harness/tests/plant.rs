@@ -11,7 +11,8 @@ use std::process::Command;
 
 #[test]
 fn plant_stern_step_scenario_records_the_expected_entities() {
-    let sc = Scenario::load(&package::workspace_root().join("scenarios/plant_stern_step.toml")).unwrap();
+    let sc =
+        Scenario::load(&package::workspace_root().join("scenarios/plant_stern_step.toml")).unwrap();
     let mut m = Master::from_scenario(&sc, &package::ensure_project_fmu, Some(20.0))
         .unwrap_or_else(|e| panic!("{e:#}"));
     assert!(package::fmu_dir().join("AuvPlant.fmu").is_file());
@@ -23,8 +24,17 @@ fn plant_stern_step_scenario_records_the_expected_entities() {
     assert_eq!(rows.len(), 2001, "20 s at 0.01 s plus t0");
     let theta = column(&h, &rows, "plant.theta");
     let z = column(&h, &rows, "plant.z");
-    assert!(theta[2000] < -0.01, "+5 deg stern plane pitches the nose down: {}", theta[2000]);
-    assert!(z[2000] > z[0] + 0.5, "and the vehicle dives: {} -> {}", z[0], z[2000]);
+    assert!(
+        theta[2000] < -0.01,
+        "+5 deg stern plane pitches the nose down: {}",
+        theta[2000]
+    );
+    assert!(
+        z[2000] > z[0] + 0.5,
+        "and the vehicle dives: {} -> {}",
+        z[0],
+        z[2000]
+    );
     let cmd = column(&h, &rows, "plant.delta_s_cmd");
     assert_eq!(cmd[499], 0.0);
     assert_eq!(cmd[500], 0.0872665, "the event lands at t = 5 s exactly");
@@ -40,8 +50,14 @@ fn plant_stern_step_scenario_records_the_expected_entities() {
     ] {
         assert_eq!(c.get(e), Some(&2001), "{e}: {c:?}");
     }
-    assert!(c.keys().any(|k| k.starts_with("/world/plant/hull")), "{c:?}");
-    assert!(c.keys().any(|k| k.starts_with("/world/plant_path/")), "{c:?}");
+    assert!(
+        c.keys().any(|k| k.starts_with("/world/plant/hull")),
+        "{c:?}"
+    );
+    assert!(
+        c.keys().any(|k| k.starts_with("/world/plant_path/")),
+        "{c:?}"
+    );
     if let Some(ok) = rerun_verify(&rrd) {
         assert!(ok);
     }
@@ -51,7 +67,10 @@ fn plant_stern_step_scenario_records_the_expected_entities() {
 fn run_single_equals_fmpy() {
     let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
     let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
-    let has_fmpy = Command::new(&py).args(["-c", "import fmpy"]).output().is_ok_and(|o| o.status.success());
+    let has_fmpy = Command::new(&py)
+        .args(["-c", "import fmpy"])
+        .output()
+        .is_ok_and(|o| o.status.success());
     if !has_fmpy {
         eprintln!("notice: fmpy is not importable by {py}; skipping the fmpy comparison");
         return;
@@ -72,15 +91,27 @@ fn run_single_equals_fmpy() {
         theirs.display()
     );
     let out = Command::new(&py).args(["-c", &script]).output().unwrap();
-    assert!(out.status.success(), "fmpy failed: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "fmpy failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let (h1, r1) = read_csv(&ours);
     let (h2, r2) = read_csv(&theirs);
-    let h1: Vec<String> = h1.iter().map(|h| h.trim_start_matches("AuvPlant.").to_string()).collect();
+    let h1: Vec<String> = h1
+        .iter()
+        .map(|h| h.trim_start_matches("AuvPlant.").to_string())
+        .collect();
     assert_eq!(h1, h2);
     assert_eq!(r1.len(), r2.len());
     for (a, b) in r1.iter().zip(&r2) {
         for (k, (x, y)) in a.iter().zip(b).enumerate() {
-            assert!((x - y).abs() <= 1e-12 * (1.0 + y.abs()), "{} at t={}: {x} vs {y}", h2[k], a[0]);
+            assert!(
+                (x - y).abs() <= 1e-12 * (1.0 + y.abs()),
+                "{} at t={}: {x} vs {y}",
+                h2[k],
+                a[0]
+            );
         }
     }
 }

@@ -36,7 +36,14 @@ pub fn fixture_fmu(name: &str) -> PathBuf {
     let src = fixtures_dir().join(name).join(format!("{name}.c"));
     let so = dir.join(format!("{name}.so"));
     let out = Command::new("cc")
-        .args(["-shared", "-fPIC", "-O1", "-Wall", "-fvisibility=hidden", "-o"])
+        .args([
+            "-shared",
+            "-fPIC",
+            "-O1",
+            "-Wall",
+            "-fvisibility=hidden",
+            "-o",
+        ])
         .arg(&so)
         .arg(&src)
         .arg("-lm")
@@ -56,7 +63,8 @@ pub fn fixture_fmu(name: &str) -> PathBuf {
     z.start_file("modelDescription.xml", opt).unwrap();
     z.write_all(&std::fs::read(fixtures_dir().join(name).join("modelDescription.xml")).unwrap())
         .unwrap();
-    z.start_file(format!("binaries/linux64/{name}.so"), opt).unwrap();
+    z.start_file(format!("binaries/linux64/{name}.so"), opt)
+        .unwrap();
     z.write_all(&std::fs::read(&so).unwrap()).unwrap();
     z.finish().unwrap();
     map.insert(name.to_string(), fmu.clone());
@@ -126,12 +134,19 @@ pub fn rrd_sample_counts(path: &Path) -> BTreeMap<String, u64> {
 /// Run `rerun rrd verify FILE` if a `rerun` binary is on PATH; prints a notice and returns
 /// `None` when it is not.
 pub fn rerun_verify(path: &Path) -> Option<bool> {
-    let ok = Command::new("rerun").arg("--version").output().is_ok_and(|o| o.status.success());
+    let ok = Command::new("rerun")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
     if !ok {
         eprintln!("notice: no `rerun` binary on PATH; skipping `rerun rrd verify`");
         return None;
     }
-    let out = Command::new("rerun").args(["rrd", "verify"]).arg(path).output().unwrap();
+    let out = Command::new("rerun")
+        .args(["rrd", "verify"])
+        .arg(path)
+        .output()
+        .unwrap();
     if !out.status.success() {
         eprintln!(
             "rerun rrd verify failed:\n{}{}",

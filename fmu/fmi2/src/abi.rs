@@ -5,6 +5,11 @@
 //! Each entry point checks its pointers, runs under `catch_unwind` (a panic
 //! becomes fmi2Fatal and a log line, never an unwind into the host) and logs
 //! the reason of any status worse than fmi2OK.
+//!
+//! Safety contract of every `unsafe fn` here: the arguments are those an FMI
+//! 2.0 importer passes, i.e. a component returned by `instantiate` (or null),
+//! and arrays holding as many elements as their length arguments say.
+#![allow(clippy::missing_safety_doc)]
 
 use crate::instance::{Core, Fault, Instance, Result, INIT, INSTANTIATED, STATEFUL, STEP_COMPLETE};
 use crate::instance::{ERROR, STEP_FAILED, TERMINATED};
@@ -32,7 +37,11 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Run `f` on the instance behind `c`, turning faults and panics into a status.
-unsafe fn guard<M: Model>(c: Component, function: &str, f: impl FnOnce(&mut Instance<M>) -> Result<()>) -> Status {
+unsafe fn guard<M: Model>(
+    c: Component,
+    function: &str,
+    f: impl FnOnce(&mut Instance<M>) -> Result<()>,
+) -> Status {
     if c.is_null() {
         return Status::Error;
     }
@@ -41,13 +50,18 @@ unsafe fn guard<M: Model>(c: Component, function: &str, f: impl FnOnce(&mut Inst
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(Ok(())) => Status::Ok,
         Ok(Err(fault)) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(fault.status, category(fault.status), &fault.message)));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.logger
+                    .log(fault.status, category(fault.status), &fault.message)
+            }));
             fault.status
         }
         Err(p) => {
             inst.set_fatal();
             let msg = format!("{function}: internal error: {}", panic_text(&*p));
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(Status::Fatal, "logStatusFatal", &msg)));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.logger.log(Status::Fatal, "logStatusFatal", &msg)
+            }));
             Status::Fatal
         }
     }
@@ -133,25 +147,38 @@ pub unsafe fn instantiate<M: Model>(
             }
         }
     };
-    catch_unwind(AssertUnwindSafe(run)).ok().flatten().unwrap_or(std::ptr::null_mut())
+    catch_unwind(AssertUnwindSafe(run))
+        .ok()
+        .flatten()
+        .unwrap_or(std::ptr::null_mut())
 }
 
 pub unsafe fn free_instance<M: Model>(c: Component) {
     if !c.is_null() {
         // SAFETY: we created it with Box::into_raw in `instantiate`.
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) })));
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(unsafe { Box::from_raw(c as *mut Instance<M>) })
+        }));
     }
 }
 
-pub unsafe fn set_debug_logging<M: Model>(c: Component, on: Boolean, n: usize, categories: *const CString) -> Status {
+pub unsafe fn set_debug_logging<M: Model>(
+    c: Component,
+    on: Boolean,
+    n: usize,
+    categories: *const CString,
+) -> Status {
     const F: &str = "fmi2SetDebugLogging";
     unsafe {
         guard::<M>(c, F, |inst| {
             inst.require(F, STATEFUL)?;
             let cats = slice(categories, n).ok_or_else(|| null(F, "categories"))?;
-            let names: Option<Vec<String>> = cats.iter().map(|&p| c_str(p).map(str::to_string)).collect();
+            let names: Option<Vec<String>> =
+                cats.iter().map(|&p| c_str(p).map(str::to_string)).collect();
             let names = names.ok_or_else(|| null(F, "a category name"))?;
-            inst.logger.set_debug_logging(on != 0, &names).map_err(|e| Fault::error(format!("{F}: {e}")))
+            inst.logger
+                .set_debug_logging(on != 0, &names)
+                .map_err(|e| Fault::error(format!("{F}: {e}")))
         })
     }
 }
@@ -164,15 +191,27 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_defined: Boolean,
     stop: Real,
 ) -> Status {
-    unsafe { guard::<M>(c, "fmi2SetupExperiment", |i| i.setup_experiment(start, (stop_defined != 0).then_some(stop))) }
+    unsafe {
+        guard::<M>(c, "fmi2SetupExperiment", |i| {
+            i.setup_experiment(start, (stop_defined != 0).then_some(stop))
+        })
+    }
 }
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: Component) -> Status {
-    unsafe { guard::<M>(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
+    unsafe {
+        guard::<M>(c, "fmi2EnterInitializationMode", |i| {
+            i.enter_initialization_mode()
+        })
+    }
 }
 
 pub unsafe fn exit_initialization_mode<M: Model>(c: Component) -> Status {
-    unsafe { guard::<M>(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
+    unsafe {
+        guard::<M>(c, "fmi2ExitInitializationMode", |i| {
+            i.exit_initialization_mode()
+        })
+    }
 }
 
 pub unsafe fn terminate<M: Model>(c: Component) -> Status {
@@ -222,7 +261,12 @@ unsafe fn set<M: Model, T>(
     }
 }
 
-pub unsafe fn get_real<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut Real) -> Status {
+pub unsafe fn get_real<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *mut Real,
+) -> Status {
     unsafe {
         get::<M, Real>(c, "fmi2GetReal", Kind::Real, vr, n, v, |x| match x {
             Value::Real(x) => *x,
@@ -231,7 +275,12 @@ pub unsafe fn get_real<M: Model>(c: Component, vr: *const ValueReference, n: usi
     }
 }
 
-pub unsafe fn get_integer<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut Integer) -> Status {
+pub unsafe fn get_integer<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *mut Integer,
+) -> Status {
     unsafe {
         get::<M, Integer>(c, "fmi2GetInteger", Kind::Integer, vr, n, v, |x| match x {
             Value::Integer(x) => *x,
@@ -240,7 +289,12 @@ pub unsafe fn get_integer<M: Model>(c: Component, vr: *const ValueReference, n: 
     }
 }
 
-pub unsafe fn get_boolean<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut Boolean) -> Status {
+pub unsafe fn get_boolean<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *mut Boolean,
+) -> Status {
     unsafe {
         get::<M, Boolean>(c, "fmi2GetBoolean", Kind::Boolean, vr, n, v, |x| match x {
             Value::Boolean(x) => *x as Boolean,
@@ -249,7 +303,12 @@ pub unsafe fn get_boolean<M: Model>(c: Component, vr: *const ValueReference, n: 
     }
 }
 
-pub unsafe fn get_string<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *mut CString) -> Status {
+pub unsafe fn get_string<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *mut CString,
+) -> Status {
     const F: &str = "fmi2GetString";
     unsafe {
         guard::<M>(c, F, |inst| {
@@ -271,19 +330,51 @@ pub unsafe fn get_string<M: Model>(c: Component, vr: *const ValueReference, n: u
     }
 }
 
-pub unsafe fn set_real<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const Real) -> Status {
-    unsafe { set::<M, Real>(c, "fmi2SetReal", Kind::Real, vr, n, v, |x| Ok(Value::Real(*x))) }
+pub unsafe fn set_real<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *const Real,
+) -> Status {
+    unsafe {
+        set::<M, Real>(c, "fmi2SetReal", Kind::Real, vr, n, v, |x| {
+            Ok(Value::Real(*x))
+        })
+    }
 }
 
-pub unsafe fn set_integer<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const Integer) -> Status {
-    unsafe { set::<M, Integer>(c, "fmi2SetInteger", Kind::Integer, vr, n, v, |x| Ok(Value::Integer(*x))) }
+pub unsafe fn set_integer<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *const Integer,
+) -> Status {
+    unsafe {
+        set::<M, Integer>(c, "fmi2SetInteger", Kind::Integer, vr, n, v, |x| {
+            Ok(Value::Integer(*x))
+        })
+    }
 }
 
-pub unsafe fn set_boolean<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const Boolean) -> Status {
-    unsafe { set::<M, Boolean>(c, "fmi2SetBoolean", Kind::Boolean, vr, n, v, |x| Ok(Value::Boolean(*x != 0))) }
+pub unsafe fn set_boolean<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *const Boolean,
+) -> Status {
+    unsafe {
+        set::<M, Boolean>(c, "fmi2SetBoolean", Kind::Boolean, vr, n, v, |x| {
+            Ok(Value::Boolean(*x != 0))
+        })
+    }
 }
 
-pub unsafe fn set_string<M: Model>(c: Component, vr: *const ValueReference, n: usize, v: *const CString) -> Status {
+pub unsafe fn set_string<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    n: usize,
+    v: *const CString,
+) -> Status {
     unsafe {
         set::<M, CString>(c, "fmi2SetString", Kind::String, vr, n, v, |&p| {
             c_str(p)
@@ -314,7 +405,9 @@ pub unsafe fn set_fmu_state<M: Model>(c: Component, state: FmuStatePtr) -> Statu
     const F: &str = "fmi2SetFMUstate";
     unsafe {
         guard::<M>(c, F, |inst| {
-            let core = (state as *const Core<M>).as_ref().ok_or_else(|| null(F, "FMUstate"))?;
+            let core = (state as *const Core<M>)
+                .as_ref()
+                .ok_or_else(|| null(F, "FMUstate"))?;
             inst.set_state(core)
         })
     }
@@ -335,12 +428,18 @@ pub unsafe fn free_fmu_state<M: Model>(c: Component, state: *mut FmuStatePtr) ->
     }
 }
 
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: Component, state: FmuStatePtr, size: *mut usize) -> Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: Component,
+    state: FmuStatePtr,
+    size: *mut usize,
+) -> Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     unsafe {
         guard::<M>(c, F, |inst| {
             inst.require(F, STATEFUL)?;
-            let core = (state as *const Core<M>).as_ref().ok_or_else(|| null(F, "FMUstate"))?;
+            let core = (state as *const Core<M>)
+                .as_ref()
+                .ok_or_else(|| null(F, "FMUstate"))?;
             let size = size.as_mut().ok_or_else(|| null(F, "size"))?;
             *size = inst.serialize(core).len();
             Ok(())
@@ -348,31 +447,49 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: Component, state: FmuStateP
     }
 }
 
-pub unsafe fn serialize_fmu_state<M: Model>(c: Component, state: FmuStatePtr, bytes: *mut Byte, size: usize) -> Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: Component,
+    state: FmuStatePtr,
+    bytes: *mut Byte,
+    size: usize,
+) -> Status {
     const F: &str = "fmi2SerializeFMUstate";
     unsafe {
         guard::<M>(c, F, |inst| {
             inst.require(F, STATEFUL)?;
-            let core = (state as *const Core<M>).as_ref().ok_or_else(|| null(F, "FMUstate"))?;
+            let core = (state as *const Core<M>)
+                .as_ref()
+                .ok_or_else(|| null(F, "FMUstate"))?;
             let data = inst.serialize(core);
             if size < data.len() {
-                return Err(Fault::error(format!("{F}: buffer of {size} bytes is smaller than the {} needed", data.len())));
+                return Err(Fault::error(format!(
+                    "{F}: buffer of {size} bytes is smaller than the {} needed",
+                    data.len()
+                )));
             }
-            let out = slice_mut(bytes as *mut u8, data.len()).ok_or_else(|| null(F, "serializedState"))?;
+            let out = slice_mut(bytes as *mut u8, data.len())
+                .ok_or_else(|| null(F, "serializedState"))?;
             out.copy_from_slice(&data);
             Ok(())
         })
     }
 }
 
-pub unsafe fn deserialize_fmu_state<M: Model>(c: Component, bytes: *const Byte, size: usize, state: *mut FmuStatePtr) -> Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: Component,
+    bytes: *const Byte,
+    size: usize,
+    state: *mut FmuStatePtr,
+) -> Status {
     const F: &str = "fmi2DeSerializeFMUstate";
     unsafe {
         guard::<M>(c, F, |inst| {
             inst.require(F, STATEFUL)?;
             let data = slice(bytes as *const u8, size).ok_or_else(|| null(F, "serializedState"))?;
             let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
-            let core = inst.deserialize(data).map_err(|e| Fault::error(format!("{F}: {e}")))?;
+            let core = inst
+                .deserialize(data)
+                .map_err(|e| Fault::error(format!("{F}: {e}")))?;
             if slot.is_null() {
                 *slot = Box::into_raw(Box::new(core)) as FmuStatePtr;
             } else {
@@ -396,7 +513,8 @@ pub unsafe fn get_directional_derivative<M: Model>(
     const F: &str = "fmi2GetDirectionalDerivative";
     unsafe {
         guard::<M>(c, F, |inst| {
-            let unknowns: &[Vr] = slice(unknown, n_unknown).ok_or_else(|| null(F, "vUnknown_ref"))?;
+            let unknowns: &[Vr] =
+                slice(unknown, n_unknown).ok_or_else(|| null(F, "vUnknown_ref"))?;
             let knowns: &[Vr] = slice(known, n_known).ok_or_else(|| null(F, "vKnown_ref"))?;
             let seed = slice(dv_known, n_known).ok_or_else(|| null(F, "dvKnown"))?;
             let out = slice_mut(dv_unknown, n_unknown).ok_or_else(|| null(F, "dvUnknown"))?;
@@ -438,14 +556,20 @@ const STATUS_STATES: u8 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
 
 /// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: nothing to report
 /// for a synchronous FMU.
-pub unsafe fn get_unsupported_status<M: Model>(c: Component, function: &str, out: *mut c_void) -> Status {
+pub unsafe fn get_unsupported_status<M: Model>(
+    c: Component,
+    function: &str,
+    out: *mut c_void,
+) -> Status {
     unsafe {
         guard::<M>(c, function, |inst| {
             inst.require(function, STATUS_STATES)?;
             if out.is_null() {
                 return Err(null(function, "value"));
             }
-            Err(Fault::error(format!("{function}: steps are synchronous, no such status")))
+            Err(Fault::error(format!(
+                "{function}: steps are synchronous, no such status"
+            )))
         })
     }
 }
@@ -457,7 +581,9 @@ pub unsafe fn get_real_status<M: Model>(c: Component, kind: c_int, value: *mut R
             inst.require(F, STATUS_STATES)?;
             let out = value.as_mut().ok_or_else(|| null(F, "value"))?;
             if kind != LAST_SUCCESSFUL_TIME {
-                return Err(Fault::error(format!("{F}: status kind {kind} is not fmi2LastSuccessfulTime")));
+                return Err(Fault::error(format!(
+                    "{F}: status kind {kind} is not fmi2LastSuccessfulTime"
+                )));
             }
             *out = inst.last_successful_time();
             Ok(())
@@ -465,14 +591,20 @@ pub unsafe fn get_real_status<M: Model>(c: Component, kind: c_int, value: *mut R
     }
 }
 
-pub unsafe fn get_boolean_status<M: Model>(c: Component, kind: c_int, value: *mut Boolean) -> Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: Component,
+    kind: c_int,
+    value: *mut Boolean,
+) -> Status {
     const F: &str = "fmi2GetBooleanStatus";
     unsafe {
         guard::<M>(c, F, |inst| {
             inst.require(F, STATUS_STATES)?;
             let out = value.as_mut().ok_or_else(|| null(F, "value"))?;
             if kind != crate::types::TERMINATED {
-                return Err(Fault::error(format!("{F}: status kind {kind} is not fmi2Terminated")));
+                return Err(Fault::error(format!(
+                    "{F}: status kind {kind} is not fmi2Terminated"
+                )));
             }
             *out = inst.terminate_requested() as Boolean;
             Ok(())
@@ -487,7 +619,7 @@ macro_rules! export_fmu {
     ($model:ty) => {
         /// The model type the exported FMI functions run.
         type Fmi2ExportedModel = $model;
-        mod fmi2_exports {
+        pub mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use std::ffi::{c_char, c_int, c_void};
             use $crate::abi;
@@ -503,7 +635,12 @@ macro_rules! export_fmu {
                 abi::version()
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: Component, on: Boolean, n: usize, cats: *const CString) -> Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: Component,
+                on: Boolean,
+                n: usize,
+                cats: *const CString,
+            ) -> Status {
                 unsafe { abi::set_debug_logging::<M>(c, on, n, cats) }
             }
             #[no_mangle]
@@ -523,7 +660,14 @@ macro_rules! export_fmu {
                 unsafe { abi::free_instance::<M>(c) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: Component, td: Boolean, tol: Real, t0: Real, sd: Boolean, t1: Real) -> Status {
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: Component,
+                td: Boolean,
+                tol: Real,
+                t0: Real,
+                sd: Boolean,
+                t1: Real,
+            ) -> Status {
                 unsafe { abi::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
             }
             #[no_mangle]
@@ -543,35 +687,75 @@ macro_rules! export_fmu {
                 unsafe { abi::reset::<M>(c) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(c: Component, vr: *const ValueReference, n: usize, v: *mut Real) -> Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *mut Real,
+            ) -> Status {
                 unsafe { abi::get_real::<M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(c: Component, vr: *const ValueReference, n: usize, v: *mut Integer) -> Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *mut Integer,
+            ) -> Status {
                 unsafe { abi::get_integer::<M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: Component, vr: *const ValueReference, n: usize, v: *mut Boolean) -> Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *mut Boolean,
+            ) -> Status {
                 unsafe { abi::get_boolean::<M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(c: Component, vr: *const ValueReference, n: usize, v: *mut CString) -> Status {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *mut CString,
+            ) -> Status {
                 unsafe { abi::get_string::<M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(c: Component, vr: *const ValueReference, n: usize, v: *const Real) -> Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *const Real,
+            ) -> Status {
                 unsafe { abi::set_real::<M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(c: Component, vr: *const ValueReference, n: usize, v: *const Integer) -> Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *const Integer,
+            ) -> Status {
                 unsafe { abi::set_integer::<M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: Component, vr: *const ValueReference, n: usize, v: *const Boolean) -> Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *const Boolean,
+            ) -> Status {
                 unsafe { abi::set_boolean::<M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(c: Component, vr: *const ValueReference, n: usize, v: *const CString) -> Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                v: *const CString,
+            ) -> Status {
                 unsafe { abi::set_string::<M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -587,15 +771,29 @@ macro_rules! export_fmu {
                 unsafe { abi::free_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Component, s: FmuStatePtr, size: *mut usize) -> Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: Component,
+                s: FmuStatePtr,
+                size: *mut usize,
+            ) -> Status {
                 unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Component, s: FmuStatePtr, b: *mut Byte, size: usize) -> Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: Component,
+                s: FmuStatePtr,
+                b: *mut Byte,
+                size: usize,
+            ) -> Status {
                 unsafe { abi::serialize_fmu_state::<M>(c, s, b, size) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Component, b: *const Byte, size: usize, s: *mut FmuStatePtr) -> Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: Component,
+                b: *const Byte,
+                size: usize,
+                s: *mut FmuStatePtr,
+            ) -> Status {
                 unsafe { abi::deserialize_fmu_state::<M>(c, b, size, s) }
             }
             #[no_mangle]
@@ -631,7 +829,12 @@ macro_rules! export_fmu {
                 unsafe { abi::get_real_output_derivatives::<M>(c) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(c: Component, t: Real, h: Real, no_prior: Boolean) -> Status {
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: Component,
+                t: Real,
+                h: Real,
+                no_prior: Boolean,
+            ) -> Status {
                 unsafe { abi::do_step::<M>(c, t, h, no_prior) }
             }
             #[no_mangle]
@@ -639,24 +842,48 @@ macro_rules! export_fmu {
                 unsafe { abi::cancel_step::<M>(c) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: Component, _k: c_int, v: *mut Status) -> Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: Component,
+                _k: c_int,
+                v: *mut Status,
+            ) -> Status {
                 unsafe { abi::get_unsupported_status::<M>(c, "fmi2GetStatus", v as *mut c_void) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: Component, k: c_int, v: *mut Real) -> Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: Component,
+                k: c_int,
+                v: *mut Real,
+            ) -> Status {
                 unsafe { abi::get_real_status::<M>(c, k, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Component, _k: c_int, v: *mut Integer) -> Status {
-                unsafe { abi::get_unsupported_status::<M>(c, "fmi2GetIntegerStatus", v as *mut c_void) }
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: Component,
+                _k: c_int,
+                v: *mut Integer,
+            ) -> Status {
+                unsafe {
+                    abi::get_unsupported_status::<M>(c, "fmi2GetIntegerStatus", v as *mut c_void)
+                }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Component, k: c_int, v: *mut Boolean) -> Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: Component,
+                k: c_int,
+                v: *mut Boolean,
+            ) -> Status {
                 unsafe { abi::get_boolean_status::<M>(c, k, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: Component, _k: c_int, v: *mut CString) -> Status {
-                unsafe { abi::get_unsupported_status::<M>(c, "fmi2GetStringStatus", v as *mut c_void) }
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: Component,
+                _k: c_int,
+                v: *mut CString,
+            ) -> Status {
+                unsafe {
+                    abi::get_unsupported_status::<M>(c, "fmi2GetStringStatus", v as *mut c_void)
+                }
             }
         }
     };

@@ -25,10 +25,19 @@ pub struct Experiment {
 
 /// The log categories every FMU of the layer declares, in XML order.
 pub const LOG_CATEGORIES: [(&str, &str); 6] = [
-    ("logEvents", "Initialization, parameter checks, maneuver and mode changes"),
+    (
+        "logEvents",
+        "Initialization, parameter checks, maneuver and mode changes",
+    ),
     ("logStatusWarning", "Calls that return fmi2Warning"),
-    ("logStatusDiscard", "Steps the model could not complete (fmi2Discard)"),
-    ("logStatusError", "Calls that return fmi2Error, including illegal call sequences"),
+    (
+        "logStatusDiscard",
+        "Steps the model could not complete (fmi2Discard)",
+    ),
+    (
+        "logStatusError",
+        "Calls that return fmi2Error, including illegal call sequences",
+    ),
     ("logStatusFatal", "Calls that return fmi2Fatal"),
     ("logAll", "Everything above"),
 ];
@@ -125,7 +134,11 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
                     if factor != 1.0 {
                         let _ = write!(attrs, r#" factor="{factor:?}""#);
                     }
-                    let _ = writeln!(x, r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#, esc(name));
+                    let _ = writeln!(
+                        x,
+                        r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#,
+                        esc(name)
+                    );
                 }
                 None => {
                     let _ = writeln!(x, r#"    <Unit name="{}"/>"#, esc(name));
@@ -136,7 +149,11 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
     }
     x.push_str("  <LogCategories>\n");
     for (name, desc) in LOG_CATEGORIES {
-        let _ = writeln!(x, r#"    <Category name="{name}" description="{}"/>"#, esc(desc));
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{name}" description="{}"/>"#,
+            esc(desc)
+        );
     }
     x.push_str("  </LogCategories>\n");
     let e = info.default_experiment;
@@ -221,8 +238,15 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
         for (index, v) in &outputs {
             match v.dependencies {
                 Some(deps) => {
-                    let list: Vec<String> = deps.iter().map(|d| index_of(table, d).to_string()).collect();
-                    let _ = writeln!(x, r#"      <Unknown index="{index}" dependencies="{}"/>"#, list.join(" "));
+                    let list: Vec<String> = deps
+                        .iter()
+                        .map(|d| index_of(table, d).to_string())
+                        .collect();
+                    let _ = writeln!(
+                        x,
+                        r#"      <Unknown index="{index}" dependencies="{}"/>"#,
+                        list.join(" ")
+                    );
                 }
                 None => {
                     let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
@@ -250,8 +274,10 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
         .enumerate()
         .filter(|(_, v)| {
             v.initial == Some(Initial::Calculated)
-                && (matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
-                    || v.derivative_of.is_some())
+                && (matches!(
+                    v.causality,
+                    Causality::Output | Causality::CalculatedParameter
+                ) || v.derivative_of.is_some())
         })
         .map(|(i, _)| i + 1)
         .collect();
@@ -268,7 +294,9 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
 
 /// FNV-1a, 64 bit, from a chosen offset basis.
 fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
-    bytes.iter().fold(basis, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+    bytes.iter().fold(basis, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 /// The GUID: a hash of the description itself, so any change to the table
@@ -291,4 +319,88 @@ pub fn guid(info: &ModelInfo, table: &[Variable]) -> String {
 /// The complete `modelDescription.xml`.
 pub fn model_description(info: &ModelInfo, table: &[Variable]) -> String {
     render(info, table, &guid(info, table))
+}
+
+/// Checks stricter than `fmpy validate`: it misses an `initial` on an input
+/// and dependencies on parameters, and we want every unit defined.
+pub fn lint(table: &[Variable]) -> Vec<String> {
+    let mut problems = Vec::new();
+    let is_state = |name: &str| table.iter().any(|v| v.derivative_of == Some(name));
+    for (i, v) in table.iter().enumerate() {
+        if table[..i].iter().any(|w| w.name == v.name) {
+            problems.push(format!("{}: name is not unique", v.name));
+        }
+        if v.causality == Causality::Input && v.initial.is_some() {
+            problems.push(format!(
+                "{}: an input must not have an initial attribute",
+                v.name
+            ));
+        }
+        if matches!(v.causality, Causality::Input | Causality::Parameter) && v.start == Start::None
+        {
+            problems.push(format!(
+                "{}: inputs and parameters need a start value",
+                v.name
+            ));
+        }
+        if let Some(u) = v.unit {
+            if !is_known_unit(u) {
+                problems.push(format!("{}: unit {u:?} has no BaseUnit definition", v.name));
+            }
+        }
+        if let Some(of) = v.derivative_of {
+            match table.iter().find(|w| w.name == of) {
+                Some(s) if s.kind == Kind::Real && s.variability == Variability::Continuous => {}
+                _ => problems.push(format!(
+                    "{}: derivative of {of:?}, which is not a continuous Real",
+                    v.name
+                )),
+            }
+        }
+        match (v.causality, v.dependencies) {
+            (Causality::Output, None) => problems.push(format!(
+                "{}: an output must declare its dependencies",
+                v.name
+            )),
+            (_, Some(deps)) => {
+                for d in deps {
+                    match table.iter().find(|w| w.name == *d) {
+                        Some(w) if w.causality == Causality::Input || is_state(w.name) => {}
+                        _ => problems.push(format!(
+                            "{}: depends on {d:?}, which is not an input or a state",
+                            v.name
+                        )),
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    problems
+}
+
+/// Compare the checked-in `modelDescription/<id>.xml` with the table; with
+/// `AUV_BLESS=1` in the environment, rewrite it instead. For model tests.
+pub fn check_checked_in(
+    path: &std::path::Path,
+    info: &ModelInfo,
+    table: &[Variable],
+) -> Result<(), String> {
+    let text = model_description(info, table);
+    if std::env::var_os("AUV_BLESS").is_some_and(|v| v == "1") {
+        return std::fs::write(path, &text).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    let on_disk = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if on_disk != text {
+        let line = on_disk
+            .lines()
+            .zip(text.lines())
+            .position(|(a, b)| a != b)
+            .map_or(0, |i| i + 1);
+        return Err(format!(
+            "{} differs from the variable table (first at line {line}); regenerate with AUV_BLESS=1 cargo test",
+            path.display()
+        ));
+    }
+    Ok(())
 }

@@ -61,10 +61,16 @@ pub struct Fault {
 
 impl Fault {
     pub fn error(message: impl Into<String>) -> Self {
-        Fault { status: Status::Error, message: message.into() }
+        Fault {
+            status: Status::Error,
+            message: message.into(),
+        }
     }
     fn discard(message: impl Into<String>) -> Self {
-        Fault { status: Status::Discard, message: message.into() }
+        Fault {
+            status: Status::Discard,
+            message: message.into(),
+        }
     }
 }
 
@@ -81,16 +87,27 @@ struct Clock {
 
 impl Clock {
     fn at(t: f64) -> Self {
-        Clock { start: t, step: 0.0, n: 0 }
+        Clock {
+            start: t,
+            step: 0.0,
+            n: 0,
+        }
     }
     fn now(&self) -> f64 {
         self.start + self.n as f64 * self.step
     }
     fn after(&self, h: f64) -> Self {
         if h == self.step {
-            Clock { n: self.n + 1, ..*self }
+            Clock {
+                n: self.n + 1,
+                ..*self
+            }
         } else {
-            Clock { start: self.now(), step: h, n: 1 }
+            Clock {
+                start: self.now(),
+                step: h,
+                n: 1,
+            }
         }
     }
 }
@@ -149,7 +166,12 @@ impl<M: Model> Instance<M> {
                 "fmi2Instantiate: GUID {requested_guid:?} does not match this binary's {guid:?} (stale FMU?)"
             )));
         }
-        Ok(Instance { logger, guid, core: fresh::<M>(), strings_out: Vec::new() })
+        Ok(Instance {
+            logger,
+            guid,
+            core: fresh::<M>(),
+            strings_out: Vec::new(),
+        })
     }
 
     pub fn machine(&self) -> Machine {
@@ -159,7 +181,10 @@ impl<M: Model> Instance<M> {
     /// Refuse a call outside its allowed states.
     pub fn require(&self, function: &str, allowed: u8) -> Result<()> {
         if self.core.machine as u8 & allowed == 0 {
-            Err(Fault::error(format!("{function}: Illegal call sequence (in state {:?}).", self.core.machine)))
+            Err(Fault::error(format!(
+                "{function}: Illegal call sequence (in state {:?}).",
+                self.core.machine
+            )))
         } else {
             Ok(())
         }
@@ -171,7 +196,7 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
         self.require("fmi2SetupExperiment", INSTANTIATED)?;
-        if !start.is_finite() || stop.is_some_and(|s| !(s >= start)) {
+        if !start.is_finite() || stop.is_some_and(|s| s.is_nan() || s < start) {
             return Err(Fault::error(format!(
                 "fmi2SetupExperiment: startTime {start} and stopTime {stop:?} are not a valid interval"
             )));
@@ -199,7 +224,8 @@ impl<M: Model> Instance<M> {
         self.require("fmi2ExitInitializationMode", INIT)?;
         self.initialize_model("fmi2ExitInitializationMode")?;
         self.core.machine = Machine::StepComplete;
-        self.logger.event(&format!("initialized at t = {}", self.core.clock.now()));
+        self.logger
+            .event(&format!("initialized at t = {}", self.core.clock.now()));
         Ok(())
     }
 
@@ -231,7 +257,13 @@ impl<M: Model> Instance<M> {
 
     /// Read values; during initialization the model first recomputes what
     /// depends on values set since it last ran.
-    pub fn get(&mut self, function: &str, kind: Kind, vrs: &[Vr], out: &mut dyn FnMut(usize, &Value)) -> Result<()> {
+    pub fn get(
+        &mut self,
+        function: &str,
+        kind: Kind,
+        vrs: &[Vr],
+        out: &mut dyn FnMut(usize, &Value),
+    ) -> Result<()> {
         self.require(function, READABLE)?;
         for &vr in vrs {
             self.variable(function, vr, kind)?;
@@ -251,7 +283,11 @@ impl<M: Model> Instance<M> {
         let between_steps = self.core.machine == Machine::StepComplete;
         for (&vr, value) in vrs.iter().zip(values) {
             let v = self.variable(function, vr, kind)?;
-            let allowed = if between_steps { v.settable_between_steps() } else { v.settable_at_init() };
+            let allowed = if between_steps {
+                v.settable_between_steps()
+            } else {
+                v.settable_at_init()
+            };
             if !allowed {
                 let what = match v.causality {
                     Causality::Parameter => "a fixed parameter after initialization",
@@ -260,11 +296,17 @@ impl<M: Model> Instance<M> {
                     Causality::Local => "a local variable",
                     Causality::Input => "an input",
                 };
-                return Err(Fault::error(format!("{function}: cannot set {} ({what})", v.name)));
+                return Err(Fault::error(format!(
+                    "{function}: cannot set {} ({what})",
+                    v.name
+                )));
             }
             if let Value::Real(x) = value {
                 if !x.is_finite() {
-                    return Err(Fault::error(format!("{function}: {} = {x} is not a finite number", v.name)));
+                    return Err(Fault::error(format!(
+                        "{function}: {} = {x} is not a finite number",
+                        v.name
+                    )));
                 }
                 let below = v.min.is_some_and(|m| *x < m);
                 let above = v.max.is_some_and(|m| *x > m);
@@ -288,8 +330,10 @@ impl<M: Model> Instance<M> {
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<()> {
         self.require("fmi2DoStep", STEP_COMPLETE)?;
         let now = self.core.clock.now();
-        if !(h > 0.0) || !h.is_finite() {
-            return Err(Fault::error(format!("fmi2DoStep: communicationStepSize {h} must be > 0")));
+        if h.is_nan() || h <= 0.0 || !h.is_finite() {
+            return Err(Fault::error(format!(
+                "fmi2DoStep: communicationStepSize {h} must be > 0"
+            )));
         }
         if !same_time(current, now) {
             return Err(Fault::error(format!(
@@ -306,7 +350,10 @@ impl<M: Model> Instance<M> {
             }
         }
         let core = &mut self.core;
-        match core.model.do_step(&mut core.store, now, next.now() - now, &self.logger) {
+        match core
+            .model
+            .do_step(&mut core.store, now, next.now() - now, &self.logger)
+        {
             Ok(Step::Done) => {
                 core.clock = next;
                 core.last_successful_time = next.now();
@@ -367,7 +414,11 @@ impl<M: Model> Instance<M> {
     pub fn deserialize(&self, bytes: &[u8]) -> std::result::Result<Core<M>, String> {
         let mut r = Reader::new(open(&self.guid, bytes)?);
         let machine = Machine::from_u8(r.u8()?)?;
-        let clock = Clock { start: r.f64()?, step: r.f64()?, n: r.u64()? };
+        let clock = Clock {
+            start: r.f64()?,
+            step: r.f64()?,
+            n: r.u64()?,
+        };
         let has_stop = r.u8()? != 0;
         let stop = r.f64()?;
         let last_successful_time = r.f64()?;
@@ -375,7 +426,10 @@ impl<M: Model> Instance<M> {
         let n = r.u32()? as usize;
         let mut store = Store::from_table(M::VARIABLES);
         if n != store.values().len() {
-            return Err(format!("FMU state has {n} variables, this FMU {}", store.values().len()));
+            return Err(format!(
+                "FMU state has {n} variables, this FMU {}",
+                store.values().len()
+            ));
         }
         for slot in store.values_mut() {
             let v = r.value()?;
@@ -403,27 +457,44 @@ impl<M: Model> Instance<M> {
 
     /// fmi2GetDirectionalDerivative: unknowns are outputs or state
     /// derivatives, knowns are inputs or states.
-    pub fn directional_derivative(&mut self, unknowns: &[Vr], knowns: &[Vr], seed: &[f64], out: &mut [f64]) -> Result<()> {
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[Vr],
+        knowns: &[Vr],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<()> {
         const F: &str = "fmi2GetDirectionalDerivative";
         self.require(F, READABLE)?;
         if !M::INFO.provides_directional_derivative {
-            return Err(Fault::error(format!("{F}: this FMU does not provide directional derivatives")));
+            return Err(Fault::error(format!(
+                "{F}: this FMU does not provide directional derivatives"
+            )));
         }
         let table = M::VARIABLES;
         let is_state = |name: &str| table.iter().any(|d| d.derivative_of == Some(name));
         for &vr in unknowns {
             let v = self.variable(F, vr, Kind::Real)?;
             if v.causality != Causality::Output && v.derivative_of.is_none() {
-                return Err(Fault::error(format!("{F}: {} is neither an output nor a state derivative", v.name)));
+                return Err(Fault::error(format!(
+                    "{F}: {} is neither an output nor a state derivative",
+                    v.name
+                )));
             }
         }
         for (&vr, s) in knowns.iter().zip(seed) {
             let v = self.variable(F, vr, Kind::Real)?;
             if v.causality != Causality::Input && !is_state(v.name) {
-                return Err(Fault::error(format!("{F}: {} is neither an input nor a state", v.name)));
+                return Err(Fault::error(format!(
+                    "{F}: {} is neither an input nor a state",
+                    v.name
+                )));
             }
             if !s.is_finite() {
-                return Err(Fault::error(format!("{F}: seed for {} is not finite", v.name)));
+                return Err(Fault::error(format!(
+                    "{F}: seed for {} is not finite",
+                    v.name
+                )));
             }
         }
         if self.core.machine == Machine::InitializationMode {

@@ -61,7 +61,9 @@ impl Logger {
     /// when asked for.
     pub fn log(&self, status: Status, category: &str, message: &str) {
         let wanted = match status {
-            Status::Ok | Status::Pending => category_index(category).is_some_and(|i| self.enabled[i]),
+            Status::Ok | Status::Pending => {
+                category_index(category).is_some_and(|i| self.enabled[i])
+            }
             _ => true,
         };
         if !wanted {

@@ -85,7 +85,8 @@ impl<'a> Reader<'a> {
         Ok(f64::from_bits(self.u64()?))
     }
     pub fn bytes(&mut self) -> Result<&'a [u8], String> {
-        let n = usize::try_from(self.u64()?).map_err(|_| "FMU state length overflows".to_string())?;
+        let n =
+            usize::try_from(self.u64()?).map_err(|_| "FMU state length overflows".to_string())?;
         self.take(n)
     }
     pub(crate) fn value(&mut self) -> Result<Value, String> {
@@ -94,7 +95,8 @@ impl<'a> Reader<'a> {
             1 => Value::Integer(self.u32()? as i32),
             2 => Value::Boolean(self.u8()? != 0),
             3 => Value::String(
-                String::from_utf8(self.bytes()?.to_vec()).map_err(|_| "FMU state string is not UTF-8".to_string())?,
+                String::from_utf8(self.bytes()?.to_vec())
+                    .map_err(|_| "FMU state string is not UTF-8".to_string())?,
             ),
             t => return Err(format!("FMU state has an unknown value tag {t}")),
         })
@@ -105,9 +107,9 @@ impl<'a> Reader<'a> {
 }
 
 fn checksum(bytes: &[u8]) -> u64 {
-    bytes
-        .iter()
-        .fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 /// Frame a payload with header and checksum.
@@ -134,7 +136,9 @@ pub(crate) fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> 
     let mut r = Reader::new(&body[MAGIC.len()..]);
     let version = r.u32()?;
     if version != FORMAT_VERSION {
-        return Err(format!("FMU state format version {version} is not {FORMAT_VERSION}"));
+        return Err(format!(
+            "FMU state format version {version} is not {FORMAT_VERSION}"
+        ));
     }
     if r.bytes()? != guid.as_bytes() {
         return Err("FMU state was saved by a different FMU (GUID mismatch)".into());

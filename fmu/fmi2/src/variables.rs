@@ -67,7 +67,12 @@ pub struct Variable {
     pub dependencies: Option<&'static [&'static str]>,
 }
 
-const fn base(name: &'static str, kind: Kind, causality: Causality, variability: Variability) -> Variable {
+const fn base(
+    name: &'static str,
+    kind: Kind,
+    causality: Causality,
+    variability: Variability,
+) -> Variable {
     Variable {
         name,
         kind,
@@ -112,21 +117,36 @@ impl Variable {
     }
     /// A fixed integer parameter.
     pub const fn parameter_integer(name: &'static str, start: i32) -> Self {
-        let mut v = base(name, Kind::Integer, Causality::Parameter, Variability::Fixed);
+        let mut v = base(
+            name,
+            Kind::Integer,
+            Causality::Parameter,
+            Variability::Fixed,
+        );
         v.initial = Some(Initial::Exact);
         v.start = Start::Integer(start);
         v
     }
     /// A fixed boolean parameter.
     pub const fn parameter_boolean(name: &'static str, start: bool) -> Self {
-        let mut v = base(name, Kind::Boolean, Causality::Parameter, Variability::Fixed);
+        let mut v = base(
+            name,
+            Kind::Boolean,
+            Causality::Parameter,
+            Variability::Fixed,
+        );
         v.initial = Some(Initial::Exact);
         v.start = Start::Boolean(start);
         v
     }
     /// A real parameter computed at initialization (e.g. a designed gain).
     pub const fn calculated_parameter(name: &'static str) -> Self {
-        let mut v = base(name, Kind::Real, Causality::CalculatedParameter, Variability::Fixed);
+        let mut v = base(
+            name,
+            Kind::Real,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+        );
         v.initial = Some(Initial::Calculated);
         v
     }

@@ -256,12 +256,11 @@ impl Plant {
         ];
 
         // ν̇ = ν̇_c + M⁻¹ τ, with ν̇_c = (v_c r, -u_c r, 0, 0, 0, 0).
-        for i in 0..6 {
-            let mut acc = tau[0] * self.m_inv[i][0];
-            for j in 1..6 {
-                acc = acc + tau[j] * self.m_inv[i][j];
-            }
-            xdot[i] = acc;
+        for (xd, row) in xdot.iter_mut().zip(&self.m_inv) {
+            *xd = tau[1..]
+                .iter()
+                .zip(&row[1..])
+                .fold(tau[0] * row[0], |acc, (&t, &m)| acc + t * m);
         }
         xdot[ix::U] = xdot[ix::U] + v_c * r;
         xdot[ix::V] = xdot[ix::V] - u_c * r;

@@ -27,7 +27,10 @@ fn positive(store: &Store, vr: Vr) -> Result<f64, String> {
     if x > 0.0 && x.is_finite() {
         Ok(x)
     } else {
-        Err(format!("parameter {} = {x} must be positive", VARIABLES[vr as usize].name))
+        Err(format!(
+            "parameter {} = {x} must be positive",
+            VARIABLES[vr as usize].name
+        ))
     }
 }
 
@@ -38,16 +41,30 @@ fn build(store: &Store) -> Result<npsauv::Plant, String> {
     vehicle.crossflow = match store.integer(CROSSFLOW) {
         1 => Crossflow::Mss,
         2 => Crossflow::Gauss,
-        k => return Err(format!("parameter crossflow = {k} must be 1 (MSS) or 2 (Gauss)")),
+        k => {
+            return Err(format!(
+                "parameter crossflow = {k} must be 1 (MSS) or 2 (Gauss)"
+            ))
+        }
     };
     vehicle.rigid_body = match store.integer(RIGID_BODY_SIGNS) {
         1 => RigidBodySigns::Mss,
         2 => RigidBodySigns::Dtnsrdc,
-        k => return Err(format!("parameter rigid_body_signs = {k} must be 1 (MSS) or 2 (DTNSRDC)")),
+        k => {
+            return Err(format!(
+                "parameter rigid_body_signs = {k} must be 1 (MSS) or 2 (DTNSRDC)"
+            ))
+        }
     };
     let plane = positive(store, DELTA_B_MAX)?;
     let actuators = Actuators {
-        limits: [positive(store, DELTA_R_MAX)?, positive(store, DELTA_S_MAX)?, plane, plane, positive(store, N_MAX)?],
+        limits: [
+            positive(store, DELTA_R_MAX)?,
+            positive(store, DELTA_S_MAX)?,
+            plane,
+            plane,
+            positive(store, N_MAX)?,
+        ],
         time_constant: positive(store, ACTUATOR_TIME_CONSTANT)?,
     };
     npsauv::Plant::new(vehicle, actuators)
@@ -86,7 +103,9 @@ impl AuvPlant {
     /// One RK4 step of length `dt` with inputs held.
     fn rk4(&self, x: &[f64; N_STATES], u: &Inputs<f64>, dt: f64) -> [f64; N_STATES] {
         let f = |x: &[f64; N_STATES]| self.plant.derivatives(x, u);
-        let add = |x: &[f64; N_STATES], k: &[f64; N_STATES], s: f64| std::array::from_fn(|i| x[i] + s * k[i]);
+        let add = |x: &[f64; N_STATES], k: &[f64; N_STATES], s: f64| {
+            std::array::from_fn(|i| x[i] + s * k[i])
+        };
         let k1 = f(x);
         let k2 = f(&add(x, &k1, dt / 2.0));
         let k3 = f(&add(x, &k2, dt / 2.0));
@@ -103,11 +122,18 @@ impl AuvPlant {
         for (i, &d) in xdot.iter().enumerate() {
             store.set_real(DER_U + i as Vr, d);
         }
-        store.set_real(SPEED, (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt());
+        store.set_real(
+            SPEED,
+            (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt(),
+        );
         for (k, &state) in SENSOR_STATES.iter().enumerate() {
             let bias = store.real(DEPTH_BIAS + 2 * k as Vr);
             let sigma = store.real(DEPTH_BIAS + 2 * k as Vr + 1);
-            let noise = if sigma > 0.0 { sigma * gaussian(&mut self.rng) } else { 0.0 };
+            let noise = if sigma > 0.0 {
+                sigma * gaussian(&mut self.rng)
+            } else {
+                0.0
+            };
             store.set_real(DEPTH_MEAS + k as Vr, x[state] + bias + noise);
         }
     }
@@ -140,19 +166,36 @@ impl Model for AuvPlant {
             x[i] = store.real(vr);
         }
         if x[ix::THETA].abs() >= PITCH_LIMIT {
-            return Err(format!("parameter theta_start = {} is beyond ±85°", x[ix::THETA]));
+            return Err(format!(
+                "parameter theta_start = {} is beyond ±85°",
+                x[ix::THETA]
+            ));
         }
         // Actuators start where they are commanded: no start-up transient.
         let cmd = inputs(store).command;
         for k in 0..5 {
-            x[ix::DELTA_R + k] = cmd[k].clamp(-self.plant.actuators.limits[k], self.plant.actuators.limits[k]);
+            x[ix::DELTA_R + k] = cmd[k].clamp(
+                -self.plant.actuators.limits[k],
+                self.plant.actuators.limits[k],
+            );
         }
         self.publish(store, &x);
-        log.event(&format!("AuvPlant initialized: u = {} m/s, z = {} m, n = {} rpm", x[ix::U], x[ix::Z], x[ix::N]));
+        log.event(&format!(
+            "AuvPlant initialized: u = {} m/s, z = {} m, n = {} rpm",
+            x[ix::U],
+            x[ix::Z],
+            x[ix::N]
+        ));
         Ok(())
     }
 
-    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _log: &Logger) -> Result<Step, String> {
+    fn do_step(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        _log: &Logger,
+    ) -> Result<Step, String> {
         let max_dt = store.real(INTERNAL_STEP);
         let n = ((h / max_dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let dt = h / n as f64;
@@ -165,14 +208,22 @@ impl Model for AuvPlant {
                 self.publish(store, &x);
                 return Ok(Step::Discard {
                     reached,
-                    reason: format!("state {} became non-finite at t = {}", VARIABLES[U as usize + i].name, reached + dt),
+                    reason: format!(
+                        "state {} became non-finite at t = {}",
+                        VARIABLES[U as usize + i].name,
+                        reached + dt
+                    ),
                 });
             }
             if next[ix::THETA].abs() >= PITCH_LIMIT {
                 self.publish(store, &x);
                 return Ok(Step::Discard {
                     reached,
-                    reason: format!("pitch reached {:.1}° (Euler singularity at ±90°) at t = {}", next[ix::THETA].to_degrees(), reached + dt),
+                    reason: format!(
+                        "pitch reached {:.1}° (Euler singularity at ±90°) at t = {}",
+                        next[ix::THETA].to_degrees(),
+                        reached + dt
+                    ),
                 });
             }
             x = next;
@@ -192,8 +243,15 @@ impl Model for AuvPlant {
         let mut x: [Dual; N_STATES] = states(store).map(|v| Dual::new(v, 0.0));
         let u = inputs(store);
         let mut ud = [
-            u.command[0], u.command[1], u.command[2], u.command[3], u.command[4],
-            u.buoyancy_change, u.current_speed, u.current_direction, u.current_w,
+            u.command[0],
+            u.command[1],
+            u.command[2],
+            u.command[3],
+            u.command[4],
+            u.buoyancy_change,
+            u.current_speed,
+            u.current_direction,
+            u.current_w,
         ]
         .map(|v| Dual::new(v, 0.0));
         for (&k, &s) in knowns.iter().zip(seed) {
@@ -216,7 +274,11 @@ impl Model for AuvPlant {
             *o = match k {
                 k if (DER_U..DER_U + N_STATES as Vr).contains(&k) => xdot[(k - DER_U) as usize].d,
                 k if (U..U + N_STATES as Vr).contains(&k) => x[(k - U) as usize].d,
-                SPEED => (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt().d,
+                SPEED => {
+                    (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W])
+                        .sqrt()
+                        .d
+                }
                 k => x[SENSOR_STATES[(k - DEPTH_MEAS) as usize]].d,
             };
         }

@@ -1,0 +1,68 @@
+//! A model that panics: the ABI returns fmi2Fatal and the process lives on.
+
+use fmi2::types::{CallbackFunctions, Status};
+use fmi2::{Experiment, Logger, Model, ModelInfo, Step, Store, Variable};
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+
+#[derive(Clone)]
+struct Fragile;
+
+impl Model for Fragile {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "Fragile",
+        model_identifier: "Fragile",
+        description: "panics when its input exceeds 1",
+        default_experiment: Experiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.1,
+        },
+        can_handle_variable_communication_step_size: true,
+        provides_directional_derivative: false,
+    };
+    const VARIABLES: &'static [Variable] = &[Variable::input("a", 0.0), Variable::state("y")];
+    fn new(_: &Store) -> Self {
+        Fragile
+    }
+    fn initialize(&mut self, _: &mut Store, _: &Logger) -> Result<(), String> {
+        Ok(())
+    }
+    fn do_step(&mut self, store: &mut Store, _t: f64, h: f64, _: &Logger) -> Result<Step, String> {
+        let a = store.real(0);
+        assert!(a <= 1.0, "input too large");
+        store.set_real(1, store.real(1) + a * h);
+        Ok(Step::Done)
+    }
+}
+
+fmi2::export_fmu!(Fragile);
+use fmi2_exports::*;
+
+#[test]
+fn a_panic_becomes_fmi2_fatal() {
+    let guid = CString::new(fmi2::description::guid(&Fragile::INFO, Fragile::VARIABLES)).unwrap();
+    let name = CString::new("f").unwrap();
+    let f = CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    };
+    unsafe {
+        let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &f, 0, 0);
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(c), Status::Ok);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), Status::Ok);
+        assert_eq!(fmi2SetReal(c, &0, 1, &2.0), Status::Ok);
+        assert_eq!(fmi2DoStep(c, 0.1, 0.1, 1), Status::Fatal);
+        // Fatal is final: everything but freeing is refused.
+        let mut y = 0.0;
+        assert_eq!(fmi2GetReal(c, &1, 1, &mut y), Status::Error);
+        assert_eq!(fmi2Reset(c), Status::Error);
+        fmi2FreeInstance(c);
+    }
+}

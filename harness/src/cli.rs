@@ -68,6 +68,11 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Build the workspace's FMU crates and write target/fmu/<Id>.fmu.
     Package,
+    /// Compute autopilot gains and print them as scenario TOML.
+    Design {
+        #[command(subcommand)]
+        what: crate::design::DesignCommand,
+    },
 }
 
 /// Entry point of the binary.
@@ -115,6 +120,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             print!("{}", describe(&f.md, &f.types_platform()));
             Ok(())
         }
+        Command::Design { what } => crate::design::run(what),
         Command::Package => {
             let crates = package::fmu_crates()?;
             if crates.is_empty() {

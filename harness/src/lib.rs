@@ -4,10 +4,11 @@
 //! project's own FMUs on demand; the [`importer`] loads each `.fmu` through the C ABI (with the
 //! C [`logger`] shim for FMU messages); the [`master`] steps the instances and feeds every
 //! communication point to the sinks ([`recording`] for Rerun `.rrd`, [`csv`], [`metrics`]).
-//! [`cli`] is the `auv-cosim` command line.
+//! [`cli`] is the `auv-cosim` command line; [`design`] its gain-design subcommands.
 
 pub mod cli;
 pub mod csv;
+pub mod design;
 pub mod docs;
 pub mod importer;
 pub mod logger;

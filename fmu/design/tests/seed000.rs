@@ -1,0 +1,165 @@
+//! Seed 000 (Boncal): the 19-state model-following composite of ch. IV (eq. 4.16-4.28) and VI,
+//! built from our NPS AUV II linearization at the 6 ft/s (1.83 m/s) baseline.
+//!
+//! * Plant `(A_p, B_p)`: the 12-state, 6-input linearization (`linearize`).
+//! * Reference model `(A_m, B_m)`: its heave/pitch plane, states `w_m q_m z_m θ_m`, inputs
+//!   `δs δbp δbs` (ch. VI: "4 model states relating to the pitch plane ... and the three control
+//!   inputs for this plane").
+//! * Composite (eq. 4.26), states `[x_p (1-12); x_m (13-16); u_m (17-19)]`:
+//!   `A = [[A_p, 0, 0], [0, A_m, B_m], [0, 0, 0]]`, `B = [B_p; 0; 0]`.
+//! * Weights: Table 1 as printed (1-based composite indices): heave rate error `Q(3,3) = Q(13,13)
+//!   = 1`, `Q(3,13) = −1`; pitch rate `Q(5,5) = Q(14,14) = 0.6`, `Q(5,14) = −0.6`; depth
+//!   `Q(9,9) = Q(15,15) = 60`, `Q(9,15) = −60`; pitch angle `Q(11,11) = Q(16,16) = 2.5`,
+//!   `Q(11,16) = −2.5`. Table 2: rudder 1e4, stern and both bow planes 1e3, rpm and buoyancy 1e6,
+//!   here in our input order `δr δs δbp δbs n δB`. The seed applied them to its English-unit
+//!   model (ft, rad, rpm, lbf); we apply the same numbers to the SI model, so the gains are not the
+//!   seed's (Table 3 is not legible anyway), only the structure and the difficulty are.
+//!
+//! The composite has eight eigenvalues at zero: plant `x y z ψ`, model `z_m` and the three
+//! constant commands. The model and command states (7) are exactly uncontrollable — `lqr` deflates
+//! them exactly (seed 000 ch. V.C shifted the zeros to `−λ` instead). Plant `x y ψ` are unweighted
+//! integrators that nothing else depends on (the `x`, `y` columns of `A_p` are zero, `ψ` enters
+//! only `ẏ`): they are exactly unobservable, so `P` and `K` vanish on them and the design is made on
+//! the other 16 states and embedded. (Given the 19 states directly, `lqr` currently reports
+//! `NotConverged`: its doubling iteration does not settle on unobservable modes *on* the imaginary
+//! axis with a Jordan chain (`ψ → y`); an observability deflation in `riccati` would remove them
+//! like the uncontrollable ones.)
+
+use auv_design::linearize::{linearize, Linearization};
+use auv_design::riccati::care_residual_matrix;
+use auv_design::{eigenvalues, lqr, DMatrix, DVector, RiccatiError};
+use npsauv::{ix, Actuators, Plant, Vehicle};
+
+const NM: usize = 4;
+const NC: usize = 3;
+/// The unweighted, unobservable plant integrators.
+const FREE: [usize; 3] = [ix::X, ix::Y, ix::PSI];
+
+fn baseline() -> Linearization {
+    let plant = Plant::new(Vehicle::nps_auv_ii(), Actuators::default()).unwrap();
+    linearize(&plant, 1.83).unwrap()
+}
+
+/// Eq. 4.26 with Table 1-2 weights for the plant `lin` (12 states, or fewer selected).
+fn composite(lin: &Linearization) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let model = baseline().pitch_plane();
+    let np = lin.a.nrows();
+    let n = np + NM + NC;
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    a.view_mut((0, 0), (np, np)).copy_from(&lin.a);
+    a.view_mut((np, np), (NM, NM)).copy_from(&model.a);
+    a.view_mut((np, np + NM), (NM, NC)).copy_from(&model.b);
+    let mut b = DMatrix::<f64>::zeros(n, 6);
+    b.view_mut((0, 0), (np, 6)).copy_from(&lin.b);
+    // Table 1 (1-based indices of the 19-state composite): plant state, model state, weight.
+    let table1 = [(3, 13, 1.0), (5, 14, 0.6), (9, 15, 60.0), (11, 16, 2.5)];
+    let mut q = DMatrix::<f64>::zeros(n, n);
+    for (p, m, w) in table1 {
+        let name = baseline().states[p - 1].name;
+        assert_eq!(
+            name,
+            model.states[m - 13].name,
+            "Table 1 pairs plant and model states"
+        );
+        let p = lin.states.iter().position(|s| s.name == name).unwrap();
+        let m = np + m - 13;
+        q[(p, p)] = w;
+        q[(m, m)] = w;
+        q[(p, m)] = -w;
+        q[(m, p)] = -w;
+    }
+    let r = DMatrix::from_diagonal(&DVector::from_column_slice(&[1e4, 1e3, 1e3, 1e3, 1e6, 1e6]));
+    (a, b, q, r)
+}
+
+/// Insert zero rows/columns at the plant's `FREE` states: 16-state indices → 19-state.
+fn embed(keep: &[usize], m: &DMatrix<f64>, rows: bool, cols: bool) -> DMatrix<f64> {
+    let map = |i: usize| {
+        if i < keep.len() {
+            keep[i]
+        } else {
+            i + FREE.len()
+        }
+    };
+    let (nr, nc) = (
+        m.nrows() + if rows { 3 } else { 0 },
+        m.ncols() + if cols { 3 } else { 0 },
+    );
+    let mut out = DMatrix::zeros(nr, nc);
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            out[(if rows { map(i) } else { i }, if cols { map(j) } else { j })] = m[(i, j)];
+        }
+    }
+    out
+}
+
+#[test]
+fn nineteen_state_composite_lqr() {
+    let full = baseline();
+    let (a, b, q, r) = composite(&full);
+    assert_eq!(a.nrows(), 19);
+    let zeros = eigenvalues(&a)
+        .unwrap()
+        .iter()
+        .filter(|z| z.norm() < 1e-4)
+        .count();
+    assert_eq!(zeros, 8, "x y z ψ, z_m and three commands");
+    // x y ψ: nothing depends on them and they are not weighted.
+    for j in FREE {
+        assert!((0..19).all(|i| a[(i, j)] == 0.0 || (j == ix::PSI && i == ix::Y)));
+        assert!(q.row(j).iter().all(|&v| v == 0.0));
+    }
+
+    let keep: Vec<usize> = (0..12).filter(|j| !FREE.contains(j)).collect();
+    let reduced = full.select(&keep, &(0..6).collect::<Vec<_>>());
+    let (a16, b16, q16, _) = composite(&reduced);
+    let s = lqr(&a16, &b16, &q16, &r).unwrap();
+    assert_eq!(s.uncontrollable, NM + NC);
+    assert!(s.residual < 1e-9, "relative residual {}", s.residual);
+
+    // On the 19-state composite: the equations that determine K (the plant rows: the plant
+    // coordinates span the controllable subspace) hold to the same relative accuracy. The scale is
+    // care_residual's, ‖Q‖ + 2‖A‖‖P‖ + ‖B R⁻¹ Bᵀ‖‖P‖².
+    let p = embed(&keep, &s.p, true, true);
+    let k = embed(&keep, &s.k, false, true);
+    let res = care_residual_matrix(&a, &b, &q, &r, &p);
+    let g = &b * r.clone().try_inverse().unwrap() * b.transpose();
+    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
+    let rel = res.rows(0, 12).norm() / scale;
+    assert!(
+        rel < 1e-9,
+        "19-state relative residual of the gain equations {rel}"
+    );
+    assert!((&k - r.clone().try_inverse().unwrap() * b.transpose() * &p).norm() < 1e-9 * k.norm());
+
+    // Eq. 4.28: K = [K3 K2 K1]; the plant loop A_p − B_p K3 keeps x y ψ at zero (no gain on
+    // them) and is stable otherwise.
+    let k3 = k.columns(0, 12).into_owned();
+    let acl = &full.a - &full.b * &k3;
+    let all = eigenvalues(&acl).unwrap();
+    assert_eq!(all.iter().filter(|z| z.norm() < 1e-6).count(), 3, "{all:?}");
+    let poles = eigenvalues(&acl.select_rows(&keep).select_columns(&keep)).unwrap();
+    let max_re = poles.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+    println!(
+        "relative residual: 16-state {:e}, 19-state gain equations {rel:e}",
+        s.residual
+    );
+    println!("closed-loop plant poles without x y ψ: {poles:.4?}\nmax real part {max_re:e}");
+    println!(
+        "K3 (δr δs δbp δbs n δB × 12):\n{k3:.3e}K2:\n{:.3e}K1:\n{:.3e}",
+        k.columns(12, NM),
+        k.columns(16, NC)
+    );
+    assert!(max_re < -0.01, "max real part {max_re}");
+
+    // The raw 19-state problem: either lqr handles it (and agrees), or it is the documented
+    // doubling limitation.
+    match lqr(&a, &b, &q, &r) {
+        Ok(s19) => {
+            assert!(s19.residual < 1e-9);
+            assert!((&s19.k - &k).norm() < 1e-6 * k.norm());
+        }
+        Err(e) => assert!(matches!(e, RiccatiError::NotConverged { .. }), "{e}"),
+    }
+}

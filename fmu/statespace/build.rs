@@ -22,15 +22,30 @@ fn main() {
         let _ = writeln!(t, "    V::output(\"y[{i}]\", ALL_INPUTS).describe(\"Output {i}: row {i} of C x + D u (0 beyond ny)\"),");
     }
     for i in 1..=NX {
-        let _ = writeln!(t, "    V::state(\"x[{i}]\").describe(\"State {i} (0 beyond nx)\"),");
+        let _ = writeln!(
+            t,
+            "    V::state(\"x[{i}]\").describe(\"State {i} (0 beyond nx)\"),"
+        );
     }
-    let _ = writeln!(t, "    V::parameter_integer(\"nx\", 1).describe(\"Number of states, 0..{NX}\"),");
-    let _ = writeln!(t, "    V::parameter_integer(\"nu\", 1).describe(\"Number of inputs, 0..{NU}\"),");
-    let _ = writeln!(t, "    V::parameter_integer(\"ny\", 1).describe(\"Number of outputs, 0..{NY}\"),");
+    let _ = writeln!(
+        t,
+        "    V::parameter_integer(\"nx\", 1).describe(\"Number of states, 0..{NX}\"),"
+    );
+    let _ = writeln!(
+        t,
+        "    V::parameter_integer(\"nu\", 1).describe(\"Number of inputs, 0..{NU}\"),"
+    );
+    let _ = writeln!(
+        t,
+        "    V::parameter_integer(\"ny\", 1).describe(\"Number of outputs, 0..{NY}\"),"
+    );
     let _ = writeln!(t, "    V::parameter_integer(\"mode\", 1).describe(\"1 = continuous x' = Ax + Bu (exact ZOH over each communication step), 2 = discrete x[k+1] = A x[k] + B u[k] at t = k Ts\"),");
     let _ = writeln!(t, "    V::parameter(\"Ts\", 0.1).unit(\"s\").describe(\"Sample time of the discrete mode; samples at the multiples of Ts\"),");
     for i in 1..=NX {
-        let _ = writeln!(t, "    V::parameter(\"x0[{i}]\", 0.0).describe(\"Initial state {i}\"),");
+        let _ = writeln!(
+            t,
+            "    V::parameter(\"x0[{i}]\", 0.0).describe(\"Initial state {i}\"),"
+        );
     }
     for (m, rows, cols) in [("A", NX, NX), ("B", NX, NU), ("C", NY, NX), ("D", NY, NU)] {
         for i in 1..=rows {

@@ -54,7 +54,12 @@ fn size(store: &Store, vr: Vr, max: usize) -> Result<usize, String> {
     usize::try_from(n)
         .ok()
         .filter(|&n| n <= max)
-        .ok_or_else(|| format!("parameter {} = {n} must be in 0..={max}", VARIABLES[vr as usize].name))
+        .ok_or_else(|| {
+            format!(
+                "parameter {} = {n} must be in 0..={max}",
+                VARIABLES[vr as usize].name
+            )
+        })
 }
 
 fn matrix(store: &Store, m: MatrixParameter, rows: usize, cols: usize) -> DMatrix<f64> {
@@ -74,9 +79,17 @@ impl StateSpace {
             1 => Mode::Continuous(None),
             2 => match store.real(TS) {
                 ts if ts > 0.0 => Mode::Discrete(ts),
-                ts => return Err(format!("parameter Ts = {ts} must be positive in the discrete mode")),
+                ts => {
+                    return Err(format!(
+                        "parameter Ts = {ts} must be positive in the discrete mode"
+                    ))
+                }
             },
-            k => return Err(format!("parameter mode = {k} must be 1 (continuous) or 2 (discrete)")),
+            k => {
+                return Err(format!(
+                    "parameter mode = {k} must be 1 (continuous) or 2 (discrete)"
+                ))
+            }
         };
         Ok(StateSpace {
             a: matrix(store, A_MATRIX, nx, nx),
@@ -144,7 +157,13 @@ impl Model for StateSpace {
         Ok(())
     }
 
-    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _log: &Logger) -> Result<Step, String> {
+    fn do_step(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        _log: &Logger,
+    ) -> Result<Step, String> {
         let u = self.inputs(store);
         let mut x = self.state(store);
         match &mut self.mode {

@@ -39,10 +39,22 @@ impl MatrixParameter {
     }
 }
 
-pub const A_MATRIX: MatrixParameter = MatrixParameter { first: A, columns: MAX_X };
-pub const B_MATRIX: MatrixParameter = MatrixParameter { first: B, columns: MAX_U };
-pub const C_MATRIX: MatrixParameter = MatrixParameter { first: C, columns: MAX_X };
-pub const D_MATRIX: MatrixParameter = MatrixParameter { first: D, columns: MAX_U };
+pub const A_MATRIX: MatrixParameter = MatrixParameter {
+    first: A,
+    columns: MAX_X,
+};
+pub const B_MATRIX: MatrixParameter = MatrixParameter {
+    first: B,
+    columns: MAX_U,
+};
+pub const C_MATRIX: MatrixParameter = MatrixParameter {
+    first: C,
+    columns: MAX_X,
+};
+pub const D_MATRIX: MatrixParameter = MatrixParameter {
+    first: D,
+    columns: MAX_U,
+};
 
 // The layout the accessors above assume, checked at compile time.
 const _: () = {

@@ -1,0 +1,254 @@
+//! StateSpace through its C entry points, as an importer calls it, against auv_design.
+
+use auv_design::{dstep, step_response, zoh, DMatrix};
+use auv_statespace::fmi2_exports::*;
+use auv_statespace::{variables::VARIABLES, StateSpace};
+use fmi2::types::{CallbackFunctions, Component, Status};
+use fmi2::{vr, Model};
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+
+fn vref(name: &str) -> u32 {
+    vr(VARIABLES, name)
+}
+
+fn guid() -> CString {
+    CString::new(fmi2::description::guid(
+        &StateSpace::INFO,
+        StateSpace::VARIABLES,
+    ))
+    .unwrap()
+}
+
+fn instantiate() -> Component {
+    let name = CString::new("ss").unwrap();
+    let f = CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    };
+    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid().as_ptr(), null(), &f, 0, 0) };
+    assert!(!c.is_null());
+    c
+}
+
+fn set(c: Component, name: &str, x: f64) {
+    assert_eq!(
+        unsafe { fmi2SetReal(c, &vref(name), 1, &x) },
+        Status::Ok,
+        "set {name}"
+    );
+}
+
+fn set_int(c: Component, name: &str, k: i32) {
+    assert_eq!(
+        unsafe { fmi2SetInteger(c, &vref(name), 1, &k) },
+        Status::Ok,
+        "set {name}"
+    );
+}
+
+fn get(c: Component, name: &str) -> f64 {
+    let mut x = f64::NAN;
+    assert_eq!(
+        unsafe { fmi2GetReal(c, &vref(name), 1, &mut x) },
+        Status::Ok,
+        "get {name}"
+    );
+    x
+}
+
+/// A system into the parameters: sizes, matrices (1-based names).
+fn load(c: Component, a: &DMatrix<f64>, b: &DMatrix<f64>, cm: &DMatrix<f64>, mode: i32) {
+    set_int(c, "nx", a.nrows() as i32);
+    set_int(c, "nu", b.ncols() as i32);
+    set_int(c, "ny", cm.nrows() as i32);
+    set_int(c, "mode", mode);
+    for (name, m) in [("A", a), ("B", b), ("C", cm)] {
+        for i in 0..m.nrows() {
+            for j in 0..m.ncols() {
+                set(c, &format!("{name}[{},{}]", i + 1, j + 1), m[(i, j)]);
+            }
+        }
+    }
+}
+
+fn initialize(c: Component) -> Status {
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
+        fmi2ExitInitializationMode(c)
+    }
+}
+
+/// Seed 002 eq. 59 (states q θ z, stern plane input, C = I).
+fn eq59() -> auv_design::StateSpace {
+    auv_design::StateSpace::new(
+        DMatrix::from_row_slice(
+            3,
+            3,
+            &[-0.1472, -0.2397, 0.0, 1.0, 0.0, 0.0, 0.0, -3.0, 0.0],
+        ),
+        DMatrix::from_row_slice(3, 1, &[0.0589, 0.0, 0.0]),
+        DMatrix::identity(3, 3),
+        DMatrix::zeros(3, 1),
+    )
+}
+
+#[test]
+fn continuous_eq59_step_matches_step_response() {
+    let sys = eq59();
+    let (h, t_end) = (0.05, 20.0);
+    let c = instantiate();
+    load(c, &sys.a, &sys.b, &sys.c, 1);
+    assert_eq!(initialize(c), Status::Ok);
+    set(c, "u[1]", 1.0);
+    let expected: Vec<Vec<f64>> = (0..3)
+        .map(|o| step_response(&sys, 0, o, t_end, h).1)
+        .collect();
+    let steps = (t_end / h).round() as usize;
+    for k in 0..steps {
+        assert_eq!(unsafe { fmi2DoStep(c, k as f64 * h, h, 1) }, Status::Ok);
+        for (o, e) in expected.iter().enumerate() {
+            let y = get(c, &format!("y[{}]", o + 1));
+            assert!(
+                (y - e[k + 1]).abs() <= 1e-12 * (1.0 + e[k + 1].abs()),
+                "y{o} at step {k}: {y} vs {}",
+                e[k + 1]
+            );
+            assert_eq!(y, get(c, &format!("x[{}]", o + 1)), "C = I");
+        }
+    }
+    // Unused outputs and states read zero; the depth has gone negative (nose up, rising).
+    assert_eq!(get(c, "y[4]"), 0.0);
+    assert_eq!(get(c, "x[12]"), 0.0);
+    assert!(get(c, "y[3]") < -1.0);
+    // A different step size recomputes the ZOH: two half steps equal one full step.
+    let x: Vec<f64> = (1..=3).map(|i| get(c, &format!("x[{i}]"))).collect();
+    let (ad, bd) = zoh(&sys.a, &sys.b, 2.0 * h);
+    let next = &ad * DMatrix::from_column_slice(3, 1, &x) + &bd;
+    let t = steps as f64 * h;
+    unsafe {
+        assert_eq!(fmi2DoStep(c, t, h / 2.0, 1), Status::Ok);
+        assert_eq!(fmi2DoStep(c, t + h / 2.0, h / 2.0, 1), Status::Ok);
+        assert_eq!(fmi2DoStep(c, t + h, h, 1), Status::Ok);
+    }
+    for i in 0..3 {
+        let xi = get(c, &format!("x[{}]", i + 1));
+        assert!(
+            (xi - next[i]).abs() < 1e-12 * (1.0 + xi.abs()),
+            "x{i}: {xi} vs {}",
+            next[i]
+        );
+    }
+    unsafe { fmi2FreeInstance(c) };
+}
+
+/// Seed 001 ch. VI: Asys, Bsys as printed, Ts = 0.2 s.
+fn seed001() -> auv_design::StateSpace {
+    auv_design::StateSpace::new(
+        DMatrix::from_row_slice(
+            3,
+            3,
+            &[0.6873, 0.0, 0.0, 0.1668, 1.0, 0.0, -0.0372, -0.42, 1.0],
+        ),
+        DMatrix::from_row_slice(3, 1, &[0.2419, 0.0257, -0.0037]),
+        DMatrix::from_row_slice(1, 3, &[0.0, 0.0, 3.08]),
+        DMatrix::zeros(1, 1),
+    )
+}
+
+#[test]
+fn discrete_seed001_matches_dstep() {
+    let sys = seed001();
+    let ts = 0.2;
+    let steps = 50;
+    let (_, expected) = dstep(&sys, 0, 0, steps, ts);
+    // One communication step per sample, then two per sample.
+    for per_sample in [1usize, 2] {
+        let c = instantiate();
+        load(c, &sys.a, &sys.b, &sys.c, 2);
+        set(c, "Ts", ts);
+        assert_eq!(initialize(c), Status::Ok);
+        assert_eq!(get(c, "y[1]"), 0.0);
+        set(c, "u[1]", 1.0);
+        let h = ts / per_sample as f64;
+        for k in 0..steps * per_sample {
+            assert_eq!(unsafe { fmi2DoStep(c, k as f64 * h, h, 1) }, Status::Ok);
+            let sample = (k + 1) / per_sample;
+            let y = get(c, "y[1]");
+            assert!(
+                (y - expected[sample]).abs() <= 1e-12 * (1.0 + y.abs()),
+                "k {k}: {y} vs {}",
+                expected[sample]
+            );
+        }
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+#[test]
+fn direct_feedthrough_and_initial_state() {
+    // x' = -x + u, y = [x; 2u], x0 = 3: y[2] = 2u at the end of each step.
+    let c = instantiate();
+    load(
+        c,
+        &DMatrix::from_element(1, 1, -1.0),
+        &DMatrix::from_element(1, 1, 1.0),
+        &DMatrix::from_row_slice(2, 1, &[1.0, 0.0]),
+        1,
+    );
+    set(c, "D[2,1]", 2.0);
+    set(c, "x0[1]", 3.0);
+    set(c, "u[1]", 0.5);
+    assert_eq!(initialize(c), Status::Ok);
+    assert_eq!((get(c, "y[1]"), get(c, "y[2]")), (3.0, 1.0));
+    unsafe { assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), Status::Ok) };
+    let x = 0.5 + 2.5 * (-1f64).exp();
+    assert!((get(c, "x[1]") - x).abs() < 1e-14);
+    assert_eq!(get(c, "y[2]"), 1.0);
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn bad_parameters_are_errors_naming_them() {
+    use fmi2::instance::Instance;
+    use fmi2::variables::{Kind, Value};
+    let cases: [(&str, Kind, Value, &str); 6] = [
+        ("nx", Kind::Integer, Value::Integer(13), "nx = 13"),
+        ("nx", Kind::Integer, Value::Integer(-1), "nx = -1"),
+        ("nu", Kind::Integer, Value::Integer(7), "nu = 7"),
+        ("ny", Kind::Integer, Value::Integer(13), "ny = 13"),
+        ("mode", Kind::Integer, Value::Integer(3), "mode = 3"),
+        ("Ts", Kind::Real, Value::Real(0.0), "Ts = 0"),
+    ];
+    for (name, kind, value, expected) in cases {
+        let mut inst = Instance::<StateSpace>::new(
+            fmi2::Logger::new(None, null_mut(), "ss", false),
+            1,
+            guid().to_str().unwrap(),
+        )
+        .unwrap();
+        inst.set(
+            "fmi2SetInteger",
+            Kind::Integer,
+            &[vref("mode")],
+            &[Value::Integer(2)],
+        )
+        .unwrap();
+        inst.set("fmi2Set", kind, &[vref(name)], &[value]).unwrap();
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        let e = inst.exit_initialization_mode().unwrap_err();
+        assert!(e.message.contains(expected), "{name}: {}", e.message);
+    }
+    // Non-finite matrix entries never get in.
+    let c = instantiate();
+    assert_eq!(
+        unsafe { fmi2SetReal(c, &vref("A[1,1]"), 1, &f64::NAN) },
+        Status::Error
+    );
+    unsafe { fmi2FreeInstance(c) };
+}

@@ -68,11 +68,32 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Build the workspace's FMU crates and write target/fmu/<Id>.fmu.
     Package,
+    /// Print A and B of an FMU that provides directional derivatives, at its initial state.
+    Linearize {
+        fmu: PathBuf,
+        /// Straight, level flight at this surge speed [m/s] (sets u_start and the steady n_cmd).
+        #[arg(long)]
+        speed: Option<f64>,
+        /// Set a parameter or input start value first (repeatable).
+        #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_setting)]
+        settings: Vec<(String, f64)>,
+        /// Print JSON: {"states", "inputs", "A", "B", "x0"} with names and units.
+        #[arg(long)]
+        json: bool,
+    },
     /// Compute autopilot gains and print them as scenario TOML.
     Design {
         #[command(subcommand)]
         what: crate::design::DesignCommand,
     },
+}
+
+fn parse_setting(s: &str) -> Result<(String, f64), String> {
+    let (name, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("{s:?}: expected NAME=VALUE"))?;
+    let value = value.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))?;
+    Ok((name.to_string(), value))
 }
 
 /// Entry point of the binary.
@@ -118,6 +139,23 @@ fn dispatch(cmd: Command) -> Result<()> {
         Command::Inspect { fmu } => {
             let f = Fmu::load(&fmu)?;
             print!("{}", describe(&f.md, &f.types_platform()));
+            Ok(())
+        }
+        Command::Linearize {
+            fmu,
+            speed,
+            mut settings,
+            json,
+        } => {
+            if let Some(u) = speed {
+                settings.splice(0..0, crate::linearize::speed_settings(u));
+            }
+            let l = crate::linearize::linearize(&fmu, &settings)?;
+            if json {
+                println!("{}", serde_json::to_string(&l)?);
+            } else {
+                print!("{}", crate::linearize::render(&l));
+            }
             Ok(())
         }
         Command::Design { what } => crate::design::run(what),

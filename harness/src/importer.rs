@@ -563,6 +563,30 @@ impl Instance {
         self.check("fmi2SetString", r)
     }
 
+    /// `fmi2GetDirectionalDerivative`: `out = J · seed`, J = ∂unknowns/∂knowns.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[Fmi2Vr],
+        knowns: &[Fmi2Vr],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<Status, FmiError> {
+        assert_eq!(knowns.len(), seed.len());
+        assert_eq!(unknowns.len(), out.len());
+        let r = unsafe {
+            (self.lib.functions.get_directional_derivative)(
+                self.comp,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetDirectionalDerivative", r)
+    }
+
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: where the FMU got to after a Discard.
     pub fn last_successful_time(&mut self) -> Result<f64, FmiError> {
         let mut t = f64::NAN;

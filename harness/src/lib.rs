@@ -11,6 +11,7 @@ pub mod csv;
 pub mod design;
 pub mod docs;
 pub mod importer;
+pub mod linearize;
 pub mod logger;
 pub mod master;
 pub mod metrics;

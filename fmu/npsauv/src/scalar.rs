@@ -156,7 +156,14 @@ impl Real for Dual {
     }
     fn sqrt(self) -> Self {
         let s = self.v.sqrt();
-        Dual::new(s, self.d / (2.0 * s))
+        // At zero with a zero tangent (e.g. the crossflow speed √(v² + w²) in
+        // straight flight) the chain rule's 0·∞ is 0: the tangent stays 0.
+        let d = if self.d == 0.0 {
+            0.0
+        } else {
+            self.d / (2.0 * s)
+        };
+        Dual::new(s, d)
     }
     fn sin(self) -> Self {
         Dual::new(self.v.sin(), self.d * self.v.cos())

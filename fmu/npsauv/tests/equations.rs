@@ -69,20 +69,47 @@ fn alternatives_change_only_their_terms() {
     }
 }
 
-/// Dual-number derivatives against central differences, every state and input.
+/// Straight, level flight at 1.83 m/s and its steady rpm: where the control
+/// design linearizes, and where the crossflow speed is exactly zero.
+const STRAIGHT: [f64; 17] = [
+    1.83,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    1456.2677292908425,
+];
+const STRAIGHT_UI: [f64; 5] = [0.0, 0.0, 0.0, 0.0, 1456.2677292908425];
+
+/// Dual-number derivatives against central differences, every state and
+/// input, at a maneuvering state and in straight flight.
 #[test]
 fn dual_derivatives_match_central_differences() {
-    for (cf, rb) in [
-        (Crossflow::Mss, RigidBodySigns::Mss),
-        (Crossflow::Gauss, RigidBodySigns::Dtnsrdc),
-    ] {
+    let cases = [
+        (Crossflow::Mss, RigidBodySigns::Mss, X0, UI),
+        (Crossflow::Gauss, RigidBodySigns::Dtnsrdc, X0, UI),
+        (Crossflow::Mss, RigidBodySigns::Mss, STRAIGHT, STRAIGHT_UI),
+        (Crossflow::Gauss, RigidBodySigns::Mss, STRAIGHT, STRAIGHT_UI),
+    ];
+    for (cf, rb, x0, u0) in cases {
         let p = plant(cf, rb);
         let f = |x: &[f64; 17], u: &[f64; 5]| p.derivatives(x, &Inputs::commands(*u));
-        let base = f(&X0, &UI);
+        let base = f(&x0, &u0);
         for k in 0..22 {
-            let mut xd = X0.map(|v| Dual::new(v, 0.0));
-            let mut ud = UI.map(|v| Dual::new(v, 0.0));
-            let (mut xp, mut xm, mut up, mut um) = (X0, X0, UI, UI);
+            let mut xd = x0.map(|v| Dual::new(v, 0.0));
+            let mut ud = u0.map(|v| Dual::new(v, 0.0));
+            let (mut xp, mut xm, mut up, mut um) = (x0, x0, u0, u0);
             let h = if k == 16 || k == 21 { 1e-2 } else { 1e-6 };
             if k < 17 {
                 xd[k].d = 1.0;
@@ -100,7 +127,7 @@ fn dual_derivatives_match_central_differences() {
                 let scale = 1e-6 * (1.0 + fd.abs());
                 assert!(
                     (exact[i].d - fd).abs() < scale,
-                    "∂f{i}/∂{k}: dual {} vs fd {fd}",
+                    "∂f{i}/∂{k} at {x0:?}: dual {} vs fd {fd}",
                     exact[i].d
                 );
                 assert_eq!(

@@ -1,0 +1,341 @@
+//! PidAutopilot through its C entry points, as an importer calls it: the discrete control law,
+//! limits and anti-windup, sign conventions, timing, parameter errors, and the seed 002 Table 7
+//! pitch loop closed around an exact ZOH of eq. 59.
+
+use auv_design::{step_metrics, zoh, DMatrix, DVector};
+use auv_pid::fmi2_exports::*;
+use auv_pid::{variables::VARIABLES, wrap, PidAutopilot};
+use fmi2::types::{CallbackFunctions, Component, FmuStatePtr, Status};
+use fmi2::{vr, Model, Store};
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+
+fn vref(name: &str) -> u32 {
+    vr(VARIABLES, name)
+}
+
+fn instantiate() -> Component {
+    let guid = CString::new(fmi2::description::guid(
+        &PidAutopilot::INFO,
+        PidAutopilot::VARIABLES,
+    ))
+    .unwrap();
+    let name = CString::new("pid").unwrap();
+    let f = CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    };
+    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &f, 0, 0) };
+    assert!(!c.is_null());
+    c
+}
+
+fn set(c: Component, name: &str, x: f64) {
+    assert_eq!(
+        unsafe { fmi2SetReal(c, &vref(name), 1, &x) },
+        Status::Ok,
+        "set {name}"
+    );
+}
+
+fn set_int(c: Component, name: &str, k: i32) {
+    assert_eq!(
+        unsafe { fmi2SetInteger(c, &vref(name), 1, &k) },
+        Status::Ok,
+        "set {name}"
+    );
+}
+
+fn set_bool(c: Component, name: &str, b: bool) {
+    let k = b as i32;
+    assert_eq!(
+        unsafe { fmi2SetBoolean(c, &vref(name), 1, &k) },
+        Status::Ok,
+        "set {name}"
+    );
+}
+
+fn get(c: Component, name: &str) -> f64 {
+    let mut x = f64::NAN;
+    assert_eq!(
+        unsafe { fmi2GetReal(c, &vref(name), 1, &mut x) },
+        Status::Ok,
+        "get {name}"
+    );
+    x
+}
+
+fn initialize(c: Component) -> Status {
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+        let s = fmi2EnterInitializationMode(c);
+        if s != Status::Ok {
+            return s;
+        }
+        fmi2ExitInitializationMode(c)
+    }
+}
+
+fn step(c: Component, t: f64, h: f64) -> Status {
+    unsafe { fmi2DoStep(c, t, h, 1) }
+}
+
+fn free(c: Component) {
+    unsafe { fmi2FreeInstance(c) }
+}
+
+/// Pitch autopilot alone (no depth loop), seed sign, given gains and Ts.
+fn pitch_only(kp: f64, ki: f64, kd: f64, n: f64, ts: f64) -> Component {
+    let c = instantiate();
+    set_bool(c, "depth_loop", false);
+    set_int(c, "plane_sign", 1);
+    set(c, "sample_time", ts);
+    for (k, x) in ["kp_pitch", "ki_pitch", "kd_pitch", "n_pitch"]
+        .iter()
+        .zip([kp, ki, kd, n])
+    {
+        set(c, k, x);
+    }
+    c
+}
+
+/// The discrete law, written out independently of the implementation, for a constant error
+/// `e` applied from sample 0 after a zero error at initialization.
+#[test]
+fn open_loop_samples_follow_the_documented_difference_equations() {
+    let (kp, ki, kd, n, ts) = (2.0, 0.5, 0.3, 10.0, 0.05);
+    let c = pitch_only(kp, ki, kd, n, ts);
+    set(c, "delta_s_max", 100.0);
+    assert_eq!(initialize(c), Status::Ok);
+    assert_eq!(
+        get(c, "delta_s_cmd"),
+        0.0,
+        "no command before the first sample"
+    );
+    let e = 0.1;
+    set(c, "theta_ref_in", e);
+    let (mut integral, mut d, mut e_prev) = (0.0, 0.0, 0.0);
+    for k in 0..20 {
+        assert_eq!(step(c, k as f64 * ts, ts), Status::Ok);
+        d = (d + kd * n * (e - e_prev)) / (1.0 + n * ts);
+        let u = kp * e + integral + d;
+        integral += ki * ts * e;
+        e_prev = e;
+        let got = get(c, "delta_s_cmd");
+        assert!((got - u).abs() <= 1e-14, "sample {k}: {got} vs {u}");
+        assert_eq!(get(c, "theta_ref"), e);
+        assert!((get(c, "pitch_integral") - integral).abs() <= 1e-15);
+    }
+    free(c);
+}
+
+#[test]
+fn plane_and_rudder_signs_flip_the_commands() {
+    let run = |plane: i32, rudder: i32| {
+        let c = instantiate();
+        set_bool(c, "depth_loop", false);
+        set_int(c, "plane_sign", plane);
+        set_int(c, "rudder_sign", rudder);
+        assert_eq!(initialize(c), Status::Ok);
+        set(c, "theta_ref_in", 0.05);
+        set(c, "psi_ref", 0.05);
+        assert_eq!(step(c, 0.0, 0.05), Status::Ok);
+        let out = (get(c, "delta_s_cmd"), get(c, "delta_r_cmd"));
+        free(c);
+        out
+    };
+    let (s1, r1) = run(1, 1);
+    let (s2, r2) = run(-1, -1);
+    assert!(s1 != 0.0 && r1 != 0.0);
+    assert_eq!(s1, -s2);
+    assert_eq!(r1, -r2);
+    // AuvPlant defaults: a nose-up demand gives a negative (nose-up) stern plane, a
+    // starboard turn (psi increasing) a negative rudder.
+    assert!(s2 < 0.0 && r2 < 0.0, "{s2} {r2}");
+}
+
+#[test]
+fn depth_loop_gives_theta_ref_and_clamps_it() {
+    let c = instantiate();
+    set(c, "kpd", -0.2);
+    set(c, "theta_ref_max", 0.3);
+    set(c, "z_ref", 1.0);
+    assert_eq!(initialize(c), Status::Ok);
+    assert!((get(c, "theta_ref") + 0.2).abs() < 1e-15);
+    set(c, "z_ref", 10.0);
+    assert_eq!(step(c, 0.0, 0.05), Status::Ok);
+    assert_eq!(get(c, "theta_ref"), -0.3);
+    set(c, "z", 9.5);
+    assert_eq!(step(c, 0.05, 0.05), Status::Ok);
+    assert!((get(c, "theta_ref") + 0.1).abs() < 1e-15);
+    free(c);
+}
+
+#[test]
+fn outputs_are_limited_and_the_integral_does_not_wind_up() {
+    let c = pitch_only(1.0, 1.0, 0.0, 10.0, 0.05);
+    set(c, "delta_s_max", 0.2);
+    set(c, "bow_plane_ratio", 2.0);
+    set(c, "delta_b_max", 0.3);
+    assert_eq!(initialize(c), Status::Ok);
+    set(c, "theta_ref_in", 0.3); // Kp e alone exceeds the limit
+    for k in 0..100 {
+        assert_eq!(step(c, k as f64 * 0.05, 0.05), Status::Ok);
+        assert_eq!(get(c, "delta_s_cmd"), 0.2);
+        assert_eq!(get(c, "delta_bp_cmd"), 0.3);
+        assert_eq!(get(c, "delta_bs_cmd"), 0.3);
+    }
+    assert_eq!(get(c, "pitch_integral"), 0.0, "clamped: no integration");
+    // The error reverses: the output leaves the limit at once.
+    set(c, "theta_ref_in", -0.1);
+    assert_eq!(step(c, 5.0, 0.05), Status::Ok);
+    assert!((get(c, "delta_s_cmd") + 0.1).abs() < 1e-15);
+    assert!((get(c, "pitch_integral") + 0.1 * 0.05).abs() < 1e-15);
+    free(c);
+}
+
+#[test]
+fn heading_error_is_wrapped() {
+    assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+    assert!((wrap(-0.1) + 0.1).abs() < 1e-15);
+    let c = instantiate();
+    set(c, "kd_heading", 0.0);
+    set_int(c, "rudder_sign", 1);
+    set(c, "psi", -3.1);
+    set(c, "psi_ref", -3.1);
+    assert_eq!(initialize(c), Status::Ok);
+    set(c, "psi_ref", 3.1); // 0.083 rad to port across ±pi, not 6.2 rad to starboard
+    assert_eq!(step(c, 0.0, 0.05), Status::Ok);
+    let expected = wrap(6.2);
+    assert!(expected < 0.0);
+    assert!((get(c, "delta_r_cmd") - expected).abs() < 1e-12);
+    free(c);
+}
+
+#[test]
+fn a_step_of_m_samples_equals_m_steps_of_one() {
+    let run = |h: f64, steps: usize| {
+        let c = pitch_only(2.0, 0.5, 0.3, 10.0, 0.01);
+        assert_eq!(initialize(c), Status::Ok);
+        set(c, "theta_ref_in", 0.1);
+        for k in 0..steps {
+            assert_eq!(step(c, k as f64 * h, h), Status::Ok);
+        }
+        let out = get(c, "delta_s_cmd");
+        free(c);
+        out
+    };
+    assert_eq!(run(0.03, 4), run(0.01, 12));
+    // Not a multiple: refused.
+    let c = pitch_only(2.0, 0.5, 0.3, 10.0, 0.01);
+    assert_eq!(initialize(c), Status::Ok);
+    assert_eq!(step(c, 0.0, 0.015), Status::Error);
+    free(c);
+}
+
+#[test]
+fn bad_parameters_are_refused_at_initialization() {
+    for (name, x) in [
+        ("sample_time", -0.05),
+        ("sample_time", 0.0),
+        ("n_pitch", 0.0),
+        ("theta_ref_max", 0.0),
+        ("delta_s_max", 0.0),
+    ] {
+        let c = instantiate();
+        set(c, name, x);
+        assert_ne!(initialize(c), Status::Ok, "{name} = {x}");
+        free(c);
+    }
+    let c = instantiate();
+    set_int(c, "plane_sign", 0);
+    assert_ne!(initialize(c), Status::Ok, "plane_sign = 0");
+    free(c);
+    // NaN is refused by fmi2SetReal already ...
+    let c = instantiate();
+    let nan = f64::NAN;
+    assert_eq!(
+        unsafe { fmi2SetReal(c, &vref("kp_pitch"), 1, &nan) },
+        Status::Error
+    );
+    free(c);
+    // ... and by the model's own check, with messages naming the parameter.
+    let logger = fmi2::Logger::new(None, null_mut(), "pid", false);
+    for (name, x) in [
+        ("kp_pitch", f64::NAN),
+        ("sample_time", -1.0),
+        ("kd_heading", f64::INFINITY),
+    ] {
+        let mut store = Store::from_table(VARIABLES);
+        store.set_real(vref(name), x);
+        let mut m = PidAutopilot::new(&store);
+        let err = m.initialize(&mut store, &logger).unwrap_err();
+        assert!(err.contains(name), "{err}");
+    }
+}
+
+#[test]
+fn fmu_state_round_trips() {
+    let c = pitch_only(2.0, 0.5, 0.3, 10.0, 0.05);
+    assert_eq!(initialize(c), Status::Ok);
+    set(c, "theta_ref_in", 0.1);
+    for k in 0..5 {
+        assert_eq!(step(c, k as f64 * 0.05, 0.05), Status::Ok);
+    }
+    let mut s: FmuStatePtr = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(c, &mut s) }, Status::Ok);
+    let mut outs = Vec::new();
+    for round in 0..2 {
+        if round == 1 {
+            assert_eq!(unsafe { fmi2SetFMUstate(c, s) }, Status::Ok);
+        }
+        for k in 5..10 {
+            assert_eq!(step(c, k as f64 * 0.05, 0.05), Status::Ok);
+        }
+        outs.push(get(c, "delta_s_cmd"));
+    }
+    assert_eq!(outs[0].to_bits(), outs[1].to_bits());
+    unsafe { fmi2FreeFMUstate(c, &mut s) };
+    free(c);
+}
+
+/// Seed 002 Table 7, tuning 3, with the FMU's discrete law at Ts = 1 ms around the exact ZOH of
+/// eq. 59 (the pitch subsystem), as the master runs them: plant stepped with the command the
+/// autopilot published at the previous communication point.
+#[test]
+fn pitch_loop_at_1ms_reproduces_table_7_tuning_3() {
+    let ts = 1e-3;
+    let a = DMatrix::from_row_slice(2, 2, &[-0.1472, -0.2397, 1.0, 0.0]);
+    let b = DMatrix::from_row_slice(2, 1, &[0.0589, 0.0]);
+    let (ad, bd) = zoh(&a, &b, ts);
+    let bd = DVector::from_column_slice(bd.as_slice());
+    let c = pitch_only(17.958, 3.7848, 21.242, 172.18, ts);
+    set(c, "delta_s_max", 1e6);
+    set(c, "theta_ref_max", 10.0);
+    assert_eq!(initialize(c), Status::Ok);
+    set(c, "theta_ref_in", 1.0);
+    let mut x = DVector::zeros(2);
+    let (mut t, mut y) = (Vec::new(), Vec::new());
+    for k in 0..=40_000 {
+        t.push(k as f64 * ts);
+        y.push(x[1]);
+        set(c, "theta", x[1]);
+        let u = get(c, "delta_s_cmd");
+        assert_eq!(step(c, k as f64 * ts, ts), Status::Ok);
+        x = &ad * &x + &bd * u;
+    }
+    free(c);
+    let m = step_metrics(&t, &y, 1.0).unwrap();
+    let within = |what: &str, x: f64, printed: f64| {
+        assert!(
+            (x - printed).abs() <= 0.02 * printed,
+            "{what}: {x:.4} vs Table 7 {printed}"
+        );
+    };
+    within("rise", m.rise_time, 0.961);
+    within("settling", m.settling_time, 12.8);
+    within("overshoot", m.overshoot_percent, 10.6);
+}

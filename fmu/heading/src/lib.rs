@@ -1,0 +1,258 @@
+//! The `HeadingAutopilot` FMU: seed 001 ch. V's steering model (sway/yaw, `x = [v r ψ]`,
+//! `ψ̇ = r`) with an observer that needs only the yaw-rate gyro and the compass, and a discrete
+//! LQR on the rudder.
+//!
+//! Design at initialization (SI): ZOH of the continuous model at `sample_time`, `K` from
+//! `dlqr(Ad, Bd, diag(Q_1..Q_3), R)`, and the observer gain `L` (3×2) as the steady-state
+//! Kalman predictor gain, by duality `L = dlqr(Adᵀ, Cᵀ, diag(W), diag(V))ᵀ` with
+//! `C = [[0 1 0], [0 0 1]]`; the sway velocity `v` is reconstructed. The timing is that of
+//! `LqgAutopilot`: the predictor `x̂_{k+1} = Ad x̂_k + Bd u_k + L (y_k − C x̂_k)` runs at each
+//! sample instant, `u_{k+1}` is published at `t_{k+1}`, outputs have no direct feedthrough, the
+//! communication step must be `sample_time/k`.
+
+pub mod variables;
+
+use auv_design::{dlqr, eigenvalues, zoh, DMatrix};
+use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use std::f64::consts::PI;
+use variables::*;
+
+/// The heading design: discrete model and gains.
+#[derive(Clone, Debug)]
+pub struct Design {
+    pub ad: DMatrix<f64>,
+    pub bd: DMatrix<f64>,
+    pub k: [f64; 3],
+    /// Rows `v r ψ`, columns yaw-rate and heading innovations.
+    pub l: [[f64; 2]; 3],
+}
+
+/// `x` wrapped into `(−π, π]`.
+pub fn wrap(x: f64) -> f64 {
+    let y = (x + PI).rem_euclid(2.0 * PI) - PI;
+    if y == -PI {
+        PI
+    } else {
+        y
+    }
+}
+
+/// Design from the continuous sway/yaw model `[[a11 a12] [a21 a22]]`, `[b1 b2]` (SI).
+/// `weights` = `Q_1..Q_3, R, W_1..W_3, V_1, V_2`.
+pub fn design(ac: [f64; 6], weights: [f64; 9], ts: f64) -> Result<Design, String> {
+    let a = DMatrix::from_row_slice(3, 3, &[ac[0], ac[1], 0.0, ac[2], ac[3], 0.0, 0.0, 1.0, 0.0]);
+    let b = DMatrix::from_row_slice(3, 1, &[ac[4], ac[5], 0.0]);
+    let (ad, bd) = zoh(&a, &b, ts);
+    let q = DMatrix::from_diagonal(&auv_design::DVector::from_column_slice(&weights[..3]));
+    let r = DMatrix::from_element(1, 1, weights[3]);
+    let lqr = dlqr(&ad, &bd, &q, &r)
+        .map_err(|e| format!("LQR on the model (Ac, Bc) with Q_1..Q_3, R failed: {e}"))?;
+    if let Some(z) = lqr.poles.iter().find(|z| !(z.norm() < 1.0)) {
+        return Err(format!(
+            "the model (Ac, Bc) is not stabilizable with Q_1..Q_3, R: closed-loop pole {z:.4} is not inside the unit circle"
+        ));
+    }
+    let c = DMatrix::from_row_slice(2, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+    let w = DMatrix::from_diagonal(&auv_design::DVector::from_column_slice(&weights[4..7]));
+    let v = DMatrix::from_diagonal(&auv_design::DVector::from_column_slice(&weights[7..9]));
+    let kf = dlqr(&ad.transpose(), &c.transpose(), &w, &v)
+        .map_err(|e| format!("observer (W_1..W_3, V_1, V_2): {e}"))?;
+    let lmat = kf.k.transpose();
+    let err = &ad - &lmat * &c;
+    let poles = eigenvalues(&err).ok_or("observer eigenvalues failed")?;
+    if let Some(z) = poles.iter().find(|z| !(z.norm() < 1.0)) {
+        return Err(format!(
+            "the observer (W_1..W_3, V_1, V_2) is not stable: pole {z:.4} is not inside the unit circle"
+        ));
+    }
+    Ok(Design {
+        k: [lqr.k[(0, 0)], lqr.k[(0, 1)], lqr.k[(0, 2)]],
+        l: std::array::from_fn(|i| [lmat[(i, 0)], lmat[(i, 1)]]),
+        ad,
+        bd,
+    })
+}
+
+fn name(vr: Vr) -> &'static str {
+    VARIABLES[vr as usize].name
+}
+
+/// The design the store asks for; errors name the parameter.
+pub fn design_from_store(store: &Store) -> Result<Design, String> {
+    let ts = store.real(SAMPLE_TIME);
+    if !(ts > 0.0 && ts.is_finite()) {
+        return Err(format!("parameter sample_time = {ts} must be positive"));
+    }
+    let mut ac = [0.0; 6];
+    for (i, a) in ac.iter_mut().enumerate() {
+        let vr = AC + i as Vr;
+        *a = store.real(vr);
+        if !a.is_finite() {
+            return Err(format!("parameter {} = {a} must be finite", name(vr)));
+        }
+    }
+    let mut w = [0.0; 9];
+    for (i, x) in w.iter_mut().enumerate() {
+        let vr = Q_1 + i as Vr;
+        *x = store.real(vr);
+        let must_be_positive = i == 3 || i >= 7;
+        if !x.is_finite() || *x < 0.0 || (must_be_positive && *x == 0.0) {
+            return Err(format!(
+                "parameter {} = {x} must be {}",
+                name(vr),
+                if must_be_positive {
+                    "positive"
+                } else {
+                    "finite and not negative"
+                }
+            ));
+        }
+    }
+    design(ac, w, ts)
+}
+
+#[derive(Clone)]
+pub struct HeadingAutopilot {
+    design: Option<Design>,
+    /// `[v̂ r̂ ψ̂]`.
+    x: [f64; 3],
+    u: f64,
+    samples: u64,
+    t0: Option<f64>,
+}
+
+impl HeadingAutopilot {
+    fn control(&self, store: &Store) -> f64 {
+        let k = &self.design.as_ref().expect("initialized").k;
+        let e = wrap(self.x[2] - store.real(PSI_REF));
+        let u = -(k[0] * self.x[0] + k[1] * self.x[1] + k[2] * e);
+        let max = store.real(DELTA_MAX);
+        u.clamp(-max, max)
+    }
+
+    fn observe(&mut self, store: &Store) {
+        let d = self.design.as_ref().expect("initialized");
+        let x = self.x;
+        let er = store.real(YAW_RATE_MEAS) - x[1];
+        let ep = wrap(store.real(HEADING_MEAS) - x[2]);
+        self.x = std::array::from_fn(|i| {
+            (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>()
+                + d.bd[(i, 0)] * self.u
+                + d.l[i][0] * er
+                + d.l[i][1] * ep
+        });
+    }
+
+    fn publish(&self, store: &mut Store) {
+        store.set_real(DELTA_R_CMD, self.u);
+        for i in 0..3 {
+            store.set_real(V_HAT + i as Vr, self.x[i]);
+        }
+    }
+}
+
+impl Model for HeadingAutopilot {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "HeadingAutopilot",
+        model_identifier: "HeadingAutopilot",
+        description: "Seed 001 ch. V steering autopilot: sway/yaw model, observer from yaw rate and heading, discrete LQR on the rudder",
+        default_experiment: Experiment { start_time: 0.0, stop_time: 20.0, step_size: 0.2 },
+        can_handle_variable_communication_step_size: true,
+        provides_directional_derivative: false,
+    };
+    const VARIABLES: &'static [Variable] = VARIABLES;
+
+    fn new(_store: &Store) -> Self {
+        HeadingAutopilot {
+            design: None,
+            x: [0.0; 3],
+            u: 0.0,
+            samples: 0,
+            t0: None,
+        }
+    }
+
+    fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
+        let max = store.real(DELTA_MAX);
+        if !(max > 0.0 && max.is_finite()) {
+            return Err(format!("parameter delta_max = {max} must be positive"));
+        }
+        let d = design_from_store(store)?;
+        for i in 0..3 {
+            store.set_real(K_1 + i as Vr, d.k[i]);
+            for j in 0..2 {
+                store.set_real(K_1 + 3 + (2 * i + j) as Vr, d.l[i][j]);
+            }
+        }
+        self.design = Some(d);
+        let psi0 = store.real(PSI_HAT_START);
+        if !psi0.is_finite() {
+            return Err("parameter psi_hat_start must be finite".into());
+        }
+        self.x = [0.0, 0.0, psi0];
+        self.samples = 0;
+        self.t0 = None;
+        self.u = 0.0;
+        self.u = self.control(store);
+        self.publish(store);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        _log: &Logger,
+    ) -> Result<Step, String> {
+        if self.design.is_none() {
+            self.design = Some(design_from_store(store)?);
+        }
+        let ts = store.real(SAMPLE_TIME);
+        let t0 = *self.t0.get_or_insert(t);
+        let tol = 1e-9 * ts.max(t.abs());
+        let instant = |k: u64| t0 + k as f64 * ts;
+        if (t - instant(self.samples)).abs() <= tol {
+            self.observe(store);
+            self.u = self.control(store);
+            self.samples += 1;
+        } else if t > instant(self.samples) + tol {
+            return Err(format!(
+                "sample instant t = {} was skipped (now t = {t}): the communication step must be sample_time/k",
+                instant(self.samples)
+            ));
+        }
+        let next = instant(self.samples);
+        if t + h > next + tol {
+            return Err(format!(
+                "communication step h = {h} from t = {t} passes the sample instant {next} (sample_time = {ts}): use h = sample_time/k"
+            ));
+        }
+        if (t + h - next).abs() <= tol {
+            self.publish(store);
+        }
+        Ok(Step::Done)
+    }
+
+    fn save(&self, out: &mut Writer) {
+        for x in self.x {
+            out.f64(x);
+        }
+        out.f64(self.u);
+        out.u64(self.samples);
+        out.f64(self.t0.unwrap_or(f64::NAN));
+    }
+
+    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+        for x in self.x.iter_mut() {
+            *x = input.f64()?;
+        }
+        self.u = input.f64()?;
+        self.samples = input.u64()?;
+        let t0 = input.f64()?;
+        self.t0 = if t0.is_nan() { None } else { Some(t0) };
+        Ok(())
+    }
+}
+
+fmi2::export_fmu!(HeadingAutopilot);

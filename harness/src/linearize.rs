@@ -32,10 +32,12 @@ pub struct Linearization {
 
 /// The AuvPlant convention for straight, level flight at surge speed `u`:
 /// start at `u_start = u` with the propeller at the rpm where thrust equals
-/// drag in the MSS propulsion model, u = 0.012·n·2π/60.
+/// drag (the design library's operating point).
 pub fn speed_settings(u: f64) -> Vec<(String, f64)> {
-    let rpm = u / (0.012 * 2.0 * std::f64::consts::PI / 60.0);
-    vec![("u_start".into(), u), ("n_cmd".into(), rpm)]
+    vec![
+        ("u_start".into(), u),
+        ("n_cmd".into(), auv_design::linearize::propeller_rpm(u)),
+    ]
 }
 
 /// Linearize the FMU at `path` after setting `settings` (parameters or input

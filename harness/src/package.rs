@@ -207,7 +207,12 @@ pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
         .with_context(|| format!("cannot read {}", c.library.display()))?;
     let html = crate::docs::index_html(&md);
     let archive = c.archive();
-    let tmp = archive.with_extension("fmu.part");
+    // A name of its own per process and thread: tests and users may package concurrently.
+    let tmp = archive.with_extension(format!(
+        "fmu.part-{}-{:?}",
+        std::process::id(),
+        std::thread::current().id()
+    ));
     {
         let f = std::fs::File::create(&tmp)?;
         let mut z = zip::ZipWriter::new(f);

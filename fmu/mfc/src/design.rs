@@ -1,0 +1,254 @@
+//! The model-following design of seed 000 ch. IV (eq. 4.16-4.28) and ch. VI: the 19-state
+//! pitch-plane composite of plant, reference model and model commands, and its LQR gains.
+//!
+//! * Plant `(A_p, B_p)`: NPS AUV II linearized about straight, level flight at the model speed
+//!   (`auv_design::linearize`), 12 states `u v w p q r x y z φ θ ψ`, 6 inputs
+//!   `δr δs δbp δbs n δB`.
+//! * Reference model `(A_m, B_m)`: its heave/pitch plane, states `w_m q_m z_m θ_m`, inputs
+//!   `δs δbp δbs` (the model commands `u_m`).
+//! * Composite (eq. 4.26), states `[x_p (12); x_m (4); u_m (3)]`:
+//!   `A = [[A_p, 0, 0], [0, A_m, B_m], [0, 0, 0]]`, `B = [B_p; 0; 0]`; `u_p = −K x`,
+//!   `K = [K3 K2 K1]` (eq. 4.28).
+//! * Weights: Table 1 couples each pitch-plane plant state with its model state
+//!   (`Q(p,p) = Q(m,m) = w`, `Q(p,m) = −w`: the cost is `w (x_p − x_m)²`); Table 2 weights the
+//!   six inputs. [`Weights::seed000_si`] expresses the *same cost functional* in SI units: the
+//!   seed's heave rate and depth are in ft/s and ft, so their weights are divided by
+//!   0.3048² (1 ft² of error costs what 0.3048² m² does); pitch rate and pitch in rad are
+//!   unchanged; plane and rpm weights (rad, rpm) are unchanged; the buoyancy weight (lbf) is
+//!   divided by 4.448222² to apply to newtons.
+//!
+//! The model and command states are exactly uncontrollable and are deflated by `lqr`. Plant
+//! `x y ψ` are unweighted integrators nothing else depends on: exactly unobservable, so the
+//! design is made on the other 16 states and `K` is embedded with zero columns there (as in
+//! `fmu/design/tests/seed000.rs`).
+
+use auv_design::linearize::{linearize, Linearization, PITCH_INPUTS};
+use auv_design::riccati::care_residual_matrix;
+use auv_design::{eigenvalues, lqr, Complex, DMatrix, DVector};
+use npsauv::{ix, Plant};
+
+/// Plant states in the composite.
+pub const NP: usize = 12;
+/// Model states `w_m q_m z_m θ_m`.
+pub const NM: usize = 4;
+/// Model commands `δs δbp δbs`.
+pub const NC: usize = 3;
+/// Composite dimension.
+pub const N: usize = NP + NM + NC;
+/// Plant inputs `δr δs δbp δbs n δB`.
+pub const NU: usize = 6;
+/// The unweighted, unobservable plant integrators.
+pub const FREE: [usize; 3] = [ix::X, ix::Y, ix::PSI];
+
+const FT: f64 = 0.3048;
+const LBF: f64 = 4.448_221_615_260_5;
+
+/// Table 1-2 weights: error weights of the four pitch-plane states and the six input weights.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Weights {
+    /// Heave rate error `w − w_m` [1/(m/s)²].
+    pub w: f64,
+    /// Pitch rate error `q − q_m` [1/(rad/s)²].
+    pub q: f64,
+    /// Depth error `z − z_m` [1/m²].
+    pub z: f64,
+    /// Pitch error `θ − θ_m` [1/rad²].
+    pub theta: f64,
+    /// Inputs `δr δs δbp δbs n δB` (rad, rad, rad, rad, rpm, N).
+    pub r: [f64; NU],
+}
+
+impl Weights {
+    /// Tables 1-2 as printed (the seed's English units).
+    pub const SEED000_ENGLISH: Weights = Weights {
+        w: 1.0,
+        q: 0.6,
+        z: 60.0,
+        theta: 2.5,
+        r: [1e4, 1e3, 1e3, 1e3, 1e6, 1e6],
+    };
+
+    /// Tables 1-2 as the same cost in SI units (see the module documentation).
+    pub fn seed000_si() -> Weights {
+        let e = Self::SEED000_ENGLISH;
+        Weights {
+            w: e.w / (FT * FT),
+            z: e.z / (FT * FT),
+            r: [e.r[0], e.r[1], e.r[2], e.r[3], e.r[4], e.r[5] / (LBF * LBF)],
+            ..e
+        }
+    }
+}
+
+/// A finished design.
+#[derive(Debug, Clone)]
+pub struct Design {
+    /// The 12-state plant linearization at the model speed.
+    pub plant: Linearization,
+    /// The reference model: its pitch plane.
+    pub model: Linearization,
+    /// Composite `A`, `B`, `Q`, `R` (19 states, 6 inputs).
+    pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+    pub q: DMatrix<f64>,
+    pub r: DMatrix<f64>,
+    /// `K = [K3 K2 K1]`, 6 × 19, `u_p = −K x`.
+    pub k: DMatrix<f64>,
+    /// Relative residual of the 16-state Riccati equation that was solved.
+    pub residual: f64,
+    /// Relative residual of the gain-determining (plant) rows of the 19-state CARE with the
+    /// embedded `P`, scaled as `care_residual` scales (‖Q‖ + 2‖A‖‖P‖ + ‖BR⁻¹Bᵀ‖‖P‖²).
+    pub residual19: f64,
+    /// Eigenvalues of `A_p − B_p K3` (12, sorted by real part, largest last); three are the
+    /// `x y ψ` integrators at zero (no gain on them by design).
+    pub plant_poles: Vec<Complex<f64>>,
+    /// Eigenvalues of the whole closed-loop composite `A − B K` (19).
+    pub composite_poles: Vec<Complex<f64>>,
+}
+
+impl Design {
+    /// `K3` restricted to the rows of the three plane commands (3 × 12).
+    pub fn k3(&self) -> DMatrix<f64> {
+        self.k.select_rows(&PITCH_INPUTS).columns(0, NP).into_owned()
+    }
+    /// `K2` (3 × 4).
+    pub fn k2(&self) -> DMatrix<f64> {
+        self.k.select_rows(&PITCH_INPUTS).columns(NP, NM).into_owned()
+    }
+    /// `K1` (3 × 3).
+    pub fn k1(&self) -> DMatrix<f64> {
+        self.k
+            .select_rows(&PITCH_INPUTS)
+            .columns(NP + NM, NC)
+            .into_owned()
+    }
+    /// The poles of `A_p − B_p K3` on the fed-back states (without `x y ψ`).
+    pub fn feedback_poles(&self) -> Vec<Complex<f64>> {
+        let mut v = self.plant_poles.clone();
+        for _ in FREE {
+            if let Some(i) = v
+                .iter()
+                .enumerate()
+                .min_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))
+                .map(|(i, _)| i)
+            {
+                v.remove(i);
+            }
+        }
+        v
+    }
+    /// Largest real part of [`Design::feedback_poles`].
+    pub fn max_real_part(&self) -> f64 {
+        self.feedback_poles()
+            .iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
+fn composite(
+    lin: &Linearization,
+    model: &Linearization,
+    w: &Weights,
+) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let np = lin.a.nrows();
+    let n = np + NM + NC;
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    a.view_mut((0, 0), (np, np)).copy_from(&lin.a);
+    a.view_mut((np, np), (NM, NM)).copy_from(&model.a);
+    a.view_mut((np, np + NM), (NM, NC)).copy_from(&model.b);
+    let mut b = DMatrix::<f64>::zeros(n, NU);
+    b.view_mut((0, 0), (np, NU)).copy_from(&lin.b);
+    let pairs = [
+        ("w", w.w, 0),
+        ("q", w.q, 1),
+        ("z", w.z, 2),
+        ("theta", w.theta, 3),
+    ];
+    let mut q = DMatrix::<f64>::zeros(n, n);
+    for (name, wt, m) in pairs {
+        let p = lin
+            .states
+            .iter()
+            .position(|s| s.name == name)
+            .expect("pitch-plane state in the plant");
+        let m = np + m;
+        q[(p, p)] += wt;
+        q[(m, m)] += wt;
+        q[(p, m)] -= wt;
+        q[(m, p)] -= wt;
+    }
+    let r = DMatrix::from_diagonal(&DVector::from_column_slice(&w.r));
+    (a, b, q, r)
+}
+
+/// Design the 19-state model-following autopilot for `plant` at the model speed `speed` [m/s].
+pub fn design(plant: &Plant, speed: f64, weights: &Weights) -> Result<Design, String> {
+    for (name, v) in [
+        ("w", weights.w),
+        ("q", weights.q),
+        ("z", weights.z),
+        ("theta", weights.theta),
+    ] {
+        if !(v >= 0.0 && v.is_finite()) {
+            return Err(format!("weight on {name} = {v} must be ≥ 0"));
+        }
+    }
+    if let Some(r) = weights.r.iter().find(|r| !(**r > 0.0 && r.is_finite())) {
+        return Err(format!("input weight {r} must be positive"));
+    }
+    let full = linearize(plant, speed).map_err(|e| e.to_string())?;
+    let model = full.pitch_plane();
+    let (a, b, q, r) = composite(&full, &model, weights);
+
+    let keep: Vec<usize> = (0..NP).filter(|j| !FREE.contains(j)).collect();
+    let reduced = full.select(&keep, &(0..NU).collect::<Vec<_>>());
+    let (a16, b16, q16, _) = composite(&reduced, &model, weights);
+    let s = lqr(&a16, &b16, &q16, &r).map_err(|e| format!("LQR on the composite: {e}"))?;
+
+    // Embed: 16-state indices → 19-state (zero rows/columns at x y ψ).
+    let map = |i: usize| {
+        if i < keep.len() {
+            keep[i]
+        } else {
+            i + FREE.len()
+        }
+    };
+    let mut k = DMatrix::zeros(NU, N);
+    for i in 0..NU {
+        for j in 0..s.k.ncols() {
+            k[(i, map(j))] = s.k[(i, j)];
+        }
+    }
+    let mut p = DMatrix::zeros(N, N);
+    for i in 0..s.p.nrows() {
+        for j in 0..s.p.ncols() {
+            p[(map(i), map(j))] = s.p[(i, j)];
+        }
+    }
+    let res = care_residual_matrix(&a, &b, &q, &r, &p);
+    let rinv = r.clone().try_inverse().ok_or("R is singular")?;
+    let g = &b * &rinv * b.transpose();
+    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
+    let residual19 = res.rows(0, NP).norm() / scale;
+
+    let k3 = k.columns(0, NP).into_owned();
+    let acl = &full.a - &full.b * &k3;
+    let mut plant_poles = eigenvalues(&acl).ok_or("eigenvalues of A_p - B_p K3 did not converge")?;
+    plant_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    let mut composite_poles = eigenvalues(&(&a - &b * &k)).ok_or("eigenvalues of A - B K did not converge")?;
+    composite_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    Ok(Design {
+        plant: full,
+        model,
+        a,
+        b,
+        q,
+        r,
+        k,
+        residual: s.residual,
+        residual19,
+        plant_poles,
+        composite_poles,
+    })
+}

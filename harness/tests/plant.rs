@@ -115,3 +115,36 @@ fn run_single_equals_fmpy() {
         }
     }
 }
+
+/// Pitch driven past 85°: the plant discards the step, the run stops with the
+/// instance, the call, the time and the plant's own reason, and the partial
+/// recording is still readable.
+#[test]
+fn plant_discard_stops_the_run_with_the_reason() {
+    let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
+    let path = scenario_file(
+        "discard.toml",
+        &format!(
+            "stop_time = 20.0\nstep = 0.01\n\n[instances.plant]\nfmu = '{}'\n\n\
+             [instances.plant.parameters]\ntheta_start = 1.47\ndelta_s_cmd = -0.3\n",
+            fmu.display()
+        ),
+    );
+    let sc = Scenario::load(&path).unwrap();
+    let mut m = Master::from_scenario(&sc, &package::ensure_project_fmu, None).unwrap();
+    let csv = scratch().join("discard.csv");
+    let rrd = scratch().join("discard.rrd");
+    let e = run_with_sinks(&mut m, Some(&rrd), Some(&csv), &[]).unwrap_err();
+    let msg = format!("{e:#}");
+    for part in ["plant", "fmi2DoStep", "Discard", "pitch reached"] {
+        assert!(msg.contains(part), "{part:?} missing in: {msg}");
+    }
+    let (_, rows) = read_csv(&csv);
+    assert!(rows.len() > 1, "rows up to the failure are kept");
+    assert!(rrd_sample_counts(&rrd)
+        .values()
+        .any(|&n| n as usize >= rows.len() - 1));
+    if let Some(ok) = rerun_verify(&rrd) {
+        assert!(ok, "the partial recording verifies");
+    }
+}

@@ -549,3 +549,30 @@ fn directional_derivatives_agree_with_central_differences() {
     assert_eq!(st, Status::Error);
     unsafe { fmi2FreeInstance(c) };
 }
+
+/// canHandleVariableCommunicationStepSize: any sequence of step sizes, each
+/// sub-stepped at internal_step; the expected communication point follows.
+#[test]
+fn variable_communication_steps_are_accepted_and_timed() {
+    let c = instantiate();
+    initialize(c, None);
+    let mut t = 0.0;
+    unsafe {
+        for &(h, n) in &[(0.01, 10), (0.05, 4), (0.013, 3), (0.5, 2)] {
+            for _ in 0..n {
+                assert_eq!(fmi2DoStep(c, t, h, 1), Status::Ok, "h = {h} at t = {t}");
+                t += h;
+            }
+        }
+        let mut last = 0.0;
+        assert_eq!(fmi2GetRealStatus(c, 2, &mut last), Status::Ok);
+        assert!((last - t).abs() < 1e-12, "{last} vs {t}");
+        // The point after a run of equal steps is exact: start + n·h.
+        assert_eq!(
+            fmi2DoStep(c, t + 0.01, 0.01, 1),
+            Status::Error,
+            "skipping ahead is refused"
+        );
+        fmi2FreeInstance(c);
+    }
+}

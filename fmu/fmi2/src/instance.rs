@@ -122,6 +122,8 @@ pub struct Core<M> {
     stop_time: Option<f64>,
     last_successful_time: f64,
     terminate_requested: bool,
+    /// Inputs were set since the model last computed its outputs.
+    inputs_changed: bool,
 }
 
 pub struct Instance<M: Model> {
@@ -143,6 +145,7 @@ fn fresh<M: Model>() -> Core<M> {
         stop_time: None,
         last_successful_time: 0.0,
         terminate_requested: false,
+        inputs_changed: false,
     }
 }
 
@@ -255,6 +258,20 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
+    /// Make computed values consistent with the values set: during
+    /// initialization by re-running the model's initialization, between
+    /// steps by its `refresh`.
+    fn bring_up_to_date(&mut self, function: &str) -> Result<()> {
+        if self.core.machine == Machine::InitializationMode {
+            self.initialize_model(function)?;
+        } else if self.core.inputs_changed {
+            let core = &mut self.core;
+            core.model.refresh(&mut core.store);
+            core.inputs_changed = false;
+        }
+        Ok(())
+    }
+
     /// Read values; during initialization the model first recomputes what
     /// depends on values set since it last ran.
     pub fn get(
@@ -268,9 +285,7 @@ impl<M: Model> Instance<M> {
         for &vr in vrs {
             self.variable(function, vr, kind)?;
         }
-        if self.core.machine == Machine::InitializationMode {
-            self.initialize_model(function)?;
-        }
+        self.bring_up_to_date(function)?;
         for (i, &vr) in vrs.iter().enumerate() {
             out(i, &self.core.store.values()[vr as usize]);
         }
@@ -324,6 +339,7 @@ impl<M: Model> Instance<M> {
         for (&vr, value) in vrs.iter().zip(values) {
             store[vr as usize] = value.clone();
         }
+        self.core.inputs_changed |= between_steps;
         Ok(())
     }
 
@@ -355,6 +371,7 @@ impl<M: Model> Instance<M> {
             .do_step(&mut core.store, now, next.now() - now, &self.logger)
         {
             Ok(Step::Done) => {
+                core.inputs_changed = false;
                 core.clock = next;
                 core.last_successful_time = next.now();
                 Ok(())
@@ -401,6 +418,7 @@ impl<M: Model> Instance<M> {
         w.f64(state.stop_time.unwrap_or(0.0));
         w.f64(state.last_successful_time);
         w.u8(state.terminate_requested as u8);
+        w.u8(state.inputs_changed as u8);
         w.u32(state.store.values().len() as u32);
         for v in state.store.values() {
             w.value(v);
@@ -423,6 +441,7 @@ impl<M: Model> Instance<M> {
         let stop = r.f64()?;
         let last_successful_time = r.f64()?;
         let terminate_requested = r.u8()? != 0;
+        let inputs_changed = r.u8()? != 0;
         let n = r.u32()? as usize;
         let mut store = Store::from_table(M::VARIABLES);
         if n != store.values().len() {
@@ -452,6 +471,7 @@ impl<M: Model> Instance<M> {
             stop_time: has_stop.then_some(stop),
             last_successful_time,
             terminate_requested,
+            inputs_changed,
         })
     }
 
@@ -497,9 +517,7 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        if self.core.machine == Machine::InitializationMode {
-            self.initialize_model(F)?;
-        }
+        self.bring_up_to_date(F)?;
         self.core
             .model
             .directional_derivative(&self.core.store, unknowns, knowns, seed, out)

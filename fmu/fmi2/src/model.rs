@@ -36,6 +36,11 @@ pub trait Model: Clone + Send + 'static {
     /// Advance from `t` to `t + h`. An `Err` is fmi2Error.
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<Step, String>;
 
+    /// Recompute what depends directly on inputs (direct-feedthrough outputs,
+    /// state derivatives) after inputs were set between steps. Called before
+    /// such values are read; it must not advance time or draw random numbers.
+    fn refresh(&mut self, _store: &mut Store) {}
+
     /// J·v: derivatives of `unknowns` (outputs, state derivatives) along the
     /// direction `seed` in `knowns` (inputs, states), written to `out`.
     fn directional_derivative(

@@ -113,15 +113,20 @@ impl AuvPlant {
         std::array::from_fn(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
     }
 
+    /// The state derivatives at `x` and the inputs in the store.
+    fn write_derivatives(&self, store: &mut Store, x: &[f64; N_STATES]) {
+        let xdot = self.plant.derivatives(x, &inputs(store));
+        for (i, &d) in xdot.iter().enumerate() {
+            store.set_real(DER_U + i as Vr, d);
+        }
+    }
+
     /// Write the states and everything computed from them.
     fn publish(&mut self, store: &mut Store, x: &[f64; N_STATES]) {
         for (i, &xi) in x.iter().enumerate() {
             store.set_real(U + i as Vr, xi);
         }
-        let xdot = self.plant.derivatives(x, &inputs(store));
-        for (i, &d) in xdot.iter().enumerate() {
-            store.set_real(DER_U + i as Vr, d);
-        }
+        self.write_derivatives(store, x);
         store.set_real(
             SPEED,
             (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt(),
@@ -230,6 +235,11 @@ impl Model for AuvPlant {
         }
         self.publish(store, &x);
         Ok(Step::Done)
+    }
+
+    /// Only the derivatives depend on the inputs directly.
+    fn refresh(&mut self, store: &mut Store) {
+        self.write_derivatives(store, &states(store));
     }
 
     fn directional_derivative(

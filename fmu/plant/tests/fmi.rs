@@ -576,3 +576,18 @@ fn variable_communication_steps_are_accepted_and_timed() {
         fmi2FreeInstance(c);
     }
 }
+
+/// A derivative read after an input changed between steps reflects the new input.
+#[test]
+fn derivatives_follow_inputs_set_between_steps() {
+    let c = instantiate();
+    initialize(c, None);
+    assert_eq!(get(c, "der(delta_s)"), 0.0);
+    assert_eq!(set(c, "delta_s_cmd", 0.1), Status::Ok);
+    assert!(
+        (get(c, "der(delta_s)") - 1.0).abs() < 1e-12,
+        "(0.1 - 0) / 0.1 s"
+    );
+    assert_eq!(get(c, "delta_s"), 0.0, "the state itself does not jump");
+    unsafe { fmi2FreeInstance(c) };
+}

@@ -16,10 +16,9 @@
 //! which only the leading `nx`/`nu`/`ny` block is read. Inputs `u[1..6]`, outputs `y[1..12]` and
 //! the states `x[1..12]` (outputs without direct feedthrough); unused ones read 0.
 //!
-//! `y` declares a dependency on every input, since `D` may be non-zero. Outputs are computed at
-//! the end of each step (and at initialization) from the state reached and the inputs held over
-//! the step; the FMI layer does not re-evaluate outputs when an input is set between steps, so a
-//! `D u` term reflects a new input from the next communication point on.
+//! `y` declares a dependency on every input, since `D` may be non-zero: after an input is set
+//! between steps, reading `y` gives `C x + D u` with the new input (the FMI layer calls
+//! `refresh`), so a master can evaluate a direct feedthrough in the same communication point.
 //!
 //! Parameters are checked at initialization (sizes, mode, `Ts`); an error names the parameter.
 //! The layer already refuses non-finite Real values when they are set.
@@ -155,6 +154,11 @@ impl Model for StateSpace {
             }
         ));
         Ok(())
+    }
+
+    fn refresh(&mut self, store: &mut Store) {
+        let x = self.state(store);
+        self.publish(store, &x);
     }
 
     fn do_step(

@@ -191,7 +191,7 @@ fn discrete_seed001_matches_dstep() {
 
 #[test]
 fn direct_feedthrough_and_initial_state() {
-    // x' = -x + u, y = [x; 2u], x0 = 3: y[2] = 2u at the end of each step.
+    // x' = -x + u, y = [x; 2u], x0 = 3.
     let c = instantiate();
     load(
         c,
@@ -209,6 +209,13 @@ fn direct_feedthrough_and_initial_state() {
     let x = 0.5 + 2.5 * (-1f64).exp();
     assert!((get(c, "x[1]") - x).abs() < 1e-14);
     assert_eq!(get(c, "y[2]"), 1.0);
+    // A new input is seen through D at once, before the next step.
+    set(c, "u[1]", -2.0);
+    assert_eq!(get(c, "y[2]"), -4.0);
+    assert!(
+        (get(c, "y[1]") - x).abs() < 1e-14,
+        "the state does not move"
+    );
     unsafe { fmi2FreeInstance(c) };
 }
 

@@ -80,6 +80,16 @@ impl Weights {
     }
 }
 
+/// What the input weights `R` penalize.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Penalty {
+    /// The plant input `u_p` itself (seed 000 eq. 4.25): `u_p = −K x`.
+    Input,
+    /// The correction `v = u_p − S u_m` beyond the model commands (the composite's plant rows get
+    /// `B_p S` in the `u_m` columns): `u_p = S u_m − K x`; with `K = 0` this is the predictor.
+    Deviation,
+}
+
 /// A finished design.
 #[derive(Debug, Clone)]
 pub struct Design {
@@ -104,16 +114,23 @@ pub struct Design {
     pub plant_poles: Vec<Complex<f64>>,
     /// Eigenvalues of the whole closed-loop composite `A − B K` (19).
     pub composite_poles: Vec<Complex<f64>>,
+    pub penalty: Penalty,
 }
 
 impl Design {
     /// `K3` restricted to the rows of the three plane commands (3 × 12).
     pub fn k3(&self) -> DMatrix<f64> {
-        self.k.select_rows(&PITCH_INPUTS).columns(0, NP).into_owned()
+        self.k
+            .select_rows(&PITCH_INPUTS)
+            .columns(0, NP)
+            .into_owned()
     }
     /// `K2` (3 × 4).
     pub fn k2(&self) -> DMatrix<f64> {
-        self.k.select_rows(&PITCH_INPUTS).columns(NP, NM).into_owned()
+        self.k
+            .select_rows(&PITCH_INPUTS)
+            .columns(NP, NM)
+            .into_owned()
     }
     /// `K1` (3 × 3).
     pub fn k1(&self) -> DMatrix<f64> {
@@ -150,6 +167,7 @@ fn composite(
     lin: &Linearization,
     model: &Linearization,
     w: &Weights,
+    deviation: bool,
 ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     let np = lin.a.nrows();
     let n = np + NM + NC;
@@ -159,6 +177,11 @@ fn composite(
     a.view_mut((np, np + NM), (NM, NC)).copy_from(&model.b);
     let mut b = DMatrix::<f64>::zeros(n, NU);
     b.view_mut((0, 0), (np, NU)).copy_from(&lin.b);
+    if deviation {
+        // u_p = S u_m + v: the model commands drive the plant planes directly.
+        let bs = lin.b.select_columns(&PITCH_INPUTS);
+        a.view_mut((0, np + NM), (np, NC)).copy_from(&bs);
+    }
     let pairs = [
         ("w", w.w, 0),
         ("q", w.q, 1),
@@ -183,7 +206,13 @@ fn composite(
 }
 
 /// Design the 19-state model-following autopilot for `plant` at the model speed `speed` [m/s].
-pub fn design(plant: &Plant, speed: f64, weights: &Weights) -> Result<Design, String> {
+pub fn design(
+    plant: &Plant,
+    speed: f64,
+    weights: &Weights,
+    penalty: Penalty,
+) -> Result<Design, String> {
+    let deviation = penalty == Penalty::Deviation;
     for (name, v) in [
         ("w", weights.w),
         ("q", weights.q),
@@ -199,11 +228,11 @@ pub fn design(plant: &Plant, speed: f64, weights: &Weights) -> Result<Design, St
     }
     let full = linearize(plant, speed).map_err(|e| e.to_string())?;
     let model = full.pitch_plane();
-    let (a, b, q, r) = composite(&full, &model, weights);
+    let (a, b, q, r) = composite(&full, &model, weights, deviation);
 
     let keep: Vec<usize> = (0..NP).filter(|j| !FREE.contains(j)).collect();
     let reduced = full.select(&keep, &(0..NU).collect::<Vec<_>>());
-    let (a16, b16, q16, _) = composite(&reduced, &model, weights);
+    let (a16, b16, q16, _) = composite(&reduced, &model, weights, deviation);
     let s = lqr(&a16, &b16, &q16, &r).map_err(|e| format!("LQR on the composite: {e}"))?;
 
     // Embed: 16-state indices → 19-state (zero rows/columns at x y ψ).
@@ -234,9 +263,11 @@ pub fn design(plant: &Plant, speed: f64, weights: &Weights) -> Result<Design, St
 
     let k3 = k.columns(0, NP).into_owned();
     let acl = &full.a - &full.b * &k3;
-    let mut plant_poles = eigenvalues(&acl).ok_or("eigenvalues of A_p - B_p K3 did not converge")?;
+    let mut plant_poles =
+        eigenvalues(&acl).ok_or("eigenvalues of A_p - B_p K3 did not converge")?;
     plant_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
-    let mut composite_poles = eigenvalues(&(&a - &b * &k)).ok_or("eigenvalues of A - B K did not converge")?;
+    let mut composite_poles =
+        eigenvalues(&(&a - &b * &k)).ok_or("eigenvalues of A - B K did not converge")?;
     composite_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
     Ok(Design {
         plant: full,
@@ -250,5 +281,6 @@ pub fn design(plant: &Plant, speed: f64, weights: &Weights) -> Result<Design, St
         residual19,
         plant_poles,
         composite_poles,
+        penalty,
     })
 }

@@ -41,7 +41,8 @@ pub const PREDICTOR_STEP: f64 = 0.05;
 struct Key {
     speed: f64,
     signs: i32,
-    weights: [f64; 10],
+    weights: [f64; 9],
+    penalty: i32,
 }
 
 /// What initialization computes.
@@ -72,6 +73,7 @@ fn key(store: &Store) -> Key {
         speed: store.real(MODEL_SPEED),
         signs: store.integer(RIGID_BODY_SIGNS),
         weights: std::array::from_fn(|i| store.real(Q_W + i as Vr)),
+        penalty: store.integer(CONTROL_PENALTY),
     }
 }
 
@@ -112,7 +114,16 @@ fn build(k: &Key) -> Result<Designed, String> {
         theta: w[3],
         r: [w[4], w[5], w[6], w[6], w[7], w[8]],
     };
-    let d = design::design(&plant, k.speed, &weights)?;
+    let penalty = match k.penalty {
+        1 => design::Penalty::Input,
+        2 => design::Penalty::Deviation,
+        p => {
+            return Err(format!(
+                "parameter control_penalty = {p} must be 1 (u_p, eq. 4.25) or 2 (u_p - u_m)"
+            ))
+        }
+    };
+    let d = design::design(&plant, k.speed, &weights, penalty)?;
     let am = &d.model.a;
     let bm = &d.model.b;
     let (ad, bd) = zoh(am, bm, PREDICTOR_STEP);
@@ -163,8 +174,10 @@ impl Mfc {
         x[0] -= d.key.speed;
         x[design::NP..design::NP + design::NM].copy_from_slice(&self.xm);
         x[design::NP + design::NM..].copy_from_slice(&self.um);
+        let feedforward = d.design.penalty == design::Penalty::Deviation;
         std::array::from_fn(|i| {
-            let v: f64 = -(0..design::N).map(|j| d.k[i][j] * x[j]).sum::<f64>();
+            let ff = if feedforward { self.um[i] } else { 0.0 };
+            let v: f64 = ff - (0..design::N).map(|j| d.k[i][j] * x[j]).sum::<f64>();
             v.clamp(-limit, limit)
         })
     }
@@ -270,7 +283,11 @@ impl Model for Mfc {
         store.set_real(RICCATI_RESIDUAL + 2, ds.max_real_part());
         store.set_real(RICCATI_RESIDUAL + 3, ds.plant.rpm);
         store.set_real(RICCATI_RESIDUAL + 4, PREDICTOR_STEP);
-        let ar = ds.model.a.select_rows(&[0, 1, 3]).select_columns(&[0, 1, 3]);
+        let ar = ds
+            .model
+            .a
+            .select_rows(&[0, 1, 3])
+            .select_columns(&[0, 1, 3]);
         let model_max = auv_design::eigenvalues(&ar)
             .ok_or("eigenvalues of the model did not converge")?
             .iter()
@@ -319,9 +336,8 @@ impl Model for Mfc {
         if trigger != self.last_trigger {
             self.last_trigger = trigger;
             let id = store.integer(MANEUVER);
-            let entry = *maneuver::lookup(id).ok_or_else(|| {
-                format!("maneuver = {id} is not in the bag (1 = dive, 2 = rise)")
-            })?;
+            let entry = *maneuver::lookup(id)
+                .ok_or_else(|| format!("maneuver = {id} is not in the bag (1 = dive, 2 = rise)"))?;
             let change = store.real(DEPTH_CHANGE);
             let run = Run::start(entry, &self.xm, change);
             log.event(&format!(

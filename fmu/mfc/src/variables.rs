@@ -15,7 +15,6 @@ const fn output(name: &'static str) -> V {
     V::output(name, NONE).discrete()
 }
 
-
 /// 6 ft/s.
 pub const SIX_FPS: f64 = 1.8288;
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -52,7 +51,7 @@ const POLES: [V; 24] = poles!(
 );
 
 #[rustfmt::skip]
-const BASE: [V; 52] = [
+const BASE: [V; 53] = [
     // Inputs: the plant's 12 states (connect plant.<name> -> <autopilot>.<name>).
     V::input("u", SIX_FPS).unit("m/s").describe("Plant surge velocity"),
     V::input("v", 0.0).unit("m/s").describe("Plant sway velocity"),
@@ -89,6 +88,7 @@ const BASE: [V; 52] = [
     V::parameter("model_speed", SIX_FPS).unit("m/s").min(0.0).describe("Speed of the straight flight the model and gains are designed at (6 ft/s)"),
     V::parameter_integer("rigid_body_signs", 1).describe("Linearize the plant with 1 = MSS or 2 = DTNSRDC rigid-body signs (as AuvPlant)"),
     V::parameter_boolean("feedback_enabled", true).tunable().describe("false = predictor only: the planes get the model commands u_m (seed 000 ch. VI.C)"),
+    V::parameter_integer("control_penalty", 1).describe("What R penalizes: 1 = the plant input u_p (seed 000 eq. 4.25, u_p = -K x); 2 = the correction u_p - u_m (u_p = u_m - K x)"),
     V::parameter("q_w", 1.0 / (0.3048 * 0.3048)).describe("Table 1 heave-rate error weight, 1 per (ft/s)^2 = 10.76 per (m/s)^2"),
     V::parameter("q_q", 0.6).describe("Table 1 pitch-rate error weight [per (rad/s)^2]"),
     V::parameter("q_z", 60.0 / (0.3048 * 0.3048)).describe("Table 1 depth error weight, 60 per ft^2 = 645.8 per m^2"),
@@ -113,25 +113,25 @@ const BASE: [V; 52] = [
     V::calculated_parameter("model_pole_max_real_part").unit("1/s").describe("Largest real part of the reference model's w q theta subsystem"),
 ];
 
-const fn concat() -> [V; 52 + 57 + 24] {
-    let mut out = [BASE[0]; 52 + 57 + 24];
+const fn concat() -> [V; 53 + 57 + 24] {
+    let mut out = [BASE[0]; 53 + 57 + 24];
     let mut i = 0;
-    while i < 52 {
+    while i < 53 {
         out[i] = BASE[i];
         i += 1;
     }
-    while i < 52 + 57 {
-        out[i] = GAINS[i - 52];
+    while i < 53 + 57 {
+        out[i] = GAINS[i - 53];
         i += 1;
     }
-    while i < 52 + 57 + 24 {
-        out[i] = POLES[i - 52 - 57];
+    while i < 53 + 57 + 24 {
+        out[i] = POLES[i - 53 - 57];
         i += 1;
     }
     out
 }
 
-const TABLE: [V; 52 + 57 + 24] = concat();
+const TABLE: [V; 53 + 57 + 24] = concat();
 pub const VARIABLES: &[V] = &TABLE;
 
 pub const U: Vr = vr(VARIABLES, "u");
@@ -148,6 +148,7 @@ pub const MANEUVER_PHASE: Vr = vr(VARIABLES, "maneuver_phase");
 pub const MODEL_SPEED: Vr = vr(VARIABLES, "model_speed");
 pub const RIGID_BODY_SIGNS: Vr = vr(VARIABLES, "rigid_body_signs");
 pub const FEEDBACK_ENABLED: Vr = vr(VARIABLES, "feedback_enabled");
+pub const CONTROL_PENALTY: Vr = vr(VARIABLES, "control_penalty");
 pub const Q_W: Vr = vr(VARIABLES, "q_w");
 pub const R_RUDDER: Vr = vr(VARIABLES, "r_rudder");
 pub const PLANE_LIMIT: Vr = vr(VARIABLES, "plane_limit");

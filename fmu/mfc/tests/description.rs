@@ -18,7 +18,10 @@ fn table_passes_the_strict_checks() {
 #[test]
 fn no_output_depends_on_an_input() {
     use fmi2::variables::Causality;
-    for v in Mfc::VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    for v in Mfc::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         assert_eq!(v.dependencies, Some(&[][..]), "{}", v.name);
     }
 }

@@ -1,0 +1,307 @@
+//! `auv-cosim design lqg`: the LqgAutopilot and HeadingAutopilot designs for the nonlinear
+//! AuvPlant, from the plant's own linearization.
+//!
+//! 1. Linearize the AuvPlant FMU (`fmi2GetDirectionalDerivative`, [`crate::linearize`]) about
+//!    straight, level flight at `--speed` (1.885 m/s: 1500 rpm).
+//! 2. Vertical plane: the `[w q θ z]` block with the stern plane `δs` as input (its column of
+//!    `A`, since the FMU's commands only drive the actuator lags), reduced to the autopilot's
+//!    `[q θ z]` model by residualizing the heave velocity (quasi-steady `ẇ = 0`, so the steady
+//!    angle of attack is kept in `ż`), or by dropping it (`--reduction truncate`, as seed 001).
+//!    Horizontal plane: the `[v r]` rows and columns with `δr`, `ψ̇ = r`.
+//! 3. The gains by `auv-design`, exactly as the FMUs compute them at initialization (ZOH at the
+//!    sample time, `dlqr`, setpoint gain, disturbance-augmented observer by pole placement; the
+//!    heading observer as the steady-state Kalman predictor gain).
+//!
+//! The output is TOML for the `parameters` tables of a scenario's `lqg` and `heading` instances,
+//! with the model (which the observers use) and the gains as `explicit_gains`.
+
+use crate::linearize::{linearize, speed_settings, Linearization};
+use anyhow::{bail, Context, Result};
+use auv_design::{dlqr, place_observer, setpoint_gain, zoh, Complex, DMatrix, DVector};
+use clap::Args;
+use std::fmt::Write as _;
+
+/// Arguments of `auv-cosim design lqg`.
+#[derive(Args, Debug, Clone)]
+pub struct LqgArgs {
+    /// Surge speed of the operating point [m/s].
+    #[arg(long, default_value_t = 1.885)]
+    pub speed: f64,
+    /// Sample time of both autopilots [s].
+    #[arg(long, default_value_t = 0.2)]
+    pub sample_time: f64,
+    /// LQR state weights on q, θ, z (SI).
+    #[arg(long, value_delimiter = ',', default_values_t = [1.0, 1.0, 0.01])]
+    pub q: Vec<f64>,
+    /// LQR control weight.
+    #[arg(long, default_value_t = 1.0)]
+    pub r: f64,
+    /// Observer poles (q, θ, z, disturbance), discrete.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.6, 0.62, 0.64, 0.66])]
+    pub poles: Vec<f64>,
+    /// `residualize` (quasi-steady heave) or `truncate` (drop w, as seed 001).
+    #[arg(long, default_value = "residualize")]
+    pub reduction: String,
+    /// Heading LQR weights on v, r, ψ.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.0, 1.0, 1.0])]
+    pub heading_q: Vec<f64>,
+    /// Heading LQR rudder weight.
+    #[arg(long, default_value_t = 1.0)]
+    pub heading_r: f64,
+}
+
+impl Default for LqgArgs {
+    fn default() -> Self {
+        LqgArgs {
+            speed: 1.885,
+            sample_time: 0.2,
+            q: vec![1.0, 1.0, 0.01],
+            r: 1.0,
+            poles: vec![0.6, 0.62, 0.64, 0.66],
+            reduction: "residualize".into(),
+            heading_q: vec![0.0, 1.0, 1.0],
+            heading_r: 1.0,
+        }
+    }
+}
+
+/// Heading observer weights (the HeadingAutopilot defaults): W on v r ψ, V on r and ψ.
+pub const HEADING_W: [f64; 3] = [1e-4, 1e-4, 1e-6];
+pub const HEADING_V: [f64; 2] = [1e-4, 1e-4];
+
+/// What the design printed: every number, by TOML key, per instance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LqgDesign {
+    pub lqg: Vec<(String, f64)>,
+    pub heading: Vec<(String, f64)>,
+}
+
+fn index(l: &Linearization, name: &str) -> Result<usize> {
+    l.states
+        .iter()
+        .position(|s| s.name == name)
+        .with_context(|| format!("the plant has no state {name:?}"))
+}
+
+/// `(Ac [q θ z], Bc)` of the vertical plane and `(Ac [v r], Bc)` of the horizontal plane.
+#[allow(clippy::type_complexity)]
+pub fn plant_models(
+    l: &Linearization,
+    reduction: &str,
+) -> Result<(([[f64; 3]; 3], [f64; 3]), ([[f64; 2]; 2], [f64; 2]))> {
+    let [w, q, th, z, ds, v, r, dr] = ["w", "q", "theta", "z", "delta_s", "v", "r", "delta_r"]
+        .map(|n| index(l, n))
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?
+        .try_into()
+        .expect("eight names");
+    let a = |i: usize, j: usize| l.a[i][j];
+    if l.a.iter().flatten().any(|x| !x.is_finite()) {
+        bail!("the plant's linearization is not finite");
+    }
+    let xs = [q, th, z];
+    let mut ac = [[0.0; 3]; 3];
+    let mut bc = [0.0; 3];
+    for (i, &xi) in xs.iter().enumerate() {
+        for (j, &xj) in xs.iter().enumerate() {
+            ac[i][j] = a(xi, xj);
+        }
+        bc[i] = a(xi, ds);
+    }
+    match reduction {
+        "residualize" => {
+            // 0 = a_ww w + a_wx x + b_w δ  =>  w = -(a_wx x + b_w δ) / a_ww.
+            let aww = a(w, w);
+            if aww == 0.0 {
+                bail!("heave is not damped (a_ww = 0): cannot residualize w");
+            }
+            for (i, &xi) in xs.iter().enumerate() {
+                for (j, &xj) in xs.iter().enumerate() {
+                    ac[i][j] -= a(xi, w) * a(w, xj) / aww;
+                }
+                bc[i] -= a(xi, w) * a(w, ds) / aww;
+            }
+        }
+        "truncate" => {}
+        other => bail!("--reduction {other:?}: expected residualize or truncate"),
+    }
+    let hs = [v, r];
+    let mut ah = [[0.0; 2]; 2];
+    let mut bh = [0.0; 2];
+    for (i, &xi) in hs.iter().enumerate() {
+        for (j, &xj) in hs.iter().enumerate() {
+            ah[i][j] = a(xi, xj);
+        }
+        bh[i] = a(xi, dr);
+    }
+    Ok(((ac, bc), (ah, bh)))
+}
+
+fn diag(x: &[f64]) -> DMatrix<f64> {
+    DMatrix::from_diagonal(&DVector::from_column_slice(x))
+}
+
+/// The LqgAutopilot gains for the model, as the FMU computes them (b_scale 1, depth_gain 1,
+/// SI, disturbance observer on): `[K_1..3, N, M, L_1..4]`.
+pub fn depth_gains(
+    ac: &[[f64; 3]; 3],
+    bc: &[f64; 3],
+    ts: f64,
+    q: &[f64],
+    r: f64,
+    poles: &[f64],
+) -> Result<Vec<f64>> {
+    let a = DMatrix::from_fn(3, 3, |i, j| ac[i][j]);
+    let b = DMatrix::from_fn(3, 1, |i, _| bc[i]);
+    let (ad, bd) = zoh(&a, &b, ts);
+    let k = dlqr(&ad, &bd, &diag(q), &DMatrix::from_element(1, 1, r))
+        .map_err(|e| anyhow::anyhow!("depth LQR: {e}"))?
+        .k;
+    let cz = DMatrix::from_row_slice(1, 3, &[0.0, 0.0, 1.0]);
+    let n = setpoint_gain(&ad, &bd, &cz, &k).map_err(|e| anyhow::anyhow!("N: {e}"))?[(0, 0)];
+    let mut ao = DMatrix::zeros(4, 4);
+    ao.view_mut((0, 0), (3, 3)).copy_from(&ad);
+    ao.view_mut((0, 3), (3, 1)).copy_from(&bd);
+    ao[(3, 3)] = 1.0;
+    let co = DMatrix::from_row_slice(1, 4, &[0.0, 0.0, 1.0, 0.0]);
+    let p: Vec<_> = poles.iter().map(|&x| Complex::new(x, 0.0)).collect();
+    let l = place_observer(&ao, &co, &p).map_err(|e| anyhow::anyhow!("observer: {e}"))?;
+    let mut g = vec![k[(0, 0)], k[(0, 1)], k[(0, 2)], n, 1.0];
+    g.extend(l.iter());
+    Ok(g)
+}
+
+/// The whole design from a linearization.
+pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
+    if args.q.len() != 3 || args.poles.len() != 4 || args.heading_q.len() != 3 {
+        bail!("--q and --heading-q take 3 values, --poles 4");
+    }
+    let ((ac, bc), (ah, bh)) = plant_models(l, &args.reduction)?;
+    let g = depth_gains(&ac, &bc, args.sample_time, &args.q, args.r, &args.poles)?;
+    let mut lqg = vec![("sample_time".to_string(), args.sample_time)];
+    for i in 0..3 {
+        for j in 0..3 {
+            lqg.push((format!("Ac[{},{}]", i + 1, j + 1), ac[i][j]));
+        }
+    }
+    for (i, b) in bc.iter().enumerate() {
+        lqg.push((format!("Bc[{}]", i + 1), *b));
+    }
+    for (i, qi) in args.q.iter().enumerate() {
+        lqg.push((format!("Q_{}", i + 1), *qi));
+    }
+    lqg.push(("R".into(), args.r));
+    for (i, p) in args.poles.iter().enumerate() {
+        lqg.push((format!("observer_pole_{}", i + 1), *p));
+    }
+    let names = ["K_1", "K_2", "K_3", "N", "M", "L_1", "L_2", "L_3", "L_4"];
+    for (n, x) in names.iter().zip(&g) {
+        lqg.push((format!("given_{n}"), *x));
+    }
+    // Heading: the same computation as HeadingAutopilot's initialization.
+    let a = DMatrix::from_row_slice(
+        3,
+        3,
+        &[ah[0][0], ah[0][1], 0.0, ah[1][0], ah[1][1], 0.0, 0.0, 1.0, 0.0],
+    );
+    let b = DMatrix::from_row_slice(3, 1, &[bh[0], bh[1], 0.0]);
+    let (ad, bd) = zoh(&a, &b, args.sample_time);
+    let k = dlqr(
+        &ad,
+        &bd,
+        &diag(&args.heading_q),
+        &DMatrix::from_element(1, 1, args.heading_r),
+    )
+    .map_err(|e| anyhow::anyhow!("heading LQR: {e}"))?
+    .k;
+    let c = DMatrix::from_row_slice(2, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+    let kf = dlqr(&ad.transpose(), &c.transpose(), &diag(&HEADING_W), &diag(&HEADING_V))
+        .map_err(|e| anyhow::anyhow!("heading observer: {e}"))?
+        .k;
+    let mut heading = vec![
+        ("sample_time".to_string(), args.sample_time),
+        ("Ac[1,1]".into(), ah[0][0]),
+        ("Ac[1,2]".into(), ah[0][1]),
+        ("Ac[2,1]".into(), ah[1][0]),
+        ("Ac[2,2]".into(), ah[1][1]),
+        ("Bc[1]".into(), bh[0]),
+        ("Bc[2]".into(), bh[1]),
+    ];
+    for (i, qi) in args.heading_q.iter().enumerate() {
+        heading.push((format!("Q_{}", i + 1), *qi));
+    }
+    heading.push(("R".into(), args.heading_r));
+    // For information: the HeadingAutopilot computes these itself from the lines above.
+    for i in 0..3 {
+        heading.push((format!("# K_{}", i + 1), k[(0, i)]));
+    }
+    for i in 0..3 {
+        for j in 0..2 {
+            heading.push((format!("# L_{}", 2 * i + j + 1), kf[(j, i)]));
+        }
+    }
+    Ok(LqgDesign { lqg, heading })
+}
+
+/// Linearize the packaged AuvPlant and design.
+pub fn design(args: &LqgArgs) -> Result<LqgDesign> {
+    let fmu = crate::package::ensure_project_fmu("AuvPlant")?;
+    let l = linearize(&fmu, &speed_settings(args.speed))?;
+    design_from(&l, args)
+}
+
+/// The TOML the command prints.
+pub fn render(args: &LqgArgs, d: &LqgDesign) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# auv-cosim design lqg --speed {} --sample-time {} --q {} --r {} --poles {} --reduction {} --heading-q {} --heading-r {}",
+        args.speed,
+        args.sample_time,
+        join(&args.q),
+        args.r,
+        join(&args.poles),
+        args.reduction,
+        join(&args.heading_q),
+        args.heading_r
+    );
+    let _ = writeln!(
+        s,
+        "# AuvPlant linearized at u = {} m/s; depth model [q theta z] ({}), heading model [v r]; SI.",
+        args.speed, args.reduction
+    );
+    let _ = writeln!(s, "[instances.lqg.parameters]");
+    let _ = writeln!(s, "model_form = 2\nlength_unit = 1.0\ndepth_gain = 1.0\nb_scale = 1.0");
+    let _ = writeln!(s, "use_disturbance_observer = true\nexplicit_gains = true");
+    for (k, v) in &d.lqg {
+        let _ = writeln!(s, "{} = {v:?}", key(k));
+    }
+    let _ = writeln!(s, "\n[instances.heading.parameters]");
+    for (k, v) in &d.heading {
+        if let Some(c) = k.strip_prefix("# ") {
+            let _ = writeln!(s, "# {c} = {v:?}");
+        } else {
+            let _ = writeln!(s, "{} = {v:?}", key(k));
+        }
+    }
+    s
+}
+
+fn key(k: &str) -> String {
+    if k.contains('[') {
+        format!("\"{k}\"")
+    } else {
+        k.to_string()
+    }
+}
+
+fn join(x: &[f64]) -> String {
+    x.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
+}
+
+/// `auv-cosim design lqg`.
+pub fn run(args: &LqgArgs) -> Result<()> {
+    let d = design(args)?;
+    print!("{}", render(args, &d));
+    Ok(())
+}

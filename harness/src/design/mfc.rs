@@ -1,0 +1,158 @@
+//! `auv-cosim design mfc`: the design the `ModelFollowingAutopilot` FMU computes at
+//! initialization (seed 000's 19-state pitch-plane model-following composite, LQR with Table 1-2
+//! weights), read back from the FMU itself: the composite Riccati residuals, the closed-loop
+//! plant poles and the gains K3, K2, K1.
+//!
+//! The FMU is instantiated with the given parameters and initialized; every figure printed is
+//! one of its calculated parameters, so this is exactly the design a scenario runs with. The
+//! output is TOML comments (the gains are calculated parameters, not settable). A design whose
+//! fed-back closed-loop poles are not all in the open left half-plane is an error.
+
+use crate::importer::Fmu;
+use crate::model_description::VarType;
+use crate::package;
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use std::fmt::Write;
+
+/// Options of `auv-cosim design mfc`.
+#[derive(Args, Debug, Clone)]
+pub struct MfcArgs {
+    /// Speed of the model and the gains [m/s] (1.8288 = 6 ft/s).
+    #[arg(long, default_value_t = 1.8288)]
+    pub speed: f64,
+    /// What R penalizes: 1 = u_p (seed 000 eq. 4.25), 2 = u_p − u_m.
+    #[arg(long, default_value_t = 1)]
+    pub control_penalty: i32,
+    /// Set another FMU parameter first (repeatable), e.g. --set q_z=100.
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_setting)]
+    pub settings: Vec<(String, f64)>,
+}
+
+fn parse_setting(s: &str) -> std::result::Result<(String, f64), String> {
+    let (name, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("{s:?}: expected NAME=VALUE"))?;
+    let value = value.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))?;
+    Ok((name.to_string(), value))
+}
+
+/// The FMU's design figures.
+#[derive(Debug, Clone)]
+pub struct MfcDesign {
+    pub residual: f64,
+    pub residual19: f64,
+    pub max_real_part: f64,
+    /// Poles of A_p − B_p K3 (re, im), 12, sorted by real part.
+    pub poles: Vec<(f64, f64)>,
+    /// (name, value) of every gain entry.
+    pub gains: Vec<(String, f64)>,
+    pub model_rpm: f64,
+}
+
+/// Instantiate and initialize the FMU at `args` and read its design.
+pub fn design(args: &MfcArgs) -> Result<MfcDesign> {
+    let path = package::ensure_project_fmu("ModelFollowingAutopilot")?;
+    let fmu = Fmu::load(&path)?;
+    let md = &fmu.md;
+    let mut inst = fmu.instantiate("design_mfc", false)?;
+    let mut settings = vec![
+        ("model_speed".to_string(), args.speed),
+        ("control_penalty".to_string(), args.control_penalty as f64),
+    ];
+    settings.extend(args.settings.iter().cloned());
+    for (name, value) in &settings {
+        let v = md
+            .variable(name)
+            .with_context(|| format!("{}: no variable {name:?}", path.display()))?;
+        match v.var_type {
+            VarType::Real => inst.set_real(&[v.value_reference], &[*value])?,
+            VarType::Integer => inst.set_integer(&[v.value_reference], &[*value as i32])?,
+            VarType::Boolean => {
+                inst.set_boolean(&[v.value_reference], &[(*value != 0.0) as i32])?
+            }
+            _ => bail!("{name} is not a Real, Integer or Boolean variable"),
+        };
+    }
+    inst.setup_experiment(None, 0.0, None)?;
+    inst.enter_initialization_mode()?;
+    inst.exit_initialization_mode()
+        .context("ModelFollowingAutopilot: the design failed at initialization")?;
+    let mut get = |name: &str| -> Result<f64> {
+        let v = md
+            .variable(name)
+            .with_context(|| format!("the FMU has no variable {name:?}"))?;
+        let mut out = [0.0];
+        inst.get_real(&[v.value_reference], &mut out)?;
+        Ok(out[0])
+    };
+    let mut poles = Vec::new();
+    for k in 1..=12 {
+        poles.push((get(&format!("pole_{k}_re"))?, get(&format!("pole_{k}_im"))?));
+    }
+    let mut gains = Vec::new();
+    for v in &md.variables {
+        if v.name.starts_with('K') && v.name.as_bytes().get(2) == Some(&b'_') {
+            gains.push((v.name.clone(), 0.0));
+        }
+    }
+    for g in &mut gains {
+        g.1 = get(&g.0)?;
+    }
+    let d = MfcDesign {
+        residual: get("riccati_residual")?,
+        residual19: get("riccati_residual_19")?,
+        max_real_part: get("max_pole_real_part")?,
+        poles,
+        gains,
+        model_rpm: get("model_rpm")?,
+    };
+    if d.max_real_part >= 0.0 {
+        bail!(
+            "closed-loop plant pole with real part {} ≥ 0: the design is not stable",
+            d.max_real_part
+        );
+    }
+    Ok(d)
+}
+
+/// The report.
+pub fn render(args: &MfcArgs, d: &MfcDesign) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# ModelFollowingAutopilot design (seed 000, 19-state pitch-plane composite), model_speed = {} m/s ({:.1} rpm), control_penalty = {}",
+        args.speed, d.model_rpm, args.control_penalty
+    );
+    let _ = writeln!(
+        s,
+        "# Riccati residual (relative): {:.3e} (16-state CARE solved; x y psi unobservable), {:.3e} (gain rows of the 19-state CARE)",
+        d.residual, d.residual19
+    );
+    let _ = writeln!(
+        s,
+        "# closed-loop plant poles, A_p - B_p K3 (the 3 at 0 are x y psi: no gain by design):"
+    );
+    for (re, im) in &d.poles {
+        let _ = writeln!(s, "#   {re:+.6} {im:+.6}i");
+    }
+    let _ = writeln!(
+        s,
+        "# max real part of the fed-back poles: {:.6} 1/s (all stable)",
+        d.max_real_part
+    );
+    let _ = writeln!(
+        s,
+        "# gains (u_p = [u_m if control_penalty = 2] - (K3 x_p + K2 x_m + K1 u_m)):"
+    );
+    for (name, v) in &d.gains {
+        let _ = writeln!(s, "# {name} = {v:.6e}");
+    }
+    s
+}
+
+pub fn run(args: MfcArgs) -> Result<()> {
+    let d = design(&args)?;
+    print!("{}", render(&args, &d));
+    Ok(())
+}

@@ -7,15 +7,19 @@
 //!
 //! * [`zoh`] — zero-order-hold discretization through the block matrix exponential;
 //! * [`riccati`] — continuous and discrete algebraic Riccati equations, `lqr` and `dlqr`, robust for
-//!   the model-following composite systems of seed 000 (uncontrollable modes at zero);
+//!   the model-following composite systems of seed 000 (uncontrollable modes at zero, and
+//!   unweighted, unobservable integrators such as `x y ψ`);
 //! * [`place`] — SISO pole placement, observers by duality, the setpoint gain N and the
 //!   disturbance-augmented observer of seed 001 ch. IV;
 //! * [`tf`] — state space to transfer function and polynomial helpers;
 //! * [`ss`] — a small state-space container with series / feedback interconnections;
 //! * [`pid`] — the parallel PID with derivative filter of seed 002 and its loops;
 //! * [`metrics`] — step responses and rise / settling / overshoot metrics;
-//! * [`eig`] — eigenvalues for reporting (closed-loop poles).
-//! * [`linearize`] — reserved for the linearization of the nonlinear plant (written by the lead).
+//! * [`eig`] — eigenvalues for reporting (closed-loop poles);
+//! * [`linearize`] — the exact (dual-number) linearization of the NPS AUV II plant about
+//!   straight, level flight (seed 000 eq. 3.7-3.9), with named states and inputs;
+//! * [`linalg`] — Sylvester/Stein solvers and the orthogonal controllability staircase used by
+//!   [`riccati`] (which also runs it on the dual pair as an observability staircase).
 
 pub mod eig;
 pub mod linalg;
@@ -31,6 +35,10 @@ pub mod zoh;
 pub use nalgebra::{Complex, DMatrix, DVector};
 
 pub use eig::{closed_loop_poles, eigenvalues};
+pub use linearize::{
+    iu, linearize, propeller_rpm, Linearization, LinearizeError, Signal, INPUTS, PITCH_INPUTS,
+    PITCH_STATES, STATES,
+};
 pub use metrics::{dc_gain, dstep, step_metrics, step_response, StepMetrics};
 pub use pid::{depth_cascade, pid, Pid};
 pub use place::{

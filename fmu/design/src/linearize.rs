@@ -23,20 +23,19 @@
 //!
 //! # Exact derivatives
 //!
-//! `A = ∂f/∂x` and `B = ∂f/∂u` are evaluated by forward-mode dual numbers through
-//! `npsauv::Plant::derivatives`, one evaluation per column, so they are exact to round-off. One
-//! point needs care: at straight flight the crossflow speed `√(v_l² + w_l²)` of every hull strip is
-//! the square root of zero with zero derivative, where `npsauv::Dual::sqrt` returns `0/0 = NaN`.
-//! [`Exact`] wraps `Dual` and gives that square root a zero derivative; this is exact, because
-//! the crossflow speed only ever multiplies (or divides) terms that are quadratic in the strip
+//! `A = ∂f/∂x` and `B = ∂f/∂u` are evaluated by forward-mode dual numbers (`npsauv::Dual`)
+//! through `npsauv::Plant::derivatives`, one evaluation per column, so they are exact to
+//! round-off. One point needs care: at straight flight the crossflow speed `√(v_l² + w_l²)` of
+//! every hull strip is the square root of zero with zero derivative. `npsauv::Dual::sqrt` keeps a
+//! zero tangent zero there (instead of the chain rule's `0/0`); this is exact, because the
+//! crossflow speed only ever multiplies (or divides) terms that are quadratic in the strip
 //! velocities, whose value and derivative both vanish there: the crossflow contributes exactly
 //! nothing to `A` at straight flight, whatever finite derivative the square root is given.
 
 use std::f64::consts::PI;
-use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use nalgebra::DMatrix;
-use npsauv::{ix, Dual, Inputs, Plant, Real, N_STATES};
+use npsauv::{ix, Dual, Inputs, Plant, N_STATES};
 
 use crate::ss::StateSpace;
 
@@ -156,15 +155,15 @@ pub fn linearize(plant: &Plant, speed: f64) -> Result<Linearization, LinearizeEr
     x0[ix::N] = rpm;
     // Column k: seed state k (k < 17: the 12 states and the 5 actuator positions) or δB (k = 17).
     let column = |k: usize| {
-        let mut x = x0.map(|v| Exact(Dual::new(v, 0.0)));
-        let mut db = Exact(Dual::new(0.0, 0.0));
+        let mut x = x0.map(|v| Dual::new(v, 0.0));
+        let mut db = Dual::new(0.0, 0.0);
         if k < N_STATES {
-            x[k].0.d = 1.0;
+            x[k].d = 1.0;
         } else {
-            db.0.d = 1.0;
+            db.d = 1.0;
         }
         // The commands hold the actuators where they are (they only enter the actuator rows).
-        let command = std::array::from_fn(|i| Exact(Dual::new(x0[ix::DELTA_R + i], 0.0)));
+        let command = std::array::from_fn(|i| Dual::new(x0[ix::DELTA_R + i], 0.0));
         let mut inputs = Inputs::commands(command);
         inputs.buoyancy_change = db;
         plant.derivatives(&x, &inputs)
@@ -177,11 +176,11 @@ pub fn linearize(plant: &Plant, speed: f64) -> Result<Linearization, LinearizeEr
         let f = column(if k < n { k } else { ix::DELTA_R + k - n });
         for i in 0..n {
             if k < n {
-                a[(i, k)] = f[i].0.d;
+                a[(i, k)] = f[i].d;
             } else {
-                b[(i, k - n)] = f[i].0.d;
+                b[(i, k - n)] = f[i].d;
             }
-            drift[i] = f[i].0.v;
+            drift[i] = f[i].v;
         }
     }
     Ok(Linearization {
@@ -227,63 +226,5 @@ impl Linearization {
             DMatrix::identity(n, n),
             DMatrix::zeros(n, m),
         )
-    }
-}
-
-/// `npsauv::Dual` with a zero derivative for the square root of an exact zero (value and
-/// derivative both zero); every other operation is `Dual`'s. See the module documentation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Exact(pub Dual);
-
-macro_rules! delegate {
-    ($($tr:ident $f:ident),*) => {$(
-        impl $tr for Exact {
-            type Output = Exact;
-            fn $f(self, o: Exact) -> Exact {
-                Exact($tr::$f(self.0, o.0))
-            }
-        }
-        impl $tr<f64> for Exact {
-            type Output = Exact;
-            fn $f(self, o: f64) -> Exact {
-                Exact($tr::$f(self.0, o))
-            }
-        }
-    )*};
-}
-delegate!(Add add, Sub sub, Mul mul, Div div);
-
-impl Neg for Exact {
-    type Output = Exact;
-    fn neg(self) -> Exact {
-        Exact(-self.0)
-    }
-}
-
-impl Real for Exact {
-    fn cst(x: f64) -> Self {
-        Exact(Dual::cst(x))
-    }
-    fn value(self) -> f64 {
-        self.0.v
-    }
-    fn sqrt(self) -> Self {
-        if self.0 == Dual::new(0.0, 0.0) {
-            self
-        } else {
-            Exact(self.0.sqrt())
-        }
-    }
-    fn sin(self) -> Self {
-        Exact(self.0.sin())
-    }
-    fn cos(self) -> Self {
-        Exact(self.0.cos())
-    }
-    fn tan(self) -> Self {
-        Exact(self.0.tan())
-    }
-    fn abs(self) -> Self {
-        Exact(self.0.abs())
     }
 }

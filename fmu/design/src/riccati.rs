@@ -51,8 +51,13 @@ use crate::linalg::{controllability_staircase, fro, stein, sylvester, symmetrize
 
 /// Relative residual above which a solution is rejected.
 pub const ACCEPT_RESIDUAL: f64 = 1e-8;
-/// Relative rank tolerance of the controllability staircase.
+/// Relative rank tolerance of the controllability and observability staircases.
 pub const STAIRCASE_TOL: f64 = 1e-11;
+/// Tolerance of the test "the unobservable modes lie in the closed left half plane (unit disk)"
+/// that decides the observability deflation: real part `≤ tol · (1 + ‖An‖_F)` (modulus
+/// `≤ 1 + tol`). It is loose on purpose: the computed eigenvalues of a Jordan chain of length `k`
+/// at zero scatter like `ε^{1/k}` (`~1e-8` for `ψ → y`).
+pub const UNOBSERVABLE_TOL: f64 = 1e-6;
 const MAX_DOUBLING: usize = 120;
 
 /// Why a Riccati equation or LQR problem could not be solved.
@@ -152,8 +157,12 @@ pub struct Lqr {
     pub complete: bool,
     /// Relative residual of the equations that determine `K` (the whole equation if complete).
     pub residual: f64,
-    /// Dimension of the exactly uncontrollable subspace that was deflated.
+    /// Dimension of the uncontrollable subspace of `(A, B)` (staircase rank decision), whether
+    /// its modes were deflated as uncontrollable or (being also unobservable) as unobservable.
     pub uncontrollable: usize,
+    /// Dimension of the unobservable subspace of `(A, Q^{1/2})` that was deflated (`P` and `K`
+    /// vanish on it; see the module documentation). Zero when it was not deflated.
+    pub unobservable: usize,
     /// Eigenvalues of `A − B K`, sorted.
     pub poles: Vec<Complex<f64>>,
 }
@@ -468,6 +477,65 @@ fn solve_controllable(
     Ok(p)
 }
 
+/// Orthogonal observability staircase of `(A, Q^{1/2})`, computed as the controllability staircase
+/// of the dual pair `(Aᵀ, Q^{1/2})`: an orthogonal `v` with
+///
+/// ```text
+/// vᵀ a v = [ Ao   0  ]     Q^{1/2} v = [ Co  0 ]
+///          [ A21  An ]
+/// ```
+///
+/// and `(Ao, Co)` observable (the first `no` columns of `v`). The last `n − no` columns span the
+/// unobservable subspace: the largest `A`-invariant subspace inside `ker Q`. `Q^{1/2}` is built
+/// from the symmetric eigendecomposition of `Q` with eigenvalues below `n · 1e3 · ε · ‖Q‖₂` set to
+/// zero (the rank decision on the weights is made on `Q` itself, at round-off level, so a
+/// rank-deficient `Q` given in rotated coordinates is recognized). Returns `(v, no)`.
+pub fn observability_staircase(a: &DMatrix<f64>, q: &DMatrix<f64>) -> (DMatrix<f64>, usize) {
+    let n = a.nrows();
+    let e = symmetrize(q).symmetric_eigen();
+    let lmax = e.eigenvalues.iter().fold(0.0f64, |m, l| m.max(l.abs()));
+    let cut = (n.max(1) as f64) * 1e3 * f64::EPSILON * lmax;
+    // Cᵀ = V diag(√|λ|): Cᵀ C = V |Λ| Vᵀ (= Q for positive semidefinite Q), same kernel as Q.
+    let mut ct = e.eigenvectors.clone();
+    for (j, &l) in e.eigenvalues.iter().enumerate() {
+        let w = if l.abs() > cut { l.abs().sqrt() } else { 0.0 };
+        ct.column_mut(j).scale_mut(w);
+    }
+    controllability_staircase(&a.transpose(), &ct, STAIRCASE_TOL)
+}
+
+/// Step 1a: the unobservable subspace of the controllable part `(Ac, Qcc^{1/2})`, if it is not
+/// trivial and all its modes lie in the closed left half plane (closed unit disk) within
+/// [`UNOBSERVABLE_TOL`]. Returns the orthonormal basis `Vo` of its orthogonal complement (the
+/// observable coordinates) and `An = Vnᵀ Ac Vn`. `None` means "no deflation": nothing is
+/// unobservable, or an unobservable mode is unstable (the stabilizing solution must then move it
+/// to its mirror image, which the doubling iteration does).
+fn unobservable_deflation(
+    t: Time,
+    ac: &DMatrix<f64>,
+    qcc: &DMatrix<f64>,
+) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+    let nc = ac.nrows();
+    if nc == 0 {
+        return None;
+    }
+    let (v, no) = observability_staircase(ac, qcc);
+    if no == nc {
+        return None;
+    }
+    let vn = v.columns(no, nc - no).into_owned();
+    let an = vn.transpose() * ac * &vn;
+    let w = worst_pole(t, &an);
+    let limit = match t {
+        Time::Continuous => UNOBSERVABLE_TOL * (1.0 + fro(&an)),
+        Time::Discrete => 1.0 + UNOBSERVABLE_TOL,
+    };
+    if w.is_nan() || w > limit {
+        return None;
+    }
+    Some((v.columns(0, no).into_owned(), an))
+}
+
 fn solve(
     t: Time,
     a: &DMatrix<f64>,
@@ -503,16 +571,42 @@ fn solve(
         }
     }
 
-    // 1. Controllable part.
-    let pcc = if nc > 0 {
-        solve_controllable(t, &ac, &bc, &qcc, &r)?
-    } else {
-        DMatrix::zeros(0, 0)
+    // 1. Controllable part, after deflating its unobservable subspace (step 1a).
+    let defl = unobservable_deflation(t, &ac, &qcc);
+    let pcc = match &defl {
+        Some((vo, _)) if vo.ncols() > 0 => {
+            let aco = vo.transpose() * &ac * vo;
+            let bco = vo.transpose() * &bc;
+            let qco = symmetrize(&(vo.transpose() * &qcc * vo));
+            let pco = solve_controllable(t, &aco, &bco, &qco, &r)?;
+            symmetrize(&(vo * pco * vo.transpose()))
+        }
+        Some(_) => DMatrix::zeros(nc, nc),
+        None if nc > 0 => solve_controllable(t, &ac, &bc, &qcc, &r)?,
+        None => DMatrix::zeros(0, 0),
     };
     let kc = gain(t, &ac, &bc, &r, &pcc);
     let f = &ac - &bc * &kc;
-    if nc > 0 {
-        let w = worst_pole(t, &f);
+    // The closed loop on the observable part of the controllable subspace (all of it without a
+    // deflation); the deflated unobservable modes keep their open-loop eigenvalues.
+    let (fo, pco, a12o, qcuo, vo) = match &defl {
+        Some((vo, _)) => (
+            vo.transpose() * &f * vo,
+            symmetrize(&(vo.transpose() * &pcc * vo)),
+            vo.transpose() * &a12,
+            vo.transpose() * &qcu,
+            vo.clone(),
+        ),
+        None => (
+            f.clone(),
+            pcc.clone(),
+            a12.clone(),
+            qcu.clone(),
+            DMatrix::identity(nc, nc),
+        ),
+    };
+    if fo.nrows() > 0 {
+        let w = worst_pole(t, &fo);
         let limit = match t {
             Time::Continuous => 1e-8 * (1.0 + fro(&ac)),
             Time::Discrete => 1.0 + 1e-8,
@@ -524,14 +618,24 @@ fn solve(
 
     // 2. Cross block and the gain on the uncontrollable coordinates.
     let g = symmetrize(&(&bc * r_inv_times(&r, &bc.transpose())));
+    //    With a deflation, the rows of Pcu on the unobservable coordinates vanish (P is zero on
+    //    the unobservable subspace) and the equation is solved on the observable rows only:
+    //    `Foᵀ X + X Au = −(Pco A12o + Qcuo)` (Stein: `X − Foᵀ X Au = Foᵀ Pco A12o + Qcuo`),
+    //    `Pcu = Vo X`. (The full equation is singular there: the unobservable modes of `F` at zero
+    //    meet the uncontrollable ones at zero.)
     let (pcu, ku) = if nu > 0 && nc > 0 {
-        let (pcu, s) = match t {
-            Time::Continuous => sylvester(&f.transpose(), &au, &(-(&pcc * &a12 + &qcu))),
-            Time::Discrete => stein(&f.transpose(), &au, &(f.transpose() * &pcc * &a12 + &qcu)),
+        let (x, s) = match t {
+            Time::Continuous => sylvester(&fo.transpose(), &au, &(-(&pco * &a12o + &qcuo))),
+            Time::Discrete => stein(
+                &fo.transpose(),
+                &au,
+                &(fo.transpose() * &pco * &a12o + &qcuo),
+            ),
         };
         if s.singular && s.residual > 1e-10 {
             return Err(RiccatiError::SingularCoupling);
         }
+        let pcu = &vo * x;
         let ku = match t {
             Time::Continuous => r_inv_times(&r, &(bc.transpose() * &pcu)),
             Time::Discrete => {
@@ -612,6 +716,7 @@ fn solve(
         complete,
         residual,
         uncontrollable: nu,
+        unobservable: defl.map_or(0, |(vo, _)| nc - vo.ncols()),
         poles,
     })
 }

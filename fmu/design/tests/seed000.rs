@@ -19,15 +19,14 @@
 //! constant commands. The model and command states (7) are exactly uncontrollable — `lqr` deflates
 //! them exactly (seed 000 ch. V.C shifted the zeros to `−λ` instead). Plant `x y ψ` are unweighted
 //! integrators that nothing else depends on (the `x`, `y` columns of `A_p` are zero, `ψ` enters
-//! only `ẏ`): they are exactly unobservable, so `P` and `K` vanish on them and the design is made on
-//! the other 16 states and embedded. (Given the 19 states directly, `lqr` currently reports
-//! `NotConverged`: its doubling iteration does not settle on unobservable modes *on* the imaginary
-//! axis with a Jordan chain (`ψ → y`); an observability deflation in `riccati` would remove them
-//! like the uncontrollable ones.)
+//! only `ẏ`, a Jordan chain `ψ → y` at zero): they are controllable but unobservable from the
+//! cost, and `lqr` deflates them too (the observability staircase of the controllable part), so
+//! `P` and `K` vanish on them and they stay at zero in closed loop. The 19-state problem is solved
+//! directly; the 16-state problem without `x y ψ`, embedded, is the cross-check.
 
 use auv_design::linearize::{linearize, Linearization};
 use auv_design::riccati::care_residual_matrix;
-use auv_design::{eigenvalues, lqr, DMatrix, DVector, RiccatiError};
+use auv_design::{eigenvalues, lqr, DMatrix, DVector};
 use npsauv::{ix, Actuators, Plant, Vehicle};
 
 const NM: usize = 4;
@@ -111,27 +110,53 @@ fn nineteen_state_composite_lqr() {
         assert!(q.row(j).iter().all(|&v| v == 0.0));
     }
 
-    let keep: Vec<usize> = (0..12).filter(|j| !FREE.contains(j)).collect();
-    let reduced = full.select(&keep, &(0..6).collect::<Vec<_>>());
-    let (a16, b16, q16, _) = composite(&reduced);
-    let s = lqr(&a16, &b16, &q16, &r).unwrap();
-    assert_eq!(s.uncontrollable, NM + NC);
-    assert!(s.residual < 1e-9, "relative residual {}", s.residual);
-
-    // On the 19-state composite: the equations that determine K (the plant rows: the plant
-    // coordinates span the controllable subspace) hold to the same relative accuracy. The scale is
-    // care_residual's, ‖Q‖ + 2‖A‖‖P‖ + ‖B R⁻¹ Bᵀ‖‖P‖².
-    let p = embed(&keep, &s.p, true, true);
-    let k = embed(&keep, &s.k, false, true);
+    // The direct solve of the raw 19-state composite.
+    let s19 = lqr(&a, &b, &q, &r).unwrap();
+    assert_eq!(s19.uncontrollable, NM + NC);
+    assert_eq!(s19.unobservable, FREE.len(), "x y ψ");
+    assert!(s19.residual < 1e-9, "relative residual {}", s19.residual);
+    let k = s19.k.clone();
+    let p = s19.p.clone();
+    // No gain and no cost on x y ψ (P rows/columns and K columns vanish to round-off).
+    for j in FREE {
+        assert!(k.column(j).norm() < 1e-12 * k.norm(), "K column {j}");
+        assert!(p.column(j).norm() < 1e-12 * p.norm(), "P column {j}");
+    }
+    // The equations that determine K (the plant rows: the plant coordinates span the
+    // controllable subspace) hold to the same relative accuracy. The scale is care_residual's,
+    // ‖Q‖ + 2‖A‖‖P‖ + ‖B R⁻¹ Bᵀ‖‖P‖².
+    let rinv = r.clone().try_inverse().unwrap();
     let res = care_residual_matrix(&a, &b, &q, &r, &p);
-    let g = &b * r.clone().try_inverse().unwrap() * b.transpose();
+    let g = &b * &rinv * b.transpose();
     let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
     let rel = res.rows(0, 12).norm() / scale;
     assert!(
         rel < 1e-9,
         "19-state relative residual of the gain equations {rel}"
     );
-    assert!((&k - r.clone().try_inverse().unwrap() * b.transpose() * &p).norm() < 1e-9 * k.norm());
+    assert!((&k - &rinv * b.transpose() * &p).norm() < 1e-9 * k.norm());
+
+    // Cross-check: the 16-state composite without x y ψ, embedded.
+    let keep: Vec<usize> = (0..12).filter(|j| !FREE.contains(j)).collect();
+    let reduced = full.select(&keep, &(0..6).collect::<Vec<_>>());
+    let (a16, b16, q16, _) = composite(&reduced);
+    let s16 = lqr(&a16, &b16, &q16, &r).unwrap();
+    assert_eq!(s16.uncontrollable, NM + NC);
+    assert_eq!(s16.unobservable, 0);
+    assert!(s16.residual < 1e-9, "relative residual {}", s16.residual);
+    let k16 = embed(&keep, &s16.k, false, true);
+    let p16 = embed(&keep, &s16.p, true, true);
+    let dk = (&k - &k16).norm() / k.norm();
+    assert!(
+        dk < 1e-9,
+        "19- and 16-state gains differ by {dk:e} (relative)"
+    );
+    // P is unique on the plant rows (the uncontrollable block is only least-squares).
+    let dp = (p.rows(0, 12) - p16.rows(0, 12)).norm() / p.rows(0, 12).norm();
+    assert!(
+        dp < 1e-9,
+        "19- and 16-state P (plant rows) differ by {dp:e}"
+    );
 
     // Eq. 4.28: K = [K3 K2 K1]; the plant loop A_p − B_p K3 keeps x y ψ at zero (no gain on
     // them) and is stable otherwise.
@@ -141,25 +166,21 @@ fn nineteen_state_composite_lqr() {
     assert_eq!(all.iter().filter(|z| z.norm() < 1e-6).count(), 3, "{all:?}");
     let poles = eigenvalues(&acl.select_rows(&keep).select_columns(&keep)).unwrap();
     let max_re = poles.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+    // The whole composite closed loop: x y ψ, z_m and the three commands at zero (7), the model's
+    // own poles, and the stable plant poles.
+    let zeros19 = s19.poles.iter().filter(|z| z.norm() < 1e-6).count();
+    assert_eq!(zeros19, 7, "{:?}", s19.poles);
     println!(
-        "relative residual: 16-state {:e}, 19-state gain equations {rel:e}",
-        s.residual
+        "relative residual: 19-state {:e} (complete: {}), its gain equations {rel:e}, \
+         16-state {:e}; gain difference {dk:e}",
+        s19.residual, s19.complete, s16.residual
     );
     println!("closed-loop plant poles without x y ψ: {poles:.4?}\nmax real part {max_re:e}");
+    println!("19-state closed-loop poles: {:.4?}", s19.poles);
     println!(
         "K3 (δr δs δbp δbs n δB × 12):\n{k3:.3e}K2:\n{:.3e}K1:\n{:.3e}",
         k.columns(12, NM),
         k.columns(16, NC)
     );
     assert!(max_re < -0.01, "max real part {max_re}");
-
-    // The raw 19-state problem: either lqr handles it (and agrees), or it is the documented
-    // doubling limitation.
-    match lqr(&a, &b, &q, &r) {
-        Ok(s19) => {
-            assert!(s19.residual < 1e-9);
-            assert!((&s19.k - &k).norm() < 1e-6 * k.norm());
-        }
-        Err(e) => assert!(matches!(e, RiccatiError::NotConverged { .. }), "{e}"),
-    }
 }

@@ -46,12 +46,20 @@ fn run(file: &str) -> Run {
         z: c("plant.z"),
         z_model: c("mfc.z_model"),
         u: c("plant.u"),
-        planes: ["plant.delta_s_cmd", "plant.delta_bp_cmd", "plant.delta_bs_cmd"]
-            .iter()
-            .map(|n| c(n))
-            .collect(),
+        planes: [
+            "plant.delta_s_cmd",
+            "plant.delta_bp_cmd",
+            "plant.delta_bs_cmd",
+        ]
+        .iter()
+        .map(|n| c(n))
+        .collect(),
     };
-    assert_eq!(*r.time.last().unwrap(), sc.stop_time, "{file} runs to its end");
+    assert_eq!(
+        *r.time.last().unwrap(),
+        sc.stop_time,
+        "{file} runs to its end"
+    );
     r
 }
 
@@ -63,7 +71,11 @@ fn dive_with_feedback_reaches_and_holds_100_ft_and_tracks_three_times_better() {
     let pred = run("dive_predictor_only.toml");
     // Reaches 30.48 m ± 0.5 m and holds it over the last 40 s.
     let n = fb.time.len();
-    let hold_from = fb.time.iter().position(|&t| t >= fb.time[n - 1] - 40.0).unwrap();
+    let hold_from = fb
+        .time
+        .iter()
+        .position(|&t| t >= fb.time[n - 1] - 40.0)
+        .unwrap();
     for k in hold_from..n {
         assert!(
             (fb.z[k] - TARGET).abs() <= 0.5,
@@ -73,7 +85,10 @@ fn dive_with_feedback_reaches_and_holds_100_ft_and_tracks_three_times_better() {
         );
     }
     for p in &fb.planes {
-        assert!(p.iter().all(|v| v.abs() <= 0.6 + 1e-12), "plane stop ±0.6 rad");
+        assert!(
+            p.iter().all(|v| v.abs() <= 0.6 + 1e-12),
+            "plane stop ±0.6 rad"
+        );
     }
     let (e_fb, e_pred) = (fb.peak_tracking(), pred.peak_tracking());
     let u0 = pred.u[0];
@@ -115,7 +130,10 @@ fn speed_study_runs_to_the_end() {
         );
         assert!(r.z.iter().all(|z| z.is_finite()));
         for p in &r.planes {
-            assert!(p.iter().all(|v| v.abs() <= 0.6 + 1e-12), "{file}: plane stop");
+            assert!(
+                p.iter().all(|v| v.abs() <= 0.6 + 1e-12),
+                "{file}: plane stop"
+            );
         }
     }
 }
@@ -137,6 +155,9 @@ fn design_mfc_prints_a_small_residual_and_stable_poles() {
     // Nine fed-back poles strictly stable; the three at zero are x y ψ (no gain on them).
     let stable = d.poles.iter().filter(|p| p.0 < -1e-6).count();
     assert_eq!(stable, 9, "{:?}", d.poles);
-    assert!(d.gains.iter().any(|(n, v)| n == "K3_delta_s_q" && *v != 0.0));
+    assert!(d
+        .gains
+        .iter()
+        .any(|(n, v)| n == "K3_delta_s_q" && *v != 0.0));
     assert!(auv_harness::design::mfc::render(&args, &d).contains("Riccati residual"));
 }

@@ -54,11 +54,14 @@ struct Designed {
     k: [[f64; design::N]; 3],
 }
 
+/// A cached ZOH of the model: (step, Ad, Bd).
+type Zoh = (f64, [[f64; 4]; 4], [[f64; 3]; 4]);
+
 #[derive(Clone)]
 pub struct Mfc {
     designed: Option<Arc<Designed>>,
     /// ZOH of the model at the last communication step: (h, Ad, Bd).
-    zoh: Option<(f64, [[f64; 4]; 4], [[f64; 3]; 4])>,
+    zoh: Option<Zoh>,
     xm: [f64; 4],
     um: [f64; 3],
     run: Option<Run>,

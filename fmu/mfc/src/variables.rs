@@ -131,7 +131,7 @@ const fn concat() -> [V; 53 + 57 + 24] {
     out
 }
 
-const TABLE: [V; 53 + 57 + 24] = concat();
+static TABLE: [V; 53 + 57 + 24] = concat();
 pub const VARIABLES: &[V] = &TABLE;
 
 pub const U: Vr = vr(VARIABLES, "u");

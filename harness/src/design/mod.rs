@@ -6,10 +6,17 @@
 use anyhow::Result;
 use clap::Subcommand;
 
+pub mod lqg;
+
 pub mod mfc;
+pub mod pid;
 
 #[derive(Subcommand)]
 pub enum DesignCommand {
+    /// PidAutopilot gains for AuvPlant from its linearization (seed 002 structure).
+    Pid(pid::PidArgs),
+    /// LqgAutopilot (depth) and HeadingAutopilot gains from the AuvPlant's linearization.
+    Lqg(lqg::LqgArgs),
     /// ModelFollowingAutopilot (seed 000): composite Riccati residual, closed-loop poles, gains.
     Mfc(mfc::MfcArgs),
 }
@@ -17,6 +24,8 @@ pub enum DesignCommand {
 /// Run one design subcommand.
 pub fn run(cmd: DesignCommand) -> Result<()> {
     match cmd {
+        DesignCommand::Pid(args) => pid::run(args),
+        DesignCommand::Lqg(args) => lqg::run(&args),
         DesignCommand::Mfc(args) => mfc::run(args),
     }
 }

@@ -11,32 +11,76 @@
 //! eigenvalues, which makes the problem solvable but extremely ill-conditioned (the cost of the
 //! command states grows like `1/λ`) and changes the answer by `O(λ)`.
 //!
-//! Here the uncontrollable part is removed *exactly* instead:
+//! Here the uncontrollable part (and the unobservable part of the controllable one) is removed
+//! *exactly* instead:
 //!
 //! 1. An orthogonal controllability staircase ([`crate::linalg::controllability_staircase`])
 //!    gives `Uᵀ A U = [[Ac, A12], [0, Au]]`, `Uᵀ B = [Bc; 0]` with `(Ac, Bc)` controllable.
 //!    Structural zeros stay exact zeros, so the composite's model and command states are
 //!    deflated without any tolerance games.
-//! 2. The Riccati equation of the controllable part `(Ac, Bc, Qcc, R)` is solved with the
-//!    structure-preserving doubling algorithm (SDA; Chu, Fan, Lin 2005 for the continuous case via
-//!    a Cayley transform, and the classic doubling for the discrete case). SDA only needs LU
+//! 2. *Observability deflation of the controllable part.* Unweighted modes that nothing weighted
+//!    depends on (seed 000: the plant's `x y ψ`, with a Jordan chain `ψ → y` at zero) are
+//!    controllable but unobservable from the cost. On the imaginary axis (unit circle) they are
+//!    the critical case in which the Hamiltonian has no stable invariant subspace and the
+//!    doubling iteration stalls (the 19-state composite reported `NotConverged`). They are removed
+//!    exactly, too: the orthogonal observability staircase ([`observability_staircase`], the
+//!    controllability staircase of the dual pair `(Acᵀ, Qcc^{1/2})`) splits the controllable
+//!    coordinates as `Vᵀ Ac V = [[Aco, 0], [A21, Acn]]`, `Qcc^{1/2} V = [Cco, 0]`, the last block
+//!    spanning `N`, the largest `Ac`-invariant subspace in `ker Qcc`. The cost of a trajectory
+//!    does not depend on the component of the initial state in `N`, so the value function does
+//!    not either: `P` is zero on `N` (`P v = 0` for `v ∈ N`, including the cross block `Pcu`), and
+//!    `K v = 0`. The Riccati equation is then solved for `(Aco, Bco, Qco, R)` only and
+//!    `Pcc = Vo Pco Voᵀ`; in closed loop the modes of `N` keep their open-loop eigenvalues
+//!    (`σ(A − BK) = σ(Aco − Bco Kco) ∪ σ(Acn) ∪ σ(Au)`).
+//!    This is done only when every eigenvalue of `Acn` lies in the closed left half plane
+//!    (closed unit disk), up to [`UNOBSERVABLE_TOL`]; the result is then the maximal solution,
+//!    the one whose closed loop has its spectrum in the closed left half plane (unit disk), and
+//!    for stable unobservable modes it is the ordinary stabilizing solution. If an unobservable
+//!    mode is unstable nothing is deflated (zero `P` and `K` on it would leave it unstable; the
+//!    stabilizing solution would have to move it to its mirror image). The doubling iteration
+//!    needs `(A, Q)` detectable for that and does not find it either, so such problems end in
+//!    [`RiccatiError::NoStabilizingSolution`] (as before this deflation existed).
+//!    The staircase runs on the controllable part, after step 1, so that the exact structural
+//!    zeros step 1 relies on are not rotated into round-off (an orthogonal observability
+//!    deflation of the whole composite mixes plant and model coordinates: seed 000's common depth
+//!    offset `z + z_m` and bow-plane command difference `δbp − δbs` are unobservable as well).
+//! 3. The Riccati equation of the (observable part of the) controllable part
+//!    `(Aco, Bco, Qco, R)` is solved with the structure-preserving doubling algorithm (SDA; Chu,
+//!    Fan, Lin 2005 for the continuous case via a Cayley transform, and the classic doubling for
+//!    the discrete case). SDA only needs LU
 //!    solves, preserves the Hamiltonian/symplectic structure, converges quadratically, and still
 //!    converges (linearly) in the critical case of unobservable modes on the stability boundary.
 //!    One or two Newton–Kleinman (continuous) / Hewer (discrete) steps then polish the solution,
 //!    accepted only if they lower the residual.
-//! 3. The gain columns of the uncontrollable coordinates follow from a *linear* equation: the
+//! 4. The gain columns of the uncontrollable coordinates follow from a *linear* equation: the
 //!    cross block `Pcu` solves the Sylvester equation `Fᵀ Pcu + Pcu Au = −(Pcc A12 + Qcu)`
-//!    (discrete: the Stein equation `Pcu − Fᵀ Pcu Au = Fᵀ Pcc A12 + Qcu`), `F` the stable
-//!    closed-loop matrix of the controllable part. It is uniquely solvable whenever the
-//!    uncontrollable modes are not mirror images of closed-loop poles — in particular for modes
-//!    at zero (on the unit circle), which is exactly the seed 000 situation.
-//! 4. The uncontrollable block `Puu` solves a Lyapunov (Stein) equation that is singular for
+//!    (discrete: the Stein equation `Pcu − Fᵀ Pcu Au = Fᵀ Pcc A12 + Qcu`), `F` the closed-loop
+//!    matrix of the controllable part. After a deflation (step 2) its rows on `N` are zero and
+//!    only the observable rows are solved, with the stable `Fo = Aco − Bco Kco` in place of `F`
+//!    (the full equation is singular when modes of `N` and of `Au` are both at zero). It is
+//!    uniquely solvable whenever the uncontrollable modes are not mirror images of closed-loop
+//!    poles — in particular for modes at zero (on the unit circle), which is exactly the seed 000
+//!    situation.
+//! 5. The uncontrollable block `Puu` solves a Lyapunov (Stein) equation that is singular for
 //!    modes at zero (on the unit circle). Its minimum-norm least-squares solution is taken; if
 //!    the whole Riccati equation is then satisfied (e.g. the modes are weighted zero) `P` is a
 //!    genuine solution ([`Lqr::complete`]; for marginal modes it need not be their cost, which
 //!    may be infinite). Otherwise no finite `P` exists, but the optimal gain still does:
 //!    [`lqr`]/[`dlqr`] return it with `complete = false`, while [`care`]/[`dare`] report
 //!    [`RiccatiError::NoFiniteSolution`].
+//!
+//! # What "stabilizing" means here
+//!
+//! With `Vo` the observable coordinates of the controllable subspace (all of it when nothing is
+//! deflated): the closed loop `Voᵀ (Ac − Bc Kc) Vo` of the controllable, observable part has all
+//! its eigenvalues in the open left half plane (inside the unit circle), up to a round-off tolerance
+//! of `1e-8 (1 + ‖Ac‖_F)` (`1 + 1e-8`), else [`RiccatiError::NoStabilizingSolution`]. The
+//! remaining closed-loop eigenvalues are the open-loop eigenvalues of the uncontrollable modes
+//! (required in the closed left half plane / unit disk, else [`RiccatiError::NotStabilizable`])
+//! and of the deflated unobservable modes (in the closed left half plane / unit disk by
+//! construction): modes at zero (at one) stay there. `K` is zero on the deflated unobservable
+//! subspace ([`Lqr::unobservable`] is its dimension), and on the uncontrollable coordinates it is
+//! the optimal feedforward of step 4.
 //!
 //! Every result is checked: the relative residual (see [`care_residual`], [`dare_residual`]) of
 //! the equations that determine `K` (all of the Riccati equation when `P` is complete) must be
@@ -504,12 +548,11 @@ pub fn observability_staircase(a: &DMatrix<f64>, q: &DMatrix<f64>) -> (DMatrix<f
     controllability_staircase(&a.transpose(), &ct, STAIRCASE_TOL)
 }
 
-/// Step 1a: the unobservable subspace of the controllable part `(Ac, Qcc^{1/2})`, if it is not
-/// trivial and all its modes lie in the closed left half plane (closed unit disk) within
-/// [`UNOBSERVABLE_TOL`]. Returns the orthonormal basis `Vo` of its orthogonal complement (the
+/// Step 2 of the module docs: the unobservable subspace of the controllable part
+/// `(Ac, Qcc^{1/2})`, if it is not trivial and all its modes lie in the closed left half plane
+/// (closed unit disk) within [`UNOBSERVABLE_TOL`]. Returns the orthonormal basis `Vo` of its orthogonal complement (the
 /// observable coordinates) and `An = Vnᵀ Ac Vn`. `None` means "no deflation": nothing is
-/// unobservable, or an unobservable mode is unstable (the stabilizing solution must then move it
-/// to its mirror image, which the doubling iteration does).
+/// unobservable, or an unobservable mode is unstable (zero `P` and `K` would leave it unstable).
 fn unobservable_deflation(
     t: Time,
     ac: &DMatrix<f64>,
@@ -571,7 +614,7 @@ fn solve(
         }
     }
 
-    // 1. Controllable part, after deflating its unobservable subspace (step 1a).
+    // Steps 2-3: the controllable part, after deflating its unobservable subspace.
     let defl = unobservable_deflation(t, &ac, &qcc);
     let pcc = match &defl {
         Some((vo, _)) if vo.ncols() > 0 => {
@@ -616,7 +659,7 @@ fn solve(
         }
     }
 
-    // 2. Cross block and the gain on the uncontrollable coordinates.
+    // Step 4: the cross block and the gain on the uncontrollable coordinates.
     let g = symmetrize(&(&bc * r_inv_times(&r, &bc.transpose())));
     //    With a deflation, the rows of Pcu on the unobservable coordinates vanish (P is zero on
     //    the unobservable subspace) and the equation is solved on the observable rows only:
@@ -650,8 +693,8 @@ fn solve(
         (DMatrix::zeros(nc, nu), DMatrix::zeros(m, nu))
     };
 
-    // 3. Uncontrollable block (does not influence K). Its Lyapunov/Stein equation is singular
-    //    for modes at zero (on the unit circle); the minimum-norm least-squares solution is
+    // Step 5: the uncontrollable block (does not influence K). Its Lyapunov/Stein equation is
+    //    singular for modes at zero (on the unit circle); the minimum-norm least-squares solution is
     //    taken, and whether it is a genuine solution is decided below on the residual of the
     //    whole Riccati equation (a relative test on this sub-equation alone would misjudge
     //    round-off-sized right-hand sides).

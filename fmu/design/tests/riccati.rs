@@ -370,3 +370,142 @@ fn scalar_closed_forms() {
         );
     }
 }
+
+/// A controllable but unobservable (unweighted) Jordan chain at zero, like the plant's `ψ → y`
+/// in the seed 000 composite: `ψ̇ = r`, `ẏ = v + U ψ`, nothing depends on `ψ` or `y` and neither
+/// is weighted. The doubling iteration alone stalls on it (critical case, Jordan block); the
+/// observability deflation removes it exactly: `P` and `K` vanish on `ψ, y`, the closed loop
+/// keeps them at zero, the rest equals the LQR of the `(v, r)` subsystem. Also in rotated
+/// coordinates (the staircase must find the chain from rounded data), discrete (ZOH, modes at
+/// one), with an uncontrollable weighted command (model-following style); an unstable unobservable
+/// mode is not deflated and is reported.
+#[test]
+fn unobservable_jordan_chain_at_zero() {
+    let mut g = Lcg(2024);
+    let u0 = 1.83;
+    // States v r ψ y; input δ.
+    let a = DMatrix::from_row_slice(
+        4,
+        4,
+        &[
+            -0.5, 0.2, 0.0, 0.0, //
+            -0.1, -0.8, 0.0, 0.0, //
+            0.0, 1.0, 0.0, 0.0, //
+            1.0, 0.0, u0, 0.0,
+        ],
+    );
+    let b = DMatrix::from_row_slice(4, 1, &[0.3, 1.0, 0.0, 0.0]);
+    let mut q = DMatrix::<f64>::zeros(4, 4);
+    q[(0, 0)] = 2.0;
+    q[(1, 1)] = 5.0;
+    q[(0, 1)] = 0.5;
+    q[(1, 0)] = 0.5;
+    let r = DMatrix::from_element(1, 1, 0.7);
+    let sub = |m: &DMatrix<f64>| m.view((0, 0), (2, 2)).into_owned();
+    let s2 = lqr(&sub(&a), &b.rows(0, 2).into_owned(), &sub(&q), &r).unwrap();
+    let (ad, bd) = zoh(&a, &b, 0.1);
+    let d2 = dlqr(&sub(&ad), &bd.rows(0, 2).into_owned(), &sub(&q), &r).unwrap();
+    assert!(
+        ad.view((0, 2), (2, 2)).norm() == 0.0,
+        "v r do not depend on ψ y"
+    );
+    for rotate in [false, true] {
+        let t = if rotate {
+            g.orthogonal(4)
+        } else {
+            DMatrix::identity(4, 4)
+        };
+        let tr = |m: &DMatrix<f64>| t.transpose() * m * &t;
+        // Continuous.
+        let s = lqr(&tr(&a), &(t.transpose() * &b), &tr(&q), &r).unwrap();
+        assert_eq!(
+            (s.uncontrollable, s.unobservable),
+            (0, 2),
+            "rotate={rotate}"
+        );
+        assert!(s.complete);
+        assert!(
+            care_residual(&tr(&a), &(t.transpose() * &b), &tr(&q), &r, &s.p) < 1e-12,
+            "rotate={rotate}: {}",
+            s.residual
+        );
+        // Back in v r ψ y coordinates.
+        let k = &s.k * t.transpose();
+        let p = &t * &s.p * t.transpose();
+        assert!(
+            (k.columns(0, 2) - &s2.k).norm() < 1e-10 * s2.k.norm(),
+            "{k}"
+        );
+        assert!(k.columns(2, 2).norm() < 1e-12 * s2.k.norm(), "{k}");
+        assert!((sub(&p) - &s2.p).norm() < 1e-10 * s2.p.norm());
+        assert!(p.columns(2, 2).norm() < 1e-12 * s2.p.norm());
+        // Closed loop: ψ y at zero (Jordan chain: computed eigenvalues ~√ε), the rest stable.
+        let zeros: Vec<_> = s.poles.iter().filter(|z| z.norm() < 1e-6).collect();
+        assert_eq!(zeros.len(), 2, "{:?}", s.poles);
+        assert!(s
+            .poles
+            .iter()
+            .filter(|z| z.norm() >= 1e-6)
+            .all(|z| z.re < -0.1));
+        assert!((care(&tr(&a), &(t.transpose() * &b), &tr(&q), &r).unwrap() - &s.p).norm() < 1e-12);
+
+        // Discrete.
+        let d = dlqr(&tr(&ad), &(t.transpose() * &bd), &tr(&q), &r).unwrap();
+        assert_eq!(d.unobservable, 2);
+        assert!(d.complete);
+        assert!(dare_residual(&tr(&ad), &(t.transpose() * &bd), &tr(&q), &r, &d.p) < 1e-12);
+        let kd = &d.k * t.transpose();
+        assert!(
+            (kd.columns(0, 2) - &d2.k).norm() < 1e-10 * d2.k.norm(),
+            "{kd}"
+        );
+        assert!(kd.columns(2, 2).norm() < 1e-12 * d2.k.norm());
+        let ones = d.poles.iter().filter(|z| (*z - 1.0).norm() < 1e-6).count();
+        assert_eq!(ones, 2, "{:?}", d.poles);
+        assert!(d
+            .poles
+            .iter()
+            .filter(|z| (*z - 1.0).norm() >= 1e-6)
+            .all(|z| z.norm() < 0.999));
+    }
+
+    // Model-following style: a constant command c (uncontrollable, at zero) that v must track,
+    // `(v − c)²` weighted. ψ y are still unobservable, now next to an uncontrollable mode at zero
+    // (the full cross-block equation would be singular).
+    let mut a5 = DMatrix::<f64>::zeros(5, 5);
+    a5.view_mut((0, 0), (4, 4)).copy_from(&a);
+    let mut b5 = DMatrix::<f64>::zeros(5, 1);
+    b5.view_mut((0, 0), (4, 1)).copy_from(&b);
+    let mut q5 = DMatrix::<f64>::zeros(5, 5);
+    q5.view_mut((0, 0), (4, 4)).copy_from(&q);
+    q5[(4, 4)] = 2.0;
+    q5[(0, 4)] = -2.0;
+    q5[(4, 0)] = -2.0;
+    let s5 = lqr(&a5, &b5, &q5, &r).unwrap();
+    assert_eq!((s5.uncontrollable, s5.unobservable), (1, 2));
+    assert!(s5.residual < 1e-12);
+    assert!(s5.k.columns(2, 2).norm() < 1e-12 * s5.k.norm());
+    // Reference: the same problem without ψ y.
+    let keep = [0, 1, 4];
+    let s3 = lqr(
+        &a5.select_rows(&keep).select_columns(&keep),
+        &b5.select_rows(&keep),
+        &q5.select_rows(&keep).select_columns(&keep),
+        &r,
+    )
+    .unwrap();
+    assert!((s5.k.select_columns(&keep) - &s3.k).norm() < 1e-10 * s3.k.norm());
+
+    // An unstable unobservable mode (v̇ = 0.4 v, unweighted) is not deflated. Its stabilizing
+    // solution (K = 0.8, pole −0.4) is not what the doubling iteration finds without
+    // detectability: it is reported, not silently left unstable.
+    assert!(matches!(
+        lqr(
+            &DMatrix::from_element(1, 1, 0.4),
+            &DMatrix::from_element(1, 1, 1.0),
+            &DMatrix::zeros(1, 1),
+            &DMatrix::from_element(1, 1, 1.0),
+        ),
+        Err(RiccatiError::NoStabilizingSolution { .. })
+    ));
+}

@@ -39,8 +39,9 @@ pub struct LqgArgs {
     /// Observer poles (q, θ, z, disturbance), discrete.
     #[arg(long, value_delimiter = ',', default_values_t = [0.6, 0.62, 0.64, 0.66])]
     pub poles: Vec<f64>,
-    /// `residualize` (quasi-steady heave) or `truncate` (drop w, as seed 001).
-    #[arg(long, default_value = "residualize")]
+    /// `truncate` (drop w, as seed 001) or `residualize` (quasi-steady heave; with the default
+    /// observer poles this limit-cycles on the nonlinear plant, see the README).
+    #[arg(long, default_value = "truncate")]
     pub reduction: String,
     /// Heading LQR weights on v, r, ψ.
     #[arg(long, value_delimiter = ',', default_values_t = [0.0, 1.0, 1.0])]
@@ -58,7 +59,7 @@ impl Default for LqgArgs {
             q: vec![1.0, 1.0, 0.01],
             r: 1.0,
             poles: vec![0.6, 0.62, 0.64, 0.66],
-            reduction: "residualize".into(),
+            reduction: "truncate".into(),
             heading_q: vec![0.0, 1.0, 1.0],
             heading_r: 1.0,
         }

@@ -5,18 +5,18 @@
 //! be reproduced line by line against the seeds' own listings (Matrix-x `DISCRETIZE`,
 //! `POLEPLACE`, MATLAB `tf`, `stepinfo`, ...):
 //!
-//! * [`zoh`] — zero-order-hold discretization through the block matrix exponential;
+//! * [`zoh`](mod@zoh) — zero-order-hold discretization through the block matrix exponential;
 //! * [`riccati`] — continuous and discrete algebraic Riccati equations, `lqr` and `dlqr`, robust for
 //!   the model-following composite systems of seed 000 (uncontrollable modes at zero, and
 //!   unweighted, unobservable integrators such as `x y ψ`);
-//! * [`place`] — SISO pole placement, observers by duality, the setpoint gain N and the
+//! * [`place`](mod@place) — SISO pole placement, observers by duality, the setpoint gain N and the
 //!   disturbance-augmented observer of seed 001 ch. IV;
 //! * [`tf`] — state space to transfer function and polynomial helpers;
 //! * [`ss`] — a small state-space container with series / feedback interconnections;
-//! * [`pid`] — the parallel PID with derivative filter of seed 002 and its loops;
+//! * [`pid`](mod@pid) — the parallel PID with derivative filter of seed 002 and its loops;
 //! * [`metrics`] — step responses and rise / settling / overshoot metrics;
 //! * [`eig`] — eigenvalues for reporting (closed-loop poles);
-//! * [`linearize`] — the exact (dual-number) linearization of the NPS AUV II plant about
+//! * [`linearize`](mod@linearize) — the exact (dual-number) linearization of the NPS AUV II plant about
 //!   straight, level flight (seed 000 eq. 3.7-3.9), with named states and inputs;
 //! * [`linalg`] — Sylvester/Stein solvers and the orthogonal controllability staircase used by
 //!   [`riccati`] (which also runs it on the dual pair as an observability staircase).

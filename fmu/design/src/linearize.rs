@@ -2,7 +2,7 @@
 //!
 //! # The operating point
 //!
-//! Straight, level flight at surge speed `U` [m/s]: `ν = (U, 0, 0, 0, 0, 0)`, `η = 0`, all control
+//! Straight, level flight at surge speed `U` \[m/s\]: `ν = (U, 0, 0, 0, 0, 0)`, `η = 0`, all control
 //! surfaces at zero, neutral buoyancy, still water, and the propeller at the speed for which thrust
 //! equals drag. In the MSS propulsion model (`npsauv`, "η = 0.012 n / u") that is advance ratio
 //! η = 1, i.e. `u = 0.012 · n · 2π/60`, so
@@ -14,10 +14,10 @@
 //!
 //! # States and inputs
 //!
-//! States, in this order and SI units (seed 000 eq. 3.7, `npsauv::ix` order): `u v w` [m/s],
-//! `p q r` [rad/s], `x y z` [m, NED], `φ θ ψ` [rad]. Inputs ([`INPUTS`]): `δr δs δbp δbs` [rad]
+//! States, in this order and SI units (seed 000 eq. 3.7, `npsauv::ix` order): `u v w` \[m/s\],
+//! `p q r` \[rad/s\], `x y z` \[m, NED\], `φ θ ψ` \[rad\]. Inputs ([`INPUTS`]): `δr δs δbp δbs` \[rad\]
 //! (rudder, stern plane, port and starboard bow plane: the plant's actuator *positions*, its states
-//! 12..15), `n` [rpm] (its state 16) and `δB` [N] (added buoyancy,
+//! 12..15), `n` \[rpm\] (its state 16) and `δB` \[N\] (added buoyancy,
 //! `npsauv::Inputs::buoyancy_change`, positive lighter) — seed 000's six controls (eq. 2.7). The
 //! plant's actuator lags are not part of this model: `B = ∂ẋ/∂(actuator positions)`.
 //!
@@ -91,7 +91,7 @@ pub const PITCH_STATES: [usize; 4] = [ix::W, ix::Q, ix::Z, ix::THETA];
 /// The heave/pitch plane's controls: `δs δbp δbs`.
 pub const PITCH_INPUTS: [usize; 3] = [iu::DELTA_S, iu::DELTA_BP, iu::DELTA_BS];
 
-/// Propeller speed [rpm] of steady straight flight at `speed` [m/s] (η = 1 in the MSS propulsion
+/// Propeller speed \[rpm\] of steady straight flight at `speed` \[m/s\] (η = 1 in the MSS propulsion
 /// model: `u = 0.012 · n · 2π/60`).
 pub fn propeller_rpm(speed: f64) -> f64 {
     speed / (0.012 * 2.0 * PI / 60.0)
@@ -100,9 +100,9 @@ pub fn propeller_rpm(speed: f64) -> f64 {
 /// A linear model `ẋ = A x + B u` of deviations from an operating point, with named signals.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Linearization {
-    /// Surge speed of the operating point [m/s].
+    /// Surge speed of the operating point \[m/s\].
     pub speed: f64,
-    /// Propeller speed of the operating point [rpm].
+    /// Propeller speed of the operating point \[rpm\].
     pub rpm: f64,
     pub states: Vec<Signal>,
     pub inputs: Vec<Signal>,
@@ -139,7 +139,7 @@ impl std::fmt::Display for LinearizeError {
 impl std::error::Error for LinearizeError {}
 
 /// Seed 000 eq. 3.7-3.9: the 12-state `A` and 12×6 `B` of `plant` about straight, level flight at
-/// `speed` [m/s]. States [`STATES`], inputs [`INPUTS`] (see the module documentation for the
+/// `speed` \[m/s\]. States [`STATES`], inputs [`INPUTS`] (see the module documentation for the
 /// operating point, ordering and units).
 pub fn linearize(plant: &Plant, speed: f64) -> Result<Linearization, LinearizeError> {
     if !(speed > 0.0 && speed.is_finite()) {

@@ -40,6 +40,9 @@
 //!    stabilizing solution would have to move it to its mirror image). The doubling iteration
 //!    needs `(A, Q)` detectable for that and does not find it either, so such problems end in
 //!    [`RiccatiError::NoStabilizingSolution`] (as before this deflation existed).
+//!    Known limitation: on the ZOH (0.1 s) of the seed 000 19-state composite the staircase of
+//!    the sampled `Ac` finds only one of the three unobservable modes at one and `dlqr` does not
+//!    meet the residual bound; the discrete unobservable-chain test (`tests/riccati.rs`) passes.
 //!    The staircase runs on the controllable part, after step 1, so that the exact structural
 //!    zeros step 1 relies on are not rotated into round-off (an orthogonal observability
 //!    deflation of the whole composite mixes plant and model coordinates: seed 000's common depth

@@ -1,0 +1,78 @@
+//! HeadingAutopilot through the safe instance API: a closed loop on its own discrete model
+//! reaches the commanded heading; bad parameters fail initialization with their name.
+
+use auv_heading::{design_from_store, variables::VARIABLES, wrap, HeadingAutopilot};
+use fmi2::instance::Instance;
+use fmi2::variables::{Kind, Value};
+use fmi2::{vr, Logger, Model};
+
+fn instance(settings: &[(&str, f64)]) -> Instance<HeadingAutopilot> {
+    let guid = fmi2::description::guid(&HeadingAutopilot::INFO, HeadingAutopilot::VARIABLES);
+    let mut p = Instance::<HeadingAutopilot>::new(
+        Logger::new(None, std::ptr::null_mut(), "h", false),
+        1,
+        &guid,
+    )
+    .unwrap();
+    for &(n, x) in settings {
+        p.set("set", Kind::Real, &[vr(VARIABLES, n)], &[Value::Real(x)])
+            .unwrap();
+    }
+    p.setup_experiment(0.0, None).unwrap();
+    p.enter_initialization_mode().unwrap();
+    p
+}
+
+fn get(p: &mut Instance<HeadingAutopilot>, name: &str) -> f64 {
+    let mut x = f64::NAN;
+    p.get("get", Kind::Real, &[vr(VARIABLES, name)], &mut |_, v| {
+        if let Value::Real(v) = v {
+            x = *v
+        }
+    })
+    .unwrap();
+    x
+}
+
+fn set(p: &mut Instance<HeadingAutopilot>, name: &str, x: f64) {
+    p.set("set", Kind::Real, &[vr(VARIABLES, name)], &[Value::Real(x)])
+        .unwrap();
+}
+
+#[test]
+fn closed_loop_on_the_seed001_ch5_model_reaches_the_heading() {
+    let mut p = instance(&[("psi_ref", 0.5)]);
+    p.exit_initialization_mode().unwrap();
+    let d = design_from_store(&fmi2::variables::Store::from_table(VARIABLES)).unwrap();
+    let mut x = [0.0f64; 3];
+    let mut t = 0.0;
+    for _ in 0..300 {
+        let u = get(&mut p, "delta_r_cmd");
+        set(&mut p, "yaw_rate_meas", x[1]);
+        set(&mut p, "heading_meas", x[2]);
+        p.do_step(t, 0.2).unwrap();
+        t += 0.2;
+        x = std::array::from_fn(|i| {
+            (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>() + d.bd[(i, 0)] * u
+        });
+    }
+    assert!((x[2] - 0.5).abs() < 1e-6, "psi = {}", x[2]);
+    assert!((get(&mut p, "v_hat") - x[0]).abs() < 1e-6, "sway estimated");
+    assert!(get(&mut p, "K_3").abs() > 0.0);
+}
+
+#[test]
+fn wrap_is_into_minus_pi_pi() {
+    assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+    assert!((wrap(-0.1) + 0.1).abs() < 1e-15);
+}
+
+#[test]
+fn bad_parameters_fail_initialization() {
+    let mut p = instance(&[("V_1", 0.0)]);
+    let e = p.exit_initialization_mode().unwrap_err().message;
+    assert!(e.contains("V_1"), "{e}");
+    let mut p = instance(&[("Bc[1]", 0.0), ("Bc[2]", 0.0)]);
+    let e = p.exit_initialization_mode().unwrap_err().message;
+    assert!(e.contains("stabiliz") || e.contains("LQR"), "{e}");
+}

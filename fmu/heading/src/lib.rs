@@ -47,7 +47,7 @@ pub fn design(ac: [f64; 6], weights: [f64; 9], ts: f64) -> Result<Design, String
     let r = DMatrix::from_element(1, 1, weights[3]);
     let lqr = dlqr(&ad, &bd, &q, &r)
         .map_err(|e| format!("LQR on the model (Ac, Bc) with Q_1..Q_3, R failed: {e}"))?;
-    if let Some(z) = lqr.poles.iter().find(|z| !(z.norm() < 1.0 - 1e-9)) {
+    if let Some(z) = lqr.poles.iter().find(|z| outside_unit_circle(z)) {
         return Err(format!(
             "the model (Ac, Bc) is not stabilizable with Q_1..Q_3, R: closed-loop pole {z:.4} is not inside the unit circle"
         ));
@@ -60,7 +60,7 @@ pub fn design(ac: [f64; 6], weights: [f64; 9], ts: f64) -> Result<Design, String
     let lmat = kf.k.transpose();
     let err = &ad - &lmat * &c;
     let poles = eigenvalues(&err).ok_or("observer eigenvalues failed")?;
-    if let Some(z) = poles.iter().find(|z| !(z.norm() < 1.0 - 1e-9)) {
+    if let Some(z) = poles.iter().find(|z| outside_unit_circle(z)) {
         return Err(format!(
             "the observer (W_1..W_3, V_1, V_2) is not stable: pole {z:.4} is not inside the unit circle"
         ));
@@ -256,3 +256,9 @@ impl Model for HeadingAutopilot {
 }
 
 fmi2::export_fmu!(HeadingAutopilot);
+
+/// Not strictly inside the unit circle (with a 1e-9 margin), or NaN.
+fn outside_unit_circle(z: &auv_design::Complex<f64>) -> bool {
+    let r = z.norm();
+    r.is_nan() || r >= 1.0 - 1e-9
+}

@@ -140,7 +140,7 @@ pub fn design(model: &Model, spec: &Spec) -> Result<Design, String> {
     let lqr = dlqr(&ad, &bd, &q, &r)
         .map_err(|e| format!("LQR on the model (Ac, Bc, b_scale) with Q_1..Q_3, R failed: {e}"))?;
     let kmat = lqr.k.clone();
-    let unstable = lqr.poles.iter().find(|z| !(z.norm() < 1.0 - 1e-9));
+    let unstable = lqr.poles.iter().find(|z| outside_unit_circle(z));
     if let Some(z) = unstable {
         return Err(format!(
             "the model (Ac, Bc, b_scale) is not stabilizable with Q_1..Q_3, R: closed-loop pole {z:.4} is not inside the unit circle"
@@ -200,7 +200,7 @@ fn finish(ad: DMatrix<f64>, bd: DMatrix<f64>, gains: Gains, spec: &Spec) -> Resu
     let k = DMatrix::from_row_slice(1, 3, &gains.k);
     let controller_poles =
         eigenvalues(&(&ad - &bd * &k)).ok_or("eigenvalues of Ad - Bd K failed")?;
-    if let Some(z) = controller_poles.iter().find(|z| !(z.norm() < 1.0 - 1e-9)) {
+    if let Some(z) = controller_poles.iter().find(|z| outside_unit_circle(z)) {
         return Err(format!(
             "the gains K_1..K_3 do not stabilize the model: pole {z:.4} of Ad - Bd K is outside the unit circle"
         ));
@@ -217,7 +217,7 @@ fn finish(ad: DMatrix<f64>, bd: DMatrix<f64>, gains: Gains, spec: &Spec) -> Resu
         err = err.view((0, 0), (3, 3)).into_owned();
     }
     let observer_poles = eigenvalues(&err).ok_or("eigenvalues of the observer failed")?;
-    if let Some(z) = observer_poles.iter().find(|z| !(z.norm() < 1.0 - 1e-9)) {
+    if let Some(z) = observer_poles.iter().find(|z| outside_unit_circle(z)) {
         return Err(format!(
             "the observer gains L_1..L_8 give an unstable estimator: pole {z:.4} is outside the unit circle"
         ));
@@ -229,4 +229,10 @@ fn finish(ad: DMatrix<f64>, bd: DMatrix<f64>, gains: Gains, spec: &Spec) -> Resu
         controller_poles,
         observer_poles,
     })
+}
+
+/// Not strictly inside the unit circle (with a 1e-9 margin), or NaN.
+fn outside_unit_circle(z: &auv_design::Complex<f64>) -> bool {
+    let r = z.norm();
+    r.is_nan() || r >= 1.0 - 1e-9
 }

@@ -180,9 +180,9 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
     let ((ac, bc), (ah, bh)) = plant_models(l, &args.reduction)?;
     let g = depth_gains(&ac, &bc, args.sample_time, &args.q, args.r, &args.poles)?;
     let mut lqg = vec![("sample_time".to_string(), args.sample_time)];
-    for i in 0..3 {
-        for j in 0..3 {
-            lqg.push((format!("Ac[{},{}]", i + 1, j + 1), ac[i][j]));
+    for (i, row) in ac.iter().enumerate() {
+        for (j, a) in row.iter().enumerate() {
+            lqg.push((format!("Ac[{},{}]", i + 1, j + 1), *a));
         }
     }
     for (i, b) in bc.iter().enumerate() {
@@ -203,7 +203,9 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
     let a = DMatrix::from_row_slice(
         3,
         3,
-        &[ah[0][0], ah[0][1], 0.0, ah[1][0], ah[1][1], 0.0, 0.0, 1.0, 0.0],
+        &[
+            ah[0][0], ah[0][1], 0.0, ah[1][0], ah[1][1], 0.0, 0.0, 1.0, 0.0,
+        ],
     );
     let b = DMatrix::from_row_slice(3, 1, &[bh[0], bh[1], 0.0]);
     let (ad, bd) = zoh(&a, &b, args.sample_time);
@@ -216,9 +218,14 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
     .map_err(|e| anyhow::anyhow!("heading LQR: {e}"))?
     .k;
     let c = DMatrix::from_row_slice(2, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
-    let kf = dlqr(&ad.transpose(), &c.transpose(), &diag(&HEADING_W), &diag(&HEADING_V))
-        .map_err(|e| anyhow::anyhow!("heading observer: {e}"))?
-        .k;
+    let kf = dlqr(
+        &ad.transpose(),
+        &c.transpose(),
+        &diag(&HEADING_W),
+        &diag(&HEADING_V),
+    )
+    .map_err(|e| anyhow::anyhow!("heading observer: {e}"))?
+    .k;
     let mut heading = vec![
         ("sample_time".to_string(), args.sample_time),
         ("Ac[1,1]".into(), ah[0][0]),
@@ -272,7 +279,10 @@ pub fn render(args: &LqgArgs, d: &LqgDesign) -> String {
         args.speed, args.reduction
     );
     let _ = writeln!(s, "[instances.lqg.parameters]");
-    let _ = writeln!(s, "model_form = 2\nlength_unit = 1.0\ndepth_gain = 1.0\nb_scale = 1.0");
+    let _ = writeln!(
+        s,
+        "model_form = 2\nlength_unit = 1.0\ndepth_gain = 1.0\nb_scale = 1.0"
+    );
     let _ = writeln!(s, "use_disturbance_observer = true\nexplicit_gains = true");
     for (k, v) in &d.lqg {
         let _ = writeln!(s, "{} = {v:?}", key(k));
@@ -297,7 +307,10 @@ fn key(k: &str) -> String {
 }
 
 fn join(x: &[f64]) -> String {
-    x.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",")
+    x.iter()
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// `auv-cosim design lqg`.

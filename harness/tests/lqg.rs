@@ -103,7 +103,7 @@ fn depth_lqg_disturbance_rejects_the_ballast_error_and_turns() {
 }
 
 #[test]
-#[ignore = "the master refuses `rad -> no unit` connections to StateSpace (master.rs unit check)"]
+// Needs the master to accept unitless StateSpace ports (the unit check in master.rs).
 fn seed001_depth_step_estimates_the_disturbance_and_returns_to_depth() {
     let sc = scenario("seed001_depth_step.toml", &|s| s);
     let (h, rows) = run("seed001_depth_step", &sc);

@@ -561,7 +561,9 @@ impl Master {
                     format!("connection {cname}: String connections are not supported"),
                 ));
             }
-            if from.unit != to.unit {
+            // A variable without a unit (a generic block such as StateSpace)
+            // carries whatever it is wired to; two declared units must agree.
+            if from.unit.is_some() && to.unit.is_some() && from.unit != to.unit {
                 return Err(err(
                     span.clone(),
                     format!(

@@ -9,7 +9,9 @@
 //! - `/world`: `ViewCoordinates::FRD` (NED world, body x forward, z down); for an instance that
 //!   outputs `x y z phi theta psi`, `/world/<instance>` carries its pose as a `Transform3D` and
 //!   `/world/<instance>/hull` a 5.3 m × 0.53 m ellipsoid; `/world/<instance>_path/<k>` the NED
-//!   trajectory in static segments (one per batch, never a growing strip).
+//!   trajectory in static segments (one per batch, never a growing strip). A reference vehicle
+//!   (outputs `x_model z_model theta_model`, optionally `y_model phi_model psi_model`, else 0) is
+//!   drawn the same way as `/world/<instance>_model`, so model and vehicle move side by side.
 //!
 //! Rows are buffered and sent with `send_columns` every [`BATCH`] rows per entity (slow
 //! instances only at their own communication points). [`Sink::finish`] — called by the master
@@ -40,7 +42,8 @@ struct Series {
 struct Pose {
     instance: usize,
     name: String,
-    columns: [usize; 6],
+    /// Columns of x y z φ θ ψ; `None` reads as 0.
+    columns: [Option<usize>; 6],
     times: Vec<f64>,
     translations: Vec<[f32; 3]>,
     quaternions: Vec<[f32; 4]>,
@@ -136,15 +139,21 @@ impl RerunRecorder {
                 (0..layout.channels.len())
                     .find(|&c| layout.channels[c].instance == i && layout.channels[c].variable == v)
             };
-            let cols: Option<Vec<usize>> = ["x", "y", "z", "phi", "theta", "psi"]
-                .iter()
-                .map(|v| col(v))
-                .collect();
-            if let Some(cols) = cols {
+            // (suffix, which of x y z φ θ ψ must exist): a vehicle has all six;
+            // a pitch-plane reference model at least x, z and θ.
+            for (suffix, required) in [
+                ("", [true; 6]),
+                ("_model", [true, false, true, false, true, false]),
+            ] {
+                let columns =
+                    ["x", "y", "z", "phi", "theta", "psi"].map(|v| col(&format!("{v}{suffix}")));
+                if columns.iter().zip(required).any(|(c, r)| r && c.is_none()) {
+                    continue;
+                }
                 poses.push(Pose {
                     instance: i,
-                    name: inst.name.clone(),
-                    columns: [cols[0], cols[1], cols[2], cols[3], cols[4], cols[5]],
+                    name: format!("{}{suffix}", inst.name),
+                    columns,
                     times: Vec::new(),
                     translations: Vec::new(),
                     quaternions: Vec::new(),
@@ -282,7 +291,7 @@ impl Sink for RerunRecorder {
         }
         for p in &mut self.poses {
             if row.fresh[p.instance] {
-                let v = |k: usize| row.values[p.columns[k]];
+                let v = |k: usize| p.columns[k].map_or(0.0, |c| row.values[c]);
                 let pos = [v(0) as f32, v(1) as f32, v(2) as f32];
                 p.times.push(row.time);
                 p.translations.push(pos);

@@ -8,7 +8,6 @@ use auv_harness::metrics::step_metrics;
 use auv_harness::package;
 use auv_harness::scenario::Scenario;
 use common::*;
-use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -25,45 +24,6 @@ fn run(
     let csv = scratch().join(format!("{}.csv", sc.name));
     run_with_sinks(&mut m, None, Some(&csv), &sc.metrics).unwrap_or_else(|e| panic!("{e:#}"));
     read_csv(&csv)
-}
-
-/// A copy of the packaged PidAutopilot whose modelDescription declares no units, for the seed
-/// scenarios while the master refuses connections between a unitless StateSpace variable and a
-/// variable with a unit (the binary is the same; only `unit="..."` attributes are dropped).
-fn pid_without_units() -> PathBuf {
-    let src = package::ensure_project_fmu("PidAutopilot").unwrap();
-    static COPIES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let k = COPIES.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-    let dst = scratch().join(format!(
-        "PidAutopilotNoUnits-{}-{k}.fmu",
-        std::process::id()
-    ));
-    let mut zin = zip::ZipArchive::new(std::fs::File::open(&src).unwrap()).unwrap();
-    let mut zout = zip::ZipWriter::new(std::fs::File::create(&dst).unwrap());
-    for i in 0..zin.len() {
-        let mut f = zin.by_index(i).unwrap();
-        let name = f.name().to_string();
-        let mut bytes = Vec::new();
-        f.read_to_end(&mut bytes).unwrap();
-        if name == "modelDescription.xml" {
-            let text = String::from_utf8(bytes).unwrap();
-            let mut out = String::new();
-            let mut rest = text.as_str();
-            while let Some(i) = rest.find(" unit=\"") {
-                out.push_str(&rest[..i]);
-                let after = &rest[i + 7..];
-                rest = &after[after.find('"').unwrap() + 1..];
-                // Keep the UnitDefinitions' <Unit name=...> (they use name=, not unit=).
-            }
-            out.push_str(rest);
-            bytes = out.into_bytes();
-        }
-        zout.start_file(name, zip::write::SimpleFileOptions::default())
-            .unwrap();
-        zout.write_all(&bytes).unwrap();
-    }
-    zout.finish().unwrap();
-    dst
 }
 
 fn within(what: &str, x: f64, printed: f64) {
@@ -90,37 +50,11 @@ fn check_seed(
     within(&format!("{file} overshoot"), m.overshoot_percent, table.2);
 }
 
-fn resolve_without_units(id: &str) -> anyhow::Result<PathBuf> {
-    if id == "PidAutopilot" {
-        Ok(pid_without_units())
-    } else {
-        package::ensure_project_fmu(id)
-    }
-}
-
+/// Seed 002's printed step figures (rise 10-90 % [s], settling 2 % [s], overshoot [%]).
 const TABLE_7_TUNING_3: (f64, f64, f64) = (0.961, 12.8, 10.6);
 const TABLE_12_DEPTH: (f64, f64, f64) = (1.55, 8.83, 4.92);
 
 #[test]
-fn seed002_pitch_step_reproduces_table_7_tuning_3_unitless_copy() {
-    check_seed(
-        "seed002_pitch_step.toml",
-        &resolve_without_units,
-        TABLE_7_TUNING_3,
-    );
-}
-
-#[test]
-fn seed002_depth_step_reproduces_table_12_unitless_copy() {
-    check_seed(
-        "seed002_depth_step.toml",
-        &resolve_without_units,
-        TABLE_12_DEPTH,
-    );
-}
-
-#[test]
-#[ignore = "blocked: the master refuses StateSpace u[1]/y[k] (no unit) <-> PidAutopilot (rad, m) connections"]
 fn seed002_pitch_step_reproduces_table_7_tuning_3() {
     check_seed(
         "seed002_pitch_step.toml",
@@ -130,7 +64,6 @@ fn seed002_pitch_step_reproduces_table_7_tuning_3() {
 }
 
 #[test]
-#[ignore = "blocked: the master refuses StateSpace u[1]/y[k] (no unit) <-> PidAutopilot (rad, m) connections"]
 fn seed002_depth_step_reproduces_table_12() {
     check_seed(
         "seed002_depth_step.toml",

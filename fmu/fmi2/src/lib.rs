@@ -10,6 +10,7 @@
 //! - [`instance`]: the state machine around one model instance.
 //! - [`abi`]: the 34 C entry points as generic functions.
 //! - [`logger`], [`snapshot`]: logging; FMU state serialization.
+//! - [`testing`]: checks each model crate runs in its own tests.
 //!
 //! There is no global state: every instance owns all of its data, so any
 //! number of instances may run on any number of threads.
@@ -20,6 +21,7 @@ pub mod instance;
 pub mod logger;
 pub mod model;
 pub mod snapshot;
+pub mod testing;
 pub mod types;
 pub mod variables;
 

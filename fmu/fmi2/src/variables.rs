@@ -238,6 +238,11 @@ pub const fn vr(table: &[Variable], name: &str) -> Vr {
     panic!("no variable of that name in the table");
 }
 
+/// The value reference of `name` at run time (`None` if there is none).
+pub fn vr_by_name(table: &[Variable], name: &str) -> Option<Vr> {
+    table.iter().position(|v| v.name == name).map(|i| i as Vr)
+}
+
 /// A variable's current value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {

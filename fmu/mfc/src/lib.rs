@@ -159,6 +159,25 @@ fn settings(store: &Store) -> Settings {
 }
 
 impl Mfc {
+    /// Design for the parameters in the store unless the design at hand is
+    /// for them already. Also runs on the first step of an instance restored
+    /// from serialized FMU state, which carries no design.
+    fn ensure_designed(&mut self, store: &Store, log: &Logger) -> Result<(), String> {
+        let k = key(store);
+        if self.designed.as_ref().is_none_or(|d| d.key != k) {
+            let d = build(&k)?;
+            log.event(&format!(
+                "ModelFollowingAutopilot designed at {} m/s: Riccati residual {:.2e} (19-state gain rows {:.2e}), max closed-loop real part {:.4} 1/s",
+                k.speed,
+                d.design.residual,
+                d.design.residual19,
+                d.design.max_real_part()
+            ));
+            self.designed = Some(Arc::new(d));
+        }
+        Ok(())
+    }
+
     fn designed(&self) -> &Designed {
         self.designed.as_ref().expect("designed at initialization")
     }
@@ -244,18 +263,7 @@ impl Model for Mfc {
     }
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
-        let k = key(store);
-        if self.designed.as_ref().is_none_or(|d| d.key != k) {
-            let d = build(&k)?;
-            log.event(&format!(
-                "ModelFollowingAutopilot designed at {} m/s: Riccati residual {:.2e} (19-state gain rows {:.2e}), max closed-loop real part {:.4} 1/s",
-                k.speed,
-                d.design.residual,
-                d.design.residual19,
-                d.design.max_real_part()
-            ));
-            self.designed = Some(Arc::new(d));
-        }
+        self.ensure_designed(store, log)?;
         let s = settings(store);
         for (name, v) in [
             ("plane_limit", s.plane_limit),
@@ -299,7 +307,7 @@ impl Model for Mfc {
         if model_max >= 0.0 {
             return Err(format!(
                 "the reference model's w q theta subsystem is not stable at model_speed = {} (max real part {model_max})",
-                k.speed
+                store.real(MODEL_SPEED)
             ));
         }
         store.set_real(RICCATI_RESIDUAL + 5, model_max);
@@ -332,6 +340,7 @@ impl Model for Mfc {
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<Step, String> {
+        self.ensure_designed(store, log)?;
         if self.t0.is_none() {
             self.t0 = Some(t);
         }

@@ -27,6 +27,16 @@ pub fn fmt_f64(x: f64, out: &mut String) {
     }
 }
 
+/// A header field, quoted as RFC 4180 says when it holds a comma or a quote
+/// (StateSpace's `A[1,2]`, say).
+fn field(name: &str) -> std::borrow::Cow<'_, str> {
+    if name.contains([',', '"']) {
+        format!("\"{}\"", name.replace('"', "\"\"")).into()
+    } else {
+        name.into()
+    }
+}
+
 impl CsvWriter {
     /// Create `path` and write the header.
     pub fn create(path: &Path, layout: &Layout) -> Result<Self> {
@@ -36,11 +46,11 @@ impl CsvWriter {
         let mut header = String::from("time");
         for c in 0..layout.channels.len() {
             header.push(',');
-            header.push_str(&layout.channel_name(c));
+            header.push_str(&field(&layout.channel_name(c)));
         }
         for p in &layout.probes {
             header.push(',');
-            header.push_str(p);
+            header.push_str(&field(p));
         }
         writeln!(out, "{header}")?;
         Ok(Self {
@@ -85,5 +95,13 @@ mod tests {
             super::fmt_f64(x, &mut s);
             assert_eq!(s.parse::<f64>().unwrap(), x, "{s}");
         }
+    }
+
+    #[test]
+    fn names_with_commas_or_quotes_are_quoted() {
+        use super::field;
+        assert_eq!(field("plant.z"), "plant.z");
+        assert_eq!(field("ss.A[1,2]"), "\"ss.A[1,2]\"");
+        assert_eq!(field("a\"b"), "\"a\"\"b\"");
     }
 }

@@ -10,6 +10,7 @@
 //! - [`instance`]: the state machine around one model instance.
 //! - [`abi`]: the 34 C entry points as generic functions.
 //! - [`logger`], [`snapshot`]: logging; FMU state serialization.
+//! - [`sampling`]: the clock of a sampled-data controller inside co-simulation steps.
 //! - [`testing`]: checks each model crate runs in its own tests.
 //!
 //! There is no global state: every instance owns all of its data, so any
@@ -20,6 +21,7 @@ pub mod description;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod sampling;
 pub mod snapshot;
 pub mod testing;
 pub mod types;

@@ -13,6 +13,7 @@
 pub mod variables;
 
 use auv_design::{dlqr, eigenvalues, zoh, DMatrix};
+use fmi2::sampling::SampleClock;
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
@@ -117,8 +118,7 @@ pub struct HeadingAutopilot {
     /// `[v̂ r̂ ψ̂]`.
     x: [f64; 3],
     u: f64,
-    samples: u64,
-    t0: Option<f64>,
+    clock: SampleClock,
 }
 
 impl HeadingAutopilot {
@@ -167,8 +167,7 @@ impl Model for HeadingAutopilot {
             design: None,
             x: [0.0; 3],
             u: 0.0,
-            samples: 0,
-            t0: None,
+            clock: SampleClock::default(),
         }
     }
 
@@ -190,8 +189,7 @@ impl Model for HeadingAutopilot {
             return Err("parameter psi_hat_start must be finite".into());
         }
         self.x = [0.0, 0.0, psi0];
-        self.samples = 0;
-        self.t0 = None;
+        self.clock = SampleClock::default();
         self.u = 0.0;
         self.u = self.control(store);
         self.publish(store);
@@ -208,27 +206,13 @@ impl Model for HeadingAutopilot {
         if self.design.is_none() {
             self.design = Some(design_from_store(store)?);
         }
-        let ts = store.real(SAMPLE_TIME);
-        let t0 = *self.t0.get_or_insert(t);
-        let tol = 1e-9 * ts.max(t.abs());
-        let instant = |k: u64| t0 + k as f64 * ts;
-        if (t - instant(self.samples)).abs() <= tol {
+        let tick = self.clock.tick(t, h, store.real(SAMPLE_TIME))?;
+        if tick.sample {
             self.observe(store);
             self.u = self.control(store);
-            self.samples += 1;
-        } else if t > instant(self.samples) + tol {
-            return Err(format!(
-                "sample instant t = {} was skipped (now t = {t}): the communication step must be sample_time/k",
-                instant(self.samples)
-            ));
         }
-        let next = instant(self.samples);
-        if t + h > next + tol {
-            return Err(format!(
-                "communication step h = {h} from t = {t} passes the sample instant {next} (sample_time = {ts}): use h = sample_time/k"
-            ));
-        }
-        if (t + h - next).abs() <= tol {
+        // The new command appears at the next sample instant; outputs hold until then.
+        if tick.publish {
             self.publish(store);
         }
         Ok(Step::Done)
@@ -239,8 +223,7 @@ impl Model for HeadingAutopilot {
             out.f64(x);
         }
         out.f64(self.u);
-        out.u64(self.samples);
-        out.f64(self.t0.unwrap_or(f64::NAN));
+        self.clock.save(out);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
@@ -248,9 +231,7 @@ impl Model for HeadingAutopilot {
             *x = input.f64()?;
         }
         self.u = input.f64()?;
-        self.samples = input.u64()?;
-        let t0 = input.f64()?;
-        self.t0 = if t0.is_nan() { None } else { Some(t0) };
+        self.clock = SampleClock::restore(input)?;
         Ok(())
     }
 }

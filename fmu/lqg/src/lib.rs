@@ -25,6 +25,7 @@ pub mod design;
 pub mod variables;
 
 use design::{Design, Gains, Model as DesignModel, Spec};
+use fmi2::sampling::SampleClock;
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
 
@@ -37,9 +38,8 @@ pub struct LqgAutopilot {
     xi: [f64; 4],
     /// Command applied since the last sample instant (saturated), and the pending one.
     u: f64,
-    /// Sample instants processed; the first communication time.
-    samples: u64,
-    t0: Option<f64>,
+    /// Sample instants processed since the first communication point.
+    clock: SampleClock,
     length_unit: f64,
     depth_gain: f64,
 }
@@ -220,8 +220,7 @@ impl Model for LqgAutopilot {
             spec: None,
             xi: [0.0; 4],
             u: 0.0,
-            samples: 0,
-            t0: None,
+            clock: SampleClock::default(),
             length_unit: 1.0,
             depth_gain: 1.0,
         }
@@ -250,8 +249,7 @@ impl Model for LqgAutopilot {
             finite(store, Z_HAT_START)? / self.length_unit,
             0.0,
         ];
-        self.samples = 0;
-        self.t0 = None;
+        self.clock = SampleClock::default();
         self.u = 0.0;
         self.u = self.control(store);
         self.publish(store);
@@ -265,10 +263,6 @@ impl Model for LqgAutopilot {
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
-        let ts = store.real(SAMPLE_TIME);
-        let t0 = *self.t0.get_or_insert(t);
-        let tol = 1e-9 * ts.max(t.abs());
-        let instant = |k: u64| t0 + k as f64 * ts;
         if self.design.is_none() {
             // Restored from serialized FMU state: the design is a function of the store.
             let (d, spec) = design_from_store(store)?;
@@ -277,24 +271,13 @@ impl Model for LqgAutopilot {
             self.design = Some(d);
             self.spec = Some(spec);
         }
-        if (t - instant(self.samples)).abs() <= tol {
+        let tick = self.clock.tick(t, h, store.real(SAMPLE_TIME))?;
+        if tick.sample {
             self.observe(store);
             self.u = self.control(store);
-            self.samples += 1;
-        } else if t > instant(self.samples) + tol {
-            return Err(format!(
-                "sample instant t = {} was skipped (now t = {t}): the communication step must be sample_time/k",
-                instant(self.samples)
-            ));
-        }
-        let next = instant(self.samples);
-        if t + h > next + tol {
-            return Err(format!(
-                "communication step h = {h} from t = {t} passes the sample instant {next} (sample_time = {ts}): use h = sample_time/k"
-            ));
         }
         // The new command appears at the next sample instant; outputs hold until then.
-        if (t + h - next).abs() <= tol {
+        if tick.publish {
             self.publish(store);
         }
         Ok(Step::Done)
@@ -305,8 +288,7 @@ impl Model for LqgAutopilot {
             out.f64(x);
         }
         out.f64(self.u);
-        out.u64(self.samples);
-        out.f64(self.t0.unwrap_or(f64::NAN));
+        self.clock.save(out);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
@@ -314,9 +296,7 @@ impl Model for LqgAutopilot {
             *x = input.f64()?;
         }
         self.u = input.f64()?;
-        self.samples = input.u64()?;
-        let t0 = input.f64()?;
-        self.t0 = if t0.is_nan() { None } else { Some(t0) };
+        self.clock = SampleClock::restore(input)?;
         Ok(())
     }
 }

@@ -65,3 +65,17 @@ pub struct CallbackFunctions {
     pub step_finished: Option<StepFinished>,
     pub component_environment: ComponentEnvironment,
 }
+
+impl CallbackFunctions {
+    /// No logger and no memory callbacks: what a test or a benchmark that
+    /// calls the C entry points directly passes to `fmi2Instantiate`.
+    pub const fn none() -> Self {
+        CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        }
+    }
+}

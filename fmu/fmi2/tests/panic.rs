@@ -3,7 +3,7 @@
 use fmi2::types::{CallbackFunctions, Status};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Step, Store, Variable};
 use std::ffi::CString;
-use std::ptr::{null, null_mut};
+use std::ptr::null;
 
 #[derive(Clone)]
 struct Fragile;
@@ -43,13 +43,7 @@ use fmi2_exports::*;
 fn a_panic_becomes_fmi2_fatal() {
     let guid = CString::new(fmi2::description::guid(&Fragile::INFO, Fragile::VARIABLES)).unwrap();
     let name = CString::new("f").unwrap();
-    let f = CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
+    let f = CallbackFunctions::none();
     unsafe {
         let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &f, 0, 0);
         assert!(!c.is_null());

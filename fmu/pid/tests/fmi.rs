@@ -21,13 +21,7 @@ fn instantiate() -> Component {
     ))
     .unwrap();
     let name = CString::new("pid").unwrap();
-    let f = CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
+    let f = CallbackFunctions::none();
     let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &f, 0, 0) };
     assert!(!c.is_null());
     c

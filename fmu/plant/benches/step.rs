@@ -9,7 +9,7 @@ use fmi2::types::{CallbackFunctions, Status};
 use fmi2::{vr, Model};
 use std::ffi::CString;
 use std::hint::black_box;
-use std::ptr::{null, null_mut};
+use std::ptr::null;
 use std::time::Instant;
 
 fn main() {
@@ -19,13 +19,7 @@ fn main() {
     ))
     .unwrap();
     let name = CString::new("bench").unwrap();
-    let f = CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
+    let f = CallbackFunctions::none();
     let h = 0.01;
     let steps = 200_000;
     let mut best = f64::INFINITY;

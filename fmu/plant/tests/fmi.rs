@@ -22,13 +22,7 @@ fn guid() -> CString {
 /// A fresh instance without a logger.
 fn instantiate() -> Component {
     let name = CString::new("plant").unwrap();
-    let f = CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
+    let f = CallbackFunctions::none();
     let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid().as_ptr(), null(), &f, 0, 0) };
     assert!(!c.is_null());
     c
@@ -291,13 +285,7 @@ fn bad_references_arrays_and_values_are_errors() {
         assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), Status::Ok);
         fmi2FreeInstance(c);
         // A stale GUID is refused at instantiation.
-        let f = CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: null_mut(),
-        };
+        let f = CallbackFunctions::none();
         let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
         let name = CString::new("p").unwrap();
         assert!(fmi2Instantiate(name.as_ptr(), 1, bad.as_ptr(), null(), &f, 0, 0).is_null());

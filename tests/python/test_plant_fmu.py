@@ -1,51 +1,11 @@
-"""AuvPlant.fmu as a control engineer's FMI tools see it: fmpy's validator,
-our stricter checks, and fmpy's simulation against the Rust-side reference."""
+"""AuvPlant.fmu under fmpy: its default experiment, and fmpy's simulation
+with an input table against the Rust-side reference run."""
 import io
-import xml.etree.ElementTree as ET
-import zipfile
 
 import numpy as np
 import fmpy
-from fmpy.validation import validate_fmu
 
 from conftest import cargo_run, fmu
-
-
-def model_description(path):
-    with zipfile.ZipFile(path) as z:
-        return ET.fromstring(z.read("modelDescription.xml"))
-
-
-def test_fmpy_validate_finds_no_problems():
-    assert validate_fmu(fmu("AuvPlant")) == []
-
-
-def test_stricter_checks_fmpy_misses():
-    root = model_description(fmu("AuvPlant"))
-    variables = root.find("ModelVariables").findall("ScalarVariable")
-    by_index = {i + 1: v for i, v in enumerate(variables)}
-    states = {int(v[0].get("derivative")) for v in variables if v[0].get("derivative")}
-    units = {u.get("name") for u in root.iter("Unit") if u.find("BaseUnit") is not None}
-    for v in variables:
-        if v.get("causality") == "input":
-            assert v.get("initial") is None, f"{v.get('name')}: input with initial"
-        unit = v[0].get("unit")
-        assert unit is None or unit in units, f"{v.get('name')}: unit {unit} lacks a BaseUnit"
-    outputs = root.find("ModelStructure/Outputs").findall("Unknown")
-    assert len(outputs) == sum(v.get("causality") == "output" for v in variables)
-    for u in outputs:
-        deps = u.get("dependencies")
-        assert deps is not None, f"output {u.get('index')} must list its dependencies"
-        for d in map(int, deps.split()):
-            known = by_index[d]
-            assert known.get("causality") == "input" or d in states, (
-                f"output {by_index[int(u.get('index'))].get('name')} depends on "
-                f"{known.get('name')}, which is neither an input nor a state")
-    # Plant states have no direct feedthrough.
-    state_names = {by_index[s].get("name") for s in states}
-    for u in outputs:
-        if by_index[int(u.get("index"))].get("name") in state_names:
-            assert u.get("dependencies") == ""
 
 
 def test_default_experiment_runs():

@@ -1,5 +1,7 @@
 //! The model-following design of seed 000 ch. IV (eq. 4.16-4.28) and ch. VI: the 19-state
-//! pitch-plane composite of plant, reference model and model commands, and its LQR gains.
+//! pitch-plane composite of plant, reference model and model commands, and its LQR gains
+//! ([`design`]); and the full 30-state composite the seed proposes (ch. VI, VII) as an option
+//! ([`design30`], see there).
 //!
 //! * Plant `(A_p, B_p)`: NPS AUV II linearized about straight, level flight at the model speed
 //!   (`auv_design::linearize`), 12 states `u v w p q r x y z φ θ ψ`, 6 inputs
@@ -22,7 +24,7 @@
 //! design is made on the other 16 states and `K` is embedded with zero columns there (as in
 //! `fmu/design/tests/seed000.rs`).
 
-use auv_design::linearize::{linearize, Linearization, PITCH_INPUTS};
+use auv_design::linearize::{linearize, Linearization, PITCH_INPUTS, PITCH_STATES};
 use auv_design::riccati::care_residual_matrix;
 use auv_design::{eigenvalues, lqr, Complex, DMatrix, DVector};
 use npsauv::{ix, Plant};
@@ -115,6 +117,29 @@ pub struct Design {
     /// Eigenvalues of the whole closed-loop composite `A − B K` (19).
     pub composite_poles: Vec<Complex<f64>>,
     pub penalty: Penalty,
+    /// Composite dimension: 19 ([`design`]) or 30 ([`design30`]).
+    pub states: usize,
+    /// The pitch plane of the reference model (`w q z θ`; `δs δbp δbs`): the model the maneuver
+    /// logic predicts with. For the 19-state design this is `model`.
+    pub pitch_model: Linearization,
+}
+
+/// The composite column of model state `k` (0..4 = `w q z θ`) in a design with `states`.
+fn model_column(states: usize, k: usize) -> usize {
+    if states == N30 {
+        NP + PITCH_STATES[k]
+    } else {
+        NP + k
+    }
+}
+
+/// The composite column of the plane command `k` (0..3 = `δs δbp δbs`).
+fn command_column(states: usize, k: usize) -> usize {
+    if states == N30 {
+        NP + NP + PITCH_INPUTS[k]
+    } else {
+        NP + NM + k
+    }
 }
 
 impl Design {
@@ -125,19 +150,16 @@ impl Design {
             .columns(0, NP)
             .into_owned()
     }
-    /// `K2` (3 × 4).
+    /// `K2` (3 × 4) on the model's `w q z θ` (for the 30-state design, those of its 12 model
+    /// columns).
     pub fn k2(&self) -> DMatrix<f64> {
-        self.k
-            .select_rows(&PITCH_INPUTS)
-            .columns(NP, NM)
-            .into_owned()
+        let cols: Vec<usize> = (0..NM).map(|k| model_column(self.states, k)).collect();
+        self.k.select_rows(&PITCH_INPUTS).select_columns(&cols)
     }
-    /// `K1` (3 × 3).
+    /// `K1` (3 × 3) on the plane commands.
     pub fn k1(&self) -> DMatrix<f64> {
-        self.k
-            .select_rows(&PITCH_INPUTS)
-            .columns(NP + NM, NC)
-            .into_owned()
+        let cols: Vec<usize> = (0..NC).map(|k| command_column(self.states, k)).collect();
+        self.k.select_rows(&PITCH_INPUTS).select_columns(&cols)
     }
     /// The poles of `A_p − B_p K3` on the fed-back states (without `x y ψ`).
     pub fn feedback_poles(&self) -> Vec<Complex<f64>> {
@@ -271,7 +293,6 @@ pub fn design(
     composite_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
     Ok(Design {
         plant: full,
-        model,
         a,
         b,
         q,
@@ -282,5 +303,184 @@ pub fn design(
         plant_poles,
         composite_poles,
         penalty,
+        states: N,
+        pitch_model: model.clone(),
+        model,
+    })
+}
+
+/// Composite dimension of the full design: 12 plant + 12 model states + 6 model commands.
+pub const N30: usize = NP + NP + NU;
+
+/// Error weights of the states the 19-state design leaves to themselves, for [`design30`].
+///
+/// Seed 000 never ran its 30-state design and gives no weights for it (Tables 1-2 hold the 19-state
+/// baseline only). These are a documented choice: each state gets the Table 1 weight of its
+/// pitch-plane analogue, in the same seed units and converted to SI the same way — `u` and `v` as
+/// the heave rate `w` (1 per (ft/s)²), `p` and `r` as the pitch rate `q` (0.6 per (rad/s)²),
+/// `φ` as the pitch `θ` (2.5 per rad²). `x y ψ` stay unweighted (integrators nothing else depends
+/// on: unobservable, no gain), as in the 19-state design. The six input weights are Table 2's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtraWeights {
+    /// Surge error `u − u_m` [1/(m/s)²].
+    pub u: f64,
+    /// Sway error `v − v_m` [1/(m/s)²].
+    pub v: f64,
+    /// Roll rate error `p − p_m` [1/(rad/s)²].
+    pub p: f64,
+    /// Yaw rate error `r − r_m` [1/(rad/s)²].
+    pub r: f64,
+    /// Roll error `φ − φ_m` [1/rad²].
+    pub phi: f64,
+}
+
+impl ExtraWeights {
+    /// The analogues of the Table 1 weights, in SI (see the type documentation).
+    pub fn analogues_si() -> ExtraWeights {
+        let e = Weights::SEED000_ENGLISH;
+        ExtraWeights {
+            u: e.w / (FT * FT),
+            v: e.w / (FT * FT),
+            p: e.q,
+            r: e.q,
+            phi: e.theta,
+        }
+    }
+}
+
+/// The composite of `lin` (plant), `model` (same states as the plant: the full reference model)
+/// and the six model commands, with the tracking error `Σ w (x_p − x_m)²` over `pairs`
+/// (state name, weight).
+fn composite_full(
+    lin: &Linearization,
+    model: &Linearization,
+    pairs: &[(&str, f64)],
+    deviation: bool,
+) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let (np, nm, nc) = (lin.a.nrows(), model.a.nrows(), model.b.ncols());
+    let n = np + nm + nc;
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    a.view_mut((0, 0), (np, np)).copy_from(&lin.a);
+    a.view_mut((np, np), (nm, nm)).copy_from(&model.a);
+    a.view_mut((np, np + nm), (nm, nc)).copy_from(&model.b);
+    let mut b = DMatrix::<f64>::zeros(n, NU);
+    b.view_mut((0, 0), (np, NU)).copy_from(&lin.b);
+    if deviation {
+        // u_p = u_m + v: every model command drives the plant input it names.
+        a.view_mut((0, np + nm), (np, nc)).copy_from(&lin.b);
+    }
+    let mut q = DMatrix::<f64>::zeros(n, n);
+    for &(name, wt) in pairs {
+        let p = lin.states.iter().position(|s| s.name == name);
+        let m = model.states.iter().position(|s| s.name == name);
+        let (Some(p), Some(m)) = (p, m) else {
+            continue;
+        };
+        let m = np + m;
+        q[(p, p)] += wt;
+        q[(m, m)] += wt;
+        q[(p, m)] -= wt;
+        q[(m, p)] -= wt;
+    }
+    (a, b, q)
+}
+
+/// The full 30-state model-following design (seed 000 eq. 4.16-4.28 with all 12 states and all
+/// six inputs, the design ch. VI and VII propose): plant `(A_p, B_p)` and reference model
+/// `(A_m, B_m) = (A_p, B_p)`, both NPS AUV II linearized at `speed`; composite states
+/// `[x_p (12); x_m (12); u_m (6)]`, `A = [[A_p, 0, 0], [0, A_m, B_m], [0, 0, 0]]`,
+/// `B = [B_p; 0; 0]` (with [`Penalty::Deviation`], `B_p` also in the plant rows' `u_m` columns).
+/// Cost: Table 1 on `w q z θ` errors, [`ExtraWeights`] on `u v p r φ` errors, Table 2 on the
+/// inputs. The unweighted `x y ψ` of plant *and* model are unobservable; the CARE is solved on the
+/// other 24 states and `K` (6 × 30) is embedded with zero columns there.
+pub fn design30(
+    plant: &Plant,
+    speed: f64,
+    weights: &Weights,
+    extra: &ExtraWeights,
+    penalty: Penalty,
+) -> Result<Design, String> {
+    let deviation = penalty == Penalty::Deviation;
+    let pairs = [
+        ("u", extra.u),
+        ("v", extra.v),
+        ("w", weights.w),
+        ("p", extra.p),
+        ("q", weights.q),
+        ("r", extra.r),
+        ("z", weights.z),
+        ("phi", extra.phi),
+        ("theta", weights.theta),
+    ];
+    for (name, v) in pairs {
+        if !(v >= 0.0 && v.is_finite()) {
+            return Err(format!("weight on {name} = {v} must be ≥ 0"));
+        }
+    }
+    if let Some(r) = weights.r.iter().find(|r| !(**r > 0.0 && r.is_finite())) {
+        return Err(format!("input weight {r} must be positive"));
+    }
+    let full = linearize(plant, speed).map_err(|e| e.to_string())?;
+    let all_inputs: Vec<usize> = (0..NU).collect();
+    let (a, b, q) = composite_full(&full, &full, &pairs, deviation);
+    let r = DMatrix::from_diagonal(&DVector::from_column_slice(&weights.r));
+
+    let keep: Vec<usize> = (0..NP).filter(|j| !FREE.contains(j)).collect();
+    let reduced = full.select(&keep, &all_inputs);
+    let (a24, b24, q24) = composite_full(&reduced, &reduced, &pairs, deviation);
+    let s = lqr(&a24, &b24, &q24, &r).map_err(|e| format!("LQR on the 30-state composite: {e}"))?;
+
+    // Embed: 24-state indices → 30-state (zero rows/columns at plant and model x y ψ).
+    let nk = keep.len();
+    let map = |i: usize| {
+        if i < nk {
+            keep[i]
+        } else if i < 2 * nk {
+            NP + keep[i - nk]
+        } else {
+            i - 2 * nk + 2 * NP
+        }
+    };
+    let mut k = DMatrix::zeros(NU, N30);
+    for i in 0..NU {
+        for j in 0..s.k.ncols() {
+            k[(i, map(j))] = s.k[(i, j)];
+        }
+    }
+    let mut p = DMatrix::zeros(N30, N30);
+    for i in 0..s.p.nrows() {
+        for j in 0..s.p.ncols() {
+            p[(map(i), map(j))] = s.p[(i, j)];
+        }
+    }
+    let res = care_residual_matrix(&a, &b, &q, &r, &p);
+    let rinv = r.clone().try_inverse().ok_or("R is singular")?;
+    let g = &b * &rinv * b.transpose();
+    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
+    let residual_full = res.rows(0, NP).norm() / scale;
+
+    let k3 = k.columns(0, NP).into_owned();
+    let acl = &full.a - &full.b * &k3;
+    let mut plant_poles =
+        eigenvalues(&acl).ok_or("eigenvalues of A_p - B_p K3 did not converge")?;
+    plant_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    let mut composite_poles =
+        eigenvalues(&(&a - &b * &k)).ok_or("eigenvalues of A - B K did not converge")?;
+    composite_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    Ok(Design {
+        pitch_model: full.pitch_plane(),
+        model: full.clone(),
+        plant: full,
+        a,
+        b,
+        q,
+        r,
+        k,
+        residual: s.residual,
+        residual19: residual_full,
+        plant_poles,
+        composite_poles,
+        penalty,
+        states: N30,
     })
 }

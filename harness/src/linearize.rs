@@ -30,6 +30,24 @@ pub struct Linearization {
     pub x0: Vec<f64>,
 }
 
+impl Linearization {
+    /// Position of the state called `name`.
+    pub fn state(&self, name: &str) -> Result<usize> {
+        position(&self.states, name)
+            .with_context(|| format!("the linearization has no state {name:?}"))
+    }
+
+    /// Position of the input called `name`.
+    pub fn input(&self, name: &str) -> Result<usize> {
+        position(&self.inputs, name)
+            .with_context(|| format!("the linearization has no input {name:?}"))
+    }
+}
+
+fn position(signals: &[Signal], name: &str) -> Option<usize> {
+    signals.iter().position(|s| s.name == name)
+}
+
 /// The AuvPlant convention for straight, level flight at surge speed `u`:
 /// start at `u_start = u` with the propeller at the rpm where thrust equals
 /// drag (the design library's operating point).

@@ -16,7 +16,7 @@
 //! with the model (which the observers use) and the gains as `explicit_gains`.
 
 use crate::linearize::{linearize, speed_settings, Linearization};
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use auv_design::{dlqr, place_observer, setpoint_gain, zoh, Complex, DMatrix, DVector};
 use clap::Args;
 use std::fmt::Write as _;
@@ -77,13 +77,6 @@ pub struct LqgDesign {
     pub heading: Vec<(String, f64)>,
 }
 
-fn index(l: &Linearization, name: &str) -> Result<usize> {
-    l.states
-        .iter()
-        .position(|s| s.name == name)
-        .with_context(|| format!("the plant has no state {name:?}"))
-}
-
 /// `(Ac [q θ z], Bc)` of the vertical plane and `(Ac [v r], Bc)` of the horizontal plane.
 #[allow(clippy::type_complexity)]
 pub fn plant_models(
@@ -91,7 +84,7 @@ pub fn plant_models(
     reduction: &str,
 ) -> Result<(([[f64; 3]; 3], [f64; 3]), ([[f64; 2]; 2], [f64; 2]))> {
     let [w, q, th, z, ds, v, r, dr] = ["w", "q", "theta", "z", "delta_s", "v", "r", "delta_r"]
-        .map(|n| index(l, n))
+        .map(|n| l.state(n))
         .into_iter()
         .collect::<Result<Vec<_>>>()?
         .try_into()

@@ -7,7 +7,6 @@ use anyhow::Result;
 use clap::Subcommand;
 
 pub mod lqg;
-
 pub mod mfc;
 pub mod pid;
 

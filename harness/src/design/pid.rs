@@ -65,22 +65,10 @@ pub struct PidDesign {
     pub report: Vec<String>,
 }
 
-fn index(names: &[String], name: &str) -> Result<usize> {
-    names
-        .iter()
-        .position(|n| n == name)
-        .with_context(|| format!("the linearization has no signal {name:?}"))
-}
-
 /// The subsystem of `l` on `states` driven by input `input`, `C = I`, input scaled by `sign`.
 fn subsystem(l: &Linearization, states: &[&str], input: &str, sign: f64) -> Result<StateSpace> {
-    let sn: Vec<String> = l.states.iter().map(|s| s.name.clone()).collect();
-    let un: Vec<String> = l.inputs.iter().map(|s| s.name.clone()).collect();
-    let ix: Vec<usize> = states
-        .iter()
-        .map(|s| index(&sn, s))
-        .collect::<Result<_>>()?;
-    let j = index(&un, input)?;
+    let ix: Vec<usize> = states.iter().map(|s| l.state(s)).collect::<Result<_>>()?;
+    let j = l.input(input)?;
     let n = ix.len();
     let a = DMatrix::from_fn(n, n, |r, c| l.a[ix[r]][ix[c]]);
     let b = DMatrix::from_fn(n, 1, |r, _| sign * l.b[ix[r]][j]);
@@ -122,8 +110,7 @@ fn metrics_line(what: &str, sys: &StateSpace, output: usize, t_end: f64) -> Resu
 
 /// The design, from a linearization of AuvPlant.
 pub fn design_from(l: &Linearization, args: &PidArgs) -> Result<PidDesign> {
-    let sn: Vec<String> = l.states.iter().map(|s| s.name.clone()).collect();
-    let at = |r: &str, c: &str| -> Result<f64> { Ok(l.a[index(&sn, r)?][index(&sn, c)?]) };
+    let at = |r: &str, c: &str| -> Result<f64> { Ok(l.a[l.state(r)?][l.state(c)?]) };
     let m_delta = at("q", "delta_s")?;
     let n_delta = at("r", "delta_r")?;
     if m_delta == 0.0 || n_delta == 0.0 {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{2669029e-ff80-e550-6957-36320ce34ab3}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design, stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{a51c637c-4404-868e-2e5b-800327cba3b9}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ModelFollowingAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
@@ -556,6 +556,74 @@
     <ScalarVariable name="pole_12_im" valueReference="133" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="design_states" valueReference="134" description="Composite of the design: 19 = seed 000 ch. VI pitch plane (12 plant states, w q z theta model states, 3 plane commands); 30 = the full design (12 plant, 12 model states, all 6 inputs; the rudder command is then fed back too)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="19"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="q_u" valueReference="135" description="30-state only: surge error weight, as heave (not in seed 000): 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.763910416709722"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="q_v" valueReference="136" description="30-state only: sway error weight, as heave (not in seed 000): 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.763910416709722"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="q_p" valueReference="137" description="30-state only: roll-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.6"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="q_r" valueReference="138" description="30-state only: yaw-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.6"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="q_phi" valueReference="139" description="30-state only: roll error weight, as pitch (not in seed 000) [per rad^2]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.5"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="delta_r_cmd" valueReference="140" description="Rudder command, within +-plane_limit (30-state design; 0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="u_model" valueReference="141" description="Reference model surge velocity, model_speed + its deviation (model_speed with design_states = 19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="v_model" valueReference="142" description="Reference model sway velocity (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="p_model" valueReference="143" description="Reference model roll rate (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="r_model" valueReference="144" description="Reference model yaw rate (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="y_model" valueReference="145" description="Reference model east position: the plant&apos;s y at initialization + the model&apos;s deviation" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="phi_model" valueReference="146" description="Reference model roll (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="psi_model" valueReference="147" description="Reference model heading deviation from the straight path (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="delta_r_model" valueReference="148" description="Model command u_m: rudder (the stored maneuvers give 0)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="structural_zero_poles" valueReference="149" description="How many of the closed-loop plant poles pole_k are structural zeros: the x y psi integrators, unobservable, with zero gain (the smallest in magnitude)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="applied_max_pole_real_part" valueReference="150" description="Largest real part of A_p - B_p K3 with only the rows the FMU outputs (planes, and rudder when 30-state), x y psi integrators excluded" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -573,6 +641,15 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="16"/>
@@ -676,6 +753,17 @@
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

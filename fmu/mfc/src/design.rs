@@ -176,6 +176,20 @@ impl Design {
         }
         v
     }
+    /// Largest real part of `A_p − B_p K3` with only the input `rows` of `K` applied (the FMU
+    /// outputs the planes, and the rudder when 30-state), without the `x y ψ` structural zeros.
+    pub fn applied_max_real_part(&self, rows: &[usize]) -> Option<f64> {
+        let k3 = self.k.columns(0, NP).select_rows(rows);
+        let acl = &self.plant.a - self.plant.b.select_columns(rows) * k3;
+        let mut ev = eigenvalues(&acl)?;
+        ev.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        Some(
+            ev[FREE.len()..]
+                .iter()
+                .map(|z| z.re)
+                .fold(f64::NEG_INFINITY, f64::max),
+        )
+    }
     /// Largest real part of [`Design::feedback_poles`].
     pub fn max_real_part(&self) -> f64 {
         self.feedback_poles()

@@ -2,7 +2,15 @@
 //! autopilot for NPS AUV II, `u_p = −(K3 x_p + K2 x_m + K1 u_m)` (eq. 4.21, 4.28).
 //!
 //! * [`design`]: the 19-state pitch-plane composite and its LQR gains, computed at
-//!   initialization from the plant linearized at `model_speed`.
+//!   initialization from the plant linearized at `model_speed`; with `design_states = 30` the
+//!   full 30-state composite ([`design::design30`]): the reference model is the whole 12-state
+//!   linearization (its extra states are the outputs `u_model v_model p_model r_model y_model
+//!   phi_model psi_model`, and `x_model` adds its deviation from the nominal path), the model
+//!   commands are all six inputs (the stored maneuvers command the planes; rudder, rpm and
+//!   buoyancy commands stay 0), and the rudder row of `K` is fed back as `delta_r_cmd`. As in
+//!   the 19-state design, the rpm and buoyancy rows are computed but not output (the plant's
+//!   propeller runs at its own `n_cmd`). The maneuver logic predicts with the model's pitch plane
+//!   `(w q z θ; δs δbp δbs)`, a block of the full model.
 //! * [`maneuver`]: the bag of stored maneuvers (dive, rise) that generates the model commands.
 //! * The reference model `(A_m, B_m)` (`w q z θ`; `δs δbp δbs`) integrates at the FMU's
 //!   communication step with its exact ZOH (computed once per distinct step size).
@@ -43,6 +51,9 @@ struct Key {
     signs: i32,
     weights: [f64; 9],
     penalty: i32,
+    /// `design_states` (19 or 30) and the 30-state extra weights `q_u q_v q_p q_r q_phi`.
+    states: i32,
+    extra: [f64; 5],
 }
 
 /// What initialization computes.
@@ -50,9 +61,14 @@ struct Designed {
     key: Key,
     design: design::Design,
     model: ModelData,
-    /// Plane rows of K: 3 × 19.
-    k: [[f64; design::N]; 3],
+    /// The rows of K the FMU outputs: the planes (19), rudder and planes (30), each over all
+    /// composite columns.
+    k: Vec<Vec<f64>>,
+    rows: Vec<usize>,
 }
+
+/// A cached ZOH of the full (12-state, 6-input) model: (step, Ad, Bd).
+type Zoh30 = (f64, DMatrix<f64>, DMatrix<f64>);
 
 /// A cached ZOH of the model: (step, Ad, Bd).
 type Zoh = (f64, [[f64; 4]; 4], [[f64; 3]; 4]);
@@ -64,6 +80,10 @@ pub struct Mfc {
     zoh: Option<Zoh>,
     xm: [f64; 4],
     um: [f64; 3],
+    /// The full model's 12 states (30-state design only; zero otherwise). Its `w q z θ` are `xm`.
+    xf: [f64; 12],
+    zoh30: Option<Zoh30>,
+    y_origin: f64,
     run: Option<Run>,
     last_trigger: i32,
     x_origin: f64,
@@ -77,6 +97,8 @@ fn key(store: &Store) -> Key {
         signs: store.integer(RIGID_BODY_SIGNS),
         weights: std::array::from_fn(|i| store.real(Q_W + i as Vr)),
         penalty: store.integer(CONTROL_PENALTY),
+        states: store.integer(DESIGN_STATES),
+        extra: std::array::from_fn(|i| store.real(Q_U + i as Vr)),
     }
 }
 
@@ -126,9 +148,27 @@ fn build(k: &Key) -> Result<Designed, String> {
             ))
         }
     };
-    let d = design::design(&plant, k.speed, &weights, penalty)?;
-    let am = &d.model.a;
-    let bm = &d.model.b;
+    let d = match k.states {
+        19 => design::design(&plant, k.speed, &weights, penalty)?,
+        30 => {
+            let e = &k.extra;
+            let extra = design::ExtraWeights {
+                u: e[0],
+                v: e[1],
+                p: e[2],
+                r: e[3],
+                phi: e[4],
+            };
+            design::design30(&plant, k.speed, &weights, &extra, penalty)?
+        }
+        s => {
+            return Err(format!(
+                "parameter design_states = {s} must be 19 (pitch plane) or 30 (full design)"
+            ))
+        }
+    };
+    let am = &d.pitch_model.a;
+    let bm = &d.pitch_model.b;
     let (ad, bd) = zoh(am, bm, PREDICTOR_STEP);
     let model = ModelData {
         a: to4x4(am),
@@ -137,13 +177,21 @@ fn build(k: &Key) -> Result<Designed, String> {
         bd: to4x3(&bd),
         dt: PREDICTOR_STEP,
     };
-    let rows = auv_design::linearize::PITCH_INPUTS;
-    let kk = std::array::from_fn(|i| std::array::from_fn(|j| d.k[(rows[i], j)]));
+    let rows: Vec<usize> = if d.states == design::N30 {
+        vec![0, 1, 2, 3]
+    } else {
+        auv_design::linearize::PITCH_INPUTS.to_vec()
+    };
+    let kk = rows
+        .iter()
+        .map(|&r| (0..d.states).map(|j| d.k[(r, j)]).collect())
+        .collect();
     Ok(Designed {
         key: *k,
         design: d,
         model,
         k: kk,
+        rows,
     })
 }
 
@@ -167,8 +215,9 @@ impl Mfc {
         if self.designed.as_ref().is_none_or(|d| d.key != k) {
             let d = build(&k)?;
             log.event(&format!(
-                "ModelFollowingAutopilot designed at {} m/s: Riccati residual {:.2e} (19-state gain rows {:.2e}), max closed-loop real part {:.4} 1/s",
+                "ModelFollowingAutopilot designed at {} m/s: Riccati residual {:.2e} ({}-state gain rows {:.2e}), max closed-loop real part {:.4} 1/s",
                 k.speed,
+                d.design.states,
                 d.design.residual,
                 d.design.residual19,
                 d.design.max_real_part()
@@ -182,13 +231,41 @@ impl Mfc {
         self.designed.as_ref().expect("designed at initialization")
     }
 
-    /// Plane commands from the plant states in the store and the model.
-    fn plane_commands(&self, store: &Store) -> [f64; 3] {
+    /// The six model commands `δr δs δbp δbs n δB` (the maneuvers command the planes).
+    fn um6(&self) -> [f64; 6] {
+        [0.0, self.um[0], self.um[1], self.um[2], 0.0, 0.0]
+    }
+
+    /// Plane commands (and, 30-state, the rudder command) from the plant states in the store
+    /// and the model: `(rudder, planes)`.
+    fn plane_commands(&self, store: &Store) -> (f64, [f64; 3]) {
         let limit = store.real(PLANE_LIMIT);
         if !store.boolean(FEEDBACK_ENABLED) {
-            return self.um.map(|v| v.clamp(-limit, limit));
+            return (0.0, self.um.map(|v| v.clamp(-limit, limit)));
         }
         let d = self.designed();
+        let feedforward = d.design.penalty == design::Penalty::Deviation;
+        if d.design.states == design::N30 {
+            let mut x = [0.0; design::N30];
+            for (i, xi) in x.iter_mut().enumerate().take(design::NP) {
+                *xi = store.real(U + i as Vr);
+            }
+            x[0] -= d.key.speed;
+            x[design::NP..2 * design::NP].copy_from_slice(&self.xf);
+            let um = self.um6();
+            x[2 * design::NP..].copy_from_slice(&um);
+            let out: Vec<f64> = d
+                .rows
+                .iter()
+                .zip(&d.k)
+                .map(|(&row, k)| {
+                    let ff = if feedforward { um[row] } else { 0.0 };
+                    let v: f64 = ff - (0..design::N30).map(|j| k[j] * x[j]).sum::<f64>();
+                    v.clamp(-limit, limit)
+                })
+                .collect();
+            return (out[0], [out[1], out[2], out[3]]);
+        }
         let mut x = [0.0; design::N];
         for (i, xi) in x.iter_mut().enumerate().take(design::NP) {
             *xi = store.real(U + i as Vr);
@@ -196,25 +273,44 @@ impl Mfc {
         x[0] -= d.key.speed;
         x[design::NP..design::NP + design::NM].copy_from_slice(&self.xm);
         x[design::NP + design::NM..].copy_from_slice(&self.um);
-        let feedforward = d.design.penalty == design::Penalty::Deviation;
-        std::array::from_fn(|i| {
-            let ff = if feedforward { self.um[i] } else { 0.0 };
-            let v: f64 = ff - (0..design::N).map(|j| d.k[i][j] * x[j]).sum::<f64>();
-            v.clamp(-limit, limit)
-        })
+        (
+            0.0,
+            std::array::from_fn(|i| {
+                let ff = if feedforward { self.um[i] } else { 0.0 };
+                let v: f64 = ff - (0..design::N).map(|j| d.k[i][j] * x[j]).sum::<f64>();
+                v.clamp(-limit, limit)
+            }),
+        )
     }
 
     fn publish(&self, store: &mut Store, t: f64) {
-        let up = self.plane_commands(store);
+        let (rudder, up) = self.plane_commands(store);
         for (i, &v) in up.iter().enumerate() {
             store.set_real(DELTA_S_CMD + i as Vr, v);
         }
+        store.set_real(DELTA_R_CMD, rudder);
+        let speed = self.designed().key.speed;
+        let f = &self.xf;
+        use npsauv::ix;
+        store.set_real(U_MODEL, speed + f[ix::U]);
+        store.set_real(V_MODEL, f[ix::V]);
+        store.set_real(P_MODEL, f[ix::P]);
+        store.set_real(R_MODEL, f[ix::R]);
+        store.set_real(Y_MODEL, self.y_origin + f[ix::Y]);
+        store.set_real(PHI_MODEL, f[ix::PHI]);
+        store.set_real(PSI_MODEL, f[ix::PSI]);
+        store.set_real(DELTA_R_MODEL, 0.0);
         for (i, &v) in self.xm.iter().enumerate() {
             store.set_real(W_MODEL + i as Vr, v);
         }
+        let x_nominal = self.x_origin + self.designed().key.speed * (t - self.t0.unwrap_or(t));
         store.set_real(
             X_MODEL,
-            self.x_origin + self.designed().key.speed * (t - self.t0.unwrap_or(t)),
+            if self.designed().design.states == design::N30 {
+                x_nominal + f[ix::X]
+            } else {
+                x_nominal
+            },
         );
         for (i, &v) in self.um.iter().enumerate() {
             store.set_real(DELTA_S_MODEL + i as Vr, v);
@@ -242,7 +338,7 @@ impl Model for Mfc {
     const INFO: ModelInfo = ModelInfo {
         model_name: "ModelFollowingAutopilot",
         model_identifier: "ModelFollowingAutopilot",
-        description: "Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design, stored dive/rise maneuvers; SI units",
+        description: "Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units",
         default_experiment: Experiment { start_time: 0.0, stop_time: 60.0, step_size: 0.01 },
         can_handle_variable_communication_step_size: true,
         provides_directional_derivative: false,
@@ -255,6 +351,9 @@ impl Model for Mfc {
             zoh: None,
             xm: [0.0; 4],
             um: [0.0; 3],
+            xf: [0.0; 12],
+            zoh30: None,
+            y_origin: 0.0,
             run: None,
             last_trigger: 0,
             x_origin: 0.0,
@@ -294,11 +393,13 @@ impl Model for Mfc {
         store.set_real(RICCATI_RESIDUAL + 2, ds.max_real_part());
         store.set_real(RICCATI_RESIDUAL + 3, ds.plant.rpm);
         store.set_real(RICCATI_RESIDUAL + 4, PREDICTOR_STEP);
-        let ar = ds
-            .model
-            .a
-            .select_rows(&[0, 1, 3])
-            .select_columns(&[0, 1, 3]);
+        // The model without its integrators: w q θ (19); u v w p q r φ θ (30).
+        let stable: &[usize] = if ds.states == design::N30 {
+            &[0, 1, 2, 3, 4, 5, 9, 10]
+        } else {
+            &[0, 1, 3]
+        };
+        let ar = ds.model.a.select_rows(stable).select_columns(stable);
         let model_max = auv_design::eigenvalues(&ar)
             .ok_or("eigenvalues of the model did not converge")?
             .iter()
@@ -306,7 +407,8 @@ impl Model for Mfc {
             .fold(f64::NEG_INFINITY, f64::max);
         if model_max >= 0.0 {
             return Err(format!(
-                "the reference model's w q theta subsystem is not stable at model_speed = {} (max real part {model_max})",
+                "the reference model's {} subsystem is not stable at model_speed = {} (max real part {model_max})",
+                if ds.states == design::N30 { "u v w p q r phi theta" } else { "w q theta" },
                 store.real(MODEL_SPEED)
             ));
         }
@@ -327,9 +429,21 @@ impl Model for Mfc {
             store.set_real(POLE_FIRST + 2 * i as Vr, z.re);
             store.set_real(POLE_FIRST + 2 * i as Vr + 1, z.im);
         }
+        store.set_real(STRUCTURAL_ZERO_POLES, design::FREE.len() as f64);
+        store.set_real(
+            APPLIED_MAX_POLE,
+            ds.applied_max_real_part(&d.rows)
+                .ok_or("eigenvalues of the applied closed loop did not converge")?,
+        );
         // The reference model starts level, at rest, at the plant's depth.
         self.xm = [0.0, 0.0, store.real(U + 8), 0.0];
         self.um = [0.0; 3];
+        self.xf = [0.0; 12];
+        if ds.states == design::N30 {
+            self.xf[npsauv::ix::Z] = self.xm[maneuver::Z];
+        }
+        self.zoh30 = None;
+        self.y_origin = store.real(U + 7);
         self.run = None;
         self.zoh = None;
         self.last_trigger = store.integer(MANEUVER_START);
@@ -369,7 +483,25 @@ impl Model for Mfc {
                 (ad, bd)
             }
         };
-        self.xm = maneuver::step(&ad, &bd, &self.xm, &self.um);
+        if self.designed().design.states == design::N30 {
+            let (ad, bd) = match &self.zoh30 {
+                Some((hh, ad, bd)) if *hh == h => (ad.clone(), bd.clone()),
+                _ => {
+                    let d = self.designed();
+                    let (ad, bd) = zoh(&d.design.model.a, &d.design.model.b, h);
+                    self.zoh30 = Some((h, ad.clone(), bd.clone()));
+                    (ad, bd)
+                }
+            };
+            let x = auv_design::DVector::from_column_slice(&self.xf);
+            let u = auv_design::DVector::from_column_slice(&self.um6());
+            let next = ad * x + bd * u;
+            self.xf.copy_from_slice(next.as_slice());
+            let ps = auv_design::linearize::PITCH_STATES;
+            self.xm = std::array::from_fn(|i| self.xf[ps[i]]);
+        } else {
+            self.xm = maneuver::step(&ad, &bd, &self.xm, &self.um);
+        }
         let before = self.run.map(|r| r.phase);
         self.um = self.commands(store);
         if let Some(r) = &self.run {
@@ -393,6 +525,10 @@ impl Model for Mfc {
         for v in self.xm.iter().chain(&self.um) {
             out.f64(*v);
         }
+        for v in &self.xf {
+            out.f64(*v);
+        }
+        out.f64(self.y_origin);
         out.u32(self.last_trigger as u32);
         out.f64(self.x_origin);
         out.f64(self.t0.unwrap_or(f64::NAN));
@@ -415,6 +551,10 @@ impl Model for Mfc {
         for i in 0..3 {
             self.um[i] = input.f64()?;
         }
+        for i in 0..12 {
+            self.xf[i] = input.f64()?;
+        }
+        self.y_origin = input.f64()?;
         self.last_trigger = input.u32()? as i32;
         self.x_origin = input.f64()?;
         self.t0 = Some(input.f64()?).filter(|t| !t.is_nan());

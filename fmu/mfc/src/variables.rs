@@ -113,8 +113,30 @@ const BASE: [V; 53] = [
     V::calculated_parameter("model_pole_max_real_part").unit("1/s").describe("Largest real part of the reference model's w q theta subsystem"),
 ];
 
-const fn concat() -> [V; 53 + 57 + 24] {
-    let mut out = [BASE[0]; 53 + 57 + 24];
+/// The `design_states` option (appended so that the 19-state interface keeps its value references).
+#[rustfmt::skip]
+const EXTRA: [V; 17] = [
+    V::parameter_integer("design_states", 19).describe("Composite of the design: 19 = seed 000 ch. VI pitch plane (12 plant states, w q z theta model states, 3 plane commands); 30 = the full design (12 plant, 12 model states, all 6 inputs; the rudder command is then fed back too)"),
+    V::parameter("q_u", 1.0 / (0.3048 * 0.3048)).describe("30-state only: surge error weight, as heave (not in seed 000): 10.76 per (m/s)^2"),
+    V::parameter("q_v", 1.0 / (0.3048 * 0.3048)).describe("30-state only: sway error weight, as heave (not in seed 000): 10.76 per (m/s)^2"),
+    V::parameter("q_p", 0.6).describe("30-state only: roll-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]"),
+    V::parameter("q_r", 0.6).describe("30-state only: yaw-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]"),
+    V::parameter("q_phi", 2.5).describe("30-state only: roll error weight, as pitch (not in seed 000) [per rad^2]"),
+    output("delta_r_cmd").unit("rad").describe("Rudder command, within +-plane_limit (30-state design; 0 with design_states = 19)"),
+    output("u_model").unit("m/s").describe("Reference model surge velocity, model_speed + its deviation (model_speed with design_states = 19)"),
+    output("v_model").unit("m/s").describe("Reference model sway velocity (0 with design_states = 19)"),
+    output("p_model").unit("rad/s").describe("Reference model roll rate (0 with design_states = 19)"),
+    output("r_model").unit("rad/s").describe("Reference model yaw rate (0 with design_states = 19)"),
+    output("y_model").unit("m").describe("Reference model east position: the plant's y at initialization + the model's deviation"),
+    output("phi_model").unit("rad").describe("Reference model roll (0 with design_states = 19)"),
+    output("psi_model").unit("rad").describe("Reference model heading deviation from the straight path (0 with design_states = 19)"),
+    output("delta_r_model").unit("rad").describe("Model command u_m: rudder (the stored maneuvers give 0)"),
+    V::calculated_parameter("structural_zero_poles").describe("How many of the closed-loop plant poles pole_k are structural zeros: the x y psi integrators, unobservable, with zero gain (the smallest in magnitude)"),
+    V::calculated_parameter("applied_max_pole_real_part").unit("1/s").describe("Largest real part of A_p - B_p K3 with only the rows the FMU outputs (planes, and rudder when 30-state), x y psi integrators excluded"),
+];
+
+const fn concat() -> [V; 53 + 57 + 24 + 17] {
+    let mut out = [BASE[0]; 53 + 57 + 24 + 17];
     let mut i = 0;
     while i < 53 {
         out[i] = BASE[i];
@@ -128,10 +150,14 @@ const fn concat() -> [V; 53 + 57 + 24] {
         out[i] = POLES[i - 53 - 57];
         i += 1;
     }
+    while i < 53 + 57 + 24 + 17 {
+        out[i] = EXTRA[i - 53 - 57 - 24];
+        i += 1;
+    }
     out
 }
 
-static TABLE: [V; 53 + 57 + 24] = concat();
+static TABLE: [V; 53 + 57 + 24 + 17] = concat();
 pub const VARIABLES: &[V] = &TABLE;
 
 pub const U: Vr = vr(VARIABLES, "u");
@@ -157,3 +183,16 @@ pub const K3_FIRST: Vr = vr(VARIABLES, "K3_delta_s_u");
 pub const K2_FIRST: Vr = vr(VARIABLES, "K2_delta_s_w_model");
 pub const K1_FIRST: Vr = vr(VARIABLES, "K1_delta_s_delta_s_model");
 pub const POLE_FIRST: Vr = vr(VARIABLES, "pole_1_re");
+pub const DESIGN_STATES: Vr = vr(VARIABLES, "design_states");
+pub const Q_U: Vr = vr(VARIABLES, "q_u");
+pub const DELTA_R_CMD: Vr = vr(VARIABLES, "delta_r_cmd");
+pub const U_MODEL: Vr = vr(VARIABLES, "u_model");
+pub const V_MODEL: Vr = vr(VARIABLES, "v_model");
+pub const P_MODEL: Vr = vr(VARIABLES, "p_model");
+pub const R_MODEL: Vr = vr(VARIABLES, "r_model");
+pub const Y_MODEL: Vr = vr(VARIABLES, "y_model");
+pub const PHI_MODEL: Vr = vr(VARIABLES, "phi_model");
+pub const PSI_MODEL: Vr = vr(VARIABLES, "psi_model");
+pub const DELTA_R_MODEL: Vr = vr(VARIABLES, "delta_r_model");
+pub const STRUCTURAL_ZERO_POLES: Vr = vr(VARIABLES, "structural_zero_poles");
+pub const APPLIED_MAX_POLE: Vr = vr(VARIABLES, "applied_max_pole_real_part");

@@ -17,6 +17,7 @@ struct Run {
     z_model: Vec<f64>,
     u: Vec<f64>,
     planes: Vec<Vec<f64>>,
+    rudder: Vec<f64>,
 }
 
 impl Run {
@@ -34,6 +35,33 @@ impl Run {
 
 fn run(file: &str) -> Run {
     let sc = Scenario::load(&package::workspace_root().join("scenarios").join(file)).unwrap();
+    run_scenario(file, sc)
+}
+
+/// `file` with the 30-state design: `design_states = 30` and the rudder command connected.
+fn run_30(file: &str) -> Run {
+    let path = package::workspace_root().join("scenarios").join(file);
+    let src = std::fs::read_to_string(&path).unwrap();
+    let src = src
+        .replacen(
+            "\"mfc.delta_s_cmd -> plant.delta_s_cmd\",",
+            "\"mfc.delta_s_cmd -> plant.delta_s_cmd\", \"mfc.delta_r_cmd -> plant.delta_r_cmd\",",
+            1,
+        )
+        .replacen(
+            "[instances.mfc.parameters]\n",
+            "[instances.mfc.parameters]\ndesign_states = 30\n",
+            1,
+        );
+    assert!(src.contains("design_states = 30") && src.contains("mfc.delta_r_cmd"));
+    let name = file.replace(".toml", "_30state.toml");
+    let tmp = scratch().join(&name);
+    std::fs::write(&tmp, &src).unwrap();
+    let sc = Scenario::parse(&tmp, src).unwrap();
+    run_scenario(&name, sc)
+}
+
+fn run_scenario(file: &str, sc: Scenario) -> Run {
     let mut m = Master::from_scenario(&sc, &package::ensure_project_fmu, None)
         .unwrap_or_else(|e| panic!("{file}: {e:#}"));
     let csv = scratch().join(file.replace(".toml", ".csv"));
@@ -54,6 +82,7 @@ fn run(file: &str) -> Run {
         .iter()
         .map(|n| c(n))
         .collect(),
+        rudder: c("plant.delta_r_cmd"),
     };
     assert_eq!(
         *r.time.last().unwrap(),
@@ -112,6 +141,37 @@ fn dive_with_feedback_reaches_and_holds_100_ft_and_tracks_three_times_better() {
 }
 
 #[test]
+fn thirty_state_dive_reaches_and_holds_100_ft() {
+    let fb = run_30("dive_mfc.toml");
+    let n = fb.time.len();
+    let hold_from = fb
+        .time
+        .iter()
+        .position(|&t| t >= fb.time[n - 1] - 40.0)
+        .unwrap();
+    println!(
+        "dive_mfc, design_states = 30: final depth {:.3} m, peak |z - z_model| {:.3} m, max |delta_r_cmd| {:.2e} rad",
+        fb.final_depth(),
+        fb.peak_tracking(),
+        fb.rudder.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    );
+    for k in hold_from..n {
+        assert!(
+            (fb.z[k] - TARGET).abs() <= 0.5,
+            "t = {}: z = {} not within 0.5 m of {TARGET}",
+            fb.time[k],
+            fb.z[k]
+        );
+    }
+    for p in fb.planes.iter().chain([&fb.rudder]) {
+        assert!(
+            p.iter().all(|v| v.abs() <= 0.6 + 1e-12),
+            "plane stop ±0.6 rad"
+        );
+    }
+}
+
+#[test]
 fn speed_study_runs_to_the_end() {
     println!("| vehicle speed | final depth [m] | final depth error [m] | peak abs(z - z_model) [m] | min u [m/s] |");
     for (fps, file) in [
@@ -160,4 +220,31 @@ fn design_mfc_prints_a_small_residual_and_stable_poles() {
         .iter()
         .any(|(n, v)| n == "K3_delta_s_q" && *v != 0.0));
     assert!(auv_harness::design::mfc::render(&args, &d).contains("Riccati residual"));
+}
+
+#[test]
+fn design_mfc_30_state_marks_the_structural_zeros_and_the_fed_back_poles_are_stable() {
+    let args = MfcArgs {
+        speed: 1.8288,
+        control_penalty: 2,
+        settings: vec![("design_states".to_string(), 30.0)],
+    };
+    let d = design(&args).unwrap();
+    println!(
+        "30-state: residual {:e} / {:e}, max fed-back real part {} (applied rows {})",
+        d.residual, d.residual19, d.max_real_part, d.applied_max_real_part
+    );
+    assert_eq!(d.states, 30);
+    assert!(d.residual < 1e-9 && d.residual19 < 1e-9);
+    assert_eq!(d.structural_zeros, 3);
+    assert!(d.max_real_part < 0.0 && d.applied_max_real_part < 0.0);
+    assert_eq!(d.fed_back_max_real_part(), d.max_real_part);
+    for (p, s) in d.poles.iter().zip(d.structural()) {
+        assert_eq!(s, p.0.hypot(p.1) < 1e-6, "{p:?}");
+    }
+    let text = auv_harness::design::mfc::render(&args, &d);
+    print!("{text}");
+    assert_eq!(text.matches("structural zero (x y psi").count(), 3);
+    assert_eq!(text.matches("fed back, stable").count(), 9);
+    assert!(text.contains("30-state composite"));
 }

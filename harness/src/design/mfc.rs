@@ -1,7 +1,9 @@
 //! `auv-cosim design mfc`: the design the `ModelFollowingAutopilot` FMU computes at
 //! initialization (seed 000's 19-state pitch-plane model-following composite, LQR with Table 1-2
-//! weights), read back from the FMU itself: the composite Riccati residuals, the closed-loop
-//! plant poles and the gains K3, K2, K1.
+//! weights; `--set design_states=30` for the full 30-state composite), read back from the FMU
+//! itself: the composite Riccati residuals, the closed-loop plant poles — each marked fed back or
+//! structural zero (the `x y ψ` integrators: unobservable in the cost, zero gain) — and the
+//! gains K3, K2, K1 (plane rows).
 //!
 //! The FMU is instantiated with the given parameters and initialized; every figure printed is
 //! one of its calculated parameters, so this is exactly the design a scenario runs with. The
@@ -48,6 +50,39 @@ pub struct MfcDesign {
     /// (name, value) of every gain entry.
     pub gains: Vec<(String, f64)>,
     pub model_rpm: f64,
+    /// Composite dimension (`design_states`): 19 or 30.
+    pub states: i32,
+    /// How many of `poles` are structural zeros (the smallest in magnitude).
+    pub structural_zeros: usize,
+    /// Largest real part of the loop the FMU closes (its output rows of K only), without the
+    /// structural zeros.
+    pub applied_max_real_part: f64,
+}
+
+impl MfcDesign {
+    /// For each of `poles`: is it a structural zero (one of the `structural_zeros` smallest in
+    /// magnitude)?
+    pub fn structural(&self) -> Vec<bool> {
+        let mut order: Vec<usize> = (0..self.poles.len()).collect();
+        order.sort_by(|&a, &b| {
+            let n = |k: usize| self.poles[k].0.hypot(self.poles[k].1);
+            n(a).total_cmp(&n(b))
+        });
+        let mut out = vec![false; self.poles.len()];
+        for &k in order.iter().take(self.structural_zeros) {
+            out[k] = true;
+        }
+        out
+    }
+    /// Largest real part of the poles that are not structural zeros.
+    pub fn fed_back_max_real_part(&self) -> f64 {
+        self.poles
+            .iter()
+            .zip(self.structural())
+            .filter(|(_, s)| !s)
+            .map(|(p, _)| p.0)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
 }
 
 /// Instantiate and initialize the FMU at `args` and read its design.
@@ -99,15 +134,29 @@ pub fn design(args: &MfcArgs) -> Result<MfcDesign> {
     for g in &mut gains {
         g.1 = get(&g.0)?;
     }
+    let structural_zeros = get("structural_zero_poles")? as usize;
+    let applied_max_real_part = get("applied_max_pole_real_part")?;
+    let residual = get("riccati_residual")?;
+    let residual19 = get("riccati_residual_19")?;
+    let max_real_part = get("max_pole_real_part")?;
+    let model_rpm = get("model_rpm")?;
+    let ds = md
+        .variable("design_states")
+        .context("the FMU has no variable \"design_states\"")?;
+    let mut states = [0];
+    inst.get_integer(&[ds.value_reference], &mut states)?;
     let d = MfcDesign {
-        residual: get("riccati_residual")?,
-        residual19: get("riccati_residual_19")?,
-        max_real_part: get("max_pole_real_part")?,
+        residual,
+        residual19,
+        max_real_part,
         poles,
         gains,
-        model_rpm: get("model_rpm")?,
+        model_rpm,
+        states: states[0],
+        structural_zeros,
+        applied_max_real_part,
     };
-    if d.max_real_part >= 0.0 {
+    if d.max_real_part >= 0.0 || d.applied_max_real_part >= 0.0 {
         bail!(
             "closed-loop plant pole with real part {} ≥ 0: the design is not stable",
             d.max_real_part
@@ -121,25 +170,47 @@ pub fn render(args: &MfcArgs, d: &MfcDesign) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# ModelFollowingAutopilot design (seed 000, 19-state pitch-plane composite), model_speed = {} m/s ({:.1} rpm), control_penalty = {}",
-        args.speed, d.model_rpm, args.control_penalty
+        "# ModelFollowingAutopilot design (seed 000, {}), model_speed = {} m/s ({:.1} rpm), control_penalty = {}",
+        if d.states == 30 {
+            "full 30-state composite: 12 plant + 12 model states + 6 commands"
+        } else {
+            "19-state pitch-plane composite"
+        },
+        args.speed,
+        d.model_rpm,
+        args.control_penalty
+    );
+    let (solved, unobservable) = if d.states == 30 {
+        (24, "x y psi of plant and model")
+    } else {
+        (16, "x y psi")
+    };
+    let _ = writeln!(
+        s,
+        "# Riccati residual (relative): {:.3e} ({solved}-state CARE solved; {unobservable} unobservable), {:.3e} (gain rows of the {}-state CARE)",
+        d.residual, d.residual19, d.states
     );
     let _ = writeln!(
         s,
-        "# Riccati residual (relative): {:.3e} (16-state CARE solved; x y psi unobservable), {:.3e} (gain rows of the 19-state CARE)",
-        d.residual, d.residual19
+        "# closed-loop plant poles, A_p - B_p K3 ({} structural zeros: the x y psi integrators, unobservable, zero gain; the rest fed back):",
+        d.structural_zeros
     );
-    let _ = writeln!(
-        s,
-        "# closed-loop plant poles, A_p - B_p K3 (the 3 at 0 are x y psi: no gain by design):"
-    );
-    for (re, im) in &d.poles {
-        let _ = writeln!(s, "#   {re:+.6} {im:+.6}i");
+    for ((re, im), structural) in d.poles.iter().zip(d.structural()) {
+        let tag = if structural {
+            "structural zero (x y psi integrator, no gain)"
+        } else if *re < 0.0 {
+            "fed back, stable"
+        } else {
+            "fed back, NOT STABLE"
+        };
+        let _ = writeln!(s, "#   {re:+.6} {im:+.6}i   {tag}");
     }
     let _ = writeln!(
         s,
-        "# max real part of the fed-back poles: {:.6} 1/s (all stable)",
-        d.max_real_part
+        "# max real part of the fed-back poles: {:.6} 1/s (all stable); with only the rows the FMU outputs ({}): {:.6} 1/s",
+        d.max_real_part,
+        if d.states == 30 { "rudder and planes" } else { "planes" },
+        d.applied_max_real_part
     );
     let _ = writeln!(
         s,

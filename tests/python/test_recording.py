@@ -42,3 +42,19 @@ def test_failed_run_names_the_problem(tmp_path: pathlib.Path):
                          cwd=ROOT, capture_output=True, text=True)
     assert run.returncode != 0
     assert "delta_q_cmd" in run.stderr and "bad.toml" in run.stderr, run.stderr
+
+
+def test_main_job_recording_shows_vehicle_and_reference_model(tmp_path: pathlib.Path):
+    """The README's main command: the 100 ft model-following dive."""
+    rrd = tmp_path / "dive.rrd"
+    run = subprocess.run([auv_cosim(), "run", "scenarios/dive_mfc.toml", "--rrd", str(rrd)],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    rerun = shutil.which("rerun")
+    assert rerun, "the rerun CLI (pip rerun-sdk) must be on PATH"
+    assert subprocess.run([rerun, "rrd", "verify", str(rrd)], capture_output=True).returncode == 0
+    printed = subprocess.run([rerun, "rrd", "print", str(rrd)], capture_output=True, text=True)
+    assert printed.returncode == 0, printed.stderr
+    for entity in ["/world/plant", "/world/plant_path", "/world/mfc_model", "/world/mfc_model_path",
+                   "/mfc/outputs", "/plant/outputs"]:
+        assert entity in printed.stdout, f"{entity} missing from the recording"

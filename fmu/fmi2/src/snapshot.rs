@@ -33,6 +33,12 @@ impl Writer {
         self.u64(b.len() as u64);
         self.buf.extend_from_slice(b);
     }
+    /// A fixed-length run of reals (the reader knows the length).
+    pub fn f64s(&mut self, xs: &[f64]) {
+        for &x in xs {
+            self.f64(x);
+        }
+    }
     pub(crate) fn value(&mut self, v: &Value) {
         match v {
             Value::Real(x) => {
@@ -83,6 +89,13 @@ impl<'a> Reader<'a> {
     }
     pub fn f64(&mut self) -> Result<f64, String> {
         Ok(f64::from_bits(self.u64()?))
+    }
+    /// Fill `out` with what [`Writer::f64s`] wrote.
+    pub fn f64s(&mut self, out: &mut [f64]) -> Result<(), String> {
+        for x in out {
+            *x = self.f64()?;
+        }
+        Ok(())
     }
     pub fn bytes(&mut self) -> Result<&'a [u8], String> {
         let n =

@@ -219,17 +219,13 @@ impl Model for HeadingAutopilot {
     }
 
     fn save(&self, out: &mut Writer) {
-        for x in self.x {
-            out.f64(x);
-        }
+        out.f64s(&self.x);
         out.f64(self.u);
         self.clock.save(out);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
-        for x in self.x.iter_mut() {
-            *x = input.f64()?;
-        }
+        input.f64s(&mut self.x)?;
         self.u = input.f64()?;
         self.clock = SampleClock::restore(input)?;
         Ok(())

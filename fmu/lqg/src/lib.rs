@@ -284,17 +284,13 @@ impl Model for LqgAutopilot {
     }
 
     fn save(&self, out: &mut Writer) {
-        for x in self.xi {
-            out.f64(x);
-        }
+        out.f64s(&self.xi);
         out.f64(self.u);
         self.clock.save(out);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
-        for x in self.xi.iter_mut() {
-            *x = input.f64()?;
-        }
+        input.f64s(&mut self.xi)?;
         self.u = input.f64()?;
         self.clock = SampleClock::restore(input)?;
         Ok(())

@@ -522,12 +522,9 @@ impl Model for Mfc {
     }
 
     fn save(&self, out: &mut Writer) {
-        for v in self.xm.iter().chain(&self.um) {
-            out.f64(*v);
-        }
-        for v in &self.xf {
-            out.f64(*v);
-        }
+        out.f64s(&self.xm);
+        out.f64s(&self.um);
+        out.f64s(&self.xf);
         out.f64(self.y_origin);
         out.u32(self.last_trigger as u32);
         out.f64(self.x_origin);
@@ -545,15 +542,9 @@ impl Model for Mfc {
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
-        for i in 0..4 {
-            self.xm[i] = input.f64()?;
-        }
-        for i in 0..3 {
-            self.um[i] = input.f64()?;
-        }
-        for i in 0..12 {
-            self.xf[i] = input.f64()?;
-        }
+        input.f64s(&mut self.xm)?;
+        input.f64s(&mut self.um)?;
+        input.f64s(&mut self.xf)?;
         self.y_origin = input.f64()?;
         self.last_trigger = input.u32()? as i32;
         self.x_origin = input.f64()?;

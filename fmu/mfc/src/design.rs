@@ -26,7 +26,7 @@
 
 use auv_design::linearize::{linearize, Linearization, PITCH_INPUTS, PITCH_STATES};
 use auv_design::riccati::care_residual_matrix;
-use auv_design::{eigenvalues, lqr, Complex, DMatrix, DVector};
+use auv_design::{eigenvalues, lqr, Complex, DMatrix, DVector, Lqr};
 use npsauv::{ix, Plant};
 
 /// Plant states in the composite.
@@ -241,6 +241,71 @@ fn composite(
     (a, b, q, r)
 }
 
+/// State weights must be ≥ 0 and input weights > 0, all finite.
+fn check_weights(states: &[(&str, f64)], inputs: &[f64]) -> Result<(), String> {
+    if let Some((name, v)) = states.iter().find(|(_, v)| !(*v >= 0.0 && v.is_finite())) {
+        return Err(format!("weight on {name} = {v} must be ≥ 0"));
+    }
+    if let Some(r) = inputs.iter().find(|r| !(**r > 0.0 && r.is_finite())) {
+        return Err(format!("input weight {r} must be positive"));
+    }
+    Ok(())
+}
+
+/// A reduced LQR solution put back into the full `n`-state composite.
+struct Embedded {
+    k: DMatrix<f64>,
+    /// Relative CARE residual of the plant rows of the full composite.
+    residual: f64,
+    /// Eigenvalues of `A_p − B_p K3` and of the composite `A − B K`, sorted.
+    plant_poles: Vec<Complex<f64>>,
+    composite_poles: Vec<Complex<f64>>,
+}
+
+/// Embed `s` (solved without the unweighted, unobservable `x y ψ`; `map` takes a reduced index
+/// to the full one, zero rows and columns elsewhere) into the full composite `(a, b, q, r)`, and
+/// check it there: the residual of the full Riccati equation's plant rows, and the poles.
+fn embed(
+    s: &Lqr,
+    map: impl Fn(usize) -> usize,
+    n: usize,
+    (a, b, q, r): (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>),
+    plant: &Linearization,
+) -> Result<Embedded, String> {
+    let mut k = DMatrix::zeros(NU, n);
+    for i in 0..NU {
+        for j in 0..s.k.ncols() {
+            k[(i, map(j))] = s.k[(i, j)];
+        }
+    }
+    let mut p = DMatrix::zeros(n, n);
+    for i in 0..s.p.nrows() {
+        for j in 0..s.p.ncols() {
+            p[(map(i), map(j))] = s.p[(i, j)];
+        }
+    }
+    let res = care_residual_matrix(a, b, q, r, &p);
+    let rinv = r.clone().try_inverse().ok_or("R is singular")?;
+    let g = b * &rinv * b.transpose();
+    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
+    let residual = res.rows(0, NP).norm() / scale;
+    let k3 = k.columns(0, NP).into_owned();
+    let by_real_part =
+        |x: &Complex<f64>, y: &Complex<f64>| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im));
+    let mut plant_poles = eigenvalues(&(&plant.a - &plant.b * &k3))
+        .ok_or("eigenvalues of A_p - B_p K3 did not converge")?;
+    plant_poles.sort_by(by_real_part);
+    let mut composite_poles =
+        eigenvalues(&(a - b * &k)).ok_or("eigenvalues of A - B K did not converge")?;
+    composite_poles.sort_by(by_real_part);
+    Ok(Embedded {
+        k,
+        residual,
+        plant_poles,
+        composite_poles,
+    })
+}
+
 /// Design the 19-state model-following autopilot for `plant` at the model speed `speed` [m/s].
 pub fn design(
     plant: &Plant,
@@ -249,19 +314,15 @@ pub fn design(
     penalty: Penalty,
 ) -> Result<Design, String> {
     let deviation = penalty == Penalty::Deviation;
-    for (name, v) in [
-        ("w", weights.w),
-        ("q", weights.q),
-        ("z", weights.z),
-        ("theta", weights.theta),
-    ] {
-        if !(v >= 0.0 && v.is_finite()) {
-            return Err(format!("weight on {name} = {v} must be ≥ 0"));
-        }
-    }
-    if let Some(r) = weights.r.iter().find(|r| !(**r > 0.0 && r.is_finite())) {
-        return Err(format!("input weight {r} must be positive"));
-    }
+    check_weights(
+        &[
+            ("w", weights.w),
+            ("q", weights.q),
+            ("z", weights.z),
+            ("theta", weights.theta),
+        ],
+        &weights.r,
+    )?;
     let full = linearize(plant, speed).map_err(|e| e.to_string())?;
     let model = full.pitch_plane();
     let (a, b, q, r) = composite(&full, &model, weights, deviation);
@@ -279,43 +340,18 @@ pub fn design(
             i + FREE.len()
         }
     };
-    let mut k = DMatrix::zeros(NU, N);
-    for i in 0..NU {
-        for j in 0..s.k.ncols() {
-            k[(i, map(j))] = s.k[(i, j)];
-        }
-    }
-    let mut p = DMatrix::zeros(N, N);
-    for i in 0..s.p.nrows() {
-        for j in 0..s.p.ncols() {
-            p[(map(i), map(j))] = s.p[(i, j)];
-        }
-    }
-    let res = care_residual_matrix(&a, &b, &q, &r, &p);
-    let rinv = r.clone().try_inverse().ok_or("R is singular")?;
-    let g = &b * &rinv * b.transpose();
-    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
-    let residual19 = res.rows(0, NP).norm() / scale;
-
-    let k3 = k.columns(0, NP).into_owned();
-    let acl = &full.a - &full.b * &k3;
-    let mut plant_poles =
-        eigenvalues(&acl).ok_or("eigenvalues of A_p - B_p K3 did not converge")?;
-    plant_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
-    let mut composite_poles =
-        eigenvalues(&(&a - &b * &k)).ok_or("eigenvalues of A - B K did not converge")?;
-    composite_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    let e = embed(&s, map, N, (&a, &b, &q, &r), &full)?;
     Ok(Design {
         plant: full,
         a,
         b,
         q,
         r,
-        k,
+        k: e.k,
         residual: s.residual,
-        residual19,
-        plant_poles,
-        composite_poles,
+        residual19: e.residual,
+        plant_poles: e.plant_poles,
+        composite_poles: e.composite_poles,
         penalty,
         states: N,
         pitch_model: model.clone(),
@@ -426,14 +462,7 @@ pub fn design30(
         ("phi", extra.phi),
         ("theta", weights.theta),
     ];
-    for (name, v) in pairs {
-        if !(v >= 0.0 && v.is_finite()) {
-            return Err(format!("weight on {name} = {v} must be ≥ 0"));
-        }
-    }
-    if let Some(r) = weights.r.iter().find(|r| !(**r > 0.0 && r.is_finite())) {
-        return Err(format!("input weight {r} must be positive"));
-    }
+    check_weights(&pairs, &weights.r)?;
     let full = linearize(plant, speed).map_err(|e| e.to_string())?;
     let all_inputs: Vec<usize> = (0..NU).collect();
     let (a, b, q) = composite_full(&full, &full, &pairs, deviation);
@@ -455,32 +484,7 @@ pub fn design30(
             i - 2 * nk + 2 * NP
         }
     };
-    let mut k = DMatrix::zeros(NU, N30);
-    for i in 0..NU {
-        for j in 0..s.k.ncols() {
-            k[(i, map(j))] = s.k[(i, j)];
-        }
-    }
-    let mut p = DMatrix::zeros(N30, N30);
-    for i in 0..s.p.nrows() {
-        for j in 0..s.p.ncols() {
-            p[(map(i), map(j))] = s.p[(i, j)];
-        }
-    }
-    let res = care_residual_matrix(&a, &b, &q, &r, &p);
-    let rinv = r.clone().try_inverse().ok_or("R is singular")?;
-    let g = &b * &rinv * b.transpose();
-    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
-    let residual_full = res.rows(0, NP).norm() / scale;
-
-    let k3 = k.columns(0, NP).into_owned();
-    let acl = &full.a - &full.b * &k3;
-    let mut plant_poles =
-        eigenvalues(&acl).ok_or("eigenvalues of A_p - B_p K3 did not converge")?;
-    plant_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
-    let mut composite_poles =
-        eigenvalues(&(&a - &b * &k)).ok_or("eigenvalues of A - B K did not converge")?;
-    composite_poles.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    let e = embed(&s, map, N30, (&a, &b, &q, &r), &full)?;
     Ok(Design {
         pitch_model: full.pitch_plane(),
         model: full.clone(),
@@ -489,11 +493,11 @@ pub fn design30(
         b,
         q,
         r,
-        k,
+        k: e.k,
         residual: s.residual,
-        residual19: residual_full,
-        plant_poles,
-        composite_poles,
+        residual19: e.residual,
+        plant_poles: e.plant_poles,
+        composite_poles: e.composite_poles,
         penalty,
         states: N30,
     })

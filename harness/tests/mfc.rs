@@ -38,29 +38,6 @@ fn run(file: &str) -> Run {
     run_scenario(file, sc)
 }
 
-/// `file` with the 30-state design: `design_states = 30` and the rudder command connected.
-fn run_30(file: &str) -> Run {
-    let path = package::workspace_root().join("scenarios").join(file);
-    let src = std::fs::read_to_string(&path).unwrap();
-    let src = src
-        .replacen(
-            "\"mfc.delta_s_cmd -> plant.delta_s_cmd\",",
-            "\"mfc.delta_s_cmd -> plant.delta_s_cmd\", \"mfc.delta_r_cmd -> plant.delta_r_cmd\",",
-            1,
-        )
-        .replacen(
-            "[instances.mfc.parameters]\n",
-            "[instances.mfc.parameters]\ndesign_states = 30\n",
-            1,
-        );
-    assert!(src.contains("design_states = 30") && src.contains("mfc.delta_r_cmd"));
-    let name = file.replace(".toml", "_30state.toml");
-    let tmp = scratch().join(&name);
-    std::fs::write(&tmp, &src).unwrap();
-    let sc = Scenario::parse(&tmp, src).unwrap();
-    run_scenario(&name, sc)
-}
-
 fn run_scenario(file: &str, sc: Scenario) -> Run {
     let mut m = Master::from_scenario(&sc, &package::ensure_project_fmu, None)
         .unwrap_or_else(|e| panic!("{file}: {e:#}"));
@@ -142,7 +119,7 @@ fn dive_with_feedback_reaches_and_holds_100_ft_and_tracks_three_times_better() {
 
 #[test]
 fn thirty_state_dive_reaches_and_holds_100_ft() {
-    let fb = run_30("dive_mfc.toml");
+    let fb = run("dive_mfc_30state.toml");
     let n = fb.time.len();
     let hold_from = fb
         .time

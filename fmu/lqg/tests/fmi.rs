@@ -151,6 +151,8 @@ fn closed_loop(
         let u = get(p, "delta_s_cmd");
         if sample {
             set(p, "depth_meas", x[(2, 0)] * FT);
+            // Read only with use_pitch_rate; q is in rad/s in both unit systems.
+            set(p, "pitch_rate_meas", x[(0, 0)]);
         }
         p.do_step(t, h).unwrap();
         t += h;
@@ -184,6 +186,31 @@ fn disturbance_observer_converges_and_depth_returns_to_reference() {
     let (_, z, w_hat, _) = *closed_loop(&mut q, 0.2, 400, 150, 0.2, 1.0).last().unwrap();
     assert_eq!(w_hat, 0.0);
     assert!((z - 1.0).abs() > 0.05, "z = {z}");
+}
+
+/// With the pitch-rate gyro as a second observer input the design changes (other observer
+/// gains), the loop still settles on the reference and the estimate agrees with the truth.
+#[test]
+fn pitch_rate_measurement_feeds_the_observer() {
+    let mut depth_only = init(&seed001(true));
+    let mut settings = seed001(true);
+    settings.push(B("use_pitch_rate", true));
+    let mut with_rate = init(&settings);
+    let l = |p: &mut Instance<LqgAutopilot>| {
+        (1..=4)
+            .map(|i| get(p, &format!("L_{i}")))
+            .collect::<Vec<_>>()
+    };
+    let (l0, l1) = (l(&mut depth_only), l(&mut with_rate));
+    assert!(
+        l0.iter().zip(&l1).any(|(a, b)| (a - b).abs() > 1e-6),
+        "{l0:?} vs {l1:?}"
+    );
+    let run = closed_loop(&mut with_rate, 0.2, 400, 150, 0.2, 1.0);
+    let (_, z, w_hat, z_hat) = *run.last().unwrap();
+    assert!((z - 1.0).abs() < 1e-6, "z = {z}");
+    assert!((w_hat - 0.2).abs() < 1e-6, "w_hat = {w_hat}");
+    assert!((z_hat - z).abs() < 1e-6);
 }
 
 #[test]

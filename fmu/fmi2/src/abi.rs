@@ -626,6 +626,20 @@ macro_rules! export_fmu {
             use $crate::types::*;
             type M = super::Fmi2ExportedModel;
 
+            /// These entry points as a table, for tests and benches that call them.
+            pub const C_ABI: $crate::testing::CAbi = $crate::testing::CAbi {
+                info: <M as $crate::Model>::INFO,
+                variables: <M as $crate::Model>::VARIABLES,
+                instantiate: fmi2Instantiate,
+                setup_experiment: fmi2SetupExperiment,
+                enter_initialization_mode: fmi2EnterInitializationMode,
+                exit_initialization_mode: fmi2ExitInitializationMode,
+                set_real: fmi2SetReal,
+                set_integer: fmi2SetInteger,
+                set_boolean: fmi2SetBoolean,
+                get_real: fmi2GetReal,
+            };
+
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 abi::types_platform()

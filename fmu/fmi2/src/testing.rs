@@ -1,11 +1,15 @@
-//! Checks every model crate runs in its tests, through the safe instance
-//! API: one implementation instead of a copy per FMU.
+//! Checks every model crate runs in its tests: through the safe instance API,
+//! and through its own C entry points ([`CAbi`]); one implementation instead
+//! of a copy per FMU.
 
 use crate::description::guid;
 use crate::instance::Instance;
 use crate::logger::Logger;
 use crate::model::Model;
-use crate::variables::{vr_by_name, Kind, Value};
+use crate::types::{Boolean, CallbackFunctions, Component, Integer, Real, Status, ValueReference};
+use crate::variables::{vr_by_name, Kind, Value, Variable};
+use crate::ModelInfo;
+use std::ffi::{c_char, c_int, CString};
 
 /// A fresh instance without a logger, `settings` (parameters or input start
 /// values; Integers and Booleans given as numbers) applied, initialized at t = 0.
@@ -89,5 +93,113 @@ pub fn serialized_state_continues_identically<M: Model>(
             "step {} after restoring differs from the original run",
             k + 1
         )),
+    }
+}
+
+/// A model crate's own exported C functions, for tests and benches that
+/// call them as an importer would. `export_fmu!` defines one as
+/// `fmi2_exports::C_ABI`; variables are addressed by name.
+pub struct CAbi {
+    pub info: ModelInfo,
+    pub variables: &'static [Variable],
+    pub instantiate: unsafe extern "C" fn(
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const CallbackFunctions,
+        Boolean,
+        Boolean,
+    ) -> Component,
+    pub setup_experiment:
+        unsafe extern "C" fn(Component, Boolean, Real, Real, Boolean, Real) -> Status,
+    pub enter_initialization_mode: unsafe extern "C" fn(Component) -> Status,
+    pub exit_initialization_mode: unsafe extern "C" fn(Component) -> Status,
+    pub set_real:
+        unsafe extern "C" fn(Component, *const ValueReference, usize, *const Real) -> Status,
+    pub set_integer:
+        unsafe extern "C" fn(Component, *const ValueReference, usize, *const Integer) -> Status,
+    pub set_boolean:
+        unsafe extern "C" fn(Component, *const ValueReference, usize, *const Boolean) -> Status,
+    pub get_real:
+        unsafe extern "C" fn(Component, *const ValueReference, usize, *mut Real) -> Status,
+}
+
+// Every `c` passed below must be a component this table's `instantiate`
+// returned (or null, which the layer refuses): test helpers, not an API.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
+impl CAbi {
+    fn vr(&self, name: &str) -> ValueReference {
+        vr_by_name(self.variables, name)
+            .unwrap_or_else(|| panic!("{} has no variable {name:?}", self.info.model_name))
+    }
+
+    /// The GUID the model's description carries.
+    pub fn guid(&self) -> CString {
+        CString::new(guid(&self.info, self.variables)).expect("a GUID has no NUL")
+    }
+
+    /// A fresh co-simulation instance called `name`, without a logger.
+    pub fn instantiate(&self, name: &str) -> Component {
+        let name = CString::new(name).expect("instance name without NUL");
+        let f = CallbackFunctions::none();
+        // SAFETY: valid strings and callbacks for the duration of the call.
+        let c = unsafe {
+            (self.instantiate)(
+                name.as_ptr(),
+                1,
+                self.guid().as_ptr(),
+                std::ptr::null(),
+                &f,
+                0,
+                0,
+            )
+        };
+        assert!(
+            !c.is_null(),
+            "fmi2Instantiate refused {}",
+            self.info.model_name
+        );
+        c
+    }
+
+    /// fmi2SetupExperiment at t = 0 (no stop time), then enter and exit
+    /// initialization mode: the first status that is not fmi2OK, else fmi2OK.
+    pub fn initialize(&self, c: Component) -> Status {
+        // SAFETY: `c` is an instance of this library.
+        unsafe {
+            [
+                (self.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+                (self.enter_initialization_mode)(c),
+                (self.exit_initialization_mode)(c),
+            ]
+        }
+        .into_iter()
+        .find(|&s| s != Status::Ok)
+        .unwrap_or(Status::Ok)
+    }
+
+    pub fn set_real(&self, c: Component, name: &str, x: f64) -> Status {
+        // SAFETY: one value reference, one value.
+        unsafe { (self.set_real)(c, &self.vr(name), 1, &x) }
+    }
+
+    pub fn set_integer(&self, c: Component, name: &str, k: i32) -> Status {
+        // SAFETY: one value reference, one value.
+        unsafe { (self.set_integer)(c, &self.vr(name), 1, &k) }
+    }
+
+    pub fn set_boolean(&self, c: Component, name: &str, b: bool) -> Status {
+        // SAFETY: one value reference, one value.
+        unsafe { (self.set_boolean)(c, &self.vr(name), 1, &(b as Boolean)) }
+    }
+
+    /// The Real called `name`; panics unless fmi2GetReal returns fmi2OK.
+    pub fn get_real(&self, c: Component, name: &str) -> f64 {
+        let mut x = f64::NAN;
+        // SAFETY: one value reference, one slot.
+        let status = unsafe { (self.get_real)(c, &self.vr(name), 1, &mut x) };
+        assert_eq!(status, Status::Ok, "get {name}");
+        x
     }
 }

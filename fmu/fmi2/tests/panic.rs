@@ -1,9 +1,7 @@
 //! A model that panics: the ABI returns fmi2Fatal and the process lives on.
 
-use fmi2::types::{CallbackFunctions, Status};
+use fmi2::types::Status;
 use fmi2::{Experiment, Logger, Model, ModelInfo, Step, Store, Variable};
-use std::ffi::CString;
-use std::ptr::null;
 
 #[derive(Clone)]
 struct Fragile;
@@ -41,15 +39,9 @@ use fmi2_exports::*;
 
 #[test]
 fn a_panic_becomes_fmi2_fatal() {
-    let guid = CString::new(fmi2::description::guid(&Fragile::INFO, Fragile::VARIABLES)).unwrap();
-    let name = CString::new("f").unwrap();
-    let f = CallbackFunctions::none();
+    let c = C_ABI.instantiate("f");
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
     unsafe {
-        let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &f, 0, 0);
-        assert!(!c.is_null());
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
-        assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(c), Status::Ok);
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), Status::Ok);
         assert_eq!(fmi2SetReal(c, &0, 1, &2.0), Status::Ok);
         assert_eq!(fmi2DoStep(c, 0.1, 0.1, 1), Status::Fatal);

@@ -5,72 +5,32 @@
 use auv_design::{step_metrics, zoh, DMatrix, DVector};
 use auv_pid::fmi2_exports::*;
 use auv_pid::{variables::VARIABLES, wrap, PidAutopilot};
-use fmi2::types::{CallbackFunctions, Component, FmuStatePtr, Status};
+use fmi2::types::{Component, FmuStatePtr, Status};
 use fmi2::{vr, Model, Store};
-use std::ffi::CString;
-use std::ptr::{null, null_mut};
-
-fn vref(name: &str) -> u32 {
-    vr(VARIABLES, name)
-}
+use std::ptr::null_mut;
 
 fn instantiate() -> Component {
-    let guid = CString::new(fmi2::description::guid(
-        &PidAutopilot::INFO,
-        PidAutopilot::VARIABLES,
-    ))
-    .unwrap();
-    let name = CString::new("pid").unwrap();
-    let f = CallbackFunctions::none();
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &f, 0, 0) };
-    assert!(!c.is_null());
-    c
+    C_ABI.instantiate("pid")
 }
 
 fn set(c: Component, name: &str, x: f64) {
-    assert_eq!(
-        unsafe { fmi2SetReal(c, &vref(name), 1, &x) },
-        Status::Ok,
-        "set {name}"
-    );
+    assert_eq!(C_ABI.set_real(c, name, x), Status::Ok, "set {name}");
 }
 
 fn set_int(c: Component, name: &str, k: i32) {
-    assert_eq!(
-        unsafe { fmi2SetInteger(c, &vref(name), 1, &k) },
-        Status::Ok,
-        "set {name}"
-    );
+    assert_eq!(C_ABI.set_integer(c, name, k), Status::Ok, "set {name}");
 }
 
 fn set_bool(c: Component, name: &str, b: bool) {
-    let k = b as i32;
-    assert_eq!(
-        unsafe { fmi2SetBoolean(c, &vref(name), 1, &k) },
-        Status::Ok,
-        "set {name}"
-    );
+    assert_eq!(C_ABI.set_boolean(c, name, b), Status::Ok, "set {name}");
 }
 
 fn get(c: Component, name: &str) -> f64 {
-    let mut x = f64::NAN;
-    assert_eq!(
-        unsafe { fmi2GetReal(c, &vref(name), 1, &mut x) },
-        Status::Ok,
-        "get {name}"
-    );
-    x
+    C_ABI.get_real(c, name)
 }
 
 fn initialize(c: Component) -> Status {
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
-        let s = fmi2EnterInitializationMode(c);
-        if s != Status::Ok {
-            return s;
-        }
-        fmi2ExitInitializationMode(c)
-    }
+    C_ABI.initialize(c)
 }
 
 fn step(c: Component, t: f64, h: f64) -> Status {
@@ -250,11 +210,7 @@ fn bad_parameters_are_refused_at_initialization() {
     free(c);
     // NaN is refused by fmi2SetReal already ...
     let c = instantiate();
-    let nan = f64::NAN;
-    assert_eq!(
-        unsafe { fmi2SetReal(c, &vref("kp_pitch"), 1, &nan) },
-        Status::Error
-    );
+    assert_eq!(C_ABI.set_real(c, "kp_pitch", f64::NAN), Status::Error);
     free(c);
     // ... and by the model's own check, with messages naming the parameter.
     let logger = fmi2::Logger::new(None, null_mut(), "pid", false);
@@ -264,7 +220,7 @@ fn bad_parameters_are_refused_at_initialization() {
         ("kd_heading", f64::INFINITY),
     ] {
         let mut store = Store::from_table(VARIABLES);
-        store.set_real(vref(name), x);
+        store.set_real(vr(VARIABLES, name), x);
         let mut m = PidAutopilot::new(&store);
         let err = m.initialize(&mut store, &logger).unwrap_err();
         assert!(err.contains(name), "{err}");

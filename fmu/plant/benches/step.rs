@@ -4,34 +4,21 @@
 //! Run: cargo bench -p auv-plant --bench step
 
 use auv_plant::fmi2_exports::*;
-use auv_plant::{variables::VARIABLES, AuvPlant};
-use fmi2::types::{CallbackFunctions, Status};
-use fmi2::{vr, Model};
-use std::ffi::CString;
+use fmi2::types::Status;
 use std::hint::black_box;
-use std::ptr::null;
 use std::time::Instant;
 
 fn main() {
-    let guid = CString::new(fmi2::description::guid(
-        &AuvPlant::INFO,
-        AuvPlant::VARIABLES,
-    ))
-    .unwrap();
-    let name = CString::new("bench").unwrap();
-    let f = CallbackFunctions::none();
     let h = 0.01;
     let steps = 200_000;
     let mut best = f64::INFINITY;
     for _ in 0..5 {
+        let c = C_ABI.instantiate("bench");
+        assert_eq!(C_ABI.initialize(c), Status::Ok);
+        // A maneuvering vehicle: planes and rudder deflected.
+        assert_eq!(C_ABI.set_real(c, "delta_s_cmd", 0.05), Status::Ok);
+        assert_eq!(C_ABI.set_real(c, "delta_r_cmd", 0.1), Status::Ok);
         unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &f, 0, 0);
-            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
-            fmi2EnterInitializationMode(c);
-            fmi2ExitInitializationMode(c);
-            // A maneuvering vehicle: planes and rudder deflected.
-            let vrs = [vr(VARIABLES, "delta_s_cmd"), vr(VARIABLES, "delta_r_cmd")];
-            fmi2SetReal(c, vrs.as_ptr(), 2, [0.05, 0.1].as_ptr());
             let start = Instant::now();
             for k in 0..steps {
                 let st = fmi2DoStep(c, black_box(k as f64 * h), h, 1);

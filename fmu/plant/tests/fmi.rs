@@ -3,7 +3,7 @@
 use auv_plant::fmi2_exports::*;
 use auv_plant::{variables::VARIABLES, AuvPlant};
 use fmi2::types::{CallbackFunctions, Component, FmuStatePtr, Status};
-use fmi2::{vr, Model};
+use fmi2::vr;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
@@ -11,35 +11,17 @@ fn vref(name: &str) -> u32 {
     vr(VARIABLES, name)
 }
 
-fn guid() -> CString {
-    CString::new(fmi2::description::guid(
-        &AuvPlant::INFO,
-        AuvPlant::VARIABLES,
-    ))
-    .unwrap()
-}
-
 /// A fresh instance without a logger.
 fn instantiate() -> Component {
-    let name = CString::new("plant").unwrap();
-    let f = CallbackFunctions::none();
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid().as_ptr(), null(), &f, 0, 0) };
-    assert!(!c.is_null());
-    c
+    C_ABI.instantiate("plant")
 }
 
 fn set(c: Component, name: &str, x: f64) -> Status {
-    unsafe { fmi2SetReal(c, &vref(name), 1, &x) }
+    C_ABI.set_real(c, name, x)
 }
 
 fn get(c: Component, name: &str) -> f64 {
-    let mut x = f64::NAN;
-    assert_eq!(
-        unsafe { fmi2GetReal(c, &vref(name), 1, &mut x) },
-        Status::Ok,
-        "get {name}"
-    );
-    x
+    C_ABI.get_real(c, name)
 }
 
 fn all_reals(c: Component) -> Vec<f64> {
@@ -290,7 +272,7 @@ fn bad_references_arrays_and_values_are_errors() {
         let name = CString::new("p").unwrap();
         assert!(fmi2Instantiate(name.as_ptr(), 1, bad.as_ptr(), null(), &f, 0, 0).is_null());
         assert!(
-            fmi2Instantiate(name.as_ptr(), 0, guid().as_ptr(), null(), &f, 0, 0).is_null(),
+            fmi2Instantiate(name.as_ptr(), 0, C_ABI.guid().as_ptr(), null(), &f, 0, 0).is_null(),
             "model exchange"
         );
     }
@@ -303,7 +285,7 @@ fn errors_name_the_variable_and_the_call() {
     let mut inst = Instance::<AuvPlant>::new(
         fmi2::Logger::new(None, null_mut(), "p", false),
         1,
-        guid().to_str().unwrap(),
+        C_ABI.guid().to_str().unwrap(),
     )
     .unwrap();
     let e = inst

@@ -3,55 +3,24 @@
 use auv_design::{dstep, step_response, zoh, DMatrix};
 use auv_statespace::fmi2_exports::*;
 use auv_statespace::{variables::VARIABLES, StateSpace};
-use fmi2::types::{CallbackFunctions, Component, Status};
-use fmi2::{vr, Model};
-use std::ffi::CString;
-use std::ptr::{null, null_mut};
-
-fn vref(name: &str) -> u32 {
-    vr(VARIABLES, name)
-}
-
-fn guid() -> CString {
-    CString::new(fmi2::description::guid(
-        &StateSpace::INFO,
-        StateSpace::VARIABLES,
-    ))
-    .unwrap()
-}
+use fmi2::types::{Component, Status};
+use fmi2::vr;
+use std::ptr::null_mut;
 
 fn instantiate() -> Component {
-    let name = CString::new("ss").unwrap();
-    let f = CallbackFunctions::none();
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid().as_ptr(), null(), &f, 0, 0) };
-    assert!(!c.is_null());
-    c
+    C_ABI.instantiate("ss")
 }
 
 fn set(c: Component, name: &str, x: f64) {
-    assert_eq!(
-        unsafe { fmi2SetReal(c, &vref(name), 1, &x) },
-        Status::Ok,
-        "set {name}"
-    );
+    assert_eq!(C_ABI.set_real(c, name, x), Status::Ok, "set {name}");
 }
 
 fn set_int(c: Component, name: &str, k: i32) {
-    assert_eq!(
-        unsafe { fmi2SetInteger(c, &vref(name), 1, &k) },
-        Status::Ok,
-        "set {name}"
-    );
+    assert_eq!(C_ABI.set_integer(c, name, k), Status::Ok, "set {name}");
 }
 
 fn get(c: Component, name: &str) -> f64 {
-    let mut x = f64::NAN;
-    assert_eq!(
-        unsafe { fmi2GetReal(c, &vref(name), 1, &mut x) },
-        Status::Ok,
-        "get {name}"
-    );
-    x
+    C_ABI.get_real(c, name)
 }
 
 /// A system into the parameters: sizes, matrices (1-based names).
@@ -70,11 +39,7 @@ fn load(c: Component, a: &DMatrix<f64>, b: &DMatrix<f64>, cm: &DMatrix<f64>, mod
 }
 
 fn initialize(c: Component) -> Status {
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
-        assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
-        fmi2ExitInitializationMode(c)
-    }
+    C_ABI.initialize(c)
 }
 
 /// Seed 002 eq. 59 (states q θ z, stern plane input, C = I).
@@ -229,17 +194,18 @@ fn bad_parameters_are_errors_naming_them() {
         let mut inst = Instance::<StateSpace>::new(
             fmi2::Logger::new(None, null_mut(), "ss", false),
             1,
-            guid().to_str().unwrap(),
+            C_ABI.guid().to_str().unwrap(),
         )
         .unwrap();
         inst.set(
             "fmi2SetInteger",
             Kind::Integer,
-            &[vref("mode")],
+            &[vr(VARIABLES, "mode")],
             &[Value::Integer(2)],
         )
         .unwrap();
-        inst.set("fmi2Set", kind, &[vref(name)], &[value]).unwrap();
+        inst.set("fmi2Set", kind, &[vr(VARIABLES, name)], &[value])
+            .unwrap();
         inst.setup_experiment(0.0, None).unwrap();
         inst.enter_initialization_mode().unwrap();
         let e = inst.exit_initialization_mode().unwrap_err();
@@ -247,9 +213,6 @@ fn bad_parameters_are_errors_naming_them() {
     }
     // Non-finite matrix entries never get in.
     let c = instantiate();
-    assert_eq!(
-        unsafe { fmi2SetReal(c, &vref("A[1,1]"), 1, &f64::NAN) },
-        Status::Error
-    );
+    assert_eq!(C_ABI.set_real(c, "A[1,1]", f64::NAN), Status::Error);
     unsafe { fmi2FreeInstance(c) };
 }

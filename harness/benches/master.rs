@@ -36,7 +36,7 @@ fn main() {
         i.exit_initialization_mode().unwrap();
         let t = Instant::now();
         for n in 0..steps {
-            i.get_real(&vrs, &mut out).unwrap();
+            i.get(&vrs, &mut out).unwrap();
             i.do_step(n as f64 * h, h).unwrap();
         }
         raw = raw.min(t.elapsed().as_secs_f64() / steps as f64);

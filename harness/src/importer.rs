@@ -1,88 +1,77 @@
 //! Loading an `.fmu` through the FMI 2.0 C ABI, the way any third-party master would.
 //!
 //! [`Fmu::load`] unzips the archive into a private temporary directory (deleted when the `Fmu` is
-//! dropped), parses `modelDescription.xml`, `dlopen`s `binaries/linux64/<id>.so` and resolves all
-//! 34 co-simulation functions up front, so a broken FMU fails at load time with the name of the
-//! missing symbol rather than half-way through a run. [`Instance`] wraps one `fmi2Component`
-//! with safe, typed calls: every call returns `Result`, with an [`FmiError`] that names the
-//! instance, the FMI function, the status and the FMU's last log message. Warnings are logged
-//! and treated as success.
+//! dropped), parses `modelDescription.xml`, `dlopen`s `binaries/linux64/<id>.so` (saying which
+//! platforms the FMU has instead when it has no linux64 binary, or only sources) and resolves its
+//! functions. The functions every co-simulation run calls are required: an FMU without one fails
+//! at load with the name of the missing symbol, not half-way through a run. The others (reset,
+//! debug logging, FMU state, directional derivatives, status queries) are optional, as in fmpy
+//! and FMI Library: an FMU without them loads, and calling one is an [`FmiError`] that names it.
+//!
+//! [`Instance`] wraps one `fmi2Component` with safe, typed calls: every call returns `Result`,
+//! with an [`FmiError`] that names the instance, the FMI function, how it failed and the FMU's
+//! last log message. Warnings are logged and treated as success. Values move through one
+//! generic pair, [`Instance::get`] and [`Instance::set`], typed by [`FmiValue`]. The FMI
+//! vocabulary (statuses, C types, variable attributes) is `fmi2-schema`'s, shared with the
+//! export layer.
 
-use crate::logger::{auv_harness_fmi2_logger, Fmi2CallbackLogger, LoggerEnv};
+use crate::logger::{auv_harness_fmi2_logger, LoggerEnv};
 use crate::model_description::ModelDescription;
 use anyhow::{anyhow, bail, Context, Result};
+use fmi2_schema::c::{Boolean, CallbackFunctions, Component, ValueReference};
+pub use fmi2_schema::Status;
+use fmi2_schema::{InvalidStatus, StatusKind, Type, ValueType};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-pub type Fmi2Component = *mut c_void;
-pub type Fmi2Status = c_int;
-pub type Fmi2Boolean = c_int;
-pub type Fmi2Vr = u32;
-
-/// `fmi2Status`, as returned by every call.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok,
-    Warning,
-    Discard,
-    Error,
-    Fatal,
-    Pending,
-    /// A value outside the enum (a broken FMU); treated like Fatal.
-    Invalid(c_int),
+/// How an FMI call failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure {
+    /// The function returned this status (Discard, Error, Fatal or Pending).
+    Returned(Status),
+    /// The function returned a number that is not an `fmi2Status`.
+    Invalid(InvalidStatus),
+    /// `fmi2Instantiate` returned NULL.
+    Null,
+    /// The FMU does not export this optional function.
+    Missing,
+    /// The call was not made because its arguments cannot be passed to C.
+    NotCalled(&'static str),
 }
 
-impl Status {
-    pub fn from_raw(s: c_int) -> Self {
-        match s {
-            0 => Self::Ok,
-            1 => Self::Warning,
-            2 => Self::Discard,
-            3 => Self::Error,
-            4 => Self::Fatal,
-            5 => Self::Pending,
-            x => Self::Invalid(x),
-        }
-    }
-
-    /// Name of a raw status code, for log lines.
-    pub fn name_of(s: c_int) -> String {
-        Self::from_raw(s).to_string()
-    }
-}
-
-impl fmt::Display for Status {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Ok => write!(f, "OK"),
-            Self::Warning => write!(f, "Warning"),
-            Self::Discard => write!(f, "Discard"),
-            Self::Error => write!(f, "Error"),
-            Self::Fatal => write!(f, "Fatal"),
-            Self::Pending => write!(f, "Pending"),
-            Self::Invalid(x) => write!(f, "invalid status {x}"),
-        }
-    }
-}
-
-/// A failed FMI call: which instance, which function, what status, what the FMU said.
+/// A failed FMI call: which instance, which function, how it failed, what the FMU said.
 #[derive(Debug, Clone)]
 pub struct FmiError {
     pub instance: String,
     pub call: &'static str,
-    pub status: Status,
+    pub failure: Failure,
     pub message: Option<String>,
 }
 
 impl fmt::Display for FmiError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "instance '{}': {} returned {}",
-            self.instance, self.call, self.status
-        )?;
+        let (instance, call) = (&self.instance, self.call);
+        match &self.failure {
+            Failure::Returned(Status::Pending) => write!(
+                f,
+                "instance '{instance}': {call} returned Pending: the FMU wants to step \
+                 asynchronously, which this master does not support (it passes no stepFinished \
+                 callback, so FMI 2.0 requires fmi2DoStep to finish before it returns)"
+            )?,
+            Failure::Returned(s) => write!(f, "instance '{instance}': {call} returned {s}")?,
+            Failure::Invalid(e) => write!(f, "instance '{instance}': {call} returned {e}")?,
+            Failure::Null => write!(f, "instance '{instance}': {call} returned NULL")?,
+            Failure::Missing => write!(
+                f,
+                "instance '{instance}': the FMU does not provide {call} (an optional function it \
+                 may leave out)"
+            )?,
+            Failure::NotCalled(why) => {
+                write!(f, "instance '{instance}': {call} not called: {why}")?
+            }
+        }
         if let Some(m) = &self.message {
             write!(f, " (FMU said: {m})")?;
         }
@@ -92,90 +81,209 @@ impl fmt::Display for FmiError {
 
 impl std::error::Error for FmiError {}
 
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-struct CallbackFunctions {
-    logger: Fmi2CallbackLogger,
-    allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    free_memory: unsafe extern "C" fn(*mut c_void),
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
-    component_environment: *mut c_void,
-}
-
+/// Raw returns of the foreign functions: a broken FMU may return any int, so statuses cross
+/// as `c_int` and become [`Status`] in [`Instance::check`].
+type Raw = c_int;
 type Str = *const c_char;
-type Comp = Fmi2Component;
-type Vr = *const Fmi2Vr;
+type Comp = Component;
+type Vr = *const ValueReference;
 
 macro_rules! fmi2_functions {
-    ($($field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
-        /// The 34 FMI 2.0 co-simulation entry points, resolved at load time.
-        #[allow(dead_code)]
-        struct Functions {
+    (
+        required { $($field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)* }
+        optional { $($ofield:ident : $osym:literal => fn($($oarg:ty),*) $(-> $oret:ty)?;)* }
+    ) => {
+        /// The FMI 2.0 entry points the harness calls, resolved at load time. Opaque outside
+        /// this module; [`FmiValue`] implementations receive it to pick their functions.
+        pub struct Functions {
             $($field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
+            $($ofield: Option<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>,)*
         }
 
-        /// Every symbol we require, in declaration order (for messages and tests).
-        pub const FMI2_CS_SYMBOLS: &[&str] = &[$($sym),*];
+        /// The functions every co-simulation run calls: an FMU without one is refused at load.
+        pub const FMI2_REQUIRED_SYMBOLS: &[&str] = &[$($sym),*];
+        /// The functions only some uses call; an FMU may leave them out.
+        pub const FMI2_OPTIONAL_SYMBOLS: &[&str] = &[$($osym),*];
 
         impl Functions {
-            /// dlsym every symbol; the first missing one is the error.
+            /// dlsym every function; the first missing required one is the error.
             unsafe fn resolve(handle: *mut c_void, lib: &Path) -> Result<Self> {
                 Ok(Self {
-                    $($field: {
-                        let name = concat!($sym, "\0");
-                        // SAFETY: handle is a live dlopen handle; name is NUL-terminated.
-                        let p = unsafe { libc::dlsym(handle, name.as_ptr() as *const c_char) };
-                        if p.is_null() {
-                            bail!("{}: missing FMI 2.0 symbol {}", lib.display(), $sym);
-                        }
+                    $($field: match unsafe { symbol(handle, concat!($sym, "\0")) } {
                         // SAFETY: the FMI standard fixes the signature of this symbol.
-                        unsafe { std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p) }
+                        Some(p) => unsafe {
+                            std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
+                        },
+                        None => bail!(
+                            "{}: missing FMI 2.0 function {} (every co-simulation run calls it)",
+                            lib.display(),
+                            $sym
+                        ),
                     },)*
+                    $($ofield: unsafe { symbol(handle, concat!($osym, "\0")) }.map(|p| {
+                        // SAFETY: the FMI standard fixes the signature of this symbol.
+                        unsafe {
+                            std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($oarg),*) $(-> $oret)?>(p)
+                        }
+                    }),)*
                 })
             }
         }
     };
 }
 
-fmi2_functions! {
-    get_types_platform: "fmi2GetTypesPlatform" => fn() -> Str;
-    get_version: "fmi2GetVersion" => fn() -> Str;
-    set_debug_logging: "fmi2SetDebugLogging" => fn(Comp, Fmi2Boolean, usize, *const Str) -> Fmi2Status;
-    instantiate: "fmi2Instantiate" => fn(Str, c_int, Str, Str, *const CallbackFunctions, Fmi2Boolean, Fmi2Boolean) -> Comp;
-    free_instance: "fmi2FreeInstance" => fn(Comp);
-    setup_experiment: "fmi2SetupExperiment" => fn(Comp, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
-    enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Comp) -> Fmi2Status;
-    exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Comp) -> Fmi2Status;
-    terminate: "fmi2Terminate" => fn(Comp) -> Fmi2Status;
-    reset: "fmi2Reset" => fn(Comp) -> Fmi2Status;
-    get_real: "fmi2GetReal" => fn(Comp, Vr, usize, *mut f64) -> Fmi2Status;
-    get_integer: "fmi2GetInteger" => fn(Comp, Vr, usize, *mut c_int) -> Fmi2Status;
-    get_boolean: "fmi2GetBoolean" => fn(Comp, Vr, usize, *mut Fmi2Boolean) -> Fmi2Status;
-    get_string: "fmi2GetString" => fn(Comp, Vr, usize, *mut Str) -> Fmi2Status;
-    set_real: "fmi2SetReal" => fn(Comp, Vr, usize, *const f64) -> Fmi2Status;
-    set_integer: "fmi2SetInteger" => fn(Comp, Vr, usize, *const c_int) -> Fmi2Status;
-    set_boolean: "fmi2SetBoolean" => fn(Comp, Vr, usize, *const Fmi2Boolean) -> Fmi2Status;
-    set_string: "fmi2SetString" => fn(Comp, Vr, usize, *const Str) -> Fmi2Status;
-    get_fmu_state: "fmi2GetFMUstate" => fn(Comp, *mut *mut c_void) -> Fmi2Status;
-    set_fmu_state: "fmi2SetFMUstate" => fn(Comp, *mut c_void) -> Fmi2Status;
-    free_fmu_state: "fmi2FreeFMUstate" => fn(Comp, *mut *mut c_void) -> Fmi2Status;
-    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(Comp, *mut c_void, *mut usize) -> Fmi2Status;
-    serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Comp, *mut c_void, *mut u8, usize) -> Fmi2Status;
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Comp, *const u8, usize, *mut *mut c_void) -> Fmi2Status;
-    get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Comp, Vr, usize, Vr, usize, *const f64, *mut f64) -> Fmi2Status;
-    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Comp, Vr, usize, *const c_int, *const f64) -> Fmi2Status;
-    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Comp, Vr, usize, *const c_int, *mut f64) -> Fmi2Status;
-    do_step: "fmi2DoStep" => fn(Comp, f64, f64, Fmi2Boolean) -> Fmi2Status;
-    cancel_step: "fmi2CancelStep" => fn(Comp) -> Fmi2Status;
-    get_status: "fmi2GetStatus" => fn(Comp, c_int, *mut c_int) -> Fmi2Status;
-    get_real_status: "fmi2GetRealStatus" => fn(Comp, c_int, *mut f64) -> Fmi2Status;
-    get_integer_status: "fmi2GetIntegerStatus" => fn(Comp, c_int, *mut c_int) -> Fmi2Status;
-    get_boolean_status: "fmi2GetBooleanStatus" => fn(Comp, c_int, *mut Fmi2Boolean) -> Fmi2Status;
-    get_string_status: "fmi2GetStringStatus" => fn(Comp, c_int, *mut Str) -> Fmi2Status;
+/// `dlsym`; `name` is NUL-terminated.
+unsafe fn symbol(handle: *mut c_void, name: &str) -> Option<*mut c_void> {
+    // SAFETY: handle is a live dlopen handle (the caller's contract); name ends in NUL.
+    let p = unsafe { libc::dlsym(handle, name.as_ptr() as *const c_char) };
+    (!p.is_null()).then_some(p)
 }
 
-/// `fmi2CoSimulation`.
-const FMI2_COSIMULATION: c_int = 1;
+fmi2_functions! {
+    required {
+        get_types_platform: "fmi2GetTypesPlatform" => fn() -> Str;
+        get_version: "fmi2GetVersion" => fn() -> Str;
+        instantiate: "fmi2Instantiate" => fn(Str, c_int, Str, Str, *const CallbackFunctions, Boolean, Boolean) -> Comp;
+        free_instance: "fmi2FreeInstance" => fn(Comp);
+        setup_experiment: "fmi2SetupExperiment" => fn(Comp, Boolean, f64, f64, Boolean, f64) -> Raw;
+        enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Comp) -> Raw;
+        exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Comp) -> Raw;
+        terminate: "fmi2Terminate" => fn(Comp) -> Raw;
+        get_real: "fmi2GetReal" => fn(Comp, Vr, usize, *mut f64) -> Raw;
+        get_integer: "fmi2GetInteger" => fn(Comp, Vr, usize, *mut c_int) -> Raw;
+        get_boolean: "fmi2GetBoolean" => fn(Comp, Vr, usize, *mut Boolean) -> Raw;
+        get_string: "fmi2GetString" => fn(Comp, Vr, usize, *mut Str) -> Raw;
+        set_real: "fmi2SetReal" => fn(Comp, Vr, usize, *const f64) -> Raw;
+        set_integer: "fmi2SetInteger" => fn(Comp, Vr, usize, *const c_int) -> Raw;
+        set_boolean: "fmi2SetBoolean" => fn(Comp, Vr, usize, *const Boolean) -> Raw;
+        set_string: "fmi2SetString" => fn(Comp, Vr, usize, *const Str) -> Raw;
+        do_step: "fmi2DoStep" => fn(Comp, f64, f64, Boolean) -> Raw;
+    }
+    optional {
+        set_debug_logging: "fmi2SetDebugLogging" => fn(Comp, Boolean, usize, *const Str) -> Raw;
+        reset: "fmi2Reset" => fn(Comp) -> Raw;
+        get_fmu_state: "fmi2GetFMUstate" => fn(Comp, *mut *mut c_void) -> Raw;
+        set_fmu_state: "fmi2SetFMUstate" => fn(Comp, *mut c_void) -> Raw;
+        free_fmu_state: "fmi2FreeFMUstate" => fn(Comp, *mut *mut c_void) -> Raw;
+        get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Comp, Vr, usize, Vr, usize, *const f64, *mut f64) -> Raw;
+        get_real_status: "fmi2GetRealStatus" => fn(Comp, c_int, *mut f64) -> Raw;
+        get_boolean_status: "fmi2GetBooleanStatus" => fn(Comp, c_int, *mut Boolean) -> Raw;
+    }
+}
+
+/// A Rust type that one `fmi2Get*`/`fmi2Set*` pair moves: `f64` (Real), `i32` (Integer and
+/// Enumeration), `bool` (Boolean), `String` (String). Implemented once per FMI value type;
+/// [`Instance::get`] and [`Instance::set`] do the checking for all of them.
+pub trait FmiValue: Sized {
+    const TYPE: ValueType;
+
+    /// Call the getter of this type; returns the raw status.
+    ///
+    /// # Safety
+    /// `c` is a live component of the library `f` was resolved from; `vr.len() == out.len()`.
+    unsafe fn get(f: &Functions, c: Component, vr: &[ValueReference], out: &mut [Self]) -> Raw;
+
+    /// Call the setter of this type; `Err` when the values cannot be passed to C.
+    ///
+    /// # Safety
+    /// As for [`FmiValue::get`], with `values` for `out`.
+    unsafe fn set(
+        f: &Functions,
+        c: Component,
+        vr: &[ValueReference],
+        values: &[Self],
+    ) -> Result<Raw, &'static str>;
+}
+
+/// Real and Integer: the Rust type is the C type, so values pass in place.
+macro_rules! in_place {
+    ($t:ty, $type:ident, $get:ident, $set:ident) => {
+        impl FmiValue for $t {
+            const TYPE: ValueType = ValueType::$type;
+            unsafe fn get(
+                f: &Functions,
+                c: Component,
+                vr: &[ValueReference],
+                out: &mut [$t],
+            ) -> Raw {
+                // SAFETY: the caller's contract; both arrays have vr.len() elements.
+                unsafe { (f.$get)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) }
+            }
+            unsafe fn set(
+                f: &Functions,
+                c: Component,
+                vr: &[ValueReference],
+                values: &[$t],
+            ) -> Result<Raw, &'static str> {
+                // SAFETY: as above.
+                Ok(unsafe { (f.$set)(c, vr.as_ptr(), vr.len(), values.as_ptr()) })
+            }
+        }
+    };
+}
+
+in_place!(f64, Real, get_real, set_real);
+in_place!(i32, Integer, get_integer, set_integer);
+
+/// `fmi2Boolean` is a C int (0 false, anything else true), so values pass through a buffer.
+impl FmiValue for bool {
+    const TYPE: ValueType = ValueType::Boolean;
+    unsafe fn get(f: &Functions, c: Component, vr: &[ValueReference], out: &mut [bool]) -> Raw {
+        let mut raw: Vec<Boolean> = vec![0; out.len()];
+        // SAFETY: as above.
+        let status = unsafe { (f.get_boolean)(c, vr.as_ptr(), vr.len(), raw.as_mut_ptr()) };
+        for (o, r) in out.iter_mut().zip(raw) {
+            *o = r != 0;
+        }
+        status
+    }
+    unsafe fn set(
+        f: &Functions,
+        c: Component,
+        vr: &[ValueReference],
+        values: &[bool],
+    ) -> Result<Raw, &'static str> {
+        let raw: Vec<Boolean> = values.iter().map(|&b| Boolean::from(b)).collect();
+        // SAFETY: as above.
+        Ok(unsafe { (f.set_boolean)(c, vr.as_ptr(), vr.len(), raw.as_ptr()) })
+    }
+}
+
+/// Strings are copied out of the FMU's memory before the next call may invalidate them.
+impl FmiValue for String {
+    const TYPE: ValueType = ValueType::String;
+    unsafe fn get(f: &Functions, c: Component, vr: &[ValueReference], out: &mut [String]) -> Raw {
+        let mut ptrs: Vec<Str> = vec![std::ptr::null(); out.len()];
+        // SAFETY: as above.
+        let status = unsafe { (f.get_string)(c, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) };
+        if Status::from_raw(status).is_ok_and(|s| s <= Status::Warning) {
+            for (o, p) in out.iter_mut().zip(ptrs) {
+                *o = if p.is_null() {
+                    String::new()
+                } else {
+                    // SAFETY: on success the FMU returned NUL-terminated strings.
+                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+                };
+            }
+        }
+        status
+    }
+    unsafe fn set(
+        f: &Functions,
+        c: Component,
+        vr: &[ValueReference],
+        values: &[String],
+    ) -> Result<Raw, &'static str> {
+        let owned = values
+            .iter()
+            .map(|v| CString::new(v.as_str()))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| "a value contains NUL")?;
+        let ptrs: Vec<Str> = owned.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: as above; `owned` outlives the call.
+        Ok(unsafe { (f.set_string)(c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) })
+    }
+}
 
 /// The dlopen handle; closed last, after every instance is freed (instances hold an `Arc`).
 struct Library {
@@ -205,9 +313,21 @@ pub struct Fmu {
     dir: tempfile::TempDir,
 }
 
+/// The platform directory under `binaries/` whose shared libraries this master can load.
+const PLATFORM: &str = "linux64";
+
 impl Fmu {
-    /// Unzip `path`, parse its model description, dlopen its binary and resolve its symbols.
+    /// Unzip `path`, parse its model description, dlopen its binary and resolve its functions.
     pub fn load(path: &Path) -> Result<Self> {
+        if path.is_dir() {
+            bail!(
+                "{} is a directory, not an FMU (an .fmu file is a zip archive)",
+                path.display()
+            );
+        }
+        if !path.exists() {
+            bail!("FMU file {} does not exist", path.display());
+        }
         let ctx = || format!("loading FMU {}", path.display());
         let dir = tempfile::Builder::new()
             .prefix("auv-cosim-fmu-")
@@ -217,21 +337,12 @@ impl Fmu {
         let mut zip = zip::ZipArchive::new(file)
             .with_context(|| format!("{} is not a zip archive", path.display()))?;
         zip.extract(dir.path()).with_context(ctx)?;
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+        let xml = std::fs::read(dir.path().join("modelDescription.xml"))
             .with_context(|| format!("{}: no modelDescription.xml at the root", path.display()))?;
-        let md = ModelDescription::parse(&xml).with_context(ctx)?;
-        let id = &md.co_simulation.model_identifier;
-        let so = dir
-            .path()
-            .join("binaries")
-            .join("linux64")
-            .join(format!("{id}.so"));
-        if !so.is_file() {
-            bail!(
-                "{}: no binary binaries/linux64/{id}.so for this platform",
-                path.display()
-            );
-        }
+        let md =
+            ModelDescription::from_bytes(&xml).map_err(|e| anyhow!("{}: {e:#}", path.display()))?;
+        let so = binary(dir.path(), &md.co_simulation.model_identifier)
+            .map_err(|e| anyhow!("{}: {e}", path.display()))?;
         let cso = CString::new(so.as_os_str().as_encoded_bytes())?;
         // SAFETY: loading a shared library runs its constructors; that is what loading an
         // FMU means. RTLD_LOCAL keeps two FMUs' identical symbol names apart.
@@ -297,9 +408,9 @@ impl Fmu {
     pub fn instantiate(&self, name: &str, debug_logging: bool) -> Result<Instance> {
         let env = LoggerEnv::new(name, debug_logging);
         let callbacks = Box::new(CallbackFunctions {
-            logger: auv_harness_fmi2_logger,
-            allocate_memory: libc::calloc,
-            free_memory: libc::free,
+            logger: Some(auv_harness_fmi2_logger),
+            allocate_memory: Some(libc::calloc),
+            free_memory: Some(libc::free),
             step_finished: None,
             component_environment: &*env as *const LoggerEnv as *mut c_void,
         });
@@ -311,20 +422,20 @@ impl Fmu {
         let comp = unsafe {
             (self.lib.functions.instantiate)(
                 cname.as_ptr(),
-                FMI2_COSIMULATION,
+                Type::CoSimulation as c_int,
                 guid.as_ptr(),
                 uri.as_ptr(),
                 &*callbacks,
                 0,
-                debug_logging as c_int,
+                Boolean::from(debug_logging),
             )
         };
         if comp.is_null() {
             return Err(FmiError {
                 instance: name.to_string(),
                 call: "fmi2Instantiate",
-                status: Status::Error,
-                message: env.take_last_message().or(Some("returned NULL".into())),
+                failure: Failure::Null,
+                message: env.take_last_message(),
             }
             .into());
         }
@@ -337,6 +448,46 @@ impl Fmu {
             env,
         })
     }
+}
+
+/// `binaries/linux64/<id>.so` under the extracted `root`, or why there is none: the platforms
+/// the FMU does have, or that it has only sources.
+fn binary(root: &Path, id: &str) -> Result<PathBuf> {
+    let so = root
+        .join("binaries")
+        .join(PLATFORM)
+        .join(format!("{id}.so"));
+    if so.is_file() {
+        return Ok(so);
+    }
+    let mut platforms: Vec<String> = std::fs::read_dir(root.join("binaries"))
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .filter(|e| e.path().is_dir())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    platforms.sort();
+    let sources = root.join("sources").is_dir();
+    let compile = "compile it for linux64 first (e.g. `fmpy compile <file>.fmu`)";
+    Err(if platforms.iter().any(|p| p == PLATFORM) {
+        anyhow!("binaries/{PLATFORM} has no {id}.so (the modelIdentifier names the library)")
+    } else if !platforms.is_empty() {
+        let also = if sources {
+            format!("; it also has sources/: {compile}")
+        } else {
+            String::new()
+        };
+        anyhow!(
+            "no binary for {PLATFORM}: the FMU has binaries only for {}{also}",
+            platforms.join(", ")
+        )
+    } else if sources {
+        anyhow!("the FMU has only sources/, no binaries: {compile}")
+    } else {
+        anyhow!("the FMU has neither binaries/{PLATFORM}/{id}.so nor sources/")
+    })
 }
 
 /// Percent-encode an absolute path as a `file:///` URI.
@@ -362,10 +513,11 @@ enum InstanceState {
     Failed,
 }
 
-/// One `fmi2Component`. Freed (after `fmi2Terminate` if it was running) on drop.
+/// One `fmi2Component`. Freed on drop, after `fmi2Terminate` if it was stepping (the only
+/// state of those it can be dropped in where FMI 2.0 allows fmi2Terminate).
 pub struct Instance {
     lib: Arc<Library>,
-    comp: Fmi2Component,
+    comp: Component,
     pub name: String,
     state: InstanceState,
     _callbacks: Box<CallbackFunctions>,
@@ -376,38 +528,52 @@ pub struct Instance {
 unsafe impl Send for Instance {}
 
 impl Instance {
-    fn check(&mut self, call: &'static str, raw: Fmi2Status) -> Result<Status, FmiError> {
-        match Status::from_raw(raw) {
-            Status::Ok => Ok(Status::Ok),
-            Status::Warning => {
+    fn error(&mut self, call: &'static str, failure: Failure) -> FmiError {
+        FmiError {
+            instance: self.name.clone(),
+            call,
+            failure,
+            message: self.env.take_last_message(),
+        }
+    }
+
+    fn check(&mut self, call: &'static str, raw: Raw) -> Result<Status, FmiError> {
+        let failure = match Status::from_raw(raw) {
+            Ok(Status::Ok) => return Ok(Status::Ok),
+            Ok(Status::Warning) => {
                 let m = self.env.take_last_message();
                 eprintln!(
                     "warning: instance '{}': {call} returned Warning{}",
                     self.name,
                     m.map(|m| format!(": {m}")).unwrap_or_default()
                 );
-                Ok(Status::Warning)
+                return Ok(Status::Warning);
             }
-            status => {
-                if matches!(status, Status::Error | Status::Fatal | Status::Invalid(_)) {
-                    self.state = InstanceState::Failed;
-                }
-                Err(FmiError {
-                    instance: self.name.clone(),
-                    call,
-                    status,
-                    message: self.env.take_last_message(),
-                })
-            }
+            Ok(s) => Failure::Returned(s),
+            Err(e) => Failure::Invalid(e),
+        };
+        if matches!(
+            failure,
+            Failure::Returned(Status::Error | Status::Fatal | Status::Pending)
+                | Failure::Invalid(_)
+        ) {
+            self.state = InstanceState::Failed;
         }
+        Err(self.error(call, failure))
+    }
+
+    /// An optional function, or the error that names it.
+    fn optional<F>(&mut self, f: Option<F>, call: &'static str) -> Result<F, FmiError> {
+        f.ok_or_else(|| self.error(call, Failure::Missing))
     }
 
     /// `fmi2SetDebugLogging` for all categories.
     pub fn set_debug_logging(&mut self, on: bool) -> Result<Status, FmiError> {
-        let r = unsafe {
-            (self.lib.functions.set_debug_logging)(self.comp, on as c_int, 0, std::ptr::null())
-        };
-        self.check("fmi2SetDebugLogging", r)
+        const F: &str = "fmi2SetDebugLogging";
+        let f = self.optional(self.lib.functions.set_debug_logging, F)?;
+        // SAFETY: comp is live; zero categories with a null array means all of them.
+        let r = unsafe { f(self.comp, Boolean::from(on), 0, std::ptr::null()) };
+        self.check(F, r)
     }
 
     /// `fmi2SetupExperiment`.
@@ -417,13 +583,14 @@ impl Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
         let r = unsafe {
             (self.lib.functions.setup_experiment)(
                 self.comp,
-                tolerance.is_some() as c_int,
+                Boolean::from(tolerance.is_some()),
                 tolerance.unwrap_or(0.0),
                 start,
-                stop.is_some() as c_int,
+                Boolean::from(stop.is_some()),
                 stop.unwrap_or(0.0),
             )
         };
@@ -432,6 +599,7 @@ impl Instance {
 
     /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization_mode(&mut self) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.enter_initialization_mode)(self.comp) };
         let s = self.check("fmi2EnterInitializationMode", r)?;
         self.state = InstanceState::Initialization;
@@ -440,6 +608,7 @@ impl Instance {
 
     /// `fmi2ExitInitializationMode`.
     pub fn exit_initialization_mode(&mut self) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.exit_initialization_mode)(self.comp) };
         let s = self.check("fmi2ExitInitializationMode", r)?;
         self.state = InstanceState::Stepping;
@@ -448,12 +617,14 @@ impl Instance {
 
     /// `fmi2DoStep` with `noSetFMUStatePriorToCurrentPoint = true` (we never roll back).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.do_step)(self.comp, t, h, 1) };
         self.check("fmi2DoStep", r)
     }
 
     /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.terminate)(self.comp) };
         self.state = InstanceState::Terminated;
         self.check("fmi2Terminate", r)
@@ -461,120 +632,63 @@ impl Instance {
 
     /// `fmi2Reset`.
     pub fn reset(&mut self) -> Result<Status, FmiError> {
-        let r = unsafe { (self.lib.functions.reset)(self.comp) };
-        let s = self.check("fmi2Reset", r)?;
+        const F: &str = "fmi2Reset";
+        let f = self.optional(self.lib.functions.reset, F)?;
+        // SAFETY: comp is live.
+        let r = unsafe { f(self.comp) };
+        let s = self.check(F, r)?;
         self.state = InstanceState::Instantiated;
         Ok(s)
     }
 
-    /// `fmi2GetReal` into `out` (same length as `vr`).
-    pub fn get_real(&mut self, vr: &[Fmi2Vr], out: &mut [f64]) -> Result<Status, FmiError> {
+    /// `fmi2Get<Type>` of `vr` into `out` (same length), the type chosen by `T`.
+    pub fn get<T: FmiValue>(
+        &mut self,
+        vr: &[ValueReference],
+        out: &mut [T],
+    ) -> Result<Status, FmiError> {
         assert_eq!(vr.len(), out.len());
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe {
-            (self.lib.functions.get_real)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr())
-        };
-        self.check("fmi2GetReal", r)
+        // SAFETY: comp is a live component of this library; lengths are equal.
+        let r = unsafe { T::get(&self.lib.functions, self.comp, vr, out) };
+        self.check(T::TYPE.get_function(), r)
     }
 
-    /// `fmi2GetInteger` into `out`.
-    pub fn get_integer(&mut self, vr: &[Fmi2Vr], out: &mut [i32]) -> Result<Status, FmiError> {
-        assert_eq!(vr.len(), out.len());
+    /// `fmi2Set<Type>` of `vr` to `values` (same length), the type chosen by `T`.
+    pub fn set<T: FmiValue>(
+        &mut self,
+        vr: &[ValueReference],
+        values: &[T],
+    ) -> Result<Status, FmiError> {
+        assert_eq!(vr.len(), values.len());
         if vr.is_empty() {
             return Ok(Status::Ok);
         }
-        let r = unsafe {
-            (self.lib.functions.get_integer)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr())
-        };
-        self.check("fmi2GetInteger", r)
-    }
-
-    /// `fmi2GetBoolean` into `out` (fmi2Boolean is a C int: 0 false, else true).
-    pub fn get_boolean(&mut self, vr: &[Fmi2Vr], out: &mut [i32]) -> Result<Status, FmiError> {
-        assert_eq!(vr.len(), out.len());
-        if vr.is_empty() {
-            return Ok(Status::Ok);
+        let call = T::TYPE.set_function();
+        // SAFETY: as in `get`.
+        match unsafe { T::set(&self.lib.functions, self.comp, vr, values) } {
+            Ok(r) => self.check(call, r),
+            Err(why) => Err(self.error(call, Failure::NotCalled(why))),
         }
-        let r = unsafe {
-            (self.lib.functions.get_boolean)(self.comp, vr.as_ptr(), vr.len(), out.as_mut_ptr())
-        };
-        self.check("fmi2GetBoolean", r)
-    }
-
-    /// `fmi2GetString` of one variable, copied out.
-    pub fn get_string(&mut self, vr: Fmi2Vr) -> Result<String, FmiError> {
-        let mut p: Str = std::ptr::null();
-        let r = unsafe { (self.lib.functions.get_string)(self.comp, &vr, 1, &mut p) };
-        self.check("fmi2GetString", r)?;
-        Ok(if p.is_null() {
-            String::new()
-        } else {
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        })
-    }
-
-    /// `fmi2SetReal`.
-    pub fn set_real(&mut self, vr: &[Fmi2Vr], v: &[f64]) -> Result<Status, FmiError> {
-        assert_eq!(vr.len(), v.len());
-        if vr.is_empty() {
-            return Ok(Status::Ok);
-        }
-        let r =
-            unsafe { (self.lib.functions.set_real)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr()) };
-        self.check("fmi2SetReal", r)
-    }
-
-    /// `fmi2SetInteger`.
-    pub fn set_integer(&mut self, vr: &[Fmi2Vr], v: &[i32]) -> Result<Status, FmiError> {
-        assert_eq!(vr.len(), v.len());
-        if vr.is_empty() {
-            return Ok(Status::Ok);
-        }
-        let r = unsafe {
-            (self.lib.functions.set_integer)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr())
-        };
-        self.check("fmi2SetInteger", r)
-    }
-
-    /// `fmi2SetBoolean`.
-    pub fn set_boolean(&mut self, vr: &[Fmi2Vr], v: &[i32]) -> Result<Status, FmiError> {
-        assert_eq!(vr.len(), v.len());
-        if vr.is_empty() {
-            return Ok(Status::Ok);
-        }
-        let r = unsafe {
-            (self.lib.functions.set_boolean)(self.comp, vr.as_ptr(), vr.len(), v.as_ptr())
-        };
-        self.check("fmi2SetBoolean", r)
-    }
-
-    /// `fmi2SetString` of one variable.
-    pub fn set_string(&mut self, vr: Fmi2Vr, v: &str) -> Result<Status, FmiError> {
-        let c = CString::new(v).map_err(|_| FmiError {
-            instance: self.name.clone(),
-            call: "fmi2SetString",
-            status: Status::Error,
-            message: Some("value contains NUL".into()),
-        })?;
-        let p = c.as_ptr();
-        let r = unsafe { (self.lib.functions.set_string)(self.comp, &vr, 1, &p) };
-        self.check("fmi2SetString", r)
     }
 
     /// `fmi2GetDirectionalDerivative`: `out = J · seed`, J = ∂unknowns/∂knowns.
     pub fn get_directional_derivative(
         &mut self,
-        unknowns: &[Fmi2Vr],
-        knowns: &[Fmi2Vr],
+        unknowns: &[ValueReference],
+        knowns: &[ValueReference],
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<Status, FmiError> {
+        const F: &str = "fmi2GetDirectionalDerivative";
         assert_eq!(knowns.len(), seed.len());
         assert_eq!(unknowns.len(), out.len());
+        let f = self.optional(self.lib.functions.get_directional_derivative, F)?;
+        // SAFETY: comp is live; every array has the length passed with it.
         let r = unsafe {
-            (self.lib.functions.get_directional_derivative)(
+            f(
                 self.comp,
                 unknowns.as_ptr(),
                 unknowns.len(),
@@ -584,34 +698,50 @@ impl Instance {
                 out.as_mut_ptr(),
             )
         };
-        self.check("fmi2GetDirectionalDerivative", r)
+        self.check(F, r)
     }
 
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: where the FMU got to after a Discard.
     pub fn last_successful_time(&mut self) -> Result<f64, FmiError> {
+        const F: &str = "fmi2GetRealStatus";
+        let f = self.optional(self.lib.functions.get_real_status, F)?;
         let mut t = f64::NAN;
-        let r = unsafe { (self.lib.functions.get_real_status)(self.comp, 2, &mut t) };
-        self.check("fmi2GetRealStatus", r)?;
+        // SAFETY: comp is live; t is a valid out pointer.
+        let r = unsafe { f(self.comp, StatusKind::LastSuccessfulTime as c_int, &mut t) };
+        self.check(F, r)?;
         Ok(t)
     }
 
     /// `fmi2GetBooleanStatus(fmi2Terminated)`: did the FMU ask to end the simulation?
     pub fn terminated_status(&mut self) -> Result<bool, FmiError> {
+        const F: &str = "fmi2GetBooleanStatus";
+        let f = self.optional(self.lib.functions.get_boolean_status, F)?;
         let mut b = 0;
-        let r = unsafe { (self.lib.functions.get_boolean_status)(self.comp, 3, &mut b) };
-        self.check("fmi2GetBooleanStatus", r)?;
+        // SAFETY: comp is live; b is a valid out pointer.
+        let r = unsafe { f(self.comp, StatusKind::Terminated as c_int, &mut b) };
+        self.check(F, r)?;
         Ok(b != 0)
     }
 
     /// `fmi2GetFMUstate` / `fmi2SetFMUstate` / `fmi2FreeFMUstate` round trip, used by tests
-    /// to show the resolved state functions are callable; returns the status of the set call.
+    /// to show the state functions are callable; returns the status of the set call.
     pub fn state_round_trip(&mut self) -> Result<Status, FmiError> {
+        let functions = &self.lib.functions;
+        let (get, set, free) = (
+            functions.get_fmu_state,
+            functions.set_fmu_state,
+            functions.free_fmu_state,
+        );
+        let get = self.optional(get, "fmi2GetFMUstate")?;
+        let set = self.optional(set, "fmi2SetFMUstate")?;
+        let free = self.optional(free, "fmi2FreeFMUstate")?;
         let mut st: *mut c_void = std::ptr::null_mut();
-        let r = unsafe { (self.lib.functions.get_fmu_state)(self.comp, &mut st) };
+        // SAFETY: comp is live; st is a valid out pointer, then the state the FMU made.
+        let r = unsafe { get(self.comp, &mut st) };
         self.check("fmi2GetFMUstate", r)?;
-        let r = unsafe { (self.lib.functions.set_fmu_state)(self.comp, st) };
+        let r = unsafe { set(self.comp, st) };
         let s = self.check("fmi2SetFMUstate", r);
-        let r = unsafe { (self.lib.functions.free_fmu_state)(self.comp, &mut st) };
+        let r = unsafe { free(self.comp, &mut st) };
         self.check("fmi2FreeFMUstate", r)?;
         s
     }
@@ -620,11 +750,10 @@ impl Instance {
 impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: comp came from fmi2Instantiate of this library and is freed exactly once.
+        // fmi2Terminate is legal only after initialization (not in Instantiated or
+        // Initialization Mode); fmi2FreeInstance is legal in every state.
         unsafe {
-            if matches!(
-                self.state,
-                InstanceState::Stepping | InstanceState::Initialization
-            ) {
+            if self.state == InstanceState::Stepping {
                 let _ = (self.lib.functions.terminate)(self.comp);
             }
             (self.lib.functions.free_instance)(self.comp);

@@ -83,7 +83,7 @@ pub fn linearize(path: &Path, settings: &[(String, f64)]) -> Result<Linearizatio
         if v.var_type != VarType::Real {
             bail!("{name} is not a Real variable");
         }
-        inst.set_real(&[v.value_reference], &[*value])?;
+        inst.set(&[v.value_reference], &[*value])?;
     }
     inst.setup_experiment(None, 0.0, None)?;
     inst.enter_initialization_mode()?;
@@ -136,7 +136,7 @@ pub fn linearize(path: &Path, settings: &[(String, f64)]) -> Result<Linearizatio
         .map(|&s| md.variables[s].value_reference)
         .collect();
     let mut x0 = vec![0.0; n];
-    inst.get_real(&state_vrs, &mut x0)?;
+    inst.get(&state_vrs, &mut x0)?;
     Ok(Linearization {
         states: state_index.iter().map(|&i| signal(i)).collect(),
         inputs: inputs.iter().map(|&i| signal(i)).collect(),

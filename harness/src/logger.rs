@@ -7,22 +7,14 @@
 //! failing FMI call can quote what the FMU said. No global state: the pointer says which
 //! instance is talking.
 
+use fmi2_schema::Status;
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::sync::Mutex;
 
-/// The C shim's logger, with the signature of `fmi2CallbackLogger`. Its variadic tail is
-/// handled entirely in C; from Rust we only pass its address to the FMU.
-pub type Fmi2CallbackLogger = unsafe extern "C" fn(
-    env: *mut c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
-
 extern "C" {
-    /// Defined in `logger_shim.c`.
+    /// Defined in `logger_shim.c`, with the signature of `fmi2CallbackLogger`
+    /// ([`fmi2_schema::c::CallbackLogger`]). Its variadic tail is handled entirely in C; from
+    /// Rust we only pass its address to the FMU.
     pub fn auv_harness_fmi2_logger(
         env: *mut c_void,
         instance: *const c_char,
@@ -79,17 +71,22 @@ impl LoggerEnv {
     }
 
     fn record(&self, reported: &str, status: c_int, category: &str, message: &str) {
-        let status_name = crate::importer::Status::name_of(status);
+        let status = Status::from_raw(status);
+        let status_name = match status {
+            Ok(s) => s.to_string(),
+            Err(e) => e.to_string(),
+        };
         let who = if reported.is_empty() || reported == self.instance {
             self.instance.clone()
         } else {
             format!("{} ({reported})", self.instance)
         };
-        if status != 0 || self.verbose {
+        if status != Ok(Status::Ok) || self.verbose {
             eprintln!("[fmu {who}] {status_name} [{category}] {message}");
         }
         let mut l = self.last.lock().unwrap_or_else(|e| e.into_inner());
-        if status >= 3 {
+        // An invalid status is as bad as Fatal.
+        if matches!(status, Err(_) | Ok(Status::Error | Status::Fatal)) {
             l.error = Some(message.to_string());
         }
         l.any = Some(message.to_string());

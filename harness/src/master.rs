@@ -21,7 +21,9 @@
 //! [`Sink::finish`] on every path, so recordings stay valid up to the failure.
 
 use crate::importer::{parse_start, FmiError, Fmu, Instance, Status};
-use crate::model_description::{Causality, ModelDescription, VarType, Variability, Variable};
+use crate::model_description::{
+    Causality, ModelDescription, ValueType, VarType, Variability, Variable,
+};
 use crate::scenario::{parse_linear, FmuRef, Scenario, Value, VarRef};
 use anyhow::{anyhow, bail, Context, Result};
 use std::collections::HashMap;
@@ -146,9 +148,9 @@ struct Transfer {
 
 impl Transfer {
     fn push(&mut self, t: VarType, vr: u32, slot: usize) {
-        let b = match t.wire_type() {
-            VarType::Real => &mut self.real,
-            VarType::Integer => &mut self.integer,
+        let b = match t.value_type() {
+            ValueType::Real => &mut self.real,
+            ValueType::Integer => &mut self.integer,
             _ => &mut self.boolean,
         };
         b.vrs.push(vr);
@@ -198,6 +200,7 @@ pub struct Master {
     n_stop: u64,
     scratch_f: Vec<f64>,
     scratch_i: Vec<i32>,
+    scratch_b: Vec<bool>,
     /// Keeps the loaded libraries alive after the instances (field order = drop order).
     _fmus: Vec<Arc<Fmu>>,
 }
@@ -300,12 +303,6 @@ impl Master {
                     f.clone()
                 }
                 None => {
-                    if !path.is_file() {
-                        return Err(err(
-                            spec.fmu.span(),
-                            format!("FMU file {} does not exist", path.display()),
-                        ));
-                    }
                     let f = Arc::new(
                         Fmu::load(&path).map_err(|e| err(spec.fmu.span(), format!("{e:#}")))?,
                     );
@@ -427,7 +424,7 @@ impl Master {
             sc.start_time,
             stop,
             sc.step,
-            None,
+            sc.tolerance,
             err,
         )
     }
@@ -498,10 +495,10 @@ impl Master {
             bail!("stop time {stop} is less than one step ({h} s) after the start {t0}");
         }
         let mut store: Vec<f64> = Vec::new();
-        let mut slot_of: HashMap<(usize, u32, VarType), usize> = HashMap::new();
+        let mut slot_of: HashMap<(usize, u32, ValueType), usize> = HashMap::new();
         let mut slot = |i: usize, v: &Variable, store: &mut Vec<f64>| -> usize {
             *slot_of
-                .entry((i, v.value_reference, v.var_type.wire_type()))
+                .entry((i, v.value_reference, v.var_type.value_type()))
                 .or_insert_with(|| {
                     store.push(
                         v.start
@@ -529,9 +526,9 @@ impl Master {
                 return Err(err(
                     span.clone(),
                     format!(
-                        "connection {cname}: source {}.{fv} is an {} (must be an output)",
+                        "connection {cname}: source {}.{fv} is {} (must be an output)",
                         fp.name,
-                        from.causality.as_str()
+                        from.causality.with_article()
                     ),
                 ));
             }
@@ -539,13 +536,13 @@ impl Master {
                 return Err(err(
                     span.clone(),
                     format!(
-                        "connection {cname}: destination {}.{tv} is an {} (must be an input)",
+                        "connection {cname}: destination {}.{tv} is {} (must be an input)",
                         tp.name,
-                        to.causality.as_str()
+                        to.causality.with_article()
                     ),
                 ));
             }
-            if from.var_type.wire_type() != to.var_type.wire_type() {
+            if from.var_type.value_type() != to.var_type.value_type() {
                 return Err(err(
                     span.clone(),
                     format!(
@@ -755,9 +752,9 @@ impl Master {
                     }
                 }
             }
-            let type_rank = |t: VarType| match t.wire_type() {
-                VarType::Real => 0,
-                VarType::Integer => 1,
+            let type_rank = |t: VarType| match t.value_type() {
+                ValueType::Real => 0,
+                ValueType::Integer => 1,
                 _ => 2,
             };
             rec.sort_by_key(|&ix| (type_rank(md.variables[ix].var_type), ix));
@@ -941,6 +938,7 @@ impl Master {
             n_stop,
             scratch_f: vec![0.0; nslots],
             scratch_i: vec![0; nslots],
+            scratch_b: vec![false; nslots],
             _fmus: fmus,
         })
     }
@@ -1026,6 +1024,7 @@ impl Master {
                         &mut self.store,
                         &mut self.scratch_f,
                         &mut self.scratch_i,
+                        &mut self.scratch_b,
                     )
                     .map_err(|e| at_time(e, t))?,
                     OpKind::Write => {
@@ -1046,6 +1045,7 @@ impl Master {
                             &self.store,
                             &mut self.scratch_f,
                             &mut self.scratch_i,
+                            &mut self.scratch_b,
                         )
                         .map_err(|e| at_time(e, t))?
                     }
@@ -1059,6 +1059,7 @@ impl Master {
                         &mut self.store,
                         &mut self.scratch_f,
                         &mut self.scratch_i,
+                        &mut self.scratch_b,
                     )
                     .map_err(|e| at_time(e, t))?;
                 }
@@ -1123,11 +1124,11 @@ fn at_time_any(e: anyhow::Error, t: f64) -> anyhow::Error {
 }
 
 fn set_value(inst: &mut Instance, t: VarType, vr: u32, x: f64, s: Option<&str>) -> Result<Status> {
-    Ok(match t.wire_type() {
-        VarType::Real => inst.set_real(&[vr], &[x])?,
-        VarType::Integer => inst.set_integer(&[vr], &[x as i32])?,
-        VarType::Boolean => inst.set_boolean(&[vr], &[(x != 0.0) as i32])?,
-        _ => inst.set_string(vr, s.unwrap_or(""))?,
+    Ok(match t.value_type() {
+        ValueType::Real => inst.set(&[vr], &[x])?,
+        ValueType::Integer => inst.set(&[vr], &[x as i32])?,
+        ValueType::Boolean => inst.set(&[vr], &[x != 0.0])?,
+        ValueType::String => inst.set(&[vr], &[s.unwrap_or("").to_string()])?,
     })
 }
 
@@ -1137,26 +1138,27 @@ fn read(
     store: &mut [f64],
     sf: &mut [f64],
     si: &mut [i32],
+    sb: &mut [bool],
 ) -> Result<(), FmiError> {
     let n = t.real.vrs.len();
     if n > 0 {
-        inst.get_real(&t.real.vrs, &mut sf[..n])?;
+        inst.get(&t.real.vrs, &mut sf[..n])?;
         for (k, &s) in t.real.slots.iter().enumerate() {
             store[s] = sf[k];
         }
     }
     let n = t.integer.vrs.len();
     if n > 0 {
-        inst.get_integer(&t.integer.vrs, &mut si[..n])?;
+        inst.get(&t.integer.vrs, &mut si[..n])?;
         for (k, &s) in t.integer.slots.iter().enumerate() {
             store[s] = si[k] as f64;
         }
     }
     let n = t.boolean.vrs.len();
     if n > 0 {
-        inst.get_boolean(&t.boolean.vrs, &mut si[..n])?;
+        inst.get(&t.boolean.vrs, &mut sb[..n])?;
         for (k, &s) in t.boolean.slots.iter().enumerate() {
-            store[s] = (si[k] != 0) as i32 as f64;
+            store[s] = sb[k] as i32 as f64;
         }
     }
     Ok(())
@@ -1168,27 +1170,28 @@ fn write(
     store: &[f64],
     sf: &mut [f64],
     si: &mut [i32],
+    sb: &mut [bool],
 ) -> Result<(), FmiError> {
     let n = t.real.vrs.len();
     if n > 0 {
         for (k, &s) in t.real.slots.iter().enumerate() {
             sf[k] = store[s];
         }
-        inst.set_real(&t.real.vrs, &sf[..n])?;
+        inst.set(&t.real.vrs, &sf[..n])?;
     }
     let n = t.integer.vrs.len();
     if n > 0 {
         for (k, &s) in t.integer.slots.iter().enumerate() {
             si[k] = store[s] as i32;
         }
-        inst.set_integer(&t.integer.vrs, &si[..n])?;
+        inst.set(&t.integer.vrs, &si[..n])?;
     }
     let n = t.boolean.vrs.len();
     if n > 0 {
         for (k, &s) in t.boolean.slots.iter().enumerate() {
-            si[k] = (store[s] != 0.0) as i32;
+            sb[k] = store[s] != 0.0;
         }
-        inst.set_boolean(&t.boolean.vrs, &si[..n])?;
+        inst.set(&t.boolean.vrs, &sb[..n])?;
     }
     Ok(())
 }

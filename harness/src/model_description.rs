@@ -11,107 +11,9 @@ use anyhow::{anyhow, bail, Context, Result};
 use serde::Deserialize;
 use std::collections::HashMap;
 
-/// FMI 2.0 causality of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-impl Causality {
-    fn parse(s: &str) -> Result<Self> {
-        Ok(match s {
-            "parameter" => Self::Parameter,
-            "calculatedParameter" => Self::CalculatedParameter,
-            "input" => Self::Input,
-            "output" => Self::Output,
-            "local" => Self::Local,
-            "independent" => Self::Independent,
-            _ => bail!("unknown causality '{s}'"),
-        })
-    }
-
-    /// The spelling used in the XML (and in our error messages and documentation).
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Parameter => "parameter",
-            Self::CalculatedParameter => "calculatedParameter",
-            Self::Input => "input",
-            Self::Output => "output",
-            Self::Local => "local",
-            Self::Independent => "independent",
-        }
-    }
-}
-
-/// FMI 2.0 variability of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-impl Variability {
-    fn parse(s: &str) -> Result<Self> {
-        Ok(match s {
-            "constant" => Self::Constant,
-            "fixed" => Self::Fixed,
-            "tunable" => Self::Tunable,
-            "discrete" => Self::Discrete,
-            "continuous" => Self::Continuous,
-            _ => bail!("unknown variability '{s}'"),
-        })
-    }
-
-    /// The spelling used in the XML.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Constant => "constant",
-            Self::Fixed => "fixed",
-            Self::Tunable => "tunable",
-            Self::Discrete => "discrete",
-            Self::Continuous => "continuous",
-        }
-    }
-}
-
-/// The base type of a scalar variable. Enumerations are exchanged as Integer (FMI 2.0 §2.2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    Enumeration,
-}
-
-impl VarType {
-    /// The spelling used in the XML.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Real => "Real",
-            Self::Integer => "Integer",
-            Self::Boolean => "Boolean",
-            Self::String => "String",
-            Self::Enumeration => "Enumeration",
-        }
-    }
-
-    /// The FMI get/set function family that moves values of this type.
-    pub fn wire_type(self) -> VarType {
-        match self {
-            Self::Enumeration => Self::Integer,
-            t => t,
-        }
-    }
-}
+/// The type element of a variable (the harness's short name for it).
+pub use fmi2_schema::VariableType as VarType;
+pub use fmi2_schema::{Causality, CoSimulation, Initial, ValueType, Variability};
 
 /// One `<ScalarVariable>`.
 #[derive(Debug, Clone)]
@@ -121,7 +23,7 @@ pub struct Variable {
     pub description: Option<String>,
     pub causality: Causality,
     pub variability: Variability,
-    pub initial: Option<String>,
+    pub initial: Option<Initial>,
     pub var_type: VarType,
     /// The start value as written in the XML (typed parsing happens where it is used).
     pub start: Option<String>,
@@ -138,67 +40,6 @@ pub struct Unknown {
     /// `None`: the attribute was omitted, meaning "depends on all knowns" (FMI 2.0 §2.2.8).
     /// `Some(vec![])`: explicitly no dependencies (no direct feedthrough).
     pub dependencies: Option<Vec<usize>>,
-}
-
-/// The `<CoSimulation>` element: model identifier and capability flags.
-#[derive(Debug, Clone, Default)]
-pub struct CoSimulation {
-    pub model_identifier: String,
-    pub needs_execution_tool: bool,
-    pub can_handle_variable_communication_step_size: bool,
-    pub can_interpolate_inputs: bool,
-    pub max_output_derivative_order: u32,
-    pub can_run_asynchronuously: bool,
-    pub can_be_instantiated_only_once_per_process: bool,
-    pub can_not_use_memory_management_functions: bool,
-    pub can_get_and_set_fmu_state: bool,
-    pub can_serialize_fmu_state: bool,
-    pub provides_directional_derivative: bool,
-}
-
-impl CoSimulation {
-    /// (name, value) of every boolean capability flag, in XSD order, for `inspect` and docs.
-    pub fn flags(&self) -> Vec<(&'static str, String)> {
-        vec![
-            ("needsExecutionTool", self.needs_execution_tool.to_string()),
-            (
-                "canHandleVariableCommunicationStepSize",
-                self.can_handle_variable_communication_step_size.to_string(),
-            ),
-            (
-                "canInterpolateInputs",
-                self.can_interpolate_inputs.to_string(),
-            ),
-            (
-                "maxOutputDerivativeOrder",
-                self.max_output_derivative_order.to_string(),
-            ),
-            (
-                "canRunAsynchronuously",
-                self.can_run_asynchronuously.to_string(),
-            ),
-            (
-                "canBeInstantiatedOnlyOncePerProcess",
-                self.can_be_instantiated_only_once_per_process.to_string(),
-            ),
-            (
-                "canNotUseMemoryManagementFunctions",
-                self.can_not_use_memory_management_functions.to_string(),
-            ),
-            (
-                "canGetAndSetFMUstate",
-                self.can_get_and_set_fmu_state.to_string(),
-            ),
-            (
-                "canSerializeFMUstate",
-                self.can_serialize_fmu_state.to_string(),
-            ),
-            (
-                "providesDirectionalDerivative",
-                self.provides_directional_derivative.to_string(),
-            ),
-        ]
-    }
 }
 
 /// `<DefaultExperiment>`.
@@ -237,10 +78,17 @@ pub struct ModelDescription {
 }
 
 impl ModelDescription {
+    /// Parse a `modelDescription.xml` as read from disk, decoded per its XML declaration.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self> {
+        Self::parse(&decode(bytes)?)
+    }
+
     /// Parse the XML text of a `modelDescription.xml`.
     pub fn parse(xml: &str) -> Result<Self> {
+        // The error's Display already includes its sources: as a context it would print its
+        // cause three times.
         let raw: RawModelDescription = quick_xml::de::from_str(xml)
-            .context("modelDescription.xml is not valid FMI 2.0 XML")?;
+            .map_err(|e| anyhow!("modelDescription.xml is not valid FMI 2.0 XML: {e}"))?;
         Self::from_raw(raw)
     }
 
@@ -286,25 +134,7 @@ impl ModelDescription {
         let cs = raw.co_simulation.ok_or_else(|| {
             anyhow!("the FMU has no <CoSimulation> element (model exchange only FMUs are not supported)")
         })?;
-        let co_simulation = CoSimulation {
-            model_identifier: cs.model_identifier,
-            needs_execution_tool: cs.needs_execution_tool.unwrap_or(false),
-            can_handle_variable_communication_step_size: cs
-                .can_handle_variable_communication_step_size
-                .unwrap_or(false),
-            can_interpolate_inputs: cs.can_interpolate_inputs.unwrap_or(false),
-            max_output_derivative_order: cs.max_output_derivative_order.unwrap_or(0),
-            can_run_asynchronuously: cs.can_run_asynchronuously.unwrap_or(false),
-            can_be_instantiated_only_once_per_process: cs
-                .can_be_instantiated_only_once_per_process
-                .unwrap_or(false),
-            can_not_use_memory_management_functions: cs
-                .can_not_use_memory_management_functions
-                .unwrap_or(false),
-            can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state.unwrap_or(false),
-            can_serialize_fmu_state: cs.can_serialize_fmu_state.unwrap_or(false),
-            provides_directional_derivative: cs.provides_directional_derivative.unwrap_or(false),
-        };
+        let co_simulation = cs.0;
 
         let type_units: HashMap<String, String> = raw
             .type_definitions
@@ -331,10 +161,14 @@ impl ModelDescription {
             } else {
                 bail!("{} has no type element (Real, Integer, ...)", ctx());
             };
-            let causality =
-                Causality::parse(v.causality.as_deref().unwrap_or("local")).with_context(ctx)?;
+            let causality: Causality = v
+                .causality
+                .as_deref()
+                .unwrap_or("local")
+                .parse()
+                .with_context(ctx)?;
             let variability = match v.variability.as_deref() {
-                Some(s) => Variability::parse(s).with_context(ctx)?,
+                Some(s) => s.parse().with_context(ctx)?,
                 // FMI 2.0 default is continuous, which is only legal for Real.
                 None if var_type == VarType::Real => Variability::Continuous,
                 None => Variability::Discrete,
@@ -344,6 +178,10 @@ impl ModelDescription {
                     .declared_type
                     .and_then(|t| type_units.get(&t).cloned())
             });
+            let initial = match v.initial.as_deref() {
+                Some(s) => Some(s.parse::<Initial>().with_context(ctx)?),
+                None => None,
+            };
             if by_name.insert(v.name.clone(), i).is_some() {
                 bail!("duplicate variable name '{}'", v.name);
             }
@@ -353,7 +191,7 @@ impl ModelDescription {
                 description: v.description,
                 causality,
                 variability,
-                initial: v.initial,
+                initial,
                 var_type,
                 start: attrs.start,
                 unit,
@@ -432,6 +270,42 @@ impl ModelDescription {
     }
 }
 
+/// The text of an XML document in the encoding its declaration names: UTF-8 (also when it
+/// names none, as XML 1.0 says) or ISO-8859-1, which maps each byte to the code point of the
+/// same number. Tools such as Dymola have written the latter.
+fn decode(bytes: &[u8]) -> Result<String> {
+    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+    let declared = declared_encoding(bytes);
+    match declared.as_deref().map(str::to_ascii_uppercase).as_deref() {
+        None | Some("UTF-8" | "UTF8" | "US-ASCII" | "ASCII") => String::from_utf8(bytes.to_vec())
+            .map_err(|e| {
+                anyhow!(
+                    "modelDescription.xml is not valid UTF-8 (byte {}) and its XML declaration names no other encoding",
+                    e.utf8_error().valid_up_to()
+                )
+            }),
+        Some("ISO-8859-1" | "ISO8859-1" | "ISO_8859-1" | "LATIN1" | "LATIN-1" | "L1") => {
+            Ok(bytes.iter().map(|&b| char::from(b)).collect())
+        }
+        Some(_) => bail!(
+            "modelDescription.xml is encoded as '{}'; only UTF-8 and ISO-8859-1 can be read",
+            declared.unwrap_or_default()
+        ),
+    }
+}
+
+/// The `encoding` of an `<?xml ...?>` declaration at the start of `bytes`, if there is one.
+fn declared_encoding(bytes: &[u8]) -> Option<String> {
+    let head = bytes.strip_prefix(b"<?xml")?;
+    let decl = &head[..head.windows(2).position(|w| w == b"?>")?];
+    let decl = std::str::from_utf8(decl).ok()?;
+    let rest = decl[decl.find("encoding")? + "encoding".len()..].trim_start();
+    let rest = rest.strip_prefix('=')?.trim_start();
+    let quote = rest.chars().next().filter(|c| *c == '"' || *c == '\'')?;
+    let value = &rest[1..];
+    Some(value[..value.find(quote)?].to_string())
+}
+
 // ---- raw serde mirror of the XSD (only what we use; unknown elements are ignored) ----
 
 #[derive(Deserialize)]
@@ -462,30 +336,44 @@ struct RawModelDescription {
     model_structure: Option<RawModelStructure>,
 }
 
-#[derive(Deserialize)]
-struct RawCoSimulation {
-    #[serde(rename = "@modelIdentifier")]
-    model_identifier: String,
-    #[serde(rename = "@needsExecutionTool")]
-    needs_execution_tool: Option<bool>,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    can_handle_variable_communication_step_size: Option<bool>,
-    #[serde(rename = "@canInterpolateInputs")]
-    can_interpolate_inputs: Option<bool>,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: Option<u32>,
-    #[serde(rename = "@canRunAsynchronuously")]
-    can_run_asynchronuously: Option<bool>,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    can_be_instantiated_only_once_per_process: Option<bool>,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    can_not_use_memory_management_functions: Option<bool>,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    can_get_and_set_fmu_state: Option<bool>,
-    #[serde(rename = "@canSerializeFMUstate")]
-    can_serialize_fmu_state: Option<bool>,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    provides_directional_derivative: Option<bool>,
+/// `<CoSimulation>`, read attribute by attribute into the shared [`CoSimulation`] (whose
+/// attribute names live in `fmi2-schema`); child elements such as `<SourceFiles>` are skipped.
+struct RawCoSimulation(CoSimulation);
+
+impl<'de> Deserialize<'de> for RawCoSimulation {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = RawCoSimulation;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a <CoSimulation> element")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Self::Value, A::Error> {
+                use serde::de::Error;
+                let mut cs = CoSimulation::default();
+                let mut identifier = None;
+                while let Some(key) = map.next_key::<String>()? {
+                    match key.strip_prefix('@') {
+                        Some("modelIdentifier") => identifier = Some(map.next_value::<String>()?),
+                        Some(name) => {
+                            let value = map.next_value::<String>()?;
+                            cs.set_flag(name, &value).map_err(A::Error::custom)?;
+                        }
+                        None => {
+                            map.next_value::<serde::de::IgnoredAny>()?;
+                        }
+                    }
+                }
+                cs.model_identifier =
+                    identifier.ok_or_else(|| A::Error::missing_field("@modelIdentifier"))?;
+                Ok(RawCoSimulation(cs))
+            }
+        }
+        d.deserialize_map(Visitor)
+    }
 }
 
 #[derive(Deserialize)]
@@ -702,6 +590,51 @@ mod tests {
         assert_eq!(md.output_dependencies(2), vec![0]);
         assert_eq!(md.default_experiment.unwrap().step_size, Some(0.01));
         assert_eq!(md.units[1].base_unit.as_deref(), Some("m·s^-1"));
+    }
+
+    #[test]
+    fn co_simulation_flags_are_read_and_children_skipped() {
+        let xml = XML.replace(
+            r#"canNotUseMemoryManagementFunctions="true"/>"#,
+            r#"canRunAsynchronuously="1" maxOutputDerivativeOrder="2"><SourceFiles><File name="m.c"/></SourceFiles></CoSimulation>"#,
+        );
+        let cs = ModelDescription::parse(&xml).unwrap().co_simulation;
+        assert!(cs.can_run_asynchronuously && cs.can_handle_variable_communication_step_size);
+        assert!(
+            !cs.can_not_use_memory_management_functions,
+            "absent means false"
+        );
+        assert_eq!(cs.max_output_derivative_order, 2);
+        let bad = XML.replace(
+            r#"canNotUseMemoryManagementFunctions="true""#,
+            r#"canNotUseMemoryManagementFunctions="yes""#,
+        );
+        let e = format!("{:#}", ModelDescription::parse(&bad).unwrap_err());
+        assert!(
+            e.contains(r#"canNotUseMemoryManagementFunctions="yes" is not a boolean"#),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_declared_encoding_decides_how_bytes_are_read() {
+        assert_eq!(
+            declared_encoding(br#"<?xml version="1.0" encoding='latin1'?><a/>"#).as_deref(),
+            Some("latin1")
+        );
+        assert_eq!(
+            declared_encoding(br#"<?xml version="1.0"?><a encoding="x"/>"#),
+            None
+        );
+        assert_eq!(
+            decode(b"<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\xe9")
+                .unwrap()
+                .chars()
+                .last(),
+            Some('é')
+        );
+        assert_eq!(decode(b"\xEF\xBB\xBF<a>\xc3\xa9</a>").unwrap(), "<a>é</a>");
+        assert!(decode(b"<a>\xe9</a>").is_err());
     }
 
     #[test]

@@ -9,6 +9,7 @@
 //! start_time = 0.0          # optional, default 0
 //! stop_time = 60.0
 //! step = 0.01               # base communication step h [s]
+//! tolerance = 1e-6          # optional: relative tolerance for fmi2SetupExperiment
 //! connections = ["autopilot.delta_s -> plant.delta_s_cmd"]
 //!
 //! [instances.plant]
@@ -165,6 +166,7 @@ struct RawScenario {
     start_time: f64,
     stop_time: Spanned<f64>,
     step: Spanned<f64>,
+    tolerance: Option<f64>,
     #[serde(default)]
     connections: Vec<Spanned<String>>,
     instances: BTreeMap<Spanned<String>, InstanceSpec>,
@@ -221,6 +223,8 @@ pub struct Scenario {
     pub start_time: f64,
     pub stop_time: f64,
     pub step: f64,
+    /// Relative tolerance passed to every FMU's fmi2SetupExperiment (none: the FMU's own).
+    pub tolerance: Option<f64>,
     pub connections: Vec<ConnectionSpec>,
     /// Instance name (with span) → spec, in name order.
     pub instances: Vec<(Spanned<String>, InstanceSpec)>,
@@ -258,6 +262,7 @@ impl Scenario {
             start_time: raw.start_time,
             stop_time: *raw.stop_time.get_ref(),
             step: *raw.step.get_ref(),
+            tolerance: raw.tolerance,
             connections: Vec::new(),
             instances: raw.instances.into_iter().collect(),
             events: raw.events,

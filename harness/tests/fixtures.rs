@@ -1,5 +1,7 @@
 //! The master against third-party FMUs it has never seen: the C fixtures in tests/fixtures
-//! (a first-order lag and a direct-feedthrough gain), compiled by the test.
+//! (a first-order lag, a direct-feedthrough gain, one with only the required functions, one
+//! that steps asynchronously), compiled by the test, and archives repackaged from them the way
+//! other tools ship FMUs (other platforms only, sources only, ISO-8859-1 XML).
 
 mod common;
 use auv_harness::cli::run_with_sinks;
@@ -13,7 +15,10 @@ fn no_project(id: &str) -> anyhow::Result<std::path::PathBuf> {
 }
 
 fn master(file: &str, text: &str) -> anyhow::Result<(Master, Scenario)> {
-    let p = scenario_file(file, text);
+    let text = text
+        .replace("{minimal}", &fixture_fmu("minimal").display().to_string())
+        .replace("{pending}", &fixture_fmu("pending").display().to_string());
+    let p = scenario_file(file, &text);
     let sc = Scenario::load(&p)?;
     let m = Master::from_scenario(&sc, &no_project, None)?;
     Ok((m, sc))
@@ -39,17 +44,16 @@ fn importer_resolves_everything_and_instantiates() {
     assert_eq!(fmu.md.co_simulation.model_identifier, "lag");
     assert_eq!(fmu.types_platform(), "default");
     assert!(fmu.resource_uri().starts_with("file:///"));
-    assert_eq!(auv_harness::importer::FMI2_CS_SYMBOLS.len(), 34);
     let dir = fmu.directory().to_path_buf();
     {
         let mut i = fmu.instantiate("x", false).unwrap();
         i.setup_experiment(None, 0.0, None).unwrap();
         i.enter_initialization_mode().unwrap();
         i.exit_initialization_mode().unwrap();
-        i.set_real(&[0], &[1.0]).unwrap();
+        i.set(&[0], &[1.0]).unwrap();
         i.do_step(0.0, 0.5).unwrap();
         let mut y = [0.0];
-        i.get_real(&[1], &mut y).unwrap();
+        i.get(&[1], &mut y).unwrap();
         assert!((y[0] - (1.0 - (-0.5f64).exp())).abs() < 1e-15);
         i.state_round_trip().unwrap();
         // A wrong communication point is an error that names instance, call and the FMU's words.
@@ -57,7 +61,7 @@ fn importer_resolves_everything_and_instantiates() {
         assert!(e.contains("instance 'x': fmi2DoStep returned Error"), "{e}");
         assert!(e.contains("expected t = 0.5"), "{e}");
         // Unknown value reference.
-        let e = i.get_real(&[42], &mut y).unwrap_err().to_string();
+        let e = i.get(&[42], &mut y).unwrap_err().to_string();
         assert!(
             e.contains("fmi2GetReal") && e.contains("unknown value reference 42"),
             "{e}"
@@ -71,36 +75,258 @@ fn importer_resolves_everything_and_instantiates() {
     );
 }
 
+/// An archive `<scratch>/<file>` holding these (path, bytes) entries.
+fn archive(file: &str, entries: &[(&str, &[u8])]) -> std::path::PathBuf {
+    use std::io::Write;
+    let dir = scratch().join("archives");
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(file);
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    for (name, bytes) in entries {
+        z.start_file(*name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        z.write_all(bytes).unwrap();
+    }
+    z.finish().unwrap();
+    p
+}
+
+/// The lag fixture's modelDescription.xml and compiled binary.
+fn lag_parts() -> (String, Vec<u8>) {
+    use std::io::Read;
+    let xml = std::fs::read_to_string(fixtures_dir().join("lag/modelDescription.xml")).unwrap();
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(fixture_fmu("lag")).unwrap()).unwrap();
+    let mut so = Vec::new();
+    zip.by_name("binaries/linux64/lag.so")
+        .unwrap()
+        .read_to_end(&mut so)
+        .unwrap();
+    (xml, so)
+}
+
+fn load_err(p: &std::path::Path) -> String {
+    match Fmu::load(p) {
+        Ok(_) => panic!("{} was loaded", p.display()),
+        Err(e) => format!("{e:#}"),
+    }
+}
+
 #[test]
 fn wrong_guid_is_refused_by_the_fmu() {
-    let fmu = Fmu::load(&fixture_fmu("gain")).unwrap();
-    // Same binary, but tamper with the description we hand over: rebuild an archive.
-    let dir = scratch().join("badguid");
-    std::fs::create_dir_all(&dir).unwrap();
-    let xml = std::fs::read_to_string(fixtures_dir().join("gain/modelDescription.xml"))
-        .unwrap()
-        .replace(
-            "{5f0a9c1e-2b7d-4f7e-9a8e-3a1c2b0d9001}",
-            "{00000000-0000-0000-0000-000000000000}",
-        );
-    let so = std::fs::read(fmu.directory().join("binaries/linux64/gain.so")).unwrap();
-    let p = dir.join("gain.fmu");
-    {
-        use std::io::Write;
-        let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
-        let o = zip::write::SimpleFileOptions::default();
-        z.start_file("modelDescription.xml", o).unwrap();
-        z.write_all(xml.as_bytes()).unwrap();
-        z.start_file("binaries/linux64/gain.so", o).unwrap();
-        z.write_all(&so).unwrap();
-        z.finish().unwrap();
-    }
+    let (xml, so) = lag_parts();
+    let xml = xml.replace(
+        "{8c4e810f-3df3-4a00-8276-176fa3c9f000}",
+        "{00000000-0000-0000-0000-000000000000}",
+    );
+    let p = archive(
+        "badguid.fmu",
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            ("binaries/linux64/lag.so", &so),
+        ],
+    );
     let bad = Fmu::load(&p).unwrap();
     let e = bad.instantiate("g", false).err().unwrap().to_string();
     assert!(
-        e.contains("fmi2Instantiate") && e.contains("bad GUID"),
+        e.contains("fmi2Instantiate returned NULL") && e.contains("bad GUID"),
         "{e}"
     );
+}
+
+#[test]
+fn an_fmu_without_the_optional_functions_loads_and_runs() {
+    let fmu = Fmu::load(&fixture_fmu("minimal")).unwrap_or_else(|e| panic!("{e:#}"));
+    let mut i = fmu.instantiate("m", false).unwrap();
+    i.setup_experiment(Some(1e-4), 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    i.set(&[0], &[2.5]).unwrap();
+    i.do_step(0.0, 0.1).unwrap();
+    let mut y = [0.0; 2];
+    i.get(&[1, 2], &mut y).unwrap();
+    assert_eq!(
+        y,
+        [2.5, 1e-4],
+        "y = u, and the tolerance reached fmi2SetupExperiment"
+    );
+    // Calling one that is missing is an error naming it, and the instance goes on.
+    for (e, call) in [
+        (i.state_round_trip().unwrap_err(), "fmi2GetFMUstate"),
+        (i.reset().unwrap_err(), "fmi2Reset"),
+        (i.last_successful_time().unwrap_err(), "fmi2GetRealStatus"),
+        (
+            i.get_directional_derivative(&[1], &[0], &[1.0], &mut [0.0])
+                .unwrap_err(),
+            "fmi2GetDirectionalDerivative",
+        ),
+    ] {
+        assert_eq!(
+            e.to_string(),
+            format!("instance 'm': the FMU does not provide {call} (an optional function it may leave out)")
+        );
+    }
+    i.do_step(0.1, 0.1).unwrap();
+}
+
+#[test]
+fn the_scenario_tolerance_is_passed_to_setup_experiment() {
+    let text = |tolerance: &str| {
+        format!("stop_time = 0.2\nstep = 0.1\n{tolerance}[instances.m]\nfmu = \"{{minimal}}\"\n")
+    };
+    let (h, rows) = run_csv("tol.toml", &text("tolerance = 1e-6\n"));
+    assert_eq!(column(&h, &rows, "m.tolerance"), [1e-6; 3]);
+    let (h, rows) = run_csv("no_tol.toml", &text(""));
+    assert_eq!(
+        column(&h, &rows, "m.tolerance"),
+        [-1.0; 3],
+        "no tolerance key: none defined"
+    );
+}
+
+#[test]
+fn an_fmu_with_binaries_for_other_platforms_only_says_which() {
+    let (xml, so) = lag_parts();
+    let p = archive(
+        "win64.fmu",
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            ("binaries/win64/lag.dll", &so),
+            ("binaries/darwin64/lag.dylib", &so),
+        ],
+    );
+    let e = load_err(&p);
+    assert!(
+        e.contains("no binary for linux64: the FMU has binaries only for darwin64, win64"),
+        "{e}"
+    );
+    assert_eq!(e.matches("linux64").count(), 1, "{e}");
+    let p = archive(
+        "misnamed.fmu",
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            ("binaries/linux64/other.so", &so),
+        ],
+    );
+    let e = load_err(&p);
+    assert!(e.contains("binaries/linux64 has no lag.so"), "{e}");
+}
+
+#[test]
+fn a_source_only_fmu_says_to_compile_it() {
+    let (xml, _) = lag_parts();
+    let c = std::fs::read(fixtures_dir().join("lag/lag.c")).unwrap();
+    let p = archive(
+        "sources.fmu",
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            ("sources/lag.c", &c),
+        ],
+    );
+    let e = load_err(&p);
+    assert!(
+        e.contains("the FMU has only sources/, no binaries: compile it for linux64 first"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_model_description_in_iso_8859_1_is_read_as_declared() {
+    let (xml, so) = lag_parts();
+    let xml = xml
+        .replace(r#"encoding="UTF-8""#, r#"encoding="ISO-8859-1""#)
+        .replace("First-order lag", "Verzögerung 1. Ordnung, τ in s");
+    // ISO-8859-1 has no τ: such tools write it as a character reference.
+    let xml = xml.replace('τ', "&#964;");
+    let latin1: Vec<u8> = xml.chars().map(|c| u8::try_from(c).unwrap()).collect();
+    assert!(
+        std::str::from_utf8(&latin1).is_err(),
+        "the test text is not UTF-8"
+    );
+    let p = archive(
+        "latin1.fmu",
+        &[
+            ("modelDescription.xml", &latin1),
+            ("binaries/linux64/lag.so", &so),
+        ],
+    );
+    let fmu = Fmu::load(&p).unwrap_or_else(|e| panic!("{e:#}"));
+    assert_eq!(
+        fmu.md.description.as_deref(),
+        Some("Verzögerung 1. Ordnung, τ in s (harness test fixture)")
+    );
+    let mut i = fmu.instantiate("l", false).unwrap();
+    i.setup_experiment(None, 0.0, None).unwrap();
+
+    let utf8_declared = xml.replace(r#"encoding="ISO-8859-1""#, r#"encoding="UTF-8""#);
+    let bytes: Vec<u8> = utf8_declared
+        .chars()
+        .map(|c| u8::try_from(c).unwrap())
+        .collect();
+    let p = archive("bad_utf8.fmu", &[("modelDescription.xml", &bytes)]);
+    assert!(
+        load_err(&p).contains("modelDescription.xml is not valid UTF-8"),
+        "{}",
+        load_err(&p)
+    );
+    let other = xml.replace(r#"encoding="ISO-8859-1""#, r#"encoding="Shift_JIS""#);
+    let p = archive("sjis.fmu", &[("modelDescription.xml", other.as_bytes())]);
+    assert!(
+        load_err(&p).contains(
+            "modelDescription.xml is encoded as 'Shift_JIS'; only UTF-8 and ISO-8859-1 can be read"
+        ),
+        "{}",
+        load_err(&p)
+    );
+}
+
+#[test]
+fn an_fmu_that_steps_asynchronously_is_refused_clearly() {
+    let text = "stop_time = 0.3\nstep = 0.1\n[instances.p]\nfmu = \"{pending}\"\n";
+    let (mut m, sc) = master("pending.toml", text).unwrap_or_else(|e| panic!("{e:#}"));
+    let csv = scratch().join("pending.csv");
+    let e = run_with_sinks(&mut m, None, Some(&csv), &sc.metrics).unwrap_err();
+    let e = format!("{e:#}");
+    assert!(
+        e.contains("instance 'p': fmi2DoStep returned Pending: the FMU wants to step asynchronously, which this master does not support"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_directory_or_a_missing_file_given_as_an_fmu_says_so() {
+    let dir = scratch().join("not_an_fmu");
+    std::fs::create_dir_all(&dir).unwrap();
+    let e = err_of(
+        "dir_fmu.toml",
+        &format!("{BASE}[instances.d]\nfmu = \"{}\"\n", dir.display()),
+    );
+    assert!(e.contains("dir_fmu.toml:4:"), "{e}");
+    assert!(
+        e.contains(&format!("{} is a directory, not an FMU", dir.display())),
+        "{e}"
+    );
+    let e = load_err(&dir.join("nope.fmu"));
+    assert!(e.contains("nope.fmu does not exist"), "{e}");
+}
+
+#[test]
+fn bad_xml_states_its_cause_once() {
+    let p = archive(
+        "badxml.fmu",
+        &[(
+            "modelDescription.xml",
+            b"<?xml version=\"1.0\"?><fmiModelDescription fmiVersion=\"2.0\"><ModelVariables>",
+        )],
+    );
+    let e = load_err(&p);
+    assert!(e.contains("badxml.fmu"), "{e}");
+    assert!(
+        e.contains("modelDescription.xml is not valid FMI 2.0 XML"),
+        "{e}"
+    );
+    assert_eq!(e.matches("badxml.fmu").count(), 1, "{e}");
+    assert_eq!(e.matches("not found before end of input").count(), 1, "{e}");
+    assert_eq!(e.lines().count(), 1, "{e}");
 }
 
 const LAG_STEP: &str = r#"
@@ -369,6 +595,17 @@ fn unknown_variable() {
     );
     let t = format!("{BASE}connections = [\"lag.y -> gain.uu\"]\n[instances.gain]\nfmu = \"{{gain}}\"\n[instances.lag]\nfmu = \"{{lag}}\"\n");
     expect_error("bad_var2.toml", &t, 3, &["unknown variable 'uu'"]);
+}
+
+#[test]
+fn a_parameter_as_a_source_reads_as_english() {
+    let t = format!("{BASE}connections = [\"gain.k -> lag.u\"]\n[instances.gain]\nfmu = \"{{gain}}\"\n[instances.lag]\nfmu = \"{{lag}}\"\n");
+    expect_error(
+        "param_src.toml",
+        &t,
+        3,
+        &["source gain.k is a parameter (must be an output)"],
+    );
 }
 
 #[test]

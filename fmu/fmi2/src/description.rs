@@ -2,6 +2,7 @@
 //! variable table, and the GUID that ties a binary to that text.
 
 use crate::variables::{Causality, Initial, Kind, Start, Variability, Variable};
+use fmi2_schema::CoSimulation;
 use std::fmt::Write;
 
 /// What a model says about itself besides its variables.
@@ -110,13 +111,25 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
         esc(info.description),
         env!("CARGO_PKG_VERSION"),
     );
-    let _ = writeln!(
+    let co_simulation = CoSimulation {
+        model_identifier: info.model_identifier.to_string(),
+        can_handle_variable_communication_step_size: info
+            .can_handle_variable_communication_step_size,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: info.provides_directional_derivative,
+        ..CoSimulation::default()
+    };
+    let _ = write!(
         x,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="{}" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="{}"/>"#,
-        esc(info.model_identifier),
-        b(info.can_handle_variable_communication_step_size),
-        b(info.provides_directional_derivative),
+        r#"  <CoSimulation modelIdentifier="{}""#,
+        esc(&co_simulation.model_identifier)
     );
+    for (name, value) in co_simulation.flags() {
+        let _ = write!(x, r#" {name}="{value}""#);
+    }
+    x.push_str("/>\n");
     let mut used: Vec<&str> = table.iter().filter_map(|v| v.unit).collect();
     used.sort_unstable();
     used.dedup();
@@ -164,23 +177,10 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
     );
     x.push_str("  <ModelVariables>\n");
     for (i, v) in table.iter().enumerate() {
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-        };
-        let variability = match v.variability {
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        };
+        let (causality, variability) = (v.causality, v.variability);
         let initial = match v.initial {
-            Some(Initial::Exact) => r#" initial="exact""#,
-            Some(Initial::Calculated) => r#" initial="calculated""#,
-            None => "",
+            Some(i) => format!(r#" initial="{i}""#),
+            None => String::new(),
         };
         let _ = writeln!(
             x,
@@ -218,12 +218,7 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
         if let Some(of) = v.derivative_of {
             let _ = write!(attrs, r#" derivative="{}""#, index_of(table, of));
         }
-        let tag = match v.kind {
-            Kind::Real => "Real",
-            Kind::Integer => "Integer",
-            Kind::Boolean => "Boolean",
-            Kind::String => "String",
-        };
+        let tag = v.kind;
         let _ = writeln!(x, "      <{tag}{attrs}/>\n    </ScalarVariable>");
     }
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n");

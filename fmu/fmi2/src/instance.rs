@@ -310,6 +310,7 @@ impl<M: Model> Instance<M> {
                     Causality::Output => "an output",
                     Causality::Local => "a local variable",
                     Causality::Input => "an input",
+                    Causality::Independent => "the independent variable",
                 };
                 return Err(Fault::error(format!(
                     "{function}: cannot set {} ({what})",

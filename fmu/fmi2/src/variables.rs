@@ -7,36 +7,9 @@
 /// `valueReference`: the position of the variable in the model's table.
 pub type Vr = u32;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Calculated,
-}
+/// The variable attributes, from the shared FMI 2.0 vocabulary; `Kind` is the layer's name
+/// for the value type (which get/set family moves the variable).
+pub use fmi2_schema::{Causality, Initial, ValueType as Kind, Variability};
 
 /// A start value, typed like its variable.
 #[derive(Clone, Copy, Debug, PartialEq)]

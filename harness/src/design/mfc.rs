@@ -101,11 +101,9 @@ pub fn design(args: &MfcArgs) -> Result<MfcDesign> {
             .variable(name)
             .with_context(|| format!("{}: no variable {name:?}", path.display()))?;
         match v.var_type {
-            VarType::Real => inst.set_real(&[v.value_reference], &[*value])?,
-            VarType::Integer => inst.set_integer(&[v.value_reference], &[*value as i32])?,
-            VarType::Boolean => {
-                inst.set_boolean(&[v.value_reference], &[(*value != 0.0) as i32])?
-            }
+            VarType::Real => inst.set(&[v.value_reference], &[*value])?,
+            VarType::Integer => inst.set(&[v.value_reference], &[*value as i32])?,
+            VarType::Boolean => inst.set(&[v.value_reference], &[*value != 0.0])?,
             _ => bail!("{name} is not a Real, Integer or Boolean variable"),
         };
     }
@@ -118,7 +116,7 @@ pub fn design(args: &MfcArgs) -> Result<MfcDesign> {
             .variable(name)
             .with_context(|| format!("the FMU has no variable {name:?}"))?;
         let mut out = [0.0];
-        inst.get_real(&[v.value_reference], &mut out)?;
+        inst.get(&[v.value_reference], &mut out)?;
         Ok(out[0])
     };
     let mut poles = Vec::new();
@@ -144,7 +142,7 @@ pub fn design(args: &MfcArgs) -> Result<MfcDesign> {
         .variable("design_states")
         .context("the FMU has no variable \"design_states\"")?;
     let mut states = [0];
-    inst.get_integer(&[ds.value_reference], &mut states)?;
+    inst.get(&[ds.value_reference], &mut states)?;
     let d = MfcDesign {
         residual,
         residual19,

@@ -1,0 +1,195 @@
+//! The attributes of a `<ScalarVariable>`: causality, variability, initial and its type
+//! element, each with the spelling the XML schema gives it.
+
+use std::fmt;
+use std::str::FromStr;
+
+/// An attribute value the FMI 2.0 schema does not define (`unknown causality 'x'`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownValue {
+    pub attribute: &'static str,
+    pub value: String,
+}
+
+impl fmt::Display for UnknownValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "unknown {} '{}'", self.attribute, self.value)
+    }
+}
+
+impl std::error::Error for UnknownValue {}
+
+/// An enum spelled in the XML as one of a fixed list of names: `as_str`, `FromStr`, `Display`.
+macro_rules! xml_enum {
+    ($(#[$meta:meta])* $name:ident, $attribute:literal { $($variant:ident = $xml:literal,)* }) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $name {
+            $($variant,)*
+        }
+
+        impl $name {
+            /// The spelling used in the XML (and in messages and documentation).
+            pub const fn as_str(self) -> &'static str {
+                match self {
+                    $(Self::$variant => $xml,)*
+                }
+            }
+        }
+
+        impl FromStr for $name {
+            type Err = UnknownValue;
+            fn from_str(s: &str) -> Result<Self, UnknownValue> {
+                match s {
+                    $($xml => Ok(Self::$variant),)*
+                    _ => Err(UnknownValue { attribute: $attribute, value: s.to_string() }),
+                }
+            }
+        }
+
+        impl fmt::Display for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.as_str())
+            }
+        }
+    };
+}
+
+xml_enum! {
+    /// `causality` (FMI 2.0 §2.2.7; default `local`).
+    Causality, "causality" {
+        Parameter = "parameter",
+        CalculatedParameter = "calculatedParameter",
+        Input = "input",
+        Output = "output",
+        Local = "local",
+        Independent = "independent",
+    }
+}
+
+impl Causality {
+    /// With its indefinite article, for messages: "an input", "a parameter".
+    pub const fn with_article(self) -> &'static str {
+        match self {
+            Self::Parameter => "a parameter",
+            Self::CalculatedParameter => "a calculatedParameter",
+            Self::Input => "an input",
+            Self::Output => "an output",
+            Self::Local => "a local",
+            Self::Independent => "an independent",
+        }
+    }
+}
+
+xml_enum! {
+    /// `variability` (default `continuous`, which only a Real may have).
+    Variability, "variability" {
+        Constant = "constant",
+        Fixed = "fixed",
+        Tunable = "tunable",
+        Discrete = "discrete",
+        Continuous = "continuous",
+    }
+}
+
+xml_enum! {
+    /// `initial`: how the start value is meant.
+    Initial, "initial" {
+        Exact = "exact",
+        Approx = "approx",
+        Calculated = "calculated",
+    }
+}
+
+xml_enum! {
+    /// The type element of a variable. Enumerations are exchanged as Integer (§2.2.7).
+    VariableType, "variable type" {
+        Real = "Real",
+        Integer = "Integer",
+        Boolean = "Boolean",
+        String = "String",
+        Enumeration = "Enumeration",
+    }
+}
+
+xml_enum! {
+    /// The four value types of the C API, one `fmi2Get*`/`fmi2Set*` pair each.
+    ValueType, "value type" {
+        Real = "Real",
+        Integer = "Integer",
+        Boolean = "Boolean",
+        String = "String",
+    }
+}
+
+impl VariableType {
+    /// The value type whose get/set functions move this variable.
+    pub const fn value_type(self) -> ValueType {
+        match self {
+            Self::Real => ValueType::Real,
+            Self::Integer | Self::Enumeration => ValueType::Integer,
+            Self::Boolean => ValueType::Boolean,
+            Self::String => ValueType::String,
+        }
+    }
+}
+
+impl ValueType {
+    /// `fmi2GetReal`, `fmi2GetInteger`, ...
+    pub const fn get_function(self) -> &'static str {
+        match self {
+            Self::Real => "fmi2GetReal",
+            Self::Integer => "fmi2GetInteger",
+            Self::Boolean => "fmi2GetBoolean",
+            Self::String => "fmi2GetString",
+        }
+    }
+
+    /// `fmi2SetReal`, `fmi2SetInteger`, ...
+    pub const fn set_function(self) -> &'static str {
+        match self {
+            Self::Real => "fmi2SetReal",
+            Self::Integer => "fmi2SetInteger",
+            Self::Boolean => "fmi2SetBoolean",
+            Self::String => "fmi2SetString",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spellings_round_trip_and_unknown_ones_are_named() {
+        for c in [
+            "parameter",
+            "calculatedParameter",
+            "input",
+            "output",
+            "local",
+            "independent",
+        ] {
+            assert_eq!(c.parse::<Causality>().unwrap().as_str(), c);
+        }
+        for v in ["constant", "fixed", "tunable", "discrete", "continuous"] {
+            assert_eq!(v.parse::<Variability>().unwrap().to_string(), v);
+        }
+        assert_eq!(
+            "sometimes".parse::<Variability>().unwrap_err().to_string(),
+            "unknown variability 'sometimes'"
+        );
+        assert_eq!("approx".parse::<Initial>(), Ok(Initial::Approx));
+    }
+
+    #[test]
+    fn enumerations_move_as_integers() {
+        assert_eq!(VariableType::Enumeration.value_type(), ValueType::Integer);
+        assert_eq!(
+            VariableType::Boolean.value_type().get_function(),
+            "fmi2GetBoolean"
+        );
+        assert_eq!(Causality::Input.with_article(), "an input");
+        assert_eq!(Causality::Parameter.with_article(), "a parameter");
+    }
+}

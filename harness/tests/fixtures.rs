@@ -1,6 +1,6 @@
 //! The master against third-party FMUs it has never seen: the C fixtures in tests/fixtures
 //! (a first-order lag, a direct-feedthrough gain, one with only the required functions, one
-//! that steps asynchronously), compiled by the test, and archives repackaged from them the way
+//! without fmi2DoStep, one that steps asynchronously), compiled by the test, and archives repackaged from them the way
 //! other tools ship FMUs (other platforms only, sources only, ISO-8859-1 XML).
 
 mod common;
@@ -166,6 +166,15 @@ fn an_fmu_without_the_optional_functions_loads_and_runs() {
         );
     }
     i.do_step(0.1, 0.1).unwrap();
+}
+
+#[test]
+fn an_fmu_without_a_required_function_is_refused_at_load_by_name() {
+    let e = load_err(&fixture_fmu("nostep"));
+    assert!(
+        e.contains("missing FMI 2.0 function fmi2DoStep (every co-simulation run calls it)"),
+        "{e}"
+    );
 }
 
 #[test]

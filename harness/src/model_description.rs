@@ -129,6 +129,9 @@ pub struct Variable {
     pub unit: Option<String>,
     /// For a state derivative: the 1-based index of the state it is the derivative of.
     pub derivative: Option<usize>,
+    /// The declared `min` / `max` (Real, Integer, Enumeration), for checks at load time.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
 }
 
 /// One `<Unknown>` of the ModelStructure, with 0-based indices into `variables`.
@@ -344,6 +347,10 @@ impl ModelDescription {
                     .declared_type
                     .and_then(|t| type_units.get(&t).cloned())
             });
+            let min = attrs.min.as_deref().map(|m| bound(m, "min"));
+            let min = min.transpose().with_context(ctx)?;
+            let max = attrs.max.as_deref().map(|m| bound(m, "max"));
+            let max = max.transpose().with_context(ctx)?;
             if by_name.insert(v.name.clone(), i).is_some() {
                 bail!("duplicate variable name '{}'", v.name);
             }
@@ -358,6 +365,8 @@ impl ModelDescription {
                 start: attrs.start,
                 unit,
                 derivative: attrs.derivative,
+                min,
+                max,
             });
         }
 
@@ -641,6 +650,17 @@ struct RawTypeAttrs {
     declared_type: Option<String>,
     #[serde(rename = "@derivative")]
     derivative: Option<usize>,
+    #[serde(rename = "@min")]
+    min: Option<String>,
+    #[serde(rename = "@max")]
+    max: Option<String>,
+}
+
+/// A `min` / `max` attribute as a number.
+fn bound(s: &str, what: &str) -> Result<f64> {
+    s.trim()
+        .parse()
+        .map_err(|_| anyhow!("{what} = '{s}' is not a number"))
 }
 
 #[derive(Deserialize, Default)]

@@ -1,9 +1,12 @@
 //! Scenario files: what to simulate, written by users in TOML.
 //!
-//! The file is deserialized with serde into structs that keep the source span of every name a
-//! user can get wrong (instance and variable names, connection strings), so that the master,
-//! which checks them against the model descriptions, can report `file:line:col: message`
-//! pointing at the offending text. Syntax errors come from the toml crate with its own span.
+//! This module is the parsing half of the front end: the file is deserialized with serde into
+//! structs that keep the source span of every name a user can get wrong, and everything the
+//! file alone decides is checked and parsed here (connection strings, `instance.variable`
+//! references, probe expressions, finite times, unique probe names). The master's plan
+//! ([`crate::master::plan`]) then checks the result against the model descriptions and reports
+//! `file:line:col: message` through [`Scenario::error`]. Syntax errors come from the toml crate
+//! with its own span.
 //!
 //! ```toml
 //! start_time = 0.0          # optional, default 0
@@ -122,19 +125,40 @@ fn one() -> Spanned<u32> {
     Spanned::new(0..0, 1)
 }
 
+/// `[[events]]` as written in the file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+struct RawEvent {
+    time: Spanned<f64>,
+    set: Spanned<String>,
+    value: Spanned<Value>,
+}
+
+/// `[[probes]]` as written in the file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawProbe {
+    name: Spanned<String>,
+    expr: Spanned<String>,
+}
+
+/// An event: set `target` to `value` at the first base step at or after `time` (finite).
+#[derive(Debug, Clone)]
 pub struct EventSpec {
     pub time: Spanned<f64>,
-    pub set: Spanned<String>,
+    pub target: VarRef,
+    /// Where `set = "..."` is written.
+    pub target_span: Range<usize>,
     pub value: Spanned<Value>,
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// A probe: a derived signal `expr` (a linear combination of variables), its name unique.
+#[derive(Debug, Clone)]
 pub struct ProbeSpec {
     pub name: Spanned<String>,
-    pub expr: Spanned<String>,
+    pub expr: LinearExpr,
+    /// Where `expr = "..."` is written.
+    pub expr_span: Range<usize>,
 }
 
 /// A step response to characterise: rise time (10-90 %), settling time (band, default 2 %) and
@@ -158,20 +182,19 @@ fn default_band() -> f64 {
 #[serde(deny_unknown_fields)]
 struct RawScenario {
     #[serde(default)]
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     #[serde(default)]
     description: Option<String>,
-    #[serde(default)]
-    start_time: f64,
+    start_time: Option<Spanned<f64>>,
     stop_time: Spanned<f64>,
     step: Spanned<f64>,
     #[serde(default)]
     connections: Vec<Spanned<String>>,
     instances: BTreeMap<Spanned<String>, InstanceSpec>,
     #[serde(default)]
-    events: Vec<EventSpec>,
+    events: Vec<RawEvent>,
     #[serde(default)]
-    probes: Vec<ProbeSpec>,
+    probes: Vec<RawProbe>,
     #[serde(default)]
     metrics: Vec<MetricSpec>,
 }
@@ -212,6 +235,11 @@ impl VarRef {
 }
 
 /// A parsed scenario; keeps its text so later checks can point into it.
+///
+/// Everything that can be checked from the file alone is checked here (syntax, finite and
+/// positive times, names, probe expressions); what needs the FMUs' model descriptions (do the
+/// variables exist, types, ranges, the time grid against the FMUs' capabilities) is the
+/// master's plan front end ([`crate::master::plan`]).
 #[derive(Debug)]
 pub struct Scenario {
     pub path: PathBuf,
@@ -221,12 +249,18 @@ pub struct Scenario {
     pub start_time: f64,
     pub stop_time: f64,
     pub step: f64,
+    /// Where `start_time` (empty when defaulted), `stop_time` and `step` are written.
+    pub start_span: Range<usize>,
+    pub stop_span: Range<usize>,
+    pub step_span: Range<usize>,
     pub connections: Vec<ConnectionSpec>,
     /// Instance name (with span) → spec, in name order.
     pub instances: Vec<(Spanned<String>, InstanceSpec)>,
     pub events: Vec<EventSpec>,
     pub probes: Vec<ProbeSpec>,
     pub metrics: Vec<MetricSpec>,
+    /// The metric signals that are variables (not probes): the master records them.
+    pub metric_variables: Vec<(VarRef, Range<usize>)>,
 }
 
 impl Scenario {
@@ -247,77 +281,203 @@ impl Scenario {
                 return Err(locate(path, &source, span, msg));
             }
         };
+        let start = raw.start_time.unwrap_or_else(|| Spanned::new(0..0, 0.0));
         let mut s = Self {
             path: path.to_path_buf(),
-            name: raw.name.unwrap_or_else(|| {
-                path.file_stem()
-                    .map(|s| s.to_string_lossy().into_owned())
-                    .unwrap_or_else(|| "scenario".into())
-            }),
+            name: String::new(),
             description: raw.description,
-            start_time: raw.start_time,
+            start_time: *start.get_ref(),
             stop_time: *raw.stop_time.get_ref(),
             step: *raw.step.get_ref(),
+            start_span: start.span(),
+            stop_span: raw.stop_time.span(),
+            step_span: raw.step.span(),
             connections: Vec::new(),
             instances: raw.instances.into_iter().collect(),
-            events: raw.events,
-            probes: raw.probes,
+            events: Vec::new(),
+            probes: Vec::new(),
             metrics: raw.metrics,
+            metric_variables: Vec::new(),
             source,
         };
-        if !(s.step > 0.0 && s.step.is_finite()) {
-            return Err(s.error(raw.step.span(), "step must be a positive number of seconds"));
-        }
-        if s.stop_time.is_nan() || s.stop_time <= s.start_time {
-            return Err(s.error(
-                raw.stop_time.span(),
-                format!("stop_time must be after start_time ({})", s.start_time),
+        s.name = s.checked_name(raw.name, path)?;
+        s.check_times()?;
+        s.check_instances()?;
+        s.connections = raw
+            .connections
+            .iter()
+            .map(|c| s.connection(c))
+            .collect::<Result<_, _>>()?;
+        s.events = raw
+            .events
+            .into_iter()
+            .map(|e| s.event(e))
+            .collect::<Result<_, _>>()?;
+        s.probes = s.probes_of(raw.probes)?;
+        s.metric_variables = s.metric_variables_of()?;
+        Ok(s)
+    }
+
+    /// `name` (default: the file stem) names the default `.rrd`, so it must be a plain file
+    /// name: no path separators, not `.` or `..`.
+    fn checked_name(
+        &self,
+        name: Option<Spanned<String>>,
+        path: &Path,
+    ) -> Result<String, ScenarioError> {
+        let Some(name) = name else {
+            return Ok(path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "scenario".into()));
+        };
+        let n = name.get_ref();
+        if n.is_empty() || n == "." || n == ".." || n.contains(['/', '\\']) {
+            return Err(self.error(
+                name.span(),
+                format!("name '{n}' must be a plain file name (no '/' or '\\', not '.' or '..'): it names the default .rrd"),
             ));
         }
-        if s.instances.is_empty() {
-            return Err(s.error(0..0, "no [instances.<name>] table"));
+        Ok(n.clone())
+    }
+
+    fn check_times(&self) -> Result<(), ScenarioError> {
+        if !self.start_time.is_finite() {
+            return Err(self.error(
+                self.start_span.clone(),
+                format!("start_time {} is not a finite number", self.start_time),
+            ));
         }
-        for (name, spec) in &s.instances {
+        if !(self.step > 0.0 && self.step.is_finite()) {
+            return Err(self.error(
+                self.step_span.clone(),
+                "step must be a positive number of seconds",
+            ));
+        }
+        if !self.stop_time.is_finite() || self.stop_time <= self.start_time {
+            return Err(self.error(
+                self.stop_span.clone(),
+                format!(
+                    "stop_time must be a finite time after start_time ({})",
+                    self.start_time
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn check_instances(&self) -> Result<(), ScenarioError> {
+        if self.instances.is_empty() {
+            return Err(self.error(0..0, "no [instances.<name>] table"));
+        }
+        for (name, spec) in &self.instances {
             if name.get_ref().is_empty() || name.get_ref().contains('.') {
-                return Err(s.error(
+                return Err(self.error(
                     name.span(),
                     "instance names must be non-empty and contain no '.'",
                 ));
             }
             if *spec.decimation.get_ref() == 0 {
-                return Err(s.error(spec.decimation.span(), "decimation must be at least 1"));
+                return Err(self.error(spec.decimation.span(), "decimation must be at least 1"));
             }
         }
-        for c in raw.connections {
-            let (from, to) = c.get_ref().split_once("->").ok_or_else(|| {
-                s.error(
+        Ok(())
+    }
+
+    fn connection(&self, c: &Spanned<String>) -> Result<ConnectionSpec, ScenarioError> {
+        let (from, to) = c.get_ref().split_once("->").ok_or_else(|| {
+            self.error(
+                c.span(),
+                format!(
+                    "connection '{}' is not 'instance.output -> instance.input'",
+                    c.get_ref()
+                ),
+            )
+        })?;
+        let parse = |t: &str| {
+            VarRef::parse(t).ok_or_else(|| {
+                self.error(
                     c.span(),
                     format!(
-                        "connection '{}' is not 'instance.output -> instance.input'",
+                        "'{}' in connection '{}' is not 'instance.variable'",
+                        t.trim(),
                         c.get_ref()
                     ),
                 )
-            })?;
-            let parse = |t: &str| {
-                VarRef::parse(t).ok_or_else(|| {
-                    s.error(
-                        c.span(),
-                        format!(
-                            "'{}' in connection '{}' is not 'instance.variable'",
-                            t.trim(),
-                            c.get_ref()
-                        ),
-                    )
-                })
-            };
-            let conn = ConnectionSpec {
-                from: parse(from)?,
-                to: parse(to)?,
-                span: c.span(),
-            };
-            s.connections.push(conn);
+            })
+        };
+        Ok(ConnectionSpec {
+            from: parse(from)?,
+            to: parse(to)?,
+            span: c.span(),
+        })
+    }
+
+    fn event(&self, e: RawEvent) -> Result<EventSpec, ScenarioError> {
+        if !e.time.get_ref().is_finite() {
+            return Err(self.error(
+                e.time.span(),
+                format!("event time {} is not a finite number", e.time.get_ref()),
+            ));
         }
-        Ok(s)
+        let target = VarRef::parse(e.set.get_ref()).ok_or_else(|| {
+            self.error(
+                e.set.span(),
+                format!("'{}' is not 'instance.variable'", e.set.get_ref()),
+            )
+        })?;
+        Ok(EventSpec {
+            time: e.time,
+            target,
+            target_span: e.set.span(),
+            value: e.value,
+        })
+    }
+
+    /// Probe names are CSV columns and entity paths: they must be unique.
+    fn probes_of(&self, raw: Vec<RawProbe>) -> Result<Vec<ProbeSpec>, ScenarioError> {
+        let mut probes: Vec<ProbeSpec> = Vec::new();
+        for p in raw {
+            if probes.iter().any(|q| q.name.get_ref() == p.name.get_ref()) {
+                return Err(self.error(
+                    p.name.span(),
+                    format!(
+                        "probe name '{}' is used twice (each probe is one CSV column)",
+                        p.name.get_ref()
+                    ),
+                ));
+            }
+            let expr = parse_linear(p.expr.get_ref()).map_err(|e| {
+                self.error(
+                    p.expr.span(),
+                    format!("probe '{}': {e:#}", p.name.get_ref()),
+                )
+            })?;
+            probes.push(ProbeSpec {
+                name: p.name,
+                expr,
+                expr_span: p.expr.span(),
+            });
+        }
+        Ok(probes)
+    }
+
+    fn metric_variables_of(&self) -> Result<Vec<(VarRef, Range<usize>)>, ScenarioError> {
+        let mut out = Vec::new();
+        for m in &self.metrics {
+            let signal = m.signal.get_ref();
+            if self.probes.iter().any(|p| p.name.get_ref() == signal) {
+                continue;
+            }
+            let r = VarRef::parse(signal).ok_or_else(|| {
+                self.error(
+                    m.signal.span(),
+                    format!("metric signal '{signal}' is neither a probe nor 'instance.variable'"),
+                )
+            })?;
+            out.push((r, m.signal.span()));
+        }
+        Ok(out)
     }
 
     /// An error pointing at `span` of this file.

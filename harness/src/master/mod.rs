@@ -1,0 +1,267 @@
+//! The co-simulation master: a typed pipeline from a scenario to a run.
+//!
+//! 1. **Front end** ([`plan`]): a [`Scenario`] (parsed by [`crate::scenario`]) is checked
+//!    against the FMUs' model descriptions and becomes a [`plan::Plan`]: instances with their
+//!    parameter settings and recorded variables, `Connection { from: VarId, to: VarId }`,
+//!    events on the base-step grid, probes. Every error names the file, line and item.
+//! 2. **Wiring** ([`wiring`]): the evaluation order of the connected variables, at run time
+//!    and during initialization, or the algebraic loop that prevents one.
+//! 3. **Build** (`build`): instantiate the FMUs, set parameters, allocate the value store and
+//!    compile the order into batched get/set operations ([`transfer`]).
+//! 4. **Run** (`run`): initialize (exchanging connected values in Initialization Mode), step,
+//!    and hand every communication point to the [`Sink`]s.
+//!
+//! **Time.** A fixed base step `h`; base step `n` is at `t0 + n·h` (never a running sum, so the
+//! FMUs see exactly the communication points they expect). Instance `i` has an integer
+//! decimation `kᵢ`: it steps at every base step with `n % kᵢ == 0`, from `t0 + n·h` by `kᵢ·h`.
+//! Between its communication points its outputs are held and its inputs are not touched, so a
+//! 5 Hz autopilot and a 100 Hz plant exchange zero-order-held values. When `stop_time` is not
+//! on the grid, one last shorter step ends every instance exactly at `stop_time` (allowed only
+//! when every FMU can handle a variable communication step size).
+//!
+//! **Statuses.** Warning is logged and the run goes on; Discard, Error and Fatal end the run
+//! with an error naming the instance, the call and the simulated time. Every row produced
+//! before the failure has already been handed to the sinks, and [`Master::run`] calls
+//! [`Sink::finish`] on every path, so recordings stay valid up to the failure.
+
+mod build;
+pub mod plan;
+mod run;
+mod transfer;
+pub mod wiring;
+
+use crate::importer::Fmu;
+use crate::model_description::{Causality, ModelDescription, VarType};
+use crate::scenario::{FmuRef, Scenario};
+use anyhow::{bail, Result};
+use plan::{Grid, Plan};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use wiring::Wiring;
+
+/// The default bound on the number of base steps of a run (10^8): above it a run needs an
+/// explicit [`RunOptions::max_steps`], so that a typo in `step` does not fill the disk.
+pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
+
+/// What the command line may change about a run.
+#[derive(Debug, Clone, Copy)]
+pub struct RunOptions {
+    /// Overrides the scenario's (or the DefaultExperiment's) stop time.
+    pub stop: Option<f64>,
+    /// The largest number of base steps accepted (default [`DEFAULT_MAX_STEPS`]).
+    pub max_steps: u64,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            stop: None,
+            max_steps: DEFAULT_MAX_STEPS,
+        }
+    }
+}
+
+/// One recorded variable.
+#[derive(Debug, Clone)]
+pub struct Channel {
+    /// Index into [`Layout::instances`].
+    pub instance: usize,
+    pub variable: String,
+    pub causality: Causality,
+    pub var_type: VarType,
+    pub unit: Option<String>,
+    pub description: Option<String>,
+}
+
+/// Static description of an instance for the sinks.
+#[derive(Debug, Clone)]
+pub struct InstanceInfo {
+    pub name: String,
+    pub decimation: u64,
+    pub model_identifier: String,
+    /// Names of every variable the FMU declares as output (for pose detection etc.).
+    pub outputs: Vec<String>,
+}
+
+/// What the sinks will receive: the channels, then the probes, in this order in every row.
+#[derive(Debug, Clone)]
+pub struct Layout {
+    pub instances: Vec<InstanceInfo>,
+    pub channels: Vec<Channel>,
+    pub probes: Vec<String>,
+    pub start_time: f64,
+    pub step: f64,
+    /// Index of the last base step (the row count is `steps + 1`).
+    pub steps: u64,
+}
+
+impl Layout {
+    /// `instance.variable` of channel `c`.
+    pub fn channel_name(&self, c: usize) -> String {
+        let ch = &self.channels[c];
+        format!("{}.{}", self.instances[ch.instance].name, ch.variable)
+    }
+
+    /// Column index (channels then probes) of `name` (`inst.var` or a probe name).
+    pub fn column(&self, name: &str) -> Option<usize> {
+        (0..self.channels.len())
+            .find(|&c| self.channel_name(c) == name)
+            .or_else(|| {
+                self.probes
+                    .iter()
+                    .position(|p| p == name)
+                    .map(|p| p + self.channels.len())
+            })
+    }
+}
+
+/// One communication point's values.
+pub struct Row<'a> {
+    pub n: u64,
+    pub time: f64,
+    /// Channel values then probe values (Integer/Boolean as f64).
+    pub values: &'a [f64],
+    /// Per instance: is this base step one of its communication points (fresh values)?
+    pub fresh: &'a [bool],
+}
+
+/// A consumer of rows: the Rerun recording, the CSV file, the metrics collector.
+pub trait Sink {
+    fn row(&mut self, row: &Row) -> Result<()>;
+    /// Called once at the end, after success and after failure alike.
+    fn finish(&mut self) -> Result<()>;
+}
+
+/// What a run did, for the summary line.
+#[derive(Debug, Clone, Copy)]
+pub struct RunStats {
+    pub base_steps: u64,
+    pub fmu_steps: u64,
+    pub end_time: f64,
+}
+
+/// A run that stopped with an error after producing `stats.base_steps` steps.
+#[derive(Debug)]
+pub struct RunError {
+    pub stats: RunStats,
+    pub error: anyhow::Error,
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:#}", self.error)
+    }
+}
+
+impl std::error::Error for RunError {}
+
+/// A ready-to-run co-simulation: instantiated FMUs and the compiled exchange.
+pub struct Master {
+    layout: Layout,
+    insts: Vec<build::Inst>,
+    /// The exchange at every communication point, in the run-time evaluation order.
+    ops: Vec<transfer::Op>,
+    events: Vec<build::RtEvent>,
+    probes: Vec<build::RtProbe>,
+    /// Value cache: every read or written variable has a slot.
+    store: Vec<f64>,
+    scratch: transfer::Scratch,
+    channel_slots: Vec<usize>,
+    grid: Grid,
+    /// Keeps the loaded libraries alive after the instances (field order = drop order).
+    _fmus: Vec<Arc<Fmu>>,
+}
+
+impl Master {
+    /// Build a master for a scenario. `resolve` turns a project FMU name into an archive path
+    /// (packaging it when needed); errors in the file are reported at their location.
+    pub fn from_scenario(
+        sc: &Scenario,
+        resolve: &dyn Fn(&str) -> Result<PathBuf>,
+        stop_override: Option<f64>,
+    ) -> Result<Self> {
+        let options = RunOptions {
+            stop: stop_override,
+            ..RunOptions::default()
+        };
+        Self::from_scenario_with(sc, resolve, &options)
+    }
+
+    /// [`Master::from_scenario`] with every run option (stop time, step-count bound).
+    pub fn from_scenario_with(
+        sc: &Scenario,
+        resolve: &dyn Fn(&str) -> Result<PathBuf>,
+        options: &RunOptions,
+    ) -> Result<Self> {
+        let fmus = load_fmus(sc, resolve)?;
+        let models: Vec<&ModelDescription> = fmus.iter().map(|f| &f.md).collect();
+        let plan = Plan::from_scenario(sc, &models, options)?;
+        let wiring = Wiring::new(&plan, &models).map_err(|(span, msg)| sc.error(span, msg))?;
+        build::build(&plan, &wiring, fmus)
+    }
+
+    /// One FMU alone, the way `fmpy.simulate_fmu` runs it: default experiment (or the given
+    /// stop time and step), inputs at their start values, all outputs recorded.
+    pub fn single(path: &Path, stop: Option<f64>, step: Option<f64>) -> Result<Self> {
+        let options = RunOptions {
+            stop,
+            ..RunOptions::default()
+        };
+        Self::single_with(path, step, &options)
+    }
+
+    /// [`Master::single`] with every run option.
+    pub fn single_with(path: &Path, step: Option<f64>, options: &RunOptions) -> Result<Self> {
+        let fmu = Arc::new(Fmu::load(path)?);
+        let plan = Plan::single(&fmu.md, step, options)
+            .map_err(|e| anyhow::anyhow!("{}: {e:#}", path.display()))?;
+        let wiring = Wiring::new(&plan, &[&fmu.md]).map_err(|(_, msg)| anyhow::anyhow!(msg))?;
+        build::build(&plan, &wiring, vec![fmu])
+    }
+
+    /// The channels and probes every row will carry.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// Names of the instances, in layout order.
+    pub fn instance_names(&self) -> Vec<&str> {
+        self.insts.iter().map(|i| i.name.as_str()).collect()
+    }
+}
+
+/// Load each instance's FMU once per archive (several instances of one FMU share it).
+fn load_fmus(sc: &Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result<Vec<Arc<Fmu>>> {
+    let mut loaded: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+    let mut fmus = Vec::new();
+    for (_, spec) in &sc.instances {
+        let span = spec.fmu.span();
+        let path = match sc.fmu_ref(spec) {
+            FmuRef::Path(p) => p,
+            FmuRef::Project(id) => resolve(&id)
+                .map_err(|e| sc.error(span.clone(), format!("project FMU '{id}': {e:#}")))?,
+        };
+        let key = path.canonicalize().unwrap_or(path.clone());
+        if let Some(f) = loaded.get(&key) {
+            if f.md.co_simulation.can_be_instantiated_only_once_per_process {
+                bail!(sc.error(
+                    span,
+                    format!(
+                        "{} can be instantiated only once per process",
+                        f.md.co_simulation.model_identifier
+                    ),
+                ));
+            }
+            fmus.push(f.clone());
+            continue;
+        }
+        if !path.is_file() {
+            bail!(sc.error(span, format!("FMU file {} does not exist", path.display())));
+        }
+        let f = Arc::new(Fmu::load(&path).map_err(|e| sc.error(span, format!("{e:#}")))?);
+        loaded.insert(key, f.clone());
+        fmus.push(f);
+    }
+    Ok(fmus)
+}

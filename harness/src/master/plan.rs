@@ -1,0 +1,744 @@
+//! The front end's output: a validated, typed description of a co-simulation.
+//!
+//! [`Plan::from_scenario`] checks a parsed [`Scenario`] against the FMUs' model descriptions
+//! (given in the scenario's instance order) and resolves every name into a [`VarId`]: which
+//! variables exist, causality, types, units, min/max, what may be set when, and the time grid.
+//! Nothing here loads or calls an FMU, so the checks are unit-tested on model descriptions
+//! parsed from text. What the plan holds is plain data; the master builds and runs from it
+//! alone (another front end, such as SSP, only has to produce a `Plan`).
+
+use super::RunOptions;
+use crate::model_description::{Causality, ModelDescription, VarType, Variability, Variable};
+use crate::scenario::{InstanceSpec, Scenario, ScenarioError, Value, VarRef};
+use anyhow::{anyhow, Result};
+use serde_spanned::Spanned;
+use std::collections::HashMap;
+use std::ops::Range;
+
+/// A byte range of the scenario file (empty when the item has no place in a file).
+pub type Span = Range<usize>;
+
+/// One variable of one instance: indices into [`Plan::instances`] and into that instance's
+/// `ModelDescription::variables`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct VarId {
+    pub instance: usize,
+    pub variable: usize,
+}
+
+/// A value checked against its variable's type: numbers (Real, Integer, Boolean as 0/1) or text.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Scalar {
+    Number(f64),
+    Text(String),
+}
+
+/// A value set before initialization.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    pub variable: usize,
+    pub value: Scalar,
+}
+
+/// One instance of an FMU.
+#[derive(Debug, Clone)]
+pub struct InstancePlan {
+    pub name: String,
+    /// Steps every `decimation` base steps, by `decimation · h`.
+    pub decimation: u64,
+    pub debug_logging: bool,
+    pub parameters: Vec<Setting>,
+    /// Recorded variables in fmpy's column order (Real, Integer, Boolean; model order).
+    pub record: Vec<usize>,
+}
+
+/// `from` (an output) drives `to` (an input).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Connection {
+    pub from: VarId,
+    pub to: VarId,
+    pub span: Span,
+}
+
+/// Set `var` to `value` before the exchange of base step `n`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    pub n: u64,
+    pub var: VarId,
+    pub value: Scalar,
+}
+
+/// A derived signal `constant + Σ cᵢ·varᵢ`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Probe {
+    pub name: String,
+    pub constant: f64,
+    pub terms: Vec<(f64, VarId)>,
+}
+
+/// The base-step grid: points `t0 + n·h` for `n = 0..=n_full`, and, when `stop` is not on the
+/// grid (`tail`), one last point at `stop` reached by a shorter step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    pub t0: f64,
+    pub h: f64,
+    pub stop: f64,
+    pub n_full: u64,
+    pub tail: bool,
+}
+
+/// Which setting a grid problem is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GridItem {
+    Start,
+    Stop,
+    Step,
+}
+
+impl Grid {
+    /// The grid from `t0` to `stop` by `h`, refusing non-finite times, a step longer than
+    /// the run and more than `max_steps` base steps.
+    pub fn new(t0: f64, stop: f64, h: f64, max_steps: u64) -> Result<Self, (GridItem, String)> {
+        if !t0.is_finite() {
+            return Err((
+                GridItem::Start,
+                format!("start time {t0} is not a finite number"),
+            ));
+        }
+        if !stop.is_finite() {
+            return Err((
+                GridItem::Stop,
+                format!("stop time {stop} is not a finite number"),
+            ));
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return Err((
+                GridItem::Step,
+                format!("step {h} is not a positive number of seconds"),
+            ));
+        }
+        if stop <= t0 {
+            return Err((
+                GridItem::Stop,
+                format!("stop time {stop} is not after the start time {t0}"),
+            ));
+        }
+        let ratio = (stop - t0) / h;
+        if ratio < 1.0 - 1e-6 {
+            return Err((
+                GridItem::Step,
+                format!(
+                    "step {h} s is longer than the run ({} s from {t0} to {stop})",
+                    stop - t0
+                ),
+            ));
+        }
+        if ratio > max_steps as f64 {
+            return Err((
+                GridItem::Step,
+                format!(
+                    "{ratio:.3e} base steps of {h} s from {t0} to {stop} are more than the limit of {max_steps}: \
+                     raise the limit explicitly (--max-steps) if this is meant"
+                ),
+            ));
+        }
+        let n_full = (ratio + 1e-6).floor() as u64;
+        let tail = ratio - n_full as f64 > 1e-6;
+        Ok(Self {
+            t0,
+            h,
+            stop,
+            n_full,
+            tail,
+        })
+    }
+
+    /// Index of the last point.
+    pub fn last(&self) -> u64 {
+        self.n_full + self.tail as u64
+    }
+
+    /// Time of point `n`.
+    pub fn time(&self, n: u64) -> f64 {
+        if self.tail && n == self.last() {
+            self.stop
+        } else {
+            self.t0 + n as f64 * self.h
+        }
+    }
+
+    /// Is point `n` a communication point of an instance with decimation `k`?
+    pub fn fresh(&self, n: u64, k: u64) -> bool {
+        n.is_multiple_of(k) || (self.tail && n == self.last())
+    }
+
+    /// The step an instance with decimation `k` takes from its point `n`.
+    pub fn step_from(&self, n: u64, k: u64) -> f64 {
+        let hk = k as f64 * self.h;
+        if self.tail {
+            hk.min(self.stop - self.time(n))
+        } else {
+            hk
+        }
+    }
+
+    /// The stop time to announce to an instance with decimation `k` (its last step may end
+    /// after `stop` when `stop` is on the base grid but not on the instance's).
+    pub fn instance_stop(&self, k: u64) -> f64 {
+        if self.tail {
+            self.stop
+        } else {
+            let n_end = self.n_full.div_ceil(k) * k;
+            (self.t0 + n_end as f64 * self.h).max(self.stop)
+        }
+    }
+
+    /// The first point at or after `time`; `None` after the stop time.
+    pub fn point_at(&self, time: f64) -> Option<u64> {
+        let n = ((time - self.t0) / self.h - 1e-9).ceil().max(0.0) as u64;
+        let after = n > self.last() || (self.tail && time > self.stop);
+        (!after).then_some(n)
+    }
+}
+
+/// A validated co-simulation, ready to build.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub grid: Grid,
+    pub tolerance: Option<f64>,
+    pub instances: Vec<InstancePlan>,
+    pub connections: Vec<Connection>,
+    pub events: Vec<Event>,
+    pub probes: Vec<Probe>,
+}
+
+impl Plan {
+    /// Check `sc` against `models` (one per instance, in `sc.instances` order).
+    pub fn from_scenario(
+        sc: &Scenario,
+        models: &[&ModelDescription],
+        options: &RunOptions,
+    ) -> Result<Self> {
+        let fe = FrontEnd { sc, models };
+        let grid = fe.grid(options)?;
+        let mut instances = Vec::new();
+        for (i, (name, spec)) in sc.instances.iter().enumerate() {
+            instances.push(fe.instance(i, name, spec)?);
+        }
+        let connections = fe.connections()?;
+        let events = fe.events(&grid, &connections)?;
+        let probes = fe.probes()?;
+        Ok(Self {
+            grid,
+            tolerance: None,
+            instances,
+            connections,
+            events,
+            probes,
+        })
+    }
+
+    /// One FMU alone with its default experiment, outputs recorded (`run-single`).
+    pub fn single(md: &ModelDescription, step: Option<f64>, options: &RunOptions) -> Result<Self> {
+        let de = md.default_experiment.unwrap_or_default();
+        let start = de.start_time.unwrap_or(0.0);
+        let stop = options.stop.or(de.stop_time).unwrap_or(start + 1.0);
+        let h = step
+            .or(de.step_size)
+            .ok_or_else(|| anyhow!("no DefaultExperiment stepSize; give --step"))?;
+        let grid = Grid::new(start, stop, h, options.max_steps).map_err(|(_, m)| anyhow!(m))?;
+        if grid.tail && !md.co_simulation.can_handle_variable_communication_step_size {
+            return Err(anyhow!(off_grid(&grid, &md.co_simulation.model_identifier)));
+        }
+        Ok(Self {
+            grid,
+            tolerance: de.tolerance,
+            instances: vec![InstancePlan {
+                name: md.co_simulation.model_identifier.clone(),
+                decimation: 1,
+                debug_logging: false,
+                parameters: Vec::new(),
+                record: with_causalities(md, &[Causality::Output]),
+            }],
+            connections: Vec::new(),
+            events: Vec::new(),
+            probes: Vec::new(),
+        })
+    }
+}
+
+fn off_grid(grid: &Grid, who: &str) -> String {
+    format!(
+        "stop time {} is not a multiple of the step {} s after {}: the last step would be shorter, \
+         and {who} cannot handle a variable communication step size",
+        grid.stop, grid.h, grid.t0
+    )
+}
+
+/// fmpy's column order: Real, Integer, Boolean, each in model order.
+fn sort_record(md: &ModelDescription, rec: &mut [usize]) {
+    let rank = |t: VarType| match t.wire_type() {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        _ => 2,
+    };
+    rec.sort_by_key(|&ix| (rank(md.variables[ix].var_type), ix));
+}
+
+/// The non-String variables of the given causalities, in fmpy's column order.
+fn with_causalities(md: &ModelDescription, cs: &[Causality]) -> Vec<usize> {
+    let mut rec = Vec::new();
+    for &c in cs {
+        for ix in md.with_causality(c) {
+            if !rec.contains(&ix) && md.variables[ix].var_type != VarType::String {
+                rec.push(ix);
+            }
+        }
+    }
+    sort_record(md, &mut rec);
+    rec
+}
+
+/// The checks of one scenario against its model descriptions.
+struct FrontEnd<'a> {
+    sc: &'a Scenario,
+    models: &'a [&'a ModelDescription],
+}
+
+impl FrontEnd<'_> {
+    fn err(&self, span: Span, msg: impl Into<String>) -> ScenarioError {
+        self.sc.error(span, msg)
+    }
+
+    fn grid(&self, options: &RunOptions) -> Result<Grid> {
+        let sc = self.sc;
+        let stop = options.stop.unwrap_or(sc.stop_time);
+        let grid =
+            Grid::new(sc.start_time, stop, sc.step, options.max_steps).map_err(|(item, msg)| {
+                match item {
+                    GridItem::Stop if options.stop.is_some() => anyhow!("--stop: {msg}"),
+                    GridItem::Start => self.err(sc.start_span.clone(), msg).into(),
+                    GridItem::Stop => self.err(sc.stop_span.clone(), msg).into(),
+                    GridItem::Step => self.err(sc.step_span.clone(), msg).into(),
+                }
+            })?;
+        if grid.tail {
+            for (i, (name, _)) in sc.instances.iter().enumerate() {
+                let cs = &self.models[i].co_simulation;
+                if !cs.can_handle_variable_communication_step_size {
+                    let who = format!(
+                        "instance '{}' (FMU {})",
+                        name.get_ref(),
+                        cs.model_identifier
+                    );
+                    return Err(self.err(sc.stop_span.clone(), off_grid(&grid, &who)).into());
+                }
+            }
+        }
+        Ok(grid)
+    }
+
+    fn instance_index(&self, name: &str, span: &Span) -> Result<usize, ScenarioError> {
+        let names = &self.sc.instances;
+        names
+            .iter()
+            .position(|(n, _)| n.get_ref() == name)
+            .ok_or_else(|| {
+                let all: Vec<&str> = names.iter().map(|(n, _)| n.get_ref().as_str()).collect();
+                self.err(
+                    span.clone(),
+                    format!("unknown instance '{name}' (instances: {})", all.join(", ")),
+                )
+            })
+    }
+
+    /// `r` resolved, with the variable itself.
+    fn var(&self, r: &VarRef, span: &Span) -> Result<(VarId, &Variable), ScenarioError> {
+        let instance = self.instance_index(&r.instance, span)?;
+        let md = self.models[instance];
+        let variable = md.index_of(&r.variable).ok_or_else(|| {
+            self.err(
+                span.clone(),
+                format!(
+                    "unknown variable '{}' in instance '{}' (FMU {} has no such variable)",
+                    r.variable, r.instance, md.co_simulation.model_identifier
+                ),
+            )
+        })?;
+        Ok((VarId { instance, variable }, &md.variables[variable]))
+    }
+
+    fn instance(
+        &self,
+        i: usize,
+        name: &Spanned<String>,
+        spec: &InstanceSpec,
+    ) -> Result<InstancePlan> {
+        let name = name.get_ref();
+        let at = |variable: &str| VarRef {
+            instance: name.clone(),
+            variable: variable.to_string(),
+        };
+        let mut parameters = Vec::new();
+        for (key, value) in &spec.parameters {
+            let (id, v) = self.var(&at(key.get_ref()), &key.span())?;
+            let settable = matches!(v.causality, Causality::Parameter | Causality::Input)
+                && v.variability != Variability::Constant;
+            if !settable {
+                return Err(self
+                    .err(
+                        key.span(),
+                        format!(
+                            "{name}.{} is a {} {} and cannot be set",
+                            key.get_ref(),
+                            v.variability.as_str(),
+                            v.causality.as_str()
+                        ),
+                    )
+                    .into());
+            }
+            let what = format!("{name}.{}", key.get_ref());
+            let value = self.value_for(v, value, &what)?;
+            parameters.push(Setting {
+                variable: id.variable,
+                value,
+            });
+        }
+        let md = self.models[i];
+        let mut record = Vec::new();
+        let selectors: Vec<(String, Span)> = match &spec.record {
+            Some(r) => r.iter().map(|s| (s.get_ref().clone(), s.span())).collect(),
+            None => vec![("@outputs".to_string(), 0..0)],
+        };
+        let metrics = self.sc.metric_variables.iter();
+        let metrics = metrics.filter(|(r, _)| r.instance == *name);
+        let extra = metrics.map(|(r, s)| (r.variable.clone(), s.clone()));
+        for (sel, span) in selectors.into_iter().chain(extra) {
+            let ixs = match sel.as_str() {
+                "@outputs" => with_causalities(md, &[Causality::Output]),
+                "@inputs" => with_causalities(md, &[Causality::Input]),
+                "@parameters" => with_causalities(md, &[Causality::Parameter]),
+                var => {
+                    let (id, v) = self.var(&at(var), &span)?;
+                    if v.var_type == VarType::String {
+                        let msg = format!("{name}.{var} is a String: only numbers can be recorded");
+                        return Err(self.err(span, msg).into());
+                    }
+                    vec![id.variable]
+                }
+            };
+            for ix in ixs {
+                if !record.contains(&ix) {
+                    record.push(ix);
+                }
+            }
+        }
+        sort_record(md, &mut record);
+        Ok(InstancePlan {
+            name: name.clone(),
+            decimation: *spec.decimation.get_ref() as u64,
+            debug_logging: spec.debug_logging,
+            parameters,
+            record,
+        })
+    }
+
+    /// A value from the file checked against its variable: type, 32-bit range, finite,
+    /// and within the variable's declared min/max.
+    fn value_for(&self, v: &Variable, value: &Spanned<Value>, what: &str) -> Result<Scalar> {
+        let span = value.span();
+        let x = match (v.var_type, value.get_ref()) {
+            (VarType::String, Value::Str(s)) => return Ok(Scalar::Text(s.clone())),
+            (VarType::Real, Value::Float(x)) => *x,
+            (VarType::Real, Value::Int(i)) => *i as f64,
+            (VarType::Integer | VarType::Enumeration, Value::Int(i)) => {
+                if *i < i32::MIN as i64 || *i > i32::MAX as i64 {
+                    let msg = format!("{what}: {i} does not fit a 32-bit Integer");
+                    return Err(self.err(span, msg).into());
+                }
+                *i as f64
+            }
+            (VarType::Boolean, Value::Bool(b)) => *b as i32 as f64,
+            (t, value) => {
+                let msg = format!(
+                    "type mismatch: {what} is {} but the value is {}",
+                    t.as_str(),
+                    value.kind()
+                );
+                return Err(self.err(span, msg).into());
+            }
+        };
+        if !x.is_finite() {
+            let msg = format!("{what} = {x} is not a finite number");
+            return Err(self.err(span, msg).into());
+        }
+        let below = v.min.filter(|m| x < *m).map(|m| ("minimum", m));
+        if let Some((side, bound)) = below.or(v.max.filter(|m| x > *m).map(|m| ("maximum", m))) {
+            let (lo, hi) = (
+                v.min.unwrap_or(f64::NEG_INFINITY),
+                v.max.unwrap_or(f64::INFINITY),
+            );
+            let msg = format!("{what} = {x} is outside [{lo}, {hi}] (its {side} is {bound})");
+            return Err(self.err(span, msg).into());
+        }
+        Ok(Scalar::Number(x))
+    }
+
+    fn connections(&self) -> Result<Vec<Connection>> {
+        let mut out: Vec<Connection> = Vec::new();
+        let mut driven: HashMap<VarId, String> = HashMap::new();
+        for c in &self.sc.connections {
+            let (from, fv) = self.var(&c.from, &c.span)?;
+            let (to, tv) = self.var(&c.to, &c.span)?;
+            let name = format!("{} -> {}", c.from, c.to);
+            let problem = connection_problem(&c.from, fv, &c.to, tv);
+            if let Some(p) = problem {
+                return Err(self
+                    .err(c.span.clone(), format!("connection {name}: {p}"))
+                    .into());
+            }
+            if let Some(prev) = driven.insert(to, name.clone()) {
+                let msg = format!("{} is driven twice ({prev}; {name})", c.to);
+                return Err(self.err(c.span.clone(), msg).into());
+            }
+            out.push(Connection {
+                from,
+                to,
+                span: c.span.clone(),
+            });
+        }
+        Ok(out)
+    }
+
+    fn events(&self, grid: &Grid, connections: &[Connection]) -> Result<Vec<Event>> {
+        let mut out = Vec::new();
+        for e in &self.sc.events {
+            let (var, v) = self.var(&e.target, &e.target_span)?;
+            let target = &e.target;
+            let ok = v.causality == Causality::Input
+                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
+            if !ok {
+                let msg = format!(
+                    "event sets {target}, a {} {}: only inputs and tunable parameters can change during a run",
+                    v.variability.as_str(),
+                    v.causality.as_str()
+                );
+                return Err(self.err(e.target_span.clone(), msg).into());
+            }
+            // `connections` is built one for one from the scenario's, in its order.
+            if let Some(c) = connections.iter().position(|c| c.to == var) {
+                let c = &self.sc.connections[c];
+                let msg = format!(
+                    "event sets {target}, which is driven by connection {} -> {}",
+                    c.from, c.to
+                );
+                return Err(self.err(e.target_span.clone(), msg).into());
+            }
+            let value = self.value_for(v, &e.value, &target.to_string())?;
+            let time = *e.time.get_ref();
+            if time < grid.t0 {
+                let msg = format!("event time {time} is before the start time {}", grid.t0);
+                return Err(self.err(e.time.span(), msg).into());
+            }
+            match grid.point_at(time) {
+                Some(n) => out.push(Event { n, var, value }),
+                None => eprintln!(
+                    "warning: event setting {target} at t = {time} s is after the stop time; ignored"
+                ),
+            }
+        }
+        out.sort_by_key(|e| e.n);
+        Ok(out)
+    }
+
+    fn probes(&self) -> Result<Vec<Probe>> {
+        let mut out = Vec::new();
+        for p in &self.sc.probes {
+            let mut terms = Vec::new();
+            for (c, r) in &p.expr.terms {
+                let (id, v) = self.var(r, &p.expr_span)?;
+                if v.var_type == VarType::String {
+                    let msg = format!("probe '{}': {r} is a String", p.name.get_ref());
+                    return Err(self.err(p.expr_span.clone(), msg).into());
+                }
+                terms.push((*c, id));
+            }
+            out.push(Probe {
+                name: p.name.get_ref().clone(),
+                constant: p.expr.constant,
+                terms,
+            });
+        }
+        Ok(out)
+    }
+}
+
+/// Why `from -> to` cannot be a connection: causality, type, unit.
+fn connection_problem(fr: &VarRef, from: &Variable, tr: &VarRef, to: &Variable) -> Option<String> {
+    if from.causality != Causality::Output {
+        let c = from.causality.as_str();
+        return Some(format!("source {fr} is an {c} (must be an output)"));
+    }
+    if to.causality != Causality::Input {
+        let c = to.causality.as_str();
+        return Some(format!("destination {tr} is an {c} (must be an input)"));
+    }
+    if from.var_type.wire_type() != to.var_type.wire_type() {
+        let (a, b) = (from.var_type.as_str(), to.var_type.as_str());
+        return Some(format!("type mismatch ({a} -> {b})"));
+    }
+    if from.var_type == VarType::String {
+        return Some("String connections are not supported".into());
+    }
+    // A variable without a unit (a generic block such as StateSpace) carries whatever it is
+    // wired to; two declared units must agree.
+    if from.unit.is_some() && to.unit.is_some() && from.unit != to.unit {
+        let a = from.unit.as_deref().unwrap_or("no unit");
+        let b = to.unit.as_deref().unwrap_or("no unit");
+        return Some(format!("unit mismatch ({a} -> {b})"));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    const LAG: &str = include_str!("../../../tests/fixtures/lag/modelDescription.xml");
+    const GAIN: &str = include_str!("../../../tests/fixtures/gain/modelDescription.xml");
+
+    /// The scenario's instances are `gain` and `lag` (name order): models in that order.
+    fn plan(text: &str) -> Result<Plan> {
+        let sc = Scenario::parse(Path::new("t.toml"), text.to_string())?;
+        let (gain, lag) = (
+            ModelDescription::parse(GAIN)?,
+            ModelDescription::parse(LAG)?,
+        );
+        let models: Vec<&ModelDescription> = sc
+            .instances
+            .iter()
+            .map(|(n, _)| if n.get_ref() == "lag" { &lag } else { &gain })
+            .collect();
+        Plan::from_scenario(&sc, &models, &RunOptions::default())
+    }
+
+    const TWO: &str = "stop_time = 1.0\nstep = 0.1\nconnections = [\"lag.y -> gain.u\"]\n\
+        [instances.lag]\nfmu = \"lag.fmu\"\ndecimation = 3\n[instances.gain]\nfmu = \"gain.fmu\"\n";
+
+    #[test]
+    fn connections_resolve_to_variable_ids() {
+        let p = plan(TWO).unwrap();
+        let names: Vec<&str> = p.instances.iter().map(|i| i.name.as_str()).collect();
+        assert_eq!(names, ["gain", "lag"]);
+        let c = &p.connections[0];
+        assert_eq!(
+            c.from,
+            VarId {
+                instance: 1,
+                variable: 1
+            },
+            "lag.y is variable #2"
+        );
+        assert_eq!(
+            c.to,
+            VarId {
+                instance: 0,
+                variable: 0
+            },
+            "gain.u is variable #1"
+        );
+        // Default record: outputs, Real before Integer (lag: y, last_h, steps).
+        assert_eq!(p.instances[1].record, [1, 4, 5]);
+    }
+
+    #[test]
+    fn decimation_sets_communication_points_and_steps() {
+        let p = plan(TWO).unwrap();
+        let g = p.grid;
+        assert_eq!((g.n_full, g.tail, g.last()), (10, false, 10));
+        assert_eq!(p.instances[1].decimation, 3);
+        let points: Vec<u64> = (0..=g.last()).filter(|&n| g.fresh(n, 3)).collect();
+        assert_eq!(points, [0, 3, 6, 9]);
+        assert!((g.step_from(9, 3) - 0.3).abs() < 1e-15);
+        // Its last step (from 0.9 by 0.3) ends after the stop: announced as its stop time.
+        assert!((g.instance_stop(3) - 1.2).abs() < 1e-12);
+        assert_eq!(g.instance_stop(1), 1.0);
+    }
+
+    #[test]
+    fn events_land_on_the_first_point_at_or_after_their_time() {
+        let ev =
+            |time: &str| format!("{TWO}[[events]]\ntime = {time}\nset = \"gain.k\"\nvalue = 1.5\n");
+        for (time, n) in [
+            ("0.0", 0),
+            ("0.25", 3),
+            ("0.3", 3),
+            ("0.30000001", 4),
+            ("1.0", 10),
+        ] {
+            let p = plan(&ev(time)).unwrap();
+            assert_eq!(p.events.len(), 1);
+            assert_eq!(p.events[0].n, n, "time {time}");
+            assert_eq!(p.events[0].value, Scalar::Number(1.5));
+            assert_eq!(
+                p.events[0].var,
+                VarId {
+                    instance: 0,
+                    variable: 2
+                }
+            );
+        }
+        assert!(
+            plan(&ev("1.01")).unwrap().events.is_empty(),
+            "after the stop: ignored"
+        );
+        let e = plan(&ev("-0.5")).unwrap_err().to_string();
+        assert!(
+            e.starts_with("t.toml:10:") && e.contains("before the start time"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn events_are_sorted_by_point_and_may_not_drive_connected_inputs() {
+        let text = format!(
+            "{TWO}[[events]]\ntime = 0.5\nset = \"gain.k\"\nvalue = 1\n\
+             [[events]]\ntime = 0.2\nset = \"gain.mode\"\nvalue = 2\n"
+        );
+        let p = plan(&text).unwrap();
+        assert_eq!(p.events.iter().map(|e| e.n).collect::<Vec<_>>(), [2, 5]);
+        let text = format!("{TWO}[[events]]\ntime = 0.5\nset = \"gain.u\"\nvalue = 1\n");
+        let e = plan(&text).unwrap_err().to_string();
+        assert!(e.contains("driven by connection lag.y -> gain.u"), "{e}");
+    }
+
+    #[test]
+    fn grid_with_a_shorter_last_step() {
+        let g = Grid::new(0.0, 1.05, 0.1, 1000).unwrap();
+        assert_eq!((g.n_full, g.tail, g.last()), (10, true, 11));
+        assert_eq!(g.time(11), 1.05);
+        assert!((g.step_from(10, 1) - 0.05).abs() < 1e-12);
+        assert_eq!(g.step_from(9, 1), 0.1, "full steps before the tail");
+        assert!(g.fresh(11, 3), "every instance ends at the stop time");
+        assert!(
+            (g.step_from(9, 3) - 0.15).abs() < 1e-12,
+            "clipped at the stop"
+        );
+        assert_eq!(g.point_at(1.02), Some(11));
+        assert_eq!(g.point_at(1.08), None);
+        // On the grid up to rounding: no tail.
+        let g = Grid::new(0.0, 0.3, 0.1, 1000).unwrap();
+        assert_eq!((g.n_full, g.tail), (3, false));
+    }
+
+    #[test]
+    fn grid_refuses_what_cannot_run() {
+        let item = |r: Result<Grid, (GridItem, String)>| r.unwrap_err().0;
+        assert_eq!(item(Grid::new(0.0, f64::INFINITY, 0.1, 10)), GridItem::Stop);
+        assert_eq!(item(Grid::new(f64::NAN, 1.0, 0.1, 10)), GridItem::Start);
+        assert_eq!(item(Grid::new(0.0, 1.0, 2.0, 10)), GridItem::Step);
+        assert_eq!(item(Grid::new(0.0, 1.0, 0.01, 10)), GridItem::Step);
+        assert!(Grid::new(0.0, 1.0, 0.1, 10).is_ok(), "exactly the limit");
+    }
+}

@@ -1,0 +1,151 @@
+//! The run loop: initialize, then at every base step apply events, exchange connected values
+//! in the evaluation order, read what is recorded, hand the row to the sinks, and step.
+
+use super::build::Inst;
+use super::transfer;
+use super::{Master, Row, RunError, RunStats, Sink};
+use crate::importer::FmiError;
+use anyhow::{anyhow, Result};
+
+fn at_time(e: FmiError, t: f64) -> anyhow::Error {
+    anyhow!("{e} at t = {t} s")
+}
+
+impl Master {
+    /// Initialize, step to the stop time and feed every communication point to `sinks`.
+    /// `progress` is called with the base step index now and then.
+    pub fn run(
+        &mut self,
+        sinks: &mut [&mut dyn Sink],
+        progress: &mut dyn FnMut(u64),
+    ) -> Result<RunStats, RunError> {
+        let mut stats = RunStats {
+            base_steps: 0,
+            fmu_steps: 0,
+            end_time: self.grid.t0,
+        };
+        let result = self.run_inner(sinks, progress, &mut stats);
+        let mut finish_err = None;
+        for s in sinks.iter_mut() {
+            if let Err(e) = s.finish() {
+                finish_err.get_or_insert(e);
+            }
+        }
+        match (result, finish_err) {
+            (Ok(()), None) => Ok(stats),
+            (Err(e), _) | (Ok(()), Some(e)) => Err(RunError { stats, error: e }),
+        }
+    }
+
+    fn run_inner(
+        &mut self,
+        sinks: &mut [&mut dyn Sink],
+        progress: &mut dyn FnMut(u64),
+        stats: &mut RunStats,
+    ) -> Result<()> {
+        self.initialize()?;
+        let mut next_event = 0;
+        let mut fresh = vec![false; self.insts.len()];
+        let mut row = vec![0.0; self.channel_slots.len() + self.probes.len()];
+        let last = self.grid.last();
+        for n in 0..=last {
+            let t = self.grid.time(n);
+            for (i, inst) in self.insts.iter().enumerate() {
+                fresh[i] = self.grid.fresh(n, inst.k);
+            }
+            while next_event < self.events.len() && self.events[next_event].n == n {
+                let e = &self.events[next_event];
+                let inst = &mut self.insts[e.inst].instance;
+                transfer::set_value(inst, e.var_type, e.vr, &e.value).map_err(|x| at_time(x, t))?;
+                next_event += 1;
+            }
+            self.exchange(&fresh).map_err(|e| at_time(e, t))?;
+            self.fill_row(&mut row);
+            let r = Row {
+                n,
+                time: t,
+                values: &row,
+                fresh: &fresh,
+            };
+            for s in sinks.iter_mut() {
+                s.row(&r)?;
+            }
+            stats.base_steps = n;
+            stats.end_time = t;
+            if n % 256 == 0 {
+                progress(n);
+            }
+            if n == last {
+                break;
+            }
+            stats.fmu_steps += self.step_fresh(n, &fresh).map_err(|e| at_time(e, t))?;
+        }
+        progress(last);
+        for inst in &mut self.insts {
+            let t = stats.end_time;
+            inst.instance.terminate().map_err(|e| at_time(e, t))?;
+        }
+        Ok(())
+    }
+
+    /// Enter and leave Initialization Mode on every instance.
+    fn initialize(&mut self) -> Result<()> {
+        let t0 = self.grid.t0;
+        for inst in &mut self.insts {
+            inst.instance
+                .enter_initialization_mode()
+                .map_err(|e| at_time(e, t0))?;
+        }
+        for inst in &mut self.insts {
+            inst.instance
+                .exit_initialization_mode()
+                .map_err(|e| at_time(e, t0))?;
+        }
+        Ok(())
+    }
+
+    /// The exchange along the connections, then the reads of every fresh instance.
+    fn exchange(&mut self, fresh: &[bool]) -> Result<(), FmiError> {
+        for op in &self.ops {
+            if fresh[op.inst] {
+                let inst = &mut self.insts[op.inst].instance;
+                transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
+            }
+        }
+        for (i, inst) in self.insts.iter_mut().enumerate() {
+            if fresh[i] {
+                transfer::read(
+                    &mut inst.instance,
+                    &inst.reads,
+                    &mut self.store,
+                    &mut self.scratch,
+                )?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Channel values, then probe values.
+    fn fill_row(&self, row: &mut [f64]) {
+        let nc = self.channel_slots.len();
+        for (c, &s) in self.channel_slots.iter().enumerate() {
+            row[c] = self.store[s];
+        }
+        for (p, probe) in self.probes.iter().enumerate() {
+            let sum: f64 = probe.terms.iter().map(|(c, s)| c * self.store[*s]).sum();
+            row[nc + p] = probe.constant + sum;
+        }
+    }
+
+    /// Step every instance whose communication point `n` is; returns how many stepped.
+    fn step_fresh(&mut self, n: u64, fresh: &[bool]) -> Result<u64, FmiError> {
+        let t = self.grid.time(n);
+        let mut steps = 0;
+        for (inst, _) in self.insts.iter_mut().zip(fresh).filter(|(_, f)| **f) {
+            let Inst { instance, k, .. } = inst;
+            instance.do_step(t, self.grid.step_from(n, *k))?;
+            steps += 1;
+        }
+        Ok(steps)
+    }
+}

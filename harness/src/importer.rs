@@ -621,10 +621,9 @@ impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: comp came from fmi2Instantiate of this library and is freed exactly once.
         unsafe {
-            if matches!(
-                self.state,
-                InstanceState::Stepping | InstanceState::Initialization
-            ) {
+            // fmi2Terminate only where FMI 2.0 allows it: not in Initialization Mode (an
+            // instance left there when another failed to initialize is only freed).
+            if self.state == InstanceState::Stepping {
                 let _ = (self.lib.functions.terminate)(self.comp);
             }
             (self.lib.functions.free_instance)(self.comp);

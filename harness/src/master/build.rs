@@ -97,6 +97,17 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
     }
     let probes = compile_probes(plan, &models, &mut slots, &mut insts, &mut layout);
     let ops = transfer::compile(&wiring.run, &plan.connections, &models, &mut slots);
+    let init_ops = transfer::compile(&wiring.init, &plan.connections, &models, &mut slots);
+    let source_slots = plan
+        .connections
+        .iter()
+        .map(|c| {
+            slots.slot(
+                c.from.instance,
+                &models[c.from.instance].variables[c.from.variable],
+            )
+        })
+        .collect();
     let events = plan
         .events
         .iter()
@@ -116,6 +127,9 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         layout,
         insts,
         ops,
+        init_ops,
+        init_loop: wiring.init_loop.clone(),
+        source_slots,
         events,
         probes,
         scratch: Scratch::new(store.len()),

@@ -162,6 +162,12 @@ pub struct Master {
     insts: Vec<build::Inst>,
     /// The exchange at every communication point, in the run-time evaluation order.
     ops: Vec<transfer::Op>,
+    /// The exchange in Initialization Mode, in the initialization order.
+    init_ops: Vec<transfer::Op>,
+    /// The initialization dependency loop, if any (named when the exchange does not settle).
+    init_loop: Option<String>,
+    /// Slots of the connection sources: the exchange has settled when they stop changing.
+    source_slots: Vec<usize>,
     events: Vec<build::RtEvent>,
     probes: Vec<build::RtProbe>,
     /// Value cache: every read or written variable has a slot.

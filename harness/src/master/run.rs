@@ -1,11 +1,15 @@
-//! The run loop: initialize, then at every base step apply events, exchange connected values
-//! in the evaluation order, read what is recorded, hand the row to the sinks, and step.
+//! The run loop: initialize (with the exchange in Initialization Mode), then at every base
+//! step apply events, exchange connected values in the evaluation order, read what is
+//! recorded, hand the row to the sinks, and step.
 
 use super::build::Inst;
 use super::transfer;
 use super::{Master, Row, RunError, RunStats, Sink};
 use crate::importer::FmiError;
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Result};
+
+/// The most passes of the initialization exchange before it counts as not settling.
+const INIT_PASSES: usize = 100;
 
 fn at_time(e: FmiError, t: f64) -> anyhow::Error {
     anyhow!("{e} at t = {t} s")
@@ -88,7 +92,8 @@ impl Master {
         Ok(())
     }
 
-    /// Enter and leave Initialization Mode on every instance.
+    /// Enter Initialization Mode on every instance, exchange connected values until they
+    /// settle, and leave it.
     fn initialize(&mut self) -> Result<()> {
         let t0 = self.grid.t0;
         for inst in &mut self.insts {
@@ -96,12 +101,47 @@ impl Master {
                 .enter_initialization_mode()
                 .map_err(|e| at_time(e, t0))?;
         }
+        self.settle_initial_values()?;
         for inst in &mut self.insts {
             inst.instance
                 .exit_initialization_mode()
                 .map_err(|e| at_time(e, t0))?;
         }
         Ok(())
+    }
+
+    /// FMI 2.0 §3.2.3: in Initialization Mode the master moves outputs to inputs in the order
+    /// of the InitialUnknowns dependencies, so each FMU initializes from its neighbours' initial
+    /// outputs (an autopilot from the plant's start state). The exchange is repeated until a
+    /// pass leaves every connected output unchanged (bit for bit), at most [`INIT_PASSES`]
+    /// times; an acyclic order settles in the second pass.
+    fn settle_initial_values(&mut self) -> Result<()> {
+        if self.init_ops.is_empty() {
+            return Ok(());
+        }
+        let t0 = self.grid.t0;
+        let mut previous: Option<Vec<u64>> = None;
+        for _ in 0..INIT_PASSES {
+            for op in &self.init_ops {
+                let inst = &mut self.insts[op.inst].instance;
+                transfer::execute(op, inst, &mut self.store, &mut self.scratch)
+                    .map_err(|e| at_time(e, t0))?;
+            }
+            let now: Vec<u64> = self
+                .source_slots
+                .iter()
+                .map(|&s| self.store[s].to_bits())
+                .collect();
+            if previous.as_ref() == Some(&now) {
+                return Ok(());
+            }
+            previous = Some(now);
+        }
+        let why = match &self.init_loop {
+            Some(l) => format!(": loop among the initial dependencies {l}"),
+            None => String::new(),
+        };
+        bail!("the initialization exchange did not settle in {INIT_PASSES} passes{why}")
     }
 
     /// The exchange along the connections, then the reads of every fresh instance.

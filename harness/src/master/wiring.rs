@@ -68,8 +68,16 @@ pub fn order(
     }
     let (sorted, left) = kahn(nodes.len(), &edges);
     if sorted.len() < nodes.len() {
-        let cycle = find_cycle(&left, &edges);
-        return Err(AlgebraicLoop(cycle.into_iter().map(|v| nodes[v]).collect()));
+        let mut cycle: Vec<Node> = find_cycle(&left, &edges)
+            .into_iter()
+            .map(|v| nodes[v])
+            .collect();
+        // Start the report at an output (the first in variable order), as a reader follows it.
+        let first = (0..cycle.len()).filter(|&k| matches!(cycle[k], Node::Out(_)));
+        if let Some(k) = first.min_by_key(|&k| cycle[k].var()) {
+            cycle.rotate_left(k);
+        }
+        return Err(AlgebraicLoop(cycle));
     }
     Ok(sorted.into_iter().map(|v| nodes[v]).collect())
 }
@@ -258,9 +266,16 @@ mod tests {
         ] {
             assert!(l.0.contains(&n), "{n:?} missing from {l:?}");
         }
-        // Each node depends on the one before it: an input follows the output feeding it.
-        let at = |n: Node| l.0.iter().position(|&m| m == n).unwrap();
-        assert_eq!((at(Node::Out(v(0, 1))) + 1) % 4, at(Node::In(v(1, 0))));
+        // Each node depends on the one before it, starting at the first output.
+        assert_eq!(
+            l.0,
+            [
+                Node::Out(v(0, 1)),
+                Node::In(v(1, 0)),
+                Node::Out(v(1, 1)),
+                Node::In(v(0, 0))
+            ]
+        );
     }
 
     #[test]

@@ -572,13 +572,7 @@ fn run_single_matches_the_fmpy_sampling() {
 // ---- malformed scenarios: one clear error each, with file and line ----
 
 fn expect_error(file: &str, text: &str, line: usize, needles: &[&str]) {
-    let e = err_of(file, text);
-    let loc = format!("{file}:{line}:");
-    assert!(e.contains(&loc), "expected location {loc} in: {e}");
-    for n in needles {
-        assert!(e.contains(n), "expected '{n}' in: {e}");
-    }
-    assert_eq!(e.lines().count(), 1, "one line: {e}");
+    assert_scenario_error(&err_of(file, text), file, line, needles);
 }
 
 const BASE: &str = "stop_time = 1.0\nstep = 0.1\n";

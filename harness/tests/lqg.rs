@@ -3,20 +3,10 @@
 //! observer, and the seed 001 prototype scenario.
 
 mod common;
-use auv_harness::cli::run_with_sinks;
 use auv_harness::design::lqg::{design, LqgArgs};
-use auv_harness::master::Master;
 use auv_harness::package;
 use auv_harness::scenario::Scenario;
 use common::*;
-
-fn run(name: &str, sc: &Scenario) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut m = Master::from_scenario(sc, &package::ensure_project_fmu, None)
-        .unwrap_or_else(|e| panic!("{e:#}"));
-    let csv = scratch().join(format!("{name}.csv"));
-    run_with_sinks(&mut m, None, Some(&csv), &sc.metrics).unwrap_or_else(|e| panic!("{e:#}"));
-    read_csv(&csv)
-}
 
 fn scenario(file: &str, edit: &dyn Fn(String) -> String) -> Scenario {
     let path = package::workspace_root().join("scenarios").join(file);
@@ -62,7 +52,7 @@ fn design_command_reproduces_the_scenario_gains() {
 #[test]
 fn depth_lqg_disturbance_rejects_the_ballast_error_and_turns() {
     let sc = scenario("depth_lqg_disturbance.toml", &|s| s);
-    let (h, rows) = run("depth_lqg_disturbance", &sc);
+    let (h, rows) = run_to_csv(&sc, &package::ensure_project_fmu, "depth_lqg_disturbance");
     for p in [
         "z_hat_error",
         "theta_hat_error",
@@ -90,7 +80,11 @@ fn depth_lqg_disturbance_rejects_the_ballast_error_and_turns() {
         )
         .replace("explicit_gains = true", "explicit_gains = false")
     });
-    let (h, rows) = run("depth_lqg_no_disturbance_observer", &sc);
+    let (h, rows) = run_to_csv(
+        &sc,
+        &package::ensure_project_fmu,
+        "depth_lqg_no_disturbance_observer",
+    );
     let t = column(&h, &rows, "time");
     let e = column(&h, &rows, "depth_error");
     let without = e[t.len() - 1];
@@ -106,7 +100,7 @@ fn depth_lqg_disturbance_rejects_the_ballast_error_and_turns() {
 // Needs the master to accept unitless StateSpace ports (the unit check in master.rs).
 fn seed001_depth_step_estimates_the_disturbance_and_returns_to_depth() {
     let sc = scenario("seed001_depth_step.toml", &|s| s);
-    let (h, rows) = run("seed001_depth_step", &sc);
+    let (h, rows) = run_to_csv(&sc, &package::ensure_project_fmu, "seed001_depth_step");
     let w_err = worst_after(&h, &rows, "disturbance_hat_error", 90.0);
     let z_err = worst_after(&h, &rows, "depth_error", 90.0);
     eprintln!("seed001: |w_hat - 0.2| = {w_err:.2e}, |z - z_ref| = {z_err:.2e} m");

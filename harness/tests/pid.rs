@@ -2,8 +2,6 @@
 //! the nonlinear dive with designed gains, and the design command against the shipped scenario.
 
 mod common;
-use auv_harness::cli::run_with_sinks;
-use auv_harness::master::Master;
 use auv_harness::metrics::step_metrics;
 use auv_harness::package;
 use auv_harness::scenario::Scenario;
@@ -20,10 +18,7 @@ fn run(
     sc: &Scenario,
     resolve: &dyn Fn(&str) -> anyhow::Result<PathBuf>,
 ) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut m = Master::from_scenario(sc, resolve, None).unwrap_or_else(|e| panic!("{e:#}"));
-    let csv = scratch().join(format!("{}.csv", sc.name));
-    run_with_sinks(&mut m, None, Some(&csv), &sc.metrics).unwrap_or_else(|e| panic!("{e:#}"));
-    read_csv(&csv)
+    run_to_csv(sc, resolve, &sc.name)
 }
 
 fn within(what: &str, x: f64, printed: f64) {

@@ -92,6 +92,31 @@ pub fn read_csv(p: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
+/// Run `sc` with its FMUs found by `resolve`, recording only `<scratch>/<name>.csv`, and read
+/// the CSV back.
+pub fn run_to_csv(
+    sc: &auv_harness::scenario::Scenario,
+    resolve: &dyn Fn(&str) -> anyhow::Result<PathBuf>,
+    name: &str,
+) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut m = auv_harness::master::Master::from_scenario(sc, resolve, None)
+        .unwrap_or_else(|e| panic!("{e:#}"));
+    let csv = scratch().join(format!("{name}.csv"));
+    auv_harness::cli::run_with_sinks(&mut m, None, Some(&csv), &sc.metrics)
+        .unwrap_or_else(|e| panic!("{e:#}"));
+    read_csv(&csv)
+}
+
+/// A scenario error: one line that points at `file:line:` and contains every needle.
+pub fn assert_scenario_error(e: &str, file: &str, line: usize, needles: &[&str]) {
+    let at = format!("{file}:{line}:");
+    assert!(e.contains(&at), "expected location {at} in: {e}");
+    for n in needles {
+        assert!(e.contains(n), "expected '{n}' in: {e}");
+    }
+    assert_eq!(e.lines().count(), 1, "one line: {e}");
+}
+
 /// Column `name` of a CSV.
 pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
     let c = header

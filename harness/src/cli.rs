@@ -124,7 +124,9 @@ fn dispatch(cmd: Command) -> Result<()> {
                 Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
             };
             let mut master = Master::from_scenario(&sc, &package::ensure_project_fmu, stop)?;
-            run_with_sinks(&mut master, rrd.as_deref(), csv.as_deref(), &sc.metrics)
+            let plots = crate::plots::resolve(&sc, master.layout())?;
+            let rrd = rrd.as_deref();
+            run_with_plots(&mut master, rrd, csv.as_deref(), &sc.metrics, &plots)
         }
         Command::RunSingle {
             fmu,
@@ -172,16 +174,28 @@ fn dispatch(cmd: Command) -> Result<()> {
     }
 }
 
-/// Run `master` into the requested files, print metrics and the summary line.
+/// Run `master` into the requested files, print metrics and the summary line; the recording
+/// opens on the default plots.
 pub fn run_with_sinks(
     master: &mut Master,
     rrd: Option<&Path>,
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
 ) -> Result<()> {
+    run_with_plots(master, rrd, csv, metrics, &[])
+}
+
+/// [`run_with_sinks`] with the recording opening on `plots` (empty: the defaults).
+pub fn run_with_plots(
+    master: &mut Master,
+    rrd: Option<&Path>,
+    csv: Option<&Path>,
+    metrics: &[crate::scenario::MetricSpec],
+    plots: &[crate::plots::Plot],
+) -> Result<()> {
     let layout = master.layout().clone();
     let mut rec = match rrd {
-        Some(p) => Some(RerunRecorder::create(p, &layout)?),
+        Some(p) => Some(RerunRecorder::create(p, &layout, plots)?),
         None => None,
     };
     let mut csvw = match csv {

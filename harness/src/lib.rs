@@ -17,5 +17,6 @@ pub mod master;
 pub mod metrics;
 pub mod model_description;
 pub mod package;
+pub mod plots;
 pub mod recording;
 pub mod scenario;

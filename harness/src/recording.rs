@@ -13,6 +13,9 @@
 //!   (outputs `x_model z_model theta_model`, optionally `y_model phi_model psi_model`, else 0) is
 //!   drawn the same way as `/world/<instance>_model`, so model and vehicle move side by side.
 //!
+//! The embedded blueprint ([`blueprint`]) opens on the 3-D view, following the vehicle, beside
+//! the scenario's [`Plot`]s (or [`plots::defaults`]); each series is named and coloured once.
+//!
 //! Rows are buffered and sent with `send_columns` every [`BATCH`] rows per entity (slow
 //! instances only at their own communication points). [`Sink::finish`] — called by the master
 //! on success and on failure — sends what is buffered and drops the stream, which writes the
@@ -20,15 +23,31 @@
 
 use crate::master::{Layout, Row, Sink};
 use crate::model_description::Causality;
+use crate::plots::{self, Plot};
 use anyhow::{Context, Result};
 use rerun::{RecordingStream, TimeColumn};
 use std::path::{Path, PathBuf};
+
+mod blueprint;
 
 /// Rows per `send_columns` call.
 pub const BATCH: usize = 4096;
 
 /// Hull of the NPS AUV II: 5.3 m long, 0.53 m in diameter.
 const HULL_HALF_SIZES: [f32; 3] = [2.65, 0.265, 0.265];
+
+/// The reference vehicle and its path.
+const MODEL_COLOR: rerun::Color = rerun::Color(rerun::datatypes::Rgba32::from_rgb(90, 230, 120));
+
+/// Line colours by position in a plot (a series takes the colour of its first appearance).
+const PALETTE: [[u8; 3]; 6] = [
+    [70, 150, 255],
+    [255, 150, 40],
+    [90, 210, 110],
+    [235, 80, 80],
+    [190, 120, 255],
+    [230, 210, 60],
+];
 
 struct Series {
     entity: String,
@@ -42,6 +61,8 @@ struct Series {
 struct Pose {
     instance: usize,
     name: String,
+    /// A reference model (`*_model` outputs) rather than the vehicle itself.
+    model: bool,
     /// Columns of x y z φ θ ψ; `None` reads as 0.
     columns: [Option<usize>; 6],
     times: Vec<f64>,
@@ -58,6 +79,16 @@ pub struct RerunRecorder {
     path: PathBuf,
     series: Vec<Series>,
     poses: Vec<Pose>,
+    blueprint: blueprint::Blueprint,
+    plots: Vec<Plot>,
+    /// Canonical entity path of every column, for the views' queries.
+    entities: Vec<String>,
+    /// Smallest and largest finite value of every column so far (for the plots' value axes).
+    extremes: Vec<(f64, f64)>,
+    /// Columns that appear in a plot.
+    plotted: Vec<usize>,
+    time_range: (f64, f64),
+    layout_sent: bool,
 }
 
 /// Path-friendly name of a unit group.
@@ -112,8 +143,14 @@ pub fn entity_for(layout: &Layout, c: usize) -> String {
 }
 
 impl RerunRecorder {
-    /// Create the `.rrd` file with its blueprint and static data.
-    pub fn create(path: &Path, layout: &Layout) -> Result<Self> {
+    /// Create the `.rrd` file with its static data; the recording opens on `plots` (empty:
+    /// [`plots::defaults`]) beside the 3-D view.
+    pub fn create(path: &Path, layout: &Layout, plots: &[Plot]) -> Result<Self> {
+        let plots = if plots.is_empty() {
+            plots::defaults(layout)
+        } else {
+            plots.to_vec()
+        };
         let mut series = Vec::new();
         for c in 0..layout.channels.len() {
             series.push(Series {
@@ -153,6 +190,7 @@ impl RerunRecorder {
                 poses.push(Pose {
                     instance: i,
                     name: format!("{}{suffix}", inst.name),
+                    model: !suffix.is_empty(),
                     columns,
                     times: Vec::new(),
                     translations: Vec::new(),
@@ -164,34 +202,83 @@ impl RerunRecorder {
             }
         }
 
-        let blueprint = blueprint(layout, &series, &poses);
-        let rec = rerun::RecordingStreamBuilder::new("auv_cosim")
-            .with_blueprint(blueprint)
+        let rec = rerun::RecordingStreamBuilder::new(APP_ID)
             .save(path)
             .with_context(|| format!("cannot create recording {}", path.display()))?;
         rec.set_log_time_enabled(false);
         rec.set_log_tick_enabled(false);
         rec.log_static("/world", &rerun::ViewCoordinates::FRD())?;
+        let names = plots::legend_names(layout, &plots);
+        let mut colors: Vec<Option<[u8; 3]>> = vec![None; names.len()];
+        for p in &plots {
+            for (k, &c) in p.series.iter().enumerate() {
+                colors[c].get_or_insert(PALETTE[k % PALETTE.len()]);
+            }
+        }
         for s in &series {
-            let name = s.entity.rsplit('/').next().unwrap_or_default().to_string();
-            rec.log_static(
-                s.entity.as_str(),
-                &rerun::SeriesLines::new().with_names([name]),
-            )?;
+            let mut lines = rerun::SeriesLines::new().with_names([names[s.column].as_str()]);
+            if let Some([r, g, b]) = colors[s.column] {
+                lines = lines.with_colors([rerun::Color::from_rgb(r, g, b)]);
+            }
+            rec.log_static(s.entity.as_str(), &lines)?;
         }
         for p in &poses {
-            rec.log_static(
-                format!("/world/{}/hull", p.name),
-                &rerun::Ellipsoids3D::from_half_sizes([HULL_HALF_SIZES])
-                    .with_colors([rerun::Color::from_rgb(240, 200, 40)]),
-            )?;
+            // The reference vehicle is an outline a little larger than the hull, so it stays
+            // visible where it coincides with the vehicle.
+            let hull = if p.model {
+                rerun::Ellipsoids3D::from_half_sizes([HULL_HALF_SIZES.map(|h| 1.2 * h)])
+                    .with_colors([MODEL_COLOR])
+            } else {
+                rerun::Ellipsoids3D::from_half_sizes([HULL_HALF_SIZES])
+                    .with_colors([rerun::Color::from_rgb(240, 200, 40)])
+                    .with_fill_mode(rerun::components::FillMode::Solid)
+            };
+            rec.log_static(format!("/world/{}/hull", p.name), &hull)?;
         }
+        let entities = series
+            .iter()
+            .map(|s| rerun::EntityPath::from(s.entity.as_str()).to_string())
+            .collect();
+        let mut plotted: Vec<usize> = plots.iter().flat_map(|p| p.series.clone()).collect();
+        plotted.sort_unstable();
+        plotted.dedup();
+        let t_end = layout.start_time + layout.steps as f64 * layout.step;
         Ok(Self {
             rec: Some(rec),
             path: path.to_path_buf(),
+            extremes: vec![(f64::INFINITY, f64::NEG_INFINITY); series.len()],
             series,
             poses,
+            blueprint: blueprint::Blueprint::new(APP_ID)?,
+            plots,
+            entities,
+            plotted,
+            time_range: (layout.start_time, t_end),
+            layout_sent: false,
         })
+    }
+
+    /// Send the layout; the 3-D eye starts at the vehicle's pose in `first` (the first row).
+    fn send_layout(&mut self, first: Option<&Row>) -> Result<()> {
+        self.layout_sent = true;
+        let Some(rec) = self.rec.as_ref() else {
+            return Ok(());
+        };
+        let eye = self.poses.iter().find(|p| !p.model).map(|p| {
+            let v = |k: usize| match (first, p.columns[k]) {
+                (Some(row), Some(c)) => row.values[c],
+                _ => 0.0,
+            };
+            blueprint::Eye {
+                track: format!("/world/{}/hull", p.name),
+                target: [v(0), v(1), v(2)],
+                heading: v(5),
+            }
+        });
+        self.blueprint
+            .layout(&self.plots, &self.entities, eye.as_ref(), self.time_range)?;
+        self.blueprint.send(rec);
+        Ok(())
     }
 
     fn flush(&mut self) -> Result<()> {
@@ -223,10 +310,14 @@ impl RerunRecorder {
             strip.append(&mut p.path);
             p.last_point = strip.last().copied();
             if strip.len() >= 2 {
+                let color = if p.model {
+                    MODEL_COLOR
+                } else {
+                    rerun::Color::from_rgb(80, 160, 255)
+                };
                 rec.log_static(
                     format!("/world/{}_path/{:05}", p.name, p.segments),
-                    &rerun::LineStrips3D::new([strip])
-                        .with_colors([rerun::Color::from_rgb(80, 160, 255)]),
+                    &rerun::LineStrips3D::new([strip]).with_colors([color]),
                 )?;
                 p.segments += 1;
             }
@@ -235,58 +326,28 @@ impl RerunRecorder {
     }
 }
 
-fn blueprint(layout: &Layout, series: &[Series], poses: &[Pose]) -> rerun::blueprint::Blueprint {
-    use rerun::blueprint::{
-        Blueprint, ContainerLike, Horizontal, Spatial3DView, TimeSeriesView, Vertical,
-    };
-    // One plot per (instance, causality, quantity) group, preferring outputs; at most 6.
-    let mut groups: Vec<String> = Vec::new();
-    for s in series {
-        let g = match s.entity.rsplit_once('/') {
-            Some((g, _)) => g.to_string(),
-            None => continue,
-        };
-        if !groups.contains(&g) {
-            groups.push(g);
-        }
-    }
-    groups.sort_by_key(|g| (!g.contains("/outputs/"), g.starts_with("/probes")));
-    let mut plots: Vec<ContainerLike> = groups
-        .iter()
-        .filter(|g| !g.starts_with("/probes"))
-        .take(6)
-        .map(|g| {
-            TimeSeriesView::new(g.trim_start_matches('/'))
-                .with_origin(g.as_str())
-                .into()
-        })
-        .collect();
-    if !layout.probes.is_empty() {
-        plots.push(TimeSeriesView::new("probes").with_origin("/probes").into());
-    }
-    let plots: ContainerLike = Vertical::new(plots).into();
-    let root: ContainerLike = if poses.is_empty() {
-        plots
-    } else {
-        Horizontal::new([
-            Spatial3DView::new("vehicle (NED)")
-                .with_origin("/world")
-                .into(),
-            plots,
-        ])
-        .into()
-    };
-    Blueprint::new(root)
-}
+/// Application id of every recording (and of its blueprint).
+const APP_ID: &str = "auv_cosim";
 
 impl Sink for RerunRecorder {
     fn row(&mut self, row: &Row) -> Result<()> {
+        if !self.layout_sent {
+            self.send_layout(Some(row))?;
+        }
         let mut full = false;
         for s in &mut self.series {
             if s.instance.is_none_or(|i| row.fresh[i]) {
                 s.times.push(row.time);
                 s.values.push(row.values[s.column]);
                 full |= s.times.len() >= BATCH;
+            }
+        }
+        for &c in &self.plotted {
+            let v = row.values[c];
+            if v.is_finite() {
+                let (lo, hi) = &mut self.extremes[c];
+                *lo = lo.min(v);
+                *hi = hi.max(v);
             }
         }
         for p in &mut self.poses {
@@ -306,8 +367,29 @@ impl Sink for RerunRecorder {
     }
 
     fn finish(&mut self) -> Result<()> {
-        let r = self.flush();
+        if self.rec.is_none() {
+            return Ok(());
+        }
+        let mut r = self.flush();
+        if !self.layout_sent {
+            r = r.and(self.send_layout(None));
+        }
+        let ranges: Vec<Option<(f64, f64)>> = self
+            .plots
+            .iter()
+            .map(|p| {
+                let (lo, hi) = p
+                    .series
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
+                        (a.min(self.extremes[c].0), b.max(self.extremes[c].1))
+                    });
+                (lo <= hi).then(|| blueprint::padded(lo, hi))
+            })
+            .collect();
+        r = r.and(self.blueprint.value_ranges(&ranges));
         if let Some(rec) = self.rec.take() {
+            self.blueprint.send(&rec);
             rec.flush_blocking()
                 .with_context(|| format!("writing {}", self.path.display()))?;
             drop(rec);

@@ -174,6 +174,8 @@ struct RawScenario {
     probes: Vec<ProbeSpec>,
     #[serde(default)]
     metrics: Vec<MetricSpec>,
+    #[serde(default)]
+    plots: Vec<crate::plots::PlotSpec>,
 }
 
 /// A connection `from.var -> to.var`, split and located.
@@ -227,6 +229,8 @@ pub struct Scenario {
     pub events: Vec<EventSpec>,
     pub probes: Vec<ProbeSpec>,
     pub metrics: Vec<MetricSpec>,
+    /// The recording's time-series views, in order (see [`crate::plots`]).
+    pub plots: Vec<crate::plots::PlotSpec>,
 }
 
 impl Scenario {
@@ -263,6 +267,7 @@ impl Scenario {
             events: raw.events,
             probes: raw.probes,
             metrics: raw.metrics,
+            plots: raw.plots,
             source,
         };
         if !(s.step > 0.0 && s.step.is_finite()) {
@@ -317,6 +322,7 @@ impl Scenario {
             };
             s.connections.push(conn);
         }
+        crate::plots::check(&s)?;
         Ok(s)
     }
 

@@ -1,10 +1,15 @@
 """The main job's output as a Rerun user opens it: a recording that the
-`rerun` CLI verifies, with the plant's series and the 3-D pose in it."""
+`rerun` CLI verifies, with the plant's series and the 3-D pose in it, and a
+blueprint that opens on the scenario's `[[plots]]` in declared order."""
 import pathlib
+import csv as csv_module
 import shutil
 import subprocess
+import tomllib
+import uuid
 
 import pytest
+from rerun.chunk import RrdReader
 
 from conftest import ROOT, cargo_target_dir
 
@@ -58,3 +63,81 @@ def test_main_job_recording_shows_vehicle_and_reference_model(tmp_path: pathlib.
     for entity in ["/world/plant", "/world/plant_path", "/world/mfc_model", "/world/mfc_model_path",
                    "/mfc/outputs", "/plant/outputs"]:
         assert entity in printed.stdout, f"{entity} missing from the recording"
+
+
+def blueprint_of(rrd: pathlib.Path) -> dict:
+    """The recording's blueprint store: entity path -> {component: last logged value}."""
+    reader = RrdReader(str(rrd))
+    stores = reader.blueprints()
+    assert len(stores) == 1, f"expected one blueprint in {rrd}, found {stores}"
+    entities: dict = {}
+    for chunk in reader.stream(store=stores[0]):
+        batch = chunk.to_record_batch()
+        values = entities.setdefault(str(chunk.entity_path), {})
+        for name in batch.schema.names:
+            if ":" in name:
+                rows = [r for r in batch.column(name).to_pylist() if r is not None]
+                if rows:
+                    values[name.split(":", 1)[1]] = rows[-1]
+    return entities
+
+
+def opened_views(bp: dict) -> list[tuple[str, dict]]:
+    """The views of the layout the recording opens on, in container order (depth first)."""
+    root = uuid.UUID(bytes=bytes(bp["/viewport"]["root_container"][0]))
+
+    def walk(path: str):
+        node = bp["/" + path]
+        if path.startswith("view/"):
+            yield path, node
+        else:
+            for child in node["contents"]:
+                yield from walk(child)
+
+    return list(walk(f"container/{root}"))
+
+
+def series_of(query: str) -> str:
+    """`+ /plant/outputs/length_m/z` -> `plant.z`; `+ /probes/depth_error` -> `depth_error`."""
+    assert query.startswith("+ /"), query
+    parts = query[3:].replace("\\", "").split("/")
+    return parts[1] if parts[0] == "probes" else f"{parts[0]}.{parts[-1]}"
+
+
+SCENARIOS = sorted(p.name for p in (ROOT / "scenarios").glob("*.toml"))
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_recording_opens_on_the_declared_plots_in_order(scenario: str, tmp_path: pathlib.Path):
+    declared = tomllib.loads((ROOT / "scenarios" / scenario).read_text())
+    plots = declared.get("plots", [])
+    assert plots, f"{scenario} declares no [[plots]]"
+    rrd, csv = tmp_path / "run.rrd", tmp_path / "run.csv"
+    run = subprocess.run([auv_cosim(), "run", f"scenarios/{scenario}", "--rrd", str(rrd),
+                          "--csv", str(csv), "--stop", "3"], cwd=ROOT, capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    bp = blueprint_of(rrd)
+    views = opened_views(bp)
+    vehicle = any(i.get("fmu") == "AuvPlant" for i in declared["instances"].values())
+    if vehicle:
+        path, view = views.pop(0)
+        assert view["class_identifier"] == ["3D"] and view["space_origin"] == ["/world"]
+        eye = bp[f"/{path}/EyeControls3D"]
+        assert eye["tracking_entity"] == ["/world/plant/hull"], eye
+    assert [v["class_identifier"] for _, v in views] == [["TimeSeries"]] * len(plots)
+    for (path, view), plot in zip(views, plots):
+        name = view["display_name"][0]
+        assert name == plot["title"] or name.startswith(plot["title"] + " ["), (name, plot)
+        if "unit" in plot:
+            assert name == f"{plot['title']} [{plot['unit']}]"
+        queries = bp[f"/{path}/ViewContents"]["query"]
+        assert [series_of(q) for q in queries] == plot["series"], (name, queries)
+        lo, hi = bp[f"/{path}/ScalarAxis"]["range"][0]
+        assert lo < hi, (name, lo, hi)
+    # Every recorded channel and probe stays in the recording (reachable in the streams tree).
+    with csv.open(newline="") as f:
+        columns = next(csv_module.reader(f))[1:]
+    reader = RrdReader(str(rrd))
+    entities = {str(c.entity_path) for c in reader.stream(store=reader.recordings()[0])}
+    scalars = {e for e in entities if not e.startswith("/world") and not e.startswith("/__")}
+    assert len(scalars) == len(columns), sorted(scalars)

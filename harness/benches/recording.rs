@@ -1,0 +1,77 @@
+//! What recording costs beside simulating (not run in CI):
+//! `cargo bench -p auv-harness --bench recording [-- SCENARIO]`.
+//!
+//! The main job (`scenarios/dive_mfc.toml`: AuvPlant + ModelFollowingAutopilot, 200 s at
+//! 100 Hz; every plant input and output, every autopilot output, 5 probes) run to its end without sinks, with the `.rrd` only, with the
+//! `.csv` only and with both; each the median of 7 runs, wall time from before the sinks are
+//! created to after they have finished (the `.rrd` footer written). The recording's cost is the
+//! difference to the run without sinks.
+
+use auv_harness::csv::CsvWriter;
+use auv_harness::master::{Master, Sink};
+use auv_harness::package::{ensure_project_fmu, workspace_root};
+use auv_harness::plots;
+use auv_harness::recording::RerunRecorder;
+use auv_harness::scenario::Scenario;
+use std::path::Path;
+use std::time::Instant;
+
+const RUNS: usize = 7;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn main() {
+    let file = std::env::args()
+        .skip(1)
+        .find(|a| a.ends_with(".toml"))
+        .unwrap_or_else(|| "scenarios/dive_mfc.toml".into());
+    let sc = Scenario::load(&workspace_root().join(&file)).expect("scenario");
+    let dir = tempfile::tempdir().unwrap();
+    let rrd = dir.path().join("bench.rrd");
+    let csv = dir.path().join("bench.csv");
+    let run = |rrd: Option<&Path>, csv: Option<&Path>| -> f64 {
+        let mut m = Master::from_scenario(&sc, &ensure_project_fmu, None).expect("master");
+        let layout = m.layout().clone();
+        let plots = plots::resolve(&sc, &layout).expect("plots");
+        let t = Instant::now();
+        let mut rec = rrd.map(|p| RerunRecorder::create(p, &layout, &plots).unwrap());
+        let mut out = csv.map(|p| CsvWriter::create(p, &layout).unwrap());
+        let mut sinks: Vec<&mut dyn Sink> = Vec::new();
+        if let Some(r) = rec.as_mut() {
+            sinks.push(r);
+        }
+        if let Some(c) = out.as_mut() {
+            sinks.push(c);
+        }
+        m.run(&mut sinks, &mut |_| {}).expect("run");
+        drop(sinks);
+        drop(rec);
+        drop(out);
+        t.elapsed().as_secs_f64()
+    };
+    let cases: [(&str, Option<&Path>, Option<&Path>); 4] = [
+        ("no recording", None, None),
+        (".rrd", Some(&rrd), None),
+        (".csv", None, Some(&csv)),
+        (".rrd + .csv", Some(&rrd), Some(&csv)),
+    ];
+    let mut base = None;
+    println!("{file}: median of {RUNS} runs");
+    for (what, r, c) in cases {
+        let t = median((0..RUNS).map(|_| run(r, c)).collect());
+        let sim = *base.get_or_insert(t);
+        let size = |p: Option<&Path>| {
+            p.and_then(|p| std::fs::metadata(p).ok())
+                .map_or(0, |m| m.len())
+        };
+        println!(
+            "{what:>14}: {t:.3} s wall; recording costs {:.3} s = {:.2}x the simulation ({} bytes)",
+            t - sim,
+            (t - sim) / sim,
+            size(r) + size(c)
+        );
+    }
+}

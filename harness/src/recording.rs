@@ -3,8 +3,9 @@
 //! Layout of the recording (timeline `sim_time`, no wall-clock `log_time`, so two runs of the
 //! same scenario give the same data):
 //! - `/<instance>/<causality>/<quantity>/<variable>`: one scalar series per recorded variable,
-//!   grouped by causality and unit (e.g. `/plant/outputs/angle_rad/theta`), so a time-series view
-//!   of a group shows comparable quantities together; each is named once with `SeriesLines`.
+//!   grouped by causality and unit (e.g. `/plant/outputs/angle_rad/theta`), so the streams tree
+//!   shows comparable quantities together; each is named and coloured once with `SeriesLines`
+//!   (its label in a plot, else `instance.variable`).
 //! - `/probes/<name>`: derived signals.
 //! - `/world`: `ViewCoordinates::FRD` (NED world, body x forward, z down); for an instance that
 //!   outputs `x y z phi theta psi`, `/world/<instance>` carries its pose as a `Transform3D` and
@@ -14,7 +15,7 @@
 //!   drawn the same way as `/world/<instance>_model`, so model and vehicle move side by side.
 //!
 //! The embedded blueprint ([`blueprint`]) opens on the 3-D view, following the vehicle, beside
-//! the scenario's [`Plot`]s (or [`plots::defaults`]); each series is named and coloured once.
+//! the scenario's [`Plot`]s (or [`plots::defaults`]).
 //!
 //! Rows are buffered and sent with `send_columns` every [`BATCH`] rows per entity (slow
 //! instances only at their own communication points). [`Sink::finish`] — called by the master

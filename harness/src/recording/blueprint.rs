@@ -30,6 +30,7 @@ pub struct Blueprint {
     id: StoreId,
     /// Number of plot views: view `k` has id [`view_id`]`(k + 1)`; the 3-D view is 0.
     plots: usize,
+    activated: bool,
 }
 
 /// The 3-D view's eye: it follows the entity `track` (a hull), starting at [`EYE_OFFSET`] from
@@ -87,6 +88,7 @@ impl Blueprint {
             storage,
             id,
             plots: 0,
+            activated: false,
         })
     }
 
@@ -216,9 +218,15 @@ impl Blueprint {
         Ok(())
     }
 
-    /// Move what was logged since the last call into `rec` and (re)activate the blueprint.
+    /// Move what was logged since the last call into `rec`; the first call also activates the
+    /// blueprint (later calls add to the active one).
     pub fn send(&mut self, rec: &RecordingStream) {
         let msgs: Vec<LogMsg> = self.storage.take();
+        if self.activated {
+            msgs.into_iter().for_each(|m| rec.record_msg(m));
+            return;
+        }
+        self.activated = true;
         rec.send_blueprint(
             msgs,
             BlueprintActivationCommand {

@@ -20,6 +20,7 @@ from test_recording import auv_cosim
 
 PICTURE = ROOT / "harness" / "docs" / "dive_mfc.png"
 WINDOW = (1600, 1000)
+ATTEMPTS = 6
 
 
 def viewer() -> str:
@@ -67,10 +68,10 @@ def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pa
     # RUST_LOG=error keeps the viewer's notices (software rasterizer, headless mode) out of the
     # picture; --port auto lets two viewers run at once. On a busy machine the software renderer
     # can miss its deadline ("Failed to render screenshot ... PollError", then it hangs) or the
-    # shot comes before the recording has loaded, so up to three attempts.
+    # shot comes before the recording has loaded (about one shot in two here), so several tries.
     env = dict(os.environ, RUST_LOG="error")
     problems = []
-    for _ in range(3):
+    for _ in range(ATTEMPTS):
         png.unlink(missing_ok=True)
         try:
             shot = subprocess.run([viewer(), "--headless", "--port", "auto", "--window-size",
@@ -80,16 +81,15 @@ def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pa
         except subprocess.TimeoutExpired:
             problems.append("the viewer did not finish in 120 s")
             continue
-        assert shot.returncode == 0, shot.stderr
-        if not png.is_file():
-            problems.append(f"no picture: {shot.stderr[-300:]}")
+        if shot.returncode != 0 or not png.is_file():
+            problems.append(f"exit {shot.returncode}, no picture: {shot.stderr[-300:]}")
             continue
         problem = what_is_missing(np.asarray(Image.open(png).convert("RGB")))
         if problem is None:
             break
         problems.append(problem)
     else:
-        raise AssertionError(f"three screenshots, none complete: {problems}")
+        raise AssertionError(f"{ATTEMPTS} screenshots, none complete: {problems}")
     if os.environ.get("AUV_BLESS") == "1":
         PICTURE.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(png, PICTURE)

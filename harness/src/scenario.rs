@@ -199,6 +199,8 @@ struct RawScenario {
     probes: Vec<RawProbe>,
     #[serde(default)]
     metrics: Vec<MetricSpec>,
+    #[serde(default)]
+    plots: Vec<crate::plots::PlotSpec>,
 }
 
 /// A connection `from.var -> to.var`, split and located.
@@ -265,6 +267,8 @@ pub struct Scenario {
     pub metrics: Vec<MetricSpec>,
     /// The metric signals that are variables (not probes): the master records them.
     pub metric_variables: Vec<(VarRef, Range<usize>)>,
+    /// The recording's time-series views, in order (see [`crate::plots`]).
+    pub plots: Vec<crate::plots::PlotSpec>,
 }
 
 impl Scenario {
@@ -303,6 +307,7 @@ impl Scenario {
             probes: Vec::new(),
             metrics: raw.metrics,
             metric_variables: Vec::new(),
+            plots: raw.plots,
             source,
         };
         s.name = s.checked_name(raw.name, path)?;
@@ -321,6 +326,7 @@ impl Scenario {
             .collect::<Result<_, _>>()?;
         s.probes = s.probes_of(raw.probes)?;
         s.metric_variables = s.metric_variables_of()?;
+        crate::plots::check(&s)?;
         Ok(s)
     }
 

@@ -14,7 +14,6 @@
 use crate::master::{Master, RunError, RunStats, Sink};
 use crate::metrics::MetricsCollector;
 use crate::model_description::ModelDescription;
-use crate::scenario::Scenario;
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -81,6 +80,8 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Write a scenario as an SSP 1.0 archive and/or an OSP-IS folder (libcosim).
+    Export(crate::ssp::ExportArgs),
     /// Compute autopilot gains and print them as scenario TOML.
     Design {
         #[command(subcommand)]
@@ -117,7 +118,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             csv,
             stop,
         } => {
-            let sc = Scenario::load(&scenario)?;
+            let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
             let rrd = if no_rrd {
                 None
             } else {
@@ -159,6 +160,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             Ok(())
         }
         Command::Design { what } => crate::design::run(what),
+        Command::Export(a) => crate::ssp::export(a),
         Command::Package => {
             let crates = package::fmu_crates()?;
             if crates.is_empty() {

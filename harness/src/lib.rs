@@ -19,3 +19,4 @@ pub mod model_description;
 pub mod package;
 pub mod recording;
 pub mod scenario;
+pub mod ssp;

@@ -215,7 +215,7 @@ impl VarRef {
 #[derive(Debug)]
 pub struct Scenario {
     pub path: PathBuf,
-    source: String,
+    pub(crate) source: String,
     pub name: String,
     pub description: Option<String>,
     pub start_time: f64,

@@ -1,0 +1,336 @@
+//! Scenario → SSP 1.0 archive.
+//!
+//! One `ssd:Component` per instance (source `resources/<file>.fmu`), with typed `ssd:Connector`s
+//! for every output and for every connected input, one inline parameter binding with the
+//! scenario's parameters and start values, the connections, and the default experiment's start
+//! and stop. Unconnected inputs get no connector on purpose: fmpy's SSP master writes every
+//! input connector at every step (0 unless connected), which would overwrite their start values;
+//! the SSP standard lets parameter bindings set any variable's start value without a connector.
+
+use super::{
+    fmu_path, read_model_description, typed, uri_encode, value_element, xml::esc, xs_double,
+};
+use super::{AUV_ANNOTATION, AUV_NS, OSP_ANNOTATION, OSP_NS, SSC_NS, SSD_NS, SSV_NS};
+use crate::model_description::{Causality, ModelDescription, VarType};
+use crate::scenario::Scenario;
+use anyhow::{anyhow, bail, Context, Result};
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// An FMU archive the system uses, and its file name in the exported package.
+pub struct FmuFile {
+    pub path: PathBuf,
+    pub file_name: String,
+}
+
+/// One instance as the export formats need it.
+pub struct Instance {
+    pub name: String,
+    /// Index into [`System::fmus`].
+    pub fmu: usize,
+    pub md: ModelDescription,
+    pub decimation: u32,
+    /// Parameters and start values: name, type element name, value text (in the variable's type).
+    pub parameters: Vec<(String, &'static str, String)>,
+    /// Connected inputs (they get connectors).
+    pub connected_inputs: Vec<String>,
+    pub record: Vec<String>,
+    pub debug_logging: bool,
+}
+
+/// A scenario with its FMUs resolved and its parameters typed from the model descriptions.
+pub struct System<'a> {
+    pub sc: &'a Scenario,
+    pub fmus: Vec<FmuFile>,
+    pub instances: Vec<Instance>,
+}
+
+impl<'a> System<'a> {
+    pub fn new(sc: &'a Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result<Self> {
+        let mut fmus: Vec<FmuFile> = Vec::new();
+        let mut instances = Vec::new();
+        for (name, spec) in &sc.instances {
+            let at = |msg: String| anyhow!(sc.error(spec.fmu.span(), msg));
+            let path = fmu_path(sc, spec, resolve).map_err(|e| at(format!("{e:#}")))?;
+            let key = path.canonicalize().unwrap_or(path.clone());
+            let fmu = match fmus.iter().position(|f| f.path == key) {
+                Some(i) => i,
+                None => {
+                    let stem = key
+                        .file_stem()
+                        .map(|s| s.to_string_lossy().into_owned())
+                        .unwrap_or_else(|| "fmu".into());
+                    let mut file_name = format!("{stem}.fmu");
+                    let mut n = 1;
+                    while fmus.iter().any(|f| f.file_name == file_name) {
+                        n += 1;
+                        file_name = format!("{stem}-{n}.fmu");
+                    }
+                    fmus.push(FmuFile {
+                        path: key,
+                        file_name,
+                    });
+                    fmus.len() - 1
+                }
+            };
+            let md = read_model_description(&fmus[fmu].path).map_err(|e| at(format!("{e:#}")))?;
+            let mut parameters = Vec::new();
+            for (k, v) in &spec.parameters {
+                let var = md.variable(k.get_ref()).ok_or_else(|| {
+                    anyhow!(sc.error(
+                        k.span(),
+                        format!(
+                            "unknown variable '{}' in instance '{}' (FMU {} has no such variable)",
+                            k.get_ref(),
+                            name.get_ref(),
+                            md.co_simulation.model_identifier
+                        )
+                    ))
+                })?;
+                let (t, text) = typed(v.get_ref(), var.var_type);
+                parameters.push((k.get_ref().clone(), t, text));
+            }
+            let connected_inputs = sc
+                .connections
+                .iter()
+                .filter(|c| &c.to.instance == name.get_ref())
+                .map(|c| c.to.variable.clone())
+                .collect();
+            instances.push(Instance {
+                name: name.get_ref().clone(),
+                fmu,
+                md,
+                decimation: *spec.decimation.get_ref(),
+                parameters,
+                connected_inputs,
+                record: match &spec.record {
+                    Some(r) => r.iter().map(|s| s.get_ref().clone()).collect(),
+                    None => vec!["@outputs".into()],
+                },
+                debug_logging: spec.debug_logging,
+            });
+        }
+        for c in &sc.connections {
+            for end in [&c.from, &c.to] {
+                if !instances.iter().any(|i| i.name == end.instance) {
+                    bail!(sc.error(
+                        c.span.clone(),
+                        format!("unknown instance '{}' in connection", end.instance)
+                    ));
+                }
+            }
+        }
+        Ok(Self {
+            sc,
+            fmus,
+            instances,
+        })
+    }
+
+    /// Instance `i`'s communication step: decimation × base step.
+    pub fn step_of(&self, i: &Instance) -> f64 {
+        i.decimation as f64 * self.sc.step
+    }
+}
+
+/// The SSD text of `sys`.
+pub fn ssd(sys: &System) -> Result<String> {
+    let sc = sys.sc;
+    let mut s = String::new();
+    writeln!(s, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>")?;
+    writeln!(
+        s,
+        "<ssd:SystemStructureDescription xmlns:ssd=\"{SSD_NS}\" xmlns:ssc=\"{SSC_NS}\" xmlns:ssv=\"{SSV_NS}\" xmlns:osp=\"{OSP_NS}\" xmlns:auv=\"{AUV_NS}\" version=\"1.0\" name=\"{}\" generationTool=\"auv-cosim\">",
+        esc(&sc.name)
+    )?;
+    let desc = sc
+        .description
+        .as_ref()
+        .map(|d| format!(" description=\"{}\"", esc(d)))
+        .unwrap_or_default();
+    writeln!(s, "  <ssd:System name=\"{}\"{desc}>", esc(&sc.name))?;
+    writeln!(s, "    <ssd:Elements>")?;
+    for i in &sys.instances {
+        component(&mut s, sys, i)?;
+    }
+    writeln!(s, "    </ssd:Elements>")?;
+    if !sc.connections.is_empty() {
+        writeln!(s, "    <ssd:Connections>")?;
+        for c in &sc.connections {
+            writeln!(
+                s,
+                "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>",
+                esc(&c.from.instance),
+                esc(&c.from.variable),
+                esc(&c.to.instance),
+                esc(&c.to.variable)
+            )?;
+        }
+        writeln!(s, "    </ssd:Connections>")?;
+    }
+    scenario_annotation(&mut s, sc)?;
+    writeln!(s, "  </ssd:System>")?;
+    writeln!(
+        s,
+        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">",
+        xs_double(sc.start_time),
+        xs_double(sc.stop_time)
+    )?;
+    writeln!(
+        s,
+        "    <ssd:Annotations><ssc:Annotation type=\"{OSP_ANNOTATION}\"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{}\"/></osp:Algorithm></ssc:Annotation></ssd:Annotations>",
+        xs_double(sc.step)
+    )?;
+    writeln!(s, "  </ssd:DefaultExperiment>")?;
+    writeln!(s, "</ssd:SystemStructureDescription>")?;
+    Ok(s)
+}
+
+fn component(s: &mut String, sys: &System, i: &Instance) -> Result<()> {
+    writeln!(
+        s,
+        "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}\">",
+        esc(&i.name),
+        uri_encode(&sys.fmus[i.fmu].file_name)
+    )?;
+    let connectors: Vec<_> =
+        i.md.variables
+            .iter()
+            .filter(|v| {
+                v.causality == Causality::Output
+                    || (v.causality == Causality::Input && i.connected_inputs.contains(&v.name))
+            })
+            .collect();
+    if !connectors.is_empty() {
+        writeln!(s, "        <ssd:Connectors>")?;
+        for v in connectors {
+            let t = match v.var_type {
+                VarType::Real => "Real",
+                VarType::Integer => "Integer",
+                VarType::Boolean => "Boolean",
+                VarType::String => "String",
+                VarType::Enumeration => bail!(
+                    "instance '{}': {} is an Enumeration, which the export does not write",
+                    i.name,
+                    v.name
+                ),
+            };
+            writeln!(
+                s,
+                "          <ssd:Connector name=\"{}\" kind=\"{}\"><ssc:{t}/></ssd:Connector>",
+                esc(&v.name),
+                v.causality.as_str()
+            )?;
+        }
+        writeln!(s, "        </ssd:Connectors>")?;
+    }
+    if !i.parameters.is_empty() {
+        writeln!(s, "        <ssd:ParameterBindings>")?;
+        writeln!(s, "          <ssd:ParameterBinding>")?;
+        writeln!(s, "            <ssd:ParameterValues>")?;
+        writeln!(
+            s,
+            "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">",
+            esc(&i.name)
+        )?;
+        writeln!(s, "                <ssv:Parameters>")?;
+        for (name, t, v) in &i.parameters {
+            writeln!(
+                s,
+                "                  <ssv:Parameter name=\"{}\"><ssv:{t} value=\"{}\"/></ssv:Parameter>",
+                esc(name),
+                esc(v)
+            )?;
+        }
+        writeln!(s, "                </ssv:Parameters>")?;
+        writeln!(s, "              </ssv:ParameterSet>")?;
+        writeln!(s, "            </ssd:ParameterValues>")?;
+        writeln!(s, "          </ssd:ParameterBinding>")?;
+        writeln!(s, "        </ssd:ParameterBindings>")?;
+    }
+    writeln!(s, "        <ssd:Annotations>")?;
+    writeln!(
+        s,
+        "          <ssc:Annotation type=\"{OSP_ANNOTATION}\"><osp:StepSizeHint value=\"{}\"/></ssc:Annotation>",
+        xs_double(sys.step_of(i))
+    )?;
+    write!(
+        s,
+        "          <ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Instance debugLogging=\"{}\">",
+        i.debug_logging
+    )?;
+    for r in &i.record {
+        write!(s, "<auv:Record variable=\"{}\"/>", esc(r))?;
+    }
+    writeln!(s, "</auv:Instance></ssc:Annotation>")?;
+    writeln!(s, "        </ssd:Annotations>")?;
+    writeln!(s, "      </ssd:Component>")?;
+    Ok(())
+}
+
+/// Events, probes and metrics (no SSP equivalent) in our annotation on the system.
+fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
+    if sc.events.is_empty() && sc.probes.is_empty() && sc.metrics.is_empty() {
+        return Ok(());
+    }
+    writeln!(
+        s,
+        "    <ssd:Annotations><ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Scenario>"
+    )?;
+    for e in &sc.events {
+        writeln!(
+            s,
+            "      <auv:Event time=\"{}\" set=\"{}\">{}</auv:Event>",
+            xs_double(*e.time.get_ref()),
+            esc(e.set.get_ref()),
+            value_element("ssv:", e.value.get_ref())
+        )?;
+    }
+    for p in &sc.probes {
+        writeln!(
+            s,
+            "      <auv:Probe name=\"{}\" expr=\"{}\"/>",
+            esc(p.name.get_ref()),
+            esc(p.expr.get_ref())
+        )?;
+    }
+    for m in &sc.metrics {
+        let target = m
+            .target
+            .map(|t| format!(" target=\"{}\"", xs_double(t)))
+            .unwrap_or_default();
+        writeln!(
+            s,
+            "      <auv:Metric signal=\"{}\" stepTime=\"{}\"{target} band=\"{}\"/>",
+            esc(m.signal.get_ref()),
+            xs_double(m.step_time),
+            xs_double(m.band)
+        )?;
+    }
+    writeln!(s, "    </auv:Scenario></ssc:Annotation></ssd:Annotations>")?;
+    Ok(())
+}
+
+/// Write `sys` as an SSP archive at `out`.
+pub fn write_ssp(sys: &System, out: &Path) -> Result<()> {
+    let ctx = || format!("writing {}", out.display());
+    let ssd = ssd(sys)?;
+    let f = std::fs::File::create(out).with_context(ctx)?;
+    let mut z = zip::ZipWriter::new(f);
+    let opt = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    z.start_file("SystemStructure.ssd", opt).with_context(ctx)?;
+    z.write_all(ssd.as_bytes()).with_context(ctx)?;
+    for f in &sys.fmus {
+        let bytes =
+            std::fs::read(&f.path).with_context(|| format!("reading {}", f.path.display()))?;
+        // The FMU is already compressed: store it.
+        let stored = opt.compression_method(zip::CompressionMethod::Stored);
+        z.start_file(format!("resources/{}", f.file_name), stored)
+            .with_context(ctx)?;
+        z.write_all(&bytes).with_context(ctx)?;
+    }
+    z.finish().with_context(ctx)?;
+    Ok(())
+}

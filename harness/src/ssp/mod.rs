@@ -1,0 +1,216 @@
+//! Portable scenarios: SSP 1.0 and OSP-IS export, SSP import.
+//!
+//! A scenario exists as our TOML; other tools read whole systems as an SSP 1.0 archive (`.ssp`:
+//! `SystemStructure.ssd` plus the FMUs under `resources/`; libcosim, OMSimulator, fmpy) or as
+//! the Open Simulation Platform's `OspSystemStructure.xml` folder (libcosim / cosim-cli).
+//!
+//! - [`export`] writes a [`Scenario`] as an `.ssp` ([`export::write_ssp`]) and/or an OSP folder
+//!   with a libcosim scenario file for the events ([`osp::write_osp`]).
+//! - [`import`] reads an `.ssp` into the same [`Scenario`] value the TOML parser produces, so
+//!   `auv-cosim run FILE.ssp` goes through the same checks and master. Errors point into
+//!   `FILE.ssp!/SystemStructure.ssd:line:col`.
+//!
+//! What SSP 1.0 cannot say (the per-instance step, the base step, what to record, events,
+//! probes, metrics) travels in annotations: libcosim's `com.opensimulationplatform`
+//! (`osp:StepSizeHint` per component, `osp:FixedStepAlgorithm baseStepSize` in the default
+//! experiment) and ours, `org.auv-cosim` (record lists, events, probes, metrics), which other
+//! tools ignore. The round trip TOML → SSP → our master therefore gives the same CSV bit for bit.
+
+pub mod export;
+pub mod import;
+pub mod osp;
+pub mod xml;
+
+use crate::model_description::{ModelDescription, VarType};
+use crate::scenario::{FmuRef, Scenario, Value};
+use anyhow::{bail, Context, Result};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+pub const SSD_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+pub const SSC_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+pub const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+/// The namespace OSP tools bind to the `osp` prefix (libcosim matches the prefix itself).
+pub const OSP_NS: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+/// The annotation type libcosim reads.
+pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
+/// Our annotations: record lists, events, probes, metrics.
+pub const AUV_NS: &str = "urn:auv-cosim:ssp:1";
+pub const AUV_ANNOTATION: &str = "org.auv-cosim";
+
+/// `auv-cosim export SCENARIO [--ssp FILE.ssp] [--osp DIR]`.
+#[derive(clap::Args)]
+pub struct ExportArgs {
+    /// Scenario TOML to export.
+    pub scenario: PathBuf,
+    /// Write an SSP 1.0 archive (SystemStructure.ssd and the FMUs under resources/).
+    #[arg(long)]
+    pub ssp: Option<PathBuf>,
+    /// Write an OSP-IS folder: OspSystemStructure.xml, the FMUs, <name>.scenario.json.
+    #[arg(long)]
+    pub osp: Option<PathBuf>,
+}
+
+/// Run the `export` subcommand.
+pub fn export(a: ExportArgs) -> Result<()> {
+    if a.ssp.is_none() && a.osp.is_none() {
+        bail!("export: give --ssp FILE.ssp and/or --osp DIR");
+    }
+    let sc = Scenario::load(&a.scenario)?;
+    let sys = export::System::new(&sc, &crate::package::ensure_project_fmu)?;
+    if let Some(p) = &a.ssp {
+        export::write_ssp(&sys, p)?;
+        println!("{}", p.display());
+    }
+    if let Some(d) = &a.osp {
+        osp::write_osp(&sys, d)?;
+        println!("{}", d.join("OspSystemStructure.xml").display());
+    }
+    Ok(())
+}
+
+/// Load a scenario by extension: `.ssp` through [`import`], anything else as TOML. The guard
+/// holds the extracted archive (the FMUs) and must live until the master is built.
+pub fn load_scenario(path: &Path) -> Result<(Scenario, Option<tempfile::TempDir>)> {
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("ssp"))
+    {
+        let i = import::load(path)?;
+        Ok((i.scenario, Some(i.dir)))
+    } else {
+        Ok((Scenario::load(path)?, None))
+    }
+}
+
+/// The archive an instance runs, resolved like the master does (project FMUs are packaged).
+pub fn fmu_path(
+    sc: &Scenario,
+    spec: &crate::scenario::InstanceSpec,
+    resolve: &dyn Fn(&str) -> Result<PathBuf>,
+) -> Result<PathBuf> {
+    match sc.fmu_ref(spec) {
+        FmuRef::Path(p) => Ok(p),
+        FmuRef::Project(id) => resolve(&id).with_context(|| format!("project FMU '{id}'")),
+    }
+}
+
+/// `modelDescription.xml` of an archive, without loading its binary.
+pub fn read_model_description(fmu: &Path) -> Result<ModelDescription> {
+    let ctx = || format!("reading the model description of {}", fmu.display());
+    let f = std::fs::File::open(fmu).with_context(ctx)?;
+    let mut z = zip::ZipArchive::new(f).with_context(ctx)?;
+    let mut xml = String::new();
+    z.by_name("modelDescription.xml")
+        .with_context(ctx)?
+        .read_to_string(&mut xml)
+        .with_context(ctx)?;
+    ModelDescription::parse(&xml).with_context(ctx)
+}
+
+/// A number as `xs:double` text: the shortest decimal that reads back to the same bits.
+pub fn xs_double(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "INF" } else { "-INF" }.into()
+    } else {
+        format!("{x}")
+    }
+}
+
+/// A value in the type of `var_type`, as SSP/OSP type element name and text: a TOML integer
+/// given for a Real variable becomes a Real (the master reads both the same way); anything
+/// else keeps its own kind so the master reports a mismatch exactly as for the TOML file.
+pub fn typed(value: &Value, var_type: VarType) -> (&'static str, String) {
+    match (value, var_type) {
+        (Value::Int(i), VarType::Real) => ("Real", xs_double(*i as f64)),
+        (Value::Float(x), _) => ("Real", xs_double(*x)),
+        (Value::Int(i), _) => ("Integer", i.to_string()),
+        (Value::Bool(b), _) => ("Boolean", b.to_string()),
+        (Value::Str(s), _) => ("String", s.clone()),
+    }
+}
+
+/// `<prefix:Type value="..."/>` for a value of its own kind (events in our annotation).
+pub fn value_element(prefix: &str, value: &Value) -> String {
+    let (t, v) = typed(value, VarType::String);
+    format!("<{prefix}{t} value=\"{}\"/>", xml::esc(&v))
+}
+
+/// The inverse of [`value_element`]: a `Real|Integer|Boolean|String` element's value.
+pub fn parse_value(el: &xml::Element) -> Result<Value> {
+    let v = el
+        .attr("value")
+        .with_context(|| format!("<{}> has no value attribute", el.qname))?;
+    let bad = |e: &dyn std::fmt::Display| anyhow::anyhow!("<{}> value '{v}': {e}", el.qname);
+    Ok(match el.name.as_str() {
+        "Real" => Value::Float(v.trim().parse::<f64>().map_err(|e| bad(&e))?),
+        "Integer" => Value::Int(v.trim().parse::<i64>().map_err(|e| bad(&e))?),
+        "Boolean" => Value::Bool(match v.trim() {
+            "true" | "1" => true,
+            "false" | "0" => false,
+            _ => bail!("<{}> value '{v}' is not an xs:boolean", el.qname),
+        }),
+        "String" => Value::Str(v.to_string()),
+        other => bail!(
+            "<{}>: {other} values are not supported (Real, Integer, Boolean, String are)",
+            el.qname
+        ),
+    })
+}
+
+/// Percent-encode a relative URI path (RFC 3986 unreserved characters and `/` kept).
+pub fn uri_encode(s: &str) -> String {
+    let mut out = String::new();
+    for b in s.bytes() {
+        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
+
+/// Decode `%XX` escapes of a relative URI path.
+pub fn uri_decode(s: &str) -> Result<String> {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = s
+                .get(i + 1..i + 3)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .with_context(|| format!("bad percent escape in URI '{s}'"))?;
+            out.push(hex);
+            i += 3;
+        } else {
+            out.push(b[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).with_context(|| format!("URI '{s}' is not UTF-8"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn doubles_read_back_to_the_same_bits() {
+        for x in [0.3490658503988659, 1500.0, -1e-300, 0.1 + 0.2, 5e-324] {
+            assert_eq!(xs_double(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
+        }
+        assert_eq!(xs_double(f64::NEG_INFINITY), "-INF");
+    }
+
+    #[test]
+    fn uris() {
+        let s = "resources/My FMU+1.fmu";
+        assert_eq!(uri_encode(s), "resources/My%20FMU%2B1.fmu");
+        assert_eq!(uri_decode(&uri_encode(s)).unwrap(), s);
+        assert!(uri_decode("a%2").is_err());
+    }
+}

@@ -1,0 +1,124 @@
+//! Scenario → OSP-IS folder for libcosim / cosim-cli.
+//!
+//! `DIR/OspSystemStructure.xml` (version 0.1: StartTime, EndTime, BaseStepSize, Algorithm
+//! fixedStep, one Simulator per instance with its FMU, stepSize = decimation × base step and
+//! InitialValues, the VariableConnections) beside copies of the FMUs, and the scenario's events
+//! as `DIR/<name>.scenario.json`, the format libcosim's scenario parser reads (cosim-cli
+//! `--scenario`, libcosimpy `CosimExecution.load_scenario`). Event times there are relative to
+//! the time the scenario is loaded (load it before the first step); `end` keeps the overrides in
+//! force to the stop time (libcosim resets them when a scenario ends). Probes, metrics and
+//! record lists have no OSP form and are left out.
+
+use super::export::System;
+use super::xml::esc;
+use super::xs_double;
+use anyhow::{Context, Result};
+use std::fmt::Write as _;
+use std::path::Path;
+
+const OSP_IS_NS: &str = "http://opensimulationplatform.com/MSMI/OSPSystemStructure";
+
+/// The `OspSystemStructure.xml` text of `sys`.
+pub fn system_structure(sys: &System) -> Result<String> {
+    let sc = sys.sc;
+    let mut s = String::new();
+    writeln!(s, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>")?;
+    writeln!(
+        s,
+        "<OspSystemStructure xmlns=\"{OSP_IS_NS}\" version=\"0.1\">"
+    )?;
+    writeln!(s, "  <StartTime>{}</StartTime>", xs_double(sc.start_time))?;
+    writeln!(s, "  <EndTime>{}</EndTime>", xs_double(sc.stop_time))?;
+    writeln!(s, "  <BaseStepSize>{}</BaseStepSize>", xs_double(sc.step))?;
+    writeln!(s, "  <Algorithm>fixedStep</Algorithm>")?;
+    writeln!(s, "  <Simulators>")?;
+    for i in &sys.instances {
+        writeln!(
+            s,
+            "    <Simulator name=\"{}\" source=\"{}\" stepSize=\"{}\">",
+            esc(&i.name),
+            esc(&super::uri_encode(&sys.fmus[i.fmu].file_name)),
+            xs_double(sys.step_of(i))
+        )?;
+        if !i.parameters.is_empty() {
+            writeln!(s, "      <InitialValues>")?;
+            for (name, t, v) in &i.parameters {
+                writeln!(
+                    s,
+                    "        <InitialValue variable=\"{}\"><{t} value=\"{}\"/></InitialValue>",
+                    esc(name),
+                    esc(v)
+                )?;
+            }
+            writeln!(s, "      </InitialValues>")?;
+        }
+        writeln!(s, "    </Simulator>")?;
+    }
+    writeln!(s, "  </Simulators>")?;
+    if !sc.connections.is_empty() {
+        writeln!(s, "  <Connections>")?;
+        for c in &sc.connections {
+            writeln!(
+                s,
+                "    <VariableConnection><Variable simulator=\"{}\" name=\"{}\"/><Variable simulator=\"{}\" name=\"{}\"/></VariableConnection>",
+                esc(&c.from.instance),
+                esc(&c.from.variable),
+                esc(&c.to.instance),
+                esc(&c.to.variable)
+            )?;
+        }
+        writeln!(s, "  </Connections>")?;
+    }
+    writeln!(s, "</OspSystemStructure>")?;
+    Ok(s)
+}
+
+/// The libcosim scenario (JSON) with the events as overrides.
+pub fn scenario_json(sys: &System) -> Result<serde_json::Value> {
+    let sc = sys.sc;
+    let mut events = Vec::new();
+    for e in &sc.events {
+        let set = e.set.get_ref();
+        let r = crate::scenario::VarRef::parse(set).ok_or_else(|| {
+            anyhow::anyhow!(sc.error(e.set.span(), format!("'{set}' is not 'instance.variable'")))
+        })?;
+        let value = match e.value.get_ref() {
+            crate::scenario::Value::Bool(b) => serde_json::json!(b),
+            crate::scenario::Value::Int(i) => serde_json::json!(i),
+            crate::scenario::Value::Float(x) => serde_json::json!(x),
+            crate::scenario::Value::Str(s) => serde_json::json!(s),
+        };
+        events.push(serde_json::json!({
+            "time": e.time.get_ref() - sc.start_time,
+            "model": r.instance,
+            "variable": r.variable,
+            "action": "override",
+            "value": value,
+        }));
+    }
+    Ok(serde_json::json!({
+        "description": format!("events of auv-cosim scenario {}", sc.name),
+        "events": events,
+        "end": sc.stop_time - sc.start_time,
+    }))
+}
+
+/// Write the OSP folder `dir` (created if missing).
+pub fn write_osp(sys: &System, dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).with_context(|| format!("writing {}", p.display()))
+    };
+    write("OspSystemStructure.xml", &system_structure(sys)?)?;
+    write(
+        &format!("{}.scenario.json", sys.sc.name),
+        &serde_json::to_string_pretty(&scenario_json(sys)?)?,
+    )?;
+    for f in &sys.fmus {
+        let to = dir.join(&f.file_name);
+        std::fs::copy(&f.path, &to)
+            .with_context(|| format!("copying {} to {}", f.path.display(), to.display()))?;
+    }
+    Ok(())
+}

@@ -141,8 +141,7 @@ fn exported_dive_pid() -> (String, tempfile::TempDir) {
 
 fn import_error(text: String, root: &Path) -> String {
     let e = import::from_ssd(Path::new("x.ssp!/SystemStructure.ssd"), text, root, None)
-        .err()
-        .expect("the import must fail");
+        .expect_err("the import must fail");
     format!("{e:#}")
 }
 

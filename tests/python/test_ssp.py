@@ -1,0 +1,155 @@
+"""SSP and OSP-IS interop: our exports validate against the SSP 1.0 schemas and run in libcosim
+(libcosimpy) and in fmpy's SSP master, ending where our own master ends.
+
+libcosim: dive_pid (plant + PidAutopilot at decimation 5, two events) exported both ways; the
+events come from the exported libcosim scenario file (scenario manager). fmpy: its SSP master
+steps every component with one fixed step and has no events, so it runs the open-loop plant
+scenarios only; their event becomes a system input connector, the one time-varying input
+`simulate_ssp` takes (the test adds it to a copy of the exported SSD).
+"""
+import csv
+import pathlib
+import shutil
+import zipfile
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, cargo_run
+
+fmpy_ssd = pytest.importorskip("fmpy.ssp.ssd")
+
+
+def export(tmp: pathlib.Path, name: str) -> tuple[pathlib.Path, pathlib.Path]:
+    ssp = tmp / f"{name}.ssp"
+    osp = tmp / f"{name}_osp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export",
+              str(ROOT / "scenarios" / f"{name}.toml"), "--ssp", str(ssp), "--osp", str(osp))
+    return ssp, osp
+
+
+def our_run(tmp: pathlib.Path, scenario: pathlib.Path) -> dict[str, np.ndarray]:
+    out = tmp / (scenario.stem + ".ours.csv")
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "run", str(scenario), "--no-rrd",
+              "--csv", str(out))
+    with open(out) as f:
+        rows = list(csv.reader(f))
+    return {h: np.array([float(r[i]) for r in rows[1:]]) for i, h in enumerate(rows[0])}
+
+
+@pytest.fixture(scope="module")
+def dive_pid(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("ssp")
+    ssp, osp = export(tmp, "dive_pid")
+    return ssp, osp, our_run(tmp, ROOT / "scenarios" / "dive_pid.toml")
+
+
+@pytest.mark.parametrize("name", ["dive_pid", "plant_stern_step", "depth_lqg_disturbance",
+                                  "dive_mfc", "seed002_pitch_step"])
+def test_exported_ssd_validates_against_the_ssp_schemas(tmp_path, name):
+    ssp, _ = export(tmp_path, name)
+    ssd = fmpy_ssd.read_ssd(str(ssp), validate=True)
+    assert [c.name for c in ssd.system.elements] == sorted(c.name for c in ssd.system.elements)
+
+
+def test_the_hand_written_ssp_validates(tmp_path):
+    src = ROOT / "tests" / "fixtures" / "ssp" / "depth_hold"
+    ssp = tmp_path / "depth_hold.ssp"
+    with zipfile.ZipFile(ssp, "w") as z:
+        for f in ["SystemStructure.ssd", "resources/plant.ssv"]:
+            z.write(src / f, f)
+    ssd = fmpy_ssd.read_ssd(str(ssp), validate=True)
+    assert len(ssd.system.connections) == 7
+
+
+@pytest.mark.parametrize("form", ["ssp", "osp"])
+def test_libcosim_runs_the_export_to_our_end_state(dive_pid, form, capfd):
+    cosim = pytest.importorskip("libcosimpy.CosimExecution")
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+
+    ssp, osp, ours = dive_pid
+    log_output_level(CosimLogLevel.INFO)
+    if form == "ssp":
+        ex = cosim.CosimExecution.from_ssp_file(str(ssp))
+    else:
+        ex = cosim.CosimExecution.from_osp_config_file(str(osp))
+    manager = CosimManipulator.create_scenario_manager()
+    assert ex.add_manipulator(manager)
+    observer = CosimObserver.create_last_value()
+    assert ex.add_observer(observer)
+    assert ex.load_scenario(manager, str(osp / "dive_pid.scenario.json"))
+    plant = ex.slave_index_from_instance_name("plant")
+    refs = {v.name.decode(): v.reference for v in ex.slave_variables(plant)}
+    assert ex.simulate_until(int(200e9))
+    assert ex.status().current_time == int(200e9)
+    z, psi = observer.last_real_values(plant, [refs["z"], refs["psi"]])
+    del ex
+    log = capfd.readouterr()
+    # libcosim logs FMI Library's messages to standard output; INFO proves the capture works.
+    assert "Loading scenario" in log.out + log.err
+    assert "[error]" not in log.out + log.err, (log.out + log.err)[-3000:]
+    # The depth and heading steps happened (the events reached the autopilot) ...
+    assert abs(z - 20.0) < 0.05 and abs(psi - 0.5235987755982988) < 0.01, (z, psi)
+    # ... and the end state is ours. libcosim exchanges values in Initialization Mode and our
+    # master does not yet: measured 6e-10 (z) and 1.8e-7 (psi) relative.
+    assert z == pytest.approx(ours["plant.z"][-1], rel=1e-6, abs=0)
+    assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-6, abs=0)
+
+
+EVENT_INPUT = """<ssd:Connectors><ssd:Connector name="{var}" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>
+    <ssd:Elements>"""
+
+
+def with_event_input(ssp: pathlib.Path, out: pathlib.Path, var: str) -> None:
+    """Copy `ssp` with a system input connector `var` wired to plant.`var` (for fmpy only)."""
+    with zipfile.ZipFile(ssp) as src, zipfile.ZipFile(out, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "SystemStructure.ssd":
+                text = data.decode()
+                text = text.replace("<ssd:Elements>", EVENT_INPUT.format(var=var), 1)
+                text = text.replace(
+                    "<ssd:Connectors>\n          <ssd:Connector name=\"u\"",
+                    f"<ssd:Connectors>\n          <ssd:Connector name=\"{var}\" kind=\"input\"><ssc:Real/></ssd:Connector>\n          <ssd:Connector name=\"u\"", 1)
+                text = text.replace(
+                    "    </ssd:Elements>",
+                    f"    </ssd:Elements>\n    <ssd:Connections><ssd:Connection startConnector=\"{var}\" endElement=\"plant\" endConnector=\"{var}\"/></ssd:Connections>", 1)
+                data = text.encode()
+            dst.writestr(item, data)
+
+
+@pytest.mark.parametrize("name,var,value", [("plant_stern_step", "delta_s_cmd", 0.0872665),
+                                            ("plant_turn", "delta_r_cmd", 0.349066)])
+def test_fmpy_runs_the_open_loop_plant_scenarios(tmp_path, name, var, value):
+    from fmpy.ssp.simulation import simulate_ssp
+
+    ssp, _ = export(tmp_path, name)
+    ours = our_run(tmp_path, ROOT / "scenarios" / f"{name}.toml")
+    patched = tmp_path / f"{name}_fmpy.ssp"
+    with_event_input(ssp, patched, var)
+    # fmpy reads parameter bindings but applies only the parameter_set it is given.
+    ssd = fmpy_ssd.read_ssd(str(patched), validate=True)
+    params = fmpy_ssd.ParameterSet(name="bindings")
+    for c in ssd.system.elements:
+        for b in c.parameterBindings:
+            for s in b.parameterValues:
+                for p in s.parameters:
+                    params.parameters.append(fmpy_ssd.Parameter(
+                        name=f"{c.name}.{p.name}", type=p.type, value=float(p.value)))
+    h = 0.01
+    # fmpy moves a connection's value after the step, so the plant sees input(t - h) in the
+    # step from t: switch one step early to land the event at t = 5 s as our master does.
+    res = simulate_ssp(str(patched), start_time=0.0, stop_time=60.0, step_size=h,
+                       parameter_set=params,
+                       input={var: lambda t: value if t >= 5.0 - h - 1e-9 else 0.0})
+    # fmpy's row k holds the outputs after the step from t_k, i.e. our row k + 1; its time is a
+    # running sum, which takes one step more to pass 60 s: compare the first 6000 steps.
+    n = 6000
+    assert len(res) >= n and abs(res["time"][n - 1] - 59.99) < 1e-9, res["time"][-3:]
+    # Same FMU, same steps, same inputs: the states agree bit for bit (measured).
+    for col in ["z", "theta", "psi", "u", "r", "delta_s", "delta_r"]:
+        np.testing.assert_array_equal(res[f"plant.{col}"][:n], ours[f"plant.{col}"][1:n + 1],
+                                      err_msg=col)
+    assert abs(ours["plant.z"][-1] - ours["plant.z"][0]) > 0.1 or abs(ours["plant.psi"][-1]) > 0.1

@@ -82,20 +82,35 @@ def test_libcosim_runs_the_export_to_our_end_state(dive_pid, form, capfd):
     assert ex.load_scenario(manager, str(osp / "dive_pid.scenario.json"))
     plant = ex.slave_index_from_instance_name("plant")
     refs = {v.name.decode(): v.reference for v in ex.slave_variables(plant)}
-    assert ex.simulate_until(int(200e9))
+    traj = []
+    for _ in range(20000):  # 200 s in base steps, each compared with our row at that time
+        assert ex.step(1)
+        traj.append(observer.last_real_values(plant, [refs["z"], refs["psi"]]))
     assert ex.status().current_time == int(200e9)
-    z, psi = observer.last_real_values(plant, [refs["z"], refs["psi"]])
     del ex
     log = capfd.readouterr()
     # libcosim logs FMI Library's messages to standard output; INFO proves the capture works.
     assert "Loading scenario" in log.out + log.err
     assert "[error]" not in log.out + log.err, (log.out + log.err)[-3000:]
+    traj = np.array(traj)
+    dz = traj[:, 0] - ours["plant.z"][1:]
+    dpsi = traj[:, 1] - ours["plant.psi"][1:]
+    z, psi = traj[-1]
+    print(f"libcosim {form} - ours: max |dz| {np.max(np.abs(dz)):.3e} m at "
+          f"t = {(np.argmax(np.abs(dz)) + 1) * 0.01:.2f} s, max |dpsi| {np.max(np.abs(dpsi)):.3e} "
+          f"rad at t = {(np.argmax(np.abs(dpsi)) + 1) * 0.01:.2f} s; at 200 s z {dz[-1] / z:.2e}, "
+          f"psi {dpsi[-1] / psi:.2e} relative")
     # The depth and heading steps happened (the events reached the autopilot) ...
     assert abs(z - 20.0) < 0.05 and abs(psi - 0.5235987755982988) < 0.01, (z, psi)
-    # ... and the end state is ours. libcosim exchanges values in Initialization Mode and our
-    # master does not yet: measured 6e-10 (z) and 1.8e-7 (psi) relative.
+    # ... and the end state is ours within 1e-6 relative.
     assert z == pytest.approx(ours["plant.z"][-1], rel=1e-6, abs=0)
     assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-6, abs=0)
+    # On the way the runs differ: libcosim exchanges values in Initialization Mode, so the PID
+    # starts from the measured 10 m; our master does not (yet), so the PID's first sample sees
+    # its inputs jump from their start values and kicks the planes to the stop for one sample.
+    # Measured: 8.3 cm in depth (t = 3.1 s), 9.1e-4 rad in heading. Tighten once both masters
+    # initialize alike.
+    assert np.max(np.abs(dz)) < 0.1 and np.max(np.abs(dpsi)) < 2e-3
 
 
 EVENT_INPUT = """<ssd:Connectors><ssd:Connector name="{var}" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>

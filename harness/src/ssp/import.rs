@@ -72,7 +72,7 @@ struct Reader<'a> {
     root: &'a Path,
 }
 
-/// A component's declared connectors: name → kind.
+/// A component's declared connectors: name → (kind, unit).
 type Connectors = BTreeMap<String, (String, Option<String>)>;
 
 impl Reader<'_> {

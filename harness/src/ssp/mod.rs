@@ -119,22 +119,30 @@ pub fn xs_double(x: f64) -> String {
     }
 }
 
-/// A value in the type of `var_type`, as SSP/OSP type element name and text: a TOML integer
-/// given for a Real variable becomes a Real (the master reads both the same way); anything
-/// else keeps its own kind so the master reports a mismatch exactly as for the TOML file.
+/// A value as SSP/OSP type element name (`Real`, `Integer`, ...) and text, of its own kind.
+pub fn own_kind(value: &Value) -> (&'static str, String) {
+    match value {
+        Value::Float(x) => ("Real", xs_double(*x)),
+        Value::Int(i) => ("Integer", i.to_string()),
+        Value::Bool(b) => ("Boolean", b.to_string()),
+        Value::Str(s) => ("String", s.clone()),
+    }
+}
+
+/// A parameter value for a variable of type `var_type`: a TOML integer given for a Real
+/// variable becomes a Real (the master reads both the same way; libcosim would drop an Integer
+/// value for a Real variable); anything else keeps its own kind, so a mismatch is reported by
+/// the master exactly as for the TOML file.
 pub fn typed(value: &Value, var_type: VarType) -> (&'static str, String) {
     match (value, var_type) {
         (Value::Int(i), VarType::Real) => ("Real", xs_double(*i as f64)),
-        (Value::Float(x), _) => ("Real", xs_double(*x)),
-        (Value::Int(i), _) => ("Integer", i.to_string()),
-        (Value::Bool(b), _) => ("Boolean", b.to_string()),
-        (Value::Str(s), _) => ("String", s.clone()),
+        _ => own_kind(value),
     }
 }
 
 /// `<prefix:Type value="..."/>` for a value of its own kind (events in our annotation).
 pub fn value_element(prefix: &str, value: &Value) -> String {
-    let (t, v) = typed(value, VarType::String);
+    let (t, v) = own_kind(value);
     format!("<{prefix}{t} value=\"{}\"/>", xml::esc(&v))
 }
 

@@ -49,17 +49,19 @@ fn round_trip_every_shipped_scenario_gives_the_same_csv() {
     }
 }
 
-/// Zip `tests/fixtures/ssp/depth_hold` with the project's FMUs into an .ssp.
-fn hand_written_ssp() -> PathBuf {
+/// Zip `tests/fixtures/ssp/depth_hold` (its SSD passed through `edit`) with the project's FMUs
+/// into `<scratch>/<file>`.
+fn hand_written_ssp(file: &str, edit: impl Fn(String) -> String) -> PathBuf {
     let src = fixtures_dir().join("ssp").join("depth_hold");
-    let out = scratch().join("depth_hold.ssp");
+    let out = scratch().join(file);
     let mut z = zip::ZipWriter::new(std::fs::File::create(&out).unwrap());
     let opt = zip::write::SimpleFileOptions::default();
-    for name in ["SystemStructure.ssd", "resources/plant.ssv"] {
-        z.start_file(name, opt).unwrap();
-        z.write_all(&std::fs::read(src.join(name)).unwrap())
-            .unwrap();
-    }
+    let ssd = edit(std::fs::read_to_string(src.join("SystemStructure.ssd")).unwrap());
+    z.start_file("SystemStructure.ssd", opt).unwrap();
+    z.write_all(ssd.as_bytes()).unwrap();
+    z.start_file("resources/plant.ssv", opt).unwrap();
+    z.write_all(&std::fs::read(src.join("resources/plant.ssv")).unwrap())
+        .unwrap();
     for id in ["AuvPlant", "PidAutopilot"] {
         let fmu = package::ensure_project_fmu(id).unwrap();
         z.start_file(format!("resources/{id}.fmu"), opt).unwrap();
@@ -71,7 +73,7 @@ fn hand_written_ssp() -> PathBuf {
 
 #[test]
 fn a_hand_written_ssp_runs_like_the_same_scenario_in_toml() {
-    let (sc, _guard) = ssp::load_scenario(&hand_written_ssp()).unwrap();
+    let (sc, _guard) = ssp::load_scenario(&hand_written_ssp("depth_hold.ssp", |s| s)).unwrap();
     assert_eq!(sc.name, "depth_hold");
     assert_eq!(sc.step, 0.01);
     assert_eq!(sc.instances[0].0.get_ref(), "autopilot");

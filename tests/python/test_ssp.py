@@ -15,7 +15,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from conftest import ROOT, cargo_run
+from conftest import ROOT, cargo_run, fmu
 
 fmpy_ssd = pytest.importorskip("fmpy.ssp.ssd")
 
@@ -52,14 +52,35 @@ def test_exported_ssd_validates_against_the_ssp_schemas(tmp_path, name):
     assert [c.name for c in ssd.system.elements] == sorted(c.name for c in ssd.system.elements)
 
 
-def test_the_hand_written_ssp_validates(tmp_path):
+def hand_written_ssp(tmp_path: pathlib.Path, with_fmus: bool) -> pathlib.Path:
     src = ROOT / "tests" / "fixtures" / "ssp" / "depth_hold"
     ssp = tmp_path / "depth_hold.ssp"
     with zipfile.ZipFile(ssp, "w") as z:
         for f in ["SystemStructure.ssd", "resources/plant.ssv"]:
             z.write(src / f, f)
-    ssd = fmpy_ssd.read_ssd(str(ssp), validate=True)
+        if with_fmus:
+            for ident in ["AuvPlant", "PidAutopilot"]:
+                z.write(fmu(ident), f"resources/{ident}.fmu")
+    return ssp
+
+
+def test_the_hand_written_ssp_validates(tmp_path):
+    ssd = fmpy_ssd.read_ssd(str(hand_written_ssp(tmp_path, False)), validate=True)
     assert len(ssd.system.connections) == 7
+
+
+def test_the_hand_written_ssp_runs_in_libcosim(tmp_path):
+    cosim = pytest.importorskip("libcosimpy.CosimExecution")
+    from libcosimpy.CosimObserver import CosimObserver
+
+    ex = cosim.CosimExecution.from_ssp_file(str(hand_written_ssp(tmp_path, True)))
+    observer = CosimObserver.create_last_value()
+    assert ex.add_observer(observer)
+    plant = ex.slave_index_from_instance_name("plant")
+    refs = {v.name.decode(): v.reference for v in ex.slave_variables(plant)}
+    assert ex.simulate_until(int(30e9))
+    z, u = observer.last_real_values(plant, [refs["z"], refs["u"]])
+    assert abs(z - 10.0) < 0.5 and abs(u - 1.885) < 0.05, (z, u)
 
 
 @pytest.mark.parametrize("form", ["ssp", "osp"])

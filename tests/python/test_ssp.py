@@ -8,6 +8,7 @@ scenarios only; their event becomes a system input connector, the one time-varyi
 `simulate_ssp` takes (the test adds it to a copy of the exported SSD).
 """
 import csv
+import os
 import pathlib
 import shutil
 import zipfile
@@ -18,6 +19,17 @@ import pytest
 from conftest import ROOT, cargo_run, fmu
 
 fmpy_ssd = pytest.importorskip("fmpy.ssp.ssd")
+
+
+def libcosim():
+    """libcosimpy's execution module; missing is a failure in CI (requirements.txt has it)."""
+    try:
+        import libcosimpy.CosimExecution as cosim
+    except ImportError as e:
+        if os.environ.get("CI"):
+            pytest.fail(f"libcosimpy is not installed: {e}")
+        pytest.skip(f"libcosimpy is not installed: {e}")
+    return cosim
 
 
 def export(tmp: pathlib.Path, name: str) -> tuple[pathlib.Path, pathlib.Path]:
@@ -70,7 +82,7 @@ def test_the_hand_written_ssp_validates(tmp_path):
 
 
 def test_the_hand_written_ssp_runs_in_libcosim(tmp_path):
-    cosim = pytest.importorskip("libcosimpy.CosimExecution")
+    cosim = libcosim()
     from libcosimpy.CosimObserver import CosimObserver
 
     ex = cosim.CosimExecution.from_ssp_file(str(hand_written_ssp(tmp_path, True)))
@@ -85,7 +97,7 @@ def test_the_hand_written_ssp_runs_in_libcosim(tmp_path):
 
 @pytest.mark.parametrize("form", ["ssp", "osp"])
 def test_libcosim_runs_the_export_to_our_end_state(dive_pid, form, capfd):
-    cosim = pytest.importorskip("libcosimpy.CosimExecution")
+    cosim = libcosim()
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver

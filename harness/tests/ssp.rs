@@ -40,6 +40,7 @@ fn round_trip_every_shipped_scenario_gives_the_same_csv() {
         export_ssp(&sc, &out);
         let (back, _guard) = ssp::load_scenario(&out).unwrap();
         assert_eq!(back.name, sc.name);
+        assert_eq!(back.tolerance, sc.tolerance, "{}", sc.name);
         assert_eq!(back.instances.len(), sc.instances.len());
         assert_eq!(back.events.len(), sc.events.len(), "{}", sc.name);
         let a = run_to_csv(&sc, &scratch().join(format!("{}.toml.csv", sc.name)));
@@ -217,4 +218,18 @@ fn a_bad_parameter_in_an_ssp_is_reported_at_its_ssd_line() {
         e.starts_with(&format!("x.ssp!/SystemStructure.ssd:{line}:")) && e.contains("kpdx"),
         "{e}"
     );
+}
+
+#[test]
+fn the_tolerance_travels_in_our_annotation() {
+    let text =
+        std::fs::read_to_string(package::workspace_root().join("scenarios/plant_stern_step.toml"))
+            .unwrap();
+    let toml = scenario_file("tolerance.toml", &format!("tolerance = 1e-7\n{text}"));
+    let sc = Scenario::load(&toml).unwrap();
+    assert_eq!(sc.tolerance, Some(1e-7));
+    let out = scratch().join("tolerance.ssp");
+    export_ssp(&sc, &out);
+    let (back, _guard) = ssp::load_scenario(&out).unwrap();
+    assert_eq!(back.tolerance, Some(1e-7));
 }

@@ -269,14 +269,23 @@ fn component(s: &mut String, sys: &System, i: &Instance) -> Result<()> {
     Ok(())
 }
 
-/// Events, probes and metrics (no SSP equivalent) in our annotation on the system.
+/// The tolerance, events, probes and metrics (no SSP 1.0 equivalent) in our annotation on the
+/// system.
 fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
-    if sc.events.is_empty() && sc.probes.is_empty() && sc.metrics.is_empty() {
+    if sc.events.is_empty()
+        && sc.probes.is_empty()
+        && sc.metrics.is_empty()
+        && sc.tolerance.is_none()
+    {
         return Ok(());
     }
+    let tolerance = sc
+        .tolerance
+        .map(|t| format!(" tolerance=\"{}\"", xs_double(t)))
+        .unwrap_or_default();
     writeln!(
         s,
-        "    <ssd:Annotations><ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Scenario>"
+        "    <ssd:Annotations><ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Scenario{tolerance}>"
     )?;
     for e in &sc.events {
         writeln!(

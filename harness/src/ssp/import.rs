@@ -535,10 +535,11 @@ impl Reader<'_> {
         Ok(())
     }
 
-    /// Our system annotation: events, probes, metrics.
+    /// Our system annotation: the tolerance, events, probes, metrics.
     fn scenario_annotation(&mut self, list: &Element) -> Result<()> {
         for a in annotations(list, AUV_ANNOTATION) {
             for s in a.children_named(AUV_NS, "Scenario") {
+                self.sc.tolerance = self.double(s, "tolerance")?;
                 for e in &s.children {
                     let sp = || e.span.clone();
                     match e.name.as_str() {
@@ -596,6 +597,7 @@ fn empty(file: &Path, text: String) -> Scenario {
         start_time: 0.0,
         stop_time: 0.0,
         step: 0.0,
+        tolerance: None,
         connections: Vec::new(),
         instances: Vec::new(),
         events: Vec::new(),

@@ -10,10 +10,10 @@
 //!   `auv-cosim run FILE.ssp` goes through the same checks and master. Errors point into
 //!   `FILE.ssp!/SystemStructure.ssd:line:col`.
 //!
-//! What SSP 1.0 cannot say (the per-instance step, the base step, what to record, events,
-//! probes, metrics) travels in annotations: libcosim's `com.opensimulationplatform`
+//! What SSP 1.0 cannot say (the per-instance step, the base step, what to record, the
+//! tolerance, events, probes, metrics) travels in annotations: libcosim's `com.opensimulationplatform`
 //! (`osp:StepSizeHint` per component, `osp:FixedStepAlgorithm baseStepSize` in the default
-//! experiment) and ours, `org.auv-cosim` (record lists, events, probes, metrics), which other
+//! experiment) and ours, `org.auv-cosim` (record lists, tolerance, events, probes, metrics), which other
 //! tools ignore. The round trip TOML → SSP → our master therefore gives the same CSV bit for bit.
 
 pub mod export;
@@ -34,7 +34,7 @@ pub const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterV
 pub const OSP_NS: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 /// The annotation type libcosim reads.
 pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
-/// Our annotations: record lists, events, probes, metrics.
+/// Our annotations: record lists, tolerance, events, probes, metrics.
 pub const AUV_NS: &str = "urn:auv-cosim:ssp:1";
 pub const AUV_ANNOTATION: &str = "org.auv-cosim";
 

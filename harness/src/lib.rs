@@ -20,3 +20,4 @@ pub mod package;
 pub mod plots;
 pub mod recording;
 pub mod scenario;
+pub mod ssp;

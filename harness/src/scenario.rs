@@ -126,21 +126,21 @@ fn one() -> Spanned<u32> {
     Spanned::new(0..0, 1)
 }
 
-/// `[[events]]` as written in the file.
+/// `[[events]]` as written in the file (or in an SSP's annotation).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawEvent {
-    time: Spanned<f64>,
-    set: Spanned<String>,
-    value: Spanned<Value>,
+pub(crate) struct RawEvent {
+    pub(crate) time: Spanned<f64>,
+    pub(crate) set: Spanned<String>,
+    pub(crate) value: Spanned<Value>,
 }
 
-/// `[[probes]]` as written in the file.
+/// `[[probes]]` as written in the file (or in an SSP's annotation).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawProbe {
-    name: Spanned<String>,
-    expr: Spanned<String>,
+pub(crate) struct RawProbe {
+    pub(crate) name: Spanned<String>,
+    pub(crate) expr: Spanned<String>,
 }
 
 /// An event: set `target` to `value` at the first base step at or after `time` (finite).
@@ -247,7 +247,7 @@ impl VarRef {
 #[derive(Debug)]
 pub struct Scenario {
     pub path: PathBuf,
-    source: String,
+    pub(crate) source: String,
     pub name: String,
     pub description: Option<String>,
     pub start_time: f64,
@@ -297,7 +297,7 @@ impl Scenario {
             start_time: *start.get_ref(),
             stop_time: *raw.stop_time.get_ref(),
             step: *raw.step.get_ref(),
-            tolerance: raw.tolerance.as_ref().map(|t| *t.get_ref()),
+            tolerance: None,
             start_span: start.span(),
             stop_span: raw.stop_time.span(),
             step_span: raw.step.span(),
@@ -311,28 +311,41 @@ impl Scenario {
             source,
         };
         s.name = s.checked_name(raw.name, path)?;
-        s.check_times()?;
-        s.check_tolerance(raw.tolerance)?;
-        s.check_instances()?;
         s.connections = raw
             .connections
             .iter()
             .map(|c| s.connection(c))
             .collect::<Result<_, _>>()?;
-        s.events = raw
-            .events
+        s.checked(raw.tolerance, raw.events, raw.probes)
+    }
+
+    /// The checks every source of a scenario goes through (this parser and the SSP import,
+    /// [`crate::ssp::import`]), once name, times, instances and connections are filled in:
+    /// times, tolerance, instances; then the events, probes and metric signals are built from
+    /// their written form, and the plots' shape is checked.
+    pub(crate) fn checked(
+        mut self,
+        tolerance: Option<Spanned<f64>>,
+        events: Vec<RawEvent>,
+        probes: Vec<RawProbe>,
+    ) -> Result<Self, ScenarioError> {
+        self.check_times()?;
+        self.check_tolerance(tolerance.clone())?;
+        self.tolerance = tolerance.map(|t| *t.get_ref());
+        self.check_instances()?;
+        self.events = events
             .into_iter()
-            .map(|e| s.event(e))
+            .map(|e| self.event(e))
             .collect::<Result<_, _>>()?;
-        s.probes = s.probes_of(raw.probes)?;
-        s.metric_variables = s.metric_variables_of()?;
-        crate::plots::check(&s)?;
-        Ok(s)
+        self.probes = self.probes_of(probes)?;
+        self.metric_variables = self.metric_variables_of()?;
+        crate::plots::check(&self)?;
+        Ok(self)
     }
 
     /// `name` (default: the file stem) names the default `.rrd`, so it must be a plain file
     /// name: no path separators, not `.` or `..`.
-    fn checked_name(
+    pub(crate) fn checked_name(
         &self,
         name: Option<Spanned<String>>,
         path: &Path,
@@ -554,6 +567,32 @@ pub struct LinearExpr {
     pub terms: Vec<(f64, VarRef)>,
 }
 
+/// Written back as `a.x - 2*b.y + 0.5` (a coefficient 1 left out), which [`parse_linear`] reads
+/// to the same value (numbers in shortest round-trip form): exports write probes this way.
+impl fmt::Display for LinearExpr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let sign = |f: &mut fmt::Formatter<'_>, first: bool, x: f64| match (first, x < 0.0) {
+            (true, true) => write!(f, "-"),
+            (true, false) => Ok(()),
+            (false, true) => write!(f, " - "),
+            (false, false) => write!(f, " + "),
+        };
+        for (k, (c, v)) in self.terms.iter().enumerate() {
+            sign(f, k == 0, *c)?;
+            if c.abs() == 1.0 {
+                write!(f, "{v}")?;
+            } else {
+                write!(f, "{}*{v}", c.abs())?;
+            }
+        }
+        if self.terms.is_empty() || self.constant != 0.0 {
+            sign(f, self.terms.is_empty(), self.constant)?;
+            write!(f, "{}", self.constant.abs())?;
+        }
+        Ok(())
+    }
+}
+
 /// Parse `a.x - b.y`, `plant.psi - 0.5`, `2*a.x + 0.5*b.y`: a sum of terms, each a number, a
 /// variable, or `number * variable`. Deliberately small: probes are differences and scalings.
 pub fn parse_linear(expr: &str) -> Result<LinearExpr> {
@@ -624,6 +663,22 @@ pub fn parse_linear(expr: &str) -> Result<LinearExpr> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn linear_expressions_read_back_from_their_text() {
+        for text in [
+            "a.x - b.y",
+            "plant.psi - 0.5",
+            "2*a.x + 0.5*b.y",
+            "-1e-7*a.x - 3 + 0.1*b.c.d",
+            "-2.5",
+            "0.1 + 0.2",
+        ] {
+            let e = parse_linear(text).unwrap();
+            assert_eq!(parse_linear(&e.to_string()).unwrap(), e, "{text} -> {e}");
+        }
+        assert_eq!(parse_linear("a.x - b.y").unwrap().to_string(), "a.x - b.y");
+    }
 
     #[test]
     fn linear_expressions() {

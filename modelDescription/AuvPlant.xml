@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{b2d1044f-d8ed-48dd-1750-f39bbcfae8c6}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{21848bcb-c2ef-9903-533d-fcd0362115ce}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AuvPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -242,7 +242,7 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="theta_start" valueReference="54" description="Initial pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.0" min="-1.4835298641951802" max="1.4835298641951802"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="psi_start" valueReference="55" description="Initial heading" causality="parameter" variability="fixed" initial="exact">
@@ -250,39 +250,39 @@
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="rho" valueReference="56" description="Water density (MSS 1025; seed 002 uses 1000)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1025.0"/>
+      <Real unit="kg/m3" start="1025.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="delta_r_max" valueReference="57" description="Rudder stop (MSS 20 deg; Boncal 0.6 rad)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.3490658503988659"/>
+      <Real unit="rad" start="0.3490658503988659" min="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="delta_s_max" valueReference="58" description="Stern plane stop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.3490658503988659"/>
+      <Real unit="rad" start="0.3490658503988659" min="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="delta_b_max" valueReference="59" description="Bow plane stop (port and starboard)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.3490658503988659"/>
+      <Real unit="rad" start="0.3490658503988659" min="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="n_max" valueReference="60" description="Propeller speed limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rpm" start="1500.0"/>
+      <Real unit="rpm" start="1500.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="actuator_time_constant" valueReference="61" description="First-order lag of every actuator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.1"/>
+      <Real unit="s" start="0.1" min="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="internal_step" valueReference="62" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01"/>
+      <Real unit="s" start="0.01" min="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="crossflow" valueReference="63" description="Crossflow integral: 1 = MSS rectangle rule (w + xq), 2 = Boncal 4-point Gauss (w - xq)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="rigid_body_signs" valueReference="64" description="1 = as MSS npsauv.m (2024); 2 = DTNSRDC/seed 000 signs of the heave Coriolis and (Iz-Ix)pr terms" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="depth_bias" valueReference="65" description="Depth cell bias" causality="parameter" variability="fixed" initial="exact">

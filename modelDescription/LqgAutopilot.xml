@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LqgAutopilot" guid="{cfa9001e-c486-5fad-ac44-1dcebe8c4996}" description="Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LqgAutopilot" guid="{3cf577fb-f045-6cf9-1927-4f8436bf9e4e}" description="Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LqgAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -88,7 +88,7 @@
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="model_form" valueReference="17" description="1: seed 001 eq. 3.4 from MQ, MD, Iyy, hull_length, speed; 2: the matrices Ac, Bc" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="speed" valueReference="18" description="Forward speed Ux (model_form 1; seed 001 ch. VI: 2.1 ft/s)" causality="parameter" variability="fixed" initial="exact">
@@ -108,7 +108,7 @@
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="Iyy" valueReference="22" description="Nondimensional pitch inertia (model_form 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.072"/>
+      <Real start="0.072" min="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="Ac[1,1]" valueReference="23" description="Continuous model A, row q, column q (model_form 2; design units)" causality="parameter" variability="fixed" initial="exact">
@@ -188,19 +188,19 @@
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="observer_pole_1" valueReference="42" description="Discrete observer pole (real, |p| &lt; 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+      <Real start="0.3" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="observer_pole_2" valueReference="43" description="Discrete observer pole" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.31"/>
+      <Real start="0.31" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="observer_pole_3" valueReference="44" description="Discrete observer pole" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.32"/>
+      <Real start="0.32" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="observer_pole_4" valueReference="45" description="Discrete observer pole of the disturbance state (with use_disturbance_observer)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.33"/>
+      <Real start="0.33" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="explicit_gains" valueReference="46" description="Use the given_* gains instead of designing them (the model is still used by the observer)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{a51c637c-4404-868e-2e5b-800327cba3b9}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{67618e74-f27c-e9db-6771-5b465c9da97c}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ModelFollowingAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
@@ -142,7 +142,7 @@
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="rigid_body_signs" valueReference="30" description="Linearize the plant with 1 = MSS or 2 = DTNSRDC rigid-body signs (as AuvPlant)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="feedback_enabled" valueReference="31" description="false = predictor only: the planes get the model commands u_m (seed 000 ch. VI.C)" causality="parameter" variability="tunable" initial="exact">
@@ -150,43 +150,43 @@
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="control_penalty" valueReference="32" description="What R penalizes: 1 = the plant input u_p (seed 000 eq. 4.25, u_p = -K x); 2 = the correction u_p - u_m (u_p = u_m - K x)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="q_w" valueReference="33" description="Table 1 heave-rate error weight, 1 per (ft/s)^2 = 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.763910416709722"/>
+      <Real start="10.763910416709722" min="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="q_q" valueReference="34" description="Table 1 pitch-rate error weight [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6"/>
+      <Real start="0.6" min="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="q_z" valueReference="35" description="Table 1 depth error weight, 60 per ft^2 = 645.8 per m^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="645.8346250025833"/>
+      <Real start="645.8346250025833" min="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="q_theta" valueReference="36" description="Table 1 pitch error weight [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5"/>
+      <Real start="2.5" min="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="r_rudder" valueReference="37" description="Table 2 rudder weight [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10000.0"/>
+      <Real start="10000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="r_stern" valueReference="38" description="Table 2 stern plane weight [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1000.0"/>
+      <Real start="1000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="r_bow" valueReference="39" description="Table 2 bow plane weight, each [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1000.0"/>
+      <Real start="1000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="r_rpm" valueReference="40" description="Table 2 propeller weight [per rpm^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1000000.0"/>
+      <Real start="1000000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="r_buoyancy" valueReference="41" description="Table 2 buoyancy weight, 1e6 per lbf^2 = 5.05e4 per N^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="50539.06089760888"/>
+      <Real start="50539.06089760888" min="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="plane_limit" valueReference="42" description="Plane stops on every command (seed 000: 0.6 rad)" causality="parameter" variability="fixed" initial="exact">
@@ -558,27 +558,27 @@
     </ScalarVariable>
     <!-- index 135 -->
     <ScalarVariable name="design_states" valueReference="134" description="Composite of the design: 19 = seed 000 ch. VI pitch plane (12 plant states, w q z theta model states, 3 plane commands); 30 = the full design (12 plant, 12 model states, all 6 inputs; the rudder command is then fed back too)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="19"/>
+      <Integer start="19" min="19" max="30"/>
     </ScalarVariable>
     <!-- index 136 -->
     <ScalarVariable name="q_u" valueReference="135" description="30-state only: surge error weight, as heave (not in seed 000): 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.763910416709722"/>
+      <Real start="10.763910416709722" min="0.0"/>
     </ScalarVariable>
     <!-- index 137 -->
     <ScalarVariable name="q_v" valueReference="136" description="30-state only: sway error weight, as heave (not in seed 000): 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.763910416709722"/>
+      <Real start="10.763910416709722" min="0.0"/>
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="q_p" valueReference="137" description="30-state only: roll-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6"/>
+      <Real start="0.6" min="0.0"/>
     </ScalarVariable>
     <!-- index 139 -->
     <ScalarVariable name="q_r" valueReference="138" description="30-state only: yaw-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6"/>
+      <Real start="0.6" min="0.0"/>
     </ScalarVariable>
     <!-- index 140 -->
     <ScalarVariable name="q_phi" valueReference="139" description="30-state only: roll error weight, as pitch (not in seed 000) [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5"/>
+      <Real start="2.5" min="0.0"/>
     </ScalarVariable>
     <!-- index 141 -->
     <ScalarVariable name="delta_r_cmd" valueReference="140" description="Rudder command, within +-plane_limit (30-state design; 0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">

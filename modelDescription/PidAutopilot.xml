@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidAutopilot" guid="{b4b0427a-fc01-cc94-fc85-d725e118cbad}" description="Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidAutopilot" guid="{ecb93660-7902-a3f1-32d1-d79c648a08f8}" description="Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PidAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
@@ -80,7 +80,7 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="sample_time" valueReference="15" description="Controller sample time Ts; each communication step must be an integer multiple of it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.05"/>
+      <Real unit="s" start="0.05" min="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="kp_pitch" valueReference="16" description="Pitch PID proportional gain [rad/rad]" causality="parameter" variability="tunable" initial="exact">
@@ -96,7 +96,7 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="n_pitch" valueReference="19" description="Pitch PID derivative filter coefficient N (filter pole at -N)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" start="20.0"/>
+      <Real unit="1/s" start="20.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="kpd" valueReference="20" description="Depth loop gain [rad/m]: theta_ref = kpd*(z_ref - z); negative, since nose up reduces depth" causality="parameter" variability="tunable" initial="exact">
@@ -124,7 +124,7 @@
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="n_heading" valueReference="26" description="Heading PID derivative filter coefficient N" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" start="20.0"/>
+      <Real unit="1/s" start="20.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="rate_feedback" valueReference="27" description="false: derivative of the filtered error (seed 002 form); true: -kd*n/(s+n) applied to the measured rate q (r), no derivative kick" causality="parameter" variability="fixed" initial="exact">
@@ -132,11 +132,11 @@
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="plane_sign" valueReference="28" description="Sign of the pitch response to a positive plane command: +1 = seed 002 linear model (positive delta raises theta), -1 = NPS AUV II / AuvPlant (positive delta_s pitches nose down)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="-1"/>
+      <Integer start="-1" min="-1" max="1"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="rudder_sign" valueReference="29" description="Sign of the heading response to a positive rudder: -1 = AuvPlant (positive delta_r turns to port, psi decreases), +1 = the opposite convention" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="-1"/>
+      <Integer start="-1" min="-1" max="1"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="bow_plane_ratio" valueReference="30" description="Bow plane command as a multiple of the stern plane command (0: bow planes held at zero)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StateSpace" guid="{27befed6-4936-69ca-d637-a63816b9750d}" description="Linear state space x&apos; = Ax + Bu, y = Cx + Du (continuous with exact ZOH per step, or discrete x[k+1] = Ax[k] + Bu[k]); up to 12 states, 6 inputs, 12 outputs" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StateSpace" guid="{47118465-d680-4790-507a-e61034f6a7a3}" description="Linear state space x&apos; = Ax + Bu, y = Cx + Du (continuous with exact ZOH per step, or discrete x[k+1] = Ax[k] + Bu[k]); up to 12 states, 6 inputs, 12 outputs" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StateSpace" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -136,23 +136,23 @@
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="nx" valueReference="30" description="Number of states, 0..12" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="0" max="12"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="nu" valueReference="31" description="Number of inputs, 0..6" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="0" max="6"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="ny" valueReference="32" description="Number of outputs, 0..12" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="0" max="12"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="mode" valueReference="33" description="1 = continuous x&apos; = Ax + Bu (exact ZOH over each communication step), 2 = discrete x[k+1] = A x[k] + B u[k] at t = k Ts" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="Ts" valueReference="34" description="Sample time of the discrete mode; samples at the multiples of Ts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.1"/>
+      <Real unit="s" start="0.1" min="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="x0[1]" valueReference="35" description="Initial state 1" causality="parameter" variability="fixed" initial="exact">

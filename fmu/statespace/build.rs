@@ -29,18 +29,18 @@ fn main() {
     }
     let _ = writeln!(
         t,
-        "    V::parameter_integer(\"nx\", 1).describe(\"Number of states, 0..{NX}\"),"
+        "    V::parameter_integer(\"nx\", 1).range(0.0, {NX}.0).describe(\"Number of states, 0..{NX}\"),"
     );
     let _ = writeln!(
         t,
-        "    V::parameter_integer(\"nu\", 1).describe(\"Number of inputs, 0..{NU}\"),"
+        "    V::parameter_integer(\"nu\", 1).range(0.0, {NU}.0).describe(\"Number of inputs, 0..{NU}\"),"
     );
     let _ = writeln!(
         t,
-        "    V::parameter_integer(\"ny\", 1).describe(\"Number of outputs, 0..{NY}\"),"
+        "    V::parameter_integer(\"ny\", 1).range(0.0, {NY}.0).describe(\"Number of outputs, 0..{NY}\"),"
     );
-    let _ = writeln!(t, "    V::parameter_integer(\"mode\", 1).describe(\"1 = continuous x' = Ax + Bu (exact ZOH over each communication step), 2 = discrete x[k+1] = A x[k] + B u[k] at t = k Ts\"),");
-    let _ = writeln!(t, "    V::parameter(\"Ts\", 0.1).unit(\"s\").describe(\"Sample time of the discrete mode; samples at the multiples of Ts\"),");
+    let _ = writeln!(t, "    V::parameter_integer(\"mode\", 1).one_of(&[1, 2]).describe(\"1 = continuous x' = Ax + Bu (exact ZOH over each communication step), 2 = discrete x[k+1] = A x[k] + B u[k] at t = k Ts\"),");
+    let _ = writeln!(t, "    V::parameter(\"Ts\", 0.1).positive().unit(\"s\").describe(\"Sample time of the discrete mode; samples at the multiples of Ts\"),");
     for i in 1..=NX {
         let _ = writeln!(
             t,

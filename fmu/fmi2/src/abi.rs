@@ -11,13 +11,14 @@
 //! and arrays holding as many elements as their length arguments say.
 #![allow(clippy::missing_safety_doc)]
 
-use crate::instance::{Core, Fault, Instance, Result, INIT, INSTANTIATED, STATEFUL, STEP_COMPLETE};
+use crate::instance::{panic_text, Core, Fault, Instance, Result};
 use crate::instance::{ERROR, STEP_FAILED, TERMINATED};
+use crate::instance::{INIT, INSTANTIATED, STATEFUL, STEP_COMPLETE};
 use crate::logger::Logger;
 use crate::model::Model;
 use crate::types::*;
 use crate::variables::{Kind, Value, Vr};
-use std::ffi::{c_char, c_int, c_void, CStr};
+use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 fn category(status: Status) -> &'static str {
@@ -27,13 +28,6 @@ fn category(status: Status) -> &'static str {
         Status::Fatal => "logStatusFatal",
         _ => "logStatusError",
     }
-}
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
 }
 
 /// Run `f` on the instance behind `c`, turning faults and panics into a status.
@@ -111,6 +105,36 @@ pub fn version() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// The name an instance logs under, and what was wrong with the one given:
+/// a null or empty name becomes the model identifier, invalid UTF-8 is
+/// replaced by U+FFFD. The instance is created either way.
+fn instance_name<M: Model>(given: Option<&CStr>) -> (String, Option<String>) {
+    let id = M::INFO.model_identifier;
+    match given.map(|s| s.to_str()) {
+        None => (
+            id.to_string(),
+            Some(format!(
+                "fmi2Instantiate: instanceName is a null pointer; logging as {id:?}"
+            )),
+        ),
+        Some(Ok("")) => (
+            id.to_string(),
+            Some(format!(
+                "fmi2Instantiate: instanceName is empty; logging as {id:?}"
+            )),
+        ),
+        Some(Ok(name)) => (name.to_string(), None),
+        Some(Err(_)) => {
+            let lossy = given
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            let problem =
+                format!("fmi2Instantiate: instanceName is not UTF-8; logging as {lossy:?}");
+            (lossy, Some(problem))
+        }
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
     name: CString,
@@ -127,8 +151,14 @@ pub unsafe fn instantiate<M: Model>(
             Some(f) => (f.logger, f.component_environment),
             None => (None, std::ptr::null_mut()),
         };
-        let name = unsafe { c_str(name) }?;
+        // SAFETY: a non-null name is a NUL-terminated string.
+        let (name, problem) =
+            instance_name::<M>(unsafe { name.as_ref().map(|p| CStr::from_ptr(p)) });
+        let name = name.as_str();
         let logger = Logger::new(callback, env, name, logging_on != 0);
+        if let Some(problem) = problem {
+            logger.log(Status::Warning, "logStatusWarning", &problem);
+        }
         let Some(guid) = (unsafe { c_str(guid) }) else {
             logger.error("fmi2Instantiate: fmuGUID is missing");
             return None;
@@ -384,19 +414,52 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
+/// The state behind `state`, if this instance handed it out and it is not freed.
+fn state_of<'a, M: Model>(
+    inst: &'a Instance<M>,
+    function: &str,
+    state: FmuStatePtr,
+) -> Result<&'a Core<M>> {
+    if state.is_null() {
+        return Err(null(function, "FMUstate"));
+    }
+    inst.states.get(state).ok_or_else(|| {
+        Fault::error(format!(
+            "{function}: FMUstate {state:p} is not a live FMU state of this instance"
+        ))
+    })
+}
+
+/// Store `core` in the caller's slot: a new state when it holds null, else
+/// the earlier state of this instance it points to, overwritten (as the
+/// standard allows).
+fn hand_out<M: Model>(
+    inst: &mut Instance<M>,
+    function: &str,
+    slot: &mut FmuStatePtr,
+    core: Core<M>,
+) -> Result<()> {
+    if slot.is_null() {
+        *slot = inst.states.insert(core);
+        return Ok(());
+    }
+    let p = *slot;
+    let old = inst.states.get_mut(p).ok_or_else(|| {
+        Fault::error(format!(
+            "{function}: *FMUstate {p:p} is neither null nor a live FMU state of this instance"
+        ))
+    })?;
+    *old = core;
+    Ok(())
+}
+
 pub unsafe fn get_fmu_state<M: Model>(c: Component, state: *mut FmuStatePtr) -> Status {
     const F: &str = "fmi2GetFMUstate";
     unsafe {
         guard::<M>(c, F, |inst| {
             let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
             let core = inst.get_state()?;
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(core)) as FmuStatePtr;
-            } else {
-                // Reuse the caller's earlier state, as the standard allows.
-                *(*slot as *mut Core<M>) = core;
-            }
-            Ok(())
+            hand_out(inst, F, slot, core)
         })
     }
 }
@@ -405,10 +468,9 @@ pub unsafe fn set_fmu_state<M: Model>(c: Component, state: FmuStatePtr) -> Statu
     const F: &str = "fmi2SetFMUstate";
     unsafe {
         guard::<M>(c, F, |inst| {
-            let core = (state as *const Core<M>)
-                .as_ref()
-                .ok_or_else(|| null(F, "FMUstate"))?;
-            inst.set_state(core)
+            inst.require(F, STATEFUL)?;
+            let core = state_of(inst, F, state)?.clone();
+            inst.set_state(&core)
         })
     }
 }
@@ -420,7 +482,12 @@ pub unsafe fn free_fmu_state<M: Model>(c: Component, state: *mut FmuStatePtr) ->
             inst.require(F, STATEFUL)?;
             let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
             if !slot.is_null() {
-                drop(Box::from_raw(*slot as *mut Core<M>));
+                if !inst.states.remove(*slot) {
+                    return Err(Fault::error(format!(
+                        "{F}: FMUstate {:p} is not a live FMU state of this instance",
+                        *slot
+                    )));
+                }
                 *slot = std::ptr::null_mut();
             }
             Ok(())
@@ -437,9 +504,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     unsafe {
         guard::<M>(c, F, |inst| {
             inst.require(F, STATEFUL)?;
-            let core = (state as *const Core<M>)
-                .as_ref()
-                .ok_or_else(|| null(F, "FMUstate"))?;
+            let core = state_of(inst, F, state)?;
             let size = size.as_mut().ok_or_else(|| null(F, "size"))?;
             *size = inst.serialize(core).len();
             Ok(())
@@ -457,10 +522,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     unsafe {
         guard::<M>(c, F, |inst| {
             inst.require(F, STATEFUL)?;
-            let core = (state as *const Core<M>)
-                .as_ref()
-                .ok_or_else(|| null(F, "FMUstate"))?;
-            let data = inst.serialize(core);
+            let data = inst.serialize(state_of(inst, F, state)?);
             if size < data.len() {
                 return Err(Fault::error(format!(
                     "{F}: buffer of {size} bytes is smaller than the {} needed",
@@ -490,12 +552,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             let core = inst
                 .deserialize(data)
                 .map_err(|e| Fault::error(format!("{F}: {e}")))?;
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(core)) as FmuStatePtr;
-            } else {
-                *(*slot as *mut Core<M>) = core;
-            }
-            Ok(())
+            hand_out(inst, F, slot, core)
         })
     }
 }
@@ -523,23 +580,37 @@ pub unsafe fn get_directional_derivative<M: Model>(
     }
 }
 
-pub unsafe fn set_real_input_derivatives<M: Model>(c: Component) -> Status {
-    const F: &str = "fmi2SetRealInputDerivatives";
+/// A function this FMU has no capability for: fmi2Error outside the states
+/// the standard allows it in, else fmi2Discard and a log line saying why
+/// (what the FMI 2.0 status rules and the Modelica Reference-FMUs do).
+unsafe fn not_available<M: Model>(c: Component, function: &str, allowed: u8, why: &str) -> Status {
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, INSTANTIATED | INIT | STEP_COMPLETE)?;
-            Err(Fault::error(format!("{F}: canInterpolateInputs is false")))
+        guard::<M>(c, function, |inst| {
+            inst.require(function, allowed)?;
+            Err(Fault::discard(format!("{function}: {why}")))
         })
     }
 }
 
-pub unsafe fn get_real_output_derivatives<M: Model>(c: Component) -> Status {
-    const F: &str = "fmi2GetRealOutputDerivatives";
+pub unsafe fn set_real_input_derivatives<M: Model>(c: Component) -> Status {
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR)?;
-            Err(Fault::error(format!("{F}: maxOutputDerivativeOrder is 0")))
-        })
+        not_available::<M>(
+            c,
+            "fmi2SetRealInputDerivatives",
+            INSTANTIATED | INIT | STEP_COMPLETE,
+            "canInterpolateInputs is false: input derivatives are ignored",
+        )
+    }
+}
+
+pub unsafe fn get_real_output_derivatives<M: Model>(c: Component) -> Status {
+    unsafe {
+        not_available::<M>(
+            c,
+            "fmi2GetRealOutputDerivatives",
+            STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR,
+            "maxOutputDerivativeOrder is 0: no output derivatives",
+        )
     }
 }
 
@@ -549,46 +620,62 @@ pub unsafe fn do_step<M: Model>(c: Component, t: Real, h: Real, _no_prior: Boole
 
 /// Steps are synchronous: there is never a step to cancel.
 pub unsafe fn cancel_step<M: Model>(c: Component) -> Status {
-    unsafe { guard::<M>(c, "fmi2CancelStep", |i| i.require("fmi2CancelStep", 0)) }
+    unsafe {
+        not_available::<M>(
+            c,
+            "fmi2CancelStep",
+            STEP_COMPLETE | STEP_FAILED,
+            "no fmi2DoStep is pending (steps are synchronous)",
+        )
+    }
 }
 
+/// Where the fmi2Get*Status functions may be called.
 const STATUS_STATES: u8 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
 
-/// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: nothing to report
-/// for a synchronous FMU.
-pub unsafe fn get_unsupported_status<M: Model>(
+/// Shared body of the five status functions: `read` gives the value for the
+/// kinds this FMU knows, `None` (fmi2Discard) for the others.
+unsafe fn get_status<M: Model, T>(
     c: Component,
     function: &str,
-    out: *mut c_void,
+    kind: c_int,
+    value: *mut T,
+    read: impl FnOnce(&Instance<M>, c_int) -> Option<T>,
 ) -> Status {
     unsafe {
         guard::<M>(c, function, |inst| {
             inst.require(function, STATUS_STATES)?;
-            if out.is_null() {
-                return Err(null(function, "value"));
-            }
-            Err(Fault::error(format!(
-                "{function}: steps are synchronous, no such status"
-            )))
+            let out = value.as_mut().ok_or_else(|| null(function, "value"))?;
+            let x = read(inst, kind).ok_or_else(|| {
+                Fault::discard(format!(
+                    "{function}: status kind {kind} is not available (steps are synchronous; \
+                     this FMU reports fmi2LastSuccessfulTime as Real and fmi2Terminated as Boolean)"
+                ))
+            })?;
+            *out = x;
+            Ok(())
         })
     }
 }
 
+pub unsafe fn get_status_of<M: Model>(c: Component, kind: c_int, value: *mut Status) -> Status {
+    unsafe { get_status::<M, Status>(c, "fmi2GetStatus", kind, value, |_, _| None) }
+}
+
 pub unsafe fn get_real_status<M: Model>(c: Component, kind: c_int, value: *mut Real) -> Status {
-    const F: &str = "fmi2GetRealStatus";
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STATUS_STATES)?;
-            let out = value.as_mut().ok_or_else(|| null(F, "value"))?;
-            if kind != LAST_SUCCESSFUL_TIME {
-                return Err(Fault::error(format!(
-                    "{F}: status kind {kind} is not fmi2LastSuccessfulTime"
-                )));
-            }
-            *out = inst.last_successful_time();
-            Ok(())
+        get_status::<M, Real>(c, "fmi2GetRealStatus", kind, value, |inst, k| {
+            (k == LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time())
         })
     }
+}
+
+pub unsafe fn get_integer_status<M: Model>(
+    c: Component,
+    kind: c_int,
+    value: *mut Integer,
+) -> Status {
+    unsafe { get_status::<M, Integer>(c, "fmi2GetIntegerStatus", kind, value, |_, _| None) }
 }
 
 pub unsafe fn get_boolean_status<M: Model>(
@@ -596,20 +683,19 @@ pub unsafe fn get_boolean_status<M: Model>(
     kind: c_int,
     value: *mut Boolean,
 ) -> Status {
-    const F: &str = "fmi2GetBooleanStatus";
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STATUS_STATES)?;
-            let out = value.as_mut().ok_or_else(|| null(F, "value"))?;
-            if kind != crate::types::TERMINATED {
-                return Err(Fault::error(format!(
-                    "{F}: status kind {kind} is not fmi2Terminated"
-                )));
-            }
-            *out = inst.terminate_requested() as Boolean;
-            Ok(())
+        get_status::<M, Boolean>(c, "fmi2GetBooleanStatus", kind, value, |inst, k| {
+            (k == crate::types::TERMINATED).then(|| inst.terminate_requested() as Boolean)
         })
     }
+}
+
+pub unsafe fn get_string_status<M: Model>(
+    c: Component,
+    kind: c_int,
+    value: *mut CString,
+) -> Status {
+    unsafe { get_status::<M, CString>(c, "fmi2GetStringStatus", kind, value, |_, _| None) }
 }
 
 /// Export the 34 FMI 2.0 co-simulation functions for `$model`, unprefixed.
@@ -621,7 +707,7 @@ macro_rules! export_fmu {
         type Fmi2ExportedModel = $model;
         pub mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
-            use std::ffi::{c_char, c_int, c_void};
+            use std::ffi::{c_char, c_int};
             use $crate::abi;
             use $crate::types::*;
             type M = super::Fmi2ExportedModel;
@@ -858,10 +944,10 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(
                 c: Component,
-                _k: c_int,
+                k: c_int,
                 v: *mut Status,
             ) -> Status {
-                unsafe { abi::get_unsupported_status::<M>(c, "fmi2GetStatus", v as *mut c_void) }
+                unsafe { abi::get_status_of::<M>(c, k, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -874,12 +960,10 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(
                 c: Component,
-                _k: c_int,
+                k: c_int,
                 v: *mut Integer,
             ) -> Status {
-                unsafe {
-                    abi::get_unsupported_status::<M>(c, "fmi2GetIntegerStatus", v as *mut c_void)
-                }
+                unsafe { abi::get_integer_status::<M>(c, k, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -892,12 +976,10 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStringStatus(
                 c: Component,
-                _k: c_int,
+                k: c_int,
                 v: *mut CString,
             ) -> Status {
-                unsafe {
-                    abi::get_unsupported_status::<M>(c, "fmi2GetStringStatus", v as *mut c_void)
-                }
+                unsafe { abi::get_string_status::<M>(c, k, v) }
             }
         }
     };

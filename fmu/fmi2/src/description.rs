@@ -1,7 +1,7 @@
 //! `modelDescription.xml`, generated from the model's [`ModelInfo`] and its
 //! variable table, and the GUID that ties a binary to that text.
 
-use crate::variables::{Causality, Initial, Kind, Start, Variability, Variable};
+use crate::variables::{Causality, Initial, Kind, Rule, Start, Variability, Variable};
 use std::fmt::Write;
 
 /// What a model says about itself besides its variables.
@@ -209,11 +209,16 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
                 let _ = write!(attrs, r#" start="{}""#, esc(s));
             }
         }
-        if let Some(m) = v.min {
-            let _ = write!(attrs, r#" min="{m:?}""#);
-        }
-        if let Some(m) = v.max {
-            let _ = write!(attrs, r#" max="{m:?}""#);
+        for (key, bound) in [("min", v.min), ("max", v.max)] {
+            match (bound, v.kind) {
+                (Some(m), Kind::Integer) => {
+                    let _ = write!(attrs, r#" {key}="{}""#, m as i64);
+                }
+                (Some(m), _) => {
+                    let _ = write!(attrs, r#" {key}="{m:?}""#);
+                }
+                (None, _) => {}
+            }
         }
         if let Some(of) = v.derivative_of {
             let _ = write!(attrs, r#" derivative="{}""#, index_of(table, of));
@@ -342,6 +347,29 @@ pub fn lint(table: &[Variable]) -> Vec<String> {
                 "{}: inputs and parameters need a start value",
                 v.name
             ));
+        }
+        let start = match v.start {
+            Start::Real(x) => Some(x),
+            Start::Integer(k) => Some(k as f64),
+            _ => None,
+        };
+        if let Some(why) = start.and_then(|x| v.violation(x)) {
+            problems.push(format!("start value: {why}"));
+        }
+        let integral = |b: Option<f64>| b.is_none_or(|m| m.fract() == 0.0);
+        if v.kind == Kind::Integer && !(integral(v.min) && integral(v.max)) {
+            problems.push(format!(
+                "{}: an Integer's min and max must be integers",
+                v.name
+            ));
+        }
+        if !matches!(v.kind, Kind::Real | Kind::Integer)
+            && (v.min.is_some() || v.max.is_some() || v.rule != Rule::Any)
+        {
+            problems.push(format!("{}: only Reals and Integers have bounds", v.name));
+        }
+        if matches!(v.rule, Rule::OneOf(_)) && v.kind != Kind::Integer {
+            problems.push(format!("{}: one_of is for Integers", v.name));
         }
         if let Some(u) = v.unit {
             if !is_known_unit(u) {

@@ -1,16 +1,20 @@
 //! One FMU instance: the FMI 2.0 co-simulation state machine around a model.
 //!
 //! Everything here is safe Rust; [`crate::abi`] turns C calls into calls on
-//! an `Instance`. A refused call (wrong state, bad value reference, non-finite
-//! value) returns [`Fault`] with fmi2Error and leaves the instance as it was;
-//! a model error during a step moves it to the error state.
+//! an `Instance`. A refused call (wrong state, bad value reference, a value
+//! outside its variable's bounds) returns [`Fault`] with fmi2Error and leaves
+//! the instance as it was; a model error during a step moves it to the error
+//! state. No Real leaves with fmi2OK unless it is finite: a step whose outputs
+//! are not is discarded, a get of such a value is fmi2Discard.
 
 use crate::description::guid;
 use crate::logger::Logger;
 use crate::model::{Model, Step};
+use crate::pool::StatePool;
 use crate::snapshot::{open, seal, Reader, Writer};
 use crate::types::Status;
 use crate::variables::{Causality, Kind, Store, Value, Vr};
+use std::panic::AssertUnwindSafe;
 
 /// The states of the FMI 2.0 co-simulation state machine (section 4.2.4),
 /// as bits so a function can name the set it is allowed in.
@@ -66,9 +70,16 @@ impl Fault {
             message: message.into(),
         }
     }
-    fn discard(message: impl Into<String>) -> Self {
+    pub fn discard(message: impl Into<String>) -> Self {
         Fault {
             status: Status::Discard,
+            message: message.into(),
+        }
+    }
+    /// The call took effect, with a warning to log (e.g. a clamped input).
+    fn warning(message: impl Into<String>) -> Self {
+        Fault {
+            status: Status::Warning,
             message: message.into(),
         }
     }
@@ -132,6 +143,12 @@ pub struct Instance<M: Model> {
     core: Core<M>,
     /// What the last fmi2GetString handed out; valid until the next call.
     pub(crate) strings_out: Vec<std::ffi::CString>,
+    /// The FMU states handed out and not yet freed; freed with the instance.
+    pub(crate) states: StatePool<Core<M>>,
+    /// The Real outputs, checked for finiteness after every step.
+    outputs: Vec<Vr>,
+    /// Their values before the step in progress, restored if it is discarded.
+    outputs_before: Vec<f64>,
 }
 
 fn fresh<M: Model>() -> Core<M> {
@@ -147,6 +164,14 @@ fn fresh<M: Model>() -> Core<M> {
         terminate_requested: false,
         inputs_changed: false,
     }
+}
+
+/// The message a panic carried.
+pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
 }
 
 /// Two times agree when they differ by round-off of the larger one.
@@ -169,11 +194,20 @@ impl<M: Model> Instance<M> {
                 "fmi2Instantiate: GUID {requested_guid:?} does not match this binary's {guid:?} (stale FMU?)"
             )));
         }
+        let outputs: Vec<Vr> = (0..M::VARIABLES.len() as Vr)
+            .filter(|&vr| {
+                let v = &M::VARIABLES[vr as usize];
+                v.kind == Kind::Real && v.causality == Causality::Output
+            })
+            .collect();
         Ok(Instance {
             logger,
             guid,
             core: fresh::<M>(),
             strings_out: Vec::new(),
+            states: StatePool::default(),
+            outputs_before: Vec::with_capacity(outputs.len()),
+            outputs,
         })
     }
 
@@ -211,6 +245,10 @@ impl<M: Model> Instance<M> {
     }
 
     fn initialize_model(&mut self, function: &str) -> Result<()> {
+        self.core
+            .store
+            .check_settable(M::VARIABLES)
+            .map_err(|e| Fault::error(format!("{function}: {e}")))?;
         let core = &mut self.core;
         core.model
             .initialize(&mut core.store, &self.logger)
@@ -224,8 +262,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.require("fmi2ExitInitializationMode", INIT)?;
-        self.initialize_model("fmi2ExitInitializationMode")?;
+        const F: &str = "fmi2ExitInitializationMode";
+        self.require(F, INIT)?;
+        self.initialize_model(F)?;
+        if let Some(bad) = self.non_finite(&self.outputs) {
+            return Err(Fault::error(format!(
+                "{F}: the initial output {bad} is not finite"
+            )));
+        }
         self.core.machine = Machine::StepComplete;
         self.logger
             .event(&format!("initialized at t = {}", self.core.clock.now()));
@@ -233,7 +277,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> Result<()> {
-        self.require("fmi2Terminate", STEP_COMPLETE | STEP_FAILED | ERROR)?;
+        self.require("fmi2Terminate", STEP_COMPLETE | STEP_FAILED)?;
         self.core.machine = Machine::Terminated;
         Ok(())
     }
@@ -286,16 +330,27 @@ impl<M: Model> Instance<M> {
             self.variable(function, vr, kind)?;
         }
         self.bring_up_to_date(function)?;
+        if kind == Kind::Real {
+            if let Some(bad) = self.non_finite(vrs) {
+                return Err(Fault::discard(format!(
+                    "{function}: {bad} is not finite with the values set"
+                )));
+            }
+        }
         for (i, &vr) in vrs.iter().enumerate() {
             out(i, &self.core.store.values()[vr as usize]);
         }
         Ok(())
     }
 
-    /// Write values, all or none: every reference and value is checked first.
+    /// Write values, all or none: every reference and value is checked
+    /// first. A Real input outside its `[min, max]` is clamped into it and
+    /// the call ends with fmi2Warning; any other value that breaks its
+    /// variable's bounds or rule is refused.
     pub fn set(&mut self, function: &str, kind: Kind, vrs: &[Vr], values: &[Value]) -> Result<()> {
         self.require(function, INSTANTIATED | INIT | STEP_COMPLETE)?;
         let between_steps = self.core.machine == Machine::StepComplete;
+        let mut clamped = Vec::new();
         for (&vr, value) in vrs.iter().zip(values) {
             let v = self.variable(function, vr, kind)?;
             let allowed = if between_steps {
@@ -316,31 +371,42 @@ impl<M: Model> Instance<M> {
                     v.name
                 )));
             }
-            if let Value::Real(x) = value {
-                if !x.is_finite() {
-                    return Err(Fault::error(format!(
-                        "{function}: {} = {x} is not a finite number",
-                        v.name
-                    )));
+            let why = match *value {
+                Value::Real(x) if v.causality == Causality::Input && x.is_finite() => {
+                    let inside = v.clamp(x);
+                    if inside != x {
+                        clamped.push(format!(
+                            "input {} = {x:e} is outside [{}, {}]: clamped to {inside}",
+                            v.name,
+                            v.min.unwrap_or(f64::NEG_INFINITY),
+                            v.max.unwrap_or(f64::INFINITY)
+                        ));
+                    }
+                    v.violation(inside)
                 }
-                let below = v.min.is_some_and(|m| *x < m);
-                let above = v.max.is_some_and(|m| *x > m);
-                if below || above {
-                    return Err(Fault::error(format!(
-                        "{function}: {} = {x} is outside [{}, {}]",
-                        v.name,
-                        v.min.unwrap_or(f64::NEG_INFINITY),
-                        v.max.unwrap_or(f64::INFINITY)
-                    )));
-                }
+                ref other => v.value_violation(other),
+            };
+            if let Some(why) = why {
+                return Err(Fault::error(format!("{function}: {why}")));
             }
         }
         let store = self.core.store.values_mut();
         for (&vr, value) in vrs.iter().zip(values) {
-            store[vr as usize] = value.clone();
+            let v = &M::VARIABLES[vr as usize];
+            store[vr as usize] = match *value {
+                Value::Real(x) if v.causality == Causality::Input => Value::Real(v.clamp(x)),
+                ref other => other.clone(),
+            };
         }
         self.core.inputs_changed |= between_steps;
-        Ok(())
+        if clamped.is_empty() {
+            Ok(())
+        } else {
+            Err(Fault::warning(format!(
+                "{function}: {}",
+                clamped.join("; ")
+            )))
+        }
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<()> {
@@ -365,11 +431,20 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
+        self.outputs_before.clear();
+        let store = &self.core.store;
+        self.outputs_before
+            .extend(self.outputs.iter().map(|&vr| store.real(vr)));
         let core = &mut self.core;
-        match core
+        let step = core
             .model
             .do_step(&mut core.store, now, next.now() - now, &self.logger)
-        {
+            .map(|step| match step {
+                Step::Done => self.non_finite_output(now, next.now()),
+                discard => discard,
+            });
+        let core = &mut self.core;
+        match step {
             Ok(Step::Done) => {
                 core.inputs_changed = false;
                 core.clock = next;
@@ -387,6 +462,30 @@ impl<M: Model> Instance<M> {
                 Err(Fault::error(format!("fmi2DoStep at t = {now}: {e}")))
             }
         }
+    }
+
+    /// `name = value` of the first Real of `vrs` that is not finite.
+    fn non_finite(&self, vrs: &[Vr]) -> Option<String> {
+        let store = &self.core.store;
+        vrs.iter()
+            .find(|&&vr| !store.real(vr).is_finite())
+            .map(|&vr| format!("{} = {}", M::VARIABLES[vr as usize].name, store.real(vr)))
+    }
+
+    /// After a completed step: a discard naming the first output that is
+    /// not finite, with every output back at its value before the step.
+    fn non_finite_output(&mut self, t: f64, t_next: f64) -> Step {
+        let Some(bad) = self.non_finite(&self.outputs) else {
+            return Step::Done;
+        };
+        let reason = format!(
+            "output {bad} is not finite after the step from t = {t} to {t_next}; the step is discarded"
+        );
+        let store = &mut self.core.store;
+        for (&vr, &x) in self.outputs.iter().zip(&self.outputs_before) {
+            store.set_real(vr, x);
+        }
+        Step::Discard { reached: t, reason }
     }
 
     pub fn last_successful_time(&self) -> f64 {
@@ -425,13 +524,21 @@ impl<M: Model> Instance<M> {
         }
         let mut m = Writer::default();
         state.model.save(&mut m);
+        w.u32(M::STATE_VERSION);
         w.bytes(&m.into_bytes());
         seal(&self.guid, &w.into_bytes())
     }
 
+    /// The FMU state in `bytes`, checked as far as the layer can: frame,
+    /// GUID, the model's state version, every Real finite, every input and
+    /// parameter inside its bounds and rule, and a model that restores
+    /// without panicking. A refusal leaves this instance as it was.
     pub fn deserialize(&self, bytes: &[u8]) -> std::result::Result<Core<M>, String> {
         let mut r = Reader::new(open(&self.guid, bytes)?);
         let machine = Machine::from_u8(r.u8()?)?;
+        if machine == Machine::Fatal {
+            return Err("FMU state is in the fatal state, which cannot be restored".into());
+        }
         let clock = Clock {
             start: r.f64()?,
             step: r.f64()?,
@@ -440,6 +547,10 @@ impl<M: Model> Instance<M> {
         let has_stop = r.u8()? != 0;
         let stop = r.f64()?;
         let last_successful_time = r.f64()?;
+        let times = [clock.start, clock.step, stop, last_successful_time];
+        if times.iter().any(|t| !t.is_finite()) || clock.step < 0.0 || !clock.now().is_finite() {
+            return Err("FMU state has a time that is not finite".into());
+        }
         let terminate_requested = r.u8()? != 0;
         let inputs_changed = r.u8()? != 0;
         let n = r.u32()? as usize;
@@ -450,19 +561,47 @@ impl<M: Model> Instance<M> {
                 store.values().len()
             ));
         }
-        for slot in store.values_mut() {
+        for (slot, var) in store.values_mut().iter_mut().zip(M::VARIABLES) {
             let v = r.value()?;
             if std::mem::discriminant(&v) != std::mem::discriminant(slot) {
-                return Err("FMU state has a value of the wrong type".into());
+                return Err(format!(
+                    "FMU state has a value of the wrong type for {}",
+                    var.name
+                ));
+            }
+            if let Value::Real(x) = v {
+                if !x.is_finite() {
+                    return Err(format!("FMU state has {} = {x}, not finite", var.name));
+                }
             }
             *slot = v;
         }
-        let mut model = M::new(&store);
-        let mut mr = Reader::new(r.bytes()?);
-        model.restore(&mut mr)?;
-        if !mr.finished() || !r.finished() {
+        store
+            .check_settable(M::VARIABLES)
+            .map_err(|e| format!("FMU state: {e}"))?;
+        let version = r.u32()?;
+        if version != M::STATE_VERSION {
+            return Err(format!(
+                "FMU state was saved by {} state layout {version}, this binary has layout {}",
+                M::INFO.model_identifier,
+                M::STATE_VERSION
+            ));
+        }
+        let model_bytes = r.bytes()?;
+        if !r.finished() {
             return Err("FMU state has trailing bytes".into());
         }
+        let model = std::panic::catch_unwind(AssertUnwindSafe(|| {
+            let mut model = M::new(&store);
+            let mut mr = Reader::new(model_bytes);
+            model.restore(&mut mr)?;
+            if mr.finished() {
+                Ok(model)
+            } else {
+                Err("FMU state has trailing bytes in the model's part".to_string())
+            }
+        }))
+        .map_err(|p| format!("the model cannot restore this state: {}", panic_text(&*p)))??;
         Ok(Core {
             machine,
             store,
@@ -487,8 +626,8 @@ impl<M: Model> Instance<M> {
         const F: &str = "fmi2GetDirectionalDerivative";
         self.require(F, READABLE)?;
         if !M::INFO.provides_directional_derivative {
-            return Err(Fault::error(format!(
-                "{F}: this FMU does not provide directional derivatives"
+            return Err(Fault::discard(format!(
+                "{F}: providesDirectionalDerivative is false: no directional derivatives"
             )));
         }
         let table = M::VARIABLES;

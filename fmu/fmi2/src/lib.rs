@@ -10,6 +10,7 @@
 //! - [`instance`]: the state machine around one model instance.
 //! - [`abi`]: the 34 C entry points as generic functions.
 //! - [`logger`], [`snapshot`]: logging; FMU state serialization.
+//! - [`pool`]: the FMU states an instance handed out (and frees with it).
 //! - [`sampling`]: the clock of a sampled-data controller inside co-simulation steps.
 //! - [`testing`]: checks each model crate runs in its own tests.
 //!
@@ -21,6 +22,7 @@ pub mod description;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod pool;
 pub mod sampling;
 pub mod snapshot;
 pub mod testing;
@@ -31,4 +33,4 @@ pub use description::{model_description, Experiment, ModelInfo};
 pub use logger::Logger;
 pub use model::{Model, Step};
 pub use snapshot::{Reader, Writer};
-pub use variables::{vr, Store, Variable, Vr};
+pub use variables::{vr, Rule, Store, Variable, Vr};

@@ -24,16 +24,24 @@ pub enum Step {
 pub trait Model: Clone + Send + 'static {
     const INFO: ModelInfo;
     const VARIABLES: &'static [Variable];
+    /// The layout of what `save` writes: change it whenever `save` does, so
+    /// a serialized FMU state of another layout is refused, not misread.
+    const STATE_VERSION: u32;
 
     /// The model as instantiated, with the store at its start values.
     fn new(store: &Store) -> Self;
 
     /// Check parameters and compute the initial outputs and calculated
     /// parameters. Called whenever a value is read during initialization
-    /// and on leaving it, so it must be a pure function of the store. An `Err` names the bad parameter.
+    /// and on leaving it, so it must be a pure function of the store.
+    /// The layer has already checked every input and parameter against its
+    /// table entry (finite, `min`/`max`, [`crate::Rule`]): check here only
+    /// what relates several. An `Err` names the parameters at fault.
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String>;
 
-    /// Advance from `t` to `t + h`. An `Err` is fmi2Error.
+    /// Advance from `t` to `t + h`. An `Err` is fmi2Error. After a step the
+    /// layer checks every Real output: one that is not finite ends the step
+    /// with fmi2Discard, the outputs back at their values before it.
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<Step, String>;
 
     /// Recompute what depends directly on inputs (direct-feedthrough outputs,

@@ -2,13 +2,17 @@
 //!
 //! Layout: magic `AUVFMI2S`, format version (u32), GUID (length-prefixed),
 //! payload length (u64), payload, FNV-1a 64 checksum of everything before it.
+//! The payload ends with the model's part, led by the model's own
+//! [`crate::Model::STATE_VERSION`], so a layout change inside a model is
+//! refused even when its interface (and so the GUID) stays the same.
 //! Every read is bounds-checked, so a truncated or corrupted buffer is an
 //! error, never a read past its end.
 
 use crate::variables::Value;
 
 const MAGIC: &[u8; 8] = b"AUVFMI2S";
-const FORMAT_VERSION: u32 = 1;
+/// 2: the model's part carries the model's own layout version.
+const FORMAT_VERSION: u32 = 2;
 
 /// Little-endian byte writer.
 #[derive(Default)]
@@ -90,10 +94,17 @@ impl<'a> Reader<'a> {
     pub fn f64(&mut self) -> Result<f64, String> {
         Ok(f64::from_bits(self.u64()?))
     }
-    /// Fill `out` with what [`Writer::f64s`] wrote.
+    /// Fill `out` with what [`Writer::f64s`] wrote: a state vector, so
+    /// every value must be finite (a step never leaves a non-finite state).
     pub fn f64s(&mut self, out: &mut [f64]) -> Result<(), String> {
         for x in out {
+            let at = self.pos;
             *x = self.f64()?;
+            if !x.is_finite() {
+                return Err(format!(
+                    "FMU state has a non-finite state value at byte {at}"
+                ));
+            }
         }
         Ok(())
     }

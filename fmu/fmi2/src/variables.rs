@@ -2,7 +2,11 @@
 //!
 //! One `const` slice of [`Variable`] per model is the single source of truth:
 //! value references are positions in it, the `modelDescription.xml` is
-//! generated from it, and the layer checks every get/set against it.
+//! generated from it, and the layer checks every get/set against it. The
+//! bounds of a variable (`.min`, `.max`, `.range`, `.positive`, `.inside`,
+//! `.nonzero`, `.one_of`) are checked by the layer on every set and before
+//! initialization, so a model's own code checks only what relates several
+//! parameters.
 
 /// `valueReference`: the position of the variable in the model's table.
 pub type Vr = u32;
@@ -48,6 +52,22 @@ pub enum Start {
     String(&'static str),
 }
 
+/// A condition on a variable's value beyond its inclusive `min`/`max`, for
+/// what FMI cannot say in the XML (strict bounds, excluded values, sets).
+/// The layer checks it, so a model reads parameters it may trust.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rule {
+    Any,
+    /// Strictly above `min` (the XML carries `min`).
+    AboveMin,
+    /// Strictly inside `(min, max)` (the XML carries both).
+    Inside,
+    /// Not zero.
+    NonZero,
+    /// An Integer from this set (the XML carries its smallest and largest).
+    OneOf(&'static [i32]),
+}
+
 /// One scalar variable. Build with the `const fn` constructors and modifiers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Variable {
@@ -58,8 +78,13 @@ pub struct Variable {
     pub initial: Option<Initial>,
     pub start: Start,
     pub unit: Option<&'static str>,
+    /// Inclusive bounds: `min`/`max` in the XML, checked by the layer on
+    /// every set (inputs are clamped to them, anything else is refused).
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// What else a value must satisfy, checked by the layer on every set and
+    /// before initialization (see [`Rule`]).
+    pub rule: Rule,
     pub description: &'static str,
     /// For a state derivative: the name of its state.
     pub derivative_of: Option<&'static str>,
@@ -83,6 +108,7 @@ const fn base(
         unit: None,
         min: None,
         max: None,
+        rule: Rule::Any,
         description: "",
         derivative_of: None,
         dependencies: None,
@@ -193,9 +219,98 @@ impl Variable {
         self.max = Some(max);
         self
     }
+    /// Inclusive bounds `[min, max]`.
+    pub const fn range(self, min: f64, max: f64) -> Self {
+        self.min(min).max(max)
+    }
+    /// Strictly positive (XML `min="0"`).
+    pub const fn positive(mut self) -> Self {
+        self.min = Some(0.0);
+        self.rule = Rule::AboveMin;
+        self
+    }
+    /// Strictly inside `(min, max)` (XML `min`, `max`): e.g. a discrete pole `(-1, 1)`.
+    pub const fn inside(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self.rule = Rule::Inside;
+        self
+    }
+    /// Any finite value but zero (e.g. a gain the model divides by).
+    pub const fn nonzero(mut self) -> Self {
+        self.rule = Rule::NonZero;
+        self
+    }
+    /// An Integer from `allowed` (XML `min`/`max`: its smallest and largest).
+    pub const fn one_of(mut self, allowed: &'static [i32]) -> Self {
+        let (mut lo, mut hi, mut i) = (i32::MAX, i32::MIN, 0);
+        while i < allowed.len() {
+            if allowed[i] < lo {
+                lo = allowed[i];
+            }
+            if allowed[i] > hi {
+                hi = allowed[i];
+            }
+            i += 1;
+        }
+        self.min = Some(lo as f64);
+        self.max = Some(hi as f64);
+        self.rule = Rule::OneOf(allowed);
+        self
+    }
     pub const fn describe(mut self, description: &'static str) -> Self {
         self.description = description;
         self
+    }
+
+    /// Why `x` is not a value of this variable (`None`: it is one). Reals
+    /// must be finite; the message names the variable and the rule.
+    pub fn violation(&self, x: f64) -> Option<String> {
+        let name = self.name;
+        let what = match self.causality {
+            Causality::Input => "input ",
+            Causality::Parameter => "parameter ",
+            _ => "",
+        };
+        if !x.is_finite() {
+            return Some(format!("{what}{name} = {x} is not a finite number"));
+        }
+        let (lo, hi) = (
+            self.min.unwrap_or(f64::NEG_INFINITY),
+            self.max.unwrap_or(f64::INFINITY),
+        );
+        let broken = match self.rule {
+            Rule::AboveMin => (x <= lo).then(|| format!("must be > {lo}")),
+            Rule::Inside => (x <= lo || x >= hi).then(|| format!("must be inside ({lo}, {hi})")),
+            Rule::NonZero => (x == 0.0).then(|| "must not be 0".to_string()),
+            Rule::OneOf(set) => (!set.iter().any(|&k| k as f64 == x)).then(|| {
+                let list: Vec<String> = set.iter().map(i32::to_string).collect();
+                format!("must be one of {}", list.join(", "))
+            }),
+            Rule::Any => None,
+        };
+        broken
+            .or_else(|| (x < lo || x > hi).then(|| format!("is outside [{lo}, {hi}]")))
+            .map(|why| format!("{what}{name} = {x} {why}"))
+    }
+
+    /// [`Variable::violation`] for a value of any kind (Booleans and
+    /// Strings have no rules).
+    pub fn value_violation(&self, value: &Value) -> Option<String> {
+        match *value {
+            Value::Real(x) => self.violation(x),
+            Value::Integer(k) => self.violation(k as f64),
+            Value::Boolean(_) | Value::String(_) => None,
+        }
+    }
+
+    /// `x` moved into `[min, max]` (for inputs, whose bounds FMI treats as
+    /// information: a value a round-off outside is clamped, not refused).
+    pub fn clamp(&self, x: f64) -> f64 {
+        x.clamp(
+            self.min.unwrap_or(f64::NEG_INFINITY),
+            self.max.unwrap_or(f64::INFINITY),
+        )
     }
 
     /// Whether `fmi2Set*` may write it before and during initialization.
@@ -275,6 +390,17 @@ impl Store {
             })
             .collect();
         Store { values }
+    }
+
+    /// The first input or parameter of `table` whose value breaks its
+    /// bounds or rule: what the layer checks before initializing the model.
+    pub fn check_settable(&self, table: &[Variable]) -> Result<(), String> {
+        table
+            .iter()
+            .zip(&self.values)
+            .filter(|(v, _)| v.settable_at_init())
+            .find_map(|(v, x)| v.value_violation(x))
+            .map_or(Ok(()), Err)
     }
 
     pub fn values(&self) -> &[Value] {

@@ -20,6 +20,7 @@ impl Model for Fragile {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = &[Variable::input("a", 0.0), Variable::state("y")];
+    const STATE_VERSION: u32 = 1;
     fn new(_: &Store) -> Self {
         Fragile
     }

@@ -74,42 +74,13 @@ pub fn design(ac: [f64; 6], weights: [f64; 9], ts: f64) -> Result<Design, String
     })
 }
 
-fn name(vr: Vr) -> &'static str {
-    VARIABLES[vr as usize].name
-}
-
-/// The design the store asks for; errors name the parameter.
+/// The design the store asks for. The layer has checked each parameter
+/// against the table (finite; weights not negative, `R`, `V_1`, `V_2` and
+/// `sample_time` positive); the design reports what depends on several.
 pub fn design_from_store(store: &Store) -> Result<Design, String> {
-    let ts = store.real(SAMPLE_TIME);
-    if !(ts > 0.0 && ts.is_finite()) {
-        return Err(format!("parameter sample_time = {ts} must be positive"));
-    }
-    let mut ac = [0.0; 6];
-    for (i, a) in ac.iter_mut().enumerate() {
-        let vr = AC + i as Vr;
-        *a = store.real(vr);
-        if !a.is_finite() {
-            return Err(format!("parameter {} = {a} must be finite", name(vr)));
-        }
-    }
-    let mut w = [0.0; 9];
-    for (i, x) in w.iter_mut().enumerate() {
-        let vr = Q_1 + i as Vr;
-        *x = store.real(vr);
-        let must_be_positive = i == 3 || i >= 7;
-        if !x.is_finite() || *x < 0.0 || (must_be_positive && *x == 0.0) {
-            return Err(format!(
-                "parameter {} = {x} must be {}",
-                name(vr),
-                if must_be_positive {
-                    "positive"
-                } else {
-                    "finite and not negative"
-                }
-            ));
-        }
-    }
-    design(ac, w, ts)
+    let ac = std::array::from_fn(|i| store.real(AC + i as Vr));
+    let weights = std::array::from_fn(|i| store.real(Q_1 + i as Vr));
+    design(ac, weights, store.real(SAMPLE_TIME))
 }
 
 #[derive(Clone)]
@@ -161,6 +132,7 @@ impl Model for HeadingAutopilot {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         HeadingAutopilot {
@@ -172,10 +144,6 @@ impl Model for HeadingAutopilot {
     }
 
     fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        let max = store.real(DELTA_MAX);
-        if !(max > 0.0 && max.is_finite()) {
-            return Err(format!("parameter delta_max = {max} must be positive"));
-        }
         let d = design_from_store(store)?;
         for i in 0..3 {
             store.set_real(K_1 + i as Vr, d.k[i]);
@@ -184,11 +152,7 @@ impl Model for HeadingAutopilot {
             }
         }
         self.design = Some(d);
-        let psi0 = store.real(PSI_HAT_START);
-        if !psi0.is_finite() {
-            return Err("parameter psi_hat_start must be finite".into());
-        }
-        self.x = [0.0, 0.0, psi0];
+        self.x = [0.0, 0.0, store.real(PSI_HAT_START)];
         self.clock = SampleClock::default();
         self.u = 0.0;
         self.u = self.control(store);

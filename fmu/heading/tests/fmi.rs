@@ -1,5 +1,5 @@
 //! HeadingAutopilot through the safe instance API: a closed loop on its own discrete model
-//! reaches the commanded heading; bad parameters fail initialization with their name.
+//! reaches the commanded heading; bad parameters are refused with their name.
 
 use auv_heading::{design_from_store, variables::VARIABLES, wrap, HeadingAutopilot};
 use fmi2::instance::Instance;
@@ -68,10 +68,18 @@ fn wrap_is_into_minus_pi_pi() {
 }
 
 #[test]
-fn bad_parameters_fail_initialization() {
-    let mut p = instance(&[("V_1", 0.0)]);
-    let e = p.exit_initialization_mode().unwrap_err().message;
-    assert!(e.contains("V_1"), "{e}");
+fn bad_parameters_are_refused() {
+    let mut p = instance(&[]);
+    let e = p
+        .set(
+            "set",
+            Kind::Real,
+            &[vr(VARIABLES, "V_1")],
+            &[Value::Real(0.0)],
+        )
+        .unwrap_err()
+        .message;
+    assert!(e.contains("V_1") && e.contains("> 0"), "{e}");
     let mut p = instance(&[("Bc[1]", 0.0), ("Bc[2]", 0.0)]);
     let e = p.exit_initialization_mode().unwrap_err().message;
     assert!(e.contains("stabiliz") || e.contains("LQR"), "{e}");

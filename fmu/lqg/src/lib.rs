@@ -44,100 +44,47 @@ pub struct LqgAutopilot {
     depth_gain: f64,
 }
 
-fn name(vr: Vr) -> &'static str {
-    VARIABLES[vr as usize].name
-}
-
-fn finite(store: &Store, vr: Vr) -> Result<f64, String> {
-    let x = store.real(vr);
-    if x.is_finite() {
-        Ok(x)
+/// The design model and spec from the store. The layer has checked each
+/// parameter against the table (finite, positive, poles inside the unit
+/// circle, `model_form` 1 or 2); what is left here relates several.
+pub fn read_design_inputs(store: &Store) -> (DesignModel, Spec) {
+    let lu = store.real(LENGTH_UNIT);
+    let model = if store.integer(MODEL_FORM) == 1 {
+        let speed = store.real(SPEED) / lu;
+        let length = store.real(HULL_LENGTH) / lu;
+        DesignModel::seed001(
+            store.real(MQ),
+            store.real(MD),
+            store.real(IYY),
+            length,
+            speed,
+        )
     } else {
-        Err(format!("parameter {} = {x} must be finite", name(vr)))
-    }
-}
-
-fn positive(store: &Store, vr: Vr) -> Result<f64, String> {
-    let x = store.real(vr);
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("parameter {} = {x} must be positive", name(vr)))
-    }
-}
-
-/// The design model and spec from the store, validated.
-pub fn read_design_inputs(store: &Store) -> Result<(DesignModel, Spec), String> {
-    let lu = positive(store, LENGTH_UNIT)?;
-    let model = match store.integer(MODEL_FORM) {
-        1 => {
-            let speed = positive(store, SPEED)? / lu;
-            let length = positive(store, HULL_LENGTH)? / lu;
-            let iyy = positive(store, IYY)?;
-            DesignModel::seed001(finite(store, MQ)?, finite(store, MD)?, iyy, length, speed)
+        DesignModel {
+            ac: std::array::from_fn(|i| {
+                std::array::from_fn(|j| store.real(AC + (3 * i + j) as Vr))
+            }),
+            bc: std::array::from_fn(|i| store.real(BC + i as Vr)),
         }
-        2 => {
-            let mut ac = [[0.0; 3]; 3];
-            for (i, row) in ac.iter_mut().enumerate() {
-                for (j, a) in row.iter_mut().enumerate() {
-                    *a = finite(store, AC + (3 * i + j) as Vr)?;
-                }
-            }
-            let bc = [
-                finite(store, BC)?,
-                finite(store, BC + 1)?,
-                finite(store, BC + 2)?,
-            ];
-            DesignModel { ac, bc }
-        }
-        k => return Err(format!("parameter model_form = {k} must be 1 or 2")),
     };
-    let mut q = [0.0; 3];
-    for (i, qi) in q.iter_mut().enumerate() {
-        let vr = Q_1 + i as Vr;
-        *qi = finite(store, vr)?;
-        if *qi < 0.0 {
-            return Err(format!(
-                "parameter {} = {qi} must not be negative",
-                name(vr)
-            ));
-        }
-    }
-    let mut poles = [0.0; 4];
-    for (i, p) in poles.iter_mut().enumerate() {
-        let vr = OBSERVER_POLE_1 + i as Vr;
-        *p = finite(store, vr)?;
-        if p.abs() >= 1.0 {
-            return Err(format!(
-                "parameter {} = {p} is not inside the unit circle (|p| < 1)",
-                name(vr)
-            ));
-        }
-    }
-    let depth_gain = finite(store, DEPTH_GAIN)?;
-    if depth_gain == 0.0 {
-        return Err("parameter depth_gain must not be 0".into());
-    }
     let spec = Spec {
-        sample_time: positive(store, SAMPLE_TIME)?,
-        b_scale: finite(store, B_SCALE)?,
-        depth_gain,
-        q,
-        r: positive(store, R)?,
-        poles,
+        sample_time: store.real(SAMPLE_TIME),
+        b_scale: store.real(B_SCALE),
+        depth_gain: store.real(DEPTH_GAIN),
+        q: std::array::from_fn(|i| store.real(Q_1 + i as Vr)),
+        r: store.real(R),
+        poles: std::array::from_fn(|i| store.real(OBSERVER_POLE_1 + i as Vr)),
         disturbance_observer: store.boolean(USE_DISTURBANCE_OBSERVER),
-        pitch_rate: if store.boolean(USE_PITCH_RATE) {
-            Some(finite(store, PITCH_RATE_WEIGHT)?)
-        } else {
-            None
-        },
+        pitch_rate: store
+            .boolean(USE_PITCH_RATE)
+            .then(|| store.real(PITCH_RATE_WEIGHT)),
     };
-    Ok((model, spec))
+    (model, spec)
 }
 
 /// The design the store asks for: computed, or the explicit gains checked against the model.
 pub fn design_from_store(store: &Store) -> Result<(Design, Spec), String> {
-    let (model, spec) = read_design_inputs(store)?;
+    let (model, spec) = read_design_inputs(store);
     let d = if store.boolean(EXPLICIT_GAINS) {
         let given: [f64; 13] = std::array::from_fn(|i| store.real(GIVEN_K_1 + i as Vr));
         let (ad, bd) = design::discretize(&model, &spec);
@@ -213,6 +160,7 @@ impl Model for LqgAutopilot {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         LqgAutopilot {
@@ -227,8 +175,6 @@ impl Model for LqgAutopilot {
     }
 
     fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        positive(store, DELTA_MAX)?;
-        finite(store, BOW_PLANE_RATIO)?;
         let (d, spec) = design_from_store(store)?;
         for (i, x) in d.gains.to_array().iter().enumerate() {
             store.set_real(K_1 + i as Vr, *x);
@@ -243,12 +189,7 @@ impl Model for LqgAutopilot {
         self.depth_gain = store.real(DEPTH_GAIN);
         self.design = Some(d);
         self.spec = Some(spec);
-        self.xi = [
-            0.0,
-            0.0,
-            finite(store, Z_HAT_START)? / self.length_unit,
-            0.0,
-        ];
+        self.xi = [0.0, 0.0, store.real(Z_HAT_START) / self.length_unit, 0.0];
         self.clock = SampleClock::default();
         self.u = 0.0;
         self.u = self.control(store);

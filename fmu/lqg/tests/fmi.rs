@@ -271,41 +271,47 @@ fn explicit_gains_are_used_and_echoed() {
     assert!(e.contains("K_1..K_3") && e.contains("unit circle"), "{e}");
 }
 
+/// The message of the refused set of `name` to `value` after `settings`.
+fn set_error(settings: &[Set], name: &str, kind: Kind, value: Value) -> String {
+    let mut p = instance(settings);
+    p.set("set", kind, &[vr(VARIABLES, name)], &[value])
+        .unwrap_err()
+        .message
+}
+
 #[test]
-fn bad_parameters_fail_initialization_with_their_name() {
-    let mut s = seed001(true);
-    s.push(R("observer_pole_2", 1.2));
-    let e = init_error(&s);
+fn bad_parameters_are_refused_with_their_name() {
+    // Checks of one parameter come from the table, when it is set.
+    let e = set_error(
+        &seed001(true),
+        "observer_pole_2",
+        Kind::Real,
+        Value::Real(1.2),
+    );
     assert!(
-        e.contains("observer_pole_2") && e.contains("unit circle"),
+        e.contains("observer_pole_2") && e.contains("inside (-1, 1)"),
         "{e}"
     );
+    let e = set_error(&seed001(true), "R", Kind::Real, Value::Real(0.0));
+    assert!(e.contains("parameter R") && e.contains("> 0"), "{e}");
+    let e = set_error(
+        &seed001(true),
+        "model_form",
+        Kind::Integer,
+        Value::Integer(7),
+    );
+    assert!(e.contains("model_form") && e.contains("one of 1, 2"), "{e}");
+    let e = set_error(&seed001(true), "depth_gain", Kind::Real, Value::Real(0.0));
+    assert!(e.contains("depth_gain") && e.contains("not be 0"), "{e}");
+    // NaN never reaches the model.
+    let e = set_error(&seed001(true), "MD", Kind::Real, Value::Real(f64::NAN));
+    assert!(e.contains("MD"), "{e}");
 
-    // No control authority: B = 0 cannot stabilize the depth integrator.
+    // What relates several parameters fails initialization. No control authority:
+    // B = 0 cannot stabilize the depth integrator.
     let mut s = seed001(true);
     s.push(I("model_form", 2));
     s.push(R("Ac[3,2]", -2.1));
     let e = init_error(&s);
     assert!(e.contains("stabiliz") || e.contains("LQR"), "{e}");
-
-    let mut s = seed001(true);
-    s.push(R("R", 0.0));
-    let e = init_error(&s);
-    assert!(e.contains("parameter R"), "{e}");
-
-    let mut s = seed001(true);
-    s.push(I("model_form", 7));
-    assert!(init_error(&s).contains("model_form"));
-
-    // NaN never reaches the model: the layer refuses it when set.
-    let mut p = instance(&seed001(true));
-    let e = p
-        .set(
-            "set",
-            Kind::Real,
-            &[vr(VARIABLES, "MD")],
-            &[Value::Real(f64::NAN)],
-        )
-        .unwrap_err();
-    assert!(e.message.contains("MD"), "{}", e.message);
 }

@@ -109,22 +109,15 @@ fn to4x3(m: &DMatrix<f64>) -> [[f64; 3]; 4] {
     std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
 }
 
+/// The design of `k`; the layer has checked each parameter against the
+/// table (positive speed and input weights, state weights not negative,
+/// `rigid_body_signs` and `control_penalty` 1 or 2, `design_states` 19 or 30).
 fn build(k: &Key) -> Result<Designed, String> {
-    if !(k.speed > 0.0 && k.speed.is_finite()) {
-        return Err(format!(
-            "parameter model_speed = {} must be positive",
-            k.speed
-        ));
-    }
     let mut vehicle = Vehicle::nps_auv_ii();
-    vehicle.rigid_body = match k.signs {
-        1 => RigidBodySigns::Mss,
-        2 => RigidBodySigns::Dtnsrdc,
-        s => {
-            return Err(format!(
-                "parameter rigid_body_signs = {s} must be 1 (MSS) or 2 (DTNSRDC)"
-            ))
-        }
+    vehicle.rigid_body = if k.signs == 1 {
+        RigidBodySigns::Mss
+    } else {
+        RigidBodySigns::Dtnsrdc
     };
     let mut actuators = Actuators::default();
     // The linearization needs the operating rpm below the limit; the autopilot does not
@@ -139,33 +132,23 @@ fn build(k: &Key) -> Result<Designed, String> {
         theta: w[3],
         r: [w[4], w[5], w[6], w[6], w[7], w[8]],
     };
-    let penalty = match k.penalty {
-        1 => design::Penalty::Input,
-        2 => design::Penalty::Deviation,
-        p => {
-            return Err(format!(
-                "parameter control_penalty = {p} must be 1 (u_p, eq. 4.25) or 2 (u_p - u_m)"
-            ))
-        }
+    let penalty = if k.penalty == 1 {
+        design::Penalty::Input
+    } else {
+        design::Penalty::Deviation
     };
-    let d = match k.states {
-        19 => design::design(&plant, k.speed, &weights, penalty)?,
-        30 => {
-            let e = &k.extra;
-            let extra = design::ExtraWeights {
-                u: e[0],
-                v: e[1],
-                p: e[2],
-                r: e[3],
-                phi: e[4],
-            };
-            design::design30(&plant, k.speed, &weights, &extra, penalty)?
-        }
-        s => {
-            return Err(format!(
-                "parameter design_states = {s} must be 19 (pitch plane) or 30 (full design)"
-            ))
-        }
+    let d = if k.states == 30 {
+        let e = &k.extra;
+        let extra = design::ExtraWeights {
+            u: e[0],
+            v: e[1],
+            p: e[2],
+            r: e[3],
+            phi: e[4],
+        };
+        design::design30(&plant, k.speed, &weights, &extra, penalty)?
+    } else {
+        design::design(&plant, k.speed, &weights, penalty)?
     };
     let am = &d.pitch_model.a;
     let bm = &d.pitch_model.b;
@@ -344,6 +327,7 @@ impl Model for Mfc {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         Mfc {
@@ -363,18 +347,6 @@ impl Model for Mfc {
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
         self.ensure_designed(store, log)?;
-        let s = settings(store);
-        for (name, v) in [
-            ("plane_limit", s.plane_limit),
-            ("dive_plane_angle", s.dive_plane_angle),
-            ("pitch_limit", s.pitch_limit),
-            ("pullout_angle", s.pullout_angle),
-            ("pitch_tolerance", s.pitch_tolerance),
-        ] {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(format!("parameter {name} = {v} must be positive"));
-            }
-        }
         let entry = store.integer(MANEUVER);
         if maneuver::lookup(entry).is_none() {
             return Err(format!(

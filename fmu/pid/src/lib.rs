@@ -121,10 +121,6 @@ pub struct PidAutopilot {
     heading: PidState,
 }
 
-fn name(vr: Vr) -> &'static str {
-    VARIABLES[vr as usize].name
-}
-
 fn gains(store: &Store, first: Vr) -> Gains {
     Gains {
         kp: store.real(first),
@@ -132,67 +128,6 @@ fn gains(store: &Store, first: Vr) -> Gains {
         kd: store.real(first + 2),
         n: store.real(first + 3),
     }
-}
-
-fn sign(store: &Store, vr: Vr) -> Result<f64, String> {
-    match store.integer(vr) {
-        1 => Ok(1.0),
-        -1 => Ok(-1.0),
-        k => Err(format!("parameter {} = {k} must be +1 or -1", name(vr))),
-    }
-}
-
-fn positive(store: &Store, vr: Vr) -> Result<f64, String> {
-    let x = store.real(vr);
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("parameter {} = {x} must be positive", name(vr)))
-    }
-}
-
-/// Every check of the parameters; an error names the parameter.
-fn check(store: &Store) -> Result<(), String> {
-    for vr in REAL_PARAMETERS {
-        let x = store.real(vr);
-        if !x.is_finite() {
-            return Err(format!(
-                "parameter {} = {x} is not a finite number",
-                name(vr)
-            ));
-        }
-    }
-    positive(store, SAMPLE_TIME)?;
-    check_gains(store)?;
-    for vr in [THETA_REF_MAX, DELTA_S_MAX, DELTA_B_MAX, DELTA_R_MAX] {
-        positive(store, vr)?;
-    }
-    sign(store, PLANE_SIGN)?;
-    sign(store, RUDDER_SIGN)?;
-    Ok(())
-}
-
-/// The tunable part of [`check`], repeated before every step.
-fn check_gains(store: &Store) -> Result<(), String> {
-    for first in [KP_PITCH, KP_HEADING] {
-        for k in 0..4 {
-            let x = store.real(first + k);
-            if !x.is_finite() {
-                return Err(format!(
-                    "parameter {} = {x} is not a finite number",
-                    name(first + k)
-                ));
-            }
-        }
-        positive(store, first + 3)?;
-    }
-    if !store.real(KPD).is_finite() {
-        return Err(format!(
-            "parameter kpd = {} is not a finite number",
-            store.real(KPD)
-        ));
-    }
-    Ok(())
 }
 
 /// The pitch reference the inner loop tracks, from the current inputs.
@@ -272,13 +207,13 @@ impl Model for PidAutopilot {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         PidAutopilot::default()
     }
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
-        check(store)?;
         let th_ref = theta_ref(store);
         self.pitch = PidState::at_rest(th_ref - store.real(THETA));
         self.heading = PidState::at_rest(heading_error(store));
@@ -312,7 +247,6 @@ impl Model for PidAutopilot {
     ) -> Result<Step, String> {
         let ts = store.real(SAMPLE_TIME);
         let m = samples_per_step(h, ts)?;
-        check_gains(store)?;
         for _ in 0..m {
             self.sample(store, ts);
         }

@@ -32,29 +32,29 @@ pub const VARIABLES: &[V] = &[
     V::output("pitch_integral", NONE).discrete().unit("rad").describe("Integral term of the pitch PID (before plane_sign)"),
     V::output("heading_integral", NONE).discrete().unit("rad").describe("Integral term of the heading PID (before rudder_sign)"),
     // Timing.
-    V::parameter("sample_time", 0.05).unit("s").describe("Controller sample time Ts; each communication step must be an integer multiple of it"),
+    V::parameter("sample_time", 0.05).positive().unit("s").describe("Controller sample time Ts; each communication step must be an integer multiple of it"),
     // Inner pitch loop: C(s) = kp + ki/s + kd*n*s/(s + n) on e = theta_ref - theta.
     V::parameter("kp_pitch", 1.0).tunable().describe("Pitch PID proportional gain [rad/rad]"),
     V::parameter("ki_pitch", 0.1).tunable().unit("1/s").describe("Pitch PID integral gain"),
     V::parameter("kd_pitch", 0.5).tunable().unit("s").describe("Pitch PID derivative gain"),
-    V::parameter("n_pitch", 20.0).tunable().unit("1/s").describe("Pitch PID derivative filter coefficient N (filter pole at -N)"),
+    V::parameter("n_pitch", 20.0).tunable().positive().unit("1/s").describe("Pitch PID derivative filter coefficient N (filter pole at -N)"),
     // Outer depth loop.
     V::parameter("kpd", -0.1).tunable().describe("Depth loop gain [rad/m]: theta_ref = kpd*(z_ref - z); negative, since nose up reduces depth"),
-    V::parameter("theta_ref_max", 0.35).min(0.0).describe("Limit on |theta_ref| [rad]"),
+    V::parameter("theta_ref_max", 0.35).positive().describe("Limit on |theta_ref| [rad]"),
     V::parameter_boolean("depth_loop", true).describe("true: theta_ref from the depth loop; false: theta_ref = theta_ref_in (pitch autopilot alone)"),
     // Heading loop: C(s) on e = wrap(psi_ref - psi).
     V::parameter("kp_heading", 1.0).tunable().describe("Heading PID proportional gain [rad/rad]"),
     V::parameter("ki_heading", 0.0).tunable().unit("1/s").describe("Heading PID integral gain"),
     V::parameter("kd_heading", 1.0).tunable().unit("s").describe("Heading PID derivative gain"),
-    V::parameter("n_heading", 20.0).tunable().unit("1/s").describe("Heading PID derivative filter coefficient N"),
+    V::parameter("n_heading", 20.0).tunable().positive().unit("1/s").describe("Heading PID derivative filter coefficient N"),
     V::parameter_boolean("rate_feedback", false).describe("false: derivative of the filtered error (seed 002 form); true: -kd*n/(s+n) applied to the measured rate q (r), no derivative kick"),
     // Sign conventions and limits.
-    V::parameter_integer("plane_sign", -1).describe("Sign of the pitch response to a positive plane command: +1 = seed 002 linear model (positive delta raises theta), -1 = NPS AUV II / AuvPlant (positive delta_s pitches nose down)"),
-    V::parameter_integer("rudder_sign", -1).describe("Sign of the heading response to a positive rudder: -1 = AuvPlant (positive delta_r turns to port, psi decreases), +1 = the opposite convention"),
+    V::parameter_integer("plane_sign", -1).one_of(&[-1, 1]).describe("Sign of the pitch response to a positive plane command: +1 = seed 002 linear model (positive delta raises theta), -1 = NPS AUV II / AuvPlant (positive delta_s pitches nose down)"),
+    V::parameter_integer("rudder_sign", -1).one_of(&[-1, 1]).describe("Sign of the heading response to a positive rudder: -1 = AuvPlant (positive delta_r turns to port, psi decreases), +1 = the opposite convention"),
     V::parameter("bow_plane_ratio", 0.0).describe("Bow plane command as a multiple of the stern plane command (0: bow planes held at zero)"),
-    V::parameter("delta_s_max", DEG20).min(0.0).unit("rad").describe("Stern plane command limit"),
-    V::parameter("delta_b_max", DEG20).min(0.0).unit("rad").describe("Bow plane command limit"),
-    V::parameter("delta_r_max", DEG20).min(0.0).unit("rad").describe("Rudder command limit"),
+    V::parameter("delta_s_max", DEG20).positive().unit("rad").describe("Stern plane command limit"),
+    V::parameter("delta_b_max", DEG20).positive().unit("rad").describe("Bow plane command limit"),
+    V::parameter("delta_r_max", DEG20).positive().unit("rad").describe("Rudder command limit"),
 ];
 
 pub const Z: Vr = vr(VARIABLES, "z");
@@ -89,22 +89,3 @@ pub const BOW_PLANE_RATIO: Vr = vr(VARIABLES, "bow_plane_ratio");
 pub const DELTA_S_MAX: Vr = vr(VARIABLES, "delta_s_max");
 pub const DELTA_B_MAX: Vr = vr(VARIABLES, "delta_b_max");
 pub const DELTA_R_MAX: Vr = vr(VARIABLES, "delta_r_max");
-
-/// The real parameters checked for finiteness at initialization, in table order.
-pub const REAL_PARAMETERS: [Vr; 15] = [
-    SAMPLE_TIME,
-    KP_PITCH,
-    KP_PITCH + 1,
-    KP_PITCH + 2,
-    KP_PITCH + 3,
-    KPD,
-    THETA_REF_MAX,
-    KP_HEADING,
-    KP_HEADING + 1,
-    KP_HEADING + 2,
-    KP_HEADING + 3,
-    BOW_PLANE_RATIO,
-    DELTA_S_MAX,
-    DELTA_B_MAX,
-    DELTA_R_MAX,
-];

@@ -4,9 +4,9 @@
 
 use auv_design::{step_metrics, zoh, DMatrix, DVector};
 use auv_pid::fmi2_exports::*;
-use auv_pid::{variables::VARIABLES, wrap, PidAutopilot};
+use auv_pid::{variables::VARIABLES, wrap};
 use fmi2::types::{Component, FmuStatePtr, Status};
-use fmi2::{vr, Model, Store};
+use fmi2::{vr, Store};
 use std::ptr::null_mut;
 
 fn instantiate() -> Component {
@@ -191,39 +191,33 @@ fn a_step_of_m_samples_equals_m_steps_of_one() {
 }
 
 #[test]
-fn bad_parameters_are_refused_at_initialization() {
+fn bad_parameters_are_refused_by_the_table() {
     for (name, x) in [
         ("sample_time", -0.05),
         ("sample_time", 0.0),
         ("n_pitch", 0.0),
         ("theta_ref_max", 0.0),
         ("delta_s_max", 0.0),
+        ("kp_pitch", f64::NAN),
     ] {
         let c = instantiate();
-        set(c, name, x);
-        assert_ne!(initialize(c), Status::Ok, "{name} = {x}");
+        assert_eq!(C_ABI.set_real(c, name, x), Status::Error, "{name} = {x}");
+        assert_eq!(initialize(c), Status::Ok, "a refused set changes nothing");
         free(c);
     }
     let c = instantiate();
-    set_int(c, "plane_sign", 0);
-    assert_ne!(initialize(c), Status::Ok, "plane_sign = 0");
+    assert_eq!(C_ABI.set_integer(c, "plane_sign", 0), Status::Error);
     free(c);
-    // NaN is refused by fmi2SetReal already ...
-    let c = instantiate();
-    assert_eq!(C_ABI.set_real(c, "kp_pitch", f64::NAN), Status::Error);
-    free(c);
-    // ... and by the model's own check, with messages naming the parameter.
-    let logger = fmi2::Logger::new(None, null_mut(), "pid", false);
-    for (name, x) in [
-        ("kp_pitch", f64::NAN),
-        ("sample_time", -1.0),
-        ("kd_heading", f64::INFINITY),
+    // What the layer checks before initialization, with messages naming the parameter.
+    for (name, x, why) in [
+        ("kp_pitch", f64::NAN, "not a finite number"),
+        ("sample_time", -1.0, "must be > 0"),
+        ("kd_heading", f64::INFINITY, "not a finite number"),
     ] {
         let mut store = Store::from_table(VARIABLES);
         store.set_real(vr(VARIABLES, name), x);
-        let mut m = PidAutopilot::new(&store);
-        let err = m.initialize(&mut store, &logger).unwrap_err();
-        assert!(err.contains(name), "{err}");
+        let err = store.check_settable(VARIABLES).unwrap_err();
+        assert!(err.contains(name) && err.contains(why), "{err}");
     }
 }
 

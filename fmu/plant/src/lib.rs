@@ -19,53 +19,32 @@ pub struct AuvPlant {
     rng: u64,
 }
 
-/// Pitch beyond which zyx Euler angles are too close to their singularity.
-const PITCH_LIMIT: f64 = 85.0 * std::f64::consts::PI / 180.0;
-
-fn positive(store: &Store, vr: Vr) -> Result<f64, String> {
-    let x = store.real(vr);
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!(
-            "parameter {} = {x} must be positive",
-            VARIABLES[vr as usize].name
-        ))
-    }
-}
-
-/// The equations as parameterized by the store.
+/// The equations as parameterized by the store. The layer has checked each
+/// parameter against the table (density, stops and time constant positive,
+/// `crossflow` and `rigid_body_signs` 1 or 2).
 fn build(store: &Store) -> Result<npsauv::Plant, String> {
     let mut vehicle = Vehicle::nps_auv_ii();
-    vehicle.rho = positive(store, RHO)?;
-    vehicle.crossflow = match store.integer(CROSSFLOW) {
-        1 => Crossflow::Mss,
-        2 => Crossflow::Gauss,
-        k => {
-            return Err(format!(
-                "parameter crossflow = {k} must be 1 (MSS) or 2 (Gauss)"
-            ))
-        }
+    vehicle.rho = store.real(RHO);
+    vehicle.crossflow = if store.integer(CROSSFLOW) == 1 {
+        Crossflow::Mss
+    } else {
+        Crossflow::Gauss
     };
-    vehicle.rigid_body = match store.integer(RIGID_BODY_SIGNS) {
-        1 => RigidBodySigns::Mss,
-        2 => RigidBodySigns::Dtnsrdc,
-        k => {
-            return Err(format!(
-                "parameter rigid_body_signs = {k} must be 1 (MSS) or 2 (DTNSRDC)"
-            ))
-        }
+    vehicle.rigid_body = if store.integer(RIGID_BODY_SIGNS) == 1 {
+        RigidBodySigns::Mss
+    } else {
+        RigidBodySigns::Dtnsrdc
     };
-    let plane = positive(store, DELTA_B_MAX)?;
+    let plane = store.real(DELTA_B_MAX);
     let actuators = Actuators {
         limits: [
-            positive(store, DELTA_R_MAX)?,
-            positive(store, DELTA_S_MAX)?,
+            store.real(DELTA_R_MAX),
+            store.real(DELTA_S_MAX),
             plane,
             plane,
-            positive(store, N_MAX)?,
+            store.real(N_MAX),
         ],
-        time_constant: positive(store, ACTUATOR_TIME_CONSTANT)?,
+        time_constant: store.real(ACTUATOR_TIME_CONSTANT),
     };
     npsauv::Plant::new(vehicle, actuators)
 }
@@ -154,6 +133,7 @@ impl Model for AuvPlant {
         provides_directional_derivative: true,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(store: &Store) -> Self {
         let plant = build(store)
@@ -164,17 +144,10 @@ impl Model for AuvPlant {
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
         self.plant = build(store)?;
-        positive(store, INTERNAL_STEP)?;
         self.rng = store.integer(NOISE_SEED) as u32 as u64;
         let mut x = [0.0; N_STATES];
         for (vr, i) in STARTS {
             x[i] = store.real(vr);
-        }
-        if x[ix::THETA].abs() >= PITCH_LIMIT {
-            return Err(format!(
-                "parameter theta_start = {} is beyond ±85°",
-                x[ix::THETA]
-            ));
         }
         // Actuators start where they are commanded: no start-up transient.
         let cmd = inputs(store).command;

@@ -8,6 +8,10 @@ use fmi2::{vr, Variable as V, Vr};
 
 const DEG20: f64 = 0.3490658503988659;
 
+/// Pitch beyond which zyx Euler angles are too close to their singularity:
+/// `theta_start` must be inside it, and a step that reaches it is discarded.
+pub const PITCH_LIMIT: f64 = 85.0 * std::f64::consts::PI / 180.0;
+
 /// Outputs that are states or depend only on states: no direct feedthrough.
 const NONE: &[&str] = &[];
 
@@ -72,18 +76,18 @@ pub const VARIABLES: &[V] = &[
     V::parameter("y_start", 0.0).unit("m").describe("Initial east position"),
     V::parameter("z_start", 0.0).unit("m").describe("Initial depth"),
     V::parameter("phi_start", 0.0).unit("rad").describe("Initial roll"),
-    V::parameter("theta_start", 0.0).unit("rad").describe("Initial pitch"),
+    V::parameter("theta_start", 0.0).unit("rad").inside(-PITCH_LIMIT, PITCH_LIMIT).describe("Initial pitch"),
     V::parameter("psi_start", 0.0).unit("rad").describe("Initial heading"),
     // Vehicle and actuators.
-    V::parameter("rho", 1025.0).unit("kg/m3").describe("Water density (MSS 1025; seed 002 uses 1000)"),
-    V::parameter("delta_r_max", DEG20).unit("rad").describe("Rudder stop (MSS 20 deg; Boncal 0.6 rad)"),
-    V::parameter("delta_s_max", DEG20).unit("rad").describe("Stern plane stop"),
-    V::parameter("delta_b_max", DEG20).unit("rad").describe("Bow plane stop (port and starboard)"),
-    V::parameter("n_max", 1500.0).unit("rpm").describe("Propeller speed limit"),
-    V::parameter("actuator_time_constant", 0.1).unit("s").describe("First-order lag of every actuator"),
-    V::parameter("internal_step", 0.01).unit("s").describe("Largest RK4 step inside a communication step"),
-    V::parameter_integer("crossflow", 1).describe("Crossflow integral: 1 = MSS rectangle rule (w + xq), 2 = Boncal 4-point Gauss (w - xq)"),
-    V::parameter_integer("rigid_body_signs", 1).describe("1 = as MSS npsauv.m (2024); 2 = DTNSRDC/seed 000 signs of the heave Coriolis and (Iz-Ix)pr terms"),
+    V::parameter("rho", 1025.0).unit("kg/m3").positive().describe("Water density (MSS 1025; seed 002 uses 1000)"),
+    V::parameter("delta_r_max", DEG20).unit("rad").positive().describe("Rudder stop (MSS 20 deg; Boncal 0.6 rad)"),
+    V::parameter("delta_s_max", DEG20).unit("rad").positive().describe("Stern plane stop"),
+    V::parameter("delta_b_max", DEG20).unit("rad").positive().describe("Bow plane stop (port and starboard)"),
+    V::parameter("n_max", 1500.0).unit("rpm").positive().describe("Propeller speed limit"),
+    V::parameter("actuator_time_constant", 0.1).unit("s").positive().describe("First-order lag of every actuator"),
+    V::parameter("internal_step", 0.01).unit("s").positive().describe("Largest RK4 step inside a communication step"),
+    V::parameter_integer("crossflow", 1).one_of(&[1, 2]).describe("Crossflow integral: 1 = MSS rectangle rule (w + xq), 2 = Boncal 4-point Gauss (w - xq)"),
+    V::parameter_integer("rigid_body_signs", 1).one_of(&[1, 2]).describe("1 = as MSS npsauv.m (2024); 2 = DTNSRDC/seed 000 signs of the heave Coriolis and (Iz-Ix)pr terms"),
     // Sensors.
     V::parameter("depth_bias", 0.0).unit("m").describe("Depth cell bias"),
     V::parameter("depth_noise", 0.0).unit("m").min(0.0).describe("Depth cell white-noise standard deviation"),

@@ -186,31 +186,35 @@ fn every_function_in_every_wrong_state_is_an_error() {
             |c| unsafe { fmi2GetBooleanStatus(c, 3, &mut 0) },
             vec![StepComplete, StepFailed, Terminated],
         ),
-        ("CancelStep", |c| unsafe { fmi2CancelStep(c) }, vec![]),
+        (
+            "CancelStep",
+            |c| unsafe { fmi2CancelStep(c) },
+            vec![StepComplete, StepFailed],
+        ),
         (
             "SetRealInputDerivatives",
             |c| unsafe { fmi2SetRealInputDerivatives(c, &0, 1, &1, &0.0) },
-            vec![],
+            vec![Instantiated, Init, StepComplete],
         ),
         (
             "GetRealOutputDerivatives",
             |c| unsafe { fmi2GetRealOutputDerivatives(c, &0, 1, &1, &mut 0.0) },
-            vec![],
+            vec![StepComplete, StepFailed, Terminated],
         ),
         (
             "GetStatus",
             |c| unsafe { fmi2GetStatus(c, 0, &mut Status::Ok) },
-            vec![],
+            vec![StepComplete, StepFailed, Terminated],
         ),
         (
             "GetIntegerStatus",
             |c| unsafe { fmi2GetIntegerStatus(c, 1, &mut 0) },
-            vec![],
+            vec![StepComplete, StepFailed, Terminated],
         ),
         (
             "GetStringStatus",
             |c| unsafe { fmi2GetStringStatus(c, 1, &mut null()) },
-            vec![],
+            vec![StepComplete, StepFailed, Terminated],
         ),
     ];
     let _ = x;
@@ -259,7 +263,11 @@ fn bad_references_arrays_and_values_are_errors() {
         assert_eq!(set(c, "rho", 1000.0), Status::Error);
         assert_eq!(set(c, "delta_s_cmd", f64::NAN), Status::Error);
         assert_eq!(set(c, "delta_s_cmd", f64::INFINITY), Status::Error);
-        assert_eq!(set(c, "current_speed", -1.0), Status::Error, "below min");
+        assert_eq!(
+            set(c, "current_speed", -1.0),
+            Status::Warning,
+            "clamped to min"
+        );
         // DoStep checks: communication point, step size.
         assert_eq!(fmi2DoStep(c, 0.5, 0.01, 1), Status::Error);
         assert_eq!(fmi2DoStep(c, 0.0, 0.0, 1), Status::Error);
@@ -301,17 +309,19 @@ fn errors_name_the_variable_and_the_call() {
         "{}",
         e.message
     );
-    inst.set(
-        "fmi2SetReal",
-        Kind::Real,
-        &[vref("internal_step")],
-        &[Value::Real(-1.0)],
-    )
-    .unwrap();
-    inst.setup_experiment(0.0, None).unwrap();
-    inst.enter_initialization_mode().unwrap();
-    let e = inst.exit_initialization_mode().unwrap_err();
-    assert!(e.message.contains("internal_step"), "{}", e.message);
+    let e = inst
+        .set(
+            "fmi2SetReal",
+            Kind::Real,
+            &[vref("internal_step")],
+            &[Value::Real(-1.0)],
+        )
+        .unwrap_err();
+    assert!(
+        e.message.contains("internal_step") && e.message.contains("> 0"),
+        "{}",
+        e.message
+    );
     let e = inst.do_step(0.0, 0.1).unwrap_err();
     assert!(e.message.contains("Illegal call sequence"), "{}", e.message);
 }
@@ -390,9 +400,16 @@ fn get_set_and_serialized_state_reproduce_the_run() {
         );
         assert_eq!(fmi2SetFMUstate(c, s2), Status::Ok);
         assert_eq!(step(c), first, "deserialized state");
-        // Another instance can take the state too.
+        // Another instance can take the state through its bytes (not its
+        // pointer: an FMU state belongs to the instance that made it).
         let d = instantiate();
-        assert_eq!(fmi2SetFMUstate(d, s2), Status::Ok);
+        assert_eq!(fmi2SetFMUstate(d, s2), Status::Error, "a foreign pointer");
+        let mut s4: FmuStatePtr = null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(d, bytes.as_ptr(), size, &mut s4),
+            Status::Ok
+        );
+        assert_eq!(fmi2SetFMUstate(d, s4), Status::Ok);
         assert_eq!(step(d), first, "state moved to another instance");
         // Truncated or corrupted bytes are rejected, never read out of bounds.
         let mut s3: FmuStatePtr = null_mut();

@@ -134,6 +134,7 @@ impl Model for StateSpace {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(store: &Store) -> Self {
         StateSpace::from_store(store).expect("the start values are a valid system")

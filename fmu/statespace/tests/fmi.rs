@@ -204,11 +204,10 @@ fn bad_parameters_are_errors_naming_them() {
             &[Value::Integer(2)],
         )
         .unwrap();
-        inst.set("fmi2Set", kind, &[vr(VARIABLES, name)], &[value])
-            .unwrap();
-        inst.setup_experiment(0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        let e = inst.exit_initialization_mode().unwrap_err();
+        // The table's bounds refuse them when they are set.
+        let e = inst
+            .set("fmi2Set", kind, &[vr(VARIABLES, name)], &[value])
+            .unwrap_err();
         assert!(e.message.contains(expected), "{name}: {}", e.message);
     }
     // Non-finite matrix entries never get in.

@@ -423,6 +423,11 @@ impl<M: Model> Instance<M> {
             )));
         }
         let next = self.core.clock.after(h);
+        if next.now() <= now {
+            return Err(Fault::error(format!(
+                "fmi2DoStep: communicationStepSize {h:e} is below the precision of t = {now:e}: the step would not advance time"
+            )));
+        }
         if let Some(stop) = self.core.stop_time {
             if next.now() > stop && !same_time(next.now(), stop) {
                 return Err(Fault::error(format!(

@@ -203,6 +203,20 @@ fn a_non_finite_output_discards_the_step_and_keeps_the_last_good_values() {
 }
 
 #[test]
+fn a_step_below_the_precision_of_t_is_refused_and_changes_nothing() {
+    let mut inst = initialized();
+    inst.do_step(0.0, 0.1).unwrap();
+    let e = inst.do_step(0.1, 5e-324).unwrap_err();
+    assert_eq!(e.status, Status::Error);
+    assert!(
+        e.message.contains("below the precision of t"),
+        "{}",
+        e.message
+    );
+    inst.do_step(0.1, 0.1).unwrap();
+}
+
+#[test]
 fn status_functions_and_missing_capabilities_discard() {
     let c = C_ABI.instantiate("p");
     assert_eq!(C_ABI.initialize(c), Status::Ok);
@@ -251,6 +265,17 @@ fn status_functions_and_missing_capabilities_discard() {
     }
 }
 
+/// Serialized state bytes with their checksum (FNV-1a 64 of all before
+/// it) recomputed after a patch: what a forger does.
+fn reseal(mut b: Vec<u8>) -> Vec<u8> {
+    let n = b.len() - 8;
+    let sum = b[..n].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &x| {
+        (h ^ x as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    b[n..].copy_from_slice(&sum.to_le_bytes());
+    b
+}
+
 #[test]
 fn terminate_is_refused_in_the_error_state() {
     let mut inst = initialized();
@@ -258,12 +283,7 @@ fn terminate_is_refused_in_the_error_state() {
     // The machine state is the payload's first byte: force Error, reseal.
     let guid_len = u64::from_le_bytes(bytes[12..20].try_into().unwrap()) as usize;
     bytes[20 + guid_len + 8] = fmi2::instance::ERROR;
-    let n = bytes.len() - 8;
-    let sum = bytes[..n].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
-    });
-    bytes[n..].copy_from_slice(&sum.to_le_bytes());
-    let state = inst.deserialize(&bytes).unwrap();
+    let state = inst.deserialize(&reseal(bytes)).unwrap();
     inst.set_state(&state).unwrap();
     assert_eq!(inst.machine(), fmi2::instance::Machine::Error);
     let e = inst.terminate().unwrap_err();
@@ -314,14 +334,6 @@ fn restored_states_are_validated_and_a_refusal_changes_nothing() {
     let mut inst = initialized();
     inst.do_step(0.0, 0.1).unwrap();
     let good = inst.serialize(&inst.get_state().unwrap());
-    let reseal = |mut b: Vec<u8>| {
-        let n = b.len() - 8;
-        let sum = b[..n].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &x| {
-            (h ^ x as u64).wrapping_mul(0x0000_0100_0000_01b3)
-        });
-        b[n..].copy_from_slice(&sum.to_le_bytes());
-        b
-    };
     let find = |b: &[u8], needle: &[u8]| b.windows(needle.len()).position(|w| w == needle).unwrap();
     // The output y = 5 as stored, patched to NaN.
     let at = find(&good, &5.0f64.to_le_bytes());

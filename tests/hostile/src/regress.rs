@@ -1,0 +1,706 @@
+//! The cases of issue #10 by name, each a short recipe on one FMU through
+//! the C entry points. A case passes when its recipe ends as the issue
+//! requires; any fmi2Fatal, crash or hang fails it too.
+
+use crate::child;
+use crate::driver::{last_log, log_lines, Inst, State};
+use crate::fmi::{status_name, Fmu, FmuState, Status, DISCARD, ERROR, FATAL, OK, WARNING};
+use crate::frame;
+use crate::tally::{Findings, Tally};
+use std::ffi::{c_char, c_int, CString};
+use std::time::Duration;
+
+/// A named case on the FMU `fmu` (model identifier; `"*"` = every FMU).
+pub struct Case {
+    pub name: &'static str,
+    pub fmu: &'static str,
+    pub run: fn(&Fmu, &mut Findings),
+}
+
+/// `status` is one of `allowed`, else a finding naming `what`.
+fn expect(f: &mut Findings, what: &str, status: Status, allowed: &[Status]) {
+    if status == FATAL {
+        f.fatal(format!("{what}: {}", last_log()));
+    } else if !allowed.contains(&status) {
+        let want: Vec<String> = allowed.iter().map(|&s| status_name(s)).collect();
+        f.wrong(format!(
+            "{what} returned {}, expected {}: {}",
+            status_name(status),
+            want.join(" or "),
+            last_log()
+        ));
+    }
+}
+
+/// Some log line contains every one of `words`.
+fn logged(f: &mut Findings, what: &str, words: &[&str]) {
+    if !log_lines()
+        .iter()
+        .any(|l| words.iter().all(|w| l.contains(w)))
+    {
+        f.wrong(format!(
+            "{what}: no log line with {words:?}; last: {}",
+            last_log()
+        ));
+    }
+}
+
+fn ready<'a>(fmu: &'a Fmu, f: &mut Findings, state: State) -> Option<Inst<'a>> {
+    let mut inst = match Inst::new(fmu) {
+        Ok(i) => i,
+        Err(e) => {
+            f.wrong(e);
+            return None;
+        }
+    };
+    match inst.reach(state) {
+        Ok(()) => Some(inst),
+        Err(e) => {
+            f.wrong(format!("cannot reach {state:?}: {e}"));
+            None
+        }
+    }
+}
+
+/// A step that needs unbounded work is refused up front, not run.
+fn huge_step(fmu: &Fmu, f: &mut Findings, setup: &[(&str, f64)], h: f64) {
+    let Some(mut inst) = Inst::new(fmu).map_err(|e| f.wrong(e)).ok() else {
+        return;
+    };
+    for &(name, x) in setup {
+        expect(
+            f,
+            &format!("set {name} = {x}"),
+            inst.set_real(name, x),
+            &[OK],
+        );
+    }
+    if let Err(e) = inst.reach(State::StepComplete) {
+        f.wrong(e);
+        return;
+    }
+    let s = inst.step(h);
+    expect(f, &format!("fmi2DoStep(0, {h:e})"), s, &[ERROR, DISCARD]);
+}
+
+/// After a normal step, a step below the precision of t gives a status,
+/// never a panic (fmi2Fatal).
+fn subprecision_step(fmu: &Fmu, f: &mut Findings) {
+    let Some(mut inst) = ready(fmu, f, State::StepComplete) else {
+        return;
+    };
+    let h = fmu.description.step_size;
+    expect(f, "a normal step", inst.step(h), &[OK]);
+    let s = inst.step(5e-324);
+    expect(
+        f,
+        "fmi2DoStep(t, 5e-324)",
+        s,
+        &[OK, WARNING, DISCARD, ERROR],
+    );
+    expect(
+        f,
+        "fmi2Reset afterwards",
+        unsafe { (fmu.api.reset)(inst.c) },
+        &[OK],
+    );
+}
+
+/// A sampled controller takes a step that is not a multiple of its sample
+/// time, and the next step too.
+fn any_step_size(fmu: &Fmu, f: &mut Findings) {
+    let Some(mut inst) = ready(fmu, f, State::StepComplete) else {
+        return;
+    };
+    let h = fmu.description.step_size;
+    expect(f, "fmi2DoStep(0, 0.3 Ts)", inst.step(0.3 * h), &[OK]);
+    expect(f, "fmi2DoStep(0.3 Ts, 1.1 Ts)", inst.step(1.1 * h), &[OK]);
+    expect(f, "fmi2DoStep(1.4 Ts, Ts)", inst.step(h), &[OK]);
+}
+
+/// A huge value where the model cannot keep its outputs finite: the step
+/// ends with fmi2Discard (or the value is refused), never fmi2OK with a
+/// non-finite output.
+fn huge_value(fmu: &Fmu, f: &mut Findings, name: &str, x: f64) {
+    let Some(mut inst) = Inst::new(fmu).map_err(|e| f.wrong(e)).ok() else {
+        return;
+    };
+    let set = inst.set_real(name, x);
+    if set != OK {
+        expect(f, &format!("set {name} = {x:e}"), set, &[ERROR]);
+        return;
+    }
+    if let Err(e) = inst.reach(State::StepComplete) {
+        // Refused at initialization: prevented by a parameter check.
+        if !e.contains("fmi2Error") {
+            f.wrong(e);
+        }
+        return;
+    }
+    let h = fmu.description.step_size;
+    for _ in 0..5 {
+        let s = inst.step(h);
+        if s == OK {
+            for (out, v) in inst.non_finite_outputs() {
+                f.non_finite(format!("{out} = {v} with fmi2OK after {name} = {x:e}"));
+            }
+        } else {
+            expect(f, "the step", s, &[DISCARD]);
+            logged(f, "the discarded step", &["not finite"]);
+            return;
+        }
+    }
+}
+
+/// The serialized state of an instance that has taken one step.
+fn stepped_state<'a>(fmu: &'a Fmu, f: &mut Findings) -> Option<(Inst<'a>, Vec<u8>)> {
+    let mut inst = ready(fmu, f, State::StepComplete)?;
+    expect(f, "a step", inst.step(fmu.description.step_size), &[OK]);
+    let bytes = inst.serialize();
+    if bytes.is_none() {
+        f.wrong("cannot serialize the state");
+    }
+    Some((inst, bytes?))
+}
+
+/// A refused fmi2DeSerializeFMUstate leaves the instance usable: Reset,
+/// Get/Set/FreeFMUstate and a step still work.
+fn still_usable(inst: &mut Inst, f: &mut Findings) {
+    let api = inst.fmu.api;
+    let mut s: FmuState = std::ptr::null_mut();
+    // SAFETY: a live instance.
+    unsafe {
+        expect(
+            f,
+            "fmi2GetFMUstate after",
+            (api.get_fmu_state)(inst.c, &mut s),
+            &[OK],
+        );
+        expect(
+            f,
+            "fmi2SetFMUstate after",
+            (api.set_fmu_state)(inst.c, s),
+            &[OK],
+        );
+        expect(
+            f,
+            "fmi2FreeFMUstate after",
+            (api.free_fmu_state)(inst.c, &mut s),
+            &[OK],
+        );
+        expect(
+            f,
+            "fmi2DoStep after",
+            inst.step(inst.fmu.description.step_size),
+            &[OK],
+        );
+        expect(f, "fmi2Reset after", (api.reset)(inst.c), &[OK]);
+    }
+    inst.t = 0.0;
+    if let Err(e) = inst.reach(State::StepComplete) {
+        f.wrong(format!("initializing again after the refused state: {e}"));
+    }
+}
+
+/// Forged bytes (valid checksum) are refused with a message and change
+/// nothing.
+fn forged_state_refused(
+    fmu: &Fmu,
+    f: &mut Findings,
+    forge: fn(&Fmu, &[u8]) -> Option<Vec<u8>>,
+    words: &[&str],
+) {
+    let Some((mut inst, bytes)) = stepped_state(fmu, f) else {
+        return;
+    };
+    let Some(bad) = forge(fmu, &bytes) else {
+        f.wrong("cannot forge the state (frame layout changed?)");
+        return;
+    };
+    expect(
+        f,
+        "fmi2DeSerializeFMUstate of a forged state",
+        inst.restore(&bad),
+        &[ERROR],
+    );
+    logged(f, "the refusal", words);
+    still_usable(&mut inst, f);
+    // The same bytes on a healthy fresh instance: refused there too.
+    if let Some(mut other) = ready(fmu, f, State::StepComplete) {
+        expect(
+            f,
+            "the forged state on a fresh instance",
+            other.restore(&bad),
+            &[ERROR],
+        );
+        still_usable(&mut other, f);
+    }
+}
+
+fn forge_nan_state(fmu: &Fmu, bytes: &[u8]) -> Option<Vec<u8>> {
+    let (values, _) = frame::values(bytes);
+    let out = fmu.description.of("Real", "output").next()?;
+    let &(tag, at) = values.get(out.vr as usize)?;
+    (tag == 0).then(|| frame::patched(bytes, at, &f64::NAN.to_le_bytes()))
+}
+
+fn forge_model_version(_: &Fmu, bytes: &[u8]) -> Option<Vec<u8>> {
+    let at = frame::values(bytes).1?;
+    let v = u32::from_le_bytes(bytes.get(at..at + 4)?.try_into().ok()?);
+    Some(frame::patched(bytes, at, &(v + 1).to_le_bytes()))
+}
+
+fn forge_nx_13(fmu: &Fmu, bytes: &[u8]) -> Option<Vec<u8>> {
+    let nx = fmu.description.var("nx")?;
+    let &(tag, at) = frame::values(bytes).0.get(nx.vr as usize)?;
+    (tag == 1).then(|| frame::patched(bytes, at, &13u32.to_le_bytes()))
+}
+
+/// Status functions and missing capabilities answer fmi2Discard.
+fn status_rules(fmu: &Fmu, f: &mut Findings) {
+    let Some(inst) = ready(fmu, f, State::StepComplete) else {
+        return;
+    };
+    let (api, c) = (fmu.api, inst.c);
+    let mut st: Status = 0;
+    let mut x = 0.0;
+    let mut k: c_int = 0;
+    let mut p: *const c_char = std::ptr::null();
+    // SAFETY: a live instance, valid out-pointers.
+    unsafe {
+        expect(
+            f,
+            "fmi2GetStatus(fmi2DoStepStatus)",
+            (api.get_status)(c, 0, &mut st),
+            &[DISCARD],
+        );
+        expect(
+            f,
+            "fmi2GetIntegerStatus",
+            (api.get_integer_status)(c, 0, &mut k),
+            &[DISCARD],
+        );
+        expect(
+            f,
+            "fmi2GetStringStatus(fmi2PendingStatus)",
+            (api.get_string_status)(c, 1, &mut p),
+            &[DISCARD],
+        );
+        expect(
+            f,
+            "fmi2GetRealStatus(fmi2DoStepStatus)",
+            (api.get_real_status)(c, 0, &mut x),
+            &[DISCARD],
+        );
+        expect(
+            f,
+            "fmi2GetBooleanStatus(fmi2DoStepStatus)",
+            (api.get_boolean_status)(c, 0, &mut k),
+            &[DISCARD],
+        );
+        expect(
+            f,
+            "fmi2GetRealStatus(fmi2LastSuccessfulTime)",
+            (api.get_real_status)(c, 2, &mut x),
+            &[OK],
+        );
+        expect(
+            f,
+            "fmi2GetBooleanStatus(fmi2Terminated)",
+            (api.get_boolean_status)(c, 3, &mut k),
+            &[OK],
+        );
+        expect(f, "fmi2CancelStep", (api.cancel_step)(c), &[DISCARD]);
+        expect(
+            f,
+            "fmi2SetRealInputDerivatives",
+            (api.set_real_input_derivatives)(c, &0, 1, &1, &0.0),
+            &[DISCARD],
+        );
+        expect(
+            f,
+            "fmi2GetRealOutputDerivatives",
+            (api.get_real_output_derivatives)(c, &0, 1, &1, &mut x),
+            &[DISCARD],
+        );
+    }
+    logged(f, "fmi2CancelStep", &["fmi2CancelStep"]);
+}
+
+/// In the error state only Reset, FreeInstance and the FMU-state functions
+/// are allowed: fmi2Terminate is refused.
+fn terminate_in_error(fmu: &Fmu, f: &mut Findings) {
+    let Some(inst) = ready(fmu, f, State::Error) else {
+        return;
+    };
+    // SAFETY: a live instance.
+    unsafe {
+        expect(
+            f,
+            "fmi2Terminate in Error",
+            (fmu.api.terminate)(inst.c),
+            &[ERROR],
+        );
+        if inst.machine() != Some(State::Error) {
+            f.wrong("the refused fmi2Terminate changed the state");
+        }
+        expect(f, "fmi2Reset in Error", (fmu.api.reset)(inst.c), &[OK]);
+    }
+}
+
+/// Resident set size of this process in bytes.
+fn rss() -> usize {
+    let statm = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
+    let pages: usize = statm
+        .split_whitespace()
+        .nth(1)
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(0);
+    // SAFETY: sysconf has no preconditions.
+    pages * unsafe { libc::sysconf(libc::_SC_PAGESIZE) } as usize
+}
+
+/// fmi2FreeInstance frees the FMU states the caller did not: GetFMUstate
+/// then FreeInstance, 2000 times, does not grow the process.
+fn free_instance_frees_states(fmu: &Fmu, f: &mut Findings) {
+    let cycle = || {
+        let Ok(inst) = Inst::new(fmu) else {
+            return;
+        };
+        let mut s: FmuState = std::ptr::null_mut();
+        // SAFETY: a live instance.
+        unsafe { (fmu.api.get_fmu_state)(inst.c, &mut s) };
+        inst.free();
+    };
+    (0..200).for_each(|_| cycle());
+    let before = rss();
+    (0..2000).for_each(|_| cycle());
+    let grown = rss().saturating_sub(before);
+    if grown > 2 << 20 {
+        f.wrong(format!(
+            "2000 GetFMUstate + FreeInstance cycles grew the process by {} kB",
+            grown >> 10
+        ));
+    }
+}
+
+/// An input a hair outside its range is clamped with a warning naming it.
+fn input_clamped(fmu: &Fmu, f: &mut Findings) {
+    let Some(mut inst) = ready(fmu, f, State::StepComplete) else {
+        return;
+    };
+    expect(
+        f,
+        "set current_speed = -1e-17",
+        inst.set_real("current_speed", -1e-17),
+        &[WARNING],
+    );
+    logged(f, "the clamp", &["current_speed", "clamped"]);
+    let (s, x) = inst.get_real("current_speed");
+    if s != OK || x != 0.0 {
+        f.wrong(format!(
+            "current_speed reads {x} ({}) after the clamp, not 0",
+            status_name(s)
+        ));
+    }
+    expect(
+        f,
+        "the next step",
+        inst.step(fmu.description.step_size),
+        &[OK],
+    );
+}
+
+/// A parameter outside its table range is refused with a message naming it.
+fn parameter_refused(fmu: &Fmu, f: &mut Findings) {
+    let Some(mut inst) = Inst::new(fmu).map_err(|e| f.wrong(e)).ok() else {
+        return;
+    };
+    expect(
+        f,
+        "set sample_time = 0",
+        inst.set_real("sample_time", 0.0),
+        &[ERROR],
+    );
+    logged(f, "the refusal", &["sample_time"]);
+    expect(
+        f,
+        "set plane_sign = 0",
+        inst.set_integer("plane_sign", 0),
+        &[ERROR],
+    );
+    logged(f, "the refusal", &["plane_sign", "one of"]);
+    expect(
+        f,
+        "set n_pitch = -1",
+        inst.set_real("n_pitch", -1.0),
+        &[ERROR],
+    );
+    if let Err(e) = inst.reach(State::StepComplete) {
+        f.wrong(format!("the refused values changed the instance: {e}"));
+    }
+}
+
+/// Empty, non-UTF-8 and null instance names: an instance and a log line.
+fn instance_names(fmu: &Fmu, f: &mut Findings) {
+    let guid = CString::new(fmu.description.guid.as_str()).unwrap();
+    let cb = crate::driver::callbacks();
+    let empty = CString::new("").unwrap();
+    let bad = CString::new(b"tr\xffp".to_vec()).unwrap();
+    for (name, p, word) in [
+        ("empty", empty.as_ptr(), "empty"),
+        ("non-UTF-8", bad.as_ptr(), "UTF-8"),
+        ("null", std::ptr::null(), "null"),
+    ] {
+        // SAFETY: valid or null strings, valid callbacks.
+        let c = unsafe { (fmu.api.instantiate)(p, 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+        if c.is_null() {
+            f.wrong(format!("a {name} instance name: no instance"));
+            continue;
+        }
+        logged(
+            f,
+            &format!("a {name} instance name"),
+            &["instanceName", word],
+        );
+        // SAFETY: the instance we got.
+        unsafe { (fmu.api.free_instance)(c) };
+    }
+}
+
+/// An FMU state pointer this instance did not hand out is refused.
+fn foreign_state_refused(fmu: &Fmu, f: &mut Findings) {
+    let (Some(a), Some(b)) = (
+        ready(fmu, f, State::StepComplete),
+        ready(fmu, f, State::StepComplete),
+    ) else {
+        return;
+    };
+    let api = fmu.api;
+    let mut s: FmuState = std::ptr::null_mut();
+    // SAFETY: live instances; the made-up pointers are never dereferenced
+    // by a correct FMU.
+    unsafe {
+        expect(
+            f,
+            "fmi2GetFMUstate",
+            (api.get_fmu_state)(a.c, &mut s),
+            &[OK],
+        );
+        expect(
+            f,
+            "another instance's state",
+            (api.set_fmu_state)(b.c, s),
+            &[ERROR],
+        );
+        expect(
+            f,
+            "a made-up state",
+            (api.set_fmu_state)(b.c, 0x1000 as FmuState),
+            &[ERROR],
+        );
+        let mut size = 0;
+        expect(
+            f,
+            "size of a made-up state",
+            (api.serialized_fmu_state_size)(b.c, 0x1000 as FmuState, &mut size),
+            &[ERROR],
+        );
+        let mut stale = s;
+        expect(
+            f,
+            "fmi2FreeFMUstate",
+            (api.free_fmu_state)(a.c, &mut s),
+            &[OK],
+        );
+        expect(
+            f,
+            "a freed state",
+            (api.set_fmu_state)(a.c, stale),
+            &[ERROR],
+        );
+        expect(
+            f,
+            "freeing it again",
+            (api.free_fmu_state)(a.c, &mut stale),
+            &[ERROR],
+        );
+    }
+}
+
+/// Every named case.
+pub const CASES: &[Case] = &[
+    Case {
+        name: "plant_huge_step_is_refused",
+        fmu: "AuvPlant",
+        run: |m, f| huge_step(m, f, &[], 1e6),
+    },
+    Case {
+        name: "plant_tiny_internal_step_is_refused",
+        fmu: "AuvPlant",
+        run: |m, f| huge_step(m, f, &[("internal_step", 1e-12)], 0.01),
+    },
+    Case {
+        name: "plant_zero_speed_huge_step_is_refused",
+        fmu: "AuvPlant",
+        run: |m, f| huge_step(m, f, &[("u_start", 0.0)], 1e300),
+    },
+    Case {
+        name: "pid_huge_step_is_refused",
+        fmu: "PidAutopilot",
+        run: |m, f| huge_step(m, f, &[], 1e300),
+    },
+    Case {
+        name: "mfc_huge_step_is_refused",
+        fmu: "ModelFollowingAutopilot",
+        run: |m, f| huge_step(m, f, &[], 1.7e308),
+    },
+    Case {
+        name: "statespace_tiny_sample_time_is_refused",
+        fmu: "StateSpace",
+        run: |m, f| {
+            let Some(mut inst) = Inst::new(m).map_err(|e| f.wrong(e)).ok() else {
+                return;
+            };
+            expect(f, "set mode = 2", inst.set_integer("mode", 2), &[OK]);
+            let s = inst.set_real("Ts", 1e-300);
+            if s != OK {
+                expect(f, "set Ts = 1e-300", s, &[ERROR]);
+                return;
+            }
+            match inst.reach(State::StepComplete) {
+                Ok(()) => expect(f, "fmi2DoStep(0, 0.1)", inst.step(0.1), &[ERROR, DISCARD]),
+                Err(e) if e.contains("fmi2Error") => {}
+                Err(e) => f.wrong(e),
+            }
+        },
+    },
+    Case {
+        name: "statespace_subprecision_step_is_not_fatal",
+        fmu: "StateSpace",
+        run: subprecision_step,
+    },
+    Case {
+        name: "mfc_subprecision_step_is_not_fatal",
+        fmu: "ModelFollowingAutopilot",
+        run: subprecision_step,
+    },
+    Case {
+        name: "pid_takes_any_step_size",
+        fmu: "PidAutopilot",
+        run: any_step_size,
+    },
+    Case {
+        name: "lqg_takes_any_step_size",
+        fmu: "LqgAutopilot",
+        run: any_step_size,
+    },
+    Case {
+        name: "heading_takes_any_step_size",
+        fmu: "HeadingAutopilot",
+        run: any_step_size,
+    },
+    Case {
+        name: "statespace_state_with_invalid_parameters_is_refused",
+        fmu: "StateSpace",
+        run: |m, f| forged_state_refused(m, f, forge_nx_13, &["nx"]),
+    },
+    Case {
+        name: "restored_non_finite_value_is_refused",
+        fmu: "*",
+        run: |m, f| forged_state_refused(m, f, forge_nan_state, &["not finite"]),
+    },
+    Case {
+        name: "model_state_layout_is_versioned",
+        fmu: "*",
+        run: |m, f| forged_state_refused(m, f, forge_model_version, &["layout"]),
+    },
+    Case {
+        name: "garbage_state_leaves_instance_usable",
+        fmu: "*",
+        run: |m, f| {
+            let Some((mut inst, bytes)) = stepped_state(m, f) else {
+                return;
+            };
+            for bad in [&bytes[..bytes.len() / 2], b"AUVFMI2S garbage", &[]] {
+                expect(
+                    f,
+                    "fmi2DeSerializeFMUstate of garbage",
+                    inst.restore(bad),
+                    &[ERROR],
+                );
+            }
+            still_usable(&mut inst, f);
+        },
+    },
+    Case {
+        name: "pid_huge_kd_pitch_gives_no_non_finite_output",
+        fmu: "PidAutopilot",
+        run: |m, f| huge_value(m, f, "kd_pitch", 1.7e308),
+    },
+    Case {
+        name: "heading_huge_yaw_rate_gives_no_non_finite_output",
+        fmu: "HeadingAutopilot",
+        run: |m, f| huge_value(m, f, "yaw_rate_meas", 1.7e308),
+    },
+    Case {
+        name: "status_functions_discard_what_is_not_available",
+        fmu: "*",
+        run: status_rules,
+    },
+    Case {
+        name: "terminate_is_refused_in_the_error_state",
+        fmu: "*",
+        run: terminate_in_error,
+    },
+    Case {
+        name: "free_instance_frees_unfreed_states",
+        fmu: "*",
+        run: free_instance_frees_states,
+    },
+    Case {
+        name: "input_a_hair_outside_its_range_is_clamped",
+        fmu: "AuvPlant",
+        run: input_clamped,
+    },
+    Case {
+        name: "parameter_outside_its_range_is_refused",
+        fmu: "PidAutopilot",
+        run: parameter_refused,
+    },
+    Case {
+        name: "bad_instance_names_are_logged",
+        fmu: "*",
+        run: instance_names,
+    },
+    Case {
+        name: "foreign_state_pointers_are_refused",
+        fmu: "*",
+        run: foreign_state_refused,
+    },
+];
+
+/// Run the case called `name` on its FMUs, each in a child.
+pub fn run(fmus: &[Fmu], name: &str, timeout: Duration) -> Result<Tally, String> {
+    let case = CASES
+        .iter()
+        .find(|c| c.name == name)
+        .ok_or_else(|| format!("no regression case {name:?}"))?;
+    let mut tally = Tally::default();
+    for fmu in fmus {
+        let id = &fmu.description.model_identifier;
+        if case.fmu != "*" && case.fmu != id {
+            continue;
+        }
+        let outcome = child::run(timeout, || {
+            let mut f = Findings::default();
+            (case.run)(fmu, &mut f);
+            f.into_text()
+        });
+        tally.add(&format!("{name} on {id}"), outcome);
+    }
+    if tally.cases == 0 {
+        return Err(format!("no FMU {} for case {name}", case.fmu));
+    }
+    Ok(tally)
+}

@@ -1,0 +1,112 @@
+//! The hostile-caller suite as tests: each runs the `auv-hostile` binary
+//! (single-threaded, it forks a child per case) on the packaged FMUs and
+//! passes when it reports 0 crashes, 0 hangs, 0 fmi2Fatal, 0 non-finite
+//! outputs with fmi2OK and 0 statuses the FMI 2.0 state table forbids.
+//!
+//! Package the FMUs first (`cargo run -p auv-harness -- package`, as
+//! `tests/run.sh` does). `AUV_HOSTILE_CASES` sets the fuzz budget per FMU
+//! (default 40 sequences of 40 calls); e.g. `AUV_HOSTILE_CASES=20000`.
+
+use std::process::Command;
+
+/// Run the suite's binary; panics with its report unless it found nothing.
+fn hostile(args: &[&str]) {
+    let out = Command::new(env!("CARGO_BIN_EXE_auv-hostile"))
+        .args(args)
+        .output()
+        .expect("the auv-hostile binary runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let summary = stdout.lines().last().unwrap_or("");
+    eprintln!("{summary}");
+    assert!(
+        out.status.success(),
+        "auv-hostile {}: {}\n{stdout}{}",
+        args.join(" "),
+        out.status,
+        stderr
+            .lines()
+            .filter(|l| l.starts_with("auv-hostile"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+}
+
+#[test]
+fn illegal_call_matrix() {
+    hostile(&["matrix"]);
+}
+
+macro_rules! fuzz {
+    ($($test:ident: $fmu:literal $(, ignore = $why:literal)?;)*) => {$(
+        #[test]
+        $(#[ignore = $why])?
+        fn $test() {
+            hostile(&["fuzz", "--fmu", $fmu]);
+        }
+    )*};
+}
+
+fuzz! {
+    fuzz_auv_plant: "AuvPlant", ignore = "needs model fix from a2-models";
+    fuzz_pid_autopilot: "PidAutopilot";
+    fuzz_lqg_autopilot: "LqgAutopilot";
+    fuzz_heading_autopilot: "HeadingAutopilot";
+    fuzz_model_following_autopilot: "ModelFollowingAutopilot";
+    fuzz_state_space: "StateSpace";
+}
+
+macro_rules! regressions {
+    ($($name:ident $(, ignore = $why:literal)?;)*) => {$(
+        #[test]
+        $(#[ignore = $why])?
+        fn $name() {
+            hostile(&["regress", stringify!($name)]);
+        }
+    )*};
+}
+
+regressions! {
+    plant_huge_step_is_refused, ignore = "needs model fix from a2-models";
+    plant_tiny_internal_step_is_refused, ignore = "needs model fix from a2-models";
+    plant_zero_speed_huge_step_is_refused, ignore = "needs model fix from a2-models";
+    pid_huge_step_is_refused, ignore = "needs model fix from a2-models";
+    mfc_huge_step_is_refused, ignore = "needs model fix from a2-models";
+    statespace_tiny_sample_time_is_refused, ignore = "needs model fix from a2-models";
+    statespace_subprecision_step_is_not_fatal;
+    mfc_subprecision_step_is_not_fatal;
+    pid_takes_any_step_size, ignore = "needs model fix from a2-models";
+    lqg_takes_any_step_size, ignore = "needs model fix from a2-models";
+    heading_takes_any_step_size, ignore = "needs model fix from a2-models";
+    statespace_state_with_invalid_parameters_is_refused;
+    restored_non_finite_value_is_refused;
+    model_state_layout_is_versioned;
+    garbage_state_leaves_instance_usable;
+    pid_huge_kd_pitch_gives_no_non_finite_output;
+    heading_huge_yaw_rate_gives_no_non_finite_output;
+    status_functions_discard_what_is_not_available;
+    terminate_is_refused_in_the_error_state;
+    free_instance_frees_unfreed_states;
+    input_a_hair_outside_its_range_is_clamped;
+    parameter_outside_its_range_is_refused;
+    bad_instance_names_are_logged;
+    foreign_state_pointers_are_refused;
+}
+
+/// Every named case of the runner has a test here.
+#[test]
+fn every_regression_case_has_a_test() {
+    let out = Command::new(env!("CARGO_BIN_EXE_auv-hostile"))
+        .arg("list")
+        .output()
+        .expect("the auv-hostile binary runs");
+    let listed = String::from_utf8_lossy(&out.stdout);
+    let here = include_str!("suite.rs");
+    for line in listed.lines() {
+        let name = line.split_whitespace().next().unwrap_or("");
+        assert!(
+            here.contains(&format!("    {name}")),
+            "no test for regression case {name}"
+        );
+    }
+}

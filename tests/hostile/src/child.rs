@@ -22,7 +22,13 @@ pub enum Outcome {
     Hung,
 }
 
-/// `f` in a child process; its result comes back through a pipe.
+/// How much longer than its CPU limit a child may take in wall-clock time
+/// (blocked or starved by a loaded machine) before it counts as hung.
+const WALL_FACTOR: u32 = 6;
+
+/// `f` in a child process; its result comes back through a pipe. A hang is
+/// `timeout` of CPU time (`RLIMIT_CPU`, so a busy machine does not make a
+/// slow case look hung) or `WALL_FACTOR` times that in wall-clock time.
 pub fn run(timeout: Duration, f: impl FnOnce() -> String) -> Outcome {
     let mut fds = [0; 2];
     // SAFETY: a two-element array for pipe(2).
@@ -39,6 +45,13 @@ pub fn run(timeout: Duration, f: impl FnOnce() -> String) -> Outcome {
         // SAFETY: in the child: close the parent's end, report, leave
         // without running the parent's exit handlers.
         unsafe { libc::close(read_end) };
+        let secs = timeout.as_secs().max(1) as libc::rlim_t;
+        let cpu = libc::rlimit {
+            rlim_cur: secs,
+            rlim_max: secs + 1,
+        };
+        // SAFETY: a valid rlimit; past it the kernel sends SIGXCPU.
+        unsafe { libc::setrlimit(libc::RLIMIT_CPU, &cpu) };
         let text = catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| {
             "suite-panic the suite's own code panicked in this case (see stderr)".into()
         });
@@ -55,7 +68,7 @@ pub fn run(timeout: Duration, f: impl FnOnce() -> String) -> Outcome {
     }
     // SAFETY: the parent keeps only the read end.
     unsafe { libc::close(write_end) };
-    let deadline = Instant::now() + timeout;
+    let deadline = Instant::now() + timeout * WALL_FACTOR;
     let mut out = Vec::new();
     let mut buf = [0u8; 4096];
     let finished = loop {
@@ -92,6 +105,10 @@ pub fn run(timeout: Duration, f: impl FnOnce() -> String) -> Outcome {
     if !finished {
         return Outcome::Hung;
     }
+    let cpu_limit = [libc::SIGXCPU, libc::SIGKILL];
+    if libc::WIFSIGNALED(status) && cpu_limit.contains(&libc::WTERMSIG(status)) {
+        return Outcome::Hung;
+    }
     if libc::WIFSIGNALED(status) {
         return Outcome::Crashed(format!("killed by signal {}", libc::WTERMSIG(status)));
     }
@@ -118,9 +135,16 @@ mod tests {
             crash,
             Outcome::Crashed(format!("killed by signal {}", libc::SIGABRT))
         );
-        let hang = run(Duration::from_millis(200), || loop {
+        let blocked = run(Duration::from_millis(200), || loop {
             std::thread::sleep(Duration::from_millis(10));
         });
-        assert_eq!(hang, Outcome::Hung);
+        assert_eq!(blocked, Outcome::Hung, "past the wall-clock limit");
+        let busy = run(Duration::from_secs(1), || {
+            let mut x = 0u64;
+            loop {
+                x = std::hint::black_box(x.wrapping_add(1));
+            }
+        });
+        assert_eq!(busy, Outcome::Hung, "past the CPU limit");
     }
 }

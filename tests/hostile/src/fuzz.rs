@@ -5,7 +5,8 @@
 //! checksum. A case is one sequence on one instance in a child; it fails on
 //! a crash, a hang, any fmi2Fatal, or a Real output read back with fmi2OK
 //! that is not finite. The seed of each case is printed with any finding,
-//! so `auv-hostile fuzz --seed S --cases 1` replays it.
+//! so `auv-hostile fuzz --fmu ID --seed S --cases 1` replays it
+//! (`AUV_HOSTILE_TRACE=1` prints each call as it returns, for a hang).
 
 use crate::child;
 use crate::driver::{callbacks, last_log, Inst};
@@ -182,8 +183,11 @@ impl Ctx<'_, '_> {
         if status == FATAL {
             self.findings.fatal(format!("{call}: {}", last_log()));
         }
-        self.trail
-            .push(format!("{call} -> {}", status_name(status)));
+        let line = format!("{call} -> {}", status_name(status));
+        if std::env::var_os("AUV_HOSTILE_TRACE").is_some() {
+            eprintln!("{line}");
+        }
+        self.trail.push(line);
     }
 
     /// Read every Real output; count non-finite ones returned with fmi2OK.

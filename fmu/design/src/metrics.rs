@@ -30,6 +30,10 @@ pub struct StepMetrics {
 
 /// Response of output `output` of the continuous system to a unit step on input `input`,
 /// sampled every `dt` from 0 to `t_end` (inclusive). Zero initial state.
+///
+/// # Panics
+/// If the ZOH at `dt` cannot be formed (`dt` negative or not finite, or the system overflows
+/// over `dt`): this is a design-time helper for known systems, not reachable from an FMU.
 pub fn step_response(
     sys: &StateSpace,
     input: usize,
@@ -37,7 +41,8 @@ pub fn step_response(
     t_end: f64,
     dt: f64,
 ) -> (Vec<f64>, Vec<f64>) {
-    let (ad, bd) = zoh(&sys.a, &sys.b.columns(input, 1).into_owned(), dt);
+    let (ad, bd) = zoh(&sys.a, &sys.b.columns(input, 1).into_owned(), dt)
+        .unwrap_or_else(|e| panic!("step_response: ZOH at dt = {dt}: {e}"));
     discrete_step_loop(
         &ad,
         &bd,

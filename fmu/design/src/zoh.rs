@@ -7,6 +7,48 @@
 //! `c2d(…, 'zoh')` compute.
 
 use nalgebra::DMatrix;
+use std::fmt;
+
+/// Why a matrix exponential or ZOH cannot be computed. Every input gives a
+/// result or one of these, never a panic or an endless loop (the FMUs call
+/// [`zoh`] with whatever step a master asks for).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ZohError {
+    /// The matrix to exponentiate is not square.
+    NotSquare { rows: usize, cols: usize },
+    /// `B` does not have as many rows as `A`.
+    Dimensions { a: usize, b: usize },
+    /// The sample time is negative or not finite.
+    SampleTime(f64),
+    /// An entry of `A·t`, `B·t` or of the exponential is not finite (overflow).
+    NotFinite,
+}
+
+impl fmt::Display for ZohError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ZohError::NotSquare { rows, cols } => {
+                write!(f, "the matrix is {rows}×{cols}, not square")
+            }
+            ZohError::Dimensions { a, b } => {
+                write!(f, "B has {b} rows, A has {a}")
+            }
+            ZohError::SampleTime(t) => {
+                write!(f, "the sample time {t} is negative or not finite")
+            }
+            ZohError::NotFinite => write!(
+                f,
+                "the exponential is not finite (A·t, B·t or e^(A·t) overflows)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ZohError {}
+
+fn all_finite(m: &DMatrix<f64>) -> bool {
+    m.iter().all(|x| x.is_finite())
+}
 
 /// Padé [13/13] coefficients (Higham 2005, "The scaling and squaring method for the matrix
 /// exponential revisited").
@@ -41,16 +83,27 @@ fn norm1(a: &DMatrix<f64>) -> f64 {
 /// explicit: the matrix is scaled by `2⁻ˢ` until `‖A‖₁ ≤ θ₁₃`, the Padé approximant is formed with
 /// six matrix products and one LU solve, and the result is squared `s` times.
 ///
-/// # Panics
-/// If `a` is not square.
-pub fn expm(a: &DMatrix<f64>) -> DMatrix<f64> {
-    assert_eq!(a.nrows(), a.ncols(), "expm: matrix must be square");
+/// An error if `a` is not square or the input or result is not finite; the
+/// number of squarings is at most about 1030 (the exponent range of `f64`).
+pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ZohError> {
+    if a.nrows() != a.ncols() {
+        return Err(ZohError::NotSquare {
+            rows: a.nrows(),
+            cols: a.ncols(),
+        });
+    }
+    if !all_finite(a) {
+        return Err(ZohError::NotFinite);
+    }
     let n = a.nrows();
     let id = DMatrix::<f64>::identity(n, n);
     if n == 0 {
-        return id;
+        return Ok(id);
     }
     let nrm = norm1(a);
+    if !nrm.is_finite() {
+        return Err(ZohError::NotFinite);
+    }
     let s = if nrm > THETA13 {
         (nrm / THETA13).log2().ceil().max(0.0) as i32
     } else {
@@ -74,36 +127,83 @@ pub fn expm(a: &DMatrix<f64>) -> DMatrix<f64> {
         + &id * b[0];
     let num = &v + &u;
     let den = &v - &u;
-    let mut r = den
-        .lu()
-        .solve(&num)
-        .expect("expm: Padé denominator is nonsingular for ‖A‖₁ ≤ θ₁₃");
+    // Nonsingular for ‖A‖₁ ≤ θ₁₃ (Higham 2005); refused rather than trusted.
+    let mut r = den.lu().solve(&num).ok_or(ZohError::NotFinite)?;
     for _ in 0..s {
         r = &r * &r;
+        if !all_finite(&r) {
+            return Err(ZohError::NotFinite);
+        }
     }
-    r
+    Ok(r)
 }
 
 /// Zero-order-hold discretization of `x' = A x + B u` with sample time `t`: returns `(Ad, Bd)`
-/// with `Ad = e^{At}` and `Bd = ∫₀ᵗ e^{Aτ} dτ · B`.
-///
-/// # Panics
-/// If the dimensions of `a` and `b` do not agree or `t` is not positive and finite.
-pub fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, t: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+/// with `Ad = e^{At}` and `Bd = ∫₀ᵗ e^{Aτ} dτ · B`; `t = 0` gives `(I, 0)`.
+/// An error if the dimensions of `a` and `b` do not agree, `t` is negative or
+/// not finite, or the result overflows.
+pub fn zoh(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    t: f64,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), ZohError> {
     let n = a.nrows();
     let m = b.ncols();
-    assert_eq!(a.ncols(), n, "zoh: A must be square");
-    assert_eq!(b.nrows(), n, "zoh: B must have as many rows as A");
-    assert!(
-        t.is_finite() && t > 0.0,
-        "zoh: sample time must be positive"
-    );
+    if a.ncols() != n {
+        return Err(ZohError::NotSquare {
+            rows: n,
+            cols: a.ncols(),
+        });
+    }
+    if b.nrows() != n {
+        return Err(ZohError::Dimensions { a: n, b: b.nrows() });
+    }
+    if !(t.is_finite() && t >= 0.0) {
+        return Err(ZohError::SampleTime(t));
+    }
     let mut blk = DMatrix::<f64>::zeros(n + m, n + m);
     blk.view_mut((0, 0), (n, n)).copy_from(&(a * t));
     blk.view_mut((0, n), (n, m)).copy_from(&(b * t));
-    let e = expm(&blk);
-    (
+    let e = expm(&blk)?;
+    Ok((
         e.view((0, 0), (n, n)).into_owned(),
         e.view((0, n), (n, m)).into_owned(),
-    )
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn degenerate_input_gives_an_error_or_the_exact_limit_never_a_panic() {
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, -1.0]);
+        let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+        let (ad, bd) = zoh(&a, &b, 0.0).unwrap();
+        assert_eq!(ad, DMatrix::identity(2, 2));
+        assert_eq!(bd, DMatrix::zeros(2, 1));
+        assert!(zoh(&a, &b, 5e-324).is_ok());
+        for t in [-1.0, f64::NAN, f64::INFINITY] {
+            assert!(
+                matches!(zoh(&a, &b, t), Err(ZohError::SampleTime(_))),
+                "t = {t}"
+            );
+        }
+        // A·t overflows, or e^(A·t) does: errors, quickly.
+        assert_eq!(zoh(&a, &b, 1.7e308), Err(ZohError::NotFinite));
+        let big = DMatrix::from_element(2, 2, 1e300);
+        assert_eq!(zoh(&big, &b, 0.01), Err(ZohError::NotFinite));
+        assert_eq!(
+            expm(&DMatrix::from_element(1, 1, f64::NAN)),
+            Err(ZohError::NotFinite)
+        );
+        assert!(matches!(
+            zoh(&a, &DMatrix::zeros(3, 1), 0.1),
+            Err(ZohError::Dimensions { a: 2, b: 3 })
+        ));
+        assert!(matches!(
+            expm(&DMatrix::zeros(2, 3)),
+            Err(ZohError::NotSquare { rows: 2, cols: 3 })
+        ));
+    }
 }

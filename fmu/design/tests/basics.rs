@@ -8,13 +8,13 @@ fn expm_matches_closed_forms() {
     // Rotation generator: exp([[0, w], [−w, 0]] t) = [[cos, sin], [−sin, cos]], large norm
     // to exercise scaling and squaring.
     let w = 37.0;
-    let e = expm(&DMatrix::from_row_slice(2, 2, &[0.0, w, -w, 0.0]));
+    let e = expm(&DMatrix::from_row_slice(2, 2, &[0.0, w, -w, 0.0])).unwrap();
     let want = DMatrix::from_row_slice(2, 2, &[w.cos(), w.sin(), -w.sin(), w.cos()]);
     assert!((e - want).norm() < 1e-12);
     // Nilpotent: exp(N) = I + N + N²/2.
     let n = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 2.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0]);
     let want = DMatrix::identity(3, 3) + &n + &n * &n * 0.5;
-    assert!((expm(&n) - want).norm() < 1e-14);
+    assert!((expm(&n).unwrap() - want).norm() < 1e-14);
 }
 
 #[test]
@@ -22,7 +22,7 @@ fn zoh_of_double_integrator() {
     let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
     let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
     let t = 0.3;
-    let (ad, bd) = zoh(&a, &b, t);
+    let (ad, bd) = zoh(&a, &b, t).unwrap();
     assert!((ad - DMatrix::from_row_slice(2, 2, &[1.0, t, 0.0, 1.0])).norm() < 1e-15);
     assert!((bd - DMatrix::from_row_slice(2, 1, &[t * t / 2.0, t])).norm() < 1e-15);
 }

@@ -162,7 +162,7 @@ fn zero_weighted_uncontrollable_modes_at_zero() {
         let zeros = s.poles.iter().filter(|z| z.norm() < 1e-6).count();
         assert_eq!(zeros, 3, "{:?}", s.poles);
         // Discrete: ZOH of the same system, modes at z = 1.
-        let (ad, bd) = zoh(&a, &b, 0.1);
+        let (ad, bd) = zoh(&a, &b, 0.1).unwrap();
         let d = dlqr(&ad, &bd, &q, &r).unwrap();
         assert!(d.complete);
         assert!(
@@ -246,7 +246,7 @@ fn model_following_composite_with_integrators() {
         prev = err;
     }
     // Discrete version (ZOH at 0.1 s): modes at z = 1.
-    let (ad, bd) = zoh(&a, &b, 0.1);
+    let (ad, bd) = zoh(&a, &b, 0.1).unwrap();
     let d = dlqr(&ad, &bd, &q, &r).unwrap();
     assert!(d.residual < 1e-9);
     if d.complete {
@@ -403,7 +403,7 @@ fn unobservable_jordan_chain_at_zero() {
     let r = DMatrix::from_element(1, 1, 0.7);
     let sub = |m: &DMatrix<f64>| m.view((0, 0), (2, 2)).into_owned();
     let s2 = lqr(&sub(&a), &b.rows(0, 2).into_owned(), &sub(&q), &r).unwrap();
-    let (ad, bd) = zoh(&a, &b, 0.1);
+    let (ad, bd) = zoh(&a, &b, 0.1).unwrap();
     let d2 = dlqr(&sub(&ad), &bd.rows(0, 2).into_owned(), &sub(&q), &r).unwrap();
     assert!(
         ad.view((0, 2), (2, 2)).norm() == 0.0,

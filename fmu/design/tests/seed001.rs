@@ -41,7 +41,7 @@ fn continuous_model() -> (DMatrix<f64>, DMatrix<f64>) {
 
 fn sys() -> (DMatrix<f64>, DMatrix<f64>) {
     let (a, b) = continuous_model();
-    zoh(&a, &b, 0.2)
+    zoh(&a, &b, 0.2).unwrap()
 }
 
 /// `|x − printed| ≤ half a unit of the last printed digit`.

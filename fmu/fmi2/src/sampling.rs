@@ -1,10 +1,26 @@
 //! The clock of a sampled-data controller that runs inside co-simulation
-//! steps: it samples at t0 + k·Ts (t0 the first communication point) and
-//! publishes the command computed at a sample at the next sample instant,
-//! so its outputs have no direct feedthrough. The communication step must
-//! divide the sample time.
+//! steps of any length: it samples at `t_k = t0 + k·Ts` (`t0` the first
+//! communication point; each instant is computed from `k`, never as a
+//! running sum, so long runs do not drift) and publishes the command
+//! computed at `t_k` at `t_{k+1}`, so its outputs have no direct feedthrough.
+//!
+//! A step `[t, t + h)` runs every sample instant inside it, in order, with
+//! the inputs as held over the step, and publishes at its end when `t + h` is
+//! a sample instant; between instants the outputs hold. An instant within
+//! round-off (`1e-9·max(Ts, |t|)`) of `t + h` belongs to the next step: with
+//! `h = Ts` every step samples once at its start and publishes at its end;
+//! with `h = Ts/k` one step in `k` samples; with `h = m·Ts` a step samples
+//! `m` times. At most [`MAX_SAMPLES_PER_STEP`] samples run in one step: a
+//! longer step is refused before anything runs.
 
+use crate::model::Step;
 use crate::snapshot::{Reader, Writer};
+use crate::variables::Store;
+
+/// The most sample instants one communication step may span: 10^5 (5000 s
+/// at a 0.05 s sample time), so one call never takes more than a fraction of
+/// a second; a longer step is refused with a message naming this limit.
+pub const MAX_SAMPLES_PER_STEP: u64 = 100_000;
 
 /// Sample count and first communication point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -13,41 +29,82 @@ pub struct SampleClock {
     samples: u64,
 }
 
-/// What a step `[t, t + h]` asks of the controller.
+/// What the controller does in one step, in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Tick {
-    /// `t` is a sample instant: read the inputs and compute the next command.
-    pub sample: bool,
-    /// `t + h` is the next sample instant: publish the command computed last.
-    pub publish: bool,
+pub enum Action {
+    /// A sample instant (or the end of the step) has come: publish the command
+    /// computed at the sample before.
+    Publish,
+    /// Read the inputs and compute the next command.
+    Sample,
+}
+
+/// The sample instants a step runs: `first .. first + count`, then whether
+/// the step ends on the next instant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Plan {
+    pub first: u64,
+    pub count: u64,
+    pub publish_at_end: bool,
+}
+
+impl Plan {
+    /// The step's actions: at each instant `k` inside it, `Publish` (from the
+    /// second instant of the run on: instant `k` publishes sample `k − 1`) and
+    /// `Sample`; then `Publish` if the step ends on an instant.
+    pub fn actions(self) -> impl Iterator<Item = Action> {
+        (self.first..self.first + self.count)
+            .flat_map(|k| {
+                (k > 0)
+                    .then_some(Action::Publish)
+                    .into_iter()
+                    .chain([Action::Sample])
+            })
+            .chain(self.publish_at_end.then_some(Action::Publish))
+    }
 }
 
 impl SampleClock {
-    /// Advance over the step `[t, t + h]` at sample time `ts`; an error when
-    /// an instant was skipped or the step would pass one.
-    pub fn tick(&mut self, t: f64, h: f64, ts: f64) -> Result<Tick, String> {
-        let t0 = *self.t0.get_or_insert(t);
+    /// The plan of the step `[t, t + h]` at sample time `ts`, and the clock
+    /// advanced past it. An error (nothing changed) when the step spans more
+    /// than [`MAX_SAMPLES_PER_STEP`] instants.
+    pub fn advance(&mut self, t: f64, h: f64, ts: f64) -> Result<Plan, String> {
+        let t0 = self.t0.unwrap_or(t);
         let tol = 1e-9 * ts.max(t.abs());
         let instant = |k: u64| t0 + k as f64 * ts;
-        let sample = (t - instant(self.samples)).abs() <= tol;
-        if sample {
-            self.samples += 1;
-        } else if t > instant(self.samples) + tol {
-            return Err(format!(
-                "sample instant t = {} was skipped (now t = {t}): the communication step must be sample_time/k",
-                instant(self.samples)
-            ));
+        let end = t + h - tol;
+        let refuse = || {
+            format!(
+                "a communication step of h = {h} s from t = {t} spans more than {MAX_SAMPLES_PER_STEP} \
+                 sample instants of sample_time = {ts} s (MAX_SAMPLES_PER_STEP): use a shorter communication step"
+            )
+        };
+        // Bound the work from the closed form, before counting exactly.
+        let estimate = ((end - t0) / ts).ceil() - self.samples as f64;
+        if estimate.is_nan() || estimate > MAX_SAMPLES_PER_STEP as f64 {
+            return Err(refuse());
         }
-        let next = instant(self.samples);
-        if t + h > next + tol {
-            return Err(format!(
-                "communication step h = {h} from t = {t} passes the sample instant {next} (sample_time = {ts}): use h = sample_time/k"
-            ));
+        // The first instant at or after the end: from the estimate, then
+        // exactly (a few iterations; both loops are bounded).
+        let cap = self.samples.saturating_add(MAX_SAMPLES_PER_STEP + 1);
+        let mut next = self.samples.saturating_add(estimate.max(0.0) as u64);
+        while next > self.samples && instant(next - 1) >= end {
+            next -= 1;
         }
-        Ok(Tick {
-            sample,
-            publish: (t + h - next).abs() <= tol,
-        })
+        while next < cap && instant(next) < end {
+            next += 1;
+        }
+        if next - self.samples > MAX_SAMPLES_PER_STEP {
+            return Err(refuse());
+        }
+        let plan = Plan {
+            first: self.samples,
+            count: next - self.samples,
+            publish_at_end: (t + h - instant(next)).abs() <= tol,
+        };
+        self.t0 = Some(t0);
+        self.samples = next;
+        Ok(plan)
     }
 
     pub fn save(&self, out: &mut Writer) {
@@ -58,6 +115,9 @@ impl SampleClock {
     pub fn restore(input: &mut Reader) -> Result<Self, String> {
         let samples = input.u64()?;
         let t0 = input.f64()?;
+        if t0.is_infinite() {
+            return Err(format!("FMU state has a sample clock origin t0 = {t0}"));
+        }
         Ok(SampleClock {
             t0: (!t0.is_nan()).then_some(t0),
             samples,
@@ -65,40 +125,130 @@ impl SampleClock {
     }
 }
 
+/// A sampled-data controller: what it does at a sample instant and at a
+/// publication, and its clock; [`Sampled::step`] is its whole `do_step`.
+pub trait Sampled {
+    fn clock(&mut self) -> &mut SampleClock;
+    /// Read the inputs in the store and compute the next command (not yet an output).
+    fn sample(&mut self, store: &Store, ts: f64);
+    /// Write the command computed at the last sample (and the state shown with it) to the outputs.
+    fn publish(&self, store: &mut Store);
+
+    /// The step `[t, t + h]` at sample time `ts`: every action of its [`Plan`],
+    /// or fmi2Discard (nothing run) for a step of more than
+    /// [`MAX_SAMPLES_PER_STEP`] samples.
+    fn step(&mut self, store: &mut Store, t: f64, h: f64, ts: f64) -> Step {
+        let plan = match self.clock().advance(t, h, ts) {
+            Ok(plan) => plan,
+            Err(reason) => return Step::Discard { reached: t, reason },
+        };
+        for action in plan.actions() {
+            match action {
+                Action::Publish => self.publish(store),
+                Action::Sample => self.sample(store, ts),
+            }
+        }
+        Step::Done
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use Action::*;
+
+    /// The actions of steps `h` from `t = 1` at sample time `ts`.
+    fn run(steps: &[f64], ts: f64) -> Vec<Vec<Action>> {
+        let mut c = SampleClock::default();
+        let mut t = 1.0;
+        steps
+            .iter()
+            .map(|&h| {
+                let plan = c.advance(t, h, ts).unwrap();
+                t += h;
+                plan.actions().collect()
+            })
+            .collect()
+    }
 
     #[test]
     fn samples_every_k_steps_and_publishes_at_the_next_instant() {
-        let mut c = SampleClock::default();
-        let ticks: Vec<Tick> = (0..6)
-            .map(|k| c.tick(1.0 + k as f64 * 0.05, 0.05, 0.1).unwrap())
-            .collect();
-        let s: Vec<(bool, bool)> = ticks.iter().map(|t| (t.sample, t.publish)).collect();
         assert_eq!(
-            s,
+            run(&[0.05; 4], 0.1),
             [
-                (true, false),
-                (false, true),
-                (true, false),
-                (false, true),
-                (true, false),
-                (false, true)
+                vec![Sample],
+                vec![Publish],
+                vec![Publish, Sample],
+                vec![Publish]
+            ]
+        );
+        assert_eq!(
+            run(&[0.1; 3], 0.1),
+            [
+                vec![Sample, Publish],
+                vec![Publish, Sample, Publish],
+                vec![Publish, Sample, Publish]
             ]
         );
     }
 
     #[test]
-    fn a_step_across_an_instant_is_an_error() {
+    fn a_step_across_instants_samples_each_of_them() {
+        // 0.25 from t0: instants 0, 0.1, 0.2 inside; ends between instants. Then
+        // [0.25, 0.3) ends on instant 3, [0.3, 0.4) samples it and ends on instant 4.
+        assert_eq!(
+            run(&[0.25, 0.05, 0.1], 0.1),
+            [
+                vec![Sample, Publish, Sample, Publish, Sample],
+                vec![Publish],
+                vec![Publish, Sample, Publish]
+            ]
+        );
+    }
+
+    #[test]
+    fn instants_are_t0_plus_k_ts_after_any_sequence_of_steps() {
+        // 0.003 s steps at Ts = 0.01: the sample instants are the first
+        // communication points at or after each t0 + k·Ts.
+        let ts = 0.01;
         let mut c = SampleClock::default();
-        c.tick(0.0, 0.1, 0.2).unwrap();
-        assert!(c
-            .tick(0.1, 0.15, 0.2)
-            .unwrap_err()
-            .contains("passes the sample instant"));
+        let (t0, h) = (0.5, 0.003);
+        let mut sampled_at = Vec::new();
+        for n in 0..1000u32 {
+            let t = t0 + n as f64 * h;
+            let plan = c.advance(t, h, ts).unwrap();
+            sampled_at.extend((0..plan.count).map(|_| t));
+        }
+        for (k, &t) in sampled_at.iter().enumerate() {
+            let instant = t0 + k as f64 * ts;
+            assert!(t <= instant + 1e-12 && instant < t + h, "sample {k} at {t}");
+        }
+        assert_eq!(sampled_at.len(), 300);
+    }
+
+    #[test]
+    fn a_step_that_does_not_advance_time_samples_nothing() {
         let mut c = SampleClock::default();
-        c.tick(0.0, 0.2, 0.2).unwrap();
-        assert!(c.tick(0.4, 0.2, 0.2).unwrap_err().contains("was skipped"));
+        c.advance(0.0, 0.1, 0.1).unwrap();
+        let plan = c.advance(0.1, 0.0, 0.1).unwrap();
+        assert_eq!(plan.count, 0);
+        assert!(plan.publish_at_end);
+        assert_eq!(c.advance(0.1, 0.1, 0.1).unwrap().count, 1);
+    }
+
+    #[test]
+    fn a_step_of_unbounded_work_is_refused_and_changes_nothing() {
+        let mut c = SampleClock::default();
+        c.advance(0.0, 0.05, 0.05).unwrap();
+        let before = c;
+        for h in [1e300, f64::MAX, 1e4] {
+            let e = c.advance(0.05, h, 0.05).unwrap_err();
+            assert!(e.contains("MAX_SAMPLES_PER_STEP"), "{e}");
+            assert_eq!(c, before);
+        }
+        // A sample time of 1e-300 s: every step is unbounded work.
+        assert!(c.advance(0.05, 0.05, 1e-300).is_err());
+        let plan = c.advance(0.05, 0.05 * 1000.0, 0.05).unwrap();
+        assert_eq!(plan.count, 1000);
     }
 }

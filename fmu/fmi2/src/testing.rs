@@ -7,7 +7,7 @@ use crate::instance::Instance;
 use crate::logger::Logger;
 use crate::model::Model;
 use crate::types::{Boolean, CallbackFunctions, Component, Integer, Real, Status, ValueReference};
-use crate::variables::{vr_by_name, Kind, Value, Variable};
+use crate::variables::{vr_by_name, Causality, Kind, Start, Value, Variable, Vr};
 use crate::ModelInfo;
 use std::ffi::{c_char, c_int, CString};
 
@@ -40,8 +40,19 @@ pub fn initialized<M: Model>(settings: &[(&str, f64)]) -> Result<Instance<M>, St
 
 /// Every Real of the instance, as bits.
 fn reals<M: Model>(inst: &mut Instance<M>) -> Result<Vec<u64>, String> {
-    let vrs: Vec<u32> = (0..M::VARIABLES.len() as u32)
-        .filter(|&i| M::VARIABLES[i as usize].kind == Kind::Real)
+    real_bits(inst, |_| true)
+}
+
+/// The bits of every Real variable `pick` selects, in table order.
+fn real_bits<M: Model>(
+    inst: &mut Instance<M>,
+    pick: fn(&Variable) -> bool,
+) -> Result<Vec<u64>, String> {
+    let vrs: Vec<Vr> = (0..M::VARIABLES.len() as Vr)
+        .filter(|&i| {
+            let v = &M::VARIABLES[i as usize];
+            v.kind == Kind::Real && pick(v)
+        })
         .collect();
     let mut out = Vec::with_capacity(vrs.len());
     inst.get("get", Kind::Real, &vrs, &mut |_, v| {
@@ -202,4 +213,154 @@ impl CAbi {
         assert_eq!(status, Status::Ok, "get {name}");
         x
     }
+}
+
+/// SplitMix64 in [0, 1): reproducible random points for the checks below.
+fn uniform(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// For an FMU that provides directional derivatives: the sparsity its
+/// `ModelStructure/Outputs` declares is true. At `points` random points
+/// (every Real input drawn within its range, or within `spread·(1 + |start|)`
+/// of its start value, then a step of `h` to move the states), the
+/// derivative of each output with respect to every known (input or state)
+/// its `dependencies` leave out must be exactly zero. A state output is its
+/// own state: that known is implied. Returns the number of zeros checked.
+pub fn declared_zeros_are_computed_zeros<M: Model>(
+    settings: &[(&str, f64)],
+    spread: f64,
+    h: f64,
+    points: usize,
+) -> Result<usize, String> {
+    let table = M::VARIABLES;
+    let by_index = |vr: usize| table[vr].name;
+    let inputs: Vec<Vr> = (0..table.len() as Vr)
+        .filter(|&i| {
+            let v = &table[i as usize];
+            v.causality == Causality::Input && v.kind == Kind::Real
+        })
+        .collect();
+    let states: Vec<Vr> = table
+        .iter()
+        .filter_map(|v| v.derivative_of)
+        .filter_map(|s| vr_by_name(table, s))
+        .collect();
+    let knowns: Vec<Vr> = inputs.iter().chain(&states).copied().collect();
+    let mut inst = initialized::<M>(settings)?;
+    let mut rng = 0x5eed_u64;
+    let mut checked = 0;
+    for point in 0..points {
+        for &vr in &inputs {
+            let v = &table[vr as usize];
+            let start = match v.start {
+                Start::Real(x) => x,
+                _ => 0.0,
+            };
+            let half = spread * (1.0 + start.abs());
+            let lo = v.min.unwrap_or(f64::NEG_INFINITY).max(start - half);
+            let hi = v.max.unwrap_or(f64::INFINITY).min(start + half);
+            let x = lo + (hi - lo) * uniform(&mut rng);
+            inst.set("set", Kind::Real, &[vr], &[Value::Real(x)])
+                .map_err(|f| f.message)?;
+        }
+        inst.do_step(point as f64 * h, h).map_err(|f| f.message)?;
+        for (o, v) in table.iter().enumerate() {
+            let Some(deps) = v.dependencies else { continue };
+            for &k in &knowns {
+                let name = by_index(k as usize);
+                if deps.contains(&name) || name == v.name {
+                    continue;
+                }
+                let mut d = [f64::NAN];
+                inst.directional_derivative(&[o as Vr], &[k], &[1.0], &mut d)
+                    .map_err(|f| f.message)?;
+                if d[0] != 0.0 {
+                    return Err(format!(
+                        "d {} / d {name} = {} at t = {}, but {} declares dependencies {deps:?}",
+                        v.name,
+                        d[0],
+                        (point + 1) as f64 * h,
+                        v.name
+                    ));
+                }
+                checked += 1;
+            }
+        }
+    }
+    Ok(checked)
+}
+
+/// Every Real output's bits (what a master can read after a step).
+fn outputs<M: Model>(inst: &mut Instance<M>) -> Result<Vec<u64>, String> {
+    real_bits(inst, |v| v.causality == Causality::Output)
+}
+
+/// A sampled controller (`fmi2::sampling`) takes any sequence of step sizes.
+/// Run A steps `steps` from t = 0 with the Real input `input` set to `f(t)` at
+/// every communication point t. Run B steps `ts`, its input at step k set to
+/// what A held at the sample instant `t_k = k·ts` (the value set at the last
+/// communication point at or before `t_k`, within round-off). At every
+/// communication point τ of A, A's outputs must equal, bit for bit, B's after
+/// its step K − 2 (K the number of sample instants at or before τ: the
+/// command of the sample before the last instant), or the initial outputs
+/// while K < 2. Returns the number of communication points compared.
+pub fn takes_any_step_size<M: Model>(
+    settings: &[(&str, f64)],
+    ts: f64,
+    input: &str,
+    f: fn(f64) -> f64,
+    steps: &[f64],
+) -> Result<usize, String> {
+    let vr = vr_by_name(M::VARIABLES, input).ok_or_else(|| format!("no variable {input:?}"))?;
+    let set = |inst: &mut Instance<M>, x: f64| {
+        inst.set("set", Kind::Real, &[vr], &[Value::Real(x)])
+            .map_err(|f| f.message)
+    };
+    let tol = |t: f64| 1e-9 * ts.max(t.abs());
+    // Run A, with the communication points as the instance counts them.
+    let mut a = initialized::<M>(settings)?;
+    let mut points = vec![0.0];
+    let mut seen = Vec::new();
+    for &h in steps {
+        let t = *points.last().expect("starts at 0");
+        set(&mut a, f(t))?;
+        a.do_step(t, h)
+            .map_err(|e| format!("A at t = {t}, h = {h}: {}", e.message))?;
+        points.push(a.last_successful_time());
+        seen.push(outputs(&mut a)?);
+    }
+    let end = *points.last().expect("starts at 0");
+    let instants = |t: f64| ((t + tol(t)) / ts).floor() as usize + 1;
+    // Run B over every instant A reached.
+    let mut b = initialized::<M>(settings)?;
+    let mut expected = vec![outputs(&mut b)?];
+    for k in 0..instants(end) {
+        let tk = k as f64 * ts;
+        let held = points
+            .iter()
+            .rev()
+            .find(|&&t| t <= tk + tol(tk))
+            .expect("t = 0 is a point");
+        set(&mut b, f(*held))?;
+        b.do_step(tk, ts)
+            .map_err(|e| format!("B at t = {tk}: {}", e.message))?;
+        expected.push(outputs(&mut b)?);
+    }
+    for (n, got) in seen.iter().enumerate() {
+        let tau = points[n + 1];
+        let want = &expected[instants(tau).saturating_sub(1)];
+        if got != want {
+            return Err(format!(
+                "outputs at t = {tau} (after a step of {}) differ from the reference sampled at k·{ts}",
+                steps[n]
+            ));
+        }
+    }
+    Ok(seen.len())
 }

@@ -7,13 +7,13 @@
 //! Kalman predictor gain, by duality `L = dlqr(Adᵀ, Cᵀ, diag(W), diag(V))ᵀ` with
 //! `C = [[0 1 0], [0 0 1]]`; the sway velocity `v` is reconstructed. The timing is that of
 //! `LqgAutopilot`: the predictor `x̂_{k+1} = Ad x̂_k + Bd u_k + L (y_k − C x̂_k)` runs at each
-//! sample instant, `u_{k+1}` is published at `t_{k+1}`, outputs have no direct feedthrough, the
-//! communication step must be `sample_time/k`.
+//! sample instant, `u_{k+1}` is published at `t_{k+1}`, outputs have no direct feedthrough, and
+//! a communication step of any length runs the sample instants inside it.
 
 pub mod variables;
 
 use auv_design::{dlqr, eigenvalues, zoh, DMatrix};
-use fmi2::sampling::SampleClock;
+use fmi2::sampling::{SampleClock, Sampled};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
@@ -43,7 +43,8 @@ pub fn wrap(x: f64) -> f64 {
 pub fn design(ac: [f64; 6], weights: [f64; 9], ts: f64) -> Result<Design, String> {
     let a = DMatrix::from_row_slice(3, 3, &[ac[0], ac[1], 0.0, ac[2], ac[3], 0.0, 0.0, 1.0, 0.0]);
     let b = DMatrix::from_row_slice(3, 1, &[ac[4], ac[5], 0.0]);
-    let (ad, bd) = zoh(&a, &b, ts);
+    let (ad, bd) = zoh(&a, &b, ts)
+        .map_err(|e| format!("the ZOH of the model (Ac, Bc) at sample_time = {ts} s: {e}"))?;
     let q = DMatrix::from_diagonal(&auv_design::DVector::from_column_slice(&weights[..3]));
     let r = DMatrix::from_element(1, 1, weights[3]);
     let lqr = dlqr(&ad, &bd, &q, &r)
@@ -142,6 +143,17 @@ impl HeadingAutopilot {
                 + d.l[i][1] * ep
         });
     }
+}
+
+impl Sampled for HeadingAutopilot {
+    fn clock(&mut self) -> &mut SampleClock {
+        &mut self.clock
+    }
+
+    fn sample(&mut self, store: &Store, _ts: f64) {
+        self.observe(store);
+        self.u = self.control(store);
+    }
 
     fn publish(&self, store: &mut Store) {
         store.set_real(DELTA_R_CMD, self.u);
@@ -206,16 +218,8 @@ impl Model for HeadingAutopilot {
         if self.design.is_none() {
             self.design = Some(design_from_store(store)?);
         }
-        let tick = self.clock.tick(t, h, store.real(SAMPLE_TIME))?;
-        if tick.sample {
-            self.observe(store);
-            self.u = self.control(store);
-        }
-        // The new command appears at the next sample instant; outputs hold until then.
-        if tick.publish {
-            self.publish(store);
-        }
-        Ok(Step::Done)
+        let ts = store.real(SAMPLE_TIME);
+        Ok(Sampled::step(self, store, t, h, ts))
     }
 
     fn save(&self, out: &mut Writer) {

@@ -101,11 +101,16 @@ pub struct Design {
 }
 
 /// `(Ad, b_scale·Bd)` of the model at `sample_time`.
-pub fn discretize(model: &Model, spec: &Spec) -> (DMatrix<f64>, DMatrix<f64>) {
+pub fn discretize(model: &Model, spec: &Spec) -> Result<(DMatrix<f64>, DMatrix<f64>), String> {
     let a = DMatrix::from_fn(3, 3, |i, j| model.ac[i][j]);
     let b = DMatrix::from_fn(3, 1, |i, _| model.bc[i]);
-    let (ad, bd) = zoh(&a, &b, spec.sample_time);
-    (ad, bd * spec.b_scale)
+    let (ad, bd) = zoh(&a, &b, spec.sample_time).map_err(|e| {
+        format!(
+            "the ZOH of the design model at sample_time = {} s: {e}",
+            spec.sample_time
+        )
+    })?;
+    Ok((ad, bd * spec.b_scale))
 }
 
 fn cz(spec: &Spec) -> DMatrix<f64> {
@@ -131,7 +136,7 @@ fn place_msg(what: &str, e: PlaceError) -> String {
 
 /// Design the gains from the model and the spec. Errors name the parameters at fault.
 pub fn design(model: &Model, spec: &Spec) -> Result<Design, String> {
-    let (ad, bd) = discretize(model, spec);
+    let (ad, bd) = discretize(model, spec)?;
     if ad.iter().chain(bd.iter()).any(|x| !x.is_finite()) {
         return Err("the discretized model is not finite: check the model parameters".into());
     }

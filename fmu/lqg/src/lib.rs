@@ -13,8 +13,10 @@
 //! `u_{k+1} = sat(−K x̂_{k+1} − M ŵ_{k+1} + N r_k)`, which is published at `t_{k+1}` (the end
 //! of the step that reaches it). So the outputs depend on past inputs only (`dependencies=""`,
 //! no algebraic loop with the plant) and the timing is exactly that of the discrete design.
-//! The communication step may be `Ts` or `Ts/k` (outputs hold between sample instants); a step
-//! that would jump over a sample instant is refused with fmi2Error.
+//! The communication step may have any length (the clock of `fmi2::sampling`): a step runs every
+//! sample instant inside it with the inputs as held over the step, and the outputs hold between
+//! instants; a step spanning more than `fmi2::sampling::MAX_SAMPLES_PER_STEP` (10^5) instants is
+//! refused with fmi2Discard before anything runs.
 //!
 //! # Units
 //!
@@ -25,15 +27,25 @@ pub mod design;
 pub mod variables;
 
 use design::{Design, Gains, Model as DesignModel, Spec};
-use fmi2::sampling::SampleClock;
+use fmi2::sampling::{SampleClock, Sampled};
+use fmi2::variables::{Causality, Value};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use std::sync::Arc;
 use variables::*;
+
+/// A design and the parameter values it was computed from.
+struct Designed {
+    parameters: Vec<Value>,
+    design: Design,
+    spec: Spec,
+}
 
 /// One instance: the design in use and the estimator state.
 #[derive(Clone)]
 pub struct LqgAutopilot {
-    design: Option<Design>,
-    spec: Option<Spec>,
+    /// Shared by the copies an FMU state takes; recomputed only when a parameter changed
+    /// (initialization runs on every read in Initialization Mode).
+    designed: Option<Arc<Designed>>,
     /// `[q̂ θ̂ ẑ ŵ]` in design units.
     xi: [f64; 4],
     /// Command applied since the last sample instant (saturated), and the pending one.
@@ -140,7 +152,7 @@ pub fn design_from_store(store: &Store) -> Result<(Design, Spec), String> {
     let (model, spec) = read_design_inputs(store)?;
     let d = if store.boolean(EXPLICIT_GAINS) {
         let given: [f64; 13] = std::array::from_fn(|i| store.real(GIVEN_K_1 + i as Vr));
-        let (ad, bd) = design::discretize(&model, &spec);
+        let (ad, bd) = design::discretize(&model, &spec)?;
         design::check(ad, bd, Gains::from_array(&given), &spec)?
     } else {
         design::design(&model, &spec)?
@@ -148,9 +160,44 @@ pub fn design_from_store(store: &Store) -> Result<(Design, Spec), String> {
     Ok((d, spec))
 }
 
+/// Every parameter's value: the design is a function of them.
+fn parameters(store: &Store) -> Vec<Value> {
+    VARIABLES
+        .iter()
+        .zip(store.values())
+        .filter(|(v, _)| v.causality == Causality::Parameter)
+        .map(|(_, x)| x.clone())
+        .collect()
+}
+
 impl LqgAutopilot {
+    /// The design for the parameters in the store: the one at hand unless a parameter changed
+    /// (or there is none: a fresh instance, or one restored from serialized FMU state).
+    fn ensure_designed(&mut self, store: &Store) -> Result<&Designed, String> {
+        let parameters = parameters(store);
+        if self
+            .designed
+            .as_ref()
+            .is_none_or(|d| d.parameters != parameters)
+        {
+            let (design, spec) = design_from_store(store)?;
+            self.length_unit = store.real(LENGTH_UNIT);
+            self.depth_gain = store.real(DEPTH_GAIN);
+            self.designed = Some(Arc::new(Designed {
+                parameters,
+                design,
+                spec,
+            }));
+        }
+        Ok(self.designed())
+    }
+
+    fn designed(&self) -> &Designed {
+        self.designed.as_ref().expect("designed before use")
+    }
+
     fn design(&self) -> &Design {
-        self.design.as_ref().expect("initialized")
+        &self.designed().design
     }
 
     /// `u = sat(−K x̂ − M ŵ + N r)`.
@@ -165,8 +212,9 @@ impl LqgAutopilot {
 
     /// One observer update with the measurements at a sample instant.
     fn observe(&mut self, store: &Store) {
-        let d = self.design.as_ref().expect("initialized");
-        let spec = self.spec.as_ref().expect("initialized");
+        let Designed {
+            design: d, spec, ..
+        } = self.designed();
         let g = &d.gains;
         let x = self.xi;
         let ez =
@@ -189,6 +237,17 @@ impl LqgAutopilot {
             *n += g.l[i][0] * ez + g.l[i][1] * eq;
         }
         self.xi = next;
+    }
+}
+
+impl Sampled for LqgAutopilot {
+    fn clock(&mut self) -> &mut SampleClock {
+        &mut self.clock
+    }
+
+    fn sample(&mut self, store: &Store, _ts: f64) {
+        self.observe(store);
+        self.u = self.control(store);
     }
 
     fn publish(&self, store: &mut Store) {
@@ -216,8 +275,7 @@ impl Model for LqgAutopilot {
 
     fn new(_store: &Store) -> Self {
         LqgAutopilot {
-            design: None,
-            spec: None,
+            designed: None,
             xi: [0.0; 4],
             u: 0.0,
             clock: SampleClock::default(),
@@ -229,7 +287,7 @@ impl Model for LqgAutopilot {
     fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
         positive(store, DELTA_MAX)?;
         finite(store, BOW_PLANE_RATIO)?;
-        let (d, spec) = design_from_store(store)?;
+        let d = &self.ensure_designed(store)?.design;
         for (i, x) in d.gains.to_array().iter().enumerate() {
             store.set_real(K_1 + i as Vr, *x);
         }
@@ -239,10 +297,6 @@ impl Model for LqgAutopilot {
             }
             store.set_real(BD + i as Vr, d.bd[(i, 0)]);
         }
-        self.length_unit = store.real(LENGTH_UNIT);
-        self.depth_gain = store.real(DEPTH_GAIN);
-        self.design = Some(d);
-        self.spec = Some(spec);
         self.xi = [
             0.0,
             0.0,
@@ -263,24 +317,9 @@ impl Model for LqgAutopilot {
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
-        if self.design.is_none() {
-            // Restored from serialized FMU state: the design is a function of the store.
-            let (d, spec) = design_from_store(store)?;
-            self.length_unit = store.real(LENGTH_UNIT);
-            self.depth_gain = store.real(DEPTH_GAIN);
-            self.design = Some(d);
-            self.spec = Some(spec);
-        }
-        let tick = self.clock.tick(t, h, store.real(SAMPLE_TIME))?;
-        if tick.sample {
-            self.observe(store);
-            self.u = self.control(store);
-        }
-        // The new command appears at the next sample instant; outputs hold until then.
-        if tick.publish {
-            self.publish(store);
-        }
-        Ok(Step::Done)
+        self.ensure_designed(store)?;
+        let ts = store.real(SAMPLE_TIME);
+        Ok(Sampled::step(self, store, t, h, ts))
     }
 
     fn save(&self, out: &mut Writer) {
@@ -298,3 +337,26 @@ impl Model for LqgAutopilot {
 }
 
 fmi2::export_fmu!(LqgAutopilot);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Initialization runs on every read in Initialization Mode (issue #10): the Riccati
+    /// design is solved again only when a parameter changed.
+    #[test]
+    fn issue10_reads_in_initialization_mode_reuse_the_design() {
+        let log = Logger::new(None, std::ptr::null_mut(), "lqg", false);
+        let mut store = Store::from_table(VARIABLES);
+        let mut m = LqgAutopilot::new(&store);
+        m.initialize(&mut store, &log).unwrap();
+        let first = Arc::clone(m.designed.as_ref().unwrap());
+        m.initialize(&mut store, &log).unwrap();
+        assert!(Arc::ptr_eq(&first, m.designed.as_ref().unwrap()));
+        store.set_real(R, 2.0 * store.real(R));
+        m.initialize(&mut store, &log).unwrap();
+        let second = m.designed.as_ref().unwrap();
+        assert!(!Arc::ptr_eq(&first, second), "R changed: designed again");
+        assert_ne!(first.design.gains.k, second.design.gains.k);
+    }
+}

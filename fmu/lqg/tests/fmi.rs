@@ -139,7 +139,7 @@ fn closed_loop(
         &[mq * ux / l / iyy, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -ux, 0.0],
     );
     let b = DMatrix::from_row_slice(3, 1, &[md * ux * ux / l / l / iyy, 0.0, 0.0]);
-    let (ad, bd) = zoh(&a, &b, 0.2);
+    let (ad, bd) = zoh(&a, &b, 0.2).unwrap();
     let bd = bd * 1.5;
     let per = (0.2 / h).round() as usize;
     let mut x = DMatrix::<f64>::zeros(3, 1);
@@ -225,10 +225,6 @@ fn sub_multiple_communication_steps_give_the_same_samples() {
             "{x:?} {y:?}"
         );
     }
-    // A step that passes a sample instant is refused.
-    let mut c = init(&seed001(true));
-    let e = c.do_step(0.0, 0.3).unwrap_err();
-    assert!(e.message.contains("sample_time"), "{}", e.message);
 }
 
 #[test]

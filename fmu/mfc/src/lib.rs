@@ -13,7 +13,10 @@
 //!   `(w q z θ; δs δbp δbs)`, a block of the full model.
 //! * [`maneuver`]: the bag of stored maneuvers (dive, rise) that generates the model commands.
 //! * The reference model `(A_m, B_m)` (`w q z θ`; `δs δbp δbs`) integrates at the FMU's
-//!   communication step with its exact ZOH (computed once per distinct step size).
+//!   communication step with its exact ZOH (computed once per distinct step size), so a step of
+//!   any length costs one ZOH; a step whose ZOH overflows (e.g. h = 1e308 s) is refused with
+//!   fmi2Discard before anything changes, and a step that does not advance time (h below the
+//!   resolution of t) is a no-op.
 //!
 //! **Timing and dependencies.** The FMI layer (`fmi2`) computes outputs only in `do_step` (and
 //! during initialization), not when an input is set between steps, so a direct feedthrough
@@ -34,8 +37,7 @@ pub mod variables;
 
 use std::sync::Arc;
 
-use auv_design::zoh;
-use auv_design::DMatrix;
+use auv_design::{zoh, DMatrix, ZohError};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use maneuver::{ModelData, Phase, Run, Settings};
 use npsauv::{Actuators, Plant, RigidBodySigns, Vehicle};
@@ -169,7 +171,8 @@ fn build(k: &Key) -> Result<Designed, String> {
     };
     let am = &d.pitch_model.a;
     let bm = &d.pitch_model.b;
-    let (ad, bd) = zoh(am, bm, PREDICTOR_STEP);
+    let (ad, bd) = zoh(am, bm, PREDICTOR_STEP)
+        .map_err(|e| format!("the ZOH of the reference model at the predictor step: {e}"))?;
     let model = ModelData {
         a: to4x4(am),
         b: to4x3(bm),
@@ -324,6 +327,40 @@ impl Mfc {
         store.set_real(MANEUVER_PHASE, phase as i32 as f64);
     }
 
+    /// Fill the ZOH cache of the reference model for a step `h`: the full model (30-state
+    /// design) or its pitch plane (19-state design). Computed once per distinct step size.
+    fn prepare_zoh(&mut self, h: f64) -> Result<(), ZohError> {
+        let d = Arc::clone(self.designed.as_ref().expect("designed at initialization"));
+        let (a, b) = (&d.design.model.a, &d.design.model.b);
+        if d.design.states == design::N30 {
+            if !matches!(&self.zoh30, Some((hh, _, _)) if *hh == h) {
+                let (ad, bd) = zoh(a, b, h)?;
+                self.zoh30 = Some((h, ad, bd));
+            }
+        } else if !matches!(&self.zoh, Some((hh, _, _)) if *hh == h) {
+            let (ad, bd) = zoh(a, b, h)?;
+            self.zoh = Some((h, to4x4(&ad), to4x3(&bd)));
+        }
+        Ok(())
+    }
+
+    /// Advance the reference model over the step [`Mfc::prepare_zoh`] prepared, with the
+    /// model commands held.
+    fn advance_model(&mut self) {
+        if self.designed().design.states == design::N30 {
+            let (_, ad, bd) = self.zoh30.as_ref().expect("prepared for this step");
+            let x = auv_design::DVector::from_column_slice(&self.xf);
+            let u = auv_design::DVector::from_column_slice(&self.um6());
+            let next = ad * x + bd * u;
+            self.xf.copy_from_slice(next.as_slice());
+            let ps = auv_design::linearize::PITCH_STATES;
+            self.xm = std::array::from_fn(|i| self.xf[ps[i]]);
+        } else {
+            let (_, ad, bd) = self.zoh.as_ref().expect("prepared for this step");
+            self.xm = maneuver::step(ad, bd, &self.xm, &self.um);
+        }
+    }
+
     fn commands(&mut self, store: &Store) -> [f64; 3] {
         let s = settings(store);
         let model = self.designed().model.clone();
@@ -455,6 +492,18 @@ impl Model for Mfc {
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<Step, String> {
         self.ensure_designed(store, log)?;
+        if h == 0.0 {
+            return Ok(Step::Done);
+        }
+        // Before anything changes: a step whose ZOH overflows is refused.
+        if let Err(e) = self.prepare_zoh(h) {
+            return Ok(Step::Discard {
+                reached: t,
+                reason: format!(
+                    "the ZOH of the reference model over a communication step of h = {h} s: {e}: use a shorter step"
+                ),
+            });
+        }
         if self.t0.is_none() {
             self.t0 = Some(t);
         }
@@ -473,35 +522,7 @@ impl Model for Mfc {
             self.run = Some(run);
             self.um = self.commands(store);
         }
-        let (ad, bd) = match self.zoh {
-            Some((hh, ad, bd)) if hh == h => (ad, bd),
-            _ => {
-                let d = self.designed();
-                let (ad, bd) = zoh(&d.design.model.a, &d.design.model.b, h);
-                let (ad, bd) = (to4x4(&ad), to4x3(&bd));
-                self.zoh = Some((h, ad, bd));
-                (ad, bd)
-            }
-        };
-        if self.designed().design.states == design::N30 {
-            let (ad, bd) = match &self.zoh30 {
-                Some((hh, ad, bd)) if *hh == h => (ad.clone(), bd.clone()),
-                _ => {
-                    let d = self.designed();
-                    let (ad, bd) = zoh(&d.design.model.a, &d.design.model.b, h);
-                    self.zoh30 = Some((h, ad.clone(), bd.clone()));
-                    (ad, bd)
-                }
-            };
-            let x = auv_design::DVector::from_column_slice(&self.xf);
-            let u = auv_design::DVector::from_column_slice(&self.um6());
-            let next = ad * x + bd * u;
-            self.xf.copy_from_slice(next.as_slice());
-            let ps = auv_design::linearize::PITCH_STATES;
-            self.xm = std::array::from_fn(|i| self.xf[ps[i]]);
-        } else {
-            self.xm = maneuver::step(&ad, &bd, &self.xm, &self.um);
-        }
+        self.advance_model();
         let before = self.run.map(|r| r.phase);
         self.um = self.commands(store);
         if let Some(r) = &self.run {

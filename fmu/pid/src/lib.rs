@@ -33,16 +33,20 @@
 //!
 //! # Timing
 //!
-//! Outputs depend only on the controller's state (`dependencies=""`, discrete): the commands
-//! computed from the sample at `t` appear at the end of the step, at `t + h`, and are held over
-//! the next step — one sample of computational delay, and no algebraic loop with the plant.
-//! A communication step `h` must be an integer multiple `m ≥ 1` of `Ts` (relative tolerance
-//! 1e-9): the FMU then runs `m` samples with the inputs as held over the step. For a faithful
-//! sampled controller choose the master's decimation so that `k·h_base = Ts` (`m = 1`).
-//! Before the first step the commands are 0.
+//! Outputs depend only on the controller's state (`dependencies=""`, discrete): the controller
+//! samples at `t_k = t0 + k·Ts` (`t0` the first communication point) and the commands computed
+//! from the sample at `t_k` appear at `t_{k+1}` — one sample of computational delay, and no
+//! algebraic loop with the plant. A communication step may have any length (the shared clock of
+//! `fmi2::sampling`): it runs every sample instant inside it with the inputs as held over the
+//! step, and the outputs hold between instants. With `h = Ts` each step samples at its start and
+//! publishes at its end; for a faithful sampled controller choose the master's decimation so
+//! that `k·h_base = Ts`. A step spanning more than `fmi2::sampling::MAX_SAMPLES_PER_STEP`
+//! (10^5) sample instants is refused with fmi2Discard before anything runs. Before the first
+//! sample instant after `t0` the commands are 0.
 
 pub mod variables;
 
+use fmi2::sampling::{SampleClock, Sampled};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
@@ -114,11 +118,25 @@ pub fn wrap(x: f64) -> f64 {
     }
 }
 
+/// The outputs, in the order of [`PidAutopilot::pending`].
+const OUTPUTS: [Vr; 7] = [
+    DELTA_S_CMD,
+    DELTA_BP_CMD,
+    DELTA_BS_CMD,
+    DELTA_R_CMD,
+    THETA_REF,
+    PITCH_INTEGRAL,
+    HEADING_INTEGRAL,
+];
+
 /// One autopilot instance's state beyond the store.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PidAutopilot {
     pitch: PidState,
     heading: PidState,
+    /// The outputs computed at the last sample, published at the next sample instant.
+    pending: [f64; 7],
+    clock: SampleClock,
 }
 
 fn name(vr: Vr) -> &'static str {
@@ -210,22 +228,13 @@ fn heading_error(store: &Store) -> f64 {
     wrap(store.real(PSI_REF) - store.real(PSI))
 }
 
-/// Communication steps per sample: `h = m·Ts` with `m ≥ 1` an integer.
-pub fn samples_per_step(h: f64, ts: f64) -> Result<usize, String> {
-    let m = (h / ts).round();
-    if m >= 1.0 && (h - m * ts).abs() <= 1e-9 * h.max(ts) {
-        Ok(m as usize)
-    } else {
-        Err(format!(
-            "communication step {h} s is not an integer multiple of parameter sample_time = {ts} s \
-             (set the instance's decimation so that its step equals sample_time)"
-        ))
+impl Sampled for PidAutopilot {
+    fn clock(&mut self) -> &mut SampleClock {
+        &mut self.clock
     }
-}
 
-impl PidAutopilot {
-    /// One sample with the inputs in the store; writes the outputs.
-    fn sample(&mut self, store: &mut Store, ts: f64) {
+    /// One sample with the inputs in the store; the outputs it computes are pending.
+    fn sample(&mut self, store: &Store, ts: f64) {
         let rate_fb = store.boolean(RATE_FEEDBACK);
         // Pitch.
         let th_ref = theta_ref(store);
@@ -248,13 +257,21 @@ impl PidAutopilot {
         let de = wrap(e - self.heading.e_prev);
         let u = self.heading.sample(&g, e, de, rate, ts, r_max);
         let delta_r = store.integer(RUDDER_SIGN) as f64 * u;
-        store.set_real(DELTA_S_CMD, delta_s);
-        store.set_real(DELTA_BP_CMD, delta_b);
-        store.set_real(DELTA_BS_CMD, delta_b);
-        store.set_real(DELTA_R_CMD, delta_r);
-        store.set_real(THETA_REF, th_ref);
-        store.set_real(PITCH_INTEGRAL, self.pitch.integral);
-        store.set_real(HEADING_INTEGRAL, self.heading.integral);
+        self.pending = [
+            delta_s,
+            delta_b,
+            delta_b,
+            delta_r,
+            th_ref,
+            self.pitch.integral,
+            self.heading.integral,
+        ];
+    }
+
+    fn publish(&self, store: &mut Store) {
+        for (&vr, &x) in OUTPUTS.iter().zip(&self.pending) {
+            store.set_real(vr, x);
+        }
     }
 }
 
@@ -282,17 +299,9 @@ impl Model for PidAutopilot {
         let th_ref = theta_ref(store);
         self.pitch = PidState::at_rest(th_ref - store.real(THETA));
         self.heading = PidState::at_rest(heading_error(store));
-        for vr in [
-            DELTA_S_CMD,
-            DELTA_BP_CMD,
-            DELTA_BS_CMD,
-            DELTA_R_CMD,
-            PITCH_INTEGRAL,
-            HEADING_INTEGRAL,
-        ] {
-            store.set_real(vr, 0.0);
-        }
-        store.set_real(THETA_REF, th_ref);
+        self.pending = [0.0, 0.0, 0.0, 0.0, th_ref, 0.0, 0.0];
+        self.clock = SampleClock::default();
+        self.publish(store);
         log.event(&format!(
             "PidAutopilot initialized: Ts = {} s, plane_sign = {}, rudder_sign = {}, depth_loop = {}",
             store.real(SAMPLE_TIME),
@@ -306,17 +315,13 @@ impl Model for PidAutopilot {
     fn do_step(
         &mut self,
         store: &mut Store,
-        _t: f64,
+        t: f64,
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
-        let ts = store.real(SAMPLE_TIME);
-        let m = samples_per_step(h, ts)?;
         check_gains(store)?;
-        for _ in 0..m {
-            self.sample(store, ts);
-        }
-        Ok(Step::Done)
+        let ts = store.real(SAMPLE_TIME);
+        Ok(Sampled::step(self, store, t, h, ts))
     }
 
     fn save(&self, out: &mut Writer) {
@@ -325,6 +330,8 @@ impl Model for PidAutopilot {
             out.f64(s.derivative);
             out.f64(s.e_prev);
         }
+        out.f64s(&self.pending);
+        self.clock.save(out);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
@@ -333,6 +340,8 @@ impl Model for PidAutopilot {
             s.derivative = input.f64()?;
             s.e_prev = input.f64()?;
         }
+        input.f64s(&mut self.pending)?;
+        self.clock = SampleClock::restore(input)?;
         Ok(())
     }
 }

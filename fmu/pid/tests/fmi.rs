@@ -183,11 +183,8 @@ fn a_step_of_m_samples_equals_m_steps_of_one() {
         out
     };
     assert_eq!(run(0.03, 4), run(0.01, 12));
-    // Not a multiple: refused.
-    let c = pitch_only(2.0, 0.5, 0.3, 10.0, 0.01);
-    assert_eq!(initialize(c), Status::Ok);
-    assert_eq!(step(c, 0.0, 0.015), Status::Error);
-    free(c);
+    // Not a multiple: the samples inside each step run (0, 0.01 | 0.02 | 0.03, 0.04 | ...).
+    assert_eq!(run(0.015, 8), run(0.01, 12));
 }
 
 #[test]
@@ -260,7 +257,7 @@ fn pitch_loop_at_1ms_reproduces_table_7_tuning_3() {
     let ts = 1e-3;
     let a = DMatrix::from_row_slice(2, 2, &[-0.1472, -0.2397, 1.0, 0.0]);
     let b = DMatrix::from_row_slice(2, 1, &[0.0589, 0.0]);
-    let (ad, bd) = zoh(&a, &b, ts);
+    let (ad, bd) = zoh(&a, &b, ts).unwrap();
     let bd = DVector::from_column_slice(bd.as_slice());
     let c = pitch_only(17.958, 3.7848, 21.242, 172.18, ts);
     set(c, "delta_s_max", 1e6);

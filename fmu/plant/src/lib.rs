@@ -19,6 +19,12 @@ pub struct AuvPlant {
     rng: u64,
 }
 
+/// The most RK4 sub-steps one communication step may take.
+pub const MAX_SUBSTEPS: u64 = 100_000;
+
+/// The smallest `internal_step` accepted [s]: far below any time constant of the vehicle.
+pub const MIN_INTERNAL_STEP: f64 = 1e-6;
+
 /// Pitch beyond which zyx Euler angles are too close to their singularity.
 const PITCH_LIMIT: f64 = 85.0 * std::f64::consts::PI / 180.0;
 
@@ -164,7 +170,12 @@ impl Model for AuvPlant {
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
         self.plant = build(store)?;
-        positive(store, INTERNAL_STEP)?;
+        let dt = positive(store, INTERNAL_STEP)?;
+        if dt < MIN_INTERNAL_STEP {
+            return Err(format!(
+                "parameter internal_step = {dt} s is below the smallest accepted, {MIN_INTERNAL_STEP} s"
+            ));
+        }
         self.rng = store.integer(NOISE_SEED) as u32 as u64;
         let mut x = [0.0; N_STATES];
         for (vr, i) in STARTS {
@@ -201,8 +212,21 @@ impl Model for AuvPlant {
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
+        if h == 0.0 {
+            return Ok(Step::Done);
+        }
         let max_dt = store.real(INTERNAL_STEP);
-        let n = ((h / max_dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let n = ((h / max_dt) * (1.0 - 1e-12)).ceil().max(1.0);
+        if n.is_nan() || n > MAX_SUBSTEPS as f64 {
+            return Ok(Step::Discard {
+                reached: t,
+                reason: format!(
+                    "a communication step of h = {h} s needs {n:.3e} RK4 sub-steps of at most internal_step = {max_dt} s; \
+                     one step takes at most {MAX_SUBSTEPS} (AuvPlant MAX_SUBSTEPS): use a shorter communication step"
+                ),
+            });
+        }
+        let n = n as usize;
         let dt = h / n as f64;
         let u = inputs(store);
         let mut x = states(store);

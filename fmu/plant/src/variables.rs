@@ -8,9 +8,6 @@ use fmi2::{vr, Variable as V, Vr};
 
 const DEG20: f64 = 0.3490658503988659;
 
-/// Outputs that are states or depend only on states: no direct feedthrough.
-const NONE: &[&str] = &[];
-
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[
     // Inputs (held constant over a communication step).
@@ -41,13 +38,13 @@ pub const VARIABLES: &[V] = &[
     V::state("delta_bp").unit("rad").describe("Port bow plane position"),
     V::state("delta_bs").unit("rad").describe("Starboard bow plane position"),
     V::state("n").unit("rpm").describe("Propeller speed"),
-    // Derived outputs, functions of the states only.
-    V::output("U", NONE).unit("m/s").describe("Speed through the ground, sqrt(u^2 + v^2 + w^2)"),
-    V::output("depth_meas", NONE).unit("m").describe("Depth cell: z + bias + noise"),
-    V::output("pitch_meas", NONE).unit("rad").describe("Pitch sensor: theta + bias + noise"),
-    V::output("pitch_rate_meas", NONE).unit("rad/s").describe("Pitch-rate gyro: q + bias + noise"),
-    V::output("heading_meas", NONE).unit("rad").describe("Compass: psi + bias + noise"),
-    V::output("yaw_rate_meas", NONE).unit("rad/s").describe("Yaw-rate gyro: r + bias + noise"),
+    // Derived outputs, functions of the states only (no direct feedthrough from the inputs).
+    V::output("U", &["u", "v", "w"]).unit("m/s").describe("Speed through the ground, sqrt(u^2 + v^2 + w^2)"),
+    V::output("depth_meas", &["z"]).unit("m").describe("Depth cell: z + bias + noise"),
+    V::output("pitch_meas", &["theta"]).unit("rad").describe("Pitch sensor: theta + bias + noise"),
+    V::output("pitch_rate_meas", &["q"]).unit("rad/s").describe("Pitch-rate gyro: q + bias + noise"),
+    V::output("heading_meas", &["psi"]).unit("rad").describe("Compass: psi + bias + noise"),
+    V::output("yaw_rate_meas", &["r"]).unit("rad/s").describe("Yaw-rate gyro: r + bias + noise"),
     // State derivatives, for linearization through directional derivatives.
     V::derivative("der(u)", "u").unit("m/s2"),
     V::derivative("der(v)", "v").unit("m/s2"),

@@ -20,13 +20,19 @@
 //! between steps, reading `y` gives `C x + D u` with the new input (the FMI layer calls
 //! `refresh`), so a master can evaluate a direct feedthrough in the same communication point.
 //!
-//! Parameters are checked at initialization (sizes, mode, `Ts`); an error names the parameter.
-//! The layer already refuses non-finite Real values when they are set.
+//! Parameters are checked at initialization (sizes, mode, `Ts` ≥ [`MIN_SAMPLE_TIME`]); an error
+//! names the parameter. The layer already refuses non-finite Real values when they are set. An
+//! FMU state restored after initialization with invalid parameters (patched bytes) is refused.
+//!
+//! Bounded work: a discrete step runs at most `fmi2::sampling::MAX_SAMPLES_PER_STEP` (10^5)
+//! updates, a continuous step one ZOH; a longer step, or one whose ZOH overflows, is refused
+//! with fmi2Discard before the state changes. A step that does not advance time is a no-op.
 
 pub mod variables;
 
 use auv_design::{zoh, DMatrix, DVector};
-use fmi2::{Experiment, Logger, Model, ModelInfo, Step, Store, Variable, Vr};
+use fmi2::sampling::MAX_SAMPLES_PER_STEP;
+use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
 
 /// Continuous or discrete, with what each needs.
@@ -38,14 +44,26 @@ enum Mode {
     Discrete(f64),
 }
 
-/// One instance: the matrices read at initialization.
+/// The smallest discrete sample time accepted [s].
+pub const MIN_SAMPLE_TIME: f64 = 1e-6;
+
+/// The system the parameters describe.
 #[derive(Clone, Debug)]
-pub struct StateSpace {
+struct System {
     a: DMatrix<f64>,
     b: DMatrix<f64>,
     c: DMatrix<f64>,
     d: DMatrix<f64>,
     mode: Mode,
+}
+
+/// One instance: the system read at initialization, or why the parameters describe none.
+#[derive(Clone, Debug)]
+pub struct StateSpace {
+    system: Result<System, String>,
+    /// Whether initialization built `system` (saved with the FMU state: a state taken
+    /// after initialization must hold valid parameters).
+    initialized: bool,
 }
 
 fn size(store: &Store, vr: Vr, max: usize) -> Result<usize, String> {
@@ -69,7 +87,7 @@ fn vector(store: &Store, first: Vr, n: usize) -> DVector<f64> {
     DVector::from_fn(n, |i, _| store.real(first + i as Vr))
 }
 
-impl StateSpace {
+impl System {
     fn from_store(store: &Store) -> Result<Self, String> {
         let nx = size(store, NX, MAX_X)?;
         let nu = size(store, NU, MAX_U)?;
@@ -77,10 +95,10 @@ impl StateSpace {
         let mode = match store.integer(MODE) {
             1 => Mode::Continuous(None),
             2 => match store.real(TS) {
-                ts if ts > 0.0 => Mode::Discrete(ts),
+                ts if ts >= MIN_SAMPLE_TIME && ts.is_finite() => Mode::Discrete(ts),
                 ts => {
                     return Err(format!(
-                        "parameter Ts = {ts} must be positive in the discrete mode"
+                        "parameter Ts = {ts} must be positive, at least {MIN_SAMPLE_TIME} s and finite in the discrete mode"
                     ))
                 }
             },
@@ -90,7 +108,7 @@ impl StateSpace {
                 ))
             }
         };
-        Ok(StateSpace {
+        Ok(System {
             a: matrix(store, A_MATRIX, nx, nx),
             b: matrix(store, B_MATRIX, nx, nu),
             c: matrix(store, C_MATRIX, ny, nx),
@@ -119,9 +137,16 @@ impl StateSpace {
     }
 }
 
-/// Number of multiples of `ts` in `(0, t]`, forgiving round-off in `t / ts`.
-fn samples_up_to(t: f64, ts: f64) -> i64 {
-    (t / ts + 1e-9).floor() as i64
+/// Number of multiples of `ts` in `(0, t]`, forgiving round-off in `t / ts`; in `f64`, so
+/// any `t` and `ts` give a number (possibly huge or infinite) rather than an overflow.
+fn samples_up_to(t: f64, ts: f64) -> f64 {
+    (t / ts + 1e-9).floor()
+}
+
+impl StateSpace {
+    fn system(&self) -> Result<&System, String> {
+        self.system.as_ref().map_err(Clone::clone)
+    }
 }
 
 impl Model for StateSpace {
@@ -135,30 +160,39 @@ impl Model for StateSpace {
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
 
+    /// Any store, valid or not (an FMU state restores through here): invalid parameters are
+    /// reported by initialization, or by `restore` for a state taken after it.
     fn new(store: &Store) -> Self {
-        StateSpace::from_store(store).expect("the start values are a valid system")
+        StateSpace {
+            system: System::from_store(store),
+            initialized: false,
+        }
     }
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
-        *self = StateSpace::from_store(store)?;
-        let x0 = vector(store, X0, self.a.nrows());
-        self.publish(store, &x0);
+        let system = System::from_store(store)?;
+        let x0 = vector(store, X0, system.a.nrows());
+        system.publish(store, &x0);
         log.event(&format!(
             "StateSpace initialized: {} states, {} inputs, {} outputs, {}",
-            self.a.nrows(),
-            self.b.ncols(),
-            self.c.nrows(),
-            match self.mode {
+            system.a.nrows(),
+            system.b.ncols(),
+            system.c.nrows(),
+            match system.mode {
                 Mode::Continuous(_) => "continuous".to_string(),
                 Mode::Discrete(ts) => format!("discrete, Ts = {ts} s"),
             }
         ));
+        self.system = Ok(system);
+        self.initialized = true;
         Ok(())
     }
 
     fn refresh(&mut self, store: &mut Store) {
-        let x = self.state(store);
-        self.publish(store, &x);
+        if let Ok(system) = &self.system {
+            let x = system.state(store);
+            system.publish(store, &x);
+        }
     }
 
     fn do_step(
@@ -168,26 +202,63 @@ impl Model for StateSpace {
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
-        let u = self.inputs(store);
-        let mut x = self.state(store);
-        match &mut self.mode {
+        let system = self.system.as_mut().map_err(|e| e.clone())?;
+        if h == 0.0 {
+            return Ok(Step::Done);
+        }
+        let u = system.inputs(store);
+        let mut x = system.state(store);
+        match &mut system.mode {
             Mode::Continuous(cache) => {
                 let fresh = !matches!(cache, Some((bits, _, _)) if *bits == h.to_bits());
                 if fresh {
-                    let (ad, bd) = zoh(&self.a, &self.b, h);
-                    *cache = Some((h.to_bits(), ad, bd));
+                    match zoh(&system.a, &system.b, h) {
+                        Ok((ad, bd)) => *cache = Some((h.to_bits(), ad, bd)),
+                        Err(e) => {
+                            return Ok(Step::Discard {
+                                reached: t,
+                                reason: format!(
+                                    "the ZOH of (A, B) over a communication step of h = {h} s: {e}: use a shorter step"
+                                ),
+                            })
+                        }
+                    }
                 }
                 let (_, ad, bd) = cache.as_ref().expect("filled above");
                 x = ad * x + bd * &u;
             }
             Mode::Discrete(ts) => {
-                for _ in samples_up_to(t, *ts)..samples_up_to(t + h, *ts) {
-                    x = &self.a * x + &self.b * &u;
+                let updates = samples_up_to(t + h, *ts) - samples_up_to(t, *ts);
+                if updates.is_nan() || updates > MAX_SAMPLES_PER_STEP as f64 {
+                    return Ok(Step::Discard {
+                        reached: t,
+                        reason: format!(
+                            "a communication step of h = {h} s spans {updates:.3e} samples of Ts = {ts} s; one step \
+                             runs at most {MAX_SAMPLES_PER_STEP} (MAX_SAMPLES_PER_STEP): use a shorter step"
+                        ),
+                    });
+                }
+                for _ in 0..updates.max(0.0) as u64 {
+                    x = &system.a * x + &system.b * &u;
                 }
             }
         }
-        self.publish(store, &x);
+        system.publish(store, &x);
         Ok(Step::Done)
+    }
+
+    fn save(&self, out: &mut Writer) {
+        out.u8(self.initialized as u8);
+    }
+
+    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+        self.initialized = input.u8()? != 0;
+        if self.initialized {
+            self.system().map_err(|e| {
+                format!("FMU state taken after initialization holds invalid parameters: {e}")
+            })?;
+        }
+        Ok(())
     }
 }
 

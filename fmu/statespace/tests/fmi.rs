@@ -86,7 +86,7 @@ fn continuous_eq59_step_matches_step_response() {
     assert!(get(c, "y[3]") < -1.0);
     // A different step size recomputes the ZOH: two half steps equal one full step.
     let x: Vec<f64> = (1..=3).map(|i| get(c, &format!("x[{i}]"))).collect();
-    let (ad, bd) = zoh(&sys.a, &sys.b, 2.0 * h);
+    let (ad, bd) = zoh(&sys.a, &sys.b, 2.0 * h).unwrap();
     let next = &ad * DMatrix::from_column_slice(3, 1, &x) + &bd;
     let t = steps as f64 * h;
     unsafe {

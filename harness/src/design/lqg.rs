@@ -147,7 +147,7 @@ pub fn depth_gains(
 ) -> Result<Vec<f64>> {
     let a = DMatrix::from_fn(3, 3, |i, j| ac[i][j]);
     let b = DMatrix::from_fn(3, 1, |i, _| bc[i]);
-    let (ad, bd) = zoh(&a, &b, ts);
+    let (ad, bd) = zoh(&a, &b, ts).map_err(|e| anyhow::anyhow!("depth model ZOH: {e}"))?;
     let k = dlqr(&ad, &bd, &diag(q), &DMatrix::from_element(1, 1, r))
         .map_err(|e| anyhow::anyhow!("depth LQR: {e}"))?
         .k;
@@ -201,7 +201,8 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
         ],
     );
     let b = DMatrix::from_row_slice(3, 1, &[bh[0], bh[1], 0.0]);
-    let (ad, bd) = zoh(&a, &b, args.sample_time);
+    let (ad, bd) =
+        zoh(&a, &b, args.sample_time).map_err(|e| anyhow::anyhow!("heading model ZOH: {e}"))?;
     let k = dlqr(
         &ad,
         &bd,

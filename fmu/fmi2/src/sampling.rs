@@ -22,6 +22,22 @@ use crate::variables::Store;
 /// a second; a longer step is refused with a message naming this limit.
 pub const MAX_SAMPLES_PER_STEP: u64 = 100_000;
 
+/// The smallest sample time accepted at initialization [s]: 1 µs, far below
+/// anything an AUV controller or model samples at.
+pub const MIN_SAMPLE_TIME: f64 = 1e-6;
+
+/// `ts` if it is a usable sample time (finite, at least [`MIN_SAMPLE_TIME`]),
+/// else an error naming the parameter `name`.
+pub fn sample_time(name: &str, ts: f64) -> Result<f64, String> {
+    if ts.is_finite() && ts >= MIN_SAMPLE_TIME {
+        Ok(ts)
+    } else {
+        Err(format!(
+            "parameter {name} = {ts} s must be finite and at least {MIN_SAMPLE_TIME} s"
+        ))
+    }
+}
+
 /// Sample count and first communication point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SampleClock {

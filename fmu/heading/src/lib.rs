@@ -13,7 +13,7 @@
 pub mod variables;
 
 use auv_design::{dlqr, eigenvalues, zoh, DMatrix};
-use fmi2::sampling::{SampleClock, Sampled};
+use fmi2::sampling::{self, SampleClock, Sampled};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
@@ -81,10 +81,7 @@ fn name(vr: Vr) -> &'static str {
 
 /// The design the store asks for; errors name the parameter.
 pub fn design_from_store(store: &Store) -> Result<Design, String> {
-    let ts = store.real(SAMPLE_TIME);
-    if !(ts > 0.0 && ts.is_finite()) {
-        return Err(format!("parameter sample_time = {ts} must be positive"));
-    }
+    let ts = sampling::sample_time(name(SAMPLE_TIME), store.real(SAMPLE_TIME))?;
     let mut ac = [0.0; 6];
     for (i, a) in ac.iter_mut().enumerate() {
         let vr = AC + i as Vr;

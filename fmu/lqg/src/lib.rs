@@ -27,7 +27,7 @@ pub mod design;
 pub mod variables;
 
 use design::{Design, Gains, Model as DesignModel, Spec};
-use fmi2::sampling::{SampleClock, Sampled};
+use fmi2::sampling::{self, SampleClock, Sampled};
 use fmi2::variables::{Causality, Value};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::sync::Arc;
@@ -131,7 +131,7 @@ pub fn read_design_inputs(store: &Store) -> Result<(DesignModel, Spec), String> 
         return Err("parameter depth_gain must not be 0".into());
     }
     let spec = Spec {
-        sample_time: positive(store, SAMPLE_TIME)?,
+        sample_time: sampling::sample_time(name(SAMPLE_TIME), store.real(SAMPLE_TIME))?,
         b_scale: finite(store, B_SCALE)?,
         depth_gain,
         q,

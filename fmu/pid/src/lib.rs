@@ -46,7 +46,7 @@
 
 pub mod variables;
 
-use fmi2::sampling::{SampleClock, Sampled};
+use fmi2::sampling::{self, SampleClock, Sampled};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
@@ -180,7 +180,7 @@ fn check(store: &Store) -> Result<(), String> {
             ));
         }
     }
-    positive(store, SAMPLE_TIME)?;
+    sampling::sample_time(name(SAMPLE_TIME), store.real(SAMPLE_TIME))?;
     check_gains(store)?;
     for vr in [THETA_REF_MAX, DELTA_S_MAX, DELTA_B_MAX, DELTA_R_MAX] {
         positive(store, vr)?;

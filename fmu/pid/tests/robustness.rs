@@ -81,3 +81,11 @@ fn issue10_a_variable_step_sequence_samples_at_t0_plus_k_ts() {
     takes_any_step_size::<PidAutopilot>(&PITCH_ONLY, 0.01, "theta_ref_in", reference, &steps)
         .unwrap();
 }
+
+#[test]
+fn a_sample_time_below_one_microsecond_is_refused_at_initialization() {
+    let c = C_ABI.instantiate("pid");
+    assert_eq!(C_ABI.set_real(c, "sample_time", 1e-300), Status::Ok);
+    assert_eq!(C_ABI.initialize(c), Status::Error);
+    unsafe { fmi2FreeInstance(c) };
+}

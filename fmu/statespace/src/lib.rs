@@ -20,7 +20,7 @@
 //! between steps, reading `y` gives `C x + D u` with the new input (the FMI layer calls
 //! `refresh`), so a master can evaluate a direct feedthrough in the same communication point.
 //!
-//! Parameters are checked at initialization (sizes, mode, `Ts` ≥ [`MIN_SAMPLE_TIME`]); an error
+//! Parameters are checked at initialization (sizes, mode, `Ts` ≥ `fmi2::sampling::MIN_SAMPLE_TIME` = 1 µs); an error
 //! names the parameter. The layer already refuses non-finite Real values when they are set. An
 //! FMU state restored after initialization with invalid parameters (patched bytes) is refused.
 //!
@@ -31,7 +31,7 @@
 pub mod variables;
 
 use auv_design::{zoh, DMatrix, DVector};
-use fmi2::sampling::MAX_SAMPLES_PER_STEP;
+use fmi2::sampling::{self, MAX_SAMPLES_PER_STEP};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
 
@@ -43,9 +43,6 @@ enum Mode {
     /// Sample time [s].
     Discrete(f64),
 }
-
-/// The smallest discrete sample time accepted [s].
-pub const MIN_SAMPLE_TIME: f64 = 1e-6;
 
 /// The system the parameters describe.
 #[derive(Clone, Debug)]
@@ -94,14 +91,10 @@ impl System {
         let ny = size(store, NY, MAX_Y)?;
         let mode = match store.integer(MODE) {
             1 => Mode::Continuous(None),
-            2 => match store.real(TS) {
-                ts if ts >= MIN_SAMPLE_TIME && ts.is_finite() => Mode::Discrete(ts),
-                ts => {
-                    return Err(format!(
-                        "parameter Ts = {ts} must be positive, at least {MIN_SAMPLE_TIME} s and finite in the discrete mode"
-                    ))
-                }
-            },
+            2 => Mode::Discrete(
+                sampling::sample_time("Ts", store.real(TS))
+                    .map_err(|e| format!("{e} in the discrete mode"))?,
+            ),
             k => {
                 return Err(format!(
                     "parameter mode = {k} must be 1 (continuous) or 2 (discrete)"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{21848bcb-c2ef-9903-533d-fcd0362115ce}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{19292b61-6e20-4f51-aa0a-09a7e020e140}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AuvPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -273,8 +273,8 @@
       <Real unit="s" start="0.1" min="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="internal_step" valueReference="62" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01" min="0.0"/>
+    <ScalarVariable name="internal_step" valueReference="62" description="Largest RK4 step inside a communication step; ≥ 1e-6 s; at most 100000 sub-steps per step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.01" min="1e-6"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="crossflow" valueReference="63" description="Crossflow integral: 1 = MSS rectangle rule (w + xq), 2 = Boncal 4-point Gauss (w - xq)" causality="parameter" variability="fixed" initial="exact">
@@ -348,12 +348,12 @@
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
+      <Unknown index="27" dependencies="10 11 12"/>
+      <Unknown index="28" dependencies="18"/>
+      <Unknown index="29" dependencies="20"/>
+      <Unknown index="30" dependencies="14"/>
+      <Unknown index="31" dependencies="21"/>
+      <Unknown index="32" dependencies="15"/>
     </Outputs>
     <Derivatives>
       <Unknown index="33"/>

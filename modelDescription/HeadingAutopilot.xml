@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeadingAutopilot" guid="{8e09d210-9683-1111-588f-adaa08a3719c}" description="Seed 001 ch. V steering autopilot: sway/yaw model, observer from yaw rate and heading, discrete LQR on the rudder" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeadingAutopilot" guid="{eb7467e6-963a-ba90-4268-3535170ecbdb}" description="Seed 001 ch. V steering autopilot: sway/yaw model, observer from yaw rate and heading, discrete LQR on the rudder" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HeadingAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
@@ -48,8 +48,8 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="sample_time" valueReference="7" description="Controller sample time Ts; the communication step must be Ts/k" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.2" min="0.0"/>
+    <ScalarVariable name="sample_time" valueReference="7" description="Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.2" min="1e-6"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="delta_max" valueReference="8" description="Rudder saturation" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LqgAutopilot" guid="{3cf577fb-f045-6cf9-1927-4f8436bf9e4e}" description="Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LqgAutopilot" guid="{e5177ca4-1776-1d5c-b524-58549df80b35}" description="Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LqgAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -59,8 +59,8 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="sample_time" valueReference="10" description="Controller sample time Ts; the communication step must be Ts/k (k = 1, 2, ...)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.2" min="0.0"/>
+    <ScalarVariable name="sample_time" valueReference="10" description="Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.2" min="1e-6"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="delta_max" valueReference="11" description="Dive-plane saturation |delta_s_cmd| &lt;= delta_max (prototype: 0.4 rad)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidAutopilot" guid="{ecb93660-7902-a3f1-32d1-d79c648a08f8}" description="Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidAutopilot" guid="{44fef949-0725-8438-3861-7ef1f88d0cff}" description="Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PidAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
@@ -79,8 +79,8 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="sample_time" valueReference="15" description="Controller sample time Ts; each communication step must be an integer multiple of it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.05" min="0.0"/>
+    <ScalarVariable name="sample_time" valueReference="15" description="Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.05" min="1e-6"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="kp_pitch" valueReference="16" description="Pitch PID proportional gain [rad/rad]" causality="parameter" variability="tunable" initial="exact">

@@ -12,9 +12,6 @@ const DEG20: f64 = 0.3490658503988659;
 /// `theta_start` must be inside it, and a step that reaches it is discarded.
 pub const PITCH_LIMIT: f64 = 85.0 * std::f64::consts::PI / 180.0;
 
-/// Outputs that are states or depend only on states: no direct feedthrough.
-const NONE: &[&str] = &[];
-
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[
     // Inputs (held constant over a communication step).
@@ -45,13 +42,13 @@ pub const VARIABLES: &[V] = &[
     V::state("delta_bp").unit("rad").describe("Port bow plane position"),
     V::state("delta_bs").unit("rad").describe("Starboard bow plane position"),
     V::state("n").unit("rpm").describe("Propeller speed"),
-    // Derived outputs, functions of the states only.
-    V::output("U", NONE).unit("m/s").describe("Speed through the ground, sqrt(u^2 + v^2 + w^2)"),
-    V::output("depth_meas", NONE).unit("m").describe("Depth cell: z + bias + noise"),
-    V::output("pitch_meas", NONE).unit("rad").describe("Pitch sensor: theta + bias + noise"),
-    V::output("pitch_rate_meas", NONE).unit("rad/s").describe("Pitch-rate gyro: q + bias + noise"),
-    V::output("heading_meas", NONE).unit("rad").describe("Compass: psi + bias + noise"),
-    V::output("yaw_rate_meas", NONE).unit("rad/s").describe("Yaw-rate gyro: r + bias + noise"),
+    // Derived outputs, functions of the states only (no direct feedthrough from the inputs).
+    V::output("U", &["u", "v", "w"]).unit("m/s").describe("Speed through the ground, sqrt(u^2 + v^2 + w^2)"),
+    V::output("depth_meas", &["z"]).unit("m").describe("Depth cell: z + bias + noise"),
+    V::output("pitch_meas", &["theta"]).unit("rad").describe("Pitch sensor: theta + bias + noise"),
+    V::output("pitch_rate_meas", &["q"]).unit("rad/s").describe("Pitch-rate gyro: q + bias + noise"),
+    V::output("heading_meas", &["psi"]).unit("rad").describe("Compass: psi + bias + noise"),
+    V::output("yaw_rate_meas", &["r"]).unit("rad/s").describe("Yaw-rate gyro: r + bias + noise"),
     // State derivatives, for linearization through directional derivatives.
     V::derivative("der(u)", "u").unit("m/s2"),
     V::derivative("der(v)", "v").unit("m/s2"),
@@ -85,7 +82,7 @@ pub const VARIABLES: &[V] = &[
     V::parameter("delta_b_max", DEG20).unit("rad").positive().describe("Bow plane stop (port and starboard)"),
     V::parameter("n_max", 1500.0).unit("rpm").positive().describe("Propeller speed limit"),
     V::parameter("actuator_time_constant", 0.1).unit("s").positive().describe("First-order lag of every actuator"),
-    V::parameter("internal_step", 0.01).unit("s").positive().describe("Largest RK4 step inside a communication step"),
+    V::parameter("internal_step", 0.01).unit("s").min(crate::MIN_INTERNAL_STEP).describe("Largest RK4 step inside a communication step; ≥ 1e-6 s; at most 100000 sub-steps per step"),
     V::parameter_integer("crossflow", 1).one_of(&[1, 2]).describe("Crossflow integral: 1 = MSS rectangle rule (w + xq), 2 = Boncal 4-point Gauss (w - xq)"),
     V::parameter_integer("rigid_body_signs", 1).one_of(&[1, 2]).describe("1 = as MSS npsauv.m (2024); 2 = DTNSRDC/seed 000 signs of the heave Coriolis and (Iz-Ix)pr terms"),
     // Sensors.

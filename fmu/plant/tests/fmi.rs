@@ -318,7 +318,7 @@ fn errors_name_the_variable_and_the_call() {
         )
         .unwrap_err();
     assert!(
-        e.message.contains("internal_step") && e.message.contains("> 0"),
+        e.message.contains("internal_step") && e.message.contains("outside [0.000001"),
         "{}",
         e.message
     );

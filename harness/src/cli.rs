@@ -1,23 +1,38 @@
 //! The `auv-cosim` command line (clap).
 //!
-//! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--stop T]`: a scenario; the project's
-//!   FMUs are built and packaged first when missing or stale. Writes `<scenario name>.rrd` in the
-//!   current directory unless `--rrd`/`--no-rrd` say otherwise.
-//! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE]`: one FMU alone, like
-//!   `fmpy.simulate_fmu(FMU, output_interval=H)` (default experiment, inputs at start values,
-//!   outputs recorded at t0 after initialization and after every step).
+//! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--stop T] [--max-steps N]`: a
+//!   scenario; the project's FMUs are built and packaged first when missing or stale. Writes
+//!   `<scenario name>.rrd` in the current directory unless `--rrd`/`--no-rrd` say otherwise.
+//! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE] [--max-steps N]`: one FMU
+//!   alone, like `fmpy.simulate_fmu(FMU, output_interval=H)` (default experiment, inputs at
+//!   start values, outputs recorded at t0 after initialization and after every step).
 //! - `inspect FMU`: variables, units, capabilities.
 //! - `package`: build every FMU crate and write `target/fmu/<Id>.fmu`.
 //!
-//! Every run ends with one summary line on stderr: simulated time, wall time, steps, files.
+//! A run loses nothing: outputs that are an input or each other are refused and every output
+//! is checked writable before the first is created ([`outputs`]); infinite times and runs
+//! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT / SIGTERM stop
+//! the run at the next step with both files finished ([`interrupt`]). Every run ends with one
+//! summary line on stderr: the time reached, wall time, steps, files.
+//!
+//! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
+//! SIGINT / SIGTERM.
+
+mod interrupt;
+mod outputs;
+mod progress;
+mod times;
+
+pub use times::{format_time, STEP_BOUND};
 
 use crate::master::{Master, RunError, RunStats, Sink};
 use crate::metrics::MetricsCollector;
 use crate::model_description::ModelDescription;
-use crate::scenario::Scenario;
+use crate::scenario::{FmuRef, Scenario};
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
+use outputs::Named;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -47,22 +62,32 @@ enum Command {
         /// CSV file to write (one row per base step).
         #[arg(long)]
         csv: Option<PathBuf>,
-        /// Override the scenario's stop time [s].
-        #[arg(long)]
+        /// Override the scenario's stop time [s] (finite).
+        #[arg(long, allow_negative_numbers = true, value_parser = times::parse_time)]
         stop: Option<f64>,
+        /// Allow up to N base steps (needed above 10^8).
+        #[arg(long, value_name = "N")]
+        max_steps: Option<u64>,
     },
     /// Run one FMU with its default experiment, as fmpy.simulate_fmu would.
     RunSingle {
+        /// The .fmu archive.
         fmu: PathBuf,
-        #[arg(long)]
+        /// Stop time [s] (default: DefaultExperiment stopTime, else start + 1 s).
+        #[arg(long, allow_negative_numbers = true, value_parser = times::parse_time)]
         stop: Option<f64>,
         /// Communication step [s] (default: DefaultExperiment stepSize).
-        #[arg(long)]
+        #[arg(long, value_parser = times::parse_step)]
         step: Option<f64>,
+        /// CSV file to write: the outputs at t0 and after every step.
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// Rerun recording to write (none by default).
         #[arg(long)]
         rrd: Option<PathBuf>,
+        /// Allow up to N steps (needed above 10^8).
+        #[arg(long, value_name = "N")]
+        max_steps: Option<u64>,
     },
     /// Show an FMU's variables, units and capabilities.
     Inspect { fmu: PathBuf },
@@ -101,11 +126,65 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match dispatch(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::FAILURE
-        }
+        Err(e) => match e.downcast_ref::<interrupt::Interrupted>() {
+            // The summary line has said it.
+            Some(i) => ExitCode::from((128 + i.signal).clamp(0, 255) as u8),
+            None => {
+                eprintln!("error: {}", error_text(&e));
+                ExitCode::FAILURE
+            }
+        },
     }
+}
+
+/// The error and its causes, `: `-separated, leaving out a cause that the message before it
+/// already contains (Rerun's errors print their source themselves).
+pub fn error_text(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    let mut previous = String::new();
+    for cause in e.chain() {
+        let m = cause.to_string();
+        if !previous.is_empty() && previous.contains(&m) {
+            continue;
+        }
+        if !out.is_empty() {
+            out.push_str(": ");
+        }
+        out.push_str(&m);
+        previous = m;
+    }
+    out
+}
+
+/// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
+/// path `package` writes).
+fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
+    let mut inputs = vec![("scenario".to_string(), sc.path.clone())];
+    for (name, spec) in &sc.instances {
+        let path = match sc.fmu_ref(spec) {
+            FmuRef::Path(p) => p,
+            FmuRef::Project(id) => package::fmu_dir().join(format!("{id}.fmu")),
+        };
+        inputs.push((format!("FMU of instance '{}'", name.get_ref()), path));
+    }
+    inputs
+}
+
+/// Refuse outputs that are inputs or each other.
+fn check_outputs(
+    inputs: &[(String, PathBuf)],
+    rrd: Option<&Path>,
+    csv: Option<&Path>,
+) -> Result<()> {
+    let inputs: Vec<Named> = inputs
+        .iter()
+        .map(|(r, p)| Named::new(r.clone(), p))
+        .collect();
+    let outs: Vec<Named> = [("--rrd", rrd), ("--csv", csv)]
+        .into_iter()
+        .filter_map(|(r, p)| p.map(|p| Named::new(r, p)))
+        .collect();
+    outputs::check_distinct(&inputs, &outs)
 }
 
 fn dispatch(cmd: Command) -> Result<()> {
@@ -116,14 +195,23 @@ fn dispatch(cmd: Command) -> Result<()> {
             no_rrd,
             csv,
             stop,
+            max_steps,
         } => {
             let sc = Scenario::load(&scenario)?;
+            times::check_step_count(
+                sc.start_time,
+                stop.unwrap_or(sc.stop_time),
+                sc.step,
+                max_steps,
+            )?;
             let rrd = if no_rrd {
                 None
             } else {
                 Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
             };
+            check_outputs(&scenario_inputs(&sc), rrd.as_deref(), csv.as_deref())?;
             let mut master = Master::from_scenario(&sc, &package::ensure_project_fmu, stop)?;
+            interrupt::install()?;
             run_with_sinks(&mut master, rrd.as_deref(), csv.as_deref(), &sc.metrics)
         }
         Command::RunSingle {
@@ -132,8 +220,18 @@ fn dispatch(cmd: Command) -> Result<()> {
             step,
             csv,
             rrd,
+            max_steps,
         } => {
+            check_outputs(
+                &[("FMU".into(), fmu.clone())],
+                rrd.as_deref(),
+                csv.as_deref(),
+            )?;
             let mut master = Master::single(&fmu, stop, step)?;
+            let l = master.layout();
+            let stop = l.start_time + l.steps as f64 * l.step;
+            times::check_step_count(l.start_time, stop, l.step, max_steps)?;
+            interrupt::install()?;
             run_with_sinks(&mut master, rrd.as_deref(), csv.as_deref(), &[])
         }
         Command::Inspect { fmu } => {
@@ -173,6 +271,10 @@ fn dispatch(cmd: Command) -> Result<()> {
 }
 
 /// Run `master` into the requested files, print metrics and the summary line.
+///
+/// Every output is checked writable before the first is created, and a file this call created
+/// is removed again when the run cannot start. A run stopped by SIGINT / SIGTERM (see
+/// [`interrupt`]) ends with an [`interrupt::Interrupted`] error after both files are finished.
 pub fn run_with_sinks(
     master: &mut Master,
     rrd: Option<&Path>,
@@ -180,16 +282,31 @@ pub fn run_with_sinks(
     metrics: &[crate::scenario::MetricSpec],
 ) -> Result<()> {
     let layout = master.layout().clone();
-    let mut rec = match rrd {
-        Some(p) => Some(RerunRecorder::create(p, &layout)?),
-        None => None,
-    };
+    for (role, p) in [("--rrd", rrd), ("--csv", csv)] {
+        if let Some(p) = p {
+            outputs::check_writable(&Named::new(role, p))?;
+        }
+    }
+    let mut created = outputs::Created::default();
     let mut csvw = match csv {
-        Some(p) => Some(CsvWriter::create(p, &layout)?),
+        Some(p) => {
+            created.note(p);
+            Some(CsvWriter::create(p, &layout)?)
+        }
         None => None,
     };
+    let mut rec = match rrd {
+        Some(p) => {
+            created.note(p);
+            Some(RerunRecorder::create(p, &layout)?)
+        }
+        None => None,
+    };
+    created.keep();
     let mut mc = MetricsCollector::new(metrics, &layout);
-    let mut sinks: Vec<&mut dyn Sink> = Vec::new();
+    let mut stop = interrupt::Interrupt;
+    // The interrupt check first: the row at which a signal is seen reaches no file.
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stop];
     if let Some(r) = rec.as_mut() {
         sinks.push(r);
     }
@@ -198,21 +315,13 @@ pub fn run_with_sinks(
     }
     sinks.push(&mut mc);
 
-    let bar = indicatif::ProgressBar::new(layout.steps);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} steps  {elapsed} (eta {eta})",
-        )
-        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    if layout.steps < 20_000 {
-        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    }
+    let mut progress = progress::Progress::new(layout.steps, layout.start_time, layout.step);
     let wall = Instant::now();
-    let result = master.run(&mut sinks, &mut |n| bar.set_position(n));
-    bar.finish_and_clear();
+    let result = master.run(&mut sinks, &mut |n| progress.update(n));
+    progress.finish();
     drop(sinks);
     drop(rec); // finalizes the .rrd (finish() already ran; this is a no-op then)
+    drop(csvw);
     let elapsed = wall.elapsed().as_secs_f64();
     let mut files: Vec<String> = Vec::new();
     files.extend(rrd.map(|p| p.display().to_string()));
@@ -224,8 +333,8 @@ pub fn run_with_sinks(
     };
     let summary = |s: &RunStats, what: &str| {
         eprintln!(
-            "{what}: simulated {:.3} s in {:.3} s wall ({} base steps, {} FMU steps); {files}",
-            s.end_time - layout.start_time,
+            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}",
+            format_time(s.end_time, layout.step),
             elapsed,
             s.base_steps,
             s.fmu_steps
@@ -239,10 +348,17 @@ pub fn run_with_sinks(
             summary(&s, "done");
             Ok(())
         }
-        Err(RunError { stats, error }) => {
-            summary(&stats, "FAILED");
-            Err(error)
-        }
+        Err(RunError { stats, error }) => match interrupt::received() {
+            Some(signal) => {
+                let why = interrupt::Interrupted { signal };
+                summary(&stats, &why.to_string());
+                Err(why.into())
+            }
+            None => {
+                summary(&stats, "FAILED");
+                Err(error)
+            }
+        },
     }
 }
 

@@ -18,9 +18,12 @@
 //! * [`eig`] — eigenvalues for reporting (closed-loop poles);
 //! * [`linearize`](mod@linearize) — the exact (dual-number) linearization of the NPS AUV II plant about
 //!   straight, level flight (seed 000 eq. 3.7-3.9), with named states and inputs;
+//! * [`autopilot`] — each autopilot's design (LQG depth, heading, PID placement) as the one
+//!   function both its FMU and `auv-cosim design` call;
 //! * [`linalg`] — Sylvester/Stein solvers and the orthogonal controllability staircase used by
 //!   [`riccati`] (which also runs it on the dual pair as an observability staircase).
 
+pub mod autopilot;
 pub mod eig;
 pub mod linalg;
 pub mod linearize;

@@ -94,7 +94,7 @@ use std::fmt;
 use nalgebra::{Complex, DMatrix};
 
 use crate::eig::eigenvalues;
-use crate::linalg::{controllability_staircase, fro, stein, sylvester, symmetrize};
+use crate::linalg::{controllability_staircase, fro, stein, sylvester, symmetrize, Solved};
 
 /// Relative residual above which a solution is rejected.
 pub const ACCEPT_RESIDUAL: f64 = 1e-8;
@@ -432,47 +432,111 @@ fn sda_care(
     doubling(a0, g0, h0)
 }
 
-fn gain(
-    t: Time,
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p: &DMatrix<f64>,
-) -> DMatrix<f64> {
-    match t {
-        Time::Continuous => r_inv_times(r, &(b.transpose() * p)),
-        Time::Discrete => {
-            let s = symmetrize(&(r + b.transpose() * p * b));
-            s.cholesky()
-                .map(|c| c.solve(&(b.transpose() * p * a)))
-                .unwrap_or_else(|| DMatrix::from_element(b.ncols(), a.ncols(), f64::NAN))
+impl Time {
+    /// `K` from `P`: `R⁻¹ Bᵀ P` (continuous), `(R + Bᵀ P B)⁻¹ Bᵀ P A` (discrete).
+    fn gain(
+        self,
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        r: &DMatrix<f64>,
+        p: &DMatrix<f64>,
+    ) -> DMatrix<f64> {
+        match self {
+            Time::Continuous => r_inv_times(r, &(b.transpose() * p)),
+            Time::Discrete => {
+                let s = symmetrize(&(r + b.transpose() * p * b));
+                s.cholesky()
+                    .map(|c| c.solve(&(b.transpose() * p * a)))
+                    .unwrap_or_else(|| DMatrix::from_element(b.ncols(), a.ncols(), f64::NAN))
+            }
         }
     }
-}
 
-fn residual_rel(
-    t: Time,
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p: &DMatrix<f64>,
-) -> f64 {
-    match t {
-        Time::Continuous => care_residual(a, b, q, r, p),
-        Time::Discrete => dare_residual(a, b, q, r, p),
+    /// The Riccati residual matrix ([`care_residual_matrix`], [`dare_residual_matrix`]).
+    fn residual_matrix(
+        self,
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        q: &DMatrix<f64>,
+        r: &DMatrix<f64>,
+        p: &DMatrix<f64>,
+    ) -> DMatrix<f64> {
+        match self {
+            Time::Continuous => care_residual_matrix(a, b, q, r, p),
+            Time::Discrete => dare_residual_matrix(a, b, q, r, p),
+        }
     }
-}
 
-/// Worst closed-loop pole: max real part (continuous) or max modulus (discrete).
-fn worst_pole(t: Time, f: &DMatrix<f64>) -> f64 {
-    let ev = eigenvalues(f).unwrap_or_default();
-    match t {
-        Time::Continuous => ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max),
-        Time::Discrete => ev
-            .iter()
-            .map(|z| z.norm())
-            .fold(f64::NEG_INFINITY, f64::max),
+    /// The size of the terms that cancel in the residual (the relative residual's divisor).
+    fn residual_scale(
+        self,
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        q: &DMatrix<f64>,
+        r: &DMatrix<f64>,
+        p: &DMatrix<f64>,
+    ) -> f64 {
+        match self {
+            Time::Continuous => care_scale(a, b, q, r, p),
+            Time::Discrete => dare_scale(a, b, q, r, p),
+        }
+    }
+
+    /// The relative residual ([`care_residual`], [`dare_residual`]).
+    fn residual_rel(
+        self,
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        q: &DMatrix<f64>,
+        r: &DMatrix<f64>,
+        p: &DMatrix<f64>,
+    ) -> f64 {
+        fro(&self.residual_matrix(a, b, q, r, p)) / self.residual_scale(a, b, q, r, p)
+    }
+
+    /// Worst pole of `f`: max real part (continuous) or max modulus (discrete).
+    fn worst_pole(self, f: &DMatrix<f64>) -> f64 {
+        let ev = eigenvalues(f).unwrap_or_default();
+        match self {
+            Time::Continuous => ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max),
+            Time::Discrete => ev
+                .iter()
+                .map(|z| z.norm())
+                .fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+
+    /// Is a worst pole `w` strictly stable (real part < 0, modulus < 1)?
+    fn strictly_stable(self, w: f64) -> bool {
+        match self {
+            Time::Continuous => w < 0.0,
+            Time::Discrete => w < 1.0,
+        }
+    }
+
+    /// The worst pole of `f` if it lies beyond the stability boundary or is NaN; the boundary
+    /// allows `tol (1 + ‖m‖_F)` (continuous) or a modulus `1 + tol` (discrete).
+    fn beyond_boundary(self, f: &DMatrix<f64>, tol: f64, m: &DMatrix<f64>) -> Option<f64> {
+        let w = self.worst_pole(f);
+        let boundary = match self {
+            Time::Continuous => tol * (1.0 + fro(m)),
+            Time::Discrete => 1.0 + tol,
+        };
+        (w.is_nan() || w > boundary).then_some(w)
+    }
+
+    /// The Lyapunov-type equation of the time domain: `ml X + X mr = −rhs` (continuous,
+    /// Sylvester) or `X − ml X mr = rhs` (discrete, Stein).
+    fn lyapunov(
+        self,
+        ml: &DMatrix<f64>,
+        mr: &DMatrix<f64>,
+        rhs: &DMatrix<f64>,
+    ) -> (DMatrix<f64>, Solved) {
+        match self {
+            Time::Continuous => sylvester(ml, mr, &(-rhs)),
+            Time::Discrete => stein(ml, mr, rhs),
+        }
     }
 }
 
@@ -489,31 +553,24 @@ fn solve_controllable(
         Time::Continuous => sda_care(a, &g, q)?,
         Time::Discrete => doubling(a.clone(), g.clone(), q.clone())?,
     };
-    let mut res = residual_rel(t, a, b, q, r, &p);
+    let mut res = t.residual_rel(a, b, q, r, &p);
     // Newton–Kleinman / Hewer polish: one Lyapunov (Stein) solve with the current closed loop.
     for _ in 0..2 {
         if res < 1e-15 {
             break;
         }
-        let k = gain(t, a, b, r, &p);
+        let k = t.gain(a, b, r, &p);
         let f = a - b * &k;
-        let strict = match t {
-            Time::Continuous => worst_pole(t, &f) < 0.0,
-            Time::Discrete => worst_pole(t, &f) < 1.0,
-        };
-        if !strict {
+        if !t.strictly_stable(t.worst_pole(&f)) {
             break;
         }
         let rhs = q + k.transpose() * r * &k;
-        let (p1, s) = match t {
-            Time::Continuous => sylvester(&f.transpose(), &f, &(-rhs)),
-            Time::Discrete => stein(&f.transpose(), &f, &rhs),
-        };
+        let (p1, s) = t.lyapunov(&f.transpose(), &f, &rhs);
         if s.singular {
             break;
         }
         let p1 = symmetrize(&p1);
-        let res1 = residual_rel(t, a, b, q, r, &p1);
+        let res1 = t.residual_rel(a, b, q, r, &p1);
         if res1 < res {
             p = p1;
             res = res1;
@@ -553,14 +610,10 @@ pub fn observability_staircase(a: &DMatrix<f64>, q: &DMatrix<f64>) -> (DMatrix<f
 
 /// Step 2 of the module docs: the unobservable subspace of the controllable part
 /// `(Ac, Qcc^{1/2})`, if it is not trivial and all its modes lie in the closed left half plane
-/// (closed unit disk) within [`UNOBSERVABLE_TOL`]. Returns the orthonormal basis `Vo` of its orthogonal complement (the
-/// observable coordinates) and `An = Vnᵀ Ac Vn`. `None` means "no deflation": nothing is
+/// (closed unit disk) within [`UNOBSERVABLE_TOL`]. Returns the orthonormal basis `Vo` of its
+/// orthogonal complement (the observable coordinates). `None` means "no deflation": nothing is
 /// unobservable, or an unobservable mode is unstable (zero `P` and `K` would leave it unstable).
-fn unobservable_deflation(
-    t: Time,
-    ac: &DMatrix<f64>,
-    qcc: &DMatrix<f64>,
-) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+fn unobservable_deflation(t: Time, ac: &DMatrix<f64>, qcc: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let nc = ac.nrows();
     if nc == 0 {
         return None;
@@ -571,17 +624,266 @@ fn unobservable_deflation(
     }
     let vn = v.columns(no, nc - no).into_owned();
     let an = vn.transpose() * ac * &vn;
-    let w = worst_pole(t, &an);
-    let limit = match t {
-        Time::Continuous => UNOBSERVABLE_TOL * (1.0 + fro(&an)),
-        Time::Discrete => 1.0 + UNOBSERVABLE_TOL,
-    };
-    if w.is_nan() || w > limit {
+    if t.beyond_boundary(&an, UNOBSERVABLE_TOL, &an).is_some() {
         return None;
     }
-    Some((v.columns(0, no).into_owned(), an))
+    Some(v.columns(0, no).into_owned())
 }
 
+/// Step 1: `(A, B, Q)` in the coordinates of the controllability staircase, in blocks
+/// (`c` controllable, `u` uncontrollable).
+struct Staircase {
+    /// The orthogonal transformation: `Uᵀ A U = [[Ac, A12], [0, Au]]`.
+    u: DMatrix<f64>,
+    ac: DMatrix<f64>,
+    a12: DMatrix<f64>,
+    au: DMatrix<f64>,
+    bc: DMatrix<f64>,
+    qcc: DMatrix<f64>,
+    qcu: DMatrix<f64>,
+    quu: DMatrix<f64>,
+}
+
+impl Staircase {
+    fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>) -> Self {
+        let n = a.nrows();
+        let m = b.ncols();
+        let (u, nc) = controllability_staircase(a, b, STAIRCASE_TOL);
+        let nu = n - nc;
+        let ut = u.transpose();
+        let at = &ut * a * &u;
+        let bt = &ut * b;
+        let qt = symmetrize(&(&ut * q * &u));
+        Staircase {
+            ac: at.view((0, 0), (nc, nc)).into_owned(),
+            a12: at.view((0, nc), (nc, nu)).into_owned(),
+            au: at.view((nc, nc), (nu, nu)).into_owned(),
+            bc: bt.view((0, 0), (nc, m)).into_owned(),
+            qcc: qt.view((0, 0), (nc, nc)).into_owned(),
+            qcu: qt.view((0, nc), (nc, nu)).into_owned(),
+            quu: qt.view((nc, nc), (nu, nu)).into_owned(),
+            u,
+        }
+    }
+
+    fn nc(&self) -> usize {
+        self.ac.nrows()
+    }
+
+    fn nu(&self) -> usize {
+        self.au.nrows()
+    }
+
+    /// The uncontrollable modes must lie in the closed stable region (no gain moves them).
+    fn check_stabilizable(&self, t: Time) -> Result<(), RiccatiError> {
+        if self.nu() > 0 {
+            if let Some(w) = t.beyond_boundary(&self.au, 1e-8, &self.au) {
+                return Err(RiccatiError::NotStabilizable { worst_pole: w });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Steps 2-3: `Pcc` of the controllable part, after deflating its unobservable subspace
+/// (`defl`, from [`unobservable_deflation`]).
+fn controllable_solution(
+    t: Time,
+    s: &Staircase,
+    r: &DMatrix<f64>,
+    defl: Option<&DMatrix<f64>>,
+) -> Result<DMatrix<f64>, RiccatiError> {
+    let nc = s.nc();
+    Ok(match defl {
+        Some(vo) if vo.ncols() > 0 => {
+            let aco = vo.transpose() * &s.ac * vo;
+            let bco = vo.transpose() * &s.bc;
+            let qco = symmetrize(&(vo.transpose() * &s.qcc * vo));
+            let pco = solve_controllable(t, &aco, &bco, &qco, r)?;
+            symmetrize(&(vo * pco * vo.transpose()))
+        }
+        Some(_) => DMatrix::zeros(nc, nc),
+        None if nc > 0 => solve_controllable(t, &s.ac, &s.bc, &s.qcc, r)?,
+        None => DMatrix::zeros(0, 0),
+    })
+}
+
+/// The controllable part restricted to its observable coordinates `vo` (all of it without a
+/// deflation): the closed loop `Fo`, `Pco`, and the coupling blocks `A12o`, `Qcuo`.
+struct Observable {
+    vo: DMatrix<f64>,
+    fo: DMatrix<f64>,
+    pco: DMatrix<f64>,
+    a12o: DMatrix<f64>,
+    qcuo: DMatrix<f64>,
+}
+
+impl Observable {
+    fn new(
+        s: &Staircase,
+        f: &DMatrix<f64>,
+        pcc: &DMatrix<f64>,
+        defl: Option<&DMatrix<f64>>,
+    ) -> Self {
+        match defl {
+            Some(vo) => Observable {
+                fo: vo.transpose() * f * vo,
+                pco: symmetrize(&(vo.transpose() * pcc * vo)),
+                a12o: vo.transpose() * &s.a12,
+                qcuo: vo.transpose() * &s.qcu,
+                vo: vo.clone(),
+            },
+            None => Observable {
+                fo: f.clone(),
+                pco: pcc.clone(),
+                a12o: s.a12.clone(),
+                qcuo: s.qcu.clone(),
+                vo: DMatrix::identity(s.nc(), s.nc()),
+            },
+        }
+    }
+
+    /// The closed loop on the observable part must be stable (the deflated unobservable modes
+    /// keep their open-loop eigenvalues).
+    fn check_stabilizing(&self, t: Time, s: &Staircase) -> Result<(), RiccatiError> {
+        if self.fo.nrows() > 0 {
+            if let Some(w) = t.beyond_boundary(&self.fo, 1e-8, &s.ac) {
+                return Err(RiccatiError::NoStabilizingSolution { worst_pole: w });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Step 4: the cross block `Pcu` and the gain `Ku` on the uncontrollable coordinates.
+///
+/// With a deflation, the rows of Pcu on the unobservable coordinates vanish (P is zero on the
+/// unobservable subspace) and the equation is solved on the observable rows only:
+/// `Foᵀ X + X Au = −(Pco A12o + Qcuo)` (Stein: `X − Foᵀ X Au = Foᵀ Pco A12o + Qcuo`),
+/// `Pcu = Vo X`. (The full equation is singular there: the unobservable modes of `F` at zero
+/// meet the uncontrollable ones at zero.)
+fn cross_block(
+    t: Time,
+    s: &Staircase,
+    o: &Observable,
+    pcc: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), RiccatiError> {
+    let (nc, nu, m) = (s.nc(), s.nu(), s.bc.ncols());
+    if nu == 0 || nc == 0 {
+        return Ok((DMatrix::zeros(nc, nu), DMatrix::zeros(m, nu)));
+    }
+    let rhs = match t {
+        Time::Continuous => &o.pco * &o.a12o + &o.qcuo,
+        Time::Discrete => o.fo.transpose() * &o.pco * &o.a12o + &o.qcuo,
+    };
+    let (x, solved) = t.lyapunov(&o.fo.transpose(), &s.au, &rhs);
+    if solved.singular && solved.residual > 1e-10 {
+        return Err(RiccatiError::SingularCoupling);
+    }
+    let pcu = &o.vo * x;
+    let ku = match t {
+        Time::Continuous => r_inv_times(r, &(s.bc.transpose() * &pcu)),
+        Time::Discrete => {
+            let sm = symmetrize(&(r + s.bc.transpose() * pcc * &s.bc));
+            sm.cholesky()
+                .ok_or(RiccatiError::RNotPositiveDefinite)?
+                .solve(&(s.bc.transpose() * (pcc * &s.a12 + &pcu * &s.au)))
+        }
+    };
+    Ok((pcu, ku))
+}
+
+/// Step 5: the uncontrollable block `Puu` (does not influence K). Its Lyapunov/Stein equation
+/// is singular for modes at zero (on the unit circle); the minimum-norm least-squares solution
+/// is taken, and whether it is a genuine solution is decided on the residual of the whole
+/// Riccati equation ([`accepted_residual`]; a relative test on this sub-equation alone would
+/// misjudge round-off-sized right-hand sides).
+fn uncontrollable_block(
+    t: Time,
+    s: &Staircase,
+    pcc: &DMatrix<f64>,
+    pcu: &DMatrix<f64>,
+    ku: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> DMatrix<f64> {
+    if s.nu() == 0 {
+        return DMatrix::zeros(0, 0);
+    }
+    let (a12, au) = (&s.a12, &s.au);
+    let rhs = match t {
+        Time::Continuous => {
+            let g = symmetrize(&(&s.bc * r_inv_times(r, &s.bc.transpose())));
+            &s.quu + a12.transpose() * pcu + pcu.transpose() * a12 - pcu.transpose() * &g * pcu
+        }
+        Time::Discrete => {
+            let mm = a12 - &s.bc * ku;
+            mm.transpose() * pcc * &mm
+                + au.transpose() * pcu.transpose() * &mm
+                + mm.transpose() * pcu * au
+                + ku.transpose() * r * ku
+                + &s.quu
+        }
+    };
+    let (x, _) = t.lyapunov(&au.transpose(), au, &rhs);
+    symmetrize(&x)
+}
+
+/// `P` and `K` back in the original coordinates from the blocks.
+fn assemble(
+    s: &Staircase,
+    pcc: &DMatrix<f64>,
+    pcu: &DMatrix<f64>,
+    puu: &DMatrix<f64>,
+    kc: &DMatrix<f64>,
+    ku: &DMatrix<f64>,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (nc, nu, m) = (s.nc(), s.nu(), s.bc.ncols());
+    let n = nc + nu;
+    let ut = s.u.transpose();
+    let mut pt = DMatrix::<f64>::zeros(n, n);
+    pt.view_mut((0, 0), (nc, nc)).copy_from(pcc);
+    pt.view_mut((0, nc), (nc, nu)).copy_from(pcu);
+    pt.view_mut((nc, 0), (nu, nc)).copy_from(&pcu.transpose());
+    pt.view_mut((nc, nc), (nu, nu)).copy_from(puu);
+    let p = symmetrize(&(&s.u * pt * &ut));
+    let mut kt = DMatrix::<f64>::zeros(m, n);
+    kt.view_mut((0, 0), (m, nc)).copy_from(kc);
+    kt.view_mut((0, nc), (m, nu)).copy_from(ku);
+    (p, kt * &ut)
+}
+
+/// Whether `P` solves the whole equation (`complete`) and the relative residual of the
+/// equations that determine `K` (all of them if complete, else the controllable rows); an
+/// error above [`ACCEPT_RESIDUAL`].
+fn accepted_residual(
+    t: Time,
+    s: &Staircase,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> Result<(bool, f64), RiccatiError> {
+    let res_m = t.residual_matrix(a, b, q, r, p);
+    let scale = t.residual_scale(a, b, q, r, p);
+    let full = fro(&res_m) / scale;
+    let complete = full <= ACCEPT_RESIDUAL;
+    let residual = if complete {
+        full
+    } else {
+        let rt = s.u.transpose() * res_m * &s.u;
+        fro(&rt.rows(0, s.nc()).into_owned()) / scale
+    };
+    if residual.is_nan() || residual > ACCEPT_RESIDUAL {
+        return Err(RiccatiError::Inaccurate {
+            relative_residual: residual,
+        });
+    }
+    Ok((complete, residual))
+}
+
+/// The LQR problem, step by step (module docs).
 fn solve(
     t: Time,
     a: &DMatrix<f64>,
@@ -590,179 +892,27 @@ fn solve(
     r: &DMatrix<f64>,
 ) -> Result<Lqr, RiccatiError> {
     let (q, r) = check_inputs(a, b, q, r)?;
-    let n = a.nrows();
-    let m = b.ncols();
-    let (u, nc) = controllability_staircase(a, b, STAIRCASE_TOL);
-    let nu = n - nc;
-    let ut = u.transpose();
-    let at = &ut * a * &u;
-    let bt = &ut * b;
-    let qt = symmetrize(&(&ut * &q * &u));
-    let ac = at.view((0, 0), (nc, nc)).into_owned();
-    let a12 = at.view((0, nc), (nc, nu)).into_owned();
-    let au = at.view((nc, nc), (nu, nu)).into_owned();
-    let bc = bt.view((0, 0), (nc, m)).into_owned();
-    let qcc = qt.view((0, 0), (nc, nc)).into_owned();
-    let qcu = qt.view((0, nc), (nc, nu)).into_owned();
-    let quu = qt.view((nc, nc), (nu, nu)).into_owned();
-
-    if nu > 0 {
-        let w = worst_pole(t, &au);
-        let limit = match t {
-            Time::Continuous => 1e-8 * (1.0 + fro(&au)),
-            Time::Discrete => 1.0 + 1e-8,
-        };
-        if w.is_nan() || w > limit {
-            return Err(RiccatiError::NotStabilizable { worst_pole: w });
-        }
-    }
-
-    // Steps 2-3: the controllable part, after deflating its unobservable subspace.
-    let defl = unobservable_deflation(t, &ac, &qcc);
-    let pcc = match &defl {
-        Some((vo, _)) if vo.ncols() > 0 => {
-            let aco = vo.transpose() * &ac * vo;
-            let bco = vo.transpose() * &bc;
-            let qco = symmetrize(&(vo.transpose() * &qcc * vo));
-            let pco = solve_controllable(t, &aco, &bco, &qco, &r)?;
-            symmetrize(&(vo * pco * vo.transpose()))
-        }
-        Some(_) => DMatrix::zeros(nc, nc),
-        None if nc > 0 => solve_controllable(t, &ac, &bc, &qcc, &r)?,
-        None => DMatrix::zeros(0, 0),
-    };
-    let kc = gain(t, &ac, &bc, &r, &pcc);
-    let f = &ac - &bc * &kc;
-    // The closed loop on the observable part of the controllable subspace (all of it without a
-    // deflation); the deflated unobservable modes keep their open-loop eigenvalues.
-    let (fo, pco, a12o, qcuo, vo) = match &defl {
-        Some((vo, _)) => (
-            vo.transpose() * &f * vo,
-            symmetrize(&(vo.transpose() * &pcc * vo)),
-            vo.transpose() * &a12,
-            vo.transpose() * &qcu,
-            vo.clone(),
-        ),
-        None => (
-            f.clone(),
-            pcc.clone(),
-            a12.clone(),
-            qcu.clone(),
-            DMatrix::identity(nc, nc),
-        ),
-    };
-    if fo.nrows() > 0 {
-        let w = worst_pole(t, &fo);
-        let limit = match t {
-            Time::Continuous => 1e-8 * (1.0 + fro(&ac)),
-            Time::Discrete => 1.0 + 1e-8,
-        };
-        if w.is_nan() || w > limit {
-            return Err(RiccatiError::NoStabilizingSolution { worst_pole: w });
-        }
-    }
-
-    // Step 4: the cross block and the gain on the uncontrollable coordinates.
-    let g = symmetrize(&(&bc * r_inv_times(&r, &bc.transpose())));
-    //    With a deflation, the rows of Pcu on the unobservable coordinates vanish (P is zero on
-    //    the unobservable subspace) and the equation is solved on the observable rows only:
-    //    `Foᵀ X + X Au = −(Pco A12o + Qcuo)` (Stein: `X − Foᵀ X Au = Foᵀ Pco A12o + Qcuo`),
-    //    `Pcu = Vo X`. (The full equation is singular there: the unobservable modes of `F` at zero
-    //    meet the uncontrollable ones at zero.)
-    let (pcu, ku) = if nu > 0 && nc > 0 {
-        let (x, s) = match t {
-            Time::Continuous => sylvester(&fo.transpose(), &au, &(-(&pco * &a12o + &qcuo))),
-            Time::Discrete => stein(
-                &fo.transpose(),
-                &au,
-                &(fo.transpose() * &pco * &a12o + &qcuo),
-            ),
-        };
-        if s.singular && s.residual > 1e-10 {
-            return Err(RiccatiError::SingularCoupling);
-        }
-        let pcu = &vo * x;
-        let ku = match t {
-            Time::Continuous => r_inv_times(&r, &(bc.transpose() * &pcu)),
-            Time::Discrete => {
-                let sm = symmetrize(&(&r + bc.transpose() * &pcc * &bc));
-                sm.cholesky()
-                    .ok_or(RiccatiError::RNotPositiveDefinite)?
-                    .solve(&(bc.transpose() * (&pcc * &a12 + &pcu * &au)))
-            }
-        };
-        (pcu, ku)
-    } else {
-        (DMatrix::zeros(nc, nu), DMatrix::zeros(m, nu))
-    };
-
-    // Step 5: the uncontrollable block (does not influence K). Its Lyapunov/Stein equation is
-    //    singular for modes at zero (on the unit circle); the minimum-norm least-squares solution is
-    //    taken, and whether it is a genuine solution is decided below on the residual of the
-    //    whole Riccati equation (a relative test on this sub-equation alone would misjudge
-    //    round-off-sized right-hand sides).
-    let puu = if nu > 0 {
-        let (x, _) = match t {
-            Time::Continuous => {
-                let rhs = &quu + a12.transpose() * &pcu + pcu.transpose() * &a12
-                    - pcu.transpose() * &g * &pcu;
-                sylvester(&au.transpose(), &au, &(-rhs))
-            }
-            Time::Discrete => {
-                let mm = &a12 - &bc * &ku;
-                let rhs = mm.transpose() * &pcc * &mm
-                    + au.transpose() * pcu.transpose() * &mm
-                    + mm.transpose() * &pcu * &au
-                    + ku.transpose() * &r * &ku
-                    + &quu;
-                stein(&au.transpose(), &au, &rhs)
-            }
-        };
-        symmetrize(&x)
-    } else {
-        DMatrix::zeros(0, 0)
-    };
-
-    let mut pt = DMatrix::<f64>::zeros(n, n);
-    pt.view_mut((0, 0), (nc, nc)).copy_from(&pcc);
-    pt.view_mut((0, nc), (nc, nu)).copy_from(&pcu);
-    pt.view_mut((nc, 0), (nu, nc)).copy_from(&pcu.transpose());
-    pt.view_mut((nc, nc), (nu, nu)).copy_from(&puu);
-    let p = symmetrize(&(&u * pt * &ut));
-    let mut kt = DMatrix::<f64>::zeros(m, n);
-    kt.view_mut((0, 0), (m, nc)).copy_from(&kc);
-    kt.view_mut((0, nc), (m, nu)).copy_from(&ku);
-    let k = kt * &ut;
-
-    let res_m = match t {
-        Time::Continuous => care_residual_matrix(a, b, &q, &r, &p),
-        Time::Discrete => dare_residual_matrix(a, b, &q, &r, &p),
-    };
-    let scale = match t {
-        Time::Continuous => care_scale(a, b, &q, &r, &p),
-        Time::Discrete => dare_scale(a, b, &q, &r, &p),
-    };
-    let full = fro(&res_m) / scale;
-    let complete = full <= ACCEPT_RESIDUAL;
-    let residual = if complete {
-        full
-    } else {
-        let rt = &ut * res_m * &u;
-        fro(&rt.rows(0, nc).into_owned()) / scale
-    };
-    if residual.is_nan() || residual > ACCEPT_RESIDUAL {
-        return Err(RiccatiError::Inaccurate {
-            relative_residual: residual,
-        });
-    }
+    let s = Staircase::new(a, b, &q);
+    s.check_stabilizable(t)?;
+    let defl = unobservable_deflation(t, &s.ac, &s.qcc);
+    let vo = defl.as_ref();
+    let pcc = controllable_solution(t, &s, &r, vo)?;
+    let kc = t.gain(&s.ac, &s.bc, &r, &pcc);
+    let f = &s.ac - &s.bc * &kc;
+    let o = Observable::new(&s, &f, &pcc, vo);
+    o.check_stabilizing(t, &s)?;
+    let (pcu, ku) = cross_block(t, &s, &o, &pcc, &r)?;
+    let puu = uncontrollable_block(t, &s, &pcc, &pcu, &ku, &r);
+    let (p, k) = assemble(&s, &pcc, &pcu, &puu, &kc, &ku);
+    let (complete, residual) = accepted_residual(t, &s, a, b, &q, &r, &p)?;
     let poles = eigenvalues(&(a - b * &k)).unwrap_or_default();
     Ok(Lqr {
         k,
         p,
         complete,
         residual,
-        uncontrollable: nu,
-        unobservable: defl.map_or(0, |(vo, _)| nc - vo.ncols()),
+        uncontrollable: s.nu(),
+        unobservable: vo.map_or(0, |vo| s.nc() - vo.ncols()),
         poles,
     })
 }
@@ -826,7 +976,7 @@ fn finish(
         Ok(s.p)
     } else {
         Err(RiccatiError::NoFiniteSolution {
-            residual: residual_rel(t, a, b, q, r, &s.p),
+            residual: t.residual_rel(a, b, q, r, &s.p),
         })
     }
 }

@@ -2,31 +2,20 @@
 //! `ψ̇ = r`) with an observer that needs only the yaw-rate gyro and the compass, and a discrete
 //! LQR on the rudder.
 //!
-//! Design at initialization (SI): ZOH of the continuous model at `sample_time`, `K` from
-//! `dlqr(Ad, Bd, diag(Q_1..Q_3), R)`, and the observer gain `L` (3×2) as the steady-state
-//! Kalman predictor gain, by duality `L = dlqr(Adᵀ, Cᵀ, diag(W), diag(V))ᵀ` with
-//! `C = [[0 1 0], [0 0 1]]`; the sway velocity `v` is reconstructed. The timing is that of
+//! The design at initialization is [`auv_design::autopilot::heading::design`] (ZOH, discrete
+//! LQR, steady-state Kalman predictor from `yaw_rate_meas` and `heading_meas`; the sway velocity
+//! `v` is reconstructed), the function `auv-cosim design lqg` calls too. The timing is that of
 //! `LqgAutopilot`: the predictor `x̂_{k+1} = Ad x̂_k + Bd u_k + L (y_k − C x̂_k)` runs at each
 //! sample instant, `u_{k+1}` is published at `t_{k+1}`, outputs have no direct feedthrough, the
 //! communication step must be `sample_time/k`.
 
 pub mod variables;
 
-use auv_design::{dlqr, eigenvalues, zoh, DMatrix};
+use auv_design::autopilot::heading::{self as design, Design, Model as DesignModel, Spec};
 use fmi2::sampling::SampleClock;
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
-
-/// The heading design: discrete model and gains.
-#[derive(Clone, Debug)]
-pub struct Design {
-    pub ad: DMatrix<f64>,
-    pub bd: DMatrix<f64>,
-    pub k: [f64; 3],
-    /// Rows `v r ψ`, columns yaw-rate and heading innovations.
-    pub l: [[f64; 2]; 3],
-}
 
 /// `x` wrapped into `(−π, π]`.
 pub fn wrap(x: f64) -> f64 {
@@ -38,78 +27,20 @@ pub fn wrap(x: f64) -> f64 {
     }
 }
 
-/// Design from the continuous sway/yaw model `[[a11 a12] [a21 a22]]`, `[b1 b2]` (SI).
-/// `weights` = `Q_1..Q_3, R, W_1..W_3, V_1, V_2`.
-pub fn design(ac: [f64; 6], weights: [f64; 9], ts: f64) -> Result<Design, String> {
-    let a = DMatrix::from_row_slice(3, 3, &[ac[0], ac[1], 0.0, ac[2], ac[3], 0.0, 0.0, 1.0, 0.0]);
-    let b = DMatrix::from_row_slice(3, 1, &[ac[4], ac[5], 0.0]);
-    let (ad, bd) = zoh(&a, &b, ts);
-    let q = DMatrix::from_diagonal(&auv_design::DVector::from_column_slice(&weights[..3]));
-    let r = DMatrix::from_element(1, 1, weights[3]);
-    let lqr = dlqr(&ad, &bd, &q, &r)
-        .map_err(|e| format!("LQR on the model (Ac, Bc) with Q_1..Q_3, R failed: {e}"))?;
-    if let Some(z) = lqr.poles.iter().find(|z| outside_unit_circle(z)) {
-        return Err(format!(
-            "the model (Ac, Bc) is not stabilizable with Q_1..Q_3, R: closed-loop pole {z:.4} is not inside the unit circle"
-        ));
-    }
-    let c = DMatrix::from_row_slice(2, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
-    let w = DMatrix::from_diagonal(&auv_design::DVector::from_column_slice(&weights[4..7]));
-    let v = DMatrix::from_diagonal(&auv_design::DVector::from_column_slice(&weights[7..9]));
-    let kf = dlqr(&ad.transpose(), &c.transpose(), &w, &v)
-        .map_err(|e| format!("observer (W_1..W_3, V_1, V_2): {e}"))?;
-    let lmat = kf.k.transpose();
-    let err = &ad - &lmat * &c;
-    let poles = eigenvalues(&err).ok_or("observer eigenvalues failed")?;
-    if let Some(z) = poles.iter().find(|z| outside_unit_circle(z)) {
-        return Err(format!(
-            "the observer (W_1..W_3, V_1, V_2) is not stable: pole {z:.4} is not inside the unit circle"
-        ));
-    }
-    Ok(Design {
-        k: [lqr.k[(0, 0)], lqr.k[(0, 1)], lqr.k[(0, 2)]],
-        l: std::array::from_fn(|i| [lmat[(i, 0)], lmat[(i, 1)]]),
-        ad,
-        bd,
-    })
-}
-
-fn name(vr: Vr) -> &'static str {
-    VARIABLES[vr as usize].name
-}
-
 /// The design the store asks for; errors name the parameter.
 pub fn design_from_store(store: &Store) -> Result<Design, String> {
-    let ts = store.real(SAMPLE_TIME);
-    if !(ts > 0.0 && ts.is_finite()) {
-        return Err(format!("parameter sample_time = {ts} must be positive"));
-    }
-    let mut ac = [0.0; 6];
-    for (i, a) in ac.iter_mut().enumerate() {
-        let vr = AC + i as Vr;
-        *a = store.real(vr);
-        if !a.is_finite() {
-            return Err(format!("parameter {} = {a} must be finite", name(vr)));
-        }
-    }
-    let mut w = [0.0; 9];
-    for (i, x) in w.iter_mut().enumerate() {
-        let vr = Q_1 + i as Vr;
-        *x = store.real(vr);
-        let must_be_positive = i == 3 || i >= 7;
-        if !x.is_finite() || *x < 0.0 || (must_be_positive && *x == 0.0) {
-            return Err(format!(
-                "parameter {} = {x} must be {}",
-                name(vr),
-                if must_be_positive {
-                    "positive"
-                } else {
-                    "finite and not negative"
-                }
-            ));
-        }
-    }
-    design(ac, w, ts)
+    let model = DesignModel {
+        a: std::array::from_fn(|i| std::array::from_fn(|j| store.real(AC + (2 * i + j) as Vr))),
+        b: std::array::from_fn(|i| store.real(AC + (4 + i) as Vr)),
+    };
+    let spec = Spec {
+        sample_time: store.real(SAMPLE_TIME),
+        q: std::array::from_fn(|i| store.real(Q_1 + i as Vr)),
+        r: store.real(Q_1 + 3),
+        w: std::array::from_fn(|i| store.real(Q_1 + (4 + i) as Vr)),
+        v: std::array::from_fn(|i| store.real(Q_1 + (7 + i) as Vr)),
+    };
+    design::design(&model, &spec).map_err(|e| e.to_string())
 }
 
 #[derive(Clone)]
@@ -233,9 +164,3 @@ impl Model for HeadingAutopilot {
 }
 
 fmi2::export_fmu!(HeadingAutopilot);
-
-/// Not strictly inside the unit circle (with a 1e-9 margin), or NaN.
-fn outside_unit_circle(z: &auv_design::Complex<f64>) -> bool {
-    let r = z.norm();
-    r.is_nan() || r >= 1.0 - 1e-9
-}

@@ -6,6 +6,7 @@
 //! `v̇ = −1.18119 v + 0.902416·0.3048 r + 0.62346·0.3048 δr`,
 //! `ṙ = −0.24634/0.3048 v − 1.36119 r − 0.7709 δr`.
 
+use auv_design::autopilot::heading::{DEFAULT_V, DEFAULT_W};
 use fmi2::{vr, Variable as V, Vr};
 
 const NONE: &[&str] = &[];
@@ -32,11 +33,11 @@ pub const VARIABLES: &[V] = &[
     V::parameter("Q_2", 1.0).min(0.0).describe("LQR weight on r"),
     V::parameter("Q_3", 1.0).min(0.0).describe("LQR weight on the heading error"),
     V::parameter("R", 1.0).min(0.0).describe("LQR rudder weight"),
-    V::parameter("W_1", 1e-4).min(0.0).describe("Observer process-noise weight on v (steady-state Kalman gain)"),
-    V::parameter("W_2", 1e-4).min(0.0).describe("Observer process-noise weight on r"),
-    V::parameter("W_3", 1e-6).min(0.0).describe("Observer process-noise weight on psi"),
-    V::parameter("V_1", 1e-4).min(0.0).describe("Yaw-rate measurement-noise weight"),
-    V::parameter("V_2", 1e-4).min(0.0).describe("Heading measurement-noise weight"),
+    V::parameter("W_1", DEFAULT_W[0]).min(0.0).describe("Observer process-noise weight on v (steady-state Kalman gain)"),
+    V::parameter("W_2", DEFAULT_W[1]).min(0.0).describe("Observer process-noise weight on r"),
+    V::parameter("W_3", DEFAULT_W[2]).min(0.0).describe("Observer process-noise weight on psi"),
+    V::parameter("V_1", DEFAULT_V[0]).min(0.0).describe("Yaw-rate measurement-noise weight"),
+    V::parameter("V_2", DEFAULT_V[1]).min(0.0).describe("Heading measurement-noise weight"),
     V::calculated_parameter("K_1").describe("Feedback gain on v_hat"),
     V::calculated_parameter("K_2").describe("Feedback gain on r_hat"),
     V::calculated_parameter("K_3").describe("Feedback gain on the heading error"),

@@ -2,8 +2,9 @@
 //!
 //! Control law `u = −K x̂ − M ŵ + N r` (seed 001 eq. 4.2) with a state observer that rebuilds
 //! pitch rate and pitch from the depth cell alone (optionally the pitch-rate gyro too) and a
-//! disturbance observer `ŵ` (eq. 4.3–4.4); the gains come from [`design`] at initialization and
-//! are exposed as calculatedParameters (or are given explicitly).
+//! disturbance observer `ŵ` (eq. 4.3–4.4); the gains come from
+//! [`auv_design::autopilot::lqg`] at initialization (the function `auv-cosim design lqg` calls
+//! too) and are exposed as calculatedParameters (or are given explicitly).
 //!
 //! # Timing
 //!
@@ -21,10 +22,9 @@
 //! Interface SI; design quantities in design units (see [`variables`]): `y = depth_gain ·
 //! depth_meas / length_unit`, `r = depth_gain · z_ref / length_unit`, `ẑ [m] = length_unit · ẑ`.
 
-pub mod design;
 pub mod variables;
 
-use design::{Design, Gains, Model as DesignModel, Spec};
+use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
 use fmi2::sampling::SampleClock;
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
@@ -66,7 +66,8 @@ fn positive(store: &Store, vr: Vr) -> Result<f64, String> {
     }
 }
 
-/// The design model and spec from the store, validated.
+/// The design model and spec from the store. The design functions check them
+/// ([`design::validate`], the messages `auv-cosim design lqg` prints too).
 pub fn read_design_inputs(store: &Store) -> Result<(DesignModel, Spec), String> {
     let lu = positive(store, LENGTH_UNIT)?;
     let model = match store.integer(MODEL_FORM) {
@@ -76,61 +77,25 @@ pub fn read_design_inputs(store: &Store) -> Result<(DesignModel, Spec), String> 
             let iyy = positive(store, IYY)?;
             DesignModel::seed001(finite(store, MQ)?, finite(store, MD)?, iyy, length, speed)
         }
-        2 => {
-            let mut ac = [[0.0; 3]; 3];
-            for (i, row) in ac.iter_mut().enumerate() {
-                for (j, a) in row.iter_mut().enumerate() {
-                    *a = finite(store, AC + (3 * i + j) as Vr)?;
-                }
-            }
-            let bc = [
-                finite(store, BC)?,
-                finite(store, BC + 1)?,
-                finite(store, BC + 2)?,
-            ];
-            DesignModel { ac, bc }
-        }
+        2 => DesignModel {
+            ac: std::array::from_fn(|i| {
+                std::array::from_fn(|j| store.real(AC + (3 * i + j) as Vr))
+            }),
+            bc: std::array::from_fn(|i| store.real(BC + i as Vr)),
+        },
         k => return Err(format!("parameter model_form = {k} must be 1 or 2")),
     };
-    let mut q = [0.0; 3];
-    for (i, qi) in q.iter_mut().enumerate() {
-        let vr = Q_1 + i as Vr;
-        *qi = finite(store, vr)?;
-        if *qi < 0.0 {
-            return Err(format!(
-                "parameter {} = {qi} must not be negative",
-                name(vr)
-            ));
-        }
-    }
-    let mut poles = [0.0; 4];
-    for (i, p) in poles.iter_mut().enumerate() {
-        let vr = OBSERVER_POLE_1 + i as Vr;
-        *p = finite(store, vr)?;
-        if p.abs() >= 1.0 {
-            return Err(format!(
-                "parameter {} = {p} is not inside the unit circle (|p| < 1)",
-                name(vr)
-            ));
-        }
-    }
-    let depth_gain = finite(store, DEPTH_GAIN)?;
-    if depth_gain == 0.0 {
-        return Err("parameter depth_gain must not be 0".into());
-    }
     let spec = Spec {
-        sample_time: positive(store, SAMPLE_TIME)?,
-        b_scale: finite(store, B_SCALE)?,
-        depth_gain,
-        q,
-        r: positive(store, R)?,
-        poles,
+        sample_time: store.real(SAMPLE_TIME),
+        b_scale: store.real(B_SCALE),
+        depth_gain: store.real(DEPTH_GAIN),
+        q: std::array::from_fn(|i| store.real(Q_1 + i as Vr)),
+        r: store.real(R),
+        poles: std::array::from_fn(|i| store.real(OBSERVER_POLE_1 + i as Vr)),
         disturbance_observer: store.boolean(USE_DISTURBANCE_OBSERVER),
-        pitch_rate: if store.boolean(USE_PITCH_RATE) {
-            Some(finite(store, PITCH_RATE_WEIGHT)?)
-        } else {
-            None
-        },
+        pitch_rate: store
+            .boolean(USE_PITCH_RATE)
+            .then(|| store.real(PITCH_RATE_WEIGHT)),
     };
     Ok((model, spec))
 }
@@ -140,11 +105,11 @@ pub fn design_from_store(store: &Store) -> Result<(Design, Spec), String> {
     let (model, spec) = read_design_inputs(store)?;
     let d = if store.boolean(EXPLICIT_GAINS) {
         let given: [f64; 13] = std::array::from_fn(|i| store.real(GIVEN_K_1 + i as Vr));
-        let (ad, bd) = design::discretize(&model, &spec);
-        design::check(ad, bd, Gains::from_array(&given), &spec)?
+        design::check(&model, &spec, Gains::from_array(&given))
     } else {
-        design::design(&model, &spec)?
-    };
+        design::design(&model, &spec)
+    }
+    .map_err(|e| e.to_string())?;
     Ok((d, spec))
 }
 

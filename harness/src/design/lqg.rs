@@ -8,16 +8,21 @@
 //!    `[q θ z]` model by residualizing the heave velocity (quasi-steady `ẇ = 0`, so the steady
 //!    angle of attack is kept in `ż`), or by dropping it (`--reduction truncate`, as seed 001).
 //!    Horizontal plane: the `[v r]` rows and columns with `δr`, `ψ̇ = r`.
-//! 3. The gains by `auv-design`, exactly as the FMUs compute them at initialization (ZOH at the
-//!    sample time, `dlqr`, setpoint gain, disturbance-augmented observer by pole placement; the
-//!    heading observer as the steady-state Kalman predictor gain).
+//! 3. The gains by the functions the FMUs call at initialization,
+//!    [`auv_design::autopilot::lqg::design`] and [`auv_design::autopilot::heading::design`] (ZOH
+//!    at the sample time, `dlqr`, setpoint gain, disturbance-augmented observer by pole
+//!    placement; the heading observer as the steady-state Kalman predictor gain), with the
+//!    heading observer weights at the FMU's defaults. Their input checks are the FMUs' too, so a
+//!    bad option fails with the FMU's message, prefixed by the option.
 //!
 //! The output is TOML for the `parameters` tables of a scenario's `lqg` and `heading` instances,
 //! with the model (which the observers use) and the gains as `explicit_gains`.
 
+use super::option_error;
 use crate::linearize::{linearize, speed_settings, Linearization};
 use anyhow::{bail, Result};
-use auv_design::{dlqr, place_observer, setpoint_gain, zoh, Complex, DMatrix, DVector};
+use auv_design::autopilot::{heading as heading_design, lqg as depth_design};
+use auv_design::autopilot::{positive, DesignError};
 use clap::Args;
 use std::fmt::Write as _;
 
@@ -25,29 +30,29 @@ use std::fmt::Write as _;
 #[derive(Args, Debug, Clone)]
 pub struct LqgArgs {
     /// Surge speed of the operating point [m/s].
-    #[arg(long, default_value_t = 1.885)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1.885)]
     pub speed: f64,
     /// Sample time of both autopilots [s].
-    #[arg(long, default_value_t = 0.2)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.2)]
     pub sample_time: f64,
     /// LQR state weights on q, θ, z (SI).
-    #[arg(long, value_delimiter = ',', default_values_t = [1.0, 1.0, 0.01])]
+    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', default_values_t = [1.0, 1.0, 0.01])]
     pub q: Vec<f64>,
     /// LQR control weight.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
     pub r: f64,
     /// Observer poles (q, θ, z, disturbance), discrete.
-    #[arg(long, value_delimiter = ',', default_values_t = [0.6, 0.62, 0.64, 0.66])]
+    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', default_values_t = [0.6, 0.62, 0.64, 0.66])]
     pub poles: Vec<f64>,
     /// `truncate` (drop w, as seed 001) or `residualize` (quasi-steady heave; with the default
     /// observer poles this limit-cycles on the nonlinear plant, see the README).
     #[arg(long, default_value = "truncate")]
     pub reduction: String,
     /// Heading LQR weights on v, r, ψ.
-    #[arg(long, value_delimiter = ',', default_values_t = [0.0, 1.0, 1.0])]
+    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', default_values_t = [0.0, 1.0, 1.0])]
     pub heading_q: Vec<f64>,
     /// Heading LQR rudder weight.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
     pub heading_r: f64,
 }
 
@@ -65,10 +70,6 @@ impl Default for LqgArgs {
         }
     }
 }
-
-/// Heading observer weights (the HeadingAutopilot defaults): W on v r ψ, V on r and ψ.
-pub const HEADING_W: [f64; 3] = [1e-4, 1e-4, 1e-6];
-pub const HEADING_V: [f64; 2] = [1e-4, 1e-4];
 
 /// What the design printed: every number, by TOML key, per instance.
 #[derive(Debug, Clone, PartialEq)]
@@ -131,47 +132,74 @@ pub fn plant_models(
     Ok(((ac, bc), (ah, bh)))
 }
 
-fn diag(x: &[f64]) -> DMatrix<f64> {
-    DMatrix::from_diagonal(&DVector::from_column_slice(x))
+/// The option of `design lqg` that sets FMU parameter `name` of the depth (`heading` false)
+/// or heading autopilot.
+fn option(name: &str, heading: bool) -> String {
+    let prefix = name.split('_').next().unwrap_or(name);
+    let option = match (prefix, heading) {
+        ("sample", _) => "--sample-time",
+        ("Q", false) => "--q",
+        ("Q", true) => "--heading-q",
+        ("R", false) => "--r",
+        ("R", true) => "--heading-r",
+        ("observer", _) => "--poles",
+        _ => "--speed (the plant's linearization)",
+    };
+    option.to_string()
 }
 
-/// The LqgAutopilot gains for the model, as the FMU computes them (b_scale 1, depth_gain 1,
-/// SI, disturbance observer on): `[K_1..3, N, M, L_1..4]`.
-pub fn depth_gains(
-    ac: &[[f64; 3]; 3],
-    bc: &[f64; 3],
-    ts: f64,
-    q: &[f64],
-    r: f64,
-    poles: &[f64],
-) -> Result<Vec<f64>> {
-    let a = DMatrix::from_fn(3, 3, |i, j| ac[i][j]);
-    let b = DMatrix::from_fn(3, 1, |i, _| bc[i]);
-    let (ad, bd) = zoh(&a, &b, ts);
-    let k = dlqr(&ad, &bd, &diag(q), &DMatrix::from_element(1, 1, r))
-        .map_err(|e| anyhow::anyhow!("depth LQR: {e}"))?
-        .k;
-    let cz = DMatrix::from_row_slice(1, 3, &[0.0, 0.0, 1.0]);
-    let n = setpoint_gain(&ad, &bd, &cz, &k).map_err(|e| anyhow::anyhow!("N: {e}"))?[(0, 0)];
-    let mut ao = DMatrix::zeros(4, 4);
-    ao.view_mut((0, 0), (3, 3)).copy_from(&ad);
-    ao.view_mut((0, 3), (3, 1)).copy_from(&bd);
-    ao[(3, 3)] = 1.0;
-    let co = DMatrix::from_row_slice(1, 4, &[0.0, 0.0, 1.0, 0.0]);
-    let p: Vec<_> = poles.iter().map(|&x| Complex::new(x, 0.0)).collect();
-    let l = place_observer(&ao, &co, &p).map_err(|e| anyhow::anyhow!("observer: {e}"))?;
-    let mut g = vec![k[(0, 0)], k[(0, 1)], k[(0, 2)], n, 1.0];
-    g.extend(l.iter());
-    Ok(g)
+fn in_depth(e: DesignError) -> anyhow::Error {
+    option_error(e, |n| option(n, false), "depth autopilot (LqgAutopilot)")
+}
+
+fn in_heading(e: DesignError) -> anyhow::Error {
+    option_error(
+        e,
+        |n| option(n, true),
+        "heading autopilot (HeadingAutopilot)",
+    )
+}
+
+/// The two autopilots' specs from the options, checked as the FMUs check them.
+fn specs(args: &LqgArgs) -> Result<(depth_design::Spec, heading_design::Spec)> {
+    let (Ok(q), Ok(poles), Ok(heading_q)) = (
+        <[f64; 3]>::try_from(args.q.as_slice()),
+        <[f64; 4]>::try_from(args.poles.as_slice()),
+        <[f64; 3]>::try_from(args.heading_q.as_slice()),
+    ) else {
+        bail!("--q and --heading-q take 3 values, --poles 4");
+    };
+    let depth = depth_design::Spec {
+        sample_time: args.sample_time,
+        b_scale: 1.0,
+        depth_gain: 1.0,
+        q,
+        r: args.r,
+        poles,
+        disturbance_observer: true,
+        pitch_rate: None,
+    };
+    let heading = heading_design::Spec {
+        sample_time: args.sample_time,
+        q: heading_q,
+        r: args.heading_r,
+        w: heading_design::DEFAULT_W,
+        v: heading_design::DEFAULT_V,
+    };
+    depth_design::validate_spec(&depth).map_err(|e| in_depth(e.into()))?;
+    heading_design::validate_spec(&heading).map_err(|e| in_heading(e.into()))?;
+    Ok((depth, heading))
 }
 
 /// The whole design from a linearization.
 pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
-    if args.q.len() != 3 || args.poles.len() != 4 || args.heading_q.len() != 3 {
-        bail!("--q and --heading-q take 3 values, --poles 4");
-    }
+    let (spec, hspec) = specs(args)?;
     let ((ac, bc), (ah, bh)) = plant_models(l, &args.reduction)?;
-    let g = depth_gains(&ac, &bc, args.sample_time, &args.q, args.r, &args.poles)?;
+    let model = depth_design::Model { ac, bc };
+    let g = depth_design::design(&model, &spec)
+        .map_err(in_depth)?
+        .gains
+        .to_array();
     let mut lqg = vec![("sample_time".to_string(), args.sample_time)];
     for (i, row) in ac.iter().enumerate() {
         for (j, a) in row.iter().enumerate() {
@@ -181,44 +209,19 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
     for (i, b) in bc.iter().enumerate() {
         lqg.push((format!("Bc[{}]", i + 1), *b));
     }
-    for (i, qi) in args.q.iter().enumerate() {
+    for (i, qi) in spec.q.iter().enumerate() {
         lqg.push((format!("Q_{}", i + 1), *qi));
     }
     lqg.push(("R".into(), args.r));
-    for (i, p) in args.poles.iter().enumerate() {
+    for (i, p) in spec.poles.iter().enumerate() {
         lqg.push((format!("observer_pole_{}", i + 1), *p));
     }
     let names = ["K_1", "K_2", "K_3", "N", "M", "L_1", "L_2", "L_3", "L_4"];
     for (n, x) in names.iter().zip(&g) {
         lqg.push((format!("given_{n}"), *x));
     }
-    // Heading: the same computation as HeadingAutopilot's initialization.
-    let a = DMatrix::from_row_slice(
-        3,
-        3,
-        &[
-            ah[0][0], ah[0][1], 0.0, ah[1][0], ah[1][1], 0.0, 0.0, 1.0, 0.0,
-        ],
-    );
-    let b = DMatrix::from_row_slice(3, 1, &[bh[0], bh[1], 0.0]);
-    let (ad, bd) = zoh(&a, &b, args.sample_time);
-    let k = dlqr(
-        &ad,
-        &bd,
-        &diag(&args.heading_q),
-        &DMatrix::from_element(1, 1, args.heading_r),
-    )
-    .map_err(|e| anyhow::anyhow!("heading LQR: {e}"))?
-    .k;
-    let c = DMatrix::from_row_slice(2, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
-    let kf = dlqr(
-        &ad.transpose(),
-        &c.transpose(),
-        &diag(&HEADING_W),
-        &diag(&HEADING_V),
-    )
-    .map_err(|e| anyhow::anyhow!("heading observer: {e}"))?
-    .k;
+    let hd = heading_design::design(&heading_design::Model { a: ah, b: bh }, &hspec)
+        .map_err(in_heading)?;
     let mut heading = vec![
         ("sample_time".to_string(), args.sample_time),
         ("Ac[1,1]".into(), ah[0][0]),
@@ -228,17 +231,17 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
         ("Bc[1]".into(), bh[0]),
         ("Bc[2]".into(), bh[1]),
     ];
-    for (i, qi) in args.heading_q.iter().enumerate() {
+    for (i, qi) in hspec.q.iter().enumerate() {
         heading.push((format!("Q_{}", i + 1), *qi));
     }
     heading.push(("R".into(), args.heading_r));
     // For information: the HeadingAutopilot computes these itself from the lines above.
-    for i in 0..3 {
-        heading.push((format!("# K_{}", i + 1), k[(0, i)]));
+    for (i, k) in hd.k.iter().enumerate() {
+        heading.push((format!("# K_{}", i + 1), *k));
     }
-    for i in 0..3 {
-        for j in 0..2 {
-            heading.push((format!("# L_{}", 2 * i + j + 1), kf[(j, i)]));
+    for (i, row) in hd.l.iter().enumerate() {
+        for (j, l) in row.iter().enumerate() {
+            heading.push((format!("# L_{}", 2 * i + j + 1), *l));
         }
     }
     Ok(LqgDesign { lqg, heading })
@@ -246,6 +249,8 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
 
 /// Linearize the packaged AuvPlant and design.
 pub fn design(args: &LqgArgs) -> Result<LqgDesign> {
+    positive("speed", args.speed).map_err(|e| anyhow::anyhow!("--speed: {e}"))?;
+    specs(args)?;
     let fmu = crate::package::ensure_project_fmu("AuvPlant")?;
     let l = linearize(&fmu, &speed_settings(args.speed))?;
     design_from(&l, args)

@@ -1,4 +1,6 @@
-//! The depth autopilot's design, a pure function of its parameters (seed 001 ch. III, IV, VI).
+//! `LqgAutopilot`'s design, a pure function of its parameters (seed 001 ch. III, IV, VI): the
+//! FMU calls [`design`] (or [`check`] for explicit gains) at initialization, `auv-cosim design
+//! lqg` calls [`design`] on the AuvPlant's linearization.
 //!
 //! Model (design units, states `x = [q θ z]`, input the stern plane `δ`): `ẋ = Ac x + Bc δ`,
 //! discretized by ZOH at the sample time, `Bd` scaled by `b_scale`; depth output
@@ -14,9 +16,11 @@
 //!   as `(y_z − ŷ_z) + α (y_q − q̂)`: placing the poles for the combined output `C_z + α C_q`
 //!   gives the 2-column gain `[l, α l]`, whose error dynamics have exactly the requested poles.
 
-use auv_design::{
-    dlqr, eigenvalues, place_observer, setpoint_gain, zoh, Complex, DMatrix, PlaceError,
+use super::{
+    each, finite, finite_matrix, finite_vector, inside_unit_circle, non_negative, nonzero,
+    outside_unit_circle, positive, DesignError, InvalidParameter,
 };
+use crate::{dlqr, eigenvalues, place_observer, setpoint_gain, zoh, Complex, DMatrix, DVector};
 
 /// The continuous design model `ẋ = Ac x + Bc δ`, `x = [q θ z]`, in design units.
 #[derive(Clone, Debug, PartialEq)]
@@ -100,6 +104,33 @@ pub struct Design {
     pub observer_poles: Vec<Complex<f64>>,
 }
 
+/// The inputs' domains, checked before every design: [`validate_model`], [`validate_spec`].
+pub fn validate(model: &Model, spec: &Spec) -> Result<(), InvalidParameter> {
+    validate_model(model)?;
+    validate_spec(spec)
+}
+
+/// Every entry of `Ac`, `Bc` finite.
+pub fn validate_model(model: &Model) -> Result<(), InvalidParameter> {
+    finite_matrix("Ac", &model.ac)?;
+    finite_vector("Bc", &model.bc)
+}
+
+/// `sample_time > 0`, `b_scale` finite, `depth_gain ≠ 0`, `Q_i ≥ 0`, `R > 0`, the observer
+/// poles inside the unit circle, the pitch-rate weight finite.
+pub fn validate_spec(spec: &Spec) -> Result<(), InvalidParameter> {
+    positive("sample_time", spec.sample_time)?;
+    finite("b_scale", spec.b_scale)?;
+    nonzero("depth_gain", spec.depth_gain)?;
+    each("Q", &spec.q, non_negative)?;
+    positive("R", spec.r)?;
+    each("observer_pole", &spec.poles, inside_unit_circle)?;
+    if let Some(alpha) = spec.pitch_rate {
+        finite("pitch_rate_weight", alpha)?;
+    }
+    Ok(())
+}
+
 /// `(Ad, b_scale·Bd)` of the model at `sample_time`.
 pub fn discretize(model: &Model, spec: &Spec) -> (DMatrix<f64>, DMatrix<f64>) {
     let a = DMatrix::from_fn(3, 3, |i, j| model.ac[i][j]);
@@ -125,26 +156,23 @@ fn real_poles(p: &[f64]) -> Vec<Complex<f64>> {
     p.iter().map(|&x| Complex::new(x, 0.0)).collect()
 }
 
-fn place_msg(what: &str, e: PlaceError) -> String {
-    format!("{what}: {e}")
-}
-
 /// Design the gains from the model and the spec. Errors name the parameters at fault.
-pub fn design(model: &Model, spec: &Spec) -> Result<Design, String> {
+pub fn design(model: &Model, spec: &Spec) -> Result<Design, DesignError> {
+    validate(model, spec)?;
     let (ad, bd) = discretize(model, spec);
     if ad.iter().chain(bd.iter()).any(|x| !x.is_finite()) {
         return Err("the discretized model is not finite: check the model parameters".into());
     }
-    let q = DMatrix::from_diagonal(&nalgebra_vec(&spec.q));
+    let q = DMatrix::from_diagonal(&DVector::from_column_slice(&spec.q));
     let r = DMatrix::from_element(1, 1, spec.r);
     let lqr = dlqr(&ad, &bd, &q, &r)
         .map_err(|e| format!("LQR on the model (Ac, Bc, b_scale) with Q_1..Q_3, R failed: {e}"))?;
     let kmat = lqr.k.clone();
     let unstable = lqr.poles.iter().find(|z| outside_unit_circle(z));
     if let Some(z) = unstable {
-        return Err(format!(
+        return Err(DesignError::Failed(format!(
             "the model (Ac, Bc, b_scale) is not stabilizable with Q_1..Q_3, R: closed-loop pole {z:.4} is not inside the unit circle"
-        ));
+        )));
     }
     let c = cz(spec);
     let n = setpoint_gain(&ad, &bd, &c, &kmat)
@@ -156,7 +184,7 @@ pub fn design(model: &Model, spec: &Spec) -> Result<Design, String> {
         let ao = augmented(&ad, &bd);
         let co = DMatrix::from_row_slice(1, 4, &[alpha, 0.0, spec.depth_gain, 0.0]);
         let g = place_observer(&ao, &co, &real_poles(&spec.poles))
-            .map_err(|e| place_msg("disturbance observer (observer_pole_1..4)", e))?;
+            .map_err(|e| format!("disturbance observer (observer_pole_1..4): {e}"))?;
         for i in 0..4 {
             l[i] = [g[(i, 0)], alpha * g[(i, 0)]];
         }
@@ -164,7 +192,7 @@ pub fn design(model: &Model, spec: &Spec) -> Result<Design, String> {
     } else {
         let co = DMatrix::from_row_slice(1, 3, &[alpha, 0.0, spec.depth_gain]);
         let g = place_observer(&ad, &co, &real_poles(&spec.poles[..3]))
-            .map_err(|e| place_msg("state observer (observer_pole_1..3)", e))?;
+            .map_err(|e| format!("state observer (observer_pole_1..3): {e}"))?;
         for i in 0..3 {
             l[i] = [g[(i, 0)], alpha * g[(i, 0)]];
         }
@@ -179,31 +207,29 @@ pub fn design(model: &Model, spec: &Spec) -> Result<Design, String> {
     finish(ad, bd, gains, spec)
 }
 
-fn nalgebra_vec(x: &[f64]) -> auv_design::DVector<f64> {
-    auv_design::DVector::from_column_slice(x)
+/// Check given gains against the model: controller and observer error dynamics must be stable.
+pub fn check(model: &Model, spec: &Spec, gains: Gains) -> Result<Design, DesignError> {
+    validate(model, spec)?;
+    if gains.to_array().iter().any(|x| !x.is_finite()) {
+        return Err("an explicit gain given_* is not finite".into());
+    }
+    let (ad, bd) = discretize(model, spec);
+    finish(ad, bd, gains, spec)
 }
 
-/// Check given gains against the model: controller and observer error dynamics must be stable.
-pub fn check(
+fn finish(
     ad: DMatrix<f64>,
     bd: DMatrix<f64>,
     gains: Gains,
     spec: &Spec,
-) -> Result<Design, String> {
-    if gains.to_array().iter().any(|x| !x.is_finite()) {
-        return Err("an explicit gain given_* is not finite".into());
-    }
-    finish(ad, bd, gains, spec)
-}
-
-fn finish(ad: DMatrix<f64>, bd: DMatrix<f64>, gains: Gains, spec: &Spec) -> Result<Design, String> {
+) -> Result<Design, DesignError> {
     let k = DMatrix::from_row_slice(1, 3, &gains.k);
     let controller_poles =
         eigenvalues(&(&ad - &bd * &k)).ok_or("eigenvalues of Ad - Bd K failed")?;
     if let Some(z) = controller_poles.iter().find(|z| outside_unit_circle(z)) {
-        return Err(format!(
+        return Err(DesignError::Failed(format!(
             "the gains K_1..K_3 do not stabilize the model: pole {z:.4} of Ad - Bd K is outside the unit circle"
-        ));
+        )));
     }
     let ao = augmented(&ad, &bd);
     let mut co = DMatrix::zeros(2, 4);
@@ -218,9 +244,9 @@ fn finish(ad: DMatrix<f64>, bd: DMatrix<f64>, gains: Gains, spec: &Spec) -> Resu
     }
     let observer_poles = eigenvalues(&err).ok_or("eigenvalues of the observer failed")?;
     if let Some(z) = observer_poles.iter().find(|z| outside_unit_circle(z)) {
-        return Err(format!(
+        return Err(DesignError::Failed(format!(
             "the observer gains L_1..L_8 give an unstable estimator: pole {z:.4} is outside the unit circle"
-        ));
+        )));
     }
     Ok(Design {
         ad,
@@ -229,10 +255,4 @@ fn finish(ad: DMatrix<f64>, bd: DMatrix<f64>, gains: Gains, spec: &Spec) -> Resu
         controller_poles,
         observer_poles,
     })
-}
-
-/// Not strictly inside the unit circle (with a 1e-9 margin), or NaN.
-fn outside_unit_circle(z: &auv_design::Complex<f64>) -> bool {
-    let r = z.norm();
-    r.is_nan() || r >= 1.0 - 1e-9
 }

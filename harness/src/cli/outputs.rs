@@ -1,0 +1,181 @@
+//! The files a run writes, checked before anything is written.
+//!
+//! A run must never destroy its own inputs or write two outputs into one file: every output
+//! path is compared with the scenario, each FMU it references and the other outputs, as
+//! canonical paths (an output that does not exist yet by its canonical parent directory and
+//! file name). Then every output is checked writable without touching an existing file, so a
+//! bad `--csv` does not leave an empty `.rrd` behind; should creating one still fail,
+//! [`Created`] removes the files this run created.
+
+use anyhow::{bail, Context, Result};
+use std::path::{Path, PathBuf};
+
+/// A file the run reads (scenario, FMU) or writes (`--rrd`, `--csv`), with the option or role
+/// that named it, for the messages.
+#[derive(Debug, Clone)]
+pub struct Named<'a> {
+    pub role: String,
+    pub path: &'a Path,
+}
+
+impl<'a> Named<'a> {
+    pub fn new(role: impl Into<String>, path: &'a Path) -> Self {
+        Named {
+            role: role.into(),
+            path,
+        }
+    }
+}
+
+/// The canonical path of `p`, also when `p` does not exist yet (its parent must).
+pub fn identity(p: &Path) -> Result<PathBuf> {
+    if let Ok(c) = p.canonicalize() {
+        return Ok(c);
+    }
+    let name = p
+        .file_name()
+        .with_context(|| format!("{}: not a file name", p.display()))?;
+    let parent = match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let dir = parent.canonicalize().with_context(|| {
+        format!(
+            "cannot write {}: directory {} does not exist",
+            p.display(),
+            parent.display()
+        )
+    })?;
+    Ok(dir.join(name))
+}
+
+/// Refuse an output that is an input or another output. Inputs that do not exist are skipped
+/// (the run reports them itself).
+pub fn check_distinct(inputs: &[Named], outputs: &[Named]) -> Result<()> {
+    let inputs: Vec<(&Named, PathBuf)> = inputs
+        .iter()
+        .filter_map(|i| i.path.canonicalize().ok().map(|c| (i, c)))
+        .collect();
+    let mut seen: Vec<(&Named, PathBuf)> = Vec::new();
+    for o in outputs {
+        let id = identity(o.path)?;
+        if let Some((i, _)) = inputs.iter().find(|(_, c)| *c == id) {
+            bail!(
+                "{} {} is the {} {}: refusing to overwrite an input",
+                o.role,
+                o.path.display(),
+                i.role,
+                i.path.display()
+            );
+        }
+        if let Some((other, _)) = seen.iter().find(|(_, c)| *c == id) {
+            bail!(
+                "{} {} and {} {} are the same file: give two different paths",
+                other.role,
+                other.path.display(),
+                o.role,
+                o.path.display()
+            );
+        }
+        seen.push((o, id));
+    }
+    Ok(())
+}
+
+/// Can `p` be written? Checked without changing an existing file (opened for writing, not
+/// truncated); a new file is created and removed again.
+pub fn check_writable(o: &Named) -> Result<()> {
+    let p = o.path;
+    let cannot = || format!("cannot write {} {}", o.role, p.display());
+    if p.is_dir() {
+        bail!("{}: it is a directory", cannot());
+    }
+    if p.exists() {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open(p)
+            .with_context(cannot)?;
+    } else {
+        identity(p)?;
+        std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(p)
+            .with_context(cannot)?;
+        std::fs::remove_file(p).with_context(cannot)?;
+    }
+    Ok(())
+}
+
+/// Output files created so far by this run; dropped without [`Created::keep`] it removes them
+/// (a run that could not start leaves nothing behind).
+#[derive(Default)]
+pub struct Created {
+    paths: Vec<PathBuf>,
+}
+
+impl Created {
+    /// Note `p` as about to be created by us (only if it does not exist yet).
+    pub fn note(&mut self, p: &Path) {
+        if !p.exists() {
+            self.paths.push(p.to_path_buf());
+        }
+    }
+
+    /// The run started: the files stay whatever happens next.
+    pub fn keep(mut self) {
+        self.paths.clear();
+    }
+}
+
+impl Drop for Created {
+    fn drop(&mut self) {
+        for p in &self.paths {
+            let _ = std::fs::remove_file(p);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_output_that_is_an_input_or_the_other_output_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let scenario = dir.path().join("s.toml");
+        std::fs::write(&scenario, "x").unwrap();
+        let inputs = [Named::new("scenario", &scenario)];
+        let same = dir.path().join("sub/../s.toml");
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        let e = check_distinct(&inputs, &[Named::new("--csv", &same)]).unwrap_err();
+        assert!(e.to_string().contains("is the scenario"), "{e}");
+        let out = dir.path().join("new.rrd");
+        let twice = dir.path().join("sub/../new.rrd");
+        let e = check_distinct(
+            &inputs,
+            &[Named::new("--rrd", &out), Named::new("--csv", &twice)],
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("are the same file"), "{e}");
+        check_distinct(&inputs, &[Named::new("--rrd", &out)]).unwrap();
+        assert!(!out.exists());
+    }
+
+    #[test]
+    fn writability_is_checked_without_touching_files() {
+        let dir = tempfile::tempdir().unwrap();
+        let existing = dir.path().join("old.csv");
+        std::fs::write(&existing, "keep me").unwrap();
+        check_writable(&Named::new("--csv", &existing)).unwrap();
+        assert_eq!(std::fs::read_to_string(&existing).unwrap(), "keep me");
+        let fresh = dir.path().join("new.csv");
+        check_writable(&Named::new("--csv", &fresh)).unwrap();
+        assert!(!fresh.exists());
+        let missing = dir.path().join("no/such/dir/x.csv");
+        let e = check_writable(&Named::new("--csv", &missing)).unwrap_err();
+        assert!(format!("{e:#}").contains("does not exist"), "{e:#}");
+        let e = check_writable(&Named::new("--csv", dir.path())).unwrap_err();
+        assert!(e.to_string().contains("directory"), "{e}");
+    }
+}

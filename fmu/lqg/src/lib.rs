@@ -2,8 +2,9 @@
 //!
 //! Control law `u = −K x̂ − M ŵ + N r` (seed 001 eq. 4.2) with a state observer that rebuilds
 //! pitch rate and pitch from the depth cell alone (optionally the pitch-rate gyro too) and a
-//! disturbance observer `ŵ` (eq. 4.3–4.4); the gains come from [`design`] at initialization and
-//! are exposed as calculatedParameters (or are given explicitly).
+//! disturbance observer `ŵ` (eq. 4.3–4.4); the gains come from
+//! [`auv_design::autopilot::lqg`] at initialization (the function `auv-cosim design lqg` calls
+//! too) and are exposed as calculatedParameters (or are given explicitly).
 //!
 //! # Timing
 //!
@@ -23,10 +24,9 @@
 //! Interface SI; design quantities in design units (see [`variables`]): `y = depth_gain ·
 //! depth_meas / length_unit`, `r = depth_gain · z_ref / length_unit`, `ẑ [m] = length_unit · ẑ`.
 
-pub mod design;
 pub mod variables;
 
-use design::{Design, Gains, Model as DesignModel, Spec};
+use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
 use fmi2::sampling::{SampleClock, Sampled};
 use fmi2::variables::{Causality, Value};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
@@ -99,11 +99,11 @@ pub fn design_from_store(store: &Store) -> Result<(Design, Spec), String> {
     let (model, spec) = read_design_inputs(store);
     let d = if store.boolean(EXPLICIT_GAINS) {
         let given: [f64; 13] = std::array::from_fn(|i| store.real(GIVEN_K_1 + i as Vr));
-        let (ad, bd) = design::discretize(&model, &spec)?;
-        design::check(ad, bd, Gains::from_array(&given), &spec)?
+        design::check(&model, &spec, Gains::from_array(&given))
     } else {
-        design::design(&model, &spec)?
-    };
+        design::design(&model, &spec)
+    }
+    .map_err(|e| e.to_string())?;
     Ok((d, spec))
 }
 

@@ -27,7 +27,7 @@ pub use times::{format_time, STEP_BOUND};
 
 use crate::master::{Master, RunError, RunStats, Sink};
 use crate::metrics::MetricsCollector;
-use crate::model_description::ModelDescription;
+use crate::model_description::{Causality, ModelDescription};
 use crate::scenario::{FmuRef, Scenario};
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
@@ -406,10 +406,17 @@ pub fn describe(md: &ModelDescription, platform: &str) -> String {
             v.description.as_deref().unwrap_or("")
         ));
     }
+    // Direct feedthrough: an output that depends on an input (an omitted list means on all);
+    // dependencies on states (AuvPlant's sensors) are not feedthrough.
     let n_ft = md
         .outputs
         .iter()
-        .filter(|u| u.dependencies.as_ref().is_none_or(|d| !d.is_empty()))
+        .filter(|u| {
+            u.dependencies.as_ref().is_none_or(|d| {
+                d.iter()
+                    .any(|&i| md.variables[i].causality == Causality::Input)
+            })
+        })
         .count();
     s.push_str(&format!(
         "\n{} outputs, {} with direct feedthrough\n",

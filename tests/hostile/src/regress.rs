@@ -62,18 +62,19 @@ fn ready<'a>(fmu: &'a Fmu, f: &mut Findings, state: State) -> Option<Inst<'a>> {
     }
 }
 
-/// A step that needs unbounded work is refused up front, not run.
+/// A step that needs unbounded work is refused up front (when the bad value is set, or at
+/// the step), not run.
 fn huge_step(fmu: &Fmu, f: &mut Findings, setup: &[(&str, f64)], h: f64) {
     let Some(mut inst) = Inst::new(fmu).map_err(|e| f.wrong(e)).ok() else {
         return;
     };
     for &(name, x) in setup {
-        expect(
-            f,
-            &format!("set {name} = {x}"),
-            inst.set_real(name, x),
-            &[OK],
-        );
+        // The table may refuse the value when set (a range rule): refused up front.
+        let s = inst.set_real(name, x);
+        expect(f, &format!("set {name} = {x}"), s, &[OK, ERROR]);
+        if s == ERROR {
+            return;
+        }
     }
     if let Err(e) = inst.reach(State::StepComplete) {
         f.wrong(e);

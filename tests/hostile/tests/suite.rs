@@ -48,7 +48,7 @@ macro_rules! fuzz {
 }
 
 fuzz! {
-    fuzz_auv_plant: "AuvPlant", ignore = "needs model fix from a2-models";
+    fuzz_auv_plant: "AuvPlant";
     fuzz_pid_autopilot: "PidAutopilot";
     fuzz_lqg_autopilot: "LqgAutopilot";
     fuzz_heading_autopilot: "HeadingAutopilot";
@@ -67,17 +67,17 @@ macro_rules! regressions {
 }
 
 regressions! {
-    plant_huge_step_is_refused, ignore = "needs model fix from a2-models";
-    plant_tiny_internal_step_is_refused, ignore = "needs model fix from a2-models";
-    plant_zero_speed_huge_step_is_refused, ignore = "needs model fix from a2-models";
-    pid_huge_step_is_refused, ignore = "needs model fix from a2-models";
-    mfc_huge_step_is_refused, ignore = "needs model fix from a2-models";
-    statespace_tiny_sample_time_is_refused, ignore = "needs model fix from a2-models";
+    plant_huge_step_is_refused;
+    plant_tiny_internal_step_is_refused;
+    plant_zero_speed_huge_step_is_refused;
+    pid_huge_step_is_refused;
+    mfc_huge_step_is_refused;
+    statespace_tiny_sample_time_is_refused;
     statespace_subprecision_step_is_not_fatal;
     mfc_subprecision_step_is_not_fatal;
-    pid_takes_any_step_size, ignore = "needs model fix from a2-models";
-    lqg_takes_any_step_size, ignore = "needs model fix from a2-models";
-    heading_takes_any_step_size, ignore = "needs model fix from a2-models";
+    pid_takes_any_step_size;
+    lqg_takes_any_step_size;
+    heading_takes_any_step_size;
     statespace_state_with_invalid_parameters_is_refused;
     restored_non_finite_value_is_refused;
     model_state_layout_is_versioned;

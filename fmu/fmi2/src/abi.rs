@@ -724,6 +724,10 @@ macro_rules! export_fmu {
                 set_integer: fmi2SetInteger,
                 set_boolean: fmi2SetBoolean,
                 get_real: fmi2GetReal,
+                get_fmu_state: fmi2GetFMUstate,
+                free_fmu_state: fmi2FreeFMUstate,
+                serialized_fmu_state_size: fmi2SerializedFMUstateSize,
+                serialize_fmu_state: fmi2SerializeFMUstate,
             };
 
             #[no_mangle]

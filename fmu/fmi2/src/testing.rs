@@ -6,7 +6,9 @@ use crate::description::guid;
 use crate::instance::Instance;
 use crate::logger::Logger;
 use crate::model::Model;
-use crate::types::{Boolean, CallbackFunctions, Component, Integer, Real, Status, ValueReference};
+use crate::types::{
+    Boolean, Byte, CallbackFunctions, Component, FmuStatePtr, Integer, Real, Status, ValueReference,
+};
 use crate::variables::{vr_by_name, Causality, Kind, Start, Value, Variable, Vr};
 use crate::ModelInfo;
 use std::ffi::{c_char, c_int, CString};
@@ -134,6 +136,12 @@ pub struct CAbi {
         unsafe extern "C" fn(Component, *const ValueReference, usize, *const Boolean) -> Status,
     pub get_real:
         unsafe extern "C" fn(Component, *const ValueReference, usize, *mut Real) -> Status,
+    pub get_fmu_state: unsafe extern "C" fn(Component, *mut FmuStatePtr) -> Status,
+    pub free_fmu_state: unsafe extern "C" fn(Component, *mut FmuStatePtr) -> Status,
+    pub serialized_fmu_state_size:
+        unsafe extern "C" fn(Component, FmuStatePtr, *mut usize) -> Status,
+    pub serialize_fmu_state:
+        unsafe extern "C" fn(Component, FmuStatePtr, *mut Byte, usize) -> Status,
 }
 
 // Every `c` passed below must be a component this table's `instantiate`
@@ -203,6 +211,28 @@ impl CAbi {
     pub fn set_boolean(&self, c: Component, name: &str, b: bool) -> Status {
         // SAFETY: one value reference, one value.
         unsafe { (self.set_boolean)(c, &self.vr(name), 1, &(b as Boolean)) }
+    }
+
+    /// The serialized FMU state of `c` (fmi2GetFMUstate, fmi2SerializedFMUstateSize,
+    /// fmi2SerializeFMUstate, fmi2FreeFMUstate); panics unless each returns fmi2OK.
+    pub fn serialize(&self, c: Component) -> Vec<Byte> {
+        let mut s: FmuStatePtr = std::ptr::null_mut();
+        let mut size = 0;
+        // SAFETY: `s` is the state this instance just returned; `bytes` has `size` slots.
+        unsafe {
+            assert_eq!((self.get_fmu_state)(c, &mut s), Status::Ok);
+            assert_eq!(
+                (self.serialized_fmu_state_size)(c, s, &mut size),
+                Status::Ok
+            );
+            let mut bytes = vec![0; size];
+            assert_eq!(
+                (self.serialize_fmu_state)(c, s, bytes.as_mut_ptr(), size),
+                Status::Ok
+            );
+            assert_eq!((self.free_fmu_state)(c, &mut s), Status::Ok);
+            bytes
+        }
     }
 
     /// The Real called `name`; panics unless fmi2GetReal returns fmi2OK.

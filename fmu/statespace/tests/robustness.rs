@@ -93,23 +93,6 @@ fn issue10_a_step_below_the_resolution_of_t_is_refused_and_changes_nothing() {
     }
 }
 
-/// The serialized FMU state of `c`.
-fn serialize(c: Component) -> Vec<i8> {
-    unsafe {
-        let mut s: FmuStatePtr = null_mut();
-        assert_eq!(fmi2GetFMUstate(c, &mut s), Status::Ok);
-        let mut size = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), Status::Ok);
-        let mut bytes = vec![0i8; size];
-        assert_eq!(
-            fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr(), size),
-            Status::Ok
-        );
-        assert_eq!(fmi2FreeFMUstate(c, &mut s), Status::Ok);
-        bytes
-    }
-}
-
 /// fmi2DeSerializeFMUstate then fmi2SetFMUstate: the first status that is not fmi2OK.
 fn restore(c: Component, bytes: &[i8]) -> Status {
     unsafe {
@@ -133,7 +116,7 @@ fn issue10_nx_13_is_refused_by_the_table_and_the_instance_goes_on() {
     assert_eq!(C_ABI.set_integer(c, "nx", 13), Status::Error);
     free(c);
     let d = initialized(0.5, 1, 0.1);
-    let bytes = serialize(d);
+    let bytes = C_ABI.serialize(d);
     assert_eq!(restore(d, &bytes), Status::Ok);
     assert_eq!(step(d, 0.0, 0.1), Status::Ok);
     free(d);
@@ -156,7 +139,7 @@ fn issue10_a_state_after_initialization_patched_to_nx_13_is_refused() {
     // Two initialized states that differ only in nx (1 and 2) locate its bytes.
     let a = initialized(0.5, 1, 0.1);
     let b = initialized_of(system_of(2, 0.5, 1, 0.1));
-    let (mut bytes, other) = (serialize(a), serialize(b));
+    let (mut bytes, other) = (C_ABI.serialize(a), C_ABI.serialize(b));
     assert_eq!(bytes.len(), other.len());
     let n = bytes.len() - 8;
     let at: Vec<usize> = (0..n).filter(|&i| bytes[i] != other[i]).collect();

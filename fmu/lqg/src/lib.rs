@@ -2,8 +2,9 @@
 //!
 //! Control law `u = −K x̂ − M ŵ + N r` (seed 001 eq. 4.2) with a state observer that rebuilds
 //! pitch rate and pitch from the depth cell alone (optionally the pitch-rate gyro too) and a
-//! disturbance observer `ŵ` (eq. 4.3–4.4); the gains come from [`design`] at initialization and
-//! are exposed as calculatedParameters (or are given explicitly).
+//! disturbance observer `ŵ` (eq. 4.3–4.4); the gains come from
+//! [`auv_design::autopilot::lqg`] at initialization (the function `auv-cosim design lqg` calls
+//! too) and are exposed as calculatedParameters (or are given explicitly).
 //!
 //! # Timing
 //!
@@ -13,27 +14,38 @@
 //! `u_{k+1} = sat(−K x̂_{k+1} − M ŵ_{k+1} + N r_k)`, which is published at `t_{k+1}` (the end
 //! of the step that reaches it). So the outputs depend on past inputs only (`dependencies=""`,
 //! no algebraic loop with the plant) and the timing is exactly that of the discrete design.
-//! The communication step may be `Ts` or `Ts/k` (outputs hold between sample instants); a step
-//! that would jump over a sample instant is refused with fmi2Error.
+//! The communication step may have any length (the clock of `fmi2::sampling`): a step runs every
+//! sample instant inside it with the inputs as held over the step, and the outputs hold between
+//! instants; a step spanning more than `fmi2::sampling::MAX_SAMPLES_PER_STEP` (10^5) instants is
+//! refused with fmi2Discard before anything runs.
 //!
 //! # Units
 //!
 //! Interface SI; design quantities in design units (see [`variables`]): `y = depth_gain ·
 //! depth_meas / length_unit`, `r = depth_gain · z_ref / length_unit`, `ẑ [m] = length_unit · ẑ`.
 
-pub mod design;
 pub mod variables;
 
-use design::{Design, Gains, Model as DesignModel, Spec};
-use fmi2::sampling::SampleClock;
+use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
+use fmi2::sampling::{SampleClock, Sampled};
+use fmi2::variables::{Causality, Value};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use std::sync::Arc;
 use variables::*;
+
+/// A design and the parameter values it was computed from.
+struct Designed {
+    parameters: Vec<Value>,
+    design: Design,
+    spec: Spec,
+}
 
 /// One instance: the design in use and the estimator state.
 #[derive(Clone)]
 pub struct LqgAutopilot {
-    design: Option<Design>,
-    spec: Option<Spec>,
+    /// Shared by the copies an FMU state takes; recomputed only when a parameter changed
+    /// (initialization runs on every read in Initialization Mode).
+    designed: Option<Arc<Designed>>,
     /// `[q̂ θ̂ ẑ ŵ]` in design units.
     xi: [f64; 4],
     /// Command applied since the last sample instant (saturated), and the pending one.
@@ -44,113 +56,95 @@ pub struct LqgAutopilot {
     depth_gain: f64,
 }
 
-fn name(vr: Vr) -> &'static str {
-    VARIABLES[vr as usize].name
-}
-
-fn finite(store: &Store, vr: Vr) -> Result<f64, String> {
-    let x = store.real(vr);
-    if x.is_finite() {
-        Ok(x)
+/// The design model and spec from the store. The layer has checked each
+/// parameter against the table (finite, positive, poles inside the unit
+/// circle, `model_form` 1 or 2); what is left here relates several.
+pub fn read_design_inputs(store: &Store) -> (DesignModel, Spec) {
+    let lu = store.real(LENGTH_UNIT);
+    let model = if store.integer(MODEL_FORM) == 1 {
+        let speed = store.real(SPEED) / lu;
+        let length = store.real(HULL_LENGTH) / lu;
+        DesignModel::seed001(
+            store.real(MQ),
+            store.real(MD),
+            store.real(IYY),
+            length,
+            speed,
+        )
     } else {
-        Err(format!("parameter {} = {x} must be finite", name(vr)))
-    }
-}
-
-fn positive(store: &Store, vr: Vr) -> Result<f64, String> {
-    let x = store.real(vr);
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("parameter {} = {x} must be positive", name(vr)))
-    }
-}
-
-/// The design model and spec from the store, validated.
-pub fn read_design_inputs(store: &Store) -> Result<(DesignModel, Spec), String> {
-    let lu = positive(store, LENGTH_UNIT)?;
-    let model = match store.integer(MODEL_FORM) {
-        1 => {
-            let speed = positive(store, SPEED)? / lu;
-            let length = positive(store, HULL_LENGTH)? / lu;
-            let iyy = positive(store, IYY)?;
-            DesignModel::seed001(finite(store, MQ)?, finite(store, MD)?, iyy, length, speed)
+        DesignModel {
+            ac: std::array::from_fn(|i| {
+                std::array::from_fn(|j| store.real(AC + (3 * i + j) as Vr))
+            }),
+            bc: std::array::from_fn(|i| store.real(BC + i as Vr)),
         }
-        2 => {
-            let mut ac = [[0.0; 3]; 3];
-            for (i, row) in ac.iter_mut().enumerate() {
-                for (j, a) in row.iter_mut().enumerate() {
-                    *a = finite(store, AC + (3 * i + j) as Vr)?;
-                }
-            }
-            let bc = [
-                finite(store, BC)?,
-                finite(store, BC + 1)?,
-                finite(store, BC + 2)?,
-            ];
-            DesignModel { ac, bc }
-        }
-        k => return Err(format!("parameter model_form = {k} must be 1 or 2")),
     };
-    let mut q = [0.0; 3];
-    for (i, qi) in q.iter_mut().enumerate() {
-        let vr = Q_1 + i as Vr;
-        *qi = finite(store, vr)?;
-        if *qi < 0.0 {
-            return Err(format!(
-                "parameter {} = {qi} must not be negative",
-                name(vr)
-            ));
-        }
-    }
-    let mut poles = [0.0; 4];
-    for (i, p) in poles.iter_mut().enumerate() {
-        let vr = OBSERVER_POLE_1 + i as Vr;
-        *p = finite(store, vr)?;
-        if p.abs() >= 1.0 {
-            return Err(format!(
-                "parameter {} = {p} is not inside the unit circle (|p| < 1)",
-                name(vr)
-            ));
-        }
-    }
-    let depth_gain = finite(store, DEPTH_GAIN)?;
-    if depth_gain == 0.0 {
-        return Err("parameter depth_gain must not be 0".into());
-    }
     let spec = Spec {
-        sample_time: positive(store, SAMPLE_TIME)?,
-        b_scale: finite(store, B_SCALE)?,
-        depth_gain,
-        q,
-        r: positive(store, R)?,
-        poles,
+        sample_time: store.real(SAMPLE_TIME),
+        b_scale: store.real(B_SCALE),
+        depth_gain: store.real(DEPTH_GAIN),
+        q: std::array::from_fn(|i| store.real(Q_1 + i as Vr)),
+        r: store.real(R),
+        poles: std::array::from_fn(|i| store.real(OBSERVER_POLE_1 + i as Vr)),
         disturbance_observer: store.boolean(USE_DISTURBANCE_OBSERVER),
-        pitch_rate: if store.boolean(USE_PITCH_RATE) {
-            Some(finite(store, PITCH_RATE_WEIGHT)?)
-        } else {
-            None
-        },
+        pitch_rate: store
+            .boolean(USE_PITCH_RATE)
+            .then(|| store.real(PITCH_RATE_WEIGHT)),
     };
-    Ok((model, spec))
+    (model, spec)
 }
 
 /// The design the store asks for: computed, or the explicit gains checked against the model.
 pub fn design_from_store(store: &Store) -> Result<(Design, Spec), String> {
-    let (model, spec) = read_design_inputs(store)?;
+    let (model, spec) = read_design_inputs(store);
     let d = if store.boolean(EXPLICIT_GAINS) {
         let given: [f64; 13] = std::array::from_fn(|i| store.real(GIVEN_K_1 + i as Vr));
-        let (ad, bd) = design::discretize(&model, &spec);
-        design::check(ad, bd, Gains::from_array(&given), &spec)?
+        design::check(&model, &spec, Gains::from_array(&given))
     } else {
-        design::design(&model, &spec)?
-    };
+        design::design(&model, &spec)
+    }
+    .map_err(|e| e.to_string())?;
     Ok((d, spec))
 }
 
+/// Every parameter's value: the design is a function of them.
+fn parameters(store: &Store) -> Vec<Value> {
+    VARIABLES
+        .iter()
+        .zip(store.values())
+        .filter(|(v, _)| v.causality == Causality::Parameter)
+        .map(|(_, x)| x.clone())
+        .collect()
+}
+
 impl LqgAutopilot {
+    /// The design for the parameters in the store: the one at hand unless a parameter changed
+    /// (or there is none: a fresh instance, or one restored from serialized FMU state).
+    fn ensure_designed(&mut self, store: &Store) -> Result<&Designed, String> {
+        let parameters = parameters(store);
+        if self
+            .designed
+            .as_ref()
+            .is_none_or(|d| d.parameters != parameters)
+        {
+            let (design, spec) = design_from_store(store)?;
+            self.length_unit = store.real(LENGTH_UNIT);
+            self.depth_gain = store.real(DEPTH_GAIN);
+            self.designed = Some(Arc::new(Designed {
+                parameters,
+                design,
+                spec,
+            }));
+        }
+        Ok(self.designed())
+    }
+
+    fn designed(&self) -> &Designed {
+        self.designed.as_ref().expect("designed before use")
+    }
+
     fn design(&self) -> &Design {
-        self.design.as_ref().expect("initialized")
+        &self.designed().design
     }
 
     /// `u = sat(−K x̂ − M ŵ + N r)`.
@@ -165,8 +159,9 @@ impl LqgAutopilot {
 
     /// One observer update with the measurements at a sample instant.
     fn observe(&mut self, store: &Store) {
-        let d = self.design.as_ref().expect("initialized");
-        let spec = self.spec.as_ref().expect("initialized");
+        let Designed {
+            design: d, spec, ..
+        } = self.designed();
         let g = &d.gains;
         let x = self.xi;
         let ez =
@@ -189,6 +184,17 @@ impl LqgAutopilot {
             *n += g.l[i][0] * ez + g.l[i][1] * eq;
         }
         self.xi = next;
+    }
+}
+
+impl Sampled for LqgAutopilot {
+    fn clock(&mut self) -> &mut SampleClock {
+        &mut self.clock
+    }
+
+    fn sample(&mut self, store: &Store, _ts: f64) {
+        self.observe(store);
+        self.u = self.control(store);
     }
 
     fn publish(&self, store: &mut Store) {
@@ -213,11 +219,11 @@ impl Model for LqgAutopilot {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         LqgAutopilot {
-            design: None,
-            spec: None,
+            designed: None,
             xi: [0.0; 4],
             u: 0.0,
             clock: SampleClock::default(),
@@ -227,9 +233,7 @@ impl Model for LqgAutopilot {
     }
 
     fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        positive(store, DELTA_MAX)?;
-        finite(store, BOW_PLANE_RATIO)?;
-        let (d, spec) = design_from_store(store)?;
+        let d = &self.ensure_designed(store)?.design;
         for (i, x) in d.gains.to_array().iter().enumerate() {
             store.set_real(K_1 + i as Vr, *x);
         }
@@ -239,16 +243,7 @@ impl Model for LqgAutopilot {
             }
             store.set_real(BD + i as Vr, d.bd[(i, 0)]);
         }
-        self.length_unit = store.real(LENGTH_UNIT);
-        self.depth_gain = store.real(DEPTH_GAIN);
-        self.design = Some(d);
-        self.spec = Some(spec);
-        self.xi = [
-            0.0,
-            0.0,
-            finite(store, Z_HAT_START)? / self.length_unit,
-            0.0,
-        ];
+        self.xi = [0.0, 0.0, store.real(Z_HAT_START) / self.length_unit, 0.0];
         self.clock = SampleClock::default();
         self.u = 0.0;
         self.u = self.control(store);
@@ -263,24 +258,9 @@ impl Model for LqgAutopilot {
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
-        if self.design.is_none() {
-            // Restored from serialized FMU state: the design is a function of the store.
-            let (d, spec) = design_from_store(store)?;
-            self.length_unit = store.real(LENGTH_UNIT);
-            self.depth_gain = store.real(DEPTH_GAIN);
-            self.design = Some(d);
-            self.spec = Some(spec);
-        }
-        let tick = self.clock.tick(t, h, store.real(SAMPLE_TIME))?;
-        if tick.sample {
-            self.observe(store);
-            self.u = self.control(store);
-        }
-        // The new command appears at the next sample instant; outputs hold until then.
-        if tick.publish {
-            self.publish(store);
-        }
-        Ok(Step::Done)
+        self.ensure_designed(store)?;
+        let ts = store.real(SAMPLE_TIME);
+        Ok(Sampled::step(self, store, t, h, ts))
     }
 
     fn save(&self, out: &mut Writer) {
@@ -298,3 +278,26 @@ impl Model for LqgAutopilot {
 }
 
 fmi2::export_fmu!(LqgAutopilot);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Initialization runs on every read in Initialization Mode (issue #10): the Riccati
+    /// design is solved again only when a parameter changed.
+    #[test]
+    fn issue10_reads_in_initialization_mode_reuse_the_design() {
+        let log = Logger::new(None, std::ptr::null_mut(), "lqg", false);
+        let mut store = Store::from_table(VARIABLES);
+        let mut m = LqgAutopilot::new(&store);
+        m.initialize(&mut store, &log).unwrap();
+        let first = Arc::clone(m.designed.as_ref().unwrap());
+        m.initialize(&mut store, &log).unwrap();
+        assert!(Arc::ptr_eq(&first, m.designed.as_ref().unwrap()));
+        store.set_real(R, 2.0 * store.real(R));
+        m.initialize(&mut store, &log).unwrap();
+        let second = m.designed.as_ref().unwrap();
+        assert!(!Arc::ptr_eq(&first, second), "R changed: designed again");
+        assert_ne!(first.design.gains.k, second.design.gains.k);
+    }
+}

@@ -13,7 +13,10 @@
 //!   `(w q z θ; δs δbp δbs)`, a block of the full model.
 //! * [`maneuver`]: the bag of stored maneuvers (dive, rise) that generates the model commands.
 //! * The reference model `(A_m, B_m)` (`w q z θ`; `δs δbp δbs`) integrates at the FMU's
-//!   communication step with its exact ZOH (computed once per distinct step size).
+//!   communication step with its exact ZOH (computed once per distinct step size), so a step of
+//!   any length costs one ZOH; a step whose ZOH overflows (e.g. h = 1e308 s) is refused with
+//!   fmi2Discard before anything changes, and a step that does not advance time (h below the
+//!   resolution of t) is a no-op.
 //!
 //! **Timing and dependencies.** The FMI layer (`fmi2`) computes outputs only in `do_step` (and
 //! during initialization), not when an input is set between steps, so a direct feedthrough
@@ -34,8 +37,7 @@ pub mod variables;
 
 use std::sync::Arc;
 
-use auv_design::zoh;
-use auv_design::DMatrix;
+use auv_design::{zoh, DMatrix, ZohError};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use maneuver::{ModelData, Phase, Run, Settings};
 use npsauv::{Actuators, Plant, RigidBodySigns, Vehicle};
@@ -109,22 +111,15 @@ fn to4x3(m: &DMatrix<f64>) -> [[f64; 3]; 4] {
     std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
 }
 
+/// The design of `k`; the layer has checked each parameter against the
+/// table (positive speed and input weights, state weights not negative,
+/// `rigid_body_signs` and `control_penalty` 1 or 2, `design_states` 19 or 30).
 fn build(k: &Key) -> Result<Designed, String> {
-    if !(k.speed > 0.0 && k.speed.is_finite()) {
-        return Err(format!(
-            "parameter model_speed = {} must be positive",
-            k.speed
-        ));
-    }
     let mut vehicle = Vehicle::nps_auv_ii();
-    vehicle.rigid_body = match k.signs {
-        1 => RigidBodySigns::Mss,
-        2 => RigidBodySigns::Dtnsrdc,
-        s => {
-            return Err(format!(
-                "parameter rigid_body_signs = {s} must be 1 (MSS) or 2 (DTNSRDC)"
-            ))
-        }
+    vehicle.rigid_body = if k.signs == 1 {
+        RigidBodySigns::Mss
+    } else {
+        RigidBodySigns::Dtnsrdc
     };
     let mut actuators = Actuators::default();
     // The linearization needs the operating rpm below the limit; the autopilot does not
@@ -139,37 +134,28 @@ fn build(k: &Key) -> Result<Designed, String> {
         theta: w[3],
         r: [w[4], w[5], w[6], w[6], w[7], w[8]],
     };
-    let penalty = match k.penalty {
-        1 => design::Penalty::Input,
-        2 => design::Penalty::Deviation,
-        p => {
-            return Err(format!(
-                "parameter control_penalty = {p} must be 1 (u_p, eq. 4.25) or 2 (u_p - u_m)"
-            ))
-        }
+    let penalty = if k.penalty == 1 {
+        design::Penalty::Input
+    } else {
+        design::Penalty::Deviation
     };
-    let d = match k.states {
-        19 => design::design(&plant, k.speed, &weights, penalty)?,
-        30 => {
-            let e = &k.extra;
-            let extra = design::ExtraWeights {
-                u: e[0],
-                v: e[1],
-                p: e[2],
-                r: e[3],
-                phi: e[4],
-            };
-            design::design30(&plant, k.speed, &weights, &extra, penalty)?
-        }
-        s => {
-            return Err(format!(
-                "parameter design_states = {s} must be 19 (pitch plane) or 30 (full design)"
-            ))
-        }
+    let d = if k.states == 30 {
+        let e = &k.extra;
+        let extra = design::ExtraWeights {
+            u: e[0],
+            v: e[1],
+            p: e[2],
+            r: e[3],
+            phi: e[4],
+        };
+        design::design30(&plant, k.speed, &weights, &extra, penalty)?
+    } else {
+        design::design(&plant, k.speed, &weights, penalty)?
     };
     let am = &d.pitch_model.a;
     let bm = &d.pitch_model.b;
-    let (ad, bd) = zoh(am, bm, PREDICTOR_STEP);
+    let (ad, bd) = zoh(am, bm, PREDICTOR_STEP)
+        .map_err(|e| format!("the ZOH of the reference model at the predictor step: {e}"))?;
     let model = ModelData {
         a: to4x4(am),
         b: to4x3(bm),
@@ -324,6 +310,40 @@ impl Mfc {
         store.set_real(MANEUVER_PHASE, phase as i32 as f64);
     }
 
+    /// Fill the ZOH cache of the reference model for a step `h`: the full model (30-state
+    /// design) or its pitch plane (19-state design). Computed once per distinct step size.
+    fn prepare_zoh(&mut self, h: f64) -> Result<(), ZohError> {
+        let d = Arc::clone(self.designed.as_ref().expect("designed at initialization"));
+        let (a, b) = (&d.design.model.a, &d.design.model.b);
+        if d.design.states == design::N30 {
+            if !matches!(&self.zoh30, Some((hh, _, _)) if *hh == h) {
+                let (ad, bd) = zoh(a, b, h)?;
+                self.zoh30 = Some((h, ad, bd));
+            }
+        } else if !matches!(&self.zoh, Some((hh, _, _)) if *hh == h) {
+            let (ad, bd) = zoh(a, b, h)?;
+            self.zoh = Some((h, to4x4(&ad), to4x3(&bd)));
+        }
+        Ok(())
+    }
+
+    /// Advance the reference model over the step [`Mfc::prepare_zoh`] prepared, with the
+    /// model commands held.
+    fn advance_model(&mut self) {
+        if self.designed().design.states == design::N30 {
+            let (_, ad, bd) = self.zoh30.as_ref().expect("prepared for this step");
+            let x = auv_design::DVector::from_column_slice(&self.xf);
+            let u = auv_design::DVector::from_column_slice(&self.um6());
+            let next = ad * x + bd * u;
+            self.xf.copy_from_slice(next.as_slice());
+            let ps = auv_design::linearize::PITCH_STATES;
+            self.xm = std::array::from_fn(|i| self.xf[ps[i]]);
+        } else {
+            let (_, ad, bd) = self.zoh.as_ref().expect("prepared for this step");
+            self.xm = maneuver::step(ad, bd, &self.xm, &self.um);
+        }
+    }
+
     fn commands(&mut self, store: &Store) -> [f64; 3] {
         let s = settings(store);
         let model = self.designed().model.clone();
@@ -344,6 +364,7 @@ impl Model for Mfc {
         provides_directional_derivative: false,
     };
     const VARIABLES: &'static [Variable] = VARIABLES;
+    const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         Mfc {
@@ -363,18 +384,6 @@ impl Model for Mfc {
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
         self.ensure_designed(store, log)?;
-        let s = settings(store);
-        for (name, v) in [
-            ("plane_limit", s.plane_limit),
-            ("dive_plane_angle", s.dive_plane_angle),
-            ("pitch_limit", s.pitch_limit),
-            ("pullout_angle", s.pullout_angle),
-            ("pitch_tolerance", s.pitch_tolerance),
-        ] {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(format!("parameter {name} = {v} must be positive"));
-            }
-        }
         let entry = store.integer(MANEUVER);
         if maneuver::lookup(entry).is_none() {
             return Err(format!(
@@ -455,6 +464,18 @@ impl Model for Mfc {
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<Step, String> {
         self.ensure_designed(store, log)?;
+        if h == 0.0 {
+            return Ok(Step::Done);
+        }
+        // Before anything changes: a step whose ZOH overflows is refused.
+        if let Err(e) = self.prepare_zoh(h) {
+            return Ok(Step::Discard {
+                reached: t,
+                reason: format!(
+                    "the ZOH of the reference model over a communication step of h = {h} s: {e}: use a shorter step"
+                ),
+            });
+        }
         if self.t0.is_none() {
             self.t0 = Some(t);
         }
@@ -473,35 +494,7 @@ impl Model for Mfc {
             self.run = Some(run);
             self.um = self.commands(store);
         }
-        let (ad, bd) = match self.zoh {
-            Some((hh, ad, bd)) if hh == h => (ad, bd),
-            _ => {
-                let d = self.designed();
-                let (ad, bd) = zoh(&d.design.model.a, &d.design.model.b, h);
-                let (ad, bd) = (to4x4(&ad), to4x3(&bd));
-                self.zoh = Some((h, ad, bd));
-                (ad, bd)
-            }
-        };
-        if self.designed().design.states == design::N30 {
-            let (ad, bd) = match &self.zoh30 {
-                Some((hh, ad, bd)) if *hh == h => (ad.clone(), bd.clone()),
-                _ => {
-                    let d = self.designed();
-                    let (ad, bd) = zoh(&d.design.model.a, &d.design.model.b, h);
-                    self.zoh30 = Some((h, ad.clone(), bd.clone()));
-                    (ad, bd)
-                }
-            };
-            let x = auv_design::DVector::from_column_slice(&self.xf);
-            let u = auv_design::DVector::from_column_slice(&self.um6());
-            let next = ad * x + bd * u;
-            self.xf.copy_from_slice(next.as_slice());
-            let ps = auv_design::linearize::PITCH_STATES;
-            self.xm = std::array::from_fn(|i| self.xf[ps[i]]);
-        } else {
-            self.xm = maneuver::step(&ad, &bd, &self.xm, &self.um);
-        }
+        self.advance_model();
         let before = self.run.map(|r| r.phase);
         self.um = self.commands(store);
         if let Some(r) = &self.run {

@@ -214,7 +214,13 @@ fn dispatch(cmd: Command) -> Result<()> {
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
             let plots = crate::plots::resolve(&sc, master.layout())?;
             interrupt::install()?;
-            run_with_plots(&mut master, rrd.as_deref(), csv.as_deref(), &sc.metrics, &plots)
+            run_with_plots(
+                &mut master,
+                rrd.as_deref(),
+                csv.as_deref(),
+                &sc.metrics,
+                &plots,
+            )
         }
         Command::RunSingle {
             fmu,

@@ -120,10 +120,16 @@ fn infinite_times_and_unbounded_runs_are_refused() {
     }
     // 10^9 base steps at 0.01 s.
     let o = run(&["run", s, "--no-rrd", "--stop", "1e7"]);
-    assert_error(&o, "1.000e9 base steps of 0.01 s from 0 to 10000000 are more than the limit of 100000000");
+    assert_error(
+        &o,
+        "1.000e9 base steps of 0.01 s from 0 to 10000000 are more than the limit of 100000000",
+    );
     assert!(stderr(&o).contains("--max-steps"), "{}", stderr(&o));
     let o = run(&["run", s, "--no-rrd", "--stop", "10", "--max-steps", "100"]);
-    assert_error(&o, "1.000e3 base steps of 0.01 s from 0 to 10 are more than the limit of 100");
+    assert_error(
+        &o,
+        "1.000e3 base steps of 0.01 s from 0 to 10 are more than the limit of 100",
+    );
     let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
     let o = run(&["run-single", fmu.to_str().unwrap(), "--step", "1e-9"]);
     assert_error(&o, "--max-steps");

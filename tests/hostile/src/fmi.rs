@@ -199,6 +199,9 @@ pub fn load(path: &Path) -> Result<Fmu, String> {
         };
         return Err(err(&why));
     }
+    // The mapping outlives the file: remove the copy now so no run leaves binaries in /tmp.
+    let _ = std::fs::remove_file(&lib);
+    let _ = std::fs::remove_dir(&dir);
     // SAFETY: a live handle of an FMI binary.
     let api = unsafe { Api::resolve(handle) }.map_err(|e| err(&e))?;
     Ok(Fmu {

@@ -23,7 +23,7 @@ mod outputs;
 mod progress;
 mod times;
 
-pub use times::format_time;
+pub use crate::timefmt::format_time;
 
 use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
 use crate::metrics::MetricsCollector;

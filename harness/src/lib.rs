@@ -21,3 +21,4 @@ pub mod plots;
 pub mod recording;
 pub mod scenario;
 pub mod ssp;
+pub mod timefmt;

@@ -68,8 +68,8 @@ impl Progress {
                 let stop = *t0 + *steps as f64 * *h;
                 eprintln!(
                     "progress: t = {} s of {} s ({n}/{steps} base steps, {:.0} %), {:.0} s wall",
-                    super::times::format_time(t, *h),
-                    super::times::format_time(stop, *h),
+                    crate::timefmt::format_time(t, *h),
+                    crate::timefmt::format_time(stop, *h),
                     100.0 * n as f64 / *steps as f64,
                     start.elapsed().as_secs_f64()
                 );

@@ -11,8 +11,9 @@ use anyhow::{anyhow, bail, Result};
 /// The most passes of the initialization exchange before it counts as not settling.
 const INIT_PASSES: usize = 100;
 
-fn at_time(e: FmiError, t: f64) -> anyhow::Error {
-    anyhow!("{e} at t = {t} s")
+/// `e` with the simulated time, printed at the resolution of the base step `h`.
+fn at_time(e: FmiError, t: f64, h: f64) -> anyhow::Error {
+    anyhow!("{e} at t = {} s", crate::timefmt::format_time(t, h))
 }
 
 impl Master {
@@ -47,6 +48,7 @@ impl Master {
         progress: &mut dyn FnMut(u64),
         stats: &mut RunStats,
     ) -> Result<()> {
+        let h = self.grid.h;
         self.initialize()?;
         let mut next_event = 0;
         let mut fresh = vec![false; self.insts.len()];
@@ -60,10 +62,11 @@ impl Master {
             while next_event < self.events.len() && self.events[next_event].n == n {
                 let e = &self.events[next_event];
                 let inst = &mut self.insts[e.inst].instance;
-                transfer::set_value(inst, e.var_type, e.vr, &e.value).map_err(|x| at_time(x, t))?;
+                transfer::set_value(inst, e.var_type, e.vr, &e.value)
+                    .map_err(|x| at_time(x, t, h))?;
                 next_event += 1;
             }
-            self.exchange(&fresh).map_err(|e| at_time(e, t))?;
+            self.exchange(&fresh).map_err(|e| at_time(e, t, h))?;
             self.fill_row(&mut row);
             let r = Row {
                 n,
@@ -82,12 +85,12 @@ impl Master {
             if n == last {
                 break;
             }
-            stats.fmu_steps += self.step_fresh(n, &fresh).map_err(|e| at_time(e, t))?;
+            stats.fmu_steps += self.step_fresh(n, &fresh).map_err(|e| at_time(e, t, h))?;
         }
         progress(last);
         for inst in &mut self.insts {
             let t = stats.end_time;
-            inst.instance.terminate().map_err(|e| at_time(e, t))?;
+            inst.instance.terminate().map_err(|e| at_time(e, t, h))?;
         }
         Ok(())
     }
@@ -95,17 +98,18 @@ impl Master {
     /// Enter Initialization Mode on every instance, exchange connected values until they
     /// settle, and leave it.
     fn initialize(&mut self) -> Result<()> {
+        let h = self.grid.h;
         let t0 = self.grid.t0;
         for inst in &mut self.insts {
             inst.instance
                 .enter_initialization_mode()
-                .map_err(|e| at_time(e, t0))?;
+                .map_err(|e| at_time(e, t0, h))?;
         }
         self.settle_initial_values()?;
         for inst in &mut self.insts {
             inst.instance
                 .exit_initialization_mode()
-                .map_err(|e| at_time(e, t0))?;
+                .map_err(|e| at_time(e, t0, h))?;
         }
         Ok(())
     }
@@ -116,6 +120,7 @@ impl Master {
     /// pass leaves every connected output unchanged (bit for bit), at most [`INIT_PASSES`]
     /// times; an acyclic order settles in the second pass.
     fn settle_initial_values(&mut self) -> Result<()> {
+        let h = self.grid.h;
         if self.init_ops.is_empty() {
             return Ok(());
         }
@@ -125,7 +130,7 @@ impl Master {
             for op in &self.init_ops {
                 let inst = &mut self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)
-                    .map_err(|e| at_time(e, t0))?;
+                    .map_err(|e| at_time(e, t0, h))?;
             }
             let now: Vec<u64> = self
                 .source_slots

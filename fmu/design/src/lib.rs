@@ -25,6 +25,7 @@ pub mod eig;
 pub mod linalg;
 pub mod linearize;
 pub mod metrics;
+pub mod mfc;
 pub mod pid;
 pub mod place;
 pub mod riccati;

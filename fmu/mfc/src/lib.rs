@@ -1,9 +1,10 @@
 //! The `ModelFollowingAutopilot` FMU: seed 000's (Boncal 1987) LQR model-following maneuvering
 //! autopilot for NPS AUV II, `u_p = −(K3 x_p + K2 x_m + K1 u_m)` (eq. 4.21, 4.28).
 //!
-//! * [`design`]: the 19-state pitch-plane composite and its LQR gains, computed at
-//!   initialization from the plant linearized at `model_speed`; with `design_states = 30` the
-//!   full 30-state composite ([`design::design30`]): the reference model is the whole 12-state
+//! * The design ([`auv_design::mfc::design`], the same function `auv-cosim design mfc` prints):
+//!   the 19-state pitch-plane composite and its LQR gains, computed at initialization from the
+//!   plant linearized at `model_speed`; with `design_states = 30` the full 30-state composite
+//!   ([`Composite::Full30`]): the reference model is the whole 12-state
 //!   linearization (its extra states are the outputs `u_model v_model p_model r_model y_model
 //!   phi_model psi_model`, and `x_model` adds its deviation from the nominal path), the model
 //!   commands are all six inputs (the stored maneuvers command the planes; rudder, rpm and
@@ -12,8 +13,8 @@
 //!   propeller runs at its own `n_cmd`). The maneuver logic predicts with the model's pitch plane
 //!   `(w q z θ; δs δbp δbs)`, a block of the full model.
 //! * [`maneuver`]: the bag of stored maneuvers (dive, rise) that generates the model commands.
-//! * The reference model `(A_m, B_m)` (`w q z θ`; `δs δbp δbs`) integrates at the FMU's
-//!   communication step with its exact ZOH (computed once per distinct step size).
+//! * The reference model `(A_m, B_m)` (`w q z θ`; `δs δbp δbs`, or the full model) integrates at
+//!   the FMU's communication step with its exact ZOH (computed once per distinct step size).
 //!
 //! **Timing and dependencies.** The FMI layer (`fmi2`) computes outputs only in `do_step` (and
 //! during initialization), not when an input is set between steps, so a direct feedthrough
@@ -26,63 +27,125 @@
 //!
 //! Plant-state deviations are taken about the design point: `u − model_speed`, the other states
 //! as they are (the reference model starts at the plant's depth at initialization, level and at
-//! rest). `K` has zero columns at `x y ψ` (unobservable, see [`design`]).
+//! rest). `K` has zero columns at `x y ψ` (unobservable, see [`auv_design::mfc`]).
 
-pub mod design;
 pub mod maneuver;
 pub mod variables;
 
 use std::sync::Arc;
 
-use auv_design::zoh;
-use auv_design::DMatrix;
+use auv_design::mfc::{self, Composite, Design, Params, NP, NU};
+use auv_design::{zoh, DMatrix};
+use fmi2::variables::{vr_by_name, Kind};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use maneuver::{ModelData, Phase, Run, Settings};
-use npsauv::{Actuators, Plant, RigidBodySigns, Vehicle};
+use npsauv::ix;
 use variables::*;
 
 /// Step of the pull-out predictor [s].
 pub const PREDICTOR_STEP: f64 = 0.05;
 
-/// The parameters the design depends on (the cache key).
-#[derive(Clone, Copy, PartialEq, Debug)]
-struct Key {
-    speed: f64,
-    signs: i32,
-    weights: [f64; 9],
-    penalty: i32,
-    /// `design_states` (19 or 30) and the 30-state extra weights `q_u q_v q_p q_r q_phi`.
-    states: i32,
-    extra: [f64; 5],
-}
-
 /// What initialization computes.
 struct Designed {
-    key: Key,
-    design: design::Design,
+    params: Params,
+    design: Design,
+    /// The model's pitch plane, for the maneuver logic.
     model: ModelData,
-    /// The rows of K the FMU outputs: the planes (19), rudder and planes (30), each over all
-    /// composite columns.
+    /// The applied rows of K ([`Composite::applied_rows`]), each over all composite columns.
     k: Vec<Vec<f64>>,
-    rows: Vec<usize>,
 }
 
-/// A cached ZOH of the full (12-state, 6-input) model: (step, Ad, Bd).
-type Zoh30 = (f64, DMatrix<f64>, DMatrix<f64>);
+/// The reference model's exact ZOH at one communication step `h`: `x ← Ad x + Bd u`, over the
+/// composite's model states and commands (the leading `n × n` and `n × m` blocks).
+#[derive(Clone)]
+struct Zoh {
+    h: f64,
+    ad: [[f64; NP]; NP],
+    bd: [[f64; NU]; NP],
+}
 
-/// A cached ZOH of the model: (step, Ad, Bd).
-type Zoh = (f64, [[f64; 4]; 4], [[f64; 3]; 4]);
+/// The ZOHs of the last few distinct step sizes.
+///
+/// The layer hands the model `h` as the difference of two communication times `t0 + n·h`,
+/// so a fixed step arrives as a handful of values a few ulps apart (16 distinct ones over a
+/// 200 s run at 0.01 s, a few at a time as t grows). A cache of the last step alone missed on
+/// most steps and recomputed the matrix exponential every time: that was most of this FMU's
+/// cost per step. The ZOH of each exact `h` is kept, so the results do not change.
+#[derive(Clone, Default)]
+struct ZohCache {
+    entries: Vec<Zoh>,
+    /// The slot the next new step size replaces once the cache is full.
+    next: usize,
+}
+
+impl ZohCache {
+    const SIZE: usize = 8;
+
+    /// The ZOH of `model` at exactly `h`.
+    fn get(&mut self, model: &auv_design::Linearization, h: f64) -> &Zoh {
+        let i = match self
+            .entries
+            .iter()
+            .position(|z| z.h.to_bits() == h.to_bits())
+        {
+            Some(i) => i,
+            None if self.entries.len() < Self::SIZE => {
+                self.entries.push(Zoh::new(model, h));
+                self.entries.len() - 1
+            }
+            None => {
+                let i = self.next;
+                self.entries[i] = Zoh::new(model, h);
+                self.next = (i + 1) % Self::SIZE;
+                i
+            }
+        };
+        &self.entries[i]
+    }
+}
+
+impl Zoh {
+    fn new(model: &auv_design::Linearization, h: f64) -> Zoh {
+        let (ad, bd) = zoh(&model.a, &model.b, h);
+        let mut z = Zoh {
+            h,
+            ad: [[0.0; NP]; NP],
+            bd: [[0.0; NU]; NP],
+        };
+        for i in 0..ad.nrows() {
+            for j in 0..ad.ncols() {
+                z.ad[i][j] = ad[(i, j)];
+            }
+            for j in 0..bd.ncols() {
+                z.bd[i][j] = bd[(i, j)];
+            }
+        }
+        z
+    }
+
+    /// One step of the `composite`'s model from `x` under the commands `u`.
+    fn step(&self, composite: Composite, x: &[f64; NP], u: &[f64; NU]) -> [f64; NP] {
+        let (n, m) = (composite.model_states(), composite.commands());
+        let mut next = [0.0; NP];
+        for (i, out) in next.iter_mut().enumerate().take(n) {
+            let (a, b) = (&self.ad[i], &self.bd[i]);
+            *out =
+                (0..n).map(|j| a[j] * x[j]).sum::<f64>() + (0..m).map(|j| b[j] * u[j]).sum::<f64>();
+        }
+        next
+    }
+}
 
 #[derive(Clone)]
 pub struct Mfc {
     designed: Option<Arc<Designed>>,
-    /// ZOH of the model at the last communication step: (h, Ad, Bd).
-    zoh: Option<Zoh>,
-    xm: [f64; 4],
+    /// ZOHs of the model at the communication steps seen.
+    zoh: ZohCache,
+    /// The reference model's state: `w q z θ` (19-state design) or all 12 states (30); the
+    /// rest is zero.
+    xm: [f64; NP],
+    /// The plane commands `δs δbp δbs` of the maneuver logic.
     um: [f64; 3],
-    /// The full model's 12 states (30-state design only; zero otherwise). Its `w q z θ` are `xm`.
-    xf: [f64; 12],
-    zoh30: Option<Zoh30>,
     y_origin: f64,
     run: Option<Run>,
     last_trigger: i32,
@@ -91,15 +154,23 @@ pub struct Mfc {
     t0: Option<f64>,
 }
 
-fn key(store: &Store) -> Key {
-    Key {
-        speed: store.real(MODEL_SPEED),
-        signs: store.integer(RIGID_BODY_SIGNS),
-        weights: std::array::from_fn(|i| store.real(Q_W + i as Vr)),
-        penalty: store.integer(CONTROL_PENALTY),
-        states: store.integer(DESIGN_STATES),
-        extra: std::array::from_fn(|i| store.real(Q_U + i as Vr)),
+/// The plant state `i` (an [`npsauv::ix`] index) at the autopilot's inputs.
+fn plant_state(store: &Store, i: usize) -> f64 {
+    store.real(U + i as Vr)
+}
+
+/// The design parameters in the store ([`Params::NAMES`] are FMU parameters).
+fn params(store: &Store) -> Result<Params, String> {
+    let mut p = Params::default();
+    for name in Params::NAMES {
+        let vr = vr_by_name(VARIABLES, name).ok_or_else(|| format!("no parameter {name}"))?;
+        let value = match VARIABLES[vr as usize].kind {
+            Kind::Integer => store.integer(vr) as f64,
+            _ => store.real(vr),
+        };
+        p.set(name, value)?;
     }
+    Ok(p)
 }
 
 fn to4x4(m: &DMatrix<f64>) -> [[f64; 4]; 4] {
@@ -109,89 +180,23 @@ fn to4x3(m: &DMatrix<f64>) -> [[f64; 3]; 4] {
     std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
 }
 
-fn build(k: &Key) -> Result<Designed, String> {
-    if !(k.speed > 0.0 && k.speed.is_finite()) {
-        return Err(format!(
-            "parameter model_speed = {} must be positive",
-            k.speed
-        ));
-    }
-    let mut vehicle = Vehicle::nps_auv_ii();
-    vehicle.rigid_body = match k.signs {
-        1 => RigidBodySigns::Mss,
-        2 => RigidBodySigns::Dtnsrdc,
-        s => {
-            return Err(format!(
-                "parameter rigid_body_signs = {s} must be 1 (MSS) or 2 (DTNSRDC)"
-            ))
-        }
-    };
-    let mut actuators = Actuators::default();
-    // The linearization needs the operating rpm below the limit; the autopilot does not
-    // command rpm, so lift the limit out of the way for high model speeds.
-    actuators.limits[4] = f64::INFINITY;
-    let plant = Plant::new(vehicle, actuators)?;
-    let w = &k.weights;
-    let weights = design::Weights {
-        w: w[0],
-        q: w[1],
-        z: w[2],
-        theta: w[3],
-        r: [w[4], w[5], w[6], w[6], w[7], w[8]],
-    };
-    let penalty = match k.penalty {
-        1 => design::Penalty::Input,
-        2 => design::Penalty::Deviation,
-        p => {
-            return Err(format!(
-                "parameter control_penalty = {p} must be 1 (u_p, eq. 4.25) or 2 (u_p - u_m)"
-            ))
-        }
-    };
-    let d = match k.states {
-        19 => design::design(&plant, k.speed, &weights, penalty)?,
-        30 => {
-            let e = &k.extra;
-            let extra = design::ExtraWeights {
-                u: e[0],
-                v: e[1],
-                p: e[2],
-                r: e[3],
-                phi: e[4],
-            };
-            design::design30(&plant, k.speed, &weights, &extra, penalty)?
-        }
-        s => {
-            return Err(format!(
-                "parameter design_states = {s} must be 19 (pitch plane) or 30 (full design)"
-            ))
-        }
-    };
+fn build(params: Params) -> Result<Designed, String> {
+    let d = mfc::design(&params)?;
     let am = &d.pitch_model.a;
     let bm = &d.pitch_model.b;
     let (ad, bd) = zoh(am, bm, PREDICTOR_STEP);
-    let model = ModelData {
-        a: to4x4(am),
-        b: to4x3(bm),
-        ad: to4x4(&ad),
-        bd: to4x3(&bd),
-        dt: PREDICTOR_STEP,
-    };
-    let rows: Vec<usize> = if d.states == design::N30 {
-        vec![0, 1, 2, 3]
-    } else {
-        auv_design::linearize::PITCH_INPUTS.to_vec()
-    };
-    let kk = rows
+    let model = ModelData::new(to4x4(am), to4x3(bm), to4x4(&ad), to4x3(&bd), PREDICTOR_STEP);
+    let k = d
+        .composite
+        .applied_rows()
         .iter()
-        .map(|&r| (0..d.states).map(|j| d.k[(r, j)]).collect())
+        .map(|&r| (0..d.composite.states()).map(|j| d.k[(r, j)]).collect())
         .collect();
     Ok(Designed {
-        key: *k,
+        params,
         design: d,
         model,
-        k: kk,
-        rows,
+        k,
     })
 }
 
@@ -207,17 +212,16 @@ fn settings(store: &Store) -> Settings {
 }
 
 impl Mfc {
-    /// Design for the parameters in the store unless the design at hand is
-    /// for them already. Also runs on the first step of an instance restored
-    /// from serialized FMU state, which carries no design.
+    /// Design for the parameters in the store unless the design at hand is for them already
+    /// (they can change during initialization, not after: none is tunable).
     fn ensure_designed(&mut self, store: &Store, log: &Logger) -> Result<(), String> {
-        let k = key(store);
-        if self.designed.as_ref().is_none_or(|d| d.key != k) {
-            let d = build(&k)?;
+        let p = params(store)?;
+        if self.designed.as_ref().is_none_or(|d| d.params != p) {
+            let d = build(p)?;
             log.event(&format!(
                 "ModelFollowingAutopilot designed at {} m/s: Riccati residual {:.2e} ({}-state gain rows {:.2e}), max closed-loop real part {:.4} 1/s",
-                k.speed,
-                d.design.states,
+                p.speed,
+                d.design.composite.states(),
                 d.design.residual,
                 d.design.residual19,
                 d.design.max_real_part()
@@ -231,56 +235,67 @@ impl Mfc {
         self.designed.as_ref().expect("designed at initialization")
     }
 
-    /// The six model commands `δr δs δbp δbs n δB` (the maneuvers command the planes).
-    fn um6(&self) -> [f64; 6] {
+    fn composite(&self) -> Composite {
+        self.designed().design.composite
+    }
+
+    /// The model's `w q z θ`.
+    fn pitch(&self) -> [f64; 4] {
+        let c = self.composite();
+        std::array::from_fn(|k| self.xm[c.pitch_state(k)])
+    }
+
+    /// The six plant inputs `δr δs δbp δbs n δB` the model commands (the maneuvers command the
+    /// planes).
+    fn um6(&self) -> [f64; NU] {
         [0.0, self.um[0], self.um[1], self.um[2], 0.0, 0.0]
     }
 
-    /// Plane commands (and, 30-state, the rudder command) from the plant states in the store
-    /// and the model: `(rudder, planes)`.
+    /// The composite's model commands (3 or 6) at the head of an input vector.
+    fn model_commands(&self) -> [f64; NU] {
+        let c = self.composite();
+        let mut u = [0.0; NU];
+        for (k, &v) in self.um.iter().enumerate() {
+            u[c.plane_command(k)] = v;
+        }
+        u
+    }
+
+    /// Rudder and plane commands from the plant states in the store and the model:
+    /// `(rudder, planes)`; the rudder is 0 unless the composite feeds it back.
     fn plane_commands(&self, store: &Store) -> (f64, [f64; 3]) {
         let limit = store.real(PLANE_LIMIT);
         if !store.boolean(FEEDBACK_ENABLED) {
             return (0.0, self.um.map(|v| v.clamp(-limit, limit)));
         }
         let d = self.designed();
-        let feedforward = d.design.penalty == design::Penalty::Deviation;
-        if d.design.states == design::N30 {
-            let mut x = [0.0; design::N30];
-            for (i, xi) in x.iter_mut().enumerate().take(design::NP) {
-                *xi = store.real(U + i as Vr);
-            }
-            x[0] -= d.key.speed;
-            x[design::NP..2 * design::NP].copy_from_slice(&self.xf);
-            let um = self.um6();
-            x[2 * design::NP..].copy_from_slice(&um);
-            let out: Vec<f64> = d
-                .rows
-                .iter()
-                .zip(&d.k)
-                .map(|(&row, k)| {
-                    let ff = if feedforward { um[row] } else { 0.0 };
-                    let v: f64 = ff - (0..design::N30).map(|j| k[j] * x[j]).sum::<f64>();
-                    v.clamp(-limit, limit)
-                })
-                .collect();
-            return (out[0], [out[1], out[2], out[3]]);
+        let c = d.design.composite;
+        let (n, m) = (c.model_states(), c.commands());
+        let feedforward = d.design.penalty == mfc::Penalty::Deviation;
+        let mut x = [0.0; mfc::N30];
+        for (i, xi) in x.iter_mut().enumerate().take(NP) {
+            *xi = plant_state(store, i);
         }
-        let mut x = [0.0; design::N];
-        for (i, xi) in x.iter_mut().enumerate().take(design::NP) {
-            *xi = store.real(U + i as Vr);
+        x[ix::U] -= d.params.speed;
+        x[NP..NP + n].copy_from_slice(&self.xm[..n]);
+        x[NP + n..NP + n + m].copy_from_slice(&self.model_commands()[..m]);
+        let um = self.um6();
+        let mut out = [0.0; NU];
+        for (&row, k) in c.applied_rows().iter().zip(&d.k) {
+            let ff = if feedforward { um[row] } else { 0.0 };
+            let v: f64 = ff - k.iter().zip(&x).map(|(kj, xj)| kj * xj).sum::<f64>();
+            out[row] = v.clamp(-limit, limit);
         }
-        x[0] -= d.key.speed;
-        x[design::NP..design::NP + design::NM].copy_from_slice(&self.xm);
-        x[design::NP + design::NM..].copy_from_slice(&self.um);
-        (
-            0.0,
-            std::array::from_fn(|i| {
-                let ff = if feedforward { self.um[i] } else { 0.0 };
-                let v: f64 = ff - (0..design::N).map(|j| d.k[i][j] * x[j]).sum::<f64>();
-                v.clamp(-limit, limit)
-            }),
-        )
+        (out[0], [out[1], out[2], out[3]])
+    }
+
+    /// The model's 12-state deviation from straight flight: the state itself (30-state design),
+    /// zero outside the pitch plane (19).
+    fn full_model(&self) -> [f64; NP] {
+        match self.composite() {
+            Composite::Full30 => self.xm,
+            Composite::Pitch19 => [0.0; NP],
+        }
     }
 
     fn publish(&self, store: &mut Store, t: f64) {
@@ -289,9 +304,8 @@ impl Mfc {
             store.set_real(DELTA_S_CMD + i as Vr, v);
         }
         store.set_real(DELTA_R_CMD, rudder);
-        let speed = self.designed().key.speed;
-        let f = &self.xf;
-        use npsauv::ix;
+        let speed = self.designed().params.speed;
+        let f = self.full_model();
         store.set_real(U_MODEL, speed + f[ix::U]);
         store.set_real(V_MODEL, f[ix::V]);
         store.set_real(P_MODEL, f[ix::P]);
@@ -300,24 +314,20 @@ impl Mfc {
         store.set_real(PHI_MODEL, f[ix::PHI]);
         store.set_real(PSI_MODEL, f[ix::PSI]);
         store.set_real(DELTA_R_MODEL, 0.0);
-        for (i, &v) in self.xm.iter().enumerate() {
+        let pitch = self.pitch();
+        for (i, &v) in pitch.iter().enumerate() {
             store.set_real(W_MODEL + i as Vr, v);
         }
-        let x_nominal = self.x_origin + self.designed().key.speed * (t - self.t0.unwrap_or(t));
-        store.set_real(
-            X_MODEL,
-            if self.designed().design.states == design::N30 {
-                x_nominal + f[ix::X]
-            } else {
-                x_nominal
-            },
-        );
+        // The nominal path is never -0, so adding the zero deviation of the 19-state design
+        // leaves it as it is.
+        let x_nominal = self.x_origin + speed * (t - self.t0.unwrap_or(t));
+        store.set_real(X_MODEL, x_nominal + f[ix::X]);
         for (i, &v) in self.um.iter().enumerate() {
             store.set_real(DELTA_S_MODEL + i as Vr, v);
         }
         let (pred, target, phase) = match &self.run {
             Some(r) => (r.predicted, r.target, r.phase),
-            None => (self.xm[maneuver::Z], self.xm[maneuver::Z], Phase::Idle),
+            None => (pitch[maneuver::Z], pitch[maneuver::Z], Phase::Idle),
         };
         store.set_real(PREDICTED_DEPTH, pred);
         store.set_real(TARGET_DEPTH, target);
@@ -326,9 +336,13 @@ impl Mfc {
 
     fn commands(&mut self, store: &Store) -> [f64; 3] {
         let s = settings(store);
-        let model = self.designed().model.clone();
+        let pitch = self.pitch();
+        let d = self
+            .designed
+            .as_deref()
+            .expect("designed at initialization");
         match &mut self.run {
-            Some(r) => r.command(&model, &self.xm, &s),
+            Some(r) => r.command(&d.model, &pitch, &s),
             None => [0.0; 3],
         }
     }
@@ -348,11 +362,9 @@ impl Model for Mfc {
     fn new(_store: &Store) -> Self {
         Mfc {
             designed: None,
-            zoh: None,
-            xm: [0.0; 4],
+            zoh: ZohCache::default(),
+            xm: [0.0; NP],
             um: [0.0; 3],
-            xf: [0.0; 12],
-            zoh30: None,
             y_origin: 0.0,
             run: None,
             last_trigger: 0,
@@ -386,75 +398,44 @@ impl Model for Mfc {
                     .join(", ")
             ));
         }
-        let d = self.designed.clone().expect("designed above");
+        let d = Arc::clone(self.designed.as_ref().expect("designed above"));
         let ds = &d.design;
         store.set_real(RICCATI_RESIDUAL, ds.residual);
-        store.set_real(RICCATI_RESIDUAL + 1, ds.residual19);
-        store.set_real(RICCATI_RESIDUAL + 2, ds.max_real_part());
-        store.set_real(RICCATI_RESIDUAL + 3, ds.plant.rpm);
-        store.set_real(RICCATI_RESIDUAL + 4, PREDICTOR_STEP);
-        // The model without its integrators: w q θ (19); u v w p q r φ θ (30).
-        let stable: &[usize] = if ds.states == design::N30 {
-            &[0, 1, 2, 3, 4, 5, 9, 10]
-        } else {
-            &[0, 1, 3]
-        };
-        let ar = ds.model.a.select_rows(stable).select_columns(stable);
-        let model_max = auv_design::eigenvalues(&ar)
-            .ok_or("eigenvalues of the model did not converge")?
-            .iter()
-            .map(|z| z.re)
-            .fold(f64::NEG_INFINITY, f64::max);
-        if model_max >= 0.0 {
-            return Err(format!(
-                "the reference model's {} subsystem is not stable at model_speed = {} (max real part {model_max})",
-                if ds.states == design::N30 { "u v w p q r phi theta" } else { "w q theta" },
-                store.real(MODEL_SPEED)
-            ));
-        }
-        store.set_real(RICCATI_RESIDUAL + 5, model_max);
-        let (k3, k2, k1) = (ds.k3(), ds.k2(), ds.k1());
-        for i in 0..3 {
-            for j in 0..12 {
-                store.set_real(K3_FIRST + (12 * i + j) as Vr, k3[(i, j)]);
-            }
-            for j in 0..4 {
-                store.set_real(K2_FIRST + (4 * i + j) as Vr, k2[(i, j)]);
-            }
-            for j in 0..3 {
-                store.set_real(K1_FIRST + (3 * i + j) as Vr, k1[(i, j)]);
-            }
+        store.set_real(RICCATI_RESIDUAL_19, ds.residual19);
+        store.set_real(MAX_POLE_REAL_PART, ds.max_real_part());
+        store.set_real(MODEL_RPM, ds.plant.rpm);
+        store.set_real(PREDICTOR_STEP_VR, PREDICTOR_STEP);
+        store.set_real(MODEL_POLE_MAX_REAL_PART, ds.model_max_real_part);
+        // K3, K2, K1 are contiguous in the table, in the order the design names them.
+        for (i, (_, v)) in ds.gains().iter().enumerate() {
+            store.set_real(K3_FIRST + i as Vr, *v);
         }
         for (i, z) in ds.plant_poles.iter().enumerate() {
             store.set_real(POLE_FIRST + 2 * i as Vr, z.re);
             store.set_real(POLE_FIRST + 2 * i as Vr + 1, z.im);
         }
-        store.set_real(STRUCTURAL_ZERO_POLES, design::FREE.len() as f64);
-        store.set_real(
-            APPLIED_MAX_POLE,
-            ds.applied_max_real_part(&d.rows)
-                .ok_or("eigenvalues of the applied closed loop did not converge")?,
-        );
+        store.set_real(STRUCTURAL_ZERO_POLES, mfc::FREE.len() as f64);
+        store.set_real(APPLIED_MAX_POLE, ds.applied_max_real_part);
         // The reference model starts level, at rest, at the plant's depth.
-        self.xm = [0.0, 0.0, store.real(U + 8), 0.0];
+        self.xm = [0.0; NP];
+        self.xm[ds.composite.pitch_state(maneuver::Z)] = plant_state(store, ix::Z);
         self.um = [0.0; 3];
-        self.xf = [0.0; 12];
-        if ds.states == design::N30 {
-            self.xf[npsauv::ix::Z] = self.xm[maneuver::Z];
-        }
-        self.zoh30 = None;
-        self.y_origin = store.real(U + 7);
+        self.zoh = ZohCache::default();
+        self.y_origin = plant_state(store, ix::Y);
         self.run = None;
-        self.zoh = None;
         self.last_trigger = store.integer(MANEUVER_START);
-        self.x_origin = store.real(U + 6);
+        self.x_origin = plant_state(store, ix::X);
         self.t0 = None;
         self.publish(store, 0.0);
         Ok(())
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<Step, String> {
-        self.ensure_designed(store, log)?;
+        // The design's parameters are fixed after initialization; only an instance restored
+        // from serialized FMU state (which carries no design) arrives here without one.
+        if self.designed.is_none() {
+            self.ensure_designed(store, log)?;
+        }
         if self.t0.is_none() {
             self.t0 = Some(t);
         }
@@ -465,7 +446,7 @@ impl Model for Mfc {
             let entry = *maneuver::lookup(id)
                 .ok_or_else(|| format!("maneuver = {id} is not in the bag (1 = dive, 2 = rise)"))?;
             let change = store.real(DEPTH_CHANGE);
-            let run = Run::start(entry, &self.xm, change);
+            let run = Run::start(entry, &self.pitch(), change);
             log.event(&format!(
                 "t = {t}: maneuver {id} ({}) started, ordered depth {:.3} m",
                 entry.name, run.target
@@ -473,46 +454,24 @@ impl Model for Mfc {
             self.run = Some(run);
             self.um = self.commands(store);
         }
-        let (ad, bd) = match self.zoh {
-            Some((hh, ad, bd)) if hh == h => (ad, bd),
-            _ => {
-                let d = self.designed();
-                let (ad, bd) = zoh(&d.design.model.a, &d.design.model.b, h);
-                let (ad, bd) = (to4x4(&ad), to4x3(&bd));
-                self.zoh = Some((h, ad, bd));
-                (ad, bd)
-            }
-        };
-        if self.designed().design.states == design::N30 {
-            let (ad, bd) = match &self.zoh30 {
-                Some((hh, ad, bd)) if *hh == h => (ad.clone(), bd.clone()),
-                _ => {
-                    let d = self.designed();
-                    let (ad, bd) = zoh(&d.design.model.a, &d.design.model.b, h);
-                    self.zoh30 = Some((h, ad.clone(), bd.clone()));
-                    (ad, bd)
-                }
-            };
-            let x = auv_design::DVector::from_column_slice(&self.xf);
-            let u = auv_design::DVector::from_column_slice(&self.um6());
-            let next = ad * x + bd * u;
-            self.xf.copy_from_slice(next.as_slice());
-            let ps = auv_design::linearize::PITCH_STATES;
-            self.xm = std::array::from_fn(|i| self.xf[ps[i]]);
-        } else {
-            self.xm = maneuver::step(&ad, &bd, &self.xm, &self.um);
-        }
+        let (composite, u) = (self.composite(), self.model_commands());
+        let d = self.designed.as_deref().expect("designed above");
+        self.xm = self
+            .zoh
+            .get(&d.design.model, h)
+            .step(composite, &self.xm, &u);
         let before = self.run.map(|r| r.phase);
         self.um = self.commands(store);
         if let Some(r) = &self.run {
             if Some(r.phase) != before {
+                let pitch = self.pitch();
                 log.event(&format!(
                     "t = {}: {} phase {:?} (model z = {:.3} m, theta = {:.2} deg, predicted final depth {:.3} m)",
                     t + h,
                     r.entry.name,
                     r.phase,
-                    self.xm[maneuver::Z],
-                    self.xm[maneuver::TH].to_degrees(),
+                    pitch[maneuver::Z],
+                    pitch[maneuver::TH].to_degrees(),
                     r.predicted
                 ));
             }
@@ -524,7 +483,6 @@ impl Model for Mfc {
     fn save(&self, out: &mut Writer) {
         out.f64s(&self.xm);
         out.f64s(&self.um);
-        out.f64s(&self.xf);
         out.f64(self.y_origin);
         out.u32(self.last_trigger as u32);
         out.f64(self.x_origin);
@@ -544,7 +502,6 @@ impl Model for Mfc {
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
         input.f64s(&mut self.xm)?;
         input.f64s(&mut self.um)?;
-        input.f64s(&mut self.xf)?;
         self.y_origin = input.f64()?;
         self.last_trigger = input.u32()? as i32;
         self.x_origin = input.f64()?;

@@ -23,7 +23,7 @@
 //! 4. *Level*: when the pitch is back within `pitch_tolerance` of level, the planes are zeroed
 //!    and stay zero; the model settles at the ordered depth.
 
-use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, RowVector3, Vector2, Vector3};
 
 /// What a maneuver does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -104,6 +104,9 @@ pub struct ModelData {
     pub bd: [[f64; 3]; 4],
     /// Predictor step [s].
     pub dt: f64,
+    /// `c A_r⁻¹` of [`ModelData::settling_depth`] (none when `A_r` is singular), computed once:
+    /// the prediction runs at every communication point of a maneuver.
+    settling: Option<RowVector3<f64>>,
 }
 
 pub const W: usize = 0;
@@ -111,13 +114,38 @@ pub const Q: usize = 1;
 pub const Z: usize = 2;
 pub const TH: usize = 3;
 
-pub fn step(ad: &[[f64; 4]; 4], bd: &[[f64; 3]; 4], x: &[f64; 4], u: &[f64; 3]) -> [f64; 4] {
-    std::array::from_fn(|i| {
-        (0..4).map(|j| ad[i][j] * x[j]).sum::<f64>() + (0..3).map(|j| bd[i][j] * u[j]).sum::<f64>()
-    })
+/// `Bd u`, row by row, as a step `Ad x + Bd u` sums it.
+fn input_term(bd: &[[f64; 3]; 4], u: &[f64; 3]) -> [f64; 4] {
+    std::array::from_fn(|i| (0..3).map(|j| bd[i][j] * u[j]).sum::<f64>())
+}
+
+/// `Ad x + bu`, with `bu` the [`input_term`] of a held command.
+fn step_held(ad: &[[f64; 4]; 4], bu: &[f64; 4], x: &[f64; 4]) -> [f64; 4] {
+    std::array::from_fn(|i| (0..4).map(|j| ad[i][j] * x[j]).sum::<f64>() + bu[i])
 }
 
 impl ModelData {
+    pub fn new(
+        a: [[f64; 4]; 4],
+        b: [[f64; 3]; 4],
+        ad: [[f64; 4]; 4],
+        bd: [[f64; 3]; 4],
+        dt: f64,
+    ) -> Self {
+        let r = [W, Q, TH];
+        let ar = Matrix3::from_fn(|i, j| a[r[i]][r[j]]);
+        let c = Vector3::from_fn(|j, _| a[Z][r[j]]);
+        let settling = ar.try_inverse().map(|inv| c.transpose() * inv);
+        ModelData {
+            a,
+            b,
+            ad,
+            bd,
+            dt,
+            settling,
+        }
+    }
+
     /// Plane deflections that pitch the model nose down (`direction` +1) or up (−1) at `angle`.
     pub fn pitching(&self, direction: f64, angle: f64) -> [f64; 3] {
         std::array::from_fn(|j| -direction * self.b[Q][j].signum() * angle)
@@ -126,12 +154,8 @@ impl ModelData {
     /// Depth the model still travels after the planes are zeroed at state `x`:
     /// `−c A_r⁻¹ x_r` over the `w q θ` subsystem.
     pub fn settling_depth(&self, x: &[f64; 4]) -> Option<f64> {
-        let r = [W, Q, TH];
-        let ar = Matrix3::from_fn(|i, j| self.a[r[i]][r[j]]);
-        let c = Vector3::from_fn(|j, _| self.a[Z][r[j]]);
-        let xr = Vector3::from_fn(|i, _| x[r[i]]);
-        let inv = ar.try_inverse()?;
-        Some(-(c.transpose() * inv * xr)[0])
+        let xr = Vector3::new(x[W], x[Q], x[TH]);
+        Some(-(self.settling? * xr)[0])
     }
 
     /// The stern-plane trim holding pitch `theta` (bow planes zero): `[δs, δbp, δbs]`.
@@ -146,13 +170,13 @@ impl ModelData {
 
     /// Depth at which the model ends if it pulls out now from `x`.
     pub fn predicted_final_depth(&self, x: &[f64; 4], s: &Settings, direction: f64) -> f64 {
-        let u = self.pitching(-direction, s.pullout_angle);
+        let bu = input_term(&self.bd, &self.pitching(-direction, s.pullout_angle));
         let mut x = *x;
         for _ in 0..20_000 {
             if direction * x[TH] >= -s.pitch_tolerance {
                 break;
             }
-            x = step(&self.ad, &self.bd, &x, &u);
+            x = step_held(&self.ad, &bu, &x);
         }
         x[Z] + self.settling_depth(&x).unwrap_or(0.0)
     }

@@ -1,13 +1,16 @@
-//! The model-following design of seed 000 ch. IV (eq. 4.16-4.28) and ch. VI: the 19-state
-//! pitch-plane composite of plant, reference model and model commands, and its LQR gains
-//! ([`design`]); and the full 30-state composite the seed proposes (ch. VI, VII) as an option
-//! ([`design30`], see there).
+//! The model-following autopilot design of seed 000 ch. IV (eq. 4.16-4.28) and ch. VI, as the
+//! `ModelFollowingAutopilot` FMU computes it at initialization and `auv-cosim design mfc` prints
+//! it: one function, [`design`], from the parameters ([`Params`]) to the gains and every figure
+//! the FMU publishes.
+//!
+//! Two composites ([`Composite`]): the 19-state pitch plane of the seed's ch. VI, and the full
+//! 30-state composite the seed proposes (ch. VI, VII) as an option.
 //!
 //! * Plant `(A_p, B_p)`: NPS AUV II linearized about straight, level flight at the model speed
-//!   (`auv_design::linearize`), 12 states `u v w p q r x y z φ θ ψ`, 6 inputs
+//!   ([`crate::linearize`]), 12 states `u v w p q r x y z φ θ ψ`, 6 inputs
 //!   `δr δs δbp δbs n δB`.
 //! * Reference model `(A_m, B_m)`: its heave/pitch plane, states `w_m q_m z_m θ_m`, inputs
-//!   `δs δbp δbs` (the model commands `u_m`).
+//!   `δs δbp δbs` (the model commands `u_m`); with [`Composite::Full30`] the whole plant.
 //! * Composite (eq. 4.26), states `[x_p (12); x_m (4); u_m (3)]`:
 //!   `A = [[A_p, 0, 0], [0, A_m, B_m], [0, 0, 0]]`, `B = [B_p; 0; 0]`; `u_p = −K x`,
 //!   `K = [K3 K2 K1]` (eq. 4.28).
@@ -24,10 +27,11 @@
 //! design is made on the other 16 states and `K` is embedded with zero columns there (as in
 //! `fmu/design/tests/seed000.rs`).
 
-use auv_design::linearize::{linearize, Linearization, PITCH_INPUTS, PITCH_STATES};
-use auv_design::riccati::care_residual_matrix;
-use auv_design::{eigenvalues, lqr, Complex, DMatrix, DVector, Lqr};
-use npsauv::{ix, Plant};
+use crate::linearize::{linearize, Linearization, INPUTS, PITCH_INPUTS, PITCH_STATES, STATES};
+use crate::riccati::care_residual_matrix;
+use crate::{eigenvalues, lqr, Lqr};
+use nalgebra::{Complex, DMatrix, DVector};
+use npsauv::{ix, Actuators, Plant, RigidBodySigns, Vehicle};
 
 /// Plant states in the composite.
 pub const NP: usize = 12;
@@ -92,6 +96,202 @@ pub enum Penalty {
     Deviation,
 }
 
+/// Which composite the design is made on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Composite {
+    /// Seed 000 ch. VI: 12 plant states, the model's pitch plane `w q z θ`, the three plane
+    /// commands `δs δbp δbs` (19 states); the planes are fed back.
+    Pitch19,
+    /// The full design: 12 plant states, the whole 12-state model, all six commands (30 states);
+    /// the rudder is fed back too.
+    Full30,
+}
+
+impl Composite {
+    /// Composite dimension: 19 or 30.
+    pub const fn states(self) -> usize {
+        match self {
+            Composite::Pitch19 => N,
+            Composite::Full30 => N30,
+        }
+    }
+    /// Reference-model states: 4 (`w q z θ`) or 12 (those of the plant).
+    pub const fn model_states(self) -> usize {
+        match self {
+            Composite::Pitch19 => NM,
+            Composite::Full30 => NP,
+        }
+    }
+    /// Model commands: 3 (`δs δbp δbs`) or 6 (the plant inputs).
+    pub const fn commands(self) -> usize {
+        match self {
+            Composite::Pitch19 => NC,
+            Composite::Full30 => NU,
+        }
+    }
+    /// Where the model's pitch-plane state `k` (0..4 = `w q z θ`) is in the model state.
+    pub const fn pitch_state(self, k: usize) -> usize {
+        match self {
+            Composite::Pitch19 => k,
+            Composite::Full30 => PITCH_STATES[k],
+        }
+    }
+    /// Where plane command `k` (0..3 = `δs δbp δbs`) is in the model commands.
+    pub const fn plane_command(self, k: usize) -> usize {
+        match self {
+            Composite::Pitch19 => k,
+            Composite::Full30 => PITCH_INPUTS[k],
+        }
+    }
+    /// The rows of `K` (plant inputs) the autopilot applies: the planes, and the rudder when 30.
+    pub const fn applied_rows(self) -> &'static [usize] {
+        match self {
+            Composite::Pitch19 => &PITCH_INPUTS,
+            Composite::Full30 => &[0, 1, 2, 3],
+        }
+    }
+    /// The model states without their integrators, whose subsystem must be stable:
+    /// `w q θ` (19); `u v w p q r φ θ` (30).
+    const fn stable_states(self) -> &'static [usize] {
+        match self {
+            Composite::Pitch19 => &[0, 1, 3],
+            Composite::Full30 => &[0, 1, 2, 3, 4, 5, 9, 10],
+        }
+    }
+    /// Their names, for the error message.
+    const fn stable_names(self) -> &'static str {
+        match self {
+            Composite::Pitch19 => "w q theta",
+            Composite::Full30 => "u v w p q r phi theta",
+        }
+    }
+    /// The composite column of model state `k` (0..4 = `w q z θ`).
+    fn model_column(self, k: usize) -> usize {
+        NP + self.pitch_state(k)
+    }
+    /// The composite column of plane command `k` (0..3 = `δs δbp δbs`).
+    fn command_column(self, k: usize) -> usize {
+        NP + self.model_states() + self.plane_command(k)
+    }
+}
+
+/// Everything the design depends on: the `ModelFollowingAutopilot` parameters of the same names
+/// ([`Params::NAMES`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    /// `model_speed` [m/s]: the straight flight the plant is linearized at.
+    pub speed: f64,
+    /// `rigid_body_signs`: the plant equations linearized.
+    pub rigid_body: RigidBodySigns,
+    pub weights: Weights,
+    /// 30-state only.
+    pub extra: ExtraWeights,
+    pub penalty: Penalty,
+    pub composite: Composite,
+}
+
+impl Default for Params {
+    /// Seed 000: 6 ft/s (1.8288 m/s), MSS signs, Tables 1-2 in SI, `R` on `u_p`, the 19-state composite.
+    fn default() -> Self {
+        Params {
+            speed: 1.8288,
+            rigid_body: RigidBodySigns::Mss,
+            weights: Weights::seed000_si(),
+            extra: ExtraWeights::analogues_si(),
+            penalty: Penalty::Input,
+            composite: Composite::Pitch19,
+        }
+    }
+}
+
+impl Params {
+    /// The parameter names [`Params::set`] knows: those of the FMU.
+    pub const NAMES: [&'static str; 18] = [
+        "model_speed",
+        "rigid_body_signs",
+        "control_penalty",
+        "design_states",
+        "q_w",
+        "q_q",
+        "q_z",
+        "q_theta",
+        "r_rudder",
+        "r_stern",
+        "r_bow",
+        "r_rpm",
+        "r_buoyancy",
+        "q_u",
+        "q_v",
+        "q_p",
+        "q_r",
+        "q_phi",
+    ];
+
+    /// Set the parameter `name` (one of [`Params::NAMES`]; integers as numbers). An error names
+    /// an unknown parameter or an integer choice that does not exist.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let choice = |options: &str| format!("parameter {name} = {value} must be {options}");
+        let (w, e) = (&mut self.weights, &mut self.extra);
+        match name {
+            "model_speed" => self.speed = value,
+            "rigid_body_signs" => {
+                self.rigid_body = match value {
+                    1.0 => RigidBodySigns::Mss,
+                    2.0 => RigidBodySigns::Dtnsrdc,
+                    _ => return Err(choice("1 (MSS) or 2 (DTNSRDC)")),
+                }
+            }
+            "control_penalty" => {
+                self.penalty = match value {
+                    1.0 => Penalty::Input,
+                    2.0 => Penalty::Deviation,
+                    _ => return Err(choice("1 (u_p, eq. 4.25) or 2 (u_p - u_m)")),
+                }
+            }
+            "design_states" => {
+                self.composite = match value {
+                    19.0 => Composite::Pitch19,
+                    30.0 => Composite::Full30,
+                    _ => return Err(choice("19 (pitch plane) or 30 (full design)")),
+                }
+            }
+            "q_w" => w.w = value,
+            "q_q" => w.q = value,
+            "q_z" => w.z = value,
+            "q_theta" => w.theta = value,
+            "r_rudder" => w.r[0] = value,
+            "r_stern" => w.r[1] = value,
+            "r_bow" => (w.r[2], w.r[3]) = (value, value),
+            "r_rpm" => w.r[4] = value,
+            "r_buoyancy" => w.r[5] = value,
+            "q_u" => e.u = value,
+            "q_v" => e.v = value,
+            "q_p" => e.p = value,
+            "q_r" => e.r = value,
+            "q_phi" => e.phi = value,
+            _ => {
+                return Err(format!(
+                    "no model-following design parameter {name:?} (known: {})",
+                    Self::NAMES.join(", ")
+                ))
+            }
+        }
+        Ok(())
+    }
+
+    /// The plant the design linearizes: NPS AUV II with these signs. The autopilot does not
+    /// command rpm, so the propeller limit is lifted out of the way of high model speeds.
+    fn plant(&self) -> Result<Plant, String> {
+        let vehicle = Vehicle {
+            rigid_body: self.rigid_body,
+            ..Vehicle::nps_auv_ii()
+        };
+        let mut actuators = Actuators::default();
+        actuators.limits[4] = f64::INFINITY;
+        Plant::new(vehicle, actuators)
+    }
+}
+
 /// A finished design.
 #[derive(Debug, Clone)]
 pub struct Design {
@@ -99,12 +299,12 @@ pub struct Design {
     pub plant: Linearization,
     /// The reference model: its pitch plane.
     pub model: Linearization,
-    /// Composite `A`, `B`, `Q`, `R` (19 states, 6 inputs).
+    /// Composite `A`, `B`, `Q`, `R` (19 or 30 states, 6 inputs).
     pub a: DMatrix<f64>,
     pub b: DMatrix<f64>,
     pub q: DMatrix<f64>,
     pub r: DMatrix<f64>,
-    /// `K = [K3 K2 K1]`, 6 × 19, `u_p = −K x`.
+    /// `K = [K3 K2 K1]`, 6 × 19 (or 30), `u_p = −K x`.
     pub k: DMatrix<f64>,
     /// Relative residual of the 16-state Riccati equation that was solved.
     pub residual: f64,
@@ -117,29 +317,74 @@ pub struct Design {
     /// Eigenvalues of the whole closed-loop composite `A − B K` (19).
     pub composite_poles: Vec<Complex<f64>>,
     pub penalty: Penalty,
-    /// Composite dimension: 19 ([`design`]) or 30 ([`design30`]).
-    pub states: usize,
+    pub composite: Composite,
     /// The pitch plane of the reference model (`w q z θ`; `δs δbp δbs`): the model the maneuver
     /// logic predicts with. For the 19-state design this is `model`.
     pub pitch_model: Linearization,
+    /// Largest real part of the reference model without its integrators (negative: checked).
+    pub model_max_real_part: f64,
+    /// Largest real part of `A_p − B_p K3` with only the [`Composite::applied_rows`] of `K`, without
+    /// the `x y ψ` structural zeros.
+    pub applied_max_real_part: f64,
 }
 
-/// The composite column of model state `k` (0..4 = `w q z θ`) in a design with `states`.
-fn model_column(states: usize, k: usize) -> usize {
-    if states == N30 {
-        NP + PITCH_STATES[k]
-    } else {
-        NP + k
+/// The design for `params`: linearize the plant, solve the LQR on the composite, and check the
+/// reference model and the applied closed loop.
+pub fn design(params: &Params) -> Result<Design, String> {
+    if !(params.speed > 0.0 && params.speed.is_finite()) {
+        return Err(format!(
+            "parameter model_speed = {} must be positive",
+            params.speed
+        ));
+    }
+    let plant = params.plant()?;
+    let (speed, w, penalty) = (params.speed, &params.weights, params.penalty);
+    match params.composite {
+        Composite::Pitch19 => design19(&plant, speed, w, penalty),
+        Composite::Full30 => design30(&plant, speed, w, &params.extra, penalty),
     }
 }
 
-/// The composite column of the plane command `k` (0..3 = `δs δbp δbs`).
-fn command_column(states: usize, k: usize) -> usize {
-    if states == N30 {
-        NP + NP + PITCH_INPUTS[k]
-    } else {
-        NP + NM + k
+/// Largest real part of `A_p − B_p K3` with only the input `rows` of `K` applied, without the
+/// `x y ψ` structural zeros.
+fn max_real_part_with(plant: &Linearization, k: &DMatrix<f64>, rows: &[usize]) -> Option<f64> {
+    let k3 = k.columns(0, NP).select_rows(rows);
+    let acl = &plant.a - plant.b.select_columns(rows) * k3;
+    let mut ev = eigenvalues(&acl)?;
+    ev.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+    Some(
+        ev[FREE.len()..]
+            .iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max),
+    )
+}
+
+/// The checks every design ends with: the reference model without its integrators is stable,
+/// and the loop the autopilot closes. Returns (`model_max_real_part`, `applied_max_real_part`).
+fn check_loops(
+    plant: &Linearization,
+    model: &Linearization,
+    k: &DMatrix<f64>,
+    c: Composite,
+) -> Result<(f64, f64), String> {
+    let stable = c.stable_states();
+    let reduced = model.a.select_rows(stable).select_columns(stable);
+    let model_max = eigenvalues(&reduced)
+        .ok_or("eigenvalues of the model did not converge")?
+        .iter()
+        .map(|z| z.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    if model_max >= 0.0 {
+        return Err(format!(
+            "the reference model's {} subsystem is not stable at model_speed = {} (max real part {model_max})",
+            c.stable_names(),
+            plant.speed
+        ));
     }
+    let applied = max_real_part_with(plant, k, c.applied_rows())
+        .ok_or("eigenvalues of the applied closed loop did not converge")?;
+    Ok((model_max, applied))
 }
 
 impl Design {
@@ -153,13 +398,36 @@ impl Design {
     /// `K2` (3 × 4) on the model's `w q z θ` (for the 30-state design, those of its 12 model
     /// columns).
     pub fn k2(&self) -> DMatrix<f64> {
-        let cols: Vec<usize> = (0..NM).map(|k| model_column(self.states, k)).collect();
+        let cols: Vec<usize> = (0..NM).map(|k| self.composite.model_column(k)).collect();
         self.k.select_rows(&PITCH_INPUTS).select_columns(&cols)
     }
     /// `K1` (3 × 3) on the plane commands.
     pub fn k1(&self) -> DMatrix<f64> {
-        let cols: Vec<usize> = (0..NC).map(|k| command_column(self.states, k)).collect();
+        let cols: Vec<usize> = (0..NC).map(|k| self.composite.command_column(k)).collect();
         self.k.select_rows(&PITCH_INPUTS).select_columns(&cols)
+    }
+    /// Every entry of `K3`, `K2`, `K1` named as the FMU publishes it: `K3_<input>_<state>`,
+    /// `K2_<input>_<state>_model`, `K1_<input>_<command>_model`, rows the plane commands.
+    pub fn gains(&self) -> Vec<(String, f64)> {
+        let rows = PITCH_INPUTS.map(|i| INPUTS[i].name);
+        let model = PITCH_STATES.map(|i| STATES[i].name);
+        let mut out = Vec::with_capacity(NC * (NP + NM + NC));
+        for (k, cols, gain) in [
+            ("K3", STATES.map(|s| s.name.to_string()).to_vec(), self.k3()),
+            (
+                "K2",
+                model.map(|s| format!("{s}_model")).to_vec(),
+                self.k2(),
+            ),
+            ("K1", rows.map(|s| format!("{s}_model")).to_vec(), self.k1()),
+        ] {
+            for (i, row) in rows.iter().enumerate() {
+                for (j, col) in cols.iter().enumerate() {
+                    out.push((format!("{k}_{row}_{col}"), gain[(i, j)]));
+                }
+            }
+        }
+        out
     }
     /// The poles of `A_p − B_p K3` on the fed-back states (without `x y ψ`).
     pub fn feedback_poles(&self) -> Vec<Complex<f64>> {
@@ -175,20 +443,6 @@ impl Design {
             }
         }
         v
-    }
-    /// Largest real part of `A_p − B_p K3` with only the input `rows` of `K` applied (the FMU
-    /// outputs the planes, and the rudder when 30-state), without the `x y ψ` structural zeros.
-    pub fn applied_max_real_part(&self, rows: &[usize]) -> Option<f64> {
-        let k3 = self.k.columns(0, NP).select_rows(rows);
-        let acl = &self.plant.a - self.plant.b.select_columns(rows) * k3;
-        let mut ev = eigenvalues(&acl)?;
-        ev.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
-        Some(
-            ev[FREE.len()..]
-                .iter()
-                .map(|z| z.re)
-                .fold(f64::NEG_INFINITY, f64::max),
-        )
     }
     /// Largest real part of [`Design::feedback_poles`].
     pub fn max_real_part(&self) -> f64 {
@@ -306,8 +560,8 @@ fn embed(
     })
 }
 
-/// Design the 19-state model-following autopilot for `plant` at the model speed `speed` [m/s].
-pub fn design(
+/// The 19-state model-following design for `plant` at the model speed `speed` [m/s].
+fn design19(
     plant: &Plant,
     speed: f64,
     weights: &Weights,
@@ -341,6 +595,8 @@ pub fn design(
         }
     };
     let e = embed(&s, map, N, (&a, &b, &q, &r), &full)?;
+    let (model_max_real_part, applied_max_real_part) =
+        check_loops(&full, &model, &e.k, Composite::Pitch19)?;
     Ok(Design {
         plant: full,
         a,
@@ -353,16 +609,18 @@ pub fn design(
         plant_poles: e.plant_poles,
         composite_poles: e.composite_poles,
         penalty,
-        states: N,
+        composite: Composite::Pitch19,
         pitch_model: model.clone(),
         model,
+        model_max_real_part,
+        applied_max_real_part,
     })
 }
 
 /// Composite dimension of the full design: 12 plant + 12 model states + 6 model commands.
 pub const N30: usize = NP + NP + NU;
 
-/// Error weights of the states the 19-state design leaves to themselves, for [`design30`].
+/// Error weights of the states the 19-state design leaves to themselves, for [`Composite::Full30`].
 ///
 /// Seed 000 never ran its 30-state design and gives no weights for it (Tables 1-2 hold the 19-state
 /// baseline only). These are a documented choice: each state gets the Table 1 weight of its
@@ -443,7 +701,7 @@ fn composite_full(
 /// Cost: Table 1 on `w q z θ` errors, [`ExtraWeights`] on `u v p r φ` errors, Table 2 on the
 /// inputs. The unweighted `x y ψ` of plant *and* model are unobservable; the CARE is solved on the
 /// other 24 states and `K` (6 × 30) is embedded with zero columns there.
-pub fn design30(
+fn design30(
     plant: &Plant,
     speed: f64,
     weights: &Weights,
@@ -485,6 +743,8 @@ pub fn design30(
         }
     };
     let e = embed(&s, map, N30, (&a, &b, &q, &r), &full)?;
+    let (model_max_real_part, applied_max_real_part) =
+        check_loops(&full, &full, &e.k, Composite::Full30)?;
     Ok(Design {
         pitch_model: full.pitch_plane(),
         model: full.clone(),
@@ -499,6 +759,8 @@ pub fn design30(
         plant_poles: e.plant_poles,
         composite_poles: e.composite_poles,
         penalty,
-        states: N30,
+        composite: Composite::Full30,
+        model_max_real_part,
+        applied_max_real_part,
     })
 }

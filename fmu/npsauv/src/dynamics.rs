@@ -83,12 +83,146 @@ impl<S: Real> Inputs<S> {
     }
 }
 
-/// A vehicle ready to evaluate: constants plus the inverted mass matrix.
+/// A vehicle ready to evaluate: constants plus what is derived from them once (the inverted
+/// mass matrix, the products of constants the equations use, the crossflow strips), so each
+/// evaluation of the right-hand side does only the work that depends on the state. Build a new
+/// `Plant` after changing `vehicle`.
 #[derive(Clone, Debug)]
 pub struct Plant {
     pub vehicle: Vehicle,
     pub actuators: Actuators,
     m_inv: [[f64; 6]; 6],
+    k: Derived,
+}
+
+/// Products of vehicle constants, each computed as the equations write it (so the values are
+/// bit for bit those the equations would compute inline).
+#[derive(Clone, Debug)]
+struct Derived {
+    r2: f64,
+    r3: f64,
+    r4: f64,
+    r5: f64,
+    mass: f64,
+    half_rho: f64,
+    /// The thrust coefficient `0.008 L² / 2` and the slipstream normalization
+    /// `√(ct1 + 1) − 1 + ε`.
+    ct1: f64,
+    eps_den: f64,
+    r3_xqdsn: f64,
+    r2_ydr: f64,
+    r3_zqn: f64,
+    r4_kpn: f64,
+    r3_kprop: f64,
+    r4_mqn: f64,
+    r3_nprop: f64,
+    r3_ndr: f64,
+    m_xvr: f64,
+    xwq_m: f64,
+    m_xg_l_xqq: f64,
+    m_xg_l_xrr: f64,
+    m_yg_l: f64,
+    xpr_m_zg_l: f64,
+    z_mass: f64,
+    m_iz_ix: f64,
+    iy_iz: f64,
+    ix_iy: f64,
+    drag_y: f64,
+    drag_z: f64,
+    strips: Vec<Strip>,
+}
+
+/// One crossflow strip at `x` of length `dx`; `xm` is the lever of the pitch term (`x` for
+/// MSS's `(w + x q)`, `−x` for the consistent form).
+#[derive(Clone, Copy, Debug)]
+struct Strip {
+    x: f64,
+    dx: f64,
+    x_dx: f64,
+    xm: f64,
+    xm_dx: f64,
+}
+
+impl Derived {
+    fn new(veh: &Vehicle) -> Self {
+        let c = &veh.hydro;
+        let l = veh.length;
+        let (r2, r3, r4, r5) = (veh.scale(2), veh.scale(3), veh.scale(4), veh.scale(5));
+        let mass = veh.mass();
+        let m = mass / r3; // nondimensional mass
+        let [xg, yg, zg] = veh.r_g;
+        let ct1 = 0.008 * l * l / 2.0;
+        let (z_sign, m_sign) = match veh.rigid_body {
+            RigidBodySigns::Mss => (1.0, -1.0),
+            RigidBodySigns::Dtnsrdc => (-1.0, 1.0),
+        };
+        let strip = |x: f64, dx: f64, pitch_sign: f64| Strip {
+            x,
+            dx,
+            x_dx: x * dx,
+            xm: pitch_sign * x,
+            xm_dx: pitch_sign * x * dx,
+        };
+        let strips = match veh.crossflow {
+            Crossflow::Mss => {
+                let dx = l / 10.0;
+                (0..=10)
+                    .map(|k| strip(-l / 2.0 + k as f64 * dx, dx, 1.0))
+                    .collect()
+            }
+            Crossflow::Gauss => {
+                // 4-point Gauss–Legendre on [0, 1] (Boncal's G4, GK4).
+                const NODES: [f64; 4] = [
+                    0.069431844202974,
+                    0.330009478207572,
+                    0.669990521792428,
+                    0.930568155797026,
+                ];
+                const WEIGHTS: [f64; 4] = [
+                    0.173927422568727,
+                    0.326072577431273,
+                    0.326072577431273,
+                    0.173927422568727,
+                ];
+                NODES
+                    .iter()
+                    .zip(WEIGHTS)
+                    .map(|(xi, wk)| strip((xi - 0.5) * l, wk * l, -1.0))
+                    .collect()
+            }
+        };
+        Derived {
+            r2,
+            r3,
+            r4,
+            r5,
+            mass,
+            half_rho: 0.5 * veh.rho,
+            ct1,
+            eps_den: (ct1 + 1.0).sqrt() - 1.0 + EPS_PROP,
+            r3_xqdsn: r3 * c.xqdsn,
+            r2_ydr: r2 * c.ydr,
+            r3_zqn: r3 * c.zqn,
+            r4_kpn: r4 * c.kpn,
+            r3_kprop: r3 * c.kprop,
+            r4_mqn: r4 * c.mqn,
+            r3_nprop: r3 * c.nprop,
+            r3_ndr: r3 * c.ndr,
+            m_xvr: m + c.xvr,
+            xwq_m: c.xwq - m,
+            m_xg_l_xqq: m * xg / l + c.xqq,
+            m_xg_l_xrr: m * xg / l + c.xrr,
+            m_yg_l: m * yg / l,
+            xpr_m_zg_l: c.xpr - m * zg / l,
+            z_mass: z_sign * mass,
+            m_iz_ix: m_sign * (veh.iz - veh.ix),
+            iy_iz: veh.iy - veh.iz,
+            ix_iy: veh.ix - veh.iy,
+            drag_y: veh.cdy * veh.section_height,
+            drag_z: veh.cdz * veh.section_breadth,
+            strips,
+        }
+    }
 }
 
 /// Small numbers MSS adds to keep the propeller and crossflow terms finite
@@ -102,6 +236,7 @@ impl Plant {
         let m_inv = invert6(&vehicle.mass_matrix())
             .ok_or_else(|| "the vehicle's mass matrix is singular".to_string())?;
         Ok(Plant {
+            k: Derived::new(&vehicle),
             vehicle,
             actuators,
             m_inv,
@@ -112,6 +247,7 @@ impl Plant {
     pub fn derivatives<S: Real>(&self, x: &[S; N_STATES], inp: &Inputs<S>) -> [S; N_STATES] {
         let veh = &self.vehicle;
         let c = &veh.hydro;
+        let k = &self.k;
         let (u, v, w) = (x[ix::U], x[ix::V], x[ix::W]);
         let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
         let (phi, theta, psi) = (x[ix::PHI], x[ix::THETA], x[ix::PSI]);
@@ -137,19 +273,16 @@ impl Plant {
         let dbs = x[ix::DELTA_BS].saturate(lim[3]);
         let n = x[ix::N].saturate(lim[4]) * (2.0 * std::f64::consts::PI / 60.0);
 
-        let l = veh.length;
-        let (r2, r3, r4, r5) = (veh.scale(2), veh.scale(3), veh.scale(4), veh.scale(5));
-        let mass = veh.mass();
-        let m = mass / r3; // nondimensional mass
+        let (r2, r3, r4, r5) = (k.r2, k.r3, k.r4, k.r5);
+        let mass = k.mass;
         let [xg, yg, zg] = veh.r_g;
 
         // Propulsion (MSS form): η = 0.012 n / u, thrust and slipstream ε(η).
         let eta = n * 0.012 / (u + EPS_PROP);
         let x_prop = (eta.abs() * eta - 1.0) * 0.00385;
-        let ct = eta.abs() * eta * (0.008 * l * l / 2.0);
-        let ct1 = 0.008 * l * l / 2.0;
+        let ct = eta.abs() * eta * k.ct1;
         let eps = ((ct + 1.0).sqrt() - 1.0) * (sign(n.value()) / sign(u.value() + EPS_PROP))
-            / ((ct1 + 1.0).sqrt() - 1.0 + EPS_PROP)
+            / k.eps_den
             - 1.0;
 
         // Control forces and moments.
@@ -159,24 +292,24 @@ impl Plant {
                 + (ds * c.xwds + dbs * c.xwdb2 + dbp * c.xwdb2) * ur * wr
                 + (ds * ds * c.xdsds + dr * dr * c.xdrdr) * ur * ur)
                 * r2
-            + ur * q * ds * eps * (r3 * c.xqdsn)
+            + ur * q * ds * eps * k.r3_xqdsn
             + (ur * wr * ds * c.xwdsn + ur * ur * ds * ds * c.xdsdsn) * eps * r2
             + ur * ur * x_prop * r2;
-        let tau_y = ur * ur * dr * (r2 * c.ydr);
+        let tau_y = ur * ur * dr * k.r2_ydr;
         let tau_z = ur * ur * (ds * c.zds + dbs * c.zdb2 + dbp * c.zdb2) * r2
-            + ur * q * eps * (r3 * c.zqn)
+            + ur * q * eps * k.r3_zqn
             + (ur * wr * c.zwn + ur * ur * ds * c.zdsn) * eps * r2;
-        let tau_k = ur * p * eps * (r4 * c.kpn)
-            + ur * ur * ur * (r3 * c.kprop)
+        let tau_k = ur * p * eps * k.r4_kpn
+            + ur * ur * ur * k.r3_kprop
             + ur * ur * (dbp * c.kdb2 + dbs * c.kdb2) * r3;
-        let tau_m = ur * q * eps * (r4 * c.mqn)
+        let tau_m = ur * q * eps * k.r4_mqn
             + (wr * ur * c.mwn + ur * ur * ds * c.mdsn) * eps * r3
             + ur * ur * (ds * c.mds + dbp * c.mdb2 + dbs * c.mdb2) * r3;
-        let tau_n = ur * ur * (r3 * c.nprop) + ur * ur * dr * (r3 * c.ndr);
+        let tau_n = ur * ur * k.r3_nprop + ur * ur * dr * k.r3_ndr;
 
         // Viscous crossflow: strip integral over the hull.
         let (cy, cz, cm, cn) = self.crossflow(vr, wr, q, r);
-        let half_rho = 0.5 * veh.rho;
+        let half_rho = k.half_rho;
 
         // Restoring forces, τ_hs = -g(η); buoyancy_change adds to B.
         let wgt = veh.weight;
@@ -195,19 +328,15 @@ impl Plant {
         ];
 
         // MSS `npsauv.m` (2024) flips two rigid-body terms with respect to the
-        // DTNSRDC equations: the heave Coriolis bracket and (Iz - Ix)·p·r.
-        let (z_sign, m_sign) = match veh.rigid_body {
-            RigidBodySigns::Mss => (1.0, -1.0),
-            RigidBodySigns::Dtnsrdc => (-1.0, 1.0),
-        };
-        let (ix_, iy, iz) = (veh.ix, veh.iy, veh.iz);
+        // DTNSRDC equations: the heave Coriolis bracket and (Iz - Ix)·p·r (`k.z_mass`,
+        // `k.m_iz_ix` carry the signs of `veh.rigid_body`).
         let (ixy, iyz, ixz) = (veh.ixy, veh.iyz, veh.ixz);
 
         // Hydrodynamic and rigid-body Coriolis terms.
         let x_h = (vr * vr * c.xvv + wr * wr * c.xww) * r2
-            + (vr * r * (m + c.xvr) + wr * q * (c.xwq - m) + vr * p * c.xvp) * r3
-            + (q * q * (m * xg / l + c.xqq) + r * r * (m * xg / l + c.xrr) - p * q * (m * yg / l)
-                + p * r * (c.xpr - m * zg / l)
+            + (vr * r * k.m_xvr + wr * q * k.xwq_m + vr * p * c.xvp) * r3
+            + (q * q * k.m_xg_l_xqq + r * r * k.m_xg_l_xrr - p * q * k.m_yg_l
+                + p * r * k.xpr_m_zg_l
                 + p * p * c.xpp)
                 * r4;
         let y_h = (ur * vr * c.yv + vr * wr * c.yvw) * r2
@@ -218,12 +347,12 @@ impl Plant {
         let z_h = (wr * ur * c.zw + vr * vr * c.zvv) * r2
             + (ur * q * c.zq + vr * p * c.zvp + vr * r * c.zvr) * r3
             + (p * p * c.zpp + p * r * c.zpr + r * r * c.zrr) * r4
-            + (vr * p - ur * q + p * r * xg + q * r * yg - (p * p + q * q) * zg) * (z_sign * mass);
+            + (vr * p - ur * q + p * r * xg + q * r * yg - (p * p + q * q) * zg) * k.z_mass;
         let k_h = (ur * vr * c.kv + vr * wr * c.kvw) * r3
             + (ur * p * c.kp + ur * r * c.kr + vr * q * c.kvq + wr * p * c.kwp + wr * r * c.kwr)
                 * r4
             + (p * q * c.kpq + q * r * c.kqr) * r5
-            + q * r * (iy - iz)
+            + q * r * k.iy_iz
             - p * r * ixy
             - (r * r - q * q) * iyz
             + p * q * ixz
@@ -231,7 +360,7 @@ impl Plant {
         let m_h = (ur * wr * c.muw + vr * vr * c.mvv) * r3
             + (ur * q * c.muq + vr * p * c.mvp + vr * r * c.mvr) * r4
             + (p * p * c.mpp + p * r * c.mpr + r * r * c.mrr) * r5
-            + p * r * (m_sign * (iz - ix_))
+            + p * r * k.m_iz_ix
             + q * r * ixy
             - p * q * iyz
             - (p * p - r * r) * ixz
@@ -240,7 +369,7 @@ impl Plant {
             + (ur * p * c.np + ur * r * c.nr + vr * q * c.nvq + wr * p * c.nwp + wr * r * c.nwr)
                 * r4
             + (p * q * c.npq + q * r * c.nqr) * r5
-            + p * q * (ix_ - iy)
+            + p * q * k.ix_iy
             + (p * p - q * q) * ixy
             + p * r * iyz
             - q * r * ixz
@@ -282,51 +411,22 @@ impl Plant {
     }
 
     /// The crossflow integrals (Cy, Cz, Cm, Cn) such that the forces are
-    /// -(ρ/2)·(0, Cy, Cz, 0, Cm, Cn).
+    /// -(ρ/2)·(0, Cy, Cz, 0, Cm, Cn), summed over the strips of `veh.crossflow`.
     fn crossflow<S: Real>(&self, v: S, w: S, q: S, r: S) -> (S, S, S, S) {
-        let veh = &self.vehicle;
-        let l = veh.length;
-        let (hx, bx) = (veh.section_height, veh.section_breadth);
         let zero = S::cst(0.0);
         let (mut cy, mut cz, mut cm, mut cn) = (zero, zero, zero, zero);
-        let mut strip = |x_l: f64, dx: f64, pitch_sign: f64| {
-            let vl = v + r * x_l;
-            let wl = w - q * x_l;
+        for s in &self.k.strips {
+            let vl = v + r * s.x;
+            let wl = w - q * s.x;
             let ucf = (vl * vl + wl * wl).sqrt() + EPS_DRAG;
-            let drag = vl * vl * (veh.cdy * hx) + wl * wl * (veh.cdz * bx);
-            cy = cy + drag * vl / ucf * dx;
-            cz = cz + drag * wl / ucf * dx;
+            let drag = vl * vl * self.k.drag_y + wl * wl * self.k.drag_z;
+            cy = cy + drag * vl / ucf * s.dx;
+            cz = cz + drag * wl / ucf * s.dx;
             // MSS writes (w + x q) here; the consistent strip moment of the
             // heave force -(ρ/2)·drag·(w - x q)/Ucf about y is +x times it.
-            let wm = w + q * (pitch_sign * x_l);
-            cm = cm + drag * wm / ucf * (pitch_sign * x_l * dx);
-            cn = cn + drag * vl / ucf * (x_l * dx);
-        };
-        match veh.crossflow {
-            Crossflow::Mss => {
-                let dx = l / 10.0;
-                for k in 0..=10 {
-                    strip(-l / 2.0 + k as f64 * dx, dx, 1.0);
-                }
-            }
-            Crossflow::Gauss => {
-                // 4-point Gauss–Legendre on [0, 1] (Boncal's G4, GK4).
-                const NODES: [f64; 4] = [
-                    0.069431844202974,
-                    0.330009478207572,
-                    0.669990521792428,
-                    0.930568155797026,
-                ];
-                const WEIGHTS: [f64; 4] = [
-                    0.173927422568727,
-                    0.326072577431273,
-                    0.326072577431273,
-                    0.173927422568727,
-                ];
-                for (xi, wk) in NODES.iter().zip(WEIGHTS) {
-                    strip((xi - 0.5) * l, wk * l, -1.0);
-                }
-            }
+            let wm = w + q * s.xm;
+            cm = cm + drag * wm / ucf * s.xm_dx;
+            cn = cn + drag * vl / ucf * s.x_dx;
         }
         (cy, cz, cm, cn)
     }

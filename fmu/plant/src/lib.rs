@@ -17,6 +17,11 @@ pub struct AuvPlant {
     plant: npsauv::Plant,
     /// Sensor-noise generator state (SplitMix64).
     rng: u64,
+    /// The inputs (as bits) the derivative outputs in the store were computed with, at the
+    /// states in the store. When the next step starts with the same inputs its first RK4 stage
+    /// is those outputs: one evaluation of the equations saved (an open-loop run, or a
+    /// controller that updates its commands every few steps).
+    derivatives_at: Option<[u64; 9]>,
 }
 
 /// Pitch beyond which zyx Euler angles are too close to their singularity.
@@ -74,6 +79,23 @@ fn states(store: &Store) -> [f64; N_STATES] {
     std::array::from_fn(|i| store.real(U + i as Vr))
 }
 
+/// The inputs as bits, to recognize the exact same inputs.
+fn input_bits(u: &Inputs<f64>) -> [u64; 9] {
+    let c = &u.command;
+    [
+        c[0],
+        c[1],
+        c[2],
+        c[3],
+        c[4],
+        u.buoyancy_change,
+        u.current_speed,
+        u.current_direction,
+        u.current_w,
+    ]
+    .map(f64::to_bits)
+}
+
 fn inputs(store: &Store) -> Inputs<f64> {
     let at = |k: Vr| store.real(DELTA_R_CMD + k);
     Inputs {
@@ -100,33 +122,45 @@ fn gaussian(state: &mut u64) -> f64 {
 }
 
 impl AuvPlant {
-    /// One RK4 step of length `dt` with inputs held.
-    fn rk4(&self, x: &[f64; N_STATES], u: &Inputs<f64>, dt: f64) -> [f64; N_STATES] {
+    /// One RK4 step of length `dt` with inputs held, from `x` and its derivative `k1`.
+    fn rk4(
+        &self,
+        x: &[f64; N_STATES],
+        k1: &[f64; N_STATES],
+        u: &Inputs<f64>,
+        dt: f64,
+    ) -> [f64; N_STATES] {
         let f = |x: &[f64; N_STATES]| self.plant.derivatives(x, u);
         let add = |x: &[f64; N_STATES], k: &[f64; N_STATES], s: f64| {
             std::array::from_fn(|i| x[i] + s * k[i])
         };
-        let k1 = f(x);
-        let k2 = f(&add(x, &k1, dt / 2.0));
+        let k2 = f(&add(x, k1, dt / 2.0));
         let k3 = f(&add(x, &k2, dt / 2.0));
         let k4 = f(&add(x, &k3, dt));
         std::array::from_fn(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
     }
 
-    /// The state derivatives at `x` and the inputs in the store.
-    fn write_derivatives(&self, store: &mut Store, x: &[f64; N_STATES]) {
-        let xdot = self.plant.derivatives(x, &inputs(store));
+    /// Write the state derivatives `xdot`, computed with the inputs `u`.
+    fn write_derivatives(&mut self, store: &mut Store, xdot: &[f64; N_STATES], u: &Inputs<f64>) {
         for (i, &d) in xdot.iter().enumerate() {
             store.set_real(DER_U + i as Vr, d);
         }
+        self.derivatives_at = Some(input_bits(u));
     }
 
-    /// Write the states and everything computed from them.
-    fn publish(&mut self, store: &mut Store, x: &[f64; N_STATES]) {
+    /// Write the states, their derivatives `xdot` under the inputs `u`, and everything computed
+    /// from them.
+    fn publish(
+        &mut self,
+        store: &mut Store,
+        x: &[f64; N_STATES],
+        xdot: &[f64; N_STATES],
+        u: &Inputs<f64>,
+    ) {
         for (i, &xi) in x.iter().enumerate() {
             store.set_real(U + i as Vr, xi);
         }
-        self.write_derivatives(store, x);
+        self.write_derivatives(store, xdot, u);
         store.set_real(
             SPEED,
             (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt(),
@@ -159,7 +193,11 @@ impl Model for AuvPlant {
         let plant = build(store)
             .or_else(|_| npsauv::Plant::new(Vehicle::nps_auv_ii(), Actuators::default()))
             .expect("NPS AUV II mass matrix is invertible");
-        AuvPlant { plant, rng: 0 }
+        AuvPlant {
+            plant,
+            rng: 0,
+            derivatives_at: None,
+        }
     }
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
@@ -177,14 +215,15 @@ impl Model for AuvPlant {
             ));
         }
         // Actuators start where they are commanded: no start-up transient.
-        let cmd = inputs(store).command;
+        let u = inputs(store);
         for k in 0..5 {
-            x[ix::DELTA_R + k] = cmd[k].clamp(
+            x[ix::DELTA_R + k] = u.command[k].clamp(
                 -self.plant.actuators.limits[k],
                 self.plant.actuators.limits[k],
             );
         }
-        self.publish(store, &x);
+        let xdot = self.plant.derivatives(&x, &u);
+        self.publish(store, &x, &xdot, &u);
         log.event(&format!(
             "AuvPlant initialized: u = {} m/s, z = {} m, n = {} rpm",
             x[ix::U],
@@ -206,11 +245,16 @@ impl Model for AuvPlant {
         let dt = h / n as f64;
         let u = inputs(store);
         let mut x = states(store);
+        let mut xdot = if self.derivatives_at == Some(input_bits(&u)) {
+            std::array::from_fn(|i| store.real(DER_U + i as Vr))
+        } else {
+            self.plant.derivatives(&x, &u)
+        };
         for k in 0..n {
-            let next = self.rk4(&x, &u, dt);
+            let next = self.rk4(&x, &xdot, &u, dt);
             let reached = t + k as f64 * dt;
             if let Some(i) = next.iter().position(|v| !v.is_finite()) {
-                self.publish(store, &x);
+                self.publish(store, &x, &xdot, &u);
                 return Ok(Step::Discard {
                     reached,
                     reason: format!(
@@ -221,7 +265,7 @@ impl Model for AuvPlant {
                 });
             }
             if next[ix::THETA].abs() >= PITCH_LIMIT {
-                self.publish(store, &x);
+                self.publish(store, &x, &xdot, &u);
                 return Ok(Step::Discard {
                     reached,
                     reason: format!(
@@ -232,14 +276,18 @@ impl Model for AuvPlant {
                 });
             }
             x = next;
+            // The next sub-step's first stage, and after the last one the derivative outputs.
+            xdot = self.plant.derivatives(&x, &u);
         }
-        self.publish(store, &x);
+        self.publish(store, &x, &xdot, &u);
         Ok(Step::Done)
     }
 
     /// Only the derivatives depend on the inputs directly.
     fn refresh(&mut self, store: &mut Store) {
-        self.write_derivatives(store, &states(store));
+        let u = inputs(store);
+        let xdot = self.plant.derivatives(&states(store), &u);
+        self.write_derivatives(store, &xdot, &u);
     }
 
     fn directional_derivative(
@@ -301,6 +349,8 @@ impl Model for AuvPlant {
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
         self.rng = input.u64()?;
+        // Not serialized: the first step after a restore evaluates its first stage.
+        self.derivatives_at = None;
         Ok(())
     }
 }

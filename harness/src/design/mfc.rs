@@ -1,19 +1,17 @@
 //! `auv-cosim design mfc`: the design the `ModelFollowingAutopilot` FMU computes at
 //! initialization (seed 000's 19-state pitch-plane model-following composite, LQR with Table 1-2
-//! weights; `--set design_states=30` for the full 30-state composite), read back from the FMU
-//! itself: the composite Riccati residuals, the closed-loop plant poles — each marked fed back or
-//! structural zero (the `x y ψ` integrators: unobservable in the cost, zero gain) — and the
-//! gains K3, K2, K1 (plane rows).
+//! weights; `--set design_states=30` for the full 30-state composite), by the same library
+//! function the FMU calls ([`auv_design::mfc::design`]): the composite Riccati residuals, the
+//! closed-loop plant poles — each marked fed back or structural zero (the `x y ψ` integrators:
+//! unobservable in the cost, zero gain) — and the gains K3, K2, K1 (plane rows).
 //!
-//! The FMU is instantiated with the given parameters and initialized; every figure printed is
-//! one of its calculated parameters, so this is exactly the design a scenario runs with. The
-//! output is TOML comments (the gains are calculated parameters, not settable). A design whose
-//! fed-back closed-loop poles are not all in the open left half-plane is an error.
+//! `--set` takes the FMU's design parameters by name, so the figures are exactly those a
+//! scenario with the same parameters runs with. The output is TOML comments (the gains are
+//! calculated parameters, not settable). A design whose fed-back closed-loop poles are not all in
+//! the open left half-plane is an error.
 
-use crate::importer::Fmu;
-use crate::model_description::VarType;
-use crate::package;
-use anyhow::{bail, Context, Result};
+use anyhow::{anyhow, bail, Result};
+use auv_design::mfc::{self, Params};
 use clap::Args;
 use std::fmt::Write;
 
@@ -85,76 +83,29 @@ impl MfcDesign {
     }
 }
 
-/// Instantiate and initialize the FMU at `args` and read its design.
+/// The design for `args`.
 pub fn design(args: &MfcArgs) -> Result<MfcDesign> {
-    let path = package::ensure_project_fmu("ModelFollowingAutopilot")?;
-    let fmu = Fmu::load(&path)?;
-    let md = &fmu.md;
-    let mut inst = fmu.instantiate("design_mfc", false)?;
-    let mut settings = vec![
-        ("model_speed".to_string(), args.speed),
-        ("control_penalty".to_string(), args.control_penalty as f64),
-    ];
-    settings.extend(args.settings.iter().cloned());
-    for (name, value) in &settings {
-        let v = md
-            .variable(name)
-            .with_context(|| format!("{}: no variable {name:?}", path.display()))?;
-        match v.var_type {
-            VarType::Real => inst.set_real(&[v.value_reference], &[*value])?,
-            VarType::Integer => inst.set_integer(&[v.value_reference], &[*value as i32])?,
-            VarType::Boolean => {
-                inst.set_boolean(&[v.value_reference], &[(*value != 0.0) as i32])?
-            }
-            _ => bail!("{name} is not a Real, Integer or Boolean variable"),
-        };
-    }
-    inst.setup_experiment(None, 0.0, None)?;
-    inst.enter_initialization_mode()?;
-    inst.exit_initialization_mode()
-        .context("ModelFollowingAutopilot: the design failed at initialization")?;
-    let mut get = |name: &str| -> Result<f64> {
-        let v = md
-            .variable(name)
-            .with_context(|| format!("the FMU has no variable {name:?}"))?;
-        let mut out = [0.0];
-        inst.get_real(&[v.value_reference], &mut out)?;
-        Ok(out[0])
+    let mut p = Params {
+        speed: args.speed,
+        ..Params::default()
     };
-    let mut poles = Vec::new();
-    for k in 1..=12 {
-        poles.push((get(&format!("pole_{k}_re"))?, get(&format!("pole_{k}_im"))?));
+    p.set("control_penalty", args.control_penalty as f64)
+        .map_err(|e| anyhow!(e))?;
+    for (name, value) in &args.settings {
+        p.set(name, *value)
+            .map_err(|e| anyhow!("--set {name}={value}: {e}"))?;
     }
-    let mut gains = Vec::new();
-    for v in &md.variables {
-        if v.name.starts_with('K') && v.name.as_bytes().get(2) == Some(&b'_') {
-            gains.push((v.name.clone(), 0.0));
-        }
-    }
-    for g in &mut gains {
-        g.1 = get(&g.0)?;
-    }
-    let structural_zeros = get("structural_zero_poles")? as usize;
-    let applied_max_real_part = get("applied_max_pole_real_part")?;
-    let residual = get("riccati_residual")?;
-    let residual19 = get("riccati_residual_19")?;
-    let max_real_part = get("max_pole_real_part")?;
-    let model_rpm = get("model_rpm")?;
-    let ds = md
-        .variable("design_states")
-        .context("the FMU has no variable \"design_states\"")?;
-    let mut states = [0];
-    inst.get_integer(&[ds.value_reference], &mut states)?;
+    let ds = mfc::design(&p).map_err(|e| anyhow!("ModelFollowingAutopilot design: {e}"))?;
     let d = MfcDesign {
-        residual,
-        residual19,
-        max_real_part,
-        poles,
-        gains,
-        model_rpm,
-        states: states[0],
-        structural_zeros,
-        applied_max_real_part,
+        residual: ds.residual,
+        residual19: ds.residual19,
+        max_real_part: ds.max_real_part(),
+        poles: ds.plant_poles.iter().map(|z| (z.re, z.im)).collect(),
+        gains: ds.gains(),
+        model_rpm: ds.plant.rpm,
+        states: ds.composite.states() as i32,
+        structural_zeros: mfc::FREE.len(),
+        applied_max_real_part: ds.applied_max_real_part,
     };
     if d.max_real_part >= 0.0 || d.applied_max_real_part >= 0.0 {
         bail!(

@@ -21,21 +21,90 @@ pub fn initialized<M: Model>(settings: &[(&str, f64)]) -> Result<Instance<M>, St
         &guid(&M::INFO, M::VARIABLES),
     )
     .map_err(|f| f.message)?;
-    for &(name, x) in settings {
-        let vr = vr_by_name(M::VARIABLES, name).ok_or_else(|| format!("no variable {name:?}"))?;
-        let kind = M::VARIABLES[vr as usize].kind;
-        let value = match kind {
-            Kind::Integer => Value::Integer(x as i32),
-            Kind::Boolean => Value::Boolean(x != 0.0),
-            _ => Value::Real(x),
-        };
-        inst.set("set", kind, &[vr], &[value])
-            .map_err(|f| f.message)?;
-    }
+    set_by_name(&mut inst, settings)?;
     inst.setup_experiment(0.0, None).map_err(|f| f.message)?;
     inst.enter_initialization_mode().map_err(|f| f.message)?;
     inst.exit_initialization_mode().map_err(|f| f.message)?;
     Ok(inst)
+}
+
+/// A variable by name, and a number as a value of its kind (Integers and Booleans as numbers).
+fn resolve<M: Model>(name: &str) -> Result<(ValueReference, Kind), String> {
+    let vr = vr_by_name(M::VARIABLES, name).ok_or_else(|| format!("no variable {name:?}"))?;
+    Ok((vr, M::VARIABLES[vr as usize].kind))
+}
+
+fn value_of(kind: Kind, x: f64) -> Value {
+    match kind {
+        Kind::Integer => Value::Integer(x as i32),
+        Kind::Boolean => Value::Boolean(x != 0.0),
+        _ => Value::Real(x),
+    }
+}
+
+/// Set variables by name.
+fn set_by_name<M: Model>(inst: &mut Instance<M>, values: &[(&str, f64)]) -> Result<(), String> {
+    for &(name, x) in values {
+        let (vr, kind) = resolve::<M>(name)?;
+        inst.set("set", kind, &[vr], &[value_of(kind, x)])
+            .map_err(|f| f.message)?;
+    }
+    Ok(())
+}
+
+/// What a step benchmark runs: an instance [`initialized`] with `settings`, `inputs` set once
+/// after initialization (a maneuver trigger, a setpoint), and, when `ramp` = (input, slope),
+/// that input set to `slope · k` before step k, as a master sets a controller's changing
+/// command (so nothing can be reused from the step before).
+pub struct StepBench<'a> {
+    pub settings: &'a [(&'a str, f64)],
+    pub inputs: &'a [(&'a str, f64)],
+    pub ramp: Option<(&'a str, f64)>,
+    pub h: f64,
+    pub steps: usize,
+}
+
+impl StepBench<'_> {
+    /// The best of `runs` runs, in seconds per `fmi2DoStep` (with the ramp's `fmi2SetReal`).
+    /// The layer's own work (state checks, clock) is included; the C ABI's pointer check and
+    /// `catch_unwind` (free unless a panic unwinds) are not.
+    pub fn seconds_per_step<M: Model>(&self, runs: usize) -> Result<f64, String> {
+        let ramp = match self.ramp {
+            Some((name, slope)) => Some((resolve::<M>(name)?, slope)),
+            None => None,
+        };
+        let mut best = f64::INFINITY;
+        for _ in 0..runs {
+            let mut inst = initialized::<M>(self.settings)?;
+            set_by_name(&mut inst, self.inputs)?;
+            let start = std::time::Instant::now();
+            for k in 0..self.steps {
+                if let Some(((vr, kind), slope)) = ramp {
+                    inst.set("set", kind, &[vr], &[value_of(kind, slope * k as f64)])
+                        .map_err(|f| f.message)?;
+                }
+                inst.do_step(std::hint::black_box(k as f64 * self.h), self.h)
+                    .map_err(|f| f.message)?;
+            }
+            best = best.min(start.elapsed().as_secs_f64() / self.steps as f64);
+        }
+        Ok(best)
+    }
+
+    /// [`StepBench::seconds_per_step`] over 5 runs, printed as the bench's result line.
+    pub fn print<M: Model>(&self, what: &str) {
+        let runs = 5;
+        match self.seconds_per_step::<M>(runs) {
+            Ok(s) => println!(
+                "{} fmi2DoStep(h = {} s), {what}: {:.3} µs per step (best of {runs} x {})",
+                M::INFO.model_identifier,
+                self.h,
+                s * 1e6,
+                self.steps
+            ),
+            Err(e) => panic!("{}: {e}", M::INFO.model_identifier),
+        }
+    }
 }
 
 /// Every Real of the instance, as bits.

@@ -55,6 +55,10 @@ pub struct ScenarioError {
 
 impl fmt::Display for ScenarioError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.line == 0 {
+            // Not from a line of the file (a start value set by the caller).
+            return write!(f, "{}: {}", self.file.display(), self.message);
+        }
         write!(
             f,
             "{}:{}:{}: {}",
@@ -538,6 +542,39 @@ impl Scenario {
         }
     }
 
+    /// Override a parameter or start value, `name` = `"instance.variable"`, as a caller's
+    /// `start_values` (Python) or a sweep sample does. It replaces the file's setting, if any,
+    /// and is checked against the model description like one (type, range, causality) when the
+    /// plan is made; errors about it say `start value instance.variable` instead of a line.
+    pub fn set_start_value(&mut self, name: &str, value: Value) -> Result<(), ScenarioError> {
+        let override_error = |message: String| ScenarioError {
+            file: self.path.clone(),
+            line: 0,
+            column: 0,
+            message,
+        };
+        let Some(r) = VarRef::parse(name) else {
+            return Err(override_error(format!(
+                "start value '{name}': expected instance.variable"
+            )));
+        };
+        let Some((_, spec)) = self
+            .instances
+            .iter_mut()
+            .find(|(n, _)| *n.get_ref() == r.instance)
+        else {
+            return Err(override_error(format!(
+                "start value '{name}': no instance '{}' in this scenario",
+                r.instance
+            )));
+        };
+        let key = Spanned::new(OVERRIDE_SPAN, r.variable);
+        spec.parameters.remove(&key);
+        spec.parameters
+            .insert(key, Spanned::new(OVERRIDE_SPAN, value));
+        Ok(())
+    }
+
     /// Look up an instance spec by name.
     pub fn instance(&self, name: &str) -> Option<&InstanceSpec> {
         self.instances
@@ -547,7 +584,18 @@ impl Scenario {
     }
 }
 
+/// The span of a value set by [`Scenario::set_start_value`]: not in the file.
+const OVERRIDE_SPAN: Range<usize> = usize::MAX..usize::MAX;
+
 fn locate(path: &Path, source: &str, span: Range<usize>, message: String) -> ScenarioError {
+    if span == OVERRIDE_SPAN {
+        return ScenarioError {
+            file: path.to_path_buf(),
+            line: 0,
+            column: 0,
+            message: format!("start value: {message}"),
+        };
+    }
     let start = span.start.min(source.len());
     let before = &source[..start];
     let line = before.matches('\n').count() + 1;

@@ -7,7 +7,7 @@ mod common;
 mod variant;
 use auv_harness::cli::run_with_sinks;
 use auv_harness::master::{Master, RunOptions};
-use auv_harness::scenario::Scenario;
+use auv_harness::scenario::{Scenario, Value};
 use common::*;
 use variant::variant_fixture;
 
@@ -281,4 +281,50 @@ fn a_stop_time_off_the_grid_is_refused_when_an_fmu_cannot_vary_its_step() {
         fixed.display()
     );
     assert!(load("grid_fixed.toml", &t, &RunOptions::default()).is_ok());
+}
+
+#[test]
+fn start_values_set_by_the_caller_replace_the_file_and_are_checked_like_it() {
+    let lag = format!("[instances.lag]\nfmu = \"{}\"\n", bounded_lag().display());
+    let t = format!(
+        "stop_time = 1.0\nstep = 0.1\n{lag}[instances.lag.parameters]\ntau = 2.0\nu = 1.0\n"
+    );
+    let path = scenario_file("overrides.toml", &t);
+    let mut sc = Scenario::load(&path).unwrap();
+    sc.set_start_value("lag.tau", Value::Float(0.5)).unwrap();
+    let mut m = Master::from_scenario_with(&sc, &no_project, &RunOptions::default())
+        .unwrap_or_else(|e| panic!("{e:#}"));
+    let csv = scratch().join("overrides.csv");
+    run_with_sinks(&mut m, None, Some(&csv), &sc.metrics).unwrap_or_else(|e| panic!("{e:#}"));
+    let (h, rows) = read_csv(&csv);
+    let y = column(&h, &rows, "lag.y");
+    assert!(
+        (y[10] - (1.0 - (-1.0f64 / 0.5).exp())).abs() < 1e-12,
+        "tau = 0.5 from the override, not 2 from the file: y(1) = {}",
+        y[10]
+    );
+
+    sc.set_start_value("lag.tau", Value::Float(20.0)).unwrap();
+    let e = format!(
+        "{:#}",
+        Master::from_scenario_with(&sc, &no_project, &RunOptions::default())
+            .err()
+            .unwrap()
+    );
+    let at = format!(
+        "{}: start value: lag.tau = 20 is outside [0.01, 10]",
+        path.display()
+    );
+    assert!(e.contains(&at), "expected '{at}' in: {e}");
+
+    let e = sc
+        .set_start_value("nope.tau", Value::Float(1.0))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no instance 'nope'"), "{e}");
+    let e = sc
+        .set_start_value("tau", Value::Float(1.0))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("expected instance.variable"), "{e}");
 }

@@ -8,6 +8,8 @@
 //!   start values, outputs recorded at t0 after initialization and after every step).
 //! - `inspect FMU`: variables, units, capabilities.
 //! - `package`: build every FMU crate and write `target/fmu/<Id>.fmu`.
+//! - `sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE] [--rrd FILE]`: the
+//!   scenario's `[sweep]` campaign ([`sweep`]).
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
 //! is checked writable before the first is created ([`outputs`]); infinite times and runs
@@ -21,6 +23,7 @@
 mod interrupt;
 mod outputs;
 mod progress;
+mod sweep;
 mod times;
 
 pub use crate::timefmt::format_time;
@@ -106,6 +109,8 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run a campaign: a scenario's [sweep] table on every core, one CSV row per sample.
+    Sweep(sweep::SweepArgs),
     /// Write a scenario as an SSP 1.0 archive and/or an OSP-IS folder (libcosim).
     Export(crate::ssp::ExportArgs),
     /// Compute autopilot gains and print them as scenario TOML.
@@ -267,6 +272,7 @@ fn dispatch(cmd: Command) -> Result<()> {
         }
         Command::Design { what } => crate::design::run(what),
         Command::Export(a) => crate::ssp::export(a),
+        Command::Sweep(a) => sweep::run(a),
         Command::Package => {
             let crates = package::fmu_crates()?;
             if crates.is_empty() {

@@ -29,7 +29,7 @@ pub fn fmt_f64(x: f64, out: &mut String) {
 
 /// A header field, quoted as RFC 4180 says when it holds a comma or a quote
 /// (StateSpace's `A[1,2]`, say).
-fn field(name: &str) -> std::borrow::Cow<'_, str> {
+pub(crate) fn field(name: &str) -> std::borrow::Cow<'_, str> {
     if name.contains([',', '"']) {
         format!("\"{}\"", name.replace('"', "\"\"")).into()
     } else {

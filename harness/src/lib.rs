@@ -21,4 +21,5 @@ pub mod plots;
 pub mod recording;
 pub mod scenario;
 pub mod ssp;
+pub mod sweep;
 pub mod timefmt;

@@ -30,6 +30,7 @@ use rerun::{RecordingStream, TimeColumn};
 use std::path::{Path, PathBuf};
 
 mod blueprint;
+pub mod ensemble;
 
 /// Rows per `send_columns` call.
 pub const BATCH: usize = 4096;

@@ -113,7 +113,7 @@ pub enum FmuRef {
     Path(PathBuf),
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InstanceSpec {
     pub fmu: Spanned<String>,
@@ -205,6 +205,7 @@ struct RawScenario {
     metrics: Vec<MetricSpec>,
     #[serde(default)]
     plots: Vec<crate::plots::PlotSpec>,
+    sweep: Option<crate::sweep::spec::RawSweep>,
 }
 
 /// A connection `from.var -> to.var`, split and located.
@@ -248,7 +249,7 @@ impl VarRef {
 /// positive times, names, probe expressions); what needs the FMUs' model descriptions (do the
 /// variables exist, types, ranges, the time grid against the FMUs' capabilities) is the
 /// master's plan front end ([`crate::master::plan`]).
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Scenario {
     pub path: PathBuf,
     pub(crate) source: String,
@@ -273,6 +274,9 @@ pub struct Scenario {
     pub metric_variables: Vec<(VarRef, Range<usize>)>,
     /// The recording's time-series views, in order (see [`crate::plots`]).
     pub plots: Vec<crate::plots::PlotSpec>,
+    /// A campaign's `[sweep]` table as written (checked by [`crate::sweep::Campaign::load`];
+    /// `run` runs the file's own values and ignores it).
+    pub sweep: Option<crate::sweep::spec::RawSweep>,
 }
 
 impl Scenario {
@@ -312,6 +316,7 @@ impl Scenario {
             metrics: raw.metrics,
             metric_variables: Vec::new(),
             plots: raw.plots,
+            sweep: raw.sweep,
             source,
         };
         s.name = s.checked_name(raw.name, path)?;

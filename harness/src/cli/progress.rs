@@ -21,6 +21,17 @@ pub enum Progress {
     },
 }
 
+/// A progress bar on stderr counting `len` `things` (steps, samples).
+pub fn bar(len: u64, things: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    let template = format!("{{bar:40}} {{pos}}/{{len}} {things}  {{elapsed}} (eta {{eta}})");
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(&template)
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar
+}
+
 impl Progress {
     /// For a run of `steps` base steps of `h` from `t0`.
     pub fn new(steps: u64, t0: f64, h: f64) -> Self {
@@ -28,14 +39,7 @@ impl Progress {
             return Progress::Hidden;
         }
         if std::io::stderr().is_terminal() {
-            let bar = indicatif::ProgressBar::new(steps);
-            bar.set_style(
-                indicatif::ProgressStyle::with_template(
-                    "{bar:40} {pos}/{len} steps  {elapsed} (eta {eta})",
-                )
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-            );
-            Progress::Bar(bar)
+            Progress::Bar(bar(steps, "steps"))
         } else {
             let now = Instant::now();
             Progress::Lines {

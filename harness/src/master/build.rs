@@ -49,6 +49,7 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
     };
     let mut insts = Vec::new();
     let mut channel_slots = Vec::new();
+    let mut param_slots = Vec::new();
     for (i, p) in plan.instances.iter().enumerate() {
         let (fmu, md) = (&fmus[i], models[i]);
         let mut instance = fmu
@@ -56,14 +57,20 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
             .with_context(|| format!("instantiating '{}'", p.name))?;
         let stop = grid.instance_stop(p.decimation);
         instance.setup_experiment(plan.tolerance, grid.t0, Some(stop))?;
+        let mut these = Vec::new();
         for s in &p.parameters {
             let v = &md.variables[s.variable];
             transfer::set_value(&mut instance, v.var_type, v.value_reference, &s.value)?;
-            if let Scalar::Number(x) = s.value {
-                let sl = slots.slot(i, v);
-                slots.values[sl] = x;
-            }
+            these.push(match s.value {
+                Scalar::Number(x) => {
+                    let sl = slots.slot(i, v);
+                    slots.values[sl] = x;
+                    Some(sl)
+                }
+                Scalar::Text(_) => None,
+            });
         }
+        param_slots.push(these);
         let mut reads = Transfer::default();
         for &ix in &p.record {
             let v = &md.variables[ix];
@@ -124,6 +131,9 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         .collect();
     let store = slots.values;
     Ok(Master {
+        plan: plan.clone(),
+        initial_store: store.clone(),
+        param_slots,
         layout,
         insts,
         ops,

@@ -26,6 +26,7 @@
 
 mod build;
 pub mod plan;
+mod reuse;
 mod run;
 mod transfer;
 pub mod wiring;
@@ -156,8 +157,44 @@ impl std::fmt::Display for RunError {
 
 impl std::error::Error for RunError {}
 
+/// A failed FMI call during a run and the simulated time it failed at: the error a run ends
+/// with when an FMU refused (so a caller can tell fmi2Discard from fmi2Error or fmi2Fatal).
+#[derive(Debug)]
+pub struct FailedCall {
+    pub error: crate::importer::FmiError,
+    pub time: f64,
+    /// The time at the resolution of the base step, as the message prints it.
+    time_text: String,
+}
+
+impl FailedCall {
+    /// `error` at time `t` of a run with base step `h`.
+    pub fn new(error: crate::importer::FmiError, t: f64, h: f64) -> Self {
+        let time_text = crate::timefmt::format_time(t, h);
+        Self {
+            error,
+            time: t,
+            time_text,
+        }
+    }
+}
+
+impl std::fmt::Display for FailedCall {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} at t = {} s", self.error, self.time_text)
+    }
+}
+
+impl std::error::Error for FailedCall {}
+
 /// A ready-to-run co-simulation: instantiated FMUs and the compiled exchange.
 pub struct Master {
+    /// What it was built from; [`Master::reset_with`] takes plans of the same shape.
+    plan: Plan,
+    /// The store as built (start values, then the parameters), restored on a reset.
+    initial_store: Vec<f64>,
+    /// Per instance, the store slot of each of its plan's parameters (`None`: a String).
+    param_slots: Vec<Vec<Option<usize>>>,
     layout: Layout,
     insts: Vec<build::Inst>,
     /// The exchange at every communication point, in the run-time evaluation order.
@@ -200,7 +237,12 @@ impl Master {
         resolve: &dyn Fn(&str) -> Result<PathBuf>,
         options: &RunOptions,
     ) -> Result<Self> {
-        let fmus = load_fmus(sc, resolve)?;
+        Self::from_fmus(sc, load_fmus(sc, resolve)?, options)
+    }
+
+    /// [`Master::from_scenario_with`] on FMUs already loaded, one per instance in scenario
+    /// order (as [`Master::fmus`] gives them): a new set of instances without unpacking again.
+    pub fn from_fmus(sc: &Scenario, fmus: Vec<Arc<Fmu>>, options: &RunOptions) -> Result<Self> {
         let models: Vec<&ModelDescription> = fmus.iter().map(|f| &f.md).collect();
         let plan = Plan::from_scenario(sc, &models, options)?;
         let wiring = Wiring::new(&plan, &models).map_err(|(span, msg)| sc.error(span, msg))?;
@@ -229,6 +271,16 @@ impl Master {
     /// The channels and probes every row will carry.
     pub fn layout(&self) -> &Layout {
         &self.layout
+    }
+
+    /// The loaded FMU of each instance, in scenario order.
+    pub fn fmus(&self) -> &[Arc<Fmu>] {
+        &self._fmus
+    }
+
+    /// The model description of each instance, in scenario order.
+    pub fn models(&self) -> Vec<&ModelDescription> {
+        self._fmus.iter().map(|f| &f.md).collect()
     }
 
     /// Names of the instances, in layout order.

@@ -43,7 +43,7 @@ pub struct Setting {
 }
 
 /// One instance of an FMU.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct InstancePlan {
     pub name: String,
     /// Steps every `decimation` base steps, by `decimation · h`.
@@ -204,7 +204,7 @@ impl Grid {
 }
 
 /// A validated co-simulation, ready to build.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
     pub grid: Grid,
     pub tolerance: Option<f64>,

@@ -6,14 +6,14 @@ use super::build::Inst;
 use super::transfer;
 use super::{Master, Row, RunError, RunStats, Sink};
 use crate::importer::FmiError;
-use anyhow::{anyhow, bail, Result};
+use anyhow::{bail, Result};
 
 /// The most passes of the initialization exchange before it counts as not settling.
 const INIT_PASSES: usize = 100;
 
 /// `e` with the simulated time, printed at the resolution of the base step `h`.
 fn at_time(e: FmiError, t: f64, h: f64) -> anyhow::Error {
-    anyhow!("{e} at t = {} s", crate::timefmt::format_time(t, h))
+    super::FailedCall::new(e, t, h).into()
 }
 
 impl Master {

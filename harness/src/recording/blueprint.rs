@@ -218,6 +218,17 @@ impl Blueprint {
         Ok(())
     }
 
+    /// Hide every plot's legend (an ensemble's would list hundreds of samples).
+    pub fn hide_legends(&mut self) -> Result<()> {
+        for k in 0..self.plots {
+            self.stream.log(
+                format!("{}/PlotLegend", view_id(k + 1)),
+                &bp::PlotLegend::new().with_visible(false),
+            )?;
+        }
+        Ok(())
+    }
+
     /// Move what was logged since the last call into `rec`; the first call also activates the
     /// blueprint (later calls add to the active one).
     pub fn send(&mut self, rec: &RecordingStream) {

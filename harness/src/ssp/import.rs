@@ -641,6 +641,7 @@ fn empty(file: &Path, text: String) -> Scenario {
         metrics: Vec::new(),
         metric_variables: Vec::new(),
         plots: Vec::new(),
+        sweep: None,
     }
 }
 

@@ -1,0 +1,181 @@
+//! The per-sample sink: the output figures of one run, and the thinned series of the signals
+//! the ensemble recording shows.
+//!
+//! Figures are over every base step the run reached (a failed sample's over the part it ran;
+//! its status says so): `final` is the last value, `rms` is √(mean of squares) over the base
+//! steps, the `[[metrics]]` figures are those of [`crate::metrics::step_metrics`] (NaN when it
+//! finds none: no step, or a level never reached).
+
+use super::spec::Stat;
+use crate::master::{Row, Sink};
+use crate::scenario::MetricSpec;
+use anyhow::Result;
+
+/// One output: a statistic of a row column.
+#[derive(Debug, Clone)]
+pub struct Figure {
+    pub stat: Stat,
+    pub column: usize,
+    /// For the `[[metrics]]` figures: the metric's settings.
+    pub metric: Option<MetricSpec>,
+}
+
+/// The signals of one sample, kept every `stride` base steps (and at the last one).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Trace {
+    pub times: Vec<f64>,
+    /// One series per recorded signal, aligned with `times`.
+    pub values: Vec<Vec<f64>>,
+}
+
+/// Running figures of one column.
+#[derive(Clone)]
+struct Running {
+    last: f64,
+    min: f64,
+    max: f64,
+    max_abs: f64,
+    squares: f64,
+}
+
+/// Collects one run; [`Summary::figures`] gives the outputs in order.
+pub struct Summary<'a> {
+    figures: &'a [Figure],
+    /// Distinct columns of the figures, and their running values.
+    columns: Vec<usize>,
+    running: Vec<Running>,
+    rows: u64,
+    /// Time and the series of each column a metric needs (empty when none does).
+    times: Vec<f64>,
+    series: Vec<Option<Vec<f64>>>,
+    trace_columns: &'a [usize],
+    stride: u64,
+    last_step: u64,
+    pub trace: Trace,
+}
+
+impl<'a> Summary<'a> {
+    /// For `figures`; `trace_columns` are kept every `stride` steps and at `last_step`.
+    pub fn new(
+        figures: &'a [Figure],
+        trace_columns: &'a [usize],
+        stride: u64,
+        last_step: u64,
+    ) -> Self {
+        let mut columns: Vec<usize> = figures.iter().map(|f| f.column).collect();
+        columns.sort_unstable();
+        columns.dedup();
+        let start = Running {
+            last: f64::NAN,
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+            max_abs: 0.0,
+            squares: 0.0,
+        };
+        let series = columns
+            .iter()
+            .map(|c| {
+                figures
+                    .iter()
+                    .any(|f| f.column == *c && f.stat.is_metric())
+                    .then(Vec::new)
+            })
+            .collect();
+        Self {
+            figures,
+            running: vec![start; columns.len()],
+            columns,
+            rows: 0,
+            times: Vec::new(),
+            series,
+            trace_columns,
+            stride: stride.max(1),
+            last_step,
+            trace: Trace {
+                times: Vec::new(),
+                values: vec![Vec::new(); trace_columns.len()],
+            },
+        }
+    }
+
+    /// The outputs, in the order of the figures (NaN for a figure of no row).
+    pub fn figures(&self) -> Vec<f64> {
+        self.figures
+            .iter()
+            .map(|f| {
+                let k = self
+                    .columns
+                    .binary_search(&f.column)
+                    .expect("a figure's column");
+                let r = &self.running[k];
+                if self.rows == 0 {
+                    return f64::NAN;
+                }
+                match f.stat {
+                    Stat::Final => r.last,
+                    Stat::MaxAbs => r.max_abs,
+                    Stat::Min => r.min,
+                    Stat::Max => r.max,
+                    Stat::Rms => (r.squares / self.rows as f64).sqrt(),
+                    Stat::Rise | Stat::Settling | Stat::Overshoot => {
+                        let m = f.metric.as_ref().expect("a metric figure has its spec");
+                        let y = self.series[k].as_deref().unwrap_or_default();
+                        let s = crate::metrics::step_metrics(
+                            &self.times,
+                            y,
+                            m.step_time,
+                            m.target,
+                            m.band,
+                        );
+                        match (f.stat, s) {
+                            (Stat::Rise, Some(s)) => s.rise.unwrap_or(f64::NAN),
+                            (Stat::Settling, Some(s)) => s.settling.unwrap_or(f64::NAN),
+                            (Stat::Overshoot, Some(s)) => s.overshoot_percent,
+                            _ => f64::NAN,
+                        }
+                    }
+                }
+            })
+            .collect()
+    }
+}
+
+impl Sink for Summary<'_> {
+    fn row(&mut self, row: &Row) -> Result<()> {
+        self.rows += 1;
+        let mut timed = false;
+        for ((c, r), s) in self
+            .columns
+            .iter()
+            .zip(&mut self.running)
+            .zip(&mut self.series)
+        {
+            let x = row.values[*c];
+            r.last = x;
+            r.min = r.min.min(x);
+            r.max = r.max.max(x);
+            r.max_abs = r.max_abs.max(x.abs());
+            r.squares += x * x;
+            if let Some(s) = s {
+                s.push(x);
+                timed = true;
+            }
+        }
+        if timed {
+            self.times.push(row.time);
+        }
+        if !self.trace_columns.is_empty()
+            && (row.n.is_multiple_of(self.stride) || row.n == self.last_step)
+        {
+            self.trace.times.push(row.time);
+            for (v, c) in self.trace.values.iter_mut().zip(self.trace_columns) {
+                v.push(row.values[*c]);
+            }
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}

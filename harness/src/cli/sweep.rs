@@ -9,7 +9,7 @@
 use super::outputs::{self, Named};
 use crate::csv::{field, fmt_f64};
 use crate::sweep::{Campaign, SampleRow};
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -122,6 +122,9 @@ pub fn run(a: SweepArgs) -> Result<()> {
     }
     if let Some(s) = a.seed {
         campaign = campaign.with_seed(s);
+    }
+    if a.rrd.is_some() && campaign.record().is_empty() {
+        bail!("--rrd: the [sweep] table names no signals to record (record = [\"plant.z\", ...])");
     }
     let sc = campaign.scenario();
     let out = a

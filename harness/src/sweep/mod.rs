@@ -235,7 +235,10 @@ impl Campaign {
             );
         }
         let count = range.end.saturating_sub(range.start);
-        let threads = threads.clamp(1, count.max(1) as usize);
+        if count == 0 {
+            return Ok(Vec::new());
+        }
+        let threads = threads.clamp(1, count.min(usize::MAX as u64) as usize);
         let next = AtomicU64::new(range.start);
         let done = AtomicU64::new(0);
         let stop = AtomicBool::new(false);

@@ -98,7 +98,7 @@ fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli()
         "--out",
         csv.to_str().unwrap(),
     ]);
-    assert!(err.contains("done: 40 samples (40 ok)"), "{err}");
+    assert!(err.contains("done: 40 of 40 samples (40 ok)"), "{err}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
@@ -268,4 +268,47 @@ fn the_ensemble_recording_has_every_sample_and_the_envelope() {
     if let Some(ok) = rerun_verify(&rrd) {
         assert!(ok, "rerun rrd verify rejected the ensemble recording");
     }
+}
+
+#[test]
+fn sigint_starts_no_new_sample_and_writes_the_finished_ones() {
+    use std::io::BufRead;
+    let path = montecarlo(120.0, "mc_sigint.toml");
+    let csv = scratch().join("mc_sigint.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .args(["sweep", path.to_str().unwrap(), "--threads", "2", "--out"])
+        .arg(&csv)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut lines = std::io::BufReader::new(child.stderr.take().unwrap()).lines();
+    // The first progress line comes 5 s into the run, when the handler is installed.
+    let mut seen = Vec::new();
+    for line in lines.by_ref() {
+        let line = line.unwrap();
+        let progress = line.starts_with("progress:");
+        seen.push(line);
+        if progress {
+            break;
+        }
+    }
+    // SAFETY: signalling our own child by its pid.
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    seen.extend(lines.map(|l| l.unwrap()));
+    let status = child.wait().unwrap();
+    let err = seen.join("\n");
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted by SIGINT: "), "{err}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<u64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(!rows.is_empty() && rows.len() < 1000, "{} rows", rows.len());
+    assert!(rows.windows(2).all(|w| w[0] < w[1]), "in sample order");
+    assert!(
+        text.lines().skip(1).all(|l| l.ends_with(",ok,120")),
+        "whole runs only"
+    );
 }

@@ -4,7 +4,9 @@
 //! The CSV has the columns of [`Campaign::columns`]: `sample`, each varied value, each output,
 //! `status`, `end_time`, numbers in the run CSV's shortest round-trip form. Progress goes to
 //! stderr (a bar on a terminal, a line every 5 s otherwise), then one line per sample that did
-//! not end `ok` (the first few) and a summary line.
+//! not end `ok` (the first few) and a summary line. SIGINT / SIGTERM start no new sample: the
+//! samples running finish, the files are written with every finished sample, and the exit
+//! code is 130 / 143 (a second Ctrl-C kills the process the usual way).
 
 use super::outputs::{self, Named};
 use crate::csv::{field, fmt_f64};
@@ -148,12 +150,10 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let total = campaign.samples();
     let progress = Progress::new(total);
     let wall = Instant::now();
-    let result = if a.rrd.is_some() {
-        campaign.run_traced(0..total, threads, &|n| progress.update(n))
-    } else {
-        let rows = campaign.run(0..total, threads, &|n| progress.update(n));
-        rows.map(|r| r.into_iter().map(|r| (r, Default::default())).collect())
-    };
+    super::interrupt::install()?;
+    let cancel = || super::interrupt::received().is_some();
+    let update = |n: u64| progress.update(n);
+    let result = campaign.run_traced(0..total, threads, &update, &cancel, a.rrd.is_some());
     progress.finish();
     let samples = result?;
     let elapsed = wall.elapsed().as_secs_f64();
@@ -188,13 +188,20 @@ pub fn run(a: SweepArgs) -> Result<()> {
         }
     }
     let counts: Vec<String> = counts.iter().map(|(s, n)| format!("{n} {s}")).collect();
+    let what = match super::interrupt::received() {
+        Some(signal) => super::interrupt::Interrupted { signal }.to_string(),
+        None => "done".to_string(),
+    };
     eprintln!(
-        "done: {} samples ({}) in {:.3} s wall on {} threads; wrote {}",
+        "{what}: {} of {total} samples ({}) in {:.3} s wall on {} threads; wrote {}",
         rows.len(),
         counts.join(", "),
         elapsed,
         threads.min(rows.len().max(1)),
         files.join(", ")
     );
-    Ok(())
+    match super::interrupt::received() {
+        Some(signal) => Err(super::interrupt::Interrupted { signal }.into()),
+        None => Ok(()),
+    }
 }

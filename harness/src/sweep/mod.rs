@@ -204,19 +204,23 @@ impl Campaign {
         threads: usize,
         progress: &(dyn Fn(u64) + Sync),
     ) -> Result<Vec<SampleRow>> {
-        let rows = self.run_all(range, threads, progress, false)?;
+        let rows = self.run_all(range, threads, progress, &|| false, false)?;
         Ok(rows.into_iter().map(|(r, _)| r).collect())
     }
 
-    /// [`Campaign::run`] that also returns each sample's `record` signals, every
-    /// `⌈steps / TRACE_POINTS⌉`-th base step and at the last one (for the ensemble recording).
+    /// [`Campaign::run`] that also returns each sample's `record` signals (every
+    /// `⌈steps / TRACE_POINTS⌉`-th base step and the last one) when `traced`, for the ensemble
+    /// recording, and stops starting samples once `cancel()` is true (the samples running
+    /// then finish; the rows of every finished sample come back, in sample order).
     pub fn run_traced(
         &self,
         range: Range<u64>,
         threads: usize,
         progress: &(dyn Fn(u64) + Sync),
+        cancel: &(dyn Fn() -> bool + Sync),
+        traced: bool,
     ) -> Result<Vec<(SampleRow, Trace)>> {
-        self.run_all(range, threads, progress, true)
+        self.run_all(range, threads, progress, cancel, traced)
     }
 
     fn run_all(
@@ -224,6 +228,7 @@ impl Campaign {
         range: Range<u64>,
         threads: usize,
         progress: &(dyn Fn(u64) + Sync),
+        cancel: &(dyn Fn() -> bool + Sync),
         traced: bool,
     ) -> Result<Vec<(SampleRow, Trace)>> {
         if range.end > self.spec.samples {
@@ -239,13 +244,19 @@ impl Campaign {
             return Ok(Vec::new());
         }
         let threads = threads.clamp(1, count.min(usize::MAX as u64) as usize);
-        let next = AtomicU64::new(range.start);
-        let done = AtomicU64::new(0);
-        let stop = AtomicBool::new(false);
+        let queue = Queue {
+            next: AtomicU64::new(range.start),
+            end: range.end,
+            done: AtomicU64::new(0),
+            failed: AtomicBool::new(false),
+            progress,
+            cancel,
+            traced,
+        };
         let work = || {
-            let r = self.worker(&next, range.end, &stop, &done, progress, traced);
+            let r = self.worker(&queue);
             if r.is_err() {
-                stop.store(true, Ordering::Relaxed);
+                queue.failed.store(true, Ordering::Relaxed);
             }
             r
         };
@@ -268,30 +279,22 @@ impl Campaign {
     }
 
     /// One thread: its own instances, then samples until none is left.
-    fn worker(
-        &self,
-        next: &AtomicU64,
-        end: u64,
-        stop: &AtomicBool,
-        done: &AtomicU64,
-        progress: &(dyn Fn(u64) + Sync),
-        traced: bool,
-    ) -> Result<Vec<(SampleRow, Trace)>> {
+    fn worker(&self, q: &Queue) -> Result<Vec<(SampleRow, Trace)>> {
         let lookup = |id: &str| lookup(&self.fmu_paths, id);
         let mut master = Master::from_scenario_with(&self.base, &lookup, &self.options)?;
         let mut sc = self.base.clone();
         let mut out = Vec::new();
-        while !stop.load(Ordering::Relaxed) {
-            let i = next.fetch_add(1, Ordering::Relaxed);
-            if i >= end {
+        while !q.failed.load(Ordering::Relaxed) && !(q.cancel)() {
+            let i = q.next.fetch_add(1, Ordering::Relaxed);
+            if i >= q.end {
                 break;
             }
             let values = draw::sample(&self.spec, i);
             for (v, x) in self.spec.varied.iter().zip(&values) {
                 sc.set_start_value(&v.name, x.clone())?;
             }
-            out.push(self.run_sample(&mut master, &sc, i, &values, traced)?);
-            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+            out.push(self.run_sample(&mut master, &sc, i, &values, q.traced)?);
+            (q.progress)(q.done.fetch_add(1, Ordering::Relaxed) + 1);
         }
         Ok(out)
     }
@@ -349,6 +352,18 @@ impl Campaign {
         let r = row(summary.figures(), status.into(), end_time, message);
         Ok((r, std::mem::take(&mut summary.trace)))
     }
+}
+
+/// What the threads of one run share: the next sample to start, how many are done, whether a
+/// thread failed, and the caller's hooks.
+struct Queue<'a> {
+    next: AtomicU64,
+    end: u64,
+    done: AtomicU64,
+    failed: AtomicBool,
+    progress: &'a (dyn Fn(u64) + Sync),
+    cancel: &'a (dyn Fn() -> bool + Sync),
+    traced: bool,
 }
 
 /// The archive of project FMU `id` among those resolved at load.

@@ -107,30 +107,36 @@ pub fn write(
         queries.push(format!("{g}/**"));
         envelopes.push((g, times, env));
     }
+    // Every series (samples first, so the envelope is drawn over them) with its style, then
+    // the layout, then the data: the file starts with the recording, as a run's does.
+    let mut series: Vec<(String, rerun::SeriesLines, &[f64], &[f64])> = Vec::new();
+    for (k, (g, times, env)) in envelopes.iter().enumerate() {
+        for (row, trace) in samples {
+            let style = rerun::SeriesLines::new()
+                .with_names([format!("sample {}", row.sample)])
+                .with_colors([rerun::Color::from_unmultiplied_rgba(160, 160, 160, 90)])
+                .with_widths([1.0]);
+            let entity = format!("{g}/sample/{}", row.sample);
+            series.push((entity, style, &trace.times, &trace.values[k]));
+        }
+        for ((line, [r, gr, b], width), values) in ENVELOPE.iter().zip(env) {
+            let style = rerun::SeriesLines::new()
+                .with_names([*line])
+                .with_colors([rerun::Color::from_rgb(*r, *gr, *b)])
+                .with_widths([*width]);
+            series.push((format!("{g}/envelope/{line}"), style, times, values));
+        }
+    }
+    for (entity, style, _, _) in &series {
+        rec.log_static(entity.as_str(), style)?;
+    }
     let mut blueprint = Blueprint::new(APP_ID)?;
     blueprint.layout(&plots, &queries, None, (t0, t1))?;
     blueprint.value_ranges(&ranges)?;
     blueprint.hide_legends()?;
     blueprint.send(&rec);
-    for (k, (g, times, env)) in envelopes.iter().enumerate() {
-        for ((line, [r, gr, b], width), values) in ENVELOPE.iter().zip(env) {
-            let entity = format!("{g}/envelope/{line}");
-            let style = rerun::SeriesLines::new()
-                .with_names([*line])
-                .with_colors([rerun::Color::from_rgb(*r, *gr, *b)])
-                .with_widths([*width]);
-            rec.log_static(entity.as_str(), &style)?;
-            send(&rec, &entity, times, values)?;
-        }
-        for (row, trace) in samples {
-            let entity = format!("{g}/sample/{}", row.sample);
-            let style = rerun::SeriesLines::new()
-                .with_names([format!("sample {}", row.sample)])
-                .with_colors([rerun::Color::from_unmultiplied_rgba(160, 160, 160, 90)])
-                .with_widths([1.0]);
-            rec.log_static(entity.as_str(), &style)?;
-            send(&rec, &entity, &trace.times, &trace.values[k])?;
-        }
+    for (entity, _, times, values) in &series {
+        send(&rec, entity, times, values)?;
     }
     rec.flush_blocking()
         .with_context(|| format!("writing {}", path.display()))?;

@@ -87,6 +87,35 @@ fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli()
         );
     }
 
+    // Sample 17 as a plain run on new instances (no fmi2Reset at all): the same figures.
+    let mut sc = auv_harness::scenario::Scenario::load(&path).unwrap();
+    let spec = auv_harness::sweep::spec::check(&sc, sc.sweep.as_ref().unwrap()).unwrap();
+    for (v, x) in spec
+        .varied
+        .iter()
+        .zip(auv_harness::sweep::draw::sample(&spec, 17))
+    {
+        sc.set_start_value(&v.name, x).unwrap();
+    }
+    let (h, rows) = run_to_csv(&sc, &package::ensure_project_fmu, "mc40_sample17");
+    let max_abs = |name: &str| {
+        column(&h, &rows, name)
+            .iter()
+            .fold(0.0, |m: f64, x| m.max(x.abs()))
+    };
+    let plain = [
+        *column(&h, &rows, "plant.z").last().unwrap(),
+        max_abs("depth_error"),
+        max_abs("plant.theta"),
+        max_abs("plant.delta_s"),
+    ];
+    let figures: Vec<u64> = one[17].values[6..].iter().map(|x| x.to_bits()).collect();
+    assert_eq!(
+        figures,
+        plain.map(f64::to_bits),
+        "sample 17 after resets vs a plain run"
+    );
+
     // The CLI's CSV: the same columns and, parsed back, the same bits.
     let csv = scratch().join("mc40.csv");
     let err = sweep_cli(&[

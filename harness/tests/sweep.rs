@@ -17,8 +17,8 @@ fn montecarlo(stop: f64, file: &str) -> PathBuf {
             .join("montecarlo_dive_mfc.toml"),
     )
     .unwrap();
-    assert!(text.contains("\nstop_time = 120.0\n"));
-    let text = text.replace("\nstop_time = 120.0\n", &format!("\nstop_time = {stop}\n"));
+    assert!(text.contains("\nstop_time = 60.0\n"));
+    let text = text.replace("\nstop_time = 60.0\n", &format!("\nstop_time = {stop}\n"));
     let p = scratch().join(file);
     std::fs::write(&p, text).unwrap();
     p

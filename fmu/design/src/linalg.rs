@@ -7,9 +7,45 @@
 //! and an accurate choice (LU with partial pivoting on a well-posed linear system).
 
 use nalgebra::{DMatrix, DVector};
+use std::fmt;
 
 /// Machine epsilon for `f64`.
 pub const EPS: f64 = f64::EPSILON;
+
+/// Largest entry magnitude the decompositions here accept. nalgebra's SVD and symmetric
+/// eigensolver panic (or iterate forever) on NaN, and a product of two entries beyond `1e154`
+/// overflows; at `1e150` squares, norms and the few products of the staircase stay finite. Any
+/// physically meaningful design is many orders of magnitude inside it.
+pub const MAX_ENTRY: f64 = 1e150;
+
+/// A matrix the decompositions here cannot take: an entry that is not finite or beyond
+/// [`MAX_ENTRY`]. `what` names the matrix as the caller knows it (`"Q"`, `"A"`, ...).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutOfRange {
+    pub what: &'static str,
+    pub value: f64,
+}
+
+impl fmt::Display for OutOfRange {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} has an entry {:e}; the decompositions take finite entries up to {MAX_ENTRY:e} in magnitude",
+            self.what, self.value
+        )
+    }
+}
+
+impl std::error::Error for OutOfRange {}
+
+/// `Ok` when every entry of `m` is finite and at most [`MAX_ENTRY`] in magnitude: checked before
+/// every SVD or symmetric eigendecomposition, so no input reaches one as NaN.
+pub fn in_range(what: &'static str, m: &DMatrix<f64>) -> Result<(), OutOfRange> {
+    match m.iter().find(|x| x.is_nan() || x.abs() > MAX_ENTRY) {
+        Some(&value) => Err(OutOfRange { what, value }),
+        None => Ok(()),
+    }
+}
 
 /// Frobenius norm.
 pub fn fro(a: &DMatrix<f64>) -> f64 {
@@ -38,10 +74,27 @@ pub struct Solved {
 /// design for Lyapunov equations of uncontrollable modes at zero (λᵢ + λⱼ = 0): the equation is
 /// then either consistent (the modes are weighted zero; any solution will do and the minimum-norm
 /// one is the natural choice) or inconsistent (no finite solution; the caller reports it).
-pub fn solve_robust(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Solved {
+/// `m` and `rhs` out of range ([`in_range`]) are an error, named `what`.
+pub fn solve_robust(
+    what: &'static str,
+    m: &DMatrix<f64>,
+    rhs: &DVector<f64>,
+) -> Result<Solved, OutOfRange> {
+    in_range(what, m)?;
+    in_range(
+        what,
+        &DMatrix::from_column_slice(rhs.len(), 1, rhs.as_slice()),
+    )?;
     let n = m.nrows();
+    if n == 0 || m.ncols() == 0 {
+        return Ok(Solved {
+            x: DVector::zeros(m.ncols()),
+            singular: false,
+            residual: 0.0,
+        });
+    }
     let scale = |x: &DVector<f64>| (fro(m) * x.norm() + rhs.norm()).max(f64::MIN_POSITIVE);
-    if n > 0 && m.ncols() == n {
+    if m.ncols() == n {
         // LU first; accept it when the pivots do not reveal near-singularity and the solution
         // actually satisfies the system. The SVD is only paid for in the singular case.
         let lu = m.clone().lu();
@@ -53,11 +106,11 @@ pub fn solve_robust(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Solved {
             if let Some(x) = lu.solve(rhs) {
                 let residual = (m * &x - rhs).norm() / scale(&x);
                 if residual < 1e-12 {
-                    return Solved {
+                    return Ok(Solved {
                         x,
                         singular: false,
                         residual,
-                    };
+                    });
                 }
             }
         }
@@ -70,11 +123,11 @@ pub fn solve_robust(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Solved {
         .solve(rhs, tol)
         .unwrap_or_else(|_| DVector::zeros(m.ncols()));
     let residual = (m * &x - rhs).norm() / scale(&x);
-    Solved {
+    Ok(Solved {
         x,
         singular,
         residual,
-    }
+    })
 }
 
 /// `vec` (column-major stacking) of a matrix.
@@ -86,8 +139,14 @@ fn unvec(x: &DVector<f64>, rows: usize, cols: usize) -> DMatrix<f64> {
     DMatrix::from_column_slice(rows, cols, x.as_slice())
 }
 
-/// Solve the Sylvester equation `a X + X b = c` (`a` p×p, `b` q×q, `c` p×q).
-pub fn sylvester(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> (DMatrix<f64>, Solved) {
+/// Solve the Sylvester equation `a X + X b = c` (`a` p×p, `b` q×q, `c` p×q); `what` names it in
+/// an [`OutOfRange`] error.
+pub fn sylvester(
+    what: &'static str,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, Solved), OutOfRange> {
     let (p, q) = (a.nrows(), b.nrows());
     // vec(aX) = (I_q ⊗ a) vec X, vec(Xb) = (bᵀ ⊗ I_p) vec X.
     let mut m = DMatrix::<f64>::zeros(p * q, p * q);
@@ -102,12 +161,18 @@ pub fn sylvester(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> (DMatr
             }
         }
     }
-    let s = solve_robust(&m, &vec_of(c));
-    (unvec(&s.x, p, q), s)
+    let s = solve_robust(what, &m, &vec_of(c))?;
+    Ok((unvec(&s.x, p, q), s))
 }
 
-/// Solve the Stein (discrete Sylvester) equation `X − a X b = c` (`a` p×p, `b` q×q).
-pub fn stein(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> (DMatrix<f64>, Solved) {
+/// Solve the Stein (discrete Sylvester) equation `X − a X b = c` (`a` p×p, `b` q×q); `what`
+/// names it in an [`OutOfRange`] error.
+pub fn stein(
+    what: &'static str,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, Solved), OutOfRange> {
     let (p, q) = (a.nrows(), b.nrows());
     // vec(aXb) = (bᵀ ⊗ a) vec X.
     let mut m = DMatrix::<f64>::identity(p * q, p * q);
@@ -125,8 +190,8 @@ pub fn stein(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> (DMatrix<f
             }
         }
     }
-    let s = solve_robust(&m, &vec_of(c));
-    (unvec(&s.x, p, q), s)
+    let s = solve_robust(what, &m, &vec_of(c))?;
+    Ok((unvec(&s.x, p, q), s))
 }
 
 /// Orthogonal controllability staircase (Van Dooren / Varga): an orthogonal `u` such that
@@ -143,11 +208,16 @@ pub fn stein(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> (DMatrix<f
 /// `rel_tol` is relative to `max(‖a‖_F, ‖b‖_F)`; singular values below it count as zero. Modes
 /// that are *exactly* uncontrollable by structure (the reference-model and command states of a
 /// model-following composite) produce exact zeros and are always deflated.
+///
+/// `a` and `b` out of range ([`in_range`]) are an error naming them `"A"` and `"B"`; the
+/// orthogonal steps keep every later block in range.
 pub fn controllability_staircase(
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
     rel_tol: f64,
-) -> (DMatrix<f64>, usize) {
+) -> Result<(DMatrix<f64>, usize), OutOfRange> {
+    in_range("A", a)?;
+    in_range("B", b)?;
     let n = a.nrows();
     let mut at = a.clone();
     let mut u = DMatrix::<f64>::identity(n, n);
@@ -165,6 +235,7 @@ pub fn controllability_staircase(
         // Pad with p zero columns so the thin SVD returns a full p×p orthogonal U.
         let mut padded = DMatrix::<f64>::zeros(p, sub.ncols() + p);
         padded.columns_mut(0, sub.ncols()).copy_from(&sub);
+        in_range("a block of the controllability staircase", &padded)?;
         let svd = padded.svd(true, false);
         let uu = svd.u.expect("svd u");
         let sv = svd.singular_values;
@@ -196,5 +267,5 @@ pub fn controllability_staircase(
             .view_mut((0, 0), (n, r))
             .copy_from(&at.columns(prev, r));
     }
-    (u, row0)
+    Ok((u, row0))
 }

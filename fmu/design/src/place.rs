@@ -6,6 +6,7 @@ use std::fmt;
 use nalgebra::{Complex, DMatrix};
 
 use crate::eig::eigenvalues;
+use crate::linalg::{in_range, OutOfRange};
 use crate::tf::{poly_from_roots, polyval_matrix};
 
 /// Why a placement could not be done.
@@ -13,6 +14,9 @@ use crate::tf::{poly_from_roots, polyval_matrix};
 pub enum PlaceError {
     /// Sizes do not agree (message names the matrix).
     Dimensions(String),
+    /// `A`, `B` or the controllability matrix built from them has an entry that is not finite
+    /// or too large for the SVD ([`crate::linalg::MAX_ENTRY`]).
+    OutOfRange(OutOfRange),
     /// Only single-input placement (single-output observers) is implemented.
     NotSiso,
     /// The number of poles differs from the number of states.
@@ -45,6 +49,7 @@ impl fmt::Display for PlaceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             PlaceError::Dimensions(m) => write!(f, "place: inconsistent dimensions: {m}"),
+            PlaceError::OutOfRange(e) => write!(f, "place: {e}"),
             PlaceError::NotSiso => write!(f, "place: only single-input (single-output) systems"),
             PlaceError::PoleCount { states, poles } => {
                 write!(f, "place: {poles} poles given for {states} states")
@@ -67,6 +72,12 @@ impl fmt::Display for PlaceError {
 }
 
 impl std::error::Error for PlaceError {}
+
+impl From<OutOfRange> for PlaceError {
+    fn from(e: OutOfRange) -> Self {
+        PlaceError::OutOfRange(e)
+    }
+}
 
 /// Largest distance between the requested and achieved poles, each matched to its nearest
 /// unused partner, relative to `1 + |pole|`.
@@ -126,6 +137,8 @@ pub fn place(
             poles: poles.len(),
         });
     }
+    in_range("A", a)?;
+    in_range("B", b)?;
     let phi = poly_from_roots(poles).ok_or(PlaceError::NotConjugate)?;
     let mut ctrb = DMatrix::<f64>::zeros(n, n);
     let mut col = b.clone();
@@ -133,6 +146,7 @@ pub fn place(
         ctrb.set_column(j, &col.column(0));
         col = a * col;
     }
+    in_range("the controllability matrix [B, AB, ...]", &ctrb)?;
     let sv = ctrb.clone().singular_values();
     let smax = sv.iter().cloned().fold(0.0, f64::max);
     let smin = sv.iter().cloned().fold(f64::INFINITY, f64::min);

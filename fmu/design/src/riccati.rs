@@ -94,7 +94,8 @@ use std::fmt;
 use nalgebra::{Complex, DMatrix};
 
 use crate::eig::eigenvalues;
-use crate::linalg::{controllability_staircase, fro, stein, sylvester, symmetrize, Solved};
+use crate::linalg::{controllability_staircase, fro, in_range, stein, sylvester, symmetrize};
+use crate::linalg::{OutOfRange, Solved};
 
 /// Relative residual above which a solution is rejected.
 pub const ACCEPT_RESIDUAL: f64 = 1e-8;
@@ -112,6 +113,9 @@ const MAX_DOUBLING: usize = 120;
 pub enum RiccatiError {
     /// Matrix sizes do not agree; the message names the offending matrix.
     Dimensions(String),
+    /// An input (or an intermediate matrix it leads to) has an entry that is not finite or too
+    /// large for the decompositions ([`crate::linalg::MAX_ENTRY`]).
+    OutOfRange(OutOfRange),
     /// `Q` or `R` is not symmetric.
     NotSymmetric(&'static str),
     /// `R` is not positive definite (Cholesky failed).
@@ -154,6 +158,7 @@ impl fmt::Display for RiccatiError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             RiccatiError::Dimensions(m) => write!(f, "Riccati: inconsistent dimensions: {m}"),
+            RiccatiError::OutOfRange(e) => write!(f, "Riccati: {e}"),
             RiccatiError::NotSymmetric(w) => write!(f, "Riccati: {w} is not symmetric"),
             RiccatiError::RNotPositiveDefinite => write!(f, "Riccati: R is not positive definite"),
             RiccatiError::NotConverged { iterations } => write!(
@@ -189,6 +194,12 @@ impl fmt::Display for RiccatiError {
 }
 
 impl std::error::Error for RiccatiError {}
+
+impl From<OutOfRange> for RiccatiError {
+    fn from(e: OutOfRange) -> Self {
+        RiccatiError::OutOfRange(e)
+    }
+}
 
 /// An LQR design: `u = −K x` minimizing `∫ xᵀQx + uᵀRu` (continuous) or `Σ xᵀQx + uᵀRu`
 /// (discrete).
@@ -255,6 +266,10 @@ fn check_inputs(
             r.ncols()
         )));
     }
+    in_range("A", a)?;
+    in_range("B", b)?;
+    in_range("Q", q)?;
+    in_range("R", r)?;
     let asym = |x: &DMatrix<f64>| fro(&(x - x.transpose())) > 1e-10 * fro(x).max(1e-300);
     if asym(q) {
         return Err(RiccatiError::NotSymmetric("Q"));
@@ -532,10 +547,10 @@ impl Time {
         ml: &DMatrix<f64>,
         mr: &DMatrix<f64>,
         rhs: &DMatrix<f64>,
-    ) -> (DMatrix<f64>, Solved) {
+    ) -> Result<(DMatrix<f64>, Solved), OutOfRange> {
         match self {
-            Time::Continuous => sylvester(ml, mr, &(-rhs)),
-            Time::Discrete => stein(ml, mr, rhs),
+            Time::Continuous => sylvester("the Sylvester equation of P", ml, mr, &(-rhs)),
+            Time::Discrete => stein("the Stein equation of P", ml, mr, rhs),
         }
     }
 }
@@ -565,7 +580,10 @@ fn solve_controllable(
             break;
         }
         let rhs = q + k.transpose() * r * &k;
-        let (p1, s) = t.lyapunov(&f.transpose(), &f, &rhs);
+        // A polish out of range (overflow in the closed loop) is no polish.
+        let Ok((p1, s)) = t.lyapunov(&f.transpose(), &f, &rhs) else {
+            break;
+        };
         if s.singular {
             break;
         }
@@ -594,8 +612,15 @@ fn solve_controllable(
 /// from the symmetric eigendecomposition of `Q` with eigenvalues below `n · 1e3 · ε · ‖Q‖₂` set to
 /// zero (the rank decision on the weights is made on `Q` itself, at round-off level, so a
 /// rank-deficient `Q` given in rotated coordinates is recognized). Returns `(v, no)`.
-pub fn observability_staircase(a: &DMatrix<f64>, q: &DMatrix<f64>) -> (DMatrix<f64>, usize) {
+///
+/// `a` or `q` out of range ([`in_range`]) is an error.
+pub fn observability_staircase(
+    a: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, usize), OutOfRange> {
     let n = a.nrows();
+    in_range("A", a)?;
+    in_range("Q", q)?;
     let e = symmetrize(q).symmetric_eigen();
     let lmax = e.eigenvalues.iter().fold(0.0f64, |m, l| m.max(l.abs()));
     let cut = (n.max(1) as f64) * 1e3 * f64::EPSILON * lmax;
@@ -613,21 +638,25 @@ pub fn observability_staircase(a: &DMatrix<f64>, q: &DMatrix<f64>) -> (DMatrix<f
 /// (closed unit disk) within [`UNOBSERVABLE_TOL`]. Returns the orthonormal basis `Vo` of its
 /// orthogonal complement (the observable coordinates). `None` means "no deflation": nothing is
 /// unobservable, or an unobservable mode is unstable (zero `P` and `K` would leave it unstable).
-fn unobservable_deflation(t: Time, ac: &DMatrix<f64>, qcc: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+fn unobservable_deflation(
+    t: Time,
+    ac: &DMatrix<f64>,
+    qcc: &DMatrix<f64>,
+) -> Result<Option<DMatrix<f64>>, OutOfRange> {
     let nc = ac.nrows();
     if nc == 0 {
-        return None;
+        return Ok(None);
     }
-    let (v, no) = observability_staircase(ac, qcc);
+    let (v, no) = observability_staircase(ac, qcc)?;
     if no == nc {
-        return None;
+        return Ok(None);
     }
     let vn = v.columns(no, nc - no).into_owned();
     let an = vn.transpose() * ac * &vn;
     if t.beyond_boundary(&an, UNOBSERVABLE_TOL, &an).is_some() {
-        return None;
+        return Ok(None);
     }
-    Some(v.columns(0, no).into_owned())
+    Ok(Some(v.columns(0, no).into_owned()))
 }
 
 /// Step 1: `(A, B, Q)` in the coordinates of the controllability staircase, in blocks
@@ -645,16 +674,16 @@ struct Staircase {
 }
 
 impl Staircase {
-    fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>) -> Self {
+    fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<Self, OutOfRange> {
         let n = a.nrows();
         let m = b.ncols();
-        let (u, nc) = controllability_staircase(a, b, STAIRCASE_TOL);
+        let (u, nc) = controllability_staircase(a, b, STAIRCASE_TOL)?;
         let nu = n - nc;
         let ut = u.transpose();
         let at = &ut * a * &u;
         let bt = &ut * b;
         let qt = symmetrize(&(&ut * q * &u));
-        Staircase {
+        Ok(Staircase {
             ac: at.view((0, 0), (nc, nc)).into_owned(),
             a12: at.view((0, nc), (nc, nu)).into_owned(),
             au: at.view((nc, nc), (nu, nu)).into_owned(),
@@ -663,7 +692,7 @@ impl Staircase {
             qcu: qt.view((0, nc), (nc, nu)).into_owned(),
             quu: qt.view((nc, nc), (nu, nu)).into_owned(),
             u,
-        }
+        })
     }
 
     fn nc(&self) -> usize {
@@ -777,7 +806,7 @@ fn cross_block(
         Time::Continuous => &o.pco * &o.a12o + &o.qcuo,
         Time::Discrete => o.fo.transpose() * &o.pco * &o.a12o + &o.qcuo,
     };
-    let (x, solved) = t.lyapunov(&o.fo.transpose(), &s.au, &rhs);
+    let (x, solved) = t.lyapunov(&o.fo.transpose(), &s.au, &rhs)?;
     if solved.singular && solved.residual > 1e-10 {
         return Err(RiccatiError::SingularCoupling);
     }
@@ -806,9 +835,9 @@ fn uncontrollable_block(
     pcu: &DMatrix<f64>,
     ku: &DMatrix<f64>,
     r: &DMatrix<f64>,
-) -> DMatrix<f64> {
+) -> Result<DMatrix<f64>, OutOfRange> {
     if s.nu() == 0 {
-        return DMatrix::zeros(0, 0);
+        return Ok(DMatrix::zeros(0, 0));
     }
     let (a12, au) = (&s.a12, &s.au);
     let rhs = match t {
@@ -825,8 +854,8 @@ fn uncontrollable_block(
                 + &s.quu
         }
     };
-    let (x, _) = t.lyapunov(&au.transpose(), au, &rhs);
-    symmetrize(&x)
+    let (x, _) = t.lyapunov(&au.transpose(), au, &rhs)?;
+    Ok(symmetrize(&x))
 }
 
 /// `P` and `K` back in the original coordinates from the blocks.
@@ -892,9 +921,9 @@ fn solve(
     r: &DMatrix<f64>,
 ) -> Result<Lqr, RiccatiError> {
     let (q, r) = check_inputs(a, b, q, r)?;
-    let s = Staircase::new(a, b, &q);
+    let s = Staircase::new(a, b, &q)?;
     s.check_stabilizable(t)?;
-    let defl = unobservable_deflation(t, &s.ac, &s.qcc);
+    let defl = unobservable_deflation(t, &s.ac, &s.qcc)?;
     let vo = defl.as_ref();
     let pcc = controllable_solution(t, &s, &r, vo)?;
     let kc = t.gain(&s.ac, &s.bc, &r, &pcc);
@@ -902,7 +931,7 @@ fn solve(
     let o = Observable::new(&s, &f, &pcc, vo);
     o.check_stabilizing(t, &s)?;
     let (pcu, ku) = cross_block(t, &s, &o, &pcc, &r)?;
-    let puu = uncontrollable_block(t, &s, &pcc, &pcu, &ku, &r);
+    let puu = uncontrollable_block(t, &s, &pcc, &pcu, &ku, &r)?;
     let (p, k) = assemble(&s, &pcc, &pcu, &puu, &kc, &ku);
     let (complete, residual) = accepted_residual(t, &s, a, b, &q, &r, &p)?;
     let poles = eigenvalues(&(a - b * &k)).unwrap_or_default();

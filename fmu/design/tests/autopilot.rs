@@ -20,6 +20,27 @@ fn seed001_model() -> lqg::Model {
     lqg::Model::seed001(-0.15, 0.1289, 0.072, 28.0 / 12.0, 2.1)
 }
 
+/// HeadingAutopilot's defaults (seed 001 ch. V in SI).
+fn heading_model() -> heading::Model {
+    heading::Model {
+        a: [
+            [-1.18119, 0.275_056_396_8],
+            [-0.808_202_099_737_532_8, -1.36119],
+        ],
+        b: [0.190_030_608, -0.7709],
+    }
+}
+
+fn heading_spec() -> heading::Spec {
+    heading::Spec {
+        sample_time: 0.2,
+        q: [0.0, 1.0, 1.0],
+        r: 1.0,
+        w: heading::DEFAULT_W,
+        v: heading::DEFAULT_V,
+    }
+}
+
 #[test]
 fn lqg_design_gives_seed001_ch6_gains() {
     let d = lqg::design(&seed001_model(), &seed001_spec()).unwrap();
@@ -59,19 +80,10 @@ fn inputs_outside_their_domain_are_named() {
         "parameter Ac[3,2] = inf must be finite"
     );
 
-    let hm = heading::Model {
-        a: [
-            [-1.18119, 0.275_056_396_8],
-            [-0.808_202_099_737_532_8, -1.36119],
-        ],
-        b: [0.190_030_608, -0.7709],
-    };
+    let hm = heading_model();
     let hs = heading::Spec {
-        sample_time: 0.2,
-        q: [0.0, 1.0, 1.0],
-        r: 1.0,
-        w: heading::DEFAULT_W,
         v: [heading::DEFAULT_V[0], 0.0],
+        ..heading_spec()
     };
     assert_eq!(
         invalid(heading::design(&hm, &hs).unwrap_err()),
@@ -96,5 +108,85 @@ fn inputs_outside_their_domain_are_named() {
     assert_eq!(
         pid::validate(&p).unwrap_err().to_string(),
         "parameter sample_time = NaN must be positive"
+    );
+}
+
+/// Absurd but finite values a caller may set (fmi2SetReal takes any double).
+const EXTREME: [f64; 9] = [
+    1.7e308, -1.7e308, 1e300, -1e300, 1e154, 1e-300, 5e-324, -5e-324, 0.0,
+];
+
+/// `design` on every spec with one input replaced by an extreme value: a result or an error,
+/// never a panic (the FMUs run these designs behind the C ABI).
+fn never_panics<M: Clone, S: Clone>(
+    what: &str,
+    model: &M,
+    spec: &S,
+    slots: usize,
+    set: fn(&mut M, &mut S, usize, f64),
+    design: fn(&M, &S) -> Result<(), String>,
+) {
+    let mut panicked = Vec::new();
+    for slot in 0..slots {
+        for x in EXTREME {
+            let (mut m, mut s) = (model.clone(), spec.clone());
+            set(&mut m, &mut s, slot, x);
+            let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| design(&m, &s)));
+            if run.is_err() {
+                panicked.push(format!("input {slot} = {x:e}"));
+            }
+        }
+    }
+    assert!(panicked.is_empty(), "{what} panicked: {panicked:?}");
+}
+
+#[test]
+fn extreme_finite_inputs_give_errors_not_panics() {
+    let (hm, hs) = (heading_model(), heading_spec());
+    never_panics(
+        "heading",
+        &hm,
+        &hs,
+        16,
+        |m, s, i, x| match i {
+            0..=3 => m.a[i / 2][i % 2] = x,
+            4 | 5 => m.b[i - 4] = x,
+            6 => s.sample_time = x,
+            7..=9 => s.q[i - 7] = x,
+            10 => s.r = x,
+            11..=13 => s.w[i - 11] = x,
+            _ => s.v[i - 14] = x,
+        },
+        |m, s| heading::design(m, s).map(|_| ()).map_err(|e| e.to_string()),
+    );
+    // The fuzzer's HeadingAutopilot seed 1519 (W_1) and 1913 (Q_1): an SVD panicked on NaN.
+    let mut s = hs.clone();
+    s.q[0] = 1.7e308;
+    let e = heading::design(&hm, &s).unwrap_err().to_string();
+    assert!(e.contains("Q_1..Q_3") && e.contains("1.7e308"), "{e}");
+    let mut s = hs.clone();
+    s.w[0] = 1.7e308;
+    let e = heading::design(&hm, &s).unwrap_err().to_string();
+    assert!(e.contains("W_1..W_3") && e.contains("1.7e308"), "{e}");
+    let mut spec = seed001_spec();
+    spec.disturbance_observer = true;
+    spec.pitch_rate = Some(0.5);
+    never_panics(
+        "lqg",
+        &seed001_model(),
+        &spec,
+        25,
+        |m, s, i, x| match i {
+            0..=8 => m.ac[i / 3][i % 3] = x,
+            9..=11 => m.bc[i - 9] = x,
+            12 => s.sample_time = x,
+            13 => s.b_scale = x,
+            14 => s.depth_gain = x,
+            15..=17 => s.q[i - 15] = x,
+            18 => s.r = x,
+            19..=22 => s.poles[i - 19] = x,
+            _ => s.pitch_rate = Some(x),
+        },
+        |m, s| lqg::design(m, s).map(|_| ()).map_err(|e| e.to_string()),
     );
 }

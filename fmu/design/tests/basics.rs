@@ -61,6 +61,13 @@ fn place_complex_pairs_and_errors() {
         place(&a0, &b0, &poles),
         Err(PlaceError::Uncontrollable { .. })
     ));
+    // A controllability matrix that overflows is named, not an SVD of NaN.
+    let a_huge = DMatrix::from_diagonal(&DVector::from_row_slice(&[1e120, -2.0, -3.0]));
+    let b1 = DMatrix::from_row_slice(3, 1, &[1.0, 1.0, 1.0]);
+    match place(&a_huge, &b1, &poles) {
+        Err(PlaceError::OutOfRange(e)) => assert!(e.what.contains("controllability"), "{e}"),
+        other => panic!("{other:?}"),
+    }
     // Observer duality.
     let c = DMatrix::from_row_slice(1, 3, &[1.0, 0.0, 0.0]);
     let l = place_observer(&a, &c, &poles).unwrap();

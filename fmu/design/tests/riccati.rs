@@ -313,6 +313,21 @@ fn errors_are_reported() {
         ),
         Err(RiccatiError::Dimensions(_))
     ));
+    // Entries the decompositions cannot take are named, not a panic (an SVD of NaN).
+    for (x, what) in [(f64::NAN, "Q"), (1.7e308, "Q"), (f64::INFINITY, "Q")] {
+        let mut q = q.clone();
+        q[(0, 0)] = x;
+        match dlqr(&a, &b, &q, &DMatrix::from_element(1, 1, 1.0)) {
+            Err(RiccatiError::OutOfRange(e)) => assert_eq!(e.what, what, "{e}"),
+            other => panic!("Q[0,0] = {x}: {other:?}"),
+        }
+    }
+    let mut huge_a = a.clone();
+    huge_a[(0, 1)] = -1e300;
+    assert!(matches!(
+        lqr(&huge_a, &b, &q, &DMatrix::from_element(1, 1, 1.0)),
+        Err(RiccatiError::OutOfRange(_))
+    ));
     // Unstable uncontrollable mode: not stabilizable.
     let a2 = DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, 0.5]);
     let b2 = DMatrix::from_row_slice(2, 1, &[1.0, 0.0]);

@@ -6,6 +6,21 @@
 //! becomes fmi2Fatal and a log line, never an unwind into the host) and logs
 //! the reason of any status worse than fmi2OK.
 //!
+//! Pointers an importer may get wrong are never followed blindly:
+//! - a component is a tagged [`Handle`]: null, misaligned, freed (by
+//!   fmi2FreeInstance) or another model's component is refused with fmi2Error
+//!   (and fmi2FreeInstance of it does nothing), as far as its first word can
+//!   tell (a pointer into unmapped memory cannot be checked without reading it);
+//! - an `fmi2FMUstate` is only compared against the states this instance
+//!   handed out ([`crate::pool`]), never dereferenced, so null, stale, foreign
+//!   or never-written ones are fmi2Error.
+//!
+//! Out-parameters on failure: a call that does not end with fmi2OK or
+//! fmi2Warning leaves every out-parameter as it was (values, strings, the
+//! `*FMUstate` slot of fmi2GetFMUstate / fmi2DeSerializeFMUstate), except
+//! fmi2SerializedFMUstateSize, which writes 0 to a non-null `size`, so an
+//! importer that ignores the status sizes no buffer from a stale number.
+//!
 //! Safety contract of every `unsafe fn` here: the arguments are those an FMI
 //! 2.0 importer passes, i.e. a component returned by `instantiate` (or null),
 //! and arrays holding as many elements as their length arguments say.
@@ -20,6 +35,50 @@ use crate::types::*;
 use crate::variables::{Kind, Value, Vr};
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// What an `fmi2Component` points to: the instance behind a tag that says it
+/// is a live instance of this model.
+#[repr(C)]
+struct Handle<M: Model> {
+    tag: u64,
+    inst: Instance<M>,
+}
+
+/// FNV-1a of the model identifier, so a component of another model loaded in
+/// the same process does not pass for one of this model.
+const fn tag_of(id: &str) -> u64 {
+    let bytes = id.as_bytes();
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    let mut i = 0;
+    while i < bytes.len() {
+        h = (h ^ bytes[i] as u64).wrapping_mul(0x0100_0000_01b3);
+        i += 1;
+    }
+    h
+}
+
+impl<M: Model> Handle<M> {
+    /// The tag of a live instance (never 0, the tag fmi2FreeInstance leaves).
+    const LIVE: u64 = tag_of(M::INFO.model_identifier) | 1;
+}
+
+/// The live instance behind `c`: `None` for null, misaligned, freed or
+/// another model's components.
+unsafe fn instance<'a, M: Model>(c: Component) -> Option<&'a mut Instance<M>> {
+    let h = c as *mut Handle<M>;
+    if h.is_null() || !h.is_aligned() {
+        return None;
+    }
+    // SAFETY: `c` is non-null and aligned; an importer passes what
+    // fmi2Instantiate returned, whose first word is the tag. Only the tag is
+    // read until it says the rest is a live instance.
+    unsafe {
+        if std::ptr::addr_of!((*h).tag).read_volatile() != Handle::<M>::LIVE {
+            return None;
+        }
+        Some(&mut (*h).inst)
+    }
+}
 
 fn category(status: Status) -> &'static str {
     match status {
@@ -36,11 +95,10 @@ unsafe fn guard<M: Model>(
     function: &str,
     f: impl FnOnce(&mut Instance<M>) -> Result<()>,
 ) -> Status {
-    if c.is_null() {
+    // SAFETY: the importer passes a component from fmi2Instantiate (checked).
+    let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return Status::Error;
-    }
-    // SAFETY: a non-null component is one we returned from fmi2Instantiate.
-    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    };
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(Ok(())) => Status::Ok,
         Ok(Err(fault)) => {
@@ -164,7 +222,10 @@ pub unsafe fn instantiate<M: Model>(
             return None;
         };
         match Instance::<M>::new(logger, fmu_type, guid) {
-            Ok(inst) => Some(Box::into_raw(Box::new(inst)) as Component),
+            Ok(inst) => Some(Box::into_raw(Box::new(Handle {
+                tag: Handle::<M>::LIVE,
+                inst,
+            })) as Component),
             Err(_) => {
                 // `new` consumed the logger; report through a fresh one.
                 let logger = Logger::new(callback, env, name, true);
@@ -183,13 +244,18 @@ pub unsafe fn instantiate<M: Model>(
         .unwrap_or(std::ptr::null_mut())
 }
 
+/// Frees the instance and every FMU state it handed out; a component that is
+/// not a live instance (null, freed already) is left alone.
 pub unsafe fn free_instance<M: Model>(c: Component) {
-    if !c.is_null() {
-        // SAFETY: we created it with Box::into_raw in `instantiate`.
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            drop(unsafe { Box::from_raw(c as *mut Instance<M>) })
-        }));
+    // SAFETY: the importer passes a component from fmi2Instantiate (checked).
+    if unsafe { instance::<M>(c) }.is_none() {
+        return;
     }
+    let h = c as *mut Handle<M>;
+    // SAFETY: a live handle we created with Box::into_raw in `instantiate`;
+    // its tag is cleared first, so a second fmi2FreeInstance finds it dead.
+    unsafe { std::ptr::addr_of_mut!((*h).tag).write_volatile(0) };
+    let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(h) })));
 }
 
 pub unsafe fn set_debug_logging<M: Model>(
@@ -502,13 +568,19 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 ) -> Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     unsafe {
-        guard::<M>(c, F, |inst| {
+        let status = guard::<M>(c, F, |inst| {
             inst.require(F, STATEFUL)?;
             let core = state_of(inst, F, state)?;
             let size = size.as_mut().ok_or_else(|| null(F, "size"))?;
             *size = inst.serialize(core).len();
             Ok(())
-        })
+        });
+        if status != Status::Ok {
+            if let Some(size) = size.as_mut() {
+                *size = 0;
+            }
+        }
+        status
     }
 }
 

@@ -500,8 +500,12 @@ fn instantiate_badly(fmu: &Fmu, rng: &mut Rng, findings: &mut Findings) {
     }
 }
 
-/// One sequence of `calls` random calls from seed `seed`.
-fn sequence(fmu: &Fmu, seed: u64, calls: usize) -> String {
+/// Calls per sequence unless `--calls` says otherwise; a seed replays only
+/// with the same count.
+pub const DEFAULT_CALLS: usize = 40;
+
+/// One sequence of `calls` random calls from seed `seed`: the findings' text.
+pub fn sequence(fmu: &Fmu, seed: u64, calls: usize) -> String {
     let mut rng = Rng::new(seed);
     let mut findings = Findings::default();
     instantiate_badly(fmu, &mut rng, &mut findings);

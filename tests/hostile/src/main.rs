@@ -57,7 +57,7 @@ fn run(args: &[String]) -> Result<(String, Tally), String> {
             let rest = &args[1..];
             let cases = flag(rest, "--cases", env_or("AUV_HOSTILE_CASES", 40usize))?;
             let seed = flag(rest, "--seed", env_or("AUV_HOSTILE_SEED", 1u64))?;
-            let calls = flag(rest, "--calls", 40usize)?;
+            let calls = flag(rest, "--calls", fuzz::DEFAULT_CALLS)?;
             let label = format!("fuzz ({cases} sequences of {calls} calls per FMU from seed {seed})");
             Ok((label, fuzz::run(&fmus, seed, cases, calls, timeout)))
         }

@@ -529,6 +529,109 @@ fn foreign_state_refused(fmu: &Fmu, f: &mut Findings) {
     }
 }
 
+/// A fuzz sequence that once found something, replayed: it must now find
+/// nothing.
+fn fuzz_seed(fmu: &Fmu, f: &mut Findings, seed: u64) {
+    let text = crate::fuzz::sequence(fmu, seed, crate::fuzz::DEFAULT_CALLS);
+    for line in text.lines() {
+        match line.split_once(' ') {
+            Some(("fatal", what)) => f.fatal(format!("fuzz seed {seed}: {what}")),
+            Some(("non-finite", what)) => f.non_finite(format!("fuzz seed {seed}: {what}")),
+            Some(("context", what)) => f.context(format!("fuzz seed {seed}: {what}")),
+            _ => f.wrong(format!("fuzz seed {seed}: {line}")),
+        }
+    }
+}
+
+/// Never written by any FMU: what an importer's uninitialized variable may hold.
+const GARBAGE: usize = 0xdead_beef_0bad_f00d;
+
+/// After a failed call every FMU-state function answers with a status and
+/// follows none of the pointers it is given: null, a never-written slot, a
+/// state pointer that a failed call did not set, the component itself.
+fn state_functions_refuse_bad_pointers(inst: &Inst, f: &mut Findings) {
+    let (api, c) = (inst.fmu.api, inst.c);
+    let garbage = GARBAGE as FmuState;
+    // SAFETY: a live instance; the pointers under test are never dereferenced
+    // by a correct FMU (the buffers passed are valid for their sizes).
+    unsafe {
+        for (what, state) in [
+            ("null", std::ptr::null_mut()),
+            ("never written", garbage),
+            ("the component", c),
+        ] {
+            let mut size = GARBAGE;
+            let s = (api.serialized_fmu_state_size)(c, state, &mut size);
+            expect(
+                f,
+                &format!("fmi2SerializedFMUstateSize({what})"),
+                s,
+                &[ERROR],
+            );
+            if size != 0 {
+                f.wrong(format!(
+                    "a failed fmi2SerializedFMUstateSize({what}) left size = {size:#x}, not 0"
+                ));
+            }
+            let mut buf = [0u8; 16];
+            let s = (api.serialize_fmu_state)(c, state, buf.as_mut_ptr().cast(), buf.len());
+            expect(f, &format!("fmi2SerializeFMUstate({what})"), s, &[ERROR]);
+            let s = (api.set_fmu_state)(c, state);
+            expect(f, &format!("fmi2SetFMUstate({what})"), s, &[ERROR]);
+            let mut slot = state;
+            let s = (api.free_fmu_state)(c, &mut slot);
+            expect(f, &format!("fmi2FreeFMUstate({what})"), s, &[OK, ERROR]);
+            let mut slot = state;
+            let bytes = b"AUVFMI2S not a state";
+            let s = (api.deserialize_fmu_state)(c, bytes.as_ptr().cast(), bytes.len(), &mut slot);
+            expect(
+                f,
+                &format!("fmi2DeSerializeFMUstate into {what}"),
+                s,
+                &[ERROR],
+            );
+            if slot != state {
+                f.wrong(format!(
+                    "a failed fmi2DeSerializeFMUstate changed the {what} slot"
+                ));
+            }
+        }
+        let mut slot = garbage;
+        let s = (api.get_fmu_state)(c, &mut slot);
+        expect(f, "fmi2GetFMUstate into a never-written slot", s, &[ERROR]);
+        if slot != garbage {
+            f.wrong("a failed fmi2GetFMUstate changed the never-written slot");
+        }
+    }
+}
+
+/// Absurd but finite design weights (what fuzz seeds 1519 and 1913 set:
+/// an SVD of NaN panicked, the instance went fmi2Fatal): initialization is
+/// an fmi2Error naming the weights, and everything after it still answers.
+fn absurd_weight(fmu: &Fmu, f: &mut Findings, name: &str, names: &str) {
+    let Some(mut inst) = ready(fmu, f, State::InitializationMode) else {
+        return;
+    };
+    expect(
+        f,
+        &format!("set {name} = 1.7e308"),
+        inst.set_real(name, 1.7e308),
+        &[OK],
+    );
+    // SAFETY: a live instance.
+    let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
+    expect(f, "fmi2ExitInitializationMode", s, &[ERROR]);
+    logged(f, "the refused design", &[names, "1.7e308"]);
+    let (s, _) = inst.get_real("delta_r_cmd");
+    expect(f, "fmi2GetReal afterwards", s, &[ERROR]);
+    state_functions_refuse_bad_pointers(&inst, f);
+    expect(f, "set it back to 1", inst.set_real(name, 1.0), &[OK]);
+    // SAFETY: a live instance.
+    let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
+    expect(f, "fmi2ExitInitializationMode with a sane weight", s, &[OK]);
+    state_functions_refuse_bad_pointers(&inst, f);
+}
+
 /// Every named case.
 pub const CASES: &[Case] = &[
     Case {
@@ -678,6 +781,26 @@ pub const CASES: &[Case] = &[
         name: "foreign_state_pointers_are_refused",
         fmu: "*",
         run: foreign_state_refused,
+    },
+    Case {
+        name: "heading_fuzz_seed_1519",
+        fmu: "HeadingAutopilot",
+        run: |m, f| fuzz_seed(m, f, 1519),
+    },
+    Case {
+        name: "heading_fuzz_seed_1913",
+        fmu: "HeadingAutopilot",
+        run: |m, f| fuzz_seed(m, f, 1913),
+    },
+    Case {
+        name: "heading_absurd_observer_weight_is_an_error_not_fatal",
+        fmu: "HeadingAutopilot",
+        run: |m, f| absurd_weight(m, f, "W_1", "W_1..W_3"),
+    },
+    Case {
+        name: "heading_absurd_lqr_weight_is_an_error_not_fatal",
+        fmu: "HeadingAutopilot",
+        run: |m, f| absurd_weight(m, f, "Q_1", "Q_1..Q_3"),
     },
 ];
 

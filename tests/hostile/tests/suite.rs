@@ -91,6 +91,10 @@ regressions! {
     parameter_outside_its_range_is_refused;
     bad_instance_names_are_logged;
     foreign_state_pointers_are_refused;
+    heading_fuzz_seed_1519;
+    heading_fuzz_seed_1913;
+    heading_absurd_observer_weight_is_an_error_not_fatal;
+    heading_absurd_lqr_weight_is_an_error_not_fatal;
 }
 
 /// Every named case of the runner has a test here.

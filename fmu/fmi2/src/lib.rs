@@ -12,12 +12,14 @@
 //! - [`logger`], [`snapshot`]: logging; FMU state serialization.
 //! - [`pool`]: the FMU states an instance handed out (and frees with it).
 //! - [`sampling`]: the clock of a sampled-data controller inside co-simulation steps.
+//! - [`cache`]: what a model derives from its parameters, kept until one changes.
 //! - [`testing`]: checks each model crate runs in its own tests.
 //!
 //! There is no global state: every instance owns all of its data, so any
 //! number of instances may run on any number of threads.
 
 pub mod abi;
+pub mod cache;
 pub mod description;
 pub mod instance;
 pub mod logger;

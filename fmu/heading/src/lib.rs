@@ -12,6 +12,7 @@
 pub mod variables;
 
 use auv_design::autopilot::heading::{self as design, Design, Model as DesignModel, Spec};
+use fmi2::cache::ByParameters;
 use fmi2::sampling::{SampleClock, Sampled};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
@@ -45,7 +46,9 @@ pub fn design_from_store(store: &Store) -> Result<Design, String> {
 
 #[derive(Clone)]
 pub struct HeadingAutopilot {
-    design: Option<Design>,
+    /// Recomputed only when a parameter changed (initialization runs on every read in
+    /// Initialization Mode).
+    design: ByParameters<Design>,
     /// `[v̂ r̂ ψ̂]`.
     x: [f64; 3],
     u: f64,
@@ -54,7 +57,7 @@ pub struct HeadingAutopilot {
 
 impl HeadingAutopilot {
     fn control(&self, store: &Store) -> f64 {
-        let k = &self.design.as_ref().expect("initialized").k;
+        let k = &self.design.get().expect("initialized").k;
         let e = wrap(self.x[2] - store.real(PSI_REF));
         let u = -(k[0] * self.x[0] + k[1] * self.x[1] + k[2] * e);
         let max = store.real(DELTA_MAX);
@@ -62,7 +65,7 @@ impl HeadingAutopilot {
     }
 
     fn observe(&mut self, store: &Store) {
-        let d = self.design.as_ref().expect("initialized");
+        let d = self.design.get().expect("initialized");
         let x = self.x;
         let er = store.real(YAW_RATE_MEAS) - x[1];
         let ep = wrap(store.real(HEADING_MEAS) - x[2]);
@@ -107,7 +110,7 @@ impl Model for HeadingAutopilot {
 
     fn new(_store: &Store) -> Self {
         HeadingAutopilot {
-            design: None,
+            design: ByParameters::default(),
             x: [0.0; 3],
             u: 0.0,
             clock: SampleClock::default(),
@@ -115,14 +118,15 @@ impl Model for HeadingAutopilot {
     }
 
     fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        let d = design_from_store(store)?;
+        let d = self
+            .design
+            .get_or_try(VARIABLES, store, design_from_store)?;
         for i in 0..3 {
             store.set_real(K_1 + i as Vr, d.k[i]);
             for j in 0..2 {
                 store.set_real(K_1 + 3 + (2 * i + j) as Vr, d.l[i][j]);
             }
         }
-        self.design = Some(d);
         self.x = [0.0, 0.0, store.real(PSI_HAT_START)];
         self.clock = SampleClock::default();
         self.u = 0.0;
@@ -138,8 +142,10 @@ impl Model for HeadingAutopilot {
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
-        if self.design.is_none() {
-            self.design = Some(design_from_store(store)?);
+        // Parameters are fixed after initialization: only a restored instance has no design.
+        if self.design.get().is_none() {
+            self.design
+                .get_or_try(VARIABLES, store, design_from_store)?;
         }
         let ts = store.real(SAMPLE_TIME);
         Ok(Sampled::step(self, store, t, h, ts))

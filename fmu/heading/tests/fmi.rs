@@ -84,3 +84,21 @@ fn bad_parameters_are_refused() {
     let e = p.exit_initialization_mode().unwrap_err().message;
     assert!(e.contains("stabiliz") || e.contains("LQR"), "{e}");
 }
+
+/// The design is kept between reads in Initialization Mode, and a changed parameter is
+/// designed again: the calculated gains follow every change, back and forth.
+#[test]
+fn initialization_mode_reads_follow_the_parameters() {
+    let mut p = instance(&[]);
+    let k3 = get(&mut p, "K_3");
+    assert_eq!(get(&mut p, "K_3").to_bits(), k3.to_bits());
+    set(&mut p, "Q_3", 4.0);
+    let k3_heavier = get(&mut p, "K_3");
+    assert!(k3_heavier.abs() > k3.abs(), "Q_3 = 4: K_3 {k3_heavier} vs {k3}");
+    set(&mut p, "Q_3", 1.0);
+    assert_eq!(get(&mut p, "K_3").to_bits(), k3.to_bits());
+    set(&mut p, "psi_ref", 0.3);
+    assert_eq!(get(&mut p, "K_3").to_bits(), k3.to_bits(), "an input");
+    p.exit_initialization_mode().unwrap();
+    assert_eq!(get(&mut p, "K_3").to_bits(), k3.to_bits());
+}

@@ -52,4 +52,4 @@ pub use place::{
 pub use riccati::{care, care_residual, dare, dare_residual, dlqr, lqr, Lqr, RiccatiError};
 pub use ss::StateSpace;
 pub use tf::{ss2tf, TransferFunction};
-pub use zoh::{expm, zoh, ZohError};
+pub use zoh::{expm, zoh, ZohCache, ZohError};

@@ -171,9 +171,106 @@ pub fn zoh(
     ))
 }
 
+/// The ZOHs of the last few distinct step sizes, each kept for its exact `h` (its bits), in
+/// whatever form the caller steps with (`(Ad, Bd)` matrices, fixed-size arrays for a hot loop).
+///
+/// The FMI layer hands a model `h` as the difference of two communication times `t0 + n·h`,
+/// so a master's fixed step arrives as a handful of values a few ulps apart (16 distinct ones
+/// over a 200 s run at 0.01 s, a few at a time as t grows). A cache of the last step alone
+/// missed on most steps and recomputed the matrix exponential every time. Since every entry
+/// is the ZOH of exactly its `h`, results are bit for bit those of computing it each step.
+#[derive(Clone, Debug)]
+pub struct ZohCache<T> {
+    entries: Vec<(u64, T)>,
+    /// The slot the next new step size replaces once the cache is full.
+    next: usize,
+}
+
+impl<T> Default for ZohCache<T> {
+    fn default() -> Self {
+        ZohCache {
+            entries: Vec::new(),
+            next: 0,
+        }
+    }
+}
+
+impl<T> ZohCache<T> {
+    /// Distinct step sizes kept.
+    pub const SIZE: usize = 8;
+
+    /// The slot holding the entry for exactly `h`, built by `make(h)` if it is not there; an
+    /// error (e.g. the exponential overflows at a huge `h`) leaves the cache as it was.
+    pub fn prepare(
+        &mut self,
+        h: f64,
+        make: impl FnOnce(f64) -> Result<T, ZohError>,
+    ) -> Result<usize, ZohError> {
+        let bits = h.to_bits();
+        if let Some(i) = self.entries.iter().position(|(b, _)| *b == bits) {
+            return Ok(i);
+        }
+        let entry = (bits, make(h)?);
+        if self.entries.len() < Self::SIZE {
+            self.entries.push(entry);
+            Ok(self.entries.len() - 1)
+        } else {
+            let i = self.next;
+            self.entries[i] = entry;
+            self.next = (i + 1) % Self::SIZE;
+            Ok(i)
+        }
+    }
+
+    /// The entry in `slot` (from [`ZohCache::prepare`]).
+    pub fn entry(&self, slot: usize) -> &T {
+        &self.entries[slot].1
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_cache_keeps_each_exact_step_and_replaces_the_oldest() {
+        let mut cache = ZohCache::default();
+        let mut built = Vec::new();
+        let mut get = |cache: &mut ZohCache<f64>, h: f64| {
+            let slot = cache
+                .prepare(h, |h| {
+                    built.push(h);
+                    Ok(h * 2.0)
+                })
+                .unwrap();
+            *cache.entry(slot)
+        };
+        let h = 0.01f64;
+        let near = f64::from_bits(h.to_bits() + 1);
+        assert_eq!(get(&mut cache, h), 0.02);
+        assert_eq!(get(&mut cache, near), near * 2.0);
+        assert_eq!(get(&mut cache, h), 0.02);
+        let size = ZohCache::<f64>::SIZE;
+        for k in 2..size {
+            get(&mut cache, k as f64);
+        }
+        get(&mut cache, h);
+        get(&mut cache, 100.0);
+        get(&mut cache, near);
+        get(&mut cache, h);
+        assert_eq!(
+            built,
+            [
+                &[h, near][..],
+                &(2..size).map(|k| k as f64).collect::<Vec<_>>(),
+                &[100.0, h]
+            ]
+            .concat(),
+            "each exact h built once, until the oldest (h) is replaced when full"
+        );
+        let failed = cache.prepare(1e9, |_| Err(ZohError::NotFinite));
+        assert_eq!(failed, Err(ZohError::NotFinite));
+    }
 
     #[test]
     fn degenerate_input_gives_an_error_or_the_exact_limit_never_a_panic() {

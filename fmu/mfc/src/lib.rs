@@ -38,7 +38,7 @@ pub mod variables;
 use std::sync::Arc;
 
 use auv_design::mfc::{self, Composite, Design, Params, NP, NU};
-use auv_design::{zoh, DMatrix, ZohError};
+use auv_design::{zoh, DMatrix, ZohCache, ZohError};
 use fmi2::variables::{vr_by_name, Kind};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use maneuver::{ModelData, Phase, Run, Settings};
@@ -62,57 +62,14 @@ struct Designed {
 /// composite's model states and commands (the leading `n × n` and `n × m` blocks).
 #[derive(Clone)]
 struct Zoh {
-    h: f64,
     ad: [[f64; NP]; NP],
     bd: [[f64; NU]; NP],
-}
-
-/// The ZOHs of the last few distinct step sizes.
-///
-/// The layer hands the model `h` as the difference of two communication times `t0 + n·h`,
-/// so a fixed step arrives as a handful of values a few ulps apart (16 distinct ones over a
-/// 200 s run at 0.01 s, a few at a time as t grows). A cache of the last step alone missed on
-/// most steps and recomputed the matrix exponential every time: that was most of this FMU's
-/// cost per step. The ZOH of each exact `h` is kept, so the results do not change.
-#[derive(Clone, Default)]
-struct ZohCache {
-    entries: Vec<Zoh>,
-    /// The slot the next new step size replaces once the cache is full.
-    next: usize,
-}
-
-impl ZohCache {
-    const SIZE: usize = 8;
-
-    /// The slot holding the ZOH of `model` at exactly `h`, computed if it is not there; an
-    /// error (e.g. the exponential overflows at a huge `h`) leaves the cache as it was.
-    fn prepare(&mut self, model: &auv_design::Linearization, h: f64) -> Result<usize, ZohError> {
-        let i = match self
-            .entries
-            .iter()
-            .position(|z| z.h.to_bits() == h.to_bits())
-        {
-            Some(i) => i,
-            None if self.entries.len() < Self::SIZE => {
-                self.entries.push(Zoh::new(model, h)?);
-                self.entries.len() - 1
-            }
-            None => {
-                let i = self.next;
-                self.entries[i] = Zoh::new(model, h)?;
-                self.next = (i + 1) % Self::SIZE;
-                i
-            }
-        };
-        Ok(i)
-    }
 }
 
 impl Zoh {
     fn new(model: &auv_design::Linearization, h: f64) -> Result<Zoh, ZohError> {
         let (ad, bd) = zoh(&model.a, &model.b, h)?;
         let mut z = Zoh {
-            h,
             ad: [[0.0; NP]; NP],
             bd: [[0.0; NU]; NP],
         };
@@ -144,7 +101,7 @@ impl Zoh {
 pub struct Mfc {
     designed: Option<Arc<Designed>>,
     /// ZOHs of the model at the communication steps seen.
-    zoh: ZohCache,
+    zoh: ZohCache<Zoh>,
     /// The reference model's state: `w q z θ` (19-state design) or all 12 states (30); the
     /// rest is zero.
     xm: [f64; NP],
@@ -439,7 +396,7 @@ impl Model for Mfc {
         }
         // Before anything changes: a step whose ZOH overflows is refused.
         let d = Arc::clone(self.designed.as_ref().expect("designed above"));
-        let slot = match self.zoh.prepare(&d.design.model, h) {
+        let slot = match self.zoh.prepare(h, |h| Zoh::new(&d.design.model, h)) {
             Ok(slot) => slot,
             Err(e) => {
                 return Ok(Step::Discard {
@@ -469,7 +426,7 @@ impl Model for Mfc {
             self.um = self.commands(store);
         }
         let (composite, u) = (self.composite(), self.model_commands());
-        self.xm = self.zoh.entries[slot].step(composite, &self.xm, &u);
+        self.xm = self.zoh.entry(slot).step(composite, &self.xm, &u);
         let before = self.run.map(|r| r.phase);
         self.um = self.commands(store);
         if let Some(r) = &self.run {

@@ -5,7 +5,9 @@
 //! * `mode = 1`, continuous: `x' = A x + B u`, `y = C x + D u`. Each communication step of
 //!   length `h` is the exact zero-order-hold solution `x ← Ad x + Bd u` with
 //!   `(Ad, Bd) = auv_design::zoh(A, B, h)` (inputs are held over a step, as the master does);
-//!   `(Ad, Bd)` is cached for the last `h`, so a fixed step costs one exponential per run.
+//!   `(Ad, Bd)` is kept for each exact `h` of the last few ([`auv_design::ZohCache`]: a fixed
+//!   step arrives as a handful of values ulps apart), so a fixed step costs a few exponentials
+//!   per run.
 //! * `mode = 2`, discrete: `x[k+1] = A x[k] + B u[k]`, `y[k] = C x[k] + D u[k]`, with sample time
 //!   `Ts`. The samples are the multiples of `Ts`; a communication step from `t` to `t + h`
 //!   performs one update for each sample instant in `(t, t + h]` (with `h = Ts`: one update per
@@ -30,7 +32,7 @@
 
 pub mod variables;
 
-use auv_design::{zoh, DMatrix, DVector};
+use auv_design::{zoh, DMatrix, DVector, ZohCache};
 use fmi2::sampling::{self, MAX_SAMPLES_PER_STEP};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
@@ -38,8 +40,8 @@ use variables::*;
 /// Continuous or discrete, with what each needs.
 #[derive(Clone, Debug)]
 enum Mode {
-    /// The ZOH matrices for the last step size (its bits), if any.
-    Continuous(Option<(u64, DMatrix<f64>, DMatrix<f64>)>),
+    /// The ZOH matrices `(Ad, Bd)` of the last few step sizes.
+    Continuous(ZohCache<(DMatrix<f64>, DMatrix<f64>)>),
     /// Sample time [s].
     Discrete(f64),
 }
@@ -90,7 +92,7 @@ impl System {
         let nu = size(store, NU, MAX_U)?;
         let ny = size(store, NY, MAX_Y)?;
         let mode = match store.integer(MODE) {
-            1 => Mode::Continuous(None),
+            1 => Mode::Continuous(ZohCache::default()),
             2 => Mode::Discrete(
                 sampling::sample_time("Ts", store.real(TS))
                     .map_err(|e| format!("{e} in the discrete mode"))?,
@@ -204,21 +206,18 @@ impl Model for StateSpace {
         let mut x = system.state(store);
         match &mut system.mode {
             Mode::Continuous(cache) => {
-                let fresh = !matches!(cache, Some((bits, _, _)) if *bits == h.to_bits());
-                if fresh {
-                    match zoh(&system.a, &system.b, h) {
-                        Ok((ad, bd)) => *cache = Some((h.to_bits(), ad, bd)),
-                        Err(e) => {
-                            return Ok(Step::Discard {
-                                reached: t,
-                                reason: format!(
-                                    "the ZOH of (A, B) over a communication step of h = {h} s: {e}: use a shorter step"
-                                ),
-                            })
-                        }
+                let slot = match cache.prepare(h, |h| zoh(&system.a, &system.b, h)) {
+                    Ok(slot) => slot,
+                    Err(e) => {
+                        return Ok(Step::Discard {
+                            reached: t,
+                            reason: format!(
+                                "the ZOH of (A, B) over a communication step of h = {h} s: {e}: use a shorter step"
+                            ),
+                        })
                     }
-                }
-                let (_, ad, bd) = cache.as_ref().expect("filled above");
+                };
+                let (ad, bd) = cache.entry(slot);
                 x = ad * x + bd * &u;
             }
             Mode::Discrete(ts) => {

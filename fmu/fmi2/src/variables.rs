@@ -386,28 +386,42 @@ impl Store {
 
     /// The real at `vr`. The table fixes the kinds, so a mismatch is a bug in
     /// the model (and is caught at the ABI as fmi2Fatal).
+    ///
+    /// The accessors are `#[inline]` (models call them across the crate
+    /// boundary tens of times per step) with the mismatch out of line.
+    #[inline]
     pub fn real(&self, vr: Vr) -> f64 {
         match self.values[vr as usize] {
             Value::Real(x) => x,
-            ref other => panic!("value reference {vr} is not a Real: {other:?}"),
+            ref other => wrong_kind(vr, "a Real", other),
         }
     }
+    #[inline]
     pub fn set_real(&mut self, vr: Vr, x: f64) {
         match &mut self.values[vr as usize] {
             Value::Real(slot) => *slot = x,
-            other => panic!("value reference {vr} is not a Real: {other:?}"),
+            other => wrong_kind(vr, "a Real", other),
         }
     }
+    #[inline]
     pub fn integer(&self, vr: Vr) -> i32 {
         match self.values[vr as usize] {
             Value::Integer(x) => x,
-            ref other => panic!("value reference {vr} is not an Integer: {other:?}"),
+            ref other => wrong_kind(vr, "an Integer", other),
         }
     }
+    #[inline]
     pub fn boolean(&self, vr: Vr) -> bool {
         match self.values[vr as usize] {
             Value::Boolean(x) => x,
-            ref other => panic!("value reference {vr} is not a Boolean: {other:?}"),
+            ref other => wrong_kind(vr, "a Boolean", other),
         }
     }
+}
+
+/// A model read a value reference as the wrong kind: a bug in the model.
+#[cold]
+#[inline(never)]
+fn wrong_kind(vr: Vr, kind: &str, found: &Value) -> ! {
+    panic!("value reference {vr} is not {kind}: {found:?}")
 }

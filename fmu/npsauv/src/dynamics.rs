@@ -252,10 +252,18 @@ impl Plant {
         let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
         let (phi, theta, psi) = (x[ix::PHI], x[ix::THETA], x[ix::PSI]);
 
-        // Ocean current, flowing towards `current_direction`, seen in BODY.
-        let beta = inp.current_direction - psi;
-        let u_c = inp.current_speed * beta.cos();
-        let v_c = inp.current_speed * beta.sin();
+        // Ocean current, flowing towards `current_direction`, seen in BODY. Without a
+        // horizontal current (the usual case) its two trigonometric calls are skipped: the
+        // components are zero either way (up to the sign of a zero).
+        let (u_c, v_c) = if inp.current_speed.is_zero() {
+            (S::cst(0.0), S::cst(0.0))
+        } else {
+            let beta = inp.current_direction - psi;
+            (
+                inp.current_speed * beta.cos(),
+                inp.current_speed * beta.sin(),
+            )
+        };
         let w_c = inp.current_w;
         let (ur, vr, wr) = (u - u_c, v - v_c, w - w_c);
 

@@ -30,6 +30,9 @@ pub trait Real:
     fn cos(self) -> Self;
     fn tan(self) -> Self;
     fn abs(self) -> Self;
+    /// Exactly zero, derivative included: whatever it multiplies vanishes, so the
+    /// equations may skip computing that factor.
+    fn is_zero(self) -> bool;
     /// Clamp to `[-limit, limit]`; outside the band the derivative is zero.
     fn saturate(self, limit: f64) -> Self {
         let v = self.value();
@@ -64,6 +67,9 @@ impl Real for f64 {
     }
     fn abs(self) -> Self {
         f64::abs(self)
+    }
+    fn is_zero(self) -> bool {
+        self == 0.0
     }
 }
 
@@ -177,5 +183,8 @@ impl Real for Dual {
     }
     fn abs(self) -> Self {
         Dual::new(self.v.abs(), self.d * sign(self.v))
+    }
+    fn is_zero(self) -> bool {
+        self.v == 0.0 && self.d == 0.0
     }
 }

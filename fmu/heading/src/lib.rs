@@ -117,10 +117,18 @@ impl Model for HeadingAutopilot {
         }
     }
 
-    fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        let d = self
-            .design
-            .get_or_try(VARIABLES, store, design_from_store)?;
+    fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
+        let mut designed = false;
+        let d = self.design.get_or_try(VARIABLES, store, |store| {
+            designed = true;
+            design_from_store(store)
+        })?;
+        if designed {
+            log.event(&format!(
+                "HeadingAutopilot designed: K = {:?}, L = {:?}",
+                d.k, d.l
+            ));
+        }
         for i in 0..3 {
             store.set_real(K_1 + i as Vr, d.k[i]);
             for j in 0..2 {

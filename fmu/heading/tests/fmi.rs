@@ -94,7 +94,10 @@ fn initialization_mode_reads_follow_the_parameters() {
     assert_eq!(get(&mut p, "K_3").to_bits(), k3.to_bits());
     set(&mut p, "Q_3", 4.0);
     let k3_heavier = get(&mut p, "K_3");
-    assert!(k3_heavier.abs() > k3.abs(), "Q_3 = 4: K_3 {k3_heavier} vs {k3}");
+    assert!(
+        k3_heavier.abs() > k3.abs(),
+        "Q_3 = 4: K_3 {k3_heavier} vs {k3}"
+    );
     set(&mut p, "Q_3", 1.0);
     assert_eq!(get(&mut p, "K_3").to_bits(), k3.to_bits());
     set(&mut p, "psi_ref", 0.3);

@@ -632,6 +632,54 @@ fn absurd_weight(fmu: &Fmu, f: &mut Findings, name: &str, names: &str) {
     state_functions_refuse_bad_pointers(&inst, f);
 }
 
+/// In Initialization Mode every read re-runs the initialization; the design
+/// (ZOH and two DAREs) runs only when a parameter changed: one
+/// "HeadingAutopilot designed" event per parameter set (logEvents on).
+fn heading_designs_once_per_parameter_set(fmu: &Fmu, f: &mut Findings) {
+    let Some(mut inst) = ready(fmu, f, State::InitializationMode) else {
+        return;
+    };
+    // SAFETY: a live instance; no categories means all of them.
+    let s = unsafe { (fmu.api.set_debug_logging)(inst.c, 1, 0, std::ptr::null()) };
+    expect(f, "fmi2SetDebugLogging(on)", s, &[OK]);
+    let designs = || {
+        log_lines()
+            .iter()
+            .filter(|l| l.contains("HeadingAutopilot designed"))
+            .count()
+    };
+    let read = |inst: &mut Inst, f: &mut Findings, times: usize| {
+        for _ in 0..times {
+            expect(f, "fmi2GetReal(K_3)", inst.get_real("K_3").0, &[OK]);
+        }
+    };
+    read(&mut inst, f, 10);
+    if designs() != 1 {
+        f.wrong(format!(
+            "10 reads in Initialization Mode ran {} designs, not 1",
+            designs()
+        ));
+    }
+    expect(f, "set Q_3 = 4", inst.set_real("Q_3", 4.0), &[OK]);
+    read(&mut inst, f, 5);
+    expect(
+        f,
+        "set psi_ref = 0.3 (an input)",
+        inst.set_real("psi_ref", 0.3),
+        &[OK],
+    );
+    read(&mut inst, f, 5);
+    // SAFETY: a live instance.
+    let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
+    expect(f, "fmi2ExitInitializationMode", s, &[OK]);
+    if designs() != 2 {
+        f.wrong(format!(
+            "one parameter change ran {} designs in all, not 2",
+            designs()
+        ));
+    }
+}
+
 /// Every named case.
 pub const CASES: &[Case] = &[
     Case {
@@ -781,6 +829,11 @@ pub const CASES: &[Case] = &[
         name: "foreign_state_pointers_are_refused",
         fmu: "*",
         run: foreign_state_refused,
+    },
+    Case {
+        name: "heading_designs_once_per_parameter_set",
+        fmu: "HeadingAutopilot",
+        run: heading_designs_once_per_parameter_set,
     },
     Case {
         name: "heading_fuzz_seed_1519",

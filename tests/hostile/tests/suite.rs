@@ -91,6 +91,7 @@ regressions! {
     parameter_outside_its_range_is_refused;
     bad_instance_names_are_logged;
     foreign_state_pointers_are_refused;
+    heading_designs_once_per_parameter_set;
     heading_fuzz_seed_1519;
     heading_fuzz_seed_1913;
     heading_absurd_observer_weight_is_an_error_not_fatal;

@@ -258,7 +258,12 @@ impl Model for LqgAutopilot {
         h: f64,
         _log: &Logger,
     ) -> Result<Step, String> {
-        self.ensure_designed(store)?;
+        // Parameters are fixed after initialization (none is tunable): only an instance
+        // restored from serialized FMU state arrives here without a design. Re-keying the
+        // design on every step (collecting every parameter) was most of the step's cost.
+        if self.designed.is_none() {
+            self.ensure_designed(store)?;
+        }
         let ts = store.real(SAMPLE_TIME);
         Ok(Sampled::step(self, store, t, h, ts))
     }

@@ -703,6 +703,11 @@ pub const CASES: &[Case] = &[
         run: |m, f| huge_step(m, f, &[], 1e300),
     },
     Case {
+        name: "pid_step_of_1e6_is_refused",
+        fmu: "PidAutopilot",
+        run: |m, f| huge_step(m, f, &[], 1e6),
+    },
+    Case {
         name: "mfc_huge_step_is_refused",
         fmu: "ModelFollowingAutopilot",
         run: |m, f| huge_step(m, f, &[], 1.7e308),

@@ -71,6 +71,7 @@ regressions! {
     plant_tiny_internal_step_is_refused;
     plant_zero_speed_huge_step_is_refused;
     pid_huge_step_is_refused;
+    pid_step_of_1e6_is_refused;
     mfc_huge_step_is_refused;
     statespace_tiny_sample_time_is_refused;
     statespace_subprecision_step_is_not_fatal;

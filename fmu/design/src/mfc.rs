@@ -453,44 +453,18 @@ impl Design {
     }
 }
 
-fn composite(
+/// Seed 000 eq. 4.26: the composite of the plant `lin` (its 12 states, or fewer selected), the
+/// pitch-plane reference `model` and the three plane commands, `A = [[A_p, 0, 0], [0, A_m, B_m],
+/// [0, 0, 0]]`, `B = [B_p; 0; 0]` (with `deviation`, `B_p S` in the plant rows' `u_m` columns),
+/// `Q` the Table 1 error weights `w (x_p − x_m)²` on `w q z θ`, `R = diag(Table 2)`.
+pub fn composite(
     lin: &Linearization,
     model: &Linearization,
     w: &Weights,
     deviation: bool,
 ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let np = lin.a.nrows();
-    let n = np + NM + NC;
-    let mut a = DMatrix::<f64>::zeros(n, n);
-    a.view_mut((0, 0), (np, np)).copy_from(&lin.a);
-    a.view_mut((np, np), (NM, NM)).copy_from(&model.a);
-    a.view_mut((np, np + NM), (NM, NC)).copy_from(&model.b);
-    let mut b = DMatrix::<f64>::zeros(n, NU);
-    b.view_mut((0, 0), (np, NU)).copy_from(&lin.b);
-    if deviation {
-        // u_p = S u_m + v: the model commands drive the plant planes directly.
-        let bs = lin.b.select_columns(&PITCH_INPUTS);
-        a.view_mut((0, np + NM), (np, NC)).copy_from(&bs);
-    }
-    let pairs = [
-        ("w", w.w, 0),
-        ("q", w.q, 1),
-        ("z", w.z, 2),
-        ("theta", w.theta, 3),
-    ];
-    let mut q = DMatrix::<f64>::zeros(n, n);
-    for (name, wt, m) in pairs {
-        let p = lin
-            .states
-            .iter()
-            .position(|s| s.name == name)
-            .expect("pitch-plane state in the plant");
-        let m = np + m;
-        q[(p, p)] += wt;
-        q[(m, m)] += wt;
-        q[(p, m)] -= wt;
-        q[(m, p)] -= wt;
-    }
+    let pairs = [("w", w.w), ("q", w.q), ("z", w.z), ("theta", w.theta)];
+    let (a, b, q) = composite_of(lin, model, &PITCH_INPUTS, &pairs, deviation);
     let r = DMatrix::from_diagonal(&DVector::from_column_slice(&w.r));
     (a, b, q, r)
 }
@@ -504,6 +478,20 @@ fn check_weights(states: &[(&str, f64)], inputs: &[f64]) -> Result<(), String> {
         return Err(format!("input weight {r} must be positive"));
     }
     Ok(())
+}
+
+/// The relative CARE residual of the plant rows of a composite `(a, b, q, r)` at `p`: the
+/// equations that determine `K` (the plant coordinates span the controllable subspace), scaled by
+/// the terms that cancel in them, `‖Q‖ + 2‖A‖‖P‖ + ‖B R⁻¹ Bᵀ‖‖P‖²` (Frobenius norms).
+pub fn plant_rows_residual(
+    (a, b, q, r): (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>),
+    p: &DMatrix<f64>,
+) -> Result<f64, String> {
+    let res = care_residual_matrix(a, b, q, r, p);
+    let rinv = r.clone().try_inverse().ok_or("R is singular")?;
+    let g = b * &rinv * b.transpose();
+    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
+    Ok(res.rows(0, NP).norm() / scale)
 }
 
 /// A reduced LQR solution put back into the full `n`-state composite.
@@ -538,11 +526,7 @@ fn embed(
             p[(map(i), map(j))] = s.p[(i, j)];
         }
     }
-    let res = care_residual_matrix(a, b, q, r, &p);
-    let rinv = r.clone().try_inverse().ok_or("R is singular")?;
-    let g = b * &rinv * b.transpose();
-    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
-    let residual = res.rows(0, NP).norm() / scale;
+    let residual = plant_rows_residual((a, b, q, r), &p)?;
     let k3 = k.columns(0, NP).into_owned();
     let by_real_part =
         |x: &Complex<f64>, y: &Complex<f64>| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im));
@@ -594,11 +578,36 @@ fn design19(
             i + FREE.len()
         }
     };
-    let e = embed(&s, map, N, (&a, &b, &q, &r), &full)?;
+    finish(
+        Composite::Pitch19,
+        full,
+        model,
+        (a, b, q, r),
+        &s,
+        map,
+        penalty,
+    )
+}
+
+/// The design of `composite` from its matrices `(a, b, q, r)` and the LQR `s` of the reduced
+/// composite (`map` takes a reduced index to the full one): `K` embedded and checked there, the
+/// model and the applied loop checked.
+fn finish(
+    composite: Composite,
+    plant: Linearization,
+    model: Linearization,
+    (a, b, q, r): (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>),
+    s: &Lqr,
+    map: impl Fn(usize) -> usize,
+    penalty: Penalty,
+) -> Result<Design, String> {
+    let e = embed(s, map, composite.states(), (&a, &b, &q, &r), &plant)?;
     let (model_max_real_part, applied_max_real_part) =
-        check_loops(&full, &model, &e.k, Composite::Pitch19)?;
+        check_loops(&plant, &model, &e.k, composite)?;
     Ok(Design {
-        plant: full,
+        pitch_model: plant.pitch_plane(),
+        model,
+        plant,
         a,
         b,
         q,
@@ -609,9 +618,7 @@ fn design19(
         plant_poles: e.plant_poles,
         composite_poles: e.composite_poles,
         penalty,
-        composite: Composite::Pitch19,
-        pitch_model: model.clone(),
-        model,
+        composite,
         model_max_real_part,
         applied_max_real_part,
     })
@@ -656,12 +663,15 @@ impl ExtraWeights {
     }
 }
 
-/// The composite of `lin` (plant), `model` (same states as the plant: the full reference model)
-/// and the six model commands, with the tracking error `Σ w (x_p − x_m)²` over `pairs`
-/// (state name, weight).
-fn composite_full(
+/// The composite of the plant `lin`, a reference `model` and its commands `u_m` (the plant inputs
+/// `commands`, one per column of `B_m`): `A = [[A_p, 0, 0], [0, A_m, B_m], [0, 0, 0]]`,
+/// `B = [B_p; 0; 0]`; with `deviation` (`u_p = S u_m + v`) each model command also drives the
+/// plant input it names (`B_p S` in the plant rows' `u_m` columns). `Q` is the tracking error
+/// `Σ w (x_p − x_m)²` over `pairs` (state name, weight) for the states both have.
+fn composite_of(
     lin: &Linearization,
     model: &Linearization,
+    commands: &[usize],
     pairs: &[(&str, f64)],
     deviation: bool,
 ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
@@ -674,8 +684,8 @@ fn composite_full(
     let mut b = DMatrix::<f64>::zeros(n, NU);
     b.view_mut((0, 0), (np, NU)).copy_from(&lin.b);
     if deviation {
-        // u_p = u_m + v: every model command drives the plant input it names.
-        a.view_mut((0, np + nm), (np, nc)).copy_from(&lin.b);
+        let bs = lin.b.select_columns(commands);
+        a.view_mut((0, np + nm), (np, nc)).copy_from(&bs);
     }
     let mut q = DMatrix::<f64>::zeros(n, n);
     for &(name, wt) in pairs {
@@ -723,12 +733,12 @@ fn design30(
     check_weights(&pairs, &weights.r)?;
     let full = linearize(plant, speed).map_err(|e| e.to_string())?;
     let all_inputs: Vec<usize> = (0..NU).collect();
-    let (a, b, q) = composite_full(&full, &full, &pairs, deviation);
+    let (a, b, q) = composite_of(&full, &full, &all_inputs, &pairs, deviation);
     let r = DMatrix::from_diagonal(&DVector::from_column_slice(&weights.r));
 
     let keep: Vec<usize> = (0..NP).filter(|j| !FREE.contains(j)).collect();
     let reduced = full.select(&keep, &all_inputs);
-    let (a24, b24, q24) = composite_full(&reduced, &reduced, &pairs, deviation);
+    let (a24, b24, q24) = composite_of(&reduced, &reduced, &all_inputs, &pairs, deviation);
     let s = lqr(&a24, &b24, &q24, &r).map_err(|e| format!("LQR on the 30-state composite: {e}"))?;
 
     // Embed: 24-state indices → 30-state (zero rows/columns at plant and model x y ψ).
@@ -742,25 +752,13 @@ fn design30(
             i - 2 * nk + 2 * NP
         }
     };
-    let e = embed(&s, map, N30, (&a, &b, &q, &r), &full)?;
-    let (model_max_real_part, applied_max_real_part) =
-        check_loops(&full, &full, &e.k, Composite::Full30)?;
-    Ok(Design {
-        pitch_model: full.pitch_plane(),
-        model: full.clone(),
-        plant: full,
-        a,
-        b,
-        q,
-        r,
-        k: e.k,
-        residual: s.residual,
-        residual19: e.residual,
-        plant_poles: e.plant_poles,
-        composite_poles: e.composite_poles,
+    finish(
+        Composite::Full30,
+        full.clone(),
+        full,
+        (a, b, q, r),
+        &s,
+        map,
         penalty,
-        composite: Composite::Full30,
-        model_max_real_part,
-        applied_max_real_part,
-    })
+    )
 }

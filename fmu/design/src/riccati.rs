@@ -311,7 +311,7 @@ pub fn care_residual(
     r: &DMatrix<f64>,
     p: &DMatrix<f64>,
 ) -> f64 {
-    fro(&care_residual_matrix(a, b, q, r, p)) / care_scale(a, b, q, r, p)
+    Time::Continuous.residual_rel(a, b, q, r, p)
 }
 
 /// `Aᵀ P A − P − Aᵀ P B (R + Bᵀ P B)⁻¹ Bᵀ P A + Q`.
@@ -357,7 +357,7 @@ pub fn dare_residual(
     r: &DMatrix<f64>,
     p: &DMatrix<f64>,
 ) -> f64 {
-    fro(&dare_residual_matrix(a, b, q, r, p)) / dare_scale(a, b, q, r, p)
+    Time::Discrete.residual_rel(a, b, q, r, p)
 }
 
 /// The doubling iteration on a pencil in standard symplectic form
@@ -452,33 +452,25 @@ impl Time {
         }
     }
 
-    /// The Riccati residual matrix ([`care_residual_matrix`], [`dare_residual_matrix`]).
-    fn residual_matrix(
+    /// The Riccati residual matrix ([`care_residual_matrix`], [`dare_residual_matrix`]) and the
+    /// size of the terms that cancel in it (the relative residual's divisor).
+    fn residual(
         self,
         a: &DMatrix<f64>,
         b: &DMatrix<f64>,
         q: &DMatrix<f64>,
         r: &DMatrix<f64>,
         p: &DMatrix<f64>,
-    ) -> DMatrix<f64> {
+    ) -> (DMatrix<f64>, f64) {
         match self {
-            Time::Continuous => care_residual_matrix(a, b, q, r, p),
-            Time::Discrete => dare_residual_matrix(a, b, q, r, p),
-        }
-    }
-
-    /// The size of the terms that cancel in the residual (the relative residual's divisor).
-    fn residual_scale(
-        self,
-        a: &DMatrix<f64>,
-        b: &DMatrix<f64>,
-        q: &DMatrix<f64>,
-        r: &DMatrix<f64>,
-        p: &DMatrix<f64>,
-    ) -> f64 {
-        match self {
-            Time::Continuous => care_scale(a, b, q, r, p),
-            Time::Discrete => dare_scale(a, b, q, r, p),
+            Time::Continuous => (
+                care_residual_matrix(a, b, q, r, p),
+                care_scale(a, b, q, r, p),
+            ),
+            Time::Discrete => (
+                dare_residual_matrix(a, b, q, r, p),
+                dare_scale(a, b, q, r, p),
+            ),
         }
     }
 
@@ -491,7 +483,8 @@ impl Time {
         r: &DMatrix<f64>,
         p: &DMatrix<f64>,
     ) -> f64 {
-        fro(&self.residual_matrix(a, b, q, r, p)) / self.residual_scale(a, b, q, r, p)
+        let (m, scale) = self.residual(a, b, q, r, p);
+        fro(&m) / scale
     }
 
     /// Worst pole of `f`: max real part (continuous) or max modulus (discrete).
@@ -865,8 +858,7 @@ fn accepted_residual(
     r: &DMatrix<f64>,
     p: &DMatrix<f64>,
 ) -> Result<(bool, f64), RiccatiError> {
-    let res_m = t.residual_matrix(a, b, q, r, p);
-    let scale = t.residual_scale(a, b, q, r, p);
+    let (res_m, scale) = t.residual(a, b, q, r, p);
     let full = fro(&res_m) / scale;
     let complete = full <= ACCEPT_RESIDUAL;
     let residual = if complete {
@@ -949,8 +941,7 @@ pub fn care(
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<DMatrix<f64>, RiccatiError> {
-    let s = lqr(a, b, q, r)?;
-    finish(s, Time::Continuous, a, b, q, r)
+    solution(Time::Continuous, a, b, q, r)
 }
 
 /// Solution `P` of the DARE; see [`care`].
@@ -960,18 +951,18 @@ pub fn dare(
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<DMatrix<f64>, RiccatiError> {
-    let s = dlqr(a, b, q, r)?;
-    finish(s, Time::Discrete, a, b, q, r)
+    solution(Time::Discrete, a, b, q, r)
 }
 
-fn finish(
-    s: Lqr,
+/// `P` of the LQR problem when it solves the whole Riccati equation ([`Lqr::complete`]).
+fn solution(
     t: Time,
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<DMatrix<f64>, RiccatiError> {
+    let s = solve(t, a, b, q, r)?;
     if s.complete {
         Ok(s.p)
     } else {

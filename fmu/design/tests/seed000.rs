@@ -25,50 +25,24 @@
 //! directly; the 16-state problem without `x y ψ`, embedded, is the cross-check.
 
 use auv_design::linearize::{linearize, Linearization};
-use auv_design::riccati::care_residual_matrix;
+use auv_design::mfc::{self, Weights, FREE, NC, NM};
 use auv_design::{eigenvalues, lqr, DMatrix, DVector};
 use npsauv::{ix, Actuators, Plant, Vehicle};
-
-const NM: usize = 4;
-const NC: usize = 3;
-/// The unweighted, unobservable plant integrators.
-const FREE: [usize; 3] = [ix::X, ix::Y, ix::PSI];
 
 fn baseline() -> Linearization {
     let plant = Plant::new(Vehicle::nps_auv_ii(), Actuators::default()).unwrap();
     linearize(&plant, 1.83).unwrap()
 }
 
-/// Eq. 4.26 with Table 1-2 weights for the plant `lin` (12 states, or fewer selected).
+/// Eq. 4.26 with Table 1-2 weights as printed for the plant `lin` (12 states, or fewer
+/// selected): the library's composite.
 fn composite(lin: &Linearization) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let model = baseline().pitch_plane();
-    let np = lin.a.nrows();
-    let n = np + NM + NC;
-    let mut a = DMatrix::<f64>::zeros(n, n);
-    a.view_mut((0, 0), (np, np)).copy_from(&lin.a);
-    a.view_mut((np, np), (NM, NM)).copy_from(&model.a);
-    a.view_mut((np, np + NM), (NM, NC)).copy_from(&model.b);
-    let mut b = DMatrix::<f64>::zeros(n, 6);
-    b.view_mut((0, 0), (np, 6)).copy_from(&lin.b);
-    // Table 1 (1-based indices of the 19-state composite): plant state, model state, weight.
-    let table1 = [(3, 13, 1.0), (5, 14, 0.6), (9, 15, 60.0), (11, 16, 2.5)];
-    let mut q = DMatrix::<f64>::zeros(n, n);
-    for (p, m, w) in table1 {
-        let name = baseline().states[p - 1].name;
-        assert_eq!(
-            name,
-            model.states[m - 13].name,
-            "Table 1 pairs plant and model states"
-        );
-        let p = lin.states.iter().position(|s| s.name == name).unwrap();
-        let m = np + m - 13;
-        q[(p, p)] = w;
-        q[(m, m)] = w;
-        q[(p, m)] = -w;
-        q[(m, p)] = -w;
-    }
-    let r = DMatrix::from_diagonal(&DVector::from_column_slice(&[1e4, 1e3, 1e3, 1e3, 1e6, 1e6]));
-    (a, b, q, r)
+    mfc::composite(
+        lin,
+        &baseline().pitch_plane(),
+        &Weights::SEED000_ENGLISH,
+        false,
+    )
 }
 
 /// Insert zero rows/columns at the plant's `FREE` states: 16-state indices → 19-state.
@@ -98,6 +72,23 @@ fn nineteen_state_composite_lqr() {
     let full = baseline();
     let (a, b, q, r) = composite(&full);
     assert_eq!(a.nrows(), 19);
+    // Table 1 as printed (1-based composite indices): plant state, model state, weight; the
+    // rest of Q is zero. Table 2 on the diagonal of R.
+    let model = full.pitch_plane();
+    let mut table1 = DMatrix::<f64>::zeros(19, 19);
+    for (p, m, w) in [(3, 13, 1.0), (5, 14, 0.6), (9, 15, 60.0), (11, 16, 2.5)] {
+        assert_eq!(full.states[p - 1].name, model.states[m - 13].name);
+        let (p, m) = (p - 1, m - 1);
+        table1[(p, p)] = w;
+        table1[(m, m)] = w;
+        table1[(p, m)] = -w;
+        table1[(m, p)] = -w;
+    }
+    assert_eq!(q, table1);
+    assert_eq!(
+        r,
+        DMatrix::from_diagonal(&DVector::from_column_slice(&[1e4, 1e3, 1e3, 1e3, 1e6, 1e6]))
+    );
     let zeros = eigenvalues(&a)
         .unwrap()
         .iter()
@@ -122,14 +113,9 @@ fn nineteen_state_composite_lqr() {
         assert!(k.column(j).norm() < 1e-12 * k.norm(), "K column {j}");
         assert!(p.column(j).norm() < 1e-12 * p.norm(), "P column {j}");
     }
-    // The equations that determine K (the plant rows: the plant coordinates span the
-    // controllable subspace) hold to the same relative accuracy. The scale is care_residual's,
-    // ‖Q‖ + 2‖A‖‖P‖ + ‖B R⁻¹ Bᵀ‖‖P‖².
+    // The equations that determine K (the plant rows) hold to the same relative accuracy.
     let rinv = r.clone().try_inverse().unwrap();
-    let res = care_residual_matrix(&a, &b, &q, &r, &p);
-    let g = &b * &rinv * b.transpose();
-    let scale = q.norm() + 2.0 * a.norm() * p.norm() + g.norm() * p.norm().powi(2);
-    let rel = res.rows(0, 12).norm() / scale;
+    let rel = mfc::plant_rows_residual((&a, &b, &q, &r), &p).unwrap();
     assert!(
         rel < 1e-9,
         "19-state relative residual of the gain equations {rel}"

@@ -16,12 +16,51 @@ pub struct ModelInfo {
     pub provides_directional_derivative: bool,
 }
 
+impl ModelInfo {
+    /// What every model of this project declares: its `modelName` is its `modelIdentifier`, it
+    /// takes communication steps of any length (each model steps exactly to any `t + h`), and it
+    /// provides no directional derivatives unless [`ModelInfo::with_directional_derivatives`].
+    pub const fn new(
+        model_identifier: &'static str,
+        description: &'static str,
+        default_experiment: Experiment,
+    ) -> Self {
+        ModelInfo {
+            model_name: model_identifier,
+            model_identifier,
+            description,
+            default_experiment,
+            can_handle_variable_communication_step_size: true,
+            provides_directional_derivative: false,
+        }
+    }
+
+    /// The same, providing `fmi2GetDirectionalDerivative`.
+    pub const fn with_directional_derivatives(self) -> Self {
+        ModelInfo {
+            provides_directional_derivative: true,
+            ..self
+        }
+    }
+}
+
 /// `DefaultExperiment`.
 #[derive(Clone, Copy, Debug)]
 pub struct Experiment {
     pub start_time: f64,
     pub stop_time: f64,
     pub step_size: f64,
+}
+
+impl Experiment {
+    /// From `start_time` to `stop_time` [s] in communication steps of `step_size` [s].
+    pub const fn new(start_time: f64, stop_time: f64, step_size: f64) -> Self {
+        Experiment {
+            start_time,
+            stop_time,
+            step_size,
+        }
+    }
 }
 
 /// The log categories every FMU of the layer declares, in XML order.

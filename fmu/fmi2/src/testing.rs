@@ -16,6 +16,14 @@ use std::ffi::{c_char, c_int, CString};
 /// A fresh instance without a logger, `settings` (parameters or input start
 /// values; Integers and Booleans given as numbers) applied, initialized at t = 0.
 pub fn initialized<M: Model>(settings: &[(&str, f64)]) -> Result<Instance<M>, String> {
+    let mut inst = in_initialization::<M>(settings)?;
+    inst.exit_initialization_mode().map_err(|f| f.message)?;
+    Ok(inst)
+}
+
+/// The same instance as [`initialized`], still in Initialization Mode (where calculated
+/// parameters can be read and initialization errors are still to come).
+pub fn in_initialization<M: Model>(settings: &[(&str, f64)]) -> Result<Instance<M>, String> {
     let logger = Logger::new(None, std::ptr::null_mut(), "test", false);
     let mut inst = Instance::<M>::new(
         logger,
@@ -26,8 +34,44 @@ pub fn initialized<M: Model>(settings: &[(&str, f64)]) -> Result<Instance<M>, St
     set_by_name(&mut inst, settings)?;
     inst.setup_experiment(0.0, None).map_err(|f| f.message)?;
     inst.enter_initialization_mode().map_err(|f| f.message)?;
-    inst.exit_initialization_mode().map_err(|f| f.message)?;
     Ok(inst)
+}
+
+/// The Real called `name`; panics unless the instance returns it (a test helper).
+pub fn get_real<M: Model>(inst: &mut Instance<M>, name: &str) -> f64 {
+    let (vr, _) = resolve::<M>(name).unwrap_or_else(|e| panic!("{e}"));
+    let mut x = f64::NAN;
+    inst.get("get", Kind::Real, &[vr], &mut |_, v| {
+        if let Value::Real(v) = v {
+            x = *v
+        }
+    })
+    .unwrap_or_else(|f| panic!("get {name}: {}", f.message));
+    x
+}
+
+/// Set the variable called `name` to `x` (Integers and Booleans as numbers); panics unless the
+/// instance takes it (a test helper).
+pub fn set_value<M: Model>(inst: &mut Instance<M>, name: &str, x: f64) {
+    set_by_name(inst, &[(name, x)]).unwrap_or_else(|e| panic!("set {name}: {e}"));
+}
+
+/// A model crate's description checks, for its `tests/description.rs`: the table passes
+/// [`lint`](crate::description::lint), and the checked-in
+/// `modelDescription/<modelIdentifier>.xml` (beside the crate's `fmu/<crate>` folder,
+/// `manifest_dir` its `CARGO_MANIFEST_DIR`) is the text the table generates (`AUV_BLESS=1`
+/// regenerates it). The error lists every problem found.
+pub fn description_is_checked_in_and_clean<M: Model>(manifest_dir: &str) -> Result<(), String> {
+    let path = std::path::Path::new(manifest_dir)
+        .join("../../modelDescription")
+        .join(format!("{}.xml", M::INFO.model_identifier));
+    let mut problems = crate::description::lint(M::VARIABLES);
+    problems.extend(crate::description::check_checked_in(&path, &M::INFO, M::VARIABLES).err());
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(problems.join("\n"))
+    }
 }
 
 /// A variable by name, and a number as a value of its kind (Integers and Booleans as numbers).
@@ -44,8 +88,8 @@ fn value_of(kind: Kind, x: f64) -> Value {
     }
 }
 
-/// Set variables by name.
-fn set_by_name<M: Model>(inst: &mut Instance<M>, values: &[(&str, f64)]) -> Result<(), String> {
+/// Set variables by name (Integers and Booleans given as numbers); the first refusal's message.
+pub fn set_by_name<M: Model>(inst: &mut Instance<M>, values: &[(&str, f64)]) -> Result<(), String> {
     for &(name, x) in values {
         let (vr, kind) = resolve::<M>(name)?;
         inst.set("set", kind, &[vr], &[value_of(kind, x)])

@@ -7,18 +7,11 @@ use fmi2::{Experiment, Logger, Model, ModelInfo, Step, Store, Variable};
 struct Fragile;
 
 impl Model for Fragile {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "Fragile",
-        model_identifier: "Fragile",
-        description: "panics when its input exceeds 1",
-        default_experiment: Experiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "Fragile",
+        "panics when its input exceeds 1",
+        Experiment::new(0.0, 1.0, 0.1),
+    );
     const VARIABLES: &'static [Variable] = &[Variable::input("a", 0.0), Variable::state("y")];
     const STATE_VERSION: u32 = 1;
     fn new(_: &Store) -> Self {

@@ -34,18 +34,11 @@ const PANIC: u32 = vr(VARIABLES, "panic_on_restore");
 const Y: u32 = vr(VARIABLES, "y");
 
 impl Model for Probe {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "Probe",
-        model_identifier: "Probe",
-        description: "y = 10 k a, stepped",
-        default_experiment: Experiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "Probe",
+        "y = 10 k a, stepped",
+        Experiment::new(0.0, 1.0, 0.1),
+    );
     const VARIABLES: &'static [V] = VARIABLES;
     const STATE_VERSION: u32 = 3;
     fn new(store: &Store) -> Self {

@@ -12,7 +12,7 @@
 pub mod variables;
 
 use auv_design::autopilot::heading::{self as design, Design, Model as DesignModel, Spec};
-use fmi2::sampling::{SampleClock, Sampled};
+use fmi2::sampling::{ObserverState, SampleClock, Sampled};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
@@ -46,29 +46,28 @@ pub fn design_from_store(store: &Store) -> Result<Design, String> {
 #[derive(Clone)]
 pub struct HeadingAutopilot {
     design: Option<Design>,
-    /// `[v̂ r̂ ψ̂]`.
-    x: [f64; 3],
-    u: f64,
-    clock: SampleClock,
+    /// `x̂ = [v̂ r̂ ψ̂]`, the rudder command, the clock.
+    state: ObserverState<3>,
 }
 
 impl HeadingAutopilot {
     fn control(&self, store: &Store) -> f64 {
         let k = &self.design.as_ref().expect("initialized").k;
-        let e = wrap(self.x[2] - store.real(PSI_REF));
-        let u = -(k[0] * self.x[0] + k[1] * self.x[1] + k[2] * e);
+        let x = &self.state.x;
+        let e = wrap(x[2] - store.real(PSI_REF));
+        let u = -(k[0] * x[0] + k[1] * x[1] + k[2] * e);
         let max = store.real(DELTA_MAX);
         u.clamp(-max, max)
     }
 
     fn observe(&mut self, store: &Store) {
         let d = self.design.as_ref().expect("initialized");
-        let x = self.x;
+        let x = self.state.x;
         let er = store.real(YAW_RATE_MEAS) - x[1];
         let ep = wrap(store.real(HEADING_MEAS) - x[2]);
-        self.x = std::array::from_fn(|i| {
+        self.state.x = std::array::from_fn(|i| {
             (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>()
-                + d.bd[(i, 0)] * self.u
+                + d.bd[(i, 0)] * self.state.u
                 + d.l[i][0] * er
                 + d.l[i][1] * ep
         });
@@ -77,40 +76,35 @@ impl HeadingAutopilot {
 
 impl Sampled for HeadingAutopilot {
     fn clock(&mut self) -> &mut SampleClock {
-        &mut self.clock
+        &mut self.state.clock
     }
 
     fn sample(&mut self, store: &Store, _ts: f64) {
         self.observe(store);
-        self.u = self.control(store);
+        self.state.u = self.control(store);
     }
 
     fn publish(&self, store: &mut Store) {
-        store.set_real(DELTA_R_CMD, self.u);
+        store.set_real(DELTA_R_CMD, self.state.u);
         for i in 0..3 {
-            store.set_real(V_HAT + i as Vr, self.x[i]);
+            store.set_real(V_HAT + i as Vr, self.state.x[i]);
         }
     }
 }
 
 impl Model for HeadingAutopilot {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "HeadingAutopilot",
-        model_identifier: "HeadingAutopilot",
-        description: "Seed 001 ch. V steering autopilot: sway/yaw model, observer from yaw rate and heading, discrete LQR on the rudder",
-        default_experiment: Experiment { start_time: 0.0, stop_time: 20.0, step_size: 0.2 },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "HeadingAutopilot",
+        "Seed 001 ch. V steering autopilot: sway/yaw model, observer from yaw rate and heading, discrete LQR on the rudder",
+        Experiment::new(0.0, 20.0, 0.2),
+    );
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         HeadingAutopilot {
             design: None,
-            x: [0.0; 3],
-            u: 0.0,
-            clock: SampleClock::default(),
+            state: ObserverState::start([0.0; 3]),
         }
     }
 
@@ -123,10 +117,8 @@ impl Model for HeadingAutopilot {
             }
         }
         self.design = Some(d);
-        self.x = [0.0, 0.0, store.real(PSI_HAT_START)];
-        self.clock = SampleClock::default();
-        self.u = 0.0;
-        self.u = self.control(store);
+        self.state = ObserverState::start([0.0, 0.0, store.real(PSI_HAT_START)]);
+        self.state.u = self.control(store);
         self.publish(store);
         Ok(())
     }
@@ -146,15 +138,11 @@ impl Model for HeadingAutopilot {
     }
 
     fn save(&self, out: &mut Writer) {
-        out.f64s(&self.x);
-        out.f64(self.u);
-        self.clock.save(out);
+        self.state.save(out);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
-        input.f64s(&mut self.x)?;
-        self.u = input.f64()?;
-        self.clock = SampleClock::restore(input)?;
+        self.state = ObserverState::restore(input)?;
         Ok(())
     }
 }

@@ -1,20 +1,10 @@
-//! The checked-in modelDescription/HeadingAutopilot.xml is generated from the table.
-
-use auv_heading::HeadingAutopilot;
-use fmi2::{description, Model};
+//! The checked-in modelDescription/HeadingAutopilot.xml is generated from the table, and the table
+//! passes the strict checks.
 
 #[test]
-fn checked_in_model_description_matches_the_table() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../modelDescription/HeadingAutopilot.xml");
-    description::check_checked_in(&path, &HeadingAutopilot::INFO, HeadingAutopilot::VARIABLES)
-        .unwrap();
-}
-
-#[test]
-fn table_passes_the_strict_checks() {
-    assert_eq!(
-        description::lint(HeadingAutopilot::VARIABLES),
-        Vec::<String>::new()
-    );
+fn checked_in_model_description_matches_the_clean_table() {
+    fmi2::testing::description_is_checked_in_and_clean::<auv_heading::HeadingAutopilot>(env!(
+        "CARGO_MANIFEST_DIR"
+    ))
+    .unwrap();
 }

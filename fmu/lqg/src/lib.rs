@@ -27,7 +27,7 @@
 pub mod variables;
 
 use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
-use fmi2::sampling::{SampleClock, Sampled};
+use fmi2::sampling::{ObserverState, SampleClock, Sampled};
 use fmi2::variables::{Causality, Value};
 use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::sync::Arc;
@@ -46,12 +46,9 @@ pub struct LqgAutopilot {
     /// Shared by the copies an FMU state takes; recomputed only when a parameter changed
     /// (initialization runs on every read in Initialization Mode).
     designed: Option<Arc<Designed>>,
-    /// `[q̂ θ̂ ẑ ŵ]` in design units.
-    xi: [f64; 4],
-    /// Command applied since the last sample instant (saturated), and the pending one.
-    u: f64,
-    /// Sample instants processed since the first communication point.
-    clock: SampleClock,
+    /// `x̂ = [q̂ θ̂ ẑ ŵ]` in design units, the (saturated) command applied since the last
+    /// sample instant, and the clock of the sample instants since the first communication point.
+    state: ObserverState<4>,
     length_unit: f64,
     depth_gain: f64,
 }
@@ -151,7 +148,7 @@ impl LqgAutopilot {
     fn control(&self, store: &Store) -> f64 {
         let g = &self.design().gains;
         let r = self.depth_gain * store.real(Z_REF) / self.length_unit;
-        let x = &self.xi;
+        let x = &self.state.x;
         let u = -(g.k[0] * x[0] + g.k[1] * x[1] + g.k[2] * x[2]) - g.m * x[3] + g.n * r;
         let max = store.real(DELTA_MAX);
         u.clamp(-max, max)
@@ -163,7 +160,7 @@ impl LqgAutopilot {
             design: d, spec, ..
         } = self.designed();
         let g = &d.gains;
-        let x = self.xi;
+        let x = self.state.x;
         let ez =
             self.depth_gain * store.real(DEPTH_MEAS) / self.length_unit - spec.depth_gain * x[2];
         let eq = if spec.pitch_rate.is_some() {
@@ -174,7 +171,8 @@ impl LqgAutopilot {
         let w = if spec.disturbance_observer { x[3] } else { 0.0 };
         let mut next = [0.0; 4];
         for (i, n) in next.iter_mut().enumerate().take(3) {
-            *n = (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>() + d.bd[(i, 0)] * (self.u + w);
+            *n = (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>()
+                + d.bd[(i, 0)] * (self.state.u + w);
         }
         next[3] = w;
         for (i, n) in next.iter_mut().enumerate() {
@@ -183,50 +181,46 @@ impl LqgAutopilot {
             }
             *n += g.l[i][0] * ez + g.l[i][1] * eq;
         }
-        self.xi = next;
+        self.state.x = next;
     }
 }
 
 impl Sampled for LqgAutopilot {
     fn clock(&mut self) -> &mut SampleClock {
-        &mut self.clock
+        &mut self.state.clock
     }
 
     fn sample(&mut self, store: &Store, _ts: f64) {
         self.observe(store);
-        self.u = self.control(store);
+        self.state.u = self.control(store);
     }
 
     fn publish(&self, store: &mut Store) {
         let ratio = store.real(BOW_PLANE_RATIO);
-        store.set_real(DELTA_S_CMD, self.u);
-        store.set_real(DELTA_BP_CMD, ratio * self.u);
-        store.set_real(DELTA_BS_CMD, ratio * self.u);
-        store.set_real(Q_HAT, self.xi[0]);
-        store.set_real(THETA_HAT, self.xi[1]);
-        store.set_real(Z_HAT, self.xi[2] * self.length_unit);
-        store.set_real(DISTURBANCE_HAT, self.xi[3]);
+        let ObserverState { x, u, .. } = self.state;
+        store.set_real(DELTA_S_CMD, u);
+        store.set_real(DELTA_BP_CMD, ratio * u);
+        store.set_real(DELTA_BS_CMD, ratio * u);
+        store.set_real(Q_HAT, x[0]);
+        store.set_real(THETA_HAT, x[1]);
+        store.set_real(Z_HAT, x[2] * self.length_unit);
+        store.set_real(DISTURBANCE_HAT, x[3]);
     }
 }
 
 impl Model for LqgAutopilot {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "LqgAutopilot",
-        model_identifier: "LqgAutopilot",
-        description: "Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization",
-        default_experiment: Experiment { start_time: 0.0, stop_time: 20.0, step_size: 0.2 },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "LqgAutopilot",
+        "Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization",
+        Experiment::new(0.0, 20.0, 0.2),
+    );
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
         LqgAutopilot {
             designed: None,
-            xi: [0.0; 4],
-            u: 0.0,
-            clock: SampleClock::default(),
+            state: ObserverState::start([0.0; 4]),
             length_unit: 1.0,
             depth_gain: 1.0,
         }
@@ -243,10 +237,9 @@ impl Model for LqgAutopilot {
             }
             store.set_real(BD + i as Vr, d.bd[(i, 0)]);
         }
-        self.xi = [0.0, 0.0, store.real(Z_HAT_START) / self.length_unit, 0.0];
-        self.clock = SampleClock::default();
-        self.u = 0.0;
-        self.u = self.control(store);
+        self.state =
+            ObserverState::start([0.0, 0.0, store.real(Z_HAT_START) / self.length_unit, 0.0]);
+        self.state.u = self.control(store);
         self.publish(store);
         Ok(())
     }
@@ -264,15 +257,11 @@ impl Model for LqgAutopilot {
     }
 
     fn save(&self, out: &mut Writer) {
-        out.f64s(&self.xi);
-        out.f64(self.u);
-        self.clock.save(out);
+        self.state.save(out);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
-        input.f64s(&mut self.xi)?;
-        self.u = input.f64()?;
-        self.clock = SampleClock::restore(input)?;
+        self.state = ObserverState::restore(input)?;
         Ok(())
     }
 }

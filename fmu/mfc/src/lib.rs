@@ -357,14 +357,11 @@ impl Mfc {
 }
 
 impl Model for Mfc {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "ModelFollowingAutopilot",
-        model_identifier: "ModelFollowingAutopilot",
-        description: "Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units",
-        default_experiment: Experiment { start_time: 0.0, stop_time: 60.0, step_size: 0.01 },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "ModelFollowingAutopilot",
+        "Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units",
+        Experiment::new(0.0, 60.0, 0.01),
+    );
     const VARIABLES: &'static [Variable] = VARIABLES;
     /// 2: the reference model is saved as 12 states (`xm`), no longer 4 + 12.
     const STATE_VERSION: u32 = 2;

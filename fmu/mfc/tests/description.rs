@@ -1,18 +1,12 @@
-//! The checked-in modelDescription/ModelFollowingAutopilot.xml is generated from the table.
+//! The checked-in modelDescription/ModelFollowingAutopilot.xml is generated from the table, and the table
+//! passes the strict checks.
 
 use auv_mfc::Mfc;
-use fmi2::{description, Model};
+use fmi2::Model;
 
 #[test]
-fn checked_in_model_description_matches_the_table() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../modelDescription/ModelFollowingAutopilot.xml");
-    description::check_checked_in(&path, &Mfc::INFO, Mfc::VARIABLES).unwrap();
-}
-
-#[test]
-fn table_passes_the_strict_checks() {
-    assert_eq!(description::lint(Mfc::VARIABLES), Vec::<String>::new());
+fn checked_in_model_description_matches_the_clean_table() {
+    fmi2::testing::description_is_checked_in_and_clean::<Mfc>(env!("CARGO_MANIFEST_DIR")).unwrap();
 }
 
 #[test]

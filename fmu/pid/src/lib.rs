@@ -211,18 +211,11 @@ impl Sampled for PidAutopilot {
 }
 
 impl Model for PidAutopilot {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "PidAutopilot",
-        model_identifier: "PidAutopilot",
-        description: "Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits",
-        default_experiment: Experiment {
-            start_time: 0.0,
-            stop_time: 20.0,
-            step_size: 0.05,
-        },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "PidAutopilot",
+        "Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits",
+        Experiment::new(0.0, 20.0, 0.05),
+    );
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 

@@ -164,14 +164,11 @@ impl AuvPlant {
 }
 
 impl Model for AuvPlant {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "AuvPlant",
-        model_identifier: "AuvPlant",
-        description: "NPS AUV II nonlinear 6-DOF plant (Healey & Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units",
-        default_experiment: Experiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: true,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "AuvPlant",
+        "NPS AUV II nonlinear 6-DOF plant (Healey & Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units",
+        Experiment::new(0.0, 20.0, 0.01),
+    ).with_directional_derivatives();
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 

@@ -1,38 +1,12 @@
 //! Physical sanity of the packaged plant: speed, turn and dive directions,
 //! mirror symmetry. Through the safe instance API, with the default table.
 
-use auv_plant::{variables::VARIABLES, AuvPlant};
+use auv_plant::AuvPlant;
 use fmi2::instance::Instance;
-use fmi2::variables::{Kind, Value};
-use fmi2::{vr, Logger, Model};
+use fmi2::testing::get_real as get;
 
 fn plant(settings: &[(&str, f64)]) -> Instance<AuvPlant> {
-    let guid = fmi2::description::guid(&AuvPlant::INFO, AuvPlant::VARIABLES);
-    let mut p = Instance::<AuvPlant>::new(
-        Logger::new(None, std::ptr::null_mut(), "p", false),
-        1,
-        &guid,
-    )
-    .unwrap();
-    for &(name, x) in settings {
-        p.set("set", Kind::Real, &[vr(VARIABLES, name)], &[Value::Real(x)])
-            .unwrap();
-    }
-    p.setup_experiment(0.0, None).unwrap();
-    p.enter_initialization_mode().unwrap();
-    p.exit_initialization_mode().unwrap();
-    p
-}
-
-fn get(p: &mut Instance<AuvPlant>, name: &str) -> f64 {
-    let mut x = f64::NAN;
-    p.get("get", Kind::Real, &[vr(VARIABLES, name)], &mut |_, v| {
-        if let Value::Real(v) = v {
-            x = *v
-        }
-    })
-    .unwrap();
-    x
+    fmi2::testing::initialized(settings).unwrap()
 }
 
 fn simulate(p: &mut Instance<AuvPlant>, seconds: f64) {

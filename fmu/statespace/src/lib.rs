@@ -143,14 +143,11 @@ impl StateSpace {
 }
 
 impl Model for StateSpace {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "StateSpace",
-        model_identifier: "StateSpace",
-        description: "Linear state space x' = Ax + Bu, y = Cx + Du (continuous with exact ZOH per step, or discrete x[k+1] = Ax[k] + Bu[k]); up to 12 states, 6 inputs, 12 outputs",
-        default_experiment: Experiment { start_time: 0.0, stop_time: 10.0, step_size: 0.1 },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "StateSpace",
+        "Linear state space x' = Ax + Bu, y = Cx + Du (continuous with exact ZOH per step, or discrete x[k+1] = Ax[k] + Bu[k]); up to 12 states, 6 inputs, 12 outputs",
+        Experiment::new(0.0, 10.0, 0.1),
+    );
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 

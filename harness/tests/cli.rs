@@ -3,6 +3,7 @@
 //! finish both files; unbounded runs and bad design inputs are clear errors, not panics.
 
 mod common;
+use auv_harness::importer::Fmu;
 use auv_harness::package;
 use common::*;
 use std::path::{Path, PathBuf};
@@ -261,48 +262,78 @@ fn sigterm_stops_the_run_with_both_files_finished() {
     interrupted_run_finishes_both_files(libc::SIGTERM, 143, "sigterm");
 }
 
+/// What the packaged FMU `id` says when its Real `name` is set to `x` before initialization.
+fn fmu_refusal(id: &str, name: &str, x: f64) -> String {
+    let fmu = Fmu::load(&package::fmu_dir().join(format!("{id}.fmu"))).unwrap();
+    let vr = fmu.md.variable(name).unwrap().value_reference;
+    let mut inst = fmu.instantiate("refusal", false).unwrap();
+    let e = inst.set(&[vr], &[x]).unwrap_err();
+    e.message.clone().unwrap_or_else(|| panic!("{id} said nothing: {e}"))
+}
+
 #[test]
 fn bad_design_inputs_are_the_fmus_errors_not_panics() {
-    use auv_design::autopilot::lqg;
-    // The message the LqgAutopilot FMU fails initialization with, from the same function.
-    let spec = lqg::Spec {
-        sample_time: 0.2,
-        b_scale: 1.0,
-        depth_gain: 1.0,
-        q: [-1.0, 1.0, 1.0],
-        r: 1.0,
-        poles: [0.6, 0.62, 0.64, 0.66],
-        disturbance_observer: true,
-        pitch_rate: None,
-    };
-    let fmu_message = lqg::validate_spec(&spec).unwrap_err().to_string();
-    assert_eq!(fmu_message, "parameter Q_1 = -1 must not be negative");
-    for (args, want) in [
-        (vec!["--q", "-1,1,1"], format!("--q: {fmu_message}")),
+    // Each bad value as `auv-cosim design` refuses it and as the FMU that takes it as a
+    // parameter refuses it: the same sentence, from the one domain both check.
+    for (args, fmu, name, x, want) in [
+        (
+            vec!["--q", "-1,1,1"],
+            "LqgAutopilot",
+            "Q_1",
+            -1.0,
+            "--q: parameter Q_1 = -1 is outside [0, inf]",
+        ),
         (
             vec!["--sample-time", "0"],
-            "--sample-time: parameter sample_time = 0 must be positive".into(),
+            "LqgAutopilot",
+            "sample_time",
+            0.0,
+            "--sample-time: parameter sample_time = 0 is outside [0.000001, inf]",
+        ),
+        (
+            vec!["--sample-time", "1e-7"],
+            "HeadingAutopilot",
+            "sample_time",
+            1e-7,
+            "--sample-time: parameter sample_time = 0.0000001 is outside [0.000001, inf]",
         ),
         (
             vec!["--heading-q", "nan,1,1"],
-            "--heading-q: parameter Q_1 = NaN must be finite".into(),
+            "HeadingAutopilot",
+            "Q_1",
+            f64::NAN,
+            "--heading-q: parameter Q_1 = NaN is not a finite number",
         ),
         (
             vec!["--poles", "1.5,0.6,0.6,0.6"],
-            "--poles: parameter observer_pole_1 = 1.5 is not inside the unit circle".into(),
+            "LqgAutopilot",
+            "observer_pole_1",
+            1.5,
+            "--poles: parameter observer_pole_1 = 1.5 must be inside (-1, 1)",
         ),
         (
-            vec!["--speed", "-2"],
-            "--speed: parameter speed = -2 must be positive".into(),
+            vec!["--r", "0"],
+            "LqgAutopilot",
+            "R",
+            0.0,
+            "--r: parameter R = 0 must be > 0",
         ),
         (
             vec!["--heading-r", "0"],
-            "--heading-r: parameter R = 0 must be positive".into(),
+            "HeadingAutopilot",
+            "R",
+            0.0,
+            "--heading-r: parameter R = 0 must be > 0",
         ),
     ] {
         let o = run(&[&["design", "lqg"][..], &args].concat());
-        assert_error(&o, &want);
+        assert_error(&o, want);
+        let sentence = want.split_once(": ").unwrap().1;
+        let said = fmu_refusal(fmu, name, x);
+        assert!(said.ends_with(sentence), "{fmu}: {said:?}, CLI: {want:?}");
     }
+    let o = run(&["design", "lqg", "--speed", "-2"]);
+    assert_error(&o, "--speed: parameter speed = -2 must be > 0");
     let o = run(&["design", "pid", "--damping", "0"]);
-    assert_error(&o, "--damping: parameter damping = 0 must be positive");
+    assert_error(&o, "--damping: parameter damping = 0 must be > 0");
 }

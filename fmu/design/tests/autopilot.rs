@@ -44,7 +44,7 @@ fn inputs_outside_their_domain_are_named() {
     s.poles[1] = -1.0;
     assert_eq!(
         invalid(lqg::design(&m, &s).unwrap_err()),
-        "parameter observer_pole_2 = -1 is not inside the unit circle (|p| < 1)"
+        "parameter observer_pole_2 = -1 must be inside (-1, 1)"
     );
     let mut s = seed001_spec();
     s.depth_gain = 0.0;
@@ -56,7 +56,7 @@ fn inputs_outside_their_domain_are_named() {
     bad.ac[2][1] = f64::INFINITY;
     assert_eq!(
         invalid(lqg::design(&bad, &seed001_spec()).unwrap_err()),
-        "parameter Ac[3,2] = inf must be finite"
+        "parameter Ac[3,2] = inf is not a finite number"
     );
 
     let hm = heading::Model {
@@ -75,7 +75,7 @@ fn inputs_outside_their_domain_are_named() {
     };
     assert_eq!(
         invalid(heading::design(&hm, &hs).unwrap_err()),
-        "parameter V_2 = 0 must be positive"
+        "parameter V_2 = 0 must be > 0"
     );
     let ok = heading::Spec {
         v: heading::DEFAULT_V,
@@ -95,6 +95,6 @@ fn inputs_outside_their_domain_are_named() {
     };
     assert_eq!(
         pid::validate(&p).unwrap_err().to_string(),
-        "parameter sample_time = NaN must be positive"
+        "parameter sample_time = NaN is not a finite number"
     );
 }

@@ -15,7 +15,7 @@
 
 use crate::model::Step;
 use crate::snapshot::{Reader, Writer};
-use crate::variables::Store;
+use crate::variables::{Domain, Store};
 
 /// The most sample instants one communication step may span: 10^5 (5000 s
 /// at a 0.05 s sample time), so one call never takes more than a fraction of
@@ -26,16 +26,14 @@ pub const MAX_SAMPLES_PER_STEP: u64 = 100_000;
 /// anything an AUV controller or model samples at.
 pub const MIN_SAMPLE_TIME: f64 = 1e-6;
 
-/// `ts` if it is a usable sample time (finite, at least [`MIN_SAMPLE_TIME`]),
-/// else an error naming the parameter `name`.
+/// The domain of every sample time: at least [`MIN_SAMPLE_TIME`] (the
+/// sampled FMUs' `sample_time` parameters and their designs' inputs).
+pub const SAMPLE_TIME: Domain = Domain::at_least(MIN_SAMPLE_TIME);
+
+/// `ts` if it is a usable sample time ([`SAMPLE_TIME`]), else the layer's
+/// error for the parameter `name`.
 pub fn sample_time(name: &str, ts: f64) -> Result<f64, String> {
-    if ts.is_finite() && ts >= MIN_SAMPLE_TIME {
-        Ok(ts)
-    } else {
-        Err(format!(
-            "parameter {name} = {ts} s must be finite and at least {MIN_SAMPLE_TIME} s"
-        ))
-    }
+    SAMPLE_TIME.check_parameter(name, ts)
 }
 
 /// Sample count and first communication point.

@@ -41,6 +41,99 @@ pub enum Rule {
     OneOf(&'static [i32]),
 }
 
+/// The values a quantity may take besides being a finite number: inclusive `min`/`max` (what
+/// the XML carries) and a [`Rule`] for what it cannot say. A table entry has one
+/// ([`Variable::domain`]); code that checks the same quantity elsewhere (the design library's
+/// `validate`, which `auv-cosim design` runs) uses the same constant, so a value is refused by
+/// the same limit in the same words wherever it is checked.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Domain {
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub rule: Rule,
+}
+
+impl Domain {
+    /// Any finite number.
+    pub const FINITE: Domain = Domain {
+        min: None,
+        max: None,
+        rule: Rule::Any,
+    };
+
+    /// At least `min`.
+    pub const fn at_least(min: f64) -> Domain {
+        Domain {
+            min: Some(min),
+            ..Domain::FINITE
+        }
+    }
+
+    /// Strictly positive (XML `min="0"`).
+    pub const fn positive() -> Domain {
+        Domain {
+            min: Some(0.0),
+            max: None,
+            rule: Rule::AboveMin,
+        }
+    }
+
+    /// Strictly inside `(min, max)` (XML `min`, `max`): e.g. a discrete pole `(-1, 1)`.
+    pub const fn inside(min: f64, max: f64) -> Domain {
+        Domain {
+            min: Some(min),
+            max: Some(max),
+            rule: Rule::Inside,
+        }
+    }
+
+    /// Any finite value but zero (e.g. a gain the model divides by).
+    pub const fn nonzero() -> Domain {
+        Domain {
+            rule: Rule::NonZero,
+            ..Domain::FINITE
+        }
+    }
+
+    /// Why `x` is not in the domain ("is not a finite number", "must be > 0", "is outside
+    /// [0, inf]", ...), or `None`.
+    pub fn violation(&self, x: f64) -> Option<String> {
+        if !x.is_finite() {
+            return Some("is not a finite number".to_string());
+        }
+        let (lo, hi) = (
+            self.min.unwrap_or(f64::NEG_INFINITY),
+            self.max.unwrap_or(f64::INFINITY),
+        );
+        let broken = match self.rule {
+            Rule::AboveMin => (x <= lo).then(|| format!("must be > {lo}")),
+            Rule::Inside => (x <= lo || x >= hi).then(|| format!("must be inside ({lo}, {hi})")),
+            Rule::NonZero => (x == 0.0).then(|| "must not be 0".to_string()),
+            Rule::OneOf(set) => (!set.iter().any(|&k| k as f64 == x)).then(|| {
+                let list: Vec<String> = set.iter().map(i32::to_string).collect();
+                format!("must be one of {}", list.join(", "))
+            }),
+            Rule::Any => None,
+        };
+        broken.or_else(|| (x < lo || x > hi).then(|| format!("is outside [{lo}, {hi}]")))
+    }
+
+    /// `x`, or the layer's message for a parameter `name` set to it
+    /// (`parameter R = 0 must be > 0`).
+    pub fn check_parameter(&self, name: &str, x: f64) -> Result<f64, String> {
+        match self.violation(x) {
+            None => Ok(x),
+            Some(why) => Err(refusal("parameter ", name, x, &why)),
+        }
+    }
+}
+
+/// The one wording of a refused value: `parameter R = 0 must be > 0` (`what` = "parameter ",
+/// `why` = "must be > 0").
+pub fn refusal(what: &str, name: &str, x: f64, why: &str) -> String {
+    format!("{what}{name} = {x} {why}")
+}
+
 /// One scalar variable. Build with the `const fn` constructors and modifiers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Variable {
@@ -184,6 +277,22 @@ impl Variable {
         self.unit = Some(unit);
         self
     }
+    /// The bounds and rule of `domain` (one definition shared with other checks of the same
+    /// quantity).
+    pub const fn domain(mut self, domain: Domain) -> Self {
+        self.min = domain.min;
+        self.max = domain.max;
+        self.rule = domain.rule;
+        self
+    }
+    /// What the table says this variable's values may be.
+    pub const fn domain_of(&self) -> Domain {
+        Domain {
+            min: self.min,
+            max: self.max,
+            rule: self.rule,
+        }
+    }
     pub const fn min(mut self, min: f64) -> Self {
         self.min = Some(min);
         self
@@ -239,32 +348,14 @@ impl Variable {
     /// Why `x` is not a value of this variable (`None`: it is one). Reals
     /// must be finite; the message names the variable and the rule.
     pub fn violation(&self, x: f64) -> Option<String> {
-        let name = self.name;
         let what = match self.causality {
             Causality::Input => "input ",
             Causality::Parameter => "parameter ",
             _ => "",
         };
-        if !x.is_finite() {
-            return Some(format!("{what}{name} = {x} is not a finite number"));
-        }
-        let (lo, hi) = (
-            self.min.unwrap_or(f64::NEG_INFINITY),
-            self.max.unwrap_or(f64::INFINITY),
-        );
-        let broken = match self.rule {
-            Rule::AboveMin => (x <= lo).then(|| format!("must be > {lo}")),
-            Rule::Inside => (x <= lo || x >= hi).then(|| format!("must be inside ({lo}, {hi})")),
-            Rule::NonZero => (x == 0.0).then(|| "must not be 0".to_string()),
-            Rule::OneOf(set) => (!set.iter().any(|&k| k as f64 == x)).then(|| {
-                let list: Vec<String> = set.iter().map(i32::to_string).collect();
-                format!("must be one of {}", list.join(", "))
-            }),
-            Rule::Any => None,
-        };
-        broken
-            .or_else(|| (x < lo || x > hi).then(|| format!("is outside [{lo}, {hi}]")))
-            .map(|why| format!("{what}{name} = {x} {why}"))
+        self.domain_of()
+            .violation(x)
+            .map(|why| refusal(what, self.name, x, &why))
     }
 
     /// [`Variable::violation`] for a value of any kind (Booleans and

@@ -6,6 +6,7 @@
 //! `v̇ = −1.18119 v + 0.902416·0.3048 r + 0.62346·0.3048 δr`,
 //! `ṙ = −0.24634/0.3048 v − 1.36119 r − 0.7709 δr`.
 
+use auv_design::autopilot;
 use auv_design::autopilot::heading::{DEFAULT_V, DEFAULT_W};
 use fmi2::{vr, Variable as V, Vr};
 
@@ -20,7 +21,7 @@ pub const VARIABLES: &[V] = &[
     V::output("v_hat", NONE).discrete().unit("m/s").describe("Estimated sway velocity"),
     V::output("r_hat", NONE).discrete().unit("rad/s").describe("Estimated yaw rate"),
     V::output("psi_hat", NONE).discrete().unit("rad").describe("Estimated heading (a one-sample prediction)"),
-    V::parameter("sample_time", 0.2).unit("s").min(fmi2::sampling::MIN_SAMPLE_TIME).describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
+    V::parameter("sample_time", 0.2).unit("s").domain(autopilot::SAMPLE_TIME).describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
     V::parameter("delta_max", 0.4).unit("rad").positive().describe("Rudder saturation"),
     V::parameter("psi_hat_start", 0.0).unit("rad").describe("Initial heading estimate"),
     V::parameter("Ac[1,1]", -1.18119).unit("1/s").describe("Sway/yaw model: dv/dt per v (seed 001 eq. 5.10)"),
@@ -29,15 +30,15 @@ pub const VARIABLES: &[V] = &[
     V::parameter("Ac[2,2]", -1.36119).unit("1/s").describe("dr/dt per r"),
     V::parameter("Bc[1]", 0.190_030_608).unit("m/s2").describe("dv/dt per rudder angle [m/s2 per rad]"),
     V::parameter("Bc[2]", -0.7709).describe("dr/dt per rudder angle [rad/s2 per rad]"),
-    V::parameter("Q_1", 0.0).min(0.0).describe("LQR weight on v"),
-    V::parameter("Q_2", 1.0).min(0.0).describe("LQR weight on r"),
-    V::parameter("Q_3", 1.0).min(0.0).describe("LQR weight on the heading error"),
-    V::parameter("R", 1.0).positive().describe("LQR rudder weight"),
-    V::parameter("W_1", DEFAULT_W[0]).min(0.0).describe("Observer process-noise weight on v (steady-state Kalman gain)"),
-    V::parameter("W_2", DEFAULT_W[1]).min(0.0).describe("Observer process-noise weight on r"),
-    V::parameter("W_3", DEFAULT_W[2]).min(0.0).describe("Observer process-noise weight on psi"),
-    V::parameter("V_1", DEFAULT_V[0]).positive().describe("Yaw-rate measurement-noise weight"),
-    V::parameter("V_2", DEFAULT_V[1]).positive().describe("Heading measurement-noise weight"),
+    V::parameter("Q_1", 0.0).domain(autopilot::WEIGHT).describe("LQR weight on v"),
+    V::parameter("Q_2", 1.0).domain(autopilot::WEIGHT).describe("LQR weight on r"),
+    V::parameter("Q_3", 1.0).domain(autopilot::WEIGHT).describe("LQR weight on the heading error"),
+    V::parameter("R", 1.0).domain(autopilot::POSITIVE).describe("LQR rudder weight"),
+    V::parameter("W_1", DEFAULT_W[0]).domain(autopilot::WEIGHT).describe("Observer process-noise weight on v (steady-state Kalman gain)"),
+    V::parameter("W_2", DEFAULT_W[1]).domain(autopilot::WEIGHT).describe("Observer process-noise weight on r"),
+    V::parameter("W_3", DEFAULT_W[2]).domain(autopilot::WEIGHT).describe("Observer process-noise weight on psi"),
+    V::parameter("V_1", DEFAULT_V[0]).domain(autopilot::POSITIVE).describe("Yaw-rate measurement-noise weight"),
+    V::parameter("V_2", DEFAULT_V[1]).domain(autopilot::POSITIVE).describe("Heading measurement-noise weight"),
     V::calculated_parameter("K_1").describe("Feedback gain on v_hat"),
     V::calculated_parameter("K_2").describe("Feedback gain on r_hat"),
     V::calculated_parameter("K_3").describe("Feedback gain on the heading error"),

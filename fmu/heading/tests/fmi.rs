@@ -1,42 +1,13 @@
 //! HeadingAutopilot through the safe instance API: a closed loop on its own discrete model
 //! reaches the commanded heading; bad parameters are refused with their name.
 
+use auv_design::autopilot::heading as design;
 use auv_heading::{design_from_store, variables::VARIABLES, wrap, HeadingAutopilot};
 use fmi2::instance::Instance;
-use fmi2::variables::{Kind, Value};
-use fmi2::{vr, Logger, Model};
+use fmi2::testing::{get_real as get, set_value as set};
 
 fn instance(settings: &[(&str, f64)]) -> Instance<HeadingAutopilot> {
-    let guid = fmi2::description::guid(&HeadingAutopilot::INFO, HeadingAutopilot::VARIABLES);
-    let mut p = Instance::<HeadingAutopilot>::new(
-        Logger::new(None, std::ptr::null_mut(), "h", false),
-        1,
-        &guid,
-    )
-    .unwrap();
-    for &(n, x) in settings {
-        p.set("set", Kind::Real, &[vr(VARIABLES, n)], &[Value::Real(x)])
-            .unwrap();
-    }
-    p.setup_experiment(0.0, None).unwrap();
-    p.enter_initialization_mode().unwrap();
-    p
-}
-
-fn get(p: &mut Instance<HeadingAutopilot>, name: &str) -> f64 {
-    let mut x = f64::NAN;
-    p.get("get", Kind::Real, &[vr(VARIABLES, name)], &mut |_, v| {
-        if let Value::Real(v) = v {
-            x = *v
-        }
-    })
-    .unwrap();
-    x
-}
-
-fn set(p: &mut Instance<HeadingAutopilot>, name: &str, x: f64) {
-    p.set("set", Kind::Real, &[vr(VARIABLES, name)], &[Value::Real(x)])
-        .unwrap();
+    fmi2::testing::in_initialization(settings).unwrap()
 }
 
 #[test]
@@ -68,18 +39,20 @@ fn wrap_is_into_minus_pi_pi() {
 }
 
 #[test]
-fn bad_parameters_are_refused() {
+fn bad_parameters_are_refused_in_the_design_librarys_words() {
+    // What `auv-cosim design lqg --heading-...` prints for the same value.
+    let spec = design::Spec {
+        sample_time: 0.2,
+        q: [0.0, 1.0, 1.0],
+        r: 1.0,
+        w: design::DEFAULT_W,
+        v: [0.0, design::DEFAULT_V[1]],
+    };
+    let library = design::validate_spec(&spec).unwrap_err().to_string();
+    assert_eq!(library, "parameter V_1 = 0 must be > 0");
     let mut p = instance(&[]);
-    let e = p
-        .set(
-            "set",
-            Kind::Real,
-            &[vr(VARIABLES, "V_1")],
-            &[Value::Real(0.0)],
-        )
-        .unwrap_err()
-        .message;
-    assert!(e.contains("V_1") && e.contains("> 0"), "{e}");
+    let e = fmi2::testing::set_by_name(&mut p, &[("V_1", 0.0)]).unwrap_err();
+    assert!(e.ends_with(&library), "{e}");
     let mut p = instance(&[("Bc[1]", 0.0), ("Bc[2]", 0.0)]);
     let e = p.exit_initialization_mode().unwrap_err().message;
     assert!(e.contains("stabiliz") || e.contains("LQR"), "{e}");

@@ -7,6 +7,7 @@
 //! conversion happens at the FMU's edge, so the calculatedParameters read exactly like the
 //! seed's printed gains when its units are given.
 
+use auv_design::autopilot;
 use fmi2::{vr, Variable as V, Vr};
 
 /// Discrete outputs computed only from the estimator state: no direct feedthrough.
@@ -27,12 +28,12 @@ pub const VARIABLES: &[V] = &[
     V::output("z_hat", NONE).discrete().unit("m").describe("Estimated depth (a one-sample prediction)"),
     V::output("disturbance_hat", NONE).discrete().unit("rad").describe("Estimated constant disturbance w_hat, as an equivalent stern-plane angle at the model's input"),
     // Timing and actuators.
-    V::parameter("sample_time", 0.2).unit("s").min(fmi2::sampling::MIN_SAMPLE_TIME).describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
+    V::parameter("sample_time", 0.2).unit("s").domain(autopilot::SAMPLE_TIME).describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
     V::parameter("delta_max", 0.4).unit("rad").positive().describe("Dive-plane saturation |delta_s_cmd| <= delta_max (prototype: 0.4 rad)"),
     V::parameter("bow_plane_ratio", 0.0).describe("Bow plane commands = ratio * stern command (0: bow planes not used)"),
     V::parameter_boolean("use_disturbance_observer", true).describe("Estimate and cancel a constant input disturbance (seed 001 ch. IV); false: plain state observer"),
     V::parameter_boolean("use_pitch_rate", false).describe("Also feed pitch_rate_meas to the observer (combined output y_z + pitch_rate_weight * q)"),
-    V::parameter("pitch_rate_weight", 1.0).describe("Weight alpha of the pitch-rate innovation when use_pitch_rate"),
+    V::parameter("pitch_rate_weight", 1.0).domain(autopilot::FINITE).describe("Weight alpha of the pitch-rate innovation when use_pitch_rate"),
     V::parameter("z_hat_start", 0.0).unit("m").describe("Initial depth estimate"),
     // Design model [q theta z] in design units.
     V::parameter_integer("model_form", 1).one_of(&[1, 2]).describe("1: seed 001 eq. 3.4 from MQ, MD, Iyy, hull_length, speed; 2: the matrices Ac, Bc"),
@@ -53,18 +54,18 @@ pub const VARIABLES: &[V] = &[
     V::parameter("Bc[1]", 0.0).describe("Continuous model B, row q (model_form 2)"),
     V::parameter("Bc[2]", 0.0).describe("B, row theta"),
     V::parameter("Bc[3]", 0.0).describe("B, row z"),
-    V::parameter("b_scale", 1.5).describe("Factor on the discretized B (seed 001 DISTPOLE: 1.5)"),
+    V::parameter("b_scale", 1.5).domain(autopilot::FINITE).describe("Factor on the discretized B (seed 001 DISTPOLE: 1.5)"),
     V::parameter("length_unit", 0.3048).unit("m").positive().describe("Design length unit in metres (1 = SI; 0.3048 = seed 001's feet)"),
-    V::parameter("depth_gain", 3.08).nonzero().describe("Depth output gain: y = depth_gain * depth / length_unit (seed 001: 3.08)"),
+    V::parameter("depth_gain", 3.08).domain(autopilot::NONZERO).describe("Depth output gain: y = depth_gain * depth / length_unit (seed 001: 3.08)"),
     // Weights and poles.
-    V::parameter("Q_1", 1.0).min(0.0).describe("LQR state weight on q"),
-    V::parameter("Q_2", 1.0).min(0.0).describe("LQR state weight on theta"),
-    V::parameter("Q_3", 1.0).min(0.0).describe("LQR state weight on z (design units)"),
-    V::parameter("R", 1.0).positive().describe("LQR control weight"),
-    V::parameter("observer_pole_1", 0.3).inside(-1.0, 1.0).describe("Discrete observer pole (real, |p| < 1)"),
-    V::parameter("observer_pole_2", 0.31).inside(-1.0, 1.0).describe("Discrete observer pole"),
-    V::parameter("observer_pole_3", 0.32).inside(-1.0, 1.0).describe("Discrete observer pole"),
-    V::parameter("observer_pole_4", 0.33).inside(-1.0, 1.0).describe("Discrete observer pole of the disturbance state (with use_disturbance_observer)"),
+    V::parameter("Q_1", 1.0).domain(autopilot::WEIGHT).describe("LQR state weight on q"),
+    V::parameter("Q_2", 1.0).domain(autopilot::WEIGHT).describe("LQR state weight on theta"),
+    V::parameter("Q_3", 1.0).domain(autopilot::WEIGHT).describe("LQR state weight on z (design units)"),
+    V::parameter("R", 1.0).domain(autopilot::POSITIVE).describe("LQR control weight"),
+    V::parameter("observer_pole_1", 0.3).domain(autopilot::DISCRETE_POLE).describe("Discrete observer pole (real, |p| < 1)"),
+    V::parameter("observer_pole_2", 0.31).domain(autopilot::DISCRETE_POLE).describe("Discrete observer pole"),
+    V::parameter("observer_pole_3", 0.32).domain(autopilot::DISCRETE_POLE).describe("Discrete observer pole"),
+    V::parameter("observer_pole_4", 0.33).domain(autopilot::DISCRETE_POLE).describe("Discrete observer pole of the disturbance state (with use_disturbance_observer)"),
     // Explicit gains instead of the design.
     V::parameter_boolean("explicit_gains", false).describe("Use the given_* gains instead of designing them (the model is still used by the observer)"),
     V::parameter("given_K_1", 0.0).describe("Explicit K_1"),

@@ -1,11 +1,11 @@
 //! LqgAutopilot through the safe instance API: seed 001 ch. VI gains read back as
 //! calculatedParameters, closed loops with the discrete prototype model, bad parameters.
 
+use auv_design::autopilot::lqg as design;
 use auv_design::{zoh, DMatrix};
-use auv_lqg::{variables::VARIABLES, LqgAutopilot};
+use auv_lqg::LqgAutopilot;
 use fmi2::instance::Instance;
-use fmi2::variables::{Kind, Value};
-use fmi2::{vr, Logger, Model};
+use fmi2::testing::{get_real as get, set_by_name, set_value as set};
 
 const FT: f64 = 0.3048;
 
@@ -16,26 +16,20 @@ enum Set {
 }
 use Set::*;
 
+/// The settings as the numbers `fmi2::testing` takes (Booleans and Integers as numbers).
+fn numbers(settings: &[Set]) -> Vec<(&'static str, f64)> {
+    settings
+        .iter()
+        .map(|s| match *s {
+            R(n, x) => (n, x),
+            B(n, b) => (n, if b { 1.0 } else { 0.0 }),
+            I(n, k) => (n, k as f64),
+        })
+        .collect()
+}
+
 fn instance(settings: &[Set]) -> Instance<LqgAutopilot> {
-    let guid = fmi2::description::guid(&LqgAutopilot::INFO, LqgAutopilot::VARIABLES);
-    let mut p = Instance::<LqgAutopilot>::new(
-        Logger::new(None, std::ptr::null_mut(), "lqg", false),
-        1,
-        &guid,
-    )
-    .unwrap();
-    for s in settings {
-        let (name, kind, value) = match *s {
-            R(n, x) => (n, Kind::Real, Value::Real(x)),
-            B(n, x) => (n, Kind::Boolean, Value::Boolean(x)),
-            I(n, x) => (n, Kind::Integer, Value::Integer(x)),
-        };
-        p.set("set", kind, &[vr(VARIABLES, name)], &[value])
-            .unwrap();
-    }
-    p.setup_experiment(0.0, None).unwrap();
-    p.enter_initialization_mode().unwrap();
-    p
+    fmi2::testing::in_initialization(&numbers(settings)).unwrap()
 }
 
 fn init(settings: &[Set]) -> Instance<LqgAutopilot> {
@@ -47,22 +41,6 @@ fn init(settings: &[Set]) -> Instance<LqgAutopilot> {
 fn init_error(settings: &[Set]) -> String {
     let mut p = instance(settings);
     p.exit_initialization_mode().unwrap_err().message
-}
-
-fn get(p: &mut Instance<LqgAutopilot>, name: &str) -> f64 {
-    let mut x = f64::NAN;
-    p.get("get", Kind::Real, &[vr(VARIABLES, name)], &mut |_, v| {
-        if let Value::Real(v) = v {
-            x = *v
-        }
-    })
-    .unwrap();
-    x
-}
-
-fn set(p: &mut Instance<LqgAutopilot>, name: &str, x: f64) {
-    p.set("set", Kind::Real, &[vr(VARIABLES, name)], &[Value::Real(x)])
-        .unwrap();
 }
 
 /// Seed 001 ch. VI inputs in SI at the interface: 2.1 ft/s, L = 28 in, MD = 0.1289,
@@ -252,8 +230,7 @@ fn explicit_gains_are_used_and_echoed() {
     let given_names: Vec<String> = names.iter().map(|n| format!("given_{n}")).collect();
     let mut p = instance(&s);
     for (n, x) in given_names.iter().zip(&given) {
-        p.set("set", Kind::Real, &[vr(VARIABLES, n)], &[Value::Real(*x)])
-            .unwrap();
+        set(&mut p, n, *x);
     }
     p.exit_initialization_mode().unwrap();
     for (n, x) in names.iter().zip(&given) {
@@ -267,40 +244,41 @@ fn explicit_gains_are_used_and_echoed() {
     assert!(e.contains("K_1..K_3") && e.contains("unit circle"), "{e}");
 }
 
-/// The message of the refused set of `name` to `value` after `settings`.
-fn set_error(settings: &[Set], name: &str, kind: Kind, value: Value) -> String {
+/// The message of the refused set of `name` to `x` after `settings`.
+fn set_error(settings: &[Set], name: &str, x: f64) -> String {
     let mut p = instance(settings);
-    p.set("set", kind, &[vr(VARIABLES, name)], &[value])
-        .unwrap_err()
-        .message
+    set_by_name(&mut p, &[(name, x)]).unwrap_err()
 }
 
 #[test]
 fn bad_parameters_are_refused_with_their_name() {
-    // Checks of one parameter come from the table, when it is set.
-    let e = set_error(
-        &seed001(true),
-        "observer_pole_2",
-        Kind::Real,
-        Value::Real(1.2),
-    );
+    // Checks of one parameter come from the table, when it is set, in the words of the design
+    // library's check (what `auv-cosim design lqg` prints for the same value).
+    let e = set_error(&seed001(true), "observer_pole_2", 1.2);
     assert!(
         e.contains("observer_pole_2") && e.contains("inside (-1, 1)"),
         "{e}"
     );
-    let e = set_error(&seed001(true), "R", Kind::Real, Value::Real(0.0));
-    assert!(e.contains("parameter R") && e.contains("> 0"), "{e}");
-    let e = set_error(
-        &seed001(true),
-        "model_form",
-        Kind::Integer,
-        Value::Integer(7),
-    );
+    let spec = design::Spec {
+        sample_time: 0.2,
+        b_scale: 1.5,
+        depth_gain: 3.08,
+        q: [1.0; 3],
+        r: 0.0,
+        poles: [0.3, 0.31, 0.32, 0.33],
+        disturbance_observer: true,
+        pitch_rate: None,
+    };
+    let library = design::validate_spec(&spec).unwrap_err().to_string();
+    assert_eq!(library, "parameter R = 0 must be > 0");
+    let e = set_error(&seed001(true), "R", 0.0);
+    assert!(e.ends_with(&library), "{e}");
+    let e = set_error(&seed001(true), "model_form", 7.0);
     assert!(e.contains("model_form") && e.contains("one of 1, 2"), "{e}");
-    let e = set_error(&seed001(true), "depth_gain", Kind::Real, Value::Real(0.0));
+    let e = set_error(&seed001(true), "depth_gain", 0.0);
     assert!(e.contains("depth_gain") && e.contains("not be 0"), "{e}");
     // NaN never reaches the model.
-    let e = set_error(&seed001(true), "MD", Kind::Real, Value::Real(f64::NAN));
+    let e = set_error(&seed001(true), "MD", f64::NAN);
     assert!(e.contains("MD"), "{e}");
 
     // What relates several parameters fails initialization. No control authority:

@@ -22,7 +22,7 @@ use super::option_error;
 use crate::linearize::{linearize, speed_settings, Linearization};
 use anyhow::{bail, Result};
 use auv_design::autopilot::{heading as heading_design, lqg as depth_design};
-use auv_design::autopilot::{positive, DesignError};
+use auv_design::autopilot::{in_domain, DesignError, POSITIVE};
 use clap::Args;
 use std::fmt::Write as _;
 
@@ -249,7 +249,7 @@ pub fn design_from(l: &Linearization, args: &LqgArgs) -> Result<LqgDesign> {
 
 /// Linearize the packaged AuvPlant and design.
 pub fn design(args: &LqgArgs) -> Result<LqgDesign> {
-    positive("speed", args.speed).map_err(|e| anyhow::anyhow!("--speed: {e}"))?;
+    in_domain("speed", args.speed, POSITIVE).map_err(|e| anyhow::anyhow!("--speed: {e}"))?;
     specs(args)?;
     let fmu = crate::package::ensure_project_fmu("AuvPlant")?;
     let l = linearize(&fmu, &speed_settings(args.speed))?;

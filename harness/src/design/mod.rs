@@ -33,7 +33,7 @@ pub fn run(cmd: DesignCommand) -> Result<()> {
 }
 
 /// A design error as the command prints it: a bad input with the option that set it
-/// (`--q: parameter Q_1 = -1 must not be negative`, the FMU's own message after the option), a
+/// (`--q: parameter Q_1 = -1 is outside [0, inf]`, the FMU's own message after the option), a
 /// failed design step with the autopilot it belongs to.
 fn option_error(e: DesignError, option: impl Fn(&str) -> String, what: &str) -> anyhow::Error {
     match e {

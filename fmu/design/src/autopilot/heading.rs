@@ -6,8 +6,8 @@
 //! Kalman predictor gain, by duality `L = dlqr(Adᵀ, Cᵀ, diag(W), diag(V))ᵀ` with
 //! `C = [[0 1 0], [0 0 1]]` (yaw-rate gyro and compass; the sway velocity is reconstructed).
 
-use super::{each, finite_matrix, finite_vector, non_negative, outside_unit_circle, positive};
-use super::{DesignError, InvalidParameter};
+use super::{each, finite_matrix, finite_vector, in_domain, outside_unit_circle};
+use super::{DesignError, InvalidParameter, POSITIVE, SAMPLE_TIME, WEIGHT};
 use crate::{dlqr, eigenvalues, zoh, DMatrix, DVector};
 
 /// Observer process-noise weights on `v r ψ` (the FMU's defaults of `W_1..W_3`).
@@ -56,13 +56,13 @@ pub fn validate_model(model: &Model) -> Result<(), InvalidParameter> {
     finite_vector("Bc", &model.b)
 }
 
-/// `sample_time > 0`, `Q_i, W_i ≥ 0`, `R, V_i > 0`.
+/// `sample_time ≥ 1 µs`, `Q_i, W_i ≥ 0`, `R, V_i > 0`.
 pub fn validate_spec(spec: &Spec) -> Result<(), InvalidParameter> {
-    positive("sample_time", spec.sample_time)?;
-    each("Q", &spec.q, non_negative)?;
-    positive("R", spec.r)?;
-    each("W", &spec.w, non_negative)?;
-    each("V", &spec.v, positive)?;
+    in_domain("sample_time", spec.sample_time, SAMPLE_TIME)?;
+    each("Q", &spec.q, WEIGHT)?;
+    in_domain("R", spec.r, POSITIVE)?;
+    each("W", &spec.w, WEIGHT)?;
+    each("V", &spec.v, POSITIVE)?;
     Ok(())
 }
 

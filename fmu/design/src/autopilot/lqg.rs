@@ -17,8 +17,8 @@
 //!   gives the 2-column gain `[l, α l]`, whose error dynamics have exactly the requested poles.
 
 use super::{
-    each, finite, finite_matrix, finite_vector, inside_unit_circle, non_negative, nonzero,
-    outside_unit_circle, positive, DesignError, InvalidParameter,
+    each, finite_matrix, finite_vector, in_domain, outside_unit_circle, DesignError,
+    InvalidParameter, DISCRETE_POLE, FINITE, NONZERO, POSITIVE, SAMPLE_TIME, WEIGHT,
 };
 use crate::{dlqr, eigenvalues, place_observer, setpoint_gain, zoh, Complex, DMatrix, DVector};
 
@@ -116,17 +116,17 @@ pub fn validate_model(model: &Model) -> Result<(), InvalidParameter> {
     finite_vector("Bc", &model.bc)
 }
 
-/// `sample_time > 0`, `b_scale` finite, `depth_gain ≠ 0`, `Q_i ≥ 0`, `R > 0`, the observer
+/// `sample_time ≥ 1 µs`, `b_scale` finite, `depth_gain ≠ 0`, `Q_i ≥ 0`, `R > 0`, the observer
 /// poles inside the unit circle, the pitch-rate weight finite.
 pub fn validate_spec(spec: &Spec) -> Result<(), InvalidParameter> {
-    positive("sample_time", spec.sample_time)?;
-    finite("b_scale", spec.b_scale)?;
-    nonzero("depth_gain", spec.depth_gain)?;
-    each("Q", &spec.q, non_negative)?;
-    positive("R", spec.r)?;
-    each("observer_pole", &spec.poles, inside_unit_circle)?;
+    in_domain("sample_time", spec.sample_time, SAMPLE_TIME)?;
+    in_domain("b_scale", spec.b_scale, FINITE)?;
+    in_domain("depth_gain", spec.depth_gain, NONZERO)?;
+    each("Q", &spec.q, WEIGHT)?;
+    in_domain("R", spec.r, POSITIVE)?;
+    each("observer_pole", &spec.poles, DISCRETE_POLE)?;
     if let Some(alpha) = spec.pitch_rate {
-        finite("pitch_rate_weight", alpha)?;
+        in_domain("pitch_rate_weight", alpha, FINITE)?;
     }
     Ok(())
 }

@@ -9,16 +9,32 @@
 //!   linearization (the FMU takes the gains as parameters; `auv-cosim design pid` computes them).
 //!
 //! Inputs are typed (a model and a spec per autopilot) and checked by one `validate` function
-//! per design, which every design function calls first. Its errors name the input by the FMU
-//! parameter that carries it ([`InvalidParameter`]), so the FMU's initialization error and the
-//! command line's error are the same sentence.
+//! per design, which every design function calls first. Each input's domain is one constant
+//! here ([`SAMPLE_TIME`], [`WEIGHT`], [`POSITIVE`], [`DISCRETE_POLE`], [`NONZERO`], [`FINITE`]),
+//! the one the FMU's variable table declares for the parameter that carries it, and a value
+//! outside is refused in the layer's words ([`InvalidParameter`]: `parameter R = 0 must be > 0`),
+//! so the FMU's error and the command line's error are the same sentence.
 
 pub mod heading;
 pub mod lqg;
 pub mod pid;
 
+use fmi2::variables::{refusal, Domain};
 use nalgebra::Complex;
 use std::fmt;
+
+/// Every sample time: at least 1 µs (`fmi2::sampling::SAMPLE_TIME`).
+pub const SAMPLE_TIME: Domain = fmi2::sampling::SAMPLE_TIME;
+/// A state or process-noise weight (`Q_i`, `W_i`): ≥ 0.
+pub const WEIGHT: Domain = Domain::at_least(0.0);
+/// A weight that must be positive definite (`R`, `V_i`), or any other strictly positive input.
+pub const POSITIVE: Domain = Domain::positive();
+/// A real discrete pole (`observer_pole_i`): strictly inside the unit circle.
+pub const DISCRETE_POLE: Domain = Domain::inside(-1.0, 1.0);
+/// A gain the design divides by (`depth_gain`): not 0.
+pub const NONZERO: Domain = Domain::nonzero();
+/// Any finite number (model entries, `b_scale`, `pitch_rate_weight`).
+pub const FINITE: Domain = Domain::FINITE;
 
 /// A design input outside its domain, named as the FMU parameter that carries it.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,17 +42,18 @@ pub struct InvalidParameter {
     /// The FMU parameter name (`Q_1`, `observer_pole_2`, `sample_time`, ...).
     pub name: String,
     pub value: f64,
-    /// What it must be: "must be positive", ...
-    pub requirement: &'static str,
+    /// Why the value is refused, as the layer says it: "must be > 0", ...
+    pub requirement: String,
 }
 
 impl fmt::Display for InvalidParameter {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "parameter {} = {} {}",
-            self.name, self.value, self.requirement
-        )
+        f.write_str(&refusal(
+            "parameter ",
+            &self.name,
+            self.value,
+            &self.requirement,
+        ))
     }
 }
 
@@ -79,56 +96,15 @@ impl From<&str> for DesignError {
     }
 }
 
-fn invalid(name: &str, value: f64, requirement: &'static str) -> InvalidParameter {
-    InvalidParameter {
-        name: name.to_string(),
-        value,
-        requirement,
-    }
-}
-
-/// `x`, if finite.
-pub fn finite(name: &str, x: f64) -> Result<f64, InvalidParameter> {
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(invalid(name, x, "must be finite"))
-    }
-}
-
-/// `x`, if finite and > 0.
-pub fn positive(name: &str, x: f64) -> Result<f64, InvalidParameter> {
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(invalid(name, x, "must be positive"))
-    }
-}
-
-/// `x`, if finite and ≥ 0.
-pub fn non_negative(name: &str, x: f64) -> Result<f64, InvalidParameter> {
-    if finite(name, x)? < 0.0 {
-        Err(invalid(name, x, "must not be negative"))
-    } else {
-        Ok(x)
-    }
-}
-
-/// `x`, if finite and not 0.
-pub fn nonzero(name: &str, x: f64) -> Result<f64, InvalidParameter> {
-    if finite(name, x)? == 0.0 {
-        Err(invalid(name, x, "must not be 0"))
-    } else {
-        Ok(x)
-    }
-}
-
-/// `p`, a real discrete pole strictly inside the unit circle.
-pub fn inside_unit_circle(name: &str, p: f64) -> Result<f64, InvalidParameter> {
-    if finite(name, p)?.abs() >= 1.0 {
-        Err(invalid(name, p, "is not inside the unit circle (|p| < 1)"))
-    } else {
-        Ok(p)
+/// `x`, if it lies in `domain`; else the input `name` as invalid.
+pub fn in_domain(name: &str, x: f64, domain: Domain) -> Result<f64, InvalidParameter> {
+    match domain.violation(x) {
+        None => Ok(x),
+        Some(requirement) => Err(InvalidParameter {
+            name: name.to_string(),
+            value: x,
+            requirement,
+        }),
     }
 }
 
@@ -139,14 +115,14 @@ pub fn outside_unit_circle(z: &Complex<f64>) -> bool {
     r.is_nan() || r >= 1.0 - 1e-9
 }
 
-/// Each of `values` checked by `check` under the name `prefix_<i+1>` (`Q_1`, `Q_2`, ...).
+/// Each of `values` checked against `domain` under the name `prefix_<i+1>` (`Q_1`, `Q_2`, ...).
 fn each<const N: usize>(
     prefix: &str,
     values: &[f64; N],
-    check: fn(&str, f64) -> Result<f64, InvalidParameter>,
+    domain: Domain,
 ) -> Result<(), InvalidParameter> {
     for (i, x) in values.iter().enumerate() {
-        check(&format!("{prefix}_{}", i + 1), *x)?;
+        in_domain(&format!("{prefix}_{}", i + 1), *x, domain)?;
     }
     Ok(())
 }
@@ -158,7 +134,7 @@ fn finite_matrix<const R: usize, const C: usize>(
 ) -> Result<(), InvalidParameter> {
     for (i, row) in m.iter().enumerate() {
         for (j, x) in row.iter().enumerate() {
-            finite(&format!("{name}[{},{}]", i + 1, j + 1), *x)?;
+            in_domain(&format!("{name}[{},{}]", i + 1, j + 1), *x, FINITE)?;
         }
     }
     Ok(())
@@ -167,7 +143,7 @@ fn finite_matrix<const R: usize, const C: usize>(
 /// Every entry of the vector `name` finite, named `name[i]`.
 fn finite_vector<const N: usize>(name: &str, v: &[f64; N]) -> Result<(), InvalidParameter> {
     for (i, x) in v.iter().enumerate() {
-        finite(&format!("{name}[{}]", i + 1), *x)?;
+        in_domain(&format!("{name}[{}]", i + 1), *x, FINITE)?;
     }
     Ok(())
 }

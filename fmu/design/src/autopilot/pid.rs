@@ -17,7 +17,7 @@
 //!   cascade and heading unit-step metrics. A design whose loops are not stable on the full
 //!   models is an error.
 
-use super::{positive, DesignError, InvalidParameter};
+use super::{in_domain, DesignError, InvalidParameter, POSITIVE, SAMPLE_TIME};
 use crate::{
     depth_cascade, eigenvalues, pid, step_metrics, step_response, Pid, StateSpace, StepMetrics,
 };
@@ -105,7 +105,8 @@ impl Design {
     }
 }
 
-/// Every option must be positive (and finite).
+/// Every option must be positive (and finite), the sample time a sample time (the
+/// `PidAutopilot`'s `sample_time`).
 pub fn validate(spec: &Spec) -> Result<(), InvalidParameter> {
     for (name, x) in [
         ("speed", spec.speed),
@@ -115,10 +116,10 @@ pub fn validate(spec: &Spec) -> Result<(), InvalidParameter> {
         ("integral_ratio", spec.integral_ratio),
         ("filter_ratio", spec.filter_ratio),
         ("depth_ratio", spec.depth_ratio),
-        ("sample_time", spec.sample_time),
     ] {
-        positive(name, x)?;
+        in_domain(name, x, POSITIVE)?;
     }
+    in_domain("sample_time", spec.sample_time, SAMPLE_TIME)?;
     Ok(())
 }
 

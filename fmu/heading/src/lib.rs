@@ -13,7 +13,7 @@ pub mod variables;
 
 use auv_design::autopilot::heading::{self as design, Design, Model as DesignModel, Spec};
 use fmi2::sampling::{ObserverState, SampleClock, Sampled};
-use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
 
@@ -93,11 +93,7 @@ impl Sampled for HeadingAutopilot {
 }
 
 impl Model for HeadingAutopilot {
-    const INFO: ModelInfo = ModelInfo::new(
-        "HeadingAutopilot",
-        "Seed 001 ch. V steering autopilot: sway/yaw model, observer from yaw rate and heading, discrete LQR on the rudder",
-        Experiment::new(0.0, 20.0, 0.2),
-    );
+    const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 
@@ -123,13 +119,7 @@ impl Model for HeadingAutopilot {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        store: &mut Store,
-        t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> Result<Step, String> {
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
         if self.design.is_none() {
             self.design = Some(design_from_store(store)?);
         }

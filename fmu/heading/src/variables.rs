@@ -8,9 +8,16 @@
 
 use auv_design::autopilot;
 use auv_design::autopilot::heading::{DEFAULT_V, DEFAULT_W};
-use fmi2::{vr, Variable as V, Vr};
+use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
 
 const NONE: &[&str] = &[];
+
+/// What `modelDescription.xml` says besides the variables (this table).
+pub const INFO: ModelInfo = ModelInfo::new(
+    "HeadingAutopilot",
+    "Seed 001 ch. V steering autopilot: sway/yaw model, observer from yaw rate and heading, discrete LQR on the rudder",
+    Experiment::new(0.0, 20.0, 0.2),
+);
 
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[

@@ -29,7 +29,7 @@ pub mod variables;
 use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
 use fmi2::sampling::{ObserverState, SampleClock, Sampled};
 use fmi2::variables::{Causality, Value};
-use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::sync::Arc;
 use variables::*;
 
@@ -209,11 +209,7 @@ impl Sampled for LqgAutopilot {
 }
 
 impl Model for LqgAutopilot {
-    const INFO: ModelInfo = ModelInfo::new(
-        "LqgAutopilot",
-        "Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization",
-        Experiment::new(0.0, 20.0, 0.2),
-    );
+    const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 
@@ -244,13 +240,7 @@ impl Model for LqgAutopilot {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        store: &mut Store,
-        t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> Result<Step, String> {
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
         self.ensure_designed(store)?;
         let ts = store.real(SAMPLE_TIME);
         Ok(Sampled::step(self, store, t, h, ts))

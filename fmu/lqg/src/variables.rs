@@ -8,10 +8,17 @@
 //! seed's printed gains when its units are given.
 
 use auv_design::autopilot;
-use fmi2::{vr, Variable as V, Vr};
+use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
 
 /// Discrete outputs computed only from the estimator state: no direct feedthrough.
 const NONE: &[&str] = &[];
+
+/// What `modelDescription.xml` says besides the variables (this table).
+pub const INFO: ModelInfo = ModelInfo::new(
+    "LqgAutopilot",
+    "Seed 001 discrete depth autopilot: LQR u = -K x_hat - M w_hat + N r, state observer from depth (optionally pitch rate), disturbance observer, dive-plane saturation; gains designed at initialization",
+    Experiment::new(0.0, 20.0, 0.2),
+);
 
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[

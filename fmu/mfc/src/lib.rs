@@ -40,7 +40,7 @@ use std::sync::Arc;
 use auv_design::mfc::{self, Composite, Design, Params, NP, NU};
 use auv_design::{zoh, DMatrix, ZohError};
 use fmi2::variables::{vr_by_name, Kind};
-use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use maneuver::{ModelData, Phase, Run, Settings};
 use npsauv::ix;
 use variables::*;
@@ -357,11 +357,7 @@ impl Mfc {
 }
 
 impl Model for Mfc {
-    const INFO: ModelInfo = ModelInfo::new(
-        "ModelFollowingAutopilot",
-        "Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units",
-        Experiment::new(0.0, 60.0, 0.01),
-    );
+    const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
     /// 2: the reference model is saved as 12 states (`xm`), no longer 4 + 12.
     const STATE_VERSION: u32 = 2;

@@ -7,7 +7,7 @@
 //! `t + h` use the plant states set at `t` (a one-step delay of the feedback, 0.01 s at the
 //! shipped step, below the plant's 0.1 s actuator lag). See the crate documentation.
 
-use fmi2::{vr, Variable as V, Vr};
+use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
 
 const NONE: &[&str] = &[];
 
@@ -158,6 +158,13 @@ const fn concat() -> [V; 53 + 57 + 24 + 17] {
 }
 
 static TABLE: [V; 53 + 57 + 24 + 17] = concat();
+/// What `modelDescription.xml` says besides the variables (this table).
+pub const INFO: ModelInfo = ModelInfo::new(
+    "ModelFollowingAutopilot",
+    "Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units",
+    Experiment::new(0.0, 60.0, 0.01),
+);
+
 pub const VARIABLES: &[V] = &TABLE;
 
 pub const U: Vr = vr(VARIABLES, "u");

@@ -47,7 +47,7 @@
 pub mod variables;
 
 use fmi2::sampling::{SampleClock, Sampled};
-use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use std::f64::consts::PI;
 use variables::*;
 
@@ -211,11 +211,7 @@ impl Sampled for PidAutopilot {
 }
 
 impl Model for PidAutopilot {
-    const INFO: ModelInfo = ModelInfo::new(
-        "PidAutopilot",
-        "Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits",
-        Experiment::new(0.0, 20.0, 0.05),
-    );
+    const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 
@@ -240,13 +236,7 @@ impl Model for PidAutopilot {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        store: &mut Store,
-        t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> Result<Step, String> {
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
         let ts = store.real(SAMPLE_TIME);
         Ok(Sampled::step(self, store, t, h, ts))
     }

@@ -4,12 +4,19 @@
 //! SI units; angles in rad. Gains are dimensioned for errors in rad (pitch,
 //! heading) or m (depth) and commands in rad.
 
-use fmi2::{vr, Variable as V, Vr};
+use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
 
 const DEG20: f64 = 0.3490658503988659;
 
 /// Every output is a sampled controller state: no direct feedthrough.
 const NONE: &[&str] = &[];
+
+/// What `modelDescription.xml` says besides the variables (this table).
+pub const INFO: ModelInfo = ModelInfo::new(
+    "PidAutopilot",
+    "Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits",
+    Experiment::new(0.0, 20.0, 0.05),
+);
 
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[

@@ -7,7 +7,7 @@
 
 pub mod variables;
 
-use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use npsauv::{ix, Actuators, Crossflow, Dual, Inputs, Real, RigidBodySigns, Vehicle, N_STATES};
 use variables::*;
 
@@ -164,11 +164,7 @@ impl AuvPlant {
 }
 
 impl Model for AuvPlant {
-    const INFO: ModelInfo = ModelInfo::new(
-        "AuvPlant",
-        "NPS AUV II nonlinear 6-DOF plant (Healey & Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units",
-        Experiment::new(0.0, 20.0, 0.01),
-    ).with_directional_derivatives();
+    const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 
@@ -209,13 +205,7 @@ impl Model for AuvPlant {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        store: &mut Store,
-        t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> Result<Step, String> {
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
         if h == 0.0 {
             return Ok(Step::Done);
         }

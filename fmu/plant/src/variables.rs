@@ -4,13 +4,20 @@
 //! SI units throughout; angles in rad, propeller speed in rpm (as every
 //! source and autopilot quotes it).
 
-use fmi2::{vr, Variable as V, Vr};
+use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
 
 const DEG20: f64 = 0.3490658503988659;
 
 /// Pitch beyond which zyx Euler angles are too close to their singularity:
 /// `theta_start` must be inside it, and a step that reaches it is discarded.
 pub const PITCH_LIMIT: f64 = 85.0 * std::f64::consts::PI / 180.0;
+
+/// What `modelDescription.xml` says besides the variables (this table).
+pub const INFO: ModelInfo = ModelInfo::new(
+    "AuvPlant",
+    "NPS AUV II nonlinear 6-DOF plant (Healey & Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units",
+    Experiment::new(0.0, 20.0, 0.01),
+).with_directional_derivatives();
 
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[

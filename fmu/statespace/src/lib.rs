@@ -32,7 +32,7 @@ pub mod variables;
 
 use auv_design::{zoh, DMatrix, DVector};
 use fmi2::sampling::{self, MAX_SAMPLES_PER_STEP};
-use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
 
 /// Continuous or discrete, with what each needs.
@@ -143,11 +143,7 @@ impl StateSpace {
 }
 
 impl Model for StateSpace {
-    const INFO: ModelInfo = ModelInfo::new(
-        "StateSpace",
-        "Linear state space x' = Ax + Bu, y = Cx + Du (continuous with exact ZOH per step, or discrete x[k+1] = Ax[k] + Bu[k]); up to 12 states, 6 inputs, 12 outputs",
-        Experiment::new(0.0, 10.0, 0.1),
-    );
+    const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
     const STATE_VERSION: u32 = 1;
 
@@ -186,13 +182,7 @@ impl Model for StateSpace {
         }
     }
 
-    fn do_step(
-        &mut self,
-        store: &mut Store,
-        t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> Result<Step, String> {
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
         let system = self.system.as_mut().map_err(|e| e.clone())?;
         if h == 0.0 {
             return Ok(Step::Done);

@@ -7,7 +7,14 @@
 //! `D[i,j]` (12×6), each row by row, 1-based, at their largest size: only the leading
 //! `nx`/`nu`/`ny` block is used.
 
-use fmi2::{vr, Variable as V, Vr};
+use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
+
+/// What `modelDescription.xml` says besides the variables (the generated table).
+pub const INFO: ModelInfo = ModelInfo::new(
+    "StateSpace",
+    "Linear state space x' = Ax + Bu, y = Cx + Du (continuous with exact ZOH per step, or discrete x[k+1] = Ax[k] + Bu[k]); up to 12 states, 6 inputs, 12 outputs",
+    Experiment::new(0.0, 10.0, 0.1),
+);
 
 include!(concat!(env!("OUT_DIR"), "/variables.rs"));
 

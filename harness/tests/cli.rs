@@ -268,70 +268,64 @@ fn fmu_refusal(id: &str, name: &str, x: f64) -> String {
     let vr = fmu.md.variable(name).unwrap().value_reference;
     let mut inst = fmu.instantiate("refusal", false).unwrap();
     let e = inst.set(&[vr], &[x]).unwrap_err();
-    e.message.clone().unwrap_or_else(|| panic!("{id} said nothing: {e}"))
+    e.message
+        .clone()
+        .unwrap_or_else(|| panic!("{id} said nothing: {e}"))
 }
 
 #[test]
 fn bad_design_inputs_are_the_fmus_errors_not_panics() {
     // Each bad value as `auv-cosim design` refuses it and as the FMU that takes it as a
     // parameter refuses it: the same sentence, from the one domain both check.
-    for (args, fmu, name, x, want) in [
-        (
-            vec!["--q", "-1,1,1"],
-            "LqgAutopilot",
-            "Q_1",
-            -1.0,
-            "--q: parameter Q_1 = -1 is outside [0, inf]",
-        ),
-        (
-            vec!["--sample-time", "0"],
-            "LqgAutopilot",
-            "sample_time",
-            0.0,
-            "--sample-time: parameter sample_time = 0 is outside [0.000001, inf]",
-        ),
-        (
-            vec!["--sample-time", "1e-7"],
-            "HeadingAutopilot",
-            "sample_time",
-            1e-7,
-            "--sample-time: parameter sample_time = 0.0000001 is outside [0.000001, inf]",
-        ),
-        (
-            vec!["--heading-q", "nan,1,1"],
-            "HeadingAutopilot",
-            "Q_1",
-            f64::NAN,
-            "--heading-q: parameter Q_1 = NaN is not a finite number",
-        ),
-        (
-            vec!["--poles", "1.5,0.6,0.6,0.6"],
-            "LqgAutopilot",
-            "observer_pole_1",
-            1.5,
-            "--poles: parameter observer_pole_1 = 1.5 must be inside (-1, 1)",
-        ),
-        (
-            vec!["--r", "0"],
-            "LqgAutopilot",
-            "R",
-            0.0,
-            "--r: parameter R = 0 must be > 0",
-        ),
-        (
-            vec!["--heading-r", "0"],
-            "HeadingAutopilot",
-            "R",
-            0.0,
-            "--heading-r: parameter R = 0 must be > 0",
-        ),
-    ] {
+    let same = |args: [&str; 2], fmu: &str, name: &str, x: f64, sentence: &str| {
         let o = run(&[&["design", "lqg"][..], &args].concat());
-        assert_error(&o, want);
-        let sentence = want.split_once(": ").unwrap().1;
+        assert_error(&o, &format!("{}: {sentence}", args[0]));
         let said = fmu_refusal(fmu, name, x);
-        assert!(said.ends_with(sentence), "{fmu}: {said:?}, CLI: {want:?}");
-    }
+        assert!(
+            said.ends_with(sentence),
+            "{fmu}: {said:?}, CLI: {sentence:?}"
+        );
+    };
+    let (lqg, heading) = ("LqgAutopilot", "HeadingAutopilot");
+    same(
+        ["--q", "-1,1,1"],
+        lqg,
+        "Q_1",
+        -1.0,
+        "parameter Q_1 = -1 is outside [0, inf]",
+    );
+    let sentence = "parameter sample_time = 0.0000001 is outside [0.000001, inf]";
+    same(
+        ["--sample-time", "1e-7"],
+        heading,
+        "sample_time",
+        1e-7,
+        sentence,
+    );
+    let sentence = "parameter Q_1 = NaN is not a finite number";
+    same(
+        ["--heading-q", "nan,1,1"],
+        heading,
+        "Q_1",
+        f64::NAN,
+        sentence,
+    );
+    let sentence = "parameter observer_pole_1 = 1.5 must be inside (-1, 1)";
+    same(
+        ["--poles", "1.5,0.6,0.6,0.6"],
+        lqg,
+        "observer_pole_1",
+        1.5,
+        sentence,
+    );
+    same(["--r", "0"], lqg, "R", 0.0, "parameter R = 0 must be > 0");
+    same(
+        ["--heading-r", "0"],
+        heading,
+        "R",
+        0.0,
+        "parameter R = 0 must be > 0",
+    );
     let o = run(&["design", "lqg", "--speed", "-2"]);
     assert_error(&o, "--speed: parameter speed = -2 must be > 0");
     let o = run(&["design", "pid", "--damping", "0"]);

@@ -23,7 +23,10 @@ fn every_crate_has_its_role_in_cargo_and_in_the_readme_table() {
         .take_while(|l| l.starts_with('|'))
         .map(|l| l.split(" | ").collect())
         .collect();
-    assert!(!rows.is_empty(), "README has no layout table with a role column");
+    assert!(
+        !rows.is_empty(),
+        "README has no layout table with a role column"
+    );
     for member in members {
         let dir = member.as_str().unwrap();
         let package = &toml_at(&root.join(dir).join("Cargo.toml"))["package"];

@@ -31,6 +31,30 @@ impl Run {
     fn final_depth(&self) -> f64 {
         *self.z.last().unwrap()
     }
+    /// Within 0.5 m of the 100 ft target over the last 40 s, and every command in `commands`
+    /// within the ±0.6 rad stops.
+    fn assert_holds_target<'a>(&'a self, commands: impl Iterator<Item = &'a Vec<f64>>) {
+        let n = self.time.len();
+        let hold_from = self
+            .time
+            .iter()
+            .position(|&t| t >= self.time[n - 1] - 40.0)
+            .unwrap();
+        for k in hold_from..n {
+            assert!(
+                (self.z[k] - TARGET).abs() <= 0.5,
+                "t = {}: z = {} not within 0.5 m of {TARGET}",
+                self.time[k],
+                self.z[k]
+            );
+        }
+        for p in commands {
+            assert!(
+                p.iter().all(|v| v.abs() <= 0.6 + 1e-12),
+                "plane stop ±0.6 rad"
+            );
+        }
+    }
 }
 
 fn run(file: &str) -> Run {
@@ -76,26 +100,7 @@ fn dive_with_feedback_reaches_and_holds_100_ft_and_tracks_three_times_better() {
     let fb = run("dive_mfc.toml");
     let pred = run("dive_predictor_only.toml");
     // Reaches 30.48 m ± 0.5 m and holds it over the last 40 s.
-    let n = fb.time.len();
-    let hold_from = fb
-        .time
-        .iter()
-        .position(|&t| t >= fb.time[n - 1] - 40.0)
-        .unwrap();
-    for k in hold_from..n {
-        assert!(
-            (fb.z[k] - TARGET).abs() <= 0.5,
-            "t = {}: z = {} not within 0.5 m of {TARGET}",
-            fb.time[k],
-            fb.z[k]
-        );
-    }
-    for p in &fb.planes {
-        assert!(
-            p.iter().all(|v| v.abs() <= 0.6 + 1e-12),
-            "plane stop ±0.6 rad"
-        );
-    }
+    fb.assert_holds_target(fb.planes.iter());
     let (e_fb, e_pred) = (fb.peak_tracking(), pred.peak_tracking());
     let u0 = pred.u[0];
     let umin = pred.u.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -120,32 +125,13 @@ fn dive_with_feedback_reaches_and_holds_100_ft_and_tracks_three_times_better() {
 #[test]
 fn thirty_state_dive_reaches_and_holds_100_ft() {
     let fb = run("dive_mfc_30state.toml");
-    let n = fb.time.len();
-    let hold_from = fb
-        .time
-        .iter()
-        .position(|&t| t >= fb.time[n - 1] - 40.0)
-        .unwrap();
     println!(
         "dive_mfc, design_states = 30: final depth {:.3} m, peak |z - z_model| {:.3} m, max |delta_r_cmd| {:.2e} rad",
         fb.final_depth(),
         fb.peak_tracking(),
         fb.rudder.iter().fold(0.0f64, |m, v| m.max(v.abs()))
     );
-    for k in hold_from..n {
-        assert!(
-            (fb.z[k] - TARGET).abs() <= 0.5,
-            "t = {}: z = {} not within 0.5 m of {TARGET}",
-            fb.time[k],
-            fb.z[k]
-        );
-    }
-    for p in fb.planes.iter().chain([&fb.rudder]) {
-        assert!(
-            p.iter().all(|v| v.abs() <= 0.6 + 1e-12),
-            "plane stop ±0.6 rad"
-        );
-    }
+    fb.assert_holds_target(fb.planes.iter().chain([&fb.rudder]));
 }
 
 #[test]

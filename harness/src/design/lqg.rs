@@ -78,12 +78,11 @@ pub struct LqgDesign {
     pub heading: Vec<(String, f64)>,
 }
 
+/// A design model `(Ac, Bc)` of `N` states and one input.
+pub type PlaneModel<const N: usize> = ([[f64; N]; N], [f64; N]);
+
 /// `(Ac [q θ z], Bc)` of the vertical plane and `(Ac [v r], Bc)` of the horizontal plane.
-#[allow(clippy::type_complexity)]
-pub fn plant_models(
-    l: &Linearization,
-    reduction: &str,
-) -> Result<(([[f64; 3]; 3], [f64; 3]), ([[f64; 2]; 2], [f64; 2]))> {
+pub fn plant_models(l: &Linearization, reduction: &str) -> Result<(PlaneModel<3>, PlaneModel<2>)> {
     let [w, q, th, z, ds, v, r, dr] = ["w", "q", "theta", "z", "delta_s", "v", "r", "delta_r"]
         .map(|n| l.state(n))
         .into_iter()
@@ -95,14 +94,7 @@ pub fn plant_models(
         bail!("the plant's linearization is not finite");
     }
     let xs = [q, th, z];
-    let mut ac = [[0.0; 3]; 3];
-    let mut bc = [0.0; 3];
-    for (i, &xi) in xs.iter().enumerate() {
-        for (j, &xj) in xs.iter().enumerate() {
-            ac[i][j] = a(xi, xj);
-        }
-        bc[i] = a(xi, ds);
-    }
+    let (mut ac, mut bc) = block(a, xs, ds);
     match reduction {
         "residualize" => {
             // 0 = a_ww w + a_wx x + b_w δ  =>  w = -(a_wx x + b_w δ) / a_ww.
@@ -120,16 +112,20 @@ pub fn plant_models(
         "truncate" => {}
         other => bail!("--reduction {other:?}: expected residualize or truncate"),
     }
-    let hs = [v, r];
-    let mut ah = [[0.0; 2]; 2];
-    let mut bh = [0.0; 2];
-    for (i, &xi) in hs.iter().enumerate() {
-        for (j, &xj) in hs.iter().enumerate() {
-            ah[i][j] = a(xi, xj);
-        }
-        bh[i] = a(xi, dr);
-    }
-    Ok(((ac, bc), (ah, bh)))
+    Ok(((ac, bc), block(a, [v, r], dr)))
+}
+
+/// The block of `a` on the states `xs` (rows and columns) and its column `input`: a design
+/// model `(Ac, Bc)` cut out of the linearization.
+fn block<const N: usize>(
+    a: impl Fn(usize, usize) -> f64,
+    xs: [usize; N],
+    input: usize,
+) -> PlaneModel<N> {
+    (
+        xs.map(|xi| xs.map(|xj| a(xi, xj))),
+        xs.map(|xi| a(xi, input)),
+    )
 }
 
 /// The option of `design lqg` that sets FMU parameter `name` of the depth (`heading` false)

@@ -6,7 +6,7 @@
 //! Kalman predictor gain, by duality `L = dlqr(Adᵀ, Cᵀ, diag(W), diag(V))ᵀ` with
 //! `C = [[0 1 0], [0 0 1]]` (yaw-rate gyro and compass; the sway velocity is reconstructed).
 
-use super::{each, finite_matrix, finite_vector, in_domain, outside_unit_circle};
+use super::{each, finite_model, in_domain, outside_unit_circle};
 use super::{DesignError, InvalidParameter, POSITIVE, SAMPLE_TIME, WEIGHT};
 use crate::{dlqr, eigenvalues, zoh, DMatrix, DVector};
 
@@ -44,16 +44,11 @@ pub struct Design {
     pub l: [[f64; 2]; 3],
 }
 
-/// The inputs' domains, checked before every design: [`validate_model`], [`validate_spec`].
+/// The inputs' domains, checked before every design: every entry of `Ac`, `Bc` finite, and
+/// [`validate_spec`].
 pub fn validate(model: &Model, spec: &Spec) -> Result<(), InvalidParameter> {
-    validate_model(model)?;
+    finite_model(&model.a, &model.b)?;
     validate_spec(spec)
-}
-
-/// Every entry of `Ac`, `Bc` finite.
-pub fn validate_model(model: &Model) -> Result<(), InvalidParameter> {
-    finite_matrix("Ac", &model.a)?;
-    finite_vector("Bc", &model.b)
 }
 
 /// `sample_time ≥ 1 µs`, `Q_i, W_i ≥ 0`, `R, V_i > 0`.

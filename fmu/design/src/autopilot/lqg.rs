@@ -17,8 +17,8 @@
 //!   gives the 2-column gain `[l, α l]`, whose error dynamics have exactly the requested poles.
 
 use super::{
-    each, finite_matrix, finite_vector, in_domain, outside_unit_circle, DesignError,
-    InvalidParameter, DISCRETE_POLE, FINITE, NONZERO, POSITIVE, SAMPLE_TIME, WEIGHT,
+    each, finite_model, in_domain, outside_unit_circle, DesignError, InvalidParameter,
+    DISCRETE_POLE, FINITE, NONZERO, POSITIVE, SAMPLE_TIME, WEIGHT,
 };
 use crate::{dlqr, eigenvalues, place_observer, setpoint_gain, zoh, Complex, DMatrix, DVector};
 
@@ -104,16 +104,11 @@ pub struct Design {
     pub observer_poles: Vec<Complex<f64>>,
 }
 
-/// The inputs' domains, checked before every design: [`validate_model`], [`validate_spec`].
+/// The inputs' domains, checked before every design: every entry of `Ac`, `Bc` finite, and
+/// [`validate_spec`].
 pub fn validate(model: &Model, spec: &Spec) -> Result<(), InvalidParameter> {
-    validate_model(model)?;
+    finite_model(&model.ac, &model.bc)?;
     validate_spec(spec)
-}
-
-/// Every entry of `Ac`, `Bc` finite.
-pub fn validate_model(model: &Model) -> Result<(), InvalidParameter> {
-    finite_matrix("Ac", &model.ac)?;
-    finite_vector("Bc", &model.bc)
 }
 
 /// `sample_time ≥ 1 µs`, `b_scale` finite, `depth_gain ≠ 0`, `Q_i ≥ 0`, `R > 0`, the observer

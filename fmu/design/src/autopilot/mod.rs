@@ -127,23 +127,19 @@ fn each<const N: usize>(
     Ok(())
 }
 
-/// Every entry of the matrix `name` finite, named `name[i,j]` (1-based, as the FMUs' variables).
-fn finite_matrix<const R: usize, const C: usize>(
-    name: &str,
-    m: &[[f64; C]; R],
+/// Every entry of the design model's `Ac` and `Bc` finite, named `Ac[i,j]`, `Bc[i]` (1-based,
+/// as the FMUs' parameters).
+fn finite_model<const R: usize, const C: usize>(
+    ac: &[[f64; C]; R],
+    bc: &[f64; R],
 ) -> Result<(), InvalidParameter> {
-    for (i, row) in m.iter().enumerate() {
+    for (i, row) in ac.iter().enumerate() {
         for (j, x) in row.iter().enumerate() {
-            in_domain(&format!("{name}[{},{}]", i + 1, j + 1), *x, FINITE)?;
+            in_domain(&format!("Ac[{},{}]", i + 1, j + 1), *x, FINITE)?;
         }
     }
-    Ok(())
-}
-
-/// Every entry of the vector `name` finite, named `name[i]`.
-fn finite_vector<const N: usize>(name: &str, v: &[f64; N]) -> Result<(), InvalidParameter> {
-    for (i, x) in v.iter().enumerate() {
-        in_domain(&format!("{name}[{}]", i + 1), *x, FINITE)?;
+    for (i, x) in bc.iter().enumerate() {
+        in_domain(&format!("Bc[{}]", i + 1), *x, FINITE)?;
     }
     Ok(())
 }

@@ -313,6 +313,23 @@ pub struct Fmu {
     dir: tempfile::TempDir,
 }
 
+/// The zip archive `path` (an `.fmu`, an `.ssp`) extracted into a fresh temporary directory
+/// named `prefix…`; an error says what was being done (`doing`: "loading FMU") or that the file
+/// is not a zip archive.
+pub fn extract_archive(path: &Path, prefix: &str, doing: &str) -> Result<tempfile::TempDir> {
+    let ctx = || format!("{doing} {}", path.display());
+    let dir = tempfile::Builder::new()
+        .prefix(prefix)
+        .tempdir()
+        .with_context(ctx)?;
+    let file = std::fs::File::open(path).with_context(ctx)?;
+    zip::ZipArchive::new(file)
+        .with_context(|| format!("{} is not a zip archive", path.display()))?
+        .extract(dir.path())
+        .with_context(ctx)?;
+    Ok(dir)
+}
+
 /// The platform directory under `binaries/` whose shared libraries this master can load.
 const PLATFORM: &str = "linux64";
 
@@ -328,15 +345,7 @@ impl Fmu {
         if !path.exists() {
             bail!("FMU file {} does not exist", path.display());
         }
-        let ctx = || format!("loading FMU {}", path.display());
-        let dir = tempfile::Builder::new()
-            .prefix("auv-cosim-fmu-")
-            .tempdir()
-            .with_context(ctx)?;
-        let file = std::fs::File::open(path).with_context(ctx)?;
-        let mut zip = zip::ZipArchive::new(file)
-            .with_context(|| format!("{} is not a zip archive", path.display()))?;
-        zip.extract(dir.path()).with_context(ctx)?;
+        let dir = extract_archive(path, "auv-cosim-fmu-", "loading FMU")?;
         let xml = std::fs::read(dir.path().join("modelDescription.xml"))
             .with_context(|| format!("{}: no modelDescription.xml at the root", path.display()))?;
         let md =

@@ -155,20 +155,15 @@ pub fn ssd(sys: &System) -> Result<String> {
         component(&mut s, sys, i)?;
     }
     writeln!(s, "    </ssd:Elements>")?;
-    if !sc.connections.is_empty() {
-        writeln!(s, "    <ssd:Connections>")?;
-        for c in &sc.connections {
-            writeln!(
-                s,
-                "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>",
-                esc(&c.from.instance),
-                esc(&c.from.variable),
-                esc(&c.to.instance),
-                esc(&c.to.variable)
-            )?;
-        }
-        writeln!(s, "    </ssd:Connections>")?;
-    }
+    super::write_list(
+        &mut s,
+        &sc.connections,
+        ("    <ssd:Connections>", "    </ssd:Connections>"),
+        |c| {
+            let [a, b, c, d] = super::connection_names(c);
+            format!("      <ssd:Connection startElement=\"{a}\" startConnector=\"{b}\" endElement=\"{c}\" endConnector=\"{d}\"/>")
+        },
+    )?;
     scenario_annotation(&mut s, sc)?;
     writeln!(s, "  </ssd:System>")?;
     writeln!(
@@ -225,30 +220,18 @@ fn component(s: &mut String, sys: &System, i: &Instance) -> Result<()> {
         }
         writeln!(s, "        </ssd:Connectors>")?;
     }
-    if !i.parameters.is_empty() {
-        writeln!(s, "        <ssd:ParameterBindings>")?;
-        writeln!(s, "          <ssd:ParameterBinding>")?;
-        writeln!(s, "            <ssd:ParameterValues>")?;
-        writeln!(
-            s,
-            "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">",
-            esc(&i.name)
-        )?;
-        writeln!(s, "                <ssv:Parameters>")?;
-        for (name, t, v) in &i.parameters {
-            writeln!(
-                s,
-                "                  <ssv:Parameter name=\"{}\"><ssv:{t} value=\"{}\"/></ssv:Parameter>",
-                esc(name),
-                esc(v)
-            )?;
-        }
-        writeln!(s, "                </ssv:Parameters>")?;
-        writeln!(s, "              </ssv:ParameterSet>")?;
-        writeln!(s, "            </ssd:ParameterValues>")?;
-        writeln!(s, "          </ssd:ParameterBinding>")?;
-        writeln!(s, "        </ssd:ParameterBindings>")?;
-    }
+    let open = format!(
+        "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n              <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n                <ssv:Parameters>",
+        esc(&i.name)
+    );
+    let close = "                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>";
+    super::write_list(s, &i.parameters, (&open, close), |(name, t, v)| {
+        format!(
+            "                  <ssv:Parameter name=\"{}\"><ssv:{t} value=\"{}\"/></ssv:Parameter>",
+            esc(name),
+            esc(v)
+        )
+    })?;
     writeln!(s, "        <ssd:Annotations>")?;
     writeln!(
         s,

@@ -39,16 +39,7 @@ pub struct Imported {
 
 /// Read `path` (an `.ssp` archive).
 pub fn load(path: &Path) -> Result<Imported> {
-    let ctx = || format!("reading SSP {}", path.display());
-    let dir = tempfile::Builder::new()
-        .prefix("auv-cosim-ssp-")
-        .tempdir()
-        .with_context(ctx)?;
-    let f = std::fs::File::open(path).with_context(ctx)?;
-    zip::ZipArchive::new(f)
-        .with_context(|| format!("{} is not a zip archive", path.display()))?
-        .extract(dir.path())
-        .with_context(ctx)?;
+    let dir = crate::importer::extract_archive(path, "auv-cosim-ssp-", "reading SSP")?;
     let ssd_path = dir.path().join("SystemStructure.ssd");
     let text = std::fs::read_to_string(&ssd_path)
         .with_context(|| format!("{}: no SystemStructure.ssd at the root", path.display()))?;

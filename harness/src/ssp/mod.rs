@@ -22,7 +22,7 @@ pub mod osp;
 pub mod xml;
 
 use crate::model_description::{ModelDescription, VarType};
-use crate::scenario::{FmuRef, Scenario, Value};
+use crate::scenario::{ConnectionSpec, FmuRef, Scenario, Value};
 use anyhow::{bail, Context, Result};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -106,6 +106,37 @@ pub fn read_model_description(fmu: &Path) -> Result<ModelDescription> {
         .read_to_string(&mut xml)
         .with_context(ctx)?;
     ModelDescription::parse(&xml).with_context(ctx)
+}
+
+/// `items`, one `line(item)` each, between `open` and `close` (each written as a line; either
+/// may hold several); nothing when there are none. The SSD and the OSP system structure write
+/// their connection and parameter lists so.
+pub fn write_list<T>(
+    s: &mut String,
+    items: &[T],
+    (open, close): (&str, &str),
+    line: impl Fn(&T) -> String,
+) -> std::fmt::Result {
+    use std::fmt::Write as _;
+    if items.is_empty() {
+        return Ok(());
+    }
+    writeln!(s, "{open}")?;
+    for item in items {
+        writeln!(s, "{}", line(item))?;
+    }
+    writeln!(s, "{close}")
+}
+
+/// A connection's start instance, start variable, end instance and end variable, escaped for XML.
+pub fn connection_names(c: &ConnectionSpec) -> [String; 4] {
+    [
+        &c.from.instance,
+        &c.from.variable,
+        &c.to.instance,
+        &c.to.variable,
+    ]
+    .map(|n| xml::esc(n))
 }
 
 /// A number as `xs:double` text: the shortest decimal that reads back to the same bits.

@@ -40,35 +40,26 @@ pub fn system_structure(sys: &System) -> Result<String> {
             esc(&super::uri_encode(&sys.fmus[i.fmu].file_name)),
             xs_double(sys.step_of(i))
         )?;
-        if !i.parameters.is_empty() {
-            writeln!(s, "      <InitialValues>")?;
-            for (name, t, v) in &i.parameters {
-                writeln!(
-                    s,
-                    "        <InitialValue variable=\"{}\"><{t} value=\"{}\"/></InitialValue>",
-                    esc(name),
-                    esc(v)
-                )?;
-            }
-            writeln!(s, "      </InitialValues>")?;
-        }
+        let tags = ("      <InitialValues>", "      </InitialValues>");
+        super::write_list(&mut s, &i.parameters, tags, |(name, t, v)| {
+            format!(
+                "        <InitialValue variable=\"{}\"><{t} value=\"{}\"/></InitialValue>",
+                esc(name),
+                esc(v)
+            )
+        })?;
         writeln!(s, "    </Simulator>")?;
     }
     writeln!(s, "  </Simulators>")?;
-    if !sc.connections.is_empty() {
-        writeln!(s, "  <Connections>")?;
-        for c in &sc.connections {
-            writeln!(
-                s,
-                "    <VariableConnection><Variable simulator=\"{}\" name=\"{}\"/><Variable simulator=\"{}\" name=\"{}\"/></VariableConnection>",
-                esc(&c.from.instance),
-                esc(&c.from.variable),
-                esc(&c.to.instance),
-                esc(&c.to.variable)
-            )?;
-        }
-        writeln!(s, "  </Connections>")?;
-    }
+    super::write_list(
+        &mut s,
+        &sc.connections,
+        ("  <Connections>", "  </Connections>"),
+        |c| {
+            let [a, b, c, d] = super::connection_names(c);
+            format!("    <VariableConnection><Variable simulator=\"{a}\" name=\"{b}\"/><Variable simulator=\"{c}\" name=\"{d}\"/></VariableConnection>")
+        },
+    )?;
     writeln!(s, "</OspSystemStructure>")?;
     Ok(s)
 }

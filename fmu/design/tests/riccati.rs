@@ -324,13 +324,7 @@ fn errors_are_reported() {
     // accepted, and the optimal gain leaves it marginal (K = 0, P = 0).
     let a3 = DMatrix::from_row_slice(1, 1, &[0.0]);
     let b3 = DMatrix::from_row_slice(1, 1, &[1.0]);
-    let s3 = lqr(
-        &a3,
-        &b3,
-        &DMatrix::zeros(1, 1),
-        &DMatrix::from_element(1, 1, 1.0),
-    )
-    .unwrap();
+    let s3 = lqr(&a3, &b3, &DMatrix::zeros(1, 1), &DMatrix::identity(1, 1)).unwrap();
     assert!(s3.k[(0, 0)].abs() < 1e-12 && s3.p[(0, 0)].abs() < 1e-12);
 }
 
@@ -342,26 +336,15 @@ fn scalar_closed_forms() {
         (-2.0, 0.5, 3.0, 0.1),
         (0.0, 2.0, 1.0, 4.0),
     ] {
-        let p = care(
-            &DMatrix::from_element(1, 1, a),
-            &DMatrix::from_element(1, 1, b),
-            &DMatrix::from_element(1, 1, q),
-            &DMatrix::from_element(1, 1, r),
-        )
-        .unwrap()[(0, 0)];
+        let [ma, mb, mq, mr] = [a, b, q, r].map(|x| DMatrix::from_element(1, 1, x));
+        let p = care(&ma, &mb, &mq, &mr).unwrap()[(0, 0)];
         let exact = r * (a + (a * a + b * b * q / r).sqrt()) / (b * b);
         assert!(
             (p - exact).abs() < 1e-12 * exact.abs().max(1.0),
             "{p} vs {exact}"
         );
         // DARE: p = q + a²p − a²b²p²/(r + b²p)  →  b²p² + (r − a²r − q b²)p − q r = 0.
-        let pd = dare(
-            &DMatrix::from_element(1, 1, a),
-            &DMatrix::from_element(1, 1, b),
-            &DMatrix::from_element(1, 1, q),
-            &DMatrix::from_element(1, 1, r),
-        )
-        .unwrap()[(0, 0)];
+        let pd = dare(&ma, &mb, &mq, &mr).unwrap()[(0, 0)];
         let (qa, qb, qc) = (b * b, r - a * a * r - q * b * b, -q * r);
         let exact_d = (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
         assert!(

@@ -44,6 +44,15 @@ fn sys() -> (DMatrix<f64>, DMatrix<f64>) {
     zoh(&a, &b, 0.2).unwrap()
 }
 
+/// The DISTPOLE model `(Ad, 1.5 Bd)` and its discrete LQR with `Q = I` and control weight `r`.
+fn seed_lqr(r: f64) -> (DMatrix<f64>, DMatrix<f64>, Lqr) {
+    let (ad, bd) = sys();
+    let b15 = &bd * 1.5;
+    let q = DMatrix::identity(3, 3);
+    let s = dlqr(&ad, &b15, &q, &DMatrix::from_element(1, 1, r)).unwrap();
+    (ad, b15, s)
+}
+
 /// `|x − printed| ≤ half a unit of the last printed digit`.
 fn assert_printed(what: &str, x: f64, printed: f64, decimals: i32) {
     let half = 0.5 * 10f64.powi(-decimals) + 1e-12;
@@ -73,15 +82,7 @@ fn zoh_reproduces_asys_bsys() {
 
 #[test]
 fn dlqr_reproduces_gains_and_poles() {
-    let (ad, bd) = sys();
-    let b15 = &bd * 1.5;
-    let s = dlqr(
-        &ad,
-        &b15,
-        &DMatrix::identity(3, 3),
-        &DMatrix::from_element(1, 1, 1.0),
-    )
-    .unwrap();
+    let (ad, b15, s) = seed_lqr(1.0);
     assert!(s.residual < 1e-12);
     // K = [1.0429, 2.5732, -0.7562] (eq. 6.4). We get [1.042921, 2.573256, -0.756170]:
     // k1, k3 round to the printed digits. k2 rounds to 2.5733, 0.56 units of the last digit above
@@ -110,28 +111,14 @@ fn dlqr_reproduces_gains_and_poles() {
         assert!((x - y).norm() < 1e-12);
     }
     // The text's "control weight 0.1" does not reproduce eq. 6.4 (documented above).
-    let s01 = dlqr(
-        &ad,
-        &b15,
-        &DMatrix::identity(3, 3),
-        &DMatrix::from_element(1, 1, 0.1),
-    )
-    .unwrap();
+    let (_, _, s01) = seed_lqr(0.1);
     assert!((s01.k[(0, 0)] - 1.0429).abs() > 0.5);
 }
 
 #[test]
 fn setpoint_gain_reproduces_n() {
-    let (ad, bd) = sys();
-    let b15 = &bd * 1.5;
-    let k = dlqr(
-        &ad,
-        &b15,
-        &DMatrix::identity(3, 3),
-        &DMatrix::from_element(1, 1, 1.0),
-    )
-    .unwrap()
-    .k;
+    let (ad, b15, s) = seed_lqr(1.0);
+    let k = s.k;
     let cz = DMatrix::from_row_slice(1, 3, &[0.0, 0.0, 3.08]);
     let n = setpoint_gain(&ad, &b15, &cz, &k).unwrap()[(0, 0)];
     // Issue/ch. VI: N = -0.2455 (ch. VI prints -.24552). We get -0.245510: the 4-digit value
@@ -196,17 +183,9 @@ fn observer_gains_reproduce_ko_and_aest() {
 /// converges to the true constant disturbance, and the depth has no steady-state error.
 #[test]
 fn disturbance_observer_rejects_constant_disturbance() {
-    let (ad, bd) = sys();
-    let b = &bd * 1.5;
+    let (ad, b, s) = seed_lqr(1.0);
     let cz = DMatrix::from_row_slice(1, 3, &[0.0, 0.0, 3.0]);
-    let k = dlqr(
-        &ad,
-        &b,
-        &DMatrix::identity(3, 3),
-        &DMatrix::from_element(1, 1, 1.0),
-    )
-    .unwrap()
-    .k;
+    let k = s.k;
     let n = setpoint_gain(&ad, &b, &cz, &k).unwrap()[(0, 0)];
     let opoles = [c(0.3, 0.0), c(0.31, 0.0), c(0.32, 0.0), c(0.33, 0.0)];
     let obs = disturbance_observer(&ad, &b, &b, &cz, &opoles).unwrap();

@@ -326,6 +326,17 @@ impl CAbi {
         unsafe { (self.set_boolean)(c, &self.vr(name), 1, &(b as Boolean)) }
     }
 
+    /// Set `name` to `x` with the function of its type (fmi2SetReal, fmi2SetInteger,
+    /// fmi2SetBoolean; Integers and Booleans given as numbers); panics unless it returns fmi2OK.
+    pub fn set_ok(&self, c: Component, name: &str, x: f64) {
+        let status = match value_of(self.variables[self.vr(name) as usize].kind, x) {
+            Value::Integer(k) => self.set_integer(c, name, k),
+            Value::Boolean(b) => self.set_boolean(c, name, b),
+            _ => self.set_real(c, name, x),
+        };
+        assert_eq!(status, Status::Ok, "set {name}");
+    }
+
     /// The serialized FMU state of `c` (fmi2GetFMUstate, fmi2SerializedFMUstateSize,
     /// fmi2SerializeFMUstate, fmi2FreeFMUstate); panics unless each returns fmi2OK.
     pub fn serialize(&self, c: Component) -> Vec<Byte> {

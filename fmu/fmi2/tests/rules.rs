@@ -4,6 +4,7 @@
 //! instance names.
 
 use fmi2::instance::Instance;
+use fmi2::testing::get_real;
 use fmi2::types::{CallbackFunctions, FmuStatePtr, Status};
 use fmi2::variables::{Kind, Value};
 use fmi2::{vr, Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable as V, Writer};
@@ -153,14 +154,7 @@ fn an_input_a_hair_outside_its_range_is_clamped_with_a_warning() {
         "{}",
         e.message
     );
-    let mut a = f64::NAN;
-    inst.get("get", Kind::Real, &[A], &mut |_, v| {
-        if let Value::Real(x) = v {
-            a = *x
-        }
-    })
-    .unwrap();
-    assert_eq!(a, 0.0);
+    assert_eq!(get_real(&mut inst, "a"), 0.0);
     // Through the C ABI the call returns fmi2Warning and takes effect.
     let c = C_ABI.instantiate("p");
     assert_eq!(C_ABI.set_real(c, "a", 1.0 + 1e-15), Status::Warning);
@@ -183,14 +177,11 @@ fn a_non_finite_output_discards_the_step_and_keeps_the_last_good_values() {
         "{}",
         e.message
     );
-    let mut y = f64::NAN;
-    inst.get("get", Kind::Real, &[Y], &mut |_, v| {
-        if let Value::Real(x) = v {
-            y = *x
-        }
-    })
-    .unwrap();
-    assert_eq!(y, 10.0, "the output before the discarded step");
+    assert_eq!(
+        get_real(&mut inst, "y"),
+        10.0,
+        "the output before the discarded step"
+    );
     assert_eq!(inst.last_successful_time(), 0.1);
     assert!(inst.terminate_requested());
 }

@@ -4,20 +4,9 @@
 
 use auv_design::mfc::{design, Params};
 use auv_mfc::Mfc;
-use fmi2::variables::{vr_by_name, Kind, Value};
+use fmi2::testing::get_real as get;
+use fmi2::variables::{vr_by_name, Kind};
 use fmi2::{Model, Store};
-
-fn get(inst: &mut fmi2::instance::Instance<Mfc>, name: &str) -> f64 {
-    let vr = vr_by_name(Mfc::VARIABLES, name).unwrap();
-    let mut x = f64::NAN;
-    inst.get("get", Kind::Real, &[vr], &mut |_, v| {
-        if let Value::Real(v) = v {
-            x = *v
-        }
-    })
-    .unwrap();
-    x
-}
 
 #[test]
 fn parameter_starts_are_the_design_defaults() {

@@ -9,30 +9,6 @@ use fmi2::types::{Component, FmuStatePtr, Status};
 use fmi2::{vr, Store};
 use std::ptr::null_mut;
 
-fn instantiate() -> Component {
-    C_ABI.instantiate("pid")
-}
-
-fn set(c: Component, name: &str, x: f64) {
-    assert_eq!(C_ABI.set_real(c, name, x), Status::Ok, "set {name}");
-}
-
-fn set_int(c: Component, name: &str, k: i32) {
-    assert_eq!(C_ABI.set_integer(c, name, k), Status::Ok, "set {name}");
-}
-
-fn set_bool(c: Component, name: &str, b: bool) {
-    assert_eq!(C_ABI.set_boolean(c, name, b), Status::Ok, "set {name}");
-}
-
-fn get(c: Component, name: &str) -> f64 {
-    C_ABI.get_real(c, name)
-}
-
-fn initialize(c: Component) -> Status {
-    C_ABI.initialize(c)
-}
-
 fn step(c: Component, t: f64, h: f64) -> Status {
     unsafe { fmi2DoStep(c, t, h, 1) }
 }
@@ -43,15 +19,15 @@ fn free(c: Component) {
 
 /// Pitch autopilot alone (no depth loop), seed sign, given gains and Ts.
 fn pitch_only(kp: f64, ki: f64, kd: f64, n: f64, ts: f64) -> Component {
-    let c = instantiate();
-    set_bool(c, "depth_loop", false);
-    set_int(c, "plane_sign", 1);
-    set(c, "sample_time", ts);
+    let c = C_ABI.instantiate("pid");
+    C_ABI.set_ok(c, "depth_loop", 0.0);
+    C_ABI.set_ok(c, "plane_sign", 1.0);
+    C_ABI.set_ok(c, "sample_time", ts);
     for (k, x) in ["kp_pitch", "ki_pitch", "kd_pitch", "n_pitch"]
         .iter()
         .zip([kp, ki, kd, n])
     {
-        set(c, k, x);
+        C_ABI.set_ok(c, k, x);
     }
     c
 }
@@ -62,15 +38,15 @@ fn pitch_only(kp: f64, ki: f64, kd: f64, n: f64, ts: f64) -> Component {
 fn open_loop_samples_follow_the_documented_difference_equations() {
     let (kp, ki, kd, n, ts) = (2.0, 0.5, 0.3, 10.0, 0.05);
     let c = pitch_only(kp, ki, kd, n, ts);
-    set(c, "delta_s_max", 100.0);
-    assert_eq!(initialize(c), Status::Ok);
+    C_ABI.set_ok(c, "delta_s_max", 100.0);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
     assert_eq!(
-        get(c, "delta_s_cmd"),
+        C_ABI.get_real(c, "delta_s_cmd"),
         0.0,
         "no command before the first sample"
     );
     let e = 0.1;
-    set(c, "theta_ref_in", e);
+    C_ABI.set_ok(c, "theta_ref_in", e);
     let (mut integral, mut d, mut e_prev) = (0.0, 0.0, 0.0);
     for k in 0..20 {
         assert_eq!(step(c, k as f64 * ts, ts), Status::Ok);
@@ -78,10 +54,10 @@ fn open_loop_samples_follow_the_documented_difference_equations() {
         let u = kp * e + integral + d;
         integral += ki * ts * e;
         e_prev = e;
-        let got = get(c, "delta_s_cmd");
+        let got = C_ABI.get_real(c, "delta_s_cmd");
         assert!((got - u).abs() <= 1e-14, "sample {k}: {got} vs {u}");
-        assert_eq!(get(c, "theta_ref"), e);
-        assert!((get(c, "pitch_integral") - integral).abs() <= 1e-15);
+        assert_eq!(C_ABI.get_real(c, "theta_ref"), e);
+        assert!((C_ABI.get_real(c, "pitch_integral") - integral).abs() <= 1e-15);
     }
     free(c);
 }
@@ -89,15 +65,18 @@ fn open_loop_samples_follow_the_documented_difference_equations() {
 #[test]
 fn plane_and_rudder_signs_flip_the_commands() {
     let run = |plane: i32, rudder: i32| {
-        let c = instantiate();
-        set_bool(c, "depth_loop", false);
-        set_int(c, "plane_sign", plane);
-        set_int(c, "rudder_sign", rudder);
-        assert_eq!(initialize(c), Status::Ok);
-        set(c, "theta_ref_in", 0.05);
-        set(c, "psi_ref", 0.05);
+        let c = C_ABI.instantiate("pid");
+        C_ABI.set_ok(c, "depth_loop", 0.0);
+        C_ABI.set_ok(c, "plane_sign", f64::from(plane));
+        C_ABI.set_ok(c, "rudder_sign", f64::from(rudder));
+        assert_eq!(C_ABI.initialize(c), Status::Ok);
+        C_ABI.set_ok(c, "theta_ref_in", 0.05);
+        C_ABI.set_ok(c, "psi_ref", 0.05);
         assert_eq!(step(c, 0.0, 0.05), Status::Ok);
-        let out = (get(c, "delta_s_cmd"), get(c, "delta_r_cmd"));
+        let out = (
+            C_ABI.get_real(c, "delta_s_cmd"),
+            C_ABI.get_real(c, "delta_r_cmd"),
+        );
         free(c);
         out
     };
@@ -113,41 +92,45 @@ fn plane_and_rudder_signs_flip_the_commands() {
 
 #[test]
 fn depth_loop_gives_theta_ref_and_clamps_it() {
-    let c = instantiate();
-    set(c, "kpd", -0.2);
-    set(c, "theta_ref_max", 0.3);
-    set(c, "z_ref", 1.0);
-    assert_eq!(initialize(c), Status::Ok);
-    assert!((get(c, "theta_ref") + 0.2).abs() < 1e-15);
-    set(c, "z_ref", 10.0);
+    let c = C_ABI.instantiate("pid");
+    C_ABI.set_ok(c, "kpd", -0.2);
+    C_ABI.set_ok(c, "theta_ref_max", 0.3);
+    C_ABI.set_ok(c, "z_ref", 1.0);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    assert!((C_ABI.get_real(c, "theta_ref") + 0.2).abs() < 1e-15);
+    C_ABI.set_ok(c, "z_ref", 10.0);
     assert_eq!(step(c, 0.0, 0.05), Status::Ok);
-    assert_eq!(get(c, "theta_ref"), -0.3);
-    set(c, "z", 9.5);
+    assert_eq!(C_ABI.get_real(c, "theta_ref"), -0.3);
+    C_ABI.set_ok(c, "z", 9.5);
     assert_eq!(step(c, 0.05, 0.05), Status::Ok);
-    assert!((get(c, "theta_ref") + 0.1).abs() < 1e-15);
+    assert!((C_ABI.get_real(c, "theta_ref") + 0.1).abs() < 1e-15);
     free(c);
 }
 
 #[test]
 fn outputs_are_limited_and_the_integral_does_not_wind_up() {
     let c = pitch_only(1.0, 1.0, 0.0, 10.0, 0.05);
-    set(c, "delta_s_max", 0.2);
-    set(c, "bow_plane_ratio", 2.0);
-    set(c, "delta_b_max", 0.3);
-    assert_eq!(initialize(c), Status::Ok);
-    set(c, "theta_ref_in", 0.3); // Kp e alone exceeds the limit
+    C_ABI.set_ok(c, "delta_s_max", 0.2);
+    C_ABI.set_ok(c, "bow_plane_ratio", 2.0);
+    C_ABI.set_ok(c, "delta_b_max", 0.3);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    C_ABI.set_ok(c, "theta_ref_in", 0.3); // Kp e alone exceeds the limit
     for k in 0..100 {
         assert_eq!(step(c, k as f64 * 0.05, 0.05), Status::Ok);
-        assert_eq!(get(c, "delta_s_cmd"), 0.2);
-        assert_eq!(get(c, "delta_bp_cmd"), 0.3);
-        assert_eq!(get(c, "delta_bs_cmd"), 0.3);
+        assert_eq!(C_ABI.get_real(c, "delta_s_cmd"), 0.2);
+        assert_eq!(C_ABI.get_real(c, "delta_bp_cmd"), 0.3);
+        assert_eq!(C_ABI.get_real(c, "delta_bs_cmd"), 0.3);
     }
-    assert_eq!(get(c, "pitch_integral"), 0.0, "clamped: no integration");
+    assert_eq!(
+        C_ABI.get_real(c, "pitch_integral"),
+        0.0,
+        "clamped: no integration"
+    );
     // The error reverses: the output leaves the limit at once.
-    set(c, "theta_ref_in", -0.1);
+    C_ABI.set_ok(c, "theta_ref_in", -0.1);
     assert_eq!(step(c, 5.0, 0.05), Status::Ok);
-    assert!((get(c, "delta_s_cmd") + 0.1).abs() < 1e-15);
-    assert!((get(c, "pitch_integral") + 0.1 * 0.05).abs() < 1e-15);
+    assert!((C_ABI.get_real(c, "delta_s_cmd") + 0.1).abs() < 1e-15);
+    assert!((C_ABI.get_real(c, "pitch_integral") + 0.1 * 0.05).abs() < 1e-15);
     free(c);
 }
 
@@ -155,17 +138,17 @@ fn outputs_are_limited_and_the_integral_does_not_wind_up() {
 fn heading_error_is_wrapped() {
     assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
     assert!((wrap(-0.1) + 0.1).abs() < 1e-15);
-    let c = instantiate();
-    set(c, "kd_heading", 0.0);
-    set_int(c, "rudder_sign", 1);
-    set(c, "psi", -3.1);
-    set(c, "psi_ref", -3.1);
-    assert_eq!(initialize(c), Status::Ok);
-    set(c, "psi_ref", 3.1); // 0.083 rad to port across ±pi, not 6.2 rad to starboard
+    let c = C_ABI.instantiate("pid");
+    C_ABI.set_ok(c, "kd_heading", 0.0);
+    C_ABI.set_ok(c, "rudder_sign", 1.0);
+    C_ABI.set_ok(c, "psi", -3.1);
+    C_ABI.set_ok(c, "psi_ref", -3.1);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    C_ABI.set_ok(c, "psi_ref", 3.1); // 0.083 rad to port across ±pi, not 6.2 rad to starboard
     assert_eq!(step(c, 0.0, 0.05), Status::Ok);
     let expected = wrap(6.2);
     assert!(expected < 0.0);
-    assert!((get(c, "delta_r_cmd") - expected).abs() < 1e-12);
+    assert!((C_ABI.get_real(c, "delta_r_cmd") - expected).abs() < 1e-12);
     free(c);
 }
 
@@ -173,12 +156,12 @@ fn heading_error_is_wrapped() {
 fn a_step_of_m_samples_equals_m_steps_of_one() {
     let run = |h: f64, steps: usize| {
         let c = pitch_only(2.0, 0.5, 0.3, 10.0, 0.01);
-        assert_eq!(initialize(c), Status::Ok);
-        set(c, "theta_ref_in", 0.1);
+        assert_eq!(C_ABI.initialize(c), Status::Ok);
+        C_ABI.set_ok(c, "theta_ref_in", 0.1);
         for k in 0..steps {
             assert_eq!(step(c, k as f64 * h, h), Status::Ok);
         }
-        let out = get(c, "delta_s_cmd");
+        let out = C_ABI.get_real(c, "delta_s_cmd");
         free(c);
         out
     };
@@ -197,12 +180,16 @@ fn bad_parameters_are_refused_by_the_table() {
         ("delta_s_max", 0.0),
         ("kp_pitch", f64::NAN),
     ] {
-        let c = instantiate();
+        let c = C_ABI.instantiate("pid");
         assert_eq!(C_ABI.set_real(c, name, x), Status::Error, "{name} = {x}");
-        assert_eq!(initialize(c), Status::Ok, "a refused set changes nothing");
+        assert_eq!(
+            C_ABI.initialize(c),
+            Status::Ok,
+            "a refused set changes nothing"
+        );
         free(c);
     }
-    let c = instantiate();
+    let c = C_ABI.instantiate("pid");
     assert_eq!(C_ABI.set_integer(c, "plane_sign", 0), Status::Error);
     free(c);
     // What the layer checks before initialization, with messages naming the parameter.
@@ -221,8 +208,8 @@ fn bad_parameters_are_refused_by_the_table() {
 #[test]
 fn fmu_state_round_trips() {
     let c = pitch_only(2.0, 0.5, 0.3, 10.0, 0.05);
-    assert_eq!(initialize(c), Status::Ok);
-    set(c, "theta_ref_in", 0.1);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    C_ABI.set_ok(c, "theta_ref_in", 0.1);
     for k in 0..5 {
         assert_eq!(step(c, k as f64 * 0.05, 0.05), Status::Ok);
     }
@@ -236,7 +223,7 @@ fn fmu_state_round_trips() {
         for k in 5..10 {
             assert_eq!(step(c, k as f64 * 0.05, 0.05), Status::Ok);
         }
-        outs.push(get(c, "delta_s_cmd"));
+        outs.push(C_ABI.get_real(c, "delta_s_cmd"));
     }
     assert_eq!(outs[0].to_bits(), outs[1].to_bits());
     unsafe { fmi2FreeFMUstate(c, &mut s) };
@@ -254,17 +241,17 @@ fn pitch_loop_at_1ms_reproduces_table_7_tuning_3() {
     let (ad, bd) = zoh(&a, &b, ts).unwrap();
     let bd = DVector::from_column_slice(bd.as_slice());
     let c = pitch_only(17.958, 3.7848, 21.242, 172.18, ts);
-    set(c, "delta_s_max", 1e6);
-    set(c, "theta_ref_max", 10.0);
-    assert_eq!(initialize(c), Status::Ok);
-    set(c, "theta_ref_in", 1.0);
+    C_ABI.set_ok(c, "delta_s_max", 1e6);
+    C_ABI.set_ok(c, "theta_ref_max", 10.0);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    C_ABI.set_ok(c, "theta_ref_in", 1.0);
     let mut x = DVector::zeros(2);
     let (mut t, mut y) = (Vec::new(), Vec::new());
     for k in 0..=40_000 {
         t.push(k as f64 * ts);
         y.push(x[1]);
-        set(c, "theta", x[1]);
-        let u = get(c, "delta_s_cmd");
+        C_ABI.set_ok(c, "theta", x[1]);
+        let u = C_ABI.get_real(c, "delta_s_cmd");
         assert_eq!(step(c, k as f64 * ts, ts), Status::Ok);
         x = &ad * &x + &bd * u;
     }

@@ -7,39 +7,19 @@ use fmi2::types::{Component, Status};
 use fmi2::vr;
 use std::ptr::null_mut;
 
-fn instantiate() -> Component {
-    C_ABI.instantiate("ss")
-}
-
-fn set(c: Component, name: &str, x: f64) {
-    assert_eq!(C_ABI.set_real(c, name, x), Status::Ok, "set {name}");
-}
-
-fn set_int(c: Component, name: &str, k: i32) {
-    assert_eq!(C_ABI.set_integer(c, name, k), Status::Ok, "set {name}");
-}
-
-fn get(c: Component, name: &str) -> f64 {
-    C_ABI.get_real(c, name)
-}
-
 /// A system into the parameters: sizes, matrices (1-based names).
 fn load(c: Component, a: &DMatrix<f64>, b: &DMatrix<f64>, cm: &DMatrix<f64>, mode: i32) {
-    set_int(c, "nx", a.nrows() as i32);
-    set_int(c, "nu", b.ncols() as i32);
-    set_int(c, "ny", cm.nrows() as i32);
-    set_int(c, "mode", mode);
+    C_ABI.set_ok(c, "nx", a.nrows() as f64);
+    C_ABI.set_ok(c, "nu", b.ncols() as f64);
+    C_ABI.set_ok(c, "ny", cm.nrows() as f64);
+    C_ABI.set_ok(c, "mode", f64::from(mode));
     for (name, m) in [("A", a), ("B", b), ("C", cm)] {
         for i in 0..m.nrows() {
             for j in 0..m.ncols() {
-                set(c, &format!("{name}[{},{}]", i + 1, j + 1), m[(i, j)]);
+                C_ABI.set_ok(c, &format!("{name}[{},{}]", i + 1, j + 1), m[(i, j)]);
             }
         }
     }
-}
-
-fn initialize(c: Component) -> Status {
-    C_ABI.initialize(c)
 }
 
 /// Seed 002 eq. 59 (states q θ z, stern plane input, C = I).
@@ -60,10 +40,10 @@ fn eq59() -> auv_design::StateSpace {
 fn continuous_eq59_step_matches_step_response() {
     let sys = eq59();
     let (h, t_end) = (0.05, 20.0);
-    let c = instantiate();
+    let c = C_ABI.instantiate("ss");
     load(c, &sys.a, &sys.b, &sys.c, 1);
-    assert_eq!(initialize(c), Status::Ok);
-    set(c, "u[1]", 1.0);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    C_ABI.set_ok(c, "u[1]", 1.0);
     let expected: Vec<Vec<f64>> = (0..3)
         .map(|o| step_response(&sys, 0, o, t_end, h).1)
         .collect();
@@ -71,21 +51,23 @@ fn continuous_eq59_step_matches_step_response() {
     for k in 0..steps {
         assert_eq!(unsafe { fmi2DoStep(c, k as f64 * h, h, 1) }, Status::Ok);
         for (o, e) in expected.iter().enumerate() {
-            let y = get(c, &format!("y[{}]", o + 1));
+            let y = C_ABI.get_real(c, &format!("y[{}]", o + 1));
             assert!(
                 (y - e[k + 1]).abs() <= 1e-12 * (1.0 + e[k + 1].abs()),
                 "y{o} at step {k}: {y} vs {}",
                 e[k + 1]
             );
-            assert_eq!(y, get(c, &format!("x[{}]", o + 1)), "C = I");
+            assert_eq!(y, C_ABI.get_real(c, &format!("x[{}]", o + 1)), "C = I");
         }
     }
     // Unused outputs and states read zero; the depth has gone negative (nose up, rising).
-    assert_eq!(get(c, "y[4]"), 0.0);
-    assert_eq!(get(c, "x[12]"), 0.0);
-    assert!(get(c, "y[3]") < -1.0);
+    assert_eq!(C_ABI.get_real(c, "y[4]"), 0.0);
+    assert_eq!(C_ABI.get_real(c, "x[12]"), 0.0);
+    assert!(C_ABI.get_real(c, "y[3]") < -1.0);
     // A different step size recomputes the ZOH: two half steps equal one full step.
-    let x: Vec<f64> = (1..=3).map(|i| get(c, &format!("x[{i}]"))).collect();
+    let x: Vec<f64> = (1..=3)
+        .map(|i| C_ABI.get_real(c, &format!("x[{i}]")))
+        .collect();
     let (ad, bd) = zoh(&sys.a, &sys.b, 2.0 * h).unwrap();
     let next = &ad * DMatrix::from_column_slice(3, 1, &x) + &bd;
     let t = steps as f64 * h;
@@ -95,7 +77,7 @@ fn continuous_eq59_step_matches_step_response() {
         assert_eq!(fmi2DoStep(c, t + h, h, 1), Status::Ok);
     }
     for i in 0..3 {
-        let xi = get(c, &format!("x[{}]", i + 1));
+        let xi = C_ABI.get_real(c, &format!("x[{}]", i + 1));
         assert!(
             (xi - next[i]).abs() < 1e-12 * (1.0 + xi.abs()),
             "x{i}: {xi} vs {}",
@@ -127,17 +109,17 @@ fn discrete_seed001_matches_dstep() {
     let (_, expected) = dstep(&sys, 0, 0, steps, ts);
     // One communication step per sample, then two per sample.
     for per_sample in [1usize, 2] {
-        let c = instantiate();
+        let c = C_ABI.instantiate("ss");
         load(c, &sys.a, &sys.b, &sys.c, 2);
-        set(c, "Ts", ts);
-        assert_eq!(initialize(c), Status::Ok);
-        assert_eq!(get(c, "y[1]"), 0.0);
-        set(c, "u[1]", 1.0);
+        C_ABI.set_ok(c, "Ts", ts);
+        assert_eq!(C_ABI.initialize(c), Status::Ok);
+        assert_eq!(C_ABI.get_real(c, "y[1]"), 0.0);
+        C_ABI.set_ok(c, "u[1]", 1.0);
         let h = ts / per_sample as f64;
         for k in 0..steps * per_sample {
             assert_eq!(unsafe { fmi2DoStep(c, k as f64 * h, h, 1) }, Status::Ok);
             let sample = (k + 1) / per_sample;
-            let y = get(c, "y[1]");
+            let y = C_ABI.get_real(c, "y[1]");
             assert!(
                 (y - expected[sample]).abs() <= 1e-12 * (1.0 + y.abs()),
                 "k {k}: {y} vs {}",
@@ -151,7 +133,7 @@ fn discrete_seed001_matches_dstep() {
 #[test]
 fn direct_feedthrough_and_initial_state() {
     // x' = -x + u, y = [x; 2u], x0 = 3.
-    let c = instantiate();
+    let c = C_ABI.instantiate("ss");
     load(
         c,
         &DMatrix::from_element(1, 1, -1.0),
@@ -159,20 +141,23 @@ fn direct_feedthrough_and_initial_state() {
         &DMatrix::from_row_slice(2, 1, &[1.0, 0.0]),
         1,
     );
-    set(c, "D[2,1]", 2.0);
-    set(c, "x0[1]", 3.0);
-    set(c, "u[1]", 0.5);
-    assert_eq!(initialize(c), Status::Ok);
-    assert_eq!((get(c, "y[1]"), get(c, "y[2]")), (3.0, 1.0));
+    C_ABI.set_ok(c, "D[2,1]", 2.0);
+    C_ABI.set_ok(c, "x0[1]", 3.0);
+    C_ABI.set_ok(c, "u[1]", 0.5);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    assert_eq!(
+        (C_ABI.get_real(c, "y[1]"), C_ABI.get_real(c, "y[2]")),
+        (3.0, 1.0)
+    );
     unsafe { assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), Status::Ok) };
     let x = 0.5 + 2.5 * (-1f64).exp();
-    assert!((get(c, "x[1]") - x).abs() < 1e-14);
-    assert_eq!(get(c, "y[2]"), 1.0);
+    assert!((C_ABI.get_real(c, "x[1]") - x).abs() < 1e-14);
+    assert_eq!(C_ABI.get_real(c, "y[2]"), 1.0);
     // A new input is seen through D at once, before the next step.
-    set(c, "u[1]", -2.0);
-    assert_eq!(get(c, "y[2]"), -4.0);
+    C_ABI.set_ok(c, "u[1]", -2.0);
+    assert_eq!(C_ABI.get_real(c, "y[2]"), -4.0);
     assert!(
-        (get(c, "y[1]") - x).abs() < 1e-14,
+        (C_ABI.get_real(c, "y[1]") - x).abs() < 1e-14,
         "the state does not move"
     );
     unsafe { fmi2FreeInstance(c) };
@@ -211,7 +196,7 @@ fn bad_parameters_are_errors_naming_them() {
         assert!(e.message.contains(expected), "{name}: {}", e.message);
     }
     // Non-finite matrix entries never get in.
-    let c = instantiate();
+    let c = C_ABI.instantiate("ss");
     assert_eq!(C_ABI.set_real(c, "A[1,1]", f64::NAN), Status::Error);
     unsafe { fmi2FreeInstance(c) };
 }

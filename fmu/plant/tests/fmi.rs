@@ -390,46 +390,37 @@ fn get_set_and_serialized_state_reproduce_the_run() {
             }
             bits(&rows)
         };
+        // fmi2DeSerializeFMUstate of the first `n` bytes of `b` into `c`: status, new state.
+        let deserialize = |c: Component, b: &[i8], n: usize| {
+            let mut s: FmuStatePtr = null_mut();
+            (fmi2DeSerializeFMUstate(c, b.as_ptr(), n, &mut s), s)
+        };
         let first = step(c);
         assert_eq!(fmi2SetFMUstate(c, s), Status::Ok);
         assert_eq!(step(c), first, "set state");
-        let mut s2: FmuStatePtr = null_mut();
-        assert_eq!(
-            fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut s2),
-            Status::Ok
-        );
+        let (status, mut s2) = deserialize(c, &bytes, size);
+        assert_eq!(status, Status::Ok);
         assert_eq!(fmi2SetFMUstate(c, s2), Status::Ok);
         assert_eq!(step(c), first, "deserialized state");
         // Another instance can take the state through its bytes (not its
         // pointer: an FMU state belongs to the instance that made it).
         let d = instantiate();
         assert_eq!(fmi2SetFMUstate(d, s2), Status::Error, "a foreign pointer");
-        let mut s4: FmuStatePtr = null_mut();
-        assert_eq!(
-            fmi2DeSerializeFMUstate(d, bytes.as_ptr(), size, &mut s4),
-            Status::Ok
-        );
+        let (status, s4) = deserialize(d, &bytes, size);
+        assert_eq!(status, Status::Ok);
         assert_eq!(fmi2SetFMUstate(d, s4), Status::Ok);
         assert_eq!(step(d), first, "state moved to another instance");
-        // Truncated or corrupted bytes are rejected, never read out of bounds.
-        let mut s3: FmuStatePtr = null_mut();
+        // Truncated or corrupted bytes are rejected, never read out of bounds, and no state is
+        // handed out for them.
+        let refused = (Status::Error, null_mut());
         for cut in [0, 1, 8, size / 2, size - 1] {
-            assert_eq!(
-                fmi2DeSerializeFMUstate(c, bytes.as_ptr(), cut, &mut s3),
-                Status::Error,
-                "cut {cut}"
-            );
+            assert_eq!(deserialize(c, &bytes, cut), refused, "cut {cut}");
         }
         for i in (0..size).step_by(7) {
             let mut bad = bytes.clone();
             bad[i] ^= 0x10;
-            assert_eq!(
-                fmi2DeSerializeFMUstate(c, bad.as_ptr(), size, &mut s3),
-                Status::Error,
-                "flip {i}"
-            );
+            assert_eq!(deserialize(c, &bad, size), refused, "flip {i}");
         }
-        assert!(s3.is_null());
         assert_eq!(fmi2FreeFMUstate(c, &mut s), Status::Ok);
         assert!(s.is_null());
         assert_eq!(fmi2FreeFMUstate(c, &mut s2), Status::Ok);

@@ -82,6 +82,21 @@ impl Reader<'_> {
         self.sc.error(el.span.clone(), msg.into())
     }
 
+    /// Nothing, or the error `refuse(value)` at `el` when its attribute `attr` is present and
+    /// not one of `allowed`.
+    fn absent_or_one_of(
+        &self,
+        el: &Element,
+        attr: &str,
+        allowed: &[&str],
+        refuse: impl Fn(&str) -> String,
+    ) -> Result<()> {
+        match el.attr(attr) {
+            Some(v) if !allowed.contains(&v) => Err(self.err(el, refuse(v)).into()),
+            _ => Ok(()),
+        }
+    }
+
     fn unsupported(&self, el: &Element, what: &str) -> ScenarioError {
         self.err(
             el,
@@ -262,22 +277,12 @@ impl Reader<'_> {
                 )
                 .into());
         }
-        match el.attr("type") {
-            None | Some("application/x-fmu-sharedlibrary") => {}
-            Some(t) => {
-                return Err(self
-                    .err(el, format!("component type '{t}' is not supported (only FMUs, application/x-fmu-sharedlibrary)"))
-                    .into())
-            }
-        }
-        match el.attr("implementation") {
-            None | Some("any") | Some("CoSimulation") => {}
-            Some(i) => {
-                return Err(self
-                    .err(el, format!("implementation '{i}' is not supported (auv-cosim runs FMUs as co-simulation)"))
-                    .into())
-            }
-        }
+        self.absent_or_one_of(el, "type", &["application/x-fmu-sharedlibrary"], |t| {
+            format!("component type '{t}' is not supported (only FMUs, application/x-fmu-sharedlibrary)")
+        })?;
+        self.absent_or_one_of(el, "implementation", &["any", "CoSimulation"], |i| {
+            format!("implementation '{i}' is not supported (auv-cosim runs FMUs as co-simulation)")
+        })?;
         let source = self.required(el, "source")?;
         let fmu = self.resolve(el, source)?;
         let mut spec = InstanceSpec {
@@ -379,14 +384,9 @@ impl Reader<'_> {
         if !b.is(SSD_NS, "ParameterBinding") {
             return Err(self.unsupported(b, "these elements").into());
         }
-        match b.attr("type") {
-            None | Some("application/x-ssp-parameter-set") => {}
-            Some(t) => {
-                return Err(self
-                    .err(b, format!("parameter binding type '{t}' is not supported"))
-                    .into())
-            }
-        }
+        self.absent_or_one_of(b, "type", &["application/x-ssp-parameter-set"], |t| {
+            format!("parameter binding type '{t}' is not supported")
+        })?;
         if b.attr("prefix").is_some_and(|p| !p.is_empty()) {
             return Err(self.unsupported(b, "parameter binding prefixes").into());
         }

@@ -40,7 +40,7 @@ use std::sync::Arc;
 use auv_design::mfc::{self, Composite, Design, Params, NP, NU};
 use auv_design::{zoh, DMatrix, ZohCache, ZohError};
 use fmi2::variables::{vr_by_name, Kind};
-use fmi2::{Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use maneuver::{ModelData, Phase, Run, Settings};
 use npsauv::ix;
 use variables::*;
@@ -314,14 +314,7 @@ impl Mfc {
 }
 
 impl Model for Mfc {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "ModelFollowingAutopilot",
-        model_identifier: "ModelFollowingAutopilot",
-        description: "Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units",
-        default_experiment: Experiment { start_time: 0.0, stop_time: 60.0, step_size: 0.01 },
-        can_handle_variable_communication_step_size: true,
-        provides_directional_derivative: false,
-    };
+    const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
     /// 2: the reference model is saved as 12 states (`xm`), no longer 4 + 12.
     const STATE_VERSION: u32 = 2;

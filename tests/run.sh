@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Every test of the project, from a fresh clone: Rust unit and integration
-# tests, then the Python tests that load the packaged FMUs with fmpy and
-# check recordings with the rerun CLI. Sets up its own Python venv.
+# tests, then the Python tests that load the packaged FMUs with fmpy, check
+# recordings with the rerun CLI and drive the master through the Python
+# package auv_cosim (installed here from harness/python). Sets up its own
+# Python venv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 venv="${AUV_VENV:-$HOME/.cache/auv-cosim/venv}"
-if ! "$venv/bin/python" -c "import fmpy, rerun, pytest, numpy, libcosimpy" 2>/dev/null; then
+if ! "$venv/bin/python" -c "import fmpy, rerun, pytest, numpy, libcosimpy, maturin, pandas, dask, distributed" 2>/dev/null; then
     echo "== setting up the Python venv in $venv"
     python3 -m venv "$venv"
     "$venv/bin/pip" install --quiet --upgrade pip
@@ -20,9 +22,18 @@ rerun analytics disable >/dev/null 2>&1 || true
 echo "== packaging the FMUs (target/fmu/*.fmu)"
 cargo run -q -p auv-harness -- package
 
+echo "== the master core builds without the Rerun SDK (what the Python extension links)"
+cargo check -q -p auv-harness --no-default-features
+if cargo tree -p auv-harness --no-default-features | grep rerun; then
+    echo "auv-harness --no-default-features still depends on the crates above" >&2
+    exit 1
+fi
+
 echo "== Rust tests"
 cargo test --workspace
 
-echo "== Python tests (fmpy, rerun)"
+echo "== Python tests (fmpy, rerun, auv_cosim)"
 cargo build -q -p auv-harness
+# The release build of the extension goes to $CARGO_TARGET_DIR like every other build.
+"$venv/bin/pip" install --quiet --no-build-isolation --no-deps --force-reinstall ./harness/python
 python -m pytest tests/python -q

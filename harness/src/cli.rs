@@ -23,6 +23,7 @@ mod outputs;
 mod progress;
 mod times;
 
+pub use crate::errors::error_text;
 pub use crate::timefmt::format_time;
 
 use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
@@ -137,25 +138,6 @@ pub fn main() -> ExitCode {
             }
         },
     }
-}
-
-/// The error and its causes, `: `-separated, leaving out a cause that the message before it
-/// already contains (Rerun's errors print their source themselves).
-pub fn error_text(e: &anyhow::Error) -> String {
-    let mut out = String::new();
-    let mut previous = String::new();
-    for cause in e.chain() {
-        let m = cause.to_string();
-        if !previous.is_empty() && previous.contains(&m) {
-            continue;
-        }
-        if !out.is_empty() {
-            out.push_str(": ");
-        }
-        out.push_str(&m);
-        previous = m;
-    }
-    out
 }
 
 /// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive

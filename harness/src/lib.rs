@@ -5,11 +5,17 @@
 //! C [`logger`] shim for FMU messages); the [`master`] steps the instances and feeds every
 //! communication point to the sinks ([`recording`] for Rerun `.rrd`, [`csv`], [`metrics`]).
 //! [`cli`] is the `auv-cosim` command line; [`design`] its gain-design subcommands.
+//!
+//! The Rerun SDK is the cargo feature `rerun` (on by default): [`recording`] and [`cli`] need
+//! it; everything else (scenarios, the master, CSV, metrics, SSP) builds without it, which is
+//! what the Python extension `auv_cosim` links.
 
+#[cfg(feature = "rerun")]
 pub mod cli;
 pub mod csv;
 pub mod design;
 pub mod docs;
+pub mod errors;
 pub mod importer;
 pub mod linearize;
 pub mod logger;
@@ -18,6 +24,7 @@ pub mod metrics;
 pub mod model_description;
 pub mod package;
 pub mod plots;
+#[cfg(feature = "rerun")]
 pub mod recording;
 pub mod scenario;
 pub mod ssp;

@@ -78,30 +78,40 @@ impl MetricsCollector {
         }
     }
 
-    /// `metrics <signal>: rise=<s> settling=<s> overshoot=<%>` for each requested signal.
-    pub fn report(&self) -> Vec<String> {
-        let f = |x: Option<f64>| x.map(|v| format!("{v:.3}")).unwrap_or_else(|| "n/a".into());
+    /// Each requested metric with its figures (`None`: no step after its `step_time`), in the
+    /// scenario's order: what [`MetricsCollector::report`] prints and Python's `Result.metrics`.
+    pub fn figures(&self) -> Vec<(&MetricSpec, Option<StepMetrics>)> {
         self.specs
             .iter()
             .zip(&self.y)
-            .map(
-                |((m, _), y)| match step_metrics(&self.t, y, m.step_time, m.target, m.band) {
-                    Some(s) => format!(
-                        "metrics {}: rise={} settling={} overshoot={:.2}% (from {:.6} to {:.6})",
-                        m.signal.get_ref(),
-                        f(s.rise),
-                        f(s.settling),
-                        s.overshoot_percent,
-                        s.initial,
-                        s.final_value
-                    ),
-                    None => format!(
-                        "metrics {}: no step after t = {}",
-                        m.signal.get_ref(),
-                        m.step_time
-                    ),
-                },
-            )
+            .map(|((m, _), y)| {
+                let s = step_metrics(&self.t, y, m.step_time, m.target, m.band);
+                (m, s)
+            })
+            .collect()
+    }
+
+    /// `metrics <signal>: rise=<s> settling=<s> overshoot=<%>` for each requested signal.
+    pub fn report(&self) -> Vec<String> {
+        let f = |x: Option<f64>| x.map(|v| format!("{v:.3}")).unwrap_or_else(|| "n/a".into());
+        self.figures()
+            .into_iter()
+            .map(|(m, s)| match s {
+                Some(s) => format!(
+                    "metrics {}: rise={} settling={} overshoot={:.2}% (from {:.6} to {:.6})",
+                    m.signal.get_ref(),
+                    f(s.rise),
+                    f(s.settling),
+                    s.overshoot_percent,
+                    s.initial,
+                    s.final_value
+                ),
+                None => format!(
+                    "metrics {}: no step after t = {}",
+                    m.signal.get_ref(),
+                    m.step_time
+                ),
+            })
             .collect()
     }
 }

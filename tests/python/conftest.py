@@ -23,6 +23,14 @@ def fmu(identifier: str) -> str:
     return str(path)
 
 
+def auv_cosim_cli() -> str:
+    """The debug `auv-cosim` binary (`tests/run.sh` builds it before pytest runs)."""
+    exe = cargo_target_dir() / "debug" / "auv-cosim"
+    if not exe.is_file():
+        pytest.fail(f"{exe} is missing: `cargo build -p auv-harness` first")
+    return str(exe)
+
+
 def cargo_run(*args: str) -> str:
     """Run a cargo command in the workspace and return its standard output."""
     out = subprocess.run(["cargo", *args], cwd=ROOT, capture_output=True, text=True)

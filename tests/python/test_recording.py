@@ -11,14 +11,8 @@ import uuid
 import pytest
 from rerun.chunk import RrdReader
 
-from conftest import ROOT, cargo_target_dir
-
-
-def auv_cosim() -> str:
-    exe = cargo_target_dir() / "debug" / "auv-cosim"
-    if not exe.is_file():
-        pytest.fail(f"{exe} is missing: `cargo build -p auv-harness` first")
-    return str(exe)
+from conftest import ROOT
+from conftest import auv_cosim_cli as auv_cosim
 
 
 def test_stern_step_recording_verifies_and_has_the_plant(tmp_path: pathlib.Path):

@@ -1,0 +1,47 @@
+"""The values of one run: a column per recorded `instance.variable` and per probe."""
+
+
+class Result:
+    """What `auv_cosim.run` returns.
+
+    time: the communication points [s] (numpy float64).
+    result["plant.z"]: any column (a recorded `instance.variable` or a probe) as a numpy array.
+    columns: the names, `time` first, in the order of the CLI's CSV header.
+    metrics: the scenario's `[[metrics]]` figures, one dict each in the file's order: `signal`,
+        `step_time`, `rise` [s], `settling` [s], `overshoot` [%], `initial`, `final` (None where
+        a level was never reached; all figures None when the signal never stepped).
+    """
+
+    def __init__(self, columns, values, metrics):
+        self.columns = list(columns)
+        self._index = {name: i for i, name in enumerate(self.columns)}
+        self._values = values
+        self.metrics = metrics
+
+    @property
+    def time(self):
+        return self._values[0]
+
+    def __getitem__(self, name):
+        try:
+            return self._values[self._index[name]]
+        except KeyError:
+            raise KeyError(f"{name!r} is not a column of this result (columns: {', '.join(self.columns)})") from None
+
+    def __contains__(self, name):
+        return name in self._index
+
+    def __len__(self):
+        """The number of rows (communication points)."""
+        return self._values.shape[1]
+
+    def __repr__(self):
+        n = len(self)
+        end = f", t = {self.time[0]:g} .. {self.time[-1]:g} s" if n else ""
+        return f"<auv_cosim.Result: {n} rows, {len(self.columns) - 1} columns{end}>"
+
+    def to_pandas(self):
+        """A pandas DataFrame with one column per name, `time` included (needs pandas)."""
+        import pandas
+
+        return pandas.DataFrame({name: self._values[i] for i, name in enumerate(self.columns)})

@@ -1,0 +1,334 @@
+//! `auv_cosim._native`: the Rust half of the Python package `auv_cosim`.
+//!
+//! It runs a scenario through the same functions as `auv-cosim run` (scenario loading, project
+//! FMUs packaged on demand, the master, the CSV writer, the metrics), with the GIL released,
+//! and hands back plain data: column names, the values as one `(columns, rows)` float64 array
+//! (so each column is contiguous), the `[[metrics]]` figures and, for a run that failed after
+//! its master was built, the CLI's error text. The Python half (`auv_cosim/__init__.py`) turns
+//! that into a `Result` or raises `SimulationError` carrying the partial one; failures before
+//! any row can exist are raised here: [`ScenarioError`] (the CLI's `file:line:col: message`),
+//! `SimulationError` without a result (an FMI call that failed while instantiating), `OSError`
+//! (an output file).
+
+use auv_harness::csv::CsvWriter;
+use auv_harness::errors::error_text;
+use auv_harness::importer::FmiError;
+use auv_harness::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
+use auv_harness::metrics::MetricsCollector;
+use auv_harness::package;
+use auv_harness::plots::Plot;
+use auv_harness::scenario::{MetricSpec, Value};
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::exceptions::{PyException, PyOSError, PyTypeError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyString};
+use std::path::PathBuf;
+
+pyo3::create_exception!(
+    auv_cosim,
+    ScenarioError,
+    PyException,
+    "A scenario the master refuses, with the CLI's `file:line:col: message` text."
+);
+pyo3::create_exception!(
+    auv_cosim,
+    SimulationError,
+    PyException,
+    "A run that failed: the instance, the FMI call, the time and the FMU's message, as the CLI \
+     prints them. `.result` holds the rows up to the failure (None when no row was made)."
+);
+
+/// How often (in rows) a run takes the GIL to let Python see Ctrl-C.
+const SIGNAL_CHECK_ROWS: u64 = 2000;
+
+/// What one call of [`run`] asks for, owned so that it can cross into the GIL-free closure.
+struct Request {
+    scenario: PathBuf,
+    start_values: Vec<(String, Value)>,
+    stop_time: Option<f64>,
+    csv: Option<PathBuf>,
+    rrd: Option<PathBuf>,
+}
+
+/// A run that produced a master: its rows (possibly up to a failure) and figures.
+struct Outcome {
+    columns: Vec<String>,
+    /// Row-major: time then every column, for each row.
+    rows: Vec<f64>,
+    metrics: Vec<Figures>,
+    /// The CLI's text of the error that ended the run early.
+    failure: Option<String>,
+}
+
+/// One `[[metrics]]` entry's figures (`step` is `None` when the signal never stepped).
+struct Figures {
+    signal: String,
+    step_time: f64,
+    step: Option<auv_harness::metrics::StepMetrics>,
+}
+
+/// Why a run could not start.
+enum Refused {
+    Scenario(String),
+    /// An FMI call failed before the first row (instantiation, a parameter the FMU refused).
+    Fmi(String),
+    Output(String),
+    /// `rrd=` without the `rerun` feature.
+    #[cfg(not(feature = "rerun"))]
+    Feature(String),
+    /// Python raised while the run held the GIL (KeyboardInterrupt at a signal check).
+    Python(PyErr),
+}
+
+/// Every row kept for the `Result`, time first.
+#[derive(Default)]
+struct Collect {
+    rows: Vec<f64>,
+}
+
+impl Sink for Collect {
+    fn row(&mut self, row: &Row) -> anyhow::Result<()> {
+        self.rows.push(row.time);
+        self.rows.extend_from_slice(row.values);
+        Ok(())
+    }
+
+    fn finish(&mut self) -> anyhow::Result<()> {
+        Ok(())
+    }
+}
+
+/// Lets a pending KeyboardInterrupt stop the run: every [`SIGNAL_CHECK_ROWS`] rows it takes
+/// the GIL and asks Python whether a signal handler raised (only the main thread gets signals).
+#[derive(Default)]
+struct Signals {
+    raised: Option<PyErr>,
+}
+
+impl Sink for Signals {
+    fn row(&mut self, row: &Row) -> anyhow::Result<()> {
+        if !row.n.is_multiple_of(SIGNAL_CHECK_ROWS) {
+            return Ok(());
+        }
+        if let Err(e) = Python::attach(|py| py.check_signals()) {
+            self.raised = Some(e);
+            anyhow::bail!("interrupted");
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> anyhow::Result<()> {
+        Ok(())
+    }
+}
+
+/// A failure before the run: an FMI call (the FMU said no), else the scenario itself.
+fn refused(e: anyhow::Error) -> Refused {
+    let text = error_text(&e);
+    if e.chain().any(|c| c.is::<FmiError>()) {
+        Refused::Fmi(text)
+    } else {
+        Refused::Scenario(text)
+    }
+}
+
+/// Load, build and run `req` as `auv-cosim run` does; no Python object is touched here.
+fn simulate(req: Request) -> Result<Outcome, Refused> {
+    let (mut sc, _extracted) = auv_harness::ssp::load_scenario(&req.scenario).map_err(refused)?;
+    for (name, value) in req.start_values {
+        sc.set_start_value(&name, value)
+            .map_err(|e| Refused::Scenario(e.to_string()))?;
+    }
+    let options = RunOptions {
+        stop: req.stop_time,
+        max_steps: DEFAULT_MAX_STEPS,
+    };
+    let mut master =
+        Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options).map_err(refused)?;
+    let layout = master.layout().clone();
+    // Checked for every run, as the CLI does, whether or not a recording is written.
+    let plots = auv_harness::plots::resolve(&sc, master.layout())
+        .map_err(|e| Refused::Scenario(e.to_string()))?;
+    let mut recorder = recorder(&layout, &plots, req.rrd.as_deref())?;
+    let mut csv = match &req.csv {
+        Some(p) => {
+            Some(CsvWriter::create(p, &layout).map_err(|e| Refused::Output(error_text(&e)))?)
+        }
+        None => None,
+    };
+    let mut collect = Collect::default();
+    let mut metrics = MetricsCollector::new(&sc.metrics, &layout);
+    let mut signals = Signals::default();
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut signals];
+    if let Some(r) = recorder.as_mut() {
+        sinks.push(r.as_mut());
+    }
+    if let Some(c) = csv.as_mut() {
+        sinks.push(c);
+    }
+    sinks.push(&mut collect);
+    sinks.push(&mut metrics);
+    let result = master.run(&mut sinks, &mut |_| {});
+    drop(sinks);
+    if let Some(e) = signals.raised {
+        return Err(Refused::Python(e));
+    }
+    let mut columns = vec!["time".to_string()];
+    columns.extend((0..layout.channels.len()).map(|c| layout.channel_name(c)));
+    columns.extend(layout.probes.iter().cloned());
+    Ok(Outcome {
+        columns,
+        rows: collect.rows,
+        metrics: figures(&metrics),
+        failure: result
+            .err()
+            .map(|RunError { error, .. }| error_text(&error)),
+    })
+}
+
+fn figures(metrics: &MetricsCollector) -> Vec<Figures> {
+    metrics
+        .figures()
+        .into_iter()
+        .map(|(m, step): (&MetricSpec, _)| Figures {
+            signal: m.signal.get_ref().clone(),
+            step_time: m.step_time,
+            step,
+        })
+        .collect()
+}
+
+/// The `.rrd` sink, opening on the scenario's plots, when asked for and built in.
+#[cfg(feature = "rerun")]
+fn recorder(
+    layout: &Layout,
+    plots: &[Plot],
+    rrd: Option<&std::path::Path>,
+) -> Result<Option<Box<dyn Sink>>, Refused> {
+    let Some(path) = rrd else {
+        return Ok(None);
+    };
+    let rec = auv_harness::recording::RerunRecorder::create(path, layout, plots)
+        .map_err(|e| Refused::Output(error_text(&e)))?;
+    Ok(Some(Box::new(rec)))
+}
+
+/// Without the Rerun SDK an `.rrd` is refused before anything runs, saying how to get one.
+#[cfg(not(feature = "rerun"))]
+fn recorder(
+    _layout: &Layout,
+    _plots: &[Plot],
+    rrd: Option<&std::path::Path>,
+) -> Result<Option<Box<dyn Sink>>, Refused> {
+    match rrd {
+        None => Ok(None),
+        Some(p) => Err(Refused::Feature(format!(
+            "rrd={}: this auv_cosim was built without the Rerun SDK; reinstall it with \
+             MATURIN_PEP517_ARGS=\"--features rerun\" pip install ./harness/python, or write \
+             the recording with `auv-cosim run SCENARIO --rrd FILE`",
+            p.display()
+        ))),
+    }
+}
+
+/// A Python start value as a scenario value (bool before int: Python's bool is an int).
+fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
+    if let Ok(b) = v.extract::<bool>() {
+        return Ok(Value::Bool(b));
+    }
+    if let Ok(s) = v.cast::<PyString>() {
+        return Ok(Value::Str(s.to_str()?.to_string()));
+    }
+    if let Ok(i) = v.extract::<i64>() {
+        return Ok(Value::Int(i));
+    }
+    if let Ok(x) = v.extract::<f64>() {
+        return Ok(Value::Float(x));
+    }
+    Err(PyTypeError::new_err(format!(
+        "start value '{name}': expected a bool, int, float or str, got {}",
+        v.get_type().name()?
+    )))
+}
+
+/// The figures as dicts: `signal`, `step_time`, `rise`, `settling`, `overshoot` [%], `initial`,
+/// `final` (None where the level was never reached; all None when the signal never stepped).
+fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py, PyList>> {
+    let list = PyList::empty(py);
+    for f in figures {
+        let d = PyDict::new(py);
+        d.set_item("signal", &f.signal)?;
+        d.set_item("step_time", f.step_time)?;
+        let s = f.step.as_ref();
+        d.set_item("rise", s.and_then(|s| s.rise))?;
+        d.set_item("settling", s.and_then(|s| s.settling))?;
+        d.set_item("overshoot", s.map(|s| s.overshoot_percent))?;
+        d.set_item("initial", s.map(|s| s.initial))?;
+        d.set_item("final", s.map(|s| s.final_value))?;
+        list.append(d)?;
+    }
+    Ok(list)
+}
+
+/// `_native.run(scenario, start_values, stop_time, rrd, csv)` ->
+/// `(columns, values[columns, rows], metrics, failure)`; `columns` and `values` are None (and
+/// `failure` set) when an FMI call failed before the first row.
+#[pyfunction]
+#[pyo3(signature = (scenario, start_values=None, stop_time=None, rrd=None, csv=None))]
+fn run<'py>(
+    py: Python<'py>,
+    scenario: PathBuf,
+    start_values: Option<&Bound<'py, PyDict>>,
+    stop_time: Option<f64>,
+    rrd: Option<PathBuf>,
+    csv: Option<PathBuf>,
+) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    let mut values = Vec::new();
+    for (k, v) in start_values.into_iter().flat_map(|d| d.iter()) {
+        let name: String = k.extract()?;
+        let value = start_value(&name, &v)?;
+        values.push((name, value));
+    }
+    let req = Request {
+        scenario,
+        start_values: values,
+        stop_time,
+        csv,
+        rrd,
+    };
+    let outcome = py.detach(move || simulate(req));
+    match outcome {
+        Ok(o) => {
+            let width = o.columns.len();
+            let height = o.rows.len() / width;
+            let mut by_column = vec![0.0; o.rows.len()];
+            for (r, row) in o.rows.chunks_exact(width).enumerate() {
+                for (c, &x) in row.iter().enumerate() {
+                    by_column[c * height + r] = x;
+                }
+            }
+            let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
+            let metrics = metrics_list(py, &o.metrics)?;
+            (o.columns, array, metrics, o.failure).into_pyobject(py)
+        }
+        Err(Refused::Fmi(text)) => {
+            let none = py.None();
+            (none.clone_ref(py), none, PyList::empty(py), Some(text)).into_pyobject(py)
+        }
+        Err(Refused::Scenario(text)) => Err(ScenarioError::new_err(text)),
+        Err(Refused::Output(text)) => Err(PyOSError::new_err(text)),
+        #[cfg(not(feature = "rerun"))]
+        Err(Refused::Feature(text)) => Err(pyo3::exceptions::PyRuntimeError::new_err(text)),
+        Err(Refused::Python(e)) => Err(e),
+    }
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add("ScenarioError", py.get_type::<ScenarioError>())?;
+    m.add("SimulationError", py.get_type::<SimulationError>())?;
+    m.add("HAS_RERUN", cfg!(feature = "rerun"))?;
+    Ok(())
+}

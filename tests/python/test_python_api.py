@@ -1,0 +1,175 @@
+"""auv_cosim, the Python package (harness/python; tests/run.sh installs it into the venv): the
+same values as `auv-cosim run` to the last bit, its CSV byte for byte, the CLI's error texts in
+the two exception types, start values and the stop time, the GIL released while it runs."""
+import pathlib
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import auv_cosim
+from conftest import ROOT, auv_cosim_cli
+
+# Pitch driven past 85 deg: AuvPlant discards the step (as harness/tests/plant.rs).
+DISCARD = """stop_time = 20.0
+step = 0.01
+
+[instances.plant]
+fmu = "AuvPlant"
+
+[instances.plant.parameters]
+theta_start = 1.47
+delta_s_cmd = -0.3
+"""
+
+
+def cli_run(scenario, csv, *args):
+    """`auv-cosim run SCENARIO --no-rrd --csv CSV ARGS`: (exit code, stdout, the `error:` text)."""
+    out = subprocess.run([auv_cosim_cli(), "run", str(scenario), "--no-rrd", "--csv", str(csv), *args],
+                         cwd=ROOT, capture_output=True, text=True)
+    errors = [line[len("error: "):] for line in out.stderr.splitlines() if line.startswith("error: ")]
+    return out.returncode, out.stdout, errors[-1] if errors else None
+
+
+def read_csv(path):
+    """Header and values of a CSV the CLI wrote (its numbers parse back to the exact f64)."""
+    lines = pathlib.Path(path).read_text().splitlines()
+    return lines[0].split(","), np.array([[float(x) for x in line.split(",")] for line in lines[1:]])
+
+
+def assert_bitwise_equal(result, csv):
+    header, rows = read_csv(csv)
+    assert result.columns == header
+    assert len(result) == rows.shape[0]
+    for k, name in enumerate(header):
+        mine, theirs = result[name], rows[:, k]
+        same = mine.view(np.uint64) == theirs.view(np.uint64)
+        assert same.all(), f"{name}: first difference at row {np.argmin(same)}: {mine[~same][0]!r} vs {theirs[~same][0]!r}"
+
+
+def metrics_lines(result):
+    """The CLI's `metrics ...` lines, rebuilt from Result.metrics."""
+    def f(x):
+        return "n/a" if x is None else f"{x:.3f}"
+
+    return [f"metrics {m['signal']}: rise={f(m['rise'])} settling={f(m['settling'])} "
+            f"overshoot={m['overshoot']:.2f}% (from {m['initial']:.6f} to {m['final']:.6f})"
+            for m in result.metrics]
+
+
+@pytest.mark.parametrize("scenario", ["dive_pid", "dive_mfc"])
+def test_run_equals_the_cli_to_the_last_bit(scenario, tmp_path):
+    path = ROOT / "scenarios" / f"{scenario}.toml"
+    code, stdout, error = cli_run(path, tmp_path / "cli.csv")
+    assert code == 0, error
+    res = auv_cosim.run(str(path), csv=tmp_path / "py.csv")
+    assert_bitwise_equal(res, tmp_path / "cli.csv")
+    assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+    assert res.time[0] == 0.0 and res.time[-1] == 200.0 and len(res) == 20001
+    assert metrics_lines(res) == [line for line in stdout.splitlines() if line.startswith("metrics ")]
+
+
+def test_start_values_and_stop_time_are_the_scenario_file_edited(tmp_path):
+    source = (ROOT / "scenarios/dive_pid.toml").read_text()
+    assert "z_start = 10.0" in source and "z_ref = 10.0" in source and "theta_ref_max = 0.35" in source
+    edited = tmp_path / "dive_pid.toml"
+    edited.write_text(source.replace("z_start = 10.0", "z_start = 12.5")
+                      .replace("z_ref = 10.0", "z_ref = 12.5")
+                      .replace("theta_ref_max = 0.35", "theta_ref_max = 0.3"))
+    code, _, error = cli_run(edited, tmp_path / "cli.csv", "--stop", "30")
+    assert code == 0, error
+    res = auv_cosim.run(ROOT / "scenarios/dive_pid.toml", stop_time=30.0,
+                        start_values={"plant.z_start": 12.5, "pid.z_ref": 12.5, "pid.theta_ref_max": 0.3})
+    assert_bitwise_equal(res, tmp_path / "cli.csv")
+    assert res.time[-1] == 30.0 and res["plant.z"][0] == 12.5
+
+
+def test_bad_scenario_raises_scenario_error_with_the_cli_text(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text((ROOT / "scenarios/plant_stern_step.toml").read_text()
+                   .replace('set = "plant.delta_s_cmd"', 'set = "plant.delta_q_cmd"'))
+    code, _, error = cli_run(bad, tmp_path / "cli.csv")
+    assert code == 1 and error and f"{bad}:" in error and "delta_q_cmd" in error
+    with pytest.raises(auv_cosim.ScenarioError) as e:
+        auv_cosim.run(bad, csv=tmp_path / "py.csv")
+    assert str(e.value) == error
+    assert not (tmp_path / "py.csv").exists(), "no output is created for a scenario that cannot start"
+
+
+@pytest.mark.parametrize("name,value,words", [
+    ("plant.no_such_variable", 1.0, ["no_such_variable"]),
+    ("nobody.z_start", 1.0, ["no instance 'nobody'"]),
+    ("plant.z_start", "deep", ["z_start", "string"]),
+    ("plant.z_start", float("nan"), ["z_start"]),
+    ("plant.delta_s_max", -1.0, ["delta_s_max", "min"]),
+])
+def test_bad_start_values_raise_scenario_error_naming_them(name, value, words):
+    scenario = ROOT / "scenarios/plant_stern_step.toml"
+    with pytest.raises(auv_cosim.ScenarioError) as e:
+        auv_cosim.run(scenario, start_values={name: value})
+    text = str(e.value)
+    assert text.startswith(f"{scenario}: start value")
+    for w in words:
+        assert w in text, text
+
+
+def test_failed_run_raises_simulation_error_with_the_cli_text_and_the_partial_result(tmp_path):
+    scenario = tmp_path / "discard.toml"
+    scenario.write_text(DISCARD)
+    code, _, error = cli_run(scenario, tmp_path / "cli.csv")
+    assert code == 1 and error
+    for part in ["instance 'plant'", "fmi2DoStep", "Discard", "pitch reached", "at t = "]:
+        assert part in error, error
+    with pytest.raises(auv_cosim.SimulationError) as e:
+        auv_cosim.run(scenario, csv=tmp_path / "py.csv")
+    assert str(e.value) == error
+    partial = e.value.result
+    assert isinstance(partial, auv_cosim.Result) and 1 < len(partial) < 2001
+    assert_bitwise_equal(partial, tmp_path / "cli.csv")
+    assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+
+
+def test_result_columns_getitem_and_to_pandas():
+    res = auv_cosim.run(ROOT / "scenarios/plant_stern_step.toml", stop_time=10.0)
+    assert res.columns[0] == "time" and "plant.z" in res and "stern_plane_lag" in res
+    np.testing.assert_array_equal(res["stern_plane_lag"], res["plant.delta_s_cmd"] - res["plant.delta_s"])
+    with pytest.raises(KeyError, match="plant.nope"):
+        res["plant.nope"]
+    df = res.to_pandas()
+    assert list(df.columns) == res.columns and len(df) == len(res) == 1001
+    np.testing.assert_array_equal(df["plant.theta"].to_numpy(), res["plant.theta"])
+
+
+def test_rrd_needs_the_rerun_feature(tmp_path):
+    rrd = tmp_path / "x.rrd"
+    if auv_cosim.HAS_RERUN:
+        auv_cosim.run(ROOT / "scenarios/plant_stern_step.toml", stop_time=1.0, rrd=rrd)
+        assert subprocess.run(["rerun", "rrd", "verify", str(rrd)], capture_output=True).returncode == 0
+        return
+    with pytest.raises(RuntimeError, match=r"--features rerun.*auv-cosim run SCENARIO --rrd"):
+        auv_cosim.run(ROOT / "scenarios/plant_stern_step.toml", rrd=rrd)
+    assert not rrd.exists()
+
+
+def test_the_gil_is_released_while_the_master_runs():
+    # While the run is inside the extension, this thread keeps running Python: with the GIL
+    # held it could not take a single step until the call returned.
+    span = {}
+
+    def simulate():
+        span["start"] = time.perf_counter()
+        auv_cosim.run(ROOT / "scenarios/dive_mfc.toml")
+        span["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=simulate)
+    ticks = []
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    worker.join()
+    start, end = span["start"], span["end"]
+    inside = [t for t in ticks if start + 0.2 * (end - start) < t < end - 0.1 * (end - start)]
+    assert len(inside) >= 10, f"{len(inside)} ticks of this thread in a {end - start:.3f} s run"

@@ -173,3 +173,68 @@ def test_the_gil_is_released_while_the_master_runs():
     start, end = span["start"], span["end"]
     inside = [t for t in ticks if start + 0.2 * (end - start) < t < end - 0.1 * (end - start)]
     assert len(inside) >= 10, f"{len(inside)} ticks of this thread in a {end - start:.3f} s run"
+
+
+MONTE_CARLO = ROOT / "scenarios/montecarlo_dive_mfc.toml"
+
+
+def read_sweep_csv(path):
+    """`auv-cosim sweep --out` as the DataFrame auv_cosim.sweep returns (exact values)."""
+    import pandas
+
+    lines = pathlib.Path(path).read_text().splitlines()
+    header, rows = lines[0].split(","), [line.split(",") for line in lines[1:]]
+    data = {header[0]: np.array([int(r[0]) for r in rows], dtype=np.int64)}
+    for k, name in enumerate(header[1:-2], start=1):
+        data[name] = np.array([float(r[k]) for r in rows])
+    data[header[-2]] = pandas.Series([r[-2] for r in rows], dtype=object)
+    data[header[-1]] = np.array([float(r[-1]) for r in rows])
+    return pandas.DataFrame(data, columns=header)
+
+
+def assert_same_table(mine, theirs):
+    assert list(mine.columns) == list(theirs.columns)
+    assert list(mine.dtypes) == list(theirs.dtypes)
+    assert mine["sample"].tolist() == theirs["sample"].tolist() == list(range(len(theirs)))
+    assert mine["status"].tolist() == theirs["status"].tolist()
+    for name in mine.columns[1:]:
+        if name != "status":
+            a, b = mine[name].to_numpy(), theirs[name].to_numpy()
+            assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
+
+
+def test_sweep_gives_the_same_table_on_1_and_2_threads_the_cli_and_dask(tmp_path):
+    from dask.distributed import Client, LocalCluster
+
+    out = tmp_path / "cli.csv"
+    cli = subprocess.run([auv_cosim_cli(), "sweep", str(MONTE_CARLO), "--samples", "40", "--threads", "2",
+                          "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    theirs = read_sweep_csv(out)
+    assert len(theirs) == 40 and (theirs["status"] == "ok").sum() >= 30
+    one = auv_cosim.sweep(MONTE_CARLO, samples=40, threads=1)
+    assert_same_table(one, theirs)
+    assert_same_table(auv_cosim.sweep(MONTE_CARLO, samples=40, threads=2), theirs)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        distributed = auv_cosim.sweep(MONTE_CARLO, samples=40, client=client)
+        workers = {w["name"] for w in client.scheduler_info()["workers"].values()}
+    assert len(workers) == 2
+    assert_same_table(distributed, theirs)
+
+
+def test_sweep_seed_and_errors(tmp_path):
+    a = auv_cosim.sweep(MONTE_CARLO, samples=3, seed=7)
+    b = auv_cosim.sweep(MONTE_CARLO, samples=3, seed=8)
+    assert not np.array_equal(a["plant.current_speed"], b["plant.current_speed"])
+    assert_same_table(a, auv_cosim.sweep(MONTE_CARLO, samples=3, seed=7, threads=1))
+    plain = ROOT / "scenarios/plant_stern_step.toml"
+    cli = subprocess.run([auv_cosim_cli(), "sweep", str(plain), "--out", str(tmp_path / "x.csv")],
+                         cwd=ROOT, capture_output=True, text=True)
+    error = [line[len("error: "):] for line in cli.stderr.splitlines() if line.startswith("error: ")]
+    assert cli.returncode == 1 and error and "[sweep]" in error[-1]
+    with pytest.raises(auv_cosim.ScenarioError) as e:
+        auv_cosim.sweep(plain)
+    assert str(e.value) == error[-1]
+    with pytest.raises(ValueError, match="threads"):
+        auv_cosim.sweep(MONTE_CARLO, samples=1, threads=0)

@@ -3,18 +3,27 @@
     import auv_cosim
     res = auv_cosim.run("scenarios/dive_pid.toml", start_values={"plant.z_start": 12.0})
     res.time, res["plant.z"], res.columns, res.metrics, res.to_pandas()
+    table = auv_cosim.sweep("scenarios/montecarlo_dive_mfc.toml", samples=100)
 
 `run` goes through the same code as `auv-cosim run` (the values equal its CSV to the last bit)
-with the GIL released. Project FMUs (`fmu = "AuvPlant"` in a scenario) are built and packaged
-on demand in the clone this package was installed from, as the CLI does; outside a clone, name
-the `.fmu` files by path in the scenario.
+with the GIL released; `sweep` runs a scenario's `[sweep]` campaign on the Rust engine of
+`auv-cosim sweep`, on local threads or on the workers of a Dask cluster. Project FMUs
+(`fmu = "AuvPlant"` in a scenario) are built and packaged on demand in the clone this package
+was installed from, as the CLI does; outside a clone, name the `.fmu` files by path in the
+scenario (relative to the scenario file).
 """
 
+import os
+
+from . import _native
 from ._native import HAS_RERUN, ScenarioError, SimulationError
-from ._native import run as _run
 from ._result import Result
 
-__all__ = ["run", "Result", "ScenarioError", "SimulationError", "HAS_RERUN"]
+__all__ = ["run", "sweep", "Result", "ScenarioError", "SimulationError", "HAS_RERUN"]
+
+# Batches per Dask worker thread: enough to even out samples of unequal cost, few enough that
+# loading the FMUs once per batch stays a small part of it.
+BATCHES_PER_THREAD = 4
 
 
 def run(scenario, *, start_values=None, stop_time=None, rrd=None, csv=None):
@@ -31,12 +40,62 @@ def run(scenario, *, start_values=None, stop_time=None, rrd=None, csv=None):
     SimulationError (instance, FMI call, time, the FMU's message) for a run that failed, with
     `.result` holding the rows up to the failure (None if it failed before the first row).
     """
-    columns, values, metrics, failure = _run(
+    columns, values, metrics, failure = _native.run(
         scenario, start_values=start_values, stop_time=stop_time, rrd=rrd, csv=csv
     )
-    result = None if columns is None else Result(columns, values, metrics)
+    result = Result(columns, values, metrics)
     if failure is not None:
         error = SimulationError(failure)
         error.result = result
         raise error
     return result
+
+
+def sweep(scenario, *, samples=None, seed=None, threads=None, client=None):
+    """Run the `[sweep]` campaign of a scenario: a pandas DataFrame with one row per sample.
+
+    The columns are those of `auv-cosim sweep`'s CSV: `sample`, each varied `instance.variable`,
+    each output, `status` (`ok`, `discard`, `error`, `fatal`) and `end_time`; the values are
+    the same to the last bit whatever runs them, since sample i draws from (seed, i) alone.
+
+    samples, seed: override the table's `samples` and `seed`.
+    threads: without a client, the local threads (default: every core; the GIL is released).
+        With a client, the threads of each task (default 1: Dask runs tasks side by side).
+    client: a dask.distributed Client. The samples are split into batches of consecutive
+        samples, one task each; every task loads the campaign and its FMUs once on its worker,
+        and the frames come back concatenated in sample order. The workers must see the
+        scenario (and its FMUs) at the same absolute path, and have auv_cosim installed.
+    """
+    import pandas
+
+    scenario = os.path.abspath(os.fspath(scenario))
+    if client is None:
+        return _frame(pandas, *_native.sweep(scenario, samples=samples, seed=seed, threads=threads))
+    columns, total = _native.campaign_size(scenario, samples=samples, seed=seed)
+    slots = sum(client.nthreads().values()) or 1
+    size = max(1, -(-total // (BATCHES_PER_THREAD * slots)))
+    bounds = [(start, min(start + size, total)) for start in range(0, total, size)]
+    futures = client.map(_sweep_batch, bounds, scenario=scenario, samples=samples, seed=seed,
+                         threads=threads or 1, pure=False)
+    frames = client.gather(futures)
+    if not frames:
+        return pandas.DataFrame({name: [] for name in columns})
+    return pandas.concat(frames, ignore_index=True)
+
+
+def _sweep_batch(bounds, *, scenario, samples, seed, threads):
+    """One Dask task: samples bounds[0]..bounds[1] on this worker."""
+    import pandas
+
+    start, stop = bounds
+    return _frame(pandas, *_native.sweep(scenario, start, stop, samples=samples, seed=seed,
+                                         threads=threads))
+
+
+def _frame(pandas, columns, sample, values, status, end_time):
+    """The engine's rows as the DataFrame of `sweep` (columns in the CLI's CSV order)."""
+    data = {columns[0]: sample}
+    data.update(zip(columns[1:-2], values))
+    data[columns[-2]] = pandas.Series(status, dtype=object)
+    data[columns[-1]] = end_time
+    return pandas.DataFrame(data, columns=columns)

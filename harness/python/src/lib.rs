@@ -18,11 +18,13 @@ use auv_harness::metrics::MetricsCollector;
 use auv_harness::package;
 use auv_harness::plots::Plot;
 use auv_harness::scenario::{MetricSpec, Value};
+use auv_harness::sweep::spec::FIXED_COLUMNS;
+use auv_harness::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
-use pyo3::exceptions::{PyException, PyOSError, PyTypeError};
+use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 pyo3::create_exception!(
     auv_cosim,
@@ -78,6 +80,26 @@ enum Refused {
     Feature(String),
     /// Python raised while the run held the GIL (KeyboardInterrupt at a signal check).
     Python(PyErr),
+}
+
+impl From<Refused> for PyErr {
+    fn from(r: Refused) -> PyErr {
+        match r {
+            Refused::Scenario(text) => ScenarioError::new_err(text),
+            Refused::Fmi(text) => Python::attach(|py| {
+                let e = SimulationError::new_err(text);
+                // No row was made, so there is no partial result.
+                match e.value(py).setattr("result", py.None()) {
+                    Ok(()) => e,
+                    Err(other) => other,
+                }
+            }),
+            Refused::Output(text) => PyOSError::new_err(text),
+            #[cfg(not(feature = "rerun"))]
+            Refused::Feature(text) => pyo3::exceptions::PyRuntimeError::new_err(text),
+            Refused::Python(e) => e,
+        }
+    }
 }
 
 /// Every row kept for the `Result`, time first.
@@ -271,8 +293,8 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
 }
 
 /// `_native.run(scenario, start_values, stop_time, rrd, csv)` ->
-/// `(columns, values[columns, rows], metrics, failure)`; `columns` and `values` are None (and
-/// `failure` set) when an FMI call failed before the first row.
+/// `(columns, values[columns, rows], metrics, failure)`: `failure` is the CLI's text of the
+/// error that ended the run after its master was built (the rows are those before it).
 #[pyfunction]
 #[pyo3(signature = (scenario, start_values=None, stop_time=None, rrd=None, csv=None))]
 fn run<'py>(
@@ -311,22 +333,90 @@ fn run<'py>(
             let metrics = metrics_list(py, &o.metrics)?;
             (o.columns, array, metrics, o.failure).into_pyobject(py)
         }
-        Err(Refused::Fmi(text)) => {
-            let none = py.None();
-            (none.clone_ref(py), none, PyList::empty(py), Some(text)).into_pyobject(py)
-        }
-        Err(Refused::Scenario(text)) => Err(ScenarioError::new_err(text)),
-        Err(Refused::Output(text)) => Err(PyOSError::new_err(text)),
-        #[cfg(not(feature = "rerun"))]
-        Err(Refused::Feature(text)) => Err(pyo3::exceptions::PyRuntimeError::new_err(text)),
-        Err(Refused::Python(e)) => Err(e),
+        Err(r) => Err(r.into()),
     }
+}
+
+/// A campaign with the caller's overrides: a bad `[sweep]` table is a ScenarioError, an FMU
+/// that fails while the nominal master is built a SimulationError.
+fn campaign(scenario: &Path, samples: Option<u64>, seed: Option<u64>) -> Result<Campaign, Refused> {
+    let mut c = Campaign::load(scenario).map_err(refused)?;
+    if let Some(n) = samples {
+        c = c.with_samples(n);
+    }
+    if let Some(s) = seed {
+        c = c.with_seed(s);
+    }
+    Ok(c)
+}
+
+/// `_native.campaign_size(scenario, samples, seed)` -> `(columns, samples)`: the table's columns and
+/// how many samples the campaign has, for splitting it into batches.
+#[pyfunction]
+#[pyo3(signature = (scenario, samples=None, seed=None))]
+fn campaign_size(
+    py: Python<'_>,
+    scenario: PathBuf,
+    samples: Option<u64>,
+    seed: Option<u64>,
+) -> PyResult<(Vec<String>, u64)> {
+    let c = py.detach(move || campaign(&scenario, samples, seed))?;
+    Ok((c.columns(), c.samples()))
+}
+
+/// `_native.sweep(scenario, start, stop, samples, seed, threads)` -> `(columns, sample,
+/// values[varied + outputs, rows], status, end_time)` for samples `start..stop` (default: all)
+/// on `threads` threads (default: every core), with the GIL released: the rows of
+/// `auv-cosim sweep`, in sample order.
+#[pyfunction]
+#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None))]
+fn sweep<'py>(
+    py: Python<'py>,
+    scenario: PathBuf,
+    start: Option<u64>,
+    stop: Option<u64>,
+    samples: Option<u64>,
+    seed: Option<u64>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    let threads = match threads {
+        Some(0) => return Err(PyValueError::new_err("threads must be at least 1")),
+        Some(k) => k,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let (columns, rows) = py.detach(move || {
+        let c = campaign(&scenario, samples, seed)?;
+        let range = start.unwrap_or(0)..stop.unwrap_or(c.samples());
+        let rows = c.run(range, threads, &|_| {}).map_err(refused)?;
+        Ok::<_, Refused>((c.columns(), rows))
+    })?;
+    let width = columns.len() - FIXED_COLUMNS.len();
+    let mut values = vec![0.0; width * rows.len()];
+    for (r, row) in rows.iter().enumerate() {
+        for (c, &x) in row.values.iter().enumerate() {
+            values[c * rows.len() + r] = x;
+        }
+    }
+    let values = PyArray1::from_vec(py, values).reshape([width, rows.len()])?;
+    let sample: Vec<i64> = rows.iter().map(|r| r.sample as i64).collect();
+    let status: Vec<&str> = rows.iter().map(|r| r.status.as_str()).collect();
+    let end_time: Vec<f64> = rows.iter().map(|r| r.end_time).collect();
+    (
+        columns,
+        PyArray1::from_vec(py, sample),
+        values,
+        status,
+        PyArray1::from_vec(py, end_time),
+    )
+        .into_pyobject(py)
 }
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add("ScenarioError", py.get_type::<ScenarioError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
     m.add("HAS_RERUN", cfg!(feature = "rerun"))?;

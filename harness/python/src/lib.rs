@@ -9,6 +9,10 @@
 //! any row can exist are raised here: [`ScenarioError`] (the CLI's `file:line:col: message`),
 //! `SimulationError` without a result (an FMI call that failed while instantiating), `OSError`
 //! (an output file).
+//!
+//! [`sweep`] runs a range of a campaign's samples on the engine of `auv-cosim sweep`
+//! ([`Campaign::run`]) and returns the rows as arrays; the Python half makes the DataFrame and,
+//! with a Dask client, sends ranges to the workers, each calling [`sweep`] there.
 
 use auv_harness::csv::CsvWriter;
 use auv_harness::errors::error_text;

@@ -1,6 +1,6 @@
 //! The README's layout table tells a newcomer which crates are FMUs: its role column must agree
 //! with the role each crate's Cargo `description` opens with (`FMU AuvPlant: …`, `Library (…): …`,
-//! `Tool (…): …`, `Test suite (…): …`), for every workspace member.
+//! `Tool (…): …`, `Test suite (…): …`, `Python extension (…): …`), for every workspace member.
 
 use auv_harness::package::workspace_root;
 
@@ -39,6 +39,7 @@ fn every_crate_has_its_role_in_cargo_and_in_the_readme_table() {
             ("Library (", "library"),
             ("Tool (", "tool"),
             ("Test suite (", "test suite"),
+            ("Python extension (", "Python extension"),
         ]
         .into_iter()
         .find(|(prefix, _)| description.starts_with(prefix))

@@ -632,6 +632,7 @@ fn empty(file: &Path, text: String) -> Scenario {
         metrics: Vec::new(),
         metric_variables: Vec::new(),
         plots: Vec::new(),
+        sweep: None,
     }
 }
 

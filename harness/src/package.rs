@@ -13,6 +13,7 @@ use anyhow::{bail, Context, Result};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::Mutex;
 use std::time::SystemTime;
 
 /// The workspace root, fixed at compile time (harness/..).
@@ -95,8 +96,21 @@ fn cargo() -> String {
     std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
 }
 
-/// The workspace's FMU crates, from `cargo metadata`.
+/// The workspace's FMU crates, from `cargo metadata`. It takes 10–30 ms, about as long as a
+/// 200 s dive, so one process asks once (not once per instance) and keeps the answer: the
+/// workspace's members do not change under a running command.
 pub fn fmu_crates() -> Result<Vec<FmuCrate>> {
+    static CRATES: Mutex<Option<Vec<FmuCrate>>> = Mutex::new(None);
+    let mut known = CRATES.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(crates) = known.as_ref() {
+        return Ok(crates.clone());
+    }
+    let crates = read_fmu_crates()?;
+    *known = Some(crates.clone());
+    Ok(crates)
+}
+
+fn read_fmu_crates() -> Result<Vec<FmuCrate>> {
     let root = workspace_root();
     let out = Command::new(cargo())
         .args([

@@ -18,9 +18,12 @@
 //! the scenario's [`Plot`]s (or [`plots::defaults`]).
 //!
 //! Rows are buffered and sent with `send_columns` every [`BATCH`] rows per entity (slow
-//! instances only at their own communication points). [`Sink::finish`] — called by the master
-//! on success and on failure — sends what is buffered and drops the stream, which writes the
-//! end-of-stream footer; `Drop` does the same if a panic unwinds past us.
+//! instances only at their own communication points). Building and sending those columns
+//! (row ids, Arrow arrays, chunks) costs more than the simulation itself, so it runs on a
+//! writer thread of its own ([`Batch`]), at most [`QUEUED`] batches behind the run.
+//! [`Sink::finish`] — called by the master on success and on failure — sends what is
+//! buffered, waits for the writer and drops the stream, which writes the end-of-stream
+//! footer; `Drop` does the same if a panic unwinds past us.
 
 use crate::master::{Layout, Row, Sink};
 use crate::model_description::Causality;
@@ -33,6 +36,9 @@ mod blueprint;
 
 /// Rows per `send_columns` call.
 pub const BATCH: usize = 4096;
+
+/// Batches waiting for the writer thread before [`Sink::row`] waits for it (bounds memory).
+const QUEUED: usize = 2;
 
 /// Hull of the NPS AUV II: 5.3 m long, 0.53 m in diameter.
 const HULL_HALF_SIZES: [f32; 3] = [2.65, 0.265, 0.265];
@@ -77,6 +83,8 @@ struct Pose {
 /// A [`Sink`] writing an `.rrd` file.
 pub struct RerunRecorder {
     rec: Option<RecordingStream>,
+    /// The writer thread and the queue to it (`None` once finished).
+    writer: Option<Writer>,
     path: PathBuf,
     series: Vec<Series>,
     poses: Vec<Pose>,
@@ -90,6 +98,81 @@ pub struct RerunRecorder {
     plotted: Vec<usize>,
     time_range: (f64, f64),
     layout_sent: bool,
+}
+
+/// A vehicle's poses over one batch.
+struct PoseColumns {
+    entity: String,
+    times: Vec<f64>,
+    translations: Vec<[f32; 3]>,
+    quaternions: Vec<[f32; 4]>,
+}
+
+/// One flush's worth of columns, sent by the writer thread.
+#[derive(Default)]
+struct Batch {
+    /// Entity, times, values.
+    scalars: Vec<(String, Vec<f64>, Vec<f64>)>,
+    poses: Vec<PoseColumns>,
+    /// Static path segments: entity, points, colour.
+    paths: Vec<(String, Vec<[f32; 3]>, rerun::Color)>,
+}
+
+impl Batch {
+    fn send(self, rec: &RecordingStream) -> Result<()> {
+        for (entity, times, values) in self.scalars {
+            let n = times.len();
+            let times = TimeColumn::new_duration_secs("sim_time", times);
+            let cols = rerun::Scalars::new(values).columns(std::iter::repeat_n(1, n))?;
+            rec.send_columns(entity, [times], cols)?;
+        }
+        for p in self.poses {
+            let n = p.times.len();
+            let times = TimeColumn::new_duration_secs("sim_time", p.times);
+            let cols = rerun::Transform3D::update_fields()
+                .with_many_translation(p.translations)
+                .with_many_quaternion(p.quaternions.into_iter().map(rerun::Quaternion::from_xyzw))
+                .columns(std::iter::repeat_n(1, n))?;
+            rec.send_columns(p.entity, [times], cols)?;
+        }
+        for (entity, strip, color) in self.paths {
+            rec.log_static(
+                entity,
+                &rerun::LineStrips3D::new([strip]).with_colors([color]),
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// The writer thread: sends every [`Batch`] it receives, stops at the first error.
+struct Writer {
+    queue: std::sync::mpsc::SyncSender<Batch>,
+    thread: std::thread::JoinHandle<Result<()>>,
+}
+
+impl Writer {
+    fn spawn(rec: RecordingStream) -> Result<Self> {
+        let (queue, batches) = std::sync::mpsc::sync_channel::<Batch>(QUEUED);
+        let thread = std::thread::Builder::new()
+            .name("rrd-writer".into())
+            .spawn(move || batches.into_iter().try_for_each(|b| b.send(&rec)))
+            .context("cannot start the recording's writer thread")?;
+        Ok(Self { queue, thread })
+    }
+
+    /// Queue `batch`; `false` when the writer has stopped (its error comes from [`Writer::join`]).
+    fn send(&self, batch: Batch) -> bool {
+        self.queue.send(batch).is_ok()
+    }
+
+    /// Wait until everything queued is sent.
+    fn join(self) -> Result<()> {
+        drop(self.queue);
+        self.thread
+            .join()
+            .unwrap_or_else(|_| Err(anyhow::anyhow!("the recording's writer thread panicked")))
+    }
 }
 
 /// Path-friendly name of a unit group.
@@ -245,6 +328,7 @@ impl RerunRecorder {
         plotted.dedup();
         let t_end = layout.start_time + layout.steps as f64 * layout.step;
         Ok(Self {
+            writer: Some(Writer::spawn(rec.clone())?),
             rec: Some(rec),
             path: path.to_path_buf(),
             extremes: vec![(f64::INFINITY, f64::NEG_INFINITY); series.len()],
@@ -282,31 +366,29 @@ impl RerunRecorder {
         Ok(())
     }
 
+    /// Hand everything buffered to the writer thread.
     fn flush(&mut self) -> Result<()> {
-        let Some(rec) = self.rec.as_ref() else {
+        let Some(writer) = self.writer.as_ref() else {
             return Ok(());
         };
+        let mut batch = Batch::default();
         for s in &mut self.series {
-            if s.times.is_empty() {
-                continue;
+            if !s.times.is_empty() {
+                let times = take(&mut s.times);
+                let values = take(&mut s.values);
+                batch.scalars.push((s.entity.clone(), times, values));
             }
-            let n = s.times.len();
-            let times = TimeColumn::new_duration_secs("sim_time", s.times.drain(..));
-            let cols =
-                rerun::Scalars::new(s.values.drain(..)).columns(std::iter::repeat_n(1, n))?;
-            rec.send_columns(s.entity.as_str(), [times], cols)?;
         }
         for p in &mut self.poses {
             if p.times.is_empty() {
                 continue;
             }
-            let n = p.times.len();
-            let times = TimeColumn::new_duration_secs("sim_time", p.times.drain(..));
-            let cols = rerun::Transform3D::update_fields()
-                .with_many_translation(p.translations.drain(..))
-                .with_many_quaternion(p.quaternions.drain(..).map(rerun::Quaternion::from_xyzw))
-                .columns(std::iter::repeat_n(1, n))?;
-            rec.send_columns(format!("/world/{}", p.name), [times], cols)?;
+            batch.poses.push(PoseColumns {
+                entity: format!("/world/{}", p.name),
+                times: take(&mut p.times),
+                translations: take(&mut p.translations),
+                quaternions: take(&mut p.quaternions),
+            });
             let mut strip: Vec<[f32; 3]> = p.last_point.into_iter().collect();
             strip.append(&mut p.path);
             p.last_point = strip.last().copied();
@@ -316,15 +398,32 @@ impl RerunRecorder {
                 } else {
                     rerun::Color::from_rgb(80, 160, 255)
                 };
-                rec.log_static(
-                    format!("/world/{}_path/{:05}", p.name, p.segments),
-                    &rerun::LineStrips3D::new([strip]).with_colors([color]),
-                )?;
+                let entity = format!("/world/{}_path/{:05}", p.name, p.segments);
+                batch.paths.push((entity, strip, color));
                 p.segments += 1;
             }
         }
-        Ok(())
+        if writer.send(batch) {
+            Ok(())
+        } else {
+            self.join_writer()
+        }
     }
+
+    /// Wait for the writer thread; its error if it stopped on one.
+    fn join_writer(&mut self) -> Result<()> {
+        match self.writer.take() {
+            Some(w) => w
+                .join()
+                .with_context(|| format!("writing {}", self.path.display())),
+            None => Ok(()),
+        }
+    }
+}
+
+/// The buffered values, leaving room for the next batch.
+fn take<T>(v: &mut Vec<T>) -> Vec<T> {
+    std::mem::replace(v, Vec::with_capacity(BATCH))
 }
 
 /// Application id of every recording (and of its blueprint).
@@ -372,6 +471,7 @@ impl Sink for RerunRecorder {
             return Ok(());
         }
         let mut r = self.flush();
+        r = r.and(self.join_writer());
         if !self.layout_sent {
             r = r.and(self.send_layout(None));
         }

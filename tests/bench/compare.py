@@ -1,0 +1,355 @@
+#!/usr/bin/env python3
+"""Side-by-side timing of the 200 s dives (issue #15): our CLI, a lean fmpy loop over the same
+FMUs, and (given a checkout) PythonVehicleSimulator's REMUS 100 depth-and-heading loop.
+
+Run by hand, not in CI (it takes a minute and its numbers depend on the machine's load):
+
+    /root/.cache/auv-cosim/venv/bin/python tests/bench/compare.py [--runs 5] [--pvs PATH]
+
+It builds the release CLI (`cargo build --release -p auv-harness`) and packages the FMUs
+(`auv-cosim package`, always release) unless `--no-build`, then for `dive_pid` and `dive_mfc`:
+
+(a) `auv-cosim run SCENARIO --no-rrd` (no output files),
+(b) the same with `--rrd` and `--csv`,
+(c) a lean fmpy loop (FMU2Slave; getReal/setReal/doStep at every 0.01 s base step; the
+    scenario's parameters, decimation, connections and events; the initialization exchange
+    repeated until the connected outputs settle, as our master does). Its final depth must equal
+    ours (from (b)'s CSV) to 1e-9, else the script fails: the two loops do the same work.
+(d) with `--pvs PATH` (a PythonVehicleSimulator checkout, `PATH/src/python_vehicle_simulator`):
+    `simulate()` of `remus100('depthHeadingAutopilot', 30, 50, 1525, 0.5, 170)` at its own
+    0.02 s sample time for 200 s simulated.
+
+Every case runs `--runs` times, round-robin (so a burst of load hits all cases alike); the
+table shows medians. Two walls for our CLI: "run" is the wall the CLI prints for the run itself
+(initialization, stepping, recording, terminate; what the fmpy loop's "run" also times), and
+"process" is the whole command (start-up, loading and unpacking the FMUs, writing files),
+against fmpy's load + instantiate + run + free inside this process. "process CPU" is that
+process's user + system time (all its threads; for fmpy this process's over the same span),
+which a shared machine's load inflates far less than the walls. The scenarios are assumed
+to have no direct feedthrough between connected FMUs (both dives have none: every connected
+output depends on states only), so "get every fresh output, then set every fresh input" is the
+master's exchange; the depth check would catch a difference.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import pathlib
+import platform
+import re
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU_DIR = ROOT / "target" / "fmu"
+SCENARIOS = ["dive_pid", "dive_mfc"]
+# The CLI's summary line: "done: simulated to t = 200 s in 0.051 s wall (...)".
+SUMMARY = re.compile(r"simulated to t = \S+ s in ([0-9.]+) s wall")
+
+
+def machine() -> str:
+    cpu = "unknown CPU"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    load = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    return f"{os.cpu_count()} cores (`nproc`), {cpu}, load average {load} at start, {platform.platform()}"
+
+
+def build() -> pathlib.Path:
+    """Build the release CLI and package the FMUs; return the binary's path."""
+    out = subprocess.run(
+        ["cargo", "build", "--release", "-p", "auv-harness", "--bin", "auv-cosim",
+         "--message-format=json"],
+        cwd=ROOT, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"cargo build --release -p auv-harness failed:\n{out.stderr[-4000:]}")
+    exe = None
+    for line in out.stdout.splitlines():
+        msg = json.loads(line)
+        if msg.get("reason") == "compiler-artifact" and msg.get("executable"):
+            exe = pathlib.Path(msg["executable"])
+    if exe is None:
+        sys.exit("cargo build printed no auv-cosim executable")
+    pkg = subprocess.run([exe, "package"], cwd=ROOT, capture_output=True, text=True)
+    if pkg.returncode != 0:
+        sys.exit(f"auv-cosim package failed:\n{pkg.stderr[-4000:]}")
+    return exe
+
+
+def children_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def cli_run(exe: pathlib.Path, scenario: pathlib.Path, outputs: list[str]) -> tuple[float, float, float]:
+    """One `auv-cosim run`; (run wall printed by the CLI, process wall, process CPU time)."""
+    cpu = children_cpu()
+    t = time.perf_counter()
+    out = subprocess.run([exe, "run", scenario, *outputs], cwd=ROOT, capture_output=True, text=True)
+    process = time.perf_counter() - t
+    cpu = children_cpu() - cpu
+    if out.returncode != 0:
+        sys.exit(f"auv-cosim run {scenario} failed:\n{out.stderr[-4000:]}")
+    m = SUMMARY.search(out.stderr)
+    if not m:
+        sys.exit(f"no summary line in the output of auv-cosim run {scenario}:\n{out.stderr}")
+    return float(m.group(1)), process, cpu
+
+
+def csv_final(path: pathlib.Path, column: str) -> float:
+    with open(path) as f:
+        header = f.readline().rstrip("\n").split(",")
+        last = None
+        for line in f:
+            last = line
+    return float(last.rstrip("\n").split(",")[header.index(column)])
+
+
+class FmpyLoop:
+    """A plain fmpy co-simulation of one scenario file: what a user writes by hand."""
+
+    def __init__(self, scenario: pathlib.Path):
+        from fmpy import extract, read_model_description
+
+        sc = tomllib.loads(scenario.read_text())
+        self.t0 = float(sc.get("start_time", 0.0))
+        self.h = float(sc["step"])
+        stop = float(sc["stop_time"])
+        ratio = (stop - self.t0) / self.h
+        self.last = math.floor(ratio + 1e-6)
+        if ratio - self.last > 1e-6:
+            raise ValueError(f"{scenario}: stop_time is not on the base grid (not supported here)")
+        self.tolerance = sc.get("tolerance")
+        self.names = list(sc["instances"])
+        self.specs = sc["instances"]
+        self.md = {}
+        self.unzip = {}
+        for name, spec in self.specs.items():
+            fmu = spec["fmu"]
+            path = (scenario.parent / fmu) if fmu.endswith(".fmu") else FMU_DIR / f"{fmu}.fmu"
+            self.md[name] = read_model_description(str(path))
+            self.unzip[name] = extract(str(path))
+        self.vars = {n: {v.name: v for v in md.modelVariables} for n, md in self.md.items()}
+        # Connected outputs per source instance; connected inputs per destination instance with
+        # (source instance, index into its outputs).
+        self.out_vrs = {n: [] for n in self.names}
+        self.in_vrs = {n: [] for n in self.names}
+        self.in_src = {n: [] for n in self.names}
+        for c in sc.get("connections", []):
+            src, dst = (s.strip() for s in c.split("->"))
+            si, sv = src.split(".", 1)
+            di, dv = dst.split(".", 1)
+            vr = self.vars[si][sv].valueReference
+            if vr not in self.out_vrs[si]:
+                self.out_vrs[si].append(vr)
+            self.in_vrs[di].append(self.vars[di][dv].valueReference)
+            self.in_src[di].append((si, self.out_vrs[si].index(vr)))
+        self.events = []
+        for e in sc.get("events", []):
+            inst, var = e["set"].split(".", 1)
+            n = max(0, math.ceil((e["time"] - self.t0) / self.h - 1e-9))
+            self.events.append((n, inst, self.vars[inst][var], e["value"]))
+        self.events.sort(key=lambda e: e[0])
+        self.k = {n: int(s.get("decimation", 1)) for n, s in self.specs.items()}
+
+    @staticmethod
+    def set(slave, v, value):
+        if v.type == "Real":
+            slave.setReal([v.valueReference], [float(value)])
+        elif v.type in ("Integer", "Enumeration"):
+            slave.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            slave.setBoolean([v.valueReference], [bool(value)])
+        else:
+            slave.setString([v.valueReference], [str(value)])
+
+    def run(self, probe: str) -> tuple[float, float, float, float]:
+        """One run; (run wall, load-to-free wall, its CPU time, final value of `probe`)."""
+        from fmpy.fmi2 import FMU2Slave
+
+        cpu = time.process_time()
+        t_load = time.perf_counter()
+        slaves = {}
+        for name in self.names:
+            md = self.md[name]
+            s = FMU2Slave(guid=md.guid, unzipDirectory=self.unzip[name],
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+            s.instantiate()
+            k = self.k[name]
+            n_end = -(-self.last // k) * k
+            s.setupExperiment(tolerance=self.tolerance, startTime=self.t0,
+                              stopTime=max(self.t0 + n_end * self.h, self.t0 + self.last * self.h))
+            for p, value in self.specs[name].get("parameters", {}).items():
+                self.set(s, self.vars[name][p], value)
+            slaves[name] = s
+        order = [(slaves[n], self.out_vrs[n], self.in_vrs[n], self.in_src[n], self.k[n], n)
+                 for n in self.names]
+        outs = {n: [] for n in self.names}
+
+        t_run = time.perf_counter()
+        for s, *_ in order:
+            s.enterInitializationMode()
+        previous = None
+        for _ in range(100):
+            for s, ovrs, _, _, _, n in order:
+                if ovrs:
+                    outs[n] = s.getReal(ovrs)
+            for s, _, ivrs, src, _, n in order:
+                if ivrs:
+                    s.setReal(ivrs, [outs[i][j] for i, j in src])
+            now = [list(outs[n]) for n in self.names]
+            if now == previous:
+                break
+            previous = now
+        else:
+            raise RuntimeError("the initialization exchange did not settle")
+        for s, *_ in order:
+            s.exitInitializationMode()
+        t0, h, last, events = self.t0, self.h, self.last, self.events
+        e = 0
+        for n in range(last + 1):
+            t = t0 + n * h
+            while e < len(events) and events[e][0] == n:
+                _, inst, v, value = events[e]
+                self.set(slaves[inst], v, value)
+                e += 1
+            for s, ovrs, _, _, k, name in order:
+                if ovrs and n % k == 0:
+                    outs[name] = s.getReal(ovrs)
+            for s, _, ivrs, src, k, _ in order:
+                if ivrs and n % k == 0:
+                    s.setReal(ivrs, [outs[i][j] for i, j in src])
+            if n == last:
+                break
+            for s, _, _, _, k, _ in order:
+                if n % k == 0:
+                    s.doStep(currentCommunicationPoint=t, communicationStepSize=k * h)
+        inst, var = probe.split(".", 1)
+        final = slaves[inst].getReal([self.vars[inst][var].valueReference])[0]
+        for s, *_ in order:
+            s.terminate()
+        run = time.perf_counter() - t_run
+        for s, *_ in order:
+            s.freeInstance()
+        return run, time.perf_counter() - t_load, time.process_time() - cpu, final
+
+    def cleanup(self):
+        for d in self.unzip.values():
+            shutil.rmtree(d, ignore_errors=True)
+
+
+def pvs_case(checkout: pathlib.Path):
+    """PythonVehicleSimulator's REMUS 100 under its depth-and-heading autopilot: 200 s at 0.02 s."""
+    sys.path.insert(0, str(checkout / "src"))
+    from python_vehicle_simulator.vehicles import remus100
+    try:
+        from python_vehicle_simulator.lib.mainLoop import simulate
+    except ImportError:
+        from python_vehicle_simulator.mainLoop import simulate
+    sample_time, n = 0.02, 10000
+
+    def run():
+        vehicle = remus100("depthHeadingAutopilot", 30, 50, 1525, 0.5, 170)
+        cpu = time.process_time()
+        t = time.perf_counter()
+        simulate(n, sample_time, vehicle)
+        return time.perf_counter() - t, float("nan"), time.process_time() - cpu
+
+    return run, n * sample_time
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=5, help="runs per case (median shown)")
+    ap.add_argument("--pvs", type=pathlib.Path, help="a PythonVehicleSimulator checkout")
+    ap.add_argument("--no-build", action="store_true",
+                    help="use the existing release binary (--bin) and target/fmu")
+    ap.add_argument("--bin", type=pathlib.Path, help="the auv-cosim binary (with --no-build)")
+    args = ap.parse_args()
+    header = machine()
+    if args.no_build:
+        exe = args.bin or pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "auv-cosim"
+    else:
+        exe = build()
+    tmp = pathlib.Path(tempfile.mkdtemp(prefix="auv-compare-"))
+    cases = {}  # name -> callable returning (run wall, process wall)
+    finals = {}
+    loops = {}
+    for name in SCENARIOS:
+        scenario = ROOT / "scenarios" / f"{name}.toml"
+        rrd, csv = tmp / f"{name}.rrd", tmp / f"{name}.csv"
+        cases[(name, "a")] = lambda s=scenario: cli_run(exe, s, ["--no-rrd"])
+        cases[(name, "b")] = lambda s=scenario, r=rrd, c=csv: cli_run(
+            exe, s, ["--rrd", str(r), "--csv", str(c)])
+        loops[name] = FmpyLoop(scenario)
+
+        def fmpy(loop=loops[name], name=name):
+            run, process, cpu, final = loop.run("plant.z")
+            finals[name] = final
+            return run, process, cpu
+
+        cases[(name, "c")] = fmpy
+    pvs_sim = None
+    if args.pvs:
+        pvs_run, pvs_sim = pvs_case(args.pvs)
+        cases[("pvs", "d")] = pvs_run
+    walls = {key: [] for key in cases}
+    for _ in range(args.runs):
+        for key, run in cases.items():
+            walls[key].append(run())
+    med = {key: tuple(statistics.median(x[i] for x in w) for i in range(3))
+           for key, w in walls.items()}
+
+    for name in SCENARIOS:
+        ours = csv_final(tmp / f"{name}.csv", "plant.z")
+        if abs(ours - finals[name]) > 1e-9:
+            sys.exit(f"{name}: final depth {ours!r} (auv-cosim) vs {finals[name]!r} (fmpy loop): "
+                     "the loops do not do the same work")
+        print(f"{name}: final plant.z {ours!r} (auv-cosim) vs {finals[name]!r} (fmpy), "
+              f"difference {abs(ours - finals[name]):.1e} m")
+    sizes = {n: sum((tmp / f"{n}.{e}").stat().st_size for e in ("rrd", "csv")) for n in SCENARIOS}
+    for loop in loops.values():
+        loop.cleanup()
+    shutil.rmtree(tmp, ignore_errors=True)
+
+    sim = 200.0
+    print()
+    print(f"Machine: {header}. Medians of {args.runs} runs, round-robin.")
+    print()
+    print("| run (200 s simulated) | run wall | process wall | process CPU | ratio |")
+    print("|---|---|---|---|---|")
+    for name in SCENARIOS:
+        (ra, pa, ca), (rb, pb, cb), (rc, pc, cc) = (med[(name, c)] for c in "abc")
+        pvs = ""
+        if pvs_sim:
+            per_s = med[("pvs", "d")][0] / pvs_sim
+            pvs = f"; {per_s / (ra / sim):.0f}× PythonVehicleSimulator per simulated second"
+        print(f"| `auv-cosim run scenarios/{name}.toml --no-rrd` | {ra:.4f} s | {pa:.4f} s | "
+              f"{ca:.4f} s | {rc / ra:.1f}× faster than the fmpy loop (process wall: "
+              f"{pc / pa:.1f}×, CPU: {cc / ca:.1f}×){pvs} |")
+        print(f"| the same with `--rrd` and `--csv` ({sizes[name] / 1e6:.1f} MB) | {rb:.4f} s | "
+              f"{pb:.4f} s | {cb:.4f} s | recording costs {(rb - ra) / ra:.2f}× the simulation "
+              f"(process wall: {(pb - pa) / pa:.2f}×, CPU: {(cb - ca) / ca:.2f}×) |")
+        print(f"| lean fmpy loop over the same FMUs | {rc:.4f} s | {pc:.4f} s | {cc:.4f} s | |")
+    if pvs_sim:
+        r, _, c = med[("pvs", "d")]
+        print(f"| PythonVehicleSimulator `remus100` depth-and-heading loop, "
+              f"{pvs_sim:.0f} s at 0.02 s | {r:.3f} s | | {c:.3f} s | |")
+    else:
+        print("| PythonVehicleSimulator REMUS loop | not run | | | no `--pvs PATH` checkout given |")
+
+
+if __name__ == "__main__":
+    main()

@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 pub struct CsvWriter {
     out: Option<std::io::BufWriter<std::fs::File>>,
     path: PathBuf,
-    line: Vec<u8>,
+    line: String,
     /// Per value column: the previous row's value and its text.
     previous: Vec<Formatted>,
 }
@@ -26,12 +26,12 @@ pub struct CsvWriter {
 /// A number and the text [`fmt_f64`] gives it.
 struct Formatted {
     bits: u64,
-    text: Vec<u8>,
+    text: String,
 }
 
 impl Formatted {
     fn new(x: f64) -> Self {
-        let mut text = Vec::new();
+        let mut text = String::new();
         fmt_f64(x, &mut text);
         Self {
             bits: x.to_bits(),
@@ -48,11 +48,11 @@ impl Formatted {
 /// between the two closest shortest candidates (`-2159627884865486.25` between `…486.2` and
 /// `…486.3`), ryu takes the even digit and `std` may not: such values (few, and never a
 /// state of a dive, whose exact expansions are long) are left to `std`.
-pub fn fmt_f64(x: f64, out: &mut Vec<u8>) {
+pub fn fmt_f64(x: f64, out: &mut String) {
     let mut buf = ryu::Buffer::new();
     let s = buf.format(x);
     if midpoint_place(x).is_some_and(|k| last_digit_exponent(s) == k) {
-        use std::io::Write;
+        use std::fmt::Write;
         let _ = if (1e-5..1e16).contains(&x.abs()) {
             write!(out, "{x}")
         } else {
@@ -60,7 +60,7 @@ pub fn fmt_f64(x: f64, out: &mut Vec<u8>) {
         };
         return;
     }
-    out.extend_from_slice(s.strip_suffix(".0").unwrap_or(s).as_bytes());
+    out.push_str(s.strip_suffix(".0").unwrap_or(s));
 }
 
 /// The power of ten of the last significant digit ryu printed (`1500.0`: 2, `0.25`: -2,
@@ -136,7 +136,7 @@ impl CsvWriter {
         Ok(Self {
             out: Some(out),
             path: path.to_path_buf(),
-            line: Vec::new(),
+            line: String::new(),
             previous: Vec::new(),
         })
     }
@@ -154,16 +154,16 @@ impl Sink for CsvWriter {
             self.previous = row.values.iter().map(|&v| Formatted::new(v)).collect();
         }
         for (&v, previous) in row.values.iter().zip(&mut self.previous) {
-            line.push(b',');
+            line.push(',');
             if v.to_bits() != previous.bits {
                 previous.bits = v.to_bits();
                 previous.text.clear();
                 fmt_f64(v, &mut previous.text);
             }
-            line.extend_from_slice(&previous.text);
+            line.push_str(&previous.text);
         }
-        line.push(b'\n');
-        out.write_all(line)
+        line.push('\n');
+        out.write_all(line.as_bytes())
             .with_context(|| format!("writing {}", self.path.display()))
     }
 
@@ -191,9 +191,9 @@ mod tests {
     }
 
     fn text(x: f64) -> String {
-        let mut out = Vec::new();
+        let mut out = String::new();
         fmt_f64(x, &mut out);
-        String::from_utf8(out).unwrap()
+        out
     }
 
     #[test]

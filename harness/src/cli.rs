@@ -8,6 +8,8 @@
 //!   start values, outputs recorded at t0 after initialization and after every step).
 //! - `inspect FMU`: variables, units, capabilities.
 //! - `package`: build every FMU crate and write `target/fmu/<Id>.fmu`.
+//! - `sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE] [--rrd FILE]`: the
+//!   scenario's `[sweep]` campaign ([`sweep`]).
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
 //! is checked writable before the first is created ([`outputs`]); infinite times and runs
@@ -21,8 +23,10 @@
 mod interrupt;
 mod outputs;
 mod progress;
+mod sweep;
 mod times;
 
+pub use crate::errors::error_text;
 pub use crate::timefmt::format_time;
 
 use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
@@ -106,6 +110,8 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run a campaign: a scenario's [sweep] table on every core, one CSV row per sample.
+    Sweep(sweep::SweepArgs),
     /// Write a scenario as an SSP 1.0 archive and/or an OSP-IS folder (libcosim).
     Export(crate::ssp::ExportArgs),
     /// Compute autopilot gains and print them as scenario TOML.
@@ -137,25 +143,6 @@ pub fn main() -> ExitCode {
             }
         },
     }
-}
-
-/// The error and its causes, `: `-separated, leaving out a cause that the message before it
-/// already contains (Rerun's errors print their source themselves).
-pub fn error_text(e: &anyhow::Error) -> String {
-    let mut out = String::new();
-    let mut previous = String::new();
-    for cause in e.chain() {
-        let m = cause.to_string();
-        if !previous.is_empty() && previous.contains(&m) {
-            continue;
-        }
-        if !out.is_empty() {
-            out.push_str(": ");
-        }
-        out.push_str(&m);
-        previous = m;
-    }
-    out
 }
 
 /// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
@@ -267,6 +254,7 @@ fn dispatch(cmd: Command) -> Result<()> {
         }
         Command::Design { what } => crate::design::run(what),
         Command::Export(a) => crate::ssp::export(a),
+        Command::Sweep(a) => sweep::run(a),
         Command::Package => {
             let crates = package::fmu_crates()?;
             if crates.is_empty() {

@@ -4,12 +4,19 @@
 //! SI units; angles in rad. Gains are dimensioned for errors in rad (pitch,
 //! heading) or m (depth) and commands in rad.
 
-use fmi2::{vr, Variable as V, Vr};
+use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
 
 const DEG20: f64 = 0.3490658503988659;
 
 /// Every output is a sampled controller state: no direct feedthrough.
 const NONE: &[&str] = &[];
+
+/// What `modelDescription.xml` says besides the variables (this table).
+pub const INFO: ModelInfo = ModelInfo::new(
+    "PidAutopilot",
+    "Seed 002 PID pitch autopilot (parallel form, filtered derivative) with an outer proportional depth loop and a heading PID; discrete at sample_time, clamping anti-windup, output limits",
+    Experiment::new(0.0, 20.0, 0.05),
+);
 
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[
@@ -32,7 +39,7 @@ pub const VARIABLES: &[V] = &[
     V::output("pitch_integral", NONE).discrete().unit("rad").describe("Integral term of the pitch PID (before plane_sign)"),
     V::output("heading_integral", NONE).discrete().unit("rad").describe("Integral term of the heading PID (before rudder_sign)"),
     // Timing.
-    V::parameter("sample_time", 0.05).min(fmi2::sampling::MIN_SAMPLE_TIME).unit("s").describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
+    V::parameter("sample_time", 0.05).domain(fmi2::sampling::SAMPLE_TIME).unit("s").describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
     // Inner pitch loop: C(s) = kp + ki/s + kd*n*s/(s + n) on e = theta_ref - theta.
     V::parameter("kp_pitch", 1.0).tunable().describe("Pitch PID proportional gain [rad/rad]"),
     V::parameter("ki_pitch", 0.1).tunable().unit("1/s").describe("Pitch PID integral gain"),

@@ -529,6 +529,157 @@ fn foreign_state_refused(fmu: &Fmu, f: &mut Findings) {
     }
 }
 
+/// A fuzz sequence that once found something, replayed: it must now find
+/// nothing.
+fn fuzz_seed(fmu: &Fmu, f: &mut Findings, seed: u64) {
+    let text = crate::fuzz::sequence(fmu, seed, crate::fuzz::DEFAULT_CALLS);
+    for line in text.lines() {
+        match line.split_once(' ') {
+            Some(("fatal", what)) => f.fatal(format!("fuzz seed {seed}: {what}")),
+            Some(("non-finite", what)) => f.non_finite(format!("fuzz seed {seed}: {what}")),
+            Some(("context", what)) => f.context(format!("fuzz seed {seed}: {what}")),
+            _ => f.wrong(format!("fuzz seed {seed}: {line}")),
+        }
+    }
+}
+
+/// Never written by any FMU: what an importer's uninitialized variable may hold.
+const GARBAGE: usize = 0xdead_beef_0bad_f00d;
+
+/// After a failed call every FMU-state function answers with a status and
+/// follows none of the pointers it is given: null, a never-written slot, a
+/// state pointer that a failed call did not set, the component itself.
+fn state_functions_refuse_bad_pointers(inst: &Inst, f: &mut Findings) {
+    let (api, c) = (inst.fmu.api, inst.c);
+    let garbage = GARBAGE as FmuState;
+    // SAFETY: a live instance; the pointers under test are never dereferenced
+    // by a correct FMU (the buffers passed are valid for their sizes).
+    unsafe {
+        for (what, state) in [
+            ("null", std::ptr::null_mut()),
+            ("never written", garbage),
+            ("the component", c),
+        ] {
+            let mut size = GARBAGE;
+            let s = (api.serialized_fmu_state_size)(c, state, &mut size);
+            expect(
+                f,
+                &format!("fmi2SerializedFMUstateSize({what})"),
+                s,
+                &[ERROR],
+            );
+            if size != 0 {
+                f.wrong(format!(
+                    "a failed fmi2SerializedFMUstateSize({what}) left size = {size:#x}, not 0"
+                ));
+            }
+            let mut buf = [0u8; 16];
+            let s = (api.serialize_fmu_state)(c, state, buf.as_mut_ptr().cast(), buf.len());
+            expect(f, &format!("fmi2SerializeFMUstate({what})"), s, &[ERROR]);
+            let s = (api.set_fmu_state)(c, state);
+            expect(f, &format!("fmi2SetFMUstate({what})"), s, &[ERROR]);
+            let mut slot = state;
+            let s = (api.free_fmu_state)(c, &mut slot);
+            expect(f, &format!("fmi2FreeFMUstate({what})"), s, &[OK, ERROR]);
+            let mut slot = state;
+            let bytes = b"AUVFMI2S not a state";
+            let s = (api.deserialize_fmu_state)(c, bytes.as_ptr().cast(), bytes.len(), &mut slot);
+            expect(
+                f,
+                &format!("fmi2DeSerializeFMUstate into {what}"),
+                s,
+                &[ERROR],
+            );
+            if slot != state {
+                f.wrong(format!(
+                    "a failed fmi2DeSerializeFMUstate changed the {what} slot"
+                ));
+            }
+        }
+        let mut slot = garbage;
+        let s = (api.get_fmu_state)(c, &mut slot);
+        expect(f, "fmi2GetFMUstate into a never-written slot", s, &[ERROR]);
+        if slot != garbage {
+            f.wrong("a failed fmi2GetFMUstate changed the never-written slot");
+        }
+    }
+}
+
+/// Absurd but finite design weights (what fuzz seeds 1519 and 1913 set:
+/// an SVD of NaN panicked, the instance went fmi2Fatal): initialization is
+/// an fmi2Error naming the weights, and everything after it still answers.
+fn absurd_weight(fmu: &Fmu, f: &mut Findings, name: &str, names: &str) {
+    let Some(mut inst) = ready(fmu, f, State::InitializationMode) else {
+        return;
+    };
+    expect(
+        f,
+        &format!("set {name} = 1.7e308"),
+        inst.set_real(name, 1.7e308),
+        &[OK],
+    );
+    // SAFETY: a live instance.
+    let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
+    expect(f, "fmi2ExitInitializationMode", s, &[ERROR]);
+    logged(f, "the refused design", &[names, "1.7e308"]);
+    let (s, _) = inst.get_real("delta_r_cmd");
+    expect(f, "fmi2GetReal afterwards", s, &[ERROR]);
+    state_functions_refuse_bad_pointers(&inst, f);
+    expect(f, "set it back to 1", inst.set_real(name, 1.0), &[OK]);
+    // SAFETY: a live instance.
+    let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
+    expect(f, "fmi2ExitInitializationMode with a sane weight", s, &[OK]);
+    state_functions_refuse_bad_pointers(&inst, f);
+}
+
+/// In Initialization Mode every read re-runs the initialization; the design
+/// (ZOH and two DAREs) runs only when a parameter changed: one
+/// "HeadingAutopilot designed" event per parameter set (logEvents on).
+fn heading_designs_once_per_parameter_set(fmu: &Fmu, f: &mut Findings) {
+    let Some(mut inst) = ready(fmu, f, State::InitializationMode) else {
+        return;
+    };
+    // SAFETY: a live instance; no categories means all of them.
+    let s = unsafe { (fmu.api.set_debug_logging)(inst.c, 1, 0, std::ptr::null()) };
+    expect(f, "fmi2SetDebugLogging(on)", s, &[OK]);
+    let designs = || {
+        log_lines()
+            .iter()
+            .filter(|l| l.contains("HeadingAutopilot designed"))
+            .count()
+    };
+    let read = |inst: &mut Inst, f: &mut Findings, times: usize| {
+        for _ in 0..times {
+            expect(f, "fmi2GetReal(K_3)", inst.get_real("K_3").0, &[OK]);
+        }
+    };
+    read(&mut inst, f, 10);
+    if designs() != 1 {
+        f.wrong(format!(
+            "10 reads in Initialization Mode ran {} designs, not 1",
+            designs()
+        ));
+    }
+    expect(f, "set Q_3 = 4", inst.set_real("Q_3", 4.0), &[OK]);
+    read(&mut inst, f, 5);
+    expect(
+        f,
+        "set psi_ref = 0.3 (an input)",
+        inst.set_real("psi_ref", 0.3),
+        &[OK],
+    );
+    read(&mut inst, f, 5);
+    // SAFETY: a live instance.
+    let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
+    expect(f, "fmi2ExitInitializationMode", s, &[OK]);
+    if designs() != 2 {
+        f.wrong(format!(
+            "one parameter change ran {} designs in all, not 2",
+            designs()
+        ));
+    }
+}
+
 /// Every named case.
 pub const CASES: &[Case] = &[
     Case {
@@ -550,6 +701,11 @@ pub const CASES: &[Case] = &[
         name: "pid_huge_step_is_refused",
         fmu: "PidAutopilot",
         run: |m, f| huge_step(m, f, &[], 1e300),
+    },
+    Case {
+        name: "pid_step_of_1e6_is_refused",
+        fmu: "PidAutopilot",
+        run: |m, f| huge_step(m, f, &[], 1e6),
     },
     Case {
         name: "mfc_huge_step_is_refused",
@@ -678,6 +834,31 @@ pub const CASES: &[Case] = &[
         name: "foreign_state_pointers_are_refused",
         fmu: "*",
         run: foreign_state_refused,
+    },
+    Case {
+        name: "heading_designs_once_per_parameter_set",
+        fmu: "HeadingAutopilot",
+        run: heading_designs_once_per_parameter_set,
+    },
+    Case {
+        name: "heading_fuzz_seed_1519",
+        fmu: "HeadingAutopilot",
+        run: |m, f| fuzz_seed(m, f, 1519),
+    },
+    Case {
+        name: "heading_fuzz_seed_1913",
+        fmu: "HeadingAutopilot",
+        run: |m, f| fuzz_seed(m, f, 1913),
+    },
+    Case {
+        name: "heading_absurd_observer_weight_is_an_error_not_fatal",
+        fmu: "HeadingAutopilot",
+        run: |m, f| absurd_weight(m, f, "W_1", "W_1..W_3"),
+    },
+    Case {
+        name: "heading_absurd_lqr_weight_is_an_error_not_fatal",
+        fmu: "HeadingAutopilot",
+        run: |m, f| absurd_weight(m, f, "Q_1", "Q_1..Q_3"),
     },
 ];
 

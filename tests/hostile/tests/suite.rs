@@ -71,6 +71,7 @@ regressions! {
     plant_tiny_internal_step_is_refused;
     plant_zero_speed_huge_step_is_refused;
     pid_huge_step_is_refused;
+    pid_step_of_1e6_is_refused;
     mfc_huge_step_is_refused;
     statespace_tiny_sample_time_is_refused;
     statespace_subprecision_step_is_not_fatal;
@@ -91,6 +92,11 @@ regressions! {
     parameter_outside_its_range_is_refused;
     bad_instance_names_are_logged;
     foreign_state_pointers_are_refused;
+    heading_designs_once_per_parameter_set;
+    heading_fuzz_seed_1519;
+    heading_fuzz_seed_1913;
+    heading_absurd_observer_weight_is_an_error_not_fatal;
+    heading_absurd_lqr_weight_is_an_error_not_fatal;
 }
 
 /// Every named case of the runner has a test here.

@@ -204,7 +204,7 @@ impl Campaign {
         threads: usize,
         progress: &(dyn Fn(u64) + Sync),
     ) -> Result<Vec<SampleRow>> {
-        let rows = self.run_all(range, threads, progress, &|| false, false)?;
+        let rows = self.run_traced(range, threads, progress, &|| false, false)?;
         Ok(rows.into_iter().map(|(r, _)| r).collect())
     }
 
@@ -213,17 +213,6 @@ impl Campaign {
     /// recording, and stops starting samples once `cancel()` is true (the samples running
     /// then finish; the rows of every finished sample come back, in sample order).
     pub fn run_traced(
-        &self,
-        range: Range<u64>,
-        threads: usize,
-        progress: &(dyn Fn(u64) + Sync),
-        cancel: &(dyn Fn() -> bool + Sync),
-        traced: bool,
-    ) -> Result<Vec<(SampleRow, Trace)>> {
-        self.run_all(range, threads, progress, cancel, traced)
-    }
-
-    fn run_all(
         &self,
         range: Range<u64>,
         threads: usize,

@@ -6,6 +6,8 @@ Run by hand, not in CI (it takes a minute and its numbers depend on the machine'
 
     /root/.cache/auv-cosim/venv/bin/python tests/bench/compare.py [--runs 5] [--pvs PATH]
 
+`--pvs-only` (with `--pvs PATH`) times case (d) alone, `--runs` times, without building anything.
+
 It builds the release CLI (`cargo build --release -p auv-harness`) and packages the FMUs
 (`auv-cosim package`, always release) unless `--no-build`, then for `dive_pid` and `dive_mfc`:
 
@@ -15,9 +17,22 @@ It builds the release CLI (`cargo build --release -p auv-harness`) and packages 
     scenario's parameters, decimation, connections and events; the initialization exchange
     repeated until the connected outputs settle, as our master does). Its final depth must equal
     ours (from (b)'s CSV) to 1e-9, else the script fails: the two loops do the same work.
-(d) with `--pvs PATH` (a PythonVehicleSimulator checkout, `PATH/src/python_vehicle_simulator`):
-    `simulate()` of `remus100('depthHeadingAutopilot', 30, 50, 1525, 0.5, 170)` at its own
-    0.02 s sample time for 200 s simulated.
+(d) with `--pvs PATH` (a PythonVehicleSimulator checkout, made with `git clone
+    https://github.com/cybergalactic/PythonVehicleSimulator PATH`, in its
+    `PATH/src/python_vehicle_simulator/{lib,vehicles}` layout): its REMUS 100 loop as its
+    `main.py` runs vehicle 9, `simulate(N, sampleTime, remus100('depthHeadingAutopilot', 30, 50,
+    1525, 0.5, 170))` with main.py's `sampleTime = 0.02` and `N = 10000` (200 s simulated):
+    depth 30 m, heading 50 deg, 1525 rpm, current 0.5 m/s at 170 deg. The wall is `simulate()`
+    alone, including its own per-step `np.vstack` of the logged row (quadratic in N; about a
+    third of its CPU time on this machine). `remus100.py` and `lib/mainLoop.py` are imported
+    without running the package `__init__.py` files, which pull in all ten vehicles and
+    matplotlib (plotting) that the loop does not use: no PVS file is changed, and numpy is all
+    it needs. Each run must end within 1 m of the 30 m depth and 1 deg of the 50 deg heading (it
+    reaches 29.73 m and 49.999 deg), else the script fails: a wrong checkout or constructor
+    fails loudly instead of timing nothing. Measured for issue #15 on remus100.py 7e1db8e,
+    lib/mainLoop.py a3ad77b, lib/control.py 0ae4935, lib/guidance.py daae534 and lib/gnc.py
+    445c588 of cybergalactic/PythonVehicleSimulator (a checkout rebuilt file by file, so no
+    single commit; its PROVENANCE.md lists them).
 
 Every case runs `--runs` times, round-robin (so a burst of load hits all cases alike); the
 table shows medians. Two walls for our CLI: "run" is the wall the CLI prints for the run itself
@@ -34,6 +49,7 @@ master's exchange; the depth check would catch a difference.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import math
 import os
@@ -48,6 +64,7 @@ import sys
 import tempfile
 import time
 import tomllib
+import types
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
@@ -250,24 +267,79 @@ class FmpyLoop:
             shutil.rmtree(d, ignore_errors=True)
 
 
+# PythonVehicleSimulator's main.py, vehicle 9: `sampleTime`, `N` and the remus100 constructor's
+# (z_d m, psi_d deg, n_d rpm, V_c m/s, beta_c deg).
+PVS_SAMPLE_TIME, PVS_N = 0.02, 10000
+PVS_DEPTH, PVS_HEADING = 30.0, 50.0
+PVS_REMUS = ("depthHeadingAutopilot", PVS_DEPTH, PVS_HEADING, 1525, 0.5, 170)
+
+
+def pvs_modules(checkout: pathlib.Path):
+    """`remus100` and `simulate` from a PVS checkout, without its package `__init__.py` files.
+
+    Those import every vehicle and `lib/plotTimeSeries` (matplotlib); the REMUS loop needs
+    none of them, so the three packages are registered bare and only the two modules (and what
+    they import: lib/control, lib/guidance, lib/gnc) are loaded, unchanged.
+    """
+    src = checkout / "src" / "python_vehicle_simulator"
+    needed = [src / "vehicles" / "remus100.py", src / "lib" / "mainLoop.py"]
+    missing = [str(p) for p in needed if not p.is_file()]
+    if missing:
+        sys.exit(f"--pvs {checkout}: not a PythonVehicleSimulator checkout with the "
+                 "src/python_vehicle_simulator/{lib,vehicles} layout "
+                 f"(missing {', '.join(missing)})")
+    for name, path in (("python_vehicle_simulator", src),
+                       ("python_vehicle_simulator.lib", src / "lib"),
+                       ("python_vehicle_simulator.vehicles", src / "vehicles")):
+        package = types.ModuleType(name)
+        package.__path__ = [str(path)]
+        sys.modules[name] = package
+    remus100 = importlib.import_module("python_vehicle_simulator.vehicles.remus100").remus100
+    simulate = importlib.import_module("python_vehicle_simulator.lib.mainLoop").simulate
+    return remus100, simulate
+
+
+def pvs_check(checkout: pathlib.Path, data) -> None:
+    """Fail unless the run logged every step and ended at the commanded depth and heading."""
+    rows = len(data)
+    z, psi = float(data[-1][2]), float(data[-1][5])
+    error = psi - math.radians(PVS_HEADING)
+    heading_error = math.degrees((error + math.pi) % (2 * math.pi) - math.pi)
+    if rows != PVS_N + 1 or not abs(z - PVS_DEPTH) <= 1.0 or not abs(heading_error) <= 1.0:
+        sys.exit(f"--pvs {checkout}: remus100{PVS_REMUS} ran {rows} of {PVS_N + 1} steps and ended "
+                 f"at depth {z:.3f} m, heading {math.degrees(psi):.3f} deg (want within 1 m of "
+                 f"{PVS_DEPTH:g} m and 1 deg of {PVS_HEADING:g} deg): not the REMUS loop this "
+                 "script times")
+
+
 def pvs_case(checkout: pathlib.Path):
     """PythonVehicleSimulator's REMUS 100 under its depth-and-heading autopilot: 200 s at 0.02 s."""
-    sys.path.insert(0, str(checkout / "src"))
-    from python_vehicle_simulator.vehicles import remus100
-    try:
-        from python_vehicle_simulator.lib.mainLoop import simulate
-    except ImportError:
-        from python_vehicle_simulator.mainLoop import simulate
-    sample_time, n = 0.02, 10000
+    remus100, simulate = pvs_modules(checkout)
 
     def run():
-        vehicle = remus100("depthHeadingAutopilot", 30, 50, 1525, 0.5, 170)
+        vehicle = remus100(*PVS_REMUS)
         cpu = time.process_time()
         t = time.perf_counter()
-        simulate(n, sample_time, vehicle)
-        return time.perf_counter() - t, float("nan"), time.process_time() - cpu
+        _, data = simulate(PVS_N, PVS_SAMPLE_TIME, vehicle)
+        wall, cpu = time.perf_counter() - t, time.process_time() - cpu
+        pvs_check(checkout, data)
+        return wall, float("nan"), cpu
 
-    return run, n * sample_time
+    return run, PVS_N * PVS_SAMPLE_TIME
+
+
+def pvs_only(checkout: pathlib.Path, runs: int) -> None:
+    """`--pvs-only`: time case (d) alone and print each run and the medians."""
+    header = machine()
+    run, sim = pvs_case(checkout)
+    results = [run() for _ in range(runs)]
+    for i, (wall, _, cpu) in enumerate(results, 1):
+        print(f"run {i}: {wall:.3f} s wall, {cpu:.3f} s CPU")
+    wall = statistics.median(r[0] for r in results)
+    cpu = statistics.median(r[2] for r in results)
+    print(f"Machine: {header}.")
+    print(f"PythonVehicleSimulator `remus100` depth-and-heading loop, {sim:.0f} s at "
+          f"{PVS_SAMPLE_TIME} s: median of {runs} runs {wall:.3f} s wall, {cpu:.3f} s CPU")
 
 
 def main():
@@ -277,7 +349,14 @@ def main():
     ap.add_argument("--no-build", action="store_true",
                     help="use the existing release binary (--bin) and target/fmu")
     ap.add_argument("--bin", type=pathlib.Path, help="the auv-cosim binary (with --no-build)")
+    ap.add_argument("--pvs-only", action="store_true",
+                    help="time only the PythonVehicleSimulator loop (needs --pvs; builds nothing)")
     args = ap.parse_args()
+    if args.pvs_only:
+        if not args.pvs:
+            ap.error("--pvs-only needs --pvs PATH")
+        pvs_only(args.pvs, args.runs)
+        return
     header = machine()
     if args.no_build:
         exe = args.bin or pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "auv-cosim"
@@ -346,7 +425,7 @@ def main():
     if pvs_sim:
         r, _, c = med[("pvs", "d")]
         print(f"| PythonVehicleSimulator `remus100` depth-and-heading loop, "
-              f"{pvs_sim:.0f} s at 0.02 s | {r:.3f} s | | {c:.3f} s | |")
+              f"{pvs_sim:.0f} s at {PVS_SAMPLE_TIME} s | {r:.3f} s | | {c:.3f} s | |")
     else:
         print("| PythonVehicleSimulator REMUS loop | not run | | | no `--pvs PATH` checkout given |")
 

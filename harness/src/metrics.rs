@@ -2,7 +2,7 @@
 //! band (default 2 %) around the final value, and overshoot in percent of the step. Computed in
 //! the harness from the recorded series so closed-loop scenarios can be judged from the summary.
 
-use crate::master::{Layout, Row, Sink};
+use crate::master::{Columns, Layout, Row, Sink};
 use crate::scenario::MetricSpec;
 use anyhow::Result;
 
@@ -117,6 +117,10 @@ impl MetricsCollector {
 }
 
 impl Sink for MetricsCollector {
+    fn columns(&self) -> Columns {
+        Columns::Only(self.specs.iter().map(|&(_, c)| c).collect())
+    }
+
     fn row(&mut self, row: &Row) -> Result<()> {
         if self.specs.is_empty() {
             return Ok(());

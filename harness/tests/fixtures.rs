@@ -392,6 +392,76 @@ fn event_steps_the_lag_input_and_the_response_is_exact() {
     assert_eq!(steps[10], 10.0);
 }
 
+/// A sink that keeps every row it is handed and reads only `columns` (None: all of them).
+struct Keep {
+    columns: Option<Vec<usize>>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl auv_harness::master::Sink for Keep {
+    fn columns(&self) -> auv_harness::master::Columns {
+        match &self.columns {
+            Some(c) => auv_harness::master::Columns::Only(c.clone()),
+            None => auv_harness::master::Columns::All,
+        }
+    }
+    fn row(&mut self, row: &auv_harness::master::Row) -> anyhow::Result<()> {
+        self.rows.push(row.values.to_vec());
+        Ok(())
+    }
+    fn finish(&mut self) -> anyhow::Result<()> {
+        Ok(())
+    }
+}
+
+#[test]
+fn sinks_get_the_columns_they_ask_for_and_nan_in_the_rest() {
+    let run = |sinks: &mut [&mut dyn auv_harness::master::Sink]| {
+        let (mut m, _) = master("lag_columns.toml", LAG_STEP).unwrap_or_else(|e| panic!("{e:#}"));
+        let layout = m.layout().clone();
+        m.run(sinks, &mut |_| {})
+            .unwrap_or_else(|e| panic!("{e:#}"));
+        layout
+    };
+    let mut all = Keep {
+        columns: None,
+        rows: vec![],
+    };
+    let layout = run(&mut [&mut all]);
+    let y = layout.column("lag.y").unwrap();
+    let error = layout.column("error").unwrap();
+    // One sink asks for lag.y, another for the probe (which reads lag.u and lag.y).
+    let mut only_y = Keep {
+        columns: Some(vec![y]),
+        rows: vec![],
+    };
+    let mut only_error = Keep {
+        columns: Some(vec![error]),
+        rows: vec![],
+    };
+    run(&mut [&mut only_y, &mut only_error]);
+    assert_eq!(all.rows.len(), 11);
+    for (k, full) in all.rows.iter().enumerate() {
+        for kept in [&only_y.rows[k], &only_error.rows[k]] {
+            for (c, &x) in kept.iter().enumerate() {
+                if c == y || c == error {
+                    assert_eq!(x.to_bits(), full[c].to_bits(), "row {k} column {c}");
+                } else {
+                    assert!(
+                        x.is_nan(),
+                        "row {k}: column {c} = {x}, asked for by no sink"
+                    );
+                }
+            }
+        }
+    }
+    assert!(
+        all.rows[10][error] > 0.0 && all.rows[10][y] > 0.5,
+        "{:?}",
+        all.rows[10]
+    );
+}
+
 #[test]
 fn multi_rate_decimation_holds_slow_outputs() {
     let text = r#"

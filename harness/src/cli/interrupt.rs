@@ -7,7 +7,7 @@
 //! the CLI exits with `128 + signal` (130 for SIGINT, 143 for SIGTERM). The handler is
 //! installed with `SA_RESETHAND`: a second Ctrl-C kills the process the usual way.
 
-use crate::master::{Row, Sink};
+use crate::master::{Columns, Row, Sink};
 use anyhow::Result;
 use std::sync::atomic::{AtomicI32, Ordering};
 
@@ -76,6 +76,10 @@ impl std::error::Error for Interrupted {}
 pub struct Interrupt;
 
 impl Sink for Interrupt {
+    fn columns(&self) -> Columns {
+        Columns::Only(Vec::new())
+    }
+
     fn row(&mut self, _row: &Row) -> Result<()> {
         match received() {
             Some(signal) => Err(Interrupted { signal }.into()),

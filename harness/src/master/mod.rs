@@ -127,8 +127,22 @@ pub struct Row<'a> {
     pub fresh: &'a [bool],
 }
 
+/// Which columns of [`Row::values`] a sink reads.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Columns {
+    All,
+    /// These column indices (channels then probes, as in [`Layout`]); may be empty.
+    Only(Vec<usize>),
+}
+
 /// A consumer of rows: the Rerun recording, the CSV file, the metrics collector.
 pub trait Sink {
+    /// The columns this sink reads. The master gets from the FMUs only the values some sink
+    /// of the run needs (a `get` per recorded variable and step is most of the master's cost
+    /// when nothing is written), and hands out NaN in the columns no sink asked for.
+    fn columns(&self) -> Columns {
+        Columns::All
+    }
     fn row(&mut self, row: &Row) -> Result<()>;
     /// Called once at the end, after success and after failure alike.
     fn finish(&mut self) -> Result<()>;

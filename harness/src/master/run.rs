@@ -3,8 +3,8 @@
 //! recorded, hand the row to the sinks, and step.
 
 use super::build::Inst;
-use super::transfer;
-use super::{Master, Row, RunError, RunStats, Sink};
+use super::transfer::{self, Transfer};
+use super::{Columns, Master, Row, RunError, RunStats, Sink};
 use crate::importer::FmiError;
 use anyhow::{bail, Result};
 
@@ -52,7 +52,9 @@ impl Master {
         self.initialize()?;
         let mut next_event = 0;
         let mut fresh = vec![false; self.insts.len()];
-        let mut row = vec![0.0; self.channel_slots.len() + self.probes.len()];
+        let needed = self.needed_columns(sinks);
+        let reads = self.reads_of(&needed);
+        let mut row = vec![f64::NAN; needed.len()];
         let last = self.grid.last();
         for n in 0..=last {
             let t = self.grid.time(n);
@@ -66,8 +68,9 @@ impl Master {
                     .map_err(|x| at_time(x, t, h))?;
                 next_event += 1;
             }
-            self.exchange(&fresh).map_err(|e| at_time(e, t, h))?;
-            self.fill_row(&mut row);
+            self.exchange(&fresh, &reads)
+                .map_err(|e| at_time(e, t, h))?;
+            self.fill_row(&needed, &mut row);
             let r = Row {
                 n,
                 time: t,
@@ -149,36 +152,72 @@ impl Master {
         bail!("the initialization exchange did not settle in {INIT_PASSES} passes{why}")
     }
 
-    /// The exchange along the connections, then the reads of every fresh instance.
-    fn exchange(&mut self, fresh: &[bool]) -> Result<(), FmiError> {
+    /// Per column (channels then probes): does some sink read it?
+    fn needed_columns(&self, sinks: &[&mut dyn Sink]) -> Vec<bool> {
+        let mut needed = vec![false; self.channel_slots.len() + self.probes.len()];
+        for s in sinks {
+            match s.columns() {
+                Columns::All => needed.fill(true),
+                Columns::Only(cs) => cs.into_iter().for_each(|c| needed[c] = true),
+            }
+        }
+        needed
+    }
+
+    /// Per instance, the recorded or probed variables the `needed` columns are made of.
+    fn reads_of(&self, needed: &[bool]) -> Vec<Transfer> {
+        let nc = self.channel_slots.len();
+        let mut slots = vec![false; self.store.len()];
+        for (&s, _) in self.channel_slots.iter().zip(needed).filter(|(_, n)| **n) {
+            slots[s] = true;
+        }
+        for (p, _) in self.probes.iter().zip(&needed[nc..]).filter(|(_, n)| **n) {
+            p.terms.iter().for_each(|&(_, s)| slots[s] = true);
+        }
+        self.insts
+            .iter()
+            .map(|i| i.reads.retain(|s| slots[s]))
+            .collect()
+    }
+
+    /// The exchange along the connections, then the `reads` of every fresh instance.
+    fn exchange(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
         for op in &self.ops {
             if fresh[op.inst] {
                 let inst = &mut self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
             }
         }
-        for (i, inst) in self.insts.iter_mut().enumerate() {
-            if fresh[i] {
-                transfer::read(
-                    &mut inst.instance,
-                    &inst.reads,
-                    &mut self.store,
-                    &mut self.scratch,
-                )?;
-            }
+        for ((inst, reads), _) in self
+            .insts
+            .iter_mut()
+            .zip(reads)
+            .zip(fresh)
+            .filter(|(_, f)| **f)
+        {
+            transfer::read(
+                &mut inst.instance,
+                reads,
+                &mut self.store,
+                &mut self.scratch,
+            )?;
         }
         Ok(())
     }
 
-    /// Channel values, then probe values.
-    fn fill_row(&self, row: &mut [f64]) {
+    /// The `needed` channel values, then probe values (the rest stay NaN).
+    fn fill_row(&self, needed: &[bool], row: &mut [f64]) {
         let nc = self.channel_slots.len();
         for (c, &s) in self.channel_slots.iter().enumerate() {
-            row[c] = self.store[s];
+            if needed[c] {
+                row[c] = self.store[s];
+            }
         }
         for (p, probe) in self.probes.iter().enumerate() {
-            let sum: f64 = probe.terms.iter().map(|(c, s)| c * self.store[*s]).sum();
-            row[nc + p] = probe.constant + sum;
+            if needed[nc + p] {
+                let sum: f64 = probe.terms.iter().map(|(c, s)| c * self.store[*s]).sum();
+                row[nc + p] = probe.constant + sum;
+            }
         }
     }
 

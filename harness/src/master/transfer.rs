@@ -61,6 +61,24 @@ impl Transfer {
         b.slots.push(slot);
     }
 
+    /// The part of this transfer whose slots `keep` accepts, in the same order.
+    pub fn retain(&self, keep: impl Fn(usize) -> bool) -> Transfer {
+        let part = |b: &Batch| {
+            let (vrs, slots) = b
+                .vrs
+                .iter()
+                .zip(&b.slots)
+                .filter(|&(_, &s)| keep(s))
+                .unzip();
+            Batch { vrs, slots }
+        };
+        Transfer {
+            real: part(&self.real),
+            integer: part(&self.integer),
+            boolean: part(&self.boolean),
+        }
+    }
+
     /// Every slot, in call order (Real, Integer, Boolean).
     pub fn slots(&self) -> impl Iterator<Item = usize> + '_ {
         [&self.real, &self.integer, &self.boolean]

@@ -37,7 +37,10 @@ pub struct AlgebraicLoop(pub Vec<Node>);
 
 /// Order the nodes of `connections` (`(output, input)` pairs) so that every node comes after
 /// the nodes it depends on; `feeds_through(output, input)` says whether an output depends
-/// directly on an input of the same instance. Ties keep the connections' order.
+/// directly on an input of the same instance. Among the nodes that are ready, one of the same
+/// instance and direction as the node before comes first (so the master makes one get or set
+/// call per instance where the dependencies allow, not one per connection); other ties keep
+/// the connections' order.
 pub fn order(
     connections: &[(VarId, VarId)],
     feeds_through: &dyn Fn(VarId, VarId) -> bool,
@@ -66,7 +69,12 @@ pub fn order(
             }
         }
     }
-    let (sorted, left) = kahn(nodes.len(), &edges);
+    let group = |n: &Node| match *n {
+        Node::Out(v) => (v.instance, true),
+        Node::In(v) => (v.instance, false),
+    };
+    let groups: Vec<(usize, bool)> = nodes.iter().map(group).collect();
+    let (sorted, left) = kahn(&groups, &edges);
     if sorted.len() < nodes.len() {
         let mut cycle: Vec<Node> = find_cycle(&left, &edges)
             .into_iter()
@@ -82,24 +90,30 @@ pub fn order(
     Ok(sorted.into_iter().map(|v| nodes[v]).collect())
 }
 
-/// Topological sort (a stack of ready nodes, lowest index first); returns the order and, per
-/// node, whether it was left over (on or behind a cycle).
-fn kahn(n: usize, edges: &[(usize, usize)]) -> (Vec<usize>, Vec<bool>) {
+/// Topological sort of the nodes `0..groups.len()`: of the ready nodes, the lowest one in the
+/// group of the node emitted last, else the lowest. Returns the order and, per node, whether it
+/// was left over (on or behind a cycle).
+fn kahn<G: PartialEq>(groups: &[G], edges: &[(usize, usize)]) -> (Vec<usize>, Vec<bool>) {
+    let n = groups.len();
     let mut indeg = vec![0usize; n];
     let mut succ = vec![Vec::new(); n];
     for &(a, b) in edges {
         indeg[b] += 1;
         succ[a].push(b);
     }
-    let mut ready: Vec<usize> = (0..n).filter(|&v| indeg[v] == 0).collect();
-    ready.reverse();
-    let mut order = Vec::new();
-    while let Some(v) = ready.pop() {
+    let mut ready: std::collections::BTreeSet<usize> = (0..n).filter(|&v| indeg[v] == 0).collect();
+    let mut order: Vec<usize> = Vec::new();
+    while let Some(&lowest) = ready.first() {
+        let v = order
+            .last()
+            .and_then(|&last| ready.iter().copied().find(|&r| groups[r] == groups[last]))
+            .unwrap_or(lowest);
+        ready.remove(&v);
         order.push(v);
         for &s in &succ[v] {
             indeg[s] -= 1;
             if indeg[s] == 0 {
-                ready.push(s);
+                ready.insert(s);
             }
         }
     }
@@ -251,6 +265,40 @@ mod tests {
                 Node::In(v(0, 2))
             ]
         );
+    }
+
+    #[test]
+    fn nodes_of_one_instance_and_direction_are_grouped_where_dependencies_allow() {
+        // dive_pid's shape: commands controller -> plant listed first, one per connection,
+        // then measurements plant -> controller; no feedthrough anywhere.
+        let conns = [
+            (v(1, 10), v(0, 1)),
+            (v(1, 11), v(0, 2)),
+            (v(0, 20), v(1, 0)),
+            (v(0, 21), v(1, 1)),
+        ];
+        let order = order(&conns, &|_, _| false).unwrap();
+        assert_eq!(
+            order,
+            [
+                Node::Out(v(1, 10)),
+                Node::Out(v(1, 11)),
+                Node::In(v(0, 1)),
+                Node::In(v(0, 2)),
+                Node::Out(v(0, 20)),
+                Node::Out(v(0, 21)),
+                Node::In(v(1, 0)),
+                Node::In(v(1, 1)),
+            ]
+        );
+        // With feedthrough the grouping gives way: the controller's output 10 depends on its
+        // input 0, so it is read only after that input is written.
+        let feeds = |o: VarId, i: VarId| o == v(1, 10) && i == v(1, 0);
+        let order = super::order(&conns, &feeds).unwrap();
+        let pos = |n: Node| order.iter().position(|&m| m == n).unwrap();
+        assert!(pos(Node::Out(v(0, 20))) < pos(Node::In(v(1, 0))));
+        assert!(pos(Node::In(v(1, 0))) < pos(Node::Out(v(1, 10))));
+        assert!(pos(Node::Out(v(1, 10))) < pos(Node::In(v(0, 1))));
     }
 
     #[test]

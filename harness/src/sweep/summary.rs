@@ -7,7 +7,7 @@
 //! finds none: no step, or a level never reached).
 
 use super::spec::Stat;
-use crate::master::{Row, Sink};
+use crate::master::{Columns, Row, Sink};
 use crate::scenario::MetricSpec;
 use anyhow::Result;
 
@@ -141,6 +141,10 @@ impl<'a> Summary<'a> {
 }
 
 impl Sink for Summary<'_> {
+    fn columns(&self) -> Columns {
+        Columns::Only([&self.columns[..], self.trace_columns].concat())
+    }
+
     fn row(&mut self, row: &Row) -> Result<()> {
         self.rows += 1;
         let mut timed = false;

@@ -86,7 +86,7 @@ impl<S: Real> Inputs<S> {
 /// A vehicle ready to evaluate: constants plus what is derived from them once (the inverted
 /// mass matrix, the products of constants the equations use, the crossflow strips), so each
 /// evaluation of the right-hand side does only the work that depends on the state. Build a new
-/// `Plant` after changing `vehicle`.
+/// `Plant` after changing `vehicle` or `actuators`.
 #[derive(Clone, Debug)]
 pub struct Plant {
     pub vehicle: Vehicle,
@@ -105,10 +105,12 @@ struct Derived {
     r5: f64,
     mass: f64,
     half_rho: f64,
-    /// The thrust coefficient `0.008 L² / 2` and the slipstream normalization
+    /// The thrust coefficient `0.008 L² / 2` and the inverse of the slipstream normalization
     /// `√(ct1 + 1) − 1 + ε`.
     ct1: f64,
-    eps_den: f64,
+    inv_eps_den: f64,
+    /// 1 / the actuators' time constant.
+    inv_time_constant: f64,
     r3_xqdsn: f64,
     r2_ydr: f64,
     r3_zqn: f64,
@@ -144,7 +146,7 @@ struct Strip {
 }
 
 impl Derived {
-    fn new(veh: &Vehicle) -> Self {
+    fn new(veh: &Vehicle, actuators: &Actuators) -> Self {
         let c = &veh.hydro;
         let l = veh.length;
         let (r2, r3, r4, r5) = (veh.scale(2), veh.scale(3), veh.scale(4), veh.scale(5));
@@ -199,7 +201,8 @@ impl Derived {
             mass,
             half_rho: 0.5 * veh.rho,
             ct1,
-            eps_den: (ct1 + 1.0).sqrt() - 1.0 + EPS_PROP,
+            inv_eps_den: 1.0 / ((ct1 + 1.0).sqrt() - 1.0 + EPS_PROP),
+            inv_time_constant: 1.0 / actuators.time_constant,
             r3_xqdsn: r3 * c.xqdsn,
             r2_ydr: r2 * c.ydr,
             r3_zqn: r3 * c.zqn,
@@ -236,7 +239,7 @@ impl Plant {
         let m_inv = invert6(&vehicle.mass_matrix())
             .ok_or_else(|| "the vehicle's mass matrix is singular".to_string())?;
         Ok(Plant {
-            k: Derived::new(&vehicle),
+            k: Derived::new(&vehicle, &actuators),
             vehicle,
             actuators,
             m_inv,
@@ -270,10 +273,11 @@ impl Plant {
         // Actuators: first-order lag towards the saturated command; the
         // position used by the hydrodynamics is saturated too.
         let lim = &self.actuators.limits;
+        let k_lag = self.k.inv_time_constant;
         let mut xdot = [S::cst(0.0); N_STATES];
         for k in 0..5 {
             let cmd = inp.command[k].saturate(lim[k]);
-            xdot[ix::DELTA_R + k] = (cmd - x[ix::DELTA_R + k]) / self.actuators.time_constant;
+            xdot[ix::DELTA_R + k] = (cmd - x[ix::DELTA_R + k]) * k_lag;
         }
         let dr = x[ix::DELTA_R].saturate(lim[0]);
         let ds = x[ix::DELTA_S].saturate(lim[1]);
@@ -289,8 +293,9 @@ impl Plant {
         let eta = n * 0.012 / (u + EPS_PROP);
         let x_prop = (eta.abs() * eta - 1.0) * 0.00385;
         let ct = eta.abs() * eta * k.ct1;
-        let eps = ((ct + 1.0).sqrt() - 1.0) * (sign(n.value()) / sign(u.value() + EPS_PROP))
-            / k.eps_den
+        let eps = ((ct + 1.0).sqrt() - 1.0)
+            * (sign(n.value()) / sign(u.value() + EPS_PROP))
+            * k.inv_eps_den
             - 1.0;
 
         // Control forces and moments.
@@ -402,9 +407,11 @@ impl Plant {
         xdot[ix::U] = xdot[ix::U] + v_c * r;
         xdot[ix::V] = xdot[ix::V] - u_c * r;
 
-        // Kinematics η̇ = J(η) ν (zyx Euler angles), on the absolute velocity.
+        // Kinematics η̇ = J(η) ν (zyx Euler angles), on the absolute velocity; tan θ and the
+        // 1/cos θ of the Euler rates from the sine and cosine already at hand.
         let (spsi, cpsi) = (psi.sin(), psi.cos());
-        let tth = theta.tan();
+        let sec = S::cst(1.0) / cth;
+        let tth = sth * sec;
         xdot[ix::X] = u * cpsi * cth
             + v * (cpsi * sth * sphi - spsi * cphi)
             + w * (spsi * sphi + cpsi * cphi * sth);
@@ -412,9 +419,10 @@ impl Plant {
             + v * (cphi * cpsi + sphi * sth * spsi)
             + w * (cphi * sth * spsi - cpsi * sphi);
         xdot[ix::Z] = -(u * sth) + v * cth * sphi + w * cphi * cth;
-        xdot[ix::PHI] = p + q * sphi * tth + r * cphi * tth;
+        let q_r = q * sphi + r * cphi;
+        xdot[ix::PHI] = p + q_r * tth;
         xdot[ix::THETA] = q * cphi - r * sphi;
-        xdot[ix::PSI] = q * sphi / cth + r * cphi / cth;
+        xdot[ix::PSI] = q_r * sec;
         xdot
     }
 
@@ -427,14 +435,15 @@ impl Plant {
             let vl = v + r * s.x;
             let wl = w - q * s.x;
             let ucf = (vl * vl + wl * wl).sqrt() + EPS_DRAG;
-            let drag = vl * vl * self.k.drag_y + wl * wl * self.k.drag_z;
-            cy = cy + drag * vl / ucf * s.dx;
-            cz = cz + drag * wl / ucf * s.dx;
+            // One division per strip: drag / Ucf times each velocity component.
+            let drag = (vl * vl * self.k.drag_y + wl * wl * self.k.drag_z) / ucf;
+            cy = cy + drag * vl * s.dx;
+            cz = cz + drag * wl * s.dx;
             // MSS writes (w + x q) here; the consistent strip moment of the
             // heave force -(ρ/2)·drag·(w - x q)/Ucf about y is +x times it.
             let wm = w + q * s.xm;
-            cm = cm + drag * wm / ucf * s.xm_dx;
-            cn = cn + drag * vl / ucf * s.x_dx;
+            cm = cm + drag * wm * s.xm_dx;
+            cn = cn + drag * vl * s.x_dx;
         }
         (cy, cz, cm, cn)
     }

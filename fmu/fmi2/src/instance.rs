@@ -308,7 +308,7 @@ impl<M: Model> Instance<M> {
     fn bring_up_to_date(&mut self, function: &str) -> Result<()> {
         if self.core.machine == Machine::InitializationMode {
             self.initialize_model(function)?;
-        } else if self.core.inputs_changed {
+        } else if self.core.inputs_changed || !self.core.model.outputs_current() {
             let core = &mut self.core;
             core.model.refresh(&mut core.store);
             core.inputs_changed = false;

@@ -49,6 +49,14 @@ pub trait Model: Clone + Send + 'static {
     /// such values are read; it must not advance time or draw random numbers.
     fn refresh(&mut self, _store: &mut Store) {}
 
+    /// Are the outputs in the store current? A model may leave an output that costs an
+    /// evaluation of its equations (AuvPlant's state derivatives) out of `do_step`, to be
+    /// computed by `refresh` only when something reads it: while this is false the layer
+    /// calls `refresh` before every read.
+    fn outputs_current(&self) -> bool {
+        true
+    }
+
     /// J·v: derivatives of `unknowns` (outputs, state derivatives) along the
     /// direction `seed` in `knowns` (inputs, states), written to `out`.
     fn directional_derivative(

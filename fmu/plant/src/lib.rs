@@ -18,9 +18,10 @@ pub struct AuvPlant {
     /// Sensor-noise generator state (SplitMix64).
     rng: u64,
     /// The inputs (as bits) the derivative outputs in the store were computed with, at the
-    /// states in the store. When the next step starts with the same inputs its first RK4 stage
-    /// is those outputs: one evaluation of the equations saved (an open-loop run, or a
-    /// controller that updates its commands every few steps).
+    /// states in the store; `None` after a step, which leaves them to be computed when they
+    /// are read ([`Model::refresh`]) or by the next step's first RK4 stage, with whatever
+    /// inputs the master sets in between. So every step costs four evaluations of the
+    /// equations, and reading the derivatives adds none unless the inputs change again.
     derivatives_at: Option<[u64; 9]>,
 }
 
@@ -133,19 +134,13 @@ impl AuvPlant {
         self.derivatives_at = Some(input_bits(u));
     }
 
-    /// Write the states, their derivatives `xdot` under the inputs `u`, and everything computed
-    /// from them.
-    fn publish(
-        &mut self,
-        store: &mut Store,
-        x: &[f64; N_STATES],
-        xdot: &[f64; N_STATES],
-        u: &Inputs<f64>,
-    ) {
+    /// Write the states and everything computed from them but the derivatives, which become
+    /// stale.
+    fn publish(&mut self, store: &mut Store, x: &[f64; N_STATES]) {
         for (i, &xi) in x.iter().enumerate() {
             store.set_real(U + i as Vr, xi);
         }
-        self.write_derivatives(store, xdot, u);
+        self.derivatives_at = None;
         store.set_real(
             SPEED,
             (x[ix::U] * x[ix::U] + x[ix::V] * x[ix::V] + x[ix::W] * x[ix::W]).sqrt(),
@@ -194,8 +189,8 @@ impl Model for AuvPlant {
                 self.plant.actuators.limits[k],
             );
         }
-        let xdot = self.plant.derivatives(&x, &u);
-        self.publish(store, &x, &xdot, &u);
+        self.publish(store, &x);
+        self.refresh(store);
         log.event(&format!(
             "AuvPlant initialized: u = {} m/s, z = {} m, n = {} rpm",
             x[ix::U],
@@ -224,16 +219,21 @@ impl Model for AuvPlant {
         let dt = h / n as f64;
         let u = inputs(store);
         let mut x = states(store);
-        let mut xdot = if self.derivatives_at == Some(input_bits(&u)) {
-            std::array::from_fn(|i| store.real(DER_U + i as Vr))
-        } else {
-            self.plant.derivatives(&x, &u)
-        };
         for k in 0..n {
+            // The first stage: the derivative outputs when they are current for these inputs.
+            let xdot = if k == 0 && self.derivatives_at == Some(input_bits(&u)) {
+                std::array::from_fn(|i| store.real(DER_U + i as Vr))
+            } else {
+                self.plant.derivatives(&x, &u)
+            };
             let next = self.rk4(&x, &xdot, &u, dt);
             let reached = t + k as f64 * dt;
+            let stop = |me: &mut Self, store: &mut Store| {
+                me.publish(store, &x);
+                me.write_derivatives(store, &xdot, &u);
+            };
             if let Some(i) = next.iter().position(|v| !v.is_finite()) {
-                self.publish(store, &x, &xdot, &u);
+                stop(self, store);
                 return Ok(Step::Discard {
                     reached,
                     reason: format!(
@@ -244,7 +244,7 @@ impl Model for AuvPlant {
                 });
             }
             if next[ix::THETA].abs() >= PITCH_LIMIT {
-                self.publish(store, &x, &xdot, &u);
+                stop(self, store);
                 return Ok(Step::Discard {
                     reached,
                     reason: format!(
@@ -255,18 +255,26 @@ impl Model for AuvPlant {
                 });
             }
             x = next;
-            // The next sub-step's first stage, and after the last one the derivative outputs.
-            xdot = self.plant.derivatives(&x, &u);
         }
-        self.publish(store, &x, &xdot, &u);
+        self.publish(store, &x);
         Ok(Step::Done)
     }
 
-    /// Only the derivatives depend on the inputs directly.
+    /// The derivative outputs at the states and inputs in the store. They are kept when they
+    /// are current: a master sets every connected input at every communication point, most
+    /// often to the value it already has (a 20 Hz autopilot's commands held over five 100 Hz
+    /// plant steps); the plant has no tunable parameters.
     fn refresh(&mut self, store: &mut Store) {
         let u = inputs(store);
+        if self.derivatives_at == Some(input_bits(&u)) {
+            return;
+        }
         let xdot = self.plant.derivatives(&states(store), &u);
         self.write_derivatives(store, &xdot, &u);
+    }
+
+    fn outputs_current(&self) -> bool {
+        self.derivatives_at.is_some()
     }
 
     fn directional_derivative(

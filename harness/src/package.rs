@@ -30,7 +30,7 @@ pub fn fmu_dir() -> PathBuf {
 }
 
 /// One FMU crate of the workspace.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FmuCrate {
     pub package: String,
     pub model_identifier: String,
@@ -96,23 +96,119 @@ fn cargo() -> String {
     std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
 }
 
-/// The workspace's FMU crates, from `cargo metadata`. It takes 10–30 ms, about as long as a
-/// 200 s dive, so one process asks once (not once per instance) and keeps the answer: the
-/// workspace's members do not change under a running command.
+/// The workspace's FMU crates, from `cargo metadata`. It takes 20–30 ms, as long as a 200 s
+/// dive, so one process asks once (not once per instance) and keeps the answer: the
+/// workspace's members do not change under a running command. Between commands the answer is
+/// kept in `target/fmu/crates.json` (see [`crates_of`]).
 pub fn fmu_crates() -> Result<Vec<FmuCrate>> {
     static CRATES: Mutex<Option<Vec<FmuCrate>>> = Mutex::new(None);
     let mut known = CRATES.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(crates) = known.as_ref() {
         return Ok(crates.clone());
     }
-    let crates = read_fmu_crates()?;
+    let crates = crates_of(&workspace_root(), &cargo(), &fmu_dir().join("crates.json"))?;
     *known = Some(crates.clone());
     Ok(crates)
 }
 
-fn read_fmu_crates() -> Result<Vec<FmuCrate>> {
-    let root = workspace_root();
-    let out = Command::new(cargo())
+/// What `cargo metadata`'s answer depends on: the manifests of the workspace and its members
+/// and the cargo configuration files that may set the target directory (length and
+/// modification time of each, `None` when absent), and the environment variables that may.
+#[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Fingerprint {
+    files: Vec<(PathBuf, Option<(u64, u128)>)>,
+    env: Vec<(String, Option<String>)>,
+}
+
+impl Fingerprint {
+    fn of(files: Vec<PathBuf>) -> Self {
+        let stat = |p: &Path| {
+            let m = std::fs::metadata(p).ok()?;
+            let t = m
+                .modified()
+                .ok()?
+                .duration_since(SystemTime::UNIX_EPOCH)
+                .ok()?;
+            Some((m.len(), t.as_nanos()))
+        };
+        Fingerprint {
+            files: files
+                .into_iter()
+                .map(|p| {
+                    let s = stat(&p);
+                    (p, s)
+                })
+                .collect(),
+            env: [
+                "CARGO_TARGET_DIR",
+                "CARGO_BUILD_TARGET_DIR",
+                "CARGO_HOME",
+                "HOME",
+            ]
+            .iter()
+            .map(|k| (k.to_string(), std::env::var(k).ok()))
+            .collect(),
+        }
+    }
+}
+
+/// Cargo configuration files that apply in `root`: `.cargo/config{,.toml}` in it and its
+/// ancestors, and in `$CARGO_HOME` (default `~/.cargo`).
+fn cargo_configs(root: &Path) -> Vec<PathBuf> {
+    let home = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| Path::new(&h).join(".cargo")));
+    let dirs = root.ancestors().map(|d| d.join(".cargo")).chain(home);
+    dirs.flat_map(|d| [d.join("config"), d.join("config.toml")])
+        .collect()
+}
+
+/// The cache file's contents.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Cached {
+    fingerprint: Fingerprint,
+    crates: Vec<FmuCrate>,
+}
+
+/// The FMU crates of the workspace at `root`, from `cache` when nothing `cargo metadata`'s
+/// answer depends on has changed since it was written, else from `cargo` (and the cache is
+/// rewritten; a cache that cannot be written only costs the next command the 20–30 ms).
+pub fn crates_of(root: &Path, cargo: &str, cache: &Path) -> Result<Vec<FmuCrate>> {
+    if let Ok(text) = std::fs::read(cache) {
+        if let Ok(c) = serde_json::from_slice::<Cached>(&text) {
+            let files = c.fingerprint.files.iter().map(|(p, _)| p.clone()).collect();
+            if Fingerprint::of(files) == c.fingerprint {
+                return Ok(c.crates);
+            }
+        }
+    }
+    let (crates, manifests) = read_fmu_crates(root, cargo)?;
+    let mut files = vec![root.join("Cargo.toml")];
+    files.extend(manifests);
+    files.extend(cargo_configs(root));
+    let fresh = Cached {
+        fingerprint: Fingerprint::of(files),
+        crates,
+    };
+    let tmp = cache.with_extension(format!("json.part-{}", std::process::id()));
+    let written = cache
+        .parent()
+        .map(std::fs::create_dir_all)
+        .transpose()
+        .is_ok()
+        && serde_json::to_vec(&fresh)
+            .ok()
+            .is_some_and(|bytes| std::fs::write(&tmp, bytes).is_ok())
+        && std::fs::rename(&tmp, cache).is_ok();
+    if !written {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    Ok(fresh.crates)
+}
+
+/// The FMU crates and the manifest of every workspace member, from `cargo metadata`.
+fn read_fmu_crates(root: &Path, cargo: &str) -> Result<(Vec<FmuCrate>, Vec<PathBuf>)> {
+    let out = Command::new(cargo)
         .args([
             "metadata",
             "--format-version",
@@ -120,7 +216,7 @@ fn read_fmu_crates() -> Result<Vec<FmuCrate>> {
             "--no-deps",
             "--offline",
         ])
-        .current_dir(&root)
+        .current_dir(root)
         .output()
         .context("cannot run cargo metadata")?;
     if !out.status.success() {
@@ -166,7 +262,11 @@ fn read_fmu_crates() -> Result<Vec<FmuCrate>> {
             path_deps,
         });
     }
-    Ok(crates)
+    let manifests = packages
+        .iter()
+        .filter_map(|p| p["manifest_path"].as_str().map(PathBuf::from))
+        .collect();
+    Ok((crates, manifests))
 }
 
 /// Build and package `crates` (all of them in one cargo invocation).
@@ -264,4 +364,60 @@ pub fn ensure_project_fmu(id: &str) -> Result<PathBuf> {
         package(std::slice::from_ref(c))?;
     }
     Ok(c.archive())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A workspace of one crate declaring FMU `id`.
+    fn workspace(root: &Path, id: &str) {
+        std::fs::create_dir_all(root.join("m/src")).unwrap();
+        std::fs::write(root.join("Cargo.toml"), "[workspace]\nmembers = [\"m\"]\n").unwrap();
+        std::fs::write(root.join("m/src/lib.rs"), "").unwrap();
+        std::fs::write(
+            root.join("m/Cargo.toml"),
+            format!(
+                "[package]\nname = \"m\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n\
+                 [package.metadata.fmu]\nmodel-identifier = \"{id}\"\n"
+            ),
+        )
+        .unwrap();
+    }
+
+    #[test]
+    fn the_cached_answer_is_cargo_metadatas_until_a_manifest_changes() {
+        let dir = tempfile::tempdir().unwrap();
+        let root = dir.path().join("ws");
+        let cache = root.join("target/fmu/crates.json");
+        workspace(&root, "First");
+        let ids = |c: &[FmuCrate]| {
+            c.iter()
+                .map(|c| c.model_identifier.clone())
+                .collect::<Vec<_>>()
+        };
+        let asked = crates_of(&root, &cargo(), &cache).unwrap();
+        assert_eq!(ids(&asked), ["First"]);
+        assert!(asked[0].dir.ends_with("ws/m"), "{:?}", asked[0].dir);
+        // A cargo that cannot run: the answer can only come from the cache.
+        let cached = crates_of(&root, "/nonexistent/cargo", &cache).unwrap();
+        assert_eq!(cached, asked);
+        // A member's manifest changes (another length, so a coarse mtime cannot hide it).
+        workspace(&root, "Second");
+        let e = crates_of(&root, "/nonexistent/cargo", &cache).unwrap_err();
+        assert!(
+            format!("{e:#}").contains("cannot run cargo metadata"),
+            "{e:#}"
+        );
+        assert_eq!(
+            ids(&crates_of(&root, &cargo(), &cache).unwrap()),
+            ["Second"]
+        );
+        // A cache that does not parse is asked again, not trusted.
+        std::fs::write(&cache, "{").unwrap();
+        assert_eq!(
+            ids(&crates_of(&root, &cargo(), &cache).unwrap()),
+            ["Second"]
+        );
+    }
 }

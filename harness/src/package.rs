@@ -337,9 +337,13 @@ pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
         z.write_all(xml.as_bytes())?;
         z.add_directory("binaries/", opt)?;
         z.add_directory("binaries/linux64/", opt)?;
+        // The binary is stored, not deflated: every importer unpacks it at every load, and
+        // inflating ModelFollowingAutopilot's 4.8 MB was 18 ms, half of `auv-cosim run`'s
+        // start-up (the archive grows from 1.3 to 4.8 MB).
         z.start_file(
             format!("binaries/linux64/{}.so", c.model_identifier),
-            opt.unix_permissions(0o755),
+            opt.compression_method(zip::CompressionMethod::Stored)
+                .unix_permissions(0o755),
         )?;
         z.write_all(&so)?;
         z.add_directory("documentation/", opt)?;

@@ -331,3 +331,20 @@ fn bad_design_inputs_are_the_fmus_errors_not_panics() {
     let o = run(&["design", "pid", "--damping", "0"]);
     assert_error(&o, "--damping: parameter damping = 0 must be > 0");
 }
+
+/// Every importer unpacks the binary at every load: it is stored, the text is deflated.
+#[test]
+fn packaged_binaries_are_stored_uncompressed() {
+    let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
+    let mut z = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+    let method =
+        |z: &mut zip::ZipArchive<std::fs::File>, name: &str| z.by_name(name).unwrap().compression();
+    assert_eq!(
+        method(&mut z, "binaries/linux64/AuvPlant.so"),
+        zip::CompressionMethod::Stored
+    );
+    assert_eq!(
+        method(&mut z, "modelDescription.xml"),
+        zip::CompressionMethod::Deflated
+    );
+}

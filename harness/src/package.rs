@@ -113,7 +113,8 @@ pub fn fmu_crates() -> Result<Vec<FmuCrate>> {
 
 /// What `cargo metadata`'s answer depends on: the manifests of the workspace and its members
 /// and the cargo configuration files that may set the target directory (length and
-/// modification time of each, `None` when absent), and the environment variables that may.
+/// modification time of each, `None` when absent), and the environment variables and cargo
+/// home that may.
 #[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Fingerprint {
     files: Vec<(PathBuf, Option<(u64, u128)>)>,
@@ -139,26 +140,33 @@ impl Fingerprint {
                     (p, s)
                 })
                 .collect(),
-            env: [
-                "CARGO_TARGET_DIR",
-                "CARGO_BUILD_TARGET_DIR",
-                "CARGO_HOME",
-                "HOME",
-            ]
-            .iter()
-            .map(|k| (k.to_string(), std::env::var(k).ok()))
-            .collect(),
+            env: ["CARGO_TARGET_DIR", "CARGO_BUILD_TARGET_DIR"]
+                .iter()
+                .map(|k| (k.to_string(), std::env::var(k).ok()))
+                .chain([(
+                    "cargo home".to_string(),
+                    cargo_home().map(|h| h.display().to_string()),
+                )])
+                .collect(),
         }
     }
 }
 
-/// Cargo configuration files that apply in `root`: `.cargo/config{,.toml}` in it and its
-/// ancestors, and in `$CARGO_HOME` (default `~/.cargo`).
-fn cargo_configs(root: &Path) -> Vec<PathBuf> {
-    let home = std::env::var_os("CARGO_HOME")
+/// `$CARGO_HOME`, default `~/.cargo`, resolved: rustup sets the variable for the commands it
+/// runs, so `cargo run` and a direct call name the same directory two ways.
+fn cargo_home() -> Option<PathBuf> {
+    std::env::var_os("CARGO_HOME")
         .map(PathBuf::from)
-        .or_else(|| std::env::var_os("HOME").map(|h| Path::new(&h).join(".cargo")));
-    let dirs = root.ancestors().map(|d| d.join(".cargo")).chain(home);
+        .or_else(|| std::env::var_os("HOME").map(|h| Path::new(&h).join(".cargo")))
+}
+
+/// Cargo configuration files that apply in `root`: `.cargo/config{,.toml}` in it and its
+/// ancestors, and in [`cargo_home`].
+fn cargo_configs(root: &Path) -> Vec<PathBuf> {
+    let dirs = root
+        .ancestors()
+        .map(|d| d.join(".cargo"))
+        .chain(cargo_home());
     dirs.flat_map(|d| [d.join("config"), d.join("config.toml")])
         .collect()
 }

@@ -55,6 +55,7 @@ impl Master {
         let needed = self.needed_columns(sinks);
         let reads = self.reads_of(&needed);
         let mut row = vec![f64::NAN; needed.len()];
+        let wanted: Vec<usize> = (0..needed.len()).filter(|&c| needed[c]).collect();
         let last = self.grid.last();
         for n in 0..=last {
             let t = self.grid.time(n);
@@ -70,7 +71,7 @@ impl Master {
             }
             self.exchange(&fresh, &reads)
                 .map_err(|e| at_time(e, t, h))?;
-            self.fill_row(&needed, &mut row);
+            self.fill_row(&wanted, &mut row);
             let r = Row {
                 n,
                 time: t,
@@ -205,19 +206,18 @@ impl Master {
         Ok(())
     }
 
-    /// The `needed` channel values, then probe values (the rest stay NaN).
-    fn fill_row(&self, needed: &[bool], row: &mut [f64]) {
+    /// The `wanted` columns (channels then probes, ascending) of the row; the rest stay NaN.
+    fn fill_row(&self, wanted: &[usize], row: &mut [f64]) {
         let nc = self.channel_slots.len();
-        for (c, &s) in self.channel_slots.iter().enumerate() {
-            if needed[c] {
-                row[c] = self.store[s];
-            }
-        }
-        for (p, probe) in self.probes.iter().enumerate() {
-            if needed[nc + p] {
-                let sum: f64 = probe.terms.iter().map(|(c, s)| c * self.store[*s]).sum();
-                row[nc + p] = probe.constant + sum;
-            }
+        for &c in wanted {
+            row[c] = match c.checked_sub(nc) {
+                None => self.store[self.channel_slots[c]],
+                Some(p) => {
+                    let probe = &self.probes[p];
+                    let sum: f64 = probe.terms.iter().map(|(c, s)| c * self.store[*s]).sum();
+                    probe.constant + sum
+                }
+            };
         }
     }
 

@@ -332,7 +332,7 @@ unsafe fn get<M: Model, T>(
         guard::<M>(c, function, |inst| {
             let vrs = slice(vr, n).ok_or_else(|| null(function, "vr"))?;
             let out = slice_mut(out, n).ok_or_else(|| null(function, "value"))?;
-            inst.get(function, kind, vrs, &mut |i, v| out[i] = convert(v))
+            inst.get_each(function, kind, vrs, |i, v| out[i] = convert(v))
         })
     }
 }
@@ -351,8 +351,7 @@ unsafe fn set<M: Model, T>(
         guard::<M>(c, function, |inst| {
             let vrs = slice(vr, n).ok_or_else(|| null(function, "vr"))?;
             let vals = slice(values, n).ok_or_else(|| null(function, "value"))?;
-            let vals: Vec<Value> = vals.iter().map(convert).collect::<Result<_>>()?;
-            inst.set(function, kind, vrs, &vals)
+            inst.set_each(function, kind, vrs, |i| convert(&vals[i]))
         })
     }
 }
@@ -411,7 +410,7 @@ pub unsafe fn get_string<M: Model>(
             let vrs = slice(vr, n).ok_or_else(|| null(F, "vr"))?;
             let out = slice_mut(v, n).ok_or_else(|| null(F, "value"))?;
             let mut texts = Vec::with_capacity(n);
-            inst.get(F, Kind::String, vrs, &mut |_, x| {
+            inst.get_each(F, Kind::String, vrs, |_, x| {
                 if let Value::String(s) = x {
                     texts.push(std::ffi::CString::new(s.replace('\0', "")).unwrap_or_default());
                 }

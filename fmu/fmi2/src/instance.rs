@@ -148,7 +148,7 @@ pub struct Instance<M: Model> {
     /// The Real outputs, checked for finiteness after every step.
     outputs: Vec<Vr>,
     /// Their values before the step in progress, restored if it is discarded.
-    outputs_before: Vec<f64>,
+    outputs_before: Box<[f64]>,
 }
 
 fn fresh<M: Model>() -> Core<M> {
@@ -172,6 +172,14 @@ pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
         .map(|s| s.to_string())
         .or_else(|| p.downcast_ref::<String>().cloned())
         .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Whether `vr` is a variable of `kind` in `M`'s table (the fast test of a get; a refusal is
+/// worded by [`Instance::variable`]).
+fn is_of_kind<M: Model>(vr: Vr, kind: Kind) -> bool {
+    M::VARIABLES
+        .get(vr as usize)
+        .is_some_and(|v| v.kind == kind)
 }
 
 /// Two times agree when they differ by round-off of the larger one.
@@ -206,7 +214,7 @@ impl<M: Model> Instance<M> {
             core: fresh::<M>(),
             strings_out: Vec::new(),
             states: StatePool::default(),
-            outputs_before: Vec::with_capacity(outputs.len()),
+            outputs_before: vec![0.0; outputs.len()].into(),
             outputs,
         })
     }
@@ -317,7 +325,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// Read values; during initialization the model first recomputes what
-    /// depends on values set since it last ran.
+    /// depends on values set since it last ran. `out` receives each value with
+    /// its position in `vrs`, only once every one is known to be fine.
     pub fn get(
         &mut self,
         function: &str,
@@ -325,9 +334,37 @@ impl<M: Model> Instance<M> {
         vrs: &[Vr],
         out: &mut dyn FnMut(usize, &Value),
     ) -> Result<()> {
+        self.get_each(function, kind, vrs, out)
+    }
+
+    /// [`Instance::get`] with `out` known at compile time (the C ABI's), so it is inlined.
+    pub(crate) fn get_each(
+        &mut self,
+        function: &str,
+        kind: Kind,
+        vrs: &[Vr],
+        mut out: impl FnMut(usize, &Value),
+    ) -> Result<()> {
         self.require(function, READABLE)?;
-        for &vr in vrs {
-            self.variable(function, vr, kind)?;
+        // The usual read, finite Reals with nothing to recompute, in one pass over the values;
+        // anything else takes the checks in their order, each with its message.
+        let up_to_date =
+            self.core.machine != Machine::InitializationMode && !self.core.inputs_changed;
+        if !(kind == Kind::Real && up_to_date && self.core.store.finite_reals(vrs)) {
+            self.check_readable(function, kind, vrs)?;
+        }
+        let values = self.core.store.values();
+        for (i, &vr) in vrs.iter().enumerate() {
+            out(i, &values[vr as usize]);
+        }
+        Ok(())
+    }
+
+    /// Why `vrs` cannot be read as `kind` now: a reference to no variable of that kind, or (after
+    /// bringing computed values up to date) a Real that is not finite.
+    fn check_readable(&mut self, function: &str, kind: Kind, vrs: &[Vr]) -> Result<()> {
+        if let Some(&vr) = vrs.iter().find(|&&vr| !is_of_kind::<M>(vr, kind)) {
+            return self.variable(function, vr, kind).map(|_| ());
         }
         self.bring_up_to_date(function)?;
         if kind == Kind::Real {
@@ -337,9 +374,6 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        for (i, &vr) in vrs.iter().enumerate() {
-            out(i, &self.core.store.values()[vr as usize]);
-        }
         Ok(())
     }
 
@@ -348,10 +382,29 @@ impl<M: Model> Instance<M> {
     /// the call ends with fmi2Warning; any other value that breaks its
     /// variable's bounds or rule is refused.
     pub fn set(&mut self, function: &str, kind: Kind, vrs: &[Vr], values: &[Value]) -> Result<()> {
+        let n = vrs.len().min(values.len());
+        self.set_each(function, kind, &vrs[..n], |i| Ok(values[i].clone()))
+    }
+
+    /// [`Instance::set`] with the value for `vrs[i]` made by `value(i)` (the C ABI converts
+    /// the importer's array element), so a call builds no array of values. `value` is called
+    /// for every position before anything is checked (a conversion error comes first), then
+    /// again to check and to store: it must give the same answer each time.
+    pub fn set_each(
+        &mut self,
+        function: &str,
+        kind: Kind,
+        vrs: &[Vr],
+        value: impl Fn(usize) -> Result<Value>,
+    ) -> Result<()> {
         self.require(function, INSTANTIATED | INIT | STEP_COMPLETE)?;
+        for i in 0..vrs.len() {
+            value(i)?;
+        }
         let between_steps = self.core.machine == Machine::StepComplete;
         let mut clamped = Vec::new();
-        for (&vr, value) in vrs.iter().zip(values) {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let value = value(i)?;
             let v = self.variable(function, vr, kind)?;
             let allowed = if between_steps {
                 v.settable_between_steps()
@@ -372,7 +425,7 @@ impl<M: Model> Instance<M> {
                     v.name
                 )));
             }
-            let why = match *value {
+            let why = match value {
                 Value::Real(x) if v.causality == Causality::Input && x.is_finite() => {
                     let inside = v.clamp(x);
                     if inside != x {
@@ -392,11 +445,11 @@ impl<M: Model> Instance<M> {
             }
         }
         let store = self.core.store.values_mut();
-        for (&vr, value) in vrs.iter().zip(values) {
+        for (i, &vr) in vrs.iter().enumerate() {
             let v = &M::VARIABLES[vr as usize];
-            store[vr as usize] = match *value {
+            store[vr as usize] = match value(i)? {
                 Value::Real(x) if v.causality == Causality::Input => Value::Real(v.clamp(x)),
-                ref other => other.clone(),
+                other => other,
             };
         }
         self.core.inputs_changed |= between_steps;
@@ -437,10 +490,9 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        self.outputs_before.clear();
-        let store = &self.core.store;
-        self.outputs_before
-            .extend(self.outputs.iter().map(|&vr| store.real(vr)));
+        self.core
+            .store
+            .reals_into(&self.outputs, &mut self.outputs_before);
         let core = &mut self.core;
         let step = core
             .model
@@ -473,9 +525,12 @@ impl<M: Model> Instance<M> {
     /// `name = value` of the first Real of `vrs` that is not finite.
     fn non_finite(&self, vrs: &[Vr]) -> Option<String> {
         let store = &self.core.store;
-        vrs.iter()
-            .find(|&&vr| !store.real(vr).is_finite())
-            .map(|&vr| format!("{} = {}", M::VARIABLES[vr as usize].name, store.real(vr)))
+        let vr = store.first_non_finite(vrs)?;
+        Some(format!(
+            "{} = {}",
+            M::VARIABLES[vr as usize].name,
+            store.real(vr)
+        ))
     }
 
     /// After a completed step: a discard naming the first output that is

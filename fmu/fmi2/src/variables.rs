@@ -95,9 +95,32 @@ impl Domain {
         }
     }
 
+    /// Whether `x` is in the domain: [`Domain::violation`] is `None` exactly then (the test
+    /// every set of a Real makes, without building the message).
+    #[inline]
+    pub fn admits(&self, x: f64) -> bool {
+        let (lo, hi) = (
+            self.min.unwrap_or(f64::NEG_INFINITY),
+            self.max.unwrap_or(f64::INFINITY),
+        );
+        x.is_finite()
+            && lo <= x
+            && x <= hi
+            && match self.rule {
+                Rule::Any => true,
+                Rule::AboveMin => x > lo,
+                Rule::Inside => x > lo && x < hi,
+                Rule::NonZero => x != 0.0,
+                Rule::OneOf(set) => set.iter().any(|&k| k as f64 == x),
+            }
+    }
+
     /// Why `x` is not in the domain ("is not a finite number", "must be > 0", "is outside
     /// [0, inf]", ...), or `None`.
     pub fn violation(&self, x: f64) -> Option<String> {
+        if self.admits(x) {
+            return None;
+        }
         if !x.is_finite() {
             return Some("is not a finite number".to_string());
         }
@@ -347,7 +370,18 @@ impl Variable {
 
     /// Why `x` is not a value of this variable (`None`: it is one). Reals
     /// must be finite; the message names the variable and the rule.
+    #[inline]
     pub fn violation(&self, x: f64) -> Option<String> {
+        if self.domain_of().admits(x) {
+            None
+        } else {
+            self.refusal_of(x)
+        }
+    }
+
+    /// [`Variable::violation`] of a value outside the domain.
+    #[cold]
+    fn refusal_of(&self, x: f64) -> Option<String> {
         let what = match self.causality {
             Causality::Input => "input ",
             Causality::Parameter => "parameter ",
@@ -370,6 +404,7 @@ impl Variable {
 
     /// `x` moved into `[min, max]` (for inputs, whose bounds FMI treats as
     /// information: a value a round-off outside is clamped, not refused).
+    #[inline]
     pub fn clamp(&self, x: f64) -> f64 {
         x.clamp(
             self.min.unwrap_or(f64::NEG_INFINITY),
@@ -494,6 +529,23 @@ impl Store {
             other => wrong_kind(vr, "a Real", other),
         }
     }
+    /// The Reals at `vrs` into `out`, one for one (the lengths agree).
+    pub(crate) fn reals_into(&self, vrs: &[Vr], out: &mut [f64]) {
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            *slot = self.real(vr);
+        }
+    }
+    /// Whether every one of `vrs` is a Real, and finite (the fast test of a read; an unknown
+    /// reference is simply not one).
+    pub(crate) fn finite_reals(&self, vrs: &[Vr]) -> bool {
+        vrs.iter().all(
+            |&vr| matches!(self.values.get(vr as usize), Some(&Value::Real(x)) if x.is_finite()),
+        )
+    }
+    /// The first of the Reals at `vrs` that is not finite.
+    pub(crate) fn first_non_finite(&self, vrs: &[Vr]) -> Option<Vr> {
+        vrs.iter().copied().find(|&vr| !self.real(vr).is_finite())
+    }
     #[inline]
     pub fn integer(&self, vr: Vr) -> i32 {
         match self.values[vr as usize] {
@@ -515,4 +567,51 @@ impl Store {
 #[inline(never)]
 fn wrong_kind(vr: Vr, kind: &str, found: &Value) -> ! {
     panic!("value reference {vr} is not {kind}: {found:?}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn admits_exactly_what_has_no_violation() {
+        let domains = [
+            Domain::FINITE,
+            Domain::at_least(-1.0),
+            Domain::positive(),
+            Domain::inside(-1.0, 1.0),
+            Domain::nonzero(),
+            Domain {
+                min: Some(-2.0),
+                max: Some(3.0),
+                rule: Rule::Any,
+            },
+            Domain {
+                min: Some(1.0),
+                max: Some(3.0),
+                rule: Rule::OneOf(&[1, 3]),
+            },
+        ];
+        let xs = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -3.0,
+            -2.0,
+            -1.0,
+            -1e-300,
+            -0.0,
+            0.0,
+            0.5,
+            1.0,
+            2.0,
+            3.0,
+            1e300,
+        ];
+        for d in &domains {
+            for &x in &xs {
+                assert_eq!(d.admits(x), d.violation(x).is_none(), "{d:?} at {x}");
+            }
+        }
+    }
 }

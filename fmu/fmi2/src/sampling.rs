@@ -63,18 +63,20 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The step's actions: at each instant `k` inside it, `Publish` (from the
-    /// second instant of the run on: instant `k` publishes sample `k − 1`) and
-    /// `Sample`; then `Publish` if the step ends on an instant.
-    pub fn actions(self) -> impl Iterator<Item = Action> {
-        (self.first..self.first + self.count)
-            .flat_map(|k| {
-                (k > 0)
-                    .then_some(Action::Publish)
-                    .into_iter()
-                    .chain([Action::Sample])
-            })
-            .chain(self.publish_at_end.then_some(Action::Publish))
+    /// Do the step's actions in order: at each instant `k` inside it, `Publish` (from the
+    /// second instant of the run on: instant `k` publishes sample `k − 1`) and `Sample`; then
+    /// `Publish` if the step ends on an instant. (Plain loops: an iterator chain of the same
+    /// actions cost more than a PidAutopilot's sample.)
+    pub fn run(self, mut act: impl FnMut(Action)) {
+        for k in self.first..self.first + self.count {
+            if k > 0 {
+                act(Action::Publish);
+            }
+            act(Action::Sample);
+        }
+        if self.publish_at_end {
+            act(Action::Publish);
+        }
     }
 }
 
@@ -98,15 +100,21 @@ impl SampleClock {
         if estimate.is_nan() || estimate > MAX_SAMPLES_PER_STEP as f64 {
             return Err(refuse());
         }
-        // The first instant at or after the end: from the estimate, then
-        // exactly (a few iterations; both loops are bounded).
+        // The first instant at or after the end: from the estimate, then exactly, down while
+        // the instant before is not before the end, else up while this one is (instants do
+        // not decrease with k, so it never turns back). One loop, bounded both ways, usually
+        // one pass: as two loops the compiler vectorized the upward one, and its set-up alone
+        // was most of a PidAutopilot step.
         let cap = self.samples.saturating_add(MAX_SAMPLES_PER_STEP + 1);
         let mut next = self.samples.saturating_add(estimate.max(0.0) as u64);
-        while next > self.samples && instant(next - 1) >= end {
-            next -= 1;
-        }
-        while next < cap && instant(next) < end {
-            next += 1;
+        loop {
+            if next > self.samples && instant(next - 1) >= end {
+                next -= 1;
+            } else if next < cap && instant(next) < end {
+                next += 1;
+            } else {
+                break;
+            }
         }
         if next - self.samples > MAX_SAMPLES_PER_STEP {
             return Err(refuse());
@@ -195,12 +203,10 @@ pub trait Sampled {
             Ok(plan) => plan,
             Err(reason) => return Step::Discard { reached: t, reason },
         };
-        for action in plan.actions() {
-            match action {
-                Action::Publish => self.publish(store),
-                Action::Sample => self.sample(store, ts),
-            }
-        }
+        plan.run(|action| match action {
+            Action::Publish => self.publish(store),
+            Action::Sample => self.sample(store, ts),
+        });
         Step::Done
     }
 }
@@ -219,7 +225,9 @@ mod tests {
             .map(|&h| {
                 let plan = c.advance(t, h, ts).unwrap();
                 t += h;
-                plan.actions().collect()
+                let mut actions = Vec::new();
+                plan.run(|a| actions.push(a));
+                actions
             })
             .collect()
     }

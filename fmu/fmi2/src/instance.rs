@@ -149,6 +149,13 @@ pub struct Instance<M: Model> {
     outputs: Vec<Vr>,
     /// Their values before the step in progress, restored if it is discarded.
     outputs_before: Box<[f64]>,
+    /// Where the check after a step copies them, in the same pass; it becomes
+    /// `outputs_before` of the next step when every one is finite.
+    outputs_after: Box<[f64]>,
+    /// `outputs_before` holds the outputs in the store now: a completed step leaves them so,
+    /// and anything else that may change them (initialization, refresh, reset, a restored FMU
+    /// state, a step that did not complete) clears it, so the next step copies them first.
+    before_is_current: bool,
 }
 
 fn fresh<M: Model>() -> Core<M> {
@@ -215,6 +222,8 @@ impl<M: Model> Instance<M> {
             strings_out: Vec::new(),
             states: StatePool::default(),
             outputs_before: vec![0.0; outputs.len()].into(),
+            outputs_after: vec![0.0; outputs.len()].into(),
+            before_is_current: false,
             outputs,
         })
     }
@@ -253,6 +262,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn initialize_model(&mut self, function: &str) -> Result<()> {
+        self.before_is_current = false;
         self.core
             .store
             .check_settable(M::VARIABLES)
@@ -294,6 +304,7 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> Result<()> {
         self.require("fmi2Reset", STATEFUL)?;
         self.core = fresh::<M>();
+        self.before_is_current = false;
         Ok(())
     }
 
@@ -320,6 +331,7 @@ impl<M: Model> Instance<M> {
             let core = &mut self.core;
             core.model.refresh(&mut core.store);
             core.inputs_changed = false;
+            self.before_is_current = false;
         }
         Ok(())
     }
@@ -490,9 +502,13 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        self.core
-            .store
-            .reals_into(&self.outputs, &mut self.outputs_before);
+        if !self.before_is_current {
+            self.core
+                .store
+                .reals_into(&self.outputs, &mut self.outputs_before);
+        }
+        // Until the check after the step says otherwise, the store is ahead of the copy.
+        self.before_is_current = false;
         let core = &mut self.core;
         let step = core
             .model
@@ -536,13 +552,17 @@ impl<M: Model> Instance<M> {
     /// After a completed step: a discard naming the first output that is
     /// not finite, with every output back at its value before the step.
     fn non_finite_output(&mut self, t: f64, t_next: f64) -> Step {
-        let Some(bad) = self.non_finite(&self.outputs) else {
+        let store = &mut self.core.store;
+        let Some(vr) = store.finite_into(&self.outputs, &mut self.outputs_after) else {
+            std::mem::swap(&mut self.outputs_before, &mut self.outputs_after);
+            self.before_is_current = true;
             return Step::Done;
         };
         let reason = format!(
-            "output {bad} is not finite after the step from t = {t} to {t_next}; the step is discarded"
+            "output {} = {} is not finite after the step from t = {t} to {t_next}; the step is discarded",
+            M::VARIABLES[vr as usize].name,
+            store.real(vr)
         );
-        let store = &mut self.core.store;
         for (&vr, &x) in self.outputs.iter().zip(&self.outputs_before) {
             store.set_real(vr, x);
         }
@@ -565,6 +585,7 @@ impl<M: Model> Instance<M> {
     pub fn set_state(&mut self, state: &Core<M>) -> Result<()> {
         self.require("fmi2SetFMUstate", STATEFUL)?;
         self.core = state.clone();
+        self.before_is_current = false;
         Ok(())
     }
 
@@ -722,5 +743,108 @@ impl<M: Model> Instance<M> {
             .model
             .directional_derivative(&self.core.store, unknowns, knowns, seed, out)
             .map_err(|e| Fault::error(format!("{F}: {e}")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{vr, Experiment, ModelInfo, Variable};
+
+    /// `y = a` when an input is set (refresh), `y = 10 a k` after a step: a step with a huge `k`
+    /// makes `y` infinite.
+    #[derive(Clone)]
+    struct Feedthrough;
+
+    const TABLE: &[Variable] = &[
+        Variable::input("a", 1.0),
+        Variable::input("k", 1.0),
+        Variable::output("y", &["a"]),
+    ];
+    const A: Vr = vr(TABLE, "a");
+    const K: Vr = vr(TABLE, "k");
+    const Y: Vr = vr(TABLE, "y");
+
+    impl Model for Feedthrough {
+        const INFO: ModelInfo = ModelInfo::new(
+            "Feedthrough",
+            "y = a, stepped to 10 a k",
+            Experiment::new(0.0, 1.0, 0.1),
+        );
+        const VARIABLES: &'static [Variable] = TABLE;
+        const STATE_VERSION: u32 = 1;
+        fn new(_: &Store) -> Self {
+            Feedthrough
+        }
+        fn initialize(&mut self, store: &mut Store, _: &Logger) -> std::result::Result<(), String> {
+            store.set_real(Y, store.real(A));
+            Ok(())
+        }
+        fn do_step(
+            &mut self,
+            s: &mut Store,
+            _: f64,
+            _: f64,
+            _: &Logger,
+        ) -> std::result::Result<Step, String> {
+            s.set_real(Y, 10.0 * s.real(A) * s.real(K));
+            Ok(Step::Done)
+        }
+        fn refresh(&mut self, store: &mut Store) {
+            store.set_real(Y, store.real(A));
+        }
+    }
+
+    fn y(inst: &mut Instance<Feedthrough>) -> f64 {
+        let mut y = f64::NAN;
+        inst.get("get", Kind::Real, &[Y], &mut |_, v| {
+            if let Value::Real(x) = v {
+                y = *x;
+            }
+        })
+        .unwrap();
+        y
+    }
+
+    fn set(inst: &mut Instance<Feedthrough>, vr: Vr, x: f64) {
+        inst.set("set", Kind::Real, &[vr], &[Value::Real(x)])
+            .unwrap();
+    }
+
+    /// A step from t = 0.1 with `k` so large that `y` overflows is discarded and leaves `y` at
+    /// `expected` in the store (read there: a get after the discard would refresh).
+    fn assert_a_step_to_inf_leaves(inst: &mut Instance<Feedthrough>, expected: f64, why: &str) {
+        set(inst, K, 1.7e308);
+        assert_eq!(inst.do_step(0.1, 0.1).unwrap_err().status, Status::Discard);
+        assert_eq!(inst.core.store.real(Y), expected, "{why}");
+    }
+
+    /// The outputs a discarded step restores are those in the store when it began, also when
+    /// something other than a step changed them after the last step (the copy a completed step
+    /// leaves is then stale).
+    #[test]
+    fn a_discarded_step_restores_the_outputs_as_they_were_when_it_began() {
+        let logger = Logger::new(None, std::ptr::null_mut(), "t", false);
+        let guid = guid(&Feedthrough::INFO, TABLE);
+        let mut inst =
+            Instance::<Feedthrough>::new(logger, crate::types::CO_SIMULATION, &guid).unwrap();
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        set(&mut inst, K, 2.0);
+        inst.do_step(0.0, 0.1).unwrap();
+        assert_eq!(y(&mut inst), 20.0);
+        let after_first = inst.get_state().unwrap();
+        // A refresh changes y between steps.
+        set(&mut inst, A, 3.0);
+        assert_eq!(y(&mut inst), 3.0);
+        assert_a_step_to_inf_leaves(&mut inst, 3.0, "the refreshed value, not the step's");
+        // A restored FMU state changes y too.
+        inst.set_state(&after_first).unwrap();
+        set(&mut inst, K, 5.0);
+        inst.do_step(0.1, 0.1).unwrap();
+        assert_eq!(y(&mut inst), 50.0);
+        inst.set_state(&after_first).unwrap();
+        assert_a_step_to_inf_leaves(&mut inst, 20.0, "the restored value, not the last step's");
     }
 }

@@ -542,6 +542,18 @@ impl Store {
             |&vr| matches!(self.values.get(vr as usize), Some(&Value::Real(x)) if x.is_finite()),
         )
     }
+    /// The Reals at `vrs` into `out`, one for one, as long as they are finite: the first that
+    /// is not (what is in `out` from there on is stale), or `None` when all were copied.
+    pub(crate) fn finite_into(&self, vrs: &[Vr], out: &mut [f64]) -> Option<Vr> {
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            let x = self.real(vr);
+            if !x.is_finite() {
+                return Some(vr);
+            }
+            *slot = x;
+        }
+        None
+    }
     /// The first of the Reals at `vrs` that is not finite.
     pub(crate) fn first_non_finite(&self, vrs: &[Vr]) -> Option<Vr> {
         vrs.iter().copied().find(|&vr| !self.real(vr).is_finite())

@@ -54,16 +54,40 @@ struct Designed {
     design: Design,
     /// The model's pitch plane, for the maneuver logic.
     model: ModelData,
-    /// The applied rows of K ([`Composite::applied_rows`]), each over all composite columns.
-    k: Vec<Vec<f64>>,
+    /// The applied rows of K ([`Composite::applied_rows`]) by column: `kt[j][r]` is row `r`'s
+    /// gain on composite state `j`, over all composite columns (see [`rows_times`]).
+    kt: Vec<[f64; MAX_APPLIED]>,
+}
+
+/// The most rows of K a composite applies (the 30-state design's rudder and three planes).
+const MAX_APPLIED: usize = 4;
+const _: () = assert!(
+    Composite::Pitch19.applied_rows().len() <= MAX_APPLIED
+        && Composite::Full30.applied_rows().len() <= MAX_APPLIED
+);
+
+/// `acc[r] += Σ_j m[j][r]·x[j]` for every row `r` at once, column after column: each row sums
+/// in the order `Iterator::sum` does (from −0.0, `j = 0, 1, …`), so every result is the same
+/// to the bit as that row's own sum, but the rows' additions are independent and overlap
+/// instead of each waiting for the one before (the latency of the chained additions was most
+/// of the 30-state step's feedback and model update). `m` holds a matrix column by column.
+fn rows_times<const R: usize>(m: &[[f64; R]], x: &[f64]) -> [f64; R] {
+    let mut acc = [-0.0; R];
+    for (column, &xj) in m.iter().zip(x) {
+        for (a, &mjr) in acc.iter_mut().zip(column) {
+            *a += mjr * xj;
+        }
+    }
+    acc
 }
 
 /// The reference model's exact ZOH at one communication step `h`: `x ← Ad x + Bd u`, over the
-/// composite's model states and commands (the leading `n × n` and `n × m` blocks).
+/// composite's model states and commands (the leading `n × n` and `n × m` blocks), held column
+/// by column for [`rows_times`]: `ad[j][i]` is `Ad[i, j]`, `bd[j][i]` is `Bd[i, j]`.
 #[derive(Clone)]
 struct Zoh {
     ad: [[f64; NP]; NP],
-    bd: [[f64; NU]; NP],
+    bd: [[f64; NP]; NU],
 }
 
 impl Zoh {
@@ -71,27 +95,29 @@ impl Zoh {
         let (ad, bd) = zoh(&model.a, &model.b, h)?;
         let mut z = Zoh {
             ad: [[0.0; NP]; NP],
-            bd: [[0.0; NU]; NP],
+            bd: [[0.0; NP]; NU],
         };
         for i in 0..ad.nrows() {
             for j in 0..ad.ncols() {
-                z.ad[i][j] = ad[(i, j)];
+                z.ad[j][i] = ad[(i, j)];
             }
             for j in 0..bd.ncols() {
-                z.bd[i][j] = bd[(i, j)];
+                z.bd[j][i] = bd[(i, j)];
             }
         }
         Ok(z)
     }
 
     /// One step of the `composite`'s model from `x` under the commands `u`.
+    /// Row `i < n` is `Σ_j Ad[i, j] x[j] + Σ_j Bd[i, j] u[j]`, each sum in `j` order; the
+    /// rows from `n` on are 0.
     fn step(&self, composite: Composite, x: &[f64; NP], u: &[f64; NU]) -> [f64; NP] {
         let (n, m) = (composite.model_states(), composite.commands());
+        let ax = rows_times(&self.ad[..n], &x[..n]);
+        let bu = rows_times(&self.bd[..m], &u[..m]);
         let mut next = [0.0; NP];
-        for (i, out) in next.iter_mut().enumerate().take(n) {
-            let (a, b) = (&self.ad[i], &self.bd[i]);
-            *out =
-                (0..n).map(|j| a[j] * x[j]).sum::<f64>() + (0..m).map(|j| b[j] * u[j]).sum::<f64>();
+        for i in 0..n {
+            next[i] = ax[i] + bu[i];
         }
         next
     }
@@ -151,17 +177,21 @@ fn build(params: Params) -> Result<Designed, String> {
     let (ad, bd) = zoh(am, bm, PREDICTOR_STEP)
         .map_err(|e| format!("the ZOH of the reference model at the predictor step: {e}"))?;
     let model = ModelData::new(to4x4(am), to4x3(bm), to4x4(&ad), to4x3(&bd), PREDICTOR_STEP);
-    let k = d
-        .composite
-        .applied_rows()
-        .iter()
-        .map(|&r| (0..d.composite.states()).map(|j| d.k[(r, j)]).collect())
+    let rows = d.composite.applied_rows();
+    let kt = (0..d.composite.states())
+        .map(|j| {
+            let mut column = [0.0; MAX_APPLIED];
+            for (g, &r) in column.iter_mut().zip(rows) {
+                *g = d.k[(r, j)];
+            }
+            column
+        })
         .collect();
     Ok(Designed {
         params,
         design: d,
         model,
-        k,
+        kt,
     })
 }
 
@@ -245,10 +275,11 @@ impl Mfc {
         x[NP..NP + n].copy_from_slice(&self.xm[..n]);
         x[NP + n..NP + n + m].copy_from_slice(&self.model_commands()[..m]);
         let um = self.um6();
+        let kx = rows_times(&d.kt, &x);
         let mut out = [0.0; NU];
-        for (&row, k) in c.applied_rows().iter().zip(&d.k) {
+        for (&row, kx) in c.applied_rows().iter().zip(kx) {
             let ff = if feedforward { um[row] } else { 0.0 };
-            let v: f64 = ff - k.iter().zip(&x).map(|(kj, xj)| kj * xj).sum::<f64>();
+            let v: f64 = ff - kx;
             out[row] = v.clamp(-limit, limit);
         }
         (out[0], [out[1], out[2], out[3]])
@@ -388,8 +419,8 @@ impl Model for Mfc {
             return Ok(Step::Done);
         }
         // Before anything changes: a step whose ZOH overflows is refused.
-        let d = Arc::clone(self.designed.as_ref().expect("designed above"));
-        let slot = match self.zoh.prepare(h, |h| Zoh::new(&d.design.model, h)) {
+        let model = &self.designed.as_ref().expect("designed above").design.model;
+        let slot = match self.zoh.prepare(h, |h| Zoh::new(model, h)) {
             Ok(slot) => slot,
             Err(e) => {
                 return Ok(Step::Discard {
@@ -485,3 +516,29 @@ impl Model for Mfc {
 }
 
 fmi2::export_fmu!(Mfc);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `rows_times` is each row's own `Iterator::sum`, to the bit: signed zeros, round-off
+    /// that depends on the order, and rows of zeros included.
+    #[test]
+    fn rows_times_is_each_rows_sum_to_the_bit() {
+        let x: [f64; 7] = [1e16, 1.0, -1e16, -0.0, 3.0, 0.1, -0.0];
+        // Row 3's products are all -0, so its sum is -0 only from a start of -0.
+        let m: Vec<[f64; 4]> = (0..x.len())
+            .map(|j| {
+                let z = if x[j].is_sign_negative() { 0.0 } else { -0.0 };
+                let j = j as f64;
+                [(j - 3.0) * 0.7, -0.0, 1.0 / (j + 1.0), z]
+            })
+            .collect();
+        let got = rows_times(&m, &x);
+        for (r, &got) in got.iter().enumerate() {
+            let sum: f64 = m.iter().zip(&x).map(|(c, xj)| c[r] * xj).sum();
+            assert_eq!(got.to_bits(), sum.to_bits(), "row {r}: {got} vs {sum}");
+        }
+        assert!(got[3].is_sign_negative(), "a row of -0 products is -0");
+    }
+}

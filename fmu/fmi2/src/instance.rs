@@ -360,8 +360,9 @@ impl<M: Model> Instance<M> {
         self.require(function, READABLE)?;
         // The usual read, finite Reals with nothing to recompute, in one pass over the values;
         // anything else takes the checks in their order, each with its message.
-        let up_to_date =
-            self.core.machine != Machine::InitializationMode && !self.core.inputs_changed;
+        let up_to_date = self.core.machine != Machine::InitializationMode
+            && !self.core.inputs_changed
+            && self.core.model.outputs_current();
         if !(kind == Kind::Real && up_to_date && self.core.store.finite_reals(vrs)) {
             self.check_readable(function, kind, vrs)?;
         }

@@ -569,3 +569,23 @@ fn derivatives_follow_inputs_set_between_steps() {
     assert_eq!(get(c, "delta_s"), 0.0, "the state itself does not jump");
     unsafe { fmi2FreeInstance(c) };
 }
+
+/// After a step (no input set since) the derivative outputs are f at the new states: the step
+/// leaves them to the read, which must compute them, not hand out the ones from before it.
+#[test]
+fn derivatives_read_after_a_step_are_those_of_the_new_state() {
+    let c = instantiate();
+    initialize(c, None);
+    assert_eq!(set(c, "delta_s_cmd", 0.1), Status::Ok);
+    for k in 0..3 {
+        assert_eq!(
+            unsafe { fmi2DoStep(c, k as f64 * 0.01, 0.01, 1) },
+            Status::Ok
+        );
+        // δs lags towards its command: der(δs) = (0.1 − δs) / 0.1 s at the state now.
+        let expected = (0.1 - get(c, "delta_s")) / 0.1;
+        let d = get(c, "der(delta_s)");
+        assert!((d - expected).abs() < 1e-12, "step {k}: {d} vs {expected}");
+    }
+    unsafe { fmi2FreeInstance(c) };
+}

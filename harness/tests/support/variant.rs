@@ -15,8 +15,11 @@ pub fn variant_fixture(name: &str, new: &str, edits: &[(&str, &str)]) -> PathBuf
         xml = xml.replace(from, to);
     }
     let so = unzip(&built, &format!("binaries/linux64/{name}.so"));
+    // Tests running in parallel build the same variant: each writes its own file and renames
+    // it into place, so none reads an archive another is still writing.
     let p = scratch().join(format!("{new}.fmu"));
-    let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    let part = p.with_extension(format!("part-{:?}", std::thread::current().id()));
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&part).unwrap());
     let o = zip::write::SimpleFileOptions::default();
     z.start_file("modelDescription.xml", o).unwrap();
     z.write_all(xml.as_bytes()).unwrap();
@@ -24,6 +27,7 @@ pub fn variant_fixture(name: &str, new: &str, edits: &[(&str, &str)]) -> PathBuf
         .unwrap();
     z.write_all(&so).unwrap();
     z.finish().unwrap();
+    std::fs::rename(&part, &p).unwrap();
     p
 }
 

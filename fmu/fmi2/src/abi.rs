@@ -800,6 +800,9 @@ macro_rules! export_fmu {
                 free_fmu_state: fmi2FreeFMUstate,
                 serialized_fmu_state_size: fmi2SerializedFMUstateSize,
                 serialize_fmu_state: fmi2SerializeFMUstate,
+                do_step: fmi2DoStep,
+                get_real_status: fmi2GetRealStatus,
+                free_instance: fmi2FreeInstance,
             };
 
             #[no_mangle]

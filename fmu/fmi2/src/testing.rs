@@ -7,7 +7,8 @@ use crate::instance::Instance;
 use crate::logger::Logger;
 use crate::model::Model;
 use crate::types::{
-    Boolean, Byte, CallbackFunctions, Component, FmuStatePtr, Integer, Real, Status, ValueReference,
+    Boolean, Byte, CallbackFunctions, Component, FmuStatePtr, Integer, Real, Status,
+    ValueReference, LAST_SUCCESSFUL_TIME,
 };
 use crate::variables::{vr_by_name, Causality, Kind, Start, Value, Variable, Vr};
 use crate::ModelInfo;
@@ -255,6 +256,9 @@ pub struct CAbi {
         unsafe extern "C" fn(Component, FmuStatePtr, *mut usize) -> Status,
     pub serialize_fmu_state:
         unsafe extern "C" fn(Component, FmuStatePtr, *mut Byte, usize) -> Status,
+    pub do_step: unsafe extern "C" fn(Component, Real, Real, Boolean) -> Status,
+    pub get_real_status: unsafe extern "C" fn(Component, c_int, *mut Real) -> Status,
+    pub free_instance: unsafe extern "C" fn(Component),
 }
 
 // Every `c` passed below must be a component this table's `instantiate`
@@ -292,6 +296,17 @@ impl CAbi {
             "fmi2Instantiate refused {}",
             self.info.model_name
         );
+        c
+    }
+
+    /// A fresh instance called `name` with `settings` set ([`CAbi::set_ok`]) and [`CAbi::initialize`]d;
+    /// panics unless every call returns fmi2OK.
+    pub fn initialized(&self, name: &str, settings: &[(&str, f64)]) -> Component {
+        let c = self.instantiate(name);
+        for &(name, x) in settings {
+            self.set_ok(c, name, x);
+        }
+        assert_eq!(self.initialize(c), Status::Ok, "initialize {name}");
         c
     }
 
@@ -367,6 +382,48 @@ impl CAbi {
         assert_eq!(status, Status::Ok, "get {name}");
         x
     }
+
+    /// fmi2DoStep from `t` over `h`, as a master that never rolls back calls it
+    /// (noSetFMUStatePriorToCurrentPoint = fmi2True).
+    pub fn do_step(&self, c: Component, t: f64, h: f64) -> Status {
+        // SAFETY: plain values.
+        unsafe { (self.do_step)(c, t, h, 1) }
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime); panics unless it returns fmi2OK.
+    pub fn last_successful_time(&self, c: Component) -> f64 {
+        let mut t = f64::NAN;
+        // SAFETY: one slot.
+        let status = unsafe { (self.get_real_status)(c, LAST_SUCCESSFUL_TIME, &mut t) };
+        assert_eq!(
+            status,
+            Status::Ok,
+            "fmi2GetRealStatus(fmi2LastSuccessfulTime)"
+        );
+        t
+    }
+
+    /// fmi2FreeInstance: `c` is gone afterwards.
+    pub fn free_instance(&self, c: Component) {
+        // SAFETY: the caller does not use `c` again.
+        unsafe { (self.free_instance)(c) }
+    }
+
+    /// A step from `t` over `h` that must be refused before it runs (issue #10: unbounded
+    /// work): fmi2Discard, the last successful time still `t`, and every Real in `watched`
+    /// as it was. Panics otherwise.
+    pub fn assert_refused_up_front(&self, c: Component, t: f64, h: f64, watched: &[&str]) {
+        let read = || -> Vec<f64> { watched.iter().map(|name| self.get_real(c, name)).collect() };
+        let before = read();
+        assert_eq!(self.do_step(c, t, h), Status::Discard, "h = {h}");
+        assert_eq!(self.last_successful_time(c), t, "h = {h}");
+        assert_eq!(read(), before, "h = {h}: {watched:?}");
+    }
+}
+
+/// `pattern` repeated to `n` step sizes: a variable step sequence for [`takes_any_step_size`].
+pub fn cycled(pattern: &[f64], n: usize) -> Vec<f64> {
+    pattern.iter().cycle().take(n).copied().collect()
 }
 
 /// SplitMix64 in [0, 1): reproducible random points for the checks below.

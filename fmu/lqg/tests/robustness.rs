@@ -1,10 +1,9 @@
 //! LqgAutopilot with variable communication steps and under a hostile caller (issue #10):
 //! any step size samples at t0 + k·Ts; a step of unbounded work is refused before it runs.
 
-use auv_lqg::fmi2_exports::*;
+use auv_lqg::fmi2_exports::C_ABI;
 use auv_lqg::LqgAutopilot;
-use fmi2::testing::takes_any_step_size;
-use fmi2::types::Status;
+use fmi2::testing::{cycled, takes_any_step_size};
 
 /// A depth that moves, so every sample sees a different measurement.
 fn depth(t: f64) -> f64 {
@@ -14,18 +13,15 @@ fn depth(t: f64) -> f64 {
 #[test]
 fn issue10_steps_that_do_not_divide_sample_time_sample_at_t0_plus_k_ts() {
     // sample_time 0.2 s: steps of 0.03 s, then a mixed sequence (below, at, across Ts).
-    takes_any_step_size::<LqgAutopilot>(&[], 0.2, "depth_meas", depth, &[0.03; 300]).unwrap();
-    let pattern = [0.03, 0.17, 0.2, 0.45, 0.01, 0.07, 1.0];
-    let steps: Vec<f64> = pattern.iter().cycle().take(140).copied().collect();
-    takes_any_step_size::<LqgAutopilot>(&[], 0.2, "depth_meas", depth, &steps).unwrap();
+    let mixed = cycled(&[0.03, 0.17, 0.2, 0.45, 0.01, 0.07, 1.0], 140);
+    for steps in [&[0.03; 300][..], &mixed] {
+        takes_any_step_size::<LqgAutopilot>(&[], 0.2, "depth_meas", depth, steps).unwrap();
+    }
 }
 
 #[test]
 fn issue10_a_step_of_unbounded_work_is_refused_not_run() {
-    let c = C_ABI.instantiate("lqg");
-    assert_eq!(C_ABI.initialize(c), Status::Ok);
-    let before = C_ABI.get_real(c, "delta_s_cmd");
-    assert_eq!(unsafe { fmi2DoStep(c, 0.0, 1e300, 1) }, Status::Discard);
-    assert_eq!(C_ABI.get_real(c, "delta_s_cmd"), before);
-    unsafe { fmi2FreeInstance(c) };
+    let c = C_ABI.initialized("lqg", &[]);
+    C_ABI.assert_refused_up_front(c, 0.0, 1e300, &["delta_s_cmd"]);
+    C_ABI.free_instance(c);
 }

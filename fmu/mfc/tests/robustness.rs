@@ -2,20 +2,16 @@
 //! step whose reference-model ZOH overflows is refused before anything changes, and a step
 //! below the resolution of t is refused by the layer with fmi2Error and changes nothing (it once reached `zoh` with h = 0 and panicked).
 
-use auv_mfc::fmi2_exports::*;
+use auv_mfc::fmi2_exports::C_ABI;
 use auv_mfc::variables::VARIABLES;
 use fmi2::types::{Component, Status};
 use fmi2::variables::Kind;
 
 fn initialized(design_states: i32) -> Component {
-    let c = C_ABI.instantiate("mfc");
-    assert_eq!(
-        C_ABI.set_integer(c, "design_states", design_states),
-        Status::Ok
-    );
-    assert_eq!(C_ABI.set_real(c, "z", 1.0), Status::Ok);
-    assert_eq!(C_ABI.initialize(c), Status::Ok);
-    c
+    C_ABI.initialized(
+        "mfc",
+        &[("design_states", design_states.into()), ("z", 1.0)],
+    )
 }
 
 /// Every Real output.
@@ -27,19 +23,19 @@ fn outputs(c: Component) -> Vec<f64> {
         .collect()
 }
 
-fn step(c: Component, t: f64, h: f64) -> Status {
-    unsafe { fmi2DoStep(c, t, h, 1) }
-}
-
 #[test]
 fn issue10_do_step_of_1_7e308_is_refused_not_run() {
     for states in [19, 30] {
         let c = initialized(states);
-        assert_eq!(step(c, 0.0, 0.01), Status::Ok);
+        assert_eq!(C_ABI.do_step(c, 0.0, 0.01), Status::Ok);
         let before = outputs(c);
-        assert_eq!(step(c, 0.01, 1.7e308), Status::Discard, "{states} states");
+        assert_eq!(
+            C_ABI.do_step(c, 0.01, 1.7e308),
+            Status::Discard,
+            "{states} states"
+        );
         assert_eq!(outputs(c), before);
-        unsafe { fmi2FreeInstance(c) };
+        C_ABI.free_instance(c);
     }
 }
 
@@ -48,12 +44,12 @@ fn issue10_a_step_below_the_resolution_of_t_is_refused_and_changes_nothing() {
     let c = initialized(19);
     let mut t = 0.0;
     for _ in 0..3 {
-        assert_eq!(step(c, t, 0.01), Status::Ok);
+        assert_eq!(C_ABI.do_step(c, t, 0.01), Status::Ok);
         t += 0.01;
     }
     let before = outputs(c);
-    assert_eq!(step(c, t, 5e-324), Status::Error);
+    assert_eq!(C_ABI.do_step(c, t, 5e-324), Status::Error);
     assert_eq!(outputs(c), before);
-    assert_eq!(step(c, t, 0.01), Status::Ok);
-    unsafe { fmi2FreeInstance(c) };
+    assert_eq!(C_ABI.do_step(c, t, 0.01), Status::Ok);
+    C_ABI.free_instance(c);
 }

@@ -2,35 +2,24 @@
 //! through its entry points: any step size samples at t0 + k·Ts, and a step that would take
 //! unbounded work is refused before it runs.
 
-use auv_pid::fmi2_exports::*;
+use auv_pid::fmi2_exports::C_ABI;
 use auv_pid::PidAutopilot;
 use fmi2::sampling::MAX_SAMPLES_PER_STEP;
-use fmi2::testing::takes_any_step_size;
+use fmi2::testing::{cycled, takes_any_step_size};
 use fmi2::types::{Component, Status};
 
 fn initialized() -> Component {
-    let c = C_ABI.instantiate("pid");
-    assert_eq!(C_ABI.set_boolean(c, "depth_loop", false), Status::Ok);
-    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    let c = C_ABI.initialized("pid", &[("depth_loop", 0.0)]);
     assert_eq!(C_ABI.set_real(c, "theta_ref_in", 0.1), Status::Ok);
     c
 }
 
-/// fmi2Discard at `t`, the outputs as they were, and the instance still answers.
+/// After a step of 0.05 s, a step of `h` is refused before it runs.
 fn assert_refused_up_front(h: f64) {
     let c = initialized();
-    assert_eq!(unsafe { fmi2DoStep(c, 0.0, 0.05, 1) }, Status::Ok);
-    let before = C_ABI.get_real(c, "delta_s_cmd");
-    assert_eq!(
-        unsafe { fmi2DoStep(c, 0.05, h, 1) },
-        Status::Discard,
-        "h = {h}"
-    );
-    let mut t = f64::NAN;
-    assert_eq!(unsafe { fmi2GetRealStatus(c, 2, &mut t) }, Status::Ok);
-    assert_eq!(t, 0.05);
-    assert_eq!(C_ABI.get_real(c, "delta_s_cmd"), before);
-    unsafe { fmi2FreeInstance(c) };
+    assert_eq!(C_ABI.do_step(c, 0.0, 0.05), Status::Ok);
+    C_ABI.assert_refused_up_front(c, 0.05, h, &["delta_s_cmd"]);
+    C_ABI.free_instance(c);
 }
 
 #[test]
@@ -48,9 +37,9 @@ fn issue10_do_step_of_1e6_s_is_refused_not_run() {
 fn a_step_of_max_samples_runs() {
     let c = initialized();
     let h = MAX_SAMPLES_PER_STEP as f64 * 0.05;
-    assert_eq!(unsafe { fmi2DoStep(c, 0.0, h, 1) }, Status::Ok);
+    assert_eq!(C_ABI.do_step(c, 0.0, h), Status::Ok);
     assert_ne!(C_ABI.get_real(c, "delta_s_cmd"), 0.0);
-    unsafe { fmi2FreeInstance(c) };
+    C_ABI.free_instance(c);
 }
 
 /// The pitch reference as a function of time: every sample sees a different value.
@@ -76,8 +65,10 @@ fn issue10_steps_of_3_ms_sample_at_t0_plus_k_ts() {
 #[test]
 fn issue10_a_variable_step_sequence_samples_at_t0_plus_k_ts() {
     // Shorter than, equal to, between and several times Ts; not aligned to the instants.
-    let pattern = [0.003, 0.007, 0.01, 0.025, 0.001, 0.0135, 0.05, 0.0045];
-    let steps: Vec<f64> = pattern.iter().cycle().take(200).copied().collect();
+    let steps = cycled(
+        &[0.003, 0.007, 0.01, 0.025, 0.001, 0.0135, 0.05, 0.0045],
+        200,
+    );
     takes_any_step_size::<PidAutopilot>(&PITCH_ONLY, 0.01, "theta_ref_in", reference, &steps)
         .unwrap();
 }
@@ -87,5 +78,5 @@ fn a_sample_time_below_one_microsecond_is_refused_by_the_table() {
     let c = C_ABI.instantiate("pid");
     assert_eq!(C_ABI.set_real(c, "sample_time", 1e-300), Status::Error);
     assert_eq!(C_ABI.initialize(c), Status::Ok);
-    unsafe { fmi2FreeInstance(c) };
+    C_ABI.free_instance(c);
 }

@@ -2,47 +2,25 @@
 //! take unbounded work are refused before they run, a step below the resolution of t is refused by the layer and changes nothing
 //! no-op, and the declared ModelStructure sparsity matches the directional derivatives.
 
-use auv_plant::fmi2_exports::*;
+use auv_plant::fmi2_exports::C_ABI;
 use auv_plant::{AuvPlant, MAX_SUBSTEPS};
 use fmi2::types::{Component, Status};
 
-fn initialized(settings: &[(&str, f64)]) -> Component {
-    let c = C_ABI.instantiate("plant");
-    for &(name, x) in settings {
-        assert_eq!(C_ABI.set_real(c, name, x), Status::Ok, "set {name}");
-    }
-    assert_eq!(C_ABI.initialize(c), Status::Ok);
-    c
-}
-
-fn step(c: Component, t: f64, h: f64) -> Status {
-    unsafe { fmi2DoStep(c, t, h, 1) }
-}
-
-fn last_successful_time(c: Component) -> f64 {
-    let mut t = f64::NAN;
-    assert_eq!(unsafe { fmi2GetRealStatus(c, 2, &mut t) }, Status::Ok);
-    t
-}
-
-/// Refused with fmi2Discard at t = 0 with the states untouched.
+/// Refused at t = 0 with the states untouched.
 fn assert_refused_up_front(c: Component, h: f64) {
-    let u = C_ABI.get_real(c, "u");
-    assert_eq!(step(c, 0.0, h), Status::Discard, "h = {h}");
-    assert_eq!(last_successful_time(c), 0.0);
-    assert_eq!(C_ABI.get_real(c, "u"), u);
-    unsafe { fmi2FreeInstance(c) };
+    C_ABI.assert_refused_up_front(c, 0.0, h, &["u"]);
+    C_ABI.free_instance(c);
 }
 
 #[test]
 fn issue10_do_step_of_1e6_s_is_refused_not_run() {
     // 10^8 sub-steps of internal_step = 0.01 s.
-    assert_refused_up_front(initialized(&[]), 1e6);
+    assert_refused_up_front(C_ABI.initialized("plant", &[]), 1e6);
 }
 
 #[test]
 fn issue10_u_start_0_then_a_step_of_1e300_s_is_refused_not_run() {
-    assert_refused_up_front(initialized(&[("u_start", 0.0)]), 1e300);
+    assert_refused_up_front(C_ABI.initialized("plant", &[("u_start", 0.0)]), 1e300);
 }
 
 #[test]
@@ -50,40 +28,40 @@ fn issue10_internal_step_1e_12_is_refused_by_the_table() {
     let c = C_ABI.instantiate("plant");
     assert_eq!(C_ABI.set_real(c, "internal_step", 1e-12), Status::Error);
     assert_eq!(C_ABI.initialize(c), Status::Ok);
-    unsafe { fmi2FreeInstance(c) };
+    C_ABI.free_instance(c);
 }
 
 #[test]
 fn the_limit_is_max_substeps() {
     let dt = 1e-3;
     assert_refused_up_front(
-        initialized(&[("internal_step", dt)]),
+        C_ABI.initialized("plant", &[("internal_step", dt)]),
         (MAX_SUBSTEPS + 1) as f64 * dt,
     );
     // Exactly MAX_SUBSTEPS sub-steps: accepted (the vehicle flies straight for 100 s).
-    let c = initialized(&[("internal_step", dt)]);
-    assert_eq!(step(c, 0.0, MAX_SUBSTEPS as f64 * dt), Status::Ok);
+    let c = C_ABI.initialized("plant", &[("internal_step", dt)]);
+    assert_eq!(C_ABI.do_step(c, 0.0, MAX_SUBSTEPS as f64 * dt), Status::Ok);
     assert!(C_ABI.get_real(c, "x") > 100.0);
-    unsafe { fmi2FreeInstance(c) };
+    C_ABI.free_instance(c);
 }
 
 #[test]
 fn issue10_a_step_below_the_resolution_of_t_is_refused_and_changes_nothing() {
-    let c = initialized(&[("depth_noise", 0.1)]);
+    let c = C_ABI.initialized("plant", &[("depth_noise", 0.1)]);
     let mut t = 0.0;
     for _ in 0..3 {
-        assert_eq!(step(c, t, 0.01), Status::Ok);
+        assert_eq!(C_ABI.do_step(c, t, 0.01), Status::Ok);
         t += 0.01;
     }
     let before = [C_ABI.get_real(c, "z"), C_ABI.get_real(c, "depth_meas")];
-    assert_eq!(step(c, t, 5e-324), Status::Error);
+    assert_eq!(C_ABI.do_step(c, t, 5e-324), Status::Error);
     let after = [C_ABI.get_real(c, "z"), C_ABI.get_real(c, "depth_meas")];
     assert_eq!(
         before, after,
         "no time passed: no state change and no new noise"
     );
-    assert_eq!(step(c, t, 0.01), Status::Ok);
-    unsafe { fmi2FreeInstance(c) };
+    assert_eq!(C_ABI.do_step(c, t, 0.01), Status::Ok);
+    C_ABI.free_instance(c);
 }
 
 #[test]

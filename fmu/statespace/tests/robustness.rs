@@ -34,62 +34,54 @@ fn initialized_of(c: Component) -> Component {
     c
 }
 
-fn step(c: Component, t: f64, h: f64) -> Status {
-    unsafe { fmi2DoStep(c, t, h, 1) }
-}
-
-fn free(c: Component) {
-    unsafe { fmi2FreeInstance(c) }
-}
-
 #[test]
 fn issue10_discrete_ts_1e_300_is_refused_at_initialization() {
     let c = system(0.5, 2, 1e-300);
     assert_eq!(C_ABI.initialize(c), Status::Error);
-    free(c);
+    C_ABI.free_instance(c);
 }
 
 #[test]
 fn issue10_a_discrete_step_of_unbounded_work_is_refused_not_run() {
     let c = initialized(0.5, 2, 1e-3);
     // 10^6 samples in one step.
-    assert_eq!(step(c, 0.0, 1e3), Status::Discard);
+    assert_eq!(C_ABI.do_step(c, 0.0, 1e3), Status::Discard);
     assert_eq!(C_ABI.get_real(c, "x[1]"), 0.0, "nothing ran");
-    free(c);
+    C_ABI.free_instance(c);
     // 10^5 samples are within the limit.
     let c = initialized(0.5, 2, 1e-3);
-    assert_eq!(step(c, 0.0, 100.0), Status::Ok);
+    assert_eq!(C_ABI.do_step(c, 0.0, 100.0), Status::Ok);
     assert!(
         (C_ABI.get_real(c, "x[1]") - 2.0).abs() < 1e-12,
         "x → u/(1 - a)"
     );
-    free(c);
+    C_ABI.free_instance(c);
 }
 
 #[test]
 fn continuous_steps_of_any_length_are_exact_or_refused() {
     // Stable: over 1e308 s the state reaches its equilibrium u/(-a) = 1.
     let c = initialized(-1.0, 1, 0.1);
-    assert_eq!(step(c, 0.0, 1e308), Status::Ok);
+    assert_eq!(C_ABI.do_step(c, 0.0, 1e308), Status::Ok);
     assert!((C_ABI.get_real(c, "x[1]") - 1.0).abs() < 1e-12);
-    free(c);
+    C_ABI.free_instance(c);
     // Unstable: e^1000 overflows; refused with the state as it was.
     let c = initialized(1.0, 1, 0.1);
-    assert_eq!(step(c, 0.0, 1000.0), Status::Discard);
+    assert_eq!(C_ABI.do_step(c, 0.0, 1000.0), Status::Discard);
     assert_eq!(C_ABI.get_real(c, "x[1]"), 0.0);
-    free(c);
+    C_ABI.free_instance(c);
 }
 
 #[test]
 fn issue10_a_step_below_the_resolution_of_t_is_refused_and_changes_nothing() {
     for mode in [1, 2] {
         let c = initialized(0.5, mode, 0.1);
-        assert_eq!(step(c, 0.0, 0.1), Status::Ok);
+        assert_eq!(C_ABI.do_step(c, 0.0, 0.1), Status::Ok);
         let x = C_ABI.get_real(c, "x[1]");
-        assert_eq!(step(c, 0.1, 5e-324), Status::Error, "mode {mode}");
+        assert_eq!(C_ABI.do_step(c, 0.1, 5e-324), Status::Error, "mode {mode}");
         assert_eq!(C_ABI.get_real(c, "x[1]"), x);
-        assert_eq!(step(c, 0.1, 0.1), Status::Ok);
-        free(c);
+        assert_eq!(C_ABI.do_step(c, 0.1, 0.1), Status::Ok);
+        C_ABI.free_instance(c);
     }
 }
 
@@ -114,12 +106,12 @@ fn issue10_nx_13_is_refused_by_the_table_and_the_instance_goes_on() {
     // bytes (the next test).
     let c = C_ABI.instantiate("ss");
     assert_eq!(C_ABI.set_integer(c, "nx", 13), Status::Error);
-    free(c);
+    C_ABI.free_instance(c);
     let d = initialized(0.5, 1, 0.1);
     let bytes = C_ABI.serialize(d);
     assert_eq!(restore(d, &bytes), Status::Ok);
-    assert_eq!(step(d, 0.0, 0.1), Status::Ok);
-    free(d);
+    assert_eq!(C_ABI.do_step(d, 0.0, 0.1), Status::Ok);
+    C_ABI.free_instance(d);
 }
 
 /// FNV-1a 64 of everything before the trailing checksum, written there: bytes that were
@@ -148,7 +140,7 @@ fn issue10_a_state_after_initialization_patched_to_nx_13_is_refused() {
     reseal(&mut bytes);
     assert_eq!(restore(a, &bytes), Status::Error);
     // The instance that refused it goes on.
-    assert_eq!(step(a, 0.0, 0.1), Status::Ok);
-    free(a);
-    free(b);
+    assert_eq!(C_ABI.do_step(a, 0.0, 0.1), Status::Ok);
+    C_ABI.free_instance(a);
+    C_ABI.free_instance(b);
 }

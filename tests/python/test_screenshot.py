@@ -1,31 +1,62 @@
 """A picture of the viewer on the main job's recording (`scenarios/dive_mfc.toml`), taken
-headless with software Vulkan (Debian's mesa-vulkan-drivers):
-
-    rerun --headless --window-size 1600x1000 --screenshot-to FILE.png RECORDING.rrd
+headless with software Vulkan (Debian's mesa-vulkan-drivers).
 
 The test checks that the picture exists and shows something (not exact pixels): a 3-D view
 with the yellow hull on the left, coloured plot lines on the right. `AUV_BLESS=1` copies it to
 `harness/docs/dive_mfc.png`, the picture in the README (regenerate it when the blueprint
-changes)."""
+changes).
+
+Why not `rerun --headless --screenshot-to FILE.png RECORDING.rrd`: the viewer's screenshotter
+(re_viewer `Screenshotter`) counts down 10 frames from startup and then shoots, whatever the
+recording's loader has delivered by then. On a loaded machine that was often an empty or
+half-drawn viewer ("no plot lines", "no hull"), even with six tries.
+
+So the test drives the headless viewer through the SDK's viewer-control API
+(`rerun.experimental.ViewerClient`) and shoots only when the viewer itself reports readiness:
+
+1. the viewer is started on a free port (`--port auto`); its log names the port;
+2. `open` the recording, then poll `get_state()` until nothing is loading and the recording's
+   `sim_time` spans the scenario's start_time..stop_time (the whole dive is in the store);
+3. pause the time cursor at `CURSOR` s, so that the picture does not depend on when it is taken
+   (the viewer otherwise plays the recording at 10x);
+4. shoot, let the viewer paint `SETTLE_FRAMES` more frames (`get_state()` calls: the viewer
+   answers each from its frame loop, so a call is at least one frame), shoot again, and repeat
+   until two shots in a row are the same pixels. That waits out everything transient: plot
+   legends laid out in a later pass, and the start-up toast "Listening for gRPC connections"
+   (its 4 s of life pass at the headless harness's fixed 0.25 s per frame: 16 frames).
+
+Every wait is on a condition with a deadline, never a sleep-and-hope; the only retry is the
+poll. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the
+size, zoomed in `ZOOM_STEPS` times), as `--screenshot-to` did."""
+import io
 import os
 import pathlib
+import re
 import shutil
 import subprocess
+import time
+import tomllib
+from contextlib import contextmanager
 
 import numpy as np
 from PIL import Image
+from rerun.experimental import ViewerClient
 
 from conftest import ROOT
 from test_recording import auv_cosim
 
 PICTURE = ROOT / "harness" / "docs" / "dive_mfc.png"
-WINDOW = (1600, 1000)
-ATTEMPTS = 6
+SCENARIO = ROOT / "scenarios" / "dive_mfc.toml"
+WINDOW = (1600, 1000)  # logical points
+ZOOM_STEPS = 10  # ui.zoom_in_ui adds 0.1 to the zoom factor: 1.0 -> 2.0 pixels per point
+CURSOR = 2.0  # s of sim_time at which the picture is paused
+SETTLE_FRAMES = 20  # painted frames a shot must survive unchanged
+DEADLINE = 180.0  # s for the whole viewer session, on a loaded machine
 
 
 def viewer() -> str:
-    """The viewer binary itself: the `rerun` script on PATH runs it as a child process, which a
-    timeout would leave running."""
+    """The viewer binary itself: the `rerun` script on PATH runs it as a child process, which
+    killing the script would leave running."""
     try:
         import rerun_cli
         exe = pathlib.Path(rerun_cli.__file__).parent / "rerun"
@@ -46,7 +77,7 @@ def near(pixels: np.ndarray, rgb: tuple[int, int, int], tol: int = 40) -> int:
 def what_is_missing(pixels: np.ndarray) -> str | None:
     """Why the picture is not the viewer on the recording, or None when it is."""
     height, width, _ = pixels.shape
-    if width < WINDOW[0] or height < WINDOW[1]:
+    if (width, height) != (2 * WINDOW[0], 2 * WINDOW[1]):
         return f"size {width}x{height}"
     if pixels.std() < 10:
         return "blank"
@@ -60,36 +91,76 @@ def what_is_missing(pixels: np.ndarray) -> str | None:
     return None
 
 
+def until(what: str, deadline: float, log: pathlib.Path, check):
+    """Poll `check()` until it returns something true, and return that; fail naming `what`
+    and the end of the viewer's log when the deadline passes."""
+    while not (found := check()):
+        if time.monotonic() > deadline:
+            raise AssertionError(f"the viewer never {what}; its log ends:\n"
+                                 f"{log.read_text(errors='replace')[-2000:]}")
+        time.sleep(0.05)
+    return found
+
+
+@contextmanager
+def headless_viewer(log: pathlib.Path, deadline: float):
+    """A headless viewer of twice `WINDOW` in pixels and a client connected to it; the viewer
+    is killed on the way out."""
+    with log.open("w") as out:
+        # RUST_LOG=info: the line that names the port is an info message.
+        proc = subprocess.Popen([viewer(), "--headless", "--port", "auto", "--hide-welcome-screen",
+                                 "--window-size", f"{2 * WINDOW[0]}x{2 * WINDOW[1]}"],
+                                stdout=out, stderr=subprocess.STDOUT,
+                                env=dict(os.environ, RUST_LOG="info"))
+    try:
+        def port() -> int | None:
+            assert proc.poll() is None, f"the viewer exited ({proc.returncode}):\n{log.read_text()}"
+            m = re.search(r"Listening for gRPC connections on \S*:(\d+)", log.read_text())
+            return m and int(m[1])
+        url = f"rerun+http://127.0.0.1:{until('listened', deadline, log, port)}/proxy"
+        yield ViewerClient.connect(url)
+    finally:
+        proc.kill()
+        proc.wait()
+
+
+def pixels(png: bytes) -> np.ndarray:
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+
+
 def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pathlib.Path):
-    rrd, png = tmp_path / "dive_mfc.rrd", tmp_path / "dive_mfc.png"
-    run = subprocess.run([auv_cosim(), "run", "scenarios/dive_mfc.toml", "--rrd", str(rrd)],
+    rrd, png, log = tmp_path / "dive_mfc.rrd", tmp_path / "dive_mfc.png", tmp_path / "viewer.log"
+    run = subprocess.run([auv_cosim(), "run", str(SCENARIO), "--rrd", str(rrd)],
                          cwd=ROOT, capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    # RUST_LOG=error keeps the viewer's notices (software rasterizer, headless mode) out of the
-    # picture; --port auto lets two viewers run at once. On a busy machine the software renderer
-    # can miss its deadline ("Failed to render screenshot ... PollError", then it hangs) or the
-    # shot comes before the recording has loaded (about one shot in two here), so several tries.
-    env = dict(os.environ, RUST_LOG="error")
-    problems = []
-    for _ in range(ATTEMPTS):
-        png.unlink(missing_ok=True)
-        try:
-            shot = subprocess.run([viewer(), "--headless", "--port", "auto", "--window-size",
-                                   f"{WINDOW[0]}x{WINDOW[1]}", "--screenshot-to", str(png),
-                                   str(rrd)], capture_output=True, text=True, env=env,
-                                  timeout=120)
-        except subprocess.TimeoutExpired:
-            problems.append("the viewer did not finish in 120 s")
-            continue
-        if shot.returncode != 0 or not png.is_file():
-            problems.append(f"exit {shot.returncode}, no picture: {shot.stderr[-300:]}")
-            continue
-        problem = what_is_missing(np.asarray(Image.open(png).convert("RGB")))
-        if problem is None:
-            break
-        problems.append(problem)
-    else:
-        raise AssertionError(f"{ATTEMPTS} screenshots, none complete: {problems}")
+    scenario = tomllib.loads(SCENARIO.read_text())
+    span = (round(scenario["start_time"] * 1e9), round(scenario["stop_time"] * 1e9))
+    deadline = time.monotonic() + DEADLINE
+    with headless_viewer(log, deadline) as client:
+        for _ in range(ZOOM_STEPS):
+            client.run_command("ui.zoom_in_ui")
+        client.open(str(rrd))
+
+        def loaded():
+            state = client.get_state()
+            return not state.loading and any(
+                (t.start, t.end) == span for r in state.recordings for t in r.timelines
+                if t.name == "sim_time") and state.views
+        views = until(f"loaded sim_time {span} ns of {rrd.name}", deadline, log, loaded)
+        assert all(not v.reports for v in views), [(v.name, v.reports) for v in views]
+        client.set_time("sim_time", duration=CURSOR, play_state="paused")
+        shot = client.take_screenshot()
+        while True:
+            for _ in range(SETTLE_FRAMES):
+                client.get_state()
+            again = client.take_screenshot()
+            if np.array_equal(pixels(again), pixels(shot)):
+                break
+            assert time.monotonic() < deadline, "the picture never stopped changing"
+            shot = again
+    png.write_bytes(shot)
+    problem = what_is_missing(pixels(shot))
+    assert problem is None, f"{problem} in the settled picture {png}"
     if os.environ.get("AUV_BLESS") == "1":
         PICTURE.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(png, PICTURE)

@@ -11,8 +11,10 @@
 //! (an output file).
 //!
 //! [`sweep`] runs a range of a campaign's samples on the engine of `auv-cosim sweep`
-//! ([`Campaign::run`]) and returns the rows as arrays; the Python half makes the DataFrame and,
-//! with a Dask client, sends ranges to the workers, each calling [`sweep`] there.
+//! ([`Campaign::run_traced`], untraced) and returns the rows as arrays; the Python half makes
+//! the DataFrame and, with a Dask client, sends ranges to the workers, each calling [`sweep`]
+//! there. Ctrl-C stops either call: [`run`] at its next signal check, [`sweep`] once each of
+//! its threads has finished the dive it is on.
 
 use auv_harness::csv::CsvWriter;
 use auv_harness::errors::error_text;
@@ -29,6 +31,9 @@ use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::time::Duration;
 
 pyo3::create_exception!(
     auv_cosim,
@@ -46,6 +51,10 @@ pyo3::create_exception!(
 
 /// How often (in rows) a run takes the GIL to let Python see Ctrl-C.
 const SIGNAL_CHECK_ROWS: u64 = 2000;
+
+/// How often a local sweep takes the GIL to let Python see Ctrl-C (its samples run on threads
+/// of their own; only the calling thread can run Python's signal handlers).
+const SIGNAL_CHECK_INTERVAL: Duration = Duration::from_millis(50);
 
 /// What one call of [`run`] asks for, owned so that it can cross into the GIL-free closure.
 struct Request {
@@ -388,23 +397,28 @@ fn sweep<'py>(
         Some(k) => k,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let (columns, rows) = py.detach(move || {
+    let cancel = AtomicBool::new(false);
+    let job = || {
         let c = campaign(&scenario, samples, seed)?;
         let range = start.unwrap_or(0)..stop.unwrap_or(c.samples());
-        let rows = c.run(range, threads, &|_| {}).map_err(refused)?;
+        let cancelled = || cancel.load(Ordering::Relaxed);
+        let rows = c
+            .run_traced(range, threads, &|_| {}, &cancelled, false)
+            .map_err(refused)?;
         Ok::<_, Refused>((c.columns(), rows))
-    })?;
+    };
+    let (columns, rows) = until_done_or_interrupted(py, job, &cancel)?;
     let width = columns.len() - FIXED_COLUMNS.len();
     let mut values = vec![0.0; width * rows.len()];
-    for (r, row) in rows.iter().enumerate() {
+    for (r, (row, _)) in rows.iter().enumerate() {
         for (c, &x) in row.values.iter().enumerate() {
             values[c * rows.len() + r] = x;
         }
     }
     let values = PyArray1::from_vec(py, values).reshape([width, rows.len()])?;
-    let sample: Vec<i64> = rows.iter().map(|r| r.sample as i64).collect();
-    let status: Vec<&str> = rows.iter().map(|r| r.status.as_str()).collect();
-    let end_time: Vec<f64> = rows.iter().map(|r| r.end_time).collect();
+    let sample: Vec<i64> = rows.iter().map(|(r, _)| r.sample as i64).collect();
+    let status: Vec<&str> = rows.iter().map(|(r, _)| r.status.as_str()).collect();
+    let end_time: Vec<f64> = rows.iter().map(|(r, _)| r.end_time).collect();
     (
         columns,
         PyArray1::from_vec(py, sample),
@@ -413,6 +427,50 @@ fn sweep<'py>(
         PyArray1::from_vec(py, end_time),
     )
         .into_pyobject(py)
+}
+
+/// Run `job` on a thread of its own with the GIL released, while this (the calling) thread
+/// checks for Ctrl-C every [`SIGNAL_CHECK_INTERVAL`]. On a signal it sets `cancel`, which
+/// `job` must heed (a campaign starts no further sample; each thread finishes its dive), waits
+/// for `job` to end and raises what the handler raised (KeyboardInterrupt): no thread is left
+/// running.
+fn until_done_or_interrupted<T: Send>(
+    py: Python<'_>,
+    job: impl FnOnce() -> Result<T, Refused> + Send,
+    cancel: &AtomicBool,
+) -> PyResult<T> {
+    let mut interrupt = None;
+    let outcome = std::thread::scope(|s| {
+        let (done, mut outcome) = mpsc::channel();
+        let worker = s.spawn(move || done.send(job()));
+        loop {
+            // The receiver goes into the GIL-free closure and comes back (it is not Sync).
+            let (received, back) = py.detach(move || {
+                let received = outcome.recv_timeout(SIGNAL_CHECK_INTERVAL);
+                (received, outcome)
+            });
+            outcome = back;
+            match received {
+                Ok(outcome) => return outcome,
+                // The sender is only dropped unsent when `job` panicked: pass the panic on.
+                Err(RecvTimeoutError::Disconnected) => match worker.join() {
+                    Err(panic) => std::panic::resume_unwind(panic),
+                    Ok(_) => unreachable!("a finished job has sent its outcome"),
+                },
+                Err(RecvTimeoutError::Timeout) if interrupt.is_none() => {
+                    if let Err(e) = py.check_signals() {
+                        cancel.store(true, Ordering::Relaxed);
+                        interrupt = Some(e);
+                    }
+                }
+                Err(RecvTimeoutError::Timeout) => {}
+            }
+        }
+    });
+    match interrupt {
+        Some(e) => Err(e),
+        None => Ok(outcome?),
+    }
 }
 
 #[pymodule]

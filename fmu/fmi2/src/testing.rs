@@ -426,6 +426,16 @@ pub fn cycled(pattern: &[f64], n: usize) -> Vec<f64> {
     pattern.iter().cycle().take(n).copied().collect()
 }
 
+/// The step sequences [`takes_any_step_size`] checks a controller sampled every 0.2 s with
+/// (LqgAutopilot's and HeadingAutopilot's default sample_time): 300 steps of 0.03 s, then 140
+/// of a mixed cycle below, at and across Ts.
+pub fn steps_around_0_2_s() -> [Vec<f64>; 2] {
+    [
+        vec![0.03; 300],
+        cycled(&[0.03, 0.17, 0.2, 0.45, 0.01, 0.07, 1.0], 140),
+    ]
+}
+
 /// SplitMix64 in [0, 1): reproducible random points for the checks below.
 fn uniform(state: &mut u64) -> f64 {
     *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);

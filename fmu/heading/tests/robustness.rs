@@ -3,7 +3,7 @@
 
 use auv_heading::fmi2_exports::C_ABI;
 use auv_heading::HeadingAutopilot;
-use fmi2::testing::{cycled, takes_any_step_size};
+use fmi2::testing::{steps_around_0_2_s, takes_any_step_size};
 
 /// A yaw rate that changes, so every sample sees a different measurement.
 fn yaw_rate(t: f64) -> f64 {
@@ -12,10 +12,8 @@ fn yaw_rate(t: f64) -> f64 {
 
 #[test]
 fn issue10_steps_that_do_not_divide_sample_time_sample_at_t0_plus_k_ts() {
-    // sample_time 0.2 s: steps of 0.03 s, then a mixed sequence (below, at, across Ts).
-    let mixed = cycled(&[0.03, 0.17, 0.2, 0.45, 0.01, 0.07, 1.0], 140);
-    for steps in [&[0.03; 300][..], &mixed] {
-        takes_any_step_size::<HeadingAutopilot>(&[], 0.2, "yaw_rate_meas", yaw_rate, steps)
+    for steps in steps_around_0_2_s() {
+        takes_any_step_size::<HeadingAutopilot>(&[], 0.2, "yaw_rate_meas", yaw_rate, &steps)
             .unwrap();
     }
 }

@@ -3,7 +3,7 @@
 
 use auv_lqg::fmi2_exports::C_ABI;
 use auv_lqg::LqgAutopilot;
-use fmi2::testing::{cycled, takes_any_step_size};
+use fmi2::testing::{steps_around_0_2_s, takes_any_step_size};
 
 /// A depth that moves, so every sample sees a different measurement.
 fn depth(t: f64) -> f64 {
@@ -12,10 +12,8 @@ fn depth(t: f64) -> f64 {
 
 #[test]
 fn issue10_steps_that_do_not_divide_sample_time_sample_at_t0_plus_k_ts() {
-    // sample_time 0.2 s: steps of 0.03 s, then a mixed sequence (below, at, across Ts).
-    let mixed = cycled(&[0.03, 0.17, 0.2, 0.45, 0.01, 0.07, 1.0], 140);
-    for steps in [&[0.03; 300][..], &mixed] {
-        takes_any_step_size::<LqgAutopilot>(&[], 0.2, "depth_meas", depth, steps).unwrap();
+    for steps in steps_around_0_2_s() {
+        takes_any_step_size::<LqgAutopilot>(&[], 0.2, "depth_meas", depth, &steps).unwrap();
     }
 }
 

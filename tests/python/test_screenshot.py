@@ -23,7 +23,7 @@ So the test drives the headless viewer through the SDK's viewer-control API
    answers each from its frame loop, so a call is at least one frame), shoot again, and repeat
    until two shots in a row are the same pixels. That waits out everything transient: plot
    legends laid out in a later pass, and the start-up toast "Listening for gRPC connections"
-   (its 4 s of life pass at the headless harness's fixed 0.25 s per frame: 16 frames).
+   (its 4 s of life count down per frame, at egui_kittest's fixed step of 0.25 s: 16 frames).
 
 Every wait is on a condition with a deadline, never a sleep-and-hope; the only retry is the
 poll. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the

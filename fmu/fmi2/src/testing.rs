@@ -299,7 +299,7 @@ impl CAbi {
         c
     }
 
-    /// A fresh instance called `name` with `settings` set ([`CAbi::set_ok`]) and [`CAbi::initialize`]d;
+    /// A fresh instance called `name`, `settings` set ([`CAbi::set_ok`]), [`CAbi::initialize`]d;
     /// panics unless every call returns fmi2OK.
     pub fn initialized(&self, name: &str, settings: &[(&str, f64)]) -> Component {
         let c = self.instantiate(name);

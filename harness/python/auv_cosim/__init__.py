@@ -60,6 +60,8 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None):
 
     samples, seed: override the table's `samples` and `seed`.
     threads: without a client, the local threads (default: every core; the GIL is released).
+        Ctrl-C then stops the campaign once each thread has finished the dive it is on, and
+        raises KeyboardInterrupt (the rows done so far are dropped).
         With a client, the threads of each task (default 1: Dask runs tasks side by side).
     client: a dask.distributed Client. The samples are split into batches of consecutive
         samples, one task each; every task loads the campaign and its FMUs once on its worker,

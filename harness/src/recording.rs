@@ -17,29 +17,29 @@
 //! The embedded blueprint ([`blueprint`]) opens on the 3-D view, following the vehicle, beside
 //! the scenario's [`Plot`]s (or [`plots::defaults`]).
 //!
-//! Rows are buffered and sent with `send_columns` every [`BATCH`] rows per entity (slow
-//! instances only at their own communication points). Building and sending those columns
-//! (row ids, Arrow arrays, chunks) costs more than the simulation itself, so it runs on a
-//! writer thread of its own ([`Batch`]), at most [`QUEUED`] batches behind the run.
+//! Each row is copied into a [`Block`] and handed, [`columns::BLOCK`] rows at a time, to the
+//! writer thread ([`columns`]), which builds the chunks ([`columns::BATCH`] rows per series)
+//! and writes them; the run waits for it only when [`QUEUED`] blocks are behind.
 //! [`Sink::finish`] — called by the master on success and on failure — sends what is
-//! buffered, waits for the writer and drops the stream, which writes the end-of-stream
-//! footer; `Drop` does the same if a panic unwinds past us.
+//! buffered, waits for the writer, drops the stream and writes the file's footer ([`file`]);
+//! `Drop` does the same if a panic unwinds past us.
 
 use crate::master::{Layout, Row, Sink};
 use crate::model_description::Causality;
 use crate::plots::{self, Plot};
 use anyhow::{Context, Result};
-use rerun::{RecordingStream, TimeColumn};
+use rerun::RecordingStream;
 use std::path::{Path, PathBuf};
 
 mod blueprint;
+mod columns;
 pub mod ensemble;
+mod file;
 
-/// Rows per `send_columns` call.
-pub const BATCH: usize = 4096;
+use columns::{Block, Columns, Pose, Series};
 
-/// Batches waiting for the writer thread before [`Sink::row`] waits for it (bounds memory).
-const QUEUED: usize = 2;
+/// Blocks waiting for the writer thread before [`Sink::row`] waits for it (bounds memory).
+const QUEUED: usize = 64;
 
 /// Hull of the NPS AUV II: 5.3 m long, 0.53 m in diameter.
 const HULL_HALF_SIZES: [f32; 3] = [2.65, 0.265, 0.265];
@@ -57,118 +57,59 @@ const PALETTE: [[u8; 3]; 6] = [
     [230, 210, 60],
 ];
 
-struct Series {
-    entity: String,
-    column: usize,
-    /// `None` for probes (recorded every base step).
-    instance: Option<usize>,
-    times: Vec<f64>,
-    values: Vec<f64>,
-}
-
-struct Pose {
-    instance: usize,
-    name: String,
-    /// A reference model (`*_model` outputs) rather than the vehicle itself.
-    model: bool,
-    /// Columns of x y z φ θ ψ; `None` reads as 0.
-    columns: [Option<usize>; 6],
-    times: Vec<f64>,
-    translations: Vec<[f32; 3]>,
-    quaternions: Vec<[f32; 4]>,
-    path: Vec<[f32; 3]>,
-    last_point: Option<[f32; 3]>,
-    segments: usize,
-}
-
 /// A [`Sink`] writing an `.rrd` file.
 pub struct RerunRecorder {
     rec: Option<RecordingStream>,
+    file: file::RrdFile,
     /// The writer thread and the queue to it (`None` once finished).
     writer: Option<Writer>,
+    /// Rows not yet handed to the writer.
+    block: Block,
+    width: usize,
+    instances: usize,
     path: PathBuf,
-    series: Vec<Series>,
-    poses: Vec<Pose>,
+    /// The vehicle the 3-D view follows: its name and the columns of x y z ψ.
+    eye: Option<(String, [Option<usize>; 4])>,
     blueprint: blueprint::Blueprint,
     plots: Vec<Plot>,
     /// Canonical entity path of every column, for the views' queries.
     entities: Vec<String>,
-    /// Smallest and largest finite value of every column so far (for the plots' value axes).
+    /// Smallest and largest finite value of every column (from the writer, once it is done).
     extremes: Vec<(f64, f64)>,
-    /// Columns that appear in a plot.
-    plotted: Vec<usize>,
     time_range: (f64, f64),
     layout_sent: bool,
 }
 
-/// A vehicle's poses over one batch.
-struct PoseColumns {
-    entity: String,
-    times: Vec<f64>,
-    translations: Vec<[f32; 3]>,
-    quaternions: Vec<[f32; 4]>,
-}
-
-/// One flush's worth of columns, sent by the writer thread.
-#[derive(Default)]
-struct Batch {
-    /// Entity, times, values.
-    scalars: Vec<(String, Vec<f64>, Vec<f64>)>,
-    poses: Vec<PoseColumns>,
-    /// Static path segments: entity, points, colour.
-    paths: Vec<(String, Vec<[f32; 3]>, rerun::Color)>,
-}
-
-impl Batch {
-    fn send(self, rec: &RecordingStream) -> Result<()> {
-        for (entity, times, values) in self.scalars {
-            let n = times.len();
-            let times = TimeColumn::new_duration_secs("sim_time", times);
-            let cols = rerun::Scalars::new(values).columns(std::iter::repeat_n(1, n))?;
-            rec.send_columns(entity, [times], cols)?;
-        }
-        for p in self.poses {
-            let n = p.times.len();
-            let times = TimeColumn::new_duration_secs("sim_time", p.times);
-            let cols = rerun::Transform3D::update_fields()
-                .with_many_translation(p.translations)
-                .with_many_quaternion(p.quaternions.into_iter().map(rerun::Quaternion::from_xyzw))
-                .columns(std::iter::repeat_n(1, n))?;
-            rec.send_columns(p.entity, [times], cols)?;
-        }
-        for (entity, strip, color) in self.paths {
-            rec.log_static(
-                entity,
-                &rerun::LineStrips3D::new([strip]).with_colors([color]),
-            )?;
-        }
-        Ok(())
-    }
-}
-
-/// The writer thread: sends every [`Batch`] it receives, stops at the first error.
+/// The writer thread: absorbs every [`Block`] it receives, stops at the first error, and at
+/// the end writes what is left and returns the value ranges.
 struct Writer {
-    queue: std::sync::mpsc::SyncSender<Batch>,
-    thread: std::thread::JoinHandle<Result<()>>,
+    queue: std::sync::mpsc::SyncSender<Block>,
+    thread: std::thread::JoinHandle<Result<Vec<(f64, f64)>>>,
 }
 
 impl Writer {
-    fn spawn(rec: RecordingStream) -> Result<Self> {
-        let (queue, batches) = std::sync::mpsc::sync_channel::<Batch>(QUEUED);
+    fn spawn(mut columns: Columns) -> Result<Self> {
+        let (queue, blocks) = std::sync::mpsc::sync_channel::<Block>(QUEUED);
         let thread = std::thread::Builder::new()
             .name("rrd-writer".into())
-            .spawn(move || batches.into_iter().try_for_each(|b| b.send(&rec)))
+            .spawn(move || {
+                for b in blocks {
+                    columns.absorb(&b)?;
+                }
+                columns.write()?;
+                Ok(columns.extremes)
+            })
             .context("cannot start the recording's writer thread")?;
         Ok(Self { queue, thread })
     }
 
-    /// Queue `batch`; `false` when the writer has stopped (its error comes from [`Writer::join`]).
-    fn send(&self, batch: Batch) -> bool {
-        self.queue.send(batch).is_ok()
+    /// Queue `block`; `false` when the writer has stopped (its error comes from [`Writer::join`]).
+    fn send(&self, block: Block) -> bool {
+        self.queue.send(block).is_ok()
     }
 
-    /// Wait until everything queued is sent.
-    fn join(self) -> Result<()> {
+    /// Wait until everything queued is written; the value ranges.
+    fn join(self) -> Result<Vec<(f64, f64)>> {
         drop(self.queue);
         self.thread
             .join()
@@ -236,24 +177,19 @@ impl RerunRecorder {
         } else {
             plots.to_vec()
         };
-        let mut series = Vec::new();
-        for c in 0..layout.channels.len() {
-            series.push(Series {
-                entity: entity_for(layout, c),
-                column: c,
-                instance: Some(layout.channels[c].instance),
-                times: Vec::new(),
-                values: Vec::new(),
-            });
-        }
+        let series_of = |entity: String, column, instance| Series {
+            entity: entity.as_str().into(),
+            column,
+            instance,
+            times: Vec::new(),
+            values: Vec::new(),
+        };
+        let mut series: Vec<Series> = (0..layout.channels.len())
+            .map(|c| series_of(entity_for(layout, c), c, Some(layout.channels[c].instance)))
+            .collect();
         for (p, name) in layout.probes.iter().enumerate() {
-            series.push(Series {
-                entity: format!("/probes/{name}"),
-                column: layout.channels.len() + p,
-                instance: None,
-                times: Vec::new(),
-                values: Vec::new(),
-            });
+            let column = layout.channels.len() + p;
+            series.push(series_of(format!("/probes/{name}"), column, None));
         }
         let mut poses = Vec::new();
         for (i, inst) in layout.instances.iter().enumerate() {
@@ -287,11 +223,17 @@ impl RerunRecorder {
             }
         }
 
+        let file = file::RrdFile::create(path)?;
         let rec = rerun::RecordingStreamBuilder::new(APP_ID)
-            .save(path)
+            .buffered()
             .with_context(|| format!("cannot create recording {}", path.display()))?;
+        rec.set_sink(Box::new(file.clone()));
         rec.set_log_time_enabled(false);
         rec.set_log_tick_enabled(false);
+        let store = rec
+            .store_info()
+            .context("the recording stream has no store")?
+            .store_id;
         rec.log_static("/world", &rerun::ViewCoordinates::FRD())?;
         let names = plots::legend_names(layout, &plots);
         let mut colors: Vec<Option<[u8; 3]>> = vec![None; names.len()];
@@ -305,7 +247,7 @@ impl RerunRecorder {
             if let Some([r, g, b]) = colors[s.column] {
                 lines = lines.with_colors([rerun::Color::from_rgb(r, g, b)]);
             }
-            rec.log_static(s.entity.as_str(), &lines)?;
+            rec.log_static(s.entity.clone(), &lines)?;
         }
         for p in &poses {
             // The reference vehicle is an outline a little larger than the hull, so it stays
@@ -320,25 +262,41 @@ impl RerunRecorder {
             };
             rec.log_static(format!("/world/{}/hull", p.name), &hull)?;
         }
-        let entities = series
+        let entities = series.iter().map(|s| s.entity.to_string()).collect();
+        let eye = poses
             .iter()
-            .map(|s| rerun::EntityPath::from(s.entity.as_str()).to_string())
-            .collect();
+            .find(|p| !p.model)
+            .map(|p| (p.name.clone(), [0, 1, 2, 5].map(|k| p.columns[k])));
         let mut plotted: Vec<usize> = plots.iter().flat_map(|p| p.series.clone()).collect();
         plotted.sort_unstable();
         plotted.dedup();
         let t_end = layout.start_time + layout.steps as f64 * layout.step;
-        Ok(Self {
-            writer: Some(Writer::spawn(rec.clone())?),
-            rec: Some(rec),
-            path: path.to_path_buf(),
-            extremes: vec![(f64::INFINITY, f64::NEG_INFINITY); series.len()],
+        let width = layout.channels.len() + layout.probes.len();
+        let instances = layout.instances.len();
+        let columns = Columns {
+            extremes: vec![(f64::INFINITY, f64::NEG_INFINITY); width],
             series,
             poses,
+            plotted,
+            width,
+            instances,
+            rec: rec.clone(),
+            file: file.clone(),
+            store,
+        };
+        Ok(Self {
+            writer: Some(Writer::spawn(columns)?),
+            rec: Some(rec),
+            file,
+            block: Block::with_capacity(width, instances),
+            width,
+            instances,
+            path: path.to_path_buf(),
+            eye,
+            extremes: Vec::new(),
             blueprint: blueprint::Blueprint::new(APP_ID)?,
             plots,
             entities,
-            plotted,
             time_range: (layout.start_time, t_end),
             layout_sent: false,
         })
@@ -350,15 +308,15 @@ impl RerunRecorder {
         let Some(rec) = self.rec.as_ref() else {
             return Ok(());
         };
-        let eye = self.poses.iter().find(|p| !p.model).map(|p| {
-            let v = |k: usize| match (first, p.columns[k]) {
+        let eye = self.eye.as_ref().map(|(name, columns)| {
+            let v = |k: usize| match (first, columns[k]) {
                 (Some(row), Some(c)) => row.values[c],
                 _ => 0.0,
             };
             blueprint::Eye {
-                track: format!("/world/{}/hull", p.name),
+                track: format!("/world/{name}/hull"),
                 target: [v(0), v(1), v(2)],
-                heading: v(5),
+                heading: v(3),
             }
         });
         self.blueprint
@@ -367,44 +325,16 @@ impl RerunRecorder {
         Ok(())
     }
 
-    /// Hand everything buffered to the writer thread.
+    /// Hand the buffered rows to the writer thread.
     fn flush(&mut self) -> Result<()> {
         let Some(writer) = self.writer.as_ref() else {
             return Ok(());
         };
-        let mut batch = Batch::default();
-        for s in &mut self.series {
-            if !s.times.is_empty() {
-                let times = take(&mut s.times);
-                let values = take(&mut s.values);
-                batch.scalars.push((s.entity.clone(), times, values));
-            }
-        }
-        for p in &mut self.poses {
-            if p.times.is_empty() {
-                continue;
-            }
-            batch.poses.push(PoseColumns {
-                entity: format!("/world/{}", p.name),
-                times: take(&mut p.times),
-                translations: take(&mut p.translations),
-                quaternions: take(&mut p.quaternions),
-            });
-            let mut strip: Vec<[f32; 3]> = p.last_point.into_iter().collect();
-            strip.append(&mut p.path);
-            p.last_point = strip.last().copied();
-            if strip.len() >= 2 {
-                let color = if p.model {
-                    MODEL_COLOR
-                } else {
-                    rerun::Color::from_rgb(80, 160, 255)
-                };
-                let entity = format!("/world/{}_path/{:05}", p.name, p.segments);
-                batch.paths.push((entity, strip, color));
-                p.segments += 1;
-            }
-        }
-        if writer.send(batch) {
+        let block = std::mem::replace(
+            &mut self.block,
+            Block::with_capacity(self.width, self.instances),
+        );
+        if writer.send(block) {
             Ok(())
         } else {
             self.join_writer()
@@ -414,17 +344,15 @@ impl RerunRecorder {
     /// Wait for the writer thread; its error if it stopped on one.
     fn join_writer(&mut self) -> Result<()> {
         match self.writer.take() {
-            Some(w) => w
-                .join()
-                .with_context(|| format!("writing {}", self.path.display())),
+            Some(w) => {
+                self.extremes = w
+                    .join()
+                    .with_context(|| format!("writing {}", self.path.display()))?;
+                Ok(())
+            }
             None => Ok(()),
         }
     }
-}
-
-/// The buffered values, leaving room for the next batch.
-fn take<T>(v: &mut Vec<T>) -> Vec<T> {
-    std::mem::replace(v, Vec::with_capacity(BATCH))
 }
 
 /// Application id of every recording (and of its blueprint).
@@ -435,33 +363,10 @@ impl Sink for RerunRecorder {
         if !self.layout_sent {
             self.send_layout(Some(row))?;
         }
-        let mut full = false;
-        for s in &mut self.series {
-            if s.instance.is_none_or(|i| row.fresh[i]) {
-                s.times.push(row.time);
-                s.values.push(row.values[s.column]);
-                full |= s.times.len() >= BATCH;
-            }
-        }
-        for &c in &self.plotted {
-            let v = row.values[c];
-            if v.is_finite() {
-                let (lo, hi) = &mut self.extremes[c];
-                *lo = lo.min(v);
-                *hi = hi.max(v);
-            }
-        }
-        for p in &mut self.poses {
-            if row.fresh[p.instance] {
-                let v = |k: usize| p.columns[k].map_or(0.0, |c| row.values[c]);
-                let pos = [v(0) as f32, v(1) as f32, v(2) as f32];
-                p.times.push(row.time);
-                p.translations.push(pos);
-                p.quaternions.push(euler_to_quat(v(3), v(4), v(5)));
-                p.path.push(pos);
-            }
-        }
-        if full {
+        self.block.times.push(row.time);
+        self.block.values.extend_from_slice(row.values);
+        self.block.fresh.extend_from_slice(row.fresh);
+        if self.block.times.len() >= columns::BLOCK {
             self.flush()?;
         }
         Ok(())
@@ -483,8 +388,9 @@ impl Sink for RerunRecorder {
                 let (lo, hi) = p
                     .series
                     .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &c| {
-                        (a.min(self.extremes[c].0), b.max(self.extremes[c].1))
+                    .filter_map(|&c| self.extremes.get(c))
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), e| {
+                        (a.min(e.0), b.max(e.1))
                     });
                 (lo <= hi).then(|| blueprint::padded(lo, hi))
             })
@@ -495,6 +401,10 @@ impl Sink for RerunRecorder {
             rec.flush_blocking()
                 .with_context(|| format!("writing {}", self.path.display()))?;
             drop(rec);
+            self.file
+                .finish()
+                .map_err(anyhow::Error::msg)
+                .with_context(|| format!("writing {}", self.path.display()))?;
         }
         r
     }

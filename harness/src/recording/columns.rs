@@ -1,0 +1,259 @@
+//! The recording's writer thread: turns blocks of rows into Rerun chunks and writes them.
+//!
+//! The run's thread only copies each row into a [`Block`]; everything else (splitting rows
+//! into one column per series, the vehicle poses and paths, the plots' value ranges, building
+//! the chunks and encoding them) happens here, on a second core while the simulation runs.
+//! Chunks are built directly from the columns (`Float64` values wrapped as Rerun's `Scalars`,
+//! sequential row ids, a sorted `sim_time` column) and handed to the [`RrdFile`]: not through
+//! the recording stream's batcher and forwarding threads, whose only job for a ready chunk
+//! would be to pass it on.
+
+use super::file::RrdFile;
+use super::{euler_to_quat, MODEL_COLOR};
+use anyhow::{Context, Result};
+use rerun::external::arrow::array::{ArrayRef, Float64Array};
+use rerun::external::nohash_hasher::IntMap;
+use rerun::log::{Chunk, ChunkComponents, ChunkId, LogMsg, RowId, TimeColumn};
+use rerun::{EntityPath, RecordingStream, StoreId};
+use std::sync::Arc;
+
+/// Rows per chunk of a series (fewer at the end of a run and for slow instances).
+pub const BATCH: usize = 4096;
+
+/// Rows the run's thread collects before handing them over.
+pub const BLOCK: usize = 256;
+
+/// Rows as the master produced them: `times[r]`, `values[r * width ..][.. width]`,
+/// `fresh[r * instances ..][.. instances]`.
+#[derive(Default)]
+pub struct Block {
+    pub times: Vec<f64>,
+    pub values: Vec<f64>,
+    pub fresh: Vec<bool>,
+}
+
+impl Block {
+    pub fn with_capacity(width: usize, instances: usize) -> Self {
+        Self {
+            times: Vec::with_capacity(BLOCK),
+            values: Vec::with_capacity(BLOCK * width),
+            fresh: Vec::with_capacity(BLOCK * instances),
+        }
+    }
+}
+
+/// One scalar series: a recorded variable or a probe.
+pub struct Series {
+    pub entity: EntityPath,
+    pub column: usize,
+    /// `None` for probes (recorded every base step).
+    pub instance: Option<usize>,
+    pub times: Vec<i64>,
+    pub values: Vec<f64>,
+}
+
+/// A vehicle (or its reference model) drawn in the 3-D view.
+pub struct Pose {
+    pub instance: usize,
+    pub name: String,
+    /// A reference model (`*_model` outputs) rather than the vehicle itself.
+    pub model: bool,
+    /// Columns of x y z φ θ ψ; `None` reads as 0.
+    pub columns: [Option<usize>; 6],
+    pub times: Vec<i64>,
+    pub translations: Vec<[f32; 3]>,
+    pub quaternions: Vec<[f32; 4]>,
+    pub path: Vec<[f32; 3]>,
+    pub last_point: Option<[f32; 3]>,
+    pub segments: usize,
+}
+
+/// Everything the writer thread owns.
+pub struct Columns {
+    pub series: Vec<Series>,
+    pub poses: Vec<Pose>,
+    /// Columns that appear in a plot, and the smallest and largest finite value of every
+    /// column so far (only those are kept up to date).
+    pub plotted: Vec<usize>,
+    pub extremes: Vec<(f64, f64)>,
+    /// Values per row, instances per row.
+    pub width: usize,
+    pub instances: usize,
+    pub rec: RecordingStream,
+    pub file: RrdFile,
+    pub store: StoreId,
+}
+
+/// `sim_time` of a row, as Rerun's `TimeColumn::new_duration_secs` stores it.
+fn nanos(t: f64) -> i64 {
+    (1e9 * t).round() as i64
+}
+
+impl Columns {
+    /// Split `block` into the series and poses, writing chunks whenever a series is full.
+    pub fn absorb(&mut self, block: &Block) -> Result<()> {
+        let mut start = 0;
+        while start < block.times.len() {
+            // Rows up to the first one that fills a series.
+            let room = self
+                .series
+                .iter()
+                .map(|s| BATCH - s.times.len())
+                .min()
+                .unwrap_or(BATCH);
+            let end = block.times.len().min(start + room.max(1));
+            self.absorb_rows(block, start..end);
+            if self.series.iter().any(|s| s.times.len() >= BATCH) {
+                self.write()?;
+            }
+            start = end;
+        }
+        Ok(())
+    }
+
+    /// Rows `rows` of `block` into the columns: one pass per series over the rows, so each
+    /// series' column grows by a plain gather.
+    fn absorb_rows(&mut self, block: &Block, rows: std::ops::Range<usize>) {
+        let (w, k) = (self.width, self.instances);
+        let times: Vec<i64> = block.times[rows.clone()]
+            .iter()
+            .map(|&t| nanos(t))
+            .collect();
+        let values = &block.values[rows.start * w..rows.end * w];
+        let fresh = &block.fresh[rows.start * k..rows.end * k];
+        // Instances fresh at every one of these rows (those at the base rate).
+        let always: Vec<bool> = (0..k)
+            .map(|i| fresh.chunks_exact(k).all(|f| f[i]))
+            .collect();
+        for s in &mut self.series {
+            let c = s.column;
+            match s.instance {
+                Some(i) if !always[i] => {
+                    for (r, f) in fresh.chunks_exact(k).enumerate() {
+                        if f[i] {
+                            s.times.push(times[r]);
+                            s.values.push(values[r * w + c]);
+                        }
+                    }
+                }
+                _ => {
+                    s.times.extend_from_slice(&times);
+                    s.values.extend(values.chunks_exact(w).map(|row| row[c]));
+                }
+            }
+        }
+        for &c in &self.plotted {
+            let (lo, hi) = &mut self.extremes[c];
+            for v in values.chunks_exact(w).map(|row| row[c]) {
+                if v.is_finite() {
+                    *lo = lo.min(v);
+                    *hi = hi.max(v);
+                }
+            }
+        }
+        for p in &mut self.poses {
+            for (r, (row, f)) in values
+                .chunks_exact(w)
+                .zip(fresh.chunks_exact(k))
+                .enumerate()
+            {
+                if f[p.instance] {
+                    let v = |k: usize| p.columns[k].map_or(0.0, |c| row[c]);
+                    let pos = [v(0) as f32, v(1) as f32, v(2) as f32];
+                    p.times.push(times[r]);
+                    p.translations.push(pos);
+                    p.quaternions.push(euler_to_quat(v(3), v(4), v(5)));
+                    p.path.push(pos);
+                }
+            }
+        }
+    }
+
+    /// Write everything collected as chunks (and the path segments since the last call).
+    pub fn write(&mut self) -> Result<()> {
+        for s in &mut self.series {
+            if s.times.is_empty() {
+                continue;
+            }
+            let values: ArrayRef = Arc::new(Float64Array::from(take(&mut s.values)));
+            let column =
+                rerun::SerializedComponentBatch::new(values, rerun::Scalars::descriptor_scalars())
+                    .column_of_unit_batches()?;
+            let chunk = chunk(s.entity.clone(), take(&mut s.times), [column])?;
+            self.file
+                .append(&LogMsg::ArrowMsg(self.store.clone(), chunk.to_arrow_msg()?));
+        }
+        for p in &mut self.poses {
+            if p.times.is_empty() {
+                continue;
+            }
+            let n = p.times.len();
+            let columns = rerun::Transform3D::update_fields()
+                .with_many_translation(take(&mut p.translations))
+                .with_many_quaternion(
+                    take(&mut p.quaternions)
+                        .into_iter()
+                        .map(rerun::Quaternion::from_xyzw),
+                )
+                .columns(std::iter::repeat_n(1, n))?;
+            let entity = EntityPath::from(format!("/world/{}", p.name));
+            let chunk = chunk(entity, take(&mut p.times), columns)?;
+            self.file
+                .append(&LogMsg::ArrowMsg(self.store.clone(), chunk.to_arrow_msg()?));
+            let mut strip: Vec<[f32; 3]> = p.last_point.into_iter().collect();
+            strip.append(&mut p.path);
+            p.last_point = strip.last().copied();
+            if strip.len() >= 2 {
+                let color = if p.model {
+                    MODEL_COLOR
+                } else {
+                    rerun::Color::from_rgb(80, 160, 255)
+                };
+                self.rec.log_static(
+                    format!("/world/{}_path/{:05}", p.name, p.segments),
+                    &rerun::LineStrips3D::new([strip]).with_colors([color]),
+                )?;
+                p.segments += 1;
+            }
+        }
+        self.file.error().map_or(Ok(()), |e| {
+            Err(anyhow::Error::msg(e)).context("cannot write the recording")
+        })
+    }
+}
+
+/// A chunk of `entity` at `times` (sorted, in ns) with one value per row in each column.
+fn chunk(
+    entity: EntityPath,
+    times: Vec<i64>,
+    columns: impl IntoIterator<Item = rerun::SerializedComponentColumn>,
+) -> Result<Chunk> {
+    let id = ChunkId::new();
+    let row_ids: Vec<RowId> =
+        std::iter::successors(Some(RowId::from_tuid((*id).next())), |r| Some(r.next()))
+            .take(times.len())
+            .collect();
+    let time = TimeColumn::new(
+        Some(true),
+        rerun::Timeline::new_duration("sim_time"),
+        times.into(),
+    );
+    let components: ChunkComponents = columns
+        .into_iter()
+        .map(|c| (c.descriptor, c.list_array))
+        .collect();
+    let timelines: IntMap<_, _> = [(*time.timeline().name(), time)].into_iter().collect();
+    Ok(Chunk::new(
+        id,
+        entity,
+        Some(true),
+        RowId::arrow_from_slice(&row_ids),
+        timelines,
+        components,
+    )?)
+}
+
+/// The buffered values, leaving room for the next chunk.
+fn take<T>(v: &mut Vec<T>) -> Vec<T> {
+    std::mem::replace(v, Vec::with_capacity(BATCH))
+}

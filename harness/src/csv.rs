@@ -7,20 +7,71 @@
 //! Formatting is most of a CSV row's cost, so it is done with `ryu` (the same shortest digits
 //! as `std`, faster; see [`fmt_f64`] for where they differ) and skipped for a column whose
 //! value has not changed since the previous row (held inputs, slow instances): its text is
-//! copied instead.
+//! copied instead. And it is done on a thread of its own (`csv-writer`): the run's thread
+//! only copies each row's numbers into a block of [`BLOCK`] rows, so on a machine with a
+//! second core the file is written while the simulation goes on.
 
 use crate::master::{Layout, Row, Sink};
 use anyhow::{Context, Result};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::mpsc::{sync_channel, SyncSender};
+use std::thread::JoinHandle;
 
-/// Writes rows as they come; flushed on finish (also after a failed run).
+/// Rows handed to the writer thread at a time.
+const BLOCK: usize = 256;
+
+/// Blocks waiting for the writer thread before [`Sink::row`] waits for it (bounds memory).
+const QUEUED: usize = 64;
+
+/// Writes rows as they come (on its thread); flushed on finish (also after a failed run).
 pub struct CsvWriter {
-    out: Option<std::io::BufWriter<std::fs::File>>,
+    /// The writer thread and the queue to it (`None` once finished).
+    writer: Option<(SyncSender<Rows>, JoinHandle<Result<()>>)>,
     path: PathBuf,
-    line: String,
+    /// Rows not yet handed over.
+    rows: Rows,
+}
+
+/// Rows as the master produced them: `times[r]`, `values[r * width ..][.. width]`.
+#[derive(Default)]
+struct Rows {
+    times: Vec<f64>,
+    values: Vec<f64>,
+}
+
+/// The writer thread's state: the file and what formatting the next row can reuse.
+struct Lines {
+    out: std::fs::File,
+    text: String,
     /// Per value column: the previous row's value and its text.
     previous: Vec<Formatted>,
+}
+
+impl Lines {
+    /// Format `rows` (`width` values each) and write them.
+    fn write(&mut self, rows: &Rows, width: usize) -> std::io::Result<()> {
+        let text = &mut self.text;
+        text.clear();
+        for (r, &t) in rows.times.iter().enumerate() {
+            let values = &rows.values[r * width..][..width];
+            fmt_f64(t, text);
+            if self.previous.len() != width {
+                self.previous = values.iter().map(|&v| Formatted::new(v)).collect();
+            }
+            for (&v, previous) in values.iter().zip(&mut self.previous) {
+                text.push(',');
+                if v.to_bits() != previous.bits {
+                    previous.bits = v.to_bits();
+                    previous.text.clear();
+                    fmt_f64(v, &mut previous.text);
+                }
+                text.push_str(&previous.text);
+            }
+            text.push('\n');
+        }
+        self.out.write_all(text.as_bytes())
+    }
 }
 
 /// A number and the text [`fmt_f64`] gives it.
@@ -118,11 +169,10 @@ pub(crate) fn field(name: &str) -> std::borrow::Cow<'_, str> {
 }
 
 impl CsvWriter {
-    /// Create `path` and write the header.
+    /// Create `path`, write the header and start the writer thread.
     pub fn create(path: &Path, layout: &Layout) -> Result<Self> {
-        let f = std::fs::File::create(path)
+        let mut out = std::fs::File::create(path)
             .with_context(|| format!("cannot create CSV file {}", path.display()))?;
-        let mut out = std::io::BufWriter::new(f);
         let mut header = String::from("time");
         for c in 0..layout.channels.len() {
             header.push(',');
@@ -132,47 +182,89 @@ impl CsvWriter {
             header.push(',');
             header.push_str(&field(p));
         }
-        writeln!(out, "{header}")?;
-        Ok(Self {
-            out: Some(out),
-            path: path.to_path_buf(),
-            line: String::new(),
+        header.push('\n');
+        out.write_all(header.as_bytes())
+            .with_context(|| format!("writing {}", path.display()))?;
+        let width = layout.channels.len() + layout.probes.len();
+        let mut lines = Lines {
+            out,
+            text: String::new(),
             previous: Vec::new(),
+        };
+        let (queue, blocks) = sync_channel::<Rows>(QUEUED);
+        let shown = path.display().to_string();
+        let thread = std::thread::Builder::new()
+            .name("csv-writer".into())
+            .spawn(move || {
+                blocks
+                    .into_iter()
+                    .try_for_each(|rows| lines.write(&rows, width))
+                    .with_context(|| format!("writing {shown}"))
+            })
+            .context("cannot start the CSV writer thread")?;
+        Ok(Self {
+            writer: Some((queue, thread)),
+            path: path.to_path_buf(),
+            rows: Rows::default(),
+        })
+    }
+
+    /// Hand the buffered rows to the writer thread; its error if it has stopped on one.
+    fn flush(&mut self) -> Result<()> {
+        let Some((queue, _)) = self.writer.as_ref() else {
+            return Ok(());
+        };
+        if queue.send(std::mem::take(&mut self.rows)).is_ok() {
+            return Ok(());
+        }
+        self.join()
+    }
+
+    /// Wait until everything handed over is written.
+    fn join(&mut self) -> Result<()> {
+        let Some((queue, thread)) = self.writer.take() else {
+            return Ok(());
+        };
+        drop(queue);
+        thread.join().unwrap_or_else(|_| {
+            Err(anyhow::anyhow!(
+                "the writer thread of {} panicked",
+                self.path.display()
+            ))
         })
     }
 }
 
 impl Sink for CsvWriter {
     fn row(&mut self, row: &Row) -> Result<()> {
-        let Some(out) = self.out.as_mut() else {
+        if self.writer.is_none() {
             return Ok(());
-        };
-        let line = &mut self.line;
-        line.clear();
-        fmt_f64(row.time, line);
-        if self.previous.len() != row.values.len() {
-            self.previous = row.values.iter().map(|&v| Formatted::new(v)).collect();
         }
-        for (&v, previous) in row.values.iter().zip(&mut self.previous) {
-            line.push(',');
-            if v.to_bits() != previous.bits {
-                previous.bits = v.to_bits();
-                previous.text.clear();
-                fmt_f64(v, &mut previous.text);
-            }
-            line.push_str(&previous.text);
+        if self.rows.times.is_empty() {
+            self.rows.times.reserve(BLOCK);
+            self.rows.values.reserve(BLOCK * row.values.len());
         }
-        line.push('\n');
-        out.write_all(line.as_bytes())
-            .with_context(|| format!("writing {}", self.path.display()))
+        self.rows.times.push(row.time);
+        self.rows.values.extend_from_slice(row.values);
+        if self.rows.times.len() >= BLOCK {
+            self.flush()?;
+        }
+        Ok(())
     }
 
     fn finish(&mut self) -> Result<()> {
-        if let Some(mut out) = self.out.take() {
-            out.flush()
-                .with_context(|| format!("writing {}", self.path.display()))?;
-        }
-        Ok(())
+        let r = if self.rows.times.is_empty() {
+            Ok(())
+        } else {
+            self.flush()
+        };
+        r.and(self.join())
+    }
+}
+
+impl Drop for CsvWriter {
+    fn drop(&mut self) {
+        let _ = self.finish();
     }
 }
 

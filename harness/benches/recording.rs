@@ -4,8 +4,11 @@
 //! The main job (`scenarios/dive_mfc.toml`: AuvPlant + ModelFollowingAutopilot, 200 s at
 //! 100 Hz; every plant input and output, every autopilot output, 5 probes) run to its end without sinks, with the `.rrd` only, with the
 //! `.csv` only and with both; each the median of 7 runs, wall time from before the sinks are
-//! created to after they have finished (the `.rrd` footer written). The recording's cost is the
-//! difference to the run without sinks.
+//! created to after they have finished (the `.rrd` footer written), and the CPU time of the
+//! whole process over the same span (all threads: the writers run beside the simulation, so on
+//! a machine with a second core the wall grows less than the CPU). The recording's cost is the
+//! difference to the run without sinks. Cases are run round-robin, so a burst of load from
+//! elsewhere hits all of them alike.
 
 use auv_harness::csv::CsvWriter;
 use auv_harness::master::{Master, Sink};
@@ -23,6 +26,15 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// User + system CPU time of this process so far [s], all threads.
+fn cpu_time() -> f64 {
+    // SAFETY: getrusage only writes the struct it is given.
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) };
+    let s = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    s(u.ru_utime) + s(u.ru_stime)
+}
+
 fn main() {
     let file = std::env::args()
         .skip(1)
@@ -32,11 +44,11 @@ fn main() {
     let dir = tempfile::tempdir().unwrap();
     let rrd = dir.path().join("bench.rrd");
     let csv = dir.path().join("bench.csv");
-    let run = |rrd: Option<&Path>, csv: Option<&Path>| -> f64 {
+    let run = |rrd: Option<&Path>, csv: Option<&Path>| -> (f64, f64) {
         let mut m = Master::from_scenario(&sc, &ensure_project_fmu, None).expect("master");
         let layout = m.layout().clone();
         let plots = plots::resolve(&sc, &layout).expect("plots");
-        let t = Instant::now();
+        let (t, cpu) = (Instant::now(), cpu_time());
         let mut rec = rrd.map(|p| RerunRecorder::create(p, &layout, &plots).unwrap());
         let mut out = csv.map(|p| CsvWriter::create(p, &layout).unwrap());
         let mut sinks: Vec<&mut dyn Sink> = Vec::new();
@@ -50,7 +62,7 @@ fn main() {
         drop(sinks);
         drop(rec);
         drop(out);
-        t.elapsed().as_secs_f64()
+        (t.elapsed().as_secs_f64(), cpu_time() - cpu)
     };
     let cases: [(&str, Option<&Path>, Option<&Path>); 4] = [
         ("no recording", None, None),
@@ -58,19 +70,30 @@ fn main() {
         (".csv", None, Some(&csv)),
         (".rrd + .csv", Some(&rrd), Some(&csv)),
     ];
-    let mut base = None;
+    let mut times: Vec<(Vec<f64>, Vec<f64>)> = vec![Default::default(); cases.len()];
+    for _ in 0..RUNS {
+        for (k, (_, r, c)) in cases.iter().enumerate() {
+            let (wall, cpu) = run(*r, *c);
+            times[k].0.push(wall);
+            times[k].1.push(cpu);
+        }
+    }
     println!("{file}: median of {RUNS} runs");
-    for (what, r, c) in cases {
-        let t = median((0..RUNS).map(|_| run(r, c)).collect());
-        let sim = *base.get_or_insert(t);
+    let (mut base_wall, mut base_cpu) = (None, None);
+    for ((what, r, c), (walls, cpus)) in cases.into_iter().zip(times) {
+        let (t, cpu) = (median(walls), median(cpus));
+        let sim = *base_wall.get_or_insert(t);
+        let sim_cpu = *base_cpu.get_or_insert(cpu);
         let size = |p: Option<&Path>| {
             p.and_then(|p| std::fs::metadata(p).ok())
                 .map_or(0, |m| m.len())
         };
         println!(
-            "{what:>14}: {t:.3} s wall; recording costs {:.3} s = {:.2}x the simulation ({} bytes)",
+            "{what:>14}: {t:.4} s wall, {cpu:.4} s CPU; recording costs {:.4} s wall = {:.2}x \
+             the simulation, {:.4} s CPU ({} bytes)",
             t - sim,
             (t - sim) / sim,
+            cpu - sim_cpu,
             size(r) + size(c)
         );
     }

@@ -11,7 +11,7 @@
 use super::file::RrdFile;
 use super::{euler_to_quat, MODEL_COLOR};
 use anyhow::{Context, Result};
-use rerun::external::arrow::array::{ArrayRef, Float64Array};
+use rerun::external::arrow::array::{ArrayRef, FixedSizeBinaryArray, Float64Array};
 use rerun::external::nohash_hasher::IntMap;
 use rerun::log::{Chunk, ChunkComponents, ChunkId, LogMsg, RowId, TimeColumn};
 use rerun::{EntityPath, RecordingStream, StoreId};
@@ -229,10 +229,7 @@ fn chunk(
     columns: impl IntoIterator<Item = rerun::SerializedComponentColumn>,
 ) -> Result<Chunk> {
     let id = ChunkId::new();
-    let row_ids: Vec<RowId> =
-        std::iter::successors(Some(RowId::from_tuid((*id).next())), |r| Some(r.next()))
-            .take(times.len())
-            .collect();
+    let row_ids = row_ids(RowId::from_tuid((*id).next()), times.len());
     let time = TimeColumn::new(
         Some(true),
         rerun::Timeline::new_duration("sim_time"),
@@ -247,13 +244,47 @@ fn chunk(
         id,
         entity,
         Some(true),
-        RowId::arrow_from_slice(&row_ids),
+        row_ids,
         timelines,
         components,
     )?)
 }
 
+/// `n` sequential row ids from `first` (as `RowId::next` counts), written straight as the
+/// column's bytes: a `RowId` is its big-endian `u128`. (Rerun's own conversion pushes them one
+/// by one through a generic builder, which cost more than the chunk's encoding.)
+fn row_ids(first: RowId, n: usize) -> FixedSizeBinaryArray {
+    let first = first.as_u128();
+    let (nanos, inc) = (first >> 64, first as u64);
+    let mut bytes = Vec::with_capacity(16 * n);
+    for k in 0..n as u64 {
+        let id = nanos << 64 | u128::from(inc.wrapping_add(k));
+        bytes.extend_from_slice(&id.to_be_bytes());
+    }
+    FixedSizeBinaryArray::new(16, bytes.into(), None)
+}
+
 /// The buffered values, leaving room for the next chunk.
 fn take<T>(v: &mut Vec<T>) -> Vec<T> {
     std::mem::replace(v, Vec::with_capacity(BATCH))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn row_ids_are_those_rerun_counts() {
+        let first = RowId::from_tuid((*ChunkId::new()).next());
+        let ours = row_ids(first, 5);
+        let theirs: Vec<RowId> = std::iter::successors(Some(first), |r| Some(r.next()))
+            .take(5)
+            .collect();
+        assert_eq!(ours, RowId::arrow_from_slice(&theirs));
+        let wrapping = RowId::from_u128(7 << 64 | u128::from(u64::MAX));
+        assert_eq!(
+            row_ids(wrapping, 2),
+            RowId::arrow_from_slice(&[wrapping, wrapping.next()])
+        );
+    }
 }

@@ -41,53 +41,53 @@ struct Rows {
 }
 
 /// The writer thread's state: the file and what formatting the next row can reuse.
+///
+/// `text` starts with the previous row's line (already written, `kept` bytes), where value
+/// `c` is `text[spans[c].0..spans[c].1]`: a value that has not changed is copied from there,
+/// so every value is copied once.
 struct Lines {
     out: std::fs::File,
     text: String,
-    /// Per value column: the previous row's value and its text.
-    previous: Vec<Formatted>,
+    kept: usize,
+    spans: Vec<(usize, usize)>,
+    bits: Vec<u64>,
 }
 
 impl Lines {
     /// Format `rows` (`width` values each) and write them.
     fn write(&mut self, rows: &Rows, width: usize) -> std::io::Result<()> {
         let text = &mut self.text;
-        text.clear();
+        let mut last_line = 0;
         for (r, &t) in rows.times.iter().enumerate() {
             let values = &rows.values[r * width..][..width];
+            last_line = text.len();
             fmt_f64(t, text);
-            if self.previous.len() != width {
-                self.previous = values.iter().map(|&v| Formatted::new(v)).collect();
+            let first = self.spans.len() != width;
+            if first {
+                self.spans = vec![(0, 0); width];
+                self.bits = vec![0; width];
             }
-            for (&v, previous) in values.iter().zip(&mut self.previous) {
+            for ((&v, span), bits) in values.iter().zip(&mut self.spans).zip(&mut self.bits) {
                 text.push(',');
-                if v.to_bits() != previous.bits {
-                    previous.bits = v.to_bits();
-                    previous.text.clear();
-                    fmt_f64(v, &mut previous.text);
+                let start = text.len();
+                if !first && v.to_bits() == *bits {
+                    text.extend_from_within(span.0..span.1);
+                } else {
+                    fmt_f64(v, text);
+                    *bits = v.to_bits();
                 }
-                text.push_str(&previous.text);
+                *span = (start, text.len());
             }
             text.push('\n');
         }
-        self.out.write_all(text.as_bytes())
-    }
-}
-
-/// A number and the text [`fmt_f64`] gives it.
-struct Formatted {
-    bits: u64,
-    text: String,
-}
-
-impl Formatted {
-    fn new(x: f64) -> Self {
-        let mut text = String::new();
-        fmt_f64(x, &mut text);
-        Self {
-            bits: x.to_bits(),
-            text,
+        self.out.write_all(&text.as_bytes()[self.kept..])?;
+        // Keep only the last line, for the next block's unchanged values.
+        text.drain(..last_line);
+        self.kept = text.len();
+        for span in &mut self.spans {
+            *span = (span.0 - last_line, span.1 - last_line);
         }
+        Ok(())
     }
 }
 
@@ -189,7 +189,9 @@ impl CsvWriter {
         let mut lines = Lines {
             out,
             text: String::new(),
-            previous: Vec::new(),
+            kept: 0,
+            spans: Vec::new(),
+            bits: Vec::new(),
         };
         let (queue, blocks) = sync_channel::<Rows>(QUEUED);
         let shown = path.display().to_string();

@@ -262,6 +262,9 @@ impl RerunRecorder {
             };
             rec.log_static(format!("/world/{}/hull", p.name), &hull)?;
         }
+        // Encode the static data now, beside the run, not all at the end when `finish` flushes.
+        rec.flush_async()
+            .with_context(|| format!("writing {}", path.display()))?;
         let entities = series.iter().map(|s| s.entity.to_string()).collect();
         let eye = poses
             .iter()

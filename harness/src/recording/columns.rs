@@ -216,6 +216,10 @@ impl Columns {
                 p.segments += 1;
             }
         }
+        // Have the stream encode the segments now rather than when the run ends.
+        self.rec
+            .flush_async()
+            .context("cannot write the recording")?;
         self.file.error().map_or(Ok(()), |e| {
             Err(anyhow::Error::msg(e)).context("cannot write the recording")
         })

@@ -2,8 +2,9 @@
 //! it and writes it straight to the file.
 //!
 //! Rerun's own `FileSink` hands every message to a thread of its own and LZ4-compresses it
-//! there; for a recording of plain `f64` series that compression was a quarter of a whole
-//! `dive_mfc` run with both outputs. This sink writes uncompressed and without the extra thread.
+//! there; for a recording of plain `f64` series that thread was 28 % of the CPU of a whole
+//! `dive_mfc` run with both outputs (the compression 11 %; `perf record -F 4000 -g`). This sink
+//! writes uncompressed and without the extra thread.
 //! The file is larger for it (a 200 s `dive_mfc`: 47.0 MB instead of 25.4 MB); the viewer and
 //! `rerun rrd verify` read either, the stream header says which.
 

@@ -284,3 +284,32 @@ def test_ctrl_c_stops_a_local_sweep_within_a_dive_and_raises_keyboard_interrupt(
     took = float(words[1]) - sent
     assert took < 5.0, f"sweep() raised {took:.3f} s after SIGINT"
     assert float(words[3]) < 0.1, f"{words[3]} s of CPU in the 0.5 s after sweep() raised"
+
+
+# A child that runs dive_mfc and depth_lqg_disturbance (ModelFollowingAutopilot, LqgAutopilot,
+# HeadingAutopilot: the FMUs with a design library) once to warm up, then three more times, and
+# prints its thread count after each round.
+REPEATED_RUNS = """
+import os, sys
+import auv_cosim
+
+for k in range(4):
+    for name in ("dive_mfc", "depth_lqg_disturbance"):
+        auv_cosim.run(os.path.join(sys.argv[1], "scenarios", name + ".toml"), stop_time=1.0)
+    print(len(os.listdir("/proc/self/task")), flush=True)
+"""
+
+
+def test_repeated_runs_leave_no_threads_behind():
+    """Each run loads its FMUs afresh (a new temporary copy, so a new copy of every library in
+    them). A library that starts a thread pool of its own (faer's rayon pool, once) left its
+    threads parked in the process after the FMU was freed: two per FMU per run, thousands over
+    a campaign of run() calls."""
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", REPEATED_RUNS, str(ROOT)], cwd=ROOT,
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    counts = [int(x) for x in out.stdout.split()]
+    assert len(counts) == 4, out.stdout
+    assert counts[1:] == [counts[0]] * 3, f"threads after each round of runs: {counts}"

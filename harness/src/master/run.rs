@@ -52,10 +52,9 @@ impl Master {
         self.initialize()?;
         let mut next_event = 0;
         let mut fresh = vec![false; self.insts.len()];
-        let needed = self.needed_columns(sinks);
-        let reads = self.reads_of(&needed);
-        let mut row = vec![f64::NAN; needed.len()];
-        let wanted: Vec<usize> = (0..needed.len()).filter(|&c| needed[c]).collect();
+        let wanted = self.wanted_columns(sinks);
+        let reads = self.reads_of(&wanted);
+        let mut row = vec![f64::NAN; self.channel_slots.len() + self.probes.len()];
         let last = self.grid.last();
         for n in 0..=last {
             let t = self.grid.time(n);
@@ -153,27 +152,33 @@ impl Master {
         bail!("the initialization exchange did not settle in {INIT_PASSES} passes{why}")
     }
 
-    /// Per column (channels then probes): does some sink read it?
-    fn needed_columns(&self, sinks: &[&mut dyn Sink]) -> Vec<bool> {
-        let mut needed = vec![false; self.channel_slots.len() + self.probes.len()];
+    /// The columns (channels then probes) some sink reads, ascending.
+    fn wanted_columns(&self, sinks: &[&mut dyn Sink]) -> Vec<usize> {
+        let all = self.channel_slots.len() + self.probes.len();
+        let mut wanted = Vec::new();
         for s in sinks {
             match s.columns() {
-                Columns::All => needed.fill(true),
-                Columns::Only(cs) => cs.into_iter().for_each(|c| needed[c] = true),
+                Columns::All => return (0..all).collect(),
+                Columns::Only(cs) => wanted.extend(cs),
             }
         }
-        needed
+        wanted.sort_unstable();
+        wanted.dedup();
+        wanted
     }
 
-    /// Per instance, the recorded or probed variables the `needed` columns are made of.
-    fn reads_of(&self, needed: &[bool]) -> Vec<Transfer> {
+    /// Per instance, the recorded or probed variables the `wanted` columns are made of.
+    fn reads_of(&self, wanted: &[usize]) -> Vec<Transfer> {
         let nc = self.channel_slots.len();
         let mut slots = vec![false; self.store.len()];
-        for (&s, _) in self.channel_slots.iter().zip(needed).filter(|(_, n)| **n) {
-            slots[s] = true;
-        }
-        for (p, _) in self.probes.iter().zip(&needed[nc..]).filter(|(_, n)| **n) {
-            p.terms.iter().for_each(|&(_, s)| slots[s] = true);
+        for &c in wanted {
+            match c.checked_sub(nc) {
+                None => slots[self.channel_slots[c]] = true,
+                Some(p) => self.probes[p]
+                    .terms
+                    .iter()
+                    .for_each(|&(_, s)| slots[s] = true),
+            }
         }
         self.insts
             .iter()

@@ -180,7 +180,7 @@ struct Cached {
 
 /// The FMU crates of the workspace at `root`, from `cache` when nothing `cargo metadata`'s
 /// answer depends on has changed since it was written, else from `cargo` (and the cache is
-/// rewritten; a cache that cannot be written only costs the next command the 20–30 ms).
+/// rewritten).
 pub fn crates_of(root: &Path, cargo: &str, cache: &Path) -> Result<Vec<FmuCrate>> {
     if let Ok(text) = std::fs::read(cache) {
         if let Ok(c) = serde_json::from_slice::<Cached>(&text) {
@@ -198,20 +198,24 @@ pub fn crates_of(root: &Path, cargo: &str, cache: &Path) -> Result<Vec<FmuCrate>
         fingerprint: Fingerprint::of(files),
         crates,
     };
+    // A cache that cannot be written only costs the next command the cargo call.
+    let _ = write_cache(cache, &fresh);
+    Ok(fresh.crates)
+}
+
+/// Write `cached` to `cache` through a file of this process's own, renamed into place, so a
+/// concurrent command reads the old answer or the new one, never half of one.
+fn write_cache(cache: &Path, cached: &Cached) -> std::io::Result<()> {
+    if let Some(dir) = cache.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
     let tmp = cache.with_extension(format!("json.part-{}", std::process::id()));
-    let written = cache
-        .parent()
-        .map(std::fs::create_dir_all)
-        .transpose()
-        .is_ok()
-        && serde_json::to_vec(&fresh)
-            .ok()
-            .is_some_and(|bytes| std::fs::write(&tmp, bytes).is_ok())
-        && std::fs::rename(&tmp, cache).is_ok();
-    if !written {
+    let written = std::fs::write(&tmp, serde_json::to_vec(cached)?)
+        .and_then(|()| std::fs::rename(&tmp, cache));
+    if written.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    Ok(fresh.crates)
+    written
 }
 
 /// The FMU crates and the manifest of every workspace member, from `cargo metadata`.

@@ -228,31 +228,26 @@ impl Model for AuvPlant {
             };
             let next = self.rk4(&x, &xdot, &u, dt);
             let reached = t + k as f64 * dt;
-            let stop = |me: &mut Self, store: &mut Store| {
-                me.publish(store, &x);
-                me.write_derivatives(store, &xdot, &u);
+            let failure = if let Some(i) = next.iter().position(|v| !v.is_finite()) {
+                Some(format!(
+                    "state {} became non-finite at t = {}",
+                    VARIABLES[U as usize + i].name,
+                    reached + dt
+                ))
+            } else if next[ix::THETA].abs() >= PITCH_LIMIT {
+                Some(format!(
+                    "pitch reached {:.1}° (Euler singularity at ±90°) at t = {}",
+                    next[ix::THETA].to_degrees(),
+                    reached + dt
+                ))
+            } else {
+                None
             };
-            if let Some(i) = next.iter().position(|v| !v.is_finite()) {
-                stop(self, store);
-                return Ok(Step::Discard {
-                    reached,
-                    reason: format!(
-                        "state {} became non-finite at t = {}",
-                        VARIABLES[U as usize + i].name,
-                        reached + dt
-                    ),
-                });
-            }
-            if next[ix::THETA].abs() >= PITCH_LIMIT {
-                stop(self, store);
-                return Ok(Step::Discard {
-                    reached,
-                    reason: format!(
-                        "pitch reached {:.1}° (Euler singularity at ±90°) at t = {}",
-                        next[ix::THETA].to_degrees(),
-                        reached + dt
-                    ),
-                });
+            if let Some(reason) = failure {
+                // Stop at the last good sub-step, with its derivatives.
+                self.publish(store, &x);
+                self.write_derivatives(store, &xdot, &u);
+                return Ok(Step::Discard { reached, reason });
             }
             x = next;
         }

@@ -7,37 +7,19 @@
 //! Formatting is most of a CSV row's cost, so it is done with `ryu` (the same shortest digits
 //! as `std`, faster; see [`fmt_f64`] for where they differ) and skipped for a column whose
 //! value has not changed since the previous row (held inputs, slow instances): its text is
-//! copied instead. And it is done on a thread of its own (`csv-writer`): the run's thread
-//! only copies each row's numbers into a block of [`BLOCK`] rows, so on a machine with a
-//! second core the file is written while the simulation goes on.
+//! copied instead. And it is done on a thread of its own (`csv-writer`, see [`crate::blocks`]),
+//! so on a machine with a second core the file is written while the simulation goes on.
 
+use crate::blocks::{Block, BlockWriter};
 use crate::master::{Layout, Row, Sink};
 use anyhow::{Context, Result};
 use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::sync::mpsc::{sync_channel, SyncSender};
-use std::thread::JoinHandle;
-
-/// Rows handed to the writer thread at a time.
-const BLOCK: usize = 256;
-
-/// Blocks waiting for the writer thread before [`Sink::row`] waits for it (bounds memory).
-const QUEUED: usize = 64;
+use std::path::Path;
 
 /// Writes rows as they come (on its thread); flushed on finish (also after a failed run).
 pub struct CsvWriter {
-    /// The writer thread and the queue to it (`None` once finished).
-    writer: Option<(SyncSender<Rows>, JoinHandle<Result<()>>)>,
-    path: PathBuf,
-    /// Rows not yet handed over.
-    rows: Rows,
-}
-
-/// Rows as the master produced them: `times[r]`, `values[r * width ..][.. width]`.
-#[derive(Default)]
-struct Rows {
-    times: Vec<f64>,
-    values: Vec<f64>,
+    /// The writer thread (`None` once finished).
+    writer: Option<BlockWriter<()>>,
 }
 
 /// The writer thread's state: the file and what formatting the next row can reuse.
@@ -55,7 +37,7 @@ struct Lines {
 
 impl Lines {
     /// Format `rows` (`width` values each) and write them.
-    fn write(&mut self, rows: &Rows, width: usize) -> std::io::Result<()> {
+    fn write(&mut self, rows: &Block, width: usize) -> std::io::Result<()> {
         let text = &mut self.text;
         let mut last_line = 0;
         for (r, &t) in rows.times.iter().enumerate() {
@@ -193,74 +175,37 @@ impl CsvWriter {
             spans: Vec::new(),
             bits: Vec::new(),
         };
-        let (queue, blocks) = sync_channel::<Rows>(QUEUED);
         let shown = path.display().to_string();
-        let thread = std::thread::Builder::new()
-            .name("csv-writer".into())
-            .spawn(move || {
+        let writer =
+            BlockWriter::spawn("csv-writer", width, layout.instances.len(), move |blocks| {
                 blocks
                     .into_iter()
                     .try_for_each(|rows| lines.write(&rows, width))
                     .with_context(|| format!("writing {shown}"))
-            })
-            .context("cannot start the CSV writer thread")?;
+            })?;
         Ok(Self {
-            writer: Some((queue, thread)),
-            path: path.to_path_buf(),
-            rows: Rows::default(),
+            writer: Some(writer),
         })
     }
 
-    /// Hand the buffered rows to the writer thread; its error if it has stopped on one.
-    fn flush(&mut self) -> Result<()> {
-        let Some((queue, _)) = self.writer.as_ref() else {
-            return Ok(());
-        };
-        if queue.send(std::mem::take(&mut self.rows)).is_ok() {
-            return Ok(());
-        }
-        self.join()
-    }
-
-    /// Wait until everything handed over is written.
+    /// Wait until everything handed over is written; the writer's error if it stopped on one.
     fn join(&mut self) -> Result<()> {
-        let Some((queue, thread)) = self.writer.take() else {
-            return Ok(());
-        };
-        drop(queue);
-        thread.join().unwrap_or_else(|_| {
-            Err(anyhow::anyhow!(
-                "the writer thread of {} panicked",
-                self.path.display()
-            ))
-        })
+        // The thread's errors say "writing <path>" already.
+        self.writer.take().map_or(Ok(()), BlockWriter::finish)
     }
 }
 
 impl Sink for CsvWriter {
     fn row(&mut self, row: &Row) -> Result<()> {
-        if self.writer.is_none() {
-            return Ok(());
-        }
-        if self.rows.times.is_empty() {
-            self.rows.times.reserve(BLOCK);
-            self.rows.values.reserve(BLOCK * row.values.len());
-        }
-        self.rows.times.push(row.time);
-        self.rows.values.extend_from_slice(row.values);
-        if self.rows.times.len() >= BLOCK {
-            self.flush()?;
+        // A writer that stopped on an error: that error ends the run.
+        if self.writer.as_mut().is_some_and(|w| !w.push(row)) {
+            return self.join();
         }
         Ok(())
     }
 
     fn finish(&mut self) -> Result<()> {
-        let r = if self.rows.times.is_empty() {
-            Ok(())
-        } else {
-            self.flush()
-        };
-        r.and(self.join())
+        self.join()
     }
 }
 

@@ -10,6 +10,7 @@
 //! it; everything else (scenarios, the master, CSV, metrics, SSP) builds without it, which is
 //! what the Python extension `auv_cosim` links.
 
+mod blocks;
 #[cfg(feature = "rerun")]
 pub mod cli;
 pub mod csv;

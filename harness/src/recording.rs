@@ -17,9 +17,8 @@
 //! The embedded blueprint ([`blueprint`]) opens on the 3-D view, following the vehicle, beside
 //! the scenario's [`Plot`]s (or [`plots::defaults`]).
 //!
-//! Each row is copied into a [`Block`] and handed, [`columns::BLOCK`] rows at a time, to the
-//! writer thread ([`columns`]), which builds the chunks ([`columns::BATCH`] rows per series)
-//! and writes them; the run waits for it only when [`QUEUED`] blocks are behind.
+//! Each row is handed in blocks ([`crate::blocks`]) to the writer thread (`rrd-writer`,
+//! [`columns`]), which builds the chunks ([`columns::BATCH`] rows per series) and writes them.
 //! [`Sink::finish`] — called by the master on success and on failure — sends what is
 //! buffered, waits for the writer, drops the stream and writes the file's footer ([`file`]);
 //! `Drop` does the same if a panic unwinds past us.
@@ -36,10 +35,8 @@ mod columns;
 pub mod ensemble;
 mod file;
 
-use columns::{Block, Columns, Pose, Series};
-
-/// Blocks waiting for the writer thread before [`Sink::row`] waits for it (bounds memory).
-const QUEUED: usize = 64;
+use crate::blocks::BlockWriter;
+use columns::{Columns, Pose, Series};
 
 /// Hull of the NPS AUV II: 5.3 m long, 0.53 m in diameter.
 const HULL_HALF_SIZES: [f32; 3] = [2.65, 0.265, 0.265];
@@ -61,12 +58,8 @@ const PALETTE: [[u8; 3]; 6] = [
 pub struct RerunRecorder {
     rec: Option<RecordingStream>,
     file: file::RrdFile,
-    /// The writer thread and the queue to it (`None` once finished).
-    writer: Option<Writer>,
-    /// Rows not yet handed to the writer.
-    block: Block,
-    width: usize,
-    instances: usize,
+    /// The writer thread, which returns the value ranges (`None` once finished).
+    writer: Option<BlockWriter<Vec<(f64, f64)>>>,
     path: PathBuf,
     /// The vehicle the 3-D view follows: its name and the columns of x y z ψ.
     eye: Option<(String, [Option<usize>; 4])>,
@@ -78,43 +71,6 @@ pub struct RerunRecorder {
     extremes: Vec<(f64, f64)>,
     time_range: (f64, f64),
     layout_sent: bool,
-}
-
-/// The writer thread: absorbs every [`Block`] it receives, stops at the first error, and at
-/// the end writes what is left and returns the value ranges.
-struct Writer {
-    queue: std::sync::mpsc::SyncSender<Block>,
-    thread: std::thread::JoinHandle<Result<Vec<(f64, f64)>>>,
-}
-
-impl Writer {
-    fn spawn(mut columns: Columns) -> Result<Self> {
-        let (queue, blocks) = std::sync::mpsc::sync_channel::<Block>(QUEUED);
-        let thread = std::thread::Builder::new()
-            .name("rrd-writer".into())
-            .spawn(move || {
-                for b in blocks {
-                    columns.absorb(&b)?;
-                }
-                columns.write()?;
-                Ok(columns.extremes)
-            })
-            .context("cannot start the recording's writer thread")?;
-        Ok(Self { queue, thread })
-    }
-
-    /// Queue `block`; `false` when the writer has stopped (its error comes from [`Writer::join`]).
-    fn send(&self, block: Block) -> bool {
-        self.queue.send(block).is_ok()
-    }
-
-    /// Wait until everything queued is written; the value ranges.
-    fn join(self) -> Result<Vec<(f64, f64)>> {
-        drop(self.queue);
-        self.thread
-            .join()
-            .unwrap_or_else(|_| Err(anyhow::anyhow!("the recording's writer thread panicked")))
-    }
 }
 
 /// Path-friendly name of a unit group.
@@ -276,7 +232,7 @@ impl RerunRecorder {
         let t_end = layout.start_time + layout.steps as f64 * layout.step;
         let width = layout.channels.len() + layout.probes.len();
         let instances = layout.instances.len();
-        let columns = Columns {
+        let mut columns = Columns {
             extremes: vec![(f64::INFINITY, f64::NEG_INFINITY); width],
             series,
             poses,
@@ -288,12 +244,20 @@ impl RerunRecorder {
             store,
         };
         Ok(Self {
-            writer: Some(Writer::spawn(columns)?),
+            writer: Some(BlockWriter::spawn(
+                "rrd-writer",
+                width,
+                instances,
+                move |blocks| {
+                    for b in blocks {
+                        columns.absorb(&b)?;
+                    }
+                    columns.write()?;
+                    Ok(columns.extremes)
+                },
+            )?),
             rec: Some(rec),
             file,
-            block: Block::with_capacity(width, instances),
-            width,
-            instances,
             path: path.to_path_buf(),
             eye,
             extremes: Vec::new(),
@@ -328,28 +292,12 @@ impl RerunRecorder {
         Ok(())
     }
 
-    /// Hand the buffered rows to the writer thread.
-    fn flush(&mut self) -> Result<()> {
-        let Some(writer) = self.writer.as_ref() else {
-            return Ok(());
-        };
-        let block = std::mem::replace(
-            &mut self.block,
-            Block::with_capacity(self.width, self.instances),
-        );
-        if writer.send(block) {
-            Ok(())
-        } else {
-            self.join_writer()
-        }
-    }
-
     /// Wait for the writer thread; its error if it stopped on one.
     fn join_writer(&mut self) -> Result<()> {
         match self.writer.take() {
             Some(w) => {
                 self.extremes = w
-                    .join()
+                    .finish()
                     .with_context(|| format!("writing {}", self.path.display()))?;
                 Ok(())
             }
@@ -366,11 +314,9 @@ impl Sink for RerunRecorder {
         if !self.layout_sent {
             self.send_layout(Some(row))?;
         }
-        self.block.times.push(row.time);
-        self.block.values.extend_from_slice(row.values);
-        self.block.fresh.extend_from_slice(row.fresh);
-        if self.block.times.len() >= columns::BLOCK {
-            self.flush()?;
+        // A writer that stopped on an error: that error ends the run.
+        if self.writer.as_mut().is_some_and(|w| !w.push(row)) {
+            return self.join_writer();
         }
         Ok(())
     }
@@ -379,8 +325,7 @@ impl Sink for RerunRecorder {
         if self.rec.is_none() {
             return Ok(());
         }
-        let mut r = self.flush();
-        r = r.and(self.join_writer());
+        let mut r = self.join_writer();
         if !self.layout_sent {
             r = r.and(self.send_layout(None));
         }

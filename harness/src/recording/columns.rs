@@ -10,6 +10,7 @@
 
 use super::file::RrdFile;
 use super::{euler_to_quat, MODEL_COLOR};
+use crate::blocks::Block;
 use anyhow::{Context, Result};
 use rerun::external::arrow::array::{ArrayRef, FixedSizeBinaryArray, Float64Array};
 use rerun::external::nohash_hasher::IntMap;
@@ -19,28 +20,6 @@ use std::sync::Arc;
 
 /// Rows per chunk of a series (fewer at the end of a run and for slow instances).
 pub const BATCH: usize = 4096;
-
-/// Rows the run's thread collects before handing them over.
-pub const BLOCK: usize = 256;
-
-/// Rows as the master produced them: `times[r]`, `values[r * width ..][.. width]`,
-/// `fresh[r * instances ..][.. instances]`.
-#[derive(Default)]
-pub struct Block {
-    pub times: Vec<f64>,
-    pub values: Vec<f64>,
-    pub fresh: Vec<bool>,
-}
-
-impl Block {
-    pub fn with_capacity(width: usize, instances: usize) -> Self {
-        Self {
-            times: Vec::with_capacity(BLOCK),
-            values: Vec::with_capacity(BLOCK * width),
-            fresh: Vec::with_capacity(BLOCK * instances),
-        }
-    }
-}
 
 /// One scalar series: a recorded variable or a probe.
 pub struct Series {

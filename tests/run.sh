@@ -22,10 +22,10 @@ rerun analytics disable >/dev/null 2>&1 || true
 echo "== packaging the FMUs (target/fmu/*.fmu)"
 cargo run -q -p auv-harness -- package
 
-echo "== the master core builds without the Rerun SDK (what the Python extension links)"
-cargo check -q -p auv-harness --no-default-features
-if cargo tree -p auv-harness --no-default-features | grep rerun; then
-    echo "auv-harness --no-default-features still depends on the crates above" >&2
+echo "== the core (what the Python extension links) depends on no CLI and no Rerun SDK"
+core_tree="$(cargo tree -q -p auv-cosim-core -e normal,build --prefix none)"
+if grep -E '^(clap|indicatif|rerun)[ -]' <<<"$core_tree"; then
+    echo "auv-cosim-core depends on the crates above (see cargo tree -p auv-cosim-core -i <crate>)" >&2
     exit 1
 fi
 

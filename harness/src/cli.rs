@@ -20,8 +20,9 @@
 //! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
 //! SIGINT / SIGTERM.
 
+mod design;
+mod export;
 mod interrupt;
-mod outputs;
 mod progress;
 mod sweep;
 mod times;
@@ -32,11 +33,11 @@ pub use crate::timefmt::format_time;
 use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
+use crate::outputs::{self, Named};
 use crate::scenario::{FmuRef, Scenario};
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
-use outputs::Named;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -113,11 +114,11 @@ enum Command {
     /// Run a campaign: a scenario's [sweep] table on every core, one CSV row per sample.
     Sweep(sweep::SweepArgs),
     /// Write a scenario as an SSP 1.0 archive and/or an OSP-IS folder (libcosim).
-    Export(crate::ssp::ExportArgs),
+    Export(export::ExportArgs),
     /// Compute autopilot gains and print them as scenario TOML.
     Design {
         #[command(subcommand)]
-        what: crate::design::DesignCommand,
+        what: design::DesignCommand,
     },
 }
 
@@ -252,8 +253,8 @@ fn dispatch(cmd: Command) -> Result<()> {
             }
             Ok(())
         }
-        Command::Design { what } => crate::design::run(what),
-        Command::Export(a) => crate::ssp::export(a),
+        Command::Design { what } => design::run(what),
+        Command::Export(a) => export::export(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Package => {
             let crates = package::fmu_crates()?;

@@ -1,33 +1,18 @@
-//! `auv-harness`: an FMI 2.0 co-simulation master for the AUV FMUs (and anyone else's).
+//! `auv-harness`: the `auv-cosim` tool, the user interface of the co-simulation master.
 //!
-//! Data flow: a [`scenario`] file names FMUs and how to wire them; [`package`] builds the
-//! project's own FMUs on demand; the [`importer`] loads each `.fmu` through the C ABI (with the
-//! C [`logger`] shim for FMU messages); the [`master`] steps the instances and feeds every
-//! communication point to the sinks ([`recording`] for Rerun `.rrd`, [`csv`], [`metrics`]).
-//! [`cli`] is the `auv-cosim` command line; [`design`] its gain-design subcommands.
+//! [`cli`] is the command line (clap), [`recording`] the Rerun `.rrd` sink and its blueprint,
+//! and the progress display lives in the CLI. Everything else (importer, scenarios, the master
+//! and its sink interface, sweeps, SSP/OSP, packaging, CSV, metrics, designs) is the library
+//! `auv-cosim-core`, re-exported here so `auv_harness::sweep::Campaign` and every other
+//! `auv_harness::` path name the same items as `auv_cosim_core::`.
 //!
-//! The Rerun SDK is the cargo feature `rerun` (on by default): [`recording`] and [`cli`] need
-//! it; everything else (scenarios, the master, CSV, metrics, SSP) builds without it, which is
-//! what the Python extension `auv_cosim` links.
+//! This crate is the place for what needs clap, indicatif or the Rerun SDK; nothing in the
+//! core may depend on it.
 
-mod blocks;
-#[cfg(feature = "rerun")]
+pub use auv_cosim_core::{
+    blocks, csv, design, docs, errors, importer, linearize, logger, master, metrics,
+    model_description, outputs, package, plots, scenario, ssp, sweep, timefmt,
+};
+
 pub mod cli;
-pub mod csv;
-pub mod design;
-pub mod docs;
-pub mod errors;
-pub mod importer;
-pub mod linearize;
-pub mod logger;
-pub mod master;
-pub mod metrics;
-pub mod model_description;
-pub mod package;
-pub mod plots;
-#[cfg(feature = "rerun")]
 pub mod recording;
-pub mod scenario;
-pub mod ssp;
-pub mod sweep;
-pub mod timefmt;

@@ -10,12 +10,16 @@
 //! - [`Causality`], [`Variability`], [`Initial`], [`VariableType`], [`ValueType`]: the
 //!   attributes of a `<ScalarVariable>`, with their XML spelling.
 //! - [`CoSimulation`]: the `<CoSimulation>` element and its capability flags.
+//! - [`Domain`], [`Rule`], [`refusal`]: the values a variable (or a design input) may take,
+//!   and the one wording of a refused value; [`SAMPLE_TIME`], the domain of every sample time.
 
 pub mod c;
 mod co_simulation;
+mod domain;
 mod status;
 mod variable;
 
 pub use co_simulation::{BadAttribute, CoSimulation};
+pub use domain::{refusal, Domain, Rule, MIN_SAMPLE_TIME, SAMPLE_TIME};
 pub use status::{InvalidStatus, Status, StatusKind, Type};
 pub use variable::{Causality, Initial, UnknownValue, ValueType, Variability, VariableType};

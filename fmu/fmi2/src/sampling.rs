@@ -15,20 +15,16 @@
 
 use crate::model::Step;
 use crate::snapshot::{Reader, Writer};
-use crate::variables::{Domain, Store};
+use crate::variables::Store;
 
 /// The most sample instants one communication step may span: 10^5 (5000 s
 /// at a 0.05 s sample time), so one call never takes more than a fraction of
 /// a second; a longer step is refused with a message naming this limit.
 pub const MAX_SAMPLES_PER_STEP: u64 = 100_000;
 
-/// The smallest sample time accepted at initialization [s]: 1 µs, far below
-/// anything an AUV controller or model samples at.
-pub const MIN_SAMPLE_TIME: f64 = 1e-6;
-
-/// The domain of every sample time: at least [`MIN_SAMPLE_TIME`] (the
-/// sampled FMUs' `sample_time` parameters and their designs' inputs).
-pub const SAMPLE_TIME: Domain = Domain::at_least(MIN_SAMPLE_TIME);
+/// The smallest sample time and the domain of every sample time, shared with the design
+/// library.
+pub use fmi2_schema::{MIN_SAMPLE_TIME, SAMPLE_TIME};
 
 /// `ts` if it is a usable sample time ([`SAMPLE_TIME`]), else the layer's
 /// error for the parameter `name`.

@@ -16,16 +16,16 @@
 //! there. Ctrl-C stops either call: [`run`] at its next signal check, [`sweep`] once each of
 //! its threads has finished the dive it is on.
 
-use auv_harness::csv::CsvWriter;
-use auv_harness::errors::error_text;
-use auv_harness::importer::FmiError;
-use auv_harness::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
-use auv_harness::metrics::MetricsCollector;
-use auv_harness::package;
-use auv_harness::plots::Plot;
-use auv_harness::scenario::{MetricSpec, Value};
-use auv_harness::sweep::spec::FIXED_COLUMNS;
-use auv_harness::sweep::Campaign;
+use auv_cosim_core::csv::CsvWriter;
+use auv_cosim_core::errors::error_text;
+use auv_cosim_core::importer::FmiError;
+use auv_cosim_core::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
+use auv_cosim_core::metrics::MetricsCollector;
+use auv_cosim_core::package;
+use auv_cosim_core::plots::Plot;
+use auv_cosim_core::scenario::{MetricSpec, Value};
+use auv_cosim_core::sweep::spec::FIXED_COLUMNS;
+use auv_cosim_core::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -79,7 +79,7 @@ struct Outcome {
 struct Figures {
     signal: String,
     step_time: f64,
-    step: Option<auv_harness::metrics::StepMetrics>,
+    step: Option<auv_cosim_core::metrics::StepMetrics>,
 }
 
 /// Why a run could not start.
@@ -169,7 +169,8 @@ fn refused(e: anyhow::Error) -> Refused {
 
 /// Load, build and run `req` as `auv-cosim run` does; no Python object is touched here.
 fn simulate(req: Request) -> Result<Outcome, Refused> {
-    let (mut sc, _extracted) = auv_harness::ssp::load_scenario(&req.scenario).map_err(refused)?;
+    let (mut sc, _extracted) =
+        auv_cosim_core::ssp::load_scenario(&req.scenario).map_err(refused)?;
     for (name, value) in req.start_values {
         sc.set_start_value(&name, value)
             .map_err(|e| Refused::Scenario(e.to_string()))?;
@@ -182,7 +183,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options).map_err(refused)?;
     let layout = master.layout().clone();
     // Checked for every run, as the CLI does, whether or not a recording is written.
-    let plots = auv_harness::plots::resolve(&sc, master.layout())
+    let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
         .map_err(|e| Refused::Scenario(e.to_string()))?;
     let mut recorder = recorder(&layout, &plots, req.rrd.as_deref())?;
     let mut csv = match &req.csv {

@@ -8,8 +8,8 @@
 //! samples running finish, the files are written with every finished sample, and the exit
 //! code is 130 / 143 (a second Ctrl-C kills the process the usual way).
 
-use super::outputs::{self, Named};
 use crate::csv::{field, fmt_f64};
+use crate::outputs::{self, Named};
 use crate::sweep::{Campaign, SampleRow};
 use anyhow::{bail, Context, Result};
 use std::io::{IsTerminal, Write};

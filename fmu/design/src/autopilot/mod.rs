@@ -19,12 +19,12 @@ pub mod heading;
 pub mod lqg;
 pub mod pid;
 
-use fmi2::variables::{refusal, Domain};
+use fmi2_schema::{refusal, Domain};
 use nalgebra::Complex;
 use std::fmt;
 
-/// Every sample time: at least 1 µs (`fmi2::sampling::SAMPLE_TIME`).
-pub const SAMPLE_TIME: Domain = fmi2::sampling::SAMPLE_TIME;
+/// Every sample time: at least 1 µs ([`fmi2_schema::SAMPLE_TIME`], the FMUs' domain too).
+pub const SAMPLE_TIME: Domain = fmi2_schema::SAMPLE_TIME;
 /// A state or process-noise weight (`Q_i`, `W_i`): ≥ 0.
 pub const WEIGHT: Domain = Domain::at_least(0.0);
 /// A weight that must be positive definite (`R`, `V_i`), or any other strictly positive input.

@@ -23,36 +23,27 @@ use crate::linearize::{linearize, speed_settings, Linearization};
 use anyhow::{bail, Result};
 use auv_design::autopilot::{heading as heading_design, lqg as depth_design};
 use auv_design::autopilot::{in_domain, DesignError, POSITIVE};
-use clap::Args;
 use std::fmt::Write as _;
 
-/// Arguments of `auv-cosim design lqg`.
-#[derive(Args, Debug, Clone)]
+/// Options of `auv-cosim design lqg`; [`Default`] holds the command's defaults.
+#[derive(Debug, Clone)]
 pub struct LqgArgs {
     /// Surge speed of the operating point [m/s].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.885)]
     pub speed: f64,
     /// Sample time of both autopilots [s].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.2)]
     pub sample_time: f64,
     /// LQR state weights on q, θ, z (SI).
-    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', default_values_t = [1.0, 1.0, 0.01])]
     pub q: Vec<f64>,
     /// LQR control weight.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
     pub r: f64,
     /// Observer poles (q, θ, z, disturbance), discrete.
-    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', default_values_t = [0.6, 0.62, 0.64, 0.66])]
     pub poles: Vec<f64>,
     /// `truncate` (drop w, as seed 001) or `residualize` (quasi-steady heave; with the default
-    /// observer poles this limit-cycles on the nonlinear plant, see the README).
-    #[arg(long, default_value = "truncate")]
+    /// observer poles this limit-cycles on the nonlinear plant).
     pub reduction: String,
     /// Heading LQR weights on v, r, ψ.
-    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', default_values_t = [0.0, 1.0, 1.0])]
     pub heading_q: Vec<f64>,
     /// Heading LQR rudder weight.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
     pub heading_r: f64,
 }
 
@@ -305,11 +296,4 @@ fn join(x: &[f64]) -> String {
         .map(|v| v.to_string())
         .collect::<Vec<_>>()
         .join(",")
-}
-
-/// `auv-cosim design lqg`.
-pub fn run(args: &LqgArgs) -> Result<()> {
-    let d = design(args)?;
-    print!("{}", render(args, &d));
-    Ok(())
 }

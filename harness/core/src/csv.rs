@@ -142,7 +142,7 @@ fn midpoint_place(x: f64) -> Option<i32> {
 
 /// A header field, quoted as RFC 4180 says when it holds a comma or a quote
 /// (StateSpace's `A[1,2]`, say).
-pub(crate) fn field(name: &str) -> std::borrow::Cow<'_, str> {
+pub fn field(name: &str) -> std::borrow::Cow<'_, str> {
     if name.contains([',', '"']) {
         format!("\"{}\"", name.replace('"', "\"\"")).into()
     } else {

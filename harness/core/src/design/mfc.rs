@@ -12,29 +12,17 @@
 
 use anyhow::{anyhow, bail, Result};
 use auv_design::mfc::{self, Params};
-use clap::Args;
 use std::fmt::Write;
 
 /// Options of `auv-cosim design mfc`.
-#[derive(Args, Debug, Clone)]
+#[derive(Debug, Clone)]
 pub struct MfcArgs {
     /// Speed of the model and the gains [m/s] (1.8288 = 6 ft/s).
-    #[arg(long, default_value_t = 1.8288)]
     pub speed: f64,
     /// What R penalizes: 1 = u_p (seed 000 eq. 4.25), 2 = u_p − u_m.
-    #[arg(long, default_value_t = 1)]
     pub control_penalty: i32,
-    /// Set another FMU parameter first (repeatable), e.g. --set q_z=100.
-    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_setting)]
+    /// Other FMU parameters set first, by name (`q_z`, `design_states`, ...).
     pub settings: Vec<(String, f64)>,
-}
-
-fn parse_setting(s: &str) -> std::result::Result<(String, f64), String> {
-    let (name, value) = s
-        .split_once('=')
-        .ok_or_else(|| format!("{s:?}: expected NAME=VALUE"))?;
-    let value = value.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))?;
-    Ok((name.to_string(), value))
 }
 
 /// The FMU's design figures.
@@ -171,10 +159,4 @@ pub fn render(args: &MfcArgs, d: &MfcDesign) -> String {
         let _ = writeln!(s, "# {name} = {v:.6e}");
     }
     s
-}
-
-pub fn run(args: MfcArgs) -> Result<()> {
-    let d = design(&args)?;
-    print!("{}", render(&args, &d));
-    Ok(())
 }

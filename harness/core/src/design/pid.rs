@@ -13,58 +13,13 @@ use crate::package;
 use anyhow::Result;
 use auv_design::autopilot::pid::{self, Plant, Spec, LATERAL_STATES, PITCH_PLANE_STATES};
 use auv_design::{DMatrix, StateSpace};
-use clap::Args;
 use std::fmt::Write;
-
-/// Options of `auv-cosim design pid`.
-#[derive(Args, Debug, Clone)]
-pub struct PidArgs {
-    /// Surge speed of the operating point [m/s] (1.885 = 1500 rpm).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.885)]
-    pub speed: f64,
-    /// Pitch loop natural frequency ω [rad/s].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.8)]
-    pub pitch_bandwidth: f64,
-    /// Heading loop natural frequency ω [rad/s].
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.4)]
-    pub heading_bandwidth: f64,
-    /// Damping ratio ζ of the dominant pair (both loops).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.9)]
-    pub damping: f64,
-    /// Integral pole at −p·ω (both loops).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.2)]
-    pub integral_ratio: f64,
-    /// Derivative filter N = filter_ratio·ω.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 10.0)]
-    pub filter_ratio: f64,
-    /// Outer depth pole this many times slower than the pitch loop's ω.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 4.0)]
-    pub depth_ratio: f64,
-    /// Controller sample time [s] printed for the FMU.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.05)]
-    pub sample_time: f64,
-}
 
 /// The designed parameters, in the order printed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PidDesign {
     pub parameters: Vec<(&'static str, f64)>,
     pub report: Vec<String>,
-}
-
-impl PidArgs {
-    fn spec(&self) -> Spec {
-        Spec {
-            speed: self.speed,
-            pitch_bandwidth: self.pitch_bandwidth,
-            heading_bandwidth: self.heading_bandwidth,
-            damping: self.damping,
-            integral_ratio: self.integral_ratio,
-            filter_ratio: self.filter_ratio,
-            depth_ratio: self.depth_ratio,
-            sample_time: self.sample_time,
-        }
-    }
 }
 
 /// The subsystem of `l` on `states` driven by input `input`, `C = I`.
@@ -88,12 +43,12 @@ fn option(name: &str) -> String {
 }
 
 /// The design, from a linearization of AuvPlant.
-pub fn design_from(l: &Linearization, args: &PidArgs) -> Result<PidDesign> {
+pub fn design_from(l: &Linearization, spec: &Spec) -> Result<PidDesign> {
     let plant = Plant {
         pitch_plane: subsystem(l, &PITCH_PLANE_STATES, "delta_s_cmd")?,
         lateral: subsystem(l, &LATERAL_STATES, "delta_r_cmd")?,
     };
-    let d = pid::design(&plant, &args.spec()).map_err(|e| option_error(e, option, "PID design"))?;
+    let d = pid::design(&plant, spec).map_err(|e| option_error(e, option, "PID design"))?;
     let report = d
         .checks
         .iter()
@@ -110,17 +65,17 @@ pub fn design_from(l: &Linearization, args: &PidArgs) -> Result<PidDesign> {
     })
 }
 
-/// Linearize the packaged AuvPlant at `args.speed` and design.
-pub fn design(args: &PidArgs) -> Result<(Linearization, PidDesign)> {
-    pid::validate(&args.spec()).map_err(|e| option_error(e.into(), option, "PID design"))?;
+/// Linearize the packaged AuvPlant at `spec.speed` and design.
+pub fn design(spec: &Spec) -> Result<(Linearization, PidDesign)> {
+    pid::validate(spec).map_err(|e| option_error(e.into(), option, "PID design"))?;
     let fmu = package::ensure_project_fmu("AuvPlant")?;
-    let l = linearize(&fmu, &speed_settings(args.speed))?;
-    let d = design_from(&l, args)?;
+    let l = linearize(&fmu, &speed_settings(spec.speed))?;
+    let d = design_from(&l, spec)?;
     Ok((l, d))
 }
 
 /// The TOML `auv-cosim design pid` prints.
-pub fn render(args: &PidArgs, d: &PidDesign) -> String {
+pub fn render(args: &Spec, d: &PidDesign) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -152,11 +107,4 @@ pub fn render(args: &PidArgs, d: &PidDesign) -> String {
         }
     }
     s
-}
-
-/// `auv-cosim design pid ...`.
-pub fn run(args: PidArgs) -> Result<()> {
-    let (_, d) = design(&args)?;
-    print!("{}", render(&args, &d));
-    Ok(())
 }

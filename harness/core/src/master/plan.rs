@@ -607,8 +607,8 @@ mod tests {
     use super::*;
     use std::path::Path;
 
-    const LAG: &str = include_str!("../../../tests/fixtures/lag/modelDescription.xml");
-    const GAIN: &str = include_str!("../../../tests/fixtures/gain/modelDescription.xml");
+    const LAG: &str = include_str!("../../../../tests/fixtures/lag/modelDescription.xml");
+    const GAIN: &str = include_str!("../../../../tests/fixtures/gain/modelDescription.xml");
 
     /// The scenario's instances are `gain` and `lag` (name order): models in that order.
     fn plan(text: &str) -> Result<Plan> {

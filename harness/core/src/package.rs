@@ -16,11 +16,12 @@ use std::process::Command;
 use std::sync::Mutex;
 use std::time::SystemTime;
 
-/// The workspace root, fixed at compile time (harness/..).
+/// The workspace root, fixed at compile time (harness/core/../..).
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("harness has a parent directory")
+        .ancestors()
+        .nth(2)
+        .expect("harness/core is two levels below the workspace root")
         .to_path_buf()
 }
 

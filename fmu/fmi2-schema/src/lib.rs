@@ -1,21 +1,27 @@
-//! The FMI 2.0 vocabulary, written once.
+//! The FMI 2.0 vocabulary and document type, written once.
 //!
 //! Both sides of the C ABI speak it: the export layer (`fmi2`), which turns a model into an
-//! FMU, and the importer in the harness, which loads FMUs it has never seen. Like rust-fmi's
-//! `fmi-schema`, this crate holds only definitions (no `export_fmu!`, no C symbols), so the
-//! harness can depend on it without linking an FMU's entry points into itself.
+//! FMU and writes its `modelDescription.xml`, and the importer in the harness, which loads FMUs
+//! it has never seen and reads theirs. Like rust-fmi's `fmi-schema`, this crate holds only
+//! definitions (no `export_fmu!`, no C symbols), so the harness can depend on it without
+//! linking an FMU's entry points into itself.
 //!
 //! - [`c`]: the C types of `fmi2TypesPlatform.h` / `fmi2FunctionTypes.h` and the callbacks.
 //! - [`Status`], [`StatusKind`], [`Type`]: the enums the functions pass.
 //! - [`Causality`], [`Variability`], [`Initial`], [`VariableType`], [`ValueType`]: the
 //!   attributes of a `<ScalarVariable>`, with their XML spelling.
-//! - [`CoSimulation`]: the `<CoSimulation>` element and its capability flags.
+//! - [`CoSimulation`], [`ModelExchange`]: the interface-type elements and their flags.
+//! - [`ModelDescription`]: the whole `modelDescription.xml` as a serde type
+//!   ([`description`]), read and written through [`xml`], which `fmi3-schema` shares.
 
 pub mod c;
-mod co_simulation;
+pub mod description;
+mod interface;
 mod status;
 mod variable;
+pub mod xml;
 
-pub use co_simulation::{BadAttribute, CoSimulation};
+pub use description::ModelDescription;
+pub use interface::{CoSimulation, FlagText, ModelExchange};
 pub use status::{InvalidStatus, Status, StatusKind, Type};
 pub use variable::{Causality, Initial, UnknownValue, ValueType, Variability, VariableType};

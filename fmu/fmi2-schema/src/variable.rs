@@ -2,7 +2,6 @@
 //! element, each with the spelling the XML schema gives it.
 
 use std::fmt;
-use std::str::FromStr;
 
 /// An attribute value the FMI 2.0 schema does not define (`unknown causality 'x'`).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -19,7 +18,10 @@ impl fmt::Display for UnknownValue {
 
 impl std::error::Error for UnknownValue {}
 
-/// An enum spelled in the XML as one of a fixed list of names: `as_str`, `FromStr`, `Display`.
+/// An enum spelled in the XML as one of a fixed list of names: `as_str`, `FromStr`, `Display`,
+/// and serde as that name (so a document type can hold it as an attribute). Exported for the
+/// FMI 3.0 vocabulary, whose attributes are spelled the same way.
+#[macro_export]
 macro_rules! xml_enum {
     ($(#[$meta:meta])* $name:ident, $attribute:literal { $($variant:ident = $xml:literal,)* }) => {
         $(#[$meta])*
@@ -37,19 +39,32 @@ macro_rules! xml_enum {
             }
         }
 
-        impl FromStr for $name {
-            type Err = UnknownValue;
-            fn from_str(s: &str) -> Result<Self, UnknownValue> {
+        impl ::std::str::FromStr for $name {
+            type Err = $crate::UnknownValue;
+            fn from_str(s: &str) -> Result<Self, $crate::UnknownValue> {
                 match s {
                     $($xml => Ok(Self::$variant),)*
-                    _ => Err(UnknownValue { attribute: $attribute, value: s.to_string() }),
+                    _ => Err($crate::UnknownValue { attribute: $attribute, value: s.to_string() }),
                 }
             }
         }
 
-        impl fmt::Display for $name {
-            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        impl ::std::fmt::Display for $name {
+            fn fmt(&self, f: &mut ::std::fmt::Formatter<'_>) -> ::std::fmt::Result {
                 f.write_str(self.as_str())
+            }
+        }
+
+        impl ::serde::Serialize for $name {
+            fn serialize<S: ::serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                s.serialize_str(self.as_str())
+            }
+        }
+
+        impl<'de> ::serde::Deserialize<'de> for $name {
+            fn deserialize<D: ::serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                let text = <::std::string::String as ::serde::Deserialize>::deserialize(d)?;
+                text.parse().map_err(<D::Error as ::serde::de::Error>::custom)
             }
         }
     };

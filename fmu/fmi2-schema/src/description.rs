@@ -1,0 +1,731 @@
+//! The FMI 2.0 `modelDescription.xml` as one serde document type, for the exporter, which
+//! writes its FMUs' files from it, and the importer, which reads any tool's files into it.
+//!
+//! The types mirror the FMI 2.0 XSD (`fmi2ModelDescription.xsd` and the files it includes):
+//! attributes are `@name` fields in XSD order, optional attributes are `Option`s that are
+//! written only when present, and numbers are typed. What an importer never needs is read
+//! past: `<VendorAnnotations>`, `<Annotations>` and `<SourceFiles>`.
+
+use crate::{Causality, CoSimulation, Initial, ModelExchange, Variability, VariableType};
+use serde::{Deserialize, Serialize};
+
+/// `<fmiModelDescription>`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: String,
+    #[serde(rename = "@modelName")]
+    pub model_name: String,
+    #[serde(rename = "@guid")]
+    pub guid: String,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+    #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
+    pub author: Option<String>,
+    #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
+    pub version: Option<String>,
+    #[serde(
+        rename = "@copyright",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub copyright: Option<String>,
+    #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
+    pub license: Option<String>,
+    #[serde(
+        rename = "@generationTool",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub generation_tool: Option<String>,
+    #[serde(rename = "@generationDateAndTime", default)]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub generation_date_and_time: Option<String>,
+    /// `flat` (the default) or `structured`.
+    #[serde(rename = "@variableNamingConvention", default)]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub variable_naming_convention: Option<String>,
+    #[serde(rename = "@numberOfEventIndicators", default)]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub number_of_event_indicators: Option<u32>,
+    #[serde(
+        rename = "ModelExchange",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub model_exchange: Option<ModelExchange>,
+    #[serde(
+        rename = "CoSimulation",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub co_simulation: Option<CoSimulation>,
+    #[serde(
+        rename = "UnitDefinitions",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub unit_definitions: Option<UnitDefinitions>,
+    #[serde(
+        rename = "TypeDefinitions",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub type_definitions: Option<TypeDefinitions>,
+    #[serde(
+        rename = "LogCategories",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub log_categories: Option<LogCategories>,
+    #[serde(
+        rename = "DefaultExperiment",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure", default)]
+    pub model_structure: ModelStructure,
+}
+
+impl ModelDescription {
+    /// The root element's name.
+    pub const ROOT: &'static str = "fmiModelDescription";
+
+    /// Read a document from its text (decoded already: [`crate::xml::decode`]).
+    pub fn read(xml: &str) -> Result<Self, crate::xml::XmlError> {
+        crate::xml::read(xml)
+    }
+
+    /// The document's text, with the XML declaration.
+    pub fn write(&self) -> Result<String, crate::xml::XmlError> {
+        crate::xml::write(Self::ROOT, self)
+    }
+}
+
+/// `<UnitDefinitions>` (the same element in FMI 2.0 and 3.0).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    pub units: Vec<Unit>,
+}
+
+/// `<Unit>` (the same element in FMI 2.0 and 3.0): a name and, optionally, its SI base-unit exponents and display units.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "BaseUnit", default, skip_serializing_if = "Option::is_none")]
+    pub base_unit: Option<BaseUnit>,
+    #[serde(rename = "DisplayUnit", default, skip_serializing_if = "Vec::is_empty")]
+    pub display_units: Vec<DisplayUnit>,
+}
+
+/// `<BaseUnit>`: `value_SI = factor * value + offset`, in `kg^kg · m^m · ...` (the same element
+/// in FMI 2.0 and 3.0). Absent exponents are 0, absent factor 1 and offset 0.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BaseUnit {
+    #[serde(rename = "@kg", default, skip_serializing_if = "Option::is_none")]
+    pub kg: Option<i32>,
+    #[serde(rename = "@m", default, skip_serializing_if = "Option::is_none")]
+    pub m: Option<i32>,
+    #[serde(rename = "@s", default, skip_serializing_if = "Option::is_none")]
+    pub s: Option<i32>,
+    #[serde(rename = "@A", default, skip_serializing_if = "Option::is_none")]
+    pub a: Option<i32>,
+    #[serde(rename = "@K", default, skip_serializing_if = "Option::is_none")]
+    pub k: Option<i32>,
+    #[serde(rename = "@mol", default, skip_serializing_if = "Option::is_none")]
+    pub mol: Option<i32>,
+    #[serde(rename = "@cd", default, skip_serializing_if = "Option::is_none")]
+    pub cd: Option<i32>,
+    #[serde(rename = "@rad", default, skip_serializing_if = "Option::is_none")]
+    pub rad: Option<i32>,
+    #[serde(rename = "@factor", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub factor: Option<f64>,
+    #[serde(rename = "@offset", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub offset: Option<f64>,
+}
+
+impl BaseUnit {
+    /// A compact human form such as `kg·m·s^-2` (factor and offset shown when not trivial).
+    pub fn describe(&self) -> String {
+        let mut parts = Vec::new();
+        for (sym, e) in [
+            ("kg", self.kg),
+            ("m", self.m),
+            ("s", self.s),
+            ("A", self.a),
+            ("K", self.k),
+            ("mol", self.mol),
+            ("cd", self.cd),
+            ("rad", self.rad),
+        ] {
+            match e {
+                Some(0) | None => {}
+                Some(1) => parts.push(sym.to_string()),
+                Some(e) => parts.push(format!("{sym}^{e}")),
+            }
+        }
+        let mut s = if parts.is_empty() {
+            "1".to_string()
+        } else {
+            parts.join("·")
+        };
+        if let Some(f) = self.factor.filter(|f| *f != 1.0) {
+            s = format!("{f}·{s}");
+        }
+        if let Some(o) = self.offset.filter(|o| *o != 0.0) {
+            s = format!("{s} + {o}");
+        }
+        s
+    }
+}
+
+/// `<DisplayUnit>`: `value_unit = factor * value_display + offset` (the same element in FMI
+/// 2.0 and 3.0; `inverse` exists only in 3.0).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DisplayUnit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@factor", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub factor: Option<f64>,
+    #[serde(rename = "@offset", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub offset: Option<f64>,
+    /// FMI 3.0: `value_unit = 1 / value_display` (then factor and offset are not used).
+    #[serde(rename = "@inverse", default, skip_serializing_if = "Option::is_none")]
+    pub inverse: Option<bool>,
+}
+
+/// `<TypeDefinitions>`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct TypeDefinitions {
+    #[serde(rename = "SimpleType", default)]
+    pub simple_types: Vec<SimpleType>,
+}
+
+/// `<SimpleType>`: a named type a variable refers to by `declaredType`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SimpleType {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+    #[serde(rename = "$value")]
+    pub kind: TypeKind,
+}
+
+/// The type element of a `<SimpleType>`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum TypeKind {
+    Real(RealType),
+    Integer(IntegerType),
+    Boolean(Empty),
+    String(Empty),
+    Enumeration(EnumerationType),
+}
+
+/// An element without attributes (`<Boolean/>` in a SimpleType).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Empty {}
+
+/// `<Real>` of a SimpleType: the attributes a Real variable may inherit.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RealType {
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+    pub unit: Option<String>,
+    #[serde(
+        rename = "@displayUnit",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub display_unit: Option<String>,
+    #[serde(
+        rename = "@relativeQuantity",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub relative_quantity: Option<bool>,
+    #[serde(rename = "@min", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    #[serde(rename = "@max", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    #[serde(rename = "@nominal", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nominal: Option<f64>,
+    #[serde(
+        rename = "@unbounded",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub unbounded: Option<bool>,
+}
+
+/// `<Integer>` of a SimpleType.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct IntegerType {
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
+}
+
+/// `<Enumeration>` of a SimpleType: its items.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EnumerationType {
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "Item", default)]
+    pub items: Vec<Item>,
+}
+
+/// `<Item>` of an enumeration type (the same element in FMI 2.0 and 3.0).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Item {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i64,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+}
+
+/// `<LogCategories>` (the same element in FMI 2.0 and 3.0).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LogCategories {
+    #[serde(rename = "Category", default)]
+    pub categories: Vec<Category>,
+}
+
+/// `<Category>` (the same element in FMI 2.0 and 3.0).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Category {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+}
+
+/// `<DefaultExperiment>` (the same element in FMI 2.0 and 3.0).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start_time: Option<f64>,
+    #[serde(rename = "@stopTime", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop_time: Option<f64>,
+    #[serde(rename = "@tolerance", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+    #[serde(rename = "@stepSize", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub step_size: Option<f64>,
+}
+
+/// `<ModelVariables>`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    pub variables: Vec<ScalarVariable>,
+}
+
+/// `<ScalarVariable>`: its attributes and its type element.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ScalarVariable {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+    /// Absent means `local`.
+    #[serde(
+        rename = "@causality",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub causality: Option<Causality>,
+    /// Absent means `continuous` (legal only for a Real).
+    #[serde(
+        rename = "@variability",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub variability: Option<Variability>,
+    #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
+    pub initial: Option<Initial>,
+    #[serde(rename = "@canHandleMultipleSetPerTimeInstant", default)]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub can_handle_multiple_set_per_time_instant: Option<bool>,
+    #[serde(rename = "$value")]
+    pub kind: VariableKind,
+    /// `<Annotations>` are read past (without this field they would be taken for the type).
+    #[serde(rename = "Annotations", default, skip_serializing)]
+    #[serde(deserialize_with = "crate::xml::skip")]
+    pub annotations: (),
+}
+
+impl ScalarVariable {
+    /// The causality, with the XSD's default.
+    pub fn causality(&self) -> Causality {
+        self.causality.unwrap_or(Causality::Local)
+    }
+
+    /// The variability, with the XSD's default (`continuous` for a Real, else `discrete`,
+    /// the only variability a non-Real may have without saying so).
+    pub fn variability(&self) -> Variability {
+        self.variability.unwrap_or(match self.kind {
+            VariableKind::Real(_) => Variability::Continuous,
+            _ => Variability::Discrete,
+        })
+    }
+}
+
+/// The type element of a `<ScalarVariable>` and its attributes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum VariableKind {
+    Real(Real),
+    Integer(Integer),
+    Boolean(Boolean),
+    String(StringVariable),
+    Enumeration(Enumeration),
+}
+
+impl VariableKind {
+    /// Which type element this is.
+    pub fn variable_type(&self) -> VariableType {
+        match self {
+            Self::Real(_) => VariableType::Real,
+            Self::Integer(_) => VariableType::Integer,
+            Self::Boolean(_) => VariableType::Boolean,
+            Self::String(_) => VariableType::String,
+            Self::Enumeration(_) => VariableType::Enumeration,
+        }
+    }
+
+    /// `declaredType`, the name of a [`SimpleType`].
+    pub fn declared_type(&self) -> Option<&str> {
+        match self {
+            Self::Real(r) => r.declared_type.as_deref(),
+            Self::Integer(i) => i.declared_type.as_deref(),
+            Self::Boolean(b) => b.declared_type.as_deref(),
+            Self::String(s) => s.declared_type.as_deref(),
+            Self::Enumeration(e) => Some(&e.declared_type),
+        }
+    }
+}
+
+/// `<Real>` of a ScalarVariable.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Real {
+    #[serde(
+        rename = "@declaredType",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+    pub unit: Option<String>,
+    #[serde(
+        rename = "@displayUnit",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub display_unit: Option<String>,
+    #[serde(
+        rename = "@relativeQuantity",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub relative_quantity: Option<bool>,
+    #[serde(rename = "@min", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    #[serde(rename = "@max", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    #[serde(rename = "@nominal", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nominal: Option<f64>,
+    #[serde(
+        rename = "@unbounded",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub unbounded: Option<bool>,
+    #[serde(rename = "@start", default, serialize_with = "crate::xml::opt")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start: Option<f64>,
+    /// For a state derivative: the 1-based index of its state in ModelVariables.
+    #[serde(
+        rename = "@derivative",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub derivative: Option<u32>,
+    #[serde(rename = "@reinit", default, skip_serializing_if = "Option::is_none")]
+    pub reinit: Option<bool>,
+}
+
+/// `<Integer>` of a ScalarVariable.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Integer {
+    #[serde(
+        rename = "@declaredType",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<i32>,
+}
+
+/// `<Boolean>` of a ScalarVariable.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Boolean {
+    #[serde(
+        rename = "@declaredType",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<bool>,
+}
+
+/// `<String>` of a ScalarVariable.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StringVariable {
+    #[serde(
+        rename = "@declaredType",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<String>,
+}
+
+/// `<Enumeration>` of a ScalarVariable (its items are in the declared type).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Enumeration {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: String,
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<i32>,
+}
+
+/// `<ModelStructure>`: each list refers to variables by their 1-based index.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Outputs", default, skip_serializing_if = "Option::is_none")]
+    pub outputs: Option<Unknowns>,
+    #[serde(
+        rename = "Derivatives",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub derivatives: Option<Unknowns>,
+    #[serde(
+        rename = "InitialUnknowns",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub initial_unknowns: Option<Unknowns>,
+}
+
+/// A list of `<Unknown>`s.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unknowns {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<Unknown>,
+}
+
+/// `<Unknown>`: a variable and what it depends on.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unknown {
+    /// 1-based index into ModelVariables.
+    #[serde(rename = "@index")]
+    pub index: u32,
+    /// `None`: the attribute is absent, meaning "depends on all knowns"; `Some(vec![])`: on
+    /// none (no direct feed-through).
+    #[serde(
+        rename = "@dependencies",
+        default,
+        serialize_with = "crate::xml::opt_list"
+    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dependencies: Option<Vec<u32>>,
+    #[serde(
+        rename = "@dependenciesKind",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub dependencies_kind: Option<Vec<String>>,
+}
+
+impl ModelStructure {
+    /// The outputs, derivatives and initial unknowns, each as a (possibly empty) slice.
+    pub fn lists(&self) -> [(&'static str, &[Unknown]); 3] {
+        fn of(l: &Option<Unknowns>) -> &[Unknown] {
+            l.as_ref().map_or(&[], |l| &l.unknowns)
+        }
+        [
+            ("Outputs", of(&self.outputs)),
+            ("Derivatives", of(&self.derivatives)),
+            ("InitialUnknowns", of(&self.initial_unknowns)),
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Everything an FMI 2.0 importer may meet, from another tool: ModelExchange beside
+    /// CoSimulation, SourceFiles, type definitions with an enumeration, display units, vendor
+    /// annotations, variable annotations, Boolean written as `1`, dependenciesKind.
+    const THIRD_PARTY: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="m" guid="{g}" generationTool="t" numberOfEventIndicators="1">
+  <ModelExchange modelIdentifier="m_me" completedIntegratorStepNotNeeded="true"><SourceFiles><File name="a.c"/></SourceFiles></ModelExchange>
+  <CoSimulation modelIdentifier="m" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions><Unit name="m"><BaseUnit m="1"/></Unit><Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="km/h" factor="0.2777777777777778"/></Unit></UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Speed"><Real unit="m/s" min="0"/></SimpleType>
+    <SimpleType name="Mode" description="modes"><Enumeration><Item name="off" value="0"/><Item name="on" value="1" description="running"/></Enumeration></SimpleType>
+    <SimpleType name="Flag"><Boolean/></SimpleType>
+  </TypeDefinitions>
+  <LogCategories><Category name="logAll"/></LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+  <VendorAnnotations><Tool name="x"><Anything deep="1"/></Tool></VendorAnnotations>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input"><Real declaredType="Speed" start="1"/><Annotations><Tool name="y"/></Annotations></ScalarVariable>
+    <ScalarVariable name="x" valueReference="1" causality="output" initial="exact"><Real unit="m" start="0"/></ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="2"><Real derivative="2"/></ScalarVariable>
+    <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed"><Enumeration declaredType="Mode" start="1"/></ScalarVariable>
+    <ScalarVariable name="on" valueReference="0" causality="parameter" variability="tunable"><Boolean start="1"/></ScalarVariable>
+    <ScalarVariable name="label" valueReference="0" causality="parameter" variability="fixed"><String start="a &amp; b"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="2" dependencies="" dependenciesKind=""/></Outputs>
+    <Derivatives><Unknown index="3" dependencies="1 2" dependenciesKind="dependent fixed"/></Derivatives>
+  </ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn a_third_party_description_is_read_whole() {
+        let md = ModelDescription::read(THIRD_PARTY).unwrap();
+        assert_eq!(md.number_of_event_indicators, Some(1));
+        let me = md.model_exchange.as_ref().unwrap();
+        assert!(me.completed_integrator_step_not_needed);
+        let cs = md.co_simulation.as_ref().unwrap();
+        assert!(cs.can_handle_variable_communication_step_size);
+        let units = &md.unit_definitions.as_ref().unwrap().units;
+        assert_eq!(units[1].base_unit.as_ref().unwrap().describe(), "m·s^-1");
+        assert_eq!(units[1].display_units[0].name, "km/h");
+        let types = &md.type_definitions.as_ref().unwrap().simple_types;
+        assert!(matches!(&types[1].kind, TypeKind::Enumeration(e) if e.items[1].name == "on"));
+        assert!(matches!(types[2].kind, TypeKind::Boolean(_)));
+        let vars = &md.model_variables.variables;
+        assert_eq!(vars.len(), 6);
+        assert_eq!(vars[0].kind.declared_type(), Some("Speed"));
+        assert_eq!(vars[2].causality(), Causality::Local);
+        assert_eq!(vars[2].variability(), Variability::Continuous);
+        assert!(matches!(&vars[2].kind, VariableKind::Real(r) if r.derivative == Some(2)));
+        assert_eq!(vars[3].kind.variable_type(), VariableType::Enumeration);
+        assert!(matches!(&vars[4].kind, VariableKind::Boolean(b) if b.start == Some(true)));
+        assert!(
+            matches!(&vars[5].kind, VariableKind::String(s) if s.start.as_deref() == Some("a & b"))
+        );
+        let [(_, outputs), (_, derivatives), (_, initial)] = md.model_structure.lists();
+        assert_eq!(outputs[0].dependencies, Some(vec![]));
+        assert_eq!(derivatives[0].dependencies, Some(vec![1, 2]));
+        assert!(initial.is_empty());
+        assert_eq!(md.default_experiment.unwrap().step_size, Some(0.01));
+    }
+
+    #[test]
+    fn what_is_written_reads_back_equal() {
+        let md = ModelDescription::read(THIRD_PARTY).unwrap();
+        let text = md.write().unwrap();
+        assert!(text.starts_with(
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription fmiVersion=\"2.0\""
+        ));
+        assert!(
+            text.contains(r#"<Real declaredType="Speed" start="1.0"/>"#),
+            "{text}"
+        );
+        assert!(text.contains(r#"<Unknown index="2" dependencies="" dependenciesKind=""/>"#));
+        assert!(!text.contains("VendorAnnotations"));
+        assert_eq!(ModelDescription::read(&text).unwrap(), md);
+    }
+
+    #[test]
+    fn bad_input_is_named_by_its_place() {
+        let bad = THIRD_PARTY.replace(r#"<Real unit="m" start="0"/>"#, r#"<Real start="zero"/>"#);
+        let e = ModelDescription::read(&bad).unwrap_err();
+        assert_eq!(
+            e.path, "ModelVariables/ScalarVariable[2]/Real/@start",
+            "{e}"
+        );
+        let bad = THIRD_PARTY.replace(r#"causality="output""#, r#"causality="out""#);
+        let e = ModelDescription::read(&bad).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "ModelVariables/ScalarVariable[2]/@causality: unknown causality 'out'"
+        );
+        let bad = THIRD_PARTY.replace(r#"<Boolean start="1"/>"#, "");
+        let e = ModelDescription::read(&bad).unwrap_err();
+        assert!(
+            e.path.starts_with("ModelVariables/ScalarVariable[5]"),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,137 @@
+//! The interface-type elements `<ModelExchange>` and `<CoSimulation>`: the model identifier
+//! and the capability flags, declared once with their XML names so that writing them
+//! (exporter), reading them (importer) and listing them (`inspect`, docs) cannot drift apart.
+
+/// A capability attribute's value as text for a listing; `None` when it is absent.
+pub trait FlagText {
+    fn flag_text(&self) -> Option<String>;
+}
+
+impl FlagText for bool {
+    fn flag_text(&self) -> Option<String> {
+        Some(self.to_string())
+    }
+}
+
+impl FlagText for u32 {
+    fn flag_text(&self) -> Option<String> {
+        Some(self.to_string())
+    }
+}
+
+impl FlagText for i32 {
+    fn flag_text(&self) -> Option<String> {
+        Some(self.to_string())
+    }
+}
+
+impl FlagText for Option<f64> {
+    fn flag_text(&self) -> Option<String> {
+        self.map(|x| crate::xml::XsValue::xs(&x))
+    }
+}
+
+/// An interface-type element: `modelIdentifier` and its capability attributes, each with its
+/// XML name (`"@canGetAndSetFMUstate"`), read and written with serde. `Default` is what the XSD
+/// says an absent attribute means. Child elements (`<SourceFiles>`, `<Annotations>`) are not
+/// kept. Exported for the FMI 3.0 interface types.
+#[macro_export]
+macro_rules! capabilities {
+    ($(#[$meta:meta])* $name:ident {
+        $($(#[doc = $doc:literal])* $(#[serde($($serde:tt)*)])* $field:ident: $ty:ty = $xml:literal,)*
+    }) => {
+        $(#[$meta])*
+        #[derive(Clone, Debug, Default, PartialEq, ::serde::Serialize, ::serde::Deserialize)]
+        pub struct $name {
+            #[serde(rename = "@modelIdentifier")]
+            pub model_identifier: String,
+            $(
+                $(#[doc = $doc])*
+                #[serde(rename = $xml, default)]
+                $(#[serde($($serde)*)])*
+                pub $field: $ty,
+            )*
+        }
+
+        impl $name {
+            /// (XML name, value) of every capability attribute that has a value, in XSD order.
+            pub fn flags(&self) -> Vec<(&'static str, String)> {
+                let mut flags = Vec::new();
+                $(
+                    if let Some(v) = $crate::FlagText::flag_text(&self.$field) {
+                        flags.push((&$xml[1..], v));
+                    }
+                )*
+                flags
+            }
+        }
+    };
+}
+
+capabilities! {
+    /// `<CoSimulation>` (FMI 2.0).
+    CoSimulation {
+        /// The FMU needs its tool running beside it (a tool coupling).
+        needs_execution_tool: bool = "@needsExecutionTool",
+        can_handle_variable_communication_step_size: bool = "@canHandleVariableCommunicationStepSize",
+        can_interpolate_inputs: bool = "@canInterpolateInputs",
+        max_output_derivative_order: u32 = "@maxOutputDerivativeOrder",
+        /// fmi2DoStep may return fmi2Pending, but only if the master passed a stepFinished
+        /// callback (the standard's spelling).
+        can_run_asynchronuously: bool = "@canRunAsynchronuously",
+        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+        can_not_use_memory_management_functions: bool = "@canNotUseMemoryManagementFunctions",
+        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUstate",
+        can_serialize_fmu_state: bool = "@canSerializeFMUstate",
+        provides_directional_derivative: bool = "@providesDirectionalDerivative",
+    }
+}
+
+capabilities! {
+    /// `<ModelExchange>` (FMI 2.0).
+    ModelExchange {
+        needs_execution_tool: bool = "@needsExecutionTool",
+        /// The importer need not call fmi2CompletedIntegratorStep.
+        completed_integrator_step_not_needed: bool = "@completedIntegratorStepNotNeeded",
+        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+        can_not_use_memory_management_functions: bool = "@canNotUseMemoryManagementFunctions",
+        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUstate",
+        can_serialize_fmu_state: bool = "@canSerializeFMUstate",
+        provides_directional_derivative: bool = "@providesDirectionalDerivative",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::xml;
+
+    #[test]
+    fn flags_are_read_written_and_listed_under_their_xml_names() {
+        let text = r#"<CoSimulation modelIdentifier="m" canRunAsynchronuously="1" maxOutputDerivativeOrder="2"><SourceFiles><File name="m.c"/></SourceFiles></CoSimulation>"#;
+        let cs: CoSimulation = xml::read(text).unwrap();
+        assert_eq!(cs.model_identifier, "m");
+        assert!(cs.can_run_asynchronuously);
+        assert!(
+            !cs.can_not_use_memory_management_functions,
+            "absent is false"
+        );
+        assert_eq!(cs.max_output_derivative_order, 2);
+        let flags = cs.flags();
+        assert_eq!(flags.len(), 10);
+        assert_eq!(flags[3], ("maxOutputDerivativeOrder", "2".to_string()));
+        let written = xml::write("CoSimulation", &cs).unwrap();
+        assert!(
+            written.contains(r#" canRunAsynchronuously="true" "#),
+            "{written}"
+        );
+        assert_eq!(xml::read::<CoSimulation>(&written).unwrap(), cs);
+        let e = xml::read::<CoSimulation>(
+            r#"<CoSimulation modelIdentifier="m" canGetAndSetFMUstate="yes"/>"#,
+        )
+        .unwrap_err();
+        assert_eq!(e.path, "@canGetAndSetFMUstate", "{e}");
+        let e = xml::read::<ModelExchange>(r#"<ModelExchange/>"#).unwrap_err();
+        assert!(e.message.contains("@modelIdentifier"), "{e}");
+    }
+}

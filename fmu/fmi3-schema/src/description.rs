@@ -1,0 +1,223 @@
+//! The root element, the interface types and the model structure of an FMI 3.0
+//! `modelDescription.xml` (`fmi3ModelDescription.xsd`, `fmi3InterfaceType.xsd`,
+//! `fmi3VariableDependency.xsd`).
+
+use crate::{DefaultExperiment, LogCategories, TypeDefinitions, UnitDefinitions, Variable};
+use fmi2_schema::xml::{self, XmlError};
+use serde::{Deserialize, Serialize};
+
+fmi2_schema::capabilities! {
+    /// `<ModelExchange>` (FMI 3.0).
+    ModelExchange {
+        needs_execution_tool: bool = "@needsExecutionTool",
+        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
+        can_serialize_fmu_state: bool = "@canSerializeFMUState",
+        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
+        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
+        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
+        needs_completed_integrator_step: bool = "@needsCompletedIntegratorStep",
+        provides_evaluate_discrete_states: bool = "@providesEvaluateDiscreteStates",
+    }
+}
+
+fmi2_schema::capabilities! {
+    /// `<CoSimulation>` (FMI 3.0).
+    CoSimulation {
+        needs_execution_tool: bool = "@needsExecutionTool",
+        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
+        can_serialize_fmu_state: bool = "@canSerializeFMUState",
+        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
+        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
+        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
+        can_handle_variable_communication_step_size: bool = "@canHandleVariableCommunicationStepSize",
+        /// The FMU's internal step, when it has a fixed one.
+        #[serde(serialize_with = "xml::opt", skip_serializing_if = "Option::is_none")]
+        fixed_internal_step_size: Option<f64> = "@fixedInternalStepSize",
+        max_output_derivative_order: u32 = "@maxOutputDerivativeOrder",
+        recommended_intermediate_input_smoothness: i32 = "@recommendedIntermediateInputSmoothness",
+        provides_intermediate_update: bool = "@providesIntermediateUpdate",
+        might_return_early_from_do_step: bool = "@mightReturnEarlyFromDoStep",
+        can_return_early_after_intermediate_update: bool = "@canReturnEarlyAfterIntermediateUpdate",
+        /// The FMU can enter Event Mode between steps (an importer that asks for it).
+        has_event_mode: bool = "@hasEventMode",
+        provides_evaluate_discrete_states: bool = "@providesEvaluateDiscreteStates",
+    }
+}
+
+fmi2_schema::capabilities! {
+    /// `<ScheduledExecution>` (FMI 3.0).
+    ScheduledExecution {
+        needs_execution_tool: bool = "@needsExecutionTool",
+        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
+        can_serialize_fmu_state: bool = "@canSerializeFMUState",
+        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
+        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
+        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
+    }
+}
+
+/// `<fmiModelDescription>` (FMI 3.0).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: String,
+    #[serde(rename = "@modelName")]
+    pub model_name: String,
+    /// Passed to `fmi3Instantiate*`: ties the binary to this file.
+    #[serde(rename = "@instantiationToken")]
+    pub instantiation_token: String,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+    #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
+    pub author: Option<String>,
+    #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
+    pub version: Option<String>,
+    #[serde(
+        rename = "@copyright",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub copyright: Option<String>,
+    #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
+    pub license: Option<String>,
+    #[serde(
+        rename = "@generationTool",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub generation_tool: Option<String>,
+    #[serde(rename = "@generationDateAndTime", default)]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub generation_date_and_time: Option<String>,
+    /// `flat` (the default) or `structured`.
+    #[serde(rename = "@variableNamingConvention", default)]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub variable_naming_convention: Option<String>,
+    #[serde(
+        rename = "ModelExchange",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub model_exchange: Option<ModelExchange>,
+    #[serde(
+        rename = "CoSimulation",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub co_simulation: Option<CoSimulation>,
+    #[serde(
+        rename = "ScheduledExecution",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub scheduled_execution: Option<ScheduledExecution>,
+    #[serde(
+        rename = "UnitDefinitions",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub unit_definitions: Option<UnitDefinitions>,
+    #[serde(
+        rename = "TypeDefinitions",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub type_definitions: Option<TypeDefinitions>,
+    #[serde(
+        rename = "LogCategories",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub log_categories: Option<LogCategories>,
+    #[serde(
+        rename = "DefaultExperiment",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure", default)]
+    pub model_structure: ModelStructure,
+}
+
+impl ModelDescription {
+    /// The root element's name.
+    pub const ROOT: &'static str = "fmiModelDescription";
+
+    /// Read a document from its text (decoded already: `fmi2_schema::xml::decode`).
+    pub fn read(text: &str) -> Result<Self, XmlError> {
+        xml::read(text)
+    }
+
+    /// The document's text, with the XML declaration.
+    pub fn write(&self) -> Result<String, XmlError> {
+        xml::write(Self::ROOT, self)
+    }
+}
+
+/// `<ModelVariables>`: the variable elements in document order.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelVariables {
+    #[serde(rename = "$value", default)]
+    pub variables: Vec<Variable>,
+}
+
+/// `<ModelStructure>`: each list refers to variables by value reference.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Output", default, skip_serializing_if = "Vec::is_empty")]
+    pub outputs: Vec<Unknown>,
+    #[serde(rename = "ContinuousStateDerivative", default)]
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub continuous_state_derivatives: Vec<Unknown>,
+    #[serde(
+        rename = "ClockedState",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
+    pub clocked_states: Vec<Unknown>,
+    #[serde(
+        rename = "InitialUnknown",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
+    pub initial_unknowns: Vec<Unknown>,
+    #[serde(
+        rename = "EventIndicator",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
+    pub event_indicators: Vec<Unknown>,
+}
+
+/// An element of `<ModelStructure>`: a variable and what it depends on.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unknown {
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    /// Value references of the knowns; `None` (absent) means "depends on all knowns",
+    /// `Some(vec![])` on none.
+    #[serde(
+        rename = "@dependencies",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub dependencies: Option<Vec<u32>>,
+    #[serde(
+        rename = "@dependenciesKind",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub dependencies_kind: Option<Vec<String>>,
+    #[serde(rename = "Annotations", default, skip_serializing)]
+    #[serde(deserialize_with = "xml::skip")]
+    pub annotations: (),
+}

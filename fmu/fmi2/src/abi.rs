@@ -651,14 +651,16 @@ pub unsafe fn get_directional_derivative<M: Model>(
     }
 }
 
-/// A function this FMU has no capability for: fmi2Error outside the states
-/// the standard allows it in, else fmi2Discard and a log line saying why
-/// (what the FMI 2.0 status rules and the Modelica Reference-FMUs do).
+/// A function this FMU has no capability for: fmi2Error and a log line
+/// saying why, as the Modelica Reference-FMUs' `fmi2Functions.c` answers
+/// (fmi2Discard is not among the statuses the standard lets these functions
+/// return). The state table still applies first: outside the states it
+/// allows, the log line names the illegal call sequence instead.
 unsafe fn not_available<M: Model>(c: Component, function: &str, allowed: u8, why: &str) -> Status {
     unsafe {
         guard::<M>(c, function, |inst| {
             inst.require(function, allowed)?;
-            Err(Fault::discard(format!("{function}: {why}")))
+            Err(Fault::error(format!("{function}: {why}")))
         })
     }
 }
@@ -705,7 +707,8 @@ pub unsafe fn cancel_step<M: Model>(c: Component) -> Status {
 const STATUS_STATES: u8 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
 
 /// Shared body of the five status functions: `read` gives the value for the
-/// kinds this FMU knows, `None` (fmi2Discard) for the others.
+/// kinds this FMU knows, `None` for the others, which answer fmi2Discard
+/// (the standard's rule for a status the slave cannot retrieve).
 unsafe fn get_status<M: Model, T>(
     c: Component,
     function: &str,

@@ -709,7 +709,7 @@ impl<M: Model> Instance<M> {
         const F: &str = "fmi2GetDirectionalDerivative";
         self.require(F, READABLE)?;
         if !M::INFO.provides_directional_derivative {
-            return Err(Fault::discard(format!(
+            return Err(Fault::error(format!(
                 "{F}: providesDirectionalDerivative is false: no directional derivatives"
             )));
         }

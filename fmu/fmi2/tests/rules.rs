@@ -201,7 +201,7 @@ fn a_step_below_the_precision_of_t_is_refused_and_changes_nothing() {
 }
 
 #[test]
-fn status_functions_and_missing_capabilities_discard() {
+fn status_kinds_discard_missing_capabilities_error() {
     let c = C_ABI.instantiate("p");
     assert_eq!(C_ABI.initialize(c), Status::Ok);
     let mut x = 0.0;
@@ -221,19 +221,21 @@ fn status_functions_and_missing_capabilities_discard() {
             Status::Error,
             "null value"
         );
-        assert_eq!(fmi2CancelStep(c), Status::Discard);
+        assert_eq!(fmi2CancelStep(c), Status::Error);
         assert_eq!(
             fmi2SetRealInputDerivatives(c, &0, 1, &1, &0.0),
-            Status::Discard
+            Status::Error
         );
         assert_eq!(
             fmi2GetRealOutputDerivatives(c, &0, 1, &1, &mut x),
-            Status::Discard
+            Status::Error
         );
         assert_eq!(
             fmi2GetDirectionalDerivative(c, &Y, 1, &A, 1, &1.0, &mut x),
-            Status::Discard
+            Status::Error
         );
+        // A missing function leaves the instance usable.
+        assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), Status::Ok);
         fmi2FreeInstance(c);
     }
     // Outside their states they are illegal calls.

@@ -9,7 +9,7 @@
 //! function, so every call meets exactly that state.
 
 use crate::child;
-use crate::driver::{last_log, Inst, State, STATES};
+use crate::driver::{last_log, log_lines, Inst, State, STATES};
 use crate::fmi::{status_name, Fmu, FmuState, Status, DISCARD, ERROR, FATAL, OK};
 use crate::tally::{Findings, Tally};
 use std::ffi::{c_char, c_int, CStr, CString};
@@ -55,8 +55,10 @@ const fn row(
 }
 
 /// The 34 functions. fmi2Error in the error state is kept for Get*
-/// (the standard allows reading values there for debugging), fmi2Discard
-/// for what this FMU cannot do (as the Modelica Reference-FMUs).
+/// (the standard allows reading values there for debugging). A function
+/// for a capability this FMU lacks answers fmi2Error with a log line
+/// (as the Modelica Reference-FMUs), a status kind it cannot report
+/// fmi2Discard (as the standard says of the fmi2Get*Status functions).
 pub const ROWS: [Row; 34] = [
     row("fmi2GetTypesPlatform", STATEFUL, OK, None),
     row("fmi2GetVersion", STATEFUL, OK, None),
@@ -103,15 +105,15 @@ pub const ROWS: [Row; 34] = [
         expect: None,
         next: None,
     },
-    row("fmi2SetRealInputDerivatives", SETTABLE, DISCARD, None),
+    row("fmi2SetRealInputDerivatives", SETTABLE, ERROR, None),
     row(
         "fmi2GetRealOutputDerivatives",
         OUTPUT_DERIVATIVES,
-        DISCARD,
+        ERROR,
         None,
     ),
     row("fmi2DoStep", &[StepComplete], OK, None),
-    row("fmi2CancelStep", &[StepComplete, StepFailed], DISCARD, None),
+    row("fmi2CancelStep", &[StepComplete, StepFailed], ERROR, None),
     row("fmi2GetStatus", STATUS, DISCARD, None),
     row("fmi2GetRealStatus", STATUS, OK, None),
     row("fmi2GetIntegerStatus", STATUS, DISCARD, None),
@@ -323,6 +325,7 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
 /// The case of `row` on an instance in `state`, run in this process.
 fn check(inst: &mut Inst, row: &Row, state: State) -> Findings {
     let mut f = Findings::default();
+    let logged_before = log_lines().len();
     let status = call(inst, row.function, state);
     if row.function == "fmi2FreeInstance" {
         return f;
@@ -335,7 +338,7 @@ fn check(inst: &mut Inst, row: &Row, state: State) -> Findings {
             .unwrap_or(if inst.fmu.description.provides_directional_derivative {
                 OK
             } else {
-                DISCARD
+                ERROR
             })
     };
     if status == FATAL {
@@ -348,6 +351,9 @@ fn check(inst: &mut Inst, row: &Row, state: State) -> Findings {
             status_name(expected),
             last_log()
         ));
+    }
+    if legal && expected == ERROR {
+        missing_function_logged(&mut f, row.function, state, logged_before);
     }
     let want = if legal {
         row.next.unwrap_or(state)
@@ -362,6 +368,21 @@ fn check(inst: &mut Inst, row: &Row, state: State) -> Findings {
         )),
     }
     f
+}
+
+/// A legal call of a function the FMU does not have must say so in a log
+/// line of its own that names the function, not as an illegal call sequence.
+fn missing_function_logged(f: &mut Findings, function: &str, state: State, before: usize) {
+    let lines = log_lines();
+    let new = lines.get(before..).unwrap_or_default();
+    let says_why = new
+        .iter()
+        .any(|l| l.contains(function) && !l.contains("Illegal call sequence"));
+    if !says_why {
+        f.wrong(format!(
+            "{function} in {state:?} returned fmi2Error without a log line saying why: {new:?}"
+        ));
+    }
 }
 
 /// Every row in every state, for every FMU.

@@ -257,7 +257,9 @@ fn forge_nx_13(fmu: &Fmu, bytes: &[u8]) -> Option<Vec<u8>> {
     (tag == 1).then(|| frame::patched(bytes, at, &13u32.to_le_bytes()))
 }
 
-/// Status functions and missing capabilities answer fmi2Discard.
+/// A status kind the FMU cannot report answers fmi2Discard (the standard's
+/// rule for fmi2Get*Status); a function it does not have answers fmi2Error
+/// with a log line saying why (what the Modelica Reference-FMUs do).
 fn status_rules(fmu: &Fmu, f: &mut Findings) {
     let Some(inst) = ready(fmu, f, State::StepComplete) else {
         return;
@@ -311,21 +313,34 @@ fn status_rules(fmu: &Fmu, f: &mut Findings) {
             (api.get_boolean_status)(c, 3, &mut k),
             &[OK],
         );
-        expect(f, "fmi2CancelStep", (api.cancel_step)(c), &[DISCARD]);
+        expect(f, "fmi2CancelStep", (api.cancel_step)(c), &[ERROR]);
         expect(
             f,
             "fmi2SetRealInputDerivatives",
             (api.set_real_input_derivatives)(c, &0, 1, &1, &0.0),
-            &[DISCARD],
+            &[ERROR],
         );
         expect(
             f,
             "fmi2GetRealOutputDerivatives",
             (api.get_real_output_derivatives)(c, &0, 1, &1, &mut x),
-            &[DISCARD],
+            &[ERROR],
         );
     }
-    logged(f, "fmi2CancelStep", &["fmi2CancelStep"]);
+    logged(f, "fmi2CancelStep", &["fmi2CancelStep", "pending"]);
+    logged(
+        f,
+        "fmi2SetRealInputDerivatives",
+        &["fmi2SetRealInputDerivatives", "canInterpolateInputs"],
+    );
+    logged(
+        f,
+        "fmi2GetRealOutputDerivatives",
+        &["fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder"],
+    );
+    // None of them puts the instance in the error state: it steps on.
+    let mut inst = inst;
+    still_usable(&mut inst, f);
 }
 
 /// In the error state only Reset, FreeInstance and the FMU-state functions
@@ -801,7 +816,7 @@ pub const CASES: &[Case] = &[
         run: |m, f| huge_value(m, f, "yaw_rate_meas", 1.7e308),
     },
     Case {
-        name: "status_functions_discard_what_is_not_available",
+        name: "status_kinds_discard_missing_functions_error",
         fmu: "*",
         run: status_rules,
     },

@@ -85,7 +85,7 @@ regressions! {
     garbage_state_leaves_instance_usable;
     pid_huge_kd_pitch_gives_no_non_finite_output;
     heading_huge_yaw_rate_gives_no_non_finite_output;
-    status_functions_discard_what_is_not_available;
+    status_kinds_discard_missing_functions_error;
     terminate_is_refused_in_the_error_state;
     free_instance_frees_unfreed_states;
     input_a_hair_outside_its_range_is_clamped;

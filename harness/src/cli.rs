@@ -355,7 +355,10 @@ pub fn run_with_plots(
             for line in mc.report() {
                 println!("{line}");
             }
-            summary(&s, "done");
+            match &s.terminated {
+                Some(end) => summary(&s, &ended_by_fmu(&layout, end)),
+                None => summary(&s, "done"),
+            }
             Ok(())
         }
         Err(RunError { stats, error }) => match interrupt::received() {
@@ -370,6 +373,23 @@ pub fn run_with_plots(
             }
         },
     }
+}
+
+/// The summary's opening words for a run an FMU ended: which instance of which FMU, when,
+/// and what it said.
+fn ended_by_fmu(layout: &crate::master::Layout, end: &crate::master::Termination) -> String {
+    let inst = &layout.instances[end.instance];
+    let said = end
+        .message
+        .as_ref()
+        .map(|m| format!(" (FMU said: {m})"))
+        .unwrap_or_default();
+    format!(
+        "done, instance '{}' ({}) terminated the simulation at t = {} s{said}",
+        inst.name,
+        inst.model_identifier,
+        crate::timefmt::format_instant(end.time, layout.step)
+    )
 }
 
 /// Text for `inspect`.

@@ -39,6 +39,19 @@ pub enum Failure {
     Missing,
     /// The call was not made because its arguments cannot be passed to C.
     NotCalled(&'static str),
+    /// The call succeeded but what it gave back cannot be right (named in the text).
+    BadValue(String),
+}
+
+/// How a communication step ended when it did not fail.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// The FMU reached the end of the step (fmi2OK or fmi2Warning).
+    Completed,
+    /// The FMU ended the simulation itself, at `time` (its last successful time), with the
+    /// reason it logged. FMI 2.0 says so with fmi2Discard from fmi2DoStep and
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` true; FMI 3.0 with `terminateSimulation`.
+    Terminated { time: f64, message: Option<String> },
 }
 
 /// A failed FMI call: which instance, which function, how it failed, what the FMU said.
@@ -71,6 +84,7 @@ impl fmt::Display for FmiError {
             Failure::NotCalled(why) => {
                 write!(f, "instance '{instance}': {call} not called: {why}")?
             }
+            Failure::BadValue(what) => write!(f, "instance '{instance}': {call} returned {what}")?,
         }
         if let Some(m) = &self.message {
             write!(f, " (FMU said: {m})")?;
@@ -168,6 +182,7 @@ fmi2_functions! {
         get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Comp, Vr, usize, Vr, usize, *const f64, *mut f64) -> Raw;
         get_real_status: "fmi2GetRealStatus" => fn(Comp, c_int, *mut f64) -> Raw;
         get_boolean_status: "fmi2GetBooleanStatus" => fn(Comp, c_int, *mut Boolean) -> Raw;
+        cancel_step: "fmi2CancelStep" => fn(Comp) -> Raw;
     }
 }
 
@@ -518,12 +533,15 @@ enum InstanceState {
     Instantiated,
     Initialization,
     Stepping,
+    /// fmi2DoStep returned Pending: only fmi2CancelStep may follow (then fmi2FreeInstance).
+    StepInProgress,
     Terminated,
     Failed,
 }
 
 /// One `fmi2Component`. Freed on drop, after `fmi2Terminate` if it was stepping (the only
-/// state of those it can be dropped in where FMI 2.0 allows fmi2Terminate).
+/// state of those it can be dropped in where FMI 2.0 allows fmi2Terminate), after
+/// `fmi2CancelStep` if a step is still pending (fmi2FreeInstance is not allowed then).
 pub struct Instance {
     lib: Arc<Library>,
     comp: Component,
@@ -561,12 +579,12 @@ impl Instance {
             Ok(s) => Failure::Returned(s),
             Err(e) => Failure::Invalid(e),
         };
-        if matches!(
-            failure,
-            Failure::Returned(Status::Error | Status::Fatal | Status::Pending)
-                | Failure::Invalid(_)
-        ) {
-            self.state = InstanceState::Failed;
+        match failure {
+            Failure::Returned(Status::Pending) => self.state = InstanceState::StepInProgress,
+            Failure::Returned(Status::Error | Status::Fatal) | Failure::Invalid(_) => {
+                self.state = InstanceState::Failed
+            }
+            _ => {}
         }
         Err(self.error(call, failure))
     }
@@ -629,6 +647,36 @@ impl Instance {
         // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.do_step)(self.comp, t, h, 1) };
         self.check("fmi2DoStep", r)
+    }
+
+    /// One communication step from `t` by `h`, as a master sees it: fmi2DoStep, and after a
+    /// Discard the question whether the FMU ended the simulation (fmi2Terminated), as fmpy
+    /// asks it. Terminated ends at `fmi2LastSuccessfulTime` (the step's start `t` when the FMU
+    /// cannot report it); a Discard without it stays the error it is.
+    pub fn step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiError> {
+        let discard = match self.do_step(t, h) {
+            Ok(_) => return Ok(StepOutcome::Completed),
+            Err(e) if e.failure == Failure::Returned(Status::Discard) => e,
+            Err(e) => return Err(e),
+        };
+        if !matches!(self.terminated_status(), Ok(true)) {
+            return Err(discard);
+        }
+        let time = self.last_successful_time().unwrap_or(t);
+        if !(time >= t && time <= t + h) {
+            return Err(self.error(
+                "fmi2GetRealStatus",
+                Failure::BadValue(format!(
+                    "fmi2LastSuccessfulTime = {time} after fmi2Terminated, outside the step \
+                     [{t}, {}]",
+                    t + h
+                )),
+            ));
+        }
+        Ok(StepOutcome::Terminated {
+            time,
+            message: discard.message,
+        })
     }
 
     /// `fmi2Terminate`.
@@ -760,10 +808,18 @@ impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: comp came from fmi2Instantiate of this library and is freed exactly once.
         // fmi2Terminate is legal only after initialization (not in Instantiated or
-        // Initialization Mode); fmi2FreeInstance is legal in every state.
+        // Initialization Mode); fmi2FreeInstance in every state but a pending step's.
         unsafe {
-            if self.state == InstanceState::Stepping {
-                let _ = (self.lib.functions.terminate)(self.comp);
+            match self.state {
+                InstanceState::Stepping => {
+                    let _ = (self.lib.functions.terminate)(self.comp);
+                }
+                InstanceState::StepInProgress => {
+                    if let Some(cancel) = self.lib.functions.cancel_step {
+                        let _ = cancel(self.comp);
+                    }
+                }
+                _ => {}
             }
             (self.lib.functions.free_instance)(self.comp);
         }

@@ -21,6 +21,17 @@ pub fn format_time(t: f64, step: f64) -> String {
     }
 }
 
+/// `t` as [`format_time`] prints it when it lies on the grid of `step` from 0 (to a millionth
+/// of a step), else in full: a time an FMU reports may fall between communication points.
+pub fn format_instant(t: f64, step: f64) -> String {
+    let k = (t / step).round();
+    if (t - k * step).abs() <= 1e-6 * step {
+        format_time(t, step)
+    } else {
+        format!("{t}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -34,5 +45,12 @@ mod tests {
         assert_ne!(summed, 12.3);
         assert_eq!(format_time(summed, 0.1), "12.3");
         assert_eq!(format_time(3.0000000004, 1e-9), "3");
+    }
+
+    #[test]
+    fn instants_off_the_grid_print_in_full() {
+        assert_eq!(format_instant(0.1 + 0.2, 0.1), "0.3");
+        assert_eq!(format_instant(0.123, 0.01), "0.123");
+        assert_eq!(format_instant(10.0, 0.2), "10");
     }
 }

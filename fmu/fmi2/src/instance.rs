@@ -132,6 +132,8 @@ pub struct Core<M> {
     clock: Clock,
     stop_time: Option<f64>,
     last_successful_time: f64,
+    /// fmi2Terminated: the model asks to end the simulation. A discarded step is a failure,
+    /// not such a request (importers report it as the failure it is), so no model sets it.
     terminate_requested: bool,
     /// Inputs were set since the model last computed its outputs.
     inputs_changed: bool,
@@ -529,7 +531,6 @@ impl<M: Model> Instance<M> {
             Ok(Step::Discard { reached, reason }) => {
                 core.machine = Machine::StepFailed;
                 core.last_successful_time = reached;
-                core.terminate_requested = true;
                 Err(Fault::discard(format!("fmi2DoStep: {reason}")))
             }
             Err(e) => {

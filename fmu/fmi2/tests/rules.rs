@@ -183,7 +183,10 @@ fn a_non_finite_output_discards_the_step_and_keeps_the_last_good_values() {
         "the output before the discarded step"
     );
     assert_eq!(inst.last_successful_time(), 0.1);
-    assert!(inst.terminate_requested());
+    assert!(
+        !inst.terminate_requested(),
+        "a failed step is no request to end the simulation (fmi2Terminated stays false)"
+    );
 }
 
 #[test]

@@ -39,11 +39,16 @@ def run(scenario, *, start_values=None, stop_time=None, rrd=None, csv=None):
     Raises ScenarioError (the CLI's `file:line:col: message`) for a scenario the master refuses,
     SimulationError (instance, FMI call, time, the FMU's message) for a run that failed, with
     `.result` holding the rows up to the failure (None if it failed before the first row).
+    A run that an FMU ends itself (fmi2Terminated) returns normally, its rows up to the FMU's
+    last successful time, and `Result.terminated` says which instance and when.
     """
-    columns, values, metrics, failure = _native.run(
+    columns, values, metrics, failure, terminated = _native.run(
         scenario, start_values=start_values, stop_time=stop_time, rrd=rrd, csv=csv
     )
-    result = Result(columns, values, metrics)
+    if terminated is not None:
+        instance, time, message = terminated
+        terminated = {"instance": instance, "time": time, "message": message}
+    result = Result(columns, values, metrics, terminated)
     if failure is not None:
         error = SimulationError(failure)
         error.result = result

@@ -10,13 +10,16 @@ class Result:
     metrics: the scenario's `[[metrics]]` figures, one dict each in the file's order: `signal`,
         `step_time`, `rise` [s], `settling` [s], `overshoot` [%], `initial`, `final` (None where
         a level was never reached; all figures None when the signal never stepped).
+    terminated: None, or when an FMU ended the simulation itself before the stop time, a dict
+        with its `instance`, the `time` it ended at (the last row's) and its `message`.
     """
 
-    def __init__(self, columns, values, metrics):
+    def __init__(self, columns, values, metrics, terminated=None):
         self.columns = list(columns)
         self._index = {name: i for i, name in enumerate(self.columns)}
         self._values = values
         self.metrics = metrics
+        self.terminated = terminated
 
     @property
     def time(self):

@@ -73,6 +73,8 @@ struct Outcome {
     metrics: Vec<Figures>,
     /// The CLI's text of the error that ended the run early.
     failure: Option<String>,
+    /// An FMU that ended the simulation itself: its instance, the time, what it said.
+    terminated: Option<(String, f64, Option<String>)>,
 }
 
 /// One `[[metrics]]` entry's figures (`step` is `None` when the signal never stepped).
@@ -211,13 +213,22 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     let mut columns = vec!["time".to_string()];
     columns.extend((0..layout.channels.len()).map(|c| layout.channel_name(c)));
     columns.extend(layout.probes.iter().cloned());
+    let (terminated, failure) = match result {
+        Ok(stats) => (
+            stats.terminated.map(|end| {
+                let name = layout.instances[end.instance].name.clone();
+                (name, end.time, end.message)
+            }),
+            None,
+        ),
+        Err(RunError { error, .. }) => (None, Some(error_text(&error))),
+    };
     Ok(Outcome {
         columns,
         rows: collect.rows,
         metrics: figures(&metrics),
-        failure: result
-            .err()
-            .map(|RunError { error, .. }| error_text(&error)),
+        failure,
+        terminated,
     })
 }
 
@@ -306,8 +317,9 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
 }
 
 /// `_native.run(scenario, start_values, stop_time, rrd, csv)` ->
-/// `(columns, values[columns, rows], metrics, failure)`: `failure` is the CLI's text of the
-/// error that ended the run after its master was built (the rows are those before it).
+/// `(columns, values[columns, rows], metrics, failure, terminated)`: `failure` is the CLI's text
+/// of the error that ended the run after its master was built (the rows are those before it),
+/// `terminated` `(instance, time, message)` when an FMU ended the simulation itself.
 #[pyfunction]
 #[pyo3(signature = (scenario, start_values=None, stop_time=None, rrd=None, csv=None))]
 fn run<'py>(
@@ -344,7 +356,7 @@ fn run<'py>(
             }
             let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
             let metrics = metrics_list(py, &o.metrics)?;
-            (o.columns, array, metrics, o.failure).into_pyobject(py)
+            (o.columns, array, metrics, o.failure, o.terminated).into_pyobject(py)
         }
         Err(r) => Err(r.into()),
     }

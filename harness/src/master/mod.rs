@@ -20,7 +20,11 @@
 //! when every FMU can handle a variable communication step size).
 //!
 //! **Statuses.** Warning is logged and the run goes on; Discard, Error and Fatal end the run
-//! with an error naming the instance, the call and the simulated time. Every row produced
+//! with an error naming the instance, the call and the simulated time. An FMU that ends the
+//! simulation itself (a step outcome of the importer: FMI 2.0's Discard with fmi2Terminated,
+//! FMI 3.0's `terminateSimulation`) ends the run normally after that step: one last row at its
+//! last successful time, then fmi2Terminate on every instance, and [`RunStats::terminated`]
+//! says who and when. Every row produced
 //! before the failure has already been handed to the sinks, and [`Master::run`] calls
 //! [`Sink::finish`] on every path, so recordings stay valid up to the failure.
 
@@ -149,11 +153,25 @@ pub trait Sink {
 }
 
 /// What a run did, for the summary line.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct RunStats {
     pub base_steps: u64,
     pub fmu_steps: u64,
     pub end_time: f64,
+    /// Set when an FMU ended the simulation before the stop time.
+    pub terminated: Option<Termination>,
+}
+
+/// An FMU that ended the simulation itself (FMI 2.0: fmi2Discard from fmi2DoStep with
+/// fmi2Terminated true; FMI 3.0: `terminateSimulation`). The run ends normally: the last row
+/// is at `time`, the FMU's last successful time, and every instance is terminated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Termination {
+    /// Index into [`Layout::instances`].
+    pub instance: usize,
+    pub time: f64,
+    /// What the FMU logged with it.
+    pub message: Option<String>,
 }
 
 /// A run that stopped with an error after producing `stats.base_steps` steps.

@@ -4,8 +4,8 @@
 
 use super::build::Inst;
 use super::transfer::{self, Transfer};
-use super::{Columns, Master, Row, RunError, RunStats, Sink};
-use crate::importer::FmiError;
+use super::{Columns, Master, Row, RunError, RunStats, Sink, Termination};
+use crate::importer::{FmiError, StepOutcome};
 use anyhow::{bail, Result};
 
 /// The most passes of the initialization exchange before it counts as not settling.
@@ -28,6 +28,7 @@ impl Master {
             base_steps: 0,
             fmu_steps: 0,
             end_time: self.grid.t0,
+            terminated: None,
         };
         let result = self.run_inner(sinks, progress, &mut stats);
         let mut finish_err = None;
@@ -88,9 +89,31 @@ impl Master {
             if n == last {
                 break;
             }
-            stats.fmu_steps += self.step_fresh(n, &fresh).map_err(|e| at_time(e, t, h))?;
+            let (steps, ended) = self.step_fresh(n, &fresh).map_err(|e| at_time(e, t, h))?;
+            stats.fmu_steps += steps;
+            if let Some(end) = ended {
+                // As fmpy: one last row at the FMU's last successful time, with what every
+                // instance that stepped reports after its step.
+                // No exchange: an FMU that ended the simulation takes no more inputs.
+                self.read_fresh(&fresh, &reads)
+                    .map_err(|e| at_time(e, end.time, h))?;
+                self.fill_row(&wanted, &mut row);
+                let r = Row {
+                    n: n + 1,
+                    time: end.time,
+                    values: &row,
+                    fresh: &fresh,
+                };
+                for s in sinks.iter_mut() {
+                    s.row(&r)?;
+                }
+                stats.base_steps = n + 1;
+                stats.end_time = end.time;
+                stats.terminated = Some(end);
+                break;
+            }
         }
-        progress(last);
+        progress(stats.base_steps);
         for inst in &mut self.insts {
             let t = stats.end_time;
             inst.instance.terminate().map_err(|e| at_time(e, t, h))?;
@@ -194,6 +217,11 @@ impl Master {
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
             }
         }
+        self.read_fresh(fresh, reads)
+    }
+
+    /// The `reads` of every fresh instance into the store.
+    fn read_fresh(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
         for ((inst, reads), _) in self
             .insts
             .iter_mut()
@@ -226,15 +254,37 @@ impl Master {
         }
     }
 
-    /// Step every instance whose communication point `n` is; returns how many stepped.
-    fn step_fresh(&mut self, n: u64, fresh: &[bool]) -> Result<u64, FmiError> {
+    /// Step every instance whose communication point `n` is; returns how many stepped and,
+    /// when one or more ended the simulation, the earliest of them. The others still make the
+    /// step: within one communication step the instances are independent.
+    fn step_fresh(
+        &mut self,
+        n: u64,
+        fresh: &[bool],
+    ) -> Result<(u64, Option<Termination>), FmiError> {
         let t = self.grid.time(n);
         let mut steps = 0;
-        for (inst, _) in self.insts.iter_mut().zip(fresh).filter(|(_, f)| **f) {
+        let mut ended: Option<Termination> = None;
+        for (i, (inst, _)) in self
+            .insts
+            .iter_mut()
+            .zip(fresh)
+            .enumerate()
+            .filter(|(_, (_, f))| **f)
+        {
             let Inst { instance, k, .. } = inst;
-            instance.do_step(t, self.grid.step_from(n, *k))?;
+            let outcome = instance.step(t, self.grid.step_from(n, *k))?;
             steps += 1;
+            if let StepOutcome::Terminated { time, message } = outcome {
+                if ended.as_ref().is_none_or(|e| time < e.time) {
+                    ended = Some(Termination {
+                        instance: i,
+                        time,
+                        message,
+                    });
+                }
+            }
         }
-        Ok(steps)
+        Ok((steps, ended))
     }
 }

@@ -10,7 +10,8 @@
 //! FMUs once and runs its samples one after the other on the same instances, reset with
 //! `fmi2Reset` ([`Master::reset_with`]); every sample, the first included, goes through that
 //! reset, so all samples take the same path. A sample that ends early (fmi2Discard, say a
-//! pitch past 85°, or fmi2Error) is a row with its status and the time it reached; only a
+//! pitch past 85°, or fmi2Error) is a row with its status and the time it reached (a sample
+//! whose FMU ended the simulation itself is `terminated`, at its last successful time); only a
 //! campaign that cannot run at all (an FMU missing, a bad scenario) is an error. The engine
 //! knows nothing of files or recordings: the CLI (`auv-cosim sweep`) writes the CSV and the
 //! ensemble recording, the Python package calls the same functions.
@@ -23,7 +24,7 @@ pub use summary::Trace;
 
 use crate::importer::{Failure, Status};
 use crate::master::plan::Plan;
-use crate::master::{FailedCall, Layout, Master, RunError, RunOptions};
+use crate::master::{FailedCall, Layout, Master, RunError, RunOptions, RunStats};
 use crate::scenario::{FmuRef, Scenario, ScenarioError, Value};
 use anyhow::{bail, Result};
 use spec::{Dispersion, Spec, FIXED_COLUMNS};
@@ -56,8 +57,9 @@ pub struct Campaign {
 pub struct SampleRow {
     pub sample: u64,
     pub values: Vec<f64>,
-    /// `ok`, or how the sample ended: `discard`, `error` or `fatal` (the FMI status of the
-    /// call that failed; `error` too for a failure that is not an FMI status).
+    /// `ok`, `terminated` (an FMU ended the simulation itself), or how the sample failed:
+    /// `discard`, `error` or `fatal` (the FMI status of the call that failed; `error` too for
+    /// a failure that is not an FMI status).
     pub status: String,
     /// The simulated time of the last communication point reached.
     pub end_time: f64,
@@ -331,6 +333,11 @@ impl Campaign {
         let mut summary = Summary::new(&self.figures, trace_columns, stride, self.layout.steps);
         let result = master.run(&mut [&mut summary], &mut |_| {});
         let (status, end_time, message) = match result {
+            Ok(RunStats {
+                terminated: Some(end),
+                end_time,
+                ..
+            }) => ("terminated", end_time, end.message),
             Ok(s) => ("ok", s.end_time, None),
             Err(RunError { stats, error }) => (
                 status_of(&error),

@@ -23,7 +23,8 @@ pub fn scratch() -> PathBuf {
 }
 
 /// Compile `tests/fixtures/<name>/<name>.c` with `cc -shared -fPIC` and zip it with its
-/// modelDescription.xml into `<scratch>/<name>.fmu` (once per test binary).
+/// modelDescription.xml and its `resources/` (if it has one) into `<scratch>/<name>.fmu`
+/// (once per test binary).
 pub fn fixture_fmu(name: &str) -> PathBuf {
     static BUILT: OnceLock<std::sync::Mutex<BTreeMap<String, PathBuf>>> = OnceLock::new();
     let map = BUILT.get_or_init(Default::default);
@@ -66,6 +67,15 @@ pub fn fixture_fmu(name: &str) -> PathBuf {
     z.start_file(format!("binaries/linux64/{name}.so"), opt)
         .unwrap();
     z.write_all(&std::fs::read(&so).unwrap()).unwrap();
+    let resources = fixtures_dir().join(name).join("resources");
+    if resources.is_dir() {
+        for entry in std::fs::read_dir(&resources).unwrap() {
+            let path = entry.unwrap().path();
+            let file = path.file_name().unwrap().to_string_lossy().into_owned();
+            z.start_file(format!("resources/{file}"), opt).unwrap();
+            z.write_all(&std::fs::read(&path).unwrap()).unwrap();
+        }
+    }
     z.finish().unwrap();
     map.insert(name.to_string(), fmu.clone());
     fmu

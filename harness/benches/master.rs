@@ -11,7 +11,7 @@
 //! Both are timed from the first communication point's exchange to the last one (the master's
 //! progress callback marks them), so the FMUs' initialization (the MFC's LQR design) is not in
 //! it. The difference divided by base steps and instances is the master's own cost per base
-//! step per connected FMU (issue #15: below 0.1 µs). Each figure is the median of [`RUNS`]
+//! step per connected FMU (the goal: below 0.1 µs). Each figure is the median of [`RUNS`]
 //! runs, alternating the two loops; both end with the same final state, which is checked.
 
 use auv_harness::importer::{Fmu, Instance};

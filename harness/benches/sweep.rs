@@ -2,7 +2,7 @@
 //!
 //! The shipped campaign `scenarios/montecarlo_dive_mfc.toml`, 1 000 samples, on 1 thread and
 //! on 2 threads: the wall time of each (best of `AUV_BENCH_REPEAT` runs, default 1) and the
-//! speed-up. The #13 goal is under 10 s on 2 cores and at least 1.8× from 1 to 2 threads.
+//! speed-up. The goal is under 10 s on 2 cores and at least 1.8× from 1 to 2 threads.
 //! Loading the campaign (packaging the FMUs when stale, checking the table) is not timed; each
 //! timed run includes every thread's FMU loading and instantiation. The process CPU time of
 //! each run is printed too: on a machine shared with other work the wall time shows what the

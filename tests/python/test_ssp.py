@@ -8,7 +8,6 @@ scenarios only; their event becomes a system input connector, the one time-varyi
 `simulate_ssp` takes (the test adds it to a copy of the exported SSD).
 """
 import csv
-import os
 import pathlib
 import shutil
 import zipfile
@@ -18,17 +17,15 @@ import pytest
 
 from conftest import ROOT, cargo_run, fmu
 
-fmpy_ssd = pytest.importorskip("fmpy.ssp.ssd")
+import fmpy.ssp.ssd as fmpy_ssd
 
 
 def libcosim():
-    """libcosimpy's execution module; missing is a failure in CI (requirements.txt has it)."""
+    """libcosimpy's execution module; missing is a failure (requirements.txt has it)."""
     try:
         import libcosimpy.CosimExecution as cosim
     except ImportError as e:
-        if os.environ.get("CI"):
-            pytest.fail(f"libcosimpy is not installed: {e}")
-        pytest.skip(f"libcosimpy is not installed: {e}")
+        pytest.fail(f"libcosimpy is not installed (pip install -r tests/python/requirements.txt): {e}")
     return cosim
 
 
@@ -136,7 +133,7 @@ def test_libcosim_runs_the_export_to_our_end_state(dive_pid, form, capfd):
     # The depth and heading steps happened (the events reached the autopilot) ...
     assert abs(z - 20.0) < 0.05 and abs(psi - 0.5235987755982988) < 0.01, (z, psi)
     # ... and the run is ours to rounding: both masters exchange connected values in
-    # Initialization Mode (#11), so the PID starts from the measured 10 m in both. Measured:
+    # Initialization Mode, so the PID starts from the measured 10 m in both. Measured:
     # 4.6e-14 m in depth, 1.2e-15 rad in heading on the way, 7.1e-16 and 8.5e-16 relative at
     # 200 s; the bounds are those with a margin of 10.
     assert z == pytest.approx(ours["plant.z"][-1], rel=1e-14, abs=0)

@@ -25,7 +25,7 @@
 //! The model and command states are exactly uncontrollable and are deflated by `lqr`. Plant
 //! `x y ψ` are unweighted integrators nothing else depends on: exactly unobservable, so the
 //! design is made on the other 16 states and `K` is embedded with zero columns there (as in
-//! `fmu/design/tests/seed000.rs`).
+//! `fmu/design/tests/it/seed000.rs`).
 
 use crate::linearize::{linearize, Linearization, INPUTS, PITCH_INPUTS, PITCH_STATES, STATES};
 use crate::riccati::care_residual_matrix;

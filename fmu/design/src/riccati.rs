@@ -42,7 +42,7 @@
 //!    [`RiccatiError::NoStabilizingSolution`] (as before this deflation existed).
 //!    Known limitation: on the ZOH (0.1 s) of the seed 000 19-state composite the staircase of
 //!    the sampled `Ac` finds only one of the three unobservable modes at one and `dlqr` does not
-//!    meet the residual bound; the discrete unobservable-chain test (`tests/riccati.rs`) passes.
+//!    meet the residual bound; the discrete unobservable-chain test (`tests/it/riccati.rs`) passes.
 //!    The staircase runs on the controllable part, after step 1, so that the exact structural
 //!    zeros step 1 relies on are not rotated into round-off (an orthogonal observability
 //!    deflation of the whole composite mixes plant and model coordinates: seed 000's common depth

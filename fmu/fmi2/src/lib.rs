@@ -36,3 +36,12 @@ pub use logger::Logger;
 pub use model::{Model, Step};
 pub use snapshot::{Reader, Writer};
 pub use variables::{vr, Domain, Rule, Store, Variable, Vr};
+
+/// The tests in `tests/it` run in this crate's unit-test build (`autotests = false`), so the
+/// crate has one test binary although the unit tests read private state; in them, `fmi2::`
+/// names this crate.
+#[cfg(test)]
+extern crate self as fmi2;
+#[cfg(test)]
+#[path = "../tests/it/main.rs"]
+mod it;

@@ -57,7 +57,7 @@ pub fn set_value<M: Model>(inst: &mut Instance<M>, name: &str, x: f64) {
     set_by_name(inst, &[(name, x)]).unwrap_or_else(|e| panic!("set {name}: {e}"));
 }
 
-/// A model crate's description checks, for its `tests/description.rs`: the table passes
+/// A model crate's description checks, for its `tests/it/description.rs`: the table passes
 /// [`lint`](crate::description::lint), and the checked-in
 /// `modelDescription/<modelIdentifier>.xml` (beside the crate's `fmu/<crate>` folder,
 /// `manifest_dir` its `CARGO_MANIFEST_DIR`) is the text the table generates (`AUV_BLESS=1`
@@ -409,7 +409,7 @@ impl CAbi {
         unsafe { (self.free_instance)(c) }
     }
 
-    /// A step from `t` over `h` that must be refused before it runs (issue #10: unbounded
+    /// A step from `t` over `h` that must be refused before it runs (unbounded
     /// work): fmi2Discard, the last successful time still `t`, and every Real in `watched`
     /// as it was. Panics otherwise.
     pub fn assert_refused_up_front(&self, c: Component, t: f64, h: f64, watched: &[&str]) {

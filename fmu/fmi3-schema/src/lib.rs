@@ -30,6 +30,3 @@ pub use variable::{
     EnumerationType, Float, FloatType, Int, IntType, IntervalVariability, Start, StartValue,
     StringVariable, TypeBase, TypeDefinition, TypeDefinitions, Variable, VariableType,
 };
-
-#[cfg(test)]
-mod tests;

@@ -267,10 +267,10 @@ fmi2::export_fmu!(LqgAutopilot);
 mod tests {
     use super::*;
 
-    /// Initialization runs on every read in Initialization Mode (issue #10): the Riccati
+    /// Initialization runs on every read in Initialization Mode: the Riccati
     /// design is solved again only when a parameter changed.
     #[test]
-    fn issue10_reads_in_initialization_mode_reuse_the_design() {
+    fn reads_in_initialization_mode_reuse_the_design() {
         let log = Logger::new(None, std::ptr::null_mut(), "lqg", false);
         let mut store = Store::from_table(VARIABLES);
         let mut m = LqgAutopilot::new(&store);
@@ -285,3 +285,12 @@ mod tests {
         assert_ne!(first.design.gains.k, second.design.gains.k);
     }
 }
+
+/// The tests in `tests/it` run in this crate's unit-test build (`autotests = false`), so the
+/// crate has one test binary although the test above reads private state; in them,
+/// `auv_lqg::` names this crate.
+#[cfg(test)]
+extern crate self as auv_lqg;
+#[cfg(test)]
+#[path = "../tests/it/main.rs"]
+mod it;

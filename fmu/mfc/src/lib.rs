@@ -542,3 +542,12 @@ mod tests {
         assert!(got[3].is_sign_negative(), "a row of -0 products is -0");
     }
 }
+
+/// The tests in `tests/it` run in this crate's unit-test build (`autotests = false`), so the
+/// crate has one test binary although the test above reads private state; in them,
+/// `auv_mfc::` names this crate.
+#[cfg(test)]
+extern crate self as auv_mfc;
+#[cfg(test)]
+#[path = "../tests/it/main.rs"]
+mod it;

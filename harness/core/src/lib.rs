@@ -33,3 +33,10 @@ pub mod scenario;
 pub mod ssp;
 pub mod sweep;
 pub mod timefmt;
+
+/// The tests of the design library (`auv-design`, with `npsauv`'s plant equations), kept in
+/// `fmu/design/tests/it`, run in this crate's unit-test build: the core is built on that
+/// library, and sharing a binary keeps the workspace's test executables few.
+#[cfg(test)]
+#[path = "../../../fmu/design/tests/it/main.rs"]
+mod design_tests;

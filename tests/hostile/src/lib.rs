@@ -8,7 +8,7 @@
 //!   FMI 2.0 co-simulation state table;
 //! - [`fuzz`]: seeded random call sequences with invalid arguments and
 //!   corrupted FMU states;
-//! - [`regress`]: the cases of issue #10, by name.
+//! - [`regress`]: the regression cases, by name.
 //!
 //! Each case runs in a forked child ([`child`]) under a timeout, so a crash
 //! or a hang of the FMU is caught and counted, never taken down with the

@@ -4,7 +4,7 @@
 //! ```text
 //! auv-hostile matrix                      every function in every state
 //! auv-hostile fuzz [--fmu ID] [--cases N] [--seed S] [--calls K]
-//! auv-hostile regress NAME                one named case of issue #10
+//! auv-hostile regress NAME                one named regression case
 //! auv-hostile list                        the named cases
 //! ```
 //!

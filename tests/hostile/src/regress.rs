@@ -1,5 +1,5 @@
-//! The cases of issue #10 by name, each a short recipe on one FMU through
-//! the C entry points. A case passes when its recipe ends as the issue
+//! The regression cases by name, each a short recipe on one FMU through
+//! the C entry points. A case passes when its recipe ends as the case
 //! requires; any fmi2Fatal, crash or hang fails it too.
 
 use crate::child;

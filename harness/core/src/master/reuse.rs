@@ -6,7 +6,7 @@
 //! same parameters set; only their values differ), then calls `fmi2Reset` on every instance,
 //! `fmi2SetupExperiment` again, sets the parameters and restores the value store to what
 //! [`super::build`] leaves. An instance is then where a freshly built one is, so a run after a
-//! reset gives the same values, bit for bit, as a run on a new master (`tests/sweep.rs`).
+//! reset gives the same values, bit for bit, as a run on a new master (`harness/tests/it/sweep.rs`).
 
 use super::plan::{Plan, Scalar};
 use super::{transfer, Master, RunOptions};

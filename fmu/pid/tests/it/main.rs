@@ -1,0 +1,6 @@
+//! The tests of `auv-pid` in one binary: a module per concern, each saying what it checks.
+
+mod description;
+mod fmi;
+mod robustness;
+mod state;

@@ -1,0 +1,330 @@
+//! `auv-cosim` as a user runs it: the real binary, its exit codes and what it leaves on disk.
+//! A run never overwrites its inputs or writes two outputs into one file; SIGINT / SIGTERM
+//! finish both files; unbounded runs and bad design inputs are clear errors, not panics.
+
+use crate::common;
+use auv_harness::importer::Fmu;
+use auv_harness::package;
+use common::*;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn exe() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_auv-cosim"));
+    c.current_dir(scratch());
+    c
+}
+
+fn run(args: &[&str]) -> Output {
+    exe().args(args).output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A copy of a shipped scenario in its own scratch directory.
+fn scenario_copy(name: &str, dir: &str) -> PathBuf {
+    let d = scratch().join(dir);
+    std::fs::create_dir_all(&d).unwrap();
+    let p = d.join(name);
+    std::fs::copy(package::workspace_root().join("scenarios").join(name), &p).unwrap();
+    p
+}
+
+/// Exit code 1 (an error of ours, not a panic's 101 or clap's 2), with `what` in the message.
+fn assert_error(o: &Output, what: &str) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(!e.contains("panicked"), "{e}");
+    assert!(e.contains(what), "expected {what:?} in: {e}");
+}
+
+#[test]
+fn outputs_that_are_inputs_or_each_other_are_refused() {
+    let sc = scenario_copy("plant_stern_step.toml", "overwrite");
+    let before = std::fs::read(&sc).unwrap();
+    let s = sc.to_str().unwrap();
+    for flag in ["--csv", "--rrd"] {
+        let o = run(&["run", s, flag, s]);
+        assert_error(&o, "is the scenario");
+        assert_eq!(
+            std::fs::read(&sc).unwrap(),
+            before,
+            "{flag} left the scenario intact"
+        );
+    }
+    // The same file by two spellings.
+    let out = sc.parent().unwrap().join("out.dat");
+    let other = sc.parent().unwrap().join(".").join("out.dat");
+    let o = run(&[
+        "run",
+        s,
+        "--rrd",
+        out.to_str().unwrap(),
+        "--csv",
+        other.to_str().unwrap(),
+    ]);
+    assert_error(&o, "are the same file");
+    assert!(!out.exists(), "nothing was written");
+    // The project FMU the scenario runs.
+    let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
+    let size = std::fs::metadata(&fmu).unwrap().len();
+    let o = run(&["run", s, "--no-rrd", "--csv", fmu.to_str().unwrap()]);
+    assert_error(&o, "is the FMU of instance 'plant'");
+    assert_eq!(std::fs::metadata(&fmu).unwrap().len(), size);
+    let o = run(&[
+        "run-single",
+        fmu.to_str().unwrap(),
+        "--csv",
+        fmu.to_str().unwrap(),
+    ]);
+    assert_error(&o, "is the FMU");
+    assert_eq!(std::fs::metadata(&fmu).unwrap().len(), size);
+}
+
+#[test]
+fn a_bad_output_leaves_no_file_behind_and_says_why_once() {
+    let sc = scenario_copy("plant_stern_step.toml", "bad_output");
+    let dir = sc.parent().unwrap();
+    let rrd = dir.join("left_behind.rrd");
+    let o = run(&[
+        "run",
+        sc.to_str().unwrap(),
+        "--rrd",
+        rrd.to_str().unwrap(),
+        "--csv",
+        "/no/such/dir/x.csv",
+    ]);
+    assert_error(&o, "/no/such");
+    assert!(!rrd.exists(), "no empty .rrd is left behind");
+    let o = run(&["run", sc.to_str().unwrap(), "--rrd", "/no/such/dir/x.rrd"]);
+    assert_error(&o, "/no/such");
+    let e = stderr(&o);
+    assert_eq!(e.matches("os error").count(), 1, "the cause once: {e}");
+}
+
+#[test]
+fn infinite_times_and_unbounded_runs_are_refused() {
+    let sc = scenario_copy("plant_stern_step.toml", "unbounded");
+    let s = sc.to_str().unwrap();
+    for stop in ["--stop=inf", "--stop=nan", "--stop=-inf"] {
+        let o = run(&["run", s, stop]);
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "clap refuses --stop {stop}: {}",
+            stderr(&o)
+        );
+        assert!(stderr(&o).contains("finite"), "{}", stderr(&o));
+    }
+    // 10^9 base steps at 0.01 s.
+    let o = run(&["run", s, "--no-rrd", "--stop", "1e7"]);
+    assert_error(
+        &o,
+        "1.000e9 base steps of 0.01 s from 0 to 10000000 are more than the limit of 100000000",
+    );
+    assert!(stderr(&o).contains("--max-steps"), "{}", stderr(&o));
+    let o = run(&["run", s, "--no-rrd", "--stop", "10", "--max-steps", "100"]);
+    assert_error(
+        &o,
+        "1.000e3 base steps of 0.01 s from 0 to 10 are more than the limit of 100",
+    );
+    let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
+    let o = run(&["run-single", fmu.to_str().unwrap(), "--step", "1e-9"]);
+    assert_error(&o, "--max-steps");
+    let o = run(&["run-single", fmu.to_str().unwrap(), "--step", "0"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+#[test]
+fn run_single_options_have_help() {
+    let o = run(&["run-single", "--help"]);
+    let h = String::from_utf8_lossy(&o.stdout);
+    for text in [
+        "Stop time",
+        "Communication step",
+        "CSV file",
+        "Rerun recording",
+        "--max-steps",
+    ] {
+        assert!(h.contains(text), "{text:?} missing from:\n{h}");
+    }
+}
+
+/// Start a long run, send `signal` once the CSV has rows, and check what is left.
+fn interrupted_run_finishes_both_files(signal: i32, code: i32, name: &str) {
+    let sc = scenario_copy("plant_stern_step.toml", name);
+    let dir = sc.parent().unwrap();
+    let (rrd, csv) = (dir.join("run.rrd"), dir.join("run.csv"));
+    // 10^8 base steps: far longer than the test waits.
+    let mut child = exe()
+        .args(["run", sc.to_str().unwrap(), "--stop", "1e6", "--rrd"])
+        .arg(&rrd)
+        .arg("--csv")
+        .arg(&csv)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    while std::fs::metadata(&csv).map_or(0, |m| m.len()) < 100_000 {
+        assert!(
+            started.elapsed() < Duration::from_secs(120),
+            "the run did not start"
+        );
+        assert!(child.try_wait().unwrap().is_none(), "the run ended early");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    // SAFETY: kill(2) on our own child's pid.
+    assert_eq!(unsafe { libc::kill(child.id() as i32, signal) }, 0);
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while child.try_wait().unwrap().is_none() {
+        if Instant::now() > deadline {
+            child.kill().unwrap();
+            panic!("the run did not stop within 60 s of the signal");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let out = child.wait_with_output().unwrap();
+    let e = stderr(&out);
+    assert_eq!(out.status.code(), Some(code), "{e}");
+    let summary = e
+        .lines()
+        .find(|l| l.starts_with("interrupted by "))
+        .unwrap_or_else(|| panic!("no summary line in: {e}"));
+
+    // The CSV: every row whole, the last one ends the file with a newline.
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.ends_with('\n'), "the last row is whole");
+    let (header, rows) = read_csv(&csv);
+    assert!(rows.len() > 100, "{} rows", rows.len());
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+    let t_last = *rows.last().unwrap().first().unwrap();
+    // The summary names the time of the last row, at the step's resolution (0.01 s).
+    let reached = summary
+        .split("simulated to t = ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .unwrap_or_else(|| panic!("no time in {summary:?}"));
+    assert!(
+        reached.split('.').nth(1).is_none_or(|d| d.len() <= 2),
+        "{reached} is printed at 0.01 s resolution"
+    );
+    assert!(
+        (reached.parse::<f64>().unwrap() - t_last).abs() < 1e-9,
+        "{summary} vs {t_last}"
+    );
+
+    // The recording: decodes with as many samples as the CSV has rows, and verifies.
+    let counts = rrd_sample_counts(&rrd);
+    assert_eq!(
+        counts.get("/plant/outputs/length_m/z"),
+        Some(&(rows.len() as u64)),
+        "{counts:?}"
+    );
+    let v = Command::new(rerun_cli())
+        .args(["rrd", "verify"])
+        .arg(&rrd)
+        .output()
+        .unwrap();
+    assert!(v.status.success(), "rerun rrd verify: {}", stderr(&v));
+}
+
+#[test]
+fn sigint_stops_the_run_with_both_files_finished() {
+    interrupted_run_finishes_both_files(libc::SIGINT, 130, "sigint");
+}
+
+#[test]
+fn sigterm_stops_the_run_with_both_files_finished() {
+    interrupted_run_finishes_both_files(libc::SIGTERM, 143, "sigterm");
+}
+
+/// What the packaged FMU `id` says when its Real `name` is set to `x` before initialization.
+fn fmu_refusal(id: &str, name: &str, x: f64) -> String {
+    let fmu = Fmu::load(&package::fmu_dir().join(format!("{id}.fmu"))).unwrap();
+    let vr = fmu.md.variable(name).unwrap().value_reference;
+    let mut inst = fmu.instantiate("refusal", false).unwrap();
+    let e = inst.set(&[vr], &[x]).unwrap_err();
+    e.message
+        .clone()
+        .unwrap_or_else(|| panic!("{id} said nothing: {e}"))
+}
+
+#[test]
+fn bad_design_inputs_are_the_fmus_errors_not_panics() {
+    // Each bad value as `auv-cosim design` refuses it and as the FMU that takes it as a
+    // parameter refuses it: the same sentence, from the one domain both check.
+    let same = |args: [&str; 2], fmu: &str, name: &str, x: f64, sentence: &str| {
+        let o = run(&[&["design", "lqg"][..], &args].concat());
+        assert_error(&o, &format!("{}: {sentence}", args[0]));
+        let said = fmu_refusal(fmu, name, x);
+        assert!(
+            said.ends_with(sentence),
+            "{fmu}: {said:?}, CLI: {sentence:?}"
+        );
+    };
+    let (lqg, heading) = ("LqgAutopilot", "HeadingAutopilot");
+    same(
+        ["--q", "-1,1,1"],
+        lqg,
+        "Q_1",
+        -1.0,
+        "parameter Q_1 = -1 is outside [0, inf]",
+    );
+    let sentence = "parameter sample_time = 0.0000001 is outside [0.000001, inf]";
+    same(
+        ["--sample-time", "1e-7"],
+        heading,
+        "sample_time",
+        1e-7,
+        sentence,
+    );
+    let sentence = "parameter Q_1 = NaN is not a finite number";
+    same(
+        ["--heading-q", "nan,1,1"],
+        heading,
+        "Q_1",
+        f64::NAN,
+        sentence,
+    );
+    let sentence = "parameter observer_pole_1 = 1.5 must be inside (-1, 1)";
+    same(
+        ["--poles", "1.5,0.6,0.6,0.6"],
+        lqg,
+        "observer_pole_1",
+        1.5,
+        sentence,
+    );
+    same(["--r", "0"], lqg, "R", 0.0, "parameter R = 0 must be > 0");
+    same(
+        ["--heading-r", "0"],
+        heading,
+        "R",
+        0.0,
+        "parameter R = 0 must be > 0",
+    );
+    let o = run(&["design", "lqg", "--speed", "-2"]);
+    assert_error(&o, "--speed: parameter speed = -2 must be > 0");
+    let o = run(&["design", "pid", "--damping", "0"]);
+    assert_error(&o, "--damping: parameter damping = 0 must be > 0");
+}
+
+/// Every importer unpacks the binary at every load: it is stored, the text is deflated.
+#[test]
+fn packaged_binaries_are_stored_uncompressed() {
+    let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
+    let mut z = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+    let method =
+        |z: &mut zip::ZipArchive<std::fs::File>, name: &str| z.by_name(name).unwrap().compression();
+    assert_eq!(
+        method(&mut z, "binaries/linux64/AuvPlant.so"),
+        zip::CompressionMethod::Stored
+    );
+    assert_eq!(
+        method(&mut z, "modelDescription.xml"),
+        zip::CompressionMethod::Deflated
+    );
+}

@@ -1,0 +1,21 @@
+//! The tests of `auv-harness` (the `auv-cosim` tool and the core it is built on) in one
+//! binary: a module per concern, each saying what it checks; [`common`] and [`variant`] are
+//! the helpers they share.
+
+mod cli;
+mod common;
+mod fixtures;
+mod initialization;
+mod layout;
+mod linearize;
+mod lqg;
+mod mfc;
+mod pid;
+mod plant;
+mod plots;
+mod reference_behaviour;
+mod scenario_checks;
+mod ssp;
+mod sweep;
+mod test_targets;
+mod variant;

@@ -1,0 +1,157 @@
+//! What third-party FMUs exercise in an importer, on our own C fixtures (tests/fixtures, each
+//! header says what it covers): an FMU that ends the simulation itself, state events, every
+//! variable type, resources, direct feed-through chains, and the FMI 2.0 state table that
+//! every fixture enforces.
+
+use crate::common;
+use auv_harness::master::{Master, RunStats, Sink};
+use auv_harness::scenario::Scenario;
+use auv_harness::sweep::Campaign;
+use common::*;
+use std::process::Command;
+
+fn no_project(id: &str) -> anyhow::Result<std::path::PathBuf> {
+    anyhow::bail!("no project FMUs in this test ({id})")
+}
+
+/// A scenario text with `{name}` replaced by the path of fixture `name`, for these fixtures.
+fn with_fixtures(text: &str) -> String {
+    let mut text = text.to_string();
+    for name in ["counter", "bouncing", "types", "resource", "chain"] {
+        let key = format!("{{{name}}}");
+        if text.contains(&key) {
+            text = text.replace(&key, &fixture_fmu(name).display().to_string());
+        }
+    }
+    text
+}
+
+/// Run a scenario to a CSV; the stats and the CSV read back.
+fn run(file: &str, text: &str) -> (RunStats, Vec<String>, Vec<Vec<f64>>) {
+    let p = scenario_file(file, &with_fixtures(text));
+    let sc = Scenario::load(&p).unwrap_or_else(|e| panic!("{e:#}"));
+    let mut m = Master::from_scenario(&sc, &no_project, None).unwrap_or_else(|e| panic!("{e:#}"));
+    let csv = scratch().join(format!("{file}.csv"));
+    let mut w = auv_harness::csv::CsvWriter::create(&csv, m.layout()).unwrap();
+    let stats = {
+        let mut sinks: Vec<&mut dyn Sink> = vec![&mut w];
+        m.run(&mut sinks, &mut |_| {})
+            .unwrap_or_else(|e| panic!("{e:#}"))
+    };
+    drop(w);
+    let (h, rows) = read_csv(&csv);
+    (stats, h, rows)
+}
+
+fn cli(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .current_dir(scratch())
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn an_fmu_that_ends_the_simulation_ends_the_run_normally_at_its_last_successful_time() {
+    let (stats, h, rows) = run(
+        "counter.toml",
+        "stop_time = 5.0\nstep = 0.1\n[instances.c]\nfmu = \"{counter}\"\n",
+    );
+    let end = stats.terminated.expect("the counter ended the run");
+    assert_eq!((end.instance, end.time), (0, 3.0));
+    assert!(
+        end.message
+            .as_deref()
+            .unwrap_or("")
+            .contains("count_max = 6"),
+        "{end:?}"
+    );
+    assert_eq!(stats.end_time, 3.0);
+    let t = column(&h, &rows, "time");
+    assert_eq!(t.len(), 31, "0 .. 3 s at 0.1 s, the last row at the event");
+    assert_eq!(*t.last().unwrap(), 3.0);
+    assert_eq!(*column(&h, &rows, "c.count").last().unwrap(), 6.0);
+    assert_eq!(*column(&h, &rows, "c.last_event").last().unwrap(), 3.0);
+}
+
+#[test]
+fn an_event_off_the_grid_ends_the_run_between_communication_points() {
+    // Ticks every 0.25 s, the 3rd at 0.75 s inside the step from 0.7 to 0.8.
+    let (stats, h, rows) = run(
+        "counter_off_grid.toml",
+        "stop_time = 2.0\nstep = 0.1\n[instances.c]\nfmu = \"{counter}\"\n\
+         [instances.c.parameters]\nperiod = 0.25\ncount_max = 3\n",
+    );
+    assert_eq!(stats.terminated.unwrap().time, 0.75);
+    let t = column(&h, &rows, "time");
+    assert_eq!(&t[t.len() - 2..], [0.7000000000000001, 0.75]);
+    assert_eq!(*column(&h, &rows, "c.count").last().unwrap(), 3.0);
+}
+
+#[test]
+fn the_other_instances_make_the_last_step_and_are_in_the_last_row() {
+    let (stats, h, rows) = run(
+        "counter_and_lag.toml",
+        &format!(
+            "stop_time = 5.0\nstep = 0.5\n[instances.c]\nfmu = \"{{counter}}\"\n\
+             [instances.c.parameters]\ncount_max = 2\n\
+             [instances.l]\nfmu = \"{}\"\n[instances.l.parameters]\nu = 1.0\n",
+            fixture_fmu("lag").display()
+        ),
+    );
+    assert_eq!(stats.terminated.unwrap().instance, 0);
+    assert_eq!(column(&h, &rows, "time"), [0.0, 0.5, 1.0]);
+    let y = column(&h, &rows, "l.y");
+    assert!((y[2] - (1.0 - (-1.0f64).exp())).abs() < 1e-15, "{y:?}");
+}
+
+#[test]
+fn run_single_of_an_fmu_that_ends_the_simulation_exits_0_naming_it() {
+    let counter = fixture_fmu("counter");
+    let csv = scratch().join("single_counter.csv");
+    let rrd = scratch().join("single_counter.rrd");
+    let o = cli(&[
+        "run-single",
+        counter.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--rrd",
+        rrd.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(
+        err.contains("instance 'counter' (counter) terminated the simulation at t = 3 s"),
+        "{err}"
+    );
+    assert!(err.contains("simulated to t = 3 s"), "{err}");
+    let (h, rows) = read_csv(&csv);
+    assert_eq!(*column(&h, &rows, "time").last().unwrap(), 3.0);
+    for (entity, n) in rrd_sample_counts(&rrd) {
+        if entity.ends_with("/count") {
+            assert_eq!(n, 31, "{entity}: every row, the last one at 3 s included");
+        }
+    }
+}
+
+#[test]
+fn a_sweep_sample_whose_fmu_ends_the_simulation_is_terminated() {
+    let p = scenario_file(
+        "counter_sweep.toml",
+        &with_fixtures(
+            "stop_time = 5.0\nstep = 0.1\n[instances.c]\nfmu = \"{counter}\"\n\
+             [sweep]\noutputs = [\"final(c.count)\"]\n\
+             [[sweep.vary]]\nset = \"c.count_max\"\ngrid = [4, 100]\n",
+        ),
+    );
+    let campaign = Campaign::load(&p).unwrap_or_else(|e| panic!("{e:#}"));
+    let rows = campaign
+        .run(0..2, 1, &|_| {})
+        .unwrap_or_else(|e| panic!("{e:#}"));
+    let summary: Vec<(&str, f64)> = rows
+        .iter()
+        .map(|r| (r.status.as_str(), r.end_time))
+        .collect();
+    assert_eq!(summary, [("terminated", 2.0), ("ok", 5.0)]);
+    assert_eq!(rows[0].values.last(), Some(&4.0), "final(c.count)");
+}

@@ -1,0 +1,293 @@
+//! SSP: TOML → SSP → our master gives the same CSV bit for bit for every shipped scenario; a
+//! hand-written SSP (tests/fixtures/ssp) runs; what the import does not support is an error
+//! naming the element and its line.
+
+use crate::common;
+use auv_harness::cli::run_with_sinks;
+use auv_harness::master::Master;
+use auv_harness::package;
+use auv_harness::scenario::Scenario;
+use auv_harness::ssp::{self, export, import};
+use common::*;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+fn run_to_csv(sc: &Scenario, csv: &Path) -> Vec<u8> {
+    let mut m = Master::from_scenario(sc, &package::ensure_project_fmu, None)
+        .unwrap_or_else(|e| panic!("{}: {e:#}", sc.name));
+    run_with_sinks(&mut m, None, Some(csv), &sc.metrics).unwrap_or_else(|e| panic!("{e:#}"));
+    std::fs::read(csv).unwrap()
+}
+
+fn export_ssp(sc: &Scenario, out: &Path) {
+    let sys = export::System::new(sc, &package::ensure_project_fmu).unwrap();
+    export::write_ssp(&sys, out).unwrap();
+}
+
+/// What the annotation carries, without spans: events, probes, metric signals, plots.
+fn annotated(sc: &Scenario) -> Vec<String> {
+    let mut out: Vec<String> = sc
+        .events
+        .iter()
+        .map(|e| {
+            format!(
+                "event {} {} {:?}",
+                e.time.get_ref(),
+                e.target,
+                e.value.get_ref()
+            )
+        })
+        .collect();
+    out.extend(
+        sc.probes
+            .iter()
+            .map(|p| format!("probe {} {:?}", p.name.get_ref(), p.expr)),
+    );
+    out.extend(
+        sc.metric_variables
+            .iter()
+            .map(|(v, _)| format!("metric {v}")),
+    );
+    out.extend(sc.plots.iter().map(|p| {
+        let series: Vec<&String> = p.series.get_ref().iter().map(|s| s.get_ref()).collect();
+        format!(
+            "plot {} {series:?} {:?} {:?}",
+            p.title.get_ref(),
+            p.unit.as_ref().map(|u| u.get_ref()),
+            p.labels.as_ref().map(|l| l.get_ref())
+        )
+    }));
+    out
+}
+
+#[test]
+fn round_trip_every_shipped_scenario_gives_the_same_csv() {
+    let dir = package::workspace_root().join("scenarios");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 13, "{files:?}");
+    for f in files {
+        let sc = Scenario::load(&f).unwrap();
+        let out = scratch().join(format!("{}.ssp", sc.name));
+        export_ssp(&sc, &out);
+        let (back, _guard) = ssp::load_scenario(&out).unwrap();
+        assert_eq!(back.name, sc.name);
+        assert_eq!(back.tolerance, sc.tolerance, "{}", sc.name);
+        assert_eq!(back.instances.len(), sc.instances.len());
+        assert!(!sc.plots.is_empty(), "{}", sc.name);
+        assert_eq!(annotated(&back), annotated(&sc), "{}", sc.name);
+        let a = run_to_csv(&sc, &scratch().join(format!("{}.toml.csv", sc.name)));
+        let b = run_to_csv(&back, &scratch().join(format!("{}.ssp.csv", sc.name)));
+        assert!(a.len() > 1000, "{}", sc.name);
+        assert!(a == b, "{}: the CSV through SSP differs", sc.name);
+    }
+}
+
+/// Zip `tests/fixtures/ssp/depth_hold` (its SSD passed through `edit`) with the project's FMUs
+/// into `<scratch>/<file>`.
+fn hand_written_ssp(file: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let src = fixtures_dir().join("ssp").join("depth_hold");
+    let out = scratch().join(file);
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&out).unwrap());
+    let opt = zip::write::SimpleFileOptions::default();
+    let ssd = edit(std::fs::read_to_string(src.join("SystemStructure.ssd")).unwrap());
+    z.start_file("SystemStructure.ssd", opt).unwrap();
+    z.write_all(ssd.as_bytes()).unwrap();
+    z.start_file("resources/plant.ssv", opt).unwrap();
+    z.write_all(&std::fs::read(src.join("resources/plant.ssv")).unwrap())
+        .unwrap();
+    for id in ["AuvPlant", "PidAutopilot"] {
+        let fmu = package::ensure_project_fmu(id).unwrap();
+        z.start_file(format!("resources/{id}.fmu"), opt).unwrap();
+        z.write_all(&std::fs::read(fmu).unwrap()).unwrap();
+    }
+    z.finish().unwrap();
+    out
+}
+
+#[test]
+fn a_hand_written_ssp_runs_like_the_same_scenario_in_toml() {
+    let (sc, _guard) = ssp::load_scenario(&hand_written_ssp("depth_hold.ssp", |s| s)).unwrap();
+    assert_eq!(sc.name, "depth_hold");
+    assert_eq!(sc.step, 0.01);
+    assert_eq!(sc.instances[0].0.get_ref(), "autopilot");
+    assert_eq!(*sc.instances[0].1.decimation.get_ref(), 5);
+    // Written by hand, without our plots: the recording opens on the default plots.
+    assert!(sc.plots.is_empty());
+    let toml = scenario_file(
+        "depth_hold.toml",
+        r#"
+stop_time = 30.0
+step = 0.01
+connections = [
+    "autopilot.delta_s_cmd -> plant.delta_s_cmd",
+    "autopilot.delta_r_cmd -> plant.delta_r_cmd",
+    "plant.depth_meas -> autopilot.z",
+    "plant.pitch_meas -> autopilot.theta",
+    "plant.pitch_rate_meas -> autopilot.q",
+    "plant.heading_meas -> autopilot.psi",
+    "plant.yaw_rate_meas -> autopilot.r",
+]
+[instances.plant]
+fmu = "AuvPlant"
+[instances.plant.parameters]
+n_cmd = 1500.0
+u_start = 1.885
+z_start = 10.0
+[instances.autopilot]
+fmu = "PidAutopilot"
+decimation = 5
+[instances.autopilot.parameters]
+z_ref = 10.0
+sample_time = 0.05
+plane_sign = -1
+rudder_sign = -1
+kp_pitch = 3.743176374836729
+ki_pitch = 0.4762454253368059
+kd_pitch = 2.918729702184409
+kpd = -0.10610079575596817
+"#,
+    );
+    let a = run_to_csv(&sc, &scratch().join("depth_hold.ssp.csv"));
+    let b = run_to_csv(
+        &Scenario::load(&toml).unwrap(),
+        &scratch().join("depth_hold.toml.csv"),
+    );
+    assert!(
+        a == b,
+        "the hand-written SSP runs differently from its TOML twin"
+    );
+    let (h, rows) = read_csv(&scratch().join("depth_hold.ssp.csv"));
+    assert_eq!(rows.len(), 3001);
+    let z = column(&h, &rows, "plant.z");
+    assert!((z[3000] - 10.0).abs() < 0.5, "holds 10 m: {}", z[3000]);
+}
+
+/// The exported dive_pid SSD, extracted next to its FMUs.
+fn exported_dive_pid() -> (String, tempfile::TempDir) {
+    let sc = Scenario::load(&package::workspace_root().join("scenarios/dive_pid.toml")).unwrap();
+    let sys = export::System::new(&sc, &package::ensure_project_fmu).unwrap();
+    let out = scratch().join("dive_pid_errors.ssp");
+    export::write_ssp(&sys, &out).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    zip::ZipArchive::new(std::fs::File::open(&out).unwrap())
+        .unwrap()
+        .extract(dir.path())
+        .unwrap();
+    (export::ssd(&sys).unwrap(), dir)
+}
+
+fn import_error(text: String, root: &Path) -> String {
+    let e = import::from_ssd(Path::new("x.ssp!/SystemStructure.ssd"), text, root, None)
+        .expect_err("the import must fail");
+    format!("{e:#}")
+}
+
+#[test]
+fn unsupported_features_and_bad_values_are_errors_naming_the_element_and_line() {
+    let (ssd, dir) = exported_dive_pid();
+    let line_of =
+        |text: &str, needle: &str| text[..text.find(needle).unwrap()].matches('\n').count() + 1;
+    let cases = [
+        (
+            "<ssd:Connections>",
+            "<ssd:SignalDictionaries><ssd:SignalDictionary name=\"d\"/></ssd:SignalDictionaries><ssd:Connections>",
+            "<ssd:SignalDictionaries>",
+            "signal dictionaries",
+        ),
+        (
+            "endConnector=\"delta_s_cmd\"/>",
+            "endConnector=\"delta_s_cmd\"><ssc:LinearTransformation factor=\"2\"/></ssd:Connection>",
+            "<ssc:LinearTransformation",
+            "connection transformations",
+        ),
+        (
+            "<ssv:Real value=\"0.05\"/>",
+            "<ssv:Real value=\"0.05\" unit=\"s\"/>",
+            "unit=\"s\"",
+            "unit conversion",
+        ),
+        (
+            "<ssd:Elements>",
+            "<ssd:Elements><ssd:System name=\"inner\"/>",
+            "<ssd:System name=\"inner\"/>",
+            "nested systems",
+        ),
+        (
+            "<osp:StepSizeHint value=\"0.05\"/>",
+            "<osp:StepSizeHint value=\"0.055\"/>",
+            "<osp:StepSizeHint value=\"0.055\"/>",
+            "not a whole multiple of the base step",
+        ),
+        // The TOML parser's load-time checks run on an imported scenario too.
+        (
+            "<auv:Event time=\"60\"",
+            "<auv:Event time=\"NaN\"",
+            "<auv:Event time=\"NaN\"",
+            "event time NaN is not a finite number",
+        ),
+        (
+            "<auv:Probe name=\"heading_error\"",
+            "<auv:Probe name=\"depth_error\"",
+            "depth_error\" expr=\"pid.psi_ref",
+            "probe name 'depth_error' is used twice",
+        ),
+        (
+            "<auv:Plot title=\"pitch\">",
+            "<auv:Plot title=\"pitch\"><auv:Series name=\"nosuch.z\"/>",
+            "nosuch.z",
+            "names unknown instance 'nosuch'",
+        ),
+    ];
+    for (from, to, at, says) in cases {
+        assert!(ssd.contains(from), "{from}");
+        let text = ssd.replacen(from, to, 1);
+        let line = line_of(&text, at);
+        let e = import_error(text, dir.path());
+        assert!(e.contains(says), "{e}");
+        assert!(
+            e.starts_with(&format!("x.ssp!/SystemStructure.ssd:{line}:")),
+            "{e} (expected line {line})"
+        );
+    }
+}
+
+#[test]
+fn a_bad_parameter_in_an_ssp_is_reported_at_its_ssd_line() {
+    let (ssd, dir) = exported_dive_pid();
+    let text = ssd.replacen("name=\"kpd\"", "name=\"kpdx\"", 1);
+    let line = text[..text.find("kpdx").unwrap()].matches('\n').count() + 1;
+    let sc = import::from_ssd(
+        Path::new("x.ssp!/SystemStructure.ssd"),
+        text,
+        dir.path(),
+        None,
+    )
+    .unwrap();
+    let e = Master::from_scenario(&sc, &package::ensure_project_fmu, None)
+        .err()
+        .expect("unknown variable");
+    let e = format!("{e:#}");
+    assert!(
+        e.starts_with(&format!("x.ssp!/SystemStructure.ssd:{line}:")) && e.contains("kpdx"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_tolerance_travels_in_our_annotation() {
+    let text =
+        std::fs::read_to_string(package::workspace_root().join("scenarios/plant_stern_step.toml"))
+            .unwrap();
+    let toml = scenario_file("tolerance.toml", &format!("tolerance = 1e-7\n{text}"));
+    let sc = Scenario::load(&toml).unwrap();
+    assert_eq!(sc.tolerance, Some(1e-7));
+    let out = scratch().join("tolerance.ssp");
+    export_ssp(&sc, &out);
+    let (back, _guard) = ssp::load_scenario(&out).unwrap();
+    assert_eq!(back.tolerance, Some(1e-7));
+}

@@ -42,6 +42,8 @@ pub struct PlotSpec {
 /// A plot resolved against the recorded layout.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
+    /// The title as declared.
+    pub title: String,
     /// The view's name: the title, with `[unit]` when the unit is known.
     pub name: String,
     /// Columns of the layout (channels, then probes), in declared order.
@@ -175,6 +177,7 @@ pub fn resolve(sc: &Scenario, layout: &Layout) -> Result<Vec<Plot>, ScenarioErro
             labelled.push((c, label.clone(), title.clone()));
         }
         plots.push(Plot {
+            title: title.clone(),
             name: view_name(title, unit.as_deref()),
             series,
             labels,
@@ -246,6 +249,7 @@ fn plot_of(layout: &Layout, title: &str, names: &[String]) -> Option<Plot> {
     let units = series_units(layout, &series);
     let unit = common(units.iter().map(|(_, d)| d.as_str()));
     Some(Plot {
+        title: title.to_string(),
         name: view_name(title, unit),
         labels: vec![None; series.len()],
         series,

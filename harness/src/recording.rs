@@ -2,11 +2,14 @@
 //!
 //! Layout of the recording (timeline `sim_time`, no wall-clock `log_time`, so two runs of the
 //! same scenario give the same data):
-//! - `/<instance>/<causality>/<quantity>/<variable>`: one scalar series per recorded variable,
-//!   grouped by causality and unit (e.g. `/plant/outputs/angle_rad/theta`), so the streams tree
-//!   shows comparable quantities together; each is named and coloured once with `SeriesLines`
-//!   (its label in a plot, else `instance.variable`).
-//! - `/probes/<name>`: derived signals.
+//! - `/plots/<title>`: the series of each plot (`[[plots]]`, or [`plots::defaults`]), in plot
+//!   order, as one multi-component `Scalars` row per recorded base step; a slower instance's
+//!   series of the plot under `/plots/<title>/<instance>`, one row per communication point
+//!   of that instance. A series in two plots is in both.
+//! - `/<instance>/<causality>` (`/plant/outputs`, `/plant/inputs`, `/mfc/outputs`): the
+//!   instance's other recorded variables, one series each, the same way; `/probes`: the other
+//!   probes. Every series is named once with a static `SeriesLines` (by its label in a plot,
+//!   else `instance.variable`) and coloured by its place in its plot.
 //! - `/world`: `ViewCoordinates::FRD` (NED world, body x forward, z down); for an instance that
 //!   outputs `x y z phi theta psi`, `/world/<instance>` carries its pose as a `Transform3D` and
 //!   `/world/<instance>/hull` a 5.3 m × 0.53 m ellipsoid; `/world/<instance>_path/<k>` the NED
@@ -14,11 +17,15 @@
 //!   (outputs `x_model z_model theta_model`, optionally `y_model phi_model psi_model`, else 0) is
 //!   drawn the same way as `/world/<instance>_model`, so model and vehicle move side by side.
 //!
-//! The embedded blueprint ([`blueprint`]) opens on the 3-D view, following the vehicle, beside
-//! the scenario's [`Plot`]s (or [`plots::defaults`]).
+//! Why this grouping: the series of one entity share its time and row-id columns (24 bytes a
+//! row, the size of three values). One entity per series gave 47 MB for a 200 s `dive_mfc`, a
+//! fifth of it values; these groups give 16.9 MB, 9.7 MB with the file's LZ4 compression. And
+//! a view shows whole entities: one that showed only some series of an entity (Rerun's
+//! `visible_series`) would still list the others in its legend. The embedded blueprint
+//! ([`blueprint`]) opens on the 3-D view, following the vehicle, beside one view per plot.
 //!
 //! Each row is handed in blocks ([`crate::blocks`]) to the writer thread (`rrd-writer`,
-//! [`columns`]), which builds the chunks ([`columns::BATCH`] rows per series) and writes them.
+//! [`columns`]), which builds the chunks ([`columns::BATCH`] rows per entity) and writes them.
 //! [`Sink::finish`] — called by the master on success and on failure — sends what is
 //! buffered, waits for the writer, drops the stream and writes the file's footer ([`file`]);
 //! `Drop` does the same if a panic unwinds past us.
@@ -27,7 +34,7 @@ use crate::master::{Layout, Row, Sink};
 use crate::model_description::Causality;
 use crate::plots::{self, Plot};
 use anyhow::{Context, Result};
-use rerun::RecordingStream;
+use rerun::{EntityPath, EntityPathPart, RecordingStream};
 use std::path::{Path, PathBuf};
 
 mod blueprint;
@@ -36,7 +43,7 @@ pub mod ensemble;
 mod file;
 
 use crate::blocks::BlockWriter;
-use columns::{Columns, Pose, Series};
+use columns::{Columns, Group, Pose};
 
 /// Hull of the NPS AUV II: 5.3 m long, 0.53 m in diameter.
 const HULL_HALF_SIZES: [f32; 3] = [2.65, 0.265, 0.265];
@@ -44,7 +51,7 @@ const HULL_HALF_SIZES: [f32; 3] = [2.65, 0.265, 0.265];
 /// The reference vehicle and its path.
 const MODEL_COLOR: rerun::Color = rerun::Color(rerun::datatypes::Rgba32::from_rgb(90, 230, 120));
 
-/// Line colours by position in a plot (a series takes the colour of its first appearance).
+/// Line colours by position in a plot.
 const PALETTE: [[u8; 3]; 6] = [
     [70, 150, 255],
     [255, 150, 40],
@@ -65,29 +72,12 @@ pub struct RerunRecorder {
     eye: Option<(String, [Option<usize>; 4])>,
     blueprint: blueprint::Blueprint,
     plots: Vec<Plot>,
-    /// Canonical entity path of every column, for the views' queries.
-    entities: Vec<String>,
+    /// The plots as the views show them: the group entities and which of their series.
+    views: Vec<blueprint::PlotView>,
     /// Smallest and largest finite value of every column (from the writer, once it is done).
     extremes: Vec<(f64, f64)>,
     time_range: (f64, f64),
     layout_sent: bool,
-}
-
-/// Path-friendly name of a unit group.
-fn quantity(unit: Option<&str>) -> String {
-    match unit {
-        None | Some("") | Some("1") => "value".into(),
-        Some("m") => "length_m".into(),
-        Some("m/s") => "velocity_m_s".into(),
-        Some("rad") => "angle_rad".into(),
-        Some("rad/s") => "rate_rad_s".into(),
-        Some("rpm") => "speed_rpm".into(),
-        Some("N") => "force_N".into(),
-        Some(u) => u
-            .chars()
-            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
-            .collect(),
-    }
 }
 
 fn causality_group(c: Causality) -> &'static str {
@@ -112,16 +102,83 @@ pub fn euler_to_quat(phi: f64, theta: f64, psi: f64) -> [f32; 4] {
     ]
 }
 
-/// The entity path a channel is recorded under.
-pub fn entity_for(layout: &Layout, c: usize) -> String {
-    let ch = &layout.channels[c];
-    format!(
-        "/{}/{}/{}/{}",
-        layout.instances[ch.instance].name,
-        causality_group(ch.causality),
-        quantity(ch.unit.as_deref()),
-        ch.variable
-    )
+/// The entity path of `parts` (each part escaped as needed: `y[1]`, a plot title).
+fn path_of(parts: &[&str]) -> EntityPath {
+    EntityPath::new(parts.iter().map(|p| EntityPathPart::new(*p)).collect())
+}
+
+/// The series of a run in entities: each plot's under `/plots/<title>` in plot order (a
+/// slower instance's under `/plots/<title>/<instance>`, since an entity's series share their
+/// rows), so that a view shows whole entities: a view that showed only some series of an
+/// entity would still list the others in its legend. The series in no plot are recorded by
+/// instance and causality, `/<instance>/<causality>` (probes `/probes`), in column order.
+/// Beside each group, the colour of each of its series: by its place in its plot, else in its
+/// group.
+fn groups(layout: &Layout, plots: &[Plot]) -> Vec<(Group, Vec<[u8; 3]>)> {
+    let nc = layout.channels.len();
+    // The instance whose communication points a column is recorded at (`None`: every row).
+    let rows_of = |c: usize| {
+        let i = layout.channels.get(c)?.instance;
+        (layout.instances[i].decimation > 1).then_some(i)
+    };
+    let mut groups: Vec<(Group, Vec<[u8; 3]>)> = Vec::new();
+    let mut add = |parts: Vec<&str>, c: usize, place: Option<usize>| {
+        let entity = path_of(&parts);
+        let at = match groups.iter().position(|(g, _)| g.entity == entity) {
+            Some(at) => at,
+            None => {
+                let group = Group {
+                    entity,
+                    columns: Vec::new(),
+                    instance: rows_of(c),
+                    times: Vec::new(),
+                    values: Vec::new(),
+                };
+                groups.push((group, Vec::new()));
+                groups.len() - 1
+            }
+        };
+        let (g, colors) = &mut groups[at];
+        colors.push(PALETTE[place.unwrap_or(g.columns.len()) % PALETTE.len()]);
+        g.columns.push(c);
+    };
+    for p in plots {
+        for (k, &c) in p.series.iter().enumerate() {
+            let mut parts = vec!["plots", p.title.as_str()];
+            parts.extend(rows_of(c).map(|i| layout.instances[i].name.as_str()));
+            add(parts, c, Some(k));
+        }
+    }
+    let plotted: Vec<usize> = plots.iter().flat_map(|p| p.series.clone()).collect();
+    for c in (0..nc + layout.probes.len()).filter(|c| !plotted.contains(c)) {
+        let parts = match layout.channels.get(c) {
+            Some(ch) => vec![
+                layout.instances[ch.instance].name.as_str(),
+                causality_group(ch.causality),
+            ],
+            None => vec!["probes"],
+        };
+        add(parts, c, None);
+    }
+    groups
+}
+
+/// Each plot as a view of its entities (see [`groups`]).
+fn plot_views(plots: &[Plot], groups: &[&Group]) -> Vec<blueprint::PlotView> {
+    plots
+        .iter()
+        .map(|p| {
+            let mine = path_of(&["plots", p.title.as_str()]);
+            blueprint::PlotView {
+                name: p.name.clone(),
+                queries: groups
+                    .iter()
+                    .filter(|g| g.entity == mine || g.entity.parent().as_ref() == Some(&mine))
+                    .map(|g| g.entity.to_string())
+                    .collect(),
+            }
+        })
+        .collect()
 }
 
 impl RerunRecorder {
@@ -133,20 +190,7 @@ impl RerunRecorder {
         } else {
             plots.to_vec()
         };
-        let series_of = |entity: String, column, instance| Series {
-            entity: entity.as_str().into(),
-            column,
-            instance,
-            times: Vec::new(),
-            values: Vec::new(),
-        };
-        let mut series: Vec<Series> = (0..layout.channels.len())
-            .map(|c| series_of(entity_for(layout, c), c, Some(layout.channels[c].instance)))
-            .collect();
-        for (p, name) in layout.probes.iter().enumerate() {
-            let column = layout.channels.len() + p;
-            series.push(series_of(format!("/probes/{name}"), column, None));
-        }
+        let groups = groups(layout, &plots);
         let mut poses = Vec::new();
         for (i, inst) in layout.instances.iter().enumerate() {
             let col = |v: &str| {
@@ -192,18 +236,15 @@ impl RerunRecorder {
             .store_id;
         rec.log_static("/world", &rerun::ViewCoordinates::FRD())?;
         let names = plots::legend_names(layout, &plots);
-        let mut colors: Vec<Option<[u8; 3]>> = vec![None; names.len()];
-        for p in &plots {
-            for (k, &c) in p.series.iter().enumerate() {
-                colors[c].get_or_insert(PALETTE[k % PALETTE.len()]);
-            }
-        }
-        for s in &series {
-            let mut lines = rerun::SeriesLines::new().with_names([names[s.column].as_str()]);
-            if let Some([r, g, b]) = colors[s.column] {
-                lines = lines.with_colors([rerun::Color::from_rgb(r, g, b)]);
-            }
-            rec.log_static(s.entity.clone(), &lines)?;
+        for (g, colors) in &groups {
+            let lines = rerun::SeriesLines::new()
+                .with_names(g.columns.iter().map(|&c| names[c].as_str()))
+                .with_colors(
+                    colors
+                        .iter()
+                        .map(|&[r, g, b]| rerun::Color::from_rgb(r, g, b)),
+                );
+            rec.log_static(g.entity.clone(), &lines)?;
         }
         for p in &poses {
             // The reference vehicle is an outline a little larger than the hull, so it stays
@@ -221,7 +262,8 @@ impl RerunRecorder {
         // Encode the static data now, beside the run, not all at the end when `finish` flushes.
         rec.flush_async()
             .with_context(|| format!("writing {}", path.display()))?;
-        let entities = series.iter().map(|s| s.entity.to_string()).collect();
+        let views = plot_views(&plots, &groups.iter().map(|(g, _)| g).collect::<Vec<_>>());
+        let groups = groups.into_iter().map(|(g, _)| g).collect();
         let eye = poses
             .iter()
             .find(|p| !p.model)
@@ -234,7 +276,7 @@ impl RerunRecorder {
         let instances = layout.instances.len();
         let mut columns = Columns {
             extremes: vec![(f64::INFINITY, f64::NEG_INFINITY); width],
-            series,
+            groups,
             poses,
             plotted,
             width,
@@ -263,7 +305,7 @@ impl RerunRecorder {
             extremes: Vec::new(),
             blueprint: blueprint::Blueprint::new(APP_ID)?,
             plots,
-            entities,
+            views,
             time_range: (layout.start_time, t_end),
             layout_sent: false,
         })
@@ -287,7 +329,7 @@ impl RerunRecorder {
             }
         });
         self.blueprint
-            .layout(&self.plots, &self.entities, eye.as_ref(), self.time_range)?;
+            .layout(&self.views, eye.as_ref(), self.time_range)?;
         self.blueprint.send(rec);
         Ok(())
     }

@@ -235,7 +235,7 @@ fn interrupted_run_finishes_both_files(signal: i32, code: i32, name: &str) {
     // The recording: decodes with as many samples as the CSV has rows, and verifies.
     let counts = rrd_sample_counts(&rrd);
     assert_eq!(
-        counts.get("/plant/outputs/length_m/z"),
+        counts.get("/plots/depth"),
         Some(&(rows.len() as u64)),
         "{counts:?}"
     );

@@ -584,11 +584,7 @@ fail_at = 0.5
     let (_, rows) = read_csv(&csv);
     assert_eq!(rows.len(), 6, "rows t = 0 .. 0.5 were written");
     let counts = rrd_sample_counts(&rrd);
-    assert_eq!(
-        counts.get("/lag/outputs/length_m/y"),
-        Some(&6),
-        "{counts:?}"
-    );
+    assert_eq!(counts.get("/plots/lag\\ outputs"), Some(&6), "{counts:?}");
     if let Some(ok) = rerun_verify(&rrd) {
         assert!(ok, "rerun rrd verify rejected the partial recording");
     }
@@ -613,13 +609,14 @@ expr = "gain.y - lag.y"
     let rrd = scratch().join("rec.rrd");
     run_with_sinks(&mut m, Some(&rrd), None, &sc.metrics).unwrap();
     let c = rrd_sample_counts(&rrd);
-    assert_eq!(c.get("/gain/outputs/length_m/y"), Some(&13), "{c:?}");
+    // The default plots: each instance's outputs, the probes.
+    assert_eq!(c.get("/plots/gain\\ outputs"), Some(&13), "{c:?}");
     assert_eq!(
-        c.get("/lag/outputs/length_m/y"),
+        c.get("/plots/lag\\ outputs/lag"),
         Some(&5),
         "slow instance: its own points only: {c:?}"
     );
-    assert_eq!(c.get("/probes/diff"), Some(&13), "{c:?}");
+    assert_eq!(c.get("/plots/probes"), Some(&13), "{c:?}");
     if let Some(ok) = rerun_verify(&rrd) {
         assert!(ok);
     }

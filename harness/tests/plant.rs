@@ -40,12 +40,13 @@ fn plant_stern_step_scenario_records_the_expected_entities() {
     assert_eq!(cmd[500], 0.0872665, "the event lands at t = 5 s exactly");
 
     let c = rrd_sample_counts(&rrd);
+    // Plotted series under their plot, the others under their instance.
     for e in [
-        "/plant/outputs/angle_rad/theta",
-        "/plant/outputs/velocity_m_s/u",
-        "/plant/outputs/length_m/z",
-        "/plant/inputs/angle_rad/delta_s_cmd",
-        "/probes/stern_plane_lag",
+        "/plots/pitch",
+        "/plant/outputs",
+        "/plots/depth",
+        "/plots/stern\\ plane",
+        "/plots/probes",
         "/world/plant",
     ] {
         assert_eq!(c.get(e), Some(&2001), "{e}: {c:?}");

@@ -1,6 +1,7 @@
 """The main job's output as a Rerun user opens it: a recording that the
 `rerun` CLI verifies, with the plant's series and the 3-D pose in it, and a
-blueprint that opens on the scenario's `[[plots]]` in declared order."""
+blueprint that opens on the scenario's `[[plots]]` in declared order; read back
+with the newest rerun-sdk, it holds the CSV's values."""
 import pathlib
 import csv as csv_module
 import shutil
@@ -8,6 +9,7 @@ import subprocess
 import tomllib
 import uuid
 
+import numpy as np
 import pytest
 from rerun.chunk import RrdReader
 
@@ -91,11 +93,36 @@ def opened_views(bp: dict) -> list[tuple[str, dict]]:
     return list(walk(f"container/{root}"))
 
 
-def series_of(query: str) -> str:
-    """`+ /plant/outputs/length_m/z` -> `plant.z`; `+ /probes/depth_error` -> `depth_error`."""
-    assert query.startswith("+ /"), query
-    parts = query[3:].replace("\\", "").split("/")
-    return parts[1] if parts[0] == "probes" else f"{parts[0]}.{parts[-1]}"
+def legend_names(declared: dict, columns: list[str]) -> dict[str, str]:
+    """Legend name -> column: a series' label in a plot, else its column name."""
+    names = {c: c for c in columns}
+    for plot in declared.get("plots", []):
+        for series, label in zip(plot["series"], plot.get("labels", plot["series"])):
+            names[series] = label
+    return {label: column for column, label in names.items()}
+
+
+def scalar_entities(rrd: pathlib.Path) -> dict[str, dict]:
+    """Every entity with `Scalars` rows: {"names": [...], "times": ns, "values": (rows, series)}."""
+    reader = RrdReader(str(rrd))
+    found: dict[str, dict] = {}
+    for chunk in reader.stream(store=reader.recordings()[0]):
+        batch = chunk.to_record_batch()
+        entity = found.setdefault(str(chunk.entity_path), {"times": [], "values": []})
+        if "SeriesLines:names" in batch.schema.names:
+            entity["names"] = batch.column("SeriesLines:names").to_pylist()[-1]
+        if "Scalars:scalars" in batch.schema.names:
+            entity["times"].append(batch.column("sim_time").cast("int64").to_numpy())
+            entity["values"].extend(batch.column("Scalars:scalars").to_pylist())
+    return {e: {"names": v["names"], "times": np.concatenate(v["times"]),
+                "values": np.array(v["values"], dtype=float)}
+            for e, v in found.items() if v["times"]}
+
+
+def read_csv(path: pathlib.Path) -> tuple[list[str], np.ndarray]:
+    with path.open(newline="") as f:
+        rows = list(csv_module.reader(f))
+    return rows[0], np.array(rows[1:], dtype=float)
 
 
 SCENARIOS = sorted(p.name for p in (ROOT / "scenarios").glob("*.toml"))
@@ -119,19 +146,68 @@ def test_recording_opens_on_the_declared_plots_in_order(scenario: str, tmp_path:
         eye = bp[f"/{path}/EyeControls3D"]
         assert eye["tracking_entity"] == ["/world/plant/hull"], eye
     assert [v["class_identifier"] for _, v in views] == [["TimeSeries"]] * len(plots)
+    header, _ = read_csv(csv)
+    columns = header[1:]
+    column_of = legend_names(declared, columns)
+    entities = scalar_entities(rrd)
     for (path, view), plot in zip(views, plots):
         name = view["display_name"][0]
         assert name == plot["title"] or name.startswith(plot["title"] + " ["), (name, plot)
         if "unit" in plot:
             assert name == f"{plot['title']} [{plot['unit']}]"
+        # The view shows whole entities, holding exactly the plot's series.
         queries = bp[f"/{path}/ViewContents"]["query"]
-        assert [series_of(q) for q in queries] == plot["series"], (name, queries)
+        assert all(q.startswith("+ /plots/") for q in queries), queries
+        shown = [column_of[n] for q in queries for n in entities[q[2:]]["names"]]
+        assert sorted(shown) == sorted(plot["series"]), (name, queries, shown)
         lo, hi = bp[f"/{path}/ScalarAxis"]["range"][0]
         assert lo < hi, (name, lo, hi)
-    # Every recorded channel and probe stays in the recording (reachable in the streams tree).
-    with csv.open(newline="") as f:
-        columns = next(csv_module.reader(f))[1:]
+    # Every recorded channel and probe stays in the recording (reachable in the streams tree):
+    # a plot's series under /plots, every other one under its instance (or /probes).
+    recorded = [column_of[n] for e in entities.values() for n in e["names"]]
+    in_plots = sum(len(p["series"]) for p in plots)
+    plotted = {s for p in plots for s in p["series"]}
+    assert sorted(set(recorded)) == sorted(columns)
+    assert len(recorded) == len(columns) + in_plots - len(plotted), recorded
+
+
+@pytest.mark.parametrize("scenario", ["dive_mfc", "dive_pid"])
+def test_recording_holds_the_values_of_the_csv(scenario: str, tmp_path: pathlib.Path):
+    """Read back with the newest rerun-sdk, every series of the .rrd equals its CSV column bit
+    for bit, at every base step (an instance with decimation k at its communication points),
+    and the vehicle's pose is the plant's x y z."""
+    rrd, csv = tmp_path / "run.rrd", tmp_path / "run.csv"
+    run = subprocess.run([auv_cosim(), "run", f"scenarios/{scenario}.toml", "--rrd", str(rrd),
+                          "--csv", str(csv)], cwd=ROOT, capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    declared = tomllib.loads((ROOT / "scenarios" / f"{scenario}.toml").read_text())
+    header, table = read_csv(csv)
+    column_of = legend_names(declared, header[1:])
+    times = np.round(table[:, 0] * 1e9).astype(np.int64)
+    last = len(times) - 1
+    checked = set()
+    for entity, e in scalar_entities(rrd).items():
+        instances = {column_of[n].split(".")[0] for n in e["names"] if "." in column_of[n]}
+        k = max((declared["instances"][i].get("decimation", 1) for i in instances), default=1)
+        rows = [n for n in range(len(times)) if n % k == 0 or n == last]
+        assert np.array_equal(e["times"], times[rows]), entity
+        for j, name in enumerate(e["names"]):
+            column = header.index(column_of[name])
+            want, got = table[rows, column], e["values"][:, j]
+            assert np.array_equal(got, want, equal_nan=True), (entity, name, np.flatnonzero(got != want)[:5])
+            checked.add(column_of[name])
+    assert checked == set(header[1:])
+    pose = scalar_poses(rrd, "/world/plant")
+    xyz = table[:, [header.index(f"plant.{v}") for v in "xyz"]].astype(np.float32)
+    assert np.array_equal(pose, xyz)
+
+
+def scalar_poses(rrd: pathlib.Path, entity: str) -> np.ndarray:
+    """The translations logged at `entity`, one row per pose."""
     reader = RrdReader(str(rrd))
-    entities = {str(c.entity_path) for c in reader.stream(store=reader.recordings()[0])}
-    scalars = {e for e in entities if not e.startswith("/world") and not e.startswith("/__")}
-    assert len(scalars) == len(columns), sorted(scalars)
+    rows = []
+    for chunk in reader.stream(store=reader.recordings()[0]):
+        batch = chunk.to_record_batch()
+        if str(chunk.entity_path) == entity and "Transform3D:translation" in batch.schema.names:
+            rows.extend(r[0] for r in batch.column("Transform3D:translation").to_pylist())
+    return np.array(rows, dtype=np.float32)

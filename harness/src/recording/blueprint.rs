@@ -8,7 +8,6 @@
 //! ranges follow at the end, when they are known. Views and containers get fixed ids (their
 //! index), so the same scenario always gives the same blueprint.
 
-use crate::plots::Plot;
 use anyhow::{Context, Result};
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, StoreId};
 use rerun::external::re_sdk_types::blueprint::{archetypes as bp, components as bc};
@@ -31,6 +30,13 @@ pub struct Blueprint {
     /// Number of plot views: view `k` has id [`view_id`]`(k + 1)`; the 3-D view is 0.
     plots: usize,
     activated: bool,
+}
+
+/// One time-series view: its name and the entities it shows (paths, or patterns such as
+/// `/a/**`).
+pub struct PlotView {
+    pub name: String,
+    pub queries: Vec<String>,
 }
 
 /// The 3-D view's eye: it follows the entity `track` (a hull), starting at [`EYE_OFFSET`] from
@@ -93,11 +99,10 @@ impl Blueprint {
     }
 
     /// Log the layout: `eye` (if there is a vehicle) on the left, the plots stacked on the
-    /// right, each over the whole run `t0..t1` [s] and showing `entities[column]`.
+    /// right, each over the whole run `t0..t1` [s].
     pub fn layout(
         &mut self,
-        plots: &[Plot],
-        entities: &[String],
+        plots: &[PlotView],
         eye: Option<&Eye>,
         (t0, t1): (f64, f64),
     ) -> Result<()> {
@@ -111,9 +116,9 @@ impl Blueprint {
         for (k, p) in plots.iter().enumerate() {
             let view = view_id(k + 1);
             let queries = p
-                .series
+                .queries
                 .iter()
-                .map(|&c| bc::QueryExpression(format!("+ {}", entities[c]).into()));
+                .map(|q| bc::QueryExpression(format!("+ {q}").into()));
             s.log(
                 format!("{view}/ViewContents"),
                 &bp::ViewContents::new(queries),

@@ -1,10 +1,11 @@
 //! The recording's writer thread: turns blocks of rows into Rerun chunks and writes them.
 //!
-//! The run's thread only copies each row into a [`Block`]; everything else (splitting rows
-//! into one column per series, the vehicle poses and paths, the plots' value ranges, building
+//! The run's thread only copies each row into a [`Block`]; everything else (gathering the
+//! rows of each entity's series, the vehicle poses and paths, the plots' value ranges, building
 //! the chunks and encoding them) happens here, on a second core while the simulation runs.
-//! Chunks are built directly from the columns (`Float64` values wrapped as Rerun's `Scalars`,
-//! sequential row ids, a sorted `sim_time` column) and handed to the [`RrdFile`]: not through
+//! Chunks are built directly from the columns (`Float64` values, one list of the entity's
+//! series per row, as Rerun's `Scalars`; sequential row ids; a sorted `sim_time` column) and
+//! handed to the [`RrdFile`]: not through
 //! the recording stream's batcher and forwarding threads, whose only job for a ready chunk
 //! would be to pass it on.
 
@@ -18,16 +19,26 @@ use rerun::log::{Chunk, ChunkComponents, ChunkId, LogMsg, RowId, TimeColumn};
 use rerun::{EntityPath, RecordingStream, StoreId};
 use std::sync::Arc;
 
-/// Rows per chunk of a series (fewer at the end of a run and for slow instances).
+/// Rows per chunk of an entity (fewer at the end of a run and for slow instances).
 pub const BATCH: usize = 4096;
 
-/// One scalar series: a recorded variable or a probe.
-pub struct Series {
+/// Least distance between two points of a drawn path [m]: at 100 Hz and 1.8 m/s the poses
+/// are 1.8 cm apart, and a line through every sixth one differs from the line through all of
+/// them by less than 0.1 mm on a 20 m turn (a chord of length s deviates s²/8R), while the
+/// path through all of them took 4 % of a 200 s `dive_mfc` recording.
+pub const PATH_SPACING: f32 = 0.1;
+
+/// Series recorded together under one entity: every row of the group is one multi-component
+/// `Scalars` row (one value per column), so the rows share one time column and one row id.
+pub struct Group {
     pub entity: EntityPath,
-    pub column: usize,
-    /// `None` for probes (recorded every base step).
+    /// Row columns of the components, in component order.
+    pub columns: Vec<usize>,
+    /// The instance at whose communication points the group is recorded (`None`: at every
+    /// row, for probes and instances at the base rate).
     pub instance: Option<usize>,
     pub times: Vec<i64>,
+    /// Row-major: `columns.len()` values per row.
     pub values: Vec<f64>,
 }
 
@@ -42,14 +53,16 @@ pub struct Pose {
     pub times: Vec<i64>,
     pub translations: Vec<[f32; 3]>,
     pub quaternions: Vec<[f32; 4]>,
+    /// Points of the drawn path since the last segment, [`PATH_SPACING`] apart at least.
     pub path: Vec<[f32; 3]>,
+    /// The last point drawn.
     pub last_point: Option<[f32; 3]>,
     pub segments: usize,
 }
 
 /// Everything the writer thread owns.
 pub struct Columns {
-    pub series: Vec<Series>,
+    pub groups: Vec<Group>,
     pub poses: Vec<Pose>,
     /// Columns that appear in a plot, and the smallest and largest finite value of every
     /// column so far (only those are kept up to date).
@@ -73,16 +86,16 @@ impl Columns {
     pub fn absorb(&mut self, block: &Block) -> Result<()> {
         let mut start = 0;
         while start < block.times.len() {
-            // Rows up to the first one that fills a series.
+            // Rows up to the first one that fills a group.
             let room = self
-                .series
+                .groups
                 .iter()
-                .map(|s| BATCH - s.times.len())
+                .map(|g| BATCH - g.times.len())
                 .min()
                 .unwrap_or(BATCH);
             let end = block.times.len().min(start + room.max(1));
             self.absorb_rows(block, start..end);
-            if self.series.iter().any(|s| s.times.len() >= BATCH) {
+            if self.groups.iter().any(|g| g.times.len() >= BATCH) {
                 self.write()?;
             }
             start = end;
@@ -90,8 +103,7 @@ impl Columns {
         Ok(())
     }
 
-    /// Rows `rows` of `block` into the columns: one pass per series over the rows, so each
-    /// series' column grows by a plain gather.
+    /// Rows `rows` of `block` into the groups and poses: one pass per group over the rows.
     fn absorb_rows(&mut self, block: &Block, rows: std::ops::Range<usize>) {
         let (w, k) = (self.width, self.instances);
         let times: Vec<i64> = block.times[rows.clone()]
@@ -100,24 +112,15 @@ impl Columns {
             .collect();
         let values = &block.values[rows.start * w..rows.end * w];
         let fresh = &block.fresh[rows.start * k..rows.end * k];
-        // Instances fresh at every one of these rows (those at the base rate).
-        let always: Vec<bool> = (0..k)
-            .map(|i| fresh.chunks_exact(k).all(|f| f[i]))
-            .collect();
-        for s in &mut self.series {
-            let c = s.column;
-            match s.instance {
-                Some(i) if !always[i] => {
-                    for (r, f) in fresh.chunks_exact(k).enumerate() {
-                        if f[i] {
-                            s.times.push(times[r]);
-                            s.values.push(values[r * w + c]);
-                        }
-                    }
-                }
-                _ => {
-                    s.times.extend_from_slice(&times);
-                    s.values.extend(values.chunks_exact(w).map(|row| row[c]));
+        for g in &mut self.groups {
+            let rows = values
+                .chunks_exact(w)
+                .zip(fresh.chunks_exact(k))
+                .zip(&times);
+            for ((row, f), &t) in rows {
+                if g.instance.is_none_or(|i| f[i]) {
+                    g.times.push(t);
+                    g.values.extend(g.columns.iter().map(|&c| row[c]));
                 }
             }
         }
@@ -142,7 +145,10 @@ impl Columns {
                     p.times.push(times[r]);
                     p.translations.push(pos);
                     p.quaternions.push(euler_to_quat(v(3), v(4), v(5)));
-                    p.path.push(pos);
+                    let last = p.path.last().or(p.last_point.as_ref());
+                    if last.is_none_or(|&q| distance(q, pos) >= PATH_SPACING) {
+                        p.path.push(pos);
+                    }
                 }
             }
         }
@@ -150,15 +156,16 @@ impl Columns {
 
     /// Write everything collected as chunks (and the path segments since the last call).
     pub fn write(&mut self) -> Result<()> {
-        for s in &mut self.series {
-            if s.times.is_empty() {
+        for g in &mut self.groups {
+            if g.times.is_empty() {
                 continue;
             }
-            let values: ArrayRef = Arc::new(Float64Array::from(take(&mut s.values)));
+            let rows = g.times.len();
+            let values: ArrayRef = Arc::new(Float64Array::from(take(&mut g.values)));
             let column =
                 rerun::SerializedComponentBatch::new(values, rerun::Scalars::descriptor_scalars())
-                    .column_of_unit_batches()?;
-            let chunk = chunk(s.entity.clone(), take(&mut s.times), [column])?;
+                    .partitioned(std::iter::repeat_n(g.columns.len(), rows))?;
+            let chunk = chunk(g.entity.clone(), take(&mut g.times), [column])?;
             self.file
                 .append(&LogMsg::ArrowMsg(self.store.clone(), chunk.to_arrow_msg()?));
         }
@@ -167,6 +174,7 @@ impl Columns {
                 continue;
             }
             let n = p.times.len();
+            let latest = p.translations.last().copied();
             let columns = rerun::Transform3D::update_fields()
                 .with_many_translation(take(&mut p.translations))
                 .with_many_quaternion(
@@ -179,8 +187,12 @@ impl Columns {
             let chunk = chunk(entity, take(&mut p.times), columns)?;
             self.file
                 .append(&LogMsg::ArrowMsg(self.store.clone(), chunk.to_arrow_msg()?));
+            // The segment ends at the latest pose, so the path reaches the vehicle.
             let mut strip: Vec<[f32; 3]> = p.last_point.into_iter().collect();
             strip.append(&mut p.path);
+            if strip.last() != latest.as_ref() {
+                strip.extend(latest);
+            }
             p.last_point = strip.last().copied();
             if strip.len() >= 2 {
                 let color = if p.model {
@@ -203,6 +215,11 @@ impl Columns {
             Err(anyhow::Error::msg(e)).context("cannot write the recording")
         })
     }
+}
+
+fn distance(a: [f32; 3], b: [f32; 3]) -> f32 {
+    let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
 }
 
 /// A chunk of `entity` at `times` (sorted, in ns) with one value per row in each column.
@@ -247,9 +264,10 @@ fn row_ids(first: RowId, n: usize) -> FixedSizeBinaryArray {
     FixedSizeBinaryArray::new(16, bytes.into(), None)
 }
 
-/// The buffered values, leaving room for the next chunk.
+/// The buffered values, leaving as much room for the next chunk.
 fn take<T>(v: &mut Vec<T>) -> Vec<T> {
-    std::mem::replace(v, Vec::with_capacity(BATCH))
+    let room = v.capacity();
+    std::mem::replace(v, Vec::with_capacity(room))
 }
 
 #[cfg(test)]

@@ -11,8 +11,7 @@
 //! run, its value axis fitted to the envelope and its legend hidden (it would list every
 //! sample).
 
-use super::blueprint::{padded, Blueprint};
-use crate::plots::Plot;
+use super::blueprint::{padded, Blueprint, PlotView};
 use crate::sweep::{SampleRow, Trace};
 use anyhow::{Context, Result};
 use rerun::{RecordingStream, TimeColumn};
@@ -84,7 +83,6 @@ pub fn write(
     rec.set_log_tick_enabled(false);
     let traces: Vec<&Trace> = samples.iter().map(|(_, t)| t).collect();
     let mut plots = Vec::new();
-    let mut queries = Vec::new();
     let mut ranges = Vec::new();
     let mut envelopes = Vec::new();
     for (k, (name, unit)) in signals.iter().enumerate() {
@@ -98,13 +96,11 @@ pub fn write(
             Some(u) if !u.is_empty() => format!("{name} [{u}], {} samples", samples.len()),
             _ => format!("{name}, {} samples", samples.len()),
         };
-        plots.push(Plot {
-            name: title,
-            series: vec![k],
-            labels: vec![None],
-        });
         let g = rerun::EntityPath::from(group(name).as_str()).to_string();
-        queries.push(format!("{g}/**"));
+        plots.push(PlotView {
+            name: title,
+            queries: vec![format!("{g}/**")],
+        });
         envelopes.push((g, times, env));
     }
     // Every series (samples first, so the envelope is drawn over them) with its style, then
@@ -131,7 +127,7 @@ pub fn write(
         rec.log_static(entity.as_str(), style)?;
     }
     let mut blueprint = Blueprint::new(APP_ID)?;
-    blueprint.layout(&plots, &queries, None, (t0, t1))?;
+    blueprint.layout(&plots, None, (t0, t1))?;
     blueprint.value_ranges(&ranges)?;
     blueprint.hide_legends()?;
     blueprint.send(&rec);

@@ -1,12 +1,11 @@
 //! The `.rrd` file itself: a [`LogSink`] that encodes each message on the thread that sends
-//! it and writes it straight to the file.
+//! it (LZ4-compressed) and writes it straight to the file.
 //!
-//! Rerun's own `FileSink` hands every message to a thread of its own and LZ4-compresses it
-//! there; for a recording of plain `f64` series that thread was 28 % of the CPU of a whole
-//! `dive_mfc` run with both outputs (the compression 11 %; `perf record -F 4000 -g`). This sink
-//! writes uncompressed and without the extra thread.
-//! The file is larger for it (a 200 s `dive_mfc`: 47.0 MB instead of 25.4 MB); the viewer and
-//! `rerun rrd verify` read either, the stream header says which.
+//! Rerun's own `FileSink` hands every message to a thread of its own and encodes it there; for
+//! a recording of plain `f64` series that thread was 28 % of the CPU of a whole `dive_mfc` run
+//! with both outputs (`perf record -F 4000 -g`). This sink encodes on the recording's writer
+//! thread, beside the simulation, without the extra thread. LZ4 pays for itself: a 200 s
+//! `dive_mfc` is 9.7 MB instead of 16.9 MB uncompressed, and fewer bytes are written.
 
 use anyhow::{Context, Result};
 use rerun::external::re_log_encoding::{CrateVersion, Encoder, EncodingOptions};
@@ -38,7 +37,7 @@ impl RrdFile {
             .with_context(|| format!("cannot create recording {}", path.display()))?;
         let encoder = Encoder::new_eager(
             CrateVersion::LOCAL,
-            EncodingOptions::PROTOBUF_UNCOMPRESSED,
+            EncodingOptions::PROTOBUF_COMPRESSED,
             BufWriter::with_capacity(BUFFER, file),
         )
         .with_context(|| format!("cannot write recording {}", path.display()))?;

@@ -1,14 +1,17 @@
 //! The `auv-cosim` command line (clap).
 //!
-//! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--stop T] [--max-steps N]`: a
-//!   scenario; the project's FMUs are built and packaged first when missing or stale. Writes
-//!   `<scenario name>.rrd` in the current directory unless `--rrd`/`--no-rrd` say otherwise.
-//! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE] [--max-steps N]`: one FMU
+//! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--output-interval T] [--stop T]
+//!   [--max-steps N]`: a scenario; the project's FMUs are built and packaged first when
+//!   missing or stale. Writes `<scenario name>.rrd` in the current directory unless
+//!   `--rrd`/`--no-rrd` say otherwise; both files get a row every output interval.
+//! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE] [--output-interval T]
+//!   [--max-steps N]`: one FMU
 //!   alone, like `fmpy.simulate_fmu(FMU, output_interval=H)` (default experiment, inputs at
 //!   start values, outputs recorded at t0 after initialization and after every step).
 //! - `inspect FMU`: variables, units, capabilities.
 //! - `package`: build every FMU crate and write `target/fmu/<Id>.fmu`.
-//! - `sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE] [--rrd FILE]`: the
+//! - `sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE] [--rrd FILE
+//!   [--output-interval T]]`: the
 //!   scenario's `[sweep]` campaign ([`sweep`]).
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
@@ -63,9 +66,13 @@ enum Command {
         /// Do not write a Rerun recording.
         #[arg(long, conflicts_with = "rrd")]
         no_rrd: bool,
-        /// CSV file to write (one row per base step).
+        /// CSV file to write (one row per base step, or per output interval).
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// One row every T seconds in the CSV and the recording (a multiple of the scenario's
+        /// step; overrides its output_interval). Metrics use every base step.
+        #[arg(long, value_name = "T", allow_negative_numbers = true, value_parser = times::parse_time)]
+        output_interval: Option<f64>,
         /// Override the scenario's stop time [s] (finite).
         #[arg(long, allow_negative_numbers = true, value_parser = times::parse_time)]
         stop: Option<f64>,
@@ -86,6 +93,9 @@ enum Command {
         /// CSV file to write: the outputs at t0 and after every step.
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// One row every T seconds in the CSV and the recording (a multiple of the step).
+        #[arg(long, value_name = "T", allow_negative_numbers = true, value_parser = times::parse_time)]
+        output_interval: Option<f64>,
         /// Rerun recording to write (none by default).
         #[arg(long)]
         rrd: Option<PathBuf>,
@@ -183,6 +193,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             rrd,
             no_rrd,
             csv,
+            output_interval,
             stop,
             max_steps,
         } => {
@@ -196,6 +207,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
+                output_interval,
             };
             let mut master =
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
@@ -214,6 +226,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             stop,
             step,
             csv,
+            output_interval,
             rrd,
             max_steps,
         } => {
@@ -225,6 +238,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
+                output_interval,
             };
             let mut master = Master::single_with(&fmu, step, &options)?;
             interrupt::install()?;

@@ -348,6 +348,7 @@ mod tests {
             start_time: 0.0,
             step: 0.5,
             steps: 3,
+            output_every: None,
         };
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.csv");

@@ -121,6 +121,11 @@ impl Sink for MetricsCollector {
         Columns::Only(self.specs.iter().map(|&(_, c)| c).collect())
     }
 
+    /// The figures are over every base step, whatever the output interval.
+    fn every_base_step(&self) -> bool {
+        true
+    }
+
     fn row(&mut self, row: &Row) -> Result<()> {
         if self.specs.is_empty() {
             return Ok(());

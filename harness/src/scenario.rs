@@ -13,6 +13,7 @@
 //! stop_time = 60.0
 //! step = 0.01               # base communication step h [s]
 //! tolerance = 1e-6          # optional: relative tolerance for fmi2SetupExperiment
+//! output_interval = 0.1     # optional: one CSV / .rrd row every 0.1 s (a multiple of step)
 //! connections = ["autopilot.delta_s -> plant.delta_s_cmd"]
 //!
 //! [instances.plant]
@@ -194,6 +195,7 @@ struct RawScenario {
     stop_time: Spanned<f64>,
     step: Spanned<f64>,
     tolerance: Option<Spanned<f64>>,
+    output_interval: Option<Spanned<f64>>,
     #[serde(default)]
     connections: Vec<Spanned<String>>,
     instances: BTreeMap<Spanned<String>, InstanceSpec>,
@@ -260,6 +262,9 @@ pub struct Scenario {
     pub step: f64,
     /// Relative tolerance passed to every FMU's fmi2SetupExperiment (none: the FMU's own).
     pub tolerance: Option<f64>,
+    /// Time between the rows the CSV and the recording get [s] (none: every base step), and
+    /// where it is written (checked against `step` by [`crate::master::plan`]).
+    pub output_interval: Option<Spanned<f64>>,
     /// Where `start_time` (empty when defaulted), `stop_time` and `step` are written.
     pub start_span: Range<usize>,
     pub stop_span: Range<usize>,
@@ -306,6 +311,7 @@ impl Scenario {
             stop_time: *raw.stop_time.get_ref(),
             step: *raw.step.get_ref(),
             tolerance: None,
+            output_interval: raw.output_interval,
             start_span: start.span(),
             stop_span: raw.stop_time.span(),
             step_span: raw.step.span(),

@@ -279,15 +279,27 @@ fn a_bad_parameter_in_an_ssp_is_reported_at_its_ssd_line() {
 }
 
 #[test]
-fn the_tolerance_travels_in_our_annotation() {
+fn the_tolerance_and_the_output_interval_travel_in_our_annotation() {
     let text =
         std::fs::read_to_string(package::workspace_root().join("scenarios/plant_stern_step.toml"))
             .unwrap();
-    let toml = scenario_file("tolerance.toml", &format!("tolerance = 1e-7\n{text}"));
+    let toml = scenario_file(
+        "tolerance.toml",
+        &format!("tolerance = 1e-7\noutput_interval = 0.5\n{text}"),
+    );
     let sc = Scenario::load(&toml).unwrap();
     assert_eq!(sc.tolerance, Some(1e-7));
     let out = scratch().join("tolerance.ssp");
     export_ssp(&sc, &out);
     let (back, _guard) = ssp::load_scenario(&out).unwrap();
     assert_eq!(back.tolerance, Some(1e-7));
+    assert_eq!(
+        back.output_interval.as_ref().map(|t| *t.get_ref()),
+        Some(0.5)
+    );
+    let a = run_to_csv(&sc, &scratch().join("interval.toml.csv"));
+    let b = run_to_csv(&back, &scratch().join("interval.ssp.csv"));
+    assert!(a == b, "the CSV through SSP differs");
+    // 60 s at a row every 0.5 s, and the header.
+    assert_eq!(a.iter().filter(|&&c| c == b'\n').count(), 122);
 }

@@ -86,6 +86,26 @@ def test_start_values_and_stop_time_are_the_scenario_file_edited(tmp_path):
     assert res.time[-1] == 30.0 and res["plant.z"][0] == 12.5
 
 
+def test_output_interval_thins_the_rows_not_the_metrics(tmp_path):
+    """`output_interval=` as `--output-interval`: every 10th row of the full run (the CSV byte
+    for byte the CLI's), the metrics over every base step; one that is not a multiple of the
+    step is a ScenarioError naming both."""
+    path = ROOT / "scenarios/dive_pid.toml"
+    code, stdout, error = cli_run(path, tmp_path / "cli.csv", "--output-interval", "0.1")
+    assert code == 0, error
+    res = auv_cosim.run(path, output_interval=0.1, csv=tmp_path / "py.csv")
+    assert_bitwise_equal(res, tmp_path / "cli.csv")
+    assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+    full = auv_cosim.run(path)
+    assert len(res) == 2001 and np.array_equal(res.time, full.time[::10])
+    assert np.array_equal(res["plant.z"], full["plant.z"][::10])
+    assert res.metrics == full.metrics
+    assert metrics_lines(res) == [line for line in stdout.splitlines() if line.startswith("metrics ")]
+    with pytest.raises(auv_cosim.ScenarioError) as e:
+        auv_cosim.run(path, output_interval=0.015)
+    assert "0.015 s is not a multiple of the step 0.01 s" in str(e.value)
+
+
 def test_bad_scenario_raises_scenario_error_with_the_cli_text(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text((ROOT / "scenarios/plant_stern_step.toml").read_text()

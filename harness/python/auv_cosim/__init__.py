@@ -26,12 +26,15 @@ __all__ = ["run", "sweep", "Result", "ScenarioError", "SimulationError", "HAS_RE
 BATCHES_PER_THREAD = 4
 
 
-def run(scenario, *, start_values=None, stop_time=None, rrd=None, csv=None):
+def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None):
     """Run a scenario (TOML or SSP file) and return its `Result`.
 
     start_values: {"instance.variable": value} replacing the scenario's parameters and input
         start values (checked like them: type, range).
     stop_time: the run's stop time [s] instead of the scenario's.
+    output_interval: one row every this many seconds in the Result, the CSV and the recording
+        (a multiple of the scenario's step; instead of its output_interval; default: every
+        base step). The metrics are over every base step whatever it is.
     csv: also write the CLI's CSV (same writer, same header) to this path.
     rrd: also write a Rerun recording; needs the extension built with the `rerun` feature
         (HAS_RERUN), else RuntimeError says how to get one.
@@ -41,7 +44,8 @@ def run(scenario, *, start_values=None, stop_time=None, rrd=None, csv=None):
     `.result` holding the rows up to the failure (None if it failed before the first row).
     """
     columns, values, metrics, failure = _native.run(
-        scenario, start_values=start_values, stop_time=stop_time, rrd=rrd, csv=csv
+        scenario, start_values=start_values, stop_time=stop_time,
+        output_interval=output_interval, rrd=rrd, csv=csv
     )
     result = Result(columns, values, metrics)
     if failure is not None:

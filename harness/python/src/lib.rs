@@ -61,6 +61,7 @@ struct Request {
     scenario: PathBuf,
     start_values: Vec<(String, Value)>,
     stop_time: Option<f64>,
+    output_interval: Option<f64>,
     csv: Option<PathBuf>,
     rrd: Option<PathBuf>,
 }
@@ -115,7 +116,7 @@ impl From<Refused> for PyErr {
     }
 }
 
-/// Every row kept for the `Result`, time first.
+/// Every output row kept for the `Result`, time first.
 #[derive(Default)]
 struct Collect {
     rows: Vec<f64>,
@@ -141,6 +142,10 @@ struct Signals {
 }
 
 impl Sink for Signals {
+    fn every_base_step(&self) -> bool {
+        true
+    }
+
     fn row(&mut self, row: &Row) -> anyhow::Result<()> {
         if !row.n.is_multiple_of(SIGNAL_CHECK_ROWS) {
             return Ok(());
@@ -177,6 +182,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     let options = RunOptions {
         stop: req.stop_time,
         max_steps: DEFAULT_MAX_STEPS,
+        output_interval: req.output_interval,
     };
     let mut master =
         Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options).map_err(refused)?;
@@ -305,16 +311,17 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
     Ok(list)
 }
 
-/// `_native.run(scenario, start_values, stop_time, rrd, csv)` ->
+/// `_native.run(scenario, start_values, stop_time, output_interval, rrd, csv)` ->
 /// `(columns, values[columns, rows], metrics, failure)`: `failure` is the CLI's text of the
 /// error that ended the run after its master was built (the rows are those before it).
 #[pyfunction]
-#[pyo3(signature = (scenario, start_values=None, stop_time=None, rrd=None, csv=None))]
+#[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None))]
 fn run<'py>(
     py: Python<'py>,
     scenario: PathBuf,
     start_values: Option<&Bound<'py, PyDict>>,
     stop_time: Option<f64>,
+    output_interval: Option<f64>,
     rrd: Option<PathBuf>,
     csv: Option<PathBuf>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
@@ -328,6 +335,7 @@ fn run<'py>(
         scenario,
         start_values: values,
         stop_time,
+        output_interval,
         csv,
         rrd,
     };

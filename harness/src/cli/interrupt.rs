@@ -80,6 +80,11 @@ impl Sink for Interrupt {
         Columns::Only(Vec::new())
     }
 
+    /// A run stops at the next base step, whatever the output interval.
+    fn every_base_step(&self) -> bool {
+        true
+    }
+
     fn row(&mut self, _row: &Row) -> Result<()> {
         match received() {
             Some(signal) => Err(Interrupted { signal }.into()),

@@ -1,5 +1,5 @@
 //! `auv-cosim sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE.csv]
-//! [--rrd FILE.rrd]`: a campaign ([`crate::sweep`]) on every core, one CSV row per sample.
+//! [--rrd FILE.rrd [--output-interval T]]`: a campaign ([`crate::sweep`]) on every core, one CSV row per sample.
 //!
 //! The CSV has the columns of [`Campaign::columns`]: `sample`, each varied value, each output,
 //! `status`, `end_time`, numbers in the run CSV's shortest round-trip form. Progress goes to
@@ -40,6 +40,12 @@ pub struct SweepArgs {
     /// Ensemble recording of the [sweep] record signals, with their envelope.
     #[arg(long)]
     rrd: Option<PathBuf>,
+    /// A point every T seconds in the ensemble recording (a multiple of the step; default:
+    /// the scenario's output_interval, else at most 1000 points per sample). The outputs are
+    /// over every base step.
+    #[arg(long, value_name = "T", requires = "rrd", allow_negative_numbers = true,
+          value_parser = super::times::parse_time)]
+    output_interval: Option<f64>,
 }
 
 /// Progress of a campaign on stderr, updated from every worker thread.
@@ -124,6 +130,9 @@ pub fn run(a: SweepArgs) -> Result<()> {
     }
     if let Some(s) = a.seed {
         campaign = campaign.with_seed(s);
+    }
+    if let Some(t) = a.output_interval {
+        campaign = campaign.with_output_interval(t)?;
     }
     if a.rrd.is_some() && campaign.record().is_empty() {
         bail!("--rrd: the [sweep] table names no signals to record (record = [\"plant.z\", ...])");

@@ -46,6 +46,7 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         start_time: grid.t0,
         step: grid.h,
         steps: grid.last(),
+        output_every: plan.output_every,
     };
     let mut insts = Vec::new();
     let mut channel_slots = Vec::new();

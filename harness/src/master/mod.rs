@@ -52,6 +52,8 @@ pub struct RunOptions {
     pub stop: Option<f64>,
     /// The largest number of base steps accepted (default [`DEFAULT_MAX_STEPS`]).
     pub max_steps: u64,
+    /// Overrides the scenario's output interval [s] (`--output-interval`).
+    pub output_interval: Option<f64>,
 }
 
 impl Default for RunOptions {
@@ -59,6 +61,7 @@ impl Default for RunOptions {
         Self {
             stop: None,
             max_steps: DEFAULT_MAX_STEPS,
+            output_interval: None,
         }
     }
 }
@@ -93,8 +96,12 @@ pub struct Layout {
     pub probes: Vec<String>,
     pub start_time: f64,
     pub step: f64,
-    /// Index of the last base step (the row count is `steps + 1`).
+    /// Index of the last base step.
     pub steps: u64,
+    /// The sinks that write rows (the CSV, the recording, a result table) get base steps
+    /// `n` with `n % k == 0` and the last one; `None`: every base step (`k = 1`), the default
+    /// thinning of an ensemble recording for a campaign.
+    pub output_every: Option<u64>,
 }
 
 impl Layout {
@@ -123,7 +130,9 @@ pub struct Row<'a> {
     pub time: f64,
     /// Channel values then probe values (Integer/Boolean as f64).
     pub values: &'a [f64],
-    /// Per instance: is this base step one of its communication points (fresh values)?
+    /// Per instance: has it had a communication point since the previous row this sink got,
+    /// this base step included (fresh values)? For a sink of every base step: is this base
+    /// step one of its communication points?
     pub fresh: &'a [bool],
 }
 
@@ -142,6 +151,12 @@ pub trait Sink {
     /// when nothing is written), and hands out NaN in the columns no sink asked for.
     fn columns(&self) -> Columns {
         Columns::All
+    }
+    /// Whether the sink gets every base step (statistics, metrics, signal checks) rather than
+    /// the output rows only (files and result tables: every [`Layout::output_every`]-th
+    /// base step and the last).
+    fn every_base_step(&self) -> bool {
+        false
     }
     fn row(&mut self, row: &Row) -> Result<()>;
     /// Called once at the end, after success and after failure alike.

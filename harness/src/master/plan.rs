@@ -203,10 +203,28 @@ impl Grid {
     }
 }
 
+/// Base steps per output row for an output interval of `interval` seconds on base step `h`:
+/// the interval must be a positive whole multiple of the step (to the grid's 1e-6 of a step).
+/// The error says what is wrong with `interval`, naming the step, for the caller to prefix with
+/// where the interval was given.
+pub fn output_every(interval: f64, h: f64) -> Result<u64, String> {
+    if !(interval > 0.0 && interval.is_finite()) {
+        return Err(format!("{interval} is not a positive number of seconds"));
+    }
+    let ratio = interval / h;
+    let k = ratio.round();
+    if k < 1.0 || (ratio - k).abs() > 1e-6 || k > u64::MAX as f64 {
+        return Err(format!("{interval} s is not a multiple of the step {h} s"));
+    }
+    Ok(k as u64)
+}
+
 /// A validated co-simulation, ready to build.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
     pub grid: Grid,
+    /// Base steps per output row (see [`crate::master::Layout::output_every`]).
+    pub output_every: Option<u64>,
     pub tolerance: Option<f64>,
     pub instances: Vec<InstancePlan>,
     pub connections: Vec<Connection>,
@@ -223,6 +241,7 @@ impl Plan {
     ) -> Result<Self> {
         let fe = FrontEnd { sc, models };
         let grid = fe.grid(options)?;
+        let output_every = fe.output_every(options)?;
         let mut instances = Vec::new();
         for (i, (name, spec)) in sc.instances.iter().enumerate() {
             instances.push(fe.instance(i, name, spec)?);
@@ -232,6 +251,7 @@ impl Plan {
         let probes = fe.probes()?;
         Ok(Self {
             grid,
+            output_every,
             tolerance: sc.tolerance,
             instances,
             connections,
@@ -252,8 +272,13 @@ impl Plan {
         if grid.tail && !md.co_simulation.can_handle_variable_communication_step_size {
             return Err(anyhow!(off_grid(&grid, &md.co_simulation.model_identifier)));
         }
+        let output_every = options
+            .output_interval
+            .map(|t| output_every(t, h).map_err(|m| anyhow!("--output-interval {m}")))
+            .transpose()?;
         Ok(Self {
             grid,
+            output_every,
             tolerance: de.tolerance,
             instances: vec![InstancePlan {
                 name: md.co_simulation.model_identifier.clone(),
@@ -310,6 +335,21 @@ struct FrontEnd<'a> {
 impl FrontEnd<'_> {
     fn err(&self, span: Span, msg: impl Into<String>) -> ScenarioError {
         self.sc.error(span, msg)
+    }
+
+    /// The output interval of `--output-interval`, else of the file, in base steps.
+    fn output_every(&self, options: &RunOptions) -> Result<Option<u64>> {
+        let sc = self.sc;
+        if let Some(t) = options.output_interval {
+            let k = output_every(t, sc.step).map_err(|m| anyhow!("--output-interval {m}"))?;
+            return Ok(Some(k));
+        }
+        let Some(t) = &sc.output_interval else {
+            return Ok(None);
+        };
+        let k = output_every(*t.get_ref(), sc.step)
+            .map_err(|m| self.err(t.span(), format!("output_interval {m}")))?;
+        Ok(Some(k))
     }
 
     fn grid(&self, options: &RunOptions) -> Result<Grid> {

@@ -1,6 +1,7 @@
 //! The run loop: initialize (with the exchange in Initialization Mode), then at every base
 //! step apply events, exchange connected values in the evaluation order, read what is
-//! recorded, hand the row to the sinks, and step.
+//! recorded, hand the row to the sinks, and step. The sinks of every base step get each row;
+//! the others (files, result tables) every `output_every`-th one and the last.
 
 use super::build::Inst;
 use super::transfer::{self, Transfer};
@@ -52,6 +53,10 @@ impl Master {
         self.initialize()?;
         let mut next_event = 0;
         let mut fresh = vec![false; self.insts.len()];
+        // Per instance: a communication point since the last output row.
+        let mut fresh_since = vec![false; self.insts.len()];
+        let every: Vec<bool> = sinks.iter().map(|s| s.every_base_step()).collect();
+        let output_every = self.plan.output_every.unwrap_or(1);
         let wanted = self.wanted_columns(sinks);
         let reads = self.reads_of(&wanted);
         let mut row = vec![f64::NAN; self.channel_slots.len() + self.probes.len()];
@@ -71,14 +76,29 @@ impl Master {
             self.exchange(&fresh, &reads)
                 .map_err(|e| at_time(e, t, h))?;
             self.fill_row(&wanted, &mut row);
+            let output = n.is_multiple_of(output_every) || n == last;
+            for (since, &f) in fresh_since.iter_mut().zip(&fresh) {
+                *since |= f;
+            }
             let r = Row {
                 n,
                 time: t,
                 values: &row,
                 fresh: &fresh,
             };
-            for s in sinks.iter_mut() {
-                s.row(&r)?;
+            let out = Row {
+                fresh: &fresh_since,
+                ..r
+            };
+            for (s, &every) in sinks.iter_mut().zip(&every) {
+                match (every, output) {
+                    (true, _) => s.row(&r)?,
+                    (false, true) => s.row(&out)?,
+                    (false, false) => {}
+                }
+            }
+            if output {
+                fresh_since.fill(false);
             }
             stats.base_steps = n;
             stats.end_time = t;

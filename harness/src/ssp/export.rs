@@ -252,14 +252,15 @@ fn component(s: &mut String, sys: &System, i: &Instance) -> Result<()> {
     Ok(())
 }
 
-/// The tolerance, events, probes, metrics and plots (no SSP 1.0 equivalent) in our annotation
-/// on the system.
+/// The tolerance, output interval, events, probes, metrics and plots (no SSP 1.0 equivalent)
+/// in our annotation on the system.
 fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
     if sc.events.is_empty()
         && sc.probes.is_empty()
         && sc.metrics.is_empty()
         && sc.plots.is_empty()
         && sc.tolerance.is_none()
+        && sc.output_interval.is_none()
     {
         return Ok(());
     }
@@ -267,9 +268,14 @@ fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
         .tolerance
         .map(|t| format!(" tolerance=\"{}\"", xs_double(t)))
         .unwrap_or_default();
+    let interval = sc
+        .output_interval
+        .as_ref()
+        .map(|t| format!(" outputInterval=\"{}\"", xs_double(*t.get_ref())))
+        .unwrap_or_default();
     writeln!(
         s,
-        "    <ssd:Annotations><ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Scenario{tolerance}>"
+        "    <ssd:Annotations><ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Scenario{tolerance}{interval}>"
     )?;
     for e in &sc.events {
         writeln!(

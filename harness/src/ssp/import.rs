@@ -553,12 +553,16 @@ impl Reader<'_> {
         })
     }
 
-    /// Our system annotation: the tolerance, events, probes, metrics, plots.
+    /// Our system annotation: the tolerance, the output interval, events, probes, metrics,
+    /// plots.
     fn scenario_annotation(&mut self, list: &Element) -> Result<()> {
         for a in annotations(list, AUV_ANNOTATION) {
             for s in a.children_named(AUV_NS, "Scenario") {
                 self.tolerance = self
                     .double(s, "tolerance")?
+                    .map(|t| Spanned::new(s.span.clone(), t));
+                self.sc.output_interval = self
+                    .double(s, "outputInterval")?
                     .map(|t| Spanned::new(s.span.clone(), t));
                 for e in &s.children {
                     let sp = || e.span.clone();
@@ -622,6 +626,7 @@ fn empty(file: &Path, text: String) -> Scenario {
         stop_time: 0.0,
         step: 0.0,
         tolerance: None,
+        output_interval: None,
         start_span: 0..0,
         stop_span: 0..0,
         step_span: 0..0,

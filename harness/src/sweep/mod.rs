@@ -32,7 +32,8 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use summary::{Figure, Summary};
 
-/// At most this many points per sample and signal go to the ensemble recording.
+/// At most this many points per sample and signal go to the ensemble recording, unless an
+/// output interval says otherwise.
 pub const TRACE_POINTS: u64 = 1000;
 
 /// A loaded scenario and its checked `[sweep]` table.
@@ -154,6 +155,16 @@ impl Campaign {
         self
     }
 
+    /// Overrides the scenario's output interval [s], which sets the points of the ensemble
+    /// recording's traces (the outputs are over every base step whatever it is).
+    pub fn with_output_interval(mut self, interval: f64) -> Result<Self> {
+        let k = crate::master::plan::output_every(interval, self.base.step)
+            .map_err(|m| anyhow::anyhow!("--output-interval {m}"))?;
+        self.options.output_interval = Some(interval);
+        self.layout.output_every = Some(k);
+        Ok(self)
+    }
+
     /// The number of samples of the campaign.
     pub fn samples(&self) -> u64 {
         self.spec.samples
@@ -209,7 +220,8 @@ impl Campaign {
     }
 
     /// [`Campaign::run`] that also returns each sample's `record` signals (every
-    /// `⌈steps / TRACE_POINTS⌉`-th base step and the last one) when `traced`, for the ensemble
+    /// output interval, by default every `⌈steps / TRACE_POINTS⌉`-th base step, and the last
+    /// one) when `traced`, for the ensemble
     /// recording, and stops starting samples once `cancel()` is true (the samples running
     /// then finish; the rows of every finished sample come back, in sample order).
     pub fn run_traced(
@@ -327,7 +339,8 @@ impl Campaign {
             }
         }
         let trace_columns: &[usize] = if traced { &self.trace_columns } else { &[] };
-        let stride = self.layout.steps.div_ceil(TRACE_POINTS).max(1);
+        let thinned = self.layout.steps.div_ceil(TRACE_POINTS).max(1);
+        let stride = self.layout.output_every.unwrap_or(thinned);
         let mut summary = Summary::new(&self.figures, trace_columns, stride, self.layout.steps);
         let result = master.run(&mut [&mut summary], &mut |_| {});
         let (status, end_time, message) = match result {

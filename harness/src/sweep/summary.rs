@@ -145,6 +145,11 @@ impl Sink for Summary<'_> {
         Columns::Only([&self.columns[..], self.trace_columns].concat())
     }
 
+    /// The outputs are over every base step; the trace keeps every `stride`-th.
+    fn every_base_step(&self) -> bool {
+        true
+    }
+
     fn row(&mut self, row: &Row) -> Result<()> {
         self.rows += 1;
         let mut timed = false;

@@ -23,8 +23,9 @@
 //! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
 //! SIGINT / SIGTERM.
 
+mod design;
+mod export;
 mod interrupt;
-mod outputs;
 mod progress;
 mod sweep;
 mod times;
@@ -35,11 +36,11 @@ pub use crate::timefmt::format_time;
 use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
+use crate::outputs::{self, Named};
 use crate::scenario::{FmuRef, Scenario};
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
-use outputs::Named;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -123,11 +124,11 @@ enum Command {
     /// Run a campaign: a scenario's [sweep] table on every core, one CSV row per sample.
     Sweep(sweep::SweepArgs),
     /// Write a scenario as an SSP 1.0 archive and/or an OSP-IS folder (libcosim).
-    Export(crate::ssp::ExportArgs),
+    Export(export::ExportArgs),
     /// Compute autopilot gains and print them as scenario TOML.
     Design {
         #[command(subcommand)]
-        what: crate::design::DesignCommand,
+        what: design::DesignCommand,
     },
 }
 
@@ -266,8 +267,8 @@ fn dispatch(cmd: Command) -> Result<()> {
             }
             Ok(())
         }
-        Command::Design { what } => crate::design::run(what),
-        Command::Export(a) => crate::ssp::export(a),
+        Command::Design { what } => design::run(what),
+        Command::Export(a) => export::export(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Package => {
             let crates = package::fmu_crates()?;
@@ -369,7 +370,10 @@ pub fn run_with_plots(
             for line in mc.report() {
                 println!("{line}");
             }
-            summary(&s, "done");
+            match &s.terminated {
+                Some(end) => summary(&s, &ended_by_fmu(&layout, end)),
+                None => summary(&s, "done"),
+            }
             Ok(())
         }
         Err(RunError { stats, error }) => match interrupt::received() {
@@ -384,6 +388,23 @@ pub fn run_with_plots(
             }
         },
     }
+}
+
+/// The summary's opening words for a run an FMU ended: which instance of which FMU, when,
+/// and what it said.
+fn ended_by_fmu(layout: &crate::master::Layout, end: &crate::master::Termination) -> String {
+    let inst = &layout.instances[end.instance];
+    let said = end
+        .message
+        .as_ref()
+        .map(|m| format!(" (FMU said: {m})"))
+        .unwrap_or_default();
+    format!(
+        "done, instance '{}' ({}) terminated the simulation at t = {} s{said}",
+        inst.name,
+        inst.model_identifier,
+        crate::timefmt::format_instant(end.time, layout.step)
+    )
 }
 
 /// Text for `inspect`.

@@ -16,16 +16,16 @@
 //! there. Ctrl-C stops either call: [`run`] at its next signal check, [`sweep`] once each of
 //! its threads has finished the dive it is on.
 
-use auv_harness::csv::CsvWriter;
-use auv_harness::errors::error_text;
-use auv_harness::importer::FmiError;
-use auv_harness::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
-use auv_harness::metrics::MetricsCollector;
-use auv_harness::package;
-use auv_harness::plots::Plot;
-use auv_harness::scenario::{MetricSpec, Value};
-use auv_harness::sweep::spec::FIXED_COLUMNS;
-use auv_harness::sweep::Campaign;
+use auv_cosim_core::csv::CsvWriter;
+use auv_cosim_core::errors::error_text;
+use auv_cosim_core::importer::FmiError;
+use auv_cosim_core::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
+use auv_cosim_core::metrics::MetricsCollector;
+use auv_cosim_core::package;
+use auv_cosim_core::plots::Plot;
+use auv_cosim_core::scenario::{MetricSpec, Value};
+use auv_cosim_core::sweep::spec::FIXED_COLUMNS;
+use auv_cosim_core::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -74,13 +74,15 @@ struct Outcome {
     metrics: Vec<Figures>,
     /// The CLI's text of the error that ended the run early.
     failure: Option<String>,
+    /// An FMU that ended the simulation itself: its instance, the time, what it said.
+    terminated: Option<(String, f64, Option<String>)>,
 }
 
 /// One `[[metrics]]` entry's figures (`step` is `None` when the signal never stepped).
 struct Figures {
     signal: String,
     step_time: f64,
-    step: Option<auv_harness::metrics::StepMetrics>,
+    step: Option<auv_cosim_core::metrics::StepMetrics>,
 }
 
 /// Why a run could not start.
@@ -174,7 +176,8 @@ fn refused(e: anyhow::Error) -> Refused {
 
 /// Load, build and run `req` as `auv-cosim run` does; no Python object is touched here.
 fn simulate(req: Request) -> Result<Outcome, Refused> {
-    let (mut sc, _extracted) = auv_harness::ssp::load_scenario(&req.scenario).map_err(refused)?;
+    let (mut sc, _extracted) =
+        auv_cosim_core::ssp::load_scenario(&req.scenario).map_err(refused)?;
     for (name, value) in req.start_values {
         sc.set_start_value(&name, value)
             .map_err(|e| Refused::Scenario(e.to_string()))?;
@@ -188,7 +191,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options).map_err(refused)?;
     let layout = master.layout().clone();
     // Checked for every run, as the CLI does, whether or not a recording is written.
-    let plots = auv_harness::plots::resolve(&sc, master.layout())
+    let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
         .map_err(|e| Refused::Scenario(e.to_string()))?;
     let mut recorder = recorder(&layout, &plots, req.rrd.as_deref())?;
     let mut csv = match &req.csv {
@@ -217,13 +220,22 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     let mut columns = vec!["time".to_string()];
     columns.extend((0..layout.channels.len()).map(|c| layout.channel_name(c)));
     columns.extend(layout.probes.iter().cloned());
+    let (terminated, failure) = match result {
+        Ok(stats) => (
+            stats.terminated.map(|end| {
+                let name = layout.instances[end.instance].name.clone();
+                (name, end.time, end.message)
+            }),
+            None,
+        ),
+        Err(RunError { error, .. }) => (None, Some(error_text(&error))),
+    };
     Ok(Outcome {
         columns,
         rows: collect.rows,
         metrics: figures(&metrics),
-        failure: result
-            .err()
-            .map(|RunError { error, .. }| error_text(&error)),
+        failure,
+        terminated,
     })
 }
 
@@ -312,8 +324,9 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
 }
 
 /// `_native.run(scenario, start_values, stop_time, output_interval, rrd, csv)` ->
-/// `(columns, values[columns, rows], metrics, failure)`: `failure` is the CLI's text of the
-/// error that ended the run after its master was built (the rows are those before it).
+/// `(columns, values[columns, rows], metrics, failure, terminated)`: `failure` is the CLI's text
+/// of the error that ended the run after its master was built (the rows are those before it),
+/// `terminated` `(instance, time, message)` when an FMU ended the simulation itself.
 #[pyfunction]
 #[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None))]
 fn run<'py>(
@@ -352,7 +365,7 @@ fn run<'py>(
             }
             let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
             let metrics = metrics_list(py, &o.metrics)?;
-            (o.columns, array, metrics, o.failure).into_pyobject(py)
+            (o.columns, array, metrics, o.failure, o.terminated).into_pyobject(py)
         }
         Err(r) => Err(r.into()),
     }

@@ -5,8 +5,8 @@
 
 use super::build::Inst;
 use super::transfer::{self, Transfer};
-use super::{Columns, Master, Row, RunError, RunStats, Sink};
-use crate::importer::FmiError;
+use super::{Columns, Master, Row, RunError, RunStats, Sink, Termination};
+use crate::importer::{FmiError, StepOutcome};
 use anyhow::{bail, Result};
 
 /// The most passes of the initialization exchange before it counts as not settling.
@@ -15,6 +15,36 @@ const INIT_PASSES: usize = 100;
 /// `e` with the simulated time, printed at the resolution of the base step `h`.
 fn at_time(e: FmiError, t: f64, h: f64) -> anyhow::Error {
     super::FailedCall::new(e, t, h).into()
+}
+
+/// Hand `row` to the sinks: to each that takes every base step, and, when it is an `output`
+/// row, to the others with the instances fresh since the last output row (`since`, which
+/// gathers the fresh flags of the rows in between).
+fn hand_out(
+    sinks: &mut [&mut dyn Sink],
+    every: &[bool],
+    row: &Row,
+    since: &mut [bool],
+    output: bool,
+) -> Result<()> {
+    for (s, &f) in since.iter_mut().zip(row.fresh) {
+        *s |= f;
+    }
+    let out = Row {
+        fresh: since,
+        ..*row
+    };
+    for (sink, &every) in sinks.iter_mut().zip(every) {
+        match (every, output) {
+            (true, _) => sink.row(row)?,
+            (false, true) => sink.row(&out)?,
+            (false, false) => {}
+        }
+    }
+    if output {
+        since.fill(false);
+    }
+    Ok(())
 }
 
 impl Master {
@@ -29,6 +59,7 @@ impl Master {
             base_steps: 0,
             fmu_steps: 0,
             end_time: self.grid.t0,
+            terminated: None,
         };
         let result = self.run_inner(sinks, progress, &mut stats);
         let mut finish_err = None;
@@ -77,29 +108,13 @@ impl Master {
                 .map_err(|e| at_time(e, t, h))?;
             self.fill_row(&wanted, &mut row);
             let output = n.is_multiple_of(output_every) || n == last;
-            for (since, &f) in fresh_since.iter_mut().zip(&fresh) {
-                *since |= f;
-            }
             let r = Row {
                 n,
                 time: t,
                 values: &row,
                 fresh: &fresh,
             };
-            let out = Row {
-                fresh: &fresh_since,
-                ..r
-            };
-            for (s, &every) in sinks.iter_mut().zip(&every) {
-                match (every, output) {
-                    (true, _) => s.row(&r)?,
-                    (false, true) => s.row(&out)?,
-                    (false, false) => {}
-                }
-            }
-            if output {
-                fresh_since.fill(false);
-            }
+            hand_out(sinks, &every, &r, &mut fresh_since, output)?;
             stats.base_steps = n;
             stats.end_time = t;
             if n % 256 == 0 {
@@ -108,9 +123,29 @@ impl Master {
             if n == last {
                 break;
             }
-            stats.fmu_steps += self.step_fresh(n, &fresh).map_err(|e| at_time(e, t, h))?;
+            let (steps, ended) = self.step_fresh(n, &fresh).map_err(|e| at_time(e, t, h))?;
+            stats.fmu_steps += steps;
+            if let Some(end) = ended {
+                // As fmpy: one last row at the FMU's last successful time, with what every
+                // instance that stepped reports after its step.
+                // No exchange: an FMU that ended the simulation takes no more inputs.
+                self.read_fresh(&fresh, &reads)
+                    .map_err(|e| at_time(e, end.time, h))?;
+                self.fill_row(&wanted, &mut row);
+                let r = Row {
+                    n: n + 1,
+                    time: end.time,
+                    values: &row,
+                    fresh: &fresh,
+                };
+                hand_out(sinks, &every, &r, &mut fresh_since, true)?;
+                stats.base_steps = n + 1;
+                stats.end_time = end.time;
+                stats.terminated = Some(end);
+                break;
+            }
         }
-        progress(last);
+        progress(stats.base_steps);
         for inst in &mut self.insts {
             let t = stats.end_time;
             inst.instance.terminate().map_err(|e| at_time(e, t, h))?;
@@ -214,6 +249,11 @@ impl Master {
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
             }
         }
+        self.read_fresh(fresh, reads)
+    }
+
+    /// The `reads` of every fresh instance into the store.
+    fn read_fresh(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
         for ((inst, reads), _) in self
             .insts
             .iter_mut()
@@ -246,15 +286,37 @@ impl Master {
         }
     }
 
-    /// Step every instance whose communication point `n` is; returns how many stepped.
-    fn step_fresh(&mut self, n: u64, fresh: &[bool]) -> Result<u64, FmiError> {
+    /// Step every instance whose communication point `n` is; returns how many stepped and,
+    /// when one or more ended the simulation, the earliest of them. The others still make the
+    /// step: within one communication step the instances are independent.
+    fn step_fresh(
+        &mut self,
+        n: u64,
+        fresh: &[bool],
+    ) -> Result<(u64, Option<Termination>), FmiError> {
         let t = self.grid.time(n);
         let mut steps = 0;
-        for (inst, _) in self.insts.iter_mut().zip(fresh).filter(|(_, f)| **f) {
+        let mut ended: Option<Termination> = None;
+        for (i, (inst, _)) in self
+            .insts
+            .iter_mut()
+            .zip(fresh)
+            .enumerate()
+            .filter(|(_, (_, f))| **f)
+        {
             let Inst { instance, k, .. } = inst;
-            instance.do_step(t, self.grid.step_from(n, *k))?;
+            let outcome = instance.step(t, self.grid.step_from(n, *k))?;
             steps += 1;
+            if let StepOutcome::Terminated { time, message } = outcome {
+                if ended.as_ref().is_none_or(|e| time < e.time) {
+                    ended = Some(Termination {
+                        instance: i,
+                        time,
+                        message,
+                    });
+                }
+            }
         }
-        Ok(steps)
+        Ok((steps, ended))
     }
 }

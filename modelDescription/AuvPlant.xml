@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{19292b61-6e20-4f51-aa0a-09a7e020e140}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{5fce6dfe-426d-c2fa-6554-d8fc29d98c7b}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="AuvPlant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="AuvPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -327,6 +328,10 @@
     <!-- index 76 -->
     <ScalarVariable name="noise_seed" valueReference="75" description="Seed of the sensor noise generator: equal seeds give equal runs" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="sensor_period" valueReference="76" description="Sensor noise is drawn anew every sensor_period from the start time and held in between (time events in Model Exchange); 0: at every communication point (Model Exchange: drawn once, at initialization)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -26,7 +26,7 @@
 //! and arrays holding as many elements as their length arguments say.
 #![allow(clippy::missing_safety_doc)]
 
-use crate::instance::{panic_text, Core, Fault, Instance, Result};
+use crate::instance::{panic_text, Core, EventInfo, Fault, Instance, Result, Version};
 use crate::instance::{ERROR, STEP_FAILED, TERMINATED};
 use crate::instance::{INIT, INSTANTIATED, STATEFUL, STEP_COMPLETE};
 use crate::logger::Logger;
@@ -89,17 +89,34 @@ fn category(status: Status) -> &'static str {
     }
 }
 
+/// A function's name in FMI 2.0 and in FMI 3.0, for an entry point both versions share:
+/// messages name the one of the instance's version.
+pub type Names = (&'static str, &'static str);
+
 /// Run `f` on the instance behind `c`, turning faults and panics into a status.
-unsafe fn guard<M: Model>(
+pub unsafe fn guard<M: Model>(
     c: Component,
     function: &str,
     f: impl FnOnce(&mut Instance<M>) -> Result<()>,
+) -> Status {
+    unsafe { guard_named::<M>(c, (function, function), |inst, _| f(inst)) }
+}
+
+/// [`guard`] for an entry point of both versions: `f` gets the name of the instance's.
+pub unsafe fn guard_named<'a, M: Model>(
+    c: Component,
+    names: (&'a str, &'a str),
+    f: impl FnOnce(&mut Instance<M>, &'a str) -> Result<()>,
 ) -> Status {
     // SAFETY: the importer passes a component from fmi2Instantiate (checked).
     let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return Status::Error;
     };
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+    let function = match inst.version() {
+        Version::Fmi2 => names.0,
+        Version::Fmi3 => names.1,
+    };
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst, function))) {
         Ok(Ok(())) => Status::Ok,
         Ok(Err(fault)) => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
@@ -120,7 +137,7 @@ unsafe fn guard<M: Model>(
 }
 
 /// A C array as a slice; `None` for a null pointer with a nonzero length.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -131,7 +148,8 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+/// A writable C array as a slice; `None` for a null pointer with a nonzero length.
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -142,11 +160,13 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-fn null(function: &str, what: &str) -> Fault {
+/// The refusal of a null pointer argument.
+pub fn null(function: &str, what: &str) -> Fault {
     Fault::error(format!("{function}: {what} is a null pointer"))
 }
 
-unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+/// A C string as UTF-8; `None` for null or invalid UTF-8.
+pub unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
@@ -166,19 +186,19 @@ pub fn version() -> *const c_char {
 /// The name an instance logs under, and what was wrong with the one given:
 /// a null or empty name becomes the model identifier, invalid UTF-8 is
 /// replaced by U+FFFD. The instance is created either way.
-fn instance_name<M: Model>(given: Option<&CStr>) -> (String, Option<String>) {
+pub fn instance_name<M: Model>(function: &str, given: Option<&CStr>) -> (String, Option<String>) {
     let id = M::INFO.model_identifier;
     match given.map(|s| s.to_str()) {
         None => (
             id.to_string(),
             Some(format!(
-                "fmi2Instantiate: instanceName is a null pointer; logging as {id:?}"
+                "{function}: instanceName is a null pointer; logging as {id:?}"
             )),
         ),
         Some(Ok("")) => (
             id.to_string(),
             Some(format!(
-                "fmi2Instantiate: instanceName is empty; logging as {id:?}"
+                "{function}: instanceName is empty; logging as {id:?}"
             )),
         ),
         Some(Ok(name)) => (name.to_string(), None),
@@ -186,8 +206,7 @@ fn instance_name<M: Model>(given: Option<&CStr>) -> (String, Option<String>) {
             let lossy = given
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default();
-            let problem =
-                format!("fmi2Instantiate: instanceName is not UTF-8; logging as {lossy:?}");
+            let problem = format!("{function}: instanceName is not UTF-8; logging as {lossy:?}");
             (lossy, Some(problem))
         }
     }
@@ -210,8 +229,9 @@ pub unsafe fn instantiate<M: Model>(
             None => (None, std::ptr::null_mut()),
         };
         // SAFETY: a non-null name is a NUL-terminated string.
-        let (name, problem) =
-            instance_name::<M>(unsafe { name.as_ref().map(|p| CStr::from_ptr(p)) });
+        let (name, problem) = instance_name::<M>("fmi2Instantiate", unsafe {
+            name.as_ref().map(|p| CStr::from_ptr(p))
+        });
         let name = name.as_str();
         let logger = Logger::new(callback, env, name, logging_on != 0);
         if let Some(problem) = problem {
@@ -222,10 +242,7 @@ pub unsafe fn instantiate<M: Model>(
             return None;
         };
         match Instance::<M>::new(logger, fmu_type, guid) {
-            Ok(inst) => Some(Box::into_raw(Box::new(Handle {
-                tag: Handle::<M>::LIVE,
-                inst,
-            })) as Component),
+            Ok(inst) => Some(into_component(inst)),
             Err(_) => {
                 // `new` consumed the logger; report through a fresh one.
                 let logger = Logger::new(callback, env, name, true);
@@ -244,6 +261,14 @@ pub unsafe fn instantiate<M: Model>(
         .unwrap_or(std::ptr::null_mut())
 }
 
+/// A new instance as the component handed to the importer.
+pub fn into_component<M: Model>(inst: Instance<M>) -> Component {
+    Box::into_raw(Box::new(Handle {
+        tag: Handle::<M>::LIVE,
+        inst,
+    })) as Component
+}
+
 /// Frees the instance and every FMU state it handed out; a component that is
 /// not a live instance (null, freed already) is left alone.
 pub unsafe fn free_instance<M: Model>(c: Component) {
@@ -258,24 +283,28 @@ pub unsafe fn free_instance<M: Model>(c: Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(h) })));
 }
 
+/// fmi2SetDebugLogging and fmi3SetDebugLogging.
 pub unsafe fn set_debug_logging<M: Model>(
     c: Component,
-    on: Boolean,
+    on: bool,
     n: usize,
     categories: *const CString,
 ) -> Status {
-    const F: &str = "fmi2SetDebugLogging";
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STATEFUL)?;
-            let cats = slice(categories, n).ok_or_else(|| null(F, "categories"))?;
-            let names: Option<Vec<String>> =
-                cats.iter().map(|&p| c_str(p).map(str::to_string)).collect();
-            let names = names.ok_or_else(|| null(F, "a category name"))?;
-            inst.logger
-                .set_debug_logging(on != 0, &names)
-                .map_err(|e| Fault::error(format!("{F}: {e}")))
-        })
+        guard_named::<M>(
+            c,
+            ("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
+            |inst, f| {
+                inst.require(f, STATEFUL)?;
+                let cats = slice(categories, n).ok_or_else(|| null(f, "categories"))?;
+                let names: Option<Vec<String>> =
+                    cats.iter().map(|&p| c_str(p).map(str::to_string)).collect();
+                let names = names.ok_or_else(|| null(f, "a category name"))?;
+                inst.logger
+                    .set_debug_logging(on, &names)
+                    .map_err(|e| Fault::error(format!("{f}: {e}")))
+            },
+        )
     }
 }
 
@@ -302,20 +331,20 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: Component) -> Status {
     }
 }
 
+/// fmi2ExitInitializationMode and fmi3ExitInitializationMode.
 pub unsafe fn exit_initialization_mode<M: Model>(c: Component) -> Status {
-    unsafe {
-        guard::<M>(c, "fmi2ExitInitializationMode", |i| {
-            i.exit_initialization_mode()
-        })
-    }
+    const F: Names = ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode");
+    unsafe { guard_named::<M>(c, F, |i, _| i.exit_initialization_mode()) }
 }
 
+/// fmi2Terminate and fmi3Terminate.
 pub unsafe fn terminate<M: Model>(c: Component) -> Status {
-    unsafe { guard::<M>(c, "fmi2Terminate", |i| i.terminate()) }
+    unsafe { guard_named::<M>(c, ("fmi2Terminate", "fmi3Terminate"), |i, _| i.terminate()) }
 }
 
+/// fmi2Reset and fmi3Reset.
 pub unsafe fn reset<M: Model>(c: Component) -> Status {
-    unsafe { guard::<M>(c, "fmi2Reset", |i| i.reset()) }
+    unsafe { guard_named::<M>(c, ("fmi2Reset", "fmi3Reset"), |i, _| i.reset()) }
 }
 
 /// Shared body of the four fmi2Get* functions.
@@ -409,20 +438,30 @@ pub unsafe fn get_string<M: Model>(
         guard::<M>(c, F, |inst| {
             let vrs = slice(vr, n).ok_or_else(|| null(F, "vr"))?;
             let out = slice_mut(v, n).ok_or_else(|| null(F, "value"))?;
-            let mut texts = Vec::with_capacity(n);
-            inst.get_each(F, Kind::String, vrs, |_, x| {
-                if let Value::String(s) = x {
-                    texts.push(std::ffi::CString::new(s.replace('\0', "")).unwrap_or_default());
-                }
-            })?;
-            // The strings stay valid until the next fmi2GetString call.
-            inst.strings_out = texts;
-            for (slot, s) in out.iter_mut().zip(&inst.strings_out) {
-                *slot = s.as_ptr();
-            }
-            Ok(())
+            strings_out(inst, F, vrs, out)
         })
     }
+}
+
+/// The Strings at `vrs` into `out` as C strings, which stay valid until the instance's next
+/// get of a String (fmi2GetString, fmi3GetString).
+pub fn strings_out<M: Model>(
+    inst: &mut Instance<M>,
+    function: &str,
+    vrs: &[Vr],
+    out: &mut [CString],
+) -> Result<()> {
+    let mut texts = Vec::with_capacity(vrs.len());
+    inst.get_each(function, Kind::String, vrs, |_, x| {
+        if let Value::String(s) = x {
+            texts.push(std::ffi::CString::new(s.replace('\0', "")).unwrap_or_default());
+        }
+    })?;
+    inst.strings_out = texts;
+    for (slot, s) in out.iter_mut().zip(&inst.strings_out) {
+        *slot = s.as_ptr();
+    }
+    Ok(())
 }
 
 pub unsafe fn set_real<M: Model>(
@@ -519,37 +558,37 @@ fn hand_out<M: Model>(
 }
 
 pub unsafe fn get_fmu_state<M: Model>(c: Component, state: *mut FmuStatePtr) -> Status {
-    const F: &str = "fmi2GetFMUstate";
+    const F: Names = ("fmi2GetFMUstate", "fmi3GetFMUState");
     unsafe {
-        guard::<M>(c, F, |inst| {
-            let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
+        guard_named::<M>(c, F, |inst, f| {
+            let slot = state.as_mut().ok_or_else(|| null(f, "FMUstate"))?;
             let core = inst.get_state()?;
-            hand_out(inst, F, slot, core)
+            hand_out(inst, f, slot, core)
         })
     }
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: Component, state: FmuStatePtr) -> Status {
-    const F: &str = "fmi2SetFMUstate";
+    const F: Names = ("fmi2SetFMUstate", "fmi3SetFMUState");
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STATEFUL)?;
-            let core = state_of(inst, F, state)?.clone();
+        guard_named::<M>(c, F, |inst, f| {
+            inst.require(f, STATEFUL)?;
+            let core = state_of(inst, f, state)?.clone();
             inst.set_state(&core)
         })
     }
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: Component, state: *mut FmuStatePtr) -> Status {
-    const F: &str = "fmi2FreeFMUstate";
+    const F: Names = ("fmi2FreeFMUstate", "fmi3FreeFMUState");
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STATEFUL)?;
-            let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
+        guard_named::<M>(c, F, |inst, f| {
+            inst.require(f, STATEFUL)?;
+            let slot = state.as_mut().ok_or_else(|| null(f, "FMUstate"))?;
             if !slot.is_null() {
                 if !inst.states.remove(*slot) {
                     return Err(Fault::error(format!(
-                        "{F}: FMUstate {:p} is not a live FMU state of this instance",
+                        "{f}: FMUstate {:p} is not a live FMU state of this instance",
                         *slot
                     )));
                 }
@@ -565,12 +604,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: FmuStatePtr,
     size: *mut usize,
 ) -> Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
+    const F: Names = ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize");
     unsafe {
-        let status = guard::<M>(c, F, |inst| {
-            inst.require(F, STATEFUL)?;
-            let core = state_of(inst, F, state)?;
-            let size = size.as_mut().ok_or_else(|| null(F, "size"))?;
+        let status = guard_named::<M>(c, F, |inst, f| {
+            inst.require(f, STATEFUL)?;
+            let core = state_of(inst, f, state)?;
+            let size = size.as_mut().ok_or_else(|| null(f, "size"))?;
             *size = inst.serialize(core).len();
             Ok(())
         });
@@ -589,19 +628,19 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut Byte,
     size: usize,
 ) -> Status {
-    const F: &str = "fmi2SerializeFMUstate";
+    const F: Names = ("fmi2SerializeFMUstate", "fmi3SerializeFMUState");
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STATEFUL)?;
-            let data = inst.serialize(state_of(inst, F, state)?);
+        guard_named::<M>(c, F, |inst, f| {
+            inst.require(f, STATEFUL)?;
+            let data = inst.serialize(state_of(inst, f, state)?);
             if size < data.len() {
                 return Err(Fault::error(format!(
-                    "{F}: buffer of {size} bytes is smaller than the {} needed",
+                    "{f}: buffer of {size} bytes is smaller than the {} needed",
                     data.len()
                 )));
             }
             let out = slice_mut(bytes as *mut u8, data.len())
-                .ok_or_else(|| null(F, "serializedState"))?;
+                .ok_or_else(|| null(f, "serializedState"))?;
             out.copy_from_slice(&data);
             Ok(())
         })
@@ -614,16 +653,16 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut FmuStatePtr,
 ) -> Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
+    const F: Names = ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState");
     unsafe {
-        guard::<M>(c, F, |inst| {
-            inst.require(F, STATEFUL)?;
-            let data = slice(bytes as *const u8, size).ok_or_else(|| null(F, "serializedState"))?;
-            let slot = state.as_mut().ok_or_else(|| null(F, "FMUstate"))?;
+        guard_named::<M>(c, F, |inst, f| {
+            inst.require(f, STATEFUL)?;
+            let data = slice(bytes as *const u8, size).ok_or_else(|| null(f, "serializedState"))?;
+            let slot = state.as_mut().ok_or_else(|| null(f, "FMUstate"))?;
             let core = inst
                 .deserialize(data)
-                .map_err(|e| Fault::error(format!("{F}: {e}")))?;
-            hand_out(inst, F, slot, core)
+                .map_err(|e| Fault::error(format!("{f}: {e}")))?;
+            hand_out(inst, f, slot, core)
         })
     }
 }
@@ -651,10 +690,158 @@ pub unsafe fn get_directional_derivative<M: Model>(
     }
 }
 
+/// fmi2SetTime and fmi3SetTime.
+pub unsafe fn set_time<M: Model>(c: Component, t: Real) -> Status {
+    unsafe { guard_named::<M>(c, ("fmi2SetTime", "fmi3SetTime"), |i, _| i.set_time(t)) }
+}
+
+/// fmi2SetContinuousStates and fmi3SetContinuousStates.
+pub unsafe fn set_continuous_states<M: Model>(c: Component, x: *const Real, nx: usize) -> Status {
+    const F: Names = ("fmi2SetContinuousStates", "fmi3SetContinuousStates");
+    unsafe {
+        guard_named::<M>(c, F, |inst, f| {
+            let x = slice(x, nx).ok_or_else(|| null(f, "x"))?;
+            inst.set_continuous_states(x)
+        })
+    }
+}
+
+/// fmi2GetContinuousStates / fmi2GetDerivatives (`derivatives`) and their FMI 3.0 twins
+/// fmi3GetContinuousStates / fmi3GetContinuousStateDerivatives.
+pub unsafe fn get_continuous<M: Model>(
+    c: Component,
+    derivatives: bool,
+    out: *mut Real,
+    nx: usize,
+) -> Status {
+    let names = if derivatives {
+        ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives")
+    } else {
+        ("fmi2GetContinuousStates", "fmi3GetContinuousStates")
+    };
+    unsafe {
+        guard_named::<M>(c, names, |inst, f| {
+            let out = slice_mut(out, nx).ok_or_else(|| null(f, "values"))?;
+            inst.continuous(derivatives, out)
+        })
+    }
+}
+
+/// fmi2GetNominalsOfContinuousStates and fmi3GetNominalsOfContinuousStates.
+pub unsafe fn get_nominals<M: Model>(c: Component, out: *mut Real, nx: usize) -> Status {
+    const F: Names = (
+        "fmi2GetNominalsOfContinuousStates",
+        "fmi3GetNominalsOfContinuousStates",
+    );
+    unsafe {
+        guard_named::<M>(c, F, |inst, f| {
+            let out = slice_mut(out, nx).ok_or_else(|| null(f, "x_nominal"))?;
+            inst.nominals(out)
+        })
+    }
+}
+
+/// fmi2GetEventIndicators and fmi3GetEventIndicators: there are none.
+pub unsafe fn get_event_indicators<M: Model>(c: Component, n: usize) -> Status {
+    const F: Names = ("fmi2GetEventIndicators", "fmi3GetEventIndicators");
+    unsafe { guard_named::<M>(c, F, |inst, _| inst.event_indicators(n)) }
+}
+
+/// fmi2EnterEventMode and fmi3EnterEventMode.
+pub unsafe fn enter_event_mode<M: Model>(c: Component) -> Status {
+    const F: Names = ("fmi2EnterEventMode", "fmi3EnterEventMode");
+    unsafe { guard_named::<M>(c, F, |i, _| i.enter_event_mode()) }
+}
+
+/// fmi2EnterContinuousTimeMode and fmi3EnterContinuousTimeMode.
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: Component) -> Status {
+    const F: Names = ("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode");
+    unsafe { guard_named::<M>(c, F, |i, _| i.enter_continuous_time_mode()) }
+}
+
+/// fmi2CompletedIntegratorStep and fmi3CompletedIntegratorStep: the flags `(enterEventMode,
+/// terminateSimulation)`, both false, are written through `write` on success.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: Component,
+    write: impl FnOnce(&'static str) -> Result<()>,
+) -> Status {
+    const F: Names = ("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep");
+    unsafe {
+        guard_named::<M>(c, F, |i, f| {
+            i.completed_integrator_step()?;
+            write(f)
+        })
+    }
+}
+
+/// fmi2NewDiscreteStates and fmi3UpdateDiscreteStates: `write` gets what the event iteration
+/// found, to store in the version's out-arguments.
+pub unsafe fn update_discrete_states<M: Model>(
+    c: Component,
+    write: impl FnOnce(&'static str, EventInfo) -> Result<()>,
+) -> Status {
+    const F: Names = ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates");
+    unsafe {
+        guard_named::<M>(c, F, |i, f| {
+            let info = i.update_discrete_states()?;
+            write(f, info)
+        })
+    }
+}
+
+/// `fmi2EventInfo`.
+#[repr(C)]
+pub struct EventInfo2 {
+    pub new_discrete_states_needed: Boolean,
+    pub terminate_simulation: Boolean,
+    pub nominals_of_continuous_states_changed: Boolean,
+    pub values_of_continuous_states_changed: Boolean,
+    pub next_event_time_defined: Boolean,
+    pub next_event_time: Real,
+}
+
+/// fmi2NewDiscreteStates.
+pub unsafe fn new_discrete_states<M: Model>(c: Component, info: *mut EventInfo2) -> Status {
+    unsafe {
+        update_discrete_states::<M>(c, |f, e| {
+            let out = info.as_mut().ok_or_else(|| null(f, "fmi2EventInfo"))?;
+            *out = EventInfo2 {
+                new_discrete_states_needed: 0,
+                terminate_simulation: 0,
+                nominals_of_continuous_states_changed: 0,
+                values_of_continuous_states_changed: 0,
+                next_event_time_defined: e.next_event_time.is_some() as Boolean,
+                next_event_time: e.next_event_time.unwrap_or(0.0),
+            };
+            Ok(())
+        })
+    }
+}
+
+/// fmi2CompletedIntegratorStep.
+pub unsafe fn completed_integrator_step2<M: Model>(
+    c: Component,
+    enter_event_mode: *mut Boolean,
+    terminate: *mut Boolean,
+) -> Status {
+    unsafe {
+        completed_integrator_step::<M>(c, |f| {
+            let e = enter_event_mode
+                .as_mut()
+                .ok_or_else(|| null(f, "enterEventMode"))?;
+            let t = terminate
+                .as_mut()
+                .ok_or_else(|| null(f, "terminateSimulation"))?;
+            (*e, *t) = (0, 0);
+            Ok(())
+        })
+    }
+}
+
 /// A function this FMU has no capability for: fmi2Error outside the states
 /// the standard allows it in, else fmi2Discard and a log line saying why
 /// (what the FMI 2.0 status rules and the Modelica Reference-FMUs do).
-unsafe fn not_available<M: Model>(c: Component, function: &str, allowed: u8, why: &str) -> Status {
+unsafe fn not_available<M: Model>(c: Component, function: &str, allowed: u16, why: &str) -> Status {
     unsafe {
         guard::<M>(c, function, |inst| {
             inst.require(function, allowed)?;
@@ -702,7 +889,7 @@ pub unsafe fn cancel_step<M: Model>(c: Component) -> Status {
 }
 
 /// Where the fmi2Get*Status functions may be called.
-const STATUS_STATES: u8 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
+const STATUS_STATES: u16 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
 
 /// Shared body of the five status functions: `read` gives the value for the
 /// kinds this FMU knows, `None` (fmi2Discard) for the others.
@@ -769,7 +956,8 @@ pub unsafe fn get_string_status<M: Model>(
     unsafe { get_status::<M, CString>(c, "fmi2GetStringStatus", kind, value, |_, _| None) }
 }
 
-/// Export the 34 FMI 2.0 co-simulation functions for `$model`, unprefixed.
+/// Export the 34 FMI 2.0 co-simulation and the 10 Model Exchange functions for `$model`,
+/// unprefixed (a co-simulation-only model refuses Model Exchange instances).
 /// Put exactly one `export_fmu!` in a model's `cdylib` crate.
 #[macro_export]
 macro_rules! export_fmu {
@@ -819,7 +1007,7 @@ macro_rules! export_fmu {
                 n: usize,
                 cats: *const CString,
             ) -> Status {
-                unsafe { abi::set_debug_logging::<M>(c, on, n, cats) }
+                unsafe { abi::set_debug_logging::<M>(c, on != 0, n, cats) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -985,6 +1173,74 @@ macro_rules! export_fmu {
                 du: *mut Real,
             ) -> Status {
                 unsafe { abi::get_directional_derivative::<M>(c, u, nu, k, nk, dk, du) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: Component) -> Status {
+                unsafe { abi::enter_event_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: Component,
+                info: *mut abi::EventInfo2,
+            ) -> Status {
+                unsafe { abi::new_discrete_states::<M>(c, info) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Component) -> Status {
+                unsafe { abi::enter_continuous_time_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: Component,
+                _no_prior: Boolean,
+                enter_event_mode: *mut Boolean,
+                terminate: *mut Boolean,
+            ) -> Status {
+                unsafe { abi::completed_integrator_step2::<M>(c, enter_event_mode, terminate) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: Component, t: Real) -> Status {
+                unsafe { abi::set_time::<M>(c, t) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: Component,
+                x: *const Real,
+                nx: usize,
+            ) -> Status {
+                unsafe { abi::set_continuous_states::<M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: Component,
+                dx: *mut Real,
+                nx: usize,
+            ) -> Status {
+                unsafe { abi::get_continuous::<M>(c, true, dx, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: Component,
+                _z: *mut Real,
+                nz: usize,
+            ) -> Status {
+                unsafe { abi::get_event_indicators::<M>(c, nz) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: Component,
+                x: *mut Real,
+                nx: usize,
+            ) -> Status {
+                unsafe { abi::get_continuous::<M>(c, false, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: Component,
+                x: *mut Real,
+                nx: usize,
+            ) -> Status {
+                unsafe { abi::get_nominals::<M>(c, x, nx) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(

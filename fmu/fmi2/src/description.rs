@@ -14,6 +14,9 @@ pub struct ModelInfo {
     pub default_experiment: Experiment,
     pub can_handle_variable_communication_step_size: bool,
     pub provides_directional_derivative: bool,
+    /// The FMU also has the Model Exchange interface (its continuous states are the variables
+    /// the table's derivatives name).
+    pub model_exchange: bool,
 }
 
 impl ModelInfo {
@@ -32,6 +35,15 @@ impl ModelInfo {
             default_experiment,
             can_handle_variable_communication_step_size: true,
             provides_directional_derivative: false,
+            model_exchange: false,
+        }
+    }
+
+    /// The same, with the Model Exchange interface too.
+    pub const fn with_model_exchange(self) -> Self {
+        ModelInfo {
+            model_exchange: true,
+            ..self
         }
     }
 
@@ -160,6 +172,14 @@ fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
         provides_directional_derivative: info.provides_directional_derivative,
         ..CoSimulation::default()
     };
+    if info.model_exchange {
+        let _ = writeln!(
+            x,
+            r#"  <ModelExchange modelIdentifier="{}" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="{}"/>"#,
+            esc(&co_simulation.model_identifier),
+            b(info.provides_directional_derivative)
+        );
+    }
     let _ = write!(
         x,
         r#"  <CoSimulation modelIdentifier="{}""#,
@@ -342,7 +362,11 @@ fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
 /// (and so to the binary's behaviour at its interface) changes it, and an
 /// archive that pairs a stale binary with a new XML is refused.
 pub fn guid(info: &ModelInfo, table: &[Variable]) -> String {
-    let text = render(info, table, "");
+    guid_of(&render(info, table, ""))
+}
+
+/// A GUID-shaped hash of `text` (`{8-4-4-4-12}` hex digits).
+pub fn guid_of(text: &str) -> String {
     let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
     let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(
@@ -401,6 +425,24 @@ pub fn lint(table: &[Variable]) -> Vec<String> {
             && (v.min.is_some() || v.max.is_some() || v.rule != Rule::Any)
         {
             problems.push(format!("{}: only Reals and Integers have bounds", v.name));
+        }
+        if let Some(c) = v.choices {
+            let mut named: Vec<i32> = c.items.iter().map(|i| i.value).collect();
+            named.sort_unstable();
+            let allowed = match v.rule {
+                Rule::OneOf(set) => {
+                    let mut set = set.to_vec();
+                    set.sort_unstable();
+                    Some(set)
+                }
+                _ => None,
+            };
+            if v.kind != Kind::Integer || allowed.as_ref() != Some(&named) {
+                problems.push(format!(
+                    "{}: named choices need an Integer whose one_of allows exactly their values",
+                    v.name
+                ));
+            }
         }
         if matches!(v.rule, Rule::OneOf(_)) && v.kind != Kind::Integer {
             problems.push(format!("{}: one_of is for Integers", v.name));

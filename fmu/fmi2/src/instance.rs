@@ -1,7 +1,9 @@
-//! One FMU instance: the FMI 2.0 co-simulation state machine around a model.
+//! One FMU instance: the FMI state machine around a model, for co-simulation and Model
+//! Exchange, in FMI 2.0 and FMI 3.0 (the rules are the same; the names in messages are
+//! the version's).
 //!
-//! Everything here is safe Rust; [`crate::abi`] turns C calls into calls on
-//! an `Instance`. A refused call (wrong state, bad value reference, a value
+//! Everything here is safe Rust; [`crate::abi`] (and the FMI 3.0 layer) turns C calls into
+//! calls on an `Instance`. A refused call (wrong state, bad value reference, a value
 //! outside its variable's bounds) returns [`Fault`] with fmi2Error and leaves
 //! the instance as it was; a model error during a step moves it to the error
 //! state. No Real leaves with fmi2OK unless it is finite: a step whose outputs
@@ -13,13 +15,15 @@ use crate::model::{Model, Step};
 use crate::pool::StatePool;
 use crate::snapshot::{open, seal, Reader, Writer};
 use crate::types::Status;
-use crate::variables::{Causality, Kind, Store, Value, Vr};
+use crate::variables::{Causality, Kind, Store, Value, Variability, Vr};
 use std::panic::AssertUnwindSafe;
 
-/// The states of the FMI 2.0 co-simulation state machine (section 4.2.4),
-/// as bits so a function can name the set it is allowed in.
+/// The states of the FMI state machine (FMI 2.0 sections 3.2.3 and 4.2.4; FMI 3.0's Step
+/// Mode is `StepComplete`), as bits so a function can name the set it is allowed in.
+/// `StepComplete` and `StepFailed` are co-simulation states, `EventMode` and
+/// `ContinuousTimeMode` Model Exchange states; the others are common.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
+#[repr(u16)]
 pub enum Machine {
     Instantiated = 1,
     InitializationMode = 2,
@@ -28,32 +32,95 @@ pub enum Machine {
     Terminated = 16,
     Error = 32,
     Fatal = 64,
+    EventMode = 128,
+    ContinuousTimeMode = 256,
 }
 
-pub const INSTANTIATED: u8 = Machine::Instantiated as u8;
-pub const INIT: u8 = Machine::InitializationMode as u8;
-pub const STEP_COMPLETE: u8 = Machine::StepComplete as u8;
-pub const STEP_FAILED: u8 = Machine::StepFailed as u8;
-pub const TERMINATED: u8 = Machine::Terminated as u8;
-pub const ERROR: u8 = Machine::Error as u8;
+pub const INSTANTIATED: u16 = Machine::Instantiated as u16;
+pub const INIT: u16 = Machine::InitializationMode as u16;
+pub const STEP_COMPLETE: u16 = Machine::StepComplete as u16;
+pub const STEP_FAILED: u16 = Machine::StepFailed as u16;
+pub const TERMINATED: u16 = Machine::Terminated as u16;
+pub const ERROR: u16 = Machine::Error as u16;
+pub const EVENT: u16 = Machine::EventMode as u16;
+pub const CONTINUOUS: u16 = Machine::ContinuousTimeMode as u16;
 /// Where values can be read: after initialization has begun, not fatal.
-pub const READABLE: u8 = INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+pub const READABLE: u16 =
+    INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR | EVENT | CONTINUOUS;
 /// Where the FMU state can be taken or restored.
-pub const STATEFUL: u8 = INSTANTIATED | READABLE;
+pub const STATEFUL: u16 = INSTANTIATED | READABLE;
+/// Where values can be set (which ones depends on the state, see [`Instance::set_each`]).
+pub const SETTABLE: u16 = INSTANTIATED | INIT | STEP_COMPLETE | EVENT | CONTINUOUS;
+/// Where an instance can be terminated: initialized, not in error.
+pub const RUNNING: u16 = STEP_COMPLETE | STEP_FAILED | EVENT | CONTINUOUS;
 
 impl Machine {
-    fn from_u8(x: u8) -> std::result::Result<Self, String> {
+    /// The byte an FMU state stores: the bit of each state below 256 (the layout of the
+    /// co-simulation states since the format began), 3 for Continuous-Time Mode.
+    fn code(self) -> u8 {
+        match self {
+            Machine::ContinuousTimeMode => 3,
+            m => m as u16 as u8,
+        }
+    }
+
+    fn from_code(x: u8) -> std::result::Result<Self, String> {
         Ok(match x {
             1 => Machine::Instantiated,
             2 => Machine::InitializationMode,
+            3 => Machine::ContinuousTimeMode,
             4 => Machine::StepComplete,
             8 => Machine::StepFailed,
             16 => Machine::Terminated,
             32 => Machine::Error,
             64 => Machine::Fatal,
+            128 => Machine::EventMode,
             _ => return Err(format!("FMU state has an unknown machine state {x}")),
         })
     }
+
+    /// Whether an instance of `interface` can be in this state.
+    fn belongs_to(self, interface: Interface) -> bool {
+        match self {
+            Machine::StepComplete | Machine::StepFailed => interface == Interface::CoSimulation,
+            Machine::EventMode | Machine::ContinuousTimeMode => {
+                interface == Interface::ModelExchange
+            }
+            _ => true,
+        }
+    }
+}
+
+/// The interface type an instance was created for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// The FMI version whose entry points drive an instance: it names the functions in messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+impl Version {
+    /// The name of a function in this version: `fmi2` or `fmi3` of the pair.
+    pub const fn pick(self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
+        match self {
+            Version::Fmi2 => fmi2,
+            Version::Fmi3 => fmi3,
+        }
+    }
+}
+
+/// What Model Exchange's event handling tells the importer (`fmi2EventInfo`, the out-arguments
+/// of `fmi3UpdateDiscreteStates`): the model has no state events, no iteration and never
+/// changes its continuous states at an event; only the next time event.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EventInfo {
+    pub next_event_time: Option<f64>,
 }
 
 /// Why a call did not return fmi2OK.
@@ -139,6 +206,10 @@ pub struct Core<M> {
 
 pub struct Instance<M: Model> {
     pub logger: Logger,
+    version: Version,
+    interface: Interface,
+    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) the instance was created with; FMU
+    /// state bytes are sealed with it.
     guid: String,
     core: Core<M>,
     /// What the last fmi2GetString handed out; valid until the next call.
@@ -156,6 +227,11 @@ pub struct Instance<M: Model> {
     /// and anything else that may change them (initialization, refresh, reset, a restored FMU
     /// state, a step that did not complete) clears it, so the next step copies them first.
     before_is_current: bool,
+    /// Model Exchange: the continuous states, in the order of their derivatives in the table
+    /// (the order of `Derivatives` / `ContinuousStateDerivative` in the XML), and those
+    /// derivatives.
+    continuous_states: Vec<Vr>,
+    derivatives: Vec<Vr>,
 }
 
 fn fresh<M: Model>() -> Core<M> {
@@ -189,26 +265,83 @@ fn is_of_kind<M: Model>(vr: Vr, kind: Kind) -> bool {
         .is_some_and(|v| v.kind == kind)
 }
 
+/// "co-simulation" or "Model Exchange", for messages.
+fn interface_name(interface: Interface) -> &'static str {
+    match interface {
+        Interface::CoSimulation => "co-simulation",
+        Interface::ModelExchange => "Model Exchange",
+    }
+}
+
 /// Two times agree when they differ by round-off of the larger one.
 fn same_time(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
 }
 
+/// The continuous states of `table` (the variables a derivative names), in the order of
+/// their derivatives, and those derivatives.
+pub fn continuous_states(table: &[crate::Variable]) -> (Vec<Vr>, Vec<Vr>) {
+    table
+        .iter()
+        .enumerate()
+        .filter_map(|(i, d)| {
+            let of = d.derivative_of?;
+            let state = crate::variables::vr_by_name(table, of)?;
+            Some((state, i as Vr))
+        })
+        .unzip()
+}
+
 impl<M: Model> Instance<M> {
     /// fmi2Instantiate, after the ABI has read its arguments.
     pub fn new(logger: Logger, fmu_type: i32, requested_guid: &str) -> Result<Self> {
-        if fmu_type != crate::types::CO_SIMULATION {
+        let interface = match fmu_type {
+            t if t == crate::types::CO_SIMULATION => Interface::CoSimulation,
+            t if t == crate::types::MODEL_EXCHANGE => Interface::ModelExchange,
+            t => {
+                return Err(Fault::error(format!(
+                    "fmi2Instantiate: fmuType {t} is neither fmi2ModelExchange nor fmi2CoSimulation"
+                )))
+            }
+        };
+        Self::create(
+            logger,
+            Version::Fmi2,
+            interface,
+            &guid(&M::INFO, M::VARIABLES),
+            requested_guid,
+        )
+    }
+
+    /// An instance of `interface` driven through `version`'s entry points, if the importer's
+    /// `requested` GUID or instantiation token is this binary's `expected` one and the model
+    /// has the interface type.
+    pub fn create(
+        logger: Logger,
+        version: Version,
+        interface: Interface,
+        expected: &str,
+        requested: &str,
+    ) -> Result<Self> {
+        let function = match (version, interface) {
+            (Version::Fmi2, _) => "fmi2Instantiate",
+            (Version::Fmi3, Interface::CoSimulation) => "fmi3InstantiateCoSimulation",
+            (Version::Fmi3, Interface::ModelExchange) => "fmi3InstantiateModelExchange",
+        };
+        if interface == Interface::ModelExchange && !M::INFO.model_exchange {
             return Err(Fault::error(format!(
-                "fmi2Instantiate: {} supports co-simulation only (fmuType {fmu_type})",
+                "{function}: {} supports co-simulation only, not Model Exchange",
                 M::INFO.model_identifier
             )));
         }
-        let guid = guid(&M::INFO, M::VARIABLES);
-        if requested_guid != guid {
+        if requested != expected {
+            let what = version.pick("GUID", "instantiationToken");
             return Err(Fault::error(format!(
-                "fmi2Instantiate: GUID {requested_guid:?} does not match this binary's {guid:?} (stale FMU?)"
+                "{function}: {what} {requested:?} does not match this binary's {expected:?} (stale FMU?)"
             )));
         }
+        let guid = expected.to_string();
+        let (continuous_states, derivatives) = continuous_states(M::VARIABLES);
         let outputs: Vec<Vr> = (0..M::VARIABLES.len() as Vr)
             .filter(|&vr| {
                 let v = &M::VARIABLES[vr as usize];
@@ -217,6 +350,8 @@ impl<M: Model> Instance<M> {
             .collect();
         Ok(Instance {
             logger,
+            version,
+            interface,
             guid,
             core: fresh::<M>(),
             strings_out: Vec::new(),
@@ -225,6 +360,8 @@ impl<M: Model> Instance<M> {
             outputs_after: vec![0.0; outputs.len()].into(),
             before_is_current: false,
             outputs,
+            continuous_states,
+            derivatives,
         })
     }
 
@@ -232,9 +369,17 @@ impl<M: Model> Instance<M> {
         self.core.machine
     }
 
+    pub fn version(&self) -> Version {
+        self.version
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
     /// Refuse a call outside its allowed states.
-    pub fn require(&self, function: &str, allowed: u8) -> Result<()> {
-        if self.core.machine as u8 & allowed == 0 {
+    pub fn require(&self, function: &str, allowed: u16) -> Result<()> {
+        if self.core.machine as u16 & allowed == 0 {
             Err(Fault::error(format!(
                 "{function}: Illegal call sequence (in state {:?}).",
                 self.core.machine
@@ -248,11 +393,28 @@ impl<M: Model> Instance<M> {
         self.core.machine = Machine::Fatal;
     }
 
+    /// Refuse a call that exists only for the other interface type (fmi2DoStep on a Model
+    /// Exchange instance, fmi3SetTime on a co-simulation one).
+    pub fn require_interface(&self, function: &str, interface: Interface) -> Result<()> {
+        if self.interface == interface {
+            Ok(())
+        } else {
+            Err(Fault::error(format!(
+                "{function}: this instance was instantiated for {}, and {function} belongs to {}",
+                interface_name(self.interface),
+                interface_name(interface)
+            )))
+        }
+    }
+
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
-        self.require("fmi2SetupExperiment", INSTANTIATED)?;
+        let f = self
+            .version
+            .pick("fmi2SetupExperiment", "fmi3EnterInitializationMode");
+        self.require(f, INSTANTIATED)?;
         if !start.is_finite() || stop.is_some_and(|s| s.is_nan() || s < start) {
             return Err(Fault::error(format!(
-                "fmi2SetupExperiment: startTime {start} and stopTime {stop:?} are not a valid interval"
+                "{f}: startTime {start} and stopTime {stop:?} are not a valid interval"
             )));
         }
         self.core.clock = Clock::at(start);
@@ -274,35 +436,43 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
-        self.require("fmi2EnterInitializationMode", INSTANTIATED)?;
+        let f = self
+            .version
+            .pick("fmi2EnterInitializationMode", "fmi3EnterInitializationMode");
+        self.require(f, INSTANTIATED)?;
         self.core.machine = Machine::InitializationMode;
         Ok(())
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        const F: &str = "fmi2ExitInitializationMode";
-        self.require(F, INIT)?;
-        self.initialize_model(F)?;
+        let f = self
+            .version
+            .pick("fmi2ExitInitializationMode", "fmi3ExitInitializationMode");
+        self.require(f, INIT)?;
+        self.initialize_model(f)?;
         if let Some(bad) = self.non_finite(&self.outputs) {
             return Err(Fault::error(format!(
-                "{F}: the initial output {bad} is not finite"
+                "{f}: the initial output {bad} is not finite"
             )));
         }
-        self.core.machine = Machine::StepComplete;
+        self.core.machine = match self.interface {
+            Interface::CoSimulation => Machine::StepComplete,
+            Interface::ModelExchange => Machine::EventMode,
+        };
         self.logger
             .event(&format!("initialized at t = {}", self.core.clock.now()));
         Ok(())
     }
 
     pub fn terminate(&mut self) -> Result<()> {
-        self.require("fmi2Terminate", STEP_COMPLETE | STEP_FAILED)?;
+        self.require(self.version.pick("fmi2Terminate", "fmi3Terminate"), RUNNING)?;
         self.core.machine = Machine::Terminated;
         Ok(())
     }
 
     /// Back to a freshly instantiated FMU: start values, time zero.
     pub fn reset(&mut self) -> Result<()> {
-        self.require("fmi2Reset", STATEFUL)?;
+        self.require(self.version.pick("fmi2Reset", "fmi3Reset"), STATEFUL)?;
         self.core = fresh::<M>();
         self.before_is_current = false;
         Ok(())
@@ -350,7 +520,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// [`Instance::get`] with `out` known at compile time (the C ABI's), so it is inlined.
-    pub(crate) fn get_each(
+    pub fn get_each(
         &mut self,
         function: &str,
         kind: Kind,
@@ -410,19 +580,26 @@ impl<M: Model> Instance<M> {
         vrs: &[Vr],
         value: impl Fn(usize) -> Result<Value>,
     ) -> Result<()> {
-        self.require(function, INSTANTIATED | INIT | STEP_COMPLETE)?;
+        self.require(function, SETTABLE)?;
         for i in 0..vrs.len() {
             value(i)?;
         }
-        let between_steps = self.core.machine == Machine::StepComplete;
+        let machine = self.core.machine;
+        let between_steps = matches!(
+            machine,
+            Machine::StepComplete | Machine::EventMode | Machine::ContinuousTimeMode
+        );
         let mut clamped = Vec::new();
         for (i, &vr) in vrs.iter().enumerate() {
             let value = value(i)?;
             let v = self.variable(function, vr, kind)?;
-            let allowed = if between_steps {
-                v.settable_between_steps()
-            } else {
-                v.settable_at_init()
+            let allowed = match machine {
+                // Between integrator steps only what the integrator sees continuously.
+                Machine::ContinuousTimeMode => {
+                    v.causality == Causality::Input && v.variability == Variability::Continuous
+                }
+                _ if between_steps => v.settable_between_steps(),
+                _ => v.settable_at_init(),
             };
             if !allowed {
                 let what = match v.causality {
@@ -477,28 +654,30 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<()> {
-        self.require("fmi2DoStep", STEP_COMPLETE)?;
+        let f = self.version.pick("fmi2DoStep", "fmi3DoStep");
+        self.require_interface(f, Interface::CoSimulation)?;
+        self.require(f, STEP_COMPLETE)?;
         let now = self.core.clock.now();
         if h.is_nan() || h <= 0.0 || !h.is_finite() {
             return Err(Fault::error(format!(
-                "fmi2DoStep: communicationStepSize {h} must be > 0"
+                "{f}: communicationStepSize {h} must be > 0"
             )));
         }
         if !same_time(current, now) {
             return Err(Fault::error(format!(
-                "fmi2DoStep: currentCommunicationPoint {current} is not the current time {now}"
+                "{f}: currentCommunicationPoint {current} is not the current time {now}"
             )));
         }
         let next = self.core.clock.after(h);
         if next.now() <= now {
             return Err(Fault::error(format!(
-                "fmi2DoStep: communicationStepSize {h:e} is below the precision of t = {now:e}: the step would not advance time"
+                "{f}: communicationStepSize {h:e} is below the precision of t = {now:e}: the step would not advance time"
             )));
         }
         if let Some(stop) = self.core.stop_time {
             if next.now() > stop && !same_time(next.now(), stop) {
                 return Err(Fault::error(format!(
-                    "fmi2DoStep: a step to t = {} passes the stopTime {stop}",
+                    "{f}: a step to t = {} passes the stopTime {stop}",
                     next.now()
                 )));
             }
@@ -530,11 +709,11 @@ impl<M: Model> Instance<M> {
                 core.machine = Machine::StepFailed;
                 core.last_successful_time = reached;
                 core.terminate_requested = true;
-                Err(Fault::discard(format!("fmi2DoStep: {reason}")))
+                Err(Fault::discard(format!("{f}: {reason}")))
             }
             Err(e) => {
                 core.machine = Machine::Error;
-                Err(Fault::error(format!("fmi2DoStep at t = {now}: {e}")))
+                Err(Fault::error(format!("{f} at t = {now}: {e}")))
             }
         }
     }
@@ -579,12 +758,23 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_state(&self) -> Result<Core<M>> {
-        self.require("fmi2GetFMUstate", STATEFUL)?;
+        self.require(
+            self.version.pick("fmi2GetFMUstate", "fmi3GetFMUState"),
+            STATEFUL,
+        )?;
         Ok(self.core.clone())
     }
 
     pub fn set_state(&mut self, state: &Core<M>) -> Result<()> {
-        self.require("fmi2SetFMUstate", STATEFUL)?;
+        let f = self.version.pick("fmi2SetFMUstate", "fmi3SetFMUState");
+        self.require(f, STATEFUL)?;
+        if !state.machine.belongs_to(self.interface) {
+            return Err(Fault::error(format!(
+                "{f}: the FMU state is in {:?}, a state of no {} instance",
+                state.machine,
+                interface_name(self.interface)
+            )));
+        }
         self.core = state.clone();
         self.before_is_current = false;
         Ok(())
@@ -592,7 +782,7 @@ impl<M: Model> Instance<M> {
 
     pub fn serialize(&self, state: &Core<M>) -> Vec<u8> {
         let mut w = Writer::default();
-        w.u8(state.machine as u8);
+        w.u8(state.machine.code());
         w.f64(state.clock.start);
         w.f64(state.clock.step);
         w.u64(state.clock.n);
@@ -618,9 +808,15 @@ impl<M: Model> Instance<M> {
     /// without panicking. A refusal leaves this instance as it was.
     pub fn deserialize(&self, bytes: &[u8]) -> std::result::Result<Core<M>, String> {
         let mut r = Reader::new(open(&self.guid, bytes)?);
-        let machine = Machine::from_u8(r.u8()?)?;
+        let machine = Machine::from_code(r.u8()?)?;
         if machine == Machine::Fatal {
             return Err("FMU state is in the fatal state, which cannot be restored".into());
+        }
+        if !machine.belongs_to(self.interface) {
+            return Err(format!(
+                "FMU state is in {machine:?}, a state of no {} instance",
+                interface_name(self.interface)
+            ));
         }
         let clock = Clock {
             start: r.f64()?,
@@ -697,6 +893,162 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    /// Model Exchange: the number of continuous states.
+    pub fn n_states(&self) -> usize {
+        self.continuous_states.len()
+    }
+
+    /// Model Exchange: `n`, the importer's count of continuous states (or event
+    /// indicators, `expected`), must be the model's.
+    fn require_count(&self, function: &str, what: &str, n: usize, expected: usize) -> Result<()> {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(Fault::error(format!(
+                "{function}: {what} is {n}, but this FMU has {expected}"
+            )))
+        }
+    }
+
+    /// Model Exchange: fmi2SetTime / fmi3SetTime.
+    pub fn set_time(&mut self, t: f64) -> Result<()> {
+        let f = self.version.pick("fmi2SetTime", "fmi3SetTime");
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, EVENT | CONTINUOUS)?;
+        if !t.is_finite() {
+            return Err(Fault::error(format!("{f}: time {t} is not finite")));
+        }
+        self.core.clock = Clock::at(t);
+        self.core.last_successful_time = t;
+        Ok(())
+    }
+
+    /// Model Exchange: the current time (as set by the importer).
+    pub fn time(&self) -> f64 {
+        self.core.clock.now()
+    }
+
+    /// Model Exchange: fmi2SetContinuousStates / fmi3SetContinuousStates. Every value must be
+    /// finite; the model then recomputes what it computes from the states.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
+        let f = self
+            .version
+            .pick("fmi2SetContinuousStates", "fmi3SetContinuousStates");
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, CONTINUOUS)?;
+        self.require_count(f, "nx", x.len(), self.continuous_states.len())?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Fault::error(format!(
+                "{f}: {} = {} is not finite",
+                M::VARIABLES[self.continuous_states[i] as usize].name,
+                x[i]
+            )));
+        }
+        let core = &mut self.core;
+        for (&vr, &v) in self.continuous_states.iter().zip(x) {
+            core.store.set_real(vr, v);
+        }
+        core.model.states_set(&mut core.store);
+        Ok(())
+    }
+
+    /// Model Exchange: the continuous states (`derivatives = false`) or their derivatives,
+    /// as fmi2GetContinuousStates / fmi2GetDerivatives (and their FMI 3.0 names) return them.
+    pub fn continuous(&mut self, derivatives: bool, out: &mut [f64]) -> Result<()> {
+        let f = match (derivatives, self.version) {
+            (false, v) => v.pick("fmi2GetContinuousStates", "fmi3GetContinuousStates"),
+            (true, v) => v.pick("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+        };
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require_count(f, "nx", out.len(), self.continuous_states.len())?;
+        let vrs = std::mem::take(if derivatives {
+            &mut self.derivatives
+        } else {
+            &mut self.continuous_states
+        });
+        let read = self.get_each(f, Kind::Real, &vrs, |i, v| {
+            if let Value::Real(x) = v {
+                out[i] = *x;
+            }
+        });
+        *(if derivatives {
+            &mut self.derivatives
+        } else {
+            &mut self.continuous_states
+        }) = vrs;
+        read
+    }
+
+    /// Model Exchange: the nominal values of the continuous states (all 1: the states are in
+    /// SI units of the order of one).
+    pub fn nominals(&self, out: &mut [f64]) -> Result<()> {
+        let f = self.version.pick(
+            "fmi2GetNominalsOfContinuousStates",
+            "fmi3GetNominalsOfContinuousStates",
+        );
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, READABLE)?;
+        self.require_count(f, "nx", out.len(), self.continuous_states.len())?;
+        out.fill(1.0);
+        Ok(())
+    }
+
+    /// Model Exchange: the event indicators: there are none.
+    pub fn event_indicators(&self, n: usize) -> Result<()> {
+        let f = self
+            .version
+            .pick("fmi2GetEventIndicators", "fmi3GetEventIndicators");
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, READABLE)?;
+        self.require_count(f, "the number of event indicators", n, 0)
+    }
+
+    /// Model Exchange: fmi2EnterEventMode / fmi3EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> Result<()> {
+        let f = self
+            .version
+            .pick("fmi2EnterEventMode", "fmi3EnterEventMode");
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, EVENT | CONTINUOUS)?;
+        self.core.machine = Machine::EventMode;
+        Ok(())
+    }
+
+    /// Model Exchange, in Event Mode: fmi2NewDiscreteStates / fmi3UpdateDiscreteStates. The
+    /// model handles the time events due now and says when its next one is.
+    pub fn update_discrete_states(&mut self) -> Result<EventInfo> {
+        let f = self
+            .version
+            .pick("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates");
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, EVENT)?;
+        let now = self.core.clock.now();
+        let core = &mut self.core;
+        let next_event_time = core.model.time_event(&mut core.store, now);
+        Ok(EventInfo { next_event_time })
+    }
+
+    /// Model Exchange: fmi2EnterContinuousTimeMode / fmi3EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> Result<()> {
+        let f = self
+            .version
+            .pick("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode");
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, EVENT)?;
+        self.core.machine = Machine::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// Model Exchange: fmi2CompletedIntegratorStep / fmi3CompletedIntegratorStep. There are
+    /// no step events, and the model never asks to terminate.
+    pub fn completed_integrator_step(&mut self) -> Result<()> {
+        let f = self
+            .version
+            .pick("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep");
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, CONTINUOUS)
+    }
+
     /// fmi2GetDirectionalDerivative: unknowns are outputs or state
     /// derivatives, knowns are inputs or states.
     pub fn directional_derivative(
@@ -706,44 +1058,47 @@ impl<M: Model> Instance<M> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<()> {
-        const F: &str = "fmi2GetDirectionalDerivative";
-        self.require(F, READABLE)?;
+        let f = self.version.pick(
+            "fmi2GetDirectionalDerivative",
+            "fmi3GetDirectionalDerivative",
+        );
+        self.require(f, READABLE)?;
         if !M::INFO.provides_directional_derivative {
             return Err(Fault::discard(format!(
-                "{F}: providesDirectionalDerivative is false: no directional derivatives"
+                "{f}: providesDirectionalDerivative is false: no directional derivatives"
             )));
         }
         let table = M::VARIABLES;
         let is_state = |name: &str| table.iter().any(|d| d.derivative_of == Some(name));
         for &vr in unknowns {
-            let v = self.variable(F, vr, Kind::Real)?;
+            let v = self.variable(f, vr, Kind::Real)?;
             if v.causality != Causality::Output && v.derivative_of.is_none() {
                 return Err(Fault::error(format!(
-                    "{F}: {} is neither an output nor a state derivative",
+                    "{f}: {} is neither an output nor a state derivative",
                     v.name
                 )));
             }
         }
         for (&vr, s) in knowns.iter().zip(seed) {
-            let v = self.variable(F, vr, Kind::Real)?;
+            let v = self.variable(f, vr, Kind::Real)?;
             if v.causality != Causality::Input && !is_state(v.name) {
                 return Err(Fault::error(format!(
-                    "{F}: {} is neither an input nor a state",
+                    "{f}: {} is neither an input nor a state",
                     v.name
                 )));
             }
             if !s.is_finite() {
                 return Err(Fault::error(format!(
-                    "{F}: seed for {} is not finite",
+                    "{f}: seed for {} is not finite",
                     v.name
                 )));
             }
         }
-        self.bring_up_to_date(F)?;
+        self.bring_up_to_date(f)?;
         self.core
             .model
             .directional_derivative(&self.core.store, unknowns, knowns, seed, out)
-            .map_err(|e| Fault::error(format!("{F}: {e}")))
+            .map_err(|e| Fault::error(format!("{f}: {e}")))
     }
 }
 

@@ -35,4 +35,4 @@ pub use description::{model_description, Experiment, ModelInfo};
 pub use logger::Logger;
 pub use model::{Model, Step};
 pub use snapshot::{Reader, Writer};
-pub use variables::{vr, Domain, Rule, Store, Variable, Vr};
+pub use variables::{vr, Choice, Choices, Domain, Rule, Store, Variable, Vr};

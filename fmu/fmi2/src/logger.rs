@@ -2,11 +2,25 @@
 
 use crate::description::LOG_CATEGORIES;
 use crate::types::{CallbackLogger, ComponentEnvironment, Status};
-use std::ffi::CString;
+use std::ffi::{c_char, c_int, CString};
+
+/// `fmi3LogMessageCallback`: FMI 3.0's logger, a plain C function (no instance name, no
+/// printf formatting).
+pub type LogMessage =
+    unsafe extern "C" fn(ComponentEnvironment, c_int, *const c_char, *const c_char);
+
+/// The importer's callback, of the FMI version it instantiated with.
+#[derive(Clone, Copy)]
+enum Sink {
+    /// `fmi2CallbackLogger`: printf-style, so `%` is escaped.
+    Fmi2(CallbackLogger),
+    /// `fmi3LogMessageCallback`: the message as it is.
+    Fmi3(LogMessage),
+}
 
 /// The importer's callback plus which categories it asked for.
 pub struct Logger {
-    callback: Option<CallbackLogger>,
+    callback: Option<Sink>,
     environment: ComponentEnvironment,
     instance_name: CString,
     /// Debug logging (fmi2SetDebugLogging / loggingOn), per category.
@@ -21,8 +35,38 @@ fn category_index(name: &str) -> Option<usize> {
 }
 
 impl Logger {
+    /// A logger for an FMI 2.0 instance (`fmi2CallbackFunctions.logger`).
     pub fn new(
         callback: Option<CallbackLogger>,
+        environment: ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self::with_sink(
+            callback.map(Sink::Fmi2),
+            environment,
+            instance_name,
+            logging_on,
+        )
+    }
+
+    /// A logger for an FMI 3.0 instance (the `logMessage` argument of `fmi3Instantiate*`).
+    pub fn fmi3(
+        callback: Option<LogMessage>,
+        environment: ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self::with_sink(
+            callback.map(Sink::Fmi3),
+            environment,
+            instance_name,
+            logging_on,
+        )
+    }
+
+    fn with_sink(
+        callback: Option<Sink>,
         environment: ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
@@ -72,8 +116,11 @@ impl Logger {
         let Some(callback) = self.callback else {
             return;
         };
-        // The callback formats printf-style: escape '%'; drop NULs; cap length.
-        let mut text = message.replace('\0', "").replace('%', "%%");
+        // An FMI 2.0 callback formats printf-style: escape '%'; drop NULs; cap length.
+        let mut text = message.replace('\0', "");
+        if matches!(callback, Sink::Fmi2(_)) {
+            text = text.replace('%', "%%");
+        }
         if text.len() > MAX_MESSAGE {
             let mut cut = MAX_MESSAGE;
             while !text.is_char_boundary(cut) {
@@ -87,13 +134,16 @@ impl Logger {
         // SAFETY: the importer gave us this callback for this environment;
         // every pointer passed is a valid NUL-terminated string for the call.
         unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status as i32,
-                cat.as_ptr(),
-                msg.as_ptr(),
-            )
+            match callback {
+                Sink::Fmi2(f) => f(
+                    self.environment,
+                    self.instance_name.as_ptr(),
+                    status as i32,
+                    cat.as_ptr(),
+                    msg.as_ptr(),
+                ),
+                Sink::Fmi3(f) => f(self.environment, status as i32, cat.as_ptr(), msg.as_ptr()),
+            }
         };
     }
 

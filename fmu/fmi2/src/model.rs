@@ -57,6 +57,18 @@ pub trait Model: Clone + Send + 'static {
         true
     }
 
+    /// Model Exchange: the importer has set the continuous states in the store. Recompute
+    /// what is computed from them (outputs) and leave the state derivatives to `refresh`
+    /// (say so through `outputs_current`). It must not draw random numbers or advance time.
+    fn states_set(&mut self, _store: &mut Store) {}
+
+    /// Model Exchange, in Event Mode at time `t`: handle the model's time events due at `t`
+    /// (discrete changes it makes on a clock of its own) and return when the next one is
+    /// (`None`: no more).
+    fn time_event(&mut self, _store: &mut Store, _t: f64) -> Option<f64> {
+        None
+    }
+
     /// J·v: derivatives of `unknowns` (outputs, state derivatives) along the
     /// direction `seed` in `knowns` (inputs, states), written to `out`.
     fn directional_derivative(

@@ -12,3 +12,5 @@ pub const TERMINATED: c_int = StatusKind::Terminated as c_int;
 
 /// `fmi2Type` fmi2CoSimulation, as the `c_int` argument of `fmi2Instantiate`.
 pub const CO_SIMULATION: c_int = Type::CoSimulation as c_int;
+/// `fmi2Type` fmi2ModelExchange.
+pub const MODEL_EXCHANGE: c_int = Type::ModelExchange as c_int;

@@ -157,6 +157,33 @@ pub fn refusal(what: &str, name: &str, x: f64, why: &str) -> String {
     format!("{what}{name} = {x} {why}")
 }
 
+/// The named values of an Integer variable that is a choice among a few (a formulation
+/// switch, a maneuver): FMI 3.0 declares the variable an `Enumeration` of the type `name`
+/// with these items (FMI 2.0 keeps it an Integer). The values are those its `one_of` allows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Choices {
+    pub name: &'static str,
+    pub items: &'static [Choice],
+}
+
+/// One item of [`Choices`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Choice {
+    pub value: i32,
+    pub name: &'static str,
+    pub description: &'static str,
+}
+
+impl Choice {
+    pub const fn new(value: i32, name: &'static str, description: &'static str) -> Self {
+        Choice {
+            value,
+            name,
+            description,
+        }
+    }
+}
+
 /// One scalar variable. Build with the `const fn` constructors and modifiers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Variable {
@@ -179,6 +206,8 @@ pub struct Variable {
     pub derivative_of: Option<&'static str>,
     /// For an output: the knowns it depends on directly (`Some(&[])` = none).
     pub dependencies: Option<&'static [&'static str]>,
+    /// For an Integer that chooses among named values (an FMI 3.0 `Enumeration`).
+    pub choices: Option<&'static Choices>,
 }
 
 const fn base(
@@ -201,6 +230,7 @@ const fn base(
         description: "",
         derivative_of: None,
         dependencies: None,
+        choices: None,
     }
 }
 
@@ -361,6 +391,11 @@ impl Variable {
         self.min = Some(lo as f64);
         self.max = Some(hi as f64);
         self.rule = Rule::OneOf(allowed);
+        self
+    }
+    /// Name the values of an Integer (see [`Choices`]); its `one_of` must allow exactly them.
+    pub const fn choices(mut self, choices: &'static Choices) -> Self {
+        self.choices = Some(choices);
         self
     }
     pub const fn describe(mut self, description: &'static str) -> Self {

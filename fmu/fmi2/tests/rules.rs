@@ -266,7 +266,7 @@ fn terminate_is_refused_in_the_error_state() {
     let mut bytes = inst.serialize(&inst.get_state().unwrap());
     // The machine state is the payload's first byte: force Error, reseal.
     let guid_len = u64::from_le_bytes(bytes[12..20].try_into().unwrap()) as usize;
-    bytes[20 + guid_len + 8] = fmi2::instance::ERROR;
+    bytes[20 + guid_len + 8] = fmi2::instance::ERROR as u8;
     let state = inst.deserialize(&reseal(bytes)).unwrap();
     inst.set_state(&state).unwrap();
     assert_eq!(inst.machine(), fmi2::instance::Machine::Error);

@@ -152,3 +152,4 @@ impl Model for HeadingAutopilot {
 }
 
 fmi2::export_fmu!(HeadingAutopilot);
+fmi3::export_fmu!(HeadingAutopilot);

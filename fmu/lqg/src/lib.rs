@@ -262,6 +262,7 @@ impl Model for LqgAutopilot {
 }
 
 fmi2::export_fmu!(LqgAutopilot);
+fmi3::export_fmu!(LqgAutopilot);
 
 #[cfg(test)]
 mod tests {

@@ -8,7 +8,20 @@
 //! seed's printed gains when its units are given.
 
 use auv_design::autopilot;
-use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
+use fmi2::{vr, Choice, Choices, Experiment, ModelInfo, Variable as V, Vr};
+
+/// How the design model is given (`model_form`; an Enumeration in FMI 3.0).
+pub const MODEL_FORM_CHOICES: Choices = Choices {
+    name: "ModelForm",
+    items: &[
+        Choice::new(
+            1,
+            "coefficients",
+            "Seed 001 eq. 3.4 from MQ, MD, Iyy, hull_length, speed",
+        ),
+        Choice::new(2, "matrices", "The matrices Ac, Bc"),
+    ],
+};
 
 /// Discrete outputs computed only from the estimator state: no direct feedthrough.
 const NONE: &[&str] = &[];
@@ -43,7 +56,7 @@ pub const VARIABLES: &[V] = &[
     V::parameter("pitch_rate_weight", 1.0).domain(autopilot::FINITE).describe("Weight alpha of the pitch-rate innovation when use_pitch_rate"),
     V::parameter("z_hat_start", 0.0).unit("m").describe("Initial depth estimate"),
     // Design model [q theta z] in design units.
-    V::parameter_integer("model_form", 1).one_of(&[1, 2]).describe("1: seed 001 eq. 3.4 from MQ, MD, Iyy, hull_length, speed; 2: the matrices Ac, Bc"),
+    V::parameter_integer("model_form", 1).one_of(&[1, 2]).choices(&MODEL_FORM_CHOICES).describe("1: seed 001 eq. 3.4 from MQ, MD, Iyy, hull_length, speed; 2: the matrices Ac, Bc"),
     V::parameter("speed", 0.64008).unit("m/s").positive().describe("Forward speed Ux (model_form 1; seed 001 ch. VI: 2.1 ft/s)"),
     V::parameter("hull_length", 0.7112).unit("m").positive().describe("Hull length L (model_form 1; prototype 28 in)"),
     V::parameter("MQ", -0.15).describe("Pitch damping coefficient (model_form 1)"),

@@ -516,6 +516,7 @@ impl Model for Mfc {
 }
 
 fmi2::export_fmu!(Mfc);
+fmi3::export_fmu!(Mfc);
 
 #[cfg(test)]
 mod tests {

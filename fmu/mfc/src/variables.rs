@@ -7,13 +7,41 @@
 //! `t + h` use the plant states set at `t` (a one-step delay of the feedback, 0.01 s at the
 //! shipped step, below the plant's 0.1 s actuator lag). See the crate documentation.
 
-use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
+use fmi2::{vr, Choice, Choices, Experiment, ModelInfo, Variable as V, Vr};
 
 const NONE: &[&str] = &[];
 
 const fn output(name: &'static str) -> V {
     V::output(name, NONE).discrete()
 }
+
+/// The maneuvers of the bag (`maneuver`; an Enumeration in FMI 3.0), as `maneuver::BAG`
+/// numbers and names them.
+pub const MANEUVER_CHOICES: Choices = Choices {
+    name: "Maneuver",
+    items: &[
+        Choice::new(1, "dive", "The stored dive"),
+        Choice::new(2, "rise", "The stored rise"),
+    ],
+};
+
+/// The plant's rigid-body sign conventions the design linearizes with (as AuvPlant's).
+pub const RIGID_BODY_SIGN_CHOICES: Choices = Choices {
+    name: "RigidBodySigns",
+    items: &[
+        Choice::new(1, "mss", "As MSS npsauv.m (2024)"),
+        Choice::new(2, "dtnsrdc", "DTNSRDC / seed 000 signs"),
+    ],
+};
+
+/// What R penalizes (`control_penalty`; an Enumeration in FMI 3.0).
+pub const CONTROL_PENALTY_CHOICES: Choices = Choices {
+    name: "ControlPenalty",
+    items: &[
+        Choice::new(1, "plant_input", "R penalizes the plant input u_p"),
+        Choice::new(2, "correction", "R penalizes the correction u_p - u_m"),
+    ],
+};
 
 /// 6 ft/s.
 pub const SIX_FPS: f64 = 1.8288;
@@ -66,7 +94,7 @@ const BASE: [V; 53] = [
     V::input("theta", 0.0).unit("rad").describe("Plant pitch"),
     V::input("psi", 0.0).unit("rad").describe("Plant heading (not fed back: zero gain)"),
     // Maneuver selection.
-    V::input_integer("maneuver", 1).describe("Maneuver of the bag started by the next trigger: 1 = dive, 2 = rise"),
+    V::input_integer("maneuver", 1).one_of(&[1, 2]).choices(&MANEUVER_CHOICES).describe("Maneuver of the bag started by the next trigger: 1 = dive, 2 = rise"),
     V::input_integer("maneuver_start", 0).describe("Trigger: a maneuver starts at each communication point where this value differs from the last one"),
     V::input("depth_change", 30.48).unit("m").min(0.0).describe("Ordered depth change (magnitude; the maneuver gives the direction)"),
     // Outputs: plane commands (to the plant), the reference model, the model commands.
@@ -86,9 +114,9 @@ const BASE: [V; 53] = [
     output("maneuver_phase").describe("0 idle, 1 planes deflected, 2 pitch held, 3 pulling out, 4 planes zeroed"),
     // Design.
     V::parameter("model_speed", SIX_FPS).unit("m/s").positive().describe("Speed of the straight flight the model and gains are designed at (6 ft/s)"),
-    V::parameter_integer("rigid_body_signs", 1).one_of(&[1, 2]).describe("Linearize the plant with 1 = MSS or 2 = DTNSRDC rigid-body signs (as AuvPlant)"),
+    V::parameter_integer("rigid_body_signs", 1).one_of(&[1, 2]).choices(&RIGID_BODY_SIGN_CHOICES).describe("Linearize the plant with 1 = MSS or 2 = DTNSRDC rigid-body signs (as AuvPlant)"),
     V::parameter_boolean("feedback_enabled", true).tunable().describe("false = predictor only: the planes get the model commands u_m (seed 000 ch. VI.C)"),
-    V::parameter_integer("control_penalty", 1).one_of(&[1, 2]).describe("What R penalizes: 1 = the plant input u_p (seed 000 eq. 4.25, u_p = -K x); 2 = the correction u_p - u_m (u_p = u_m - K x)"),
+    V::parameter_integer("control_penalty", 1).one_of(&[1, 2]).choices(&CONTROL_PENALTY_CHOICES).describe("What R penalizes: 1 = the plant input u_p (seed 000 eq. 4.25, u_p = -K x); 2 = the correction u_p - u_m (u_p = u_m - K x)"),
     V::parameter("q_w", 1.0 / (0.3048 * 0.3048)).min(0.0).describe("Table 1 heave-rate error weight, 1 per (ft/s)^2 = 10.76 per (m/s)^2"),
     V::parameter("q_q", 0.6).min(0.0).describe("Table 1 pitch-rate error weight [per (rad/s)^2]"),
     V::parameter("q_z", 60.0 / (0.3048 * 0.3048)).min(0.0).describe("Table 1 depth error weight, 60 per ft^2 = 645.8 per m^2"),

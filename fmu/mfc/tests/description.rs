@@ -19,3 +19,18 @@ fn no_output_depends_on_an_input() {
         assert_eq!(v.dependencies, Some(&[][..]), "{}", v.name);
     }
 }
+
+/// The FMI 3.0 Enumeration of `maneuver` names the bag's maneuvers, by their numbers.
+#[test]
+fn maneuver_choices_are_the_bag() {
+    let named: Vec<(i32, &str)> = auv_mfc::variables::MANEUVER_CHOICES
+        .items
+        .iter()
+        .map(|c| (c.value, c.name))
+        .collect();
+    let bag: Vec<(i32, &str)> = auv_mfc::maneuver::BAG
+        .iter()
+        .map(|e| (e.id, e.name))
+        .collect();
+    assert_eq!(named, bag);
+}

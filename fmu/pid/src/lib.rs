@@ -264,3 +264,4 @@ impl Model for PidAutopilot {
 }
 
 fmi2::export_fmu!(PidAutopilot);
+fmi3::export_fmu!(PidAutopilot);

@@ -17,6 +17,10 @@ pub struct AuvPlant {
     plant: npsauv::Plant,
     /// Sensor-noise generator state (SplitMix64).
     rng: u64,
+    /// The noise each sensor output carries until the next draw.
+    noise: [f64; SENSOR_STATES.len()],
+    /// When the noise is drawn ([`SensorClock`]).
+    sensors: SensorClock,
     /// The inputs (as bits) the derivative outputs in the store were computed with, at the
     /// states in the store; `None` after a step, which leaves them to be computed when they
     /// are read ([`Model::refresh`]) or by the next step's first RK4 stage, with whatever
@@ -93,6 +97,37 @@ fn inputs(store: &Store) -> Inputs<f64> {
     }
 }
 
+/// When the sensor noise is drawn anew: at every communication point when `sensor_period` is
+/// 0; else at the instants `t0 + k·sensor_period` (`t0` the start time), held in between, in
+/// co-simulation and Model Exchange alike (where each instant is a time event). Instant 0 is
+/// drawn at initialization.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct SensorClock {
+    t0: Option<f64>,
+    /// Instants drawn so far (1 after initialization).
+    drawn: u64,
+}
+
+impl SensorClock {
+    /// The instants of period `p` due by `t` (within round-off) that are not drawn yet, with
+    /// `t0` fixed at the first time asked about; the clock counts them as drawn.
+    fn due(&mut self, t: f64, p: f64) -> u64 {
+        let t0 = *self.t0.get_or_insert(t);
+        let tol = 1e-9 * p.max(t.abs());
+        let mut n = 0;
+        while t0 + self.drawn as f64 * p <= t + tol {
+            self.drawn += 1;
+            n += 1;
+        }
+        n
+    }
+
+    /// The next instant to draw at.
+    fn next(&self, p: f64) -> Option<f64> {
+        self.t0.map(|t0| t0 + self.drawn as f64 * p)
+    }
+}
+
 /// Standard normal deviate from SplitMix64 and Box–Muller.
 fn gaussian(state: &mut u64) -> f64 {
     let mut next = || {
@@ -134,9 +169,35 @@ impl AuvPlant {
         self.derivatives_at = Some(input_bits(u));
     }
 
-    /// Write the states and everything computed from them but the derivatives, which become
-    /// stale.
-    fn publish(&mut self, store: &mut Store, x: &[f64; N_STATES]) {
+    /// Draw every sensor's noise anew (a sensor without noise draws nothing).
+    fn draw_noise(&mut self, store: &Store) {
+        for (k, noise) in self.noise.iter_mut().enumerate() {
+            let sigma = store.real(DEPTH_BIAS + 2 * k as Vr + 1);
+            *noise = if sigma > 0.0 {
+                sigma * gaussian(&mut self.rng)
+            } else {
+                0.0
+            };
+        }
+    }
+
+    /// The draws a co-simulation step to `t` makes: one when `sensor_period` is 0, else one
+    /// per instant it reached.
+    fn draw_for_step(&mut self, store: &Store, t_start: f64, t: f64) {
+        let p = store.real(SENSOR_PERIOD);
+        if p == 0.0 {
+            self.draw_noise(store);
+            return;
+        }
+        self.sensors.t0.get_or_insert(t_start);
+        for _ in 0..self.sensors.due(t, p) {
+            self.draw_noise(store);
+        }
+    }
+
+    /// Write the states and everything computed from them with the noise held, but the
+    /// derivatives, which become stale.
+    fn write_outputs(&mut self, store: &mut Store, x: &[f64; N_STATES]) {
         for (i, &xi) in x.iter().enumerate() {
             store.set_real(U + i as Vr, xi);
         }
@@ -147,21 +208,23 @@ impl AuvPlant {
         );
         for (k, &state) in SENSOR_STATES.iter().enumerate() {
             let bias = store.real(DEPTH_BIAS + 2 * k as Vr);
-            let sigma = store.real(DEPTH_BIAS + 2 * k as Vr + 1);
-            let noise = if sigma > 0.0 {
-                sigma * gaussian(&mut self.rng)
-            } else {
-                0.0
-            };
-            store.set_real(DEPTH_MEAS + k as Vr, x[state] + bias + noise);
+            store.set_real(DEPTH_MEAS + k as Vr, x[state] + bias + self.noise[k]);
         }
+    }
+
+    /// The end of a co-simulation step from `t_start` at `t` with states `x`: the sensor draws
+    /// due, then the outputs.
+    fn publish(&mut self, store: &mut Store, t_start: f64, t: f64, x: &[f64; N_STATES]) {
+        self.draw_for_step(store, t_start, t);
+        self.write_outputs(store, x);
     }
 }
 
 impl Model for AuvPlant {
     const INFO: ModelInfo = INFO;
     const VARIABLES: &'static [Variable] = VARIABLES;
-    const STATE_VERSION: u32 = 1;
+    /// 2: the held sensor noise and the sensor clock.
+    const STATE_VERSION: u32 = 2;
 
     fn new(store: &Store) -> Self {
         let plant = build(store)
@@ -170,6 +233,8 @@ impl Model for AuvPlant {
         AuvPlant {
             plant,
             rng: 0,
+            noise: [0.0; SENSOR_STATES.len()],
+            sensors: SensorClock::default(),
             derivatives_at: None,
         }
     }
@@ -189,7 +254,10 @@ impl Model for AuvPlant {
                 self.plant.actuators.limits[k],
             );
         }
-        self.publish(store, &x);
+        // Sensor instant 0.
+        self.draw_noise(store);
+        self.sensors = SensorClock { t0: None, drawn: 1 };
+        self.write_outputs(store, &x);
         self.refresh(store);
         log.event(&format!(
             "AuvPlant initialized: u = {} m/s, z = {} m, n = {} rpm",
@@ -245,13 +313,13 @@ impl Model for AuvPlant {
             };
             if let Some(reason) = failure {
                 // Stop at the last good sub-step, with its derivatives.
-                self.publish(store, &x);
+                self.publish(store, t, reached, &x);
                 self.write_derivatives(store, &xdot, &u);
                 return Ok(Step::Discard { reached, reason });
             }
             x = next;
         }
-        self.publish(store, &x);
+        self.publish(store, t, t + h, &x);
         Ok(Step::Done)
     }
 
@@ -270,6 +338,26 @@ impl Model for AuvPlant {
 
     fn outputs_current(&self) -> bool {
         self.derivatives_at.is_some()
+    }
+
+    /// Model Exchange: the outputs at the states the integrator set, with the noise held.
+    fn states_set(&mut self, store: &mut Store) {
+        self.write_outputs(store, &states(store));
+    }
+
+    /// Model Exchange: the sensor instants due at `t` draw their noise; the next instant is
+    /// the next time event (none when `sensor_period` is 0: the noise drawn at initialization
+    /// is then held).
+    fn time_event(&mut self, store: &mut Store, t: f64) -> Option<f64> {
+        let p = store.real(SENSOR_PERIOD);
+        if p == 0.0 {
+            return None;
+        }
+        for _ in 0..self.sensors.due(t, p) {
+            self.draw_noise(store);
+        }
+        self.write_outputs(store, &states(store));
+        self.sensors.next(p)
     }
 
     fn directional_derivative(
@@ -327,10 +415,22 @@ impl Model for AuvPlant {
 
     fn save(&self, out: &mut Writer) {
         out.u64(self.rng);
+        out.f64s(&self.noise);
+        out.f64(self.sensors.t0.unwrap_or(f64::NAN));
+        out.u64(self.sensors.drawn);
     }
 
     fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
         self.rng = input.u64()?;
+        input.f64s(&mut self.noise)?;
+        let t0 = input.f64()?;
+        if t0.is_infinite() {
+            return Err(format!("FMU state has a sensor clock origin t0 = {t0}"));
+        }
+        self.sensors = SensorClock {
+            t0: (!t0.is_nan()).then_some(t0),
+            drawn: input.u64()?,
+        };
         // Not serialized: the first step after a restore evaluates its first stage.
         self.derivatives_at = None;
         Ok(())
@@ -338,3 +438,4 @@ impl Model for AuvPlant {
 }
 
 fmi2::export_fmu!(AuvPlant);
+fmi3::export_fmu!(AuvPlant);

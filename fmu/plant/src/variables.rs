@@ -4,7 +4,7 @@
 //! SI units throughout; angles in rad, propeller speed in rpm (as every
 //! source and autopilot quotes it).
 
-use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
+use fmi2::{vr, Choice, Choices, Experiment, ModelInfo, Variable as V, Vr};
 
 const DEG20: f64 = 0.3490658503988659;
 
@@ -17,7 +17,34 @@ pub const INFO: ModelInfo = ModelInfo::new(
     "AuvPlant",
     "NPS AUV II nonlinear 6-DOF plant (Healey & Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units",
     Experiment::new(0.0, 20.0, 0.01),
-).with_directional_derivatives();
+).with_directional_derivatives()
+.with_model_exchange();
+
+/// The crossflow formulations (`crossflow`; an Enumeration in FMI 3.0).
+pub const CROSSFLOW_CHOICES: Choices = Choices {
+    name: "Crossflow",
+    items: &[
+        Choice::new(
+            1,
+            "mss",
+            "MSS rectangle rule, 11 strips, (w + x q) in the pitch term",
+        ),
+        Choice::new(2, "gauss", "Boncal 4-point Gauss quadrature, (w - x q)"),
+    ],
+};
+
+/// The rigid-body sign conventions (`rigid_body_signs`; an Enumeration in FMI 3.0).
+pub const RIGID_BODY_SIGN_CHOICES: Choices = Choices {
+    name: "RigidBodySigns",
+    items: &[
+        Choice::new(1, "mss", "As MSS npsauv.m (2024)"),
+        Choice::new(
+            2,
+            "dtnsrdc",
+            "DTNSRDC / seed 000 signs of the heave Coriolis and (Iz-Ix)pr terms",
+        ),
+    ],
+};
 
 #[rustfmt::skip]
 pub const VARIABLES: &[V] = &[
@@ -90,8 +117,8 @@ pub const VARIABLES: &[V] = &[
     V::parameter("n_max", 1500.0).unit("rpm").positive().describe("Propeller speed limit"),
     V::parameter("actuator_time_constant", 0.1).unit("s").positive().describe("First-order lag of every actuator"),
     V::parameter("internal_step", 0.01).unit("s").min(crate::MIN_INTERNAL_STEP).describe("Largest RK4 step inside a communication step; ≥ 1e-6 s; at most 100000 sub-steps per step"),
-    V::parameter_integer("crossflow", 1).one_of(&[1, 2]).describe("Crossflow integral: 1 = MSS rectangle rule (w + xq), 2 = Boncal 4-point Gauss (w - xq)"),
-    V::parameter_integer("rigid_body_signs", 1).one_of(&[1, 2]).describe("1 = as MSS npsauv.m (2024); 2 = DTNSRDC/seed 000 signs of the heave Coriolis and (Iz-Ix)pr terms"),
+    V::parameter_integer("crossflow", 1).one_of(&[1, 2]).choices(&CROSSFLOW_CHOICES).describe("Crossflow integral: 1 = MSS rectangle rule (w + xq), 2 = Boncal 4-point Gauss (w - xq)"),
+    V::parameter_integer("rigid_body_signs", 1).one_of(&[1, 2]).choices(&RIGID_BODY_SIGN_CHOICES).describe("1 = as MSS npsauv.m (2024); 2 = DTNSRDC/seed 000 signs of the heave Coriolis and (Iz-Ix)pr terms"),
     // Sensors.
     V::parameter("depth_bias", 0.0).unit("m").describe("Depth cell bias"),
     V::parameter("depth_noise", 0.0).unit("m").min(0.0).describe("Depth cell white-noise standard deviation"),
@@ -104,6 +131,7 @@ pub const VARIABLES: &[V] = &[
     V::parameter("yaw_rate_bias", 0.0).unit("rad/s").describe("Yaw-rate gyro bias"),
     V::parameter("yaw_rate_noise", 0.0).unit("rad/s").min(0.0).describe("Yaw-rate gyro noise standard deviation"),
     V::parameter_integer("noise_seed", 1).describe("Seed of the sensor noise generator: equal seeds give equal runs"),
+    V::parameter("sensor_period", 0.0).unit("s").min(0.0).describe("Sensor noise is drawn anew every sensor_period from the start time and held in between (time events in Model Exchange); 0: at every communication point (Model Exchange: drawn once, at initialization)"),
 ];
 
 /// First input; the nine inputs are contiguous in table order.
@@ -126,6 +154,7 @@ pub const CROSSFLOW: Vr = vr(VARIABLES, "crossflow");
 pub const RIGID_BODY_SIGNS: Vr = vr(VARIABLES, "rigid_body_signs");
 pub const DEPTH_BIAS: Vr = vr(VARIABLES, "depth_bias");
 pub const NOISE_SEED: Vr = vr(VARIABLES, "noise_seed");
+pub const SENSOR_PERIOD: Vr = vr(VARIABLES, "sensor_period");
 
 /// Initial-state parameters, each with the state it sets.
 pub const STARTS: [(Vr, usize); 7] = [

@@ -280,9 +280,17 @@ fn bad_references_arrays_and_values_are_errors() {
         let name = CString::new("p").unwrap();
         assert!(fmi2Instantiate(name.as_ptr(), 1, bad.as_ptr(), null(), &f, 0, 0).is_null());
         assert!(
-            fmi2Instantiate(name.as_ptr(), 0, C_ABI.guid().as_ptr(), null(), &f, 0, 0).is_null(),
-            "model exchange"
+            fmi2Instantiate(name.as_ptr(), 2, C_ABI.guid().as_ptr(), null(), &f, 0, 0).is_null(),
+            "an fmuType that is neither"
         );
+        let me = fmi2Instantiate(name.as_ptr(), 0, C_ABI.guid().as_ptr(), null(), &f, 0, 0);
+        assert!(!me.is_null(), "AuvPlant has Model Exchange");
+        assert_eq!(
+            fmi2DoStep(me, 0.0, 0.01, 1),
+            Status::Error,
+            "no steps in Model Exchange"
+        );
+        fmi2FreeInstance(me);
     }
 }
 

@@ -243,3 +243,4 @@ impl Model for StateSpace {
 }
 
 fmi2::export_fmu!(StateSpace);
+fmi3::export_fmu!(StateSpace);

@@ -1,0 +1,459 @@
+//! The FMI 3.0 C ABI: every `fmi3*` function as a generic Rust function over the model type.
+//! [`export_fmu!`](crate::export_fmu) instantiates them as unmangled `extern "C"` symbols.
+//!
+//! The layer under them is the FMI 2.0 layer's: the same [`Instance`] (state machine,
+//! store, checks, FMU state bytes), the same component handle and pointer checks, the same
+//! `catch_unwind` guard ([`fmi2::abi`]); what is FMI 3.0's is here: the entry points'
+//! shapes, the typed get/set families with `nValues`, `time`, Enumerations as Int64,
+//! `fmi3Boolean` as one byte, `fmi3DoStep`'s out-arguments and `fmi3UpdateDiscreteStates`.
+//!
+//! A function the FMU does not have (another interface type, clocks, configuration mode,
+//! adjoint derivatives, ...) answers fmi3Error with a log line saying why, as the Modelica
+//! Reference-FMUs' `fmi3Functions.c` does. Out-arguments of a call that does not end with
+//! fmi3OK or fmi3Warning are left as they were, except `fmi3DoStep`'s, which also say where
+//! a discarded step stopped.
+//!
+//! Safety contract of every `unsafe fn` here: the arguments are those an FMI 3.0 importer
+//! passes, i.e. an instance returned by `fmi3Instantiate*` (or null), and arrays holding as
+//! many elements as their length arguments say.
+#![allow(clippy::missing_safety_doc)]
+
+use crate::access::{mismatch, time_vr, Access};
+use crate::types::*;
+use fmi2::abi::{c_str, guard, instance_name, into_component, null, slice, slice_mut};
+use fmi2::instance::{Fault, Instance, Interface, Result, Version, READABLE};
+use fmi2::variables::Value;
+use fmi2::{Logger, Model, Vr};
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+pub fn version() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// What the importer asked `fmi3InstantiateCoSimulation` for beyond a plain instance.
+pub struct CoSimulationOptions {
+    pub event_mode_used: bool,
+    pub n_required_intermediate_variables: usize,
+}
+
+/// `fmi3InstantiateCoSimulation` (`options: Some`) and `fmi3InstantiateModelExchange`.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model>(
+    name: FmiString,
+    token: FmiString,
+    logging_on: Boolean,
+    environment: InstanceEnvironment,
+    log_message: Option<LogMessage>,
+    options: Option<CoSimulationOptions>,
+) -> Instance3 {
+    let (function, interface) = match options {
+        Some(_) => ("fmi3InstantiateCoSimulation", Interface::CoSimulation),
+        None => ("fmi3InstantiateModelExchange", Interface::ModelExchange),
+    };
+    let run = || {
+        // SAFETY: a non-null name is a NUL-terminated string.
+        let (name, problem) = instance_name::<M>(function, unsafe {
+            name.as_ref().map(|p| CStr::from_ptr(p))
+        });
+        let logger = Logger::fmi3(log_message, environment, &name, logging_on != 0);
+        if let Some(problem) = problem {
+            logger.log(Status::Warning, "logStatusWarning", &problem);
+        }
+        let refuse = |why: String| {
+            let logger = Logger::fmi3(log_message, environment, &name, true);
+            logger.error(&why);
+            None
+        };
+        if let Some(o) = &options {
+            if o.event_mode_used {
+                return refuse(format!(
+                    "{function}: eventModeUsed is true, but {} has no Event Mode in co-simulation (hasEventMode=\"false\")",
+                    M::INFO.model_identifier
+                ));
+            }
+            if o.n_required_intermediate_variables > 0 {
+                return refuse(format!(
+                    "{function}: {} requiredIntermediateVariables, but {} provides no intermediate update",
+                    o.n_required_intermediate_variables,
+                    M::INFO.model_identifier
+                ));
+            }
+        }
+        // SAFETY: a NUL-terminated string or null.
+        let Some(token) = (unsafe { c_str(token) }) else {
+            return refuse(format!("{function}: instantiationToken is missing"));
+        };
+        let expected = crate::description::instantiation_token(&M::INFO, M::VARIABLES);
+        match Instance::<M>::create(logger, Version::Fmi3, interface, &expected, token) {
+            Ok(inst) => Some(into_component(inst)),
+            Err(fault) => refuse(fault.message),
+        }
+    };
+    catch_unwind(AssertUnwindSafe(run))
+        .ok()
+        .flatten()
+        .unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi3InstantiateScheduledExecution`: not an interface type of this FMU, so no instance.
+pub unsafe fn instantiate_scheduled_execution<M: Model>(
+    name: FmiString,
+    environment: InstanceEnvironment,
+    log_message: Option<LogMessage>,
+) -> Instance3 {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a non-null name is a NUL-terminated string.
+        let (name, _) = instance_name::<M>("fmi3InstantiateScheduledExecution", unsafe {
+            name.as_ref().map(|p| CStr::from_ptr(p))
+        });
+        Logger::fmi3(log_message, environment, &name, true).error(&format!(
+            "fmi3InstantiateScheduledExecution: {} has no Scheduled Execution interface",
+            M::INFO.model_identifier
+        ));
+    }));
+    std::ptr::null_mut()
+}
+
+/// fmi3EnterInitializationMode: the experiment (FMI 2.0's fmi2SetupExperiment) and the mode.
+pub unsafe fn enter_initialization_mode<M: Model>(
+    c: Instance3,
+    start: Float64,
+    stop_defined: Boolean,
+    stop: Float64,
+) -> Status {
+    unsafe {
+        guard::<M>(c, "fmi3EnterInitializationMode", |i| {
+            i.setup_experiment(start, (stop_defined != 0).then_some(stop))?;
+            i.enter_initialization_mode()
+        })
+    }
+}
+
+/// Read `vrs` into `out`: the `time` reference from the instance's time, the others by `read`
+/// (one call for all of them when `time` is not among them, the common read).
+fn with_time<M: Model, T>(
+    inst: &mut Instance<M>,
+    function: &str,
+    vrs: &[Vr],
+    out: &mut [T],
+    mut read: impl FnMut(&mut Instance<M>, &[Vr], &mut [T]) -> Result<()>,
+    time: impl Fn(f64) -> T,
+) -> Result<()> {
+    let t = time_vr(M::VARIABLES);
+    if !vrs.contains(&t) {
+        return read(inst, vrs, out);
+    }
+    inst.require(function, READABLE)?;
+    for (i, &vr) in vrs.iter().enumerate() {
+        if vr == t {
+            out[i] = time(inst.time());
+        } else {
+            read(inst, std::slice::from_ref(&vr), &mut out[i..=i])?;
+        }
+    }
+    Ok(())
+}
+
+/// Every reference in `vrs` is one `access` moves, and `n_values` counts them (every variable
+/// is a scalar).
+fn check_access<M: Model>(
+    function: &str,
+    access: Access,
+    vrs: &[Vr],
+    n_values: usize,
+) -> Result<()> {
+    if let Some(why) = vrs
+        .iter()
+        .find_map(|&vr| mismatch(M::VARIABLES, vr, access))
+    {
+        return Err(Fault::error(format!("{function}: {why}")));
+    }
+    if n_values != vrs.len() {
+        return Err(Fault::error(format!(
+            "{function}: nValues is {n_values} for {} value references (every variable is a scalar)",
+            vrs.len()
+        )));
+    }
+    Ok(())
+}
+
+/// The body of every fmi3Get* of a number or Boolean.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get<M: Model, T>(
+    c: Instance3,
+    function: &'static str,
+    access: Access,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut T,
+    n_values: usize,
+    convert: impl Fn(&Value) -> T,
+    from_time: impl Fn(f64) -> T,
+) -> Status {
+    unsafe {
+        guard::<M>(c, function, |inst| {
+            let vrs = slice(vr, nvr).ok_or_else(|| null(function, "valueReferences"))?;
+            check_access::<M>(function, access, vrs, n_values)?;
+            let Some(kind) = access.kind() else {
+                return inst.require(function, READABLE);
+            };
+            let out = slice_mut(values, nvr).ok_or_else(|| null(function, "values"))?;
+            with_time(
+                inst,
+                function,
+                vrs,
+                out,
+                |inst, vrs, out| inst.get_each(function, kind, vrs, |i, v| out[i] = convert(v)),
+                &from_time,
+            )
+        })
+    }
+}
+
+/// fmi3GetString.
+pub unsafe fn get_string<M: Model>(
+    c: Instance3,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut FmiString,
+    n_values: usize,
+) -> Status {
+    const F: &str = "fmi3GetString";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            let vrs = slice(vr, nvr).ok_or_else(|| null(F, "valueReferences"))?;
+            check_access::<M>(F, Access::String, vrs, n_values)?;
+            let out = slice_mut(values, nvr).ok_or_else(|| null(F, "values"))?;
+            fmi2::abi::strings_out(inst, F, vrs, out)
+        })
+    }
+}
+
+/// The body of every fmi3Set*: `value(i)` converts the importer's element `i`.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn set<M: Model, T>(
+    c: Instance3,
+    function: &'static str,
+    access: Access,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const T,
+    n_values: usize,
+    value: impl Fn(&T) -> Result<Value>,
+) -> Status {
+    unsafe {
+        guard::<M>(c, function, |inst| {
+            let vrs = slice(vr, nvr).ok_or_else(|| null(function, "valueReferences"))?;
+            check_access::<M>(function, access, vrs, n_values)?;
+            if vrs.contains(&time_vr(M::VARIABLES)) {
+                return Err(Fault::error(format!(
+                    "{function}: time is the independent variable: it is set by fmi3EnterInitializationMode, fmi3DoStep or fmi3SetTime"
+                )));
+            }
+            let Some(kind) = access.kind() else {
+                return inst.require(function, fmi2::instance::SETTABLE);
+            };
+            let vals = slice(values, nvr).ok_or_else(|| null(function, "values"))?;
+            inst.set_each(function, kind, vrs, |i| value(&vals[i]))
+        })
+    }
+}
+
+/// An Int64 from the importer as the Integer of an Enumeration.
+pub fn enumeration_value(function: &str, x: i64) -> Result<Value> {
+    i32::try_from(x).map(Value::Integer).map_err(|_| {
+        Fault::error(format!(
+            "{function}: {x} is not a value of any Enumeration of this FMU"
+        ))
+    })
+}
+
+/// fmi3SetString.
+pub unsafe fn set_string<M: Model>(
+    c: Instance3,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const FmiString,
+    n_values: usize,
+) -> Status {
+    const F: &str = "fmi3SetString";
+    unsafe {
+        set::<M, FmiString>(c, F, Access::String, vr, nvr, values, n_values, |&p| {
+            c_str(p)
+                .map(|s| Value::String(s.to_string()))
+                .ok_or_else(|| null(F, "a string (or it is not UTF-8)"))
+        })
+    }
+}
+
+/// fmi3DoStep: `terminateSimulation` is true after a step the model could not complete
+/// (fmi3Discard), whose end `lastSuccessfulTime` gives; there are no events and no early
+/// returns.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Model>(
+    c: Instance3,
+    t: Float64,
+    h: Float64,
+    event_handling_needed: *mut Boolean,
+    terminate_simulation: *mut Boolean,
+    early_return: *mut Boolean,
+    last_successful_time: *mut Float64,
+) -> Status {
+    const F: &str = "fmi3DoStep";
+    unsafe {
+        let mut ended = None;
+        let status = guard::<M>(c, F, |inst| {
+            for (p, what) in [
+                (event_handling_needed, "eventHandlingNeeded"),
+                (terminate_simulation, "terminateSimulation"),
+                (early_return, "earlyReturn"),
+            ] {
+                if p.is_null() {
+                    return Err(null(F, what));
+                }
+            }
+            if last_successful_time.is_null() {
+                return Err(null(F, "lastSuccessfulTime"));
+            }
+            let step = inst.do_step(t, h);
+            if step.is_ok() || inst.machine() == fmi2::instance::Machine::StepFailed {
+                ended = Some((inst.terminate_requested(), inst.last_successful_time()));
+            }
+            step
+        });
+        if let Some((terminate, reached)) = ended {
+            *event_handling_needed = 0;
+            *early_return = 0;
+            *terminate_simulation = terminate as Boolean;
+            *last_successful_time = reached;
+        }
+        status
+    }
+}
+
+/// fmi3GetDirectionalDerivative: `nSeed` must be `nKnowns`, `nSensitivity` `nUnknowns`.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: Instance3,
+    unknowns: *const ValueReference,
+    n_unknowns: usize,
+    knowns: *const ValueReference,
+    n_knowns: usize,
+    seed: *const Float64,
+    n_seed: usize,
+    sensitivity: *mut Float64,
+    n_sensitivity: usize,
+) -> Status {
+    const F: &str = "fmi3GetDirectionalDerivative";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            if n_seed != n_knowns || n_sensitivity != n_unknowns {
+                return Err(Fault::error(format!(
+                    "{F}: nSeed = {n_seed} and nSensitivity = {n_sensitivity} must be nKnowns = {n_knowns} and nUnknowns = {n_unknowns} (every variable is a scalar)"
+                )));
+            }
+            let u = slice(unknowns, n_unknowns).ok_or_else(|| null(F, "unknowns"))?;
+            let k = slice(knowns, n_knowns).ok_or_else(|| null(F, "knowns"))?;
+            let s = slice(seed, n_seed).ok_or_else(|| null(F, "seed"))?;
+            let out = slice_mut(sensitivity, n_unknowns).ok_or_else(|| null(F, "sensitivity"))?;
+            inst.directional_derivative(u, k, s, out)
+        })
+    }
+}
+
+/// fmi3UpdateDiscreteStates (Model Exchange, Event Mode): no iteration, no change of the
+/// continuous states, the next time event if there is one.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn update_discrete_states<M: Model>(
+    c: Instance3,
+    discrete_states_need_update: *mut Boolean,
+    terminate_simulation: *mut Boolean,
+    nominals_changed: *mut Boolean,
+    values_changed: *mut Boolean,
+    next_event_time_defined: *mut Boolean,
+    next_event_time: *mut Float64,
+) -> Status {
+    unsafe {
+        fmi2::abi::update_discrete_states::<M>(c, |f, e| {
+            let flags = [
+                discrete_states_need_update,
+                terminate_simulation,
+                nominals_changed,
+                values_changed,
+                next_event_time_defined,
+            ];
+            if flags.iter().any(|p| p.is_null()) || next_event_time.is_null() {
+                return Err(null(f, "an out-argument"));
+            }
+            for p in flags {
+                *p = 0;
+            }
+            *next_event_time_defined = e.next_event_time.is_some() as Boolean;
+            *next_event_time = e.next_event_time.unwrap_or(0.0);
+            Ok(())
+        })
+    }
+}
+
+/// fmi3CompletedIntegratorStep.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: Instance3,
+    enter_event_mode: *mut Boolean,
+    terminate_simulation: *mut Boolean,
+) -> Status {
+    unsafe {
+        fmi2::abi::completed_integrator_step::<M>(c, |f| {
+            let e = enter_event_mode
+                .as_mut()
+                .ok_or_else(|| null(f, "enterEventMode"))?;
+            let t = terminate_simulation
+                .as_mut()
+                .ok_or_else(|| null(f, "terminateSimulation"))?;
+            (*e, *t) = (0, 0);
+            Ok(())
+        })
+    }
+}
+
+/// fmi3GetNumberOfContinuousStates / fmi3GetNumberOfEventIndicators (`states` false).
+pub unsafe fn get_number<M: Model>(c: Instance3, states: bool, n: *mut usize) -> Status {
+    let function = if states {
+        "fmi3GetNumberOfContinuousStates"
+    } else {
+        "fmi3GetNumberOfEventIndicators"
+    };
+    unsafe {
+        guard::<M>(c, function, |inst| {
+            inst.require_interface(function, Interface::ModelExchange)?;
+            let out = n.as_mut().ok_or_else(|| null(function, "the count"))?;
+            *out = if states { inst.n_states() } else { 0 };
+            Ok(())
+        })
+    }
+}
+
+/// fmi3EnterStepMode: only for an instance in Event Mode, which co-simulation instances of
+/// this FMU never are (no `eventModeUsed`).
+pub unsafe fn enter_step_mode<M: Model>(c: Instance3) -> Status {
+    const F: &str = "fmi3EnterStepMode";
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            inst.require_interface(F, Interface::CoSimulation)?;
+            Err(Fault::error(format!(
+                "{F}: Illegal call sequence (in state {:?}): this FMU has no Event Mode in co-simulation, so an instance is in Step Mode from fmi3ExitInitializationMode on",
+                inst.machine()
+            )))
+        })
+    }
+}
+
+/// A function whose capability this FMU does not have: fmi3Error and a log line naming it
+/// and why. Only a live instance is answered (anything else is fmi3Error without a log).
+pub unsafe fn not_available<M: Model>(c: Instance3, function: &'static str, why: &str) -> Status {
+    unsafe {
+        guard::<M>(c, function, |_| {
+            Err(Fault::error(format!("{function}: {why}")))
+        })
+    }
+}

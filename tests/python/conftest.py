@@ -23,6 +23,14 @@ def fmu(identifier: str) -> str:
     return str(path)
 
 
+def fmu3(identifier: str) -> str:
+    """The FMI 3.0 archive of a project FMU (`auv-cosim package` writes it beside the 2.0 one)."""
+    path = FMU_DIR / "fmi3" / f"{identifier}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo run -p auv-harness -- package` first")
+    return str(path)
+
+
 def auv_cosim_cli() -> str:
     """The debug `auv-cosim` binary (`tests/run.sh` builds it before pytest runs)."""
     exe = cargo_target_dir() / "debug" / "auv-cosim"

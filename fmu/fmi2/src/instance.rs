@@ -1064,7 +1064,7 @@ impl<M: Model> Instance<M> {
         );
         self.require(f, READABLE)?;
         if !M::INFO.provides_directional_derivative {
-            return Err(Fault::discard(format!(
+            return Err(Fault::error(format!(
                 "{f}: providesDirectionalDerivative is false: no directional derivatives"
             )));
         }

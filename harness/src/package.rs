@@ -2,9 +2,12 @@
 //!
 //! An FMU crate is any workspace package with `[package.metadata.fmu] model-identifier = "Id"`
 //! (found with `cargo metadata`, so adding an FMU needs no change here). Each is built with
-//! `cargo build --release -p <crate>` and packed as `<workspace>/target/fmu/<Id>.fmu` with the
-//! checked-in `modelDescription/<Id>.xml` (the FMU crates generate and test that file), the
-//! renamed `binaries/linux64/<Id>.so` and a generated `documentation/index.html`. The cargo target
+//! `cargo build --release -p <crate>` and packed twice from its one binary, which exports both
+//! the `fmi2*` and the `fmi3*` functions: as `<workspace>/target/fmu/<Id>.fmu` (FMI 2.0) with
+//! the checked-in `modelDescription/<Id>.xml` and `binaries/linux64/<Id>.so`, and as
+//! `target/fmu/fmi3/<Id>.fmu` (FMI 3.0) with `modelDescription/fmi3/<Id>.xml` and
+//! `binaries/x86_64-linux/<Id>.so` (the FMU crates generate and test both files); each with a
+//! generated `documentation/index.html`. The cargo target
 //! directory comes from `cargo metadata` (it honours `CARGO_TARGET_DIR`, which CI points outside
 //! the clone), but the archives always go to the workspace's own `target/fmu/`.
 
@@ -42,25 +45,71 @@ pub struct FmuCrate {
     pub library: PathBuf,
 }
 
+/// The FMI versions every FMU crate is packaged in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmiVersion {
+    Fmi2,
+    Fmi3,
+}
+
+impl FmiVersion {
+    pub const ALL: [FmiVersion; 2] = [FmiVersion::Fmi2, FmiVersion::Fmi3];
+
+    /// The folder of this version's archives under `target/fmu` and of its descriptions under
+    /// `modelDescription` (the 2.0 ones are at the top).
+    fn folder(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "",
+            FmiVersion::Fmi3 => "fmi3",
+        }
+    }
+
+    /// The archive's folder of the Linux x86-64 binary.
+    fn binaries(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "linux64",
+            FmiVersion::Fmi3 => "x86_64-linux",
+        }
+    }
+}
+
 impl FmuCrate {
     /// `target/fmu/<Id>.fmu`.
     pub fn archive(&self) -> PathBuf {
-        fmu_dir().join(format!("{}.fmu", self.model_identifier))
+        self.archive_of(FmiVersion::Fmi2)
+    }
+
+    /// `target/fmu/<Id>.fmu` (FMI 2.0) or `target/fmu/fmi3/<Id>.fmu`.
+    pub fn archive_of(&self, version: FmiVersion) -> PathBuf {
+        fmu_dir()
+            .join(version.folder())
+            .join(format!("{}.fmu", self.model_identifier))
     }
 
     /// `modelDescription/<Id>.xml`.
     pub fn model_description(&self) -> PathBuf {
+        self.model_description_of(FmiVersion::Fmi2)
+    }
+
+    /// `modelDescription/<Id>.xml` (FMI 2.0) or `modelDescription/fmi3/<Id>.xml`.
+    pub fn model_description_of(&self, version: FmiVersion) -> PathBuf {
         workspace_root()
             .join("modelDescription")
+            .join(version.folder())
             .join(format!("{}.xml", self.model_identifier))
     }
 
-    /// Is the archive missing or older than the library, the XML or any source it is built from?
+    /// Is an archive missing or older than the library, an XML or any source it is built from?
     pub fn is_stale(&self) -> bool {
-        let Some(archive) = mtime(&self.archive()) else {
+        let archives = FmiVersion::ALL.map(|v| mtime(&self.archive_of(v)));
+        let Some(archive) = archives.into_iter().min().flatten() else {
             return true;
         };
-        let mut newest = mtime(&self.model_description()).unwrap_or(SystemTime::UNIX_EPOCH);
+        let mut newest = FmiVersion::ALL
+            .iter()
+            .filter_map(|&v| mtime(&self.model_description_of(v)))
+            .max()
+            .unwrap_or(SystemTime::UNIX_EPOCH);
         if let Some(t) = mtime(&self.library) {
             newest = newest.max(t);
         }
@@ -304,13 +353,27 @@ pub fn package(crates: &[FmuCrate]) -> Result<Vec<PathBuf>> {
     if !status.success() {
         bail!("cargo build --release of the FMU crates failed ({status})");
     }
-    std::fs::create_dir_all(fmu_dir())?;
-    crates.iter().map(write_archive).collect()
+    let mut archives = Vec::new();
+    for c in crates {
+        for version in FmiVersion::ALL {
+            archives.push(write_archive(c, version)?);
+        }
+    }
+    Ok(archives)
 }
 
-/// Zip one built crate into its archive (written to a temp name, then renamed into place).
-pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
-    let xml_path = c.model_description();
+/// The model identifier the `<CoSimulation>` element of an FMI 3.0 description declares.
+fn fmi3_model_identifier(xml: &str) -> Result<String> {
+    let doc = fmi3_schema::ModelDescription::read(xml)?;
+    doc.co_simulation
+        .map(|cs| cs.model_identifier)
+        .context("the FMI 3.0 description has no CoSimulation element")
+}
+
+/// Zip one built crate into its archive of `version` (written to a temp name, then renamed
+/// into place).
+pub fn write_archive(c: &FmuCrate, version: FmiVersion) -> Result<PathBuf> {
+    let xml_path = c.model_description_of(version);
     let xml = std::fs::read_to_string(&xml_path).with_context(|| {
         format!(
             "{} is missing: the {} crate must check in its model description",
@@ -318,21 +381,35 @@ pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
             c.package
         )
     })?;
-    let md =
-        ModelDescription::parse(&xml).with_context(|| format!("parsing {}", xml_path.display()))?;
-    if md.co_simulation.model_identifier != c.model_identifier {
+    let parsing = || format!("parsing {}", xml_path.display());
+    let identifier = match version {
+        FmiVersion::Fmi2 => {
+            ModelDescription::parse(&xml)
+                .with_context(parsing)?
+                .co_simulation
+                .model_identifier
+        }
+        FmiVersion::Fmi3 => fmi3_model_identifier(&xml).with_context(parsing)?,
+    };
+    if identifier != c.model_identifier {
         bail!(
             "{}: modelIdentifier is '{}' but {} declares '{}'",
             xml_path.display(),
-            md.co_simulation.model_identifier,
+            identifier,
             c.package,
             c.model_identifier
         );
     }
+    // The documentation lists the variables of the table, the same in both versions.
+    let md = ModelDescription::parse(&std::fs::read_to_string(c.model_description())?)
+        .with_context(|| format!("parsing {}", c.model_description().display()))?;
     let so = std::fs::read(&c.library)
         .with_context(|| format!("cannot read {}", c.library.display()))?;
     let html = crate::docs::index_html(&md);
-    let archive = c.archive();
+    let archive = c.archive_of(version);
+    if let Some(dir) = archive.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
     // A name of its own per process and thread: tests and users may package concurrently.
     let tmp = archive.with_extension(format!(
         "fmu.part-{}-{:?}",
@@ -348,12 +425,12 @@ pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
         z.start_file("modelDescription.xml", opt)?;
         z.write_all(xml.as_bytes())?;
         z.add_directory("binaries/", opt)?;
-        z.add_directory("binaries/linux64/", opt)?;
+        z.add_directory(format!("binaries/{}/", version.binaries()), opt)?;
         // The binary is stored, not deflated: every importer unpacks it at every load, and
         // inflating ModelFollowingAutopilot's 4.8 MB was 18 ms, half of `auv-cosim run`'s
         // start-up (the archive grows from 1.3 to 4.8 MB).
         z.start_file(
-            format!("binaries/linux64/{}.so", c.model_identifier),
+            format!("binaries/{}/{}.so", version.binaries(), c.model_identifier),
             opt.compression_method(zip::CompressionMethod::Stored)
                 .unix_permissions(0o755),
         )?;

@@ -113,6 +113,14 @@ const UNITS: [(&str, i32, i32, i32, i32, f64); 14] = [
     ("kg.m2", 1, 2, 0, 0, 1.0),
 ];
 
+/// The `BaseUnit` of `unit` as the layer defines it: exponents of kg, m, s, rad and the factor.
+pub fn base_unit(unit: &str) -> Option<(i32, i32, i32, i32, f64)> {
+    UNITS
+        .iter()
+        .find(|u| u.0 == unit)
+        .map(|&(_, kg, m, s, rad, factor)| (kg, m, s, rad, factor))
+}
+
 /// Whether the layer can define `unit` in `UnitDefinitions`.
 pub fn is_known_unit(unit: &str) -> bool {
     UNITS.iter().any(|u| u.0 == unit)

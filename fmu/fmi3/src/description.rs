@@ -1,14 +1,376 @@
-//! The FMI 3.0 `modelDescription.xml` of a model, from the same [`ModelInfo`] and variable
-//! table as its FMI 2.0 one, and the instantiation token that ties a binary to them.
+//! The FMI 3.0 `modelDescription.xml` of a model, written from the same [`ModelInfo`] and
+//! variable table as its FMI 2.0 one into the FMI 3.0 document type ([`fmi3_schema`]), and the
+//! instantiation token that ties a binary to that text.
+//!
+//! What FMI 3.0 declares differently: typed elements (`Float64`, `Int32`, `Boolean`,
+//! `String`, and `Enumeration` for an Integer with named [`fmi2::Choices`], with its
+//! `EnumerationType`); the independent variable `time`, at the first value reference after the
+//! table's; `ModelStructure` by value reference; the capability flags of the 3.0 interface
+//! elements.
 
-use fmi2::{ModelInfo, Variable};
+use crate::access::{time_vr, Access};
+use fmi2::description::{base_unit, lint, LOG_CATEGORIES};
+use fmi2::variables::{Causality, Start};
+use fmi2::{ModelInfo, Variable, Vr};
+use fmi3_schema as x;
 
-/// The instantiation token: a hash of everything the FMI 3.0 interface is made from (this
-/// layer's version, the model's info and its whole table, named choices included), so a
-/// binary paired with the description of another table is refused at instantiation.
+/// The description text with the given instantiation token.
+fn document(info: &ModelInfo, table: &[Variable], token: &str) -> x::ModelDescription {
+    let mut enumerations: Vec<&fmi2::Choices> = Vec::new();
+    for c in table.iter().filter_map(|v| v.choices) {
+        if !enumerations.iter().any(|e| e.name == c.name) {
+            enumerations.push(c);
+        }
+    }
+    let mut units: Vec<&str> = table.iter().filter_map(|v| v.unit).collect();
+    units.sort_unstable();
+    units.dedup();
+    let e = info.default_experiment;
+    x::ModelDescription {
+        fmi_version: "3.0".into(),
+        model_name: info.model_name.into(),
+        instantiation_token: token.into(),
+        description: Some(info.description.into()),
+        generation_tool: Some(format!("auv-cosim fmi3 {}", env!("CARGO_PKG_VERSION"))),
+        variable_naming_convention: Some("flat".into()),
+        model_exchange: info.model_exchange.then(|| x::ModelExchange {
+            model_identifier: info.model_identifier.into(),
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivatives: info.provides_directional_derivative,
+            ..Default::default()
+        }),
+        co_simulation: Some(x::CoSimulation {
+            model_identifier: info.model_identifier.into(),
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivatives: info.provides_directional_derivative,
+            can_handle_variable_communication_step_size: info
+                .can_handle_variable_communication_step_size,
+            ..Default::default()
+        }),
+        unit_definitions: (!units.is_empty()).then(|| x::UnitDefinitions {
+            units: units.iter().map(|&u| unit(u)).collect(),
+        }),
+        type_definitions: (!enumerations.is_empty()).then(|| x::TypeDefinitions {
+            types: enumerations
+                .iter()
+                .map(|c| {
+                    x::TypeDefinition::EnumerationType(x::EnumerationType {
+                        name: c.name.into(),
+                        items: c
+                            .items
+                            .iter()
+                            .map(|i| x::Item {
+                                name: i.name.into(),
+                                value: i.value as i64,
+                                description: (!i.description.is_empty())
+                                    .then(|| i.description.into()),
+                            })
+                            .collect(),
+                        ..Default::default()
+                    })
+                })
+                .collect(),
+        }),
+        log_categories: Some(x::LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|(name, description)| x::Category {
+                    name: (*name).into(),
+                    description: Some(description.replace("fmi2", "fmi3")),
+                })
+                .collect(),
+        }),
+        default_experiment: Some(x::DefaultExperiment {
+            start_time: Some(e.start_time),
+            stop_time: Some(e.stop_time),
+            step_size: Some(e.step_size),
+            tolerance: None,
+        }),
+        model_variables: x::ModelVariables {
+            variables: std::iter::once(time(table))
+                .chain(
+                    table
+                        .iter()
+                        .enumerate()
+                        .map(|(i, v)| variable(table, i as Vr, v)),
+                )
+                .collect(),
+        },
+        model_structure: structure(table),
+        ..Default::default()
+    }
+}
+
+/// `<Unit>` with the layer's `BaseUnit`.
+fn unit(name: &str) -> x::Unit {
+    x::Unit {
+        name: name.into(),
+        base_unit: base_unit(name).map(|(kg, m, s, rad, factor)| {
+            let nonzero = |e: i32| (e != 0).then_some(e);
+            x::BaseUnit {
+                kg: nonzero(kg),
+                m: nonzero(m),
+                s: nonzero(s),
+                rad: nonzero(rad),
+                factor: (factor != 1.0).then_some(factor),
+                ..Default::default()
+            }
+        }),
+        ..Default::default()
+    }
+}
+
+/// The independent variable.
+fn time(table: &[Variable]) -> x::Variable {
+    x::Variable::Float64(x::Float {
+        name: "time".into(),
+        value_reference: time_vr(table),
+        description: Some("Simulation time".into()),
+        causality: Some(x::Causality::Independent),
+        variability: Some(x::Variability::Continuous),
+        unit: Some("s".into()),
+        ..Default::default()
+    })
+}
+
+fn causality(c: Causality) -> x::Causality {
+    match c {
+        Causality::Parameter => x::Causality::Parameter,
+        Causality::CalculatedParameter => x::Causality::CalculatedParameter,
+        Causality::Input => x::Causality::Input,
+        Causality::Output => x::Causality::Output,
+        Causality::Local => x::Causality::Local,
+        Causality::Independent => x::Causality::Independent,
+    }
+}
+
+/// The value reference of the variable called `name`.
+fn vr_of(table: &[Variable], name: &str) -> Vr {
+    fmi2::variables::vr_by_name(table, name)
+        .unwrap_or_else(|| panic!("variable table refers to unknown variable {name:?}"))
+}
+
+/// One table variable as its FMI 3.0 element.
+fn variable(table: &[Variable], vr: Vr, v: &Variable) -> x::Variable {
+    /// The attributes every element has, then the element's own (`$rest`).
+    macro_rules! element {
+        ($variant:ident, $ty:ident { $($rest:tt)* }) => {
+            x::Variable::$variant(x::$ty {
+                name: v.name.into(),
+                value_reference: vr,
+                description: (!v.description.is_empty()).then(|| v.description.into()),
+                causality: Some(causality(v.causality)),
+                variability: Some(v.variability),
+                initial: v.initial,
+                $($rest)*
+                ..Default::default()
+            })
+        };
+    }
+    let int = |b: Option<f64>| b.map(|m| m as i32);
+    match (Access::of(v), v.start) {
+        (Access::Float64, start) => element!(
+            Float64,
+            Float {
+                unit: v.unit.map(Into::into),
+                min: v.min,
+                max: v.max,
+                start: match start {
+                    Start::Real(s) => vec![s],
+                    _ => vec![],
+                },
+                derivative: v.derivative_of.map(|of| vr_of(table, of)),
+            }
+        ),
+        (Access::Int64, start) => element!(
+            Enumeration,
+            Enumeration {
+                declared_type: v.choices.map(|c| c.name.into()),
+                start: match start {
+                    Start::Integer(s) => vec![s as i64],
+                    _ => vec![],
+                },
+            }
+        ),
+        (Access::Int32, start) => element!(
+            Int32,
+            Int {
+                min: int(v.min),
+                max: int(v.max),
+                start: match start {
+                    Start::Integer(s) => vec![s],
+                    _ => vec![],
+                },
+            }
+        ),
+        (Access::Boolean, start) => element!(
+            Boolean,
+            Boolean {
+                start: match start {
+                    Start::Boolean(s) => vec![s],
+                    _ => vec![],
+                },
+            }
+        ),
+        (_, start) => element!(
+            String,
+            StringVariable {
+                start: match start {
+                    Start::String(s) => vec![x::StartValue { value: s.into() }],
+                    _ => vec![],
+                },
+            }
+        ),
+    }
+}
+
+/// `<ModelStructure>`: the outputs with their dependencies, the state derivatives, and the
+/// initial unknowns (the calculated outputs, calculated parameters and derivatives), each by
+/// value reference.
+fn structure(table: &[Variable]) -> x::ModelStructure {
+    let unknown = |vr: usize, dependencies: Option<Vec<Vr>>| x::Unknown {
+        value_reference: vr as Vr,
+        dependencies,
+        ..Default::default()
+    };
+    let each = |keep: &dyn Fn(&Variable) -> bool| -> Vec<x::Unknown> {
+        table
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| keep(v))
+            .map(|(i, _)| unknown(i, None))
+            .collect()
+    };
+    x::ModelStructure {
+        outputs: table
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+            .map(|(i, v)| {
+                let deps = v
+                    .dependencies
+                    .map(|d| d.iter().map(|name| vr_of(table, name)).collect());
+                unknown(i, deps)
+            })
+            .collect(),
+        continuous_state_derivatives: each(&|v| v.derivative_of.is_some()),
+        initial_unknowns: each(&|v| {
+            v.initial == Some(fmi2::variables::Initial::Calculated)
+                && (matches!(
+                    v.causality,
+                    Causality::Output | Causality::CalculatedParameter
+                ) || v.derivative_of.is_some())
+        }),
+        ..Default::default()
+    }
+}
+
+/// The text of the document with `token`.
+fn render(info: &ModelInfo, table: &[Variable], token: &str) -> String {
+    document(info, table, token)
+        .write()
+        .expect("a description built from a variable table is writable")
+}
+
+/// The instantiation token: a hash of the description itself (as the FMI 2.0 GUID is of its
+/// text), so a binary paired with the description of another table is refused at
+/// instantiation.
 pub fn instantiation_token(info: &ModelInfo, table: &[Variable]) -> String {
-    fmi2::description::guid_of(&format!(
-        "fmi3 {} {info:?} {table:?}",
-        env!("CARGO_PKG_VERSION")
-    ))
+    fmi2::description::guid_of(&render(info, table, ""))
+}
+
+/// The complete FMI 3.0 `modelDescription.xml`.
+pub fn model_description(info: &ModelInfo, table: &[Variable]) -> String {
+    render(info, table, &instantiation_token(info, table))
+}
+
+/// A model crate's FMI 3.0 description check: the table passes the layer's strict checks,
+/// and the checked-in `modelDescription/fmi3/<modelIdentifier>.xml` (beside the crate's
+/// `fmu/<crate>` folder, `manifest_dir` its `CARGO_MANIFEST_DIR`) is the text it generates;
+/// `AUV_BLESS=1` rewrites it instead.
+pub fn is_checked_in<M: fmi2::Model>(manifest_dir: &str) -> Result<(), String> {
+    let path = std::path::Path::new(manifest_dir)
+        .join("../../modelDescription/fmi3")
+        .join(format!("{}.xml", M::INFO.model_identifier));
+    let mut problems = lint(M::VARIABLES);
+    if M::VARIABLES.iter().any(|v| v.name == "time") {
+        problems.push("a table variable is called time, FMI 3.0's independent variable".into());
+    }
+    let text = model_description(&M::INFO, M::VARIABLES);
+    if std::env::var_os("AUV_BLESS").is_some_and(|v| v == "1") {
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
+    } else {
+        match std::fs::read_to_string(&path) {
+            Ok(on_disk) if on_disk == text => {}
+            Ok(on_disk) => {
+                let line = on_disk
+                    .lines()
+                    .zip(text.lines())
+                    .position(|(a, b)| a != b)
+                    .map_or(0, |i| i + 1);
+                problems.push(format!(
+                    "{} differs from the variable table (first at line {line}); regenerate with AUV_BLESS=1 cargo test",
+                    path.display()
+                ));
+            }
+            Err(e) => problems.push(format!("{}: {e}", path.display())),
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(problems.join("\n"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::{Choice, Choices, Experiment};
+
+    const MODES: Choices = Choices {
+        name: "Mode",
+        items: &[Choice::new(1, "a", "first"), Choice::new(2, "b", "")],
+    };
+    const TABLE: &[Variable] = &[
+        Variable::input("u", 0.5).unit("m"),
+        Variable::parameter_integer("mode", 2)
+            .one_of(&[1, 2])
+            .choices(&MODES),
+        Variable::state("x").unit("m"),
+        Variable::output("y", &["u", "x"]),
+        Variable::derivative("der(x)", "x").unit("m/s"),
+    ];
+    const INFO: ModelInfo = ModelInfo::new("T", "t", Experiment::new(0.0, 1.0, 0.1));
+
+    #[test]
+    fn the_description_reads_back_with_time_enumerations_and_value_references() {
+        let text = model_description(&INFO, TABLE);
+        let doc = x::ModelDescription::read(&text).unwrap();
+        assert_eq!(doc.instantiation_token, instantiation_token(&INFO, TABLE));
+        assert!(doc.model_exchange.is_none());
+        let vars = &doc.model_variables.variables;
+        assert_eq!((vars[0].name(), vars[0].value_reference()), ("time", 5));
+        assert_eq!(vars[0].causality(), x::Causality::Independent);
+        assert_eq!(vars[2].variable_type(), x::VariableType::Enumeration);
+        assert_eq!(vars[2].declared_type(), Some("Mode"));
+        assert_eq!(
+            vars[5].derivative(),
+            Some(2),
+            "der(x) names x by value reference"
+        );
+        let outputs = &doc.model_structure.outputs;
+        assert_eq!(outputs[0].dependencies, Some(vec![]), "x: none");
+        assert_eq!(outputs[1].dependencies, Some(vec![0, 2]), "y: u and x");
+        assert_eq!(
+            doc.model_structure.continuous_state_derivatives[0].value_reference,
+            4
+        );
+        assert!(text.contains(r#"dependencies="""#), "{text}");
+    }
 }

@@ -34,3 +34,9 @@ fn maneuver_choices_are_the_bag() {
         .collect();
     assert_eq!(named, bag);
 }
+
+/// The checked-in modelDescription/fmi3 file is the FMI 3.0 text of the same table.
+#[test]
+fn checked_in_fmi3_model_description_matches_the_table() {
+    fmi3::description::is_checked_in::<auv_mfc::Mfc>(env!("CARGO_MANIFEST_DIR")).unwrap();
+}

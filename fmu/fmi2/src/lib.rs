@@ -35,7 +35,7 @@ pub use description::{model_description, Experiment, ModelInfo};
 pub use logger::Logger;
 pub use model::{Model, Step};
 pub use snapshot::{Reader, Writer};
-pub use variables::{vr, Domain, Rule, Store, Variable, Vr};
+pub use variables::{vr, Choice, Choices, Domain, Rule, Store, Variable, Vr};
 
 /// The tests in `tests/it` run in this crate's unit-test build (`autotests = false`), so the
 /// crate has one test binary although the unit tests read private state; in them, `fmi2::`

@@ -10,6 +10,7 @@ mod layout;
 mod linearize;
 mod lqg;
 mod mfc;
+mod output_interval;
 mod pid;
 mod plant;
 mod plots;

@@ -6,9 +6,11 @@
 #
 # Write the baseline on the commit before the change (a second worktree:
 # `git worktree add ../base main`, then `bash ../base/tests/csv_identical.sh write /tmp/base`),
-# check on the change. Each scenario runs with `auv-cosim run SCENARIO --no-rrd --csv`; a
-# scenario with a [sweep] table also runs its campaign (`auv-cosim sweep --samples 8`), whose
-# table is compared too. `check` fails on the first missing or different file and names it.
+# check on the change (docs/testing.md). Each scenario runs with `auv-cosim run SCENARIO
+# --no-rrd --csv`; a scenario with a [sweep] table also runs its campaign (`auv-cosim sweep
+# --samples 8`), whose table is compared too. `check` fails on the first missing or different
+# file and names it. Two trees that share a CARGO_TARGET_DIR share their builds: touch the
+# changed sources (or use a target directory per tree) so that each runs its own code.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

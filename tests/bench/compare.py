@@ -1,10 +1,14 @@
 #!/usr/bin/env python3
-"""Side-by-side timing of the 200 s dives (issue #15): our CLI, a lean fmpy loop over the same
+"""Side-by-side timing of the 200 s dives: our CLI, a lean fmpy loop over the same
 FMUs, and (given a checkout) PythonVehicleSimulator's REMUS 100 depth-and-heading loop.
 
 Run by hand, not in CI (it takes a minute and its numbers depend on the machine's load):
 
-    /root/.cache/auv-cosim/venv/bin/python tests/bench/compare.py [--runs 5] [--pvs PATH]
+    "$AUV_VENV"/bin/python tests/bench/compare.py [--runs 5] [--pvs PATH]
+
+(any Python with fmpy and numpy; `AUV_VENV` is the venv `tests/run.sh` sets up). The
+PythonVehicleSimulator checkout is `--pvs PATH`, else the environment variable `AUV_PVS`;
+without either, case (d) is left out.
 
 `--pvs-only` (with `--pvs PATH`) times case (d) alone, `--runs` times, without building anything.
 
@@ -29,7 +33,8 @@ It builds the release CLI (`cargo build --release -p auv-harness`) and packages 
     matplotlib (plotting) that the loop does not use: no PVS file is changed, and numpy is all
     it needs. Each run must end within 1 m of the 30 m depth and 1 deg of the 50 deg heading (it
     reaches 29.73 m and 49.999 deg), else the script fails: a wrong checkout or constructor
-    fails loudly instead of timing nothing. Measured for issue #15 on remus100.py 7e1db8e,
+    fails loudly instead of timing nothing. The figures in docs/performance.md were taken on
+remus100.py 7e1db8e,
     lib/mainLoop.py a3ad77b, lib/control.py 0ae4935, lib/guidance.py daae534 and lib/gnc.py
     445c588 of cybergalactic/PythonVehicleSimulator (a checkout rebuilt file by file, so no
     single commit; its PROVENANCE.md lists them).
@@ -345,7 +350,8 @@ def pvs_only(checkout: pathlib.Path, runs: int) -> None:
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=5, help="runs per case (median shown)")
-    ap.add_argument("--pvs", type=pathlib.Path, help="a PythonVehicleSimulator checkout")
+    ap.add_argument("--pvs", type=pathlib.Path, default=os.environ.get("AUV_PVS") or None,
+                    help="a PythonVehicleSimulator checkout (default: $AUV_PVS)")
     ap.add_argument("--no-build", action="store_true",
                     help="use the existing release binary (--bin) and target/fmu")
     ap.add_argument("--bin", type=pathlib.Path, help="the auv-cosim binary (with --no-build)")

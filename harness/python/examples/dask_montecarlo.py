@@ -51,7 +51,7 @@ def main():
     status = ", ".join(f"{n} {s}" for s, n in table["status"].value_counts().items())
     print(f"{len(table)} samples of {a.scenario} on {threads} Dask worker threads in {wall:.1f} s "
           f"wall (status: {status})")
-    # Outputs are named `stat(signal)` (README: Sweeps); varied columns are `instance.variable`.
+    # Outputs are named `stat(signal)` (docs/sweeps.md); varied columns are `instance.variable`.
     outputs = [c for c in table.columns if "(" in c]
     ok = table[table["status"] == "ok"]
     print(f"dispersion of the outputs over the {len(ok)} samples that ended ok:")

@@ -4,6 +4,7 @@
 
 mod cli;
 mod common;
+mod docs;
 mod fixtures;
 mod initialization;
 mod layout;

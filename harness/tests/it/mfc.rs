@@ -1,7 +1,7 @@
 //! The ModelFollowingAutopilot with the AuvPlant through the master: the shipped seed 000
 //! scenarios (dive with feedback, predictor only, speed study) and `design mfc`.
-//! The figures are printed (`cargo test -p auv-harness --test mfc -- --nocapture`) for the
-//! README's speed-study table.
+//! The figures are printed (`cargo test -p auv-harness --test it mfc:: -- --nocapture`) for
+//! the speed-study table of docs/design.md.
 
 use crate::common;
 use auv_harness::cli::run_with_sinks;

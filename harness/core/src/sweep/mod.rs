@@ -81,7 +81,7 @@ impl Campaign {
         let Some(raw) = &sc.sweep else {
             bail!(sc.error(
                 0..0,
-                "no [sweep] table: nothing to vary (see README: Sweeps)"
+                "no [sweep] table: nothing to vary (see docs/sweeps.md)"
             ));
         };
         let spec = spec::check(&sc, raw)?;

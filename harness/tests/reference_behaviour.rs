@@ -155,3 +155,98 @@ fn a_sweep_sample_whose_fmu_ends_the_simulation_is_terminated() {
     assert_eq!(summary, [("terminated", 2.0), ("ok", 5.0)]);
     assert_eq!(rows[0].values.last(), Some(&4.0), "final(c.count)");
 }
+
+#[test]
+fn a_bouncing_ball_bounces_inside_the_steps_and_comes_to_rest() {
+    let (stats, h, rows) = run(
+        "bouncing.toml",
+        "stop_time = 3.0\nstep = 0.01\n[instances.b]\nfmu = \"{bouncing}\"\n",
+    );
+    assert!(stats.terminated.is_none());
+    let (x, v) = (column(&h, &rows, "b.h"), column(&h, &rows, "b.v"));
+    let bounces = column(&h, &rows, "b.bounces");
+    // The first impact, from 1 m at rest: t = sqrt(2/g) = 0.4515 s, inside the step from 0.45.
+    let first = bounces.iter().position(|&b| b == 1.0).unwrap();
+    assert_eq!(column(&h, &rows, "time")[first], 0.46);
+    let tau = (2.0f64 / 9.81).sqrt();
+    let up = 0.7 * 9.81 * tau;
+    let dt = 0.46 - tau;
+    assert!(
+        (x[first] - (up * dt - 0.5 * 9.81 * dt * dt)).abs() < 1e-12,
+        "{}",
+        x[first]
+    );
+    assert!((v[first] - (up - 9.81 * dt)).abs() < 1e-12, "{}", v[first]);
+    assert!(x.iter().all(|&x| x >= 0.0), "never below the floor");
+    assert_eq!(*bounces.last().unwrap(), 11.0);
+    assert_eq!(
+        (*x.last().unwrap(), *v.last().unwrap()),
+        (0.0, 0.0),
+        "at rest"
+    );
+}
+
+#[test]
+fn every_variable_type_moves_through_its_own_functions() {
+    let (_, h, rows) = run(
+        "types.toml",
+        "stop_time = 0.3\nstep = 0.1\n\
+         [instances.t]\nfmu = \"{types}\"\nrecord = [\"@outputs\", \"@inputs\", \"@parameters\"]\n\
+         [instances.t.parameters]\nreal_param = -0.25\nint_param = 7\nbool_param = false\n\
+         level_param = 1\ntext_param = \"αβγ\"\ntext_in = \"xy\"\n\
+         [[events]]\ntime = 0.1\nset = \"t.real_in\"\nvalue = 2.0\n\
+         [[events]]\ntime = 0.1\nset = \"t.int_in\"\nvalue = -3\n\
+         [[events]]\ntime = 0.2\nset = \"t.bool_in\"\nvalue = true\n\
+         [[events]]\ntime = 0.2\nset = \"t.level_in\"\nvalue = 3\n\
+         [[events]]\ntime = 0.2\nset = \"t.real_param\"\nvalue = 1.0\n",
+    );
+    let col = |n: &str| column(&h, &rows, &format!("t.{n}"));
+    assert_eq!(col("real_out"), [-0.25, 1.75, 3.0, 3.0]);
+    assert_eq!(col("int_out"), [0.0, -21.0, -21.0, -21.0]);
+    assert_eq!(col("bool_out"), [0.0, 0.0, 1.0, 1.0]);
+    assert_eq!(col("level_out"), [1.0, 1.0, 3.0, 3.0]);
+    // "αβγ" is 6 bytes of UTF-8, then "xy".
+    assert_eq!(col("text_length"), [8.0; 4]);
+}
+
+#[test]
+fn a_model_reads_its_resources_through_the_resource_location() {
+    let (_, h, rows) = run(
+        "resource.toml",
+        "stop_time = 2.0\nstep = 0.05\n[instances.r]\nfmu = \"{resource}\"\n",
+    );
+    let (t, y) = (column(&h, &rows, "time"), column(&h, &rows, "r.y"));
+    assert_eq!(column(&h, &rows, "r.rows"), vec![4.0; t.len()]);
+    let table = [(0.0, 1.5), (0.35, -2.25), (1.0, 4.0), (1.5, 0.125)];
+    for (t, y) in t.iter().zip(&y) {
+        let want = table.iter().rev().find(|r| r.0 <= t + 1e-12).unwrap().1;
+        assert_eq!(*y, want, "t = {t}");
+    }
+}
+
+#[test]
+fn initialization_moves_values_along_a_feedthrough_chain_declared_backwards() {
+    // c <- b <- a, declared in the opposite order: at t0 every output already holds the chain's
+    // value, which needs the exchange in Initialization Mode in dependency order.
+    let (_, h, rows) = run(
+        "chain.toml",
+        "stop_time = 0.2\nstep = 0.1\n\
+         connections = [\"b.y -> c.u\", \"a.y -> b.u\"]\n\
+         [instances.c]\nfmu = \"{chain}\"\n[instances.c.parameters]\nk = 0.5\n\
+         [instances.b]\nfmu = \"{chain}\"\n[instances.b.parameters]\nk = 1.5\nb = -1.0\n\
+         [instances.a]\nfmu = \"{chain}\"\n[instances.a.parameters]\nu = 2.0\n\
+         [[events]]\ntime = 0.1\nset = \"a.u\"\nvalue = -1.0\n",
+    );
+    let chain = |u: f64| {
+        let a = 2.0 * u + 0.5;
+        let b = 3.0 * a - 1.0;
+        (a, b, 1.0 * b + 0.5)
+    };
+    for (row, u) in [(0, 2.0), (1, -1.0), (2, -1.0)] {
+        let (a, b, c) = chain(u);
+        assert_eq!(column(&h, &rows, "a.y")[row], a);
+        assert_eq!(column(&h, &rows, "b.y")[row], b);
+        assert_eq!(column(&h, &rows, "c.y")[row], c, "row {row}");
+        assert_eq!(column(&h, &rows, "c.z")[row], c - b);
+    }
+}

@@ -1,10 +1,12 @@
-"""Shared paths for the Python tests: the packaged FMUs and the cargo binaries.
+"""Shared paths for the Python tests: the packaged FMUs, the cargo binaries and the C fixture
+FMUs (tests/fixtures).
 
 `tests/run.sh` packages the FMUs (`auv-cosim package`) before pytest runs.
 """
 import os
 import pathlib
 import subprocess
+import zipfile
 
 import pytest
 
@@ -37,3 +39,40 @@ def cargo_run(*args: str) -> str:
     if out.returncode != 0:
         pytest.fail(f"cargo {' '.join(args)} failed:\n{out.stderr[-4000:]}")
     return out.stdout
+
+
+FIXTURES = ROOT / "tests" / "fixtures"
+
+
+def build_fixture(name: str, build_dir: pathlib.Path) -> pathlib.Path:
+    """The C fixture `tests/fixtures/<name>` compiled with the flags harness/tests/common uses
+    and zipped with its modelDescription.xml and resources/ into `build_dir/<name>.fmu`."""
+    src = FIXTURES / name
+    so = build_dir / f"{name}.so"
+    cc = subprocess.run(
+        ["cc", "-shared", "-fPIC", "-O1", "-Wall", "-fvisibility=hidden", "-o", str(so),
+         str(src / f"{name}.c"), "-lm", "-ldl"],
+        capture_output=True, text=True)
+    if cc.returncode != 0 or cc.stderr:
+        pytest.fail(f"cc failed or warned for {name}: {cc.stderr}")
+    archive = build_dir / f"{name}.fmu"
+    with zipfile.ZipFile(archive, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(src / "modelDescription.xml", "modelDescription.xml")
+        z.write(so, f"binaries/linux64/{name}.so")
+        for f in sorted((src / "resources").glob("*")):
+            z.write(f, f"resources/{f.name}")
+    return archive
+
+
+@pytest.fixture(scope="session")
+def fixture_fmu(tmp_path_factory):
+    """`fixture_fmu(name)`: the path of fixture `name`'s archive, built once per session."""
+    build_dir = tmp_path_factory.mktemp("fixtures")
+    built = {}
+
+    def get(name: str) -> pathlib.Path:
+        if name not in built:
+            built[name] = build_fixture(name, build_dir)
+        return built[name]
+
+    return get

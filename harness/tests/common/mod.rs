@@ -22,20 +22,9 @@ pub fn scratch() -> PathBuf {
     d
 }
 
-/// Compile `tests/fixtures/<name>/<name>.c` with `cc -shared -fPIC` and zip it with its
-/// modelDescription.xml and its `resources/` (if it has one) into `<scratch>/<name>.fmu`
-/// (once per test binary).
-pub fn fixture_fmu(name: &str) -> PathBuf {
-    static BUILT: OnceLock<std::sync::Mutex<BTreeMap<String, PathBuf>>> = OnceLock::new();
-    let map = BUILT.get_or_init(Default::default);
-    let mut map = map.lock().unwrap();
-    if let Some(p) = map.get(name) {
-        return p.clone();
-    }
-    let dir = scratch().join(format!("build-{name}"));
-    std::fs::create_dir_all(&dir).unwrap();
-    let src = fixtures_dir().join(name).join(format!("{name}.c"));
-    let so = dir.join(format!("{name}.so"));
+/// Compile the C file `src` into the shared library `so` (`cc -shared -fPIC`, the fixtures'
+/// flags).
+fn compile(src: &Path, so: &Path) {
     let out = Command::new("cc")
         .args([
             "-shared",
@@ -45,40 +34,112 @@ pub fn fixture_fmu(name: &str) -> PathBuf {
             "-fvisibility=hidden",
             "-o",
         ])
-        .arg(&so)
-        .arg(&src)
-        .arg("-lm")
+        .arg(so)
+        .arg(src)
+        .args(["-lm", "-ldl"])
         .output()
         .expect("cc is needed to build the fixture FMUs");
     assert!(
-        out.status.success(),
-        "cc failed for {}: {}",
+        out.status.success() && out.stderr.is_empty(),
+        "cc failed or warned for {}: {}",
         src.display(),
         String::from_utf8_lossy(&out.stderr)
     );
-    let fmu = scratch().join(format!("{name}.fmu"));
-    let f = std::fs::File::create(&fmu).unwrap();
-    let mut z = zip::ZipWriter::new(f);
+}
+
+/// Built once per test binary: `key` → what `build` made of it.
+fn once(key: &str, build: impl FnOnce() -> PathBuf) -> PathBuf {
+    static BUILT: OnceLock<std::sync::Mutex<BTreeMap<String, PathBuf>>> = OnceLock::new();
+    let map = BUILT.get_or_init(Default::default);
+    let mut map = map.lock().unwrap();
+    if let Some(p) = map.get(key) {
+        return p.clone();
+    }
+    let p = build();
+    map.insert(key.to_string(), p.clone());
+    p
+}
+
+/// Compile `tests/fixtures/<name>/<name>.c` and zip it with its modelDescription.xml and its
+/// `resources/` (if it has one) into `<scratch>/<name>.fmu` (once per test binary).
+pub fn fixture_fmu(name: &str) -> PathBuf {
+    once(name, || {
+        let dir = scratch().join(format!("build-{name}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let so = dir.join(format!("{name}.so"));
+        compile(&fixtures_dir().join(name).join(format!("{name}.c")), &so);
+        let mut entries = vec![
+            (
+                "modelDescription.xml".to_string(),
+                std::fs::read(fixtures_dir().join(name).join("modelDescription.xml")).unwrap(),
+            ),
+            (
+                format!("binaries/linux64/{name}.so"),
+                std::fs::read(&so).unwrap(),
+            ),
+        ];
+        let resources = fixtures_dir().join(name).join("resources");
+        if resources.is_dir() {
+            for entry in std::fs::read_dir(&resources).unwrap() {
+                let path = entry.unwrap().path();
+                let file = path.file_name().unwrap().to_string_lossy().into_owned();
+                entries.push((format!("resources/{file}"), std::fs::read(&path).unwrap()));
+            }
+        }
+        let fmu = scratch().join(format!("{name}.fmu"));
+        write_zip(&fmu, &entries);
+        fmu
+    })
+}
+
+/// `archive` with the logging shim (tests/fixtures/shim) in place of its binary, which moves
+/// to `<id>.wrapped.so` beside it: `<scratch>/shimmed/<file name>` (once per test binary).
+/// The shim logs a line starting "FMI 2.0 state table: " for every call the table forbids.
+pub fn shimmed(archive: &Path) -> PathBuf {
+    let shim = once("shim", || {
+        let so = scratch().join("shim.so");
+        compile(&fixtures_dir().join("shim").join("shim.c"), &so);
+        so
+    });
+    once(&archive.display().to_string(), || {
+        use std::io::Read;
+        let mut z = zip::ZipArchive::new(std::fs::File::open(archive).unwrap()).unwrap();
+        let mut entries = Vec::new();
+        for i in 0..z.len() {
+            let mut f = z.by_index(i).unwrap();
+            if f.is_dir() {
+                continue;
+            }
+            let mut bytes = Vec::new();
+            f.read_to_end(&mut bytes).unwrap();
+            let name = f.name().to_string();
+            match name.strip_prefix("binaries/linux64/") {
+                Some(lib) if lib.ends_with(".so") => {
+                    let wrapped = name.replace(".so", ".wrapped.so");
+                    entries.push((name, std::fs::read(&shim).unwrap()));
+                    entries.push((wrapped, bytes));
+                }
+                _ => entries.push((name, bytes)),
+            }
+        }
+        let dir = scratch().join("shimmed");
+        std::fs::create_dir_all(&dir).unwrap();
+        let out = dir.join(archive.file_name().unwrap());
+        write_zip(&out, &entries);
+        out
+    })
+}
+
+/// A zip archive at `path` holding these (name, bytes) entries, deflated.
+fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) {
+    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
     let opt = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
-    z.start_file("modelDescription.xml", opt).unwrap();
-    z.write_all(&std::fs::read(fixtures_dir().join(name).join("modelDescription.xml")).unwrap())
-        .unwrap();
-    z.start_file(format!("binaries/linux64/{name}.so"), opt)
-        .unwrap();
-    z.write_all(&std::fs::read(&so).unwrap()).unwrap();
-    let resources = fixtures_dir().join(name).join("resources");
-    if resources.is_dir() {
-        for entry in std::fs::read_dir(&resources).unwrap() {
-            let path = entry.unwrap().path();
-            let file = path.file_name().unwrap().to_string_lossy().into_owned();
-            z.start_file(format!("resources/{file}"), opt).unwrap();
-            z.write_all(&std::fs::read(&path).unwrap()).unwrap();
-        }
+    for (name, bytes) in entries {
+        z.start_file(name.as_str(), opt).unwrap();
+        z.write_all(bytes).unwrap();
     }
     z.finish().unwrap();
-    map.insert(name.to_string(), fmu.clone());
-    fmu
 }
 
 /// Write a scenario text to `<scratch>/<file>` with `{lag}` / `{gain}` replaced by fixture paths.

@@ -97,6 +97,10 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Build the workspace's FMU crates and write target/fmu/<Id>.fmu.
     Package,
+    /// Write the compatibility information into DIR (new or empty): per FMU a folder with the
+    /// archive, its reference result over the default experiment, its inputs, the options and
+    /// a ReadMe.txt.
+    Compat { dir: PathBuf },
     /// Print A and B of an FMU that provides directional derivatives, at its initial state.
     Linearize {
         fmu: PathBuf,
@@ -262,6 +266,30 @@ fn dispatch(cmd: Command) -> Result<()> {
             }
             for a in package::package(&crates)? {
                 println!("{}", a.display());
+            }
+            Ok(())
+        }
+        Command::Compat { dir } => {
+            let crates = package::fmu_crates()?;
+            let stale: Vec<_> = crates.iter().filter(|c| c.is_stale()).cloned().collect();
+            package::package(&stale)?;
+            let mut archives = Vec::new();
+            for kind in crate::compat::ARCHIVES {
+                for c in &crates {
+                    let p = package::fmu_dir()
+                        .join(kind.dir)
+                        .join(format!("{}.fmu", c.model_identifier));
+                    if p.is_file() {
+                        archives.push((kind, p));
+                    }
+                }
+            }
+            let page = package::workspace_root()
+                .join("docs")
+                .join("compatibility.md");
+            let page = std::fs::read_to_string(page).unwrap_or_default();
+            for folder in crate::compat::write_package(&dir, &archives, &page)? {
+                println!("{}", folder.display());
             }
             Ok(())
         }

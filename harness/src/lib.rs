@@ -13,6 +13,7 @@
 mod blocks;
 #[cfg(feature = "rerun")]
 pub mod cli;
+pub mod compat;
 pub mod csv;
 pub mod design;
 pub mod docs;

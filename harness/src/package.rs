@@ -363,6 +363,9 @@ pub fn write_archive(c: &FmuCrate) -> Result<PathBuf> {
         z.write_all(html.as_bytes())?;
         z.finish()?;
     }
+    // The reference result of the default experiment, run from the archive just written.
+    crate::compat::embed_reference(&tmp)
+        .with_context(|| format!("the reference result of {}", c.model_identifier))?;
     std::fs::rename(&tmp, &archive)?;
     Ok(archive)
 }

@@ -1,14 +1,17 @@
 //! The `auv-cosim` command line (clap).
 //!
-//! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--stop T] [--max-steps N]`: a
-//!   scenario; the project's FMUs are built and packaged first when missing or stale. Writes
-//!   `<scenario name>.rrd` in the current directory unless `--rrd`/`--no-rrd` say otherwise.
-//! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE] [--max-steps N]`: one FMU
+//! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--output-interval T] [--stop T]
+//!   [--max-steps N]`: a scenario; the project's FMUs are built and packaged first when
+//!   missing or stale. Writes `<scenario name>.rrd` in the current directory unless
+//!   `--rrd`/`--no-rrd` say otherwise; both files get a row every output interval.
+//! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE] [--output-interval T]
+//!   [--max-steps N]`: one FMU
 //!   alone, like `fmpy.simulate_fmu(FMU, output_interval=H)` (default experiment, inputs at
 //!   start values, outputs recorded at t0 after initialization and after every step).
 //! - `inspect FMU`: variables, units, capabilities.
 //! - `package`: build every FMU crate and write `target/fmu/<Id>.fmu`.
-//! - `sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE] [--rrd FILE]`: the
+//! - `sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE] [--rrd FILE
+//!   [--output-interval T]]`: the
 //!   scenario's `[sweep]` campaign ([`sweep`]).
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
@@ -20,8 +23,9 @@
 //! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
 //! SIGINT / SIGTERM.
 
+mod design;
+mod export;
 mod interrupt;
-mod outputs;
 mod progress;
 mod sweep;
 mod times;
@@ -32,11 +36,11 @@ pub use crate::timefmt::format_time;
 use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
+use crate::outputs::{self, Named};
 use crate::scenario::{FmuRef, Scenario};
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
-use outputs::Named;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -63,9 +67,13 @@ enum Command {
         /// Do not write a Rerun recording.
         #[arg(long, conflicts_with = "rrd")]
         no_rrd: bool,
-        /// CSV file to write (one row per base step).
+        /// CSV file to write (one row per base step, or per output interval).
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// One row every T seconds in the CSV and the recording (a multiple of the scenario's
+        /// step; overrides its output_interval). Metrics use every base step.
+        #[arg(long, value_name = "T", allow_negative_numbers = true, value_parser = times::parse_time)]
+        output_interval: Option<f64>,
         /// Override the scenario's stop time [s] (finite).
         #[arg(long, allow_negative_numbers = true, value_parser = times::parse_time)]
         stop: Option<f64>,
@@ -86,6 +94,9 @@ enum Command {
         /// CSV file to write: the outputs at t0 and after every step.
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// One row every T seconds in the CSV and the recording (a multiple of the step).
+        #[arg(long, value_name = "T", allow_negative_numbers = true, value_parser = times::parse_time)]
+        output_interval: Option<f64>,
         /// Rerun recording to write (none by default).
         #[arg(long)]
         rrd: Option<PathBuf>,
@@ -117,11 +128,11 @@ enum Command {
     /// Run a campaign: a scenario's [sweep] table on every core, one CSV row per sample.
     Sweep(sweep::SweepArgs),
     /// Write a scenario as an SSP 1.0 archive and/or an OSP-IS folder (libcosim).
-    Export(crate::ssp::ExportArgs),
+    Export(export::ExportArgs),
     /// Compute autopilot gains and print them as scenario TOML.
     Design {
         #[command(subcommand)]
-        what: crate::design::DesignCommand,
+        what: design::DesignCommand,
     },
 }
 
@@ -187,6 +198,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             rrd,
             no_rrd,
             csv,
+            output_interval,
             stop,
             max_steps,
         } => {
@@ -200,6 +212,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
+                output_interval,
             };
             let mut master =
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
@@ -218,6 +231,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             stop,
             step,
             csv,
+            output_interval,
             rrd,
             max_steps,
         } => {
@@ -229,6 +243,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
+                output_interval,
             };
             let mut master = Master::single_with(&fmu, step, &options)?;
             interrupt::install()?;
@@ -256,8 +271,8 @@ fn dispatch(cmd: Command) -> Result<()> {
             }
             Ok(())
         }
-        Command::Design { what } => crate::design::run(what),
-        Command::Export(a) => crate::ssp::export(a),
+        Command::Design { what } => design::run(what),
+        Command::Export(a) => export::export(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Package => {
             let crates = package::fmu_crates()?;

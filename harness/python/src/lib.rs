@@ -16,16 +16,16 @@
 //! there. Ctrl-C stops either call: [`run`] at its next signal check, [`sweep`] once each of
 //! its threads has finished the dive it is on.
 
-use auv_harness::csv::CsvWriter;
-use auv_harness::errors::error_text;
-use auv_harness::importer::FmiError;
-use auv_harness::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
-use auv_harness::metrics::MetricsCollector;
-use auv_harness::package;
-use auv_harness::plots::Plot;
-use auv_harness::scenario::{MetricSpec, Value};
-use auv_harness::sweep::spec::FIXED_COLUMNS;
-use auv_harness::sweep::Campaign;
+use auv_cosim_core::csv::CsvWriter;
+use auv_cosim_core::errors::error_text;
+use auv_cosim_core::importer::FmiError;
+use auv_cosim_core::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
+use auv_cosim_core::metrics::MetricsCollector;
+use auv_cosim_core::package;
+use auv_cosim_core::plots::Plot;
+use auv_cosim_core::scenario::{MetricSpec, Value};
+use auv_cosim_core::sweep::spec::FIXED_COLUMNS;
+use auv_cosim_core::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -61,6 +61,7 @@ struct Request {
     scenario: PathBuf,
     start_values: Vec<(String, Value)>,
     stop_time: Option<f64>,
+    output_interval: Option<f64>,
     csv: Option<PathBuf>,
     rrd: Option<PathBuf>,
 }
@@ -81,7 +82,7 @@ struct Outcome {
 struct Figures {
     signal: String,
     step_time: f64,
-    step: Option<auv_harness::metrics::StepMetrics>,
+    step: Option<auv_cosim_core::metrics::StepMetrics>,
 }
 
 /// Why a run could not start.
@@ -117,7 +118,7 @@ impl From<Refused> for PyErr {
     }
 }
 
-/// Every row kept for the `Result`, time first.
+/// Every output row kept for the `Result`, time first.
 #[derive(Default)]
 struct Collect {
     rows: Vec<f64>,
@@ -143,6 +144,10 @@ struct Signals {
 }
 
 impl Sink for Signals {
+    fn every_base_step(&self) -> bool {
+        true
+    }
+
     fn row(&mut self, row: &Row) -> anyhow::Result<()> {
         if !row.n.is_multiple_of(SIGNAL_CHECK_ROWS) {
             return Ok(());
@@ -171,7 +176,8 @@ fn refused(e: anyhow::Error) -> Refused {
 
 /// Load, build and run `req` as `auv-cosim run` does; no Python object is touched here.
 fn simulate(req: Request) -> Result<Outcome, Refused> {
-    let (mut sc, _extracted) = auv_harness::ssp::load_scenario(&req.scenario).map_err(refused)?;
+    let (mut sc, _extracted) =
+        auv_cosim_core::ssp::load_scenario(&req.scenario).map_err(refused)?;
     for (name, value) in req.start_values {
         sc.set_start_value(&name, value)
             .map_err(|e| Refused::Scenario(e.to_string()))?;
@@ -179,12 +185,13 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     let options = RunOptions {
         stop: req.stop_time,
         max_steps: DEFAULT_MAX_STEPS,
+        output_interval: req.output_interval,
     };
     let mut master =
         Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options).map_err(refused)?;
     let layout = master.layout().clone();
     // Checked for every run, as the CLI does, whether or not a recording is written.
-    let plots = auv_harness::plots::resolve(&sc, master.layout())
+    let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
         .map_err(|e| Refused::Scenario(e.to_string()))?;
     let mut recorder = recorder(&layout, &plots, req.rrd.as_deref())?;
     let mut csv = match &req.csv {
@@ -316,17 +323,18 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
     Ok(list)
 }
 
-/// `_native.run(scenario, start_values, stop_time, rrd, csv)` ->
+/// `_native.run(scenario, start_values, stop_time, output_interval, rrd, csv)` ->
 /// `(columns, values[columns, rows], metrics, failure, terminated)`: `failure` is the CLI's text
 /// of the error that ended the run after its master was built (the rows are those before it),
 /// `terminated` `(instance, time, message)` when an FMU ended the simulation itself.
 #[pyfunction]
-#[pyo3(signature = (scenario, start_values=None, stop_time=None, rrd=None, csv=None))]
+#[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None))]
 fn run<'py>(
     py: Python<'py>,
     scenario: PathBuf,
     start_values: Option<&Bound<'py, PyDict>>,
     stop_time: Option<f64>,
+    output_interval: Option<f64>,
     rrd: Option<PathBuf>,
     csv: Option<PathBuf>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
@@ -340,6 +348,7 @@ fn run<'py>(
         scenario,
         start_values: values,
         stop_time,
+        output_interval,
         csv,
         rrd,
     };

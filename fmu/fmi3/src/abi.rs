@@ -287,9 +287,10 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
-/// fmi3DoStep: `terminateSimulation` is true after a step the model could not complete
-/// (fmi3Discard), whose end `lastSuccessfulTime` gives; there are no events and no early
-/// returns.
+/// fmi3DoStep: a step the model could not complete is fmi3Discard, its end in
+/// `lastSuccessfulTime`; `terminateSimulation` says whether the model asked to end the
+/// simulation (the flag behind fmi2Terminated; a discarded step is a failure, not such a
+/// request). There are no events and no early returns.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Model>(
     c: Instance3,

@@ -403,7 +403,13 @@ pub fn manifest(reference: &Reference) -> Result<String> {
 /// inputs that drove it as `<Model>_in.csv`, and the manifest.
 pub fn embed_reference(archive: &Path) -> Result<Reference> {
     let reference = reference(archive)?;
-    let manifest = manifest(&reference)?;
+    embed(archive, &reference)?;
+    Ok(reference)
+}
+
+/// Add `reference` to the archive at `archive`, as [`embed_reference`] does.
+pub fn embed(archive: &Path, reference: &Reference) -> Result<()> {
+    let manifest = manifest(reference)?;
     let file = std::fs::OpenOptions::new()
         .read(true)
         .write(true)
@@ -424,7 +430,7 @@ pub fn embed_reference(archive: &Path) -> Result<Reference> {
         z.write_all(text.as_bytes())?;
     }
     z.finish()?;
-    Ok(reference)
+    Ok(())
 }
 
 /// The importers that reproduced `folder`'s reference, as `docs/compatibility.md` (the page the

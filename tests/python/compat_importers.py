@@ -32,9 +32,13 @@ result under `extra/org.fmi-standard.fmi-ls-ref/` (`<Model>_out.csv`, `<Model>_i
 manifest `fmi-ls-manifest.xml` of the layered standard FMI-LS-REF).
 
 The table below is written by `tests/python/compat_importers.py` from a run of every reference
-in each importer, compared row by row with `_ref.csv` (|x - ref| <= 1e-6 max(|ref|, 1e-3 peak
-of the column)); `tests/python/test_compatibility.py` runs it in CI and fails when this page
-differs from what the run writes (`AUV_BLESS=1` rewrites it).
+in each importer (fmpy's `simulate_fmu` with the `_in.csv` and `_ref.opt`; libcosim and Ecos
+stepped at `StepSize`, the inputs set after the row at their time), compared row by row with
+`_ref.csv`: |x - ref| <= 1e-6 max(|ref|, 1e-3 peak of the column). libcosim's observer has
+values once it has stepped, so its rows are compared from t0 + StepSize on.
+`tests/python/test_compatibility.py` runs it in CI and fails when this page differs from what
+the run writes (`AUV_BLESS=1` rewrites it). The FMI 3.0 archives (`target/fmu/fmi3`) carry the
+same reference as their 2.0 builds; their folders are not in the package yet.
 
 | FMU | importer | version | result |
 |---|---|---|---|

@@ -24,6 +24,8 @@ pub struct Description {
     pub guid: String,
     pub step_size: f64,
     pub provides_directional_derivative: bool,
+    /// The FMU declares `<ModelExchange>` too.
+    pub model_exchange: bool,
     pub variables: Vec<Var>,
 }
 
@@ -96,6 +98,7 @@ impl Description {
                 .parse()
                 .map_err(|_| "stepSize is not a number")?,
             provides_directional_derivative: need(cs, "providesDirectionalDerivative")? == "true",
+            model_exchange: first_tag(xml, "ModelExchange").is_some(),
             variables,
         })
     }

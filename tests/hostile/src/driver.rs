@@ -17,6 +17,15 @@ unsafe extern "C" fn logger(
     category: *const c_char,
     message: *const c_char,
 ) {
+    // SAFETY: the FMU passes NUL-terminated strings (or null).
+    unsafe { log_line(status, category, message) }
+}
+
+/// Keep one log line of an FMU (FMI 2.0 or 3.0 logger).
+///
+/// # Safety
+/// `category` and `message` are null or NUL-terminated strings.
+pub unsafe fn log_line(status: Status, category: *const c_char, message: *const c_char) {
     let text = |p: *const c_char| {
         if p.is_null() {
             "(null)".to_string()

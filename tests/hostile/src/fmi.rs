@@ -163,6 +163,34 @@ fn no_fmus(dir: &Path, why: &str) -> String {
     )
 }
 
+/// Load the shared object `bytes` (the binary of FMU `id`, from its FMI `version`'s archive):
+/// written to a file of this process, opened, removed again (the mapping outlives the file,
+/// so no run leaves binaries in /tmp). The same binary loads once per version: each copy
+/// is its own file, so `dlopen` maps it anew.
+pub fn dlopen_bytes(id: &str, version: &str, bytes: &[u8]) -> Result<*mut c_void, String> {
+    let dir = std::env::temp_dir().join(format!("auv-hostile-{}-{version}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let lib = dir.join(format!("{id}.so"));
+    std::fs::write(&lib, bytes).map_err(|e| e.to_string())?;
+    let c_lib = CString::new(lib.to_string_lossy().as_bytes()).map_err(|e| e.to_string())?;
+    // SAFETY: a path to a shared object we just wrote.
+    let handle = unsafe { libc::dlopen(c_lib.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    let _ = std::fs::remove_file(&lib);
+    let _ = std::fs::remove_dir(&dir);
+    if handle.is_null() {
+        // SAFETY: dlerror returns a message or null.
+        let why = unsafe { libc::dlerror() };
+        return Err(if why.is_null() {
+            "dlopen failed".to_string()
+        } else {
+            unsafe { CStr::from_ptr(why) }
+                .to_string_lossy()
+                .into_owned()
+        });
+    }
+    Ok(handle)
+}
+
 /// Unzip the description and the linux64 binary of `path`, dlopen it.
 pub fn load(path: &Path) -> Result<Fmu, String> {
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
@@ -180,28 +208,8 @@ pub fn load(path: &Path) -> Result<Fmu, String> {
         .map_err(|e| err(&format!("{so}: {e}")))?
         .read_to_end(&mut bytes)
         .map_err(|e| err(&e))?;
-    let dir = std::env::temp_dir().join(format!("auv-hostile-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).map_err(|e| err(&e))?;
-    let lib = dir.join(format!("{}.so", description.model_identifier));
-    std::fs::write(&lib, &bytes).map_err(|e| err(&e))?;
-    let c_lib = CString::new(lib.to_string_lossy().as_bytes()).map_err(|e| err(&e))?;
-    // SAFETY: a path to a shared object we just wrote.
-    let handle = unsafe { libc::dlopen(c_lib.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-    if handle.is_null() {
-        // SAFETY: dlerror returns a message or null.
-        let why = unsafe { libc::dlerror() };
-        let why = if why.is_null() {
-            "dlopen failed".to_string()
-        } else {
-            unsafe { CStr::from_ptr(why) }
-                .to_string_lossy()
-                .into_owned()
-        };
-        return Err(err(&why));
-    }
-    // The mapping outlives the file: remove the copy now so no run leaves binaries in /tmp.
-    let _ = std::fs::remove_file(&lib);
-    let _ = std::fs::remove_dir(&dir);
+    let handle =
+        dlopen_bytes(&description.model_identifier, "fmi2", &bytes).map_err(|e| err(&e))?;
     // SAFETY: a live handle of an FMI binary.
     let api = unsafe { Api::resolve(handle) }.map_err(|e| err(&e))?;
     Ok(Fmu {

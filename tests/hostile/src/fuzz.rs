@@ -43,7 +43,7 @@ impl Rng {
     }
 }
 
-const NASTY_REALS: [f64; 16] = [
+pub const NASTY_REALS: [f64; 16] = [
     0.0,
     -0.0,
     1.0,
@@ -492,7 +492,8 @@ fn instantiate_badly(fmu: &Fmu, rng: &mut Rng, findings: &mut Findings) {
     // SAFETY: every pointer is null or valid for the call.
     let c = unsafe { (fmu.api.instantiate)(name_p, ty, guid_p, std::ptr::null(), cb_p, 0, 1) };
     if !c.is_null() {
-        if guid_p != guid.as_ptr() || ty != 1 {
+        let accepted = ty == 1 || (ty == 0 && fmu.description.model_exchange);
+        if guid_p != guid.as_ptr() || !accepted {
             findings.wrong("fmi2Instantiate accepted a wrong GUID or fmuType");
         }
         // SAFETY: an instance we got.

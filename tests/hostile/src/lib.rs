@@ -1,12 +1,12 @@
-//! A hostile FMI 2.0 importer for the project's packaged FMUs.
+//! A hostile FMI 2.0 and FMI 3.0 importer for the project's packaged FMUs.
 //!
-//! It loads each `target/fmu/<Id>.fmu` as any importer would (unzip, dlopen,
-//! the 34 C symbols) and calls the entry points directly, so what it checks
-//! is the binary a user gets, not the Rust API behind it:
+//! It loads each `target/fmu/<Id>.fmu` and `target/fmu/fmi3/<Id>.fmu` as any importer
+//! would (unzip, dlopen, the 34 `fmi2*` or every `fmi3*` symbol) and calls the entry points
+//! directly, so what it checks is the binary a user gets, not the Rust API behind it:
 //!
-//! - [`matrix`]: every function in every state an FMU can reach, against the
-//!   FMI 2.0 co-simulation state table;
-//! - [`fuzz`]: seeded random call sequences with invalid arguments and
+//! - [`matrix`], [`matrix3`]: every function in every state an FMU can reach, against the
+//!   co-simulation state table ([`fmi3`]: the FMI 3.0 entry points);
+//! - [`fuzz`], [`fuzz3`]: seeded random call sequences with invalid arguments and
 //!   corrupted FMU states;
 //! - [`regress`]: the cases of issue #10, by name.
 //!
@@ -19,8 +19,11 @@ pub mod child;
 pub mod description;
 pub mod driver;
 pub mod fmi;
+pub mod fmi3;
 pub mod frame;
 pub mod fuzz;
+pub mod fuzz3;
 pub mod matrix;
+pub mod matrix3;
 pub mod regress;
 pub mod tally;

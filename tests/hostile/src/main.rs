@@ -14,7 +14,7 @@
 //! `target/fmu`). Prints every finding and a summary line of counts; the
 //! exit status is 1 when anything was found, 2 on a usage error.
 
-use auv_hostile::{fmi, fuzz, matrix, regress, tally::Tally};
+use auv_hostile::{fmi, fmi3, fuzz, fuzz3, matrix, matrix3, regress, tally::Tally};
 use std::time::Duration;
 
 fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
@@ -44,22 +44,32 @@ fn run(args: &[String]) -> Result<(String, Tally), String> {
         return Ok(("list".into(), Tally::default()));
     }
     let mut fmus = fmi::load_all()?;
+    let mut fmus3 = fmi3::load_all()?;
     let only: String = flag(&args[1.min(args.len())..], "--fmu", String::new())?;
     if !only.is_empty() {
         fmus.retain(|f| f.description.model_identifier == only);
+        fmus3.retain(|f| f.description.model_identifier == only);
         if fmus.is_empty() {
             return Err(format!("no packaged FMU {only}"));
         }
     }
     match what {
-        "matrix" => Ok(("matrix".into(), matrix::run(&fmus, timeout))),
+        "matrix" => {
+            let mut tally = matrix::run(&fmus, timeout);
+            tally.merge(matrix3::run(&fmus3, timeout));
+            Ok(("matrix (FMI 2.0 and 3.0)".into(), tally))
+        }
         "fuzz" => {
             let rest = &args[1..];
             let cases = flag(rest, "--cases", env_or("AUV_HOSTILE_CASES", 40usize))?;
             let seed = flag(rest, "--seed", env_or("AUV_HOSTILE_SEED", 1u64))?;
             let calls = flag(rest, "--calls", fuzz::DEFAULT_CALLS)?;
-            let label = format!("fuzz ({cases} sequences of {calls} calls per FMU from seed {seed})");
-            Ok((label, fuzz::run(&fmus, seed, cases, calls, timeout)))
+            let label = format!(
+                "fuzz ({cases} sequences of {calls} calls per FMU and FMI version from seed {seed})"
+            );
+            let mut tally = fuzz::run(&fmus, seed, cases, calls, timeout);
+            tally.merge(fuzz3::run(&fmus3, seed, cases, calls, timeout));
+            Ok((label, tally))
         }
         "regress" => {
             let name = args.get(1).ok_or("regress needs a case name (see `list`)")?;

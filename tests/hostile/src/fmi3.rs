@@ -1,0 +1,517 @@
+//! The FMI 3.0 side of the suite: the entry points of `fmi3Functions.h` of one FMU binary
+//! (loaded with `dlopen` from `target/fmu/fmi3/<Id>.fmu`), what the suite reads from an FMI
+//! 3.0 `modelDescription.xml`, and one co-simulation instance driven through them.
+//!
+//! Declared here from the standard's headers rather than taken from the project's `fmi3`
+//! crate, as the FMI 2.0 side is: the suite is an outside importer.
+
+use crate::driver::{last_log, log_line, State};
+use crate::fmi::{FmuState, Status, OK};
+use crate::frame;
+use std::ffi::{c_char, c_int, c_void, CString};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+pub type Instance = *mut c_void;
+pub type Vr = u32;
+/// `fmi3Boolean`: C `bool`, one byte.
+pub type Boolean = u8;
+
+/// `fmi3LogMessageCallback`: a plain C function.
+pub type LogMessage = unsafe extern "C" fn(*mut c_void, Status, *const c_char, *const c_char);
+
+unsafe extern "C" fn logger(
+    _env: *mut c_void,
+    status: Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: the FMU passes NUL-terminated strings (or null, which log_line shows).
+    unsafe { log_line(status, category, message) }
+}
+
+macro_rules! api {
+    ($($field:ident: $symbol:literal fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+        /// The entry points the suite calls, each under its standard name.
+        #[derive(Clone, Copy)]
+        pub struct Api {
+            $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
+        }
+
+        impl Api {
+            /// Resolve every symbol in the library `handle`.
+            ///
+            /// # Safety
+            /// `handle` is a live `dlopen` handle of an FMI 3.0 binary.
+            unsafe fn resolve(handle: *mut c_void) -> Result<Self, String> {
+                for name in SYMBOLS {
+                    let c = CString::new(*name).unwrap();
+                    // SAFETY: a live handle and a NUL-terminated name.
+                    if unsafe { libc::dlsym(handle, c.as_ptr()) }.is_null() {
+                        return Err(format!("symbol {name} is missing"));
+                    }
+                }
+                Ok(Api {
+                    $($field: unsafe {
+                        let name = CString::new($symbol).unwrap();
+                        let p = libc::dlsym(handle, name.as_ptr());
+                        std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
+                    },)*
+                })
+            }
+        }
+    };
+}
+
+/// Every function of `fmi3Functions.h`: each must be exported, whatever the FMU supports.
+pub const SYMBOLS: &[&str] = &[
+    "fmi3GetVersion",
+    "fmi3SetDebugLogging",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3FreeInstance",
+    "fmi3EnterInitializationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3EnterEventMode",
+    "fmi3Terminate",
+    "fmi3Reset",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt8",
+    "fmi3GetUInt8",
+    "fmi3GetInt16",
+    "fmi3GetUInt16",
+    "fmi3GetInt32",
+    "fmi3GetUInt32",
+    "fmi3GetInt64",
+    "fmi3GetUInt64",
+    "fmi3GetBoolean",
+    "fmi3GetString",
+    "fmi3GetBinary",
+    "fmi3GetClock",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt8",
+    "fmi3SetUInt8",
+    "fmi3SetInt16",
+    "fmi3SetUInt16",
+    "fmi3SetInt32",
+    "fmi3SetUInt32",
+    "fmi3SetInt64",
+    "fmi3SetUInt64",
+    "fmi3SetBoolean",
+    "fmi3SetString",
+    "fmi3SetBinary",
+    "fmi3SetClock",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetVariableDependencies",
+    "fmi3GetFMUState",
+    "fmi3SetFMUState",
+    "fmi3FreeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SerializeFMUState",
+    "fmi3DeserializeFMUState",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetAdjointDerivative",
+    "fmi3EnterConfigurationMode",
+    "fmi3ExitConfigurationMode",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3UpdateDiscreteStates",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3EnterStepMode",
+    "fmi3GetOutputDerivatives",
+    "fmi3DoStep",
+    "fmi3ActivateModelPartition",
+];
+
+api! {
+    get_version: "fmi3GetVersion" fn() -> *const c_char;
+    set_debug_logging: "fmi3SetDebugLogging" fn(Instance, Boolean, usize, *const *const c_char) -> Status;
+    instantiate_model_exchange: "fmi3InstantiateModelExchange" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, *mut c_void, Option<LogMessage>) -> Instance;
+    instantiate_co_simulation: "fmi3InstantiateCoSimulation" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, Boolean, Boolean, *const Vr, usize, *mut c_void, Option<LogMessage>, *const c_void) -> Instance;
+    instantiate_scheduled_execution: "fmi3InstantiateScheduledExecution" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, *mut c_void, Option<LogMessage>, *const c_void, *const c_void, *const c_void) -> Instance;
+    free_instance: "fmi3FreeInstance" fn(Instance);
+    enter_initialization_mode: "fmi3EnterInitializationMode" fn(Instance, Boolean, f64, f64, Boolean, f64) -> Status;
+    exit_initialization_mode: "fmi3ExitInitializationMode" fn(Instance) -> Status;
+    enter_event_mode: "fmi3EnterEventMode" fn(Instance) -> Status;
+    terminate: "fmi3Terminate" fn(Instance) -> Status;
+    reset: "fmi3Reset" fn(Instance) -> Status;
+    get_float32: "fmi3GetFloat32" fn(Instance, *const Vr, usize, *mut f32, usize) -> Status;
+    get_float64: "fmi3GetFloat64" fn(Instance, *const Vr, usize, *mut f64, usize) -> Status;
+    get_int32: "fmi3GetInt32" fn(Instance, *const Vr, usize, *mut i32, usize) -> Status;
+    get_int64: "fmi3GetInt64" fn(Instance, *const Vr, usize, *mut i64, usize) -> Status;
+    get_uint64: "fmi3GetUInt64" fn(Instance, *const Vr, usize, *mut u64, usize) -> Status;
+    get_boolean: "fmi3GetBoolean" fn(Instance, *const Vr, usize, *mut Boolean, usize) -> Status;
+    get_string: "fmi3GetString" fn(Instance, *const Vr, usize, *mut *const c_char, usize) -> Status;
+    get_binary: "fmi3GetBinary" fn(Instance, *const Vr, usize, *mut usize, *mut *const u8, usize) -> Status;
+    set_float32: "fmi3SetFloat32" fn(Instance, *const Vr, usize, *const f32, usize) -> Status;
+    set_float64: "fmi3SetFloat64" fn(Instance, *const Vr, usize, *const f64, usize) -> Status;
+    set_int32: "fmi3SetInt32" fn(Instance, *const Vr, usize, *const i32, usize) -> Status;
+    set_int64: "fmi3SetInt64" fn(Instance, *const Vr, usize, *const i64, usize) -> Status;
+    set_uint64: "fmi3SetUInt64" fn(Instance, *const Vr, usize, *const u64, usize) -> Status;
+    set_boolean: "fmi3SetBoolean" fn(Instance, *const Vr, usize, *const Boolean, usize) -> Status;
+    set_string: "fmi3SetString" fn(Instance, *const Vr, usize, *const *const c_char, usize) -> Status;
+    set_binary: "fmi3SetBinary" fn(Instance, *const Vr, usize, *const usize, *const *const u8, usize) -> Status;
+    get_clock: "fmi3GetClock" fn(Instance, *const Vr, usize, *mut Boolean) -> Status;
+    get_fmu_state: "fmi3GetFMUState" fn(Instance, *mut FmuState) -> Status;
+    set_fmu_state: "fmi3SetFMUState" fn(Instance, FmuState) -> Status;
+    free_fmu_state: "fmi3FreeFMUState" fn(Instance, *mut FmuState) -> Status;
+    serialized_fmu_state_size: "fmi3SerializedFMUStateSize" fn(Instance, FmuState, *mut usize) -> Status;
+    serialize_fmu_state: "fmi3SerializeFMUState" fn(Instance, FmuState, *mut u8, usize) -> Status;
+    deserialize_fmu_state: "fmi3DeserializeFMUState" fn(Instance, *const u8, usize, *mut FmuState) -> Status;
+    get_directional_derivative: "fmi3GetDirectionalDerivative" fn(Instance, *const Vr, usize, *const Vr, usize, *const f64, usize, *mut f64, usize) -> Status;
+    get_adjoint_derivative: "fmi3GetAdjointDerivative" fn(Instance, *const Vr, usize, *const Vr, usize, *const f64, usize, *mut f64, usize) -> Status;
+    enter_configuration_mode: "fmi3EnterConfigurationMode" fn(Instance) -> Status;
+    exit_configuration_mode: "fmi3ExitConfigurationMode" fn(Instance) -> Status;
+    get_interval_decimal: "fmi3GetIntervalDecimal" fn(Instance, *const Vr, usize, *mut f64, *mut c_int) -> Status;
+    evaluate_discrete_states: "fmi3EvaluateDiscreteStates" fn(Instance) -> Status;
+    update_discrete_states: "fmi3UpdateDiscreteStates" fn(Instance, *mut Boolean, *mut Boolean, *mut Boolean, *mut Boolean, *mut Boolean, *mut f64) -> Status;
+    enter_continuous_time_mode: "fmi3EnterContinuousTimeMode" fn(Instance) -> Status;
+    completed_integrator_step: "fmi3CompletedIntegratorStep" fn(Instance, Boolean, *mut Boolean, *mut Boolean) -> Status;
+    set_time: "fmi3SetTime" fn(Instance, f64) -> Status;
+    set_continuous_states: "fmi3SetContinuousStates" fn(Instance, *const f64, usize) -> Status;
+    get_continuous_state_derivatives: "fmi3GetContinuousStateDerivatives" fn(Instance, *mut f64, usize) -> Status;
+    get_event_indicators: "fmi3GetEventIndicators" fn(Instance, *mut f64, usize) -> Status;
+    get_continuous_states: "fmi3GetContinuousStates" fn(Instance, *mut f64, usize) -> Status;
+    get_nominals: "fmi3GetNominalsOfContinuousStates" fn(Instance, *mut f64, usize) -> Status;
+    get_number_of_continuous_states: "fmi3GetNumberOfContinuousStates" fn(Instance, *mut usize) -> Status;
+    enter_step_mode: "fmi3EnterStepMode" fn(Instance) -> Status;
+    get_output_derivatives: "fmi3GetOutputDerivatives" fn(Instance, *const Vr, usize, *const i32, *mut f64, usize) -> Status;
+    do_step: "fmi3DoStep" fn(Instance, f64, f64, Boolean, *mut Boolean, *mut Boolean, *mut Boolean, *mut f64) -> Status;
+    activate_model_partition: "fmi3ActivateModelPartition" fn(Instance, Vr, f64) -> Status;
+}
+
+/// A variable of an FMI 3.0 description.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Var {
+    pub name: String,
+    pub vr: Vr,
+    /// The element: `Float64`, `Int32`, `Enumeration`, `Boolean`, `String`.
+    pub kind: String,
+    pub causality: String,
+    pub variability: String,
+    pub start: Option<String>,
+    /// For a state derivative: the value reference of its state.
+    pub derivative: Option<Vr>,
+}
+
+/// What the suite needs of an FMI 3.0 description.
+#[derive(Clone, Debug)]
+pub struct Description {
+    pub model_identifier: String,
+    pub token: String,
+    pub step_size: f64,
+    pub provides_directional_derivatives: bool,
+    pub model_exchange: bool,
+    pub variables: Vec<Var>,
+}
+
+/// The value of `key="..."` in the start tag `tag`.
+fn attr(tag: &str, key: &str) -> Option<String> {
+    let pat = format!(" {key}=\"");
+    let at = tag.find(&pat)? + pat.len();
+    let end = tag[at..].find('"')?;
+    Some(
+        tag[at..at + end]
+            .replace("&quot;", "\"")
+            .replace("&amp;", "&"),
+    )
+}
+
+/// The first start tag `<name ...>` of `xml`.
+fn first_tag<'a>(xml: &'a str, name: &str) -> Option<&'a str> {
+    let at = xml.find(&format!("<{name} "))?;
+    let end = xml[at..].find('>').map_or(xml.len(), |e| at + e);
+    Some(&xml[at..end])
+}
+
+impl Description {
+    /// A plain attribute scan: the files are the layer's own output.
+    pub fn parse(xml: &str) -> Result<Self, String> {
+        let need = |tag: Option<&str>, key: &str| -> Result<String, String> {
+            tag.and_then(|t| attr(t, key))
+                .ok_or_else(|| format!("modelDescription.xml has no {key}"))
+        };
+        let cs = first_tag(xml, "CoSimulation");
+        let body = &xml[xml.find("<ModelVariables>").ok_or("no ModelVariables")?
+            ..xml.find("</ModelVariables>").ok_or("no ModelVariables")?];
+        let mut variables = Vec::new();
+        for element in ["Float64", "Int32", "Enumeration", "Boolean", "String"] {
+            for (at, _) in body.match_indices(&format!("<{element} ")) {
+                let tag = &body[at..at + body[at..].find('>').unwrap_or(body.len() - at)];
+                let start = if element == "String" {
+                    body[at..]
+                        .find("<Start ")
+                        .and_then(|s| attr(&body[at + s..], "value"))
+                } else {
+                    attr(tag, "start")
+                };
+                variables.push(Var {
+                    name: attr(tag, "name").ok_or("variable without a name")?,
+                    vr: attr(tag, "valueReference")
+                        .and_then(|x| x.parse().ok())
+                        .ok_or("variable without a valueReference")?,
+                    kind: element.into(),
+                    causality: attr(tag, "causality").unwrap_or_else(|| "local".into()),
+                    variability: attr(tag, "variability").unwrap_or_else(|| "continuous".into()),
+                    start,
+                    derivative: attr(tag, "derivative").and_then(|x| x.parse().ok()),
+                });
+            }
+        }
+        variables.sort_by_key(|v| v.vr);
+        Ok(Description {
+            model_identifier: need(cs, "modelIdentifier")?,
+            token: need(first_tag(xml, "fmiModelDescription"), "instantiationToken")?,
+            step_size: need(first_tag(xml, "DefaultExperiment"), "stepSize")?
+                .parse()
+                .map_err(|_| "stepSize is not a number")?,
+            provides_directional_derivatives: need(cs, "providesDirectionalDerivatives")? == "true",
+            model_exchange: first_tag(xml, "ModelExchange").is_some(),
+            variables,
+        })
+    }
+
+    /// Variables of element `kind` and causality `causality`.
+    pub fn of<'a>(&'a self, kind: &'a str, causality: &'a str) -> impl Iterator<Item = &'a Var> {
+        self.variables
+            .iter()
+            .filter(move |v| v.kind == kind && v.causality == causality)
+    }
+
+    /// The largest value reference plus one.
+    pub fn vr_end(&self) -> Vr {
+        self.variables.iter().map(|v| v.vr + 1).max().unwrap_or(0)
+    }
+}
+
+/// One packaged FMI 3.0 FMU: its description and its loaded binary.
+pub struct Fmu {
+    pub path: PathBuf,
+    pub description: Description,
+    pub api: Api,
+}
+
+/// Every `*.fmu` in the `fmi3` folder beside the FMI 2.0 archives, loaded, sorted by name.
+pub fn load_all() -> Result<Vec<Fmu>, String> {
+    let dir = crate::fmi::fmu_dir().join("fmi3");
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| {
+            format!(
+                "{}: {e}. Package the FMUs first: cargo run -p auv-harness -- package",
+                dir.display()
+            )
+        })?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
+        .collect();
+    paths.sort();
+    paths.iter().map(|p| load(p)).collect()
+}
+
+/// Unzip the description and the x86_64-linux binary of `path`, dlopen it.
+pub fn load(path: &Path) -> Result<Fmu, String> {
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let file = std::fs::File::open(path).map_err(|e| err(&e))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| err(&e))?;
+    let mut xml = String::new();
+    zip.by_name("modelDescription.xml")
+        .map_err(|e| err(&e))?
+        .read_to_string(&mut xml)
+        .map_err(|e| err(&e))?;
+    let description = Description::parse(&xml).map_err(|e| err(&e))?;
+    let so = format!("binaries/x86_64-linux/{}.so", description.model_identifier);
+    let mut bytes = Vec::new();
+    zip.by_name(&so)
+        .map_err(|e| err(&format!("{so}: {e}")))?
+        .read_to_end(&mut bytes)
+        .map_err(|e| err(&e))?;
+    let handle = crate::fmi::dlopen_bytes(&description.model_identifier, "fmi3", &bytes)
+        .map_err(|e| err(&e))?;
+    // SAFETY: a live handle of an FMI 3.0 binary.
+    let api = unsafe { Api::resolve(handle) }.map_err(|e| err(&e))?;
+    Ok(Fmu {
+        path: path.to_path_buf(),
+        description,
+        api,
+    })
+}
+
+/// A live co-simulation instance.
+pub struct Inst<'a> {
+    pub fmu: &'a Fmu,
+    pub c: Instance,
+    pub t: f64,
+}
+
+impl<'a> Inst<'a> {
+    /// fmi3InstantiateCoSimulation with the collecting logger, no event mode.
+    pub fn new(fmu: &'a Fmu) -> Result<Self, String> {
+        let name = CString::new("hostile").unwrap();
+        let token = CString::new(fmu.description.token.as_str()).unwrap();
+        // SAFETY: valid strings; the logger is a plain function.
+        let c = unsafe {
+            (fmu.api.instantiate_co_simulation)(
+                name.as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                0,
+                0,
+                0,
+                0,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                Some(logger),
+                std::ptr::null(),
+            )
+        };
+        if c.is_null() {
+            return Err(format!(
+                "fmi3InstantiateCoSimulation returned null: {}",
+                last_log()
+            ));
+        }
+        Ok(Inst { fmu, c, t: 0.0 })
+    }
+
+    /// Drive the instance into `state` (StepFailed and Error through a forged FMU state).
+    pub fn reach(&mut self, state: State) -> Result<(), String> {
+        let api = &self.fmu.api;
+        let ok = |what: &str, s: Status| {
+            if s == OK {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{what} returned {}: {}",
+                    crate::fmi::status_name(s),
+                    last_log()
+                ))
+            }
+        };
+        if state == State::Instantiated {
+            return Ok(());
+        }
+        // SAFETY: a live instance.
+        unsafe {
+            ok(
+                "fmi3EnterInitializationMode",
+                (api.enter_initialization_mode)(self.c, 0, 0.0, 0.0, 0, 0.0),
+            )?;
+            if state == State::InitializationMode {
+                return Ok(());
+            }
+            ok(
+                "fmi3ExitInitializationMode",
+                (api.exit_initialization_mode)(self.c),
+            )?;
+            match state {
+                State::Terminated => ok("fmi3Terminate", (api.terminate)(self.c)),
+                State::StepFailed | State::Error => {
+                    let bytes = self.serialize().ok_or("cannot serialize the FMU state")?;
+                    let forged = frame::with_machine(&bytes, state.code()).ok_or("bad frame")?;
+                    ok("restoring a forged state", self.restore(&forged))
+                }
+                _ => Ok(()),
+            }
+        }
+    }
+
+    /// The bytes of the FMU state `s` of this instance.
+    pub(crate) fn serialize_state(&self, s: FmuState) -> Option<Vec<u8>> {
+        let api = &self.fmu.api;
+        let mut size = 0usize;
+        // SAFETY: a live instance and valid buffers.
+        unsafe {
+            if (api.serialized_fmu_state_size)(self.c, s, &mut size) != OK {
+                return None;
+            }
+            let mut buf = vec![0u8; size];
+            ((api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr(), size) == OK).then_some(buf)
+        }
+    }
+
+    /// The bytes of the current FMU state.
+    pub fn serialize(&self) -> Option<Vec<u8>> {
+        let mut s: FmuState = std::ptr::null_mut();
+        // SAFETY: a live instance and a valid out-pointer.
+        unsafe {
+            if (self.fmu.api.get_fmu_state)(self.c, &mut s) != OK {
+                return None;
+            }
+            let bytes = self.serialize_state(s);
+            (self.fmu.api.free_fmu_state)(self.c, &mut s);
+            bytes
+        }
+    }
+
+    /// Deserialize, set and free `bytes`: the first status that is not OK.
+    pub fn restore(&mut self, bytes: &[u8]) -> Status {
+        let api = &self.fmu.api;
+        let mut s: FmuState = std::ptr::null_mut();
+        // SAFETY: a live instance and a valid buffer.
+        unsafe {
+            let st = (api.deserialize_fmu_state)(self.c, bytes.as_ptr(), bytes.len(), &mut s);
+            if st != OK {
+                return st;
+            }
+            let st = (api.set_fmu_state)(self.c, s);
+            let freed = (api.free_fmu_state)(self.c, &mut s);
+            if st != OK {
+                st
+            } else {
+                freed
+            }
+        }
+    }
+
+    /// The machine state, read from a serialized FMU state (the layer's frame, as in 2.0).
+    pub fn machine(&self) -> Option<State> {
+        self.serialize()
+            .and_then(|b| frame::machine(&b))
+            .and_then(State::from_code)
+    }
+
+    /// Every Float64 output fmi3GetFloat64 returns with fmi3OK but not finite.
+    pub fn non_finite_outputs(&self) -> Vec<(String, f64)> {
+        let outs: Vec<&Var> = self.fmu.description.of("Float64", "output").collect();
+        let vrs: Vec<Vr> = outs.iter().map(|v| v.vr).collect();
+        let mut xs = vec![0.0; vrs.len()];
+        // SAFETY: matching lengths.
+        let s = unsafe {
+            (self.fmu.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr(), xs.len())
+        };
+        if s != OK {
+            return Vec::new();
+        }
+        outs.iter()
+            .zip(&xs)
+            .filter(|(_, x)| !x.is_finite())
+            .map(|(v, &x)| (v.name.clone(), x))
+            .collect()
+    }
+
+    /// fmi3FreeInstance; the instance is gone afterwards.
+    pub fn free(self) {
+        // SAFETY: a live instance, freed once.
+        unsafe { (self.fmu.api.free_instance)(self.c) }
+    }
+}

@@ -142,114 +142,6 @@ impl<'a> Inst<'a> {
         })
     }
 
-    /// Drive a fresh instance into `state` with valid calls (the error and
-    /// step-failed states through a forged FMU state).
-    pub fn reach(&mut self, state: State) -> Result<(), String> {
-        let api = &self.fmu.api;
-        let ok = |what: &str, s: Status| {
-            if s == OK {
-                Ok(())
-            } else {
-                Err(format!(
-                    "{what} returned {}: {}",
-                    crate::fmi::status_name(s),
-                    last_log()
-                ))
-            }
-        };
-        if state == State::Instantiated {
-            return Ok(());
-        }
-        // SAFETY: a live instance.
-        unsafe {
-            ok(
-                "fmi2SetupExperiment",
-                (api.setup_experiment)(self.c, 0, 0.0, 0.0, 0, 0.0),
-            )?;
-            ok(
-                "fmi2EnterInitializationMode",
-                (api.enter_initialization_mode)(self.c),
-            )?;
-            if state == State::InitializationMode {
-                return Ok(());
-            }
-            ok(
-                "fmi2ExitInitializationMode",
-                (api.exit_initialization_mode)(self.c),
-            )?;
-            match state {
-                State::Terminated => ok("fmi2Terminate", (api.terminate)(self.c)),
-                State::StepFailed | State::Error => {
-                    let bytes = self.serialize().ok_or("cannot serialize the FMU state")?;
-                    let forged = frame::with_machine(&bytes, state.code()).ok_or("bad frame")?;
-                    ok("restoring a forged state", self.restore(&forged))
-                }
-                _ => Ok(()),
-            }
-        }
-    }
-
-    /// fmi2GetFMUstate + fmi2Serialize* of the current state (freed again).
-    pub fn serialize(&self) -> Option<Vec<u8>> {
-        let api = &self.fmu.api;
-        let mut s: FmuState = std::ptr::null_mut();
-        // SAFETY: a live instance and valid out-pointers.
-        unsafe {
-            if (api.get_fmu_state)(self.c, &mut s) != OK {
-                return None;
-            }
-            let bytes = self.serialize_state(s);
-            (api.free_fmu_state)(self.c, &mut s);
-            bytes
-        }
-    }
-
-    /// The bytes of the FMU state `s` of this instance.
-    pub(crate) fn serialize_state(&self, s: FmuState) -> Option<Vec<u8>> {
-        let api = &self.fmu.api;
-        let mut size = 0usize;
-        // SAFETY: a live instance and valid buffers.
-        unsafe {
-            if (api.serialized_fmu_state_size)(self.c, s, &mut size) != OK {
-                return None;
-            }
-            let mut buf = vec![0u8; size];
-            if (api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr().cast(), size) != OK {
-                return None;
-            }
-            Some(buf)
-        }
-    }
-
-    /// fmi2DeSerializeFMUstate + fmi2SetFMUstate + fmi2FreeFMUstate: the
-    /// first status that is not fmi2OK.
-    pub fn restore(&mut self, bytes: &[u8]) -> Status {
-        let api = &self.fmu.api;
-        let mut s: FmuState = std::ptr::null_mut();
-        // SAFETY: a live instance and a valid buffer.
-        unsafe {
-            let st =
-                (api.deserialize_fmu_state)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s);
-            if st != OK {
-                return st;
-            }
-            let st = (api.set_fmu_state)(self.c, s);
-            let freed = (api.free_fmu_state)(self.c, &mut s);
-            if st != OK {
-                st
-            } else {
-                freed
-            }
-        }
-    }
-
-    /// The machine state, read from a serialized FMU state.
-    pub fn machine(&self) -> Option<State> {
-        self.serialize()
-            .and_then(|b| frame::machine(&b))
-            .and_then(State::from_code)
-    }
-
     pub fn set_real(&mut self, name: &str, x: f64) -> Status {
         let vr = self.var(name).vr;
         // SAFETY: one reference, one value.
@@ -312,5 +204,160 @@ impl<'a> Inst<'a> {
     pub fn free(self) {
         // SAFETY: a live instance, freed once (self is consumed).
         unsafe { (self.fmu.api.free_instance)(self.c) }
+    }
+}
+
+/// The version-specific calls the suite's shared logic makes on one instance (FMI 2.0's
+/// [`Inst`], FMI 3.0's [`crate::fmi3::Inst`]); the provided methods are that logic.
+pub trait Driven: Sized {
+    /// The valid calls from Instantiated into Initialization Mode (the first failure).
+    fn enter_initialization(&mut self) -> Result<(), String>;
+    fn exit_initialization(&mut self) -> Status;
+    fn terminate(&mut self) -> Status;
+    fn get_fmu_state(&self, s: &mut FmuState) -> Status;
+    fn set_fmu_state(&self, s: FmuState) -> Status;
+    fn free_fmu_state(&self, s: &mut FmuState) -> Status;
+    fn serialized_size(&self, s: FmuState, size: &mut usize) -> Status;
+    fn serialize_into(&self, s: FmuState, buf: &mut [u8]) -> Status;
+    fn deserialize(&self, bytes: &[u8], s: &mut FmuState) -> Status;
+    /// The name of a function in this version (`"Terminate"` → `fmi2Terminate`).
+    fn name(&self, function: &str) -> String;
+
+    /// Drive a fresh instance into `state` with valid calls (the error and step-failed
+    /// states through a forged FMU state).
+    fn reach(&mut self, state: State) -> Result<(), String> {
+        let ok = |what: String, s: Status| {
+            if s == OK {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{what} returned {}: {}",
+                    crate::fmi::status_name(s),
+                    last_log()
+                ))
+            }
+        };
+        if state == State::Instantiated {
+            return Ok(());
+        }
+        self.enter_initialization()?;
+        if state == State::InitializationMode {
+            return Ok(());
+        }
+        let exit = self.exit_initialization();
+        ok(self.name("ExitInitializationMode"), exit)?;
+        match state {
+            State::Terminated => {
+                let s = self.terminate();
+                ok(self.name("Terminate"), s)
+            }
+            State::StepFailed | State::Error => {
+                let bytes = self.serialize().ok_or("cannot serialize the FMU state")?;
+                let forged = frame::with_machine(&bytes, state.code()).ok_or("bad frame")?;
+                let s = self.restore(&forged);
+                ok("restoring a forged state".into(), s)
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Get, serialize and free the current FMU state.
+    fn serialize(&self) -> Option<Vec<u8>> {
+        let mut s: FmuState = std::ptr::null_mut();
+        if self.get_fmu_state(&mut s) != OK {
+            return None;
+        }
+        let bytes = self.serialize_state(s);
+        self.free_fmu_state(&mut s);
+        bytes
+    }
+
+    /// The bytes of the FMU state `s` of this instance.
+    fn serialize_state(&self, s: FmuState) -> Option<Vec<u8>> {
+        let mut size = 0usize;
+        if self.serialized_size(s, &mut size) != OK {
+            return None;
+        }
+        let mut buf = vec![0u8; size];
+        (self.serialize_into(s, &mut buf) == OK).then_some(buf)
+    }
+
+    /// Deserialize, set and free `bytes`: the first status that is not OK.
+    fn restore(&mut self, bytes: &[u8]) -> Status {
+        let mut s: FmuState = std::ptr::null_mut();
+        let st = self.deserialize(bytes, &mut s);
+        if st != OK {
+            return st;
+        }
+        let st = self.set_fmu_state(s);
+        let freed = self.free_fmu_state(&mut s);
+        if st != OK {
+            st
+        } else {
+            freed
+        }
+    }
+
+    /// The machine state, read from a serialized FMU state.
+    fn machine(&self) -> Option<State> {
+        self.serialize()
+            .and_then(|b| frame::machine(&b))
+            .and_then(State::from_code)
+    }
+}
+
+// SAFETY (every method): `self.c` is a live instance of `self.fmu`; the pointers passed are
+// valid for the call. FMU state pointers go to the FMU unread: handing it stale or foreign ones
+// is what the suite does.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
+impl Driven for Inst<'_> {
+    fn enter_initialization(&mut self) -> Result<(), String> {
+        let api = &self.fmu.api;
+        for (what, s) in [
+            ("fmi2SetupExperiment", unsafe {
+                (api.setup_experiment)(self.c, 0, 0.0, 0.0, 0, 0.0)
+            }),
+            ("fmi2EnterInitializationMode", unsafe {
+                (api.enter_initialization_mode)(self.c)
+            }),
+        ] {
+            if s != OK {
+                return Err(format!(
+                    "{what} returned {}: {}",
+                    crate::fmi::status_name(s),
+                    last_log()
+                ));
+            }
+        }
+        Ok(())
+    }
+    fn exit_initialization(&mut self) -> Status {
+        unsafe { (self.fmu.api.exit_initialization_mode)(self.c) }
+    }
+    fn terminate(&mut self) -> Status {
+        unsafe { (self.fmu.api.terminate)(self.c) }
+    }
+    fn get_fmu_state(&self, s: &mut FmuState) -> Status {
+        unsafe { (self.fmu.api.get_fmu_state)(self.c, s) }
+    }
+    fn set_fmu_state(&self, s: FmuState) -> Status {
+        unsafe { (self.fmu.api.set_fmu_state)(self.c, s) }
+    }
+    fn free_fmu_state(&self, s: &mut FmuState) -> Status {
+        unsafe { (self.fmu.api.free_fmu_state)(self.c, s) }
+    }
+    fn serialized_size(&self, s: FmuState, size: &mut usize) -> Status {
+        unsafe { (self.fmu.api.serialized_fmu_state_size)(self.c, s, size) }
+    }
+    fn serialize_into(&self, s: FmuState, buf: &mut [u8]) -> Status {
+        unsafe { (self.fmu.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr().cast(), buf.len()) }
+    }
+    fn deserialize(&self, bytes: &[u8], s: &mut FmuState) -> Status {
+        unsafe {
+            (self.fmu.api.deserialize_fmu_state)(self.c, bytes.as_ptr().cast(), bytes.len(), s)
+        }
+    }
+    fn name(&self, function: &str) -> String {
+        format!("fmi2{function}")
     }
 }

@@ -5,9 +5,8 @@
 //! Declared here from the standard's headers rather than taken from the project's `fmi3`
 //! crate, as the FMI 2.0 side is: the suite is an outside importer.
 
-use crate::driver::{last_log, log_line, State};
+use crate::driver::{last_log, log_line, Driven};
 use crate::fmi::{FmuState, Status, OK};
-use crate::frame;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -393,103 +392,6 @@ impl<'a> Inst<'a> {
         Ok(Inst { fmu, c, t: 0.0 })
     }
 
-    /// Drive the instance into `state` (StepFailed and Error through a forged FMU state).
-    pub fn reach(&mut self, state: State) -> Result<(), String> {
-        let api = &self.fmu.api;
-        let ok = |what: &str, s: Status| {
-            if s == OK {
-                Ok(())
-            } else {
-                Err(format!(
-                    "{what} returned {}: {}",
-                    crate::fmi::status_name(s),
-                    last_log()
-                ))
-            }
-        };
-        if state == State::Instantiated {
-            return Ok(());
-        }
-        // SAFETY: a live instance.
-        unsafe {
-            ok(
-                "fmi3EnterInitializationMode",
-                (api.enter_initialization_mode)(self.c, 0, 0.0, 0.0, 0, 0.0),
-            )?;
-            if state == State::InitializationMode {
-                return Ok(());
-            }
-            ok(
-                "fmi3ExitInitializationMode",
-                (api.exit_initialization_mode)(self.c),
-            )?;
-            match state {
-                State::Terminated => ok("fmi3Terminate", (api.terminate)(self.c)),
-                State::StepFailed | State::Error => {
-                    let bytes = self.serialize().ok_or("cannot serialize the FMU state")?;
-                    let forged = frame::with_machine(&bytes, state.code()).ok_or("bad frame")?;
-                    ok("restoring a forged state", self.restore(&forged))
-                }
-                _ => Ok(()),
-            }
-        }
-    }
-
-    /// The bytes of the FMU state `s` of this instance.
-    pub(crate) fn serialize_state(&self, s: FmuState) -> Option<Vec<u8>> {
-        let api = &self.fmu.api;
-        let mut size = 0usize;
-        // SAFETY: a live instance and valid buffers.
-        unsafe {
-            if (api.serialized_fmu_state_size)(self.c, s, &mut size) != OK {
-                return None;
-            }
-            let mut buf = vec![0u8; size];
-            ((api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr(), size) == OK).then_some(buf)
-        }
-    }
-
-    /// The bytes of the current FMU state.
-    pub fn serialize(&self) -> Option<Vec<u8>> {
-        let mut s: FmuState = std::ptr::null_mut();
-        // SAFETY: a live instance and a valid out-pointer.
-        unsafe {
-            if (self.fmu.api.get_fmu_state)(self.c, &mut s) != OK {
-                return None;
-            }
-            let bytes = self.serialize_state(s);
-            (self.fmu.api.free_fmu_state)(self.c, &mut s);
-            bytes
-        }
-    }
-
-    /// Deserialize, set and free `bytes`: the first status that is not OK.
-    pub fn restore(&mut self, bytes: &[u8]) -> Status {
-        let api = &self.fmu.api;
-        let mut s: FmuState = std::ptr::null_mut();
-        // SAFETY: a live instance and a valid buffer.
-        unsafe {
-            let st = (api.deserialize_fmu_state)(self.c, bytes.as_ptr(), bytes.len(), &mut s);
-            if st != OK {
-                return st;
-            }
-            let st = (api.set_fmu_state)(self.c, s);
-            let freed = (api.free_fmu_state)(self.c, &mut s);
-            if st != OK {
-                st
-            } else {
-                freed
-            }
-        }
-    }
-
-    /// The machine state, read from a serialized FMU state (the layer's frame, as in 2.0).
-    pub fn machine(&self) -> Option<State> {
-        self.serialize()
-            .and_then(|b| frame::machine(&b))
-            .and_then(State::from_code)
-    }
-
     /// Every Float64 output fmi3GetFloat64 returns with fmi3OK but not finite.
     pub fn non_finite_outputs(&self) -> Vec<(String, f64)> {
         let outs: Vec<&Var> = self.fmu.description.of("Float64", "output").collect();
@@ -513,5 +415,51 @@ impl<'a> Inst<'a> {
     pub fn free(self) {
         // SAFETY: a live instance, freed once.
         unsafe { (self.fmu.api.free_instance)(self.c) }
+    }
+}
+
+// SAFETY (every method): `self.c` is a live instance of `self.fmu`; the pointers passed are
+// valid for the call. FMU state pointers go to the FMU unread: handing it stale or foreign ones
+// is what the suite does.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
+impl Driven for Inst<'_> {
+    fn enter_initialization(&mut self) -> Result<(), String> {
+        let s = unsafe { (self.fmu.api.enter_initialization_mode)(self.c, 0, 0.0, 0.0, 0, 0.0) };
+        if s == OK {
+            Ok(())
+        } else {
+            Err(format!(
+                "fmi3EnterInitializationMode returned {}: {}",
+                crate::fmi::status_name(s),
+                last_log()
+            ))
+        }
+    }
+    fn exit_initialization(&mut self) -> Status {
+        unsafe { (self.fmu.api.exit_initialization_mode)(self.c) }
+    }
+    fn terminate(&mut self) -> Status {
+        unsafe { (self.fmu.api.terminate)(self.c) }
+    }
+    fn get_fmu_state(&self, s: &mut FmuState) -> Status {
+        unsafe { (self.fmu.api.get_fmu_state)(self.c, s) }
+    }
+    fn set_fmu_state(&self, s: FmuState) -> Status {
+        unsafe { (self.fmu.api.set_fmu_state)(self.c, s) }
+    }
+    fn free_fmu_state(&self, s: &mut FmuState) -> Status {
+        unsafe { (self.fmu.api.free_fmu_state)(self.c, s) }
+    }
+    fn serialized_size(&self, s: FmuState, size: &mut usize) -> Status {
+        unsafe { (self.fmu.api.serialized_fmu_state_size)(self.c, s, size) }
+    }
+    fn serialize_into(&self, s: FmuState, buf: &mut [u8]) -> Status {
+        unsafe { (self.fmu.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr(), buf.len()) }
+    }
+    fn deserialize(&self, bytes: &[u8], s: &mut FmuState) -> Status {
+        unsafe { (self.fmu.api.deserialize_fmu_state)(self.c, bytes.as_ptr(), bytes.len(), s) }
+    }
+    fn name(&self, function: &str) -> String {
+        format!("fmi3{function}")
     }
 }

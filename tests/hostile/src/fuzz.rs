@@ -9,6 +9,7 @@
 //! (`AUV_HOSTILE_TRACE=1` prints each call as it returns, for a hang).
 
 use crate::child;
+use crate::driver::Driven;
 use crate::driver::{callbacks, last_log, Inst};
 use crate::fmi::{status_name, Fmu, FmuState, Status, FATAL, OK};
 use crate::frame;
@@ -62,6 +63,86 @@ pub const NASTY_REALS: [f64; 16] = [
     0.1,
 ];
 
+impl Rng {
+    /// A Real for an argument: mostly a nasty one, else a plain number of any size.
+    pub fn real(&mut self) -> f64 {
+        if self.chance(0.6) {
+            self.pick(&NASTY_REALS)
+        } else {
+            let mantissa = self.below(2001) as f64 / 1000.0 - 1.0;
+            mantissa * 10f64.powi(self.below(9) as i32 - 4)
+        }
+    }
+
+    /// `p`, or null now and then.
+    pub fn maybe_null<T>(&mut self, p: *const T) -> *const T {
+        if self.chance(0.05) {
+            std::ptr::null()
+        } else {
+            p
+        }
+    }
+
+    pub fn maybe_null_mut<T>(&mut self, p: *mut T) -> *mut T {
+        if self.chance(0.05) {
+            std::ptr::null_mut()
+        } else {
+            p
+        }
+    }
+
+    /// An FMU state pointer: a live or stale one of `states`, null, made up, or the instance
+    /// `c` itself.
+    pub fn fmu_state(&mut self, states: &[FmuState], c: *mut std::ffi::c_void) -> FmuState {
+        match self.below(10) {
+            0 => std::ptr::null_mut(),
+            1 => 0x1000 as FmuState,
+            2 => c,
+            _ if !states.is_empty() => states[self.below(states.len())],
+            _ => std::ptr::null_mut(),
+        }
+    }
+
+    /// A serialized state: one of `blobs` (or random bytes), damaged in one of several ways.
+    pub fn damaged(&mut self, blobs: &[Vec<u8>]) -> Vec<u8> {
+        let mut b = if blobs.is_empty() || self.chance(0.1) {
+            (0..self.below(64)).map(|_| self.next_u64() as u8).collect()
+        } else {
+            blobs[self.below(blobs.len())].clone()
+        };
+        match self.below(8) {
+            0 => {}
+            1 if !b.is_empty() => {
+                let at = self.below(b.len());
+                b[at] ^= 1 << self.below(8);
+            }
+            2 if !b.is_empty() => {
+                let at = self.below(b.len());
+                b[at] = self.next_u64() as u8;
+                frame::reseal(&mut b);
+            }
+            3 => b.truncate(self.below(b.len() + 1)),
+            4 => {
+                let reals = frame::real_offsets(&b);
+                if !reals.is_empty() {
+                    let at = reals[self.below(reals.len())];
+                    let x = self.pick(&NASTY_REALS);
+                    b[at..at + 8].copy_from_slice(&x.to_le_bytes());
+                    frame::reseal(&mut b);
+                }
+            }
+            5 => {
+                if let Some(f) = frame::with_machine(&b, self.next_u64() as u8) {
+                    b = f;
+                }
+            }
+            6 => b.extend((0..self.below(16)).map(|_| self.next_u64() as u8)),
+            _ => b.clear(),
+        }
+        b
+    }
+}
+
 const NASTY_INTEGERS: [c_int; 12] = [0, 1, -1, 2, 3, 7, 13, 19, 30, 1000, c_int::MAX, c_int::MIN];
 
 /// What a sequence holds between calls.
@@ -78,15 +159,6 @@ struct Ctx<'a, 'b> {
 }
 
 impl Ctx<'_, '_> {
-    fn real(&mut self) -> f64 {
-        if self.rng.chance(0.6) {
-            self.rng.pick(&NASTY_REALS)
-        } else {
-            let mantissa = self.rng.below(2001) as f64 / 1000.0 - 1.0;
-            mantissa * 10f64.powi(self.rng.below(9) as i32 - 4)
-        }
-    }
-
     /// Value references for `kind`: mostly real ones, some unknown.
     fn vrs(&mut self, kind: &str) -> Vec<u32> {
         let d = &self.inst.fmu.description;
@@ -108,75 +180,6 @@ impl Ctx<'_, '_> {
                 _ => any[self.rng.below(any.len())],
             })
             .collect()
-    }
-
-    /// `p`, or null now and then.
-    fn maybe_null<T>(&mut self, p: *const T) -> *const T {
-        if self.rng.chance(0.05) {
-            std::ptr::null()
-        } else {
-            p
-        }
-    }
-
-    fn maybe_null_mut<T>(&mut self, p: *mut T) -> *mut T {
-        if self.rng.chance(0.05) {
-            std::ptr::null_mut()
-        } else {
-            p
-        }
-    }
-
-    /// A state pointer: a live or stale one of ours, null, or made up.
-    fn state(&mut self) -> FmuState {
-        match self.rng.below(10) {
-            0 => std::ptr::null_mut(),
-            1 => 0x1000 as FmuState,
-            2 => self.inst.c,
-            _ if !self.states.is_empty() => self.states[self.rng.below(self.states.len())],
-            _ => std::ptr::null_mut(),
-        }
-    }
-
-    /// A serialized state, damaged in one of several ways.
-    fn blob(&mut self) -> Vec<u8> {
-        let mut b = if self.blobs.is_empty() || self.rng.chance(0.1) {
-            (0..self.rng.below(64))
-                .map(|_| self.rng.next_u64() as u8)
-                .collect()
-        } else {
-            self.blobs[self.rng.below(self.blobs.len())].clone()
-        };
-        match self.rng.below(8) {
-            0 => {}
-            1 if !b.is_empty() => {
-                let at = self.rng.below(b.len());
-                b[at] ^= 1 << self.rng.below(8);
-            }
-            2 if !b.is_empty() => {
-                let at = self.rng.below(b.len());
-                b[at] = self.rng.next_u64() as u8;
-                frame::reseal(&mut b);
-            }
-            3 => b.truncate(self.rng.below(b.len() + 1)),
-            4 => {
-                let reals = frame::real_offsets(&b);
-                if !reals.is_empty() {
-                    let at = reals[self.rng.below(reals.len())];
-                    let x = self.rng.pick(&NASTY_REALS);
-                    b[at..at + 8].copy_from_slice(&x.to_le_bytes());
-                    frame::reseal(&mut b);
-                }
-            }
-            5 => {
-                if let Some(f) = frame::with_machine(&b, self.rng.next_u64() as u8) {
-                    b = f;
-                }
-            }
-            6 => b.extend((0..self.rng.below(16)).map(|_| self.rng.next_u64() as u8)),
-            _ => b.clear(),
-        }
-        b
     }
 
     fn note(&mut self, call: String, status: Status) {
@@ -211,10 +214,10 @@ impl Ctx<'_, '_> {
                     let s = (api.setup_experiment)(
                         c,
                         self.rng.below(2) as c_int,
-                        self.real(),
-                        self.real(),
+                        self.rng.real(),
+                        self.rng.real(),
                         self.rng.below(2) as c_int,
-                        self.real(),
+                        self.rng.real(),
                     );
                     self.note("fmi2SetupExperiment".into(), s);
                 }
@@ -241,12 +244,12 @@ impl Ctx<'_, '_> {
                     let t = if self.rng.chance(0.8) {
                         self.inst.t
                     } else {
-                        self.real()
+                        self.rng.real()
                     };
                     let h = match self.rng.below(4) {
                         0 | 1 => h0,
                         2 => h0 * self.rng.pick(&[0.5, 2.0, 0.3, 3.0, 1e-3]),
-                        _ => self.real(),
+                        _ => self.rng.real(),
                     };
                     let s = (api.do_step)(c, t, h, 1);
                     let call = format!("fmi2DoStep({t:e}, {h:e})");
@@ -258,8 +261,11 @@ impl Ctx<'_, '_> {
                 }
                 12 | 13 => {
                     let vrs = self.vrs("Real");
-                    let xs: Vec<f64> = vrs.iter().map(|_| self.real()).collect();
-                    let (pv, px) = (self.maybe_null(vrs.as_ptr()), self.maybe_null(xs.as_ptr()));
+                    let xs: Vec<f64> = vrs.iter().map(|_| self.rng.real()).collect();
+                    let (pv, px) = (
+                        self.rng.maybe_null(vrs.as_ptr()),
+                        self.rng.maybe_null(xs.as_ptr()),
+                    );
                     let s = (api.set_real)(c, pv, vrs.len(), px);
                     self.note(format!("fmi2SetReal({vrs:?}, {xs:?})"), s);
                 }
@@ -269,9 +275,9 @@ impl Ctx<'_, '_> {
                         vrs.iter().map(|_| self.rng.pick(&NASTY_INTEGERS)).collect();
                     let s = (api.set_integer)(
                         c,
-                        self.maybe_null(vrs.as_ptr()),
+                        self.rng.maybe_null(vrs.as_ptr()),
                         vrs.len(),
-                        self.maybe_null(ks.as_ptr()),
+                        self.rng.maybe_null(ks.as_ptr()),
                     );
                     self.note(format!("fmi2SetInteger({vrs:?}, {ks:?})"), s);
                 }
@@ -281,17 +287,19 @@ impl Ctx<'_, '_> {
                         vrs.iter().map(|_| self.rng.pick(&[0, 1, 2, -1])).collect();
                     let s = (api.set_boolean)(
                         c,
-                        self.maybe_null(vrs.as_ptr()),
+                        self.rng.maybe_null(vrs.as_ptr()),
                         vrs.len(),
-                        self.maybe_null(bs.as_ptr()),
+                        self.rng.maybe_null(bs.as_ptr()),
                     );
                     self.note(format!("fmi2SetBoolean({vrs:?})"), s);
                 }
                 16 => {
                     let vrs = self.vrs("String");
                     let text = CString::new("x").unwrap();
-                    let ps: Vec<*const c_char> =
-                        vrs.iter().map(|_| self.maybe_null(text.as_ptr())).collect();
+                    let ps: Vec<*const c_char> = vrs
+                        .iter()
+                        .map(|_| self.rng.maybe_null(text.as_ptr()))
+                        .collect();
                     let s = (api.set_string)(c, vrs.as_ptr(), vrs.len(), ps.as_ptr());
                     self.note(format!("fmi2SetString({vrs:?})"), s);
                 }
@@ -299,13 +307,14 @@ impl Ctx<'_, '_> {
                     let kind = self.rng.pick(&["Real", "Integer", "Boolean", "String"]);
                     let vrs = self.vrs(kind);
                     let n = vrs.len();
-                    let pv = self.maybe_null(vrs.as_ptr());
+                    let pv = self.rng.maybe_null(vrs.as_ptr());
                     let mut ints: Vec<c_int> = vec![0; n];
                     let mut strs: Vec<*const c_char> = vec![std::ptr::null(); n];
                     let s = match kind {
                         "Real" => {
                             let mut xs = vec![0.0; n];
-                            let s = (api.get_real)(c, pv, n, self.maybe_null_mut(xs.as_mut_ptr()));
+                            let s =
+                                (api.get_real)(c, pv, n, self.rng.maybe_null_mut(xs.as_mut_ptr()));
                             if s == OK {
                                 let d = &self.inst.fmu.description;
                                 for (vr, x) in vrs.iter().zip(&xs) {
@@ -321,12 +330,12 @@ impl Ctx<'_, '_> {
                             s
                         }
                         "Integer" => {
-                            (api.get_integer)(c, pv, n, self.maybe_null_mut(ints.as_mut_ptr()))
+                            (api.get_integer)(c, pv, n, self.rng.maybe_null_mut(ints.as_mut_ptr()))
                         }
                         "Boolean" => {
-                            (api.get_boolean)(c, pv, n, self.maybe_null_mut(ints.as_mut_ptr()))
+                            (api.get_boolean)(c, pv, n, self.rng.maybe_null_mut(ints.as_mut_ptr()))
                         }
-                        _ => (api.get_string)(c, pv, n, self.maybe_null_mut(strs.as_mut_ptr())),
+                        _ => (api.get_string)(c, pv, n, self.rng.maybe_null_mut(strs.as_mut_ptr())),
                     };
                     self.note(format!("fmi2Get{kind}({vrs:?})"), s);
                 }
@@ -334,28 +343,29 @@ impl Ctx<'_, '_> {
                     let mut s: FmuState = if self.rng.chance(0.7) {
                         std::ptr::null_mut()
                     } else {
-                        self.state()
+                        self.rng.fmu_state(&self.states, self.inst.c)
                     };
-                    let st = (api.get_fmu_state)(c, self.maybe_null_mut(&mut s));
+                    let st = (api.get_fmu_state)(c, self.rng.maybe_null_mut(&mut s));
                     if st == OK && !s.is_null() && !self.states.contains(&s) {
                         self.states.push(s);
                     }
                     self.note("fmi2GetFMUstate".into(), st);
                 }
                 20 => {
-                    let s = self.state();
+                    let s = self.rng.fmu_state(&self.states, self.inst.c);
                     let st = (api.set_fmu_state)(c, s);
                     self.note(format!("fmi2SetFMUstate({s:p})"), st);
                 }
                 21 => {
-                    let mut s = self.state();
-                    let st = (api.free_fmu_state)(c, self.maybe_null_mut(&mut s));
+                    let mut s = self.rng.fmu_state(&self.states, self.inst.c);
+                    let st = (api.free_fmu_state)(c, self.rng.maybe_null_mut(&mut s));
                     self.note("fmi2FreeFMUstate".into(), st);
                 }
                 22 | 23 => {
-                    let s = self.state();
+                    let s = self.rng.fmu_state(&self.states, self.inst.c);
                     let mut size = 0usize;
-                    let st = (api.serialized_fmu_state_size)(c, s, self.maybe_null_mut(&mut size));
+                    let st =
+                        (api.serialized_fmu_state_size)(c, s, self.rng.maybe_null_mut(&mut size));
                     self.note("fmi2SerializedFMUstateSize".into(), st);
                     if st == OK {
                         let room = if self.rng.chance(0.8) {
@@ -367,7 +377,7 @@ impl Ctx<'_, '_> {
                         let st = (api.serialize_fmu_state)(
                             c,
                             s,
-                            self.maybe_null_mut(buf.as_mut_ptr().cast()),
+                            self.rng.maybe_null_mut(buf.as_mut_ptr().cast()),
                             room,
                         );
                         self.note(format!("fmi2SerializeFMUstate({room} of {size})"), st);
@@ -378,15 +388,15 @@ impl Ctx<'_, '_> {
                     }
                 }
                 24 | 25 => {
-                    let b = self.blob();
+                    let b = self.rng.damaged(&self.blobs);
                     let mut s: FmuState = if self.rng.chance(0.8) {
                         std::ptr::null_mut()
                     } else {
-                        self.state()
+                        self.rng.fmu_state(&self.states, self.inst.c)
                     };
                     let st = (api.deserialize_fmu_state)(
                         c,
-                        self.maybe_null(b.as_ptr().cast()),
+                        self.rng.maybe_null(b.as_ptr().cast()),
                         b.len(),
                         &mut s,
                     );
@@ -402,7 +412,7 @@ impl Ctx<'_, '_> {
                 26 => {
                     let unknowns = self.vrs("Real");
                     let knowns = self.vrs("Real");
-                    let seed: Vec<f64> = knowns.iter().map(|_| self.real()).collect();
+                    let seed: Vec<f64> = knowns.iter().map(|_| self.rng.real()).collect();
                     let mut out = vec![0.0; unknowns.len()];
                     let st = (api.get_directional_derivative)(
                         c,
@@ -410,7 +420,7 @@ impl Ctx<'_, '_> {
                         unknowns.len(),
                         knowns.as_ptr(),
                         knowns.len(),
-                        self.maybe_null(seed.as_ptr()),
+                        self.rng.maybe_null(seed.as_ptr()),
                         out.as_mut_ptr(),
                     );
                     self.note(
@@ -425,11 +435,11 @@ impl Ctx<'_, '_> {
                     let mut st_out: Status = 0;
                     let mut p: *const c_char = std::ptr::null();
                     let st = match self.rng.below(5) {
-                        0 => (api.get_status)(c, kind, self.maybe_null_mut(&mut st_out)),
-                        1 => (api.get_real_status)(c, kind, self.maybe_null_mut(&mut x)),
-                        2 => (api.get_integer_status)(c, kind, self.maybe_null_mut(&mut k)),
-                        3 => (api.get_boolean_status)(c, kind, self.maybe_null_mut(&mut k)),
-                        _ => (api.get_string_status)(c, kind, self.maybe_null_mut(&mut p)),
+                        0 => (api.get_status)(c, kind, self.rng.maybe_null_mut(&mut st_out)),
+                        1 => (api.get_real_status)(c, kind, self.rng.maybe_null_mut(&mut x)),
+                        2 => (api.get_integer_status)(c, kind, self.rng.maybe_null_mut(&mut k)),
+                        3 => (api.get_boolean_status)(c, kind, self.rng.maybe_null_mut(&mut k)),
+                        _ => (api.get_string_status)(c, kind, self.rng.maybe_null_mut(&mut p)),
                     };
                     self.note(format!("fmi2Get*Status({kind})"), st);
                 }
@@ -441,14 +451,14 @@ impl Ctx<'_, '_> {
                     let ps: Vec<*const c_char> = (0..n)
                         .map(|_| {
                             let k = self.rng.below(texts.len());
-                            self.maybe_null(texts[k].as_ptr())
+                            self.rng.maybe_null(texts[k].as_ptr())
                         })
                         .collect();
                     let st = (api.set_debug_logging)(
                         c,
                         self.rng.below(2) as c_int,
                         n,
-                        self.maybe_null(ps.as_ptr()),
+                        self.rng.maybe_null(ps.as_ptr()),
                     );
                     self.note("fmi2SetDebugLogging".into(), st);
                 }
@@ -510,14 +520,45 @@ pub fn sequence(fmu: &Fmu, seed: u64, calls: usize) -> String {
     let mut rng = Rng::new(seed);
     let mut findings = Findings::default();
     instantiate_badly(fmu, &mut rng, &mut findings);
-    let mut inst = match Inst::new(fmu) {
+    run_sequence(
+        rng,
+        findings,
+        || Inst::new(fmu),
+        Inst::free,
+        |inst, rng, findings| {
+            let mut ctx = Ctx {
+                inst,
+                rng,
+                states: Vec::new(),
+                blobs: Vec::new(),
+                findings,
+                trail: Vec::new(),
+            };
+            for _ in 0..calls {
+                ctx.step();
+            }
+            (ctx.findings, ctx.trail)
+        },
+    )
+}
+
+/// The frame of a sequence of either FMI version: an instance from `new`, driven to a random
+/// start on the legal path, then `go` (the random calls: the findings and the calls made),
+/// then `free`; the findings' text, with the last calls when there are findings.
+pub fn run_sequence<I: Driven>(
+    mut rng: Rng,
+    mut findings: Findings,
+    new: impl FnOnce() -> Result<I, String>,
+    free: impl FnOnce(I),
+    go: impl FnOnce(&mut I, Rng, Findings) -> (Findings, Vec<String>),
+) -> String {
+    let mut inst = match new() {
         Ok(i) => i,
         Err(e) => {
             findings.wrong(e);
             return findings.into_text();
         }
     };
-    // Start anywhere on the legal path, then go wild.
     let start = rng.pick(&[
         crate::driver::State::Instantiated,
         crate::driver::State::InitializationMode,
@@ -528,38 +569,37 @@ pub fn sequence(fmu: &Fmu, seed: u64, calls: usize) -> String {
         findings.wrong(format!("cannot reach {start:?}: {e}"));
         return findings.into_text();
     }
-    let mut ctx = Ctx {
-        inst: &mut inst,
-        rng,
-        states: Vec::new(),
-        blobs: Vec::new(),
-        findings,
-        trail: Vec::new(),
-    };
-    for _ in 0..calls {
-        ctx.step();
-    }
-    let Ctx {
-        mut findings,
-        trail,
-        ..
-    } = ctx;
+    let (mut findings, trail) = go(&mut inst, rng, findings);
     if !findings.is_empty() {
         let tail = trail.len().saturating_sub(6);
         findings.context(format!("last calls: {}", trail[tail..].join("; ")));
     }
-    inst.free();
+    free(inst);
     findings.into_text()
 }
 
 /// `cases` sequences per FMU, seeds `seed`, `seed + 1`, ...
 pub fn run(fmus: &[Fmu], seed: u64, cases: usize, calls: usize, timeout: Duration) -> Tally {
+    let id = |f: &Fmu| f.description.model_identifier.clone();
+    run_seeds(fmus, id, seed, cases, timeout, |f, s| sequence(f, s, calls))
+}
+
+/// `cases` sequences per FMU of either version (`id` names it), seeds `seed`, `seed + 1`,
+/// ..., each in a child.
+pub fn run_seeds<F>(
+    fmus: &[F],
+    id: impl Fn(&F) -> String,
+    seed: u64,
+    cases: usize,
+    timeout: Duration,
+    sequence: impl Fn(&F, u64) -> String,
+) -> Tally {
     let mut tally = Tally::default();
     for fmu in fmus {
-        let id = &fmu.description.model_identifier;
+        let id = id(fmu);
         for k in 0..cases as u64 {
             let s = seed.wrapping_add(k);
-            let outcome = child::run(timeout, || sequence(fmu, s, calls));
+            let outcome = child::run(timeout, || sequence(fmu, s));
             tally.add(&format!("{id} fuzz seed {s}"), outcome);
         }
     }

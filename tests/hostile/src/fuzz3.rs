@@ -7,12 +7,10 @@
 //! output read back with fmi3OK that is not finite; `auv-hostile fuzz --fmu ID --seed S
 //! --cases 1` replays one.
 
-use crate::child;
-use crate::driver::{last_log, State};
+use crate::driver::last_log;
 use crate::fmi::{status_name, FmuState, Status, FATAL, OK};
 use crate::fmi3::{Fmu, Inst, Vr};
-use crate::frame;
-use crate::fuzz::{Rng, NASTY_REALS};
+use crate::fuzz::{run_seeds, run_sequence, Rng};
 use crate::tally::{Findings, Tally};
 use std::ffi::{c_char, CString};
 use std::time::Duration;
@@ -27,15 +25,6 @@ struct Ctx<'a, 'b> {
 }
 
 impl Ctx<'_, '_> {
-    fn real(&mut self) -> f64 {
-        if self.rng.chance(0.6) {
-            self.rng.pick(&NASTY_REALS)
-        } else {
-            let mantissa = self.rng.below(2001) as f64 / 1000.0 - 1.0;
-            mantissa * 10f64.powi(self.rng.below(9) as i32 - 4)
-        }
-    }
-
     /// Value references: mostly of `kind`, some of any kind, `time`, unknown ones.
     fn vrs(&mut self, kind: &str) -> Vec<Vr> {
         let d = &self.inst.fmu.description;
@@ -65,65 +54,6 @@ impl Ctx<'_, '_> {
         } else {
             n
         }
-    }
-
-    fn maybe_null<T>(&mut self, p: *const T) -> *const T {
-        if self.rng.chance(0.05) {
-            std::ptr::null()
-        } else {
-            p
-        }
-    }
-
-    fn maybe_null_mut<T>(&mut self, p: *mut T) -> *mut T {
-        if self.rng.chance(0.05) {
-            std::ptr::null_mut()
-        } else {
-            p
-        }
-    }
-
-    fn state(&mut self) -> FmuState {
-        match self.rng.below(10) {
-            0 => std::ptr::null_mut(),
-            1 => 0x1000 as FmuState,
-            2 => self.inst.c,
-            _ if !self.states.is_empty() => self.states[self.rng.below(self.states.len())],
-            _ => std::ptr::null_mut(),
-        }
-    }
-
-    fn blob(&mut self) -> Vec<u8> {
-        let mut b = if self.blobs.is_empty() || self.rng.chance(0.1) {
-            (0..self.rng.below(64))
-                .map(|_| self.rng.next_u64() as u8)
-                .collect()
-        } else {
-            self.blobs[self.rng.below(self.blobs.len())].clone()
-        };
-        match self.rng.below(6) {
-            0 if !b.is_empty() => {
-                let at = self.rng.below(b.len());
-                b[at] ^= 1 << self.rng.below(8);
-            }
-            1 => b.truncate(self.rng.below(b.len() + 1)),
-            2 => {
-                let reals = frame::real_offsets(&b);
-                if !reals.is_empty() {
-                    let at = reals[self.rng.below(reals.len())];
-                    let x = self.rng.pick(&NASTY_REALS);
-                    b[at..at + 8].copy_from_slice(&x.to_le_bytes());
-                    frame::reseal(&mut b);
-                }
-            }
-            3 => {
-                if let Some(f) = frame::with_machine(&b, self.rng.next_u64() as u8) {
-                    b = f;
-                }
-            }
-            _ => {}
-        }
-        b
     }
 
     fn note(&mut self, call: String, status: Status) {
@@ -159,10 +89,10 @@ impl Ctx<'_, '_> {
                     let s = (api.enter_initialization_mode)(
                         c,
                         self.rng.below(3) as u8,
-                        self.real(),
-                        self.real(),
+                        self.rng.real(),
+                        self.rng.real(),
                         self.rng.below(3) as u8,
-                        self.real(),
+                        self.rng.real(),
                     );
                     self.note("fmi3EnterInitializationMode".into(), s);
                 }
@@ -185,16 +115,16 @@ impl Ctx<'_, '_> {
                     let t = if self.rng.chance(0.8) {
                         self.inst.t
                     } else {
-                        self.real()
+                        self.rng.real()
                     };
                     let h = match self.rng.below(4) {
                         0 | 1 => h0,
                         2 => h0 * self.rng.pick(&[0.5, 2.0, 0.3, 3.0, 1e-3]),
-                        _ => self.real(),
+                        _ => self.rng.real(),
                     };
                     let [a, b, e, ..] = &mut flags;
-                    let (a, b) = (self.maybe_null_mut(a), self.maybe_null_mut(b));
-                    let s = (api.do_step)(c, t, h, 1, a, b, e, self.maybe_null_mut(&mut x));
+                    let (a, b) = (self.rng.maybe_null_mut(a), self.rng.maybe_null_mut(b));
+                    let s = (api.do_step)(c, t, h, 1, a, b, e, self.rng.maybe_null_mut(&mut x));
                     let call = format!("fmi3DoStep({t:e}, {h:e})");
                     self.note(call.clone(), s);
                     if s == OK {
@@ -204,13 +134,13 @@ impl Ctx<'_, '_> {
                 }
                 9 | 10 => {
                     let vrs = self.vrs("Float64");
-                    let xs: Vec<f64> = vrs.iter().map(|_| self.real()).collect();
+                    let xs: Vec<f64> = vrs.iter().map(|_| self.rng.real()).collect();
                     let n = self.count(vrs.len());
                     let s = (api.set_float64)(
                         c,
-                        self.maybe_null(vrs.as_ptr()),
+                        self.rng.maybe_null(vrs.as_ptr()),
                         vrs.len(),
-                        self.maybe_null(xs.as_ptr()),
+                        self.rng.maybe_null(xs.as_ptr()),
                         n.min(xs.len()),
                     );
                     self.note(format!("fmi3SetFloat64({vrs:?}, {xs:?})"), s);
@@ -227,14 +157,14 @@ impl Ctx<'_, '_> {
                                 .iter()
                                 .map(|_| self.rng.next_u64() as i32 % 40)
                                 .collect();
-                            (api.set_int32)(c, vrs.as_ptr(), n, self.maybe_null(ks.as_ptr()), n)
+                            (api.set_int32)(c, vrs.as_ptr(), n, self.rng.maybe_null(ks.as_ptr()), n)
                         }
                         "Enumeration" => {
                             let ks: Vec<i64> = vrs
                                 .iter()
                                 .map(|_| self.rng.pick(&[0i64, 1, 2, 3, -1, i64::MAX, 1 << 33]))
                                 .collect();
-                            (api.set_int64)(c, vrs.as_ptr(), n, self.maybe_null(ks.as_ptr()), n)
+                            (api.set_int64)(c, vrs.as_ptr(), n, self.rng.maybe_null(ks.as_ptr()), n)
                         }
                         "Boolean" => {
                             let bs: Vec<u8> = vrs
@@ -245,8 +175,10 @@ impl Ctx<'_, '_> {
                         }
                         _ => {
                             let text = CString::new("x").unwrap();
-                            let ps: Vec<*const c_char> =
-                                vrs.iter().map(|_| self.maybe_null(text.as_ptr())).collect();
+                            let ps: Vec<*const c_char> = vrs
+                                .iter()
+                                .map(|_| self.rng.maybe_null(text.as_ptr()))
+                                .collect();
                             (api.set_string)(c, vrs.as_ptr(), n, ps.as_ptr(), n)
                         }
                     };
@@ -258,7 +190,7 @@ impl Ctx<'_, '_> {
                             .pick(&["Float64", "Int32", "Enumeration", "Boolean", "String"]);
                     let vrs = self.vrs(kind);
                     let n = vrs.len();
-                    let pv = self.maybe_null(vrs.as_ptr());
+                    let pv = self.rng.maybe_null(vrs.as_ptr());
                     let s = match kind {
                         "Float64" => {
                             let mut xs = vec![0.0; n];
@@ -267,7 +199,7 @@ impl Ctx<'_, '_> {
                                 c,
                                 pv,
                                 n,
-                                self.maybe_null_mut(xs.as_mut_ptr()),
+                                self.rng.maybe_null_mut(xs.as_mut_ptr()),
                                 nv,
                             );
                             if s == OK {
@@ -297,26 +229,26 @@ impl Ctx<'_, '_> {
                     let mut s: FmuState = if self.rng.chance(0.7) {
                         std::ptr::null_mut()
                     } else {
-                        self.state()
+                        self.rng.fmu_state(&self.states, self.inst.c)
                     };
-                    let st = (api.get_fmu_state)(c, self.maybe_null_mut(&mut s));
+                    let st = (api.get_fmu_state)(c, self.rng.maybe_null_mut(&mut s));
                     if st == OK && !s.is_null() && !self.states.contains(&s) {
                         self.states.push(s);
                     }
                     self.note("fmi3GetFMUState".into(), st);
                 }
                 15 => {
-                    let s = self.state();
+                    let s = self.rng.fmu_state(&self.states, self.inst.c);
                     let st = (api.set_fmu_state)(c, s);
                     self.note(format!("fmi3SetFMUState({s:p})"), st);
                 }
                 16 => {
-                    let mut s = self.state();
-                    let st = (api.free_fmu_state)(c, self.maybe_null_mut(&mut s));
+                    let mut s = self.rng.fmu_state(&self.states, self.inst.c);
+                    let st = (api.free_fmu_state)(c, self.rng.maybe_null_mut(&mut s));
                     self.note("fmi3FreeFMUState".into(), st);
                 }
                 17 => {
-                    let s = self.state();
+                    let s = self.rng.fmu_state(&self.states, self.inst.c);
                     let mut size = 0usize;
                     let st = (api.serialized_fmu_state_size)(c, s, &mut size);
                     self.note("fmi3SerializedFMUStateSize".into(), st);
@@ -336,11 +268,11 @@ impl Ctx<'_, '_> {
                     }
                 }
                 18 => {
-                    let b = self.blob();
+                    let b = self.rng.damaged(&self.blobs);
                     let mut s: FmuState = std::ptr::null_mut();
                     let st = (api.deserialize_fmu_state)(
                         c,
-                        self.maybe_null(b.as_ptr()),
+                        self.rng.maybe_null(b.as_ptr()),
                         b.len(),
                         &mut s,
                     );
@@ -354,7 +286,7 @@ impl Ctx<'_, '_> {
                 19 => {
                     let unknowns = self.vrs("Float64");
                     let knowns = self.vrs("Float64");
-                    let seed: Vec<f64> = knowns.iter().map(|_| self.real()).collect();
+                    let seed: Vec<f64> = knowns.iter().map(|_| self.rng.real()).collect();
                     let mut out = vec![0.0; unknowns.len()];
                     let st = (api.get_directional_derivative)(
                         c,
@@ -362,7 +294,7 @@ impl Ctx<'_, '_> {
                         unknowns.len(),
                         knowns.as_ptr(),
                         knowns.len(),
-                        self.maybe_null(seed.as_ptr()),
+                        self.rng.maybe_null(seed.as_ptr()),
                         self.count(seed.len()).min(seed.len()),
                         out.as_mut_ptr(),
                         out.len(),
@@ -380,20 +312,20 @@ impl Ctx<'_, '_> {
                     let ps: Vec<*const c_char> = (0..n)
                         .map(|_| {
                             let k = self.rng.below(texts.len());
-                            self.maybe_null(texts[k].as_ptr())
+                            self.rng.maybe_null(texts[k].as_ptr())
                         })
                         .collect();
                     let st = (api.set_debug_logging)(
                         c,
                         self.rng.below(3) as u8,
                         n,
-                        self.maybe_null(ps.as_ptr()),
+                        self.rng.maybe_null(ps.as_ptr()),
                     );
                     self.note("fmi3SetDebugLogging".into(), st);
                 }
                 21 => {
                     let st = match self.rng.below(6) {
-                        0 => (api.set_time)(c, self.real()),
+                        0 => (api.set_time)(c, self.rng.real()),
                         1 => (api.set_continuous_states)(c, &x, 1),
                         2 => (api.get_continuous_state_derivatives)(c, &mut x, 1),
                         3 => (api.enter_event_mode)(c),
@@ -469,57 +401,30 @@ pub fn sequence(fmu: &Fmu, seed: u64, calls: usize) -> String {
     let mut rng = Rng::new(seed);
     let mut findings = Findings::default();
     instantiate_badly(fmu, &mut rng, &mut findings);
-    let mut inst = match Inst::new(fmu) {
-        Ok(i) => i,
-        Err(e) => {
-            findings.wrong(e);
-            return findings.into_text();
-        }
-    };
-    let start = rng.pick(&[
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepComplete,
-    ]);
-    if let Err(e) = inst.reach(start) {
-        findings.wrong(format!("cannot reach {start:?}: {e}"));
-        return findings.into_text();
-    }
-    let mut ctx = Ctx {
-        inst: &mut inst,
+    run_sequence(
         rng,
-        states: Vec::new(),
-        blobs: Vec::new(),
         findings,
-        trail: Vec::new(),
-    };
-    for _ in 0..calls {
-        ctx.step();
-    }
-    let Ctx {
-        mut findings,
-        trail,
-        ..
-    } = ctx;
-    if !findings.is_empty() {
-        let tail = trail.len().saturating_sub(6);
-        findings.context(format!("last calls: {}", trail[tail..].join("; ")));
-    }
-    inst.free();
-    findings.into_text()
+        || Inst::new(fmu),
+        Inst::free,
+        |inst, rng, findings| {
+            let mut ctx = Ctx {
+                inst,
+                rng,
+                states: Vec::new(),
+                blobs: Vec::new(),
+                findings,
+                trail: Vec::new(),
+            };
+            for _ in 0..calls {
+                ctx.step();
+            }
+            (ctx.findings, ctx.trail)
+        },
+    )
 }
 
 /// `cases` sequences per FMU, seeds `seed`, `seed + 1`, ...
 pub fn run(fmus: &[Fmu], seed: u64, cases: usize, calls: usize, timeout: Duration) -> Tally {
-    let mut tally = Tally::default();
-    for fmu in fmus {
-        let id = &fmu.description.model_identifier;
-        for k in 0..cases as u64 {
-            let s = seed.wrapping_add(k);
-            let outcome = child::run(timeout, || sequence(fmu, s, calls));
-            tally.add(&format!("{id} (FMI 3.0) fuzz seed {s}"), outcome);
-        }
-    }
-    tally
+    let id = |f: &Fmu| format!("{} (FMI 3.0)", f.description.model_identifier);
+    run_seeds(fmus, id, seed, cases, timeout, |f, s| sequence(f, s, calls))
 }

@@ -9,6 +9,7 @@
 //! function, so every call meets exactly that state.
 
 use crate::child;
+use crate::driver::Driven;
 use crate::driver::{last_log, log_lines, Inst, State, STATES};
 use crate::fmi::{status_name, Fmu, FmuState, Status, DISCARD, ERROR, FATAL, OK};
 use crate::tally::{Findings, Tally};
@@ -387,11 +388,30 @@ fn missing_function_logged(f: &mut Findings, function: &str, state: State, befor
 
 /// Every row in every state, for every FMU.
 pub fn run(fmus: &[Fmu], timeout: Duration) -> Tally {
+    let id = |f: &Fmu| f.description.model_identifier.clone();
+    let name = |row: &Row| row.function;
+    each_state(fmus, id, Inst::new, Inst::free, &ROWS, name, check, timeout)
+}
+
+/// For every FMU (of either version, `id` names it) and state: a fresh instance from `new`
+/// driven there, then `check` of each row on it, each in a child forked from that instance
+/// (so every call meets exactly that state), then `free`.
+#[allow(clippy::too_many_arguments)]
+pub fn each_state<'f, F, I: Driven, R>(
+    fmus: &'f [F],
+    id: impl Fn(&F) -> String,
+    new: impl Fn(&'f F) -> Result<I, String>,
+    free: impl Fn(I),
+    rows: &[R],
+    name: impl Fn(&R) -> &'static str,
+    check: impl Fn(&mut I, &R, State) -> Findings,
+    timeout: Duration,
+) -> Tally {
     let mut tally = Tally::default();
     for fmu in fmus {
-        let id = &fmu.description.model_identifier;
+        let id = id(fmu);
         for state in STATES {
-            let mut inst = match Inst::new(fmu) {
+            let mut inst = match new(fmu) {
                 Ok(i) => i,
                 Err(e) => {
                     tally.details.push(format!("{id}: {e}"));
@@ -404,14 +424,14 @@ pub fn run(fmus: &[Fmu], timeout: Duration) -> Tally {
                 tally
                     .details
                     .push(format!("{id}: cannot reach {state:?}: {e}"));
-                inst.free();
+                free(inst);
                 continue;
             }
-            for row in &ROWS {
+            for row in rows {
                 let outcome = child::run(timeout, || check(&mut inst, row, state).into_text());
-                tally.add(&format!("{id} {} in {state:?}", row.function), outcome);
+                tally.add(&format!("{id} {} in {state:?}", name(row)), outcome);
             }
-            inst.free();
+            free(inst);
         }
     }
     tally

@@ -7,10 +7,11 @@
 //! type, or of a capability the FMU does not have, is fmi3Error in every state, with a log
 //! line naming it.
 
-use crate::child;
+use crate::driver::Driven;
 use crate::driver::{last_log, log_lines, State, STATES};
 use crate::fmi::{status_name, FmuState, Status, ERROR, FATAL, OK};
 use crate::fmi3::{Fmu, Inst, Vr};
+use crate::matrix::each_state;
 use crate::tally::{Findings, Tally};
 use std::ffi::{c_char, CStr, CString};
 use std::time::Duration;
@@ -404,32 +405,7 @@ fn check(inst: &mut Inst, row: &Row, state: State) -> Findings {
 
 /// Every row in every state, for every FMI 3.0 FMU.
 pub fn run(fmus: &[Fmu], timeout: Duration) -> Tally {
-    let mut tally = Tally::default();
-    for fmu in fmus {
-        let id = &fmu.description.model_identifier;
-        for state in STATES {
-            let mut inst = match Inst::new(fmu) {
-                Ok(i) => i,
-                Err(e) => {
-                    tally.details.push(format!("{id} (FMI 3.0): {e}"));
-                    tally.crashes += 1;
-                    continue;
-                }
-            };
-            if let Err(e) = inst.reach(state) {
-                tally.wrong_status += 1;
-                tally
-                    .details
-                    .push(format!("{id} (FMI 3.0): cannot reach {state:?}: {e}"));
-                inst.free();
-                continue;
-            }
-            for row in ROWS {
-                let outcome = child::run(timeout, || check(&mut inst, row, state).into_text());
-                tally.add(&format!("{id} {} in {state:?}", row.function), outcome);
-            }
-            inst.free();
-        }
-    }
-    tally
+    let id = |f: &Fmu| format!("{} (FMI 3.0)", f.description.model_identifier);
+    let name = |row: &Row| row.function;
+    each_state(fmus, id, Inst::new, Inst::free, ROWS, name, check, timeout)
 }

@@ -3,6 +3,7 @@
 //! requires; any fmi2Fatal, crash or hang fails it too.
 
 use crate::child;
+use crate::driver::Driven;
 use crate::driver::{last_log, log_lines, Inst, State};
 use crate::fmi::{status_name, Fmu, FmuState, Status, DISCARD, ERROR, FATAL, OK, WARNING};
 use crate::frame;

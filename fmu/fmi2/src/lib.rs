@@ -1,14 +1,17 @@
-//! A generic FMI 2.0 co-simulation export layer.
+//! A generic FMI 2.0 export layer (co-simulation, and Model Exchange for models that have
+//! it), and the core the FMI 3.0 layer (`fmi3`) shares.
 //!
 //! Split as in the Modelica Reference-FMUs: this crate knows the C ABI, the
 //! state machine, value references, logging and FMU state bytes; a model
 //! knows only its variable table and equations. A model crate implements
-//! [`Model`] and calls [`export_fmu!`] once in its `cdylib`.
+//! [`Model`] and calls [`export_fmu!`] once in its `cdylib` (and `fmi3::export_fmu!`
+//! beside it, which drives the same [`instance::Instance`]).
 //!
 //! - [`variables`]: the declarative variable table and the value store.
 //! - [`description`]: `modelDescription.xml` and the GUID, from the table.
 //! - [`instance`]: the state machine around one model instance.
-//! - [`abi`]: the 34 C entry points as generic functions.
+//! - [`abi`]: the 44 C entry points as generic functions (the bodies FMI 3.0 shares are
+//!   named per version).
 //! - [`logger`], [`snapshot`]: logging; FMU state serialization.
 //! - [`pool`]: the FMU states an instance handed out (and frees with it).
 //! - [`sampling`]: the clock of a sampled-data controller inside co-simulation steps.

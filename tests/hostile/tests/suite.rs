@@ -1,7 +1,8 @@
 //! The hostile-caller suite as tests: each runs the `auv-hostile` binary
-//! (single-threaded, it forks a child per case) on the packaged FMUs and
-//! passes when it reports 0 crashes, 0 hangs, 0 fmi2Fatal, 0 non-finite
-//! outputs with fmi2OK and 0 statuses the FMI 2.0 state table forbids.
+//! (single-threaded, it forks a child per case) on the packaged FMUs, both
+//! their FMI 2.0 and their FMI 3.0 archives, and passes when it reports 0
+//! crashes, 0 hangs, 0 fatal statuses, 0 non-finite outputs with OK and 0
+//! statuses the state table forbids.
 //!
 //! Package the FMUs first (`cargo run -p auv-harness -- package`, as
 //! `tests/run.sh` does). `AUV_HOSTILE_CASES` sets the fuzz budget per FMU

@@ -24,7 +24,7 @@ pub struct Description {
     pub guid: String,
     pub step_size: f64,
     pub provides_directional_derivative: bool,
-    /// The description declares `<ModelExchange>` too (fmi2Instantiate accepts that type).
+    /// The FMU declares `<ModelExchange>` too.
     pub model_exchange: bool,
     pub variables: Vec<Var>,
 }

@@ -4,6 +4,7 @@
 
 mod cli;
 mod common;
+mod compat;
 mod fixtures;
 mod initialization;
 mod layout;
@@ -17,6 +18,7 @@ mod plots;
 mod reference_behaviour;
 mod scenario_checks;
 mod ssp;
+mod state_table;
 mod sweep;
 mod test_targets;
 mod variant;

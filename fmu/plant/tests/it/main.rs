@@ -4,4 +4,5 @@ mod behaviour;
 mod description;
 mod fmi;
 mod robustness;
+mod sensors;
 mod state;

@@ -1,7 +1,7 @@
 //! The compatibility package and the FMI-LS-REF reference in an archive, on a C fixture:
 //! what `auv-cosim compat` writes per FMU, and that it refuses a directory that is not empty.
 
-mod common;
+use crate::common;
 use auv_harness::compat;
 use common::*;
 use std::io::Read;

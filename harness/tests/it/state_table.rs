@@ -9,7 +9,7 @@
 //! between sweep samples, fmi2Terminate and fmi2FreeInstance whose statuses nobody reads) are
 //! made to the real FMUs. The shim sees every one of them and changes none.
 
-mod common;
+use crate::common;
 use auv_harness::importer::Fmu;
 use auv_harness::package;
 use common::*;

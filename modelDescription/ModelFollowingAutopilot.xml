@@ -1,14 +1,28 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{67618e74-f27c-e9db-6771-5b465c9da97c}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{1e8b8448-4fbd-d56a-8181-0fd405cf1b9f}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ModelFollowingAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
-    <Unit name="m"><BaseUnit m="1"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
-    <Unit name="rpm"><BaseUnit s="-1" rad="1" factor="0.10471975511965977"/></Unit>
-    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rpm">
+      <BaseUnit s="-1" rad="1" factor="0.10471975511965977"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, parameter checks, maneuver and mode changes"/>
@@ -20,607 +34,456 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.01"/>
   <ModelVariables>
-    <!-- index 1 -->
     <ScalarVariable name="u" valueReference="0" description="Plant surge velocity" causality="input" variability="continuous">
       <Real unit="m/s" start="1.8288"/>
     </ScalarVariable>
-    <!-- index 2 -->
     <ScalarVariable name="v" valueReference="1" description="Plant sway velocity" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="w" valueReference="2" description="Plant heave velocity" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 4 -->
     <ScalarVariable name="p" valueReference="3" description="Plant roll rate" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 5 -->
     <ScalarVariable name="q" valueReference="4" description="Plant pitch rate" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 6 -->
     <ScalarVariable name="r" valueReference="5" description="Plant yaw rate" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 7 -->
     <ScalarVariable name="x" valueReference="6" description="Plant north position (not fed back: zero gain)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 8 -->
     <ScalarVariable name="y" valueReference="7" description="Plant east position (not fed back: zero gain)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 9 -->
     <ScalarVariable name="z" valueReference="8" description="Plant depth; also the reference model&apos;s initial depth" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 10 -->
     <ScalarVariable name="phi" valueReference="9" description="Plant roll" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 11 -->
     <ScalarVariable name="theta" valueReference="10" description="Plant pitch" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 12 -->
     <ScalarVariable name="psi" valueReference="11" description="Plant heading (not fed back: zero gain)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 13 -->
     <ScalarVariable name="maneuver" valueReference="12" description="Maneuver of the bag started by the next trigger: 1 = dive, 2 = rise" causality="input" variability="discrete">
       <Integer start="1"/>
     </ScalarVariable>
-    <!-- index 14 -->
     <ScalarVariable name="maneuver_start" valueReference="13" description="Trigger: a maneuver starts at each communication point where this value differs from the last one" causality="input" variability="discrete">
       <Integer start="0"/>
     </ScalarVariable>
-    <!-- index 15 -->
     <ScalarVariable name="depth_change" valueReference="14" description="Ordered depth change (magnitude; the maneuver gives the direction)" causality="input" variability="continuous">
-      <Real unit="m" start="30.48" min="0.0"/>
+      <Real unit="m" min="0.0" start="30.48"/>
     </ScalarVariable>
-    <!-- index 16 -->
     <ScalarVariable name="delta_s_cmd" valueReference="15" description="Stern plane command, within +-plane_limit" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 17 -->
     <ScalarVariable name="delta_bp_cmd" valueReference="16" description="Port bow plane command, within +-plane_limit" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 18 -->
     <ScalarVariable name="delta_bs_cmd" valueReference="17" description="Starboard bow plane command, within +-plane_limit" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 19 -->
     <ScalarVariable name="w_model" valueReference="18" description="Reference model heave velocity" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 20 -->
     <ScalarVariable name="q_model" valueReference="19" description="Reference model pitch rate" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 21 -->
     <ScalarVariable name="z_model" valueReference="20" description="Reference model depth" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 22 -->
     <ScalarVariable name="theta_model" valueReference="21" description="Reference model pitch" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 23 -->
     <ScalarVariable name="x_model" valueReference="22" description="Reference model north position on its nominal path x0 + model_speed t" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 24 -->
     <ScalarVariable name="delta_s_model" valueReference="23" description="Model command u_m: stern plane" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 25 -->
     <ScalarVariable name="delta_bp_model" valueReference="24" description="Model command u_m: port bow plane" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 26 -->
     <ScalarVariable name="delta_bs_model" valueReference="25" description="Model command u_m: starboard bow plane" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 27 -->
     <ScalarVariable name="predicted_depth" valueReference="26" description="Depth the model ends at if it pulls out now (the pull-out criterion)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 28 -->
     <ScalarVariable name="target_depth" valueReference="27" description="Ordered depth of the running maneuver" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 29 -->
     <ScalarVariable name="maneuver_phase" valueReference="28" description="0 idle, 1 planes deflected, 2 pitch held, 3 pulling out, 4 planes zeroed" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 30 -->
     <ScalarVariable name="model_speed" valueReference="29" description="Speed of the straight flight the model and gains are designed at (6 ft/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="1.8288" min="0.0"/>
+      <Real unit="m/s" min="0.0" start="1.8288"/>
     </ScalarVariable>
-    <!-- index 31 -->
     <ScalarVariable name="rigid_body_signs" valueReference="30" description="Linearize the plant with 1 = MSS or 2 = DTNSRDC rigid-body signs (as AuvPlant)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 32 -->
     <ScalarVariable name="feedback_enabled" valueReference="31" description="false = predictor only: the planes get the model commands u_m (seed 000 ch. VI.C)" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 33 -->
     <ScalarVariable name="control_penalty" valueReference="32" description="What R penalizes: 1 = the plant input u_p (seed 000 eq. 4.25, u_p = -K x); 2 = the correction u_p - u_m (u_p = u_m - K x)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 34 -->
     <ScalarVariable name="q_w" valueReference="33" description="Table 1 heave-rate error weight, 1 per (ft/s)^2 = 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.763910416709722" min="0.0"/>
+      <Real min="0.0" start="10.763910416709722"/>
     </ScalarVariable>
-    <!-- index 35 -->
     <ScalarVariable name="q_q" valueReference="34" description="Table 1 pitch-rate error weight [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6" min="0.0"/>
+      <Real min="0.0" start="0.6"/>
     </ScalarVariable>
-    <!-- index 36 -->
     <ScalarVariable name="q_z" valueReference="35" description="Table 1 depth error weight, 60 per ft^2 = 645.8 per m^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="645.8346250025833" min="0.0"/>
+      <Real min="0.0" start="645.8346250025833"/>
     </ScalarVariable>
-    <!-- index 37 -->
     <ScalarVariable name="q_theta" valueReference="36" description="Table 1 pitch error weight [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" min="0.0"/>
+      <Real min="0.0" start="2.5"/>
     </ScalarVariable>
-    <!-- index 38 -->
     <ScalarVariable name="r_rudder" valueReference="37" description="Table 2 rudder weight [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10000.0" min="0.0"/>
+      <Real min="0.0" start="10000.0"/>
     </ScalarVariable>
-    <!-- index 39 -->
     <ScalarVariable name="r_stern" valueReference="38" description="Table 2 stern plane weight [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1000.0" min="0.0"/>
+      <Real min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 40 -->
     <ScalarVariable name="r_bow" valueReference="39" description="Table 2 bow plane weight, each [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1000.0" min="0.0"/>
+      <Real min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 41 -->
     <ScalarVariable name="r_rpm" valueReference="40" description="Table 2 propeller weight [per rpm^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1000000.0" min="0.0"/>
+      <Real min="0.0" start="1000000.0"/>
     </ScalarVariable>
-    <!-- index 42 -->
     <ScalarVariable name="r_buoyancy" valueReference="41" description="Table 2 buoyancy weight, 1e6 per lbf^2 = 5.05e4 per N^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="50539.06089760888" min="0.0"/>
+      <Real min="0.0" start="50539.06089760888"/>
     </ScalarVariable>
-    <!-- index 43 -->
     <ScalarVariable name="plane_limit" valueReference="42" description="Plane stops on every command (seed 000: 0.6 rad)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.6" min="0.0"/>
+      <Real unit="rad" min="0.0" start="0.6"/>
     </ScalarVariable>
-    <!-- index 44 -->
     <ScalarVariable name="dive_plane_angle" valueReference="43" description="Plane deflection that starts a depth change (15 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.2617993877991494" min="0.0"/>
+      <Real unit="rad" min="0.0" start="0.2617993877991494"/>
     </ScalarVariable>
-    <!-- index 45 -->
     <ScalarVariable name="pitch_limit" valueReference="44" description="Model pitch at which the planes go to the trim that holds it (37 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.6457718232379019" min="0.0"/>
+      <Real unit="rad" min="0.0" start="0.6457718232379019"/>
     </ScalarVariable>
-    <!-- index 46 -->
     <ScalarVariable name="pullout_angle" valueReference="45" description="Reversed plane deflection of the pull-out (11 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.19198621771937624" min="0.0"/>
+      <Real unit="rad" min="0.0" start="0.19198621771937624"/>
     </ScalarVariable>
-    <!-- index 47 -->
     <ScalarVariable name="pitch_tolerance" valueReference="46" description="Pitch within which the pull-out ends and the planes are zeroed (4.1 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0715584993317675" min="0.0"/>
+      <Real unit="rad" min="0.0" start="0.0715584993317675"/>
     </ScalarVariable>
-    <!-- index 48 -->
     <ScalarVariable name="riccati_residual" valueReference="47" description="Relative residual of the composite CARE solved (16 states: x y psi are unobservable)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 49 -->
     <ScalarVariable name="riccati_residual_19" valueReference="48" description="Relative residual of the gain-determining rows of the 19-state composite CARE" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 50 -->
     <ScalarVariable name="max_pole_real_part" valueReference="49" description="Largest real part of the closed-loop plant poles, x y psi integrators excluded" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 51 -->
     <ScalarVariable name="model_rpm" valueReference="50" description="Propeller speed of straight flight at model_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rpm"/>
     </ScalarVariable>
-    <!-- index 52 -->
     <ScalarVariable name="predictor_step" valueReference="51" description="Step of the pull-out predictor" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 53 -->
     <ScalarVariable name="model_pole_max_real_part" valueReference="52" description="Largest real part of the reference model&apos;s w q theta subsystem" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 54 -->
     <ScalarVariable name="K3_delta_s_u" valueReference="53" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 55 -->
     <ScalarVariable name="K3_delta_s_v" valueReference="54" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 56 -->
     <ScalarVariable name="K3_delta_s_w" valueReference="55" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 57 -->
     <ScalarVariable name="K3_delta_s_p" valueReference="56" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 58 -->
     <ScalarVariable name="K3_delta_s_q" valueReference="57" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 59 -->
     <ScalarVariable name="K3_delta_s_r" valueReference="58" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 60 -->
     <ScalarVariable name="K3_delta_s_x" valueReference="59" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 61 -->
     <ScalarVariable name="K3_delta_s_y" valueReference="60" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 62 -->
     <ScalarVariable name="K3_delta_s_z" valueReference="61" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 63 -->
     <ScalarVariable name="K3_delta_s_phi" valueReference="62" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 64 -->
     <ScalarVariable name="K3_delta_s_theta" valueReference="63" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 65 -->
     <ScalarVariable name="K3_delta_s_psi" valueReference="64" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 66 -->
     <ScalarVariable name="K3_delta_bp_u" valueReference="65" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 67 -->
     <ScalarVariable name="K3_delta_bp_v" valueReference="66" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 68 -->
     <ScalarVariable name="K3_delta_bp_w" valueReference="67" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 69 -->
     <ScalarVariable name="K3_delta_bp_p" valueReference="68" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 70 -->
     <ScalarVariable name="K3_delta_bp_q" valueReference="69" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 71 -->
     <ScalarVariable name="K3_delta_bp_r" valueReference="70" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 72 -->
     <ScalarVariable name="K3_delta_bp_x" valueReference="71" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 73 -->
     <ScalarVariable name="K3_delta_bp_y" valueReference="72" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 74 -->
     <ScalarVariable name="K3_delta_bp_z" valueReference="73" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 75 -->
     <ScalarVariable name="K3_delta_bp_phi" valueReference="74" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 76 -->
     <ScalarVariable name="K3_delta_bp_theta" valueReference="75" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 77 -->
     <ScalarVariable name="K3_delta_bp_psi" valueReference="76" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 78 -->
     <ScalarVariable name="K3_delta_bs_u" valueReference="77" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 79 -->
     <ScalarVariable name="K3_delta_bs_v" valueReference="78" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 80 -->
     <ScalarVariable name="K3_delta_bs_w" valueReference="79" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 81 -->
     <ScalarVariable name="K3_delta_bs_p" valueReference="80" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 82 -->
     <ScalarVariable name="K3_delta_bs_q" valueReference="81" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 83 -->
     <ScalarVariable name="K3_delta_bs_r" valueReference="82" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 84 -->
     <ScalarVariable name="K3_delta_bs_x" valueReference="83" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 85 -->
     <ScalarVariable name="K3_delta_bs_y" valueReference="84" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 86 -->
     <ScalarVariable name="K3_delta_bs_z" valueReference="85" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 87 -->
     <ScalarVariable name="K3_delta_bs_phi" valueReference="86" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 88 -->
     <ScalarVariable name="K3_delta_bs_theta" valueReference="87" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 89 -->
     <ScalarVariable name="K3_delta_bs_psi" valueReference="88" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 90 -->
     <ScalarVariable name="K2_delta_s_w_model" valueReference="89" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 91 -->
     <ScalarVariable name="K2_delta_s_q_model" valueReference="90" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 92 -->
     <ScalarVariable name="K2_delta_s_z_model" valueReference="91" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 93 -->
     <ScalarVariable name="K2_delta_s_theta_model" valueReference="92" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 94 -->
     <ScalarVariable name="K2_delta_bp_w_model" valueReference="93" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 95 -->
     <ScalarVariable name="K2_delta_bp_q_model" valueReference="94" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 96 -->
     <ScalarVariable name="K2_delta_bp_z_model" valueReference="95" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 97 -->
     <ScalarVariable name="K2_delta_bp_theta_model" valueReference="96" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 98 -->
     <ScalarVariable name="K2_delta_bs_w_model" valueReference="97" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 99 -->
     <ScalarVariable name="K2_delta_bs_q_model" valueReference="98" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 100 -->
     <ScalarVariable name="K2_delta_bs_z_model" valueReference="99" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 101 -->
     <ScalarVariable name="K2_delta_bs_theta_model" valueReference="100" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 102 -->
     <ScalarVariable name="K1_delta_s_delta_s_model" valueReference="101" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 103 -->
     <ScalarVariable name="K1_delta_s_delta_bp_model" valueReference="102" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 104 -->
     <ScalarVariable name="K1_delta_s_delta_bs_model" valueReference="103" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 105 -->
     <ScalarVariable name="K1_delta_bp_delta_s_model" valueReference="104" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 106 -->
     <ScalarVariable name="K1_delta_bp_delta_bp_model" valueReference="105" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 107 -->
     <ScalarVariable name="K1_delta_bp_delta_bs_model" valueReference="106" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 108 -->
     <ScalarVariable name="K1_delta_bs_delta_s_model" valueReference="107" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 109 -->
     <ScalarVariable name="K1_delta_bs_delta_bp_model" valueReference="108" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 110 -->
     <ScalarVariable name="K1_delta_bs_delta_bs_model" valueReference="109" description="Model-following gain (u_p = -(K3 x_p + K2 x_m + K1 u_m)), from LQR at initialization" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 111 -->
     <ScalarVariable name="pole_1_re" valueReference="110" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 112 -->
     <ScalarVariable name="pole_1_im" valueReference="111" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 113 -->
     <ScalarVariable name="pole_2_re" valueReference="112" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 114 -->
     <ScalarVariable name="pole_2_im" valueReference="113" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 115 -->
     <ScalarVariable name="pole_3_re" valueReference="114" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 116 -->
     <ScalarVariable name="pole_3_im" valueReference="115" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 117 -->
     <ScalarVariable name="pole_4_re" valueReference="116" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 118 -->
     <ScalarVariable name="pole_4_im" valueReference="117" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 119 -->
     <ScalarVariable name="pole_5_re" valueReference="118" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 120 -->
     <ScalarVariable name="pole_5_im" valueReference="119" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 121 -->
     <ScalarVariable name="pole_6_re" valueReference="120" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 122 -->
     <ScalarVariable name="pole_6_im" valueReference="121" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 123 -->
     <ScalarVariable name="pole_7_re" valueReference="122" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 124 -->
     <ScalarVariable name="pole_7_im" valueReference="123" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 125 -->
     <ScalarVariable name="pole_8_re" valueReference="124" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 126 -->
     <ScalarVariable name="pole_8_im" valueReference="125" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 127 -->
     <ScalarVariable name="pole_9_re" valueReference="126" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 128 -->
     <ScalarVariable name="pole_9_im" valueReference="127" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 129 -->
     <ScalarVariable name="pole_10_re" valueReference="128" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 130 -->
     <ScalarVariable name="pole_10_im" valueReference="129" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 131 -->
     <ScalarVariable name="pole_11_re" valueReference="130" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 132 -->
     <ScalarVariable name="pole_11_im" valueReference="131" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 133 -->
     <ScalarVariable name="pole_12_re" valueReference="132" description="Closed-loop plant pole (A_p - B_p K3), real part; sorted by real part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 134 -->
     <ScalarVariable name="pole_12_im" valueReference="133" description="Closed-loop plant pole, imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 135 -->
     <ScalarVariable name="design_states" valueReference="134" description="Composite of the design: 19 = seed 000 ch. VI pitch plane (12 plant states, w q z theta model states, 3 plane commands); 30 = the full design (12 plant, 12 model states, all 6 inputs; the rudder command is then fed back too)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="19" min="19" max="30"/>
+      <Integer min="19" max="30" start="19"/>
     </ScalarVariable>
-    <!-- index 136 -->
     <ScalarVariable name="q_u" valueReference="135" description="30-state only: surge error weight, as heave (not in seed 000): 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.763910416709722" min="0.0"/>
+      <Real min="0.0" start="10.763910416709722"/>
     </ScalarVariable>
-    <!-- index 137 -->
     <ScalarVariable name="q_v" valueReference="136" description="30-state only: sway error weight, as heave (not in seed 000): 10.76 per (m/s)^2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.763910416709722" min="0.0"/>
+      <Real min="0.0" start="10.763910416709722"/>
     </ScalarVariable>
-    <!-- index 138 -->
     <ScalarVariable name="q_p" valueReference="137" description="30-state only: roll-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6" min="0.0"/>
+      <Real min="0.0" start="0.6"/>
     </ScalarVariable>
-    <!-- index 139 -->
     <ScalarVariable name="q_r" valueReference="138" description="30-state only: yaw-rate error weight, as pitch rate (not in seed 000) [per (rad/s)^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6" min="0.0"/>
+      <Real min="0.0" start="0.6"/>
     </ScalarVariable>
-    <!-- index 140 -->
     <ScalarVariable name="q_phi" valueReference="139" description="30-state only: roll error weight, as pitch (not in seed 000) [per rad^2]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" min="0.0"/>
+      <Real min="0.0" start="2.5"/>
     </ScalarVariable>
-    <!-- index 141 -->
     <ScalarVariable name="delta_r_cmd" valueReference="140" description="Rudder command, within +-plane_limit (30-state design; 0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 142 -->
     <ScalarVariable name="u_model" valueReference="141" description="Reference model surge velocity, model_speed + its deviation (model_speed with design_states = 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 143 -->
     <ScalarVariable name="v_model" valueReference="142" description="Reference model sway velocity (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 144 -->
     <ScalarVariable name="p_model" valueReference="143" description="Reference model roll rate (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 145 -->
     <ScalarVariable name="r_model" valueReference="144" description="Reference model yaw rate (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 146 -->
     <ScalarVariable name="y_model" valueReference="145" description="Reference model east position: the plant&apos;s y at initialization + the model&apos;s deviation" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 147 -->
     <ScalarVariable name="phi_model" valueReference="146" description="Reference model roll (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 148 -->
     <ScalarVariable name="psi_model" valueReference="147" description="Reference model heading deviation from the straight path (0 with design_states = 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 149 -->
     <ScalarVariable name="delta_r_model" valueReference="148" description="Model command u_m: rudder (the stored maneuvers give 0)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 150 -->
     <ScalarVariable name="structural_zero_poles" valueReference="149" description="How many of the closed-loop plant poles pole_k are structural zeros: the x y psi integrators, unobservable, with zero gain (the smallest in magnitude)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 151 -->
     <ScalarVariable name="applied_max_pole_real_part" valueReference="150" description="Largest real part of A_p - B_p K3 with only the rows the FMU outputs (planes, and rudder when 30-state), x y psi integrators excluded" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>

@@ -2,13 +2,7 @@
 //! can never disagree with the `modelDescription.xml` it ships beside.
 
 use crate::model_description::ModelDescription;
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
+use quick_xml::escape::escape as esc;
 
 /// The HTML page: model summary, capabilities, default experiment, units and variables.
 pub fn index_html(md: &ModelDescription) -> String {

@@ -2,8 +2,8 @@
 //! variable table, and the GUID that ties a binary to that text.
 
 use crate::variables::{Causality, Initial, Kind, Rule, Start, Variability, Variable};
+use fmi2_schema::description as md;
 use fmi2_schema::CoSimulation;
-use std::fmt::Write;
 
 /// What a model says about itself besides its variables.
 #[derive(Clone, Copy, Debug)]
@@ -106,229 +106,184 @@ pub fn is_known_unit(unit: &str) -> bool {
     UNITS.iter().any(|u| u.0 == unit)
 }
 
-fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-fn b(x: bool) -> &'static str {
-    if x {
-        "true"
-    } else {
-        "false"
-    }
-}
-
 /// 1-based index of the variable called `name` (ModelStructure uses these).
-fn index_of(table: &[Variable], name: &str) -> usize {
-    table
+fn index_of(table: &[Variable], name: &str) -> u32 {
+    let i = table
         .iter()
         .position(|v| v.name == name)
-        .unwrap_or_else(|| panic!("variable table refers to unknown variable {name:?}"))
-        + 1
+        .unwrap_or_else(|| panic!("variable table refers to unknown variable {name:?}"));
+    i as u32 + 1
 }
 
-/// The XML text with the given GUID.
-fn render(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
-    let mut x = String::new();
-    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
-    let _ = writeln!(
-        x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" generationTool="auv-cosim fmi2 {}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
-        esc(info.model_name),
-        guid,
-        esc(info.description),
-        env!("CARGO_PKG_VERSION"),
-    );
-    let co_simulation = CoSimulation {
-        model_identifier: info.model_identifier.to_string(),
-        can_handle_variable_communication_step_size: info
-            .can_handle_variable_communication_step_size,
-        can_not_use_memory_management_functions: true,
-        can_get_and_set_fmu_state: true,
-        can_serialize_fmu_state: true,
-        provides_directional_derivative: info.provides_directional_derivative,
-        ..CoSimulation::default()
-    };
-    let _ = write!(
-        x,
-        r#"  <CoSimulation modelIdentifier="{}""#,
-        esc(&co_simulation.model_identifier)
-    );
-    for (name, value) in co_simulation.flags() {
-        let _ = write!(x, r#" {name}="{value}""#);
-    }
-    x.push_str("/>\n");
+/// `<UnitDefinitions>`: each unit the table uses, sorted by name, with its base units.
+fn unit_definitions(table: &[Variable]) -> Option<md::UnitDefinitions> {
     let mut used: Vec<&str> = table.iter().filter_map(|v| v.unit).collect();
     used.sort_unstable();
     used.dedup();
-    if !used.is_empty() {
-        x.push_str("  <UnitDefinitions>\n");
-        for name in used {
-            match UNITS.iter().find(|u| u.0 == name) {
-                Some(&(_, kg, m, s, rad, factor)) => {
-                    let mut attrs = String::new();
-                    for (k, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
-                        if e != 0 {
-                            let _ = write!(attrs, r#" {k}="{e}""#);
-                        }
-                    }
-                    if factor != 1.0 {
-                        let _ = write!(attrs, r#" factor="{factor:?}""#);
-                    }
-                    let _ = writeln!(
-                        x,
-                        r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#,
-                        esc(name)
-                    );
+    let units = used.into_iter().map(|name| md::Unit {
+        name: name.to_string(),
+        base_unit: UNITS
+            .iter()
+            .find(|u| u.0 == name)
+            .map(|&(_, kg, m, s, rad, factor)| {
+                let exponent = |e: i32| (e != 0).then_some(e);
+                md::BaseUnit {
+                    kg: exponent(kg),
+                    m: exponent(m),
+                    s: exponent(s),
+                    rad: exponent(rad),
+                    factor: (factor != 1.0).then_some(factor),
+                    ..md::BaseUnit::default()
                 }
-                None => {
-                    let _ = writeln!(x, r#"    <Unit name="{}"/>"#, esc(name));
-                }
-            }
-        }
-        x.push_str("  </UnitDefinitions>\n");
+            }),
+        display_units: Vec::new(),
+    });
+    let units: Vec<md::Unit> = units.collect();
+    (!units.is_empty()).then_some(md::UnitDefinitions { units })
+}
+
+/// The `<ScalarVariable>` of table entry `i`.
+fn scalar_variable(table: &[Variable], i: usize) -> md::ScalarVariable {
+    let v = &table[i];
+    let bound = |b: Option<f64>| b.map(|m| m as i32);
+    let start = v.start;
+    let kind = match v.kind {
+        Kind::Real => md::VariableKind::Real(md::Real {
+            unit: v.unit.map(str::to_string),
+            min: v.min,
+            max: v.max,
+            start: match start {
+                Start::Real(x) => Some(x),
+                _ => None,
+            },
+            derivative: v.derivative_of.map(|of| index_of(table, of)),
+            ..md::Real::default()
+        }),
+        Kind::Integer => md::VariableKind::Integer(md::Integer {
+            min: bound(v.min),
+            max: bound(v.max),
+            start: match start {
+                Start::Integer(k) => Some(k),
+                _ => None,
+            },
+            ..md::Integer::default()
+        }),
+        Kind::Boolean => md::VariableKind::Boolean(md::Boolean {
+            start: match start {
+                Start::Boolean(b) => Some(b),
+                _ => None,
+            },
+            ..md::Boolean::default()
+        }),
+        Kind::String => md::VariableKind::String(md::StringVariable {
+            start: match start {
+                Start::String(s) => Some(s.to_string()),
+                _ => None,
+            },
+            ..md::StringVariable::default()
+        }),
+    };
+    md::ScalarVariable {
+        name: v.name.to_string(),
+        value_reference: i as u32,
+        description: Some(v.description.to_string()),
+        causality: Some(v.causality),
+        variability: Some(v.variability),
+        initial: v.initial,
+        can_handle_multiple_set_per_time_instant: None,
+        kind,
+        annotations: (),
     }
-    x.push_str("  <LogCategories>\n");
-    for (name, desc) in LOG_CATEGORIES {
-        let _ = writeln!(
-            x,
-            r#"    <Category name="{name}" description="{}"/>"#,
-            esc(desc)
-        );
+}
+
+/// `<ModelStructure>`: the outputs with their dependencies, the derivatives, and as initial
+/// unknowns exactly the calculated outputs, calculated parameters and derivatives.
+fn model_structure(table: &[Variable]) -> md::ModelStructure {
+    let list = |keep: &dyn Fn(&Variable) -> bool, with_dependencies: bool| {
+        let unknowns: Vec<md::Unknown> = table
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| keep(v))
+            .map(|(i, v)| md::Unknown {
+                index: i as u32 + 1,
+                dependencies: v
+                    .dependencies
+                    .filter(|_| with_dependencies)
+                    .map(|deps| deps.iter().map(|d| index_of(table, d)).collect()),
+                dependencies_kind: None,
+            })
+            .collect();
+        (!unknowns.is_empty()).then_some(md::Unknowns { unknowns })
+    };
+    md::ModelStructure {
+        outputs: list(&|v| v.causality == Causality::Output, true),
+        derivatives: list(&|v| v.derivative_of.is_some(), false),
+        initial_unknowns: list(
+            &|v| {
+                v.initial == Some(Initial::Calculated)
+                    && (matches!(
+                        v.causality,
+                        Causality::Output | Causality::CalculatedParameter
+                    ) || v.derivative_of.is_some())
+            },
+            false,
+        ),
     }
-    x.push_str("  </LogCategories>\n");
+}
+
+/// The document with the given GUID.
+pub fn document(info: &ModelInfo, table: &[Variable], guid: &str) -> md::ModelDescription {
     let e = info.default_experiment;
-    let _ = writeln!(
-        x,
-        r#"  <DefaultExperiment startTime="{:?}" stopTime="{:?}" stepSize="{:?}"/>"#,
-        e.start_time, e.stop_time, e.step_size
-    );
-    x.push_str("  <ModelVariables>\n");
-    for (i, v) in table.iter().enumerate() {
-        let (causality, variability) = (v.causality, v.variability);
-        let initial = match v.initial {
-            Some(i) => format!(r#" initial="{i}""#),
-            None => String::new(),
-        };
-        let _ = writeln!(
-            x,
-            r#"    <!-- index {} -->
-    <ScalarVariable name="{}" valueReference="{i}" description="{}" causality="{causality}" variability="{variability}"{initial}>"#,
-            i + 1,
-            esc(v.name),
-            esc(v.description),
-        );
-        let mut attrs = String::new();
-        if let Some(u) = v.unit {
-            let _ = write!(attrs, r#" unit="{}""#, esc(u));
-        }
-        match v.start {
-            Start::None => {}
-            Start::Real(s) => {
-                let _ = write!(attrs, r#" start="{s:?}""#);
-            }
-            Start::Integer(s) => {
-                let _ = write!(attrs, r#" start="{s}""#);
-            }
-            Start::Boolean(s) => {
-                let _ = write!(attrs, r#" start="{}""#, b(s));
-            }
-            Start::String(s) => {
-                let _ = write!(attrs, r#" start="{}""#, esc(s));
-            }
-        }
-        for (key, bound) in [("min", v.min), ("max", v.max)] {
-            match (bound, v.kind) {
-                (Some(m), Kind::Integer) => {
-                    let _ = write!(attrs, r#" {key}="{}""#, m as i64);
-                }
-                (Some(m), _) => {
-                    let _ = write!(attrs, r#" {key}="{m:?}""#);
-                }
-                (None, _) => {}
-            }
-        }
-        if let Some(of) = v.derivative_of {
-            let _ = write!(attrs, r#" derivative="{}""#, index_of(table, of));
-        }
-        let tag = v.kind;
-        let _ = writeln!(x, "      <{tag}{attrs}/>\n    </ScalarVariable>");
+    md::ModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
+        guid: guid.into(),
+        description: Some(info.description.into()),
+        generation_tool: Some(format!("auv-cosim fmi2 {}", env!("CARGO_PKG_VERSION"))),
+        variable_naming_convention: Some("flat".into()),
+        number_of_event_indicators: Some(0),
+        co_simulation: Some(CoSimulation {
+            model_identifier: info.model_identifier.to_string(),
+            can_handle_variable_communication_step_size: info
+                .can_handle_variable_communication_step_size,
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: info.provides_directional_derivative,
+            ..CoSimulation::default()
+        }),
+        unit_definitions: unit_definitions(table),
+        log_categories: Some(md::LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|(name, description)| md::Category {
+                    name: name.to_string(),
+                    description: Some(description.to_string()),
+                })
+                .collect(),
+        }),
+        default_experiment: Some(md::DefaultExperiment {
+            start_time: Some(e.start_time),
+            stop_time: Some(e.stop_time),
+            step_size: Some(e.step_size),
+            tolerance: None,
+        }),
+        model_variables: md::ModelVariables {
+            variables: (0..table.len())
+                .map(|i| scalar_variable(table, i))
+                .collect(),
+        },
+        model_structure: model_structure(table),
+        ..md::ModelDescription::default()
     }
-    x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
-    let outputs: Vec<(usize, &Variable)> = table
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| (i + 1, v))
-        .collect();
-    if !outputs.is_empty() {
-        x.push_str("    <Outputs>\n");
-        for (index, v) in &outputs {
-            match v.dependencies {
-                Some(deps) => {
-                    let list: Vec<String> = deps
-                        .iter()
-                        .map(|d| index_of(table, d).to_string())
-                        .collect();
-                    let _ = writeln!(
-                        x,
-                        r#"      <Unknown index="{index}" dependencies="{}"/>"#,
-                        list.join(" ")
-                    );
-                }
-                None => {
-                    let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
-                }
-            }
-        }
-        x.push_str("    </Outputs>\n");
-    }
-    let derivatives: Vec<usize> = table
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.derivative_of.is_some())
-        .map(|(i, _)| i + 1)
-        .collect();
-    if !derivatives.is_empty() {
-        x.push_str("    <Derivatives>\n");
-        for index in &derivatives {
-            let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
-        }
-        x.push_str("    </Derivatives>\n");
-    }
-    // Exactly the calculated outputs, calculated parameters and derivatives.
-    let initial_unknowns: Vec<usize> = table
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            v.initial == Some(Initial::Calculated)
-                && (matches!(
-                    v.causality,
-                    Causality::Output | Causality::CalculatedParameter
-                ) || v.derivative_of.is_some())
-        })
-        .map(|(i, _)| i + 1)
-        .collect();
-    if !initial_unknowns.is_empty() {
-        x.push_str("    <InitialUnknowns>\n");
-        for index in &initial_unknowns {
-            let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
-        }
-        x.push_str("    </InitialUnknowns>\n");
-    }
-    x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
-    x
+}
+
+/// The XML text with the given GUID. Writing our own types cannot fail but through a bug in
+/// the serializer, which a model test would show at once.
+fn xml_text(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
+    document(info, table, guid)
+        .write()
+        .unwrap_or_else(|e| panic!("modelDescription.xml of {}: {e}", info.model_identifier))
 }
 
 /// FNV-1a, 64 bit, from a chosen offset basis.
@@ -342,7 +297,7 @@ fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
 /// (and so to the binary's behaviour at its interface) changes it, and an
 /// archive that pairs a stale binary with a new XML is refused.
 pub fn guid(info: &ModelInfo, table: &[Variable]) -> String {
-    let text = render(info, table, "");
+    let text = xml_text(info, table, "");
     let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
     let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(
@@ -357,7 +312,7 @@ pub fn guid(info: &ModelInfo, table: &[Variable]) -> String {
 
 /// The complete `modelDescription.xml`.
 pub fn model_description(info: &ModelInfo, table: &[Variable]) -> String {
-    render(info, table, &guid(info, table))
+    xml_text(info, table, &guid(info, table))
 }
 
 /// Checks stricter than `fmpy validate`: it misses an `initial` on an input

@@ -8,13 +8,12 @@
 //! the SSP standard lets parameter bindings set any variable's start value without a connector.
 
 use super::{
-    fmu_path, read_model_description, typed, uri_encode, value_element, xml::esc, xs_double,
+    fmu_path, read_model_description, typed, uri_encode, value_element, xml::Writer, xs_double,
 };
 use super::{AUV_ANNOTATION, AUV_NS, OSP_ANNOTATION, OSP_NS, SSC_NS, SSD_NS, SSV_NS};
 use crate::model_description::{Causality, ModelDescription, VarType};
 use crate::scenario::Scenario;
 use anyhow::{anyhow, bail, Context, Result};
-use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -137,69 +136,83 @@ impl<'a> System<'a> {
 /// The SSD text of `sys`.
 pub fn ssd(sys: &System) -> Result<String> {
     let sc = sys.sc;
-    let mut s = String::new();
-    writeln!(s, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>")?;
-    writeln!(
-        s,
-        "<ssd:SystemStructureDescription xmlns:ssd=\"{SSD_NS}\" xmlns:ssc=\"{SSC_NS}\" xmlns:ssv=\"{SSV_NS}\" xmlns:osp=\"{OSP_NS}\" xmlns:auv=\"{AUV_NS}\" version=\"1.0\" name=\"{}\" generationTool=\"auv-cosim\">",
-        esc(&sc.name)
-    )?;
-    let desc = sc
-        .description
-        .as_ref()
-        .map(|d| format!(" description=\"{}\"", esc(d)))
-        .unwrap_or_default();
-    writeln!(s, "  <ssd:System name=\"{}\"{desc}>", esc(&sc.name))?;
-    writeln!(s, "    <ssd:Elements>")?;
-    for i in &sys.instances {
-        component(&mut s, sys, i)?;
-    }
-    writeln!(s, "    </ssd:Elements>")?;
-    super::write_list(
-        &mut s,
-        &sc.connections,
-        ("    <ssd:Connections>", "    </ssd:Connections>"),
-        |c| {
-            let [a, b, c, d] = super::connection_names(c);
-            format!("      <ssd:Connection startElement=\"{a}\" startConnector=\"{b}\" endElement=\"{c}\" endConnector=\"{d}\"/>")
-        },
-    )?;
-    scenario_annotation(&mut s, sc)?;
-    writeln!(s, "  </ssd:System>")?;
-    writeln!(
-        s,
-        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">",
-        xs_double(sc.start_time),
-        xs_double(sc.stop_time)
-    )?;
-    writeln!(
-        s,
-        "    <ssd:Annotations><ssc:Annotation type=\"{OSP_ANNOTATION}\"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{}\"/></osp:Algorithm></ssc:Annotation></ssd:Annotations>",
-        xs_double(sc.step)
-    )?;
-    writeln!(s, "  </ssd:DefaultExperiment>")?;
-    writeln!(s, "</ssd:SystemStructureDescription>")?;
-    Ok(s)
+    let mut w = Writer::new()?;
+    let root = [
+        ("xmlns:ssd", SSD_NS),
+        ("xmlns:ssc", SSC_NS),
+        ("xmlns:ssv", SSV_NS),
+        ("xmlns:osp", OSP_NS),
+        ("xmlns:auv", AUV_NS),
+        ("version", "1.0"),
+        ("name", &sc.name),
+        ("generationTool", "auv-cosim"),
+    ];
+    w.element("ssd:SystemStructureDescription", &root, |w| {
+        let mut system = vec![("name", sc.name.as_str())];
+        system.extend(sc.description.as_deref().map(|d| ("description", d)));
+        w.element("ssd:System", &system, |w| {
+            w.element("ssd:Elements", &[], |w| {
+                sys.instances.iter().try_for_each(|i| component(w, sys, i))
+            })?;
+            w.list("ssd:Connections", &sc.connections, |w, c| {
+                let [a, b, c, d] = super::connection_names(c);
+                w.empty(
+                    "ssd:Connection",
+                    &[
+                        ("startElement", a),
+                        ("startConnector", b),
+                        ("endElement", c),
+                        ("endConnector", d),
+                    ],
+                )
+            })?;
+            scenario_annotation(w, sc)
+        })?;
+        let (start, stop) = (xs_double(sc.start_time), xs_double(sc.stop_time));
+        w.element(
+            "ssd:DefaultExperiment",
+            &[("startTime", &start), ("stopTime", &stop)],
+            |w| {
+                annotation(w, OSP_ANNOTATION, |w| {
+                    w.element("osp:Algorithm", &[], |w| {
+                        let base = xs_double(sc.step);
+                        w.empty("osp:FixedStepAlgorithm", &[("baseStepSize", &base)])
+                    })
+                })
+            },
+        )
+    })?;
+    w.finish()
 }
 
-fn component(s: &mut String, sys: &System, i: &Instance) -> Result<()> {
-    writeln!(
-        s,
-        "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}\">",
-        esc(&i.name),
-        uri_encode(&sys.fmus[i.fmu].file_name)
-    )?;
-    let connectors: Vec<_> =
-        i.md.variables
-            .iter()
-            .filter(|v| {
-                v.causality == Causality::Output
-                    || (v.causality == Causality::Input && i.connected_inputs.contains(&v.name))
-            })
-            .collect();
-    if !connectors.is_empty() {
-        writeln!(s, "        <ssd:Connectors>")?;
-        for v in connectors {
+/// `<ssd:Annotations><ssc:Annotation type="...">` around what `body` writes.
+fn annotation(
+    w: &mut Writer,
+    kind: &str,
+    body: impl FnOnce(&mut Writer) -> Result<()>,
+) -> Result<()> {
+    w.element("ssd:Annotations", &[], |w| {
+        w.element("ssc:Annotation", &[("type", kind)], body)
+    })
+}
+
+fn component(w: &mut Writer, sys: &System, i: &Instance) -> Result<()> {
+    let source = format!("resources/{}", uri_encode(&sys.fmus[i.fmu].file_name));
+    let attrs = [
+        ("name", i.name.as_str()),
+        ("type", "application/x-fmu-sharedlibrary"),
+        ("source", &source),
+    ];
+    w.element("ssd:Component", &attrs, |w| {
+        let connectors: Vec<_> =
+            i.md.variables
+                .iter()
+                .filter(|v| {
+                    v.causality == Causality::Output
+                        || (v.causality == Causality::Input && i.connected_inputs.contains(&v.name))
+                })
+                .collect();
+        w.list("ssd:Connectors", &connectors, |w, v| {
             let t = match v.var_type {
                 VarType::Real => "Real",
                 VarType::Integer => "Integer",
@@ -211,50 +224,47 @@ fn component(s: &mut String, sys: &System, i: &Instance) -> Result<()> {
                     v.name
                 ),
             };
-            writeln!(
-                s,
-                "          <ssd:Connector name=\"{}\" kind=\"{}\"><ssc:{t}/></ssd:Connector>",
-                esc(&v.name),
-                v.causality.as_str()
-            )?;
+            let attrs = [("name", v.name.as_str()), ("kind", v.causality.as_str())];
+            w.element("ssd:Connector", &attrs, |w| {
+                w.empty(&format!("ssc:{t}"), &[])
+            })
+        })?;
+        if !i.parameters.is_empty() {
+            w.element("ssd:ParameterBindings", &[], |w| {
+                w.element("ssd:ParameterBinding", &[], |w| {
+                    w.element("ssd:ParameterValues", &[], |w| {
+                        let set = [("version", "1.0"), ("name", i.name.as_str())];
+                        w.element("ssv:ParameterSet", &set, |w| {
+                            w.list("ssv:Parameters", &i.parameters, |w, (name, t, v)| {
+                                w.element("ssv:Parameter", &[("name", name)], |w| {
+                                    w.empty(&format!("ssv:{t}"), &[("value", v)])
+                                })
+                            })
+                        })
+                    })
+                })
+            })?;
         }
-        writeln!(s, "        </ssd:Connectors>")?;
-    }
-    let open = format!(
-        "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n              <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n                <ssv:Parameters>",
-        esc(&i.name)
-    );
-    let close = "                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>";
-    super::write_list(s, &i.parameters, (&open, close), |(name, t, v)| {
-        format!(
-            "                  <ssv:Parameter name=\"{}\"><ssv:{t} value=\"{}\"/></ssv:Parameter>",
-            esc(name),
-            esc(v)
-        )
-    })?;
-    writeln!(s, "        <ssd:Annotations>")?;
-    writeln!(
-        s,
-        "          <ssc:Annotation type=\"{OSP_ANNOTATION}\"><osp:StepSizeHint value=\"{}\"/></ssc:Annotation>",
-        xs_double(sys.step_of(i))
-    )?;
-    write!(
-        s,
-        "          <ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Instance debugLogging=\"{}\">",
-        i.debug_logging
-    )?;
-    for r in &i.record {
-        write!(s, "<auv:Record variable=\"{}\"/>", esc(r))?;
-    }
-    writeln!(s, "</auv:Instance></ssc:Annotation>")?;
-    writeln!(s, "        </ssd:Annotations>")?;
-    writeln!(s, "      </ssd:Component>")?;
-    Ok(())
+        w.element("ssd:Annotations", &[], |w| {
+            w.element("ssc:Annotation", &[("type", OSP_ANNOTATION)], |w| {
+                let step = xs_double(sys.step_of(i));
+                w.empty("osp:StepSizeHint", &[("value", &step)])
+            })?;
+            w.element("ssc:Annotation", &[("type", AUV_ANNOTATION)], |w| {
+                let debug = i.debug_logging.to_string();
+                w.element("auv:Instance", &[("debugLogging", &debug)], |w| {
+                    i.record
+                        .iter()
+                        .try_for_each(|r| w.empty("auv:Record", &[("variable", r)]))
+                })
+            })
+        })
+    })
 }
 
 /// The tolerance, events, probes, metrics and plots (no SSP 1.0 equivalent) in our annotation
 /// on the system.
-fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
+fn scenario_annotation(w: &mut Writer, sc: &Scenario) -> Result<()> {
     if sc.events.is_empty()
         && sc.probes.is_empty()
         && sc.metrics.is_empty()
@@ -263,67 +273,47 @@ fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
     {
         return Ok(());
     }
-    let tolerance = sc
-        .tolerance
-        .map(|t| format!(" tolerance=\"{}\"", xs_double(t)))
-        .unwrap_or_default();
-    writeln!(
-        s,
-        "    <ssd:Annotations><ssc:Annotation type=\"{AUV_ANNOTATION}\"><auv:Scenario{tolerance}>"
-    )?;
-    for e in &sc.events {
-        writeln!(
-            s,
-            "      <auv:Event time=\"{}\" set=\"{}\">{}</auv:Event>",
-            xs_double(*e.time.get_ref()),
-            esc(&e.target.to_string()),
-            value_element("ssv:", e.value.get_ref())
-        )?;
-    }
-    for p in &sc.probes {
-        writeln!(
-            s,
-            "      <auv:Probe name=\"{}\" expr=\"{}\"/>",
-            esc(p.name.get_ref()),
-            esc(&p.expr.to_string())
-        )?;
-    }
-    for m in &sc.metrics {
-        let target = m
-            .target
-            .map(|t| format!(" target=\"{}\"", xs_double(t)))
-            .unwrap_or_default();
-        writeln!(
-            s,
-            "      <auv:Metric signal=\"{}\" stepTime=\"{}\"{target} band=\"{}\"/>",
-            esc(m.signal.get_ref()),
-            xs_double(m.step_time),
-            xs_double(m.band)
-        )?;
-    }
-    for p in &sc.plots {
-        let unit = p
-            .unit
-            .as_ref()
-            .map(|u| format!(" unit=\"{}\"", esc(u.get_ref())))
-            .unwrap_or_default();
-        write!(
-            s,
-            "      <auv:Plot title=\"{}\"{unit}>",
-            esc(p.title.get_ref())
-        )?;
-        let labels = p.labels.as_ref().map(|l| l.get_ref().as_slice());
-        for (k, series) in p.series.get_ref().iter().enumerate() {
-            let label = labels
-                .and_then(|l| l.get(k))
-                .map(|l| format!(" label=\"{}\"", esc(l)))
-                .unwrap_or_default();
-            write!(s, "<auv:Series name=\"{}\"{label}/>", esc(series.get_ref()))?;
-        }
-        writeln!(s, "</auv:Plot>")?;
-    }
-    writeln!(s, "    </auv:Scenario></ssc:Annotation></ssd:Annotations>")?;
-    Ok(())
+    let tolerance = sc.tolerance.map(xs_double);
+    let attrs: Vec<(&str, &str)> = tolerance
+        .iter()
+        .map(|t| ("tolerance", t.as_str()))
+        .collect();
+    annotation(w, AUV_ANNOTATION, |w| {
+        w.element("auv:Scenario", &attrs, |w| {
+            for e in &sc.events {
+                let (time, target) = (xs_double(*e.time.get_ref()), e.target.to_string());
+                w.element("auv:Event", &[("time", &time), ("set", &target)], |w| {
+                    value_element(w, "ssv:", e.value.get_ref())
+                })?;
+            }
+            for p in &sc.probes {
+                let expr = p.expr.to_string();
+                w.empty("auv:Probe", &[("name", p.name.get_ref()), ("expr", &expr)])?;
+            }
+            for m in &sc.metrics {
+                let (step, band) = (xs_double(m.step_time), xs_double(m.band));
+                let target = m.target.map(xs_double);
+                let mut attrs = vec![("signal", m.signal.get_ref().as_str()), ("stepTime", &step)];
+                attrs.extend(target.as_deref().map(|t| ("target", t)));
+                attrs.push(("band", &band));
+                w.empty("auv:Metric", &attrs)?;
+            }
+            for p in &sc.plots {
+                let mut attrs = vec![("title", p.title.get_ref().as_str())];
+                attrs.extend(p.unit.as_ref().map(|u| ("unit", u.get_ref().as_str())));
+                let labels = p.labels.as_ref().map(|l| l.get_ref().as_slice());
+                w.element("auv:Plot", &attrs, |w| {
+                    for (k, series) in p.series.get_ref().iter().enumerate() {
+                        let mut attrs = vec![("name", series.get_ref().as_str())];
+                        attrs.extend(labels.and_then(|l| l.get(k)).map(|l| ("label", l.as_str())));
+                        w.empty("auv:Series", &attrs)?;
+                    }
+                    Ok(())
+                })?;
+            }
+            Ok(())
+        })
+    })
 }
 
 /// Write `sys` as an SSP archive at `out`.

@@ -108,35 +108,14 @@ pub fn read_model_description(fmu: &Path) -> Result<ModelDescription> {
     ModelDescription::parse(&xml).with_context(ctx)
 }
 
-/// `items`, one `line(item)` each, between `open` and `close` (each written as a line; either
-/// may hold several); nothing when there are none. The SSD and the OSP system structure write
-/// their connection and parameter lists so.
-pub fn write_list<T>(
-    s: &mut String,
-    items: &[T],
-    (open, close): (&str, &str),
-    line: impl Fn(&T) -> String,
-) -> std::fmt::Result {
-    use std::fmt::Write as _;
-    if items.is_empty() {
-        return Ok(());
-    }
-    writeln!(s, "{open}")?;
-    for item in items {
-        writeln!(s, "{}", line(item))?;
-    }
-    writeln!(s, "{close}")
-}
-
-/// A connection's start instance, start variable, end instance and end variable, escaped for XML.
-pub fn connection_names(c: &ConnectionSpec) -> [String; 4] {
+/// A connection's start instance, start variable, end instance and end variable.
+pub fn connection_names(c: &ConnectionSpec) -> [&str; 4] {
     [
         &c.from.instance,
         &c.from.variable,
         &c.to.instance,
         &c.to.variable,
     ]
-    .map(|n| xml::esc(n))
 }
 
 /// A number as `xs:double` text: the shortest decimal that reads back to the same bits.
@@ -172,9 +151,9 @@ pub fn typed(value: &Value, var_type: VarType) -> (&'static str, String) {
 }
 
 /// `<prefix:Type value="..."/>` for a value of its own kind (events in our annotation).
-pub fn value_element(prefix: &str, value: &Value) -> String {
+pub fn value_element(w: &mut xml::Writer, prefix: &str, value: &Value) -> Result<()> {
     let (t, v) = own_kind(value);
-    format!("<{prefix}{t} value=\"{}\"/>", xml::esc(&v))
+    w.empty(&format!("{prefix}{t}"), &[("value", &v)])
 }
 
 /// The inverse of [`value_element`]: a `Real|Integer|Boolean|String` element's value.

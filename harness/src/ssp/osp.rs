@@ -10,10 +10,9 @@
 //! and record lists have no OSP form and are left out.
 
 use super::export::System;
-use super::xml::esc;
+use super::xml::Writer;
 use super::xs_double;
 use anyhow::{Context, Result};
-use std::fmt::Write as _;
 use std::path::Path;
 
 const OSP_IS_NS: &str = "http://opensimulationplatform.com/MSMI/OSPSystemStructure";
@@ -21,47 +20,43 @@ const OSP_IS_NS: &str = "http://opensimulationplatform.com/MSMI/OSPSystemStructu
 /// The `OspSystemStructure.xml` text of `sys`.
 pub fn system_structure(sys: &System) -> Result<String> {
     let sc = sys.sc;
-    let mut s = String::new();
-    writeln!(s, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>")?;
-    writeln!(
-        s,
-        "<OspSystemStructure xmlns=\"{OSP_IS_NS}\" version=\"0.1\">"
-    )?;
-    writeln!(s, "  <StartTime>{}</StartTime>", xs_double(sc.start_time))?;
-    writeln!(s, "  <EndTime>{}</EndTime>", xs_double(sc.stop_time))?;
-    writeln!(s, "  <BaseStepSize>{}</BaseStepSize>", xs_double(sc.step))?;
-    writeln!(s, "  <Algorithm>fixedStep</Algorithm>")?;
-    writeln!(s, "  <Simulators>")?;
-    for i in &sys.instances {
-        writeln!(
-            s,
-            "    <Simulator name=\"{}\" source=\"{}\" stepSize=\"{}\">",
-            esc(&i.name),
-            esc(&super::uri_encode(&sys.fmus[i.fmu].file_name)),
-            xs_double(sys.step_of(i))
-        )?;
-        let tags = ("      <InitialValues>", "      </InitialValues>");
-        super::write_list(&mut s, &i.parameters, tags, |(name, t, v)| {
-            format!(
-                "        <InitialValue variable=\"{}\"><{t} value=\"{}\"/></InitialValue>",
-                esc(name),
-                esc(v)
-            )
-        })?;
-        writeln!(s, "    </Simulator>")?;
-    }
-    writeln!(s, "  </Simulators>")?;
-    super::write_list(
-        &mut s,
-        &sc.connections,
-        ("  <Connections>", "  </Connections>"),
-        |c| {
-            let [a, b, c, d] = super::connection_names(c);
-            format!("    <VariableConnection><Variable simulator=\"{a}\" name=\"{b}\"/><Variable simulator=\"{c}\" name=\"{d}\"/></VariableConnection>")
+    let mut w = Writer::new()?;
+    w.element(
+        "OspSystemStructure",
+        &[("xmlns", OSP_IS_NS), ("version", "0.1")],
+        |w| {
+            w.text("StartTime", &xs_double(sc.start_time))?;
+            w.text("EndTime", &xs_double(sc.stop_time))?;
+            w.text("BaseStepSize", &xs_double(sc.step))?;
+            w.text("Algorithm", "fixedStep")?;
+            w.element("Simulators", &[], |w| {
+                sys.instances.iter().try_for_each(|i| {
+                    let source = super::uri_encode(&sys.fmus[i.fmu].file_name);
+                    let step = xs_double(sys.step_of(i));
+                    let attrs = [
+                        ("name", i.name.as_str()),
+                        ("source", &source),
+                        ("stepSize", &step),
+                    ];
+                    w.element("Simulator", &attrs, |w| {
+                        w.list("InitialValues", &i.parameters, |w, (name, t, v)| {
+                            w.element("InitialValue", &[("variable", name)], |w| {
+                                w.empty(t, &[("value", v)])
+                            })
+                        })
+                    })
+                })
+            })?;
+            w.list("Connections", &sc.connections, |w, c| {
+                let [a, b, c, d] = super::connection_names(c);
+                w.element("VariableConnection", &[], |w| {
+                    w.empty("Variable", &[("simulator", a), ("name", b)])?;
+                    w.empty("Variable", &[("simulator", c), ("name", d)])
+                })
+            })
         },
     )?;
-    writeln!(s, "</OspSystemStructure>")?;
-    Ok(s)
+    w.finish()
 }
 
 /// The libcosim scenario (JSON) with the events as overrides.

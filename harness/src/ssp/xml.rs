@@ -1,4 +1,5 @@
-//! A small namespace-resolved XML tree for reading SSD and SSV files.
+//! A small namespace-resolved XML tree for reading SSD and SSV files, and the element writer
+//! the SSD and OSP-IS writers share.
 //!
 //! SSP files are matched by namespace and local name (a tool may bind `ssd` to any prefix), and
 //! every element keeps the byte range of its start tag so that an import error, or a later
@@ -6,7 +7,7 @@
 //! keeps everything this importer reads in attributes.
 
 use anyhow::{anyhow, Result};
-use quick_xml::events::{BytesStart, Event};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::name::ResolveResult;
 use quick_xml::NsReader;
 use std::ops::Range;
@@ -124,9 +125,82 @@ fn element(
     })
 }
 
-/// `&`, `<`, `>`, `"` and `'` escaped, for attribute values we write.
-pub fn esc(s: &str) -> String {
-    quick_xml::escape::escape(s).into_owned()
+/// An XML document written element by element through quick-xml, which escapes every
+/// attribute value and text: the SSD and OSP-IS writers build their files with it, indented by
+/// two spaces, after an XML declaration.
+pub struct Writer {
+    w: quick_xml::Writer<Vec<u8>>,
+}
+
+impl Writer {
+    pub fn new() -> Result<Self> {
+        let mut w = quick_xml::Writer::new_with_indent(Vec::new(), b' ', 2);
+        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+        Ok(Self { w })
+    }
+
+    fn tag<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
+        let mut start = BytesStart::new(name);
+        for &attr in attrs {
+            start.push_attribute(attr);
+        }
+        start
+    }
+
+    /// `<name attrs.../>`.
+    pub fn empty(&mut self, name: &str, attrs: &[(&str, &str)]) -> Result<()> {
+        Ok(self.w.write_event(Event::Empty(Self::tag(name, attrs)))?)
+    }
+
+    /// `<name attrs...>`, closed by [`Writer::end`].
+    pub fn start(&mut self, name: &str, attrs: &[(&str, &str)]) -> Result<()> {
+        Ok(self.w.write_event(Event::Start(Self::tag(name, attrs)))?)
+    }
+
+    /// `</name>`.
+    pub fn end(&mut self, name: &str) -> Result<()> {
+        Ok(self.w.write_event(Event::End(BytesEnd::new(name)))?)
+    }
+
+    /// `<name attrs...>` … `</name>` around what `body` writes.
+    pub fn element(
+        &mut self,
+        name: &str,
+        attrs: &[(&str, &str)],
+        body: impl FnOnce(&mut Self) -> Result<()>,
+    ) -> Result<()> {
+        self.start(name, attrs)?;
+        body(self)?;
+        self.end(name)
+    }
+
+    /// `<name>text</name>`.
+    pub fn text(&mut self, name: &str, text: &str) -> Result<()> {
+        self.start(name, &[])?;
+        self.w.write_event(Event::Text(BytesText::new(text)))?;
+        self.end(name)
+    }
+
+    /// `<name>` around one `item(self, x)` per item; nothing when there are none (SSP and OSP
+    /// refuse empty connection and parameter lists).
+    pub fn list<T>(
+        &mut self,
+        name: &str,
+        items: &[T],
+        mut item: impl FnMut(&mut Self, &T) -> Result<()>,
+    ) -> Result<()> {
+        if items.is_empty() {
+            return Ok(());
+        }
+        self.element(name, &[], |w| items.iter().try_for_each(|x| item(w, x)))
+    }
+
+    /// The document's text, ending in a newline.
+    pub fn finish(self) -> Result<String> {
+        let mut text = String::from_utf8(self.w.into_inner())?;
+        text.push('\n');
+        Ok(text)
+    }
 }
 
 #[cfg(test)]
@@ -142,5 +216,29 @@ mod tests {
         let kid = root.child("urn:a", "Kid").unwrap();
         assert_eq!(kid.qname, "a:Kid");
         assert_eq!(&text[kid.span.clone()], "<a:Kid name=\"k\"/>");
+    }
+
+    #[test]
+    fn the_writer_escapes_and_reads_back() {
+        let mut w = Writer::new().unwrap();
+        w.element(
+            "a:Root",
+            &[("xmlns:a", "urn:a"), ("x", "1 & \"2\" <3>")],
+            |w| {
+                w.list("a:Kids", &["k", "l"], |w, k| {
+                    w.empty("a:Kid", &[("name", k)])
+                })?;
+                w.list::<&str>("a:None", &[], |_, _| unreachable!())?;
+                w.text("a:T", "x < y")
+            },
+        )
+        .unwrap();
+        let text = w.finish().unwrap();
+        assert!(text.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a:Root"));
+        assert!(!text.contains("a:None"));
+        let root = parse(&text).unwrap();
+        assert_eq!(root.attr("x"), Some("1 & \"2\" <3>"));
+        let kids = root.child("urn:a", "Kids").unwrap();
+        assert_eq!(kids.children_named("urn:a", "Kid").count(), 2);
     }
 }

@@ -1,6 +1,6 @@
 //! What the suite needs from a `modelDescription.xml`: identifiers, the
 //! default step, capability flags and each variable's reference, type and
-//! causality. A plain attribute scan: the files are the layer's own output.
+//! causality, read with the FMI 2.0 document type the layer writes them from.
 
 /// A scalar variable.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,75 +27,66 @@ pub struct Description {
     pub variables: Vec<Var>,
 }
 
-/// The value of `key="..."` in `tag` (the text of one start tag).
-fn attr(tag: &str, key: &str) -> Option<String> {
-    let pat = format!(" {key}=\"");
-    let at = tag.find(&pat)? + pat.len();
-    let end = tag[at..].find('"')?;
-    Some(
-        tag[at..at + end]
-            .replace("&quot;", "\"")
-            .replace("&apos;", "'")
-            .replace("&lt;", "<")
-            .replace("&gt;", ">")
-            .replace("&amp;", "&"),
-    )
-}
-
-/// The first start tag `<name ...>` of the text.
-fn first_tag<'a>(xml: &'a str, name: &str) -> Option<&'a str> {
-    let at = xml.find(&format!("<{name} "))?;
-    let end = xml[at..].find('>').map_or(xml.len(), |e| at + e);
-    Some(&xml[at..end])
-}
-
 impl Description {
+    /// The suite's view of a `modelDescription.xml`, read through the FMI 2.0 document type.
     pub fn parse(xml: &str) -> Result<Self, String> {
-        let need = |tag: Option<&str>, key: &str| -> Result<String, String> {
-            tag.and_then(|t| attr(t, key))
-                .ok_or_else(|| format!("modelDescription.xml has no {key}"))
-        };
-        let root = first_tag(xml, "fmiModelDescription");
-        let cs = first_tag(xml, "CoSimulation");
-        let experiment = first_tag(xml, "DefaultExperiment");
-        let mut variables = Vec::new();
-        for (at, _) in xml.match_indices("<ScalarVariable ") {
-            let body_end = xml[at..]
-                .find("</ScalarVariable>")
-                .ok_or("unterminated ScalarVariable")?;
-            let body = &xml[at..at + body_end];
-            let head = &body[..body.find('>').ok_or("bad ScalarVariable")?];
-            let inner = &body[head.len() + 1..];
-            let lt = inner.find('<').ok_or("ScalarVariable without a type")?;
-            let kind_tag = &inner[lt + 1..];
-            let kind: String = kind_tag
-                .chars()
-                .take_while(|c| c.is_ascii_alphabetic())
-                .collect();
-            let type_tag = &kind_tag[..kind_tag.find('>').unwrap_or(kind_tag.len())];
-            let type_tag = format!(" {type_tag}");
-            let number = |k: &str| attr(&type_tag, k).and_then(|x| x.parse::<f64>().ok());
-            variables.push(Var {
-                name: attr(head, "name").ok_or("variable without a name")?,
-                vr: attr(head, "valueReference")
-                    .and_then(|x| x.parse().ok())
-                    .ok_or("variable without a valueReference")?,
-                kind,
-                causality: attr(head, "causality").unwrap_or_else(|| "local".into()),
-                variability: attr(head, "variability").unwrap_or_else(|| "continuous".into()),
-                start: attr(&type_tag, "start"),
-                min: number("min"),
-                max: number("max"),
-                derivative: number("derivative").map(|x| x as usize),
-            });
-        }
+        use fmi2_schema::description::VariableKind;
+        use fmi2_schema::xml::XsValue;
+        let md = fmi2_schema::ModelDescription::read(xml).map_err(|e| e.to_string())?;
+        let cs = md
+            .co_simulation
+            .as_ref()
+            .ok_or("modelDescription.xml has no CoSimulation")?;
+        let step_size = md
+            .default_experiment
+            .and_then(|e| e.step_size)
+            .ok_or("modelDescription.xml has no stepSize")?;
+        let variables = md
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| {
+                let integer = |x: Option<i32>| x.map(f64::from);
+                let (start, min, max, derivative) = match &v.kind {
+                    VariableKind::Real(r) => (
+                        r.start.map(|x| x.xs()),
+                        r.min,
+                        r.max,
+                        r.derivative.map(|d| d as usize),
+                    ),
+                    VariableKind::Integer(k) => (
+                        k.start.map(|x| x.xs()),
+                        integer(k.min),
+                        integer(k.max),
+                        None,
+                    ),
+                    VariableKind::Enumeration(k) => (
+                        k.start.map(|x| x.xs()),
+                        integer(k.min),
+                        integer(k.max),
+                        None,
+                    ),
+                    VariableKind::Boolean(b) => (b.start.map(|x| x.xs()), None, None, None),
+                    VariableKind::String(t) => (t.start.clone(), None, None, None),
+                };
+                Var {
+                    name: v.name.clone(),
+                    vr: v.value_reference,
+                    kind: v.kind.variable_type().as_str().to_string(),
+                    causality: v.causality().as_str().to_string(),
+                    variability: v.variability().as_str().to_string(),
+                    start,
+                    min,
+                    max,
+                    derivative,
+                }
+            })
+            .collect();
         Ok(Description {
-            model_identifier: need(cs, "modelIdentifier")?,
-            guid: need(root, "guid")?,
-            step_size: need(experiment, "stepSize")?
-                .parse()
-                .map_err(|_| "stepSize is not a number")?,
-            provides_directional_derivative: need(cs, "providesDirectionalDerivative")? == "true",
+            model_identifier: cs.model_identifier.clone(),
+            guid: md.guid.clone(),
+            step_size,
+            provides_directional_derivative: cs.provides_directional_derivative,
             variables,
         })
     }
@@ -127,7 +118,7 @@ mod tests {
 
     #[test]
     fn reads_the_attributes_the_suite_uses() {
-        let xml = r#"<fmiModelDescription fmiVersion="2.0" guid="{g}">
+        let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}">
   <CoSimulation modelIdentifier="M" providesDirectionalDerivative="false"/>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.05"/>
   <ModelVariables>

@@ -81,11 +81,36 @@ impl ModelDescription {
         Self::parse(&text)
     }
 
-    /// Parse the XML text of a `modelDescription.xml`.
+    /// Parse the XML text of a `modelDescription.xml`: into the document type of the FMI
+    /// version its `fmiVersion` names, then into this view. A version this master does not
+    /// run is refused in one sentence that says which it is and which one we run.
     pub fn parse(text: &str) -> Result<Self> {
-        let doc = fmi2_schema::ModelDescription::read(text)
-            .map_err(|e| anyhow!("modelDescription.xml is not valid FMI 2.0 XML: {e}"))?;
-        Self::from_fmi2(doc)
+        const RUN: &str = "this master runs FMI 2.0 co-simulation FMUs";
+        let version = xml::root_attribute(text, "fmiVersion").ok_or_else(|| {
+            anyhow!("modelDescription.xml has no fmiVersion attribute on its root element")
+        })?;
+        match version.trim() {
+            "2.0" => {
+                let doc = fmi2_schema::ModelDescription::read(text)
+                    .map_err(|e| anyhow!("modelDescription.xml is not valid FMI 2.0 XML: {e}"))?;
+                Self::from_fmi2(doc)
+            }
+            v if v.starts_with("3.") => {
+                let doc = fmi3_schema::ModelDescription::read(text)
+                    .map_err(|e| anyhow!("modelDescription.xml is not valid FMI 3.0 XML: {e}"))?;
+                let name = doc
+                    .co_simulation
+                    .map_or(doc.model_name, |cs| cs.model_identifier);
+                bail!("'{name}' is an FMI {v} FMU, and {RUN}")
+            }
+            v if v.starts_with("1.") => bail!(
+                "modelDescription.xml declares FMI {v} (fmiVersion=\"{v}\"), and {RUN}; \
+                 export the model as FMI 2.0 co-simulation"
+            ),
+            v => bail!(
+                "modelDescription.xml declares fmiVersion=\"{v}\", which is no FMI version, and {RUN}"
+            ),
+        }
     }
 
     /// Index of the variable called `name`.
@@ -122,12 +147,6 @@ impl ModelDescription {
 
     fn from_fmi2(doc: fmi2_schema::ModelDescription) -> Result<Self> {
         use fmi2_schema::description::{TypeKind, VariableKind};
-        if doc.fmi_version != "2.0" {
-            bail!(
-                "fmiVersion is '{}', only FMI 2.0 is supported",
-                doc.fmi_version
-            );
-        }
         let co_simulation = doc.co_simulation.ok_or_else(|| {
             anyhow!("the FMU has no <CoSimulation> element (model exchange only FMUs are not supported)")
         })?;
@@ -313,6 +332,35 @@ mod tests {
             e.contains("CoSimulation/@canNotUseMemoryManagementFunctions: invalid type: string \"yes\", expected a boolean"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_version_we_do_not_run_is_named_in_one_sentence() {
+        let v1 = XML.replace(r#"fmiVersion="2.0""#, r#"fmiVersion="1.0""#);
+        let e = format!("{:#}", ModelDescription::parse(&v1).unwrap_err());
+        assert_eq!(
+            e,
+            "modelDescription.xml declares FMI 1.0 (fmiVersion=\"1.0\"), and this master runs \
+             FMI 2.0 co-simulation FMUs; export the model as FMI 2.0 co-simulation"
+        );
+        let v3 = r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t}">
+  <CoSimulation modelIdentifier="Stair"/>
+  <ModelVariables><Float64 name="time" valueReference="0" causality="independent"/></ModelVariables>
+</fmiModelDescription>"#;
+        let e = format!("{:#}", ModelDescription::parse(v3).unwrap_err());
+        assert_eq!(
+            e,
+            "'Stair' is an FMI 3.0 FMU, and this master runs FMI 2.0 co-simulation FMUs"
+        );
+        let bad = v3.replace(r#"valueReference="0""#, r#"valueReference="-1""#);
+        let e = format!("{:#}", ModelDescription::parse(&bad).unwrap_err());
+        assert!(
+            e.starts_with("modelDescription.xml is not valid FMI 3.0 XML: ModelVariables/Float64[1]/@valueReference"),
+            "{e}"
+        );
+        let none = XML.replace(r#"fmiVersion="2.0" "#, "");
+        let e = format!("{:#}", ModelDescription::parse(&none).unwrap_err());
+        assert!(e.contains("no fmiVersion attribute"), "{e}");
     }
 
     #[test]

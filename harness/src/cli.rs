@@ -232,7 +232,7 @@ fn dispatch(cmd: Command) -> Result<()> {
         }
         Command::Inspect { fmu } => {
             let f = Fmu::load(&fmu)?;
-            print!("{}", describe(&f.md, &f.types_platform()));
+            print!("{}", describe(&f.md, f.types_platform().as_deref()));
             Ok(())
         }
         Command::Linearize {
@@ -393,11 +393,19 @@ fn ended_by_fmu(layout: &crate::master::Layout, end: &crate::master::Termination
 }
 
 /// Text for `inspect`.
-pub fn describe(md: &ModelDescription, platform: &str) -> String {
+pub fn describe(md: &ModelDescription, platform: Option<&str>) -> String {
     let mut s = String::new();
     let cs = &md.co_simulation;
+    let platform = platform
+        .map(|p| format!(", types platform {p}"))
+        .unwrap_or_default();
+    let token = if md.fmi_version.starts_with("3.") {
+        "instantiationToken"
+    } else {
+        "GUID"
+    };
     s.push_str(&format!(
-        "{} (model identifier {}, FMI {}, types platform {platform})\nGUID {}\n",
+        "{} (model identifier {}, FMI {}{platform})\n{token} {}\n",
         md.model_name, cs.model_identifier, md.fmi_version, md.guid
     ));
     if let Some(d) = &md.description {

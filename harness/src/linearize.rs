@@ -7,7 +7,7 @@
 //! knows a vehicle except the `--speed` convenience in [`speed_settings`].
 
 use crate::importer::Fmu;
-use crate::model_description::{Causality, VarType};
+use crate::model_description::{Causality, VarType, Wire};
 use anyhow::{bail, Context, Result};
 use std::path::Path;
 
@@ -75,7 +75,7 @@ pub fn linearize(path: &Path, settings: &[(String, f64)]) -> Result<Linearizatio
             path.display()
         );
     }
-    let mut inst = fmu.instantiate("linearize", false)?;
+    let mut inst = fmu.simulator("linearize", false)?;
     for (name, value) in settings {
         let v = md
             .variable(name)
@@ -83,7 +83,7 @@ pub fn linearize(path: &Path, settings: &[(String, f64)]) -> Result<Linearizatio
         if v.var_type != VarType::Real {
             bail!("{name} is not a Real variable");
         }
-        inst.set(&[v.value_reference], &[*value])?;
+        inst.set_numbers(v.wire, &[v.value_reference], &[*value])?;
     }
     inst.setup_experiment(None, 0.0, None)?;
     inst.enter_initialization_mode()?;
@@ -136,7 +136,11 @@ pub fn linearize(path: &Path, settings: &[(String, f64)]) -> Result<Linearizatio
         .map(|&s| md.variables[s].value_reference)
         .collect();
     let mut x0 = vec![0.0; n];
-    inst.get(&state_vrs, &mut x0)?;
+    let wires: Vec<_> = state_index.iter().map(|&s| md.variables[s].wire).collect();
+    if let Some(w) = wires.iter().find(|&&w| w != Wire::Float64) {
+        bail!("{}: a state is of type {w:?}, not Float64", path.display());
+    }
+    inst.get_numbers(Wire::Float64, &state_vrs, &mut x0)?;
     Ok(Linearization {
         states: state_index.iter().map(|&i| signal(i)).collect(),
         inputs: inputs.iter().map(|&i| signal(i)).collect(),

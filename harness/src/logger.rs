@@ -70,7 +70,7 @@ impl LoggerEnv {
         m
     }
 
-    fn record(&self, reported: &str, status: c_int, category: &str, message: &str) {
+    pub(crate) fn record(&self, reported: &str, status: c_int, category: &str, message: &str) {
         let status = Status::from_raw(status);
         let status_name = match status {
             Ok(s) => s.to_string(),

@@ -11,11 +11,51 @@ use anyhow::{anyhow, bail, Result};
 use fmi2_schema::xml::{self, XsValue};
 use std::collections::HashMap;
 
-/// The type element of a variable (the harness's short name for it).
+/// The kind of a variable in FMI 2.0 terms (the harness's short name for it): an FMI 3.0
+/// float is a Real, an FMI 3.0 integer of any width an Integer.
 pub use fmi2_schema::VariableType as VarType;
 pub use fmi2_schema::{Causality, CoSimulation, Initial, ValueType, Variability};
 
-/// One `<ScalarVariable>`.
+/// The C type a variable's value crosses the ABI as: which get/set function moves it. FMI 2.0
+/// has four (Real as Float64, Integer and Enumeration as Int32, Boolean, String); FMI 3.0 has
+/// one per element. Ordered as the master batches them (FMI 2.0: Real, Integer, Boolean).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Wire {
+    Float64,
+    Float32,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Int64,
+    UInt64,
+    Boolean,
+    String,
+    Binary,
+    Clock,
+}
+
+impl Wire {
+    /// The wire of an FMI 2.0 variable.
+    pub fn of_fmi2(t: VarType) -> Self {
+        match t.value_type() {
+            ValueType::Real => Wire::Float64,
+            ValueType::Integer => Wire::Int32,
+            ValueType::Boolean => Wire::Boolean,
+            ValueType::String => Wire::String,
+        }
+    }
+
+    /// Whether the master can hold its values as numbers (everything but String, Binary,
+    /// Clock).
+    pub fn is_number(self) -> bool {
+        !matches!(self, Wire::String | Wire::Binary | Wire::Clock)
+    }
+}
+
+/// One variable (an FMI 2.0 `<ScalarVariable>`, an FMI 3.0 variable element).
 #[derive(Debug, Clone)]
 pub struct Variable {
     pub name: String,
@@ -25,11 +65,14 @@ pub struct Variable {
     pub variability: Variability,
     pub initial: Option<Initial>,
     pub var_type: VarType,
+    /// How its value crosses the ABI.
+    pub wire: Wire,
     /// The start value as written in the XML (typed parsing happens where it is used).
     pub start: Option<String>,
     /// The unit, from the variable or else from its `declaredType`.
     pub unit: Option<String>,
-    /// For a state derivative: the 1-based index of the state it is the derivative of.
+    /// For a state derivative: the 1-based index (in `variables`) of the state it is the
+    /// derivative of.
     pub derivative: Option<usize>,
     /// The declared `min` / `max` (Real, Integer, Enumeration), for checks at load time.
     pub min: Option<f64>,
@@ -55,7 +98,7 @@ pub struct UnitDef {
     pub base_unit: Option<String>,
 }
 
-/// The parsed model description.
+/// The parsed model description, whatever its FMI version.
 #[derive(Debug, Clone)]
 pub struct ModelDescription {
     pub fmi_version: String,
@@ -85,7 +128,7 @@ impl ModelDescription {
     /// version its `fmiVersion` names, then into this view. A version this master does not
     /// run is refused in one sentence that says which it is and which one we run.
     pub fn parse(text: &str) -> Result<Self> {
-        const RUN: &str = "this master runs FMI 2.0 co-simulation FMUs";
+        const RUN: &str = "this master runs FMI 2.0 and FMI 3.0 co-simulation FMUs";
         let version = xml::root_attribute(text, "fmiVersion").ok_or_else(|| {
             anyhow!("modelDescription.xml has no fmiVersion attribute on its root element")
         })?;
@@ -98,17 +141,11 @@ impl ModelDescription {
             v if v.starts_with("3.") => {
                 let doc = fmi3_schema::ModelDescription::read(text)
                     .map_err(|e| anyhow!("modelDescription.xml is not valid FMI 3.0 XML: {e}"))?;
-                let name = doc
-                    .co_simulation
-                    .map_or(doc.model_name, |cs| cs.model_identifier);
-                bail!("'{name}' is an FMI {v} FMU, and {RUN}")
+                Self::from_fmi3(doc)
             }
-            v if v.starts_with("1.") => bail!(
-                "modelDescription.xml declares FMI {v} (fmiVersion=\"{v}\"), and {RUN}; \
-                 export the model as FMI 2.0 co-simulation"
-            ),
             v => bail!(
-                "modelDescription.xml declares fmiVersion=\"{v}\", which is no FMI version, and {RUN}"
+                "modelDescription.xml declares FMI {v} (fmiVersion=\"{v}\"), and {RUN}; \
+                 export the model as FMI 2.0 or 3.0 co-simulation"
             ),
         }
     }
@@ -163,8 +200,7 @@ impl ModelDescription {
             .collect();
 
         let mut variables = Vec::with_capacity(doc.model_variables.variables.len());
-        let mut by_name = HashMap::new();
-        for (i, v) in doc.model_variables.variables.into_iter().enumerate() {
+        for v in doc.model_variables.variables {
             let (causality, variability) = (v.causality(), v.variability());
             let var_type = v.kind.variable_type();
             let declared = v.kind.declared_type().map(str::to_string);
@@ -195,9 +231,6 @@ impl ModelDescription {
                 VariableKind::String(t) => (t.start, None, None, None, None),
             };
             let unit = unit.or_else(|| declared.and_then(|t| type_units.get(&t).cloned()));
-            if by_name.insert(v.name.clone(), i).is_some() {
-                bail!("duplicate variable name '{}'", v.name);
-            }
             variables.push(Variable {
                 name: v.name,
                 value_reference: v.value_reference,
@@ -206,6 +239,7 @@ impl ModelDescription {
                 variability,
                 initial: v.initial,
                 var_type,
+                wire: Wire::of_fmi2(var_type),
                 start,
                 unit,
                 derivative,
@@ -242,6 +276,7 @@ impl ModelDescription {
         let derivatives = convert(derivatives, d)?;
         let initial_unknowns = convert(initial_unknowns, iu)?;
 
+        let by_name = names(&variables)?;
         Ok(Self {
             fmi_version: doc.fmi_version,
             model_name: doc.model_name,
@@ -249,16 +284,7 @@ impl ModelDescription {
             description: doc.description,
             generation_tool: doc.generation_tool,
             co_simulation,
-            units: doc
-                .unit_definitions
-                .map(|u| u.units)
-                .unwrap_or_default()
-                .into_iter()
-                .map(|u| UnitDef {
-                    name: u.name,
-                    base_unit: u.base_unit.map(|b| b.describe()),
-                })
-                .collect(),
+            units: units(doc.unit_definitions),
             default_experiment: doc.default_experiment,
             log_categories: doc
                 .log_categories
@@ -271,6 +297,184 @@ impl ModelDescription {
             by_name,
         })
     }
+
+    fn from_fmi3(doc: fmi3_schema::ModelDescription) -> Result<Self> {
+        use fmi3_schema::{Causality as C3, Start, VariableType as T3};
+        let cs = doc.co_simulation.ok_or_else(|| {
+            anyhow!("the FMU has no <CoSimulation> element (model exchange or scheduled execution only FMUs are not supported)")
+        })?;
+        let co_simulation = CoSimulation {
+            model_identifier: cs.model_identifier,
+            needs_execution_tool: cs.needs_execution_tool,
+            can_handle_variable_communication_step_size: cs
+                .can_handle_variable_communication_step_size,
+            max_output_derivative_order: cs.max_output_derivative_order,
+            can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
+            can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
+            can_serialize_fmu_state: cs.can_serialize_fmu_state,
+            provides_directional_derivative: cs.provides_directional_derivatives,
+            ..CoSimulation::default()
+        };
+        let types = doc.type_definitions.map(|t| t.types).unwrap_or_default();
+        let type_unit = |name: &str| {
+            let t = types.iter().find(|t| t.name() == name)?;
+            t.unit().map(str::to_string)
+        };
+        let docs = doc.model_variables.variables;
+        let mut variables = Vec::with_capacity(docs.len());
+        for v in &docs {
+            if !v.dimensions().is_empty() {
+                bail!(
+                    "{} '{}' is an array ({} <Dimension>s), which this master cannot exchange",
+                    v.variable_type(),
+                    v.name(),
+                    v.dimensions().len()
+                );
+            }
+            let (var_type, wire) = match v.variable_type() {
+                T3::Float64 => (VarType::Real, Wire::Float64),
+                T3::Float32 => (VarType::Real, Wire::Float32),
+                T3::Int8 => (VarType::Integer, Wire::Int8),
+                T3::UInt8 => (VarType::Integer, Wire::UInt8),
+                T3::Int16 => (VarType::Integer, Wire::Int16),
+                T3::UInt16 => (VarType::Integer, Wire::UInt16),
+                T3::Int32 => (VarType::Integer, Wire::Int32),
+                T3::UInt32 => (VarType::Integer, Wire::UInt32),
+                T3::Int64 => (VarType::Integer, Wire::Int64),
+                T3::UInt64 => (VarType::Integer, Wire::UInt64),
+                T3::Boolean => (VarType::Boolean, Wire::Boolean),
+                T3::Enumeration => (VarType::Enumeration, Wire::Int64),
+                // Neither is a number the master can hold: kept for `inspect`, never moved.
+                T3::String => (VarType::String, Wire::String),
+                T3::Binary => (VarType::String, Wire::Binary),
+                T3::Clock => (VarType::String, Wire::Clock),
+            };
+            let causality = match v.causality() {
+                C3::Parameter => Causality::Parameter,
+                C3::CalculatedParameter => Causality::CalculatedParameter,
+                C3::Input => Causality::Input,
+                C3::Output => Causality::Output,
+                C3::Local => Causality::Local,
+                C3::Independent => Causality::Independent,
+                // Set only in Configuration Mode, which this master does not enter.
+                C3::StructuralParameter => Causality::CalculatedParameter,
+            };
+            let start = match v.start() {
+                Start::Float(x) => x.first().map(|x| x.xs()),
+                Start::Int(x) => x.first().map(|x| x.to_string()),
+                Start::UInt(x) => x.first().map(|x| x.to_string()),
+                Start::Boolean(x) => x.first().map(|x| x.to_string()),
+                Start::Text(x) => x.first().cloned(),
+                Start::None => None,
+            };
+            let (min, max) = v.bounds();
+            let unit = v
+                .unit()
+                .map(str::to_string)
+                .or_else(|| v.declared_type().and_then(type_unit));
+            variables.push(Variable {
+                name: v.name().to_string(),
+                value_reference: v.value_reference(),
+                description: v.description().map(str::to_string),
+                causality,
+                variability: v.variability(),
+                initial: v.initial(),
+                var_type,
+                wire,
+                start,
+                unit,
+                derivative: None,
+                min,
+                max,
+            });
+        }
+        let by_vr: HashMap<u32, usize> = variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.value_reference, i))
+            .collect();
+        let index = |vr: u32, what: &str| -> Result<usize> {
+            by_vr
+                .get(&vr)
+                .copied()
+                .ok_or_else(|| anyhow!("{what}: valueReference {vr} is not a variable"))
+        };
+        for (i, v) in docs.iter().enumerate() {
+            if let Some(of) = v.derivative() {
+                let what = format!("{} '{}' @derivative", v.variable_type(), v.name());
+                variables[i].derivative = Some(index(of, &what)? + 1);
+            }
+        }
+        let convert = |list: &[fmi3_schema::Unknown], what: &str| -> Result<Vec<Unknown>> {
+            let what = format!("ModelStructure/{what}");
+            list.iter()
+                .map(|u| {
+                    Ok(Unknown {
+                        variable: index(u.value_reference, &what)?,
+                        dependencies: match &u.dependencies {
+                            None => None,
+                            Some(d) => Some(
+                                d.iter()
+                                    .map(|&vr| index(vr, &what))
+                                    .collect::<Result<_>>()?,
+                            ),
+                        },
+                    })
+                })
+                .collect()
+        };
+        let ms = &doc.model_structure;
+        let outputs = convert(&ms.outputs, "Output")?;
+        let derivatives = convert(
+            &ms.continuous_state_derivatives,
+            "ContinuousStateDerivative",
+        )?;
+        let initial_unknowns = convert(&ms.initial_unknowns, "InitialUnknown")?;
+        let by_name = names(&variables)?;
+        Ok(Self {
+            fmi_version: doc.fmi_version,
+            model_name: doc.model_name,
+            guid: doc.instantiation_token,
+            description: doc.description,
+            generation_tool: doc.generation_tool,
+            co_simulation,
+            units: units(doc.unit_definitions),
+            default_experiment: doc.default_experiment,
+            log_categories: doc
+                .log_categories
+                .map(|l| l.categories.into_iter().map(|c| c.name).collect())
+                .unwrap_or_default(),
+            variables,
+            outputs,
+            derivatives,
+            initial_unknowns,
+            by_name,
+        })
+    }
+}
+
+/// Each variable's index by name; a name used twice is an error.
+fn names(variables: &[Variable]) -> Result<HashMap<String, usize>> {
+    let mut by_name = HashMap::new();
+    for (i, v) in variables.iter().enumerate() {
+        if by_name.insert(v.name.clone(), i).is_some() {
+            bail!("duplicate variable name '{}'", v.name);
+        }
+    }
+    Ok(by_name)
+}
+
+/// `<UnitDefinitions>` as names with their base units written out.
+fn units(definitions: Option<fmi2_schema::description::UnitDefinitions>) -> Vec<UnitDef> {
+    definitions
+        .map(|u| u.units)
+        .unwrap_or_default()
+        .into_iter()
+        .map(|u| UnitDef {
+            name: u.name,
+            base_unit: u.base_unit.map(|b| b.describe()),
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -341,26 +545,75 @@ mod tests {
         assert_eq!(
             e,
             "modelDescription.xml declares FMI 1.0 (fmiVersion=\"1.0\"), and this master runs \
-             FMI 2.0 co-simulation FMUs; export the model as FMI 2.0 co-simulation"
-        );
-        let v3 = r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t}">
-  <CoSimulation modelIdentifier="Stair"/>
-  <ModelVariables><Float64 name="time" valueReference="0" causality="independent"/></ModelVariables>
-</fmiModelDescription>"#;
-        let e = format!("{:#}", ModelDescription::parse(v3).unwrap_err());
-        assert_eq!(
-            e,
-            "'Stair' is an FMI 3.0 FMU, and this master runs FMI 2.0 co-simulation FMUs"
-        );
-        let bad = v3.replace(r#"valueReference="0""#, r#"valueReference="-1""#);
-        let e = format!("{:#}", ModelDescription::parse(&bad).unwrap_err());
-        assert!(
-            e.starts_with("modelDescription.xml is not valid FMI 3.0 XML: ModelVariables/Float64[1]/@valueReference"),
-            "{e}"
+             FMI 2.0 and FMI 3.0 co-simulation FMUs; export the model as FMI 2.0 or 3.0 \
+             co-simulation"
         );
         let none = XML.replace(r#"fmiVersion="2.0" "#, "");
         let e = format!("{:#}", ModelDescription::parse(&none).unwrap_err());
         assert!(e.contains("no fmiVersion attribute"), "{e}");
+    }
+
+    const XML3: &str = r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t}">
+  <CoSimulation modelIdentifier="Stair" canHandleVariableCommunicationStepSize="true" providesDirectionalDerivatives="true"/>
+  <TypeDefinitions><Float64Type name="Length" unit="m"/></TypeDefinitions>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Float32 name="u" valueReference="7" causality="input" start="0.5"/>
+    <Float64 name="x" valueReference="3" causality="output" declaredType="Length" initial="exact" start="1"/>
+    <Float64 name="der(x)" valueReference="4" derivative="3"/>
+    <UInt64 name="n" valueReference="5" causality="parameter" variability="fixed" start="18446744073709551615"/>
+    <Enumeration name="mode" valueReference="6" causality="parameter" variability="fixed" declaredType="Mode" start="2"/>
+    <Binary name="blob" valueReference="8" causality="output"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="3" dependencies=""/>
+    <Output valueReference="8"/>
+    <ContinuousStateDerivative valueReference="4" dependencies="3 7"/>
+  </ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn an_fmi3_description_becomes_the_same_view() {
+        let md = ModelDescription::parse(XML3).unwrap();
+        assert_eq!(md.fmi_version, "3.0");
+        assert_eq!(md.guid, "{t}");
+        assert!(md.co_simulation.provides_directional_derivative);
+        assert_eq!(md.variables[0].causality, Causality::Independent);
+        let u = md.variable("u").unwrap();
+        assert_eq!((u.var_type, u.wire), (VarType::Real, Wire::Float32));
+        assert_eq!(u.start.as_deref(), Some("0.5"));
+        let x = md.variable("x").unwrap();
+        assert_eq!(x.unit.as_deref(), Some("m"), "through its declared type");
+        assert_eq!(
+            md.variable("der(x)").unwrap().derivative,
+            Some(3),
+            "x is variable 3"
+        );
+        let n = md.variable("n").unwrap();
+        assert_eq!((n.var_type, n.wire), (VarType::Integer, Wire::UInt64));
+        assert_eq!(n.start.as_deref(), Some("18446744073709551615"));
+        let mode = md.variable("mode").unwrap();
+        assert_eq!(
+            (mode.var_type, mode.wire),
+            (VarType::Enumeration, Wire::Int64)
+        );
+        assert_eq!(md.variable("blob").unwrap().wire, Wire::Binary);
+        assert_eq!(md.output_dependencies(2), Vec::<usize>::new());
+        assert_eq!(md.derivatives[0].dependencies, Some(vec![2, 1]));
+        let bad = XML3.replace(r#"dependencies="3 7""#, r#"dependencies="3 9""#);
+        let e = format!("{:#}", ModelDescription::parse(&bad).unwrap_err());
+        assert!(
+            e.contains(
+                "ModelStructure/ContinuousStateDerivative: valueReference 9 is not a variable"
+            ),
+            "{e}"
+        );
+        let array = XML3.replace(
+            r#"start="0.5"/>"#,
+            r#"start="0.5 1"><Dimension start="2"/></Float32>"#,
+        );
+        let e = format!("{:#}", ModelDescription::parse(&array).unwrap_err());
+        assert!(e.contains("Float32 'u' is an array"), "{e}");
     }
 
     #[test]

@@ -42,7 +42,7 @@ fn err_of(file: &str, text: &str) -> String {
 fn importer_resolves_everything_and_instantiates() {
     let fmu = Fmu::load(&fixture_fmu("lag")).unwrap();
     assert_eq!(fmu.md.co_simulation.model_identifier, "lag");
-    assert_eq!(fmu.types_platform(), "default");
+    assert_eq!(fmu.types_platform().as_deref(), Some("default"));
     assert!(fmu.resource_uri().starts_with("file:///"));
     let dir = fmu.directory().to_path_buf();
     {
@@ -719,4 +719,108 @@ fn unit_mismatch_and_bad_event_target() {
     expect_error("units.toml", &t, 3, &["unit mismatch (s -> m)"]);
     let t = format!("{BASE}[instances.lag]\nfmu = \"{{lag}}\"\n[[events]]\ntime = 0.5\nset = \"lag.tau\"\nvalue = 2.0\n");
     expect_error("ev.toml", &t, 7, &["only inputs and tunable parameters"]);
+}
+
+/// The FMI 3.0 fixture `types3` twice, `a`'s outputs feeding `b`'s inputs for every number
+/// type, `b` ending the simulation at 1.0 s.
+const TYPES3: &str = r#"
+start_time = 0.5
+stop_time = 2.0
+step = 0.25
+connections = [
+  "a.out_Float32 -> b.in_Float32", "a.out_Float64 -> b.in_Float64", "a.out_Int8 -> b.in_Int8",
+  "a.out_UInt8 -> b.in_UInt8", "a.out_Int16 -> b.in_Int16", "a.out_UInt16 -> b.in_UInt16",
+  "a.out_Int32 -> b.in_Int32", "a.out_UInt32 -> b.in_UInt32", "a.out_Int64 -> b.in_Int64",
+  "a.out_UInt64 -> b.in_UInt64", "a.out_Boolean -> b.in_Boolean",
+]
+[instances.a]
+fmu = "{types3}"
+[instances.a.parameters]
+in_Float32 = 1.5
+p_Float32 = 0.25
+in_Float64 = 2.0
+p_Float64 = 1.0
+in_Int8 = -100
+p_Int8 = -20
+in_UInt8 = 200
+p_UInt8 = 50
+in_Int16 = -30000
+p_Int16 = -2000
+in_UInt16 = 60000
+p_UInt16 = 5000
+in_Int32 = -2000000000
+p_Int32 = -100000000
+in_UInt32 = 4000000000
+p_UInt32 = 200000000
+in_Int64 = -3000000000000
+p_Int64 = -1
+in_UInt64 = 3000000000000
+p_UInt64 = 7
+in_Boolean = true
+mode = 2
+label = "hello"
+[instances.b]
+fmu = "{types3}"
+[instances.b.parameters]
+p_Boolean = true
+p_Int8 = 1
+stop_at = 1.0
+"#;
+
+#[test]
+fn fmi3_every_number_type_crosses_and_initialization_resolves_the_feedthrough() {
+    let text = TYPES3.replace("{types3}", &fixture_fmu("types3").display().to_string());
+    let (header, rows) = run_csv("types3.toml", &text);
+    let col = |name: &str| column(&header, &rows, name);
+    let first = |name: &str| col(name)[0];
+    for (name, a) in [
+        ("Float32", 1.75),
+        ("Float64", 3.0),
+        ("Int8", -120.0),
+        ("UInt8", 250.0),
+        ("Int16", -32000.0),
+        ("UInt16", 65000.0),
+        ("Int32", -2100000000.0),
+        ("UInt32", 4200000000.0),
+        ("Int64", -3000000000001.0),
+        ("UInt64", 3000000000007.0),
+        ("Boolean", 1.0),
+    ] {
+        // b's input is a's output from the initialization exchange on: already at t0.
+        assert_eq!(first(&format!("a.out_{name}")), a, "a.out_{name}");
+        let b = match name {
+            "Boolean" => 0.0,
+            "Int8" => a + 1.0,
+            _ => a,
+        };
+        assert_eq!(first(&format!("b.out_{name}")), b, "b.out_{name}");
+    }
+    assert_eq!(first("a.mode_out"), 20.0, "the Enumeration parameter");
+    assert_eq!(first("a.label_len"), 5.0, "the String parameter");
+    assert_eq!(
+        first("a.start_seen"),
+        0.5,
+        "startTime of fmi3EnterInitializationMode"
+    );
+    // b ends the simulation at 1.0 s: the run ends there, normally, with that last row.
+    assert_eq!(col("time"), vec![0.5, 0.75, 1.0]);
+    assert_eq!(col("b.clock"), vec![0.5, 0.75, 1.0]);
+}
+
+#[test]
+fn fmi3_values_out_of_their_type_and_types_that_do_not_move_are_refused() {
+    let fmu = fixture_fmu("types3").display().to_string();
+    let text = format!(
+        "stop_time = 1.0\nstep = 0.5\n[instances.a]\nfmu = \"{fmu}\"\n[instances.a.parameters]\nin_UInt8 = 256\n"
+    );
+    let e = err_of("types3_range.toml", &text);
+    assert!(e.contains("256 does not fit a UInt8"), "{e}");
+    let text = format!(
+        "stop_time = 1.0\nstep = 0.5\n[instances.a]\nfmu = \"{fmu}\"\nrecord = [\"label\"]\n"
+    );
+    let e = err_of("types3_string.toml", &text);
+    assert!(
+        e.contains("a.label is a String: only numbers can be recorded"),
+        "{e}"
+    );
 }

@@ -5,15 +5,15 @@ use super::plan::{Plan, Scalar};
 use super::transfer::{self, Scratch, Slots, Transfer};
 use super::wiring::Wiring;
 use super::{Channel, InstanceInfo, Layout, Master};
-use crate::importer::{Fmu, Instance};
-use crate::model_description::{Causality, ModelDescription, VarType};
+use crate::importer::{Fmu, Simulator};
+use crate::model_description::{Causality, ModelDescription, Wire};
 use anyhow::{Context, Result};
 use std::sync::Arc;
 
 /// A running instance.
 pub(super) struct Inst {
     pub name: String,
-    pub instance: Instance,
+    pub instance: Box<dyn Simulator>,
     pub k: u64,
     /// Variables read at each of its communication points (recorded or probed).
     pub reads: Transfer,
@@ -23,7 +23,7 @@ pub(super) struct Inst {
 pub(super) struct RtEvent {
     pub n: u64,
     pub inst: usize,
-    pub var_type: VarType,
+    pub wire: Wire,
     pub vr: u32,
     pub value: Scalar,
 }
@@ -53,14 +53,14 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
     for (i, p) in plan.instances.iter().enumerate() {
         let (fmu, md) = (&fmus[i], models[i]);
         let mut instance = fmu
-            .instantiate(&p.name, p.debug_logging)
+            .simulator(&p.name, p.debug_logging)
             .with_context(|| format!("instantiating '{}'", p.name))?;
         let stop = grid.instance_stop(p.decimation);
         instance.setup_experiment(plan.tolerance, grid.t0, Some(stop))?;
         let mut these = Vec::new();
         for s in &p.parameters {
             let v = &md.variables[s.variable];
-            transfer::set_value(&mut instance, v.var_type, v.value_reference, &s.value)?;
+            transfer::set_value(&mut *instance, v.wire, v.value_reference, &s.value)?;
             these.push(match s.value {
                 Scalar::Number(x) => {
                     let sl = slots.slot(i, v);
@@ -75,7 +75,7 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         for &ix in &p.record {
             let v = &md.variables[ix];
             let sl = slots.slot(i, v);
-            reads.push(v.var_type, v.value_reference, sl);
+            reads.push(v.wire, v.value_reference, sl);
             layout.channels.push(Channel {
                 instance: i,
                 variable: v.name.clone(),
@@ -123,7 +123,7 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
             RtEvent {
                 n: e.n,
                 inst: e.var.instance,
-                var_type: v.var_type,
+                wire: v.wire,
                 vr: v.value_reference,
                 value: e.value.clone(),
             }
@@ -166,7 +166,7 @@ fn compile_probes(
             let sl = slots.slot(id.instance, v);
             let reads = &mut insts[id.instance].reads;
             if !reads.slots().any(|s| s == sl) {
-                reads.push(v.var_type, v.value_reference, sl);
+                reads.push(v.wire, v.value_reference, sl);
             }
             terms.push((c, sl));
         }

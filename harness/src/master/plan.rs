@@ -9,7 +9,7 @@
 
 use super::RunOptions;
 use crate::model_description::{
-    Causality, ModelDescription, ValueType, VarType, Variability, Variable,
+    Causality, ModelDescription, ValueType, VarType, Variability, Variable, Wire,
 };
 use crate::scenario::{InstanceSpec, Scenario, ScenarioError, Value, VarRef};
 use anyhow::{anyhow, Result};
@@ -454,8 +454,9 @@ impl FrontEnd<'_> {
             (VarType::Real, Value::Float(x)) => *x,
             (VarType::Real, Value::Int(i)) => *i as f64,
             (VarType::Integer | VarType::Enumeration, Value::Int(i)) => {
-                if *i < i32::MIN as i64 || *i > i32::MAX as i64 {
-                    let msg = format!("{what}: {i} does not fit a 32-bit Integer");
+                let (lo, hi, kind) = integer_range(v.wire);
+                if *i < lo || *i > hi {
+                    let msg = format!("{what}: {i} does not fit {kind}");
                     return Err(self.err(span, msg).into());
                 }
                 *i as f64
@@ -572,6 +573,20 @@ impl FrontEnd<'_> {
             });
         }
         Ok(out)
+    }
+}
+
+/// The values an integer of this wire type holds (a TOML integer is an i64) and its name.
+fn integer_range(wire: Wire) -> (i64, i64, &'static str) {
+    match wire {
+        Wire::Int8 => (i8::MIN.into(), i8::MAX.into(), "an Int8"),
+        Wire::UInt8 => (0, u8::MAX.into(), "a UInt8"),
+        Wire::Int16 => (i16::MIN.into(), i16::MAX.into(), "an Int16"),
+        Wire::UInt16 => (0, u16::MAX.into(), "a UInt16"),
+        Wire::UInt32 => (0, u32::MAX.into(), "a UInt32"),
+        Wire::Int64 => (i64::MIN, i64::MAX, "an Int64"),
+        Wire::UInt64 => (0, i64::MAX, "a UInt64"),
+        _ => (i32::MIN.into(), i32::MAX.into(), "a 32-bit Integer"),
     }
 }
 

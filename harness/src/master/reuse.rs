@@ -51,7 +51,7 @@ impl Master {
             )?;
             for s in &p.parameters {
                 let v = &md.variables[s.variable];
-                transfer::set_value(inst, v.var_type, v.value_reference, &s.value)?;
+                transfer::set_value(&mut **inst, v.wire, v.value_reference, &s.value)?;
             }
         }
         self.store.copy_from_slice(&self.initial_store);

@@ -65,7 +65,7 @@ impl Master {
             while next_event < self.events.len() && self.events[next_event].n == n {
                 let e = &self.events[next_event];
                 let inst = &mut self.insts[e.inst].instance;
-                transfer::set_value(inst, e.var_type, e.vr, &e.value)
+                transfer::set_value(&mut **inst, e.wire, e.vr, &e.value)
                     .map_err(|x| at_time(x, t, h))?;
                 next_event += 1;
             }
@@ -154,7 +154,7 @@ impl Master {
         let mut previous: Option<Vec<u64>> = None;
         for _ in 0..INIT_PASSES {
             for op in &self.init_ops {
-                let inst = &mut self.insts[op.inst].instance;
+                let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)
                     .map_err(|e| at_time(e, t0, h))?;
             }
@@ -213,7 +213,7 @@ impl Master {
     fn exchange(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
         for op in &self.ops {
             if fresh[op.inst] {
-                let inst = &mut self.insts[op.inst].instance;
+                let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
             }
         }
@@ -230,7 +230,7 @@ impl Master {
             .filter(|(_, f)| **f)
         {
             transfer::read(
-                &mut inst.instance,
+                &mut *inst.instance,
                 reads,
                 &mut self.store,
                 &mut self.scratch,

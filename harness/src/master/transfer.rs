@@ -1,21 +1,21 @@
 //! Moving values between the FMUs and the master's value store.
 //!
-//! Every variable the master reads or writes has a slot in one `Vec<f64>` (Integer and
-//! Boolean values as f64), keyed by instance, value reference and wire type, so aliases share
-//! a slot. An evaluation order ([`Node`]s) is compiled once into [`Op`]s: consecutive reads
-//! (or writes) of one instance become one batch per type, i.e. one `fmi2GetReal` /
-//! `fmi2SetReal` call instead of one per variable.
+//! Every variable the master reads or writes has a slot in one `Vec<f64>` (integers and
+//! Booleans as f64), keyed by instance, value reference and wire type, so aliases share a
+//! slot. An evaluation order ([`Node`]s) is compiled once into [`Op`]s: consecutive reads (or
+//! writes) of one instance become one batch per wire type, i.e. one `fmi2GetReal` /
+//! `fmi3GetFloat64` call instead of one per variable.
 
 use super::plan::{Connection, Scalar};
 use super::wiring::Node;
-use crate::importer::{parse_start, FmiError, Instance, Status};
-use crate::model_description::{ModelDescription, ValueType, VarType, Variable};
+use crate::importer::{parse_start, FmiError, Simulator};
+use crate::model_description::{ModelDescription, Variable, Wire};
 use std::collections::HashMap;
 
 /// The value store's slot allocation.
 #[derive(Default)]
 pub(super) struct Slots {
-    of: HashMap<(usize, u32, ValueType), usize>,
+    of: HashMap<(usize, u32, Wire), usize>,
     /// The store's initial contents: each variable's start value (0 without one).
     pub values: Vec<f64>,
 }
@@ -26,7 +26,7 @@ impl Slots {
         let values = &mut self.values;
         *self
             .of
-            .entry((inst, v.value_reference, v.var_type.value_type()))
+            .entry((inst, v.value_reference, v.wire))
             .or_insert_with(|| {
                 let start = v.start.as_deref().and_then(|s| parse_start(s).ok());
                 values.push(start.unwrap_or(0.0));
@@ -42,21 +42,22 @@ pub(super) struct Batch {
     slots: Vec<usize>,
 }
 
-/// One batch per FMI get/set family.
+/// One batch per wire type, in [`Wire`] order (for FMI 2.0: Real, Integer, Boolean).
 #[derive(Default, Clone)]
 pub(super) struct Transfer {
-    real: Batch,
-    integer: Batch,
-    boolean: Batch,
+    batches: Vec<(Wire, Batch)>,
 }
 
 impl Transfer {
-    pub fn push(&mut self, t: VarType, vr: u32, slot: usize) {
-        let b = match t.value_type() {
-            ValueType::Real => &mut self.real,
-            ValueType::Integer => &mut self.integer,
-            _ => &mut self.boolean,
+    pub fn push(&mut self, wire: Wire, vr: u32, slot: usize) {
+        let at = match self.batches.binary_search_by_key(&wire, |(w, _)| *w) {
+            Ok(at) => at,
+            Err(at) => {
+                self.batches.insert(at, (wire, Batch::default()));
+                at
+            }
         };
+        let b = &mut self.batches[at].1;
         b.vrs.push(vr);
         b.slots.push(slot);
     }
@@ -73,17 +74,20 @@ impl Transfer {
             Batch { vrs, slots }
         };
         Transfer {
-            real: part(&self.real),
-            integer: part(&self.integer),
-            boolean: part(&self.boolean),
+            batches: self
+                .batches
+                .iter()
+                .map(|(w, b)| (*w, part(b)))
+                .filter(|(_, b)| !b.vrs.is_empty())
+                .collect(),
         }
     }
 
-    /// Every slot, in call order (Real, Integer, Boolean).
+    /// Every slot, in call order.
     pub fn slots(&self) -> impl Iterator<Item = usize> + '_ {
-        [&self.real, &self.integer, &self.boolean]
-            .into_iter()
-            .flat_map(|b| b.slots.iter().copied())
+        self.batches
+            .iter()
+            .flat_map(|(_, b)| b.slots.iter().copied())
     }
 }
 
@@ -129,7 +133,7 @@ pub(super) fn compile(
         }
         let op = ops.last_mut().expect("an op was just pushed");
         op.transfer
-            .push(variable.var_type, variable.value_reference, sl);
+            .push(variable.wire, variable.value_reference, sl);
     }
     let mut source_of: HashMap<usize, usize> = HashMap::new();
     for c in connections {
@@ -147,21 +151,13 @@ pub(super) fn compile(
     ops
 }
 
-/// Buffers for one FMI call's values.
-pub(super) struct Scratch {
-    f: Vec<f64>,
-    i: Vec<i32>,
-    b: Vec<bool>,
-}
+/// The buffer for one FMI call's values.
+pub(super) struct Scratch(Vec<f64>);
 
 impl Scratch {
     /// Room for `n` values, enough for any batch over `n` slots.
     pub fn new(n: usize) -> Self {
-        Self {
-            f: vec![0.0; n],
-            i: vec![0; n],
-            b: vec![false; n],
-        }
+        Self(vec![0.0; n])
     }
 }
 
@@ -169,7 +165,7 @@ impl Scratch {
 /// destination and sets the batch.
 pub(super) fn execute(
     op: &Op,
-    inst: &mut Instance,
+    inst: &mut dyn Simulator,
     store: &mut [f64],
     scratch: &mut Scratch,
 ) -> Result<(), FmiError> {
@@ -186,31 +182,16 @@ pub(super) fn execute(
 
 /// Get the batch's values into the store.
 pub(super) fn read(
-    inst: &mut Instance,
+    inst: &mut dyn Simulator,
     t: &Transfer,
     store: &mut [f64],
     scratch: &mut Scratch,
 ) -> Result<(), FmiError> {
-    let (sf, si, sb) = (&mut scratch.f, &mut scratch.i, &mut scratch.b);
-    let n = t.real.vrs.len();
-    if n > 0 {
-        inst.get(&t.real.vrs, &mut sf[..n])?;
-        for (k, &s) in t.real.slots.iter().enumerate() {
-            store[s] = sf[k];
-        }
-    }
-    let n = t.integer.vrs.len();
-    if n > 0 {
-        inst.get(&t.integer.vrs, &mut si[..n])?;
-        for (k, &s) in t.integer.slots.iter().enumerate() {
-            store[s] = si[k] as f64;
-        }
-    }
-    let n = t.boolean.vrs.len();
-    if n > 0 {
-        inst.get(&t.boolean.vrs, &mut sb[..n])?;
-        for (k, &s) in t.boolean.slots.iter().enumerate() {
-            store[s] = sb[k] as i32 as f64;
+    for (wire, b) in &t.batches {
+        let buf = &mut scratch.0[..b.vrs.len()];
+        inst.get_numbers(*wire, &b.vrs, buf)?;
+        for (&s, &x) in b.slots.iter().zip(buf.iter()) {
+            store[s] = x;
         }
     }
     Ok(())
@@ -218,50 +199,30 @@ pub(super) fn read(
 
 /// Set the batch from the store.
 fn write(
-    inst: &mut Instance,
+    inst: &mut dyn Simulator,
     t: &Transfer,
     store: &[f64],
     scratch: &mut Scratch,
 ) -> Result<(), FmiError> {
-    let (sf, si, sb) = (&mut scratch.f, &mut scratch.i, &mut scratch.b);
-    let n = t.real.vrs.len();
-    if n > 0 {
-        for (k, &s) in t.real.slots.iter().enumerate() {
-            sf[k] = store[s];
+    for (wire, b) in &t.batches {
+        let buf = &mut scratch.0[..b.vrs.len()];
+        for (x, &s) in buf.iter_mut().zip(&b.slots) {
+            *x = store[s];
         }
-        inst.set(&t.real.vrs, &sf[..n])?;
-    }
-    let n = t.integer.vrs.len();
-    if n > 0 {
-        for (k, &s) in t.integer.slots.iter().enumerate() {
-            si[k] = store[s] as i32;
-        }
-        inst.set(&t.integer.vrs, &si[..n])?;
-    }
-    let n = t.boolean.vrs.len();
-    if n > 0 {
-        for (k, &s) in t.boolean.slots.iter().enumerate() {
-            sb[k] = store[s] != 0.0;
-        }
-        inst.set(&t.boolean.vrs, &sb[..n])?;
+        inst.set_numbers(*wire, &b.vrs, buf)?;
     }
     Ok(())
 }
 
 /// Set one value (a parameter before initialization, or an event).
 pub(super) fn set_value(
-    inst: &mut Instance,
-    t: VarType,
+    inst: &mut dyn Simulator,
+    wire: Wire,
     vr: u32,
     value: &Scalar,
-) -> Result<Status, FmiError> {
-    let x = match value {
-        Scalar::Number(x) => *x,
-        Scalar::Text(s) => return inst.set(&[vr], std::slice::from_ref(s)),
-    };
-    match t.value_type() {
-        ValueType::Real => inst.set(&[vr], &[x]),
-        ValueType::Integer => inst.set(&[vr], &[x as i32]),
-        _ => inst.set(&[vr], &[x != 0.0]),
+) -> Result<(), FmiError> {
+    match value {
+        Scalar::Number(x) => inst.set_numbers(wire, &[vr], &[*x]),
+        Scalar::Text(s) => inst.set_string(wire, vr, s),
     }
 }

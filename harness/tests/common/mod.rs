@@ -24,7 +24,7 @@ pub fn scratch() -> PathBuf {
 
 /// Compile `tests/fixtures/<name>/<name>.c` with `cc -shared -fPIC` and zip it with its
 /// modelDescription.xml and its `resources/` (if it has one) into `<scratch>/<name>.fmu`
-/// (once per test binary).
+/// (once per test binary), under the platform directory of its FMI version.
 pub fn fixture_fmu(name: &str) -> PathBuf {
     static BUILT: OnceLock<std::sync::Mutex<BTreeMap<String, PathBuf>>> = OnceLock::new();
     let map = BUILT.get_or_init(Default::default);
@@ -61,10 +61,13 @@ pub fn fixture_fmu(name: &str) -> PathBuf {
     let mut z = zip::ZipWriter::new(f);
     let opt = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
+    let xml = std::fs::read(fixtures_dir().join(name).join("modelDescription.xml")).unwrap();
     z.start_file("modelDescription.xml", opt).unwrap();
-    z.write_all(&std::fs::read(fixtures_dir().join(name).join("modelDescription.xml")).unwrap())
-        .unwrap();
-    z.start_file(format!("binaries/linux64/{name}.so"), opt)
+    z.write_all(&xml).unwrap();
+    // The platform directory is named differently in FMI 3.0.
+    let fmi3 = String::from_utf8_lossy(&xml).contains(r#"fmiVersion="3.0""#);
+    let platform = if fmi3 { "x86_64-linux" } else { "linux64" };
+    z.start_file(format!("binaries/{platform}/{name}.so"), opt)
         .unwrap();
     z.write_all(&std::fs::read(&so).unwrap()).unwrap();
     let resources = fixtures_dir().join(name).join("resources");

@@ -16,7 +16,7 @@
 //! export layer.
 
 use crate::logger::{auv_harness_fmi2_logger, LoggerEnv};
-use crate::model_description::ModelDescription;
+use crate::model_description::{ModelDescription, Wire};
 use anyhow::{anyhow, bail, Context, Result};
 use fmi2_schema::c::{Boolean, CallbackFunctions, Component, ValueReference};
 pub use fmi2_schema::Status;
@@ -52,6 +52,47 @@ pub enum StepOutcome {
     /// reason it logged. FMI 2.0 says so with fmi2Discard from fmi2DoStep and
     /// `fmi2GetBooleanStatus(fmi2Terminated)` true; FMI 3.0 with `terminateSimulation`.
     Terminated { time: f64, message: Option<String> },
+}
+
+/// One co-simulation instance as the master drives it, whatever the FMI version behind it
+/// (FMI 2.0: [`Instance`]; FMI 3.0: `fmi3::Instance`; an FMU in a child process could be
+/// another). Values cross as the master stores them: numbers as `f64` (Booleans 0/1),
+/// grouped by the [`Wire`] type their get/set function takes.
+pub trait Simulator: Send {
+    /// The instance name (as in messages).
+    fn name(&self) -> &str;
+    /// Debug logging for every category.
+    fn set_debug_logging(&mut self, on: bool) -> Result<(), FmiError>;
+    /// The experiment: FMI 2.0 passes it to fmi2SetupExperiment now, FMI 3.0 to
+    /// fmi3EnterInitializationMode.
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmiError>;
+    fn enter_initialization_mode(&mut self) -> Result<(), FmiError>;
+    fn exit_initialization_mode(&mut self) -> Result<(), FmiError>;
+    /// One communication step from `t` by `h`.
+    fn step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiError>;
+    fn terminate(&mut self) -> Result<(), FmiError>;
+    /// Back to the state after instantiation (then `setup_experiment` again).
+    fn reset(&mut self) -> Result<(), FmiError>;
+    /// The values of `vrs`, all of type `wire`, into `values` (same length).
+    fn get_numbers(&mut self, wire: Wire, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError>;
+    /// Set `vrs`, all of type `wire`, to `values` (same length).
+    fn set_numbers(&mut self, wire: Wire, vrs: &[u32], values: &[f64]) -> Result<(), FmiError>;
+    /// Set one String variable (of type `wire`, which must be [`Wire::String`]).
+    fn set_string(&mut self, wire: Wire, vr: u32, value: &str) -> Result<(), FmiError>;
+    fn get_string(&mut self, vr: u32) -> Result<String, FmiError>;
+    /// `out = J · seed`, J = ∂unknowns/∂knowns.
+    fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), FmiError>;
 }
 
 /// A failed FMI call: which instance, which function, how it failed, what the FMU said.
@@ -102,26 +143,29 @@ type Str = *const c_char;
 type Comp = Component;
 type Vr = *const ValueReference;
 
-macro_rules! fmi2_functions {
+/// The entry-point table of one FMI version: a struct of resolved function pointers, the
+/// lists of required and optional symbol names, and `resolve`, which dlsyms them all.
+macro_rules! fmi_functions {
     (
+        $functions:ident, $version:literal, $required:ident, $optional:ident,
         required { $($field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)* }
         optional { $($ofield:ident : $osym:literal => fn($($oarg:ty),*) $(-> $oret:ty)?;)* }
     ) => {
-        /// The FMI 2.0 entry points the harness calls, resolved at load time. Opaque outside
-        /// this module; [`FmiValue`] implementations receive it to pick their functions.
-        pub struct Functions {
+        /// The entry points the harness calls, resolved at load time. Opaque outside the
+        /// importer.
+        pub struct $functions {
             $($field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
             $($ofield: Option<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>,)*
         }
 
         /// The functions every co-simulation run calls: an FMU without one is refused at load.
-        pub const FMI2_REQUIRED_SYMBOLS: &[&str] = &[$($sym),*];
+        pub const $required: &[&str] = &[$($sym),*];
         /// The functions only some uses call; an FMU may leave them out.
-        pub const FMI2_OPTIONAL_SYMBOLS: &[&str] = &[$($osym),*];
+        pub const $optional: &[&str] = &[$($osym),*];
 
-        impl Functions {
+        impl $functions {
             /// dlsym every function; the first missing required one is the error.
-            unsafe fn resolve(handle: *mut c_void, lib: &Path) -> Result<Self> {
+            pub(super) unsafe fn resolve(handle: *mut c_void, lib: &Path) -> Result<Self> {
                 Ok(Self {
                     $($field: match unsafe { symbol(handle, concat!($sym, "\0")) } {
                         // SAFETY: the FMI standard fixes the signature of this symbol.
@@ -129,7 +173,7 @@ macro_rules! fmi2_functions {
                             std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
                         },
                         None => bail!(
-                            "{}: missing FMI 2.0 function {} (every co-simulation run calls it)",
+                            concat!("{}: missing FMI ", $version, " function {} (every co-simulation run calls it)"),
                             lib.display(),
                             $sym
                         ),
@@ -146,6 +190,12 @@ macro_rules! fmi2_functions {
     };
 }
 
+pub(crate) use fmi_functions;
+
+mod fmi3;
+
+pub use fmi3::{FMI3_OPTIONAL_SYMBOLS, FMI3_REQUIRED_SYMBOLS};
+
 /// `dlsym`; `name` is NUL-terminated.
 unsafe fn symbol(handle: *mut c_void, name: &str) -> Option<*mut c_void> {
     // SAFETY: handle is a live dlopen handle (the caller's contract); name ends in NUL.
@@ -153,7 +203,8 @@ unsafe fn symbol(handle: *mut c_void, name: &str) -> Option<*mut c_void> {
     (!p.is_null()).then_some(p)
 }
 
-fmi2_functions! {
+fmi_functions! {
+    Functions, "2.0", FMI2_REQUIRED_SYMBOLS, FMI2_OPTIONAL_SYMBOLS,
     required {
         get_types_platform: "fmi2GetTypesPlatform" => fn() -> Str;
         get_version: "fmi2GetVersion" => fn() -> Str;
@@ -300,18 +351,59 @@ impl FmiValue for String {
     }
 }
 
-/// The dlopen handle; closed last, after every instance is freed (instances hold an `Arc`).
-struct Library {
+/// The dlopen handle and the resolved functions of one FMI version; closed last, after every
+/// instance is freed (instances hold an `Arc`).
+struct Library<F> {
     handle: *mut c_void,
-    functions: Functions,
+    functions: F,
 }
 
-// SAFETY: the handle and function pointers are plain addresses; FMI 2.0 allows calling the
-// functions of different instances from different threads.
-unsafe impl Send for Library {}
-unsafe impl Sync for Library {}
+// SAFETY: the handle and function pointers are plain addresses; FMI 2.0 and 3.0 allow calling
+// the functions of different instances from different threads.
+unsafe impl<F> Send for Library<F> {}
+unsafe impl<F> Sync for Library<F> {}
 
-impl Drop for Library {
+impl<F> Library<F> {
+    /// dlopen `so` and resolve its functions with `resolve`; `fmu` names the archive.
+    fn open(
+        so: &Path,
+        fmu: &Path,
+        resolve: unsafe fn(*mut c_void, &Path) -> Result<F>,
+    ) -> Result<Arc<Self>> {
+        let cso = CString::new(so.as_os_str().as_encoded_bytes())?;
+        // SAFETY: loading a shared library runs its constructors; that is what loading an
+        // FMU means. RTLD_LOCAL keeps two FMUs' identical symbol names apart.
+        let handle = unsafe { libc::dlopen(cso.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        if handle.is_null() {
+            // SAFETY: dlerror returns a thread-local C string or null.
+            let err = unsafe { libc::dlerror() };
+            let msg = if err.is_null() {
+                "unknown error".to_string()
+            } else {
+                unsafe { CStr::from_ptr(err) }
+                    .to_string_lossy()
+                    .into_owned()
+            };
+            bail!("{}: dlopen failed: {msg}", fmu.display());
+        }
+        // SAFETY: handle is live; on error we close it.
+        match unsafe { resolve(handle, so) } {
+            Ok(functions) => Ok(Arc::new(Self { handle, functions })),
+            Err(e) => {
+                unsafe { libc::dlclose(handle) };
+                Err(e.context(format!("loading FMU {}", fmu.display())))
+            }
+        }
+    }
+}
+
+/// The library of a loaded FMU, by FMI version.
+enum Backend {
+    Fmi2(Arc<Library<Functions>>),
+    Fmi3(Arc<Library<fmi3::Functions>>),
+}
+
+impl<F> Drop for Library<F> {
     fn drop(&mut self) {
         // SAFETY: the handle came from dlopen and no instance outlives us.
         unsafe { libc::dlclose(self.handle) };
@@ -321,7 +413,7 @@ impl Drop for Library {
 /// A loaded FMU: extracted files, parsed description and resolved functions.
 pub struct Fmu {
     // Field order is drop order: the library is closed before its directory is removed.
-    lib: Arc<Library>,
+    lib: Backend,
     pub md: ModelDescription,
     /// Where the archive was loaded from (for messages).
     pub source: PathBuf,
@@ -345,8 +437,10 @@ pub fn extract_archive(path: &Path, prefix: &str, doing: &str) -> Result<tempfil
     Ok(dir)
 }
 
-/// The platform directory under `binaries/` whose shared libraries this master can load.
+/// The platform directory under `binaries/` whose shared libraries this master can load, in
+/// FMI 2.0 and in FMI 3.0.
 const PLATFORM: &str = "linux64";
+const PLATFORM_FMI3: &str = "x86_64-linux";
 
 impl Fmu {
     /// Unzip `path`, parse its model description, dlopen its binary and resolve its functions.
@@ -365,43 +459,29 @@ impl Fmu {
             .with_context(|| format!("{}: no modelDescription.xml at the root", path.display()))?;
         let md =
             ModelDescription::from_bytes(&xml).map_err(|e| anyhow!("{}: {e:#}", path.display()))?;
-        let so = binary(dir.path(), &md.co_simulation.model_identifier)
-            .map_err(|e| anyhow!("{}: {e}", path.display()))?;
-        let cso = CString::new(so.as_os_str().as_encoded_bytes())?;
-        // SAFETY: loading a shared library runs its constructors; that is what loading an
-        // FMU means. RTLD_LOCAL keeps two FMUs' identical symbol names apart.
-        let handle = unsafe { libc::dlopen(cso.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if handle.is_null() {
-            // SAFETY: dlerror returns a thread-local C string or null.
-            let err = unsafe { libc::dlerror() };
-            let msg = if err.is_null() {
-                "unknown error".to_string()
-            } else {
-                unsafe { CStr::from_ptr(err) }
-                    .to_string_lossy()
-                    .into_owned()
-            };
-            bail!("{}: dlopen failed: {msg}", path.display());
-        }
-        // SAFETY: handle is live; on error we close it.
-        let functions = match unsafe { Functions::resolve(handle, &so) } {
-            Ok(f) => f,
-            Err(e) => {
-                unsafe { libc::dlclose(handle) };
-                return Err(e.context(format!("loading FMU {}", path.display())));
+        let id = &md.co_simulation.model_identifier;
+        let fmi3 = md.fmi_version.starts_with("3.");
+        let platform = if fmi3 { PLATFORM_FMI3 } else { PLATFORM };
+        let so =
+            binary(dir.path(), platform, id).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let lib = if fmi3 {
+            let lib = Library::open(&so, path, fmi3::Functions::resolve)?;
+            fmi3::check_version(&lib, path)?;
+            Backend::Fmi3(lib)
+        } else {
+            let lib = Library::open(&so, path, Functions::resolve)?;
+            // SAFETY: returns a static C string per the standard.
+            let version = unsafe { CStr::from_ptr((lib.functions.get_version)()) }
+                .to_string_lossy()
+                .into_owned();
+            if version != "2.0" {
+                bail!(
+                    "{}: fmi2GetVersion returned '{version}', expected '2.0'",
+                    path.display()
+                );
             }
+            Backend::Fmi2(lib)
         };
-        let lib = Arc::new(Library { handle, functions });
-        // SAFETY: both return static C strings per the standard.
-        let version = unsafe { CStr::from_ptr((lib.functions.get_version)()) }
-            .to_string_lossy()
-            .into_owned();
-        if version != "2.0" {
-            bail!(
-                "{}: fmi2GetVersion returned '{version}', expected '2.0'",
-                path.display()
-            );
-        }
         Ok(Self {
             lib,
             md,
@@ -420,16 +500,41 @@ impl Fmu {
         file_uri(&self.dir.path().join("resources"))
     }
 
-    /// `fmi2GetTypesPlatform`.
-    pub fn types_platform(&self) -> String {
+    /// `fmi2GetTypesPlatform` (FMI 3.0 has none: its types are fixed).
+    pub fn types_platform(&self) -> Option<String> {
+        let Backend::Fmi2(lib) = &self.lib else {
+            return None;
+        };
         // SAFETY: returns a static C string.
-        unsafe { CStr::from_ptr((self.lib.functions.get_types_platform)()) }
-            .to_string_lossy()
-            .into_owned()
+        let p = unsafe { CStr::from_ptr((lib.functions.get_types_platform)()) };
+        Some(p.to_string_lossy().into_owned())
     }
 
-    /// `fmi2Instantiate` as a co-simulation slave named `name`.
+    /// A co-simulation instance named `name` behind the version-neutral interface the
+    /// master drives: FMI 2.0's `fmi2Instantiate` or FMI 3.0's `fmi3InstantiateCoSimulation`.
+    pub fn simulator(&self, name: &str, debug_logging: bool) -> Result<Box<dyn Simulator>> {
+        Ok(match &self.lib {
+            Backend::Fmi2(_) => Box::new(self.instantiate(name, debug_logging)?),
+            Backend::Fmi3(lib) => Box::new(fmi3::Instance::new(
+                lib.clone(),
+                &self.md.guid,
+                &self.dir.path().join("resources"),
+                name,
+                debug_logging,
+            )?),
+        })
+    }
+
+    /// `fmi2Instantiate` as a co-simulation slave named `name` (an FMI 2.0 FMU only), with
+    /// the typed FMI 2.0 calls.
     pub fn instantiate(&self, name: &str, debug_logging: bool) -> Result<Instance> {
+        let Backend::Fmi2(lib) = &self.lib else {
+            bail!(
+                "{}: an FMI {} FMU has no fmi2Instantiate",
+                self.source.display(),
+                self.md.fmi_version
+            );
+        };
         let env = LoggerEnv::new(name, debug_logging);
         let callbacks = Box::new(CallbackFunctions {
             logger: Some(auv_harness_fmi2_logger),
@@ -444,7 +549,7 @@ impl Fmu {
         // SAFETY: all strings are NUL-terminated and outlive the call; callbacks and env are
         // boxed and kept alive by the Instance for as long as the component exists.
         let comp = unsafe {
-            (self.lib.functions.instantiate)(
+            (lib.functions.instantiate)(
                 cname.as_ptr(),
                 Type::CoSimulation as c_int,
                 guid.as_ptr(),
@@ -464,7 +569,7 @@ impl Fmu {
             .into());
         }
         Ok(Instance {
-            lib: self.lib.clone(),
+            lib: lib.clone(),
             comp,
             name: name.to_string(),
             state: InstanceState::Instantiated,
@@ -474,12 +579,12 @@ impl Fmu {
     }
 }
 
-/// `binaries/linux64/<id>.so` under the extracted `root`, or why there is none: the platforms
-/// the FMU does have, or that it has only sources.
-fn binary(root: &Path, id: &str) -> Result<PathBuf> {
+/// `binaries/<platform>/<id>.so` under the extracted `root`, or why there is none: the
+/// platforms the FMU does have, or that it has only sources.
+fn binary(root: &Path, platform: &str, id: &str) -> Result<PathBuf> {
     let so = root
         .join("binaries")
-        .join(PLATFORM)
+        .join(platform)
         .join(format!("{id}.so"));
     if so.is_file() {
         return Ok(so);
@@ -494,9 +599,9 @@ fn binary(root: &Path, id: &str) -> Result<PathBuf> {
         .unwrap_or_default();
     platforms.sort();
     let sources = root.join("sources").is_dir();
-    let compile = "compile it for linux64 first (e.g. `fmpy compile <file>.fmu`)";
-    Err(if platforms.iter().any(|p| p == PLATFORM) {
-        anyhow!("binaries/{PLATFORM} has no {id}.so (the modelIdentifier names the library)")
+    let compile = format!("compile it for {platform} first (e.g. `fmpy compile <file>.fmu`)");
+    Err(if platforms.iter().any(|p| p == platform) {
+        anyhow!("binaries/{platform} has no {id}.so (the modelIdentifier names the library)")
     } else if !platforms.is_empty() {
         let also = if sources {
             format!("; it also has sources/: {compile}")
@@ -504,13 +609,13 @@ fn binary(root: &Path, id: &str) -> Result<PathBuf> {
             String::new()
         };
         anyhow!(
-            "no binary for {PLATFORM}: the FMU has binaries only for {}{also}",
+            "no binary for {platform}: the FMU has binaries only for {}{also}",
             platforms.join(", ")
         )
     } else if sources {
         anyhow!("the FMU has only sources/, no binaries: {compile}")
     } else {
-        anyhow!("the FMU has neither binaries/{PLATFORM}/{id}.so nor sources/")
+        anyhow!("the FMU has neither binaries/{platform}/{id}.so nor sources/")
     })
 }
 
@@ -543,7 +648,7 @@ enum InstanceState {
 /// state of those it can be dropped in where FMI 2.0 allows fmi2Terminate), after
 /// `fmi2CancelStep` if a step is still pending (fmi2FreeInstance is not allowed then).
 pub struct Instance {
-    lib: Arc<Library>,
+    lib: Arc<Library<Functions>>,
     comp: Component,
     pub name: String,
     state: InstanceState,
@@ -801,6 +906,114 @@ impl Instance {
         let r = unsafe { free(self.comp, &mut st) };
         self.check("fmi2FreeFMUstate", r)?;
         s
+    }
+}
+
+impl Simulator for Instance {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn set_debug_logging(&mut self, on: bool) -> Result<(), FmiError> {
+        Instance::set_debug_logging(self, on).map(drop)
+    }
+
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmiError> {
+        Instance::setup_experiment(self, tolerance, start, stop).map(drop)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
+        Instance::enter_initialization_mode(self).map(drop)
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
+        Instance::exit_initialization_mode(self).map(drop)
+    }
+
+    fn step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiError> {
+        Instance::step(self, t, h)
+    }
+
+    fn terminate(&mut self) -> Result<(), FmiError> {
+        Instance::terminate(self).map(drop)
+    }
+
+    fn reset(&mut self) -> Result<(), FmiError> {
+        Instance::reset(self).map(drop)
+    }
+
+    fn get_numbers(&mut self, wire: Wire, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+        match wire {
+            Wire::Float64 => self.get(vrs, values).map(drop),
+            Wire::Int32 => {
+                let mut buf = vec![0i32; vrs.len()];
+                self.get(vrs, &mut buf)?;
+                values.iter_mut().zip(buf).for_each(|(o, k)| *o = k as f64);
+                Ok(())
+            }
+            Wire::Boolean => {
+                let mut buf = vec![false; vrs.len()];
+                self.get(vrs, &mut buf)?;
+                values
+                    .iter_mut()
+                    .zip(buf)
+                    .for_each(|(o, b)| *o = b as i32 as f64);
+                Ok(())
+            }
+            w => Err(self.error("fmi2Get*", Failure::NotCalled(fmi2_has_no(w)))),
+        }
+    }
+
+    fn set_numbers(&mut self, wire: Wire, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        match wire {
+            Wire::Float64 => self.set(vrs, values).map(drop),
+            Wire::Int32 => {
+                let buf: Vec<i32> = values.iter().map(|&x| x as i32).collect();
+                self.set(vrs, &buf).map(drop)
+            }
+            Wire::Boolean => {
+                let buf: Vec<bool> = values.iter().map(|&x| x != 0.0).collect();
+                self.set(vrs, &buf).map(drop)
+            }
+            w => Err(self.error("fmi2Set*", Failure::NotCalled(fmi2_has_no(w)))),
+        }
+    }
+
+    fn set_string(&mut self, wire: Wire, vr: u32, value: &str) -> Result<(), FmiError> {
+        if wire != Wire::String {
+            return Err(self.error("fmi2SetString", Failure::NotCalled(fmi2_has_no(wire))));
+        }
+        self.set(&[vr], &[value.to_string()]).map(drop)
+    }
+
+    fn get_string(&mut self, vr: u32) -> Result<String, FmiError> {
+        let mut out = [String::new()];
+        self.get(&[vr], &mut out)?;
+        let [s] = out;
+        Ok(s)
+    }
+
+    fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        Instance::get_directional_derivative(self, unknowns, knowns, seed, out).map(drop)
+    }
+}
+
+/// Why FMI 2.0 cannot move values of `wire` (an FMI 3.0 type).
+fn fmi2_has_no(wire: Wire) -> &'static str {
+    match wire {
+        Wire::String => "a String is not a number",
+        _ => "FMI 2.0 has no such value type",
     }
 }
 

@@ -53,7 +53,7 @@ impl Case {
                 .iter()
                 .map(|(_, spec)| match sc.fmu_ref(spec) {
                     FmuRef::Path(p) => p,
-                    FmuRef::Project(id) => ensure_project_fmu(&id).expect("package the FMU"),
+                    FmuRef::Project(id, _) => ensure_project_fmu(&id).expect("package the FMU"),
                 })
                 .collect(),
             Case::Single(p) => vec![p.clone()],

@@ -34,7 +34,7 @@ use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_ST
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
-use crate::scenario::{FmuRef, Scenario};
+use crate::scenario::Scenario;
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -151,10 +151,8 @@ pub fn main() -> ExitCode {
 fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
     let mut inputs = vec![("scenario".to_string(), sc.path.clone())];
     for (name, spec) in &sc.instances {
-        let path = match sc.fmu_ref(spec) {
-            FmuRef::Path(p) => p,
-            FmuRef::Project(id) => package::fmu_dir().join(format!("{id}.fmu")),
-        };
+        let archive = |id: &str| Ok(package::fmu_dir().join(format!("{id}.fmu")));
+        let path = sc.archive(spec, &archive).unwrap_or_else(PathBuf::from);
         inputs.push((format!("FMU of instance '{}'", name.get_ref()), path));
     }
     inputs

@@ -824,3 +824,32 @@ fn fmi3_values_out_of_their_type_and_types_that_do_not_move_are_refused() {
         "{e}"
     );
 }
+
+#[test]
+fn fmi_3_picks_the_fmi3_build_of_a_project_fmu() {
+    // A project layout as `package` writes it: <dir>/<Id>.fmu and <dir>/fmi3/<Id>.fmu.
+    let dir = scratch().join("project-fmus");
+    std::fs::create_dir_all(dir.join("fmi3")).unwrap();
+    std::fs::copy(fixture_fmu("types3"), dir.join("fmi3/types3.fmu")).unwrap();
+    let resolve = |id: &str| Ok(dir.join(format!("{id}.fmu")));
+    let load = |file: &str, text: &str| {
+        let sc = Scenario::load(&scenario_file(file, text))?;
+        Master::from_scenario(&sc, &resolve, None)
+    };
+    let error = |file: &str, text: &str| match load(file, text) {
+        Ok(_) => panic!("{file} was accepted"),
+        Err(e) => format!("{e:#}"),
+    };
+    let text = "stop_time = 1.0\nstep = 0.5\n[instances.a]\nfmu = \"types3\"\nfmi = 3\n";
+    let m = load("fmi3_project.toml", text).unwrap_or_else(|e| panic!("{e:#}"));
+    assert_eq!(m.models()[0].fmi_version, "3.0");
+    let e = error("fmi4.toml", &text.replace("fmi = 3", "fmi = 4"));
+    assert!(
+        e.contains("fmi = 4: the project FMUs are built as FMI 2 and 3"),
+        "{e}"
+    );
+    let path = fixture_fmu("types3").display().to_string();
+    let with_path = text.replace("\"types3\"", &format!("\"{path}\""));
+    let e = error("fmi_path.toml", &with_path);
+    assert!(e.contains("fmi applies to project FMUs"), "{e}");
+}

@@ -107,8 +107,9 @@ impl Value {
 /// How an instance names its FMU.
 #[derive(Debug, Clone)]
 pub enum FmuRef {
-    /// One of this workspace's FMUs, by model identifier (packaged on demand).
-    Project(String),
+    /// One of this workspace's FMUs, by model identifier (packaged on demand), in the FMI
+    /// version the instance asks for (`fmi = 2` or `3`).
+    Project(String, u8),
     /// A path to an `.fmu`, already made absolute relative to the scenario file.
     Path(PathBuf),
 }
@@ -124,10 +125,18 @@ pub struct InstanceSpec {
     pub record: Option<Vec<Spanned<String>>>,
     #[serde(default)]
     pub debug_logging: bool,
+    /// For a project FMU: its FMI 2.0 (default) or FMI 3.0 build. An `.fmu` path is run in
+    /// the version its file declares.
+    #[serde(default = "two")]
+    pub fmi: Spanned<u8>,
 }
 
 fn one() -> Spanned<u32> {
     Spanned::new(0..0, 1)
+}
+
+fn two() -> Spanned<u8> {
+    Spanned::new(0..0, 2)
 }
 
 /// `[[events]]` as written in the file (or in an SSP's annotation).
@@ -426,6 +435,19 @@ impl Scenario {
             if *spec.decimation.get_ref() == 0 {
                 return Err(self.error(spec.decimation.span(), "decimation must be at least 1"));
             }
+            let fmi = &spec.fmi;
+            if !matches!(fmi.get_ref(), 2 | 3) {
+                let msg = format!(
+                    "fmi = {}: the project FMUs are built as FMI 2 and 3",
+                    fmi.get_ref()
+                );
+                return Err(self.error(fmi.span(), msg));
+            }
+            if fmi.span() != (0..0) && matches!(self.fmu_ref(spec), FmuRef::Path(_)) {
+                let msg =
+                    "fmi applies to project FMUs: an .fmu file runs in the FMI version it declares";
+                return Err(self.error(fmi.span(), msg));
+            }
         }
         Ok(())
     }
@@ -543,7 +565,37 @@ impl Scenario {
                 base.join(p)
             })
         } else {
-            FmuRef::Project(s.clone())
+            FmuRef::Project(s.clone(), *spec.fmi.get_ref())
+        }
+    }
+
+    /// The archive instance `spec` runs: its `.fmu` path, or the project FMU that `resolve`
+    /// gives for a model identifier (its FMI 2.0 archive; with `fmi = 3`, the FMI 3.0 build
+    /// `package` writes beside it, `fmi3/<Id>.fmu`). Errors name the project FMU.
+    pub fn archive(
+        &self,
+        spec: &InstanceSpec,
+        resolve: &dyn Fn(&str) -> anyhow::Result<PathBuf>,
+    ) -> Result<PathBuf, String> {
+        match self.fmu_ref(spec) {
+            FmuRef::Path(p) => Ok(p),
+            FmuRef::Project(id, fmi) => {
+                let fmi2 = resolve(&id).map_err(|e| format!("project FMU '{id}': {e:#}"))?;
+                if fmi == 2 {
+                    return Ok(fmi2);
+                }
+                let file = fmi2.file_name().unwrap_or_default();
+                let fmi3 = fmi2.with_file_name("fmi3").join(file);
+                if !fmi3.is_file() && fmi2.is_file() {
+                    return Err(format!(
+                        "project FMU '{id}' with fmi = 3: {} does not exist (packaging wrote \
+                         no FMI 3.0 build beside {})",
+                        fmi3.display(),
+                        fmi2.display()
+                    ));
+                }
+                Ok(fmi3)
+            }
         }
     }
 

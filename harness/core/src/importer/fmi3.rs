@@ -9,7 +9,7 @@
 //! master's `f64` store here, so the master sees FMI 3.0 through the same [`Simulator`]
 //! interface as FMI 2.0.
 
-use super::{symbol, Failure, FmiError, Library, Simulator, StepOutcome};
+use super::{end_within, symbol, Failure, FmiError, Library, Simulator, StepOutcome};
 use crate::logger::LoggerEnv;
 use crate::model_description::Wire;
 use anyhow::{bail, Context, Result};
@@ -353,18 +353,10 @@ impl Simulator for Instance {
         if !terminate {
             return Ok(StepOutcome::Completed);
         }
-        if !(last >= t && last <= t + h) {
-            return Err(self.error(
-                "fmi3DoStep",
-                Failure::BadValue(format!(
-                    "lastSuccessfulTime = {last} with terminateSimulation, outside the step \
-                     [{t}, {}]",
-                    t + h
-                )),
-            ));
-        }
+        let what = "lastSuccessfulTime with terminateSimulation";
+        let time = end_within(last, t, h, what).map_err(|f| self.error("fmi3DoStep", f))?;
         Ok(StepOutcome::Terminated {
-            time: last,
+            time,
             message: self.env.take_last_message(),
         })
     }

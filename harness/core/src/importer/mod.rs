@@ -95,6 +95,19 @@ pub trait Simulator: Send {
     ) -> Result<(), FmiError>;
 }
 
+/// `time`, where an FMU says it ended the simulation (`what`), if it lies in the step
+/// `[t, t + h]` it was asked to make.
+fn end_within(time: f64, t: f64, h: f64, what: &str) -> Result<f64, Failure> {
+    if time >= t && time <= t + h {
+        Ok(time)
+    } else {
+        Err(Failure::BadValue(format!(
+            "{what} = {time}, outside the step [{t}, {}]",
+            t + h
+        )))
+    }
+}
+
 /// A failed FMI call: which instance, which function, how it failed, what the FMU said.
 #[derive(Debug, Clone)]
 pub struct FmiError {
@@ -768,16 +781,8 @@ impl Instance {
             return Err(discard);
         }
         let time = self.last_successful_time().unwrap_or(t);
-        if !(time >= t && time <= t + h) {
-            return Err(self.error(
-                "fmi2GetRealStatus",
-                Failure::BadValue(format!(
-                    "fmi2LastSuccessfulTime = {time} after fmi2Terminated, outside the step \
-                     [{t}, {}]",
-                    t + h
-                )),
-            ));
-        }
+        let what = "fmi2LastSuccessfulTime after fmi2Terminated";
+        let time = end_within(time, t, h, what).map_err(|f| self.error("fmi2GetRealStatus", f))?;
         Ok(StepOutcome::Terminated {
             time,
             message: discard.message,

@@ -37,7 +37,7 @@ pub mod wiring;
 
 use crate::importer::Fmu;
 use crate::model_description::{Causality, ModelDescription, VarType};
-use crate::scenario::{FmuRef, Scenario};
+use crate::scenario::Scenario;
 use anyhow::{bail, Result};
 use plan::{Grid, Plan};
 use std::collections::HashMap;
@@ -327,11 +327,9 @@ fn load_fmus(sc: &Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result
     let mut fmus = Vec::new();
     for (_, spec) in &sc.instances {
         let span = spec.fmu.span();
-        let path = match sc.fmu_ref(spec) {
-            FmuRef::Path(p) => p,
-            FmuRef::Project(id) => resolve(&id)
-                .map_err(|e| sc.error(span.clone(), format!("project FMU '{id}': {e:#}")))?,
-        };
+        let path = sc
+            .archive(spec, resolve)
+            .map_err(|e| sc.error(span.clone(), e))?;
         let key = path.canonicalize().unwrap_or(path.clone());
         if let Some(f) = loaded.get(&key) {
             if f.md.co_simulation.can_be_instantiated_only_once_per_process {

@@ -291,6 +291,8 @@ impl Reader<'_> {
             parameters: BTreeMap::new(),
             record: None,
             debug_logging: false,
+            // The archive in the .ssp runs in the FMI version it declares.
+            fmi: Spanned::new(0..0, 2),
         };
         let mut connectors = Connectors::new();
         for c in &el.children {

@@ -22,7 +22,7 @@ pub mod osp;
 pub mod xml;
 
 use crate::model_description::{ModelDescription, VarType};
-use crate::scenario::{ConnectionSpec, FmuRef, Scenario, Value};
+use crate::scenario::{ConnectionSpec, Scenario, Value};
 use anyhow::{bail, Context, Result};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -58,10 +58,7 @@ pub fn fmu_path(
     spec: &crate::scenario::InstanceSpec,
     resolve: &dyn Fn(&str) -> Result<PathBuf>,
 ) -> Result<PathBuf> {
-    match sc.fmu_ref(spec) {
-        FmuRef::Path(p) => Ok(p),
-        FmuRef::Project(id) => resolve(&id).with_context(|| format!("project FMU '{id}'")),
-    }
+    sc.archive(spec, resolve).map_err(|e| anyhow::anyhow!(e))
 }
 
 /// `modelDescription.xml` of an archive, without loading its binary.

@@ -86,7 +86,7 @@ impl Campaign {
         let spec = spec::check(&sc, raw)?;
         let mut fmu_paths: Vec<(String, PathBuf)> = Vec::new();
         for (_, inst) in &sc.instances {
-            if let FmuRef::Project(id) = sc.fmu_ref(inst) {
+            if let FmuRef::Project(id, _) = sc.fmu_ref(inst) {
                 if !fmu_paths.iter().any(|(i, _)| *i == id) {
                     let p = resolve(&id).map_err(|e| {
                         sc.error(inst.fmu.span(), format!("project FMU '{id}': {e:#}"))

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{b99e1e01-fef1-0618-e46b-6d240ec671c3}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvPlant" guid="{929eda6b-1a72-2140-b52e-65886acf778f}" description="NPS AUV II nonlinear 6-DOF plant (Healey &amp; Lienard 1993; MSS npsauv.m) with actuators, current, buoyancy change and sensors; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="AuvPlant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="AuvPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -273,6 +274,9 @@
     </ScalarVariable>
     <ScalarVariable name="noise_seed" valueReference="75" description="Seed of the sensor noise generator: equal seeds give equal runs" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor_period" valueReference="76" description="Sensor noise is drawn anew every sensor_period from the start time and held in between (time events in Model Exchange); 0: at every communication point (Model Exchange: drawn once, at initialization)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

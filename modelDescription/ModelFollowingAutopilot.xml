@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{1e8b8448-4fbd-d56a-8181-0fd405cf1b9f}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ModelFollowingAutopilot" guid="{f3f8170d-383c-d73f-c319-6a48c0a964ce}" description="Seed 000 (Boncal 1987) LQR model-following maneuvering autopilot for NPS AUV II: 19-state pitch-plane design (full 30-state design with design_states = 30), stored dive/rise maneuvers; SI units" generationTool="auv-cosim fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ModelFollowingAutopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -71,7 +71,7 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="maneuver" valueReference="12" description="Maneuver of the bag started by the next trigger: 1 = dive, 2 = rise" causality="input" variability="discrete">
-      <Integer start="1"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="maneuver_start" valueReference="13" description="Trigger: a maneuver starts at each communication point where this value differs from the last one" causality="input" variability="discrete">
       <Integer start="0"/>

@@ -3,7 +3,7 @@
 
 use crate::variables::{Causality, Initial, Kind, Rule, Start, Variability, Variable};
 use fmi2_schema::description as md;
-use fmi2_schema::CoSimulation;
+use fmi2_schema::{CoSimulation, ModelExchange};
 
 /// What a model says about itself besides its variables.
 #[derive(Clone, Copy, Debug)]
@@ -14,6 +14,9 @@ pub struct ModelInfo {
     pub default_experiment: Experiment,
     pub can_handle_variable_communication_step_size: bool,
     pub provides_directional_derivative: bool,
+    /// The FMU also has the Model Exchange interface (its continuous states are the variables
+    /// the table's derivatives name).
+    pub model_exchange: bool,
 }
 
 impl ModelInfo {
@@ -32,6 +35,15 @@ impl ModelInfo {
             default_experiment,
             can_handle_variable_communication_step_size: true,
             provides_directional_derivative: false,
+            model_exchange: false,
+        }
+    }
+
+    /// The same, with the Model Exchange interface too.
+    pub const fn with_model_exchange(self) -> Self {
+        ModelInfo {
+            model_exchange: true,
+            ..self
         }
     }
 
@@ -100,6 +112,14 @@ const UNITS: [(&str, i32, i32, i32, i32, f64); 14] = [
     ("1/s", 0, 0, -1, 0, 1.0),
     ("kg.m2", 1, 2, 0, 0, 1.0),
 ];
+
+/// The `BaseUnit` of `unit` as the layer defines it: exponents of kg, m, s, rad and the factor.
+pub fn base_unit(unit: &str) -> Option<(i32, i32, i32, i32, f64)> {
+    UNITS
+        .iter()
+        .find(|u| u.0 == unit)
+        .map(|&(_, kg, m, s, rad, factor)| (kg, m, s, rad, factor))
+}
 
 /// Whether the layer can define `unit` in `UnitDefinitions`.
 pub fn is_known_unit(unit: &str) -> bool {
@@ -242,6 +262,14 @@ pub fn document(info: &ModelInfo, table: &[Variable], guid: &str) -> md::ModelDe
         generation_tool: Some(format!("auv-cosim fmi2 {}", env!("CARGO_PKG_VERSION"))),
         variable_naming_convention: Some("flat".into()),
         number_of_event_indicators: Some(0),
+        model_exchange: info.model_exchange.then(|| ModelExchange {
+            model_identifier: info.model_identifier.to_string(),
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: info.provides_directional_derivative,
+            ..ModelExchange::default()
+        }),
         co_simulation: Some(CoSimulation {
             model_identifier: info.model_identifier.to_string(),
             can_handle_variable_communication_step_size: info
@@ -297,7 +325,11 @@ fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
 /// (and so to the binary's behaviour at its interface) changes it, and an
 /// archive that pairs a stale binary with a new XML is refused.
 pub fn guid(info: &ModelInfo, table: &[Variable]) -> String {
-    let text = xml_text(info, table, "");
+    guid_of(&xml_text(info, table, ""))
+}
+
+/// A GUID-shaped hash of `text` (`{8-4-4-4-12}` hex digits).
+pub fn guid_of(text: &str) -> String {
     let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
     let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(
@@ -356,6 +388,24 @@ pub fn lint(table: &[Variable]) -> Vec<String> {
             && (v.min.is_some() || v.max.is_some() || v.rule != Rule::Any)
         {
             problems.push(format!("{}: only Reals and Integers have bounds", v.name));
+        }
+        if let Some(c) = v.choices {
+            let mut named: Vec<i32> = c.items.iter().map(|i| i.value).collect();
+            named.sort_unstable();
+            let allowed = match v.rule {
+                Rule::OneOf(set) => {
+                    let mut set = set.to_vec();
+                    set.sort_unstable();
+                    Some(set)
+                }
+                _ => None,
+            };
+            if v.kind != Kind::Integer || allowed.as_ref() != Some(&named) {
+                problems.push(format!(
+                    "{}: named choices need an Integer whose one_of allows exactly their values",
+                    v.name
+                ));
+            }
         }
         if matches!(v.rule, Rule::OneOf(_)) && v.kind != Kind::Integer {
             problems.push(format!("{}: one_of is for Integers", v.name));

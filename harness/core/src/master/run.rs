@@ -1,6 +1,7 @@
 //! The run loop: initialize (with the exchange in Initialization Mode), then at every base
 //! step apply events, exchange connected values in the evaluation order, read what is
-//! recorded, hand the row to the sinks, and step.
+//! recorded, hand the row to the sinks, and step. The sinks of every base step get each row;
+//! the others (files, result tables) every `output_every`-th one and the last.
 
 use super::build::Inst;
 use super::transfer::{self, Transfer};
@@ -14,6 +15,36 @@ const INIT_PASSES: usize = 100;
 /// `e` with the simulated time, printed at the resolution of the base step `h`.
 fn at_time(e: FmiError, t: f64, h: f64) -> anyhow::Error {
     super::FailedCall::new(e, t, h).into()
+}
+
+/// Hand `row` to the sinks: to each that takes every base step, and, when it is an `output`
+/// row, to the others with the instances fresh since the last output row (`since`, which
+/// gathers the fresh flags of the rows in between).
+fn hand_out(
+    sinks: &mut [&mut dyn Sink],
+    every: &[bool],
+    row: &Row,
+    since: &mut [bool],
+    output: bool,
+) -> Result<()> {
+    for (s, &f) in since.iter_mut().zip(row.fresh) {
+        *s |= f;
+    }
+    let out = Row {
+        fresh: since,
+        ..*row
+    };
+    for (sink, &every) in sinks.iter_mut().zip(every) {
+        match (every, output) {
+            (true, _) => sink.row(row)?,
+            (false, true) => sink.row(&out)?,
+            (false, false) => {}
+        }
+    }
+    if output {
+        since.fill(false);
+    }
+    Ok(())
 }
 
 impl Master {
@@ -53,6 +84,10 @@ impl Master {
         self.initialize()?;
         let mut next_event = 0;
         let mut fresh = vec![false; self.insts.len()];
+        // Per instance: a communication point since the last output row.
+        let mut fresh_since = vec![false; self.insts.len()];
+        let every: Vec<bool> = sinks.iter().map(|s| s.every_base_step()).collect();
+        let output_every = self.plan.output_every.unwrap_or(1);
         let wanted = self.wanted_columns(sinks);
         let reads = self.reads_of(&wanted);
         let mut row = vec![f64::NAN; self.channel_slots.len() + self.probes.len()];
@@ -72,15 +107,14 @@ impl Master {
             self.exchange(&fresh, &reads)
                 .map_err(|e| at_time(e, t, h))?;
             self.fill_row(&wanted, &mut row);
+            let output = n.is_multiple_of(output_every) || n == last;
             let r = Row {
                 n,
                 time: t,
                 values: &row,
                 fresh: &fresh,
             };
-            for s in sinks.iter_mut() {
-                s.row(&r)?;
-            }
+            hand_out(sinks, &every, &r, &mut fresh_since, output)?;
             stats.base_steps = n;
             stats.end_time = t;
             if n % 256 == 0 {
@@ -104,9 +138,7 @@ impl Master {
                     values: &row,
                     fresh: &fresh,
                 };
-                for s in sinks.iter_mut() {
-                    s.row(&r)?;
-                }
+                hand_out(sinks, &every, &r, &mut fresh_since, true)?;
                 stats.base_steps = n + 1;
                 stats.end_time = end.time;
                 stats.terminated = Some(end);

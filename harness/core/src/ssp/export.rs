@@ -262,22 +262,25 @@ fn component(w: &mut Writer, sys: &System, i: &Instance) -> Result<()> {
     })
 }
 
-/// The tolerance, events, probes, metrics and plots (no SSP 1.0 equivalent) in our annotation
-/// on the system.
+/// The tolerance, output interval, events, probes, metrics and plots (no SSP 1.0 equivalent)
+/// in our annotation on the system.
 fn scenario_annotation(w: &mut Writer, sc: &Scenario) -> Result<()> {
     if sc.events.is_empty()
         && sc.probes.is_empty()
         && sc.metrics.is_empty()
         && sc.plots.is_empty()
         && sc.tolerance.is_none()
+        && sc.output_interval.is_none()
     {
         return Ok(());
     }
     let tolerance = sc.tolerance.map(xs_double);
-    let attrs: Vec<(&str, &str)> = tolerance
+    let interval = sc.output_interval.as_ref().map(|t| xs_double(*t.get_ref()));
+    let mut attrs: Vec<(&str, &str)> = tolerance
         .iter()
         .map(|t| ("tolerance", t.as_str()))
         .collect();
+    attrs.extend(interval.iter().map(|t| ("outputInterval", t.as_str())));
     annotation(w, AUV_ANNOTATION, |w| {
         w.element("auv:Scenario", &attrs, |w| {
             for e in &sc.events {

@@ -145,3 +145,30 @@ fn dive_pid_gains_are_the_designed_ones() {
         "the scenario names the command"
     );
 }
+
+/// `dive_pid` and `dive_mfc` with every instance on the FMI 3.0 build (`fmi = 3`) write the
+/// same CSV bytes as on the FMI 2.0 archives: one model, two interfaces, the same numbers.
+#[test]
+fn the_dives_on_fmi3_builds_write_the_same_csv_bytes() {
+    for file in ["dive_pid.toml", "dive_mfc.toml"] {
+        let csv = |fmi: u8| {
+            let mut sc = scenario(file);
+            sc.use_fmi_version(fmi);
+            let mut m =
+                auv_harness::master::Master::from_scenario(&sc, &package::ensure_project_fmu, None)
+                    .unwrap_or_else(|e| panic!("{file}, fmi = {fmi}: {e:#}"));
+            let version = format!("{fmi}.0");
+            assert!(m.models().iter().all(|md| md.fmi_version == version));
+            let out = scratch().join(format!("{file}-fmi{fmi}.csv"));
+            auv_harness::cli::run_with_sinks(&mut m, None, Some(&out), &sc.metrics)
+                .unwrap_or_else(|e| panic!("{file}, fmi = {fmi}: {e:#}"));
+            std::fs::read(&out).unwrap()
+        };
+        let (two, three) = (csv(2), csv(3));
+        assert!(two.len() > 1000, "{file}: a real run");
+        assert!(
+            two == three,
+            "{file}: the FMI 3.0 run's CSV differs from the FMI 2.0 one"
+        );
+    }
+}

@@ -105,6 +105,11 @@ impl Value {
     }
 }
 
+/// Whether an instance's `fmu` is a path to an archive (else a project model identifier).
+fn names_a_file(fmu: &str) -> bool {
+    fmu.ends_with(".fmu") || fmu.contains('/')
+}
+
 /// How an instance names its FMU.
 #[derive(Debug, Clone)]
 pub enum FmuRef {
@@ -562,7 +567,7 @@ impl Scenario {
     /// Resolve an instance's `fmu = "..."`: a name without '/' or ".fmu" is a project FMU.
     pub fn fmu_ref(&self, spec: &InstanceSpec) -> FmuRef {
         let s = spec.fmu.get_ref();
-        if s.ends_with(".fmu") || s.contains('/') {
+        if names_a_file(s) {
             let p = Path::new(s);
             let base = self.path.parent().unwrap_or(Path::new("."));
             FmuRef::Path(if p.is_absolute() {
@@ -572,6 +577,16 @@ impl Scenario {
             })
         } else {
             FmuRef::Project(s.clone(), *spec.fmi.get_ref())
+        }
+    }
+
+    /// Run every project-FMU instance on its FMI `version` build (as `fmi = version` on each
+    /// would); instances given by `.fmu` path keep their file.
+    pub fn use_fmi_version(&mut self, version: u8) {
+        for (_, spec) in &mut self.instances {
+            if !names_a_file(spec.fmu.get_ref()) {
+                spec.fmi = Spanned::new(spec.fmi.span(), version);
+            }
         }
     }
 

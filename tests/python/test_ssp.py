@@ -1,5 +1,6 @@
 """SSP and OSP-IS interop: our exports validate against the SSP 1.0 schemas and run in libcosim
-(libcosimpy) and in fmpy's SSP master, ending where our own master ends.
+(libcosimpy), in Ecos (ecospy, with the FMUs' FMI 3.0 builds) and in fmpy's SSP master, ending
+where our own master ends.
 
 libcosim: dive_pid (plant + PidAutopilot at decimation 5, two events) exported both ways; the
 events come from the exported libcosim scenario file (scenario manager). fmpy: its SSP master
@@ -30,6 +31,17 @@ def libcosim():
             pytest.fail(f"libcosimpy is not installed: {e}")
         pytest.skip(f"libcosimpy is not installed: {e}")
     return cosim
+
+
+def ecos():
+    """ecospy's simulation class; missing is a failure in CI (requirements.txt has it)."""
+    try:
+        from ecospy import EcosSimulation
+    except ImportError as e:
+        if os.environ.get("CI"):
+            pytest.fail(f"ecospy is not installed: {e}")
+        pytest.skip(f"ecospy is not installed: {e}")
+    return EcosSimulation
 
 
 def export(tmp: pathlib.Path, name: str) -> tuple[pathlib.Path, pathlib.Path]:
@@ -142,6 +154,62 @@ def test_libcosim_runs_the_export_to_our_end_state(dive_pid, form, capfd):
     assert z == pytest.approx(ours["plant.z"][-1], rel=1e-14, abs=0)
     assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-14, abs=0)
     assert np.max(np.abs(dz)) < 5e-13 and np.max(np.abs(dpsi)) < 1.3e-14
+
+
+def fmi3_variant(tmp: pathlib.Path, name: str) -> pathlib.Path:
+    """A copy of scenario `name` with every instance on its FMI 3.0 build (`fmi = 3`)."""
+    lines = []
+    for line in (ROOT / "scenarios" / f"{name}.toml").read_text().splitlines():
+        lines.append(line)
+        if line.strip().startswith("fmu = "):
+            lines.append("fmi = 3")
+    out = tmp / f"{name}_fmi3.toml"
+    out.write_text("\n".join(lines) + "\n")
+    return out
+
+
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+
+
+def test_ecos_runs_the_fmi3_export_to_our_end_state(dive_pid, tmp_path):
+    import tomllib
+    import xml.etree.ElementTree as ET
+
+    EcosSimulation = ecos()
+    _, _, ours = dive_pid
+    ssp = tmp_path / "dive_pid_fmi3.ssp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export",
+              str(fmi3_variant(tmp_path, "dive_pid")), "--ssp", str(ssp))
+    with zipfile.ZipFile(ssp) as z:
+        ssd = ET.fromstring(z.read("SystemStructure.ssd"))
+        for c in ssd.iter(f"{SSD}Component"):
+            with z.open(c.get("source")) as fmu, zipfile.ZipFile(fmu) as f:
+                assert b'fmiVersion="3.0"' in f.read("modelDescription.xml"), c.get("name")
+    sim = EcosSimulation(step_size=0.01, ssp_path=str(ssp))
+    # Ecos applies one parameter set by name at init, and our SSD names each component's set
+    # after its instance: the parameters are set from the SSD before init instead.
+    setters = {"Real": (sim.set_real, float), "Integer": (sim.set_integer, int),
+               "Boolean": (sim.set_bool, lambda v: v == "true")}
+    for c in ssd.iter(f"{SSD}Component"):
+        for p in c.iter(f"{SSV}Parameter"):
+            (kind,) = list(p)
+            setter, convert = setters[kind.tag.removeprefix(SSV)]
+            setter(f"{c.get('name')}::{p.get('name')}", convert(kind.get("value")))
+    sim.init(0.0)
+    # Our events are not SSP: at each event time the test sets what the scenario sets.
+    scenario = tomllib.loads((ROOT / "scenarios" / "dive_pid.toml").read_text())
+    for e in sorted(scenario["events"], key=lambda e: e["time"]):
+        sim.step_until(e["time"])
+        instance, variable = e["set"].split(".")
+        sim.set_real(f"{instance}::{variable}", float(e["value"]))
+    sim.step_until(200.0)
+    z, psi = sim.get_real("plant::z"), sim.get_real("plant::psi")
+    sim.terminate()
+    print(f"Ecos (FMI 3.0) - ours at 200 s: z {z / ours['plant.z'][-1] - 1:.2e}, "
+          f"psi {psi / ours['plant.psi'][-1] - 1:.2e} relative")
+    assert z == pytest.approx(ours["plant.z"][-1], rel=1e-6, abs=0)
+    assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-6, abs=0)
 
 
 EVENT_INPUT = """<ssd:Connectors><ssd:Connector name="{var}" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>

@@ -7,6 +7,9 @@
 //! The two versions alternate, [`RUNS`] times each, on one machine in one process; the figure
 //! is the ratio of the medians (FMI 3.0 / FMI 2.0), which a loaded machine disturbs less than
 //! either time alone. Both runs end in the same last row, which is checked.
+//!
+//! `-- --once 2|3 SCENARIO.toml` makes one run of one version, for instruction counts that no
+//! load disturbs: `valgrind --tool=callgrind <bench binary> --once 2 ...` against `--once 3`.
 
 use auv_harness::master::{Master, Row, Sink};
 use auv_harness::package::{ensure_project_fmu, workspace_root};
@@ -58,10 +61,23 @@ fn run(file: &str, fmi: u8) -> (f64, Vec<u64>) {
 }
 
 fn main() {
-    let mut files: Vec<String> = std::env::args()
-        .skip(1)
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut files: Vec<String> = args
+        .iter()
         .filter(|a| a.ends_with(".toml"))
+        .cloned()
         .collect();
+    if let Some(at) = args.iter().position(|a| a == "--once") {
+        let fmi: u8 = args
+            .get(at + 1)
+            .and_then(|v| v.parse().ok())
+            .expect("--once 2|3");
+        for file in &files {
+            let (wall, _) = run(file, fmi);
+            println!("{file}: FMI {fmi}.0 {:.1} ms", wall * 1e3);
+        }
+        return;
+    }
     if files.is_empty() {
         files = vec![
             "scenarios/dive_pid.toml".into(),

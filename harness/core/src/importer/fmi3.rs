@@ -383,8 +383,21 @@ impl Simulator for Instance {
         if vrs.is_empty() {
             return Ok(());
         }
+        if wire == Wire::Float64 {
+            // The master's own type: straight into `values`, no buffer.
+            // SAFETY: the instance is live; both arrays have vrs.len() elements.
+            let r = unsafe {
+                (self.lib.functions.get_float64)(
+                    self.inst,
+                    vrs.as_ptr(),
+                    vrs.len(),
+                    values.as_mut_ptr(),
+                    values.len(),
+                )
+            };
+            return self.check("fmi3GetFloat64", r);
+        }
         numbers!(self, wire, vrs, values, get {
-            Float64 => get_float64: f64,
             Float32 => get_float32: f32,
             Int8 => get_int8: i8,
             UInt8 => get_uint8: u8,
@@ -402,8 +415,20 @@ impl Simulator for Instance {
         if vrs.is_empty() {
             return Ok(());
         }
+        if wire == Wire::Float64 {
+            // SAFETY: the instance is live; both arrays have vrs.len() elements.
+            let r = unsafe {
+                (self.lib.functions.set_float64)(
+                    self.inst,
+                    vrs.as_ptr(),
+                    vrs.len(),
+                    values.as_ptr(),
+                    values.len(),
+                )
+            };
+            return self.check("fmi3SetFloat64", r);
+        }
         numbers!(self, wire, vrs, values, set {
-            Float64 => set_float64: f64,
             Float32 => set_float32: f32,
             Int8 => set_int8: i8,
             UInt8 => set_uint8: u8,

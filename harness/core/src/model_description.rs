@@ -1,10 +1,12 @@
 //! The master's version-neutral view of a model description.
 //!
-//! The XML is read into the document type of its FMI version (`fmi2_schema::ModelDescription`),
-//! then converted into [`ModelDescription`], which is what the rest of the harness uses: enums
-//! instead of strings, the unit resolved through `declaredType`, and the ModelStructure
-//! dependencies turned into variable indices. The conversion is where we reject what a master
-//! cannot work with (no CoSimulation element, duplicate names, bad indices), so the importer and
+//! The XML is read into the document type of its FMI version (`fmi2_schema::ModelDescription`
+//! or `fmi3_schema::ModelDescription`), then converted into [`ModelDescription`], which is what
+//! the rest of the harness uses whatever the version: enums instead of strings, the unit
+//! resolved through `declaredType`, the C type each value crosses as ([`Wire`]), and the
+//! ModelStructure dependencies (FMI 2.0: by index; FMI 3.0: by value reference) turned into
+//! variable indices. The conversion is where we reject what a master cannot work with (no
+//! CoSimulation element, duplicate names, bad references, FMI 3.0 arrays), so the importer and
 //! the master never have to re-validate.
 
 use anyhow::{anyhow, bail, Result};

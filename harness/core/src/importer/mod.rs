@@ -1,17 +1,22 @@
-//! Loading an `.fmu` through the FMI 2.0 C ABI, the way any third-party master would.
+//! Loading an `.fmu` through its C ABI, FMI 2.0 or FMI 3.0, the way any third-party master
+//! would.
 //!
 //! [`Fmu::load`] unzips the archive into a private temporary directory (deleted when the `Fmu` is
-//! dropped), parses `modelDescription.xml`, `dlopen`s `binaries/linux64/<id>.so` (saying which
-//! platforms the FMU has instead when it has no linux64 binary, or only sources) and resolves its
-//! functions. The functions every co-simulation run calls are required: an FMU without one fails
-//! at load with the name of the missing symbol, not half-way through a run. The others (reset,
-//! debug logging, FMU state, directional derivatives, status queries) are optional, as in fmpy
-//! and FMI Library: an FMU without them loads, and calling one is an [`FmiError`] that names it.
+//! dropped), parses `modelDescription.xml` (into the document type of its `fmiVersion`),
+//! `dlopen`s `binaries/linux64/<id>.so` (FMI 3.0: `binaries/x86_64-linux/`; saying which
+//! platforms the FMU has instead when it has no binary for ours, or only sources) and resolves
+//! its functions. The functions every co-simulation run calls are required: an FMU without one
+//! fails at load with the name of the missing symbol, not half-way through a run. The others
+//! (reset, debug logging, FMU state, directional derivatives, status queries) are optional, as
+//! in fmpy and FMI Library: an FMU without them loads, and calling one is an [`FmiError`] that
+//! names it.
 //!
-//! [`Instance`] wraps one `fmi2Component` with safe, typed calls: every call returns `Result`,
-//! with an [`FmiError`] that names the instance, the FMI function, how it failed and the FMU's
-//! last log message. Warnings are logged and treated as success. Values move through one
-//! generic pair, [`Instance::get`] and [`Instance::set`], typed by [`FmiValue`]. The FMI
+//! The master drives every instance through one interface, [`Simulator`] ([`Fmu::simulator`]):
+//! FMI 2.0's [`Instance`] and FMI 3.0's `fmi3::Instance` implement it, so there is one master
+//! loop for both versions. [`Instance`] also offers the typed FMI 2.0 calls (one generic pair,
+//! [`Instance::get`] and [`Instance::set`], typed by [`FmiValue`]) for tests and benches. Every
+//! call returns `Result`, with an [`FmiError`] that names the instance, the FMI function, how it
+//! failed and the FMU's last log message; warnings are logged and treated as success. The FMI
 //! vocabulary (statuses, C types, variable attributes) is `fmi2-schema`'s, shared with the
 //! export layer.
 

@@ -16,6 +16,7 @@
 //! minutes only because it does not compile the SDK.
 
 pub mod blocks;
+pub mod compat;
 pub mod csv;
 pub mod design;
 pub mod docs;

@@ -71,20 +71,22 @@ fn once(key: &str, build: impl FnOnce() -> PathBuf) -> PathBuf {
 }
 
 /// Compile `tests/fixtures/<name>/<name>.c` and zip it with its modelDescription.xml and its
-/// `resources/` (if it has one) into `<scratch>/<name>.fmu` (once per test binary).
+/// `resources/` (if it has one) into `<scratch>/<name>.fmu` (once per test binary), under the
+/// platform directory of its FMI version.
 pub fn fixture_fmu(name: &str) -> PathBuf {
     once(name, || {
         let dir = scratch().join(format!("build-{name}"));
         std::fs::create_dir_all(&dir).unwrap();
         let so = dir.join(format!("{name}.so"));
         compile(&fixtures_dir().join(name).join(format!("{name}.c")), &so);
+        let xml = std::fs::read(fixtures_dir().join(name).join("modelDescription.xml")).unwrap();
+        // The platform directory is named differently in FMI 3.0.
+        let fmi3 = String::from_utf8_lossy(&xml).contains(r#"fmiVersion="3.0""#);
+        let platform = if fmi3 { "x86_64-linux" } else { "linux64" };
         let mut entries = vec![
+            ("modelDescription.xml".to_string(), xml),
             (
-                "modelDescription.xml".to_string(),
-                std::fs::read(fixtures_dir().join(name).join("modelDescription.xml")).unwrap(),
-            ),
-            (
-                format!("binaries/linux64/{name}.so"),
+                format!("binaries/{platform}/{name}.so"),
                 std::fs::read(&so).unwrap(),
             ),
         ];

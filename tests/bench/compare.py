@@ -34,9 +34,8 @@ It builds the release CLI (`cargo build --release -p auv-harness`) and packages 
     it needs. Each run must end within 1 m of the 30 m depth and 1 deg of the 50 deg heading (it
     reaches 29.73 m and 49.999 deg), else the script fails: a wrong checkout or constructor
     fails loudly instead of timing nothing. The figures in docs/performance.md were taken on
-remus100.py 7e1db8e,
-    lib/mainLoop.py a3ad77b, lib/control.py 0ae4935, lib/guidance.py daae534 and lib/gnc.py
-    445c588 of cybergalactic/PythonVehicleSimulator (a checkout rebuilt file by file, so no
+    remus100.py 7e1db8e, lib/mainLoop.py a3ad77b, lib/control.py 0ae4935, lib/guidance.py
+    daae534 and lib/gnc.py 445c588 of cybergalactic/PythonVehicleSimulator (a checkout rebuilt file by file, so no
     single commit; its PROVENANCE.md lists them).
 
 Every case runs `--runs` times, round-robin (so a burst of load hits all cases alike); the

@@ -126,6 +126,7 @@ fn pages_name_no_machine_path_and_no_work_history() {
         "/home/",
         "this round",
         "on this branch",
+        "previously",
         "issue #",
         "shared/",
     ];

@@ -133,6 +133,44 @@ fn set(inst: &mut Instance, t: VarType, vr: u32, value: &Scalar) {
     .expect("set a value");
 }
 
+/// The plan's instances, set up for the run with their parameters, as the master builds them.
+fn instantiate(plan: &Plan, fmus: &[Arc<Fmu>], models: &[&ModelDescription]) -> Vec<Instance> {
+    let grid = plan.grid;
+    let mut insts = Vec::new();
+    for (i, p) in plan.instances.iter().enumerate() {
+        let mut inst = fmus[i].instantiate(&p.name, false).expect("instantiate");
+        inst.setup_experiment(
+            plan.tolerance,
+            grid.t0,
+            Some(grid.instance_stop(p.decimation)),
+        )
+        .expect("fmi2SetupExperiment");
+        for s in &p.parameters {
+            let v = &models[i].variables[s.variable];
+            set(&mut inst, v.var_type, v.value_reference, &s.value);
+        }
+        insts.push(inst);
+    }
+    insts
+}
+
+/// The plan's events as (base step, instance, type, value reference, value).
+fn events(plan: &Plan, models: &[&ModelDescription]) -> Vec<(u64, usize, VarType, u32, Scalar)> {
+    plan.events
+        .iter()
+        .map(|e| {
+            let v = &models[e.var.instance].variables[e.var.variable];
+            (
+                e.n,
+                e.var.instance,
+                v.var_type,
+                v.value_reference,
+                e.value.clone(),
+            )
+        })
+        .collect()
+}
+
 impl Direct {
     fn new(case: &Case) -> Self {
         let fmus = case.fmus();
@@ -215,43 +253,13 @@ impl Direct {
             });
         }
         let store = vec![0.0; slot_of.len()];
-        let grid = plan.grid;
-        let mut insts = Vec::new();
-        for (i, p) in plan.instances.iter().enumerate() {
-            let mut inst = fmus[i].instantiate(&p.name, false).expect("instantiate");
-            inst.setup_experiment(
-                plan.tolerance,
-                grid.t0,
-                Some(grid.instance_stop(p.decimation)),
-            )
-            .expect("fmi2SetupExperiment");
-            for s in &p.parameters {
-                let v = &models[i].variables[s.variable];
-                set(&mut inst, v.var_type, v.value_reference, &s.value);
-            }
-            insts.push(inst);
-        }
-        let events = plan
-            .events
-            .iter()
-            .map(|e| {
-                let v = &models[e.var.instance].variables[e.var.variable];
-                (
-                    e.n,
-                    e.var.instance,
-                    v.var_type,
-                    v.value_reference,
-                    e.value.clone(),
-                )
-            })
-            .collect();
         Self {
             k: plan.instances.iter().map(|p| p.decimation).collect(),
-            insts,
+            insts: instantiate(&plan, &fmus, &models),
             exchange,
             init,
             reads,
-            events,
+            events: events(&plan, &models),
             store,
             plan,
             _fmus: fmus,

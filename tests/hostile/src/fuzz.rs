@@ -201,15 +201,26 @@ impl Ctx<'_, '_> {
         }
     }
 
-    /// One random call.
+    /// One random call: a draw picks the function, the group's method makes the call.
     fn step(&mut self) {
+        let case = self.rng.below(30);
+        match case {
+            0..=11 => self.lifecycle(case),
+            12..=18 => self.set_or_get(case),
+            19..=25 => self.fmu_state(case),
+            _ => self.derivatives_status_logging(case),
+        }
+    }
+
+    /// Draws 0 to 11: setup, mode changes, reset and steps.
+    fn lifecycle(&mut self, case: usize) {
         let api = self.inst.fmu.api;
         let c = self.inst.c;
         let h0 = self.inst.fmu.description.step_size;
         // SAFETY: every array passed holds as many elements as its count
         // (or the pointer is null, which the FMU must refuse); `c` is live.
         unsafe {
-            match self.rng.below(30) {
+            match case {
                 0 => {
                     let s = (api.setup_experiment)(
                         c,
@@ -240,7 +251,7 @@ impl Ctx<'_, '_> {
                     }
                     self.note("fmi2Reset".into(), s);
                 }
-                7..=11 => {
+                _ => {
                     let t = if self.rng.chance(0.8) {
                         self.inst.t
                     } else {
@@ -259,6 +270,18 @@ impl Ctx<'_, '_> {
                         self.check_outputs(&call);
                     }
                 }
+            }
+        }
+    }
+
+    /// Draws 12 to 18: setting and getting values of every type.
+    fn set_or_get(&mut self, case: usize) {
+        let api = self.inst.fmu.api;
+        let c = self.inst.c;
+        // SAFETY: every array passed holds as many elements as its count
+        // (or the pointer is null, which the FMU must refuse); `c` is live.
+        unsafe {
+            match case {
                 12 | 13 => {
                     let vrs = self.vrs("Real");
                     let xs: Vec<f64> = vrs.iter().map(|_| self.rng.real()).collect();
@@ -303,7 +326,7 @@ impl Ctx<'_, '_> {
                     let s = (api.set_string)(c, vrs.as_ptr(), vrs.len(), ps.as_ptr());
                     self.note(format!("fmi2SetString({vrs:?})"), s);
                 }
-                17 | 18 => {
+                _ => {
                     let kind = self.rng.pick(&["Real", "Integer", "Boolean", "String"]);
                     let vrs = self.vrs(kind);
                     let n = vrs.len();
@@ -339,6 +362,18 @@ impl Ctx<'_, '_> {
                     };
                     self.note(format!("fmi2Get{kind}({vrs:?})"), s);
                 }
+            }
+        }
+    }
+
+    /// Draws 19 to 25: getting, setting, freeing, serializing and deserializing FMU states.
+    fn fmu_state(&mut self, case: usize) {
+        let api = self.inst.fmu.api;
+        let c = self.inst.c;
+        // SAFETY: every array passed holds as many elements as its count
+        // (or the pointer is null, which the FMU must refuse); `c` is live.
+        unsafe {
+            match case {
                 19 => {
                     let mut s: FmuState = if self.rng.chance(0.7) {
                         std::ptr::null_mut()
@@ -387,7 +422,7 @@ impl Ctx<'_, '_> {
                         }
                     }
                 }
-                24 | 25 => {
+                _ => {
                     let b = self.rng.damaged(&self.blobs);
                     let mut s: FmuState = if self.rng.chance(0.8) {
                         std::ptr::null_mut()
@@ -409,6 +444,18 @@ impl Ctx<'_, '_> {
                         self.note("fmi2SetFMUstate(deserialized)".into(), st);
                     }
                 }
+            }
+        }
+    }
+
+    /// Draws 26 to 29: directional derivatives, status queries, debug logging, capability functions.
+    fn derivatives_status_logging(&mut self, case: usize) {
+        let api = self.inst.fmu.api;
+        let c = self.inst.c;
+        // SAFETY: every array passed holds as many elements as its count
+        // (or the pointer is null, which the FMU must refuse); `c` is live.
+        unsafe {
+            match case {
                 26 => {
                     let unknowns = self.vrs("Real");
                     let knowns = self.vrs("Real");

@@ -74,8 +74,19 @@ impl Ctx<'_, '_> {
         }
     }
 
-    /// One random call.
+    /// One random call: a draw picks the function, the group's method makes the call.
     fn step(&mut self) {
+        let case = self.rng.below(24);
+        match case {
+            0..=8 => self.lifecycle(case),
+            9..=13 => self.set_or_get(case),
+            14..=18 => self.fmu_state(case),
+            _ => self.derivatives_logging_and_refused(case),
+        }
+    }
+
+    /// Draws 0 to 8: initialization, termination, reset and steps.
+    fn lifecycle(&mut self, case: usize) {
         let api = self.inst.fmu.api;
         let c = self.inst.c;
         let h0 = self.inst.fmu.description.step_size;
@@ -84,7 +95,7 @@ impl Ctx<'_, '_> {
         // SAFETY: every array holds as many elements as its count says (or the pointer is
         // null, which the FMU must refuse); `c` is live.
         unsafe {
-            match self.rng.below(24) {
+            match case {
                 0 => {
                     let s = (api.enter_initialization_mode)(
                         c,
@@ -111,7 +122,7 @@ impl Ctx<'_, '_> {
                     }
                     self.note("fmi3Reset".into(), s);
                 }
-                5..=8 => {
+                _ => {
                     let t = if self.rng.chance(0.8) {
                         self.inst.t
                     } else {
@@ -132,6 +143,19 @@ impl Ctx<'_, '_> {
                         self.check_outputs(&call);
                     }
                 }
+            }
+        }
+    }
+
+    /// Draws 9 to 13: setting and getting values of every type.
+    fn set_or_get(&mut self, case: usize) {
+        let api = self.inst.fmu.api;
+        let c = self.inst.c;
+        let mut x = 0.0;
+        // SAFETY: every array holds as many elements as its count says (or the pointer is
+        // null, which the FMU must refuse); `c` is live.
+        unsafe {
+            match case {
                 9 | 10 => {
                     let vrs = self.vrs("Float64");
                     let xs: Vec<f64> = vrs.iter().map(|_| self.rng.real()).collect();
@@ -184,7 +208,7 @@ impl Ctx<'_, '_> {
                     };
                     self.note(format!("fmi3Set{kind}({vrs:?})"), s);
                 }
-                12 | 13 => {
+                _ => {
                     let kind =
                         self.rng
                             .pick(&["Float64", "Int32", "Enumeration", "Boolean", "String"]);
@@ -225,6 +249,18 @@ impl Ctx<'_, '_> {
                     };
                     self.note(format!("fmi3Get{kind}({vrs:?})"), s);
                 }
+            }
+        }
+    }
+
+    /// Draws 14 to 18: getting, setting, freeing, serializing and deserializing FMU states.
+    fn fmu_state(&mut self, case: usize) {
+        let api = self.inst.fmu.api;
+        let c = self.inst.c;
+        // SAFETY: every array holds as many elements as its count says (or the pointer is
+        // null, which the FMU must refuse); `c` is live.
+        unsafe {
+            match case {
                 14 => {
                     let mut s: FmuState = if self.rng.chance(0.7) {
                         std::ptr::null_mut()
@@ -267,7 +303,7 @@ impl Ctx<'_, '_> {
                         }
                     }
                 }
-                18 => {
+                _ => {
                     let b = self.rng.damaged(&self.blobs);
                     let mut s: FmuState = std::ptr::null_mut();
                     let st = (api.deserialize_fmu_state)(
@@ -283,6 +319,20 @@ impl Ctx<'_, '_> {
                         self.note("fmi3SetFMUState(deserialized)".into(), st);
                     }
                 }
+            }
+        }
+    }
+
+    /// Draws 19 to 23: directional derivatives, debug logging, and the Model Exchange and unavailable functions that a co-simulation instance refuses.
+    fn derivatives_logging_and_refused(&mut self, case: usize) {
+        let api = self.inst.fmu.api;
+        let c = self.inst.c;
+        let mut flags = [0u8; 5];
+        let mut x = 0.0;
+        // SAFETY: every array holds as many elements as its count says (or the pointer is
+        // null, which the FMU must refuse); `c` is live.
+        unsafe {
+            match case {
                 19 => {
                     let unknowns = self.vrs("Float64");
                     let knowns = self.vrs("Float64");

@@ -157,13 +157,17 @@ fn settable(inst: &Inst, kind: &str, state: State) -> Option<(u32, f64)> {
 
 /// Call `function` on `inst` (in `state`) with valid arguments.
 pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
+    if function.contains("FMUstate") {
+        return call_fmu_state(inst, function);
+    }
+    if GET_SET.contains(&function) {
+        return call_get_set(inst, function, state);
+    }
     let api = inst.fmu.api;
     let c = inst.c;
     let d = &inst.fmu.description;
-    let first = |kind: &str| d.variables.iter().find(|v| v.kind == kind).map(|v| v.vr);
     let real_out = d.of("Real", "output").next().map(|v| v.vr).unwrap_or(0);
     let real_in = d.of("Real", "input").next().map(|v| v.vr).unwrap_or(0);
-    let mut s: FmuState = std::ptr::null_mut();
     // SAFETY: a live instance; every array holds as many elements as passed.
     unsafe {
         match function {
@@ -186,6 +190,79 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
             "fmi2ExitInitializationMode" => (api.exit_initialization_mode)(c),
             "fmi2Terminate" => (api.terminate)(c),
             "fmi2Reset" => (api.reset)(c),
+            "fmi2GetDirectionalDerivative" => {
+                let unknown = d
+                    .variables
+                    .iter()
+                    .find(|v| v.derivative.is_some())
+                    .map_or(real_out, |v| v.vr);
+                let known = d
+                    .variables
+                    .iter()
+                    .find_map(|v| v.derivative)
+                    .and_then(|i| d.variables.get(i - 1))
+                    .map_or(real_in, |v| v.vr);
+                let mut out = 0.0;
+                (api.get_directional_derivative)(c, &unknown, 1, &known, 1, &1.0, &mut out)
+            }
+            "fmi2SetRealInputDerivatives" => {
+                (api.set_real_input_derivatives)(c, &real_in, 1, &1, &0.0)
+            }
+            "fmi2GetRealOutputDerivatives" => {
+                let mut x = 0.0;
+                (api.get_real_output_derivatives)(c, &real_out, 1, &1, &mut x)
+            }
+            "fmi2DoStep" => (api.do_step)(c, inst.t, d.step_size, 1),
+            "fmi2CancelStep" => (api.cancel_step)(c),
+            "fmi2GetStatus" => {
+                let mut x: Status = 0;
+                (api.get_status)(c, 0, &mut x)
+            }
+            "fmi2GetRealStatus" => {
+                let mut x = 0.0;
+                (api.get_real_status)(c, 2, &mut x)
+            }
+            "fmi2GetIntegerStatus" => {
+                let mut x: c_int = 0;
+                (api.get_integer_status)(c, 1, &mut x)
+            }
+            "fmi2GetBooleanStatus" => {
+                let mut x: c_int = 0;
+                (api.get_boolean_status)(c, 3, &mut x)
+            }
+            "fmi2GetStringStatus" => {
+                let mut x: *const c_char = std::ptr::null();
+                (api.get_string_status)(c, 1, &mut x)
+            }
+            other => panic!("no function {other}"),
+        }
+    }
+}
+
+/// The functions [`call_get_set`] makes.
+const GET_SET: &[&str] = &[
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+];
+
+/// The get and set functions of [`call`], on the first variable of the type (an empty call
+/// when the FMU has none).
+fn call_get_set(inst: &mut Inst, function: &str, state: State) -> Status {
+    let api = inst.fmu.api;
+    let c = inst.c;
+    let d = &inst.fmu.description;
+    let first = |kind: &str| d.variables.iter().find(|v| v.kind == kind).map(|v| v.vr);
+    let real_out = d.of("Real", "output").next().map(|v| v.vr).unwrap_or(0);
+    let real_in = d.of("Real", "input").next().map(|v| v.vr).unwrap_or(0);
+    // SAFETY: a live instance; every array holds as many elements as passed.
+    unsafe {
+        match function {
             "fmi2GetReal" => {
                 let mut x = 0.0;
                 (api.get_real)(c, &real_out, 1, &mut x)
@@ -232,6 +309,19 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
                     None => (api.set_string)(c, &0, 0, &empty.as_ptr()),
                 }
             }
+            other => panic!("no function {other}"),
+        }
+    }
+}
+
+/// The FMU-state functions of [`call`]: a state is got where the function needs one, and freed.
+fn call_fmu_state(inst: &mut Inst, function: &str) -> Status {
+    let api = inst.fmu.api;
+    let c = inst.c;
+    let mut s: FmuState = std::ptr::null_mut();
+    // SAFETY: a live instance; every array holds as many elements as passed.
+    unsafe {
+        match function {
             "fmi2GetFMUstate" => {
                 let st = (api.get_fmu_state)(c, &mut s);
                 (api.free_fmu_state)(c, &mut s);
@@ -273,50 +363,6 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
                 };
                 (api.free_fmu_state)(c, &mut s);
                 st
-            }
-            "fmi2GetDirectionalDerivative" => {
-                let unknown = d
-                    .variables
-                    .iter()
-                    .find(|v| v.derivative.is_some())
-                    .map_or(real_out, |v| v.vr);
-                let known = d
-                    .variables
-                    .iter()
-                    .find_map(|v| v.derivative)
-                    .and_then(|i| d.variables.get(i - 1))
-                    .map_or(real_in, |v| v.vr);
-                let mut out = 0.0;
-                (api.get_directional_derivative)(c, &unknown, 1, &known, 1, &1.0, &mut out)
-            }
-            "fmi2SetRealInputDerivatives" => {
-                (api.set_real_input_derivatives)(c, &real_in, 1, &1, &0.0)
-            }
-            "fmi2GetRealOutputDerivatives" => {
-                let mut x = 0.0;
-                (api.get_real_output_derivatives)(c, &real_out, 1, &1, &mut x)
-            }
-            "fmi2DoStep" => (api.do_step)(c, inst.t, d.step_size, 1),
-            "fmi2CancelStep" => (api.cancel_step)(c),
-            "fmi2GetStatus" => {
-                let mut x: Status = 0;
-                (api.get_status)(c, 0, &mut x)
-            }
-            "fmi2GetRealStatus" => {
-                let mut x = 0.0;
-                (api.get_real_status)(c, 2, &mut x)
-            }
-            "fmi2GetIntegerStatus" => {
-                let mut x: c_int = 0;
-                (api.get_integer_status)(c, 1, &mut x)
-            }
-            "fmi2GetBooleanStatus" => {
-                let mut x: c_int = 0;
-                (api.get_boolean_status)(c, 3, &mut x)
-            }
-            "fmi2GetStringStatus" => {
-                let mut x: *const c_char = std::ptr::null();
-                (api.get_string_status)(c, 1, &mut x)
             }
             other => panic!("no function {other}"),
         }

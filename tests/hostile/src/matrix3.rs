@@ -154,18 +154,20 @@ fn settable(inst: &Inst, kind: &str, state: State) -> Option<(Vr, f64)> {
 
 /// Call `function` on `inst` (in `state`) with valid arguments.
 pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
+    if function.contains("FMUState") {
+        return call_fmu_state(inst, function);
+    }
+    if GET_SET.contains(&function) {
+        return call_get_set(inst, function, state);
+    }
     let api = inst.fmu.api;
     let c = inst.c;
     let d = &inst.fmu.description;
-    let first = |kind: &str| d.variables.iter().find(|v| v.kind == kind).map(|v| v.vr);
     let real_out = d.of("Float64", "output").next().map_or(0, |v| v.vr);
     let real_in = d.of("Float64", "input").next().map_or(0, |v| v.vr);
-    let mut s: FmuState = std::ptr::null_mut();
     let mut flags = [0u8; 5];
     let mut x = 0.0f64;
     let mut n = 0usize;
-    // An empty call when the FMU has no such variable.
-    let one = |vr: Option<Vr>| vr.map_or((0, 0), |vr| (vr, 1));
     // SAFETY: a live instance; every array holds as many elements as passed.
     unsafe {
         match function {
@@ -212,6 +214,89 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
             "fmi3ExitInitializationMode" => (api.exit_initialization_mode)(c),
             "fmi3Terminate" => (api.terminate)(c),
             "fmi3Reset" => (api.reset)(c),
+            "fmi3GetDirectionalDerivative" => {
+                let derivative = d.variables.iter().find(|v| v.derivative.is_some());
+                let unknown = derivative.map_or(real_out, |v| v.vr);
+                let known = derivative.and_then(|v| v.derivative).unwrap_or(real_in);
+                (api.get_directional_derivative)(c, &unknown, 1, &known, 1, &1.0, 1, &mut x, 1)
+            }
+            "fmi3DoStep" => {
+                let [a, b, e, ..] = &mut flags;
+                (api.do_step)(c, inst.t, d.step_size, 1, a, b, e, &mut x)
+            }
+            "fmi3EnterStepMode" => (api.enter_step_mode)(c),
+            "fmi3GetOutputDerivatives" => {
+                (api.get_output_derivatives)(c, &real_out, 1, &1, &mut x, 1)
+            }
+            "fmi3GetClock" => (api.get_clock)(c, &0, 1, &mut 0),
+            "fmi3GetAdjointDerivative" => {
+                (api.get_adjoint_derivative)(c, &real_out, 1, &real_in, 1, &1.0, 1, &mut x, 1)
+            }
+            "fmi3EnterConfigurationMode" => (api.enter_configuration_mode)(c),
+            "fmi3ExitConfigurationMode" => (api.exit_configuration_mode)(c),
+            "fmi3GetIntervalDecimal" => (api.get_interval_decimal)(c, &0, 1, &mut x, &mut 0),
+            "fmi3EvaluateDiscreteStates" => (api.evaluate_discrete_states)(c),
+            "fmi3ActivateModelPartition" => (api.activate_model_partition)(c, 0, 0.0),
+            "fmi3EnterEventMode" => (api.enter_event_mode)(c),
+            "fmi3UpdateDiscreteStates" => {
+                let [a, b, c2, d2, e] = &mut flags;
+                (api.update_discrete_states)(c, a, b, c2, d2, e, &mut x)
+            }
+            "fmi3EnterContinuousTimeMode" => (api.enter_continuous_time_mode)(c),
+            "fmi3CompletedIntegratorStep" => {
+                let [a, b, ..] = &mut flags;
+                (api.completed_integrator_step)(c, 1, a, b)
+            }
+            "fmi3SetTime" => (api.set_time)(c, inst.t),
+            "fmi3SetContinuousStates" => (api.set_continuous_states)(c, &0.0, 1),
+            "fmi3GetContinuousStateDerivatives" => {
+                (api.get_continuous_state_derivatives)(c, &mut x, 1)
+            }
+            "fmi3GetEventIndicators" => (api.get_event_indicators)(c, &mut x, 0),
+            "fmi3GetContinuousStates" => (api.get_continuous_states)(c, &mut x, 1),
+            "fmi3GetNominalsOfContinuousStates" => (api.get_nominals)(c, &mut x, 1),
+            "fmi3GetNumberOfContinuousStates" => (api.get_number_of_continuous_states)(c, &mut n),
+            other => panic!("no function {other}"),
+        }
+    }
+}
+
+/// The functions [`call_get_set`] makes.
+const GET_SET: &[&str] = &[
+    "fmi3GetFloat64",
+    "fmi3GetInt32",
+    "fmi3GetInt64",
+    "fmi3GetBoolean",
+    "fmi3GetString",
+    "fmi3GetFloat32",
+    "fmi3GetUInt64",
+    "fmi3GetBinary",
+    "fmi3SetFloat64",
+    "fmi3SetInt32",
+    "fmi3SetInt64",
+    "fmi3SetBoolean",
+    "fmi3SetString",
+    "fmi3SetFloat32",
+    "fmi3SetUInt64",
+    "fmi3SetBinary",
+];
+
+/// The get and set functions of [`call`], on the first variable of the type (an empty call
+/// when the FMU has none).
+fn call_get_set(inst: &mut Inst, function: &str, state: State) -> Status {
+    let api = inst.fmu.api;
+    let c = inst.c;
+    let d = &inst.fmu.description;
+    let first = |kind: &str| d.variables.iter().find(|v| v.kind == kind).map(|v| v.vr);
+    let real_out = d.of("Float64", "output").next().map_or(0, |v| v.vr);
+    let real_in = d.of("Float64", "input").next().map_or(0, |v| v.vr);
+    let mut x = 0.0f64;
+    let mut n = 0usize;
+    // An empty call when the FMU has no such variable.
+    let one = |vr: Option<Vr>| vr.map_or((0, 0), |vr| (vr, 1));
+    // SAFETY: a live instance; every array holds as many elements as passed.
+    unsafe {
+        match function {
             "fmi3GetFloat64" => (api.get_float64)(c, &real_out, 1, &mut x, 1),
             "fmi3GetInt32" => {
                 let (vr, k) = one(first("Int32"));
@@ -259,6 +344,20 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
             "fmi3SetFloat32" => (api.set_float32)(c, &0, 0, &0.0, 0),
             "fmi3SetUInt64" => (api.set_uint64)(c, &0, 0, &0, 0),
             "fmi3SetBinary" => (api.set_binary)(c, &0, 0, &0, &std::ptr::null(), 0),
+            other => panic!("no function {other}"),
+        }
+    }
+}
+
+/// The FMU-state functions of [`call`]: a state is got where the function needs one, and freed.
+fn call_fmu_state(inst: &mut Inst, function: &str) -> Status {
+    let api = inst.fmu.api;
+    let c = inst.c;
+    let mut s: FmuState = std::ptr::null_mut();
+    let mut n = 0usize;
+    // SAFETY: a live instance; every array holds as many elements as passed.
+    unsafe {
+        match function {
             "fmi3GetFMUState" => {
                 let st = (api.get_fmu_state)(c, &mut s);
                 (api.free_fmu_state)(c, &mut s);
@@ -296,48 +395,6 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
                 (api.free_fmu_state)(c, &mut s);
                 st
             }
-            "fmi3GetDirectionalDerivative" => {
-                let derivative = d.variables.iter().find(|v| v.derivative.is_some());
-                let unknown = derivative.map_or(real_out, |v| v.vr);
-                let known = derivative.and_then(|v| v.derivative).unwrap_or(real_in);
-                (api.get_directional_derivative)(c, &unknown, 1, &known, 1, &1.0, 1, &mut x, 1)
-            }
-            "fmi3DoStep" => {
-                let [a, b, e, ..] = &mut flags;
-                (api.do_step)(c, inst.t, d.step_size, 1, a, b, e, &mut x)
-            }
-            "fmi3EnterStepMode" => (api.enter_step_mode)(c),
-            "fmi3GetOutputDerivatives" => {
-                (api.get_output_derivatives)(c, &real_out, 1, &1, &mut x, 1)
-            }
-            "fmi3GetClock" => (api.get_clock)(c, &0, 1, &mut 0),
-            "fmi3GetAdjointDerivative" => {
-                (api.get_adjoint_derivative)(c, &real_out, 1, &real_in, 1, &1.0, 1, &mut x, 1)
-            }
-            "fmi3EnterConfigurationMode" => (api.enter_configuration_mode)(c),
-            "fmi3ExitConfigurationMode" => (api.exit_configuration_mode)(c),
-            "fmi3GetIntervalDecimal" => (api.get_interval_decimal)(c, &0, 1, &mut x, &mut 0),
-            "fmi3EvaluateDiscreteStates" => (api.evaluate_discrete_states)(c),
-            "fmi3ActivateModelPartition" => (api.activate_model_partition)(c, 0, 0.0),
-            "fmi3EnterEventMode" => (api.enter_event_mode)(c),
-            "fmi3UpdateDiscreteStates" => {
-                let [a, b, c2, d2, e] = &mut flags;
-                (api.update_discrete_states)(c, a, b, c2, d2, e, &mut x)
-            }
-            "fmi3EnterContinuousTimeMode" => (api.enter_continuous_time_mode)(c),
-            "fmi3CompletedIntegratorStep" => {
-                let [a, b, ..] = &mut flags;
-                (api.completed_integrator_step)(c, 1, a, b)
-            }
-            "fmi3SetTime" => (api.set_time)(c, inst.t),
-            "fmi3SetContinuousStates" => (api.set_continuous_states)(c, &0.0, 1),
-            "fmi3GetContinuousStateDerivatives" => {
-                (api.get_continuous_state_derivatives)(c, &mut x, 1)
-            }
-            "fmi3GetEventIndicators" => (api.get_event_indicators)(c, &mut x, 0),
-            "fmi3GetContinuousStates" => (api.get_continuous_states)(c, &mut x, 1),
-            "fmi3GetNominalsOfContinuousStates" => (api.get_nominals)(c, &mut x, 1),
-            "fmi3GetNumberOfContinuousStates" => (api.get_number_of_continuous_states)(c, &mut n),
             other => panic!("no function {other}"),
         }
     }

@@ -369,19 +369,10 @@ fn scalar_closed_forms() {
     }
 }
 
-/// A controllable but unobservable (unweighted) Jordan chain at zero, like the plant's `ψ → y`
-/// in the seed 000 composite: `ψ̇ = r`, `ẏ = v + U ψ`, nothing depends on `ψ` or `y` and neither
-/// is weighted. The doubling iteration alone stalls on it (critical case, Jordan block); the
-/// observability deflation removes it exactly: `P` and `K` vanish on `ψ, y`, the closed loop
-/// keeps them at zero, the rest equals the LQR of the `(v, r)` subsystem. Also in rotated
-/// coordinates (the staircase must find the chain from rounded data), discrete (ZOH, modes at
-/// one), with an uncontrollable weighted command (model-following style); an unstable unobservable
-/// mode is not deflated and is reported.
-#[test]
-fn unobservable_jordan_chain_at_zero() {
-    let mut g = Lcg(2024);
+/// The sway-yaw-heading-position model of the unobservable-chain tests: states `v r ψ y`,
+/// input δ, weights on `v r` only, so `ψ, y` form an unobservable Jordan chain at zero.
+fn sway_yaw_chain() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     let u0 = 1.83;
-    // States v r ψ y; input δ.
     let a = DMatrix::from_row_slice(
         4,
         4,
@@ -399,6 +390,20 @@ fn unobservable_jordan_chain_at_zero() {
     q[(0, 1)] = 0.5;
     q[(1, 0)] = 0.5;
     let r = DMatrix::from_element(1, 1, 0.7);
+    (a, b, q, r)
+}
+
+/// A controllable but unobservable (unweighted) Jordan chain at zero, like the plant's `ψ → y`
+/// in the seed 000 composite: `ψ̇ = r`, `ẏ = v + U ψ`, nothing depends on `ψ` or `y` and neither
+/// is weighted. The doubling iteration alone stalls on it (critical case, Jordan block); the
+/// observability deflation removes it exactly: `P` and `K` vanish on `ψ, y`, the closed loop
+/// keeps them at zero, the rest equals the LQR of the `(v, r)` subsystem. Also in rotated
+/// coordinates (the staircase must find the chain from rounded data) and discrete (ZOH, modes at
+/// one).
+#[test]
+fn unobservable_jordan_chain_at_zero() {
+    let mut g = Lcg(2024);
+    let (a, b, q, r) = sway_yaw_chain();
     let sub = |m: &DMatrix<f64>| m.view((0, 0), (2, 2)).into_owned();
     let s2 = lqr(&sub(&a), &b.rows(0, 2).into_owned(), &sub(&q), &r).unwrap();
     let (ad, bd) = zoh(&a, &b, 0.1).unwrap();
@@ -466,10 +471,14 @@ fn unobservable_jordan_chain_at_zero() {
             .filter(|z| (*z - 1.0).norm() >= 1e-6)
             .all(|z| z.norm() < 0.999));
     }
+}
 
-    // Model-following style: a constant command c (uncontrollable, at zero) that v must track,
-    // `(v − c)²` weighted. ψ y are still unobservable, now next to an uncontrollable mode at zero
-    // (the full cross-block equation would be singular).
+/// Model-following style: a constant command c (uncontrollable, at zero) that v must track,
+/// `(v − c)²` weighted. ψ y are still unobservable, now next to an uncontrollable mode at zero
+/// (the full cross-block equation would be singular).
+#[test]
+fn unobservable_chain_beside_an_uncontrollable_command() {
+    let (a, b, q, r) = sway_yaw_chain();
     let mut a5 = DMatrix::<f64>::zeros(5, 5);
     a5.view_mut((0, 0), (4, 4)).copy_from(&a);
     let mut b5 = DMatrix::<f64>::zeros(5, 1);
@@ -493,10 +502,13 @@ fn unobservable_jordan_chain_at_zero() {
     )
     .unwrap();
     assert!((s5.k.select_columns(&keep) - &s3.k).norm() < 1e-10 * s3.k.norm());
+}
 
-    // An unstable unobservable mode (v̇ = 0.4 v, unweighted) is not deflated. Its stabilizing
-    // solution (K = 0.8, pole −0.4) is not what the doubling iteration finds without
-    // detectability: it is reported, not silently left unstable.
+/// An unstable unobservable mode (v̇ = 0.4 v, unweighted) is not deflated. Its stabilizing
+/// solution (K = 0.8, pole −0.4) is not what the doubling iteration finds without
+/// detectability: it is reported, not silently left unstable.
+#[test]
+fn an_unstable_unobservable_mode_is_reported() {
     assert!(matches!(
         lqr(
             &DMatrix::from_element(1, 1, 0.4),

@@ -113,14 +113,12 @@ fn drive(state: State) -> Component {
     c
 }
 
-/// Each function, called where the standard forbids it, returns fmi2Error
-/// and leaves the instance usable.
-#[test]
-fn every_function_in_every_wrong_state_is_an_error() {
+type Call = fn(Component) -> Status;
+
+/// Every state-dependent function, with the states in which the standard allows it.
+fn calls_and_their_states() -> Vec<(&'static str, Call, Vec<State>)> {
     use State::*;
-    type Call = fn(Component) -> Status;
-    let x = 0.0f64;
-    let calls: Vec<(&str, Call, Vec<State>)> = vec![
+    vec![
         (
             "SetupExperiment",
             |c| unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) },
@@ -216,8 +214,15 @@ fn every_function_in_every_wrong_state_is_an_error() {
             |c| unsafe { fmi2GetStringStatus(c, 1, &mut null()) },
             vec![StepComplete, StepFailed, Terminated],
         ),
-    ];
-    let _ = x;
+    ]
+}
+
+/// Each function, called where the standard forbids it, returns fmi2Error
+/// and leaves the instance usable.
+#[test]
+fn every_function_in_every_wrong_state_is_an_error() {
+    use State::*;
+    let calls = calls_and_their_states();
     for state in [Instantiated, Init, StepComplete, StepFailed, Terminated] {
         for (name, call, allowed) in &calls {
             let c = drive(state);

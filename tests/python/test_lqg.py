@@ -51,7 +51,7 @@ def test_seed001_ch6_gains_are_calculated_parameters():
         "observer_pole_2": 0.31, "observer_pole_3": 0.32, "use_disturbance_observer": False,
     })
     assert round(g["K_1"], 4) == 1.0429
-    assert abs(g["K_2"] - 2.5732) <= 1e-4  # auv-design: 2.573256 (see fmu/design/tests/seed001.rs)
+    assert abs(g["K_2"] - 2.5732) <= 1e-4  # auv-design: 2.573256 (see fmu/design/tests/it/seed001.rs)
     assert round(g["K_3"], 4) == -0.7562
     assert round(g["N"], 4) == -0.2455
     assert [round(g[k], 3) for k in ("L_1", "L_2", "L_3")] == [-0.298, -0.653, 0.571]

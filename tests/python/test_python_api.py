@@ -12,7 +12,7 @@ import pytest
 import auv_cosim
 from conftest import ROOT, auv_cosim_cli
 
-# Pitch driven past 85 deg: AuvPlant discards the step (as harness/tests/plant.rs).
+# Pitch driven past 85 deg: AuvPlant discards the step (as harness/tests/it/plant.rs).
 DISCARD = """stop_time = 20.0
 step = 0.01
 

@@ -151,7 +151,6 @@ impl Ctx<'_, '_> {
     fn set_or_get(&mut self, case: usize) {
         let api = self.inst.fmu.api;
         let c = self.inst.c;
-        let mut x = 0.0;
         // SAFETY: every array holds as many elements as its count says (or the pointer is
         // null, which the FMU must refuse); `c` is live.
         unsafe {

@@ -85,7 +85,7 @@ fn calculated_parameters_reproduce_seed001_ch6() {
     p.exit_initialization_mode().unwrap();
     assert_eq!(k1_init, get(&mut p, "K_1"));
     assert_printed("K_1", get(&mut p, "K_1"), 1.0429, 4);
-    // k2: auv-design gets 2.573256 (see fmu/design/tests/seed001.rs): one unit of the last digit.
+    // k2: auv-design gets 2.573256 (see fmu/design/tests/it/seed001.rs): one unit of the last digit.
     assert!((get(&mut p, "K_2") - 2.5732).abs() <= 1e-4, "K_2");
     assert_printed("K_3", get(&mut p, "K_3"), -0.7562, 4);
     assert_printed("N", get(&mut p, "N"), -0.2455, 4);

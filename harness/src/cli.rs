@@ -108,9 +108,9 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Build the workspace's FMU crates and write target/fmu/<Id>.fmu.
     Package,
-    /// Write the compatibility information into DIR (new or empty): per FMU a folder with the
-    /// archive, its reference result over the default experiment, its inputs, the options and
-    /// a ReadMe.txt.
+    /// Write the compatibility information into DIR (new or empty): per archive (FMI 2.0 and
+    /// 3.0) and interface (co-simulation, Model Exchange) a folder with the archive, its
+    /// reference result over the default experiment, its inputs, the options and a ReadMe.txt.
     Compat { dir: PathBuf },
     /// Print A and B of an FMU that provides directional derivatives, at its initial state.
     Linearize {
@@ -292,7 +292,7 @@ fn dispatch(cmd: Command) -> Result<()> {
                     let p = package::fmu_dir()
                         .join(kind.dir)
                         .join(format!("{}.fmu", c.model_identifier));
-                    if p.is_file() {
+                    if p.is_file() && crate::compat::offers(&p, kind.interface)? {
                         archives.push((kind, p));
                     }
                 }

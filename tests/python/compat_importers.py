@@ -2,11 +2,14 @@
 importers and write the page docs/compatibility.md from what they did.
 
 Each folder's `<Model>.fmu` runs its `<Model>_ref.opt` experiment with the steps of
-`<Model>_in.csv` in fmpy (simulate_fmu), libcosim (libcosimpy) and Ecos (ecospy, co-simulation),
-each compared with `<Model>_ref.csv` at every row it gives (libcosim's observer has values once
-it has stepped, so its rows start at t0 + h): |x - ref| <= 1e-6 max(|ref|, 1e-3 peak), the
-peak being the column's largest |ref| (so values near zero are compared on the signal's scale).
-A drift names the model, the importer, the column and the time.
+`<Model>_in.csv` in each importer of its FMI version and interface (its ReadMe.txt names both):
+fmpy (simulate_fmu; Model Exchange with CVode) for all, libcosim (libcosimpy) for FMI 2.0
+co-simulation, Ecos (ecospy) for FMI 2.0 and 3.0 co-simulation. Each run is compared with
+`<Model>_ref.csv` at every row it gives (libcosim's observer has values once it has stepped, so
+its rows start at t0 + h): in co-simulation |x - ref| <= 1e-6 max(|ref|, 1e-3 peak), the peak
+being the column's largest |ref| (so values near zero are compared on the signal's scale); in
+Model Exchange, where the importer's solver integrates, |x - ref| <= 1e-5 peak. A drift names
+the model, the importer, the column and the time.
 
     python tests/python/compat_importers.py DIR [--write docs/compatibility.md]
 """
@@ -14,31 +17,48 @@ import argparse
 import csv
 import importlib.metadata
 import pathlib
+import re
 import sys
 
 import numpy as np
 
 REL_TOL = 1e-6
+# A Model Exchange run's solver and the FMU's own integration (of the co-simulation run that
+# is the reference) differ by their truncation errors: compared on the column's scale.
+ME_TOL = 1e-5
+# The rule each interface's runs are held to, as `auv-cosim compat` states it in ReadMe.txt.
+AGREEMENT = {"CoSimulation": "relative difference at most 1e-6 at every row",
+             "ModelExchange": "difference at most 1e-5 of the column's peak at every row"}
 
 PAGE_HEAD = """# Compatibility
 
 Every FMU the project ships comes with compatibility information in the form the FMI project
-asks of each exporter: `auv-cosim compat DIR` writes one folder per FMU with `<Model>.fmu`, its
-reference result `<Model>_ref.csv` over the default experiment (at most 10 key variables, names
-as in modelDescription.xml), the input steps that drive it `<Model>_in.csv`, the options
-`<Model>_ref.opt` and a `ReadMe.txt` (what the model is, which FMI features it exercises, which
-importers reproduced the reference). Every archive `auv-cosim package` writes carries the same
-result under `extra/org.fmi-standard.fmi-ls-ref/` (`<Model>_out.csv`, `<Model>_in.csv` and the
-manifest `fmi-ls-manifest.xml` of the layered standard FMI-LS-REF).
+asks of each exporter: `auv-cosim compat DIR` writes one folder per archive and interface with
+`<Model>.fmu`, its reference result `<Model>_ref.csv` over the default experiment (at most 10
+key variables, names as in modelDescription.xml), the input steps that drive it
+`<Model>_in.csv`, the options `<Model>_ref.opt` and a `ReadMe.txt` (what the model is, which FMI
+features it exercises, which importers reproduced the reference). A folder's name shows the
+version and the interface: `AuvPlant` is the FMI 2.0 co-simulation archive, `AuvPlant_fmi3` the
+FMI 3.0 one, `AuvPlant_me` and `AuvPlant_fmi3_me` the Model Exchange interface of the same two
+archives (only the FMUs that declare `<ModelExchange>` have one). Every archive
+`auv-cosim package` writes, FMI 2.0 and 3.0, carries its own result under
+`extra/org.fmi-standard.fmi-ls-ref/` (`<Model>_out.csv`, `<Model>_in.csv` and the manifest
+`fmi-ls-manifest.xml` of the layered standard FMI-LS-REF).
+
+A reference is the master's run of the archive in co-simulation; a Model Exchange folder's is
+the co-simulation run of the same archive, in which the FMU integrates the same equations
+itself, and its `_ref.opt` asks the importer's solver for `RelTol` 1e-8 so that the solver's
+error stays below the reference's own.
 
 The table below is written by `tests/python/compat_importers.py` from a run of every reference
-in each importer (fmpy's `simulate_fmu` with the `_in.csv` and `_ref.opt`; libcosim and Ecos
-stepped at `StepSize`, the inputs set after the row at their time), compared row by row with
-`_ref.csv`: |x - ref| <= 1e-6 max(|ref|, 1e-3 peak of the column). libcosim's observer has
-values once it has stepped, so its rows are compared from t0 + StepSize on.
-`tests/python/test_compatibility.py` runs it in CI and fails when this page differs from what
-the run writes (`AUV_BLESS=1` rewrites it). The FMI 3.0 archives (`target/fmu/fmi3`) carry the
-same reference as their 2.0 builds; their folders are not in the package yet.
+in each importer that imports its version and interface: fmpy's `simulate_fmu` with the
+`_in.csv` and `_ref.opt` for every folder (Model Exchange with CVode at `RelTol`); libcosim
+(FMI 2.0 co-simulation) and Ecos (FMI 2.0 and 3.0 co-simulation) stepped at `StepSize`, the
+inputs set after the row at their time. Each run is compared row by row with `_ref.csv`: in
+co-simulation |x - ref| <= 1e-6 max(|ref|, 1e-3 peak of the column); in Model Exchange
+|x - ref| <= 1e-5 peak of the column. libcosim's observer has values once it has stepped, so
+its rows are compared from t0 + StepSize on. `tests/python/test_compatibility.py` runs it in
+CI and fails when this page differs from what the run writes (`AUV_BLESS=1` rewrites it).
 
 | FMU | importer | version | result |
 |---|---|---|---|
@@ -60,6 +80,17 @@ def read_opt(path):
     return opt
 
 
+KINDS = {"co-simulation": "CoSimulation", "Model Exchange": "ModelExchange"}
+
+
+def kind_of(readme):
+    """(FMI version, interface) a folder's ReadMe.txt names in its first line,
+    `<Model> (FMI 3.0 Model Exchange)`: ("3.0", "ModelExchange")."""
+    m = re.match(r"\S+ \(FMI (\d\.\d) (co-simulation|Model Exchange)\)", readme)
+    assert m, f"the first line of ReadMe.txt names no FMI version and interface: {readme[:80]!r}"
+    return m.group(1), KINDS[m.group(2)]
+
+
 class Case:
     """One folder of the package."""
 
@@ -68,6 +99,7 @@ class Case:
         self.name = self.folder.name
         self.model = next(self.folder.glob("*.fmu")).stem
         self.fmu = self.folder / f"{self.model}.fmu"
+        self.fmi_version, self.interface = kind_of((self.folder / "ReadMe.txt").read_text())
         self.opt = read_opt(self.folder / f"{self.model}_ref.opt")
         self.names, self.ref = read_table(self.folder / f"{self.model}_ref.csv")
         inputs = self.folder / f"{self.model}_in.csv"
@@ -98,7 +130,10 @@ class Case:
             ref = self.ref[skip:, j]
             got = np.asarray(columns[name], dtype=np.float64)
             peak = np.max(np.abs(ref))
-            bad = np.abs(got - ref) > REL_TOL * np.maximum(np.abs(ref), 1e-3 * peak)
+            if self.interface == "ModelExchange":
+                bad = np.abs(got - ref) > ME_TOL * peak
+            else:
+                bad = np.abs(got - ref) > REL_TOL * np.maximum(np.abs(ref), 1e-3 * peak)
             if bad.any():
                 i = int(np.argmax(bad))
                 problems.append(f"{self.name}: {importer}: column {name} drifts at t = "
@@ -111,15 +146,17 @@ def run_fmpy(case):
     import fmpy
     inputs = None
     if case.inputs is not None:
-        kinds = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int32,
+        kinds = {"Real": np.float64, "Float64": np.float64, "Float32": np.float32,
+                 "Integer": np.int32, "Int32": np.int32, "Enumeration": np.int32,
                  "Boolean": np.bool_}
         dtype = [("time", np.float64)] + [
             (n, kinds[case.variables[n].type]) for n in case.input_names[1:]]
         inputs = np.array([tuple(r) for r in case.inputs], dtype=dtype)
     o = case.opt
-    result = fmpy.simulate_fmu(str(case.fmu), start_time=o["StartTime"], stop_time=o["StopTime"],
+    result = fmpy.simulate_fmu(str(case.fmu), fmi_type=case.interface, solver="CVode",
+                               start_time=o["StartTime"], stop_time=o["StopTime"],
                                output_interval=o["StepSize"], relative_tolerance=o["RelTol"],
-                               input=inputs, output=case.names[1:])
+                               record_events=False, input=inputs, output=case.names[1:])
     return result["time"], {n: result[n] for n in case.names[1:]}
 
 
@@ -203,8 +240,19 @@ def run_ecos(case):
     return result
 
 
-IMPORTERS = [("fmpy", "fmpy", run_fmpy), ("libcosim", "libcosimpy", run_libcosim),
-             ("Ecos", "ecospy", run_ecos)]
+def co_simulation(case):
+    return case.interface == "CoSimulation"
+
+
+# (importer, its distribution, how it runs a case, which cases it runs): fmpy runs every
+# interface and version; libcosim imports FMI 2.0 co-simulation only (it has no FMI 3.0),
+# Ecos co-simulation of either version.
+IMPORTERS = [
+    ("fmpy", "fmpy", run_fmpy, lambda case: True),
+    ("libcosim", "libcosimpy", run_libcosim,
+     lambda case: co_simulation(case) and case.fmi_version == "2.0"),
+    ("Ecos", "ecospy", run_ecos, co_simulation),
+]
 
 
 def run_all(package):
@@ -212,7 +260,9 @@ def run_all(package):
     results = []
     for folder in sorted(p for p in pathlib.Path(package).iterdir() if p.is_dir()):
         case = Case(folder)
-        for importer, dist, run in IMPORTERS:
+        for importer, dist, run, runs in IMPORTERS:
+            if not runs(case):
+                continue
             version = importlib.metadata.version(dist)
             try:
                 times, columns = run(case)

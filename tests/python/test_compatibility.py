@@ -29,9 +29,15 @@ def package(tmp_path_factory):
 
 def test_each_folder_follows_the_rules_and_the_archive_carries_the_same_reference(package):
     folders = sorted(p for p in package.iterdir() if p.is_dir())
-    assert {"AuvPlant", "PidAutopilot", "StateSpace"} <= {f.name for f in folders}
+    assert {"AuvPlant", "PidAutopilot", "StateSpace", "AuvPlant_fmi3", "PidAutopilot_fmi3",
+            "AuvPlant_me", "AuvPlant_fmi3_me"} <= {f.name for f in folders}
+    # Model Exchange folders only for the archives that declare <ModelExchange>.
+    assert "PidAutopilot_me" not in {f.name for f in folders}
     for folder in folders:
-        model = folder.name
+        model = folder.name.removesuffix("_me").removesuffix("_fmi3")
+        version, interface = compat_importers.kind_of((folder / "ReadMe.txt").read_text())
+        assert folder.name == model + ("_fmi3" if version == "3.0" else "") + (
+            "_me" if interface == "ModelExchange" else ""), "the name shows version and interface"
         fmu = folder / f"{model}.fmu"
         assert validate_fmu(str(fmu)) == [], model
         ref = (folder / f"{model}_ref.csv").read_bytes()
@@ -42,8 +48,10 @@ def test_each_folder_follows_the_rules_and_the_archive_carries_the_same_referenc
         times = [float(r[0]) for r in rows[1:]]
         assert all(a < b for a, b in zip(times, times[1:])), f"{model}: time increases"
         with zipfile.ZipFile(fmu) as z:
-            names = ET.fromstring(z.read("modelDescription.xml"))
-            declared = {v.get("name") for v in names.iter("ScalarVariable")}
+            md = ET.fromstring(z.read("modelDescription.xml"))
+            assert md.get("fmiVersion") == version, folder.name
+            assert md.find(interface) is not None, folder.name
+            declared = {v.get("name") for v in md.find("ModelVariables")}
             assert set(rows[0][1:]) <= declared, model
             assert z.read(LS + f"{model}_out.csv") == ref, f"{model}: the archive's reference"
             inputs = folder / f"{model}_in.csv"
@@ -61,16 +69,19 @@ def test_each_folder_follows_the_rules_and_the_archive_carries_the_same_referenc
         opt = compat_importers.read_opt(folder / f"{model}_ref.opt")
         assert set(opt) == {"StartTime", "StopTime", "StepSize", "RelTol"}
         readme = (folder / "ReadMe.txt").read_text()
-        assert readme.startswith(f"{model} (FMI 2.0 co-simulation)") and "features" in readme
+        assert "FMI features it exercises:" in readme, readme
         # The importers the committed page says reproduced this reference, with versions.
-        listed = compat_importers.reproduced_in_page(PAGE.read_text(), model)
+        listed = compat_importers.reproduced_in_page(PAGE.read_text(), folder.name)
         assert listed and all(f"{i} {v}" in readme for i, v in listed), readme
+        assert f"Reproduced by ({compat_importers.AGREEMENT[interface]}): " in readme, readme
 
 
-def test_a_drift_names_the_model_the_column_and_the_time(package, tmp_path):
-    folder = tmp_path / "PidAutopilot"
-    shutil.copytree(package / "PidAutopilot", folder)
-    ref = folder / "PidAutopilot_ref.csv"
+@pytest.mark.parametrize("name,model", [("PidAutopilot", "PidAutopilot"),
+                                        ("AuvPlant_me", "AuvPlant")])
+def test_a_drift_names_the_model_the_column_and_the_time(package, tmp_path, name, model):
+    folder = tmp_path / name
+    shutil.copytree(package / name, folder)
+    ref = folder / f"{model}_ref.csv"
     lines = ref.read_text().splitlines()
     cells = lines[21].split(",")
     cells[2] = repr(float(cells[2]) * 1.001 + 1e-3)
@@ -80,13 +91,19 @@ def test_a_drift_names_the_model_the_column_and_the_time(package, tmp_path):
     times, columns = compat_importers.run_fmpy(case)
     [problem] = case.compare("fmpy", times, columns)
     column = case.names[2]
-    assert problem.startswith(f"PidAutopilot: fmpy: column {column} drifts at t = "
+    assert problem.startswith(f"{name}: fmpy: column {column} drifts at t = "
                               f"{float(cells[0]):g} s"), problem
 
 
 def test_every_importer_reproduces_every_reference_and_the_page_says_so(package):
     results = compat_importers.run_all(package)
-    assert {importer for _, importer, _, _ in results} == {"fmpy", "libcosim", "Ecos"}
+    ran = {(name, importer) for name, importer, _, _ in results}
+    assert {("AuvPlant", "fmpy"), ("AuvPlant", "libcosim"), ("AuvPlant", "Ecos"),
+            ("AuvPlant_fmi3", "fmpy"), ("AuvPlant_fmi3", "Ecos"), ("AuvPlant_me", "fmpy"),
+            ("AuvPlant_fmi3_me", "fmpy")} <= ran
+    # libcosim has no FMI 3.0 and neither it nor Ecos imports Model Exchange.
+    assert not {(n, i) for n, i in ran if i != "fmpy" and n.endswith("_me")}
+    assert not {(n, i) for n, i in ran if i == "libcosim" and "_fmi3" in n}
     problems = [p for *_, ps in results for p in ps]
     text = compat_importers.page(results)
     if os.environ.get("AUV_BLESS"):

@@ -8,7 +8,8 @@
 //! The reference is the master's own run of the FMU alone: [`KEY_VARIABLES`] says which outputs
 //! (at most 10) and which input steps each model gets; a model without an entry gets its first
 //! ten outputs and its inputs at their start values. [`ARCHIVES`] lists the kinds of archive
-//! the package covers; another kind (FMI 3.0, Model Exchange) is one more entry there.
+//! the package covers (FMI 2.0 and 3.0, co-simulation and Model Exchange): one folder per
+//! archive and kind, named so that the version and the interface show.
 //!
 //! Which importers reproduced each reference is read from `docs/compatibility.md`, the page the
 //! CI run that re-runs every reference in fmpy, libcosim and Ecos writes.
@@ -120,21 +121,131 @@ pub const KEY_VARIABLES: &[KeyVariables] = &[
     },
 ];
 
-/// A kind of archive the package covers: where `package` writes it and how its folder is
-/// named (`<Model><suffix>`).
+/// The FMI interface type a folder exercises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl Interface {
+    /// The element of `modelDescription.xml` that declares it.
+    pub fn element(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "CoSimulation",
+            Interface::ModelExchange => "ModelExchange",
+        }
+    }
+}
+
+/// A kind of archive the package covers: where `package` writes it, which of its interfaces
+/// the folder is about and how the folder is named (`<Model><suffix>`).
 pub struct ArchiveKind {
     pub what: &'static str,
     /// The directory below `target/fmu` (empty: `target/fmu` itself).
     pub dir: &'static str,
+    pub interface: Interface,
     pub suffix: &'static str,
+    /// The `RelTol` of `_ref.opt` when the importer integrates (Model Exchange): tight enough
+    /// that its solver's error stays well below the reference's own; `None`: the default
+    /// experiment's tolerance.
+    pub solver_rel_tol: Option<f64>,
+    /// How closely an importer's run matched the reference for `ReadMe.txt` to list it (the
+    /// rule `tests/python/compat_importers.py` applies).
+    pub agreement: &'static str,
 }
 
-/// The archives the compatibility package covers.
-pub const ARCHIVES: &[ArchiveKind] = &[ArchiveKind {
-    what: "FMI 2.0 co-simulation",
-    dir: "",
-    suffix: "",
-}];
+/// The agreement of a co-simulation run, whose importer only exchanges values.
+const SAME_STEPS: &str = "relative difference at most 1e-6 at every row";
+/// The agreement of a Model Exchange run: its solver and the FMU's own integration differ by
+/// their truncation errors.
+const SOLVER: &str = "difference at most 1e-5 of the column's peak at every row";
+
+/// The archives the compatibility package covers. A Model Exchange kind covers the archives
+/// that declare `<ModelExchange>`; its reference is the co-simulation run of the same archive
+/// (the same equations, which the FMU integrates itself in co-simulation), since the master
+/// imports co-simulation only.
+pub const ARCHIVES: &[ArchiveKind] = &[
+    ArchiveKind {
+        what: "FMI 2.0 co-simulation",
+        dir: "",
+        interface: Interface::CoSimulation,
+        suffix: "",
+        solver_rel_tol: None,
+        agreement: SAME_STEPS,
+    },
+    ArchiveKind {
+        what: "FMI 3.0 co-simulation",
+        dir: "fmi3",
+        interface: Interface::CoSimulation,
+        suffix: "_fmi3",
+        solver_rel_tol: None,
+        agreement: SAME_STEPS,
+    },
+    ArchiveKind {
+        what: "FMI 2.0 Model Exchange",
+        dir: "",
+        interface: Interface::ModelExchange,
+        suffix: "_me",
+        solver_rel_tol: Some(1e-8),
+        agreement: SOLVER,
+    },
+    ArchiveKind {
+        what: "FMI 3.0 Model Exchange",
+        dir: "fmi3",
+        interface: Interface::ModelExchange,
+        suffix: "_fmi3_me",
+        solver_rel_tol: Some(1e-8),
+        agreement: SOLVER,
+    },
+];
+
+/// The interface elements `xml` (a `modelDescription.xml` of FMI 2.0 or 3.0) declares, each
+/// with its capability flags under their XML names in that version.
+fn interfaces(xml: &str) -> Result<Vec<(Interface, Vec<(&'static str, String)>)>> {
+    let version = fmi2_schema::xml::root_attribute(xml, "fmiVersion").unwrap_or_default();
+    let (cs, me) = if version.starts_with("3.") {
+        let doc = fmi3_schema::ModelDescription::read(xml).map_err(|e| anyhow::anyhow!("{e}"))?;
+        (
+            doc.co_simulation.map(|c| c.flags()),
+            doc.model_exchange.map(|m| m.flags()),
+        )
+    } else {
+        let doc = fmi2_schema::ModelDescription::read(xml).map_err(|e| anyhow::anyhow!("{e}"))?;
+        (
+            doc.co_simulation.map(|c| c.flags()),
+            doc.model_exchange.map(|m| m.flags()),
+        )
+    };
+    Ok([
+        (Interface::CoSimulation, cs),
+        (Interface::ModelExchange, me),
+    ]
+    .into_iter()
+    .filter_map(|(i, f)| f.map(|f| (i, f)))
+    .collect())
+}
+
+/// The `modelDescription.xml` of the archive at `archive`, read from the zip.
+fn archive_description(archive: &Path) -> Result<String> {
+    let file = std::fs::File::open(archive)
+        .with_context(|| format!("cannot open {}", archive.display()))?;
+    let mut z = zip::ZipArchive::new(file)
+        .with_context(|| format!("{} is not a zip archive", archive.display()))?;
+    let mut member = z
+        .by_name("modelDescription.xml")
+        .with_context(|| format!("{}: no modelDescription.xml", archive.display()))?;
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut member, &mut bytes)?;
+    fmi2_schema::xml::decode(&bytes, "modelDescription.xml").map_err(|e| anyhow::anyhow!("{e}"))
+}
+
+/// Does the archive at `archive` declare `interface`?
+pub fn offers(archive: &Path, interface: Interface) -> Result<bool> {
+    let xml = archive_description(archive)?;
+    let declared = interfaces(&xml).with_context(|| format!("{}", archive.display()))?;
+    Ok(declared.iter().any(|(i, _)| *i == interface))
+}
 
 /// A table as the compatibility rules want a CSV: time first, names as in
 /// modelDescription.xml.
@@ -456,12 +567,17 @@ fn reproduced_by(page: &str, folder: &str) -> Vec<String> {
         .collect()
 }
 
-/// The features of `md` an importer must handle, derived from the model description.
-fn features(md: &ModelDescription, reference: &Reference) -> Vec<String> {
-    let cs = &md.co_simulation;
+/// The features of `md` an importer must handle through `kind`'s interface, whose flags (as
+/// the archive's description names them) are `flags`.
+fn features(
+    md: &ModelDescription,
+    kind: &ArchiveKind,
+    flags: &[(&'static str, String)],
+    reference: &Reference,
+) -> Vec<String> {
     let mut f = vec![format!(
-        "FMI {} co-simulation ({} variables: {} inputs, {} outputs, {} parameters)",
-        md.fmi_version,
+        "{} ({} variables: {} inputs, {} outputs, {} parameters)",
+        kind.what,
         md.variables.len(),
         md.with_causality(Causality::Input).count(),
         md.with_causality(Causality::Output).count(),
@@ -471,7 +587,13 @@ fn features(md: &ModelDescription, reference: &Reference) -> Vec<String> {
     types.sort_unstable();
     types.dedup();
     f.push(format!("variable types: {}", types.join(", ")));
-    for (flag, on) in cs.flags() {
+    if kind.interface == Interface::ModelExchange {
+        f.push(format!(
+            "{} continuous states integrated by the importer (ModelStructure lists their derivatives)",
+            md.derivatives.len()
+        ));
+    }
+    for (flag, on) in flags {
         if on == "true" {
             f.push(flag.to_string());
         }
@@ -487,6 +609,7 @@ fn readme(
     md: &ModelDescription,
     reference: &Reference,
     kind: &ArchiveKind,
+    flags: &[(&'static str, String)],
     by: &[String],
 ) -> String {
     let mut s = String::new();
@@ -505,7 +628,7 @@ fn readme(
     );
     let _ = writeln!(s);
     let _ = writeln!(s, "FMI features it exercises:");
-    for f in features(md, reference) {
+    for f in features(md, kind, flags, reference) {
         let _ = writeln!(s, "- {f}");
     }
     let _ = writeln!(s);
@@ -516,6 +639,14 @@ fn readme(
         reference.model,
         reference.result.header[1..].join(", ")
     );
+    if kind.interface == Interface::ModelExchange {
+        let _ = writeln!(
+            s,
+            "It is the co-simulation run of the same archive, in which the FMU integrates \
+             these equations itself; a Model Exchange importer's solver reproduces it within \
+             the tolerance below."
+        );
+    }
     if let Some(inputs) = &reference.inputs {
         let _ = writeln!(
             s,
@@ -528,11 +659,7 @@ fn readme(
     if by.is_empty() {
         let _ = writeln!(s, "Reproduced by: no importer run recorded yet.");
     } else {
-        let _ = writeln!(
-            s,
-            "Reproduced by (relative difference at most 1e-6 at every row): {}.",
-            by.join(", ")
-        );
+        let _ = writeln!(s, "Reproduced by ({}): {}.", kind.agreement, by.join(", "));
     }
     s
 }
@@ -558,6 +685,19 @@ pub fn write_package(
     let mut written = Vec::new();
     for (kind, archive) in archives {
         let fmu = Fmu::load(archive)?;
+        let xml = archive_description(archive)?;
+        let Some((_, flags)) = interfaces(&xml)
+            .with_context(|| format!("{}", archive.display()))?
+            .into_iter()
+            .find(|(i, _)| *i == kind.interface)
+        else {
+            bail!(
+                "{} declares no <{}>: it has no {} folder",
+                archive.display(),
+                kind.interface.element(),
+                kind.what
+            );
+        };
         let reference = reference(archive)?;
         let folder_name = format!("{}{}", reference.model, kind.suffix);
         let folder = dir.join(&folder_name);
@@ -574,12 +714,16 @@ pub fn write_package(
             );
         }
         let mut files = reference.files();
-        files.push((
-            format!("{}_ref.opt", reference.model),
-            reference.experiment.to_opt(),
-        ));
+        let experiment = Experiment {
+            rel_tol: kind.solver_rel_tol.unwrap_or(reference.experiment.rel_tol),
+            ..reference.experiment
+        };
+        files.push((format!("{}_ref.opt", reference.model), experiment.to_opt()));
         let by = reproduced_by(page, &folder_name);
-        files.push(("ReadMe.txt".into(), readme(&fmu.md, &reference, kind, &by)));
+        files.push((
+            "ReadMe.txt".into(),
+            readme(&fmu.md, &reference, kind, &flags, &by),
+        ));
         for (name, text) in files {
             let p = folder.join(&name);
             std::fs::write(&p, text).with_context(|| format!("writing {}", p.display()))?;

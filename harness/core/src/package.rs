@@ -441,14 +441,8 @@ pub fn write_archive(c: &FmuCrate, version: FmiVersion) -> Result<PathBuf> {
         z.write_all(html.as_bytes())?;
         z.finish()?;
     }
-    // The reference result of the default experiment, run from the FMI 2.0 archive (the one
-    // the master imports; the FMI 3.0 build of the same model and tables carries the same).
-    let reference = match version {
-        FmiVersion::Fmi2 => crate::compat::reference(&tmp),
-        FmiVersion::Fmi3 => crate::compat::reference(&c.archive_of(FmiVersion::Fmi2)),
-    };
-    reference
-        .and_then(|r| crate::compat::embed(&tmp, &r))
+    // The reference result of the default experiment, run from this very archive.
+    crate::compat::embed_reference(&tmp)
         .with_context(|| format!("the reference result of {}", c.model_identifier))?;
     std::fs::rename(&tmp, &archive)?;
     Ok(archive)

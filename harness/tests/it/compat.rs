@@ -1,5 +1,6 @@
 //! The compatibility package and the FMI-LS-REF reference in an archive, on a C fixture:
-//! what `auv-cosim compat` writes per FMU, and that it refuses a directory that is not empty.
+//! what `auv-cosim compat` writes per FMU, that a kind covers only the archives that declare
+//! its interface, and that it refuses a directory that is not empty.
 
 use crate::common;
 use auv_harness::compat;
@@ -64,6 +65,20 @@ fn an_archive_carries_its_reference_and_the_package_the_same() {
             "Reproduced by (relative difference at most 1e-6 at every row): fmpy 0.3.32."
         ),
         "{readme}"
+    );
+    // A Model Exchange kind covers only the archives that declare <ModelExchange>.
+    let me = compat::ARCHIVES
+        .iter()
+        .find(|k| k.interface == compat::Interface::ModelExchange)
+        .unwrap();
+    assert!(compat::offers(&archive, compat::Interface::CoSimulation).unwrap());
+    assert!(!compat::offers(&archive, me.interface).unwrap());
+    let e = compat::write_package(&scratch().join("compat_me"), &[(me, archive.clone())], page)
+        .unwrap_err();
+    assert!(
+        format!("{e:#}")
+            .contains("declares no <ModelExchange>: it has no FMI 2.0 Model Exchange folder"),
+        "{e:#}"
     );
     // The same directory again: not empty, refused before anything is written.
     let e = compat::write_package(&dir, &[(kind, archive)], page).unwrap_err();

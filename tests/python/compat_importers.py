@@ -229,7 +229,7 @@ def run_ecos(case):
         out = []
         for name in case.names[1:]:
             kind = case.variables[name].type
-            get = sim.get_real if kind == "Real" else (
+            get = sim.get_real if kind in REAL else (
                 sim.get_bool if kind == "Boolean" else sim.get_integer)
             out.append(float(get(f"m::{name}")))
         return out
@@ -238,6 +238,10 @@ def run_ecos(case):
                      lambda name, value: sim.set_real(f"m::{name}", value), read)
     sim.terminate()
     return result
+
+
+# fmpy's type names of the floating-point variables (FMI 2.0, FMI 3.0).
+REAL = {"Real", "Float64", "Float32"}
 
 
 def co_simulation(case):

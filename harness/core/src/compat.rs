@@ -200,9 +200,12 @@ pub const ARCHIVES: &[ArchiveKind] = &[
     },
 ];
 
+/// An interface element's capability flags: (XML attribute name, value).
+type Flags = Vec<(&'static str, String)>;
+
 /// The interface elements `xml` (a `modelDescription.xml` of FMI 2.0 or 3.0) declares, each
 /// with its capability flags under their XML names in that version.
-fn interfaces(xml: &str) -> Result<Vec<(Interface, Vec<(&'static str, String)>)>> {
+fn interfaces(xml: &str) -> Result<Vec<(Interface, Flags)>> {
     let version = fmi2_schema::xml::root_attribute(xml, "fmiVersion").unwrap_or_default();
     let (cs, me) = if version.starts_with("3.") {
         let doc = fmi3_schema::ModelDescription::read(xml).map_err(|e| anyhow::anyhow!("{e}"))?;

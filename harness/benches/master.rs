@@ -138,7 +138,7 @@ impl Direct {
         let fmus = case.fmus();
         let models: Vec<&ModelDescription> = fmus.iter().map(|f| &f.md).collect();
         let plan = case.plan(&models);
-        let wiring = Wiring::new(&plan, &models).expect("wiring");
+        let wiring = Wiring::new(&plan, &models);
         let mut slot_of: HashMap<VarId, usize> = HashMap::new();
         let mut slot = |v: VarId| {
             let n = slot_of.len();

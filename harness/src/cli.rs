@@ -384,9 +384,16 @@ pub fn run_with_plots(
     } else {
         format!("wrote {}", files.join(", "))
     };
+    let delays = match master.delayed_connections() {
+        [] => String::new(),
+        cs => format!(
+            "; algebraic loops cut by a one-step delay on {}",
+            cs.join(", ")
+        ),
+    };
     let summary = |s: &RunStats, what: &str| {
         eprintln!(
-            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}",
+            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}{delays}",
             format_time(s.end_time, layout.step),
             elapsed,
             s.base_steps,

@@ -541,24 +541,6 @@ value = -1.0
 }
 
 #[test]
-fn algebraic_loop_is_reported_by_name() {
-    let text = r#"
-stop_time = 1.0
-step = 0.1
-connections = ["a.y -> b.u", "b.y -> a.u"]
-[instances.a]
-fmu = "{gain}"
-[instances.b]
-fmu = "{gain}"
-"#;
-    let e = err_of("loop.toml", text);
-    assert!(e.contains("algebraic loop"), "{e}");
-    for v in ["a.y", "b.u", "b.y", "a.u"] {
-        assert!(e.contains(v), "{v} missing from: {e}");
-    }
-}
-
-#[test]
 fn fmi_error_mid_run_stops_with_a_clear_error_and_a_readable_recording() {
     let text = r#"
 stop_time = 1.0

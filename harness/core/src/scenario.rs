@@ -14,6 +14,7 @@
 //! step = 0.01               # base communication step h [s]
 //! tolerance = 1e-6          # optional: relative tolerance for fmi2SetupExperiment
 //! output_interval = 0.1     # optional: one CSV / .rrd row every 0.1 s (a multiple of step)
+//! algorithm = "jacobi"      # optional: how connected values move (default "gauss-seidel")
 //! connections = ["autopilot.delta_s -> plant.delta_s_cmd"]
 //!
 //! [instances.plant]
@@ -102,6 +103,50 @@ impl Value {
             Value::Float(_) => "a float",
             Value::Str(_) => "a string",
         }
+    }
+}
+
+/// How connected values move between the instances at a communication point (see
+/// [`crate::master::wiring`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    /// Outputs are read and inputs written in the order of the direct dependencies, so an
+    /// output that feeds through from an input is read after that input got this point's
+    /// value; a real algebraic loop is cut by a one-step delay on one of its connections.
+    #[default]
+    GaussSeidel,
+    /// Every output is read before any input is written: every instance steps on the values
+    /// of the previous communication point (libcosim's fixed-step algorithm).
+    Jacobi,
+}
+
+impl Algorithm {
+    /// Every algorithm, as a scenario names it.
+    pub const ALL: [Algorithm; 2] = [Algorithm::GaussSeidel, Algorithm::Jacobi];
+
+    /// The name a scenario gives it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Algorithm::GaussSeidel => "gauss-seidel",
+            Algorithm::Jacobi => "jacobi",
+        }
+    }
+
+    /// The algorithm named `name`, or a sentence naming the ones the master runs.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|a| a.as_str() == name)
+            .ok_or_else(|| {
+                let all: Vec<String> = Self::ALL
+                    .iter()
+                    .map(|a| format!("\"{}\"", a.as_str()))
+                    .collect();
+                format!(
+                    "algorithm '{name}' is not one this master runs (it runs {})",
+                    all.join(" and ")
+                )
+            })
     }
 }
 
@@ -196,6 +241,7 @@ struct RawScenario {
     step: Spanned<f64>,
     tolerance: Option<Spanned<f64>>,
     output_interval: Option<Spanned<f64>>,
+    algorithm: Option<Spanned<String>>,
     #[serde(default)]
     connections: Vec<Spanned<String>>,
     instances: BTreeMap<Spanned<String>, InstanceSpec>,
@@ -265,6 +311,8 @@ pub struct Scenario {
     /// Time between the rows the CSV and the recording get [s] (none: every base step), and
     /// where it is written (checked against `step` by [`crate::master::plan`]).
     pub output_interval: Option<Spanned<f64>>,
+    /// How connected values move at a communication point.
+    pub algorithm: Algorithm,
     /// Where `start_time` (empty when defaulted), `stop_time` and `step` are written.
     pub start_span: Range<usize>,
     pub stop_span: Range<usize>,
@@ -312,6 +360,7 @@ impl Scenario {
             step: *raw.step.get_ref(),
             tolerance: None,
             output_interval: raw.output_interval,
+            algorithm: Algorithm::default(),
             start_span: start.span(),
             stop_span: raw.stop_time.span(),
             step_span: raw.step.span(),
@@ -326,6 +375,9 @@ impl Scenario {
             source,
         };
         s.name = s.checked_name(raw.name, path)?;
+        if let Some(a) = &raw.algorithm {
+            s.algorithm = Algorithm::parse(a.get_ref()).map_err(|m| s.error(a.span(), m))?;
+        }
         s.connections = raw
             .connections
             .iter()

@@ -142,11 +142,16 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) {
     z.finish().unwrap();
 }
 
-/// Write a scenario text to `<scratch>/<file>` with `{lag}` / `{gain}` replaced by fixture paths.
+/// Write a scenario text to `<scratch>/<file>` with `{lag}` / `{gain}` / `{feedlag}` replaced
+/// by fixture paths.
 pub fn scenario_file(file: &str, text: &str) -> PathBuf {
-    let text = text
-        .replace("{lag}", &fixture_fmu("lag").display().to_string())
-        .replace("{gain}", &fixture_fmu("gain").display().to_string());
+    let mut text = text.to_string();
+    for name in ["lag", "gain", "feedlag"] {
+        let key = format!("{{{name}}}");
+        if text.contains(&key) {
+            text = text.replace(&key, &fixture_fmu(name).display().to_string());
+        }
+    }
     let p = scratch().join(file);
     std::fs::write(&p, text).unwrap();
     p

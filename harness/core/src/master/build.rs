@@ -1,7 +1,7 @@
 //! From a plan to a ready [`Master`]: instantiate each FMU, set its parameters, allocate the
 //! value store, and compile the channels, probes, exchanges and events against it.
 
-use super::plan::{Plan, Scalar};
+use super::plan::{Connection, Plan, Scalar, VarId};
 use super::transfer::{self, Scratch, Slots, Transfer};
 use super::wiring::Wiring;
 use super::{Channel, InstanceInfo, Layout, Master};
@@ -104,7 +104,22 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         });
     }
     let probes = compile_probes(plan, &models, &mut slots, &mut insts, &mut layout);
-    let ops = transfer::compile(&wiring.run, &plan.connections, &models, &mut slots);
+    // The reads before the recorded variables and the exchange after them, compiled apart so
+    // that no batch spans the point where the row is read.
+    let (before, after) = wiring.run.split_at(wiring.record_after);
+    let mut ops = transfer::compile(before, &plan.connections, &models, &mut slots);
+    let record_at = ops.len();
+    ops.extend(transfer::compile(
+        after,
+        &plan.connections,
+        &models,
+        &mut slots,
+    ));
+    let delayed = wiring
+        .delayed
+        .iter()
+        .map(|&c| connection_name(plan, &models, &plan.connections[c]))
+        .collect();
     let init_ops = transfer::compile(&wiring.init, &plan.connections, &models, &mut slots);
     let source_slots = plan
         .connections
@@ -138,6 +153,8 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         layout,
         insts,
         ops,
+        record_at,
+        delayed,
         init_ops,
         init_loop: wiring.init_loop.clone(),
         source_slots,
@@ -149,6 +166,15 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         grid,
         _fmus: fmus,
     })
+}
+
+/// `a.y -> b.u`.
+fn connection_name(plan: &Plan, models: &[&ModelDescription], c: &Connection) -> String {
+    let name = |v: VarId| {
+        let var = &models[v.instance].variables[v.variable].name;
+        format!("{}.{var}", plan.instances[v.instance].name)
+    };
+    format!("{} -> {}", name(c.from), name(c.to))
 }
 
 /// Probes over store slots; a probed variable that is not recorded is read too.

@@ -246,6 +246,10 @@ pub struct Master {
     insts: Vec<build::Inst>,
     /// The exchange at every communication point, in the run-time evaluation order.
     ops: Vec<transfer::Op>,
+    /// The recorded variables are read after `ops[..record_at]` (see [`wiring::Wiring`]).
+    record_at: usize,
+    /// The connections that carry a one-step delay to cut an algebraic loop, `a.y -> b.u`.
+    delayed: Vec<String>,
     /// The exchange in Initialization Mode, in the initialization order.
     init_ops: Vec<transfer::Op>,
     /// The initialization dependency loop, if any (named when the exchange does not settle).
@@ -292,7 +296,7 @@ impl Master {
     pub fn from_fmus(sc: &Scenario, fmus: Vec<Arc<Fmu>>, options: &RunOptions) -> Result<Self> {
         let models: Vec<&ModelDescription> = fmus.iter().map(|f| &f.md).collect();
         let plan = Plan::from_scenario(sc, &models, options)?;
-        let wiring = Wiring::new(&plan, &models).map_err(|(span, msg)| sc.error(span, msg))?;
+        let wiring = Wiring::new(&plan, &models);
         build::build(&plan, &wiring, fmus)
     }
 
@@ -311,7 +315,7 @@ impl Master {
         let fmu = Arc::new(Fmu::load(path)?);
         let plan = Plan::single(&fmu.md, step, options)
             .map_err(|e| anyhow::anyhow!("{}: {e:#}", path.display()))?;
-        let wiring = Wiring::new(&plan, &[&fmu.md]).map_err(|(_, msg)| anyhow::anyhow!(msg))?;
+        let wiring = Wiring::new(&plan, &[&fmu.md]);
         build::build(&plan, &wiring, vec![fmu])
     }
 
@@ -328,6 +332,18 @@ impl Master {
     /// The model description of each instance, in scenario order.
     pub fn models(&self) -> Vec<&ModelDescription> {
         self._fmus.iter().map(|f| &f.md).collect()
+    }
+
+    /// How connected values move at each communication point.
+    pub fn algorithm(&self) -> crate::scenario::Algorithm {
+        self.plan.algorithm
+    }
+
+    /// The connections (`a.y -> b.u`) whose input gets its output's value of the previous
+    /// communication point because they cut an algebraic loop (Gauss-Seidel; empty for
+    /// Jacobi, where every connection does so).
+    pub fn delayed_connections(&self) -> &[String] {
+        &self.delayed
     }
 
     /// Names of the instances, in layout order.

@@ -11,7 +11,7 @@ use super::RunOptions;
 use crate::model_description::{
     Causality, ModelDescription, ValueType, VarType, Variability, Variable,
 };
-use crate::scenario::{InstanceSpec, Scenario, ScenarioError, Value, VarRef};
+use crate::scenario::{Algorithm, InstanceSpec, Scenario, ScenarioError, Value, VarRef};
 use anyhow::{anyhow, Result};
 use serde_spanned::Spanned;
 use std::collections::HashMap;
@@ -226,6 +226,8 @@ pub struct Plan {
     /// Base steps per output row (see [`crate::master::Layout::output_every`]).
     pub output_every: Option<u64>,
     pub tolerance: Option<f64>,
+    /// How connected values move at a communication point ([`super::wiring`]).
+    pub algorithm: Algorithm,
     pub instances: Vec<InstancePlan>,
     pub connections: Vec<Connection>,
     pub events: Vec<Event>,
@@ -253,6 +255,7 @@ impl Plan {
             grid,
             output_every,
             tolerance: sc.tolerance,
+            algorithm: sc.algorithm,
             instances,
             connections,
             events,
@@ -280,6 +283,7 @@ impl Plan {
             grid,
             output_every,
             tolerance: de.tolerance,
+            algorithm: Algorithm::default(),
             instances: vec![InstancePlan {
                 name: md.co_simulation.model_identifier.clone(),
                 decimation: 1,

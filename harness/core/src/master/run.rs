@@ -241,15 +241,27 @@ impl Master {
             .collect()
     }
 
-    /// The exchange along the connections, then the `reads` of every fresh instance.
+    /// The exchange along the connections with the `reads` of every fresh instance at its
+    /// place in it (after the first `record_at` operations).
     fn exchange(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
-        for op in &self.ops {
+        self.exchange_part(0..self.record_at, fresh)?;
+        self.read_fresh(fresh, reads)?;
+        self.exchange_part(self.record_at..self.ops.len(), fresh)
+    }
+
+    /// The operations `part` of the exchange, on the fresh instances.
+    fn exchange_part(
+        &mut self,
+        part: std::ops::Range<usize>,
+        fresh: &[bool],
+    ) -> Result<(), FmiError> {
+        for op in &self.ops[part] {
             if fresh[op.inst] {
                 let inst = &mut self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
             }
         }
-        self.read_fresh(fresh, reads)
+        Ok(())
     }
 
     /// The `reads` of every fresh instance into the store.

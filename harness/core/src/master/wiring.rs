@@ -1,19 +1,34 @@
-//! The evaluation order of the connected variables, or the algebraic loop that prevents one.
+//! The evaluation order of the connected variables at a communication point: when each
+//! connected output is read and each connected input written, relative to each other and to
+//! the reading of the recorded variables. The two algorithms are two such orders of the same
+//! operations, compiled by [`super::transfer`] and run by the same loop.
 //!
 //! A node per connected output and input; edges output → input (connections) and input →
 //! output inside an FMU when the output depends directly on that input (direct feedthrough;
-//! an omitted `dependencies` attribute means "all inputs"). Outputs with `dependencies=""`
-//! (plant states) have no incoming edges, so they are read first and break the loop — the
-//! Gauss-Seidel order in which a controller's feedthrough output is computed from the plant's
-//! current state. A cycle that remains is a true algebraic loop, reported with its nodes.
+//! an omitted `dependencies` attribute means "all inputs").
+//!
+//! - **Gauss-Seidel** (the default): the nodes in dependency order. Outputs with
+//!   `dependencies=""` (plant states) have no incoming edges, so they are read first, and a
+//!   controller's feedthrough output is computed from the plant's current state. A cycle that
+//!   remains is a real algebraic loop: it is cut at one of its connections, whose input is then
+//!   written before its output is read, i.e. with the value of the previous communication point
+//!   (a one-step delay). The cut goes into the instance of the loop that comes first in the
+//!   scenario's instance order, so the loop's instances are evaluated in that order. Cuts repeat
+//!   until no loop is left; [`Wiring::delayed`] names the connections that carry a delay.
+//! - **Jacobi**: every connected output is read, then the recorded variables, then every input
+//!   is written, whatever the dependencies: each instance steps on the values its neighbours
+//!   had at the previous communication point, as libcosim's fixed-step algorithm does, and a
+//!   row shows what each instance reported after its step (what libcosim's observers see).
 //!
 //! Two orders are computed: the run-time one from `ModelStructure/Outputs`, and the one for
 //! the exchange in Initialization Mode from `ModelStructure/InitialUnknowns` (an output not
 //! listed there has an exact start value and depends on nothing). At initialization a loop is
-//! not fatal by itself: the exchange is repeated until it settles, in the run-time order.
+//! not fatal by itself: the exchange is repeated until it settles, in the Gauss-Seidel order
+//! of the run-time dependencies. Both algorithms initialize the same way.
 
-use super::plan::{Plan, Span, VarId};
+use super::plan::{Plan, VarId};
 use crate::model_description::{Causality, ModelDescription};
+use crate::scenario::Algorithm;
 use std::collections::HashMap;
 
 /// A connected variable: read from its FMU (`Out`) or written to it (`In`).
@@ -35,16 +50,9 @@ impl Node {
 #[derive(Debug, Clone, PartialEq)]
 pub struct AlgebraicLoop(pub Vec<Node>);
 
-/// Order the nodes of `connections` (`(output, input)` pairs) so that every node comes after
-/// the nodes it depends on; `feeds_through(output, input)` says whether an output depends
-/// directly on an input of the same instance. Among the nodes that are ready, one of the same
-/// instance and direction as the node before comes first (so the master makes one get or set
-/// call per instance where the dependencies allow, not one per connection); other ties keep
-/// the connections' order.
-pub fn order(
-    connections: &[(VarId, VarId)],
-    feeds_through: &dyn Fn(VarId, VarId) -> bool,
-) -> Result<Vec<Node>, AlgebraicLoop> {
+/// The nodes of `connections` (`(output, input)` pairs), each once, in the order the
+/// connections first name them, and per connection the indices of its two nodes.
+fn nodes_of(connections: &[(VarId, VarId)]) -> (Vec<Node>, Vec<(usize, usize)>) {
     let mut nodes: Vec<Node> = Vec::new();
     let mut index: HashMap<Node, usize> = HashMap::new();
     let mut add = |n: Node, nodes: &mut Vec<Node>| -> usize {
@@ -53,12 +61,35 @@ pub fn order(
             nodes.len() - 1
         })
     };
-    let mut edges: Vec<(usize, usize)> = Vec::new();
-    for &(from, to) in connections {
-        let a = add(Node::Out(from), &mut nodes);
-        let b = add(Node::In(to), &mut nodes);
-        edges.push((a, b));
-    }
+    let ends = connections
+        .iter()
+        .map(|&(from, to)| {
+            let a = add(Node::Out(from), &mut nodes);
+            (a, add(Node::In(to), &mut nodes))
+        })
+        .collect();
+    (nodes, ends)
+}
+
+/// Order the nodes of `connections` (`(output, input)` pairs) so that every node comes after
+/// the nodes it depends on; `feeds_through(output, input)` says whether an output depends
+/// directly on an input of the same instance, and a connection `cut[c]` imposes no order
+/// between its two ends. Among the nodes that are ready, one of the same instance and
+/// direction as the node before comes first (so the master makes one get or set call per
+/// instance where the dependencies allow, not one per connection); other ties keep the
+/// connections' order.
+pub fn order(
+    connections: &[(VarId, VarId)],
+    cut: &[bool],
+    feeds_through: &dyn Fn(VarId, VarId) -> bool,
+) -> Result<Vec<Node>, AlgebraicLoop> {
+    let (nodes, ends) = nodes_of(connections);
+    let mut edges: Vec<(usize, usize)> = ends
+        .into_iter()
+        .zip(cut)
+        .filter(|(_, &cut)| !cut)
+        .map(|(e, _)| e)
+        .collect();
     for (o, &out) in nodes.iter().enumerate() {
         let Node::Out(ov) = out else { continue };
         for (i, &inp) in nodes.iter().enumerate() {
@@ -145,48 +176,111 @@ fn find_cycle(left: &[bool], edges: &[(usize, usize)]) -> Vec<usize> {
     cycle
 }
 
-/// Both evaluation orders of a plan.
+/// The Gauss-Seidel order of `connections` under the dependencies `feeds_through`, with each
+/// algebraic loop cut at one connection (see the module doc), and the connections whose input
+/// comes before their output in that order: the ones that carry a one-step delay.
+pub fn gauss_seidel(
+    connections: &[(VarId, VarId)],
+    feeds_through: &dyn Fn(VarId, VarId) -> bool,
+) -> (Vec<Node>, Vec<usize>) {
+    let mut cut = vec![false; connections.len()];
+    loop {
+        match order(connections, &cut, feeds_through) {
+            Ok(nodes) => {
+                let at = |n: Node| nodes.iter().position(|&m| m == n);
+                let delayed = (0..connections.len())
+                    .filter(|&c| {
+                        let (from, to) = connections[c];
+                        cut[c] && at(Node::In(to)) < at(Node::Out(from))
+                    })
+                    .collect();
+                return (nodes, delayed);
+            }
+            Err(l) => {
+                let c = loop_cut(connections, &cut, &l);
+                cut[c] = true;
+            }
+        }
+    }
+}
+
+/// The connection to cut on loop `l`: of its connections (an output followed by the input it
+/// drives), the one into the instance that comes first, the first listed among equals. A
+/// cycle has one: a node's dependency inside an instance is always input → output, so every
+/// output on the cycle is followed by an input it drives through an uncut connection.
+fn loop_cut(connections: &[(VarId, VarId)], cut: &[bool], l: &AlgebraicLoop) -> usize {
+    let n = l.0.len();
+    (0..n)
+        .filter_map(|k| match (l.0[k], l.0[(k + 1) % n]) {
+            (Node::Out(from), Node::In(to)) => {
+                (0..connections.len()).find(|&c| !cut[c] && connections[c] == (from, to))
+            }
+            _ => None,
+        })
+        .min_by_key(|&c| (connections[c].1.instance, c))
+        .expect("an algebraic loop holds a connection")
+}
+
+/// The Jacobi order: every output, then every input, each grouped by instance (in the
+/// connections' order within an instance), whatever the dependencies.
+fn jacobi(connections: &[(VarId, VarId)]) -> Vec<Node> {
+    let (mut nodes, _) = nodes_of(connections);
+    nodes.sort_by_key(|n| match *n {
+        Node::Out(v) => (0, v.instance),
+        Node::In(v) => (1, v.instance),
+    });
+    nodes
+}
+
+/// The orders of a plan: at run time, under its algorithm, and in Initialization Mode.
 #[derive(Debug, Clone)]
 pub struct Wiring {
     pub run: Vec<Node>,
-    /// The initialization order: by InitialUnknowns when they form no loop, else `run`.
+    /// How many nodes of `run` come before the recorded variables are read: all of them for
+    /// Gauss-Seidel (a row shows this communication point's exchange), the outputs for Jacobi.
+    pub record_after: usize,
+    /// Gauss-Seidel: the connections (indices into the plan's) that cut an algebraic loop,
+    /// whose input gets the value of the previous communication point. Empty for Jacobi,
+    /// where every connection works so.
+    pub delayed: Vec<usize>,
+    /// The initialization order: by InitialUnknowns when they form no loop, else the
+    /// Gauss-Seidel order of the run-time dependencies.
     pub init: Vec<Node>,
     /// The loop among the InitialUnknowns dependencies, named, if there is one.
     pub init_loop: Option<String>,
 }
 
 impl Wiring {
-    /// Order `plan`'s connections with the dependencies `models` declare. A run-time
-    /// algebraic loop is an error at the span of one of its connections.
-    pub fn new(plan: &Plan, models: &[&ModelDescription]) -> Result<Self, (Span, String)> {
+    /// Order `plan`'s connections under its algorithm with the dependencies `models` declare.
+    pub fn new(plan: &Plan, models: &[&ModelDescription]) -> Self {
         let pairs: Vec<(VarId, VarId)> = plan.connections.iter().map(|c| (c.from, c.to)).collect();
         let run_deps = |o: VarId, i: VarId| {
             models[o.instance]
                 .output_dependencies(o.variable)
                 .contains(&i.variable)
         };
-        let run = order(&pairs, &run_deps).map_err(|l| {
-            let msg = format!(
-                "algebraic loop: {} (each output depends directly on the input before it; \
-                 break it with an FMU whose output has dependencies=\"\")",
-                name_loop(plan, models, &l)
-            );
-            (loop_span(plan, &l), msg)
-        })?;
+        let (ordered, delayed) = gauss_seidel(&pairs, &run_deps);
         let init_deps =
             |o: VarId, i: VarId| initial_dependency(models[o.instance], o.variable, i.variable);
-        Ok(match order(&pairs, &init_deps) {
-            Ok(init) => Self {
-                run,
-                init,
-                init_loop: None,
-            },
-            Err(l) => Self {
-                init: run.clone(),
-                run,
-                init_loop: Some(name_loop(plan, models, &l)),
-            },
-        })
+        let (init, init_loop) = match order(&pairs, &vec![false; pairs.len()], &init_deps) {
+            Ok(init) => (init, None),
+            Err(l) => (ordered.clone(), Some(name_loop(plan, models, &l))),
+        };
+        let (run, record_after, delayed) = match plan.algorithm {
+            Algorithm::GaussSeidel => (ordered.clone(), ordered.len(), delayed),
+            Algorithm::Jacobi => {
+                let run = jacobi(&pairs);
+                let outputs = run.iter().filter(|n| matches!(n, Node::Out(_))).count();
+                (run, outputs, Vec::new())
+            }
+        };
+        Self {
+            run,
+            record_after,
+            delayed,
+            init,
+            init_loop,
+        }
     }
 }
 
@@ -214,18 +308,6 @@ fn name_loop(plan: &Plan, models: &[&ModelDescription], l: &AlgebraicLoop) -> St
     names.join(" -> ")
 }
 
-/// The span of the first connection on the loop.
-fn loop_span(plan: &Plan, l: &AlgebraicLoop) -> Span {
-    let on_loop = |c: &&super::plan::Connection| {
-        l.0.contains(&Node::Out(c.from)) && l.0.contains(&Node::In(c.to))
-    };
-    plan.connections
-        .iter()
-        .find(on_loop)
-        .map(|c| c.span.clone())
-        .unwrap_or(0..0)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -244,7 +326,7 @@ mod tests {
     fn feedthrough_output_comes_after_the_input_it_depends_on() {
         // Listed "wrong way round": controller → plant first.
         let conns = [(v(1, 10), v(0, 1)), (v(0, 2), v(1, 11))];
-        let order = order(&conns, &plant_and_controller).unwrap();
+        let order = order(&conns, &vec![false; conns.len()], &plant_and_controller).unwrap();
         let pos = |n: Node| order.iter().position(|&m| m == n).unwrap();
         assert_eq!(order.len(), 4);
         assert!(pos(Node::Out(v(0, 2))) < pos(Node::In(v(1, 11))));
@@ -255,7 +337,7 @@ mod tests {
     #[test]
     fn without_dependencies_the_connections_order_is_kept() {
         let conns = [(v(0, 1), v(1, 1)), (v(1, 2), v(0, 2))];
-        let order = order(&conns, &|_, _| false).unwrap();
+        let order = order(&conns, &vec![false; conns.len()], &|_, _| false).unwrap();
         assert_eq!(
             order,
             [
@@ -277,7 +359,7 @@ mod tests {
             (v(0, 20), v(1, 0)),
             (v(0, 21), v(1, 1)),
         ];
-        let order = order(&conns, &|_, _| false).unwrap();
+        let order = order(&conns, &vec![false; conns.len()], &|_, _| false).unwrap();
         assert_eq!(
             order,
             [
@@ -294,7 +376,7 @@ mod tests {
         // With feedthrough the grouping gives way: the controller's output 10 depends on its
         // input 0, so it is read only after that input is written.
         let feeds = |o: VarId, i: VarId| o == v(1, 10) && i == v(1, 0);
-        let order = super::order(&conns, &feeds).unwrap();
+        let order = super::order(&conns, &vec![false; conns.len()], &feeds).unwrap();
         let pos = |n: Node| order.iter().position(|&m| m == n).unwrap();
         assert!(pos(Node::Out(v(0, 20))) < pos(Node::In(v(1, 0))));
         assert!(pos(Node::In(v(1, 0))) < pos(Node::Out(v(1, 10))));
@@ -304,7 +386,7 @@ mod tests {
     #[test]
     fn two_feedthrough_blocks_in_a_ring_are_a_loop_with_every_node() {
         let conns = [(v(0, 1), v(1, 0)), (v(1, 1), v(0, 0))];
-        let l = order(&conns, &|o, i| o.variable == 1 && i.variable == 0).unwrap_err();
+        let l = order(&conns, &vec![false; conns.len()], &|o, i| o.variable == 1 && i.variable == 0).unwrap_err();
         assert_eq!(l.0.len(), 4, "{l:?}");
         for n in [
             Node::Out(v(0, 1)),
@@ -331,8 +413,82 @@ mod tests {
         // 2.y -> 0.u starts a chain into the 0 <-> 1 ring; 2 is not on the loop.
         let conns = [(v(2, 1), v(0, 5)), (v(0, 1), v(1, 0)), (v(1, 1), v(0, 0))];
         let feeds = |o: VarId, i: VarId| o.variable == 1 && (i.variable == 0 || i.variable == 5);
-        let l = order(&conns, &feeds).unwrap_err();
+        let l = order(&conns, &vec![false; conns.len()], &feeds).unwrap_err();
         assert!(l.0.iter().all(|n| n.var().instance != 2), "{l:?}");
         assert_eq!(l.0.len(), 4, "{l:?}");
+    }
+
+    /// Output 1 of every instance feeds through from its inputs 0 and 5.
+    fn feeds_from_0_and_5(o: VarId, i: VarId) -> bool {
+        o.variable == 1 && (i.variable == 0 || i.variable == 5)
+    }
+
+    #[test]
+    fn gauss_seidel_cuts_a_ring_into_the_first_instance() {
+        // Listed so that the connection into instance 0 comes second.
+        let conns = [(v(0, 1), v(1, 0)), (v(1, 1), v(0, 0))];
+        let (order, delayed) = gauss_seidel(&conns, &feeds_from_0_and_5);
+        assert_eq!(delayed, [1], "the connection into instance 0 is cut");
+        assert_eq!(
+            order,
+            [
+                Node::In(v(0, 0)),
+                Node::Out(v(0, 1)),
+                Node::In(v(1, 0)),
+                Node::Out(v(1, 1)),
+            ],
+            "instance 0 steps on 1's previous output, 1 on 0's output of this point"
+        );
+    }
+
+    #[test]
+    fn gauss_seidel_cuts_every_loop_once_and_leaves_the_rest_in_dependency_order() {
+        // Two rings that share instance 0 (0 <-> 1 and 0 <-> 2) and a chain 3 -> 0 into them.
+        let conns = [
+            (v(0, 1), v(1, 0)),
+            (v(1, 1), v(0, 0)),
+            (v(0, 1), v(2, 0)),
+            (v(2, 1), v(0, 5)),
+            (v(3, 1), v(0, 0)),
+        ];
+        // 3 -> 0.u and 1 -> 0.u drive the same input here only to give the chain a place;
+        // the plan refuses that, the ordering does not care.
+        let (order, delayed) = gauss_seidel(&conns, &feeds_from_0_and_5);
+        assert_eq!(delayed, [1, 3], "both connections into instance 0");
+        let at = |n: Node| order.iter().position(|&m| m == n).unwrap();
+        for (c, &(from, to)) in conns.iter().enumerate() {
+            let delayed_here = at(Node::In(to)) < at(Node::Out(from));
+            assert_eq!(delayed_here, delayed.contains(&c), "connection {c}");
+        }
+        assert!(at(Node::Out(v(3, 1))) < at(Node::In(v(0, 0))));
+    }
+
+    #[test]
+    fn gauss_seidel_without_a_loop_is_the_dependency_order() {
+        let conns = [(v(1, 1), v(0, 1)), (v(0, 2), v(1, 0))];
+        let feeds = |o: VarId, i: VarId| o == v(1, 1) && i == v(1, 0);
+        let (ordered, delayed) = gauss_seidel(&conns, &feeds);
+        assert!(delayed.is_empty());
+        assert_eq!(ordered, order(&conns, &[false, false], &feeds).unwrap());
+    }
+
+    #[test]
+    fn jacobi_reads_every_output_before_it_writes_any_input() {
+        let conns = [
+            (v(1, 1), v(0, 0)),
+            (v(0, 1), v(1, 0)),
+            (v(1, 2), v(0, 5)),
+        ];
+        assert_eq!(
+            jacobi(&conns),
+            [
+                Node::Out(v(0, 1)),
+                Node::Out(v(1, 1)),
+                Node::Out(v(1, 2)),
+                Node::In(v(0, 0)),
+                Node::In(v(0, 5)),
+                Node::In(v(1, 0)),
+            ]
+        );
     }
 }

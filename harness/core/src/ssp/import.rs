@@ -22,7 +22,7 @@ use super::{
 };
 use crate::plots::PlotSpec;
 use crate::scenario::{
-    ConnectionSpec, InstanceSpec, MetricSpec, RawEvent, RawProbe, Scenario, ScenarioError, Value,
+    Algorithm, ConnectionSpec, InstanceSpec, MetricSpec, RawEvent, RawProbe, Scenario, ScenarioError, Value,
     VarRef,
 };
 use anyhow::{Context, Result};
@@ -564,6 +564,10 @@ impl Reader<'_> {
                 self.sc.output_interval = self
                     .double(s, "outputInterval")?
                     .map(|t| Spanned::new(s.span.clone(), t));
+                self.sc.algorithm = match s.attr("algorithm") {
+                    Some(a) => Algorithm::parse(a).map_err(|m| self.err(s, m))?,
+                    None => Algorithm::default(),
+                };
                 for e in &s.children {
                     let sp = || e.span.clone();
                     match e.name.as_str() {
@@ -627,6 +631,9 @@ fn empty(file: &Path, text: String) -> Scenario {
         step: 0.0,
         tolerance: None,
         output_interval: None,
+        // What libcosim, the master SSP files with a base step are written for, runs; our
+        // own annotation names the scenario's algorithm.
+        algorithm: Algorithm::Jacobi,
         start_span: 0..0,
         stop_span: 0..0,
         step_span: 0..0,

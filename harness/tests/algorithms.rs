@@ -1,0 +1,151 @@
+//! The master's two algorithms on a real algebraic loop: the gain fixture (`ctrl`, y = k·u)
+//! and the feedlag fixture (`plant`, y = x + d·u, τ·x' = u + b − x) coupled both ways, each
+//! output depending directly on the input the other drives. The CSV is compared with the
+//! recursions each algorithm means, written out here.
+
+mod common;
+use common::*;
+use std::process::Command;
+
+const K: f64 = 0.5;
+const D: f64 = 0.4;
+const B: f64 = 1.0;
+const TAU: f64 = 0.3;
+const H: f64 = 0.1;
+const STEPS: usize = 20;
+
+fn ring(algorithm: Option<&str>) -> String {
+    let algorithm = algorithm
+        .map(|a| format!("algorithm = \"{a}\"\n"))
+        .unwrap_or_default();
+    format!(
+        r#"stop_time = 2.0
+step = 0.1
+{algorithm}connections = ["plant.y -> ctrl.u", "ctrl.y -> plant.u"]
+[instances.ctrl]
+fmu = "{{gain}}"
+record = ["@outputs", "@inputs"]
+[instances.ctrl.parameters]
+k = {K:?}
+[instances.plant]
+fmu = "{{feedlag}}"
+record = ["@outputs", "@inputs", "x"]
+[instances.plant.parameters]
+d = {D:?}
+b = {B:?}
+tau = {TAU:?}
+"#
+    )
+}
+
+/// One step of the lag from `x` with input `u`, as the fixture computes it.
+fn lag(x: f64, u: f64) -> f64 {
+    let target = u + B;
+    target + (x - target) * (-H / TAU).exp()
+}
+
+/// The columns `ctrl.u ctrl.y plant.u plant.y plant.x` of every row, as the master wrote them.
+fn run(name: &str, algorithm: Option<&str>) -> Vec<[f64; 5]> {
+    let (h, rows) = run_csv_of(name, &ring(algorithm));
+    let cols = ["ctrl.u", "ctrl.y", "plant.u", "plant.y", "plant.x"].map(|c| column(&h, &rows, c));
+    (0..rows.len())
+        .map(|n| [0, 1, 2, 3, 4].map(|c| cols[c][n]))
+        .collect()
+}
+
+fn run_csv_of(name: &str, text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let p = scenario_file(&format!("{name}.toml"), text);
+    let sc = auv_harness::scenario::Scenario::load(&p).unwrap_or_else(|e| panic!("{e:#}"));
+    run_to_csv(&sc, &|id| anyhow::bail!("no project FMU {id}"), name)
+}
+
+fn assert_rows(got: &[[f64; 5]], want: &[[f64; 5]]) {
+    assert_eq!(got.len(), want.len());
+    for (n, (g, w)) in got.iter().zip(want).enumerate() {
+        for c in 0..5 {
+            assert!(
+                (g[c] - w[c]).abs() <= 1e-15 * w[c].abs().max(1.0),
+                "row {n} column {c}: {g:?} != {w:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn gauss_seidel_cuts_the_loop_at_the_input_of_the_first_instance() {
+    // The cut is plant.y -> ctrl.u (ctrl comes first): at each point ctrl takes the plant's
+    // output of the previous point, the plant takes ctrl's output of this point.
+    let mut want = Vec::new();
+    let (mut x, mut plant_y) = (0.0, 0.0); // initialization settles at zero
+    for _ in 0..=STEPS {
+        let ctrl_u = plant_y;
+        let ctrl_y = K * ctrl_u;
+        let plant_u = ctrl_y;
+        plant_y = x + D * plant_u;
+        want.push([ctrl_u, ctrl_y, plant_u, plant_y, x]);
+        x = lag(x, plant_u);
+    }
+    assert!(want[STEPS][3] > 0.5, "the bias drives the loop: {:?}", want[STEPS]);
+    assert_rows(&run("ring_gs", None), &want);
+    assert_rows(&run("ring_gs_named", Some("gauss-seidel")), &want);
+}
+
+#[test]
+fn jacobi_steps_every_instance_on_the_previous_points_values() {
+    // Outputs are read before any input is written, and so is the row: an input column shows
+    // the value the instance stepped on to get here, as libcosim's observers show it.
+    let mut want = Vec::new();
+    let (mut x, mut ctrl_u, mut plant_u) = (0.0, 0.0, 0.0);
+    for _ in 0..=STEPS {
+        let ctrl_y = K * ctrl_u;
+        let plant_y = x + D * plant_u;
+        want.push([ctrl_u, ctrl_y, plant_u, plant_y, x]);
+        (ctrl_u, plant_u) = (plant_y, ctrl_y);
+        x = lag(x, plant_u);
+    }
+    let got = run("ring_jacobi", Some("jacobi"));
+    assert_rows(&got, &want);
+    let gs = run("ring_gs_vs_jacobi", None);
+    assert!(
+        (got[STEPS][3] - gs[STEPS][3]).abs() > 1e-3,
+        "the two algorithms differ on a loop"
+    );
+}
+
+#[test]
+fn the_summary_names_the_connections_gauss_seidel_delays() {
+    let p = scenario_file("ring_summary.toml", &ring(None));
+    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .args(["run", p.to_str().unwrap(), "--no-rrd"])
+        .current_dir(scratch())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.contains("algebraic loops cut by a one-step delay on plant.y -> ctrl.u"),
+        "{err}"
+    );
+    let p = scenario_file("ring_summary_jacobi.toml", &ring(Some("jacobi")));
+    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .args(["run", p.to_str().unwrap(), "--no-rrd"])
+        .current_dir(scratch())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(!err.contains("one-step delay"), "{err}");
+}
+
+#[test]
+fn an_algorithm_the_master_does_not_run_is_an_error_naming_the_ones_it_does() {
+    let text = ring(Some("ecco"));
+    let p = scenario_file("ring_ecco.toml", &text);
+    let e = auv_harness::scenario::Scenario::load(&p).unwrap_err();
+    assert_scenario_error(
+        &format!("{e:#}"),
+        "ring_ecco.toml",
+        3,
+        &["algorithm 'ecco'", "\"gauss-seidel\" and \"jacobi\""],
+    );
+}

@@ -1,5 +1,7 @@
 """SSP and OSP-IS interop: our exports validate against the SSP 1.0 schemas and run in libcosim
-(libcosimpy) and in fmpy's SSP master, ending where our own master ends.
+(libcosimpy), in Ecos (ecospy, FMI 2.0 and 3.0 builds, one named parameter set) and in fmpy's
+SSP master, ending where our own master ends; a loop of two feed-through fixtures runs in
+libcosim as in our Jacobi algorithm.
 
 libcosim: dive_pid (plant + PidAutopilot at decimation 5, two events) exported both ways; the
 events come from the exported libcosim scenario file (scenario manager). fmpy: its SSP master
@@ -18,18 +20,27 @@ import pytest
 
 from conftest import ROOT, cargo_run, fmu
 
-fmpy_ssd = pytest.importorskip("fmpy.ssp.ssd")
+import fmpy.ssp.ssd as fmpy_ssd
 
 
 def libcosim():
-    """libcosimpy's execution module; missing is a failure in CI (requirements.txt has it)."""
+    """libcosimpy's execution module; missing is a failure (requirements.txt has it)."""
     try:
         import libcosimpy.CosimExecution as cosim
     except ImportError as e:
-        if os.environ.get("CI"):
-            pytest.fail(f"libcosimpy is not installed: {e}")
-        pytest.skip(f"libcosimpy is not installed: {e}")
+        pytest.fail(f"libcosimpy is not installed (pip install -r tests/python/requirements.txt): {e}")
     return cosim
+
+
+def ecos():
+    """ecospy's simulation class; missing is a failure in CI (requirements.txt has it)."""
+    try:
+        from ecospy import EcosSimulation
+    except ImportError as e:
+        if os.environ.get("CI"):
+            pytest.fail(f"ecospy is not installed: {e}")
+        pytest.skip(f"ecospy is not installed: {e}")
+    return EcosSimulation
 
 
 def export(tmp: pathlib.Path, name: str) -> tuple[pathlib.Path, pathlib.Path]:
@@ -136,12 +147,64 @@ def test_libcosim_runs_the_export_to_our_end_state(dive_pid, form, capfd):
     # The depth and heading steps happened (the events reached the autopilot) ...
     assert abs(z - 20.0) < 0.05 and abs(psi - 0.5235987755982988) < 0.01, (z, psi)
     # ... and the run is ours to rounding: both masters exchange connected values in
-    # Initialization Mode (#11), so the PID starts from the measured 10 m in both. Measured:
+    # Initialization Mode, so the PID starts from the measured 10 m in both. Measured:
     # 4.6e-14 m in depth, 1.2e-15 rad in heading on the way, 7.1e-16 and 8.5e-16 relative at
     # 200 s; the bounds are those with a margin of 10.
     assert z == pytest.approx(ours["plant.z"][-1], rel=1e-14, abs=0)
     assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-14, abs=0)
     assert np.max(np.abs(dz)) < 5e-13 and np.max(np.abs(dpsi)) < 1.3e-14
+
+
+def fmi3_variant(tmp: pathlib.Path, name: str) -> pathlib.Path:
+    """A copy of scenario `name` with every instance on its FMI 3.0 build (`fmi = 3`)."""
+    lines = []
+    for line in (ROOT / "scenarios" / f"{name}.toml").read_text().splitlines():
+        lines.append(line)
+        if line.strip().startswith("fmu = "):
+            lines.append("fmi = 3")
+    out = tmp / f"{name}_fmi3.toml"
+    out.write_text("\n".join(lines) + "\n")
+    return out
+
+
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_ecos_runs_the_export_to_our_end_state(dive_pid, tmp_path, fmi):
+    """Ecos applies one named parameter set per run: the export names every component's set
+    after the scenario, so `init(parameter_set="dive_pid")` configures the whole system."""
+    import tomllib
+    import xml.etree.ElementTree as ET
+
+    EcosSimulation = ecos()
+    _, _, ours = dive_pid
+    scenario = ROOT / "scenarios" / "dive_pid.toml" if fmi == 2 else fmi3_variant(tmp_path, "dive_pid")
+    ssp = tmp_path / f"dive_pid_fmi{fmi}.ssp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export", str(scenario), "--ssp", str(ssp))
+    with zipfile.ZipFile(ssp) as z:
+        ssd = ET.fromstring(z.read("SystemStructure.ssd"))
+        for c in ssd.iter(f"{SSD}Component"):
+            with z.open(c.get("source")) as fmu, zipfile.ZipFile(fmu) as f:
+                assert f'fmiVersion="{fmi}.0"'.encode() in f.read("modelDescription.xml"), c.get("name")
+    sets = {s.get("name") for s in ssd.iter(f"{SSV}ParameterSet")}
+    assert sets == {"dive_pid"}, sets
+    sim = EcosSimulation(step_size=0.01, ssp_path=str(ssp))
+    sim.init(0.0, parameter_set="dive_pid")
+    # Our events are not SSP: at each event time the test sets what the scenario sets.
+    scenario = tomllib.loads((ROOT / "scenarios" / "dive_pid.toml").read_text())
+    for e in sorted(scenario["events"], key=lambda e: e["time"]):
+        sim.step_until(e["time"])
+        instance, variable = e["set"].split(".")
+        sim.set_real(f"{instance}::{variable}", float(e["value"]))
+    sim.step_until(200.0)
+    z, psi = sim.get_real("plant::z"), sim.get_real("plant::psi")
+    sim.terminate()
+    print(f"Ecos (FMI {fmi}.0) - ours at 200 s: z {z / ours['plant.z'][-1] - 1:.2e}, "
+          f"psi {psi / ours['plant.psi'][-1] - 1:.2e} relative")
+    assert z == pytest.approx(ours["plant.z"][-1], rel=1e-6, abs=0)
+    assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-6, abs=0)
 
 
 EVENT_INPUT = """<ssd:Connectors><ssd:Connector name="{var}" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>
@@ -199,3 +262,50 @@ def test_fmpy_runs_the_open_loop_plant_scenarios(tmp_path, name, var, value):
         np.testing.assert_array_equal(res[f"plant.{col}"][:n], ours[f"plant.{col}"][1:n + 1],
                                       err_msg=col)
     assert abs(ours["plant.z"][-1] - ours["plant.z"][0]) > 0.1 or abs(ours["plant.psi"][-1]) > 0.1
+
+
+RING = """stop_time = 2.0
+step = 0.1
+algorithm = "jacobi"
+connections = ["plant.y -> ctrl.u", "ctrl.y -> plant.u"]
+[instances.ctrl]
+fmu = "{gain}"
+[instances.ctrl.parameters]
+k = 0.5
+[instances.plant]
+fmu = "{feedlag}"
+record = ["@outputs", "x"]
+[instances.plant.parameters]
+d = 0.4
+b = 1.0
+tau = 0.3
+"""
+
+
+def test_libcosim_runs_a_loop_of_two_feedthrough_fixtures_as_our_jacobi_does(tmp_path, fixture_fmu):
+    """The gain and feedlag fixtures coupled both ways, each output depending directly on the
+    input the other drives: a real algebraic loop, which both masters step by Jacobi."""
+    cosim = libcosim()
+    from libcosimpy.CosimObserver import CosimObserver
+
+    scenario = tmp_path / "ring.toml"
+    scenario.write_text(RING.format(gain=fixture_fmu("gain"), feedlag=fixture_fmu("feedlag")))
+    ours = our_run(tmp_path, scenario)
+    ssp = tmp_path / "ring.ssp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export", str(scenario), "--ssp", str(ssp))
+    ex = cosim.CosimExecution.from_ssp_file(str(ssp))
+    observer = CosimObserver.create_last_value()
+    assert ex.add_observer(observer)
+    index = {name: ex.slave_index_from_instance_name(name) for name in ["ctrl", "plant"]}
+    refs = {name: {v.name.decode(): v.reference for v in ex.slave_variables(i)}
+            for name, i in index.items()}
+    columns = [("ctrl", "y"), ("plant", "y"), ("plant", "x")]
+    traj = []
+    for _ in range(20):
+        assert ex.step(1)
+        traj.append([observer.last_real_values(index[i], [refs[i][v]])[0] for i, v in columns])
+    traj = np.array(traj)
+    want = np.array([ours[f"{i}.{v}"][1:] for i, v in columns]).T
+    print(f"libcosim - ours on the loop: max |d| {np.max(np.abs(traj - want)):.3e}")
+    assert abs(want[-1, 1]) > 0.5, "the bias drives the loop away from zero"
+    np.testing.assert_allclose(traj, want, rtol=0, atol=1e-12)

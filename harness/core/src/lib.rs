@@ -34,3 +34,14 @@ pub mod scenario;
 pub mod ssp;
 pub mod sweep;
 pub mod timefmt;
+
+/// Library crates without a test binary of their own run their tests (kept in their own
+/// `tests/it`) in this crate's unit-test build, which keeps the workspace's test executables
+/// few: the design library with `npsauv`'s plant equations, and the FMI 3.0 layer with its
+/// vocabulary.
+#[cfg(test)]
+#[path = "../../../fmu/design/tests/it/main.rs"]
+mod design_tests;
+#[cfg(test)]
+#[path = "../../../fmu/fmi3/tests/it/main.rs"]
+mod fmi3_tests;

@@ -386,7 +386,10 @@ mod tests {
     #[test]
     fn two_feedthrough_blocks_in_a_ring_are_a_loop_with_every_node() {
         let conns = [(v(0, 1), v(1, 0)), (v(1, 1), v(0, 0))];
-        let l = order(&conns, &vec![false; conns.len()], &|o, i| o.variable == 1 && i.variable == 0).unwrap_err();
+        let l = order(&conns, &vec![false; conns.len()], &|o, i| {
+            o.variable == 1 && i.variable == 0
+        })
+        .unwrap_err();
         assert_eq!(l.0.len(), 4, "{l:?}");
         for n in [
             Node::Out(v(0, 1)),
@@ -474,11 +477,7 @@ mod tests {
 
     #[test]
     fn jacobi_reads_every_output_before_it_writes_any_input() {
-        let conns = [
-            (v(1, 1), v(0, 0)),
-            (v(0, 1), v(1, 0)),
-            (v(1, 2), v(0, 5)),
-        ];
+        let conns = [(v(1, 1), v(0, 0)), (v(0, 1), v(1, 0)), (v(1, 2), v(0, 5))];
         assert_eq!(
             jacobi(&conns),
             [

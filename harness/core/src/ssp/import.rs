@@ -22,8 +22,8 @@ use super::{
 };
 use crate::plots::PlotSpec;
 use crate::scenario::{
-    Algorithm, ConnectionSpec, InstanceSpec, MetricSpec, RawEvent, RawProbe, Scenario, ScenarioError, Value,
-    VarRef,
+    Algorithm, ConnectionSpec, InstanceSpec, MetricSpec, RawEvent, RawProbe, Scenario,
+    ScenarioError, Value, VarRef,
 };
 use anyhow::{Context, Result};
 use serde_spanned::Spanned;
@@ -291,6 +291,8 @@ impl Reader<'_> {
             parameters: BTreeMap::new(),
             record: None,
             debug_logging: false,
+            // The archive in the .ssp runs in the FMI version it declares.
+            fmi: Spanned::new(0..0, 2),
         };
         let mut connectors = Connectors::new();
         for c in &el.children {
@@ -564,10 +566,9 @@ impl Reader<'_> {
                 self.sc.output_interval = self
                     .double(s, "outputInterval")?
                     .map(|t| Spanned::new(s.span.clone(), t));
-                self.sc.algorithm = match s.attr("algorithm") {
-                    Some(a) => Algorithm::parse(a).map_err(|m| self.err(s, m))?,
-                    None => Algorithm::default(),
-                };
+                if let Some(a) = s.attr("algorithm") {
+                    self.sc.algorithm = Algorithm::parse(a).map_err(|m| self.err(s, m))?;
+                }
                 for e in &s.children {
                     let sp = || e.span.clone();
                     match e.name.as_str() {

@@ -1,6 +1,7 @@
 """SSP and OSP-IS interop: our exports validate against the SSP 1.0 schemas and run in libcosim
-(libcosimpy), in Ecos (ecospy, with the FMUs' FMI 3.0 builds) and in fmpy's SSP master, ending
-where our own master ends.
+(libcosimpy), in Ecos (ecospy, FMI 2.0 and 3.0 builds, one named parameter set) and in fmpy's
+SSP master, ending where our own master ends; a loop of two feed-through fixtures runs in
+libcosim as in our Jacobi algorithm.
 
 libcosim: dive_pid (plant + PidAutopilot at decimation 5, two events) exported both ways; the
 events come from the exported libcosim scenario file (scenario manager). fmpy: its SSP master
@@ -9,6 +10,7 @@ scenarios only; their event becomes a system input connector, the one time-varyi
 `simulate_ssp` takes (the test adds it to a copy of the exported SSD).
 """
 import csv
+import os
 import pathlib
 import shutil
 import zipfile
@@ -169,31 +171,27 @@ SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 
 
-def test_ecos_runs_the_fmi3_export_to_our_end_state(dive_pid, tmp_path):
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_ecos_runs_the_export_to_our_end_state(dive_pid, tmp_path, fmi):
+    """Ecos applies one named parameter set per run: the export names every component's set
+    after the scenario, so `init(parameter_set="dive_pid")` configures the whole system."""
     import tomllib
     import xml.etree.ElementTree as ET
 
     EcosSimulation = ecos()
     _, _, ours = dive_pid
-    ssp = tmp_path / "dive_pid_fmi3.ssp"
-    cargo_run("run", "-q", "-p", "auv-harness", "--", "export",
-              str(fmi3_variant(tmp_path, "dive_pid")), "--ssp", str(ssp))
+    scenario = ROOT / "scenarios" / "dive_pid.toml" if fmi == 2 else fmi3_variant(tmp_path, "dive_pid")
+    ssp = tmp_path / f"dive_pid_fmi{fmi}.ssp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export", str(scenario), "--ssp", str(ssp))
     with zipfile.ZipFile(ssp) as z:
         ssd = ET.fromstring(z.read("SystemStructure.ssd"))
         for c in ssd.iter(f"{SSD}Component"):
             with z.open(c.get("source")) as fmu, zipfile.ZipFile(fmu) as f:
-                assert b'fmiVersion="3.0"' in f.read("modelDescription.xml"), c.get("name")
+                assert f'fmiVersion="{fmi}.0"'.encode() in f.read("modelDescription.xml"), c.get("name")
+    sets = {s.get("name") for s in ssd.iter(f"{SSV}ParameterSet")}
+    assert sets == {"dive_pid"}, sets
     sim = EcosSimulation(step_size=0.01, ssp_path=str(ssp))
-    # Ecos applies one parameter set by name at init, and our SSD names each component's set
-    # after its instance: the parameters are set from the SSD before init instead.
-    setters = {"Real": (sim.set_real, float), "Integer": (sim.set_integer, int),
-               "Boolean": (sim.set_bool, lambda v: v == "true")}
-    for c in ssd.iter(f"{SSD}Component"):
-        for p in c.iter(f"{SSV}Parameter"):
-            (kind,) = list(p)
-            setter, convert = setters[kind.tag.removeprefix(SSV)]
-            setter(f"{c.get('name')}::{p.get('name')}", convert(kind.get("value")))
-    sim.init(0.0)
+    sim.init(0.0, parameter_set="dive_pid")
     # Our events are not SSP: at each event time the test sets what the scenario sets.
     scenario = tomllib.loads((ROOT / "scenarios" / "dive_pid.toml").read_text())
     for e in sorted(scenario["events"], key=lambda e: e["time"]):
@@ -203,7 +201,7 @@ def test_ecos_runs_the_fmi3_export_to_our_end_state(dive_pid, tmp_path):
     sim.step_until(200.0)
     z, psi = sim.get_real("plant::z"), sim.get_real("plant::psi")
     sim.terminate()
-    print(f"Ecos (FMI 3.0) - ours at 200 s: z {z / ours['plant.z'][-1] - 1:.2e}, "
+    print(f"Ecos (FMI {fmi}.0) - ours at 200 s: z {z / ours['plant.z'][-1] - 1:.2e}, "
           f"psi {psi / ours['plant.psi'][-1] - 1:.2e} relative")
     assert z == pytest.approx(ours["plant.z"][-1], rel=1e-6, abs=0)
     assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-6, abs=0)
@@ -264,3 +262,50 @@ def test_fmpy_runs_the_open_loop_plant_scenarios(tmp_path, name, var, value):
         np.testing.assert_array_equal(res[f"plant.{col}"][:n], ours[f"plant.{col}"][1:n + 1],
                                       err_msg=col)
     assert abs(ours["plant.z"][-1] - ours["plant.z"][0]) > 0.1 or abs(ours["plant.psi"][-1]) > 0.1
+
+
+RING = """stop_time = 2.0
+step = 0.1
+algorithm = "jacobi"
+connections = ["plant.y -> ctrl.u", "ctrl.y -> plant.u"]
+[instances.ctrl]
+fmu = "{gain}"
+[instances.ctrl.parameters]
+k = 0.5
+[instances.plant]
+fmu = "{feedlag}"
+record = ["@outputs", "x"]
+[instances.plant.parameters]
+d = 0.4
+b = 1.0
+tau = 0.3
+"""
+
+
+def test_libcosim_runs_a_loop_of_two_feedthrough_fixtures_as_our_jacobi_does(tmp_path, fixture_fmu):
+    """The gain and feedlag fixtures coupled both ways, each output depending directly on the
+    input the other drives: a real algebraic loop, which both masters step by Jacobi."""
+    cosim = libcosim()
+    from libcosimpy.CosimObserver import CosimObserver
+
+    scenario = tmp_path / "ring.toml"
+    scenario.write_text(RING.format(gain=fixture_fmu("gain"), feedlag=fixture_fmu("feedlag")))
+    ours = our_run(tmp_path, scenario)
+    ssp = tmp_path / "ring.ssp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export", str(scenario), "--ssp", str(ssp))
+    ex = cosim.CosimExecution.from_ssp_file(str(ssp))
+    observer = CosimObserver.create_last_value()
+    assert ex.add_observer(observer)
+    index = {name: ex.slave_index_from_instance_name(name) for name in ["ctrl", "plant"]}
+    refs = {name: {v.name.decode(): v.reference for v in ex.slave_variables(i)}
+            for name, i in index.items()}
+    columns = [("ctrl", "y"), ("plant", "y"), ("plant", "x")]
+    traj = []
+    for _ in range(20):
+        assert ex.step(1)
+        traj.append([observer.last_real_values(index[i], [refs[i][v]])[0] for i, v in columns])
+    traj = np.array(traj)
+    want = np.array([ours[f"{i}.{v}"][1:] for i, v in columns]).T
+    print(f"libcosim - ours on the loop: max |d| {np.max(np.abs(traj - want)):.3e}")
+    assert abs(want[-1, 1]) > 0.5, "the bias drives the loop away from zero"
+    np.testing.assert_allclose(traj, want, rtol=0, atol=1e-12)

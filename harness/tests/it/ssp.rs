@@ -77,6 +77,7 @@ fn round_trip_every_shipped_scenario_gives_the_same_csv() {
         let (back, _guard) = ssp::load_scenario(&out).unwrap();
         assert_eq!(back.name, sc.name);
         assert_eq!(back.tolerance, sc.tolerance, "{}", sc.name);
+        assert_eq!(back.algorithm, sc.algorithm, "{}", sc.name);
         assert_eq!(back.instances.len(), sc.instances.len());
         assert!(!sc.plots.is_empty(), "{}", sc.name);
         assert_eq!(annotated(&back), annotated(&sc), "{}", sc.name);
@@ -113,6 +114,8 @@ fn hand_written_ssp(file: &str, edit: impl Fn(String) -> String) -> PathBuf {
 fn a_hand_written_ssp_runs_like_the_same_scenario_in_toml() {
     let (sc, _guard) = ssp::load_scenario(&hand_written_ssp("depth_hold.ssp", |s| s)).unwrap();
     assert_eq!(sc.name, "depth_hold");
+    // Without our annotation: run as libcosim, the master its annotations are for, runs it.
+    assert_eq!(sc.algorithm, auv_harness::scenario::Algorithm::Jacobi);
     assert_eq!(sc.step, 0.01);
     assert_eq!(sc.instances[0].0.get_ref(), "autopilot");
     assert_eq!(*sc.instances[0].1.decimation.get_ref(), 5);

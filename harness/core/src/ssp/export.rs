@@ -2,8 +2,9 @@
 //!
 //! One `ssd:Component` per instance (source `resources/<file>.fmu`), with typed `ssd:Connector`s
 //! for every output and for every connected input, one inline parameter binding with the
-//! scenario's parameters and start values, the connections, and the default experiment's start
-//! and stop. Unconnected inputs get no connector on purpose: fmpy's SSP master writes every
+//! scenario's parameters and start values (every component's set named after the scenario, so
+//! that a master that applies one named set per run, as Ecos does, configures them all), the
+//! connections, and the default experiment's start and stop. Unconnected inputs get no connector on purpose: fmpy's SSP master writes every
 //! input connector at every step (0 unless connected), which would overwrite their start values;
 //! the SSP standard lets parameter bindings set any variable's start value without a connector.
 
@@ -233,7 +234,9 @@ fn component(w: &mut Writer, sys: &System, i: &Instance) -> Result<()> {
             w.element("ssd:ParameterBindings", &[], |w| {
                 w.element("ssd:ParameterBinding", &[], |w| {
                     w.element("ssd:ParameterValues", &[], |w| {
-                        let set = [("version", "1.0"), ("name", i.name.as_str())];
+                        // One set name for the whole system: a master that applies one named
+                        // set per run (Ecos) then configures every component with it.
+                        let set = [("version", "1.0"), ("name", sys.sc.name.as_str())];
                         w.element("ssv:ParameterSet", &set, |w| {
                             w.list("ssv:Parameters", &i.parameters, |w, (name, t, v)| {
                                 w.element("ssv:Parameter", &[("name", name)], |w| {
@@ -262,24 +265,14 @@ fn component(w: &mut Writer, sys: &System, i: &Instance) -> Result<()> {
     })
 }
 
-/// The tolerance, output interval, events, probes, metrics and plots (no SSP 1.0 equivalent)
-/// in our annotation on the system.
+/// The algorithm, tolerance, output interval, events, probes, metrics and plots (no SSP 1.0
+/// equivalent) in our annotation on the system. It is always written, if only for the
+/// algorithm: an SSP without it is read as another tool's, which runs Jacobi.
 fn scenario_annotation(w: &mut Writer, sc: &Scenario) -> Result<()> {
-    if sc.events.is_empty()
-        && sc.probes.is_empty()
-        && sc.metrics.is_empty()
-        && sc.plots.is_empty()
-        && sc.tolerance.is_none()
-        && sc.output_interval.is_none()
-    {
-        return Ok(());
-    }
     let tolerance = sc.tolerance.map(xs_double);
     let interval = sc.output_interval.as_ref().map(|t| xs_double(*t.get_ref()));
-    let mut attrs: Vec<(&str, &str)> = tolerance
-        .iter()
-        .map(|t| ("tolerance", t.as_str()))
-        .collect();
+    let mut attrs: Vec<(&str, &str)> = vec![("algorithm", sc.algorithm.as_str())];
+    attrs.extend(tolerance.iter().map(|t| ("tolerance", t.as_str())));
     attrs.extend(interval.iter().map(|t| ("outputInterval", t.as_str())));
     annotation(w, AUV_ANNOTATION, |w| {
         w.element("auv:Scenario", &attrs, |w| {

@@ -5,6 +5,7 @@
 import os
 import pathlib
 import subprocess
+import zipfile
 
 import pytest
 
@@ -37,3 +38,30 @@ def cargo_run(*args: str) -> str:
     if out.returncode != 0:
         pytest.fail(f"cargo {' '.join(args)} failed:\n{out.stderr[-4000:]}")
     return out.stdout
+
+
+
+@pytest.fixture(scope="session")
+def fixture_fmu(tmp_path_factory):
+    """`fixture_fmu(name)`: `tests/fixtures/<name>/<name>.c` compiled with `cc` and zipped with
+    its modelDescription.xml into `<name>.fmu` (once per test session), as the Rust tests build
+    them; returns the archive's path."""
+    built = {}
+
+    def build(name: str) -> str:
+        if name not in built:
+            src = ROOT / "tests" / "fixtures" / name
+            out = tmp_path_factory.mktemp(f"fixture-{name}")
+            so = out / f"{name}.so"
+            cc = subprocess.run(["cc", "-shared", "-fPIC", "-O1", "-Wall", "-fvisibility=hidden", "-o",
+                                 str(so), str(src / f"{name}.c"), "-lm"], capture_output=True, text=True)
+            if cc.returncode != 0:
+                pytest.fail(f"cc failed for fixture {name}:\n{cc.stderr}")
+            fmu = out / f"{name}.fmu"
+            with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
+                z.write(src / "modelDescription.xml", "modelDescription.xml")
+                z.write(so, f"binaries/linux64/{name}.so")
+            built[name] = str(fmu)
+        return built[name]
+
+    return build

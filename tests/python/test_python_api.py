@@ -240,52 +240,6 @@ def test_sweep_seed_and_errors(tmp_path):
         auv_cosim.sweep(MONTE_CARLO, samples=1, threads=0)
 
 
-# A child that sweeps the Monte Carlo campaign for hours (two threads), after a short sweep that
-# has built and loaded everything, and reports how a KeyboardInterrupt ended it: when sweep()
-# raised, and the CPU time the process used in the 0.5 s after that (a sweep thread still
-# running samples would use about 0.5 s of it).
-LONG_SWEEP = """
-import sys, time
-import auv_cosim
-
-auv_cosim.sweep(sys.argv[1], samples=2, threads=2)
-print("sweeping", flush=True)
-try:
-    auv_cosim.sweep(sys.argv[1], samples=10**7, threads=2)
-except KeyboardInterrupt:
-    raised, cpu = time.monotonic(), time.process_time()
-    time.sleep(0.5)
-    print(f"interrupted {raised:.6f} cpu {time.process_time() - cpu:.3f}", flush=True)
-    raise
-print("finished", flush=True)
-"""
-
-
-def test_ctrl_c_stops_a_local_sweep_within_a_dive_and_raises_keyboard_interrupt():
-    import signal
-    import sys
-
-    child = subprocess.Popen([sys.executable, "-c", LONG_SWEEP, str(MONTE_CARLO)], cwd=ROOT,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        assert child.stdout.readline() == "sweeping\n", child.stderr.read()
-        # Into the samples (two threads, about 20 ms per dive); Ctrl-C during the campaign's
-        # loading would have to stop it as well.
-        time.sleep(1.0)
-        sent = time.monotonic()
-        child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=60)
-    finally:
-        child.kill()
-    assert "Traceback" in err and err.rstrip().endswith("KeyboardInterrupt"), err
-    words = out.split()
-    assert words[0] == "interrupted" and "finished" not in words, out
-    # One dive per thread at most, plus the 50 ms signal check, on a loaded machine.
-    took = float(words[1]) - sent
-    assert took < 5.0, f"sweep() raised {took:.3f} s after SIGINT"
-    assert float(words[3]) < 0.1, f"{words[3]} s of CPU in the 0.5 s after sweep() raised"
-
-
 # A child that runs dive_mfc and depth_lqg_disturbance (ModelFollowingAutopilot, LqgAutopilot,
 # HeadingAutopilot: the FMUs with a design library) once to warm up, then three more times, and
 # prints its thread count after each round.

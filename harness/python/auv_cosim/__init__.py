@@ -51,7 +51,7 @@ def run(scenario, *, start_values=None, stop_time=None, rrd=None, csv=None):
     return result
 
 
-def sweep(scenario, *, samples=None, seed=None, threads=None, client=None):
+def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progress=None):
     """Run the `[sweep]` campaign of a scenario: a pandas DataFrame with one row per sample.
 
     The columns are those of `auv-cosim sweep`'s CSV: `sample`, each varied `instance.variable`,
@@ -60,26 +60,61 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None):
 
     samples, seed: override the table's `samples` and `seed`.
     threads: without a client, the local threads (default: every core; the GIL is released).
-        Ctrl-C then stops the campaign once each thread has finished the dive it is on, and
-        raises KeyboardInterrupt (the rows done so far are dropped).
         With a client, the threads of each task (default 1: Dask runs tasks side by side).
     client: a dask.distributed Client. The samples are split into batches of consecutive
         samples, one task each; every task loads the campaign and its FMUs once on its worker,
         and the frames come back concatenated in sample order. The workers must see the
         scenario (and its FMUs) at the same absolute path, and have auv_cosim installed.
+    progress: called as progress(done, total) on the calling thread once the campaign is loaded
+        (done = 0) and whenever more samples have finished (locally checked every 50 ms, with a
+        client at each finished batch).
+
+    Ctrl-C, or an exception raised by progress, stops the campaign: no further sample starts,
+    each local thread finishes the dive it is on (a client's running batches are cancelled),
+    and the exception is raised with `.table`, the DataFrame of every finished sample.
     """
     import pandas
 
     scenario = os.path.abspath(os.fspath(scenario))
     if client is None:
-        return _frame(pandas, *_native.sweep(scenario, samples=samples, seed=seed, threads=threads))
+        try:
+            parts = _native.sweep(scenario, samples=samples, seed=seed, threads=threads,
+                                  progress=progress)
+        except BaseException as e:
+            partial = e.__dict__.pop("_partial", None)
+            if partial is not None:
+                e.table = _frame(pandas, *partial)
+            raise
+        return _frame(pandas, *parts)
+    from distributed import as_completed
+
     columns, total = _native.campaign_size(scenario, samples=samples, seed=seed)
     slots = sum(client.nthreads().values()) or 1
     size = max(1, -(-total // (BATCHES_PER_THREAD * slots)))
     bounds = [(start, min(start + size, total)) for start in range(0, total, size)]
     futures = client.map(_sweep_batch, bounds, scenario=scenario, samples=samples, seed=seed,
                          threads=threads or 1, pure=False)
-    frames = client.gather(futures)
+    batch = {future.key: k for k, future in enumerate(futures)}
+    frames = [None] * len(futures)
+    try:
+        done = 0
+        if progress is not None:
+            progress(done, total)
+        for future in as_completed(futures):
+            k = batch[future.key]
+            frames[k] = future.result()
+            done += bounds[k][1] - bounds[k][0]
+            if progress is not None:
+                progress(done, total)
+    except BaseException as e:
+        client.cancel(futures)
+        e.table = _concat(pandas, columns, [f for f in frames if f is not None])
+        raise
+    return _concat(pandas, columns, frames)
+
+
+def _concat(pandas, columns, frames):
+    """Batch frames (in sample order) as one table with a fresh index."""
     if not frames:
         return pandas.DataFrame({name: [] for name in columns})
     return pandas.concat(frames, ignore_index=True)

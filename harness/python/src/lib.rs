@@ -31,7 +31,7 @@ use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
 
@@ -377,12 +377,25 @@ fn campaign_size(
     Ok((c.columns(), c.samples()))
 }
 
-/// `_native.sweep(scenario, start, stop, samples, seed, threads)` -> `(columns, sample,
-/// values[varied + outputs, rows], status, end_time)` for samples `start..stop` (default: all)
-/// on `threads` threads (default: every core), with the GIL released: the rows of
-/// `auv-cosim sweep`, in sample order.
+/// How far a local sweep is: written by its threads, read by the calling thread to report
+/// progress.
+struct Tally {
+    /// Samples in the range, once the campaign is loaded (`u64::MAX` before).
+    total: AtomicU64,
+    /// Samples finished.
+    done: AtomicU64,
+}
+
+/// `_native.sweep(scenario, start, stop, samples, seed, threads, progress)` -> `(columns,
+/// sample, values[varied + outputs, rows], status, end_time)` for samples `start..stop`
+/// (default: all) on `threads` threads (default: every core), with the GIL released: the rows
+/// of `auv-cosim sweep`, in sample order. `progress(done, total)` is called on this thread once
+/// the campaign is loaded and whenever more samples have finished. An exception (Ctrl-C's
+/// KeyboardInterrupt, or one `progress` raised) stops the campaign once each thread has
+/// finished its dive, and is raised with the finished rows, that same tuple, as `_partial`.
 #[pyfunction]
-#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None))]
+#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
 fn sweep<'py>(
     py: Python<'py>,
     scenario: PathBuf,
@@ -391,6 +404,7 @@ fn sweep<'py>(
     samples: Option<u64>,
     seed: Option<u64>,
     threads: Option<usize>,
+    progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
     let threads = match threads {
         Some(0) => return Err(PyValueError::new_err("threads must be at least 1")),
@@ -398,16 +412,38 @@ fn sweep<'py>(
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let cancel = AtomicBool::new(false);
+    let tally = Tally {
+        total: AtomicU64::new(u64::MAX),
+        done: AtomicU64::new(0),
+    };
     let job = || {
         let c = campaign(&scenario, samples, seed)?;
         let range = start.unwrap_or(0)..stop.unwrap_or(c.samples());
+        tally
+            .total
+            .store(range.end.saturating_sub(range.start), Ordering::Relaxed);
         let cancelled = || cancel.load(Ordering::Relaxed);
+        let finished = |n: u64| {
+            tally.done.fetch_max(n, Ordering::Relaxed);
+        };
         let rows = c
-            .run_traced(range, threads, &|_| {}, &cancelled, false)
+            .run_traced(range, threads, &finished, &cancelled, false)
             .map_err(refused)?;
         Ok::<_, Refused>((c.columns(), rows))
     };
-    let (columns, rows) = until_done_or_interrupted(py, job, &cancel)?;
+    let mut reported = None;
+    let mut report = || -> PyResult<()> {
+        let (Some(callback), total) = (&progress, tally.total.load(Ordering::Relaxed)) else {
+            return Ok(());
+        };
+        let done = tally.done.load(Ordering::Relaxed);
+        if total == u64::MAX || reported == Some(done) {
+            return Ok(());
+        }
+        reported = Some(done);
+        callback.call1((done, total)).map(drop)
+    };
+    let ((columns, rows), raised) = until_done_or_interrupted(py, job, &cancel, &mut report)?;
     let width = columns.len() - FIXED_COLUMNS.len();
     let mut values = vec![0.0; width * rows.len()];
     for (r, (row, _)) in rows.iter().enumerate() {
@@ -419,27 +455,36 @@ fn sweep<'py>(
     let sample: Vec<i64> = rows.iter().map(|(r, _)| r.sample as i64).collect();
     let status: Vec<&str> = rows.iter().map(|(r, _)| r.status.as_str()).collect();
     let end_time: Vec<f64> = rows.iter().map(|(r, _)| r.end_time).collect();
-    (
+    let table = (
         columns,
         PyArray1::from_vec(py, sample),
         values,
         status,
         PyArray1::from_vec(py, end_time),
     )
-        .into_pyobject(py)
+        .into_pyobject(py)?;
+    match raised {
+        None => Ok(table),
+        Some(e) => {
+            e.value(py).setattr("_partial", table)?;
+            Err(e)
+        }
+    }
 }
 
 /// Run `job` on a thread of its own with the GIL released, while this (the calling) thread
-/// checks for Ctrl-C every [`SIGNAL_CHECK_INTERVAL`]. On a signal it sets `cancel`, which
-/// `job` must heed (a campaign starts no further sample; each thread finishes its dive), waits
-/// for `job` to end and raises what the handler raised (KeyboardInterrupt): no thread is left
-/// running.
+/// calls `report` and checks for Ctrl-C every [`SIGNAL_CHECK_INTERVAL`], and calls `report`
+/// once more when `job` is done. When either raises, it sets `cancel`, which `job` must heed
+/// (a campaign starts no further sample; each thread finishes its dive), and waits for `job`
+/// to end: no thread is left running. Returns what `job` returned with the exception raised
+/// on the way, if any; a `job` that failed after an exception gives that exception.
 fn until_done_or_interrupted<T: Send>(
     py: Python<'_>,
     job: impl FnOnce() -> Result<T, Refused> + Send,
     cancel: &AtomicBool,
-) -> PyResult<T> {
-    let mut interrupt = None;
+    report: &mut dyn FnMut() -> PyResult<()>,
+) -> PyResult<(T, Option<PyErr>)> {
+    let mut raised = None;
     let outcome = std::thread::scope(|s| {
         let (done, mut outcome) = mpsc::channel();
         let worker = s.spawn(move || done.send(job()));
@@ -457,19 +502,21 @@ fn until_done_or_interrupted<T: Send>(
                     Err(panic) => std::panic::resume_unwind(panic),
                     Ok(_) => unreachable!("a finished job has sent its outcome"),
                 },
-                Err(RecvTimeoutError::Timeout) if interrupt.is_none() => {
-                    if let Err(e) = py.check_signals() {
+                Err(RecvTimeoutError::Timeout) if raised.is_none() => {
+                    if let Err(e) = report().and_then(|()| py.check_signals()) {
                         cancel.store(true, Ordering::Relaxed);
-                        interrupt = Some(e);
+                        raised = Some(e);
                     }
                 }
                 Err(RecvTimeoutError::Timeout) => {}
             }
         }
     });
-    match interrupt {
-        Some(e) => Err(e),
-        None => Ok(outcome?),
+    match (outcome, raised) {
+        (Err(_), Some(e)) => Err(e),
+        (Err(refused), None) => Err(refused.into()),
+        (Ok(t), Some(e)) => Ok((t, Some(e))),
+        (Ok(t), None) => Ok((t, report().err())),
     }
 }
 

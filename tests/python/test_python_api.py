@@ -1,10 +1,11 @@
 """auv_cosim, the Python package (harness/python; tests/run.sh installs it into the venv): the
 same values as `auv-cosim run` to the last bit, its CSV byte for byte, the CLI's error texts in
 the two exception types, start values and the stop time, the GIL released while it runs."""
+import os
 import pathlib
+import select
 import subprocess
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -153,26 +154,46 @@ def test_rrd_needs_the_rerun_feature(tmp_path):
     assert not rrd.exists()
 
 
-def test_the_gil_is_released_while_the_master_runs():
-    # While the run is inside the extension, this thread keeps running Python: with the GIL
-    # held it could not take a single step until the call returned.
-    span = {}
+def test_the_gil_is_released_while_the_master_runs(tmp_path, fixture_fmu):
+    # The run waits at its first step (the gate fixture) until this thread, running Python,
+    # opens the gate. With the GIL held by the run this thread could not take a step: the gate
+    # would time out and the run fail.
+    gate_r, gate_w = os.pipe()
+    arrive_r, arrive_w = os.pipe()
+    scenario = tmp_path / "gated.toml"
+    scenario.write_text(f"""stop_time = 1.0
+step = 0.1
+
+[instances.gate]
+fmu = "{fixture_fmu('gate')}"
+
+[instances.gate.parameters]
+gate_fd = {gate_r}
+arrive_fd = {arrive_w}
+timeout = 60.0
+""")
+    outcome = {}
 
     def simulate():
-        span["start"] = time.perf_counter()
-        auv_cosim.run(ROOT / "scenarios/dive_mfc.toml")
-        span["end"] = time.perf_counter()
+        try:
+            outcome["result"] = auv_cosim.run(scenario)
+        except Exception as e:
+            outcome["error"] = e
 
     worker = threading.Thread(target=simulate)
-    ticks = []
     worker.start()
-    while worker.is_alive():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    worker.join()
-    start, end = span["start"], span["end"]
-    inside = [t for t in ticks if start + 0.2 * (end - start) < t < end - 0.1 * (end - start)]
-    assert len(inside) >= 10, f"{len(inside)} ticks of this thread in a {end - start:.3f} s run"
+    try:
+        ready, _, _ = select.select([arrive_r], [], [], 120)
+        assert ready and os.read(arrive_r, 1), "the run never reached the gate"
+        os.write(gate_w, b"x")
+        worker.join(timeout=120)
+    finally:
+        os.close(gate_w)
+        worker.join()
+        for fd in (gate_r, arrive_r, arrive_w):
+            os.close(fd)
+    assert "error" not in outcome, outcome["error"]
+    assert outcome["result"]["gate.steps"][-1] == 10
 
 
 MONTE_CARLO = ROOT / "scenarios/montecarlo_dive_mfc.toml"

@@ -13,12 +13,14 @@
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
 //! is checked writable before the first is created ([`outputs`]); infinite times and runs
-//! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT / SIGTERM stop
-//! the run at the next step with both files finished ([`interrupt`]). Every run ends with one
-//! summary line on stderr: the time reached, wall time, steps, files.
+//! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT, SIGTERM and
+//! SIGHUP stop the run at the next step with both files finished, a burst of them counting
+//! as one ([`interrupt`]). Every run ends with one summary line on stderr: the time reached,
+//! wall time, steps, files. These lines are written with [`say`], which a closed stderr (a
+//! terminal that hung up) does not turn into a panic.
 //!
-//! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
-//! SIGINT / SIGTERM.
+//! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 / 129 interrupted by
+//! SIGINT / SIGTERM / SIGHUP.
 
 mod interrupt;
 mod outputs;
@@ -132,17 +134,26 @@ fn parse_setting(s: &str) -> Result<(String, f64), String> {
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    let interrupted = |signal: i32| ExitCode::from((128 + signal).clamp(0, 255) as u8);
     match dispatch(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => match e.downcast_ref::<interrupt::Interrupted>() {
             // The summary line has said it.
-            Some(i) => ExitCode::from((128 + i.signal).clamp(0, 255) as u8),
+            Some(i) => interrupted(i.signal),
             None => {
-                eprintln!("error: {}", error_text(&e));
-                ExitCode::FAILURE
+                say(format_args!("error: {}", error_text(&e)));
+                // A failure after a signal (a build that the terminal's Ctrl-C also stopped).
+                interrupt::received().map_or(ExitCode::FAILURE, interrupted)
             }
         },
     }
+}
+
+/// One line on stderr. Unlike `eprintln!`, a stderr that cannot be written (the terminal
+/// hung up: SIGHUP) is no panic: the files matter more than the message.
+pub fn say(line: std::fmt::Arguments) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "{line}");
 }
 
 /// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
@@ -186,6 +197,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             stop,
             max_steps,
         } => {
+            interrupt::install()?;
             let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
             let rrd = if no_rrd {
                 None
@@ -200,7 +212,6 @@ fn dispatch(cmd: Command) -> Result<()> {
             let mut master =
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
             let plots = crate::plots::resolve(&sc, master.layout())?;
-            interrupt::install()?;
             run_with_plots(
                 &mut master,
                 rrd.as_deref(),
@@ -217,6 +228,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             rrd,
             max_steps,
         } => {
+            interrupt::install()?;
             check_outputs(
                 &[("FMU".into(), fmu.clone())],
                 rrd.as_deref(),
@@ -227,7 +239,6 @@ fn dispatch(cmd: Command) -> Result<()> {
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
             };
             let mut master = Master::single_with(&fmu, step, &options)?;
-            interrupt::install()?;
             run_with_sinks(&mut master, rrd.as_deref(), csv.as_deref(), &[])
         }
         Command::Inspect { fmu } => {
@@ -272,8 +283,9 @@ fn dispatch(cmd: Command) -> Result<()> {
 /// opens on the default plots.
 ///
 /// Every output is checked writable before the first is created, and a file this call created
-/// is removed again when the run cannot start. A run stopped by SIGINT / SIGTERM (see
-/// [`interrupt`]) ends with an [`interrupt::Interrupted`] error after both files are finished.
+/// is removed again when the run cannot start. A run stopped by a signal (see [`interrupt`])
+/// ends with an [`interrupt::Interrupted`] error after both files are finished; a signal that
+/// came before the files were created leaves them uncreated.
 pub fn run_with_sinks(
     master: &mut Master,
     rrd: Option<&Path>,
@@ -297,6 +309,7 @@ pub fn run_with_plots(
             outputs::check_writable(&Named::new(role, p))?;
         }
     }
+    interrupt::before_start()?;
     let mut created = outputs::Created::default();
     let mut csvw = match csv {
         Some(p) => {
@@ -342,13 +355,13 @@ pub fn run_with_plots(
         format!("wrote {}", files.join(", "))
     };
     let summary = |s: &RunStats, what: &str| {
-        eprintln!(
+        say(format_args!(
             "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}",
             format_time(s.end_time, layout.step),
             elapsed,
             s.base_steps,
             s.fmu_steps
-        )
+        ))
     };
     match result {
         Ok(s) => {
@@ -358,9 +371,8 @@ pub fn run_with_plots(
             summary(&s, "done");
             Ok(())
         }
-        Err(RunError { stats, error }) => match interrupt::received() {
-            Some(signal) => {
-                let why = interrupt::Interrupted { signal };
+        Err(RunError { stats, error }) => match error.downcast_ref::<interrupt::Interrupted>() {
+            Some(&why) => {
                 summary(&stats, &why.to_string());
                 Err(why.into())
             }

@@ -81,15 +81,22 @@ impl LoggerEnv {
         } else {
             format!("{} ({reported})", self.instance)
         };
+        {
+            let mut l = self.last.lock().unwrap_or_else(|e| e.into_inner());
+            // An invalid status is as bad as Fatal.
+            if matches!(status, Err(_) | Ok(Status::Error | Status::Fatal)) {
+                l.error = Some(message.to_string());
+            }
+            l.any = Some(message.to_string());
+        }
         if status != Ok(Status::Ok) || self.verbose {
-            eprintln!("[fmu {who}] {status_name} [{category}] {message}");
+            // Not eprintln!: a stderr that cannot be written (a terminal gone) is no panic.
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
+                "[fmu {who}] {status_name} [{category}] {message}"
+            );
         }
-        let mut l = self.last.lock().unwrap_or_else(|e| e.into_inner());
-        // An invalid status is as bad as Fatal.
-        if matches!(status, Err(_) | Ok(Status::Error | Status::Fatal)) {
-            l.error = Some(message.to_string());
-        }
-        l.any = Some(message.to_string());
     }
 }
 

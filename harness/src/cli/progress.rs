@@ -70,13 +70,13 @@ impl Progress {
                 *last = Instant::now();
                 let t = *t0 + n as f64 * *h;
                 let stop = *t0 + *steps as f64 * *h;
-                eprintln!(
+                super::say(format_args!(
                     "progress: t = {} s of {} s ({n}/{steps} base steps, {:.0} %), {:.0} s wall",
                     crate::timefmt::format_time(t, *h),
                     crate::timefmt::format_time(stop, *h),
                     100.0 * n as f64 / *steps as f64,
                     start.elapsed().as_secs_f64()
-                );
+                ));
             }
         }
     }

@@ -4,9 +4,9 @@
 //! The CSV has the columns of [`Campaign::columns`]: `sample`, each varied value, each output,
 //! `status`, `end_time`, numbers in the run CSV's shortest round-trip form. Progress goes to
 //! stderr (a bar on a terminal, a line every 5 s otherwise), then one line per sample that did
-//! not end `ok` (the first few) and a summary line. SIGINT / SIGTERM start no new sample: the
-//! samples running finish, the files are written with every finished sample, and the exit
-//! code is 130 / 143 (a second Ctrl-C kills the process the usual way).
+//! not end `ok` (the first few) and a summary line. SIGINT, SIGTERM or SIGHUP start no new
+//! sample: the samples running finish, the files are written with every finished sample, and
+//! the exit code is 130 / 143 / 129 ([`super::interrupt`] has the rule for repeated signals).
 
 use super::outputs::{self, Named};
 use crate::csv::{field, fmt_f64};
@@ -75,11 +75,11 @@ impl Progress {
                     return;
                 }
                 *last = Instant::now();
-                eprintln!(
+                super::say(format_args!(
                     "progress: {done}/{total} samples ({:.0} %), {:.0} s wall",
                     100.0 * done as f64 / *total as f64,
                     start.elapsed().as_secs_f64()
-                );
+                ));
             }
         }
     }
@@ -118,6 +118,7 @@ pub fn write_csv(path: &Path, columns: &[String], rows: &[SampleRow]) -> Result<
 
 /// `auv-cosim sweep`.
 pub fn run(a: SweepArgs) -> Result<()> {
+    super::interrupt::install()?;
     let mut campaign = Campaign::load(&a.scenario)?;
     if let Some(n) = a.samples {
         campaign = campaign.with_samples(n);
@@ -150,7 +151,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let total = campaign.samples();
     let progress = Progress::new(total);
     let wall = Instant::now();
-    super::interrupt::install()?;
+    super::interrupt::before_start()?;
     let cancel = || super::interrupt::received().is_some();
     let update = |n: u64| progress.update(n);
     let result = campaign.run_traced(0..total, threads, &update, &cancel, a.rrd.is_some());
@@ -167,18 +168,18 @@ pub fn run(a: SweepArgs) -> Result<()> {
     }
     let failed: Vec<&SampleRow> = rows.iter().filter(|r| r.status != "ok").collect();
     for r in failed.iter().take(LISTED_FAILURES) {
-        eprintln!(
+        super::say(format_args!(
             "sample {}: {}: {}",
             r.sample,
             r.status,
             r.message.as_deref().unwrap_or("")
-        );
+        ));
     }
     if failed.len() > LISTED_FAILURES {
-        eprintln!(
+        super::say(format_args!(
             "... and {} more samples not ok",
             failed.len() - LISTED_FAILURES
-        );
+        ));
     }
     let mut counts: Vec<(String, usize)> = Vec::new();
     for r in &rows {
@@ -188,20 +189,21 @@ pub fn run(a: SweepArgs) -> Result<()> {
         }
     }
     let counts: Vec<String> = counts.iter().map(|(s, n)| format!("{n} {s}")).collect();
-    let what = match super::interrupt::received() {
-        Some(signal) => super::interrupt::Interrupted { signal }.to_string(),
-        None => "done".to_string(),
-    };
-    eprintln!(
+    // Interrupted when a signal cut the campaign short (one during the writing changes nothing).
+    let cut_short = super::interrupt::received()
+        .filter(|_| (rows.len() as u64) < total)
+        .map(|signal| super::interrupt::Interrupted { signal });
+    let what = cut_short.map_or("done".to_string(), |i| i.to_string());
+    super::say(format_args!(
         "{what}: {} of {total} samples ({}) in {:.3} s wall on {} threads; wrote {}",
         rows.len(),
         counts.join(", "),
         elapsed,
         threads.min(rows.len().max(1)),
         files.join(", ")
-    );
-    match super::interrupt::received() {
-        Some(signal) => Err(super::interrupt::Interrupted { signal }.into()),
+    ));
+    match cut_short {
+        Some(i) => Err(i.into()),
         None => Ok(()),
     }
 }

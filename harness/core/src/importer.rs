@@ -1,0 +1,838 @@
+//! Loading an `.fmu` through the FMI 2.0 C ABI, the way any third-party master would.
+//!
+//! [`Fmu::load`] unzips the archive into a private temporary directory (deleted when the `Fmu` is
+//! dropped), parses `modelDescription.xml`, `dlopen`s `binaries/linux64/<id>.so` (saying which
+//! platforms the FMU has instead when it has no linux64 binary, or only sources) and resolves its
+//! functions. The functions every co-simulation run calls are required: an FMU without one fails
+//! at load with the name of the missing symbol, not half-way through a run. The others (reset,
+//! debug logging, FMU state, directional derivatives, status queries) are optional, as in fmpy
+//! and FMI Library: an FMU without them loads, and calling one is an [`FmiError`] that names it.
+//!
+//! [`Instance`] wraps one `fmi2Component` with safe, typed calls: every call returns `Result`,
+//! with an [`FmiError`] that names the instance, the FMI function, how it failed and the FMU's
+//! last log message. Warnings are logged and treated as success. Values move through one
+//! generic pair, [`Instance::get`] and [`Instance::set`], typed by [`FmiValue`]. The FMI
+//! vocabulary (statuses, C types, variable attributes) is `fmi2-schema`'s, shared with the
+//! export layer.
+
+use crate::logger::{auv_harness_fmi2_logger, LoggerEnv};
+use crate::model_description::ModelDescription;
+use anyhow::{anyhow, bail, Context, Result};
+use fmi2_schema::c::{Boolean, CallbackFunctions, Component, ValueReference};
+pub use fmi2_schema::Status;
+use fmi2_schema::{InvalidStatus, StatusKind, Type, ValueType};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// How an FMI call failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure {
+    /// The function returned this status (Discard, Error, Fatal or Pending).
+    Returned(Status),
+    /// The function returned a number that is not an `fmi2Status`.
+    Invalid(InvalidStatus),
+    /// `fmi2Instantiate` returned NULL.
+    Null,
+    /// The FMU does not export this optional function.
+    Missing,
+    /// The call was not made because its arguments cannot be passed to C.
+    NotCalled(&'static str),
+    /// The call succeeded but what it gave back cannot be right (named in the text).
+    BadValue(String),
+}
+
+/// How a communication step ended when it did not fail.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// The FMU reached the end of the step (fmi2OK or fmi2Warning).
+    Completed,
+    /// The FMU ended the simulation itself, at `time` (its last successful time), with the
+    /// reason it logged. FMI 2.0 says so with fmi2Discard from fmi2DoStep and
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` true; FMI 3.0 with `terminateSimulation`.
+    Terminated { time: f64, message: Option<String> },
+}
+
+/// A failed FMI call: which instance, which function, how it failed, what the FMU said.
+#[derive(Debug, Clone)]
+pub struct FmiError {
+    pub instance: String,
+    pub call: &'static str,
+    pub failure: Failure,
+    pub message: Option<String>,
+}
+
+impl fmt::Display for FmiError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (instance, call) = (&self.instance, self.call);
+        match &self.failure {
+            Failure::Returned(Status::Pending) => write!(
+                f,
+                "instance '{instance}': {call} returned Pending: the FMU wants to step \
+                 asynchronously, which this master does not support (it passes no stepFinished \
+                 callback, so FMI 2.0 requires fmi2DoStep to finish before it returns)"
+            )?,
+            Failure::Returned(s) => write!(f, "instance '{instance}': {call} returned {s}")?,
+            Failure::Invalid(e) => write!(f, "instance '{instance}': {call} returned {e}")?,
+            Failure::Null => write!(f, "instance '{instance}': {call} returned NULL")?,
+            Failure::Missing => write!(
+                f,
+                "instance '{instance}': the FMU does not provide {call} (an optional function it \
+                 may leave out)"
+            )?,
+            Failure::NotCalled(why) => {
+                write!(f, "instance '{instance}': {call} not called: {why}")?
+            }
+            Failure::BadValue(what) => write!(f, "instance '{instance}': {call} returned {what}")?,
+        }
+        if let Some(m) = &self.message {
+            write!(f, " (FMU said: {m})")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for FmiError {}
+
+/// Raw returns of the foreign functions: a broken FMU may return any int, so statuses cross
+/// as `c_int` and become [`Status`] in [`Instance::check`].
+type Raw = c_int;
+type Str = *const c_char;
+type Comp = Component;
+type Vr = *const ValueReference;
+
+macro_rules! fmi2_functions {
+    (
+        required { $($field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)* }
+        optional { $($ofield:ident : $osym:literal => fn($($oarg:ty),*) $(-> $oret:ty)?;)* }
+    ) => {
+        /// The FMI 2.0 entry points the harness calls, resolved at load time. Opaque outside
+        /// this module; [`FmiValue`] implementations receive it to pick their functions.
+        pub struct Functions {
+            $($field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
+            $($ofield: Option<unsafe extern "C" fn($($oarg),*) $(-> $oret)?>,)*
+        }
+
+        /// The functions every co-simulation run calls: an FMU without one is refused at load.
+        pub const FMI2_REQUIRED_SYMBOLS: &[&str] = &[$($sym),*];
+        /// The functions only some uses call; an FMU may leave them out.
+        pub const FMI2_OPTIONAL_SYMBOLS: &[&str] = &[$($osym),*];
+
+        impl Functions {
+            /// dlsym every function; the first missing required one is the error.
+            unsafe fn resolve(handle: *mut c_void, lib: &Path) -> Result<Self> {
+                Ok(Self {
+                    $($field: match unsafe { symbol(handle, concat!($sym, "\0")) } {
+                        // SAFETY: the FMI standard fixes the signature of this symbol.
+                        Some(p) => unsafe {
+                            std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
+                        },
+                        None => bail!(
+                            "{}: missing FMI 2.0 function {} (every co-simulation run calls it)",
+                            lib.display(),
+                            $sym
+                        ),
+                    },)*
+                    $($ofield: unsafe { symbol(handle, concat!($osym, "\0")) }.map(|p| {
+                        // SAFETY: the FMI standard fixes the signature of this symbol.
+                        unsafe {
+                            std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($oarg),*) $(-> $oret)?>(p)
+                        }
+                    }),)*
+                })
+            }
+        }
+    };
+}
+
+/// `dlsym`; `name` is NUL-terminated.
+unsafe fn symbol(handle: *mut c_void, name: &str) -> Option<*mut c_void> {
+    // SAFETY: handle is a live dlopen handle (the caller's contract); name ends in NUL.
+    let p = unsafe { libc::dlsym(handle, name.as_ptr() as *const c_char) };
+    (!p.is_null()).then_some(p)
+}
+
+fmi2_functions! {
+    required {
+        get_types_platform: "fmi2GetTypesPlatform" => fn() -> Str;
+        get_version: "fmi2GetVersion" => fn() -> Str;
+        instantiate: "fmi2Instantiate" => fn(Str, c_int, Str, Str, *const CallbackFunctions, Boolean, Boolean) -> Comp;
+        free_instance: "fmi2FreeInstance" => fn(Comp);
+        setup_experiment: "fmi2SetupExperiment" => fn(Comp, Boolean, f64, f64, Boolean, f64) -> Raw;
+        enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Comp) -> Raw;
+        exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Comp) -> Raw;
+        terminate: "fmi2Terminate" => fn(Comp) -> Raw;
+        get_real: "fmi2GetReal" => fn(Comp, Vr, usize, *mut f64) -> Raw;
+        get_integer: "fmi2GetInteger" => fn(Comp, Vr, usize, *mut c_int) -> Raw;
+        get_boolean: "fmi2GetBoolean" => fn(Comp, Vr, usize, *mut Boolean) -> Raw;
+        get_string: "fmi2GetString" => fn(Comp, Vr, usize, *mut Str) -> Raw;
+        set_real: "fmi2SetReal" => fn(Comp, Vr, usize, *const f64) -> Raw;
+        set_integer: "fmi2SetInteger" => fn(Comp, Vr, usize, *const c_int) -> Raw;
+        set_boolean: "fmi2SetBoolean" => fn(Comp, Vr, usize, *const Boolean) -> Raw;
+        set_string: "fmi2SetString" => fn(Comp, Vr, usize, *const Str) -> Raw;
+        do_step: "fmi2DoStep" => fn(Comp, f64, f64, Boolean) -> Raw;
+    }
+    optional {
+        set_debug_logging: "fmi2SetDebugLogging" => fn(Comp, Boolean, usize, *const Str) -> Raw;
+        reset: "fmi2Reset" => fn(Comp) -> Raw;
+        get_fmu_state: "fmi2GetFMUstate" => fn(Comp, *mut *mut c_void) -> Raw;
+        set_fmu_state: "fmi2SetFMUstate" => fn(Comp, *mut c_void) -> Raw;
+        free_fmu_state: "fmi2FreeFMUstate" => fn(Comp, *mut *mut c_void) -> Raw;
+        get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Comp, Vr, usize, Vr, usize, *const f64, *mut f64) -> Raw;
+        get_real_status: "fmi2GetRealStatus" => fn(Comp, c_int, *mut f64) -> Raw;
+        get_boolean_status: "fmi2GetBooleanStatus" => fn(Comp, c_int, *mut Boolean) -> Raw;
+        cancel_step: "fmi2CancelStep" => fn(Comp) -> Raw;
+    }
+}
+
+/// A Rust type that one `fmi2Get*`/`fmi2Set*` pair moves: `f64` (Real), `i32` (Integer and
+/// Enumeration), `bool` (Boolean), `String` (String). Implemented once per FMI value type;
+/// [`Instance::get`] and [`Instance::set`] do the checking for all of them.
+pub trait FmiValue: Sized {
+    const TYPE: ValueType;
+
+    /// Call the getter of this type; returns the raw status.
+    ///
+    /// # Safety
+    /// `c` is a live component of the library `f` was resolved from; `vr.len() == out.len()`.
+    unsafe fn get(f: &Functions, c: Component, vr: &[ValueReference], out: &mut [Self]) -> Raw;
+
+    /// Call the setter of this type; `Err` when the values cannot be passed to C.
+    ///
+    /// # Safety
+    /// As for [`FmiValue::get`], with `values` for `out`.
+    unsafe fn set(
+        f: &Functions,
+        c: Component,
+        vr: &[ValueReference],
+        values: &[Self],
+    ) -> Result<Raw, &'static str>;
+}
+
+/// Real and Integer: the Rust type is the C type, so values pass in place.
+macro_rules! in_place {
+    ($t:ty, $type:ident, $get:ident, $set:ident) => {
+        impl FmiValue for $t {
+            const TYPE: ValueType = ValueType::$type;
+            unsafe fn get(
+                f: &Functions,
+                c: Component,
+                vr: &[ValueReference],
+                out: &mut [$t],
+            ) -> Raw {
+                // SAFETY: the caller's contract; both arrays have vr.len() elements.
+                unsafe { (f.$get)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) }
+            }
+            unsafe fn set(
+                f: &Functions,
+                c: Component,
+                vr: &[ValueReference],
+                values: &[$t],
+            ) -> Result<Raw, &'static str> {
+                // SAFETY: as above.
+                Ok(unsafe { (f.$set)(c, vr.as_ptr(), vr.len(), values.as_ptr()) })
+            }
+        }
+    };
+}
+
+in_place!(f64, Real, get_real, set_real);
+in_place!(i32, Integer, get_integer, set_integer);
+
+/// `fmi2Boolean` is a C int (0 false, anything else true), so values pass through a buffer.
+impl FmiValue for bool {
+    const TYPE: ValueType = ValueType::Boolean;
+    unsafe fn get(f: &Functions, c: Component, vr: &[ValueReference], out: &mut [bool]) -> Raw {
+        let mut raw: Vec<Boolean> = vec![0; out.len()];
+        // SAFETY: as above.
+        let status = unsafe { (f.get_boolean)(c, vr.as_ptr(), vr.len(), raw.as_mut_ptr()) };
+        for (o, r) in out.iter_mut().zip(raw) {
+            *o = r != 0;
+        }
+        status
+    }
+    unsafe fn set(
+        f: &Functions,
+        c: Component,
+        vr: &[ValueReference],
+        values: &[bool],
+    ) -> Result<Raw, &'static str> {
+        let raw: Vec<Boolean> = values.iter().map(|&b| Boolean::from(b)).collect();
+        // SAFETY: as above.
+        Ok(unsafe { (f.set_boolean)(c, vr.as_ptr(), vr.len(), raw.as_ptr()) })
+    }
+}
+
+/// Strings are copied out of the FMU's memory before the next call may invalidate them.
+impl FmiValue for String {
+    const TYPE: ValueType = ValueType::String;
+    unsafe fn get(f: &Functions, c: Component, vr: &[ValueReference], out: &mut [String]) -> Raw {
+        let mut ptrs: Vec<Str> = vec![std::ptr::null(); out.len()];
+        // SAFETY: as above.
+        let status = unsafe { (f.get_string)(c, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) };
+        if Status::from_raw(status).is_ok_and(|s| s <= Status::Warning) {
+            for (o, p) in out.iter_mut().zip(ptrs) {
+                *o = if p.is_null() {
+                    String::new()
+                } else {
+                    // SAFETY: on success the FMU returned NUL-terminated strings.
+                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+                };
+            }
+        }
+        status
+    }
+    unsafe fn set(
+        f: &Functions,
+        c: Component,
+        vr: &[ValueReference],
+        values: &[String],
+    ) -> Result<Raw, &'static str> {
+        let owned = values
+            .iter()
+            .map(|v| CString::new(v.as_str()))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| "a value contains NUL")?;
+        let ptrs: Vec<Str> = owned.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: as above; `owned` outlives the call.
+        Ok(unsafe { (f.set_string)(c, vr.as_ptr(), vr.len(), ptrs.as_ptr()) })
+    }
+}
+
+/// The dlopen handle; closed last, after every instance is freed (instances hold an `Arc`).
+struct Library {
+    handle: *mut c_void,
+    functions: Functions,
+}
+
+// SAFETY: the handle and function pointers are plain addresses; FMI 2.0 allows calling the
+// functions of different instances from different threads.
+unsafe impl Send for Library {}
+unsafe impl Sync for Library {}
+
+impl Drop for Library {
+    fn drop(&mut self) {
+        // SAFETY: the handle came from dlopen and no instance outlives us.
+        unsafe { libc::dlclose(self.handle) };
+    }
+}
+
+/// A loaded FMU: extracted files, parsed description and resolved functions.
+pub struct Fmu {
+    // Field order is drop order: the library is closed before its directory is removed.
+    lib: Arc<Library>,
+    pub md: ModelDescription,
+    /// Where the archive was loaded from (for messages).
+    pub source: PathBuf,
+    dir: tempfile::TempDir,
+}
+
+/// The zip archive `path` (an `.fmu`, an `.ssp`) extracted into a fresh temporary directory
+/// named `prefix…`; an error says what was being done (`doing`: "loading FMU") or that the file
+/// is not a zip archive.
+pub fn extract_archive(path: &Path, prefix: &str, doing: &str) -> Result<tempfile::TempDir> {
+    let ctx = || format!("{doing} {}", path.display());
+    let dir = tempfile::Builder::new()
+        .prefix(prefix)
+        .tempdir()
+        .with_context(ctx)?;
+    let file = std::fs::File::open(path).with_context(ctx)?;
+    zip::ZipArchive::new(file)
+        .with_context(|| format!("{} is not a zip archive", path.display()))?
+        .extract(dir.path())
+        .with_context(ctx)?;
+    Ok(dir)
+}
+
+/// The platform directory under `binaries/` whose shared libraries this master can load.
+const PLATFORM: &str = "linux64";
+
+impl Fmu {
+    /// Unzip `path`, parse its model description, dlopen its binary and resolve its functions.
+    pub fn load(path: &Path) -> Result<Self> {
+        if path.is_dir() {
+            bail!(
+                "{} is a directory, not an FMU (an .fmu file is a zip archive)",
+                path.display()
+            );
+        }
+        if !path.exists() {
+            bail!("FMU file {} does not exist", path.display());
+        }
+        let dir = extract_archive(path, "auv-cosim-fmu-", "loading FMU")?;
+        let xml = std::fs::read(dir.path().join("modelDescription.xml"))
+            .with_context(|| format!("{}: no modelDescription.xml at the root", path.display()))?;
+        let md =
+            ModelDescription::from_bytes(&xml).map_err(|e| anyhow!("{}: {e:#}", path.display()))?;
+        let so = binary(dir.path(), &md.co_simulation.model_identifier)
+            .map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let cso = CString::new(so.as_os_str().as_encoded_bytes())?;
+        // SAFETY: loading a shared library runs its constructors; that is what loading an
+        // FMU means. RTLD_LOCAL keeps two FMUs' identical symbol names apart.
+        let handle = unsafe { libc::dlopen(cso.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        if handle.is_null() {
+            // SAFETY: dlerror returns a thread-local C string or null.
+            let err = unsafe { libc::dlerror() };
+            let msg = if err.is_null() {
+                "unknown error".to_string()
+            } else {
+                unsafe { CStr::from_ptr(err) }
+                    .to_string_lossy()
+                    .into_owned()
+            };
+            bail!("{}: dlopen failed: {msg}", path.display());
+        }
+        // SAFETY: handle is live; on error we close it.
+        let functions = match unsafe { Functions::resolve(handle, &so) } {
+            Ok(f) => f,
+            Err(e) => {
+                unsafe { libc::dlclose(handle) };
+                return Err(e.context(format!("loading FMU {}", path.display())));
+            }
+        };
+        let lib = Arc::new(Library { handle, functions });
+        // SAFETY: both return static C strings per the standard.
+        let version = unsafe { CStr::from_ptr((lib.functions.get_version)()) }
+            .to_string_lossy()
+            .into_owned();
+        if version != "2.0" {
+            bail!(
+                "{}: fmi2GetVersion returned '{version}', expected '2.0'",
+                path.display()
+            );
+        }
+        Ok(Self {
+            lib,
+            md,
+            source: path.to_path_buf(),
+            dir,
+        })
+    }
+
+    /// Where the archive was extracted.
+    pub fn directory(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// The `fmuResourceLocation` URI (`file:///abs/path/resources`, percent-encoded).
+    pub fn resource_uri(&self) -> String {
+        file_uri(&self.dir.path().join("resources"))
+    }
+
+    /// `fmi2GetTypesPlatform`.
+    pub fn types_platform(&self) -> String {
+        // SAFETY: returns a static C string.
+        unsafe { CStr::from_ptr((self.lib.functions.get_types_platform)()) }
+            .to_string_lossy()
+            .into_owned()
+    }
+
+    /// `fmi2Instantiate` as a co-simulation slave named `name`.
+    pub fn instantiate(&self, name: &str, debug_logging: bool) -> Result<Instance> {
+        let env = LoggerEnv::new(name, debug_logging);
+        let callbacks = Box::new(CallbackFunctions {
+            logger: Some(auv_harness_fmi2_logger),
+            allocate_memory: Some(libc::calloc),
+            free_memory: Some(libc::free),
+            step_finished: None,
+            component_environment: &*env as *const LoggerEnv as *mut c_void,
+        });
+        let cname = CString::new(name).context("instance name contains NUL")?;
+        let guid = CString::new(self.md.guid.as_str())?;
+        let uri = CString::new(self.resource_uri())?;
+        // SAFETY: all strings are NUL-terminated and outlive the call; callbacks and env are
+        // boxed and kept alive by the Instance for as long as the component exists.
+        let comp = unsafe {
+            (self.lib.functions.instantiate)(
+                cname.as_ptr(),
+                Type::CoSimulation as c_int,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                &*callbacks,
+                0,
+                Boolean::from(debug_logging),
+            )
+        };
+        if comp.is_null() {
+            return Err(FmiError {
+                instance: name.to_string(),
+                call: "fmi2Instantiate",
+                failure: Failure::Null,
+                message: env.take_last_message(),
+            }
+            .into());
+        }
+        Ok(Instance {
+            lib: self.lib.clone(),
+            comp,
+            name: name.to_string(),
+            state: InstanceState::Instantiated,
+            _callbacks: callbacks,
+            env,
+        })
+    }
+}
+
+/// `binaries/linux64/<id>.so` under the extracted `root`, or why there is none: the platforms
+/// the FMU does have, or that it has only sources.
+fn binary(root: &Path, id: &str) -> Result<PathBuf> {
+    let so = root
+        .join("binaries")
+        .join(PLATFORM)
+        .join(format!("{id}.so"));
+    if so.is_file() {
+        return Ok(so);
+    }
+    let mut platforms: Vec<String> = std::fs::read_dir(root.join("binaries"))
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .filter(|e| e.path().is_dir())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    platforms.sort();
+    let sources = root.join("sources").is_dir();
+    let compile = "compile it for linux64 first (e.g. `fmpy compile <file>.fmu`)";
+    Err(if platforms.iter().any(|p| p == PLATFORM) {
+        anyhow!("binaries/{PLATFORM} has no {id}.so (the modelIdentifier names the library)")
+    } else if !platforms.is_empty() {
+        let also = if sources {
+            format!("; it also has sources/: {compile}")
+        } else {
+            String::new()
+        };
+        anyhow!(
+            "no binary for {PLATFORM}: the FMU has binaries only for {}{also}",
+            platforms.join(", ")
+        )
+    } else if sources {
+        anyhow!("the FMU has only sources/, no binaries: {compile}")
+    } else {
+        anyhow!("the FMU has neither binaries/{PLATFORM}/{id}.so nor sources/")
+    })
+}
+
+/// Percent-encode an absolute path as a `file:///` URI.
+pub fn file_uri(path: &Path) -> String {
+    let mut s = String::from("file://");
+    for b in path.as_os_str().as_encoded_bytes() {
+        match *b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
+                s.push(*b as char)
+            }
+            b => s.push_str(&format!("%{b:02X}")),
+        }
+    }
+    s
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum InstanceState {
+    Instantiated,
+    Initialization,
+    Stepping,
+    /// fmi2DoStep returned Pending: only fmi2CancelStep may follow (then fmi2FreeInstance).
+    StepInProgress,
+    Terminated,
+    Failed,
+}
+
+/// One `fmi2Component`. Freed on drop, after `fmi2Terminate` if it was stepping (the only
+/// state of those it can be dropped in where FMI 2.0 allows fmi2Terminate), after
+/// `fmi2CancelStep` if a step is still pending (fmi2FreeInstance is not allowed then).
+pub struct Instance {
+    lib: Arc<Library>,
+    comp: Component,
+    pub name: String,
+    state: InstanceState,
+    _callbacks: Box<CallbackFunctions>,
+    env: Box<LoggerEnv>,
+}
+
+// SAFETY: an FMI 2.0 component may be used from any one thread at a time; `Instance` is not Sync.
+unsafe impl Send for Instance {}
+
+impl Instance {
+    fn error(&mut self, call: &'static str, failure: Failure) -> FmiError {
+        FmiError {
+            instance: self.name.clone(),
+            call,
+            failure,
+            message: self.env.take_last_message(),
+        }
+    }
+
+    fn check(&mut self, call: &'static str, raw: Raw) -> Result<Status, FmiError> {
+        let failure = match Status::from_raw(raw) {
+            Ok(Status::Ok) => return Ok(Status::Ok),
+            Ok(Status::Warning) => {
+                let m = self.env.take_last_message();
+                eprintln!(
+                    "warning: instance '{}': {call} returned Warning{}",
+                    self.name,
+                    m.map(|m| format!(": {m}")).unwrap_or_default()
+                );
+                return Ok(Status::Warning);
+            }
+            Ok(s) => Failure::Returned(s),
+            Err(e) => Failure::Invalid(e),
+        };
+        match failure {
+            Failure::Returned(Status::Pending) => self.state = InstanceState::StepInProgress,
+            Failure::Returned(Status::Error | Status::Fatal) | Failure::Invalid(_) => {
+                self.state = InstanceState::Failed
+            }
+            _ => {}
+        }
+        Err(self.error(call, failure))
+    }
+
+    /// An optional function, or the error that names it.
+    fn optional<F>(&mut self, f: Option<F>, call: &'static str) -> Result<F, FmiError> {
+        f.ok_or_else(|| self.error(call, Failure::Missing))
+    }
+
+    /// `fmi2SetDebugLogging` for all categories.
+    pub fn set_debug_logging(&mut self, on: bool) -> Result<Status, FmiError> {
+        const F: &str = "fmi2SetDebugLogging";
+        let f = self.optional(self.lib.functions.set_debug_logging, F)?;
+        // SAFETY: comp is live; zero categories with a null array means all of them.
+        let r = unsafe { f(self.comp, Boolean::from(on), 0, std::ptr::null()) };
+        self.check(F, r)
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
+        let r = unsafe {
+            (self.lib.functions.setup_experiment)(
+                self.comp,
+                Boolean::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
+                start,
+                Boolean::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", r)
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
+        let r = unsafe { (self.lib.functions.enter_initialization_mode)(self.comp) };
+        let s = self.check("fmi2EnterInitializationMode", r)?;
+        self.state = InstanceState::Initialization;
+        Ok(s)
+    }
+
+    /// `fmi2ExitInitializationMode`.
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
+        let r = unsafe { (self.lib.functions.exit_initialization_mode)(self.comp) };
+        let s = self.check("fmi2ExitInitializationMode", r)?;
+        self.state = InstanceState::Stepping;
+        Ok(s)
+    }
+
+    /// `fmi2DoStep` with `noSetFMUStatePriorToCurrentPoint = true` (we never roll back).
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
+        let r = unsafe { (self.lib.functions.do_step)(self.comp, t, h, 1) };
+        self.check("fmi2DoStep", r)
+    }
+
+    /// One communication step from `t` by `h`, as a master sees it: fmi2DoStep, and after a
+    /// Discard the question whether the FMU ended the simulation (fmi2Terminated), as fmpy
+    /// asks it. Terminated ends at `fmi2LastSuccessfulTime` (the step's start `t` when the FMU
+    /// cannot report it); a Discard without it stays the error it is.
+    pub fn step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiError> {
+        let discard = match self.do_step(t, h) {
+            Ok(_) => return Ok(StepOutcome::Completed),
+            Err(e) if e.failure == Failure::Returned(Status::Discard) => e,
+            Err(e) => return Err(e),
+        };
+        if !matches!(self.terminated_status(), Ok(true)) {
+            return Err(discard);
+        }
+        let time = self.last_successful_time().unwrap_or(t);
+        if !(time >= t && time <= t + h) {
+            return Err(self.error(
+                "fmi2GetRealStatus",
+                Failure::BadValue(format!(
+                    "fmi2LastSuccessfulTime = {time} after fmi2Terminated, outside the step \
+                     [{t}, {}]",
+                    t + h
+                )),
+            ));
+        }
+        Ok(StepOutcome::Terminated {
+            time,
+            message: discard.message,
+        })
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Result<Status, FmiError> {
+        // SAFETY: comp is live.
+        let r = unsafe { (self.lib.functions.terminate)(self.comp) };
+        self.state = InstanceState::Terminated;
+        self.check("fmi2Terminate", r)
+    }
+
+    /// `fmi2Reset`.
+    pub fn reset(&mut self) -> Result<Status, FmiError> {
+        const F: &str = "fmi2Reset";
+        let f = self.optional(self.lib.functions.reset, F)?;
+        // SAFETY: comp is live.
+        let r = unsafe { f(self.comp) };
+        let s = self.check(F, r)?;
+        self.state = InstanceState::Instantiated;
+        Ok(s)
+    }
+
+    /// `fmi2Get<Type>` of `vr` into `out` (same length), the type chosen by `T`.
+    pub fn get<T: FmiValue>(
+        &mut self,
+        vr: &[ValueReference],
+        out: &mut [T],
+    ) -> Result<Status, FmiError> {
+        assert_eq!(vr.len(), out.len());
+        if vr.is_empty() {
+            return Ok(Status::Ok);
+        }
+        // SAFETY: comp is a live component of this library; lengths are equal.
+        let r = unsafe { T::get(&self.lib.functions, self.comp, vr, out) };
+        self.check(T::TYPE.get_function(), r)
+    }
+
+    /// `fmi2Set<Type>` of `vr` to `values` (same length), the type chosen by `T`.
+    pub fn set<T: FmiValue>(
+        &mut self,
+        vr: &[ValueReference],
+        values: &[T],
+    ) -> Result<Status, FmiError> {
+        assert_eq!(vr.len(), values.len());
+        if vr.is_empty() {
+            return Ok(Status::Ok);
+        }
+        let call = T::TYPE.set_function();
+        // SAFETY: as in `get`.
+        match unsafe { T::set(&self.lib.functions, self.comp, vr, values) } {
+            Ok(r) => self.check(call, r),
+            Err(why) => Err(self.error(call, Failure::NotCalled(why))),
+        }
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `out = J · seed`, J = ∂unknowns/∂knowns.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[ValueReference],
+        knowns: &[ValueReference],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<Status, FmiError> {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        assert_eq!(knowns.len(), seed.len());
+        assert_eq!(unknowns.len(), out.len());
+        let f = self.optional(self.lib.functions.get_directional_derivative, F)?;
+        // SAFETY: comp is live; every array has the length passed with it.
+        let r = unsafe {
+            f(
+                self.comp,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.check(F, r)
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: where the FMU got to after a Discard.
+    pub fn last_successful_time(&mut self) -> Result<f64, FmiError> {
+        const F: &str = "fmi2GetRealStatus";
+        let f = self.optional(self.lib.functions.get_real_status, F)?;
+        let mut t = f64::NAN;
+        // SAFETY: comp is live; t is a valid out pointer.
+        let r = unsafe { f(self.comp, StatusKind::LastSuccessfulTime as c_int, &mut t) };
+        self.check(F, r)?;
+        Ok(t)
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: did the FMU ask to end the simulation?
+    pub fn terminated_status(&mut self) -> Result<bool, FmiError> {
+        const F: &str = "fmi2GetBooleanStatus";
+        let f = self.optional(self.lib.functions.get_boolean_status, F)?;
+        let mut b = 0;
+        // SAFETY: comp is live; b is a valid out pointer.
+        let r = unsafe { f(self.comp, StatusKind::Terminated as c_int, &mut b) };
+        self.check(F, r)?;
+        Ok(b != 0)
+    }
+
+    /// `fmi2GetFMUstate` / `fmi2SetFMUstate` / `fmi2FreeFMUstate` round trip, used by tests
+    /// to show the state functions are callable; returns the status of the set call.
+    pub fn state_round_trip(&mut self) -> Result<Status, FmiError> {
+        let functions = &self.lib.functions;
+        let (get, set, free) = (
+            functions.get_fmu_state,
+            functions.set_fmu_state,
+            functions.free_fmu_state,
+        );
+        let get = self.optional(get, "fmi2GetFMUstate")?;
+        let set = self.optional(set, "fmi2SetFMUstate")?;
+        let free = self.optional(free, "fmi2FreeFMUstate")?;
+        let mut st: *mut c_void = std::ptr::null_mut();
+        // SAFETY: comp is live; st is a valid out pointer, then the state the FMU made.
+        let r = unsafe { get(self.comp, &mut st) };
+        self.check("fmi2GetFMUstate", r)?;
+        let r = unsafe { set(self.comp, st) };
+        let s = self.check("fmi2SetFMUstate", r);
+        let r = unsafe { free(self.comp, &mut st) };
+        self.check("fmi2FreeFMUstate", r)?;
+        s
+    }
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: comp came from fmi2Instantiate of this library and is freed exactly once.
+        // fmi2Terminate is legal only after initialization (not in Instantiated or
+        // Initialization Mode); fmi2FreeInstance in every state but a pending step's.
+        unsafe {
+            match self.state {
+                InstanceState::Stepping => {
+                    let _ = (self.lib.functions.terminate)(self.comp);
+                }
+                InstanceState::StepInProgress => {
+                    if let Some(cancel) = self.lib.functions.cancel_step {
+                        let _ = cancel(self.comp);
+                    }
+                }
+                _ => {}
+            }
+            (self.lib.functions.free_instance)(self.comp);
+        }
+    }
+}
+
+/// Parse a start value string of a Real/Integer/Boolean variable into f64 (booleans as 0/1).
+pub fn parse_start(s: &str) -> Result<f64> {
+    match s.trim() {
+        "true" => Ok(1.0),
+        "false" => Ok(0.0),
+        t => t
+            .parse::<f64>()
+            .map_err(|_| anyhow!("bad start value '{t}'")),
+    }
+}

@@ -109,7 +109,13 @@ pub fn install() -> Result<()> {
                 action.sa_sigaction = on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
                 // SA_RESTART: reads and writes of the files go on rather than fail with EINTR.
                 action.sa_flags = libc::SA_RESTART;
+                // The others wait while one is handled: of signals that arrive together the
+                // one delivered first (the lowest number) is the request, not the one whose
+                // handler would run nested inside its handler.
                 libc::sigemptyset(&mut action.sa_mask);
+                for (other, _) in HANDLED {
+                    libc::sigaddset(&mut action.sa_mask, other);
+                }
                 libc::sigaction(signal, &action, std::ptr::null_mut())
             }
         };

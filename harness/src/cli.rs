@@ -39,7 +39,6 @@ use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_ST
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
-use crate::scenario::Scenario;
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -171,33 +170,14 @@ pub fn say(line: std::fmt::Arguments) {
     let _ = writeln!(std::io::stderr(), "{line}");
 }
 
-/// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
-/// path `package` writes).
-fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
-    let mut inputs = vec![("scenario".to_string(), sc.path.clone())];
-    for (name, spec) in &sc.instances {
-        let archive = |id: &str| Ok(package::fmu_dir().join(format!("{id}.fmu")));
-        let path = sc.archive(spec, &archive).unwrap_or_else(PathBuf::from);
-        inputs.push((format!("FMU of instance '{}'", name.get_ref()), path));
-    }
-    inputs
-}
-
-/// Refuse outputs that are inputs or each other.
-fn check_outputs(
-    inputs: &[(String, PathBuf)],
-    rrd: Option<&Path>,
-    csv: Option<&Path>,
-) -> Result<()> {
-    let inputs: Vec<Named> = inputs
-        .iter()
-        .map(|(r, p)| Named::new(r.clone(), p))
-        .collect();
+/// Refuse outputs that are the FMU or each other, or cannot be written (`run-single`).
+fn check_single_outputs(fmu: &Path, rrd: Option<&Path>, csv: Option<&Path>) -> Result<()> {
     let outs: Vec<Named> = [("--rrd", rrd), ("--csv", csv)]
         .into_iter()
         .filter_map(|(r, p)| p.map(|p| Named::new(r, p)))
         .collect();
-    outputs::check_distinct(&inputs, &outs)
+    outputs::check_distinct(&[Named::new("FMU", fmu)], &outs)?;
+    outs.iter().try_for_each(outputs::check_writable)
 }
 
 fn dispatch(cmd: Command) -> Result<()> {
@@ -218,7 +198,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             } else {
                 Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
             };
-            check_outputs(&scenario_inputs(&sc), rrd.as_deref(), csv.as_deref())?;
+            outputs::guard(&sc, &[("--rrd", rrd.as_deref()), ("--csv", csv.as_deref())])?;
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
@@ -245,11 +225,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             max_steps,
         } => {
             interrupt::install()?;
-            check_outputs(
-                &[("FMU".into(), fmu.clone())],
-                rrd.as_deref(),
-                csv.as_deref(),
-            )?;
+            check_single_outputs(&fmu, rrd.as_deref(), csv.as_deref())?;
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),

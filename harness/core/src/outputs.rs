@@ -6,7 +6,13 @@
 //! file name). Then every output is checked writable without touching an existing file, so a
 //! bad `--csv` does not leave an empty `.rrd` behind; should creating one still fail,
 //! [`Created`] removes the files this run created.
+//!
+//! [`guard`] is the one check every front end (the CLI's `run` and `sweep`, the Python
+//! package's `run`) applies before it writes anything, so that none of them can lose a file
+//! the others protect.
 
+use crate::package;
+use crate::scenario::Scenario;
 use anyhow::{bail, Context, Result};
 use std::path::{Path, PathBuf};
 
@@ -25,6 +31,35 @@ impl<'a> Named<'a> {
             path,
         }
     }
+}
+
+/// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
+/// path `package` writes).
+pub fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
+    let mut inputs = vec![("scenario".to_string(), sc.path.clone())];
+    for (name, spec) in &sc.instances {
+        let archive = |id: &str| Ok(package::fmu_dir().join(format!("{id}.fmu")));
+        let path = sc.archive(spec, &archive).unwrap_or_else(PathBuf::from);
+        inputs.push((format!("FMU of instance '{}'", name.get_ref()), path));
+    }
+    inputs
+}
+
+/// Before a run of `sc` writes `outputs` (each the option or argument that names it, and its
+/// path if given): no output is the scenario, an FMU it runs or another output, and every
+/// output can be written. Nothing is written or changed by the check.
+pub fn guard(sc: &Scenario, outputs: &[(&str, Option<&Path>)]) -> Result<()> {
+    let inputs = scenario_inputs(sc);
+    let inputs: Vec<Named> = inputs
+        .iter()
+        .map(|(role, p)| Named::new(role.clone(), p))
+        .collect();
+    let outputs: Vec<Named> = outputs
+        .iter()
+        .filter_map(|&(role, p)| p.map(|p| Named::new(role, p)))
+        .collect();
+    check_distinct(&inputs, &outputs)?;
+    outputs.iter().try_for_each(check_writable)
 }
 
 /// The canonical path of `p`, also when `p` does not exist yet (its parent must).
@@ -49,6 +84,20 @@ pub fn identity(p: &Path) -> Result<PathBuf> {
     Ok(dir.join(name))
 }
 
+/// An output that is an input or another output: a mistake in the arguments, where any other
+/// error of [`guard`] is one of the file system (a Python caller gets ValueError for this one,
+/// OSError for those).
+#[derive(Debug)]
+pub struct Clash(pub String);
+
+impl std::fmt::Display for Clash {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Clash {}
+
 /// Refuse an output that is an input or another output. Inputs that do not exist are skipped
 /// (the run reports them itself).
 pub fn check_distinct(inputs: &[Named], outputs: &[Named]) -> Result<()> {
@@ -60,22 +109,24 @@ pub fn check_distinct(inputs: &[Named], outputs: &[Named]) -> Result<()> {
     for o in outputs {
         let id = identity(o.path)?;
         if let Some((i, _)) = inputs.iter().find(|(_, c)| *c == id) {
-            bail!(
+            return Err(Clash(format!(
                 "{} {} is the {} {}: refusing to overwrite an input",
                 o.role,
                 o.path.display(),
                 i.role,
                 i.path.display()
-            );
+            ))
+            .into());
         }
         if let Some((other, _)) = seen.iter().find(|(_, c)| *c == id) {
-            bail!(
+            return Err(Clash(format!(
                 "{} {} and {} {} are the same file: give two different paths",
                 other.role,
                 other.path.display(),
                 o.role,
                 o.path.display()
-            );
+            ))
+            .into());
         }
         seen.push((o, id));
     }

@@ -13,6 +13,8 @@ was installed from, as the CLI does; outside a clone, name the `.fmu` files by p
 scenario (relative to the scenario file).
 """
 
+import math
+import numbers
 import os
 
 from . import _native
@@ -44,7 +46,13 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
     `.result` holding the rows up to the failure (None if it failed before the first row).
     A run that an FMU ends itself (fmi2Terminated) returns normally, its rows up to the FMU's
     last successful time, and `Result.terminated` says which instance and when.
+
+    Raises ValueError, naming the argument, for a stop_time or output_interval that is not a
+    positive finite number, and for csv/rrd that is the scenario, an FMU it runs or the other
+    output; OSError for an output that cannot be written. Both before anything is written.
     """
+    _positive_time("stop_time", stop_time)
+    _positive_time("output_interval", output_interval)
     columns, values, metrics, failure, terminated = _native.run(
         scenario, start_values=start_values, stop_time=stop_time,
         output_interval=output_interval, rrd=rrd, csv=csv
@@ -81,8 +89,14 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
     Ctrl-C, or an exception raised by progress, stops the campaign: no further sample starts,
     each local thread finishes the dive it is on (a client's running batches are cancelled),
     and the exception is raised with `.table`, the DataFrame of every finished sample.
+
+    Raises ValueError, naming the argument, for samples or threads below 1 and a negative seed.
     """
     import pandas
+
+    _whole("samples", samples, 1)
+    _whole("seed", seed, 0)
+    _whole("threads", threads, 1)
 
     scenario = os.path.abspath(os.fspath(scenario))
     if client is None:
@@ -120,6 +134,26 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
         e.table = _concat(pandas, columns, [f for f in frames if f is not None])
         raise
     return _concat(pandas, columns, frames)
+
+
+def _positive_time(name, value):
+    """Refuse a time [s] that is not a positive finite number (None: not given)."""
+    if value is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number of seconds, got {type(value).__name__}")
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a positive finite number of seconds, got {value}")
+
+
+def _whole(name, value, least):
+    """Refuse a count or seed that is not an int of at least `least` (None: not given)."""
+    if value is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an int, got {type(value).__name__}")
+    if value < least:
+        raise ValueError(f"{name} must be at least {least}, got {value}")
 
 
 def _concat(pandas, columns, frames):

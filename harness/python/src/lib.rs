@@ -91,6 +91,8 @@ enum Refused {
     /// An FMI call failed before the first row (instantiation, a parameter the FMU refused).
     Fmi(String),
     Output(String),
+    /// An argument the run refuses before it starts (an output that is an input).
+    Argument(String),
     /// `rrd=` without the `rerun` feature.
     #[cfg(not(feature = "rerun"))]
     Feature(String),
@@ -111,6 +113,7 @@ impl From<Refused> for PyErr {
                 }
             }),
             Refused::Output(text) => PyOSError::new_err(text),
+            Refused::Argument(text) => PyValueError::new_err(text),
             #[cfg(not(feature = "rerun"))]
             Refused::Feature(text) => pyo3::exceptions::PyRuntimeError::new_err(text),
             Refused::Python(e) => e,
@@ -182,6 +185,19 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         sc.set_start_value(&name, value)
             .map_err(|e| Refused::Scenario(e.to_string()))?;
     }
+    // The CLI's guard, before anything is built or written: an output that is an input or the
+    // other output is a ValueError, one that cannot be written an OSError.
+    auv_cosim_core::outputs::guard(
+        &sc,
+        &[("csv", req.csv.as_deref()), ("rrd", req.rrd.as_deref())],
+    )
+    .map_err(|e| {
+        if e.is::<auv_cosim_core::outputs::Clash>() {
+            Refused::Argument(error_text(&e))
+        } else {
+            Refused::Output(error_text(&e))
+        }
+    })?;
     let options = RunOptions {
         stop: req.stop_time,
         max_steps: DEFAULT_MAX_STEPS,

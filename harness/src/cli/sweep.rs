@@ -9,7 +9,7 @@
 //! the exit code is 130 / 143 / 129 ([`super::interrupt`] has the rule for repeated signals).
 
 use crate::csv::{field, fmt_f64};
-use crate::outputs::{self, Named};
+use crate::outputs;
 use crate::sweep::{Campaign, SampleRow};
 use anyhow::{bail, Context, Result};
 use std::io::{IsTerminal, Write};
@@ -142,17 +142,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let out = a
         .out
         .unwrap_or_else(|| PathBuf::from(format!("{}_sweep.csv", sc.name)));
-    let inputs = super::scenario_inputs(sc);
-    let inputs: Vec<Named> = inputs
-        .iter()
-        .map(|(r, p)| Named::new(r.clone(), p))
-        .collect();
-    let mut outs = vec![Named::new("--out", &out)];
-    outs.extend(a.rrd.as_deref().map(|p| Named::new("--rrd", p)));
-    outputs::check_distinct(&inputs, &outs)?;
-    for o in &outs {
-        outputs::check_writable(o)?;
-    }
+    outputs::guard(sc, &[("--out", Some(&out)), ("--rrd", a.rrd.as_deref())])?;
     let threads = match a.threads {
         Some(k) => k as usize,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),

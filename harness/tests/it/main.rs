@@ -2,6 +2,7 @@
 //! binary: a module per concern, each saying what it checks; [`common`] and [`variant`] are
 //! the helpers they share.
 
+mod bad_inputs;
 mod cli;
 mod common;
 mod compat;

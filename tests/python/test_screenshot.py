@@ -25,8 +25,11 @@ So the test drives the headless viewer through the SDK's viewer-control API
    legends laid out in a later pass, and the start-up toast "Listening for gRPC connections"
    (its 4 s of life count down per frame, at egui_kittest's fixed step of 0.25 s: 16 frames).
 
-Every wait is on a condition with a deadline, never a sleep-and-hope; the only retry is the
-poll. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the
+Every wait is on a condition with a deadline, never a sleep-and-hope. Each call of the client
+waits at most 15 s for the viewer's answer (the SDK's limit) and raises TimeoutError after it;
+on a loaded machine a software-rendered viewer can be slower than that, so the queries
+(`get_state`, `take_screenshot`, which change nothing) are asked again until the test's own
+deadline. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the
 size, zoomed in `ZOOM_STEPS` times), as `--screenshot-to` did."""
 import io
 import os
@@ -51,7 +54,7 @@ WINDOW = (1600, 1000)  # logical points
 ZOOM_STEPS = 10  # ui.zoom_in_ui adds 0.1 to the zoom factor: 1.0 -> 2.0 pixels per point
 CURSOR = 2.0  # s of sim_time at which the picture is paused
 SETTLE_FRAMES = 20  # painted frames a shot must survive unchanged
-DEADLINE = 180.0  # s for the whole viewer session, on a loaded machine
+DEADLINE = 600.0  # s for the whole viewer session, on a machine loaded with other builds
 
 
 def viewer() -> str:
@@ -102,6 +105,18 @@ def until(what: str, deadline: float, log: pathlib.Path, check):
     return found
 
 
+def patient(what: str, deadline: float, log: pathlib.Path, query):
+    """`query()` (one that changes nothing in the viewer), asked again while it times out, until
+    `deadline`; fail naming `what` and the end of the viewer's log."""
+    while True:
+        try:
+            return query()
+        except TimeoutError:
+            if time.monotonic() > deadline:
+                raise AssertionError(f"the viewer never answered {what}; its log ends:\n"
+                                     f"{log.read_text(errors='replace')[-2000:]}") from None
+
+
 @contextmanager
 def headless_viewer(log: pathlib.Path, deadline: float):
     """A headless viewer of twice `WINDOW` in pixels and a client connected to it; the viewer
@@ -141,19 +156,25 @@ def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pa
             client.run_command("ui.zoom_in_ui")
         client.open(str(rrd))
 
+        def state():
+            return patient("get_state", deadline, log, client.get_state)
+
+        def shoot():
+            return patient("take_screenshot", deadline, log, client.take_screenshot)
+
         def loaded():
-            state = client.get_state()
-            return not state.loading and any(
-                (t.start, t.end) == span for r in state.recordings for t in r.timelines
-                if t.name == "sim_time") and state.views
+            state_now = state()
+            return not state_now.loading and any(
+                (t.start, t.end) == span for r in state_now.recordings for t in r.timelines
+                if t.name == "sim_time") and state_now.views
         views = until(f"loaded sim_time {span} ns of {rrd.name}", deadline, log, loaded)
         assert all(not v.reports for v in views), [(v.name, v.reports) for v in views]
         client.set_time("sim_time", duration=CURSOR, play_state="paused")
-        shot = client.take_screenshot()
+        shot = shoot()
         while True:
             for _ in range(SETTLE_FRAMES):
-                client.get_state()
-            again = client.take_screenshot()
+                state()
+            again = shoot()
             if np.array_equal(pixels(again), pixels(shot)):
                 break
             assert time.monotonic() < deadline, "the picture never stopped changing"

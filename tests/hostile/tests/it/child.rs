@@ -7,7 +7,8 @@ use std::time::Duration;
 // compute and write, so the lock caveat does not bite them.
 #[test]
 fn returns_text_catches_a_crash_and_a_hang() {
-    let t = Duration::from_secs(5);
+    // Far longer than the cases that end take on a loaded machine: only the hang waits it out.
+    let t = Duration::from_secs(60);
     assert_eq!(run(t, || "fine".into()), Outcome::Done("fine".into()));
     let crash = run(t, || unsafe {
         libc::abort();

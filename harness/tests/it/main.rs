@@ -6,6 +6,7 @@ mod bad_inputs;
 mod cli;
 mod common;
 mod compat;
+mod faults;
 mod fixtures;
 mod initialization;
 mod layout;

@@ -25,8 +25,8 @@ const LISTED_FAILURES: usize = 10;
 pub struct SweepArgs {
     /// Scenario file with a [sweep] table.
     scenario: PathBuf,
-    /// Number of samples (overrides [sweep] samples).
-    #[arg(long)]
+    /// Number of samples (overrides [sweep] samples; at least 1).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     samples: Option<u64>,
     /// Seed of the draws (overrides [sweep] seed).
     #[arg(long)]

@@ -268,7 +268,13 @@ impl Plan {
         let h = step
             .or(de.step_size)
             .ok_or_else(|| anyhow!("no DefaultExperiment stepSize; give --step"))?;
-        let grid = Grid::new(start, stop, h, options.max_steps).map_err(|(_, m)| anyhow!(m))?;
+        // A time the command line gave is named by its option.
+        let grid =
+            Grid::new(start, stop, h, options.max_steps).map_err(|(item, m)| match item {
+                GridItem::Stop if options.stop.is_some() => anyhow!("--stop: {m}"),
+                GridItem::Step if step.is_some() => anyhow!("--step: {m}"),
+                _ => anyhow!(m),
+            })?;
         if grid.tail && !md.co_simulation.can_handle_variable_communication_step_size {
             return Err(anyhow!(off_grid(&grid, &md.co_simulation.model_identifier)));
         }

@@ -9,6 +9,9 @@ peak being the column's largest |ref| (so values near zero are compared on the s
 A drift names the model, the importer, the column and the time.
 
     python tests/python/compat_importers.py DIR [--write docs/compatibility.md]
+
+The run writes the page's last section (from its heading `SECTION` to the end); what comes
+before that heading is the page's hand-written part, which `--write` keeps.
 """
 import argparse
 import csv
@@ -20,7 +23,12 @@ import numpy as np
 
 REL_TOL = 1e-6
 
-PAGE_HEAD = """# Compatibility
+SECTION = "## Reference results in other importers"
+
+# The head of a page that has no hand-written part yet.
+PAGE_TITLE = "# Compatibility\n\n"
+
+SECTION_HEAD = SECTION + """
 
 Every FMU the project ships comes with compatibility information in the form the FMI project
 asks of each exporter: `auv-cosim compat DIR` writes one folder per FMU with `<Model>.fmu`, its
@@ -36,8 +44,8 @@ in each importer (fmpy's `simulate_fmu` with the `_in.csv` and `_ref.opt`; libco
 stepped at `StepSize`, the inputs set after the row at their time), compared row by row with
 `_ref.csv`: |x - ref| <= 1e-6 max(|ref|, 1e-3 peak of the column). libcosim's observer has
 values once it has stepped, so its rows are compared from t0 + StepSize on.
-`tests/python/test_compatibility.py` runs it in CI and fails when this page differs from what
-the run writes (`AUV_BLESS=1` rewrites it). The FMI 3.0 archives (`target/fmu/fmi3`) carry the
+`tests/python/test_compatibility.py` runs it in CI and fails when this section differs from
+what the run writes (`AUV_BLESS=1` rewrites it). The FMI 3.0 archives (`target/fmu/fmi3`) carry the
 same reference as their 2.0 builds; their folders are not in the package yet.
 
 | FMU | importer | version | result |
@@ -223,9 +231,11 @@ def run_all(package):
     return results
 
 
-def page(results):
-    """docs/compatibility.md for these results."""
-    lines = [PAGE_HEAD.rstrip("\n")]
+def page(results, current=""):
+    """docs/compatibility.md for these results: the hand-written part of `current` (the page as
+    it is, up to the heading `SECTION`) followed by the section these results make."""
+    before = current.split(SECTION, 1)[0] if SECTION in current else PAGE_TITLE
+    lines = [before + SECTION_HEAD.rstrip("\n")]
     for name, importer, version, problems in results:
         outcome = "reproduced" if not problems else "differs: " + problems[0].replace("|", "/")
         lines.append(f"| `{name}` | {importer} | {version} | {outcome} |")
@@ -248,9 +258,10 @@ def main():
     p.add_argument("--write", help="write the page here")
     args = p.parse_args()
     results = run_all(args.package)
-    text = page(results)
-    if args.write:
-        pathlib.Path(args.write).write_text(text)
+    target = pathlib.Path(args.write) if args.write else None
+    text = page(results, target.read_text() if target and target.is_file() else "")
+    if target:
+        target.write_text(text)
     else:
         sys.stdout.write(text)
     problems = [q for *_, ps in results for q in ps]

@@ -1,6 +1,6 @@
 """The compatibility package (`auv-cosim compat DIR`) as the FMI project's rules want it, every
-reference re-run in fmpy, libcosim and Ecos, and docs/compatibility.md equal to what that run
-writes (`AUV_BLESS=1` rewrites the page)."""
+reference re-run in fmpy, libcosim and Ecos, and the last section of docs/compatibility.md equal
+to what that run writes (`AUV_BLESS=1` rewrites that section)."""
 import csv
 import os
 import shutil
@@ -88,7 +88,7 @@ def test_every_importer_reproduces_every_reference_and_the_page_says_so(package)
     results = compat_importers.run_all(package)
     assert {importer for _, importer, _, _ in results} == {"fmpy", "libcosim", "Ecos"}
     problems = [p for *_, ps in results for p in ps]
-    text = compat_importers.page(results)
+    text = compat_importers.page(results, PAGE.read_text() if PAGE.is_file() else "")
     if os.environ.get("AUV_BLESS"):
         PAGE.write_text(text)
     assert not problems, "\n".join(problems)

@@ -6,6 +6,7 @@ mod bad_inputs;
 mod cli;
 mod common;
 mod compat;
+mod docs;
 mod faults;
 mod fixtures;
 mod initialization;

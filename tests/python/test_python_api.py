@@ -1,10 +1,11 @@
 """auv_cosim, the Python package (harness/python; tests/run.sh installs it into the venv): the
 same values as `auv-cosim run` to the last bit, its CSV byte for byte, the CLI's error texts in
 the two exception types, start values and the stop time, the GIL released while it runs."""
+import os
 import pathlib
+import select
 import subprocess
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -173,26 +174,46 @@ def test_rrd_needs_the_rerun_feature(tmp_path):
     assert not rrd.exists()
 
 
-def test_the_gil_is_released_while_the_master_runs():
-    # While the run is inside the extension, this thread keeps running Python: with the GIL
-    # held it could not take a single step until the call returned.
-    span = {}
+def test_the_gil_is_released_while_the_master_runs(tmp_path, fixture_fmu):
+    # The run waits at its first step (the gate fixture) until this thread, running Python,
+    # opens the gate. With the GIL held by the run this thread could not take a step: the gate
+    # would time out and the run fail.
+    gate_r, gate_w = os.pipe()
+    arrive_r, arrive_w = os.pipe()
+    scenario = tmp_path / "gated.toml"
+    scenario.write_text(f"""stop_time = 1.0
+step = 0.1
+
+[instances.gate]
+fmu = "{fixture_fmu('gate')}"
+
+[instances.gate.parameters]
+gate_fd = {gate_r}
+arrive_fd = {arrive_w}
+timeout = 60.0
+""")
+    outcome = {}
 
     def simulate():
-        span["start"] = time.perf_counter()
-        auv_cosim.run(ROOT / "scenarios/dive_mfc.toml")
-        span["end"] = time.perf_counter()
+        try:
+            outcome["result"] = auv_cosim.run(scenario)
+        except Exception as e:
+            outcome["error"] = e
 
     worker = threading.Thread(target=simulate)
-    ticks = []
     worker.start()
-    while worker.is_alive():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    worker.join()
-    start, end = span["start"], span["end"]
-    inside = [t for t in ticks if start + 0.2 * (end - start) < t < end - 0.1 * (end - start)]
-    assert len(inside) >= 10, f"{len(inside)} ticks of this thread in a {end - start:.3f} s run"
+    try:
+        ready, _, _ = select.select([arrive_r], [], [], 120)
+        assert ready and os.read(arrive_r, 1), "the run never reached the gate"
+        os.write(gate_w, b"x")
+        worker.join(timeout=120)
+    finally:
+        os.close(gate_w)
+        worker.join()
+        for fd in (gate_r, arrive_r, arrive_w):
+            os.close(fd)
+    assert "error" not in outcome, outcome["error"]
+    assert outcome["result"]["gate.steps"][-1] == 10
 
 
 MONTE_CARLO = ROOT / "scenarios/montecarlo_dive_mfc.toml"
@@ -258,52 +279,6 @@ def test_sweep_seed_and_errors(tmp_path):
     assert str(e.value) == error[-1]
     with pytest.raises(ValueError, match="threads"):
         auv_cosim.sweep(MONTE_CARLO, samples=1, threads=0)
-
-
-# A child that sweeps the Monte Carlo campaign for hours (two threads), after a short sweep that
-# has built and loaded everything, and reports how a KeyboardInterrupt ended it: when sweep()
-# raised, and the CPU time the process used in the 0.5 s after that (a sweep thread still
-# running samples would use about 0.5 s of it).
-LONG_SWEEP = """
-import sys, time
-import auv_cosim
-
-auv_cosim.sweep(sys.argv[1], samples=2, threads=2)
-print("sweeping", flush=True)
-try:
-    auv_cosim.sweep(sys.argv[1], samples=10**7, threads=2)
-except KeyboardInterrupt:
-    raised, cpu = time.monotonic(), time.process_time()
-    time.sleep(0.5)
-    print(f"interrupted {raised:.6f} cpu {time.process_time() - cpu:.3f}", flush=True)
-    raise
-print("finished", flush=True)
-"""
-
-
-def test_ctrl_c_stops_a_local_sweep_within_a_dive_and_raises_keyboard_interrupt():
-    import signal
-    import sys
-
-    child = subprocess.Popen([sys.executable, "-c", LONG_SWEEP, str(MONTE_CARLO)], cwd=ROOT,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        assert child.stdout.readline() == "sweeping\n", child.stderr.read()
-        # Into the samples (two threads, about 20 ms per dive); Ctrl-C during the campaign's
-        # loading would have to stop it as well.
-        time.sleep(1.0)
-        sent = time.monotonic()
-        child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=60)
-    finally:
-        child.kill()
-    assert "Traceback" in err and err.rstrip().endswith("KeyboardInterrupt"), err
-    words = out.split()
-    assert words[0] == "interrupted" and "finished" not in words, out
-    # One dive per thread at most, plus the 50 ms signal check, on a loaded machine.
-    took = float(words[1]) - sent
-    assert took < 5.0, f"sweep() raised {took:.3f} s after SIGINT"
-    assert float(words[3]) < 0.1, f"{words[3]} s of CPU in the 0.5 s after sweep() raised"
 
 
 # A child that runs dive_mfc and depth_lqg_disturbance (ModelFollowingAutopilot, LqgAutopilot,

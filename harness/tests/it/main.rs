@@ -3,10 +3,12 @@
 //! the helpers they share.
 
 mod algorithms;
+mod bad_inputs;
 mod cli;
 mod common;
 mod compat;
 mod docs;
+mod faults;
 mod fixtures;
 mod initialization;
 mod layout;

@@ -64,9 +64,12 @@ def build_fixture(name: str, build_dir: pathlib.Path) -> pathlib.Path:
     if cc.returncode != 0 or cc.stderr:
         pytest.fail(f"cc failed or warned for {name}: {cc.stderr}")
     archive = build_dir / f"{name}.fmu"
+    # The platform directory is named differently in FMI 3.0.
+    fmi3 = 'fmiVersion="3.0"' in (src / "modelDescription.xml").read_text(encoding="utf-8")
+    platform = "x86_64-linux" if fmi3 else "linux64"
     with zipfile.ZipFile(archive, "w", zipfile.ZIP_DEFLATED) as z:
         z.write(src / "modelDescription.xml", "modelDescription.xml")
-        z.write(so, f"binaries/linux64/{name}.so")
+        z.write(so, f"binaries/{platform}/{name}.so")
         for f in sorted((src / "resources").glob("*")):
             z.write(f, f"resources/{f.name}")
     return archive

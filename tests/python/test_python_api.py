@@ -151,6 +151,25 @@ def test_failed_run_raises_simulation_error_with_the_cli_text_and_the_partial_re
     assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
 
 
+def test_fmi3_builds_and_fmi3_archives_run_to_the_fmi2_numbers(tmp_path):
+    """`fmi = 3` on every instance, and an FMI 3.0 `.fmu` path, through the Python package."""
+    source = (ROOT / "scenarios/dive_pid.toml").read_text()
+    fmi3 = source.replace('fmu = "AuvPlant"\n', 'fmu = "AuvPlant"\nfmi = 3\n')
+    fmi3 = fmi3.replace('fmu = "PidAutopilot"\n', 'fmu = "PidAutopilot"\nfmi = 3\n')
+    assert fmi3.count("\nfmi = 3\n") == 2
+    by_key = tmp_path / "dive_pid_fmi3.toml"
+    by_key.write_text(fmi3)
+    path = ROOT / "target" / "fmu" / "fmi3" / "AuvPlant.fmu"
+    by_path = tmp_path / "dive_pid_fmi3_path.toml"
+    by_path.write_text(source.replace('fmu = "AuvPlant"\n', f'fmu = "{path}"\n'))
+    two = auv_cosim.run(ROOT / "scenarios/dive_pid.toml", stop_time=20.0)
+    for scenario in (by_key, by_path):
+        three = auv_cosim.run(scenario, stop_time=20.0)
+        assert three.columns == two.columns
+        for c in two.columns:
+            assert np.array_equal(three[c], two[c], equal_nan=True), (scenario.name, c)
+
+
 def test_result_columns_getitem_and_to_pandas():
     res = auv_cosim.run(ROOT / "scenarios/plant_stern_step.toml", stop_time=10.0)
     assert res.columns[0] == "time" and "plant.z" in res and "stern_plane_lag" in res

@@ -5,9 +5,13 @@
 //! the rest of the harness uses whatever the version: enums instead of strings, the unit
 //! resolved through `declaredType`, the C type each value crosses as ([`Wire`]), and the
 //! ModelStructure dependencies (FMI 2.0: by index; FMI 3.0: by value reference) turned into
-//! variable indices. The conversion is where we reject what a master cannot work with (no
-//! CoSimulation element, duplicate names, bad references, FMI 3.0 arrays), so the importer and
-//! the master never have to re-validate.
+//! variable indices. An FMI 3.0 array variable (`<Dimension>`s) becomes one [`Variable`] per
+//! element, named `name[i]` (`name[i,j]` for two dimensions; 1-based, row-major as the values
+//! cross the ABI), each knowing its place in the array ([`Element`]): the array's value
+//! reference moves all its values in one call, so the master reads and sets whole arrays. The
+//! conversion is where we reject what a master cannot work with (no CoSimulation element,
+//! duplicate names, bad references, array sizes it cannot resolve), so the importer and the
+//! master never have to re-validate.
 
 use anyhow::{anyhow, bail, Result};
 use fmi2_schema::xml::{self, XsValue};
@@ -79,6 +83,29 @@ pub struct Variable {
     /// The declared `min` / `max` (Real, Integer, Enumeration), for checks at load time.
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// For an element of an FMI 3.0 array: where it sits in the array.
+    pub element: Option<Element>,
+}
+
+/// One element of an FMI 3.0 array variable: the array's value reference moves all `len`
+/// values at once (row-major), this one at `index` (0-based); the elements are consecutive
+/// in `variables`, from `first`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Element {
+    pub index: usize,
+    pub len: usize,
+    pub first: usize,
+}
+
+impl Variable {
+    /// The indices (in `variables`) of every variable its value reference moves: itself, or
+    /// all the elements of its array.
+    pub fn moved_with(&self, own: usize) -> std::ops::Range<usize> {
+        match self.element {
+            Some(e) => e.first..e.first + e.len,
+            None => own..own + 1,
+        }
+    }
 }
 
 /// One `<Unknown>` of the ModelStructure, with 0-based indices into `variables`.
@@ -117,6 +144,8 @@ pub struct ModelDescription {
     pub derivatives: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
     by_name: HashMap<String, usize>,
+    /// FMI 3.0 arrays by their own name: the index of the first element.
+    arrays: HashMap<String, usize>,
 }
 
 impl ModelDescription {
@@ -155,6 +184,26 @@ impl ModelDescription {
     /// Index of the variable called `name`.
     pub fn index_of(&self, name: &str) -> Option<usize> {
         self.by_name.get(name).copied()
+    }
+
+    /// The elements (indices into `variables`) of the FMI 3.0 array called `name`.
+    pub fn array(&self, name: &str) -> Option<std::ops::Range<usize>> {
+        let first = *self.arrays.get(name)?;
+        Some(self.variables[first].moved_with(first))
+    }
+
+    /// Why `name` is no variable when it looks like an element of an array (`a[9]` of a
+    /// three-element `a`): the sentence for an error message.
+    pub fn bad_element(&self, name: &str) -> Option<String> {
+        let base = name.strip_suffix(']')?.split_once('[')?.0;
+        let range = self.array(base)?;
+        let (first, last) = (&self.variables[range.start], &self.variables[range.end - 1]);
+        Some(format!(
+            "'{name}' is not an element of array '{base}', whose {} elements are {} .. {}",
+            range.len(),
+            first.name,
+            last.name
+        ))
     }
 
     /// The variable called `name`.
@@ -247,6 +296,7 @@ impl ModelDescription {
                 derivative,
                 min,
                 max,
+                element: None,
             });
         }
 
@@ -297,6 +347,7 @@ impl ModelDescription {
             derivatives,
             initial_unknowns,
             by_name,
+            arrays: HashMap::new(),
         })
     }
 
@@ -324,15 +375,10 @@ impl ModelDescription {
         };
         let docs = doc.model_variables.variables;
         let mut variables = Vec::with_capacity(docs.len());
+        // Per document variable: the indices of the variables it became (one, or its elements).
+        let mut became: Vec<std::ops::Range<usize>> = Vec::with_capacity(docs.len());
+        let mut arrays = HashMap::new();
         for v in &docs {
-            if !v.dimensions().is_empty() {
-                bail!(
-                    "{} '{}' is an array ({} <Dimension>s), which this master cannot exchange",
-                    v.variable_type(),
-                    v.name(),
-                    v.dimensions().len()
-                );
-            }
             let (var_type, wire) = match v.variable_type() {
                 T3::Float64 => (VarType::Real, Wire::Float64),
                 T3::Float32 => (VarType::Real, Wire::Float32),
@@ -361,20 +407,20 @@ impl ModelDescription {
                 // Set only in Configuration Mode, which this master does not enter.
                 C3::StructuralParameter => Causality::CalculatedParameter,
             };
-            let start = match v.start() {
-                Start::Float(x) => x.first().map(|x| x.xs()),
-                Start::Int(x) => x.first().map(|x| x.to_string()),
-                Start::UInt(x) => x.first().map(|x| x.to_string()),
-                Start::Boolean(x) => x.first().map(|x| x.to_string()),
-                Start::Text(x) => x.first().cloned(),
-                Start::None => None,
+            let starts: Vec<String> = match v.start() {
+                Start::Float(x) => x.iter().map(|x| x.xs()).collect(),
+                Start::Int(x) => x.iter().map(|x| x.to_string()).collect(),
+                Start::UInt(x) => x.iter().map(|x| x.to_string()).collect(),
+                Start::Boolean(x) => x.iter().map(|x| x.to_string()).collect(),
+                Start::Text(x) => x.clone(),
+                Start::None => Vec::new(),
             };
             let (min, max) = v.bounds();
             let unit = v
                 .unit()
                 .map(str::to_string)
                 .or_else(|| v.declared_type().and_then(type_unit));
-            variables.push(Variable {
+            let scalar = Variable {
                 name: v.name().to_string(),
                 value_reference: v.value_reference(),
                 description: v.description().map(str::to_string),
@@ -383,47 +429,88 @@ impl ModelDescription {
                 initial: v.initial(),
                 var_type,
                 wire,
-                start,
+                start: starts.first().cloned(),
                 unit,
                 derivative: None,
                 min,
                 max,
-            });
+                element: None,
+            };
+            let first = variables.len();
+            if v.dimensions().is_empty() {
+                variables.push(scalar);
+            } else {
+                let what = format!("{} '{}'", v.variable_type(), v.name());
+                let dims = v
+                    .dimensions()
+                    .iter()
+                    .map(|d| dimension(d, &docs, &what))
+                    .collect::<Result<Vec<usize>>>()?;
+                let len: usize = dims.iter().product();
+                if starts.len() > 1 && starts.len() != len {
+                    bail!(
+                        "{what} has {} start values for its {len} elements",
+                        starts.len()
+                    );
+                }
+                for index in 0..len {
+                    variables.push(Variable {
+                        name: format!("{}[{}]", v.name(), element_name(&dims, index)),
+                        start: starts.get(index).or(starts.first()).cloned(),
+                        element: Some(Element { index, len, first }),
+                        ..scalar.clone()
+                    });
+                }
+                if len > 0 {
+                    arrays.insert(v.name().to_string(), first);
+                }
+            }
+            became.push(first..variables.len());
         }
-        let by_vr: HashMap<u32, usize> = variables
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (v.value_reference, i))
-            .collect();
-        let index = |vr: u32, what: &str| -> Result<usize> {
+        let mut by_vr: HashMap<u32, std::ops::Range<usize>> = HashMap::new();
+        for (v, range) in docs.iter().zip(&became) {
+            by_vr.insert(v.value_reference(), range.clone());
+        }
+        let index = |vr: u32, what: &str| -> Result<std::ops::Range<usize>> {
             by_vr
                 .get(&vr)
-                .copied()
+                .cloned()
                 .ok_or_else(|| anyhow!("{what}: valueReference {vr} is not a variable"))
         };
-        for (i, v) in docs.iter().enumerate() {
+        for (v, range) in docs.iter().zip(&became) {
             if let Some(of) = v.derivative() {
                 let what = format!("{} '{}' @derivative", v.variable_type(), v.name());
-                variables[i].derivative = Some(index(of, &what)? + 1);
+                let states = index(of, &what)?;
+                for (k, i) in range.clone().enumerate() {
+                    // Element k of a derivative array is that of element k of its state array.
+                    let state = states.clone().nth(k).unwrap_or(states.start);
+                    variables[i].derivative = Some(state + 1);
+                }
             }
         }
         let convert = |list: &[fmi3_schema::Unknown], what: &str| -> Result<Vec<Unknown>> {
             let what = format!("ModelStructure/{what}");
-            list.iter()
-                .map(|u| {
-                    Ok(Unknown {
-                        variable: index(u.value_reference, &what)?,
-                        dependencies: match &u.dependencies {
-                            None => None,
-                            Some(d) => Some(
-                                d.iter()
-                                    .map(|&vr| index(vr, &what))
-                                    .collect::<Result<_>>()?,
-                            ),
-                        },
-                    })
-                })
-                .collect()
+            let mut out = Vec::new();
+            for u in list {
+                let dependencies = match &u.dependencies {
+                    None => None,
+                    Some(d) => {
+                        let mut all = Vec::new();
+                        for &vr in d {
+                            all.extend(index(vr, &what)?);
+                        }
+                        Some(all)
+                    }
+                };
+                // An array unknown: each element with the array's dependencies.
+                for variable in index(u.value_reference, &what)? {
+                    out.push(Unknown {
+                        variable,
+                        dependencies: dependencies.clone(),
+                    });
+                }
+            }
+            Ok(out)
         };
         let ms = &doc.model_structure;
         let outputs = convert(&ms.outputs, "Output")?;
@@ -451,8 +538,50 @@ impl ModelDescription {
             derivatives,
             initial_unknowns,
             by_name,
+            arrays,
         })
     }
+}
+
+/// The size of one `<Dimension>` of the variable `what`: its `start`, or the start value of
+/// the structural parameter its `valueReference` names.
+fn dimension(
+    d: &fmi3_schema::Dimension,
+    docs: &[fmi3_schema::Variable],
+    what: &str,
+) -> Result<usize> {
+    if let Some(n) = d.start {
+        return usize::try_from(n)
+            .map_err(|_| anyhow!("{what}: <Dimension start=\"{n}\"> is too large"));
+    }
+    let Some(vr) = d.value_reference else {
+        bail!("{what}: a <Dimension> has neither start nor valueReference");
+    };
+    let sized_by = docs.iter().find(|p| p.value_reference() == vr);
+    let start = sized_by.and_then(|p| match p.start() {
+        fmi3_schema::Start::Int(x) => x.first().and_then(|&n| usize::try_from(n).ok()),
+        fmi3_schema::Start::UInt(x) => x.first().and_then(|&n| usize::try_from(n).ok()),
+        _ => None,
+    });
+    start.ok_or_else(|| {
+        anyhow!(
+            "{what}: <Dimension valueReference=\"{vr}\"> names no integer variable with a \
+             start value (the structural parameter that gives the array's size)"
+        )
+    })
+}
+
+/// The `i,j,..` (1-based) of element `index` (0-based, row-major) of an array of `dims`.
+fn element_name(dims: &[usize], mut index: usize) -> String {
+    let mut at = vec![0; dims.len()];
+    for (k, &n) in dims.iter().enumerate().rev() {
+        at[k] = index % n + 1;
+        index /= n;
+    }
+    at.iter()
+        .map(usize::to_string)
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// Each variable's index by name; a name used twice is an error.
@@ -612,10 +741,37 @@ mod tests {
         );
         let array = XML3.replace(
             r#"start="0.5"/>"#,
-            r#"start="0.5 1"><Dimension start="2"/></Float32>"#,
+            r#"start="0.5 1 2 3 4 5"><Dimension start="2"/><Dimension valueReference="5"/></Float32>"#,
+        )
+        .replace(r#"start="18446744073709551615""#, r#"start="3""#)
+        .replace(r#"dependencies="3 7""#, r#"dependencies="7""#);
+        let md = ModelDescription::parse(&array).unwrap();
+        let range = md.array("u").unwrap();
+        assert_eq!(range.len(), 6);
+        let names: Vec<&str> = range
+            .clone()
+            .map(|i| md.variables[i].name.as_str())
+            .collect();
+        assert_eq!(
+            names,
+            ["u[1,1]", "u[1,2]", "u[1,3]", "u[2,1]", "u[2,2]", "u[2,3]"]
         );
-        let e = format!("{:#}", ModelDescription::parse(&array).unwrap_err());
-        assert!(e.contains("Float32 'u' is an array"), "{e}");
+        let u5 = md.variable("u[2,2]").unwrap();
+        assert_eq!(u5.value_reference, 7);
+        assert_eq!(u5.start.as_deref(), Some("4"));
+        assert_eq!(u5.element.map(|e| (e.index, e.len)), Some((4, 6)));
+        assert_eq!(
+            md.derivatives[0].dependencies,
+            Some(range.collect::<Vec<_>>())
+        );
+        let e = md.bad_element("u[3,1]").unwrap();
+        assert!(e.contains("u[1,1] .. u[2,3]"), "{e}");
+        let short = array.replace("0.5 1 2 3 4 5", "0.5 1");
+        let e = format!("{:#}", ModelDescription::parse(&short).unwrap_err());
+        assert!(
+            e.contains("Float32 'u' has 2 start values for its 6 elements"),
+            "{e}"
+        );
     }
 
     #[test]

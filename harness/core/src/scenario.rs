@@ -81,6 +81,8 @@ pub enum Value {
     Int(i64),
     Float(f64),
     Str(String),
+    /// The values of an FMI 3.0 array parameter, row-major.
+    Array(Vec<Value>),
 }
 
 impl Value {
@@ -90,7 +92,7 @@ impl Value {
             Value::Bool(b) => Some(*b as i32 as f64),
             Value::Int(i) => Some(*i as f64),
             Value::Float(f) => Some(*f),
-            Value::Str(_) => None,
+            Value::Str(_) | Value::Array(_) => None,
         }
     }
 
@@ -101,6 +103,7 @@ impl Value {
             Value::Int(_) => "an integer",
             Value::Float(_) => "a float",
             Value::Str(_) => "a string",
+            Value::Array(_) => "an array",
         }
     }
 }

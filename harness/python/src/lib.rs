@@ -29,7 +29,7 @@ use auv_cosim_core::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString};
+use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
@@ -284,13 +284,18 @@ fn recorder(
     }
 }
 
-/// A Python start value as a scenario value (bool before int: Python's bool is an int).
+/// A Python start value as a scenario value (bool before int: Python's bool is an int; a
+/// list or tuple for an FMI 3.0 array).
 fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
     if let Ok(b) = v.extract::<bool>() {
         return Ok(Value::Bool(b));
     }
     if let Ok(s) = v.cast::<PyString>() {
         return Ok(Value::Str(s.to_str()?.to_string()));
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let items = v.try_iter()?.map(|x| start_value(name, &x?));
+        return Ok(Value::Array(items.collect::<PyResult<_>>()?));
     }
     if let Ok(i) = v.extract::<i64>() {
         return Ok(Value::Int(i));
@@ -299,7 +304,7 @@ fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
         return Ok(Value::Float(x));
     }
     Err(PyTypeError::new_err(format!(
-        "start value '{name}': expected a bool, int, float or str, got {}",
+        "start value '{name}': expected a bool, int, float, str or a list of them, got {}",
         v.get_type().name()?
     )))
 }

@@ -138,6 +138,38 @@ fn infinite_times_and_unbounded_runs_are_refused() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
 
+/// `run-single` and `inspect` read an `.fmu` path by its fmiVersion: AuvPlant's FMI 3.0
+/// archive runs to the same CSV bytes as its FMI 2.0 one and is described as FMI 3.0.
+#[test]
+fn run_single_and_inspect_take_an_fmi3_archive() {
+    let two = package::ensure_project_fmu("AuvPlant").unwrap();
+    let three = package::fmu_dir().join("fmi3").join("AuvPlant.fmu");
+    let csv = |fmu: &std::path::Path, name: &str| {
+        let out = scratch().join(name);
+        let o = run(&[
+            "run-single",
+            fmu.to_str().unwrap(),
+            "--stop",
+            "2",
+            "--csv",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read(&out).unwrap()
+    };
+    let (a, b) = (csv(&two, "single-fmi2.csv"), csv(&three, "single-fmi3.csv"));
+    assert!(a.len() > 1000, "a real run");
+    assert!(
+        a == b,
+        "run-single on the FMI 3.0 archive writes another CSV"
+    );
+    let o = run(&["inspect", three.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(text.contains("FMI 3.0"), "{text}");
+    assert!(text.contains("delta_s_cmd"), "{text}");
+}
+
 #[test]
 fn run_single_options_have_help() {
     let o = run(&["run-single", "--help"]);

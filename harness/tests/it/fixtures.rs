@@ -803,6 +803,108 @@ fn fmi3_every_number_type_crosses_and_initialization_resolves_the_feedthrough() 
     assert_eq!(col("b.clock"), vec![0.5, 0.75, 1.0]);
 }
 
+/// Arrays of the FMI 3.0 fixture `types3`: a whole array parameter from a TOML array, one
+/// element by name, an array output feeding one element of an array input (through the
+/// initialization exchange), and an event on the other element.
+const ARRAYS3: &str = r#"
+stop_time = 1.0
+step = 0.25
+connections = ["a.out_arr[2] -> b.in_arr[1]", "a.out_Float64 -> b.in_Float64"]
+[instances.a]
+fmu = "{types3}"
+record = ["@outputs", "p_arr"]
+[instances.a.parameters]
+p_arr = [0.5, 1.5, -2.0]
+"p_iarr[2]" = 7
+in_Float64 = 2.0
+in_Int32 = 10
+[instances.b]
+fmu = "{types3}"
+record = ["@outputs", "in_arr"]
+[instances.b.parameters]
+"in_arr[2]" = 0.25
+[[events]]
+time = 0.5
+set = "b.in_arr[2]"
+value = 1.0
+"#;
+
+#[test]
+fn fmi3_arrays_are_set_recorded_and_connected_element_by_element() {
+    let fmu = fixture_fmu("types3").display().to_string();
+    let text = ARRAYS3.replace("{types3}", &fmu);
+    let (header, rows) = run_csv("arrays3.toml", &text);
+    let col = |name: &str| column(&header, &rows, name);
+    let time = col("time");
+    assert_eq!(time, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+    assert_eq!(col("a.p_arr[1]"), vec![0.5; 5], "the TOML array, element 1");
+    for (k, p) in [(1, 0.5), (2, 1.5), (3, -2.0)] {
+        let want: Vec<f64> = time.iter().map(|t| p * 2.0 + t).collect();
+        assert_eq!(col(&format!("a.out_arr[{k}]")), want, "a.out_arr[{k}]");
+        // b's in_Float64 is a's out_Float64 = 2: its p_arr keeps its start values 1 2 3.
+        let want: Vec<f64> = time.iter().map(|t| k as f64 * 2.0 + t).collect();
+        assert_eq!(col(&format!("b.out_arr[{k}]")), want, "b.out_arr[{k}]");
+    }
+    assert_eq!(
+        col("a.out_iarr[1]"),
+        vec![15.0; 5],
+        "start value 5 + in_Int32"
+    );
+    assert_eq!(
+        col("a.out_iarr[2]"),
+        vec![17.0; 5],
+        "p_iarr[2] = 7 + in_Int32"
+    );
+    let driven: Vec<f64> = time.iter().map(|t| 3.0 + t).collect();
+    assert_eq!(col("b.in_arr[1]"), driven, "from a.out_arr[2] from t0 on");
+    assert_eq!(col("b.in_arr[2]"), vec![0.25, 0.25, 1.0, 1.0, 1.0]);
+    let sum: Vec<f64> = driven
+        .iter()
+        .zip(col("b.in_arr[2]"))
+        .map(|(x, y)| x + 10.0 * y)
+        .collect();
+    assert_eq!(col("b.in_arr_sum"), sum);
+}
+
+#[test]
+fn fmi3_array_values_of_the_wrong_length_or_index_name_the_variable() {
+    let fmu = fixture_fmu("types3").display().to_string();
+    let with = |params: &str| {
+        format!("stop_time = 1.0\nstep = 0.5\n[instances.a]\nfmu = \"{fmu}\"\n[instances.a.parameters]\n{params}\n")
+    };
+    let e = err_of("arr_len.toml", &with("p_arr = [1.0, 2.0]"));
+    assert!(
+        e.contains("a.p_arr is an array of 3 elements: give 3 values")
+            && e.contains("not 2 values"),
+        "{e}"
+    );
+    let e = err_of("arr_scalar.toml", &with("p_arr = 1.0"));
+    assert!(
+        e.contains("or set one element as p_arr[1], not a float"),
+        "{e}"
+    );
+    let e = err_of("arr_index.toml", &with("\"p_arr[4]\" = 1.0"));
+    assert!(
+        e.contains("'p_arr[4]' is not an element of array 'p_arr', whose 3 elements are p_arr[1] .. p_arr[3]"),
+        "{e}"
+    );
+    let e = err_of("arr_type.toml", &with("p_iarr = [1, 2.5]"));
+    assert!(
+        e.contains("a.p_iarr[2] is Integer but the value is a float"),
+        "{e}"
+    );
+    let e = err_of("arr_output.toml", &with("\"out_arr[1]\" = 1.0"));
+    assert!(
+        e.contains("a.out_arr[1] is a continuous output and cannot be set"),
+        "{e}"
+    );
+    let e = err_of("arr_for_scalar.toml", &with("p_Float64 = [1.0]"));
+    assert!(
+        e.contains("a.p_Float64 is Real but the value is an array"),
+        "{e}"
+    );
+}
+
 #[test]
 fn fmi3_values_out_of_their_type_and_types_that_do_not_move_are_refused() {
     let fmu = fixture_fmu("types3").display().to_string();

@@ -61,6 +61,21 @@ fn heave_pitch_block_matches_the_rust_linearization() {
         .all(|x| x.is_finite()));
 }
 
+/// The FMI 3.0 archive's directional derivatives give the same matrices, bit for bit.
+#[test]
+fn the_fmi3_archive_linearizes_to_the_same_matrices() {
+    let two = package::ensure_project_fmu("AuvPlant").unwrap();
+    let three = package::fmu_dir().join("fmi3").join("AuvPlant.fmu");
+    let a = linearize(&two, &speed_settings(1.83)).unwrap();
+    let b = linearize(&three, &speed_settings(1.83)).unwrap();
+    let bits = |l: &auv_harness::linearize::Linearization| {
+        let m = l.a.iter().chain(&l.b).chain(std::iter::once(&l.x0));
+        m.flatten().map(|x| x.to_bits()).collect::<Vec<_>>()
+    };
+    assert!(!bits(&a).is_empty());
+    assert_eq!(bits(&a), bits(&b));
+}
+
 #[test]
 fn linearize_refuses_an_fmu_without_derivatives_and_unknown_names() {
     let fmu = package::ensure_project_fmu("AuvPlant").unwrap();

@@ -87,6 +87,28 @@ fn round_trip_every_shipped_scenario_gives_the_same_csv() {
     }
 }
 
+/// dive_pid on the FMI 3.0 builds through SSP: the package holds the FMI 3.0 archives, and
+/// the imported system runs them to the CSV of the FMI 2.0 run of the TOML file.
+#[test]
+fn an_fmi3_system_round_trips_through_ssp() {
+    let path = package::workspace_root().join("scenarios/dive_pid.toml");
+    let two = Scenario::load(&path).unwrap();
+    let mut three = two.clone();
+    three.use_fmi_version(3);
+    let out = scratch().join("dive_pid_fmi3.ssp");
+    export_ssp(&three, &out);
+    let (back, _guard) = ssp::load_scenario(&out).unwrap();
+    let m = Master::from_scenario(&back, &package::ensure_project_fmu, None).unwrap();
+    assert!(m.models().iter().all(|md| md.fmi_version == "3.0"));
+    let a = run_to_csv(&two, &scratch().join("dive_pid_fmi2.toml.csv"));
+    let b = run_to_csv(&back, &scratch().join("dive_pid_fmi3.ssp.csv"));
+    assert!(a.len() > 1000);
+    assert!(
+        a == b,
+        "dive_pid on FMI 3.0 through SSP differs from the FMI 2.0 run"
+    );
+}
+
 /// Zip `tests/fixtures/ssp/depth_hold` (its SSD passed through `edit`) with the project's FMUs
 /// into `<scratch>/<file>`.
 fn hand_written_ssp(file: &str, edit: impl Fn(String) -> String) -> PathBuf {

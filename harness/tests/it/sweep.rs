@@ -52,6 +52,32 @@ fn sweep_cli(args: &[&str]) -> String {
     err
 }
 
+/// A campaign with every instance on its FMI 3.0 build (`fmi = 3`) gives the rows of the
+/// same campaign on the FMI 2.0 archives, bit for bit.
+#[test]
+fn a_sweep_on_the_fmi3_builds_gives_the_same_rows() {
+    let two = montecarlo(8.0, "mc_fmi2.toml");
+    let text = std::fs::read_to_string(&two).unwrap();
+    let mut text3 = text.clone();
+    for id in ["AuvPlant", "ModelFollowingAutopilot"] {
+        let line = format!("fmu = \"{id}\"\n");
+        text3 = text3.replace(&line, &format!("{line}fmi = 3\n"));
+    }
+    assert_eq!(text3.matches("\nfmi = 3\n").count(), 2);
+    let three = scratch().join("mc_fmi3.toml");
+    std::fs::write(&three, text3).unwrap();
+    let rows = |p: &Path| load(p).with_samples(3).run(0..3, 1, &no_progress).unwrap();
+    let c3 = load(&three);
+    assert!(c3
+        .scenario()
+        .instances
+        .iter()
+        .all(|(_, s)| *s.fmi.get_ref() == 3));
+    let (a, b) = (rows(&two), rows(&three));
+    assert!(a.iter().all(|r| r.status == "ok"), "{a:?}");
+    assert_eq!(bits(&a), bits(&b));
+}
+
 #[test]
 fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli() {
     let path = montecarlo(30.0, "mc40.toml");

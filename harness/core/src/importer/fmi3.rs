@@ -7,7 +7,8 @@
 //! `fmi3DoStep` (whose `terminateSimulation` ends the run at `lastSuccessfulTime`),
 //! `fmi3Terminate`, `fmi3FreeInstance`. Values move per C type, converted from and to the
 //! master's `f64` store here, so the master sees FMI 3.0 through the same [`Simulator`]
-//! interface as FMI 2.0.
+//! interface as FMI 2.0; an array's value reference moves all its elements (`nValues` is the
+//! number of values, not of value references).
 
 use super::{end_within, symbol, Failure, FmiError, Library, Simulator, StepOutcome};
 use crate::logger::LoggerEnv;
@@ -223,8 +224,8 @@ macro_rules! numbers {
     }) => {
         match $wire {
             $(Wire::$w => {
-                let mut buf: Vec<$t> = vec![Default::default(); $vrs.len()];
-                // SAFETY: the instance is live; both arrays have vrs.len() elements.
+                let mut buf: Vec<$t> = vec![Default::default(); $values.len()];
+                // SAFETY: the instance is live; buf has nValues = values.len() elements.
                 let r = unsafe {
                     ($self.lib.functions.$f)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_mut_ptr(), buf.len())
                 };
@@ -235,7 +236,7 @@ macro_rules! numbers {
                 Ok(())
             })*
             Wire::Boolean => {
-                let mut buf = vec![false; $vrs.len()];
+                let mut buf = vec![false; $values.len()];
                 // SAFETY: as above.
                 let r = unsafe {
                     ($self.lib.functions.get_boolean)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_mut_ptr(), buf.len())
@@ -255,7 +256,7 @@ macro_rules! numbers {
         match $wire {
             $(Wire::$w => {
                 let buf: Vec<$t> = $values.iter().map(|&x| x as $t).collect();
-                // SAFETY: the instance is live; both arrays have vrs.len() elements.
+                // SAFETY: the instance is live; buf has nValues = values.len() elements.
                 let r = unsafe {
                     ($self.lib.functions.$f)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_ptr(), buf.len())
                 };
@@ -379,13 +380,13 @@ impl Simulator for Instance {
     }
 
     fn get_numbers(&mut self, wire: Wire, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        assert_eq!(vrs.len(), values.len());
+        assert!(values.len() >= vrs.len());
         if vrs.is_empty() {
             return Ok(());
         }
         if wire == Wire::Float64 {
             // The master's own type: straight into `values`, no buffer.
-            // SAFETY: the instance is live; both arrays have vrs.len() elements.
+            // SAFETY: the instance is live; `values` has nValues elements.
             let r = unsafe {
                 (self.lib.functions.get_float64)(
                     self.inst,
@@ -411,12 +412,12 @@ impl Simulator for Instance {
     }
 
     fn set_numbers(&mut self, wire: Wire, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
-        assert_eq!(vrs.len(), values.len());
+        assert!(values.len() >= vrs.len());
         if vrs.is_empty() {
             return Ok(());
         }
         if wire == Wire::Float64 {
-            // SAFETY: the instance is live; both arrays have vrs.len() elements.
+            // SAFETY: the instance is live; `values` has nValues elements.
             let r = unsafe {
                 (self.lib.functions.set_float64)(
                     self.inst,

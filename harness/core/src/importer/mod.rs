@@ -83,9 +83,10 @@ pub trait Simulator: Send {
     fn terminate(&mut self) -> Result<(), FmiError>;
     /// Back to the state after instantiation (then `setup_experiment` again).
     fn reset(&mut self) -> Result<(), FmiError>;
-    /// The values of `vrs`, all of type `wire`, into `values` (same length).
+    /// The values of `vrs`, all of type `wire`, into `values`: one per value reference, or
+    /// all the elements (row-major) of an FMI 3.0 array's, so `values` may be longer.
     fn get_numbers(&mut self, wire: Wire, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError>;
-    /// Set `vrs`, all of type `wire`, to `values` (same length).
+    /// Set `vrs`, all of type `wire`, to `values` (laid out as for `get_numbers`).
     fn set_numbers(&mut self, wire: Wire, vrs: &[u32], values: &[f64]) -> Result<(), FmiError>;
     /// Set one String variable (of type `wire`, which must be [`Wire::String`]).
     fn set_string(&mut self, wire: Wire, vr: u32, value: &str) -> Result<(), FmiError>;

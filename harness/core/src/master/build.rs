@@ -2,11 +2,11 @@
 //! value store, and compile the channels, probes, exchanges and events against it.
 
 use super::plan::{Plan, Scalar};
-use super::transfer::{self, Scratch, Slots, Transfer};
+use super::transfer::{self, Scratch, Slots, Target, Transfer};
 use super::wiring::Wiring;
 use super::{Channel, InstanceInfo, Layout, Master};
 use crate::importer::{Fmu, Simulator};
-use crate::model_description::{Causality, ModelDescription, Wire};
+use crate::model_description::{Causality, ModelDescription};
 use anyhow::{Context, Result};
 use std::sync::Arc;
 
@@ -23,8 +23,7 @@ pub(super) struct Inst {
 pub(super) struct RtEvent {
     pub n: u64,
     pub inst: usize,
-    pub wire: Wire,
-    pub vr: u32,
+    pub target: Target,
     pub value: Scalar,
 }
 
@@ -50,7 +49,7 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
     };
     let mut insts = Vec::new();
     let mut channel_slots = Vec::new();
-    let mut param_slots = Vec::new();
+    let mut param_targets = Vec::new();
     for (i, p) in plan.instances.iter().enumerate() {
         let (fmu, md) = (&fmus[i], models[i]);
         let mut instance = fmu
@@ -60,23 +59,17 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         instance.setup_experiment(plan.tolerance, grid.t0, Some(stop))?;
         let mut these = Vec::new();
         for s in &p.parameters {
-            let v = &md.variables[s.variable];
-            transfer::set_value(&mut *instance, v.wire, v.value_reference, &s.value)?;
-            these.push(match s.value {
-                Scalar::Number(x) => {
-                    let sl = slots.slot(i, v);
-                    slots.values[sl] = x;
-                    Some(sl)
-                }
-                Scalar::Text(_) => None,
-            });
+            let number = matches!(s.value, Scalar::Number(_));
+            let target = Target::of(&mut slots, i, md, s.variable, number);
+            transfer::set_value(&mut *instance, &target, &s.value, &mut slots.values)?;
+            these.push(target);
         }
-        param_slots.push(these);
+        param_targets.push(these);
         let mut reads = Transfer::default();
         for &ix in &p.record {
             let v = &md.variables[ix];
             let sl = slots.slot(i, v);
-            reads.push(v.wire, v.value_reference, sl);
+            reads.push_variable(&mut slots, i, md, ix);
             layout.channels.push(Channel {
                 instance: i,
                 variable: v.name.clone(),
@@ -120,12 +113,11 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         .events
         .iter()
         .map(|e| {
-            let v = &models[e.var.instance].variables[e.var.variable];
+            let (inst, md) = (e.var.instance, models[e.var.instance]);
             RtEvent {
                 n: e.n,
-                inst: e.var.instance,
-                wire: v.wire,
-                vr: v.value_reference,
+                inst,
+                target: Target::of(&mut slots, inst, md, e.var.variable, false),
                 value: e.value.clone(),
             }
         })
@@ -134,7 +126,7 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
     Ok(Master {
         plan: plan.clone(),
         initial_store: store.clone(),
-        param_slots,
+        param_targets,
         layout,
         insts,
         ops,
@@ -167,7 +159,7 @@ fn compile_probes(
             let sl = slots.slot(id.instance, v);
             let reads = &mut insts[id.instance].reads;
             if !reads.slots().any(|s| s == sl) {
-                reads.push(v.wire, v.value_reference, sl);
+                reads.push_variable(slots, id.instance, models[id.instance], id.variable);
             }
             terms.push((c, sl));
         }

@@ -241,7 +241,7 @@ pub struct Master {
     /// The store as built (start values, then the parameters), restored on a reset.
     initial_store: Vec<f64>,
     /// Per instance, the store slot of each of its plan's parameters (`None`: a String).
-    param_slots: Vec<Vec<Option<usize>>>,
+    param_targets: Vec<Vec<transfer::Target>>,
     layout: Layout,
     insts: Vec<build::Inst>,
     /// The exchange at every communication point, in the run-time evaluation order.

@@ -399,11 +399,17 @@ impl FrontEnd<'_> {
         let instance = self.instance_index(&r.instance, span)?;
         let md = self.models[instance];
         let variable = md.index_of(&r.variable).ok_or_else(|| {
+            let why = md.bad_element(&r.variable).unwrap_or_else(|| {
+                format!(
+                    "FMU {} has no such variable",
+                    md.co_simulation.model_identifier
+                )
+            });
             self.err(
                 span.clone(),
                 format!(
-                    "unknown variable '{}' in instance '{}' (FMU {} has no such variable)",
-                    r.variable, r.instance, md.co_simulation.model_identifier
+                    "unknown variable '{}' in instance '{}' ({why})",
+                    r.variable, r.instance
                 ),
             )
         })?;
@@ -421,32 +427,47 @@ impl FrontEnd<'_> {
             instance: name.clone(),
             variable: variable.to_string(),
         };
+        let md = self.models[i];
         let mut parameters = Vec::new();
         for (key, value) in &spec.parameters {
-            let (id, v) = self.var(&at(key.get_ref()), &key.span())?;
-            let settable = matches!(v.causality, Causality::Parameter | Causality::Input)
-                && v.variability != Variability::Constant;
-            if !settable {
-                return Err(self
-                    .err(
-                        key.span(),
-                        format!(
-                            "{name}.{} is a {} {} and cannot be set",
-                            key.get_ref(),
-                            v.variability.as_str(),
-                            v.causality.as_str()
-                        ),
-                    )
-                    .into());
+            if let Some(elements) = md.array(key.get_ref()) {
+                // A whole FMI 3.0 array: a TOML array of one value per element.
+                let what = format!("{name}.{}", key.get_ref());
+                let n = elements.len();
+                let items = match value.get_ref() {
+                    Value::Array(items) if items.len() == n => items,
+                    other => {
+                        let got = match other {
+                            Value::Array(items) => format!("{} values", items.len()),
+                            v => v.kind().to_string(),
+                        };
+                        let msg = format!(
+                            "{what} is an array of {n} elements: give {n} values \
+                             ([{}]) or set one element as {}, not {got}",
+                            vec!["..."; n.min(3)].join(", "),
+                            md.variables[elements.start].name
+                        );
+                        return Err(self.err(value.span(), msg).into());
+                    }
+                };
+                for (ix, item) in elements.zip(items) {
+                    let element = &md.variables[ix].name;
+                    let item = Spanned::new(value.span(), item.clone());
+                    let value = self.setting(name, element, &key.span(), &item)?;
+                    parameters.push(Setting {
+                        variable: ix,
+                        value,
+                    });
+                }
+                continue;
             }
-            let what = format!("{name}.{}", key.get_ref());
-            let value = self.value_for(v, value, &what)?;
+            let (id, _) = self.var(&at(key.get_ref()), &key.span())?;
+            let value = self.setting(name, key.get_ref(), &key.span(), value)?;
             parameters.push(Setting {
                 variable: id.variable,
                 value,
             });
         }
-        let md = self.models[i];
         let mut record = Vec::new();
         let selectors: Vec<(String, Span)> = match &spec.record {
             Some(r) => r.iter().map(|s| (s.get_ref().clone(), s.span())).collect(),
@@ -460,6 +481,7 @@ impl FrontEnd<'_> {
                 "@outputs" => with_causalities(md, &[Causality::Output]),
                 "@inputs" => with_causalities(md, &[Causality::Input]),
                 "@parameters" => with_causalities(md, &[Causality::Parameter]),
+                var if md.array(var).is_some() => md.array(var).into_iter().flatten().collect(),
                 var => {
                     let (id, v) = self.var(&at(var), &span)?;
                     if v.var_type == VarType::String {
@@ -483,6 +505,33 @@ impl FrontEnd<'_> {
             parameters,
             record,
         })
+    }
+
+    /// The value of parameter `variable` of instance `name` (key at `key`), checked: the
+    /// variable must be settable, the value fit it.
+    fn setting(
+        &self,
+        name: &str,
+        variable: &str,
+        key: &Span,
+        value: &Spanned<Value>,
+    ) -> Result<Scalar> {
+        let r = VarRef {
+            instance: name.to_string(),
+            variable: variable.to_string(),
+        };
+        let (_, v) = self.var(&r, key)?;
+        let settable = matches!(v.causality, Causality::Parameter | Causality::Input)
+            && v.variability != Variability::Constant;
+        if !settable {
+            let msg = format!(
+                "{name}.{variable} is a {} {} and cannot be set",
+                v.variability.as_str(),
+                v.causality.as_str()
+            );
+            return Err(self.err(key.clone(), msg).into());
+        }
+        self.value_for(v, value, &format!("{name}.{variable}"))
     }
 
     /// A value from the file checked against its variable: type, 32-bit range, finite,

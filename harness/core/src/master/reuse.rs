@@ -3,9 +3,9 @@
 //!
 //! [`Master::reset_with`] makes the plan of the new scenario, checks that it has the shape the
 //! master was built for (same grid, instances, records, connections, events, probes and the
-//! same parameters set; only their values differ), then calls `fmi2Reset` on every instance,
-//! `fmi2SetupExperiment` again, sets the parameters and restores the value store to what
-//! [`super::build`] leaves. An instance is then where a freshly built one is, so a run after a
+//! same parameters set; only their values differ), then restores the value store to what
+//! [`super::build`] leaves, calls `fmi2Reset` on every instance, `fmi2SetupExperiment` again
+//! and sets the parameters (into the store too). An instance is then where a freshly built one is, so a run after a
 //! reset gives the same values, bit for bit, as a run on a new master (`harness/tests/it/sweep.rs`).
 
 use super::plan::{Plan, Scalar};
@@ -40,8 +40,8 @@ impl Master {
             );
         }
         let grid = plan.grid;
+        self.store.copy_from_slice(&self.initial_store);
         for (i, p) in plan.instances.iter().enumerate() {
-            let md = &self._fmus[i].md;
             let inst = &mut self.insts[i].instance;
             inst.reset()?;
             inst.setup_experiment(
@@ -49,17 +49,8 @@ impl Master {
                 grid.t0,
                 Some(grid.instance_stop(p.decimation)),
             )?;
-            for s in &p.parameters {
-                let v = &md.variables[s.variable];
-                transfer::set_value(&mut **inst, v.wire, v.value_reference, &s.value)?;
-            }
-        }
-        self.store.copy_from_slice(&self.initial_store);
-        for (p, slots) in plan.instances.iter().zip(&self.param_slots) {
-            for (s, slot) in p.parameters.iter().zip(slots) {
-                if let (Scalar::Number(x), Some(sl)) = (&s.value, slot) {
-                    self.store[*sl] = *x;
-                }
+            for (s, target) in p.parameters.iter().zip(&self.param_targets[i]) {
+                transfer::set_value(&mut **inst, target, &s.value, &mut self.store)?;
             }
         }
         self.plan = plan;

@@ -100,7 +100,7 @@ impl Master {
             while next_event < self.events.len() && self.events[next_event].n == n {
                 let e = &self.events[next_event];
                 let inst = &mut self.insts[e.inst].instance;
-                transfer::set_value(&mut **inst, e.wire, e.vr, &e.value)
+                transfer::set_value(&mut **inst, &e.target, &e.value, &mut self.store)
                     .map_err(|x| at_time(x, t, h))?;
                 next_event += 1;
             }

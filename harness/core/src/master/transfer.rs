@@ -4,7 +4,9 @@
 //! Booleans as f64), keyed by instance, value reference and wire type, so aliases share a
 //! slot. An evaluation order ([`Node`]s) is compiled once into [`Op`]s: consecutive reads (or
 //! writes) of one instance become one batch per wire type, i.e. one `fmi2GetReal` /
-//! `fmi3GetFloat64` call instead of one per variable.
+//! `fmi3GetFloat64` call instead of one per variable. An element of an FMI 3.0 array moves
+//! with its whole array (the array's value reference carries all its values), so a batch
+//! holds one value reference per array and a slot per element.
 
 use super::plan::{Connection, Scalar};
 use super::wiring::Node;
@@ -15,7 +17,7 @@ use std::collections::HashMap;
 /// The value store's slot allocation.
 #[derive(Default)]
 pub(super) struct Slots {
-    of: HashMap<(usize, u32, Wire), usize>,
+    of: HashMap<(usize, u32, Wire, usize), usize>,
     /// The store's initial contents: each variable's start value (0 without one).
     pub values: Vec<f64>,
 }
@@ -26,7 +28,12 @@ impl Slots {
         let values = &mut self.values;
         *self
             .of
-            .entry((inst, v.value_reference, v.wire))
+            .entry((
+                inst,
+                v.value_reference,
+                v.wire,
+                v.element.map_or(0, |e| e.index),
+            ))
             .or_insert_with(|| {
                 let start = v.start.as_deref().and_then(|s| parse_start(s).ok());
                 values.push(start.unwrap_or(0.0));
@@ -35,10 +42,12 @@ impl Slots {
     }
 }
 
-/// Value references of one type and the slots their values come from or go to.
+/// Value references of one type and the slots their values come from or go to: `widths[k]`
+/// values (one, or an array's elements) for `vrs[k]`.
 #[derive(Default, Clone)]
 pub(super) struct Batch {
     vrs: Vec<u32>,
+    widths: Vec<usize>,
     slots: Vec<usize>,
 }
 
@@ -49,7 +58,7 @@ pub(super) struct Transfer {
 }
 
 impl Transfer {
-    pub fn push(&mut self, wire: Wire, vr: u32, slot: usize) {
+    fn batch(&mut self, wire: Wire) -> &mut Batch {
         let at = match self.batches.binary_search_by_key(&wire, |(w, _)| *w) {
             Ok(at) => at,
             Err(at) => {
@@ -57,21 +66,59 @@ impl Transfer {
                 at
             }
         };
-        let b = &mut self.batches[at].1;
+        &mut self.batches[at].1
+    }
+
+    pub fn push(&mut self, wire: Wire, vr: u32, slot: usize) {
+        let b = self.batch(wire);
         b.vrs.push(vr);
+        b.widths.push(1);
         b.slots.push(slot);
     }
 
-    /// The part of this transfer whose slots `keep` accepts, in the same order.
+    /// Variable `ix` of instance `inst` (model `md`): a scalar as [`Transfer::push`], an array
+    /// element as its whole array, once per transfer.
+    pub fn push_variable(
+        &mut self,
+        slots: &mut Slots,
+        inst: usize,
+        md: &ModelDescription,
+        ix: usize,
+    ) {
+        let v = &md.variables[ix];
+        if v.element.is_none() {
+            let sl = slots.slot(inst, v);
+            return self.push(v.wire, v.value_reference, sl);
+        }
+        let elements: Vec<usize> = v
+            .moved_with(ix)
+            .map(|e| slots.slot(inst, &md.variables[e]))
+            .collect();
+        let b = self.batch(v.wire);
+        if b.slots.contains(&elements[0]) {
+            return;
+        }
+        b.vrs.push(v.value_reference);
+        b.widths.push(elements.len());
+        b.slots.extend(elements);
+    }
+
+    /// The part of this transfer whose slots `keep` accepts, in the same order (an array
+    /// whole when `keep` accepts any of its elements).
     pub fn retain(&self, keep: impl Fn(usize) -> bool) -> Transfer {
         let part = |b: &Batch| {
-            let (vrs, slots) = b
-                .vrs
-                .iter()
-                .zip(&b.slots)
-                .filter(|&(_, &s)| keep(s))
-                .unzip();
-            Batch { vrs, slots }
+            let mut out = Batch::default();
+            let mut at = 0;
+            for (&vr, &w) in b.vrs.iter().zip(&b.widths) {
+                let slots = &b.slots[at..at + w];
+                at += w;
+                if slots.iter().any(|&s| keep(s)) {
+                    out.vrs.push(vr);
+                    out.widths.push(w);
+                    out.slots.extend_from_slice(slots);
+                }
+            }
+            out
         };
         Transfer {
             batches: self
@@ -118,8 +165,6 @@ pub(super) fn compile(
             Node::Out(v) => (OpKind::Read, v),
             Node::In(v) => (OpKind::Write, v),
         };
-        let variable = &models[v.instance].variables[v.variable];
-        let sl = slots.slot(v.instance, variable);
         let same = |o: &Op| {
             o.inst == v.instance && std::mem::discriminant(&o.kind) == std::mem::discriminant(&kind)
         };
@@ -133,7 +178,7 @@ pub(super) fn compile(
         }
         let op = ops.last_mut().expect("an op was just pushed");
         op.transfer
-            .push(variable.wire, variable.value_reference, sl);
+            .push_variable(slots, v.instance, models[v.instance], v.variable);
     }
     let mut source_of: HashMap<usize, usize> = HashMap::new();
     for c in connections {
@@ -145,7 +190,12 @@ pub(super) fn compile(
     }
     for op in &mut ops {
         if let OpKind::Write = op.kind {
-            op.sources = op.transfer.slots().map(|d| source_of[&d]).collect();
+            // An array element no connection drives keeps its own value.
+            op.sources = op
+                .transfer
+                .slots()
+                .map(|d| source_of.get(&d).copied().unwrap_or(d))
+                .collect();
         }
     }
     ops
@@ -188,7 +238,7 @@ pub(super) fn read(
     scratch: &mut Scratch,
 ) -> Result<(), FmiError> {
     for (wire, b) in &t.batches {
-        let buf = &mut scratch.0[..b.vrs.len()];
+        let buf = &mut scratch.0[..b.slots.len()];
         inst.get_numbers(*wire, &b.vrs, buf)?;
         for (&s, &x) in b.slots.iter().zip(buf.iter()) {
             store[s] = x;
@@ -205,7 +255,7 @@ fn write(
     scratch: &mut Scratch,
 ) -> Result<(), FmiError> {
     for (wire, b) in &t.batches {
-        let buf = &mut scratch.0[..b.vrs.len()];
+        let buf = &mut scratch.0[..b.slots.len()];
         for (x, &s) in buf.iter_mut().zip(&b.slots) {
             *x = store[s];
         }
@@ -214,15 +264,68 @@ fn write(
     Ok(())
 }
 
-/// Set one value (a parameter before initialization, or an event).
+/// What setting one variable (a parameter before initialization, or an event) writes: its
+/// value reference and, for an array element, the store slots of the whole array (the element's
+/// own at `slot`), since the array's values are set together.
+#[derive(Clone)]
+pub(super) struct Target {
+    pub wire: Wire,
+    pub vr: u32,
+    /// The variable's slot, written with a number value (None: not kept in the store).
+    pub slot: Option<usize>,
+    /// For an array element: the slots of every element, in order; empty for a scalar.
+    pub array: Vec<usize>,
+}
+
+impl Target {
+    /// The target of variable `ix` of instance `inst`; `keep` allocates its slot for a scalar
+    /// (an element always has one).
+    pub fn of(
+        slots: &mut Slots,
+        inst: usize,
+        md: &ModelDescription,
+        ix: usize,
+        keep: bool,
+    ) -> Self {
+        let v = &md.variables[ix];
+        let array: Vec<usize> = match v.element {
+            Some(_) => v
+                .moved_with(ix)
+                .map(|e| slots.slot(inst, &md.variables[e]))
+                .collect(),
+            None => Vec::new(),
+        };
+        let slot = (keep || !array.is_empty()).then(|| slots.slot(inst, v));
+        Self {
+            wire: v.wire,
+            vr: v.value_reference,
+            slot,
+            array,
+        }
+    }
+}
+
+/// Set `target` to `value`: a number goes into its store slot too; an array element sets the
+/// whole array from the store.
 pub(super) fn set_value(
     inst: &mut dyn Simulator,
-    wire: Wire,
-    vr: u32,
+    target: &Target,
     value: &Scalar,
+    store: &mut [f64],
 ) -> Result<(), FmiError> {
+    let (wire, vr) = (target.wire, target.vr);
     match value {
-        Scalar::Number(x) => inst.set_numbers(wire, &[vr], &[*x]),
+        Scalar::Number(x) => {
+            if let Some(s) = target.slot {
+                store[s] = *x;
+            }
+            if target.array.is_empty() {
+                inst.set_numbers(wire, &[vr], &[*x])
+            } else {
+                let values: Vec<f64> = target.array.iter().map(|&s| store[s]).collect();
+                inst.set_numbers(wire, &[vr], &values)
+            }
+        }
         Scalar::Text(s) => inst.set_string(wire, vr, s),
     }
 }

@@ -12,7 +12,7 @@ use super::{
 };
 use super::{AUV_ANNOTATION, AUV_NS, OSP_ANNOTATION, OSP_NS, SSC_NS, SSD_NS, SSV_NS};
 use crate::model_description::{Causality, ModelDescription, VarType};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, Value};
 use anyhow::{anyhow, bail, Context, Result};
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -76,6 +76,27 @@ impl<'a> System<'a> {
             let md = read_model_description(&fmus[fmu].path).map_err(|e| at(format!("{e:#}")))?;
             let mut parameters = Vec::new();
             for (k, v) in &spec.parameters {
+                if let (Some(elements), Value::Array(items)) = (md.array(k.get_ref()), v.get_ref())
+                {
+                    // SSP 1.0 has no arrays: one parameter per element, `name[i]`.
+                    if items.len() != elements.len() {
+                        let msg = format!(
+                            "{}.{} is an array of {} elements, the value has {}",
+                            name.get_ref(),
+                            k.get_ref(),
+                            elements.len(),
+                            items.len()
+                        );
+                        bail!(sc.error(v.span(), msg));
+                    }
+                    for (ix, item) in elements.zip(items) {
+                        let var = &md.variables[ix];
+                        let (t, text) =
+                            typed(item, var.var_type).map_err(|e| at(format!("{e:#}")))?;
+                        parameters.push((var.name.clone(), t, text));
+                    }
+                    continue;
+                }
                 let var = md.variable(k.get_ref()).ok_or_else(|| {
                     anyhow!(sc.error(
                         k.span(),
@@ -87,7 +108,12 @@ impl<'a> System<'a> {
                         )
                     ))
                 })?;
-                let (t, text) = typed(v.get_ref(), var.var_type);
+                let (t, text) = typed(v.get_ref(), var.var_type).map_err(|e| {
+                    anyhow!(sc.error(
+                        v.span(),
+                        format!("{}.{}: {e:#}", name.get_ref(), k.get_ref())
+                    ))
+                })?;
                 parameters.push((k.get_ref().clone(), t, text));
             }
             let connected_inputs = sc

@@ -96,29 +96,33 @@ pub fn xs_double(x: f64) -> String {
 }
 
 /// A value as SSP/OSP type element name (`Real`, `Integer`, ...) and text, of its own kind.
-pub fn own_kind(value: &Value) -> (&'static str, String) {
-    match value {
+/// SSP 1.0 has no arrays: an array is written element by element by the caller.
+pub fn own_kind(value: &Value) -> Result<(&'static str, String)> {
+    Ok(match value {
         Value::Float(x) => ("Real", xs_double(*x)),
         Value::Int(i) => ("Integer", i.to_string()),
         Value::Bool(b) => ("Boolean", b.to_string()),
         Value::Str(s) => ("String", s.clone()),
-    }
+        Value::Array(_) => {
+            bail!("an array value has no SSP 1.0 type (set its elements one by one)")
+        }
+    })
 }
 
 /// A parameter value for a variable of type `var_type`: a TOML integer given for a Real
 /// variable becomes a Real (the master reads both the same way; libcosim would drop an Integer
 /// value for a Real variable); anything else keeps its own kind, so a mismatch is reported by
 /// the master exactly as for the TOML file.
-pub fn typed(value: &Value, var_type: VarType) -> (&'static str, String) {
+pub fn typed(value: &Value, var_type: VarType) -> Result<(&'static str, String)> {
     match (value, var_type) {
-        (Value::Int(i), VarType::Real) => ("Real", xs_double(*i as f64)),
+        (Value::Int(i), VarType::Real) => Ok(("Real", xs_double(*i as f64))),
         _ => own_kind(value),
     }
 }
 
 /// `<prefix:Type value="..."/>` for a value of its own kind (events in our annotation).
 pub fn value_element(w: &mut xml::Writer, prefix: &str, value: &Value) -> Result<()> {
-    let (t, v) = own_kind(value);
+    let (t, v) = own_kind(value)?;
     w.empty(&format!("{prefix}{t}"), &[("value", &v)])
 }
 

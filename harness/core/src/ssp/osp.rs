@@ -65,12 +65,7 @@ pub fn scenario_json(sys: &System) -> serde_json::Value {
     let mut events = Vec::new();
     for e in &sc.events {
         let r = &e.target;
-        let value = match e.value.get_ref() {
-            crate::scenario::Value::Bool(b) => serde_json::json!(b),
-            crate::scenario::Value::Int(i) => serde_json::json!(i),
-            crate::scenario::Value::Float(x) => serde_json::json!(x),
-            crate::scenario::Value::Str(s) => serde_json::json!(s),
-        };
+        let value = json_of(e.value.get_ref());
         events.push(serde_json::json!({
             "time": e.time.get_ref() - sc.start_time,
             "model": r.instance,
@@ -84,6 +79,18 @@ pub fn scenario_json(sys: &System) -> serde_json::Value {
         "events": events,
         "end": sc.stop_time - sc.start_time,
     })
+}
+
+/// A scenario value as JSON.
+fn json_of(value: &crate::scenario::Value) -> serde_json::Value {
+    use crate::scenario::Value;
+    match value {
+        Value::Bool(b) => serde_json::json!(b),
+        Value::Int(i) => serde_json::json!(i),
+        Value::Float(x) => serde_json::json!(x),
+        Value::Str(s) => serde_json::json!(s),
+        Value::Array(a) => a.iter().map(json_of).collect(),
+    }
 }
 
 /// Write the OSP folder `dir` (created if missing).

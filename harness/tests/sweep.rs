@@ -300,6 +300,52 @@ fn the_ensemble_recording_has_every_sample_and_the_envelope() {
 }
 
 #[test]
+fn the_output_interval_sets_the_ensemble_points_and_not_the_outputs() {
+    let path = montecarlo(20.0, "mc_interval.toml");
+    let dir = scratch();
+    let run = |name: &str, extra: &[&str]| {
+        let (csv, rrd) = (
+            dir.join(format!("{name}.csv")),
+            dir.join(format!("{name}.rrd")),
+        );
+        let mut args = vec![
+            path.to_str().unwrap(),
+            "--samples",
+            "3",
+            "--out",
+            csv.to_str().unwrap(),
+            "--rrd",
+            rrd.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        sweep_cli(&args);
+        (std::fs::read(&csv).unwrap(), rrd_sample_counts(&rrd))
+    };
+    let (default, _) = run("mc_default", &[]);
+    let (interval, counts) = run("mc_interval", &["--output-interval", "0.5"]);
+    assert!(
+        default == interval,
+        "the outputs are over every base step either way"
+    );
+    for s in 0..3 {
+        let e = format!("/ensemble/plant/z/sample/{s}");
+        assert_eq!(counts.get(&e), Some(&41), "20 s every 0.5 s: {counts:?}");
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .args(["sweep", path.to_str().unwrap(), "--samples", "1", "--rrd"])
+        .arg(dir.join("mc_bad.rrd"))
+        .args(["--output-interval", "0.015"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("--output-interval 0.015 s is not a multiple of the step 0.01 s"),
+        "{err}"
+    );
+}
+
+#[test]
 fn sigint_starts_no_new_sample_and_writes_the_finished_ones() {
     use std::io::BufRead;
     let path = montecarlo(120.0, "mc_sigint.toml");

@@ -1,12 +1,19 @@
 #!/usr/bin/env python3
-"""Side-by-side timing of the 200 s dives (issue #15): our CLI, a lean fmpy loop over the same
-FMUs, and (given a checkout) PythonVehicleSimulator's REMUS 100 depth-and-heading loop.
+"""Side-by-side timing of the 200 s dives: our CLI, a lean fmpy loop over the same FMUs, and
+(given a checkout) PythonVehicleSimulator's REMUS 100 depth-and-heading loop.
 
-Run by hand, not in CI (it takes a minute and its numbers depend on the machine's load):
+Run by hand, not in CI (it takes a few minutes and its numbers depend on the machine's load),
+with a Python that has fmpy and numpy (the one on PATH, or name it):
 
-    /root/.cache/auv-cosim/venv/bin/python tests/bench/compare.py [--runs 5] [--pvs PATH]
+    python3 tests/bench/compare.py [--runs 7] [--pvs CHECKOUT]
 
-`--pvs-only` (with `--pvs PATH`) times case (d) alone, `--runs` times, without building anything.
+Nothing here names a place on a machine: the checkout comes from `--pvs` (without it the
+PythonVehicleSimulator row is left out), the Python is the one that runs the script, the
+binary is built here or given with `--bin`, and the FMUs are those `auv-cosim package` writes
+into the workspace's `target/fmu`.
+
+`--pvs-only` (with `--pvs CHECKOUT`) times case (d) alone, `--runs` times, without building
+anything.
 
 It builds the release CLI (`cargo build --release -p auv-harness`) and packages the FMUs
 (`auv-cosim package`, always release) unless `--no-build`, then for `dive_pid` and `dive_mfc`:
@@ -29,13 +36,16 @@ It builds the release CLI (`cargo build --release -p auv-harness`) and packages 
     matplotlib (plotting) that the loop does not use: no PVS file is changed, and numpy is all
     it needs. Each run must end within 1 m of the 30 m depth and 1 deg of the 50 deg heading (it
     reaches 29.73 m and 49.999 deg), else the script fails: a wrong checkout or constructor
-    fails loudly instead of timing nothing. Measured for issue #15 on remus100.py 7e1db8e,
+    fails loudly instead of timing nothing. Written against remus100.py 7e1db8e,
     lib/mainLoop.py a3ad77b, lib/control.py 0ae4935, lib/guidance.py daae534 and lib/gnc.py
     445c588 of cybergalactic/PythonVehicleSimulator (a checkout rebuilt file by file, so no
     single commit; its PROVENANCE.md lists them).
 
-Every case runs `--runs` times, round-robin (so a burst of load hits all cases alike); the
-table shows medians. Two walls for our CLI: "run" is the wall the CLI prints for the run itself
+Every case runs `--runs` times (at least 7), round-robin, all from this one process (the CLI
+runs as its child processes), so a burst of load hits all cases alike; the table shows the
+median of each figure and its spread (min–max), and the ratios are those of the medians. The
+CPU model, the core count and the load average before and after are printed with the table:
+on a shared machine the ratios mean more than the walls. Two walls for our CLI: "run" is the wall the CLI prints for the run itself
 (initialization, stepping, recording, terminate; what the fmpy loop's "run" also times), and
 "process" is the whole command (start-up, loading and unpacking the FMUs, writing files),
 against fmpy's load + instantiate + run + free inside this process. "process CPU" is that
@@ -73,15 +83,35 @@ SCENARIOS = ["dive_pid", "dive_mfc"]
 SUMMARY = re.compile(r"simulated to t = \S+ s in ([0-9.]+) s wall")
 
 
+# The fewest runs per case: a median of fewer says little on a shared machine.
+MIN_RUNS = 7
+
+
+def cpu_model() -> str:
+    """The CPU's model name (`/proc/cpuinfo`, else what the platform module says)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def load_average() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
 def machine() -> str:
-    cpu = "unknown CPU"
-    with open("/proc/cpuinfo") as f:
-        for line in f:
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    load = " ".join(f"{x:.2f}" for x in os.getloadavg())
-    return f"{os.cpu_count()} cores (`nproc`), {cpu}, load average {load} at start, {platform.platform()}"
+    return (f"{cpu_model()}, {os.cpu_count()} cores (`nproc`), load average {load_average()} "
+            f"at start, {platform.platform()}, Python {platform.python_version()}")
+
+
+def spread(values: list[float], digits: int) -> str:
+    """`median (min–max)` of `values`."""
+    return (f"{statistics.median(values):.{digits}f} s "
+            f"({min(values):.{digits}f}–{max(values):.{digits}f})")
 
 
 def build() -> pathlib.Path:
@@ -335,23 +365,26 @@ def pvs_only(checkout: pathlib.Path, runs: int) -> None:
     results = [run() for _ in range(runs)]
     for i, (wall, _, cpu) in enumerate(results, 1):
         print(f"run {i}: {wall:.3f} s wall, {cpu:.3f} s CPU")
-    wall = statistics.median(r[0] for r in results)
-    cpu = statistics.median(r[2] for r in results)
-    print(f"Machine: {header}.")
+    print(f"CPU: {header}; load average {load_average()} at the end.")
     print(f"PythonVehicleSimulator `remus100` depth-and-heading loop, {sim:.0f} s at "
-          f"{PVS_SAMPLE_TIME} s: median of {runs} runs {wall:.3f} s wall, {cpu:.3f} s CPU")
+          f"{PVS_SAMPLE_TIME} s, {runs} runs: {spread([r[0] for r in results], 3)} wall, "
+          f"{spread([r[2] for r in results], 3)} CPU")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--runs", type=int, default=5, help="runs per case (median shown)")
-    ap.add_argument("--pvs", type=pathlib.Path, help="a PythonVehicleSimulator checkout")
+    ap.add_argument("--runs", type=int, default=MIN_RUNS,
+                    help=f"runs per case, at least {MIN_RUNS} (median and min-max shown)")
+    ap.add_argument("--pvs", type=pathlib.Path, metavar="CHECKOUT",
+                    help="a PythonVehicleSimulator checkout (without it, its row is left out)")
     ap.add_argument("--no-build", action="store_true",
                     help="use the existing release binary (--bin) and target/fmu")
     ap.add_argument("--bin", type=pathlib.Path, help="the auv-cosim binary (with --no-build)")
     ap.add_argument("--pvs-only", action="store_true",
                     help="time only the PythonVehicleSimulator loop (needs --pvs; builds nothing)")
     args = ap.parse_args()
+    if args.runs < MIN_RUNS:
+        ap.error(f"--runs {args.runs}: at least {MIN_RUNS}")
     if args.pvs_only:
         if not args.pvs:
             ap.error("--pvs-only needs --pvs PATH")
@@ -388,8 +421,10 @@ def main():
     for _ in range(args.runs):
         for key, run in cases.items():
             walls[key].append(run())
-    med = {key: tuple(statistics.median(x[i] for x in w) for i in range(3))
-           for key, w in walls.items()}
+    end_load = load_average()
+    # Per case and figure (run wall, process wall, process CPU): every run's value.
+    runs = {key: [[x[i] for x in w] for i in range(3)] for key, w in walls.items()}
+    med = {key: [statistics.median(v) for v in figures] for key, figures in runs.items()}
 
     for name in SCENARIOS:
         ours = csv_final(tmp / f"{name}.csv", "plant.z")
@@ -398,36 +433,39 @@ def main():
                      "the loops do not do the same work")
         print(f"{name}: final plant.z {ours!r} (auv-cosim) vs {finals[name]!r} (fmpy), "
               f"difference {abs(ours - finals[name]):.1e} m")
-    sizes = {n: sum((tmp / f"{n}.{e}").stat().st_size for e in ("rrd", "csv")) for n in SCENARIOS}
+    sizes = {n: [(tmp / f"{n}.{e}").stat().st_size for e in ("rrd", "csv")] for n in SCENARIOS}
     for loop in loops.values():
         loop.cleanup()
     shutil.rmtree(tmp, ignore_errors=True)
 
     sim = 200.0
     print()
-    print(f"Machine: {header}. Medians of {args.runs} runs, round-robin.")
+    print(f"CPU: {header}; load average {end_load} at the end. {args.runs} runs of every case, "
+          "round-robin: medians (min–max); ratios of the medians.")
     print()
     print("| run (200 s simulated) | run wall | process wall | process CPU | ratio |")
     print("|---|---|---|---|---|")
+
+    def cells(key, digits=4):
+        return " | ".join(spread(v, digits) if not math.isnan(v[0]) else "" for v in runs[key])
+
     for name in SCENARIOS:
         (ra, pa, ca), (rb, pb, cb), (rc, pc, cc) = (med[(name, c)] for c in "abc")
         pvs = ""
         if pvs_sim:
             per_s = med[("pvs", "d")][0] / pvs_sim
             pvs = f"; {per_s / (ra / sim):.0f}× PythonVehicleSimulator per simulated second"
-        print(f"| `auv-cosim run scenarios/{name}.toml --no-rrd` | {ra:.4f} s | {pa:.4f} s | "
-              f"{ca:.4f} s | {rc / ra:.1f}× faster than the fmpy loop (process wall: "
-              f"{pc / pa:.1f}×, CPU: {cc / ca:.1f}×){pvs} |")
-        print(f"| the same with `--rrd` and `--csv` ({sizes[name] / 1e6:.1f} MB) | {rb:.4f} s | "
-              f"{pb:.4f} s | {cb:.4f} s | recording costs {(rb - ra) / ra:.2f}× the simulation "
-              f"(process wall: {(pb - pa) / pa:.2f}×, CPU: {(cb - ca) / ca:.2f}×) |")
-        print(f"| lean fmpy loop over the same FMUs | {rc:.4f} s | {pc:.4f} s | {cc:.4f} s | |")
+        rrd, csv = (x / 1e6 for x in sizes[name])
+        print(f"| `auv-cosim run scenarios/{name}.toml --no-rrd` | {cells((name, 'a'))} | "
+              f"{rc / ra:.1f}× faster than the fmpy loop (process wall: {pc / pa:.1f}×, "
+              f"CPU: {cc / ca:.1f}×){pvs} |")
+        print(f"| the same with `--rrd` ({rrd:.1f} MB) and `--csv` ({csv:.1f} MB) | "
+              f"{cells((name, 'b'))} | {rb / ra:.2f}× the run without files (process wall: "
+              f"{pb / pa:.2f}×, CPU: {cb / ca:.2f}×) |")
+        print(f"| lean fmpy loop over the same FMUs | {cells((name, 'c'))} | |")
     if pvs_sim:
-        r, _, c = med[("pvs", "d")]
         print(f"| PythonVehicleSimulator `remus100` depth-and-heading loop, "
-              f"{pvs_sim:.0f} s at {PVS_SAMPLE_TIME} s | {r:.3f} s | | {c:.3f} s | |")
-    else:
-        print("| PythonVehicleSimulator REMUS loop | not run | | | no `--pvs PATH` checkout given |")
+              f"{pvs_sim:.0f} s at {PVS_SAMPLE_TIME} s | {cells(('pvs', 'd'), 3)} | |")
 
 
 if __name__ == "__main__":

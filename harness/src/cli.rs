@@ -37,7 +37,7 @@ use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_ST
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
-use crate::scenario::{FmuRef, Scenario};
+use crate::scenario::Scenario;
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -108,6 +108,10 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Build the workspace's FMU crates and write target/fmu/<Id>.fmu.
     Package,
+    /// Write the compatibility information into DIR (new or empty): per FMU a folder with the
+    /// archive, its reference result over the default experiment, its inputs, the options and
+    /// a ReadMe.txt.
+    Compat { dir: PathBuf },
     /// Print A and B of an FMU that provides directional derivatives, at its initial state.
     Linearize {
         fmu: PathBuf,
@@ -161,10 +165,8 @@ pub fn main() -> ExitCode {
 fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
     let mut inputs = vec![("scenario".to_string(), sc.path.clone())];
     for (name, spec) in &sc.instances {
-        let path = match sc.fmu_ref(spec) {
-            FmuRef::Path(p) => p,
-            FmuRef::Project(id) => package::fmu_dir().join(format!("{id}.fmu")),
-        };
+        let archive = |id: &str| Ok(package::fmu_dir().join(format!("{id}.fmu")));
+        let path = sc.archive(spec, &archive).unwrap_or_else(PathBuf::from);
         inputs.push((format!("FMU of instance '{}'", name.get_ref()), path));
     }
     inputs
@@ -247,7 +249,7 @@ fn dispatch(cmd: Command) -> Result<()> {
         }
         Command::Inspect { fmu } => {
             let f = Fmu::load(&fmu)?;
-            print!("{}", describe(&f.md, &f.types_platform()));
+            print!("{}", describe(&f.md, f.types_platform().as_deref()));
             Ok(())
         }
         Command::Linearize {
@@ -277,6 +279,30 @@ fn dispatch(cmd: Command) -> Result<()> {
             }
             for a in package::package(&crates)? {
                 println!("{}", a.display());
+            }
+            Ok(())
+        }
+        Command::Compat { dir } => {
+            let crates = package::fmu_crates()?;
+            let stale: Vec<_> = crates.iter().filter(|c| c.is_stale()).cloned().collect();
+            package::package(&stale)?;
+            let mut archives = Vec::new();
+            for kind in crate::compat::ARCHIVES {
+                for c in &crates {
+                    let p = package::fmu_dir()
+                        .join(kind.dir)
+                        .join(format!("{}.fmu", c.model_identifier));
+                    if p.is_file() {
+                        archives.push((kind, p));
+                    }
+                }
+            }
+            let page = package::workspace_root()
+                .join("docs")
+                .join("compatibility.md");
+            let page = std::fs::read_to_string(page).unwrap_or_default();
+            for folder in crate::compat::write_package(&dir, &archives, &page)? {
+                println!("{}", folder.display());
             }
             Ok(())
         }
@@ -408,11 +434,19 @@ fn ended_by_fmu(layout: &crate::master::Layout, end: &crate::master::Termination
 }
 
 /// Text for `inspect`.
-pub fn describe(md: &ModelDescription, platform: &str) -> String {
+pub fn describe(md: &ModelDescription, platform: Option<&str>) -> String {
     let mut s = String::new();
     let cs = &md.co_simulation;
+    let platform = platform
+        .map(|p| format!(", types platform {p}"))
+        .unwrap_or_default();
+    let token = if md.fmi_version.starts_with("3.") {
+        "instantiationToken"
+    } else {
+        "GUID"
+    };
     s.push_str(&format!(
-        "{} (model identifier {}, FMI {}, types platform {platform})\nGUID {}\n",
+        "{} (model identifier {}, FMI {}{platform})\n{token} {}\n",
         md.model_name, cs.model_identifier, md.fmi_version, md.guid
     ));
     if let Some(d) = &md.description {

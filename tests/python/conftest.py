@@ -1,10 +1,12 @@
-"""Shared paths for the Python tests: the packaged FMUs and the cargo binaries.
+"""Shared paths for the Python tests: the packaged FMUs, the cargo binaries and the C fixture
+FMUs (tests/fixtures).
 
 `tests/run.sh` packages the FMUs (`auv-cosim package`) before pytest runs.
 """
 import os
 import pathlib
 import subprocess
+import zipfile
 
 import pytest
 
@@ -18,6 +20,14 @@ def cargo_target_dir() -> pathlib.Path:
 
 def fmu(identifier: str) -> str:
     path = FMU_DIR / f"{identifier}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo run -p auv-harness -- package` first")
+    return str(path)
+
+
+def fmu3(identifier: str) -> str:
+    """The FMI 3.0 archive of a project FMU (`auv-cosim package` writes it beside the 2.0 one)."""
+    path = FMU_DIR / "fmi3" / f"{identifier}.fmu"
     if not path.is_file():
         pytest.fail(f"{path} is missing: run `cargo run -p auv-harness -- package` first")
     return str(path)
@@ -37,3 +47,40 @@ def cargo_run(*args: str) -> str:
     if out.returncode != 0:
         pytest.fail(f"cargo {' '.join(args)} failed:\n{out.stderr[-4000:]}")
     return out.stdout
+
+
+FIXTURES = ROOT / "tests" / "fixtures"
+
+
+def build_fixture(name: str, build_dir: pathlib.Path) -> pathlib.Path:
+    """The C fixture `tests/fixtures/<name>` compiled with the flags harness/tests/common uses
+    and zipped with its modelDescription.xml and resources/ into `build_dir/<name>.fmu`."""
+    src = FIXTURES / name
+    so = build_dir / f"{name}.so"
+    cc = subprocess.run(
+        ["cc", "-shared", "-fPIC", "-O1", "-Wall", "-fvisibility=hidden", "-o", str(so),
+         str(src / f"{name}.c"), "-lm", "-ldl"],
+        capture_output=True, text=True)
+    if cc.returncode != 0 or cc.stderr:
+        pytest.fail(f"cc failed or warned for {name}: {cc.stderr}")
+    archive = build_dir / f"{name}.fmu"
+    with zipfile.ZipFile(archive, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(src / "modelDescription.xml", "modelDescription.xml")
+        z.write(so, f"binaries/linux64/{name}.so")
+        for f in sorted((src / "resources").glob("*")):
+            z.write(f, f"resources/{f.name}")
+    return archive
+
+
+@pytest.fixture(scope="session")
+def fixture_fmu(tmp_path_factory):
+    """`fixture_fmu(name)`: the path of fixture `name`'s archive, built once per session."""
+    build_dir = tmp_path_factory.mktemp("fixtures")
+    built = {}
+
+    def get(name: str) -> pathlib.Path:
+        if name not in built:
+            built[name] = build_fixture(name, build_dir)
+        return built[name]
+
+    return get

@@ -6,11 +6,13 @@ Run by hand, not in CI (it takes a few minutes and its numbers depend on the mac
 with a Python that has fmpy and numpy (the one on PATH, or name it):
 
     python3 tests/bench/compare.py [--runs 7] [--pvs CHECKOUT]
+    "$AUV_VENV"/bin/python tests/bench/compare.py      # the venv tests/run.sh sets up
 
-Nothing here names a place on a machine: the checkout comes from `--pvs` (without it the
-PythonVehicleSimulator row is left out), the Python is the one that runs the script, the
-binary is built here or given with `--bin`, and the FMUs are those `auv-cosim package` writes
-into the workspace's `target/fmu`.
+Nothing here names a place on a machine: the checkout comes from `--pvs`, else the
+environment variable `AUV_PVS` (without either the PythonVehicleSimulator row is left out),
+the Python is the one that runs the script, the binary is built here (cargo from PATH) or
+given with `--bin`, and the FMUs are those `auv-cosim package` writes into the workspace's
+`target/fmu`.
 
 `--pvs-only` (with `--pvs CHECKOUT`) times case (d) alone, `--runs` times, without building
 anything.
@@ -24,9 +26,9 @@ It builds the release CLI (`cargo build --release -p auv-harness`) and packages 
     scenario's parameters, decimation, connections and events; the initialization exchange
     repeated until the connected outputs settle, as our master does). Its final depth must equal
     ours (from (b)'s CSV) to 1e-9, else the script fails: the two loops do the same work.
-(d) with `--pvs PATH` (a PythonVehicleSimulator checkout, made with `git clone
-    https://github.com/cybergalactic/PythonVehicleSimulator PATH`, in its
-    `PATH/src/python_vehicle_simulator/{lib,vehicles}` layout): its REMUS 100 loop as its
+(d) with `--pvs CHECKOUT` (a PythonVehicleSimulator checkout, made with `git clone
+    https://github.com/cybergalactic/PythonVehicleSimulator CHECKOUT`, in its
+    `CHECKOUT/src/python_vehicle_simulator/{lib,vehicles}` layout): its REMUS 100 loop as its
     `main.py` runs vehicle 9, `simulate(N, sampleTime, remus100('depthHeadingAutopilot', 30, 50,
     1525, 0.5, 170))` with main.py's `sampleTime = 0.02` and `N = 10000` (200 s simulated):
     depth 30 m, heading 50 deg, 1525 rpm, current 0.5 m/s at 170 deg. The wall is `simulate()`
@@ -45,10 +47,11 @@ Every case runs `--runs` times (at least 7), round-robin, all from this one proc
 runs as its child processes), so a burst of load hits all cases alike; the table shows the
 median of each figure and its spread (min–max), and the ratios are those of the medians. The
 CPU model, the core count and the load average before and after are printed with the table:
-on a shared machine the ratios mean more than the walls. Two walls for our CLI: "run" is the wall the CLI prints for the run itself
-(initialization, stepping, recording, terminate; what the fmpy loop's "run" also times), and
-"process" is the whole command (start-up, loading and unpacking the FMUs, writing files),
-against fmpy's load + instantiate + run + free inside this process. "process CPU" is that
+on a shared machine the ratios mean more than the walls. Two walls for our CLI: "run" is the
+wall the CLI prints for the run itself (initialization, stepping, recording, terminate; what
+the fmpy loop's "run" also times), and "process" is the whole command (start-up, loading and
+unpacking the FMUs, writing files), against fmpy's load + instantiate + run + free inside this
+process. "process CPU" is that
 process's user + system time (all its threads; for fmpy this process's over the same span),
 which a shared machine's load inflates far less than the walls. The scenarios are assumed
 to have no direct feedthrough between connected FMUs (both dives have none: every connected
@@ -376,7 +379,9 @@ def main():
     ap.add_argument("--runs", type=int, default=MIN_RUNS,
                     help=f"runs per case, at least {MIN_RUNS} (median and min-max shown)")
     ap.add_argument("--pvs", type=pathlib.Path, metavar="CHECKOUT",
-                    help="a PythonVehicleSimulator checkout (without it, its row is left out)")
+                    default=os.environ.get("AUV_PVS") or None,
+                    help="a PythonVehicleSimulator checkout (default: $AUV_PVS; without either, "
+                         "its row is left out)")
     ap.add_argument("--no-build", action="store_true",
                     help="use the existing release binary (--bin) and target/fmu")
     ap.add_argument("--bin", type=pathlib.Path, help="the auv-cosim binary (with --no-build)")
@@ -387,7 +392,7 @@ def main():
         ap.error(f"--runs {args.runs}: at least {MIN_RUNS}")
     if args.pvs_only:
         if not args.pvs:
-            ap.error("--pvs-only needs --pvs PATH")
+            ap.error("--pvs-only needs --pvs CHECKOUT (or AUV_PVS)")
         pvs_only(args.pvs, args.runs)
         return
     header = machine()

@@ -81,6 +81,8 @@ fn faulty_run(dir: &Path, input: &Path) -> (i64, Vec<Vec<f64>>, String) {
     );
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(!err.contains("panicked"), "{err}");
+    // The fixture checks the FMI 2.0 state table: after fmi2Fatal not even fmi2FreeInstance.
+    assert!(!err.contains("is not allowed in state"), "{err}");
     assert_eq!(
         out.status.code(),
         Some(1),

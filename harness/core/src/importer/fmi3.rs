@@ -107,6 +107,8 @@ enum State {
     Stepping,
     Terminated,
     Failed,
+    /// A call returned fmi3Fatal: FMI 3.0 allows no further call on any instance of the FMU.
+    Fatal,
 }
 
 /// One `fmi3Instance` in co-simulation. Freed on drop, after `fmi3Terminate` when it was
@@ -205,8 +207,10 @@ impl Instance {
             Ok(s) => Failure::Returned(s),
             Err(e) => Failure::Invalid(e),
         };
-        if !matches!(failure, Failure::Returned(Status::Discard)) {
-            self.state = State::Failed;
+        match failure {
+            Failure::Returned(Status::Discard) => {}
+            Failure::Returned(Status::Fatal) => self.state = State::Fatal,
+            _ => self.state = State::Failed,
         }
         Err(self.error(call, failure))
     }
@@ -502,7 +506,11 @@ impl Simulator for Instance {
 impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: inst came from fmi3InstantiateCoSimulation of this library and is freed
-        // exactly once; fmi3Terminate is legal after initialization, fmi3FreeInstance always.
+        // exactly once; fmi3Terminate is legal after initialization, fmi3FreeInstance always
+        // but after fmi3Fatal, when no call is allowed at all (its memory is left to the process).
+        if self.state == State::Fatal {
+            return;
+        }
         unsafe {
             if self.state == State::Stepping {
                 let _ = (self.lib.functions.terminate)(self.inst);

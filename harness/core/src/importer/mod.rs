@@ -661,11 +661,14 @@ enum InstanceState {
     StepInProgress,
     Terminated,
     Failed,
+    /// A call returned fmi2Fatal: FMI 2.0 allows no further call on any instance of the FMU.
+    Fatal,
 }
 
 /// One `fmi2Component`. Freed on drop, after `fmi2Terminate` if it was stepping (the only
 /// state of those it can be dropped in where FMI 2.0 allows fmi2Terminate), after
-/// `fmi2CancelStep` if a step is still pending (fmi2FreeInstance is not allowed then).
+/// `fmi2CancelStep` if a step is still pending (fmi2FreeInstance is not allowed then); never
+/// after fmi2Fatal (its memory is left to the process: the standard forbids freeing it).
 pub struct Instance {
     lib: Arc<Library<Functions>>,
     comp: Component,
@@ -705,7 +708,8 @@ impl Instance {
         };
         match failure {
             Failure::Returned(Status::Pending) => self.state = InstanceState::StepInProgress,
-            Failure::Returned(Status::Error | Status::Fatal) | Failure::Invalid(_) => {
+            Failure::Returned(Status::Fatal) => self.state = InstanceState::Fatal,
+            Failure::Returned(Status::Error) | Failure::Invalid(_) => {
                 self.state = InstanceState::Failed
             }
             _ => {}
@@ -1032,9 +1036,11 @@ impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: comp came from fmi2Instantiate of this library and is freed exactly once.
         // fmi2Terminate is legal only after initialization (not in Instantiated or
-        // Initialization Mode); fmi2FreeInstance in every state but a pending step's.
+        // Initialization Mode); fmi2FreeInstance in every state but a pending step's and
+        // after fmi2Fatal, when no call is allowed at all.
         unsafe {
             match self.state {
+                InstanceState::Fatal => return,
                 InstanceState::Stepping => {
                     let _ = (self.lib.functions.terminate)(self.comp);
                 }

@@ -54,6 +54,7 @@ fuzz! {
     fuzz_heading_autopilot: "HeadingAutopilot";
     fuzz_model_following_autopilot: "ModelFollowingAutopilot";
     fuzz_state_space: "StateSpace";
+    fuzz_ocean_current: "OceanCurrent";
 }
 
 macro_rules! regressions {

@@ -1,0 +1,140 @@
+//! A first-order Gauss–Markov process (Ornstein–Uhlenbeck): `ẋ = −x/τ + σ √(2/τ) w(t)`, `w`
+//! white noise of unit intensity, so that `x` is stationary with standard deviation `σ` and
+//! autocorrelation `σ² e^(−|Δt|/τ)`.
+//!
+//! It is discretized exactly: over a step `h`, `x ← a x + σ √(1 − a²) n` with `a = e^(−h/τ)`
+//! and `n` standard normal. This is the process's own transition law, not an approximation of
+//! the differential equation, so the values at the communication points have the same joint
+//! distribution whatever the steps: a run at 0.01 s and one at 1 s sample one process. The
+//! generator is ChaCha20 (the key the seed's 8 little-endian bytes, then zeros; stream 0), and
+//! each step takes one Box–Muller pair: the cosine branch for the first process, the sine
+//! branch for the second, two independent standard normals.
+
+use fmi2::{Reader, Writer};
+use rand_chacha::rand_core::{RngCore, SeedableRng};
+use rand_chacha::ChaCha20Rng;
+
+/// Time constant and stationary standard deviation of one process.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Process {
+    pub tau: f64,
+    pub sigma: f64,
+}
+
+impl Process {
+    /// `x` after a step of `h`, with the standard normal draw `n`.
+    pub fn advance(&self, x: f64, h: f64, n: f64) -> f64 {
+        let a = (-h / self.tau).exp();
+        // 1 − a² as −expm1(−2h/τ): exact for steps far below τ, where 1 − a² cancels.
+        let spread = (-(-2.0 * h / self.tau).exp_m1()).sqrt();
+        a * x + self.sigma * spread * n
+    }
+}
+
+/// The seeded source of pairs of independent standard normals.
+#[derive(Clone, Debug)]
+pub struct Normals {
+    rng: ChaCha20Rng,
+}
+
+impl Normals {
+    pub fn new(seed: i32) -> Self {
+        let mut key = [0u8; 32];
+        key[..8].copy_from_slice(&i64::from(seed).to_le_bytes());
+        Normals {
+            rng: ChaCha20Rng::from_seed(key),
+        }
+    }
+
+    /// Two independent standard normals (both branches of one Box–Muller transform).
+    pub fn pair(&mut self) -> [f64; 2] {
+        let mut unit = || (self.rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+        // 1 − u is in (0, 1]: its logarithm is finite.
+        let radius = (-2.0 * (1.0 - unit()).ln()).sqrt();
+        let (sin, cos) = (std::f64::consts::TAU * unit()).sin_cos();
+        [radius * cos, radius * sin]
+    }
+
+    /// The generator's key and position.
+    pub fn save(&self, out: &mut Writer) {
+        out.bytes(&self.rng.get_seed());
+        let pos = self.rng.get_word_pos();
+        out.u64(pos as u64);
+        out.u64((pos >> 64) as u64);
+    }
+
+    pub fn restore(input: &mut Reader) -> Result<Self, String> {
+        let key: [u8; 32] = input
+            .bytes()?
+            .try_into()
+            .map_err(|_| "FMU state: the generator key is not 32 bytes".to_string())?;
+        let pos = u128::from(input.u64()?) | (u128::from(input.u64()?) << 64);
+        let mut rng = ChaCha20Rng::from_seed(key);
+        rng.set_word_pos(pos);
+        Ok(Normals { rng })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The mean factor and the added variance of one step of `h` (the draw's coefficient
+    /// squared), from the process itself.
+    fn law(p: &Process, h: f64) -> (f64, f64) {
+        let a = p.advance(1.0, h, 0.0);
+        let b = p.advance(0.0, h, 1.0);
+        (a, b * b)
+    }
+
+    /// Two steps of h/2 have the law of one step of h (mean factor and variance), so the
+    /// values at the communication points do not depend on how the time was cut; and the
+    /// stationary variance σ² is kept by every step, down to steps far below τ.
+    #[test]
+    fn steps_compose_and_keep_the_stationary_variance() {
+        let p = Process {
+            tau: 20.0,
+            sigma: 0.3,
+        };
+        for h in [1e-9, 1e-3, 0.05, 2.0, 20.0, 500.0] {
+            let (a, v) = law(&p, h);
+            let (a2, v2) = law(&p, h / 2.0);
+            assert!((a2 * a2 - a).abs() <= 1e-15, "h = {h}: mean factor");
+            let composed = v2 * a2 * a2 + v2;
+            assert!(
+                (composed - v).abs() <= 1e-14 * v,
+                "h = {h}: {composed} vs {v}"
+            );
+            let stationary = a * a * p.sigma * p.sigma + v;
+            assert!(
+                (stationary / (p.sigma * p.sigma) - 1.0).abs() < 1e-14,
+                "h = {h}"
+            );
+        }
+        // A step far below τ adds σ² 2h/τ of variance, to full precision.
+        let (_, v) = law(&p, 1e-9);
+        assert!((v / (0.09 * 2e-9 / 20.0) - 1.0).abs() < 1e-8, "{v}");
+    }
+
+    #[test]
+    fn normals_have_unit_variance_and_the_pair_is_uncorrelated() {
+        let mut g = Normals::new(5);
+        let n = 200_000;
+        let (mut s, mut c, mut sc) = (0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let [a, b] = g.pair();
+            s += a * a;
+            c += b * b;
+            sc += a * b;
+        }
+        let n = n as f64;
+        // Standard errors: √(2/n) = 0.0032 on each variance, 1/√n = 0.0022 on the correlation.
+        assert!(
+            (s / n - 1.0).abs() < 0.012 && (c / n - 1.0).abs() < 0.012,
+            "{} {}",
+            s / n,
+            c / n
+        );
+        assert!((sc / n).abs() < 0.008, "{}", sc / n);
+    }
+}

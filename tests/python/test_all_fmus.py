@@ -21,7 +21,7 @@ def model_description(path):
 
 def test_every_project_fmu_is_covered():
     assert {"AuvPlant", "StateSpace", "PidAutopilot", "LqgAutopilot", "HeadingAutopilot",
-            "ModelFollowingAutopilot", "OceanCurrent"} <= set(IDENTIFIERS)
+            "ModelFollowingAutopilot", "OceanCurrent", "ZigzagPilot"} <= set(IDENTIFIERS)
 
 
 @pytest.mark.parametrize("identifier", IDENTIFIERS)

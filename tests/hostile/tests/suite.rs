@@ -55,6 +55,7 @@ fuzz! {
     fuzz_model_following_autopilot: "ModelFollowingAutopilot";
     fuzz_state_space: "StateSpace";
     fuzz_ocean_current: "OceanCurrent";
+    fuzz_zigzag_pilot: "ZigzagPilot";
 }
 
 macro_rules! regressions {

@@ -29,6 +29,7 @@ mod times;
 pub use crate::errors::error_text;
 pub use crate::timefmt::format_time;
 
+use crate::manoeuvre::ManoeuvreCollector;
 use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
@@ -206,6 +207,7 @@ fn dispatch(cmd: Command) -> Result<()> {
                 rrd.as_deref(),
                 csv.as_deref(),
                 &sc.metrics,
+                &sc.manoeuvres,
                 &plots,
             )
         }
@@ -280,15 +282,17 @@ pub fn run_with_sinks(
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
 ) -> Result<()> {
-    run_with_plots(master, rrd, csv, metrics, &[])
+    run_with_plots(master, rrd, csv, metrics, &[], &[])
 }
 
-/// [`run_with_sinks`] with the recording opening on `plots` (empty: the defaults).
+/// [`run_with_sinks`] with the `[[manoeuvre]]` figures printed too, and the recording opening
+/// on `plots` (empty: the defaults).
 pub fn run_with_plots(
     master: &mut Master,
     rrd: Option<&Path>,
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
+    manoeuvres: &[crate::manoeuvre::ManoeuvreSpec],
     plots: &[crate::plots::Plot],
 ) -> Result<()> {
     let layout = master.layout().clone();
@@ -314,6 +318,7 @@ pub fn run_with_plots(
     };
     created.keep();
     let mut mc = MetricsCollector::new(metrics, &layout);
+    let mut manoeuvre = ManoeuvreCollector::new(manoeuvres, &layout);
     let mut stop = interrupt::Interrupt;
     // The interrupt check first: the row at which a signal is seen reaches no file.
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut stop];
@@ -324,6 +329,7 @@ pub fn run_with_plots(
         sinks.push(c);
     }
     sinks.push(&mut mc);
+    sinks.push(&mut manoeuvre);
 
     let mut progress = progress::Progress::new(layout.steps, layout.start_time, layout.step);
     let wall = Instant::now();
@@ -352,7 +358,7 @@ pub fn run_with_plots(
     };
     match result {
         Ok(s) => {
-            for line in mc.report() {
+            for line in mc.report().into_iter().chain(manoeuvre.report()) {
                 println!("{line}");
             }
             summary(&s, "done");

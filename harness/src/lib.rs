@@ -20,6 +20,7 @@ pub mod errors;
 pub mod importer;
 pub mod linearize;
 pub mod logger;
+pub mod manoeuvre;
 pub mod master;
 pub mod metrics;
 pub mod model_description;

@@ -204,6 +204,8 @@ struct RawScenario {
     #[serde(default)]
     metrics: Vec<MetricSpec>,
     #[serde(default)]
+    manoeuvre: Vec<crate::manoeuvre::spec::RawManoeuvre>,
+    #[serde(default)]
     plots: Vec<crate::plots::PlotSpec>,
     sweep: Option<crate::sweep::spec::RawSweep>,
 }
@@ -270,7 +272,10 @@ pub struct Scenario {
     pub events: Vec<EventSpec>,
     pub probes: Vec<ProbeSpec>,
     pub metrics: Vec<MetricSpec>,
-    /// The metric signals that are variables (not probes): the master records them.
+    /// The `[[manoeuvre]]` tables (see [`crate::manoeuvre::spec`]).
+    pub manoeuvres: Vec<crate::manoeuvre::ManoeuvreSpec>,
+    /// The metric and manoeuvre signals that are variables (not probes): the master records
+    /// them.
     pub metric_variables: Vec<(VarRef, Range<usize>)>,
     /// The recording's time-series views, in order (see [`crate::plots`]).
     pub plots: Vec<crate::plots::PlotSpec>,
@@ -314,6 +319,7 @@ impl Scenario {
             events: Vec::new(),
             probes: Vec::new(),
             metrics: raw.metrics,
+            manoeuvres: Vec::new(),
             metric_variables: Vec::new(),
             plots: raw.plots,
             sweep: raw.sweep,
@@ -325,7 +331,32 @@ impl Scenario {
             .iter()
             .map(|c| s.connection(c))
             .collect::<Result<_, _>>()?;
-        s.checked(raw.tolerance, raw.events, raw.probes)
+        let s = s.checked(raw.tolerance, raw.events, raw.probes)?;
+        s.with_manoeuvres(&raw.manoeuvre)
+    }
+
+    /// The `[[manoeuvre]]` tables checked, their variables recorded.
+    pub(crate) fn with_manoeuvres(
+        mut self,
+        raw: &[crate::manoeuvre::spec::RawManoeuvre],
+    ) -> Result<Self, ScenarioError> {
+        self.manoeuvres = crate::manoeuvre::spec::checked(&self, raw)?;
+        for m in &self.manoeuvres {
+            let spans = m.signals.iter().map(|(s, span)| (s.as_str(), span.clone()));
+            let check = match &m.check_angle {
+                Some(crate::manoeuvre::CheckAngle::Signal(s)) => Some((s.as_str(), m.span.clone())),
+                _ => None,
+            };
+            for (signal, span) in spans.chain(check) {
+                if self.probes.iter().any(|p| p.name.get_ref() == signal) {
+                    continue;
+                }
+                if let Some(r) = VarRef::parse(signal) {
+                    self.metric_variables.push((r, span));
+                }
+            }
+        }
+        Ok(self)
     }
 
     /// The checks every source of a scenario goes through (this parser and the SSP import,

@@ -7,9 +7,15 @@ class Result:
     time: the communication points [s] (numpy float64).
     result["plant.z"]: any column (a recorded `instance.variable` or a probe) as a numpy array.
     columns: the names, `time` first, in the order of the CLI's CSV header.
-    metrics: the scenario's `[[metrics]]` figures, one dict each in the file's order: `signal`,
-        `step_time`, `rise` [s], `settling` [s], `overshoot` [%], `initial`, `final` (None where
-        a level was never reached; all figures None when the signal never stepped).
+    metrics: the scenario's `[[metrics]]` figures, one dict each in the file's order: `kind`
+        "step", `signal`, `step_time`, `rise` [s], `settling` [s], `overshoot` [%], `initial`,
+        `final` (None where a level was never reached; all figures None when the signal never
+        stepped); then its `[[manoeuvre]]` figures, one dict each: `kind` ("turning_circle" or
+        "zigzag"), `name`, `execute_time` [s] and the ITTC figures by name in SI units (turning
+        circle: `advance`, `transfer`, `tactical_diameter`, `time_to_90`, `time_to_180`,
+        `steady_turning_diameter`, `steady_speed`, `speed_loss`, `steady_yaw_rate`,
+        `drift_angle`; zigzag: `initial_turning_time`, `first_overshoot`, `second_overshoot`,
+        `period`), None where the run does not reach one.
     """
 
     def __init__(self, columns, values, metrics):

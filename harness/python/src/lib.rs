@@ -19,6 +19,7 @@
 use auv_harness::csv::CsvWriter;
 use auv_harness::errors::error_text;
 use auv_harness::importer::FmiError;
+use auv_harness::manoeuvre::{Found, ManoeuvreCollector};
 use auv_harness::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
 use auv_harness::metrics::MetricsCollector;
 use auv_harness::package;
@@ -71,6 +72,8 @@ struct Outcome {
     /// Row-major: time then every column, for each row.
     rows: Vec<f64>,
     metrics: Vec<Figures>,
+    /// Each `[[manoeuvre]]` table's name and what the run holds of it.
+    manoeuvres: Vec<(String, auv_harness::manoeuvre::Kind, Option<Found>)>,
     /// The CLI's text of the error that ended the run early.
     failure: Option<String>,
 }
@@ -193,6 +196,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     };
     let mut collect = Collect::default();
     let mut metrics = MetricsCollector::new(&sc.metrics, &layout);
+    let mut manoeuvres = ManoeuvreCollector::new(&sc.manoeuvres, &layout);
     let mut signals = Signals::default();
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut signals];
     if let Some(r) = recorder.as_mut() {
@@ -203,6 +207,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     }
     sinks.push(&mut collect);
     sinks.push(&mut metrics);
+    sinks.push(&mut manoeuvres);
     let result = master.run(&mut sinks, &mut |_| {});
     drop(sinks);
     if let Some(e) = signals.raised {
@@ -215,6 +220,11 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         columns,
         rows: collect.rows,
         metrics: figures(&metrics),
+        manoeuvres: manoeuvres
+            .results()
+            .into_iter()
+            .map(|(spec, found)| (spec.name.clone(), spec.kind, found))
+            .collect(),
         failure: result
             .err()
             .map(|RunError { error, .. }| error_text(&error)),
@@ -286,12 +296,17 @@ fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
     )))
 }
 
-/// The figures as dicts: `signal`, `step_time`, `rise`, `settling`, `overshoot` [%], `initial`,
-/// `final` (None where the level was never reached; all None when the signal never stepped).
-fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py, PyList>> {
+/// The figures as dicts, the `[[metrics]]` then the `[[manoeuvre]]` tables, in the file's order.
+/// A step response: `kind` "step", `signal`, `step_time`, `rise`, `settling`, `overshoot` [%],
+/// `initial`, `final` (None where the level was never reached; all None when the signal never
+/// stepped). A manoeuvre: `kind` ("turning_circle", "zigzag"), `name`, `execute_time` and its
+/// figures by name (`auv_harness::manoeuvre::figures`; None where not reached, all None without
+/// an execute).
+fn metrics_list<'py>(py: Python<'py>, o: &Outcome) -> PyResult<Bound<'py, PyList>> {
     let list = PyList::empty(py);
-    for f in figures {
+    for f in &o.metrics {
         let d = PyDict::new(py);
+        d.set_item("kind", "step")?;
         d.set_item("signal", &f.signal)?;
         d.set_item("step_time", f.step_time)?;
         let s = f.step.as_ref();
@@ -300,6 +315,17 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
         d.set_item("overshoot", s.map(|s| s.overshoot_percent))?;
         d.set_item("initial", s.map(|s| s.initial))?;
         d.set_item("final", s.map(|s| s.final_value))?;
+        list.append(d)?;
+    }
+    for (name, kind, found) in &o.manoeuvres {
+        let d = PyDict::new(py);
+        d.set_item("kind", kind.name())?;
+        d.set_item("name", name)?;
+        d.set_item("execute_time", found.as_ref().map(Found::execute_time))?;
+        let values = found.as_ref().map(|f| f.figures().values);
+        for (k, (figure, _)) in kind.figures().iter().enumerate() {
+            d.set_item(*figure, values.as_ref().and_then(|v| v[k]))?;
+        }
         list.append(d)?;
     }
     Ok(list)
@@ -343,7 +369,7 @@ fn run<'py>(
                 }
             }
             let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
-            let metrics = metrics_list(py, &o.metrics)?;
+            let metrics = metrics_list(py, &o)?;
             (o.columns, array, metrics, o.failure).into_pyobject(py)
         }
         Err(r) => Err(r.into()),

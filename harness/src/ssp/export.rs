@@ -252,12 +252,13 @@ fn component(s: &mut String, sys: &System, i: &Instance) -> Result<()> {
     Ok(())
 }
 
-/// The tolerance, events, probes, metrics and plots (no SSP 1.0 equivalent) in our annotation
-/// on the system.
+/// The tolerance, events, probes, metrics, manoeuvres and plots (no SSP 1.0 equivalent) in our
+/// annotation on the system.
 fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
     if sc.events.is_empty()
         && sc.probes.is_empty()
         && sc.metrics.is_empty()
+        && sc.manoeuvres.is_empty()
         && sc.plots.is_empty()
         && sc.tolerance.is_none()
     {
@@ -300,6 +301,28 @@ fn scenario_annotation(s: &mut String, sc: &Scenario) -> Result<()> {
             xs_double(m.step_time),
             xs_double(m.band)
         )?;
+    }
+    for m in &sc.manoeuvres {
+        write!(
+            s,
+            "      <auv:Manoeuvre kind=\"{}\" name=\"{}\"",
+            m.kind.name(),
+            esc(&m.name)
+        )?;
+        let roles = crate::manoeuvre::ManoeuvreSpec::roles(m.kind);
+        for (role, (signal, _)) in roles.iter().zip(&m.signals) {
+            write!(s, " {role}=\"{}\"", esc(signal))?;
+        }
+        match &m.check_angle {
+            Some(crate::manoeuvre::CheckAngle::Value(x)) => {
+                write!(s, " checkAngle=\"{}\"", xs_double(*x))?
+            }
+            Some(crate::manoeuvre::CheckAngle::Signal(signal)) => {
+                write!(s, " checkAngleSignal=\"{}\"", esc(signal))?
+            }
+            None => {}
+        }
+        writeln!(s, "/>")?;
     }
     for p in &sc.plots {
         let unit = p

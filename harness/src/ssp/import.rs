@@ -20,6 +20,7 @@ use super::xml::{self, Element};
 use super::{
     parse_value, uri_decode, AUV_ANNOTATION, AUV_NS, OSP_ANNOTATION, OSP_NS, SSC_NS, SSD_NS, SSV_NS,
 };
+use crate::manoeuvre::spec::RawManoeuvre;
 use crate::plots::PlotSpec;
 use crate::scenario::{
     ConnectionSpec, InstanceSpec, MetricSpec, RawEvent, RawProbe, Scenario, ScenarioError, Value,
@@ -58,11 +59,13 @@ pub fn from_ssd(file: &Path, text: String, root: &Path, name: Option<String>) ->
         tolerance: None,
         events: Vec::new(),
         probes: Vec::new(),
+        manoeuvres: Vec::new(),
     };
     r.sc.name = name.unwrap_or_else(|| "ssp".into());
     r.document(&doc)?;
     // The same checks as a TOML scenario's, pointing into the SSD.
-    Ok(r.sc.checked(r.tolerance, r.events, r.probes)?)
+    let sc = r.sc.checked(r.tolerance, r.events, r.probes)?;
+    Ok(sc.with_manoeuvres(&r.manoeuvres)?)
 }
 
 struct Reader<'a> {
@@ -72,6 +75,7 @@ struct Reader<'a> {
     tolerance: Option<Spanned<f64>>,
     events: Vec<RawEvent>,
     probes: Vec<RawProbe>,
+    manoeuvres: Vec<RawManoeuvre>,
 }
 
 /// A component's declared connectors: name → (kind, unit).
@@ -553,7 +557,7 @@ impl Reader<'_> {
         })
     }
 
-    /// Our system annotation: the tolerance, events, probes, metrics, plots.
+    /// Our system annotation: the tolerance, events, probes, metrics, manoeuvres, plots.
     fn scenario_annotation(&mut self, list: &Element) -> Result<()> {
         for a in annotations(list, AUV_ANNOTATION) {
             for s in a.children_named(AUV_NS, "Scenario") {
@@ -586,6 +590,27 @@ impl Reader<'_> {
                         "Plot" => {
                             let plot = self.plot(e)?;
                             self.sc.plots.push(plot);
+                        }
+                        "Manoeuvre" => {
+                            let text = |attr: &str| {
+                                e.attr(attr).map(|v| Spanned::new(sp(), v.to_string()))
+                            };
+                            let check_angle =
+                                match (self.double(e, "checkAngle")?, e.attr("checkAngleSignal")) {
+                                    (Some(x), _) => Some(Value::Float(x)),
+                                    (None, Some(s)) => Some(Value::Str(s.to_string())),
+                                    (None, None) => None,
+                                };
+                            self.manoeuvres.push(RawManoeuvre {
+                                kind: Spanned::new(sp(), self.required(e, "kind")?.to_string()),
+                                name: text("name"),
+                                x: text("x"),
+                                y: text("y"),
+                                heading: text("heading"),
+                                angle: text("angle"),
+                                command: text("command"),
+                                check_angle: check_angle.map(|v| Spanned::new(sp(), v)),
+                            });
                         }
                         "Metric" => self.sc.metrics.push(MetricSpec {
                             signal: Spanned::new(sp(), self.required(e, "signal")?.to_string()),
@@ -630,6 +655,7 @@ fn empty(file: &Path, text: String) -> Scenario {
         events: Vec::new(),
         probes: Vec::new(),
         metrics: Vec::new(),
+        manoeuvres: Vec::new(),
         metric_variables: Vec::new(),
         plots: Vec::new(),
         sweep: None,

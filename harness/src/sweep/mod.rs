@@ -26,7 +26,7 @@ use crate::master::plan::Plan;
 use crate::master::{FailedCall, Layout, Master, RunError, RunOptions};
 use crate::scenario::{FmuRef, Scenario, ScenarioError, Value};
 use anyhow::{bail, Result};
-use spec::{Dispersion, Spec, FIXED_COLUMNS};
+use spec::{Dispersion, Measure, Spec, FIXED_COLUMNS};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -116,14 +116,28 @@ impl Campaign {
         };
         let mut figures = Vec::new();
         for o in &spec.outputs {
-            let metric = o.stat.is_metric().then(|| {
-                let m = sc.metrics.iter().find(|m| m.signal.get_ref() == &o.signal);
-                m.expect("checked with the table").clone()
-            });
-            figures.push(Figure {
-                stat: o.stat,
-                column: column(&o.signal, o.span.clone())?,
-                metric,
+            figures.push(match &o.measure {
+                Measure::Stat { stat, signal } => Figure::Stat {
+                    stat: *stat,
+                    column: column(signal, o.span.clone())?,
+                    metric: stat.is_metric().then(|| {
+                        let m = sc.metrics.iter().find(|m| m.signal.get_ref() == signal);
+                        m.expect("checked with the table").clone()
+                    }),
+                },
+                Measure::Manoeuvre { table, figure } => {
+                    let m = &sc.manoeuvres[*table];
+                    let columns = m
+                        .needed()
+                        .into_iter()
+                        .map(|s| Ok((s.to_string(), column(s, o.span.clone())?)))
+                        .collect::<Result<_, ScenarioError>>()?;
+                    Figure::Manoeuvre {
+                        spec: m.clone(),
+                        figure: *figure,
+                        columns,
+                    }
+                }
             });
         }
         let trace_columns = spec

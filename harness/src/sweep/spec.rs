@@ -26,7 +26,8 @@
 //!
 //! An output is `stat(signal)`, its CSV column named as written: `final`, `max_abs`, `min`,
 //! `max`, `rms` of any recorded channel or probe, or `rise`, `settling`, `overshoot` of a signal
-//! that has a `[[metrics]]` table (the figures the run command prints). This module checks what
+//! that has a `[[metrics]]` table (the figures the run command prints); or the name of a figure
+//! of a `[[manoeuvre]]` table, such as `tactical_diameter`. This module checks what
 //! the file alone decides (shape, numbers, names); [`super::Campaign::load`] checks the varied
 //! variables and the signals against the FMUs. Errors are at `file:line:col`.
 
@@ -160,13 +161,22 @@ impl Stat {
     }
 }
 
-/// One output column: `stat(signal)`.
+/// What an output column measures.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Measure {
+    /// `stat(signal)`.
+    Stat { stat: Stat, signal: String },
+    /// A `[[manoeuvre]]` figure: the table's index in the scenario, the figure's in its kind's
+    /// list ([`crate::manoeuvre::Kind::figures`]).
+    Manoeuvre { table: usize, figure: usize },
+}
+
+/// One output column: `stat(signal)`, or a manoeuvre figure by name (`tactical_diameter`).
 #[derive(Debug, Clone)]
 pub struct Output {
     /// As written: the CSV column.
     pub name: String,
-    pub stat: Stat,
-    pub signal: String,
+    pub measure: Measure,
     pub span: Range<usize>,
 }
 
@@ -398,27 +408,36 @@ fn outputs(sc: &Scenario, raw: &RawSweep, varied: &[Varied]) -> Result<Vec<Outpu
             sc.error(
                 span.clone(),
                 format!(
-                    "[sweep] output '{text}' is not stat(signal) with stat one of {}",
+                    "[sweep] output '{text}' is not stat(signal) with stat one of {}, nor a \
+                     figure of a [[manoeuvre]] table",
                     stats.join(", ")
                 ),
             )
         };
-        let (stat, rest) = text.split_once('(').ok_or_else(bad)?;
-        let signal = rest.strip_suffix(')').ok_or_else(bad)?.trim();
-        let stat = Stat::NAMES
-            .iter()
-            .find(|(n, _)| *n == stat.trim())
-            .map(|(_, s)| *s)
-            .ok_or_else(bad)?;
-        signal_of_file(sc, signal, span.clone(), "output")?;
-        if stat.is_metric() && !sc.metrics.iter().any(|m| m.signal.get_ref() == signal) {
-            return Err(sc.error(
-                span,
-                format!(
-                    "[sweep] output '{text}' needs a [[metrics]] table with signal = \"{signal}\""
-                ),
-            ));
-        }
+        let measure = match text.split_once('(') {
+            None => manoeuvre_figure(sc, text, span.clone())?.ok_or_else(bad)?,
+            Some((stat, rest)) => {
+                let signal = rest.strip_suffix(')').ok_or_else(bad)?.trim();
+                let stat = Stat::NAMES
+                    .iter()
+                    .find(|(n, _)| *n == stat.trim())
+                    .map(|(_, s)| *s)
+                    .ok_or_else(bad)?;
+                signal_of_file(sc, signal, span.clone(), "output")?;
+                if stat.is_metric() && !sc.metrics.iter().any(|m| m.signal.get_ref() == signal) {
+                    return Err(sc.error(
+                        span,
+                        format!(
+                            "[sweep] output '{text}' needs a [[metrics]] table with signal = \"{signal}\""
+                        ),
+                    ));
+                }
+                Measure::Stat {
+                    stat,
+                    signal: signal.to_string(),
+                }
+            }
+        };
         let taken = FIXED_COLUMNS.contains(&text)
             || varied.iter().any(|v| v.name == text)
             || out.iter().any(|p| p.name == text);
@@ -427,12 +446,37 @@ fn outputs(sc: &Scenario, raw: &RawSweep, varied: &[Varied]) -> Result<Vec<Outpu
         }
         out.push(Output {
             name: text.to_string(),
-            stat,
-            signal: signal.to_string(),
+            measure,
             span,
         });
     }
     Ok(out)
+}
+
+/// `figure` of the scenario's `[[manoeuvre]]` tables (`None`: no table has a figure of that
+/// name); an error when two tables have it.
+fn manoeuvre_figure(
+    sc: &Scenario,
+    figure: &str,
+    span: Range<usize>,
+) -> Result<Option<Measure>, ScenarioError> {
+    let mut found = sc.manoeuvres.iter().enumerate().filter_map(|(table, m)| {
+        let k = m.kind.figures().iter().position(|(n, _)| *n == figure)?;
+        Some((table, k, &m.name))
+    });
+    let Some((table, figure_index, name)) = found.next() else {
+        return Ok(None);
+    };
+    if let Some((_, _, other)) = found.next() {
+        return Err(sc.error(
+            span,
+            format!("[sweep] output '{figure}' is a figure of two [[manoeuvre]] tables ('{name}' and '{other}'): a campaign reports one"),
+        ));
+    }
+    Ok(Some(Measure::Manoeuvre {
+        table,
+        figure: figure_index,
+    }))
 }
 
 /// A signal named in the table: a probe, or `instance.variable` of a declared instance

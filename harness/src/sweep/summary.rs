@@ -4,20 +4,42 @@
 //! Figures are over every base step the run reached (a failed sample's over the part it ran;
 //! its status says so): `final` is the last value, `rms` is √(mean of squares) over the base
 //! steps, the `[[metrics]]` figures are those of [`crate::metrics::step_metrics`] (NaN when it
-//! finds none: no step, or a level never reached).
+//! finds none: no step, or a level never reached), the `[[manoeuvre]]` figures those of
+//! [`crate::manoeuvre::evaluate`] (NaN when the run does not reach one).
 
 use super::spec::Stat;
+use crate::manoeuvre::ManoeuvreSpec;
 use crate::master::{Columns, Row, Sink};
 use crate::scenario::MetricSpec;
 use anyhow::Result;
 
-/// One output: a statistic of a row column.
+/// One output.
 #[derive(Debug, Clone)]
-pub struct Figure {
-    pub stat: Stat,
-    pub column: usize,
-    /// For the `[[metrics]]` figures: the metric's settings.
-    pub metric: Option<MetricSpec>,
+pub enum Figure {
+    /// A statistic of a row column.
+    Stat {
+        stat: Stat,
+        column: usize,
+        /// For the `[[metrics]]` figures: the metric's settings.
+        metric: Option<MetricSpec>,
+    },
+    /// Figure `figure` of a `[[manoeuvre]]` table, from the columns of the signals it needs.
+    Manoeuvre {
+        spec: ManoeuvreSpec,
+        figure: usize,
+        columns: Vec<(String, usize)>,
+    },
+}
+
+impl Figure {
+    /// The columns it reads, and whether it needs their whole series (not only running
+    /// figures).
+    fn columns(&self) -> Vec<(usize, bool)> {
+        match self {
+            Figure::Stat { stat, column, .. } => vec![(*column, stat.is_metric())],
+            Figure::Manoeuvre { columns, .. } => columns.iter().map(|&(_, c)| (c, true)).collect(),
+        }
+    }
 }
 
 /// The signals of one sample, kept every `stride` base steps (and at the last one).
@@ -62,7 +84,8 @@ impl<'a> Summary<'a> {
         stride: u64,
         last_step: u64,
     ) -> Self {
-        let mut columns: Vec<usize> = figures.iter().map(|f| f.column).collect();
+        let read: Vec<(usize, bool)> = figures.iter().flat_map(Figure::columns).collect();
+        let mut columns: Vec<usize> = read.iter().map(|&(c, _)| c).collect();
         columns.sort_unstable();
         columns.dedup();
         let start = Running {
@@ -74,12 +97,7 @@ impl<'a> Summary<'a> {
         };
         let series = columns
             .iter()
-            .map(|c| {
-                figures
-                    .iter()
-                    .any(|f| f.column == *c && f.stat.is_metric())
-                    .then(Vec::new)
-            })
+            .map(|c| read.contains(&(*c, true)).then(Vec::new))
             .collect();
         Self {
             figures,
@@ -103,40 +121,66 @@ impl<'a> Summary<'a> {
         self.figures
             .iter()
             .map(|f| {
-                let k = self
-                    .columns
-                    .binary_search(&f.column)
-                    .expect("a figure's column");
-                let r = &self.running[k];
                 if self.rows == 0 {
                     return f64::NAN;
                 }
-                match f.stat {
-                    Stat::Final => r.last,
-                    Stat::MaxAbs => r.max_abs,
-                    Stat::Min => r.min,
-                    Stat::Max => r.max,
-                    Stat::Rms => (r.squares / self.rows as f64).sqrt(),
-                    Stat::Rise | Stat::Settling | Stat::Overshoot => {
-                        let m = f.metric.as_ref().expect("a metric figure has its spec");
-                        let y = self.series[k].as_deref().unwrap_or_default();
-                        let s = crate::metrics::step_metrics(
-                            &self.times,
-                            y,
-                            m.step_time,
-                            m.target,
-                            m.band,
-                        );
-                        match (f.stat, s) {
-                            (Stat::Rise, Some(s)) => s.rise.unwrap_or(f64::NAN),
-                            (Stat::Settling, Some(s)) => s.settling.unwrap_or(f64::NAN),
-                            (Stat::Overshoot, Some(s)) => s.overshoot_percent,
-                            _ => f64::NAN,
-                        }
+                match f {
+                    Figure::Stat {
+                        stat,
+                        column,
+                        metric,
+                    } => self.statistic(*stat, *column, metric.as_ref()),
+                    Figure::Manoeuvre {
+                        spec,
+                        figure,
+                        columns,
+                    } => {
+                        let series = |name: &str| -> &[f64] {
+                            let c = columns.iter().find(|(n, _)| n == name);
+                            self.series_of(c.expect("a needed signal").1)
+                        };
+                        crate::manoeuvre::evaluate(spec, &self.times, series)
+                            .and_then(|found| found.figures().values[*figure])
+                            .unwrap_or(f64::NAN)
                     }
                 }
             })
             .collect()
+    }
+
+    fn index(&self, column: usize) -> usize {
+        self.columns
+            .binary_search(&column)
+            .expect("a figure's column")
+    }
+
+    /// The whole series of a column a figure needs.
+    fn series_of(&self, column: usize) -> &[f64] {
+        self.series[self.index(column)]
+            .as_deref()
+            .unwrap_or_default()
+    }
+
+    fn statistic(&self, stat: Stat, column: usize, metric: Option<&MetricSpec>) -> f64 {
+        let r = &self.running[self.index(column)];
+        match stat {
+            Stat::Final => r.last,
+            Stat::MaxAbs => r.max_abs,
+            Stat::Min => r.min,
+            Stat::Max => r.max,
+            Stat::Rms => (r.squares / self.rows as f64).sqrt(),
+            Stat::Rise | Stat::Settling | Stat::Overshoot => {
+                let m = metric.expect("a metric figure has its spec");
+                let y = self.series_of(column);
+                let s = crate::metrics::step_metrics(&self.times, y, m.step_time, m.target, m.band);
+                match (stat, s) {
+                    (Stat::Rise, Some(s)) => s.rise.unwrap_or(f64::NAN),
+                    (Stat::Settling, Some(s)) => s.settling.unwrap_or(f64::NAN),
+                    (Stat::Overshoot, Some(s)) => s.overshoot_percent,
+                    _ => f64::NAN,
+                }
+            }
+        }
     }
 }
 

@@ -1,0 +1,162 @@
+//! Standard manoeuvres: the `[[manoeuvre]]` tables of a scenario ([`spec`]), the ITTC figures
+//! ([`figures`]), and [`evaluate`], the one function from a run's recorded series to them that
+//! the `run` command, the Python package and the sweeps all call.
+
+pub mod figures;
+pub mod spec;
+
+use crate::master::{Columns, Layout, Row, Sink};
+use anyhow::Result;
+pub use figures::{Figures, Kind, TurningCircle, Zigzag};
+pub use spec::{CheckAngle, ManoeuvreSpec};
+
+/// What a run's series hold of a manoeuvre: its figures and the geometry they came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Found {
+    TurningCircle(TurningCircle),
+    Zigzag(Zigzag),
+}
+
+impl Found {
+    pub fn figures(&self) -> Figures {
+        match self {
+            Found::TurningCircle(tc) => tc.figures(),
+            Found::Zigzag(z) => z.figures(),
+        }
+    }
+
+    /// The time of the execute.
+    pub fn execute_time(&self) -> f64 {
+        match self {
+            Found::TurningCircle(tc) => tc.execute.t,
+            Found::Zigzag(z) => z.executes[0],
+        }
+    }
+}
+
+/// The manoeuvre `spec` in a run's series: `t` the times, `series(signal)` the recorded values
+/// of each signal [`ManoeuvreSpec::needed`] names, aligned with `t`. `None` when the command
+/// never changes (no execute).
+pub fn evaluate<'a>(
+    spec: &ManoeuvreSpec,
+    t: &[f64],
+    series: impl Fn(&str) -> &'a [f64],
+) -> Option<Found> {
+    let s: Vec<&[f64]> = spec.signals.iter().map(|(name, _)| series(name)).collect();
+    match spec.kind {
+        Kind::TurningCircle => {
+            figures::turning_circle(t, s[0], s[1], s[2], s[3]).map(Found::TurningCircle)
+        }
+        Kind::Zigzag => {
+            let command = s[1];
+            let check = match spec.check_angle.as_ref()? {
+                CheckAngle::Value(x) => *x,
+                CheckAngle::Signal(name) => series(name)[figures::execute_index(command)?],
+            };
+            figures::zigzag(t, s[0], command, check).map(Found::Zigzag)
+        }
+    }
+}
+
+/// `name = value unit` of each figure, `n/a` where the run did not reach it; angles also in
+/// degrees.
+pub fn describe(figures: &Figures) -> String {
+    figures
+        .kind
+        .figures()
+        .iter()
+        .zip(&figures.values)
+        .map(|((name, unit), v)| match (v, *unit) {
+            (None, _) => format!("{name}=n/a"),
+            (Some(v), "rad") => format!("{name}={v:.6} rad ({:.3} deg)", v.to_degrees()),
+            (Some(v), "rad/s") => format!("{name}={v:.6} rad/s ({:.3} deg/s)", v.to_degrees()),
+            (Some(v), "1") => format!("{name}={v:.6}"),
+            (Some(v), unit) => format!("{name}={v:.4} {unit}"),
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Collects the series a run's `[[manoeuvre]]` tables read, for [`evaluate`] at the end.
+pub struct ManoeuvreCollector {
+    specs: Vec<ManoeuvreSpec>,
+    /// The distinct signals the tables need, with their columns.
+    signals: Vec<(String, usize)>,
+    t: Vec<f64>,
+    y: Vec<Vec<f64>>,
+}
+
+impl ManoeuvreCollector {
+    /// For `specs` on a run of `layout` (the master records every variable they name).
+    pub fn new(specs: &[ManoeuvreSpec], layout: &Layout) -> Self {
+        let mut signals: Vec<(String, usize)> = Vec::new();
+        for s in specs.iter().flat_map(ManoeuvreSpec::needed) {
+            if signals.iter().all(|(n, _)| n != s) {
+                let c = layout
+                    .column(s)
+                    .expect("the master records manoeuvre signals");
+                signals.push((s.to_string(), c));
+            }
+        }
+        Self {
+            specs: specs.to_vec(),
+            y: vec![Vec::new(); signals.len()],
+            signals,
+            t: Vec::new(),
+        }
+    }
+
+    /// Each table with what the run holds of it, in the scenario's order.
+    pub fn results(&self) -> Vec<(&ManoeuvreSpec, Option<Found>)> {
+        let series = |name: &str| -> &[f64] {
+            let k = self.signals.iter().position(|(n, _)| n == name);
+            &self.y[k.expect("a collected signal")]
+        };
+        self.specs
+            .iter()
+            .map(|s| (s, evaluate(s, &self.t, series)))
+            .collect()
+    }
+
+    /// `manoeuvre <name>: figure=value unit ...` for each table.
+    pub fn report(&self) -> Vec<String> {
+        self.results()
+            .into_iter()
+            .map(|(s, found)| match found {
+                Some(f) => format!(
+                    "manoeuvre {} ({}, execute at t = {} s): {}",
+                    s.name,
+                    s.kind.name(),
+                    f.execute_time(),
+                    describe(&f.figures())
+                ),
+                None => format!(
+                    "manoeuvre {} ({}): no execute (the command never changes)",
+                    s.name,
+                    s.kind.name()
+                ),
+            })
+            .collect()
+    }
+}
+
+impl Sink for ManoeuvreCollector {
+    fn columns(&self) -> Columns {
+        Columns::Only(self.signals.iter().map(|&(_, c)| c).collect())
+    }
+
+    fn row(&mut self, row: &Row) -> Result<()> {
+        if self.specs.is_empty() {
+            return Ok(());
+        }
+        self.t.push(row.time);
+        for ((_, c), y) in self.signals.iter().zip(self.y.iter_mut()) {
+            y.push(row.values[*c]);
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}

@@ -16,13 +16,16 @@ class Result:
         `steady_turning_diameter`, `steady_speed`, `speed_loss`, `steady_yaw_rate`,
         `drift_angle`; zigzag: `initial_turning_time`, `first_overshoot`, `second_overshoot`,
         `period`), None where the run does not reach one.
+    terminated: None, or when an FMU ended the simulation itself before the stop time, a dict
+        with its `instance`, the `time` it ended at (the last row's) and its `message`.
     """
 
-    def __init__(self, columns, values, metrics):
+    def __init__(self, columns, values, metrics, terminated=None):
         self.columns = list(columns)
         self._index = {name: i for i, name in enumerate(self.columns)}
         self._values = values
         self.metrics = metrics
+        self.terminated = terminated
 
     @property
     def time(self):

@@ -9,19 +9,27 @@ use common::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The shipped Monte Carlo scenario, shortened to `stop` seconds (the dive starts at 5 s).
-fn montecarlo(stop: f64, file: &str) -> PathBuf {
+/// A shipped Monte Carlo scenario, shortened to `stop` seconds (the dive starts at 5 s), as
+/// `file` in the scratch directory.
+fn shortened(scenario: &str, stop: f64, file: &str) -> PathBuf {
     let text = std::fs::read_to_string(
         package::workspace_root()
             .join("scenarios")
-            .join("montecarlo_dive_mfc.toml"),
+            .join(format!("{scenario}.toml")),
     )
     .unwrap();
-    assert!(text.contains("\nstop_time = 60.0\n"));
-    let text = text.replace("\nstop_time = 60.0\n", &format!("\nstop_time = {stop}\n"));
+    let at = text
+        .lines()
+        .find(|l| l.starts_with("stop_time = "))
+        .expect("a stop_time line");
+    let text = text.replacen(at, &format!("stop_time = {stop}"), 1);
     let p = scratch().join(file);
     std::fs::write(&p, text).unwrap();
     p
+}
+
+fn montecarlo(stop: f64, file: &str) -> PathBuf {
+    shortened("montecarlo_dive_mfc", stop, file)
 }
 
 fn load(path: &Path) -> Campaign {
@@ -52,13 +60,13 @@ fn sweep_cli(args: &[&str]) -> String {
     err
 }
 
-#[test]
-fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli() {
-    let path = montecarlo(30.0, "mc40.toml");
-    let c = load(&path).with_samples(40);
-    let one = c.run(0..40, 1, &no_progress).unwrap();
-    let two = c.run(0..40, 2, &no_progress).unwrap();
-    assert_eq!(one.len(), 40);
+/// The first `n` samples of the campaign at `path` on 1 thread, on 2, and through the CLI's
+/// CSV (parsed back): the same rows bit for bit, every one `ok`. The campaign and its rows.
+fn same_on_one_and_two_threads_and_the_cli(path: &Path, n: u64) -> (Campaign, Vec<SampleRow>) {
+    let c = load(path).with_samples(n);
+    let one = c.run(0..n, 1, &no_progress).unwrap();
+    let two = c.run(0..n, 2, &no_progress).unwrap();
+    assert_eq!(one.len() as u64, n);
     assert!(one.iter().enumerate().all(|(i, r)| r.sample == i as u64));
     assert!(
         one.iter().all(|r| r.status == "ok"),
@@ -66,15 +74,75 @@ fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli()
         one.iter().find(|r| r.status != "ok")
     );
     assert_eq!(bits(&one), bits(&two), "1 thread vs 2 threads");
-    // The samples differ from each other: the draws reach the runs.
-    let finals: Vec<u64> = one.iter().map(|r| r.values[6].to_bits()).collect();
-    let mut distinct = finals.clone();
-    distinct.sort_unstable();
-    distinct.dedup();
+    let csv = path.with_extension("csv");
+    let samples = n.to_string();
+    let err = sweep_cli(&[
+        path.to_str().unwrap(),
+        "--samples",
+        &samples,
+        "--threads",
+        "2",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains(&format!("done: {n} of {n} samples ({n} ok)")),
+        "{err}"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    assert_eq!(header, c.columns());
+    let parsed: Vec<SampleRow> = lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let n = f.len();
+            SampleRow {
+                sample: f[0].parse().unwrap(),
+                values: f[1..n - 2].iter().map(|x| x.parse().unwrap()).collect(),
+                status: f[n - 2].to_string(),
+                end_time: f[n - 1].parse().unwrap(),
+                message: None,
+            }
+        })
+        .collect();
+    assert_eq!(bits(&parsed), bits(&one), "CLI CSV vs engine");
+    (c, one)
+}
+
+/// The values of output `name` over the rows, each distinct: the draws reach the runs.
+fn distinct(c: &Campaign, rows: &[SampleRow], name: &str) -> Vec<f64> {
+    let k = c.columns().iter().position(|h| h == name).unwrap() - 1;
+    let values: Vec<f64> = rows.iter().map(|r| r.values[k]).collect();
+    let mut seen: Vec<u64> = values.iter().map(|x| x.to_bits()).collect();
+    seen.sort_unstable();
+    seen.dedup();
+    assert_eq!(seen.len(), values.len(), "every sample has its own {name}");
+    values
+}
+
+#[test]
+fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli() {
+    let path = montecarlo(30.0, "mc40.toml");
+    let (c, one) = same_on_one_and_two_threads_and_the_cli(&path, 40);
+    distinct(&c, &one, "final(plant.z)");
     assert_eq!(
-        distinct.len(),
-        finals.len(),
-        "every sample has its own final depth"
+        c.columns(),
+        [
+            "sample",
+            "plant.buoyancy_change",
+            "plant.current_speed",
+            "plant.current_direction",
+            "plant.u_start",
+            "plant.depth_bias",
+            "plant.noise_seed",
+            "final(plant.z)",
+            "max_abs(depth_error)",
+            "max_abs(plant.theta)",
+            "max_abs(plant.delta_s)",
+            "status",
+            "end_time"
+        ]
     );
 
     // Sample i alone (a fresh thread, first sample on new instances) is row i.
@@ -86,7 +154,6 @@ fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli()
             "sample {i} alone"
         );
     }
-
     // Sample 17 as a plain run on new instances (no fmi2Reset at all): the same figures.
     let mut sc = auv_harness::scenario::Scenario::load(&path).unwrap();
     let spec = auv_harness::sweep::spec::check(&sc, sc.sweep.as_ref().unwrap()).unwrap();
@@ -115,55 +182,25 @@ fn forty_samples_are_the_same_on_one_and_two_threads_alone_and_through_the_cli()
         plain.map(f64::to_bits),
         "sample 17 after resets vs a plain run"
     );
+}
 
-    // The CLI's CSV: the same columns and, parsed back, the same bits.
-    let csv = scratch().join("mc40.csv");
-    let err = sweep_cli(&[
-        path.to_str().unwrap(),
-        "--samples",
-        "40",
-        "--threads",
-        "2",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
-    assert!(err.contains("done: 40 of 40 samples (40 ok)"), "{err}");
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
-    assert_eq!(header, c.columns());
-    assert_eq!(
-        header,
-        [
-            "sample",
-            "plant.buoyancy_change",
-            "plant.current_speed",
-            "plant.current_direction",
-            "plant.u_start",
-            "plant.depth_bias",
-            "plant.noise_seed",
-            "final(plant.z)",
-            "max_abs(depth_error)",
-            "max_abs(plant.theta)",
-            "max_abs(plant.delta_s)",
-            "status",
-            "end_time"
-        ]
-    );
-    let parsed: Vec<SampleRow> = lines
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            let n = f.len();
-            SampleRow {
-                sample: f[0].parse().unwrap(),
-                values: f[1..n - 2].iter().map(|x| x.parse().unwrap()).collect(),
-                status: f[n - 2].to_string(),
-                end_time: f[n - 1].parse().unwrap(),
-                message: None,
-            }
-        })
-        .collect();
-    assert_eq!(bits(&parsed), bits(&one), "CLI CSV vs engine");
+/// montecarlo_sea.toml, shortened to 60 s: the same table on 1 and 2 threads and through the
+/// CLI, with the sea's draws (current profile, drift, ballast) reaching every run.
+#[test]
+fn the_sea_campaign_is_the_same_on_one_and_two_threads_and_through_the_cli() {
+    let path = shortened("montecarlo_sea", 60.0, "sea16.toml");
+    let (c, rows) = same_on_one_and_two_threads_and_the_cli(&path, 16);
+    let peaks = distinct(&c, &rows, "max_abs(depth_error)");
+    distinct(&c, &rows, "max_abs(plant.theta)");
+    assert!(peaks.iter().all(|p| *p > 0.0 && *p < 5.0), "{peaks:?}");
+    for name in [
+        "ocean.speed[1]",
+        "ocean.shear",
+        "ocean.seed",
+        "plant.buoyancy_change",
+    ] {
+        distinct(&c, &rows, name);
+    }
 }
 
 /// The open-loop plant with its stern plane held at a grid of angles: at 0.6 rad the vehicle

@@ -203,21 +203,39 @@ def assert_same_table(mine, theirs):
             assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
 
 
-def test_sweep_gives_the_same_table_on_1_and_2_threads_the_cli_and_dask(tmp_path):
+def shortened(scenario, stop_time, tmp_path):
+    """A copy of a shipped campaign that stops at `stop_time` [s] (its dive starts at 5 s)."""
+    text = scenario.read_text()
+    line = next(l for l in text.splitlines() if l.startswith("stop_time = "))
+    copy = tmp_path / scenario.name
+    copy.write_text(text.replace(line, f"stop_time = {stop_time}", 1))
+    return copy
+
+
+# The shipped campaigns (the sea's shortened from 200 to 60 s), and how many samples of each.
+CAMPAIGNS = {"montecarlo_dive_mfc": (None, 40), "montecarlo_sea": (60.0, 16)}
+
+
+@pytest.mark.parametrize("name", CAMPAIGNS)
+def test_sweep_gives_the_same_table_on_1_and_2_threads_the_cli_and_dask(name, tmp_path):
     from dask.distributed import Client, LocalCluster
 
+    stop_time, samples = CAMPAIGNS[name]
+    scenario = ROOT / "scenarios" / f"{name}.toml"
+    if stop_time is not None:
+        scenario = shortened(scenario, stop_time, tmp_path)
     out = tmp_path / "cli.csv"
-    cli = subprocess.run([auv_cosim_cli(), "sweep", str(MONTE_CARLO), "--samples", "40", "--threads", "2",
-                          "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+    cli = subprocess.run([auv_cosim_cli(), "sweep", str(scenario), "--samples", str(samples),
+                          "--threads", "2", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert cli.returncode == 0, cli.stderr
     theirs = read_sweep_csv(out)
-    assert len(theirs) == 40 and (theirs["status"] == "ok").sum() >= 30
-    one = auv_cosim.sweep(MONTE_CARLO, samples=40, threads=1)
+    assert len(theirs) == samples and (theirs["status"] == "ok").sum() >= 3 * samples // 4
+    one = auv_cosim.sweep(scenario, samples=samples, threads=1)
     assert_same_table(one, theirs)
-    assert_same_table(auv_cosim.sweep(MONTE_CARLO, samples=40, threads=2), theirs)
+    assert_same_table(auv_cosim.sweep(scenario, samples=samples, threads=2), theirs)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster, Client(cluster) as client:
-        distributed = auv_cosim.sweep(MONTE_CARLO, samples=40, client=client)
+        distributed = auv_cosim.sweep(scenario, samples=samples, client=client)
         workers = {w["name"] for w in client.scheduler_info()["workers"].values()}
     assert len(workers) == 2
     assert_same_table(distributed, theirs)

@@ -119,13 +119,15 @@ pub fn checked(sc: &Scenario, raw: &[RawManoeuvre]) -> Result<Vec<ManoeuvreSpec>
                     signal(sc, v, what, key)?;
                     signals.push((key, (v.get_ref().trim().to_string(), v.span())));
                 }
-                (true, None) => return Err(sc.error(
-                    span,
-                    format!(
+                (true, None) => {
+                    return Err(sc.error(
+                        span,
+                        format!(
                         "[[manoeuvre]] {what} needs {key} = \"instance.variable\" (the keys: {})",
                         roles.join(", ")
                     ),
-                )),
+                    ))
+                }
                 (false, Some(v)) => {
                     return Err(sc.error(
                         v.span(),

@@ -13,15 +13,19 @@
 //! - [`CoSimulation`], [`ModelExchange`]: the interface-type elements and their flags.
 //! - [`ModelDescription`]: the whole `modelDescription.xml` as a serde type
 //!   ([`description`]), read and written through [`xml`], which `fmi3-schema` shares.
+//! - [`Domain`], [`Rule`], [`refusal`]: the values a variable (or a design input) may take,
+//!   and the one wording of a refused value; [`SAMPLE_TIME`], the domain of every sample time.
 
 pub mod c;
 pub mod description;
+mod domain;
 mod interface;
 mod status;
 mod variable;
 pub mod xml;
 
 pub use description::ModelDescription;
+pub use domain::{refusal, Domain, Rule, MIN_SAMPLE_TIME, SAMPLE_TIME};
 pub use interface::{CoSimulation, FlagText, ModelExchange};
 pub use status::{InvalidStatus, Status, StatusKind, Type};
 pub use variable::{Causality, Initial, UnknownValue, ValueType, Variability, VariableType};

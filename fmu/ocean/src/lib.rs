@@ -195,3 +195,4 @@ impl Model for OceanCurrent {
 }
 
 fmi2::export_fmu!(OceanCurrent);
+fmi3::export_fmu!(OceanCurrent);

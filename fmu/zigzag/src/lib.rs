@@ -163,6 +163,7 @@ impl Model for ZigzagPilot {
 }
 
 fmi2::export_fmu!(ZigzagPilot);
+fmi3::export_fmu!(ZigzagPilot);
 
 #[cfg(test)]
 mod tests {

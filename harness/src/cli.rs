@@ -327,7 +327,7 @@ pub fn run_with_plots(
     let mut rec = match rrd {
         Some(p) => {
             created.note(p);
-            Some(RerunRecorder::create(p, &layout, plots)?)
+            Some(RerunRecorder::create(p, &layout, plots)?.with_manoeuvres(manoeuvres, &layout))
         }
         None => None,
     };

@@ -41,6 +41,7 @@ mod blueprint;
 mod columns;
 pub mod ensemble;
 mod file;
+pub mod manoeuvre;
 
 use crate::blocks::BlockWriter;
 use columns::{Columns, Group, Pose};
@@ -74,6 +75,10 @@ pub struct RerunRecorder {
     plots: Vec<Plot>,
     /// The plots as the views show them: the group entities and which of their series.
     views: Vec<blueprint::PlotView>,
+    /// The `[[manoeuvre]]` tables drawn at the end ([`manoeuvre`]), their series, and their
+    /// 2-D views.
+    manoeuvres: Option<manoeuvre::Marks>,
+    maps: Vec<blueprint::MapView>,
     /// Smallest and largest finite value of every column (from the writer, once it is done).
     extremes: Vec<(f64, f64)>,
     time_range: (f64, f64),
@@ -306,9 +311,28 @@ impl RerunRecorder {
             blueprint: blueprint::Blueprint::new(APP_ID)?,
             plots,
             views,
+            manoeuvres: None,
+            maps: Vec::new(),
             time_range: (layout.start_time, t_end),
             layout_sent: false,
         })
+    }
+
+    /// The recording also draws the figures of `specs` ([`manoeuvre`]) when the run ends, each
+    /// in a view of its own.
+    pub fn with_manoeuvres(
+        mut self,
+        specs: &[crate::manoeuvre::ManoeuvreSpec],
+        layout: &Layout,
+    ) -> Self {
+        if specs.is_empty() {
+            return self;
+        }
+        let marks = manoeuvre::Marks::new(specs, layout);
+        self.views.extend(marks.plots(specs));
+        self.maps = marks.maps(specs);
+        self.manoeuvres = Some(marks);
+        self
     }
 
     /// Send the layout; the 3-D eye starts at the vehicle's pose in `first` (the first row).
@@ -329,7 +353,7 @@ impl RerunRecorder {
             }
         });
         self.blueprint
-            .layout(&self.views, eye.as_ref(), self.time_range)?;
+            .layout(&self.views, &self.maps, eye.as_ref(), self.time_range)?;
         self.blueprint.send(rec);
         Ok(())
     }
@@ -355,6 +379,9 @@ impl Sink for RerunRecorder {
     fn row(&mut self, row: &Row) -> Result<()> {
         if !self.layout_sent {
             self.send_layout(Some(row))?;
+        }
+        if let Some(m) = self.manoeuvres.as_mut() {
+            m.row(row)?;
         }
         // A writer that stopped on an error: that error ends the run.
         if self.writer.as_mut().is_some_and(|w| !w.push(row)) {
@@ -386,6 +413,9 @@ impl Sink for RerunRecorder {
             })
             .collect();
         r = r.and(self.blueprint.value_ranges(&ranges));
+        if let (Some(m), Some(rec)) = (self.manoeuvres.as_ref(), self.rec.as_ref()) {
+            r = r.and(m.draw(rec));
+        }
         if let Some(rec) = self.rec.take() {
             self.blueprint.send(&rec);
             rec.flush_blocking()

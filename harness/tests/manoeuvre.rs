@@ -50,6 +50,19 @@ fn run(name: &str) -> (Vec<String>, Vec<Vec<f64>>, Found) {
     (h, rows, found)
 }
 
+/// `auv-cosim run SCENARIO ARGS...` on a shipped scenario, which must succeed: its stdout.
+fn run_cli(args: &[&str], name: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .arg("run")
+        .arg(shipped(name))
+        .args(args)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
 fn figure(found: &Found, name: &str) -> f64 {
     found
         .figures()
@@ -285,17 +298,7 @@ fn vertical_zigzag_figures_match_the_pitch() {
 #[test]
 fn run_prints_the_figures() {
     let (_, _, found) = run("turning_circle");
-    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .args(["run", "--no-rrd"])
-        .arg(shipped("turning_circle"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stdout = run_cli(&["--no-rrd"], "turning_circle");
     let line = stdout
         .lines()
         .find(|l| l.starts_with("manoeuvre turning_circle (turning_circle, execute at t = 10 s):"))
@@ -406,4 +409,47 @@ fn bad_manoeuvre_tables_are_refused_at_their_line() {
         .unwrap()
         .to_string();
     assert_scenario_error(&e, "m.toml", 14, &["name 'zigzag' is empty or used twice"]);
+}
+
+/// `auv-cosim run NAME --rrd`: the recording draws the manoeuvre: the track and its marks for
+/// a turning circle, the angle change, command and check levels (a row per base step) and the
+/// overshoot peaks for a zigzag.
+#[test]
+fn the_recording_draws_the_manoeuvres() {
+    for (name, entities, rows) in [
+        (
+            "turning_circle",
+            &[
+                "/manoeuvre/turning_circle/track",
+                "/manoeuvre/turning_circle/execute",
+                "/manoeuvre/turning_circle/figures",
+                "/manoeuvre/turning_circle/headings",
+                "/manoeuvre/turning_circle/steady_circle",
+            ][..],
+            None,
+        ),
+        (
+            "zigzag_10_10",
+            &["/manoeuvre/zigzag/zigzag", "/manoeuvre/zigzag/overshoots"][..],
+            Some(("/manoeuvre/zigzag/zigzag", 6001)),
+        ),
+    ] {
+        let rrd = scratch().join(format!("{name}.rrd"));
+        run_cli(&["--rrd", rrd.to_str().unwrap()], name);
+        let counts = rrd_sample_counts(&rrd);
+        for e in entities {
+            assert!(
+                counts.contains_key(*e),
+                "{name}: no {e} in {:?}",
+                counts.keys()
+            );
+        }
+        if let Some((e, n)) = rows {
+            assert_eq!(counts[e], n, "{name}: {e}");
+            assert_eq!(
+                counts["/manoeuvre/zigzag/overshoots"], 2,
+                "{name}: two peaks"
+            );
+        }
+    }
 }

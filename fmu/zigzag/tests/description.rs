@@ -12,5 +12,6 @@ fn checked_in_model_description_matches_the_clean_table() {
 /// The checked-in modelDescription/fmi3 file is the FMI 3.0 text of the same table.
 #[test]
 fn checked_in_fmi3_model_description_matches_the_table() {
-    fmi3::description::is_checked_in::<auv_zigzag::ZigzagPilot>(env!("CARGO_MANIFEST_DIR")).unwrap();
+    fmi3::description::is_checked_in::<auv_zigzag::ZigzagPilot>(env!("CARGO_MANIFEST_DIR"))
+        .unwrap();
 }

@@ -19,8 +19,8 @@
 use auv_cosim_core::csv::CsvWriter;
 use auv_cosim_core::errors::error_text;
 use auv_cosim_core::importer::FmiError;
-use auv_cosim_core::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
 use auv_cosim_core::manoeuvre::{Found, ManoeuvreCollector};
+use auv_cosim_core::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
 use auv_cosim_core::metrics::MetricsCollector;
 use auv_cosim_core::package;
 use auv_cosim_core::plots::Plot;
@@ -196,7 +196,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     // Checked for every run, as the CLI does, whether or not a recording is written.
     let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
         .map_err(|e| Refused::Scenario(e.to_string()))?;
-    let mut recorder = recorder(&layout, &plots, req.rrd.as_deref())?;
+    let mut recorder = recorder(&layout, &plots, &sc.manoeuvres, req.rrd.as_deref())?;
     let mut csv = match &req.csv {
         Some(p) => {
             Some(CsvWriter::create(p, &layout).map_err(|e| Refused::Output(error_text(&e)))?)
@@ -266,13 +266,15 @@ fn figures(metrics: &MetricsCollector) -> Vec<Figures> {
 fn recorder(
     layout: &Layout,
     plots: &[Plot],
+    manoeuvres: &[auv_cosim_core::manoeuvre::ManoeuvreSpec],
     rrd: Option<&std::path::Path>,
 ) -> Result<Option<Box<dyn Sink>>, Refused> {
     let Some(path) = rrd else {
         return Ok(None);
     };
     let rec = auv_harness::recording::RerunRecorder::create(path, layout, plots)
-        .map_err(|e| Refused::Output(error_text(&e)))?;
+        .map_err(|e| Refused::Output(error_text(&e)))?
+        .with_manoeuvres(manoeuvres, layout);
     Ok(Some(Box::new(rec)))
 }
 
@@ -281,6 +283,7 @@ fn recorder(
 fn recorder(
     _layout: &Layout,
     _plots: &[Plot],
+    _manoeuvres: &[auv_cosim_core::manoeuvre::ManoeuvreSpec],
     rrd: Option<&std::path::Path>,
 ) -> Result<Option<Box<dyn Sink>>, Refused> {
     match rrd {

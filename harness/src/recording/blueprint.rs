@@ -39,6 +39,12 @@ pub struct PlotView {
     pub queries: Vec<String>,
 }
 
+/// One 2-D view: its name and the entity it is rooted at (it shows everything below it).
+pub struct MapView {
+    pub name: String,
+    pub origin: String,
+}
+
 /// The 3-D view's eye: it follows the entity `track` (a hull), starting at [`EYE_OFFSET`] from
 /// the vehicle's first position `target`, turned by its first heading [rad].
 pub struct Eye {
@@ -98,11 +104,12 @@ impl Blueprint {
         })
     }
 
-    /// Log the layout: `eye` (if there is a vehicle) on the left, the plots stacked on the
-    /// right, each over the whole run `t0..t1` [s].
+    /// Log the layout: `eye` (if there is a vehicle) and the `maps` stacked on the left, the
+    /// plots stacked on the right, each over the whole run `t0..t1` [s].
     pub fn layout(
         &mut self,
         plots: &[PlotView],
+        maps: &[MapView],
         eye: Option<&Eye>,
         (t0, t1): (f64, f64),
     ) -> Result<()> {
@@ -153,16 +160,7 @@ impl Blueprint {
         let mut top = Vec::new();
         if let Some(e) = eye {
             let view = view_id(0);
-            s.log(
-                format!("{view}/ViewContents"),
-                &bp::ViewContents::new([bc::QueryExpression("$origin/**".into())]),
-            )?;
-            s.log(
-                view.as_str(),
-                &bp::ViewBlueprint::new(bc::ViewClass("3D".into()))
-                    .with_display_name(components::Name("vehicle (NED, depth down)".into()))
-                    .with_space_origin("/world"),
-            )?;
+            spatial_view(s, &view, "3D", "vehicle (NED, depth down)", "/world")?;
             let (sn, cs) = e.heading.sin_cos();
             let [f, r, d] = EYE_OFFSET;
             let at = e.target;
@@ -177,6 +175,21 @@ impl Blueprint {
                     .with_tracking_entity(components::EntityPath(e.track.as_str().into())),
             )?;
             top.push(view);
+        }
+        for (k, m) in maps.iter().enumerate() {
+            let view = view_id(plots.len() + 1 + k);
+            spatial_view(s, &view, "2D", &m.name, &m.origin)?;
+            top.push(view);
+        }
+        if top.len() > 1 {
+            // The 3-D view above the maps, in one column.
+            let left = container_id(2);
+            s.log(
+                left.as_str(),
+                &bp::ContainerBlueprint::new(bc::ContainerKind::Vertical)
+                    .with_contents(top.iter().map(|v| bc::IncludedContent(v.as_str().into()))),
+            )?;
+            top = vec![left];
         }
         let root = container_id(0);
         let shares: &[f32] = if top.is_empty() { &[1.0] } else { &[2.0, 3.0] };
@@ -252,6 +265,28 @@ impl Blueprint {
             },
         );
     }
+}
+
+/// A spatial view `view` of class `class` ("3D", "2D") called `name`, showing everything below
+/// `origin`.
+fn spatial_view(
+    s: &RecordingStream,
+    view: &str,
+    class: &str,
+    name: &str,
+    origin: &str,
+) -> Result<()> {
+    s.log(
+        format!("{view}/ViewContents"),
+        &bp::ViewContents::new([bc::QueryExpression("$origin/**".into())]),
+    )?;
+    s.log(
+        view,
+        &bp::ViewBlueprint::new(bc::ViewClass(class.into()))
+            .with_display_name(components::Name(name.into()))
+            .with_space_origin(origin),
+    )?;
+    Ok(())
 }
 
 /// A value range with a 5 % margin that never collapses to a point.

@@ -127,7 +127,7 @@ pub fn write(
         rec.log_static(entity.as_str(), style)?;
     }
     let mut blueprint = Blueprint::new(APP_ID)?;
-    blueprint.layout(&plots, None, (t0, t1))?;
+    blueprint.layout(&plots, &[], None, (t0, t1))?;
     blueprint.value_ranges(&ranges)?;
     blueprint.hide_legends()?;
     blueprint.send(&rec);

@@ -106,15 +106,22 @@ impl ManoeuvreCollector {
         }
     }
 
+    /// The times of the rows collected.
+    pub fn times(&self) -> &[f64] {
+        &self.t
+    }
+
+    /// The collected values of `signal`, one of the tables' [`ManoeuvreSpec::needed`].
+    pub fn series(&self, signal: &str) -> &[f64] {
+        let k = self.signals.iter().position(|(n, _)| n == signal);
+        &self.y[k.expect("a collected signal")]
+    }
+
     /// Each table with what the run holds of it, in the scenario's order.
     pub fn results(&self) -> Vec<(&ManoeuvreSpec, Option<Found>)> {
-        let series = |name: &str| -> &[f64] {
-            let k = self.signals.iter().position(|(n, _)| n == name);
-            &self.y[k.expect("a collected signal")]
-        };
         self.specs
             .iter()
-            .map(|s| (s, evaluate(s, &self.t, series)))
+            .map(|s| (s, evaluate(s, &self.t, |name| self.series(name))))
             .collect()
     }
 
@@ -143,6 +150,11 @@ impl ManoeuvreCollector {
 impl Sink for ManoeuvreCollector {
     fn columns(&self) -> Columns {
         Columns::Only(self.signals.iter().map(|&(_, c)| c).collect())
+    }
+
+    /// The figures are over every base step, whatever the output interval.
+    fn every_base_step(&self) -> bool {
+        true
     }
 
     fn row(&mut self, row: &Row) -> Result<()> {

@@ -1,10 +1,12 @@
-"""A picture of the viewer on the main job's recording (`scenarios/dive_mfc.toml`), taken
-headless with software Vulkan (Debian's mesa-vulkan-drivers).
+"""Pictures of the viewer, taken headless with software Vulkan (Debian's mesa-vulkan-drivers):
+the main job's recording (`scenarios/dive_mfc.toml`), the README's picture, and the ensemble
+recording of 200 samples of the sea's Monte Carlo campaign (`scenarios/montecarlo_sea.toml`,
+`auv-cosim sweep --rrd`), the picture in docs/sweeps.md.
 
-The test checks that the picture exists and shows something (not exact pixels): a 3-D view
-with the yellow hull on the left, coloured plot lines on the right. `AUV_BLESS=1` copies it to
-`harness/docs/dive_mfc.png`, the picture in the README (regenerate it when the blueprint
-changes).
+Each case checks that its picture exists and shows something (not exact pixels): for the dive a
+3-D view with the yellow hull on the left and coloured plot lines on the right; for the ensemble
+the envelope's min, mean and max lines over the grey samples. `AUV_BLESS=1` copies each to its
+place under `harness/docs/` (regenerate them when the blueprint changes).
 
 Why not `rerun --headless --screenshot-to FILE.png RECORDING.rrd`: the viewer's screenshotter
 (re_viewer `Screenshotter`) counts down 10 frames from startup and then shoots, whatever the
@@ -39,14 +41,13 @@ import tomllib
 from contextlib import contextmanager
 
 import numpy as np
+import pytest
 from PIL import Image
 from rerun.experimental import ViewerClient
 
 from conftest import ROOT
 from test_recording import auv_cosim
 
-PICTURE = ROOT / "harness" / "docs" / "dive_mfc.png"
-SCENARIO = ROOT / "scenarios" / "dive_mfc.toml"
 WINDOW = (1600, 1000)  # logical points
 ZOOM_STEPS = 10  # ui.zoom_in_ui adds 0.1 to the zoom factor: 1.0 -> 2.0 pixels per point
 CURSOR = 2.0  # s of sim_time at which the picture is paused
@@ -74,13 +75,9 @@ def near(pixels: np.ndarray, rgb: tuple[int, int, int], tol: int = 40) -> int:
     return int((np.abs(pixels[..., :3].astype(int) - rgb) <= tol).all(axis=-1).sum())
 
 
-def what_is_missing(pixels: np.ndarray) -> str | None:
-    """Why the picture is not the viewer on the recording, or None when it is."""
+def dive_is_missing(pixels: np.ndarray) -> str | None:
+    """Why the picture is not the viewer on the dive's recording, or None when it is."""
     height, width, _ = pixels.shape
-    if (width, height) != (2 * WINDOW[0], 2 * WINDOW[1]):
-        return f"size {width}x{height}"
-    if pixels.std() < 10:
-        return "blank"
     left, right = pixels[:, : width * 2 // 5], pixels[:, width * 2 // 5:]
     # The vehicle: the solid yellow hull the 3-D view follows (a few hundred pixels at least).
     if near(left, (240, 200, 40)) < 500:
@@ -89,6 +86,26 @@ def what_is_missing(pixels: np.ndarray) -> str | None:
     if near(right, (70, 150, 255)) < 500 or near(right, (255, 150, 40)) < 500:
         return "no plot lines"
     return None
+
+
+def ensemble_is_missing(pixels: np.ndarray) -> str | None:
+    """Why the picture is not the viewer on the ensemble recording, or None when it is."""
+    # The envelope: mean (blue), min (orange) and max (red) lines, in every plot.
+    for name, rgb in [("mean", (70, 150, 255)), ("min", (255, 150, 40)), ("max", (235, 80, 80))]:
+        if near(pixels, rgb) < 1500:
+            return f"no envelope {name} line"
+    return None
+
+
+def what_is_missing(pixels: np.ndarray, content) -> str | None:
+    """Why the picture is not the viewer on its recording (`content` checks what is drawn),
+    or None when it is."""
+    height, width, _ = pixels.shape
+    if (width, height) != (2 * WINDOW[0], 2 * WINDOW[1]):
+        return f"size {width}x{height}"
+    if pixels.std() < 10:
+        return "blank"
+    return content(pixels)
 
 
 def until(what: str, deadline: float, log: pathlib.Path, check):
@@ -128,12 +145,25 @@ def pixels(png: bytes) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
-def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pathlib.Path):
-    rrd, png, log = tmp_path / "dive_mfc.rrd", tmp_path / "dive_mfc.png", tmp_path / "viewer.log"
-    run = subprocess.run([auv_cosim(), "run", str(SCENARIO), "--rrd", str(rrd)],
-                         cwd=ROOT, capture_output=True, text=True)
+# Each case: the scenario, the command that writes its recording (after the CLI, before the
+# file), what the picture must show, and where AUV_BLESS=1 puts it.
+CASES = {
+    "dive_mfc": (["run", str(ROOT / "scenarios" / "dive_mfc.toml"), "--rrd"], dive_is_missing,
+                 ROOT / "harness" / "docs" / "dive_mfc.png"),
+    "montecarlo_sea": (["sweep", str(ROOT / "scenarios" / "montecarlo_sea.toml"), "--samples",
+                        "200", "--out", "{out}", "--rrd"], ensemble_is_missing,
+                       ROOT / "harness" / "docs" / "montecarlo_sea.png"),
+}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_screenshot_shows_the_recording(name: str, tmp_path: pathlib.Path):
+    args, content, picture = CASES[name]
+    rrd, png, log = tmp_path / f"{name}.rrd", tmp_path / f"{name}.png", tmp_path / "viewer.log"
+    args = [a.replace("{out}", str(tmp_path / "table.csv")) for a in args]
+    run = subprocess.run([auv_cosim(), *args, str(rrd)], cwd=ROOT, capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    scenario = tomllib.loads(SCENARIO.read_text())
+    scenario = tomllib.loads(pathlib.Path(args[1]).read_text())
     span = (round(scenario["start_time"] * 1e9), round(scenario["stop_time"] * 1e9))
     deadline = time.monotonic() + DEADLINE
     with headless_viewer(log, deadline) as client:
@@ -159,8 +189,8 @@ def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pa
             assert time.monotonic() < deadline, "the picture never stopped changing"
             shot = again
     png.write_bytes(shot)
-    problem = what_is_missing(pixels(shot))
+    problem = what_is_missing(pixels(shot), content)
     assert problem is None, f"{problem} in the settled picture {png}"
     if os.environ.get("AUV_BLESS") == "1":
-        PICTURE.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(png, PICTURE)
+        picture.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(png, picture)

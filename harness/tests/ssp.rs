@@ -24,7 +24,8 @@ fn export_ssp(sc: &Scenario, out: &Path) {
     export::write_ssp(&sys, out).unwrap();
 }
 
-/// What the annotation carries, without spans: events, probes, metric signals, plots.
+/// What the annotation carries, without spans: events, probes, metric signals, manoeuvres,
+/// plots.
 fn annotated(sc: &Scenario) -> Vec<String> {
     let mut out: Vec<String> = sc
         .events
@@ -48,6 +49,13 @@ fn annotated(sc: &Scenario) -> Vec<String> {
             .iter()
             .map(|(v, _)| format!("metric {v}")),
     );
+    out.extend(sc.manoeuvres.iter().map(|m| {
+        let signals: Vec<&String> = m.signals.iter().map(|(s, _)| s).collect();
+        format!(
+            "manoeuvre {} {:?} {signals:?} {:?}",
+            m.name, m.kind, m.check_angle
+        )
+    }));
     out.extend(sc.plots.iter().map(|p| {
         let series: Vec<&String> = p.series.get_ref().iter().map(|s| s.get_ref()).collect();
         format!(

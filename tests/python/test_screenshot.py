@@ -27,8 +27,10 @@ So the test drives the headless viewer through the SDK's viewer-control API
    legends laid out in a later pass, and the start-up toast "Listening for gRPC connections"
    (its 4 s of life count down per frame, at egui_kittest's fixed step of 0.25 s: 16 frames).
 
-Every wait is on a condition with a deadline, never a sleep-and-hope; the only retry is the
-poll. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the
+Every wait is on a condition with a deadline, never a sleep-and-hope; the only retries are the
+polls: of the viewer's state, and of a screenshot, which the viewer answers with a TimeoutError
+when the software renderer did not finish the frame in its own time (a loaded machine, a heavy
+ensemble): it is asked again until the test's deadline. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the
 size, zoomed in `ZOOM_STEPS` times), as `--screenshot-to` did."""
 import io
 import os
@@ -141,6 +143,16 @@ def headless_viewer(log: pathlib.Path, deadline: float):
         proc.wait()
 
 
+def screenshot(client: ViewerClient, deadline: float, log: pathlib.Path) -> bytes:
+    """A screenshot, asked for again while the viewer's renderer times out on it."""
+    def shot():
+        try:
+            return client.take_screenshot()
+        except TimeoutError:
+            return None
+    return until("rendered a screenshot in time", deadline, log, shot)
+
+
 def pixels(png: bytes) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
@@ -150,9 +162,12 @@ def pixels(png: bytes) -> np.ndarray:
 CASES = {
     "dive_mfc": (["run", str(ROOT / "scenarios" / "dive_mfc.toml"), "--rrd"], dive_is_missing,
                  ROOT / "harness" / "docs" / "dive_mfc.png"),
+    # One point a second per sample (200 per signal, not the default 1000): the software
+    # rasterizer draws 200 samples x 3 plots of 1000 points too slowly for the viewer's
+    # screenshot deadline on a loaded 2-core machine; at 200 the picture looks the same.
     "montecarlo_sea": (["sweep", str(ROOT / "scenarios" / "montecarlo_sea.toml"), "--samples",
-                        "200", "--out", "{out}", "--rrd"], ensemble_is_missing,
-                       ROOT / "harness" / "docs" / "montecarlo_sea.png"),
+                        "200", "--out", "{out}", "--output-interval", "1.0", "--rrd"],
+                       ensemble_is_missing, ROOT / "harness" / "docs" / "montecarlo_sea.png"),
 }
 
 
@@ -179,11 +194,11 @@ def test_screenshot_shows_the_recording(name: str, tmp_path: pathlib.Path):
         views = until(f"loaded sim_time {span} ns of {rrd.name}", deadline, log, loaded)
         assert all(not v.reports for v in views), [(v.name, v.reports) for v in views]
         client.set_time("sim_time", duration=CURSOR, play_state="paused")
-        shot = client.take_screenshot()
+        shot = screenshot(client, deadline, log)
         while True:
             for _ in range(SETTLE_FRAMES):
                 client.get_state()
-            again = client.take_screenshot()
+            again = screenshot(client, deadline, log)
             if np.array_equal(pixels(again), pixels(shot)):
                 break
             assert time.monotonic() < deadline, "the picture never stopped changing"

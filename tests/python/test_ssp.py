@@ -1,5 +1,6 @@
 """SSP and OSP-IS interop: our exports validate against the SSP 1.0 schemas and run in libcosim
-(libcosimpy) and in fmpy's SSP master, ending where our own master ends.
+(libcosimpy), in Ecos (ecospy, with the FMUs' FMI 3.0 builds) and in fmpy's SSP master, ending
+where our own master ends.
 
 libcosim: dive_pid (plant + PidAutopilot at decimation 5, two events) exported both ways; the
 events come from the exported libcosim scenario file (scenario manager). fmpy: its SSP master
@@ -8,7 +9,6 @@ scenarios only; their event becomes a system input connector, the one time-varyi
 `simulate_ssp` takes (the test adds it to a copy of the exported SSD).
 """
 import csv
-import os
 import pathlib
 import shutil
 import zipfile
@@ -18,18 +18,27 @@ import pytest
 
 from conftest import ROOT, cargo_run, fmu
 
-fmpy_ssd = pytest.importorskip("fmpy.ssp.ssd")
+import fmpy.ssp.ssd as fmpy_ssd
 
 
 def libcosim():
-    """libcosimpy's execution module; missing is a failure in CI (requirements.txt has it)."""
+    """libcosimpy's execution module; missing is a failure (requirements.txt has it)."""
     try:
         import libcosimpy.CosimExecution as cosim
     except ImportError as e:
-        if os.environ.get("CI"):
-            pytest.fail(f"libcosimpy is not installed: {e}")
-        pytest.skip(f"libcosimpy is not installed: {e}")
+        pytest.fail(f"libcosimpy is not installed (pip install -r tests/python/requirements.txt): {e}")
     return cosim
+
+
+def ecos():
+    """ecospy's simulation class; missing is a failure in CI (requirements.txt has it)."""
+    try:
+        from ecospy import EcosSimulation
+    except ImportError as e:
+        if os.environ.get("CI"):
+            pytest.fail(f"ecospy is not installed: {e}")
+        pytest.skip(f"ecospy is not installed: {e}")
+    return EcosSimulation
 
 
 def export(tmp: pathlib.Path, name: str) -> tuple[pathlib.Path, pathlib.Path]:
@@ -136,12 +145,68 @@ def test_libcosim_runs_the_export_to_our_end_state(dive_pid, form, capfd):
     # The depth and heading steps happened (the events reached the autopilot) ...
     assert abs(z - 20.0) < 0.05 and abs(psi - 0.5235987755982988) < 0.01, (z, psi)
     # ... and the run is ours to rounding: both masters exchange connected values in
-    # Initialization Mode (#11), so the PID starts from the measured 10 m in both. Measured:
+    # Initialization Mode, so the PID starts from the measured 10 m in both. Measured:
     # 4.6e-14 m in depth, 1.2e-15 rad in heading on the way, 7.1e-16 and 8.5e-16 relative at
     # 200 s; the bounds are those with a margin of 10.
     assert z == pytest.approx(ours["plant.z"][-1], rel=1e-14, abs=0)
     assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-14, abs=0)
     assert np.max(np.abs(dz)) < 5e-13 and np.max(np.abs(dpsi)) < 1.3e-14
+
+
+def fmi3_variant(tmp: pathlib.Path, name: str) -> pathlib.Path:
+    """A copy of scenario `name` with every instance on its FMI 3.0 build (`fmi = 3`)."""
+    lines = []
+    for line in (ROOT / "scenarios" / f"{name}.toml").read_text().splitlines():
+        lines.append(line)
+        if line.strip().startswith("fmu = "):
+            lines.append("fmi = 3")
+    out = tmp / f"{name}_fmi3.toml"
+    out.write_text("\n".join(lines) + "\n")
+    return out
+
+
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+
+
+def test_ecos_runs_the_fmi3_export_to_our_end_state(dive_pid, tmp_path):
+    import tomllib
+    import xml.etree.ElementTree as ET
+
+    EcosSimulation = ecos()
+    _, _, ours = dive_pid
+    ssp = tmp_path / "dive_pid_fmi3.ssp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export",
+              str(fmi3_variant(tmp_path, "dive_pid")), "--ssp", str(ssp))
+    with zipfile.ZipFile(ssp) as z:
+        ssd = ET.fromstring(z.read("SystemStructure.ssd"))
+        for c in ssd.iter(f"{SSD}Component"):
+            with z.open(c.get("source")) as fmu, zipfile.ZipFile(fmu) as f:
+                assert b'fmiVersion="3.0"' in f.read("modelDescription.xml"), c.get("name")
+    sim = EcosSimulation(step_size=0.01, ssp_path=str(ssp))
+    # Ecos applies one parameter set by name at init, and our SSD names each component's set
+    # after its instance: the parameters are set from the SSD before init instead.
+    setters = {"Real": (sim.set_real, float), "Integer": (sim.set_integer, int),
+               "Boolean": (sim.set_bool, lambda v: v == "true")}
+    for c in ssd.iter(f"{SSD}Component"):
+        for p in c.iter(f"{SSV}Parameter"):
+            (kind,) = list(p)
+            setter, convert = setters[kind.tag.removeprefix(SSV)]
+            setter(f"{c.get('name')}::{p.get('name')}", convert(kind.get("value")))
+    sim.init(0.0)
+    # Our events are not SSP: at each event time the test sets what the scenario sets.
+    scenario = tomllib.loads((ROOT / "scenarios" / "dive_pid.toml").read_text())
+    for e in sorted(scenario["events"], key=lambda e: e["time"]):
+        sim.step_until(e["time"])
+        instance, variable = e["set"].split(".")
+        sim.set_real(f"{instance}::{variable}", float(e["value"]))
+    sim.step_until(200.0)
+    z, psi = sim.get_real("plant::z"), sim.get_real("plant::psi")
+    sim.terminate()
+    print(f"Ecos (FMI 3.0) - ours at 200 s: z {z / ours['plant.z'][-1] - 1:.2e}, "
+          f"psi {psi / ours['plant.psi'][-1] - 1:.2e} relative")
+    assert z == pytest.approx(ours["plant.z"][-1], rel=1e-6, abs=0)
+    assert psi == pytest.approx(ours["plant.psi"][-1], rel=1e-6, abs=0)
 
 
 EVENT_INPUT = """<ssd:Connectors><ssd:Connector name="{var}" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>

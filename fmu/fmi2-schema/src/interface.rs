@@ -88,11 +88,15 @@ capabilities! {
 }
 
 capabilities! {
-    /// `<ModelExchange>` (FMI 2.0).
+    /// `<ModelExchange>` (FMI 2.0). The flags whose absence already means false are written
+    /// only when true.
     ModelExchange {
+        #[serde(skip_serializing_if = "std::ops::Not::not")]
         needs_execution_tool: bool = "@needsExecutionTool",
         /// The importer need not call fmi2CompletedIntegratorStep.
+        #[serde(skip_serializing_if = "std::ops::Not::not")]
         completed_integrator_step_not_needed: bool = "@completedIntegratorStepNotNeeded",
+        #[serde(skip_serializing_if = "std::ops::Not::not")]
         can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
         can_not_use_memory_management_functions: bool = "@canNotUseMemoryManagementFunctions",
         can_get_and_set_fmu_state: bool = "@canGetAndSetFMUstate",

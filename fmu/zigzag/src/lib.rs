@@ -69,8 +69,8 @@ impl Zigzag {
     }
 }
 
-/// `x` wrapped into (−π, π].
-fn wrap(x: f64) -> f64 {
+/// `x` wrapped into (−π, π]: the angle change from the reference, across north too.
+pub fn wrap(x: f64) -> f64 {
     let y = PI - (PI - x).rem_euclid(TAU);
     if y == -PI {
         PI
@@ -164,23 +164,3 @@ impl Model for ZigzagPilot {
 
 fmi2::export_fmu!(ZigzagPilot);
 fmi3::export_fmu!(ZigzagPilot);
-
-#[cfg(test)]
-mod tests {
-    use super::wrap;
-    use std::f64::consts::PI;
-
-    #[test]
-    fn wrap_is_into_minus_pi_pi() {
-        for (x, w) in [
-            (0.1, 0.1),
-            (-0.1, -0.1),
-            (PI, PI),
-            (-PI, PI),
-            (3.0 * PI, PI),
-            (7.0, 7.0 - 2.0 * PI),
-        ] {
-            assert!((wrap(x) - w).abs() < 1e-15, "{x}: {}", wrap(x));
-        }
-    }
-}

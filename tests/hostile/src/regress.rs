@@ -1,8 +1,9 @@
-//! The cases of issue #10 by name, each a short recipe on one FMU through
-//! the C entry points. A case passes when its recipe ends as the issue
+//! The regression cases by name, each a short recipe on one FMU through
+//! the C entry points. A case passes when its recipe ends as the case
 //! requires; any fmi2Fatal, crash or hang fails it too.
 
 use crate::child;
+use crate::driver::Driven;
 use crate::driver::{last_log, log_lines, Inst, State};
 use crate::fmi::{status_name, Fmu, FmuState, Status, DISCARD, ERROR, FATAL, OK, WARNING};
 use crate::frame;

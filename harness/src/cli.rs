@@ -16,12 +16,14 @@
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
 //! is checked writable before the first is created ([`outputs`]); infinite times and runs
-//! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT / SIGTERM stop
-//! the run at the next step with both files finished ([`interrupt`]). Every run ends with one
-//! summary line on stderr: the time reached, wall time, steps, files.
+//! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT, SIGTERM and
+//! SIGHUP stop the run at the next step with both files finished, a burst of them counting
+//! as one ([`interrupt`]). Every run ends with one summary line on stderr: the time reached,
+//! wall time, steps, files. These lines are written with [`say`], which a closed stderr (a
+//! terminal that hung up) does not turn into a panic.
 //!
-//! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
-//! SIGINT / SIGTERM.
+//! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 / 129 interrupted by
+//! SIGINT / SIGTERM / SIGHUP.
 
 mod design;
 mod export;
@@ -38,7 +40,6 @@ use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_ST
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
-use crate::scenario::Scenario;
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -109,9 +110,9 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Build the workspace's FMU crates and write target/fmu/<Id>.fmu.
     Package,
-    /// Write the compatibility information into DIR (new or empty): per FMU a folder with the
-    /// archive, its reference result over the default experiment, its inputs, the options and
-    /// a ReadMe.txt.
+    /// Write the compatibility information into DIR (new or empty): per archive (FMI 2.0 and
+    /// 3.0) and interface (co-simulation, Model Exchange) a folder with the archive, its
+    /// reference result over the default experiment, its inputs, the options and a ReadMe.txt.
     Compat { dir: PathBuf },
     /// Print A and B of an FMU that provides directional derivatives, at its initial state.
     Linearize {
@@ -148,46 +149,36 @@ fn parse_setting(s: &str) -> Result<(String, f64), String> {
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    let interrupted = |signal: i32| ExitCode::from((128 + signal).clamp(0, 255) as u8);
     match dispatch(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => match e.downcast_ref::<interrupt::Interrupted>() {
             // The summary line has said it.
-            Some(i) => ExitCode::from((128 + i.signal).clamp(0, 255) as u8),
+            Some(i) => interrupted(i.signal),
             None => {
-                eprintln!("error: {}", error_text(&e));
-                ExitCode::FAILURE
+                say(format_args!("error: {}", error_text(&e)));
+                // A failure after a signal (a build that the terminal's Ctrl-C also stopped).
+                interrupt::received().map_or(ExitCode::FAILURE, interrupted)
             }
         },
     }
 }
 
-/// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
-/// path `package` writes).
-fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
-    let mut inputs = vec![("scenario".to_string(), sc.path.clone())];
-    for (name, spec) in &sc.instances {
-        let archive = |id: &str| Ok(package::fmu_dir().join(format!("{id}.fmu")));
-        let path = sc.archive(spec, &archive).unwrap_or_else(PathBuf::from);
-        inputs.push((format!("FMU of instance '{}'", name.get_ref()), path));
-    }
-    inputs
+/// One line on stderr. Unlike `eprintln!`, a stderr that cannot be written (the terminal
+/// hung up: SIGHUP) is no panic: the files matter more than the message.
+pub fn say(line: std::fmt::Arguments) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "{line}");
 }
 
-/// Refuse outputs that are inputs or each other.
-fn check_outputs(
-    inputs: &[(String, PathBuf)],
-    rrd: Option<&Path>,
-    csv: Option<&Path>,
-) -> Result<()> {
-    let inputs: Vec<Named> = inputs
-        .iter()
-        .map(|(r, p)| Named::new(r.clone(), p))
-        .collect();
+/// Refuse outputs that are the FMU or each other, or cannot be written (`run-single`).
+fn check_single_outputs(fmu: &Path, rrd: Option<&Path>, csv: Option<&Path>) -> Result<()> {
     let outs: Vec<Named> = [("--rrd", rrd), ("--csv", csv)]
         .into_iter()
         .filter_map(|(r, p)| p.map(|p| Named::new(r, p)))
         .collect();
-    outputs::check_distinct(&inputs, &outs)
+    outputs::check_distinct(&[Named::new("FMU", fmu)], &outs)?;
+    outs.iter().try_for_each(outputs::check_writable)
 }
 
 fn dispatch(cmd: Command) -> Result<()> {
@@ -201,13 +192,14 @@ fn dispatch(cmd: Command) -> Result<()> {
             stop,
             max_steps,
         } => {
+            interrupt::install()?;
             let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
             let rrd = if no_rrd {
                 None
             } else {
                 Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
             };
-            check_outputs(&scenario_inputs(&sc), rrd.as_deref(), csv.as_deref())?;
+            outputs::guard(&sc, &[("--rrd", rrd.as_deref()), ("--csv", csv.as_deref())])?;
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
@@ -216,7 +208,6 @@ fn dispatch(cmd: Command) -> Result<()> {
             let mut master =
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
             let plots = crate::plots::resolve(&sc, master.layout())?;
-            interrupt::install()?;
             run_with_plots(
                 &mut master,
                 rrd.as_deref(),
@@ -235,18 +226,14 @@ fn dispatch(cmd: Command) -> Result<()> {
             rrd,
             max_steps,
         } => {
-            check_outputs(
-                &[("FMU".into(), fmu.clone())],
-                rrd.as_deref(),
-                csv.as_deref(),
-            )?;
+            interrupt::install()?;
+            check_single_outputs(&fmu, rrd.as_deref(), csv.as_deref())?;
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
                 output_interval,
             };
             let mut master = Master::single_with(&fmu, step, &options)?;
-            interrupt::install()?;
             run_with_sinks(&mut master, rrd.as_deref(), csv.as_deref(), &[])
         }
         Command::Inspect { fmu } => {
@@ -294,7 +281,7 @@ fn dispatch(cmd: Command) -> Result<()> {
                     let p = package::fmu_dir()
                         .join(kind.dir)
                         .join(format!("{}.fmu", c.model_identifier));
-                    if p.is_file() {
+                    if p.is_file() && crate::compat::offers(&p, kind.interface)? {
                         archives.push((kind, p));
                     }
                 }
@@ -315,8 +302,9 @@ fn dispatch(cmd: Command) -> Result<()> {
 /// opens on the default plots.
 ///
 /// Every output is checked writable before the first is created, and a file this call created
-/// is removed again when the run cannot start. A run stopped by SIGINT / SIGTERM (see
-/// [`interrupt`]) ends with an [`interrupt::Interrupted`] error after both files are finished.
+/// is removed again when the run cannot start. A run stopped by a signal (see [`interrupt`])
+/// ends with an [`interrupt::Interrupted`] error after both files are finished; a signal that
+/// came before the files were created leaves them uncreated.
 pub fn run_with_sinks(
     master: &mut Master,
     rrd: Option<&Path>,
@@ -342,6 +330,7 @@ pub fn run_with_plots(
             outputs::check_writable(&Named::new(role, p))?;
         }
     }
+    interrupt::before_start()?;
     let mut created = outputs::Created::default();
     let mut csvw = match csv {
         Some(p) => {
@@ -388,14 +377,21 @@ pub fn run_with_plots(
     } else {
         format!("wrote {}", files.join(", "))
     };
+    let delays = match master.delayed_connections() {
+        [] => String::new(),
+        cs => format!(
+            "; algebraic loops cut by a one-step delay on {}",
+            cs.join(", ")
+        ),
+    };
     let summary = |s: &RunStats, what: &str| {
-        eprintln!(
-            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}",
+        say(format_args!(
+            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}{delays}",
             format_time(s.end_time, layout.step),
             elapsed,
             s.base_steps,
             s.fmu_steps
-        )
+        ))
     };
     match result {
         Ok(s) => {
@@ -408,9 +404,8 @@ pub fn run_with_plots(
             }
             Ok(())
         }
-        Err(RunError { stats, error }) => match interrupt::received() {
-            Some(signal) => {
-                let why = interrupt::Interrupted { signal };
+        Err(RunError { stats, error }) => match error.downcast_ref::<interrupt::Interrupted>() {
+            Some(&why) => {
                 summary(&stats, &why.to_string());
                 Err(why.into())
             }

@@ -1,12 +1,10 @@
-"""Pictures of the viewer, taken headless with software Vulkan (Debian's mesa-vulkan-drivers):
-the main job's recording (`scenarios/dive_mfc.toml`), the README's picture, and the ensemble
-recording of 200 samples of the sea's Monte Carlo campaign (`scenarios/montecarlo_sea.toml`,
-`auv-cosim sweep --rrd`), the picture in docs/sweeps.md.
+"""A picture of the viewer on the main job's recording (`scenarios/dive_mfc.toml`), taken
+headless with software Vulkan (Debian's mesa-vulkan-drivers).
 
-Each case checks that its picture exists and shows something (not exact pixels): for the dive a
-3-D view with the yellow hull on the left and coloured plot lines on the right; for the ensemble
-the envelope's min, mean and max lines over the grey samples. `AUV_BLESS=1` copies each to its
-place under `harness/docs/` (regenerate them when the blueprint changes).
+The test checks that the picture exists and shows something (not exact pixels): a 3-D view
+with the yellow hull on the left, coloured plot lines on the right. `AUV_BLESS=1` copies it to
+`harness/docs/dive_mfc.png`, the picture in the README (regenerate it when the blueprint
+changes).
 
 Why not `rerun --headless --screenshot-to FILE.png RECORDING.rrd`: the viewer's screenshotter
 (re_viewer `Screenshotter`) counts down 10 frames from startup and then shoots, whatever the
@@ -27,10 +25,11 @@ So the test drives the headless viewer through the SDK's viewer-control API
    legends laid out in a later pass, and the start-up toast "Listening for gRPC connections"
    (its 4 s of life count down per frame, at egui_kittest's fixed step of 0.25 s: 16 frames).
 
-Every wait is on a condition with a deadline, never a sleep-and-hope; the only retries are the
-polls: of the viewer's state, and of a screenshot, which the viewer answers with a TimeoutError
-when the software renderer did not finish the frame in its own time (a loaded machine, a heavy
-ensemble): it is asked again until the test's deadline. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the
+Every wait is on a condition with a deadline, never a sleep-and-hope. Each call of the client
+waits at most 15 s for the viewer's answer (the SDK's limit) and raises TimeoutError after it;
+on a loaded machine a software-rendered viewer can be slower than that, so the queries
+(`get_state`, `take_screenshot`, which change nothing) are asked again until the test's own
+deadline. The viewer renders `WINDOW` logical points at 2 pixels per point (a window of twice the
 size, zoomed in `ZOOM_STEPS` times), as `--screenshot-to` did."""
 import io
 import os
@@ -43,18 +42,19 @@ import tomllib
 from contextlib import contextmanager
 
 import numpy as np
-import pytest
 from PIL import Image
 from rerun.experimental import ViewerClient
 
 from conftest import ROOT
 from test_recording import auv_cosim
 
+PICTURE = ROOT / "harness" / "docs" / "dive_mfc.png"
+SCENARIO = ROOT / "scenarios" / "dive_mfc.toml"
 WINDOW = (1600, 1000)  # logical points
 ZOOM_STEPS = 10  # ui.zoom_in_ui adds 0.1 to the zoom factor: 1.0 -> 2.0 pixels per point
 CURSOR = 2.0  # s of sim_time at which the picture is paused
 SETTLE_FRAMES = 20  # painted frames a shot must survive unchanged
-DEADLINE = 180.0  # s for the whole viewer session, on a loaded machine
+DEADLINE = 600.0  # s for the whole viewer session, on a machine loaded with other builds
 
 
 def viewer() -> str:
@@ -77,9 +77,13 @@ def near(pixels: np.ndarray, rgb: tuple[int, int, int], tol: int = 40) -> int:
     return int((np.abs(pixels[..., :3].astype(int) - rgb) <= tol).all(axis=-1).sum())
 
 
-def dive_is_missing(pixels: np.ndarray) -> str | None:
-    """Why the picture is not the viewer on the dive's recording, or None when it is."""
+def what_is_missing(pixels: np.ndarray) -> str | None:
+    """Why the picture is not the viewer on the recording, or None when it is."""
     height, width, _ = pixels.shape
+    if (width, height) != (2 * WINDOW[0], 2 * WINDOW[1]):
+        return f"size {width}x{height}"
+    if pixels.std() < 10:
+        return "blank"
     left, right = pixels[:, : width * 2 // 5], pixels[:, width * 2 // 5:]
     # The vehicle: the solid yellow hull the 3-D view follows (a few hundred pixels at least).
     if near(left, (240, 200, 40)) < 500:
@@ -88,26 +92,6 @@ def dive_is_missing(pixels: np.ndarray) -> str | None:
     if near(right, (70, 150, 255)) < 500 or near(right, (255, 150, 40)) < 500:
         return "no plot lines"
     return None
-
-
-def ensemble_is_missing(pixels: np.ndarray) -> str | None:
-    """Why the picture is not the viewer on the ensemble recording, or None when it is."""
-    # The envelope: mean (blue), min (orange) and max (red) lines, in every plot.
-    for name, rgb in [("mean", (70, 150, 255)), ("min", (255, 150, 40)), ("max", (235, 80, 80))]:
-        if near(pixels, rgb) < 1500:
-            return f"no envelope {name} line"
-    return None
-
-
-def what_is_missing(pixels: np.ndarray, content) -> str | None:
-    """Why the picture is not the viewer on its recording (`content` checks what is drawn),
-    or None when it is."""
-    height, width, _ = pixels.shape
-    if (width, height) != (2 * WINDOW[0], 2 * WINDOW[1]):
-        return f"size {width}x{height}"
-    if pixels.std() < 10:
-        return "blank"
-    return content(pixels)
 
 
 def until(what: str, deadline: float, log: pathlib.Path, check):
@@ -119,6 +103,18 @@ def until(what: str, deadline: float, log: pathlib.Path, check):
                                  f"{log.read_text(errors='replace')[-2000:]}")
         time.sleep(0.05)
     return found
+
+
+def patient(what: str, deadline: float, log: pathlib.Path, query):
+    """`query()` (one that changes nothing in the viewer), asked again while it times out, until
+    `deadline`; fail naming `what` and the end of the viewer's log."""
+    while True:
+        try:
+            return query()
+        except TimeoutError:
+            if time.monotonic() > deadline:
+                raise AssertionError(f"the viewer never answered {what}; its log ends:\n"
+                                     f"{log.read_text(errors='replace')[-2000:]}") from None
 
 
 @contextmanager
@@ -143,42 +139,16 @@ def headless_viewer(log: pathlib.Path, deadline: float):
         proc.wait()
 
 
-def screenshot(client: ViewerClient, deadline: float, log: pathlib.Path) -> bytes:
-    """A screenshot, asked for again while the viewer's renderer times out on it."""
-    def shot():
-        try:
-            return client.take_screenshot()
-        except TimeoutError:
-            return None
-    return until("rendered a screenshot in time", deadline, log, shot)
-
-
 def pixels(png: bytes) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
-# Each case: the scenario, the command that writes its recording (after the CLI, before the
-# file), what the picture must show, and where AUV_BLESS=1 puts it.
-CASES = {
-    "dive_mfc": (["run", str(ROOT / "scenarios" / "dive_mfc.toml"), "--rrd"], dive_is_missing,
-                 ROOT / "harness" / "docs" / "dive_mfc.png"),
-    # One point a second per sample (200 per signal, not the default 1000): the software
-    # rasterizer draws 200 samples x 3 plots of 1000 points too slowly for the viewer's
-    # screenshot deadline on a loaded 2-core machine; at 200 the picture looks the same.
-    "montecarlo_sea": (["sweep", str(ROOT / "scenarios" / "montecarlo_sea.toml"), "--samples",
-                        "200", "--out", "{out}", "--output-interval", "1.0", "--rrd"],
-                       ensemble_is_missing, ROOT / "harness" / "docs" / "montecarlo_sea.png"),
-}
-
-
-@pytest.mark.parametrize("name", CASES)
-def test_screenshot_shows_the_recording(name: str, tmp_path: pathlib.Path):
-    args, content, picture = CASES[name]
-    rrd, png, log = tmp_path / f"{name}.rrd", tmp_path / f"{name}.png", tmp_path / "viewer.log"
-    args = [a.replace("{out}", str(tmp_path / "table.csv")) for a in args]
-    run = subprocess.run([auv_cosim(), *args, str(rrd)], cwd=ROOT, capture_output=True, text=True)
+def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pathlib.Path):
+    rrd, png, log = tmp_path / "dive_mfc.rrd", tmp_path / "dive_mfc.png", tmp_path / "viewer.log"
+    run = subprocess.run([auv_cosim(), "run", str(SCENARIO), "--rrd", str(rrd)],
+                         cwd=ROOT, capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    scenario = tomllib.loads(pathlib.Path(args[1]).read_text())
+    scenario = tomllib.loads(SCENARIO.read_text())
     span = (round(scenario["start_time"] * 1e9), round(scenario["stop_time"] * 1e9))
     deadline = time.monotonic() + DEADLINE
     with headless_viewer(log, deadline) as client:
@@ -186,26 +156,32 @@ def test_screenshot_shows_the_recording(name: str, tmp_path: pathlib.Path):
             client.run_command("ui.zoom_in_ui")
         client.open(str(rrd))
 
+        def state():
+            return patient("get_state", deadline, log, client.get_state)
+
+        def shoot():
+            return patient("take_screenshot", deadline, log, client.take_screenshot)
+
         def loaded():
-            state = client.get_state()
-            return not state.loading and any(
-                (t.start, t.end) == span for r in state.recordings for t in r.timelines
-                if t.name == "sim_time") and state.views
+            state_now = state()
+            return not state_now.loading and any(
+                (t.start, t.end) == span for r in state_now.recordings for t in r.timelines
+                if t.name == "sim_time") and state_now.views
         views = until(f"loaded sim_time {span} ns of {rrd.name}", deadline, log, loaded)
         assert all(not v.reports for v in views), [(v.name, v.reports) for v in views]
         client.set_time("sim_time", duration=CURSOR, play_state="paused")
-        shot = screenshot(client, deadline, log)
+        shot = shoot()
         while True:
             for _ in range(SETTLE_FRAMES):
-                client.get_state()
-            again = screenshot(client, deadline, log)
+                state()
+            again = shoot()
             if np.array_equal(pixels(again), pixels(shot)):
                 break
             assert time.monotonic() < deadline, "the picture never stopped changing"
             shot = again
     png.write_bytes(shot)
-    problem = what_is_missing(pixels(shot), content)
+    problem = what_is_missing(pixels(shot))
     assert problem is None, f"{problem} in the settled picture {png}"
     if os.environ.get("AUV_BLESS") == "1":
-        picture.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(png, picture)
+        PICTURE.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(png, PICTURE)

@@ -2,9 +2,13 @@
 //! binary: a module per concern, each saying what it checks; [`common`] and [`variant`] are
 //! the helpers they share.
 
+mod algorithms;
+mod bad_inputs;
 mod cli;
 mod common;
 mod compat;
+mod docs;
+mod faults;
 mod fixtures;
 mod initialization;
 mod layout;

@@ -60,6 +60,32 @@ fn sweep_cli(args: &[&str]) -> String {
     err
 }
 
+/// A campaign with every instance on its FMI 3.0 build (`fmi = 3`) gives the rows of the
+/// same campaign on the FMI 2.0 archives, bit for bit.
+#[test]
+fn a_sweep_on_the_fmi3_builds_gives_the_same_rows() {
+    let two = montecarlo(8.0, "mc_fmi2.toml");
+    let text = std::fs::read_to_string(&two).unwrap();
+    let mut text3 = text.clone();
+    for id in ["AuvPlant", "ModelFollowingAutopilot"] {
+        let line = format!("fmu = \"{id}\"\n");
+        text3 = text3.replace(&line, &format!("{line}fmi = 3\n"));
+    }
+    assert_eq!(text3.matches("\nfmi = 3\n").count(), 2);
+    let three = scratch().join("mc_fmi3.toml");
+    std::fs::write(&three, text3).unwrap();
+    let rows = |p: &Path| load(p).with_samples(3).run(0..3, 1, &no_progress).unwrap();
+    let c3 = load(&three);
+    assert!(c3
+        .scenario()
+        .instances
+        .iter()
+        .all(|(_, s)| *s.fmi.get_ref() == 3));
+    let (a, b) = (rows(&two), rows(&three));
+    assert!(a.iter().all(|r| r.status == "ok"), "{a:?}");
+    assert_eq!(bits(&a), bits(&b));
+}
+
 /// The first `n` samples of the campaign at `path` on 1 thread, on 2, and through the CLI's
 /// CSV (parsed back): the same rows bit for bit, every one `ok`. The campaign and its rows.
 fn same_on_one_and_two_threads_and_the_cli(path: &Path, n: u64) -> (Campaign, Vec<SampleRow>) {
@@ -334,6 +360,52 @@ fn the_ensemble_recording_has_every_sample_and_the_envelope() {
     assert!(
         rerun_verify(&rrd),
         "rerun rrd verify rejected the ensemble recording"
+    );
+}
+
+#[test]
+fn the_output_interval_sets_the_ensemble_points_and_not_the_outputs() {
+    let path = montecarlo(20.0, "mc_interval.toml");
+    let dir = scratch();
+    let run = |name: &str, extra: &[&str]| {
+        let (csv, rrd) = (
+            dir.join(format!("{name}.csv")),
+            dir.join(format!("{name}.rrd")),
+        );
+        let mut args = vec![
+            path.to_str().unwrap(),
+            "--samples",
+            "3",
+            "--out",
+            csv.to_str().unwrap(),
+            "--rrd",
+            rrd.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        sweep_cli(&args);
+        (std::fs::read(&csv).unwrap(), rrd_sample_counts(&rrd))
+    };
+    let (default, _) = run("mc_default", &[]);
+    let (interval, counts) = run("mc_interval", &["--output-interval", "0.5"]);
+    assert!(
+        default == interval,
+        "the outputs are over every base step either way"
+    );
+    for s in 0..3 {
+        let e = format!("/ensemble/plant/z/sample/{s}");
+        assert_eq!(counts.get(&e), Some(&41), "20 s every 0.5 s: {counts:?}");
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .args(["sweep", path.to_str().unwrap(), "--samples", "1", "--rrd"])
+        .arg(dir.join("mc_bad.rrd"))
+        .args(["--output-interval", "0.015"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("--output-interval 0.015 s is not a multiple of the step 0.01 s"),
+        "{err}"
     );
 }
 

@@ -121,7 +121,7 @@ fn setpoint_gain_reproduces_n() {
     let k = s.k;
     let cz = DMatrix::from_row_slice(1, 3, &[0.0, 0.0, 3.08]);
     let n = setpoint_gain(&ad, &b15, &cz, &k).unwrap()[(0, 0)];
-    // Issue/ch. VI: N = -0.2455 (ch. VI prints -.24552). We get -0.245510: the 4-digit value
+    // Seed 001 ch. VI: N = -0.2455 (ch. VI prints -.24552). We get -0.245510: the 4-digit value
     // reproduces; the fifth digit of "-.24552" is K3/3.08 with the *printed* K3 = -0.7562
     // (-0.7562/3.08 = -0.245519), whereas our K3 = -0.756170 gives -0.245510.
     assert_printed("N", n, -0.2455, 4);

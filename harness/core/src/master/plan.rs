@@ -11,7 +11,7 @@ use super::RunOptions;
 use crate::model_description::{
     Causality, ModelDescription, ValueType, VarType, Variability, Variable, Wire,
 };
-use crate::scenario::{InstanceSpec, Scenario, ScenarioError, Value, VarRef};
+use crate::scenario::{Algorithm, InstanceSpec, Scenario, ScenarioError, Value, VarRef};
 use anyhow::{anyhow, Result};
 use serde_spanned::Spanned;
 use std::collections::HashMap;
@@ -226,6 +226,8 @@ pub struct Plan {
     /// Base steps per output row (see [`crate::master::Layout::output_every`]).
     pub output_every: Option<u64>,
     pub tolerance: Option<f64>,
+    /// How connected values move at a communication point ([`super::wiring`]).
+    pub algorithm: Algorithm,
     pub instances: Vec<InstancePlan>,
     pub connections: Vec<Connection>,
     pub events: Vec<Event>,
@@ -253,6 +255,7 @@ impl Plan {
             grid,
             output_every,
             tolerance: sc.tolerance,
+            algorithm: sc.algorithm,
             instances,
             connections,
             events,
@@ -268,7 +271,13 @@ impl Plan {
         let h = step
             .or(de.step_size)
             .ok_or_else(|| anyhow!("no DefaultExperiment stepSize; give --step"))?;
-        let grid = Grid::new(start, stop, h, options.max_steps).map_err(|(_, m)| anyhow!(m))?;
+        // A time the command line gave is named by its option.
+        let grid =
+            Grid::new(start, stop, h, options.max_steps).map_err(|(item, m)| match item {
+                GridItem::Stop if options.stop.is_some() => anyhow!("--stop: {m}"),
+                GridItem::Step if step.is_some() => anyhow!("--step: {m}"),
+                _ => anyhow!(m),
+            })?;
         if grid.tail && !md.co_simulation.can_handle_variable_communication_step_size {
             return Err(anyhow!(off_grid(&grid, &md.co_simulation.model_identifier)));
         }
@@ -280,6 +289,7 @@ impl Plan {
             grid,
             output_every,
             tolerance: de.tolerance,
+            algorithm: Algorithm::default(),
             instances: vec![InstancePlan {
                 name: md.co_simulation.model_identifier.clone(),
                 decimation: 1,
@@ -399,11 +409,17 @@ impl FrontEnd<'_> {
         let instance = self.instance_index(&r.instance, span)?;
         let md = self.models[instance];
         let variable = md.index_of(&r.variable).ok_or_else(|| {
+            let why = md.bad_element(&r.variable).unwrap_or_else(|| {
+                format!(
+                    "FMU {} has no such variable",
+                    md.co_simulation.model_identifier
+                )
+            });
             self.err(
                 span.clone(),
                 format!(
-                    "unknown variable '{}' in instance '{}' (FMU {} has no such variable)",
-                    r.variable, r.instance, md.co_simulation.model_identifier
+                    "unknown variable '{}' in instance '{}' ({why})",
+                    r.variable, r.instance
                 ),
             )
         })?;
@@ -421,32 +437,47 @@ impl FrontEnd<'_> {
             instance: name.clone(),
             variable: variable.to_string(),
         };
+        let md = self.models[i];
         let mut parameters = Vec::new();
         for (key, value) in &spec.parameters {
-            let (id, v) = self.var(&at(key.get_ref()), &key.span())?;
-            let settable = matches!(v.causality, Causality::Parameter | Causality::Input)
-                && v.variability != Variability::Constant;
-            if !settable {
-                return Err(self
-                    .err(
-                        key.span(),
-                        format!(
-                            "{name}.{} is a {} {} and cannot be set",
-                            key.get_ref(),
-                            v.variability.as_str(),
-                            v.causality.as_str()
-                        ),
-                    )
-                    .into());
+            if let Some(elements) = md.array(key.get_ref()) {
+                // A whole FMI 3.0 array: a TOML array of one value per element.
+                let what = format!("{name}.{}", key.get_ref());
+                let n = elements.len();
+                let items = match value.get_ref() {
+                    Value::Array(items) if items.len() == n => items,
+                    other => {
+                        let got = match other {
+                            Value::Array(items) => format!("{} values", items.len()),
+                            v => v.kind().to_string(),
+                        };
+                        let msg = format!(
+                            "{what} is an array of {n} elements: give {n} values \
+                             ([{}]) or set one element as {}, not {got}",
+                            vec!["..."; n.min(3)].join(", "),
+                            md.variables[elements.start].name
+                        );
+                        return Err(self.err(value.span(), msg).into());
+                    }
+                };
+                for (ix, item) in elements.zip(items) {
+                    let element = &md.variables[ix].name;
+                    let item = Spanned::new(value.span(), item.clone());
+                    let value = self.setting(name, element, &key.span(), &item)?;
+                    parameters.push(Setting {
+                        variable: ix,
+                        value,
+                    });
+                }
+                continue;
             }
-            let what = format!("{name}.{}", key.get_ref());
-            let value = self.value_for(v, value, &what)?;
+            let (id, _) = self.var(&at(key.get_ref()), &key.span())?;
+            let value = self.setting(name, key.get_ref(), &key.span(), value)?;
             parameters.push(Setting {
                 variable: id.variable,
                 value,
             });
         }
-        let md = self.models[i];
         let mut record = Vec::new();
         let selectors: Vec<(String, Span)> = match &spec.record {
             Some(r) => r.iter().map(|s| (s.get_ref().clone(), s.span())).collect(),
@@ -460,6 +491,7 @@ impl FrontEnd<'_> {
                 "@outputs" => with_causalities(md, &[Causality::Output]),
                 "@inputs" => with_causalities(md, &[Causality::Input]),
                 "@parameters" => with_causalities(md, &[Causality::Parameter]),
+                var if md.array(var).is_some() => md.array(var).into_iter().flatten().collect(),
                 var => {
                     let (id, v) = self.var(&at(var), &span)?;
                     if v.var_type == VarType::String {
@@ -483,6 +515,33 @@ impl FrontEnd<'_> {
             parameters,
             record,
         })
+    }
+
+    /// The value of parameter `variable` of instance `name` (key at `key`), checked: the
+    /// variable must be settable, the value fit it.
+    fn setting(
+        &self,
+        name: &str,
+        variable: &str,
+        key: &Span,
+        value: &Spanned<Value>,
+    ) -> Result<Scalar> {
+        let r = VarRef {
+            instance: name.to_string(),
+            variable: variable.to_string(),
+        };
+        let (_, v) = self.var(&r, key)?;
+        let settable = matches!(v.causality, Causality::Parameter | Causality::Input)
+            && v.variability != Variability::Constant;
+        if !settable {
+            let msg = format!(
+                "{name}.{variable} is a {} {} and cannot be set",
+                v.variability.as_str(),
+                v.causality.as_str()
+            );
+            return Err(self.err(key.clone(), msg).into());
+        }
+        self.value_for(v, value, &format!("{name}.{variable}"))
     }
 
     /// A value from the file checked against its variable: type, 32-bit range, finite,

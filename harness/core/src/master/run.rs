@@ -100,13 +100,12 @@ impl Master {
             while next_event < self.events.len() && self.events[next_event].n == n {
                 let e = &self.events[next_event];
                 let inst = &mut self.insts[e.inst].instance;
-                transfer::set_value(&mut **inst, e.wire, e.vr, &e.value)
+                transfer::set_value(&mut **inst, &e.target, &e.value, &mut self.store)
                     .map_err(|x| at_time(x, t, h))?;
                 next_event += 1;
             }
-            self.exchange(&fresh, &reads)
+            self.exchange(&fresh, &reads, &wanted, &mut row)
                 .map_err(|e| at_time(e, t, h))?;
-            self.fill_row(&wanted, &mut row);
             let output = n.is_multiple_of(output_every) || n == last;
             let r = Row {
                 n,
@@ -241,15 +240,35 @@ impl Master {
             .collect()
     }
 
-    /// The exchange along the connections, then the `reads` of every fresh instance.
-    fn exchange(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
-        for op in &self.ops {
+    /// The exchange along the connections, with the `reads` of every fresh instance and the
+    /// `wanted` columns of the row taken at their place in it (after the first `record_at`
+    /// operations).
+    fn exchange(
+        &mut self,
+        fresh: &[bool],
+        reads: &[Transfer],
+        wanted: &[usize],
+        row: &mut [f64],
+    ) -> Result<(), FmiError> {
+        self.exchange_part(0..self.record_at, fresh)?;
+        self.read_fresh(fresh, reads)?;
+        self.fill_row(wanted, row);
+        self.exchange_part(self.record_at..self.ops.len(), fresh)
+    }
+
+    /// The operations `part` of the exchange, on the fresh instances.
+    fn exchange_part(
+        &mut self,
+        part: std::ops::Range<usize>,
+        fresh: &[bool],
+    ) -> Result<(), FmiError> {
+        for op in &self.ops[part] {
             if fresh[op.inst] {
                 let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
             }
         }
-        self.read_fresh(fresh, reads)
+        Ok(())
     }
 
     /// The `reads` of every fresh instance into the store.

@@ -2,8 +2,9 @@
 //!
 //! One `ssd:Component` per instance (source `resources/<file>.fmu`), with typed `ssd:Connector`s
 //! for every output and for every connected input, one inline parameter binding with the
-//! scenario's parameters and start values, the connections, and the default experiment's start
-//! and stop. Unconnected inputs get no connector on purpose: fmpy's SSP master writes every
+//! scenario's parameters and start values (every component's set named after the scenario, so
+//! that a master that applies one named set per run, as Ecos does, configures them all), the
+//! connections, and the default experiment's start and stop. Unconnected inputs get no connector on purpose: fmpy's SSP master writes every
 //! input connector at every step (0 unless connected), which would overwrite their start values;
 //! the SSP standard lets parameter bindings set any variable's start value without a connector.
 
@@ -12,7 +13,7 @@ use super::{
 };
 use super::{AUV_ANNOTATION, AUV_NS, OSP_ANNOTATION, OSP_NS, SSC_NS, SSD_NS, SSV_NS};
 use crate::model_description::{Causality, ModelDescription, VarType};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, Value};
 use anyhow::{anyhow, bail, Context, Result};
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -76,6 +77,27 @@ impl<'a> System<'a> {
             let md = read_model_description(&fmus[fmu].path).map_err(|e| at(format!("{e:#}")))?;
             let mut parameters = Vec::new();
             for (k, v) in &spec.parameters {
+                if let (Some(elements), Value::Array(items)) = (md.array(k.get_ref()), v.get_ref())
+                {
+                    // SSP 1.0 has no arrays: one parameter per element, `name[i]`.
+                    if items.len() != elements.len() {
+                        let msg = format!(
+                            "{}.{} is an array of {} elements, the value has {}",
+                            name.get_ref(),
+                            k.get_ref(),
+                            elements.len(),
+                            items.len()
+                        );
+                        bail!(sc.error(v.span(), msg));
+                    }
+                    for (ix, item) in elements.zip(items) {
+                        let var = &md.variables[ix];
+                        let (t, text) =
+                            typed(item, var.var_type).map_err(|e| at(format!("{e:#}")))?;
+                        parameters.push((var.name.clone(), t, text));
+                    }
+                    continue;
+                }
                 let var = md.variable(k.get_ref()).ok_or_else(|| {
                     anyhow!(sc.error(
                         k.span(),
@@ -87,7 +109,12 @@ impl<'a> System<'a> {
                         )
                     ))
                 })?;
-                let (t, text) = typed(v.get_ref(), var.var_type);
+                let (t, text) = typed(v.get_ref(), var.var_type).map_err(|e| {
+                    anyhow!(sc.error(
+                        v.span(),
+                        format!("{}.{}: {e:#}", name.get_ref(), k.get_ref())
+                    ))
+                })?;
                 parameters.push((k.get_ref().clone(), t, text));
             }
             let connected_inputs = sc
@@ -233,7 +260,9 @@ fn component(w: &mut Writer, sys: &System, i: &Instance) -> Result<()> {
             w.element("ssd:ParameterBindings", &[], |w| {
                 w.element("ssd:ParameterBinding", &[], |w| {
                     w.element("ssd:ParameterValues", &[], |w| {
-                        let set = [("version", "1.0"), ("name", i.name.as_str())];
+                        // One set name for the whole system: a master that applies one named
+                        // set per run (Ecos) then configures every component with it.
+                        let set = [("version", "1.0"), ("name", sys.sc.name.as_str())];
                         w.element("ssv:ParameterSet", &set, |w| {
                             w.list("ssv:Parameters", &i.parameters, |w, (name, t, v)| {
                                 w.element("ssv:Parameter", &[("name", name)], |w| {
@@ -262,25 +291,14 @@ fn component(w: &mut Writer, sys: &System, i: &Instance) -> Result<()> {
     })
 }
 
-/// The tolerance, output interval, events, probes, metrics, manoeuvres and plots (no SSP 1.0
-/// equivalent) in our annotation on the system.
+/// The algorithm, tolerance, output interval, events, probes, metrics, manoeuvres and plots (no SSP 1.0
+/// equivalent) in our annotation on the system. It is always written, if only for the
+/// algorithm: an SSP without it is read as another tool's, which runs Jacobi.
 fn scenario_annotation(w: &mut Writer, sc: &Scenario) -> Result<()> {
-    if sc.events.is_empty()
-        && sc.probes.is_empty()
-        && sc.metrics.is_empty()
-        && sc.manoeuvres.is_empty()
-        && sc.plots.is_empty()
-        && sc.tolerance.is_none()
-        && sc.output_interval.is_none()
-    {
-        return Ok(());
-    }
     let tolerance = sc.tolerance.map(xs_double);
     let interval = sc.output_interval.as_ref().map(|t| xs_double(*t.get_ref()));
-    let mut attrs: Vec<(&str, &str)> = tolerance
-        .iter()
-        .map(|t| ("tolerance", t.as_str()))
-        .collect();
+    let mut attrs: Vec<(&str, &str)> = vec![("algorithm", sc.algorithm.as_str())];
+    attrs.extend(tolerance.iter().map(|t| ("tolerance", t.as_str())));
     attrs.extend(interval.iter().map(|t| ("outputInterval", t.as_str())));
     annotation(w, AUV_ANNOTATION, |w| {
         w.element("auv:Scenario", &attrs, |w| {

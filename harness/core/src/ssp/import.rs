@@ -23,8 +23,8 @@ use super::{
 use crate::manoeuvre::spec::RawManoeuvre;
 use crate::plots::PlotSpec;
 use crate::scenario::{
-    ConnectionSpec, InstanceSpec, MetricSpec, RawEvent, RawProbe, Scenario, ScenarioError, Value,
-    VarRef,
+    Algorithm, ConnectionSpec, InstanceSpec, MetricSpec, RawEvent, RawProbe, Scenario,
+    ScenarioError, Value, VarRef,
 };
 use anyhow::{Context, Result};
 use serde_spanned::Spanned;
@@ -570,6 +570,9 @@ impl Reader<'_> {
                 self.sc.output_interval = self
                     .double(s, "outputInterval")?
                     .map(|t| Spanned::new(s.span.clone(), t));
+                if let Some(a) = s.attr("algorithm") {
+                    self.sc.algorithm = Algorithm::parse(a).map_err(|m| self.err(s, m))?;
+                }
                 for e in &s.children {
                     let sp = || e.span.clone();
                     match e.name.as_str() {
@@ -654,6 +657,9 @@ fn empty(file: &Path, text: String) -> Scenario {
         step: 0.0,
         tolerance: None,
         output_interval: None,
+        // What libcosim, the master SSP files with a base step are written for, runs; our
+        // own annotation names the scenario's algorithm.
+        algorithm: Algorithm::Jacobi,
         start_span: 0..0,
         stop_span: 0..0,
         step_span: 0..0,

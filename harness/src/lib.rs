@@ -10,8 +10,8 @@
 //! core may depend on it.
 
 pub use auv_cosim_core::{
-    blocks, compat, csv, design, docs, errors, importer, linearize, logger, master, metrics,
-    model_description, outputs, package, plots, scenario, ssp, sweep, timefmt,
+    blocks, compat, csv, design, docs, errors, importer, linearize, logger, manoeuvre, master,
+    metrics, model_description, outputs, package, plots, scenario, ssp, sweep, timefmt,
 };
 
 pub mod cli;

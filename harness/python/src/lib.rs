@@ -19,6 +19,7 @@
 use auv_cosim_core::csv::CsvWriter;
 use auv_cosim_core::errors::error_text;
 use auv_cosim_core::importer::FmiError;
+use auv_cosim_core::manoeuvre::{Found, ManoeuvreCollector};
 use auv_cosim_core::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
 use auv_cosim_core::metrics::MetricsCollector;
 use auv_cosim_core::package;
@@ -72,6 +73,8 @@ struct Outcome {
     /// Row-major: time then every column, for each row.
     rows: Vec<f64>,
     metrics: Vec<Figures>,
+    /// Each `[[manoeuvre]]` table's name and what the run holds of it.
+    manoeuvres: Vec<(String, auv_cosim_core::manoeuvre::Kind, Option<Found>)>,
     /// The CLI's text of the error that ended the run early.
     failure: Option<String>,
     /// An FMU that ended the simulation itself: its instance, the time, what it said.
@@ -209,7 +212,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     // Checked for every run, as the CLI does, whether or not a recording is written.
     let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
         .map_err(|e| Refused::Scenario(e.to_string()))?;
-    let mut recorder = recorder(&layout, &plots, req.rrd.as_deref())?;
+    let mut recorder = recorder(&layout, &plots, &sc.manoeuvres, req.rrd.as_deref())?;
     let mut csv = match &req.csv {
         Some(p) => {
             Some(CsvWriter::create(p, &layout).map_err(|e| Refused::Output(error_text(&e)))?)
@@ -218,6 +221,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     };
     let mut collect = Collect::default();
     let mut metrics = MetricsCollector::new(&sc.metrics, &layout);
+    let mut manoeuvres = ManoeuvreCollector::new(&sc.manoeuvres, &layout);
     let mut signals = Signals::default();
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut signals];
     if let Some(r) = recorder.as_mut() {
@@ -228,6 +232,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     }
     sinks.push(&mut collect);
     sinks.push(&mut metrics);
+    sinks.push(&mut manoeuvres);
     let result = master.run(&mut sinks, &mut |_| {});
     drop(sinks);
     if let Some(e) = signals.raised {
@@ -250,6 +255,11 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         columns,
         rows: collect.rows,
         metrics: figures(&metrics),
+        manoeuvres: manoeuvres
+            .results()
+            .into_iter()
+            .map(|(spec, found)| (spec.name.clone(), spec.kind, found))
+            .collect(),
         failure,
         terminated,
     })
@@ -272,13 +282,15 @@ fn figures(metrics: &MetricsCollector) -> Vec<Figures> {
 fn recorder(
     layout: &Layout,
     plots: &[Plot],
+    manoeuvres: &[auv_cosim_core::manoeuvre::ManoeuvreSpec],
     rrd: Option<&std::path::Path>,
 ) -> Result<Option<Box<dyn Sink>>, Refused> {
     let Some(path) = rrd else {
         return Ok(None);
     };
     let rec = auv_harness::recording::RerunRecorder::create(path, layout, plots)
-        .map_err(|e| Refused::Output(error_text(&e)))?;
+        .map_err(|e| Refused::Output(error_text(&e)))?
+        .with_manoeuvres(manoeuvres, layout);
     Ok(Some(Box::new(rec)))
 }
 
@@ -287,6 +299,7 @@ fn recorder(
 fn recorder(
     _layout: &Layout,
     _plots: &[Plot],
+    _manoeuvres: &[auv_cosim_core::manoeuvre::ManoeuvreSpec],
     rrd: Option<&std::path::Path>,
 ) -> Result<Option<Box<dyn Sink>>, Refused> {
     match rrd {
@@ -325,12 +338,17 @@ fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
     )))
 }
 
-/// The figures as dicts: `signal`, `step_time`, `rise`, `settling`, `overshoot` [%], `initial`,
-/// `final` (None where the level was never reached; all None when the signal never stepped).
-fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py, PyList>> {
+/// The figures as dicts, the `[[metrics]]` then the `[[manoeuvre]]` tables, in the file's order.
+/// A step response: `kind` "step", `signal`, `step_time`, `rise`, `settling`, `overshoot` [%],
+/// `initial`, `final` (None where the level was never reached; all None when the signal never
+/// stepped). A manoeuvre: `kind` ("turning_circle", "zigzag"), `name`, `execute_time` and its
+/// figures by name (`auv_cosim_core::manoeuvre::figures`; None where not reached, all None without
+/// an execute).
+fn metrics_list<'py>(py: Python<'py>, o: &Outcome) -> PyResult<Bound<'py, PyList>> {
     let list = PyList::empty(py);
-    for f in figures {
+    for f in &o.metrics {
         let d = PyDict::new(py);
+        d.set_item("kind", "step")?;
         d.set_item("signal", &f.signal)?;
         d.set_item("step_time", f.step_time)?;
         let s = f.step.as_ref();
@@ -339,6 +357,17 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
         d.set_item("overshoot", s.map(|s| s.overshoot_percent))?;
         d.set_item("initial", s.map(|s| s.initial))?;
         d.set_item("final", s.map(|s| s.final_value))?;
+        list.append(d)?;
+    }
+    for (name, kind, found) in &o.manoeuvres {
+        let d = PyDict::new(py);
+        d.set_item("kind", kind.name())?;
+        d.set_item("name", name)?;
+        d.set_item("execute_time", found.as_ref().map(Found::execute_time))?;
+        let values = found.as_ref().map(|f| f.figures().values);
+        for (k, (figure, _)) in kind.figures().iter().enumerate() {
+            d.set_item(*figure, values.as_ref().and_then(|v| v[k]))?;
+        }
         list.append(d)?;
     }
     Ok(list)
@@ -385,7 +414,7 @@ fn run<'py>(
                 }
             }
             let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
-            let metrics = metrics_list(py, &o.metrics)?;
+            let metrics = metrics_list(py, &o)?;
             (o.columns, array, metrics, o.failure, o.terminated).into_pyobject(py)
         }
         Err(r) => Err(r.into()),

@@ -291,7 +291,7 @@ fn component(w: &mut Writer, sys: &System, i: &Instance) -> Result<()> {
     })
 }
 
-/// The algorithm, tolerance, output interval, events, probes, metrics and plots (no SSP 1.0
+/// The algorithm, tolerance, output interval, events, probes, metrics, manoeuvres and plots (no SSP 1.0
 /// equivalent) in our annotation on the system. It is always written, if only for the
 /// algorithm: an SSP without it is read as another tool's, which runs Jacobi.
 fn scenario_annotation(w: &mut Writer, sc: &Scenario) -> Result<()> {
@@ -319,6 +319,27 @@ fn scenario_annotation(w: &mut Writer, sc: &Scenario) -> Result<()> {
                 attrs.extend(target.as_deref().map(|t| ("target", t)));
                 attrs.push(("band", &band));
                 w.empty("auv:Metric", &attrs)?;
+            }
+            for m in &sc.manoeuvres {
+                let roles = crate::manoeuvre::ManoeuvreSpec::roles(m.kind);
+                let mut attrs = vec![("kind", m.kind.name()), ("name", m.name.as_str())];
+                attrs.extend(
+                    roles
+                        .iter()
+                        .zip(&m.signals)
+                        .map(|(role, (signal, _))| (*role, signal.as_str())),
+                );
+                let check = match &m.check_angle {
+                    Some(crate::manoeuvre::CheckAngle::Value(x)) => {
+                        Some(("checkAngle", xs_double(*x)))
+                    }
+                    Some(crate::manoeuvre::CheckAngle::Signal(signal)) => {
+                        Some(("checkAngleSignal", signal.clone()))
+                    }
+                    None => None,
+                };
+                attrs.extend(check.as_ref().map(|(k, v)| (*k, v.as_str())));
+                w.empty("auv:Manoeuvre", &attrs)?;
             }
             for p in &sc.plots {
                 let mut attrs = vec![("title", p.title.get_ref().as_str())];

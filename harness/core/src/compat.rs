@@ -100,6 +100,19 @@ pub const KEY_VARIABLES: &[KeyVariables] = &[
         inputs: &[step(20.0, "z", 2.0)],
     },
     KeyVariables {
+        model: "OceanCurrent",
+        outputs: &[
+            "current_speed",
+            "current_direction",
+            "current_w",
+            "speed_perturbation",
+            "direction_perturbation",
+            "tide",
+        ],
+        // The profile is read at the vehicle's depth: a dive moves the reading.
+        inputs: &[step(100.0, "z", 20.0), step(300.0, "z", 50.0)],
+    },
+    KeyVariables {
         model: "PidAutopilot",
         outputs: &[
             "delta_s_cmd",
@@ -118,6 +131,13 @@ pub const KEY_VARIABLES: &[KeyVariables] = &[
         model: "StateSpace",
         outputs: &["x[1]", "x[2]", "x[3]"],
         inputs: &[step(1.0, "u[1]", 1.0)],
+    },
+    KeyVariables {
+        model: "ZigzagPilot",
+        outputs: &["command", "angle_change", "executes"],
+        // The angle passes the check angle (20 deg) one way after the execute (10 s), then the
+        // other: the deflection is given, then reversed twice.
+        inputs: &[step(20.0, "angle", 0.4), step(35.0, "angle", -0.4)],
     },
 ];
 

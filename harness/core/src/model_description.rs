@@ -758,7 +758,11 @@ mod tests {
         );
         let u5 = md.variable("u[2,2]").unwrap();
         assert_eq!(u5.value_reference, 7);
-        assert_eq!(u5.start.as_deref(), Some("4"));
+        assert_eq!(
+            u5.start.as_deref(),
+            Some("4.0"),
+            "an element's start, as xs:double"
+        );
         assert_eq!(u5.element.map(|e| (e.index, e.len)), Some((4, 6)));
         assert_eq!(
             md.derivatives[0].dependencies,

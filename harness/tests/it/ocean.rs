@@ -41,10 +41,16 @@ fn the_wiring_has_no_algebraic_loop() {
     }
     assert!(dependencies("OceanCurrent", "current_w").is_empty());
     let sc = Scenario::load(&dive_mfc_current()).unwrap();
-    Master::from_scenario(&sc, &package::ensure_project_fmu, Some(0.1))
+    let shipped = Master::from_scenario(&sc, &package::ensure_project_fmu, Some(0.1))
         .unwrap_or_else(|e| panic!("the shipped wiring is refused: {e:#}"));
-    // The same check refuses a real loop: the field's speed fed back as its depth through a
-    // StateSpace block with direct feedthrough (y = D u).
+    assert!(
+        shipped.delayed_connections().is_empty(),
+        "the shipped wiring needs no delay: {:?}",
+        shipped.delayed_connections()
+    );
+    // The same analysis finds a real loop: the field's speed fed back as its depth through a
+    // StateSpace block with direct feedthrough (y = D u), which the master cuts with a
+    // one-step delay that it names.
     let looped = "stop_time = 1.0\nstep = 0.1\n\
                   connections = [\"a.current_speed -> d.u[1]\", \"d.y[1] -> a.z\"]\n\
                   [instances.a]\nfmu = \"OceanCurrent\"\n\
@@ -53,11 +59,14 @@ fn the_wiring_has_no_algebraic_loop() {
     let path = scratch().join("looped.toml");
     std::fs::write(&path, looped).unwrap();
     let sc = Scenario::load(&path).unwrap();
-    let e = Master::from_scenario(&sc, &package::ensure_project_fmu, None)
-        .err()
-        .expect("a loop is refused");
-    let e = format!("{e:#}");
-    assert!(e.contains("algebraic loop"), "{e}");
+    let looped = Master::from_scenario(&sc, &package::ensure_project_fmu, None)
+        .unwrap_or_else(|e| panic!("a loop is cut, not refused: {e:#}"));
+    assert_eq!(
+        looped.delayed_connections().len(),
+        1,
+        "{:?}",
+        looped.delayed_connections()
+    );
 }
 
 /// The profile of dive_mfc_current.toml at depth `z`: speed and direction (3 points).

@@ -19,13 +19,15 @@ use std::process::Command;
 const MARK: &str = "FMI 2.0 state table:";
 
 /// The project FMUs the shipped scenarios use.
-const PROJECT_FMUS: [&str; 6] = [
+const PROJECT_FMUS: [&str; 8] = [
     "AuvPlant",
     "HeadingAutopilot",
     "LqgAutopilot",
     "ModelFollowingAutopilot",
+    "OceanCurrent",
     "PidAutopilot",
     "StateSpace",
+    "ZigzagPilot",
 ];
 
 /// Run `auv-cosim` with `args`; panics unless it exits 0 without a state-table line.

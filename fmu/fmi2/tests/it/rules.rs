@@ -128,11 +128,14 @@ fn table_rules_refuse_bad_parameters_with_their_name() {
 fn the_xml_carries_the_bounds_and_integer_bounds_are_integers() {
     let xml = fmi2::model_description(&Probe::INFO, VARIABLES);
     assert!(
-        xml.contains(r#"<Integer start="1" min="1" max="2"/>"#),
+        xml.contains(r#"<Integer min="1" max="2" start="1"/>"#),
         "{xml}"
     );
-    assert!(xml.contains(r#"start="0.5" min="-1.0" max="1.0""#), "{xml}");
-    assert!(xml.contains(r#"<Real start="1.0" min="0.0"/>"#), "{xml}");
+    assert!(
+        xml.contains(r#"<Real min="-1.0" max="1.0" start="0.5"/>"#),
+        "{xml}"
+    );
+    assert!(xml.contains(r#"<Real min="0.0" start="1.0"/>"#), "{xml}");
     assert_eq!(fmi2::description::lint(VARIABLES), Vec::<String>::new());
     // A start value against its own rule is a lint problem.
     let bad = [V::parameter("k", 0.0).positive()];

@@ -145,6 +145,16 @@ def test_recording_opens_on_the_declared_plots_in_order(scenario: str, tmp_path:
         assert view["class_identifier"] == ["3D"] and view["space_origin"] == ["/world"]
         eye = bp[f"/{path}/EyeControls3D"]
         assert eye["tracking_entity"] == ["/world/plant/hull"], eye
+    # Each [[manoeuvre]] table adds one view of its own figures (a turning circle's track map,
+    # a zigzag's time series), showing /manoeuvre entities only; the rest are the plots.
+    def drawn_from_manoeuvre(path, view):
+        origin = view.get("space_origin", [""])[0]
+        queries = bp.get(f"/{path}/ViewContents", {}).get("query", [])
+        return origin.startswith("/manoeuvre") or bool(queries) and all(
+            "/manoeuvre" in q for q in queries)
+    manoeuvre_views = [pv for pv in views if drawn_from_manoeuvre(*pv)]
+    assert len(manoeuvre_views) == len(declared.get("manoeuvre", [])), manoeuvre_views
+    views = [pv for pv in views if not drawn_from_manoeuvre(*pv)]
     assert [v["class_identifier"] for _, v in views] == [["TimeSeries"]] * len(plots)
     header, _ = read_csv(csv)
     columns = header[1:]

@@ -57,24 +57,57 @@ pub fn step_metrics(
     })
 }
 
+/// The times and values of some columns at every base step: what the collectors of run
+/// figures (step metrics, manoeuvres) evaluate at the end of a run.
+pub struct Traces {
+    columns: Vec<usize>,
+    /// The time of each row collected.
+    pub t: Vec<f64>,
+    /// Per column, its value at each row.
+    pub y: Vec<Vec<f64>>,
+}
+
+impl Traces {
+    pub fn new(columns: Vec<usize>) -> Self {
+        Self {
+            y: vec![Vec::new(); columns.len()],
+            columns,
+            t: Vec::new(),
+        }
+    }
+
+    /// What a collector asks of the master, as a [`Sink`].
+    pub fn columns(&self) -> Columns {
+        Columns::Only(self.columns.clone())
+    }
+
+    /// Keeps `row`'s time and the columns' values (nothing when no column is asked for).
+    pub fn push(&mut self, row: &Row) {
+        if self.columns.is_empty() {
+            return;
+        }
+        self.t.push(row.time);
+        for (&c, y) in self.columns.iter().zip(self.y.iter_mut()) {
+            y.push(row.values[c]);
+        }
+    }
+}
+
 /// Collects the series the scenario's `[[metrics]]` ask for, and formats the report lines.
 pub struct MetricsCollector {
-    specs: Vec<(MetricSpec, usize)>,
-    t: Vec<f64>,
-    y: Vec<Vec<f64>>,
+    specs: Vec<MetricSpec>,
+    traces: Traces,
 }
 
 impl MetricsCollector {
     pub fn new(specs: &[MetricSpec], layout: &Layout) -> Self {
-        let specs: Vec<(MetricSpec, usize)> = specs
+        let (specs, columns) = specs
             .iter()
             .filter_map(|m| layout.column(m.signal.get_ref()).map(|c| (m.clone(), c)))
-            .collect();
-        let y = vec![Vec::new(); specs.len()];
+            .unzip();
         Self {
             specs,
-            t: Vec::new(),
-            y,
+            traces: Traces::new(columns),
         }
     }
 
@@ -83,9 +116,9 @@ impl MetricsCollector {
     pub fn figures(&self) -> Vec<(&MetricSpec, Option<StepMetrics>)> {
         self.specs
             .iter()
-            .zip(&self.y)
-            .map(|((m, _), y)| {
-                let s = step_metrics(&self.t, y, m.step_time, m.target, m.band);
+            .zip(&self.traces.y)
+            .map(|(m, y)| {
+                let s = step_metrics(&self.traces.t, y, m.step_time, m.target, m.band);
                 (m, s)
             })
             .collect()
@@ -118,7 +151,7 @@ impl MetricsCollector {
 
 impl Sink for MetricsCollector {
     fn columns(&self) -> Columns {
-        Columns::Only(self.specs.iter().map(|&(_, c)| c).collect())
+        self.traces.columns()
     }
 
     /// The figures are over every base step, whatever the output interval.
@@ -127,13 +160,7 @@ impl Sink for MetricsCollector {
     }
 
     fn row(&mut self, row: &Row) -> Result<()> {
-        if self.specs.is_empty() {
-            return Ok(());
-        }
-        self.t.push(row.time);
-        for ((_, c), y) in self.specs.iter().zip(self.y.iter_mut()) {
-            y.push(row.values[*c]);
-        }
+        self.traces.push(row);
         Ok(())
     }
 

@@ -6,6 +6,7 @@ pub mod figures;
 pub mod spec;
 
 use crate::master::{Columns, Layout, Row, Sink};
+use crate::metrics::Traces;
 use anyhow::Result;
 pub use figures::{Figures, Kind, TurningCircle, Zigzag};
 pub use spec::{CheckAngle, ManoeuvreSpec};
@@ -80,48 +81,48 @@ pub fn describe(figures: &Figures) -> String {
 /// Collects the series a run's `[[manoeuvre]]` tables read, for [`evaluate`] at the end.
 pub struct ManoeuvreCollector {
     specs: Vec<ManoeuvreSpec>,
-    /// The distinct signals the tables need, with their columns.
-    signals: Vec<(String, usize)>,
-    t: Vec<f64>,
-    y: Vec<Vec<f64>>,
+    /// The distinct signals the tables need, in the order of `traces`' columns.
+    signals: Vec<String>,
+    traces: Traces,
 }
 
 impl ManoeuvreCollector {
     /// For `specs` on a run of `layout` (the master records every variable they name).
     pub fn new(specs: &[ManoeuvreSpec], layout: &Layout) -> Self {
-        let mut signals: Vec<(String, usize)> = Vec::new();
+        let mut signals: Vec<String> = Vec::new();
+        let mut columns = Vec::new();
         for s in specs.iter().flat_map(ManoeuvreSpec::needed) {
-            if signals.iter().all(|(n, _)| n != s) {
+            if signals.iter().all(|n| n != s) {
                 let c = layout
                     .column(s)
                     .expect("the master records manoeuvre signals");
-                signals.push((s.to_string(), c));
+                signals.push(s.to_string());
+                columns.push(c);
             }
         }
         Self {
             specs: specs.to_vec(),
-            y: vec![Vec::new(); signals.len()],
             signals,
-            t: Vec::new(),
+            traces: Traces::new(columns),
         }
     }
 
     /// The times of the rows collected.
     pub fn times(&self) -> &[f64] {
-        &self.t
+        &self.traces.t
     }
 
     /// The collected values of `signal`, one of the tables' [`ManoeuvreSpec::needed`].
     pub fn series(&self, signal: &str) -> &[f64] {
-        let k = self.signals.iter().position(|(n, _)| n == signal);
-        &self.y[k.expect("a collected signal")]
+        let k = self.signals.iter().position(|n| n == signal);
+        &self.traces.y[k.expect("a collected signal")]
     }
 
     /// Each table with what the run holds of it, in the scenario's order.
     pub fn results(&self) -> Vec<(&ManoeuvreSpec, Option<Found>)> {
         self.specs
             .iter()
-            .map(|s| (s, evaluate(s, &self.t, |name| self.series(name))))
+            .map(|s| (s, evaluate(s, &self.traces.t, |name| self.series(name))))
             .collect()
     }
 
@@ -149,7 +150,7 @@ impl ManoeuvreCollector {
 
 impl Sink for ManoeuvreCollector {
     fn columns(&self) -> Columns {
-        Columns::Only(self.signals.iter().map(|&(_, c)| c).collect())
+        self.traces.columns()
     }
 
     /// The figures are over every base step, whatever the output interval.
@@ -158,13 +159,7 @@ impl Sink for ManoeuvreCollector {
     }
 
     fn row(&mut self, row: &Row) -> Result<()> {
-        if self.specs.is_empty() {
-            return Ok(());
-        }
-        self.t.push(row.time);
-        for ((_, c), y) in self.signals.iter().zip(self.y.iter_mut()) {
-            y.push(row.values[*c]);
-        }
+        self.traces.push(row);
         Ok(())
     }
 

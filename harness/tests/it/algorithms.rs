@@ -175,3 +175,71 @@ fn the_algorithm_travels_through_an_exported_ssp() {
         assert_eq!(a, b, "{name}: the run through SSP differs");
     }
 }
+
+/// The loop as an OSP-IS folder (tests/fixtures/osp/ring): one VariableGroupConnection of the
+/// two fixtures' nested Force/LinearVelocity groups, the built fixtures copied beside it.
+pub fn osp_ring(name: &str) -> std::path::PathBuf {
+    let dir = scratch().join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for entry in std::fs::read_dir(fixtures_dir().join("osp/ring")).unwrap() {
+        let p = entry.unwrap().path();
+        std::fs::copy(&p, dir.join(p.file_name().unwrap())).unwrap();
+    }
+    for fixture in ["gain", "feedlag"] {
+        std::fs::copy(fixture_fmu(fixture), dir.join(format!("{fixture}.fmu"))).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn an_osp_folder_couples_the_loop_through_a_variable_group_as_the_jacobi_toml_does() {
+    use auv_harness::scenario::Algorithm;
+    let dir = osp_ring("osp_ring");
+    let (sc, _) = auv_harness::ssp::load_scenario(&dir).unwrap_or_else(|e| panic!("{e:#}"));
+    assert_eq!(
+        sc.algorithm,
+        Algorithm::Jacobi,
+        "fixedStep is libcosim's Jacobi"
+    );
+    let mut links: Vec<String> = sc
+        .connections
+        .iter()
+        .map(|c| format!("{} -> {}", c.from, c.to))
+        .collect();
+    links.sort();
+    assert_eq!(links, ["ctrl.y -> plant.u", "plant.y -> ctrl.u"]);
+    let resolve = |id: &str| anyhow::bail!("no project FMU {id}");
+    let (h, rows) = run_to_csv(&sc, &resolve, "osp_ring");
+    let (h0, rows0) = run_csv_of("osp_ring_toml", &ring(Some("jacobi")));
+    assert_eq!(rows.len(), STEPS + 1);
+    for name in ["ctrl.y", "plant.y"] {
+        let (a, b) = (column(&h, &rows, name), column(&h0, &rows0, name));
+        assert!(
+            a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+            "{name}: {a:?} {b:?}"
+        );
+    }
+    assert!(
+        column(&h, &rows, "plant.y")[STEPS] > 0.5,
+        "the bias drives the loop"
+    );
+}
+
+#[test]
+fn a_variable_group_connection_needs_groups_of_the_same_shape() {
+    let dir = osp_ring("osp_ring_bad");
+    let md = dir.join("feedlag_OspModelDescription.xml");
+    let text = std::fs::read_to_string(&md).unwrap();
+    std::fs::write(&md, text.replace("<Variable ref=\"y\"/>", "")).unwrap();
+    let e = format!("{:#}", auv_harness::ssp::load_scenario(&dir).unwrap_err());
+    assert_scenario_error(
+        &e,
+        "OspSystemStructure.xml",
+        34,
+        &["ctrl:velocity has 1 variables", "plant:velocity has 0"],
+    );
+    std::fs::remove_file(&md).unwrap();
+    let e = format!("{:#}", auv_harness::ssp::load_scenario(&dir).unwrap_err());
+    assert!(e.contains("no feedlag_OspModelDescription.xml"), "{e}");
+}

@@ -7,7 +7,7 @@ use auv_harness::cli::run_with_sinks;
 use auv_harness::master::Master;
 use auv_harness::package;
 use auv_harness::scenario::Scenario;
-use auv_harness::ssp::{self, export, import};
+use auv_harness::ssp::{self, export, import, osp};
 use common::*;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -335,4 +335,145 @@ fn the_tolerance_and_the_output_interval_travel_in_our_annotation() {
     assert!(a == b, "the CSV through SSP differs");
     // 60 s at a row every 0.5 s, and the header.
     assert_eq!(a.iter().filter(|&&c| c == b'\n').count(), 122);
+}
+
+/// dive_pid exported as an OSP-IS folder (its events in the libcosim scenario file beside it).
+fn exported_dive_pid_osp() -> (Scenario, PathBuf) {
+    let sc = Scenario::load(&package::workspace_root().join("scenarios/dive_pid.toml")).unwrap();
+    let sys = export::System::new(&sc, &package::ensure_project_fmu).unwrap();
+    let dir = scratch().join("dive_pid_osp");
+    let _ = std::fs::remove_dir_all(&dir);
+    osp::write_osp(&sys, &dir).unwrap();
+    (sc, dir)
+}
+
+#[test]
+fn dive_pid_through_an_exported_osp_folder_runs_to_the_same_numbers() {
+    let (sc, dir) = exported_dive_pid_osp();
+    for path in [dir.clone(), dir.join("OspSystemStructure.xml")] {
+        let (back, _) = ssp::load_scenario(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert_eq!(
+            back.name, "dive_pid",
+            "named after the scenario file beside it"
+        );
+        assert_eq!(back.algorithm, auv_harness::scenario::Algorithm::Jacobi);
+        assert_eq!(
+            (back.start_time, back.stop_time, back.step),
+            (0.0, 200.0, 0.01)
+        );
+        let decimations = |s: &Scenario| -> Vec<(String, u32)> {
+            let d = s.instances.iter();
+            d.map(|(n, i)| (n.get_ref().clone(), *i.decimation.get_ref()))
+                .collect()
+        };
+        assert_eq!(decimations(&back), decimations(&sc));
+        let events = |s: &Scenario| -> Vec<String> {
+            annotated(s)
+                .into_iter()
+                .filter(|l| l.starts_with("event"))
+                .collect()
+        };
+        assert_eq!(events(&back).len(), 2);
+        assert_eq!(events(&back), events(&sc));
+    }
+    let (back, _) = ssp::load_scenario(&dir).unwrap();
+    let (h0, rows0) = read_csv_bytes(&run_to_csv(&sc, &scratch().join("dive_pid_osp.toml.csv")));
+    let (h1, rows1) = read_csv_bytes(&run_to_csv(&back, &scratch().join("dive_pid_osp.osp.csv")));
+    // OSP-IS carries no record lists or probes: the OSP run writes the outputs, and every
+    // column it writes is the TOML run's column, bit for bit.
+    assert!(h1.len() > 20 && h1.len() < h0.len(), "{h1:?}");
+    assert_eq!(rows0.len(), rows1.len());
+    for (c, name) in h1.iter().enumerate() {
+        let c0 = h0
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("{name}"));
+        for (n, (a, b)) in rows0.iter().zip(&rows1).enumerate() {
+            assert_eq!(a[c0], b[c], "{name} at row {n}");
+        }
+    }
+    let z = h1.iter().position(|h| h == "plant.z").unwrap();
+    let last: f64 = rows1.last().unwrap()[z].parse().unwrap();
+    assert!(
+        (last - 20.0).abs() < 0.05,
+        "the events reached the autopilot: z {last}"
+    );
+}
+
+/// A CSV as its header and the text of every field.
+fn read_csv_bytes(csv: &[u8]) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = String::from_utf8_lossy(csv);
+    let mut lines = text
+        .lines()
+        .map(|l| l.split(',').map(String::from).collect());
+    (lines.next().unwrap(), lines.collect())
+}
+
+#[test]
+fn what_the_osp_import_does_not_run_is_an_error_at_its_line() {
+    let (_, dir) = exported_dive_pid_osp();
+    let xml = std::fs::read_to_string(dir.join("OspSystemStructure.xml")).unwrap();
+    let line_of =
+        |text: &str, needle: &str| text[..text.find(needle).unwrap()].matches('\n').count() + 1;
+    let cases = [
+        (
+            "<Algorithm>fixedStep</Algorithm>",
+            "<Algorithm>ecco</Algorithm>",
+            "<Algorithm>ecco",
+            vec!["algorithm 'ecco'", "fixedStep", "jacobi"],
+        ),
+        (
+            "<Connections>",
+            "<Functions>\n<Sum name=\"s\" inputCount=\"2\"/>\n</Functions>\n<Connections>",
+            "<Functions>",
+            vec!["<Functions> is not supported"],
+        ),
+        (
+            "<Connections>",
+            "<Connections>\n<SignalConnection>\n<Variable simulator=\"pid\" name=\"z\"/><Signal function=\"f\" name=\"in\"/></SignalConnection>",
+            "<SignalConnection>",
+            vec!["<SignalConnection> is not supported"],
+        ),
+        (
+            "stepSize=\"0.05\"",
+            "stepSize=\"0.05\" fmuRotation=\"1\"",
+            "fmuRotation",
+            vec!["attribute fmuRotation is not supported"],
+        ),
+        (
+            "stepSize=\"0.05\"",
+            "stepSize=\"0.055\"",
+            "stepSize=\"0.055\"",
+            vec!["not a whole multiple of the base step"],
+        ),
+        (
+            "<Real value=\"1500\"/>",
+            "<Real value=\"fast\"/>",
+            "value=\"fast\"",
+            vec!["fast"],
+        ),
+        (
+            "version=\"0.1\"",
+            "version=\"0.2\"",
+            "version=\"0.2\"",
+            vec!["OSP-IS version '0.2'"],
+        ),
+    ];
+    for (from, to, at, needles) in cases {
+        assert!(xml.contains(from), "{from}");
+        let text = xml.replacen(from, to, 1);
+        let file = dir.join("edited.xml");
+        std::fs::write(&file, &text).unwrap();
+        let e = format!("{:#}", ssp::osp_import::load(&file).expect_err(to));
+        assert_scenario_error(&e, "edited.xml", line_of(&text, at), &needles);
+    }
+    let text = xml.replace("<EndTime>200</EndTime>", "");
+    assert_ne!(text, xml);
+    std::fs::write(dir.join("edited.xml"), &text).unwrap();
+    let e = format!(
+        "{:#}",
+        ssp::osp_import::load(&dir.join("edited.xml")).unwrap_err()
+    );
+    assert!(e.contains("no <EndTime>"), "{e}");
+    std::fs::remove_file(dir.join("edited.xml")).unwrap();
 }

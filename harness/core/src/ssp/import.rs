@@ -356,14 +356,7 @@ impl Reader<'_> {
         let v = self
             .double(h, "value")?
             .ok_or_else(|| self.err(h, "<osp:StepSizeHint> has no value"))?;
-        let k = (v / step).round();
-        if !(k >= 1.0 && k <= u32::MAX as f64 && ((v - k * step) / v).abs() < 1e-9) {
-            return Err(self.err(
-                h,
-                format!("step size {v} s is not a whole multiple of the base step {step} s"),
-            ));
-        }
-        Ok(k as u32)
+        super::decimation(v, step).map_err(|m| self.err(h, m))
     }
 
     /// A `source` URI relative to the SSD, inside the extracted archive.
@@ -645,8 +638,9 @@ impl Reader<'_> {
     }
 }
 
-/// A scenario with nothing in it yet, whose errors point into `text`.
-fn empty(file: &Path, text: String) -> Scenario {
+/// A scenario with nothing in it yet, whose errors point into `text` (the SSP and OSP-IS
+/// imports fill it in).
+pub(crate) fn empty(file: &Path, text: String) -> Scenario {
     Scenario {
         path: file.to_path_buf(),
         source: text,

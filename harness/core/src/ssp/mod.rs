@@ -1,4 +1,4 @@
-//! Portable scenarios: SSP 1.0 and OSP-IS export, SSP import.
+//! Portable scenarios: SSP 1.0 and OSP-IS export and import.
 //!
 //! A scenario exists as our TOML; other tools read whole systems as an SSP 1.0 archive (`.ssp`:
 //! `SystemStructure.ssd` plus the FMUs under `resources/`; libcosim, OMSimulator, fmpy) or as
@@ -9,6 +9,8 @@
 //! - [`import`] reads an `.ssp` into the same [`Scenario`] value the TOML parser produces, so
 //!   `auv-cosim run FILE.ssp` goes through the same checks and master. Errors point into
 //!   `FILE.ssp!/SystemStructure.ssd:line:col`.
+//! - [`osp_import`] reads an OSP-IS folder (`OspSystemStructure.xml`, the variable groups of
+//!   `<model>_OspModelDescription.xml`) into the same value: `auv-cosim run DIR`.
 //!
 //! What SSP 1.0 cannot say (the per-instance step, the base step, what to record, the
 //! tolerance, events, probes, metrics, plots) travels in annotations: libcosim's
@@ -19,6 +21,7 @@
 pub mod export;
 pub mod import;
 pub mod osp;
+pub mod osp_import;
 pub mod xml;
 
 use crate::model_description::{ModelDescription, VarType};
@@ -34,19 +37,22 @@ pub const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterV
 pub const OSP_NS: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 /// The annotation type libcosim reads.
 pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
+/// The namespace of `OspSystemStructure.xml` (libcosim's OspSystemStructure.xsd, version 0.1).
+pub const OSP_IS_NS: &str = "http://opensimulationplatform.com/MSMI/OSPSystemStructure";
 /// Our annotations: record lists, tolerance, events, probes, metrics, plots.
 pub const AUV_NS: &str = "urn:auv-cosim:ssp:1";
 pub const AUV_ANNOTATION: &str = "org.auv-cosim";
 
-/// Load a scenario by extension: `.ssp` through [`import`], anything else as TOML. The guard
-/// holds the extracted archive (the FMUs) and must live until the master is built.
+/// Load a scenario by what `path` is: an `.ssp` through [`import`], an OSP-IS folder or
+/// `.xml` file (its `OspSystemStructure.xml`) through [`osp_import`], anything else as TOML.
+/// The guard holds the extracted archive (the FMUs) and must live until the master is built.
 pub fn load_scenario(path: &Path) -> Result<(Scenario, Option<tempfile::TempDir>)> {
-    if path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("ssp"))
-    {
+    let ext = |x: &str| path.extension().is_some_and(|e| e.eq_ignore_ascii_case(x));
+    if ext("ssp") {
         let i = import::load(path)?;
         Ok((i.scenario, Some(i.dir)))
+    } else if path.is_dir() || ext("xml") {
+        Ok((osp_import::load(path)?, None))
     } else {
         Ok((Scenario::load(path)?, None))
     }
@@ -72,6 +78,19 @@ pub fn read_model_description(fmu: &Path) -> Result<ModelDescription> {
         .read_to_string(&mut xml)
         .with_context(ctx)?;
     ModelDescription::parse(&xml).with_context(ctx)
+}
+
+/// A step size of `step_size` seconds as a whole number of base steps of `base` seconds (the
+/// decimation), or why it is not one: a step that is not a multiple is refused, since the run
+/// would not be the one the file describes.
+pub fn decimation(step_size: f64, base: f64) -> Result<u32, String> {
+    let k = (step_size / base).round();
+    if !(k >= 1.0 && k <= u32::MAX as f64 && ((step_size - k * base) / step_size).abs() < 1e-9) {
+        return Err(format!(
+            "step size {step_size} s is not a whole multiple of the base step {base} s"
+        ));
+    }
+    Ok(k as u32)
 }
 
 /// A connection's start instance, start variable, end instance and end variable.

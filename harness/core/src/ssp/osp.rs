@@ -11,11 +11,9 @@
 
 use super::export::System;
 use super::xml::Writer;
-use super::xs_double;
+use super::{xs_double, OSP_IS_NS};
 use anyhow::{Context, Result};
 use std::path::Path;
-
-const OSP_IS_NS: &str = "http://opensimulationplatform.com/MSMI/OSPSystemStructure";
 
 /// The `OspSystemStructure.xml` text of `sys`.
 pub fn system_structure(sys: &System) -> Result<String> {

@@ -1,7 +1,8 @@
 """SSP and OSP-IS interop: our exports validate against the SSP 1.0 schemas and run in libcosim
 (libcosimpy), in Ecos (ecospy, FMI 2.0 and 3.0 builds, one named parameter set) and in fmpy's
 SSP master, ending where our own master ends; a loop of two feed-through fixtures runs in
-libcosim as in our Jacobi algorithm.
+libcosim as in our Jacobi algorithm, from an SSP and from an OSP-IS folder that couples them
+through a variable group.
 
 libcosim: dive_pid (plant + PidAutopilot at decimation 5, two events) exported both ways; the
 events come from the exported libcosim scenario file (scenario manager). fmpy: its SSP master
@@ -308,4 +309,35 @@ def test_libcosim_runs_a_loop_of_two_feedthrough_fixtures_as_our_jacobi_does(tmp
     want = np.array([ours[f"{i}.{v}"][1:] for i, v in columns]).T
     print(f"libcosim - ours on the loop: max |d| {np.max(np.abs(traj - want)):.3e}")
     assert abs(want[-1, 1]) > 0.5, "the bias drives the loop away from zero"
+    np.testing.assert_allclose(traj, want, rtol=0, atol=1e-12)
+
+
+def test_libcosim_runs_the_osp_ring_folder_through_its_variable_group_as_we_do(tmp_path, fixture_fmu):
+    """tests/fixtures/osp/ring: the same loop as one VariableGroupConnection of two nested
+    Force/LinearVelocity groups (from each fixture's OspModelDescription.xml), read from the
+    same folder by libcosim and by our OSP-IS import (which runs fixedStep as Jacobi)."""
+    cosim = libcosim()
+    from libcosimpy.CosimObserver import CosimObserver
+
+    folder = tmp_path / "ring_osp"
+    shutil.copytree(ROOT / "tests" / "fixtures" / "osp" / "ring", folder)
+    for name in ["gain", "feedlag"]:
+        shutil.copy(fixture_fmu(name), folder / f"{name}.fmu")
+    ours = our_run(tmp_path, folder)
+    ex = cosim.CosimExecution.from_osp_config_file(str(folder))
+    observer = CosimObserver.create_last_value()
+    assert ex.add_observer(observer)
+    index = {name: ex.slave_index_from_instance_name(name) for name in ["ctrl", "plant"]}
+    refs = {name: {v.name.decode(): v.reference for v in ex.slave_variables(i)}
+            for name, i in index.items()}
+    columns = [("ctrl", "y"), ("plant", "y")]
+    traj = []
+    for _ in range(20):
+        assert ex.step(1)
+        traj.append([observer.last_real_values(index[i], [refs[i][v]])[0] for i, v in columns])
+    traj = np.array(traj)
+    want = np.array([ours[f"{i}.{v}"][1:] for i, v in columns]).T
+    print(f"libcosim - ours on the OSP-IS loop: max |d| {np.max(np.abs(traj - want)):.3e}")
+    # Both ends connected: the bias drives the loop, and the gain passes it on.
+    assert abs(want[-1, 1]) > 0.5 and abs(want[-1, 0]) > 0.25, want[-1]
     np.testing.assert_allclose(traj, want, rtol=0, atol=1e-12)

@@ -90,7 +90,8 @@ enum Command {
         /// Stop time [s] (default: DefaultExperiment stopTime, else start + 1 s).
         #[arg(long, allow_negative_numbers = true, value_parser = times::parse_time)]
         stop: Option<f64>,
-        /// Communication step [s] (default: DefaultExperiment stepSize).
+        /// Communication step [s] (default: DefaultExperiment stepSize, else the step
+        /// fmpy.simulate_fmu takes; the run says which).
         #[arg(long, value_parser = times::parse_step)]
         step: Option<f64>,
         /// CSV file to write: the outputs at t0 and after every step.
@@ -234,6 +235,9 @@ fn dispatch(cmd: Command) -> Result<()> {
                 output_interval,
             };
             let mut master = Master::single_with(&fmu, step, &options)?;
+            if let Some(choice) = master.step_choice() {
+                say(format_args!("{}: {choice}", fmu.display()));
+            }
             run_with_sinks(&mut master, rrd.as_deref(), csv.as_deref(), &[])
         }
         Command::Inspect { fmu } => {

@@ -136,6 +136,9 @@ pub struct ModelDescription {
     pub description: Option<String>,
     pub generation_tool: Option<String>,
     pub co_simulation: CoSimulation,
+    /// FMI 3.0 `CoSimulation/@fixedInternalStepSize`: the FMU's internal step when it has a
+    /// fixed one (FMI 2.0 has no such attribute).
+    pub fixed_internal_step_size: Option<f64>,
     pub units: Vec<UnitDef>,
     pub default_experiment: Option<DefaultExperiment>,
     pub log_categories: Vec<String>,
@@ -336,6 +339,7 @@ impl ModelDescription {
             description: doc.description,
             generation_tool: doc.generation_tool,
             co_simulation,
+            fixed_internal_step_size: None,
             units: units(doc.unit_definitions),
             default_experiment: doc.default_experiment,
             log_categories: doc
@@ -356,6 +360,7 @@ impl ModelDescription {
         let cs = doc.co_simulation.ok_or_else(|| {
             anyhow!("the FMU has no <CoSimulation> element (model exchange or scheduled execution only FMUs are not supported)")
         })?;
+        let fixed_internal_step_size = cs.fixed_internal_step_size;
         let co_simulation = CoSimulation {
             model_identifier: cs.model_identifier,
             needs_execution_tool: cs.needs_execution_tool,
@@ -527,6 +532,7 @@ impl ModelDescription {
             description: doc.description,
             generation_tool: doc.generation_tool,
             co_simulation,
+            fixed_internal_step_size,
             units: units(doc.unit_definitions),
             default_experiment: doc.default_experiment,
             log_categories: doc

@@ -361,3 +361,65 @@ fn packaged_binaries_are_stored_uncompressed() {
         zip::CompressionMethod::Deflated
     );
 }
+
+/// run-single on the lag fixture without a DefaultExperiment stepSize (stop 2 s) and without a
+/// DefaultExperiment (stop 1 s): fmpy.simulate_fmu's auto_interval gives 0.004 s and 0.002 s
+/// (500 steps each), and the run says which step it took and why.
+#[test]
+fn run_single_without_a_step_size_takes_fmpys_step_and_says_so() {
+    let de = r#"<DefaultExperiment startTime="0" stopTime="2" stepSize="0.1"/>"#;
+    let mut built = Vec::new();
+    for (name, edit, h, stop) in [
+        (
+            "lag_nostepsize",
+            r#"<DefaultExperiment startTime="0" stopTime="2"/>"#,
+            0.004,
+            2.0,
+        ),
+        ("lag_noexperiment", "", 0.002, 1.0),
+    ] {
+        let fmu = crate::variant::variant_fixture("lag", name, &[(de, edit)]);
+        built.push(fmu.clone());
+        let csv = scratch().join(format!("{name}.csv"));
+        let o = run(&[
+            "run-single",
+            fmu.to_str().unwrap(),
+            "--csv",
+            csv.to_str().unwrap(),
+        ]);
+        let e = stderr(&o);
+        assert!(o.status.success(), "{e}");
+        assert!(
+            e.contains(&format!(
+                "step {h} s: no DefaultExperiment stepSize, so as fmpy.simulate_fmu"
+            )),
+            "{e}"
+        );
+        let (header, rows) = read_csv(&csv);
+        let t = column(&header, &rows, "time");
+        assert_eq!(t.len(), 501, "{name}");
+        assert!(
+            (t[1] - h).abs() < 1e-15 && (t[500] - stop).abs() < 1e-12,
+            "{name}: {t:?}"
+        );
+        // fmpy.simulate_fmu with no step of its own: the same points and values.
+        let (fh, fr) = fmpy_simulate(&fmu, "", &scratch().join(format!("{name}.fmpy.csv")));
+        for (c, fc) in [("time", "time"), ("lag.y", "y"), ("lag.last_h", "last_h")] {
+            let (a, b) = (column(&header, &rows, c), column(&fh, &fr, fc));
+            assert_eq!(a.len(), b.len(), "{name} {c}");
+            for (x, y) in a.iter().zip(&b) {
+                assert!(
+                    (x - y).abs() <= 1e-12 * (1.0 + y.abs()),
+                    "{name} {c}: {x} vs {y}"
+                );
+            }
+        }
+    }
+    // A given step is taken without a word.
+    let o = run(&["run-single", built[0].to_str().unwrap(), "--step", "0.5"]);
+    assert!(
+        o.status.success() && !stderr(&o).contains("fmpy"),
+        "{}",
+        stderr(&o)
+    );
+}

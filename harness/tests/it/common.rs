@@ -207,6 +207,40 @@ pub fn assert_scenario_error(e: &str, file: &str, line: usize, needles: &[&str])
     assert_eq!(e.lines().count(), 1, "one line: {e}");
 }
 
+/// `fmpy.simulate_fmu(fmu, <kwargs>)` run by `$PYTHON` (default `python3`; missing fmpy is a
+/// failure), its result written to `out` as CSV and read back: header and rows.
+#[track_caller]
+pub fn fmpy_simulate(fmu: &Path, kwargs: &str, out: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let has_fmpy = Command::new(&py)
+        .args(["-c", "import fmpy"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(
+        has_fmpy,
+        "fmpy is not importable by {py}: run bash tests/run.sh, or set PYTHON to a venv's \
+         python that has it"
+    );
+    let script = format!(
+        "import fmpy, numpy as np\n\
+         r = fmpy.simulate_fmu(r'{}', {kwargs})\n\
+         names = r.dtype.names\n\
+         with open(r'{}', 'w') as f:\n\
+         \x20   f.write(','.join(names) + '\\n')\n\
+         \x20   for row in r:\n\
+         \x20       f.write(','.join(repr(float(v)) for v in row) + '\\n')\n",
+        fmu.display(),
+        out.display()
+    );
+    let o = Command::new(&py).args(["-c", &script]).output().unwrap();
+    assert!(
+        o.status.success(),
+        "fmpy failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    read_csv(out)
+}
+
 /// Column `name` of a CSV.
 pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
     let c = header

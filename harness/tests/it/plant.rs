@@ -7,7 +7,6 @@ use auv_harness::master::Master;
 use auv_harness::package;
 use auv_harness::scenario::Scenario;
 use common::*;
-use std::process::Command;
 
 #[test]
 fn plant_stern_step_scenario_records_the_expected_entities() {
@@ -65,39 +64,12 @@ fn plant_stern_step_scenario_records_the_expected_entities() {
 #[test]
 fn run_single_equals_fmpy() {
     let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
-    let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
-    let has_fmpy = Command::new(&py)
-        .args(["-c", "import fmpy"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    assert!(
-        has_fmpy,
-        "fmpy is not importable by {py}: run bash tests/run.sh, or set PYTHON to a venv's \
-         python that has it"
-    );
     let ours = scratch().join("single_ours.csv");
     let mut m = Master::single(&fmu, Some(5.0), Some(0.01)).unwrap();
     run_with_sinks(&mut m, None, Some(&ours), &[]).unwrap();
     let theirs = scratch().join("single_fmpy.csv");
-    let script = format!(
-        "import fmpy, numpy as np\n\
-         r = fmpy.simulate_fmu(r'{}', stop_time=5.0, output_interval=0.01)\n\
-         names = r.dtype.names\n\
-         with open(r'{}', 'w') as f:\n\
-         \x20   f.write(','.join(names) + '\\n')\n\
-         \x20   for row in r:\n\
-         \x20       f.write(','.join(repr(float(v)) for v in row) + '\\n')\n",
-        fmu.display(),
-        theirs.display()
-    );
-    let out = Command::new(&py).args(["-c", &script]).output().unwrap();
-    assert!(
-        out.status.success(),
-        "fmpy failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (h2, r2) = fmpy_simulate(&fmu, "stop_time=5.0, output_interval=0.01", &theirs);
     let (h1, r1) = read_csv(&ours);
-    let (h2, r2) = read_csv(&theirs);
     let h1: Vec<String> = h1
         .iter()
         .map(|h| h.trim_start_matches("AuvPlant.").to_string())

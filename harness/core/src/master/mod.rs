@@ -346,6 +346,12 @@ impl Master {
         &self.delayed
     }
 
+    /// How a single-FMU run chose its step when none was given (see
+    /// [`plan::single_step`]).
+    pub fn step_choice(&self) -> Option<&str> {
+        self.plan.step_choice.as_deref()
+    }
+
     /// Names of the instances, in layout order.
     pub fn instance_names(&self) -> Vec<&str> {
         self.insts.iter().map(|i| i.name.as_str()).collect()

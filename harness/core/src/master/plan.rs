@@ -232,6 +232,9 @@ pub struct Plan {
     pub connections: Vec<Connection>,
     pub events: Vec<Event>,
     pub probes: Vec<Probe>,
+    /// How a single-FMU run without `--step` chose its communication step (none when the
+    /// step was given or a scenario runs).
+    pub step_choice: Option<String>,
 }
 
 impl Plan {
@@ -256,6 +259,7 @@ impl Plan {
             output_every,
             tolerance: sc.tolerance,
             algorithm: sc.algorithm,
+            step_choice: None,
             instances,
             connections,
             events,
@@ -268,9 +272,13 @@ impl Plan {
         let de = md.default_experiment.unwrap_or_default();
         let start = de.start_time.unwrap_or(0.0);
         let stop = options.stop.or(de.stop_time).unwrap_or(start + 1.0);
-        let h = step
-            .or(de.step_size)
-            .ok_or_else(|| anyhow!("no DefaultExperiment stepSize; give --step"))?;
+        let (h, step_choice) = match step {
+            Some(h) => (h, None),
+            None => {
+                let (h, why) = single_step(md, start, stop)?;
+                (h, Some(why))
+            }
+        };
         // A time the command line gave is named by its option.
         let grid =
             Grid::new(start, stop, h, options.max_steps).map_err(|(item, m)| match item {
@@ -290,6 +298,7 @@ impl Plan {
             output_every,
             tolerance: de.tolerance,
             algorithm: Algorithm::default(),
+            step_choice,
             instances: vec![InstancePlan {
                 name: md.co_simulation.model_identifier.clone(),
                 decimation: 1,
@@ -301,6 +310,60 @@ impl Plan {
             events: Vec::new(),
             probes: Vec::new(),
         })
+    }
+}
+
+/// The communication step of a single-FMU run from `start` to `stop` without `--step`, and a
+/// sentence saying why: the DefaultExperiment's stepSize; without one, the step
+/// `fmpy.simulate_fmu` (fmpy 0.3) takes for a co-simulation FMU, its output interval: the FMI
+/// 3.0 `fixedInternalStepSize` doubled until the run has at most 1000 steps, else fmpy's
+/// `auto_interval(stop - start)`, a round step that gives between 500 and 1000 of them.
+pub fn single_step(md: &ModelDescription, start: f64, stop: f64) -> Result<(f64, String)> {
+    if let Some(h) = md.default_experiment.and_then(|de| de.step_size) {
+        return Ok((h, format!("step {h} s: the DefaultExperiment's stepSize")));
+    }
+    let t = stop - start;
+    if !(t > 0.0 && t.is_finite()) {
+        return Err(anyhow!(
+            "no DefaultExperiment stepSize, and stop time {stop} s is not after start time {start} s to choose one from; give --step"
+        ));
+    }
+    if let Some(fixed) = md.fixed_internal_step_size {
+        let mut h = fixed;
+        while t / h > 1000.0 {
+            h *= 2.0;
+        }
+        return Ok((
+            h,
+            format!("step {h} s: no DefaultExperiment stepSize, so as fmpy.simulate_fmu the fixedInternalStepSize {fixed} s, doubled until {t} s takes at most 1000 steps"),
+        ));
+    }
+    Ok((
+        auto_interval(t),
+        format!("step {} s: no DefaultExperiment stepSize, so as fmpy.simulate_fmu a round step that divides {t} s into 500 to 1000 steps (fmpy's auto_interval)", auto_interval(t)),
+    ))
+}
+
+/// fmpy's `util.auto_interval(t)`: `10^(round(log10 t) - 3)`, scaled by 5, 4, 2, 1/5, 1/4 or
+/// 1/2 by how many steps that makes (numpy rounds half to even).
+fn auto_interval(t: f64) -> f64 {
+    let h = 10f64.powf(t.log10().round_ties_even() - 3.0);
+    let n = t / h;
+    // Multiplied and divided as fmpy does, for the same bits.
+    if n >= 2500.0 {
+        h * 5.0
+    } else if n >= 2000.0 {
+        h * 4.0
+    } else if n >= 1000.0 {
+        h * 2.0
+    } else if n <= 200.0 {
+        h / 5.0
+    } else if n <= 250.0 {
+        h / 4.0
+    } else if n <= 500.0 {
+        h / 2.0
+    } else {
+        h
     }
 }
 

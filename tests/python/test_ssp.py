@@ -283,29 +283,34 @@ tau = 0.3
 """
 
 
-def test_libcosim_runs_a_loop_of_two_feedthrough_fixtures_as_our_jacobi_does(tmp_path, fixture_fmu):
-    """The gain and feedlag fixtures coupled both ways, each output depending directly on the
-    input the other drives: a real algebraic loop, which both masters step by Jacobi."""
-    cosim = libcosim()
+def ring_in_libcosim(ex, columns) -> np.ndarray:
+    """The 20 steps of the ring in libcosim execution `ex`: per step, the real values of
+    `columns` ((instance, variable) pairs)."""
     from libcosimpy.CosimObserver import CosimObserver
 
-    scenario = tmp_path / "ring.toml"
-    scenario.write_text(RING.format(gain=fixture_fmu("gain"), feedlag=fixture_fmu("feedlag")))
-    ours = our_run(tmp_path, scenario)
-    ssp = tmp_path / "ring.ssp"
-    cargo_run("run", "-q", "-p", "auv-harness", "--", "export", str(scenario), "--ssp", str(ssp))
-    ex = cosim.CosimExecution.from_ssp_file(str(ssp))
     observer = CosimObserver.create_last_value()
     assert ex.add_observer(observer)
     index = {name: ex.slave_index_from_instance_name(name) for name in ["ctrl", "plant"]}
     refs = {name: {v.name.decode(): v.reference for v in ex.slave_variables(i)}
             for name, i in index.items()}
-    columns = [("ctrl", "y"), ("plant", "y"), ("plant", "x")]
     traj = []
     for _ in range(20):
         assert ex.step(1)
         traj.append([observer.last_real_values(index[i], [refs[i][v]])[0] for i, v in columns])
-    traj = np.array(traj)
+    return np.array(traj)
+
+
+def test_libcosim_runs_a_loop_of_two_feedthrough_fixtures_as_our_jacobi_does(tmp_path, fixture_fmu):
+    """The gain and feedlag fixtures coupled both ways, each output depending directly on the
+    input the other drives: a real algebraic loop, which both masters step by Jacobi."""
+    cosim = libcosim()
+    scenario = tmp_path / "ring.toml"
+    scenario.write_text(RING.format(gain=fixture_fmu("gain"), feedlag=fixture_fmu("feedlag")))
+    ours = our_run(tmp_path, scenario)
+    ssp = tmp_path / "ring.ssp"
+    cargo_run("run", "-q", "-p", "auv-harness", "--", "export", str(scenario), "--ssp", str(ssp))
+    columns = [("ctrl", "y"), ("plant", "y"), ("plant", "x")]
+    traj = ring_in_libcosim(cosim.CosimExecution.from_ssp_file(str(ssp)), columns)
     want = np.array([ours[f"{i}.{v}"][1:] for i, v in columns]).T
     print(f"libcosim - ours on the loop: max |d| {np.max(np.abs(traj - want)):.3e}")
     assert abs(want[-1, 1]) > 0.5, "the bias drives the loop away from zero"
@@ -317,25 +322,13 @@ def test_libcosim_runs_the_osp_ring_folder_through_its_variable_group_as_we_do(t
     Force/LinearVelocity groups (from each fixture's OspModelDescription.xml), read from the
     same folder by libcosim and by our OSP-IS import (which runs fixedStep as Jacobi)."""
     cosim = libcosim()
-    from libcosimpy.CosimObserver import CosimObserver
-
     folder = tmp_path / "ring_osp"
     shutil.copytree(ROOT / "tests" / "fixtures" / "osp" / "ring", folder)
     for name in ["gain", "feedlag"]:
         shutil.copy(fixture_fmu(name), folder / f"{name}.fmu")
     ours = our_run(tmp_path, folder)
-    ex = cosim.CosimExecution.from_osp_config_file(str(folder))
-    observer = CosimObserver.create_last_value()
-    assert ex.add_observer(observer)
-    index = {name: ex.slave_index_from_instance_name(name) for name in ["ctrl", "plant"]}
-    refs = {name: {v.name.decode(): v.reference for v in ex.slave_variables(i)}
-            for name, i in index.items()}
     columns = [("ctrl", "y"), ("plant", "y")]
-    traj = []
-    for _ in range(20):
-        assert ex.step(1)
-        traj.append([observer.last_real_values(index[i], [refs[i][v]])[0] for i, v in columns])
-    traj = np.array(traj)
+    traj = ring_in_libcosim(cosim.CosimExecution.from_osp_config_file(str(folder)), columns)
     want = np.array([ours[f"{i}.{v}"][1:] for i, v in columns]).T
     print(f"libcosim - ours on the OSP-IS loop: max |d| {np.max(np.abs(traj - want)):.3e}")
     # Both ends connected: the bias drives the loop, and the gain passes it on.

@@ -1,5 +1,6 @@
-"""A picture of the viewer on the main job's recording (`scenarios/dive_mfc.toml`), taken
-headless with software Vulkan (Debian's mesa-vulkan-drivers).
+"""Pictures of the viewer on the main job's recording (`scenarios/dive_mfc.toml`) and on the
+sea campaign's ensemble recording (`scenarios/montecarlo_sea.toml`), taken headless with
+software Vulkan (Debian's mesa-vulkan-drivers).
 
 The test checks that the picture exists and shows something (not exact pixels): a 3-D view
 with the yellow hull on the left, coloured plot lines on the right. `AUV_BLESS=1` copies it to
@@ -50,6 +51,8 @@ from test_recording import auv_cosim
 
 PICTURE = ROOT / "harness" / "docs" / "dive_mfc.png"
 SCENARIO = ROOT / "scenarios" / "dive_mfc.toml"
+SEA = ROOT / "scenarios" / "montecarlo_sea.toml"
+SEA_PICTURE = ROOT / "harness" / "docs" / "montecarlo_sea.png"
 WINDOW = (1600, 1000)  # logical points
 ZOOM_STEPS = 10  # ui.zoom_in_ui adds 0.1 to the zoom factor: 1.0 -> 2.0 pixels per point
 CURSOR = 2.0  # s of sim_time at which the picture is paused
@@ -143,13 +146,10 @@ def pixels(png: bytes) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
-def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pathlib.Path):
-    rrd, png, log = tmp_path / "dive_mfc.rrd", tmp_path / "dive_mfc.png", tmp_path / "viewer.log"
-    run = subprocess.run([auv_cosim(), "run", str(SCENARIO), "--rrd", str(rrd)],
-                         cwd=ROOT, capture_output=True, text=True)
-    assert run.returncode == 0, run.stderr
-    scenario = tomllib.loads(SCENARIO.read_text())
-    span = (round(scenario["start_time"] * 1e9), round(scenario["stop_time"] * 1e9))
+def settled_picture(rrd: pathlib.Path, span: tuple[int, int], cursor: float,
+                    log: pathlib.Path) -> bytes:
+    """The headless viewer's picture of `rrd` once it has loaded `sim_time` over `span` (ns),
+    with the time cursor paused at `cursor` s and two shots in a row the same pixels."""
     deadline = time.monotonic() + DEADLINE
     with headless_viewer(log, deadline) as client:
         for _ in range(ZOOM_STEPS):
@@ -169,19 +169,59 @@ def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pa
                 if t.name == "sim_time") and state_now.views
         views = until(f"loaded sim_time {span} ns of {rrd.name}", deadline, log, loaded)
         assert all(not v.reports for v in views), [(v.name, v.reports) for v in views]
-        client.set_time("sim_time", duration=CURSOR, play_state="paused")
+        client.set_time("sim_time", duration=cursor, play_state="paused")
         shot = shoot()
         while True:
             for _ in range(SETTLE_FRAMES):
                 state()
             again = shoot()
             if np.array_equal(pixels(again), pixels(shot)):
-                break
+                return shot
             assert time.monotonic() < deadline, "the picture never stopped changing"
             shot = again
+
+
+def time_span(scenario: pathlib.Path) -> tuple[int, int]:
+    """The scenario's start_time..stop_time in ns, as the viewer reports a timeline."""
+    table = tomllib.loads(scenario.read_text())
+    return round(table["start_time"] * 1e9), round(table["stop_time"] * 1e9)
+
+
+def bless(png: pathlib.Path, picture: pathlib.Path):
+    if os.environ.get("AUV_BLESS") == "1":
+        picture.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(png, picture)
+
+
+def test_screenshot_of_the_main_job_shows_the_plots_and_the_vehicle(tmp_path: pathlib.Path):
+    rrd, png, log = tmp_path / "dive_mfc.rrd", tmp_path / "dive_mfc.png", tmp_path / "viewer.log"
+    run = subprocess.run([auv_cosim(), "run", str(SCENARIO), "--rrd", str(rrd)],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    shot = settled_picture(rrd, time_span(SCENARIO), CURSOR, log)
     png.write_bytes(shot)
     problem = what_is_missing(pixels(shot))
     assert problem is None, f"{problem} in the settled picture {png}"
-    if os.environ.get("AUV_BLESS") == "1":
-        PICTURE.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(png, PICTURE)
+    bless(png, PICTURE)
+
+
+def test_screenshot_of_the_sea_ensemble_shows_its_envelopes(tmp_path: pathlib.Path):
+    """The ensemble recording of `montecarlo_sea` (docs/sweeps.md): one plot per recorded
+    signal, each with its samples in grey and the min (orange), mean (blue) and max (red)
+    envelope. The test sweeps 40 samples; `AUV_BLESS=1` sweeps the documented 200 and copies
+    the picture to `harness/docs/montecarlo_sea.png`."""
+    samples = 200 if os.environ.get("AUV_BLESS") == "1" else 40
+    rrd, png, log = tmp_path / "sea.rrd", tmp_path / "sea.png", tmp_path / "viewer.log"
+    run = subprocess.run([auv_cosim(), "sweep", str(SEA), "--samples", str(samples),
+                          "--out", str(tmp_path / "sea.csv"), "--rrd", str(rrd)],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    start, stop = time_span(SEA)
+    shot = settled_picture(rrd, (start, stop), stop / 1e9, log)
+    png.write_bytes(shot)
+    image = pixels(shot)
+    height, width, _ = image.shape
+    assert (width, height) == (2 * WINDOW[0], 2 * WINDOW[1]), f"size {width}x{height}"
+    for name, rgb in [("min", (255, 150, 40)), ("mean", (70, 150, 255)), ("max", (235, 80, 80))]:
+        assert near(image, rgb) >= 1000, f"no {name} envelope in the settled picture {png}"
+    bless(png, SEA_PICTURE)

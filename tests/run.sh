@@ -36,8 +36,4 @@ echo "== Python tests (fmpy, rerun, auv_cosim)"
 cargo build -q -p auv-harness
 # The release build of the extension goes to $CARGO_TARGET_DIR like every other build.
 "$venv/bin/pip" install --quiet --no-build-isolation --no-deps --force-reinstall ./harness/python
-# The C fixtures' comparison with fmpy runs in a process of its own: after fmpy has run any C
-# fixture, a later fmpy run in the same process that makes PidAutopilot refuse a parameter
-# crashes inside fmpy's logger callback (a segfault, cause not found yet; each file alone passes).
-python -m pytest tests/python -q --ignore=tests/python/test_fixtures_vs_fmpy.py
-python -m pytest tests/python/test_fixtures_vs_fmpy.py -q
+python -m pytest tests/python -q

@@ -87,3 +87,29 @@ def fixture_fmu(tmp_path_factory):
         return built[name]
 
     return get
+
+
+# fmpy routes every FMI 2.0 log message through a native proxy (fmpy/logging) that keeps the
+# Python logger it forwards to in one process-wide pointer. `simulate_fmu(logger=...)` points it
+# at a callback that dies with that call, so the next FMU that logs through fmpy's default
+# callbacks jumps into freed memory: a segfault of the test process, in fmpy's `logMessage`
+# (reproduced: a fixture run with `logger=`, then test_pid's refused parameter). After such a
+# call the proxy is pointed back at a logger that lives as long as the process.
+_LIVING_LOGGER = None
+
+
+def simulate_with_logger(path: str, logger, **kwargs):
+    """`fmpy.simulate_fmu(path, logger=logger, **kwargs)`, leaving fmpy's log proxy on a
+    callback that outlives the call (see above)."""
+    import ctypes
+    import fmpy
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+    from fmpy.logging import addLoggerProxy
+
+    global _LIVING_LOGGER
+    try:
+        return fmpy.simulate_fmu(path, logger=logger, **kwargs)
+    finally:
+        _LIVING_LOGGER = fmi2CallbackFunctions()
+        _LIVING_LOGGER.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+        addLoggerProxy(ctypes.byref(_LIVING_LOGGER))

@@ -19,6 +19,7 @@ import pytest
 from fmpy.validation import validate_fmu
 
 import auv_cosim
+from conftest import simulate_with_logger
 
 MARK = "FMI 2.0 state table:"
 
@@ -97,9 +98,9 @@ def theirs(archive, stop, step, parameters, changes, tmp_path):
     def logger(env, instance, status, category, message):
         log.append(message.decode())
 
-    result = fmpy.simulate_fmu(str(unzipped), stop_time=stop, output_interval=step,
-                               start_values=parameters, input=fmpy_input(archive, stop, changes),
-                               logger=logger)
+    result = simulate_with_logger(str(unzipped), logger, stop_time=stop, output_interval=step,
+                                  start_values=parameters,
+                                  input=fmpy_input(archive, stop, changes))
     return result, log
 
 

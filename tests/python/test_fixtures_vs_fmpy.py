@@ -137,6 +137,45 @@ def test_fixture_gives_fmpys_values_at_every_communication_point(name, fixture_f
     assert [l for l in fmpy_log if MARK in l] == [], "fmpy's calls, by the same table"
 
 
+# The FMI 3.0 fixture: every number type, whole arrays set from Python lists, and the end of
+# the run by terminateSimulation at stop_at (a communication point, where fmpy stops too).
+TYPES3_PARAMETERS = {
+    "in_Float32": 1.5, "p_Float32": 0.25, "in_Float64": 2.0, "p_Float64": 1.0,
+    "in_Int8": -100, "p_Int8": -20, "in_UInt8": 200, "p_UInt8": 50,
+    "in_Int16": -30000, "p_Int16": -2000, "in_UInt16": 60000, "p_UInt16": 5000,
+    "in_Int32": -2000000000, "p_Int32": -100000000, "in_UInt32": 4000000000,
+    "p_UInt32": 200000000, "in_Int64": -3000000000000, "p_Int64": -1,
+    "in_UInt64": 3000000000000, "p_UInt64": 7, "in_Boolean": True, "mode": 2,
+    "label": "hello", "stop_at": 0.75,
+}
+TYPES3_ARRAYS = {"p_arr": [0.5, 1.5, -2.0], "p_iarr": [5, 7], "in_arr": [0.25, -1.0]}
+
+
+def test_fmi3_fixture_gives_fmpys_values_at_every_communication_point(fixture_fmu, tmp_path):
+    archive = fixture_fmu("types3")
+    assert validate_fmu(str(archive)) == [], "fmpy's validator"
+    scenario = tmp_path / "types3.toml"
+    lines = ["stop_time = 1.0", "step = 0.125", "[instances.f]", f'fmu = "{archive}"',
+             'record = ["@outputs"]', "[instances.f.parameters]"]
+    lines += [f"{k} = {toml_value(v)}" for k, v in TYPES3_PARAMETERS.items()]
+    scenario.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    mine = auv_cosim.run(str(scenario),
+                         start_values={f"f.{k}": v for k, v in TYPES3_ARRAYS.items()})
+    assert mine.terminated["time"] == 0.75
+    ref = fmpy.simulate_fmu(str(archive), stop_time=1.0, output_interval=0.125,
+                            start_values={**TYPES3_PARAMETERS, **TYPES3_ARRAYS})
+    assert np.array_equal(mine.time, ref["time"]), "communication points, to the end at 0.75"
+    for column in ref.dtype.names[1:]:
+        there = ref[column]
+        if there.ndim == 1:
+            assert np.array_equal(mine[f"f.{column}"], there.astype(np.float64)), column
+            continue
+        for k in range(there.shape[1]):
+            name = f"f.{column}[{k + 1}]"
+            assert np.array_equal(mine[name], there[:, k].astype(np.float64)), name
+    assert set(ref.dtype.names) >= {"out_arr", "out_iarr", "in_arr_sum"}
+
+
 def test_a_run_the_fmu_ends_returns_a_result_saying_so(fixture_fmu, tmp_path):
     result = ours(fixture_fmu("counter"), 5.0, 0.1, {}, [], tmp_path)
     assert result.terminated["instance"] == "f"

@@ -62,6 +62,8 @@ struct Cli {
 enum Command {
     /// Run a scenario file.
     Run {
+        /// A scenario: `.toml`, an SSP 1.0 archive (`.ssp`), or an OSP-IS folder (or its
+        /// `OspSystemStructure.xml`).
         scenario: PathBuf,
         /// Rerun recording to write (default: <scenario name>.rrd).
         #[arg(long)]

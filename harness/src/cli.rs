@@ -27,10 +27,10 @@
 
 mod design;
 mod export;
-mod interrupt;
+pub mod interrupt;
 mod progress;
 mod sweep;
-mod times;
+pub mod times;
 
 pub use crate::errors::error_text;
 pub use crate::timefmt::format_time;

@@ -37,8 +37,8 @@ use anyhow::{Context, Result};
 use rerun::{EntityPath, EntityPathPart, RecordingStream};
 use std::path::{Path, PathBuf};
 
-mod blueprint;
-mod columns;
+pub mod blueprint;
+pub mod columns;
 pub mod ensemble;
 mod file;
 pub mod manoeuvre;
@@ -433,17 +433,5 @@ impl Sink for RerunRecorder {
 impl Drop for RerunRecorder {
     fn drop(&mut self) {
         let _ = self.finish();
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn quaternion_of_pure_yaw() {
-        let q = euler_to_quat(0.0, 0.0, std::f64::consts::FRAC_PI_2);
-        let s = std::f32::consts::FRAC_1_SQRT_2;
-        assert!((q[2] - s).abs() < 1e-6 && (q[3] - s).abs() < 1e-6, "{q:?}");
     }
 }

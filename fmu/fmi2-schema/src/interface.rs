@@ -104,38 +104,3 @@ capabilities! {
         provides_directional_derivative: bool = "@providesDirectionalDerivative",
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::xml;
-
-    #[test]
-    fn flags_are_read_written_and_listed_under_their_xml_names() {
-        let text = r#"<CoSimulation modelIdentifier="m" canRunAsynchronuously="1" maxOutputDerivativeOrder="2"><SourceFiles><File name="m.c"/></SourceFiles></CoSimulation>"#;
-        let cs: CoSimulation = xml::read(text).unwrap();
-        assert_eq!(cs.model_identifier, "m");
-        assert!(cs.can_run_asynchronuously);
-        assert!(
-            !cs.can_not_use_memory_management_functions,
-            "absent is false"
-        );
-        assert_eq!(cs.max_output_derivative_order, 2);
-        let flags = cs.flags();
-        assert_eq!(flags.len(), 10);
-        assert_eq!(flags[3], ("maxOutputDerivativeOrder", "2".to_string()));
-        let written = xml::write("CoSimulation", &cs).unwrap();
-        assert!(
-            written.contains(r#" canRunAsynchronuously="true" "#),
-            "{written}"
-        );
-        assert_eq!(xml::read::<CoSimulation>(&written).unwrap(), cs);
-        let e = xml::read::<CoSimulation>(
-            r#"<CoSimulation modelIdentifier="m" canGetAndSetFMUstate="yes"/>"#,
-        )
-        .unwrap_err();
-        assert_eq!(e.path, "@canGetAndSetFMUstate", "{e}");
-        let e = xml::read::<ModelExchange>(r#"<ModelExchange/>"#).unwrap_err();
-        assert!(e.message.contains("@modelIdentifier"), "{e}");
-    }
-}

@@ -82,31 +82,3 @@ pub enum Type {
     ModelExchange = 0,
     CoSimulation = 1,
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn raw_statuses_round_trip_and_others_are_invalid() {
-        for s in [
-            Status::Ok,
-            Status::Warning,
-            Status::Discard,
-            Status::Error,
-            Status::Fatal,
-            Status::Pending,
-        ] {
-            assert_eq!(Status::from_raw(s as c_int), Ok(s));
-        }
-        assert_eq!(Status::from_raw(6), Err(InvalidStatus(6)));
-        assert_eq!(
-            Status::from_raw(-1).unwrap_err().to_string(),
-            "invalid status -1"
-        );
-        assert_eq!(Status::Error.to_string(), "Error");
-        assert_eq!(Status::Ok.to_string(), "OK");
-        assert_eq!(Status::Discard.name(), "fmi2Discard");
-        assert!(Status::Fatal >= Status::Error && Status::Discard < Status::Error);
-    }
-}

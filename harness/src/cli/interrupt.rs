@@ -43,7 +43,7 @@ macro_rules! first_signal_line {
 }
 
 /// The signals handled, each with the line the handler writes when it is the first.
-const HANDLED: [(libc::c_int, &[u8]); 3] = [
+pub const HANDLED: [(libc::c_int, &[u8]); 3] = [
     (libc::SIGINT, first_signal_line!("SIGINT")),
     (libc::SIGTERM, first_signal_line!("SIGTERM")),
     (libc::SIGHUP, first_signal_line!("SIGHUP")),
@@ -199,23 +199,5 @@ impl Sink for Interrupt {
 
     fn finish(&mut self) -> Result<()> {
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_handlers_line_names_the_burst_interval() {
-        assert_eq!(BURST, Duration::from_secs(1));
-        for (signal, line) in HANDLED {
-            let text = std::str::from_utf8(line).unwrap();
-            assert!(text.starts_with(&format!("auv-cosim: {}: ", signal_name(signal))));
-            assert!(
-                text.contains("1 s or more later") && text.ends_with(")\n"),
-                "{text}"
-            );
-        }
     }
 }

@@ -21,16 +21,3 @@ pub fn parse_step(s: &str) -> Result<f64, String> {
         Err(format!("{s:?}: the step must be positive"))
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn infinite_times_are_refused() {
-        assert!(parse_time("inf").is_err());
-        assert!(parse_time("NaN").is_err());
-        assert!(parse_step("0").is_err());
-        assert_eq!(parse_time("12.5"), Ok(12.5));
-    }
-}

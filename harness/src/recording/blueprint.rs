@@ -54,7 +54,7 @@ pub struct Eye {
 }
 
 /// Deterministic UUID bytes for container or view number `n` (kind 1 = view, 2 = container).
-fn id_bytes(kind: u8, n: usize) -> [u8; 16] {
+pub fn id_bytes(kind: u8, n: usize) -> [u8; 16] {
     let mut b = [0u8; 16];
     b[..4].copy_from_slice(b"auv-");
     b[4] = kind;
@@ -63,7 +63,7 @@ fn id_bytes(kind: u8, n: usize) -> [u8; 16] {
     b
 }
 
-fn id_string(b: [u8; 16]) -> String {
+pub fn id_string(b: [u8; 16]) -> String {
     let h: String = b.iter().map(|x| format!("{x:02x}")).collect();
     format!(
         "{}-{}-{}-{}-{}",
@@ -75,7 +75,7 @@ fn id_string(b: [u8; 16]) -> String {
     )
 }
 
-fn view_id(n: usize) -> String {
+pub fn view_id(n: usize) -> String {
     format!("view/{}", id_string(id_bytes(1, n)))
 }
 
@@ -298,31 +298,4 @@ pub fn padded(lo: f64, hi: f64) -> (f64, f64) {
         (0.1 * hi.abs()).max(1e-3)
     };
     (lo - pad, hi + pad)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn ids_are_distinct_and_hyphenated() {
-        let a = view_id(0);
-        assert_ne!(a, view_id(1));
-        assert_ne!(id_string(id_bytes(1, 3)), id_string(id_bytes(2, 3)));
-        let hex = a.trim_start_matches("view/");
-        assert_eq!(hex.len(), 36);
-        assert_eq!(
-            hex.split('-').map(str::len).collect::<Vec<_>>(),
-            [8, 4, 4, 4, 12]
-        );
-    }
-
-    #[test]
-    fn ranges_have_room() {
-        assert_eq!(padded(0.0, 10.0), (-0.5, 10.5));
-        let (lo, hi) = padded(2.0, 2.0);
-        assert!(lo < 2.0 && hi > 2.0);
-        let (lo, hi) = padded(0.0, 0.0);
-        assert!(lo < 0.0 && hi > 0.0);
-    }
 }

@@ -253,7 +253,7 @@ fn chunk(
 /// `n` sequential row ids from `first` (as `RowId::next` counts), written straight as the
 /// column's bytes: a `RowId` is its big-endian `u128`. (Rerun's own conversion pushes them one
 /// by one through a generic builder, which cost more than the chunk's encoding.)
-fn row_ids(first: RowId, n: usize) -> FixedSizeBinaryArray {
+pub fn row_ids(first: RowId, n: usize) -> FixedSizeBinaryArray {
     let first = first.as_u128();
     let (nanos, inc) = (first >> 64, first as u64);
     let mut bytes = Vec::with_capacity(16 * n);
@@ -268,24 +268,4 @@ fn row_ids(first: RowId, n: usize) -> FixedSizeBinaryArray {
 fn take<T>(v: &mut Vec<T>) -> Vec<T> {
     let room = v.capacity();
     std::mem::replace(v, Vec::with_capacity(room))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn row_ids_are_those_rerun_counts() {
-        let first = RowId::from_tuid((*ChunkId::new()).next());
-        let ours = row_ids(first, 5);
-        let theirs: Vec<RowId> = std::iter::successors(Some(first), |r| Some(r.next()))
-            .take(5)
-            .collect();
-        assert_eq!(ours, RowId::arrow_from_slice(&theirs));
-        let wrapping = RowId::from_u128(7 << 64 | u128::from(u64::MAX));
-        assert_eq!(
-            row_ids(wrapping, 2),
-            RowId::arrow_from_slice(&[wrapping, wrapping.next()])
-        );
-    }
 }

@@ -29,7 +29,7 @@ const ENVELOPE: [(&str, [u8; 3], f32); 3] = [
 
 /// Min, mean and max at every point index over the traces that reach it (series `k`), with
 /// the times of the longest trace.
-fn envelope(traces: &[&Trace], k: usize) -> (Vec<f64>, [Vec<f64>; 3]) {
+pub fn envelope(traces: &[&Trace], k: usize) -> (Vec<f64>, [Vec<f64>; 3]) {
     let longest = traces.iter().max_by_key(|t| t.times.len());
     let times = longest.map(|t| t.times.clone()).unwrap_or_default();
     let mut out = [Vec::new(), Vec::new(), Vec::new()];
@@ -56,7 +56,7 @@ fn envelope(traces: &[&Trace], k: usize) -> (Vec<f64>, [Vec<f64>; 3]) {
 
 /// The entity path of a signal's group: `/ensemble/<instance>/<variable>` or
 /// `/ensemble/<probe>`.
-fn group(signal: &str) -> String {
+pub fn group(signal: &str) -> String {
     format!("/ensemble/{}", signal.replacen('.', "/", 1))
 }
 
@@ -137,25 +137,4 @@ pub fn write(
     rec.flush_blocking()
         .with_context(|| format!("writing {}", path.display()))?;
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn envelope_over_the_samples_that_reach_a_point() {
-        let t = |v: &[f64]| Trace {
-            times: (0..v.len()).map(|i| i as f64).collect(),
-            values: vec![v.to_vec()],
-        };
-        let (a, b, c) = (t(&[1.0, 2.0, 3.0]), t(&[3.0, 4.0, 5.0]), t(&[5.0]));
-        let (times, [lo, mean, hi]) = envelope(&[&a, &b, &c], 0);
-        assert_eq!(times, [0.0, 1.0, 2.0]);
-        assert_eq!(lo, [1.0, 2.0, 3.0]);
-        assert_eq!(mean, [3.0, 3.0, 4.0]);
-        assert_eq!(hi, [5.0, 4.0, 5.0]);
-        assert_eq!(group("plant.z"), "/ensemble/plant/z");
-        assert_eq!(group("depth_error"), "/ensemble/depth_error");
-    }
 }

@@ -3,6 +3,7 @@
 //! finish both files; unbounded runs and bad design inputs are clear errors, not panics.
 
 use crate::common;
+mod rules;
 mod signals;
 use auv_harness::importer::Fmu;
 use auv_harness::package;

@@ -21,6 +21,7 @@ mod output_interval;
 mod pid;
 mod plant;
 mod plots;
+mod recording_parts;
 mod reference_behaviour;
 mod scenario_checks;
 mod ssp;

@@ -17,9 +17,10 @@ use std::process::Command;
 
 /// The most test executables a clean `cargo test --workspace --no-run` may link. Each FMU crate
 /// has one (it exports the FMI functions by name, so two FMU crates cannot link into one test
-/// binary): the eight FMUs' binaries are small (no Rerun SDK), the rest are the libraries', the
-/// tool's and the hostile suite's.
-const MAX_TEST_EXECUTABLES: usize = 14;
+/// binary): the eight FMUs' binaries are small (no Rerun SDK); the other four are `fmi2`'s (its
+/// schema crate's tests with it), the core's (with `fmi3`'s and `auv-design`'s), the tool's
+/// and the hostile suite's.
+const MAX_TEST_EXECUTABLES: usize = 12;
 
 /// One workspace package, as `cargo metadata` and its manifest describe it.
 struct Package {

@@ -527,29 +527,33 @@ impl<M: Model> Instance<M> {
         function: &str,
         kind: Kind,
         vrs: &[Vr],
+        out: impl FnMut(usize, &Value),
+    ) -> Result<()> {
+        self.get_each_of(function, kind, vrs, false, out)
+    }
+
+    /// [`Instance::get_each`] in full: the state, then the usual read (finite Reals with
+    /// nothing to recompute) in one pass over the values; anything else takes the checks in
+    /// their order, each with its message: the kind of each reference (unless `kinds_known`:
+    /// the caller has found every one a variable of `kind`, as the FMI 3.0 layer does with
+    /// its finer check of types, which comes first), computed values brought up to date, a
+    /// Real that is not finite.
+    pub fn get_each_of(
+        &mut self,
+        function: &str,
+        kind: Kind,
+        vrs: &[Vr],
+        kinds_known: bool,
         mut out: impl FnMut(usize, &Value),
     ) -> Result<()> {
         self.require(function, READABLE)?;
-        // The usual read, finite Reals with nothing to recompute, in one pass over the values;
-        // anything else takes the checks in their order, each with its message.
-        let up_to_date = self.core.machine != Machine::InitializationMode
-            && !self.core.inputs_changed
-            && self.core.model.outputs_current();
-        if !(kind == Kind::Real && up_to_date && self.core.store.finite_reals(vrs)) {
-            self.check_readable(function, kind, vrs)?;
+        if kind == Kind::Real && self.read_current_finite_reals(vrs, &mut out) {
+            return Ok(());
         }
-        let values = self.core.store.values();
-        for (i, &vr) in vrs.iter().enumerate() {
-            out(i, &values[vr as usize]);
-        }
-        Ok(())
-    }
-
-    /// Why `vrs` cannot be read as `kind` now: a reference to no variable of that kind, or (after
-    /// bringing computed values up to date) a Real that is not finite.
-    fn check_readable(&mut self, function: &str, kind: Kind, vrs: &[Vr]) -> Result<()> {
-        if let Some(&vr) = vrs.iter().find(|&&vr| !is_of_kind::<M>(vr, kind)) {
-            return self.variable(function, vr, kind).map(|_| ());
+        if !kinds_known {
+            if let Some(&vr) = vrs.iter().find(|&&vr| !is_of_kind::<M>(vr, kind)) {
+                return self.variable(function, vr, kind).map(|_| ());
+            }
         }
         self.bring_up_to_date(function)?;
         if kind == Kind::Real {
@@ -559,7 +563,34 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
+        self.copy_out(vrs, out);
         Ok(())
+    }
+
+    /// The usual read of Reals, all of whose checks one pass over the values answers: in a
+    /// state that allows reads, with nothing to recompute, every one of `vrs` a finite Real.
+    /// Then `out` receives each value with its position in `vrs` and the answer is `true`;
+    /// otherwise nothing is read, nothing changes, and the answer is `false` (the caller's
+    /// checks word the refusal). A get that moves only Reals (fmi3GetFloat64) takes it before
+    /// its own per-reference checks, which such a read passes by construction.
+    pub fn read_current_finite_reals(&self, vrs: &[Vr], out: impl FnMut(usize, &Value)) -> bool {
+        let current = self.core.machine as u16 & READABLE != 0
+            && self.core.machine != Machine::InitializationMode
+            && !self.core.inputs_changed
+            && self.core.model.outputs_current();
+        if !(current && self.core.store.finite_reals(vrs)) {
+            return false;
+        }
+        self.copy_out(vrs, out);
+        true
+    }
+
+    /// Each value at `vrs` to `out`, with its position in `vrs`.
+    fn copy_out(&self, vrs: &[Vr], mut out: impl FnMut(usize, &Value)) {
+        let values = self.core.store.values();
+        for (i, &vr) in vrs.iter().enumerate() {
+            out(i, &values[vr as usize]);
+        }
     }
 
     /// Write values, all or none: every reference and value is checked

@@ -18,7 +18,7 @@
 //! many elements as their length arguments say.
 #![allow(clippy::missing_safety_doc)]
 
-use crate::access::{mismatch, time_vr, Access};
+use crate::access::{scan, Access};
 use crate::types::*;
 use fmi2::abi::{c_str, guard, instance_name, into_component, null, slice, slice_mut};
 use fmi2::instance::{Fault, Instance, Interface, Result, Version, READABLE};
@@ -130,21 +130,22 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     }
 }
 
-/// Read `vrs` into `out`: the `time` reference from the instance's time, the others by `read`
-/// (one call for all of them when `time` is not among them, the common read).
+/// Read `vrs` into `out`: the `time` reference (`has_time`: it is among them) from the
+/// instance's time, the others by `read` (one call for all of them when `time` is not among
+/// them, the common read).
 fn with_time<M: Model, T>(
     inst: &mut Instance<M>,
     function: &str,
-    vrs: &[Vr],
+    (vrs, has_time): (&[Vr], bool),
     out: &mut [T],
     mut read: impl FnMut(&mut Instance<M>, &[Vr], &mut [T]) -> Result<()>,
     time: impl Fn(f64) -> T,
 ) -> Result<()> {
-    let t = time_vr(M::VARIABLES);
-    if !vrs.contains(&t) {
+    if !has_time {
         return read(inst, vrs, out);
     }
     inst.require(function, READABLE)?;
+    let t = crate::access::time_vr(M::VARIABLES);
     for (i, &vr) in vrs.iter().enumerate() {
         if vr == t {
             out[i] = time(inst.time());
@@ -156,26 +157,22 @@ fn with_time<M: Model, T>(
 }
 
 /// Every reference in `vrs` is one `access` moves, and `n_values` counts them (every variable
-/// is a scalar).
+/// is a scalar): whether `time` is among them, found in the same pass.
 fn check_access<M: Model>(
     function: &str,
     access: Access,
     vrs: &[Vr],
     n_values: usize,
-) -> Result<()> {
-    if let Some(why) = vrs
-        .iter()
-        .find_map(|&vr| mismatch(M::VARIABLES, vr, access))
-    {
-        return Err(Fault::error(format!("{function}: {why}")));
-    }
+) -> Result<bool> {
+    let has_time = scan(M::VARIABLES, vrs, access)
+        .map_err(|why| Fault::error(format!("{function}: {why}")))?;
     if n_values != vrs.len() {
         return Err(Fault::error(format!(
             "{function}: nValues is {n_values} for {} value references (every variable is a scalar)",
             vrs.len()
         )));
     }
-    Ok(())
+    Ok(has_time)
 }
 
 /// The body of every fmi3Get* of a number or Boolean.
@@ -194,7 +191,17 @@ pub unsafe fn get<M: Model, T>(
     unsafe {
         guard::<M>(c, function, |inst| {
             let vrs = slice(vr, nvr).ok_or_else(|| null(function, "valueReferences"))?;
-            check_access::<M>(function, access, vrs, n_values)?;
+            // The usual read (fmi3GetFloat64 of finite, current Reals) in the one pass over
+            // the values that finds them Reals: then no reference is of another type nor
+            // `time`, which is in no table slot, and every check below would pass.
+            if access == Access::Float64 && n_values == nvr {
+                if let Some(out) = slice_mut(values, nvr) {
+                    if inst.read_current_finite_reals(vrs, |i, v| out[i] = convert(v)) {
+                        return Ok(());
+                    }
+                }
+            }
+            let has_time = check_access::<M>(function, access, vrs, n_values)?;
             let Some(kind) = access.kind() else {
                 return inst.require(function, READABLE);
             };
@@ -202,9 +209,11 @@ pub unsafe fn get<M: Model, T>(
             with_time(
                 inst,
                 function,
-                vrs,
+                (vrs, has_time),
                 out,
-                |inst, vrs, out| inst.get_each(function, kind, vrs, |i, v| out[i] = convert(v)),
+                |inst, vrs, out| {
+                    inst.get_each_of(function, kind, vrs, true, |i, v| out[i] = convert(v))
+                },
                 &from_time,
             )
         })
@@ -223,6 +232,7 @@ pub unsafe fn get_string<M: Model>(
     unsafe {
         guard::<M>(c, F, |inst| {
             let vrs = slice(vr, nvr).ok_or_else(|| null(F, "valueReferences"))?;
+            // `time` is a Float64: the check refuses it here.
             check_access::<M>(F, Access::String, vrs, n_values)?;
             let out = slice_mut(values, nvr).ok_or_else(|| null(F, "values"))?;
             fmi2::abi::strings_out(inst, F, vrs, out)
@@ -245,8 +255,21 @@ pub unsafe fn set<M: Model, T>(
     unsafe {
         guard::<M>(c, function, |inst| {
             let vrs = slice(vr, nvr).ok_or_else(|| null(function, "valueReferences"))?;
-            check_access::<M>(function, access, vrs, n_values)?;
-            if vrs.contains(&time_vr(M::VARIABLES)) {
+            // A family that is exactly one of the layer's value types moves what the FMI 2.0
+            // checks of that type admit (`time` is in no table slot, so they refuse it). The
+            // usual set then takes their one pass over the references; a set they refuse
+            // changed nothing and takes the checks below, in their order, for the message.
+            if let (true, Some(kind), Some(vals)) = (
+                n_values == nvr && access.is_kind(),
+                access.kind(),
+                slice(values, nvr),
+            ) {
+                match inst.set_each(function, kind, vrs, |i| value(&vals[i])) {
+                    Err(fault) if fault.status != Status::Warning => {}
+                    done => return done,
+                }
+            }
+            if check_access::<M>(function, access, vrs, n_values)? {
                 return Err(Fault::error(format!(
                     "{function}: time is the independent variable: it is set by fmi3EnterInitializationMode, fmi3DoStep or fmi3SetTime"
                 )));

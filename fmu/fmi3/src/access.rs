@@ -59,6 +59,12 @@ impl Access {
         }
     }
 
+    /// Whether this family moves every variable of its [`kind`](Access::kind) and nothing
+    /// else (not so for Int32 and Int64, which share Integer and part it by named choices).
+    pub const fn is_kind(self) -> bool {
+        matches!(self, Access::Float64 | Access::Boolean | Access::String)
+    }
+
     /// The layer's value type of the variables of this family (`None`: the layer has none).
     pub const fn kind(self) -> Option<Kind> {
         match self {
@@ -76,7 +82,23 @@ pub const fn time_vr(table: &[Variable]) -> Vr {
     table.len() as Vr
 }
 
+/// Every one of `vrs` is moved by `access` in `table`, in one pass (the test of every get
+/// and set): whether `time` is among them, or why the first that is not cannot be.
+pub fn scan(table: &[Variable], vrs: &[Vr], access: Access) -> Result<bool, String> {
+    let time = time_vr(table);
+    let mut has_time = false;
+    for &vr in vrs {
+        match table.get(vr as usize) {
+            Some(v) if Access::of(v) == access => {}
+            None if vr == time && access == Access::Float64 => has_time = true,
+            _ => return Err(mismatch(table, vr, access).unwrap_or_default()),
+        }
+    }
+    Ok(has_time)
+}
+
 /// Why `vr` cannot be moved by `access` in `table` (`None`: it can; `time` only by Float64).
+#[cold]
 pub fn mismatch(table: &[Variable], vr: Vr, access: Access) -> Option<String> {
     if vr == time_vr(table) {
         return (access != Access::Float64).then(|| {

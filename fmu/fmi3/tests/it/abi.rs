@@ -252,6 +252,76 @@ fn co_simulation_steps_with_typed_access_and_time() {
     }
 }
 
+/// A refused get or set answers with the message of its first fault in the order the layer
+/// checks them (the type of each reference, `nValues`, `time`, the state, the values), writes
+/// no out-argument and changes no value, whether the call is the usual one or not.
+#[test]
+fn refused_gets_and_sets_name_their_first_fault_and_change_nothing() {
+    let log = Log::default();
+    unsafe {
+        let c = co_simulation(&log);
+        let refused = |status: Status, what: &str| {
+            assert_eq!(status, Status::Error, "{what}");
+            assert!(log.last().contains(what), "{what}: {}", log.last());
+        };
+        refused(
+            fmi3SetFloat64(c, [U, MODE].as_ptr(), 2, [1.0, 2.0].as_ptr(), 2),
+            "fmi3SetFloat64: value reference 2 (mode) is an Enumeration, not a Float64",
+        );
+        refused(
+            fmi3SetBoolean(c, &U, 1, &1, 1),
+            "fmi3SetBoolean: value reference 0 (u) is a Float64, not a Boolean",
+        );
+        refused(
+            fmi3SetFloat64(c, [U, TIME].as_ptr(), 2, [1.0, 2.0].as_ptr(), 2),
+            "fmi3SetFloat64: time is the independent variable",
+        );
+        refused(
+            fmi3SetFloat64(c, [U, 99].as_ptr(), 2, [1.0, 2.0].as_ptr(), 2),
+            "fmi3SetFloat64: unknown value reference 99",
+        );
+        // All or nothing: `u` keeps its value when `k` is refused.
+        refused(
+            fmi3SetFloat64(c, [U, K].as_ptr(), 2, [3.0, -1.0].as_ptr(), 2),
+            "fmi3SetFloat64",
+        );
+        // Nothing is readable before initialization.
+        let mut y = f64::NAN;
+        refused(fmi3GetFloat64(c, &Y, 1, &mut y, 1), "Illegal call sequence");
+        assert!(y.is_nan());
+        assert_eq!(
+            fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 1, 1.0),
+            Status::Ok
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), Status::Ok);
+        assert_eq!(get(c, &[U]), (Status::Ok, vec![0.0]));
+        // Between steps a set input makes the derivative stale: the read recomputes it.
+        assert_eq!(fmi3SetFloat64(c, &U, 1, &3.0, 1), Status::Ok);
+        assert_eq!(
+            get(c, &[DER_X, TIME, U]),
+            (Status::Ok, vec![-1.0 + 3.0, 0.0, 3.0])
+        );
+        let mut out = [f64::NAN; 2];
+        refused(
+            fmi3GetFloat64(c, [Y, MODE].as_ptr(), 2, out.as_mut_ptr(), 2),
+            "fmi3GetFloat64: value reference 2 (mode) is an Enumeration, not a Float64",
+        );
+        refused(
+            fmi3GetFloat64(c, [Y, X].as_ptr(), 2, out.as_mut_ptr(), 3),
+            "fmi3GetFloat64: nValues is 3 for 2 value references",
+        );
+        assert!(out.iter().all(|x| x.is_nan()), "{out:?}");
+        assert_eq!(fmi3Terminate(c), Status::Ok);
+        // After fmi3Terminate no set is allowed; a reference of the wrong type is named first.
+        refused(fmi3SetFloat64(c, &U, 1, &1.0, 1), "Illegal call sequence");
+        refused(
+            fmi3SetFloat64(c, [U, FLAG].as_ptr(), 2, [1.0, 2.0].as_ptr(), 2),
+            "value reference 3 (flag) is a Boolean, not a Float64",
+        );
+        fmi3FreeInstance(c);
+    }
+}
+
 #[test]
 fn functions_the_fmu_does_not_have_are_errors_with_a_log_line() {
     let log = Log::default();

@@ -2,11 +2,14 @@
 //! (not run in CI): `cargo bench -p auv-harness --bench fmi3 [-- SCENARIO.toml ...]`
 //! (default: `dive_pid`, `dive_mfc`).
 //!
-//! Each run is the master with no sinks, timed from its first communication point to its last
-//! (the progress callback marks them), so loading and the FMUs' initialization are not in it.
-//! The two versions alternate, [`RUNS`] times each, on one machine in one process; the figure
-//! is the ratio of the medians (FMI 3.0 / FMI 2.0), which a loaded machine disturbs less than
-//! either time alone. Both runs end in the same last row, which is checked.
+//! Each run is the master with no sinks, timed from its first communication point (the
+//! progress callback marks it) to its last for the wall, to the end of the run for the
+//! process's CPU time (so the FMUs' terminate is in it too), so loading and the FMUs'
+//! initialization are in neither. The two versions alternate, [`RUNS`] times each, on
+//! one machine in one process; the figures are the ratios of the medians (FMI 3.0 / FMI 2.0),
+//! which a loaded machine disturbs less than either time alone, and the CPU time's less than
+//! the wall's (time this process waits for a core is in the wall only). Both runs end in the
+//! same last row, which is checked.
 //!
 //! `-- --once 2|3 SCENARIO.toml` makes one run of one version, for instruction counts that no
 //! load disturbs: `valgrind --tool=callgrind <bench binary> --once 2 ...` against `--once 3`.
@@ -16,12 +19,10 @@ use auv_harness::package::{ensure_project_fmu, workspace_root};
 use auv_harness::scenario::Scenario;
 use std::time::Instant;
 
-const RUNS: usize = 9;
+mod common;
+use common::{cpu_time, median};
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+const RUNS: usize = 9;
 
 /// A sink that keeps the last row's values.
 struct LastRow(Vec<f64>);
@@ -38,26 +39,35 @@ impl Sink for LastRow {
     }
 }
 
-/// One run of `file` on the FMI `fmi` builds: its wall time over the steps and its last row.
-fn run(file: &str, fmi: u8) -> (f64, Vec<u64>) {
+/// A run's wall and CPU time over its steps [s].
+struct Times {
+    wall: f64,
+    cpu: f64,
+}
+
+/// One run of `file` on the FMI `fmi` builds: its times and its last row.
+fn run(file: &str, fmi: u8) -> (Times, Vec<u64>) {
     let mut sc = Scenario::load(&workspace_root().join(file)).expect("scenario");
     sc.use_fmi_version(fmi);
     let mut m = Master::from_scenario(&sc, &ensure_project_fmu, None).expect("master");
     let mut last = LastRow(Vec::new());
-    let (mut start, mut end) = (None, Instant::now());
+    let (mut start, mut end, mut cpu_start) = (None, Instant::now(), 0.0);
     m.run(&mut [&mut last], &mut |n| {
         let now = Instant::now();
         if n == 0 {
             start = Some(now);
+            cpu_start = cpu_time();
         }
         end = now;
     })
     .expect("run");
+    let cpu = cpu_time() - cpu_start;
     let wall = end.duration_since(start.expect("progress at n = 0"));
-    (
-        wall.as_secs_f64(),
-        last.0.iter().map(|x| x.to_bits()).collect(),
-    )
+    let times = Times {
+        wall: wall.as_secs_f64(),
+        cpu,
+    };
+    (times, last.0.iter().map(|x| x.to_bits()).collect())
 }
 
 fn main() {
@@ -73,8 +83,12 @@ fn main() {
             .and_then(|v| v.parse().ok())
             .expect("--once 2|3");
         for file in &files {
-            let (wall, _) = run(file, fmi);
-            println!("{file}: FMI {fmi}.0 {:.1} ms", wall * 1e3);
+            let (t, _) = run(file, fmi);
+            println!(
+                "{file}: FMI {fmi}.0 {:.1} ms wall, {:.1} ms CPU",
+                t.wall * 1e3,
+                t.cpu * 1e3
+            );
         }
         return;
     }
@@ -85,23 +99,56 @@ fn main() {
         ];
     }
     println!(
-        "median of {RUNS} runs each, alternating, from the first communication point to the last:"
+        "{}, load average {}; median of {RUNS} runs each, alternating, over the steps:",
+        cpu_model(),
+        load_average()
     );
     for file in &files {
-        let (mut two, mut three) = (Vec::new(), Vec::new());
+        let mut runs: [Vec<Times>; 2] = [Vec::new(), Vec::new()];
         for _ in 0..RUNS {
-            let (w2, row2) = run(file, 2);
-            let (w3, row3) = run(file, 3);
+            let (t2, row2) = run(file, 2);
+            let (t3, row3) = run(file, 3);
             assert_eq!(row2, row3, "{file}: the two versions end in different rows");
-            two.push(w2);
-            three.push(w3);
+            runs[0].push(t2);
+            runs[1].push(t3);
         }
-        let (a, b) = (median(two), median(three));
+        let of = |k: usize, f: fn(&Times) -> f64| median(runs[k].iter().map(f).collect());
+        let (wall, cpu) = (
+            [of(0, |t| t.wall), of(1, |t| t.wall)],
+            [of(0, |t| t.cpu), of(1, |t| t.cpu)],
+        );
         println!(
-            "{file}: FMI 2.0 {:.1} ms, FMI 3.0 {:.1} ms, ratio FMI 3.0 / FMI 2.0 = {:.3}",
-            a * 1e3,
-            b * 1e3,
-            b / a
+            "{file}: wall FMI 2.0 {:.1} ms, FMI 3.0 {:.1} ms, ratio {:.3}; \
+             CPU FMI 2.0 {:.1} ms, FMI 3.0 {:.1} ms, ratio {:.3} (FMI 3.0 / FMI 2.0)",
+            wall[0] * 1e3,
+            wall[1] * 1e3,
+            wall[1] / wall[0],
+            cpu[0] * 1e3,
+            cpu[1] * 1e3,
+            cpu[1] / cpu[0]
         );
     }
+    println!("load average {}", load_average());
+}
+
+/// The CPU's model name (`/proc/cpuinfo`) and the number of cores this process may use.
+fn cpu_model() -> String {
+    let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let model = info
+        .lines()
+        .find_map(|l| l.strip_prefix("model name"))
+        .and_then(|l| l.split_once(':'))
+        .map_or("unknown CPU", |(_, m)| m.trim())
+        .to_string();
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    format!("{model}, {cores} cores")
+}
+
+/// The 1, 5 and 15 minute load averages (`/proc/loadavg`).
+fn load_average() -> String {
+    let text = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    text.split_whitespace()
+        .take(3)
+        .collect::<Vec<_>>()
+        .join(" ")
 }

@@ -19,21 +19,10 @@ use auv_harness::scenario::Scenario;
 use std::path::Path;
 use std::time::Instant;
 
+mod common;
+use common::{cpu_time, median};
+
 const RUNS: usize = 7;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-/// User + system CPU time of this process so far [s], all threads.
-fn cpu_time() -> f64 {
-    // SAFETY: getrusage only writes the struct it is given.
-    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
-    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) };
-    let s = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
-    s(u.ru_utime) + s(u.ru_stime)
-}
 
 fn main() {
     let file = std::env::args()

@@ -342,10 +342,7 @@ impl ModelDescription {
             fixed_internal_step_size: None,
             units: units(doc.unit_definitions),
             default_experiment: doc.default_experiment,
-            log_categories: doc
-                .log_categories
-                .map(|l| l.categories.into_iter().map(|c| c.name).collect())
-                .unwrap_or_default(),
+            log_categories: category_names(doc.log_categories),
             variables,
             outputs,
             derivatives,
@@ -356,23 +353,11 @@ impl ModelDescription {
     }
 
     fn from_fmi3(doc: fmi3_schema::ModelDescription) -> Result<Self> {
-        use fmi3_schema::{Causality as C3, Start, VariableType as T3};
         let cs = doc.co_simulation.ok_or_else(|| {
             anyhow!("the FMU has no <CoSimulation> element (model exchange or scheduled execution only FMUs are not supported)")
         })?;
         let fixed_internal_step_size = cs.fixed_internal_step_size;
-        let co_simulation = CoSimulation {
-            model_identifier: cs.model_identifier,
-            needs_execution_tool: cs.needs_execution_tool,
-            can_handle_variable_communication_step_size: cs
-                .can_handle_variable_communication_step_size,
-            max_output_derivative_order: cs.max_output_derivative_order,
-            can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
-            can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
-            can_serialize_fmu_state: cs.can_serialize_fmu_state,
-            provides_directional_derivative: cs.provides_directional_derivatives,
-            ..CoSimulation::default()
-        };
+        let co_simulation = fmi3_co_simulation(cs);
         let types = doc.type_definitions.map(|t| t.types).unwrap_or_default();
         let type_unit = |name: &str| {
             let t = types.iter().find(|t| t.name() == name)?;
@@ -384,42 +369,8 @@ impl ModelDescription {
         let mut became: Vec<std::ops::Range<usize>> = Vec::with_capacity(docs.len());
         let mut arrays = HashMap::new();
         for v in &docs {
-            let (var_type, wire) = match v.variable_type() {
-                T3::Float64 => (VarType::Real, Wire::Float64),
-                T3::Float32 => (VarType::Real, Wire::Float32),
-                T3::Int8 => (VarType::Integer, Wire::Int8),
-                T3::UInt8 => (VarType::Integer, Wire::UInt8),
-                T3::Int16 => (VarType::Integer, Wire::Int16),
-                T3::UInt16 => (VarType::Integer, Wire::UInt16),
-                T3::Int32 => (VarType::Integer, Wire::Int32),
-                T3::UInt32 => (VarType::Integer, Wire::UInt32),
-                T3::Int64 => (VarType::Integer, Wire::Int64),
-                T3::UInt64 => (VarType::Integer, Wire::UInt64),
-                T3::Boolean => (VarType::Boolean, Wire::Boolean),
-                T3::Enumeration => (VarType::Enumeration, Wire::Int64),
-                // Neither is a number the master can hold: kept for `inspect`, never moved.
-                T3::String => (VarType::String, Wire::String),
-                T3::Binary => (VarType::String, Wire::Binary),
-                T3::Clock => (VarType::String, Wire::Clock),
-            };
-            let causality = match v.causality() {
-                C3::Parameter => Causality::Parameter,
-                C3::CalculatedParameter => Causality::CalculatedParameter,
-                C3::Input => Causality::Input,
-                C3::Output => Causality::Output,
-                C3::Local => Causality::Local,
-                C3::Independent => Causality::Independent,
-                // Set only in Configuration Mode, which this master does not enter.
-                C3::StructuralParameter => Causality::CalculatedParameter,
-            };
-            let starts: Vec<String> = match v.start() {
-                Start::Float(x) => x.iter().map(|x| x.xs()).collect(),
-                Start::Int(x) => x.iter().map(|x| x.to_string()).collect(),
-                Start::UInt(x) => x.iter().map(|x| x.to_string()).collect(),
-                Start::Boolean(x) => x.iter().map(|x| x.to_string()).collect(),
-                Start::Text(x) => x.clone(),
-                Start::None => Vec::new(),
-            };
+            let (var_type, wire) = fmi3_kind(v.variable_type());
+            let starts = fmi3_starts(v.start());
             let (min, max) = v.bounds();
             let unit = v
                 .unit()
@@ -429,7 +380,7 @@ impl ModelDescription {
                 name: v.name().to_string(),
                 value_reference: v.value_reference(),
                 description: v.description().map(str::to_string),
-                causality,
+                causality: fmi3_causality(v.causality()),
                 variability: v.variability(),
                 initial: v.initial(),
                 var_type,
@@ -472,10 +423,9 @@ impl ModelDescription {
             }
             became.push(first..variables.len());
         }
-        let mut by_vr: HashMap<u32, std::ops::Range<usize>> = HashMap::new();
-        for (v, range) in docs.iter().zip(&became) {
-            by_vr.insert(v.value_reference(), range.clone());
-        }
+        let by_vr: HashMap<u32, std::ops::Range<usize>> = (docs.iter().zip(&became))
+            .map(|(v, range)| (v.value_reference(), range.clone()))
+            .collect();
         let index = |vr: u32, what: &str| -> Result<std::ops::Range<usize>> {
             by_vr
                 .get(&vr)
@@ -493,30 +443,7 @@ impl ModelDescription {
                 }
             }
         }
-        let convert = |list: &[fmi3_schema::Unknown], what: &str| -> Result<Vec<Unknown>> {
-            let what = format!("ModelStructure/{what}");
-            let mut out = Vec::new();
-            for u in list {
-                let dependencies = match &u.dependencies {
-                    None => None,
-                    Some(d) => {
-                        let mut all = Vec::new();
-                        for &vr in d {
-                            all.extend(index(vr, &what)?);
-                        }
-                        Some(all)
-                    }
-                };
-                // An array unknown: each element with the array's dependencies.
-                for variable in index(u.value_reference, &what)? {
-                    out.push(Unknown {
-                        variable,
-                        dependencies: dependencies.clone(),
-                    });
-                }
-            }
-            Ok(out)
-        };
+        let convert = |list, what| fmi3_unknowns(list, what, &index);
         let ms = &doc.model_structure;
         let outputs = convert(&ms.outputs, "Output")?;
         let derivatives = convert(
@@ -535,10 +462,7 @@ impl ModelDescription {
             fixed_internal_step_size,
             units: units(doc.unit_definitions),
             default_experiment: doc.default_experiment,
-            log_categories: doc
-                .log_categories
-                .map(|l| l.categories.into_iter().map(|c| c.name).collect())
-                .unwrap_or_default(),
+            log_categories: category_names(doc.log_categories),
             variables,
             outputs,
             derivatives,
@@ -547,6 +471,109 @@ impl ModelDescription {
             arrays,
         })
     }
+}
+
+/// The names of the log categories an FMU declares (the same element in 2.0 and 3.0).
+fn category_names(categories: Option<fmi2_schema::description::LogCategories>) -> Vec<String> {
+    categories
+        .map(|l| l.categories.into_iter().map(|c| c.name).collect())
+        .unwrap_or_default()
+}
+
+/// FMI 3.0's `<CoSimulation>` capabilities, in the 2.0 names the master reads.
+fn fmi3_co_simulation(cs: fmi3_schema::CoSimulation) -> CoSimulation {
+    CoSimulation {
+        model_identifier: cs.model_identifier,
+        needs_execution_tool: cs.needs_execution_tool,
+        can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
+        max_output_derivative_order: cs.max_output_derivative_order,
+        can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
+        can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
+        can_serialize_fmu_state: cs.can_serialize_fmu_state,
+        provides_directional_derivative: cs.provides_directional_derivatives,
+        ..CoSimulation::default()
+    }
+}
+
+/// The master's type of an FMI 3.0 variable, and the C type its values cross the ABI as.
+fn fmi3_kind(t: fmi3_schema::VariableType) -> (VarType, Wire) {
+    use fmi3_schema::VariableType as T3;
+    match t {
+        T3::Float64 => (VarType::Real, Wire::Float64),
+        T3::Float32 => (VarType::Real, Wire::Float32),
+        T3::Int8 => (VarType::Integer, Wire::Int8),
+        T3::UInt8 => (VarType::Integer, Wire::UInt8),
+        T3::Int16 => (VarType::Integer, Wire::Int16),
+        T3::UInt16 => (VarType::Integer, Wire::UInt16),
+        T3::Int32 => (VarType::Integer, Wire::Int32),
+        T3::UInt32 => (VarType::Integer, Wire::UInt32),
+        T3::Int64 => (VarType::Integer, Wire::Int64),
+        T3::UInt64 => (VarType::Integer, Wire::UInt64),
+        T3::Boolean => (VarType::Boolean, Wire::Boolean),
+        T3::Enumeration => (VarType::Enumeration, Wire::Int64),
+        // Neither is a number the master can hold: kept for `inspect`, never moved.
+        T3::String => (VarType::String, Wire::String),
+        T3::Binary => (VarType::String, Wire::Binary),
+        T3::Clock => (VarType::String, Wire::Clock),
+    }
+}
+
+fn fmi3_causality(c: fmi3_schema::Causality) -> Causality {
+    use fmi3_schema::Causality as C3;
+    match c {
+        C3::Parameter => Causality::Parameter,
+        C3::CalculatedParameter => Causality::CalculatedParameter,
+        C3::Input => Causality::Input,
+        C3::Output => Causality::Output,
+        C3::Local => Causality::Local,
+        C3::Independent => Causality::Independent,
+        // Set only in Configuration Mode, which this master does not enter.
+        C3::StructuralParameter => Causality::CalculatedParameter,
+    }
+}
+
+/// A variable's start values as text, one per element (none when it has no start).
+fn fmi3_starts(start: fmi3_schema::Start) -> Vec<String> {
+    use fmi3_schema::Start;
+    match start {
+        Start::Float(x) => x.iter().map(|x| x.xs()).collect(),
+        Start::Int(x) => x.iter().map(|x| x.to_string()).collect(),
+        Start::UInt(x) => x.iter().map(|x| x.to_string()).collect(),
+        Start::Boolean(x) => x.iter().map(|x| x.to_string()).collect(),
+        Start::Text(x) => x,
+        Start::None => Vec::new(),
+    }
+}
+
+/// One `ModelStructure` list by value reference, as variable indices: `index` gives the
+/// variables a value reference became (an array unknown is each of its elements, with the
+/// array's dependencies).
+fn fmi3_unknowns(
+    list: &[fmi3_schema::Unknown],
+    what: &str,
+    index: &dyn Fn(u32, &str) -> Result<std::ops::Range<usize>>,
+) -> Result<Vec<Unknown>> {
+    let what = format!("ModelStructure/{what}");
+    let mut out = Vec::new();
+    for u in list {
+        let dependencies = match &u.dependencies {
+            None => None,
+            Some(d) => {
+                let mut all = Vec::new();
+                for &vr in d {
+                    all.extend(index(vr, &what)?);
+                }
+                Some(all)
+            }
+        };
+        for variable in index(u.value_reference, &what)? {
+            out.push(Unknown {
+                variable,
+                dependencies: dependencies.clone(),
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// The size of one `<Dimension>` of the variable `what`: its `start`, or the start value of

@@ -365,6 +365,7 @@ mod tests {
                 time: n as f64 * 0.5,
                 values,
                 fresh: &[true],
+                timing: None,
             };
             w.row(&row).unwrap();
         }

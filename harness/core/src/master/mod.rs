@@ -9,7 +9,9 @@
 //! 3. **Build** (`build`): instantiate the FMUs, set parameters, allocate the value store and
 //!    compile the order into batched get/set operations ([`transfer`]).
 //! 4. **Run** (`run`): initialize (exchanging connected values in Initialization Mode), step,
-//!    and hand every communication point to the [`Sink`]s.
+//!    and hand every communication point to the [`Sink`]s. The loop is steppable: a
+//!    [`Cursor`] advanced to the last base step is a run, one advanced bit by bit with values
+//!    set in between is a session, and [`timing`] measures it per instance.
 //!
 //! **Time.** A fixed base step `h`; base step `n` is at `t0 + n·h` (never a running sum, so the
 //! FMUs see exactly the communication points they expect). Instance `i` has an integer
@@ -29,9 +31,11 @@
 //! [`Sink::finish`] on every path, so recordings stay valid up to the failure.
 
 mod build;
+pub mod pace;
 pub mod plan;
 mod reuse;
 mod run;
+pub mod timing;
 mod transfer;
 pub mod wiring;
 
@@ -44,6 +48,9 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use wiring::Wiring;
+
+pub use run::{AlreadyFailed, Cursor};
+pub use timing::{InstanceTiming, Timing};
 
 /// The default bound on the number of base steps of a run (10^8): above it a run needs an
 /// explicit [`RunOptions::max_steps`], so that a typo in `step` does not fill the disk.
@@ -138,6 +145,9 @@ pub struct Row<'a> {
     /// this base step included (fresh values)? For a sink of every base step: is this base
     /// step one of its communication points?
     pub fresh: &'a [bool],
+    /// The run's timing so far, when it is timed (cumulative; its `wall` is not kept up to
+    /// date in every row).
+    pub timing: Option<&'a Timing>,
 }
 
 /// Which columns of [`Row::values`] a sink reads.
@@ -175,6 +185,8 @@ pub struct RunStats {
     pub end_time: f64,
     /// Set when an FMU ended the simulation before the stop time.
     pub terminated: Option<Termination>,
+    /// Per-instance wall-clock figures, when the run was timed ([`Master::run_with`]).
+    pub timing: Option<Timing>,
 }
 
 /// An FMU that ended the simulation itself (FMI 2.0: fmi2Discard from fmi2DoStep with

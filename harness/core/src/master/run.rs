@@ -1,9 +1,17 @@
-//! The run loop: initialize (with the exchange in Initialization Mode), then at every base
-//! step apply events, exchange connected values in the evaluation order, read what is
-//! recorded, hand the row to the sinks, and step. The sinks of every base step get each row;
-//! the others (files, result tables) every `output_every`-th one and the last.
+//! The run loop, steppable: a [`Cursor`] says where a run stands, [`Master::advance_to`]
+//! moves it on to a base step, [`Master::end`] terminates the instances and finishes the
+//! sinks. [`Master::run`] is a cursor advanced to the last base step and ended; a session is
+//! a cursor advanced step by step, with values set and states saved in between. So there is
+//! one loop, whoever drives it.
+//!
+//! At every base step: apply events, exchange connected values in the evaluation order, read
+//! what is recorded, hand the row to the sinks; then, on the way to the next base step, step
+//! every instance whose communication point it is. The sinks of every base step get each row;
+//! the others (files, result tables) every `output_every`-th one and the last. With timing on
+//! ([`Master::cursor`]), some base steps are timed call by call ([`super::timing`]).
 
 use super::build::Inst;
+use super::timing::{Timer, Watch};
 use super::transfer::{self, Transfer};
 use super::{Columns, Master, Row, RunError, RunStats, Sink, Termination};
 use crate::importer::{FmiError, StepOutcome};
@@ -47,6 +55,72 @@ fn hand_out(
     Ok(())
 }
 
+/// Where a run stands: the last row handed out, and what the loop carries from one base step
+/// to the next. Made by [`Master::cursor`] for one set of sinks: every call that moves it on
+/// must get the same sinks, in the same order.
+pub struct Cursor {
+    /// The base step of the last row handed out (`None`: not initialized yet).
+    pub(super) at: Option<u64>,
+    /// The time of that row.
+    pub(super) time: f64,
+    pub(super) next_event: usize,
+    /// Per instance: is the current base step one of its communication points?
+    pub(super) fresh: Vec<bool>,
+    /// Per instance: a communication point since the last output row.
+    pub(super) fresh_since: Vec<bool>,
+    /// Per sink: does it take every base step?
+    every: Vec<bool>,
+    wanted: Vec<usize>,
+    reads: Vec<Transfer>,
+    pub(super) row: Vec<f64>,
+    output_every: u64,
+    pub(super) stats: RunStats,
+    /// No step is left: the last base step is done, or an FMU ended the simulation.
+    pub(super) ended: bool,
+    /// An error ended the run.
+    failed: bool,
+    /// Values were set after the exchange of the current base step: exchange again before
+    /// stepping.
+    pub(super) dirty: bool,
+    timer: Option<Timer>,
+}
+
+impl Cursor {
+    /// The time of the last row handed out (the start time before initialization).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The base step of the last row handed out.
+    pub fn base_step(&self) -> Option<u64> {
+        self.at
+    }
+
+    /// Has the run reached its end (the last base step, or an FMU ended it)?
+    pub fn ended(&self) -> bool {
+        self.ended
+    }
+
+    /// What the run did so far (with the timing up to now, when it is timed).
+    pub fn stats(&self) -> RunStats {
+        let mut s = self.stats.clone();
+        s.timing = self.timer.as_ref().map(Timer::now);
+        s
+    }
+}
+
+/// The error of a call on a cursor whose run has failed already.
+#[derive(Debug)]
+pub struct AlreadyFailed;
+
+impl std::fmt::Display for AlreadyFailed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the run failed before, it cannot go on")
+    }
+}
+
+impl std::error::Error for AlreadyFailed {}
+
 impl Master {
     /// Initialize, step to the stop time and feed every communication point to `sinks`.
     /// `progress` is called with the base step index now and then.
@@ -55,102 +129,231 @@ impl Master {
         sinks: &mut [&mut dyn Sink],
         progress: &mut dyn FnMut(u64),
     ) -> Result<RunStats, RunError> {
-        let mut stats = RunStats {
-            base_steps: 0,
-            fmu_steps: 0,
-            end_time: self.grid.t0,
-            terminated: None,
-        };
-        let result = self.run_inner(sinks, progress, &mut stats);
-        let mut finish_err = None;
-        for s in sinks.iter_mut() {
-            if let Err(e) = s.finish() {
-                finish_err.get_or_insert(e);
-            }
-        }
-        match (result, finish_err) {
-            (Ok(()), None) => Ok(stats),
-            (Err(e), _) | (Ok(()), Some(e)) => Err(RunError { stats, error: e }),
-        }
+        self.run_with(sinks, progress, false)
     }
 
-    fn run_inner(
+    /// [`Master::run`], timing the instances' calls when `timed` ([`RunStats::timing`]).
+    pub fn run_with(
         &mut self,
         sinks: &mut [&mut dyn Sink],
         progress: &mut dyn FnMut(u64),
-        stats: &mut RunStats,
-    ) -> Result<()> {
-        let h = self.grid.h;
-        self.initialize()?;
-        let mut next_event = 0;
-        let mut fresh = vec![false; self.insts.len()];
-        // Per instance: a communication point since the last output row.
-        let mut fresh_since = vec![false; self.insts.len()];
-        let every: Vec<bool> = sinks.iter().map(|s| s.every_base_step()).collect();
-        let output_every = self.plan.output_every.unwrap_or(1);
+        timed: bool,
+    ) -> Result<RunStats, RunError> {
+        let mut cursor = self.cursor(sinks, timed);
+        let last = self.grid.last();
+        let outcome = self.advance_to(&mut cursor, sinks, last, progress);
+        progress(cursor.stats.base_steps);
+        self.end(cursor, sinks, outcome)
+    }
+
+    /// A cursor before initialization, for these `sinks` (which columns they read, which take
+    /// every base step); `timed`: time the instances' calls. No FMU is called.
+    pub fn cursor(&self, sinks: &[&mut dyn Sink], timed: bool) -> Cursor {
         let wanted = self.wanted_columns(sinks);
         let reads = self.reads_of(&wanted);
-        let mut row = vec![f64::NAN; self.channel_slots.len() + self.probes.len()];
+        let k = self.insts.len();
+        Cursor {
+            at: None,
+            time: self.grid.t0,
+            next_event: 0,
+            fresh: vec![false; k],
+            fresh_since: vec![false; k],
+            every: sinks.iter().map(|s| s.every_base_step()).collect(),
+            wanted,
+            reads,
+            row: vec![f64::NAN; self.channel_slots.len() + self.probes.len()],
+            output_every: self.plan.output_every.unwrap_or(1),
+            stats: RunStats {
+                base_steps: 0,
+                fmu_steps: 0,
+                end_time: self.grid.t0,
+                terminated: None,
+                timing: None,
+            },
+            ended: false,
+            failed: false,
+            dirty: false,
+            timer: timed.then(|| Timer::new(k)),
+        }
+    }
+
+    /// The index of the last base step.
+    pub fn last_base_step(&self) -> u64 {
+        self.grid.last()
+    }
+
+    /// Move `cursor` on until the row of base step `n` (at most the last) has been handed to
+    /// `sinks`, or the run ends; the first call initializes the instances and hands out the
+    /// row at the start time. An error ends the run: later calls fail with [`AlreadyFailed`].
+    pub fn advance_to(
+        &mut self,
+        cursor: &mut Cursor,
+        sinks: &mut [&mut dyn Sink],
+        n: u64,
+        progress: &mut dyn FnMut(u64),
+    ) -> Result<()> {
+        if cursor.failed {
+            return Err(AlreadyFailed.into());
+        }
+        let result = self.advance_inner(cursor, sinks, n, progress);
+        if result.is_err() {
+            cursor.failed = true;
+        }
+        result
+    }
+
+    fn advance_inner(
+        &mut self,
+        c: &mut Cursor,
+        sinks: &mut [&mut dyn Sink],
+        target: u64,
+        progress: &mut dyn FnMut(u64),
+    ) -> Result<()> {
+        let h = self.grid.h;
         let last = self.grid.last();
-        for n in 0..=last {
+        if c.at.is_none() {
+            self.initialize()?;
+            self.point(c, sinks, 0, progress)?;
+        }
+        while let Some(n) = c.at.filter(|&n| n < target.min(last) && !c.ended) {
             let t = self.grid.time(n);
-            for (i, inst) in self.insts.iter().enumerate() {
-                fresh[i] = self.grid.fresh(n, inst.k);
+            if c.dirty {
+                self.exchange(&c.fresh, &c.reads, None)
+                    .map_err(|e| at_time(e, t, h))?;
+                c.dirty = false;
             }
-            while next_event < self.events.len() && self.events[next_event].n == n {
-                let e = &self.events[next_event];
-                let inst = &mut self.insts[e.inst].instance;
-                transfer::set_value(inst, e.var_type, e.vr, &e.value)
-                    .map_err(|x| at_time(x, t, h))?;
-                next_event += 1;
+            let mut watch = c.timer.as_mut().and_then(|t| t.watch.as_mut());
+            if let Some(w) = watch.as_mut() {
+                w.restart();
             }
-            self.exchange(&fresh, &reads)
+            let (steps, ended) = self
+                .step_fresh(n, &c.fresh, c.timer.as_mut())
                 .map_err(|e| at_time(e, t, h))?;
-            self.fill_row(&wanted, &mut row);
-            let output = n.is_multiple_of(output_every) || n == last;
-            let r = Row {
-                n,
-                time: t,
-                values: &row,
-                fresh: &fresh,
-            };
-            hand_out(sinks, &every, &r, &mut fresh_since, output)?;
-            stats.base_steps = n;
-            stats.end_time = t;
-            if n % 256 == 0 {
-                progress(n);
+            c.stats.fmu_steps += steps;
+            if let Some(timer) = c.timer.as_mut() {
+                timer.end_step(n);
             }
-            if n == last {
-                break;
-            }
-            let (steps, ended) = self.step_fresh(n, &fresh).map_err(|e| at_time(e, t, h))?;
-            stats.fmu_steps += steps;
             if let Some(end) = ended {
                 // As fmpy: one last row at the FMU's last successful time, with what every
                 // instance that stepped reports after its step.
                 // No exchange: an FMU that ended the simulation takes no more inputs.
-                self.read_fresh(&fresh, &reads)
+                self.read_fresh(&c.fresh, &c.reads, None)
                     .map_err(|e| at_time(e, end.time, h))?;
-                self.fill_row(&wanted, &mut row);
+                self.fill_row(&c.wanted, &mut c.row);
                 let r = Row {
                     n: n + 1,
                     time: end.time,
-                    values: &row,
-                    fresh: &fresh,
+                    values: &c.row,
+                    fresh: &c.fresh,
+                    timing: c.timer.as_ref().map(|t| &t.timing),
                 };
-                hand_out(sinks, &every, &r, &mut fresh_since, true)?;
-                stats.base_steps = n + 1;
-                stats.end_time = end.time;
-                stats.terminated = Some(end);
+                hand_out(sinks, &c.every, &r, &mut c.fresh_since, true)?;
+                c.at = Some(n + 1);
+                c.time = end.time;
+                c.stats.base_steps = n + 1;
+                c.stats.end_time = end.time;
+                c.stats.terminated = Some(end);
+                c.ended = true;
                 break;
             }
+            self.point(c, sinks, n + 1, progress)?;
         }
-        progress(stats.base_steps);
-        for inst in &mut self.insts {
-            let t = stats.end_time;
-            inst.instance.terminate().map_err(|e| at_time(e, t, h))?;
+        if c.at == Some(last) {
+            c.ended = true;
         }
         Ok(())
+    }
+
+    /// Base step `n`'s communication point: events, the exchange, the reads, and the row to
+    /// the sinks.
+    fn point(
+        &mut self,
+        c: &mut Cursor,
+        sinks: &mut [&mut dyn Sink],
+        n: u64,
+        progress: &mut dyn FnMut(u64),
+    ) -> Result<()> {
+        let h = self.grid.h;
+        let t = self.grid.time(n);
+        for (i, inst) in self.insts.iter().enumerate() {
+            c.fresh[i] = self.grid.fresh(n, inst.k);
+        }
+        if let Some(timer) = c.timer.as_mut() {
+            timer.begin_step(n, &c.fresh);
+        }
+        let mut watch = c.timer.as_mut().and_then(|t| t.watch.as_mut());
+        while c.next_event < self.events.len() && self.events[c.next_event].n == n {
+            let e = &self.events[c.next_event];
+            let inst = &mut self.insts[e.inst].instance;
+            transfer::set_value(inst, e.var_type, e.vr, &e.value).map_err(|x| at_time(x, t, h))?;
+            if let Some(w) = watch.as_mut() {
+                w.get_set(e.inst);
+            }
+            c.next_event += 1;
+        }
+        self.exchange(&c.fresh, &c.reads, watch)
+            .map_err(|e| at_time(e, t, h))?;
+        self.fill_row(&c.wanted, &mut c.row);
+        if let Some(timer) = c.timer.as_mut() {
+            timer.row_made();
+        }
+        let output = n.is_multiple_of(c.output_every) || n == self.grid.last();
+        let r = Row {
+            n,
+            time: t,
+            values: &c.row,
+            fresh: &c.fresh,
+            timing: c.timer.as_ref().map(|t| &t.timing),
+        };
+        hand_out(sinks, &c.every, &r, &mut c.fresh_since, output)?;
+        c.at = Some(n);
+        c.time = t;
+        c.stats.base_steps = n;
+        c.stats.end_time = t;
+        if n % 256 == 0 {
+            progress(n);
+        }
+        Ok(())
+    }
+
+    /// End the run `cursor` is at: terminate every instance (unless `outcome`, the result of
+    /// the last call on the cursor, or an earlier one failed), then call [`Sink::finish`] on
+    /// every sink, on every path, so that recordings stay valid up to a failure.
+    pub fn end(
+        &mut self,
+        cursor: Cursor,
+        sinks: &mut [&mut dyn Sink],
+        outcome: Result<()>,
+    ) -> Result<RunStats, RunError> {
+        let h = self.grid.h;
+        let mut stats = cursor.stats();
+        let mut result = outcome;
+        if result.is_ok() && !cursor.failed && cursor.at.is_some() {
+            let t = stats.end_time;
+            for inst in &mut self.insts {
+                if let Err(e) = inst.instance.terminate() {
+                    result = Err(at_time(e, t, h));
+                    break;
+                }
+            }
+        }
+        for s in sinks.iter_mut() {
+            if let Err(e) = s.finish() {
+                if result.is_ok() {
+                    result = Err(e);
+                }
+            }
+        }
+        if let Some(t) = stats.timing.as_mut() {
+            // The wall time of the run ends with its last row, not with the files' flushing.
+            t.wall = t
+                .wall
+                .max(cursor.timer.as_ref().map_or(0.0, |t| t.timing.wall));
+        }
+        match result {
+            Ok(()) => Ok(stats),
+            Err(error) => Err(RunError { stats, error }),
+        }
     }
 
     /// Enter Initialization Mode on every instance, exchange connected values until they
@@ -241,25 +444,40 @@ impl Master {
             .collect()
     }
 
-    /// The exchange along the connections, then the `reads` of every fresh instance.
-    fn exchange(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
+    /// The exchange along the connections, then the `reads` of every fresh instance; each
+    /// batch is timed on `watch`, when there is one.
+    pub(super) fn exchange(
+        &mut self,
+        fresh: &[bool],
+        reads: &[Transfer],
+        mut watch: Option<&mut Watch>,
+    ) -> Result<(), FmiError> {
         for op in &self.ops {
             if fresh[op.inst] {
                 let inst = &mut self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
+                if let Some(w) = watch.as_mut() {
+                    w.get_set(op.inst);
+                }
             }
         }
-        self.read_fresh(fresh, reads)
+        self.read_fresh(fresh, reads, watch)
     }
 
     /// The `reads` of every fresh instance into the store.
-    fn read_fresh(&mut self, fresh: &[bool], reads: &[Transfer]) -> Result<(), FmiError> {
-        for ((inst, reads), _) in self
+    fn read_fresh(
+        &mut self,
+        fresh: &[bool],
+        reads: &[Transfer],
+        mut watch: Option<&mut Watch>,
+    ) -> Result<(), FmiError> {
+        for (i, ((inst, reads), _)) in self
             .insts
             .iter_mut()
             .zip(reads)
             .zip(fresh)
-            .filter(|(_, f)| **f)
+            .enumerate()
+            .filter(|(_, (_, f))| **f)
         {
             transfer::read(
                 &mut inst.instance,
@@ -267,6 +485,9 @@ impl Master {
                 &mut self.store,
                 &mut self.scratch,
             )?;
+            if let Some(w) = watch.as_mut() {
+                w.get_set(i);
+            }
         }
         Ok(())
     }
@@ -288,11 +509,13 @@ impl Master {
 
     /// Step every instance whose communication point `n` is; returns how many stepped and,
     /// when one or more ended the simulation, the earliest of them. The others still make the
-    /// step: within one communication step the instances are independent.
+    /// step: within one communication step the instances are independent. `timer` counts the
+    /// calls and times them on a timed base step.
     fn step_fresh(
         &mut self,
         n: u64,
         fresh: &[bool],
+        mut timer: Option<&mut Timer>,
     ) -> Result<(u64, Option<Termination>), FmiError> {
         let t = self.grid.time(n);
         let mut steps = 0;
@@ -306,6 +529,9 @@ impl Master {
         {
             let Inst { instance, k, .. } = inst;
             let outcome = instance.step(t, self.grid.step_from(n, *k))?;
+            if let Some(timer) = timer.as_mut() {
+                timer.stepped(i);
+            }
             steps += 1;
             if let StepOutcome::Terminated { time, message } = outcome {
                 if ended.as_ref().is_none_or(|e| time < e.time) {

@@ -1,0 +1,300 @@
+//! Wall-clock statistics of a run, per instance: DoStep calls, the time spent in DoStep (total
+//! and the longest call) and in the get/set calls of the exchange, and the run's real-time
+//! factor.
+//!
+//! Reading the clock costs about as much as a tenth of an AuvPlant step on a virtual machine
+//! (`Instant::now` took 100 ns there, a plant DoStep about 1 µs), so timing every call of a
+//! fast run would slow it down by a fifth. So the master times *some* base steps: on a timed
+//! base step every get/set batch and every DoStep is timed (one clock reading after each, the
+//! readings chained); after it, the next timed base step is chosen so that the clock costs
+//! at most [`BUDGET`] of the work it measures: every base step when steps take milliseconds,
+//! every [`MAX_STRIDE`]-th when they take a microsecond. The call counts are exact; the totals
+//! are the timed sums scaled by calls / timed calls (exact when every call was timed); the
+//! longest call is the longest timed one. [`InstanceTiming::timed_calls`] says how many were.
+
+use std::time::Instant;
+
+/// The share of the measured work that reading the clock may cost.
+pub const BUDGET: f64 = 0.01;
+
+/// At least every this many base steps one is timed.
+pub const MAX_STRIDE: u64 = 128;
+
+/// One instance's figures so far.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct InstanceTiming {
+    /// DoStep calls (all of them).
+    pub do_step_calls: u64,
+    /// DoStep calls that were timed.
+    pub timed_calls: u64,
+    /// Wall time of the timed DoStep calls [s].
+    pub timed_do_step: f64,
+    /// The longest timed DoStep call [s].
+    pub max_do_step: f64,
+    /// Communication points (base steps at which the instance exchanges values and is read).
+    pub points: u64,
+    /// Communication points whose get/set calls were timed.
+    pub timed_points: u64,
+    /// Wall time of the timed get/set calls [s].
+    pub timed_get_set: f64,
+}
+
+impl InstanceTiming {
+    /// Wall time in DoStep over the whole run [s] (estimated from the timed calls).
+    pub fn do_step_total(&self) -> f64 {
+        scaled(self.timed_do_step, self.do_step_calls, self.timed_calls)
+    }
+
+    /// Wall time in get/set over the whole run [s] (estimated from the timed points).
+    pub fn get_set_total(&self) -> f64 {
+        scaled(self.timed_get_set, self.points, self.timed_points)
+    }
+
+    /// Mean wall time of a DoStep call [s] (NaN before the first timed call).
+    pub fn mean_do_step(&self) -> f64 {
+        self.timed_do_step / self.timed_calls as f64
+    }
+}
+
+/// `timed_sum` over `timed` of `all` events, scaled to all of them.
+fn scaled(timed_sum: f64, all: u64, timed: u64) -> f64 {
+    if timed == 0 {
+        0.0
+    } else {
+        timed_sum * all as f64 / timed as f64
+    }
+}
+
+/// The statistics of a run, as [`super::RunStats::timing`] and every [`super::Row`] carry them.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Timing {
+    /// Per instance, in layout order.
+    pub instances: Vec<InstanceTiming>,
+    /// Wall time from the first row to the last (or to now, in a row) [s].
+    pub wall: f64,
+}
+
+impl Timing {
+    /// Simulated seconds per wall-clock second from the first row to the last, for a run that
+    /// got to `end_time` from `start_time`.
+    pub fn real_time_factor(&self, start_time: f64, end_time: f64) -> f64 {
+        (end_time - start_time) / self.wall
+    }
+}
+
+/// The clock readings of one timed base step, chained: each reading closes the interval of
+/// the call before it.
+pub(super) struct Watch {
+    last: Instant,
+    laps: u32,
+    /// Per instance: get/set and DoStep seconds of this base step.
+    get_set: Vec<f64>,
+    do_step: Vec<f64>,
+    stepped: Vec<bool>,
+}
+
+impl Watch {
+    /// Start the chain now.
+    pub fn restart(&mut self) {
+        self.last = Instant::now();
+    }
+
+    /// A get/set batch of instance `i` has just ended.
+    pub fn get_set(&mut self, i: usize) {
+        self.get_set[i] += self.lap();
+    }
+
+    /// A DoStep of instance `i` has just ended.
+    pub fn do_step(&mut self, i: usize) {
+        self.do_step[i] = self.lap();
+        self.stepped[i] = true;
+    }
+
+    fn lap(&mut self) -> f64 {
+        let now = Instant::now();
+        let d = now.duration_since(self.last).as_secs_f64();
+        self.last = now;
+        self.laps += 1;
+        d
+    }
+}
+
+/// What the run loop keeps to time base steps: the figures, when the next timed base step
+/// is, and the watch of the one being timed.
+pub(super) struct Timer {
+    pub timing: Timing,
+    first_row: Option<Instant>,
+    /// The next base step to time.
+    next: u64,
+    /// Seconds per clock reading, measured when the timer is made.
+    reading: f64,
+    /// `Some` while a base step is being timed.
+    pub watch: Option<Watch>,
+}
+
+impl Timer {
+    pub fn new(instances: usize) -> Self {
+        Self {
+            timing: Timing {
+                instances: vec![InstanceTiming::default(); instances],
+                wall: 0.0,
+            },
+            first_row: None,
+            next: 0,
+            reading: clock_reading_cost(),
+            watch: None,
+        }
+    }
+
+    /// Base step `n` begins; `fresh` says which instances have a communication point at it.
+    /// Starts the watch when `n` is to be timed.
+    pub fn begin_step(&mut self, n: u64, fresh: &[bool]) {
+        for (t, _) in self
+            .timing
+            .instances
+            .iter_mut()
+            .zip(fresh)
+            .filter(|(_, f)| **f)
+        {
+            t.points += 1;
+        }
+        if n < self.next {
+            return;
+        }
+        let k = fresh.len();
+        self.watch = Some(Watch {
+            last: Instant::now(),
+            laps: 0,
+            get_set: vec![0.0; k],
+            do_step: vec![0.0; k],
+            stepped: vec![false; k],
+        });
+        for (t, _) in self
+            .timing
+            .instances
+            .iter_mut()
+            .zip(fresh)
+            .filter(|(_, f)| **f)
+        {
+            t.timed_points += 1;
+        }
+    }
+
+    /// A row has been made; the first one starts the wall clock of the run.
+    pub fn row_made(&mut self) {
+        let first = *self.first_row.get_or_insert_with(Instant::now);
+        if self.watch.is_none() {
+            return;
+        }
+        self.timing.wall = first.elapsed().as_secs_f64();
+    }
+
+    /// Base step `n` is over (stepped or not): fold in what its watch measured and choose
+    /// the next base step to time.
+    pub fn end_step(&mut self, n: u64) {
+        let Some(w) = self.watch.take() else {
+            return;
+        };
+        let mut work = 0.0;
+        for (i, t) in self.timing.instances.iter_mut().enumerate() {
+            t.timed_get_set += w.get_set[i];
+            work += w.get_set[i];
+            if w.stepped[i] {
+                t.timed_calls += 1;
+                t.timed_do_step += w.do_step[i];
+                t.max_do_step = t.max_do_step.max(w.do_step[i]);
+                work += w.do_step[i];
+            }
+        }
+        let cost = f64::from(w.laps + 1) * self.reading;
+        let stride = if work > 0.0 {
+            (cost / (BUDGET * work))
+                .ceil()
+                .clamp(1.0, MAX_STRIDE as f64) as u64
+        } else {
+            MAX_STRIDE
+        };
+        self.next = n + stride;
+    }
+
+    /// Instance `i` has just made a DoStep call (timed when a watch runs).
+    pub fn stepped(&mut self, i: usize) {
+        self.timing.instances[i].do_step_calls += 1;
+        if let Some(w) = self.watch.as_mut() {
+            w.do_step(i);
+        }
+    }
+
+    /// The figures with the wall time up to now.
+    pub fn now(&self) -> Timing {
+        let mut t = self.timing.clone();
+        if let Some(first) = self.first_row {
+            t.wall = first.elapsed().as_secs_f64();
+        }
+        t
+    }
+}
+
+/// Seconds one `Instant::now` takes here: the least of a few short measurements, so that a
+/// preemption in one does not count.
+fn clock_reading_cost() -> f64 {
+    const READINGS: u32 = 32;
+    (0..5)
+        .map(|_| {
+            let start = Instant::now();
+            let mut last = start;
+            for _ in 0..READINGS {
+                last = Instant::now();
+            }
+            last.duration_since(start).as_secs_f64() / f64::from(READINGS)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn totals_scale_the_timed_sums_to_every_call() {
+        let t = InstanceTiming {
+            do_step_calls: 100,
+            timed_calls: 10,
+            timed_do_step: 0.5,
+            points: 101,
+            timed_points: 0,
+            timed_get_set: 0.0,
+            max_do_step: 0.1,
+        };
+        assert_eq!(t.do_step_total(), 5.0);
+        assert_eq!(t.get_set_total(), 0.0);
+        assert_eq!(t.mean_do_step(), 0.05);
+    }
+
+    #[test]
+    fn slow_steps_are_all_timed_fast_ones_sampled() {
+        let mut timer = Timer::new(1);
+        timer.reading = 1e-7;
+        // A step of 1 ms with 3 readings costs 0.03 % of it: the next base step is timed too.
+        timer.begin_step(0, &[true]);
+        let w = timer.watch.as_mut().expect("base step 0 is timed");
+        w.laps = 2;
+        w.do_step[0] = 1e-3;
+        w.stepped[0] = true;
+        timer.end_step(0);
+        assert_eq!(timer.next, 1);
+        // A step of 1 µs: 3 readings are 30 % of it, so the stride is the largest.
+        timer.begin_step(1, &[true]);
+        let w = timer.watch.as_mut().expect("base step 1 is timed");
+        w.laps = 2;
+        w.do_step[0] = 1e-6;
+        w.stepped[0] = true;
+        timer.end_step(1);
+        assert_eq!(timer.next, 1 + MAX_STRIDE);
+        timer.begin_step(2, &[true]);
+        assert!(timer.watch.is_none(), "base step 2 is not timed");
+        let t = &timer.timing.instances[0];
+        assert_eq!((t.points, t.timed_points, t.timed_calls), (3, 2, 2));
+        assert_eq!(t.max_do_step, 1e-3);
+    }
+}

@@ -10,7 +10,7 @@
 //! core may depend on it.
 
 pub use auv_cosim_core::{
-    blocks, csv, design, docs, errors, importer, linearize, logger, master, metrics,
+    blocks, compat, csv, design, docs, errors, importer, linearize, logger, master, metrics,
     model_description, outputs, package, plots, scenario, ssp, sweep, timefmt,
 };
 

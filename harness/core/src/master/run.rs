@@ -285,7 +285,7 @@ impl Master {
         while c.next_event < self.events.len() && self.events[c.next_event].n == n {
             let e = &self.events[c.next_event];
             let inst = &mut self.insts[e.inst].instance;
-            transfer::set_value(inst, e.var_type, e.vr, &e.value).map_err(|x| at_time(x, t, h))?;
+            transfer::set_value(&mut **inst, e.wire, e.vr, &e.value).map_err(|x| at_time(x, t, h))?;
             if let Some(w) = watch.as_mut() {
                 w.get_set(e.inst);
             }
@@ -389,7 +389,7 @@ impl Master {
         let mut previous: Option<Vec<u64>> = None;
         for _ in 0..INIT_PASSES {
             for op in &self.init_ops {
-                let inst = &mut self.insts[op.inst].instance;
+                let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)
                     .map_err(|e| at_time(e, t0, h))?;
             }
@@ -454,7 +454,7 @@ impl Master {
     ) -> Result<(), FmiError> {
         for op in &self.ops {
             if fresh[op.inst] {
-                let inst = &mut self.insts[op.inst].instance;
+                let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
                 if let Some(w) = watch.as_mut() {
                     w.get_set(op.inst);
@@ -480,7 +480,7 @@ impl Master {
             .filter(|(_, (_, f))| **f)
         {
             transfer::read(
-                &mut inst.instance,
+                &mut *inst.instance,
                 reads,
                 &mut self.store,
                 &mut self.scratch,

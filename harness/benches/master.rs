@@ -6,7 +6,9 @@
 //! 1. **direct**: the calls written out by hand through the importer, values moved along the
 //!    connections by a precomputed index map: what any master must pay;
 //! 2. **master**: [`Master::run`] with no sinks (it still reads every recorded variable and
-//!    computes the probes, as it must for a recording).
+//!    computes the probes, as it must for a recording);
+//! 3. **timed**: the same with the per-instance statistics collected
+//!    ([`Master::run_with`], as `auv-cosim run` does): its ratio to 2. is what they cost.
 //!
 //! Both are timed from the first communication point's exchange to the last one (the master's
 //! progress callback marks them), so the FMUs' initialization (the MFC's LQR design) is not in
@@ -330,20 +332,25 @@ impl Direct {
     }
 }
 
-/// Run the master with no sinks; the wall time from the first row to the last and the last row.
-fn run_master(case: &Case) -> (f64, Vec<f64>) {
+/// Run the master with no sinks, collecting the statistics when `timed`; the wall time from
+/// the first row to the last and the last row.
+fn run_master(case: &Case, timed: bool) -> (f64, Vec<f64>) {
     let mut m = case.master();
     let last = m.layout().steps;
     let (mut start, mut end) = (None, Instant::now());
     let mut row = Vec::new();
     let mut keep_last = LastRow(&mut row, last);
-    m.run(&mut [&mut keep_last], &mut |n| {
-        let now = Instant::now();
-        if n == 0 {
-            start = Some(now);
-        }
-        end = now;
-    })
+    m.run_with(
+        &mut [&mut keep_last],
+        &mut |n| {
+            let now = Instant::now();
+            if n == 0 {
+                start = Some(now);
+            }
+            end = now;
+        },
+        timed,
+    )
     .expect("run");
     let channels = m.layout().channels.len();
     row.truncate(channels);
@@ -396,7 +403,7 @@ fn main() {
     }
     println!("median of {RUNS} runs, from the first exchange to the last:");
     for case in &cases {
-        let (mut direct, mut master) = (Vec::new(), Vec::new());
+        let (mut direct, mut master, mut timed) = (Vec::new(), Vec::new(), Vec::new());
         let n_inst = case.fmus().len();
         let mut steps = 0;
         for _ in 0..RUNS {
@@ -404,7 +411,16 @@ fn main() {
             steps = d.plan.grid.last();
             direct.push(d.run());
             let want = d.columns();
-            let (wall, row) = run_master(case);
+            let (wall, row) = run_master(case, false);
+            let (timed_wall, timed_row) = run_master(case, true);
+            let bits = |r: &[f64]| r.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&row),
+                bits(&timed_row),
+                "{}: timing changed a value",
+                case.name()
+            );
+            timed.push(timed_wall);
             assert_eq!(
                 row.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
                 want.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
@@ -413,16 +429,19 @@ fn main() {
             );
             master.push(wall);
         }
+        let ratios: Vec<f64> = timed.iter().zip(&master).map(|(t, m)| t / m).collect();
         let (d, m) = (median(direct), median(master));
         let per = |w: f64| w / steps as f64 * 1e6;
         println!(
             "{}: {n_inst} FMU(s), {steps} base steps: direct calls {:.3} us/step, master {:.3} us/step \
-             -> master's own cost {:.3} us per base step = {:.3} us per base step per FMU",
+             -> master's own cost {:.3} us per base step = {:.3} us per base step per FMU; \
+             with statistics x{:.4} (median of the runs' ratios)",
             case.name(),
             per(d),
             per(m),
             per(m - d),
-            per(m - d) / n_inst as f64
+            per(m - d) / n_inst as f64,
+            median(ratios)
         );
     }
 }

@@ -1,8 +1,8 @@
 //! The `auv-cosim` command line (clap).
 //!
 //! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--output-interval T] [--stop T]
-//!   [--max-steps N]`: a scenario; the project's FMUs are built and packaged first when
-//!   missing or stale. Writes `<scenario name>.rrd` in the current directory unless
+//!   [--max-steps N] [--realtime [FACTOR]] [--stats FILE.json]`: a scenario; the project's
+//!   FMUs are built and packaged first when missing or stale. Writes `<scenario name>.rrd` in the current directory unless
 //!   `--rrd`/`--no-rrd` say otherwise; both files get a row every output interval.
 //! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE] [--output-interval T]
 //!   [--max-steps N]`: one FMU
@@ -18,7 +18,8 @@
 //! is checked writable before the first is created ([`outputs`]); infinite times and runs
 //! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT / SIGTERM stop
 //! the run at the next step with both files finished ([`interrupt`]). Every run ends with one
-//! summary line on stderr: the time reached, wall time, steps, files.
+//! summary line on stderr: the time reached, wall time, steps, files; `run` follows it with
+//! the pacing figures (with `--realtime`) and a table of per-instance statistics.
 //!
 //! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
 //! SIGINT / SIGTERM.
@@ -33,13 +34,15 @@ mod times;
 pub use crate::errors::error_text;
 pub use crate::timefmt::format_time;
 
-use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
+use crate::master::{
+    pace, Master, Report, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS,
+};
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
 use crate::scenario::Scenario;
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -80,6 +83,13 @@ enum Command {
         /// Allow up to N base steps (needed above 10^8).
         #[arg(long, value_name = "N")]
         max_steps: Option<u64>,
+        /// Hold the run to FACTOR simulated seconds per wall-clock second (default 1).
+        #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1", allow_negative_numbers = true)]
+        realtime: Option<f64>,
+        /// Write the per-instance statistics (DoStep calls and times, get/set times, shares,
+        /// the real-time factor) as JSON to FILE.
+        #[arg(long, value_name = "FILE")]
+        stats: Option<PathBuf>,
     },
     /// Run one FMU with its default experiment, as fmpy.simulate_fmu would.
     RunSingle {
@@ -173,18 +183,14 @@ fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
 }
 
 /// Refuse outputs that are inputs or each other.
-fn check_outputs(
-    inputs: &[(String, PathBuf)],
-    rrd: Option<&Path>,
-    csv: Option<&Path>,
-) -> Result<()> {
+fn check_outputs(inputs: &[(String, PathBuf)], outputs: &[(&str, Option<&Path>)]) -> Result<()> {
     let inputs: Vec<Named> = inputs
         .iter()
         .map(|(r, p)| Named::new(r.clone(), p))
         .collect();
-    let outs: Vec<Named> = [("--rrd", rrd), ("--csv", csv)]
-        .into_iter()
-        .filter_map(|(r, p)| p.map(|p| Named::new(r, p)))
+    let outs: Vec<Named> = outputs
+        .iter()
+        .filter_map(|&(r, p)| p.map(|p| Named::new(r, p)))
         .collect();
     outputs::check_distinct(&inputs, &outs)
 }
@@ -199,14 +205,26 @@ fn dispatch(cmd: Command) -> Result<()> {
             output_interval,
             stop,
             max_steps,
+            realtime,
+            stats,
         } => {
+            let realtime = realtime
+                .map(|f| pace::check_factor(f, "--realtime"))
+                .transpose()?;
             let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
             let rrd = if no_rrd {
                 None
             } else {
                 Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
             };
-            check_outputs(&scenario_inputs(&sc), rrd.as_deref(), csv.as_deref())?;
+            check_outputs(
+                &scenario_inputs(&sc),
+                &[
+                    ("--rrd", rrd.as_deref()),
+                    ("--csv", csv.as_deref()),
+                    ("--stats", stats.as_deref()),
+                ],
+            )?;
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
@@ -216,12 +234,17 @@ fn dispatch(cmd: Command) -> Result<()> {
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
             let plots = crate::plots::resolve(&sc, master.layout())?;
             interrupt::install()?;
-            run_with_plots(
+            let extras = Extras {
+                plots,
+                realtime,
+                stats,
+            };
+            run_with_extras(
                 &mut master,
                 rrd.as_deref(),
                 csv.as_deref(),
                 &sc.metrics,
-                &plots,
+                &extras,
             )
         }
         Command::RunSingle {
@@ -235,8 +258,7 @@ fn dispatch(cmd: Command) -> Result<()> {
         } => {
             check_outputs(
                 &[("FMU".into(), fmu.clone())],
-                rrd.as_deref(),
-                csv.as_deref(),
+                &[("--rrd", rrd.as_deref()), ("--csv", csv.as_deref())],
             )?;
             let options = RunOptions {
                 stop,
@@ -321,19 +343,35 @@ pub fn run_with_sinks(
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
 ) -> Result<()> {
-    run_with_plots(master, rrd, csv, metrics, &[])
+    run_with_extras(master, rrd, csv, metrics, &Extras::default())
 }
 
-/// [`run_with_sinks`] with the recording opening on `plots` (empty: the defaults).
-pub fn run_with_plots(
+/// What `run` adds to [`run_with_sinks`].
+#[derive(Default)]
+pub struct Extras {
+    /// The plots the recording opens on (empty: the defaults).
+    pub plots: Vec<crate::plots::Plot>,
+    /// Real-time pacing at this factor ([`pace`]).
+    pub realtime: Option<f64>,
+    /// Write the statistics [`Report`] as JSON here.
+    pub stats: Option<PathBuf>,
+}
+
+/// [`run_with_sinks`] with `extras`; the per-instance statistics table follows the summary.
+pub fn run_with_extras(
     master: &mut Master,
     rrd: Option<&Path>,
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
-    plots: &[crate::plots::Plot],
+    extras: &Extras,
 ) -> Result<()> {
+    let plots = &extras.plots[..];
     let layout = master.layout().clone();
-    for (role, p) in [("--rrd", rrd), ("--csv", csv)] {
+    for (role, p) in [
+        ("--rrd", rrd),
+        ("--csv", csv),
+        ("--stats", extras.stats.as_deref()),
+    ] {
         if let Some(p) = p {
             outputs::check_writable(&Named::new(role, p))?;
         }
@@ -358,6 +396,17 @@ pub fn run_with_plots(
     let mut stop = interrupt::Interrupt;
     // The interrupt check first: the row at which a signal is seen reaches no file.
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut stop];
+    // The pacer next: the files get each row when it is due.
+    let mut pacer = extras.realtime.map(|factor| {
+        pace::Pacer::new(
+            factor,
+            layout.step,
+            Box::new(|| interrupt::received().is_some()),
+        )
+    });
+    if let Some(p) = pacer.as_mut() {
+        sinks.push(p);
+    }
     if let Some(r) = rec.as_mut() {
         sinks.push(r);
     }
@@ -368,7 +417,7 @@ pub fn run_with_plots(
 
     let mut progress = progress::Progress::new(layout.steps, layout.start_time, layout.step);
     let wall = Instant::now();
-    let result = master.run(&mut sinks, &mut |n| progress.update(n));
+    let result = master.run_with(&mut sinks, &mut |n| progress.update(n), true);
     progress.finish();
     drop(sinks);
     drop(rec); // finalizes the .rrd (finish() already ran; this is a no-op then)
@@ -391,6 +440,26 @@ pub fn run_with_plots(
             s.fmu_steps
         )
     };
+    let pacing = pacer.as_ref().map(pace::Pacer::pacing);
+    let run_stats = match &result {
+        Ok(s) => s,
+        Err(e) => &e.stats,
+    };
+    let report = Report::new(&layout, run_stats);
+    let after = || -> Result<()> {
+        if let Some(p) = pacing {
+            eprintln!("{}", pace::summary(&p));
+        }
+        if let Some(r) = &report {
+            eprint!("{}", r.table());
+            if let Some(path) = &extras.stats {
+                let text = serde_json::to_string_pretty(r)?;
+                std::fs::write(path, text + "\n")
+                    .with_context(|| format!("--stats {}: cannot write", path.display()))?;
+            }
+        }
+        Ok(())
+    };
     match result {
         Ok(s) => {
             for line in mc.report() {
@@ -400,16 +469,18 @@ pub fn run_with_plots(
                 Some(end) => summary(&s, &ended_by_fmu(&layout, end)),
                 None => summary(&s, "done"),
             }
-            Ok(())
+            after()
         }
         Err(RunError { stats, error }) => match interrupt::received() {
             Some(signal) => {
                 let why = interrupt::Interrupted { signal };
                 summary(&stats, &why.to_string());
+                after()?;
                 Err(why.into())
             }
             None => {
                 summary(&stats, "FAILED");
+                after()?;
                 Err(error)
             }
         },

@@ -10,6 +10,8 @@
 //!   instance's other recorded variables, one series each, the same way; `/probes`: the other
 //!   probes. Every series is named once with a static `SeriesLines` (by its label in a plot,
 //!   else `instance.variable`) and coloured by its place in its plot.
+//! - `/stats/<instance>/step_time`: the mean wall time of its DoStep calls, now and then, when
+//!   the run collects statistics ([`stats`]; the only wall-clock data in a recording).
 //! - `/world`: `ViewCoordinates::FRD` (NED world, body x forward, z down); for an instance that
 //!   outputs `x y z phi theta psi`, `/world/<instance>` carries its pose as a `Transform3D` and
 //!   `/world/<instance>/hull` a 5.3 m × 0.53 m ellipsoid; `/world/<instance>_path/<k>` the NED
@@ -41,6 +43,7 @@ mod blueprint;
 mod columns;
 pub mod ensemble;
 mod file;
+mod stats;
 
 use crate::blocks::BlockWriter;
 use columns::{Columns, Group, Pose};
@@ -78,6 +81,7 @@ pub struct RerunRecorder {
     extremes: Vec<(f64, f64)>,
     time_range: (f64, f64),
     layout_sent: bool,
+    step_times: stats::StepTimes,
 }
 
 fn causality_group(c: Causality) -> &'static str {
@@ -308,6 +312,7 @@ impl RerunRecorder {
             views,
             time_range: (layout.start_time, t_end),
             layout_sent: false,
+            step_times: stats::StepTimes::new(layout),
         })
     }
 
@@ -360,7 +365,10 @@ impl Sink for RerunRecorder {
         if self.writer.as_mut().is_some_and(|w| !w.push(row)) {
             return self.join_writer();
         }
-        Ok(())
+        match self.rec.as_ref() {
+            Some(rec) => self.step_times.row(rec, row),
+            None => Ok(()),
+        }
     }
 
     fn finish(&mut self) -> Result<()> {

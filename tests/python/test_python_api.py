@@ -162,6 +162,27 @@ def test_result_columns_getitem_and_to_pandas():
     np.testing.assert_array_equal(df["plant.theta"].to_numpy(), res["plant.theta"])
 
 
+def test_realtime_paces_the_run_and_stats_count_every_step():
+    scenario = ROOT / "scenarios/plant_stern_step.toml"
+    start = time.perf_counter()
+    paced = auv_cosim.run(scenario, stop_time=2.0, realtime=10.0)
+    wall = time.perf_counter() - start
+    # 2 s simulated at 10x: at least 0.2 s of wall time; the rows are those of an unpaced run.
+    assert wall >= 0.2, wall
+    plain = auv_cosim.run(scenario, stop_time=2.0)
+    for name in plain.columns:
+        assert np.array_equal(paced[name].view(np.uint64), plain[name].view(np.uint64)), name
+    stats = paced.stats
+    assert 1.0 <= stats["real_time_factor"] <= 10.5, stats
+    (plant,) = stats["instances"]
+    assert plant["instance"] == "plant" and plant["model_identifier"] == "AuvPlant"
+    assert plant["do_step_calls"] == stats["fmu_steps"] == 200
+    assert 0 < plant["do_step_max_s"] <= plant["do_step_total_s"] <= stats["wall_s"], stats
+    for bad in [0.0, -1.0, float("nan"), float("inf")]:
+        with pytest.raises(ValueError, match="realtime"):
+            auv_cosim.run(scenario, stop_time=1.0, realtime=bad)
+
+
 def test_rrd_needs_the_rerun_feature(tmp_path):
     rrd = tmp_path / "x.rrd"
     if auv_cosim.HAS_RERUN:

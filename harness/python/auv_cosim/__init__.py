@@ -13,6 +13,7 @@ was installed from, as the CLI does; outside a clone, name the `.fmu` files by p
 scenario (relative to the scenario file).
 """
 
+import json
 import os
 
 from . import _native
@@ -26,7 +27,8 @@ __all__ = ["run", "sweep", "Result", "ScenarioError", "SimulationError", "HAS_RE
 BATCHES_PER_THREAD = 4
 
 
-def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None):
+def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None,
+        realtime=None):
     """Run a scenario (TOML or SSP file) and return its `Result`.
 
     start_values: {"instance.variable": value} replacing the scenario's parameters and input
@@ -38,6 +40,8 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
     csv: also write the CLI's CSV (same writer, same header) to this path.
     rrd: also write a Rerun recording; needs the extension built with the `rerun` feature
         (HAS_RERUN), else RuntimeError says how to get one.
+    realtime: hold the run to this many simulated seconds per wall-clock second (1.0: real
+        time); a positive number, else ValueError. `Result.stats` has the achieved factor.
 
     Raises ScenarioError (the CLI's `file:line:col: message`) for a scenario the master refuses,
     SimulationError (instance, FMI call, time, the FMU's message) for a run that failed, with
@@ -45,14 +49,14 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
     A run that an FMU ends itself (fmi2Terminated) returns normally, its rows up to the FMU's
     last successful time, and `Result.terminated` says which instance and when.
     """
-    columns, values, metrics, failure, terminated = _native.run(
+    columns, values, metrics, failure, terminated, stats = _native.run(
         scenario, start_values=start_values, stop_time=stop_time,
-        output_interval=output_interval, rrd=rrd, csv=csv
+        output_interval=output_interval, rrd=rrd, csv=csv, realtime=realtime
     )
     if terminated is not None:
         instance, time, message = terminated
         terminated = {"instance": instance, "time": time, "message": message}
-    result = Result(columns, values, metrics, terminated)
+    result = Result(columns, values, metrics, terminated, json.loads(stats) if stats else None)
     if failure is not None:
         error = SimulationError(failure)
         error.result = result

@@ -12,14 +12,20 @@ class Result:
         a level was never reached; all figures None when the signal never stepped).
     terminated: None, or when an FMU ended the simulation itself before the stop time, a dict
         with its `instance`, the `time` it ended at (the last row's) and its `message`.
+    stats: the run's statistics, as `auv-cosim run --stats` writes them: `wall_s`,
+        `simulated_s`, `real_time_factor`, `base_steps`, `fmu_steps` and per instance (in
+        `instances`) `instance`, `model_identifier`, `do_step_calls`, `timed_calls`,
+        `do_step_total_s`, `do_step_max_s`, `do_step_mean_s`, `get_set_total_s`, `share` (of the
+        wall time). The times are sampled (`timed_calls` of the calls), the counts exact.
     """
 
-    def __init__(self, columns, values, metrics, terminated=None):
+    def __init__(self, columns, values, metrics, terminated=None, stats=None):
         self.columns = list(columns)
         self._index = {name: i for i, name in enumerate(self.columns)}
         self._values = values
         self.metrics = metrics
         self.terminated = terminated
+        self.stats = stats
 
     @property
     def time(self):

@@ -19,7 +19,9 @@
 use auv_cosim_core::csv::CsvWriter;
 use auv_cosim_core::errors::error_text;
 use auv_cosim_core::importer::FmiError;
-use auv_cosim_core::master::{Layout, Master, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS};
+use auv_cosim_core::master::{
+    pace, Layout, Master, Report, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS,
+};
 use auv_cosim_core::metrics::MetricsCollector;
 use auv_cosim_core::package;
 use auv_cosim_core::plots::Plot;
@@ -64,6 +66,8 @@ struct Request {
     output_interval: Option<f64>,
     csv: Option<PathBuf>,
     rrd: Option<PathBuf>,
+    /// Real-time pacing at this factor (checked positive and finite).
+    realtime: Option<f64>,
 }
 
 /// A run that produced a master: its rows (possibly up to a failure) and figures.
@@ -76,6 +80,8 @@ struct Outcome {
     failure: Option<String>,
     /// An FMU that ended the simulation itself: its instance, the time, what it said.
     terminated: Option<(String, f64, Option<String>)>,
+    /// The per-instance statistics as JSON (the CLI's `--stats` file).
+    stats: Option<String>,
 }
 
 /// One `[[metrics]]` entry's figures (`step` is `None` when the signal never stepped).
@@ -136,11 +142,26 @@ impl Sink for Collect {
     }
 }
 
-/// Lets a pending KeyboardInterrupt stop the run: every [`SIGNAL_CHECK_ROWS`] rows it takes
-/// the GIL and asks Python whether a signal handler raised (only the main thread gets signals).
-#[derive(Default)]
+/// Lets a pending KeyboardInterrupt stop the run: every `every` rows ([`SIGNAL_CHECK_ROWS`],
+/// fewer in a paced run: about every [`pace::SLICE`] of wall time) it takes the GIL and asks
+/// Python whether a signal handler raised (only the main thread gets signals).
 struct Signals {
+    every: u64,
     raised: Option<PyErr>,
+}
+
+impl Signals {
+    /// For a run of base step `step`, paced at `realtime` when given.
+    fn new(step: f64, realtime: Option<f64>) -> Self {
+        let every = match realtime {
+            Some(f) => ((pace::SLICE.as_secs_f64() * f / step) as u64).clamp(1, SIGNAL_CHECK_ROWS),
+            None => SIGNAL_CHECK_ROWS,
+        };
+        Self {
+            every,
+            raised: None,
+        }
+    }
 }
 
 impl Sink for Signals {
@@ -149,7 +170,7 @@ impl Sink for Signals {
     }
 
     fn row(&mut self, row: &Row) -> anyhow::Result<()> {
-        if !row.n.is_multiple_of(SIGNAL_CHECK_ROWS) {
+        if !row.n.is_multiple_of(self.every) {
             return Ok(());
         }
         if let Err(e) = Python::attach(|py| py.check_signals()) {
@@ -202,8 +223,15 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     };
     let mut collect = Collect::default();
     let mut metrics = MetricsCollector::new(&sc.metrics, &layout);
-    let mut signals = Signals::default();
+    let mut signals = Signals::new(layout.step, req.realtime);
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut signals];
+    // Python's signals are seen by `signals`, between the pacer's sleeps.
+    let mut pacer = req
+        .realtime
+        .map(|f| pace::Pacer::new(f, layout.step, Box::new(|| false)));
+    if let Some(p) = pacer.as_mut() {
+        sinks.push(p);
+    }
     if let Some(r) = recorder.as_mut() {
         sinks.push(r.as_mut());
     }
@@ -212,7 +240,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     }
     sinks.push(&mut collect);
     sinks.push(&mut metrics);
-    let result = master.run(&mut sinks, &mut |_| {});
+    let result = master.run_with(&mut sinks, &mut |_| {}, true);
     drop(sinks);
     if let Some(e) = signals.raised {
         return Err(Refused::Python(e));
@@ -220,6 +248,14 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     let mut columns = vec!["time".to_string()];
     columns.extend((0..layout.channels.len()).map(|c| layout.channel_name(c)));
     columns.extend(layout.probes.iter().cloned());
+    let stats = Report::new(
+        &layout,
+        match &result {
+            Ok(s) => s,
+            Err(e) => &e.stats,
+        },
+    )
+    .map(|r| serde_json::to_string(&r).expect("a report of numbers and names serializes"));
     let (terminated, failure) = match result {
         Ok(stats) => (
             stats.terminated.map(|end| {
@@ -236,6 +272,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         metrics: figures(&metrics),
         failure,
         terminated,
+        stats,
     })
 }
 
@@ -323,12 +360,13 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
     Ok(list)
 }
 
-/// `_native.run(scenario, start_values, stop_time, output_interval, rrd, csv)` ->
-/// `(columns, values[columns, rows], metrics, failure, terminated)`: `failure` is the CLI's text
-/// of the error that ended the run after its master was built (the rows are those before it),
-/// `terminated` `(instance, time, message)` when an FMU ended the simulation itself.
+/// `_native.run(scenario, start_values, stop_time, output_interval, rrd, csv, realtime)` ->
+/// `(columns, values[columns, rows], metrics, failure, terminated, stats)`: `failure` is the
+/// CLI's text of the error that ended the run after its master was built (the rows are those
+/// before it), `terminated` `(instance, time, message)` when an FMU ended the simulation
+/// itself, `stats` the statistics as the JSON of `auv-cosim run --stats`.
 #[pyfunction]
-#[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None))]
+#[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None, realtime=None))]
 fn run<'py>(
     py: Python<'py>,
     scenario: PathBuf,
@@ -337,7 +375,12 @@ fn run<'py>(
     output_interval: Option<f64>,
     rrd: Option<PathBuf>,
     csv: Option<PathBuf>,
+    realtime: Option<f64>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    let realtime = realtime
+        .map(|f| pace::check_factor(f, "realtime"))
+        .transpose()
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let mut values = Vec::new();
     for (k, v) in start_values.into_iter().flat_map(|d| d.iter()) {
         let name: String = k.extract()?;
@@ -351,6 +394,7 @@ fn run<'py>(
         output_interval,
         csv,
         rrd,
+        realtime,
     };
     let outcome = py.detach(move || simulate(req));
     match outcome {
@@ -365,7 +409,7 @@ fn run<'py>(
             }
             let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
             let metrics = metrics_list(py, &o.metrics)?;
-            (o.columns, array, metrics, o.failure, o.terminated).into_pyobject(py)
+            (o.columns, array, metrics, o.failure, o.terminated, o.stats).into_pyobject(py)
         }
         Err(r) => Err(r.into()),
     }

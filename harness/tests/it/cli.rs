@@ -328,3 +328,117 @@ fn packaged_binaries_are_stored_uncompressed() {
         zip::CompressionMethod::Deflated
     );
 }
+
+/// The pacing line's achieved factor.
+fn achieved_factor(stderr: &str) -> f64 {
+    let line = stderr
+        .lines()
+        .find(|l| l.starts_with("real time: "))
+        .unwrap_or_else(|| panic!("no pacing line in: {stderr}"));
+    line.split("achieved x")
+        .nth(1)
+        .and_then(|r| r.split(',').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no achieved factor in {line:?}"))
+}
+
+#[test]
+fn realtime_runs_keep_pace_and_write_the_same_rows() {
+    let sc = scenario_copy("plant_stern_step.toml", "realtime");
+    let dir = sc.parent().unwrap();
+    let s = sc.to_str().unwrap();
+    let (paced, plain, stats) = (
+        dir.join("paced.csv"),
+        dir.join("plain.csv"),
+        dir.join("s.json"),
+    );
+    let started = Instant::now();
+    let o = exe()
+        .args([
+            "run",
+            s,
+            "--stop",
+            "2",
+            "--no-rrd",
+            "--realtime",
+            "10",
+            "--csv",
+        ])
+        .arg(&paced)
+        .arg("--stats")
+        .arg(&stats)
+        .output()
+        .unwrap();
+    let wall = started.elapsed();
+    let e = stderr(&o);
+    assert!(o.status.success(), "{e}");
+    // 2 s simulated at 10x: at least 0.2 s of wall time, and a factor near the one asked for.
+    assert!(wall >= Duration::from_millis(200), "{wall:?}");
+    let achieved = achieved_factor(&e);
+    assert!((1.0..=10.5).contains(&achieved), "{e}");
+    assert!(e.contains("real time: asked x10,"), "{e}");
+
+    let o = run(&[
+        "run",
+        s,
+        "--stop",
+        "2",
+        "--no-rrd",
+        "--csv",
+        plain.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("real time: "), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read(&paced).unwrap(),
+        std::fs::read(&plain).unwrap(),
+        "pacing changes no value"
+    );
+
+    // The statistics: every DoStep counted (200 base steps of 0.01 s), times that add up.
+    let j: serde_json::Value = serde_json::from_slice(&std::fs::read(&stats).unwrap()).unwrap();
+    let plant = &j["instances"][0];
+    assert_eq!(plant["instance"], "plant", "{j}");
+    assert_eq!(plant["model_identifier"], "AuvPlant", "{j}");
+    assert_eq!(plant["do_step_calls"], 200, "{j}");
+    assert_eq!(j["fmu_steps"], 200, "{j}");
+    let total = plant["do_step_total_s"].as_f64().unwrap();
+    let max = plant["do_step_max_s"].as_f64().unwrap();
+    let wall_s = j["wall_s"].as_f64().unwrap();
+    assert!(max > 0.0 && max <= total && total <= wall_s, "{j}");
+    let factor = j["real_time_factor"].as_f64().unwrap();
+    assert!(
+        (factor - 2.0 / wall_s).abs() < 1e-9 && factor <= 10.5,
+        "{j}"
+    );
+    // The table on stderr names the instance.
+    assert!(e.lines().any(|l| l.starts_with("plant ")), "{e}");
+}
+
+#[test]
+fn realtime_factors_must_be_positive() {
+    let sc = scenario_copy("plant_stern_step.toml", "realtime_bad");
+    for bad in ["0", "-2", "inf"] {
+        let o = run(&["run", sc.to_str().unwrap(), "--no-rrd", "--realtime", bad]);
+        assert_error(&o, "--realtime: ");
+    }
+}
+
+#[test]
+fn recordings_carry_the_step_times_decimated() {
+    let sc = scenario_copy("plant_stern_step.toml", "stats_rrd");
+    let rrd = sc.parent().unwrap().join("run.rrd");
+    // 1201 rows: a sample at rows 500 and 1000 (at row 0 no call has been timed yet).
+    let o = run(&[
+        "run",
+        sc.to_str().unwrap(),
+        "--stop",
+        "12",
+        "--rrd",
+        rrd.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let counts = rrd_sample_counts(&rrd);
+    assert_eq!(counts.get("/stats/plant/step_time"), Some(&2), "{counts:?}");
+    assert_eq!(counts.get("/plots/depth"), Some(&1201), "{counts:?}");
+}

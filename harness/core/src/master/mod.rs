@@ -50,7 +50,7 @@ use std::sync::Arc;
 use wiring::Wiring;
 
 pub use run::{AlreadyFailed, Cursor};
-pub use timing::{InstanceTiming, Timing};
+pub use timing::{InstanceTiming, Report, Timing};
 
 /// The default bound on the number of base steps of a run (10^8): above it a run needs an
 /// explicit [`RunOptions::max_steps`], so that a typo in `step` does not fill the disk.

@@ -92,6 +92,18 @@ impl Pacer {
     }
 }
 
+/// The line the CLI prints after a paced run: the factor asked for and achieved, the worst lag.
+pub fn summary(p: &Pacing) -> String {
+    let behind = match p.fell_behind_at {
+        Some(t) => format!("; fell behind from t = {t} s"),
+        None => String::new(),
+    };
+    format!(
+        "real time: asked x{}, achieved x{:.3}, worst lag {:.3} s{behind}",
+        p.factor, p.achieved, p.worst_lag
+    )
+}
+
 /// The factor of `--realtime` / `realtime=`: a positive, finite number (`what` names it).
 pub fn check_factor(factor: f64, what: &str) -> Result<f64> {
     if factor > 0.0 && factor.is_finite() {

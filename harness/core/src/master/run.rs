@@ -285,7 +285,8 @@ impl Master {
         while c.next_event < self.events.len() && self.events[c.next_event].n == n {
             let e = &self.events[c.next_event];
             let inst = &mut self.insts[e.inst].instance;
-            transfer::set_value(&mut **inst, e.wire, e.vr, &e.value).map_err(|x| at_time(x, t, h))?;
+            transfer::set_value(&mut **inst, e.wire, e.vr, &e.value)
+                .map_err(|x| at_time(x, t, h))?;
             if let Some(w) = watch.as_mut() {
                 w.get_set(e.inst);
             }

@@ -2,9 +2,9 @@
 //! and the longest call) and in the get/set calls of the exchange, and the run's real-time
 //! factor.
 //!
-//! Reading the clock costs about as much as a tenth of an AuvPlant step on a virtual machine
-//! (`Instant::now` took 100 ns there, a plant DoStep about 1 µs), so timing every call of a
-//! fast run would slow it down by a fifth. So the master times *some* base steps: on a timed
+//! On a virtual machine reading the clock can cost a sizeable share of a fast FMU's step, so
+//! timing every call of a fast run would slow it down noticeably. So the master times *some*
+//! base steps: on a timed
 //! base step every get/set batch and every DoStep is timed (one clock reading after each, the
 //! readings chained); after it, the next timed base step is chosen so that the clock costs
 //! at most [`BUDGET`] of the work it measures: every base step when steps take milliseconds,
@@ -79,6 +79,110 @@ impl Timing {
     /// got to `end_time` from `start_time`.
     pub fn real_time_factor(&self, start_time: f64, end_time: f64) -> f64 {
         (end_time - start_time) / self.wall
+    }
+}
+
+/// One instance's line of a [`Report`] (times in seconds).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct InstanceReport {
+    pub instance: String,
+    pub model_identifier: String,
+    pub do_step_calls: u64,
+    /// DoStep calls that were timed (the totals are scaled up from them).
+    pub timed_calls: u64,
+    pub do_step_total_s: f64,
+    pub do_step_max_s: f64,
+    pub do_step_mean_s: f64,
+    pub get_set_total_s: f64,
+    /// DoStep and get/set time over the run's wall time.
+    pub share: f64,
+}
+
+/// The statistics of a finished (or stopped) run: what `auv-cosim run` prints as a table and
+/// writes with `--stats FILE.json`, and Python's `Result.stats`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Report {
+    /// Wall time from the first row to the last [s].
+    pub wall_s: f64,
+    /// Simulated time from the start to the last row [s].
+    pub simulated_s: f64,
+    pub real_time_factor: f64,
+    pub base_steps: u64,
+    pub fmu_steps: u64,
+    pub instances: Vec<InstanceReport>,
+}
+
+impl Report {
+    /// The report of a run with `stats` over `layout` (`None` when the run was not timed).
+    pub fn new(layout: &super::Layout, stats: &super::RunStats) -> Option<Report> {
+        let timing = stats.timing.as_ref()?;
+        let wall = timing.wall;
+        let instances = layout
+            .instances
+            .iter()
+            .zip(&timing.instances)
+            .map(|(info, t)| InstanceReport {
+                instance: info.name.clone(),
+                model_identifier: info.model_identifier.clone(),
+                do_step_calls: t.do_step_calls,
+                timed_calls: t.timed_calls,
+                do_step_total_s: t.do_step_total(),
+                do_step_max_s: t.max_do_step,
+                do_step_mean_s: if t.timed_calls == 0 {
+                    0.0
+                } else {
+                    t.mean_do_step()
+                },
+                get_set_total_s: t.get_set_total(),
+                share: if wall > 0.0 {
+                    (t.do_step_total() + t.get_set_total()) / wall
+                } else {
+                    0.0
+                },
+            })
+            .collect();
+        Some(Report {
+            wall_s: wall,
+            simulated_s: stats.end_time - layout.start_time,
+            real_time_factor: timing.real_time_factor(layout.start_time, stats.end_time),
+            base_steps: stats.base_steps,
+            fmu_steps: stats.fmu_steps,
+            instances,
+        })
+    }
+
+    /// The report as a text table, one line per instance, then the run's real-time factor.
+    pub fn table(&self) -> String {
+        let width = self
+            .instances
+            .iter()
+            .map(|i| i.instance.len())
+            .chain([8])
+            .max()
+            .unwrap_or(8);
+        let mut s = format!(
+            "{:<width$} {:>10} {:>12} {:>12} {:>12} {:>12} {:>7}\n",
+            "instance", "DoStep", "DoStep [s]", "mean [µs]", "max [µs]", "get/set [s]", "share"
+        );
+        for i in &self.instances {
+            s.push_str(&format!(
+                "{:<width$} {:>10} {:>12.4} {:>12.2} {:>12.2} {:>12.4} {:>6.1}%\n",
+                i.instance,
+                i.do_step_calls,
+                i.do_step_total_s,
+                i.do_step_mean_s * 1e6,
+                i.do_step_max_s * 1e6,
+                i.get_set_total_s,
+                i.share * 100.0
+            ));
+        }
+        s.push_str(&format!(
+            "real-time factor x{:.1} ({} s simulated in {:.3} s wall)\n",
+            self.real_time_factor,
+            crate::timefmt::format_time(self.simulated_s, 1e-6),
+            self.wall_s
+        ));
+        s
     }
 }
 

@@ -16,13 +16,15 @@
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
 //! is checked writable before the first is created ([`outputs`]); infinite times and runs
-//! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT / SIGTERM stop
-//! the run at the next step with both files finished ([`interrupt`]). Every run ends with one
-//! summary line on stderr: the time reached, wall time, steps, files; `run` follows it with
-//! the pacing figures (with `--realtime`) and a table of per-instance statistics.
+//! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT, SIGTERM and
+//! SIGHUP stop the run at the next step with both files finished, a burst of them counting
+//! as one ([`interrupt`]). Every run ends with one summary line on stderr: the time reached,
+//! wall time, steps, files; `run` follows it with the pacing figures (with `--realtime`) and
+//! a table of per-instance statistics. These lines are written with [`say`], which a closed stderr (a
+//! terminal that hung up) does not turn into a panic.
 //!
-//! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 interrupted by
-//! SIGINT / SIGTERM.
+//! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 / 129 interrupted by
+//! SIGINT / SIGTERM / SIGHUP.
 
 mod design;
 mod export;
@@ -34,13 +36,13 @@ mod times;
 pub use crate::errors::error_text;
 pub use crate::timefmt::format_time;
 
+use crate::manoeuvre::ManoeuvreCollector;
 use crate::master::{
     pace, Master, Report, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS,
 };
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
-use crate::scenario::Scenario;
 use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
@@ -118,9 +120,9 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Build the workspace's FMU crates and write target/fmu/<Id>.fmu.
     Package,
-    /// Write the compatibility information into DIR (new or empty): per FMU a folder with the
-    /// archive, its reference result over the default experiment, its inputs, the options and
-    /// a ReadMe.txt.
+    /// Write the compatibility information into DIR (new or empty): per archive (FMI 2.0 and
+    /// 3.0) and interface (co-simulation, Model Exchange) a folder with the archive, its
+    /// reference result over the default experiment, its inputs, the options and a ReadMe.txt.
     Compat { dir: PathBuf },
     /// Print A and B of an FMU that provides directional derivatives, at its initial state.
     Linearize {
@@ -157,42 +159,36 @@ fn parse_setting(s: &str) -> Result<(String, f64), String> {
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    let interrupted = |signal: i32| ExitCode::from((128 + signal).clamp(0, 255) as u8);
     match dispatch(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => match e.downcast_ref::<interrupt::Interrupted>() {
             // The summary line has said it.
-            Some(i) => ExitCode::from((128 + i.signal).clamp(0, 255) as u8),
+            Some(i) => interrupted(i.signal),
             None => {
-                eprintln!("error: {}", error_text(&e));
-                ExitCode::FAILURE
+                say(format_args!("error: {}", error_text(&e)));
+                // A failure after a signal (a build that the terminal's Ctrl-C also stopped).
+                interrupt::received().map_or(ExitCode::FAILURE, interrupted)
             }
         },
     }
 }
 
-/// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
-/// path `package` writes).
-fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
-    let mut inputs = vec![("scenario".to_string(), sc.path.clone())];
-    for (name, spec) in &sc.instances {
-        let archive = |id: &str| Ok(package::fmu_dir().join(format!("{id}.fmu")));
-        let path = sc.archive(spec, &archive).unwrap_or_else(PathBuf::from);
-        inputs.push((format!("FMU of instance '{}'", name.get_ref()), path));
-    }
-    inputs
+/// One line on stderr. Unlike `eprintln!`, a stderr that cannot be written (the terminal
+/// hung up: SIGHUP) is no panic: the files matter more than the message.
+pub fn say(line: std::fmt::Arguments) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "{line}");
 }
 
-/// Refuse outputs that are inputs or each other.
-fn check_outputs(inputs: &[(String, PathBuf)], outputs: &[(&str, Option<&Path>)]) -> Result<()> {
-    let inputs: Vec<Named> = inputs
-        .iter()
-        .map(|(r, p)| Named::new(r.clone(), p))
+/// Refuse outputs that are the FMU or each other, or cannot be written (`run-single`).
+fn check_single_outputs(fmu: &Path, rrd: Option<&Path>, csv: Option<&Path>) -> Result<()> {
+    let outs: Vec<Named> = [("--rrd", rrd), ("--csv", csv)]
+        .into_iter()
+        .filter_map(|(r, p)| p.map(|p| Named::new(r, p)))
         .collect();
-    let outs: Vec<Named> = outputs
-        .iter()
-        .filter_map(|&(r, p)| p.map(|p| Named::new(r, p)))
-        .collect();
-    outputs::check_distinct(&inputs, &outs)
+    outputs::check_distinct(&[Named::new("FMU", fmu)], &outs)?;
+    outs.iter().try_for_each(outputs::check_writable)
 }
 
 fn dispatch(cmd: Command) -> Result<()> {
@@ -208,6 +204,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             realtime,
             stats,
         } => {
+            interrupt::install()?;
             let realtime = realtime
                 .map(|f| pace::check_factor(f, "--realtime"))
                 .transpose()?;
@@ -217,8 +214,8 @@ fn dispatch(cmd: Command) -> Result<()> {
             } else {
                 Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
             };
-            check_outputs(
-                &scenario_inputs(&sc),
+            outputs::guard(
+                &sc,
                 &[
                     ("--rrd", rrd.as_deref()),
                     ("--csv", csv.as_deref()),
@@ -233,7 +230,6 @@ fn dispatch(cmd: Command) -> Result<()> {
             let mut master =
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
             let plots = crate::plots::resolve(&sc, master.layout())?;
-            interrupt::install()?;
             let extras = Extras {
                 plots,
                 realtime,
@@ -244,6 +240,7 @@ fn dispatch(cmd: Command) -> Result<()> {
                 rrd.as_deref(),
                 csv.as_deref(),
                 &sc.metrics,
+                &sc.manoeuvres,
                 &extras,
             )
         }
@@ -256,17 +253,14 @@ fn dispatch(cmd: Command) -> Result<()> {
             rrd,
             max_steps,
         } => {
-            check_outputs(
-                &[("FMU".into(), fmu.clone())],
-                &[("--rrd", rrd.as_deref()), ("--csv", csv.as_deref())],
-            )?;
+            interrupt::install()?;
+            check_single_outputs(&fmu, rrd.as_deref(), csv.as_deref())?;
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
                 output_interval,
             };
             let mut master = Master::single_with(&fmu, step, &options)?;
-            interrupt::install()?;
             run_with_sinks(&mut master, rrd.as_deref(), csv.as_deref(), &[])
         }
         Command::Inspect { fmu } => {
@@ -314,7 +308,7 @@ fn dispatch(cmd: Command) -> Result<()> {
                     let p = package::fmu_dir()
                         .join(kind.dir)
                         .join(format!("{}.fmu", c.model_identifier));
-                    if p.is_file() {
+                    if p.is_file() && crate::compat::offers(&p, kind.interface)? {
                         archives.push((kind, p));
                     }
                 }
@@ -335,15 +329,16 @@ fn dispatch(cmd: Command) -> Result<()> {
 /// opens on the default plots.
 ///
 /// Every output is checked writable before the first is created, and a file this call created
-/// is removed again when the run cannot start. A run stopped by SIGINT / SIGTERM (see
-/// [`interrupt`]) ends with an [`interrupt::Interrupted`] error after both files are finished.
+/// is removed again when the run cannot start. A run stopped by a signal (see [`interrupt`])
+/// ends with an [`interrupt::Interrupted`] error after both files are finished; a signal that
+/// came before the files were created leaves them uncreated.
 pub fn run_with_sinks(
     master: &mut Master,
     rrd: Option<&Path>,
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
 ) -> Result<()> {
-    run_with_extras(master, rrd, csv, metrics, &Extras::default())
+    run_with_extras(master, rrd, csv, metrics, &[], &Extras::default())
 }
 
 /// What `run` adds to [`run_with_sinks`].
@@ -357,12 +352,14 @@ pub struct Extras {
     pub stats: Option<PathBuf>,
 }
 
-/// [`run_with_sinks`] with `extras`; the per-instance statistics table follows the summary.
+/// [`run_with_sinks`] with the `[[manoeuvre]]` figures printed too and `extras`; the
+/// per-instance statistics table follows the summary.
 pub fn run_with_extras(
     master: &mut Master,
     rrd: Option<&Path>,
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
+    manoeuvres: &[crate::manoeuvre::ManoeuvreSpec],
     extras: &Extras,
 ) -> Result<()> {
     let plots = &extras.plots[..];
@@ -376,6 +373,7 @@ pub fn run_with_extras(
             outputs::check_writable(&Named::new(role, p))?;
         }
     }
+    interrupt::before_start()?;
     let mut created = outputs::Created::default();
     let mut csvw = match csv {
         Some(p) => {
@@ -387,12 +385,13 @@ pub fn run_with_extras(
     let mut rec = match rrd {
         Some(p) => {
             created.note(p);
-            Some(RerunRecorder::create(p, &layout, plots)?)
+            Some(RerunRecorder::create(p, &layout, plots)?.with_manoeuvres(manoeuvres, &layout))
         }
         None => None,
     };
     created.keep();
     let mut mc = MetricsCollector::new(metrics, &layout);
+    let mut manoeuvre = ManoeuvreCollector::new(manoeuvres, &layout);
     let mut stop = interrupt::Interrupt;
     // The interrupt check first: the row at which a signal is seen reaches no file.
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut stop];
@@ -414,6 +413,7 @@ pub fn run_with_extras(
         sinks.push(c);
     }
     sinks.push(&mut mc);
+    sinks.push(&mut manoeuvre);
 
     let mut progress = progress::Progress::new(layout.steps, layout.start_time, layout.step);
     let wall = Instant::now();
@@ -431,14 +431,21 @@ pub fn run_with_extras(
     } else {
         format!("wrote {}", files.join(", "))
     };
+    let delays = match master.delayed_connections() {
+        [] => String::new(),
+        cs => format!(
+            "; algebraic loops cut by a one-step delay on {}",
+            cs.join(", ")
+        ),
+    };
     let summary = |s: &RunStats, what: &str| {
-        eprintln!(
-            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}",
+        say(format_args!(
+            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}{delays}",
             format_time(s.end_time, layout.step),
             elapsed,
             s.base_steps,
             s.fmu_steps
-        )
+        ))
     };
     let pacing = pacer.as_ref().map(pace::Pacer::pacing);
     let run_stats = match &result {
@@ -448,10 +455,10 @@ pub fn run_with_extras(
     let report = Report::new(&layout, run_stats);
     let after = || -> Result<()> {
         if let Some(p) = pacing {
-            eprintln!("{}", pace::summary(&p));
+            say(format_args!("{}", pace::summary(&p)));
         }
         if let Some(r) = &report {
-            eprint!("{}", r.table());
+            say(format_args!("{}", r.table().trim_end()));
             if let Some(path) = &extras.stats {
                 let text = serde_json::to_string_pretty(r)?;
                 std::fs::write(path, text + "\n")
@@ -462,7 +469,7 @@ pub fn run_with_extras(
     };
     match result {
         Ok(s) => {
-            for line in mc.report() {
+            for line in mc.report().into_iter().chain(manoeuvre.report()) {
                 println!("{line}");
             }
             match &s.terminated {
@@ -471,9 +478,8 @@ pub fn run_with_extras(
             }
             after()
         }
-        Err(RunError { stats, error }) => match interrupt::received() {
-            Some(signal) => {
-                let why = interrupt::Interrupted { signal };
+        Err(RunError { stats, error }) => match error.downcast_ref::<interrupt::Interrupted>() {
+            Some(&why) => {
                 summary(&stats, &why.to_string());
                 after()?;
                 Err(why.into())

@@ -15,7 +15,7 @@ IDENTIFIERS = sorted(p.stem for p in (ROOT / "modelDescription" / "fmi3").glob("
 
 def test_every_project_fmu_has_an_fmi3_description():
     two = {p.stem for p in (ROOT / "modelDescription").glob("*.xml")}
-    assert set(IDENTIFIERS) == two and len(two) == 6
+    assert set(IDENTIFIERS) == two and len(two) == 8
 
 
 @pytest.mark.parametrize("identifier", IDENTIFIERS)

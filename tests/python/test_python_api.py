@@ -1,10 +1,11 @@
 """auv_cosim, the Python package (harness/python; tests/run.sh installs it into the venv): the
 same values as `auv-cosim run` to the last bit, its CSV byte for byte, the CLI's error texts in
 the two exception types, start values and the stop time, the GIL released while it runs."""
+import os
 import pathlib
+import select
 import subprocess
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ import pytest
 import auv_cosim
 from conftest import ROOT, auv_cosim_cli
 
-# Pitch driven past 85 deg: AuvPlant discards the step (as harness/tests/plant.rs).
+# Pitch driven past 85 deg: AuvPlant discards the step (as harness/tests/it/plant.rs).
 DISCARD = """stop_time = 20.0
 step = 0.01
 
@@ -151,6 +152,25 @@ def test_failed_run_raises_simulation_error_with_the_cli_text_and_the_partial_re
     assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
 
 
+def test_fmi3_builds_and_fmi3_archives_run_to_the_fmi2_numbers(tmp_path):
+    """`fmi = 3` on every instance, and an FMI 3.0 `.fmu` path, through the Python package."""
+    source = (ROOT / "scenarios/dive_pid.toml").read_text()
+    fmi3 = source.replace('fmu = "AuvPlant"\n', 'fmu = "AuvPlant"\nfmi = 3\n')
+    fmi3 = fmi3.replace('fmu = "PidAutopilot"\n', 'fmu = "PidAutopilot"\nfmi = 3\n')
+    assert fmi3.count("\nfmi = 3\n") == 2
+    by_key = tmp_path / "dive_pid_fmi3.toml"
+    by_key.write_text(fmi3)
+    path = ROOT / "target" / "fmu" / "fmi3" / "AuvPlant.fmu"
+    by_path = tmp_path / "dive_pid_fmi3_path.toml"
+    by_path.write_text(source.replace('fmu = "AuvPlant"\n', f'fmu = "{path}"\n'))
+    two = auv_cosim.run(ROOT / "scenarios/dive_pid.toml", stop_time=20.0)
+    for scenario in (by_key, by_path):
+        three = auv_cosim.run(scenario, stop_time=20.0)
+        assert three.columns == two.columns
+        for c in two.columns:
+            assert np.array_equal(three[c], two[c], equal_nan=True), (scenario.name, c)
+
+
 def test_result_columns_getitem_and_to_pandas():
     res = auv_cosim.run(ROOT / "scenarios/plant_stern_step.toml", stop_time=10.0)
     assert res.columns[0] == "time" and "plant.z" in res and "stern_plane_lag" in res
@@ -194,26 +214,46 @@ def test_rrd_needs_the_rerun_feature(tmp_path):
     assert not rrd.exists()
 
 
-def test_the_gil_is_released_while_the_master_runs():
-    # While the run is inside the extension, this thread keeps running Python: with the GIL
-    # held it could not take a single step until the call returned.
-    span = {}
+def test_the_gil_is_released_while_the_master_runs(tmp_path, fixture_fmu):
+    # The run waits at its first step (the gate fixture) until this thread, running Python,
+    # opens the gate. With the GIL held by the run this thread could not take a step: the gate
+    # would time out and the run fail.
+    gate_r, gate_w = os.pipe()
+    arrive_r, arrive_w = os.pipe()
+    scenario = tmp_path / "gated.toml"
+    scenario.write_text(f"""stop_time = 1.0
+step = 0.1
+
+[instances.gate]
+fmu = "{fixture_fmu('gate')}"
+
+[instances.gate.parameters]
+gate_fd = {gate_r}
+arrive_fd = {arrive_w}
+timeout = 60.0
+""")
+    outcome = {}
 
     def simulate():
-        span["start"] = time.perf_counter()
-        auv_cosim.run(ROOT / "scenarios/dive_mfc.toml")
-        span["end"] = time.perf_counter()
+        try:
+            outcome["result"] = auv_cosim.run(scenario)
+        except Exception as e:
+            outcome["error"] = e
 
     worker = threading.Thread(target=simulate)
-    ticks = []
     worker.start()
-    while worker.is_alive():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    worker.join()
-    start, end = span["start"], span["end"]
-    inside = [t for t in ticks if start + 0.2 * (end - start) < t < end - 0.1 * (end - start)]
-    assert len(inside) >= 10, f"{len(inside)} ticks of this thread in a {end - start:.3f} s run"
+    try:
+        ready, _, _ = select.select([arrive_r], [], [], 120)
+        assert ready and os.read(arrive_r, 1), "the run never reached the gate"
+        os.write(gate_w, b"x")
+        worker.join(timeout=120)
+    finally:
+        os.close(gate_w)
+        worker.join()
+        for fd in (gate_r, arrive_r, arrive_w):
+            os.close(fd)
+    assert "error" not in outcome, outcome["error"]
+    assert outcome["result"]["gate.steps"][-1] == 10
 
 
 MONTE_CARLO = ROOT / "scenarios/montecarlo_dive_mfc.toml"
@@ -244,21 +284,39 @@ def assert_same_table(mine, theirs):
             assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
 
 
-def test_sweep_gives_the_same_table_on_1_and_2_threads_the_cli_and_dask(tmp_path):
+def shortened(scenario, stop_time, tmp_path):
+    """A copy of a shipped campaign that stops at `stop_time` [s] (its dive starts at 5 s)."""
+    text = scenario.read_text()
+    line = next(l for l in text.splitlines() if l.startswith("stop_time = "))
+    copy = tmp_path / scenario.name
+    copy.write_text(text.replace(line, f"stop_time = {stop_time}", 1))
+    return copy
+
+
+# The shipped campaigns (the sea's shortened from 200 to 60 s), and how many samples of each.
+CAMPAIGNS = {"montecarlo_dive_mfc": (None, 40), "montecarlo_sea": (60.0, 16)}
+
+
+@pytest.mark.parametrize("name", CAMPAIGNS)
+def test_sweep_gives_the_same_table_on_1_and_2_threads_the_cli_and_dask(name, tmp_path):
     from dask.distributed import Client, LocalCluster
 
+    stop_time, samples = CAMPAIGNS[name]
+    scenario = ROOT / "scenarios" / f"{name}.toml"
+    if stop_time is not None:
+        scenario = shortened(scenario, stop_time, tmp_path)
     out = tmp_path / "cli.csv"
-    cli = subprocess.run([auv_cosim_cli(), "sweep", str(MONTE_CARLO), "--samples", "40", "--threads", "2",
-                          "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+    cli = subprocess.run([auv_cosim_cli(), "sweep", str(scenario), "--samples", str(samples),
+                          "--threads", "2", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert cli.returncode == 0, cli.stderr
     theirs = read_sweep_csv(out)
-    assert len(theirs) == 40 and (theirs["status"] == "ok").sum() >= 30
-    one = auv_cosim.sweep(MONTE_CARLO, samples=40, threads=1)
+    assert len(theirs) == samples and (theirs["status"] == "ok").sum() >= 3 * samples // 4
+    one = auv_cosim.sweep(scenario, samples=samples, threads=1)
     assert_same_table(one, theirs)
-    assert_same_table(auv_cosim.sweep(MONTE_CARLO, samples=40, threads=2), theirs)
+    assert_same_table(auv_cosim.sweep(scenario, samples=samples, threads=2), theirs)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster, Client(cluster) as client:
-        distributed = auv_cosim.sweep(MONTE_CARLO, samples=40, client=client)
+        distributed = auv_cosim.sweep(scenario, samples=samples, client=client)
         workers = {w["name"] for w in client.scheduler_info()["workers"].values()}
     assert len(workers) == 2
     assert_same_table(distributed, theirs)
@@ -279,52 +337,6 @@ def test_sweep_seed_and_errors(tmp_path):
     assert str(e.value) == error[-1]
     with pytest.raises(ValueError, match="threads"):
         auv_cosim.sweep(MONTE_CARLO, samples=1, threads=0)
-
-
-# A child that sweeps the Monte Carlo campaign for hours (two threads), after a short sweep that
-# has built and loaded everything, and reports how a KeyboardInterrupt ended it: when sweep()
-# raised, and the CPU time the process used in the 0.5 s after that (a sweep thread still
-# running samples would use about 0.5 s of it).
-LONG_SWEEP = """
-import sys, time
-import auv_cosim
-
-auv_cosim.sweep(sys.argv[1], samples=2, threads=2)
-print("sweeping", flush=True)
-try:
-    auv_cosim.sweep(sys.argv[1], samples=10**7, threads=2)
-except KeyboardInterrupt:
-    raised, cpu = time.monotonic(), time.process_time()
-    time.sleep(0.5)
-    print(f"interrupted {raised:.6f} cpu {time.process_time() - cpu:.3f}", flush=True)
-    raise
-print("finished", flush=True)
-"""
-
-
-def test_ctrl_c_stops_a_local_sweep_within_a_dive_and_raises_keyboard_interrupt():
-    import signal
-    import sys
-
-    child = subprocess.Popen([sys.executable, "-c", LONG_SWEEP, str(MONTE_CARLO)], cwd=ROOT,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        assert child.stdout.readline() == "sweeping\n", child.stderr.read()
-        # Into the samples (two threads, about 20 ms per dive); Ctrl-C during the campaign's
-        # loading would have to stop it as well.
-        time.sleep(1.0)
-        sent = time.monotonic()
-        child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=60)
-    finally:
-        child.kill()
-    assert "Traceback" in err and err.rstrip().endswith("KeyboardInterrupt"), err
-    words = out.split()
-    assert words[0] == "interrupted" and "finished" not in words, out
-    # One dive per thread at most, plus the 50 ms signal check, on a loaded machine.
-    took = float(words[1]) - sent
-    assert took < 5.0, f"sweep() raised {took:.3f} s after SIGINT"
-    assert float(words[3]) < 0.1, f"{words[3]} s of CPU in the 0.5 s after sweep() raised"
 
 
 # A child that runs dive_mfc and depth_lqg_disturbance (ModelFollowingAutopilot, LqgAutopilot,

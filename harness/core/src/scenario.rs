@@ -14,6 +14,7 @@
 //! step = 0.01               # base communication step h [s]
 //! tolerance = 1e-6          # optional: relative tolerance for fmi2SetupExperiment
 //! output_interval = 0.1     # optional: one CSV / .rrd row every 0.1 s (a multiple of step)
+//! algorithm = "jacobi"      # optional: how connected values move (default "gauss-seidel")
 //! connections = ["autopilot.delta_s -> plant.delta_s_cmd"]
 //!
 //! [instances.plant]
@@ -81,6 +82,8 @@ pub enum Value {
     Int(i64),
     Float(f64),
     Str(String),
+    /// The values of an FMI 3.0 array parameter, row-major.
+    Array(Vec<Value>),
 }
 
 impl Value {
@@ -90,7 +93,7 @@ impl Value {
             Value::Bool(b) => Some(*b as i32 as f64),
             Value::Int(i) => Some(*i as f64),
             Value::Float(f) => Some(*f),
-            Value::Str(_) => None,
+            Value::Str(_) | Value::Array(_) => None,
         }
     }
 
@@ -101,7 +104,52 @@ impl Value {
             Value::Int(_) => "an integer",
             Value::Float(_) => "a float",
             Value::Str(_) => "a string",
+            Value::Array(_) => "an array",
         }
+    }
+}
+
+/// How connected values move between the instances at a communication point (see
+/// [`crate::master::wiring`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    /// Outputs are read and inputs written in the order of the direct dependencies, so an
+    /// output that feeds through from an input is read after that input got this point's
+    /// value; a real algebraic loop is cut by a one-step delay on one of its connections.
+    #[default]
+    GaussSeidel,
+    /// Every output is read before any input is written: every instance steps on the values
+    /// of the previous communication point (libcosim's fixed-step algorithm).
+    Jacobi,
+}
+
+impl Algorithm {
+    /// Every algorithm, as a scenario names it.
+    pub const ALL: [Algorithm; 2] = [Algorithm::GaussSeidel, Algorithm::Jacobi];
+
+    /// The name a scenario gives it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Algorithm::GaussSeidel => "gauss-seidel",
+            Algorithm::Jacobi => "jacobi",
+        }
+    }
+
+    /// The algorithm named `name`, or a sentence naming the ones the master runs.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|a| a.as_str() == name)
+            .ok_or_else(|| {
+                let all: Vec<String> = Self::ALL
+                    .iter()
+                    .map(|a| format!("\"{}\"", a.as_str()))
+                    .collect();
+                format!(
+                    "algorithm '{name}' is not one this master runs (it runs {})",
+                    all.join(" and ")
+                )
+            })
     }
 }
 
@@ -210,6 +258,7 @@ struct RawScenario {
     step: Spanned<f64>,
     tolerance: Option<Spanned<f64>>,
     output_interval: Option<Spanned<f64>>,
+    algorithm: Option<Spanned<String>>,
     #[serde(default)]
     connections: Vec<Spanned<String>>,
     instances: BTreeMap<Spanned<String>, InstanceSpec>,
@@ -219,6 +268,8 @@ struct RawScenario {
     probes: Vec<RawProbe>,
     #[serde(default)]
     metrics: Vec<MetricSpec>,
+    #[serde(default)]
+    manoeuvre: Vec<crate::manoeuvre::spec::RawManoeuvre>,
     #[serde(default)]
     plots: Vec<crate::plots::PlotSpec>,
     sweep: Option<crate::sweep::spec::RawSweep>,
@@ -279,6 +330,8 @@ pub struct Scenario {
     /// Time between the rows the CSV and the recording get [s] (none: every base step), and
     /// where it is written (checked against `step` by [`crate::master::plan`]).
     pub output_interval: Option<Spanned<f64>>,
+    /// How connected values move at a communication point.
+    pub algorithm: Algorithm,
     /// Where `start_time` (empty when defaulted), `stop_time` and `step` are written.
     pub start_span: Range<usize>,
     pub stop_span: Range<usize>,
@@ -289,7 +342,10 @@ pub struct Scenario {
     pub events: Vec<EventSpec>,
     pub probes: Vec<ProbeSpec>,
     pub metrics: Vec<MetricSpec>,
-    /// The metric signals that are variables (not probes): the master records them.
+    /// The `[[manoeuvre]]` tables (see [`crate::manoeuvre::spec`]).
+    pub manoeuvres: Vec<crate::manoeuvre::ManoeuvreSpec>,
+    /// The metric and manoeuvre signals that are variables (not probes): the master records
+    /// them.
     pub metric_variables: Vec<(VarRef, Range<usize>)>,
     /// The recording's time-series views, in order (see [`crate::plots`]).
     pub plots: Vec<crate::plots::PlotSpec>,
@@ -326,6 +382,7 @@ impl Scenario {
             step: *raw.step.get_ref(),
             tolerance: None,
             output_interval: raw.output_interval,
+            algorithm: Algorithm::default(),
             start_span: start.span(),
             stop_span: raw.stop_time.span(),
             step_span: raw.step.span(),
@@ -334,18 +391,47 @@ impl Scenario {
             events: Vec::new(),
             probes: Vec::new(),
             metrics: raw.metrics,
+            manoeuvres: Vec::new(),
             metric_variables: Vec::new(),
             plots: raw.plots,
             sweep: raw.sweep,
             source,
         };
         s.name = s.checked_name(raw.name, path)?;
+        if let Some(a) = &raw.algorithm {
+            s.algorithm = Algorithm::parse(a.get_ref()).map_err(|m| s.error(a.span(), m))?;
+        }
         s.connections = raw
             .connections
             .iter()
             .map(|c| s.connection(c))
             .collect::<Result<_, _>>()?;
-        s.checked(raw.tolerance, raw.events, raw.probes)
+        let s = s.checked(raw.tolerance, raw.events, raw.probes)?;
+        s.with_manoeuvres(&raw.manoeuvre)
+    }
+
+    /// The `[[manoeuvre]]` tables checked, their variables recorded.
+    pub(crate) fn with_manoeuvres(
+        mut self,
+        raw: &[crate::manoeuvre::spec::RawManoeuvre],
+    ) -> Result<Self, ScenarioError> {
+        self.manoeuvres = crate::manoeuvre::spec::checked(&self, raw)?;
+        for m in &self.manoeuvres {
+            let spans = m.signals.iter().map(|(s, span)| (s.as_str(), span.clone()));
+            let check = match &m.check_angle {
+                Some(crate::manoeuvre::CheckAngle::Signal(s)) => Some((s.as_str(), m.span.clone())),
+                _ => None,
+            };
+            for (signal, span) in spans.chain(check) {
+                if self.probes.iter().any(|p| p.name.get_ref() == signal) {
+                    continue;
+                }
+                if let Some(r) = VarRef::parse(signal) {
+                    self.metric_variables.push((r, span));
+                }
+            }
+        }
+        Ok(self)
     }
 
     /// The checks every source of a scenario goes through (this parser and the SSP import,

@@ -14,6 +14,8 @@ scenario (relative to the scenario file).
 """
 
 import json
+import math
+import numbers
 import os
 
 from . import _native
@@ -48,7 +50,13 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
     `.result` holding the rows up to the failure (None if it failed before the first row).
     A run that an FMU ends itself (fmi2Terminated) returns normally, its rows up to the FMU's
     last successful time, and `Result.terminated` says which instance and when.
+
+    Raises ValueError, naming the argument, for a stop_time or output_interval that is not a
+    positive finite number, and for csv/rrd that is the scenario, an FMU it runs or the other
+    output; OSError for an output that cannot be written. Both before anything is written.
     """
+    _positive_time("stop_time", stop_time)
+    _positive_time("output_interval", output_interval)
     columns, values, metrics, failure, terminated, stats = _native.run(
         scenario, start_values=start_values, stop_time=stop_time,
         output_interval=output_interval, rrd=rrd, csv=csv, realtime=realtime
@@ -64,7 +72,7 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
     return result
 
 
-def sweep(scenario, *, samples=None, seed=None, threads=None, client=None):
+def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progress=None):
     """Run the `[sweep]` campaign of a scenario: a pandas DataFrame with one row per sample.
 
     The columns are those of `auv-cosim sweep`'s CSV: `sample`, each varied `instance.variable`,
@@ -73,26 +81,87 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None):
 
     samples, seed: override the table's `samples` and `seed`.
     threads: without a client, the local threads (default: every core; the GIL is released).
-        Ctrl-C then stops the campaign once each thread has finished the dive it is on, and
-        raises KeyboardInterrupt (the rows done so far are dropped).
         With a client, the threads of each task (default 1: Dask runs tasks side by side).
     client: a dask.distributed Client. The samples are split into batches of consecutive
         samples, one task each; every task loads the campaign and its FMUs once on its worker,
         and the frames come back concatenated in sample order. The workers must see the
         scenario (and its FMUs) at the same absolute path, and have auv_cosim installed.
+    progress: called as progress(done, total) on the calling thread once the campaign is loaded
+        (done = 0) and whenever more samples have finished (locally checked every 50 ms, with a
+        client at each finished batch).
+
+    Ctrl-C, or an exception raised by progress, stops the campaign: no further sample starts,
+    each local thread finishes the dive it is on (a client's running batches are cancelled),
+    and the exception is raised with `.table`, the DataFrame of every finished sample.
+
+    Raises ValueError, naming the argument, for samples or threads below 1 and a negative seed.
     """
     import pandas
 
+    _whole("samples", samples, 1)
+    _whole("seed", seed, 0)
+    _whole("threads", threads, 1)
+
     scenario = os.path.abspath(os.fspath(scenario))
     if client is None:
-        return _frame(pandas, *_native.sweep(scenario, samples=samples, seed=seed, threads=threads))
+        try:
+            parts = _native.sweep(scenario, samples=samples, seed=seed, threads=threads,
+                                  progress=progress)
+        except BaseException as e:
+            partial = e.__dict__.pop("_partial", None)
+            if partial is not None:
+                e.table = _frame(pandas, *partial)
+            raise
+        return _frame(pandas, *parts)
+    from distributed import as_completed
+
     columns, total = _native.campaign_size(scenario, samples=samples, seed=seed)
     slots = sum(client.nthreads().values()) or 1
     size = max(1, -(-total // (BATCHES_PER_THREAD * slots)))
     bounds = [(start, min(start + size, total)) for start in range(0, total, size)]
     futures = client.map(_sweep_batch, bounds, scenario=scenario, samples=samples, seed=seed,
                          threads=threads or 1, pure=False)
-    frames = client.gather(futures)
+    batch = {future.key: k for k, future in enumerate(futures)}
+    frames = [None] * len(futures)
+    try:
+        done = 0
+        if progress is not None:
+            progress(done, total)
+        for future in as_completed(futures):
+            k = batch[future.key]
+            frames[k] = future.result()
+            done += bounds[k][1] - bounds[k][0]
+            if progress is not None:
+                progress(done, total)
+    except BaseException as e:
+        client.cancel(futures)
+        e.table = _concat(pandas, columns, [f for f in frames if f is not None])
+        raise
+    return _concat(pandas, columns, frames)
+
+
+def _positive_time(name, value):
+    """Refuse a time [s] that is not a positive finite number (None: not given)."""
+    if value is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number of seconds, got {type(value).__name__}")
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a positive finite number of seconds, got {value}")
+
+
+def _whole(name, value, least):
+    """Refuse a count or seed that is not an int of at least `least` (None: not given)."""
+    if value is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an int, got {type(value).__name__}")
+    if value < least:
+        raise ValueError(f"{name} must be at least {least}, got {value}")
+
+
+def _concat(pandas, columns, frames):
+    """Batch frames (in sample order) as one table with a fresh index."""
     if not frames:
         return pandas.DataFrame({name: [] for name in columns})
     return pandas.concat(frames, ignore_index=True)

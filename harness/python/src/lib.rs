@@ -19,6 +19,7 @@
 use auv_cosim_core::csv::CsvWriter;
 use auv_cosim_core::errors::error_text;
 use auv_cosim_core::importer::FmiError;
+use auv_cosim_core::manoeuvre::{Found, ManoeuvreCollector};
 use auv_cosim_core::master::{
     pace, Layout, Master, Report, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS,
 };
@@ -31,9 +32,9 @@ use auv_cosim_core::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString};
+use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
 
@@ -76,6 +77,8 @@ struct Outcome {
     /// Row-major: time then every column, for each row.
     rows: Vec<f64>,
     metrics: Vec<Figures>,
+    /// Each `[[manoeuvre]]` table's name and what the run holds of it.
+    manoeuvres: Vec<(String, auv_cosim_core::manoeuvre::Kind, Option<Found>)>,
     /// The CLI's text of the error that ended the run early.
     failure: Option<String>,
     /// An FMU that ended the simulation itself: its instance, the time, what it said.
@@ -97,6 +100,8 @@ enum Refused {
     /// An FMI call failed before the first row (instantiation, a parameter the FMU refused).
     Fmi(String),
     Output(String),
+    /// An argument the run refuses before it starts (an output that is an input).
+    Argument(String),
     /// `rrd=` without the `rerun` feature.
     #[cfg(not(feature = "rerun"))]
     Feature(String),
@@ -117,6 +122,7 @@ impl From<Refused> for PyErr {
                 }
             }),
             Refused::Output(text) => PyOSError::new_err(text),
+            Refused::Argument(text) => PyValueError::new_err(text),
             #[cfg(not(feature = "rerun"))]
             Refused::Feature(text) => pyo3::exceptions::PyRuntimeError::new_err(text),
             Refused::Python(e) => e,
@@ -203,6 +209,19 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         sc.set_start_value(&name, value)
             .map_err(|e| Refused::Scenario(e.to_string()))?;
     }
+    // The CLI's guard, before anything is built or written: an output that is an input or the
+    // other output is a ValueError, one that cannot be written an OSError.
+    auv_cosim_core::outputs::guard(
+        &sc,
+        &[("csv", req.csv.as_deref()), ("rrd", req.rrd.as_deref())],
+    )
+    .map_err(|e| {
+        if e.is::<auv_cosim_core::outputs::Clash>() {
+            Refused::Argument(error_text(&e))
+        } else {
+            Refused::Output(error_text(&e))
+        }
+    })?;
     let options = RunOptions {
         stop: req.stop_time,
         max_steps: DEFAULT_MAX_STEPS,
@@ -214,7 +233,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     // Checked for every run, as the CLI does, whether or not a recording is written.
     let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
         .map_err(|e| Refused::Scenario(e.to_string()))?;
-    let mut recorder = recorder(&layout, &plots, req.rrd.as_deref())?;
+    let mut recorder = recorder(&layout, &plots, &sc.manoeuvres, req.rrd.as_deref())?;
     let mut csv = match &req.csv {
         Some(p) => {
             Some(CsvWriter::create(p, &layout).map_err(|e| Refused::Output(error_text(&e)))?)
@@ -223,6 +242,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     };
     let mut collect = Collect::default();
     let mut metrics = MetricsCollector::new(&sc.metrics, &layout);
+    let mut manoeuvres = ManoeuvreCollector::new(&sc.manoeuvres, &layout);
     let mut signals = Signals::new(layout.step, req.realtime);
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut signals];
     // Python's signals are seen by `signals`, between the pacer's sleeps.
@@ -240,6 +260,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     }
     sinks.push(&mut collect);
     sinks.push(&mut metrics);
+    sinks.push(&mut manoeuvres);
     let result = master.run_with(&mut sinks, &mut |_| {}, true);
     drop(sinks);
     if let Some(e) = signals.raised {
@@ -270,6 +291,11 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         columns,
         rows: collect.rows,
         metrics: figures(&metrics),
+        manoeuvres: manoeuvres
+            .results()
+            .into_iter()
+            .map(|(spec, found)| (spec.name.clone(), spec.kind, found))
+            .collect(),
         failure,
         terminated,
         stats,
@@ -293,13 +319,15 @@ fn figures(metrics: &MetricsCollector) -> Vec<Figures> {
 fn recorder(
     layout: &Layout,
     plots: &[Plot],
+    manoeuvres: &[auv_cosim_core::manoeuvre::ManoeuvreSpec],
     rrd: Option<&std::path::Path>,
 ) -> Result<Option<Box<dyn Sink>>, Refused> {
     let Some(path) = rrd else {
         return Ok(None);
     };
     let rec = auv_harness::recording::RerunRecorder::create(path, layout, plots)
-        .map_err(|e| Refused::Output(error_text(&e)))?;
+        .map_err(|e| Refused::Output(error_text(&e)))?
+        .with_manoeuvres(manoeuvres, layout);
     Ok(Some(Box::new(rec)))
 }
 
@@ -308,6 +336,7 @@ fn recorder(
 fn recorder(
     _layout: &Layout,
     _plots: &[Plot],
+    _manoeuvres: &[auv_cosim_core::manoeuvre::ManoeuvreSpec],
     rrd: Option<&std::path::Path>,
 ) -> Result<Option<Box<dyn Sink>>, Refused> {
     match rrd {
@@ -321,13 +350,18 @@ fn recorder(
     }
 }
 
-/// A Python start value as a scenario value (bool before int: Python's bool is an int).
+/// A Python start value as a scenario value (bool before int: Python's bool is an int; a
+/// list or tuple for an FMI 3.0 array).
 fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
     if let Ok(b) = v.extract::<bool>() {
         return Ok(Value::Bool(b));
     }
     if let Ok(s) = v.cast::<PyString>() {
         return Ok(Value::Str(s.to_str()?.to_string()));
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let items = v.try_iter()?.map(|x| start_value(name, &x?));
+        return Ok(Value::Array(items.collect::<PyResult<_>>()?));
     }
     if let Ok(i) = v.extract::<i64>() {
         return Ok(Value::Int(i));
@@ -336,17 +370,22 @@ fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
         return Ok(Value::Float(x));
     }
     Err(PyTypeError::new_err(format!(
-        "start value '{name}': expected a bool, int, float or str, got {}",
+        "start value '{name}': expected a bool, int, float, str or a list of them, got {}",
         v.get_type().name()?
     )))
 }
 
-/// The figures as dicts: `signal`, `step_time`, `rise`, `settling`, `overshoot` [%], `initial`,
-/// `final` (None where the level was never reached; all None when the signal never stepped).
-fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py, PyList>> {
+/// The figures as dicts, the `[[metrics]]` then the `[[manoeuvre]]` tables, in the file's order.
+/// A step response: `kind` "step", `signal`, `step_time`, `rise`, `settling`, `overshoot` [%],
+/// `initial`, `final` (None where the level was never reached; all None when the signal never
+/// stepped). A manoeuvre: `kind` ("turning_circle", "zigzag"), `name`, `execute_time` and its
+/// figures by name (`auv_cosim_core::manoeuvre::figures`; None where not reached, all None without
+/// an execute).
+fn metrics_list<'py>(py: Python<'py>, o: &Outcome) -> PyResult<Bound<'py, PyList>> {
     let list = PyList::empty(py);
-    for f in figures {
+    for f in &o.metrics {
         let d = PyDict::new(py);
+        d.set_item("kind", "step")?;
         d.set_item("signal", &f.signal)?;
         d.set_item("step_time", f.step_time)?;
         let s = f.step.as_ref();
@@ -355,6 +394,17 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
         d.set_item("overshoot", s.map(|s| s.overshoot_percent))?;
         d.set_item("initial", s.map(|s| s.initial))?;
         d.set_item("final", s.map(|s| s.final_value))?;
+        list.append(d)?;
+    }
+    for (name, kind, found) in &o.manoeuvres {
+        let d = PyDict::new(py);
+        d.set_item("kind", kind.name())?;
+        d.set_item("name", name)?;
+        d.set_item("execute_time", found.as_ref().map(Found::execute_time))?;
+        let values = found.as_ref().map(|f| f.figures().values);
+        for (k, (figure, _)) in kind.figures().iter().enumerate() {
+            d.set_item(*figure, values.as_ref().and_then(|v| v[k]))?;
+        }
         list.append(d)?;
     }
     Ok(list)
@@ -367,6 +417,7 @@ fn metrics_list<'py>(py: Python<'py>, figures: &[Figures]) -> PyResult<Bound<'py
 /// itself, `stats` the statistics as the JSON of `auv-cosim run --stats`.
 #[pyfunction]
 #[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None, realtime=None))]
+#[allow(clippy::too_many_arguments)]
 fn run<'py>(
     py: Python<'py>,
     scenario: PathBuf,
@@ -408,7 +459,7 @@ fn run<'py>(
                 }
             }
             let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
-            let metrics = metrics_list(py, &o.metrics)?;
+            let metrics = metrics_list(py, &o)?;
             (o.columns, array, metrics, o.failure, o.terminated, o.stats).into_pyobject(py)
         }
         Err(r) => Err(r.into()),
@@ -442,12 +493,25 @@ fn campaign_size(
     Ok((c.columns(), c.samples()))
 }
 
-/// `_native.sweep(scenario, start, stop, samples, seed, threads)` -> `(columns, sample,
-/// values[varied + outputs, rows], status, end_time)` for samples `start..stop` (default: all)
-/// on `threads` threads (default: every core), with the GIL released: the rows of
-/// `auv-cosim sweep`, in sample order.
+/// How far a local sweep is: written by its threads, read by the calling thread to report
+/// progress.
+struct Tally {
+    /// Samples in the range, once the campaign is loaded (`u64::MAX` before).
+    total: AtomicU64,
+    /// Samples finished.
+    done: AtomicU64,
+}
+
+/// `_native.sweep(scenario, start, stop, samples, seed, threads, progress)` -> `(columns,
+/// sample, values[varied + outputs, rows], status, end_time)` for samples `start..stop`
+/// (default: all) on `threads` threads (default: every core), with the GIL released: the rows
+/// of `auv-cosim sweep`, in sample order. `progress(done, total)` is called on this thread once
+/// the campaign is loaded and whenever more samples have finished. An exception (Ctrl-C's
+/// KeyboardInterrupt, or one `progress` raised) stops the campaign once each thread has
+/// finished its dive, and is raised with the finished rows, that same tuple, as `_partial`.
 #[pyfunction]
-#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None))]
+#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
 fn sweep<'py>(
     py: Python<'py>,
     scenario: PathBuf,
@@ -456,6 +520,7 @@ fn sweep<'py>(
     samples: Option<u64>,
     seed: Option<u64>,
     threads: Option<usize>,
+    progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
     let threads = match threads {
         Some(0) => return Err(PyValueError::new_err("threads must be at least 1")),
@@ -463,16 +528,38 @@ fn sweep<'py>(
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let cancel = AtomicBool::new(false);
+    let tally = Tally {
+        total: AtomicU64::new(u64::MAX),
+        done: AtomicU64::new(0),
+    };
     let job = || {
         let c = campaign(&scenario, samples, seed)?;
         let range = start.unwrap_or(0)..stop.unwrap_or(c.samples());
+        tally
+            .total
+            .store(range.end.saturating_sub(range.start), Ordering::Relaxed);
         let cancelled = || cancel.load(Ordering::Relaxed);
+        let finished = |n: u64| {
+            tally.done.fetch_max(n, Ordering::Relaxed);
+        };
         let rows = c
-            .run_traced(range, threads, &|_| {}, &cancelled, false)
+            .run_traced(range, threads, &finished, &cancelled, false)
             .map_err(refused)?;
         Ok::<_, Refused>((c.columns(), rows))
     };
-    let (columns, rows) = until_done_or_interrupted(py, job, &cancel)?;
+    let mut reported = None;
+    let mut report = || -> PyResult<()> {
+        let (Some(callback), total) = (&progress, tally.total.load(Ordering::Relaxed)) else {
+            return Ok(());
+        };
+        let done = tally.done.load(Ordering::Relaxed);
+        if total == u64::MAX || reported == Some(done) {
+            return Ok(());
+        }
+        reported = Some(done);
+        callback.call1((done, total)).map(drop)
+    };
+    let ((columns, rows), raised) = until_done_or_interrupted(py, job, &cancel, &mut report)?;
     let width = columns.len() - FIXED_COLUMNS.len();
     let mut values = vec![0.0; width * rows.len()];
     for (r, (row, _)) in rows.iter().enumerate() {
@@ -484,27 +571,36 @@ fn sweep<'py>(
     let sample: Vec<i64> = rows.iter().map(|(r, _)| r.sample as i64).collect();
     let status: Vec<&str> = rows.iter().map(|(r, _)| r.status.as_str()).collect();
     let end_time: Vec<f64> = rows.iter().map(|(r, _)| r.end_time).collect();
-    (
+    let table = (
         columns,
         PyArray1::from_vec(py, sample),
         values,
         status,
         PyArray1::from_vec(py, end_time),
     )
-        .into_pyobject(py)
+        .into_pyobject(py)?;
+    match raised {
+        None => Ok(table),
+        Some(e) => {
+            e.value(py).setattr("_partial", table)?;
+            Err(e)
+        }
+    }
 }
 
 /// Run `job` on a thread of its own with the GIL released, while this (the calling) thread
-/// checks for Ctrl-C every [`SIGNAL_CHECK_INTERVAL`]. On a signal it sets `cancel`, which
-/// `job` must heed (a campaign starts no further sample; each thread finishes its dive), waits
-/// for `job` to end and raises what the handler raised (KeyboardInterrupt): no thread is left
-/// running.
+/// calls `report` and checks for Ctrl-C every [`SIGNAL_CHECK_INTERVAL`], and calls `report`
+/// once more when `job` is done. When either raises, it sets `cancel`, which `job` must heed
+/// (a campaign starts no further sample; each thread finishes its dive), and waits for `job`
+/// to end: no thread is left running. Returns what `job` returned with the exception raised
+/// on the way, if any; a `job` that failed after an exception gives that exception.
 fn until_done_or_interrupted<T: Send>(
     py: Python<'_>,
     job: impl FnOnce() -> Result<T, Refused> + Send,
     cancel: &AtomicBool,
-) -> PyResult<T> {
-    let mut interrupt = None;
+    report: &mut dyn FnMut() -> PyResult<()>,
+) -> PyResult<(T, Option<PyErr>)> {
+    let mut raised = None;
     let outcome = std::thread::scope(|s| {
         let (done, mut outcome) = mpsc::channel();
         let worker = s.spawn(move || done.send(job()));
@@ -522,19 +618,21 @@ fn until_done_or_interrupted<T: Send>(
                     Err(panic) => std::panic::resume_unwind(panic),
                     Ok(_) => unreachable!("a finished job has sent its outcome"),
                 },
-                Err(RecvTimeoutError::Timeout) if interrupt.is_none() => {
-                    if let Err(e) = py.check_signals() {
+                Err(RecvTimeoutError::Timeout) if raised.is_none() => {
+                    if let Err(e) = report().and_then(|()| py.check_signals()) {
                         cancel.store(true, Ordering::Relaxed);
-                        interrupt = Some(e);
+                        raised = Some(e);
                     }
                 }
                 Err(RecvTimeoutError::Timeout) => {}
             }
         }
     });
-    match interrupt {
-        Some(e) => Err(e),
-        None => Ok(outcome?),
+    match (outcome, raised) {
+        (Err(_), Some(e)) => Err(e),
+        (Err(refused), None) => Err(refused.into()),
+        (Ok(t), Some(e)) => Ok((t, Some(e))),
+        (Ok(t), None) => Ok((t, report().err())),
     }
 }
 

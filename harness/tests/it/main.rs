@@ -2,15 +2,21 @@
 //! binary: a module per concern, each saying what it checks; [`common`] and [`variant`] are
 //! the helpers they share.
 
+mod algorithms;
+mod bad_inputs;
 mod cli;
 mod common;
 mod compat;
+mod docs;
+mod faults;
 mod fixtures;
 mod initialization;
 mod layout;
 mod linearize;
 mod lqg;
+mod manoeuvre;
 mod mfc;
+mod ocean;
 mod output_interval;
 mod pid;
 mod plant;

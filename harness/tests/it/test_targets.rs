@@ -15,8 +15,11 @@ use auv_harness::package::workspace_root;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The most test executables a clean `cargo test --workspace --no-run` may link.
-const MAX_TEST_EXECUTABLES: usize = 12;
+/// The most test executables a clean `cargo test --workspace --no-run` may link. Each FMU crate
+/// has one (it exports the FMI functions by name, so two FMU crates cannot link into one test
+/// binary): the eight FMUs' binaries are small (no Rerun SDK), the rest are the libraries', the
+/// tool's and the hostile suite's.
+const MAX_TEST_EXECUTABLES: usize = 14;
 
 /// One workspace package, as `cargo metadata` and its manifest describe it.
 struct Package {

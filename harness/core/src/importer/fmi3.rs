@@ -7,7 +7,8 @@
 //! `fmi3DoStep` (whose `terminateSimulation` ends the run at `lastSuccessfulTime`),
 //! `fmi3Terminate`, `fmi3FreeInstance`. Values move per C type, converted from and to the
 //! master's `f64` store here, so the master sees FMI 3.0 through the same [`Simulator`]
-//! interface as FMI 2.0.
+//! interface as FMI 2.0; an array's value reference moves all its elements (`nValues` is the
+//! number of values, not of value references).
 
 use super::{end_within, symbol, Failure, FmiError, Library, Simulator, StepOutcome};
 use crate::logger::LoggerEnv;
@@ -106,6 +107,8 @@ enum State {
     Stepping,
     Terminated,
     Failed,
+    /// A call returned fmi3Fatal: FMI 3.0 allows no further call on any instance of the FMU.
+    Fatal,
 }
 
 /// One `fmi3Instance` in co-simulation. Freed on drop, after `fmi3Terminate` when it was
@@ -204,8 +207,10 @@ impl Instance {
             Ok(s) => Failure::Returned(s),
             Err(e) => Failure::Invalid(e),
         };
-        if !matches!(failure, Failure::Returned(Status::Discard)) {
-            self.state = State::Failed;
+        match failure {
+            Failure::Returned(Status::Discard) => {}
+            Failure::Returned(Status::Fatal) => self.state = State::Fatal,
+            _ => self.state = State::Failed,
         }
         Err(self.error(call, failure))
     }
@@ -223,8 +228,8 @@ macro_rules! numbers {
     }) => {
         match $wire {
             $(Wire::$w => {
-                let mut buf: Vec<$t> = vec![Default::default(); $vrs.len()];
-                // SAFETY: the instance is live; both arrays have vrs.len() elements.
+                let mut buf: Vec<$t> = vec![Default::default(); $values.len()];
+                // SAFETY: the instance is live; buf has nValues = values.len() elements.
                 let r = unsafe {
                     ($self.lib.functions.$f)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_mut_ptr(), buf.len())
                 };
@@ -235,7 +240,7 @@ macro_rules! numbers {
                 Ok(())
             })*
             Wire::Boolean => {
-                let mut buf = vec![false; $vrs.len()];
+                let mut buf = vec![false; $values.len()];
                 // SAFETY: as above.
                 let r = unsafe {
                     ($self.lib.functions.get_boolean)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_mut_ptr(), buf.len())
@@ -255,7 +260,7 @@ macro_rules! numbers {
         match $wire {
             $(Wire::$w => {
                 let buf: Vec<$t> = $values.iter().map(|&x| x as $t).collect();
-                // SAFETY: the instance is live; both arrays have vrs.len() elements.
+                // SAFETY: the instance is live; buf has nValues = values.len() elements.
                 let r = unsafe {
                     ($self.lib.functions.$f)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_ptr(), buf.len())
                 };
@@ -379,13 +384,13 @@ impl Simulator for Instance {
     }
 
     fn get_numbers(&mut self, wire: Wire, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        assert_eq!(vrs.len(), values.len());
+        assert!(values.len() >= vrs.len());
         if vrs.is_empty() {
             return Ok(());
         }
         if wire == Wire::Float64 {
             // The master's own type: straight into `values`, no buffer.
-            // SAFETY: the instance is live; both arrays have vrs.len() elements.
+            // SAFETY: the instance is live; `values` has nValues elements.
             let r = unsafe {
                 (self.lib.functions.get_float64)(
                     self.inst,
@@ -411,12 +416,12 @@ impl Simulator for Instance {
     }
 
     fn set_numbers(&mut self, wire: Wire, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
-        assert_eq!(vrs.len(), values.len());
+        assert!(values.len() >= vrs.len());
         if vrs.is_empty() {
             return Ok(());
         }
         if wire == Wire::Float64 {
-            // SAFETY: the instance is live; both arrays have vrs.len() elements.
+            // SAFETY: the instance is live; `values` has nValues elements.
             let r = unsafe {
                 (self.lib.functions.set_float64)(
                     self.inst,
@@ -501,7 +506,11 @@ impl Simulator for Instance {
 impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: inst came from fmi3InstantiateCoSimulation of this library and is freed
-        // exactly once; fmi3Terminate is legal after initialization, fmi3FreeInstance always.
+        // exactly once; fmi3Terminate is legal after initialization, fmi3FreeInstance always
+        // but after fmi3Fatal, when no call is allowed at all (its memory is left to the process).
+        if self.state == State::Fatal {
+            return;
+        }
         unsafe {
             if self.state == State::Stepping {
                 let _ = (self.lib.functions.terminate)(self.inst);

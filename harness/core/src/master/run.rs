@@ -79,9 +79,6 @@ pub struct Cursor {
     pub(super) ended: bool,
     /// An error ended the run.
     failed: bool,
-    /// Values were set after the exchange of the current base step: exchange again before
-    /// stepping.
-    pub(super) dirty: bool,
     timer: Option<Timer>,
 }
 
@@ -172,7 +169,6 @@ impl Master {
             },
             ended: false,
             failed: false,
-            dirty: false,
             timer: timed.then(|| Timer::new(k)),
         }
     }
@@ -217,11 +213,6 @@ impl Master {
         }
         while let Some(n) = c.at.filter(|&n| n < target.min(last) && !c.ended) {
             let t = self.grid.time(n);
-            if c.dirty {
-                self.exchange(&c.fresh, &c.reads, None)
-                    .map_err(|e| at_time(e, t, h))?;
-                c.dirty = false;
-            }
             let mut watch = c.timer.as_mut().and_then(|t| t.watch.as_mut());
             if let Some(w) = watch.as_mut() {
                 w.restart();
@@ -285,16 +276,15 @@ impl Master {
         while c.next_event < self.events.len() && self.events[c.next_event].n == n {
             let e = &self.events[c.next_event];
             let inst = &mut self.insts[e.inst].instance;
-            transfer::set_value(&mut **inst, e.wire, e.vr, &e.value)
+            transfer::set_value(&mut **inst, &e.target, &e.value, &mut self.store)
                 .map_err(|x| at_time(x, t, h))?;
             if let Some(w) = watch.as_mut() {
                 w.get_set(e.inst);
             }
             c.next_event += 1;
         }
-        self.exchange(&c.fresh, &c.reads, watch)
+        self.exchange(&c.fresh, &c.reads, &c.wanted, &mut c.row, watch)
             .map_err(|e| at_time(e, t, h))?;
-        self.fill_row(&c.wanted, &mut c.row);
         if let Some(timer) = c.timer.as_mut() {
             timer.row_made();
         }
@@ -311,7 +301,7 @@ impl Master {
         c.time = t;
         c.stats.base_steps = n;
         c.stats.end_time = t;
-        if n % 256 == 0 {
+        if n.is_multiple_of(256) {
             progress(n);
         }
         Ok(())
@@ -445,15 +435,31 @@ impl Master {
             .collect()
     }
 
-    /// The exchange along the connections, then the `reads` of every fresh instance; each
-    /// batch is timed on `watch`, when there is one.
-    pub(super) fn exchange(
+    /// The exchange along the connections, with the `reads` of every fresh instance and the
+    /// `wanted` columns of the row taken at their place in it (after the first `record_at`
+    /// operations); each batch of calls is timed on `watch`, when there is one.
+    fn exchange(
         &mut self,
         fresh: &[bool],
         reads: &[Transfer],
+        wanted: &[usize],
+        row: &mut [f64],
         mut watch: Option<&mut Watch>,
     ) -> Result<(), FmiError> {
-        for op in &self.ops {
+        self.exchange_part(0..self.record_at, fresh, watch.as_deref_mut())?;
+        self.read_fresh(fresh, reads, watch.as_deref_mut())?;
+        self.fill_row(wanted, row);
+        self.exchange_part(self.record_at..self.ops.len(), fresh, watch)
+    }
+
+    /// The operations `part` of the exchange, on the fresh instances.
+    fn exchange_part(
+        &mut self,
+        part: std::ops::Range<usize>,
+        fresh: &[bool],
+        mut watch: Option<&mut Watch>,
+    ) -> Result<(), FmiError> {
+        for op in &self.ops[part] {
             if fresh[op.inst] {
                 let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;
@@ -462,7 +468,7 @@ impl Master {
                 }
             }
         }
-        self.read_fresh(fresh, reads, watch)
+        Ok(())
     }
 
     /// The `reads` of every fresh instance into the store.

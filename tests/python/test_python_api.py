@@ -6,6 +6,7 @@ import pathlib
 import select
 import subprocess
 import threading
+import time
 
 import numpy as np
 import pytest

@@ -253,13 +253,7 @@ impl Timer {
     /// Base step `n` begins; `fresh` says which instances have a communication point at it.
     /// Starts the watch when `n` is to be timed.
     pub fn begin_step(&mut self, n: u64, fresh: &[bool]) {
-        for (t, _) in self
-            .timing
-            .instances
-            .iter_mut()
-            .zip(fresh)
-            .filter(|(_, f)| **f)
-        {
+        for t in fresh_ones(&mut self.timing.instances, fresh) {
             t.points += 1;
         }
         if n < self.next {
@@ -273,13 +267,7 @@ impl Timer {
             do_step: vec![0.0; k],
             stepped: vec![false; k],
         });
-        for (t, _) in self
-            .timing
-            .instances
-            .iter_mut()
-            .zip(fresh)
-            .filter(|(_, f)| **f)
-        {
+        for t in fresh_ones(&mut self.timing.instances, fresh) {
             t.timed_points += 1;
         }
     }
@@ -355,6 +343,17 @@ fn clock_reading_cost() -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// The figures of the instances that `fresh` marks.
+fn fresh_ones<'a>(
+    instances: &'a mut [InstanceTiming],
+    fresh: &'a [bool],
+) -> impl Iterator<Item = &'a mut InstanceTiming> {
+    instances
+        .iter_mut()
+        .zip(fresh)
+        .filter_map(|(t, &f)| f.then_some(t))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -387,14 +386,15 @@ mod tests {
         w.stepped[0] = true;
         timer.end_step(0);
         assert_eq!(timer.next, 1);
-        // A step of 1 µs: 3 readings are 30 % of it, so the stride is the largest.
+        // A step of 1 µs: 3 readings (0.3 µs) are 30 % of it, so only every 30th base step is
+        // timed, which keeps them at 1 % of the work.
         timer.begin_step(1, &[true]);
         let w = timer.watch.as_mut().expect("base step 1 is timed");
         w.laps = 2;
         w.do_step[0] = 1e-6;
         w.stepped[0] = true;
         timer.end_step(1);
-        assert_eq!(timer.next, 1 + MAX_STRIDE);
+        assert_eq!(timer.next, 1 + 30);
         timer.begin_step(2, &[true]);
         assert!(timer.watch.is_none(), "base step 2 is not timed");
         let t = &timer.timing.instances[0];

@@ -43,7 +43,8 @@ use crate::master::{
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
-use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
+use crate::recording::{live::Viewer, RerunRecorder};
+use crate::{csv::CsvWriter, importer::Fmu, package};
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
@@ -66,12 +67,27 @@ enum Command {
     /// Run a scenario file.
     Run {
         scenario: PathBuf,
-        /// Rerun recording to write (default: <scenario name>.rrd).
+        /// Rerun recording to write (default: <scenario name>.rrd, none with --spawn or
+        /// --connect).
         #[arg(long)]
         rrd: Option<PathBuf>,
         /// Do not write a Rerun recording.
         #[arg(long, conflicts_with = "rrd")]
         no_rrd: bool,
+        /// Start the Rerun viewer found on PATH and stream the recording to it as it runs.
+        #[arg(long, conflicts_with_all = ["connect", "no_rrd"])]
+        spawn: bool,
+        /// The address the viewer that --spawn starts listens on.
+        #[arg(
+            long,
+            value_name = "ADDR",
+            requires = "spawn",
+            default_value = "127.0.0.1"
+        )]
+        bind: String,
+        /// Stream the recording to a running Rerun viewer as it runs.
+        #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = rerun::DEFAULT_CONNECT_URL, conflicts_with = "no_rrd")]
+        connect: Option<String>,
         /// CSV file to write (one row per base step, or per output interval).
         #[arg(long)]
         csv: Option<PathBuf>,
@@ -203,16 +219,26 @@ fn dispatch(cmd: Command) -> Result<()> {
             max_steps,
             realtime,
             stats,
+            spawn,
+            bind,
+            connect,
         } => {
             interrupt::install()?;
             let realtime = realtime
                 .map(|f| pace::check_factor(f, "--realtime"))
                 .transpose()?;
             let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
-            let rrd = if no_rrd {
-                None
-            } else {
-                Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
+            let stream = match (spawn, connect) {
+                (true, _) => Some(Stream::Spawn { bind }),
+                (false, Some(url)) => Some(Stream::Connect(url)),
+                (false, None) => None,
+            };
+            let rrd = match (no_rrd, &stream) {
+                (true, _) => None,
+                (false, Some(_)) => rrd,
+                (false, None) => {
+                    Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
+                }
             };
             outputs::guard(
                 &sc,
@@ -234,6 +260,7 @@ fn dispatch(cmd: Command) -> Result<()> {
                 plots,
                 realtime,
                 stats,
+                stream,
             };
             run_with_extras(
                 &mut master,
@@ -350,6 +377,16 @@ pub struct Extras {
     pub realtime: Option<f64>,
     /// Write the statistics [`Report`] as JSON here.
     pub stats: Option<PathBuf>,
+    /// Stream the recording to this viewer too.
+    pub stream: Option<Stream>,
+}
+
+/// The viewer a run streams to.
+pub enum Stream {
+    /// Start the viewer on PATH, listening on this address.
+    Spawn { bind: String },
+    /// A running viewer at this URL.
+    Connect(String),
 }
 
 /// [`run_with_sinks`] with the `[[manoeuvre]]` figures printed too and `extras`; the
@@ -373,6 +410,12 @@ pub fn run_with_extras(
             outputs::check_writable(&Named::new(role, p))?;
         }
     }
+    let viewer = match &extras.stream {
+        Some(Stream::Spawn { bind }) => Some(Viewer::spawn(bind)?),
+        Some(Stream::Connect(url)) => Some(Viewer::connect(url)?),
+        None => None,
+    };
+    let streamed = viewer.as_ref().map(|v| v.url().to_string());
     interrupt::before_start()?;
     let mut created = outputs::Created::default();
     let mut csvw = match csv {
@@ -382,12 +425,14 @@ pub fn run_with_extras(
         }
         None => None,
     };
-    let mut rec = match rrd {
-        Some(p) => {
-            created.note(p);
-            Some(RerunRecorder::create(p, &layout, plots)?.with_manoeuvres(manoeuvres, &layout))
+    if let Some(p) = rrd {
+        created.note(p);
+    }
+    let mut rec = match (rrd, viewer) {
+        (None, None) => None,
+        (p, v) => {
+            Some(RerunRecorder::open(p, v, &layout, plots)?.with_manoeuvres(manoeuvres, &layout))
         }
-        None => None,
     };
     created.keep();
     let mut mc = MetricsCollector::new(metrics, &layout);
@@ -426,11 +471,14 @@ pub fn run_with_extras(
     let mut files: Vec<String> = Vec::new();
     files.extend(rrd.map(|p| p.display().to_string()));
     files.extend(csv.map(|p| p.display().to_string()));
-    let files = if files.is_empty() {
+    let mut files = if files.is_empty() {
         "no files".to_string()
     } else {
         format!("wrote {}", files.join(", "))
     };
+    if let Some(url) = &streamed {
+        files += &format!("; streamed to {url}");
+    }
     let delays = match master.delayed_connections() {
         [] => String::new(),
         cs => format!(

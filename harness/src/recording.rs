@@ -26,6 +26,9 @@
 //! `visible_series`) would still list the others in its legend. The embedded blueprint
 //! ([`blueprint`]) opens on the 3-D view, following the vehicle, beside one view per plot.
 //!
+//! The recording goes to an `.rrd` file, to a live viewer, or to both ([`live`]): the same
+//! messages to each.
+//!
 //! Each row is handed in blocks ([`crate::blocks`]) to the writer thread (`rrd-writer`,
 //! [`columns`]), which builds the chunks ([`columns::BATCH`] rows per entity) and writes them.
 //! [`Sink::finish`] — called by the master on success and on failure — sends what is
@@ -37,12 +40,13 @@ use crate::model_description::Causality;
 use crate::plots::{self, Plot};
 use anyhow::{Context, Result};
 use rerun::{EntityPath, EntityPathPart, RecordingStream};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 mod blueprint;
 mod columns;
 pub mod ensemble;
 mod file;
+pub mod live;
 pub mod manoeuvre;
 mod stats;
 
@@ -65,13 +69,14 @@ const PALETTE: [[u8; 3]; 6] = [
     [230, 210, 60],
 ];
 
-/// A [`Sink`] writing an `.rrd` file.
+/// A [`Sink`] writing an `.rrd` file, streaming to a viewer, or both.
 pub struct RerunRecorder {
     rec: Option<RecordingStream>,
-    file: file::RrdFile,
+    out: live::Out,
     /// The writer thread, which returns the value ranges (`None` once finished).
     writer: Option<BlockWriter<Vec<(f64, f64)>>>,
-    path: PathBuf,
+    /// What the recording goes to, for messages: the file, else the viewer's URL.
+    name: String,
     /// The vehicle the 3-D view follows: its name and the columns of x y z ψ.
     eye: Option<(String, [Option<usize>; 4])>,
     blueprint: blueprint::Blueprint,
@@ -194,6 +199,22 @@ impl RerunRecorder {
     /// Create the `.rrd` file with its static data; the recording opens on `plots` (empty:
     /// [`plots::defaults`]) beside the 3-D view.
     pub fn create(path: &Path, layout: &Layout, plots: &[Plot]) -> Result<Self> {
+        Self::open(Some(path), None, layout, plots)
+    }
+
+    /// [`RerunRecorder::create`] for the file at `path` (if any) and the `viewer` (if any):
+    /// the same messages to each.
+    pub fn open(
+        path: Option<&Path>,
+        viewer: Option<live::Viewer>,
+        layout: &Layout,
+        plots: &[Plot],
+    ) -> Result<Self> {
+        let name = match (path, &viewer) {
+            (Some(p), _) => p.display().to_string(),
+            (None, Some(v)) => format!("the stream to {}", v.url()),
+            (None, None) => anyhow::bail!("a recording needs a file or a viewer"),
+        };
         let plots = if plots.is_empty() {
             plots::defaults(layout)
         } else {
@@ -232,11 +253,12 @@ impl RerunRecorder {
             }
         }
 
-        let file = file::RrdFile::create(path)?;
+        let file = path.map(file::RrdFile::create).transpose()?;
+        let out = live::Out::new(file, viewer);
         let rec = rerun::RecordingStreamBuilder::new(APP_ID)
             .buffered()
-            .with_context(|| format!("cannot create recording {}", path.display()))?;
-        rec.set_sink(Box::new(file.clone()));
+            .with_context(|| format!("cannot create recording {name}"))?;
+        rec.set_sink(Box::new(out.clone()));
         rec.set_log_time_enabled(false);
         rec.set_log_tick_enabled(false);
         let store = rec
@@ -270,7 +292,7 @@ impl RerunRecorder {
         }
         // Encode the static data now, beside the run, not all at the end when `finish` flushes.
         rec.flush_async()
-            .with_context(|| format!("writing {}", path.display()))?;
+            .with_context(|| format!("writing {name}"))?;
         let views = plot_views(&plots, &groups.iter().map(|(g, _)| g).collect::<Vec<_>>());
         let groups = groups.into_iter().map(|(g, _)| g).collect();
         let eye = poses
@@ -291,7 +313,7 @@ impl RerunRecorder {
             width,
             instances,
             rec: rec.clone(),
-            file: file.clone(),
+            out: out.clone(),
             store,
         };
         Ok(Self {
@@ -308,8 +330,8 @@ impl RerunRecorder {
                 },
             )?),
             rec: Some(rec),
-            file,
-            path: path.to_path_buf(),
+            out,
+            name,
             eye,
             extremes: Vec::new(),
             blueprint: blueprint::Blueprint::new(APP_ID)?,
@@ -369,7 +391,7 @@ impl RerunRecorder {
             Some(w) => {
                 self.extremes = w
                     .finish()
-                    .with_context(|| format!("writing {}", self.path.display()))?;
+                    .with_context(|| format!("writing {}", self.name))?;
                 Ok(())
             }
             None => Ok(()),
@@ -427,12 +449,12 @@ impl Sink for RerunRecorder {
         if let Some(rec) = self.rec.take() {
             self.blueprint.send(&rec);
             rec.flush_blocking()
-                .with_context(|| format!("writing {}", self.path.display()))?;
+                .with_context(|| format!("writing {}", self.name))?;
             drop(rec);
-            self.file
+            self.out
                 .finish()
                 .map_err(anyhow::Error::msg)
-                .with_context(|| format!("writing {}", self.path.display()))?;
+                .with_context(|| format!("writing {}", self.name))?;
         }
         r
     }

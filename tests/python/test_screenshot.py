@@ -117,13 +117,14 @@ def patient(what: str, deadline: float, log: pathlib.Path, query):
                                      f"{log.read_text(errors='replace')[-2000:]}") from None
 
 
-@contextmanager
-def headless_viewer(log: pathlib.Path, deadline: float):
-    """A headless viewer of twice `WINDOW` in pixels and a client connected to it; the viewer
-    is killed on the way out."""
+def start_viewer(log: pathlib.Path, deadline: float) -> tuple[subprocess.Popen, str]:
+    """A headless viewer of twice `WINDOW` in pixels on a free port, listening on loopback
+    only (the viewer binds every interface by default), its output in `log`; returns the
+    process and the URL of its gRPC proxy once it listens. The caller kills it."""
     with log.open("w") as out:
         # RUST_LOG=info: the line that names the port is an info message.
-        proc = subprocess.Popen([viewer(), "--headless", "--port", "auto", "--hide-welcome-screen",
+        proc = subprocess.Popen([viewer(), "--headless", "--port", "auto", "--bind", "127.0.0.1",
+                                 "--hide-welcome-screen",
                                  "--window-size", f"{2 * WINDOW[0]}x{2 * WINDOW[1]}"],
                                 stdout=out, stderr=subprocess.STDOUT,
                                 env=dict(os.environ, RUST_LOG="info"))
@@ -132,7 +133,19 @@ def headless_viewer(log: pathlib.Path, deadline: float):
             assert proc.poll() is None, f"the viewer exited ({proc.returncode}):\n{log.read_text()}"
             m = re.search(r"Listening for gRPC connections on \S*:(\d+)", log.read_text())
             return m and int(m[1])
-        url = f"rerun+http://127.0.0.1:{until('listened', deadline, log, port)}/proxy"
+        return proc, f"rerun+http://127.0.0.1:{until('listened', deadline, log, port)}/proxy"
+    except BaseException:
+        proc.kill()
+        proc.wait()
+        raise
+
+
+@contextmanager
+def headless_viewer(log: pathlib.Path, deadline: float):
+    """A client connected to a headless viewer ([`start_viewer`]); the viewer is killed on
+    the way out."""
+    proc, url = start_viewer(log, deadline)
+    try:
         yield ViewerClient.connect(url)
     finally:
         proc.kill()

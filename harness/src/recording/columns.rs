@@ -5,11 +5,11 @@
 //! the chunks and encoding them) happens here, on a second core while the simulation runs.
 //! Chunks are built directly from the columns (`Float64` values, one list of the entity's
 //! series per row, as Rerun's `Scalars`; sequential row ids; a sorted `sim_time` column) and
-//! handed to the [`RrdFile`]: not through
+//! handed to the recording's [`Out`] (file and viewer): not through
 //! the recording stream's batcher and forwarding threads, whose only job for a ready chunk
 //! would be to pass it on.
 
-use super::file::RrdFile;
+use super::live::Out;
 use super::{euler_to_quat, MODEL_COLOR};
 use crate::blocks::Block;
 use anyhow::{Context, Result};
@@ -72,7 +72,7 @@ pub struct Columns {
     pub width: usize,
     pub instances: usize,
     pub rec: RecordingStream,
-    pub file: RrdFile,
+    pub out: Out,
     pub store: StoreId,
 }
 
@@ -166,7 +166,7 @@ impl Columns {
                 rerun::SerializedComponentBatch::new(values, rerun::Scalars::descriptor_scalars())
                     .partitioned(std::iter::repeat_n(g.columns.len(), rows))?;
             let chunk = chunk(g.entity.clone(), take(&mut g.times), [column])?;
-            self.file
+            self.out
                 .append(&LogMsg::ArrowMsg(self.store.clone(), chunk.to_arrow_msg()?));
         }
         for p in &mut self.poses {
@@ -185,7 +185,7 @@ impl Columns {
                 .columns(std::iter::repeat_n(1, n))?;
             let entity = EntityPath::from(format!("/world/{}", p.name));
             let chunk = chunk(entity, take(&mut p.times), columns)?;
-            self.file
+            self.out
                 .append(&LogMsg::ArrowMsg(self.store.clone(), chunk.to_arrow_msg()?));
             // The segment ends at the latest pose, so the path reaches the vehicle.
             let mut strip: Vec<[f32; 3]> = p.last_point.into_iter().collect();
@@ -211,7 +211,7 @@ impl Columns {
         self.rec
             .flush_async()
             .context("cannot write the recording")?;
-        self.file.error().map_or(Ok(()), |e| {
+        self.out.error().map_or(Ok(()), |e| {
             Err(anyhow::Error::msg(e)).context("cannot write the recording")
         })
     }

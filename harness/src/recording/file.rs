@@ -1,5 +1,5 @@
-//! The `.rrd` file itself: a [`LogSink`] that encodes each message on the thread that sends
-//! it (LZ4-compressed) and writes it straight to the file.
+//! The `.rrd` file itself: each message encoded on the thread that sends it (LZ4-compressed)
+//! and written straight to the file.
 //!
 //! Rerun's own `FileSink` hands every message to a thread of its own and encodes it there; for
 //! a recording of plain `f64` series that thread was 28 % of the CPU of a whole `dive_mfc` run
@@ -10,7 +10,6 @@
 use anyhow::{Context, Result};
 use rerun::external::re_log_encoding::{CrateVersion, Encoder, EncodingOptions};
 use rerun::log::LogMsg;
-use rerun::sink::{LogSink, SinkFlushError};
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::Path;
@@ -93,19 +92,5 @@ impl RrdFile {
             }
         }
         s.error.clone().map_or(Ok(()), Err)
-    }
-}
-
-impl LogSink for RrdFile {
-    fn send(&self, msg: LogMsg) {
-        self.append(&msg);
-    }
-
-    fn flush_blocking(&self, _timeout: std::time::Duration) -> Result<(), SinkFlushError> {
-        self.flush().map_err(SinkFlushError::failed)
-    }
-
-    fn defers_finalization_to_shutdown(&self) -> bool {
-        true
     }
 }

@@ -103,10 +103,14 @@ def legend_names(declared: dict, columns: list[str]) -> dict[str, str]:
 
 
 def scalar_entities(rrd: pathlib.Path) -> dict[str, dict]:
-    """Every entity with `Scalars` rows: {"names": [...], "times": ns, "values": (rows, series)}."""
+    """Every entity with `Scalars` rows of the run's values: {"names": [...], "times": ns,
+    "values": (rows, series)}. The run's own step times under `/stats` (wall clock, no column
+    of the CSV) are left out: harness/tests/it/cli.rs checks them."""
     reader = RrdReader(str(rrd))
     found: dict[str, dict] = {}
     for chunk in reader.stream(store=reader.recordings()[0]):
+        if str(chunk.entity_path).startswith("/stats/"):
+            continue
         batch = chunk.to_record_batch()
         entity = found.setdefault(str(chunk.entity_path), {"times": [], "values": []})
         if "SeriesLines:names" in batch.schema.names:

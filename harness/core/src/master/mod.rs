@@ -10,8 +10,8 @@
 //!    compile the order into batched get/set operations ([`transfer`]).
 //! 4. **Run** (`run`): initialize (exchanging connected values in Initialization Mode), step,
 //!    and hand every communication point to the [`Sink`]s. The loop is steppable: a
-//!    [`Cursor`] advanced to the last base step is a run, one advanced bit by bit with values
-//!    set in between is a session, and [`timing`] measures it per instance.
+//!    [`Cursor`] advanced to the last base step is a run (or one base step at a time, with
+//!    the same calls), and [`timing`] measures it per instance.
 //!
 //! **Time.** A fixed base step `h`; base step `n` is at `t0 + n·h` (never a running sum, so the
 //! FMUs see exactly the communication points they expect). Instance `i` has an integer

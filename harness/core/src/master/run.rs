@@ -1,8 +1,8 @@
 //! The run loop, steppable: a [`Cursor`] says where a run stands, [`Master::advance_to`]
 //! moves it on to a base step, [`Master::end`] terminates the instances and finishes the
-//! sinks. [`Master::run`] is a cursor advanced to the last base step and ended; a session is
-//! a cursor advanced step by step, with values set and states saved in between. So there is
-//! one loop, whoever drives it.
+//! sinks. [`Master::run`] is a cursor advanced to the last base step and ended; a caller that
+//! advances a cursor a base step at a time makes the same calls in the same order. So there
+//! is one loop, whoever drives it.
 //!
 //! At every base step: apply events, exchange connected values in the evaluation order, read
 //! what is recorded, hand the row to the sinks; then, on the way to the next base step, step

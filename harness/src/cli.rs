@@ -1,8 +1,8 @@
 //! The `auv-cosim` command line (clap).
 //!
 //! - `run SCENARIO [--rrd FILE] [--no-rrd] [--csv FILE] [--output-interval T] [--stop T]
-//!   [--max-steps N]`: a scenario; the project's FMUs are built and packaged first when
-//!   missing or stale. Writes `<scenario name>.rrd` in the current directory unless
+//!   [--max-steps N] [--realtime [FACTOR]] [--stats FILE.json]`: a scenario; the project's
+//!   FMUs are built and packaged first when missing or stale. Writes `<scenario name>.rrd` in the current directory unless
 //!   `--rrd`/`--no-rrd` say otherwise; both files get a row every output interval.
 //! - `run-single FMU [--stop T] [--step H] [--csv FILE] [--rrd FILE] [--output-interval T]
 //!   [--max-steps N]`: one FMU
@@ -19,7 +19,8 @@
 //! above 10^8 base steps without `--max-steps` are refused ([`times`]); SIGINT, SIGTERM and
 //! SIGHUP stop the run at the next step with both files finished, a burst of them counting
 //! as one ([`interrupt`]). Every run ends with one summary line on stderr: the time reached,
-//! wall time, steps, files. These lines are written with [`say`], which a closed stderr (a
+//! wall time, steps, files; `run` follows it with the pacing figures (with `--realtime`) and
+//! a table of per-instance statistics. These lines are written with [`say`], which a closed stderr (a
 //! terminal that hung up) does not turn into a panic.
 //!
 //! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 / 129 interrupted by
@@ -36,12 +37,15 @@ pub use crate::errors::error_text;
 pub use crate::timefmt::format_time;
 
 use crate::manoeuvre::ManoeuvreCollector;
-use crate::master::{Master, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS};
+use crate::master::{
+    pace, Master, Report, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS,
+};
 use crate::metrics::MetricsCollector;
 use crate::model_description::{Causality, ModelDescription};
 use crate::outputs::{self, Named};
-use crate::{csv::CsvWriter, importer::Fmu, package, recording::RerunRecorder};
-use anyhow::Result;
+use crate::recording::{live::Viewer, RerunRecorder};
+use crate::{csv::CsvWriter, importer::Fmu, package};
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -65,12 +69,27 @@ enum Command {
         /// A scenario: `.toml`, an SSP 1.0 archive (`.ssp`), or an OSP-IS folder (or its
         /// `OspSystemStructure.xml`).
         scenario: PathBuf,
-        /// Rerun recording to write (default: <scenario name>.rrd).
+        /// Rerun recording to write (default: <scenario name>.rrd, none with --spawn or
+        /// --connect).
         #[arg(long)]
         rrd: Option<PathBuf>,
         /// Do not write a Rerun recording.
         #[arg(long, conflicts_with = "rrd")]
         no_rrd: bool,
+        /// Start the Rerun viewer found on PATH and stream the recording to it as it runs.
+        #[arg(long, conflicts_with_all = ["connect", "no_rrd"])]
+        spawn: bool,
+        /// The address the viewer that --spawn starts listens on.
+        #[arg(
+            long,
+            value_name = "ADDR",
+            requires = "spawn",
+            default_value = "127.0.0.1"
+        )]
+        bind: String,
+        /// Stream the recording to a running Rerun viewer as it runs.
+        #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = rerun::DEFAULT_CONNECT_URL, conflicts_with = "no_rrd")]
+        connect: Option<String>,
         /// CSV file to write (one row per base step, or per output interval).
         #[arg(long)]
         csv: Option<PathBuf>,
@@ -84,6 +103,13 @@ enum Command {
         /// Allow up to N base steps (needed above 10^8).
         #[arg(long, value_name = "N")]
         max_steps: Option<u64>,
+        /// Hold the run to FACTOR simulated seconds per wall-clock second (default 1).
+        #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1", allow_negative_numbers = true)]
+        realtime: Option<f64>,
+        /// Write the per-instance statistics (DoStep calls and times, get/set times, shares,
+        /// the real-time factor) as JSON to FILE.
+        #[arg(long, value_name = "FILE")]
+        stats: Option<PathBuf>,
     },
     /// Run one FMU with its default experiment, as fmpy.simulate_fmu would.
     RunSingle {
@@ -194,15 +220,37 @@ fn dispatch(cmd: Command) -> Result<()> {
             output_interval,
             stop,
             max_steps,
+            realtime,
+            stats,
+            spawn,
+            bind,
+            connect,
         } => {
             interrupt::install()?;
+            let realtime = realtime
+                .map(|f| pace::check_factor(f, "--realtime"))
+                .transpose()?;
             let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
-            let rrd = if no_rrd {
-                None
-            } else {
-                Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
+            let stream = match (spawn, connect) {
+                (true, _) => Some(Stream::Spawn { bind }),
+                (false, Some(url)) => Some(Stream::Connect(url)),
+                (false, None) => None,
             };
-            outputs::guard(&sc, &[("--rrd", rrd.as_deref()), ("--csv", csv.as_deref())])?;
+            let rrd = match (no_rrd, &stream) {
+                (true, _) => None,
+                (false, Some(_)) => rrd,
+                (false, None) => {
+                    Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
+                }
+            };
+            outputs::guard(
+                &sc,
+                &[
+                    ("--rrd", rrd.as_deref()),
+                    ("--csv", csv.as_deref()),
+                    ("--stats", stats.as_deref()),
+                ],
+            )?;
             let options = RunOptions {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
@@ -211,13 +259,19 @@ fn dispatch(cmd: Command) -> Result<()> {
             let mut master =
                 Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
             let plots = crate::plots::resolve(&sc, master.layout())?;
-            run_with_plots(
+            let extras = Extras {
+                plots,
+                realtime,
+                stats,
+                stream,
+            };
+            run_with_extras(
                 &mut master,
                 rrd.as_deref(),
                 csv.as_deref(),
                 &sc.metrics,
                 &sc.manoeuvres,
-                &plots,
+                &extras,
             )
         }
         Command::RunSingle {
@@ -317,25 +371,57 @@ pub fn run_with_sinks(
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
 ) -> Result<()> {
-    run_with_plots(master, rrd, csv, metrics, &[], &[])
+    run_with_extras(master, rrd, csv, metrics, &[], &Extras::default())
 }
 
-/// [`run_with_sinks`] with the `[[manoeuvre]]` figures printed too, and the recording opening
-/// on `plots` (empty: the defaults).
-pub fn run_with_plots(
+/// What `run` adds to [`run_with_sinks`].
+#[derive(Default)]
+pub struct Extras {
+    /// The plots the recording opens on (empty: the defaults).
+    pub plots: Vec<crate::plots::Plot>,
+    /// Real-time pacing at this factor ([`pace`]).
+    pub realtime: Option<f64>,
+    /// Write the statistics [`Report`] as JSON here.
+    pub stats: Option<PathBuf>,
+    /// Stream the recording to this viewer too.
+    pub stream: Option<Stream>,
+}
+
+/// The viewer a run streams to.
+pub enum Stream {
+    /// Start the viewer on PATH, listening on this address.
+    Spawn { bind: String },
+    /// A running viewer at this URL.
+    Connect(String),
+}
+
+/// [`run_with_sinks`] with the `[[manoeuvre]]` figures printed too and `extras`; the
+/// per-instance statistics table follows the summary.
+pub fn run_with_extras(
     master: &mut Master,
     rrd: Option<&Path>,
     csv: Option<&Path>,
     metrics: &[crate::scenario::MetricSpec],
     manoeuvres: &[crate::manoeuvre::ManoeuvreSpec],
-    plots: &[crate::plots::Plot],
+    extras: &Extras,
 ) -> Result<()> {
+    let plots = &extras.plots[..];
     let layout = master.layout().clone();
-    for (role, p) in [("--rrd", rrd), ("--csv", csv)] {
+    for (role, p) in [
+        ("--rrd", rrd),
+        ("--csv", csv),
+        ("--stats", extras.stats.as_deref()),
+    ] {
         if let Some(p) = p {
             outputs::check_writable(&Named::new(role, p))?;
         }
     }
+    let viewer = match &extras.stream {
+        Some(Stream::Spawn { bind }) => Some(Viewer::spawn(bind)?),
+        Some(Stream::Connect(url)) => Some(Viewer::connect(url)?),
+        None => None,
+    };
+    let streamed = viewer.as_ref().map(|v| v.url().to_string());
     interrupt::before_start()?;
     let mut created = outputs::Created::default();
     let mut csvw = match csv {
@@ -345,12 +431,14 @@ pub fn run_with_plots(
         }
         None => None,
     };
-    let mut rec = match rrd {
-        Some(p) => {
-            created.note(p);
-            Some(RerunRecorder::create(p, &layout, plots)?.with_manoeuvres(manoeuvres, &layout))
+    if let Some(p) = rrd {
+        created.note(p);
+    }
+    let mut rec = match (rrd, viewer) {
+        (None, None) => None,
+        (p, v) => {
+            Some(RerunRecorder::open(p, v, &layout, plots)?.with_manoeuvres(manoeuvres, &layout))
         }
-        None => None,
     };
     created.keep();
     let mut mc = MetricsCollector::new(metrics, &layout);
@@ -358,6 +446,17 @@ pub fn run_with_plots(
     let mut stop = interrupt::Interrupt;
     // The interrupt check first: the row at which a signal is seen reaches no file.
     let mut sinks: Vec<&mut dyn Sink> = vec![&mut stop];
+    // The pacer next: the files get each row when it is due.
+    let mut pacer = extras.realtime.map(|factor| {
+        pace::Pacer::new(
+            factor,
+            layout.step,
+            Box::new(|| interrupt::received().is_some()),
+        )
+    });
+    if let Some(p) = pacer.as_mut() {
+        sinks.push(p);
+    }
     if let Some(r) = rec.as_mut() {
         sinks.push(r);
     }
@@ -369,7 +468,7 @@ pub fn run_with_plots(
 
     let mut progress = progress::Progress::new(layout.steps, layout.start_time, layout.step);
     let wall = Instant::now();
-    let result = master.run(&mut sinks, &mut |n| progress.update(n));
+    let result = master.run_with(&mut sinks, &mut |n| progress.update(n), true);
     progress.finish();
     drop(sinks);
     drop(rec); // finalizes the .rrd (finish() already ran; this is a no-op then)
@@ -378,11 +477,14 @@ pub fn run_with_plots(
     let mut files: Vec<String> = Vec::new();
     files.extend(rrd.map(|p| p.display().to_string()));
     files.extend(csv.map(|p| p.display().to_string()));
-    let files = if files.is_empty() {
+    let mut files = if files.is_empty() {
         "no files".to_string()
     } else {
         format!("wrote {}", files.join(", "))
     };
+    if let Some(url) = &streamed {
+        files += &format!("; streamed to {url}");
+    }
     let delays = match master.delayed_connections() {
         [] => String::new(),
         cs => format!(
@@ -399,6 +501,26 @@ pub fn run_with_plots(
             s.fmu_steps
         ))
     };
+    let pacing = pacer.as_ref().map(pace::Pacer::pacing);
+    let run_stats = match &result {
+        Ok(s) => s,
+        Err(e) => &e.stats,
+    };
+    let report = Report::new(&layout, run_stats);
+    let after = || -> Result<()> {
+        if let Some(p) = pacing {
+            say(format_args!("{}", pace::summary(&p)));
+        }
+        if let Some(r) = &report {
+            say(format_args!("{}", r.table().trim_end()));
+            if let Some(path) = &extras.stats {
+                let text = serde_json::to_string_pretty(r)?;
+                std::fs::write(path, text + "\n")
+                    .with_context(|| format!("--stats {}: cannot write", path.display()))?;
+            }
+        }
+        Ok(())
+    };
     match result {
         Ok(s) => {
             for line in mc.report().into_iter().chain(manoeuvre.report()) {
@@ -408,15 +530,17 @@ pub fn run_with_plots(
                 Some(end) => summary(&s, &ended_by_fmu(&layout, end)),
                 None => summary(&s, "done"),
             }
-            Ok(())
+            after()
         }
         Err(RunError { stats, error }) => match error.downcast_ref::<interrupt::Interrupted>() {
             Some(&why) => {
                 summary(&stats, &why.to_string());
+                after()?;
                 Err(why.into())
             }
             None => {
                 summary(&stats, "FAILED");
+                after()?;
                 Err(error)
             }
         },

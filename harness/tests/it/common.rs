@@ -172,11 +172,27 @@ pub fn scenario_file(file: &str, text: &str) -> PathBuf {
 
 /// Parse a CSV written by the harness: header and rows of f64.
 pub fn read_csv(p: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(p).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap()).collect())
+    let (header, rows) = read_fields(p);
+    let rows = rows
+        .iter()
+        .map(|r| r.iter().map(|x| x.parse::<f64>().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+/// A CSV file as its header and the text of every field, quoted fields unquoted.
+pub fn read_fields(p: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let bytes = std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    read_fields_from(&bytes)
+}
+
+/// [`read_fields`] of CSV bytes.
+pub fn read_fields_from(bytes: &[u8]) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut reader = csv::Reader::from_reader(bytes);
+    let header = reader.headers().unwrap().iter().map(String::from).collect();
+    let rows = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(String::from).collect())
         .collect();
     (header, rows)
 }

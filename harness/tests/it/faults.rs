@@ -175,17 +175,16 @@ fn a_fault_in_every_sample_of_a_sweep_keeps_every_sample() {
         );
         let text = std::fs::read_to_string(&table).unwrap();
         assert!(text.ends_with('\n'));
-        let lines: Vec<Vec<&str>> = text.lines().map(|l| l.split(',').collect()).collect();
-        let header = &lines[0];
-        let at = |c: &str| header.iter().position(|h| *h == c).unwrap();
+        let (header, rows) = read_fields(&table);
+        let at = |c: &str| header.iter().position(|h| h == c).unwrap();
         let (steps, fault_step, status_col, end) = (
             at("final(fault.steps)"),
             at("final(fault.fault_step)"),
             at("status"),
             at("end_time"),
         );
-        assert_eq!(lines.len() as i64, SEEDS + 1, "{text}");
-        for (i, row) in lines[1..].iter().enumerate() {
+        assert_eq!(rows.len() as i64, SEEDS, "{text}");
+        for (i, row) in rows.iter().enumerate() {
             assert_eq!(row.len(), header.len());
             assert_eq!(row[0], i.to_string());
             assert_eq!(row[status_col], name, "{text}");

@@ -377,8 +377,8 @@ fn dive_pid_through_an_exported_osp_folder_runs_to_the_same_numbers() {
         assert_eq!(events(&back), events(&sc));
     }
     let (back, _) = ssp::load_scenario(&dir).unwrap();
-    let (h0, rows0) = read_csv_bytes(&run_to_csv(&sc, &scratch().join("dive_pid_osp.toml.csv")));
-    let (h1, rows1) = read_csv_bytes(&run_to_csv(&back, &scratch().join("dive_pid_osp.osp.csv")));
+    let (h0, rows0) = read_fields_from(&run_to_csv(&sc, &scratch().join("dive_pid_osp.toml.csv")));
+    let (h1, rows1) = read_fields_from(&run_to_csv(&back, &scratch().join("dive_pid_osp.osp.csv")));
     // OSP-IS carries no record lists or probes: the OSP run writes the outputs, and every
     // column it writes is the TOML run's column, bit for bit.
     assert!(h1.len() > 20 && h1.len() < h0.len(), "{h1:?}");
@@ -398,15 +398,6 @@ fn dive_pid_through_an_exported_osp_folder_runs_to_the_same_numbers() {
         (last - 20.0).abs() < 0.05,
         "the events reached the autopilot: z {last}"
     );
-}
-
-/// A CSV as its header and the text of every field.
-fn read_csv_bytes(csv: &[u8]) -> (Vec<String>, Vec<Vec<String>>) {
-    let text = String::from_utf8_lossy(csv);
-    let mut lines = text
-        .lines()
-        .map(|l| l.split(',').map(String::from).collect());
-    (lines.next().unwrap(), lines.collect())
 }
 
 #[test]

@@ -115,13 +115,11 @@ fn same_on_one_and_two_threads_and_the_cli(path: &Path, n: u64) -> (Campaign, Ve
         err.contains(&format!("done: {n} of {n} samples ({n} ok)")),
         "{err}"
     );
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let (header, fields) = read_fields(&csv);
     assert_eq!(header, c.columns());
-    let parsed: Vec<SampleRow> = lines
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
+    let parsed: Vec<SampleRow> = fields
+        .iter()
+        .map(|f| {
             let n = f.len();
             SampleRow {
                 sample: f[0].parse().unwrap(),
@@ -438,16 +436,12 @@ fn sigint_starts_no_new_sample_and_writes_the_finished_ones() {
     let err = seen.join("\n");
     assert_eq!(status.code(), Some(130), "{err}");
     assert!(err.contains("interrupted by SIGINT: "), "{err}");
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let rows: Vec<u64> = text
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').next().unwrap().parse().unwrap())
-        .collect();
+    let (_, fields) = read_fields(&csv);
+    let rows: Vec<u64> = fields.iter().map(|f| f[0].parse().unwrap()).collect();
     assert!(!rows.is_empty() && rows.len() < 1000, "{} rows", rows.len());
     assert!(rows.windows(2).all(|w| w[0] < w[1]), "in sample order");
     assert!(
-        text.lines().skip(1).all(|l| l.ends_with(",ok,120")),
+        fields.iter().all(|f| f[f.len() - 2..] == ["ok", "120"]),
         "whole runs only"
     );
 }

@@ -473,12 +473,10 @@ fn a_burst_of_sigint_mid_sweep_writes_every_finished_sample() {
     close(gate_w);
     close(arrive_r);
     assert_eq!(code, Some(130), "{said:#?}");
-    let table = std::fs::read_to_string(&out).unwrap();
-    let samples: Vec<&str> = table
-        .lines()
-        .map(|l| l.split(',').next().unwrap())
-        .collect();
-    assert_eq!(samples, ["sample", "0", "1", "2", "3", "4", "5", "6", "7"]);
+    let (header, rows) = read_fields(&out);
+    let samples: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(header[0], "sample");
+    assert_eq!(samples, ["0", "1", "2", "3", "4", "5", "6", "7"]);
     assert!(
         said.iter()
             .any(|l| l.starts_with("interrupted by SIGINT: 8 of 800 samples")),

@@ -62,55 +62,59 @@ struct Cli {
     command: Command,
 }
 
+/// `auv-cosim run`'s arguments.
+#[derive(clap::Args)]
+struct RunArgs {
+    /// A scenario: `.toml`, an SSP 1.0 archive (`.ssp`), or an OSP-IS folder (or its
+    /// `OspSystemStructure.xml`).
+    scenario: PathBuf,
+    /// Rerun recording to write (default: <scenario name>.rrd, none with --spawn or
+    /// --connect).
+    #[arg(long)]
+    rrd: Option<PathBuf>,
+    /// Do not write a Rerun recording.
+    #[arg(long, conflicts_with = "rrd")]
+    no_rrd: bool,
+    /// Start the Rerun viewer found on PATH and stream the recording to it as it runs.
+    #[arg(long, conflicts_with_all = ["connect", "no_rrd"])]
+    spawn: bool,
+    /// The address the viewer that --spawn starts listens on.
+    #[arg(
+        long,
+        value_name = "ADDR",
+        requires = "spawn",
+        default_value = "127.0.0.1"
+    )]
+    bind: String,
+    /// Stream the recording to a running Rerun viewer as it runs.
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = rerun::DEFAULT_CONNECT_URL, conflicts_with = "no_rrd")]
+    connect: Option<String>,
+    /// CSV file to write (one row per base step, or per output interval).
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// One row every T seconds in the CSV and the recording (a multiple of the scenario's
+    /// step; overrides its output_interval). Metrics use every base step.
+    #[arg(long, value_name = "T", allow_negative_numbers = true, value_parser = times::parse_time)]
+    output_interval: Option<f64>,
+    /// Override the scenario's stop time [s] (finite).
+    #[arg(long, allow_negative_numbers = true, value_parser = times::parse_time)]
+    stop: Option<f64>,
+    /// Allow up to N base steps (needed above 10^8).
+    #[arg(long, value_name = "N")]
+    max_steps: Option<u64>,
+    /// Hold the run to FACTOR simulated seconds per wall-clock second (default 1).
+    #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1", allow_negative_numbers = true)]
+    realtime: Option<f64>,
+    /// Write the per-instance statistics (DoStep calls and times, get/set times, shares,
+    /// the real-time factor) as JSON to FILE.
+    #[arg(long, value_name = "FILE")]
+    stats: Option<PathBuf>,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Run a scenario file.
-    Run {
-        /// A scenario: `.toml`, an SSP 1.0 archive (`.ssp`), or an OSP-IS folder (or its
-        /// `OspSystemStructure.xml`).
-        scenario: PathBuf,
-        /// Rerun recording to write (default: <scenario name>.rrd, none with --spawn or
-        /// --connect).
-        #[arg(long)]
-        rrd: Option<PathBuf>,
-        /// Do not write a Rerun recording.
-        #[arg(long, conflicts_with = "rrd")]
-        no_rrd: bool,
-        /// Start the Rerun viewer found on PATH and stream the recording to it as it runs.
-        #[arg(long, conflicts_with_all = ["connect", "no_rrd"])]
-        spawn: bool,
-        /// The address the viewer that --spawn starts listens on.
-        #[arg(
-            long,
-            value_name = "ADDR",
-            requires = "spawn",
-            default_value = "127.0.0.1"
-        )]
-        bind: String,
-        /// Stream the recording to a running Rerun viewer as it runs.
-        #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = rerun::DEFAULT_CONNECT_URL, conflicts_with = "no_rrd")]
-        connect: Option<String>,
-        /// CSV file to write (one row per base step, or per output interval).
-        #[arg(long)]
-        csv: Option<PathBuf>,
-        /// One row every T seconds in the CSV and the recording (a multiple of the scenario's
-        /// step; overrides its output_interval). Metrics use every base step.
-        #[arg(long, value_name = "T", allow_negative_numbers = true, value_parser = times::parse_time)]
-        output_interval: Option<f64>,
-        /// Override the scenario's stop time [s] (finite).
-        #[arg(long, allow_negative_numbers = true, value_parser = times::parse_time)]
-        stop: Option<f64>,
-        /// Allow up to N base steps (needed above 10^8).
-        #[arg(long, value_name = "N")]
-        max_steps: Option<u64>,
-        /// Hold the run to FACTOR simulated seconds per wall-clock second (default 1).
-        #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1", allow_negative_numbers = true)]
-        realtime: Option<f64>,
-        /// Write the per-instance statistics (DoStep calls and times, get/set times, shares,
-        /// the real-time factor) as JSON to FILE.
-        #[arg(long, value_name = "FILE")]
-        stats: Option<PathBuf>,
-    },
+    Run(RunArgs),
     /// Run one FMU with its default experiment, as fmpy.simulate_fmu would.
     RunSingle {
         /// The .fmu archive.
@@ -212,68 +216,7 @@ fn check_single_outputs(fmu: &Path, rrd: Option<&Path>, csv: Option<&Path>) -> R
 
 fn dispatch(cmd: Command) -> Result<()> {
     match cmd {
-        Command::Run {
-            scenario,
-            rrd,
-            no_rrd,
-            csv,
-            output_interval,
-            stop,
-            max_steps,
-            realtime,
-            stats,
-            spawn,
-            bind,
-            connect,
-        } => {
-            interrupt::install()?;
-            let realtime = realtime
-                .map(|f| pace::check_factor(f, "--realtime"))
-                .transpose()?;
-            let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
-            let stream = match (spawn, connect) {
-                (true, _) => Some(Stream::Spawn { bind }),
-                (false, Some(url)) => Some(Stream::Connect(url)),
-                (false, None) => None,
-            };
-            let rrd = match (no_rrd, &stream) {
-                (true, _) => None,
-                (false, Some(_)) => rrd,
-                (false, None) => {
-                    Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name))))
-                }
-            };
-            outputs::guard(
-                &sc,
-                &[
-                    ("--rrd", rrd.as_deref()),
-                    ("--csv", csv.as_deref()),
-                    ("--stats", stats.as_deref()),
-                ],
-            )?;
-            let options = RunOptions {
-                stop,
-                max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
-                output_interval,
-            };
-            let mut master =
-                Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
-            let plots = crate::plots::resolve(&sc, master.layout())?;
-            let extras = Extras {
-                plots,
-                realtime,
-                stats,
-                stream,
-            };
-            run_with_extras(
-                &mut master,
-                rrd.as_deref(),
-                csv.as_deref(),
-                &sc.metrics,
-                &sc.manoeuvres,
-                &extras,
-            )
-        }
+        Command::Run(args) => run_scenario(args),
         Command::RunSingle {
             fmu,
             stop,
@@ -331,31 +274,97 @@ fn dispatch(cmd: Command) -> Result<()> {
             }
             Ok(())
         }
-        Command::Compat { dir } => {
-            let crates = package::fmu_crates()?;
-            let stale: Vec<_> = crates.iter().filter(|c| c.is_stale()).cloned().collect();
-            package::package(&stale)?;
-            let mut archives = Vec::new();
-            for kind in crate::compat::ARCHIVES {
-                for c in &crates {
-                    let p = package::fmu_dir()
-                        .join(kind.dir)
-                        .join(format!("{}.fmu", c.model_identifier));
-                    if p.is_file() && crate::compat::offers(&p, kind.interface)? {
-                        archives.push((kind, p));
-                    }
-                }
+        Command::Compat { dir } => compat(&dir),
+    }
+}
+
+/// `auv-cosim run`: load the scenario, check its outputs, run it with the files, the stream,
+/// the pacing and the statistics it asks for.
+fn run_scenario(args: RunArgs) -> Result<()> {
+    let RunArgs {
+        scenario,
+        rrd,
+        no_rrd,
+        csv,
+        output_interval,
+        stop,
+        max_steps,
+        realtime,
+        stats,
+        spawn,
+        bind,
+        connect,
+    } = args;
+    interrupt::install()?;
+    let realtime = realtime
+        .map(|f| pace::check_factor(f, "--realtime"))
+        .transpose()?;
+    let (sc, _ssp) = crate::ssp::load_scenario(&scenario)?;
+    let stream = match (spawn, connect) {
+        (true, _) => Some(Stream::Spawn { bind }),
+        (false, Some(url)) => Some(Stream::Connect(url)),
+        (false, None) => None,
+    };
+    let rrd = match (no_rrd, &stream) {
+        (true, _) => None,
+        (false, Some(_)) => rrd,
+        (false, None) => Some(rrd.unwrap_or_else(|| PathBuf::from(format!("{}.rrd", sc.name)))),
+    };
+    outputs::guard(
+        &sc,
+        &[
+            ("--rrd", rrd.as_deref()),
+            ("--csv", csv.as_deref()),
+            ("--stats", stats.as_deref()),
+        ],
+    )?;
+    let options = RunOptions {
+        stop,
+        max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
+        output_interval,
+    };
+    let mut master = Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
+    let plots = crate::plots::resolve(&sc, master.layout())?;
+    let extras = Extras {
+        plots,
+        realtime,
+        stats,
+        stream,
+    };
+    run_with_extras(
+        &mut master,
+        rrd.as_deref(),
+        csv.as_deref(),
+        &sc.metrics,
+        &sc.manoeuvres,
+        &extras,
+    )
+}
+
+/// `auv-cosim compat DIR`: the compatibility folders of every archive the FMUs offer.
+fn compat(dir: &Path) -> Result<()> {
+    let crates = package::fmu_crates()?;
+    let stale: Vec<_> = crates.iter().filter(|c| c.is_stale()).cloned().collect();
+    package::package(&stale)?;
+    let mut archives = Vec::new();
+    for kind in crate::compat::ARCHIVES {
+        for c in &crates {
+            let p = package::fmu_dir()
+                .join(kind.dir)
+                .join(format!("{}.fmu", c.model_identifier));
+            if p.is_file() && crate::compat::offers(&p, kind.interface)? {
+                archives.push((kind, p));
             }
-            let page = package::workspace_root()
-                .join("docs")
-                .join("compatibility.md");
-            let page = std::fs::read_to_string(page).unwrap_or_default();
-            for folder in crate::compat::write_package(&dir, &archives, &page)? {
-                println!("{}", folder.display());
-            }
-            Ok(())
         }
     }
+    let page = package::workspace_root()
+        .join("docs")
+        .join("compatibility.md");
+    let page = std::fs::read_to_string(page).unwrap_or_default();
+    for folder in crate::compat::write_package(dir, &archives, &page)? {
+        println!("{}", folder.display());
+    }
+    Ok(())
 }
 
 /// Run `master` into the requested files, print metrics and the summary line; the recording
@@ -474,27 +483,10 @@ pub fn run_with_extras(
     drop(rec); // finalizes the .rrd (finish() already ran; this is a no-op then)
     drop(csvw);
     let elapsed = wall.elapsed().as_secs_f64();
-    let mut files: Vec<String> = Vec::new();
-    files.extend(rrd.map(|p| p.display().to_string()));
-    files.extend(csv.map(|p| p.display().to_string()));
-    let mut files = if files.is_empty() {
-        "no files".to_string()
-    } else {
-        format!("wrote {}", files.join(", "))
-    };
-    if let Some(url) = &streamed {
-        files += &format!("; streamed to {url}");
-    }
-    let delays = match master.delayed_connections() {
-        [] => String::new(),
-        cs => format!(
-            "; algebraic loops cut by a one-step delay on {}",
-            cs.join(", ")
-        ),
-    };
+    let files = written(rrd, csv, streamed.as_deref(), master.delayed_connections());
     let summary = |s: &RunStats, what: &str| {
         say(format_args!(
-            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}{delays}",
+            "{what}: simulated to t = {} s in {:.3} s wall ({} base steps, {} FMU steps); {files}",
             format_time(s.end_time, layout.step),
             elapsed,
             s.base_steps,
@@ -507,20 +499,7 @@ pub fn run_with_extras(
         Err(e) => &e.stats,
     };
     let report = Report::new(&layout, run_stats);
-    let after = || -> Result<()> {
-        if let Some(p) = pacing {
-            say(format_args!("{}", pace::summary(&p)));
-        }
-        if let Some(r) = &report {
-            say(format_args!("{}", r.table().trim_end()));
-            if let Some(path) = &extras.stats {
-                let text = serde_json::to_string_pretty(r)?;
-                std::fs::write(path, text + "\n")
-                    .with_context(|| format!("--stats {}: cannot write", path.display()))?;
-            }
-        }
-        Ok(())
-    };
+    let after = || pacing_and_statistics(pacing.as_ref(), report.as_ref(), extras.stats.as_deref());
     match result {
         Ok(s) => {
             for line in mc.report().into_iter().chain(manoeuvre.report()) {
@@ -545,6 +524,56 @@ pub fn run_with_extras(
             }
         },
     }
+}
+
+/// What the summary says the run wrote: its files, the viewer it streamed to, and the
+/// connections of algebraic loops it cut.
+fn written(
+    rrd: Option<&Path>,
+    csv: Option<&Path>,
+    streamed: Option<&str>,
+    delayed: &[String],
+) -> String {
+    let files: Vec<String> = [rrd, csv]
+        .into_iter()
+        .flatten()
+        .map(|p| p.display().to_string())
+        .collect();
+    let mut text = if files.is_empty() {
+        "no files".to_string()
+    } else {
+        format!("wrote {}", files.join(", "))
+    };
+    if let Some(url) = streamed {
+        text += &format!("; streamed to {url}");
+    }
+    if !delayed.is_empty() {
+        text += &format!(
+            "; algebraic loops cut by a one-step delay on {}",
+            delayed.join(", ")
+        );
+    }
+    text
+}
+
+/// After the summary: the pacing line, the statistics table, and `--stats FILE`.
+fn pacing_and_statistics(
+    pacing: Option<&pace::Pacing>,
+    report: Option<&Report>,
+    stats: Option<&Path>,
+) -> Result<()> {
+    if let Some(p) = pacing {
+        say(format_args!("{}", pace::summary(p)));
+    }
+    if let Some(r) = report {
+        say(format_args!("{}", r.table().trim_end()));
+        if let Some(path) = stats {
+            let text = serde_json::to_string_pretty(r)?;
+            std::fs::write(path, text + "\n")
+                .with_context(|| format!("--stats {}: cannot write", path.display()))?;
+        }
+    }
+    Ok(())
 }
 
 /// The summary's opening words for a run an FMU ended: which instance of which FMU, when,

@@ -121,6 +121,43 @@ fn path_of(parts: &[&str]) -> EntityPath {
     EntityPath::new(parts.iter().map(|p| EntityPathPart::new(*p)).collect())
 }
 
+/// The vehicles the 3-D view draws: an instance with outputs `x y z phi theta psi`, and a
+/// pitch-plane reference model (`x_model z_model theta_model`, the others optional).
+fn poses(layout: &Layout) -> Vec<Pose> {
+    let mut poses = Vec::new();
+    for (i, inst) in layout.instances.iter().enumerate() {
+        let col = |v: &str| {
+            (0..layout.channels.len())
+                .find(|&c| layout.channels[c].instance == i && layout.channels[c].variable == v)
+        };
+        // (suffix, which of x y z φ θ ψ must exist): a vehicle has all six;
+        // a pitch-plane reference model at least x, z and θ.
+        for (suffix, required) in [
+            ("", [true; 6]),
+            ("_model", [true, false, true, false, true, false]),
+        ] {
+            let columns =
+                ["x", "y", "z", "phi", "theta", "psi"].map(|v| col(&format!("{v}{suffix}")));
+            if columns.iter().zip(required).any(|(c, r)| r && c.is_none()) {
+                continue;
+            }
+            poses.push(Pose {
+                instance: i,
+                name: format!("{}{suffix}", inst.name),
+                model: !suffix.is_empty(),
+                columns,
+                times: Vec::new(),
+                translations: Vec::new(),
+                quaternions: Vec::new(),
+                path: Vec::new(),
+                last_point: None,
+                segments: 0,
+            });
+        }
+    }
+    poses
+}
+
 /// The series of a run in entities: each plot's under `/plots/<title>` in plot order (a
 /// slower instance's under `/plots/<title>/<instance>`, since an entity's series share their
 /// rows), so that a view shows whole entities: a view that showed only some series of an
@@ -221,37 +258,7 @@ impl RerunRecorder {
             plots.to_vec()
         };
         let groups = groups(layout, &plots);
-        let mut poses = Vec::new();
-        for (i, inst) in layout.instances.iter().enumerate() {
-            let col = |v: &str| {
-                (0..layout.channels.len())
-                    .find(|&c| layout.channels[c].instance == i && layout.channels[c].variable == v)
-            };
-            // (suffix, which of x y z φ θ ψ must exist): a vehicle has all six;
-            // a pitch-plane reference model at least x, z and θ.
-            for (suffix, required) in [
-                ("", [true; 6]),
-                ("_model", [true, false, true, false, true, false]),
-            ] {
-                let columns =
-                    ["x", "y", "z", "phi", "theta", "psi"].map(|v| col(&format!("{v}{suffix}")));
-                if columns.iter().zip(required).any(|(c, r)| r && c.is_none()) {
-                    continue;
-                }
-                poses.push(Pose {
-                    instance: i,
-                    name: format!("{}{suffix}", inst.name),
-                    model: !suffix.is_empty(),
-                    columns,
-                    times: Vec::new(),
-                    translations: Vec::new(),
-                    quaternions: Vec::new(),
-                    path: Vec::new(),
-                    last_point: None,
-                    segments: 0,
-                });
-            }
-        }
+        let poses = poses(layout);
 
         let file = path.map(file::RrdFile::create).transpose()?;
         let out = live::Out::new(file, viewer);

@@ -80,15 +80,9 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
             });
             channel_slots.push(sl);
         }
-        layout.instances.push(InstanceInfo {
-            name: p.name.clone(),
-            decimation: p.decimation,
-            model_identifier: md.co_simulation.model_identifier.clone(),
-            outputs: md
-                .with_causality(Causality::Output)
-                .map(|ix| md.variables[ix].name.clone())
-                .collect(),
-        });
+        layout
+            .instances
+            .push(instance_info(&p.name, p.decimation, md));
         insts.push(Inst {
             name: p.name.clone(),
             instance,
@@ -158,6 +152,19 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         grid,
         _fmus: fmus,
     })
+}
+
+/// What the sinks learn of an instance: its name, rate, model and outputs.
+fn instance_info(name: &str, decimation: u64, md: &ModelDescription) -> InstanceInfo {
+    InstanceInfo {
+        name: name.to_string(),
+        decimation,
+        model_identifier: md.co_simulation.model_identifier.clone(),
+        outputs: md
+            .with_causality(Causality::Output)
+            .map(|ix| md.variables[ix].name.clone())
+            .collect(),
+    }
 }
 
 /// `a.y -> b.u`.

@@ -270,49 +270,33 @@ fn write_cache(cache: &Path, cached: &Cached) -> std::io::Result<()> {
 
 /// The FMU crates and the manifest of every workspace member, from `cargo metadata`.
 fn read_fmu_crates(root: &Path, cargo: &str) -> Result<(Vec<FmuCrate>, Vec<PathBuf>)> {
-    let out = Command::new(cargo)
-        .args([
-            "metadata",
-            "--format-version",
-            "1",
-            "--no-deps",
-            "--offline",
-        ])
+    let meta = cargo_metadata::MetadataCommand::new()
+        .cargo_path(cargo)
         .current_dir(root)
-        .output()
+        .no_deps()
+        .other_options(vec!["--offline".to_string()])
+        .exec()
         .context("cannot run cargo metadata")?;
-    if !out.status.success() {
-        bail!(
-            "cargo metadata failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-    }
-    let meta: serde_json::Value = serde_json::from_slice(&out.stdout)?;
-    let target = PathBuf::from(
-        meta["target_directory"]
-            .as_str()
-            .context("cargo metadata has no target_directory")?,
-    );
-    let packages = meta["packages"].as_array().cloned().unwrap_or_default();
+    let target = meta.target_directory.into_std_path_buf();
+    let packages = &meta.packages;
     let dir_of = |name: &str| -> Option<PathBuf> {
         packages
             .iter()
-            .find(|p| p["name"] == name)
-            .and_then(|p| p["manifest_path"].as_str())
-            .and_then(|m| Path::new(m).parent().map(Path::to_path_buf))
+            .find(|p| p.name.as_str() == name)
+            .and_then(|p| p.manifest_path.parent())
+            .map(|d| d.as_std_path().to_path_buf())
     };
     let mut crates = Vec::new();
-    for p in &packages {
-        let Some(id) = p["metadata"]["fmu"]["model-identifier"].as_str() else {
+    for p in packages {
+        let Some(id) = p.metadata["fmu"]["model-identifier"].as_str() else {
             continue;
         };
-        let name = p["name"].as_str().unwrap_or_default().to_string();
-        let path_deps = p["dependencies"]
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter(|d| d["path"].is_string())
-            .filter_map(|d| d["name"].as_str().and_then(dir_of))
+        let name = p.name.to_string();
+        let path_deps = p
+            .dependencies
+            .iter()
+            .filter(|d| d.path.is_some())
+            .filter_map(|d| dir_of(&d.name))
             .collect();
         crates.push(FmuCrate {
             library: target
@@ -326,7 +310,7 @@ fn read_fmu_crates(root: &Path, cargo: &str) -> Result<(Vec<FmuCrate>, Vec<PathB
     }
     let manifests = packages
         .iter()
-        .filter_map(|p| p["manifest_path"].as_str().map(PathBuf::from))
+        .map(|p| p.manifest_path.clone().into_std_path_buf())
         .collect();
     Ok((crates, manifests))
 }

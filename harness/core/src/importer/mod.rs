@@ -184,9 +184,9 @@ macro_rules! fmi_functions {
 
         impl $functions {
             /// dlsym every function; the first missing required one is the error.
-            pub(super) unsafe fn resolve(handle: *mut c_void, lib: &Path) -> Result<Self> {
+            pub(super) unsafe fn resolve(so: &$crate::importer::Dl, lib: &Path) -> Result<Self> {
                 Ok(Self {
-                    $($field: match unsafe { symbol(handle, concat!($sym, "\0")) } {
+                    $($field: match unsafe { symbol(so, concat!($sym, "\0")) } {
                         // SAFETY: the FMI standard fixes the signature of this symbol.
                         Some(p) => unsafe {
                             std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
@@ -197,7 +197,7 @@ macro_rules! fmi_functions {
                             $sym
                         ),
                     },)*
-                    $($ofield: unsafe { symbol(handle, concat!($osym, "\0")) }.map(|p| {
+                    $($ofield: unsafe { symbol(so, concat!($osym, "\0")) }.map(|p| {
                         // SAFETY: the FMI standard fixes the signature of this symbol.
                         unsafe {
                             std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($oarg),*) $(-> $oret)?>(p)
@@ -215,10 +215,15 @@ mod fmi3;
 
 pub use fmi3::{FMI3_OPTIONAL_SYMBOLS, FMI3_REQUIRED_SYMBOLS};
 
-/// `dlsym`; `name` is NUL-terminated.
-unsafe fn symbol(handle: *mut c_void, name: &str) -> Option<*mut c_void> {
-    // SAFETY: handle is a live dlopen handle (the caller's contract); name ends in NUL.
-    let p = unsafe { libc::dlsym(handle, name.as_ptr() as *const c_char) };
+/// A loaded shared library (`dlopen`ed; `dlclose`d when dropped).
+pub(crate) type Dl = libloading::os::unix::Library;
+
+/// `dlsym`; `name` is NUL-terminated. A symbol that is absent or null is `None`.
+unsafe fn symbol(so: &Dl, name: &str) -> Option<*mut c_void> {
+    // SAFETY: the pointer is only transmuted to the signature the standard fixes for `name`.
+    let p = unsafe { so.get::<*mut c_void>(name.as_bytes()) }
+        .ok()
+        .map(|s| *s)?;
     (!p.is_null()).then_some(p)
 }
 
@@ -370,48 +375,30 @@ impl FmiValue for String {
     }
 }
 
-/// The dlopen handle and the resolved functions of one FMI version; closed last, after every
-/// instance is freed (instances hold an `Arc`).
+/// The loaded library and the resolved functions of one FMI version; closed last, after
+/// every instance is freed (instances hold an `Arc`). FMI 2.0 and 3.0 allow calling the
+/// functions of different instances from different threads.
 struct Library<F> {
-    handle: *mut c_void,
     functions: F,
+    // Dropped after `functions` (fields drop in order), so no pointer outlives the library.
+    _so: Dl,
 }
-
-// SAFETY: the handle and function pointers are plain addresses; FMI 2.0 and 3.0 allow calling
-// the functions of different instances from different threads.
-unsafe impl<F> Send for Library<F> {}
-unsafe impl<F> Sync for Library<F> {}
 
 impl<F> Library<F> {
     /// dlopen `so` and resolve its functions with `resolve`; `fmu` names the archive.
     fn open(
         so: &Path,
         fmu: &Path,
-        resolve: unsafe fn(*mut c_void, &Path) -> Result<F>,
+        resolve: unsafe fn(&Dl, &Path) -> Result<F>,
     ) -> Result<Arc<Self>> {
-        let cso = CString::new(so.as_os_str().as_encoded_bytes())?;
         // SAFETY: loading a shared library runs its constructors; that is what loading an
         // FMU means. RTLD_LOCAL keeps two FMUs' identical symbol names apart.
-        let handle = unsafe { libc::dlopen(cso.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if handle.is_null() {
-            // SAFETY: dlerror returns a thread-local C string or null.
-            let err = unsafe { libc::dlerror() };
-            let msg = if err.is_null() {
-                "unknown error".to_string()
-            } else {
-                unsafe { CStr::from_ptr(err) }
-                    .to_string_lossy()
-                    .into_owned()
-            };
-            bail!("{}: dlopen failed: {msg}", fmu.display());
-        }
-        // SAFETY: handle is live; on error we close it.
-        match unsafe { resolve(handle, so) } {
-            Ok(functions) => Ok(Arc::new(Self { handle, functions })),
-            Err(e) => {
-                unsafe { libc::dlclose(handle) };
-                Err(e.context(format!("loading FMU {}", fmu.display())))
-            }
+        let dl = unsafe { Dl::open(Some(so), libc::RTLD_NOW | libc::RTLD_LOCAL) }
+            .map_err(|e| anyhow::anyhow!("{}: dlopen failed: {e}", fmu.display()))?;
+        // SAFETY: the library is loaded; on error it is closed when `dl` drops.
+        match unsafe { resolve(&dl, so) } {
+            Ok(functions) => Ok(Arc::new(Self { functions, _so: dl })),
+            Err(e) => Err(e.context(format!("loading FMU {}", fmu.display()))),
         }
     }
 }
@@ -420,13 +407,6 @@ impl<F> Library<F> {
 enum Backend {
     Fmi2(Arc<Library<Functions>>),
     Fmi3(Arc<Library<fmi3::Functions>>),
-}
-
-impl<F> Drop for Library<F> {
-    fn drop(&mut self) {
-        // SAFETY: the handle came from dlopen and no instance outlives us.
-        unsafe { libc::dlclose(self.handle) };
-    }
 }
 
 /// A loaded FMU: extracted files, parsed description and resolved functions.

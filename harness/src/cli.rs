@@ -199,9 +199,15 @@ pub fn main() -> ExitCode {
 
 /// One line on stderr. Unlike `eprintln!`, a stderr that cannot be written (the terminal
 /// hung up: SIGHUP) is no panic: the files matter more than the message.
+///
+/// The line is formatted first and written with one `write(2)`: `writeln!` on the unbuffered
+/// stderr writes each piece of the format apart, and the signal handler's own line (written
+/// from the handler, see [`interrupt`]) could land between two pieces of a progress line, so
+/// that neither reads as a line of its own.
 pub fn say(line: std::fmt::Arguments) {
     use std::io::Write;
-    let _ = writeln!(std::io::stderr(), "{line}");
+    let text = format!("{line}\n");
+    let _ = std::io::stderr().write_all(text.as_bytes());
 }
 
 /// Refuse outputs that are the FMU or each other, or cannot be written (`run-single`).

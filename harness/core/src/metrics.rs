@@ -2,9 +2,8 @@
 //! band (default 2 %) around the final value, and overshoot in percent of the step. Computed in
 //! the harness from the recorded series so closed-loop scenarios can be judged from the summary.
 
-use crate::master::{Columns, Layout, Row, Sink};
+use crate::master::{Columns, Layout, Row};
 use crate::scenario::MetricSpec;
-use anyhow::Result;
 
 /// Results for one signal; `None` where the signal never reached the level.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,6 +56,33 @@ pub fn step_metrics(
     })
 }
 
+/// The [`Sink`](crate::master::Sink) of a collector that gathers its rows into its `traces`
+/// field and evaluates them when the run has ended (step metrics, manoeuvres): it reads every
+/// base step, whatever the output interval, because its figures are over every base step.
+macro_rules! traces_sink {
+    ($collector:ty) => {
+        impl $crate::master::Sink for $collector {
+            fn columns(&self) -> $crate::master::Columns {
+                self.traces.columns()
+            }
+
+            fn every_base_step(&self) -> bool {
+                true
+            }
+
+            fn row(&mut self, row: &$crate::master::Row) -> anyhow::Result<()> {
+                self.traces.push(row);
+                Ok(())
+            }
+
+            fn finish(&mut self) -> anyhow::Result<()> {
+                Ok(())
+            }
+        }
+    };
+}
+pub(crate) use traces_sink;
+
 /// The times and values of some columns at every base step: what the collectors of run
 /// figures (step metrics, manoeuvres) evaluate at the end of a run.
 pub struct Traces {
@@ -76,7 +102,7 @@ impl Traces {
         }
     }
 
-    /// What a collector asks of the master, as a [`Sink`].
+    /// What a collector asks of the master, as a [`Sink`](crate::master::Sink).
     pub fn columns(&self) -> Columns {
         Columns::Only(self.columns.clone())
     }
@@ -149,25 +175,7 @@ impl MetricsCollector {
     }
 }
 
-impl Sink for MetricsCollector {
-    fn columns(&self) -> Columns {
-        self.traces.columns()
-    }
-
-    /// The figures are over every base step, whatever the output interval.
-    fn every_base_step(&self) -> bool {
-        true
-    }
-
-    fn row(&mut self, row: &Row) -> Result<()> {
-        self.traces.push(row);
-        Ok(())
-    }
-
-    fn finish(&mut self) -> Result<()> {
-        Ok(())
-    }
-}
+traces_sink!(MetricsCollector);
 
 #[cfg(test)]
 mod tests {

@@ -5,9 +5,8 @@
 pub mod figures;
 pub mod spec;
 
-use crate::master::{Columns, Layout, Row, Sink};
+use crate::master::Layout;
 use crate::metrics::Traces;
-use anyhow::Result;
 pub use figures::{Figures, Kind, TurningCircle, Zigzag};
 pub use spec::{CheckAngle, ManoeuvreSpec};
 
@@ -148,22 +147,4 @@ impl ManoeuvreCollector {
     }
 }
 
-impl Sink for ManoeuvreCollector {
-    fn columns(&self) -> Columns {
-        self.traces.columns()
-    }
-
-    /// The figures are over every base step, whatever the output interval.
-    fn every_base_step(&self) -> bool {
-        true
-    }
-
-    fn row(&mut self, row: &Row) -> Result<()> {
-        self.traces.push(row);
-        Ok(())
-    }
-
-    fn finish(&mut self) -> Result<()> {
-        Ok(())
-    }
-}
+crate::metrics::traces_sink!(ManoeuvreCollector);

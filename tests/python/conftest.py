@@ -5,6 +5,7 @@ FMUs (tests/fixtures).
 """
 import os
 import pathlib
+import select
 import subprocess
 import zipfile
 
@@ -87,6 +88,52 @@ def fixture_fmu(tmp_path_factory):
         return built[name]
 
     return get
+
+
+class Gate:
+    """A scenario of the gate fixture (`scenario`) whose first step waits until `open()`;
+    `wait()` returns once that step has started (False after `timeout` seconds)."""
+
+    def __init__(self, tmp_path, fixture_fmu, stop_time, step):
+        self._gate_r, self._gate_w = os.pipe()
+        self._arrive_r, self._arrive_w = os.pipe()
+        self.scenario = tmp_path / "gated.toml"
+        self.scenario.write_text(f"""stop_time = {stop_time}
+step = {step}
+
+[instances.gate]
+fmu = "{fixture_fmu('gate')}"
+
+[instances.gate.parameters]
+gate_fd = {self._gate_r}
+arrive_fd = {self._arrive_w}
+timeout = 60.0
+""")
+
+    def wait(self, timeout=120):
+        ready, _, _ = select.select([self._arrive_r], [], [], timeout)
+        return bool(ready and os.read(self._arrive_r, 1))
+
+    def open(self):
+        os.write(self._gate_w, b"x")
+
+    def close(self):
+        for fd in (self._gate_r, self._gate_w, self._arrive_r, self._arrive_w):
+            os.close(fd)
+
+
+@pytest.fixture
+def gate(tmp_path, fixture_fmu):
+    """`gate(stop_time, step)`: a `Gate`, its pipes closed after the test."""
+    made = []
+
+    def make(stop_time, step):
+        made.append(Gate(tmp_path, fixture_fmu, stop_time, step))
+        return made[-1]
+
+    yield make
+    for g in made:
+        g.close()
 
 
 # fmpy routes every FMI 2.0 log message through a native proxy (fmpy/logging) that keeps the

@@ -1,9 +1,7 @@
 """auv_cosim, the Python package (harness/python; tests/run.sh installs it into the venv): the
 same values as `auv-cosim run` to the last bit, its CSV byte for byte, the CLI's error texts in
 the two exception types, start values and the stop time, the GIL released while it runs."""
-import os
 import pathlib
-import select
 import subprocess
 import threading
 import time
@@ -215,44 +213,26 @@ def test_rrd_needs_the_rerun_feature(tmp_path):
     assert not rrd.exists()
 
 
-def test_the_gil_is_released_while_the_master_runs(tmp_path, fixture_fmu):
+def test_the_gil_is_released_while_the_master_runs(gate):
     # The run waits at its first step (the gate fixture) until this thread, running Python,
     # opens the gate. With the GIL held by the run this thread could not take a step: the gate
     # would time out and the run fail.
-    gate_r, gate_w = os.pipe()
-    arrive_r, arrive_w = os.pipe()
-    scenario = tmp_path / "gated.toml"
-    scenario.write_text(f"""stop_time = 1.0
-step = 0.1
-
-[instances.gate]
-fmu = "{fixture_fmu('gate')}"
-
-[instances.gate.parameters]
-gate_fd = {gate_r}
-arrive_fd = {arrive_w}
-timeout = 60.0
-""")
+    g = gate(1.0, 0.1)
     outcome = {}
 
     def simulate():
         try:
-            outcome["result"] = auv_cosim.run(scenario)
+            outcome["result"] = auv_cosim.run(g.scenario)
         except Exception as e:
             outcome["error"] = e
 
     worker = threading.Thread(target=simulate)
     worker.start()
     try:
-        ready, _, _ = select.select([arrive_r], [], [], 120)
-        assert ready and os.read(arrive_r, 1), "the run never reached the gate"
-        os.write(gate_w, b"x")
-        worker.join(timeout=120)
+        assert g.wait(), "the run never reached the gate"
+        g.open()
     finally:
-        os.close(gate_w)
         worker.join()
-        for fd in (gate_r, arrive_r, arrive_w):
-            os.close(fd)
     assert "error" not in outcome, outcome["error"]
     assert outcome["result"]["gate.steps"][-1] == 10
 

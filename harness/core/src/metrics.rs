@@ -79,6 +79,18 @@ macro_rules! traces_sink {
                 Ok(())
             }
         }
+
+        impl $collector {
+            /// How many rows it holds (to [`Self::rewind`] to, when a run goes back).
+            pub fn rows(&self) -> usize {
+                self.traces.t.len()
+            }
+
+            /// Forget every row after the first `rows`: the run went back to a snapshot.
+            pub fn rewind(&mut self, rows: usize) {
+                self.traces.truncate(rows);
+            }
+        }
     };
 }
 pub(crate) use traces_sink;
@@ -105,6 +117,12 @@ impl Traces {
     /// What a collector asks of the master, as a [`Sink`](crate::master::Sink).
     pub fn columns(&self) -> Columns {
         Columns::Only(self.columns.clone())
+    }
+
+    /// Keeps the first `rows` rows only.
+    pub fn truncate(&mut self, rows: usize) {
+        self.t.truncate(rows);
+        self.y.iter_mut().for_each(|y| y.truncate(rows));
     }
 
     /// Keeps `row`'s time and the columns' values (nothing when no column is asked for).

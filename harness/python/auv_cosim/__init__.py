@@ -4,6 +4,8 @@
     res = auv_cosim.run("scenarios/dive_pid.toml", start_values={"plant.z_start": 12.0})
     res.time, res["plant.z"], res.columns, res.metrics, res.to_pandas()
     table = auv_cosim.sweep("scenarios/montecarlo_dive_mfc.toml", samples=100)
+    with auv_cosim.Session("scenarios/dive_pid.toml") as s:
+        s.advance_to(50.0); s.get("plant.z"); s.set("pid.z_ref", 15.0); s.save()
 
 `run` goes through the same code as `auv-cosim run` (the values equal its CSV to the last bit)
 with the GIL released; `sweep` runs a scenario's `[sweep]` campaign on the Rust engine of
@@ -21,8 +23,9 @@ import os
 from . import _native
 from ._native import HAS_RERUN, ScenarioError, SimulationError
 from ._result import Result
+from ._session import Session
 
-__all__ = ["run", "sweep", "Result", "ScenarioError", "SimulationError", "HAS_RERUN"]
+__all__ = ["run", "sweep", "Session", "Result", "ScenarioError", "SimulationError", "HAS_RERUN"]
 
 # Batches per Dask worker thread: enough to even out samples of unequal cost, few enough that
 # loading the FMUs once per batch stays a small part of it.

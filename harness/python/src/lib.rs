@@ -21,12 +21,12 @@ use auv_cosim_core::errors::error_text;
 use auv_cosim_core::importer::FmiError;
 use auv_cosim_core::manoeuvre::{Found, ManoeuvreCollector};
 use auv_cosim_core::master::{
-    pace, Layout, Master, Report, Row, RunError, RunOptions, Sink, DEFAULT_MAX_STEPS,
+    pace, Layout, Master, Report, Row, RunError, RunOptions, RunStats, Sink, DEFAULT_MAX_STEPS,
 };
 use auv_cosim_core::metrics::MetricsCollector;
 use auv_cosim_core::package;
 use auv_cosim_core::plots::Plot;
-use auv_cosim_core::scenario::{MetricSpec, Value};
+use auv_cosim_core::scenario::{MetricSpec, Scenario, Value};
 use auv_cosim_core::sweep::spec::FIXED_COLUMNS;
 use auv_cosim_core::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
@@ -37,6 +37,8 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
+
+mod session;
 
 pyo3::create_exception!(
     auv_cosim,
@@ -201,14 +203,23 @@ fn refused(e: anyhow::Error) -> Refused {
     }
 }
 
-/// Load, build and run `req` as `auv-cosim run` does; no Python object is touched here.
-fn simulate(req: Request) -> Result<Outcome, Refused> {
-    let (mut sc, _extracted) =
-        auv_cosim_core::ssp::load_scenario(&req.scenario).map_err(refused)?;
-    for (name, value) in req.start_values {
+/// The scenario (TOML or SSP) with the caller's start values, and the directory an SSP was
+/// unpacked into (kept while its FMUs are in use).
+fn load(
+    scenario: &Path,
+    start_values: Vec<(String, Value)>,
+) -> Result<(Scenario, Option<tempfile::TempDir>), Refused> {
+    let (mut sc, extracted) = auv_cosim_core::ssp::load_scenario(scenario).map_err(refused)?;
+    for (name, value) in start_values {
         sc.set_start_value(&name, value)
             .map_err(|e| Refused::Scenario(e.to_string()))?;
     }
+    Ok((sc, extracted))
+}
+
+/// Load, build and run `req` as `auv-cosim run` does; no Python object is touched here.
+fn simulate(req: Request) -> Result<Outcome, Refused> {
+    let (sc, _extracted) = load(&req.scenario, req.start_values)?;
     // The CLI's guard, before anything is built or written: an output that is an input or the
     // other output is a ValueError, one that cannot be written an OSError.
     auv_cosim_core::outputs::guard(
@@ -266,11 +277,35 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
     if let Some(e) = signals.raised {
         return Err(Refused::Python(e));
     }
+    Ok(outcome(
+        &layout,
+        collect.rows,
+        &metrics,
+        &manoeuvres,
+        result,
+    ))
+}
+
+/// The names of a `Result`'s columns: `time`, the channels, the probes.
+fn column_names(layout: &Layout) -> Vec<String> {
     let mut columns = vec!["time".to_string()];
     columns.extend((0..layout.channels.len()).map(|c| layout.channel_name(c)));
     columns.extend(layout.probes.iter().cloned());
+    columns
+}
+
+/// What a run (or a session so far) hands back: its `rows`, the collectors' figures, and how
+/// it ended (`result`).
+fn outcome(
+    layout: &Layout,
+    rows: Vec<f64>,
+    metrics: &MetricsCollector,
+    manoeuvres: &ManoeuvreCollector,
+    result: Result<RunStats, RunError>,
+) -> Outcome {
+    let columns = column_names(layout);
     let stats = Report::new(
-        &layout,
+        layout,
         match &result {
             Ok(s) => s,
             Err(e) => &e.stats,
@@ -287,10 +322,10 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         ),
         Err(RunError { error, .. }) => (None, Some(error_text(&error))),
     };
-    Ok(Outcome {
+    Outcome {
         columns,
-        rows: collect.rows,
-        metrics: figures(&metrics),
+        rows,
+        metrics: figures(metrics),
         manoeuvres: manoeuvres
             .results()
             .into_iter()
@@ -299,7 +334,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         failure,
         terminated,
         stats,
-    })
+    }
 }
 
 fn figures(metrics: &MetricsCollector) -> Vec<Figures> {
@@ -375,6 +410,17 @@ fn start_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
     )))
 }
 
+/// `{"instance.variable": value}` as scenario values, in the dict's order.
+fn start_values_of(d: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(String, Value)>> {
+    let mut values = Vec::new();
+    for (k, v) in d.into_iter().flat_map(|d| d.iter()) {
+        let name: String = k.extract()?;
+        let value = start_value(&name, &v)?;
+        values.push((name, value));
+    }
+    Ok(values)
+}
+
 /// The figures as dicts, the `[[metrics]]` then the `[[manoeuvre]]` tables, in the file's order.
 /// A step response: `kind` "step", `signal`, `step_time`, `rise`, `settling`, `overshoot` [%],
 /// `initial`, `final` (None where the level was never reached; all None when the signal never
@@ -432,38 +478,33 @@ fn run<'py>(
         .map(|f| pace::check_factor(f, "realtime"))
         .transpose()
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let mut values = Vec::new();
-    for (k, v) in start_values.into_iter().flat_map(|d| d.iter()) {
-        let name: String = k.extract()?;
-        let value = start_value(&name, &v)?;
-        values.push((name, value));
-    }
     let req = Request {
         scenario,
-        start_values: values,
+        start_values: start_values_of(start_values)?,
         stop_time,
         output_interval,
         csv,
         rrd,
         realtime,
     };
-    let outcome = py.detach(move || simulate(req));
-    match outcome {
-        Ok(o) => {
-            let width = o.columns.len();
-            let height = o.rows.len() / width;
-            let mut by_column = vec![0.0; o.rows.len()];
-            for (r, row) in o.rows.chunks_exact(width).enumerate() {
-                for (c, &x) in row.iter().enumerate() {
-                    by_column[c * height + r] = x;
-                }
-            }
-            let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
-            let metrics = metrics_list(py, &o)?;
-            (o.columns, array, metrics, o.failure, o.terminated, o.stats).into_pyobject(py)
+    let outcome = py.detach(move || simulate(req))?;
+    outcome_tuple(py, outcome)
+}
+
+/// `(columns, values[columns, rows], metrics, failure, terminated, stats)`, what `run` and
+/// `Session.result` hand to the Python half.
+fn outcome_tuple(py: Python<'_>, o: Outcome) -> PyResult<Bound<'_, PyTuple>> {
+    let width = o.columns.len();
+    let height = o.rows.len() / width;
+    let mut by_column = vec![0.0; o.rows.len()];
+    for (r, row) in o.rows.chunks_exact(width).enumerate() {
+        for (c, &x) in row.iter().enumerate() {
+            by_column[c * height + r] = x;
         }
-        Err(r) => Err(r.into()),
     }
+    let array = PyArray1::from_vec(py, by_column).reshape([width, height])?;
+    let metrics = metrics_list(py, &o)?;
+    (o.columns, array, metrics, o.failure, o.terminated, o.stats).into_pyobject(py)
 }
 
 /// A campaign with the caller's overrides: a bad `[sweep]` table is a ScenarioError, an FMU
@@ -642,6 +683,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_class::<session::Session>()?;
+    m.add_class::<session::Saved>()?;
     m.add("ScenarioError", py.get_type::<ScenarioError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
     m.add("HAS_RERUN", cfg!(feature = "rerun"))?;

@@ -10,7 +10,7 @@
 //! interface as FMI 2.0; an array's value reference moves all its elements (`nValues` is the
 //! number of values, not of value references).
 
-use super::{end_within, symbol, Failure, FmiError, Library, Simulator, StepOutcome};
+use super::{end_within, state, symbol, Failure, FmiError, Library, Simulator, StepOutcome};
 use crate::logger::LoggerEnv;
 use crate::model_description::Wire;
 use anyhow::{bail, Context, Result};
@@ -65,6 +65,12 @@ super::fmi_functions! {
     optional {
         set_debug_logging: "fmi3SetDebugLogging" => fn(Inst, Bool, usize, *const Str) -> Raw;
         reset: "fmi3Reset" => fn(Inst) -> Raw;
+        get_fmu_state: "fmi3GetFMUState" => fn(Inst, *mut *mut c_void) -> Raw;
+        set_fmu_state: "fmi3SetFMUState" => fn(Inst, *mut c_void) -> Raw;
+        free_fmu_state: "fmi3FreeFMUState" => fn(Inst, *mut *mut c_void) -> Raw;
+        serialized_fmu_state_size: "fmi3SerializedFMUStateSize" => fn(Inst, *mut c_void, *mut usize) -> Raw;
+        serialize_fmu_state: "fmi3SerializeFMUState" => fn(Inst, *mut c_void, *mut u8, usize) -> Raw;
+        deserialize_fmu_state: "fmi3DeserializeFMUState" => fn(Inst, *const u8, usize, *mut *mut c_void) -> Raw;
         get_directional_derivative: "fmi3GetDirectionalDerivative" => fn(Inst, Vr, usize, Vr, usize, *const f64, usize, *mut f64, usize) -> Raw;
     }
 }
@@ -288,6 +294,8 @@ fn not_a_number(wire: Wire) -> &'static str {
     }
 }
 
+state::stateful!(Instance, inst, state::FMI3);
+
 impl Simulator for Instance {
     fn name(&self) -> &str {
         &self.name
@@ -472,6 +480,14 @@ impl Simulator for Instance {
             // SAFETY: on success the FMU returned a NUL-terminated string.
             unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
         })
+    }
+
+    fn save_state(&mut self) -> Result<Vec<u8>, FmiError> {
+        state::save(self)
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), FmiError> {
+        state::restore(self, bytes)
     }
 
     fn get_directional_derivative(

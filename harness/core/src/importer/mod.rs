@@ -91,6 +91,12 @@ pub trait Simulator: Send {
     /// Set one String variable (of type `wire`, which must be [`Wire::String`]).
     fn set_string(&mut self, wire: Wire, vr: u32, value: &str) -> Result<(), FmiError>;
     fn get_string(&mut self, vr: u32) -> Result<String, FmiError>;
+    /// The FMU's whole state as bytes (get the FMU state, serialize it, free it): a snapshot
+    /// that owes the instance nothing, so it outlives no pointer and can be kept or dropped
+    /// freely.
+    fn save_state(&mut self) -> Result<Vec<u8>, FmiError>;
+    /// Put back a state [`Simulator::save_state`] made on an instance of the same FMU.
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), FmiError>;
     /// `out = J · seed`, J = ∂unknowns/∂knowns.
     fn get_directional_derivative(
         &mut self,
@@ -212,6 +218,7 @@ macro_rules! fmi_functions {
 pub(crate) use fmi_functions;
 
 mod fmi3;
+mod state;
 
 pub use fmi3::{FMI3_OPTIONAL_SYMBOLS, FMI3_REQUIRED_SYMBOLS};
 
@@ -254,6 +261,9 @@ fmi_functions! {
         get_fmu_state: "fmi2GetFMUstate" => fn(Comp, *mut *mut c_void) -> Raw;
         set_fmu_state: "fmi2SetFMUstate" => fn(Comp, *mut c_void) -> Raw;
         free_fmu_state: "fmi2FreeFMUstate" => fn(Comp, *mut *mut c_void) -> Raw;
+        serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(Comp, *mut c_void, *mut usize) -> Raw;
+        serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Comp, *mut c_void, *mut u8, usize) -> Raw;
+        deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Comp, *const u8, usize, *mut *mut c_void) -> Raw;
         get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Comp, Vr, usize, Vr, usize, *const f64, *mut f64) -> Raw;
         get_real_status: "fmi2GetRealStatus" => fn(Comp, c_int, *mut f64) -> Raw;
         get_boolean_status: "fmi2GetBooleanStatus" => fn(Comp, c_int, *mut Boolean) -> Raw;
@@ -904,6 +914,8 @@ impl Instance {
     }
 }
 
+state::stateful!(Instance, comp, state::FMI2);
+
 impl Simulator for Instance {
     fn name(&self) -> &str {
         &self.name
@@ -984,6 +996,14 @@ impl Simulator for Instance {
             return Err(self.error("fmi2SetString", Failure::NotCalled(fmi2_has_no(wire))));
         }
         self.set(&[vr], &[value.to_string()]).map(drop)
+    }
+
+    fn save_state(&mut self) -> Result<Vec<u8>, FmiError> {
+        state::save(self)
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), FmiError> {
+        state::restore(self, bytes)
     }
 
     fn get_string(&mut self, vr: u32) -> Result<String, FmiError> {

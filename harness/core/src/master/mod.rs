@@ -11,7 +11,9 @@
 //! 4. **Run** (`run`): initialize (exchanging connected values in Initialization Mode), step,
 //!    and hand every communication point to the [`Sink`]s. The loop is steppable: a
 //!    [`Cursor`] advanced to the last base step is a run (or one base step at a time, with
-//!    the same calls), and [`timing`] measures it per instance.
+//!    the same calls), and [`timing`] measures it per instance. Between base steps a caller
+//!    may set inputs and tunable parameters by name and save or restore the whole run
+//!    (`steer`).
 //!
 //! **Time.** A fixed base step `h`; base step `n` is at `t0 + n·h` (never a running sum, so the
 //! FMUs see exactly the communication points they expect). Instance `i` has an integer
@@ -35,6 +37,7 @@ pub mod pace;
 pub mod plan;
 mod reuse;
 mod run;
+mod steer;
 pub mod timing;
 mod transfer;
 pub mod wiring;
@@ -50,6 +53,7 @@ use std::sync::Arc;
 use wiring::Wiring;
 
 pub use run::{AlreadyFailed, Cursor};
+pub use steer::{Settable, Snapshot};
 pub use timing::{InstanceTiming, Report, Timing};
 
 /// The default bound on the number of base steps of a run (10^8): above it a run needs an

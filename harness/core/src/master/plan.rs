@@ -313,6 +313,61 @@ impl Plan {
     }
 }
 
+/// Why variable `v` cannot change once the run has started (only inputs and tunable
+/// parameters can), as the end of a sentence naming it; `None` when it can.
+pub fn fixed_during_run(v: &Variable) -> Option<String> {
+    let ok = v.causality == Causality::Input
+        || (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
+    (!ok).then(|| {
+        format!(
+            "a {} {}: only inputs and tunable parameters can change during a run",
+            v.variability.as_str(),
+            v.causality.as_str()
+        )
+    })
+}
+
+/// `value` checked against variable `v` (named `what` in the message): type, 32-bit range,
+/// finite, and within the variable's declared min/max.
+pub fn scalar_for(v: &Variable, value: &Value, what: &str) -> Result<Scalar, String> {
+    let x = match (v.var_type, value) {
+        (VarType::String, Value::Str(s)) => return Ok(Scalar::Text(s.clone())),
+        (VarType::Real, Value::Float(x)) => *x,
+        (VarType::Real, Value::Int(i)) => *i as f64,
+        (VarType::Integer | VarType::Enumeration, Value::Int(i)) => {
+            let (lo, hi, kind) = integer_range(v.wire);
+            if *i < lo || *i > hi {
+                let msg = format!("{what}: {i} does not fit {kind}");
+                return Err(msg);
+            }
+            *i as f64
+        }
+        (VarType::Boolean, Value::Bool(b)) => *b as i32 as f64,
+        (t, value) => {
+            let msg = format!(
+                "type mismatch: {what} is {} but the value is {}",
+                t.as_str(),
+                value.kind()
+            );
+            return Err(msg);
+        }
+    };
+    if !x.is_finite() {
+        let msg = format!("{what} = {x} is not a finite number");
+        return Err(msg);
+    }
+    let below = v.min.filter(|m| x < *m).map(|m| ("minimum", m));
+    if let Some((side, bound)) = below.or(v.max.filter(|m| x > *m).map(|m| ("maximum", m))) {
+        let (lo, hi) = (
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY),
+        );
+        let msg = format!("{what} = {x} is outside [{lo}, {hi}] (its {side} is {bound})");
+        return Err(msg);
+    }
+    Ok(Scalar::Number(x))
+}
+
 /// The communication step of a single-FMU run from `start` to `stop` without `--step`, and a
 /// sentence saying why: the DefaultExperiment's stepSize; without one, the step
 /// `fmpy.simulate_fmu` (fmpy 0.3) takes for a co-simulation FMU, its output interval: the FMI
@@ -610,43 +665,7 @@ impl FrontEnd<'_> {
     /// A value from the file checked against its variable: type, 32-bit range, finite,
     /// and within the variable's declared min/max.
     fn value_for(&self, v: &Variable, value: &Spanned<Value>, what: &str) -> Result<Scalar> {
-        let span = value.span();
-        let x = match (v.var_type, value.get_ref()) {
-            (VarType::String, Value::Str(s)) => return Ok(Scalar::Text(s.clone())),
-            (VarType::Real, Value::Float(x)) => *x,
-            (VarType::Real, Value::Int(i)) => *i as f64,
-            (VarType::Integer | VarType::Enumeration, Value::Int(i)) => {
-                let (lo, hi, kind) = integer_range(v.wire);
-                if *i < lo || *i > hi {
-                    let msg = format!("{what}: {i} does not fit {kind}");
-                    return Err(self.err(span, msg).into());
-                }
-                *i as f64
-            }
-            (VarType::Boolean, Value::Bool(b)) => *b as i32 as f64,
-            (t, value) => {
-                let msg = format!(
-                    "type mismatch: {what} is {} but the value is {}",
-                    t.as_str(),
-                    value.kind()
-                );
-                return Err(self.err(span, msg).into());
-            }
-        };
-        if !x.is_finite() {
-            let msg = format!("{what} = {x} is not a finite number");
-            return Err(self.err(span, msg).into());
-        }
-        let below = v.min.filter(|m| x < *m).map(|m| ("minimum", m));
-        if let Some((side, bound)) = below.or(v.max.filter(|m| x > *m).map(|m| ("maximum", m))) {
-            let (lo, hi) = (
-                v.min.unwrap_or(f64::NEG_INFINITY),
-                v.max.unwrap_or(f64::INFINITY),
-            );
-            let msg = format!("{what} = {x} is outside [{lo}, {hi}] (its {side} is {bound})");
-            return Err(self.err(span, msg).into());
-        }
-        Ok(Scalar::Number(x))
+        scalar_for(v, value.get_ref(), what).map_err(|m| self.err(value.span(), m).into())
     }
 
     fn connections(&self) -> Result<Vec<Connection>> {
@@ -680,14 +699,8 @@ impl FrontEnd<'_> {
         for e in &self.sc.events {
             let (var, v) = self.var(&e.target, &e.target_span)?;
             let target = &e.target;
-            let ok = v.causality == Causality::Input
-                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
-            if !ok {
-                let msg = format!(
-                    "event sets {target}, a {} {}: only inputs and tunable parameters can change during a run",
-                    v.variability.as_str(),
-                    v.causality.as_str()
-                );
+            if let Some(why) = fixed_during_run(v) {
+                let msg = format!("event sets {target}, {why}");
                 return Err(self.err(e.target_span.clone(), msg).into());
             }
             // `connections` is built one for one from the scenario's, in its order.

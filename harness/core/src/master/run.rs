@@ -78,7 +78,7 @@ pub struct Cursor {
     /// No step is left: the last base step is done, or an FMU ended the simulation.
     pub(super) ended: bool,
     /// An error ended the run.
-    failed: bool,
+    pub(super) failed: bool,
     timer: Option<Timer>,
 }
 
@@ -91,6 +91,12 @@ impl Cursor {
     /// The base step of the last row handed out.
     pub fn base_step(&self) -> Option<u64> {
         self.at
+    }
+
+    /// The last row handed out: channel values then probe values (NaN before initialization
+    /// and in the columns no sink reads).
+    pub fn values(&self) -> &[f64] {
+        &self.row
     }
 
     /// Has the run reached its end (the last base step, or an FMU ended it)?

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 venv="${AUV_VENV:-$HOME/.cache/auv-cosim/venv}"
-if ! "$venv/bin/python" -c "import fmpy, rerun, pytest, numpy, libcosimpy, ecospy, maturin, pandas, dask, distributed" 2>/dev/null; then
+if ! "$venv/bin/python" -c "import fmpy, rerun, pytest, numpy, libcosimpy, ecospy, maturin, pandas, dask, distributed, gymnasium" 2>/dev/null; then
     echo "== setting up the Python venv in $venv"
     python3 -m venv "$venv"
     "$venv/bin/pip" install --quiet --upgrade pip

@@ -14,6 +14,20 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
 
+# A run that fails: pitch driven past 85 deg, AuvPlant discards the step (as
+# harness/tests/it/plant.rs).
+DISCARD = """stop_time = 20.0
+step = 0.01
+
+[instances.plant]
+fmu = "AuvPlant"
+
+[instances.plant.parameters]
+theta_start = 1.47
+delta_s_cmd = -0.3
+"""
+
+
 
 def cargo_target_dir() -> pathlib.Path:
     return pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))

@@ -10,19 +10,7 @@ import numpy as np
 import pytest
 
 import auv_cosim
-from conftest import ROOT, auv_cosim_cli
-
-# Pitch driven past 85 deg: AuvPlant discards the step (as harness/tests/it/plant.rs).
-DISCARD = """stop_time = 20.0
-step = 0.01
-
-[instances.plant]
-fmu = "AuvPlant"
-
-[instances.plant.parameters]
-theta_start = 1.47
-delta_s_cmd = -0.3
-"""
+from conftest import DISCARD, ROOT, auv_cosim_cli
 
 
 def cli_run(scenario, csv, *args):

@@ -10,22 +10,9 @@ import numpy as np
 import pytest
 
 import auv_cosim
-from conftest import ROOT
+from conftest import DISCARD, ROOT
 
 DIVE_PID = ROOT / "scenarios" / "dive_pid.toml"
-
-# Pitch driven past 85 deg: AuvPlant discards the step (as test_python_api.py).
-DISCARD = """stop_time = 20.0
-step = 0.01
-
-[instances.plant]
-fmu = "AuvPlant"
-
-[instances.plant.parameters]
-theta_start = 1.47
-delta_s_cmd = -0.3
-"""
-
 
 def assert_same_rows(mine, theirs):
     assert mine.columns == theirs.columns

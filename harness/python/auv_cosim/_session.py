@@ -82,7 +82,8 @@ class Session:
 
     def get(self, name):
         """The value of a recorded variable (`instance.variable`) or a probe at the last
-        communication point (Integer and Boolean as float); KeyError naming it otherwise."""
+        communication point (Integer and Boolean as float); KeyError naming it otherwise.
+        A list of names gives the list of their values (one call)."""
         return self._native.get(name)
 
     def set(self, name, value):

@@ -20,7 +20,7 @@ use auv_cosim_core::metrics::MetricsCollector;
 use auv_cosim_core::package;
 use pyo3::exceptions::{PyKeyError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::types::{PyDict, PyString, PyTuple};
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -39,6 +39,8 @@ struct Live {
     layout: Layout,
     /// The variables set so far, resolved once.
     settable: HashMap<String, Settable>,
+    /// The columns read so far, by name.
+    columns: HashMap<String, usize>,
     /// The error that ended the run, as the CLI prints it.
     failure: Option<String>,
     /// An SSP scenario's unpacked directory, kept while the run lives.
@@ -79,11 +81,28 @@ impl Live {
             manoeuvres,
             layout,
             settable: HashMap::new(),
+            columns: HashMap::new(),
             failure: None,
             _extracted: extracted,
         };
         live.advance(0).map_err(|e| Refused::Fmi(error_text(&e)))?;
         Ok(live)
+    }
+
+    /// The column of a recorded variable or probe, or the KeyError naming it.
+    fn column(&mut self, name: &str) -> PyResult<usize> {
+        if let Some(&c) = self.columns.get(name) {
+            return Ok(c);
+        }
+        let c = self.layout.column(name).ok_or_else(|| {
+            PyKeyError::new_err(format!(
+                "'{name}' is neither a recorded variable nor a probe of this session \
+                 (columns: {})",
+                column_names(&self.layout)[1..].join(", ")
+            ))
+        })?;
+        self.columns.insert(name.to_string(), c);
+        Ok(c)
     }
 
     /// Move on to base step `n` (the master's error, kept for `result`).
@@ -255,15 +274,20 @@ impl Session {
     }
 
     /// The value of a recorded variable (`instance.variable`) or a probe at the last
-    /// communication point (Integer and Boolean as float).
-    fn get(&self, name: &str) -> PyResult<f64> {
-        self.with(|l| match l.layout.column(name) {
-            Some(c) => Ok(l.cursor.values()[c]),
-            None => Err(PyKeyError::new_err(format!(
-                "'{name}' is neither a recorded variable nor a probe of this session \
-                 (columns: {})",
-                column_names(&l.layout)[1..].join(", ")
-            ))),
+    /// communication point (Integer and Boolean as float); for a list of names, their values.
+    fn get<'py>(&self, py: Python<'py>, name: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.with(|l| {
+            if let Ok(name) = name.cast::<PyString>() {
+                let c = l.column(name.to_str()?)?;
+                return Ok(l.cursor.values()[c].into_pyobject(py)?.into_any());
+            }
+            let mut values = Vec::new();
+            for n in name.try_iter()? {
+                let n = n?;
+                let c = l.column(n.cast::<PyString>()?.to_str()?)?;
+                values.push(l.cursor.values()[c]);
+            }
+            Ok(values.into_pyobject(py)?.into_any())
         })
     }
 

@@ -47,14 +47,7 @@ struct Handle<M: Model> {
 /// FNV-1a of the model identifier, so a component of another model loaded in
 /// the same process does not pass for one of this model.
 const fn tag_of(id: &str) -> u64 {
-    let bytes = id.as_bytes();
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    let mut i = 0;
-    while i < bytes.len() {
-        h = (h ^ bytes[i] as u64).wrapping_mul(0x0100_0000_01b3);
-        i += 1;
-    }
-    h
+    auv_numerics::hash::fnv1a(id.as_bytes(), auv_numerics::hash::FNV_OFFSET)
 }
 
 impl<M: Model> Handle<M> {

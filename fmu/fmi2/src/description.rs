@@ -2,6 +2,7 @@
 //! variable table, and the GUID that ties a binary to that text.
 
 use crate::variables::{Causality, Initial, Kind, Rule, Start, Variability, Variable};
+use auv_numerics::hash::{fnv1a, FNV_OFFSET};
 use fmi2_schema::description as md;
 use fmi2_schema::{CoSimulation, ModelExchange};
 
@@ -314,13 +315,6 @@ fn xml_text(info: &ModelInfo, table: &[Variable], guid: &str) -> String {
         .unwrap_or_else(|e| panic!("modelDescription.xml of {}: {e}", info.model_identifier))
 }
 
-/// FNV-1a, 64 bit, from a chosen offset basis.
-fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
-    bytes.iter().fold(basis, |h, &b| {
-        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
 /// The GUID: a hash of the description itself, so any change to the table
 /// (and so to the binary's behaviour at its interface) changes it, and an
 /// archive that pairs a stale binary with a new XML is refused.
@@ -330,7 +324,7 @@ pub fn guid(info: &ModelInfo, table: &[Variable]) -> String {
 
 /// A GUID-shaped hash of `text` (`{8-4-4-4-12}` hex digits).
 pub fn guid_of(text: &str) -> String {
-    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let a = fnv1a(text.as_bytes(), FNV_OFFSET);
     let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",

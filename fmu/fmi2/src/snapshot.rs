@@ -9,6 +9,7 @@
 //! error, never a read past its end.
 
 use crate::variables::Value;
+use auv_numerics::hash::{fnv1a, FNV_OFFSET};
 
 const MAGIC: &[u8; 8] = b"AUVFMI2S";
 /// 2: the model's part carries the model's own layout version.
@@ -131,9 +132,7 @@ impl<'a> Reader<'a> {
 }
 
 fn checksum(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
-    })
+    fnv1a(bytes, FNV_OFFSET)
 }
 
 /// Frame a payload with header and checksum.

@@ -438,12 +438,7 @@ pub fn steps_around_0_2_s() -> [Vec<f64>; 2] {
 
 /// SplitMix64 in [0, 1): reproducible random points for the checks below.
 fn uniform(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^= z >> 31;
-    (z >> 11) as f64 / (1u64 << 53) as f64
+    auv_numerics::random::unit(auv_numerics::random::splitmix64(state))
 }
 
 /// For an FMU that provides directional derivatives: the sparsity its

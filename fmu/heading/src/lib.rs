@@ -12,21 +12,11 @@
 pub mod variables;
 
 use auv_design::autopilot::heading::{self as design, Design, Model as DesignModel, Spec};
+use auv_numerics::angle::wrap;
 use fmi2::cache::ByParameters;
 use fmi2::sampling::{ObserverState, SampleClock, Sampled};
 use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
-use std::f64::consts::PI;
 use variables::*;
-
-/// `x` wrapped into `(−π, π]`.
-pub fn wrap(x: f64) -> f64 {
-    let y = (x + PI).rem_euclid(2.0 * PI) - PI;
-    if y == -PI {
-        PI
-    } else {
-        y
-    }
-}
 
 /// The design the store asks for; errors name the parameter.
 pub fn design_from_store(store: &Store) -> Result<Design, String> {

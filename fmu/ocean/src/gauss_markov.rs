@@ -6,10 +6,11 @@
 //! and `n` standard normal. This is the process's own transition law, not an approximation of
 //! the differential equation, so the values at the communication points have the same joint
 //! distribution whatever the steps: a run at 0.01 s and one at 1 s sample one process. The
-//! generator is ChaCha20 (the key the seed's 8 little-endian bytes, then zeros; stream 0), and
-//! each step takes one Box–Muller pair: the cosine branch for the first process, the sine
-//! branch for the second, two independent standard normals.
+//! generator is `auv_numerics::random::chacha` on stream 0 (the seed as a signed 64-bit
+//! integer), and each step takes one Box–Muller pair: the cosine branch for the first process,
+//! the sine branch for the second, two independent standard normals.
 
+use auv_numerics::random::{chacha, normal_pair, unit};
 use fmi2::{Reader, Writer};
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
@@ -39,20 +40,16 @@ pub struct Normals {
 
 impl Normals {
     pub fn new(seed: i32) -> Self {
-        let mut key = [0u8; 32];
-        key[..8].copy_from_slice(&i64::from(seed).to_le_bytes());
         Normals {
-            rng: ChaCha20Rng::from_seed(key),
+            rng: chacha(i64::from(seed) as u64, 0),
         }
     }
 
     /// Two independent standard normals (both branches of one Box–Muller transform).
     pub fn pair(&mut self) -> [f64; 2] {
-        let mut unit = || (self.rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
         // 1 − u is in (0, 1]: its logarithm is finite.
-        let radius = (-2.0 * (1.0 - unit()).ln()).sqrt();
-        let (sin, cos) = (std::f64::consts::TAU * unit()).sin_cos();
-        [radius * cos, radius * sin]
+        let v = 1.0 - unit(self.rng.next_u64());
+        normal_pair(v, unit(self.rng.next_u64()))
     }
 
     /// The generator's key and position.

@@ -46,9 +46,9 @@
 
 pub mod variables;
 
+use auv_numerics::angle::wrap;
 use fmi2::sampling::{SampleClock, Sampled};
 use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
-use std::f64::consts::PI;
 use variables::*;
 
 /// Gains of one parallel PID with derivative filter.
@@ -105,16 +105,6 @@ impl PidState {
         }
         self.e_prev = e;
         u
-    }
-}
-
-/// `x` wrapped to (−π, π].
-pub fn wrap(x: f64) -> f64 {
-    let y = x.rem_euclid(2.0 * PI);
-    if y > PI {
-        y - 2.0 * PI
-    } else {
-        y
     }
 }
 

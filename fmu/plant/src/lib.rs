@@ -7,6 +7,7 @@
 
 pub mod variables;
 
+use auv_numerics::random::{normal_pair, open_unit, splitmix64};
 use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use npsauv::{ix, Actuators, Crossflow, Dual, Inputs, Real, RigidBodySigns, Vehicle, N_STATES};
 use variables::*;
@@ -128,18 +129,11 @@ impl SensorClock {
     }
 }
 
-/// Standard normal deviate from SplitMix64 and Box–Muller.
+/// Standard normal deviate: two SplitMix64 uniforms on (0, 1], the cosine branch of Box–Muller.
 fn gaussian(state: &mut u64) -> f64 {
-    let mut next = || {
-        *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = *state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    };
-    let (a, b) = (next(), next());
-    (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+    let a = open_unit(splitmix64(state));
+    let b = open_unit(splitmix64(state));
+    normal_pair(a, b)[0]
 }
 
 impl AuvPlant {

@@ -19,8 +19,8 @@
 
 pub mod variables;
 
+use auv_numerics::angle::wrap;
 use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Writer};
-use std::f64::consts::{PI, TAU};
 use variables::*;
 
 /// Where the manoeuvre is.
@@ -66,16 +66,6 @@ impl Zigzag {
         if self.side() * first_direction * self.change >= check {
             self.executes += 1;
         }
-    }
-}
-
-/// `x` wrapped into (−π, π]: the angle change from the reference, across north too.
-pub fn wrap(x: f64) -> f64 {
-    let y = PI - (PI - x).rem_euclid(TAU);
-    if y == -PI {
-        PI
-    } else {
-        y
     }
 }
 

@@ -6,6 +6,8 @@
 //! (u64 length + bytes), FNV-1a 64 checksum of all before it. The payload
 //! opens with the machine state, the clock, the flags and the values.
 
+use auv_numerics::hash::{fnv1a, FNV_OFFSET};
+
 /// Machine state codes the layer writes.
 pub const INSTANTIATED: u8 = 1;
 pub const INITIALIZATION_MODE: u8 = 2;
@@ -30,9 +32,7 @@ pub fn reseal(b: &mut [u8]) {
         return;
     }
     let end = b.len() - 8;
-    let sum = b[..end].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &x| {
-        (h ^ x as u64).wrapping_mul(0x0000_0100_0000_01b3)
-    });
+    let sum = fnv1a(&b[..end], FNV_OFFSET);
     b[end..].copy_from_slice(&sum.to_le_bytes());
 }
 

@@ -14,6 +14,7 @@ use crate::driver::{callbacks, last_log, Inst};
 use crate::fmi::{status_name, Fmu, FmuState, Status, FATAL, OK};
 use crate::frame;
 use crate::tally::{Findings, Tally};
+use auv_numerics::random::{splitmix64, unit};
 use std::ffi::{c_char, c_int, CString};
 use std::time::Duration;
 
@@ -25,11 +26,7 @@ impl Rng {
         Rng(seed)
     }
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        splitmix64(&mut self.0)
     }
     /// Uniform in `0..n` (n > 0).
     pub fn below(&mut self, n: usize) -> usize {
@@ -37,7 +34,7 @@ impl Rng {
     }
     /// True with probability `p`.
     pub fn chance(&mut self, p: f64) -> bool {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 <= p
+        unit(self.next_u64()) <= p
     }
     pub fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
         xs[self.below(xs.len())]

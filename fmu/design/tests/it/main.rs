@@ -8,6 +8,7 @@ mod basics;
 mod equations;
 mod linearize;
 mod mfc;
+mod numerics;
 mod riccati;
 mod seed000;
 mod seed001;

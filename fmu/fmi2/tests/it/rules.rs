@@ -3,6 +3,7 @@
 //! outputs, the status rules, FMU state ownership and validation, and
 //! instance names.
 
+use auv_numerics::hash::{fnv1a, FNV_OFFSET};
 use fmi2::instance::Instance;
 use fmi2::testing::get_real;
 use fmi2::types::{CallbackFunctions, FmuStatePtr, Status};
@@ -261,9 +262,7 @@ fn status_kinds_discard_missing_capabilities_error() {
 /// it) recomputed after a patch: what a forger does.
 fn reseal(mut b: Vec<u8>) -> Vec<u8> {
     let n = b.len() - 8;
-    let sum = b[..n].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &x| {
-        (h ^ x as u64).wrapping_mul(0x0000_0100_0000_01b3)
-    });
+    let sum = fnv1a(&b[..n], FNV_OFFSET);
     b[n..].copy_from_slice(&sum.to_le_bytes());
     b
 }

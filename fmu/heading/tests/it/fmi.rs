@@ -2,7 +2,7 @@
 //! reaches the commanded heading; bad parameters are refused with their name.
 
 use auv_design::autopilot::heading as design;
-use auv_heading::{design_from_store, variables::VARIABLES, wrap, HeadingAutopilot};
+use auv_heading::{design_from_store, variables::VARIABLES, HeadingAutopilot};
 use fmi2::instance::Instance;
 use fmi2::testing::{get_real as get, set_value as set};
 
@@ -30,12 +30,6 @@ fn closed_loop_on_the_seed001_ch5_model_reaches_the_heading() {
     assert!((x[2] - 0.5).abs() < 1e-6, "psi = {}", x[2]);
     assert!((get(&mut p, "v_hat") - x[0]).abs() < 1e-6, "sway estimated");
     assert!(get(&mut p, "K_3").abs() > 0.0);
-}
-
-#[test]
-fn wrap_is_into_minus_pi_pi() {
-    assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
-    assert!((wrap(-0.1) + 0.1).abs() < 1e-15);
 }
 
 #[test]

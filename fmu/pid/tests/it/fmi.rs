@@ -3,8 +3,9 @@
 //! pitch loop closed around an exact ZOH of eq. 59.
 
 use auv_design::{step_metrics, zoh, DMatrix, DVector};
+use auv_numerics::angle::wrap;
 use auv_pid::fmi2_exports::*;
-use auv_pid::{variables::VARIABLES, wrap};
+use auv_pid::variables::VARIABLES;
 use fmi2::types::{Component, FmuStatePtr, Status};
 use fmi2::{vr, Store};
 use std::ptr::null_mut;
@@ -136,8 +137,6 @@ fn outputs_are_limited_and_the_integral_does_not_wind_up() {
 
 #[test]
 fn heading_error_is_wrapped() {
-    assert!((wrap(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
-    assert!((wrap(-0.1) + 0.1).abs() < 1e-15);
     let c = C_ABI.instantiate("pid");
     C_ABI.set_ok(c, "kd_heading", 0.0);
     C_ABI.set_ok(c, "rudder_sign", 1.0);

@@ -2,6 +2,7 @@
 //! unbounded work, a step below the resolution of t is refused by the layer and changes nothing, and FMU states holding invalid
 //! parameters are errors, never a panic (fmi2Fatal).
 
+use auv_numerics::hash::{fnv1a, FNV_OFFSET};
 use auv_statespace::fmi2_exports::*;
 use fmi2::types::{Component, FmuStatePtr, Status};
 use std::ptr::null_mut;
@@ -118,9 +119,8 @@ fn nx_13_is_refused_by_the_table_and_the_instance_goes_on() {
 /// patched pass the integrity check, so only the model's own validation can refuse them.
 fn reseal(bytes: &mut [i8]) {
     let n = bytes.len() - 8;
-    let sum = bytes[..n].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ b as u8 as u64).wrapping_mul(0x0000_0100_0000_01b3)
-    });
+    let unsigned: Vec<u8> = bytes[..n].iter().map(|&b| b as u8).collect();
+    let sum = fnv1a(&unsigned, FNV_OFFSET);
     for (slot, b) in bytes[n..].iter_mut().zip(sum.to_le_bytes()) {
         *slot = b as i8;
     }

@@ -4,4 +4,3 @@
 mod description;
 mod fmi;
 mod state;
-mod wrap;

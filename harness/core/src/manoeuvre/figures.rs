@@ -34,6 +34,7 @@
 //!
 //! A figure the run does not reach (too short, or never turning far enough) is `None`.
 
+use auv_numerics::angle::wrap;
 use std::f64::consts::{PI, TAU};
 
 /// The manoeuvres, each with its figures' names and units (the names a sweep output uses).
@@ -199,11 +200,6 @@ pub fn unwrapped(angle: &[f64]) -> Vec<f64> {
         out.push(a + offset);
     }
     out
-}
-
-/// `x` wrapped into [−π, π).
-fn wrap(x: f64) -> f64 {
-    (x + PI).rem_euclid(TAU) - PI
 }
 
 /// The first sample at which `command` differs from its first value.

@@ -1,11 +1,11 @@
 //! The values of sample `i`: a function of `(seed, i)` and the table alone.
 //!
 //! The algorithm, so that a sample can be reproduced by anyone, anywhere:
-//! - The generator of sample `i` is ChaCha20 (`rand_chacha::ChaCha20Rng`, the original
-//!   64-bit-counter / 64-bit-stream layout) with the 32-byte key `seed` as 8 little-endian bytes
-//!   followed by 24 zero bytes, on stream `i`. ChaCha20 is a fixed, published function, so the
-//!   stream of words does not depend on the crate version, the platform, the thread that runs
-//!   the sample, or which other samples run.
+//! - The generator of sample `i` is ChaCha20 (`auv_numerics::random::chacha`, on
+//!   `rand_chacha::ChaCha20Rng`: the original 64-bit-counter / 64-bit-stream layout) with the
+//!   32-byte key `seed` as 8 little-endian bytes followed by 24 zero bytes, on stream `i`.
+//!   ChaCha20 is a fixed, published function, so the stream of words does not depend on the
+//!   crate version, the platform, the thread that runs the sample, or which other samples run.
 //! - The random variables draw from it in file order (grid variables draw nothing):
 //!   `u = (next_u64 >> 11) · 2⁻⁵³` is uniform on [0, 1);
 //!   `uniform`: `low + (high − low) · u`;
@@ -20,22 +20,9 @@
 
 use super::spec::{Dispersion, Spec};
 use crate::scenario::Value;
-use rand_chacha::rand_core::{RngCore, SeedableRng};
+use auv_numerics::random::{chacha, normal_pair, unit};
+use rand_chacha::rand_core::RngCore;
 use rand_chacha::ChaCha20Rng;
-
-/// The generator of sample `i`.
-fn generator(seed: u64, i: u64) -> ChaCha20Rng {
-    let mut key = [0u8; 32];
-    key[..8].copy_from_slice(&seed.to_le_bytes());
-    let mut g = ChaCha20Rng::from_seed(key);
-    g.set_stream(i);
-    g
-}
-
-/// Uniform on [0, 1) with 53 random bits.
-fn unit(g: &mut ChaCha20Rng) -> f64 {
-    (g.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-}
 
 /// Uniform on `0..n` (`n` ≥ 1; 0 stands for 2⁶⁴), without modulo bias.
 fn below(g: &mut ChaCha20Rng, n: u64) -> u64 {
@@ -53,7 +40,7 @@ fn below(g: &mut ChaCha20Rng, n: u64) -> u64 {
 
 /// The value of every varied variable for sample `i`, in table order.
 pub fn sample(spec: &Spec, i: u64) -> Vec<Value> {
-    let mut g = generator(spec.seed, i);
+    let mut g = chacha(spec.seed, i);
     let sizes = spec.grid_sizes();
     // Mixed-radix digits of i mod G, last grid variable fastest.
     let mut digits = vec![0u64; sizes.len()];
@@ -67,12 +54,14 @@ pub fn sample(spec: &Spec, i: u64) -> Vec<Value> {
         .iter()
         .map(|v| match &v.dispersion {
             Dispersion::Normal { mean, std, clip } => {
-                let (u1, u2) = (unit(&mut g), unit(&mut g));
-                let z = (-2.0 * (1.0 - u1).ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+                let (u1, u2) = (unit(g.next_u64()), unit(g.next_u64()));
+                let z = normal_pair(1.0 - u1, u2)[0];
                 let x = mean + std * z;
                 Value::Float(clip.map_or(x, |(lo, hi)| x.clamp(lo, hi)))
             }
-            Dispersion::Uniform { low, high } => Value::Float(low + (high - low) * unit(&mut g)),
+            Dispersion::Uniform { low, high } => {
+                Value::Float(low + (high - low) * unit(g.next_u64()))
+            }
             Dispersion::Integer { low, high } => {
                 let n = high.wrapping_sub(*low).wrapping_add(1) as u64;
                 Value::Int(low.wrapping_add(below(&mut g, n) as i64))

@@ -905,7 +905,7 @@ impl<M: Model> Instance<M> {
         let model = std::panic::catch_unwind(AssertUnwindSafe(|| {
             let mut model = M::new(&store);
             let mut mr = Reader::new(model_bytes);
-            model.restore(&mut mr)?;
+            model.restore(&store, &mut mr)?;
             if mr.finished() {
                 Ok(model)
             } else {

@@ -85,8 +85,10 @@ pub trait Model: Clone + Send + 'static {
     /// Write the internal state that is not in the store.
     fn save(&self, _out: &mut Writer) {}
 
-    /// Read what `save` wrote.
-    fn restore(&mut self, _input: &mut Reader) -> Result<(), String> {
+    /// Read what `save` wrote, into a model made by `new` from `store`, which holds the values
+    /// of the state being restored (so what the model derives from its parameters, a design,
+    /// can be derived again rather than saved).
+    fn restore(&mut self, _store: &Store, _input: &mut Reader) -> Result<(), String> {
         Ok(())
     }
 }

@@ -44,8 +44,16 @@ pub struct HeadingAutopilot {
 }
 
 impl HeadingAutopilot {
+    /// The design in use: `initialize` computes it and `restore` computes it again, and no step
+    /// runs before one of them.
+    fn design(&self) -> &Design {
+        self.design
+            .get()
+            .expect("designed by initialize or restore")
+    }
+
     fn control(&self, store: &Store) -> f64 {
-        let k = &self.design.get().expect("initialized").k;
+        let k = &self.design().k;
         let x = &self.state.x;
         let e = wrap(x[2] - store.real(PSI_REF));
         let u = -(k[0] * x[0] + k[1] * x[1] + k[2] * e);
@@ -54,7 +62,7 @@ impl HeadingAutopilot {
     }
 
     fn observe(&mut self, store: &Store) {
-        let d = self.design.get().expect("initialized");
+        let d = self.design();
         let x = self.state.x;
         let er = store.real(YAW_RATE_MEAS) - x[1];
         let ep = wrap(store.real(HEADING_MEAS) - x[2]);
@@ -122,11 +130,6 @@ impl Model for HeadingAutopilot {
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
-        // Parameters are fixed after initialization: only a restored instance has no design.
-        if self.design.get().is_none() {
-            self.design
-                .get_or_try(VARIABLES, store, design_from_store)?;
-        }
         let ts = store.real(SAMPLE_TIME);
         Ok(Sampled::step(self, store, t, h, ts))
     }
@@ -135,8 +138,12 @@ impl Model for HeadingAutopilot {
         self.state.save(out);
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
         self.state = ObserverState::restore(input)?;
+        // Parameters are fixed after initialization, so a state taken after it designs again
+        // as it did then. One taken before may hold parameters that initialization will still
+        // refuse; it designs there, and no step runs before.
+        let _ = self.design.get_or_try(VARIABLES, store, design_from_store);
         Ok(())
     }
 }

@@ -27,30 +27,27 @@
 pub mod variables;
 
 use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
+use fmi2::cache::ByParameters;
 use fmi2::sampling::{ObserverState, SampleClock, Sampled};
-use fmi2::variables::{Causality, Value};
 use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
-use std::sync::Arc;
 use variables::*;
 
-/// A design and the parameter values it was computed from.
-struct Designed {
-    parameters: Vec<Value>,
-    design: Design,
-    spec: Spec,
+/// A design, the spec it met and the length unit of its design units.
+pub struct Designed {
+    pub design: Design,
+    pub spec: Spec,
+    pub length_unit: f64,
 }
 
 /// One instance: the design in use and the estimator state.
 #[derive(Clone)]
 pub struct LqgAutopilot {
-    /// Shared by the copies an FMU state takes; recomputed only when a parameter changed
-    /// (initialization runs on every read in Initialization Mode).
-    designed: Option<Arc<Designed>>,
+    /// Recomputed only when a parameter changed (initialization runs on every read in
+    /// Initialization Mode).
+    designed: ByParameters<Designed>,
     /// `x̂ = [q̂ θ̂ ẑ ŵ]` in design units, the (saturated) command applied since the last
     /// sample instant, and the clock of the sample instants since the first communication point.
     state: ObserverState<4>,
-    length_unit: f64,
-    depth_gain: f64,
 }
 
 /// The design model and spec from the store. The layer has checked each
@@ -92,62 +89,40 @@ pub fn read_design_inputs(store: &Store) -> (DesignModel, Spec) {
 }
 
 /// The design the store asks for: computed, or the explicit gains checked against the model.
-pub fn design_from_store(store: &Store) -> Result<(Design, Spec), String> {
+pub fn design_from_store(store: &Store) -> Result<Designed, String> {
     let (model, spec) = read_design_inputs(store);
-    let d = if store.boolean(EXPLICIT_GAINS) {
+    let design = if store.boolean(EXPLICIT_GAINS) {
         let given: [f64; 13] = std::array::from_fn(|i| store.real(GIVEN_K_1 + i as Vr));
         design::check(&model, &spec, Gains::from_array(&given))
     } else {
         design::design(&model, &spec)
     }
     .map_err(|e| e.to_string())?;
-    Ok((d, spec))
-}
-
-/// Every parameter's value: the design is a function of them.
-fn parameters(store: &Store) -> Vec<Value> {
-    VARIABLES
-        .iter()
-        .zip(store.values())
-        .filter(|(v, _)| v.causality == Causality::Parameter)
-        .map(|(_, x)| x.clone())
-        .collect()
+    Ok(Designed {
+        design,
+        spec,
+        length_unit: store.real(LENGTH_UNIT),
+    })
 }
 
 impl LqgAutopilot {
-    /// The design for the parameters in the store: the one at hand unless a parameter changed
-    /// (or there is none: a fresh instance, or one restored from serialized FMU state).
-    fn ensure_designed(&mut self, store: &Store) -> Result<&Designed, String> {
-        let parameters = parameters(store);
-        if self
-            .designed
-            .as_ref()
-            .is_none_or(|d| d.parameters != parameters)
-        {
-            let (design, spec) = design_from_store(store)?;
-            self.length_unit = store.real(LENGTH_UNIT);
-            self.depth_gain = store.real(DEPTH_GAIN);
-            self.designed = Some(Arc::new(Designed {
-                parameters,
-                design,
-                spec,
-            }));
-        }
-        Ok(self.designed())
-    }
-
+    /// The design in use: `initialize` computes it and `restore` computes it again, and no step
+    /// runs before one of them.
     fn designed(&self) -> &Designed {
-        self.designed.as_ref().expect("designed before use")
-    }
-
-    fn design(&self) -> &Design {
-        &self.designed().design
+        self.designed
+            .get()
+            .expect("designed by initialize or restore")
     }
 
     /// `u = sat(−K x̂ − M ŵ + N r)`.
     fn control(&self, store: &Store) -> f64 {
-        let g = &self.design().gains;
-        let r = self.depth_gain * store.real(Z_REF) / self.length_unit;
+        let Designed {
+            design,
+            spec,
+            length_unit,
+        } = self.designed();
+        let g = &design.gains;
+        let r = spec.depth_gain * store.real(Z_REF) / length_unit;
         let x = &self.state.x;
         let u = -(g.k[0] * x[0] + g.k[1] * x[1] + g.k[2] * x[2]) - g.m * x[3] + g.n * r;
         let max = store.real(DELTA_MAX);
@@ -157,12 +132,13 @@ impl LqgAutopilot {
     /// One observer update with the measurements at a sample instant.
     fn observe(&mut self, store: &Store) {
         let Designed {
-            design: d, spec, ..
+            design: d,
+            spec,
+            length_unit,
         } = self.designed();
         let g = &d.gains;
         let x = self.state.x;
-        let ez =
-            self.depth_gain * store.real(DEPTH_MEAS) / self.length_unit - spec.depth_gain * x[2];
+        let ez = spec.depth_gain * store.real(DEPTH_MEAS) / length_unit - spec.depth_gain * x[2];
         let eq = if spec.pitch_rate.is_some() {
             store.real(PITCH_RATE_MEAS) - x[0]
         } else {
@@ -198,12 +174,13 @@ impl Sampled for LqgAutopilot {
     fn publish(&self, store: &mut Store) {
         let ratio = store.real(BOW_PLANE_RATIO);
         let ObserverState { x, u, .. } = self.state;
+        let length_unit = self.designed().length_unit;
         store.set_real(DELTA_S_CMD, u);
         store.set_real(DELTA_BP_CMD, ratio * u);
         store.set_real(DELTA_BS_CMD, ratio * u);
         store.set_real(Q_HAT, x[0]);
         store.set_real(THETA_HAT, x[1]);
-        store.set_real(Z_HAT, x[2] * self.length_unit);
+        store.set_real(Z_HAT, x[2] * length_unit);
         store.set_real(DISTURBANCE_HAT, x[3]);
     }
 }
@@ -215,15 +192,16 @@ impl Model for LqgAutopilot {
 
     fn new(_store: &Store) -> Self {
         LqgAutopilot {
-            designed: None,
+            designed: ByParameters::default(),
             state: ObserverState::start([0.0; 4]),
-            length_unit: 1.0,
-            depth_gain: 1.0,
         }
     }
 
     fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        let d = &self.ensure_designed(store)?.design;
+        let designed = self
+            .designed
+            .get_or_try(VARIABLES, store, design_from_store)?;
+        let (d, length_unit) = (&designed.design, designed.length_unit);
         for (i, x) in d.gains.to_array().iter().enumerate() {
             store.set_real(K_1 + i as Vr, *x);
         }
@@ -233,20 +211,13 @@ impl Model for LqgAutopilot {
             }
             store.set_real(BD + i as Vr, d.bd[(i, 0)]);
         }
-        self.state =
-            ObserverState::start([0.0, 0.0, store.real(Z_HAT_START) / self.length_unit, 0.0]);
+        self.state = ObserverState::start([0.0, 0.0, store.real(Z_HAT_START) / length_unit, 0.0]);
         self.state.u = self.control(store);
         self.publish(store);
         Ok(())
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
-        // Parameters are fixed after initialization (none is tunable): only an instance
-        // restored from serialized FMU state arrives here without a design. Re-keying the
-        // design on every step (collecting every parameter) was most of the step's cost.
-        if self.designed.is_none() {
-            self.ensure_designed(store)?;
-        }
         let ts = store.real(SAMPLE_TIME);
         Ok(Sampled::step(self, store, t, h, ts))
     }
@@ -255,8 +226,14 @@ impl Model for LqgAutopilot {
         self.state.save(out);
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
         self.state = ObserverState::restore(input)?;
+        // Parameters are fixed after initialization, so a state taken after it designs again
+        // as it did then. One taken before may hold parameters that initialization will still
+        // refuse; it designs there, and no step runs before.
+        let _ = self
+            .designed
+            .get_or_try(VARIABLES, store, design_from_store);
         Ok(())
     }
 }
@@ -276,14 +253,18 @@ mod tests {
         let mut store = Store::from_table(VARIABLES);
         let mut m = LqgAutopilot::new(&store);
         m.initialize(&mut store, &log).unwrap();
-        let first = Arc::clone(m.designed.as_ref().unwrap());
+        // A copy holds the first design alive, so its address cannot be reused.
+        let first = m.designed.clone();
+        let same = |m: &LqgAutopilot| std::ptr::eq(first.get().unwrap(), m.designed());
         m.initialize(&mut store, &log).unwrap();
-        assert!(Arc::ptr_eq(&first, m.designed.as_ref().unwrap()));
+        assert!(same(&m));
         store.set_real(R, 2.0 * store.real(R));
         m.initialize(&mut store, &log).unwrap();
-        let second = m.designed.as_ref().unwrap();
-        assert!(!Arc::ptr_eq(&first, second), "R changed: designed again");
-        assert_ne!(first.design.gains.k, second.design.gains.k);
+        assert!(!same(&m), "R changed: designed again");
+        assert_ne!(
+            first.get().unwrap().design.gains.k,
+            m.designed().design.gains.k
+        );
     }
 }
 

@@ -490,7 +490,7 @@ impl Model for Mfc {
         }
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         input.f64s(&mut self.xm)?;
         input.f64s(&mut self.um)?;
         self.y_origin = input.f64()?;

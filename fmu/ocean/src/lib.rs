@@ -169,7 +169,7 @@ impl Model for OceanCurrent {
         out.f64(self.elapsed);
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         self.initialized = input.u8()? != 0;
         if let (true, Err(e)) = (self.initialized, &self.field) {
             return Err(format!(

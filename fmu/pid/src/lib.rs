@@ -241,7 +241,7 @@ impl Model for PidAutopilot {
         self.clock.save(out);
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         for s in [&mut self.pitch, &mut self.heading] {
             s.integral = input.f64()?;
             s.derivative = input.f64()?;

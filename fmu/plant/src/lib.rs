@@ -414,7 +414,7 @@ impl Model for AuvPlant {
         out.u64(self.sensors.drawn);
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         self.rng = input.u64()?;
         input.f64s(&mut self.noise)?;
         let t0 = input.f64()?;

@@ -231,7 +231,7 @@ impl Model for StateSpace {
         out.u8(self.initialized as u8);
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         self.initialized = input.u8()? != 0;
         if self.initialized {
             self.system().map_err(|e| {

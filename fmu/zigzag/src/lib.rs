@@ -134,7 +134,7 @@ impl Model for ZigzagPilot {
         out.f64(z.change);
     }
 
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         let executes = input.u32()?;
         let reference = input.f64()?;
         let change = input.f64()?;

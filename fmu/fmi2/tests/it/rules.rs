@@ -60,7 +60,7 @@ impl Model for Probe {
     fn save(&self, out: &mut Writer) {
         out.u8(self.panic_on_restore as u8);
     }
-    fn restore(&mut self, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         assert!(input.u8()? == 0, "a model bug in restore");
         Ok(())
     }

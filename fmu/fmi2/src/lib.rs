@@ -27,6 +27,7 @@ pub mod description;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod observer;
 pub mod pool;
 pub mod sampling;
 pub mod snapshot;

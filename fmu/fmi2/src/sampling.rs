@@ -143,45 +143,6 @@ impl SampleClock {
     }
 }
 
-/// What an observer-based sampled controller carries from step to step besides
-/// its design: the estimate `x̂`, the command `u` applied since the last sample
-/// instant, and the clock. One FMU-state layout (`x̂`, `u`, clock) for every such
-/// controller.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ObserverState<const N: usize> {
-    pub x: [f64; N],
-    pub u: f64,
-    pub clock: SampleClock,
-}
-
-impl<const N: usize> ObserverState<N> {
-    /// At initialization: the estimate `x`, no command yet, the clock before
-    /// the first communication point.
-    pub fn start(x: [f64; N]) -> Self {
-        ObserverState {
-            x,
-            u: 0.0,
-            clock: SampleClock::default(),
-        }
-    }
-
-    pub fn save(&self, out: &mut Writer) {
-        out.f64s(&self.x);
-        out.f64(self.u);
-        self.clock.save(out);
-    }
-
-    /// What [`ObserverState::save`] wrote; an error (a truncated or non-finite
-    /// state) names what is wrong.
-    pub fn restore(input: &mut Reader) -> Result<Self, String> {
-        let mut x = [0.0; N];
-        input.f64s(&mut x)?;
-        let u = input.f64()?;
-        let clock = SampleClock::restore(input)?;
-        Ok(ObserverState { x, u, clock })
-    }
-}
-
 /// A sampled-data controller: what it does at a sample instant and at a
 /// publication, and its clock; [`Sampled::step`] is its whole `do_step`.
 pub trait Sampled {

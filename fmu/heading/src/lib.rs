@@ -13,8 +13,7 @@ pub mod variables;
 
 use auv_design::autopilot::heading::{self as design, Design, Model as DesignModel, Spec};
 use auv_numerics::angle::wrap;
-use fmi2::cache::ByParameters;
-use fmi2::sampling::{ObserverState, SampleClock, Sampled};
+use fmi2::observer::{Controller, Law, ObserverState};
 use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
 
@@ -34,64 +33,49 @@ pub fn design_from_store(store: &Store) -> Result<Design, String> {
     design::design(&model, &spec).map_err(|e| e.to_string())
 }
 
-#[derive(Clone)]
-pub struct HeadingAutopilot {
-    /// Recomputed only when a parameter changed (initialization runs on every read in
-    /// Initialization Mode).
-    design: ByParameters<Design>,
-    /// `x̂ = [v̂ r̂ ψ̂]`, the rudder command, the clock.
-    state: ObserverState<3>,
-}
+/// The steering law on its design: observer, control law and outputs.
+pub struct Steering;
 
-impl HeadingAutopilot {
-    /// The design in use: `initialize` computes it and `restore` computes it again, and no step
-    /// runs before one of them.
-    fn design(&self) -> &Design {
-        self.design
-            .get()
-            .expect("designed by initialize or restore")
+impl Law<3> for Steering {
+    type Design = Design;
+
+    fn design(store: &Store) -> Result<Design, String> {
+        design_from_store(store)
     }
 
-    fn control(&self, store: &Store) -> f64 {
-        let k = &self.design().k;
-        let x = &self.state.x;
+    /// The predictor from the yaw-rate gyro and the compass (the heading error wrapped).
+    fn observe(d: &Design, state: &mut ObserverState<3>, store: &Store) {
+        let x = state.x;
+        let er = store.real(YAW_RATE_MEAS) - x[1];
+        let ep = wrap(store.real(HEADING_MEAS) - x[2]);
+        state.x = std::array::from_fn(|i| {
+            (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>()
+                + d.bd[(i, 0)] * state.u
+                + d.l[i][0] * er
+                + d.l[i][1] * ep
+        });
+    }
+
+    /// `δr = sat(−K₁ v̂ − K₂ r̂ − K₃ wrap(ψ̂ − ψ_ref))`.
+    fn control(d: &Design, state: &ObserverState<3>, store: &Store) -> f64 {
+        let (k, x) = (&d.k, &state.x);
         let e = wrap(x[2] - store.real(PSI_REF));
         let u = -(k[0] * x[0] + k[1] * x[1] + k[2] * e);
         let max = store.real(DELTA_MAX);
         u.clamp(-max, max)
     }
 
-    fn observe(&mut self, store: &Store) {
-        let d = self.design();
-        let x = self.state.x;
-        let er = store.real(YAW_RATE_MEAS) - x[1];
-        let ep = wrap(store.real(HEADING_MEAS) - x[2]);
-        self.state.x = std::array::from_fn(|i| {
-            (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>()
-                + d.bd[(i, 0)] * self.state.u
-                + d.l[i][0] * er
-                + d.l[i][1] * ep
-        });
-    }
-}
-
-impl Sampled for HeadingAutopilot {
-    fn clock(&mut self) -> &mut SampleClock {
-        &mut self.state.clock
-    }
-
-    fn sample(&mut self, store: &Store, _ts: f64) {
-        self.observe(store);
-        self.state.u = self.control(store);
-    }
-
-    fn publish(&self, store: &mut Store) {
-        store.set_real(DELTA_R_CMD, self.state.u);
+    fn publish(_: &Design, state: &ObserverState<3>, store: &mut Store) {
+        store.set_real(DELTA_R_CMD, state.u);
         for i in 0..3 {
-            store.set_real(V_HAT + i as Vr, self.state.x[i]);
+            store.set_real(V_HAT + i as Vr, state.x[i]);
         }
     }
 }
+
+/// One instance: the design and `x̂ = [v̂ r̂ ψ̂]`, the rudder command and the clock.
+#[derive(Clone)]
+pub struct HeadingAutopilot(Controller<Steering, 3>);
 
 impl Model for HeadingAutopilot {
     const INFO: ModelInfo = INFO;
@@ -99,18 +83,11 @@ impl Model for HeadingAutopilot {
     const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
-        HeadingAutopilot {
-            design: ByParameters::default(),
-            state: ObserverState::start([0.0; 3]),
-        }
+        HeadingAutopilot(Controller::default())
     }
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
-        let mut designed = false;
-        let d = self.design.get_or_try(VARIABLES, store, |store| {
-            designed = true;
-            design_from_store(store)
-        })?;
+        let (d, designed) = self.0.design_for(VARIABLES, store)?;
         if designed {
             log.event(&format!(
                 "HeadingAutopilot designed: K = {:?}, L = {:?}",
@@ -123,28 +100,21 @@ impl Model for HeadingAutopilot {
                 store.set_real(K_1 + 3 + (2 * i + j) as Vr, d.l[i][j]);
             }
         }
-        self.state = ObserverState::start([0.0, 0.0, store.real(PSI_HAT_START)]);
-        self.state.u = self.control(store);
-        self.publish(store);
+        self.0.start([0.0, 0.0, store.real(PSI_HAT_START)], store);
         Ok(())
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
         let ts = store.real(SAMPLE_TIME);
-        Ok(Sampled::step(self, store, t, h, ts))
+        Ok(self.0.do_step(store, t, h, ts))
     }
 
     fn save(&self, out: &mut Writer) {
-        self.state.save(out);
+        self.0.save(out);
     }
 
     fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
-        self.state = ObserverState::restore(input)?;
-        // Parameters are fixed after initialization, so a state taken after it designs again
-        // as it did then. One taken before may hold parameters that initialization will still
-        // refuse; it designs there, and no step runs before.
-        let _ = self.design.get_or_try(VARIABLES, store, design_from_store);
-        Ok(())
+        self.0.restore(VARIABLES, store, input)
     }
 }
 

@@ -27,8 +27,7 @@
 pub mod variables;
 
 use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
-use fmi2::cache::ByParameters;
-use fmi2::sampling::{ObserverState, SampleClock, Sampled};
+use fmi2::observer::{Controller, Law, ObserverState};
 use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
 use variables::*;
 
@@ -39,16 +38,12 @@ pub struct Designed {
     pub length_unit: f64,
 }
 
-/// One instance: the design in use and the estimator state.
+/// One instance: the design in use (recomputed only when a parameter changed: initialization
+/// runs on every read in Initialization Mode) and `x̂ = [q̂ θ̂ ẑ ŵ]` in design units, the
+/// (saturated) command applied since the last sample instant, and the clock of the sample
+/// instants since the first communication point.
 #[derive(Clone)]
-pub struct LqgAutopilot {
-    /// Recomputed only when a parameter changed (initialization runs on every read in
-    /// Initialization Mode).
-    designed: ByParameters<Designed>,
-    /// `x̂ = [q̂ θ̂ ẑ ŵ]` in design units, the (saturated) command applied since the last
-    /// sample instant, and the clock of the sample instants since the first communication point.
-    state: ObserverState<4>,
-}
+pub struct LqgAutopilot(Controller<Depth, 4>);
 
 /// The design model and spec from the store. The layer has checked each
 /// parameter against the table (finite, positive, poles inside the unit
@@ -105,39 +100,26 @@ pub fn design_from_store(store: &Store) -> Result<Designed, String> {
     })
 }
 
-impl LqgAutopilot {
-    /// The design in use: `initialize` computes it and `restore` computes it again, and no step
-    /// runs before one of them.
-    fn designed(&self) -> &Designed {
-        self.designed
-            .get()
-            .expect("designed by initialize or restore")
-    }
+/// The depth law on its design: the state and disturbance observers, the control law and the
+/// outputs.
+pub struct Depth;
 
-    /// `u = sat(−K x̂ − M ŵ + N r)`.
-    fn control(&self, store: &Store) -> f64 {
-        let Designed {
-            design,
-            spec,
-            length_unit,
-        } = self.designed();
-        let g = &design.gains;
-        let r = spec.depth_gain * store.real(Z_REF) / length_unit;
-        let x = &self.state.x;
-        let u = -(g.k[0] * x[0] + g.k[1] * x[1] + g.k[2] * x[2]) - g.m * x[3] + g.n * r;
-        let max = store.real(DELTA_MAX);
-        u.clamp(-max, max)
+impl Law<4> for Depth {
+    type Design = Designed;
+
+    fn design(store: &Store) -> Result<Designed, String> {
+        design_from_store(store)
     }
 
     /// One observer update with the measurements at a sample instant.
-    fn observe(&mut self, store: &Store) {
+    fn observe(designed: &Designed, state: &mut ObserverState<4>, store: &Store) {
         let Designed {
             design: d,
             spec,
             length_unit,
-        } = self.designed();
+        } = designed;
         let g = &d.gains;
-        let x = self.state.x;
+        let x = state.x;
         let ez = spec.depth_gain * store.real(DEPTH_MEAS) / length_unit - spec.depth_gain * x[2];
         let eq = if spec.pitch_rate.is_some() {
             store.real(PITCH_RATE_MEAS) - x[0]
@@ -147,8 +129,7 @@ impl LqgAutopilot {
         let w = if spec.disturbance_observer { x[3] } else { 0.0 };
         let mut next = [0.0; 4];
         for (i, n) in next.iter_mut().enumerate().take(3) {
-            *n = (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>()
-                + d.bd[(i, 0)] * (self.state.u + w);
+            *n = (0..3).map(|j| d.ad[(i, j)] * x[j]).sum::<f64>() + d.bd[(i, 0)] * (state.u + w);
         }
         next[3] = w;
         for (i, n) in next.iter_mut().enumerate() {
@@ -157,30 +138,33 @@ impl LqgAutopilot {
             }
             *n += g.l[i][0] * ez + g.l[i][1] * eq;
         }
-        self.state.x = next;
-    }
-}
-
-impl Sampled for LqgAutopilot {
-    fn clock(&mut self) -> &mut SampleClock {
-        &mut self.state.clock
+        state.x = next;
     }
 
-    fn sample(&mut self, store: &Store, _ts: f64) {
-        self.observe(store);
-        self.state.u = self.control(store);
+    /// `u = sat(−K x̂ − M ŵ + N r)`.
+    fn control(designed: &Designed, state: &ObserverState<4>, store: &Store) -> f64 {
+        let Designed {
+            design,
+            spec,
+            length_unit,
+        } = designed;
+        let g = &design.gains;
+        let r = spec.depth_gain * store.real(Z_REF) / length_unit;
+        let x = &state.x;
+        let u = -(g.k[0] * x[0] + g.k[1] * x[1] + g.k[2] * x[2]) - g.m * x[3] + g.n * r;
+        let max = store.real(DELTA_MAX);
+        u.clamp(-max, max)
     }
 
-    fn publish(&self, store: &mut Store) {
+    fn publish(designed: &Designed, state: &ObserverState<4>, store: &mut Store) {
         let ratio = store.real(BOW_PLANE_RATIO);
-        let ObserverState { x, u, .. } = self.state;
-        let length_unit = self.designed().length_unit;
+        let ObserverState { x, u, .. } = *state;
         store.set_real(DELTA_S_CMD, u);
         store.set_real(DELTA_BP_CMD, ratio * u);
         store.set_real(DELTA_BS_CMD, ratio * u);
         store.set_real(Q_HAT, x[0]);
         store.set_real(THETA_HAT, x[1]);
-        store.set_real(Z_HAT, x[2] * length_unit);
+        store.set_real(Z_HAT, x[2] * designed.length_unit);
         store.set_real(DISTURBANCE_HAT, x[3]);
     }
 }
@@ -191,16 +175,11 @@ impl Model for LqgAutopilot {
     const STATE_VERSION: u32 = 1;
 
     fn new(_store: &Store) -> Self {
-        LqgAutopilot {
-            designed: ByParameters::default(),
-            state: ObserverState::start([0.0; 4]),
-        }
+        LqgAutopilot(Controller::default())
     }
 
     fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        let designed = self
-            .designed
-            .get_or_try(VARIABLES, store, design_from_store)?;
+        let (designed, _) = self.0.design_for(VARIABLES, store)?;
         let (d, length_unit) = (&designed.design, designed.length_unit);
         for (i, x) in d.gains.to_array().iter().enumerate() {
             store.set_real(K_1 + i as Vr, *x);
@@ -211,30 +190,22 @@ impl Model for LqgAutopilot {
             }
             store.set_real(BD + i as Vr, d.bd[(i, 0)]);
         }
-        self.state = ObserverState::start([0.0, 0.0, store.real(Z_HAT_START) / length_unit, 0.0]);
-        self.state.u = self.control(store);
-        self.publish(store);
+        let z_hat = store.real(Z_HAT_START) / length_unit;
+        self.0.start([0.0, 0.0, z_hat, 0.0], store);
         Ok(())
     }
 
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
         let ts = store.real(SAMPLE_TIME);
-        Ok(Sampled::step(self, store, t, h, ts))
+        Ok(self.0.do_step(store, t, h, ts))
     }
 
     fn save(&self, out: &mut Writer) {
-        self.state.save(out);
+        self.0.save(out);
     }
 
     fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
-        self.state = ObserverState::restore(input)?;
-        // Parameters are fixed after initialization, so a state taken after it designs again
-        // as it did then. One taken before may hold parameters that initialization will still
-        // refuse; it designs there, and no step runs before.
-        let _ = self
-            .designed
-            .get_or_try(VARIABLES, store, design_from_store);
-        Ok(())
+        self.0.restore(VARIABLES, store, input)
     }
 }
 
@@ -254,17 +225,14 @@ mod tests {
         let mut m = LqgAutopilot::new(&store);
         m.initialize(&mut store, &log).unwrap();
         // A copy holds the first design alive, so its address cannot be reused.
-        let first = m.designed.clone();
-        let same = |m: &LqgAutopilot| std::ptr::eq(first.get().unwrap(), m.designed());
+        let first = m.0.clone();
+        let same = |m: &LqgAutopilot| std::ptr::eq(first.design(), m.0.design());
         m.initialize(&mut store, &log).unwrap();
         assert!(same(&m));
         store.set_real(R, 2.0 * store.real(R));
         m.initialize(&mut store, &log).unwrap();
         assert!(!same(&m), "R changed: designed again");
-        assert_ne!(
-            first.get().unwrap().design.gains.k,
-            m.designed().design.gains.k
-        );
+        assert_ne!(first.design().design.gains.k, m.0.design().design.gains.k);
     }
 }
 

@@ -1,0 +1,170 @@
+//! The shell of an observer-based sampled controller FMU (LqgAutopilot, HeadingAutopilot):
+//! what such a model keeps besides its equations, written once. A controller of this kind
+//! derives a design (gains, discrete matrices) from its parameters, carries an estimate and a
+//! command from sample to sample, and runs on the clock of [`crate::sampling`]. Its crate
+//! writes only the [`Law`]: the observer update, the control law and what it publishes. The
+//! [`Controller`] holds the design (computed again only when a parameter changed, and again
+//! from the parameters when an FMU state is restored) and the state, and does the model's
+//! `do_step`, `save` and `restore`.
+
+use crate::cache::ByParameters;
+use crate::model::Step;
+use crate::sampling::{SampleClock, Sampled};
+use crate::snapshot::{Reader, Writer};
+use crate::variables::{Store, Variable};
+
+/// What an observer-based sampled controller carries from step to step besides
+/// its design: the estimate `x̂`, the command `u` applied since the last sample
+/// instant, and the clock. One FMU-state layout (`x̂`, `u`, clock) for every such
+/// controller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObserverState<const N: usize> {
+    pub x: [f64; N],
+    pub u: f64,
+    pub clock: SampleClock,
+}
+
+impl<const N: usize> ObserverState<N> {
+    /// At initialization: the estimate `x`, no command yet, the clock before
+    /// the first communication point.
+    pub fn start(x: [f64; N]) -> Self {
+        ObserverState {
+            x,
+            u: 0.0,
+            clock: SampleClock::default(),
+        }
+    }
+
+    pub fn save(&self, out: &mut Writer) {
+        out.f64s(&self.x);
+        out.f64(self.u);
+        self.clock.save(out);
+    }
+
+    /// What [`ObserverState::save`] wrote; an error (a truncated or non-finite
+    /// state) names what is wrong.
+    pub fn restore(input: &mut Reader) -> Result<Self, String> {
+        let mut x = [0.0; N];
+        input.f64s(&mut x)?;
+        let u = input.f64()?;
+        let clock = SampleClock::restore(input)?;
+        Ok(ObserverState { x, u, clock })
+    }
+}
+
+/// The equations of an observer-based controller, on its design `Design` and its state.
+pub trait Law<const N: usize> {
+    type Design: Send + Sync + 'static;
+    /// The design for the parameters in `store`; an error names the parameter at fault.
+    fn design(store: &Store) -> Result<Self::Design, String>;
+    /// At a sample instant: update the estimate `state.x` from the measurements in `store`
+    /// and the command `state.u` applied since the last instant.
+    fn observe(d: &Self::Design, state: &mut ObserverState<N>, store: &Store);
+    /// The command from the estimate and the references in `store`.
+    fn control(d: &Self::Design, state: &ObserverState<N>, store: &Store) -> f64;
+    /// Write the command and the estimate shown with it to the outputs.
+    fn publish(d: &Self::Design, state: &ObserverState<N>, store: &mut Store);
+}
+
+/// A controller's design, held by the parameters it was computed from, and its state.
+pub struct Controller<L: Law<N>, const N: usize> {
+    design: ByParameters<L::Design>,
+    state: ObserverState<N>,
+}
+
+impl<L: Law<N>, const N: usize> Clone for Controller<L, N> {
+    fn clone(&self) -> Self {
+        Controller {
+            design: self.design.clone(),
+            state: self.state,
+        }
+    }
+}
+
+impl<L: Law<N>, const N: usize> Default for Controller<L, N> {
+    fn default() -> Self {
+        Controller {
+            design: ByParameters::default(),
+            state: ObserverState::start([0.0; N]),
+        }
+    }
+}
+
+impl<L: Law<N>, const N: usize> Controller<L, N> {
+    /// The design in use: [`Controller::design_for`] computes it at initialization and
+    /// [`Controller::restore`] again, and no step runs before one of them.
+    pub fn design(&self) -> &L::Design {
+        held(&self.design)
+    }
+
+    /// The design for the parameters of `table` in `store`, and whether it was computed now
+    /// (a parameter changed since the last call, or there was none).
+    pub fn design_for(
+        &mut self,
+        table: &[Variable],
+        store: &Store,
+    ) -> Result<(&L::Design, bool), String> {
+        let mut computed = false;
+        let d = self.design.get_or_try(table, store, |store| {
+            computed = true;
+            L::design(store)
+        })?;
+        Ok((d, computed))
+    }
+
+    /// The end of initialization: the estimate `x`, the first command from it, the outputs.
+    pub fn start(&mut self, x: [f64; N], store: &mut Store) {
+        self.state = ObserverState::start(x);
+        let u = L::control(self.design(), &self.state, store);
+        self.state.u = u;
+        L::publish(self.design(), &self.state, store);
+    }
+
+    /// The model's `do_step` at sample time `ts`.
+    pub fn do_step(&mut self, store: &mut Store, t: f64, h: f64, ts: f64) -> Step {
+        Sampled::step(self, store, t, h, ts)
+    }
+
+    /// The model's `save`: the state (the design is derived from the parameters).
+    pub fn save(&self, out: &mut Writer) {
+        self.state.save(out);
+    }
+
+    /// The model's `restore`. Parameters are fixed after initialization, so a state taken
+    /// after it designs again as it did then. One taken before may hold parameters that
+    /// initialization will still refuse: then no design is held, and no step runs before
+    /// initialization designs.
+    pub fn restore(
+        &mut self,
+        table: &[Variable],
+        store: &Store,
+        input: &mut Reader,
+    ) -> Result<(), String> {
+        self.state = ObserverState::restore(input)?;
+        let _ = self.design.get_or_try(table, store, L::design);
+        Ok(())
+    }
+}
+
+/// The design held: computed at initialization and on restore, before any step.
+fn held<D>(design: &ByParameters<D>) -> &D {
+    design
+        .get()
+        .expect("designed at initialization or on restore")
+}
+
+impl<L: Law<N>, const N: usize> Sampled for Controller<L, N> {
+    fn clock(&mut self) -> &mut SampleClock {
+        &mut self.state.clock
+    }
+
+    fn sample(&mut self, store: &Store, _ts: f64) {
+        let d = held(&self.design);
+        L::observe(d, &mut self.state, store);
+        self.state.u = L::control(d, &self.state, store);
+    }
+
+    fn publish(&self, store: &mut Store) {
+        L::publish(self.design(), &self.state, store);
+    }
+}

@@ -197,18 +197,9 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// One line on stderr. Unlike `eprintln!`, a stderr that cannot be written (the terminal
-/// hung up: SIGHUP) is no panic: the files matter more than the message.
-///
-/// The line is formatted first and written with one `write(2)`: `writeln!` on the unbuffered
-/// stderr writes each piece of the format apart, and the signal handler's own line (written
-/// from the handler, see [`interrupt`]) could land between two pieces of a progress line, so
-/// that neither reads as a line of its own.
-pub fn say(line: std::fmt::Arguments) {
-    use std::io::Write;
-    let text = format!("{line}\n");
-    let _ = std::io::stderr().write_all(text.as_bytes());
-}
+/// One line on stderr, whole (the signal handler's own line, see [`interrupt`], cannot land
+/// inside it).
+pub use auv_cosim_core::stderr::say;
 
 /// Refuse outputs that are the FMU or each other, or cannot be written (`run-single`).
 fn check_single_outputs(fmu: &Path, rrd: Option<&Path>, csv: Option<&Path>) -> Result<()> {
@@ -273,7 +264,9 @@ fn dispatch(cmd: Command) -> Result<()> {
         Command::Package => {
             let crates = package::fmu_crates()?;
             if crates.is_empty() {
-                eprintln!("no workspace crate has [package.metadata.fmu] model-identifier");
+                say(format_args!(
+                    "no workspace crate has [package.metadata.fmu] model-identifier"
+                ));
             }
             for a in package::package(&crates)? {
                 println!("{}", a.display());

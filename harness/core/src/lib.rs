@@ -33,6 +33,7 @@ pub mod package;
 pub mod plots;
 pub mod scenario;
 pub mod ssp;
+pub mod stderr;
 pub mod sweep;
 pub mod timefmt;
 

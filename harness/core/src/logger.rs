@@ -90,12 +90,9 @@ impl LoggerEnv {
             l.any = Some(message.to_string());
         }
         if status != Ok(Status::Ok) || self.verbose {
-            // Not eprintln!: a stderr that cannot be written (a terminal gone) is no panic.
-            use std::io::Write;
-            let _ = writeln!(
-                std::io::stderr(),
+            crate::stderr::say(format_args!(
                 "[fmu {who}] {status_name} [{category}] {message}"
-            );
+            ));
         }
     }
 }

@@ -326,14 +326,14 @@ pub fn package(crates: &[FmuCrate]) -> Result<Vec<PathBuf>> {
     for c in crates {
         cmd.args(["-p", &c.package]);
     }
-    eprintln!(
+    crate::stderr::say(format_args!(
         "building FMU crates: {}",
         crates
             .iter()
             .map(|c| c.package.as_str())
             .collect::<Vec<_>>()
             .join(", ")
-    );
+    ));
     let status = cmd.status().context("cannot run cargo build")?;
     if !status.success() {
         bail!("cargo build --release of the FMU crates failed ({status})");

@@ -676,11 +676,11 @@ impl Instance {
             Ok(Status::Ok) => return Ok(Status::Ok),
             Ok(Status::Warning) => {
                 let m = self.env.take_last_message();
-                eprintln!(
+                crate::stderr::say(format_args!(
                     "warning: instance '{}': {call} returned Warning{}",
                     self.name,
                     m.map(|m| format!(": {m}")).unwrap_or_default()
-                );
+                ));
                 return Ok(Status::Warning);
             }
             Ok(s) => Failure::Returned(s),

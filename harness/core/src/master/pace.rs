@@ -11,7 +11,6 @@
 
 use super::{Columns, Row, Sink};
 use anyhow::Result;
-use std::io::Write;
 use std::time::{Duration, Instant};
 
 /// A row more than this late is a run that cannot keep up.
@@ -135,14 +134,13 @@ impl Sink for Pacer {
             self.worst_lag = self.worst_lag.max(lag.as_secs_f64());
             if lag > BEHIND && self.fell_behind_at.is_none() {
                 self.fell_behind_at = Some(row.time);
-                let _ = writeln!(
-                    std::io::stderr(),
+                crate::stderr::say(format_args!(
                     "warning: real time x{}: the simulation cannot keep up at t = {} s \
                      ({:.3} s behind the wall clock); it goes on as fast as it can",
                     self.factor,
                     crate::timefmt::format_time(row.time, self.step),
                     lag.as_secs_f64()
-                );
+                ));
             }
         }
         self.last = Some((Instant::now().max(due), row.time));

@@ -707,9 +707,9 @@ impl FrontEnd<'_> {
             }
             match grid.point_at(time) {
                 Some(n) => out.push(Event { n, var, value }),
-                None => eprintln!(
+                None => crate::stderr::say(format_args!(
                     "warning: event setting {target} at t = {time} s is after the stop time; ignored"
-                ),
+                )),
             }
         }
         out.sort_by_key(|e| e.n);

@@ -187,6 +187,23 @@ impl Drop for Created {
     }
 }
 
+/// A new file in `path`'s directory that takes `path`'s place in one rename when it is
+/// persisted (`NamedTempFile::persist`), and is removed if it is dropped first (an error on the
+/// way): a concurrent reader of `path` sees the old file or the new one, never half of one.
+/// Unique per call, so processes and threads may write the same path at once. Mode 0644, as
+/// `File::create` gives under the usual umask.
+pub fn staged(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    tempfile::Builder::new()
+        .prefix(".part-")
+        .permissions(std::fs::Permissions::from_mode(0o644))
+        .tempfile_in(dir)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

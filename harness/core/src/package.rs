@@ -253,19 +253,16 @@ pub fn crates_of(root: &Path, cargo: &str, cache: &Path) -> Result<Vec<FmuCrate>
     Ok(fresh.crates)
 }
 
-/// Write `cached` to `cache` through a file of this process's own, renamed into place, so a
-/// concurrent command reads the old answer or the new one, never half of one.
+/// Write `cached` to `cache` through a staged file, so a concurrent command reads the old
+/// answer or the new one, never half of one.
 fn write_cache(cache: &Path, cached: &Cached) -> std::io::Result<()> {
     if let Some(dir) = cache.parent() {
         std::fs::create_dir_all(dir)?;
     }
-    let tmp = cache.with_extension(format!("json.part-{}", std::process::id()));
-    let written = std::fs::write(&tmp, serde_json::to_vec(cached)?)
-        .and_then(|()| std::fs::rename(&tmp, cache));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    written
+    let mut file = crate::outputs::staged(cache)?;
+    file.write_all(&serde_json::to_vec(cached)?)?;
+    file.persist(cache).map_err(|e| e.error)?;
+    Ok(())
 }
 
 /// The FMU crates and the manifest of every workspace member, from `cargo metadata`.
@@ -355,8 +352,7 @@ fn fmi3_model_identifier(xml: &str) -> Result<String> {
         .context("the FMI 3.0 description has no CoSimulation element")
 }
 
-/// Zip one built crate into its archive of `version` (written to a temp name, then renamed
-/// into place).
+/// Zip one built crate into its archive of `version` (staged, then renamed into place).
 pub fn write_archive(c: &FmuCrate, version: FmiVersion) -> Result<PathBuf> {
     let xml_path = c.model_description_of(version);
     let xml = std::fs::read_to_string(&xml_path).with_context(|| {
@@ -395,15 +391,10 @@ pub fn write_archive(c: &FmuCrate, version: FmiVersion) -> Result<PathBuf> {
     if let Some(dir) = archive.parent() {
         std::fs::create_dir_all(dir)?;
     }
-    // A name of its own per process and thread: tests and users may package concurrently.
-    let tmp = archive.with_extension(format!(
-        "fmu.part-{}-{:?}",
-        std::process::id(),
-        std::thread::current().id()
-    ));
+    // Tests and users may package concurrently: each writes a staged file of its own.
+    let staged = crate::outputs::staged(&archive)?;
     {
-        let f = std::fs::File::create(&tmp)?;
-        let mut z = zip::ZipWriter::new(f);
+        let mut z = zip::ZipWriter::new(staged.as_file());
         let opt = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
             .unix_permissions(0o644);
@@ -426,9 +417,9 @@ pub fn write_archive(c: &FmuCrate, version: FmiVersion) -> Result<PathBuf> {
         z.finish()?;
     }
     // The reference result of the default experiment, run from this very archive.
-    crate::compat::embed_reference(&tmp)
+    crate::compat::embed_reference(staged.path())
         .with_context(|| format!("the reference result of {}", c.model_identifier))?;
-    std::fs::rename(&tmp, &archive)?;
+    staged.persist(&archive).map_err(|e| e.error)?;
     Ok(archive)
 }
 

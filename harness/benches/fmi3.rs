@@ -20,7 +20,7 @@ use auv_harness::scenario::Scenario;
 use std::time::Instant;
 
 mod common;
-use common::{cpu_time, median};
+use common::{cpu_model, cpu_time, load_average, median};
 
 const RUNS: usize = 9;
 
@@ -129,26 +129,4 @@ fn main() {
         );
     }
     println!("load average {}", load_average());
-}
-
-/// The CPU's model name (`/proc/cpuinfo`) and the number of cores this process may use.
-fn cpu_model() -> String {
-    let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
-    let model = info
-        .lines()
-        .find_map(|l| l.strip_prefix("model name"))
-        .and_then(|l| l.split_once(':'))
-        .map_or("unknown CPU", |(_, m)| m.trim())
-        .to_string();
-    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
-    format!("{model}, {cores} cores")
-}
-
-/// The 1, 5 and 15 minute load averages (`/proc/loadavg`).
-fn load_average() -> String {
-    let text = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
-    text.split_whitespace()
-        .take(3)
-        .collect::<Vec<_>>()
-        .join(" ")
 }

@@ -20,7 +20,7 @@ use std::path::Path;
 use std::time::Instant;
 
 mod common;
-use common::{cpu_time, median};
+use common::{cpu_model, cpu_time, load_average, median};
 
 const RUNS: usize = 7;
 
@@ -67,7 +67,11 @@ fn main() {
             times[k].1.push(cpu);
         }
     }
-    println!("{file}: median of {RUNS} runs");
+    println!(
+        "{file}: median of {RUNS} runs ({}, load average {} at the end)",
+        cpu_model(),
+        load_average()
+    );
     let (mut base_wall, mut base_cpu) = (None, None);
     for ((what, r, c), (walls, cpus)) in cases.into_iter().zip(times) {
         let (t, cpu) = (median(walls), median(cpus));

@@ -43,7 +43,7 @@ pub use linearize::{
     iu, linearize, propeller_rpm, Linearization, LinearizeError, Signal, INPUTS, PITCH_INPUTS,
     PITCH_STATES, STATES,
 };
-pub use metrics::{dc_gain, dstep, step_metrics, step_response, StepMetrics};
+pub use metrics::{dc_gain, dstep, step_metrics, step_response, StepMetrics, SETTLING_BAND};
 pub use pid::{depth_cascade, pid, Pid};
 pub use place::{
     disturbance_observer, place, place_observer, setpoint_gain, setpoint_gain_continuous,

@@ -11,20 +11,23 @@ use nalgebra::{DMatrix, DVector};
 use crate::ss::StateSpace;
 use crate::zoh::zoh;
 
-/// Step-response figures, all relative to `final_value`.
+/// Step-response figures, relative to the step from `initial` to `final_value`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepMetrics {
-    /// Time from the first 10 % crossing to the first 90 % crossing of the final value.
-    pub rise_time: f64,
-    /// Time after which the response stays within ±2 % of the final value.
-    pub settling_time: f64,
-    /// `100 (peak − final)/final`, 0 if the response never exceeds the final value.
+    /// From the first crossing of 10 % of the step to the first crossing of 90 % (`None`: the
+    /// response never reaches 90 %).
+    pub rise_time: Option<f64>,
+    /// From the step to the moment the response enters the band around the final value for
+    /// good (`None`: it is outside the band at the last sample).
+    pub settling_time: Option<f64>,
+    /// `100 (peak − final)/(final − initial)`, 0 if the response never passes the final value.
     pub overshoot_percent: f64,
-    /// Largest value of `y/final · final` in the direction of the final value.
+    /// The extreme value in the direction of the step, and its time.
     pub peak: f64,
-    /// Time of the peak.
     pub peak_time: f64,
-    /// The value the metrics are relative to.
+    /// The value at the step (the last sample at or before it).
+    pub initial: f64,
+    /// The value the figures are relative to.
     pub final_value: f64,
 }
 
@@ -101,70 +104,88 @@ pub fn dc_gain(sys: &StateSpace, input: usize, output: usize) -> Option<f64> {
     Some(sys.d[(output, input)] - (sys.c.row(output) * x)[(0, 0)])
 }
 
-/// First time `y` crosses `level` (going towards the final value), linearly interpolated.
-fn first_crossing(t: &[f64], y: &[f64], level: f64, sign: f64) -> Option<f64> {
-    for k in 0..y.len() {
-        if sign * y[k] >= sign * level {
-            if k == 0 {
-                return Some(t[0]);
-            }
-            let (y0, y1) = (y[k - 1], y[k]);
-            let frac = if y1 != y0 {
-                (level - y0) / (y1 - y0)
-            } else {
-                1.0
-            };
-            return Some(t[k - 1] + frac * (t[k] - t[k - 1]));
-        }
+/// The settling band of MATLAB's `stepinfo` and of the seeds' tables: ±2 % of the step.
+pub const SETTLING_BAND: f64 = 0.02;
+
+/// The first time from sample `from` on that `y` reaches `level` in the direction `sign`,
+/// interpolated linearly between the samples around it.
+fn first_crossing(t: &[f64], y: &[f64], from: usize, level: f64, sign: f64) -> Option<f64> {
+    let k = (from..y.len()).find(|&k| sign * y[k] >= sign * level)?;
+    if k == from {
+        return Some(t[k]);
     }
-    None
+    let (y0, y1) = (y[k - 1], y[k]);
+    let frac = if y1 != y0 {
+        (level - y0) / (y1 - y0)
+    } else {
+        1.0
+    };
+    Some(t[k - 1] + frac * (t[k] - t[k - 1]))
 }
 
-/// Rise (10–90 %), 2 % settling and overshoot of a sampled step response, relative to
-/// `final_value` (pass the DC gain for the exact `stepinfo(sys)` figures, or `*y.last()` for
-/// data). Returns `None` if the response never reaches 90 % of the final value.
-pub fn step_metrics(t: &[f64], y: &[f64], final_value: f64) -> Option<StepMetrics> {
+/// Rise, settling and overshoot of a sampled step response: the one definition of these
+/// figures in the project (`auv-cosim run`'s `[[metrics]]`, the sweeps' `rise`/`settling`/
+/// `overshoot` outputs, Python's `Result.metrics` and `auv-cosim design` all call it).
+///
+/// The step is applied at `step_time`; its initial value is `y` at the last sample at or
+/// before it, its final value `final_value` (the DC gain for the exact `stepinfo(sys)` figures,
+/// a scenario's `target`) or else the last sample. Rise time: 10 % to 90 % of the step, both
+/// first crossings interpolated linearly between samples. Settling time: from `step_time` to
+/// the last exit from the band `±band·|final − initial|` around the final value, interpolated
+/// on the band's edge (0 if the response never leaves it; `None` if it is outside at the last
+/// sample). Overshoot: the peak beyond the final value in percent of the step. `None` when
+/// there is no sample at or before `step_time` or the step is zero.
+pub fn step_metrics(
+    t: &[f64],
+    y: &[f64],
+    step_time: f64,
+    final_value: Option<f64>,
+    band: f64,
+) -> Option<StepMetrics> {
     assert_eq!(t.len(), y.len(), "step_metrics: t and y lengths differ");
-    if y.is_empty() || final_value == 0.0 || !final_value.is_finite() {
+    let i0 = t.iter().rposition(|&x| x <= step_time + 1e-12)?;
+    let y0 = y[i0];
+    let yf = final_value.unwrap_or(*y.last()?);
+    let dy = yf - y0;
+    if dy == 0.0 || !dy.is_finite() {
         return None;
     }
-    let sign = final_value.signum();
-    let t10 = first_crossing(t, y, 0.1 * final_value, sign)?;
-    let t90 = first_crossing(t, y, 0.9 * final_value, sign)?;
-    let (mut peak, mut peak_time) = (y[0], t[0]);
-    for k in 0..y.len() {
+    let sign = dy.signum();
+    let rise = first_crossing(t, y, i0, y0 + 0.1 * dy, sign)
+        .zip(first_crossing(t, y, i0, y0 + 0.9 * dy, sign))
+        .map(|(t10, t90)| t90 - t10);
+    let (mut peak, mut peak_time) = (y[i0], t[i0]);
+    for k in i0..y.len() {
         if sign * y[k] > sign * peak {
             peak = y[k];
             peak_time = t[k];
         }
     }
-    let overshoot = (100.0 * (peak - final_value) / final_value).max(0.0);
-    let band = 0.02 * final_value.abs();
-    let mut settling = t[0];
-    for k in (0..y.len()).rev() {
-        if (y[k] - final_value).abs() > band {
-            // Interpolate the last exit from the band between samples k and k+1.
-            settling = if k + 1 < y.len() {
-                let (y0, y1) = (y[k], y[k + 1]);
-                let edge = final_value + band * (y0 - final_value).signum();
-                let frac = if y1 != y0 {
-                    (edge - y0) / (y1 - y0)
-                } else {
-                    0.0
-                };
-                t[k] + frac.clamp(0.0, 1.0) * (t[k + 1] - t[k])
+    let width = band * dy.abs();
+    let settling = match (i0..y.len()).rev().find(|&k| (y[k] - yf).abs() > width) {
+        None => Some(0.0),
+        Some(k) if k + 1 == y.len() => None,
+        Some(k) => {
+            // The last exit from the band, between samples k and k + 1.
+            let (ya, yb) = (y[k], y[k + 1]);
+            let edge = yf + width * (ya - yf).signum();
+            let frac = if yb != ya {
+                (edge - ya) / (yb - ya)
             } else {
-                t[k]
+                0.0
             };
-            break;
+            Some(t[k] + frac.clamp(0.0, 1.0) * (t[k + 1] - t[k]) - step_time)
         }
-    }
+    };
+    let peak_beyond = 100.0 * (peak - yf) / dy;
     Some(StepMetrics {
-        rise_time: t90 - t10,
+        rise_time: rise,
         settling_time: settling,
-        overshoot_percent: overshoot,
+        // Not `.max(0.0)`: a peak at the final value of a falling step is −0/dy = −0.
+        overshoot_percent: if peak_beyond > 0.0 { peak_beyond } else { 0.0 },
         peak,
         peak_time,
-        final_value,
+        initial: y0,
+        final_value: yf,
     })
 }

@@ -1,60 +1,12 @@
-//! Step-response figures (`[[metrics]]` in a scenario): 10-90 % rise time, settling time into a
-//! band (default 2 %) around the final value, and overshoot in percent of the step. Computed in
-//! the harness from the recorded series so closed-loop scenarios can be judged from the summary.
+//! Step-response figures of a run (`[[metrics]]` in a scenario), from the series at every base
+//! step, so closed-loop scenarios can be judged from the summary. The figures are
+//! [`auv_design::step_metrics`]'s, the project's one definition of rise (10-90 %), settling
+//! (into a band, default 2 %, around the final value) and overshoot, which `auv-cosim design`
+//! uses too; this module collects the series and reports them.
 
 use crate::master::{Columns, Layout, Row};
 use crate::scenario::MetricSpec;
-
-/// Results for one signal; `None` where the signal never reached the level.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StepMetrics {
-    pub rise: Option<f64>,
-    pub settling: Option<f64>,
-    pub overshoot_percent: f64,
-    pub initial: f64,
-    pub final_value: f64,
-}
-
-/// Compute the figures for samples `(t, y)` of a step applied at `step_time`.
-pub fn step_metrics(
-    t: &[f64],
-    y: &[f64],
-    step_time: f64,
-    target: Option<f64>,
-    band: f64,
-) -> Option<StepMetrics> {
-    let i0 = t.iter().rposition(|&x| x <= step_time + 1e-12)?;
-    let y0 = y[i0];
-    let yf = target.unwrap_or(*y.last()?);
-    let dy = yf - y0;
-    if dy == 0.0 {
-        return None;
-    }
-    let frac = |v: f64| (v - y0) / dy;
-    let cross = |level: f64| (i0..t.len()).find(|&i| frac(y[i]) >= level).map(|i| t[i]);
-    let rise = match (cross(0.1), cross(0.9)) {
-        (Some(a), Some(b)) => Some(b - a),
-        _ => None,
-    };
-    let last_out = (i0..t.len())
-        .rev()
-        .find(|&i| (y[i] - yf).abs() > band * dy.abs());
-    let settling = match last_out {
-        None => Some(0.0),
-        Some(i) if i + 1 < t.len() => Some(t[i + 1] - step_time),
-        Some(_) => None,
-    };
-    let peak = (i0..t.len())
-        .map(|i| frac(y[i]))
-        .fold(f64::NEG_INFINITY, f64::max);
-    Some(StepMetrics {
-        rise,
-        settling,
-        overshoot_percent: ((peak - 1.0) * 100.0).max(0.0),
-        initial: y0,
-        final_value: yf,
-    })
-}
+pub use auv_design::{step_metrics, StepMetrics};
 
 /// The [`Sink`](crate::master::Sink) of a collector that gathers its rows into its `traces`
 /// field and evaluates them when the run has ended (step metrics, manoeuvres): it reads every
@@ -159,8 +111,8 @@ impl MetricsCollector {
                 Some(s) => format!(
                     "metrics {}: rise={} settling={} overshoot={:.2}% (from {:.6} to {:.6})",
                     m.signal.get_ref(),
-                    f(s.rise),
-                    f(s.settling),
+                    f(s.rise_time),
+                    f(s.settling_time),
                     s.overshoot_percent,
                     s.initial,
                     s.final_value
@@ -197,9 +149,14 @@ mod tests {
             })
             .collect();
         let m = step_metrics(&t, &y, 1.0, Some(1.0), 0.02).unwrap();
-        assert!((m.rise.unwrap() - tau * 9f64.ln()).abs() < 2e-3, "{m:?}");
+        // Interpolated crossings: within round-off of the sampled exponential, far inside a
+        // sample (1 ms).
         assert!(
-            (m.settling.unwrap() - tau * 50f64.ln()).abs() < 2e-3,
+            (m.rise_time.unwrap() - tau * 9f64.ln()).abs() < 1e-6,
+            "{m:?}"
+        );
+        assert!(
+            (m.settling_time.unwrap() - tau * 50f64.ln()).abs() < 1e-6,
             "{m:?}"
         );
         assert_eq!(m.overshoot_percent, 0.0);

@@ -243,7 +243,7 @@ pub struct MetricSpec {
 }
 
 fn default_band() -> f64 {
-    0.02
+    auv_design::SETTLING_BAND
 }
 
 #[derive(Debug, Deserialize)]

@@ -389,8 +389,8 @@ fn metrics_list<'py>(py: Python<'py>, o: &Outcome) -> PyResult<Bound<'py, PyList
         d.set_item("signal", &f.signal)?;
         d.set_item("step_time", f.step_time)?;
         let s = f.step.as_ref();
-        d.set_item("rise", s.and_then(|s| s.rise))?;
-        d.set_item("settling", s.and_then(|s| s.settling))?;
+        d.set_item("rise", s.and_then(|s| s.rise_time))?;
+        d.set_item("settling", s.and_then(|s| s.settling_time))?;
         d.set_item("overshoot", s.map(|s| s.overshoot_percent))?;
         d.set_item("initial", s.map(|s| s.initial))?;
         d.set_item("final", s.map(|s| s.final_value))?;

@@ -40,8 +40,12 @@ fn check_seed(
     let t = column(&h, &rows, "time");
     let y = column(&h, &rows, spec.signal.get_ref());
     let m = step_metrics(&t, &y, spec.step_time, spec.target, spec.band).unwrap();
-    within(&format!("{file} rise"), m.rise.unwrap(), table.0);
-    within(&format!("{file} settling"), m.settling.unwrap(), table.1);
+    within(&format!("{file} rise"), m.rise_time.unwrap(), table.0);
+    within(
+        &format!("{file} settling"),
+        m.settling_time.unwrap(),
+        table.1,
+    );
     within(&format!("{file} overshoot"), m.overshoot_percent, table.2);
 }
 

@@ -20,6 +20,7 @@
 use super::{in_domain, DesignError, InvalidParameter, POSITIVE, SAMPLE_TIME};
 use crate::{
     depth_cascade, eigenvalues, pid, step_metrics, step_response, Pid, StateSpace, StepMetrics,
+    SETTLING_BAND,
 };
 
 /// States of [`Plant::pitch_plane`], in order.
@@ -149,7 +150,8 @@ fn check(
         return Err(format!("{what}: the loop closed on the full linear model is unstable").into());
     }
     let (t, y) = step_response(sys, 0, output, t_end, 0.01);
-    let metrics = step_metrics(&t, &y, 1.0)
+    let metrics = step_metrics(&t, &y, 0.0, Some(1.0), SETTLING_BAND)
+        .filter(|m| m.rise_time.is_some())
         .ok_or_else(|| format!("{what}: the step response never reaches 90 %"))?;
     Ok(LoopCheck { what, metrics })
 }

@@ -112,7 +112,7 @@ fn pitch_metrics(kp: f64, ki: f64, kd: f64, n: f64) -> StepMetrics {
     let (t, y) = step_response(&cl, 0, 0, 40.0, 1e-3);
     let fv = dc_gain(&cl, 0, 0).unwrap();
     assert!((fv - 1.0).abs() < 1e-12, "integral action: unit DC gain");
-    step_metrics(&t, &y, fv).unwrap()
+    step_metrics(&t, &y, 0.0, Some(fv), SETTLING_BAND).unwrap()
 }
 
 /// Table 7. All nine figures reproduce within 1 % (rise times come out 0.4–0.9 % shorter than
@@ -126,8 +126,13 @@ fn pid_tunings_reproduce_table_7() {
     ];
     for ((kp, ki, kd, n), (rise, settle, os)) in rows {
         let m = pitch_metrics(kp, ki, kd, n);
-        within(&format!("Kp={kp} rise"), m.rise_time, rise, 0.02);
-        within(&format!("Kp={kp} settling"), m.settling_time, settle, 0.02);
+        within(&format!("Kp={kp} rise"), m.rise_time.unwrap(), rise, 0.02);
+        within(
+            &format!("Kp={kp} settling"),
+            m.settling_time.unwrap(),
+            settle,
+            0.02,
+        );
         within(&format!("Kp={kp} overshoot"), m.overshoot_percent, os, 0.02);
     }
 }
@@ -145,9 +150,9 @@ fn depth_cascade_reproduces_table_12() {
     let (t, z) = step_response(&cl, 0, 2, 40.0, 1e-3);
     let fv = dc_gain(&cl, 0, 2).unwrap();
     assert!((fv - 1.0).abs() < 1e-12);
-    let m = step_metrics(&t, &z, fv).unwrap();
-    within("depth rise", m.rise_time, 1.55, 0.02);
-    within("depth settling", m.settling_time, 8.83, 0.02);
+    let m = step_metrics(&t, &z, 0.0, Some(fv), SETTLING_BAND).unwrap();
+    within("depth rise", m.rise_time.unwrap(), 1.55, 0.02);
+    within("depth settling", m.settling_time.unwrap(), 8.83, 0.02);
     within("depth overshoot", m.overshoot_percent, 4.92, 0.02);
     let (_, th) = step_response(&cl, 0, 1, 40.0, 1e-3);
     let min = th.iter().cloned().fold(f64::INFINITY, f64::min);

@@ -2,7 +2,7 @@
 //! limits and anti-windup, sign conventions, timing, parameter errors, and the seed 002 Table 7
 //! pitch loop closed around an exact ZOH of eq. 59.
 
-use auv_design::{step_metrics, zoh, DMatrix, DVector};
+use auv_design::{step_metrics, zoh, DMatrix, DVector, SETTLING_BAND};
 use auv_numerics::angle::wrap;
 use auv_pid::fmi2_exports::*;
 use auv_pid::variables::VARIABLES;
@@ -255,14 +255,14 @@ fn pitch_loop_at_1ms_reproduces_table_7_tuning_3() {
         x = &ad * &x + &bd * u;
     }
     free(c);
-    let m = step_metrics(&t, &y, 1.0).unwrap();
+    let m = step_metrics(&t, &y, 0.0, Some(1.0), SETTLING_BAND).unwrap();
     let within = |what: &str, x: f64, printed: f64| {
         assert!(
             (x - printed).abs() <= 0.02 * printed,
             "{what}: {x:.4} vs Table 7 {printed}"
         );
     };
-    within("rise", m.rise_time, 0.961);
-    within("settling", m.settling_time, 12.8);
+    within("rise", m.rise_time.unwrap(), 0.961);
+    within("settling", m.settling_time.unwrap(), 12.8);
     within("overshoot", m.overshoot_percent, 10.6);
 }

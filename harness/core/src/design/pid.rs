@@ -53,9 +53,13 @@ pub fn design_from(l: &Linearization, spec: &Spec) -> Result<PidDesign> {
         .checks
         .iter()
         .map(|c| {
+            let f = |x: Option<f64>| x.map_or("n/a".into(), |v| format!("{v:.3} s"));
             format!(
-                "{}: rise={:.3} s settling={:.3} s overshoot={:.2}%",
-                c.what, c.metrics.rise_time, c.metrics.settling_time, c.metrics.overshoot_percent
+                "{}: rise={} settling={} overshoot={:.2}%",
+                c.what,
+                f(c.metrics.rise_time),
+                f(c.metrics.settling_time),
+                c.metrics.overshoot_percent
             )
         })
         .collect();

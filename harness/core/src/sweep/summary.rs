@@ -174,8 +174,8 @@ impl<'a> Summary<'a> {
                 let y = self.series_of(column);
                 let s = crate::metrics::step_metrics(&self.times, y, m.step_time, m.target, m.band);
                 match (stat, s) {
-                    (Stat::Rise, Some(s)) => s.rise.unwrap_or(f64::NAN),
-                    (Stat::Settling, Some(s)) => s.settling.unwrap_or(f64::NAN),
+                    (Stat::Rise, Some(s)) => s.rise_time.unwrap_or(f64::NAN),
+                    (Stat::Settling, Some(s)) => s.settling_time.unwrap_or(f64::NAN),
                     (Stat::Overshoot, Some(s)) => s.overshoot_percent,
                     _ => f64::NAN,
                 }

@@ -177,8 +177,12 @@ impl Timed {
                 }
                 Err(_) => {
                     let ps = self.processes();
+                    let ended = self.child.try_wait();
                     let _ = self.child.kill();
-                    panic!("no line {prefix:?} in time; stderr: {:#?}\n{ps}", self.said);
+                    panic!(
+                        "no line {prefix:?} in time; stderr: {:#?}\nchild: {ended:?}\n{ps}",
+                        self.said
+                    );
                 }
             }
         }

@@ -447,6 +447,55 @@ pub fn ensure_project_fmu(id: &str) -> Result<PathBuf> {
     Ok(c.archive())
 }
 
+/// Can this process build project FMUs in its clone: is the workspace it was compiled in
+/// still there, and is cargo (`$CARGO`, else `cargo` on `PATH`) at hand?
+pub fn clone_can_build() -> bool {
+    if !workspace_root().join("Cargo.toml").is_file() {
+        return false;
+    }
+    if let Some(c) = std::env::var_os("CARGO") {
+        return Path::new(&c).is_file();
+    }
+    std::env::var_os("PATH")
+        .is_some_and(|path| std::env::split_paths(&path).any(|d| d.join("cargo").is_file()))
+}
+
+/// Project FMU `id` for a program that carries archives of its own in `packaged` (laid out
+/// as `target/fmu`: `<Id>.fmu` and `fmi3/<Id>.fmu`), as the Python wheel does: the clone's
+/// build ([`ensure_project_fmu`]) when [`clone_can_build`], else the packaged archive. An
+/// identifier that is not packaged is an error naming it and what is.
+pub fn project_fmu_or_packaged(id: &str, packaged: &Path) -> Result<PathBuf> {
+    if clone_can_build() {
+        return ensure_project_fmu(id);
+    }
+    let archive = packaged.join(format!("{id}.fmu"));
+    if archive.is_file() {
+        return Ok(archive);
+    }
+    bail!(
+        "not packaged in {} (it holds: {}), and there is no clone to build it in (this was \
+         built in {}; building there needs it and cargo on PATH)",
+        packaged.display(),
+        packaged_ids(packaged).join(", "),
+        workspace_root().display()
+    )
+}
+
+/// The model identifiers of the FMI 2.0 archives in `dir`, sorted (empty when it is absent).
+pub fn packaged_ids(dir: &Path) -> Vec<String> {
+    let mut ids: Vec<String> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.file_name().into_string().ok()?;
+            name.strip_suffix(".fmu").map(str::to_string)
+        })
+        .collect();
+    ids.sort();
+    ids
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

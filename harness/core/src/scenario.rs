@@ -158,6 +158,31 @@ fn names_a_file(fmu: &str) -> bool {
     fmu.ends_with(".fmu") || fmu.contains('/')
 }
 
+/// The archive of project FMU `id` in FMI version `fmi`: the FMI 2.0 archive `resolve` gives,
+/// or with `fmi = 3` the FMI 3.0 build `package` writes beside it, `fmi3/<Id>.fmu`. Errors
+/// name the project FMU.
+pub fn project_archive(
+    id: &str,
+    fmi: u8,
+    resolve: &dyn Fn(&str) -> anyhow::Result<PathBuf>,
+) -> Result<PathBuf, String> {
+    let fmi2 = resolve(id).map_err(|e| format!("project FMU '{id}': {e:#}"))?;
+    if fmi == 2 {
+        return Ok(fmi2);
+    }
+    let file = fmi2.file_name().unwrap_or_default();
+    let fmi3 = fmi2.with_file_name("fmi3").join(file);
+    if !fmi3.is_file() && fmi2.is_file() {
+        return Err(format!(
+            "project FMU '{id}' with fmi = 3: {} does not exist (packaging wrote no FMI 3.0 \
+             build beside {})",
+            fmi3.display(),
+            fmi2.display()
+        ));
+    }
+    Ok(fmi3)
+}
+
 /// How an instance names its FMU.
 #[derive(Debug, Clone)]
 pub enum FmuRef {
@@ -686,23 +711,7 @@ impl Scenario {
     ) -> Result<PathBuf, String> {
         match self.fmu_ref(spec) {
             FmuRef::Path(p) => Ok(p),
-            FmuRef::Project(id, fmi) => {
-                let fmi2 = resolve(&id).map_err(|e| format!("project FMU '{id}': {e:#}"))?;
-                if fmi == 2 {
-                    return Ok(fmi2);
-                }
-                let file = fmi2.file_name().unwrap_or_default();
-                let fmi3 = fmi2.with_file_name("fmi3").join(file);
-                if !fmi3.is_file() && fmi2.is_file() {
-                    return Err(format!(
-                        "project FMU '{id}' with fmi = 3: {} does not exist (packaging wrote \
-                         no FMI 3.0 build beside {})",
-                        fmi3.display(),
-                        fmi2.display()
-                    ));
-                }
-                Ok(fmi3)
-            }
+            FmuRef::Project(id, fmi) => project_archive(&id, fmi, resolve),
         }
     }
 

@@ -7,10 +7,13 @@
 
 `run` goes through the same code as `auv-cosim run` (the values equal its CSV to the last bit)
 with the GIL released; `sweep` runs a scenario's `[sweep]` campaign on the Rust engine of
-`auv-cosim sweep`, on local threads or on the workers of a Dask cluster. Project FMUs
-(`fmu = "AuvPlant"` in a scenario) are built and packaged on demand in the clone this package
-was installed from, as the CLI does; outside a clone, name the `.fmu` files by path in the
-scenario (relative to the scenario file).
+`auv-cosim sweep`, on local threads or on the workers of a Dask cluster.
+
+The wheel carries the project's FMUs and shipped scenarios: `scenario("dive_mfc")` is the path
+of a shipped scenario, `scenarios()` lists them, `fmu("AuvPlant")` is the path of a project
+FMU. A scenario's `fmu = "AuvPlant"` is built and packaged on demand in the clone this package
+was built in while that clone and cargo are there (as the CLI does), else it is the packaged
+archive.
 """
 
 import json
@@ -22,7 +25,13 @@ from . import _native
 from ._native import HAS_RERUN, ScenarioError, SimulationError
 from ._result import Result
 
-__all__ = ["run", "sweep", "Result", "ScenarioError", "SimulationError", "HAS_RERUN"]
+__all__ = ["run", "sweep", "scenario", "scenarios", "fmu", "Result", "ScenarioError",
+           "SimulationError", "HAS_RERUN"]
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
+# What the wheel carries, laid out as in a clone: `fmu/<Id>.fmu`, `fmu/fmi3/<Id>.fmu` (the
+# archives `auv-cosim package` writes to target/fmu) and `scenarios/<name>.toml`.
+_native.use_packaged(os.path.join(_HERE, "fmu"))
 
 # Batches per Dask worker thread: enough to even out samples of unequal cost, few enough that
 # loading the FMUs once per batch stays a small part of it.
@@ -138,6 +147,40 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
         e.table = _concat(pandas, columns, [f for f in frames if f is not None])
         raise
     return _concat(pandas, columns, frames)
+
+
+def scenarios():
+    """The names of the shipped scenarios, sorted: `scenario(name)` gives each one's path."""
+    folder = _scenario_dir()
+    if not os.path.isdir(folder):
+        return []
+    return sorted(f[:-len(".toml")] for f in os.listdir(folder) if f.endswith(".toml"))
+
+
+def scenario(name):
+    """The path of shipped scenario `name` (as in `scenarios()`, e.g. "dive_mfc"), to pass to
+    `run` or `sweep`: the clone's `scenarios/` while project FMUs are built there, else the
+    package's own copy. ValueError, listing the shipped ones, for a name that is not shipped.
+    """
+    path = os.path.join(_scenario_dir(), f"{name}.toml")
+    if not os.path.isfile(path):
+        raise ValueError(f"no shipped scenario '{name}'; the shipped ones are: "
+                         f"{', '.join(scenarios()) or 'none'} (in {_scenario_dir()})")
+    return path
+
+
+def fmu(model_identifier, *, fmi=2):
+    """The path of project FMU `model_identifier` (e.g. "AuvPlant"), for fmpy and other
+    importers: its FMI 2.0 archive, or its FMI 3.0 build with fmi=3, resolved as a scenario's
+    `fmu = "AuvPlant"` is. ScenarioError, naming the FMU and what the package holds, for one
+    it does not have.
+    """
+    return os.fspath(_native.fmu_path(model_identifier, fmi))
+
+
+def _scenario_dir():
+    """Where shipped scenarios are read from (see `scenario`)."""
+    return os.fspath(_native.clone_scenarios() or os.path.join(_HERE, "scenarios"))
 
 
 def _positive_time(name, value):

@@ -36,6 +36,7 @@ use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
+use std::sync::OnceLock;
 use std::time::Duration;
 
 pyo3::create_exception!(
@@ -58,6 +59,47 @@ const SIGNAL_CHECK_ROWS: u64 = 2000;
 /// How often a local sweep takes the GIL to let Python see Ctrl-C (its samples run on threads
 /// of their own; only the calling thread can run Python's signal handlers).
 const SIGNAL_CHECK_INTERVAL: Duration = Duration::from_millis(50);
+
+/// The FMU archives installed with the package (`auv_cosim/fmu`, laid out as `target/fmu`),
+/// named once by the Python half when it is imported.
+static PACKAGED: OnceLock<PathBuf> = OnceLock::new();
+
+/// Project FMU `id` as every run and sweep resolves it: built in the clone this extension was
+/// compiled in while that clone and cargo are there, else the package's own archive.
+fn project_fmu(id: &str) -> anyhow::Result<PathBuf> {
+    match PACKAGED.get() {
+        Some(dir) => package::project_fmu_or_packaged(id, dir),
+        None => package::ensure_project_fmu(id),
+    }
+}
+
+/// `_native.use_packaged(dir)`: the directory of the package's FMU archives (the first call
+/// counts; the package makes it at import).
+#[pyfunction]
+fn use_packaged(dir: PathBuf) {
+    let _ = PACKAGED.set(dir);
+}
+
+/// `_native.fmu_path(id, fmi)` -> the archive `fmu = id` (with `fmi = 2` or `3`) runs, as a
+/// scenario resolves it; a ScenarioError names the FMU and what the package holds.
+#[pyfunction]
+#[pyo3(signature = (id, fmi=2))]
+fn fmu_path(py: Python<'_>, id: String, fmi: u8) -> PyResult<PathBuf> {
+    if fmi != 2 && fmi != 3 {
+        return Err(PyValueError::new_err(format!(
+            "fmi must be 2 or 3, got {fmi}"
+        )));
+    }
+    py.detach(|| auv_cosim_core::scenario::project_archive(&id, fmi, &project_fmu))
+        .map_err(ScenarioError::new_err)
+}
+
+/// `_native.clone_scenarios()` -> the clone's `scenarios/` directory when project FMUs are
+/// built there ([`package::clone_can_build`]), else None (the package's own copies count).
+#[pyfunction]
+fn clone_scenarios() -> Option<PathBuf> {
+    package::clone_can_build().then(|| package::workspace_root().join("scenarios"))
+}
 
 /// What one call of [`run`] asks for, owned so that it can cross into the GIL-free closure.
 struct Request {
@@ -227,8 +269,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         max_steps: DEFAULT_MAX_STEPS,
         output_interval: req.output_interval,
     };
-    let mut master =
-        Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options).map_err(refused)?;
+    let mut master = Master::from_scenario_with(&sc, &project_fmu, &options).map_err(refused)?;
     let layout = master.layout().clone();
     // Checked for every run, as the CLI does, whether or not a recording is written.
     let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
@@ -469,7 +510,7 @@ fn run<'py>(
 /// A campaign with the caller's overrides: a bad `[sweep]` table is a ScenarioError, an FMU
 /// that fails while the nominal master is built a SimulationError.
 fn campaign(scenario: &Path, samples: Option<u64>, seed: Option<u64>) -> Result<Campaign, Refused> {
-    let mut c = Campaign::load(scenario).map_err(refused)?;
+    let mut c = Campaign::load_with(scenario, &project_fmu).map_err(refused)?;
     if let Some(n) = samples {
         c = c.with_samples(n);
     }
@@ -642,6 +683,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(use_packaged, m)?)?;
+    m.add_function(wrap_pyfunction!(fmu_path, m)?)?;
+    m.add_function(wrap_pyfunction!(clone_scenarios, m)?)?;
     m.add("ScenarioError", py.get_type::<ScenarioError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
     m.add("HAS_RERUN", cfg!(feature = "rerun"))?;

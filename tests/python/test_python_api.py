@@ -323,6 +323,22 @@ def test_sweep_gives_the_same_table_on_1_and_2_threads_the_cli_and_dask(name, tm
     assert_same_table(distributed, theirs)
 
 
+def test_a_worker_of_another_version_refuses_the_batch_naming_both_versions():
+    from dask.distributed import Client, LocalCluster
+
+    def other_version():
+        import auv_cosim
+        auv_cosim.__version__ = "0.0.0-other"
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        client.run(other_version)
+        with pytest.raises(RuntimeError) as e:
+            auv_cosim.sweep(MONTE_CARLO, samples=2, client=client)
+    assert "0.0.0-other" in str(e.value) and auv_cosim.__version__ in str(e.value)
+    assert len(e.value.table) == 0
+
+
 def test_sweep_seed_and_errors(tmp_path):
     a = auv_cosim.sweep(MONTE_CARLO, samples=3, seed=7)
     b = auv_cosim.sweep(MONTE_CARLO, samples=3, seed=8)

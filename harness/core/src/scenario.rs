@@ -691,6 +691,16 @@ impl Scenario {
         }
     }
 
+    /// Run instance `name` on the archive at `archive` (an absolute path) instead of what its
+    /// `fmu` names; false when there is no such instance.
+    pub fn use_archive(&mut self, name: &str, archive: &Path) -> bool {
+        let Some((_, spec)) = self.instances.iter_mut().find(|(n, _)| n.get_ref() == name) else {
+            return false;
+        };
+        spec.fmu = Spanned::new(spec.fmu.span(), archive.display().to_string());
+        true
+    }
+
     /// Run every project-FMU instance on its FMI `version` build (as `fmi = version` on each
     /// would); instances given by `.fmu` path keep their file.
     pub fn use_fmi_version(&mut self, version: u8) {

@@ -28,6 +28,8 @@ from ._result import Result
 __all__ = ["run", "sweep", "scenario", "scenarios", "fmu", "Result", "ScenarioError",
            "SimulationError", "HAS_RERUN"]
 
+__version__ = _native.VERSION
+
 _HERE = os.path.dirname(os.path.abspath(__file__))
 # What the wheel carries, laid out as in a clone: `fmu/<Id>.fmu`, `fmu/fmi3/<Id>.fmu` (the
 # archives `auv-cosim package` writes to target/fmu) and `scenarios/<name>.toml`.
@@ -93,8 +95,11 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
         With a client, the threads of each task (default 1: Dask runs tasks side by side).
     client: a dask.distributed Client. The samples are split into batches of consecutive
         samples, one task each; every task loads the campaign and its FMUs once on its worker,
-        and the frames come back concatenated in sample order. The workers must see the
-        scenario (and its FMUs) at the same absolute path, and have auv_cosim installed.
+        and the frames come back concatenated in sample order. The campaign travels with the
+        tasks: the scenario's text and the bytes of every FMU it runs that a worker's package
+        does not hold (sent once per worker, kept there by content hash), so a worker needs
+        auv_cosim installed, in the client's version (one with another version refuses its
+        batches with a RuntimeError naming both), and nothing else.
     progress: called as progress(done, total) on the calling thread once the campaign is loaded
         (done = 0) and whenever more samples have finished (locally checked every 50 ms, with a
         client at each finished batch).
@@ -125,10 +130,11 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
     from distributed import as_completed
 
     columns, total = _native.campaign_size(scenario, samples=samples, seed=seed)
+    campaign = _ship(client, scenario)
     slots = sum(client.nthreads().values()) or 1
     size = max(1, -(-total // (BATCHES_PER_THREAD * slots)))
     bounds = [(start, min(start + size, total)) for start in range(0, total, size)]
-    futures = client.map(_sweep_batch, bounds, scenario=scenario, samples=samples, seed=seed,
+    futures = client.map(_sweep_batch, bounds, campaign=campaign, samples=samples, seed=seed,
                          threads=threads or 1, pure=False)
     batch = {future.key: k for k, future in enumerate(futures)}
     frames = [None] * len(futures)
@@ -210,13 +216,108 @@ def _concat(pandas, columns, frames):
     return pandas.concat(frames, ignore_index=True)
 
 
-def _sweep_batch(bounds, *, scenario, samples, seed, threads):
-    """One Dask task: samples bounds[0]..bounds[1] on this worker."""
-    import pandas
+def _ship(client, scenario):
+    """The campaign as its tasks carry it: the scenario's text, the content hash of each
+    instance's archive and this package's version. Every worker is first asked which of those
+    archives it lacks (neither in its package nor received before) and sent their bytes, once;
+    it keeps them in its local directory under their hash."""
+    source, archives = _native.campaign_archives(scenario)
+    digests = {name: _digest(path) for name, path in archives}
+    paths = {_digest(path): path for _, path in archives}
+    lacking = client.run(_lacking, sorted(paths))
+    for worker, missing in lacking.items():
+        if missing:
+            blobs = {d: open(paths[d], "rb").read() for d in missing}
+            client.run(_receive, blobs, workers=[worker])
+    return {"scenario": scenario, "source": source, "archives": digests,
+            "version": __version__}
 
+
+def _digest(path):
+    """The SHA-256 of a file, hex."""
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+# This process's archives by content hash (its package's, then those received as a worker).
+_HELD = None
+
+
+def _held(worker):
+    """{hash: path} of the archives this worker process holds: the package's own (hashed once)
+    and those a client sent, in the worker's local directory."""
+    global _HELD
+    if _HELD is None:
+        held = {}
+        for folder in (os.path.join(_HERE, "fmu"), os.path.join(_HERE, "fmu", "fmi3")):
+            if os.path.isdir(folder):
+                for f in sorted(os.listdir(folder)):
+                    if f.endswith(".fmu"):
+                        held[_digest(os.path.join(folder, f))] = os.path.join(folder, f)
+        _HELD = held
+    received = _received_dir(worker)
+    for f in os.listdir(received):
+        if f.endswith(".fmu"):
+            _HELD.setdefault(f[:-len(".fmu")], os.path.join(received, f))
+    return _HELD
+
+
+def _received_dir(worker):
+    """Where a worker keeps the archives clients sent: `auv-cosim-fmus` in its local directory."""
+    folder = os.path.join(worker.local_directory, "auv-cosim-fmus")
+    os.makedirs(folder, exist_ok=True)
+    return folder
+
+
+def _lacking(digests, dask_worker):
+    """Which of these archive hashes this worker does not hold (run by `client.run`)."""
+    held = _held(dask_worker)
+    return [d for d in digests if d not in held]
+
+
+def _receive(blobs, dask_worker):
+    """Keep archives a client sent ({hash: bytes}) under their hash, each checked against it and
+    renamed into place whole (run by `client.run`)."""
+    import hashlib
+
+    folder = _received_dir(dask_worker)
+    for digest, data in blobs.items():
+        if hashlib.sha256(data).hexdigest() != digest:
+            raise ValueError(f"an archive sent as {digest} has another SHA-256")
+        part = os.path.join(folder, f"{digest}.part-{os.getpid()}")
+        with open(part, "wb") as f:
+            f.write(data)
+        os.replace(part, os.path.join(folder, f"{digest}.fmu"))
+
+
+def _sweep_batch(bounds, *, campaign, samples, seed, threads):
+    """One Dask task: samples bounds[0]..bounds[1] of a shipped campaign on this worker, on the
+    archives it holds by hash (the client's paths are never opened). Refused (RuntimeError with
+    both versions) when this worker's auv_cosim is not the client's version: another version
+    may give other numbers, and the table would mix them silently."""
+    import pandas
+    from distributed import get_worker
+
+    if campaign["version"] != __version__:
+        raise RuntimeError(f"this worker has auv_cosim {__version__}, the client "
+                           f"{campaign['version']}: install the client's version on the worker "
+                           f"(batch {bounds} refused)")
+    held = _held(get_worker())
+    archives = {}
+    for name, digest in campaign["archives"].items():
+        if digest not in held:
+            raise RuntimeError(f"this worker has no archive for instance '{name}' (SHA-256 "
+                               f"{digest}): it joined after the campaign was sent")
+        archives[name] = held[digest]
     start, stop = bounds
-    return _frame(pandas, *_native.sweep(scenario, start, stop, samples=samples, seed=seed,
-                                         threads=threads))
+    return _frame(pandas, *_native.sweep(campaign["scenario"], start, stop, samples=samples,
+                                         seed=seed, threads=threads,
+                                         source=campaign["source"], archives=archives))
 
 
 def _frame(pandas, columns, sample, values, status, end_time):

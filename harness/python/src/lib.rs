@@ -26,13 +26,14 @@ use auv_cosim_core::master::{
 use auv_cosim_core::metrics::MetricsCollector;
 use auv_cosim_core::package;
 use auv_cosim_core::plots::Plot;
-use auv_cosim_core::scenario::{MetricSpec, Value};
+use auv_cosim_core::scenario::{MetricSpec, Scenario, Value};
 use auv_cosim_core::sweep::spec::FIXED_COLUMNS;
 use auv_cosim_core::sweep::Campaign;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
@@ -507,10 +508,41 @@ fn run<'py>(
     }
 }
 
-/// A campaign with the caller's overrides: a bad `[sweep]` table is a ScenarioError, an FMU
-/// that fails while the nominal master is built a SimulationError.
-fn campaign(scenario: &Path, samples: Option<u64>, seed: Option<u64>) -> Result<Campaign, Refused> {
-    let mut c = Campaign::load_with(scenario, &project_fmu).map_err(refused)?;
+/// A campaign shipped to a Dask worker: the client's scenario text (parsed under the client's
+/// path, which names it in messages and is never opened) and the local archive each instance
+/// runs.
+struct Shipped {
+    source: String,
+    archives: HashMap<String, PathBuf>,
+}
+
+/// A campaign with the caller's overrides, from the scenario file or as `shipped`: a bad
+/// `[sweep]` table is a ScenarioError, an FMU that fails while the nominal master is built a
+/// SimulationError.
+fn campaign(
+    scenario: &Path,
+    samples: Option<u64>,
+    seed: Option<u64>,
+    shipped: Option<Shipped>,
+) -> Result<Campaign, Refused> {
+    let mut c = match shipped {
+        None => Campaign::load_with(scenario, &project_fmu),
+        Some(Shipped { source, archives }) => {
+            let mut sc =
+                Scenario::parse(scenario, source).map_err(|e| Refused::Scenario(e.to_string()))?;
+            for (name, archive) in &archives {
+                if !sc.use_archive(name, archive) {
+                    return Err(Refused::Scenario(format!(
+                        "{}: no instance '{name}' to run on {}",
+                        scenario.display(),
+                        archive.display()
+                    )));
+                }
+            }
+            Campaign::of(sc, &project_fmu)
+        }
+    }
+    .map_err(refused)?;
     if let Some(n) = samples {
         c = c.with_samples(n);
     }
@@ -530,8 +562,33 @@ fn campaign_size(
     samples: Option<u64>,
     seed: Option<u64>,
 ) -> PyResult<(Vec<String>, u64)> {
-    let c = py.detach(move || campaign(&scenario, samples, seed))?;
+    let c = py.detach(move || campaign(&scenario, samples, seed, None))?;
     Ok((c.columns(), c.samples()))
+}
+
+/// `_native.campaign_archives(scenario)` -> `(source, [(instance, archive)])`: the scenario's
+/// text and the archive each instance runs here (its `.fmu` path, or the project FMU as
+/// resolved here), what a client ships to its Dask workers.
+#[pyfunction]
+fn campaign_archives(
+    py: Python<'_>,
+    scenario: PathBuf,
+) -> PyResult<(String, Vec<(String, PathBuf)>)> {
+    py.detach(move || {
+        let source = std::fs::read_to_string(&scenario).map_err(|e| {
+            PyOSError::new_err(format!("cannot read scenario {}: {e}", scenario.display()))
+        })?;
+        let sc = Scenario::parse(&scenario, source.clone())
+            .map_err(|e| ScenarioError::new_err(e.to_string()))?;
+        let mut archives = Vec::new();
+        for (name, spec) in &sc.instances {
+            let archive = sc
+                .archive(spec, &project_fmu)
+                .map_err(|e| ScenarioError::new_err(sc.error(spec.fmu.span(), e).to_string()))?;
+            archives.push((name.get_ref().clone(), archive));
+        }
+        Ok((source, archives))
+    })
 }
 
 /// How far a local sweep is: written by its threads, read by the calling thread to report
@@ -551,7 +608,7 @@ struct Tally {
 /// KeyboardInterrupt, or one `progress` raised) stops the campaign once each thread has
 /// finished its dive, and is raised with the finished rows, that same tuple, as `_partial`.
 #[pyfunction]
-#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None))]
+#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None, source=None, archives=None))]
 #[allow(clippy::too_many_arguments)]
 fn sweep<'py>(
     py: Python<'py>,
@@ -562,7 +619,13 @@ fn sweep<'py>(
     seed: Option<u64>,
     threads: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
+    source: Option<String>,
+    archives: Option<HashMap<String, PathBuf>>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    let shipped = source.map(|source| Shipped {
+        source,
+        archives: archives.unwrap_or_default(),
+    });
     let threads = match threads {
         Some(0) => return Err(PyValueError::new_err("threads must be at least 1")),
         Some(k) => k,
@@ -574,7 +637,7 @@ fn sweep<'py>(
         done: AtomicU64::new(0),
     };
     let job = || {
-        let c = campaign(&scenario, samples, seed)?;
+        let c = campaign(&scenario, samples, seed, shipped)?;
         let range = start.unwrap_or(0)..stop.unwrap_or(c.samples());
         tally
             .total
@@ -683,11 +746,13 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(campaign_archives, m)?)?;
     m.add_function(wrap_pyfunction!(use_packaged, m)?)?;
     m.add_function(wrap_pyfunction!(fmu_path, m)?)?;
     m.add_function(wrap_pyfunction!(clone_scenarios, m)?)?;
     m.add("ScenarioError", py.get_type::<ScenarioError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
     m.add("HAS_RERUN", cfg!(feature = "rerun"))?;
+    m.add("VERSION", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

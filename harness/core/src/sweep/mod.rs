@@ -77,7 +77,12 @@ impl Campaign {
 
     /// [`Campaign::load`] with project FMUs found by `resolve` (model identifier → archive).
     pub fn load_with(path: &Path, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result<Campaign> {
-        let sc = Scenario::load(path)?;
+        Self::of(Scenario::load(path)?, resolve)
+    }
+
+    /// The campaign of a scenario already parsed (a Dask worker parses the client's text and
+    /// points its instances at local archives, [`Scenario::use_archive`]).
+    pub fn of(sc: Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result<Campaign> {
         let Some(raw) = &sc.sweep else {
             bail!(sc.error(
                 0..0,

@@ -71,8 +71,10 @@ def cluster(tmp_path, fixture_fmu):
     where a tmpfs covers `hidden`, the directory of the campaign and its FMU."""
     from distributed import Client
 
-    if subprocess.run(["unshare", "--mount", "true"], capture_output=True).returncode != 0:
-        pytest.fail("unshare --mount does not work here (the test needs mount namespaces)")
+    # Without root, a user namespace of its own lets the worker mount the tmpfs.
+    unshare = ["unshare", "--mount"] + (["--map-root-user"] if os.geteuid() != 0 else [])
+    if subprocess.run([*unshare, "true"], capture_output=True).returncode != 0:
+        pytest.fail(f"{' '.join(unshare)} does not work here (the test needs mount namespaces)")
     hidden = tmp_path / "client"
     (hidden / "third_party").mkdir(parents=True)
     (hidden / "third_party" / "lag.fmu").write_bytes(fixture_fmu("lag").read_bytes())
@@ -92,7 +94,7 @@ def cluster(tmp_path, fixture_fmu):
             local.mkdir()
             inner = (f"mount -t tmpfs tmpfs '{hidden}' && exec '{dask}' worker --nthreads 1 "
                      f"--no-dashboard --scheduler-file '{address}' --local-directory '{local}'")
-            procs.append(subprocess.Popen(["unshare", "--mount", "sh", "-c", inner],
+            procs.append(subprocess.Popen([*unshare, "sh", "-c", inner],
                                           cwd=elsewhere, start_new_session=True))
         with Client(scheduler_file=str(address), timeout=DEADLINE) as client:
             client.wait_for_workers(2, timeout=DEADLINE)

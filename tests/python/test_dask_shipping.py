@@ -124,8 +124,9 @@ def test_workers_that_cannot_see_the_clients_files_give_the_local_table(cluster)
     assert (local["status"] == "ok").all(), local
     assert_same_table(shipped, local)
 
-    # Each worker got the bytes of the archives its package does not hold, and only those:
-    # the fixture, and a project FMU only where its archive differs from the package's.
+    # A worker that ran batches got the bytes of the archives its package does not hold, and
+    # only those: the fixture, and a project FMU only where its archive differs from the
+    # package's.
     _, archives = auv_cosim._native.campaign_archives(scenario)
     package = pathlib.Path(auv_cosim.__file__).parent / "fmu"
     held = {digest(p) for p in package.glob("*.fmu")} | {digest(p) for p in package.glob("fmi3/*.fmu")}
@@ -136,7 +137,8 @@ def test_workers_that_cannot_see_the_clients_files_give_the_local_table(cluster)
         folder = os.path.join(dask_worker.local_directory, "auv-cosim-fmus")
         return sorted((f, os.stat(os.path.join(folder, f)).st_mtime_ns) for f in os.listdir(folder))
     first = client.run(received)
-    assert [[f for f, _ in files] for files in first.values()] == [expected, expected]
+    kept = [[f for f, _ in files] for files in first.values()]
+    assert expected in kept and all(k in ([], expected) for k in kept), (kept, expected)
 
     # A second campaign sends nothing more: the workers hold every archive by now.
     again = auv_cosim.sweep(scenario, samples=2, client=client)

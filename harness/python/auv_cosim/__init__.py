@@ -20,6 +20,7 @@ import json
 import math
 import numbers
 import os
+import threading
 
 from . import _native
 from ._native import HAS_RERUN, ScenarioError, SimulationError
@@ -130,12 +131,12 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
     from distributed import as_completed
 
     columns, total = _native.campaign_size(scenario, samples=samples, seed=seed)
-    campaign = _ship(client, scenario)
+    campaign, blobs = _ship(client, scenario)
     slots = sum(client.nthreads().values()) or 1
     size = max(1, -(-total // (BATCHES_PER_THREAD * slots)))
     bounds = [(start, min(start + size, total)) for start in range(0, total, size)]
-    futures = client.map(_sweep_batch, bounds, campaign=campaign, samples=samples, seed=seed,
-                         threads=threads or 1, pure=False)
+    futures = client.map(_sweep_batch, bounds, campaign=campaign, blobs=blobs, samples=samples,
+                         seed=seed, threads=threads or 1, pure=False)
     batch = {future.key: k for k, future in enumerate(futures)}
     frames = [None] * len(futures)
     try:
@@ -217,20 +218,23 @@ def _concat(pandas, columns, frames):
 
 
 def _ship(client, scenario):
-    """The campaign as its tasks carry it: the scenario's text, the content hash of each
-    instance's archive and this package's version. Every worker is first asked which of those
-    archives it lacks (neither in its package nor received before) and sent their bytes, once;
-    it keeps them in its local directory under their hash."""
+    """The campaign as its tasks carry it (the scenario's text, the content hash of each
+    instance's archive, this package's version) and {hash: future of the bytes} of the archives
+    some worker lacks (neither in its package nor received before). Those bytes are scattered
+    to every worker and are a dependency of every task, so Dask hands them to each worker that
+    runs one once, a worker that joins later too; the task keeps them by hash."""
     source, archives = _native.campaign_archives(scenario)
     digests = {name: _digest(path) for name, path in archives}
     paths = {_digest(path): path for _, path in archives}
-    lacking = client.run(_lacking, sorted(paths))
-    for worker, missing in lacking.items():
-        if missing:
-            blobs = {d: open(paths[d], "rb").read() for d in missing}
-            client.run(_receive, blobs, workers=[worker])
-    return {"scenario": scenario, "source": source, "archives": digests,
-            "version": __version__}
+    lacking = sorted({d for missing in client.run(_lacking, sorted(paths)).values()
+                      for d in missing})
+    blobs = {}
+    for d in lacking:
+        with open(paths[d], "rb") as f:
+            blobs[d] = client.scatter(f.read(), broadcast=True, hash=False)
+    campaign = {"scenario": scenario, "source": source, "archives": digests,
+                "version": __version__}
+    return campaign, blobs
 
 
 def _digest(path):
@@ -280,22 +284,25 @@ def _lacking(digests, dask_worker):
     return [d for d in digests if d not in held]
 
 
-def _receive(blobs, dask_worker):
-    """Keep archives a client sent ({hash: bytes}) under their hash, each checked against it and
-    renamed into place whole (run by `client.run`)."""
+def _receive(blobs, worker):
+    """Keep the archives a client sent ({hash: bytes}) that this worker does not hold yet under
+    their hash, each checked against it and renamed into place whole."""
     import hashlib
 
-    folder = _received_dir(dask_worker)
+    held = _held(worker)
+    folder = _received_dir(worker)
     for digest, data in blobs.items():
+        if digest in held:
+            continue
         if hashlib.sha256(data).hexdigest() != digest:
             raise ValueError(f"an archive sent as {digest} has another SHA-256")
-        part = os.path.join(folder, f"{digest}.part-{os.getpid()}")
+        part = os.path.join(folder, f"{digest}.part-{os.getpid()}-{threading.get_ident()}")
         with open(part, "wb") as f:
             f.write(data)
         os.replace(part, os.path.join(folder, f"{digest}.fmu"))
 
 
-def _sweep_batch(bounds, *, campaign, samples, seed, threads):
+def _sweep_batch(bounds, *, campaign, blobs, samples, seed, threads):
     """One Dask task: samples bounds[0]..bounds[1] of a shipped campaign on this worker, on the
     archives it holds by hash (the client's paths are never opened). Refused (RuntimeError with
     both versions) when this worker's auv_cosim is not the client's version: another version
@@ -307,12 +314,14 @@ def _sweep_batch(bounds, *, campaign, samples, seed, threads):
         raise RuntimeError(f"this worker has auv_cosim {__version__}, the client "
                            f"{campaign['version']}: install the client's version on the worker "
                            f"(batch {bounds} refused)")
-    held = _held(get_worker())
+    worker = get_worker()
+    _receive(blobs, worker)
+    held = _held(worker)
     archives = {}
     for name, digest in campaign["archives"].items():
         if digest not in held:
             raise RuntimeError(f"this worker has no archive for instance '{name}' (SHA-256 "
-                               f"{digest}): it joined after the campaign was sent")
+                               f"{digest}) and was sent none")
         archives[name] = held[digest]
     start, stop = bounds
     return _frame(pandas, *_native.sweep(campaign["scenario"], start, stop, samples=samples,

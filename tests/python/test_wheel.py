@@ -105,7 +105,7 @@ def test_the_wheel_carries_every_project_fmu_in_both_versions_and_the_scenarios(
             packed = zipfile.ZipFile(wheel).read(f"auv_cosim/fmu/{version}{i}.fmu")
             assert packed == (FMU_DIR / f"{version}{i}.fmu").read_bytes(), f"{version}{i}"
     for s in (ROOT / "scenarios").glob("*.toml"):
-        assert f"auv_cosim/scenarios/{s.name}" in names
+        assert f"auv_cosim/shipped/{s.name}" in names
     assert wheel.name.endswith("_x86_64.whl"), wheel.name
 
 

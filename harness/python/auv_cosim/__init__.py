@@ -4,6 +4,8 @@
     res = auv_cosim.run("scenarios/dive_pid.toml", start_values={"plant.z_start": 12.0})
     res.time, res["plant.z"], res.columns, res.metrics, res.to_pandas()
     table = auv_cosim.sweep("scenarios/montecarlo_dive_mfc.toml", samples=100)
+    with auv_cosim.Session("scenarios/dive_pid.toml") as s:
+        s.advance_to(50.0); s.get("plant.z"); s.set("pid.z_ref", 15.0); s.save()
 
 `run` goes through the same code as `auv-cosim run` (the values equal its CSV to the last bit)
 with the GIL released; `sweep` runs a scenario's `[sweep]` campaign on the Rust engine of
@@ -25,15 +27,17 @@ import threading
 from . import _native
 from ._native import HAS_RERUN, ScenarioError, SimulationError
 from ._result import Result
+from ._session import Session
 
-__all__ = ["run", "sweep", "scenario", "scenarios", "fmu", "Result", "ScenarioError",
-           "SimulationError", "HAS_RERUN"]
+__all__ = ["run", "sweep", "scenario", "scenarios", "fmu", "Session", "Result",
+           "ScenarioError", "SimulationError", "HAS_RERUN"]
 
 __version__ = _native.VERSION
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 # What the wheel carries, laid out as in a clone: `fmu/<Id>.fmu`, `fmu/fmi3/<Id>.fmu` (the
-# archives `auv-cosim package` writes to target/fmu) and `scenarios/<name>.toml`.
+# archives `auv-cosim package` writes to target/fmu) and `shipped/<name>.toml` (the clone's
+# scenarios/).
 _native.use_packaged(os.path.join(_HERE, "fmu"))
 
 # Batches per Dask worker thread: enough to even out samples of unequal cost, few enough that
@@ -187,7 +191,7 @@ def fmu(model_identifier, *, fmi=2):
 
 def _scenario_dir():
     """Where shipped scenarios are read from (see `scenario`)."""
-    return os.fspath(_native.clone_scenarios() or os.path.join(_HERE, "scenarios"))
+    return os.fspath(_native.clone_scenarios() or os.path.join(_HERE, "shipped"))
 
 
 def _positive_time(name, value):

@@ -13,7 +13,11 @@
 //! [`sweep`] runs a range of a campaign's samples on the engine of `auv-cosim sweep`
 //! ([`Campaign::run_traced`], untraced) and returns the rows as arrays; the Python half makes
 //! the DataFrame and, with a Dask client, sends ranges to the workers, each calling [`sweep`]
-//! there. Ctrl-C stops either call: [`run`] at its next signal check, [`sweep`] once each of
+//! there on the campaign the client shipped: the scenario's text ([`campaign_archives`]) and the
+//! local archive of each instance, so a worker never opens the client's paths.
+//!
+//! Project FMUs (`fmu = "AuvPlant"`) resolve through [`project_fmu`]: the clone the extension
+//! was compiled in while it and cargo are there, else the archives the package carries. Ctrl-C stops either call: [`run`] at its next signal check, [`sweep`] once each of
 //! its threads has finished the dive it is on.
 
 use auv_cosim_core::csv::CsvWriter;
@@ -33,9 +37,11 @@ use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyException, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
+use std::sync::OnceLock;
 use std::time::Duration;
 
 mod session;
@@ -60,6 +66,47 @@ const SIGNAL_CHECK_ROWS: u64 = 2000;
 /// How often a local sweep takes the GIL to let Python see Ctrl-C (its samples run on threads
 /// of their own; only the calling thread can run Python's signal handlers).
 const SIGNAL_CHECK_INTERVAL: Duration = Duration::from_millis(50);
+
+/// The FMU archives installed with the package (`auv_cosim/fmu`, laid out as `target/fmu`),
+/// named once by the Python half when it is imported.
+static PACKAGED: OnceLock<PathBuf> = OnceLock::new();
+
+/// Project FMU `id` as every run and sweep resolves it: built in the clone this extension was
+/// compiled in while that clone and cargo are there, else the package's own archive.
+fn project_fmu(id: &str) -> anyhow::Result<PathBuf> {
+    match PACKAGED.get() {
+        Some(dir) => package::project_fmu_or_packaged(id, dir),
+        None => package::ensure_project_fmu(id),
+    }
+}
+
+/// `_native.use_packaged(dir)`: the directory of the package's FMU archives (the first call
+/// counts; the package makes it at import).
+#[pyfunction]
+fn use_packaged(dir: PathBuf) {
+    let _ = PACKAGED.set(dir);
+}
+
+/// `_native.fmu_path(id, fmi)` -> the archive `fmu = id` (with `fmi = 2` or `3`) runs, as a
+/// scenario resolves it; a ScenarioError names the FMU and what the package holds.
+#[pyfunction]
+#[pyo3(signature = (id, fmi=2))]
+fn fmu_path(py: Python<'_>, id: String, fmi: u8) -> PyResult<PathBuf> {
+    if fmi != 2 && fmi != 3 {
+        return Err(PyValueError::new_err(format!(
+            "fmi must be 2 or 3, got {fmi}"
+        )));
+    }
+    py.detach(|| auv_cosim_core::scenario::project_archive(&id, fmi, &project_fmu))
+        .map_err(ScenarioError::new_err)
+}
+
+/// `_native.clone_scenarios()` -> the clone's `scenarios/` directory when project FMUs are
+/// built there ([`package::clone_can_build`]), else None (the package's own copies count).
+#[pyfunction]
+fn clone_scenarios() -> Option<PathBuf> {
+    package::clone_can_build().then(|| package::workspace_root().join("scenarios"))
+}
 
 /// What one call of [`run`] asks for, owned so that it can cross into the GIL-free closure.
 struct Request {
@@ -238,8 +285,7 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
         max_steps: DEFAULT_MAX_STEPS,
         output_interval: req.output_interval,
     };
-    let mut master =
-        Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options).map_err(refused)?;
+    let mut master = Master::from_scenario_with(&sc, &project_fmu, &options).map_err(refused)?;
     let layout = master.layout().clone();
     // Checked for every run, as the CLI does, whether or not a recording is written.
     let plots = auv_cosim_core::plots::resolve(&sc, master.layout())
@@ -507,10 +553,41 @@ fn outcome_tuple(py: Python<'_>, o: Outcome) -> PyResult<Bound<'_, PyTuple>> {
     (o.columns, array, metrics, o.failure, o.terminated, o.stats).into_pyobject(py)
 }
 
-/// A campaign with the caller's overrides: a bad `[sweep]` table is a ScenarioError, an FMU
-/// that fails while the nominal master is built a SimulationError.
-fn campaign(scenario: &Path, samples: Option<u64>, seed: Option<u64>) -> Result<Campaign, Refused> {
-    let mut c = Campaign::load(scenario).map_err(refused)?;
+/// A campaign shipped to a Dask worker: the client's scenario text (parsed under the client's
+/// path, which names it in messages and is never opened) and the local archive each instance
+/// runs.
+struct Shipped {
+    source: String,
+    archives: HashMap<String, PathBuf>,
+}
+
+/// A campaign with the caller's overrides, from the scenario file or as `shipped`: a bad
+/// `[sweep]` table is a ScenarioError, an FMU that fails while the nominal master is built a
+/// SimulationError.
+fn campaign(
+    scenario: &Path,
+    samples: Option<u64>,
+    seed: Option<u64>,
+    shipped: Option<Shipped>,
+) -> Result<Campaign, Refused> {
+    let mut c = match shipped {
+        None => Campaign::load_with(scenario, &project_fmu),
+        Some(Shipped { source, archives }) => {
+            let mut sc =
+                Scenario::parse(scenario, source).map_err(|e| Refused::Scenario(e.to_string()))?;
+            for (name, archive) in &archives {
+                if !sc.use_archive(name, archive) {
+                    return Err(Refused::Scenario(format!(
+                        "{}: no instance '{name}' to run on {}",
+                        scenario.display(),
+                        archive.display()
+                    )));
+                }
+            }
+            Campaign::of(sc, &project_fmu)
+        }
+    }
+    .map_err(refused)?;
     if let Some(n) = samples {
         c = c.with_samples(n);
     }
@@ -530,8 +607,33 @@ fn campaign_size(
     samples: Option<u64>,
     seed: Option<u64>,
 ) -> PyResult<(Vec<String>, u64)> {
-    let c = py.detach(move || campaign(&scenario, samples, seed))?;
+    let c = py.detach(move || campaign(&scenario, samples, seed, None))?;
     Ok((c.columns(), c.samples()))
+}
+
+/// `_native.campaign_archives(scenario)` -> `(source, [(instance, archive)])`: the scenario's
+/// text and the archive each instance runs here (its `.fmu` path, or the project FMU as
+/// resolved here), what a client ships to its Dask workers.
+#[pyfunction]
+fn campaign_archives(
+    py: Python<'_>,
+    scenario: PathBuf,
+) -> PyResult<(String, Vec<(String, PathBuf)>)> {
+    py.detach(move || {
+        let source = std::fs::read_to_string(&scenario).map_err(|e| {
+            PyOSError::new_err(format!("cannot read scenario {}: {e}", scenario.display()))
+        })?;
+        let sc = Scenario::parse(&scenario, source.clone())
+            .map_err(|e| ScenarioError::new_err(e.to_string()))?;
+        let mut archives = Vec::new();
+        for (name, spec) in &sc.instances {
+            let archive = sc
+                .archive(spec, &project_fmu)
+                .map_err(|e| ScenarioError::new_err(sc.error(spec.fmu.span(), e).to_string()))?;
+            archives.push((name.get_ref().clone(), archive));
+        }
+        Ok((source, archives))
+    })
 }
 
 /// How far a local sweep is: written by its threads, read by the calling thread to report
@@ -551,7 +653,7 @@ struct Tally {
 /// KeyboardInterrupt, or one `progress` raised) stops the campaign once each thread has
 /// finished its dive, and is raised with the finished rows, that same tuple, as `_partial`.
 #[pyfunction]
-#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None))]
+#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None, source=None, archives=None))]
 #[allow(clippy::too_many_arguments)]
 fn sweep<'py>(
     py: Python<'py>,
@@ -562,7 +664,13 @@ fn sweep<'py>(
     seed: Option<u64>,
     threads: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
+    source: Option<String>,
+    archives: Option<HashMap<String, PathBuf>>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    let shipped = source.map(|source| Shipped {
+        source,
+        archives: archives.unwrap_or_default(),
+    });
     let threads = match threads {
         Some(0) => return Err(PyValueError::new_err("threads must be at least 1")),
         Some(k) => k,
@@ -574,7 +682,7 @@ fn sweep<'py>(
         done: AtomicU64::new(0),
     };
     let job = || {
-        let c = campaign(&scenario, samples, seed)?;
+        let c = campaign(&scenario, samples, seed, shipped)?;
         let range = start.unwrap_or(0)..stop.unwrap_or(c.samples());
         tally
             .total
@@ -683,10 +791,15 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(campaign_archives, m)?)?;
+    m.add_function(wrap_pyfunction!(use_packaged, m)?)?;
+    m.add_function(wrap_pyfunction!(fmu_path, m)?)?;
+    m.add_function(wrap_pyfunction!(clone_scenarios, m)?)?;
     m.add_class::<session::Session>()?;
     m.add_class::<session::Saved>()?;
     m.add("ScenarioError", py.get_type::<ScenarioError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
     m.add("HAS_RERUN", cfg!(feature = "rerun"))?;
+    m.add("VERSION", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -25,6 +25,8 @@ const RUNS: usize = 20;
 const DEADLINE: Duration = Duration::from_secs(120);
 /// The start of the line the handler writes for the first SIGINT.
 const HANDLED: &str = "auv-cosim: SIGINT: stopping";
+/// The same for a first SIGTERM.
+const HANDLED_TERM: &str = "auv-cosim: SIGTERM: stopping";
 
 /// A pipe whose two ends are closed on exec (`keep` opens one for our child).
 fn pipe() -> (RawFd, RawFd) {
@@ -166,12 +168,17 @@ impl Timed {
 
     /// Wait for a line of stderr that starts with `prefix`.
     fn until(&mut self, prefix: &str) -> String {
+        self.until_any(&[prefix])
+    }
+
+    /// Wait for a line of stderr that starts with one of `prefixes`.
+    fn until_any(&mut self, prefixes: &[&str]) -> String {
         loop {
             let left = self.deadline.saturating_duration_since(Instant::now());
             match self.lines.recv_timeout(left) {
                 Ok(line) => {
                     self.said.push(line.clone());
-                    if line.starts_with(prefix) {
+                    if prefixes.iter().any(|p| line.starts_with(p)) {
                         return line;
                     }
                 }
@@ -180,7 +187,7 @@ impl Timed {
                     let ended = self.child.try_wait();
                     let _ = self.child.kill();
                     panic!(
-                        "no line {prefix:?} in time; stderr: {:#?}\nchild: {ended:?}\n{ps}",
+                        "no line {prefixes:?} in time; stderr: {:#?}\nchild: {ended:?}\n{ps}",
                         self.said
                     );
                 }
@@ -392,12 +399,26 @@ fn a_burst_of_sigint_at_the_end_lets_the_run_finish_its_files() {
 #[test]
 fn sigint_then_sigterm_at_once_is_one_request() {
     let dir = scratch().join("signals-int-term");
+    // The kernel may deliver the two to two threads at once: the first handled is the request.
+    let mut first = None;
     let (status, said) = gated(&dir, "at = 1.0", Timed::alone, |run| {
         run.signal(libc::SIGINT);
         run.signal(libc::SIGTERM);
-        run.until(HANDLED);
+        first = Some(run.until_any(&[HANDLED, HANDLED_TERM]));
     });
-    assert_eq!(status.code(), Some(130), "{said:#?}");
+    let (line, code) = match first.as_deref() {
+        Some(l) if l.starts_with(HANDLED) => ("interrupted by SIGINT", 130),
+        _ => ("interrupted by SIGTERM", 143),
+    };
+    assert_eq!(status.code(), Some(code), "{said:#?}");
+    assert!(said.iter().any(|l| l.starts_with(line)), "{said:#?}");
+    assert_eq!(
+        said.iter()
+            .filter(|l| l.starts_with("auv-cosim: SIG"))
+            .count(),
+        1,
+        "one request, one line: {said:#?}"
+    );
     assert_eq!(
         finished_files(&dir.join("run.rrd"), &dir.join("run.csv")),
         101

@@ -72,6 +72,36 @@ def test_restoring_a_saved_state_gives_the_same_rows_again():
     assert_same_rows(third, first)
 
 
+def calls(stats):
+    return {i["instance"]: i["do_step_calls"] for i in stats["instances"]}
+
+
+def test_the_statistics_after_a_restore_count_the_calls_of_the_rows_held():
+    with auv_cosim.Session(DIVE_PID, stop_time=100.0) as straight:
+        straight.advance_to(100.0)
+        expected = straight.result().stats
+    with auv_cosim.Session(DIVE_PID, stop_time=100.0) as s:
+        s.advance_to(50.0)
+        saved = s.save()
+        at_save = s.result().stats
+        s.advance_to(100.0)
+        s.restore(saved)
+        after_restore = s.result().stats
+        s.advance_to(100.0)
+        replayed = s.result()
+    assert calls(after_restore) == calls(at_save)
+    assert after_restore["fmu_steps"] == at_save["fmu_steps"] == sum(calls(at_save).values())
+    got = replayed.stats
+    assert calls(got) == calls(expected)
+    assert got["fmu_steps"] == sum(calls(got).values()) == expected["fmu_steps"]
+    # One base step between two rows; the plant steps at every base step.
+    assert got["base_steps"] == len(replayed) - 1 == calls(got)["plant"] == 10000
+    for i in got["instances"]:
+        assert 0 < i["timed_calls"] <= i["do_step_calls"], i
+    # The wall time goes on from the saved one: it covers the rows held, not the steps undone.
+    assert 0.0 < after_restore["wall_s"] < got["wall_s"]
+
+
 def test_set_changes_an_unconnected_input_and_the_scenario_events_still_apply():
     # dive_pid's first event: pid.z_ref to 20 m at t = 10 s.
     events = DIVE_PID.read_text().split("[[events]]")[1]

@@ -79,7 +79,7 @@ pub struct Cursor {
     pub(super) ended: bool,
     /// An error ended the run.
     pub(super) failed: bool,
-    timer: Option<Timer>,
+    pub(super) timer: Option<Timer>,
 }
 
 impl Cursor {

@@ -6,6 +6,7 @@
 
 use super::plan::{fixed_during_run, scalar_for};
 use super::run::Cursor;
+use super::timing::TimerMark;
 use super::transfer::{self, Target};
 use super::{AlreadyFailed, Master, RunStats};
 use crate::scenario::{Value, VarRef};
@@ -40,6 +41,8 @@ pub struct Snapshot {
     fresh_since: Vec<bool>,
     row: Vec<f64>,
     stats: RunStats,
+    /// What the timer had measured (when the run is timed).
+    timing: Option<TimerMark>,
     ended: bool,
 }
 
@@ -155,12 +158,14 @@ impl Master {
             fresh_since: cursor.fresh_since.clone(),
             row: cursor.row.clone(),
             stats: cursor.stats.clone(),
+            timing: cursor.timer.as_ref().map(|t| t.mark()),
             ended: cursor.ended,
         })
     }
 
     /// Put the run back where `snap` (a [`Master::save`] of this master) was taken; a run
-    /// that failed since can go on from there when every FMU takes its state back.
+    /// that failed since can go on from there when every FMU takes its state back. The
+    /// statistics go back too: they count the calls that made the rows the run holds.
     pub fn restore(&mut self, cursor: &mut Cursor, snap: &Snapshot) -> Result<()> {
         if snap.states.len() != self.insts.len() || snap.store.len() != self.store.len() {
             bail!("the snapshot is of another co-simulation");
@@ -175,11 +180,10 @@ impl Master {
         cursor.fresh.clone_from(&snap.fresh);
         cursor.fresh_since.clone_from(&snap.fresh_since);
         cursor.row.clone_from(&snap.row);
-        let timing = cursor.stats.timing.take();
-        cursor.stats = RunStats {
-            timing,
-            ..snap.stats.clone()
-        };
+        cursor.stats = snap.stats.clone();
+        if let (Some(timer), Some(mark)) = (cursor.timer.as_mut(), &snap.timing) {
+            timer.rewind(mark);
+        }
         cursor.ended = snap.ended;
         cursor.failed = false;
         Ok(())

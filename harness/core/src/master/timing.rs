@@ -12,7 +12,7 @@
 //! are the timed sums scaled by calls / timed calls (exact when every call was timed); the
 //! longest call is the longest timed one. [`InstanceTiming::timed_calls`] says how many were.
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// The share of the measured work that reading the clock may cost.
 pub const BUDGET: f64 = 0.01;
@@ -223,6 +223,13 @@ impl Watch {
     }
 }
 
+/// A [`Timer`]'s figures at one base step ([`Timer::mark`]).
+#[derive(Clone)]
+pub(super) struct TimerMark {
+    timing: Timing,
+    next: u64,
+}
+
 /// What the run loop keeps to time base steps: the figures, when the next timed base step
 /// is, and the watch of the one being timed.
 pub(super) struct Timer {
@@ -317,6 +324,30 @@ impl Timer {
         }
     }
 
+    /// What has been measured so far, to [`Timer::rewind`] to when the run goes back to this
+    /// base step.
+    pub fn mark(&self) -> TimerMark {
+        TimerMark {
+            timing: self.now(),
+            next: self.next,
+        }
+    }
+
+    /// Go back to `mark`: the counts, the timed sums and the wall time are those of the base
+    /// steps up to the mark, so that they describe the rows the run holds after going back
+    /// (the calls of the steps gone back over are forgotten with their rows). The wall clock
+    /// goes on from the mark's wall time.
+    pub fn rewind(&mut self, mark: &TimerMark) {
+        self.timing = mark.timing.clone();
+        self.next = mark.next;
+        self.watch = None;
+        if self.first_row.is_some() {
+            let now = Instant::now();
+            let wall = Duration::from_secs_f64(mark.timing.wall);
+            self.first_row = Some(now.checked_sub(wall).unwrap_or(now));
+        }
+    }
+
     /// The figures with the wall time up to now.
     pub fn now(&self) -> Timing {
         let mut t = self.timing.clone();
@@ -400,5 +431,26 @@ mod tests {
         let t = &timer.timing.instances[0];
         assert_eq!((t.points, t.timed_points, t.timed_calls), (3, 2, 2));
         assert_eq!(t.max_do_step, 1e-3);
+    }
+
+    #[test]
+    fn rewinding_to_a_mark_forgets_the_calls_made_since() {
+        let mut timer = Timer::new(1);
+        timer.begin_step(0, &[true]);
+        timer.row_made();
+        timer.stepped(0);
+        timer.end_step(0);
+        let mark = timer.mark();
+        for n in 1..200 {
+            timer.begin_step(n, &[true]);
+            timer.stepped(0);
+            timer.end_step(n);
+        }
+        assert_eq!(timer.timing.instances[0].do_step_calls, 200);
+        timer.rewind(&mark);
+        let t = &timer.timing.instances[0];
+        assert_eq!((t.do_step_calls, t.points, t.timed_calls), (1, 1, 1));
+        assert_eq!(timer.next, mark.next);
+        assert!(timer.now().wall >= mark.timing.wall);
     }
 }

@@ -4,8 +4,10 @@
 //! The same scenario runs on one master with the statistics off and on (`Master::run_with`'s
 //! `timed`: the DoStep counts, the sampled call timings), with no sink, so nothing else of a
 //! run dilutes their cost. Each run is timed from its first communication point to its last
-//! (the progress callback marks them) for the wall and the process's CPU time. Off and on
-//! alternate, [`RUNS`] times each, in one process; the figures are the medians and the ratio
+//! (the progress callback marks them) for the wall and the CPU time of the thread that runs
+//! it (the kernel's count in nanoseconds: the process's `getrusage` figure can move in
+//! scheduler ticks, a sizeable share of a 50 ms run). Off and on
+//! alternate (off-on, on-off, ...), [`RUNS`] times each, in one process; the figures are the medians and the ratio
 //! of the medians (on / off), which a loaded machine disturbs less than either time alone.
 //! Both end in the same last row, which is checked.
 
@@ -15,11 +17,25 @@ use auv_cosim_core::scenario::Scenario;
 use std::time::Instant;
 
 // The tool's benches' helpers; this one lives in the core, which builds without the Rerun SDK.
+// It times one thread, so the process's `cpu_time` goes unused here.
 #[path = "../../benches/common/mod.rs"]
+#[allow(dead_code)]
 mod common;
-use common::{cpu_model, cpu_time, load_average, median};
+use common::{cpu_model, load_average, median};
 
-const RUNS: usize = 15;
+const RUNS: usize = 21;
+
+/// CPU time of the calling thread so far [s].
+fn thread_cpu_time() -> f64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime only writes the struct it is given.
+    let r = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    assert_eq!(r, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
+    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+}
 
 /// A sink that keeps the last row's values (bits).
 struct LastRow(Vec<u64>);
@@ -48,10 +64,10 @@ fn run(m: &mut Master, timed: bool) -> (f64, f64, Vec<u64>) {
                 let now = Instant::now();
                 if n == 0 {
                     start = Some(now);
-                    cpu_start = cpu_time();
+                    cpu_start = thread_cpu_time();
                 }
                 end = now;
-                cpu_end = cpu_time();
+                cpu_end = thread_cpu_time();
             },
             timed,
         )
@@ -82,8 +98,12 @@ fn main() {
             .to_vec();
         let mut times: [(Vec<f64>, Vec<f64>); 2] = Default::default();
         let mut last: [Vec<u64>; 2] = Default::default();
-        for _ in 0..RUNS {
-            for (k, timed) in [false, true].into_iter().enumerate() {
+        for r in 0..RUNS {
+            // Off then on, then on then off: a drift of the machine's speed over the bench
+            // weighs on both alike.
+            let order = if r % 2 == 0 { [0, 1] } else { [1, 0] };
+            for k in order {
+                let timed = k == 1;
                 let mut m =
                     Master::from_fmus(&sc, fmus.clone(), &Default::default()).expect("master");
                 let (wall, cpu, row) = run(&mut m, timed);

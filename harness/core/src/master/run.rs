@@ -219,7 +219,7 @@ impl Master {
         }
         while let Some(n) = c.at.filter(|&n| n < target.min(last) && !c.ended) {
             let t = self.grid.time(n);
-            let mut watch = c.timer.as_mut().and_then(|t| t.watch.as_mut());
+            let mut watch = c.timer.as_mut().and_then(Timer::watch);
             if let Some(w) = watch.as_mut() {
                 w.restart();
             }
@@ -278,7 +278,7 @@ impl Master {
         if let Some(timer) = c.timer.as_mut() {
             timer.begin_step(n, &c.fresh);
         }
-        let mut watch = c.timer.as_mut().and_then(|t| t.watch.as_mut());
+        let mut watch = c.timer.as_mut().and_then(Timer::watch);
         while c.next_event < self.events.len() && self.events[c.next_event].n == n {
             let e = &self.events[c.next_event];
             let inst = &mut self.insts[e.inst].instance;

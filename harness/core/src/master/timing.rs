@@ -14,8 +14,10 @@
 
 use std::time::{Duration, Instant};
 
-/// The share of the measured work that reading the clock may cost.
-pub const BUDGET: f64 = 0.01;
+/// The share of the measured work that reading the clock may cost: half a percent, so that
+/// with the counts and a timed base step's bookkeeping the statistics stay well under 3 %
+/// of a run (`cargo bench -p auv-cosim-core --bench stats`).
+pub const BUDGET: f64 = 0.005;
 
 /// At least every this many base steps one is timed.
 pub const MAX_STRIDE: u64 = 128;
@@ -198,7 +200,26 @@ pub(super) struct Watch {
 }
 
 impl Watch {
-    /// Start the chain now.
+    fn new(instances: usize) -> Self {
+        Self {
+            last: Instant::now(),
+            laps: 0,
+            get_set: vec![0.0; instances],
+            do_step: vec![0.0; instances],
+            stepped: vec![false; instances],
+        }
+    }
+
+    /// Start the chain now, from nothing measured.
+    fn start(&mut self) {
+        self.get_set.fill(0.0);
+        self.do_step.fill(0.0);
+        self.stepped.fill(false);
+        self.laps = 0;
+        self.last = Instant::now();
+    }
+
+    /// Start the chain again now (what ran since the last reading is not the instances').
     pub fn restart(&mut self) {
         self.last = Instant::now();
     }
@@ -223,24 +244,20 @@ impl Watch {
     }
 }
 
-/// A [`Timer`]'s figures at one base step ([`Timer::mark`]).
-#[derive(Clone)]
-pub(super) struct TimerMark {
-    timing: Timing,
-    next: u64,
-}
-
 /// What the run loop keeps to time base steps: the figures, when the next timed base step
-/// is, and the watch of the one being timed.
+/// is, and the watch of the one being timed. The watch's buffers are made once: a timed base
+/// step allocates nothing, so that what sampling costs is the clock readings the budget
+/// counts.
 pub(super) struct Timer {
     pub timing: Timing,
     first_row: Option<Instant>,
     /// The next base step to time.
     next: u64,
-    /// Seconds per clock reading, measured when the timer is made.
+    /// Seconds per clock reading and lap, measured when the timer is made.
     reading: f64,
-    /// `Some` while a base step is being timed.
-    pub watch: Option<Watch>,
+    watch: Watch,
+    /// Is the current base step being timed (is `watch` running)?
+    watching: bool,
 }
 
 impl Timer {
@@ -253,47 +270,49 @@ impl Timer {
             first_row: None,
             next: 0,
             reading: clock_reading_cost(),
-            watch: None,
+            watch: Watch::new(instances),
+            watching: false,
         }
+    }
+
+    /// The watch, while a base step is being timed.
+    pub fn watch(&mut self) -> Option<&mut Watch> {
+        self.watching.then_some(&mut self.watch)
     }
 
     /// Base step `n` begins; `fresh` says which instances have a communication point at it.
     /// Starts the watch when `n` is to be timed.
     pub fn begin_step(&mut self, n: u64, fresh: &[bool]) {
+        let timed = n >= self.next;
         for t in fresh_ones(&mut self.timing.instances, fresh) {
             t.points += 1;
+            t.timed_points += u64::from(timed);
         }
-        if n < self.next {
-            return;
-        }
-        let k = fresh.len();
-        self.watch = Some(Watch {
-            last: Instant::now(),
-            laps: 0,
-            get_set: vec![0.0; k],
-            do_step: vec![0.0; k],
-            stepped: vec![false; k],
-        });
-        for t in fresh_ones(&mut self.timing.instances, fresh) {
-            t.timed_points += 1;
+        if timed {
+            self.watch.start();
+            self.watching = true;
         }
     }
 
-    /// A row has been made; the first one starts the wall clock of the run.
+    /// A row has been made (on a timed base step, at the watch's last reading); the first
+    /// one starts the wall clock of the run.
     pub fn row_made(&mut self) {
-        let first = *self.first_row.get_or_insert_with(Instant::now);
-        if self.watch.is_none() {
-            return;
+        if self.first_row.is_none() {
+            self.first_row = Some(Instant::now());
         }
-        self.timing.wall = first.elapsed().as_secs_f64();
+        if let (true, Some(first)) = (self.watching, self.first_row) {
+            let at = self.watch.last.max(first);
+            self.timing.wall = at.duration_since(first).as_secs_f64();
+        }
     }
 
     /// Base step `n` is over (stepped or not): fold in what its watch measured and choose
     /// the next base step to time.
     pub fn end_step(&mut self, n: u64) {
-        let Some(w) = self.watch.take() else {
+        if !std::mem::take(&mut self.watching) {
             return;
-        };
+        }
+        let w = &self.watch;
         let mut work = 0.0;
         for (i, t) in self.timing.instances.iter_mut().enumerate() {
             t.timed_get_set += w.get_set[i];
@@ -305,7 +324,8 @@ impl Timer {
                 work += w.do_step[i];
             }
         }
-        let cost = f64::from(w.laps + 1) * self.reading;
+        // The laps, the reading that starts the chain and the one that restarts it.
+        let cost = f64::from(w.laps + 2) * self.reading;
         let stride = if work > 0.0 {
             (cost / (BUDGET * work))
                 .ceil()
@@ -319,8 +339,8 @@ impl Timer {
     /// Instance `i` has just made a DoStep call (timed when a watch runs).
     pub fn stepped(&mut self, i: usize) {
         self.timing.instances[i].do_step_calls += 1;
-        if let Some(w) = self.watch.as_mut() {
-            w.do_step(i);
+        if self.watching {
+            self.watch.do_step(i);
         }
     }
 
@@ -340,7 +360,7 @@ impl Timer {
     pub fn rewind(&mut self, mark: &TimerMark) {
         self.timing = mark.timing.clone();
         self.next = mark.next;
-        self.watch = None;
+        self.watching = false;
         if self.first_row.is_some() {
             let now = Instant::now();
             let wall = Duration::from_secs_f64(mark.timing.wall);
@@ -358,17 +378,29 @@ impl Timer {
     }
 }
 
-/// Seconds one `Instant::now` takes here: the least of a few short measurements, so that a
-/// preemption in one does not count.
+/// A [`Timer`]'s figures at one base step ([`Timer::mark`]).
+#[derive(Clone)]
+pub(super) struct TimerMark {
+    timing: Timing,
+    next: u64,
+}
+
+/// Seconds one lap of a [`Watch`] takes here (a clock reading and the interval since the one
+/// before): the least of a few short measurements, so that a preemption in one does not
+/// count.
 fn clock_reading_cost() -> f64 {
     const READINGS: u32 = 32;
     (0..5)
         .map(|_| {
             let start = Instant::now();
             let mut last = start;
+            let mut sum = 0.0;
             for _ in 0..READINGS {
-                last = Instant::now();
+                let now = Instant::now();
+                sum += now.duration_since(last).as_secs_f64();
+                last = now;
             }
+            std::hint::black_box(sum);
             last.duration_since(start).as_secs_f64() / f64::from(READINGS)
         })
         .fold(f64::INFINITY, f64::min)
@@ -409,25 +441,26 @@ mod tests {
     fn slow_steps_are_all_timed_fast_ones_sampled() {
         let mut timer = Timer::new(1);
         timer.reading = 1e-7;
-        // A step of 1 ms with 3 readings costs 0.03 % of it: the next base step is timed too.
+        // A step of 1 ms with 2 laps (4 readings) costs 0.04 % of it: the next base step is
+        // timed too.
         timer.begin_step(0, &[true]);
-        let w = timer.watch.as_mut().expect("base step 0 is timed");
+        let w = timer.watch().expect("base step 0 is timed");
         w.laps = 2;
         w.do_step[0] = 1e-3;
         w.stepped[0] = true;
         timer.end_step(0);
         assert_eq!(timer.next, 1);
-        // A step of 1 µs: 3 readings (0.3 µs) are 30 % of it, so only every 30th base step is
-        // timed, which keeps them at 1 % of the work.
+        // A step of 1 µs: 4 readings (0.4 µs) are 40 % of it, so only every 80th base step is
+        // timed, which keeps them at 0.5 % of the work.
         timer.begin_step(1, &[true]);
-        let w = timer.watch.as_mut().expect("base step 1 is timed");
+        let w = timer.watch().expect("base step 1 is timed");
         w.laps = 2;
         w.do_step[0] = 1e-6;
         w.stepped[0] = true;
         timer.end_step(1);
-        assert_eq!(timer.next, 1 + 30);
+        assert_eq!(timer.next, 1 + 80);
         timer.begin_step(2, &[true]);
-        assert!(timer.watch.is_none(), "base step 2 is not timed");
+        assert!(timer.watch().is_none(), "base step 2 is not timed");
         let t = &timer.timing.instances[0];
         assert_eq!((t.points, t.timed_points, t.timed_calls), (3, 2, 2));
         assert_eq!(t.max_do_step, 1e-3);

@@ -210,3 +210,27 @@ def test_ctrl_c_stops_the_stepping_and_leaves_the_session_usable(gate):
         assert 0.0 < s.time < 3.0 and s.get("gate.steps") == round(s.time / 0.001)
         s.advance_to(3.0)
         assert s.get("gate.steps") == 3000
+
+
+def test_control_sets_advances_and_reads_as_set_advance_to_and_get_do():
+    names = ["plant.z", "plant.theta", "depth_error"]
+    with auv_cosim.Session(DIVE_PID, stop_time=20.0) as one, \
+            auv_cosim.Session(DIVE_PID, stop_time=20.0) as other:
+        native = one._native
+        with pytest.raises(RuntimeError, match="nothing bound"):
+            native.control([1.0], 0.1)
+        with pytest.raises(ValueError, match="driven by connection"):
+            native.bind(["plant.delta_s_cmd"], names)
+        with pytest.raises(KeyError, match="plant.nosuch"):
+            native.bind(["pid.z_ref"], ["plant.nosuch"])
+        native.bind(["pid.z_ref"], names)
+        with pytest.raises(ValueError, match="2 values for 1 bound actions"):
+            native.control([1.0, 2.0], 0.1)
+        for k in range(1, 40):
+            z_ref = 5.0 + k * 0.25
+            observed, ended, time = native.control([z_ref], k * 0.5)
+            other.set("pid.z_ref", z_ref)
+            other.advance_to(k * 0.5)
+            assert observed == other.get(names) and time == other.time == k * 0.5
+            assert ended is other.ended is False
+        assert_same_rows(one.result(), other.result())

@@ -79,14 +79,19 @@ class CoSimEnv(gymnasium.Env):
         step = self._native.step
         if abs(control_step / step - round(control_step / step)) > 1e-6:
             raise ValueError(f"control_step {control_step} s is not a multiple of the scenario's step {step} s")
+        # One native call per step sets the actions, advances and reads the observations.
+        self._native.bind(self._actions, names)
         self._t0 = self._native.time
         self._start = self._native.save()
         self._steps = 0
         self._last = round(episode_time / control_step)
 
-    def _observe(self):
-        """The observation after a step: the named values, as float32."""
-        return np.array(self._native.get(self._observations), dtype=np.float32)
+    def _observe(self, values=None):
+        """The observation: the named values (`values`, as the session's `control` returned
+        them, or read now), as float32."""
+        if values is None:
+            values = self._native.get(self._observations)
+        return np.array(values, dtype=np.float32)
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
@@ -100,21 +105,18 @@ class CoSimEnv(gymnasium.Env):
 
     def step(self, action):
         # Clipped element by element: numpy's clip costs more than the plant's step.
-        values = [min(max(float(x), lo), hi)
-                  for x, lo, hi in zip(np.ravel(action).tolist(), self._low, self._high)]
-        native = self._native
-        for name, value in zip(self._actions, values):
-            native.set(name, value)
-        action = np.array(values, dtype=np.float32)
+        values = [min(max(x, lo), hi)
+                  for x, lo, hi in zip(np.asarray(action).ravel().tolist(), self._low, self._high)]
         self._steps += 1
-        native.advance_to(self._t0 + self._steps * self.control_step)
-        obs = self._observe()
-        reward = float(self._reward(obs, action))
-        terminated = native.ended and self._steps < self._last
+        observed, ended, time = self._native.control(
+            values, self._t0 + self._steps * self.control_step)
+        obs = self._observe(observed)
+        reward = float(self._reward(obs, np.array(values, dtype=np.float32)))
+        terminated = ended and self._steps < self._last
         if self._terminate is not None:
             terminated = terminated or bool(self._terminate(obs))
         truncated = self._steps >= self._last
-        return obs, reward, terminated, truncated, {"time": native.time}
+        return obs, reward, terminated, truncated, {"time": time}
 
     def close(self):
         self.session.close()
@@ -154,8 +156,8 @@ class DepthChangeEnv(CoSimEnv):
         r = self.target_range
         self.target = self.start_depth + float(self.np_random.uniform(-r, r))
 
-    def _observe(self):
-        z, theta, q, u = self._native.get(self._observations)
+    def _observe(self, values=None):
+        z, theta, q, u = self._native.get(self._observations) if values is None else values
         return np.array([z - self.target, theta, q, u], dtype=np.float32)
 
     def _depth_reward(self, obs, action):

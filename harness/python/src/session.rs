@@ -41,6 +41,8 @@ struct Live {
     settable: HashMap<String, Settable>,
     /// The columns read so far, by name.
     columns: HashMap<String, usize>,
+    /// What `control` sets and reads, resolved once by `bind`.
+    bound: Option<Binding>,
     /// The error that ended the run, as the CLI prints it.
     failure: Option<String>,
     /// An SSP scenario's unpacked directory, kept while the run lives.
@@ -82,6 +84,7 @@ impl Live {
             layout,
             settable: HashMap::new(),
             columns: HashMap::new(),
+            bound: None,
             failure: None,
             _extracted: extracted,
         };
@@ -105,6 +108,87 @@ impl Live {
         Ok(c)
     }
 
+    /// `name` as a variable to set, resolved on first use (ValueError naming what is wrong).
+    fn settable(&mut self, name: &str) -> PyResult<Settable> {
+        if let Some(s) = self.settable.get(name) {
+            return Ok(s.clone());
+        }
+        let s = self
+            .master
+            .settable(name)
+            .map_err(|e| PyValueError::new_err(format!("{e:#}")))?;
+        self.settable.insert(name.to_string(), s.clone());
+        Ok(s)
+    }
+
+    /// Set `var` to `value`: a ValueError for a value the variable does not take, a
+    /// SimulationError when the FMU refuses it.
+    fn set(&mut self, var: &Settable, value: &auv_cosim_core::scenario::Value) -> PyResult<()> {
+        self.master.set(&self.cursor, var, value).map_err(|e| {
+            if e.chain()
+                .any(|c| c.is::<auv_cosim_core::master::FailedCall>())
+            {
+                failed(&e)
+            } else {
+                PyValueError::new_err(format!("{e:#}"))
+            }
+        })
+    }
+
+    /// Advance to the first communication point at or after `t` [s], releasing the GIL while
+    /// stepping and taking it back every [`SIGNAL_CHECK_ROWS`] base steps for Ctrl-C.
+    fn advance_to(&mut self, py: Python<'_>, t: f64) -> PyResult<()> {
+        let now = self.cursor.time();
+        if t.is_nan() {
+            return Err(PyValueError::new_err("advance_to: t is NaN"));
+        }
+        if t < now - 1e-9 * self.layout.step {
+            return Err(PyValueError::new_err(format!(
+                "advance_to({t}): time goes forward only, and the session is at t = {now} s \
+                 (restore a saved state to go back)"
+            )));
+        }
+        let Some(target) = self.master.base_step_at(t) else {
+            return Err(PyValueError::new_err(format!(
+                "advance_to({t}): after the stop time {} s",
+                self.master.stop_time()
+            )));
+        };
+        loop {
+            let at = self.cursor.base_step().unwrap_or(0);
+            if at >= target || self.cursor.ended() {
+                return Ok(());
+            }
+            let next = target.min(at + SIGNAL_CHECK_ROWS);
+            py.detach(|| self.advance(next)).map_err(|e| failed(&e))?;
+            py.check_signals()?;
+        }
+    }
+
+    /// [`Session::control`] with `bound` taken out of the session while it runs.
+    fn control(
+        &mut self,
+        py: Python<'_>,
+        bound: &Binding,
+        values: &[f64],
+        t: f64,
+    ) -> PyResult<(Vec<f64>, bool, f64)> {
+        if values.len() != bound.actions.len() {
+            return Err(PyValueError::new_err(format!(
+                "control: {} values for {} bound actions",
+                values.len(),
+                bound.actions.len()
+            )));
+        }
+        for (var, &v) in bound.actions.iter().zip(values) {
+            self.set(var, &auv_cosim_core::scenario::Value::Float(v))?;
+        }
+        self.advance_to(py, t)?;
+        let row = self.cursor.values();
+        let observed = bound.observations.iter().map(|&c| row[c]).collect();
+        Ok((observed, self.cursor.ended(), self.cursor.time()))
+    }
+
     /// Move on to base step `n` (the master's error, kept for `result`).
     fn advance(&mut self, n: u64) -> anyhow::Result<()> {
         let Live {
@@ -122,6 +206,12 @@ impl Live {
         }
         r
     }
+}
+
+/// The inputs `control` sets and the columns it reads, in the order `bind` got them.
+struct Binding {
+    actions: Vec<Settable>,
+    observations: Vec<usize>,
 }
 
 /// A state of a session (`Session.save`): every instance's FMU state and the master's.
@@ -233,33 +323,7 @@ impl Session {
 
     /// Advance to the first communication point at or after `t` [s].
     fn advance_to(&self, py: Python<'_>, t: f64) -> PyResult<()> {
-        self.with(|l| {
-            let now = l.cursor.time();
-            if t.is_nan() {
-                return Err(PyValueError::new_err("advance_to: t is NaN"));
-            }
-            if t < now - 1e-9 * l.layout.step {
-                return Err(PyValueError::new_err(format!(
-                    "advance_to({t}): time goes forward only, and the session is at t = {now} s \
-                     (restore a saved state to go back)"
-                )));
-            }
-            let Some(target) = l.master.base_step_at(t) else {
-                return Err(PyValueError::new_err(format!(
-                    "advance_to({t}): after the stop time {} s",
-                    l.master.stop_time()
-                )));
-            };
-            loop {
-                let at = l.cursor.base_step().unwrap_or(0);
-                if at >= target || l.cursor.ended() {
-                    return Ok(());
-                }
-                let next = target.min(at + SIGNAL_CHECK_ROWS);
-                py.detach(|| l.advance(next)).map_err(|e| failed(&e))?;
-                py.check_signals()?;
-            }
-        })
+        self.with(|l| l.advance_to(py, t))
     }
 
     /// Advance by `dt` [s] (to the first communication point at or after `time + dt`).
@@ -295,23 +359,42 @@ impl Session {
     fn set(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
         let value = start_value(name, value)?;
         self.with(|l| {
-            if !l.settable.contains_key(name) {
-                let s = l
-                    .master
-                    .settable(name)
-                    .map_err(|e| PyValueError::new_err(format!("{e:#}")))?;
-                l.settable.insert(name.to_string(), s);
-            }
-            let var = &l.settable[name];
-            l.master.set(&l.cursor, var, &value).map_err(|e| {
-                if e.chain()
-                    .any(|c| c.is::<auv_cosim_core::master::FailedCall>())
-                {
-                    failed(&e)
-                } else {
-                    PyValueError::new_err(format!("{e:#}"))
-                }
-            })
+            let var = l.settable(name)?;
+            l.set(&var, &value)
+        })
+    }
+
+    /// Resolve, once, the variables `control` sets (`actions`, as `set` takes them) and the
+    /// ones it reads (`observations`, as `get` takes them); errors name the first bad one.
+    fn bind(&self, actions: Vec<String>, observations: Vec<String>) -> PyResult<()> {
+        self.with(|l| {
+            let actions = actions
+                .iter()
+                .map(|a| l.settable(a))
+                .collect::<PyResult<_>>()?;
+            let observations = observations
+                .iter()
+                .map(|o| l.column(o))
+                .collect::<PyResult<_>>()?;
+            l.bound = Some(Binding {
+                actions,
+                observations,
+            });
+            Ok(())
+        })
+    }
+
+    /// One control step in one call, for an environment's loop: set the bound actions to
+    /// `values` (as `set` does each), advance to `t` (as `advance_to`) and return the bound
+    /// observations, whether the run has ended, and the time.
+    fn control(&self, py: Python<'_>, values: Vec<f64>, t: f64) -> PyResult<(Vec<f64>, bool, f64)> {
+        self.with(|l| {
+            let bound = l.bound.take().ok_or_else(|| {
+                PyRuntimeError::new_err("control: nothing bound (call bind first)")
+            })?;
+            let r = l.control(py, &bound, &values, t);
+            l.bound = Some(bound);
+            r
         })
     }
 

@@ -22,6 +22,7 @@ pub mod design;
 pub mod docs;
 pub mod errors;
 pub mod importer;
+pub mod leftovers;
 pub mod linearize;
 pub mod logger;
 pub mod manoeuvre;

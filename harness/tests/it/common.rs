@@ -18,14 +18,21 @@ pub fn fixtures_dir() -> PathBuf {
 /// A scratch directory under cargo's target tmp dir, one per process and calling test module
 /// (`harness-<pid>/<module file>`): the modules run side by side in one binary, so two of them
 /// may write the same file name without meeting.
+///
+/// A test binary has no teardown, so the first call removes the `harness-<pid>` directories of
+/// processes that no longer run: without that every run of the suite would leave its scratch
+/// (about 1 GB of FMUs and recordings) in the target dir for good.
 #[track_caller]
 pub fn scratch() -> PathBuf {
+    static SWEPT: OnceLock<()> = OnceLock::new();
+    let root = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    SWEPT.get_or_init(|| auv_cosim_core::leftovers::remove_dead(root, "harness-"));
     let caller = Path::new(std::panic::Location::caller().file());
     let module = caller
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("common");
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+    let d = root
         .join(format!("harness-{}", std::process::id()))
         .join(module);
     std::fs::create_dir_all(&d).unwrap();

@@ -286,6 +286,29 @@ pub fn model_description(info: &ModelInfo, table: &[Variable]) -> String {
     render(info, table, &instantiation_token(info, table))
 }
 
+/// The description tests every model crate has, written once: `checked_in_descriptions!(Model)`
+/// in a crate's `tests/it/description.rs` checks that its FMI 2.0 table passes the strict lint
+/// and that both checked-in files, `modelDescription/<id>.xml` and
+/// `modelDescription/fmi3/<id>.xml`, are the text the table generates (`AUV_BLESS=1`
+/// regenerates them). `CARGO_MANIFEST_DIR` is the calling crate's.
+#[macro_export]
+macro_rules! checked_in_descriptions {
+    ($model:ty) => {
+        #[test]
+        fn checked_in_model_description_matches_the_clean_table() {
+            ::fmi2::testing::description_is_checked_in_and_clean::<$model>(env!(
+                "CARGO_MANIFEST_DIR"
+            ))
+            .unwrap();
+        }
+
+        #[test]
+        fn checked_in_fmi3_model_description_matches_the_table() {
+            $crate::description::is_checked_in::<$model>(env!("CARGO_MANIFEST_DIR")).unwrap();
+        }
+    };
+}
+
 /// A model crate's FMI 3.0 description check: the table passes the layer's strict checks,
 /// and the checked-in `modelDescription/fmi3/<modelIdentifier>.xml` (beside the crate's
 /// `fmu/<crate>` folder, `manifest_dir` its `CARGO_MANIFEST_DIR`) is the text it generates;

@@ -1,13 +1,11 @@
-//! The checked-in modelDescription/ModelFollowingAutopilot.xml is generated from the table, and the table
-//! passes the strict checks.
+//! The checked-in model descriptions (FMI 2.0 and 3.0) are the text of the variable table, the
+//! table passes the strict checks, no output depends on an input, and the maneuver choices are
+//! the bag's.
 
 use auv_mfc::Mfc;
 use fmi2::Model;
 
-#[test]
-fn checked_in_model_description_matches_the_clean_table() {
-    fmi2::testing::description_is_checked_in_and_clean::<Mfc>(env!("CARGO_MANIFEST_DIR")).unwrap();
-}
+fmi3::checked_in_descriptions!(Mfc);
 
 #[test]
 fn no_output_depends_on_an_input() {
@@ -33,10 +31,4 @@ fn maneuver_choices_are_the_bag() {
         .map(|e| (e.id, e.name))
         .collect();
     assert_eq!(named, bag);
-}
-
-/// The checked-in modelDescription/fmi3 file is the FMI 3.0 text of the same table.
-#[test]
-fn checked_in_fmi3_model_description_matches_the_table() {
-    fmi3::description::is_checked_in::<auv_mfc::Mfc>(env!("CARGO_MANIFEST_DIR")).unwrap();
 }

@@ -1,17 +1,4 @@
-//! The checked-in modelDescription/ZigzagPilot.xml is generated from the table, and the table
-//! passes the strict checks.
+//! The checked-in model descriptions (FMI 2.0 and 3.0) are the text of the variable table, and
+//! the table passes the strict checks.
 
-#[test]
-fn checked_in_model_description_matches_the_clean_table() {
-    fmi2::testing::description_is_checked_in_and_clean::<auv_zigzag::ZigzagPilot>(env!(
-        "CARGO_MANIFEST_DIR"
-    ))
-    .unwrap();
-}
-
-/// The checked-in modelDescription/fmi3 file is the FMI 3.0 text of the same table.
-#[test]
-fn checked_in_fmi3_model_description_matches_the_table() {
-    fmi3::description::is_checked_in::<auv_zigzag::ZigzagPilot>(env!("CARGO_MANIFEST_DIR"))
-        .unwrap();
-}
+fmi3::checked_in_descriptions!(auv_zigzag::ZigzagPilot);

@@ -118,7 +118,7 @@ impl<'a> Inst<'a> {
     pub fn new(fmu: &'a Fmu) -> Result<Self, String> {
         let callbacks = Box::new(callbacks());
         let name = CString::new("hostile").unwrap();
-        let guid = CString::new(fmu.description.guid.as_str()).unwrap();
+        let guid = CString::new(fmu.description.token.as_str()).unwrap();
         // SAFETY: valid strings and callbacks that outlive the instance.
         let c = unsafe {
             (fmu.api.instantiate)(

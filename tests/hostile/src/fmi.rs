@@ -5,9 +5,8 @@
 //! project's `fmi2` crate: the suite is an outside importer and must not
 //! share the code it tests.
 
-use crate::description::Description;
+use crate::description::{Description, Version};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 pub type Component = *mut c_void;
@@ -193,25 +192,9 @@ pub fn dlopen_bytes(id: &str, version: &str, bytes: &[u8]) -> Result<*mut c_void
 
 /// Unzip the description and the linux64 binary of `path`, dlopen it.
 pub fn load(path: &Path) -> Result<Fmu, String> {
-    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let file = std::fs::File::open(path).map_err(|e| err(&e))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| err(&e))?;
-    let mut xml = String::new();
-    zip.by_name("modelDescription.xml")
-        .map_err(|e| err(&e))?
-        .read_to_string(&mut xml)
-        .map_err(|e| err(&e))?;
-    let description = Description::parse(&xml).map_err(|e| err(&e))?;
-    let so = format!("binaries/linux64/{}.so", description.model_identifier);
-    let mut bytes = Vec::new();
-    zip.by_name(&so)
-        .map_err(|e| err(&format!("{so}: {e}")))?
-        .read_to_end(&mut bytes)
-        .map_err(|e| err(&e))?;
-    let handle =
-        dlopen_bytes(&description.model_identifier, "fmi2", &bytes).map_err(|e| err(&e))?;
+    let (description, handle) = crate::description::open(path, Version::Fmi2)?;
     // SAFETY: a live handle of an FMI binary.
-    let api = unsafe { Api::resolve(handle) }.map_err(|e| err(&e))?;
+    let api = unsafe { Api::resolve(handle) }.map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(Fmu {
         path: path.to_path_buf(),
         description,

@@ -5,10 +5,11 @@
 //! Declared here from the standard's headers rather than taken from the project's `fmi3`
 //! crate, as the FMI 2.0 side is: the suite is an outside importer.
 
+use crate::description::Version;
+pub use crate::description::{Description, Var};
 use crate::driver::{last_log, log_line, Driven};
 use crate::fmi::{FmuState, Status, OK};
 use std::ffi::{c_char, c_int, c_void, CString};
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 pub type Instance = *mut c_void;
@@ -198,110 +199,6 @@ api! {
     activate_model_partition: "fmi3ActivateModelPartition" fn(Instance, Vr, f64) -> Status;
 }
 
-/// A variable of an FMI 3.0 description.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Var {
-    pub name: String,
-    pub vr: Vr,
-    /// The element: `Float64`, `Int32`, `Enumeration`, `Boolean`, `String`.
-    pub kind: String,
-    pub causality: String,
-    pub variability: String,
-    pub start: Option<String>,
-    /// For a state derivative: the value reference of its state.
-    pub derivative: Option<Vr>,
-}
-
-/// What the suite needs of an FMI 3.0 description.
-#[derive(Clone, Debug)]
-pub struct Description {
-    pub model_identifier: String,
-    pub token: String,
-    pub step_size: f64,
-    pub provides_directional_derivatives: bool,
-    pub model_exchange: bool,
-    pub variables: Vec<Var>,
-}
-
-/// The value of `key="..."` in the start tag `tag`.
-fn attr(tag: &str, key: &str) -> Option<String> {
-    let pat = format!(" {key}=\"");
-    let at = tag.find(&pat)? + pat.len();
-    let end = tag[at..].find('"')?;
-    Some(
-        tag[at..at + end]
-            .replace("&quot;", "\"")
-            .replace("&amp;", "&"),
-    )
-}
-
-/// The first start tag `<name ...>` of `xml`.
-fn first_tag<'a>(xml: &'a str, name: &str) -> Option<&'a str> {
-    let at = xml.find(&format!("<{name} "))?;
-    let end = xml[at..].find('>').map_or(xml.len(), |e| at + e);
-    Some(&xml[at..end])
-}
-
-impl Description {
-    /// A plain attribute scan: the files are the layer's own output.
-    pub fn parse(xml: &str) -> Result<Self, String> {
-        let need = |tag: Option<&str>, key: &str| -> Result<String, String> {
-            tag.and_then(|t| attr(t, key))
-                .ok_or_else(|| format!("modelDescription.xml has no {key}"))
-        };
-        let cs = first_tag(xml, "CoSimulation");
-        let body = &xml[xml.find("<ModelVariables>").ok_or("no ModelVariables")?
-            ..xml.find("</ModelVariables>").ok_or("no ModelVariables")?];
-        let mut variables = Vec::new();
-        for element in ["Float64", "Int32", "Enumeration", "Boolean", "String"] {
-            for (at, _) in body.match_indices(&format!("<{element} ")) {
-                let tag = &body[at..at + body[at..].find('>').unwrap_or(body.len() - at)];
-                let start = if element == "String" {
-                    body[at..]
-                        .find("<Start ")
-                        .and_then(|s| attr(&body[at + s..], "value"))
-                } else {
-                    attr(tag, "start")
-                };
-                variables.push(Var {
-                    name: attr(tag, "name").ok_or("variable without a name")?,
-                    vr: attr(tag, "valueReference")
-                        .and_then(|x| x.parse().ok())
-                        .ok_or("variable without a valueReference")?,
-                    kind: element.into(),
-                    causality: attr(tag, "causality").unwrap_or_else(|| "local".into()),
-                    variability: attr(tag, "variability").unwrap_or_else(|| "continuous".into()),
-                    start,
-                    derivative: attr(tag, "derivative").and_then(|x| x.parse().ok()),
-                });
-            }
-        }
-        variables.sort_by_key(|v| v.vr);
-        Ok(Description {
-            model_identifier: need(cs, "modelIdentifier")?,
-            token: need(first_tag(xml, "fmiModelDescription"), "instantiationToken")?,
-            step_size: need(first_tag(xml, "DefaultExperiment"), "stepSize")?
-                .parse()
-                .map_err(|_| "stepSize is not a number")?,
-            provides_directional_derivatives: need(cs, "providesDirectionalDerivatives")? == "true",
-            model_exchange: first_tag(xml, "ModelExchange").is_some(),
-            variables,
-        })
-    }
-
-    /// Variables of element `kind` and causality `causality`.
-    pub fn of<'a>(&'a self, kind: &'a str, causality: &'a str) -> impl Iterator<Item = &'a Var> {
-        self.variables
-            .iter()
-            .filter(move |v| v.kind == kind && v.causality == causality)
-    }
-
-    /// The largest value reference plus one.
-    pub fn vr_end(&self) -> Vr {
-        self.variables.iter().map(|v| v.vr + 1).max().unwrap_or(0)
-    }
-}
-
 /// One packaged FMI 3.0 FMU: its description and its loaded binary.
 pub struct Fmu {
     pub path: PathBuf,
@@ -328,25 +225,9 @@ pub fn load_all() -> Result<Vec<Fmu>, String> {
 
 /// Unzip the description and the x86_64-linux binary of `path`, dlopen it.
 pub fn load(path: &Path) -> Result<Fmu, String> {
-    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let file = std::fs::File::open(path).map_err(|e| err(&e))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| err(&e))?;
-    let mut xml = String::new();
-    zip.by_name("modelDescription.xml")
-        .map_err(|e| err(&e))?
-        .read_to_string(&mut xml)
-        .map_err(|e| err(&e))?;
-    let description = Description::parse(&xml).map_err(|e| err(&e))?;
-    let so = format!("binaries/x86_64-linux/{}.so", description.model_identifier);
-    let mut bytes = Vec::new();
-    zip.by_name(&so)
-        .map_err(|e| err(&format!("{so}: {e}")))?
-        .read_to_end(&mut bytes)
-        .map_err(|e| err(&e))?;
-    let handle = crate::fmi::dlopen_bytes(&description.model_identifier, "fmi3", &bytes)
-        .map_err(|e| err(&e))?;
+    let (description, handle) = crate::description::open(path, Version::Fmi3)?;
     // SAFETY: a live handle of an FMI 3.0 binary.
-    let api = unsafe { Api::resolve(handle) }.map_err(|e| err(&e))?;
+    let api = unsafe { Api::resolve(handle) }.map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(Fmu {
         path: path.to_path_buf(),
         description,

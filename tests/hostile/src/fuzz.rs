@@ -522,7 +522,7 @@ impl Ctx<'_, '_> {
 /// fmi2Instantiate with hostile arguments: null, empty or non-UTF-8 names,
 /// a wrong GUID or type, no callbacks. Whatever comes back non-null is freed.
 fn instantiate_badly(fmu: &Fmu, rng: &mut Rng, findings: &mut Findings) {
-    let guid = CString::new(fmu.description.guid.as_str()).unwrap();
+    let guid = CString::new(fmu.description.token.as_str()).unwrap();
     let names: [&[u8]; 4] = [b"", b"\xff\xfe bad", b"x", b"%s%n"];
     let name = CString::new(names[rng.below(names.len())]).unwrap();
     let wrong = CString::new("{not-the-guid}").unwrap();

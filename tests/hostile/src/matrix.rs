@@ -135,24 +135,7 @@ fn string_status(p: *const c_char, want: &str) -> Status {
 /// The first value reference of a `kind` variable settable in `state` and
 /// its start value as a number (`None`: none, call with nvr = 0).
 fn settable(inst: &Inst, kind: &str, state: State) -> Option<(u32, f64)> {
-    let d = &inst.fmu.description;
-    d.variables
-        .iter()
-        .filter(|v| v.kind == kind)
-        .find(|v| {
-            v.causality == "input"
-                || (v.causality == "parameter"
-                    && (state != StepComplete || v.variability == "tunable"))
-        })
-        .map(|v| {
-            let start = v.start.as_deref().unwrap_or("0");
-            let x = match start {
-                "true" => 1.0,
-                "false" => 0.0,
-                s => s.parse().unwrap_or(0.0),
-            };
-            (v.vr, x)
-        })
+    inst.fmu.description.settable(kind, state == StepComplete)
 }
 
 /// Call `function` on `inst` (in `state`) with valid arguments.
@@ -200,7 +183,7 @@ pub fn call(inst: &mut Inst, function: &str, state: State) -> Status {
                     .variables
                     .iter()
                     .find_map(|v| v.derivative)
-                    .and_then(|i| d.variables.get(i - 1))
+                    .and_then(|i| d.variables.get(i as usize - 1))
                     .map_or(real_in, |v| v.vr);
                 let mut out = 0.0;
                 (api.get_directional_derivative)(c, &unknown, 1, &known, 1, &1.0, &mut out)
@@ -382,7 +365,7 @@ fn check(inst: &mut Inst, row: &Row, state: State) -> Findings {
         ERROR
     } else {
         row.expect
-            .unwrap_or(if inst.fmu.description.provides_directional_derivative {
+            .unwrap_or(if inst.fmu.description.provides_directional_derivatives {
                 OK
             } else {
                 ERROR

@@ -132,24 +132,7 @@ pub const ROWS: &[Row] = &[
 
 /// The first variable of element `kind` settable in `state`, and its start as a number.
 fn settable(inst: &Inst, kind: &str, state: State) -> Option<(Vr, f64)> {
-    inst.fmu
-        .description
-        .variables
-        .iter()
-        .filter(|v| v.kind == kind)
-        .find(|v| {
-            v.causality == "input"
-                || (v.causality == "parameter"
-                    && (state != StepComplete || v.variability == "tunable"))
-        })
-        .map(|v| {
-            let x = match v.start.as_deref().unwrap_or("0") {
-                "true" => 1.0,
-                "false" => 0.0,
-                s => s.parse().unwrap_or(0.0),
-            };
-            (v.vr, x)
-        })
+    inst.fmu.description.settable(kind, state == StepComplete)
 }
 
 /// Call `function` on `inst` (in `state`) with valid arguments.

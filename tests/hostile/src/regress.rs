@@ -460,7 +460,7 @@ fn parameter_refused(fmu: &Fmu, f: &mut Findings) {
 
 /// Empty, non-UTF-8 and null instance names: an instance and a log line.
 fn instance_names(fmu: &Fmu, f: &mut Findings) {
-    let guid = CString::new(fmu.description.guid.as_str()).unwrap();
+    let guid = CString::new(fmu.description.token.as_str()).unwrap();
     let cb = crate::driver::callbacks();
     let empty = CString::new("").unwrap();
     let bad = CString::new(b"tr\xffp".to_vec()).unwrap();

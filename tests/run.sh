@@ -36,4 +36,4 @@ echo "== Python tests (fmpy, rerun, auv_cosim)"
 cargo build -q -p auv-harness
 # The release build of the extension goes to $CARGO_TARGET_DIR like every other build.
 "$venv/bin/pip" install --quiet --no-build-isolation --no-deps --force-reinstall ./harness/python
-python -m pytest tests/python -q
+python -m pytest tests/python -q --durations=15

@@ -1,7 +1,7 @@
 //! One FMU instance driven through the C entry points, with the log lines
 //! it wrote: the vocabulary the matrix, the fuzzer and the regressions share.
 
-use crate::description::Var;
+use crate::description::{Description, Var};
 use crate::fmi::{Callbacks, Component, Fmu, FmuState, Status, OK};
 use crate::frame;
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -181,25 +181,6 @@ impl<'a> Inst<'a> {
         })
     }
 
-    /// Every Real output whose value fmi2GetReal returns with fmi2OK but
-    /// is not finite: (name, value).
-    pub fn non_finite_outputs(&self) -> Vec<(String, f64)> {
-        let outs: Vec<&Var> = self.fmu.description.of("Real", "output").collect();
-        let vrs: Vec<u32> = outs.iter().map(|v| v.vr).collect();
-        let mut xs = vec![0.0; vrs.len()];
-        // SAFETY: matching lengths.
-        let s =
-            unsafe { (self.fmu.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr()) };
-        if s != OK {
-            return Vec::new();
-        }
-        outs.iter()
-            .zip(&xs)
-            .filter(|(_, x)| !x.is_finite())
-            .map(|(v, &x)| (v.name.clone(), x))
-            .collect()
-    }
-
     /// fmi2FreeInstance; the instance is gone afterwards.
     pub fn free(self) {
         // SAFETY: a live instance, freed once (self is consumed).
@@ -222,6 +203,26 @@ pub trait Driven: Sized {
     fn deserialize(&self, bytes: &[u8], s: &mut FmuState) -> Status;
     /// The name of a function in this version (`"Terminate"` → `fmi2Terminate`).
     fn name(&self, function: &str) -> String;
+    fn description(&self) -> &Description;
+    /// The element of a 64-bit float variable: `Real` or `Float64`.
+    fn float_kind(&self) -> &'static str;
+    /// fmi2GetReal / fmi3GetFloat64 of `vrs` into `xs` (as long).
+    fn get_floats(&self, vrs: &[u32], xs: &mut [f64]) -> Status;
+
+    /// Every float output whose value comes back with OK but is not finite: (name, value).
+    fn non_finite_outputs(&self) -> Vec<(String, f64)> {
+        let outs: Vec<&Var> = self.description().of(self.float_kind(), "output").collect();
+        let vrs: Vec<u32> = outs.iter().map(|v| v.vr).collect();
+        let mut xs = vec![0.0; vrs.len()];
+        if self.get_floats(&vrs, &mut xs) != OK {
+            return Vec::new();
+        }
+        outs.iter()
+            .zip(&xs)
+            .filter(|(_, x)| !x.is_finite())
+            .map(|(v, &x)| (v.name.clone(), x))
+            .collect()
+    }
 
     /// Drive a fresh instance into `state` with valid calls (the error and step-failed
     /// states through a forged FMU state).
@@ -311,6 +312,20 @@ pub trait Driven: Sized {
 // is what the suite does.
 #[allow(clippy::not_unsafe_ptr_arg_deref)]
 impl Driven for Inst<'_> {
+    fn description(&self) -> &Description {
+        &self.fmu.description
+    }
+
+    fn float_kind(&self) -> &'static str {
+        "Real"
+    }
+
+    fn get_floats(&self, vrs: &[u32], xs: &mut [f64]) -> Status {
+        assert_eq!(vrs.len(), xs.len());
+        // SAFETY: matching lengths; a live instance.
+        unsafe { (self.fmu.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr()) }
+    }
+
     fn enter_initialization(&mut self) -> Result<(), String> {
         let api = &self.fmu.api;
         for (what, s) in [

@@ -273,25 +273,6 @@ impl<'a> Inst<'a> {
         Ok(Inst { fmu, c, t: 0.0 })
     }
 
-    /// Every Float64 output fmi3GetFloat64 returns with fmi3OK but not finite.
-    pub fn non_finite_outputs(&self) -> Vec<(String, f64)> {
-        let outs: Vec<&Var> = self.fmu.description.of("Float64", "output").collect();
-        let vrs: Vec<Vr> = outs.iter().map(|v| v.vr).collect();
-        let mut xs = vec![0.0; vrs.len()];
-        // SAFETY: matching lengths.
-        let s = unsafe {
-            (self.fmu.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr(), xs.len())
-        };
-        if s != OK {
-            return Vec::new();
-        }
-        outs.iter()
-            .zip(&xs)
-            .filter(|(_, x)| !x.is_finite())
-            .map(|(v, &x)| (v.name.clone(), x))
-            .collect()
-    }
-
     /// fmi3FreeInstance; the instance is gone afterwards.
     pub fn free(self) {
         // SAFETY: a live instance, freed once.
@@ -304,6 +285,22 @@ impl<'a> Inst<'a> {
 // is what the suite does.
 #[allow(clippy::not_unsafe_ptr_arg_deref)]
 impl Driven for Inst<'_> {
+    fn description(&self) -> &Description {
+        &self.fmu.description
+    }
+
+    fn float_kind(&self) -> &'static str {
+        "Float64"
+    }
+
+    fn get_floats(&self, vrs: &[u32], xs: &mut [f64]) -> Status {
+        assert_eq!(vrs.len(), xs.len());
+        // SAFETY: matching lengths; a live instance.
+        unsafe {
+            (self.fmu.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr(), xs.len())
+        }
+    }
+
     fn enter_initialization(&mut self) -> Result<(), String> {
         let s = unsafe { (self.fmu.api.enter_initialization_mode)(self.c, 0, 0.0, 0.0, 0, 0.0) };
         if s == OK {

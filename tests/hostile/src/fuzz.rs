@@ -142,20 +142,88 @@ impl Rng {
 
 const NASTY_INTEGERS: [c_int; 12] = [0, 1, -1, 2, 3, 7, 13, 19, 30, 1000, c_int::MAX, c_int::MIN];
 
-/// What a sequence holds between calls.
-struct Ctx<'a, 'b> {
-    inst: &'b mut Inst<'a>,
-    rng: Rng,
+/// What a sequence holds between calls, for an instance `I` of either FMI version (each
+/// version's fuzzer has its own `impl` with its calls).
+pub struct Ctx<'b, I> {
+    pub inst: &'b mut I,
+    pub rng: Rng,
     /// FMU states obtained (some freed again: stale on purpose).
-    states: Vec<FmuState>,
+    pub states: Vec<FmuState>,
     /// Serialized states seen.
-    blobs: Vec<Vec<u8>>,
-    findings: Findings,
+    pub blobs: Vec<Vec<u8>>,
+    pub findings: Findings,
     /// Calls made, for the report.
-    trail: Vec<String>,
+    pub trail: Vec<String>,
 }
 
-impl Ctx<'_, '_> {
+impl<I: Driven> Ctx<'_, I> {
+    /// Record a call and its status (in the version's spelling); a Fatal is a finding.
+    pub fn note(&mut self, call: String, status: Status) {
+        if status == FATAL {
+            self.findings.fatal(format!("{call}: {}", last_log()));
+        }
+        let line = format!(
+            "{call} -> {}",
+            status_name(status).replace("fmi2", &self.inst.name(""))
+        );
+        if std::env::var_os("AUV_HOSTILE_TRACE").is_some() {
+            eprintln!("{line}");
+        }
+        self.trail.push(line);
+    }
+
+    /// Read every float output; count non-finite ones returned with OK.
+    pub fn check_outputs(&mut self, after: &str) {
+        for (name, x) in self.inst.non_finite_outputs() {
+            self.findings
+                .non_finite(format!("{name} = {x} after {after}"));
+        }
+    }
+
+    /// The time and step of a random DoStep: mostly the instance's time `now` and the default
+    /// step `h0`, sometimes a scaled or a random step, or a random time.
+    pub fn draw_step(&mut self, now: f64, h0: f64) -> (f64, f64) {
+        let t = if self.rng.chance(0.8) {
+            now
+        } else {
+            self.rng.real()
+        };
+        let h = match self.rng.below(4) {
+            0 | 1 => h0,
+            2 => h0 * self.rng.pick(&[0.5, 2.0, 0.3, 3.0, 1e-3]),
+            _ => self.rng.real(),
+        };
+        (t, h)
+    }
+}
+
+/// One sequence of `calls` random calls on an instance from `new`: the findings' text. `step`
+/// makes one call (the version's fuzzer).
+pub fn drive<I: Driven>(
+    rng: Rng,
+    findings: Findings,
+    new: impl FnOnce() -> Result<I, String>,
+    free: impl FnOnce(I),
+    calls: usize,
+    mut step: impl FnMut(&mut Ctx<'_, I>),
+) -> String {
+    run_sequence(rng, findings, new, free, |inst, rng, findings| {
+        let mut ctx = Ctx {
+            inst,
+            rng,
+            states: Vec::new(),
+            blobs: Vec::new(),
+            findings,
+            trail: Vec::new(),
+        };
+        for _ in 0..calls {
+            step(&mut ctx);
+        }
+        (ctx.findings, ctx.trail)
+    })
+}
+
+impl Ctx<'_, Inst<'_>> {
     /// Value references for `kind`: mostly real ones, some unknown.
     fn vrs(&mut self, kind: &str) -> Vec<u32> {
         let d = &self.inst.fmu.description;
@@ -177,25 +245,6 @@ impl Ctx<'_, '_> {
                 _ => any[self.rng.below(any.len())],
             })
             .collect()
-    }
-
-    fn note(&mut self, call: String, status: Status) {
-        if status == FATAL {
-            self.findings.fatal(format!("{call}: {}", last_log()));
-        }
-        let line = format!("{call} -> {}", status_name(status));
-        if std::env::var_os("AUV_HOSTILE_TRACE").is_some() {
-            eprintln!("{line}");
-        }
-        self.trail.push(line);
-    }
-
-    /// Read every Real output; count non-finite ones returned with fmi2OK.
-    fn check_outputs(&mut self, after: &str) {
-        for (name, x) in self.inst.non_finite_outputs() {
-            self.findings
-                .non_finite(format!("{name} = {x} after {after}"));
-        }
     }
 
     /// One random call: a draw picks the function, the group's method makes the call.
@@ -249,16 +298,7 @@ impl Ctx<'_, '_> {
                     self.note("fmi2Reset".into(), s);
                 }
                 _ => {
-                    let t = if self.rng.chance(0.8) {
-                        self.inst.t
-                    } else {
-                        self.rng.real()
-                    };
-                    let h = match self.rng.below(4) {
-                        0 | 1 => h0,
-                        2 => h0 * self.rng.pick(&[0.5, 2.0, 0.3, 3.0, 1e-3]),
-                        _ => self.rng.real(),
-                    };
+                    let (t, h) = self.draw_step(self.inst.t, h0);
                     let s = (api.do_step)(c, t, h, 1);
                     let call = format!("fmi2DoStep({t:e}, {h:e})");
                     self.note(call.clone(), s);
@@ -564,25 +604,13 @@ pub fn sequence(fmu: &Fmu, seed: u64, calls: usize) -> String {
     let mut rng = Rng::new(seed);
     let mut findings = Findings::default();
     instantiate_badly(fmu, &mut rng, &mut findings);
-    run_sequence(
+    drive(
         rng,
         findings,
         || Inst::new(fmu),
         Inst::free,
-        |inst, rng, findings| {
-            let mut ctx = Ctx {
-                inst,
-                rng,
-                states: Vec::new(),
-                blobs: Vec::new(),
-                findings,
-                trail: Vec::new(),
-            };
-            for _ in 0..calls {
-                ctx.step();
-            }
-            (ctx.findings, ctx.trail)
-        },
+        calls,
+        |c| c.step(),
     )
 }
 

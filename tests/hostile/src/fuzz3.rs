@@ -7,24 +7,14 @@
 //! output read back with fmi3OK that is not finite; `auv-hostile fuzz --fmu ID --seed S
 //! --cases 1` replays one.
 
-use crate::driver::last_log;
-use crate::fmi::{status_name, FmuState, Status, FATAL, OK};
+use crate::fmi::{FmuState, OK};
 use crate::fmi3::{Fmu, Inst, Vr};
-use crate::fuzz::{run_seeds, run_sequence, Rng};
+use crate::fuzz::{drive, run_seeds, Ctx, Rng};
 use crate::tally::{Findings, Tally};
 use std::ffi::{c_char, CString};
 use std::time::Duration;
 
-struct Ctx<'a, 'b> {
-    inst: &'b mut Inst<'a>,
-    rng: Rng,
-    states: Vec<FmuState>,
-    blobs: Vec<Vec<u8>>,
-    findings: Findings,
-    trail: Vec<String>,
-}
-
-impl Ctx<'_, '_> {
+impl Ctx<'_, Inst<'_>> {
     /// Value references: mostly of `kind`, some of any kind, `time`, unknown ones.
     fn vrs(&mut self, kind: &str) -> Vec<Vr> {
         let d = &self.inst.fmu.description;
@@ -53,24 +43,6 @@ impl Ctx<'_, '_> {
             n + 1
         } else {
             n
-        }
-    }
-
-    fn note(&mut self, call: String, status: Status) {
-        if status == FATAL {
-            self.findings.fatal(format!("{call}: {}", last_log()));
-        }
-        let line = format!("{call} -> {}", status_name(status).replace("fmi2", "fmi3"));
-        if std::env::var_os("AUV_HOSTILE_TRACE").is_some() {
-            eprintln!("{line}");
-        }
-        self.trail.push(line);
-    }
-
-    fn check_outputs(&mut self, after: &str) {
-        for (name, x) in self.inst.non_finite_outputs() {
-            self.findings
-                .non_finite(format!("{name} = {x} after {after}"));
         }
     }
 
@@ -123,16 +95,7 @@ impl Ctx<'_, '_> {
                     self.note("fmi3Reset".into(), s);
                 }
                 _ => {
-                    let t = if self.rng.chance(0.8) {
-                        self.inst.t
-                    } else {
-                        self.rng.real()
-                    };
-                    let h = match self.rng.below(4) {
-                        0 | 1 => h0,
-                        2 => h0 * self.rng.pick(&[0.5, 2.0, 0.3, 3.0, 1e-3]),
-                        _ => self.rng.real(),
-                    };
+                    let (t, h) = self.draw_step(self.inst.t, h0);
                     let [a, b, e, ..] = &mut flags;
                     let (a, b) = (self.rng.maybe_null_mut(a), self.rng.maybe_null_mut(b));
                     let s = (api.do_step)(c, t, h, 1, a, b, e, self.rng.maybe_null_mut(&mut x));
@@ -450,25 +413,13 @@ pub fn sequence(fmu: &Fmu, seed: u64, calls: usize) -> String {
     let mut rng = Rng::new(seed);
     let mut findings = Findings::default();
     instantiate_badly(fmu, &mut rng, &mut findings);
-    run_sequence(
+    drive(
         rng,
         findings,
         || Inst::new(fmu),
         Inst::free,
-        |inst, rng, findings| {
-            let mut ctx = Ctx {
-                inst,
-                rng,
-                states: Vec::new(),
-                blobs: Vec::new(),
-                findings,
-                trail: Vec::new(),
-            };
-            for _ in 0..calls {
-                ctx.step();
-            }
-            (ctx.findings, ctx.trail)
-        },
+        calls,
+        |c| c.step(),
     )
 }
 

@@ -39,6 +39,14 @@ pub fn scratch() -> PathBuf {
     d
 }
 
+/// `p` relative to the workspace root, for messages (as it is when it lies outside).
+pub fn relative(p: &Path) -> String {
+    p.strip_prefix(auv_harness::package::workspace_root())
+        .unwrap_or(p)
+        .display()
+        .to_string()
+}
+
 /// Compile the C file `src` into the shared library `so` (`cc -shared -fPIC`, the fixtures'
 /// flags).
 fn compile(src: &Path, so: &Path) {

@@ -2,6 +2,7 @@
 //! file in the clone (and every `#anchor` a heading of its page), and no page names a path of
 //! one machine or the history of the work.
 
+use crate::common::relative;
 use auv_harness::package::workspace_root;
 use std::path::{Path, PathBuf};
 
@@ -73,13 +74,6 @@ fn anchors(page: &Path) -> Vec<String> {
         .filter_map(|l| l.strip_prefix('#'))
         .map(|h| slug(h.trim_start_matches('#')))
         .collect()
-}
-
-fn relative(p: &Path) -> String {
-    p.strip_prefix(workspace_root())
-        .unwrap_or(p)
-        .display()
-        .to_string()
 }
 
 #[test]

@@ -11,6 +11,7 @@
 //! and in every `tests/it`, each file must be declared as a module (a file no `mod` names is
 //! never compiled).
 
+use crate::common::relative;
 use auv_harness::package::workspace_root;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -106,13 +107,6 @@ fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
-fn relative(p: &Path) -> String {
-    p.strip_prefix(workspace_root())
-        .unwrap_or(p)
-        .display()
-        .to_string()
-}
-
 #[test]
 fn the_workspace_links_few_test_executables() {
     let executables: Vec<String> = packages()
@@ -150,7 +144,7 @@ fn no_test_sits_where_it_is_not_compiled() {
                 let text = read(&f);
                 if t["test"].as_bool() == Some(false)
                     && (is_lib(t) || kinds(t) == ["bin"])
-                    && (text.contains("#[test]") || text.contains("#[cfg(test)]"))
+                    && (has_test_outside_macros(&text) || text.contains("#[cfg(test)]"))
                 {
                     problems.push(format!(
                         "{}: a test in {} target {}, which has test = false",
@@ -202,6 +196,45 @@ fn no_test_sits_where_it_is_not_compiled() {
         problems.extend(undeclared_modules(&tests.join("it")));
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn a_test_in_a_macro_body_is_the_invoking_crates() {
+    let in_macro = "macro_rules! m {\n    () => {\n        #[test]\n        fn t() {}\n    };\n}\n";
+    assert!(!has_test_outside_macros(in_macro));
+    assert!(has_test_outside_macros(&format!(
+        "{in_macro}#[test]\nfn u() {{}}\n"
+    )));
+    assert!(has_test_outside_macros(
+        "#[test]\nfn u() {}\nmacro_rules! m { () => {} }\n"
+    ));
+}
+
+/// Does `text` hold a `#[test]` that is not inside a `macro_rules!` body? A test a macro
+/// generates is compiled where the macro is invoked (`fmi3::checked_in_descriptions!` in each
+/// model crate's tests), not in the crate that defines it.
+fn has_test_outside_macros(text: &str) -> bool {
+    text.match_indices("#[test]").any(|(at, _)| {
+        !text[..at].match_indices("macro_rules!").any(|(m, _)| {
+            let Some(open) = text[m..].find('{').map(|o| m + o) else {
+                return false;
+            };
+            let mut depth = 0usize;
+            for (i, c) in text[open..].char_indices() {
+                match c {
+                    '{' => depth += 1,
+                    '}' => {
+                        depth -= 1;
+                        if depth == 0 {
+                            return open + i > at;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            true
+        })
+    })
 }
 
 /// Is the `n`-th line of `text` the closing fence of a doc code block (an odd fence)?

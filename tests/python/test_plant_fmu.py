@@ -39,7 +39,9 @@ def test_simulate_fmu_with_an_input_table_matches_the_rust_reference():
     args = ["15", "0.01", "init:depth_noise=0.02"]
     for t, ds, dr, db in CHANGES:
         args += [f"{t}:delta_s_cmd={ds}", f"{t}:delta_r_cmd={dr}", f"{t}:delta_bp_cmd={db}"]
-    csv = cargo_run("run", "-q", "--release", "-p", "auv-plant", "--example", "reference_run", "--", *args)
+    # The dev profile: `cargo test --workspace` has built the example already (IEEE arithmetic
+    # is the same in both profiles; the comparison below is to 1e-12 anyway).
+    csv = cargo_run("run", "-q", "-p", "auv-plant", "--example", "reference_run", "--", *args)
     ref = np.genfromtxt(io.StringIO(csv), delimiter=",", names=True)
     assert len(ref) == len(ours) == 1501
     assert np.array_equal(ref["time"], ours["time"])

@@ -1,30 +1,23 @@
 //! Monte Carlo benchmark (not run in CI): `cargo bench -p auv-harness --bench sweep`.
 //!
 //! The shipped campaign `scenarios/montecarlo_dive_mfc.toml`, 1 000 samples, on 1 thread and
-//! on 2 threads: the wall time of each (best of `AUV_BENCH_REPEAT` runs, default 1) and the
-//! speed-up. The goal is under 10 s on 2 cores and at least 1.8× from 1 to 2 threads.
-//! Loading the campaign (packaging the FMUs when stale, checking the table) is not timed; each
-//! timed run includes every thread's FMU loading and instantiation. The process CPU time of
-//! each run is printed too: on a machine shared with other work the wall time shows what the
-//! run got, the CPU time what it cost.
+//! on 2 threads, round-robin (1, 2, 1, 2, ...) `AUV_BENCH_REPEAT` times each (default 3) in
+//! this process: the median wall time of each, the process CPU time, and the speed-up as the
+//! ratio of the medians, which a machine shared with other work disturbs less than either
+//! wall alone. The goal is at least 1.9× from 1 to 2 threads. Loading the campaign (packaging
+//! the FMUs when stale, checking the table) is not timed; each timed run includes every
+//! thread's FMU loading and instantiation. The CPU model and the load average are printed
+//! before and after: the speed-up says something only when the machine had two cores to
+//! give.
 
 use auv_harness::package::workspace_root;
 use auv_harness::sweep::Campaign;
 use std::time::Instant;
 
-const SAMPLES: u64 = 1000;
+mod common;
+use common::{cpu_model, cpu_time, load_average, median};
 
-/// User + system CPU time of this process so far [s].
-fn cpu_seconds() -> f64 {
-    // SAFETY: getrusage fills the zeroed struct it is given.
-    let u = unsafe {
-        let mut u: libc::rusage = std::mem::zeroed();
-        libc::getrusage(libc::RUSAGE_SELF, &mut u);
-        u
-    };
-    let s = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
-    s(u.ru_utime) + s(u.ru_stime)
-}
+const SAMPLES: u64 = 1000;
 
 fn main() {
     let path = workspace_root()
@@ -36,30 +29,33 @@ fn main() {
     let repeat: usize = std::env::var("AUV_BENCH_REPEAT")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(1);
-    let mut walls = Vec::new();
+        .unwrap_or(3);
+    println!("{}, load average {}", cpu_model(), load_average());
+    let threads = [1, 2];
+    let mut times: [(Vec<f64>, Vec<f64>); 2] = Default::default();
     let mut tables = Vec::new();
-    for threads in [1, 2] {
-        let (mut best, mut cpu) = (f64::INFINITY, f64::INFINITY);
-        for _ in 0..repeat {
-            let (t, c) = (Instant::now(), cpu_seconds());
+    for _ in 0..repeat {
+        for (k, &n) in threads.iter().enumerate() {
+            let (t, c) = (Instant::now(), cpu_time());
             let rows = campaign
-                .run(0..SAMPLES, threads, &|_| {})
+                .run(0..SAMPLES, n, &|_| {})
                 .unwrap_or_else(|e| panic!("{e:#}"));
-            best = best.min(t.elapsed().as_secs_f64());
-            cpu = cpu.min(cpu_seconds() - c);
+            times[k].0.push(t.elapsed().as_secs_f64());
+            times[k].1.push(cpu_time() - c);
             tables.push(rows);
         }
-        let ok = tables
-            .last()
-            .map_or(0, |r| r.iter().filter(|r| r.status == "ok").count());
+    }
+    let ok = tables
+        .last()
+        .map_or(0, |r| r.iter().filter(|r| r.status == "ok").count());
+    let [one, two] = times.map(|(w, c)| (median(w), median(c)));
+    for (n, (wall, cpu)) in threads.iter().zip([one, two]) {
         println!(
-            "{SAMPLES} samples of {} on {threads} thread(s): {best:.3} s wall, {cpu:.3} s CPU \
-             ({:.2} ms CPU per dive, {ok} ok)",
+            "{SAMPLES} samples of {} on {n} thread(s): {wall:.3} s wall, {cpu:.3} s CPU \
+             ({:.2} ms CPU per dive, {ok} ok; medians of {repeat})",
             path.file_name().unwrap().to_string_lossy(),
             1e3 * cpu / SAMPLES as f64
         );
-        walls.push(best);
     }
     let bits = |rows: &[auv_harness::sweep::SampleRow]| -> Vec<Vec<u64>> {
         rows.iter()
@@ -70,5 +66,9 @@ fn main() {
         tables.windows(2).all(|w| bits(&w[0]) == bits(&w[1])),
         "the table depends on the thread count"
     );
-    println!("speed-up 1 -> 2 threads: {:.2}x", walls[0] / walls[1]);
+    println!(
+        "speed-up 1 -> 2 threads: {:.2}x (ratio of the median walls); load average {}",
+        one.0 / two.0,
+        load_average()
+    );
 }

@@ -4,7 +4,7 @@
 //! magnitudes, `{:e}` for very large or small ones), so reading the file back gives the exact
 //! f64 values: that is what lets a test compare us with fmpy to 1e-12.
 //!
-//! Formatting is most of a CSV row's cost, so it is done with `ryu` (the same shortest digits
+//! Formatting is most of a CSV row's cost, so it is done with `zmij` (the same shortest digits
 //! as `std`, faster; see [`fmt_f64`] for where they differ) and skipped for a column whose
 //! value has not changed since the previous row (held inputs, slow instances): its text is
 //! copied instead. And it is done on a thread of its own (`csv-writer`, see [`crate::blocks`]),
@@ -76,13 +76,14 @@ impl Lines {
 /// Shortest representation that parses back to the same f64: the text of `{}` for `x` = 0,
 /// 1e-5 <= |x| < 1e16 and non-finite `x`, of `{:e}` otherwise (`1e-7`, `1.5e300`, `5e-324`).
 ///
-/// ryu prints that text, with two exceptions. It writes an integral value with a trailing
-/// `.0` (`1.0`, `-0.0`, `1500.0`), which `{}` leaves off. And when `x` lies exactly halfway
-/// between the two closest shortest candidates (`-2159627884865486.25` between `…486.2` and
-/// `…486.3`), ryu takes the even digit and `std` may not: such values (few, and never a
-/// state of a dive, whose exact expansions are long) are left to `std`.
+/// zmij prints that text, with three exceptions. It writes an
+/// integral value with a trailing `.0` (`1.0`, `-0.0`, `1500.0`), which `{}` leaves off, and a
+/// positive exponent with its sign (`1e+16`), which `{:e}` leaves off. And when `x` lies
+/// exactly halfway between the two closest shortest candidates (`-2159627884865486.25`
+/// between `…486.2` and `…486.3`), it takes the even digit and `std` may not: such values
+/// (few, and never a state of a dive, whose exact expansions are long) are left to `std`.
 pub fn fmt_f64(x: f64, out: &mut String) {
-    let mut buf = ryu::Buffer::new();
+    let mut buf = zmij::Buffer::new();
     let s = buf.format(x);
     if midpoint_place(x).is_some_and(|k| last_digit_exponent(s) == k) {
         use std::fmt::Write;
@@ -93,11 +94,19 @@ pub fn fmt_f64(x: f64, out: &mut String) {
         };
         return;
     }
-    out.push_str(s.strip_suffix(".0").unwrap_or(s));
+    // Only |x| >= 1e16 has a positive exponent: the common case searches nothing.
+    match (x.abs() >= 1e16).then(|| s.split_once("e+")).flatten() {
+        Some((mantissa, exp)) => {
+            out.push_str(mantissa);
+            out.push('e');
+            out.push_str(exp);
+        }
+        None => out.push_str(s.strip_suffix(".0").unwrap_or(s)),
+    }
 }
 
-/// The power of ten of the last significant digit ryu printed (`1500.0`: 2, `0.25`: -2,
-/// `1.5e300`: 299).
+/// The power of ten of the last significant digit zmij printed (`1500.0`: 2, `0.25`: -2,
+/// `1.5e+300`: 299).
 fn last_digit_exponent(s: &str) -> i32 {
     let s = s.trim_start_matches('-');
     let (mantissa, exp) = match s.split_once('e') {
@@ -219,7 +228,7 @@ impl Drop for CsvWriter {
 mod tests {
     use super::{fmt_f64, CsvWriter};
 
-    /// What the CSV wrote before the ryu formatter: the text it must keep, byte for byte.
+    /// What `std` writes: the text the CSV must keep, byte for byte.
     fn std_text(x: f64) -> String {
         let a = x.abs();
         if x == 0.0 || (1e-5..1e16).contains(&a) || !x.is_finite() {
@@ -274,7 +283,7 @@ mod tests {
             f64::NAN,
             f64::INFINITY,
             f64::NEG_INFINITY,
-            // Midpoints between two shortest candidates: ryu and std break the tie apart.
+            // Midpoints between two shortest candidates: zmij and std break the tie apart.
             f64::from_bits(0xc31e_b0ae_33b2_9f39), // -2159627884865486.25
             f64::from_bits(0x431e_b0ae_33b2_9f39),
             4503599627370497.5,

@@ -493,13 +493,13 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
-    /// Make computed values consistent with the values set: during
+    /// Make computed values consistent with the values set before `vrs` are read: during
     /// initialization by re-running the model's initialization, between
     /// steps by its `refresh`.
-    fn bring_up_to_date(&mut self, function: &str) -> Result<()> {
+    fn bring_up_to_date(&mut self, function: &str, vrs: &[Vr]) -> Result<()> {
         if self.core.machine == Machine::InitializationMode {
             self.initialize_model(function)?;
-        } else if self.core.inputs_changed || !self.core.model.outputs_current() {
+        } else if self.core.model.needs_refresh(vrs, self.core.inputs_changed) {
             let core = &mut self.core;
             core.model.refresh(&mut core.store);
             core.inputs_changed = false;
@@ -555,7 +555,7 @@ impl<M: Model> Instance<M> {
                 return self.variable(function, vr, kind).map(|_| ());
             }
         }
-        self.bring_up_to_date(function)?;
+        self.bring_up_to_date(function, vrs)?;
         if kind == Kind::Real {
             if let Some(bad) = self.non_finite(vrs) {
                 return Err(Fault::discard(format!(
@@ -576,8 +576,7 @@ impl<M: Model> Instance<M> {
     pub fn read_current_finite_reals(&self, vrs: &[Vr], out: impl FnMut(usize, &Value)) -> bool {
         let current = self.core.machine as u16 & READABLE != 0
             && self.core.machine != Machine::InitializationMode
-            && !self.core.inputs_changed
-            && self.core.model.outputs_current();
+            && !self.core.model.needs_refresh(vrs, self.core.inputs_changed);
         if !(current && self.core.store.finite_reals(vrs)) {
             return false;
         }
@@ -1126,7 +1125,7 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        self.bring_up_to_date(f)?;
+        self.bring_up_to_date(f, unknowns)?;
         self.core
             .model
             .directional_derivative(&self.core.store, unknowns, knowns, seed, out)
@@ -1139,10 +1138,12 @@ mod tests {
     use super::*;
     use crate::{vr, Experiment, ModelInfo, Variable};
 
-    /// `y = a` when an input is set (refresh), `y = 10 a k` after a step: a step with a huge `k`
-    /// makes `y` infinite.
-    #[derive(Clone)]
-    struct Feedthrough;
+    /// `y = a` when an input is set (refresh, counted), `y = 10 a k` after a step: a step with
+    /// a huge `k` makes `y` infinite. Only `y` needs a refresh: the inputs are read as set.
+    #[derive(Clone, Default)]
+    struct Feedthrough {
+        refreshes: u32,
+    }
 
     const TABLE: &[Variable] = &[
         Variable::input("a", 1.0),
@@ -1162,7 +1163,7 @@ mod tests {
         const VARIABLES: &'static [Variable] = TABLE;
         const STATE_VERSION: u32 = 1;
         fn new(_: &Store) -> Self {
-            Feedthrough
+            Feedthrough::default()
         }
         fn initialize(&mut self, store: &mut Store, _: &Logger) -> std::result::Result<(), String> {
             store.set_real(Y, store.real(A));
@@ -1180,23 +1181,42 @@ mod tests {
         }
         fn refresh(&mut self, store: &mut Store) {
             store.set_real(Y, store.real(A));
+            self.refreshes += 1;
+        }
+        fn needs_refresh(&self, vrs: &[Vr], inputs_changed: bool) -> bool {
+            inputs_changed && vrs.contains(&Y)
         }
     }
 
     fn y(inst: &mut Instance<Feedthrough>) -> f64 {
-        let mut y = f64::NAN;
-        inst.get("get", Kind::Real, &[Y], &mut |_, v| {
-            if let Value::Real(x) = v {
-                y = *x;
-            }
-        })
-        .unwrap();
-        y
+        get(inst, Y)
     }
 
     fn set(inst: &mut Instance<Feedthrough>, vr: Vr, x: f64) {
         inst.set("set", Kind::Real, &[vr], &[Value::Real(x)])
             .unwrap();
+    }
+
+    fn running() -> Instance<Feedthrough> {
+        let logger = Logger::new(None, std::ptr::null_mut(), "t", false);
+        let guid = guid(&Feedthrough::INFO, TABLE);
+        let mut inst =
+            Instance::<Feedthrough>::new(logger, crate::types::CO_SIMULATION, &guid).unwrap();
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        inst
+    }
+
+    fn get(inst: &mut Instance<Feedthrough>, vr: Vr) -> f64 {
+        let mut got = f64::NAN;
+        inst.get("get", Kind::Real, &[vr], &mut |_, v| {
+            if let Value::Real(x) = v {
+                got = *x;
+            }
+        })
+        .unwrap();
+        got
     }
 
     /// A step from t = 0.1 with `k` so large that `y` overflows is discarded and leaves `y` at
@@ -1212,13 +1232,7 @@ mod tests {
     /// leaves is then stale).
     #[test]
     fn a_discarded_step_restores_the_outputs_as_they_were_when_it_began() {
-        let logger = Logger::new(None, std::ptr::null_mut(), "t", false);
-        let guid = guid(&Feedthrough::INFO, TABLE);
-        let mut inst =
-            Instance::<Feedthrough>::new(logger, crate::types::CO_SIMULATION, &guid).unwrap();
-        inst.setup_experiment(0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        inst.exit_initialization_mode().unwrap();
+        let mut inst = running();
         set(&mut inst, K, 2.0);
         inst.do_step(0.0, 0.1).unwrap();
         assert_eq!(y(&mut inst), 20.0);
@@ -1234,5 +1248,28 @@ mod tests {
         assert_eq!(y(&mut inst), 50.0);
         inst.set_state(&after_first).unwrap();
         assert_a_step_to_inf_leaves(&mut inst, 20.0, "the restored value, not the last step's");
+    }
+
+    /// A read after a set between steps refreshes only when it asks for a value the model
+    /// says needs it (here `y`, not the inputs).
+    #[test]
+    fn a_read_refreshes_only_for_the_values_that_need_it() {
+        let mut inst = running();
+        inst.do_step(0.0, 0.1).unwrap();
+        set(&mut inst, A, 3.0);
+        let before = inst.core.model.refreshes;
+        assert_eq!(get(&mut inst, A), 3.0);
+        assert_eq!(get(&mut inst, K), 1.0);
+        assert_eq!(
+            inst.core.model.refreshes, before,
+            "the inputs are read as set"
+        );
+        assert_eq!(y(&mut inst), 3.0);
+        assert_eq!(y(&mut inst), 3.0);
+        assert_eq!(
+            inst.core.model.refreshes,
+            before + 1,
+            "y computed once, when read"
+        );
     }
 }

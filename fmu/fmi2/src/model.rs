@@ -49,17 +49,20 @@ pub trait Model: Clone + Send + 'static {
     /// such values are read; it must not advance time or draw random numbers.
     fn refresh(&mut self, _store: &mut Store) {}
 
-    /// Are the outputs in the store current? A model may leave an output that costs an
-    /// evaluation of its equations (AuvPlant's state derivatives) out of `do_step`, to be
-    /// computed by `refresh` only when something reads it: while this is false the layer
-    /// calls `refresh` before every read.
-    fn outputs_current(&self) -> bool {
-        true
+    /// Must `refresh` run before `vrs` are read? `inputs_changed`: inputs or tunable parameters
+    /// were set since the last step or refresh. By default a read after such a set refreshes
+    /// (direct feedthrough). A model may also leave an output that costs an evaluation of its
+    /// equations (AuvPlant's state derivatives) out of `do_step`, for `refresh` to compute
+    /// only when a read asks for it, and a model whose `refresh` computes only such outputs
+    /// may answer `false` for every other read (a master's connected outputs), which then
+    /// costs no evaluation.
+    fn needs_refresh(&self, _vrs: &[Vr], inputs_changed: bool) -> bool {
+        inputs_changed
     }
 
     /// Model Exchange: the importer has set the continuous states in the store. Recompute
     /// what is computed from them (outputs) and leave the state derivatives to `refresh`
-    /// (say so through `outputs_current`). It must not draw random numbers or advance time.
+    /// (say so through `needs_refresh`). It must not draw random numbers or advance time.
     fn states_set(&mut self, _store: &mut Store) {}
 
     /// Model Exchange, in Event Mode at time `t`: handle the model's time events due at `t`

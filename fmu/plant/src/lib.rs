@@ -330,8 +330,14 @@ impl Model for AuvPlant {
         self.write_derivatives(store, &xdot, &u);
     }
 
-    fn outputs_current(&self) -> bool {
-        self.derivatives_at.is_some()
+    /// `refresh` computes only the derivative outputs: a read of the states and sensors (all
+    /// a master connects), which depend on no input, evaluates nothing, after a step or a set
+    /// alike; the next step's first RK4 stage computes the derivatives with the inputs set by
+    /// then.
+    fn needs_refresh(&self, vrs: &[Vr], inputs_changed: bool) -> bool {
+        let derivatives = DER_U..DER_U + N_STATES as Vr;
+        (inputs_changed || self.derivatives_at.is_none())
+            && vrs.iter().any(|vr| derivatives.contains(vr))
     }
 
     /// Model Exchange: the outputs at the states the integrator set, with the noise held.

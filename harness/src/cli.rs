@@ -109,6 +109,13 @@ struct RunArgs {
     /// the real-time factor) as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     stats: Option<PathBuf>,
+    /// Run every FMU in a child process of its own, as `isolate = true` on each instance.
+    #[arg(long)]
+    isolate: bool,
+    /// Wall-clock limit of each FMI call of an isolated FMU [s] (default 60; overrides the
+    /// scenario's call_timeout).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    call_timeout: Option<f64>,
 }
 
 #[derive(Subcommand)]
@@ -138,6 +145,18 @@ enum Command {
         /// Allow up to N steps (needed above 10^8).
         #[arg(long, value_name = "N")]
         max_steps: Option<u64>,
+        /// Run the FMU in a child process of its own: a crash or a hang of it becomes an
+        /// error naming the call, and the files written so far stay valid.
+        #[arg(long)]
+        isolate: bool,
+        /// Wall-clock limit of each FMI call of the isolated FMU [s] (default 60).
+        #[arg(
+            long,
+            value_name = "SECONDS",
+            allow_negative_numbers = true,
+            requires = "isolate"
+        )]
+        call_timeout: Option<f64>,
     },
     /// Show an FMU's variables, units and capabilities.
     Inspect { fmu: PathBuf },
@@ -222,6 +241,8 @@ fn dispatch(cmd: Command) -> Result<()> {
             output_interval,
             rrd,
             max_steps,
+            isolate,
+            call_timeout,
         } => {
             interrupt::install()?;
             check_single_outputs(&fmu, rrd.as_deref(), csv.as_deref())?;
@@ -229,6 +250,9 @@ fn dispatch(cmd: Command) -> Result<()> {
                 stop,
                 max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
                 output_interval,
+                isolate,
+                call_timeout,
+                ..RunOptions::default()
             };
             let mut master = Master::single_with(&fmu, step, &options)?;
             if let Some(choice) = master.step_choice() {
@@ -271,6 +295,7 @@ fn dispatch(cmd: Command) -> Result<()> {
             for a in package::package(&crates)? {
                 println!("{}", a.display());
             }
+            println!("{}", package::package_host()?.display());
             Ok(())
         }
         Command::Compat { dir } => compat(&dir),
@@ -293,6 +318,8 @@ fn run_scenario(args: RunArgs) -> Result<()> {
         spawn,
         bind,
         connect,
+        isolate,
+        call_timeout,
     } = args;
     interrupt::install()?;
     let realtime = realtime
@@ -321,6 +348,9 @@ fn run_scenario(args: RunArgs) -> Result<()> {
         stop,
         max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
         output_interval,
+        isolate,
+        call_timeout,
+        ..RunOptions::default()
     };
     let mut master = Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
     let plots = crate::plots::resolve(&sc, master.layout())?;

@@ -33,6 +33,10 @@ PROBE = textwrap.dedent('''
     out["sweep"] = {c: table[c].tolist() for c in table.columns}
     own = auv_cosim.run(sys.argv[1])
     out["own_last_z"] = float(own["plant.z"][-1])
+    inside = auv_cosim.run(auv_cosim.scenario("dive_mfc"), stop_time=5.0)
+    outside = auv_cosim.run(auv_cosim.scenario("dive_mfc"), stop_time=5.0, isolate=True)
+    out["isolated_same"] = all(
+        inside[c].tobytes() == outside[c].tobytes() for c in inside.columns)
     out["fmu"] = auv_cosim.fmu("AuvPlant")
     out["fmu3"] = auv_cosim.fmu("AuvPlant", fmi=3)
     try:
@@ -106,6 +110,7 @@ def test_the_wheel_carries_every_project_fmu_in_both_versions_and_the_scenarios(
             assert packed == (FMU_DIR / f"{version}{i}.fmu").read_bytes(), f"{version}{i}"
     for s in (ROOT / "scenarios").glob("*.toml"):
         assert f"auv_cosim/shipped/{s.name}" in names
+    assert "auv_cosim/fmu/auv-fmu-host" in names, "the host of isolated FMUs"
     assert wheel.name.endswith("_x86_64.whl"), wheel.name
 
 
@@ -139,6 +144,7 @@ def test_the_installed_wheel_runs_without_cargo_from_any_directory(installed, tm
         assert table[c] == local[c].tolist(), c
     own = auv_cosim.run(work / "own.toml")
     assert out["own_last_z"] == float(own["plant.z"][-1])
+    assert out["isolated_same"], "an isolated run from the wheel differs from one in process"
 
     assert "no_such_dive" in out["unknown_scenario"]
     assert ", ".join(shipped) in out["unknown_scenario"]

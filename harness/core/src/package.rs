@@ -344,6 +344,42 @@ pub fn package(crates: &[FmuCrate]) -> Result<Vec<PathBuf>> {
     Ok(archives)
 }
 
+/// Build the host program of isolated FMUs (`importer::isolated`) and put it beside the
+/// archives, `target/fmu/auv-fmu-host`: where the tool and the Python wheel (which ships
+/// `target/fmu`) look for it. Replaced by a rename, so a host that runs keeps its file.
+pub fn package_host() -> Result<PathBuf> {
+    let name = crate::importer::isolated::HOST_NAME;
+    let status = Command::new(cargo())
+        .args(["build", "--release", "-p", "auv-cosim-core", "--bin", name])
+        .current_dir(workspace_root())
+        .status()
+        .context("cannot run cargo build")?;
+    if !status.success() {
+        bail!("cargo build --release of {name} failed ({status})");
+    }
+    let built = target_dir()?.join("release").join(name);
+    let dir = fmu_dir();
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot make {}", dir.display()))?;
+    let staged = dir.join(format!(".{name}.partial"));
+    let host = dir.join(name);
+    std::fs::copy(&built, &staged)
+        .and_then(|_| std::fs::rename(&staged, &host))
+        .with_context(|| format!("copying {} to {}", built.display(), host.display()))?;
+    Ok(host)
+}
+
+/// Cargo's target directory for this workspace (`CARGO_TARGET_DIR` honoured).
+fn target_dir() -> Result<PathBuf> {
+    let meta = cargo_metadata::MetadataCommand::new()
+        .cargo_path(cargo())
+        .current_dir(workspace_root())
+        .no_deps()
+        .other_options(vec!["--offline".to_string()])
+        .exec()
+        .context("cannot run cargo metadata")?;
+    Ok(meta.target_directory.into_std_path_buf())
+}
+
 /// The model identifier the `<CoSimulation>` element of an FMI 3.0 description declares.
 fn fmi3_model_identifier(xml: &str) -> Result<String> {
     let doc = fmi3_schema::ModelDescription::read(xml)?;

@@ -20,6 +20,8 @@
 //! [instances.plant]
 //! fmu = "AuvPlant"          # project FMU (model identifier) or a path to an .fmu
 //! decimation = 1            # steps every k base steps with step k*h
+//! isolate = true            # optional: run this FMU in a child process of its own
+//! call_timeout = 10.0       # optional, isolated only: wall-clock limit of each FMI call [s]
 //! record = ["@outputs", "@inputs", "some_local"]   # default ["@outputs"]
 //! [instances.plant.parameters]  # parameters / input start values, set before initialization
 //! n_cmd = 1500.0
@@ -208,6 +210,12 @@ pub struct InstanceSpec {
     /// the version its file declares.
     #[serde(default = "two")]
     pub fmi: Spanned<u8>,
+    /// Run the FMU in a child process of its own (`importer::isolated`): a crash or a hang
+    /// of it becomes an error of the run instead of the end of the master.
+    #[serde(default)]
+    pub isolate: bool,
+    /// The wall-clock limit of each FMI call of an isolated instance [s].
+    pub call_timeout: Option<Spanned<f64>>,
 }
 
 fn one() -> Spanned<u32> {
@@ -556,6 +564,15 @@ impl Scenario {
             }
             if *spec.decimation.get_ref() == 0 {
                 return Err(self.error(spec.decimation.span(), "decimation must be at least 1"));
+            }
+            if let Some(t) = &spec.call_timeout {
+                if let Err(m) = crate::importer::isolated::check_call_timeout(*t.get_ref()) {
+                    return Err(self.error(t.span(), format!("call_timeout {m}")));
+                }
+                if !spec.isolate {
+                    let msg = "call_timeout applies to an isolated instance: add isolate = true";
+                    return Err(self.error(t.span(), msg));
+                }
             }
             let fmi = &spec.fmi;
             if !matches!(fmi.get_ref(), 2 | 3) {

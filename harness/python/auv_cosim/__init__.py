@@ -46,7 +46,7 @@ BATCHES_PER_THREAD = 4
 
 
 def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None,
-        realtime=None):
+        realtime=None, isolate=False, call_timeout=None):
     """Run a scenario (TOML or SSP file) and return its `Result`.
 
     start_values: {"instance.variable": value} replacing the scenario's parameters and input
@@ -60,6 +60,12 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
         (HAS_RERUN), else RuntimeError says how to get one.
     realtime: hold the run to this many simulated seconds per wall-clock second (1.0: real
         time); a positive number, else ValueError. `Result.stats` has the achieved factor.
+    isolate: run every FMU in a child process of its own (as `isolate = true` on each
+        instance): an FMU that crashes or hangs ends the run with a SimulationError naming the
+        instance, the FMI call, the time and the signal, instead of ending Python. The numbers
+        are the same to the last bit as in process.
+    call_timeout: the wall-clock limit of each FMI call of an isolated FMU [s] (default 60,
+        or the scenario's); a call that overruns it has its process killed.
 
     Raises ScenarioError (the CLI's `file:line:col: message`) for a scenario the master refuses,
     SimulationError (instance, FMI call, time, the FMU's message) for a run that failed, with
@@ -73,9 +79,11 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
     """
     _positive_time("stop_time", stop_time)
     _positive_time("output_interval", output_interval)
+    _positive_time("call_timeout", call_timeout)
     columns, values, metrics, failure, terminated, stats = _native.run(
         scenario, start_values=start_values, stop_time=stop_time,
-        output_interval=output_interval, rrd=rrd, csv=csv, realtime=realtime
+        output_interval=output_interval, rrd=rrd, csv=csv, realtime=realtime,
+        isolate=bool(isolate), call_timeout=call_timeout
     )
     if terminated is not None:
         instance, time, message = terminated
@@ -88,11 +96,13 @@ def run(scenario, *, start_values=None, stop_time=None, output_interval=None, rr
     return result
 
 
-def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progress=None):
+def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progress=None,
+          isolate=False, call_timeout=None):
     """Run the `[sweep]` campaign of a scenario: a pandas DataFrame with one row per sample.
 
     The columns are those of `auv-cosim sweep`'s CSV: `sample`, each varied `instance.variable`,
-    each output, `status` (`ok`, `discard`, `error`, `fatal`) and `end_time`; the values are
+    each output, `status` (`ok`, `discard`, `error`, `fatal`; `crash`, `hang` with isolate) and
+    `end_time`; the values are
     the same to the last bit whatever runs them, since sample i draws from (seed, i) alone.
 
     samples, seed: override the table's `samples` and `seed`.
@@ -108,6 +118,8 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
     progress: called as progress(done, total) on the calling thread once the campaign is loaded
         (done = 0) and whenever more samples have finished (locally checked every 50 ms, with a
         client at each finished batch).
+    isolate, call_timeout: as for `run`. A sample whose FMU crashes or overruns call_timeout
+        is a row with status `crash` or `hang`, and the next sample runs in a fresh process.
 
     Ctrl-C, or an exception raised by progress, stops the campaign: no further sample starts,
     each local thread finishes the dive it is on (a client's running batches are cancelled),
@@ -120,12 +132,14 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
     _whole("samples", samples, 1)
     _whole("seed", seed, 0)
     _whole("threads", threads, 1)
+    _positive_time("call_timeout", call_timeout)
+    isolate = bool(isolate)
 
     scenario = os.path.abspath(os.fspath(scenario))
     if client is None:
         try:
             parts = _native.sweep(scenario, samples=samples, seed=seed, threads=threads,
-                                  progress=progress)
+                                  progress=progress, isolate=isolate, call_timeout=call_timeout)
         except BaseException as e:
             partial = e.__dict__.pop("_partial", None)
             if partial is not None:
@@ -140,7 +154,8 @@ def sweep(scenario, *, samples=None, seed=None, threads=None, client=None, progr
     size = max(1, -(-total // (BATCHES_PER_THREAD * slots)))
     bounds = [(start, min(start + size, total)) for start in range(0, total, size)]
     futures = client.map(_sweep_batch, bounds, campaign=campaign, blobs=blobs, samples=samples,
-                         seed=seed, threads=threads or 1, pure=False)
+                         seed=seed, threads=threads or 1, isolate=isolate,
+                         call_timeout=call_timeout, pure=False)
     batch = {future.key: k for k, future in enumerate(futures)}
     frames = [None] * len(futures)
     try:
@@ -306,7 +321,7 @@ def _receive(blobs, worker):
         os.replace(part, os.path.join(folder, f"{digest}.fmu"))
 
 
-def _sweep_batch(bounds, *, campaign, blobs, samples, seed, threads):
+def _sweep_batch(bounds, *, campaign, blobs, samples, seed, threads, isolate, call_timeout):
     """One Dask task: samples bounds[0]..bounds[1] of a shipped campaign on this worker, on the
     archives it holds by hash (the client's paths are never opened). Refused (RuntimeError with
     both versions) when this worker's auv_cosim is not the client's version: another version
@@ -330,7 +345,8 @@ def _sweep_batch(bounds, *, campaign, blobs, samples, seed, threads):
     start, stop = bounds
     return _frame(pandas, *_native.sweep(campaign["scenario"], start, stop, samples=samples,
                                          seed=seed, threads=threads,
-                                         source=campaign["source"], archives=archives))
+                                         source=campaign["source"], archives=archives,
+                                         isolate=isolate, call_timeout=call_timeout))
 
 
 def _frame(pandas, columns, sample, values, status, end_time):

@@ -26,6 +26,7 @@ class Session:
 
     start_values: {"instance.variable": value}, as for `run`.
     stop_time: the run's stop time [s] instead of the scenario's.
+    isolate, call_timeout: as for `auv_cosim.run`: every FMU in a child process of its own.
 
     Stepping releases the GIL. Ctrl-C raises KeyboardInterrupt within 2000 base steps and leaves
     the session at the base step it had reached. A session writes no file.
@@ -35,11 +36,14 @@ class Session:
     to a state saved before the failure.
     """
 
-    def __init__(self, scenario, *, start_values=None, stop_time=None):
+    def __init__(self, scenario, *, start_values=None, stop_time=None, isolate=False,
+                 call_timeout=None):
         from . import _positive_time
 
         _positive_time("stop_time", stop_time)
-        self._native = _native.Session(os.fspath(scenario), start_values, stop_time)
+        _positive_time("call_timeout", call_timeout)
+        self._native = _native.Session(os.fspath(scenario), start_values, stop_time,
+                                       bool(isolate), call_timeout)
 
     @property
     def time(self):

@@ -118,6 +118,26 @@ struct Request {
     rrd: Option<PathBuf>,
     /// Real-time pacing at this factor (checked positive and finite).
     realtime: Option<f64>,
+    isolation: Isolation,
+}
+
+/// `isolate=` and `call_timeout=`: every FMU in a child process of its own, each call limited.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Isolation {
+    pub isolate: bool,
+    pub call_timeout: Option<f64>,
+}
+
+impl Isolation {
+    /// Run options with these (and the package's directory, where the wheel ships the host).
+    pub fn options(self, base: RunOptions) -> RunOptions {
+        RunOptions {
+            isolate: self.isolate,
+            call_timeout: self.call_timeout,
+            host_dir: PACKAGED.get().map(PathBuf::as_path),
+            ..base
+        }
+    }
 }
 
 /// A run that produced a master: its rows (possibly up to a failure) and figures.
@@ -280,11 +300,12 @@ fn simulate(req: Request) -> Result<Outcome, Refused> {
             Refused::Output(error_text(&e))
         }
     })?;
-    let options = RunOptions {
+    let options = req.isolation.options(RunOptions {
         stop: req.stop_time,
         max_steps: DEFAULT_MAX_STEPS,
         output_interval: req.output_interval,
-    };
+        ..RunOptions::default()
+    });
     let mut master = Master::from_scenario_with(&sc, &project_fmu, &options).map_err(refused)?;
     let layout = master.layout().clone();
     // Checked for every run, as the CLI does, whether or not a recording is written.
@@ -508,7 +529,7 @@ fn metrics_list<'py>(py: Python<'py>, o: &Outcome) -> PyResult<Bound<'py, PyList
 /// before it), `terminated` `(instance, time, message)` when an FMU ended the simulation
 /// itself, `stats` the statistics as the JSON of `auv-cosim run --stats`.
 #[pyfunction]
-#[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None, realtime=None))]
+#[pyo3(signature = (scenario, start_values=None, stop_time=None, output_interval=None, rrd=None, csv=None, realtime=None, isolate=false, call_timeout=None))]
 #[allow(clippy::too_many_arguments)]
 fn run<'py>(
     py: Python<'py>,
@@ -519,6 +540,8 @@ fn run<'py>(
     rrd: Option<PathBuf>,
     csv: Option<PathBuf>,
     realtime: Option<f64>,
+    isolate: bool,
+    call_timeout: Option<f64>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
     let realtime = realtime
         .map(|f| pace::check_factor(f, "realtime"))
@@ -532,6 +555,10 @@ fn run<'py>(
         csv,
         rrd,
         realtime,
+        isolation: Isolation {
+            isolate,
+            call_timeout,
+        },
     };
     let outcome = py.detach(move || simulate(req))?;
     outcome_tuple(py, outcome)
@@ -569,9 +596,13 @@ fn campaign(
     samples: Option<u64>,
     seed: Option<u64>,
     shipped: Option<Shipped>,
+    isolation: Isolation,
 ) -> Result<Campaign, Refused> {
+    let options = isolation.options(RunOptions::default());
     let mut c = match shipped {
-        None => Campaign::load_with(scenario, &project_fmu),
+        None => {
+            Scenario::load(scenario).and_then(|sc| Campaign::of_with(sc, &project_fmu, options))
+        }
         Some(Shipped { source, archives }) => {
             let mut sc =
                 Scenario::parse(scenario, source).map_err(|e| Refused::Scenario(e.to_string()))?;
@@ -584,7 +615,7 @@ fn campaign(
                     )));
                 }
             }
-            Campaign::of(sc, &project_fmu)
+            Campaign::of_with(sc, &project_fmu, options)
         }
     }
     .map_err(refused)?;
@@ -607,7 +638,7 @@ fn campaign_size(
     samples: Option<u64>,
     seed: Option<u64>,
 ) -> PyResult<(Vec<String>, u64)> {
-    let c = py.detach(move || campaign(&scenario, samples, seed, None))?;
+    let c = py.detach(move || campaign(&scenario, samples, seed, None, Isolation::default()))?;
     Ok((c.columns(), c.samples()))
 }
 
@@ -653,7 +684,7 @@ struct Tally {
 /// KeyboardInterrupt, or one `progress` raised) stops the campaign once each thread has
 /// finished its dive, and is raised with the finished rows, that same tuple, as `_partial`.
 #[pyfunction]
-#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None, source=None, archives=None))]
+#[pyo3(signature = (scenario, start=None, stop=None, samples=None, seed=None, threads=None, progress=None, source=None, archives=None, isolate=false, call_timeout=None))]
 #[allow(clippy::too_many_arguments)]
 fn sweep<'py>(
     py: Python<'py>,
@@ -666,7 +697,13 @@ fn sweep<'py>(
     progress: Option<Bound<'py, PyAny>>,
     source: Option<String>,
     archives: Option<HashMap<String, PathBuf>>,
+    isolate: bool,
+    call_timeout: Option<f64>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    let isolation = Isolation {
+        isolate,
+        call_timeout,
+    };
     let shipped = source.map(|source| Shipped {
         source,
         archives: archives.unwrap_or_default(),
@@ -682,7 +719,7 @@ fn sweep<'py>(
         done: AtomicU64::new(0),
     };
     let job = || {
-        let c = campaign(&scenario, samples, seed, shipped)?;
+        let c = campaign(&scenario, samples, seed, shipped, isolation)?;
         let range = start.unwrap_or(0)..stop.unwrap_or(c.samples());
         tally
             .total

@@ -53,13 +53,14 @@ impl Live {
         scenario: PathBuf,
         start_values: Vec<(String, auv_cosim_core::scenario::Value)>,
         stop_time: Option<f64>,
+        isolation: crate::Isolation,
     ) -> Result<Self, Refused> {
         let (sc, extracted) = load(&scenario, start_values)?;
-        let options = RunOptions {
+        let options = isolation.options(RunOptions {
             stop: stop_time,
             max_steps: DEFAULT_MAX_STEPS,
-            output_interval: None,
-        };
+            ..RunOptions::default()
+        });
         let master = Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)
             .map_err(refused)?;
         let layout = master.layout().clone();
@@ -186,15 +187,21 @@ impl Session {
 #[pymethods]
 impl Session {
     #[new]
-    #[pyo3(signature = (scenario, start_values=None, stop_time=None))]
+    #[pyo3(signature = (scenario, start_values=None, stop_time=None, isolate=false, call_timeout=None))]
     fn new(
         py: Python<'_>,
         scenario: PathBuf,
         start_values: Option<&Bound<'_, PyDict>>,
         stop_time: Option<f64>,
+        isolate: bool,
+        call_timeout: Option<f64>,
     ) -> PyResult<Self> {
         let values = start_values_of(start_values)?;
-        let live = py.detach(move || Live::start(scenario, values, stop_time))?;
+        let isolation = crate::Isolation {
+            isolate,
+            call_timeout,
+        };
+        let live = py.detach(move || Live::start(scenario, values, stop_time, isolation))?;
         Ok(Self {
             id: SESSIONS.fetch_add(1, Ordering::Relaxed),
             live: Mutex::new(Some(live)),

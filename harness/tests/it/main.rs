@@ -11,6 +11,7 @@ mod docs;
 mod faults;
 mod fixtures;
 mod initialization;
+mod isolate;
 mod layout;
 mod linearize;
 mod lqg;

@@ -46,6 +46,11 @@ pub enum Failure {
     NotCalled(&'static str),
     /// The call succeeded but what it gave back cannot be right (named in the text).
     BadValue(String),
+    /// The call did not return: the FMU's child process ended during it (how it ended, as
+    /// "was killed by signal 11 (SIGSEGV)"; [`isolated`]).
+    Died(String),
+    /// The call did not return within its wall-clock limit, so its child process was killed.
+    TimedOut(std::time::Duration),
 }
 
 /// How a communication step ended when it did not fail.
@@ -151,6 +156,11 @@ impl fmt::Display for FmiError {
                 write!(f, "instance '{instance}': {call} not called: {why}")?
             }
             Failure::BadValue(what) => write!(f, "instance '{instance}': {call} returned {what}")?,
+            Failure::Died(_) | Failure::TimedOut(_) => write!(
+                f,
+                "instance '{instance}': {call} did not return: {}",
+                isolated::describe(&self.failure)
+            )?,
         }
         if let Some(m) = &self.message {
             write!(f, " (FMU said: {m})")?;
@@ -218,6 +228,7 @@ macro_rules! fmi_functions {
 pub(crate) use fmi_functions;
 
 mod fmi3;
+pub mod isolated;
 mod state;
 
 pub use fmi3::{FMI3_OPTIONAL_SYMBOLS, FMI3_REQUIRED_SYMBOLS};

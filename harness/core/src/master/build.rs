@@ -1,10 +1,11 @@
 //! From a plan to a ready [`Master`]: instantiate each FMU, set its parameters, allocate the
 //! value store, and compile the channels, probes, exchanges and events against it.
 
-use super::plan::{Connection, Plan, Scalar, VarId};
+use super::plan::{Connection, InstancePlan, Plan, Scalar, VarId};
 use super::transfer::{self, Scratch, Slots, Target, Transfer};
 use super::wiring::Wiring;
 use super::{Channel, InstanceInfo, Layout, Master};
+use crate::importer::isolated::Isolated;
 use crate::importer::{Fmu, Simulator};
 use crate::model_description::{Causality, ModelDescription};
 use anyhow::{Context, Result};
@@ -52,9 +53,8 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
     let mut param_targets = Vec::new();
     for (i, p) in plan.instances.iter().enumerate() {
         let (fmu, md) = (&fmus[i], models[i]);
-        let mut instance = fmu
-            .simulator(&p.name, p.debug_logging)
-            .with_context(|| format!("instantiating '{}'", p.name))?;
+        let mut instance =
+            instantiate(plan, p, fmu).with_context(|| format!("instantiating '{}'", p.name))?;
         let stop = grid.instance_stop(p.decimation);
         instance.setup_experiment(plan.tolerance, grid.t0, Some(stop))?;
         let mut these = Vec::new();
@@ -152,6 +152,16 @@ pub(super) fn build(plan: &Plan, wiring: &Wiring, fmus: Vec<Arc<Fmu>>) -> Result
         grid,
         _fmus: fmus,
     })
+}
+
+/// Instance `p` of `fmu`: in this process, or in a child when the plan isolates it.
+fn instantiate(plan: &Plan, p: &InstancePlan, fmu: &Fmu) -> Result<Box<dyn Simulator>> {
+    let (Some(limit), Some(host)) = (p.isolated, &plan.host) else {
+        return fmu.simulator(&p.name, p.debug_logging);
+    };
+    let fmi3 = fmu.md.fmi_version.starts_with("3.");
+    let isolated = Isolated::spawn(host, &fmu.source, &p.name, p.debug_logging, fmi3, limit)?;
+    Ok(Box::new(isolated))
 }
 
 /// What the sinks learn of an instance: its name, rate, model and outputs.

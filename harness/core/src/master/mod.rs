@@ -69,6 +69,13 @@ pub struct RunOptions {
     pub max_steps: u64,
     /// Overrides the scenario's output interval [s] (`--output-interval`).
     pub output_interval: Option<f64>,
+    /// Run every instance in a child process of its own (`--isolate`), as the scenario's
+    /// `isolate = true` does for one.
+    pub isolate: bool,
+    /// Overrides the wall-clock limit of each call of an isolated instance [s].
+    pub call_timeout: Option<f64>,
+    /// One more place to look for the `auv-fmu-host` program (the Python package's FMUs).
+    pub host_dir: Option<&'static Path>,
 }
 
 impl Default for RunOptions {
@@ -77,6 +84,9 @@ impl Default for RunOptions {
             stop: None,
             max_steps: DEFAULT_MAX_STEPS,
             output_interval: None,
+            isolate: false,
+            call_timeout: None,
+            host_dir: None,
         }
     }
 }

@@ -8,6 +8,7 @@
 //! alone (another front end, such as SSP, only has to produce a `Plan`).
 
 use super::RunOptions;
+use crate::importer::isolated;
 use crate::model_description::{
     Causality, ModelDescription, ValueType, VarType, Variability, Variable, Wire,
 };
@@ -49,6 +50,8 @@ pub struct InstancePlan {
     /// Steps every `decimation` base steps, by `decimation · h`.
     pub decimation: u64,
     pub debug_logging: bool,
+    /// Run in a child process, each call limited to this wall-clock time; `None`: in process.
+    pub isolated: Option<std::time::Duration>,
     pub parameters: Vec<Setting>,
     /// Recorded variables in fmpy's column order (Real, Integer, Boolean; model order).
     pub record: Vec<usize>,
@@ -235,6 +238,8 @@ pub struct Plan {
     /// How a single-FMU run without `--step` chose its communication step (none when the
     /// step was given or a scenario runs).
     pub step_choice: Option<String>,
+    /// The `auv-fmu-host` program, when an instance runs isolated.
+    pub host: Option<std::path::PathBuf>,
 }
 
 impl Plan {
@@ -249,8 +254,12 @@ impl Plan {
         let output_every = fe.output_every(options)?;
         let mut instances = Vec::new();
         for (i, (name, spec)) in sc.instances.iter().enumerate() {
-            instances.push(fe.instance(i, name, spec)?);
+            let mut instance = fe.instance(i, name, spec)?;
+            let timeout = spec.call_timeout.as_ref().map(|t| *t.get_ref());
+            instance.isolated = isolation(options, spec.isolate, timeout)?;
+            instances.push(instance);
         }
+        let host = host(&instances, options)?;
         let connections = fe.connections()?;
         let events = fe.events(&grid, &connections)?;
         let probes = fe.probes()?;
@@ -260,6 +269,7 @@ impl Plan {
             tolerance: sc.tolerance,
             algorithm: sc.algorithm,
             step_choice: None,
+            host,
             instances,
             connections,
             events,
@@ -293,24 +303,57 @@ impl Plan {
             .output_interval
             .map(|t| output_every(t, h).map_err(|m| anyhow!("--output-interval {m}")))
             .transpose()?;
-        Ok(Self {
+        let mut plan = Self {
             grid,
             output_every,
             tolerance: de.tolerance,
             algorithm: Algorithm::default(),
             step_choice,
+            host: None,
             instances: vec![InstancePlan {
                 name: md.co_simulation.model_identifier.clone(),
                 decimation: 1,
                 debug_logging: false,
+                isolated: isolation(options, false, None)?,
                 parameters: Vec::new(),
                 record: with_causalities(md, &[Causality::Output]),
             }],
             connections: Vec::new(),
             events: Vec::new(),
             probes: Vec::new(),
-        })
+        };
+        plan.host = host(&plan.instances, options)?;
+        Ok(plan)
     }
+}
+
+/// The call limit of an instance that runs in a child process (asked by the scenario's
+/// `isolate` or by `options` for every instance), `None` for one that runs in process. The
+/// option's `call_timeout` comes before the scenario's, then the default.
+fn isolation(
+    options: &RunOptions,
+    isolate: bool,
+    scenario_timeout: Option<f64>,
+) -> Result<Option<std::time::Duration>> {
+    if let Some(t) = options.call_timeout {
+        isolated::check_call_timeout(t).map_err(|m| anyhow!("call_timeout {m}"))?;
+    }
+    if !(isolate || options.isolate) {
+        return Ok(None);
+    }
+    let t = options
+        .call_timeout
+        .or(scenario_timeout)
+        .unwrap_or(isolated::DEFAULT_CALL_TIMEOUT);
+    Ok(Some(std::time::Duration::from_secs_f64(t)))
+}
+
+/// The host program for `instances`, found once, when one of them runs isolated.
+fn host(instances: &[InstancePlan], options: &RunOptions) -> Result<Option<std::path::PathBuf>> {
+    if instances.iter().all(|i| i.isolated.is_none()) {
+        return Ok(None);
+    }
+    isolated::find_host(options.host_dir).map(Some)
 }
 
 /// Why variable `v` cannot change once the run has started (only inputs and tunable
@@ -630,6 +673,7 @@ impl FrontEnd<'_> {
             name: name.clone(),
             decimation: *spec.decimation.get_ref() as u64,
             debug_logging: spec.debug_logging,
+            isolated: None,
             parameters,
             record,
         })

@@ -295,6 +295,8 @@ impl Reader<'_> {
             parameters: BTreeMap::new(),
             record: None,
             debug_logging: false,
+            isolate: false,
+            call_timeout: None,
             // The archive in the .ssp runs in the FMI version it declares.
             fmi: Spanned::new(0..0, 2),
         };

@@ -398,6 +398,8 @@ impl Reader {
             parameters,
             record: None,
             debug_logging: false,
+            isolate: false,
+            call_timeout: None,
             // An archive runs in the FMI version it declares.
             fmi: Spanned::new(0..0, 2),
         };

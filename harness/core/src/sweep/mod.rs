@@ -22,7 +22,7 @@ mod summary;
 
 pub use summary::Trace;
 
-use crate::importer::{Failure, Status};
+use crate::importer::{Failure, FmiError, Status};
 use crate::master::plan::Plan;
 use crate::master::{FailedCall, Layout, Master, RunError, RunOptions, RunStats};
 use crate::scenario::{FmuRef, Scenario, ScenarioError, Value};
@@ -60,7 +60,8 @@ pub struct SampleRow {
     pub values: Vec<f64>,
     /// `ok`, `terminated` (an FMU ended the simulation itself), or how the sample failed:
     /// `discard`, `error` or `fatal` (the FMI status of the call that failed; `error` too for
-    /// a failure that is not an FMI status).
+    /// a failure that is not an FMI status), `crash` (an isolated FMU's process died) or `hang`
+    /// (one of its calls overran `call_timeout`; the next sample gets a fresh process).
     pub status: String,
     /// The simulated time of the last communication point reached.
     pub end_time: f64,
@@ -83,6 +84,22 @@ impl Campaign {
     /// The campaign of a scenario already parsed (a Dask worker parses the client's text and
     /// points its instances at local archives, [`Scenario::use_archive`]).
     pub fn of(sc: Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result<Campaign> {
+        Self::of_with(sc, resolve, RunOptions::default())
+    }
+
+    /// [`Campaign::of`] with run options for every sample (the stop time and the output
+    /// interval stay the scenario's; `isolate` and `call_timeout` put FMUs in child
+    /// processes, so a sample whose FMU crashes or hangs is a `crash` or `hang` row).
+    pub fn of_with(
+        sc: Scenario,
+        resolve: &dyn Fn(&str) -> Result<PathBuf>,
+        options: RunOptions,
+    ) -> Result<Campaign> {
+        let options = RunOptions {
+            stop: None,
+            output_interval: None,
+            ..options
+        };
         let Some(raw) = &sc.sweep else {
             bail!(sc.error(
                 0..0,
@@ -101,7 +118,6 @@ impl Campaign {
                 }
             }
         }
-        let options = RunOptions::default();
         let lookup = |id: &str| lookup(&fmu_paths, id);
         let nominal = Master::from_scenario_with(&sc, &lookup, &options)?;
         let mut base = sc.clone();
@@ -404,9 +420,16 @@ fn lookup(paths: &[(String, PathBuf)], id: &str) -> Result<PathBuf> {
 
 /// The status column of a sample that ended with `e`.
 fn status_of(e: &anyhow::Error) -> &'static str {
-    match e.downcast_ref::<FailedCall>().map(|f| &f.error.failure) {
+    let failure = e
+        .downcast_ref::<FailedCall>()
+        .map(|f| &f.error)
+        .or_else(|| e.downcast_ref::<FmiError>())
+        .map(|e| &e.failure);
+    match failure {
         Some(Failure::Returned(Status::Discard)) => "discard",
         Some(Failure::Returned(Status::Fatal)) => "fatal",
+        Some(Failure::Died(_)) => "crash",
+        Some(Failure::TimedOut(_)) => "hang",
         _ => "error",
     }
 }

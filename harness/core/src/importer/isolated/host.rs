@@ -1,0 +1,135 @@
+//! The child's side: `auv-fmu-host <fmu> <instance> <debug 0|1>` loads the FMU with the
+//! in-process importer, says hello, then answers one request per frame until its input ends.
+
+use super::codec::{self, Body, Frame, ERR, OK};
+use super::op;
+use crate::importer::{FmiError, Fmu, Simulator};
+use std::fs::File;
+use std::io::{self, Read, Write};
+use std::os::fd::FromRawFd;
+use std::process::ExitCode;
+
+/// The host program: arguments as [`super::Isolated::spawn`] passes them. Requests come on
+/// standard input, answers go out on what was standard output; the FMU's own prints to
+/// standard output go to standard error instead, so they cannot corrupt an answer.
+pub fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [fmu, name, debug] = args.as_slice() else {
+        eprintln!("usage: auv-fmu-host <fmu> <instance> <debug 0|1> (started by the master)");
+        return ExitCode::from(2);
+    };
+    // SAFETY: dup/dup2 on the standard descriptors, before any other thread exists.
+    let answers = unsafe {
+        let fd = libc::dup(1);
+        if fd < 0 || libc::dup2(2, 1) < 0 {
+            eprintln!("auv-fmu-host: {}", io::Error::last_os_error());
+            return ExitCode::from(2);
+        }
+        File::from_raw_fd(fd)
+    };
+    match serve(std::path::Path::new(fmu), name, debug == "1", answers) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("auv-fmu-host: instance '{name}': {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Load, greet, then answer until the master closes the pipe (the instance is freed, as in
+/// process, when it is dropped).
+fn serve(fmu: &std::path::Path, name: &str, debug: bool, mut out: File) -> io::Result<()> {
+    let mut input = io::stdin().lock();
+    let loaded = Fmu::load(fmu).and_then(|f| Ok((f.simulator(name, debug)?, f)));
+    let mut hello = Frame::new(Vec::new(), OK);
+    let (mut sim, _fmu) = match loaded {
+        Ok(l) => {
+            hello.u32(super::PROTOCOL);
+            out.write_all(hello.finish())?;
+            l
+        }
+        Err(e) => {
+            let mut f = Frame::new(hello.0, ERR);
+            f.str(&format!("{e:#}"));
+            return out.write_all(f.finish());
+        }
+    };
+    let mut request = Vec::new();
+    let mut buf = Vec::new();
+    loop {
+        let mut len = [0u8; 4];
+        match input.read_exact(&mut len) {
+            Ok(()) => {}
+            Err(e) if e.kind() == io::ErrorKind::UnexpectedEof => return Ok(()),
+            Err(e) => return Err(e),
+        }
+        request.resize(u32::from_le_bytes(len) as usize, 0);
+        input.read_exact(&mut request)?;
+        let mut answer = answer(&mut *sim, &request, buf)?;
+        out.write_all(answer.finish())?;
+        buf = answer.0;
+    }
+}
+
+/// The answer to one request: [`OK`] and what the call returned, or [`ERR`] and its error.
+fn answer(sim: &mut dyn Simulator, request: &[u8], buf: Vec<u8>) -> io::Result<Frame> {
+    let mut b = Body::new(request);
+    let mut ok = Frame::new(buf, OK);
+    let r: Result<(), FmiError> = match b.u8()? {
+        op::SET_DEBUG => sim.set_debug_logging(b.u8()? != 0),
+        op::SETUP => {
+            let (tolerance, start, stop) = (b.opt_f64()?, b.f64()?, b.opt_f64()?);
+            sim.setup_experiment(tolerance, start, stop)
+        }
+        op::ENTER => sim.enter_initialization_mode(),
+        op::EXIT => sim.exit_initialization_mode(),
+        op::STEP => {
+            let (t, h) = (b.f64()?, b.f64()?);
+            sim.step(t, h).map(|o| codec::put_outcome(&mut ok, &o))
+        }
+        op::TERMINATE => sim.terminate(),
+        op::RESET => sim.reset(),
+        op::GET_NUMBERS => {
+            let (wire, vrs) = (b.wire()?, b.u32s()?);
+            let mut values = vec![0.0; b.u32()? as usize];
+            sim.get_numbers(wire, &vrs, &mut values).map(|()| {
+                ok.f64s(&values);
+            })
+        }
+        op::SET_NUMBERS => {
+            let (wire, vrs, values) = (b.wire()?, b.u32s()?, b.f64s()?);
+            sim.set_numbers(wire, &vrs, &values)
+        }
+        op::SET_STRING => {
+            let (wire, vr, value) = (b.wire()?, b.u32()?, b.str()?);
+            sim.set_string(wire, vr, &value)
+        }
+        op::GET_STRING => sim.get_string(b.u32()?).map(|s| {
+            ok.str(&s);
+        }),
+        op::SAVE => sim.save_state().map(|s| {
+            ok.bytes(&s);
+        }),
+        op::RESTORE => sim.restore_state(b.bytes()?),
+        op::DERIVATIVE => {
+            let (unknowns, knowns, seed) = (b.u32s()?, b.u32s()?, b.f64s()?);
+            let mut out = vec![0.0; b.u32()? as usize];
+            sim.get_directional_derivative(&unknowns, &knowns, &seed, &mut out)
+                .map(|()| {
+                    ok.f64s(&out);
+                })
+        }
+        other => {
+            let msg = format!("unknown request {other}");
+            return Err(io::Error::new(io::ErrorKind::InvalidData, msg));
+        }
+    };
+    Ok(match r {
+        Ok(()) => ok,
+        Err(e) => {
+            let mut f = Frame::new(ok.0, ERR);
+            codec::put_error(&mut f, &e);
+            f
+        }
+    })
+}

@@ -114,7 +114,7 @@ struct RunArgs {
     isolate: bool,
     /// Wall-clock limit of each FMI call of an isolated FMU [s] (default 60; overrides the
     /// scenario's call_timeout).
-    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true, value_parser = times::parse_call_timeout)]
     call_timeout: Option<f64>,
 }
 
@@ -154,7 +154,8 @@ enum Command {
             long,
             value_name = "SECONDS",
             allow_negative_numbers = true,
-            requires = "isolate"
+            requires = "isolate",
+            value_parser = times::parse_call_timeout
         )]
         call_timeout: Option<f64>,
     },

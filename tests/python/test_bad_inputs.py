@@ -37,7 +37,8 @@ def test_every_numeric_argument_refuses_every_bad_number_naming_it(function, arg
 def test_the_table_covers_every_numeric_argument():
     """A new numeric argument of run or sweep must join the table."""
     import inspect
-    numeric = {"run": {"stop_time", "output_interval"}, "sweep": {"samples", "seed", "threads"}}
+    numeric = {"run": {"stop_time", "output_interval", "call_timeout"},
+               "sweep": {"samples", "seed", "threads", "call_timeout"}}
     for function, names in numeric.items():
         assert names <= set(inspect.signature(getattr(auv_cosim, function)).parameters)
         assert names == {e["argument"] for e in TABLE["python"] if e["function"] == function}

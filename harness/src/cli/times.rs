@@ -12,6 +12,14 @@ pub fn parse_time(s: &str) -> Result<f64, String> {
     }
 }
 
+/// clap value parser for `--call-timeout` [s]: finite and positive, as the scenario key.
+pub fn parse_call_timeout(s: &str) -> Result<f64, String> {
+    let x: f64 = s.trim().parse().map_err(|e| format!("{s:?}: {e}"))?;
+    crate::importer::isolated::check_call_timeout(x)
+        .map(|()| x)
+        .map_err(|m| format!("call_timeout {m}"))
+}
+
 /// clap value parser for a step [s]: finite and positive.
 pub fn parse_step(s: &str) -> Result<f64, String> {
     let x = parse_time(s)?;

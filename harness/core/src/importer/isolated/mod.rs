@@ -171,7 +171,7 @@ impl Isolated {
                 describe(&failure)
             );
         }
-        let mut b = Body::new(&buf);
+        let mut b = Body::new(&buf[4..]);
         match (b.u8(), b.u32()) {
             (Ok(OK), Ok(PROTOCOL)) => {}
             (Ok(OK), Ok(p)) => bail!(
@@ -179,7 +179,7 @@ impl Isolated {
                 host.display()
             ),
             (Ok(ERR), _) => {
-                let mut b = Body::new(&buf[1..]);
+                let mut b = Body::new(&buf[5..]);
                 bail!("{}", b.str().unwrap_or_default())
             }
             _ => bail!("{} answered something else than a hello", host.display()),
@@ -242,7 +242,7 @@ impl Isolated {
         if let Err(lost) = recv(self.answers.as_raw_fd(), &mut buf, deadline) {
             return Err(self.lost(op, wire, lost));
         }
-        let mut b = Body::new(&buf);
+        let mut b = Body::new(&buf[4..]);
         let answer = match b.u8() {
             Ok(OK) => read(&mut b).map(Ok),
             Ok(ERR) => codec::error(&mut b).map(Err),
@@ -407,12 +407,38 @@ fn fill(fd: RawFd, out: &mut [u8], deadline: Instant) -> Result<(), Lost> {
     Ok(())
 }
 
-/// One frame's body from `fd` into `buf`.
+/// One frame from `fd` into `buf`, its length prefix included (the body is `buf[4..]`). An
+/// answer is never there the moment its request is sent, so each read waits in `poll` first,
+/// then takes all that came: one `poll` and one `read` for a frame the host wrote at once.
 fn recv(fd: RawFd, buf: &mut Vec<u8>, deadline: Instant) -> Result<(), Lost> {
-    let mut len = [0u8; 4];
-    fill(fd, &mut len, deadline)?;
-    buf.resize(u32::from_le_bytes(len) as usize, 0);
-    fill(fd, buf, deadline)
+    buf.clear();
+    loop {
+        let need = if buf.len() >= 4 { 4 + body_len(buf) } else { 4 };
+        if buf.len() >= need && buf.len() >= 4 {
+            return Ok(());
+        }
+        ready(fd, libc::POLLIN, deadline)?;
+        buf.reserve((need - buf.len()).max(4096));
+        let spare = buf.spare_capacity_mut();
+        // SAFETY: reads into the vector's spare capacity, then counts what was written.
+        let n = unsafe { libc::read(fd, spare.as_mut_ptr().cast(), spare.len()) };
+        if n > 0 {
+            unsafe { buf.set_len(buf.len() + n as usize) };
+            continue;
+        }
+        if n == 0 {
+            return Err(Lost::Closed);
+        }
+        match io::Error::last_os_error().kind() {
+            io::ErrorKind::WouldBlock | io::ErrorKind::Interrupted => {}
+            _ => return Err(Lost::Closed),
+        }
+    }
+}
+
+/// The body length a frame in `buf` (at least its 4-byte prefix) announces.
+fn body_len(buf: &[u8]) -> usize {
+    u32::from_le_bytes(buf[..4].try_into().unwrap()) as usize
 }
 
 impl Drop for Isolated {

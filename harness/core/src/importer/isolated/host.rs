@@ -40,9 +40,14 @@ pub fn main() -> ExitCode {
 /// process, when it is dropped).
 fn serve(fmu: &std::path::Path, name: &str, debug: bool, mut out: File) -> io::Result<()> {
     let mut input = io::stdin().lock();
-    let loaded = Fmu::load(fmu).and_then(|f| Ok((f.simulator(name, debug)?, f)));
+    let loaded = Fmu::load(fmu).and_then(|f| {
+        let sim = f.simulator(name, debug)?;
+        Ok((f, sim))
+    });
     let mut hello = Frame::new(Vec::new(), OK);
-    let (mut sim, _fmu) = match loaded {
+    // Declared after the FMU, so dropped before it: the instance is freed before its library
+    // is closed and its directory removed, as in process.
+    let (_fmu, mut sim) = match loaded {
         Ok(l) => {
             hello.u32(super::PROTOCOL);
             out.write_all(hello.finish())?;

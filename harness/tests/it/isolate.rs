@@ -304,3 +304,32 @@ fn a_sweep_gets_crash_and_hang_rows_and_goes_on_in_a_fresh_child() {
     };
     assert!(ok_after("crash") && ok_after("hang"), "{seen:?}");
 }
+
+#[test]
+fn an_isolated_fmu_s_library_is_never_opened_in_the_master() {
+    let d = dir("unopened");
+    let sc = misbehaving(
+        &d,
+        "segfault",
+        "crash",
+        "isolate = true",
+        "crash_time = 5.0",
+    );
+    let sc = Scenario::load(&sc).unwrap();
+    let options = RunOptions {
+        host_dir: Some(host().parent().unwrap().to_path_buf().leak()),
+        ..RunOptions::default()
+    };
+    let no_project = |id: &str| anyhow::bail!("no project FMU {id}");
+    let m = auv_harness::master::Master::from_scenario_with(&sc, &no_project, &options)
+        .unwrap_or_else(|e| panic!("{e:#}"));
+    let unpacked = m.fmus()[0].directory().to_str().unwrap().to_string();
+    assert!(Path::new(&unpacked)
+        .join("binaries/linux64/segfault.so")
+        .is_file());
+    let maps = std::fs::read_to_string("/proc/self/maps").unwrap();
+    assert!(
+        !maps.contains(&unpacked),
+        "{unpacked} is mapped in the master"
+    );
+}

@@ -424,10 +424,12 @@ impl<F> Library<F> {
     }
 }
 
-/// The library of a loaded FMU, by FMI version.
+/// The library of a loaded FMU, by FMI version, or none for an FMU whose instances run in
+/// child processes ([`Fmu::describe`]).
 enum Backend {
     Fmi2(Arc<Library<Functions>>),
     Fmi3(Arc<Library<fmi3::Functions>>),
+    Described,
 }
 
 /// A loaded FMU: extracted files, parsed description and resolved functions.
@@ -475,6 +477,17 @@ const PLATFORM_FMI3: &str = "x86_64-linux";
 impl Fmu {
     /// Unzip `path`, parse its model description, dlopen its binary and resolve its functions.
     pub fn load(path: &Path) -> Result<Self> {
+        Self::open(path, true)
+    }
+
+    /// [`Fmu::load`] without opening the binary (which must be there all the same): the model
+    /// description of an FMU whose instances run in child processes ([`isolated`]), so that
+    /// nothing of its code runs in this process, not even its library's initializers.
+    pub fn describe(path: &Path) -> Result<Self> {
+        Self::open(path, false)
+    }
+
+    fn open(path: &Path, with_library: bool) -> Result<Self> {
         if path.is_dir() {
             bail!(
                 "{} is a directory, not an FMU (an .fmu file is a zip archive)",
@@ -494,7 +507,9 @@ impl Fmu {
         let platform = if fmi3 { PLATFORM_FMI3 } else { PLATFORM };
         let so =
             binary(dir.path(), platform, id).map_err(|e| anyhow!("{}: {e}", path.display()))?;
-        let lib = if fmi3 {
+        let lib = if !with_library {
+            Backend::Described
+        } else if fmi3 {
             let lib = Library::open(&so, path, fmi3::Functions::resolve)?;
             fmi3::check_version(&lib, path)?;
             Backend::Fmi3(lib)
@@ -544,6 +559,10 @@ impl Fmu {
     /// master drives: FMI 2.0's `fmi2Instantiate` or FMI 3.0's `fmi3InstantiateCoSimulation`.
     pub fn simulator(&self, name: &str, debug_logging: bool) -> Result<Box<dyn Simulator>> {
         Ok(match &self.lib {
+            Backend::Described => bail!(
+                "{}: loaded without its binary, for instances in child processes",
+                self.source.display()
+            ),
             Backend::Fmi2(_) => Box::new(self.instantiate(name, debug_logging)?),
             Backend::Fmi3(lib) => Box::new(fmi3::Instance::new(
                 lib.clone(),
@@ -559,6 +578,9 @@ impl Fmu {
     /// the typed FMI 2.0 calls.
     pub fn instantiate(&self, name: &str, debug_logging: bool) -> Result<Instance> {
         let Backend::Fmi2(lib) = &self.lib else {
+            if let Backend::Described = self.lib {
+                bail!("{}: loaded without its binary", self.source.display());
+            }
             bail!(
                 "{}: an FMI {} FMU has no fmi2Instantiate",
                 self.source.display(),

@@ -314,7 +314,7 @@ impl Master {
         resolve: &dyn Fn(&str) -> Result<PathBuf>,
         options: &RunOptions,
     ) -> Result<Self> {
-        Self::from_fmus(sc, load_fmus(sc, resolve)?, options)
+        Self::from_fmus(sc, load_fmus(sc, resolve, options.isolate)?, options)
     }
 
     /// [`Master::from_scenario_with`] on FMUs already loaded, one per instance in scenario
@@ -338,7 +338,12 @@ impl Master {
 
     /// [`Master::single`] with every run option.
     pub fn single_with(path: &Path, step: Option<f64>, options: &RunOptions) -> Result<Self> {
-        let fmu = Arc::new(Fmu::load(path)?);
+        let load = if options.isolate {
+            Fmu::describe
+        } else {
+            Fmu::load
+        };
+        let fmu = Arc::new(load(path)?);
         let plan = Plan::single(&fmu.md, step, options)
             .map_err(|e| anyhow::anyhow!("{}: {e:#}", path.display()))?;
         let wiring = Wiring::new(&plan, &[&fmu.md]);
@@ -384,18 +389,25 @@ impl Master {
     }
 }
 
-/// Load each instance's FMU once per archive (several instances of one FMU share it).
-fn load_fmus(sc: &Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result<Vec<Arc<Fmu>>> {
-    let mut loaded: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+/// Load each instance's FMU once per archive (several instances of one FMU share it); one
+/// whose instance runs in a child process (`isolate` on it, or `isolate_all`) only for its
+/// description ([`Fmu::describe`]).
+fn load_fmus(
+    sc: &Scenario,
+    resolve: &dyn Fn(&str) -> Result<PathBuf>,
+    isolate_all: bool,
+) -> Result<Vec<Arc<Fmu>>> {
+    let mut loaded: HashMap<(PathBuf, bool), Arc<Fmu>> = HashMap::new();
     let mut fmus = Vec::new();
     for (_, spec) in &sc.instances {
         let span = spec.fmu.span();
         let path = sc
             .archive(spec, resolve)
             .map_err(|e| sc.error(span.clone(), e))?;
-        let key = path.canonicalize().unwrap_or(path.clone());
+        let isolated = isolate_all || spec.isolate;
+        let key = (path.canonicalize().unwrap_or(path.clone()), isolated);
         if let Some(f) = loaded.get(&key) {
-            if f.md.co_simulation.can_be_instantiated_only_once_per_process {
+            if !isolated && f.md.co_simulation.can_be_instantiated_only_once_per_process {
                 bail!(sc.error(
                     span,
                     format!(
@@ -407,7 +419,8 @@ fn load_fmus(sc: &Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result
             fmus.push(f.clone());
             continue;
         }
-        let f = Arc::new(Fmu::load(&path).map_err(|e| sc.error(span, format!("{e:#}")))?);
+        let load = if isolated { Fmu::describe } else { Fmu::load };
+        let f = Arc::new(load(&path).map_err(|e| sc.error(span, format!("{e:#}")))?);
         loaded.insert(key, f.clone());
         fmus.push(f);
     }

@@ -69,6 +69,13 @@ pub struct RunOptions {
     pub max_steps: u64,
     /// Overrides the scenario's output interval [s] (`--output-interval`).
     pub output_interval: Option<f64>,
+    /// Run every instance in a child process of its own (`--isolate`), as the scenario's
+    /// `isolate = true` does for one.
+    pub isolate: bool,
+    /// Overrides the wall-clock limit of each call of an isolated instance [s].
+    pub call_timeout: Option<f64>,
+    /// One more place to look for the `auv-fmu-host` program (the Python package's FMUs).
+    pub host_dir: Option<&'static Path>,
 }
 
 impl Default for RunOptions {
@@ -77,6 +84,9 @@ impl Default for RunOptions {
             stop: None,
             max_steps: DEFAULT_MAX_STEPS,
             output_interval: None,
+            isolate: false,
+            call_timeout: None,
+            host_dir: None,
         }
     }
 }
@@ -304,7 +314,7 @@ impl Master {
         resolve: &dyn Fn(&str) -> Result<PathBuf>,
         options: &RunOptions,
     ) -> Result<Self> {
-        Self::from_fmus(sc, load_fmus(sc, resolve)?, options)
+        Self::from_fmus(sc, load_fmus(sc, resolve, options.isolate)?, options)
     }
 
     /// [`Master::from_scenario_with`] on FMUs already loaded, one per instance in scenario
@@ -328,7 +338,12 @@ impl Master {
 
     /// [`Master::single`] with every run option.
     pub fn single_with(path: &Path, step: Option<f64>, options: &RunOptions) -> Result<Self> {
-        let fmu = Arc::new(Fmu::load(path)?);
+        let load = if options.isolate {
+            Fmu::describe
+        } else {
+            Fmu::load
+        };
+        let fmu = Arc::new(load(path)?);
         let plan = Plan::single(&fmu.md, step, options)
             .map_err(|e| anyhow::anyhow!("{}: {e:#}", path.display()))?;
         let wiring = Wiring::new(&plan, &[&fmu.md]);
@@ -374,18 +389,25 @@ impl Master {
     }
 }
 
-/// Load each instance's FMU once per archive (several instances of one FMU share it).
-fn load_fmus(sc: &Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result<Vec<Arc<Fmu>>> {
-    let mut loaded: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+/// Load each instance's FMU once per archive (several instances of one FMU share it); one
+/// whose instance runs in a child process (`isolate` on it, or `isolate_all`) only for its
+/// description ([`Fmu::describe`]).
+fn load_fmus(
+    sc: &Scenario,
+    resolve: &dyn Fn(&str) -> Result<PathBuf>,
+    isolate_all: bool,
+) -> Result<Vec<Arc<Fmu>>> {
+    let mut loaded: HashMap<(PathBuf, bool), Arc<Fmu>> = HashMap::new();
     let mut fmus = Vec::new();
     for (_, spec) in &sc.instances {
         let span = spec.fmu.span();
         let path = sc
             .archive(spec, resolve)
             .map_err(|e| sc.error(span.clone(), e))?;
-        let key = path.canonicalize().unwrap_or(path.clone());
+        let isolated = isolate_all || spec.isolate;
+        let key = (path.canonicalize().unwrap_or(path.clone()), isolated);
         if let Some(f) = loaded.get(&key) {
-            if f.md.co_simulation.can_be_instantiated_only_once_per_process {
+            if !isolated && f.md.co_simulation.can_be_instantiated_only_once_per_process {
                 bail!(sc.error(
                     span,
                     format!(
@@ -397,7 +419,8 @@ fn load_fmus(sc: &Scenario, resolve: &dyn Fn(&str) -> Result<PathBuf>) -> Result
             fmus.push(f.clone());
             continue;
         }
-        let f = Arc::new(Fmu::load(&path).map_err(|e| sc.error(span, format!("{e:#}")))?);
+        let load = if isolated { Fmu::describe } else { Fmu::load };
+        let f = Arc::new(load(&path).map_err(|e| sc.error(span, format!("{e:#}")))?);
         loaded.insert(key, f.clone());
         fmus.push(f);
     }

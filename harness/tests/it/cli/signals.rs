@@ -171,6 +171,32 @@ impl Timed {
         self.until_any(&[prefix])
     }
 
+    /// Wait for a line of stderr that starts with `prefix`; `None` when, instead, `timeout`
+    /// ended with status 130 before anything was written to stderr (see
+    /// [`a_burst_of_sigint_at_start_up_writes_no_file_and_says_so`]).
+    fn until_or_silent_130(&mut self, prefix: &str) -> Option<String> {
+        let deadline = Instant::now() + DEADLINE;
+        loop {
+            match self.lines.recv_timeout(Duration::from_millis(50)) {
+                Ok(line) => {
+                    self.said.push(line.clone());
+                    if line.starts_with(prefix) {
+                        return Some(line);
+                    }
+                }
+                Err(mpsc::RecvTimeoutError::Disconnected) if self.said.is_empty() => {
+                    let status = self.child.wait().unwrap();
+                    if status.code() == Some(130) {
+                        return None;
+                    }
+                    panic!("stderr closed with nothing on it; child: {status:?}");
+                }
+                Err(_) if Instant::now() < deadline => {}
+                Err(_) => return Some(self.until(prefix)),
+            }
+        }
+    }
+
     /// Wait for a line of stderr that starts with one of `prefixes`.
     fn until_any(&mut self, prefixes: &[&str]) -> String {
         loop {
@@ -301,9 +327,20 @@ fn gated(
     out
 }
 
+/// `timeout` itself ends with status 130, silently, when SIGINT reaches it or its forked child
+/// before that child has exec'd the command (its handler's `_exit(128 + sig)`). About one
+/// iteration in a hundred ended that way in CI and stress runs: `timeout` a zombie with status 130, stderr
+/// empty, no `auv-cosim` left, although the test signals only once the run has opened its
+/// scenario. No path of `auv-cosim` exits with 130 without a line on stderr, and one killed by
+/// the signal would make `timeout` die by it, so such an iteration says nothing about
+/// `auv-cosim`: it is run again, at most twice, and says so on stdout.
 #[test]
 fn a_burst_of_sigint_at_start_up_writes_no_file_and_says_so() {
-    for k in 0..RUNS {
+    let mut silent = 0;
+    for k in 0..RUNS + 2 {
+        if k - silent == RUNS {
+            break;
+        }
         let dir = scratch().join(format!("signals-start/{k}"));
         std::fs::create_dir_all(&dir).unwrap();
         // The scenario is a named pipe: the run blocks reading it until the test writes it.
@@ -345,7 +382,15 @@ fn a_burst_of_sigint_at_start_up_writes_no_file_and_says_so() {
             }
         };
         run.interrupt();
-        run.until(HANDLED);
+        if run.until_or_silent_130(HANDLED).is_none() {
+            silent += 1;
+            println!("iteration {k}: timeout ended with 130 and no output; run again");
+            assert!(
+                silent <= 2,
+                "timeout ended silently with 130 {silent} times"
+            );
+            continue;
+        }
         let text = std::fs::read(package::workspace_root().join("scenarios/plant_stern_step.toml"))
             .unwrap();
         writer.write_all(&text).unwrap();

@@ -10,11 +10,27 @@
 //! not a setup this supports.
 
 use std::os::unix::fs::MetadataExt;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-/// `<prefix><pid>-`: the name prefix of a directory this process owns.
-pub fn owned_prefix(prefix: &str) -> String {
-    format!("{prefix}{}-", std::process::id())
+/// A fresh directory `<temp dir>/<prefix><pid>-…`, removed when the handle is dropped; the
+/// first one with a prefix removes what dead processes left under it ([`remove_dead_once`]).
+pub fn tempdir(prefix: &str) -> std::io::Result<tempfile::TempDir> {
+    let root = std::env::temp_dir();
+    remove_dead_once(&root, prefix);
+    tempfile::Builder::new()
+        .prefix(&format!("{prefix}{}-", std::process::id()))
+        .tempdir_in(&root)
+}
+
+/// [`remove_dead`], once per process for each `root` and `prefix`.
+pub fn remove_dead_once(root: &Path, prefix: &str) {
+    static SWEPT: Mutex<Vec<(PathBuf, String)>> = Mutex::new(Vec::new());
+    let mut swept = SWEPT.lock().unwrap_or_else(|e| e.into_inner());
+    if !swept.iter().any(|(r, p)| r == root && p == prefix) {
+        remove_dead(root, prefix);
+        swept.push((root.to_path_buf(), prefix.to_string()));
+    }
 }
 
 /// Remove every entry `root/<prefix><pid>…` (the pid followed by `-` or the end of the name)

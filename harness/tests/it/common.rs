@@ -24,9 +24,8 @@ pub fn fixtures_dir() -> PathBuf {
 /// (about 1 GB of FMUs and recordings) in the target dir for good.
 #[track_caller]
 pub fn scratch() -> PathBuf {
-    static SWEPT: OnceLock<()> = OnceLock::new();
     let root = Path::new(env!("CARGO_TARGET_TMPDIR"));
-    SWEPT.get_or_init(|| auv_cosim_core::leftovers::remove_dead(root, "harness-"));
+    auv_cosim_core::leftovers::remove_dead_once(root, "harness-");
     let caller = Path::new(std::panic::Location::caller().file());
     let module = caller
         .file_stem()

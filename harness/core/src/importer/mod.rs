@@ -447,20 +447,8 @@ pub struct Fmu {
 /// file is not a zip archive. The first call with a prefix removes what dead processes left
 /// under it ([`crate::leftovers`]).
 pub fn extract_archive(path: &Path, prefix: &str, doing: &str) -> Result<tempfile::TempDir> {
-    static SWEPT: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
     let ctx = || format!("{doing} {}", path.display());
-    let tmp = std::env::temp_dir();
-    {
-        let mut swept = SWEPT.lock().unwrap_or_else(|e| e.into_inner());
-        if !swept.iter().any(|p| p == prefix) {
-            crate::leftovers::remove_dead(&tmp, prefix);
-            swept.push(prefix.to_string());
-        }
-    }
-    let dir = tempfile::Builder::new()
-        .prefix(&crate::leftovers::owned_prefix(prefix))
-        .tempdir_in(&tmp)
-        .with_context(ctx)?;
+    let dir = crate::leftovers::tempdir(prefix).with_context(ctx)?;
     let file = std::fs::File::open(path).with_context(ctx)?;
     zip::ZipArchive::new(file)
         .with_context(|| format!("{} is not a zip archive", path.display()))?

@@ -175,50 +175,47 @@ impl Timed {
     /// ended with status 130 before anything was written to stderr (see
     /// [`a_burst_of_sigint_at_start_up_writes_no_file_and_says_so`]).
     fn until_or_silent_130(&mut self, prefix: &str) -> Option<String> {
-        let deadline = Instant::now() + DEADLINE;
-        loop {
-            match self.lines.recv_timeout(Duration::from_millis(50)) {
-                Ok(line) => {
-                    self.said.push(line.clone());
-                    if line.starts_with(prefix) {
-                        return Some(line);
-                    }
+        match self.next_line_starting(&[prefix]) {
+            Ok(line) => Some(line),
+            Err(mpsc::RecvTimeoutError::Disconnected) if self.said.is_empty() => {
+                let status = self.child.wait().unwrap();
+                if status.code() == Some(130) {
+                    return None;
                 }
-                Err(mpsc::RecvTimeoutError::Disconnected) if self.said.is_empty() => {
-                    let status = self.child.wait().unwrap();
-                    if status.code() == Some(130) {
-                        return None;
-                    }
-                    panic!("stderr closed with nothing on it; child: {status:?}");
-                }
-                Err(_) if Instant::now() < deadline => {}
-                Err(_) => return Some(self.until(prefix)),
+                panic!("stderr closed with nothing on it; child: {status:?}");
             }
+            Err(_) => self.no_line(&[prefix]),
         }
     }
 
     /// Wait for a line of stderr that starts with one of `prefixes`.
     fn until_any(&mut self, prefixes: &[&str]) -> String {
+        self.next_line_starting(prefixes)
+            .unwrap_or_else(|_| self.no_line(prefixes))
+    }
+
+    /// The first line of stderr, before the deadline, that starts with one of `prefixes` (every
+    /// line read goes to `said`); the channel's error when stderr closed or time ran out first.
+    fn next_line_starting(&mut self, prefixes: &[&str]) -> Result<String, mpsc::RecvTimeoutError> {
         loop {
             let left = self.deadline.saturating_duration_since(Instant::now());
-            match self.lines.recv_timeout(left) {
-                Ok(line) => {
-                    self.said.push(line.clone());
-                    if prefixes.iter().any(|p| line.starts_with(p)) {
-                        return line;
-                    }
-                }
-                Err(_) => {
-                    let ps = self.processes();
-                    let ended = self.child.try_wait();
-                    let _ = self.child.kill();
-                    panic!(
-                        "no line {prefixes:?} in time; stderr: {:#?}\nchild: {ended:?}\n{ps}",
-                        self.said
-                    );
-                }
+            let line = self.lines.recv_timeout(left)?;
+            self.said.push(line.clone());
+            if prefixes.iter().any(|p| line.starts_with(p)) {
+                return Ok(line);
             }
         }
+    }
+
+    /// Fail: no line with one of `prefixes` came; says what stderr had and what the processes are.
+    fn no_line(&mut self, prefixes: &[&str]) -> ! {
+        let ps = self.processes();
+        let ended = self.child.try_wait();
+        let _ = self.child.kill();
+        panic!(
+            "no line {prefixes:?} in time; stderr: {:#?}\nchild: {ended:?}\n{ps}",
+            self.said
+        );
     }
 
     /// The exit code and every line of stderr.

@@ -10,6 +10,10 @@ workspace crate (debug, release and clippy's check: about half of a warm run). S
   than any build before this clone (contents are hashed from the working tree). The table is trusted only if nothing was built into the
   target dir since it was sealed (another clone building there would make it lie): otherwise
   every file keeps its checkout mtime, which is a full rebuild, as without this script.
+  It is trusted only by a clone at the path that wrote it, too: cargo does not rebuild a
+  workspace that moved, yet its crates compile their own path in (`env!("CARGO_MANIFEST_DIR")`
+  finds fixtures, and the packager and the Python extension find the clone by it), so a
+  build reused from another path would run against the other clone's files.
   The new table (old mtimes for unchanged files, checkout mtimes for the rest) is written
   beside it, unsealed.
 - `seal TABLE`: after the run, the new table replaces the old one and the seal is touched.
@@ -35,13 +39,22 @@ def tracked():
     return zip(names, blobs)
 
 
+ROOT = "root"
+
+
 def read_table(path):
-    table = {}
+    """The clone path the table was written at (None in a table from before paths were kept)
+    and, by file name, (blob, mtime)."""
+    root, table = None, {}
     with open(path, encoding="utf-8") as f:
         for line in f:
-            blob, mtime, name = line.rstrip("\n").split("\t", 2)
-            table[name] = (blob, int(mtime))
-    return table
+            fields = line.rstrip("\n").split("\t", 2)
+            if fields[0] == ROOT:
+                root = fields[1]
+            else:
+                blob, mtime, name = fields
+                table[name] = (blob, int(mtime))
+    return root, table
 
 
 def built_since(target, seal):
@@ -60,15 +73,19 @@ def built_since(target, seal):
 
 
 def restore(table_path, target):
+    here = os.path.realpath(os.getcwd())
     seal = table_path + ".sealed"
     old = {}
     if os.path.exists(table_path) and os.path.exists(seal):
-        if built_since(target, seal):
+        root, table = read_table(table_path)
+        if root != here:
+            print(f"== {table_path}: written by a clone at {root}, not {here}; full rebuild")
+        elif built_since(target, seal):
             print(f"== {table_path}: the target dir was built into since the last run; full rebuild")
         else:
-            old = read_table(table_path)
+            old = table
     kept = 0
-    lines = []
+    lines = [f"{ROOT}\t{here}\n"]
     for name, blob in tracked():
         recorded = old.get(name)
         if recorded and recorded[0] == blob:
@@ -80,7 +97,7 @@ def restore(table_path, target):
         lines.append(f"{blob}\t{mtime}\t{name}\n")
     with open(table_path + ".new", "w", encoding="utf-8") as f:
         f.writelines(lines)
-    print(f"== mtimes: {kept} of {len(lines)} tracked files unchanged since the last run")
+    print(f"== mtimes: {kept} of {len(lines) - 1} tracked files unchanged since the last run")
 
 
 def seal(table_path):

@@ -317,3 +317,21 @@ fn undeclared_modules(it: &Path) -> Vec<String> {
     }
     problems
 }
+
+/// Cargo does not rebuild a workspace that moved to another path, yet the tests find their
+/// fixtures and the packager its clone by the path compiled in: a build reused by a clone
+/// elsewhere (a shared target dir, `.ci/mtimes.py`) would test the other clone's files. Cargo
+/// runs a test binary in its package's directory, so that is where the build must be from.
+#[test]
+fn this_test_binary_was_built_from_the_clone_it_runs_in() {
+    let real = |p: std::path::PathBuf| std::fs::canonicalize(&p).unwrap_or(p);
+    let built = real(env!("CARGO_MANIFEST_DIR").into());
+    let here = real(std::env::current_dir().unwrap());
+    assert_eq!(
+        built,
+        here,
+        "this binary was built from {} but runs in {}: rebuild (touch the sources)",
+        built.display(),
+        here.display()
+    );
+}

@@ -109,6 +109,14 @@ struct RunArgs {
     /// the real-time factor) as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     stats: Option<PathBuf>,
+    #[command(flatten)]
+    isolation: Isolation,
+}
+
+/// `--isolate` and `--call-timeout` of `run` and `sweep`, where the scenario may isolate
+/// instances itself.
+#[derive(clap::Args)]
+pub struct Isolation {
     /// Run every FMU in a child process of its own, as `isolate = true` on each instance.
     #[arg(long)]
     isolate: bool,
@@ -116,6 +124,17 @@ struct RunArgs {
     /// scenario's call_timeout).
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true, value_parser = times::parse_call_timeout)]
     call_timeout: Option<f64>,
+}
+
+impl Isolation {
+    /// `options` with these flags in.
+    pub fn apply(&self, options: RunOptions) -> RunOptions {
+        RunOptions {
+            isolate: self.isolate,
+            call_timeout: self.call_timeout,
+            ..options
+        }
+    }
 }
 
 #[derive(Subcommand)]
@@ -319,8 +338,7 @@ fn run_scenario(args: RunArgs) -> Result<()> {
         spawn,
         bind,
         connect,
-        isolate,
-        call_timeout,
+        isolation,
     } = args;
     interrupt::install()?;
     let realtime = realtime
@@ -345,14 +363,12 @@ fn run_scenario(args: RunArgs) -> Result<()> {
             ("--stats", stats.as_deref()),
         ],
     )?;
-    let options = RunOptions {
+    let options = isolation.apply(RunOptions {
         stop,
         max_steps: max_steps.unwrap_or(DEFAULT_MAX_STEPS),
         output_interval,
-        isolate,
-        call_timeout,
         ..RunOptions::default()
-    };
+    });
     let mut master = Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)?;
     let plots = crate::plots::resolve(&sc, master.layout())?;
     let extras = Extras {

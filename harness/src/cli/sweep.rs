@@ -1,15 +1,18 @@
 //! `auv-cosim sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE.csv]
-//! [--rrd FILE.rrd [--output-interval T]]`: a campaign ([`crate::sweep`]) on every core, one CSV row per sample.
+//! [--rrd FILE.rrd [--output-interval T]] [--isolate] [--call-timeout S]`: a campaign ([`crate::sweep`]) on every core, one CSV row per sample.
 //!
 //! The CSV has the columns of [`Campaign::columns`]: `sample`, each varied value, each output,
 //! `status`, `end_time`, numbers in the run CSV's shortest round-trip form. Progress goes to
 //! stderr (a bar on a terminal, a line every 5 s otherwise), then one line per sample that did
-//! not end `ok` (the first few) and a summary line. SIGINT, SIGTERM or SIGHUP start no new
+//! not end `ok` (the first few) and a summary line. With `--isolate` a sample whose FMU
+//! crashes or hangs is a `crash` or `hang` row, and the next sample gets a fresh process. SIGINT, SIGTERM or SIGHUP start no new
 //! sample: the samples running finish, the files are written with every finished sample, and
 //! the exit code is 130 / 143 / 129 ([`super::interrupt`] has the rule for repeated signals).
 
 use crate::csv::{field, fmt_f64};
+use crate::master::RunOptions;
 use crate::outputs;
+use crate::scenario::Scenario;
 use crate::sweep::{Campaign, SampleRow};
 use anyhow::{bail, Context, Result};
 use std::io::{IsTerminal, Write};
@@ -46,6 +49,8 @@ pub struct SweepArgs {
     #[arg(long, value_name = "T", requires = "rrd", allow_negative_numbers = true,
           value_parser = super::times::parse_time)]
     output_interval: Option<f64>,
+    #[command(flatten)]
+    isolation: super::Isolation,
 }
 
 /// Progress of a campaign on stderr, updated from every worker thread.
@@ -125,7 +130,9 @@ pub fn write_csv(path: &Path, columns: &[String], rows: &[SampleRow]) -> Result<
 /// `auv-cosim sweep`.
 pub fn run(a: SweepArgs) -> Result<()> {
     super::interrupt::install()?;
-    let mut campaign = Campaign::load(&a.scenario)?;
+    let options = a.isolation.apply(RunOptions::default());
+    let sc = Scenario::load(&a.scenario)?;
+    let mut campaign = Campaign::of_with(sc, &crate::package::ensure_project_fmu, options)?;
     if let Some(n) = a.samples {
         campaign = campaign.with_samples(n);
     }

@@ -230,20 +230,33 @@ set = "gain.k"
 grid = [1.5, 2.5]
 "#;
 
-fn sweep_rows(
-    name: &str,
-    isolate: bool,
-    crash: &str,
-    stall: &str,
-) -> Vec<auv_harness::sweep::SampleRow> {
+/// [`SWEEP`] written to `name`, the fixtures isolated by the scenario or not.
+fn sweep_scenario(name: &str, isolate: bool, crash: &str, stall: &str) -> PathBuf {
     let text = SWEEP
         .replace("{isolate}", &isolate.to_string())
         .replace("{segfault}", &fixture_fmu("segfault").display().to_string())
         .replace("{hang}", &fixture_fmu("hang").display().to_string())
         .replace("{crash}", crash)
         .replace("{stall}", stall);
-    let p = scenario_file(name, &text);
-    let sc = Scenario::load(&p).unwrap();
+    scenario_file(name, &text)
+}
+
+/// The status a sample of [`SWEEP`] must end with: a crash before the stop time wins.
+fn expected_status(crash_time: f64, hang_time: f64) -> &'static str {
+    match (crash_time < 1.0, hang_time < 1.0) {
+        (true, _) => "crash",
+        (false, true) => "hang",
+        (false, false) => "ok",
+    }
+}
+
+fn sweep_rows(
+    name: &str,
+    isolate: bool,
+    crash: &str,
+    stall: &str,
+) -> Vec<auv_harness::sweep::SampleRow> {
+    let sc = Scenario::load(&sweep_scenario(name, isolate, crash, stall)).unwrap();
     let options = RunOptions {
         host_dir: Some(host().parent().unwrap().to_path_buf().leak()),
         call_timeout: Some(2.0),
@@ -273,11 +286,7 @@ fn a_sweep_gets_crash_and_hang_rows_and_goes_on_in_a_fresh_child() {
     let mut seen = Vec::new();
     for (r, want) in rows.iter().zip(&reference) {
         let (crash_time, hang_time) = (r.values[0], r.values[1]);
-        let expected = match (crash_time < 1.0, hang_time < 1.0) {
-            (true, _) => "crash",
-            (false, true) => "hang",
-            (false, false) => "ok",
-        };
+        let expected = expected_status(crash_time, hang_time);
         assert_eq!(r.status, expected, "sample {}: {r:?}", r.sample);
         seen.push(r.status.as_str());
         let message = r.message.as_deref().unwrap_or_default();
@@ -303,6 +312,53 @@ fn a_sweep_gets_crash_and_hang_rows_and_goes_on_in_a_fresh_child() {
         i.is_some_and(|i| seen[i..].contains(&"ok"))
     };
     assert!(ok_after("crash") && ok_after("hang"), "{seen:?}");
+}
+
+#[test]
+fn sweep_isolate_on_the_command_line_isolates_every_instance() {
+    let d = dir("cli_sweep");
+    let sc = sweep_scenario(
+        "isolate_sweep_cli.toml",
+        false,
+        "0.505, 100.0",
+        "0.705, 100.0",
+    );
+    let out = d.join("sweep.csv");
+    let args = ["sweep", sc.to_str().unwrap(), "--threads", "1", "--out"];
+    let o = auv_cosim(
+        &d,
+        &[
+            &args[..],
+            &[out.to_str().unwrap(), "--isolate", "--call-timeout", "2"],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("8 of 8 samples (4 crash, 2 hang, 2 ok)"),
+        "{}",
+        stderr(&o)
+    );
+    let reference = sweep_rows(
+        "isolate_sweep_cli_ok.toml",
+        false,
+        "100.0, 100.0",
+        "100.0, 100.0",
+    );
+    let (header, rows) = read_fields(&out);
+    let status = header.iter().position(|h| h == "status").unwrap();
+    for (row, want) in rows.iter().zip(&reference) {
+        let number = |i: usize| row[i].parse::<f64>().unwrap();
+        assert_eq!(
+            row[status],
+            expected_status(number(1), number(2)),
+            "{row:?}"
+        );
+        if row[status] == "ok" {
+            let values: Vec<f64> = (1..status).map(number).collect();
+            assert_eq!(values, want.values, "an ok row is the row without faults");
+        }
+    }
 }
 
 #[test]

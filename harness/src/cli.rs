@@ -26,6 +26,7 @@
 //! Exit codes: 0 success, 1 error, 2 bad command line (clap), 130 / 143 / 129 interrupted by
 //! SIGINT / SIGTERM / SIGHUP.
 
+mod allocator;
 mod design;
 mod export;
 pub mod interrupt;
@@ -220,6 +221,7 @@ fn parse_setting(s: &str) -> Result<(String, f64), String> {
 
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
+    allocator::keep_freed_memory();
     let cli = Cli::parse();
     let interrupted = |signal: i32| ExitCode::from((128 + signal).clamp(0, 255) as u8);
     match dispatch(cli.command) {

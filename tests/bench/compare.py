@@ -21,7 +21,11 @@ It builds the release CLI (`cargo build --release -p auv-harness`) and packages 
 (`auv-cosim package`, always release) unless `--no-build`, then for `dive_pid` and `dive_mfc`:
 
 (a) `auv-cosim run SCENARIO --no-rrd` (no output files),
-(b) the same with `--rrd` and `--csv`,
+(b) the same with `--rrd` and `--csv`, into new files: the previous run's two files are
+    removed before each run, outside the timing. Truncating a file written a moment before
+    waits for its write-back to the disk, a cost of running back to back and not of recording
+    (`perf stat -r 9` of case (b) on the AMD EPYC VM: 90 ms over the last run's files, 78 ms
+    into new ones),
 (c) a lean fmpy loop (FMU2Slave; getReal/setReal/doStep at every 0.01 s base step; the
     scenario's parameters, decimation, connections and events; the initialization exchange
     repeated until the connected outputs settle, as our master does). Its final depth must equal
@@ -143,8 +147,12 @@ def children_cpu() -> float:
     return r.ru_utime + r.ru_stime
 
 
-def cli_run(exe: pathlib.Path, scenario: pathlib.Path, outputs: list[str]) -> tuple[float, float, float]:
-    """One `auv-cosim run`; (run wall printed by the CLI, process wall, process CPU time)."""
+def cli_run(exe: pathlib.Path, scenario: pathlib.Path, outputs: list[str],
+            files: tuple[pathlib.Path, ...] = ()) -> tuple[float, float, float]:
+    """One `auv-cosim run` writing `files` anew; (run wall printed by the CLI, process wall,
+    process CPU time)."""
+    for f in files:
+        f.unlink(missing_ok=True)
     cpu = children_cpu()
     t = time.perf_counter()
     out = subprocess.run([exe, "run", scenario, *outputs], cwd=ROOT, capture_output=True, text=True)
@@ -409,7 +417,7 @@ def main():
         rrd, csv = tmp / f"{name}.rrd", tmp / f"{name}.csv"
         cases[(name, "a")] = lambda s=scenario: cli_run(exe, s, ["--no-rrd"])
         cases[(name, "b")] = lambda s=scenario, r=rrd, c=csv: cli_run(
-            exe, s, ["--rrd", str(r), "--csv", str(c)])
+            exe, s, ["--rrd", str(r), "--csv", str(c)], (r, c))
         loops[name] = FmpyLoop(scenario)
 
         def fmpy(loop=loops[name], name=name):

@@ -9,7 +9,8 @@
 //! readings chained); after it, the next timed base step is chosen so that the clock costs
 //! at most [`BUDGET`] of the work it measures: every base step when steps take milliseconds,
 //! every [`MAX_STRIDE`]-th when they take a microsecond. The call counts are exact; the totals
-//! are the timed sums scaled by calls / timed calls (exact when every call was timed); the
+//! are the timed sums scaled by calls / timed calls (exact when every call was timed), and
+//! scaled down together if they add up to more than the run's wall (a preempted sample); the
 //! longest call is the longest timed one. [`InstanceTiming::timed_calls`] says how many were.
 
 use std::time::{Duration, Instant};
@@ -119,25 +120,32 @@ impl Report {
     pub fn new(layout: &super::Layout, stats: &super::RunStats) -> Option<Report> {
         let timing = stats.timing.as_ref()?;
         let wall = timing.wall;
+        let mut totals: Vec<(f64, f64)> = timing
+            .instances
+            .iter()
+            .map(|t| (t.do_step_total(), t.get_set_total()))
+            .collect();
+        capped_at_wall(&mut totals, wall);
         let instances = layout
             .instances
             .iter()
             .zip(&timing.instances)
-            .map(|(info, t)| InstanceReport {
+            .zip(totals)
+            .map(|((info, t), (do_step, get_set))| InstanceReport {
                 instance: info.name.clone(),
                 model_identifier: info.model_identifier.clone(),
                 do_step_calls: t.do_step_calls,
                 timed_calls: t.timed_calls,
-                do_step_total_s: t.do_step_total(),
+                do_step_total_s: do_step,
                 do_step_max_s: t.max_do_step,
                 do_step_mean_s: if t.timed_calls == 0 {
                     0.0
                 } else {
                     t.mean_do_step()
                 },
-                get_set_total_s: t.get_set_total(),
+                get_set_total_s: get_set,
                 share: if wall > 0.0 {
-                    (t.do_step_total() + t.get_set_total()) / wall
+                    (do_step + get_set) / wall
                 } else {
                     0.0
                 },
@@ -406,6 +414,21 @@ fn clock_reading_cost() -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Scale the instances' estimated (DoStep, get/set) totals down, keeping their proportions,
+/// so that they add up to at most `wall`. A timed call that the machine preempted stands for
+/// every call of its stride, which can make the estimates add up to more than the run took;
+/// the master makes its calls one after another, so together they cannot have taken longer.
+fn capped_at_wall(totals: &mut [(f64, f64)], wall: f64) {
+    let sum: f64 = totals.iter().map(|(d, g)| d + g).sum();
+    if sum > wall && sum > 0.0 {
+        let k = wall / sum;
+        for (d, g) in totals {
+            *d *= k;
+            *g *= k;
+        }
+    }
+}
+
 /// The figures of the instances that `fresh` marks.
 fn fresh_ones<'a>(
     instances: &'a mut [InstanceTiming],
@@ -435,6 +458,20 @@ mod tests {
         assert_eq!(t.do_step_total(), 5.0);
         assert_eq!(t.get_set_total(), 0.0);
         assert_eq!(t.mean_do_step(), 0.05);
+    }
+
+    #[test]
+    fn estimates_that_add_up_to_more_than_the_run_are_capped_at_its_wall() {
+        // One preempted sample of 10 ms standing for 128 calls: 1.28 s in a 0.5 s run.
+        let mut totals = [(1.28, 0.02), (0.15, 0.05)];
+        capped_at_wall(&mut totals, 0.5);
+        let sum: f64 = totals.iter().map(|(d, g)| d + g).sum();
+        assert!((sum - 0.5).abs() < 1e-15, "{totals:?}");
+        assert!((totals[0].0 / totals[1].0 - 1.28 / 0.15).abs() < 1e-12);
+        // Estimates within the wall are kept as they are.
+        let mut fits = [(0.2, 0.01), (0.1, 0.02)];
+        capped_at_wall(&mut fits, 0.5);
+        assert_eq!(fits, [(0.2, 0.01), (0.1, 0.02)]);
     }
 
     #[test]

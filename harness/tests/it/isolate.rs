@@ -179,6 +179,97 @@ fn a_call_that_never_returns_is_killed_at_call_timeout_and_named() {
     assert_eq!(rows.len(), 31, "the rows up to t = 0.3 s");
 }
 
+/// The pids of the running (not zombie) `auv-fmu-host` children of `parent`.
+fn hosts_of(parent: u32) -> Vec<u32> {
+    let mut hosts = Vec::new();
+    for e in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(pid) = e.file_name().to_string_lossy().parse::<u32>() else {
+            continue;
+        };
+        let Ok(stat) = std::fs::read_to_string(e.path().join("stat")) else {
+            continue;
+        };
+        // pid (comm) state ppid ...
+        let Some((comm, rest)) = stat.split_once(") ") else {
+            continue;
+        };
+        let fields: Vec<&str> = rest.split(' ').collect();
+        if comm.ends_with("(auv-fmu-host") && fields[0] != "Z" && fields[1] == parent.to_string() {
+            hosts.push(pid);
+        }
+    }
+    hosts
+}
+
+/// Whether `pid` has ended (gone, or a zombie nobody has reaped yet).
+fn ended(pid: u32) -> bool {
+    std::fs::read_to_string(format!("/proc/{pid}/stat")).map_or(true, |s| {
+        s.split_once(") ").is_some_and(|(_, r)| r.starts_with('Z'))
+    })
+}
+
+/// Whether `pid`'s main thread waits in pause(2), where the hang fixture stays for good
+/// (syscall 34 on x86_64; elsewhere: in any system call).
+fn paused(pid: u32) -> bool {
+    let call = std::fs::read_to_string(format!("/proc/{pid}/syscall")).unwrap_or_default();
+    if cfg!(target_arch = "x86_64") {
+        call.starts_with("34 ")
+    } else {
+        !call.is_empty() && !call.starts_with("running")
+    }
+}
+
+/// Poll `done` every 20 ms for at most `limit` (a generous bound: the wait is for a condition).
+fn wait_for(limit: std::time::Duration, mut done: impl FnMut() -> bool) -> bool {
+    let start = std::time::Instant::now();
+    while !done() {
+        if start.elapsed() > limit {
+            return false;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    true
+}
+
+#[test]
+fn a_host_whose_fmu_hangs_ends_when_its_master_is_killed() {
+    let d = dir("orphan");
+    let keys = "isolate = true\ncall_timeout = 600.0";
+    let sc = misbehaving(&d, "hang", "stall", keys, "hang_time = 0.105");
+    let mut master = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
+        .current_dir(&d)
+        .env(HOST_ENV, host())
+        .args(["run", sc.to_str().unwrap(), "--no-rrd"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let limit = std::time::Duration::from_secs(60);
+    let mut host = None;
+    assert!(
+        wait_for(limit, || {
+            host = hosts_of(master.id()).first().copied();
+            host.is_some()
+        }),
+        "no auv-fmu-host child of the master"
+    );
+    let host = host.unwrap();
+    assert!(
+        wait_for(limit, || paused(host)),
+        "auv-fmu-host {host} never reached the fixture's hang"
+    );
+    master.kill().unwrap(); // SIGKILL: the master cannot close the pipe or kill the host
+    master.wait().unwrap();
+    let gone = wait_for(limit, || ended(host));
+    if !gone {
+        unsafe { libc::kill(host as i32, libc::SIGKILL) };
+    }
+    assert!(
+        gone,
+        "auv-fmu-host {host} still runs after its master was killed"
+    );
+}
+
 #[test]
 fn call_timeout_is_checked_where_it_is_written() {
     let d = dir("keys");

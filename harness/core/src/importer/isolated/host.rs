@@ -27,12 +27,43 @@ pub fn main() -> ExitCode {
         }
         File::from_raw_fd(fd)
     };
+    end_with_the_master();
     match serve(std::path::Path::new(fmu), name, debug == "1", answers) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("auv-fmu-host: instance '{name}': {e}");
             ExitCode::from(1)
         }
+    }
+}
+
+/// How often the watchdog of [`end_with_the_master`] looks at the parent.
+const WATCH: std::time::Duration = std::time::Duration::from_millis(250);
+
+/// Exit once the master is gone, even inside an FMU call that never returns. A master that
+/// ends normally closes the pipe, which ends [`serve`]; one killed outright (SIGKILL) cannot,
+/// and a host whose FMU hangs would then run on for good. A parent-death signal
+/// (`PR_SET_PDEATHSIG`) is no answer: it fires when the *thread* that started the host ends,
+/// and a Python master may start it from a thread that ends long before the session does. So a
+/// thread watches the parent pid, which changes when the master dies (the host is re-parented).
+/// Its unzipped FMU is left for the next run's sweep of dead pids' directories
+/// (`crate::leftovers`).
+fn end_with_the_master() {
+    // SAFETY: getppid cannot fail; _exit ends the process without running anything of the
+    // FMU's (whose call may be holding locks).
+    let parent = unsafe { libc::getppid() };
+    let watchdog = std::thread::Builder::new()
+        .name("master-watch".into())
+        .spawn(move || loop {
+            std::thread::sleep(WATCH);
+            if unsafe { libc::getppid() } != parent {
+                unsafe { libc::_exit(3) }
+            }
+        });
+    if let Err(e) = watchdog {
+        eprintln!(
+            "auv-fmu-host: no watchdog for the master ({e}); it runs on if the master is killed"
+        );
     }
 }
 

@@ -173,19 +173,53 @@ impl Timed {
 
     /// Wait for a line of stderr that starts with `prefix`; `None` when, instead, `timeout`
     /// ended with status 130 before anything was written to stderr (see
-    /// [`a_burst_of_sigint_at_start_up_writes_no_file_and_says_so`]).
+    /// [`a_burst_of_sigint_at_start_up_writes_no_file_and_says_so`]), whether its command
+    /// ended too (stderr closed) or still runs (stderr open: it is killed here).
     fn until_or_silent_130(&mut self, prefix: &str) -> Option<String> {
-        match self.next_line_starting(&[prefix]) {
-            Ok(line) => Some(line),
-            Err(mpsc::RecvTimeoutError::Disconnected) if self.said.is_empty() => {
-                let status = self.child.wait().unwrap();
-                if status.code() == Some(130) {
-                    return None;
+        let mut left_behind = false;
+        loop {
+            match self.lines.recv_timeout(Duration::from_millis(50)) {
+                Ok(line) => {
+                    self.said.push(line.clone());
+                    if line.starts_with(prefix) {
+                        return Some(line);
+                    }
                 }
-                panic!("stderr closed with nothing on it; child: {status:?}");
+                Err(mpsc::RecvTimeoutError::Disconnected) => break,
+                Err(mpsc::RecvTimeoutError::Timeout) => {
+                    if self.said.is_empty() && self.timeout_left_its_command() {
+                        left_behind = true;
+                        break;
+                    }
+                    if Instant::now() > self.deadline {
+                        self.no_line(&[prefix]);
+                    }
+                }
             }
-            Err(_) => self.no_line(&[prefix]),
         }
+        if !self.said.is_empty() {
+            self.no_line(&[prefix]);
+        }
+        let status = self.child.wait().unwrap();
+        if left_behind {
+            // SAFETY: kill(2) of the process group `timeout` made for itself and its command;
+            // the command left in it keeps the group's id from being reused.
+            unsafe { libc::kill(-(self.child.id() as i32), libc::SIGKILL) };
+        }
+        if status.code() == Some(130) {
+            return None;
+        }
+        panic!("stderr closed with nothing on it; child: {status:?}");
+    }
+
+    /// Whether `timeout` has ended while a process of its group (its command) still runs.
+    fn timeout_left_its_command(&mut self) -> bool {
+        if self.child.try_wait().unwrap().is_none() {
+            return false;
+        }
+        // SAFETY: signal 0 only asks whether the group (`timeout`'s own, now reaped) still
+        // has a process.
+        unsafe { libc::kill(-(self.child.id() as i32), 0) == 0 }
     }
 
     /// Wait for a line of stderr that starts with one of `prefixes`.
@@ -326,11 +360,13 @@ fn gated(
 
 /// `timeout` itself ends with status 130, silently, when SIGINT reaches it or its forked child
 /// before that child has exec'd the command (its handler's `_exit(128 + sig)`). About one
-/// iteration in a hundred ended that way in CI and stress runs: `timeout` a zombie with status 130, stderr
-/// empty, no `auv-cosim` left, although the test signals only once the run has opened its
-/// scenario. No path of `auv-cosim` exits with 130 without a line on stderr, and one killed by
-/// the signal would make `timeout` die by it, so such an iteration says nothing about
-/// `auv-cosim`: it is run again, at most twice, and says so on stdout.
+/// iteration in a hundred ended that way in CI and stress runs: `timeout` a zombie with status
+/// 130 whose blocked mask was SIGINT alone (as inside its SIGINT handler), stderr empty,
+/// although the test signals only once the run has opened its scenario. Once its `auv-cosim`
+/// was gone too; once it still ran, orphaned, holding stderr open. No path of `auv-cosim`
+/// exits with 130 without a line on stderr, and one killed by the signal would make `timeout`
+/// die by it, so such an iteration says nothing about `auv-cosim`: its process group is
+/// killed, and it is run again, at most twice, and says so on stdout.
 #[test]
 fn a_burst_of_sigint_at_start_up_writes_no_file_and_says_so() {
     let mut silent = 0;

@@ -28,11 +28,22 @@ DEADLINE = 300.0  # s for a whole child, on a loaded machine
 # `signalled <last done reported>` (its SIGINT handler, which raises KeyboardInterrupt) and
 # `interrupted <samples in .table> threads <threads left over>`.
 CHILD = """
-import os, signal, sys
+import os, signal, sys, time
 import numpy, pandas
 import auv_cosim
 
 seen = []
+
+
+def threads_left(before):
+    # A thread that pthread_join has returned for may still be listed for a moment: the
+    # kernel wakes the joiner on the way out, before it takes the thread off the list. So a
+    # count above `before` is looked at again until it falls, for at most 10 s; a thread that
+    # still runs then is left over.
+    end = time.monotonic() + 10
+    while (left := len(os.listdir("/proc/self/task")) - before) > 0 and time.monotonic() < end:
+        time.sleep(0.005)
+    return left
 
 
 def on_sigint(signum, frame):
@@ -52,7 +63,7 @@ try:
     auv_cosim.sweep(sys.argv[1], samples=800000, threads=int(sys.argv[2]), progress=progress)
 except KeyboardInterrupt as e:
     samples = " ".join(str(s) for s in e.table["sample"])
-    left = len(os.listdir("/proc/self/task")) - tasks
+    left = threads_left(tasks)
     print(f"interrupted {len(e.table)} threads {left} samples {samples}", flush=True)
     sys.exit(0)
 print("finished", flush=True)

@@ -179,33 +179,35 @@ fn a_call_that_never_returns_is_killed_at_call_timeout_and_named() {
     assert_eq!(rows.len(), 31, "the rows up to t = 0.3 s");
 }
 
+/// `(command name, state, parent pid)` of `pid` from `/proc/<pid>/stat`; `None` once it is
+/// gone. The name is in parentheses and may itself hold ") ", so the last one ends it.
+fn proc_stat(pid: u32) -> Option<(String, char, u32)> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    let (head, rest) = stat.rsplit_once(") ")?;
+    let comm = head.split_once(" (")?.1.to_string();
+    let mut fields = rest.split(' ');
+    let state = fields.next()?.chars().next()?;
+    let ppid = fields.next()?.parse().ok()?;
+    Some((comm, state, ppid))
+}
+
 /// The pids of the running (not zombie) `auv-fmu-host` children of `parent`.
 fn hosts_of(parent: u32) -> Vec<u32> {
-    let mut hosts = Vec::new();
-    for e in std::fs::read_dir("/proc").unwrap().flatten() {
-        let Ok(pid) = e.file_name().to_string_lossy().parse::<u32>() else {
-            continue;
-        };
-        let Ok(stat) = std::fs::read_to_string(e.path().join("stat")) else {
-            continue;
-        };
-        // pid (comm) state ppid ...
-        let Some((comm, rest)) = stat.split_once(") ") else {
-            continue;
-        };
-        let fields: Vec<&str> = rest.split(' ').collect();
-        if comm.ends_with("(auv-fmu-host") && fields[0] != "Z" && fields[1] == parent.to_string() {
-            hosts.push(pid);
-        }
-    }
-    hosts
+    std::fs::read_dir("/proc")
+        .unwrap()
+        .flatten()
+        .filter_map(|e| e.file_name().to_string_lossy().parse::<u32>().ok())
+        .filter(|&pid| {
+            proc_stat(pid).is_some_and(|(comm, state, ppid)| {
+                comm == "auv-fmu-host" && state != 'Z' && ppid == parent
+            })
+        })
+        .collect()
 }
 
 /// Whether `pid` has ended (gone, or a zombie nobody has reaped yet).
 fn ended(pid: u32) -> bool {
-    std::fs::read_to_string(format!("/proc/{pid}/stat")).map_or(true, |s| {
-        s.split_once(") ").is_some_and(|(_, r)| r.starts_with('Z'))
-    })
+    proc_stat(pid).is_none_or(|(_, state, _)| state == 'Z')
 }
 
 /// Whether `pid`'s main thread waits in pause(2), where the hang fixture stays for good

@@ -23,6 +23,8 @@ use std::sync::mpsc;
 const RUNS: usize = 20;
 /// For one child, on a loaded machine.
 const DEADLINE: Duration = Duration::from_secs(120);
+/// How often a wait for a line of stderr looks at the processes meanwhile.
+const POLL: Duration = Duration::from_millis(50);
 /// The start of the line the handler writes for the first SIGINT.
 const HANDLED: &str = "auv-cosim: SIGINT: stopping";
 /// The same for a first SIGTERM.
@@ -176,32 +178,19 @@ impl Timed {
     /// [`a_burst_of_sigint_at_start_up_writes_no_file_and_says_so`]), whether its command
     /// ended too (stderr closed) or still runs (stderr open: it is killed here).
     fn until_or_silent_130(&mut self, prefix: &str) -> Option<String> {
-        let mut left_behind = false;
-        loop {
-            match self.lines.recv_timeout(Duration::from_millis(50)) {
-                Ok(line) => {
-                    self.said.push(line.clone());
-                    if line.starts_with(prefix) {
-                        return Some(line);
-                    }
-                }
-                Err(mpsc::RecvTimeoutError::Disconnected) => break,
-                Err(mpsc::RecvTimeoutError::Timeout) => {
-                    if self.said.is_empty() && self.timeout_left_its_command() {
-                        left_behind = true;
-                        break;
-                    }
-                    if Instant::now() > self.deadline {
-                        self.no_line(&[prefix]);
-                    }
-                }
-            }
-        }
-        if !self.said.is_empty() {
-            self.no_line(&[prefix]);
+        let left_behind = std::cell::Cell::new(false);
+        let silent = |t: &mut Self| {
+            left_behind.set(t.said.is_empty() && t.timeout_left_its_command());
+            left_behind.get()
+        };
+        match self.next_line_starting(&[prefix], silent) {
+            Ok(line) => return Some(line),
+            Err(mpsc::RecvTimeoutError::Disconnected) if self.said.is_empty() => {}
+            Err(mpsc::RecvTimeoutError::Timeout) if left_behind.get() => {}
+            Err(_) => self.no_line(&[prefix]),
         }
         let status = self.child.wait().unwrap();
-        if left_behind {
+        if left_behind.get() {
             // SAFETY: kill(2) of the process group `timeout` made for itself and its command;
             // the command left in it keeps the group's id from being reused.
             unsafe { libc::kill(-(self.child.id() as i32), libc::SIGKILL) };
@@ -224,19 +213,29 @@ impl Timed {
 
     /// Wait for a line of stderr that starts with one of `prefixes`.
     fn until_any(&mut self, prefixes: &[&str]) -> String {
-        self.next_line_starting(prefixes)
+        self.next_line_starting(prefixes, |_| false)
             .unwrap_or_else(|_| self.no_line(prefixes))
     }
 
     /// The first line of stderr, before the deadline, that starts with one of `prefixes` (every
-    /// line read goes to `said`); the channel's error when stderr closed or time ran out first.
-    fn next_line_starting(&mut self, prefixes: &[&str]) -> Result<String, mpsc::RecvTimeoutError> {
+    /// line read goes to `said`); the channel's error when stderr closed, or when time ran out
+    /// or `give_up` (asked whenever no line has come for [`POLL`]) said so first.
+    fn next_line_starting(
+        &mut self,
+        prefixes: &[&str],
+        give_up: impl Fn(&mut Self) -> bool,
+    ) -> Result<String, mpsc::RecvTimeoutError> {
         loop {
             let left = self.deadline.saturating_duration_since(Instant::now());
-            let line = self.lines.recv_timeout(left)?;
-            self.said.push(line.clone());
-            if prefixes.iter().any(|p| line.starts_with(p)) {
-                return Ok(line);
+            match self.lines.recv_timeout(left.min(POLL)) {
+                Ok(line) => {
+                    self.said.push(line.clone());
+                    if prefixes.iter().any(|p| line.starts_with(p)) {
+                        return Ok(line);
+                    }
+                }
+                Err(mpsc::RecvTimeoutError::Timeout) if left > POLL && !give_up(self) => {}
+                Err(e) => return Err(e),
             }
         }
     }

@@ -265,15 +265,21 @@ fn write_cache(cache: &Path, cached: &Cached) -> std::io::Result<()> {
     Ok(())
 }
 
-/// The FMU crates and the manifest of every workspace member, from `cargo metadata`.
-fn read_fmu_crates(root: &Path, cargo: &str) -> Result<(Vec<FmuCrate>, Vec<PathBuf>)> {
-    let meta = cargo_metadata::MetadataCommand::new()
+/// `cargo metadata --no-deps --offline` of the workspace at `root` (its `target_directory`
+/// honours `CARGO_TARGET_DIR`).
+fn workspace_metadata(root: &Path, cargo: &str) -> Result<cargo_metadata::Metadata> {
+    cargo_metadata::MetadataCommand::new()
         .cargo_path(cargo)
         .current_dir(root)
         .no_deps()
         .other_options(vec!["--offline".to_string()])
         .exec()
-        .context("cannot run cargo metadata")?;
+        .context("cannot run cargo metadata")
+}
+
+/// The FMU crates and the manifest of every workspace member, from `cargo metadata`.
+fn read_fmu_crates(root: &Path, cargo: &str) -> Result<(Vec<FmuCrate>, Vec<PathBuf>)> {
+    let meta = workspace_metadata(root, cargo)?;
     let target = meta.target_directory.into_std_path_buf();
     let packages = &meta.packages;
     let dir_of = |name: &str| -> Option<PathBuf> {
@@ -357,7 +363,11 @@ pub fn package_host() -> Result<PathBuf> {
     if !status.success() {
         bail!("cargo build --release of {name} failed ({status})");
     }
-    let built = target_dir()?.join("release").join(name);
+    let built = workspace_metadata(&workspace_root(), &cargo())?
+        .target_directory
+        .into_std_path_buf()
+        .join("release")
+        .join(name);
     let dir = fmu_dir();
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot make {}", dir.display()))?;
     let staged = dir.join(format!(".{name}.partial"));
@@ -366,18 +376,6 @@ pub fn package_host() -> Result<PathBuf> {
         .and_then(|_| std::fs::rename(&staged, &host))
         .with_context(|| format!("copying {} to {}", built.display(), host.display()))?;
     Ok(host)
-}
-
-/// Cargo's target directory for this workspace (`CARGO_TARGET_DIR` honoured).
-fn target_dir() -> Result<PathBuf> {
-    let meta = cargo_metadata::MetadataCommand::new()
-        .cargo_path(cargo())
-        .current_dir(workspace_root())
-        .no_deps()
-        .other_options(vec!["--offline".to_string()])
-        .exec()
-        .context("cannot run cargo metadata")?;
-    Ok(meta.target_directory.into_std_path_buf())
 }
 
 /// The model identifier the `<CoSimulation>` element of an FMI 3.0 description declares.

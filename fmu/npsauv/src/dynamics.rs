@@ -131,18 +131,47 @@ struct Derived {
     ix_iy: f64,
     drag_y: f64,
     drag_z: f64,
-    strips: Vec<Strip>,
+    strips: Strips,
 }
 
-/// One crossflow strip at `x` of length `dx`; `xm` is the lever of the pitch term (`x` for
-/// MSS's `(w + x q)`, `−x` for the consistent form).
-#[derive(Clone, Copy, Debug)]
-struct Strip {
-    x: f64,
-    dx: f64,
-    x_dx: f64,
-    xm: f64,
-    xm_dx: f64,
+/// Room for the most crossflow strips a hull is cut into (MSS's 11), rounded up to pairs.
+const MAX_STRIPS: usize = 12;
+
+/// The crossflow strips, one array per quantity so that each pass over them is a loop over
+/// plain arrays (which the compiler turns into packed square roots and divisions). Strip `i`
+/// lies at `x[i]` with length `dx[i]`; `xm[i]` is the lever of the pitch term (`x` for MSS's
+/// `(w + x q)`, `−x` for the consistent form). Only the first `n` are used.
+#[derive(Clone, Debug)]
+struct Strips {
+    n: usize,
+    x: [f64; MAX_STRIPS],
+    dx: [f64; MAX_STRIPS],
+    x_dx: [f64; MAX_STRIPS],
+    xm: [f64; MAX_STRIPS],
+    xm_dx: [f64; MAX_STRIPS],
+}
+
+impl Strips {
+    /// Strips at `x` of length `dx`, with the pitch lever's sign.
+    fn new(strips: impl IntoIterator<Item = (f64, f64)>, pitch_sign: f64) -> Self {
+        let mut s = Strips {
+            n: 0,
+            x: [0.0; MAX_STRIPS],
+            dx: [0.0; MAX_STRIPS],
+            x_dx: [0.0; MAX_STRIPS],
+            xm: [0.0; MAX_STRIPS],
+            xm_dx: [0.0; MAX_STRIPS],
+        };
+        for (i, (x, dx)) in strips.into_iter().enumerate() {
+            s.x[i] = x;
+            s.dx[i] = dx;
+            s.x_dx[i] = x * dx;
+            s.xm[i] = pitch_sign * x;
+            s.xm_dx[i] = pitch_sign * x * dx;
+            s.n = i + 1;
+        }
+        s
+    }
 }
 
 impl Derived {
@@ -158,19 +187,10 @@ impl Derived {
             RigidBodySigns::Mss => (1.0, -1.0),
             RigidBodySigns::Dtnsrdc => (-1.0, 1.0),
         };
-        let strip = |x: f64, dx: f64, pitch_sign: f64| Strip {
-            x,
-            dx,
-            x_dx: x * dx,
-            xm: pitch_sign * x,
-            xm_dx: pitch_sign * x * dx,
-        };
         let strips = match veh.crossflow {
             Crossflow::Mss => {
                 let dx = l / 10.0;
-                (0..=10)
-                    .map(|k| strip(-l / 2.0 + k as f64 * dx, dx, 1.0))
-                    .collect()
+                Strips::new((0..=10).map(|k| (-l / 2.0 + k as f64 * dx, dx)), 1.0)
             }
             Crossflow::Gauss => {
                 // 4-point Gauss–Legendre on [0, 1] (Boncal's G4, GK4).
@@ -186,11 +206,13 @@ impl Derived {
                     0.326072577431273,
                     0.173927422568727,
                 ];
-                NODES
-                    .iter()
-                    .zip(WEIGHTS)
-                    .map(|(xi, wk)| strip((xi - 0.5) * l, wk * l, -1.0))
-                    .collect()
+                Strips::new(
+                    NODES
+                        .iter()
+                        .zip(WEIGHTS)
+                        .map(|(xi, wk)| ((xi - 0.5) * l, wk * l)),
+                    -1.0,
+                )
             }
         };
         Derived {
@@ -248,6 +270,27 @@ impl Plant {
 
     /// ẋ = f(x, u) for the 17-state vector.
     pub fn derivatives<S: Real>(&self, x: &[S; N_STATES], inp: &Inputs<S>) -> [S; N_STATES] {
+        self.rhs(x, inp)
+    }
+
+    /// ẋ = f(x, u) in `f64`, with AVX2 where the CPU has it.
+    pub fn derivatives_f64(&self, x: &[f64; N_STATES], inp: &Inputs<f64>) -> [f64; N_STATES] {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { self.rhs_avx2(x, inp) };
+        }
+        self.rhs(x, inp)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn rhs_avx2(&self, x: &[f64; N_STATES], inp: &Inputs<f64>) -> [f64; N_STATES] {
+        self.rhs(x, inp)
+    }
+
+    #[inline(always)]
+    fn rhs<S: Real>(&self, x: &[S; N_STATES], inp: &Inputs<S>) -> [S; N_STATES] {
         let veh = &self.vehicle;
         let c = &veh.hydro;
         let k = &self.k;
@@ -428,22 +471,35 @@ impl Plant {
 
     /// The crossflow integrals (Cy, Cz, Cm, Cn) such that the forces are
     /// -(ρ/2)·(0, Cy, Cz, 0, Cm, Cn), summed over the strips of `veh.crossflow`.
+    #[inline(always)]
     fn crossflow<S: Real>(&self, v: S, w: S, q: S, r: S) -> (S, S, S, S) {
+        let st = &self.k.strips;
+        let n = st.n;
         let zero = S::cst(0.0);
-        let (mut cy, mut cz, mut cm, mut cn) = (zero, zero, zero, zero);
-        for s in &self.k.strips {
-            let vl = v + r * s.x;
-            let wl = w - q * s.x;
-            let ucf = (vl * vl + wl * wl).sqrt() + EPS_DRAG;
+        // The local velocities and drag of every strip first, in passes with no dependence
+        // between strips (their square roots and divisions overlap), then the sums in strip
+        // order: the same operations on the same values as one pass per strip.
+        let mut vl = [zero; MAX_STRIPS];
+        let mut wl = [zero; MAX_STRIPS];
+        for i in 0..MAX_STRIPS {
+            vl[i] = v + r * st.x[i];
+            wl[i] = w - q * st.x[i];
+        }
+        let mut drag = [zero; MAX_STRIPS];
+        for i in 0..MAX_STRIPS {
+            let ucf = (vl[i] * vl[i] + wl[i] * wl[i]).sqrt() + EPS_DRAG;
             // One division per strip: drag / Ucf times each velocity component.
-            let drag = (vl * vl * self.k.drag_y + wl * wl * self.k.drag_z) / ucf;
-            cy = cy + drag * vl * s.dx;
-            cz = cz + drag * wl * s.dx;
+            drag[i] = (vl[i] * vl[i] * self.k.drag_y + wl[i] * wl[i] * self.k.drag_z) / ucf;
+        }
+        let (mut cy, mut cz, mut cm, mut cn) = (zero, zero, zero, zero);
+        for i in 0..n {
+            cy = cy + drag[i] * vl[i] * st.dx[i];
+            cz = cz + drag[i] * wl[i] * st.dx[i];
             // MSS writes (w + x q) here; the consistent strip moment of the
             // heave force -(ρ/2)·drag·(w - x q)/Ucf about y is +x times it.
-            let wm = w + q * s.xm;
-            cm = cm + drag * wm * s.xm_dx;
-            cn = cn + drag * vl * s.x_dx;
+            let wm = w + q * st.xm[i];
+            cm = cm + drag[i] * wm * st.xm_dx[i];
+            cn = cn + drag[i] * vl[i] * st.x_dx[i];
         }
         (cy, cz, cm, cn)
     }

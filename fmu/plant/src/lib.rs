@@ -145,7 +145,7 @@ impl AuvPlant {
         u: &Inputs<f64>,
         dt: f64,
     ) -> [f64; N_STATES] {
-        let f = |x: &[f64; N_STATES]| self.plant.derivatives(x, u);
+        let f = |x: &[f64; N_STATES]| self.plant.derivatives_f64(x, u);
         let add = |x: &[f64; N_STATES], k: &[f64; N_STATES], s: f64| {
             std::array::from_fn(|i| x[i] + s * k[i])
         };
@@ -286,7 +286,7 @@ impl Model for AuvPlant {
             let xdot = if k == 0 && self.derivatives_at == Some(input_bits(&u)) {
                 std::array::from_fn(|i| store.real(DER_U + i as Vr))
             } else {
-                self.plant.derivatives(&x, &u)
+                self.plant.derivatives_f64(&x, &u)
             };
             let next = self.rk4(&x, &xdot, &u, dt);
             let reached = t + k as f64 * dt;

@@ -154,3 +154,32 @@ fn steady_speed_is_0_012_n() {
         assert!(d[ix::U].abs() < 1e-8, "u̇ = {} at {rpm} rpm", d[ix::U]);
     }
 }
+
+/// The integrator's `derivatives_f64` (AVX2 where the CPU has it) gives the generic `f64`
+/// evaluation's bits, over random states and inputs, both crossflow forms, with and without a
+/// current. On a CPU without AVX2 both are the same code.
+#[test]
+fn the_cpu_specific_evaluation_has_the_generic_bits() {
+    use auv_numerics::random::{splitmix64, unit};
+    let mut seed = 7u64;
+    let mut draw = |scale: f64| (2.0 * unit(splitmix64(&mut seed)) - 1.0) * scale;
+    for crossflow in [Crossflow::Mss, Crossflow::Gauss] {
+        let p = plant(crossflow, RigidBodySigns::Mss);
+        for k in 0..2000 {
+            let x: [f64; 17] = std::array::from_fn(|i| X0[i] * (1.0 + draw(0.5)) + draw(0.1));
+            let mut inp = Inputs::commands(std::array::from_fn(|i| UI[i] * (1.0 + draw(1.0))));
+            if k % 2 == 1 {
+                inp.current_speed = draw(1.0);
+                inp.current_direction = draw(3.0);
+                inp.current_w = draw(0.1);
+            }
+            let generic = p.derivatives(&x, &inp);
+            let specific = p.derivatives_f64(&x, &inp);
+            assert_eq!(
+                generic.map(f64::to_bits),
+                specific.map(f64::to_bits),
+                "{crossflow:?}, draw {k}"
+            );
+        }
+    }
+}

@@ -612,6 +612,9 @@ impl<M: Model> Instance<M> {
         vrs: &[Vr],
         value: impl Fn(usize) -> Result<Value>,
     ) -> Result<()> {
+        if kind == Kind::Real && self.set_admitted_inputs(vrs, &value) {
+            return Ok(());
+        }
         self.require(function, SETTABLE)?;
         for i in 0..vrs.len() {
             value(i)?;
@@ -683,6 +686,34 @@ impl<M: Model> Instance<M> {
                 clamped.join("; ")
             )))
         }
+    }
+
+    /// The usual set of Reals, all of whose checks one pass answers: between co-simulation
+    /// steps, every one of `vrs` a Real input and its value inside the input's domain (so
+    /// nothing is clamped or refused). Then the values are stored, as [`Instance::set_each`]
+    /// stores them, and the answer is `true`; otherwise nothing changes and the answer is
+    /// `false` (the full checks word the refusal or the warning).
+    fn set_admitted_inputs(&mut self, vrs: &[Vr], value: &impl Fn(usize) -> Result<Value>) -> bool {
+        if self.core.machine != Machine::StepComplete {
+            return false;
+        }
+        let admitted = |i: usize, vr: Vr| match (M::VARIABLES.get(vr as usize), value(i)) {
+            (Some(v), Ok(Value::Real(x))) => {
+                v.kind == Kind::Real && v.causality == Causality::Input && v.domain_of().admits(x)
+            }
+            _ => false,
+        };
+        if !vrs.iter().enumerate().all(|(i, &vr)| admitted(i, vr)) {
+            return false;
+        }
+        let store = self.core.store.values_mut();
+        for (i, &vr) in vrs.iter().enumerate() {
+            if let Ok(x) = value(i) {
+                store[vr as usize] = x;
+            }
+        }
+        self.core.inputs_changed = true;
+        true
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<()> {

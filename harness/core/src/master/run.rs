@@ -12,7 +12,7 @@
 
 use super::build::Inst;
 use super::timing::{Timer, Watch};
-use super::transfer::{self, Transfer};
+use super::transfer::{self, Op, Transfer};
 use super::{Columns, Master, Row, RunError, RunStats, Sink, Termination};
 use crate::importer::{FmiError, StepOutcome};
 use anyhow::{bail, Result};
@@ -353,11 +353,21 @@ impl Master {
         }
     }
 
+    /// No instance is taken to hold what the exchange last set it to: every connected input
+    /// is set at the next exchange.
+    pub(super) fn forget_held_inputs(&mut self) {
+        self.ops
+            .iter_mut()
+            .chain(&mut self.init_ops)
+            .for_each(Op::forget);
+    }
+
     /// Enter Initialization Mode on every instance, exchange connected values until they
     /// settle, and leave it.
     fn initialize(&mut self) -> Result<()> {
         let h = self.grid.h;
         let t0 = self.grid.t0;
+        self.forget_held_inputs();
         for inst in &mut self.insts {
             inst.instance
                 .enter_initialization_mode()
@@ -385,7 +395,7 @@ impl Master {
         let t0 = self.grid.t0;
         let mut previous: Option<Vec<u64>> = None;
         for _ in 0..INIT_PASSES {
-            for op in &self.init_ops {
+            for op in &mut self.init_ops {
                 let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)
                     .map_err(|e| at_time(e, t0, h))?;
@@ -465,7 +475,7 @@ impl Master {
         fresh: &[bool],
         mut watch: Option<&mut Watch>,
     ) -> Result<(), FmiError> {
-        for op in &self.ops[part] {
+        for op in &mut self.ops[part] {
             if fresh[op.inst] {
                 let inst = &mut *self.insts[op.inst].instance;
                 transfer::execute(op, inst, &mut self.store, &mut self.scratch)?;

@@ -170,6 +170,7 @@ impl Master {
         if snap.states.len() != self.insts.len() || snap.store.len() != self.store.len() {
             bail!("the snapshot is of another co-simulation");
         }
+        self.forget_held_inputs();
         for (inst, state) in self.insts.iter_mut().zip(&snap.states) {
             inst.instance.restore_state(state)?;
         }

@@ -150,6 +150,19 @@ pub(super) struct Op {
     transfer: Transfer,
     /// For writes: the source slot of each destination slot, in [`Transfer::slots`] order.
     sources: Vec<usize>,
+    /// For writes: the instance holds the store's value of every destination slot, set by
+    /// this op's last write. An FMU keeps an input's value until it is set again, so a write
+    /// that would change none of them is not made (a 20 Hz autopilot's commands into a
+    /// 100 Hz plant: one set in five). [`Op::forget`] clears it when an instance may hold
+    /// other values (a new initialization, an FMU state restored).
+    held: bool,
+}
+
+impl Op {
+    /// The instance may no longer hold what this op last wrote.
+    pub fn forget(&mut self) {
+        self.held = false;
+    }
 }
 
 /// Compile an evaluation order into batched operations.
@@ -174,6 +187,7 @@ pub(super) fn compile(
                 inst: v.instance,
                 transfer: Transfer::default(),
                 sources: Vec::new(),
+                held: false,
             });
         }
         let op = ops.last_mut().expect("an op was just pushed");
@@ -212,9 +226,10 @@ impl Scratch {
 }
 
 /// Execute `op` on `inst`: a read fills the store, a write copies each source slot to its
-/// destination and sets the batch.
+/// destination and sets the batch, unless the instance holds every value already (bit for
+/// bit).
 pub(super) fn execute(
-    op: &Op,
+    op: &mut Op,
     inst: &mut dyn Simulator,
     store: &mut [f64],
     scratch: &mut Scratch,
@@ -222,10 +237,18 @@ pub(super) fn execute(
     match op.kind {
         OpKind::Read => read(inst, &op.transfer, store, scratch),
         OpKind::Write => {
+            let mut same = op.held;
             for (d, &s) in op.transfer.slots().zip(&op.sources) {
+                same &= store[d].to_bits() == store[s].to_bits();
                 store[d] = store[s];
             }
-            write(inst, &op.transfer, store, scratch)
+            if same {
+                return Ok(());
+            }
+            op.held = false;
+            write(inst, &op.transfer, store, scratch)?;
+            op.held = true;
+            Ok(())
         }
     }
 }
@@ -327,5 +350,142 @@ pub(super) fn set_value(
             }
         }
         Scalar::Text(s) => inst.set_string(wire, vr, s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::importer::{Failure, Status, StepOutcome};
+
+    /// An instance that records each set and refuses one when told to.
+    #[derive(Default)]
+    struct Inputs {
+        sets: Vec<Vec<f64>>,
+        refuse: bool,
+    }
+
+    /// What the calls the test makes return.
+    type Done = Result<(), FmiError>;
+
+    impl Simulator for Inputs {
+        fn name(&self) -> &str {
+            "inputs"
+        }
+        fn set_numbers(&mut self, _: Wire, _: &[u32], values: &[f64]) -> Done {
+            if self.refuse {
+                return Err(FmiError {
+                    instance: "inputs".into(),
+                    call: "fmi2SetReal",
+                    failure: Failure::Returned(Status::Error),
+                    message: None,
+                });
+            }
+            self.sets.push(values.to_vec());
+            Ok(())
+        }
+        fn set_debug_logging(&mut self, _: bool) -> Done {
+            unreachable!()
+        }
+        fn setup_experiment(&mut self, _: Option<f64>, _: f64, _: Option<f64>) -> Done {
+            unreachable!()
+        }
+        fn enter_initialization_mode(&mut self) -> Done {
+            unreachable!()
+        }
+        fn exit_initialization_mode(&mut self) -> Done {
+            unreachable!()
+        }
+        fn step(&mut self, _: f64, _: f64) -> Result<StepOutcome, FmiError> {
+            unreachable!()
+        }
+        fn terminate(&mut self) -> Done {
+            unreachable!()
+        }
+        fn reset(&mut self) -> Done {
+            unreachable!()
+        }
+        fn get_numbers(&mut self, _: Wire, _: &[u32], _: &mut [f64]) -> Done {
+            unreachable!()
+        }
+        fn set_string(&mut self, _: Wire, _: u32, _: &str) -> Done {
+            unreachable!()
+        }
+        fn get_string(&mut self, _: u32) -> Result<String, FmiError> {
+            unreachable!()
+        }
+        fn save_state(&mut self) -> Result<Vec<u8>, FmiError> {
+            unreachable!()
+        }
+        fn restore_state(&mut self, _: &[u8]) -> Done {
+            unreachable!()
+        }
+        fn get_directional_derivative(
+            &mut self,
+            _: &[u32],
+            _: &[u32],
+            _: &[f64],
+            _: &mut [f64],
+        ) -> Done {
+            unreachable!()
+        }
+    }
+
+    /// A write of slots 2 and 3 (value references 0 and 1) from slots 0 and 1.
+    fn write_op() -> Op {
+        let mut transfer = Transfer::default();
+        transfer.push(Wire::Float64, 0, 2);
+        transfer.push(Wire::Float64, 1, 3);
+        Op {
+            kind: OpKind::Write,
+            inst: 0,
+            transfer,
+            sources: vec![0, 1],
+            held: false,
+        }
+    }
+
+    #[test]
+    fn a_write_is_made_again_only_when_a_value_changed_or_the_instance_may_hold_others() {
+        let (mut op, mut inst, mut scratch) = (write_op(), Inputs::default(), Scratch::new(2));
+        let mut store = vec![1.0, 2.0, 0.0, 0.0];
+        let mut write = |op: &mut Op, inst: &mut Inputs, store: &mut [f64]| {
+            execute(op, inst, store, &mut scratch)
+        };
+        write(&mut op, &mut inst, &mut store).unwrap();
+        write(&mut op, &mut inst, &mut store).unwrap();
+        assert_eq!(
+            inst.sets,
+            [vec![1.0, 2.0]],
+            "the same values are not set twice"
+        );
+        store[1] = 5.0;
+        write(&mut op, &mut inst, &mut store).unwrap();
+        // -0.0 and 0.0 compare equal but are different inputs: bits decide.
+        store[0] = -0.0;
+        write(&mut op, &mut inst, &mut store).unwrap();
+        store[0] = 0.0;
+        write(&mut op, &mut inst, &mut store).unwrap();
+        op.forget();
+        write(&mut op, &mut inst, &mut store).unwrap();
+        assert_eq!(
+            inst.sets,
+            [
+                vec![1.0, 2.0],
+                vec![1.0, 5.0],
+                vec![-0.0, 5.0],
+                vec![0.0, 5.0],
+                vec![0.0, 5.0]
+            ]
+        );
+        assert_eq!(store[2..], [0.0, 5.0], "the destinations hold what was set");
+        // A refused set holds nothing: the same values are set again afterwards.
+        store[1] = 6.0;
+        inst.refuse = true;
+        assert!(write(&mut op, &mut inst, &mut store).is_err());
+        inst.refuse = false;
+        write(&mut op, &mut inst, &mut store).unwrap();
+        assert_eq!(inst.sets.last(), Some(&vec![0.0, 6.0]));
+        assert_eq!(inst.sets.len(), 6);
     }
 }

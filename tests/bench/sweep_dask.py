@@ -3,11 +3,14 @@ from Python: 1 000 dives of scenarios/montecarlo_dive_mfc.toml by default.
 
     python tests/bench/sweep_dask.py [--samples N] [--repeats R] [--small K] [--scenario FILE]
 
-The three runs go round-robin (1 thread, 2 threads, Dask, 1 thread, ...) R times each in this
-process, the cluster started once before them (its start is not timed, as a user's cluster
-is up before a campaign). Prints the CPU and the load, each run's median wall time, the local
-speed-up 1 -> 2 threads and Dask's wall over the local 2-thread run (ratios of the medians),
-and checks that every table is the same, bit for bit. Dask's figure includes what a campaign
+Two rounds, each round-robin R times in this process. First 1 thread against 2 threads with
+no cluster running: an idle cluster's scheduler and workers wake up now and then, which takes
+CPU from a run that uses both cores, not from one that uses one (on the 2-core AMD EPYC VM the
+speed-up was 1.86x beside an idle cluster, 1.96x without). Then, with the cluster started (its
+start is not timed, as a user's cluster is up before a campaign), 2 local threads against Dask,
+both beside the same idle cluster. Prints the CPU and the load, each run's median wall time,
+the local speed-up 1 -> 2 threads and Dask's wall over the local 2-thread run of the second
+round, and over that of the first (ratios of the medians), and checks that every table is the same, bit for bit. Dask's figure includes what a campaign
 costs there beyond the dives: shipping the campaign, one task per batch, the tables' return.
 Then K campaigns of 2 samples each way (two one-sample tasks on Dask, one per worker): the
 difference of the medians, Dask minus local on 2 threads, is what a campaign costs on Dask
@@ -58,25 +61,34 @@ def main():
     p.add_argument("--small", type=int, default=10)
     a = p.parse_args()
     print(f"machine: {machine()}")
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                           dashboard_address=None)
-    client = Client(cluster)
-    try:
-        kinds = {
-            "local, 1 thread": lambda: auv_cosim.sweep(a.scenario, samples=a.samples, threads=1),
-            "local, 2 threads": lambda: auv_cosim.sweep(a.scenario, samples=a.samples, threads=2),
-            "Dask LocalCluster, 2 workers x 1 thread":
-                lambda: auv_cosim.sweep(a.scenario, samples=a.samples, client=client),
-        }
-        # Once untimed: the workers import auv_cosim and receive the archives they lack.
-        auv_cosim.sweep(a.scenario, samples=2, client=client)
-        walls = {k: [] for k in kinds}
-        tables = []
+
+    def local(threads):
+        return lambda: auv_cosim.sweep(a.scenario, samples=a.samples, threads=threads)
+
+    walls = {}
+    tables = []
+
+    def round_robin(kinds):
+        for kind in kinds:
+            walls[kind] = []
         for _ in range(a.repeats):
             for kind, run in kinds.items():
                 wall, table = timed(run)
                 walls[kind].append(wall)
                 tables.append(table)
+
+    round_robin({"local, 1 thread": local(1), "local, 2 threads": local(2)})
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                           dashboard_address=None)
+    client = Client(cluster)
+    try:
+        # Once untimed: the workers import auv_cosim and receive the archives they lack.
+        auv_cosim.sweep(a.scenario, samples=2, client=client)
+        round_robin({
+            "local, 2 threads, beside the idle cluster": local(2),
+            "Dask LocalCluster, 2 workers x 1 thread":
+                lambda: auv_cosim.sweep(a.scenario, samples=a.samples, client=client),
+        })
         small = {"local": [], "dask": []}
         for _ in range(a.small):
             small["local"].append(timed(
@@ -100,9 +112,10 @@ def main():
     for kind, runs in walls.items():
         spread = ", ".join(f"{w:.2f}" for w in runs)
         print(f"  {kind}: {med[kind]:.2f} s ({spread})")
-    one, two, dask = med.values()
+    one, two, two_beside, dask = med.values()
     print(f"speed-up 1 -> 2 local threads: {one / two:.2f}x; "
-          f"Dask / local 2 threads: {dask / two:.3f}")
+          f"Dask / local 2 threads beside the idle cluster: {dask / two_beside:.3f} "
+          f"(/ local 2 threads alone: {dask / two:.3f})")
     print(f"load average at the end: {Path('/proc/loadavg').read_text().split()[:3]}")
 
 

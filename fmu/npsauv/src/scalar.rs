@@ -28,7 +28,6 @@ pub trait Real:
     fn sqrt(self) -> Self;
     fn sin(self) -> Self;
     fn cos(self) -> Self;
-    fn tan(self) -> Self;
     fn abs(self) -> Self;
     /// Exactly zero, derivative included: whatever it multiplies vanishes, so the
     /// equations may skip computing that factor.
@@ -61,9 +60,6 @@ impl Real for f64 {
     }
     fn cos(self) -> Self {
         f64::cos(self)
-    }
-    fn tan(self) -> Self {
-        f64::tan(self)
     }
     fn abs(self) -> Self {
         f64::abs(self)
@@ -176,10 +172,6 @@ impl Real for Dual {
     }
     fn cos(self) -> Self {
         Dual::new(self.v.cos(), -self.d * self.v.sin())
-    }
-    fn tan(self) -> Self {
-        let t = self.v.tan();
-        Dual::new(t, self.d * (1.0 + t * t))
     }
     fn abs(self) -> Self {
         Dual::new(self.v.abs(), self.d * sign(self.v))

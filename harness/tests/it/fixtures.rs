@@ -854,37 +854,42 @@ fn fmi3_array_values_of_the_wrong_length_or_index_name_the_variable() {
     let with = |params: &str| {
         format!("stop_time = 1.0\nstep = 0.5\n[instances.a]\nfmu = \"{fmu}\"\n[instances.a.parameters]\n{params}\n")
     };
-    let e = err_of("arr_len.toml", &with("p_arr = [1.0, 2.0]"));
-    assert!(
-        e.contains("a.p_arr is an array of 3 elements: give 3 values")
-            && e.contains("not 2 values"),
-        "{e}"
-    );
-    let e = err_of("arr_scalar.toml", &with("p_arr = 1.0"));
-    assert!(
-        e.contains("or set one element as p_arr[1], not a float"),
-        "{e}"
-    );
-    let e = err_of("arr_index.toml", &with("\"p_arr[4]\" = 1.0"));
-    assert!(
-        e.contains("'p_arr[4]' is not an element of array 'p_arr', whose 3 elements are p_arr[1] .. p_arr[3]"),
-        "{e}"
-    );
-    let e = err_of("arr_type.toml", &with("p_iarr = [1, 2.5]"));
-    assert!(
-        e.contains("a.p_iarr[2] is Integer but the value is a float"),
-        "{e}"
-    );
-    let e = err_of("arr_output.toml", &with("\"out_arr[1]\" = 1.0"));
-    assert!(
-        e.contains("a.out_arr[1] is a continuous output and cannot be set"),
-        "{e}"
-    );
-    let e = err_of("arr_for_scalar.toml", &with("p_Float64 = [1.0]"));
-    assert!(
-        e.contains("a.p_Float64 is Real but the value is an array"),
-        "{e}"
-    );
+    let cases: [(&str, &str, &[&str]); 6] = [
+        (
+            "arr_len.toml",
+            "p_arr = [1.0, 2.0]",
+            &["a.p_arr is an array of 3 elements: give 3 values", "not 2 values"],
+        ),
+        (
+            "arr_scalar.toml",
+            "p_arr = 1.0",
+            &["or set one element as p_arr[1], not a float"],
+        ),
+        (
+            "arr_index.toml",
+            "\"p_arr[4]\" = 1.0",
+            &["'p_arr[4]' is not an element of array 'p_arr', whose 3 elements are p_arr[1] .. p_arr[3]"],
+        ),
+        (
+            "arr_type.toml",
+            "p_iarr = [1, 2.5]",
+            &["a.p_iarr[2] is Integer but the value is a float"],
+        ),
+        (
+            "arr_output.toml",
+            "\"out_arr[1]\" = 1.0",
+            &["a.out_arr[1] is a continuous output and cannot be set"],
+        ),
+        (
+            "arr_for_scalar.toml",
+            "p_Float64 = [1.0]",
+            &["a.p_Float64 is Real but the value is an array"],
+        ),
+    ];
+    for (file, params, expected) in cases {
+        let e = err_of(file, &with(params));
+        assert!(expected.iter().all(|x| e.contains(x)), "{params}: {e}");
+    }
 }
 
 #[test]

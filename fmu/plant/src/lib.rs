@@ -318,15 +318,15 @@ impl Model for AuvPlant {
     }
 
     /// The derivative outputs at the states and inputs in the store. They are kept when they
-    /// are current: a master sets every connected input at every communication point, most
-    /// often to the value it already has (a 20 Hz autopilot's commands held over five 100 Hz
-    /// plant steps); the plant has no tunable parameters.
+    /// are current: a master may set every connected input at every communication point
+    /// (fmpy's loops do), most often to the value it already has (a 20 Hz autopilot's commands
+    /// held over five 100 Hz plant steps); the plant has no tunable parameters.
     fn refresh(&mut self, store: &mut Store) {
         let u = inputs(store);
         if self.derivatives_at == Some(input_bits(&u)) {
             return;
         }
-        let xdot = self.plant.derivatives(&states(store), &u);
+        let xdot = self.plant.derivatives_f64(&states(store), &u);
         self.write_derivatives(store, &xdot, &u);
     }
 

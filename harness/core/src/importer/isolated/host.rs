@@ -4,6 +4,7 @@
 use super::codec::{self, Body, Frame, ERR, OK};
 use super::op;
 use crate::importer::{FmiError, Fmu, Simulator};
+use crate::stderr::say;
 use std::fs::File;
 use std::io::{self, Read, Write};
 use std::os::fd::FromRawFd;
@@ -15,14 +16,16 @@ use std::process::ExitCode;
 pub fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [fmu, name, debug] = args.as_slice() else {
-        eprintln!("usage: auv-fmu-host <fmu> <instance> <debug 0|1> (started by the master)");
+        say(format_args!(
+            "usage: auv-fmu-host <fmu> <instance> <debug 0|1> (started by the master)"
+        ));
         return ExitCode::from(2);
     };
     // SAFETY: dup/dup2 on the standard descriptors, before any other thread exists.
     let answers = unsafe {
         let fd = libc::dup(1);
         if fd < 0 || libc::dup2(2, 1) < 0 {
-            eprintln!("auv-fmu-host: {}", io::Error::last_os_error());
+            say(format_args!("auv-fmu-host: {}", io::Error::last_os_error()));
             return ExitCode::from(2);
         }
         File::from_raw_fd(fd)
@@ -31,7 +34,7 @@ pub fn main() -> ExitCode {
     match serve(std::path::Path::new(fmu), name, debug == "1", answers) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("auv-fmu-host: instance '{name}': {e}");
+            say(format_args!("auv-fmu-host: instance '{name}': {e}"));
             ExitCode::from(1)
         }
     }
@@ -61,9 +64,9 @@ fn end_with_the_master() {
             }
         });
     if let Err(e) = watchdog {
-        eprintln!(
+        say(format_args!(
             "auv-fmu-host: no watchdog for the master ({e}); it runs on if the master is killed"
-        );
+        ));
     }
 }
 

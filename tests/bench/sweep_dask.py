@@ -10,8 +10,8 @@ speed-up was 1.86x beside an idle cluster, 1.96x without). Then, with the cluste
 start is not timed, as a user's cluster is up before a campaign), 2 local threads against Dask,
 both beside the same idle cluster. Prints the CPU and the load, each run's median wall time,
 the local speed-up 1 -> 2 threads and Dask's wall over the local 2-thread run of the second
-round, and over that of the first (ratios of the medians), and checks that every table is the same, bit for bit. Dask's figure includes what a campaign
-costs there beyond the dives: shipping the campaign, one task per batch, the tables' return.
+round, and over that of the first (ratios of the medians), and checks that every table is
+the same, bit for bit. Dask's figure includes what a campaign costs there beyond the dives: shipping the campaign, one task per batch, the tables' return.
 Then K campaigns of 2 samples each way (two one-sample tasks on Dask, one per worker): the
 difference of the medians, Dask minus local on 2 threads, is what a campaign costs on Dask
 beyond the dives (asking the workers for archives, two tasks and their tables) with the FMU

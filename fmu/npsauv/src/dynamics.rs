@@ -140,7 +140,9 @@ const MAX_STRIPS: usize = 12;
 /// The crossflow strips, one array per quantity so that each pass over them is a loop over
 /// plain arrays (which the compiler turns into packed square roots and divisions). Strip `i`
 /// lies at `x[i]` with length `dx[i]`; `xm[i]` is the lever of the pitch term (`x` for MSS's
-/// `(w + x q)`, `−x` for the consistent form). Only the first `n` are used.
+/// `(w + x q)`, `−x` for the consistent form). The first `n` are the hull's; the passes
+/// without sums run over all [`MAX_STRIPS`] (a fixed count packs best), and the rest (all
+/// zeros) are left out of the sums.
 #[derive(Clone, Debug)]
 struct Strips {
     n: usize,

@@ -1,13 +1,15 @@
 //! `auv-cosim sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE.csv]
-//! [--rrd FILE.rrd [--output-interval T]] [--isolate] [--call-timeout S]`: a campaign ([`crate::sweep`]) on every core, one CSV row per sample.
+//! [--rrd FILE.rrd [--output-interval T]] [--isolate] [--call-timeout S]`: a campaign
+//! ([`crate::sweep`]) on every core, one CSV row per sample.
 //!
 //! The CSV has the columns of [`Campaign::columns`]: `sample`, each varied value, each output,
 //! `status`, `end_time`, numbers in the run CSV's shortest round-trip form. Progress goes to
 //! stderr (a bar on a terminal, a line every 5 s otherwise), then one line per sample that did
 //! not end `ok` (the first few) and a summary line. With `--isolate` a sample whose FMU
-//! crashes or hangs is a `crash` or `hang` row, and the next sample gets a fresh process. SIGINT, SIGTERM or SIGHUP start no new
-//! sample: the samples running finish, the files are written with every finished sample, and
-//! the exit code is 130 / 143 / 129 ([`super::interrupt`] has the rule for repeated signals).
+//! crashes or hangs is a `crash` or `hang` row, and the next sample gets a fresh process.
+//! SIGINT, SIGTERM or SIGHUP start no new sample: the samples running finish, the files are
+//! written with every finished sample, and the exit code is 130 / 143 / 129
+//! ([`super::interrupt`] has the rule for repeated signals).
 
 use crate::csv::{field, fmt_f64};
 use crate::master::RunOptions;

@@ -76,6 +76,29 @@ impl Domain {
         }
     }
 
+    /// The closed interval `[lo, hi]` holding exactly the numbers [`Domain::admits`] accepts,
+    /// when the rule makes one (none for `NonZero` and `OneOf`): a layer that checks every
+    /// value an importer sets between steps keeps it per variable and makes two comparisons
+    /// (a NaN or an infinity fails them). A strict bound becomes the next number inside it.
+    pub fn window(&self) -> Option<[f64; 2]> {
+        let lo = |strict: bool| {
+            self.min.map_or(f64::MIN, |m| {
+                if strict { m.next_up() } else { m }.max(f64::MIN)
+            })
+        };
+        let hi = |strict: bool| {
+            self.max.map_or(f64::MAX, |m| {
+                if strict { m.next_down() } else { m }.min(f64::MAX)
+            })
+        };
+        match self.rule {
+            Rule::Any => Some([lo(false), hi(false)]),
+            Rule::AboveMin => Some([lo(true), hi(false)]),
+            Rule::Inside => Some([lo(true), hi(true)]),
+            Rule::NonZero | Rule::OneOf(_) => None,
+        }
+    }
+
     /// Whether `x` is in the domain: [`Domain::violation`] is `None` exactly then (the test
     /// every set of a Real makes, without building the message).
     #[inline]

@@ -229,6 +229,10 @@ pub struct Instance<M: Model> {
     /// and anything else that may change them (initialization, refresh, reset, a restored FMU
     /// state, a step that did not complete) clears it, so the next step copies them first.
     before_is_current: bool,
+    /// For each value reference, the closed interval of values a set between co-simulation
+    /// steps stores as it is ([`Domain::window`](fmi2_schema::Domain::window)): a Real input
+    /// whose domain makes one; an empty interval for every other variable.
+    input_windows: Box<[[f64; 2]]>,
     /// Model Exchange: the continuous states, in the order of their derivatives in the table
     /// (the order of `Derivatives` / `ContinuousStateDerivative` in the XML), and those
     /// derivatives.
@@ -350,6 +354,14 @@ impl<M: Model> Instance<M> {
                 v.kind == Kind::Real && v.causality == Causality::Output
             })
             .collect();
+        let input_windows = M::VARIABLES
+            .iter()
+            .map(|v| match (v.kind, v.causality) {
+                (Kind::Real, Causality::Input) => v.domain_of().window(),
+                _ => None,
+            })
+            .map(|w| w.unwrap_or([f64::INFINITY, f64::NEG_INFINITY]))
+            .collect();
         Ok(Instance {
             logger,
             version,
@@ -361,6 +373,7 @@ impl<M: Model> Instance<M> {
             outputs_before: vec![0.0; outputs.len()].into(),
             outputs_after: vec![0.0; outputs.len()].into(),
             before_is_current: false,
+            input_windows,
             outputs,
             continuous_states,
             derivatives,
@@ -697,19 +710,24 @@ impl<M: Model> Instance<M> {
         if self.core.machine != Machine::StepComplete {
             return false;
         }
-        let admitted = |i: usize, vr: Vr| match (M::VARIABLES.get(vr as usize), value(i)) {
-            (Some(v), Ok(Value::Real(x))) => {
-                v.kind == Kind::Real && v.causality == Causality::Input && v.domain_of().admits(x)
-            }
-            _ => false,
+        let real = |i: usize| match value(i) {
+            Ok(Value::Real(x)) => x,
+            _ => f64::NAN,
+        };
+        let windows = &self.input_windows;
+        let admitted = |i: usize, vr: Vr| {
+            let x = real(i);
+            windows
+                .get(vr as usize)
+                .is_some_and(|&[lo, hi]| lo <= x && x <= hi)
         };
         if !vrs.iter().enumerate().all(|(i, &vr)| admitted(i, vr)) {
             return false;
         }
         let store = self.core.store.values_mut();
         for (i, &vr) in vrs.iter().enumerate() {
-            if let Ok(x) = value(i) {
-                store[vr as usize] = x;
+            if let Value::Real(slot) = &mut store[vr as usize] {
+                *slot = real(i);
             }
         }
         self.core.inputs_changed = true;

@@ -128,12 +128,29 @@ mod domain {
                 max: Some(3.0),
                 rule: Rule::OneOf(&[1, 3]),
             },
+            Domain {
+                min: None,
+                max: Some(1.0),
+                rule: Rule::AboveMin,
+            },
+            Domain {
+                min: Some(f64::NEG_INFINITY),
+                max: Some(f64::INFINITY),
+                rule: Rule::Inside,
+            },
         ];
+        assert!(Domain::nonzero().window().is_none());
         let xs = [
             f64::NAN,
             f64::INFINITY,
             f64::NEG_INFINITY,
+            f64::MIN,
+            f64::MAX,
             -3.0,
+            -2.0f64.next_down(),
+            -1.0f64.next_up(),
+            1.0f64.next_down(),
+            1.0f64.next_up(),
             -2.0,
             -1.0,
             -1e-300,
@@ -148,6 +165,9 @@ mod domain {
         for d in &domains {
             for &x in &xs {
                 assert_eq!(d.admits(x), d.violation(x).is_none(), "{d:?} at {x}");
+                if let Some([lo, hi]) = d.window() {
+                    assert_eq!(lo <= x && x <= hi, d.admits(x), "window of {d:?} at {x}");
+                }
             }
         }
     }

@@ -1188,7 +1188,9 @@ mod tests {
     use crate::{vr, Experiment, ModelInfo, Variable};
 
     /// `y = a` when an input is set (refresh, counted), `y = 10 a k` after a step: a step with
-    /// a huge `k` makes `y` infinite. Only `y` needs a refresh: the inputs are read as set.
+    /// a huge `k` makes `y` infinite; `n` counts the steps. Only `y` needs a refresh, by the
+    /// default `needs_refresh`: it declares that it depends on `a`, while `n` declares that it
+    /// depends on no input and the inputs are read as set.
     #[derive(Clone, Default)]
     struct Feedthrough {
         refreshes: u32,
@@ -1198,10 +1200,12 @@ mod tests {
         Variable::input("a", 1.0),
         Variable::input("k", 1.0),
         Variable::output("y", &["a"]),
+        Variable::output("n", &[]),
     ];
     const A: Vr = vr(TABLE, "a");
     const K: Vr = vr(TABLE, "k");
     const Y: Vr = vr(TABLE, "y");
+    const N: Vr = vr(TABLE, "n");
 
     impl Model for Feedthrough {
         const INFO: ModelInfo = ModelInfo::new(
@@ -1226,14 +1230,12 @@ mod tests {
             _: &Logger,
         ) -> std::result::Result<Step, String> {
             s.set_real(Y, 10.0 * s.real(A) * s.real(K));
+            s.set_real(N, s.real(N) + 1.0);
             Ok(Step::Done)
         }
         fn refresh(&mut self, store: &mut Store) {
             store.set_real(Y, store.real(A));
             self.refreshes += 1;
-        }
-        fn needs_refresh(&self, vrs: &[Vr], inputs_changed: bool) -> bool {
-            inputs_changed && vrs.contains(&Y)
         }
     }
 
@@ -1299,8 +1301,8 @@ mod tests {
         assert_a_step_to_inf_leaves(&mut inst, 20.0, "the restored value, not the last step's");
     }
 
-    /// A read after a set between steps refreshes only when it asks for a value the model
-    /// says needs it (here `y`, not the inputs).
+    /// A read after a set between steps refreshes only when it asks for a value that may
+    /// depend directly on an input (here `y`, not the inputs nor `n`).
     #[test]
     fn a_read_refreshes_only_for_the_values_that_need_it() {
         let mut inst = running();
@@ -1309,9 +1311,10 @@ mod tests {
         let before = inst.core.model.refreshes;
         assert_eq!(get(&mut inst, A), 3.0);
         assert_eq!(get(&mut inst, K), 1.0);
+        assert_eq!(get(&mut inst, N), 1.0);
         assert_eq!(
             inst.core.model.refreshes, before,
-            "the inputs are read as set"
+            "the inputs are read as set, n as the step left it"
         );
         assert_eq!(y(&mut inst), 3.0);
         assert_eq!(y(&mut inst), 3.0);

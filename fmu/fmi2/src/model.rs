@@ -51,13 +51,22 @@ pub trait Model: Clone + Send + 'static {
 
     /// Must `refresh` run before `vrs` are read? `inputs_changed`: inputs or tunable parameters
     /// were set since the last step or refresh. By default a read after such a set refreshes
-    /// (direct feedthrough). A model may also leave an output that costs an evaluation of its
+    /// when one of `vrs` may depend directly on an input ([`Variable::may_feed_through`]: an
+    /// output whose `dependencies` are not empty, a local, a calculated parameter); a read of
+    /// inputs, parameters and outputs declared to depend on no input finds them as they are.
+    /// A model whose `refresh` recomputes such an output from a tunable parameter answers
+    /// `inputs_changed` here. A model may also leave an output that costs an evaluation of its
     /// equations (AuvPlant's state derivatives) out of `do_step`, for `refresh` to compute
     /// only when a read asks for it, and a model whose `refresh` computes only such outputs
     /// may answer `false` for every other read (a master's connected outputs), which then
     /// costs no evaluation.
-    fn needs_refresh(&self, _vrs: &[Vr], inputs_changed: bool) -> bool {
+    fn needs_refresh(&self, vrs: &[Vr], inputs_changed: bool) -> bool {
         inputs_changed
+            && vrs.iter().any(|&vr| {
+                Self::VARIABLES
+                    .get(vr as usize)
+                    .is_none_or(Variable::may_feed_through)
+            })
     }
 
     /// Model Exchange: the importer has set the continuous states in the store. Recompute

@@ -329,6 +329,17 @@ impl Variable {
         self.causality == Causality::Input
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
     }
+    /// Whether a refresh after inputs were set may change what a read of this variable gives:
+    /// not for an input or a parameter (a read gives what was set) nor for an output declared to
+    /// depend on no input (`dependencies=""`); for any other output, a local or a calculated
+    /// parameter it may.
+    pub fn may_feed_through(&self) -> bool {
+        match self.causality {
+            Causality::Input | Causality::Parameter | Causality::Independent => false,
+            Causality::Output => !matches!(self.dependencies, Some(&[])),
+            Causality::CalculatedParameter | Causality::Local => true,
+        }
+    }
 }
 
 const fn str_eq(a: &str, b: &str) -> bool {

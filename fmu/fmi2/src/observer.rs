@@ -4,14 +4,16 @@
 //! command from sample to sample, and runs on the clock of [`crate::sampling`]. Its crate
 //! writes only the [`Law`]: the observer update, the control law and what it publishes. The
 //! [`Controller`] holds the design (computed again only when a parameter changed, and again
-//! from the parameters when an FMU state is restored) and the state, and does the model's
-//! `do_step`, `save` and `restore`.
+//! from the parameters when an FMU state is restored) and the state, and is the [`Model`]:
+//! the FMU crate names `Controller<ItsLaw, N>` and exports it.
 
 use crate::cache::ByParameters;
-use crate::model::Step;
+use crate::description::ModelInfo;
+use crate::logger::Logger;
+use crate::model::{Model, Step};
 use crate::sampling::{SampleClock, Sampled};
 use crate::snapshot::{Reader, Writer};
-use crate::variables::{Store, Variable};
+use crate::variables::{Store, Variable, Vr};
 
 /// What an observer-based sampled controller carries from step to step besides
 /// its design: the estimate `x̂`, the command `u` applied since the last sample
@@ -53,10 +55,19 @@ impl<const N: usize> ObserverState<N> {
 }
 
 /// The equations of an observer-based controller, on its design `Design` and its state.
-pub trait Law<const N: usize> {
+pub trait Law<const N: usize>: 'static {
+    /// The FMU's identity and its variables: those of the [`Model`] `Controller<Self, N>`.
+    const INFO: ModelInfo;
+    const VARIABLES: &'static [Variable];
+    /// The parameter that holds the sample time.
+    const SAMPLE_TIME: Vr;
     type Design: Send + Sync + 'static;
     /// The design for the parameters in `store`; an error names the parameter at fault.
     fn design(store: &Store) -> Result<Self::Design, String>;
+    /// At the end of initialization, with the design in use (`computed`: computed by this
+    /// call, not kept from an earlier one): write what the design exposes (gains, discrete
+    /// matrices) to the store and return the initial estimate `x̂₀`.
+    fn initialize(d: &Self::Design, computed: bool, store: &mut Store, log: &Logger) -> [f64; N];
     /// At a sample instant: update the estimate `state.x` from the measurements in `store`
     /// and the command `state.u` applied since the last instant.
     fn observe(d: &Self::Design, state: &mut ObserverState<N>, store: &Store);
@@ -91,21 +102,17 @@ impl<L: Law<N>, const N: usize> Default for Controller<L, N> {
 }
 
 impl<L: Law<N>, const N: usize> Controller<L, N> {
-    /// The design in use: [`Controller::design_for`] computes it at initialization and
-    /// [`Controller::restore`] again, and no step runs before one of them.
+    /// The design in use: initialization computes it and a restore again, and no step runs
+    /// before one of them.
     pub fn design(&self) -> &L::Design {
         held(&self.design)
     }
 
-    /// The design for the parameters of `table` in `store`, and whether it was computed now
-    /// (a parameter changed since the last call, or there was none).
-    pub fn design_for(
-        &mut self,
-        table: &[Variable],
-        store: &Store,
-    ) -> Result<(&L::Design, bool), String> {
+    /// The design for the parameters in `store`, and whether it was computed now (a parameter
+    /// changed since the last call, or there was none).
+    fn design_for(&mut self, store: &Store) -> Result<(&L::Design, bool), String> {
         let mut computed = false;
-        let d = self.design.get_or_try(table, store, |store| {
+        let d = self.design.get_or_try(L::VARIABLES, store, |store| {
             computed = true;
             L::design(store)
         })?;
@@ -113,35 +120,48 @@ impl<L: Law<N>, const N: usize> Controller<L, N> {
     }
 
     /// The end of initialization: the estimate `x`, the first command from it, the outputs.
-    pub fn start(&mut self, x: [f64; N], store: &mut Store) {
+    fn start(&mut self, x: [f64; N], store: &mut Store) {
         self.state = ObserverState::start(x);
         let u = L::control(self.design(), &self.state, store);
         self.state.u = u;
         L::publish(self.design(), &self.state, store);
     }
+}
 
-    /// The model's `do_step` at sample time `ts`.
-    pub fn do_step(&mut self, store: &mut Store, t: f64, h: f64, ts: f64) -> Step {
-        Sampled::step(self, store, t, h, ts)
+impl<L: Law<N>, const N: usize> Model for Controller<L, N> {
+    const INFO: ModelInfo = L::INFO;
+    const VARIABLES: &'static [Variable] = L::VARIABLES;
+    /// What [`ObserverState::save`] writes, the same for every law.
+    const STATE_VERSION: u32 = 1;
+
+    fn new(_store: &Store) -> Self {
+        Self::default()
     }
 
-    /// The model's `save`: the state (the design is derived from the parameters).
-    pub fn save(&self, out: &mut Writer) {
+    fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
+        let (d, computed) = self.design_for(store)?;
+        let x = L::initialize(d, computed, store, log);
+        self.start(x, store);
+        Ok(())
+    }
+
+    /// The sample instants in `[t, t + h]` at the sample time the parameter holds.
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
+        let ts = store.real(L::SAMPLE_TIME);
+        Ok(Sampled::step(self, store, t, h, ts))
+    }
+
+    /// The state (the design is derived from the parameters).
+    fn save(&self, out: &mut Writer) {
         self.state.save(out);
     }
 
-    /// The model's `restore`. Parameters are fixed after initialization, so a state taken
-    /// after it designs again as it did then. One taken before may hold parameters that
-    /// initialization will still refuse: then no design is held, and no step runs before
-    /// initialization designs.
-    pub fn restore(
-        &mut self,
-        table: &[Variable],
-        store: &Store,
-        input: &mut Reader,
-    ) -> Result<(), String> {
+    /// Parameters are fixed after initialization, so a state taken after it designs again as
+    /// it did then. One taken before may hold parameters that initialization will still
+    /// refuse: then no design is held, and no step runs before initialization designs.
+    fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
         self.state = ObserverState::restore(input)?;
-        let _ = self.design.get_or_try(table, store, L::design);
+        let _ = self.design.get_or_try(L::VARIABLES, store, L::design);
         Ok(())
     }
 }

@@ -14,7 +14,7 @@ pub mod variables;
 use auv_design::autopilot::heading::{self as design, Design, Model as DesignModel, Spec};
 use auv_numerics::angle::wrap;
 use fmi2::observer::{Controller, Law, ObserverState};
-use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, ModelInfo, Store, Variable, Vr};
 use variables::*;
 
 /// The design the store asks for; errors name the parameter.
@@ -37,10 +37,30 @@ pub fn design_from_store(store: &Store) -> Result<Design, String> {
 pub struct Steering;
 
 impl Law<3> for Steering {
+    const INFO: ModelInfo = INFO;
+    const VARIABLES: &'static [Variable] = VARIABLES;
+    const SAMPLE_TIME: Vr = SAMPLE_TIME;
     type Design = Design;
 
     fn design(store: &Store) -> Result<Design, String> {
         design_from_store(store)
+    }
+
+    /// The gains `K` and `L` as calculated parameters; `ψ̂₀ = psi_hat_start`.
+    fn initialize(d: &Design, computed: bool, store: &mut Store, log: &Logger) -> [f64; 3] {
+        if computed {
+            log.event(&format!(
+                "HeadingAutopilot designed: K = {:?}, L = {:?}",
+                d.k, d.l
+            ));
+        }
+        for i in 0..3 {
+            store.set_real(K_1 + i as Vr, d.k[i]);
+            for j in 0..2 {
+                store.set_real(K_1 + 3 + (2 * i + j) as Vr, d.l[i][j]);
+            }
+        }
+        [0.0, 0.0, store.real(PSI_HAT_START)]
     }
 
     /// The predictor from the yaw-rate gyro and the compass (the heading error wrapped).
@@ -74,49 +94,7 @@ impl Law<3> for Steering {
 }
 
 /// One instance: the design and `x̂ = [v̂ r̂ ψ̂]`, the rudder command and the clock.
-#[derive(Clone)]
-pub struct HeadingAutopilot(Controller<Steering, 3>);
-
-impl Model for HeadingAutopilot {
-    const INFO: ModelInfo = INFO;
-    const VARIABLES: &'static [Variable] = VARIABLES;
-    const STATE_VERSION: u32 = 1;
-
-    fn new(_store: &Store) -> Self {
-        HeadingAutopilot(Controller::default())
-    }
-
-    fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
-        let (d, designed) = self.0.design_for(VARIABLES, store)?;
-        if designed {
-            log.event(&format!(
-                "HeadingAutopilot designed: K = {:?}, L = {:?}",
-                d.k, d.l
-            ));
-        }
-        for i in 0..3 {
-            store.set_real(K_1 + i as Vr, d.k[i]);
-            for j in 0..2 {
-                store.set_real(K_1 + 3 + (2 * i + j) as Vr, d.l[i][j]);
-            }
-        }
-        self.0.start([0.0, 0.0, store.real(PSI_HAT_START)], store);
-        Ok(())
-    }
-
-    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
-        let ts = store.real(SAMPLE_TIME);
-        Ok(self.0.do_step(store, t, h, ts))
-    }
-
-    fn save(&self, out: &mut Writer) {
-        self.0.save(out);
-    }
-
-    fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
-        self.0.restore(VARIABLES, store, input)
-    }
-}
+pub type HeadingAutopilot = Controller<Steering, 3>;
 
 fmi2::export_fmu!(HeadingAutopilot);
 fmi3::export_fmu!(HeadingAutopilot);

@@ -28,7 +28,7 @@ pub mod variables;
 
 use auv_design::autopilot::lqg::{self as design, Design, Gains, Model as DesignModel, Spec};
 use fmi2::observer::{Controller, Law, ObserverState};
-use fmi2::{Logger, Model, ModelInfo, Reader, Step, Store, Variable, Vr, Writer};
+use fmi2::{Logger, ModelInfo, Store, Variable, Vr};
 use variables::*;
 
 /// A design, the spec it met and the length unit of its design units.
@@ -42,8 +42,7 @@ pub struct Designed {
 /// runs on every read in Initialization Mode) and `x̂ = [q̂ θ̂ ẑ ŵ]` in design units, the
 /// (saturated) command applied since the last sample instant, and the clock of the sample
 /// instants since the first communication point.
-#[derive(Clone)]
-pub struct LqgAutopilot(Controller<Depth, 4>);
+pub type LqgAutopilot = Controller<Depth, 4>;
 
 /// The design model and spec from the store. The layer has checked each
 /// parameter against the table (finite, positive, poles inside the unit
@@ -105,10 +104,30 @@ pub fn design_from_store(store: &Store) -> Result<Designed, String> {
 pub struct Depth;
 
 impl Law<4> for Depth {
+    const INFO: ModelInfo = INFO;
+    const VARIABLES: &'static [Variable] = VARIABLES;
+    const SAMPLE_TIME: Vr = SAMPLE_TIME;
     type Design = Designed;
 
     fn design(store: &Store) -> Result<Designed, String> {
         design_from_store(store)
+    }
+
+    /// The gains and the discrete model `Ad`, `Bd` as calculated parameters;
+    /// `ẑ₀ = z_hat_start` (in design units), the other estimates 0.
+    fn initialize(designed: &Designed, _: bool, store: &mut Store, _: &Logger) -> [f64; 4] {
+        let (d, length_unit) = (&designed.design, designed.length_unit);
+        for (i, x) in d.gains.to_array().iter().enumerate() {
+            store.set_real(K_1 + i as Vr, *x);
+        }
+        for i in 0..3 {
+            for j in 0..3 {
+                store.set_real(AD + (3 * i + j) as Vr, d.ad[(i, j)]);
+            }
+            store.set_real(BD + i as Vr, d.bd[(i, 0)]);
+        }
+        let z_hat = store.real(Z_HAT_START) / length_unit;
+        [0.0, 0.0, z_hat, 0.0]
     }
 
     /// One observer update with the measurements at a sample instant.
@@ -169,52 +188,13 @@ impl Law<4> for Depth {
     }
 }
 
-impl Model for LqgAutopilot {
-    const INFO: ModelInfo = INFO;
-    const VARIABLES: &'static [Variable] = VARIABLES;
-    const STATE_VERSION: u32 = 1;
-
-    fn new(_store: &Store) -> Self {
-        LqgAutopilot(Controller::default())
-    }
-
-    fn initialize(&mut self, store: &mut Store, _log: &Logger) -> Result<(), String> {
-        let (designed, _) = self.0.design_for(VARIABLES, store)?;
-        let (d, length_unit) = (&designed.design, designed.length_unit);
-        for (i, x) in d.gains.to_array().iter().enumerate() {
-            store.set_real(K_1 + i as Vr, *x);
-        }
-        for i in 0..3 {
-            for j in 0..3 {
-                store.set_real(AD + (3 * i + j) as Vr, d.ad[(i, j)]);
-            }
-            store.set_real(BD + i as Vr, d.bd[(i, 0)]);
-        }
-        let z_hat = store.real(Z_HAT_START) / length_unit;
-        self.0.start([0.0, 0.0, z_hat, 0.0], store);
-        Ok(())
-    }
-
-    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
-        let ts = store.real(SAMPLE_TIME);
-        Ok(self.0.do_step(store, t, h, ts))
-    }
-
-    fn save(&self, out: &mut Writer) {
-        self.0.save(out);
-    }
-
-    fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
-        self.0.restore(VARIABLES, store, input)
-    }
-}
-
 fmi2::export_fmu!(LqgAutopilot);
 fmi3::export_fmu!(LqgAutopilot);
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi2::Model;
 
     /// Initialization runs on every read in Initialization Mode: the Riccati
     /// design is solved again only when a parameter changed.
@@ -225,14 +205,14 @@ mod tests {
         let mut m = LqgAutopilot::new(&store);
         m.initialize(&mut store, &log).unwrap();
         // A copy holds the first design alive, so its address cannot be reused.
-        let first = m.0.clone();
-        let same = |m: &LqgAutopilot| std::ptr::eq(first.design(), m.0.design());
+        let first = m.clone();
+        let same = |m: &LqgAutopilot| std::ptr::eq(first.design(), m.design());
         m.initialize(&mut store, &log).unwrap();
         assert!(same(&m));
         store.set_real(R, 2.0 * store.real(R));
         m.initialize(&mut store, &log).unwrap();
         assert!(!same(&m), "R changed: designed again");
-        assert_ne!(first.design().design.gains.k, m.0.design().design.gains.k);
+        assert_ne!(first.design().design.gains.k, m.design().design.gains.k);
     }
 }
 

@@ -4,7 +4,6 @@
 //! recursions each algorithm means, written out here.
 
 use crate::common::*;
-use std::process::Command;
 
 const K: f64 = 0.5;
 const D: f64 = 0.4;
@@ -118,24 +117,16 @@ fn jacobi_steps_every_instance_on_the_previous_points_values() {
 #[test]
 fn the_summary_names_the_connections_gauss_seidel_delays() {
     let p = scenario_file("ring_summary.toml", &ring(None));
-    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .args(["run", p.to_str().unwrap(), "--no-rrd"])
-        .current_dir(scratch())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
+    let out = auv_cosim(&scratch(), &["run", p.to_str().unwrap(), "--no-rrd"]);
+    let err = stderr(&out);
     assert!(out.status.success(), "{err}");
     assert!(
         err.contains("algebraic loops cut by a one-step delay on plant.y -> ctrl.u"),
         "{err}"
     );
     let p = scenario_file("ring_summary_jacobi.toml", &ring(Some("jacobi")));
-    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .args(["run", p.to_str().unwrap(), "--no-rrd"])
-        .current_dir(scratch())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
+    let out = auv_cosim(&scratch(), &["run", p.to_str().unwrap(), "--no-rrd"]);
+    let err = stderr(&out);
     assert!(out.status.success(), "{err}");
     assert!(!err.contains("one-step delay"), "{err}");
 }

@@ -13,17 +13,11 @@ use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 fn exe() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_auv-cosim"));
-    c.current_dir(scratch());
-    c
+    auv_cosim_in(&scratch())
 }
 
 fn run(args: &[&str]) -> Output {
-    exe().args(args).output().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
+    auv_cosim(&scratch(), args)
 }
 
 /// A copy of a shipped scenario in its own scratch directory.

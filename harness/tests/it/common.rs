@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 /// `<workspace>/tests/fixtures`.
@@ -36,6 +36,23 @@ pub fn scratch() -> PathBuf {
         .join(module);
     std::fs::create_dir_all(&d).unwrap();
     d
+}
+
+/// The `auv-cosim` binary under test, to run in `dir`.
+pub fn auv_cosim_in(dir: &Path) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_auv-cosim"));
+    c.current_dir(dir);
+    c
+}
+
+/// `auv-cosim ARGS...` in `dir`, run to its end.
+pub fn auv_cosim(dir: &Path, args: &[&str]) -> Output {
+    auv_cosim_in(dir).args(args).output().unwrap()
+}
+
+/// What a run wrote to stderr, as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 /// `p` relative to the workspace root, for messages (as it is when it lies outside).

@@ -7,7 +7,6 @@
 use crate::common::*;
 use auv_harness::package;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 /// Seeds per kind of fault.
 const SEEDS: i64 = 6;
@@ -17,14 +16,6 @@ const WITHIN: i64 = 150;
 const H: f64 = 0.01;
 /// fmi2Status of each fault, with the status a sweep row gets.
 const FAULTS: [(i64, &str); 3] = [(2, "discard"), (3, "error"), (4, "fatal")];
-
-fn auv_cosim(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 /// plant_stern_step to 2 s with a `fault` instance (extra TOML appended).
 fn faulty_scenario(dir: &Path, status: i64, seed: i64, extra: &str) -> PathBuf {

@@ -8,7 +8,6 @@ use auv_harness::master::Master;
 use auv_harness::package;
 use auv_harness::scenario::Scenario;
 use common::*;
-use std::process::Command;
 use variant::variant_fixture;
 
 fn shipped(file: &str, edit: &dyn Fn(String) -> String) -> Scenario {
@@ -109,12 +108,8 @@ fn a_failed_initialization_calls_only_what_the_other_instances_allow() {
         .replace("z_start = 10.0", "z_start = 10.0\ntheta_start = 1.55");
     let p = scratch().join("init_fails.toml");
     std::fs::write(&p, text).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .args(["run", p.to_str().unwrap(), "--no-rrd"])
-        .current_dir(scratch())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
+    let out = auv_cosim(&scratch(), &["run", p.to_str().unwrap(), "--no-rrd"]);
+    let err = stderr(&out);
     assert!(!out.status.success(), "{err}");
     assert!(
         err.contains("theta_start"),

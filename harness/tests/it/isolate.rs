@@ -21,16 +21,11 @@ fn host() -> &'static Path {
 }
 
 fn auv_cosim(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .current_dir(dir)
+    auv_cosim_in(dir)
         .env(HOST_ENV, host())
         .args(args)
         .output()
         .unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 fn dir(name: &str) -> PathBuf {
@@ -238,8 +233,7 @@ fn a_host_whose_fmu_hangs_ends_when_its_master_is_killed() {
     let d = dir("orphan");
     let keys = "isolate = true\ncall_timeout = 600.0";
     let sc = misbehaving(&d, "hang", "stall", keys, "hang_time = 0.105");
-    let mut master = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .current_dir(&d)
+    let mut master = auv_cosim_in(&d)
         .env(HOST_ENV, host())
         .args(["run", sc.to_str().unwrap(), "--no-rrd"])
         .stdout(std::process::Stdio::null())

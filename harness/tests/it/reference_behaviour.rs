@@ -8,7 +8,6 @@ use auv_harness::master::{Master, RunStats, Sink};
 use auv_harness::scenario::Scenario;
 use auv_harness::sweep::Campaign;
 use common::*;
-use std::process::Command;
 
 fn no_project(id: &str) -> anyhow::Result<std::path::PathBuf> {
     anyhow::bail!("no project FMUs in this test ({id})")
@@ -44,11 +43,7 @@ fn run(file: &str, text: &str) -> (RunStats, Vec<String>, Vec<Vec<f64>>) {
 }
 
 fn cli(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .current_dir(scratch())
-        .args(args)
-        .output()
-        .unwrap()
+    auv_cosim(&scratch(), args)
 }
 
 #[test]

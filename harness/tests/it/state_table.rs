@@ -14,7 +14,6 @@ use auv_harness::importer::Fmu;
 use auv_harness::package;
 use common::*;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 const MARK: &str = "FMI 2.0 state table:";
 
@@ -32,12 +31,8 @@ const PROJECT_FMUS: [&str; 8] = [
 
 /// Run `auv-cosim` with `args`; panics unless it exits 0 without a state-table line.
 fn cosim_clean(args: &[&str]) -> String {
-    let o = Command::new(env!("CARGO_BIN_EXE_auv-cosim"))
-        .current_dir(scratch())
-        .args(args)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    let o = auv_cosim(&scratch(), args);
+    let err = stderr(&o);
     assert_eq!(o.status.code(), Some(0), "auv-cosim {args:?}: {err}");
     let lines: Vec<&str> = err.lines().filter(|l| l.contains(MARK)).collect();
     assert!(

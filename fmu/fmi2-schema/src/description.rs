@@ -10,6 +10,7 @@ use crate::{Causality, CoSimulation, Initial, ModelExchange, Variability, Variab
 use serde::{Deserialize, Serialize};
 
 /// `<fmiModelDescription>`.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelDescription {
     #[serde(rename = "@fmiVersion")]
@@ -18,75 +19,36 @@ pub struct ModelDescription {
     pub model_name: String,
     #[serde(rename = "@guid")]
     pub guid: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default)]
     pub description: Option<String>,
-    #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@author", default)]
     pub author: Option<String>,
-    #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@version", default)]
     pub version: Option<String>,
-    #[serde(
-        rename = "@copyright",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@copyright", default)]
     pub copyright: Option<String>,
-    #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@license", default)]
     pub license: Option<String>,
-    #[serde(
-        rename = "@generationTool",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@generationTool", default)]
     pub generation_tool: Option<String>,
     #[serde(rename = "@generationDateAndTime", default)]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub generation_date_and_time: Option<String>,
     /// `flat` (the default) or `structured`.
     #[serde(rename = "@variableNamingConvention", default)]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub variable_naming_convention: Option<String>,
     #[serde(rename = "@numberOfEventIndicators", default)]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub number_of_event_indicators: Option<u32>,
-    #[serde(
-        rename = "ModelExchange",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "ModelExchange", default)]
     pub model_exchange: Option<ModelExchange>,
-    #[serde(
-        rename = "CoSimulation",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "CoSimulation", default)]
     pub co_simulation: Option<CoSimulation>,
-    #[serde(
-        rename = "UnitDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "UnitDefinitions", default)]
     pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(
-        rename = "TypeDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "TypeDefinitions", default)]
     pub type_definitions: Option<TypeDefinitions>,
-    #[serde(
-        rename = "LogCategories",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "LogCategories", default)]
     pub log_categories: Option<LogCategories>,
-    #[serde(
-        rename = "DefaultExperiment",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "DefaultExperiment", default)]
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
@@ -117,11 +79,12 @@ pub struct UnitDefinitions {
 }
 
 /// `<Unit>` (the same element in FMI 2.0 and 3.0): a name and, optionally, its SI base-unit exponents and display units.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unit {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "BaseUnit", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "BaseUnit", default)]
     pub base_unit: Option<BaseUnit>,
     #[serde(rename = "DisplayUnit", default, skip_serializing_if = "Vec::is_empty")]
     pub display_units: Vec<DisplayUnit>,
@@ -129,29 +92,28 @@ pub struct Unit {
 
 /// `<BaseUnit>`: `value_SI = factor * value + offset`, in `kg^kg · m^m · ...` (the same element
 /// in FMI 2.0 and 3.0). Absent exponents are 0, absent factor 1 and offset 0.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct BaseUnit {
-    #[serde(rename = "@kg", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@kg", default)]
     pub kg: Option<i32>,
-    #[serde(rename = "@m", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@m", default)]
     pub m: Option<i32>,
-    #[serde(rename = "@s", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@s", default)]
     pub s: Option<i32>,
-    #[serde(rename = "@A", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@A", default)]
     pub a: Option<i32>,
-    #[serde(rename = "@K", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@K", default)]
     pub k: Option<i32>,
-    #[serde(rename = "@mol", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@mol", default)]
     pub mol: Option<i32>,
-    #[serde(rename = "@cd", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@cd", default)]
     pub cd: Option<i32>,
-    #[serde(rename = "@rad", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@rad", default)]
     pub rad: Option<i32>,
     #[serde(rename = "@factor", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub factor: Option<f64>,
     #[serde(rename = "@offset", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub offset: Option<f64>,
 }
 
@@ -192,18 +154,17 @@ impl BaseUnit {
 
 /// `<DisplayUnit>`: `value_unit = factor * value_display + offset` (the same element in FMI
 /// 2.0 and 3.0; `inverse` exists only in 3.0).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct DisplayUnit {
     #[serde(rename = "@name")]
     pub name: String,
     #[serde(rename = "@factor", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub factor: Option<f64>,
     #[serde(rename = "@offset", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub offset: Option<f64>,
     /// FMI 3.0: `value_unit = 1 / value_display` (then factor and offset are not used).
-    #[serde(rename = "@inverse", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@inverse", default)]
     pub inverse: Option<bool>,
 }
 
@@ -215,15 +176,12 @@ pub struct TypeDefinitions {
 }
 
 /// `<SimpleType>`: a named type a variable refers to by `declaredType`.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SimpleType {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default)]
     pub description: Option<String>,
     #[serde(rename = "$value")]
     pub kind: TypeKind,
@@ -244,73 +202,58 @@ pub enum TypeKind {
 pub struct Empty {}
 
 /// `<Real>` of a SimpleType: the attributes a Real variable may inherit.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RealType {
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@quantity", default)]
     pub quantity: Option<String>,
-    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@unit", default)]
     pub unit: Option<String>,
-    #[serde(
-        rename = "@displayUnit",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@displayUnit", default)]
     pub display_unit: Option<String>,
-    #[serde(
-        rename = "@relativeQuantity",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@relativeQuantity", default)]
     pub relative_quantity: Option<bool>,
     #[serde(rename = "@min", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub min: Option<f64>,
     #[serde(rename = "@max", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub max: Option<f64>,
     #[serde(rename = "@nominal", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub nominal: Option<f64>,
-    #[serde(
-        rename = "@unbounded",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@unbounded", default)]
     pub unbounded: Option<bool>,
 }
 
 /// `<Integer>` of a SimpleType.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct IntegerType {
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@quantity", default)]
     pub quantity: Option<String>,
-    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@min", default)]
     pub min: Option<i32>,
-    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@max", default)]
     pub max: Option<i32>,
 }
 
 /// `<Enumeration>` of a SimpleType: its items.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EnumerationType {
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@quantity", default)]
     pub quantity: Option<String>,
     #[serde(rename = "Item", default)]
     pub items: Vec<Item>,
 }
 
 /// `<Item>` of an enumeration type (the same element in FMI 2.0 and 3.0).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Item {
     #[serde(rename = "@name")]
     pub name: String,
     #[serde(rename = "@value")]
     pub value: i64,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default)]
     pub description: Option<String>,
 }
 
@@ -322,32 +265,26 @@ pub struct LogCategories {
 }
 
 /// `<Category>` (the same element in FMI 2.0 and 3.0).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Category {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default)]
     pub description: Option<String>,
 }
 
 /// `<DefaultExperiment>` (the same element in FMI 2.0 and 3.0).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct DefaultExperiment {
     #[serde(rename = "@startTime", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub start_time: Option<f64>,
     #[serde(rename = "@stopTime", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub stop_time: Option<f64>,
     #[serde(rename = "@tolerance", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
     #[serde(rename = "@stepSize", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub step_size: Option<f64>,
 }
 
@@ -359,36 +296,24 @@ pub struct ModelVariables {
 }
 
 /// `<ScalarVariable>`: its attributes and its type element.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ScalarVariable {
     #[serde(rename = "@name")]
     pub name: String,
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default)]
     pub description: Option<String>,
     /// Absent means `local`.
-    #[serde(
-        rename = "@causality",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@causality", default)]
     pub causality: Option<Causality>,
     /// Absent means `continuous` (legal only for a Real).
-    #[serde(
-        rename = "@variability",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@variability", default)]
     pub variability: Option<Variability>,
-    #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@initial", default)]
     pub initial: Option<Initial>,
     #[serde(rename = "@canHandleMultipleSetPerTimeInstant", default)]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub can_handle_multiple_set_per_time_instant: Option<bool>,
     #[serde(rename = "$value")]
     pub kind: VariableKind,
@@ -449,135 +374,97 @@ impl VariableKind {
 }
 
 /// `<Real>` of a ScalarVariable.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Real {
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@declaredType", default)]
     pub declared_type: Option<String>,
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@quantity", default)]
     pub quantity: Option<String>,
-    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@unit", default)]
     pub unit: Option<String>,
-    #[serde(
-        rename = "@displayUnit",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@displayUnit", default)]
     pub display_unit: Option<String>,
-    #[serde(
-        rename = "@relativeQuantity",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@relativeQuantity", default)]
     pub relative_quantity: Option<bool>,
     #[serde(rename = "@min", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub min: Option<f64>,
     #[serde(rename = "@max", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub max: Option<f64>,
     #[serde(rename = "@nominal", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub nominal: Option<f64>,
-    #[serde(
-        rename = "@unbounded",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@unbounded", default)]
     pub unbounded: Option<bool>,
     #[serde(rename = "@start", default, serialize_with = "crate::xml::opt")]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub start: Option<f64>,
     /// For a state derivative: the 1-based index of its state in ModelVariables.
-    #[serde(
-        rename = "@derivative",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@derivative", default)]
     pub derivative: Option<u32>,
-    #[serde(rename = "@reinit", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@reinit", default)]
     pub reinit: Option<bool>,
 }
 
 /// `<Integer>` of a ScalarVariable.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Integer {
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@declaredType", default)]
     pub declared_type: Option<String>,
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@quantity", default)]
     pub quantity: Option<String>,
-    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@min", default)]
     pub min: Option<i32>,
-    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@max", default)]
     pub max: Option<i32>,
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@start", default)]
     pub start: Option<i32>,
 }
 
 /// `<Boolean>` of a ScalarVariable.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Boolean {
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@declaredType", default)]
     pub declared_type: Option<String>,
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@start", default)]
     pub start: Option<bool>,
 }
 
 /// `<String>` of a ScalarVariable.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct StringVariable {
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@declaredType", default)]
     pub declared_type: Option<String>,
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@start", default)]
     pub start: Option<String>,
 }
 
 /// `<Enumeration>` of a ScalarVariable (its items are in the declared type).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Enumeration {
     #[serde(rename = "@declaredType")]
     pub declared_type: String,
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@quantity", default)]
     pub quantity: Option<String>,
-    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@min", default)]
     pub min: Option<i32>,
-    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@max", default)]
     pub max: Option<i32>,
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@start", default)]
     pub start: Option<i32>,
 }
 
 /// `<ModelStructure>`: each list refers to variables by their 1-based index.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelStructure {
-    #[serde(rename = "Outputs", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "Outputs", default)]
     pub outputs: Option<Unknowns>,
-    #[serde(
-        rename = "Derivatives",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "Derivatives", default)]
     pub derivatives: Option<Unknowns>,
-    #[serde(
-        rename = "InitialUnknowns",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "InitialUnknowns", default)]
     pub initial_unknowns: Option<Unknowns>,
 }
 
@@ -589,6 +476,7 @@ pub struct Unknowns {
 }
 
 /// `<Unknown>`: a variable and what it depends on.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unknown {
     /// 1-based index into ModelVariables.
@@ -601,13 +489,8 @@ pub struct Unknown {
         default,
         serialize_with = "crate::xml::opt_list"
     )]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub dependencies: Option<Vec<u32>>,
-    #[serde(
-        rename = "@dependenciesKind",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@dependenciesKind", default)]
     pub dependencies_kind: Option<Vec<String>>,
 }
 

@@ -60,6 +60,7 @@ fmi2_schema::capabilities! {
 }
 
 /// `<fmiModelDescription>` (FMI 3.0).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelDescription {
     #[serde(rename = "@fmiVersion")]
@@ -69,78 +70,36 @@ pub struct ModelDescription {
     /// Passed to `fmi3Instantiate*`: ties the binary to this file.
     #[serde(rename = "@instantiationToken")]
     pub instantiation_token: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default)]
     pub description: Option<String>,
-    #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@author", default)]
     pub author: Option<String>,
-    #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@version", default)]
     pub version: Option<String>,
-    #[serde(
-        rename = "@copyright",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@copyright", default)]
     pub copyright: Option<String>,
-    #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@license", default)]
     pub license: Option<String>,
-    #[serde(
-        rename = "@generationTool",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@generationTool", default)]
     pub generation_tool: Option<String>,
     #[serde(rename = "@generationDateAndTime", default)]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub generation_date_and_time: Option<String>,
     /// `flat` (the default) or `structured`.
     #[serde(rename = "@variableNamingConvention", default)]
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub variable_naming_convention: Option<String>,
-    #[serde(
-        rename = "ModelExchange",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "ModelExchange", default)]
     pub model_exchange: Option<ModelExchange>,
-    #[serde(
-        rename = "CoSimulation",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "CoSimulation", default)]
     pub co_simulation: Option<CoSimulation>,
-    #[serde(
-        rename = "ScheduledExecution",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "ScheduledExecution", default)]
     pub scheduled_execution: Option<ScheduledExecution>,
-    #[serde(
-        rename = "UnitDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "UnitDefinitions", default)]
     pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(
-        rename = "TypeDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "TypeDefinitions", default)]
     pub type_definitions: Option<TypeDefinitions>,
-    #[serde(
-        rename = "LogCategories",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "LogCategories", default)]
     pub log_categories: Option<LogCategories>,
-    #[serde(
-        rename = "DefaultExperiment",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "DefaultExperiment", default)]
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
@@ -199,23 +158,16 @@ pub struct ModelStructure {
 }
 
 /// An element of `<ModelStructure>`: a variable and what it depends on.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unknown {
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
     /// Value references of the knowns; `None` (absent) means "depends on all knowns",
     /// `Some(vec![])` on none.
-    #[serde(
-        rename = "@dependencies",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@dependencies", default)]
     pub dependencies: Option<Vec<u32>>,
-    #[serde(
-        rename = "@dependenciesKind",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@dependenciesKind", default)]
     pub dependencies_kind: Option<Vec<String>>,
     #[serde(rename = "Annotations", default, skip_serializing)]
     #[serde(deserialize_with = "xml::skip")]

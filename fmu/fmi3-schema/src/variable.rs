@@ -59,34 +59,24 @@ fmi2_schema::xml_enum! {
 
 /// `<Dimension>`: the size of one array dimension, fixed (`start`) or given by a structural
 /// parameter (`valueReference`).
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Dimension {
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "@start", default)]
     pub start: Option<u64>,
-    #[serde(
-        rename = "@valueReference",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@valueReference", default)]
     pub value_reference: Option<u32>,
 }
 
 /// `<Alias>`: another name for the same variable.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Alias {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default)]
     pub description: Option<String>,
-    #[serde(
-        rename = "@displayUnit",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@displayUnit", default)]
     pub display_unit: Option<String>,
 }
 
@@ -106,6 +96,7 @@ macro_rules! variable {
         attributes { $($attrs:tt)* }
         children { $($children:tt)* }
     ) => {
+        #[serde_with::skip_serializing_none]
         #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
         $(#[$meta])*
         pub struct $name $(<$t>)? {
@@ -113,29 +104,27 @@ macro_rules! variable {
             pub name: String,
             #[serde(rename = "@valueReference")]
             pub value_reference: u32,
-            #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@description", default)]
             pub description: Option<String>,
             /// Absent means `local`.
-            #[serde(rename = "@causality", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@causality", default)]
             pub causality: Option<Causality>,
             /// Absent means `continuous` for a float, else `discrete`.
-            #[serde(rename = "@variability", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@variability", default)]
             pub variability: Option<Variability>,
             #[serde(rename = "@canHandleMultipleSetPerTimeInstant", default)]
-            #[serde(skip_serializing_if = "Option::is_none")]
             pub can_handle_multiple_set_per_time_instant: Option<bool>,
             /// Value references of the clocks this variable belongs to.
-            #[serde(rename = "@clocks", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@clocks", default)]
             pub clocks: Option<Vec<u32>>,
-            #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@declaredType", default)]
             pub declared_type: Option<String>,
-            #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@initial", default)]
             pub initial: Option<Initial>,
             #[serde(rename = "@intermediateUpdate", default)]
-            #[serde(skip_serializing_if = "Option::is_none")]
             pub intermediate_update: Option<bool>,
             /// For a clocked state: the value reference of its previous value.
-            #[serde(rename = "@previous", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@previous", default)]
             pub previous: Option<u32>,
             $($attrs)*
             #[serde(rename = "Annotations", default, skip_serializing)]
@@ -156,33 +145,30 @@ variable! {
     #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
     Float<T>
     attributes {
-        #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
-        #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@unit", default)]
         pub unit: Option<String>,
-        #[serde(rename = "@displayUnit", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@displayUnit", default)]
         pub display_unit: Option<String>,
-        #[serde(rename = "@relativeQuantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@relativeQuantity", default)]
         pub relative_quantity: Option<bool>,
-        #[serde(rename = "@unbounded", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@unbounded", default)]
         pub unbounded: Option<bool>,
         #[serde(rename = "@min", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub min: Option<T>,
         #[serde(rename = "@max", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub max: Option<T>,
         #[serde(rename = "@nominal", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub nominal: Option<T>,
         /// One value per element (a scalar has one); empty when absent.
         #[serde(rename = "@start", default, serialize_with = "xml::list")]
         #[serde(skip_serializing_if = "Vec::is_empty")]
         pub start: Vec<T>,
         /// For a state derivative: the value reference of its state.
-        #[serde(rename = "@derivative", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@derivative", default)]
         pub derivative: Option<u32>,
-        #[serde(rename = "@reinit", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@reinit", default)]
         pub reinit: Option<bool>,
     }
     children {}
@@ -193,13 +179,11 @@ variable! {
     #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
     Int<T>
     attributes {
-        #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
         #[serde(rename = "@min", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub min: Option<T>,
         #[serde(rename = "@max", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub max: Option<T>,
         #[serde(rename = "@start", default, serialize_with = "xml::list")]
         #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -232,9 +216,9 @@ variable! {
     /// `<Binary>`: start values are hex-encoded child elements.
     Binary
     attributes {
-        #[serde(rename = "@mimeType", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@mimeType", default)]
         pub mime_type: Option<String>,
-        #[serde(rename = "@maxSize", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@maxSize", default)]
         pub max_size: Option<u64>,
     }
     children {
@@ -247,11 +231,11 @@ variable! {
     /// `<Enumeration>`: `declaredType` (required) names its EnumerationType.
     Enumeration
     attributes {
-        #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
-        #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@min", default)]
         pub min: Option<i64>,
-        #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@max", default)]
         pub max: Option<i64>,
         #[serde(rename = "@start", default, skip_serializing_if = "Vec::is_empty")]
         pub start: Vec<i64>,
@@ -263,27 +247,24 @@ variable! {
     /// `<Clock>`.
     Clock
     attributes {
-        #[serde(rename = "@canBeDeactivated", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@canBeDeactivated", default)]
         pub can_be_deactivated: Option<bool>,
-        #[serde(rename = "@priority", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@priority", default)]
         pub priority: Option<u32>,
         /// Required by the XSD.
         #[serde(rename = "@intervalVariability", default)]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub interval_variability: Option<IntervalVariability>,
         #[serde(rename = "@intervalDecimal", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub interval_decimal: Option<f32>,
         #[serde(rename = "@shiftDecimal", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub shift_decimal: Option<f32>,
-        #[serde(rename = "@supportsFraction", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@supportsFraction", default)]
         pub supports_fraction: Option<bool>,
-        #[serde(rename = "@resolution", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@resolution", default)]
         pub resolution: Option<u64>,
-        #[serde(rename = "@intervalCounter", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@intervalCounter", default)]
         pub interval_counter: Option<u64>,
-        #[serde(rename = "@shiftCounter", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@shiftCounter", default)]
         pub shift_counter: Option<u64>,
     }
     children {}
@@ -482,12 +463,13 @@ macro_rules! type_definition {
         attributes { $($attrs:tt)* }
         children { $($children:tt)* }
     ) => {
+        #[serde_with::skip_serializing_none]
         #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
         $(#[$meta])*
         pub struct $name $(<$t>)? {
             #[serde(rename = "@name")]
             pub name: String,
-            #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+            #[serde(rename = "@description", default)]
             pub description: Option<String>,
             $($attrs)*
             #[serde(rename = "Annotations", default, skip_serializing)]
@@ -503,24 +485,21 @@ type_definition! {
     #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
     FloatType<T>
     attributes {
-        #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
-        #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@unit", default)]
         pub unit: Option<String>,
-        #[serde(rename = "@displayUnit", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@displayUnit", default)]
         pub display_unit: Option<String>,
-        #[serde(rename = "@relativeQuantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@relativeQuantity", default)]
         pub relative_quantity: Option<bool>,
-        #[serde(rename = "@unbounded", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@unbounded", default)]
         pub unbounded: Option<bool>,
         #[serde(rename = "@min", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub min: Option<T>,
         #[serde(rename = "@max", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub max: Option<T>,
         #[serde(rename = "@nominal", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub nominal: Option<T>,
     }
     children {}
@@ -531,13 +510,11 @@ type_definition! {
     #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
     IntType<T>
     attributes {
-        #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
         #[serde(rename = "@min", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub min: Option<T>,
         #[serde(rename = "@max", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub max: Option<T>,
     }
     children {}
@@ -554,9 +531,9 @@ type_definition! {
     /// `<BinaryType>`.
     BinaryType
     attributes {
-        #[serde(rename = "@mimeType", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@mimeType", default)]
         pub mime_type: Option<String>,
-        #[serde(rename = "@maxSize", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@maxSize", default)]
         pub max_size: Option<u64>,
     }
     children {}
@@ -566,11 +543,11 @@ type_definition! {
     /// `<EnumerationType>`: its items.
     EnumerationType
     attributes {
-        #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
-        #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@min", default)]
         pub min: Option<i64>,
-        #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@max", default)]
         pub max: Option<i64>,
     }
     children {
@@ -583,26 +560,23 @@ type_definition! {
     /// `<ClockType>`.
     ClockType
     attributes {
-        #[serde(rename = "@canBeDeactivated", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@canBeDeactivated", default)]
         pub can_be_deactivated: Option<bool>,
-        #[serde(rename = "@priority", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@priority", default)]
         pub priority: Option<u32>,
         #[serde(rename = "@intervalVariability", default)]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub interval_variability: Option<IntervalVariability>,
         #[serde(rename = "@intervalDecimal", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub interval_decimal: Option<f32>,
         #[serde(rename = "@shiftDecimal", default, serialize_with = "xml::opt")]
-        #[serde(skip_serializing_if = "Option::is_none")]
         pub shift_decimal: Option<f32>,
-        #[serde(rename = "@supportsFraction", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@supportsFraction", default)]
         pub supports_fraction: Option<bool>,
-        #[serde(rename = "@resolution", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@resolution", default)]
         pub resolution: Option<u64>,
-        #[serde(rename = "@intervalCounter", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@intervalCounter", default)]
         pub interval_counter: Option<u64>,
-        #[serde(rename = "@shiftCounter", default, skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@shiftCounter", default)]
         pub shift_counter: Option<u64>,
     }
     children {}

@@ -36,6 +36,31 @@ pub const MAX_SUBSTEPS: u64 = 100_000;
 /// The smallest `internal_step` accepted [s]: far below any time constant of the vehicle.
 pub const MIN_INTERNAL_STEP: f64 = 1e-6;
 
+/// The most sensor instants one communication step may draw at (`sensor_period` against the
+/// step), as for a sampled controller's instants (`fmi2::sampling::MAX_SAMPLES_PER_STEP`).
+pub const MAX_SENSOR_DRAWS: u64 = fmi2::sampling::MAX_SAMPLES_PER_STEP;
+
+/// `sensor_period` is 0 (a draw at every communication point) or at least the smallest sample
+/// time: a period of 1e-300 s would make a step, or a Model Exchange time event, count instants
+/// for ever. Checked at initialization and when an FMU state is restored (the table's `min`
+/// says only `>= 0`).
+fn check_sensor_period(store: &Store) -> Result<(), String> {
+    let p = store.real(SENSOR_PERIOD);
+    if p != 0.0 && p < fmi2::sampling::MIN_SAMPLE_TIME {
+        let why = format!(
+            "must be 0 or at least {} s",
+            fmi2::sampling::MIN_SAMPLE_TIME
+        );
+        return Err(fmi2::variables::refusal(
+            "parameter ",
+            "sensor_period",
+            p,
+            &why,
+        ));
+    }
+    Ok(())
+}
+
 /// The equations as parameterized by the store. The layer has checked each
 /// parameter against the table (density, stops and time constant positive,
 /// `crossflow` and `rigid_body_signs` 1 or 2).
@@ -175,6 +200,23 @@ impl AuvPlant {
         }
     }
 
+    /// Why a co-simulation step from `t` of `h` may not run: it would reach more than
+    /// [`MAX_SENSOR_DRAWS`] sensor instants (estimated in closed form, before any is counted).
+    fn too_many_draws(&self, store: &Store, t: f64, h: f64) -> Option<String> {
+        let p = store.real(SENSOR_PERIOD);
+        if p == 0.0 {
+            return None;
+        }
+        let t0 = self.sensors.t0.unwrap_or(t);
+        let due = ((t + h - t0) / p).floor() + 1.0 - self.sensors.drawn as f64;
+        (due > MAX_SENSOR_DRAWS as f64).then(|| {
+            format!(
+                "a communication step of h = {h} s from t = {t} reaches {due:.3e} sensor instants of sensor_period = {p} s; \
+                 one step draws at most {MAX_SENSOR_DRAWS} (AuvPlant MAX_SENSOR_DRAWS): use a shorter communication step"
+            )
+        })
+    }
+
     /// The draws a co-simulation step to `t` makes: one when `sensor_period` is 0, else one
     /// per instant it reached.
     fn draw_for_step(&mut self, store: &Store, t_start: f64, t: f64) {
@@ -235,6 +277,7 @@ impl Model for AuvPlant {
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
         self.plant = build(store)?;
+        check_sensor_period(store)?;
         self.rng = store.integer(NOISE_SEED) as u32 as u64;
         let mut x = [0.0; N_STATES];
         for (vr, i) in STARTS {
@@ -276,6 +319,9 @@ impl Model for AuvPlant {
                      one step takes at most {MAX_SUBSTEPS} (AuvPlant MAX_SUBSTEPS): use a shorter communication step"
                 ),
             });
+        }
+        if let Some(reason) = self.too_many_draws(store, t, h) {
+            return Ok(Step::Discard { reached: t, reason });
         }
         let n = n as usize;
         let dt = h / n as f64;
@@ -420,7 +466,8 @@ impl Model for AuvPlant {
         out.u64(self.sensors.drawn);
     }
 
-    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
+    fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
+        check_sensor_period(store).map_err(|e| format!("FMU state has {e}"))?;
         self.rng = input.u64()?;
         input.f64s(&mut self.noise)?;
         let t0 = input.f64()?;

@@ -3,7 +3,7 @@
 //! no-op, and the declared ModelStructure sparsity matches the directional derivatives.
 
 use auv_plant::fmi2_exports::C_ABI;
-use auv_plant::{AuvPlant, MAX_SUBSTEPS};
+use auv_plant::{AuvPlant, MAX_SENSOR_DRAWS, MAX_SUBSTEPS};
 use fmi2::types::{Component, Status};
 
 /// Refused at t = 0 with the states untouched.
@@ -42,6 +42,38 @@ fn the_limit_is_max_substeps() {
     let c = C_ABI.initialized("plant", &[("internal_step", dt)]);
     assert_eq!(C_ABI.do_step(c, 0.0, MAX_SUBSTEPS as f64 * dt), Status::Ok);
     assert!(C_ABI.get_real(c, "x") > 100.0);
+    C_ABI.free_instance(c);
+}
+
+#[test]
+fn a_sensor_period_below_the_smallest_sample_time_is_refused_at_initialization() {
+    let e = fmi2::testing::initialized::<AuvPlant>(&[("sensor_period", 1e-300)])
+        .err()
+        .expect("refused");
+    assert!(
+        e.contains("parameter sensor_period = 0.0")
+            && e.ends_with("1 must be 0 or at least 0.000001 s"),
+        "{e}"
+    );
+    // The smallest one is accepted.
+    let c = C_ABI.initialized("plant", &[("sensor_period", 1e-6)]);
+    assert_eq!(C_ABI.do_step(c, 0.0, 0.01), Status::Ok);
+    C_ABI.free_instance(c);
+}
+
+#[test]
+fn the_sensor_draws_of_one_step_are_bounded_before_it_runs() {
+    let p = 1e-3;
+    assert_refused_up_front(
+        C_ABI.initialized("plant", &[("sensor_period", p), ("depth_noise", 0.1)]),
+        (MAX_SENSOR_DRAWS as f64 + 1.5) * p,
+    );
+    // MAX_SENSOR_DRAWS instants after instant 0 (drawn at initialization): accepted.
+    let c = C_ABI.initialized("plant", &[("sensor_period", p), ("depth_noise", 0.1)]);
+    assert_eq!(
+        C_ABI.do_step(c, 0.0, MAX_SENSOR_DRAWS as f64 * p),
+        Status::Ok
+    );
     C_ABI.free_instance(c);
 }
 

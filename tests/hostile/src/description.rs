@@ -203,7 +203,7 @@ fn step_size(
 }
 
 /// Unzip `path`'s description and its binary for this platform (of `version`), and `dlopen`
-/// the binary: what `fmi::load` and `fmi3::load` then resolve their functions from.
+/// the binary: what [`crate::fmi::load`] then resolves the version's functions from.
 pub fn open(path: &Path, version: Version) -> Result<(Description, *mut std::ffi::c_void), String> {
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
     let file = std::fs::File::open(path).map_err(|e| err(&e))?;

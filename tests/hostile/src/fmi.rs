@@ -51,49 +51,97 @@ pub struct Callbacks {
     pub component_environment: *mut c_void,
 }
 
-macro_rules! api {
-    ($($field:ident: $symbol:literal fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+/// Declares a version's `Api` and its [`Resolve`] impl: the version's own entry points as
+/// given (`field: "symbol" fn(args) -> ret;` a line), and those FMI 2.0 and 3.0 declare alike,
+/// listed here once (under the version's names; an FMU state's bytes are `fmi2Byte`, a `char`,
+/// or `fmi3Byte`, one byte either way).
+macro_rules! entry_points {
+    (
+        $version:expr, exported: $exported:expr;
+        $($field:ident: $symbol:literal fn($($arg:ty),*) $(-> $ret:ty)?;)*
+    ) => {
+        $crate::fmi::entry_points! {
+            @api $version, $exported;
+            $($field: $symbol, fn($($arg),*) $(-> $ret)?;)*
+            free_instance: &$crate::fmi::alike($version, "FreeInstance"), fn($crate::fmi::Component);
+            exit_initialization_mode: &$crate::fmi::alike($version, "ExitInitializationMode"), fn($crate::fmi::Component) -> $crate::fmi::Status;
+            terminate: &$crate::fmi::alike($version, "Terminate"), fn($crate::fmi::Component) -> $crate::fmi::Status;
+            reset: &$crate::fmi::alike($version, "Reset"), fn($crate::fmi::Component) -> $crate::fmi::Status;
+            get_fmu_state: $crate::driver::StateFn::Get.name($version), fn($crate::fmi::Component, *mut $crate::fmi::FmuState) -> $crate::fmi::Status;
+            set_fmu_state: $crate::driver::StateFn::Set.name($version), fn($crate::fmi::Component, $crate::fmi::FmuState) -> $crate::fmi::Status;
+            free_fmu_state: $crate::driver::StateFn::Free.name($version), fn($crate::fmi::Component, *mut $crate::fmi::FmuState) -> $crate::fmi::Status;
+            serialized_fmu_state_size: $crate::driver::StateFn::Size.name($version), fn($crate::fmi::Component, $crate::fmi::FmuState, *mut usize) -> $crate::fmi::Status;
+            serialize_fmu_state: $crate::driver::StateFn::Serialize.name($version), fn($crate::fmi::Component, $crate::fmi::FmuState, *mut u8, usize) -> $crate::fmi::Status;
+            deserialize_fmu_state: $crate::driver::StateFn::Deserialize.name($version), fn($crate::fmi::Component, *const u8, usize, *mut $crate::fmi::FmuState) -> $crate::fmi::Status;
+        }
+    };
+    (@api $version:expr, $exported:expr; $($field:ident: $symbol:expr, fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
         /// The entry points, each under its standard name.
         #[derive(Clone, Copy)]
         pub struct Api {
             $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
         }
 
-        /// Every symbol name, in the order of the standard's header.
-        pub const SYMBOLS: &[&str] = &[$($symbol),*];
+        impl $crate::fmi::Resolve for Api {
+            const VERSION: $crate::description::Version = $version;
+            const EXPORTED: &'static [&'static str] = $exported;
 
-        impl Api {
-            /// Resolve every symbol in the library `handle`.
-            ///
-            /// # Safety
-            /// `handle` is a live `dlopen` handle of an FMI 2.0 binary.
-            unsafe fn resolve(handle: *mut c_void) -> Result<Self, String> {
+            unsafe fn resolve(handle: *mut std::ffi::c_void) -> Result<Self, String> {
                 Ok(Api {
+                    // SAFETY (each field): the caller's live handle; the symbol is the
+                    // standard's function of this signature.
                     $($field: unsafe {
-                        let name = CString::new($symbol).unwrap();
-                        let p = libc::dlsym(handle, name.as_ptr());
-                        if p.is_null() {
-                            return Err(format!("symbol {} is missing", $symbol));
-                        }
-                        std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
+                        let p = $crate::fmi::symbol(handle, $symbol)?;
+                        std::mem::transmute::<*mut std::ffi::c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
                     },)*
                 })
             }
         }
     };
 }
+pub(crate) use entry_points;
 
-api! {
+/// The name of `function` in `version` (`"Reset"` → `fmi2Reset`).
+pub fn alike(version: Version, function: &str) -> String {
+    format!("{}{function}", version.tag())
+}
+
+/// A version's entry points, resolved from its binary by [`load`].
+pub trait Resolve: Sized {
+    const VERSION: Version;
+    /// Functions of the version's header that the binary must export beside the fields.
+    const EXPORTED: &'static [&'static str];
+
+    /// Every field's symbol in the library `handle`.
+    ///
+    /// # Safety
+    /// `handle` is a live `dlopen` handle of a binary of this version.
+    unsafe fn resolve(handle: *mut c_void) -> Result<Self, String>;
+}
+
+/// The address of `name` in the library `handle`; an error when it is missing.
+///
+/// # Safety
+/// `handle` is a live `dlopen` handle.
+pub unsafe fn symbol(handle: *mut c_void, name: &str) -> Result<*mut c_void, String> {
+    let c = CString::new(name).map_err(|e| e.to_string())?;
+    // SAFETY: the caller's handle and a NUL-terminated name.
+    let p = unsafe { libc::dlsym(handle, c.as_ptr()) };
+    if p.is_null() {
+        Err(format!("symbol {name} is missing"))
+    } else {
+        Ok(p)
+    }
+}
+
+entry_points! {
+    Version::Fmi2, exported: &[];
     get_types_platform: "fmi2GetTypesPlatform" fn() -> *const c_char;
     get_version: "fmi2GetVersion" fn() -> *const c_char;
     set_debug_logging: "fmi2SetDebugLogging" fn(Component, c_int, usize, *const *const c_char) -> Status;
     instantiate: "fmi2Instantiate" fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> Component;
-    free_instance: "fmi2FreeInstance" fn(Component);
     setup_experiment: "fmi2SetupExperiment" fn(Component, c_int, f64, f64, c_int, f64) -> Status;
     enter_initialization_mode: "fmi2EnterInitializationMode" fn(Component) -> Status;
-    exit_initialization_mode: "fmi2ExitInitializationMode" fn(Component) -> Status;
-    terminate: "fmi2Terminate" fn(Component) -> Status;
-    reset: "fmi2Reset" fn(Component) -> Status;
     get_real: "fmi2GetReal" fn(Component, *const Vr, usize, *mut f64) -> Status;
     get_integer: "fmi2GetInteger" fn(Component, *const Vr, usize, *mut c_int) -> Status;
     get_boolean: "fmi2GetBoolean" fn(Component, *const Vr, usize, *mut c_int) -> Status;
@@ -102,12 +150,6 @@ api! {
     set_integer: "fmi2SetInteger" fn(Component, *const Vr, usize, *const c_int) -> Status;
     set_boolean: "fmi2SetBoolean" fn(Component, *const Vr, usize, *const c_int) -> Status;
     set_string: "fmi2SetString" fn(Component, *const Vr, usize, *const *const c_char) -> Status;
-    get_fmu_state: "fmi2GetFMUstate" fn(Component, *mut FmuState) -> Status;
-    set_fmu_state: "fmi2SetFMUstate" fn(Component, FmuState) -> Status;
-    free_fmu_state: "fmi2FreeFMUstate" fn(Component, *mut FmuState) -> Status;
-    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" fn(Component, FmuState, *mut usize) -> Status;
-    serialize_fmu_state: "fmi2SerializeFMUstate" fn(Component, FmuState, *mut c_char, usize) -> Status;
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate" fn(Component, *const c_char, usize, *mut FmuState) -> Status;
     get_directional_derivative: "fmi2GetDirectionalDerivative" fn(Component, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> Status;
     set_real_input_derivatives: "fmi2SetRealInputDerivatives" fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status;
     get_real_output_derivatives: "fmi2GetRealOutputDerivatives" fn(Component, *const Vr, usize, *const c_int, *mut f64) -> Status;
@@ -120,12 +162,15 @@ api! {
     get_string_status: "fmi2GetStringStatus" fn(Component, c_int, *mut *const c_char) -> Status;
 }
 
-/// One packaged FMU: its description and its loaded binary.
-pub struct Fmu {
+/// One packaged FMU of either version: its description and its loaded binary.
+pub struct Loaded<A> {
     pub path: PathBuf,
     pub description: Description,
-    pub api: Api,
+    pub api: A,
 }
+
+/// A packaged FMI 2.0 FMU.
+pub type Fmu = Loaded<Api>;
 
 /// Where the packaged FMUs are: `AUV_FMU_DIR`, else `<workspace>/target/fmu`.
 pub fn fmu_dir() -> PathBuf {
@@ -139,27 +184,30 @@ pub fn fmu_dir() -> PathBuf {
         })
 }
 
-/// Every `*.fmu` in [`fmu_dir`], loaded, sorted by name; an error that says
-/// how to package them when there are none.
+/// Every `*.fmu` in [`fmu_dir`], loaded, sorted by name.
 pub fn load_all() -> Result<Vec<Fmu>, String> {
-    let dir = fmu_dir();
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .map_err(|e| no_fmus(&dir, &e.to_string()))?
+    load_dir(&fmu_dir())
+}
+
+/// Every `*.fmu` in `dir`, loaded, sorted by name; an error that says how to package them
+/// when there are none.
+pub fn load_dir<A: Resolve>(dir: &Path) -> Result<Vec<Loaded<A>>, String> {
+    let no_fmus = |why: &dyn std::fmt::Display| {
+        format!(
+            "{}: {why}. Package the FMUs first: cargo run -p auv-harness -- package",
+            dir.display()
+        )
+    };
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| no_fmus(&e))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
         .collect();
     if paths.is_empty() {
-        return Err(no_fmus(&dir, "no .fmu files"));
+        return Err(no_fmus(&"no .fmu files"));
     }
     paths.sort();
     paths.iter().map(|p| load(p)).collect()
-}
-
-fn no_fmus(dir: &Path, why: &str) -> String {
-    format!(
-        "{}: {why}. Package the FMUs first: cargo run -p auv-harness -- package",
-        dir.display()
-    )
 }
 
 /// Load the shared object `bytes` (the binary of FMU `id`, from its FMI `version`'s archive):
@@ -190,12 +238,18 @@ pub fn dlopen_bytes(id: &str, version: &str, bytes: &[u8]) -> Result<*mut c_void
     Ok(handle)
 }
 
-/// Unzip the description and the linux64 binary of `path`, dlopen it.
-pub fn load(path: &Path) -> Result<Fmu, String> {
-    let (description, handle) = crate::description::open(path, Version::Fmi2)?;
-    // SAFETY: a live handle of an FMI binary.
-    let api = unsafe { Api::resolve(handle) }.map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(Fmu {
+/// Unzip the description and the binary of `path` (of `A`'s version), dlopen it, check that it
+/// exports every function the version's header declares and resolve them.
+pub fn load<A: Resolve>(path: &Path) -> Result<Loaded<A>, String> {
+    let (description, handle) = crate::description::open(path, A::VERSION)?;
+    let err = |e: String| format!("{}: {e}", path.display());
+    for name in A::EXPORTED {
+        // SAFETY: a live handle.
+        unsafe { symbol(handle, name) }.map_err(err)?;
+    }
+    // SAFETY: a live handle of a binary of A's version.
+    let api = unsafe { A::resolve(handle) }.map_err(err)?;
+    Ok(Loaded {
         path: path.to_path_buf(),
         description,
         api,

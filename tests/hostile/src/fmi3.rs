@@ -7,10 +7,9 @@
 
 use crate::description::Version;
 pub use crate::description::{Description, Var};
-use crate::driver::{last_log, log_line, Driven};
-use crate::fmi::{FmuState, Status, OK};
-use std::ffi::{c_char, c_int, c_void, CString};
-use std::path::{Path, PathBuf};
+use crate::driver::{driven_alike, instantiate, log_line, ok, Driven};
+use crate::fmi::{entry_points, fmu_dir, load_dir, Loaded, Status};
+use std::ffi::{c_char, c_int, c_void};
 
 pub type Instance = *mut c_void;
 pub type Vr = u32;
@@ -30,40 +29,8 @@ unsafe extern "C" fn logger(
     unsafe { log_line(status, category, message) }
 }
 
-macro_rules! api {
-    ($($field:ident: $symbol:literal fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
-        /// The entry points the suite calls, each under its standard name.
-        #[derive(Clone, Copy)]
-        pub struct Api {
-            $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
-        }
-
-        impl Api {
-            /// Resolve every symbol in the library `handle`.
-            ///
-            /// # Safety
-            /// `handle` is a live `dlopen` handle of an FMI 3.0 binary.
-            unsafe fn resolve(handle: *mut c_void) -> Result<Self, String> {
-                for name in SYMBOLS {
-                    let c = CString::new(*name).unwrap();
-                    // SAFETY: a live handle and a NUL-terminated name.
-                    if unsafe { libc::dlsym(handle, c.as_ptr()) }.is_null() {
-                        return Err(format!("symbol {name} is missing"));
-                    }
-                }
-                Ok(Api {
-                    $($field: unsafe {
-                        let name = CString::new($symbol).unwrap();
-                        let p = libc::dlsym(handle, name.as_ptr());
-                        std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
-                    },)*
-                })
-            }
-        }
-    };
-}
-
-/// Every function of `fmi3Functions.h`: each must be exported, whatever the FMU supports.
+/// Every function of `fmi3Functions.h`: each must be exported, whatever the FMU supports
+/// (the suite calls those of [`Api`]).
 pub const SYMBOLS: &[&str] = &[
     "fmi3GetVersion",
     "fmi3SetDebugLogging",
@@ -142,18 +109,15 @@ pub const SYMBOLS: &[&str] = &[
     "fmi3ActivateModelPartition",
 ];
 
-api! {
+entry_points! {
+    Version::Fmi3, exported: SYMBOLS;
     get_version: "fmi3GetVersion" fn() -> *const c_char;
     set_debug_logging: "fmi3SetDebugLogging" fn(Instance, Boolean, usize, *const *const c_char) -> Status;
     instantiate_model_exchange: "fmi3InstantiateModelExchange" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, *mut c_void, Option<LogMessage>) -> Instance;
     instantiate_co_simulation: "fmi3InstantiateCoSimulation" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, Boolean, Boolean, *const Vr, usize, *mut c_void, Option<LogMessage>, *const c_void) -> Instance;
     instantiate_scheduled_execution: "fmi3InstantiateScheduledExecution" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, *mut c_void, Option<LogMessage>, *const c_void, *const c_void, *const c_void) -> Instance;
-    free_instance: "fmi3FreeInstance" fn(Instance);
     enter_initialization_mode: "fmi3EnterInitializationMode" fn(Instance, Boolean, f64, f64, Boolean, f64) -> Status;
-    exit_initialization_mode: "fmi3ExitInitializationMode" fn(Instance) -> Status;
     enter_event_mode: "fmi3EnterEventMode" fn(Instance) -> Status;
-    terminate: "fmi3Terminate" fn(Instance) -> Status;
-    reset: "fmi3Reset" fn(Instance) -> Status;
     get_float32: "fmi3GetFloat32" fn(Instance, *const Vr, usize, *mut f32, usize) -> Status;
     get_float64: "fmi3GetFloat64" fn(Instance, *const Vr, usize, *mut f64, usize) -> Status;
     get_int32: "fmi3GetInt32" fn(Instance, *const Vr, usize, *mut i32, usize) -> Status;
@@ -171,12 +135,6 @@ api! {
     set_string: "fmi3SetString" fn(Instance, *const Vr, usize, *const *const c_char, usize) -> Status;
     set_binary: "fmi3SetBinary" fn(Instance, *const Vr, usize, *const usize, *const *const u8, usize) -> Status;
     get_clock: "fmi3GetClock" fn(Instance, *const Vr, usize, *mut Boolean) -> Status;
-    get_fmu_state: "fmi3GetFMUState" fn(Instance, *mut FmuState) -> Status;
-    set_fmu_state: "fmi3SetFMUState" fn(Instance, FmuState) -> Status;
-    free_fmu_state: "fmi3FreeFMUState" fn(Instance, *mut FmuState) -> Status;
-    serialized_fmu_state_size: "fmi3SerializedFMUStateSize" fn(Instance, FmuState, *mut usize) -> Status;
-    serialize_fmu_state: "fmi3SerializeFMUState" fn(Instance, FmuState, *mut u8, usize) -> Status;
-    deserialize_fmu_state: "fmi3DeserializeFMUState" fn(Instance, *const u8, usize, *mut FmuState) -> Status;
     get_directional_derivative: "fmi3GetDirectionalDerivative" fn(Instance, *const Vr, usize, *const Vr, usize, *const f64, usize, *mut f64, usize) -> Status;
     get_adjoint_derivative: "fmi3GetAdjointDerivative" fn(Instance, *const Vr, usize, *const Vr, usize, *const f64, usize, *mut f64, usize) -> Status;
     enter_configuration_mode: "fmi3EnterConfigurationMode" fn(Instance) -> Status;
@@ -199,40 +157,12 @@ api! {
     activate_model_partition: "fmi3ActivateModelPartition" fn(Instance, Vr, f64) -> Status;
 }
 
-/// One packaged FMI 3.0 FMU: its description and its loaded binary.
-pub struct Fmu {
-    pub path: PathBuf,
-    pub description: Description,
-    pub api: Api,
-}
+/// A packaged FMI 3.0 FMU.
+pub type Fmu = Loaded<Api>;
 
 /// Every `*.fmu` in the `fmi3` folder beside the FMI 2.0 archives, loaded, sorted by name.
 pub fn load_all() -> Result<Vec<Fmu>, String> {
-    let dir = crate::fmi::fmu_dir().join("fmi3");
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .map_err(|e| {
-            format!(
-                "{}: {e}. Package the FMUs first: cargo run -p auv-harness -- package",
-                dir.display()
-            )
-        })?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
-        .collect();
-    paths.sort();
-    paths.iter().map(|p| load(p)).collect()
-}
-
-/// Unzip the description and the x86_64-linux binary of `path`, dlopen it.
-pub fn load(path: &Path) -> Result<Fmu, String> {
-    let (description, handle) = crate::description::open(path, Version::Fmi3)?;
-    // SAFETY: a live handle of an FMI 3.0 binary.
-    let api = unsafe { Api::resolve(handle) }.map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(Fmu {
-        path: path.to_path_buf(),
-        description,
-        api,
-    })
+    load_dir(&fmu_dir().join("fmi3"))
 }
 
 /// A live co-simulation instance.
@@ -245,13 +175,12 @@ pub struct Inst<'a> {
 impl<'a> Inst<'a> {
     /// fmi3InstantiateCoSimulation with the collecting logger, no event mode.
     pub fn new(fmu: &'a Fmu) -> Result<Self, String> {
-        let name = CString::new("hostile").unwrap();
-        let token = CString::new(fmu.description.token.as_str()).unwrap();
+        let what = "fmi3InstantiateCoSimulation";
         // SAFETY: valid strings; the logger is a plain function.
-        let c = unsafe {
+        let c = instantiate(what, &fmu.description.token, |name, token| unsafe {
             (fmu.api.instantiate_co_simulation)(
-                name.as_ptr(),
-                token.as_ptr(),
+                name,
+                token,
                 std::ptr::null(),
                 0,
                 0,
@@ -263,81 +192,22 @@ impl<'a> Inst<'a> {
                 Some(logger),
                 std::ptr::null(),
             )
-        };
-        if c.is_null() {
-            return Err(format!(
-                "fmi3InstantiateCoSimulation returned null: {}",
-                last_log()
-            ));
-        }
+        })?;
         Ok(Inst { fmu, c, t: 0.0 })
-    }
-
-    /// fmi3FreeInstance; the instance is gone afterwards.
-    pub fn free(self) {
-        // SAFETY: a live instance, freed once.
-        unsafe { (self.fmu.api.free_instance)(self.c) }
     }
 }
 
-// SAFETY (every method): `self.c` is a live instance of `self.fmu`; the pointers passed are
-// valid for the call. FMU state pointers go to the FMU unread: handing it stale or foreign ones
-// is what the suite does.
-#[allow(clippy::not_unsafe_ptr_arg_deref)]
 impl Driven for Inst<'_> {
-    fn description(&self) -> &Description {
-        &self.fmu.description
-    }
+    driven_alike!(Version::Fmi3, "Float64");
 
-    fn float_kind(&self) -> &'static str {
-        "Float64"
-    }
-
-    fn get_floats(&self, vrs: &[u32], xs: &mut [f64]) -> Status {
-        assert_eq!(vrs.len(), xs.len());
-        // SAFETY: matching lengths; a live instance.
-        unsafe {
-            (self.fmu.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr(), xs.len())
-        }
+    unsafe fn get_floats_raw(&self, vrs: *const u32, n: usize, xs: *mut f64) -> Status {
+        // SAFETY: a live instance; the caller's arrays of `n` elements each.
+        unsafe { (self.fmu.api.get_float64)(self.c, vrs, n, xs, n) }
     }
 
     fn enter_initialization(&mut self) -> Result<(), String> {
+        // SAFETY: a live instance.
         let s = unsafe { (self.fmu.api.enter_initialization_mode)(self.c, 0, 0.0, 0.0, 0, 0.0) };
-        if s == OK {
-            Ok(())
-        } else {
-            Err(format!(
-                "fmi3EnterInitializationMode returned {}: {}",
-                crate::fmi::status_name(s),
-                last_log()
-            ))
-        }
-    }
-    fn exit_initialization(&mut self) -> Status {
-        unsafe { (self.fmu.api.exit_initialization_mode)(self.c) }
-    }
-    fn terminate(&mut self) -> Status {
-        unsafe { (self.fmu.api.terminate)(self.c) }
-    }
-    fn get_fmu_state(&self, s: &mut FmuState) -> Status {
-        unsafe { (self.fmu.api.get_fmu_state)(self.c, s) }
-    }
-    fn set_fmu_state(&self, s: FmuState) -> Status {
-        unsafe { (self.fmu.api.set_fmu_state)(self.c, s) }
-    }
-    fn free_fmu_state(&self, s: &mut FmuState) -> Status {
-        unsafe { (self.fmu.api.free_fmu_state)(self.c, s) }
-    }
-    fn serialized_size(&self, s: FmuState, size: &mut usize) -> Status {
-        unsafe { (self.fmu.api.serialized_fmu_state_size)(self.c, s, size) }
-    }
-    fn serialize_into(&self, s: FmuState, buf: &mut [u8]) -> Status {
-        unsafe { (self.fmu.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr(), buf.len()) }
-    }
-    fn deserialize(&self, bytes: &[u8], s: &mut FmuState) -> Status {
-        unsafe { (self.fmu.api.deserialize_fmu_state)(self.c, bytes.as_ptr(), bytes.len(), s) }
-    }
-    fn name(&self, function: &str) -> String {
-        format!("fmi3{function}")
+        ok("fmi3EnterInitializationMode", s)
     }
 }

@@ -14,7 +14,7 @@
 //! `target/fmu`). Prints every finding and a summary line of counts; the
 //! exit status is 1 when anything was found, 2 on a usage error.
 
-use auv_hostile::{fmi, fmi3, fuzz, fuzz3, matrix, matrix3, regress, tally::Tally};
+use auv_hostile::{fmi, fmi3, fuzz, matrix, matrix3, regress, tally::Tally};
 use std::time::Duration;
 
 fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
@@ -68,7 +68,7 @@ fn run(args: &[String]) -> Result<(String, Tally), String> {
                 "fuzz ({cases} sequences of {calls} calls per FMU and FMI version from seed {seed})"
             );
             let mut tally = fuzz::run(&fmus, seed, cases, calls, timeout);
-            tally.merge(fuzz3::run(&fmus3, seed, cases, calls, timeout));
+            tally.merge(fuzz::run(&fmus3, seed, cases, calls, timeout));
             Ok((label, tally))
         }
         "regress" => {

@@ -8,7 +8,7 @@ use crate::driver::{last_log, log_lines, Inst, State};
 use crate::fmi::{status_name, Fmu, FmuState, Status, DISCARD, ERROR, FATAL, OK, WARNING};
 use crate::frame;
 use crate::tally::{Findings, Tally};
-use std::ffi::{c_char, c_int, CString};
+use std::ffi::{c_int, CString};
 use std::time::Duration;
 
 /// A named case on the FMU `fmu` (model identifier; `"*"` = every FMU).
@@ -168,35 +168,24 @@ fn stepped_state<'a>(fmu: &'a Fmu, f: &mut Findings) -> Option<(Inst<'a>, Vec<u8
 /// A refused fmi2DeSerializeFMUstate leaves the instance usable: Reset,
 /// Get/Set/FreeFMUstate and a step still work.
 fn still_usable(inst: &mut Inst, f: &mut Findings) {
-    let api = inst.fmu.api;
+    let (api, c) = (inst.fmu.api, inst.c);
     let mut s: FmuState = std::ptr::null_mut();
+    let mut want = |what, status, allowed| expect(f, what, status, &[allowed]);
     // SAFETY: a live instance.
     unsafe {
-        expect(
-            f,
-            "fmi2GetFMUstate after",
-            (api.get_fmu_state)(inst.c, &mut s),
-            &[OK],
-        );
-        expect(
-            f,
-            "fmi2SetFMUstate after",
-            (api.set_fmu_state)(inst.c, s),
-            &[OK],
-        );
-        expect(
-            f,
+        want("fmi2GetFMUstate after", (api.get_fmu_state)(c, &mut s), OK);
+        want("fmi2SetFMUstate after", (api.set_fmu_state)(c, s), OK);
+        want(
             "fmi2FreeFMUstate after",
-            (api.free_fmu_state)(inst.c, &mut s),
-            &[OK],
+            (api.free_fmu_state)(c, &mut s),
+            OK,
         );
-        expect(
-            f,
+        want(
             "fmi2DoStep after",
             inst.step(inst.fmu.description.step_size),
-            &[OK],
+            OK,
         );
-        expect(f, "fmi2Reset after", (api.reset)(inst.c), &[OK]);
+        want("fmi2Reset after", (api.reset)(c), OK);
     }
     inst.t = 0.0;
     if let Err(e) = inst.reach(State::StepComplete) {
@@ -266,67 +255,33 @@ fn status_rules(fmu: &Fmu, f: &mut Findings) {
         return;
     };
     let (api, c) = (fmu.api, inst.c);
-    let mut st: Status = 0;
     let mut x = 0.0;
     let mut k: c_int = 0;
-    let mut p: *const c_char = std::ptr::null();
+    let mut want = |what, status, allowed| expect(f, what, status, &[allowed]);
     // SAFETY: a live instance, valid out-pointers.
     unsafe {
-        expect(
-            f,
-            "fmi2GetStatus(fmi2DoStepStatus)",
-            (api.get_status)(c, 0, &mut st),
-            &[DISCARD],
-        );
-        expect(
-            f,
+        let status = (api.get_status)(c, 0, &mut 0);
+        want("fmi2GetStatus(fmi2DoStepStatus)", status, DISCARD);
+        want(
             "fmi2GetIntegerStatus",
             (api.get_integer_status)(c, 0, &mut k),
-            &[DISCARD],
+            DISCARD,
         );
-        expect(
-            f,
-            "fmi2GetStringStatus(fmi2PendingStatus)",
-            (api.get_string_status)(c, 1, &mut p),
-            &[DISCARD],
-        );
-        expect(
-            f,
-            "fmi2GetRealStatus(fmi2DoStepStatus)",
-            (api.get_real_status)(c, 0, &mut x),
-            &[DISCARD],
-        );
-        expect(
-            f,
-            "fmi2GetBooleanStatus(fmi2DoStepStatus)",
-            (api.get_boolean_status)(c, 0, &mut k),
-            &[DISCARD],
-        );
-        expect(
-            f,
-            "fmi2GetRealStatus(fmi2LastSuccessfulTime)",
-            (api.get_real_status)(c, 2, &mut x),
-            &[OK],
-        );
-        expect(
-            f,
-            "fmi2GetBooleanStatus(fmi2Terminated)",
-            (api.get_boolean_status)(c, 3, &mut k),
-            &[OK],
-        );
-        expect(f, "fmi2CancelStep", (api.cancel_step)(c), &[ERROR]);
-        expect(
-            f,
-            "fmi2SetRealInputDerivatives",
-            (api.set_real_input_derivatives)(c, &0, 1, &1, &0.0),
-            &[ERROR],
-        );
-        expect(
-            f,
-            "fmi2GetRealOutputDerivatives",
-            (api.get_real_output_derivatives)(c, &0, 1, &1, &mut x),
-            &[ERROR],
-        );
+        let string = (api.get_string_status)(c, 1, &mut std::ptr::null());
+        want("fmi2GetStringStatus(fmi2PendingStatus)", string, DISCARD);
+        let real = (api.get_real_status)(c, 0, &mut x);
+        want("fmi2GetRealStatus(fmi2DoStepStatus)", real, DISCARD);
+        let boolean = (api.get_boolean_status)(c, 0, &mut k);
+        want("fmi2GetBooleanStatus(fmi2DoStepStatus)", boolean, DISCARD);
+        let real = (api.get_real_status)(c, 2, &mut x);
+        want("fmi2GetRealStatus(fmi2LastSuccessfulTime)", real, OK);
+        let boolean = (api.get_boolean_status)(c, 3, &mut k);
+        want("fmi2GetBooleanStatus(fmi2Terminated)", boolean, OK);
+        want("fmi2CancelStep", (api.cancel_step)(c), ERROR);
+        let input = (api.set_real_input_derivatives)(c, &0, 1, &1, &0.0);
+        want("fmi2SetRealInputDerivatives", input, ERROR);
+        let output = (api.get_real_output_derivatives)(c, &0, 1, &1, &mut x);
+        want("fmi2GetRealOutputDerivatives", output, ERROR);
     }
     logged(f, "fmi2CancelStep", &["fmi2CancelStep", "pending"]);
     logged(
@@ -495,52 +450,27 @@ fn foreign_state_refused(fmu: &Fmu, f: &mut Findings) {
     };
     let api = fmu.api;
     let mut s: FmuState = std::ptr::null_mut();
+    let made_up = 0x1000 as FmuState;
+    let mut want = |what, status, allowed| expect(f, what, status, &[allowed]);
     // SAFETY: live instances; the made-up pointers are never dereferenced
     // by a correct FMU.
     unsafe {
-        expect(
-            f,
-            "fmi2GetFMUstate",
-            (api.get_fmu_state)(a.c, &mut s),
-            &[OK],
-        );
-        expect(
-            f,
+        want("fmi2GetFMUstate", (api.get_fmu_state)(a.c, &mut s), OK);
+        want(
             "another instance's state",
             (api.set_fmu_state)(b.c, s),
-            &[ERROR],
+            ERROR,
         );
-        expect(
-            f,
-            "a made-up state",
-            (api.set_fmu_state)(b.c, 0x1000 as FmuState),
-            &[ERROR],
-        );
-        let mut size = 0;
-        expect(
-            f,
-            "size of a made-up state",
-            (api.serialized_fmu_state_size)(b.c, 0x1000 as FmuState, &mut size),
-            &[ERROR],
-        );
+        want("a made-up state", (api.set_fmu_state)(b.c, made_up), ERROR);
+        let size = (api.serialized_fmu_state_size)(b.c, made_up, &mut 0);
+        want("size of a made-up state", size, ERROR);
         let mut stale = s;
-        expect(
-            f,
-            "fmi2FreeFMUstate",
-            (api.free_fmu_state)(a.c, &mut s),
-            &[OK],
-        );
-        expect(
-            f,
-            "a freed state",
-            (api.set_fmu_state)(a.c, stale),
-            &[ERROR],
-        );
-        expect(
-            f,
+        want("fmi2FreeFMUstate", (api.free_fmu_state)(a.c, &mut s), OK);
+        want("a freed state", (api.set_fmu_state)(a.c, stale), ERROR);
+        want(
             "freeing it again",
             (api.free_fmu_state)(a.c, &mut stale),
-            &[ERROR],
+            ERROR,
         );
     }
 }

@@ -475,8 +475,8 @@ fn foreign_state_refused(fmu: &Fmu, f: &mut Findings) {
     }
 }
 
-/// A fuzz sequence that once found something, replayed: it must now find
-/// nothing.
+/// The FMI 2.0 fuzz sequence of `seed` (the fuzzer's default length), in
+/// this process: it must find nothing.
 fn fuzz_seed(fmu: &Fmu, f: &mut Findings, seed: u64) {
     let text = crate::fuzz::sequence(fmu, seed, crate::fuzz::DEFAULT_CALLS);
     for line in text.lines() {
@@ -551,9 +551,9 @@ fn state_functions_refuse_bad_pointers(inst: &Inst, f: &mut Findings) {
     }
 }
 
-/// Absurd but finite design weights (what fuzz seeds 1519 and 1913 set:
-/// an SVD of NaN panicked, the instance went fmi2Fatal): initialization is
-/// an fmi2Error naming the weights, and everything after it still answers.
+/// Absurd but finite design weights: initialization is an fmi2Error naming
+/// the weights (not a panic in the design's SVD of NaN, which the layer
+/// turns into fmi2Fatal), and everything after it still answers.
 fn absurd_weight(fmu: &Fmu, f: &mut Findings, name: &str, names: &str) {
     let Some(mut inst) = ready(fmu, f, State::InitializationMode) else {
         return;

@@ -235,6 +235,14 @@ fn forge_nan_state(fmu: &Fmu, bytes: &[u8]) -> Option<Vec<u8>> {
     (tag == 0).then(|| frame::patched(bytes, at, &f64::NAN.to_le_bytes()))
 }
 
+/// AuvPlant's `sensor_period` at 1e-300 s, inside the table's `min = 0`: a step would count
+/// sensor instants for ever, so the restore refuses it.
+fn forge_tiny_sensor_period(fmu: &Fmu, bytes: &[u8]) -> Option<Vec<u8>> {
+    let p = fmu.description.var("sensor_period")?;
+    let &(tag, at) = frame::values(bytes).0.get(p.vr as usize)?;
+    (tag == 0).then(|| frame::patched(bytes, at, &1e-300f64.to_le_bytes()))
+}
+
 fn forge_model_version(_: &Fmu, bytes: &[u8]) -> Option<Vec<u8>> {
     let at = frame::values(bytes).1?;
     let v = u32::from_le_bytes(bytes.get(at..at + 4)?.try_into().ok()?);
@@ -707,6 +715,11 @@ pub const CASES: &[Case] = &[
         name: "statespace_state_with_invalid_parameters_is_refused",
         fmu: "StateSpace",
         run: |m, f| forged_state_refused(m, f, forge_nx_13, &["nx"]),
+    },
+    Case {
+        name: "plant_state_with_a_tiny_sensor_period_is_refused",
+        fmu: "AuvPlant",
+        run: |m, f| forged_state_refused(m, f, forge_tiny_sensor_period, &["sensor_period"]),
     },
     Case {
         name: "restored_non_finite_value_is_refused",

@@ -83,6 +83,7 @@ regressions! {
     lqg_takes_any_step_size;
     heading_takes_any_step_size;
     statespace_state_with_invalid_parameters_is_refused;
+    plant_state_with_a_tiny_sensor_period_is_refused;
     restored_non_finite_value_is_refused;
     model_state_layout_is_versioned;
     garbage_state_leaves_instance_usable;

@@ -1,11 +1,12 @@
 //! Rust side of the FMU logger callback.
 //!
-//! Each instance owns a boxed [`LoggerEnv`] whose address is the FMI `componentEnvironment`.
-//! The C shim (`logger_shim.c`) formats the variadic message and calls [`LoggerEnv::sink`], the
-//! first field, with that pointer; we print the message to stderr with the instance name, status
-//! and category, and remember the last Error/Fatal message (or the last message at all) so a
-//! failing FMI call can quote what the FMU said. No global state: the pointer says which
-//! instance is talking.
+//! Each instance owns a boxed [`LoggerEnv`] whose address is the FMI `componentEnvironment`
+//! (FMI 3.0: `instanceEnvironment`). The C shim (`logger_shim.c`) formats FMI 2.0's variadic
+//! message and calls [`LoggerEnv::sink`], the first field, with that pointer; FMI 3.0's callback
+//! ([`fmi3_log_message`]) is not variadic and goes to the same sink directly. We print the
+//! message to stderr with the instance name, status and category, and remember the last
+//! Error/Fatal message (or the last message at all) so a failing FMI call can quote what the FMU
+//! said. No global state: the pointer says which instance is talking.
 
 use fmi2_schema::Status;
 use std::ffi::{c_char, c_int, c_void, CStr};
@@ -97,11 +98,15 @@ impl LoggerEnv {
     }
 }
 
-unsafe fn lossy(p: *const c_char) -> String {
+/// A C string an FMU passed (a null pointer is empty), copied before the FMU may reuse it.
+///
+/// # Safety
+/// `p` is null or a NUL-terminated string.
+pub(crate) unsafe fn lossy(p: *const c_char) -> String {
     if p.is_null() {
         String::new()
     } else {
-        // SAFETY: the shim passes NUL-terminated strings from the FMU or its own buffer.
+        // SAFETY: the caller's contract.
         unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
     }
 }
@@ -118,8 +123,26 @@ unsafe extern "C" fn log_sink(
         // SAFETY: `env` is the `Box<LoggerEnv>` we passed as componentEnvironment; it lives
         // until after fmi2FreeInstance returns.
         let env = unsafe { &*(env as *const LoggerEnv) };
+        // SAFETY: the shim passes NUL-terminated strings from the FMU or its own buffer (or
+        // null for an instance name an FMI 3.0 callback does not give).
         let (reported, category, message) =
             unsafe { (lossy(instance), lossy(category), lossy(message)) };
         env.record(&reported, status, &category, &message);
     });
+}
+
+/// The `fmi3LogMessageCallback`: not variadic in FMI 3.0, so no C shim is needed, and without
+/// the instance name an FMI 2.0 logger is passed; otherwise what [`log_sink`] does.
+///
+/// # Safety
+/// `env` is the `Box<LoggerEnv>` passed as instanceEnvironment, alive until after
+/// fmi3FreeInstance returns; the strings are the FMU's, NUL-terminated.
+pub(crate) unsafe extern "C" fn fmi3_log_message(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: the caller's contract, which is log_sink's.
+    unsafe { log_sink(env, std::ptr::null(), status, category, message) }
 }

@@ -10,12 +10,12 @@
 //! interface as FMI 2.0; an array's value reference moves all its elements (`nValues` is the
 //! number of values, not of value references).
 
+use super::calls::{Calls, InstanceState, Statuses};
 use super::{end_within, state, symbol, Failure, FmiError, Library, Simulator, StepOutcome};
-use crate::logger::LoggerEnv;
+use crate::logger::{fmi3_log_message, lossy};
 use crate::model_description::Wire;
-use anyhow::{bail, Context, Result};
-use fmi2_schema::{InvalidStatus, Status};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use anyhow::{Context, Result};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -77,44 +77,17 @@ super::fmi_functions! {
 
 /// `fmi3GetVersion` of a freshly loaded library, checked.
 pub(super) fn check_version(lib: &Library<Functions>, so: &Path) -> Result<()> {
-    // SAFETY: returns a static C string per the standard.
-    let version = unsafe { CStr::from_ptr((lib.functions.get_version)()) }.to_string_lossy();
-    if !version.starts_with("3.") {
-        bail!(
-            "{}: fmi3GetVersion returned '{version}', expected '3.x'",
-            so.display()
-        );
+    let version = lib.functions.get_version;
+    // SAFETY: fmi3GetVersion returns a static C string per the standard.
+    unsafe {
+        super::check_version(
+            version(),
+            "fmi3GetVersion",
+            "3.x",
+            |v| v.starts_with("3."),
+            so,
+        )
     }
-    Ok(())
-}
-
-/// The `fmi3LogMessageCallback`: not variadic in FMI 3.0, so no C shim is needed.
-unsafe extern "C" fn log_message(env: *mut c_void, status: c_int, category: Str, message: Str) {
-    // A panic must not unwind into the FMU's C frames.
-    let _ = std::panic::catch_unwind(|| {
-        // SAFETY: `env` is the `Box<LoggerEnv>` passed as instanceEnvironment; it lives until
-        // after fmi3FreeInstance returns. The strings are the FMU's, NUL-terminated.
-        let env = unsafe { &*(env as *const LoggerEnv) };
-        let text = |p: Str| {
-            if p.is_null() {
-                String::new()
-            } else {
-                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-            }
-        };
-        env.record("", status, &text(category), &text(message));
-    });
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum State {
-    Instantiated,
-    Initialization,
-    Stepping,
-    Terminated,
-    Failed,
-    /// A call returned fmi3Fatal: FMI 3.0 allows no further call on any instance of the FMU.
-    Fatal,
 }
 
 /// One `fmi3Instance` in co-simulation. Freed on drop, after `fmi3Terminate` when it was
@@ -122,11 +95,9 @@ enum State {
 pub struct Instance {
     lib: Arc<Library<Functions>>,
     inst: Inst,
-    name: String,
-    state: State,
     /// Tolerance, start and stop time, passed on at `fmi3EnterInitializationMode`.
     experiment: (Option<f64>, f64, Option<f64>),
-    env: Box<LoggerEnv>,
+    calls: Calls,
 }
 
 // SAFETY: an FMI 3.0 instance may be used from any one thread at a time; `Instance` is not Sync.
@@ -142,15 +113,15 @@ impl Instance {
         name: &str,
         debug_logging: bool,
     ) -> Result<Self> {
-        let env = LoggerEnv::new(name, debug_logging);
+        let calls = Calls::new(name, debug_logging, Statuses::Fmi3);
         let cname = CString::new(name).context("instance name contains NUL")?;
         let token = CString::new(token).context("instantiationToken contains NUL")?;
         // FMI 3.0 passes a native path with a trailing separator, not a URI.
         let mut path = resources.as_os_str().as_encoded_bytes().to_vec();
         path.push(b'/');
         let path = CString::new(path).context("the resource path contains NUL")?;
-        // SAFETY: all strings are NUL-terminated and outlive the call; env is boxed and kept
-        // alive by the Instance for as long as the FMU instance exists.
+        // SAFETY: all strings are NUL-terminated and outlive the call; the logger is boxed and
+        // kept alive by the Instance for as long as the FMU instance exists.
         let inst = unsafe {
             (lib.functions.instantiate)(
                 cname.as_ptr(),
@@ -162,127 +133,212 @@ impl Instance {
                 false,
                 std::ptr::null(),
                 0,
-                &*env as *const LoggerEnv as *mut c_void,
-                Some(log_message),
+                calls.env_ptr(),
+                Some(fmi3_log_message),
                 std::ptr::null(),
             )
         };
         if inst.is_null() {
-            return Err(FmiError {
-                instance: name.to_string(),
-                call: "fmi3InstantiateCoSimulation",
-                failure: Failure::Null,
-                message: env.take_last_message(),
-            }
-            .into());
+            return Err(calls
+                .error("fmi3InstantiateCoSimulation", Failure::Null)
+                .into());
         }
         Ok(Self {
             lib,
             inst,
-            name: name.to_string(),
-            state: State::Instantiated,
             experiment: (None, 0.0, None),
-            env,
+            calls,
         })
     }
 
-    fn error(&mut self, call: &'static str, failure: Failure) -> FmiError {
-        FmiError {
-            instance: self.name.clone(),
-            call,
-            failure,
-            message: self.env.take_last_message(),
-        }
-    }
-
-    /// The status `raw` as a result: Warning is logged and counts as success. `fmi3Status`
-    /// has no Pending; its numbers are otherwise those of FMI 2.0.
+    /// [`Calls::check`]: every call the master makes of an FMI 3.0 instance only passes or
+    /// fails (`fmi3Status` has no Pending that could leave a step running).
     fn check(&mut self, call: &'static str, raw: Raw) -> Result<(), FmiError> {
-        let failure = match Status::from_raw(raw) {
-            Ok(Status::Ok) => return Ok(()),
-            Ok(Status::Warning) => {
-                let m = self.env.take_last_message();
-                crate::stderr::say(format_args!(
-                    "warning: instance '{}': {call} returned Warning{}",
-                    self.name,
-                    m.map(|m| format!(": {m}")).unwrap_or_default()
-                ));
-                return Ok(());
-            }
-            Ok(Status::Pending) => Failure::Invalid(InvalidStatus(raw)),
-            Ok(s) => Failure::Returned(s),
-            Err(e) => Failure::Invalid(e),
-        };
-        match failure {
-            Failure::Returned(Status::Discard) => {}
-            Failure::Returned(Status::Fatal) => self.state = State::Fatal,
-            _ => self.state = State::Failed,
-        }
-        Err(self.error(call, failure))
-    }
-
-    fn optional<F>(&mut self, f: Option<F>, call: &'static str) -> Result<F, FmiError> {
-        f.ok_or_else(|| self.error(call, Failure::Missing))
+        self.calls.check(call, raw).map(drop)
     }
 }
 
-/// `get_numbers` / `set_numbers` for the numeric C types: values cross through a buffer of
-/// the C type, converted from and to the master's f64.
-macro_rules! numbers {
-    ($self:ident, $wire:ident, $vrs:ident, $values:ident, get {
-        $($w:ident => $f:ident: $t:ty,)*
-    }) => {
-        match $wire {
-            $(Wire::$w => {
-                let mut buf: Vec<$t> = vec![Default::default(); $values.len()];
-                // SAFETY: the instance is live; buf has nValues = values.len() elements.
-                let r = unsafe {
-                    ($self.lib.functions.$f)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_mut_ptr(), buf.len())
-                };
-                $self.check(concat!("fmi3Get", stringify!($w)), r)?;
-                for (o, x) in $values.iter_mut().zip(buf) {
-                    *o = x as f64;
-                }
-                Ok(())
-            })*
-            Wire::Boolean => {
-                let mut buf = vec![false; $values.len()];
-                // SAFETY: as above.
-                let r = unsafe {
-                    ($self.lib.functions.get_boolean)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_mut_ptr(), buf.len())
-                };
-                $self.check("fmi3GetBoolean", r)?;
-                for (o, b) in $values.iter_mut().zip(buf) {
-                    *o = b as i32 as f64;
-                }
-                Ok(())
+/// A C type FMI 3.0 moves numbers as. Its values cross through a buffer, converted from and
+/// to the master's `f64` (a Boolean as 0/1), except those of `f64` itself, which move in place.
+trait Number: Copy + Default {
+    fn from_f64(x: f64) -> Self;
+    fn to_f64(self) -> f64;
+    /// The master's values as this type's when they are the same (`f64`): then no buffer.
+    fn in_place(_values: &mut [f64]) -> Option<&mut [Self]> {
+        None
+    }
+    /// As [`Number::in_place`], to be read.
+    fn in_place_ref(_values: &[f64]) -> Option<&[Self]> {
+        None
+    }
+}
+
+/// The numeric C types other than the master's own, converted with `as`.
+macro_rules! number {
+    ($($t:ty),*) => {$(
+        impl Number for $t {
+            fn from_f64(x: f64) -> Self {
+                x as $t
             }
-            w => Err($self.error("fmi3Get*", Failure::NotCalled(not_a_number(w)))),
-        }
-    };
-    ($self:ident, $wire:ident, $vrs:ident, $values:ident, set {
-        $($w:ident => $f:ident: $t:ty,)*
-    }) => {
-        match $wire {
-            $(Wire::$w => {
-                let buf: Vec<$t> = $values.iter().map(|&x| x as $t).collect();
-                // SAFETY: the instance is live; buf has nValues = values.len() elements.
-                let r = unsafe {
-                    ($self.lib.functions.$f)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_ptr(), buf.len())
-                };
-                $self.check(concat!("fmi3Set", stringify!($w)), r)
-            })*
-            Wire::Boolean => {
-                let buf: Vec<bool> = $values.iter().map(|&x| x != 0.0).collect();
-                // SAFETY: as above.
-                let r = unsafe {
-                    ($self.lib.functions.set_boolean)($self.inst, $vrs.as_ptr(), $vrs.len(), buf.as_ptr(), buf.len())
-                };
-                $self.check("fmi3SetBoolean", r)
+            fn to_f64(self) -> f64 {
+                self as f64
             }
-            w => Err($self.error("fmi3Set*", Failure::NotCalled(not_a_number(w)))),
         }
-    };
+    )*};
+}
+
+number!(f32, i8, u8, i16, u16, i32, u32, i64, u64);
+
+impl Number for f64 {
+    fn from_f64(x: f64) -> Self {
+        x
+    }
+    fn to_f64(self) -> f64 {
+        self
+    }
+    fn in_place(values: &mut [f64]) -> Option<&mut [f64]> {
+        Some(values)
+    }
+    fn in_place_ref(values: &[f64]) -> Option<&[f64]> {
+        Some(values)
+    }
+}
+
+impl Number for Bool {
+    fn from_f64(x: f64) -> Self {
+        x != 0.0
+    }
+    fn to_f64(self) -> f64 {
+        self as i32 as f64
+    }
+}
+
+/// The get/set family of one C type (`fmi3GetInt8`, `fmi3SetInt8`), with the names of its
+/// two functions.
+struct Family<T> {
+    get: unsafe extern "C" fn(Inst, Vr, usize, *mut T, usize) -> Raw,
+    set: unsafe extern "C" fn(Inst, Vr, usize, *const T, usize) -> Raw,
+    names: [&'static str; 2],
+}
+
+/// Which way numbers move, the one thing in which `get_numbers` and `set_numbers` differ;
+/// [`Instance::numbers`] chooses the C type, the same for both.
+trait Direction {
+    /// The name of the family when the wire has no C number type.
+    const ANY: &'static str;
+    /// How many values move (nValues: an array's value reference moves all its elements).
+    fn n_values(&self) -> usize;
+    /// Move the values of `vrs` of instance `i` with the function of `f` that goes this way.
+    fn run<T: Number>(self, i: &mut Instance, vrs: &[u32], f: Family<T>) -> Result<(), FmiError>;
+}
+
+/// Into the master's values.
+struct Get<'a>(&'a mut [f64]);
+
+/// From the master's values.
+struct Set<'a>(&'a [f64]);
+
+impl Direction for Get<'_> {
+    const ANY: &'static str = "fmi3Get*";
+
+    fn n_values(&self) -> usize {
+        self.0.len()
+    }
+
+    fn run<T: Number>(self, i: &mut Instance, vrs: &[u32], f: Family<T>) -> Result<(), FmiError> {
+        let values = self.0;
+        if let Some(direct) = T::in_place(values) {
+            // SAFETY: the instance is live; `direct` has nValues elements.
+            let r = unsafe {
+                (f.get)(
+                    i.inst,
+                    vrs.as_ptr(),
+                    vrs.len(),
+                    direct.as_mut_ptr(),
+                    direct.len(),
+                )
+            };
+            return i.check(f.names[0], r);
+        }
+        let mut buf = vec![T::default(); values.len()];
+        // SAFETY: the instance is live; buf has nValues = values.len() elements.
+        let r = unsafe { (f.get)(i.inst, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), buf.len()) };
+        i.check(f.names[0], r)?;
+        for (o, x) in values.iter_mut().zip(buf) {
+            *o = x.to_f64();
+        }
+        Ok(())
+    }
+}
+
+impl Direction for Set<'_> {
+    const ANY: &'static str = "fmi3Set*";
+
+    fn n_values(&self) -> usize {
+        self.0.len()
+    }
+
+    fn run<T: Number>(self, i: &mut Instance, vrs: &[u32], f: Family<T>) -> Result<(), FmiError> {
+        let buf: Vec<T>;
+        let values = match T::in_place_ref(self.0) {
+            Some(direct) => direct,
+            None => {
+                buf = self.0.iter().map(|&x| T::from_f64(x)).collect();
+                &buf
+            }
+        };
+        // SAFETY: the instance is live; `values` has nValues elements.
+        let r = unsafe {
+            (f.set)(
+                i.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
+        };
+        i.check(f.names[1], r)
+    }
+}
+
+impl Instance {
+    /// Move the numbers of `vrs`, all of type `wire`, the way `to` says, with the get or set
+    /// function of the C type `wire` names.
+    fn numbers<D: Direction>(&mut self, wire: Wire, vrs: &[u32], to: D) -> Result<(), FmiError> {
+        assert!(to.n_values() >= vrs.len());
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        let f = &self.lib.functions;
+        macro_rules! by_wire {
+            ($($w:ident => $get:ident, $set:ident;)*) => {
+                match wire {
+                    $(Wire::$w => {
+                        let names = [
+                            concat!("fmi3Get", stringify!($w)),
+                            concat!("fmi3Set", stringify!($w)),
+                        ];
+                        let family = Family { get: f.$get, set: f.$set, names };
+                        to.run(self, vrs, family)
+                    })*
+                    w => Err(self.calls.error(D::ANY, Failure::NotCalled(not_a_number(w)))),
+                }
+            };
+        }
+        by_wire! {
+            Float64 => get_float64, set_float64;
+            Float32 => get_float32, set_float32;
+            Int8 => get_int8, set_int8;
+            UInt8 => get_uint8, set_uint8;
+            Int16 => get_int16, set_int16;
+            UInt16 => get_uint16, set_uint16;
+            Int32 => get_int32, set_int32;
+            UInt32 => get_uint32, set_uint32;
+            Int64 => get_int64, set_int64;
+            UInt64 => get_uint64, set_uint64;
+            Boolean => get_boolean, set_boolean;
+        }
+    }
 }
 
 /// Why values of `wire` cannot pass as numbers.
@@ -298,15 +354,16 @@ state::stateful!(Instance, inst, state::FMI3);
 
 impl Simulator for Instance {
     fn name(&self) -> &str {
-        &self.name
+        self.calls.name()
     }
 
     fn set_debug_logging(&mut self, on: bool) -> Result<(), FmiError> {
-        const F: &str = "fmi3SetDebugLogging";
-        let f = self.optional(self.lib.functions.set_debug_logging, F)?;
-        // SAFETY: the instance is live; zero categories with a null array means all of them.
-        let r = unsafe { f(self.inst, on, 0, std::ptr::null()) };
-        self.check(F, r)
+        let f = self.lib.functions.set_debug_logging;
+        self.calls.call_optional(f, "fmi3SetDebugLogging", |f| {
+            // SAFETY: the instance is live; zero categories with a null array means all of them.
+            unsafe { f(self.inst, on, 0, std::ptr::null()) }
+        })?;
+        Ok(())
     }
 
     fn setup_experiment(
@@ -332,16 +389,19 @@ impl Simulator for Instance {
                 stop.unwrap_or(0.0),
             )
         };
-        self.check("fmi3EnterInitializationMode", r)?;
-        self.state = State::Initialization;
+        self.calls.check_into(
+            "fmi3EnterInitializationMode",
+            r,
+            InstanceState::Initialization,
+        )?;
         Ok(())
     }
 
     fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
         // SAFETY: the instance is live.
         let r = unsafe { (self.lib.functions.exit_initialization_mode)(self.inst) };
-        self.check("fmi3ExitInitializationMode", r)?;
-        self.state = State::Stepping;
+        self.calls
+            .check_into("fmi3ExitInitializationMode", r, InstanceState::Stepping)?;
         Ok(())
     }
 
@@ -367,100 +427,46 @@ impl Simulator for Instance {
             return Ok(StepOutcome::Completed);
         }
         let what = "lastSuccessfulTime with terminateSimulation";
-        let time = end_within(last, t, h, what).map_err(|f| self.error("fmi3DoStep", f))?;
+        let time = end_within(last, t, h, what).map_err(|f| self.calls.error("fmi3DoStep", f))?;
         Ok(StepOutcome::Terminated {
             time,
-            message: self.env.take_last_message(),
+            message: self.calls.env.take_last_message(),
         })
     }
 
     fn terminate(&mut self) -> Result<(), FmiError> {
         // SAFETY: the instance is live.
         let r = unsafe { (self.lib.functions.terminate)(self.inst) };
-        self.state = State::Terminated;
+        self.calls.state = InstanceState::Terminated;
         self.check("fmi3Terminate", r)
     }
 
     fn reset(&mut self) -> Result<(), FmiError> {
-        const F: &str = "fmi3Reset";
-        let f = self.optional(self.lib.functions.reset, F)?;
+        let f = self.lib.functions.reset;
         // SAFETY: the instance is live.
-        let r = unsafe { f(self.inst) };
-        self.check(F, r)?;
-        self.state = State::Instantiated;
+        self.calls
+            .call_optional(f, "fmi3Reset", |f| unsafe { f(self.inst) })?;
+        self.calls.state = InstanceState::Instantiated;
         Ok(())
     }
 
     fn get_numbers(&mut self, wire: Wire, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        assert!(values.len() >= vrs.len());
-        if vrs.is_empty() {
-            return Ok(());
-        }
-        if wire == Wire::Float64 {
-            // The master's own type: straight into `values`, no buffer.
-            // SAFETY: the instance is live; `values` has nValues elements.
-            let r = unsafe {
-                (self.lib.functions.get_float64)(
-                    self.inst,
-                    vrs.as_ptr(),
-                    vrs.len(),
-                    values.as_mut_ptr(),
-                    values.len(),
-                )
-            };
-            return self.check("fmi3GetFloat64", r);
-        }
-        numbers!(self, wire, vrs, values, get {
-            Float32 => get_float32: f32,
-            Int8 => get_int8: i8,
-            UInt8 => get_uint8: u8,
-            Int16 => get_int16: i16,
-            UInt16 => get_uint16: u16,
-            Int32 => get_int32: i32,
-            UInt32 => get_uint32: u32,
-            Int64 => get_int64: i64,
-            UInt64 => get_uint64: u64,
-        })
+        self.numbers(wire, vrs, Get(values))
     }
 
     fn set_numbers(&mut self, wire: Wire, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
-        assert!(values.len() >= vrs.len());
-        if vrs.is_empty() {
-            return Ok(());
-        }
-        if wire == Wire::Float64 {
-            // SAFETY: the instance is live; `values` has nValues elements.
-            let r = unsafe {
-                (self.lib.functions.set_float64)(
-                    self.inst,
-                    vrs.as_ptr(),
-                    vrs.len(),
-                    values.as_ptr(),
-                    values.len(),
-                )
-            };
-            return self.check("fmi3SetFloat64", r);
-        }
-        numbers!(self, wire, vrs, values, set {
-            Float32 => set_float32: f32,
-            Int8 => set_int8: i8,
-            UInt8 => set_uint8: u8,
-            Int16 => set_int16: i16,
-            UInt16 => set_uint16: u16,
-            Int32 => set_int32: i32,
-            UInt32 => set_uint32: u32,
-            Int64 => set_int64: i64,
-            UInt64 => set_uint64: u64,
-        })
+        self.numbers(wire, vrs, Set(values))
     }
 
     fn set_string(&mut self, wire: Wire, vr: u32, value: &str) -> Result<(), FmiError> {
         const F: &str = "fmi3SetString";
         if wire != Wire::String {
-            return Err(self.error(F, Failure::NotCalled(not_a_number(wire))));
+            return Err(self.calls.error(F, Failure::NotCalled(not_a_number(wire))));
         }
         let Ok(c) = CString::new(value) else {
-            return Err(self.error(F, Failure::NotCalled("a value contains NUL")));
+            return Err(self
+                .calls
+                .error(F, Failure::NotCalled("a value contains NUL")));
         };
         let p = c.as_ptr();
         // SAFETY: the instance is live; one value reference and one string that outlives
@@ -474,12 +480,8 @@ impl Simulator for Instance {
         // SAFETY: the instance is live; one value reference and one out pointer.
         let r = unsafe { (self.lib.functions.get_string)(self.inst, &vr, 1, &mut p, 1) };
         self.check("fmi3GetString", r)?;
-        Ok(if p.is_null() {
-            String::new()
-        } else {
-            // SAFETY: on success the FMU returned a NUL-terminated string.
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        })
+        // SAFETY: on success the FMU returned a NUL-terminated string (or null).
+        Ok(unsafe { lossy(p) })
     }
 
     fn save_state(&mut self) -> Result<Vec<u8>, FmiError> {
@@ -497,25 +499,27 @@ impl Simulator for Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<(), FmiError> {
-        const F: &str = "fmi3GetDirectionalDerivative";
         assert_eq!(knowns.len(), seed.len());
         assert_eq!(unknowns.len(), out.len());
-        let f = self.optional(self.lib.functions.get_directional_derivative, F)?;
-        // SAFETY: the instance is live; every array has the length passed with it.
-        let r = unsafe {
-            f(
-                self.inst,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                knowns.as_ptr(),
-                knowns.len(),
-                seed.as_ptr(),
-                seed.len(),
-                out.as_mut_ptr(),
-                out.len(),
-            )
-        };
-        self.check(F, r)
+        let f = self.lib.functions.get_directional_derivative;
+        let call = "fmi3GetDirectionalDerivative";
+        self.calls.call_optional(f, call, |f| {
+            // SAFETY: the instance is live; every array has the length passed with it.
+            unsafe {
+                f(
+                    self.inst,
+                    unknowns.as_ptr(),
+                    unknowns.len(),
+                    knowns.as_ptr(),
+                    knowns.len(),
+                    seed.as_ptr(),
+                    seed.len(),
+                    out.as_mut_ptr(),
+                    out.len(),
+                )
+            }
+        })?;
+        Ok(())
     }
 }
 
@@ -524,11 +528,11 @@ impl Drop for Instance {
         // SAFETY: inst came from fmi3InstantiateCoSimulation of this library and is freed
         // exactly once; fmi3Terminate is legal after initialization, fmi3FreeInstance always
         // but after fmi3Fatal, when no call is allowed at all (its memory is left to the process).
-        if self.state == State::Fatal {
+        if self.calls.state == InstanceState::Fatal {
             return;
         }
         unsafe {
-            if self.state == State::Stepping {
+            if self.calls.state == InstanceState::Stepping {
                 let _ = (self.lib.functions.terminate)(self.inst);
             }
             (self.lib.functions.free_instance)(self.inst);

@@ -20,13 +20,14 @@
 //! vocabulary (statuses, C types, variable attributes) is `fmi2-schema`'s, shared with the
 //! export layer.
 
-use crate::logger::{auv_harness_fmi2_logger, LoggerEnv};
+use crate::logger::{auv_harness_fmi2_logger, lossy};
 use crate::model_description::{ModelDescription, Wire};
 use anyhow::{anyhow, bail, Context, Result};
+use calls::{Calls, InstanceState, Statuses};
 use fmi2_schema::c::{Boolean, CallbackFunctions, Component, ValueReference};
 pub use fmi2_schema::Status;
 use fmi2_schema::{InvalidStatus, StatusKind, Type, ValueType};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -172,7 +173,7 @@ impl fmt::Display for FmiError {
 impl std::error::Error for FmiError {}
 
 /// Raw returns of the foreign functions: a broken FMU may return any int, so statuses cross
-/// as `c_int` and become [`Status`] in [`Instance::check`].
+/// as `c_int` and become [`Status`] in [`Calls::check`].
 type Raw = c_int;
 type Str = *const c_char;
 type Comp = Component;
@@ -207,7 +208,7 @@ macro_rules! fmi_functions {
                         Some(p) => unsafe {
                             std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
                         },
-                        None => bail!(
+                        None => anyhow::bail!(
                             concat!("{}: missing FMI ", $version, " function {} (every co-simulation run calls it)"),
                             lib.display(),
                             $sym
@@ -227,6 +228,7 @@ macro_rules! fmi_functions {
 
 pub(crate) use fmi_functions;
 
+mod calls;
 mod fmi3;
 pub mod isolated;
 mod state;
@@ -369,12 +371,8 @@ impl FmiValue for String {
         let status = unsafe { (f.get_string)(c, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) };
         if Status::from_raw(status).is_ok_and(|s| s <= Status::Warning) {
             for (o, p) in out.iter_mut().zip(ptrs) {
-                *o = if p.is_null() {
-                    String::new()
-                } else {
-                    // SAFETY: on success the FMU returned NUL-terminated strings.
-                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-                };
+                // SAFETY: on success the FMU returned NUL-terminated strings (or nulls).
+                *o = unsafe { lossy(p) };
             }
         }
         status
@@ -457,6 +455,29 @@ pub fn extract_archive(path: &Path, prefix: &str, doing: &str) -> Result<tempfil
     Ok(dir)
 }
 
+/// The version string `version` that a freshly loaded library's `call` (`fmi2GetVersion`,
+/// `fmi3GetVersion`) returned, refused unless it `fits` (`expected` says what would).
+///
+/// # Safety
+/// `version` is null or a NUL-terminated string.
+unsafe fn check_version(
+    version: Str,
+    call: &str,
+    expected: &str,
+    fits: fn(&str) -> bool,
+    fmu: &Path,
+) -> Result<()> {
+    // SAFETY: the caller's contract.
+    let version = unsafe { lossy(version) };
+    if !fits(&version) {
+        bail!(
+            "{}: {call} returned '{version}', expected '{expected}'",
+            fmu.display()
+        );
+    }
+    Ok(())
+}
+
 /// The platform directory under `binaries/` whose shared libraries this master can load, in
 /// FMI 2.0 and in FMI 3.0.
 const PLATFORM: &str = "linux64";
@@ -503,16 +524,9 @@ impl Fmu {
             Backend::Fmi3(lib)
         } else {
             let lib = Library::open(&so, path, Functions::resolve)?;
-            // SAFETY: returns a static C string per the standard.
-            let version = unsafe { CStr::from_ptr((lib.functions.get_version)()) }
-                .to_string_lossy()
-                .into_owned();
-            if version != "2.0" {
-                bail!(
-                    "{}: fmi2GetVersion returned '{version}', expected '2.0'",
-                    path.display()
-                );
-            }
+            let version = lib.functions.get_version;
+            // SAFETY: fmi2GetVersion returns a static C string per the standard.
+            unsafe { check_version(version(), "fmi2GetVersion", "2.0", |v| v == "2.0", path) }?;
             Backend::Fmi2(lib)
         };
         Ok(Self {
@@ -539,8 +553,7 @@ impl Fmu {
             return None;
         };
         // SAFETY: returns a static C string.
-        let p = unsafe { CStr::from_ptr((lib.functions.get_types_platform)()) };
-        Some(p.to_string_lossy().into_owned())
+        Some(unsafe { lossy((lib.functions.get_types_platform)()) })
     }
 
     /// A co-simulation instance named `name` behind the version-neutral interface the
@@ -575,19 +588,19 @@ impl Fmu {
                 self.md.fmi_version
             );
         };
-        let env = LoggerEnv::new(name, debug_logging);
+        let calls = Calls::new(name, debug_logging, Statuses::Fmi2);
         let callbacks = Box::new(CallbackFunctions {
             logger: Some(auv_harness_fmi2_logger),
             allocate_memory: Some(libc::calloc),
             free_memory: Some(libc::free),
             step_finished: None,
-            component_environment: &*env as *const LoggerEnv as *mut c_void,
+            component_environment: calls.env_ptr(),
         });
         let cname = CString::new(name).context("instance name contains NUL")?;
         let guid = CString::new(self.md.guid.as_str())?;
         let uri = CString::new(self.resource_uri())?;
-        // SAFETY: all strings are NUL-terminated and outlive the call; callbacks and env are
-        // boxed and kept alive by the Instance for as long as the component exists.
+        // SAFETY: all strings are NUL-terminated and outlive the call; callbacks and the logger
+        // are boxed and kept alive by the Instance for as long as the component exists.
         let comp = unsafe {
             (lib.functions.instantiate)(
                 cname.as_ptr(),
@@ -600,21 +613,14 @@ impl Fmu {
             )
         };
         if comp.is_null() {
-            return Err(FmiError {
-                instance: name.to_string(),
-                call: "fmi2Instantiate",
-                failure: Failure::Null,
-                message: env.take_last_message(),
-            }
-            .into());
+            return Err(calls.error("fmi2Instantiate", Failure::Null).into());
         }
         Ok(Instance {
             lib: lib.clone(),
             comp,
             name: name.to_string(),
-            state: InstanceState::Instantiated,
             _callbacks: callbacks,
-            env,
+            calls,
         })
     }
 }
@@ -673,19 +679,6 @@ pub fn file_uri(path: &Path) -> String {
     s
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum InstanceState {
-    Instantiated,
-    Initialization,
-    Stepping,
-    /// fmi2DoStep returned Pending: only fmi2CancelStep may follow (then fmi2FreeInstance).
-    StepInProgress,
-    Terminated,
-    Failed,
-    /// A call returned fmi2Fatal: FMI 2.0 allows no further call on any instance of the FMU.
-    Fatal,
-}
-
 /// One `fmi2Component`. Freed on drop, after `fmi2Terminate` if it was stepping (the only
 /// state of those it can be dropped in where FMI 2.0 allows fmi2Terminate), after
 /// `fmi2CancelStep` if a step is still pending (fmi2FreeInstance is not allowed then); never
@@ -694,62 +687,21 @@ pub struct Instance {
     lib: Arc<Library<Functions>>,
     comp: Component,
     pub name: String,
-    state: InstanceState,
     _callbacks: Box<CallbackFunctions>,
-    env: Box<LoggerEnv>,
+    calls: Calls,
 }
 
 // SAFETY: an FMI 2.0 component may be used from any one thread at a time; `Instance` is not Sync.
 unsafe impl Send for Instance {}
 
 impl Instance {
-    fn error(&mut self, call: &'static str, failure: Failure) -> FmiError {
-        FmiError {
-            instance: self.name.clone(),
-            call,
-            failure,
-            message: self.env.take_last_message(),
-        }
-    }
-
-    fn check(&mut self, call: &'static str, raw: Raw) -> Result<Status, FmiError> {
-        let failure = match Status::from_raw(raw) {
-            Ok(Status::Ok) => return Ok(Status::Ok),
-            Ok(Status::Warning) => {
-                let m = self.env.take_last_message();
-                crate::stderr::say(format_args!(
-                    "warning: instance '{}': {call} returned Warning{}",
-                    self.name,
-                    m.map(|m| format!(": {m}")).unwrap_or_default()
-                ));
-                return Ok(Status::Warning);
-            }
-            Ok(s) => Failure::Returned(s),
-            Err(e) => Failure::Invalid(e),
-        };
-        match failure {
-            Failure::Returned(Status::Pending) => self.state = InstanceState::StepInProgress,
-            Failure::Returned(Status::Fatal) => self.state = InstanceState::Fatal,
-            Failure::Returned(Status::Error) | Failure::Invalid(_) => {
-                self.state = InstanceState::Failed
-            }
-            _ => {}
-        }
-        Err(self.error(call, failure))
-    }
-
-    /// An optional function, or the error that names it.
-    fn optional<F>(&mut self, f: Option<F>, call: &'static str) -> Result<F, FmiError> {
-        f.ok_or_else(|| self.error(call, Failure::Missing))
-    }
-
     /// `fmi2SetDebugLogging` for all categories.
     pub fn set_debug_logging(&mut self, on: bool) -> Result<Status, FmiError> {
-        const F: &str = "fmi2SetDebugLogging";
-        let f = self.optional(self.lib.functions.set_debug_logging, F)?;
-        // SAFETY: comp is live; zero categories with a null array means all of them.
-        let r = unsafe { f(self.comp, Boolean::from(on), 0, std::ptr::null()) };
-        self.check(F, r)
+        let f = self.lib.functions.set_debug_logging;
+        self.calls.call_optional(f, "fmi2SetDebugLogging", |f| {
+            // SAFETY: comp is live; zero categories with a null array means all of them.
+            unsafe { f(self.comp, Boolean::from(on), 0, std::ptr::null()) }
+        })
     }
 
     /// `fmi2SetupExperiment`.
@@ -770,32 +722,33 @@ impl Instance {
                 stop.unwrap_or(0.0),
             )
         };
-        self.check("fmi2SetupExperiment", r)
+        self.calls.check("fmi2SetupExperiment", r)
     }
 
     /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization_mode(&mut self) -> Result<Status, FmiError> {
         // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.enter_initialization_mode)(self.comp) };
-        let s = self.check("fmi2EnterInitializationMode", r)?;
-        self.state = InstanceState::Initialization;
-        Ok(s)
+        self.calls.check_into(
+            "fmi2EnterInitializationMode",
+            r,
+            InstanceState::Initialization,
+        )
     }
 
     /// `fmi2ExitInitializationMode`.
     pub fn exit_initialization_mode(&mut self) -> Result<Status, FmiError> {
         // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.exit_initialization_mode)(self.comp) };
-        let s = self.check("fmi2ExitInitializationMode", r)?;
-        self.state = InstanceState::Stepping;
-        Ok(s)
+        self.calls
+            .check_into("fmi2ExitInitializationMode", r, InstanceState::Stepping)
     }
 
     /// `fmi2DoStep` with `noSetFMUStatePriorToCurrentPoint = true` (we never roll back).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, FmiError> {
         // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.do_step)(self.comp, t, h, 1) };
-        self.check("fmi2DoStep", r)
+        self.calls.check("fmi2DoStep", r)
     }
 
     /// One communication step from `t` by `h`, as a master sees it: fmi2DoStep, and after a
@@ -813,7 +766,8 @@ impl Instance {
         }
         let time = self.last_successful_time().unwrap_or(t);
         let what = "fmi2LastSuccessfulTime after fmi2Terminated";
-        let time = end_within(time, t, h, what).map_err(|f| self.error("fmi2GetRealStatus", f))?;
+        let time =
+            end_within(time, t, h, what).map_err(|f| self.calls.error("fmi2GetRealStatus", f))?;
         Ok(StepOutcome::Terminated {
             time,
             message: discard.message,
@@ -824,18 +778,18 @@ impl Instance {
     pub fn terminate(&mut self) -> Result<Status, FmiError> {
         // SAFETY: comp is live.
         let r = unsafe { (self.lib.functions.terminate)(self.comp) };
-        self.state = InstanceState::Terminated;
-        self.check("fmi2Terminate", r)
+        self.calls.state = InstanceState::Terminated;
+        self.calls.check("fmi2Terminate", r)
     }
 
     /// `fmi2Reset`.
     pub fn reset(&mut self) -> Result<Status, FmiError> {
-        const F: &str = "fmi2Reset";
-        let f = self.optional(self.lib.functions.reset, F)?;
+        let f = self.lib.functions.reset;
         // SAFETY: comp is live.
-        let r = unsafe { f(self.comp) };
-        let s = self.check(F, r)?;
-        self.state = InstanceState::Instantiated;
+        let s = self
+            .calls
+            .call_optional(f, "fmi2Reset", |f| unsafe { f(self.comp) })?;
+        self.calls.state = InstanceState::Instantiated;
         Ok(s)
     }
 
@@ -851,7 +805,7 @@ impl Instance {
         }
         // SAFETY: comp is a live component of this library; lengths are equal.
         let r = unsafe { T::get(&self.lib.functions, self.comp, vr, out) };
-        self.check(T::TYPE.get_function(), r)
+        self.calls.check(T::TYPE.get_function(), r)
     }
 
     /// `fmi2Set<Type>` of `vr` to `values` (same length), the type chosen by `T`.
@@ -867,8 +821,8 @@ impl Instance {
         let call = T::TYPE.set_function();
         // SAFETY: as in `get`.
         match unsafe { T::set(&self.lib.functions, self.comp, vr, values) } {
-            Ok(r) => self.check(call, r),
-            Err(why) => Err(self.error(call, Failure::NotCalled(why))),
+            Ok(r) => self.calls.check(call, r),
+            Err(why) => Err(self.calls.error(call, Failure::NotCalled(why))),
         }
     }
 
@@ -880,44 +834,45 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<Status, FmiError> {
-        const F: &str = "fmi2GetDirectionalDerivative";
         assert_eq!(knowns.len(), seed.len());
         assert_eq!(unknowns.len(), out.len());
-        let f = self.optional(self.lib.functions.get_directional_derivative, F)?;
-        // SAFETY: comp is live; every array has the length passed with it.
-        let r = unsafe {
-            f(
-                self.comp,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                knowns.as_ptr(),
-                knowns.len(),
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        self.check(F, r)
+        let f = self.lib.functions.get_directional_derivative;
+        let call = "fmi2GetDirectionalDerivative";
+        self.calls.call_optional(f, call, |f| {
+            // SAFETY: comp is live; every array has the length passed with it.
+            unsafe {
+                f(
+                    self.comp,
+                    unknowns.as_ptr(),
+                    unknowns.len(),
+                    knowns.as_ptr(),
+                    knowns.len(),
+                    seed.as_ptr(),
+                    out.as_mut_ptr(),
+                )
+            }
+        })
     }
 
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: where the FMU got to after a Discard.
     pub fn last_successful_time(&mut self) -> Result<f64, FmiError> {
-        const F: &str = "fmi2GetRealStatus";
-        let f = self.optional(self.lib.functions.get_real_status, F)?;
+        let f = self.lib.functions.get_real_status;
         let mut t = f64::NAN;
-        // SAFETY: comp is live; t is a valid out pointer.
-        let r = unsafe { f(self.comp, StatusKind::LastSuccessfulTime as c_int, &mut t) };
-        self.check(F, r)?;
+        self.calls.call_optional(f, "fmi2GetRealStatus", |f| {
+            // SAFETY: comp is live; t is a valid out pointer.
+            unsafe { f(self.comp, StatusKind::LastSuccessfulTime as c_int, &mut t) }
+        })?;
         Ok(t)
     }
 
     /// `fmi2GetBooleanStatus(fmi2Terminated)`: did the FMU ask to end the simulation?
     pub fn terminated_status(&mut self) -> Result<bool, FmiError> {
-        const F: &str = "fmi2GetBooleanStatus";
-        let f = self.optional(self.lib.functions.get_boolean_status, F)?;
+        let f = self.lib.functions.get_boolean_status;
         let mut b = 0;
-        // SAFETY: comp is live; b is a valid out pointer.
-        let r = unsafe { f(self.comp, StatusKind::Terminated as c_int, &mut b) };
-        self.check(F, r)?;
+        self.calls.call_optional(f, "fmi2GetBooleanStatus", |f| {
+            // SAFETY: comp is live; b is a valid out pointer.
+            unsafe { f(self.comp, StatusKind::Terminated as c_int, &mut b) }
+        })?;
         Ok(b != 0)
     }
 
@@ -930,17 +885,17 @@ impl Instance {
             functions.set_fmu_state,
             functions.free_fmu_state,
         );
-        let get = self.optional(get, "fmi2GetFMUstate")?;
-        let set = self.optional(set, "fmi2SetFMUstate")?;
-        let free = self.optional(free, "fmi2FreeFMUstate")?;
+        let get = self.calls.optional(get, "fmi2GetFMUstate")?;
+        let set = self.calls.optional(set, "fmi2SetFMUstate")?;
+        let free = self.calls.optional(free, "fmi2FreeFMUstate")?;
         let mut st: *mut c_void = std::ptr::null_mut();
         // SAFETY: comp is live; st is a valid out pointer, then the state the FMU made.
         let r = unsafe { get(self.comp, &mut st) };
-        self.check("fmi2GetFMUstate", r)?;
+        self.calls.check("fmi2GetFMUstate", r)?;
         let r = unsafe { set(self.comp, st) };
-        let s = self.check("fmi2SetFMUstate", r);
+        let s = self.calls.check("fmi2SetFMUstate", r);
         let r = unsafe { free(self.comp, &mut st) };
-        self.check("fmi2FreeFMUstate", r)?;
+        self.calls.check("fmi2FreeFMUstate", r)?;
         s
     }
 }
@@ -1003,7 +958,9 @@ impl Simulator for Instance {
                     .for_each(|(o, b)| *o = b as i32 as f64);
                 Ok(())
             }
-            w => Err(self.error("fmi2Get*", Failure::NotCalled(fmi2_has_no(w)))),
+            w => Err(self
+                .calls
+                .error("fmi2Get*", Failure::NotCalled(fmi2_has_no(w)))),
         }
     }
 
@@ -1018,13 +975,17 @@ impl Simulator for Instance {
                 let buf: Vec<bool> = values.iter().map(|&x| x != 0.0).collect();
                 self.set(vrs, &buf).map(drop)
             }
-            w => Err(self.error("fmi2Set*", Failure::NotCalled(fmi2_has_no(w)))),
+            w => Err(self
+                .calls
+                .error("fmi2Set*", Failure::NotCalled(fmi2_has_no(w)))),
         }
     }
 
     fn set_string(&mut self, wire: Wire, vr: u32, value: &str) -> Result<(), FmiError> {
         if wire != Wire::String {
-            return Err(self.error("fmi2SetString", Failure::NotCalled(fmi2_has_no(wire))));
+            return Err(self
+                .calls
+                .error("fmi2SetString", Failure::NotCalled(fmi2_has_no(wire))));
         }
         self.set(&[vr], &[value.to_string()]).map(drop)
     }
@@ -1070,7 +1031,7 @@ impl Drop for Instance {
         // Initialization Mode); fmi2FreeInstance in every state but a pending step's and
         // after fmi2Fatal, when no call is allowed at all.
         unsafe {
-            match self.state {
+            match self.calls.state {
                 InstanceState::Fatal => return,
                 InstanceState::Stepping => {
                     let _ = (self.lib.functions.terminate)(self.comp);

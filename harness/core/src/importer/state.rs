@@ -61,8 +61,8 @@ pub(super) trait Stateful {
 }
 
 /// `impl Stateful` for an importer's `Instance` (field `$comp` the component, `lib.functions`
-/// its table, which names the six FMU-state functions alike in both versions, and its `check`
-/// and `error` methods), with the function names `$names` of its FMI version.
+/// its table, which names the six FMU-state functions alike in both versions, and `calls` its
+/// [`Calls`](super::calls::Calls)), with the function names `$names` of its FMI version.
 macro_rules! stateful {
     ($instance:ty, $comp:ident, $names:expr) => {
         impl $crate::importer::state::Stateful for $instance {
@@ -91,11 +91,11 @@ macro_rules! stateful {
                 call: &'static str,
                 raw: std::ffi::c_int,
             ) -> Result<(), $crate::importer::FmiError> {
-                self.check(call, raw).map(|_| ())
+                self.calls.check(call, raw).map(|_| ())
             }
 
             fn missing(&mut self, call: &'static str) -> $crate::importer::FmiError {
-                self.error(call, $crate::importer::Failure::Missing)
+                self.calls.error(call, $crate::importer::Failure::Missing)
             }
         }
     };

@@ -110,6 +110,31 @@ impl Cursor {
         s.timing = self.timer.as_ref().map(Timer::now);
         s
     }
+
+    /// The row just made, of base step `n` at `time`, to the sinks ([`hand_out`]; `output`:
+    /// an output row), and the cursor at it: the same for a communication point as for the
+    /// last row of a run an FMU ended.
+    fn hand_out(
+        &mut self,
+        sinks: &mut [&mut dyn Sink],
+        n: u64,
+        time: f64,
+        output: bool,
+    ) -> Result<()> {
+        let r = Row {
+            n,
+            time,
+            values: &self.row,
+            fresh: &self.fresh,
+            timing: self.timer.as_ref().map(|t| &t.timing),
+        };
+        hand_out(sinks, &self.every, &r, &mut self.fresh_since, output)?;
+        self.at = Some(n);
+        self.time = time;
+        self.stats.base_steps = n;
+        self.stats.end_time = time;
+        Ok(())
+    }
 }
 
 /// The error of a call on a cursor whose run has failed already.
@@ -237,18 +262,7 @@ impl Master {
                 self.read_fresh(&c.fresh, &c.reads, None)
                     .map_err(|e| at_time(e, end.time, h))?;
                 self.fill_row(&c.wanted, &mut c.row);
-                let r = Row {
-                    n: n + 1,
-                    time: end.time,
-                    values: &c.row,
-                    fresh: &c.fresh,
-                    timing: c.timer.as_ref().map(|t| &t.timing),
-                };
-                hand_out(sinks, &c.every, &r, &mut c.fresh_since, true)?;
-                c.at = Some(n + 1);
-                c.time = end.time;
-                c.stats.base_steps = n + 1;
-                c.stats.end_time = end.time;
+                c.hand_out(sinks, n + 1, end.time, true)?;
                 c.stats.terminated = Some(end);
                 c.ended = true;
                 break;
@@ -295,18 +309,7 @@ impl Master {
             timer.row_made();
         }
         let output = n.is_multiple_of(c.output_every) || n == self.grid.last();
-        let r = Row {
-            n,
-            time: t,
-            values: &c.row,
-            fresh: &c.fresh,
-            timing: c.timer.as_ref().map(|t| &t.timing),
-        };
-        hand_out(sinks, &c.every, &r, &mut c.fresh_since, output)?;
-        c.at = Some(n);
-        c.time = t;
-        c.stats.base_steps = n;
-        c.stats.end_time = t;
+        c.hand_out(sinks, n, t, output)?;
         if n.is_multiple_of(256) {
             progress(n);
         }

@@ -474,27 +474,29 @@ mod tests {
         assert_eq!(fits, [(0.2, 0.01), (0.1, 0.02)]);
     }
 
+    /// Base step `n` of one instance, which must be timed: a step of `seconds` with 2 laps
+    /// (4 readings of the clock).
+    fn timed_step(timer: &mut Timer, n: u64, seconds: f64) {
+        timer.begin_step(n, &[true]);
+        let w = timer
+            .watch()
+            .unwrap_or_else(|| panic!("base step {n} is timed"));
+        w.laps = 2;
+        w.do_step[0] = seconds;
+        w.stepped[0] = true;
+        timer.end_step(n);
+    }
+
     #[test]
     fn slow_steps_are_all_timed_fast_ones_sampled() {
         let mut timer = Timer::new(1);
         timer.reading = 1e-7;
-        // A step of 1 ms with 2 laps (4 readings) costs 0.04 % of it: the next base step is
-        // timed too.
-        timer.begin_step(0, &[true]);
-        let w = timer.watch().expect("base step 0 is timed");
-        w.laps = 2;
-        w.do_step[0] = 1e-3;
-        w.stepped[0] = true;
-        timer.end_step(0);
+        // A step of 1 ms with 4 readings costs 0.04 % of it: the next base step is timed too.
+        timed_step(&mut timer, 0, 1e-3);
         assert_eq!(timer.next, 1);
         // A step of 1 µs: 4 readings (0.4 µs) are 40 % of it, so only every 80th base step is
         // timed, which keeps them at 0.5 % of the work.
-        timer.begin_step(1, &[true]);
-        let w = timer.watch().expect("base step 1 is timed");
-        w.laps = 2;
-        w.do_step[0] = 1e-6;
-        w.stepped[0] = true;
-        timer.end_step(1);
+        timed_step(&mut timer, 1, 1e-6);
         assert_eq!(timer.next, 1 + 80);
         timer.begin_step(2, &[true]);
         assert!(timer.watch().is_none(), "base step 2 is not timed");

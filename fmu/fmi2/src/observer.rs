@@ -145,8 +145,17 @@ impl<L: Law<N>, const N: usize> Model for Controller<L, N> {
         Ok(())
     }
 
-    /// The sample instants in `[t, t + h]` at the sample time the parameter holds.
+    /// The sample instants in `[t, t + h]` at the sample time the parameter holds. Without a
+    /// design (an FMU state restored with parameters the design refuses, its machine state
+    /// forged past initialization) the step is an error naming why, not a panic.
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64, _: &Logger) -> Result<Step, String> {
+        if self.design.get().is_none() {
+            if let Err(e) = self.design.get_or_try(L::VARIABLES, store, L::design) {
+                return Err(format!(
+                    "no design for the parameters of the restored FMU state: {e}"
+                ));
+            }
+        }
         let ts = store.real(L::SAMPLE_TIME);
         Ok(Sampled::step(self, store, t, h, ts))
     }

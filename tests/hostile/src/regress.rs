@@ -559,19 +559,22 @@ fn state_functions_refuse_bad_pointers(inst: &Inst, f: &mut Findings) {
     }
 }
 
+/// An instance in Initialization Mode with the weight `name` at 1.7e308: finite and inside its
+/// range, but more than the design can take.
+fn with_absurd_weight<'a>(fmu: &'a Fmu, f: &mut Findings, name: &str) -> Option<Inst<'a>> {
+    let mut inst = ready(fmu, f, State::InitializationMode)?;
+    let s = inst.set_real(name, 1.7e308);
+    expect(f, &format!("set {name} = 1.7e308"), s, &[OK]);
+    Some(inst)
+}
+
 /// Absurd but finite design weights: initialization is an fmi2Error naming
 /// the weights (not a panic in the design's SVD of NaN, which the layer
 /// turns into fmi2Fatal), and everything after it still answers.
 fn absurd_weight(fmu: &Fmu, f: &mut Findings, name: &str, names: &str) {
-    let Some(mut inst) = ready(fmu, f, State::InitializationMode) else {
+    let Some(mut inst) = with_absurd_weight(fmu, f, name) else {
         return;
     };
-    expect(
-        f,
-        &format!("set {name} = 1.7e308"),
-        inst.set_real(name, 1.7e308),
-        &[OK],
-    );
     // SAFETY: a live instance.
     let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
     expect(f, "fmi2ExitInitializationMode", s, &[ERROR]);
@@ -584,6 +587,39 @@ fn absurd_weight(fmu: &Fmu, f: &mut Findings, name: &str, names: &str) {
     let s = unsafe { (fmu.api.exit_initialization_mode)(inst.c) };
     expect(f, "fmi2ExitInitializationMode with a sane weight", s, &[OK]);
     state_functions_refuse_bad_pointers(&inst, f);
+}
+
+/// An FMU state taken in Initialization Mode with a weight the design refuses, its machine
+/// state forged to StepComplete: it restores (every parameter is inside its range), but there
+/// is no design to step with, so the step is an fmi2Error naming why, not a panic (fmi2Fatal).
+fn undesignable_state_steps_to_an_error(fmu: &Fmu, f: &mut Findings, name: &str) {
+    let Some(inst) = with_absurd_weight(fmu, f, name) else {
+        return;
+    };
+    let Some(bytes) = inst.serialize() else {
+        f.wrong("cannot serialize the state");
+        return;
+    };
+    let Some(forged) = frame::with_machine(&bytes, State::StepComplete.code()) else {
+        f.wrong("cannot forge the state (frame layout changed?)");
+        return;
+    };
+    let Some(mut other) = ready(fmu, f, State::StepComplete) else {
+        return;
+    };
+    expect(
+        f,
+        "restoring the forged state",
+        other.restore(&forged),
+        &[OK],
+    );
+    expect(
+        f,
+        "fmi2DoStep without a design",
+        other.step(fmu.description.step_size),
+        &[ERROR],
+    );
+    logged(f, "the refused step", &["no design", name]);
 }
 
 /// In Initialization Mode every read re-runs the initialization; the design
@@ -808,6 +844,11 @@ pub const CASES: &[Case] = &[
         name: "heading_fuzz_seed_1913",
         fmu: "HeadingAutopilot",
         run: |m, f| fuzz_seed(m, f, 1913),
+    },
+    Case {
+        name: "heading_state_without_a_design_steps_to_an_error",
+        fmu: "HeadingAutopilot",
+        run: |m, f| undesignable_state_steps_to_an_error(m, f, "Q_1"),
     },
     Case {
         name: "heading_absurd_observer_weight_is_an_error_not_fatal",

@@ -99,6 +99,7 @@ regressions! {
     heading_designs_once_per_parameter_set;
     heading_fuzz_seed_1519;
     heading_fuzz_seed_1913;
+    heading_state_without_a_design_steps_to_an_error;
     heading_absurd_observer_weight_is_an_error_not_fatal;
     heading_absurd_lqr_weight_is_an_error_not_fatal;
 }

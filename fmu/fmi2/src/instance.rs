@@ -279,9 +279,10 @@ fn interface_name(interface: Interface) -> &'static str {
     }
 }
 
-/// Two times agree when they differ by round-off of the larger one.
+/// Two times agree when both are finite and they differ by round-off of the larger one (an
+/// infinite time would agree with any: `inf - t <= 1e-9 * inf`).
 fn same_time(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+    a.is_finite() && b.is_finite() && (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
 }
 
 /// The continuous states of `table` (the variables a derivative names), in the order of
@@ -1299,6 +1300,20 @@ mod tests {
         assert_eq!(y(&mut inst), 50.0);
         inst.set_state(&after_first).unwrap();
         assert_a_step_to_inf_leaves(&mut inst, 20.0, "the restored value, not the last step's");
+    }
+
+    /// A communication point that is not the current time is refused, an infinite one too,
+    /// and the instance steps on from where it was.
+    #[test]
+    fn a_step_from_another_time_is_refused_an_infinite_one_too() {
+        let mut inst = running();
+        inst.do_step(0.0, 0.1).unwrap();
+        for t in [0.0, 0.2, f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            let e = inst.do_step(t, 0.1).unwrap_err();
+            assert_eq!(e.status, Status::Error, "t = {t}");
+            assert!(e.message.contains("is not the current time 0.1"), "{}", e.message);
+        }
+        inst.do_step(0.1, 0.1).unwrap();
     }
 
     /// A read after a set between steps refreshes only when it asks for a value that may

@@ -1311,7 +1311,11 @@ mod tests {
         for t in [0.0, 0.2, f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
             let e = inst.do_step(t, 0.1).unwrap_err();
             assert_eq!(e.status, Status::Error, "t = {t}");
-            assert!(e.message.contains("is not the current time 0.1"), "{}", e.message);
+            assert!(
+                e.message.contains("is not the current time 0.1"),
+                "{}",
+                e.message
+            );
         }
         inst.do_step(0.1, 0.1).unwrap();
     }

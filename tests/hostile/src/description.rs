@@ -35,6 +35,9 @@ pub struct Description {
     pub provides_directional_derivatives: bool,
     /// The FMU declares `<ModelExchange>` too.
     pub model_exchange: bool,
+    /// How many event indicators a Model Exchange instance has: FMI 2.0's
+    /// `numberOfEventIndicators`, FMI 3.0's `<EventIndicator>` elements.
+    pub event_indicators: usize,
     /// FMI 2.0: in document order (what `derivative` counts in); FMI 3.0: by value reference.
     pub variables: Vec<Var>,
 }
@@ -109,6 +112,7 @@ impl Description {
             step_size: step_size(md.default_experiment)?,
             provides_directional_derivatives: cs.provides_directional_derivative,
             model_exchange: md.model_exchange.is_some(),
+            event_indicators: md.number_of_event_indicators.unwrap_or(0) as usize,
             variables: variables.collect(),
         })
     }
@@ -148,8 +152,17 @@ impl Description {
             step_size: step_size(md.default_experiment)?,
             provides_directional_derivatives: cs.provides_directional_derivatives,
             model_exchange: md.model_exchange.is_some(),
+            event_indicators: md.model_structure.event_indicators.len(),
             variables,
         })
+    }
+
+    /// How many continuous states a Model Exchange instance has: one per state derivative.
+    pub fn continuous_states(&self) -> usize {
+        self.variables
+            .iter()
+            .filter(|v| v.derivative.is_some())
+            .count()
     }
 
     pub fn var(&self, name: &str) -> Option<&Var> {

@@ -146,13 +146,23 @@ pub fn instantiate(
 impl<'a> Inst<'a> {
     /// fmi2Instantiate as co-simulation with the collecting logger.
     pub fn new(fmu: &'a Fmu) -> Result<Self, String> {
+        Self::of_type(fmu, 1)
+    }
+
+    /// fmi2Instantiate for Model Exchange with the collecting logger.
+    pub fn new_model_exchange(fmu: &'a Fmu) -> Result<Self, String> {
+        Self::of_type(fmu, 0)
+    }
+
+    /// fmi2Instantiate with `fmu_type` (0 Model Exchange, 1 co-simulation).
+    fn of_type(fmu: &'a Fmu, fmu_type: std::ffi::c_int) -> Result<Self, String> {
         let callbacks = Box::new(callbacks());
         // SAFETY: valid strings and callbacks that outlive the instance.
         let c = instantiate(
             "fmi2Instantiate",
             &fmu.description.token,
             |name, guid| unsafe {
-                (fmu.api.instantiate)(name, 1, guid, std::ptr::null(), &*callbacks, 0, 0)
+                (fmu.api.instantiate)(name, fmu_type, guid, std::ptr::null(), &*callbacks, 0, 0)
             },
         )?;
         Ok(Inst {

@@ -1,5 +1,5 @@
-//! The 34 FMI 2.0 co-simulation entry points of one FMU binary, loaded with
-//! `dlopen`, and the archive they come from.
+//! The FMI 2.0 entry points of one FMU binary (the co-simulation ones and those of Model
+//! Exchange), loaded with `dlopen`, and the archive they come from.
 //!
 //! Declared here from the standard's headers rather than taken from the
 //! project's `fmi2` crate: the suite is an outside importer and must not
@@ -73,6 +73,13 @@ macro_rules! entry_points {
             serialized_fmu_state_size: $crate::driver::StateFn::Size.name($version), fn($crate::fmi::Component, $crate::fmi::FmuState, *mut usize) -> $crate::fmi::Status;
             serialize_fmu_state: $crate::driver::StateFn::Serialize.name($version), fn($crate::fmi::Component, $crate::fmi::FmuState, *mut u8, usize) -> $crate::fmi::Status;
             deserialize_fmu_state: $crate::driver::StateFn::Deserialize.name($version), fn($crate::fmi::Component, *const u8, usize, *mut $crate::fmi::FmuState) -> $crate::fmi::Status;
+            enter_event_mode: &$crate::fmi::alike($version, "EnterEventMode"), fn($crate::fmi::Component) -> $crate::fmi::Status;
+            enter_continuous_time_mode: &$crate::fmi::alike($version, "EnterContinuousTimeMode"), fn($crate::fmi::Component) -> $crate::fmi::Status;
+            set_time: &$crate::fmi::alike($version, "SetTime"), fn($crate::fmi::Component, f64) -> $crate::fmi::Status;
+            set_continuous_states: &$crate::fmi::alike($version, "SetContinuousStates"), fn($crate::fmi::Component, *const f64, usize) -> $crate::fmi::Status;
+            get_continuous_states: &$crate::fmi::alike($version, "GetContinuousStates"), fn($crate::fmi::Component, *mut f64, usize) -> $crate::fmi::Status;
+            get_nominals: &$crate::fmi::alike($version, "GetNominalsOfContinuousStates"), fn($crate::fmi::Component, *mut f64, usize) -> $crate::fmi::Status;
+            get_event_indicators: &$crate::fmi::alike($version, "GetEventIndicators"), fn($crate::fmi::Component, *mut f64, usize) -> $crate::fmi::Status;
         }
     };
     (@api $version:expr, $exported:expr; $($field:ident: $symbol:expr, fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
@@ -160,6 +167,21 @@ entry_points! {
     get_integer_status: "fmi2GetIntegerStatus" fn(Component, c_int, *mut c_int) -> Status;
     get_boolean_status: "fmi2GetBooleanStatus" fn(Component, c_int, *mut c_int) -> Status;
     get_string_status: "fmi2GetStringStatus" fn(Component, c_int, *mut *const c_char) -> Status;
+    new_discrete_states: "fmi2NewDiscreteStates" fn(Component, *mut EventInfo) -> Status;
+    completed_integrator_step: "fmi2CompletedIntegratorStep" fn(Component, c_int, *mut c_int, *mut c_int) -> Status;
+    get_derivatives: "fmi2GetDerivatives" fn(Component, *mut f64, usize) -> Status;
+}
+
+/// `fmi2EventInfo`, what fmi2NewDiscreteStates writes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: c_int,
+    pub terminate_simulation: c_int,
+    pub nominals_of_continuous_states_changed: c_int,
+    pub values_of_continuous_states_changed: c_int,
+    pub next_event_time_defined: c_int,
+    pub next_event_time: f64,
 }
 
 /// One packaged FMU of either version: its description and its loaded binary.

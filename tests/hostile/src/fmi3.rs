@@ -1,6 +1,7 @@
 //! The FMI 3.0 side of the suite: the entry points of `fmi3Functions.h` of one FMU binary
 //! (loaded with `dlopen` from `target/fmu/fmi3/<Id>.fmu`), what the suite reads from an FMI
-//! 3.0 `modelDescription.xml`, and one co-simulation instance driven through them.
+//! 3.0 `modelDescription.xml`, and one instance (co-simulation or Model Exchange) driven through
+//! them.
 //!
 //! Declared here from the standard's headers rather than taken from the project's `fmi3`
 //! crate, as the FMI 2.0 side is: the suite is an outside importer.
@@ -19,7 +20,11 @@ pub type Boolean = u8;
 /// `fmi3LogMessageCallback`: a plain C function.
 pub type LogMessage = unsafe extern "C" fn(*mut c_void, Status, *const c_char, *const c_char);
 
-unsafe extern "C" fn logger(
+/// The collecting logger, as an `fmi3LogMessageCallback`.
+///
+/// # Safety
+/// `category` and `message` are null or NUL-terminated strings.
+pub unsafe extern "C" fn log_message(
     _env: *mut c_void,
     status: Status,
     category: *const c_char,
@@ -117,7 +122,6 @@ entry_points! {
     instantiate_co_simulation: "fmi3InstantiateCoSimulation" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, Boolean, Boolean, *const Vr, usize, *mut c_void, Option<LogMessage>, *const c_void) -> Instance;
     instantiate_scheduled_execution: "fmi3InstantiateScheduledExecution" fn(*const c_char, *const c_char, *const c_char, Boolean, Boolean, *mut c_void, Option<LogMessage>, *const c_void, *const c_void, *const c_void) -> Instance;
     enter_initialization_mode: "fmi3EnterInitializationMode" fn(Instance, Boolean, f64, f64, Boolean, f64) -> Status;
-    enter_event_mode: "fmi3EnterEventMode" fn(Instance) -> Status;
     get_float32: "fmi3GetFloat32" fn(Instance, *const Vr, usize, *mut f32, usize) -> Status;
     get_float64: "fmi3GetFloat64" fn(Instance, *const Vr, usize, *mut f64, usize) -> Status;
     get_int32: "fmi3GetInt32" fn(Instance, *const Vr, usize, *mut i32, usize) -> Status;
@@ -142,15 +146,10 @@ entry_points! {
     get_interval_decimal: "fmi3GetIntervalDecimal" fn(Instance, *const Vr, usize, *mut f64, *mut c_int) -> Status;
     evaluate_discrete_states: "fmi3EvaluateDiscreteStates" fn(Instance) -> Status;
     update_discrete_states: "fmi3UpdateDiscreteStates" fn(Instance, *mut Boolean, *mut Boolean, *mut Boolean, *mut Boolean, *mut Boolean, *mut f64) -> Status;
-    enter_continuous_time_mode: "fmi3EnterContinuousTimeMode" fn(Instance) -> Status;
     completed_integrator_step: "fmi3CompletedIntegratorStep" fn(Instance, Boolean, *mut Boolean, *mut Boolean) -> Status;
-    set_time: "fmi3SetTime" fn(Instance, f64) -> Status;
-    set_continuous_states: "fmi3SetContinuousStates" fn(Instance, *const f64, usize) -> Status;
     get_continuous_state_derivatives: "fmi3GetContinuousStateDerivatives" fn(Instance, *mut f64, usize) -> Status;
-    get_event_indicators: "fmi3GetEventIndicators" fn(Instance, *mut f64, usize) -> Status;
-    get_continuous_states: "fmi3GetContinuousStates" fn(Instance, *mut f64, usize) -> Status;
-    get_nominals: "fmi3GetNominalsOfContinuousStates" fn(Instance, *mut f64, usize) -> Status;
     get_number_of_continuous_states: "fmi3GetNumberOfContinuousStates" fn(Instance, *mut usize) -> Status;
+    get_number_of_event_indicators: "fmi3GetNumberOfEventIndicators" fn(Instance, *mut usize) -> Status;
     enter_step_mode: "fmi3EnterStepMode" fn(Instance) -> Status;
     get_output_derivatives: "fmi3GetOutputDerivatives" fn(Instance, *const Vr, usize, *const i32, *mut f64, usize) -> Status;
     do_step: "fmi3DoStep" fn(Instance, f64, f64, Boolean, *mut Boolean, *mut Boolean, *mut Boolean, *mut f64) -> Status;
@@ -165,7 +164,7 @@ pub fn load_all() -> Result<Vec<Fmu>, String> {
     load_dir(&fmu_dir().join("fmi3"))
 }
 
-/// A live co-simulation instance.
+/// A live instance (co-simulation or Model Exchange).
 pub struct Inst<'a> {
     pub fmu: &'a Fmu,
     pub c: Instance,
@@ -175,9 +174,8 @@ pub struct Inst<'a> {
 impl<'a> Inst<'a> {
     /// fmi3InstantiateCoSimulation with the collecting logger, no event mode.
     pub fn new(fmu: &'a Fmu) -> Result<Self, String> {
-        let what = "fmi3InstantiateCoSimulation";
         // SAFETY: valid strings; the logger is a plain function.
-        let c = instantiate(what, &fmu.description.token, |name, token| unsafe {
+        Self::made(fmu, "fmi3InstantiateCoSimulation", |name, token| unsafe {
             (fmu.api.instantiate_co_simulation)(
                 name,
                 token,
@@ -189,10 +187,29 @@ impl<'a> Inst<'a> {
                 std::ptr::null(),
                 0,
                 std::ptr::null_mut(),
-                Some(logger),
+                Some(log_message),
                 std::ptr::null(),
             )
-        })?;
+        })
+    }
+
+    /// fmi3InstantiateModelExchange with the collecting logger.
+    pub fn new_model_exchange(fmu: &'a Fmu) -> Result<Self, String> {
+        let null = std::ptr::null_mut();
+        // SAFETY: valid strings; the logger is a plain function.
+        Self::made(fmu, "fmi3InstantiateModelExchange", |name, token| unsafe {
+            let f = fmu.api.instantiate_model_exchange;
+            f(name, token, std::ptr::null(), 0, 0, null, Some(log_message))
+        })
+    }
+
+    /// The instance `call` makes from the name and the token (`what`, for the error).
+    fn made(
+        fmu: &'a Fmu,
+        what: &str,
+        call: impl FnOnce(*const c_char, *const c_char) -> Instance,
+    ) -> Result<Self, String> {
+        let c = instantiate(what, &fmu.description.token, call)?;
         Ok(Inst { fmu, c, t: 0.0 })
     }
 }

@@ -15,6 +15,10 @@ pub const STEP_COMPLETE: u8 = 4;
 pub const STEP_FAILED: u8 = 8;
 pub const TERMINATED: u8 = 16;
 pub const ERROR: u8 = 32;
+pub const FATAL: u8 = 64;
+/// Model Exchange's Event Mode and Continuous-Time Mode.
+pub const EVENT_MODE: u8 = 128;
+pub const CONTINUOUS_TIME_MODE: u8 = 3;
 
 fn u64_at(b: &[u8], at: usize) -> Option<u64> {
     Some(u64::from_le_bytes(b.get(at..at + 8)?.try_into().ok()?))

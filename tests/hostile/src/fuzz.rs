@@ -13,9 +13,11 @@
 //! here too the FMI 2.0 fuzzer's own draws, [`fuzz3`](crate::fuzz3) has the FMI 3.0 one's.
 
 use crate::child;
+use crate::description::Description;
 use crate::driver::{callbacks, Driven, Inst, State, StateFn};
 use crate::fmi::{Fmu, FmuState, Status, FATAL, OK};
 use crate::frame;
+use crate::me::Exchanged;
 use crate::tally::{Findings, Tally};
 use auv_numerics::random::{splitmix64, unit};
 use std::ffi::{c_char, c_int, CStr, CString};
@@ -210,6 +212,11 @@ pub struct Ctx<'b, I> {
 /// How many draws the shared calls take: [`Ctx::shared`] gets 0 to `SHARED_DRAWS - 1`.
 pub const SHARED_DRAWS: usize = 21;
 
+/// Whether shared draw `k` is a DoStep (which a Model Exchange sequence replaces).
+pub fn is_do_step(k: usize) -> bool {
+    (4..=7).contains(&k)
+}
+
 impl<I: Fuzzed> Ctx<'_, I> {
     /// Record a call and its status (in the version's spelling); a Fatal is a finding.
     pub fn note(&mut self, call: String, status: Status) {
@@ -278,7 +285,7 @@ impl<I: Fuzzed> Ctx<'_, I> {
                 }
                 self.note(self.inst.name("Reset"), s);
             }
-            4..=7 => self.do_step(),
+            k if is_do_step(k) => self.do_step(),
             8 | 9 => self.set_floats(),
             10 => self.get_floats(),
             11..=17 => self.fmu_state(k - 11),
@@ -484,7 +491,7 @@ pub const DEFAULT_CALLS: usize = 40;
 
 /// A packaged FMU of either version, as the fuzzer instantiates it.
 pub trait Target {
-    type Inst<'a>: Fuzzed
+    type Inst<'a>: Exchanged
     where
         Self: 'a;
     /// How many draws the version's own calls take: [`Target::own`] gets 0 to
@@ -492,29 +499,33 @@ pub trait Target {
     const OWN_DRAWS: usize;
     /// The FMU's name in the report.
     fn id(&self) -> String;
-    /// An instance with valid arguments.
+    fn description(&self) -> &Description;
+    /// A co-simulation instance with valid arguments.
     fn instantiate(&self) -> Result<Self::Inst<'_>, String>;
-    /// Instantiate with hostile arguments drawn from `rng`: an instance that comes back is
-    /// freed, and a finding if the arguments were wrong.
-    fn instantiate_badly(&self, rng: &mut Rng, findings: &mut Findings);
+    /// A Model Exchange instance with valid arguments.
+    fn instantiate_model_exchange(&self) -> Result<Self::Inst<'_>, String>;
+    /// Instantiate for `interface` with hostile arguments drawn from `rng`: an instance that
+    /// comes back is freed, and a finding if the arguments were wrong.
+    fn instantiate_badly(&self, interface: Interface, rng: &mut Rng, findings: &mut Findings);
     /// Make the version's own call of draw `k`.
     fn own(ctx: &mut Ctx<'_, Self::Inst<'_>>, k: usize);
 }
 
+/// The interface type an instance is made for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
 /// One sequence of `calls` random calls from `seed` on an FMU of either version: first
-/// hostile instantiations (from the same seed), then an instance driven to a random start on
-/// the legal path, the calls (each a shared or the version's own draw), and its FreeInstance; the findings' text, with the last calls
-/// when there are findings.
+/// hostile co-simulation instantiations (from the same seed), then an instance driven to a
+/// random start on the legal path, the calls (each a shared or the version's own draw), and
+/// its FreeInstance; the findings' text, with the last calls when there are findings.
 pub fn sequence<F: Target>(fmu: &F, seed: u64, calls: usize) -> String {
-    let mut rng = Rng::new(seed);
-    let mut findings = Findings::default();
-    fmu.instantiate_badly(&mut rng, &mut findings);
-    let mut inst = match fmu.instantiate() {
-        Ok(i) => i,
-        Err(e) => {
-            findings.wrong(e);
-            return findings.into_text();
-        }
+    let (mut inst, mut rng, mut findings) = match open(fmu, Interface::CoSimulation, seed) {
+        Ok(opened) => opened,
+        Err(text) => return text,
     };
     let start = rng.pick(&[
         State::Instantiated,
@@ -526,21 +537,61 @@ pub fn sequence<F: Target>(fmu: &F, seed: u64, calls: usize) -> String {
         findings.wrong(format!("cannot reach {start:?}: {e}"));
         return findings.into_text();
     }
-    let mut ctx = Ctx {
-        inst: &mut inst,
-        rng,
-        states: Vec::new(),
-        blobs: Vec::new(),
-        findings,
-        trail: Vec::new(),
-    };
-    for _ in 0..calls {
+    drive(inst, rng, findings, Vec::new(), calls, |ctx| {
         let k = ctx.rng.below(SHARED_DRAWS + F::OWN_DRAWS);
         if k < SHARED_DRAWS {
             ctx.shared(k)
         } else {
-            F::own(&mut ctx, k - SHARED_DRAWS)
+            F::own(ctx, k - SHARED_DRAWS)
         }
+    })
+}
+
+/// A sequence's opening: the generator of `seed`, hostile instantiations for `interface` from
+/// it, then an instance made for `interface` with valid arguments, and the findings so far;
+/// the findings' text when there is no instance.
+#[allow(clippy::type_complexity)] // the three parts a sequence goes on with
+pub fn open<F: Target>(
+    fmu: &F,
+    interface: Interface,
+    seed: u64,
+) -> Result<(F::Inst<'_>, Rng, Findings), String> {
+    let mut rng = Rng::new(seed);
+    let mut findings = Findings::default();
+    fmu.instantiate_badly(interface, &mut rng, &mut findings);
+    let inst = match interface {
+        Interface::CoSimulation => fmu.instantiate(),
+        Interface::ModelExchange => fmu.instantiate_model_exchange(),
+    };
+    match inst {
+        Ok(i) => Ok((i, rng, findings)),
+        Err(e) => {
+            findings.wrong(e);
+            Err(findings.into_text())
+        }
+    }
+}
+
+/// Make `calls` draws (`draw`) on `inst`, the serialized states `blobs` seen already, then
+/// free it: the findings' text, with the last calls when there are findings.
+pub fn drive<I: Fuzzed>(
+    mut inst: I,
+    rng: Rng,
+    findings: Findings,
+    blobs: Vec<Vec<u8>>,
+    calls: usize,
+    mut draw: impl FnMut(&mut Ctx<'_, I>),
+) -> String {
+    let mut ctx = Ctx {
+        inst: &mut inst,
+        rng,
+        states: Vec::new(),
+        blobs,
+        findings,
+        trail: Vec::new(),
+    };
+    for _ in 0..calls {
+        draw(&mut ctx);
     }
     let (mut findings, trail) = (ctx.findings, ctx.trail);
     if !findings.is_empty() {
@@ -552,21 +603,30 @@ pub fn sequence<F: Target>(fmu: &F, seed: u64, calls: usize) -> String {
 }
 
 /// `cases` sequences per FMU of either version, seeds `seed`, `seed + 1`, ..., each in a
-/// child.
+/// child: co-simulation ones ([`sequence`]) or, for the FMUs that declare Model Exchange,
+/// Model Exchange ones ([`crate::me::sequence`]).
 pub fn run<F: Target>(
     fmus: &[F],
+    interface: Interface,
     seed: u64,
     cases: usize,
     calls: usize,
     timeout: Duration,
 ) -> Tally {
     let mut tally = Tally::default();
+    let (kind, case): (_, fn(&F, u64, usize) -> String) = match interface {
+        Interface::CoSimulation => ("fuzz", sequence),
+        Interface::ModelExchange => ("Model Exchange fuzz", crate::me::sequence),
+    };
     for fmu in fmus {
+        if interface == Interface::ModelExchange && !fmu.description().model_exchange {
+            continue;
+        }
         let id = fmu.id();
         for k in 0..cases as u64 {
             let s = seed.wrapping_add(k);
-            let outcome = child::run(timeout, || sequence(fmu, s, calls));
-            tally.add(&format!("{id} fuzz seed {s}"), outcome);
+            let outcome = child::run(timeout, || case(fmu, s, calls));
+            tally.add(&format!("{id} {kind} seed {s}"), outcome);
         }
     }
     tally
@@ -724,17 +784,28 @@ impl Target for Fmu {
         self.description.model_identifier.clone()
     }
 
+    fn description(&self) -> &Description {
+        &self.description
+    }
+
     fn instantiate(&self) -> Result<Inst<'_>, String> {
         Inst::new(self)
     }
 
+    fn instantiate_model_exchange(&self) -> Result<Inst<'_>, String> {
+        Inst::new_model_exchange(self)
+    }
+
     /// fmi2Instantiate with hostile arguments: null, empty or non-UTF-8 names, a wrong GUID
-    /// or type, no callbacks.
-    fn instantiate_badly(&self, rng: &mut Rng, findings: &mut Findings) {
+    /// or type (mostly the one of `interface`), no callbacks.
+    fn instantiate_badly(&self, interface: Interface, rng: &mut Rng, findings: &mut Findings) {
         let guid = CString::new(self.description.token.as_str()).unwrap();
         let (name_p, guid_p) = rng.identity(&guid);
         let cb = callbacks();
-        let ty = rng.pick(&[0, 1, 1, 2]);
+        let ty = rng.pick(match interface {
+            Interface::CoSimulation => &[0, 1, 1, 2],
+            Interface::ModelExchange => &[1, 0, 0, 2],
+        });
         let cb_p: *const crate::fmi::Callbacks = if rng.chance(0.2) {
             std::ptr::null()
         } else {

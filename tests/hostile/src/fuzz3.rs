@@ -7,9 +7,10 @@
 //! output read back with fmi3OK that is not finite; `auv-hostile fuzz --fmu ID --seed S
 //! --cases 1` replays one.
 
+use crate::description::Description;
 use crate::fmi::Status;
-use crate::fmi3::{Fmu, Inst};
-use crate::fuzz::{Ctx, Fuzzed, Rng, Target};
+use crate::fmi3::{log_message, Fmu, Inst, LogMessage};
+use crate::fuzz::{Ctx, Fuzzed, Interface, Rng, Target};
 use crate::tally::Findings;
 use std::ffi::CString;
 
@@ -175,36 +176,63 @@ impl Target for Fmu {
         format!("{} (FMI 3.0)", self.description.model_identifier)
     }
 
+    fn description(&self) -> &Description {
+        &self.description
+    }
+
     fn instantiate(&self) -> Result<Inst<'_>, String> {
         Inst::new(self)
     }
 
-    /// fmi3InstantiateCoSimulation with hostile arguments: null or odd names, a wrong or
-    /// missing token, event mode asked for.
-    fn instantiate_badly(&self, rng: &mut Rng, findings: &mut Findings) {
+    fn instantiate_model_exchange(&self) -> Result<Inst<'_>, String> {
+        Inst::new_model_exchange(self)
+    }
+
+    /// fmi3InstantiateCoSimulation or fmi3InstantiateModelExchange (`interface`) with hostile
+    /// arguments: null or odd names, a wrong or missing token; for co-simulation event mode
+    /// asked for, for Model Exchange any bytes as Booleans and no logger now and then.
+    fn instantiate_badly(&self, interface: Interface, rng: &mut Rng, findings: &mut Findings) {
         let token = CString::new(self.description.token.as_str()).unwrap();
         let (name_p, token_p) = rng.identity(&token);
         let event_mode = rng.pick(&[0u8, 0, 1, 7]);
-        // SAFETY: every pointer is null or valid for the call.
-        let c = unsafe {
-            (self.api.instantiate_co_simulation)(
-                name_p,
-                token_p,
-                std::ptr::null(),
-                0,
-                1,
-                event_mode,
-                0,
-                std::ptr::null(),
-                0,
-                std::ptr::null_mut(),
-                None,
-                std::ptr::null(),
-            )
+        let (function, c) = match interface {
+            Interface::CoSimulation => ("fmi3InstantiateCoSimulation", unsafe {
+                // SAFETY: every pointer is null or valid for the call.
+                (self.api.instantiate_co_simulation)(
+                    name_p,
+                    token_p,
+                    std::ptr::null(),
+                    0,
+                    1,
+                    event_mode,
+                    0,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null_mut(),
+                    None,
+                    std::ptr::null(),
+                )
+            }),
+            Interface::ModelExchange => {
+                let logger = rng.chance(0.8).then_some(log_message as LogMessage);
+                ("fmi3InstantiateModelExchange", unsafe {
+                    // SAFETY: every pointer is null or valid for the call.
+                    (self.api.instantiate_model_exchange)(
+                        name_p,
+                        token_p,
+                        std::ptr::null(),
+                        event_mode,
+                        rng.pick(&[0u8, 1, 2, 255]),
+                        std::ptr::null_mut(),
+                        logger,
+                    )
+                })
+            }
         };
         if !c.is_null() {
-            if token_p != token.as_ptr() || event_mode != 0 {
-                findings.wrong("fmi3InstantiateCoSimulation accepted a wrong token or event mode");
+            let bad_mode = event_mode != 0 && interface == Interface::CoSimulation;
+            if token_p != token.as_ptr() || bad_mode {
+                findings.wrong(format!("{function} accepted a wrong token or event mode"));
             }
             // SAFETY: an instance we got.
             unsafe { (self.api.free_instance)(c) };

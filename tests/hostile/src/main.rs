@@ -3,18 +3,21 @@
 //!
 //! ```text
 //! auv-hostile matrix                      every function in every state
-//! auv-hostile fuzz [--fmu ID] [--cases N] [--seed S] [--calls K]
+//! auv-hostile fuzz [--fmu ID] [--cases N] [--seed S] [--calls K] [--interface cs|me]
 //! auv-hostile regress NAME                one named regression case
 //! auv-hostile list                        the named cases
 //! ```
 //!
 //! `--cases` defaults to `AUV_HOSTILE_CASES` (else 40 per FMU), `--seed` to
-//! `AUV_HOSTILE_SEED` (else 1); `AUV_HOSTILE_TIMEOUT` is the per-case limit
+//! `AUV_HOSTILE_SEED` (else 1); `--interface me` fuzzes Model Exchange instances of the FMUs
+//! that declare `<ModelExchange>` instead of co-simulation ones (`cs`, the default);
+//! `AUV_HOSTILE_TIMEOUT` is the per-case limit
 //! in seconds (else 10). FMUs come from `AUV_FMU_DIR` (else
 //! `target/fmu`). Prints every finding and a summary line of counts; the
 //! exit status is 1 when anything was found, 2 on a usage error.
 
-use auv_hostile::{fmi, fmi3, fuzz, matrix, matrix3, regress, tally::Tally};
+use auv_hostile::fuzz::{self, Interface};
+use auv_hostile::{fmi, fmi3, matrix, matrix3, regress, tally::Tally};
 use std::time::Duration;
 
 fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
@@ -64,18 +67,28 @@ fn run(args: &[String]) -> Result<(String, Tally), String> {
             let cases = flag(rest, "--cases", env_or("AUV_HOSTILE_CASES", 40usize))?;
             let seed = flag(rest, "--seed", env_or("AUV_HOSTILE_SEED", 1u64))?;
             let calls = flag(rest, "--calls", fuzz::DEFAULT_CALLS)?;
+            let (interface, what) = match flag(rest, "--interface", String::from("cs"))?.as_str() {
+                "cs" => (Interface::CoSimulation, "fuzz"),
+                "me" => (Interface::ModelExchange, "Model Exchange fuzz"),
+                other => return Err(format!("--interface is cs or me, not {other}")),
+            };
+            if interface == Interface::ModelExchange
+                && !fmus.iter().any(|f| f.description.model_exchange)
+            {
+                return Err("no packaged FMU here declares <ModelExchange>".into());
+            }
             let label = format!(
-                "fuzz ({cases} sequences of {calls} calls per FMU and FMI version from seed {seed})"
+                "{what} ({cases} sequences of {calls} calls per FMU and FMI version from seed {seed})"
             );
-            let mut tally = fuzz::run(&fmus, seed, cases, calls, timeout);
-            tally.merge(fuzz::run(&fmus3, seed, cases, calls, timeout));
+            let mut tally = fuzz::run(&fmus, interface, seed, cases, calls, timeout);
+            tally.merge(fuzz::run(&fmus3, interface, seed, cases, calls, timeout));
             Ok((label, tally))
         }
         "regress" => {
             let name = args.get(1).ok_or("regress needs a case name (see `list`)")?;
             Ok((format!("regress {name}"), regress::run(&fmus, name, timeout)?))
         }
-        _ => Err("usage: auv-hostile matrix | fuzz [--fmu ID] [--cases N] [--seed S] [--calls K] | regress NAME | list".into()),
+        _ => Err("usage: auv-hostile matrix | fuzz [--fmu ID] [--cases N] [--seed S] [--calls K] [--interface cs|me] | regress NAME | list".into()),
     }
 }
 

@@ -6,7 +6,8 @@
 //!
 //! Package the FMUs first (`cargo run -p auv-harness -- package`, as
 //! `tests/run.sh` does). `AUV_HOSTILE_CASES` sets the fuzz budget per FMU
-//! (default 40 sequences of 40 calls); e.g. `AUV_HOSTILE_CASES=20000`.
+//! (default 40 sequences of 40 calls, 2000 for the cheaper Model Exchange sequences of
+//! `fuzz_model_exchange`); e.g. `AUV_HOSTILE_CASES=20000`.
 
 use std::process::Command;
 
@@ -57,6 +58,16 @@ fuzz! {
     fuzz_state_space: "StateSpace";
     fuzz_ocean_current: "OceanCurrent";
     fuzz_zigzag_pilot: "ZigzagPilot";
+}
+
+/// Model Exchange instances of the FMUs that declare `<ModelExchange>`, both versions
+/// (`auv_hostile::me`): 2000 sequences of 40 calls per version from the runner's seed (1
+/// unless `AUV_HOSTILE_SEED` says otherwise), a few seconds; `AUV_HOSTILE_CASES` overrides
+/// the count as for the co-simulation fuzz tests.
+#[test]
+fn fuzz_model_exchange() {
+    let cases = std::env::var("AUV_HOSTILE_CASES").unwrap_or_else(|_| "2000".into());
+    hostile(&["fuzz", "--interface", "me", "--cases", &cases]);
 }
 
 macro_rules! regressions {

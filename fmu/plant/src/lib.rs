@@ -135,25 +135,10 @@ struct SensorClock {
 }
 
 impl SensorClock {
-    /// How many instants `t0 + k·p` are due by `t` (within round-off) and not drawn yet, in
-    /// closed form: what [`SensorClock::due`] would count, up to round-off.
-    fn pending(&self, t0: f64, t: f64, p: f64) -> f64 {
-        let tol = 1e-9 * p.max(t.abs());
-        ((t + tol - t0) / p).floor() + 1.0 - self.drawn as f64
-    }
-
     /// The instants of period `p` due by `t` (within round-off) that are not drawn yet, with
-    /// `t0` fixed at the first time asked about; the clock counts them as drawn. More than
-    /// [`MAX_SENSOR_DRAWS`] of them (a Model Exchange time set that far ahead; a co-simulation
-    /// step that long is refused before it runs) are not counted one by one: the clock jumps
-    /// to the last one, which alone is drawn.
+    /// `t0` fixed at the first time asked about; the clock counts them as drawn.
     fn due(&mut self, t: f64, p: f64) -> u64 {
         let t0 = *self.t0.get_or_insert(t);
-        let pending = self.pending(t0, t, p);
-        if pending > MAX_SENSOR_DRAWS as f64 {
-            self.drawn = self.drawn.saturating_add(pending as u64);
-            return 1;
-        }
         let tol = 1e-9 * p.max(t.abs());
         let mut n = 0;
         while t0 + self.drawn as f64 * p <= t + tol {
@@ -222,7 +207,8 @@ impl AuvPlant {
         if p == 0.0 {
             return None;
         }
-        let due = self.sensors.pending(self.sensors.t0.unwrap_or(t), t + h, p);
+        let t0 = self.sensors.t0.unwrap_or(t);
+        let due = ((t + h - t0) / p).floor() + 1.0 - self.sensors.drawn as f64;
         (due > MAX_SENSOR_DRAWS as f64).then(|| {
             format!(
                 "a communication step of h = {h} s from t = {t} reaches {due:.3e} sensor instants of sensor_period = {p} s; \

@@ -62,19 +62,3 @@ fn model_exchange_draws_at_the_same_instants_as_co_simulation() {
         assert!((g - e).abs() < 1e-9, "t = {}: {g} vs {e}", k as f64 * 0.01);
     }
 }
-
-#[test]
-fn a_model_exchange_time_far_ahead_draws_once_not_for_ever() {
-    let mut me = instance(0);
-    me.update_discrete_states().unwrap();
-    me.enter_continuous_time_mode().unwrap();
-    // 2e13 instants of 0.05 s are due at t = 1e12 s.
-    me.set_time(1e12).unwrap();
-    let before = noise(&mut me);
-    me.enter_event_mode().unwrap();
-    let next = me.update_discrete_states().unwrap().next_event_time;
-    assert_ne!(noise(&mut me), before, "drawn anew");
-    // The instant after those due within the clock's round-off (1e-9 of t, 1000 s here).
-    let next = next.expect("the next instant");
-    assert!(next > 1e12 && next <= 1e12 * (1.0 + 2e-9) + 0.05, "{next}");
-}

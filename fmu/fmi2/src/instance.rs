@@ -1105,6 +1105,9 @@ impl<M: Model> Instance<M> {
         self.require(f, EVENT)?;
         let now = self.core.clock.now();
         let core = &mut self.core;
+        core.model
+            .check_time_events(&core.store, now)
+            .map_err(|e| Fault::error(format!("{f}: {e}")))?;
         let next_event_time = core.model.time_event(&mut core.store, now);
         Ok(EventInfo { next_event_time })
     }

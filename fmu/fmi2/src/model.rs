@@ -81,6 +81,13 @@ pub trait Model: Clone + Send + 'static {
         None
     }
 
+    /// Model Exchange, in Event Mode at time `t`, before `time_event`: why the time events
+    /// due at `t` are more than one call may handle in bounded time (an importer set the time
+    /// far past the next one). An `Err` is fmi2Error, and `time_event` is not called.
+    fn check_time_events(&self, _store: &Store, _t: f64) -> Result<(), String> {
+        Ok(())
+    }
+
     /// J·v: derivatives of `unknowns` (outputs, state derivatives) along the
     /// direction `seed` in `knowns` (inputs, states), written to `out`.
     fn directional_derivative(

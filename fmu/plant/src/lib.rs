@@ -135,11 +135,24 @@ struct SensorClock {
 }
 
 impl SensorClock {
+    /// The round-off within which an instant of period `p` counts as reached at `t`.
+    fn tolerance(t: f64, p: f64) -> f64 {
+        1e-9 * p.max(t.abs())
+    }
+
+    /// How many instants [`SensorClock::due`] would count at `t`, in closed form (`t0` taken
+    /// as `origin` if it is not fixed yet), so a caller can bound the work before counting:
+    /// with the same round-off, which at a large `|t|` spans many instants.
+    fn due_estimate(&self, origin: f64, t: f64, p: f64) -> f64 {
+        let t0 = self.t0.unwrap_or(origin);
+        ((t + Self::tolerance(t, p) - t0) / p).floor() + 1.0 - self.drawn as f64
+    }
+
     /// The instants of period `p` due by `t` (within round-off) that are not drawn yet, with
     /// `t0` fixed at the first time asked about; the clock counts them as drawn.
     fn due(&mut self, t: f64, p: f64) -> u64 {
         let t0 = *self.t0.get_or_insert(t);
-        let tol = 1e-9 * p.max(t.abs());
+        let tol = Self::tolerance(t, p);
         let mut n = 0;
         while t0 + self.drawn as f64 * p <= t + tol {
             self.drawn += 1;
@@ -200,16 +213,22 @@ impl AuvPlant {
         }
     }
 
-    /// Why a co-simulation step from `t` of `h` may not run: it would reach more than
-    /// [`MAX_SENSOR_DRAWS`] sensor instants (estimated in closed form, before any is counted).
-    fn too_many_draws(&self, store: &Store, t: f64, h: f64) -> Option<String> {
+    /// The sensor instants not drawn yet that are due by `end` (the clock's origin `t` if it
+    /// has none), with the period, when they are more than [`MAX_SENSOR_DRAWS`] (estimated in
+    /// closed form, before any is counted).
+    fn too_many_due(&self, store: &Store, t: f64, end: f64) -> Option<(f64, f64)> {
         let p = store.real(SENSOR_PERIOD);
         if p == 0.0 {
             return None;
         }
-        let t0 = self.sensors.t0.unwrap_or(t);
-        let due = ((t + h - t0) / p).floor() + 1.0 - self.sensors.drawn as f64;
-        (due > MAX_SENSOR_DRAWS as f64).then(|| {
+        let due = self.sensors.due_estimate(t, end, p);
+        (due > MAX_SENSOR_DRAWS as f64).then_some((due, p))
+    }
+
+    /// Why a co-simulation step from `t` of `h` may not run: it would reach more than
+    /// [`MAX_SENSOR_DRAWS`] sensor instants.
+    fn too_many_draws(&self, store: &Store, t: f64, h: f64) -> Option<String> {
+        self.too_many_due(store, t, t + h).map(|(due, p)| {
             format!(
                 "a communication step of h = {h} s from t = {t} reaches {due:.3e} sensor instants of sensor_period = {p} s; \
                  one step draws at most {MAX_SENSOR_DRAWS} (AuvPlant MAX_SENSOR_DRAWS): use a shorter communication step"
@@ -404,6 +423,19 @@ impl Model for AuvPlant {
         }
         self.write_outputs(store, &states(store));
         self.sensors.next(p)
+    }
+
+    /// Model Exchange: an event at `t` may draw at most [`MAX_SENSOR_DRAWS`] sensor instants,
+    /// as a co-simulation step may (a time set far ahead would count them for ever).
+    fn check_time_events(&self, store: &Store, t: f64) -> Result<(), String> {
+        match self.too_many_due(store, t, t) {
+            None => Ok(()),
+            Some((due, p)) => Err(format!(
+                "at t = {t}, {due:.3e} sensor instants of sensor_period = {p} s are due (within the round-off of t); \
+                 one event draws at most {MAX_SENSOR_DRAWS} (AuvPlant MAX_SENSOR_DRAWS): \
+                 handle each time event at its time"
+            )),
+        }
     }
 
     fn directional_derivative(

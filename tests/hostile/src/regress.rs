@@ -497,6 +497,124 @@ fn fuzz_seed(fmu: &Fmu, f: &mut Findings, seed: u64) {
     }
 }
 
+/// A Model Exchange AuvPlant with `sensor_period` = 1 s, in Event Mode at t = 0 after its
+/// initialization.
+fn plant_in_event_mode<'a>(fmu: &'a Fmu, f: &mut Findings) -> Option<Inst<'a>> {
+    let mut inst = Inst::new_model_exchange(fmu).map_err(|e| f.wrong(e)).ok()?;
+    if let Err(e) = inst.enter_initialization() {
+        f.wrong(e);
+        return None;
+    }
+    expect(
+        f,
+        "set sensor_period = 1",
+        inst.set_real("sensor_period", 1.0),
+        &[OK],
+    );
+    let s = inst.exit_initialization();
+    expect(f, "fmi2ExitInitializationMode", s, &[OK]);
+    (s == OK).then_some(inst)
+}
+
+/// fmi2NewDiscreteStates: its status and event information.
+fn new_discrete_states(inst: &Inst) -> (Status, crate::fmi::EventInfo) {
+    let mut info = crate::fmi::EventInfo::default();
+    // SAFETY: a live instance; a valid fmi2EventInfo.
+    let s = unsafe { (inst.fmu.api.new_discrete_states)(inst.c, &mut info) };
+    (s, info)
+}
+
+/// The event iteration at t = 0 ended, the time set to `t` in Continuous-Time Mode, back in
+/// Event Mode: fmi2NewDiscreteStates there.
+fn event_at(inst: &Inst, f: &mut Findings, t: f64) -> (Status, crate::fmi::EventInfo) {
+    let api = &inst.fmu.api;
+    expect(
+        f,
+        "fmi2NewDiscreteStates at 0",
+        new_discrete_states(inst).0,
+        &[OK],
+    );
+    // SAFETY: a live instance.
+    unsafe {
+        let s = (api.enter_continuous_time_mode)(inst.c);
+        expect(f, "fmi2EnterContinuousTimeMode", s, &[OK]);
+        expect(
+            f,
+            &format!("fmi2SetTime({t:e})"),
+            (api.set_time)(inst.c, t),
+            &[OK],
+        );
+        expect(
+            f,
+            "fmi2EnterEventMode",
+            (api.enter_event_mode)(inst.c),
+            &[OK],
+        );
+    }
+    new_discrete_states(inst)
+}
+
+/// The sensor instants a Model Exchange time set far ahead leaves due are handled at the next
+/// event, each drawing its noise, up to as many as a co-simulation step may draw; more, or
+/// a time so large that its round-off spans more, are refused with fmi2Error saying why, not
+/// counted one by one (for ever at t = 1e300). So is a co-simulation step whose end's
+/// round-off spans more instants than the step does.
+fn plant_time_far_ahead(fmu: &Fmu, f: &mut Findings) {
+    let refused = |f: &mut Findings, what: &str, s: Status, allowed: &[Status]| {
+        expect(f, what, s, allowed);
+        logged(f, what, &["sensor instants", "MAX_SENSOR_DRAWS"]);
+    };
+    if let Some(inst) = plant_in_event_mode(fmu, f) {
+        let (s, info) = event_at(&inst, f, 10.0);
+        expect(f, "fmi2NewDiscreteStates 10 instants on", s, &[OK]);
+        if s == OK && (info.next_event_time_defined == 0 || info.next_event_time != 11.0) {
+            f.wrong(format!("next time event {info:?} after t = 10, not 11"));
+        }
+        inst.free();
+    }
+    if let Some(inst) = plant_in_event_mode(fmu, f) {
+        let (s, _) = event_at(&inst, f, 1e300);
+        refused(f, "fmi2NewDiscreteStates at t = 1e300", s, &[ERROR]);
+        inst.free();
+    }
+    if let Some(inst) = plant_in_event_mode(fmu, f) {
+        // SAFETY: a live instance.
+        let s = unsafe { (inst.fmu.api.set_time)(inst.c, 1e300) };
+        expect(f, "fmi2SetTime(1e300) in Event Mode", s, &[OK]);
+        let (s, _) = new_discrete_states(&inst);
+        refused(
+            f,
+            "the first fmi2NewDiscreteStates at t = 1e300",
+            s,
+            &[ERROR],
+        );
+        inst.free();
+    }
+    let Some(mut inst) = Inst::new(fmu).map_err(|e| f.wrong(e)).ok() else {
+        return;
+    };
+    let api = &inst.fmu.api;
+    // SAFETY: a live instance.
+    let s = unsafe { (api.setup_experiment)(inst.c, 0, 0.0, 1e13, 0, 0.0) };
+    expect(f, "fmi2SetupExperiment(start 1e13)", s, &[OK]);
+    // SAFETY: a live instance.
+    let s = unsafe { (api.enter_initialization_mode)(inst.c) };
+    expect(f, "fmi2EnterInitializationMode", s, &[OK]);
+    let s = inst.set_real("sensor_period", 1e-6);
+    expect(f, "set sensor_period = 1e-6", s, &[OK]);
+    expect(
+        f,
+        "fmi2ExitInitializationMode",
+        inst.exit_initialization(),
+        &[OK],
+    );
+    // Round-off at t = 1e13 spans 1e10 instants of 1e-6 s, the step itself 5e4.
+    // SAFETY: a live instance.
+    let s = unsafe { (api.do_step)(inst.c, 1e13, 0.05, 1) };
+    refused(f, "fmi2DoStep(1e13, 0.05)", s, &[DISCARD]);
+    inst.free();
+}
+
 /// Never written by any FMU: what an importer's uninitialized variable may hold.
 const GARBAGE: usize = 0xdead_beef_0bad_f00d;
 
@@ -859,6 +977,11 @@ pub const CASES: &[Case] = &[
         name: "heading_absurd_lqr_weight_is_an_error_not_fatal",
         fmu: "HeadingAutopilot",
         run: |m, f| absurd_weight(m, f, "Q_1", "Q_1..Q_3"),
+    },
+    Case {
+        name: "plant_time_far_ahead_counts_no_sensor_instants_for_ever",
+        fmu: "AuvPlant",
+        run: plant_time_far_ahead,
     },
 ];
 

@@ -113,6 +113,7 @@ regressions! {
     heading_state_without_a_design_steps_to_an_error;
     heading_absurd_observer_weight_is_an_error_not_fatal;
     heading_absurd_lqr_weight_is_an_error_not_fatal;
+    plant_time_far_ahead_counts_no_sensor_instants_for_ever;
 }
 
 /// Every named case of the runner has a test here.

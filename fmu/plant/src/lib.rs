@@ -149,13 +149,16 @@ impl SensorClock {
     }
 
     /// The instants of period `p` due by `t` (within round-off) that are not drawn yet, with
-    /// `t0` fixed at the first time asked about; the clock counts them as drawn.
+    /// `t0` fixed at the first time asked about; the clock counts them as drawn. The callers
+    /// refuse more than [`MAX_SENSOR_DRAWS`] first ([`SensorClock::due_estimate`]); the count
+    /// stops there all the same, and saturates, for a restored state whose count is near
+    /// `u64::MAX`.
     fn due(&mut self, t: f64, p: f64) -> u64 {
         let t0 = *self.t0.get_or_insert(t);
         let tol = Self::tolerance(t, p);
         let mut n = 0;
-        while t0 + self.drawn as f64 * p <= t + tol {
-            self.drawn += 1;
+        while n <= MAX_SENSOR_DRAWS && t0 + self.drawn as f64 * p <= t + tol {
+            self.drawn = self.drawn.saturating_add(1);
             n += 1;
         }
         n

@@ -20,6 +20,9 @@ pub enum Rule {
     NonZero,
     /// An Integer from this set (the XML carries its smallest and largest).
     OneOf(&'static [i32]),
+    /// 0, or at least this (the XML carries `min = 0`): a period where 0 means "none" and a
+    /// tiny one would take unbounded work.
+    ZeroOrAtLeast(f64),
 }
 
 /// The values a quantity may take besides being a finite number: inclusive `min`/`max` (what
@@ -68,6 +71,15 @@ impl Domain {
         }
     }
 
+    /// 0, or at least `k` (XML `min="0"`).
+    pub const fn zero_or_at_least(k: f64) -> Domain {
+        Domain {
+            min: Some(0.0),
+            max: None,
+            rule: Rule::ZeroOrAtLeast(k),
+        }
+    }
+
     /// Any finite value but zero (e.g. a gain the model divides by).
     pub const fn nonzero() -> Domain {
         Domain {
@@ -77,7 +89,7 @@ impl Domain {
     }
 
     /// The closed interval `[lo, hi]` holding exactly the numbers [`Domain::admits`] accepts,
-    /// when the rule makes one (none for `NonZero` and `OneOf`): a layer that checks every
+    /// when the rule makes one (none for `NonZero`, `OneOf` and `ZeroOrAtLeast`): a layer that checks every
     /// value an importer sets between steps keeps it per variable and makes two comparisons
     /// (a NaN or an infinity fails them). A strict bound becomes the next number inside it.
     pub fn window(&self) -> Option<[f64; 2]> {
@@ -95,7 +107,7 @@ impl Domain {
             Rule::Any => Some([lo(false), hi(false)]),
             Rule::AboveMin => Some([lo(true), hi(false)]),
             Rule::Inside => Some([lo(true), hi(true)]),
-            Rule::NonZero | Rule::OneOf(_) => None,
+            Rule::NonZero | Rule::OneOf(_) | Rule::ZeroOrAtLeast(_) => None,
         }
     }
 
@@ -116,6 +128,7 @@ impl Domain {
                 Rule::Inside => x > lo && x < hi,
                 Rule::NonZero => x != 0.0,
                 Rule::OneOf(set) => set.iter().any(|&k| k as f64 == x),
+                Rule::ZeroOrAtLeast(k) => x == 0.0 || x >= k,
             }
     }
 
@@ -140,6 +153,9 @@ impl Domain {
                 let list: Vec<String> = set.iter().map(i32::to_string).collect();
                 format!("must be one of {}", list.join(", "))
             }),
+            Rule::ZeroOrAtLeast(k) => {
+                (x != 0.0 && x < k).then(|| format!("must be 0 or at least {k}"))
+            }
             Rule::Any => None,
         };
         broken.or_else(|| (x < lo || x > hi).then(|| format!("is outside [{lo}, {hi}]")))

@@ -40,27 +40,6 @@ pub const MIN_INTERNAL_STEP: f64 = 1e-6;
 /// step), as for a sampled controller's instants (`fmi2::sampling::MAX_SAMPLES_PER_STEP`).
 pub const MAX_SENSOR_DRAWS: u64 = fmi2::sampling::MAX_SAMPLES_PER_STEP;
 
-/// `sensor_period` is 0 (a draw at every communication point) or at least the smallest sample
-/// time: a period of 1e-300 s would make a step, or a Model Exchange time event, count instants
-/// for ever. Checked at initialization and when an FMU state is restored (the table's `min`
-/// says only `>= 0`).
-fn check_sensor_period(store: &Store) -> Result<(), String> {
-    let p = store.real(SENSOR_PERIOD);
-    if p != 0.0 && p < fmi2::sampling::MIN_SAMPLE_TIME {
-        let why = format!(
-            "must be 0 or at least {} s",
-            fmi2::sampling::MIN_SAMPLE_TIME
-        );
-        return Err(fmi2::variables::refusal(
-            "parameter ",
-            "sensor_period",
-            p,
-            &why,
-        ));
-    }
-    Ok(())
-}
-
 /// The equations as parameterized by the store. The layer has checked each
 /// parameter against the table (density, stops and time constant positive,
 /// `crossflow` and `rigid_body_signs` 1 or 2).
@@ -299,7 +278,6 @@ impl Model for AuvPlant {
 
     fn initialize(&mut self, store: &mut Store, log: &Logger) -> Result<(), String> {
         self.plant = build(store)?;
-        check_sensor_period(store)?;
         self.rng = store.integer(NOISE_SEED) as u32 as u64;
         let mut x = [0.0; N_STATES];
         for (vr, i) in STARTS {
@@ -501,8 +479,7 @@ impl Model for AuvPlant {
         out.u64(self.sensors.drawn);
     }
 
-    fn restore(&mut self, store: &Store, input: &mut Reader) -> Result<(), String> {
-        check_sensor_period(store).map_err(|e| format!("FMU state has {e}"))?;
+    fn restore(&mut self, _: &Store, input: &mut Reader) -> Result<(), String> {
         self.rng = input.u64()?;
         input.f64s(&mut self.noise)?;
         let t0 = input.f64()?;

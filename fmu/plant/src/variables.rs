@@ -131,7 +131,7 @@ pub const VARIABLES: &[V] = &[
     V::parameter("yaw_rate_bias", 0.0).unit("rad/s").describe("Yaw-rate gyro bias"),
     V::parameter("yaw_rate_noise", 0.0).unit("rad/s").min(0.0).describe("Yaw-rate gyro noise standard deviation"),
     V::parameter_integer("noise_seed", 1).describe("Seed of the sensor noise generator: equal seeds give equal runs"),
-    V::parameter("sensor_period", 0.0).unit("s").min(0.0).describe("Sensor noise is drawn anew every sensor_period from the start time and held in between (time events in Model Exchange); 0: at every communication point (Model Exchange: drawn once, at initialization)"),
+    V::parameter("sensor_period", 0.0).unit("s").domain(fmi2::Domain::zero_or_at_least(fmi2::sampling::MIN_SAMPLE_TIME)).describe("Sensor noise is drawn anew every sensor_period from the start time and held in between (time events in Model Exchange); 0: at every communication point (Model Exchange: drawn once, at initialization)"),
 ];
 
 /// First input; the nine inputs are contiguous in table order.

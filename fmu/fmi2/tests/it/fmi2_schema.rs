@@ -118,6 +118,7 @@ mod domain {
             Domain::positive(),
             Domain::inside(-1.0, 1.0),
             Domain::nonzero(),
+            Domain::zero_or_at_least(1e-6),
             Domain {
                 min: Some(-2.0),
                 max: Some(3.0),
@@ -140,6 +141,7 @@ mod domain {
             },
         ];
         assert!(Domain::nonzero().window().is_none());
+        assert!(Domain::zero_or_at_least(1e-6).window().is_none());
         let xs = [
             f64::NAN,
             f64::INFINITY,
@@ -156,6 +158,9 @@ mod domain {
             -1e-300,
             -0.0,
             0.0,
+            1e-300,
+            1e-6f64.next_down(),
+            1e-6,
             0.5,
             1.0,
             2.0,

@@ -46,15 +46,19 @@ fn the_limit_is_max_substeps() {
 }
 
 #[test]
-fn a_sensor_period_below_the_smallest_sample_time_is_refused_at_initialization() {
+fn a_sensor_period_below_the_smallest_sample_time_is_refused_by_the_table() {
     let e = fmi2::testing::initialized::<AuvPlant>(&[("sensor_period", 1e-300)])
         .err()
         .expect("refused");
     assert!(
         e.contains("parameter sensor_period = 0.0")
-            && e.ends_with("1 must be 0 or at least 0.000001 s"),
+            && e.ends_with("1 must be 0 or at least 0.000001"),
         "{e}"
     );
+    let c = C_ABI.instantiate("plant");
+    assert_eq!(C_ABI.set_real(c, "sensor_period", 1e-300), Status::Error);
+    assert_eq!(C_ABI.initialize(c), Status::Ok);
+    C_ABI.free_instance(c);
     // The smallest one is accepted.
     let c = C_ABI.initialized("plant", &[("sensor_period", 1e-6)]);
     assert_eq!(C_ABI.do_step(c, 0.0, 0.01), Status::Ok);

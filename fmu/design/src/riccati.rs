@@ -231,12 +231,19 @@ enum Time {
     Discrete,
 }
 
-fn check_inputs(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-) -> Result<(DMatrix<f64>, DMatrix<f64>), RiccatiError> {
+/// One LQR problem: the dynamics `(A, B)` and the weights `Q`, `R`. The steps of [`solve`] take
+/// the whole problem, its controllable part or the observable coordinates of that part.
+#[derive(Clone, Copy)]
+struct Problem<'a> {
+    a: &'a DMatrix<f64>,
+    b: &'a DMatrix<f64>,
+    q: &'a DMatrix<f64>,
+    r: &'a DMatrix<f64>,
+}
+
+/// The sizes, ranges and symmetry of the problem's matrices and `R > 0`; `Q` and `R` symmetrized.
+fn check_inputs(lq: Problem) -> Result<(DMatrix<f64>, DMatrix<f64>), RiccatiError> {
+    let Problem { a, b, q, r } = lq;
     let n = a.nrows();
     let m = b.ncols();
     if a.ncols() != n {
@@ -291,6 +298,60 @@ fn r_inv_times(r: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
         .solve(x)
 }
 
+impl Problem<'_> {
+    /// `K` from `P`: `R⁻¹ Bᵀ P` (continuous), `(R + Bᵀ P B)⁻¹ Bᵀ P A` (discrete).
+    fn gain(self, t: Time, p: &DMatrix<f64>) -> DMatrix<f64> {
+        let Problem { a, b, r, .. } = self;
+        match t {
+            Time::Continuous => r_inv_times(r, &(b.transpose() * p)),
+            Time::Discrete => {
+                let s = symmetrize(&(r + b.transpose() * p * b));
+                s.cholesky()
+                    .map(|c| c.solve(&(b.transpose() * p * a)))
+                    .unwrap_or_else(|| DMatrix::from_element(b.ncols(), a.ncols(), f64::NAN))
+            }
+        }
+    }
+
+    /// The Riccati residual matrix ([`care_residual_matrix`], [`dare_residual_matrix`]) and the
+    /// size of the terms that cancel in it (the relative residual's divisor, see
+    /// [`care_residual`], [`dare_residual`]).
+    fn residual(self, t: Time, p: &DMatrix<f64>) -> (DMatrix<f64>, f64) {
+        let Problem { a, b, q, r } = self;
+        match t {
+            Time::Continuous => {
+                let g = b * r_inv_times(r, &b.transpose());
+                let np = fro(p);
+                let scale = fro(q) + 2.0 * fro(a) * np + fro(&g) * np * np;
+                (
+                    a.transpose() * p + p * a - p * &g * p + q,
+                    scale.max(f64::MIN_POSITIVE),
+                )
+            }
+            Time::Discrete => {
+                let s = r + b.transpose() * p * b;
+                let bpa = b.transpose() * p * a;
+                let corr = bpa.transpose()
+                    * s.lu().solve(&bpa).unwrap_or_else(|| {
+                        DMatrix::from_element(bpa.nrows(), bpa.ncols(), f64::NAN)
+                    });
+                let na = fro(a);
+                let scale = fro(q) + fro(p) + na * na * fro(p) + fro(&corr);
+                (
+                    a.transpose() * p * a - p - corr + q,
+                    scale.max(f64::MIN_POSITIVE),
+                )
+            }
+        }
+    }
+
+    /// The relative residual ([`care_residual`], [`dare_residual`]).
+    fn relative_residual(self, t: Time, p: &DMatrix<f64>) -> f64 {
+        let (m, scale) = self.residual(t, p);
+        fro(&m) / scale
+    }
+}
+
 /// `Aᵀ P + P A − P B R⁻¹ Bᵀ P + Q`.
 pub fn care_residual_matrix(
     a: &DMatrix<f64>,
@@ -299,20 +360,7 @@ pub fn care_residual_matrix(
     r: &DMatrix<f64>,
     p: &DMatrix<f64>,
 ) -> DMatrix<f64> {
-    let g = b * r_inv_times(r, &b.transpose());
-    a.transpose() * p + p * a - p * &g * p + q
-}
-
-fn care_scale(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p: &DMatrix<f64>,
-) -> f64 {
-    let g = b * r_inv_times(r, &b.transpose());
-    let np = fro(p);
-    (fro(q) + 2.0 * fro(a) * np + fro(&g) * np * np).max(f64::MIN_POSITIVE)
+    Problem { a, b, q, r }.residual(Time::Continuous, p).0
 }
 
 /// Relative CARE residual
@@ -326,7 +374,7 @@ pub fn care_residual(
     r: &DMatrix<f64>,
     p: &DMatrix<f64>,
 ) -> f64 {
-    Time::Continuous.residual_rel(a, b, q, r, p)
+    Problem { a, b, q, r }.relative_residual(Time::Continuous, p)
 }
 
 /// `Aᵀ P A − P − Aᵀ P B (R + Bᵀ P B)⁻¹ Bᵀ P A + Q`.
@@ -337,30 +385,7 @@ pub fn dare_residual_matrix(
     r: &DMatrix<f64>,
     p: &DMatrix<f64>,
 ) -> DMatrix<f64> {
-    let s = r + b.transpose() * p * b;
-    let bpa = b.transpose() * p * a;
-    let corr = bpa.transpose()
-        * s.lu()
-            .solve(&bpa)
-            .unwrap_or_else(|| DMatrix::from_element(bpa.nrows(), bpa.ncols(), f64::NAN));
-    a.transpose() * p * a - p - corr + q
-}
-
-fn dare_scale(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p: &DMatrix<f64>,
-) -> f64 {
-    let s = r + b.transpose() * p * b;
-    let bpa = b.transpose() * p * a;
-    let corr = bpa.transpose()
-        * s.lu()
-            .solve(&bpa)
-            .unwrap_or_else(|| DMatrix::from_element(bpa.nrows(), bpa.ncols(), f64::NAN));
-    let na = fro(a);
-    (fro(q) + fro(p) + na * na * fro(p) + fro(&corr)).max(f64::MIN_POSITIVE)
+    Problem { a, b, q, r }.residual(Time::Discrete, p).0
 }
 
 /// Relative DARE residual
@@ -372,7 +397,7 @@ pub fn dare_residual(
     r: &DMatrix<f64>,
     p: &DMatrix<f64>,
 ) -> f64 {
-    Time::Discrete.residual_rel(a, b, q, r, p)
+    Problem { a, b, q, r }.relative_residual(Time::Discrete, p)
 }
 
 /// The doubling iteration on a pencil in standard symplectic form
@@ -448,60 +473,6 @@ fn sda_care(
 }
 
 impl Time {
-    /// `K` from `P`: `R⁻¹ Bᵀ P` (continuous), `(R + Bᵀ P B)⁻¹ Bᵀ P A` (discrete).
-    fn gain(
-        self,
-        a: &DMatrix<f64>,
-        b: &DMatrix<f64>,
-        r: &DMatrix<f64>,
-        p: &DMatrix<f64>,
-    ) -> DMatrix<f64> {
-        match self {
-            Time::Continuous => r_inv_times(r, &(b.transpose() * p)),
-            Time::Discrete => {
-                let s = symmetrize(&(r + b.transpose() * p * b));
-                s.cholesky()
-                    .map(|c| c.solve(&(b.transpose() * p * a)))
-                    .unwrap_or_else(|| DMatrix::from_element(b.ncols(), a.ncols(), f64::NAN))
-            }
-        }
-    }
-
-    /// The Riccati residual matrix ([`care_residual_matrix`], [`dare_residual_matrix`]) and the
-    /// size of the terms that cancel in it (the relative residual's divisor).
-    fn residual(
-        self,
-        a: &DMatrix<f64>,
-        b: &DMatrix<f64>,
-        q: &DMatrix<f64>,
-        r: &DMatrix<f64>,
-        p: &DMatrix<f64>,
-    ) -> (DMatrix<f64>, f64) {
-        match self {
-            Time::Continuous => (
-                care_residual_matrix(a, b, q, r, p),
-                care_scale(a, b, q, r, p),
-            ),
-            Time::Discrete => (
-                dare_residual_matrix(a, b, q, r, p),
-                dare_scale(a, b, q, r, p),
-            ),
-        }
-    }
-
-    /// The relative residual ([`care_residual`], [`dare_residual`]).
-    fn residual_rel(
-        self,
-        a: &DMatrix<f64>,
-        b: &DMatrix<f64>,
-        q: &DMatrix<f64>,
-        r: &DMatrix<f64>,
-        p: &DMatrix<f64>,
-    ) -> f64 {
-        let (m, scale) = self.residual(a, b, q, r, p);
-        fro(&m) / scale
-    }
-
     /// Worst pole of `f`: max real part (continuous) or max modulus (discrete).
     fn worst_pole(self, f: &DMatrix<f64>) -> f64 {
         let ev = eigenvalues(f).unwrap_or_default();
@@ -548,26 +519,21 @@ impl Time {
     }
 }
 
-/// Stabilizing solution of the Riccati equation of a controllable `(a, b)`, SDA + Newton polish.
-fn solve_controllable(
-    t: Time,
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-) -> Result<DMatrix<f64>, RiccatiError> {
+/// Stabilizing solution of the Riccati equation of a controllable `(A, B)`, SDA + Newton polish.
+fn solve_controllable(t: Time, lq: Problem) -> Result<DMatrix<f64>, RiccatiError> {
+    let Problem { a, b, q, r } = lq;
     let g = symmetrize(&(b * r_inv_times(r, &b.transpose())));
     let mut p = match t {
         Time::Continuous => sda_care(a, &g, q)?,
         Time::Discrete => doubling(a.clone(), g.clone(), q.clone())?,
     };
-    let mut res = t.residual_rel(a, b, q, r, &p);
+    let mut res = lq.relative_residual(t, &p);
     // Newton–Kleinman / Hewer polish: one Lyapunov (Stein) solve with the current closed loop.
     for _ in 0..2 {
         if res < 1e-15 {
             break;
         }
-        let k = t.gain(a, b, r, &p);
+        let k = lq.gain(t, &p);
         let f = a - b * &k;
         if !t.strictly_stable(t.worst_pole(&f)) {
             break;
@@ -581,7 +547,7 @@ fn solve_controllable(
             break;
         }
         let p1 = symmetrize(&p1);
-        let res1 = t.residual_rel(a, b, q, r, &p1);
+        let res1 = lq.relative_residual(t, &p1);
         if res1 < res {
             p = p1;
             res = res1;
@@ -696,6 +662,16 @@ impl Staircase {
         self.au.nrows()
     }
 
+    /// The problem of the controllable part: `(Ac, Bc, Qcc, R)`.
+    fn controllable<'a>(&'a self, r: &'a DMatrix<f64>) -> Problem<'a> {
+        Problem {
+            a: &self.ac,
+            b: &self.bc,
+            q: &self.qcc,
+            r,
+        }
+    }
+
     /// The uncontrollable modes must lie in the closed stable region (no gain moves them).
     fn check_stabilizable(&self, t: Time) -> Result<(), RiccatiError> {
         if self.nu() > 0 {
@@ -707,25 +683,30 @@ impl Staircase {
     }
 }
 
-/// Steps 2-3: `Pcc` of the controllable part, after deflating its unobservable subspace
+/// Steps 2-3: `Pcc` of the controllable part `ctrl`, after deflating its unobservable subspace
 /// (`defl`, from [`unobservable_deflation`]).
 fn controllable_solution(
     t: Time,
-    s: &Staircase,
-    r: &DMatrix<f64>,
+    ctrl: Problem,
     defl: Option<&DMatrix<f64>>,
 ) -> Result<DMatrix<f64>, RiccatiError> {
-    let nc = s.nc();
+    let nc = ctrl.a.nrows();
     Ok(match defl {
         Some(vo) if vo.ncols() > 0 => {
-            let aco = vo.transpose() * &s.ac * vo;
-            let bco = vo.transpose() * &s.bc;
-            let qco = symmetrize(&(vo.transpose() * &s.qcc * vo));
-            let pco = solve_controllable(t, &aco, &bco, &qco, r)?;
+            let aco = vo.transpose() * ctrl.a * vo;
+            let bco = vo.transpose() * ctrl.b;
+            let qco = symmetrize(&(vo.transpose() * ctrl.q * vo));
+            let observable = Problem {
+                a: &aco,
+                b: &bco,
+                q: &qco,
+                r: ctrl.r,
+            };
+            let pco = solve_controllable(t, observable)?;
             symmetrize(&(vo * pco * vo.transpose()))
         }
         Some(_) => DMatrix::zeros(nc, nc),
-        None if nc > 0 => solve_controllable(t, &s.ac, &s.bc, &s.qcc, r)?,
+        None if nc > 0 => solve_controllable(t, ctrl)?,
         None => DMatrix::zeros(0, 0),
     })
 }
@@ -881,13 +862,10 @@ fn assemble(
 fn accepted_residual(
     t: Time,
     s: &Staircase,
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
+    lq: Problem,
     p: &DMatrix<f64>,
 ) -> Result<(bool, f64), RiccatiError> {
-    let (res_m, scale) = t.residual(a, b, q, r, p);
+    let (res_m, scale) = lq.residual(t, p);
     let full = fro(&res_m) / scale;
     let complete = full <= ACCEPT_RESIDUAL;
     let residual = if complete {
@@ -905,27 +883,28 @@ fn accepted_residual(
 }
 
 /// The LQR problem, step by step (module docs).
-fn solve(
-    t: Time,
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-) -> Result<Lqr, RiccatiError> {
-    let (q, r) = check_inputs(a, b, q, r)?;
+fn solve(t: Time, given: Problem) -> Result<Lqr, RiccatiError> {
+    let (q, r) = check_inputs(given)?;
+    let lq = Problem {
+        q: &q,
+        r: &r,
+        ..given
+    };
+    let (a, b) = (lq.a, lq.b);
     let s = Staircase::new(a, b, &q)?;
     s.check_stabilizable(t)?;
     let defl = unobservable_deflation(t, &s.ac, &s.qcc)?;
     let vo = defl.as_ref();
-    let pcc = controllable_solution(t, &s, &r, vo)?;
-    let kc = t.gain(&s.ac, &s.bc, &r, &pcc);
+    let ctrl = s.controllable(&r);
+    let pcc = controllable_solution(t, ctrl, vo)?;
+    let kc = ctrl.gain(t, &pcc);
     let f = &s.ac - &s.bc * &kc;
     let o = Observable::new(&s, &f, &pcc, vo);
     o.check_stabilizing(t, &s)?;
     let (pcu, ku) = cross_block(t, &s, &o, &pcc, &r)?;
     let puu = uncontrollable_block(t, &s, &pcc, &pcu, &ku, &r)?;
     let (p, k) = assemble(&s, &pcc, &pcu, &puu, &kc, &ku);
-    let (complete, residual) = accepted_residual(t, &s, a, b, &q, &r, &p)?;
+    let (complete, residual) = accepted_residual(t, &s, lq, &p)?;
     let poles = eigenvalues(&(a - b * &k)).unwrap_or_default();
     Ok(Lqr {
         k,
@@ -947,7 +926,7 @@ pub fn lqr(
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<Lqr, RiccatiError> {
-    solve(Time::Continuous, a, b, q, r)
+    solve(Time::Continuous, Problem { a, b, q, r })
 }
 
 /// Discrete LQR: `u_k = −K x_k`, `K = (R + Bᵀ P B)⁻¹ Bᵀ P A`, `P` from the DARE
@@ -958,7 +937,7 @@ pub fn dlqr(
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<Lqr, RiccatiError> {
-    solve(Time::Discrete, a, b, q, r)
+    solve(Time::Discrete, Problem { a, b, q, r })
 }
 
 /// Solution `P` of the CARE (symmetric, stabilizing on the controllable subspace). Fails with
@@ -970,7 +949,7 @@ pub fn care(
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<DMatrix<f64>, RiccatiError> {
-    solution(Time::Continuous, a, b, q, r)
+    solution(Time::Continuous, Problem { a, b, q, r })
 }
 
 /// Solution `P` of the DARE; see [`care`].
@@ -980,23 +959,17 @@ pub fn dare(
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<DMatrix<f64>, RiccatiError> {
-    solution(Time::Discrete, a, b, q, r)
+    solution(Time::Discrete, Problem { a, b, q, r })
 }
 
 /// `P` of the LQR problem when it solves the whole Riccati equation ([`Lqr::complete`]).
-fn solution(
-    t: Time,
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-) -> Result<DMatrix<f64>, RiccatiError> {
-    let s = solve(t, a, b, q, r)?;
+fn solution(t: Time, lq: Problem) -> Result<DMatrix<f64>, RiccatiError> {
+    let s = solve(t, lq)?;
     if s.complete {
         Ok(s.p)
     } else {
         Err(RiccatiError::NoFiniteSolution {
-            residual: t.residual_rel(a, b, q, r, &s.p),
+            residual: lq.relative_residual(t, &s.p),
         })
     }
 }

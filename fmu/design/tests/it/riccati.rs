@@ -38,6 +38,33 @@ fn max_abs(z: &[Complex<f64>]) -> f64 {
     z.iter().map(|z| z.norm()).fold(f64::NEG_INFINITY, f64::max)
 }
 
+/// A test problem: dynamics `(A, B)`, weights `Q`, `R`.
+struct Problem {
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+    q: DMatrix<f64>,
+    r: DMatrix<f64>,
+}
+
+impl Problem {
+    /// `lqr` (`dlqr` if `discrete`), checked: a complete solution, a relative Riccati residual
+    /// below `1e-9` and a closed loop strictly inside the stability region.
+    fn complete_lqr(&self, discrete: bool, what: &str) -> Lqr {
+        let Problem { a, b, q, r } = self;
+        let (residual, worst, boundary, s) = if discrete {
+            let s = dlqr(a, b, q, r).unwrap();
+            (dare_residual(a, b, q, r, &s.p), max_abs(&s.poles), 1.0, s)
+        } else {
+            let s = lqr(a, b, q, r).unwrap();
+            (care_residual(a, b, q, r, &s.p), max_re(&s.poles), 0.0, s)
+        };
+        assert!(s.complete, "{what}");
+        assert!(residual < 1e-9, "{what}: residual {residual:e}");
+        assert!(worst < boundary, "{what}: closed loop unstable ({worst})");
+        s
+    }
+}
+
 #[test]
 fn random_controllable_care_and_dare() {
     let mut g = Lcg(12345);
@@ -48,29 +75,19 @@ fn random_controllable_care_and_dare() {
         let b = g.mat(n, m);
         let q = g.psd(n, 1 + trial % n) + DMatrix::identity(n, n) * 1e-3;
         let r = g.spd(m, 0.1);
-        let s = lqr(&a, &b, &q, &r).unwrap();
-        assert!(s.complete);
-        assert!(care_residual(&a, &b, &q, &r, &s.p) < 1e-9, "trial {trial}");
-        assert!(
-            max_re(&s.poles) < 0.0,
-            "trial {trial}: closed loop unstable"
-        );
+        let lq = Problem { a, b, q, r };
+        let s = lq.complete_lqr(false, &format!("trial {trial}"));
+        let Problem { a, b, q, r } = &lq;
         assert!((&s.p - s.p.transpose()).norm() < 1e-12 * s.p.norm());
         assert!(s.p.symmetric_eigenvalues().min() > -1e-9 * s.p.norm());
         // K = R⁻¹BᵀP.
         let k2 = r.clone().lu().solve(&(b.transpose() * &s.p)).unwrap();
         assert!((&k2 - &s.k).norm() < 1e-9 * (1.0 + s.k.norm()));
-        assert!((care(&a, &b, &q, &r).unwrap() - &s.p).norm() < 1e-12 * (1.0 + s.p.norm()));
+        assert!((care(a, b, q, r).unwrap() - &s.p).norm() < 1e-12 * (1.0 + s.p.norm()));
 
-        let d = dlqr(&a, &b, &q, &r).unwrap();
-        assert!(d.complete);
-        assert!(dare_residual(&a, &b, &q, &r, &d.p) < 1e-9, "trial {trial}");
-        assert!(
-            max_abs(&d.poles) < 1.0,
-            "trial {trial}: discrete closed loop unstable"
-        );
-        let sm = &r + b.transpose() * &d.p * &b;
-        let kd = sm.lu().solve(&(b.transpose() * &d.p * &a)).unwrap();
+        let d = lq.complete_lqr(true, &format!("trial {trial} (discrete)"));
+        let sm = r + b.transpose() * &d.p * b;
+        let kd = sm.lu().solve(&(b.transpose() * &d.p * a)).unwrap();
         assert!((&kd - &d.k).norm() < 1e-9 * (1.0 + d.k.norm()));
     }
 }
@@ -96,14 +113,10 @@ fn random_stabilizable_with_hidden_uncontrollable_modes() {
         let b = t.transpose() * b;
         let q = g.spd(n, 0.01);
         let r = g.spd(m, 0.5);
-        let s = lqr(&a, &b, &q, &r).unwrap();
+        let lq = Problem { a, b, q, r };
+        let s = lq.complete_lqr(false, &format!("trial {trial}"));
         assert_eq!(s.uncontrollable, nu, "trial {trial}");
-        assert!(s.complete);
-        assert!(care_residual(&a, &b, &q, &r, &s.p) < 1e-9, "trial {trial}");
-        assert!(max_re(&s.poles) < 0.0);
-        let d = dlqr(&a, &b, &q, &r).unwrap();
-        assert!(dare_residual(&a, &b, &q, &r, &d.p) < 1e-9, "trial {trial}");
-        assert!(max_abs(&d.poles) < 1.0);
+        lq.complete_lqr(true, &format!("trial {trial} (discrete)"));
     }
 }
 

@@ -21,7 +21,9 @@
 //! * [`autopilot`] — each autopilot's design (LQG depth, heading, PID placement) as the one
 //!   function both its FMU and `auv-cosim design` call;
 //! * [`linalg`] — Sylvester/Stein solvers and the orthogonal controllability staircase used by
-//!   [`riccati`] (which also runs it on the dual pair as an observability staircase).
+//!   [`riccati`] (which also runs it on the dual pair as an observability staircase);
+//! * [`testing`] — the agreement-with-a-printed-figure check of the seed reproductions, shared by
+//!   this crate's tests and the autopilot FMUs'.
 
 pub mod autopilot;
 pub mod eig;
@@ -33,6 +35,7 @@ pub mod pid;
 pub mod place;
 pub mod riccati;
 pub mod ss;
+pub mod testing;
 pub mod tf;
 pub mod zoh;
 

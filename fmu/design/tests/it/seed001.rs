@@ -24,6 +24,7 @@
 //! * observer gains: poles [.3 .31 .32] on `(Asys, C_z = [0 0 3.08])` ([0 0 3] gives
 //!   [−.306, −.670, .586]).
 
+use auv_design::testing::assert_printed;
 use auv_design::*;
 
 fn c(re: f64, im: f64) -> Complex<f64> {
@@ -51,15 +52,6 @@ fn seed_lqr(r: f64) -> (DMatrix<f64>, DMatrix<f64>, Lqr) {
     let q = DMatrix::identity(3, 3);
     let s = dlqr(&ad, &b15, &q, &DMatrix::from_element(1, 1, r)).unwrap();
     (ad, b15, s)
-}
-
-/// `|x − printed| ≤ half a unit of the last printed digit`.
-fn assert_printed(what: &str, x: f64, printed: f64, decimals: i32) {
-    let half = 0.5 * 10f64.powi(-decimals) + 1e-12;
-    assert!(
-        (x - printed).abs() <= half,
-        "{what}: computed {x:.6}, printed {printed} (±{half:.1e})"
-    );
 }
 
 #[test]

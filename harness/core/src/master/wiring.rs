@@ -316,6 +316,32 @@ mod tests {
         VarId { instance, variable }
     }
 
+    /// The output node of variable `variable` of instance `instance`.
+    fn out(instance: usize, variable: usize) -> Node {
+        Node::Out(v(instance, variable))
+    }
+
+    /// The input node of variable `variable` of instance `instance`.
+    fn input(instance: usize, variable: usize) -> Node {
+        Node::In(v(instance, variable))
+    }
+
+    /// [`order`] with no connection cut.
+    fn uncut(
+        conns: &[(VarId, VarId)],
+        feeds: &dyn Fn(VarId, VarId) -> bool,
+    ) -> Result<Vec<Node>, AlgebraicLoop> {
+        order(conns, &vec![false; conns.len()], feeds)
+    }
+
+    /// Every node of `chain` comes before the next one in `order`.
+    fn assert_in_order(order: &[Node], chain: &[Node]) {
+        let pos = |n: &Node| order.iter().position(|m| m == n).unwrap();
+        for pair in chain.windows(2) {
+            assert!(pos(&pair[0]) < pos(&pair[1]), "{pair:?} in {order:?}");
+        }
+    }
+
     /// Instance 0 is a plant (outputs depend on nothing), instance 1 a controller whose
     /// output 10 feeds through from its input 11.
     fn plant_and_controller(o: VarId, i: VarId) -> bool {
@@ -326,27 +352,16 @@ mod tests {
     fn feedthrough_output_comes_after_the_input_it_depends_on() {
         // Listed "wrong way round": controller → plant first.
         let conns = [(v(1, 10), v(0, 1)), (v(0, 2), v(1, 11))];
-        let order = order(&conns, &vec![false; conns.len()], &plant_and_controller).unwrap();
-        let pos = |n: Node| order.iter().position(|&m| m == n).unwrap();
+        let order = uncut(&conns, &plant_and_controller).unwrap();
         assert_eq!(order.len(), 4);
-        assert!(pos(Node::Out(v(0, 2))) < pos(Node::In(v(1, 11))));
-        assert!(pos(Node::In(v(1, 11))) < pos(Node::Out(v(1, 10))));
-        assert!(pos(Node::Out(v(1, 10))) < pos(Node::In(v(0, 1))));
+        assert_in_order(&order, &[out(0, 2), input(1, 11), out(1, 10), input(0, 1)]);
     }
 
     #[test]
     fn without_dependencies_the_connections_order_is_kept() {
         let conns = [(v(0, 1), v(1, 1)), (v(1, 2), v(0, 2))];
-        let order = order(&conns, &vec![false; conns.len()], &|_, _| false).unwrap();
-        assert_eq!(
-            order,
-            [
-                Node::Out(v(0, 1)),
-                Node::In(v(1, 1)),
-                Node::Out(v(1, 2)),
-                Node::In(v(0, 2))
-            ]
-        );
+        let order = uncut(&conns, &|_, _| false).unwrap();
+        assert_eq!(order, [out(0, 1), input(1, 1), out(1, 2), input(0, 2)]);
     }
 
     #[test]
@@ -359,56 +374,37 @@ mod tests {
             (v(0, 20), v(1, 0)),
             (v(0, 21), v(1, 1)),
         ];
-        let order = order(&conns, &vec![false; conns.len()], &|_, _| false).unwrap();
+        let order = uncut(&conns, &|_, _| false).unwrap();
         assert_eq!(
             order,
             [
-                Node::Out(v(1, 10)),
-                Node::Out(v(1, 11)),
-                Node::In(v(0, 1)),
-                Node::In(v(0, 2)),
-                Node::Out(v(0, 20)),
-                Node::Out(v(0, 21)),
-                Node::In(v(1, 0)),
-                Node::In(v(1, 1)),
+                out(1, 10),
+                out(1, 11),
+                input(0, 1),
+                input(0, 2),
+                out(0, 20),
+                out(0, 21),
+                input(1, 0),
+                input(1, 1)
             ]
         );
         // With feedthrough the grouping gives way: the controller's output 10 depends on its
         // input 0, so it is read only after that input is written.
         let feeds = |o: VarId, i: VarId| o == v(1, 10) && i == v(1, 0);
-        let order = super::order(&conns, &vec![false; conns.len()], &feeds).unwrap();
-        let pos = |n: Node| order.iter().position(|&m| m == n).unwrap();
-        assert!(pos(Node::Out(v(0, 20))) < pos(Node::In(v(1, 0))));
-        assert!(pos(Node::In(v(1, 0))) < pos(Node::Out(v(1, 10))));
-        assert!(pos(Node::Out(v(1, 10))) < pos(Node::In(v(0, 1))));
+        let order = uncut(&conns, &feeds).unwrap();
+        assert_in_order(&order, &[out(0, 20), input(1, 0), out(1, 10), input(0, 1)]);
     }
 
     #[test]
     fn two_feedthrough_blocks_in_a_ring_are_a_loop_with_every_node() {
         let conns = [(v(0, 1), v(1, 0)), (v(1, 1), v(0, 0))];
-        let l = order(&conns, &vec![false; conns.len()], &|o, i| {
-            o.variable == 1 && i.variable == 0
-        })
-        .unwrap_err();
+        let l = uncut(&conns, &|o, i| o.variable == 1 && i.variable == 0).unwrap_err();
         assert_eq!(l.0.len(), 4, "{l:?}");
-        for n in [
-            Node::Out(v(0, 1)),
-            Node::In(v(1, 0)),
-            Node::Out(v(1, 1)),
-            Node::In(v(0, 0)),
-        ] {
+        for n in [out(0, 1), input(1, 0), out(1, 1), input(0, 0)] {
             assert!(l.0.contains(&n), "{n:?} missing from {l:?}");
         }
         // Each node depends on the one before it, starting at the first output.
-        assert_eq!(
-            l.0,
-            [
-                Node::Out(v(0, 1)),
-                Node::In(v(1, 0)),
-                Node::Out(v(1, 1)),
-                Node::In(v(0, 0))
-            ]
-        );
+        assert_eq!(l.0, [out(0, 1), input(1, 0), out(1, 1), input(0, 0)]);
     }
 
     #[test]
@@ -416,7 +412,7 @@ mod tests {
         // 2.y -> 0.u starts a chain into the 0 <-> 1 ring; 2 is not on the loop.
         let conns = [(v(2, 1), v(0, 5)), (v(0, 1), v(1, 0)), (v(1, 1), v(0, 0))];
         let feeds = |o: VarId, i: VarId| o.variable == 1 && (i.variable == 0 || i.variable == 5);
-        let l = order(&conns, &vec![false; conns.len()], &feeds).unwrap_err();
+        let l = uncut(&conns, &feeds).unwrap_err();
         assert!(l.0.iter().all(|n| n.var().instance != 2), "{l:?}");
         assert_eq!(l.0.len(), 4, "{l:?}");
     }
@@ -434,12 +430,7 @@ mod tests {
         assert_eq!(delayed, [1], "the connection into instance 0 is cut");
         assert_eq!(
             order,
-            [
-                Node::In(v(0, 0)),
-                Node::Out(v(0, 1)),
-                Node::In(v(1, 0)),
-                Node::Out(v(1, 1)),
-            ],
+            [input(0, 0), out(0, 1), input(1, 0), out(1, 1)],
             "instance 0 steps on 1's previous output, 1 on 0's output of this point"
         );
     }
@@ -463,7 +454,7 @@ mod tests {
             let delayed_here = at(Node::In(to)) < at(Node::Out(from));
             assert_eq!(delayed_here, delayed.contains(&c), "connection {c}");
         }
-        assert!(at(Node::Out(v(3, 1))) < at(Node::In(v(0, 0))));
+        assert!(at(out(3, 1)) < at(input(0, 0)));
     }
 
     #[test]
@@ -481,12 +472,12 @@ mod tests {
         assert_eq!(
             jacobi(&conns),
             [
-                Node::Out(v(0, 1)),
-                Node::Out(v(1, 1)),
-                Node::Out(v(1, 2)),
-                Node::In(v(0, 0)),
-                Node::In(v(0, 5)),
-                Node::In(v(1, 0)),
+                out(0, 1),
+                out(1, 1),
+                out(1, 2),
+                input(0, 0),
+                input(0, 5),
+                input(1, 0)
             ]
         );
     }

@@ -33,6 +33,13 @@ impl<'a> Named<'a> {
     }
 }
 
+/// The role and the path, as messages name the file: `--csv out/run.csv`.
+impl std::fmt::Display for Named<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {}", self.role, self.path.display())
+    }
+}
+
 /// The files a scenario reads: the scenario and each FMU it names (project FMUs by the archive
 /// path `package` writes).
 pub fn scenario_inputs(sc: &Scenario) -> Vec<(String, PathBuf)> {
@@ -70,10 +77,7 @@ pub fn identity(p: &Path) -> Result<PathBuf> {
     let name = p
         .file_name()
         .with_context(|| format!("{}: not a file name", p.display()))?;
-    let parent = match p.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
+    let parent = directory_of(p);
     let dir = parent.canonicalize().with_context(|| {
         format!(
             "cannot write {}: directory {} does not exist",
@@ -109,24 +113,12 @@ pub fn check_distinct(inputs: &[Named], outputs: &[Named]) -> Result<()> {
     for o in outputs {
         let id = identity(o.path)?;
         if let Some((i, _)) = inputs.iter().find(|(_, c)| *c == id) {
-            return Err(Clash(format!(
-                "{} {} is the {} {}: refusing to overwrite an input",
-                o.role,
-                o.path.display(),
-                i.role,
-                i.path.display()
-            ))
-            .into());
+            let why = format!("{o} is the {i}: refusing to overwrite an input");
+            return Err(Clash(why).into());
         }
         if let Some((other, _)) = seen.iter().find(|(_, c)| *c == id) {
-            return Err(Clash(format!(
-                "{} {} and {} {} are the same file: give two different paths",
-                other.role,
-                other.path.display(),
-                o.role,
-                o.path.display()
-            ))
-            .into());
+            let why = format!("{other} and {o} are the same file: give two different paths");
+            return Err(Clash(why).into());
         }
         seen.push((o, id));
     }
@@ -137,7 +129,7 @@ pub fn check_distinct(inputs: &[Named], outputs: &[Named]) -> Result<()> {
 /// truncated); a new file is created and removed again.
 pub fn check_writable(o: &Named) -> Result<()> {
     let p = o.path;
-    let cannot = || format!("cannot write {} {}", o.role, p.display());
+    let cannot = || format!("cannot write {o}");
     if p.is_dir() {
         bail!("{}: it is a directory", cannot());
     }
@@ -194,14 +186,18 @@ impl Drop for Created {
 /// `File::create` gives under the usual umask.
 pub fn staged(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
     use std::os::unix::fs::PermissionsExt;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
     tempfile::Builder::new()
         .prefix(".part-")
         .permissions(std::fs::Permissions::from_mode(0o644))
-        .tempfile_in(dir)
+        .tempfile_in(directory_of(path))
+}
+
+/// The directory `p` is in: its parent, or `.` for a bare file name.
+fn directory_of(p: &Path) -> &Path {
+    match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
 }
 
 #[cfg(test)]

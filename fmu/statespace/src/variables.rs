@@ -40,28 +40,21 @@ pub struct MatrixParameter {
 }
 
 impl MatrixParameter {
+    /// The matrix whose entry `(0, 0)` is `first`, stored row by row with `columns` columns.
+    pub const fn new(first: Vr, columns: usize) -> Self {
+        MatrixParameter { first, columns }
+    }
+
     /// Value reference of the 0-based entry `(i, j)`.
     pub const fn at(self, i: usize, j: usize) -> Vr {
         self.first + (i * self.columns + j) as Vr
     }
 }
 
-pub const A_MATRIX: MatrixParameter = MatrixParameter {
-    first: A,
-    columns: MAX_X,
-};
-pub const B_MATRIX: MatrixParameter = MatrixParameter {
-    first: B,
-    columns: MAX_U,
-};
-pub const C_MATRIX: MatrixParameter = MatrixParameter {
-    first: C,
-    columns: MAX_X,
-};
-pub const D_MATRIX: MatrixParameter = MatrixParameter {
-    first: D,
-    columns: MAX_U,
-};
+pub const A_MATRIX: MatrixParameter = MatrixParameter::new(A, MAX_X);
+pub const B_MATRIX: MatrixParameter = MatrixParameter::new(B, MAX_U);
+pub const C_MATRIX: MatrixParameter = MatrixParameter::new(C, MAX_X);
+pub const D_MATRIX: MatrixParameter = MatrixParameter::new(D, MAX_U);
 
 // The layout the accessors above assume, checked at compile time.
 const _: () = {

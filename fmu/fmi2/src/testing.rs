@@ -419,6 +419,24 @@ impl CAbi {
         assert_eq!(self.last_successful_time(c), t, "h = {h}");
         assert_eq!(read(), before, "h = {h}: {watched:?}");
     }
+
+    /// A fresh instance called `name` answers fmi2Error to fmi2SetReal of `variable = x` and,
+    /// the refused set having changed nothing, still initializes; then it is freed. Panics
+    /// otherwise.
+    pub fn assert_set_refused(&self, name: &str, variable: &str, x: f64) {
+        let c = self.instantiate(name);
+        assert_eq!(
+            self.set_real(c, variable, x),
+            Status::Error,
+            "{variable} = {x}"
+        );
+        assert_eq!(
+            self.initialize(c),
+            Status::Ok,
+            "{variable} = {x}: a refused set changes nothing"
+        );
+        self.free_instance(c);
+    }
 }
 
 /// `pattern` repeated to `n` step sizes: a variable step sequence for [`takes_any_step_size`].

@@ -179,14 +179,7 @@ fn bad_parameters_are_refused_by_the_table() {
         ("delta_s_max", 0.0),
         ("kp_pitch", f64::NAN),
     ] {
-        let c = C_ABI.instantiate("pid");
-        assert_eq!(C_ABI.set_real(c, name, x), Status::Error, "{name} = {x}");
-        assert_eq!(
-            C_ABI.initialize(c),
-            Status::Ok,
-            "a refused set changes nothing"
-        );
-        free(c);
+        C_ABI.assert_set_refused("pid", name, x);
     }
     let c = C_ABI.instantiate("pid");
     assert_eq!(C_ABI.set_integer(c, "plane_sign", 0), Status::Error);

@@ -75,8 +75,5 @@ fn a_variable_step_sequence_samples_at_t0_plus_k_ts() {
 
 #[test]
 fn a_sample_time_below_one_microsecond_is_refused_by_the_table() {
-    let c = C_ABI.instantiate("pid");
-    assert_eq!(C_ABI.set_real(c, "sample_time", 1e-300), Status::Error);
-    assert_eq!(C_ABI.initialize(c), Status::Ok);
-    C_ABI.free_instance(c);
+    C_ABI.assert_set_refused("pid", "sample_time", 1e-300);
 }

@@ -25,10 +25,7 @@ fn u_start_0_then_a_step_of_1e300_s_is_refused_not_run() {
 
 #[test]
 fn internal_step_1e_12_is_refused_by_the_table() {
-    let c = C_ABI.instantiate("plant");
-    assert_eq!(C_ABI.set_real(c, "internal_step", 1e-12), Status::Error);
-    assert_eq!(C_ABI.initialize(c), Status::Ok);
-    C_ABI.free_instance(c);
+    C_ABI.assert_set_refused("plant", "internal_step", 1e-12);
 }
 
 #[test]
@@ -55,10 +52,7 @@ fn a_sensor_period_below_the_smallest_sample_time_is_refused_by_the_table() {
             && e.ends_with("1 must be 0 or at least 0.000001"),
         "{e}"
     );
-    let c = C_ABI.instantiate("plant");
-    assert_eq!(C_ABI.set_real(c, "sensor_period", 1e-300), Status::Error);
-    assert_eq!(C_ABI.initialize(c), Status::Ok);
-    C_ABI.free_instance(c);
+    C_ABI.assert_set_refused("plant", "sensor_period", 1e-300);
     // The smallest one is accepted.
     let c = C_ABI.initialized("plant", &[("sensor_period", 1e-6)]);
     assert_eq!(C_ABI.do_step(c, 0.0, 0.01), Status::Ok);

@@ -375,6 +375,24 @@ pub fn vr_by_name(table: &[Variable], name: &str) -> Option<Vr> {
     table.iter().position(|v| v.name == name).map(|i| i as Vr)
 }
 
+/// The tables `parts` one after the other, `N` variables in all (a build error otherwise): a
+/// table written in parts, say hand-written rows around a family that a macro writes.
+pub const fn concat<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
+    let mut out = [base("", Kind::Real, Causality::Local, Variability::Continuous); N];
+    let (mut n, mut p) = (0, 0);
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            out[n] = parts[p][i];
+            n += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(n == N, "the parts are not N variables in all");
+    out
+}
+
 /// A variable's current value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {

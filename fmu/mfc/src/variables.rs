@@ -163,29 +163,7 @@ const EXTRA: [V; 17] = [
     V::calculated_parameter("applied_max_pole_real_part").unit("1/s").describe("Largest real part of A_p - B_p K3 with only the rows the FMU outputs (planes, and rudder when 30-state), x y psi integrators excluded"),
 ];
 
-const fn concat() -> [V; 53 + 57 + 24 + 17] {
-    let mut out = [BASE[0]; 53 + 57 + 24 + 17];
-    let mut i = 0;
-    while i < 53 {
-        out[i] = BASE[i];
-        i += 1;
-    }
-    while i < 53 + 57 {
-        out[i] = GAINS[i - 53];
-        i += 1;
-    }
-    while i < 53 + 57 + 24 {
-        out[i] = POLES[i - 53 - 57];
-        i += 1;
-    }
-    while i < 53 + 57 + 24 + 17 {
-        out[i] = EXTRA[i - 53 - 57 - 24];
-        i += 1;
-    }
-    out
-}
-
-static TABLE: [V; 53 + 57 + 24 + 17] = concat();
+static TABLE: [V; 53 + 57 + 24 + 17] = fmi2::variables::concat(&[&BASE, &GAINS, &POLES, &EXTRA]);
 /// What `modelDescription.xml` says besides the variables (this table).
 pub const INFO: ModelInfo = ModelInfo::new(
     "ModelFollowingAutopilot",

@@ -4,6 +4,7 @@
 //! SI units; directions in rad, NED (the direction the water flows towards, 0 = north), as
 //! AuvPlant's `current_speed`, `current_direction` and `current_w` inputs take them.
 
+use crate::profile::MAX_POINTS;
 use fmi2::{vr, Experiment, ModelInfo, Variable as V, Vr};
 
 /// The perturbations and the tide are functions of time alone.
@@ -21,8 +22,19 @@ pub const INFO: ModelInfo = ModelInfo::new(
     Experiment::new(0.0, 600.0, 1.0),
 );
 
+/// One column of the profile: the Real parameters `name[1]` to `name[16]` ([`MAX_POINTS`]), 0
+/// by default, in `unit`, each described as `before`, the number of its point, `after`.
+macro_rules! column {
+    ($name:literal, $unit:literal, $before:literal, $after:literal) => {
+        column!(@ $name, $unit, $before, $after; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
+    };
+    (@ $name:literal, $unit:literal, $before:literal, $after:literal; $($i:literal)+) => {
+        [$(V::parameter(concat!($name, "[", $i, "]"), 0.0).unit($unit).describe(concat!($before, $i, $after))),+]
+    };
+}
+
 #[rustfmt::skip]
-pub const VARIABLES: &[V] = &[
+const HEAD: &[V] = &[
     // The vehicle's position (connect from AuvPlant's x y z).
     V::input("x", 0.0).unit("m").describe("Vehicle north position; the field is horizontally uniform, so no output depends on it"),
     V::input("y", 0.0).unit("m").describe("Vehicle east position; the field is horizontally uniform, so no output depends on it"),
@@ -36,54 +48,18 @@ pub const VARIABLES: &[V] = &[
     V::output("tide", NONE).unit("m/s").describe("Tidal part of the speed: tide_amplitude sin(2 pi (t - t0) / tide_period + tide_phase), t0 the first communication point"),
     // The mean profile.
     V::parameter_integer("points", 1).range(1.0, 16.0).describe("Number of profile points used (1 to 16): depth[1..points], speed[1..points], direction[1..points]"),
-    V::parameter("depth[1]", 0.0).unit("m").describe("Depth of profile point 1 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[2]", 0.0).unit("m").describe("Depth of profile point 2 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[3]", 0.0).unit("m").describe("Depth of profile point 3 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[4]", 0.0).unit("m").describe("Depth of profile point 4 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[5]", 0.0).unit("m").describe("Depth of profile point 5 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[6]", 0.0).unit("m").describe("Depth of profile point 6 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[7]", 0.0).unit("m").describe("Depth of profile point 7 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[8]", 0.0).unit("m").describe("Depth of profile point 8 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[9]", 0.0).unit("m").describe("Depth of profile point 9 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[10]", 0.0).unit("m").describe("Depth of profile point 10 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[11]", 0.0).unit("m").describe("Depth of profile point 11 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[12]", 0.0).unit("m").describe("Depth of profile point 12 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[13]", 0.0).unit("m").describe("Depth of profile point 13 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[14]", 0.0).unit("m").describe("Depth of profile point 14 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[15]", 0.0).unit("m").describe("Depth of profile point 15 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("depth[16]", 0.0).unit("m").describe("Depth of profile point 16 (positive down); the first `points` are sorted, shallowest first"),
-    V::parameter("speed[1]", 0.0).unit("m/s").describe("Current speed at profile point 1, along its direction (negative: the opposite way)"),
-    V::parameter("speed[2]", 0.0).unit("m/s").describe("Current speed at profile point 2, along its direction (negative: the opposite way)"),
-    V::parameter("speed[3]", 0.0).unit("m/s").describe("Current speed at profile point 3, along its direction (negative: the opposite way)"),
-    V::parameter("speed[4]", 0.0).unit("m/s").describe("Current speed at profile point 4, along its direction (negative: the opposite way)"),
-    V::parameter("speed[5]", 0.0).unit("m/s").describe("Current speed at profile point 5, along its direction (negative: the opposite way)"),
-    V::parameter("speed[6]", 0.0).unit("m/s").describe("Current speed at profile point 6, along its direction (negative: the opposite way)"),
-    V::parameter("speed[7]", 0.0).unit("m/s").describe("Current speed at profile point 7, along its direction (negative: the opposite way)"),
-    V::parameter("speed[8]", 0.0).unit("m/s").describe("Current speed at profile point 8, along its direction (negative: the opposite way)"),
-    V::parameter("speed[9]", 0.0).unit("m/s").describe("Current speed at profile point 9, along its direction (negative: the opposite way)"),
-    V::parameter("speed[10]", 0.0).unit("m/s").describe("Current speed at profile point 10, along its direction (negative: the opposite way)"),
-    V::parameter("speed[11]", 0.0).unit("m/s").describe("Current speed at profile point 11, along its direction (negative: the opposite way)"),
-    V::parameter("speed[12]", 0.0).unit("m/s").describe("Current speed at profile point 12, along its direction (negative: the opposite way)"),
-    V::parameter("speed[13]", 0.0).unit("m/s").describe("Current speed at profile point 13, along its direction (negative: the opposite way)"),
-    V::parameter("speed[14]", 0.0).unit("m/s").describe("Current speed at profile point 14, along its direction (negative: the opposite way)"),
-    V::parameter("speed[15]", 0.0).unit("m/s").describe("Current speed at profile point 15, along its direction (negative: the opposite way)"),
-    V::parameter("speed[16]", 0.0).unit("m/s").describe("Current speed at profile point 16, along its direction (negative: the opposite way)"),
-    V::parameter("direction[1]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 1, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[2]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 2, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[3]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 3, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[4]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 4, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[5]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 5, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[6]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 6, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[7]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 7, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[8]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 8, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[9]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 9, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[10]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 10, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[11]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 11, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[12]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 12, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[13]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 13, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[14]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 14, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[15]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 15, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
-    V::parameter("direction[16]", 0.0).unit("rad").describe("Direction the current flows towards at profile point 16, NED (0 = north, pi/2 = east); interpolated as written, not wrapped"),
+];
+
+#[rustfmt::skip]
+const DEPTHS: [V; MAX_POINTS] = column!("depth", "m", "Depth of profile point ", " (positive down); the first `points` are sorted, shallowest first");
+#[rustfmt::skip]
+const SPEEDS: [V; MAX_POINTS] = column!("speed", "m/s", "Current speed at profile point ", ", along its direction (negative: the opposite way)");
+#[rustfmt::skip]
+const DIRECTIONS: [V; MAX_POINTS] = column!("direction", "rad", "Direction the current flows towards at profile point ", ", NED (0 = north, pi/2 = east); interpolated as written, not wrapped");
+
+#[rustfmt::skip]
+const TAIL: &[V] = &[
+    // The rest of the mean profile and the vertical current.
     V::parameter("shear", 0.0).unit("1/s").describe("Linear vertical shear added to the profile's speed: + shear (z - depth[1]); negative slows with depth"),
     V::parameter("vertical_current", 0.0).unit("m/s").describe("Vertical current, positive down"),
     // The drift: first-order Gauss-Markov processes, stationary from the start.
@@ -97,6 +73,11 @@ pub const VARIABLES: &[V] = &[
     V::parameter("tide_period", M2_PERIOD).unit("s").positive().describe("Tidal period; default M2, 12.4206 h"),
     V::parameter("tide_phase", 0.0).unit("rad").describe("Tidal phase at the first communication point"),
 ];
+
+static TABLE: [V; HEAD.len() + 3 * MAX_POINTS + TAIL.len()] =
+    fmi2::variables::concat(&[HEAD, &DEPTHS, &SPEEDS, &DIRECTIONS, TAIL]);
+
+pub const VARIABLES: &[V] = &TABLE;
 
 pub const Z: Vr = vr(VARIABLES, "z");
 /// `current_speed current_direction current_w speed_perturbation direction_perturbation tide`,

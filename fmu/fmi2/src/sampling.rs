@@ -15,7 +15,7 @@
 
 use crate::model::Step;
 use crate::snapshot::{Reader, Writer};
-use crate::variables::Store;
+use crate::variables::{Store, Variable};
 
 /// The most sample instants one communication step may span: 10^5 (5000 s
 /// at a 0.05 s sample time), so one call never takes more than a fraction of
@@ -30,6 +30,15 @@ pub use fmi2_schema::{MIN_SAMPLE_TIME, SAMPLE_TIME};
 /// error for the parameter `name`.
 pub fn sample_time(name: &str, ts: f64) -> Result<f64, String> {
     SAMPLE_TIME.check_parameter(name, ts)
+}
+
+/// The `sample_time` parameter of a sampled controller, `start` by default: seconds, in
+/// [`SAMPLE_TIME`].
+pub const fn sample_time_parameter(start: f64) -> Variable {
+    Variable::parameter("sample_time", start)
+        .unit("s")
+        .domain(SAMPLE_TIME)
+        .describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step")
 }
 
 /// Sample count and first communication point.

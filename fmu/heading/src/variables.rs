@@ -28,7 +28,7 @@ pub const VARIABLES: &[V] = &[
     V::output("v_hat", NONE).discrete().unit("m/s").describe("Estimated sway velocity"),
     V::output("r_hat", NONE).discrete().unit("rad/s").describe("Estimated yaw rate"),
     V::output("psi_hat", NONE).discrete().unit("rad").describe("Estimated heading (a one-sample prediction)"),
-    V::parameter("sample_time", 0.2).unit("s").domain(autopilot::SAMPLE_TIME).describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
+    fmi2::sampling::sample_time_parameter(0.2),
     V::parameter("delta_max", 0.4).unit("rad").positive().describe("Rudder saturation"),
     V::parameter("psi_hat_start", 0.0).unit("rad").describe("Initial heading estimate"),
     V::parameter("Ac[1,1]", -1.18119).unit("1/s").describe("Sway/yaw model: dv/dt per v (seed 001 eq. 5.10)"),

@@ -48,7 +48,7 @@ pub const VARIABLES: &[V] = &[
     V::output("z_hat", NONE).discrete().unit("m").describe("Estimated depth (a one-sample prediction)"),
     V::output("disturbance_hat", NONE).discrete().unit("rad").describe("Estimated constant disturbance w_hat, as an equivalent stern-plane angle at the model's input"),
     // Timing and actuators.
-    V::parameter("sample_time", 0.2).unit("s").domain(autopilot::SAMPLE_TIME).describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
+    fmi2::sampling::sample_time_parameter(0.2),
     V::parameter("delta_max", 0.4).unit("rad").positive().describe("Dive-plane saturation |delta_s_cmd| <= delta_max (prototype: 0.4 rad)"),
     V::parameter("bow_plane_ratio", 0.0).describe("Bow plane commands = ratio * stern command (0: bow planes not used)"),
     V::parameter_boolean("use_disturbance_observer", true).describe("Estimate and cancel a constant input disturbance (seed 001 ch. IV); false: plain state observer"),

@@ -39,7 +39,7 @@ pub const VARIABLES: &[V] = &[
     V::output("pitch_integral", NONE).discrete().unit("rad").describe("Integral term of the pitch PID (before plane_sign)"),
     V::output("heading_integral", NONE).discrete().unit("rad").describe("Integral term of the heading PID (before rudder_sign)"),
     // Timing.
-    V::parameter("sample_time", 0.05).domain(fmi2::sampling::SAMPLE_TIME).unit("s").describe("Controller sample time Ts (≥ 1 µs); samples at t0 + k·Ts inside any communication step"),
+    fmi2::sampling::sample_time_parameter(0.05),
     // Inner pitch loop: C(s) = kp + ki/s + kd*n*s/(s + n) on e = theta_ref - theta.
     V::parameter("kp_pitch", 1.0).tunable().describe("Pitch PID proportional gain [rad/rad]"),
     V::parameter("ki_pitch", 0.1).tunable().unit("1/s").describe("Pitch PID integral gain"),

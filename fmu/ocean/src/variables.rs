@@ -74,10 +74,9 @@ const TAIL: &[V] = &[
     V::parameter("tide_phase", 0.0).unit("rad").describe("Tidal phase at the first communication point"),
 ];
 
-static TABLE: [V; HEAD.len() + 3 * MAX_POINTS + TAIL.len()] =
-    fmi2::variables::concat(&[HEAD, &DEPTHS, &SPEEDS, &DIRECTIONS, TAIL]);
-
-pub const VARIABLES: &[V] = &TABLE;
+const LEN: usize = HEAD.len() + 3 * MAX_POINTS + TAIL.len();
+pub const VARIABLES: &[V] =
+    &fmi2::variables::concat::<LEN>(&[HEAD, &DEPTHS, &SPEEDS, &DIRECTIONS, TAIL]);
 
 pub const Z: Vr = vr(VARIABLES, "z");
 /// `current_speed current_direction current_w speed_perturbation direction_perturbation tide`,

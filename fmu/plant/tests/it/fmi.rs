@@ -16,6 +16,12 @@ fn instantiate() -> Component {
     C_ABI.instantiate("plant")
 }
 
+/// A fresh instance, `settings` set, initialized at t = 0 without a stop time; panics unless
+/// every call returns fmi2OK.
+fn initialized(settings: &[(&str, f64)]) -> Component {
+    C_ABI.initialized("plant", settings)
+}
+
 fn set(c: Component, name: &str, x: f64) -> Status {
     C_ABI.set_real(c, name, x)
 }
@@ -247,8 +253,7 @@ fn every_function_in_every_wrong_state_is_an_error() {
 
 #[test]
 fn bad_references_arrays_and_values_are_errors() {
-    let c = instantiate();
-    initialize(c, None);
+    let c = initialized(&[]);
     unsafe {
         let mut x = 0.0;
         assert_eq!(fmi2GetReal(c, &9999, 1, &mut x), Status::Error);
@@ -353,10 +358,7 @@ fn stop_time_is_enforced() {
 
 #[test]
 fn reset_reproduces_the_first_run_bit_for_bit() {
-    let c = instantiate();
-    set(c, "z_start", 5.0);
-    set(c, "depth_noise", 0.01);
-    initialize(c, None);
+    let c = initialized(&[("z_start", 5.0), ("depth_noise", 0.01)]);
     let first = run(c, 60);
     unsafe { assert_eq!(fmi2Reset(c), Status::Ok) };
     assert_eq!(get_after_reset_start(c), 0.0, "reset restores start values");
@@ -377,9 +379,7 @@ fn get_after_reset_start(c: Component) -> f64 {
 
 #[test]
 fn get_set_and_serialized_state_reproduce_the_run() {
-    let c = instantiate();
-    set(c, "pitch_noise", 0.01);
-    initialize(c, None);
+    let c = initialized(&[("pitch_noise", 0.01)]);
     run(c, 10);
     unsafe {
         let mut s: FmuStatePtr = null_mut();
@@ -445,9 +445,7 @@ fn get_set_and_serialized_state_reproduce_the_run() {
 #[test]
 fn eight_threads_agree_with_one() {
     let single = {
-        let c = instantiate();
-        set(c, "heading_noise", 0.02);
-        initialize(c, None);
+        let c = initialized(&[("heading_noise", 0.02)]);
         let r = bits(&run(c, 100));
         unsafe { fmi2FreeInstance(c) };
         r
@@ -455,9 +453,7 @@ fn eight_threads_agree_with_one() {
     let handles: Vec<_> = (0..8)
         .map(|_| {
             std::thread::spawn(|| {
-                let c = instantiate();
-                set(c, "heading_noise", 0.02);
-                initialize(c, None);
+                let c = initialized(&[("heading_noise", 0.02)]);
                 let r = bits(&run(c, 100));
                 unsafe { fmi2FreeInstance(c) };
                 r
@@ -471,11 +467,8 @@ fn eight_threads_agree_with_one() {
 
 #[test]
 fn directional_derivatives_agree_with_central_differences() {
-    let c = instantiate();
-    set(c, "delta_s_cmd", 0.1);
-    // Away from the 1500 rpm stop, where the derivative has a kink.
-    set(c, "n_cmd", 1200.0);
-    initialize(c, None);
+    // n_cmd away from the 1500 rpm stop, where the derivative has a kink.
+    let c = initialized(&[("delta_s_cmd", 0.1), ("n_cmd", 1200.0)]);
     run(c, 30);
     let plant =
         npsauv::Plant::new(npsauv::Vehicle::nps_auv_ii(), npsauv::Actuators::default()).unwrap();
@@ -545,8 +538,7 @@ fn directional_derivatives_agree_with_central_differences() {
 /// sub-stepped at internal_step; the expected communication point follows.
 #[test]
 fn variable_communication_steps_are_accepted_and_timed() {
-    let c = instantiate();
-    initialize(c, None);
+    let c = initialized(&[]);
     let mut t = 0.0;
     unsafe {
         for &(h, n) in &[(0.01, 10), (0.05, 4), (0.013, 3), (0.5, 2)] {
@@ -571,8 +563,7 @@ fn variable_communication_steps_are_accepted_and_timed() {
 /// A derivative read after an input changed between steps reflects the new input.
 #[test]
 fn derivatives_follow_inputs_set_between_steps() {
-    let c = instantiate();
-    initialize(c, None);
+    let c = initialized(&[]);
     assert_eq!(get(c, "der(delta_s)"), 0.0);
     assert_eq!(set(c, "delta_s_cmd", 0.1), Status::Ok);
     assert!(
@@ -587,8 +578,7 @@ fn derivatives_follow_inputs_set_between_steps() {
 /// leaves them to the read, which must compute them, not hand out the ones from before it.
 #[test]
 fn derivatives_read_after_a_step_are_those_of_the_new_state() {
-    let c = instantiate();
-    initialize(c, None);
+    let c = initialized(&[]);
     assert_eq!(set(c, "delta_s_cmd", 0.1), Status::Ok);
     for k in 0..3 {
         assert_eq!(

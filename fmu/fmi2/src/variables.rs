@@ -375,8 +375,9 @@ pub fn vr_by_name(table: &[Variable], name: &str) -> Option<Vr> {
     table.iter().position(|v| v.name == name).map(|i| i as Vr)
 }
 
-/// The tables `parts` one after the other, `N` variables in all (a build error otherwise): a
-/// table written in parts, say hand-written rows around a family that a macro writes.
+/// The tables `parts` one after the other, for a table written in parts (say hand-written rows
+/// around a family that a macro writes). They must be `N` variables in all: for a constant's
+/// value anything else is a build error.
 pub const fn concat<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
     let mut out = [base("", Kind::Real, Causality::Local, Variability::Continuous); N];
     let (mut n, mut p) = (0, 0);

@@ -2,6 +2,7 @@
 //! calculatedParameters, closed loops with the discrete prototype model, bad parameters.
 
 use auv_design::autopilot::lqg as design;
+use auv_design::testing::assert_printed;
 use auv_design::{zoh, DMatrix};
 use auv_lqg::LqgAutopilot;
 use fmi2::instance::Instance;
@@ -67,14 +68,6 @@ fn seed001(disturbance: bool) -> Vec<Set> {
         R("sample_time", 0.2),
         B("use_disturbance_observer", disturbance),
     ]
-}
-
-fn assert_printed(what: &str, x: f64, printed: f64, decimals: i32) {
-    let half = 0.5 * 10f64.powi(-decimals) + 1e-12;
-    assert!(
-        (x - printed).abs() <= half,
-        "{what}: computed {x:.6}, printed {printed}"
-    );
 }
 
 #[test]

@@ -301,17 +301,11 @@ pub unsafe fn set_debug_logging<M: Model>(
     }
 }
 
-pub unsafe fn setup_experiment<M: Model>(
-    c: Component,
-    _tolerance_defined: Boolean,
-    _tolerance: Real,
-    start: Real,
-    stop_defined: Boolean,
-    stop: Real,
-) -> Status {
+/// fmi2SetupExperiment: `stop` is the stop time if `stopTimeDefined` (the tolerance is unused).
+pub unsafe fn setup_experiment<M: Model>(c: Component, start: Real, stop: Option<Real>) -> Status {
     unsafe {
         guard::<M>(c, "fmi2SetupExperiment", |i| {
-            i.setup_experiment(start, (stop_defined != 0).then_some(stop))
+            i.setup_experiment(start, stop)
         })
     }
 }
@@ -340,8 +334,8 @@ pub unsafe fn reset<M: Model>(c: Component) -> Status {
     unsafe { guard_named::<M>(c, ("fmi2Reset", "fmi3Reset"), |i, _| i.reset()) }
 }
 
-/// Shared body of the four fmi2Get* functions.
-unsafe fn get<M: Model, T>(
+/// Shared body of fmi2GetReal, fmi2GetInteger and fmi2GetBoolean: `convert` gives the C value.
+pub unsafe fn get<M: Model, T>(
     c: Component,
     function: &str,
     kind: Kind,
@@ -359,8 +353,8 @@ unsafe fn get<M: Model, T>(
     }
 }
 
-/// Shared body of the four fmi2Set* functions.
-unsafe fn set<M: Model, T>(
+/// Shared body of the four fmi2Set* functions: `convert` gives the layer's value.
+pub unsafe fn set<M: Model, T>(
     c: Component,
     function: &str,
     kind: Kind,
@@ -378,46 +372,25 @@ unsafe fn set<M: Model, T>(
     }
 }
 
-pub unsafe fn get_real<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    v: *mut Real,
-) -> Status {
-    unsafe {
-        get::<M, Real>(c, "fmi2GetReal", Kind::Real, vr, n, v, |x| match x {
-            Value::Real(x) => *x,
-            _ => f64::NAN,
-        })
+/// A Real as fmi2GetReal and fmi3GetFloat64 return it (the checks before refuse another type).
+pub fn real_out(v: &Value) -> f64 {
+    match v {
+        Value::Real(x) => *x,
+        _ => f64::NAN,
     }
 }
 
-pub unsafe fn get_integer<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    v: *mut Integer,
-) -> Status {
-    unsafe {
-        get::<M, Integer>(c, "fmi2GetInteger", Kind::Integer, vr, n, v, |x| match x {
-            Value::Integer(x) => *x,
-            _ => 0,
-        })
+/// An Integer as fmi2GetInteger, fmi3GetInt32 and fmi3GetInt64 return it.
+pub fn integer_out(v: &Value) -> i32 {
+    match v {
+        Value::Integer(x) => *x,
+        _ => 0,
     }
 }
 
-pub unsafe fn get_boolean<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    v: *mut Boolean,
-) -> Status {
-    unsafe {
-        get::<M, Boolean>(c, "fmi2GetBoolean", Kind::Boolean, vr, n, v, |x| match x {
-            Value::Boolean(x) => *x as Boolean,
-            _ => 0,
-        })
-    }
+/// A Boolean as fmi2GetBoolean and fmi3GetBoolean return it.
+pub fn boolean_out(v: &Value) -> bool {
+    matches!(v, Value::Boolean(true))
 }
 
 pub unsafe fn get_string<M: Model>(
@@ -457,58 +430,22 @@ pub fn strings_out<M: Model>(
     Ok(())
 }
 
-pub unsafe fn set_real<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    v: *const Real,
-) -> Status {
-    unsafe {
-        set::<M, Real>(c, "fmi2SetReal", Kind::Real, vr, n, v, |x| {
-            Ok(Value::Real(*x))
-        })
-    }
-}
-
-pub unsafe fn set_integer<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    v: *const Integer,
-) -> Status {
-    unsafe {
-        set::<M, Integer>(c, "fmi2SetInteger", Kind::Integer, vr, n, v, |x| {
-            Ok(Value::Integer(*x))
-        })
-    }
-}
-
-pub unsafe fn set_boolean<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    v: *const Boolean,
-) -> Status {
-    unsafe {
-        set::<M, Boolean>(c, "fmi2SetBoolean", Kind::Boolean, vr, n, v, |x| {
-            Ok(Value::Boolean(*x != 0))
-        })
-    }
-}
-
 pub unsafe fn set_string<M: Model>(
     c: Component,
     vr: *const ValueReference,
     n: usize,
     v: *const CString,
 ) -> Status {
-    unsafe {
-        set::<M, CString>(c, "fmi2SetString", Kind::String, vr, n, v, |&p| {
-            c_str(p)
-                .map(|s| Value::String(s.to_string()))
-                .ok_or_else(|| null("fmi2SetString", "a string (or it is not UTF-8)"))
-        })
-    }
+    const F: &str = "fmi2SetString";
+    unsafe { set::<M, CString>(c, F, Kind::String, vr, n, v, |&p| string_in(F, p)) }
+}
+
+/// A String from the importer (fmi2SetString, fmi3SetString): refused if null or not UTF-8.
+pub unsafe fn string_in(function: &str, p: CString) -> Result<Value> {
+    // SAFETY: the caller passes a NUL-terminated string or null.
+    unsafe { c_str(p) }
+        .map(|s| Value::String(s.to_string()))
+        .ok_or_else(|| null(function, "a string (or it is not UTF-8)"))
 }
 
 /// The state behind `state`, if this instance handed it out and it is not freed.
@@ -752,17 +689,25 @@ pub unsafe fn enter_continuous_time_mode<M: Model>(c: Component) -> Status {
     unsafe { guard_named::<M>(c, F, |i, _| i.enter_continuous_time_mode()) }
 }
 
-/// fmi2CompletedIntegratorStep and fmi3CompletedIntegratorStep: the flags `(enterEventMode,
-/// terminateSimulation)`, both false, are written through `write` on success.
-pub unsafe fn completed_integrator_step<M: Model>(
+/// fmi2CompletedIntegratorStep and fmi3CompletedIntegratorStep: the flags `enterEventMode` and
+/// `terminateSimulation` (`fmi2Boolean` or `fmi3Boolean`) are both false on success.
+pub unsafe fn completed_integrator_step<M: Model, B: From<bool>>(
     c: Component,
-    write: impl FnOnce(&'static str) -> Result<()>,
+    enter_event_mode: *mut B,
+    terminate_simulation: *mut B,
 ) -> Status {
     const F: Names = ("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep");
     unsafe {
         guard_named::<M>(c, F, |i, f| {
             i.completed_integrator_step()?;
-            write(f)
+            let e = enter_event_mode
+                .as_mut()
+                .ok_or_else(|| null(f, "enterEventMode"))?;
+            let t = terminate_simulation
+                .as_mut()
+                .ok_or_else(|| null(f, "terminateSimulation"))?;
+            (*e, *t) = (B::from(false), B::from(false));
+            Ok(())
         })
     }
 }
@@ -806,26 +751,6 @@ pub unsafe fn new_discrete_states<M: Model>(c: Component, info: *mut EventInfo2)
                 next_event_time_defined: e.next_event_time.is_some() as Boolean,
                 next_event_time: e.next_event_time.unwrap_or(0.0),
             };
-            Ok(())
-        })
-    }
-}
-
-/// fmi2CompletedIntegratorStep.
-pub unsafe fn completed_integrator_step2<M: Model>(
-    c: Component,
-    enter_event_mode: *mut Boolean,
-    terminate: *mut Boolean,
-) -> Status {
-    unsafe {
-        completed_integrator_step::<M>(c, |f| {
-            let e = enter_event_mode
-                .as_mut()
-                .ok_or_else(|| null(f, "enterEventMode"))?;
-            let t = terminate
-                .as_mut()
-                .ok_or_else(|| null(f, "terminateSimulation"))?;
-            (*e, *t) = (0, 0);
             Ok(())
         })
     }
@@ -965,6 +890,7 @@ macro_rules! export_fmu {
             use std::ffi::{c_char, c_int};
             use $crate::abi;
             use $crate::types::*;
+            use $crate::variables::{Kind, Value};
             type M = super::Fmi2ExportedModel;
 
             /// These entry points as a table, for tests and benches that call them.
@@ -1024,56 +950,27 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: Component,
-                td: Boolean,
-                tol: Real,
+                _td: Boolean,
+                _tol: Real,
                 t0: Real,
                 sd: Boolean,
                 t1: Real,
             ) -> Status {
-                unsafe { abi::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+                unsafe { abi::setup_experiment::<M>(c, t0, (sd != 0).then_some(t1)) }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> Status {
-                unsafe { abi::enter_initialization_mode::<M>(c) }
+            $crate::__instance_calls! { Component:
+                fmi2EnterInitializationMode = abi::enter_initialization_mode;
+                fmi2ExitInitializationMode = abi::exit_initialization_mode;
+                fmi2Terminate = abi::terminate;
+                fmi2Reset = abi::reset;
+                fmi2EnterEventMode = abi::enter_event_mode;
+                fmi2EnterContinuousTimeMode = abi::enter_continuous_time_mode;
+                fmi2CancelStep = abi::cancel_step;
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> Status {
-                unsafe { abi::exit_initialization_mode::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: Component) -> Status {
-                unsafe { abi::terminate::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: Component) -> Status {
-                unsafe { abi::reset::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: Component,
-                vr: *const ValueReference,
-                n: usize,
-                v: *mut Real,
-            ) -> Status {
-                unsafe { abi::get_real::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: Component,
-                vr: *const ValueReference,
-                n: usize,
-                v: *mut Integer,
-            ) -> Status {
-                unsafe { abi::get_integer::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: Component,
-                vr: *const ValueReference,
-                n: usize,
-                v: *mut Boolean,
-            ) -> Status {
-                unsafe { abi::get_boolean::<M>(c, vr, n, v) }
+            $crate::__fmi2_values! {
+                fmi2GetReal fmi2SetReal Real = Real: abi::real_out, |x: &Real| Ok(Value::Real(*x));
+                fmi2GetInteger fmi2SetInteger Integer = Integer: abi::integer_out, |x: &Integer| Ok(Value::Integer(*x));
+                fmi2GetBoolean fmi2SetBoolean Boolean = Boolean: |v| abi::boolean_out(v) as Boolean, |x: &Boolean| Ok(Value::Boolean(*x != 0));
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetString(
@@ -1083,33 +980,6 @@ macro_rules! export_fmu {
                 v: *mut CString,
             ) -> Status {
                 unsafe { abi::get_string::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: Component,
-                vr: *const ValueReference,
-                n: usize,
-                v: *const Real,
-            ) -> Status {
-                unsafe { abi::set_real::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: Component,
-                vr: *const ValueReference,
-                n: usize,
-                v: *const Integer,
-            ) -> Status {
-                unsafe { abi::set_integer::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: Component,
-                vr: *const ValueReference,
-                n: usize,
-                v: *const Boolean,
-            ) -> Status {
-                unsafe { abi::set_boolean::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetString(
@@ -1171,19 +1041,11 @@ macro_rules! export_fmu {
                 unsafe { abi::get_directional_derivative::<M>(c, u, nu, k, nk, dk, du) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterEventMode(c: Component) -> Status {
-                unsafe { abi::enter_event_mode::<M>(c) }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: Component,
                 info: *mut abi::EventInfo2,
             ) -> Status {
                 unsafe { abi::new_discrete_states::<M>(c, info) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Component) -> Status {
-                unsafe { abi::enter_continuous_time_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -1192,7 +1054,7 @@ macro_rules! export_fmu {
                 enter_event_mode: *mut Boolean,
                 terminate: *mut Boolean,
             ) -> Status {
-                unsafe { abi::completed_integrator_step2::<M>(c, enter_event_mode, terminate) }
+                unsafe { abi::completed_integrator_step::<M, Boolean>(c, enter_event_mode, terminate) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetTime(c: Component, t: Real) -> Status {
@@ -1268,10 +1130,6 @@ macro_rules! export_fmu {
                 unsafe { abi::do_step::<M>(c, t, h, no_prior) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> Status {
-                unsafe { abi::cancel_step::<M>(c) }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(
                 c: Component,
                 k: c_int,
@@ -1313,4 +1171,45 @@ macro_rules! export_fmu {
             }
         }
     };
+}
+
+/// The get/set pair of each value type but String, for [`export_fmu!`] (which has `M`, `abi`
+/// and the C types in scope): `$get`/`$set` move the C type `$t` of the layer's `Kind::$kind`,
+/// `$to` and `$from` convert.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_values {
+    ($($get:ident $set:ident $t:ty = $kind:ident: $to:expr, $from:expr;)*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            c: Component,
+            vr: *const ValueReference,
+            n: usize,
+            v: *mut $t,
+        ) -> Status {
+            unsafe { abi::get::<M, $t>(c, stringify!($get), Kind::$kind, vr, n, v, $to) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            c: Component,
+            vr: *const ValueReference,
+            n: usize,
+            v: *const $t,
+        ) -> Status {
+            unsafe { abi::set::<M, $t>(c, stringify!($set), Kind::$kind, vr, n, v, $from) }
+        }
+    )*};
+}
+
+/// Entry points that take only the instance (`$instance`, the version's handle type) and
+/// return the status of `$f::<M>(c)`, for the `export_fmu!` macros (which have `M` in scope).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __instance_calls {
+    ($instance:ty: $($name:ident = $($f:ident)::+;)*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: $instance) -> Status {
+            unsafe { $($f)::+::<M>(c) }
+        }
+    )*};
 }

@@ -115,16 +115,16 @@ pub unsafe fn instantiate_scheduled_execution<M: Model>(
     std::ptr::null_mut()
 }
 
-/// fmi3EnterInitializationMode: the experiment (FMI 2.0's fmi2SetupExperiment) and the mode.
+/// fmi3EnterInitializationMode: the experiment (FMI 2.0's fmi2SetupExperiment; `stop` if
+/// `stopTimeDefined`) and the mode.
 pub unsafe fn enter_initialization_mode<M: Model>(
     c: Instance3,
     start: Float64,
-    stop_defined: Boolean,
-    stop: Float64,
+    stop: Option<Float64>,
 ) -> Status {
     unsafe {
         guard::<M>(c, "fmi3EnterInitializationMode", |i| {
-            i.setup_experiment(start, (stop_defined != 0).then_some(stop))?;
+            i.setup_experiment(start, stop)?;
             i.enter_initialization_mode()
         })
     }
@@ -292,24 +292,6 @@ pub fn enumeration_value(function: &str, x: i64) -> Result<Value> {
     })
 }
 
-/// fmi3SetString.
-pub unsafe fn set_string<M: Model>(
-    c: Instance3,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *const FmiString,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3SetString";
-    unsafe {
-        set::<M, FmiString>(c, F, Access::String, vr, nvr, values, n_values, |&p| {
-            c_str(p)
-                .map(|s| Value::String(s.to_string()))
-                .ok_or_else(|| null(F, "a string (or it is not UTF-8)"))
-        })
-    }
-}
-
 /// fmi3DoStep: a step the model could not complete is fmi3Discard, its end in
 /// `lastSuccessfulTime`; `terminateSimulation` says whether the model asked to end the
 /// simulation (the flag behind fmi2Terminated; a discarded step is a failure, not such a
@@ -415,26 +397,6 @@ pub unsafe fn update_discrete_states<M: Model>(
             }
             *next_event_time_defined = e.next_event_time.is_some() as Boolean;
             *next_event_time = e.next_event_time.unwrap_or(0.0);
-            Ok(())
-        })
-    }
-}
-
-/// fmi3CompletedIntegratorStep.
-pub unsafe fn completed_integrator_step<M: Model>(
-    c: Instance3,
-    enter_event_mode: *mut Boolean,
-    terminate_simulation: *mut Boolean,
-) -> Status {
-    unsafe {
-        fmi2::abi::completed_integrator_step::<M>(c, |f| {
-            let e = enter_event_mode
-                .as_mut()
-                .ok_or_else(|| null(f, "enterEventMode"))?;
-            let t = terminate_simulation
-                .as_mut()
-                .ok_or_else(|| null(f, "terminateSimulation"))?;
-            (*e, *t) = (0, 0);
             Ok(())
         })
     }

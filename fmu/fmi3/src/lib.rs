@@ -38,20 +38,9 @@ macro_rules! export_fmu {
             use $crate::types::*;
             type M = super::Fmi3ExportedModel;
 
-            fn real(v: &$crate::__Value) -> f64 {
-                match v {
-                    $crate::__Value::Real(x) => *x,
-                    _ => f64::NAN,
-                }
-            }
-            fn integer(v: &$crate::__Value) -> i32 {
-                match v {
-                    $crate::__Value::Integer(x) => *x,
-                    _ => 0,
-                }
-            }
-            fn boolean(v: &$crate::__Value) -> Boolean {
-                matches!(v, $crate::__Value::Boolean(true)) as Boolean
+            use $crate::__fmi2_abi::{integer_out, real_out};
+            fn boolean_out(v: &$crate::__Value) -> Boolean {
+                $crate::__fmi2_abi::boolean_out(v) as Boolean
             }
             fn none<T>(_: &$crate::__Value) -> T {
                 unreachable!("the layer has no variable of this type")
@@ -139,7 +128,8 @@ macro_rules! export_fmu {
                 stop_defined: Boolean,
                 stop: Float64,
             ) -> Status {
-                unsafe { abi::enter_initialization_mode::<M>(c, start, stop_defined, stop) }
+                let stop = (stop_defined != 0).then_some(stop);
+                unsafe { abi::enter_initialization_mode::<M>(c, start, stop) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Instance3) -> Status {
@@ -160,16 +150,16 @@ macro_rules! export_fmu {
 
             $crate::__fmi3_numbers! {
                 fmi3GetFloat32 fmi3SetFloat32 Float32 = Float32: none, refused, no_time;
-                fmi3GetFloat64 fmi3SetFloat64 Float64 = Float64: real, |x: &f64| Ok($crate::__Value::Real(*x)), |t| t;
+                fmi3GetFloat64 fmi3SetFloat64 Float64 = Float64: real_out, |x: &f64| Ok($crate::__Value::Real(*x)), |t| t;
                 fmi3GetInt8 fmi3SetInt8 i8 = Int8: none, refused, no_time;
                 fmi3GetUInt8 fmi3SetUInt8 u8 = UInt8: none, refused, no_time;
                 fmi3GetInt16 fmi3SetInt16 i16 = Int16: none, refused, no_time;
                 fmi3GetUInt16 fmi3SetUInt16 u16 = UInt16: none, refused, no_time;
-                fmi3GetInt32 fmi3SetInt32 i32 = Int32: integer, |x: &i32| Ok($crate::__Value::Integer(*x)), no_time;
+                fmi3GetInt32 fmi3SetInt32 i32 = Int32: integer_out, |x: &i32| Ok($crate::__Value::Integer(*x)), no_time;
                 fmi3GetUInt32 fmi3SetUInt32 u32 = UInt32: none, refused, no_time;
-                fmi3GetInt64 fmi3SetInt64 i64 = Int64: |v| integer(v) as i64, |x: &i64| abi::enumeration_value("fmi3SetInt64", *x), no_time;
+                fmi3GetInt64 fmi3SetInt64 i64 = Int64: |v| integer_out(v) as i64, |x: &i64| abi::enumeration_value("fmi3SetInt64", *x), no_time;
                 fmi3GetUInt64 fmi3SetUInt64 u64 = UInt64: none, refused, no_time;
-                fmi3GetBoolean fmi3SetBoolean Boolean = Boolean: boolean, |x: &Boolean| Ok($crate::__Value::Boolean(*x != 0)), no_time;
+                fmi3GetBoolean fmi3SetBoolean Boolean = Boolean: boolean_out, |x: &Boolean| Ok($crate::__Value::Boolean(*x != 0)), no_time;
             }
 
             #[no_mangle]
@@ -190,7 +180,11 @@ macro_rules! export_fmu {
                 values: *const FmiString,
                 n_values: usize,
             ) -> Status {
-                unsafe { abi::set_string::<M>(c, vr, nvr, values, n_values) }
+                const F: &str = "fmi3SetString";
+                let string_in = |&p: &FmiString| unsafe { $crate::__fmi2_abi::string_in(F, p) };
+                unsafe {
+                    abi::set::<M, FmiString>(c, F, Access::String, vr, nvr, values, n_values, string_in)
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(
@@ -308,7 +302,9 @@ macro_rules! export_fmu {
                 enter_event_mode: *mut Boolean,
                 terminate_simulation: *mut Boolean,
             ) -> Status {
-                unsafe { abi::completed_integrator_step::<M>(c, enter_event_mode, terminate_simulation) }
+                unsafe {
+                    $crate::__fmi2_abi::completed_integrator_step::<M, Boolean>(c, enter_event_mode, terminate_simulation)
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetTime(c: Instance3, t: Float64) -> Status {

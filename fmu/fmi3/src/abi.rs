@@ -15,7 +15,8 @@
 //!
 //! Safety contract of every `unsafe fn` here: the arguments are those an FMI 3.0 importer
 //! passes, i.e. an instance returned by `fmi3Instantiate*` (or null), and arrays holding as
-//! many elements as their length arguments say.
+//! many elements as their length arguments say (an array and its length are one argument
+//! here, a `(pointer, length)` pair).
 #![allow(clippy::missing_safety_doc)]
 
 use crate::access::{scan, Access};
@@ -176,15 +177,12 @@ fn check_access<M: Model>(
 }
 
 /// The body of every fmi3Get* of a number or Boolean.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn get<M: Model, T>(
     c: Instance3,
     function: &'static str,
     access: Access,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *mut T,
-    n_values: usize,
+    (vr, nvr): (*const ValueReference, usize),
+    (values, n_values): (*mut T, usize),
     convert: impl Fn(&Value) -> T,
     from_time: impl Fn(f64) -> T,
 ) -> Status {
@@ -223,10 +221,8 @@ pub unsafe fn get<M: Model, T>(
 /// fmi3GetString.
 pub unsafe fn get_string<M: Model>(
     c: Instance3,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *mut FmiString,
-    n_values: usize,
+    (vr, nvr): (*const ValueReference, usize),
+    (values, n_values): (*mut FmiString, usize),
 ) -> Status {
     const F: &str = "fmi3GetString";
     unsafe {
@@ -241,15 +237,12 @@ pub unsafe fn get_string<M: Model>(
 }
 
 /// The body of every fmi3Set*: `value(i)` converts the importer's element `i`.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn set<M: Model, T>(
     c: Instance3,
     function: &'static str,
     access: Access,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *const T,
-    n_values: usize,
+    (vr, nvr): (*const ValueReference, usize),
+    (values, n_values): (*const T, usize),
     value: impl Fn(&T) -> Result<Value>,
 ) -> Status {
     unsafe {
@@ -339,17 +332,12 @@ pub unsafe fn do_step<M: Model>(
 }
 
 /// fmi3GetDirectionalDerivative: `nSeed` must be `nKnowns`, `nSensitivity` `nUnknowns`.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn get_directional_derivative<M: Model>(
     c: Instance3,
-    unknowns: *const ValueReference,
-    n_unknowns: usize,
-    knowns: *const ValueReference,
-    n_knowns: usize,
-    seed: *const Float64,
-    n_seed: usize,
-    sensitivity: *mut Float64,
-    n_sensitivity: usize,
+    (unknowns, n_unknowns): (*const ValueReference, usize),
+    (knowns, n_knowns): (*const ValueReference, usize),
+    (seed, n_seed): (*const Float64, usize),
+    (sensitivity, n_sensitivity): (*mut Float64, usize),
 ) -> Status {
     const F: &str = "fmi3GetDirectionalDerivative";
     unsafe {
@@ -369,33 +357,22 @@ pub unsafe fn get_directional_derivative<M: Model>(
 }
 
 /// fmi3UpdateDiscreteStates (Model Exchange, Event Mode): no iteration, no change of the
-/// continuous states, the next time event if there is one.
-#[allow(clippy::too_many_arguments)]
+/// continuous states, the next time event if there is one. `flags` are its Boolean
+/// out-arguments in order, the last `nextEventTimeDefined`.
 pub unsafe fn update_discrete_states<M: Model>(
     c: Instance3,
-    discrete_states_need_update: *mut Boolean,
-    terminate_simulation: *mut Boolean,
-    nominals_changed: *mut Boolean,
-    values_changed: *mut Boolean,
-    next_event_time_defined: *mut Boolean,
+    flags: [*mut Boolean; 5],
     next_event_time: *mut Float64,
 ) -> Status {
     unsafe {
         fmi2::abi::update_discrete_states::<M>(c, |f, e| {
-            let flags = [
-                discrete_states_need_update,
-                terminate_simulation,
-                nominals_changed,
-                values_changed,
-                next_event_time_defined,
-            ];
             if flags.iter().any(|p| p.is_null()) || next_event_time.is_null() {
                 return Err(null(f, "an out-argument"));
             }
             for p in flags {
                 *p = 0;
             }
-            *next_event_time_defined = e.next_event_time.is_some() as Boolean;
+            *flags[4] = e.next_event_time.is_some() as Boolean;
             *next_event_time = e.next_event_time.unwrap_or(0.0);
             Ok(())
         })

@@ -131,21 +131,13 @@ macro_rules! export_fmu {
                 let stop = (stop_defined != 0).then_some(stop);
                 unsafe { abi::enter_initialization_mode::<M>(c, start, stop) }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Instance3) -> Status {
-                unsafe { $crate::__fmi2_abi::exit_initialization_mode::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(c: Instance3) -> Status {
-                unsafe { $crate::__fmi2_abi::enter_event_mode::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Terminate(c: Instance3) -> Status {
-                unsafe { $crate::__fmi2_abi::terminate::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Reset(c: Instance3) -> Status {
-                unsafe { $crate::__fmi2_abi::reset::<M>(c) }
+            $crate::__instance_calls! { Instance3:
+                fmi3ExitInitializationMode = $crate::__fmi2_abi::exit_initialization_mode;
+                fmi3EnterEventMode = $crate::__fmi2_abi::enter_event_mode;
+                fmi3Terminate = $crate::__fmi2_abi::terminate;
+                fmi3Reset = $crate::__fmi2_abi::reset;
+                fmi3EnterContinuousTimeMode = $crate::__fmi2_abi::enter_continuous_time_mode;
+                fmi3EnterStepMode = abi::enter_step_mode;
             }
 
             $crate::__fmi3_numbers! {
@@ -170,7 +162,7 @@ macro_rules! export_fmu {
                 values: *mut FmiString,
                 n_values: usize,
             ) -> Status {
-                unsafe { abi::get_string::<M>(c, vr, nvr, values, n_values) }
+                unsafe { abi::get_string::<M>(c, (vr, nvr), (values, n_values)) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetString(
@@ -183,7 +175,7 @@ macro_rules! export_fmu {
                 const F: &str = "fmi3SetString";
                 let string_in = |&p: &FmiString| unsafe { $crate::__fmi2_abi::string_in(F, p) };
                 unsafe {
-                    abi::set::<M, FmiString>(c, F, Access::String, vr, nvr, values, n_values, string_in)
+                    abi::set::<M, FmiString>(c, F, Access::String, (vr, nvr), (values, n_values), string_in)
                 }
             }
             #[no_mangle]
@@ -196,7 +188,7 @@ macro_rules! export_fmu {
                 n_values: usize,
             ) -> Status {
                 unsafe {
-                    abi::get::<M, Binary>(c, "fmi3GetBinary", Access::Binary, vr, nvr, values, n_values, none, no_time)
+                    abi::get::<M, Binary>(c, "fmi3GetBinary", Access::Binary, (vr, nvr), (values, n_values), none, no_time)
                 }
             }
             #[no_mangle]
@@ -209,7 +201,7 @@ macro_rules! export_fmu {
                 n_values: usize,
             ) -> Status {
                 unsafe {
-                    abi::set::<M, Binary>(c, "fmi3SetBinary", Access::Binary, vr, nvr, values, n_values, refused)
+                    abi::set::<M, Binary>(c, "fmi3SetBinary", Access::Binary, (vr, nvr), (values, n_values), refused)
                 }
             }
 
@@ -265,7 +257,11 @@ macro_rules! export_fmu {
             ) -> Status {
                 unsafe {
                     abi::get_directional_derivative::<M>(
-                        c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sensitivity, n_sensitivity,
+                        c,
+                        (unknowns, n_unknowns),
+                        (knowns, n_knowns),
+                        (seed, n_seed),
+                        (sensitivity, n_sensitivity),
                     )
                 }
             }
@@ -279,21 +275,14 @@ macro_rules! export_fmu {
                 next_event_time_defined: *mut Boolean,
                 next_event_time: *mut Float64,
             ) -> Status {
-                unsafe {
-                    abi::update_discrete_states::<M>(
-                        c,
-                        discrete_states_need_update,
-                        terminate_simulation,
-                        nominals_changed,
-                        values_changed,
-                        next_event_time_defined,
-                        next_event_time,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: Instance3) -> Status {
-                unsafe { $crate::__fmi2_abi::enter_continuous_time_mode::<M>(c) }
+                let flags = [
+                    discrete_states_need_update,
+                    terminate_simulation,
+                    nominals_changed,
+                    values_changed,
+                    next_event_time_defined,
+                ];
+                unsafe { abi::update_discrete_states::<M>(c, flags, next_event_time) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
@@ -365,10 +354,6 @@ macro_rules! export_fmu {
                 unsafe { abi::get_number::<M>(c, true, n) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterStepMode(c: Instance3) -> Status {
-                unsafe { abi::enter_step_mode::<M>(c) }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
                 c: Instance3,
                 t: Float64,
@@ -393,78 +378,40 @@ macro_rules! export_fmu {
             }
 
             $crate::__fmi3_unavailable! {
-                fmi3GetClock(vr: *const ValueReference, nvr: usize, values: *mut Clock) = "this FMU has no clocks";
-                fmi3SetClock(vr: *const ValueReference, nvr: usize, values: *const Clock) = "this FMU has no clocks";
-                fmi3GetNumberOfVariableDependencies(vr: ValueReference, n: *mut usize) =
-                    "providesPerElementDependencies is false: the dependencies are those of ModelStructure";
-                fmi3GetVariableDependencies(
-                    dependent: ValueReference,
-                    element_indices_of_dependent: *mut usize,
-                    independents: *mut ValueReference,
-                    element_indices_of_independents: *mut usize,
-                    kinds: *mut DependencyKind,
-                    n: usize
-                ) = "providesPerElementDependencies is false: the dependencies are those of ModelStructure";
-                fmi3GetAdjointDerivative(
-                    unknowns: *const ValueReference,
-                    n_unknowns: usize,
-                    knowns: *const ValueReference,
-                    n_knowns: usize,
-                    seed: *const Float64,
-                    n_seed: usize,
-                    sensitivity: *mut Float64,
-                    n_sensitivity: usize
-                ) = "providesAdjointDerivatives is false: use fmi3GetDirectionalDerivative";
-                fmi3EnterConfigurationMode() = "this FMU has no structural parameters (no Configuration Mode)";
-                fmi3ExitConfigurationMode() = "this FMU has no structural parameters (no Configuration Mode)";
-                fmi3GetIntervalDecimal(
-                    vr: *const ValueReference,
-                    nvr: usize,
-                    intervals: *mut Float64,
-                    qualifiers: *mut IntervalQualifier
-                ) = "this FMU has no clocks";
-                fmi3GetIntervalFraction(
-                    vr: *const ValueReference,
-                    nvr: usize,
-                    counters: *mut u64,
-                    resolutions: *mut u64,
-                    qualifiers: *mut IntervalQualifier
-                ) = "this FMU has no clocks";
-                fmi3GetShiftDecimal(vr: *const ValueReference, nvr: usize, shifts: *mut Float64) =
-                    "this FMU has no clocks";
-                fmi3GetShiftFraction(
-                    vr: *const ValueReference,
-                    nvr: usize,
-                    counters: *mut u64,
-                    resolutions: *mut u64
-                ) = "this FMU has no clocks";
-                fmi3SetIntervalDecimal(vr: *const ValueReference, nvr: usize, intervals: *const Float64) =
-                    "this FMU has no clocks";
-                fmi3SetIntervalFraction(
-                    vr: *const ValueReference,
-                    nvr: usize,
-                    counters: *const u64,
-                    resolutions: *const u64
-                ) = "this FMU has no clocks";
-                fmi3SetShiftDecimal(vr: *const ValueReference, nvr: usize, shifts: *const Float64) =
-                    "this FMU has no clocks";
-                fmi3SetShiftFraction(
-                    vr: *const ValueReference,
-                    nvr: usize,
-                    counters: *const u64,
-                    resolutions: *const u64
-                ) = "this FMU has no clocks";
-                fmi3EvaluateDiscreteStates() =
-                    "providesEvaluateDiscreteStates is false: this FMU has no clocked partitions";
-                fmi3GetOutputDerivatives(
-                    vr: *const ValueReference,
-                    nvr: usize,
-                    orders: *const i32,
-                    values: *mut Float64,
-                    n_values: usize
-                ) = "maxOutputDerivativeOrder is 0: no output derivatives";
-                fmi3ActivateModelPartition(clock: ValueReference, activation_time: Float64) =
-                    "this FMU has no Scheduled Execution interface";
+                "this FMU has no clocks" => {
+                    fmi3GetClock(*const ValueReference, usize, *mut Clock);
+                    fmi3SetClock(*const ValueReference, usize, *const Clock);
+                    fmi3GetIntervalDecimal(*const ValueReference, usize, *mut Float64, *mut IntervalQualifier);
+                    fmi3GetIntervalFraction(*const ValueReference, usize, *mut u64, *mut u64, *mut IntervalQualifier);
+                    fmi3GetShiftDecimal(*const ValueReference, usize, *mut Float64);
+                    fmi3GetShiftFraction(*const ValueReference, usize, *mut u64, *mut u64);
+                    fmi3SetIntervalDecimal(*const ValueReference, usize, *const Float64);
+                    fmi3SetIntervalFraction(*const ValueReference, usize, *const u64, *const u64);
+                    fmi3SetShiftDecimal(*const ValueReference, usize, *const Float64);
+                    fmi3SetShiftFraction(*const ValueReference, usize, *const u64, *const u64);
+                }
+                "providesPerElementDependencies is false: the dependencies are those of ModelStructure" => {
+                    fmi3GetNumberOfVariableDependencies(ValueReference, *mut usize);
+                    fmi3GetVariableDependencies(ValueReference, *mut usize, *mut ValueReference, *mut usize, *mut DependencyKind, usize);
+                }
+                "providesAdjointDerivatives is false: use fmi3GetDirectionalDerivative" => {
+                    fmi3GetAdjointDerivative(
+                        *const ValueReference, usize, *const ValueReference, usize, *const Float64, usize, *mut Float64, usize
+                    );
+                }
+                "this FMU has no structural parameters (no Configuration Mode)" => {
+                    fmi3EnterConfigurationMode();
+                    fmi3ExitConfigurationMode();
+                }
+                "providesEvaluateDiscreteStates is false: this FMU has no clocked partitions" => {
+                    fmi3EvaluateDiscreteStates();
+                }
+                "maxOutputDerivativeOrder is 0: no output derivatives" => {
+                    fmi3GetOutputDerivatives(*const ValueReference, usize, *const i32, *mut Float64, usize);
+                }
+                "this FMU has no Scheduled Execution interface" => {
+                    fmi3ActivateModelPartition(ValueReference, Float64);
+                }
             }
         }
     };
@@ -485,7 +432,7 @@ macro_rules! __fmi3_numbers {
             n_values: usize,
         ) -> Status {
             unsafe {
-                abi::get::<M, $t>(c, stringify!($get), Access::$access, vr, nvr, values, n_values, $to, $time)
+                abi::get::<M, $t>(c, stringify!($get), Access::$access, (vr, nvr), (values, n_values), $to, $time)
             }
         }
         #[no_mangle]
@@ -497,26 +444,28 @@ macro_rules! __fmi3_numbers {
             n_values: usize,
         ) -> Status {
             unsafe {
-                abi::set::<M, $t>(c, stringify!($set), Access::$access, vr, nvr, values, n_values, $from)
+                abi::set::<M, $t>(c, stringify!($set), Access::$access, (vr, nvr), (values, n_values), $from)
             }
         }
     )*};
 }
 
-/// Entry points that answer fmi3Error with a log line (this FMU has no such capability), for
-/// [`export_fmu!`].
+/// Entry points that answer fmi3Error with a log line saying `$why` (this FMU has no such
+/// capability), for [`export_fmu!`]: each with the C types of its arguments after the
+/// instance, none of which it reads.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_unavailable {
-    ($($name:ident($($arg:ident: $ty:ty),*) = $why:literal;)*) => {$(
+    ($($why:literal => { $($name:ident($($ty:ty),*);)* })*) => {$($(
         #[no_mangle]
-        pub unsafe extern "C" fn $name(c: Instance3 $(, $arg: $ty)*) -> Status {
-            $(let _ = $arg;)*
+        pub unsafe extern "C" fn $name(c: Instance3 $(, _: $ty)*) -> Status {
             unsafe { abi::not_available::<M>(c, stringify!($name), $why) }
         }
-    )*};
+    )*)*};
 }
 
+#[doc(hidden)]
+pub use fmi2::__instance_calls;
 #[doc(hidden)]
 pub use fmi2::abi as __fmi2_abi;
 #[doc(hidden)]

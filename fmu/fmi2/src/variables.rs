@@ -106,6 +106,14 @@ const fn base(
     }
 }
 
+/// A fixed parameter of `kind` whose initial value is exactly `start` (`initial="exact"`).
+const fn fixed(name: &'static str, kind: Kind, start: Start) -> Variable {
+    let mut v = base(name, kind, Causality::Parameter, Variability::Fixed);
+    v.initial = Some(Initial::Exact);
+    v.start = start;
+    v
+}
+
 impl Variable {
     /// A continuous real input.
     pub const fn input(name: &'static str, start: f64) -> Self {
@@ -127,34 +135,15 @@ impl Variable {
     }
     /// A fixed real parameter.
     pub const fn parameter(name: &'static str, start: f64) -> Self {
-        let mut v = base(name, Kind::Real, Causality::Parameter, Variability::Fixed);
-        v.initial = Some(Initial::Exact);
-        v.start = Start::Real(start);
-        v
+        fixed(name, Kind::Real, Start::Real(start))
     }
     /// A fixed integer parameter.
     pub const fn parameter_integer(name: &'static str, start: i32) -> Self {
-        let mut v = base(
-            name,
-            Kind::Integer,
-            Causality::Parameter,
-            Variability::Fixed,
-        );
-        v.initial = Some(Initial::Exact);
-        v.start = Start::Integer(start);
-        v
+        fixed(name, Kind::Integer, Start::Integer(start))
     }
     /// A fixed boolean parameter.
     pub const fn parameter_boolean(name: &'static str, start: bool) -> Self {
-        let mut v = base(
-            name,
-            Kind::Boolean,
-            Causality::Parameter,
-            Variability::Fixed,
-        );
-        v.initial = Some(Initial::Exact);
-        v.start = Start::Boolean(start);
-        v
+        fixed(name, Kind::Boolean, Start::Boolean(start))
     }
     /// A real parameter computed at initialization (e.g. a designed gain).
     pub const fn calculated_parameter(name: &'static str) -> Self {

@@ -26,6 +26,7 @@
 //! and arrays holding as many elements as their length arguments say.
 #![allow(clippy::missing_safety_doc)]
 
+pub use crate::instance::Names;
 use crate::instance::{panic_text, Core, EventInfo, Fault, Instance, Result, Version};
 use crate::instance::{ERROR, STEP_FAILED, TERMINATED};
 use crate::instance::{INIT, INSTANTIATED, STATEFUL, STEP_COMPLETE};
@@ -81,10 +82,6 @@ fn category(status: Status) -> &'static str {
         _ => "logStatusError",
     }
 }
-
-/// A function's name in FMI 2.0 and in FMI 3.0, for an entry point both versions share:
-/// messages name the one of the instance's version.
-pub type Names = (&'static str, &'static str);
 
 /// Run `f` on the instance behind `c`, turning faults and panics into a status.
 pub unsafe fn guard<M: Model>(

@@ -105,6 +105,10 @@ pub enum Version {
     Fmi3,
 }
 
+/// A function's name in FMI 2.0 and in FMI 3.0, for an entry point both versions share:
+/// messages name the one of the instance's version.
+pub type Names = (&'static str, &'static str);
+
 impl Version {
     /// The name of a function in this version: `fmi2` or `fmi3` of the pair.
     pub const fn pick(self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
@@ -407,6 +411,15 @@ impl<M: Model> Instance<M> {
 
     pub fn set_fatal(&mut self) {
         self.core.machine = Machine::Fatal;
+    }
+
+    /// The checks of a Model Exchange call (named `fmi2` in FMI 2.0, `fmi3` in FMI 3.0), allowed
+    /// in `states`: its name in this instance's version, for the rest of the call's messages.
+    fn model_exchange(&self, (fmi2, fmi3): Names, states: u16) -> Result<&'static str> {
+        let f = self.version.pick(fmi2, fmi3);
+        self.require_interface(f, Interface::ModelExchange)?;
+        self.require(f, states)?;
+        Ok(f)
     }
 
     /// Refuse a call that exists only for the other interface type (fmi2DoStep on a Model
@@ -993,9 +1006,8 @@ impl<M: Model> Instance<M> {
 
     /// Model Exchange: fmi2SetTime / fmi3SetTime.
     pub fn set_time(&mut self, t: f64) -> Result<()> {
-        let f = self.version.pick("fmi2SetTime", "fmi3SetTime");
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, EVENT | CONTINUOUS)?;
+        const F: Names = ("fmi2SetTime", "fmi3SetTime");
+        let f = self.model_exchange(F, EVENT | CONTINUOUS)?;
         if !t.is_finite() {
             return Err(Fault::error(format!("{f}: time {t} is not finite")));
         }
@@ -1012,11 +1024,8 @@ impl<M: Model> Instance<M> {
     /// Model Exchange: fmi2SetContinuousStates / fmi3SetContinuousStates. Every value must be
     /// finite; the model then recomputes what it computes from the states.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
-        let f = self
-            .version
-            .pick("fmi2SetContinuousStates", "fmi3SetContinuousStates");
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, CONTINUOUS)?;
+        const F: Names = ("fmi2SetContinuousStates", "fmi3SetContinuousStates");
+        let f = self.model_exchange(F, CONTINUOUS)?;
         self.require_count(f, "nx", x.len(), self.continuous_states.len())?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(Fault::error(format!(
@@ -1063,12 +1072,11 @@ impl<M: Model> Instance<M> {
     /// Model Exchange: the nominal values of the continuous states (all 1: the states are in
     /// SI units of the order of one).
     pub fn nominals(&self, out: &mut [f64]) -> Result<()> {
-        let f = self.version.pick(
+        const F: Names = (
             "fmi2GetNominalsOfContinuousStates",
             "fmi3GetNominalsOfContinuousStates",
         );
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, READABLE)?;
+        let f = self.model_exchange(F, READABLE)?;
         self.require_count(f, "nx", out.len(), self.continuous_states.len())?;
         out.fill(1.0);
         Ok(())
@@ -1076,21 +1084,15 @@ impl<M: Model> Instance<M> {
 
     /// Model Exchange: the event indicators: there are none.
     pub fn event_indicators(&self, n: usize) -> Result<()> {
-        let f = self
-            .version
-            .pick("fmi2GetEventIndicators", "fmi3GetEventIndicators");
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, READABLE)?;
+        const F: Names = ("fmi2GetEventIndicators", "fmi3GetEventIndicators");
+        let f = self.model_exchange(F, READABLE)?;
         self.require_count(f, "the number of event indicators", n, 0)
     }
 
     /// Model Exchange: fmi2EnterEventMode / fmi3EnterEventMode.
     pub fn enter_event_mode(&mut self) -> Result<()> {
-        let f = self
-            .version
-            .pick("fmi2EnterEventMode", "fmi3EnterEventMode");
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, EVENT | CONTINUOUS)?;
+        const F: Names = ("fmi2EnterEventMode", "fmi3EnterEventMode");
+        self.model_exchange(F, EVENT | CONTINUOUS)?;
         self.core.machine = Machine::EventMode;
         Ok(())
     }
@@ -1098,11 +1100,8 @@ impl<M: Model> Instance<M> {
     /// Model Exchange, in Event Mode: fmi2NewDiscreteStates / fmi3UpdateDiscreteStates. The
     /// model handles the time events due now and says when its next one is.
     pub fn update_discrete_states(&mut self) -> Result<EventInfo> {
-        let f = self
-            .version
-            .pick("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates");
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, EVENT)?;
+        const F: Names = ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates");
+        let f = self.model_exchange(F, EVENT)?;
         let now = self.core.clock.now();
         let core = &mut self.core;
         core.model
@@ -1114,11 +1113,8 @@ impl<M: Model> Instance<M> {
 
     /// Model Exchange: fmi2EnterContinuousTimeMode / fmi3EnterContinuousTimeMode.
     pub fn enter_continuous_time_mode(&mut self) -> Result<()> {
-        let f = self
-            .version
-            .pick("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode");
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, EVENT)?;
+        const F: Names = ("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode");
+        self.model_exchange(F, EVENT)?;
         self.core.machine = Machine::ContinuousTimeMode;
         Ok(())
     }
@@ -1126,11 +1122,9 @@ impl<M: Model> Instance<M> {
     /// Model Exchange: fmi2CompletedIntegratorStep / fmi3CompletedIntegratorStep. There are
     /// no step events, and the model never asks to terminate.
     pub fn completed_integrator_step(&mut self) -> Result<()> {
-        let f = self
-            .version
-            .pick("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep");
-        self.require_interface(f, Interface::ModelExchange)?;
-        self.require(f, CONTINUOUS)
+        const F: Names = ("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep");
+        self.model_exchange(F, CONTINUOUS)?;
+        Ok(())
     }
 
     /// fmi2GetDirectionalDerivative: unknowns are outputs or state

@@ -1183,6 +1183,7 @@ impl<M: Model> Instance<M> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::testing::assert_fault;
     use crate::{vr, Experiment, ModelInfo, Variable};
 
     /// `y = a` when an input is set (refresh, counted), `y = 10 a k` after a step: a step with
@@ -1306,12 +1307,10 @@ mod tests {
         let mut inst = running();
         inst.do_step(0.0, 0.1).unwrap();
         for t in [0.0, 0.2, f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
-            let e = inst.do_step(t, 0.1).unwrap_err();
-            assert_eq!(e.status, Status::Error, "t = {t}");
-            assert!(
-                e.message.contains("is not the current time 0.1"),
-                "{}",
-                e.message
+            assert_fault(
+                inst.do_step(t, 0.1),
+                Status::Error,
+                "is not the current time 0.1",
             );
         }
         inst.do_step(0.1, 0.1).unwrap();

@@ -51,6 +51,17 @@ pub fn get_real<M: Model>(inst: &mut Instance<M>, name: &str) -> f64 {
     x
 }
 
+/// Assert that `result` is a fault of `status` whose message contains `what` (a test helper).
+pub fn assert_fault<T: std::fmt::Debug>(
+    result: crate::instance::Result<T>,
+    status: Status,
+    what: &str,
+) {
+    let fault = result.expect_err(what);
+    assert_eq!(fault.status, status, "{}", fault.message);
+    assert!(fault.message.contains(what), "{}", fault.message);
+}
+
 /// Set the variable called `name` to `x` (Integers and Booleans as numbers); panics unless the
 /// instance takes it (a test helper).
 pub fn set_value<M: Model>(inst: &mut Instance<M>, name: &str, x: f64) {

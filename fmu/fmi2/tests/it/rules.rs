@@ -5,7 +5,7 @@
 
 use auv_numerics::hash::{fnv1a, FNV_OFFSET};
 use fmi2::instance::Instance;
-use fmi2::testing::get_real;
+use fmi2::testing::{assert_fault, get_real};
 use fmi2::types::{CallbackFunctions, FmuStatePtr, Status};
 use fmi2::variables::{Kind, Value};
 use fmi2::{vr, Experiment, Logger, Model, ModelInfo, Reader, Step, Store, Variable as V, Writer};
@@ -174,12 +174,10 @@ fn a_non_finite_output_discards_the_step_and_keeps_the_last_good_values() {
     inst.do_step(0.0, 0.1).unwrap();
     inst.set("s", Kind::Real, &[K], &[Value::Real(1.7e308)])
         .unwrap();
-    let e = inst.do_step(0.1, 0.1).unwrap_err();
-    assert_eq!(e.status, Status::Discard);
-    assert!(
-        e.message.contains("output y = inf is not finite"),
-        "{}",
-        e.message
+    assert_fault(
+        inst.do_step(0.1, 0.1),
+        Status::Discard,
+        "output y = inf is not finite",
     );
     assert_eq!(
         get_real(&mut inst, "y"),
@@ -197,12 +195,10 @@ fn a_non_finite_output_discards_the_step_and_keeps_the_last_good_values() {
 fn a_step_below_the_precision_of_t_is_refused_and_changes_nothing() {
     let mut inst = initialized();
     inst.do_step(0.0, 0.1).unwrap();
-    let e = inst.do_step(0.1, 5e-324).unwrap_err();
-    assert_eq!(e.status, Status::Error);
-    assert!(
-        e.message.contains("below the precision of t"),
-        "{}",
-        e.message
+    assert_fault(
+        inst.do_step(0.1, 5e-324),
+        Status::Error,
+        "below the precision of t",
     );
     inst.do_step(0.1, 0.1).unwrap();
 }

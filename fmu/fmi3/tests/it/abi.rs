@@ -180,6 +180,19 @@ unsafe fn model_exchange(log: &Log) -> Instance3 {
     c
 }
 
+/// Run `test` on a fresh instance made by `make` (`co_simulation` or `model_exchange`) that
+/// logs into a log of its own, then free the instance.
+fn with_instance(make: unsafe fn(&Log) -> Instance3, test: impl FnOnce(Instance3, &Log)) {
+    let log = Log::default();
+    // SAFETY: `make` instantiates through the probe's own entry points; the instance is freed
+    // once, after the test.
+    unsafe {
+        let c = make(&log);
+        test(c, &log);
+        fmi3FreeInstance(c);
+    }
+}
+
 unsafe fn get(c: Instance3, vrs: &[u32]) -> (Status, Vec<f64>) {
     let mut out = vec![f64::NAN; vrs.len()];
     let s = unsafe { fmi3GetFloat64(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), vrs.len()) };
@@ -188,9 +201,7 @@ unsafe fn get(c: Instance3, vrs: &[u32]) -> (Status, Vec<f64>) {
 
 #[test]
 fn co_simulation_steps_with_typed_access_and_time() {
-    let log = Log::default();
-    unsafe {
-        let c = co_simulation(&log);
+    with_instance(co_simulation, |c, log| unsafe {
         // Enumerations move as Int64, other Integers as Int32; a mismatch is an error.
         assert_eq!(fmi3SetInt64(c, &MODE, 1, &2, 1), Status::Ok);
         assert_eq!(fmi3SetInt32(c, &MODE, 1, &2, 1), Status::Error);
@@ -248,8 +259,7 @@ fn co_simulation_steps_with_typed_access_and_time() {
         assert_eq!(fmi3SetTime(c, 0.2), Status::Error);
         assert!(log.last().contains("fmi3SetTime"), "{}", log.last());
         assert_eq!(fmi3Terminate(c), Status::Ok);
-        fmi3FreeInstance(c);
-    }
+    });
 }
 
 /// A refused get or set answers with the message of its first fault in the order the layer
@@ -257,9 +267,7 @@ fn co_simulation_steps_with_typed_access_and_time() {
 /// no out-argument and changes no value, whether the call is the usual one or not.
 #[test]
 fn refused_gets_and_sets_name_their_first_fault_and_change_nothing() {
-    let log = Log::default();
-    unsafe {
-        let c = co_simulation(&log);
+    with_instance(co_simulation, |c, log| unsafe {
         let refused = |status: Status, what: &str| {
             assert_eq!(status, Status::Error, "{what}");
             assert!(log.last().contains(what), "{what}: {}", log.last());
@@ -318,15 +326,12 @@ fn refused_gets_and_sets_name_their_first_fault_and_change_nothing() {
             fmi3SetFloat64(c, [U, FLAG].as_ptr(), 2, [1.0, 2.0].as_ptr(), 2),
             "value reference 3 (flag) is a Boolean, not a Float64",
         );
-        fmi3FreeInstance(c);
-    }
+    });
 }
 
 #[test]
 fn functions_the_fmu_does_not_have_are_errors_with_a_log_line() {
-    let log = Log::default();
-    unsafe {
-        let c = co_simulation(&log);
+    with_instance(co_simulation, |c, log| unsafe {
         let checks: [(&str, Status); 5] = [
             ("fmi3EnterConfigurationMode", fmi3EnterConfigurationMode(c)),
             ("fmi3GetClock", fmi3GetClock(c, &U, 1, &mut 0)),
@@ -346,7 +351,7 @@ fn functions_the_fmu_does_not_have_are_errors_with_a_log_line() {
         }
         // Scheduled Execution and Event Mode in co-simulation are no interface of this FMU.
         let name = CString::new("x").unwrap();
-        let env = &log as *const Log as InstanceEnvironment;
+        let env = log as *const Log as InstanceEnvironment;
         let s = fmi3InstantiateScheduledExecution(
             name.as_ptr(),
             token().as_ptr(),
@@ -360,7 +365,7 @@ fn functions_the_fmu_does_not_have_are_errors_with_a_log_line() {
             None,
         );
         assert!(s.is_null());
-        let e = instantiate_co_simulation(&log, true);
+        let e = instantiate_co_simulation(log, true);
         assert!(e.is_null());
         assert!(log.last().contains("eventModeUsed"), "{}", log.last());
         let stale = CString::new("{stale}").unwrap();
@@ -375,15 +380,12 @@ fn functions_the_fmu_does_not_have_are_errors_with_a_log_line() {
         );
         assert!(t.is_null());
         assert!(log.last().contains("instantiationToken"), "{}", log.last());
-        fmi3FreeInstance(c);
-    }
+    });
 }
 
 #[test]
 fn model_exchange_integrates_and_announces_time_events() {
-    let log = Log::default();
-    unsafe {
-        let c = model_exchange(&log);
+    with_instance(model_exchange, |c, log| unsafe {
         assert_eq!(
             fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0),
             Status::Ok
@@ -451,7 +453,7 @@ fn model_exchange_integrates_and_announces_time_events() {
             fmi3SerializeFMUState(c, state, bytes.as_mut_ptr(), size),
             Status::Ok
         );
-        let other = co_simulation(&log);
+        let other = co_simulation(log);
         let mut restored = null_mut();
         assert_eq!(
             fmi3DeserializeFMUState(other, bytes.as_ptr(), size, &mut restored),
@@ -460,9 +462,8 @@ fn model_exchange_integrates_and_announces_time_events() {
         assert!(log.last().contains("EventMode"), "{}", log.last());
         assert_eq!(fmi3FreeFMUState(c, &mut state), Status::Ok);
         assert_eq!(fmi3Terminate(c), Status::Ok);
-        fmi3FreeInstance(c);
         fmi3FreeInstance(other);
-    }
+    });
 }
 
 #[test]

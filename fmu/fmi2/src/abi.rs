@@ -1,6 +1,7 @@
 //! The C ABI: every `fmi2*` function as a generic Rust function over the
-//! model type. [`export_fmu!`](crate::export_fmu) instantiates them as
-//! unmangled `extern "C"` symbols in a model's `cdylib`.
+//! model type (one body serves the Real, Integer and Boolean gets, one their sets).
+//! [`export_fmu!`](crate::export_fmu) instantiates them as unmangled `extern "C"`
+//! symbols in a model's `cdylib`.
 //!
 //! Each entry point checks its pointers, runs under `catch_unwind` (a panic
 //! becomes fmi2Fatal and a log line, never an unwind into the host) and logs

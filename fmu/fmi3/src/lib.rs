@@ -392,7 +392,9 @@ macro_rules! export_fmu {
                 }
                 "providesPerElementDependencies is false: the dependencies are those of ModelStructure" => {
                     fmi3GetNumberOfVariableDependencies(ValueReference, *mut usize);
-                    fmi3GetVariableDependencies(ValueReference, *mut usize, *mut ValueReference, *mut usize, *mut DependencyKind, usize);
+                    fmi3GetVariableDependencies(
+                        ValueReference, *mut usize, *mut ValueReference, *mut usize, *mut DependencyKind, usize
+                    );
                 }
                 "providesAdjointDerivatives is false: use fmi3GetDirectionalDerivative" => {
                     fmi3GetAdjointDerivative(

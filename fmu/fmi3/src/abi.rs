@@ -15,7 +15,8 @@
 //!
 //! Safety contract of every `unsafe fn` here: the arguments are those an FMI 3.0 importer
 //! passes, i.e. an instance returned by `fmi3Instantiate*` (or null), and arrays holding as
-//! many elements as their length arguments say.
+//! many elements as their length arguments say (an array and its length are one argument
+//! here, a `(pointer, length)` pair).
 #![allow(clippy::missing_safety_doc)]
 
 use crate::access::{scan, Access};
@@ -115,16 +116,16 @@ pub unsafe fn instantiate_scheduled_execution<M: Model>(
     std::ptr::null_mut()
 }
 
-/// fmi3EnterInitializationMode: the experiment (FMI 2.0's fmi2SetupExperiment) and the mode.
+/// fmi3EnterInitializationMode: the experiment (FMI 2.0's fmi2SetupExperiment; `stop` if
+/// `stopTimeDefined`) and the mode.
 pub unsafe fn enter_initialization_mode<M: Model>(
     c: Instance3,
     start: Float64,
-    stop_defined: Boolean,
-    stop: Float64,
+    stop: Option<Float64>,
 ) -> Status {
     unsafe {
         guard::<M>(c, "fmi3EnterInitializationMode", |i| {
-            i.setup_experiment(start, (stop_defined != 0).then_some(stop))?;
+            i.setup_experiment(start, stop)?;
             i.enter_initialization_mode()
         })
     }
@@ -176,15 +177,12 @@ fn check_access<M: Model>(
 }
 
 /// The body of every fmi3Get* of a number or Boolean.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn get<M: Model, T>(
     c: Instance3,
     function: &'static str,
     access: Access,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *mut T,
-    n_values: usize,
+    (vr, nvr): (*const ValueReference, usize),
+    (values, n_values): (*mut T, usize),
     convert: impl Fn(&Value) -> T,
     from_time: impl Fn(f64) -> T,
 ) -> Status {
@@ -223,10 +221,8 @@ pub unsafe fn get<M: Model, T>(
 /// fmi3GetString.
 pub unsafe fn get_string<M: Model>(
     c: Instance3,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *mut FmiString,
-    n_values: usize,
+    (vr, nvr): (*const ValueReference, usize),
+    (values, n_values): (*mut FmiString, usize),
 ) -> Status {
     const F: &str = "fmi3GetString";
     unsafe {
@@ -241,15 +237,12 @@ pub unsafe fn get_string<M: Model>(
 }
 
 /// The body of every fmi3Set*: `value(i)` converts the importer's element `i`.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn set<M: Model, T>(
     c: Instance3,
     function: &'static str,
     access: Access,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *const T,
-    n_values: usize,
+    (vr, nvr): (*const ValueReference, usize),
+    (values, n_values): (*const T, usize),
     value: impl Fn(&T) -> Result<Value>,
 ) -> Status {
     unsafe {
@@ -290,24 +283,6 @@ pub fn enumeration_value(function: &str, x: i64) -> Result<Value> {
             "{function}: {x} is not a value of any Enumeration of this FMU"
         ))
     })
-}
-
-/// fmi3SetString.
-pub unsafe fn set_string<M: Model>(
-    c: Instance3,
-    vr: *const ValueReference,
-    nvr: usize,
-    values: *const FmiString,
-    n_values: usize,
-) -> Status {
-    const F: &str = "fmi3SetString";
-    unsafe {
-        set::<M, FmiString>(c, F, Access::String, vr, nvr, values, n_values, |&p| {
-            c_str(p)
-                .map(|s| Value::String(s.to_string()))
-                .ok_or_else(|| null(F, "a string (or it is not UTF-8)"))
-        })
-    }
 }
 
 /// fmi3DoStep: a step the model could not complete is fmi3Discard, its end in
@@ -357,17 +332,12 @@ pub unsafe fn do_step<M: Model>(
 }
 
 /// fmi3GetDirectionalDerivative: `nSeed` must be `nKnowns`, `nSensitivity` `nUnknowns`.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn get_directional_derivative<M: Model>(
     c: Instance3,
-    unknowns: *const ValueReference,
-    n_unknowns: usize,
-    knowns: *const ValueReference,
-    n_knowns: usize,
-    seed: *const Float64,
-    n_seed: usize,
-    sensitivity: *mut Float64,
-    n_sensitivity: usize,
+    (unknowns, n_unknowns): (*const ValueReference, usize),
+    (knowns, n_knowns): (*const ValueReference, usize),
+    (seed, n_seed): (*const Float64, usize),
+    (sensitivity, n_sensitivity): (*mut Float64, usize),
 ) -> Status {
     const F: &str = "fmi3GetDirectionalDerivative";
     unsafe {
@@ -387,54 +357,23 @@ pub unsafe fn get_directional_derivative<M: Model>(
 }
 
 /// fmi3UpdateDiscreteStates (Model Exchange, Event Mode): no iteration, no change of the
-/// continuous states, the next time event if there is one.
-#[allow(clippy::too_many_arguments)]
+/// continuous states, the next time event if there is one. `flags` are its Boolean
+/// out-arguments in order, the last `nextEventTimeDefined`.
 pub unsafe fn update_discrete_states<M: Model>(
     c: Instance3,
-    discrete_states_need_update: *mut Boolean,
-    terminate_simulation: *mut Boolean,
-    nominals_changed: *mut Boolean,
-    values_changed: *mut Boolean,
-    next_event_time_defined: *mut Boolean,
+    flags: [*mut Boolean; 5],
     next_event_time: *mut Float64,
 ) -> Status {
     unsafe {
         fmi2::abi::update_discrete_states::<M>(c, |f, e| {
-            let flags = [
-                discrete_states_need_update,
-                terminate_simulation,
-                nominals_changed,
-                values_changed,
-                next_event_time_defined,
-            ];
             if flags.iter().any(|p| p.is_null()) || next_event_time.is_null() {
                 return Err(null(f, "an out-argument"));
             }
             for p in flags {
                 *p = 0;
             }
-            *next_event_time_defined = e.next_event_time.is_some() as Boolean;
+            *flags[4] = e.next_event_time.is_some() as Boolean;
             *next_event_time = e.next_event_time.unwrap_or(0.0);
-            Ok(())
-        })
-    }
-}
-
-/// fmi3CompletedIntegratorStep.
-pub unsafe fn completed_integrator_step<M: Model>(
-    c: Instance3,
-    enter_event_mode: *mut Boolean,
-    terminate_simulation: *mut Boolean,
-) -> Status {
-    unsafe {
-        fmi2::abi::completed_integrator_step::<M>(c, |f| {
-            let e = enter_event_mode
-                .as_mut()
-                .ok_or_else(|| null(f, "enterEventMode"))?;
-            let t = terminate_simulation
-                .as_mut()
-                .ok_or_else(|| null(f, "terminateSimulation"))?;
-            (*e, *t) = (0, 0);
             Ok(())
         })
     }

@@ -54,28 +54,16 @@ fn outputs_that_are_inputs_or_each_other_are_refused() {
     // The same file by two spellings.
     let out = sc.parent().unwrap().join("out.dat");
     let other = sc.parent().unwrap().join(".").join("out.dat");
-    let o = run(&[
-        "run",
-        s,
-        "--rrd",
-        out.to_str().unwrap(),
-        "--csv",
-        other.to_str().unwrap(),
-    ]);
+    let o = run(&args!["run", s, "--rrd", out, "--csv", other]);
     assert_error(&o, "are the same file");
     assert!(!out.exists(), "nothing was written");
     // The project FMU the scenario runs.
     let fmu = package::ensure_project_fmu("AuvPlant").unwrap();
     let size = std::fs::metadata(&fmu).unwrap().len();
-    let o = run(&["run", s, "--no-rrd", "--csv", fmu.to_str().unwrap()]);
+    let o = run(&args!["run", s, "--no-rrd", "--csv", fmu]);
     assert_error(&o, "is the FMU of instance 'plant'");
     assert_eq!(std::fs::metadata(&fmu).unwrap().len(), size);
-    let o = run(&[
-        "run-single",
-        fmu.to_str().unwrap(),
-        "--csv",
-        fmu.to_str().unwrap(),
-    ]);
+    let o = run(&args!["run-single", fmu, "--csv", fmu]);
     assert_error(&o, "is the FMU");
     assert_eq!(std::fs::metadata(&fmu).unwrap().len(), size);
 }
@@ -85,17 +73,11 @@ fn a_bad_output_leaves_no_file_behind_and_says_why_once() {
     let sc = scenario_copy("plant_stern_step.toml", "bad_output");
     let dir = sc.parent().unwrap();
     let rrd = dir.join("left_behind.rrd");
-    let o = run(&[
-        "run",
-        sc.to_str().unwrap(),
-        "--rrd",
-        rrd.to_str().unwrap(),
-        "--csv",
-        "/no/such/dir/x.csv",
-    ]);
+    let (bad_csv, bad_rrd) = ("/no/such/dir/x.csv", "/no/such/dir/x.rrd");
+    let o = run(&args!["run", sc, "--rrd", rrd, "--csv", bad_csv]);
     assert_error(&o, "/no/such");
     assert!(!rrd.exists(), "no empty .rrd is left behind");
-    let o = run(&["run", sc.to_str().unwrap(), "--rrd", "/no/such/dir/x.rrd"]);
+    let o = run(&args!["run", sc, "--rrd", bad_rrd]);
     assert_error(&o, "/no/such");
     let e = stderr(&o);
     assert_eq!(e.matches("os error").count(), 1, "the cause once: {e}");
@@ -142,14 +124,7 @@ fn run_single_and_inspect_take_an_fmi3_archive() {
     let three = package::fmu_dir().join("fmi3").join("AuvPlant.fmu");
     let csv = |fmu: &std::path::Path, name: &str| {
         let out = scratch().join(name);
-        let o = run(&[
-            "run-single",
-            fmu.to_str().unwrap(),
-            "--stop",
-            "2",
-            "--csv",
-            out.to_str().unwrap(),
-        ]);
+        let o = run(&args!["run-single", fmu, "--stop", "2", "--csv", out]);
         assert!(o.status.success(), "{}", stderr(&o));
         std::fs::read(&out).unwrap()
     };
@@ -406,15 +381,7 @@ fn realtime_runs_keep_pace_and_write_the_same_rows() {
     assert!((1.0..=10.5).contains(&achieved), "{e}");
     assert!(e.contains("real time: asked x10,"), "{e}");
 
-    let o = run(&[
-        "run",
-        s,
-        "--stop",
-        "2",
-        "--no-rrd",
-        "--csv",
-        plain.to_str().unwrap(),
-    ]);
+    let o = run(&args!["run", s, "--stop", "2", "--no-rrd", "--csv", plain]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(!stderr(&o).contains("real time: "), "{}", stderr(&o));
     assert_eq!(
@@ -457,14 +424,7 @@ fn recordings_carry_the_step_times_decimated() {
     let sc = scenario_copy("plant_stern_step.toml", "stats_rrd");
     let rrd = sc.parent().unwrap().join("run.rrd");
     // 1201 rows: a sample at rows 500 and 1000 (at row 0 no call has been timed yet).
-    let o = run(&[
-        "run",
-        sc.to_str().unwrap(),
-        "--stop",
-        "12",
-        "--rrd",
-        rrd.to_str().unwrap(),
-    ]);
+    let o = run(&args!["run", sc, "--stop", "12", "--rrd", rrd]);
     assert!(o.status.success(), "{}", stderr(&o));
     let counts = rrd_sample_counts(&rrd);
     assert_eq!(counts.get("/stats/plant/step_time"), Some(&2), "{counts:?}");
@@ -490,12 +450,7 @@ fn run_single_without_a_step_size_takes_fmpys_step_and_says_so() {
         let fmu = crate::variant::variant_fixture("lag", name, &[(de, edit)]);
         built.push(fmu.clone());
         let csv = scratch().join(format!("{name}.csv"));
-        let o = run(&[
-            "run-single",
-            fmu.to_str().unwrap(),
-            "--csv",
-            csv.to_str().unwrap(),
-        ]);
+        let o = run(&args!["run-single", fmu, "--csv", csv]);
         let e = stderr(&o);
         assert!(o.status.success(), "{e}");
         assert!(

@@ -50,9 +50,36 @@ pub fn auv_cosim(dir: &Path, args: &[&str]) -> Output {
     auv_cosim_in(dir).args(args).output().unwrap()
 }
 
+/// A command line of string literals and paths, as `&str`s: `args!["run", sc, "--csv", csv]`
+/// for `["run", sc.to_str().unwrap(), "--csv", csv.to_str().unwrap()]`.
+macro_rules! args {
+    ($($arg:expr),* $(,)?) => {
+        [$($crate::common::arg(&$arg)),*]
+    };
+}
+pub(crate) use args;
+
+/// `a` (a string or a path; the tests' paths are UTF-8) as a command-line argument.
+pub fn arg<A: AsRef<std::ffi::OsStr> + ?Sized>(a: &A) -> &str {
+    a.as_ref().to_str().unwrap()
+}
+
 /// What a run wrote to stderr, as text.
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The shipped scenarios, `<workspace>/scenarios/*.toml`, in name order.
+pub fn shipped_scenarios() -> Vec<PathBuf> {
+    let dir = auv_harness::package::workspace_root().join("scenarios");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 14, "{files:?}");
+    files
 }
 
 /// `p` relative to the workspace root, for messages (as it is when it lies outside).
@@ -363,4 +390,23 @@ pub fn rerun_verify(path: &Path) -> bool {
         );
     }
     out.status.success()
+}
+
+/// A run's finished files: the CSV's header and rows, each row whole and the file ending on a
+/// newline, once `rrd` verifies with as many depth samples as the CSV has rows.
+pub fn finished_files(csv: &Path, rrd: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(csv).unwrap();
+    assert!(
+        text.ends_with('\n'),
+        "{}: the last row is whole",
+        csv.display()
+    );
+    let (header, rows) = read_csv(csv);
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+    assert!(rerun_verify(rrd), "rerun rrd verify {}", rrd.display());
+    assert_eq!(
+        rrd_sample_counts(rrd).get("/plots/depth"),
+        Some(&(rows.len() as u64))
+    );
+    (header, rows)
 }

@@ -37,40 +37,12 @@ fn faulty_scenario(dir: &Path, status: i64, seed: i64, extra: &str) -> PathBuf {
     p
 }
 
-/// The CSV's rows, each whole, and the recording verified with as many samples.
-fn readable(csv: &Path, rrd: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(csv).unwrap();
-    assert!(
-        text.ends_with('\n'),
-        "{}: the last row is whole",
-        csv.display()
-    );
-    let (header, rows) = read_csv(csv);
-    assert!(rows.iter().all(|r| r.len() == header.len()));
-    assert!(rerun_verify(rrd), "rerun rrd verify {}", rrd.display());
-    assert_eq!(
-        rrd_sample_counts(rrd).get("/plots/depth"),
-        Some(&(rows.len() as u64))
-    );
-    (header, rows)
-}
-
 /// Run `input` (a scenario or an SSP) into run.csv / run.rrd in `dir`; the fault's step and
 /// the rows.
 fn faulty_run(dir: &Path, input: &Path) -> (i64, Vec<Vec<f64>>, String) {
     let (csv, rrd) = (dir.join("run.csv"), dir.join("run.rrd"));
-    let out = auv_cosim(
-        dir,
-        &[
-            "run",
-            input.to_str().unwrap(),
-            "--csv",
-            csv.to_str().unwrap(),
-            "--rrd",
-            rrd.to_str().unwrap(),
-        ],
-    );
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    let out = auv_cosim(dir, &args!["run", input, "--csv", csv, "--rrd", rrd]);
+    let err = stderr(&out);
     assert!(!err.contains("panicked"), "{err}");
     // The fixture checks the FMI 2.0 state table: after fmi2Fatal not even fmi2FreeInstance.
     assert!(!err.contains("is not allowed in state"), "{err}");
@@ -79,7 +51,7 @@ fn faulty_run(dir: &Path, input: &Path) -> (i64, Vec<Vec<f64>>, String) {
         Some(1),
         "a fault is an error of the run: {err}"
     );
-    let (header, rows) = readable(&csv, &rrd);
+    let (header, rows) = finished_files(&csv, &rrd);
     let col = header.iter().position(|c| c == "fault.fault_step").unwrap();
     (rows[0][col] as i64, rows, err)
 }
@@ -110,20 +82,8 @@ fn a_fault_in_an_ssp_round_trip_keeps_the_same_rows() {
         let sc = faulty_scenario(&dir, status, seed, "");
         let (_, direct, _) = faulty_run(&dir, &sc);
         let ssp = dir.join("faulty.ssp");
-        let out = auv_cosim(
-            &dir,
-            &[
-                "export",
-                sc.to_str().unwrap(),
-                "--ssp",
-                ssp.to_str().unwrap(),
-            ],
-        );
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let out = auv_cosim(&dir, &args!["export", sc, "--ssp", ssp]);
+        assert!(out.status.success(), "{}", stderr(&out));
         let (_, through_ssp, _) = faulty_run(&dir, &ssp);
         assert_eq!(through_ssp, direct, "{name}");
     }
@@ -145,20 +105,9 @@ fn a_fault_in_every_sample_of_a_sweep_keeps_every_sample() {
             ),
         );
         let (table, rrd) = (dir.join("table.csv"), dir.join("ensemble.rrd"));
-        let out = auv_cosim(
-            &dir,
-            &[
-                "sweep",
-                sc.to_str().unwrap(),
-                "--threads",
-                "2",
-                "--out",
-                table.to_str().unwrap(),
-                "--rrd",
-                rrd.to_str().unwrap(),
-            ],
-        );
-        let err = String::from_utf8_lossy(&out.stderr);
+        let args = args!["sweep", sc, "--threads", "2", "--out", table, "--rrd", rrd];
+        let out = auv_cosim(&dir, &args);
+        let err = stderr(&out);
         assert!(!err.contains("panicked"), "{err}");
         assert!(
             out.status.success(),

@@ -54,8 +54,10 @@ fn dive_pid_with_the_plant_isolated_writes_the_csv_of_the_in_process_run_bit_for
     let mut csvs = Vec::new();
     for (tag, sc) in [("in", &original), ("out", &isolated)] {
         let csv = d.join(format!("{tag}.csv"));
-        let args = ["run", sc.to_str().unwrap(), "--no-rrd", "--stop", "20"];
-        let o = auv_cosim(&d, &[&args[..], &["--csv", csv.to_str().unwrap()]].concat());
+        let o = auv_cosim(
+            &d,
+            &args!["run", sc, "--no-rrd", "--stop", "20", "--csv", csv],
+        );
         assert!(o.status.success(), "{tag}: {}", stderr(&o));
         csvs.push(std::fs::read(&csv).unwrap());
     }
@@ -74,14 +76,7 @@ fn run_single_isolate_gives_the_in_process_csv_and_every_option_is_checked() {
         ("out", &["--isolate", "--call-timeout", "30"][..]),
     ] {
         let csv = d.join(format!("{tag}.csv"));
-        let args = [
-            "run-single",
-            fmu,
-            "--stop",
-            "5",
-            "--csv",
-            csv.to_str().unwrap(),
-        ];
+        let args = args!["run-single", fmu, "--stop", "5", "--csv", csv];
         let o = auv_cosim(&d, &[&args[..], extra].concat());
         assert!(o.status.success(), "{tag}: {}", stderr(&o));
         csvs.push(std::fs::read(&csv).unwrap());
@@ -120,8 +115,7 @@ fn misbehaving(d: &Path, fixture: &str, name: &str, keys: &str, parameters: &str
 /// both files are shown whole (the last row ends its line, the recording verifies).
 fn failed_run(d: &Path, sc: &Path) -> (String, Vec<Vec<f64>>) {
     let (csv, rrd) = (d.join("run.csv"), d.join("run.rrd"));
-    let args = ["run", sc.to_str().unwrap(), "--csv", csv.to_str().unwrap()];
-    let o = auv_cosim(d, &[&args[..], &["--rrd", rrd.to_str().unwrap()]].concat());
+    let o = auv_cosim(d, &args!["run", sc, "--csv", csv, "--rrd", rrd]);
     assert!(!o.status.success(), "the run failed");
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.ends_with('\n'), "the CSV ends on a whole row");

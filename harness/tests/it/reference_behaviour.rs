@@ -105,14 +105,7 @@ fn run_single_of_an_fmu_that_ends_the_simulation_exits_0_naming_it() {
     let counter = fixture_fmu("counter");
     let csv = scratch().join("single_counter.csv");
     let rrd = scratch().join("single_counter.rrd");
-    let o = cli(&[
-        "run-single",
-        counter.to_str().unwrap(),
-        "--csv",
-        csv.to_str().unwrap(),
-        "--rrd",
-        rrd.to_str().unwrap(),
-    ]);
+    let o = cli(&args!["run-single", counter, "--csv", csv, "--rrd", rrd]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(0), "{err}");
     assert!(

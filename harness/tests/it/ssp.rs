@@ -70,15 +70,7 @@ fn annotated(sc: &Scenario) -> Vec<String> {
 
 #[test]
 fn round_trip_every_shipped_scenario_gives_the_same_csv() {
-    let dir = package::workspace_root().join("scenarios");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    files.sort();
-    assert!(files.len() >= 13, "{files:?}");
-    for f in files {
+    for f in shipped_scenarios() {
         let sc = Scenario::load(&f).unwrap();
         let out = scratch().join(format!("{}.ssp", sc.name));
         export_ssp(&sc, &out);

@@ -148,15 +148,7 @@ fn the_shim_logs_what_the_table_forbids_and_changes_nothing() {
 
 #[test]
 fn every_shipped_scenario_leaves_no_state_table_error() {
-    let dir = package::workspace_root().join("scenarios");
-    let mut scenarios: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    scenarios.sort();
-    assert!(scenarios.len() >= 14, "{scenarios:?}");
-    for sc in &scenarios {
+    for sc in &shipped_scenarios() {
         let copy = with_shimmed_fmus(sc);
         let copy = copy.to_str().unwrap();
         cosim_clean(&["run", copy, "--no-rrd"]);

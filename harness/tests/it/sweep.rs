@@ -331,15 +331,7 @@ fn the_ensemble_recording_has_every_sample_and_the_envelope() {
     let path = montecarlo(20.0, "mc_rrd.toml");
     let dir = scratch();
     let (csv, rrd) = (dir.join("mc_rrd.csv"), dir.join("mc_rrd.rrd"));
-    sweep_cli(&[
-        path.to_str().unwrap(),
-        "--samples",
-        "6",
-        "--out",
-        csv.to_str().unwrap(),
-        "--rrd",
-        rrd.to_str().unwrap(),
-    ]);
+    sweep_cli(&args![path, "--samples", "6", "--out", csv, "--rrd", rrd]);
     let counts = rrd_sample_counts(&rrd);
     for signal in ["plant/z", "depth_error"] {
         for s in 0..6 {
@@ -370,15 +362,7 @@ fn the_output_interval_sets_the_ensemble_points_and_not_the_outputs() {
             dir.join(format!("{name}.csv")),
             dir.join(format!("{name}.rrd")),
         );
-        let mut args = vec![
-            path.to_str().unwrap(),
-            "--samples",
-            "3",
-            "--out",
-            csv.to_str().unwrap(),
-            "--rrd",
-            rrd.to_str().unwrap(),
-        ];
+        let mut args = args![path, "--samples", "3", "--out", csv, "--rrd", rrd].to_vec();
         args.extend(extra);
         sweep_cli(&args);
         (std::fs::read(&csv).unwrap(), rrd_sample_counts(&rrd))

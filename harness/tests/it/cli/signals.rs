@@ -291,20 +291,6 @@ fn gated_scenario(dir: &Path, gate: &str) -> PathBuf {
     p
 }
 
-/// The CSV's rows (each whole, the file ending on a newline) and the `.rrd`'s verify.
-fn finished_files(rrd: &Path, csv: &Path) -> usize {
-    let text = std::fs::read_to_string(csv).unwrap();
-    assert!(text.ends_with('\n'), "the CSV's last row is whole");
-    let (header, rows) = read_csv(csv);
-    assert!(rows.iter().all(|r| r.len() == header.len()));
-    assert!(rerun_verify(rrd), "rerun rrd verify {}", rrd.display());
-    assert_eq!(
-        rrd_sample_counts(rrd).get("/plots/depth"),
-        Some(&(rows.len() as u64))
-    );
-    rows.len()
-}
-
 /// A gated run of plant_stern_step to `--stop 2` under `timeout`: wait until the gate holds it,
 /// send the burst, open the gate once the handler has spoken; the exit code, stderr and the
 /// CSV's rows.
@@ -314,7 +300,7 @@ fn gated_run(dir: &Path, gate: &str) -> (Option<i32>, Vec<String>, usize) {
         run.interrupt();
         run.until(HANDLED);
     });
-    (status.code(), said, finished_files(&rrd, &csv))
+    (status.code(), said, finished_files(&csv, &rrd).1.len())
 }
 
 /// Start the gated run (`start`: under `timeout` or alone), wait until the gate holds it, call
@@ -334,16 +320,7 @@ fn gated(
     );
     let (rrd, csv) = (dir.join("run.rrd"), dir.join("run.csv"));
     let mut run = start(
-        &[
-            "run",
-            sc.to_str().unwrap(),
-            "--stop",
-            "2",
-            "--rrd",
-            rrd.to_str().unwrap(),
-            "--csv",
-            csv.to_str().unwrap(),
-        ],
+        &args!["run", sc, "--stop", "2", "--rrd", rrd, "--csv", csv],
         vec![gate_r, arrive_w],
     );
     close(gate_r);
@@ -384,17 +361,7 @@ fn a_burst_of_sigint_at_start_up_writes_no_file_and_says_so() {
         // Files of an earlier run keep their content.
         std::fs::write(&rrd, "earlier").unwrap();
         std::fs::write(&csv, "earlier").unwrap();
-        let mut run = Timed::start(
-            &[
-                "run",
-                fifo.to_str().unwrap(),
-                "--rrd",
-                rrd.to_str().unwrap(),
-                "--csv",
-                csv.to_str().unwrap(),
-            ],
-            Vec::new(),
-        );
+        let mut run = Timed::start(&args!["run", fifo, "--rrd", rrd, "--csv", csv], Vec::new());
         // Our end opens (without blocking) only once the run has the pipe open for reading.
         let mut writer = loop {
             match std::fs::OpenOptions::new()
@@ -496,10 +463,8 @@ fn sigint_then_sigterm_at_once_is_one_request() {
         1,
         "one request, one line: {said:#?}"
     );
-    assert_eq!(
-        finished_files(&dir.join("run.rrd"), &dir.join("run.csv")),
-        101
-    );
+    let (_, rows) = finished_files(&dir.join("run.csv"), &dir.join("run.rrd"));
+    assert_eq!(rows.len(), 101);
 }
 
 #[test]
@@ -548,17 +513,17 @@ fn a_burst_of_sigint_mid_sweep_writes_every_finished_sample() {
     .unwrap();
     let (out, rrd) = (dir.join("table.csv"), dir.join("ensemble.rrd"));
     let mut run = Timed::start(
-        &[
+        &args![
             "sweep",
-            sc.to_str().unwrap(),
+            sc,
             "--samples",
             "800",
             "--threads",
             "2",
             "--out",
-            out.to_str().unwrap(),
+            out,
             "--rrd",
-            rrd.to_str().unwrap(),
+            rrd
         ],
         vec![gate_r, arrive_w],
     );

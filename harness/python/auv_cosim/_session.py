@@ -8,6 +8,11 @@ from ._native import SimulationError
 from ._result import Result
 
 
+def _native_property(name, doc):
+    """A read-only property: the native session's attribute `name`."""
+    return property(lambda self: getattr(self._native, name), doc=doc)
+
+
 class Session:
     """A scenario (TOML or SSP file) run step by step, on the same master loop as `run`.
 
@@ -45,25 +50,13 @@ class Session:
         self._native = _native.Session(os.fspath(scenario), start_values, stop_time,
                                        bool(isolate), call_timeout)
 
-    @property
-    def time(self):
-        """The time of the last communication point [s]."""
-        return self._native.time
-
-    @property
-    def stop_time(self):
-        """The stop time [s]; advancing beyond it is a ValueError."""
-        return self._native.stop_time
-
-    @property
-    def ended(self):
-        """True once the run is at its stop time, or an FMU ended the simulation itself."""
-        return self._native.ended
-
-    @property
-    def columns(self):
-        """The names `get` takes: every recorded `instance.variable`, then the probes."""
-        return self._native.columns
+    time = _native_property("time", "The time of the last communication point [s].")
+    stop_time = _native_property(
+        "stop_time", "The stop time [s]; advancing beyond it is a ValueError.")
+    ended = _native_property(
+        "ended", "True once the run is at its stop time, or an FMU ended the simulation itself.")
+    columns = _native_property(
+        "columns", "The names `get` takes: every recorded `instance.variable`, then the probes.")
 
     def advance_to(self, t):
         """Step to the first communication point at or after `t` [s].

@@ -406,38 +406,35 @@ fn a_burst_of_sigint_at_start_up_writes_no_file_and_says_so() {
     }
 }
 
-#[test]
-fn a_burst_of_sigint_mid_run_stops_it_with_both_files_finished() {
+/// `RUNS` gated runs (`gate`) in `signals-<phase>/<k>` under a burst: each exits with `code`,
+/// with `rows` rows in both files finished and a stderr that `said_so` accepts.
+fn bursts(phase: &str, gate: &str, code: i32, rows: usize, said_so: impl Fn(&[String]) -> bool) {
     for k in 0..RUNS {
-        let dir = scratch().join(format!("signals-mid/{k}"));
-        // The gate holds the step from t = 1 s: rows 0 .. 1 s are written, the next is not.
-        let (code, said, rows) = gated_run(&dir, "at = 1.0");
-        assert_eq!(code, Some(130), "{said:#?}");
-        assert_eq!(rows, 101, "{said:#?}");
-        let summary = said
-            .iter()
-            .find(|l| l.starts_with("interrupted by SIGINT: "));
-        assert!(
-            summary.is_some_and(|s| s.contains("simulated to t = 1 s")),
-            "{said:#?}"
-        );
+        let dir = scratch().join(format!("signals-{phase}/{k}"));
+        let (status, said, written) = gated_run(&dir, gate);
+        assert_eq!(status, Some(code), "{said:#?}");
+        assert_eq!(written, rows, "{said:#?}");
+        assert!(said_so(&said), "{said:#?}");
     }
 }
 
 #[test]
+fn a_burst_of_sigint_mid_run_stops_it_with_both_files_finished() {
+    // The gate holds the step from t = 1 s: rows 0 .. 1 s are written, the next is not.
+    bursts("mid", "at = 1.0", 130, 101, |said| {
+        said.iter()
+            .find(|l| l.starts_with("interrupted by SIGINT: "))
+            .is_some_and(|s| s.contains("simulated to t = 1 s"))
+    });
+}
+
+#[test]
 fn a_burst_of_sigint_at_the_end_lets_the_run_finish_its_files() {
-    for k in 0..RUNS {
-        let dir = scratch().join(format!("signals-end/{k}"));
-        // The gate holds fmi2Terminate: every row is written, the files are not yet finished.
-        let (code, said, rows) = gated_run(&dir, "at_terminate = 1");
-        assert_eq!(code, Some(0), "{said:#?}");
-        assert_eq!(rows, 201, "{said:#?}");
-        assert!(
-            said.iter()
-                .any(|l| l.starts_with("done: simulated to t = 2 s")),
-            "{said:#?}"
-        );
-    }
+    // The gate holds fmi2Terminate: every row is written, the files are not yet finished.
+    bursts("end", "at_terminate = 1", 0, 201, |said| {
+        said.iter()
+            .any(|l| l.starts_with("done: simulated to t = 2 s"))
+    });
 }
 
 #[test]

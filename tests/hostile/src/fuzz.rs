@@ -776,24 +776,33 @@ impl Ctx<'_, Inst<'_>> {
     }
 }
 
+/// The [`Target`] items FMI 2.0 and 3.0 write alike, for an `Fmu` with a `description` and
+/// an `Inst` made by `Inst::new` and `Inst::new_model_exchange` (each version's own types).
+macro_rules! target_alike {
+    () => {
+        type Inst<'a> = Inst<'a>;
+
+        fn description(&self) -> &$crate::description::Description {
+            &self.description
+        }
+
+        fn instantiate(&self) -> Result<Inst<'_>, String> {
+            Inst::new(self)
+        }
+
+        fn instantiate_model_exchange(&self) -> Result<Inst<'_>, String> {
+            Inst::new_model_exchange(self)
+        }
+    };
+}
+pub(crate) use target_alike;
+
 impl Target for Fmu {
-    type Inst<'a> = Inst<'a>;
+    target_alike!();
     const OWN_DRAWS: usize = 8;
 
     fn id(&self) -> String {
         self.description.model_identifier.clone()
-    }
-
-    fn description(&self) -> &Description {
-        &self.description
-    }
-
-    fn instantiate(&self) -> Result<Inst<'_>, String> {
-        Inst::new(self)
-    }
-
-    fn instantiate_model_exchange(&self) -> Result<Inst<'_>, String> {
-        Inst::new_model_exchange(self)
     }
 
     /// fmi2Instantiate with hostile arguments: null, empty or non-UTF-8 names, a wrong GUID

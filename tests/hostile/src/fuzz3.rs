@@ -7,10 +7,9 @@
 //! output read back with fmi3OK that is not finite; `auv-hostile fuzz --fmu ID --seed S
 //! --cases 1` replays one.
 
-use crate::description::Description;
 use crate::fmi::Status;
 use crate::fmi3::{log_message, Fmu, Inst, LogMessage};
-use crate::fuzz::{Ctx, Fuzzed, Interface, Rng, Target};
+use crate::fuzz::{target_alike, Ctx, Fuzzed, Interface, Rng, Target};
 use crate::tally::Findings;
 use std::ffi::CString;
 
@@ -169,23 +168,11 @@ impl Ctx<'_, Inst<'_>> {
 }
 
 impl Target for Fmu {
-    type Inst<'a> = Inst<'a>;
+    target_alike!();
     const OWN_DRAWS: usize = 4;
 
     fn id(&self) -> String {
         format!("{} (FMI 3.0)", self.description.model_identifier)
-    }
-
-    fn description(&self) -> &Description {
-        &self.description
-    }
-
-    fn instantiate(&self) -> Result<Inst<'_>, String> {
-        Inst::new(self)
-    }
-
-    fn instantiate_model_exchange(&self) -> Result<Inst<'_>, String> {
-        Inst::new_model_exchange(self)
     }
 
     /// fmi3InstantiateCoSimulation or fmi3InstantiateModelExchange (`interface`) with hostile

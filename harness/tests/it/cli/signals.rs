@@ -291,20 +291,6 @@ fn gated_scenario(dir: &Path, gate: &str) -> PathBuf {
     p
 }
 
-/// The CSV's rows (each whole, the file ending on a newline) and the `.rrd`'s verify.
-fn finished_files(rrd: &Path, csv: &Path) -> usize {
-    let text = std::fs::read_to_string(csv).unwrap();
-    assert!(text.ends_with('\n'), "the CSV's last row is whole");
-    let (header, rows) = read_csv(csv);
-    assert!(rows.iter().all(|r| r.len() == header.len()));
-    assert!(rerun_verify(rrd), "rerun rrd verify {}", rrd.display());
-    assert_eq!(
-        rrd_sample_counts(rrd).get("/plots/depth"),
-        Some(&(rows.len() as u64))
-    );
-    rows.len()
-}
-
 /// A gated run of plant_stern_step to `--stop 2` under `timeout`: wait until the gate holds it,
 /// send the burst, open the gate once the handler has spoken; the exit code, stderr and the
 /// CSV's rows.
@@ -314,7 +300,7 @@ fn gated_run(dir: &Path, gate: &str) -> (Option<i32>, Vec<String>, usize) {
         run.interrupt();
         run.until(HANDLED);
     });
-    (status.code(), said, finished_files(&rrd, &csv))
+    (status.code(), said, finished_files(&csv, &rrd).1.len())
 }
 
 /// Start the gated run (`start`: under `timeout` or alone), wait until the gate holds it, call
@@ -334,16 +320,7 @@ fn gated(
     );
     let (rrd, csv) = (dir.join("run.rrd"), dir.join("run.csv"));
     let mut run = start(
-        &[
-            "run",
-            sc.to_str().unwrap(),
-            "--stop",
-            "2",
-            "--rrd",
-            rrd.to_str().unwrap(),
-            "--csv",
-            csv.to_str().unwrap(),
-        ],
+        &args!["run", sc, "--stop", "2", "--rrd", rrd, "--csv", csv],
         vec![gate_r, arrive_w],
     );
     close(gate_r);
@@ -384,17 +361,7 @@ fn a_burst_of_sigint_at_start_up_writes_no_file_and_says_so() {
         // Files of an earlier run keep their content.
         std::fs::write(&rrd, "earlier").unwrap();
         std::fs::write(&csv, "earlier").unwrap();
-        let mut run = Timed::start(
-            &[
-                "run",
-                fifo.to_str().unwrap(),
-                "--rrd",
-                rrd.to_str().unwrap(),
-                "--csv",
-                csv.to_str().unwrap(),
-            ],
-            Vec::new(),
-        );
+        let mut run = Timed::start(&args!["run", fifo, "--rrd", rrd, "--csv", csv], Vec::new());
         // Our end opens (without blocking) only once the run has the pipe open for reading.
         let mut writer = loop {
             match std::fs::OpenOptions::new()
@@ -439,38 +406,35 @@ fn a_burst_of_sigint_at_start_up_writes_no_file_and_says_so() {
     }
 }
 
-#[test]
-fn a_burst_of_sigint_mid_run_stops_it_with_both_files_finished() {
+/// `RUNS` gated runs (`gate`) in `signals-<phase>/<k>` under a burst: each exits with `code`,
+/// with `rows` rows in both files finished and a stderr that `said_so` accepts.
+fn bursts(phase: &str, gate: &str, code: i32, rows: usize, said_so: impl Fn(&[String]) -> bool) {
     for k in 0..RUNS {
-        let dir = scratch().join(format!("signals-mid/{k}"));
-        // The gate holds the step from t = 1 s: rows 0 .. 1 s are written, the next is not.
-        let (code, said, rows) = gated_run(&dir, "at = 1.0");
-        assert_eq!(code, Some(130), "{said:#?}");
-        assert_eq!(rows, 101, "{said:#?}");
-        let summary = said
-            .iter()
-            .find(|l| l.starts_with("interrupted by SIGINT: "));
-        assert!(
-            summary.is_some_and(|s| s.contains("simulated to t = 1 s")),
-            "{said:#?}"
-        );
+        let dir = scratch().join(format!("signals-{phase}/{k}"));
+        let (status, said, written) = gated_run(&dir, gate);
+        assert_eq!(status, Some(code), "{said:#?}");
+        assert_eq!(written, rows, "{said:#?}");
+        assert!(said_so(&said), "{said:#?}");
     }
 }
 
 #[test]
+fn a_burst_of_sigint_mid_run_stops_it_with_both_files_finished() {
+    // The gate holds the step from t = 1 s: rows 0 .. 1 s are written, the next is not.
+    bursts("mid", "at = 1.0", 130, 101, |said| {
+        said.iter()
+            .find(|l| l.starts_with("interrupted by SIGINT: "))
+            .is_some_and(|s| s.contains("simulated to t = 1 s"))
+    });
+}
+
+#[test]
 fn a_burst_of_sigint_at_the_end_lets_the_run_finish_its_files() {
-    for k in 0..RUNS {
-        let dir = scratch().join(format!("signals-end/{k}"));
-        // The gate holds fmi2Terminate: every row is written, the files are not yet finished.
-        let (code, said, rows) = gated_run(&dir, "at_terminate = 1");
-        assert_eq!(code, Some(0), "{said:#?}");
-        assert_eq!(rows, 201, "{said:#?}");
-        assert!(
-            said.iter()
-                .any(|l| l.starts_with("done: simulated to t = 2 s")),
-            "{said:#?}"
-        );
-    }
+    // The gate holds fmi2Terminate: every row is written, the files are not yet finished.
+    bursts("end", "at_terminate = 1", 0, 201, |said| {
+        said.iter()
+            .any(|l| l.starts_with("done: simulated to t = 2 s"))
+    });
 }
 
 #[test]
@@ -496,10 +460,8 @@ fn sigint_then_sigterm_at_once_is_one_request() {
         1,
         "one request, one line: {said:#?}"
     );
-    assert_eq!(
-        finished_files(&dir.join("run.rrd"), &dir.join("run.csv")),
-        101
-    );
+    let (_, rows) = finished_files(&dir.join("run.csv"), &dir.join("run.rrd"));
+    assert_eq!(rows.len(), 101);
 }
 
 #[test]
@@ -548,17 +510,17 @@ fn a_burst_of_sigint_mid_sweep_writes_every_finished_sample() {
     .unwrap();
     let (out, rrd) = (dir.join("table.csv"), dir.join("ensemble.rrd"));
     let mut run = Timed::start(
-        &[
+        &args![
             "sweep",
-            sc.to_str().unwrap(),
+            sc,
             "--samples",
             "800",
             "--threads",
             "2",
             "--out",
-            out.to_str().unwrap(),
+            out,
             "--rrd",
-            rrd.to_str().unwrap(),
+            rrd
         ],
         vec![gate_r, arrive_w],
     );

@@ -86,7 +86,7 @@ pub struct Unit {
     pub name: String,
     #[serde(rename = "BaseUnit", default)]
     pub base_unit: Option<BaseUnit>,
-    #[serde(rename = "DisplayUnit", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(rename = "DisplayUnit", default)]
     pub display_units: Vec<DisplayUnit>,
 }
 

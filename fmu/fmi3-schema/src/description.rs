@@ -6,31 +6,37 @@ use crate::{DefaultExperiment, LogCategories, TypeDefinitions, UnitDefinitions, 
 use fmi2_schema::xml::{self, XmlError};
 use serde::{Deserialize, Serialize};
 
-fmi2_schema::capabilities! {
+/// An FMI 3.0 interface-type element: the attributes of `fmi3InterfaceType`, which all three
+/// have, then the element's own.
+macro_rules! interface_type {
+    ($(#[$meta:meta])* $name:ident { $($own:tt)* }) => {
+        fmi2_schema::capabilities! {
+            $(#[$meta])*
+            $name {
+                needs_execution_tool: bool = "@needsExecutionTool",
+                can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+                can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
+                can_serialize_fmu_state: bool = "@canSerializeFMUState",
+                provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
+                provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
+                provides_per_element_dependencies: bool = "@providesPerElementDependencies",
+                $($own)*
+            }
+        }
+    };
+}
+
+interface_type! {
     /// `<ModelExchange>` (FMI 3.0).
     ModelExchange {
-        needs_execution_tool: bool = "@needsExecutionTool",
-        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
-        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
-        can_serialize_fmu_state: bool = "@canSerializeFMUState",
-        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
-        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
-        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
         needs_completed_integrator_step: bool = "@needsCompletedIntegratorStep",
         provides_evaluate_discrete_states: bool = "@providesEvaluateDiscreteStates",
     }
 }
 
-fmi2_schema::capabilities! {
+interface_type! {
     /// `<CoSimulation>` (FMI 3.0).
     CoSimulation {
-        needs_execution_tool: bool = "@needsExecutionTool",
-        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
-        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
-        can_serialize_fmu_state: bool = "@canSerializeFMUState",
-        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
-        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
-        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
         can_handle_variable_communication_step_size: bool = "@canHandleVariableCommunicationStepSize",
         /// The FMU's internal step, when it has a fixed one.
         #[serde(serialize_with = "xml::opt", skip_serializing_if = "Option::is_none")]
@@ -46,17 +52,9 @@ fmi2_schema::capabilities! {
     }
 }
 
-fmi2_schema::capabilities! {
+interface_type! {
     /// `<ScheduledExecution>` (FMI 3.0).
-    ScheduledExecution {
-        needs_execution_tool: bool = "@needsExecutionTool",
-        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
-        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
-        can_serialize_fmu_state: bool = "@canSerializeFMUState",
-        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
-        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
-        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
-    }
+    ScheduledExecution {}
 }
 
 /// `<fmiModelDescription>` (FMI 3.0).
@@ -132,28 +130,15 @@ pub struct ModelVariables {
 /// `<ModelStructure>`: each list refers to variables by value reference.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelStructure {
-    #[serde(rename = "Output", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(rename = "Output", default)]
     pub outputs: Vec<Unknown>,
     #[serde(rename = "ContinuousStateDerivative", default)]
-    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub continuous_state_derivatives: Vec<Unknown>,
-    #[serde(
-        rename = "ClockedState",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
+    #[serde(rename = "ClockedState", default)]
     pub clocked_states: Vec<Unknown>,
-    #[serde(
-        rename = "InitialUnknown",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
+    #[serde(rename = "InitialUnknown", default)]
     pub initial_unknowns: Vec<Unknown>,
-    #[serde(
-        rename = "EventIndicator",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
+    #[serde(rename = "EventIndicator", default)]
     pub event_indicators: Vec<Unknown>,
 }
 

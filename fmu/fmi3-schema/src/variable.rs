@@ -131,10 +131,10 @@ macro_rules! variable {
             #[serde(deserialize_with = "xml::skip")]
             pub annotations: (),
             /// One per array dimension; none for a scalar.
-            #[serde(rename = "Dimension", default, skip_serializing_if = "Vec::is_empty")]
+            #[serde(rename = "Dimension", default)]
             pub dimensions: Vec<Dimension>,
             $($children)*
-            #[serde(rename = "Alias", default, skip_serializing_if = "Vec::is_empty")]
+            #[serde(rename = "Alias", default)]
             pub aliases: Vec<Alias>,
         }
     };
@@ -207,7 +207,7 @@ variable! {
     StringVariable
     attributes {}
     children {
-        #[serde(rename = "Start", default, skip_serializing_if = "Vec::is_empty")]
+        #[serde(rename = "Start", default)]
         pub start: Vec<StartValue>,
     }
 }
@@ -222,7 +222,7 @@ variable! {
         pub max_size: Option<u64>,
     }
     children {
-        #[serde(rename = "Start", default, skip_serializing_if = "Vec::is_empty")]
+        #[serde(rename = "Start", default)]
         pub start: Vec<StartValue>,
     }
 }

@@ -3,7 +3,8 @@
 //!
 //! Every variable element shares the attributes of `fmi3AbstractVariable` and its arrayable,
 //! typed and initializable extensions; [`variable!`] declares them once, in front of each
-//! type's own attributes. Numbers are typed per element (`Float<f32>`, `Int<u16>`), so a
+//! type's own attributes. A variable and the type definition of its kind have the kind's
+//! attributes in common, which [`kind!`] declares once for both. Numbers are typed per element (`Float<f32>`, `Int<u16>`), so a
 //! value outside the element's type is an error at the place it is written.
 
 use fmi2_schema::xml::{self, XsValue};
@@ -87,10 +88,10 @@ pub struct StartValue {
     pub value: String,
 }
 
-/// A variable element: the shared attributes, then `$attrs` (the element's own), then the
-/// children in XSD order (Dimension, `$children`, Alias). Attributes must precede elements in
+/// An element of this module with a name: `name`, the attributes (`$attrs`), `<Annotations>`
+/// (read past), then the child elements (`$children`). Attributes must precede elements in
 /// the struct: quick-xml writes a field after an element field as an element.
-macro_rules! variable {
+macro_rules! element {
     (
         $(#[$meta:meta])* $name:ident $(<$t:ident>)?
         attributes { $($attrs:tt)* }
@@ -102,49 +103,98 @@ macro_rules! variable {
         pub struct $name $(<$t>)? {
             #[serde(rename = "@name")]
             pub name: String,
-            #[serde(rename = "@valueReference")]
-            pub value_reference: u32,
-            #[serde(rename = "@description", default)]
-            pub description: Option<String>,
-            /// Absent means `local`.
-            #[serde(rename = "@causality", default)]
-            pub causality: Option<Causality>,
-            /// Absent means `continuous` for a float, else `discrete`.
-            #[serde(rename = "@variability", default)]
-            pub variability: Option<Variability>,
-            #[serde(rename = "@canHandleMultipleSetPerTimeInstant", default)]
-            pub can_handle_multiple_set_per_time_instant: Option<bool>,
-            /// Value references of the clocks this variable belongs to.
-            #[serde(rename = "@clocks", default)]
-            pub clocks: Option<Vec<u32>>,
-            #[serde(rename = "@declaredType", default)]
-            pub declared_type: Option<String>,
-            #[serde(rename = "@initial", default)]
-            pub initial: Option<Initial>,
-            #[serde(rename = "@intermediateUpdate", default)]
-            pub intermediate_update: Option<bool>,
-            /// For a clocked state: the value reference of its previous value.
-            #[serde(rename = "@previous", default)]
-            pub previous: Option<u32>,
             $($attrs)*
             #[serde(rename = "Annotations", default, skip_serializing)]
             #[serde(deserialize_with = "xml::skip")]
             pub annotations: (),
-            /// One per array dimension; none for a scalar.
-            #[serde(rename = "Dimension", default)]
-            pub dimensions: Vec<Dimension>,
             $($children)*
-            #[serde(rename = "Alias", default)]
-            pub aliases: Vec<Alias>,
         }
     };
 }
 
-variable! {
-    /// `<Float32>` / `<Float64>`.
+/// A variable element: the attributes every variable has, then `$attrs` (the element's own),
+/// then the children in XSD order (Dimension, `$children`, Alias).
+macro_rules! variable {
+    (
+        $(#[$meta:meta])* $name:ident $(<$t:ident>)?
+        attributes { $($attrs:tt)* }
+        children { $($children:tt)* }
+    ) => {
+        element! {
+            $(#[$meta])* $name $(<$t>)?
+            attributes {
+                #[serde(rename = "@valueReference")]
+                pub value_reference: u32,
+                #[serde(rename = "@description", default)]
+                pub description: Option<String>,
+                /// Absent means `local`.
+                #[serde(rename = "@causality", default)]
+                pub causality: Option<Causality>,
+                /// Absent means `continuous` for a float, else `discrete`.
+                #[serde(rename = "@variability", default)]
+                pub variability: Option<Variability>,
+                #[serde(rename = "@canHandleMultipleSetPerTimeInstant", default)]
+                pub can_handle_multiple_set_per_time_instant: Option<bool>,
+                /// Value references of the clocks this variable belongs to.
+                #[serde(rename = "@clocks", default)]
+                pub clocks: Option<Vec<u32>>,
+                #[serde(rename = "@declaredType", default)]
+                pub declared_type: Option<String>,
+                #[serde(rename = "@initial", default)]
+                pub initial: Option<Initial>,
+                #[serde(rename = "@intermediateUpdate", default)]
+                pub intermediate_update: Option<bool>,
+                /// For a clocked state: the value reference of its previous value.
+                #[serde(rename = "@previous", default)]
+                pub previous: Option<u32>,
+                $($attrs)*
+            }
+            children {
+                /// One per array dimension; none for a scalar.
+                #[serde(rename = "Dimension", default)]
+                pub dimensions: Vec<Dimension>,
+                $($children)*
+                #[serde(rename = "Alias", default)]
+                pub aliases: Vec<Alias>,
+            }
+        }
+    };
+}
+
+/// A variable and the type definition of its kind, which share the kind's attributes
+/// (`shared`, an attribute group of `fmi3Type.xsd`): the variable has them before its own
+/// (`variable`) and its `children`, the type definition (a `description` and those) before its
+/// `type_children`.
+macro_rules! kind {
+    (
+        $(#[$meta:meta])* $variable:ident / $type:ident $(<$t:ident>)?
+        shared { $($shared:tt)* }
+        variable { $($attrs:tt)* }
+        children { $($children:tt)* }
+        type_children { $($type_children:tt)* }
+    ) => {
+        variable! {
+            $(#[$meta])* $variable $(<$t>)?
+            attributes { $($shared)* $($attrs)* }
+            children { $($children)* }
+        }
+        element! {
+            $(#[$meta])* $type $(<$t>)?
+            attributes {
+                #[serde(rename = "@description", default)]
+                pub description: Option<String>,
+                $($shared)*
+            }
+            children { $($type_children)* }
+        }
+    };
+}
+
+kind! {
+    /// `<Float32>` / `<Float64>`, and the type definitions `<Float32Type>` / `<Float64Type>`.
     #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
-    Float<T>
-    attributes {
+    Float / FloatType<T>
+    shared {
         #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
         #[serde(rename = "@unit", default)]
@@ -161,6 +211,8 @@ variable! {
         pub max: Option<T>,
         #[serde(rename = "@nominal", default, serialize_with = "xml::opt")]
         pub nominal: Option<T>,
+    }
+    variable {
         /// One value per element (a scalar has one); empty when absent.
         #[serde(rename = "@start", default, serialize_with = "xml::list")]
         #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -172,24 +224,28 @@ variable! {
         pub reinit: Option<bool>,
     }
     children {}
+    type_children {}
 }
 
-variable! {
-    /// `<Int8>` … `<UInt64>`.
+kind! {
+    /// `<Int8>` … `<UInt64>`, and the type definitions `<Int8Type>` … `<UInt64Type>`.
     #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
-    Int<T>
-    attributes {
+    Int / IntType<T>
+    shared {
         #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
         #[serde(rename = "@min", default, serialize_with = "xml::opt")]
         pub min: Option<T>,
         #[serde(rename = "@max", default, serialize_with = "xml::opt")]
         pub max: Option<T>,
+    }
+    variable {
         #[serde(rename = "@start", default, serialize_with = "xml::list")]
         #[serde(skip_serializing_if = "Vec::is_empty")]
         pub start: Vec<T>,
     }
     children {}
+    type_children {}
 }
 
 variable! {
@@ -212,41 +268,51 @@ variable! {
     }
 }
 
-variable! {
-    /// `<Binary>`: start values are hex-encoded child elements.
-    Binary
-    attributes {
+kind! {
+    /// `<Binary>`, whose start values are hex-encoded child elements, and the type definition
+    /// `<BinaryType>`.
+    Binary / BinaryType
+    shared {
         #[serde(rename = "@mimeType", default)]
         pub mime_type: Option<String>,
         #[serde(rename = "@maxSize", default)]
         pub max_size: Option<u64>,
     }
+    variable {}
     children {
         #[serde(rename = "Start", default)]
         pub start: Vec<StartValue>,
     }
+    type_children {}
 }
 
-variable! {
-    /// `<Enumeration>`: `declaredType` (required) names its EnumerationType.
-    Enumeration
-    attributes {
+kind! {
+    /// `<Enumeration>`, whose `declaredType` (required) names its `<EnumerationType>`, and that
+    /// type definition with its items.
+    Enumeration / EnumerationType
+    shared {
         #[serde(rename = "@quantity", default)]
         pub quantity: Option<String>,
         #[serde(rename = "@min", default)]
         pub min: Option<i64>,
         #[serde(rename = "@max", default)]
         pub max: Option<i64>,
+    }
+    variable {
         #[serde(rename = "@start", default, skip_serializing_if = "Vec::is_empty")]
         pub start: Vec<i64>,
     }
     children {}
+    type_children {
+        #[serde(rename = "Item", default)]
+        pub items: Vec<crate::Item>,
+    }
 }
 
-variable! {
-    /// `<Clock>`.
-    Clock
-    attributes {
+kind! {
+    /// `<Clock>`, and the type definition `<ClockType>`.
+    Clock / ClockType
+    shared {
         #[serde(rename = "@canBeDeactivated", default)]
         pub can_be_deactivated: Option<bool>,
         #[serde(rename = "@priority", default)]
@@ -267,7 +333,9 @@ variable! {
         #[serde(rename = "@shiftCounter", default)]
         pub shift_counter: Option<u64>,
     }
+    variable {}
     children {}
+    type_children {}
 }
 
 /// One variable element of `<ModelVariables>`.
@@ -456,128 +524,12 @@ impl Variable {
     }
 }
 
-/// The attributes every type definition has.
-macro_rules! type_definition {
-    (
-        $(#[$meta:meta])* $name:ident $(<$t:ident>)?
-        attributes { $($attrs:tt)* }
-        children { $($children:tt)* }
-    ) => {
-        #[serde_with::skip_serializing_none]
-        #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-        $(#[$meta])*
-        pub struct $name $(<$t>)? {
-            #[serde(rename = "@name")]
-            pub name: String,
-            #[serde(rename = "@description", default)]
-            pub description: Option<String>,
-            $($attrs)*
-            #[serde(rename = "Annotations", default, skip_serializing)]
-            #[serde(deserialize_with = "xml::skip")]
-            pub annotations: (),
-            $($children)*
-        }
-    };
-}
-
-type_definition! {
-    /// `<Float32Type>` / `<Float64Type>`.
-    #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
-    FloatType<T>
-    attributes {
-        #[serde(rename = "@quantity", default)]
-        pub quantity: Option<String>,
-        #[serde(rename = "@unit", default)]
-        pub unit: Option<String>,
-        #[serde(rename = "@displayUnit", default)]
-        pub display_unit: Option<String>,
-        #[serde(rename = "@relativeQuantity", default)]
-        pub relative_quantity: Option<bool>,
-        #[serde(rename = "@unbounded", default)]
-        pub unbounded: Option<bool>,
-        #[serde(rename = "@min", default, serialize_with = "xml::opt")]
-        pub min: Option<T>,
-        #[serde(rename = "@max", default, serialize_with = "xml::opt")]
-        pub max: Option<T>,
-        #[serde(rename = "@nominal", default, serialize_with = "xml::opt")]
-        pub nominal: Option<T>,
-    }
-    children {}
-}
-
-type_definition! {
-    /// `<Int8Type>` … `<UInt64Type>`.
-    #[serde(bound(serialize = "T: Serialize + XsValue", deserialize = "T: Deserialize<'de>"))]
-    IntType<T>
-    attributes {
-        #[serde(rename = "@quantity", default)]
-        pub quantity: Option<String>,
-        #[serde(rename = "@min", default, serialize_with = "xml::opt")]
-        pub min: Option<T>,
-        #[serde(rename = "@max", default, serialize_with = "xml::opt")]
-        pub max: Option<T>,
-    }
-    children {}
-}
-
-type_definition! {
+element! {
     /// `<BooleanType>` / `<StringType>`: a name only.
     TypeBase
-    attributes {}
-    children {}
-}
-
-type_definition! {
-    /// `<BinaryType>`.
-    BinaryType
     attributes {
-        #[serde(rename = "@mimeType", default)]
-        pub mime_type: Option<String>,
-        #[serde(rename = "@maxSize", default)]
-        pub max_size: Option<u64>,
-    }
-    children {}
-}
-
-type_definition! {
-    /// `<EnumerationType>`: its items.
-    EnumerationType
-    attributes {
-        #[serde(rename = "@quantity", default)]
-        pub quantity: Option<String>,
-        #[serde(rename = "@min", default)]
-        pub min: Option<i64>,
-        #[serde(rename = "@max", default)]
-        pub max: Option<i64>,
-    }
-    children {
-        #[serde(rename = "Item", default)]
-        pub items: Vec<crate::Item>,
-    }
-}
-
-type_definition! {
-    /// `<ClockType>`.
-    ClockType
-    attributes {
-        #[serde(rename = "@canBeDeactivated", default)]
-        pub can_be_deactivated: Option<bool>,
-        #[serde(rename = "@priority", default)]
-        pub priority: Option<u32>,
-        #[serde(rename = "@intervalVariability", default)]
-        pub interval_variability: Option<IntervalVariability>,
-        #[serde(rename = "@intervalDecimal", default, serialize_with = "xml::opt")]
-        pub interval_decimal: Option<f32>,
-        #[serde(rename = "@shiftDecimal", default, serialize_with = "xml::opt")]
-        pub shift_decimal: Option<f32>,
-        #[serde(rename = "@supportsFraction", default)]
-        pub supports_fraction: Option<bool>,
-        #[serde(rename = "@resolution", default)]
-        pub resolution: Option<u64>,
-        #[serde(rename = "@intervalCounter", default)]
-        pub interval_counter: Option<u64>,
-        #[serde(rename = "@shiftCounter", default)]
-        pub shift_counter: Option<u64>,
+        #[serde(rename = "@description", default)]
+        pub description: Option<String>,
     }
     children {}
 }

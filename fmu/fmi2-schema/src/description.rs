@@ -5,70 +5,102 @@
 //! attributes are `@name` fields in XSD order, optional attributes are `Option`s that are
 //! written only when present, and numbers are typed. What an importer never needs is read
 //! past: `<VendorAnnotations>`, `<Annotations>` and `<SourceFiles>`.
+//!
+//! The elements FMI 3.0 kept are defined here for both versions, and so is the part of the
+//! root element they share ([`model_description!`](crate::model_description)).
 
 use crate::{Causality, CoSimulation, Initial, ModelExchange, Variability, VariableType};
 use serde::{Deserialize, Serialize};
 
-/// `<fmiModelDescription>`.
-#[serde_with::skip_serializing_none]
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelDescription {
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    #[serde(rename = "@guid")]
-    pub guid: String,
-    #[serde(rename = "@description", default)]
-    pub description: Option<String>,
-    #[serde(rename = "@author", default)]
-    pub author: Option<String>,
-    #[serde(rename = "@version", default)]
-    pub version: Option<String>,
-    #[serde(rename = "@copyright", default)]
-    pub copyright: Option<String>,
-    #[serde(rename = "@license", default)]
-    pub license: Option<String>,
-    #[serde(rename = "@generationTool", default)]
-    pub generation_tool: Option<String>,
-    #[serde(rename = "@generationDateAndTime", default)]
-    pub generation_date_and_time: Option<String>,
-    /// `flat` (the default) or `structured`.
-    #[serde(rename = "@variableNamingConvention", default)]
-    pub variable_naming_convention: Option<String>,
-    #[serde(rename = "@numberOfEventIndicators", default)]
-    pub number_of_event_indicators: Option<u32>,
-    #[serde(rename = "ModelExchange", default)]
-    pub model_exchange: Option<ModelExchange>,
-    #[serde(rename = "CoSimulation", default)]
-    pub co_simulation: Option<CoSimulation>,
-    #[serde(rename = "UnitDefinitions", default)]
-    pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(rename = "TypeDefinitions", default)]
-    pub type_definitions: Option<TypeDefinitions>,
-    #[serde(rename = "LogCategories", default)]
-    pub log_categories: Option<LogCategories>,
-    #[serde(rename = "DefaultExperiment", default)]
-    pub default_experiment: Option<DefaultExperiment>,
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure", default)]
-    pub model_structure: ModelStructure,
+/// `<fmiModelDescription>`, the root element, with what FMI 2.0 and 3.0 both give it:
+/// `fmiVersion`, `modelName`, the attribute that ties a binary to the file (`token`: FMI 2.0's
+/// `guid`, FMI 3.0's `instantiationToken`), the shared attributes, then the version's own
+/// (`attributes`), and the elements, of which the interface types after `<CoSimulation>`
+/// (`interfaces`) are the version's own; with `read` and `write`. `ModelExchange`,
+/// `CoSimulation`, `TypeDefinitions`, `ModelVariables` and `ModelStructure` are the version's,
+/// in scope where it is invoked. Exported for the FMI 3.0 root.
+#[macro_export]
+macro_rules! model_description {
+    (
+        $(#[$meta:meta])*
+        token { $($token:tt)* }
+        attributes { $($attrs:tt)* }
+        interfaces { $($interfaces:tt)* }
+    ) => {
+        $(#[$meta])*
+        #[::serde_with::skip_serializing_none]
+        #[derive(Clone, Debug, Default, PartialEq, ::serde::Serialize, ::serde::Deserialize)]
+        pub struct ModelDescription {
+            #[serde(rename = "@fmiVersion")]
+            pub fmi_version: String,
+            #[serde(rename = "@modelName")]
+            pub model_name: String,
+            $($token)*
+            #[serde(rename = "@description", default)]
+            pub description: Option<String>,
+            #[serde(rename = "@author", default)]
+            pub author: Option<String>,
+            #[serde(rename = "@version", default)]
+            pub version: Option<String>,
+            #[serde(rename = "@copyright", default)]
+            pub copyright: Option<String>,
+            #[serde(rename = "@license", default)]
+            pub license: Option<String>,
+            #[serde(rename = "@generationTool", default)]
+            pub generation_tool: Option<String>,
+            #[serde(rename = "@generationDateAndTime", default)]
+            pub generation_date_and_time: Option<String>,
+            /// `flat` (the default) or `structured`.
+            #[serde(rename = "@variableNamingConvention", default)]
+            pub variable_naming_convention: Option<String>,
+            $($attrs)*
+            #[serde(rename = "ModelExchange", default)]
+            pub model_exchange: Option<ModelExchange>,
+            #[serde(rename = "CoSimulation", default)]
+            pub co_simulation: Option<CoSimulation>,
+            $($interfaces)*
+            #[serde(rename = "UnitDefinitions", default)]
+            pub unit_definitions: Option<$crate::description::UnitDefinitions>,
+            #[serde(rename = "TypeDefinitions", default)]
+            pub type_definitions: Option<TypeDefinitions>,
+            #[serde(rename = "LogCategories", default)]
+            pub log_categories: Option<$crate::description::LogCategories>,
+            #[serde(rename = "DefaultExperiment", default)]
+            pub default_experiment: Option<$crate::description::DefaultExperiment>,
+            #[serde(rename = "ModelVariables")]
+            pub model_variables: ModelVariables,
+            #[serde(rename = "ModelStructure", default)]
+            pub model_structure: ModelStructure,
+        }
+
+        impl ModelDescription {
+            /// The root element's name.
+            pub const ROOT: &'static str = "fmiModelDescription";
+
+            /// Read a document from its text (decoded already: `fmi2_schema::xml::decode`).
+            pub fn read(text: &str) -> Result<Self, $crate::xml::XmlError> {
+                $crate::xml::read(text)
+            }
+
+            /// The document's text, with the XML declaration.
+            pub fn write(&self) -> Result<String, $crate::xml::XmlError> {
+                $crate::xml::write(Self::ROOT, self)
+            }
+        }
+    };
 }
 
-impl ModelDescription {
-    /// The root element's name.
-    pub const ROOT: &'static str = "fmiModelDescription";
-
-    /// Read a document from its text (decoded already: [`crate::xml::decode`]).
-    pub fn read(xml: &str) -> Result<Self, crate::xml::XmlError> {
-        crate::xml::read(xml)
+crate::model_description! {
+    /// `<fmiModelDescription>` (FMI 2.0).
+    token {
+        #[serde(rename = "@guid")]
+        pub guid: String,
     }
-
-    /// The document's text, with the XML declaration.
-    pub fn write(&self) -> Result<String, crate::xml::XmlError> {
-        crate::xml::write(Self::ROOT, self)
+    attributes {
+        #[serde(rename = "@numberOfEventIndicators", default)]
+        pub number_of_event_indicators: Option<u32>,
     }
+    interfaces {}
 }
 
 /// `<UnitDefinitions>` (the same element in FMI 2.0 and 3.0).

@@ -2,8 +2,8 @@
 //! `modelDescription.xml` (`fmi3ModelDescription.xsd`, `fmi3InterfaceType.xsd`,
 //! `fmi3VariableDependency.xsd`).
 
-use crate::{DefaultExperiment, LogCategories, TypeDefinitions, UnitDefinitions, Variable};
-use fmi2_schema::xml::{self, XmlError};
+use crate::{TypeDefinitions, Variable};
+use fmi2_schema::xml;
 use serde::{Deserialize, Serialize};
 
 /// An FMI 3.0 interface-type element: the attributes of `fmi3InterfaceType`, which all three
@@ -57,66 +57,17 @@ interface_type! {
     ScheduledExecution {}
 }
 
-/// `<fmiModelDescription>` (FMI 3.0).
-#[serde_with::skip_serializing_none]
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelDescription {
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    /// Passed to `fmi3Instantiate*`: ties the binary to this file.
-    #[serde(rename = "@instantiationToken")]
-    pub instantiation_token: String,
-    #[serde(rename = "@description", default)]
-    pub description: Option<String>,
-    #[serde(rename = "@author", default)]
-    pub author: Option<String>,
-    #[serde(rename = "@version", default)]
-    pub version: Option<String>,
-    #[serde(rename = "@copyright", default)]
-    pub copyright: Option<String>,
-    #[serde(rename = "@license", default)]
-    pub license: Option<String>,
-    #[serde(rename = "@generationTool", default)]
-    pub generation_tool: Option<String>,
-    #[serde(rename = "@generationDateAndTime", default)]
-    pub generation_date_and_time: Option<String>,
-    /// `flat` (the default) or `structured`.
-    #[serde(rename = "@variableNamingConvention", default)]
-    pub variable_naming_convention: Option<String>,
-    #[serde(rename = "ModelExchange", default)]
-    pub model_exchange: Option<ModelExchange>,
-    #[serde(rename = "CoSimulation", default)]
-    pub co_simulation: Option<CoSimulation>,
-    #[serde(rename = "ScheduledExecution", default)]
-    pub scheduled_execution: Option<ScheduledExecution>,
-    #[serde(rename = "UnitDefinitions", default)]
-    pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(rename = "TypeDefinitions", default)]
-    pub type_definitions: Option<TypeDefinitions>,
-    #[serde(rename = "LogCategories", default)]
-    pub log_categories: Option<LogCategories>,
-    #[serde(rename = "DefaultExperiment", default)]
-    pub default_experiment: Option<DefaultExperiment>,
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure", default)]
-    pub model_structure: ModelStructure,
-}
-
-impl ModelDescription {
-    /// The root element's name.
-    pub const ROOT: &'static str = "fmiModelDescription";
-
-    /// Read a document from its text (decoded already: `fmi2_schema::xml::decode`).
-    pub fn read(text: &str) -> Result<Self, XmlError> {
-        xml::read(text)
+fmi2_schema::model_description! {
+    /// `<fmiModelDescription>` (FMI 3.0).
+    token {
+        /// Passed to `fmi3Instantiate*`: ties the binary to this file.
+        #[serde(rename = "@instantiationToken")]
+        pub instantiation_token: String,
     }
-
-    /// The document's text, with the XML declaration.
-    pub fn write(&self) -> Result<String, XmlError> {
-        xml::write(Self::ROOT, self)
+    attributes {}
+    interfaces {
+        #[serde(rename = "ScheduledExecution", default)]
+        pub scheduled_execution: Option<ScheduledExecution>,
     }
 }
 

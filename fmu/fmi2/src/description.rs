@@ -76,6 +76,18 @@ impl Experiment {
     }
 }
 
+/// `<DefaultExperiment>` (the same element in FMI 2.0 and 3.0), without a tolerance.
+impl From<Experiment> for md::DefaultExperiment {
+    fn from(e: Experiment) -> Self {
+        md::DefaultExperiment {
+            start_time: Some(e.start_time),
+            stop_time: Some(e.stop_time),
+            step_size: Some(e.step_size),
+            tolerance: None,
+        }
+    }
+}
+
 /// The log categories every FMU of the layer declares, in XML order.
 pub const LOG_CATEGORIES: [(&str, &str); 6] = [
     (
@@ -94,6 +106,20 @@ pub const LOG_CATEGORIES: [(&str, &str); 6] = [
     ("logStatusFatal", "Calls that return fmi2Fatal"),
     ("logAll", "Everything above"),
 ];
+
+/// `<LogCategories>` (the same element in FMI 2.0 and 3.0): [`LOG_CATEGORIES`], with the
+/// functions their descriptions name spelled with `prefix`, the version's (`fmi2`, `fmi3`).
+pub fn log_categories(prefix: &str) -> md::LogCategories {
+    md::LogCategories {
+        categories: LOG_CATEGORIES
+            .iter()
+            .map(|(name, description)| md::Category {
+                name: name.to_string(),
+                description: Some(description.replace("fmi2", prefix)),
+            })
+            .collect(),
+    }
+}
 
 /// SI units the layer knows, as FMI `BaseUnit` exponents and factor.
 /// (name, kg, m, s, rad, factor)
@@ -136,27 +162,25 @@ fn index_of(table: &[Variable], name: &str) -> u32 {
     i as u32 + 1
 }
 
-/// `<UnitDefinitions>`: each unit the table uses, sorted by name, with its base units.
-fn unit_definitions(table: &[Variable]) -> Option<md::UnitDefinitions> {
+/// `<UnitDefinitions>` (the same element in FMI 2.0 and 3.0): each unit the table uses, sorted
+/// by name, with its base units.
+pub fn unit_definitions(table: &[Variable]) -> Option<md::UnitDefinitions> {
     let mut used: Vec<&str> = table.iter().filter_map(|v| v.unit).collect();
     used.sort_unstable();
     used.dedup();
     let units = used.into_iter().map(|name| md::Unit {
         name: name.to_string(),
-        base_unit: UNITS
-            .iter()
-            .find(|u| u.0 == name)
-            .map(|&(_, kg, m, s, rad, factor)| {
-                let exponent = |e: i32| (e != 0).then_some(e);
-                md::BaseUnit {
-                    kg: exponent(kg),
-                    m: exponent(m),
-                    s: exponent(s),
-                    rad: exponent(rad),
-                    factor: (factor != 1.0).then_some(factor),
-                    ..md::BaseUnit::default()
-                }
-            }),
+        base_unit: base_unit(name).map(|(kg, m, s, rad, factor)| {
+            let exponent = |e: i32| (e != 0).then_some(e);
+            md::BaseUnit {
+                kg: exponent(kg),
+                m: exponent(m),
+                s: exponent(s),
+                rad: exponent(rad),
+                factor: (factor != 1.0).then_some(factor),
+                ..md::BaseUnit::default()
+            }
+        }),
         display_units: Vec::new(),
     });
     let units: Vec<md::Unit> = units.collect();
@@ -217,8 +241,18 @@ fn scalar_variable(table: &[Variable], i: usize) -> md::ScalarVariable {
     }
 }
 
-/// `<ModelStructure>`: the outputs with their dependencies, the derivatives, and as initial
-/// unknowns exactly the calculated outputs, calculated parameters and derivatives.
+/// Whether `v` is an initial unknown of `<ModelStructure>` (in FMI 2.0 and 3.0): a calculated
+/// output, calculated parameter or derivative.
+pub fn is_initial_unknown(v: &Variable) -> bool {
+    v.initial == Some(Initial::Calculated)
+        && (matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) || v.derivative_of.is_some())
+}
+
+/// `<ModelStructure>`: the outputs with their dependencies, the derivatives, and the initial
+/// unknowns ([`is_initial_unknown`]).
 fn model_structure(table: &[Variable]) -> md::ModelStructure {
     let list = |keep: &dyn Fn(&Variable) -> bool, with_dependencies: bool| {
         let unknowns: Vec<md::Unknown> = table
@@ -239,22 +273,12 @@ fn model_structure(table: &[Variable]) -> md::ModelStructure {
     md::ModelStructure {
         outputs: list(&|v| v.causality == Causality::Output, true),
         derivatives: list(&|v| v.derivative_of.is_some(), false),
-        initial_unknowns: list(
-            &|v| {
-                v.initial == Some(Initial::Calculated)
-                    && (matches!(
-                        v.causality,
-                        Causality::Output | Causality::CalculatedParameter
-                    ) || v.derivative_of.is_some())
-            },
-            false,
-        ),
+        initial_unknowns: list(&is_initial_unknown, false),
     }
 }
 
 /// The document with the given GUID.
 pub fn document(info: &ModelInfo, table: &[Variable], guid: &str) -> md::ModelDescription {
-    let e = info.default_experiment;
     md::ModelDescription {
         fmi_version: "2.0".into(),
         model_name: info.model_name.into(),
@@ -282,21 +306,8 @@ pub fn document(info: &ModelInfo, table: &[Variable], guid: &str) -> md::ModelDe
             ..CoSimulation::default()
         }),
         unit_definitions: unit_definitions(table),
-        log_categories: Some(md::LogCategories {
-            categories: LOG_CATEGORIES
-                .iter()
-                .map(|(name, description)| md::Category {
-                    name: name.to_string(),
-                    description: Some(description.to_string()),
-                })
-                .collect(),
-        }),
-        default_experiment: Some(md::DefaultExperiment {
-            start_time: Some(e.start_time),
-            stop_time: Some(e.stop_time),
-            step_size: Some(e.step_size),
-            tolerance: None,
-        }),
+        log_categories: Some(log_categories("fmi2")),
+        default_experiment: Some(info.default_experiment.into()),
         model_variables: md::ModelVariables {
             variables: (0..table.len())
                 .map(|i| scalar_variable(table, i))
@@ -447,11 +458,21 @@ pub fn check_checked_in(
     info: &ModelInfo,
     table: &[Variable],
 ) -> Result<(), String> {
-    let text = model_description(info, table);
+    matches_checked_in(path, &model_description(info, table))
+}
+
+/// Compare the checked-in description at `path` with `text`, the one its table generates (of
+/// either FMI version); with `AUV_BLESS=1` in the environment, write `text` there instead,
+/// with any folder it needs.
+pub fn matches_checked_in(path: &std::path::Path, text: &str) -> Result<(), String> {
+    let failed = |e: std::io::Error| format!("{}: {e}", path.display());
     if std::env::var_os("AUV_BLESS").is_some_and(|v| v == "1") {
-        return std::fs::write(path, &text).map_err(|e| format!("{}: {e}", path.display()));
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        return std::fs::write(path, text).map_err(failed);
     }
-    let on_disk = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let on_disk = std::fs::read_to_string(path).map_err(failed)?;
     if on_disk != text {
         let line = on_disk
             .lines()

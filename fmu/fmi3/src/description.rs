@@ -9,7 +9,7 @@
 //! elements.
 
 use crate::access::{time_vr, Access};
-use fmi2::description::{base_unit, lint, LOG_CATEGORIES};
+use fmi2::description::{is_initial_unknown, lint, log_categories, unit_definitions};
 use fmi2::variables::{Causality, Start};
 use fmi2::{ModelInfo, Variable, Vr};
 use fmi3_schema as x;
@@ -22,10 +22,6 @@ fn document(info: &ModelInfo, table: &[Variable], token: &str) -> x::ModelDescri
             enumerations.push(c);
         }
     }
-    let mut units: Vec<&str> = table.iter().filter_map(|v| v.unit).collect();
-    units.sort_unstable();
-    units.dedup();
-    let e = info.default_experiment;
     x::ModelDescription {
         fmi_version: "3.0".into(),
         model_name: info.model_name.into(),
@@ -49,9 +45,7 @@ fn document(info: &ModelInfo, table: &[Variable], token: &str) -> x::ModelDescri
                 .can_handle_variable_communication_step_size,
             ..Default::default()
         }),
-        unit_definitions: (!units.is_empty()).then(|| x::UnitDefinitions {
-            units: units.iter().map(|&u| unit(u)).collect(),
-        }),
+        unit_definitions: unit_definitions(table),
         type_definitions: (!enumerations.is_empty()).then(|| x::TypeDefinitions {
             types: enumerations
                 .iter()
@@ -73,21 +67,8 @@ fn document(info: &ModelInfo, table: &[Variable], token: &str) -> x::ModelDescri
                 })
                 .collect(),
         }),
-        log_categories: Some(x::LogCategories {
-            categories: LOG_CATEGORIES
-                .iter()
-                .map(|(name, description)| x::Category {
-                    name: (*name).into(),
-                    description: Some(description.replace("fmi2", "fmi3")),
-                })
-                .collect(),
-        }),
-        default_experiment: Some(x::DefaultExperiment {
-            start_time: Some(e.start_time),
-            stop_time: Some(e.stop_time),
-            step_size: Some(e.step_size),
-            tolerance: None,
-        }),
+        log_categories: Some(log_categories("fmi3")),
+        default_experiment: Some(info.default_experiment.into()),
         model_variables: x::ModelVariables {
             variables: std::iter::once(time(table))
                 .chain(
@@ -99,25 +80,6 @@ fn document(info: &ModelInfo, table: &[Variable], token: &str) -> x::ModelDescri
                 .collect(),
         },
         model_structure: structure(table),
-        ..Default::default()
-    }
-}
-
-/// `<Unit>` with the layer's `BaseUnit`.
-fn unit(name: &str) -> x::Unit {
-    x::Unit {
-        name: name.into(),
-        base_unit: base_unit(name).map(|(kg, m, s, rad, factor)| {
-            let nonzero = |e: i32| (e != 0).then_some(e);
-            x::BaseUnit {
-                kg: nonzero(kg),
-                m: nonzero(m),
-                s: nonzero(s),
-                rad: nonzero(rad),
-                factor: (factor != 1.0).then_some(factor),
-                ..Default::default()
-            }
-        }),
         ..Default::default()
     }
 }
@@ -256,13 +218,7 @@ fn structure(table: &[Variable]) -> x::ModelStructure {
             })
             .collect(),
         continuous_state_derivatives: each(&|v| v.derivative_of.is_some()),
-        initial_unknowns: each(&|v| {
-            v.initial == Some(fmi2::variables::Initial::Calculated)
-                && (matches!(
-                    v.causality,
-                    Causality::Output | Causality::CalculatedParameter
-                ) || v.derivative_of.is_some())
-        }),
+        initial_unknowns: each(&is_initial_unknown),
         ..Default::default()
     }
 }
@@ -322,28 +278,7 @@ pub fn is_checked_in<M: fmi2::Model>(manifest_dir: &str) -> Result<(), String> {
         problems.push("a table variable is called time, FMI 3.0's independent variable".into());
     }
     let text = model_description(&M::INFO, M::VARIABLES);
-    if std::env::var_os("AUV_BLESS").is_some_and(|v| v == "1") {
-        if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        }
-        std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
-    } else {
-        match std::fs::read_to_string(&path) {
-            Ok(on_disk) if on_disk == text => {}
-            Ok(on_disk) => {
-                let line = on_disk
-                    .lines()
-                    .zip(text.lines())
-                    .position(|(a, b)| a != b)
-                    .map_or(0, |i| i + 1);
-                problems.push(format!(
-                    "{} differs from the variable table (first at line {line}); regenerate with AUV_BLESS=1 cargo test",
-                    path.display()
-                ));
-            }
-            Err(e) => problems.push(format!("{}: {e}", path.display())),
-        }
-    }
+    problems.extend(fmi2::description::matches_checked_in(&path, &text).err());
     if problems.is_empty() {
         Ok(())
     } else {

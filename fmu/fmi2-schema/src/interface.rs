@@ -2,32 +2,23 @@
 //! and the capability flags, declared once with their XML names so that writing them
 //! (exporter), reading them (importer) and listing them (`inspect`, docs) cannot drift apart.
 
+use crate::xml::XsValue;
+
 /// A capability attribute's value as text for a listing; `None` when it is absent.
 pub trait FlagText {
     fn flag_text(&self) -> Option<String>;
 }
 
-impl FlagText for bool {
+/// A flag or number, as the XML spells it.
+impl<T: XsValue> FlagText for T {
     fn flag_text(&self) -> Option<String> {
-        Some(self.to_string())
-    }
-}
-
-impl FlagText for u32 {
-    fn flag_text(&self) -> Option<String> {
-        Some(self.to_string())
-    }
-}
-
-impl FlagText for i32 {
-    fn flag_text(&self) -> Option<String> {
-        Some(self.to_string())
+        Some(self.xs())
     }
 }
 
 impl FlagText for Option<f64> {
     fn flag_text(&self) -> Option<String> {
-        self.map(|x| crate::xml::XsValue::xs(&x))
+        self.map(|x| x.xs())
     }
 }
 

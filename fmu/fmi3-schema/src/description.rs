@@ -2,35 +2,41 @@
 //! `modelDescription.xml` (`fmi3ModelDescription.xsd`, `fmi3InterfaceType.xsd`,
 //! `fmi3VariableDependency.xsd`).
 
-use crate::{DefaultExperiment, LogCategories, TypeDefinitions, UnitDefinitions, Variable};
-use fmi2_schema::xml::{self, XmlError};
+use crate::{TypeDefinitions, Variable};
+use fmi2_schema::xml;
 use serde::{Deserialize, Serialize};
 
-fmi2_schema::capabilities! {
+/// An FMI 3.0 interface-type element: the attributes of `fmi3InterfaceType`, which all three
+/// have, then the element's own.
+macro_rules! interface_type {
+    ($(#[$meta:meta])* $name:ident { $($own:tt)* }) => {
+        fmi2_schema::capabilities! {
+            $(#[$meta])*
+            $name {
+                needs_execution_tool: bool = "@needsExecutionTool",
+                can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+                can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
+                can_serialize_fmu_state: bool = "@canSerializeFMUState",
+                provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
+                provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
+                provides_per_element_dependencies: bool = "@providesPerElementDependencies",
+                $($own)*
+            }
+        }
+    };
+}
+
+interface_type! {
     /// `<ModelExchange>` (FMI 3.0).
     ModelExchange {
-        needs_execution_tool: bool = "@needsExecutionTool",
-        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
-        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
-        can_serialize_fmu_state: bool = "@canSerializeFMUState",
-        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
-        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
-        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
         needs_completed_integrator_step: bool = "@needsCompletedIntegratorStep",
         provides_evaluate_discrete_states: bool = "@providesEvaluateDiscreteStates",
     }
 }
 
-fmi2_schema::capabilities! {
+interface_type! {
     /// `<CoSimulation>` (FMI 3.0).
     CoSimulation {
-        needs_execution_tool: bool = "@needsExecutionTool",
-        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
-        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
-        can_serialize_fmu_state: bool = "@canSerializeFMUState",
-        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
-        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
-        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
         can_handle_variable_communication_step_size: bool = "@canHandleVariableCommunicationStepSize",
         /// The FMU's internal step, when it has a fixed one.
         #[serde(serialize_with = "xml::opt", skip_serializing_if = "Option::is_none")]
@@ -46,79 +52,22 @@ fmi2_schema::capabilities! {
     }
 }
 
-fmi2_schema::capabilities! {
+interface_type! {
     /// `<ScheduledExecution>` (FMI 3.0).
-    ScheduledExecution {
-        needs_execution_tool: bool = "@needsExecutionTool",
-        can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
-        can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
-        can_serialize_fmu_state: bool = "@canSerializeFMUState",
-        provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
-        provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
-        provides_per_element_dependencies: bool = "@providesPerElementDependencies",
-    }
+    ScheduledExecution {}
 }
 
-/// `<fmiModelDescription>` (FMI 3.0).
-#[serde_with::skip_serializing_none]
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelDescription {
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    /// Passed to `fmi3Instantiate*`: ties the binary to this file.
-    #[serde(rename = "@instantiationToken")]
-    pub instantiation_token: String,
-    #[serde(rename = "@description", default)]
-    pub description: Option<String>,
-    #[serde(rename = "@author", default)]
-    pub author: Option<String>,
-    #[serde(rename = "@version", default)]
-    pub version: Option<String>,
-    #[serde(rename = "@copyright", default)]
-    pub copyright: Option<String>,
-    #[serde(rename = "@license", default)]
-    pub license: Option<String>,
-    #[serde(rename = "@generationTool", default)]
-    pub generation_tool: Option<String>,
-    #[serde(rename = "@generationDateAndTime", default)]
-    pub generation_date_and_time: Option<String>,
-    /// `flat` (the default) or `structured`.
-    #[serde(rename = "@variableNamingConvention", default)]
-    pub variable_naming_convention: Option<String>,
-    #[serde(rename = "ModelExchange", default)]
-    pub model_exchange: Option<ModelExchange>,
-    #[serde(rename = "CoSimulation", default)]
-    pub co_simulation: Option<CoSimulation>,
-    #[serde(rename = "ScheduledExecution", default)]
-    pub scheduled_execution: Option<ScheduledExecution>,
-    #[serde(rename = "UnitDefinitions", default)]
-    pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(rename = "TypeDefinitions", default)]
-    pub type_definitions: Option<TypeDefinitions>,
-    #[serde(rename = "LogCategories", default)]
-    pub log_categories: Option<LogCategories>,
-    #[serde(rename = "DefaultExperiment", default)]
-    pub default_experiment: Option<DefaultExperiment>,
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure", default)]
-    pub model_structure: ModelStructure,
-}
-
-impl ModelDescription {
-    /// The root element's name.
-    pub const ROOT: &'static str = "fmiModelDescription";
-
-    /// Read a document from its text (decoded already: `fmi2_schema::xml::decode`).
-    pub fn read(text: &str) -> Result<Self, XmlError> {
-        xml::read(text)
+fmi2_schema::model_description! {
+    /// `<fmiModelDescription>` (FMI 3.0).
+    token {
+        /// Passed to `fmi3Instantiate*`: ties the binary to this file.
+        #[serde(rename = "@instantiationToken")]
+        pub instantiation_token: String,
     }
-
-    /// The document's text, with the XML declaration.
-    pub fn write(&self) -> Result<String, XmlError> {
-        xml::write(Self::ROOT, self)
+    attributes {}
+    interfaces {
+        #[serde(rename = "ScheduledExecution", default)]
+        pub scheduled_execution: Option<ScheduledExecution>,
     }
 }
 
@@ -132,28 +81,15 @@ pub struct ModelVariables {
 /// `<ModelStructure>`: each list refers to variables by value reference.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelStructure {
-    #[serde(rename = "Output", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(rename = "Output", default)]
     pub outputs: Vec<Unknown>,
     #[serde(rename = "ContinuousStateDerivative", default)]
-    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub continuous_state_derivatives: Vec<Unknown>,
-    #[serde(
-        rename = "ClockedState",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
+    #[serde(rename = "ClockedState", default)]
     pub clocked_states: Vec<Unknown>,
-    #[serde(
-        rename = "InitialUnknown",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
+    #[serde(rename = "InitialUnknown", default)]
     pub initial_unknowns: Vec<Unknown>,
-    #[serde(
-        rename = "EventIndicator",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
+    #[serde(rename = "EventIndicator", default)]
     pub event_indicators: Vec<Unknown>,
 }
 

@@ -1,7 +1,8 @@
 //! The shipped manoeuvre scenarios (turning circle, zigzags 20/20 and 10/10, vertical zigzag):
 //! each ITTC figure the harness reports equals the same figure computed here, from the CSV's
 //! time, position, heading (or pitch) and command columns, by code of this file; `run` prints
-//! them; a sweep reports them as outputs; bad `[[manoeuvre]]` tables are refused at their line.
+//! them; a sweep reports them as outputs; bad `[[manoeuvre]]` tables (`bad_manoeuvres.toml`)
+//! are refused at their line.
 //!
 //! Sign convention: AuvPlant's positive rudder turns it to port (the heading decreases) and its
 //! positive stern plane pitches the nose down. The harness reports every figure as a magnitude
@@ -79,6 +80,11 @@ fn assert_close(what: &str, ours: f64, theirs: f64, tol: f64) {
     eprintln!("{what}: {theirs:.6} (here {ours:.6})");
 }
 
+/// Asserts that the harness's figure `key` equals `ours`, computed here, to `tol`.
+fn assert_figure(found: &Found, key: &str, what: &str, ours: f64, tol: f64) {
+    assert_close(what, ours, figure(found, key), tol);
+}
+
 /// The first row whose command differs from the first row's.
 fn first_change(command: &[f64]) -> usize {
     (1..command.len())
@@ -123,37 +129,16 @@ fn turning_circle_figures_match_the_track() {
     };
     let (t90, x90, y90) = at(PI / 2.0);
     let (t180, x180, y180) = at(PI);
-    assert_close(
-        "advance [m]",
-        along(x90, y90),
-        figure(&found, "advance"),
-        1e-9,
-    );
-    assert_close(
-        "transfer [m]",
-        across(x90, y90),
-        figure(&found, "transfer"),
-        1e-9,
-    );
     let tactical = across(x180, y180);
-    assert_close(
-        "tactical diameter [m]",
-        tactical,
-        figure(&found, "tactical_diameter"),
-        1e-9,
-    );
-    assert_close(
-        "time to 90 deg [s]",
-        t90,
-        figure(&found, "time_to_90"),
-        1e-9,
-    );
-    assert_close(
-        "time to 180 deg [s]",
-        t180,
-        figure(&found, "time_to_180"),
-        1e-9,
-    );
+    for (key, what, ours) in [
+        ("advance", "advance [m]", along(x90, y90)),
+        ("transfer", "transfer [m]", across(x90, y90)),
+        ("tactical_diameter", "tactical diameter [m]", tactical),
+        ("time_to_90", "time to 90 deg [s]", t90),
+        ("time_to_180", "time to 180 deg [s]", t180),
+    ] {
+        assert_figure(&found, key, what, ours, 1e-9);
+    }
 
     // The steady turn, here over the last 60 s: speed from the track, yaw rate from the
     // heading, the diameter as 2 U / r (the harness fits a circle to the last whole turn), the
@@ -173,24 +158,14 @@ fn turning_circle_figures_match_the_track() {
         })
         .sum::<f64>()
         / (n - 1 - a) as f64;
-    assert_close(
-        "steady speed [m/s]",
-        speed,
-        figure(&found, "steady_speed"),
-        2e-4,
-    );
-    assert_close(
-        "speed loss",
-        1.0 - speed / approach,
-        figure(&found, "speed_loss"),
-        2e-4,
-    );
-    assert_close(
-        "steady yaw rate [rad/s]",
-        rate,
-        figure(&found, "steady_yaw_rate"),
-        2e-5,
-    );
+    for (key, what, ours, tol) in [
+        ("steady_speed", "steady speed [m/s]", speed, 2e-4),
+        ("speed_loss", "speed loss", 1.0 - speed / approach, 2e-4),
+        ("steady_yaw_rate", "steady yaw rate [rad/s]", rate, 2e-5),
+        ("drift_angle", "drift angle [rad]", drift, 1e-3),
+    ] {
+        assert_figure(&found, key, what, ours, tol);
+    }
     let diameter = 2.0 * speed / rate;
     let fitted = figure(&found, "steady_turning_diameter");
     assert_close(
@@ -200,12 +175,6 @@ fn turning_circle_figures_match_the_track() {
         2e-3 * diameter,
     );
     // Turning to port, the bow points to port of the track: course minus heading is positive.
-    assert_close(
-        "drift angle [rad]",
-        drift,
-        figure(&found, "drift_angle"),
-        1e-3,
-    );
     assert!(drift > 0.0 && tactical > fitted * 0.9, "{drift} {tactical}");
 }
 
@@ -359,56 +328,24 @@ fn sweep_outputs_are_the_figures_of_each_run() {
 
 #[test]
 fn bad_manoeuvre_tables_are_refused_at_their_line() {
-    let base = "stop_time = 1.0\nstep = 0.1\n[instances.p]\nfmu = \"AuvPlant\"\n[[probes]]\nname = \"e\"\nexpr = \"p.x\"\n";
-    for (table, line, needles) in [
-        ("kind = \"spiral\"\n", 9, &["kind 'spiral'"][..]),
-        (
-            "kind = \"zigzag\"\nangle = \"p.psi\"\ncheck_angle = 0.1\n",
-            9,
-            &["zigzag needs command"][..],
-        ),
-        (
-            "kind = \"zigzag\"\nangle = \"p.psi\"\ncommand = \"p.delta_r_cmd\"\nx = \"p.x\"\ncheck_angle = 0.1\n",
-            12,
-            &["zigzag has no key x"][..],
-        ),
-        (
-            "kind = \"zigzag\"\nangle = \"p.psi\"\ncommand = \"p.delta_r_cmd\"\ncheck_angle = -0.1\n",
-            12,
-            &["check_angle", "not a positive angle"][..],
-        ),
-        (
-            "kind = \"zigzag\"\nangle = \"p.psi\"\ncommand = \"p.delta_r_cmd\"\n",
-            9,
-            &["zigzag needs check_angle"][..],
-        ),
-        (
-            "kind = \"turning_circle\"\nx = \"q.x\"\ny = \"e\"\nheading = \"p.psi\"\ncommand = \"p.delta_r_cmd\"\n",
-            10,
-            &["x 'q.x' is neither a probe nor instance.variable"][..],
-        ),
-        (
-            "kind = \"turning_circle\"\nx = \"p.x\"\ny = \"e\"\nheading = \"p.psi\"\ncommand = \"p.delta_r_cmd\"\ncheck_angle = 1.0\n",
-            14,
-            &["turning_circle has no key check_angle"][..],
-        ),
-    ] {
-        let text = format!("{base}[[manoeuvre]]\n{table}");
-        let e = Scenario::parse(std::path::Path::new("m.toml"), text)
+    let path = package::workspace_root().join("harness/tests/it/bad_manoeuvres.toml");
+    let cases: toml::Value = toml::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let base = cases["base"].as_str().unwrap();
+    for case in cases["case"].as_array().unwrap() {
+        let table = case["table"].as_str().unwrap();
+        let line = case["line"].as_integer().unwrap() as usize;
+        let says: Vec<&str> = case["says"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap())
+            .collect();
+        let e = Scenario::parse(std::path::Path::new("m.toml"), format!("{base}{table}"))
             .err()
             .unwrap_or_else(|| panic!("accepted: {table}"))
             .to_string();
-        assert_scenario_error(&e, "m.toml", line, needles);
+        assert_scenario_error(&e, "m.toml", line, &says);
     }
-    let twice = format!(
-        "{base}[[manoeuvre]]\nkind = \"zigzag\"\nangle = \"p.psi\"\ncommand = \"e\"\ncheck_angle = 0.1\n\
-         [[manoeuvre]]\nkind = \"zigzag\"\nangle = \"p.theta\"\ncommand = \"e\"\ncheck_angle = 0.1\n"
-    );
-    let e = Scenario::parse(std::path::Path::new("m.toml"), twice)
-        .err()
-        .unwrap()
-        .to_string();
-    assert_scenario_error(&e, "m.toml", 14, &["name 'zigzag' is empty or used twice"]);
 }
 
 /// `auv-cosim run NAME --rrd`: the recording draws the manoeuvre: the track and its marks for

@@ -1,6 +1,7 @@
 """The wheel stands alone: built with maturin, installed into a fresh venv whose PATH has no
-cargo, it runs the shipped scenarios, a sweep and a user's scenario naming a project FMU from
-a directory outside the clone, on the archives it carries, to the same numbers as the clone.
+cargo, it runs the shipped scenarios, a sweep, a Session and a user's scenario naming a project
+FMU from a directory outside the clone, on the archives it carries, to the same numbers as the
+clone.
 
 The extension's release build and the FMUs are the ones tests/run.sh made (CARGO_TARGET_DIR,
 target/fmu), so building the wheel only packs them.
@@ -37,6 +38,10 @@ PROBE = textwrap.dedent('''
     outside = auv_cosim.run(auv_cosim.scenario("dive_mfc"), stop_time=5.0, isolate=True)
     out["isolated_same"] = all(
         inside[c].tobytes() == outside[c].tobytes() for c in inside.columns)
+    with auv_cosim.Session(auv_cosim.scenario("dive_mfc"), stop_time=5.0) as s:
+        s.advance_to(5.0)
+        rows = s.result()
+    out["session_same"] = all(rows[c].tobytes() == inside[c].tobytes() for c in inside.columns)
     out["fmu"] = auv_cosim.fmu("AuvPlant")
     out["fmu3"] = auv_cosim.fmu("AuvPlant", fmi=3)
     try:
@@ -145,6 +150,7 @@ def test_the_installed_wheel_runs_without_cargo_from_any_directory(installed, tm
     own = auv_cosim.run(work / "own.toml")
     assert out["own_last_z"] == float(own["plant.z"][-1])
     assert out["isolated_same"], "an isolated run from the wheel differs from one in process"
+    assert out["session_same"], "a Session from the wheel differs from its run"
 
     assert "no_such_dive" in out["unknown_scenario"]
     assert ", ".join(shipped) in out["unknown_scenario"]

@@ -8,8 +8,8 @@
 //! usable.
 
 use super::{
-    column_names, load, outcome, outcome_tuple, refused, start_value, start_values_of, Collect,
-    Refused, SimulationError, SIGNAL_CHECK_ROWS,
+    column_names, load, outcome, outcome_tuple, project_fmu, refused, start_value, start_values_of,
+    Collect, Refused, SimulationError, SIGNAL_CHECK_ROWS,
 };
 use auv_cosim_core::errors::error_text;
 use auv_cosim_core::manoeuvre::ManoeuvreCollector;
@@ -17,7 +17,6 @@ use auv_cosim_core::master::{
     Cursor, Layout, Master, RunError, RunOptions, Settable, Sink, Snapshot, DEFAULT_MAX_STEPS,
 };
 use auv_cosim_core::metrics::MetricsCollector;
-use auv_cosim_core::package;
 use pyo3::exceptions::{PyKeyError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
@@ -63,8 +62,7 @@ impl Live {
             max_steps: DEFAULT_MAX_STEPS,
             ..RunOptions::default()
         });
-        let master = Master::from_scenario_with(&sc, &package::ensure_project_fmu, &options)
-            .map_err(refused)?;
+        let master = Master::from_scenario_with(&sc, &project_fmu, &options).map_err(refused)?;
         let layout = master.layout().clone();
         // Checked as for every run, though a session writes no recording.
         auv_cosim_core::plots::resolve(&sc, &layout)

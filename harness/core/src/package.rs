@@ -12,7 +12,7 @@
 //! the clone), but the archives always go to the workspace's own `target/fmu/`.
 
 use crate::model_description::ModelDescription;
-use anyhow::{bail, Context, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -274,7 +274,8 @@ fn workspace_metadata(root: &Path, cargo: &str) -> Result<cargo_metadata::Metada
         .no_deps()
         .other_options(vec!["--offline".to_string()])
         .exec()
-        .context("cannot run cargo metadata")
+        // cargo_metadata's message already includes its cause's: the cause is said once.
+        .map_err(|e| anyhow!("cannot run cargo metadata: {e}"))
 }
 
 /// The FMU crates and the manifest of every workspace member, from `cargo metadata`.
@@ -559,11 +560,12 @@ mod tests {
         assert_eq!(cached, asked);
         // A member's manifest changes (another length, so a coarse mtime cannot hide it).
         workspace(&root, "Second");
-        let e = crates_of(&root, "/nonexistent/cargo", &cache).unwrap_err();
-        assert!(
-            format!("{e:#}").contains("cannot run cargo metadata"),
-            "{e:#}"
+        let e = format!(
+            "{:#}",
+            crates_of(&root, "/nonexistent/cargo", &cache).unwrap_err()
         );
+        assert!(e.contains("cannot run cargo metadata"), "{e}");
+        assert_eq!(e.matches("(os error").count(), 1, "the cause once: {e}");
         assert_eq!(
             ids(&crates_of(&root, &cargo(), &cache).unwrap()),
             ["Second"]

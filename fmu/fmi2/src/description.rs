@@ -141,7 +141,7 @@ const UNITS: [(&str, i32, i32, i32, i32, f64); 14] = [
 ];
 
 /// The `BaseUnit` of `unit` as the layer defines it: exponents of kg, m, s, rad and the factor.
-pub fn base_unit(unit: &str) -> Option<(i32, i32, i32, i32, f64)> {
+fn base_unit(unit: &str) -> Option<(i32, i32, i32, i32, f64)> {
     UNITS
         .iter()
         .find(|u| u.0 == unit)

@@ -285,6 +285,18 @@ pub fn enumeration_value(function: &str, x: i64) -> Result<Value> {
     })
 }
 
+/// fmi3SetString: a null or non-UTF-8 string is refused.
+pub unsafe fn set_string<M: Model>(
+    c: Instance3,
+    vrs: (*const ValueReference, usize),
+    values: (*const FmiString, usize),
+) -> Status {
+    const F: &str = "fmi3SetString";
+    // SAFETY: each element is a string the importer passes, NUL-terminated or null.
+    let string_in = |&p: &FmiString| unsafe { fmi2::abi::string_in(F, p) };
+    unsafe { set::<M, FmiString>(c, F, Access::String, vrs, values, string_in) }
+}
+
 /// fmi3DoStep: a step the model could not complete is fmi3Discard, its end in
 /// `lastSuccessfulTime`; `terminateSimulation` says whether the model asked to end the
 /// simulation (the flag behind fmi2Terminated; a discarded step is a failure, not such a

@@ -172,11 +172,7 @@ macro_rules! export_fmu {
                 values: *const FmiString,
                 n_values: usize,
             ) -> Status {
-                const F: &str = "fmi3SetString";
-                let string_in = |&p: &FmiString| unsafe { $crate::__fmi2_abi::string_in(F, p) };
-                unsafe {
-                    abi::set::<M, FmiString>(c, F, Access::String, (vr, nvr), (values, n_values), string_in)
-                }
+                unsafe { abi::set_string::<M>(c, (vr, nvr), (values, n_values)) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(

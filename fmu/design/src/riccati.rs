@@ -313,7 +313,7 @@ impl Problem<'_> {
         }
     }
 
-    /// The Riccati residual matrix ([`care_residual_matrix`], [`dare_residual_matrix`]) and the
+    /// The Riccati residual matrix (the CARE's is [`care_residual_matrix`]) and the
     /// size of the terms that cancel in it (the relative residual's divisor, see
     /// [`care_residual`], [`dare_residual`]).
     fn residual(self, t: Time, p: &DMatrix<f64>) -> (DMatrix<f64>, f64) {
@@ -375,17 +375,6 @@ pub fn care_residual(
     p: &DMatrix<f64>,
 ) -> f64 {
     Problem { a, b, q, r }.relative_residual(Time::Continuous, p)
-}
-
-/// `Aᵀ P A − P − Aᵀ P B (R + Bᵀ P B)⁻¹ Bᵀ P A + Q`.
-pub fn dare_residual_matrix(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p: &DMatrix<f64>,
-) -> DMatrix<f64> {
-    Problem { a, b, q, r }.residual(Time::Discrete, p).0
 }
 
 /// Relative DARE residual

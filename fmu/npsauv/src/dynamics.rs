@@ -257,13 +257,6 @@ impl Derived {
 const EPS_PROP: f64 = 1e-10;
 const EPS_DRAG: f64 = 1e-6;
 
-/// Whether the CPU runs the AVX-512 build of the equations (F for the instructions, VL for
-/// the 32 registers at scalar and 256-bit width).
-#[cfg(target_arch = "x86_64")]
-fn has_avx512() -> bool {
-    std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl")
-}
-
 impl Plant {
     /// Prepare a vehicle; fails if its mass matrix is singular.
     pub fn new(vehicle: Vehicle, actuators: Actuators) -> Result<Self, String> {
@@ -282,48 +275,13 @@ impl Plant {
         self.rhs(x, inp)
     }
 
-    /// ẋ = f(x, u) in `f64`, built for the best instruction set the CPU has: AVX-512 (its 32
-    /// vector registers hold more of the equations' terms than AVX2's 16, so fewer of them go
-    /// through the stack), else AVX2, else the generic build. Each gives the same bits.
+    /// ẋ = f(x, u) in `f64`, with AVX2 where the CPU has it.
     pub fn derivatives_f64(&self, x: &[f64; N_STATES], inp: &Inputs<f64>) -> [f64; N_STATES] {
-        #[cfg(target_arch = "x86_64")]
-        if has_avx512() {
-            // SAFETY: the CPU has AVX-512F and AVX-512VL.
-            return unsafe { self.rhs_avx512(x, inp) };
-        }
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2.
             return unsafe { self.rhs_avx2(x, inp) };
         }
-        self.rhs(x, inp)
-    }
-
-    /// ẋ = f(x, u) in `f64` from each CPU-specific build this CPU can run, named (none on a
-    /// CPU without AVX2). For tests that check them against the generic build, bit for bit.
-    pub fn derivatives_f64_by_build(
-        &self,
-        x: &[f64; N_STATES],
-        inp: &Inputs<f64>,
-    ) -> Vec<(&'static str, [f64; N_STATES])> {
-        let mut out = Vec::new();
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx2") {
-                // SAFETY: the CPU has AVX2.
-                out.push(("avx2", unsafe { self.rhs_avx2(x, inp) }));
-            }
-            if has_avx512() {
-                // SAFETY: the CPU has AVX-512F and AVX-512VL.
-                out.push(("avx512", unsafe { self.rhs_avx512(x, inp) }));
-            }
-        }
-        out
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f,avx512vl")]
-    unsafe fn rhs_avx512(&self, x: &[f64; N_STATES], inp: &Inputs<f64>) -> [f64; N_STATES] {
         self.rhs(x, inp)
     }
 

@@ -155,10 +155,9 @@ fn steady_speed_is_0_012_n() {
     }
 }
 
-/// Every build of the `f64` equations this CPU runs (AVX-512 and AVX2 where it has them) and
-/// the integrator's `derivatives_f64` give the generic evaluation's bits, over random states
-/// and inputs, both crossflow forms, with and without a current. A CPU without either runs
-/// the generic build only.
+/// The integrator's `derivatives_f64` (AVX2 where the CPU has it) gives the generic `f64`
+/// evaluation's bits, over random states and inputs, both crossflow forms, with and without a
+/// current. On a CPU without AVX2 both are the same code.
 #[test]
 fn the_cpu_specific_evaluation_has_the_generic_bits() {
     use auv_numerics::random::{splitmix64, unit};
@@ -174,16 +173,13 @@ fn the_cpu_specific_evaluation_has_the_generic_bits() {
                 inp.current_direction = draw(3.0);
                 inp.current_w = draw(0.1);
             }
-            let generic = p.derivatives(&x, &inp).map(f64::to_bits);
-            let chosen = p.derivatives_f64(&x, &inp).map(f64::to_bits);
-            assert_eq!(generic, chosen, "{crossflow:?}, draw {k}: derivatives_f64");
-            for (build, xdot) in p.derivatives_f64_by_build(&x, &inp) {
-                assert_eq!(
-                    generic,
-                    xdot.map(f64::to_bits),
-                    "{crossflow:?}, draw {k}: {build}"
-                );
-            }
+            let generic = p.derivatives(&x, &inp);
+            let specific = p.derivatives_f64(&x, &inp);
+            assert_eq!(
+                generic.map(f64::to_bits),
+                specific.map(f64::to_bits),
+                "{crossflow:?}, draw {k}"
+            );
         }
     }
 }

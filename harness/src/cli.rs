@@ -12,7 +12,7 @@
 //! - `package`: build every FMU crate and write `target/fmu/<Id>.fmu`.
 //! - `sweep SCENARIO [--samples N] [--seed S] [--threads K] [--out FILE] [--rrd FILE
 //!   [--output-interval T]]`: the
-//!   scenario's `[sweep]` campaign ([`sweep`]).
+//!   scenario's `[sweep]` campaign (`sweep`).
 //!
 //! A run loses nothing: outputs that are an input or each other are refused and every output
 //! is checked writable before the first is created ([`outputs`]); infinite times and runs

@@ -11,7 +11,7 @@
 //!   probes. Every series is named once with a static `SeriesLines` (by its label in a plot,
 //!   else `instance.variable`) and coloured by its place in its plot.
 //! - `/stats/<instance>/step_time`: the mean wall time of its DoStep calls, now and then, when
-//!   the run collects statistics ([`stats`]; the only wall-clock data in a recording).
+//!   the run collects statistics (`stats`; the only wall-clock data in a recording).
 //! - `/world`: `ViewCoordinates::FRD` (NED world, body x forward, z down); for an instance that
 //!   outputs `x y z phi theta psi`, `/world/<instance>` carries its pose as a `Transform3D` and
 //!   `/world/<instance>/hull` a 5.3 m × 0.53 m ellipsoid; `/world/<instance>_path/<k>` the NED

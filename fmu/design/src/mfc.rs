@@ -7,7 +7,7 @@
 //! 30-state composite the seed proposes (ch. VI, VII) as an option.
 //!
 //! * Plant `(A_p, B_p)`: NPS AUV II linearized about straight, level flight at the model speed
-//!   ([`crate::linearize`]), 12 states `u v w p q r x y z φ θ ψ`, 6 inputs
+//!   ([`crate::linearize`](mod@crate::linearize)), 12 states `u v w p q r x y z φ θ ψ`, 6 inputs
 //!   `δr δs δbp δbs n δB`.
 //! * Reference model `(A_m, B_m)`: its heave/pitch plane, states `w_m q_m z_m θ_m`, inputs
 //!   `δs δbp δbs` (the model commands `u_m`); with [`Composite::Full30`] the whole plant.

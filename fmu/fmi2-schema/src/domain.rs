@@ -177,7 +177,7 @@ pub fn refusal(what: &str, name: &str, x: f64, why: &str) -> String {
     format!("{what}{name} = {x} {why}")
 }
 
-/// The smallest sample time accepted at initialization [s]: 1 µs, far below
+/// The smallest sample time accepted at initialization \[s\]: 1 µs, far below
 /// anything an AUV controller or model samples at.
 pub const MIN_SAMPLE_TIME: f64 = 1e-6;
 

@@ -8,7 +8,7 @@
 //! the reason of any status worse than fmi2OK.
 //!
 //! Pointers an importer may get wrong are never followed blindly:
-//! - a component is a tagged [`Handle`]: null, misaligned, freed (by
+//! - a component is a tagged `Handle`: null, misaligned, freed (by
 //!   fmi2FreeInstance) or another model's component is refused with fmi2Error
 //!   (and fmi2FreeInstance of it does nothing), as far as its first word can
 //!   tell (a pointer into unmapped memory cannot be checked without reading it);

@@ -66,7 +66,7 @@ pub struct Experiment {
 }
 
 impl Experiment {
-    /// From `start_time` to `stop_time` [s] in communication steps of `step_size` [s].
+    /// From `start_time` to `stop_time` \[s\] in communication steps of `step_size` \[s\].
     pub const fn new(start_time: f64, stop_time: f64, step_size: f64) -> Self {
         Experiment {
             start_time,

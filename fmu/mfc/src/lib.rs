@@ -45,7 +45,7 @@ use maneuver::{ModelData, Phase, Run, Settings};
 use npsauv::ix;
 use variables::*;
 
-/// Step of the pull-out predictor [s].
+/// Step of the pull-out predictor \[s\].
 pub const PREDICTOR_STEP: f64 = 0.05;
 
 /// What initialization computes.

@@ -102,7 +102,7 @@ pub struct ModelData {
     /// ZOH of the model at the predictor step.
     pub ad: [[f64; 4]; 4],
     pub bd: [[f64; 3]; 4],
-    /// Predictor step [s].
+    /// Predictor step \[s\].
     pub dt: f64,
     /// `c A_r⁻¹` of [`ModelData::settling_depth`] (none when `A_r` is singular), computed once:
     /// the prediction runs at every communication point of a maneuver.
@@ -187,9 +187,9 @@ impl ModelData {
 pub struct Run {
     pub entry: Entry,
     pub phase: Phase,
-    /// Ordered depth of the model [m].
+    /// Ordered depth of the model \[m\].
     pub target: f64,
-    /// Last prediction of the final depth [m].
+    /// Last prediction of the final depth \[m\].
     pub predicted: f64,
 }
 

@@ -39,9 +39,9 @@ pub mod ix {
 /// Actuator stops and lag.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Actuators {
-    /// Stops of δr, δs, δbp, δbs [rad] and of n [rpm].
+    /// Stops of δr, δs, δbp, δbs \[rad\] and of n \[rpm\].
     pub limits: [f64; 5],
-    /// First-order lag time constant [s], the same for every actuator.
+    /// First-order lag time constant \[s\], the same for every actuator.
     pub time_constant: f64,
 }
 
@@ -59,14 +59,14 @@ impl Default for Actuators {
 /// Everything outside the vehicle that drives it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs<S> {
-    /// Commanded δr, δs, δbp, δbs [rad] and n [rpm].
+    /// Commanded δr, δs, δbp, δbs \[rad\] and n \[rpm\].
     pub command: [S; 5],
     /// Horizontal current speed [m/s] and the direction it flows to [rad, NED].
     pub current_speed: S,
     pub current_direction: S,
     /// Vertical current [m/s, positive down].
     pub current_w: S,
-    /// Added buoyancy δB [N]; positive makes the vehicle lighter.
+    /// Added buoyancy δB \[N\]; positive makes the vehicle lighter.
     pub buoyancy_change: S,
 }
 

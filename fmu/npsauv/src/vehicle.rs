@@ -95,19 +95,19 @@ pub enum RigidBodySigns {
 /// Dimensional vehicle constants (SI).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Vehicle {
-    /// Length [m].
+    /// Length \[m\].
     pub length: f64,
-    /// Weight [N].
+    /// Weight \[N\].
     pub weight: f64,
-    /// Buoyancy [N] (neutral: equal to the weight).
+    /// Buoyancy \[N\] (neutral: equal to the weight).
     pub buoyancy: f64,
     /// Gravity [m/s²].
     pub g: f64,
     /// Water density [kg/m³].
     pub rho: f64,
-    /// Centre of gravity in BODY axes [m].
+    /// Centre of gravity in BODY axes \[m\].
     pub r_g: [f64; 3],
-    /// Centre of buoyancy in BODY axes [m].
+    /// Centre of buoyancy in BODY axes \[m\].
     pub r_b: [f64; 3],
     /// Moments of inertia [kg m²].
     pub ix: f64,
@@ -120,7 +120,7 @@ pub struct Vehicle {
     /// Crossflow drag coefficients (sway, heave).
     pub cdy: f64,
     pub cdz: f64,
-    /// Section height and breadth used by the strip integral [m].
+    /// Section height and breadth used by the strip integral \[m\].
     pub section_height: f64,
     pub section_breadth: f64,
     pub crossflow: Crossflow,
@@ -155,7 +155,7 @@ impl Vehicle {
         }
     }
 
-    /// Mass [kg] = W / g.
+    /// Mass \[kg\] = W / g.
     pub fn mass(&self) -> f64 {
         self.weight / self.g
     }

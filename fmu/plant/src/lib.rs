@@ -33,7 +33,7 @@ pub struct AuvPlant {
 /// The most RK4 sub-steps one communication step may take.
 pub const MAX_SUBSTEPS: u64 = 100_000;
 
-/// The smallest `internal_step` accepted [s]: far below any time constant of the vehicle.
+/// The smallest `internal_step` accepted \[s\]: far below any time constant of the vehicle.
 pub const MIN_INTERNAL_STEP: f64 = 1e-6;
 
 /// The most sensor instants one communication step may draw at (`sensor_period` against the

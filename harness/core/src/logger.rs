@@ -2,8 +2,8 @@
 //!
 //! Each instance owns a boxed [`LoggerEnv`] whose address is the FMI `componentEnvironment`
 //! (FMI 3.0: `instanceEnvironment`). The C shim (`logger_shim.c`) formats FMI 2.0's variadic
-//! message and calls [`LoggerEnv::sink`], the first field, with that pointer; FMI 3.0's callback
-//! ([`fmi3_log_message`]) is not variadic and goes to the same sink directly. We print the
+//! message and calls `LoggerEnv::sink`, the first field, with that pointer; FMI 3.0's callback
+//! (`fmi3_log_message`) is not variadic and goes to the same sink directly. We print the
 //! message to stderr with the instance name, status and category, and remember the last
 //! Error/Fatal message (or the last message at all) so a failing FMI call can quote what the FMU
 //! said. No global state: the pointer says which instance is talking.

@@ -214,7 +214,7 @@ pub struct InstanceSpec {
     /// of it becomes an error of the run instead of the end of the master.
     #[serde(default)]
     pub isolate: bool,
-    /// The wall-clock limit of each FMI call of an isolated instance [s].
+    /// The wall-clock limit of each FMI call of an isolated instance \[s\].
     pub call_timeout: Option<Spanned<f64>>,
 }
 
@@ -360,7 +360,7 @@ pub struct Scenario {
     pub step: f64,
     /// Relative tolerance passed to every FMU's fmi2SetupExperiment (none: the FMU's own).
     pub tolerance: Option<f64>,
-    /// Time between the rows the CSV and the recording get [s] (none: every base step), and
+    /// Time between the rows the CSV and the recording get \[s\] (none: every base step), and
     /// where it is written (checked against `step` by [`crate::master::plan`]).
     pub output_interval: Option<Spanned<f64>>,
     /// How connected values move at a communication point.

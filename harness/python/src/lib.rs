@@ -10,14 +10,14 @@
 //! `SimulationError` without a result (an FMI call that failed while instantiating), `OSError`
 //! (an output file).
 //!
-//! [`sweep`] runs a range of a campaign's samples on the engine of `auv-cosim sweep`
+//! `sweep` runs a range of a campaign's samples on the engine of `auv-cosim sweep`
 //! ([`Campaign::run_traced`], untraced) and returns the rows as arrays; the Python half makes
-//! the DataFrame and, with a Dask client, sends ranges to the workers, each calling [`sweep`]
-//! there on the campaign the client shipped: the scenario's text ([`campaign_archives`]) and the
+//! the DataFrame and, with a Dask client, sends ranges to the workers, each calling `sweep`
+//! there on the campaign the client shipped: the scenario's text (`campaign_archives`) and the
 //! local archive of each instance, so a worker never opens the client's paths.
 //!
-//! Project FMUs (`fmu = "AuvPlant"`) resolve through [`project_fmu`]: the clone the extension
-//! was compiled in while it and cargo are there, else the archives the package carries. Ctrl-C stops either call: [`run`] at its next signal check, [`sweep`] once each of
+//! Project FMUs (`fmu = "AuvPlant"`) resolve through `project_fmu`: the clone the extension
+//! was compiled in while it and cargo are there, else the archives the package carries. Ctrl-C stops either call: `run` at its next signal check, `sweep` once each of
 //! its threads has finished the dive it is on.
 
 use auv_cosim_core::csv::CsvWriter;

@@ -2,7 +2,7 @@
 //! [`crate::timefmt::format_time`]. The bound on the number of base steps is the master plan's
 //! ([`crate::master::DEFAULT_MAX_STEPS`], raised with `--max-steps`).
 
-/// clap value parser for a time [s]: a finite number (`inf` and `nan` are refused).
+/// clap value parser for a time \[s\]: a finite number (`inf` and `nan` are refused).
 pub fn parse_time(s: &str) -> Result<f64, String> {
     let x: f64 = s.trim().parse().map_err(|e| format!("{s:?}: {e}"))?;
     if x.is_finite() {
@@ -12,7 +12,7 @@ pub fn parse_time(s: &str) -> Result<f64, String> {
     }
 }
 
-/// clap value parser for `--call-timeout` [s]: finite and positive, as the scenario key.
+/// clap value parser for `--call-timeout` \[s\]: finite and positive, as the scenario key.
 pub fn parse_call_timeout(s: &str) -> Result<f64, String> {
     let x: f64 = s.trim().parse().map_err(|e| format!("{s:?}: {e}"))?;
     crate::importer::isolated::check_call_timeout(x)
@@ -20,7 +20,7 @@ pub fn parse_call_timeout(s: &str) -> Result<f64, String> {
         .map_err(|m| format!("call_timeout {m}"))
 }
 
-/// clap value parser for a step [s]: finite and positive.
+/// clap value parser for a step \[s\]: finite and positive.
 pub fn parse_step(s: &str) -> Result<f64, String> {
     let x = parse_time(s)?;
     if x > 0.0 {

@@ -45,8 +45,8 @@ pub struct MapView {
     pub origin: String,
 }
 
-/// The 3-D view's eye: it follows the entity `track` (a hull), starting at [`EYE_OFFSET`] from
-/// the vehicle's first position `target`, turned by its first heading [rad].
+/// The 3-D view's eye: it follows the entity `track` (a hull), starting at `EYE_OFFSET` from
+/// the vehicle's first position `target`, turned by its first heading \[rad\].
 pub struct Eye {
     pub track: String,
     pub target: [f64; 3],
@@ -105,7 +105,7 @@ impl Blueprint {
     }
 
     /// Log the layout: `eye` (if there is a vehicle) and the `maps` stacked on the left, the
-    /// plots stacked on the right, each over the whole run `t0..t1` [s].
+    /// plots stacked on the right, each over the whole run `t0..t1` \[s\].
     pub fn layout(
         &mut self,
         plots: &[PlotView],

@@ -22,7 +22,7 @@ use std::sync::Arc;
 /// Rows per chunk of an entity (fewer at the end of a run and for slow instances).
 pub const BATCH: usize = 4096;
 
-/// Least distance between two points of a drawn path [m]: at 100 Hz and 1.8 m/s the poses
+/// Least distance between two points of a drawn path \[m\]: at 100 Hz and 1.8 m/s the poses
 /// are 1.8 cm apart, and a line through every sixth one differs from the line through all of
 /// them by less than 0.1 mm on a 20 m turn (a chord of length s deviates s²/8R), while the
 /// path through all of them took 4 % of a 200 s `dive_mfc` recording.

@@ -69,7 +69,7 @@ fn send(rec: &RecordingStream, entity: &str, times: &[f64], values: &[f64]) -> R
 }
 
 /// Write `path`: `signals` (name, unit) of every sample in `samples` (rows with their traces,
-/// in sample order), the run spanning `t0..t1` [s].
+/// in sample order), the run spanning `t0..t1` \[s\].
 pub fn write(
     path: &Path,
     signals: &[(String, Option<String>)],

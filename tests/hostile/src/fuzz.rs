@@ -266,7 +266,7 @@ impl<I: Fuzzed> Ctx<'_, I> {
 
     /// Shared draw `k`: 0 and 1 ExitInitializationMode, 2 Terminate, 3 Reset, 4 to 7 DoStep,
     /// 8 and 9 setting floats, 10 getting them, 11 to 17 the FMU-state functions
-    /// ([`Ctx::fmu_state`] draw `k - 11`), 18 directional derivatives, 19 debug logging,
+    /// (`Ctx::fmu_state` draw `k - 11`), 18 directional derivatives, 19 debug logging,
     /// 20 the experiment's arguments ([`Fuzzed::experiment`]).
     pub fn shared(&mut self, k: usize) {
         match k {

@@ -54,7 +54,7 @@ pub struct Spec {
     pub filter_ratio: f64,
     /// Outer depth pole this many times slower than the pitch loop's ω.
     pub depth_ratio: f64,
-    /// Controller sample time [s], passed through to the FMU.
+    /// Controller sample time \[s\], passed through to the FMU.
     pub sample_time: f64,
 }
 

@@ -30,7 +30,7 @@ use std::fmt::Write as _;
 pub struct LqgArgs {
     /// Surge speed of the operating point [m/s].
     pub speed: f64,
-    /// Sample time of both autopilots [s].
+    /// Sample time of both autopilots \[s\].
     pub sample_time: f64,
     /// LQR state weights on q, θ, z (SI).
     pub q: Vec<f64>,

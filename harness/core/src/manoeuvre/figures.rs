@@ -366,7 +366,7 @@ pub fn turning_circle(
 }
 
 /// The zigzag in the series `t`, `angle` (heading or pitch) and `command` (rudder or plane, or
-/// their commands), with the check angle `check_angle` [rad, > 0]; `None` when the command
+/// their commands), with the check angle `check_angle` \[rad, > 0\]; `None` when the command
 /// never changes.
 pub fn zigzag(t: &[f64], angle: &[f64], command: &[f64], check_angle: f64) -> Option<Zigzag> {
     let n = t.len();

@@ -55,7 +55,7 @@ pub struct ManoeuvreSpec {
     pub kind: Kind,
     /// Where `kind = ...` is written.
     pub span: Range<usize>,
-    /// The signals the figures read, in the kind's order ([`ManoeuvreSpec::ROLES`]), each with
+    /// The signals the figures read, in the kind's order ([`ManoeuvreSpec::roles`]), each with
     /// where it is written.
     pub signals: Vec<(String, Range<usize>)>,
     pub check_angle: Option<CheckAngle>,

@@ -7,7 +7,7 @@
 //! 2. **Wiring** ([`wiring`]): the evaluation order of the connected variables, at run time
 //!    and during initialization, or the algebraic loop that prevents one.
 //! 3. **Build** (`build`): instantiate the FMUs, set parameters, allocate the value store and
-//!    compile the order into batched get/set operations ([`transfer`]).
+//!    compile the order into batched get/set operations (`transfer`).
 //! 4. **Run** (`run`): initialize (exchanging connected values in Initialization Mode), step,
 //!    and hand every communication point to the [`Sink`]s. The loop is steppable: a
 //!    [`Cursor`] advanced to the last base step is a run (or one base step at a time, with
@@ -67,12 +67,12 @@ pub struct RunOptions {
     pub stop: Option<f64>,
     /// The largest number of base steps accepted (default [`DEFAULT_MAX_STEPS`]).
     pub max_steps: u64,
-    /// Overrides the scenario's output interval [s] (`--output-interval`).
+    /// Overrides the scenario's output interval \[s\] (`--output-interval`).
     pub output_interval: Option<f64>,
     /// Run every instance in a child process of its own (`--isolate`), as the scenario's
     /// `isolate = true` does for one.
     pub isolate: bool,
-    /// Overrides the wall-clock limit of each call of an isolated instance [s].
+    /// Overrides the wall-clock limit of each call of an isolated instance \[s\].
     pub call_timeout: Option<f64>,
     /// One more place to look for the `auv-fmu-host` program (the Python package's FMUs).
     pub host_dir: Option<&'static Path>,

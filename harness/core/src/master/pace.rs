@@ -26,7 +26,7 @@ pub struct Pacing {
     pub factor: f64,
     /// Simulated seconds per wall-clock second from the first row to the last.
     pub achieved: f64,
-    /// The latest a row was handed out after it was due [s] (0 when none was late).
+    /// The latest a row was handed out after it was due \[s\] (0 when none was late).
     pub worst_lag: f64,
     /// The simulated time at which the run first fell [`BEHIND`], if it did.
     pub fell_behind_at: Option<f64>,

@@ -30,30 +30,30 @@ pub struct InstanceTiming {
     pub do_step_calls: u64,
     /// DoStep calls that were timed.
     pub timed_calls: u64,
-    /// Wall time of the timed DoStep calls [s].
+    /// Wall time of the timed DoStep calls \[s\].
     pub timed_do_step: f64,
-    /// The longest timed DoStep call [s].
+    /// The longest timed DoStep call \[s\].
     pub max_do_step: f64,
     /// Communication points (base steps at which the instance exchanges values and is read).
     pub points: u64,
     /// Communication points whose get/set calls were timed.
     pub timed_points: u64,
-    /// Wall time of the timed get/set calls [s].
+    /// Wall time of the timed get/set calls \[s\].
     pub timed_get_set: f64,
 }
 
 impl InstanceTiming {
-    /// Wall time in DoStep over the whole run [s] (estimated from the timed calls).
+    /// Wall time in DoStep over the whole run \[s\] (estimated from the timed calls).
     pub fn do_step_total(&self) -> f64 {
         scaled(self.timed_do_step, self.do_step_calls, self.timed_calls)
     }
 
-    /// Wall time in get/set over the whole run [s] (estimated from the timed points).
+    /// Wall time in get/set over the whole run \[s\] (estimated from the timed points).
     pub fn get_set_total(&self) -> f64 {
         scaled(self.timed_get_set, self.points, self.timed_points)
     }
 
-    /// Mean wall time of a DoStep call [s] (NaN before the first timed call).
+    /// Mean wall time of a DoStep call \[s\] (NaN before the first timed call).
     pub fn mean_do_step(&self) -> f64 {
         self.timed_do_step / self.timed_calls as f64
     }
@@ -73,7 +73,7 @@ fn scaled(timed_sum: f64, all: u64, timed: u64) -> f64 {
 pub struct Timing {
     /// Per instance, in layout order.
     pub instances: Vec<InstanceTiming>,
-    /// Wall time from the first row to the last (or to now, in a row) [s].
+    /// Wall time from the first row to the last (or to now, in a row) \[s\].
     pub wall: f64,
 }
 
@@ -105,9 +105,9 @@ pub struct InstanceReport {
 /// writes with `--stats FILE.json`, and Python's `Result.stats`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Report {
-    /// Wall time from the first row to the last [s].
+    /// Wall time from the first row to the last \[s\].
     pub wall_s: f64,
-    /// Simulated time from the start to the last row [s].
+    /// Simulated time from the start to the last row \[s\].
     pub simulated_s: f64,
     pub real_time_factor: f64,
     pub base_steps: u64,

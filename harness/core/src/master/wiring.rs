@@ -1,7 +1,7 @@
 //! The evaluation order of the connected variables at a communication point: when each
 //! connected output is read and each connected input written, relative to each other and to
 //! the reading of the recorded variables. The two algorithms are two such orders of the same
-//! operations, compiled by [`super::transfer`] and run by the same loop.
+//! operations, compiled by `super::transfer` and run by the same loop.
 //!
 //! A node per connected output and input; edges output → input (connections) and input →
 //! output inside an FMU when the output depends directly on that input (direct feedthrough;

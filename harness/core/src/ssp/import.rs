@@ -6,7 +6,7 @@
 //! base step from libcosim's `osp:FixedStepAlgorithm` and each component's step from
 //! `osp:StepSizeHint` (a whole multiple of the base step: the decimation), and our own
 //! `org.auv-cosim` annotations (record lists, tolerance, events, probes, metrics, plots). The
-//! result goes through the TOML parser's checks ([`Scenario::checked`]); a scenario without plots (an
+//! result goes through the TOML parser's checks (`Scenario::checked`); a scenario without plots (an
 //! SSP from another tool) opens on the default plots, as a TOML file without `[[plots]]` does.
 //!
 //! Everything else that would change the run is an error naming the element: nested systems,

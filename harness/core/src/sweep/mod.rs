@@ -192,7 +192,7 @@ impl Campaign {
         self
     }
 
-    /// Overrides the scenario's output interval [s], which sets the points of the ensemble
+    /// Overrides the scenario's output interval \[s\], which sets the points of the ensemble
     /// recording's traces (the outputs are over every base step whatever it is).
     pub fn with_output_interval(mut self, interval: f64) -> Result<Self> {
         let k = crate::master::plan::output_every(interval, self.base.step)
@@ -217,7 +217,7 @@ impl Campaign {
         &self.base
     }
 
-    /// Start and stop time of every sample [s].
+    /// Start and stop time of every sample \[s\].
     pub fn time_range(&self) -> (f64, f64) {
         (self.base.start_time, self.base.stop_time)
     }

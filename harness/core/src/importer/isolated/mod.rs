@@ -9,7 +9,7 @@
 //! sweep starts a fresh child for its next sample. Why pipes: they need no shared-memory setup
 //! or cleanup, a dead peer is seen at once (end of file, `EPIPE`), and `poll` gives the
 //! per-call deadline; docs/performance.md says what a round trip costs. Values cross as bits
-//! ([`codec`]), so an isolated run is bit-identical to an in-process one. The child is started
+//! (`codec`), so an isolated run is bit-identical to an in-process one. The child is started
 //! with `posix_spawn`/`exec` (std's `Command`), never a bare `fork`, so a multi-threaded master
 //! (Python, sweep threads) is safe, and in a process group of its own, so a Ctrl-C at the
 //! terminal reaches only the master, which ends the run in order.
@@ -35,7 +35,7 @@ const PROTOCOL: u32 = 1;
 pub const HOST_NAME: &str = "auv-fmu-host";
 /// An environment variable naming the host program, before any place is searched.
 pub const HOST_ENV: &str = "AUV_FMU_HOST";
-/// The per-call wall-clock limit when neither the scenario nor an option sets one [s].
+/// The per-call wall-clock limit when neither the scenario nor an option sets one \[s\].
 pub const DEFAULT_CALL_TIMEOUT: f64 = 60.0;
 
 /// A call limit is a positive, finite number of seconds; the error completes "call_timeout …".

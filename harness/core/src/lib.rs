@@ -37,6 +37,7 @@ pub mod ssp;
 pub mod stderr;
 pub mod sweep;
 pub mod timefmt;
+pub mod unzip;
 
 /// Library crates without a test binary of their own run their tests (kept in their own
 /// `tests/it`) in this crate's unit-test build, which keeps the workspace's test executables

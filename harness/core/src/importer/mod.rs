@@ -448,10 +448,9 @@ pub fn extract_archive(path: &Path, prefix: &str, doing: &str) -> Result<tempfil
     let ctx = || format!("{doing} {}", path.display());
     let dir = crate::leftovers::tempdir(prefix).with_context(ctx)?;
     let file = std::fs::File::open(path).with_context(ctx)?;
-    zip::ZipArchive::new(file)
-        .with_context(|| format!("{} is not a zip archive", path.display()))?
-        .extract(dir.path())
-        .with_context(ctx)?;
+    let zip = crate::unzip::open(file)
+        .with_context(|| format!("{} is not a zip archive", path.display()))?;
+    crate::unzip::unpack(zip, dir.path()).with_context(ctx)?;
     Ok(dir)
 }
 

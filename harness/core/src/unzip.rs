@@ -17,7 +17,7 @@ use std::path::Path;
 /// The size of the archive's read buffer and of the pieces an entry is copied in.
 const PIECE: usize = 1 << 20;
 
-/// An archive read through a buffer of [`PIECE`] bytes.
+/// An archive read through a buffer of `PIECE` bytes (1 MiB).
 pub type Archive = zip::ZipArchive<BufReader<File>>;
 
 /// Read the archive's central directory; an error means `file` is not a zip archive.

@@ -1,13 +1,13 @@
 //! Unpacking an archive (an `.fmu`, an `.ssp`) into a fresh directory.
 //!
 //! The `zip` crate's own `extract` copies each entry through an 8 KiB buffer: a `read` and a
-//! `write` for every 8 KiB, some 650 of each for ModelFollowingAutopilot's 5.4 MB library, and
-//! the writes' cost in the kernel was most of a run's start-up. Here each entry is read from the
-//! archive through a 1 MiB buffer and written in pieces of up to 1 MiB, with zip's rules: an
-//! entry whose name would leave the directory (absolute, or `..` past the top) is refused, a
-//! corrupt entry fails its CRC check, and each file gets its Unix mode once every file is
-//! written. An archive that holds a symbolic link is handed to zip's `extract`, which makes the
-//! link (and checks where it points) as it always has.
+//! `write` for every 8 KiB, some 650 of each for ModelFollowingAutopilot's 5.4 MB library, which
+//! cost about a sixth of `dive_mfc`'s start-up (docs/performance.md). Here each entry is read
+//! from the archive through a 1 MiB buffer and written in pieces of up to 1 MiB, with zip's
+//! rules: an entry whose name would leave the directory (absolute, or `..` past the top) is
+//! refused, a corrupt entry fails its CRC check, and each file gets its Unix mode once every file
+//! is written. An archive that holds a symbolic link is handed to zip's `extract`, which makes
+//! the link (and checks where it points) as it always has.
 
 use anyhow::{bail, Context, Result};
 use std::fs::File;

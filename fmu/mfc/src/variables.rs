@@ -163,7 +163,8 @@ const EXTRA: [V; 17] = [
     V::calculated_parameter("applied_max_pole_real_part").unit("1/s").describe("Largest real part of A_p - B_p K3 with only the rows the FMU outputs (planes, and rudder when 30-state), x y psi integrators excluded"),
 ];
 
-static TABLE: [V; 53 + 57 + 24 + 17] = fmi2::variables::concat(&[&BASE, &GAINS, &POLES, &EXTRA]);
+const LEN: usize = BASE.len() + GAINS.len() + POLES.len() + EXTRA.len();
+static TABLE: [V; LEN] = fmi2::variables::concat(&[&BASE, &GAINS, &POLES, &EXTRA]);
 /// What `modelDescription.xml` says besides the variables (this table).
 pub const INFO: ModelInfo = ModelInfo::new(
     "ModelFollowingAutopilot",

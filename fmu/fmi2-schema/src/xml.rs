@@ -4,8 +4,8 @@
 //! - [`read`] deserializes, and a failure names where in the document it happened
 //!   (`ModelVariables/ScalarVariable[3]/Real/@start: ...`), since a third-party FMU's XML is
 //!   bad input that must be pointed at, not a panic or a bare "invalid type".
-//! - [`write`](fn@write) serializes with two-space indentation and every special character escaped, so
-//!   no caller escapes by hand.
+//! - [`write`](fn@write) serializes with two-space indentation and every special character
+//!   escaped, so no caller escapes by hand.
 //! - [`decode`] turns the bytes of a file into text per its XML declaration; [`root_attribute`]
 //!   reads one attribute of the root element (the `fmiVersion`) before the document is typed.
 //! - [`XsValue`] writes numbers as `xs:double` / `xs:float` / integers: floats keep a decimal

@@ -4,8 +4,9 @@
 //! Every variable element shares the attributes of `fmi3AbstractVariable` and its arrayable,
 //! typed and initializable extensions; [`variable!`] declares them once, in front of each
 //! type's own attributes. A variable and the type definition of its kind have the kind's
-//! attributes in common, which [`kind!`] declares once for both. Numbers are typed per element (`Float<f32>`, `Int<u16>`), so a
-//! value outside the element's type is an error at the place it is written.
+//! attributes in common, which [`kind!`] declares once for both. Numbers are typed per element
+//! (`Float<f32>`, `Int<u16>`), so a value outside the element's type is an error at the place it
+//! is written.
 
 use fmi2_schema::xml::{self, XsValue};
 use fmi2_schema::{Initial, Variability};

@@ -7,8 +7,8 @@
 //! - [`splitmix64`]: SplitMix64 on one `u64` of state, for the plant's sensor noise (its state
 //!   is one word of the FMU state) and for test points.
 //!
-//! Uniforms come from the top 53 bits of a 64-bit draw ([`unit`](fn@unit) on [0, 1), [`open_unit`] on
-//! (0, 1]); normals from the Box–Muller transform ([`normal_pair`]).
+//! Uniforms come from the top 53 bits of a 64-bit draw ([`unit`](fn@unit) on [0, 1),
+//! [`open_unit`] on (0, 1]); normals from the Box–Muller transform ([`normal_pair`]).
 
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha20Rng;
@@ -40,9 +40,9 @@ pub fn unit(bits: u64) -> f64 {
 }
 
 /// Uniform on (0, 1] from the top 53 bits `k` of `bits`: `(k + ½)·2⁻⁵³` rounded to the nearest
-/// double. Below one half that is the midpoint of [`unit`](fn@unit)'s grid; above, the half rounds to
-/// even, and the top draw gives 1. Never 0, so its logarithm is finite. (The plant's sensor
-/// noise draws from it, and its stream stays as it is.)
+/// double. Below one half that is the midpoint of [`unit`](fn@unit)'s grid; above, the half
+/// rounds to even, and the top draw gives 1. Never 0, so its logarithm is finite. (The plant's
+/// sensor noise draws from it, and its stream stays as it is.)
 pub fn open_unit(bits: u64) -> f64 {
     ((bits >> 11) as f64 + 0.5) / TWO_TO_53
 }

@@ -17,8 +17,9 @@
 //! local archive of each instance, so a worker never opens the client's paths.
 //!
 //! Project FMUs (`fmu = "AuvPlant"`) resolve through `project_fmu`: the clone the extension
-//! was compiled in while it and cargo are there, else the archives the package carries. Ctrl-C stops either call: `run` at its next signal check, `sweep` once each of
-//! its threads has finished the dive it is on.
+//! was compiled in while it and cargo are there, else the archives the package carries.
+//! Ctrl-C stops either call: `run` at its next signal check, `sweep` once each of its threads
+//! has finished the dive it is on.
 
 use auv_cosim_core::csv::CsvWriter;
 use auv_cosim_core::errors::error_text;
